@@ -1,0 +1,48 @@
+#!/usr/bin/env bash
+# Install the Debian packages GLocal needs (only those missing) and build the catkin workspace
+# into build/ and devel/. Idempotent: a second run with nothing changed installs nothing and
+# only lets cmake/make confirm the build is up to date.
+#
+#   scripts/setup.sh            install + build
+#   SKIP_INSTALL=1 scripts/setup.sh   build only
+set -euo pipefail
+
+ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+
+PACKAGES=(
+  build-essential cmake pkg-config
+  ros-core-dev python3-rospy python3-rostest python3-roslaunch python3-rosbag
+  python3-rostopic python3-rosnode python3-rosservice python3-rosparam python3-rosmsg
+  rosbash catkin-lint ros-std-msgs libstd-msgs-dev ros-rosgraph-msgs libros-rosgraph-msgs-dev python3-rosgraph-msgs python3-std-msgs
+  libeigen3-dev libboost-dev libboost-thread-dev libboost-system-dev libboost-filesystem-dev
+  libboost-program-options-dev libgtest-dev libyaml-cpp-dev libbenchmark-dev
+  python3-yaml python3-scipy python3-matplotlib python3-numpy
+)
+
+if [[ "${SKIP_INSTALL:-0}" != "1" ]]; then
+  missing=()
+  for p in "${PACKAGES[@]}"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+  done
+  if ((${#missing[@]})); then
+    echo "setup: installing ${#missing[@]} missing Debian packages: ${missing[*]}"
+    SUDO=""
+    [[ "$(id -u)" == "0" ]] || SUDO="sudo"
+    export DEBIAN_FRONTEND=noninteractive
+    $SUDO apt-get update -q
+    $SUDO apt-get install -y -q --no-install-recommends "${missing[@]}"
+  else
+    echo "setup: all Debian packages present"
+  fi
+fi
+
+# Debian's ROS Python modules live under /usr/bin/python3; a pyenv python3 on PATH cannot see them.
+export PATH="/usr/bin:$PATH"
+JOBS="${JOBS:-$(nproc)}"
+cmake -S "$ROOT" -B "$ROOT/build" \
+  -DPYTHON_EXECUTABLE=/usr/bin/python3 \
+  -DCATKIN_DEVEL_PREFIX="$ROOT/devel" \
+  -DCMAKE_BUILD_TYPE="${CMAKE_BUILD_TYPE:-Release}" \
+  -DCATKIN_ENABLE_TESTING=ON > "$ROOT/build.cmake.log" 2>&1 || { cat "$ROOT/build.cmake.log"; exit 1; }
+cmake --build "$ROOT/build" -- -j"$JOBS"
+echo "setup: built. Run: source $ROOT/devel/setup.bash"

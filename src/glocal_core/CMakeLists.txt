@@ -1,0 +1,57 @@
+cmake_minimum_required(VERSION 3.10)
+project(glocal_core)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+add_compile_options(-Wall -Wextra -Werror)
+
+find_package(catkin REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(YAML_CPP REQUIRED yaml-cpp)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES ${PROJECT_NAME}
+  DEPENDS YAML_CPP
+)
+
+include_directories(include ${YAML_CPP_INCLUDE_DIRS})
+
+add_library(${PROJECT_NAME}
+  src/instance_generator.cpp
+  src/mission.cpp
+  src/mission_io.cpp
+  src/mission_validation.cpp
+  src/number_format.cpp
+  src/plan.cpp
+  src/planning_problem.cpp
+  src/routes.cpp
+  src/travel_table.cpp
+  src/tsplib.cpp
+)
+target_link_libraries(${PROJECT_NAME} ${YAML_CPP_LIBRARIES})
+
+add_executable(glocal_generate src/generate_instance_main.cpp)
+target_link_libraries(glocal_generate ${PROJECT_NAME})
+
+install(TARGETS ${PROJECT_NAME} glocal_generate
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING)
+  catkin_add_gtest(${PROJECT_NAME}_test
+    test/test_mission_io.cpp
+    test/test_mission_errors.cpp
+    test/test_routes.cpp
+    test/test_planning_problem.cpp
+    test/test_instance_generator.cpp
+    test/test_tsplib.cpp
+    test/test_plan_io.cpp
+    WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/test)
+  # The committed benchmark missions live at the workspace top (config/missions).
+  target_compile_definitions(${PROJECT_NAME}_test PRIVATE
+    GLOCAL_MISSIONS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../config/missions")
+  target_link_libraries(${PROJECT_NAME}_test ${PROJECT_NAME} ${GTEST_MAIN_LIBRARIES})
+endif()

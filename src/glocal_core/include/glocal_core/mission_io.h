@@ -1,0 +1,20 @@
+#pragma once
+// Mission YAML (DESIGN section 4): load with full validation, save in the same layout.
+#include <string>
+
+#include "glocal_core/mission.h"
+
+namespace glocal {
+
+// Loads and validates a mission file; throws MissionError (file, field, value) on any problem.
+Mission loadMission(const std::string& path);
+// Same from YAML text; `source` is the name used in error messages.
+Mission parseMission(const std::string& yaml_text, const std::string& source);
+
+std::string missionToYaml(const Mission& mission);
+void saveMission(const Mission& mission, const std::string& path);
+
+// Loads a mission YAML, or a TSPLIB .tsp file (by extension) with `tsp_agents` agents.
+Mission loadMissionOrTsplib(const std::string& path, int tsp_agents);
+
+}  // namespace glocal

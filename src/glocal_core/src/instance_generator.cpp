@@ -1,0 +1,82 @@
+#include "glocal_core/instance_generator.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "glocal_core/mission_validation.h"
+#include "glocal_core/rng.h"
+
+namespace glocal {
+
+namespace {
+const char* kCapabilityNames[] = {"camera", "gripper", "sonar", "lidar", "thermal", "sampler", "manipulator", "radio"};
+
+void require(bool ok, const std::string& field, const std::string& why) {
+  if (!ok) throw std::invalid_argument("instance spec: " + field + ": " + why);
+}
+
+double round2(double v) { return std::round(v * 100.0) / 100.0; }
+}  // namespace
+
+Mission generateInstance(const InstanceSpec& spec) {
+  require(spec.agents >= 1, "agents", "must be >= 1");
+  require(spec.tasks >= 1, "tasks", "must be >= 1");
+  require(spec.capabilities >= 1 && spec.capabilities <= static_cast<int>(kMaxCapabilities), "capabilities",
+          "must be in [1, 64]");
+  require(spec.failure_margin >= 0 && spec.failure_margin < spec.agents, "failure_margin",
+          "must be in [0, agents - 1]");
+  require(spec.area_m > 0 && std::isfinite(spec.area_m), "area_m", "must be > 0");
+  require(spec.min_duration_s >= 0 && spec.max_duration_s >= spec.min_duration_s, "duration",
+          "need 0 <= min_duration_s <= max_duration_s");
+  // Each capability needs failure_margin + 1 holders; an agent can hold several, so this only
+  // asks that the team is at least that large.
+  Rng rng(spec.seed);
+  Mission m;
+  m.name = spec.name;
+  m.v_max = spec.v_max;
+  m.return_to_start = spec.return_to_start;
+  for (int c = 0; c < spec.capabilities; ++c) {
+    const int base = c % 8;
+    m.capabilities.push_back(c < 8 ? kCapabilityNames[base]
+                                   : std::string(kCapabilityNames[base]) + "_" + std::to_string(c / 8));
+  }
+  for (int a = 0; a < spec.agents; ++a) {
+    Agent agent;
+    agent.name = "agent_" + std::to_string(a);
+    agent.position = Vec2{round2(rng.uniform(0, spec.area_m)), round2(rng.uniform(0, spec.area_m))};
+    // Heterogeneous team: each agent gets each capability with probability 1/2 (at least one).
+    for (int c = 0; c < spec.capabilities; ++c) {
+      if (rng.chance(0.5)) agent.capabilities |= CapabilityMask{1} << c;
+    }
+    if (!agent.capabilities) agent.capabilities = CapabilityMask{1} << rng.below(spec.capabilities);
+    m.agents.push_back(agent);
+  }
+  const int holders_needed = spec.failure_margin + 1;
+  for (int c = 0; c < spec.capabilities; ++c) {
+    std::vector<int> without;
+    int holders = 0;
+    for (int a = 0; a < spec.agents; ++a) {
+      if (canDo(m.agents[a].capabilities, c)) ++holders;
+      else without.push_back(a);
+    }
+    while (holders < holders_needed) {
+      const auto pick = rng.below(static_cast<std::uint32_t>(without.size()));
+      m.agents[without[pick]].capabilities |= CapabilityMask{1} << c;
+      without.erase(without.begin() + pick);
+      ++holders;
+    }
+  }
+  for (int t = 0; t < spec.tasks; ++t) {
+    Task task;
+    task.name = "task_" + std::to_string(t);
+    task.position = Vec2{round2(rng.uniform(0, spec.area_m)), round2(rng.uniform(0, spec.area_m))};
+    task.capability = static_cast<int>(rng.below(spec.capabilities));
+    task.duration_s = std::round(rng.uniform(spec.min_duration_s, spec.max_duration_s));
+    m.tasks.push_back(task);
+  }
+  validateMission(m, "(generated " + spec.name + ")");
+  return m;
+}
+
+}  // namespace glocal

@@ -1,0 +1,37 @@
+#include "glocal_core/mission.h"
+
+#include <cmath>
+
+namespace glocal {
+
+double distance(const Vec2& a, const Vec2& b) { return std::hypot(a.x - b.x, a.y - b.y); }
+
+namespace {
+template <typename Items>
+int indexByName(const Items& items, const std::string& name) {
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    if (items[i].name == name) return static_cast<int>(i);
+  }
+  return -1;
+}
+}  // namespace
+
+int Mission::capabilityIndex(const std::string& capability) const {
+  for (std::size_t i = 0; i < capabilities.size(); ++i) {
+    if (capabilities[i] == capability) return static_cast<int>(i);
+  }
+  return -1;
+}
+
+int Mission::agentIndex(const std::string& agent) const { return indexByName(agents, agent); }
+int Mission::taskIndex(const std::string& task) const { return indexByName(tasks, task); }
+
+std::vector<std::string> Mission::capabilityNames(CapabilityMask mask) const {
+  std::vector<std::string> names;
+  for (std::size_t c = 0; c < capabilities.size(); ++c) {
+    if (canDo(mask, static_cast<int>(c))) names.push_back(capabilities[c]);
+  }
+  return names;
+}
+
+}  // namespace glocal

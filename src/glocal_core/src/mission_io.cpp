@@ -1,0 +1,239 @@
+#include "glocal_core/mission_io.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "glocal_core/mission_error.h"
+#include "glocal_core/mission_validation.h"
+#include "glocal_core/number_format.h"
+#include "glocal_core/tsplib.h"
+
+namespace glocal {
+
+namespace {
+
+// Reads typed fields from YAML nodes and turns every yaml-cpp failure into a MissionError that
+// names the field path (e.g. "tasks[3].duration") and the text found there.
+class FieldReader {
+ public:
+  explicit FieldReader(std::string source) : source_(std::move(source)) {}
+
+  [[noreturn]] void fail(const std::string& field, const YAML::Node& node, const std::string& problem) const {
+    throw MissionError(source_, field, show(node), problem);
+  }
+
+  static std::string show(const YAML::Node& node) {
+    if (!node.IsDefined() || node.IsNull()) return "";
+    if (node.IsScalar()) return node.Scalar();
+    YAML::Node flow = YAML::Clone(node);
+    flow.SetStyle(YAML::EmitterStyle::Flow);
+    YAML::Emitter out;
+    out << flow;
+    std::string text = out.c_str();
+    return text.size() > 80 ? text.substr(0, 77) + "..." : text;
+  }
+
+  YAML::Node child(const YAML::Node& map, const std::string& key, const std::string& field,
+                   bool required) const {
+    YAML::Node node = map[key];
+    if (required && (!node.IsDefined() || node.IsNull())) fail(field, node, "required field is missing");
+    return node;
+  }
+
+  void onlyKeys(const YAML::Node& map, const std::string& prefix, const std::set<std::string>& keys) const {
+    for (const auto& kv : map) {
+      const std::string key = kv.first.as<std::string>();
+      if (!keys.count(key)) {
+        fail(prefix.empty() ? key : prefix + "." + key, kv.second, "unknown field");
+      }
+    }
+  }
+
+  void requireMap(const YAML::Node& node, const std::string& field) const {
+    if (!node.IsMap()) fail(field, node, "must be a mapping");
+  }
+  void requireSequence(const YAML::Node& node, const std::string& field) const {
+    if (!node.IsSequence()) fail(field, node, "must be a list");
+  }
+
+  std::string text(const YAML::Node& node, const std::string& field) const {
+    if (!node.IsScalar()) fail(field, node, "must be a string");
+    return node.Scalar();
+  }
+
+  double number(const YAML::Node& node, const std::string& field) const {
+    if (!node.IsScalar()) fail(field, node, "must be a number");
+    try {
+      return node.as<double>();
+    } catch (const YAML::Exception&) {
+      fail(field, node, "must be a number");
+    }
+  }
+
+  bool boolean(const YAML::Node& node, const std::string& field) const {
+    if (!node.IsScalar()) fail(field, node, "must be true or false");
+    try {
+      return node.as<bool>();
+    } catch (const YAML::Exception&) {
+      fail(field, node, "must be true or false");
+    }
+  }
+
+  Vec2 position(const YAML::Node& node, const std::string& field) const {
+    if (!node.IsSequence() || node.size() != 2) fail(field, node, "must be a list [x, y] in metres");
+    return Vec2{number(node[0], field + "[0]"), number(node[1], field + "[1]")};
+  }
+
+  std::vector<std::string> texts(const YAML::Node& node, const std::string& field) const {
+    requireSequence(node, field);
+    std::vector<std::string> out;
+    for (std::size_t i = 0; i < node.size(); ++i) out.push_back(text(node[i], field + "[" + std::to_string(i) + "]"));
+    return out;
+  }
+
+  const std::string& source() const { return source_; }
+
+ private:
+  std::string source_;
+};
+
+Mission parseRoot(const YAML::Node& root, const FieldReader& r) {
+  r.requireMap(root, "(document)");
+  r.onlyKeys(root, "", {"mission", "capabilities", "agents", "tasks"});
+  Mission m;
+
+  const YAML::Node header = r.child(root, "mission", "mission", true);
+  r.requireMap(header, "mission");
+  r.onlyKeys(header, "mission", {"name", "v_max", "return_to_start"});
+  m.name = r.text(r.child(header, "name", "mission.name", true), "mission.name");
+  if (header["v_max"].IsDefined()) m.v_max = r.number(header["v_max"], "mission.v_max");
+  if (header["return_to_start"].IsDefined()) {
+    m.return_to_start = r.boolean(header["return_to_start"], "mission.return_to_start");
+  }
+
+  m.capabilities = r.texts(r.child(root, "capabilities", "capabilities", true), "capabilities");
+
+  const YAML::Node agents = r.child(root, "agents", "agents", true);
+  r.requireSequence(agents, "agents");
+  for (std::size_t i = 0; i < agents.size(); ++i) {
+    const std::string at = "agents[" + std::to_string(i) + "]";
+    const YAML::Node a = agents[i];
+    r.requireMap(a, at);
+    r.onlyKeys(a, at, {"name", "position", "capabilities"});
+    Agent agent;
+    agent.name = r.text(r.child(a, "name", at + ".name", true), at + ".name");
+    agent.position = r.position(r.child(a, "position", at + ".position", true), at + ".position");
+    const std::string caps_field = at + ".capabilities";
+    const auto caps = r.texts(r.child(a, "capabilities", caps_field, true), caps_field);
+    for (std::size_t c = 0; c < caps.size(); ++c) {
+      const int index = m.capabilityIndex(caps[c]);
+      const std::string field = caps_field + "[" + std::to_string(c) + "]";
+      if (index < 0) throw MissionError(r.source(), field, caps[c], "unknown capability (not in 'capabilities')");
+      if (index >= static_cast<int>(kMaxCapabilities)) {
+        throw MissionError(r.source(), field, caps[c], "capability index beyond the supported 64");
+      }
+      agent.capabilities |= CapabilityMask{1} << index;
+    }
+    m.agents.push_back(agent);
+  }
+
+  const YAML::Node tasks = r.child(root, "tasks", "tasks", true);
+  r.requireSequence(tasks, "tasks");
+  for (std::size_t i = 0; i < tasks.size(); ++i) {
+    const std::string at = "tasks[" + std::to_string(i) + "]";
+    const YAML::Node t = tasks[i];
+    r.requireMap(t, at);
+    r.onlyKeys(t, at, {"name", "position", "capability", "duration"});
+    Task task;
+    task.name = r.text(r.child(t, "name", at + ".name", true), at + ".name");
+    task.position = r.position(r.child(t, "position", at + ".position", true), at + ".position");
+    const YAML::Node cap = r.child(t, "capability", at + ".capability", true);
+    if (cap.IsSequence()) r.fail(at + ".capability", cap, "a task needs exactly one capability");
+    const std::string cap_name = r.text(cap, at + ".capability");
+    task.capability = m.capabilityIndex(cap_name);
+    if (task.capability < 0) {
+      throw MissionError(r.source(), at + ".capability", cap_name, "unknown capability (not in 'capabilities')");
+    }
+    task.duration_s = r.number(r.child(t, "duration", at + ".duration", true), at + ".duration");
+    m.tasks.push_back(task);
+  }
+  validateMission(m, r.source());
+  return m;
+}
+
+bool endsWith(const std::string& s, const std::string& suffix) {
+  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+}  // namespace
+
+Mission parseMission(const std::string& yaml_text, const std::string& source) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml_text);
+  } catch (const YAML::ParserException& e) {
+    throw MissionError(source, "(syntax)", "line " + std::to_string(e.mark.line + 1) + ", column " +
+                                               std::to_string(e.mark.column + 1),
+                       "malformed YAML: " + e.msg);
+  }
+  return parseRoot(root, FieldReader(source));
+}
+
+Mission loadMission(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw MissionError(path, "(file)", path, "cannot open mission file");
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  return parseMission(buffer.str(), path);
+}
+
+std::string missionToYaml(const Mission& m) {
+  YAML::Emitter out;
+  out << YAML::BeginMap;
+  out << YAML::Key << "mission" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "name" << YAML::Value << m.name;
+  out << YAML::Key << "v_max" << YAML::Value << shortestDouble(m.v_max);
+  out << YAML::Key << "return_to_start" << YAML::Value << m.return_to_start;
+  out << YAML::EndMap;
+  out << YAML::Key << "capabilities" << YAML::Value << YAML::Flow << m.capabilities;
+  out << YAML::Key << "agents" << YAML::Value << YAML::BeginSeq;
+  for (const Agent& a : m.agents) {
+    out << YAML::BeginMap;
+    out << YAML::Key << "name" << YAML::Value << a.name;
+    out << YAML::Key << "position" << YAML::Value << YAML::Flow << YAML::BeginSeq << shortestDouble(a.position.x) << shortestDouble(a.position.y)
+        << YAML::EndSeq;
+    out << YAML::Key << "capabilities" << YAML::Value << YAML::Flow << m.capabilityNames(a.capabilities);
+    out << YAML::EndMap;
+  }
+  out << YAML::EndSeq;
+  out << YAML::Key << "tasks" << YAML::Value << YAML::BeginSeq;
+  for (const Task& t : m.tasks) {
+    out << YAML::Flow << YAML::BeginMap;
+    out << YAML::Key << "name" << YAML::Value << t.name;
+    out << YAML::Key << "position" << YAML::Value << YAML::Flow << YAML::BeginSeq << shortestDouble(t.position.x) << shortestDouble(t.position.y)
+        << YAML::EndSeq;
+    out << YAML::Key << "capability" << YAML::Value << m.capabilities[t.capability];
+    out << YAML::Key << "duration" << YAML::Value << shortestDouble(t.duration_s);
+    out << YAML::EndMap;
+  }
+  out << YAML::EndSeq;
+  out << YAML::EndMap;
+  return std::string(out.c_str()) + "\n";
+}
+
+void saveMission(const Mission& mission, const std::string& path) {
+  std::ofstream out(path);
+  if (!out) throw MissionError(path, "(file)", path, "cannot write mission file");
+  out << missionToYaml(mission);
+  if (!out) throw MissionError(path, "(file)", path, "write failed");
+}
+
+Mission loadMissionOrTsplib(const std::string& path, int tsp_agents) {
+  if (endsWith(path, ".tsp")) return loadTsplib(path, tsp_agents);
+  return loadMission(path);
+}
+
+}  // namespace glocal

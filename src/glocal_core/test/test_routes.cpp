@@ -1,0 +1,45 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "glocal_core/routes.h"
+#include "test_helpers.h"
+
+using namespace glocal;
+
+TEST(Routes, OpenTourHandComputed) {
+  const Mission m = glocal_test::lineWorld(false);
+  const PlanningProblem p = initialProblem(m);
+  const TravelTable table(p);
+  // agent_a: 0 -> t0 (10 m, 1 s) + 5 s work -> t1 (10 m, 1 s) + 0 s  = 7 s
+  EXPECT_DOUBLE_EQ(routeTime(p, table, 0, Route{0, 1}), 7.0);
+  // agent_b: 100,0 -> t2 (50 m, 5 s) + 10 s = 15 s
+  EXPECT_DOUBLE_EQ(routeTime(p, table, 1, Route{2}), 15.0);
+  EXPECT_DOUBLE_EQ(makespan(p, table, {{0, 1}, {2}}), 15.0);
+  // Order matters: t1 first costs 2 s travel, back 1 s, +5 s = 8 s.
+  EXPECT_DOUBLE_EQ(routeTime(p, table, 0, Route{1, 0}), 8.0);
+  EXPECT_DOUBLE_EQ(routeTime(p, table, 0, Route{}), 0.0);
+}
+
+TEST(Routes, ClosedTourAddsWayHome) {
+  const Mission m = glocal_test::lineWorld(true);
+  const PlanningProblem p = initialProblem(m);
+  const TravelTable table(p);
+  // agent_a: 7 s + back from t1 (20 m, 2 s) = 9 s
+  EXPECT_DOUBLE_EQ(routeTime(p, table, 0, Route{0, 1}), 9.0);
+  // agent_b: 15 s + back 50 m = 20 s
+  EXPECT_DOUBLE_EQ(routeTime(p, table, 1, Route{2}), 20.0);
+  EXPECT_DOUBLE_EQ(makespan(p, table, {{0, 1}, {2}}), 20.0);
+  // agent_b does everything: 100 -> t2 (5 s) +10 -> t1 (sqrt(80^2+50^2)/10) -> t0 (1 s) +5 -> home (9 s)
+  const double expected = 5 + 10 + std::hypot(80.0, 50.0) / 10 + 0 + 1 + 5 + 9;
+  EXPECT_NEAR(makespan(p, table, {{}, {2, 1, 0}}), expected, 1e-12);
+}
+
+TEST(Routes, FeasibilityChecksCapabilityAndCoverage) {
+  const Mission m = glocal_test::lineWorld();
+  const PlanningProblem p = initialProblem(m);
+  EXPECT_TRUE(isFeasible(p, {{0, 1}, {2}}));
+  EXPECT_FALSE(isFeasible(p, {{0, 1, 2}, {}}));   // agent_a has no sonar
+  EXPECT_FALSE(isFeasible(p, {{0}, {2}}));        // t1 missing
+  EXPECT_FALSE(isFeasible(p, {{0, 1}, {2, 1}}));  // t1 twice
+}

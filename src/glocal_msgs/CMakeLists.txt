@@ -1,0 +1,33 @@
+cmake_minimum_required(VERSION 3.10)
+project(glocal_msgs)
+
+find_package(catkin REQUIRED COMPONENTS message_generation)
+
+add_message_files(FILES
+  AgentState.msg
+  Assignment.msg
+  FailureNotice.msg
+  FailureRecord.msg
+  HelpRequest.msg
+  MissionResult.msg
+  Plan.msg
+  TaskAllocation.msg
+  TaskCompletion.msg
+  Tick.msg
+  TickReport.msg
+  WillingnessReply.msg
+  WorldState.msg
+)
+
+add_service_files(FILES
+  HoldClock.srv
+  LockPlanner.srv
+  LockTask.srv
+  NotifyFailure.srv
+  ReportTick.srv
+  RequestReplan.srv
+)
+
+generate_messages()
+
+catkin_package(CATKIN_DEPENDS message_runtime)

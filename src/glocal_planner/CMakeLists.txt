@@ -1,0 +1,57 @@
+cmake_minimum_required(VERSION 3.10)
+project(glocal_planner)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+add_compile_options(-Wall -Wextra -Werror)
+
+find_package(catkin REQUIRED COMPONENTS glocal_core)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(YAML_CPP REQUIRED yaml-cpp)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES ${PROJECT_NAME}
+  CATKIN_DEPENDS glocal_core
+  DEPENDS YAML_CPP
+)
+
+include_directories(include ${catkin_INCLUDE_DIRS} ${YAML_CPP_INCLUDE_DIRS})
+
+# ROS-free GA library.
+add_library(${PROJECT_NAME}
+  src/chromosome.cpp
+  src/evaluator.cpp
+  src/ga_params.cpp
+  src/genetic_planner.cpp
+  src/mutations.cpp
+)
+target_link_libraries(${PROJECT_NAME} ${catkin_LIBRARIES} ${YAML_CPP_LIBRARIES})
+
+# The workspace's config/planner.yaml is the one source of the GA's parameters.
+set(GLOCAL_CONFIG_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../../config")
+add_executable(glocal_plan src/glocal_plan_main.cpp)
+target_compile_definitions(glocal_plan PRIVATE GLOCAL_PLANNER_CONFIG="${GLOCAL_CONFIG_DIR}/planner.yaml")
+target_link_libraries(glocal_plan ${PROJECT_NAME} ${catkin_LIBRARIES})
+
+install(TARGETS ${PROJECT_NAME} glocal_plan
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING)
+  catkin_add_gtest(${PROJECT_NAME}_test
+    test/test_mutations.cpp
+    test/test_genetic_planner.cpp
+    test/test_ga_params.cpp
+    test/test_helpers.cpp)
+  target_compile_definitions(${PROJECT_NAME}_test PRIVATE
+    GLOCAL_CONFIG_DIR="${GLOCAL_CONFIG_DIR}")
+  target_link_libraries(${PROJECT_NAME}_test ${PROJECT_NAME} ${catkin_LIBRARIES} ${GTEST_MAIN_LIBRARIES})
+
+  # The CLI's exit codes and messages, end to end.
+  add_test(NAME ${PROJECT_NAME}_cli
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test/test_glocal_plan_cli.py
+            $<TARGET_FILE:glocal_plan> ${GLOCAL_CONFIG_DIR})
+endif()

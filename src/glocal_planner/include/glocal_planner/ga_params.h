@@ -1,0 +1,29 @@
+#pragma once
+// Parameters of the GA (paper section VI.B); defaults are the paper's. The one file that sets
+// them is config/planner.yaml; this struct is what both the CLI and the planner node load it into.
+#include <cstdint>
+#include <string>
+
+namespace glocal_planner {
+
+struct GaParams {
+  std::string mode = "paper";          // "paper": the paper's GA
+  int population = 500;                // individuals
+  int generations = 5000;              // generations (upper bound when time_limit_s is set)
+  double mutation_probability = 0.10;  // chance an offspring is mutated, [0, 1]
+  double elitism = 0.05;               // fraction of the population kept unchanged, [0, 1)
+  int tournament_size = 2;             // selection of the non-elite parents, >= 1
+  std::uint64_t seed = 1;              // RNG seed
+  double time_limit_s = 0.0;           // wall-clock cap per plan [s]; 0 = no cap
+
+  int eliteCount() const;
+};
+
+// Throws std::invalid_argument naming `source`, the parameter and its value.
+void validate(const GaParams& params, const std::string& source);
+
+// Loads every key of a planner YAML file (all keys required, unknown keys rejected) and validates.
+// Throws std::invalid_argument naming the file, key and value.
+GaParams loadGaParams(const std::string& path);
+
+}  // namespace glocal_planner

@@ -1,0 +1,32 @@
+#pragma once
+// The paper's GA (sections V and VI.B): random feasible initial population, mutation only (no
+// crossover), elitism, tournament selection of the other parents, seeded and optionally
+// time-limited. Plans a PlanningProblem, so the same code serves the initial plan and re-plans.
+#include <vector>
+
+#include "glocal_core/planning_problem.h"
+#include "glocal_core/routes.h"
+#include "glocal_planner/ga_params.h"
+
+namespace glocal_planner {
+
+struct PlanResult {
+  std::vector<glocal::Route> routes;   // one per planning agent
+  double makespan_s = 0.0;             // of `routes` [s]
+  double best_initial_makespan_s = 0.0;  // best individual of the initial population [s]
+  int generations = 0;                 // generations actually run
+  double wall_time_s = 0.0;            // [s]
+};
+
+class GeneticPlanner {
+ public:
+  explicit GeneticPlanner(GaParams params);
+  // Throws std::invalid_argument for a problem with no agents.
+  PlanResult plan(const glocal::PlanningProblem& problem) const;
+  const GaParams& params() const { return params_; }
+
+ private:
+  GaParams params_;
+};
+
+}  // namespace glocal_planner

@@ -1,0 +1,13 @@
+<?xml version="1.0"?>
+<package format="2">
+  <name>glocal_planner</name>
+  <version>0.1.0</version>
+  <description>The paper's Genetic-Algorithm planner for the relaxed Extended Colored TSP
+    (ROS-free library) and the glocal_plan command-line planner.</description>
+  <maintainer email="glocal@example.org">GLocal developers</maintainer>
+  <license>BSD-3-Clause</license>
+  <buildtool_depend>catkin</buildtool_depend>
+  <depend>glocal_core</depend>
+  <depend>yaml-cpp</depend>
+  <test_depend>gtest</test_depend>
+</package>

@@ -1,0 +1,84 @@
+#include "glocal_planner/ga_params.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+namespace glocal_planner {
+
+int GaParams::eliteCount() const {
+  return std::max(1, static_cast<int>(std::lround(elitism * population)));
+}
+
+namespace {
+template <typename T>
+std::string show(const T& v) {
+  std::ostringstream out;
+  out << v;
+  return out.str();
+}
+
+[[noreturn]] void bad(const std::string& source, const std::string& key, const std::string& value,
+                      const std::string& why) {
+  throw std::invalid_argument(source + ": " + key + " = '" + value + "': " + why);
+}
+}  // namespace
+
+void validate(const GaParams& p, const std::string& source) {
+  if (p.mode != "paper") bad(source, "mode", p.mode, "must be 'paper' (the enhanced mode is not part of this build)");
+  if (p.population < 2) bad(source, "population", show(p.population), "must be >= 2");
+  if (p.generations < 0) bad(source, "generations", show(p.generations), "must be >= 0");
+  if (!(p.mutation_probability >= 0.0 && p.mutation_probability <= 1.0)) {
+    bad(source, "mutation_probability", show(p.mutation_probability), "must be in [0, 1]");
+  }
+  if (!(p.elitism >= 0.0 && p.elitism < 1.0)) bad(source, "elitism", show(p.elitism), "must be in [0, 1)");
+  if (p.tournament_size < 1 || p.tournament_size > p.population) {
+    bad(source, "tournament_size", show(p.tournament_size), "must be in [1, population]");
+  }
+  if (!std::isfinite(p.time_limit_s) || p.time_limit_s < 0.0) {
+    bad(source, "time_limit_s", show(p.time_limit_s), "must be >= 0 seconds (0 = no limit)");
+  }
+}
+
+GaParams loadGaParams(const std::string& path) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::BadFile&) {
+    bad(path, "(file)", path, "cannot open planner parameter file");
+  } catch (const YAML::ParserException& e) {
+    bad(path, "(syntax)", "line " + std::to_string(e.mark.line + 1), "malformed YAML: " + e.msg);
+  }
+  if (!root.IsMap()) bad(path, "(document)", "", "must be a mapping of parameter: value");
+  const std::set<std::string> keys = {"mode", "population", "generations", "mutation_probability",
+                                      "elitism", "tournament_size", "seed", "time_limit_s"};
+  for (const auto& kv : root) {
+    const std::string key = kv.first.as<std::string>();
+    if (!keys.count(key)) bad(path, key, kv.second.IsScalar() ? kv.second.Scalar() : "", "unknown parameter");
+  }
+  GaParams p;
+  auto get = [&](const char* key, auto& into) {
+    const YAML::Node node = root[key];
+    if (!node.IsDefined() || node.IsNull()) bad(path, key, "", "required parameter is missing");
+    try {
+      into = node.as<std::decay_t<decltype(into)>>();
+    } catch (const YAML::Exception&) {
+      bad(path, key, node.IsScalar() ? node.Scalar() : "", "has the wrong type");
+    }
+  };
+  get("mode", p.mode);
+  get("population", p.population);
+  get("generations", p.generations);
+  get("mutation_probability", p.mutation_probability);
+  get("elitism", p.elitism);
+  get("tournament_size", p.tournament_size);
+  get("seed", p.seed);
+  get("time_limit_s", p.time_limit_s);
+  validate(p, path);
+  return p;
+}
+
+}  // namespace glocal_planner

@@ -1,0 +1,47 @@
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <fstream>
+
+#include "glocal_planner/ga_params.h"
+
+using namespace glocal_planner;
+
+TEST(GaParams, CommittedConfigIsThePapersSettings) {
+  const GaParams p = loadGaParams(std::string(GLOCAL_CONFIG_DIR) + "/planner.yaml");
+  EXPECT_EQ(p.mode, "paper");
+  EXPECT_EQ(p.population, 500);
+  EXPECT_EQ(p.generations, 5000);
+  EXPECT_DOUBLE_EQ(p.mutation_probability, 0.1);
+  EXPECT_DOUBLE_EQ(p.elitism, 0.05);
+  EXPECT_EQ(p.eliteCount(), 25);
+}
+
+TEST(GaParams, BadFilesNameKeyAndValue) {
+  const std::string path = ::testing::TempDir() + "glocal_params.yaml";
+  auto expectBad = [&](const std::string& text, const std::string& needle) {
+    std::ofstream(path) << text;
+    try {
+      loadGaParams(path);
+      ADD_FAILURE() << "accepted: " << text;
+    } catch (const std::invalid_argument& e) {
+      const std::string message = e.what();
+      EXPECT_NE(message.find(path), std::string::npos) << message;
+      EXPECT_NE(message.find(needle), std::string::npos) << message;
+    }
+  };
+  const std::string good =
+      "mode: paper\npopulation: 500\ngenerations: 5000\nmutation_probability: 0.1\nelitism: 0.05\n"
+      "tournament_size: 2\nseed: 1\ntime_limit_s: 0\n";
+  std::ofstream(path) << good;
+  EXPECT_NO_THROW(loadGaParams(path));
+  expectBad(good + "crossover: 0.5\n", "crossover");
+  expectBad("mode: paper\npopulation: 500\n", "generations");
+  std::string s = good;
+  expectBad(s.replace(s.find("0.1"), 3, "1.5"), "mutation_probability = '1.5'");
+  s = good;
+  expectBad(s.replace(s.find("500"), 3, "many"), "population = 'many'");
+  s = good;
+  expectBad(s.replace(s.find("paper"), 5, "quantum"), "mode = 'quantum'");
+  std::remove(path.c_str());
+}

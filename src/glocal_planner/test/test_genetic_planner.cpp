@@ -1,0 +1,101 @@
+#include <gtest/gtest.h>
+
+#include "glocal_core/plan.h"
+#include "glocal_core/rng.h"
+#include "glocal_core/routes.h"
+#include "glocal_core/travel_table.h"
+#include "glocal_planner/chromosome.h"
+#include "glocal_planner/evaluator.h"
+#include "glocal_planner/genetic_planner.h"
+#include "glocal_planner/mutations.h"
+#include "test_helpers.h"
+
+using namespace glocal_planner;
+
+namespace {
+GaParams smallParams(std::uint64_t seed) {
+  GaParams params;
+  params.population = 60;
+  params.generations = 300;
+  params.seed = seed;
+  return params;
+}
+}  // namespace
+
+TEST(GeneticPlanner, FeasibleAndNeverWorseThanBestInitial) {
+  for (std::uint64_t seed = 1; seed <= 20; ++seed) {
+    const auto p = glocal_test::randomProblem(seed, 5, 30, 3, seed % 2 == 0, seed % 3 == 0);
+    const PlanResult r = GeneticPlanner(smallParams(seed)).plan(p);
+    const glocal::TravelTable table(p);
+    ASSERT_TRUE(glocal::isFeasible(p, r.routes)) << seed;
+    EXPECT_NEAR(r.makespan_s, glocal::makespan(p, table, r.routes), 1e-9);
+    EXPECT_LE(r.makespan_s, r.best_initial_makespan_s);
+    EXPECT_EQ(r.generations, 300);
+  }
+}
+
+TEST(GeneticPlanner, BeatsRandomFeasiblePlans) {
+  const auto p = glocal_test::randomProblem(42, 6, 60, 3, false);
+  GaParams params = smallParams(3);
+  params.population = 100;
+  params.generations = 1500;
+  const PlanResult r = GeneticPlanner(params).plan(p);
+  // Compare with the median of many random feasible plans, and the best of them.
+  const Evaluator evaluator(p);
+  glocal::Rng rng(99);
+  std::vector<double> random;
+  for (int i = 0; i < 500; ++i) random.push_back(evaluator.makespan(randomChromosome(p, rng)));
+  std::sort(random.begin(), random.end());
+  EXPECT_LT(r.makespan_s, random.front());
+  EXPECT_LT(r.makespan_s, 0.8 * random[random.size() / 2]);
+}
+
+TEST(GeneticPlanner, SameSeedSamePlanOtherSeedOtherSearch) {
+  const auto p = glocal_test::randomProblem(5, 4, 25, 2, true);
+  const PlanResult a = GeneticPlanner(smallParams(11)).plan(p);
+  const PlanResult b = GeneticPlanner(smallParams(11)).plan(p);
+  EXPECT_EQ(a.routes, b.routes);
+  EXPECT_EQ(a.makespan_s, b.makespan_s);
+  const PlanResult c = GeneticPlanner(smallParams(12)).plan(p);
+  EXPECT_NE(a.routes, c.routes);
+}
+
+TEST(GeneticPlanner, ReplanningUsesOnlyLiveAgentsAndPendingTasks) {
+  glocal::Mission m;
+  m.name = "replan";
+  m.capabilities = {"c"};
+  for (int a = 0; a < 4; ++a) m.agents.push_back({"a" + std::to_string(a), {10.0 * a, 0}, 1});
+  for (int t = 0; t < 12; ++t) m.tasks.push_back({"t" + std::to_string(t), {5.0 * t, 20}, 0, 1.0});
+  glocal::MissionProgress progress = glocal::startProgress(m);
+  progress.agents[1].broken = true;
+  progress.agents[2].task_in_progress = 4;
+  for (int t : {0, 3, 7}) progress.completed[t] = true;
+  const glocal::PlanningProblem p = glocal::replanningProblem(m, progress);
+  const PlanResult r = GeneticPlanner(smallParams(1)).plan(p);
+  const glocal::Plan plan = glocal::planFromRoutes(m, p, r.routes, {});
+  EXPECT_TRUE(plan.assignments[1].empty());        // broken agent gets nothing
+  ASSERT_FALSE(plan.assignments[2].empty());
+  EXPECT_EQ(plan.assignments[2].front(), 4);       // task in progress kept with its owner, first
+  std::vector<int> planned;
+  for (const auto& tasks : plan.assignments) planned.insert(planned.end(), tasks.begin(), tasks.end());
+  std::sort(planned.begin(), planned.end());
+  EXPECT_EQ(planned, (std::vector<int>{1, 2, 4, 5, 6, 8, 9, 10, 11}));  // finished tasks left out
+}
+
+TEST(GeneticPlanner, TimeLimitStopsEarly) {
+  const auto p = glocal_test::randomProblem(8, 10, 150, 4, false);
+  GaParams params;
+  params.generations = 1000000;
+  params.time_limit_s = 0.2;
+  const PlanResult r = GeneticPlanner(params).plan(p);
+  EXPECT_LT(r.generations, 1000000);
+  EXPECT_TRUE(glocal::isFeasible(p, r.routes));
+}
+
+TEST(GeneticPlanner, NoTasksGivesEmptyRoutes) {
+  auto p = glocal_test::randomProblem(2, 3, 1, 1, false);
+  p.tasks.clear();
+  const PlanResult r = GeneticPlanner(smallParams(1)).plan(p);
+  ASSERT_EQ(r.routes.size(), 3u);
+  for (const auto& route : r.routes) EXPECT_TRUE(route.empty());
+}

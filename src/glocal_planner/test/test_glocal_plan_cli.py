@@ -1,0 +1,121 @@
+#!/usr/bin/env python3
+"""End-to-end checks of the glocal_plan CLI: exit codes, summary line, plan file, error messages.
+
+usage: test_glocal_plan_cli.py PATH/TO/glocal_plan CONFIG_DIR
+"""
+import os
+import subprocess
+import sys
+import tempfile
+import unittest
+
+import yaml
+
+PLAN = sys.argv[1] if len(sys.argv) > 1 else "glocal_plan"
+CONFIG = sys.argv[2] if len(sys.argv) > 2 else "config"
+SMALL = ["--population", "40", "--generations", "200"]
+
+GOOD = """mission: {name: cli, v_max: 2.0}
+capabilities: [camera, sonar]
+agents:
+  - {name: a0, position: [0, 0], capabilities: [camera]}
+  - {name: a1, position: [10, 0], capabilities: [camera, sonar]}
+tasks:
+  - {name: t0, position: [1, 1], capability: camera, duration: 2}
+  - {name: t1, position: [9, 3], capability: sonar, duration: 1}
+  - {name: t2, position: [4, 4], capability: camera, duration: 0}
+"""
+
+
+def run(*args):
+    return subprocess.run([PLAN, *args], capture_output=True, text=True, timeout=120)
+
+
+class GlocalPlanCli(unittest.TestCase):
+    def setUp(self):
+        self.dir = tempfile.TemporaryDirectory()
+        self.mission = self.write("good.yaml", GOOD)
+
+    def tearDown(self):
+        self.dir.cleanup()
+
+    def write(self, name, text):
+        path = os.path.join(self.dir.name, name)
+        with open(path, "w") as f:
+            f.write(text)
+        return path
+
+    def test_plans_and_writes_a_valid_plan(self):
+        out = os.path.join(self.dir.name, "plan.yaml")
+        r = run(self.mission, "-o", out, "--seed", "3", *SMALL)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        lines = r.stdout.strip().splitlines()
+        self.assertEqual(len(lines), 1, r.stdout)
+        self.assertIn("makespan", lines[0])
+        self.assertIn("wall", lines[0])
+        plan = yaml.safe_load(open(out))
+        self.assertEqual(plan["mission"], "cli")
+        self.assertEqual(plan["planner"]["seed"], 3)
+        self.assertEqual(set(plan["assignments"]), {"a0", "a1"})
+        tasks = sorted(t for ts in plan["assignments"].values() for t in ts)
+        self.assertEqual(tasks, ["t0", "t1", "t2"])
+        self.assertNotIn("t1", plan["assignments"]["a0"])  # a0 has no sonar
+        self.assertGreater(plan["makespan"], 0)
+
+    def test_same_seed_same_plan(self):
+        outs = []
+        for i in range(2):
+            out = os.path.join(self.dir.name, "p%d.yaml" % i)
+            self.assertEqual(run(self.mission, "-o", out, "--seed", "5", *SMALL).returncode, 0)
+            plan = yaml.safe_load(open(out))
+            outs.append((plan["assignments"], plan["makespan"]))
+        self.assertEqual(outs[0], outs[1])
+
+    def test_tsplib_needs_agents(self):
+        tsp = self.write("t.tsp", "NAME : t\nEDGE_WEIGHT_TYPE : EUC_2D\nNODE_COORD_SECTION\n1 0 0\n2 1 1\n3 2 0\nEOF\n")
+        self.assertEqual(run(tsp, *SMALL).returncode, 2)
+        r = run(tsp, "--agents", "2", *SMALL)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertIn("t:", r.stdout)
+
+    def assertBad(self, args, *needles):
+        r = run(*args)
+        self.assertEqual(r.returncode, 2, (args, r.stdout, r.stderr))
+        for needle in needles:
+            self.assertIn(needle, r.stderr)
+        self.assertNotIn("terminate called", r.stderr)
+
+    def test_bad_missions_exit_2_naming_file_field_value(self):
+        cases = [
+            ("unknown_cap.yaml", GOOD.replace("capability: sonar", "capability: laser"), "tasks[1].capability", "laser"),
+            ("neg.yaml", GOOD.replace("duration: 2", "duration: -2"), "tasks[0].duration", "-2"),
+            ("dup.yaml", GOOD.replace("name: a1", "name: a0"), "agents[1].name", "a0"),
+            ("nan.yaml", GOOD.replace("[9, 3]", "[.nan, 3]"), "tasks[1].position", "nan"),
+            ("type.yaml", GOOD.replace("v_max: 2.0", "v_max: quick"), "mission.v_max", "quick"),
+            ("nobody.yaml", GOOD.replace("[camera, sonar]}", "[camera]}"), "tasks[1].capability", "sonar"),
+            ("syntax.yaml", "mission: {name: [\n", "(syntax)", "line"),
+            ("missing.yaml", GOOD.replace("  - {name: t2, position: [4, 4], capability: camera, duration: 0}\n",
+                                          "  - {name: t2, capability: camera, duration: 0}\n"),
+             "tasks[2].position", "missing"),
+        ]
+        for name, text, field, value in cases:
+            path = self.write(name, text)
+            with self.subTest(name=name):
+                self.assertBad([path, *SMALL], path, field, value)
+
+    def test_bad_arguments_exit_2(self):
+        self.assertBad([], "no mission file")
+        self.assertBad([os.path.join(self.dir.name, "absent.yaml")], "absent.yaml", "cannot open")
+        self.assertBad([self.mission, "--population", "ten"], "--population", "ten")
+        self.assertBad([self.mission, "--population", "1"], "population", "'1'")
+        self.assertBad([self.mission, "--mode", "quantum"], "mode", "quantum")
+        self.assertBad([self.mission, "--frobnicate"], "--frobnicate")
+        self.assertBad([self.mission, "--time-limit", "-1"], "time_limit_s")
+
+    def test_bad_config_file_exit_2(self):
+        cfg = self.write("planner.yaml", open(os.path.join(CONFIG, "planner.yaml")).read().replace("elitism: 0.05", "elitism: 2"))
+        self.assertBad([self.mission, "--config", cfg], cfg, "elitism", "'2'")
+
+
+if __name__ == "__main__":
+    unittest.main(argv=sys.argv[:1], verbosity=2)
