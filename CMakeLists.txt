@@ -1,8 +1,8 @@
 # Top level of the GLocal catkin workspace.
 #
-# Works both as `cmake -S . -B build` and through `catkin_make` (which uses src/CMakeLists.txt,
-# a link to catkin's toplevel.cmake). Packages live under src/; build/ and devel/ carry a
-# CATKIN_IGNORE so the package crawl never descends into them.
+# Works both as `cmake -S . -B build` and as `catkin_make --source .` (catkin_make refuses a
+# CMakeLists.txt in the base path unless the base path is the source space). Packages live under
+# src/; build/ and devel/ carry a CATKIN_IGNORE so the package crawl never descends into them.
 cmake_minimum_required(VERSION 3.10)
 project(glocal_workspace)
 

@@ -12,7 +12,6 @@ pkg_check_modules(YAML_CPP REQUIRED yaml-cpp)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}
-  DEPENDS YAML_CPP
 )
 
 include_directories(include ${YAML_CPP_INCLUDE_DIRS})
@@ -54,4 +53,12 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(${PROJECT_NAME}_test PRIVATE
     GLOCAL_MISSIONS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../config/missions")
   target_link_libraries(${PROJECT_NAME}_test ${PROJECT_NAME} ${GTEST_MAIN_LIBRARIES})
+endif()
+
+if(CATKIN_ENABLE_TESTING)
+  # Build hygiene of every package of the suite (STYLE.md: catkin_lint clean).
+  find_program(CATKIN_LINT catkin_lint)
+  if(CATKIN_LINT)
+    add_test(NAME glocal_catkin_lint COMMAND ${CATKIN_LINT} -W2 --strict ${CMAKE_CURRENT_SOURCE_DIR}/..)
+  endif()
 endif()

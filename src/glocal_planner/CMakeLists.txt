@@ -13,7 +13,6 @@ catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}
   CATKIN_DEPENDS glocal_core
-  DEPENDS YAML_CPP
 )
 
 include_directories(include ${catkin_INCLUDE_DIRS} ${YAML_CPP_INCLUDE_DIRS})
@@ -34,7 +33,7 @@ add_executable(glocal_plan src/glocal_plan_main.cpp)
 target_compile_definitions(glocal_plan PRIVATE GLOCAL_PLANNER_CONFIG="${GLOCAL_CONFIG_DIR}/planner.yaml")
 target_link_libraries(glocal_plan ${PROJECT_NAME} ${catkin_LIBRARIES})
 
-install(TARGETS ${PROJECT_NAME} glocal_plan
+install(TARGETS glocal_plan ${PROJECT_NAME}
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
