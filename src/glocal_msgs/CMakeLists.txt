@@ -20,11 +20,10 @@ add_message_files(FILES
 )
 
 add_service_files(FILES
-  HoldClock.srv
+  AssignTask.srv
   LockPlanner.srv
   LockTask.srv
   NotifyFailure.srv
-  ReportTick.srv
   RequestReplan.srv
 )
 

@@ -5,14 +5,15 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra -Werror)
 
-find_package(catkin REQUIRED COMPONENTS glocal_core)
+find_package(catkin REQUIRED COMPONENTS glocal_core glocal_msgs glocal_ros roscpp)
+find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(YAML_CPP REQUIRED yaml-cpp)
 
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}
-  CATKIN_DEPENDS glocal_core
+  CATKIN_DEPENDS glocal_core glocal_msgs glocal_ros roscpp
 )
 
 include_directories(include ${catkin_INCLUDE_DIRS} ${YAML_CPP_INCLUDE_DIRS})
@@ -33,7 +34,15 @@ add_executable(glocal_plan src/glocal_plan_main.cpp)
 target_compile_definitions(glocal_plan PRIVATE GLOCAL_PLANNER_CONFIG="${GLOCAL_CONFIG_DIR}/planner.yaml")
 target_link_libraries(glocal_plan ${PROJECT_NAME} ${catkin_LIBRARIES})
 
-install(TARGETS glocal_plan ${PROJECT_NAME}
+add_executable(glocal_check src/glocal_check_main.cpp)
+target_link_libraries(glocal_check ${PROJECT_NAME} ${catkin_LIBRARIES})
+
+# The planner node (ROS wrapper of the library).
+add_executable(planner_node src/planner_main.cpp src/planner_node.cpp)
+target_link_libraries(planner_node ${PROJECT_NAME} ${catkin_LIBRARIES} Threads::Threads)
+add_dependencies(planner_node ${catkin_EXPORTED_TARGETS})
+
+install(TARGETS glocal_check glocal_plan ${PROJECT_NAME} planner_node
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

@@ -1,4 +1,4 @@
-# State of one operative agent (robot) at the end of a tick, reported to the environment.
+# State of one operative agent (robot) at the end of a tick, published to the environment.
 uint8 IDLE=0                 # not committed to any task
 uint8 INTERACT=1             # negotiating, no task in execution
 uint8 EXECUTE=2              # moving to / working on its tasks
@@ -13,4 +13,4 @@ uint8 state                  # one of the constants above
 string current_task          # task it is travelling to or working on; empty when none
 float64 work_done_s          # seconds of on-site work already done on current_task [s]
 string[] allocated_tasks     # tasks still to do, in execution order (current_task first)
-string[] completed_tasks     # tasks this agent has completed so far
+string[] completed_now       # tasks it completed during this tick

@@ -1,4 +1,3 @@
 # Broadcast record that an agent has suffered a full failure.
 string agent                 # name of the broken agent
 uint32 tick                  # tick of the failure [ticks]
-string[] pending_tasks       # its allocated tasks not perceived complete at the failure

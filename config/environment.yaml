@@ -1,0 +1,15 @@
+# Parameters of the environment node (namespace `environment`).
+
+# Failures to inject, in [0, agents - 1] (the launch arg `failures` sets it). Default: 0.
+failures: 0
+# Paper eq. 5: t_f = randint(low * m_D, high * m_D) + t_rp, m_D = estimated remaining mission
+# duration [ticks] at the last re-plan t_rp. Defaults: 0.2 and 0.8 (paper).
+failure_window_low: 0.2
+failure_window_high: 0.8
+# After a local repair t_rp = t_f + this [ticks] (paper: 3). Default: 3.
+local_repair_ticks: 3
+# Result file written when the mission ends; "" = none (the launch arg `result` sets it).
+result_file: ""
+# Wall seconds without a completed tick before the environment gives up with an error (a dead
+# or hung node must not hang the run) [s], > 0. Default: 60.
+stall_timeout_s: 60.0

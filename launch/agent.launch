@@ -1,0 +1,9 @@
+<?xml version="1.0"?>
+<!-- One agent node; its parameters come from the run namespace (agent/*, tick_s, approach, ...). -->
+<launch>
+  <arg name="agent" doc="mission agent name this node plays"/>
+  <arg name="output" default="log" doc="log | screen"/>
+  <node pkg="glocal_agent" type="agent_node" name="$(arg agent)_node" required="true" output="$(arg output)">
+    <param name="agent" value="$(arg agent)"/>
+  </node>
+</launch>

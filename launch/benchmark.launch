@@ -1,0 +1,52 @@
+<?xml version="1.0"?>
+<!-- One GLocal benchmark mission: planner, clock, environment and one agent node per robot.
+     Ends by itself when every task is complete (the environment is a required node).
+     roslaunch launch/benchmark.launch mission:=problem_3 approach:=glocal failures:=3 seed:=1 \
+               record:=true result:=/tmp/r.yaml -->
+<launch>
+  <arg name="mission" default="problem_3"
+       doc="mission: a name under config/missions/ (problem_1|2|3) or a path to a mission YAML"/>
+  <arg name="approach" default="glocal" doc="glocal (negotiate first, planner as fallback) | planner (re-plan on every failure)"/>
+  <arg name="failures" default="0" doc="agent failures to inject, 0-3 in the paper"/>
+  <arg name="seed" default="1" doc="run seed: failure times and victims, and the planner's RNG"/>
+  <arg name="agents" default="10" doc="number of agents in the mission (one agent node each)"/>
+  <arg name="record" default="false" doc="record every glocal topic and /clock into a rosbag"/>
+  <arg name="bag" default="/tmp/glocal_$(arg approach)_$(arg failures)_$(arg seed).bag" doc="bag file when record:=true"/>
+  <arg name="result" default="" doc="result YAML file written at the end (DESIGN section 6); empty = none"/>
+  <arg name="params" default="" doc="overlay parameter YAML (same layout as the config/ files, keys by namespace)"/>
+  <arg name="output" default="log" doc="output of the agent, planner and clock nodes: log | screen"/>
+
+  <arg name="config" value="$(dirname)/../config"/>
+  <arg name="mission_file" value="$(eval arg('mission') if ('/' in arg('mission') or arg('mission').endswith('.yaml')) else dirname() + '/../config/missions/' + arg('mission') + '.yaml')"/>
+  <arg name="overlay_flag" value="$(eval ('--overlay ' + arg('params')) if arg('params') else '')"/>
+
+  <!-- Validate everything first: a bad mission or parameter ends roslaunch here, non-zero. -->
+  <param name="mission_name" command="rosrun glocal_planner glocal_check $(arg mission_file) --agents $(arg agents) --failures $(arg failures) --approach $(arg approach) --planner-config $(arg config)/planner.yaml $(arg overlay_flag)"/>
+
+  <param name="/use_sim_time" value="true"/>
+
+  <!-- Defaults, then the overlay, then the launch args (which win). -->
+  <rosparam command="load" file="$(arg config)/system.yaml"/>
+  <rosparam command="load" file="$(arg config)/agent.yaml" ns="agent"/>
+  <rosparam command="load" file="$(arg config)/environment.yaml" ns="environment"/>
+  <rosparam command="load" file="$(arg config)/clock.yaml" ns="clock"/>
+  <rosparam command="load" file="$(arg config)/planner.yaml" ns="planner"/>
+  <rosparam command="load" file="$(arg params)" if="$(eval arg('params') != '')"/>
+  <param name="mission_file" value="$(arg mission_file)"/>
+  <param name="approach" value="$(arg approach)"/>
+  <param name="seed" value="$(arg seed)"/>
+  <param name="environment/failures" value="$(arg failures)"/>
+  <param name="environment/result_file" value="$(arg result)"/>
+
+  <node pkg="glocal_planner" type="planner_node" name="planner" required="true" output="$(arg output)"/>
+  <node pkg="glocal_clock" type="clock_node" name="clock" required="true" output="$(arg output)"/>
+  <node pkg="glocal_environment" type="environment_node" name="environment" required="true" output="screen"/>
+  <include file="$(dirname)/agents.launch">
+    <arg name="index" value="0"/>
+    <arg name="count" value="$(arg agents)"/>
+    <arg name="output" value="$(arg output)"/>
+  </include>
+
+  <node if="$(arg record)" pkg="rosbag" type="record" name="record" output="log"
+        args="-O $(arg bag) tick tick_report agent_state world_state help_request willingness_reply task_allocation plan failure mission_result /clock"/>
+</launch>

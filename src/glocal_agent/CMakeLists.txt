@@ -1,0 +1,45 @@
+cmake_minimum_required(VERSION 3.10)
+project(glocal_agent)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+add_compile_options(-Wall -Wextra -Werror)
+
+find_package(catkin REQUIRED COMPONENTS glocal_core glocal_msgs glocal_ros roscpp)
+find_package(Threads REQUIRED)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES ${PROJECT_NAME}
+  CATKIN_DEPENDS glocal_core glocal_msgs glocal_ros roscpp
+)
+
+include_directories(include ${catkin_INCLUDE_DIRS})
+
+# ROS-free core.
+add_library(${PROJECT_NAME}
+  src/agent_core.cpp
+  src/agent_state_machine.cpp
+  src/route_executor.cpp
+  src/willingness.cpp
+)
+target_link_libraries(${PROJECT_NAME} ${catkin_LIBRARIES})
+
+add_executable(agent_node src/agent_main.cpp src/agent_node.cpp)
+target_link_libraries(agent_node ${PROJECT_NAME} ${catkin_LIBRARIES} Threads::Threads)
+add_dependencies(agent_node ${catkin_EXPORTED_TARGETS})
+
+install(TARGETS agent_node ${PROJECT_NAME}
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING)
+  catkin_add_gtest(${PROJECT_NAME}_test
+    test/test_agent_core.cpp
+    test/test_route_executor.cpp
+    test/test_state_machine.cpp
+    test/test_willingness.cpp)
+  target_link_libraries(${PROJECT_NAME}_test ${PROJECT_NAME} ${GTEST_MAIN_LIBRARIES})
+endif()

@@ -1,0 +1,89 @@
+#pragma once
+// Everything one agent decides, without ROS: following its plan tick by tick, dropping tasks
+// known to be done, idling while a re-plan is pending, adopting new plans at the right tick,
+// the failed agent's pending tasks, its own willingness replies, and taking won tasks.
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "glocal_agent/agent_state_machine.h"
+#include "glocal_agent/route_executor.h"
+#include "glocal_agent/willingness.h"
+#include "glocal_core/mission.h"
+
+namespace glocal_agent {
+
+// What the agent knows of the world: the environment's latest broadcast.
+struct WorldView {
+  std::uint32_t tick = 0;
+  std::vector<bool> completed;                // per mission task
+  std::vector<std::vector<int>> allocated;    // per mission agent, tasks in order
+  std::vector<bool> broken;                   // per mission agent
+  bool replan_pending = false;
+  std::uint32_t replan_requested_tick = 0;
+};
+
+struct PlanView {
+  std::uint64_t plan_id = 0;
+  std::uint32_t requested_tick = 0;
+  std::uint32_t effective_tick = 0;  // 0 = on arrival
+  std::vector<int> tasks;            // this agent's tasks in order
+};
+
+// How re-plan time is charged (DESIGN section 3).
+struct ReplanTiming {
+  bool deterministic = true;  // true: the plan takes effect `ticks` after the request
+  std::uint32_t ticks = 2;    // ticks per planner call (deterministic model)
+};
+
+class AgentCore {
+ public:
+  AgentCore(const glocal::Mission& mission, int self, double tick_s, ReplanTiming timing);
+
+  void observeWorld(WorldView world);
+  void offerPlan(PlanView plan);
+
+  enum class TickStatus { Done, WaitForPlan };
+  // Runs tick `t`: may return WaitForPlan (deterministic model, the re-plan is due but has not
+  // arrived); call again when it has.
+  TickStatus tick(std::uint32_t t);
+  const std::vector<int>& completedNow() const { return completed_now_; }
+
+  // A failure notice: returns the failed agent's pending tasks (its allocation minus those known
+  // complete) and freezes the snapshot replies are computed from until the next tick, so every
+  // reply of this negotiation round is independent of the order in which tasks get awarded.
+  std::vector<int> onFailure(int failed_agent);
+  Reply replyTo(int task) const;
+  // A task this agent won; it joins the route at the start of the next tick (in task order).
+  void award(int task);
+
+  AgentStateMachine& stateMachine() { return machine_; }
+  const AgentStateMachine& stateMachine() const { return machine_; }
+  const RouteExecutor& executor() const { return executor_; }
+  const WorldView& world() const { return world_; }
+  bool broken() const { return machine_.mode() == Mode::Broken; }
+  int self() const { return self_; }
+
+ private:
+  bool replanPendingForMe() const;
+  void refreshMode();
+
+  const glocal::Mission& mission_;
+  int self_;
+  double tick_s_;
+  ReplanTiming timing_;
+  RouteExecutor executor_;
+  AgentStateMachine machine_;
+  WorldView world_;
+  std::optional<PlanView> plan_;                 // latest plan not yet adopted
+  long long adopted_request_tick_ = -1;          // requested_tick of the last adopted re-plan
+  bool initial_adopted_ = false;
+  std::vector<int> won_;
+  std::vector<int> completed_now_;
+  // Reply snapshot of the current negotiation round.
+  bool snapshot_active_ = false;
+  glocal::Vec2 snapshot_position_;
+  std::vector<glocal::Vec2> snapshot_allocated_;
+};
+
+}  // namespace glocal_agent

@@ -1,0 +1,104 @@
+#pragma once
+// ROS wrapper of one agent: translates ticks, world states, plans, help requests and failure
+// notices into AgentCore calls, and runs negotiations on a worker thread so that the
+// single-threaded spinner that delivers replies is never blocked.
+#include <glocal_msgs/AgentState.h>
+#include <glocal_msgs/AssignTask.h>
+#include <glocal_msgs/HelpRequest.h>
+#include <glocal_msgs/NotifyFailure.h>
+#include <glocal_msgs/Plan.h>
+#include <glocal_msgs/Tick.h>
+#include <glocal_msgs/WillingnessReply.h>
+#include <glocal_msgs/WorldState.h>
+#include <ros/ros.h>
+
+#include <atomic>
+#include <condition_variable>
+#include <deque>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <thread>
+
+#include "glocal_agent/agent_core.h"
+#include "glocal_agent/willingness.h"
+#include "glocal_core/mission.h"
+
+namespace glocal_agent {
+
+struct AgentParams {
+  std::string agent;                        // mission agent this node is
+  bool glocal = true;                       // approach: glocal (negotiate first) or planner
+  ReplyPolicy reply_policy = ReplyPolicy::All;
+  double reply_timeout_s = 5.0;             // t_w [s, wall]
+  double tick_s = 1.0;                      // [s]
+  ReplanTiming replan;
+};
+
+class AgentNode {
+ public:
+  AgentNode(ros::NodeHandle& nh, ros::NodeHandle& nh_private);
+  ~AgentNode();
+
+ private:
+  struct Job {
+    std::uint32_t tick;
+    int failed_agent;
+    std::vector<int> pending;
+  };
+
+  void loadParams(ros::NodeHandle& nh, ros::NodeHandle& nh_private);
+  void onTick(const glocal_msgs::Tick& tick);
+  void runTick(std::uint32_t tick);
+  void onWorld(const glocal_msgs::WorldState& world);
+  void onPlan(const glocal_msgs::Plan& plan);
+  void onHelpRequest(const glocal_msgs::HelpRequest& request);
+  void onReply(const glocal_msgs::WillingnessReply& reply);
+  bool onNotifyFailure(glocal_msgs::NotifyFailure::Request& req, glocal_msgs::NotifyFailure::Response& res);
+  bool onAssignTask(glocal_msgs::AssignTask::Request& req, glocal_msgs::AssignTask::Response& res);
+  void checkReady(const ros::WallTimerEvent&);
+  void publishState(std::uint32_t tick);
+  void report(std::uint32_t tick, std::uint8_t kind);
+
+  void workerLoop();
+  void negotiate(const Job& job);
+  void negotiateTask(const Job& job, int task, bool& failed);
+  void requestReplan(std::uint32_t tick);
+
+  ros::NodeHandle nh_;
+  AgentParams params_;
+  glocal::Mission mission_;
+  int self_ = -1;
+  std::unique_ptr<AgentCore> core_;
+  std::mutex core_mutex_;  // core_ is used by the spinner and the worker
+
+  ros::Publisher state_pub_, report_pub_, help_pub_, reply_pub_, allocation_pub_;
+  ros::Subscriber tick_sub_, world_sub_, plan_sub_, help_sub_, reply_sub_;
+  ros::ServiceServer notify_srv_, assign_srv_;
+  ros::ServiceClient lock_task_, lock_planner_, request_replan_;
+  std::map<int, ros::ServiceClient> assign_clients_;  // by mission agent index
+  ros::WallTimer ready_timer_;
+  bool ready_ = false;
+  bool plan_seen_ = false;
+
+  std::optional<std::uint32_t> waiting_tick_;  // a tick deferred until its plan arrives
+  std::optional<Job> job_;                     // negotiation queued by a failure notice
+  bool left_ = false;
+
+  // Worker thread and its hand-off.
+  std::thread worker_;
+  std::mutex job_mutex_;
+  std::condition_variable job_cv_;
+  std::deque<Job> jobs_;
+  std::atomic<bool> stopping_{false};
+
+  // Replies to this agent's own help request.
+  std::mutex reply_mutex_;
+  std::condition_variable reply_cv_;
+  std::uint64_t open_request_ = 0;
+  std::vector<Reply> replies_;
+  std::uint64_t next_request_ = 0;
+};
+
+}  // namespace glocal_agent

@@ -1,0 +1,15 @@
+<?xml version="1.0"?>
+<package format="2">
+  <name>glocal_agent</name>
+  <version>0.1.0</version>
+  <description>GLocal operative agent: ROS-free core (four-state machine, motion, willingness to
+    interact, negotiation decisions) and the agent node, one per robot.</description>
+  <maintainer email="glocal@example.org">GLocal developers</maintainer>
+  <license>BSD-3-Clause</license>
+  <buildtool_depend>catkin</buildtool_depend>
+  <depend>glocal_core</depend>
+  <depend>glocal_msgs</depend>
+  <depend>glocal_ros</depend>
+  <depend>roscpp</depend>
+  <test_depend>gtest</test_depend>
+</package>

@@ -1,0 +1,97 @@
+#include "glocal_agent/agent_core.h"
+
+#include <algorithm>
+
+namespace glocal_agent {
+
+AgentCore::AgentCore(const glocal::Mission& mission, int self, double tick_s, ReplanTiming timing)
+    : mission_(mission), self_(self), tick_s_(tick_s), timing_(timing), executor_(mission, mission.agents.at(self).position) {
+  world_.completed.assign(mission.tasks.size(), false);
+  world_.allocated.assign(mission.agents.size(), {});
+  world_.broken.assign(mission.agents.size(), false);
+}
+
+void AgentCore::observeWorld(WorldView world) { world_ = std::move(world); }
+
+void AgentCore::offerPlan(PlanView plan) {
+  if (plan.plan_id == 0 && initial_adopted_) return;
+  if (plan.plan_id > 0 && static_cast<long long>(plan.requested_tick) <= adopted_request_tick_) return;
+  plan_ = std::move(plan);
+}
+
+bool AgentCore::replanPendingForMe() const {
+  return world_.replan_pending && static_cast<long long>(world_.replan_requested_tick) > adopted_request_tick_;
+}
+
+void AgentCore::refreshMode() { machine_.tasksChanged(!executor_.empty()); }
+
+AgentCore::TickStatus AgentCore::tick(std::uint32_t t) {
+  completed_now_.clear();
+  if (broken()) return TickStatus::Done;
+  snapshot_active_ = false;  // a new tick ends the negotiation round
+
+  const bool plan_due = plan_ && (plan_->effective_tick == 0 || t >= plan_->effective_tick);
+  if (plan_due) {
+    executor_.setRoute(plan_->tasks);
+    if (plan_->plan_id == 0) initial_adopted_ = true;
+    else adopted_request_tick_ = plan_->requested_tick;
+    plan_.reset();
+    won_.clear();
+  } else if (!initial_adopted_) {
+    return TickStatus::WaitForPlan;
+  } else if (replanPendingForMe()) {
+    // While the planner works every agent drops its tasks and idles (paper section VI.B).
+    executor_.clear();
+    won_.clear();
+    if (timing_.deterministic && t >= world_.replan_requested_tick + timing_.ticks) return TickStatus::WaitForPlan;
+  }
+
+  std::sort(won_.begin(), won_.end());
+  for (int task : won_) {
+    if (!world_.completed[task]) executor_.insertCheapest(task);
+  }
+  won_.clear();
+  executor_.dropCompleted(world_.completed);
+  completed_now_ = executor_.advance(tick_s_);
+  refreshMode();
+  return TickStatus::Done;
+}
+
+std::vector<int> AgentCore::onFailure(int failed_agent) {
+  if (failed_agent == self_) {
+    machine_.broke();
+    executor_.clear();
+    won_.clear();
+    return {};
+  }
+  std::vector<int> pending;
+  for (int task : world_.allocated.at(failed_agent)) {
+    if (!world_.completed[task]) pending.push_back(task);
+  }
+  snapshot_active_ = true;
+  snapshot_position_ = executor_.position();
+  snapshot_allocated_.clear();
+  for (int task : executor_.route()) snapshot_allocated_.push_back(mission_.tasks[task].position);
+  return pending;
+}
+
+Reply AgentCore::replyTo(int task) const {
+  const glocal::Task& t = mission_.tasks.at(task);
+  Reply reply;
+  reply.agent = mission_.agents[self_].name;
+  reply.willingness = willingness(mission_.agents[self_].capabilities, t.capability);
+  if (snapshot_active_) {
+    reply.utility = utility(snapshot_position_, snapshot_allocated_, t.position);
+  } else {
+    std::vector<glocal::Vec2> allocated;
+    for (int k : executor_.route()) allocated.push_back(mission_.tasks[k].position);
+    reply.utility = utility(executor_.position(), allocated, t.position);
+  }
+  return reply;
+}
+
+void AgentCore::award(int task) {
+  if (!broken() && std::find(won_.begin(), won_.end(), task) == won_.end()) won_.push_back(task);
+}
+
+}  // namespace glocal_agent

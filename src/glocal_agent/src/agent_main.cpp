@@ -1,0 +1,17 @@
+#include <ros/ros.h>
+
+#include "glocal_agent/agent_node.h"
+#include "glocal_ros/params.h"
+
+int main(int argc, char** argv) {
+  ros::init(argc, argv, "agent");
+  ros::NodeHandle nh, nh_private("~");
+  try {
+    glocal_agent::AgentNode node(nh, nh_private);
+    ros::spin();
+  } catch (const std::exception& e) {
+    ROS_FATAL("agent %s: %s", ros::this_node::getName().c_str(), e.what());
+    return glocal_ros::kBadInputExit;
+  }
+  return 0;
+}

@@ -1,0 +1,414 @@
+#include "glocal_agent/agent_node.h"
+
+#include <glocal_msgs/LockPlanner.h>
+#include <glocal_msgs/LockTask.h>
+#include <glocal_msgs/RequestReplan.h>
+#include <glocal_msgs/TaskAllocation.h>
+#include <glocal_msgs/TickReport.h>
+
+#include <chrono>
+#include <cmath>
+
+#include "glocal_core/mission_error.h"
+#include "glocal_ros/conversions.h"
+#include "glocal_ros/params.h"
+
+namespace glocal_agent {
+
+namespace {
+std::uint8_t stateCode(Mode mode) { return static_cast<std::uint8_t>(mode); }
+}  // namespace
+
+void AgentNode::loadParams(ros::NodeHandle& nh, ros::NodeHandle& nh_private) {
+  using namespace glocal_ros;
+  params_.agent = requireString(nh_private, "agent");
+  const std::string approach = requireString(nh, "approach");
+  if (approach != "glocal" && approach != "planner") badParam(nh, "approach", approach, "must be glocal or planner");
+  params_.glocal = approach == "glocal";
+  // Shared by all agents, so one overlay key retunes the whole team.
+  const ros::NodeHandle shared(nh, "agent");
+  const std::string policy = requireString(shared, "reply_policy");
+  if (policy != "all" && policy != "first") badParam(shared, "reply_policy", policy, "must be all or first");
+  params_.reply_policy = policy == "all" ? ReplyPolicy::All : ReplyPolicy::First;
+  params_.reply_timeout_s = requireDouble(shared, "reply_timeout_s");
+  if (!std::isfinite(params_.reply_timeout_s) || params_.reply_timeout_s <= 0) {
+    badParam(shared, "reply_timeout_s", std::to_string(params_.reply_timeout_s), "must be > 0 seconds");
+  }
+  params_.tick_s = requireDouble(nh, "tick_s");
+  if (!std::isfinite(params_.tick_s) || params_.tick_s <= 0) badParam(nh, "tick_s", std::to_string(params_.tick_s), "must be > 0");
+  const std::string model = requireString(nh, "replan_model");
+  if (model != "deterministic" && model != "realtime") {
+    badParam(nh, "replan_model", model, "must be deterministic or realtime");
+  }
+  params_.replan.deterministic = model == "deterministic";
+  const int ticks = requireInt(nh, "replan_ticks");
+  if (ticks < 2) badParam(nh, "replan_ticks", std::to_string(ticks), "must be >= 2 (request tick + one tick to stop)");
+  params_.replan.ticks = static_cast<std::uint32_t>(ticks);
+}
+
+AgentNode::AgentNode(ros::NodeHandle& nh, ros::NodeHandle& nh_private) : nh_(nh) {
+  loadParams(nh, nh_private);
+  mission_ = glocal_ros::loadMissionParam(nh);
+  self_ = mission_.agentIndex(params_.agent);
+  if (self_ < 0) glocal_ros::badParam(nh_private, "agent", params_.agent, "not an agent of mission '" + mission_.name + "'");
+  core_ = std::make_unique<AgentCore>(mission_, self_, params_.tick_s, params_.replan);
+
+  const std::size_t n = mission_.agents.size();
+  state_pub_ = nh_.advertise<glocal_msgs::AgentState>("agent_state", n * 2);
+  report_pub_ = nh_.advertise<glocal_msgs::TickReport>("tick_report", 8, /*latch=*/true);
+  help_pub_ = nh_.advertise<glocal_msgs::HelpRequest>("help_request", 64);
+  reply_pub_ = nh_.advertise<glocal_msgs::WillingnessReply>("willingness_reply", 64);
+  allocation_pub_ = nh_.advertise<glocal_msgs::TaskAllocation>("task_allocation", 64);
+  tick_sub_ = nh_.subscribe("tick", 4, &AgentNode::onTick, this);
+  world_sub_ = nh_.subscribe("world_state", 4, &AgentNode::onWorld, this);
+  plan_sub_ = nh_.subscribe("plan", 4, &AgentNode::onPlan, this);
+  help_sub_ = nh_.subscribe("help_request", 256, &AgentNode::onHelpRequest, this);
+  reply_sub_ = nh_.subscribe("willingness_reply", 1024, &AgentNode::onReply, this);
+  notify_srv_ = nh_.advertiseService(params_.agent + "/notify_failure", &AgentNode::onNotifyFailure, this);
+  assign_srv_ = nh_.advertiseService(params_.agent + "/assign_task", &AgentNode::onAssignTask, this);
+  worker_ = std::thread(&AgentNode::workerLoop, this);
+  ready_timer_ = nh_.createWallTimer(ros::WallDuration(0.05), &AgentNode::checkReady, this);
+}
+
+AgentNode::~AgentNode() {
+  {
+    std::lock_guard<std::mutex> lock(job_mutex_);
+    stopping_ = true;
+  }
+  job_cv_.notify_all();
+  reply_cv_.notify_all();
+  if (worker_.joinable()) worker_.join();
+}
+
+// Every link of the protocol must be connected before the clock may start, or the first
+// messages would be lost. Counts include this node's own (intra-process) links.
+void AgentNode::checkReady(const ros::WallTimerEvent&) {
+  if (ready_) return;
+  const std::size_t n = mission_.agents.size();
+  bool ok = plan_seen_ && tick_sub_.getNumPublishers() > 0 && world_sub_.getNumPublishers() > 0 &&
+            state_pub_.getNumSubscribers() > 0 && report_pub_.getNumSubscribers() > 0 &&
+            help_pub_.getNumSubscribers() >= n && reply_pub_.getNumSubscribers() >= n &&
+            help_sub_.getNumPublishers() >= n && reply_sub_.getNumPublishers() >= n;
+  std::vector<std::string> services = {"lock_task", "lock_planner", "request_replan"};
+  for (std::size_t a = 0; a < n; ++a) {
+    if (static_cast<int>(a) != self_) services.push_back(mission_.agents[a].name + "/assign_task");
+  }
+  for (std::size_t k = 0; ok && k < services.size(); ++k) ok = ros::service::exists(nh_.resolveName(services[k]), false);
+  if (!ok) return;
+  // Persistent clients only now: one made before its server exists stays invalid for good.
+  lock_task_ = nh_.serviceClient<glocal_msgs::LockTask>("lock_task", /*persistent=*/true);
+  lock_planner_ = nh_.serviceClient<glocal_msgs::LockPlanner>("lock_planner", true);
+  request_replan_ = nh_.serviceClient<glocal_msgs::RequestReplan>("request_replan", true);
+  for (std::size_t a = 0; a < n; ++a) {
+    if (static_cast<int>(a) == self_) continue;
+    assign_clients_[static_cast<int>(a)] =
+        nh_.serviceClient<glocal_msgs::AssignTask>(mission_.agents[a].name + "/assign_task", true);
+  }
+  ready_ = true;
+  ready_timer_.stop();
+  report(0, glocal_msgs::TickReport::READY);
+}
+
+void AgentNode::report(std::uint32_t tick, std::uint8_t kind) {
+  glocal_msgs::TickReport r;
+  r.reporter = params_.agent;
+  r.tick = tick;
+  r.kind = kind;
+  report_pub_.publish(r);
+}
+
+void AgentNode::onPlan(const glocal_msgs::Plan& msg) {
+  PlanView plan;
+  plan.plan_id = msg.plan_id;
+  plan.requested_tick = msg.requested_tick;
+  plan.effective_tick = msg.effective_tick;
+  try {
+    plan.tasks = glocal_ros::assignmentsFromMsg(mission_, msg).at(self_);
+  } catch (const std::exception& e) {
+    ROS_ERROR("%s: ignoring plan %lu: %s", params_.agent.c_str(), static_cast<unsigned long>(msg.plan_id), e.what());
+    return;
+  }
+  {
+    std::lock_guard<std::mutex> lock(core_mutex_);
+    core_->offerPlan(std::move(plan));
+  }
+  plan_seen_ = true;
+  if (waiting_tick_) {
+    const std::uint32_t t = *waiting_tick_;
+    waiting_tick_.reset();
+    runTick(t);
+  }
+}
+
+void AgentNode::onTick(const glocal_msgs::Tick& tick) {
+  if (left_) return;
+  runTick(tick.tick);
+}
+
+void AgentNode::runTick(std::uint32_t t) {
+  AgentCore::TickStatus status;
+  {
+    std::lock_guard<std::mutex> lock(core_mutex_);
+    if (core_->broken()) return;
+    status = core_->tick(t);
+  }
+  if (status == AgentCore::TickStatus::WaitForPlan) {
+    waiting_tick_ = t;  // resumed by onPlan
+    return;
+  }
+  publishState(t);
+}
+
+void AgentNode::publishState(std::uint32_t tick) {
+  glocal_msgs::AgentState s;
+  std::lock_guard<std::mutex> lock(core_mutex_);
+  const RouteExecutor& ex = core_->executor();
+  s.agent = params_.agent;
+  s.tick = tick;
+  s.x = ex.position().x;
+  s.y = ex.position().y;
+  s.state = stateCode(core_->stateMachine().mode());
+  s.current_task = ex.currentTask() >= 0 ? mission_.tasks[ex.currentTask()].name : "";
+  s.work_done_s = ex.workDone();
+  s.allocated_tasks = glocal_ros::taskNames(mission_, std::vector<int>(ex.route().begin(), ex.route().end()));
+  s.completed_now = glocal_ros::taskNames(mission_, core_->completedNow());
+  state_pub_.publish(s);
+}
+
+void AgentNode::onWorld(const glocal_msgs::WorldState& msg) {
+  if (left_) return;
+  WorldView world;
+  world.tick = msg.tick;
+  world.completed.assign(mission_.tasks.size(), false);
+  world.allocated.assign(mission_.agents.size(), {});
+  world.broken.assign(mission_.agents.size(), false);
+  world.replan_pending = msg.replan_pending;
+  world.replan_requested_tick = msg.replan_requested_tick;
+  try {
+    for (int t : glocal_ros::taskIndices(mission_, msg.completed_tasks, "world_state")) world.completed[t] = true;
+    for (const auto& s : msg.agents) {
+      const int a = mission_.agentIndex(s.agent);
+      if (a < 0) continue;
+      world.allocated[a] = glocal_ros::taskIndices(mission_, s.allocated_tasks, "world_state");
+      world.broken[a] = s.state == glocal_msgs::AgentState::BROKEN;
+    }
+  } catch (const std::exception& e) {
+    ROS_ERROR("%s: ignoring world state %u: %s", params_.agent.c_str(), msg.tick, e.what());
+    return;
+  }
+  bool broken;
+  {
+    std::lock_guard<std::mutex> lock(core_mutex_);
+    core_->observeWorld(std::move(world));
+    broken = core_->broken();
+  }
+  if (broken) {
+    left_ = true;
+    report(msg.tick, glocal_msgs::TickReport::LEAVING);
+    ROS_WARN("%s: broken at tick %u, leaving the mission", params_.agent.c_str(), msg.tick);
+    return;
+  }
+  if (job_ && job_->tick == msg.tick) {
+    // The report for this tick is sent by the worker when the negotiation is over: that is what
+    // holds the clock during it.
+    {
+      std::lock_guard<std::mutex> lock(job_mutex_);
+      jobs_.push_back(*job_);
+    }
+    job_.reset();
+    job_cv_.notify_one();
+    return;
+  }
+  report(msg.tick, glocal_msgs::TickReport::UPDATE);
+}
+
+bool AgentNode::onNotifyFailure(glocal_msgs::NotifyFailure::Request& req, glocal_msgs::NotifyFailure::Response& res) {
+  const int failed = mission_.agentIndex(req.failed_agent);
+  res.ack = failed >= 0;
+  if (failed < 0) return true;
+  std::vector<int> pending;
+  {
+    std::lock_guard<std::mutex> lock(core_mutex_);
+    if (core_->broken()) return true;
+    pending = core_->onFailure(failed);
+  }
+  if (failed == self_) return true;
+  // Only handled once the world state of this tick is in (onWorld): short callback, no calls.
+  job_ = Job{req.tick, failed, std::move(pending)};
+  return true;
+}
+
+bool AgentNode::onAssignTask(glocal_msgs::AssignTask::Request& req, glocal_msgs::AssignTask::Response& res) {
+  const int task = mission_.taskIndex(req.task);
+  std::lock_guard<std::mutex> lock(core_mutex_);
+  res.accepted = task >= 0 && !core_->broken();
+  if (res.accepted) core_->award(task);
+  return true;
+}
+
+void AgentNode::onHelpRequest(const glocal_msgs::HelpRequest& request) {
+  if (request.requester == params_.agent || left_) return;
+  const int task = mission_.taskIndex(request.task);
+  if (task < 0) return;
+  Reply reply;
+  {
+    std::lock_guard<std::mutex> lock(core_mutex_);
+    if (core_->broken()) return;  // a broken agent does not communicate
+    reply = core_->replyTo(task);
+  }
+  glocal_msgs::WillingnessReply msg;
+  msg.request_id = request.request_id;
+  msg.requester = request.requester;
+  msg.responder = params_.agent;
+  msg.task = request.task;
+  msg.willingness = reply.willingness;
+  msg.utility = reply.utility;
+  msg.tick = request.tick;
+  reply_pub_.publish(msg);
+}
+
+void AgentNode::onReply(const glocal_msgs::WillingnessReply& msg) {
+  if (msg.requester != params_.agent) return;
+  {
+    std::lock_guard<std::mutex> lock(reply_mutex_);
+    if (msg.request_id != open_request_) return;  // late reply to a closed request
+    replies_.push_back(Reply{msg.responder, msg.willingness, msg.utility});
+  }
+  reply_cv_.notify_one();
+}
+
+void AgentNode::workerLoop() {
+  for (;;) {
+    Job job;
+    {
+      std::unique_lock<std::mutex> lock(job_mutex_);
+      job_cv_.wait(lock, [&] { return stopping_ || !jobs_.empty(); });
+      if (stopping_) return;
+      job = jobs_.front();
+      jobs_.pop_front();
+    }
+    negotiate(job);
+    report(job.tick, glocal_msgs::TickReport::UPDATE);
+  }
+}
+
+void AgentNode::negotiate(const Job& job) {
+  if (job.pending.empty()) return;
+  if (!params_.glocal) {
+    requestReplan(job.tick);  // planner approach: no negotiation, the first lock holder re-plans
+    return;
+  }
+  {
+    std::lock_guard<std::mutex> lock(core_mutex_);
+    core_->stateMachine().negotiationStarted();
+  }
+  bool failed = false;
+  for (int task : job.pending) {
+    if (!ros::ok()) return;
+    negotiateTask(job, task, failed);
+  }
+  if (failed) requestReplan(job.tick);  // one failed negotiation is enough (paper section VI.B)
+  std::lock_guard<std::mutex> lock(core_mutex_);
+  core_->stateMachine().negotiationEnded();
+}
+
+void AgentNode::negotiateTask(const Job& job, int task, bool& failed) {
+  glocal_msgs::LockTask lock_call;
+  lock_call.request.agent = params_.agent;
+  lock_call.request.task = mission_.tasks[task].name;
+  lock_call.request.acquire = true;
+  if (!lock_task_.call(lock_call)) {
+    ROS_ERROR("%s: lock_task call failed for %s", params_.agent.c_str(), lock_call.request.task.c_str());
+    failed = true;
+    return;
+  }
+  if (!lock_call.response.granted) return;  // another agent negotiates this task
+
+  std::size_t expected = 0;
+  Reply own;
+  {
+    std::lock_guard<std::mutex> lock(core_mutex_);
+    const auto& broken = core_->world().broken;
+    for (std::size_t a = 0; a < broken.size(); ++a) expected += !broken[a] && static_cast<int>(a) != self_;
+    own = core_->replyTo(task);
+  }
+  glocal_msgs::HelpRequest request;
+  {
+    std::lock_guard<std::mutex> lock(reply_mutex_);
+    open_request_ = (static_cast<std::uint64_t>(self_ + 1) << 32) | ++next_request_;
+    replies_.clear();
+    request.request_id = open_request_;
+  }
+  const glocal::Task& t = mission_.tasks[task];
+  request.requester = params_.agent;
+  request.task = t.name;
+  request.capability = mission_.capabilities[t.capability];
+  request.x = t.position.x;
+  request.y = t.position.y;
+  request.duration_s = t.duration_s;
+  request.tick = job.tick;
+  help_pub_.publish(request);
+
+  std::vector<Reply> replies;
+  {
+    std::unique_lock<std::mutex> lock(reply_mutex_);
+    const bool enough = reply_cv_.wait_for(lock, std::chrono::duration<double>(params_.reply_timeout_s), [&] {
+      return stopping_ || enoughReplies(params_.reply_policy, replies_.size(), expected);
+    });
+    if (!enough) {
+      ROS_WARN("%s: t_w = %.1f s passed with %zu of %zu replies for %s", params_.agent.c_str(),
+               params_.reply_timeout_s, replies_.size(), expected, t.name.c_str());
+    }
+    replies = replies_;
+    open_request_ = 0;
+  }
+  replies.push_back(own);  // itself a candidate when capable (chooseWinner drops it otherwise)
+  const std::optional<Reply> winner = chooseWinner(replies);
+
+  glocal_msgs::TaskAllocation allocation;
+  allocation.request_id = request.request_id;
+  allocation.negotiator = params_.agent;
+  allocation.task = t.name;
+  allocation.tick = job.tick;
+  if (winner) {
+    allocation.winner = winner->agent;
+    allocation.value = winner->value();
+    const int w = mission_.agentIndex(winner->agent);
+    if (w == self_) {
+      std::lock_guard<std::mutex> lock(core_mutex_);
+      core_->award(task);
+    } else {
+      glocal_msgs::AssignTask assign;
+      assign.request.negotiator = params_.agent;
+      assign.request.task = t.name;
+      assign.request.request_id = request.request_id;
+      assign.request.tick = job.tick;
+      if (!assign_clients_.at(w).call(assign) || !assign.response.accepted) {
+        ROS_WARN("%s: %s did not accept %s", params_.agent.c_str(), winner->agent.c_str(), t.name.c_str());
+        allocation.winner.clear();
+      }
+    }
+  }
+  if (allocation.winner.empty()) failed = true;
+  allocation_pub_.publish(allocation);
+}
+
+void AgentNode::requestReplan(std::uint32_t tick) {
+  glocal_msgs::LockPlanner lock;
+  lock.request.agent = params_.agent;
+  lock.request.acquire = true;
+  if (!lock_planner_.call(lock)) {
+    ROS_ERROR("%s: lock_planner call failed", params_.agent.c_str());
+    return;
+  }
+  if (!lock.response.granted) return;  // a re-plan is already under way
+  glocal_msgs::RequestReplan replan;
+  replan.request.requester = params_.agent;
+  replan.request.tick = tick;
+  if (!request_replan_.call(replan) || !replan.response.accepted) {
+    ROS_ERROR("%s: re-plan request at tick %u refused: %s", params_.agent.c_str(), tick,
+              replan.response.message.c_str());
+  }
+}
+
+}  // namespace glocal_agent

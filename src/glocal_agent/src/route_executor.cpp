@@ -1,0 +1,90 @@
+#include "glocal_agent/route_executor.h"
+
+#include <algorithm>
+#include <limits>
+
+namespace glocal_agent {
+
+RouteExecutor::RouteExecutor(const glocal::Mission& mission, glocal::Vec2 start)
+    : mission_(mission), home_(start), position_(start) {}
+
+double RouteExecutor::legTime(const glocal::Vec2& from, int task) const {
+  return glocal::distance(from, mission_.tasks[task].position) / mission_.v_max + mission_.tasks[task].duration_s;
+}
+
+void RouteExecutor::setRoute(const std::vector<int>& tasks) {
+  const int current = currentTask();
+  route_.assign(tasks.begin(), tasks.end());
+  if (currentTask() != current) work_done_s_ = 0.0;
+}
+
+void RouteExecutor::clear() {
+  route_.clear();
+  work_done_s_ = 0.0;
+}
+
+void RouteExecutor::insertCheapest(int task) {
+  if (std::find(route_.begin(), route_.end(), task) != route_.end()) return;
+  // Position k means "before route_[k]"; k = 0 is not allowed once work on route_[0] has begun.
+  const std::size_t first = work_done_s_ > 0.0 ? 1 : 0;
+  double best_cost = std::numeric_limits<double>::infinity();
+  std::size_t best_at = route_.size();
+  const glocal::Vec2& p = mission_.tasks[task].position;
+  for (std::size_t k = first; k <= route_.size(); ++k) {
+    const glocal::Vec2& before = k == 0 ? position_ : mission_.tasks[route_[k - 1]].position;
+    double cost = glocal::distance(before, p);
+    if (k < route_.size()) {
+      const glocal::Vec2& after = mission_.tasks[route_[k]].position;
+      cost += glocal::distance(p, after) - glocal::distance(before, after);
+    } else if (mission_.return_to_start) {
+      cost += glocal::distance(p, home_) - glocal::distance(before, home_);  // the closing leg moves
+    }
+    if (cost < best_cost) {
+      best_cost = cost;
+      best_at = k;
+    }
+  }
+  route_.insert(route_.begin() + best_at, task);
+}
+
+void RouteExecutor::dropCompleted(const std::vector<bool>& completed) {
+  const int current = currentTask();
+  route_.erase(std::remove_if(route_.begin(), route_.end(), [&](int t) { return completed[t]; }), route_.end());
+  if (currentTask() != current) work_done_s_ = 0.0;
+}
+
+std::vector<int> RouteExecutor::advance(double dt_s) {
+  std::vector<int> done;
+  double budget = dt_s;
+  // Tolerance against floating-point crumbs: a leg that needs less than this is done.
+  constexpr double kEps = 1e-9;
+  while (!route_.empty() && budget > kEps) {
+    const glocal::Task& task = mission_.tasks[route_.front()];
+    const double to_go = glocal::distance(position_, task.position);
+    if (to_go > kEps) {
+      const double travel = to_go / mission_.v_max;
+      if (travel > budget) {
+        const double f = budget * mission_.v_max / to_go;
+        position_.x += (task.position.x - position_.x) * f;
+        position_.y += (task.position.y - position_.y) * f;
+        budget = 0.0;
+        break;
+      }
+      position_ = task.position;
+      budget -= travel;
+    }
+    const double work_left = task.duration_s - work_done_s_;
+    if (work_left > budget + kEps) {
+      work_done_s_ += budget;
+      budget = 0.0;
+      break;
+    }
+    budget -= std::max(0.0, work_left);
+    done.push_back(route_.front());
+    route_.pop_front();
+    work_done_s_ = 0.0;
+  }
+  return done;
+}
+
+}  // namespace glocal_agent

@@ -1,0 +1,45 @@
+#pragma once
+// ROS wrapper of the TickBarrier: publishes `tick` and ROS simulated time on /clock, listens to
+// `tick_report` and to `plan` (it starts ticking once the initial plan is out and every
+// participant is READY).
+#include <glocal_msgs/Plan.h>
+#include <glocal_msgs/TickReport.h>
+#include <ros/ros.h>
+
+#include <memory>
+
+#include "glocal_clock/tick_barrier.h"
+
+namespace glocal_clock {
+
+struct ClockParams {
+  double tick_s = 1.0;          // simulated seconds per tick [s], > 0
+  double max_rate_hz = 0.0;     // real-time re-plan model: at most this many ticks per wall second; 0 = no limit
+};
+
+class ClockNode {
+ public:
+  // Throws glocal_ros::ParamError / glocal::MissionError on bad configuration.
+  ClockNode(ros::NodeHandle& nh, ros::NodeHandle& nh_private);
+
+ private:
+  void onReport(const glocal_msgs::TickReport& report);
+  void onPlan(const glocal_msgs::Plan& plan);
+  void maybeStart();
+  void scheduleTick();
+  void publishTick();
+
+  ros::NodeHandle nh_;
+  ClockParams params_;
+  std::unique_ptr<TickBarrier> barrier_;
+  ros::Publisher tick_pub_;
+  ros::Publisher clock_pub_;
+  ros::Subscriber report_sub_;
+  ros::Subscriber plan_sub_;
+  ros::WallTimer rate_timer_;
+  ros::WallTime last_tick_wall_;
+  bool plan_received_ = false;
+  bool all_ready_ = false;
+};
+
+}  // namespace glocal_clock

@@ -1,0 +1,94 @@
+#include "glocal_clock/clock_node.h"
+
+#include <glocal_msgs/Tick.h>
+#include <rosgraph_msgs/Clock.h>
+
+#include <cmath>
+
+#include "glocal_ros/params.h"
+
+namespace glocal_clock {
+
+namespace {
+const char* kEnvironment = "environment";
+}
+
+ClockNode::ClockNode(ros::NodeHandle& nh, ros::NodeHandle& nh_private) : nh_(nh) {
+  params_.tick_s = glocal_ros::requireDouble(nh, "tick_s");
+  params_.max_rate_hz = glocal_ros::requireDouble(nh_private, "max_rate_hz");
+  if (!std::isfinite(params_.tick_s) || params_.tick_s <= 0) {
+    glocal_ros::badParam(nh, "tick_s", std::to_string(params_.tick_s), "must be > 0 seconds");
+  }
+  if (!std::isfinite(params_.max_rate_hz) || params_.max_rate_hz < 0) {
+    glocal_ros::badParam(nh_private, "max_rate_hz", std::to_string(params_.max_rate_hz), "must be >= 0 (0 = no limit)");
+  }
+  const glocal::Mission mission = glocal_ros::loadMissionParam(nh);
+  std::vector<std::string> participants{kEnvironment};
+  for (const auto& a : mission.agents) participants.push_back(a.name);
+  barrier_ = std::make_unique<TickBarrier>(participants);
+
+  tick_pub_ = nh_.advertise<glocal_msgs::Tick>("tick", 1, /*latch=*/true);
+  clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>("/clock", 1, /*latch=*/true);
+  // Reports of every participant for one tick must all be kept: queue = participants * 4.
+  report_sub_ = nh_.subscribe("tick_report", participants.size() * 4, &ClockNode::onReport, this);
+  plan_sub_ = nh_.subscribe("plan", 4, &ClockNode::onPlan, this);
+  rosgraph_msgs::Clock zero;
+  clock_pub_.publish(zero);
+  ROS_INFO("clock: waiting for the initial plan and %zu participants (tick_s %.3f s, max rate %.1f Hz)",
+           participants.size(), params_.tick_s, params_.max_rate_hz);
+}
+
+void ClockNode::onPlan(const glocal_msgs::Plan& plan) {
+  if (plan.plan_id != 0 || plan_received_) return;
+  plan_received_ = true;
+  maybeStart();
+}
+
+void ClockNode::onReport(const glocal_msgs::TickReport& report) {
+  if (report.kind == glocal_msgs::TickReport::READY) {
+    if (barrier_->ready(report.reporter) == TickBarrier::Result::Complete) {
+      all_ready_ = true;
+      maybeStart();
+    }
+    return;
+  }
+  const bool leaving = report.kind == glocal_msgs::TickReport::LEAVING;
+  if (barrier_->report(report.reporter, report.tick, leaving) == TickBarrier::Result::Complete) scheduleTick();
+}
+
+void ClockNode::maybeStart() {
+  if (!plan_received_ || !all_ready_ || barrier_->started()) return;
+  barrier_->start();
+  ROS_INFO("clock: initial plan and all participants ready, tick 0");
+  publishTick();
+}
+
+void ClockNode::scheduleTick() {
+  if (params_.max_rate_hz <= 0) {
+    publishTick();
+    return;
+  }
+  // Real-time model: ticks come no faster than max_rate_hz, so wall time spent planning
+  // turns into ticks. A one-shot wall timer, never a sleep in the callback.
+  const ros::WallDuration period(1.0 / params_.max_rate_hz);
+  const ros::WallDuration elapsed = ros::WallTime::now() - last_tick_wall_;
+  if (elapsed >= period) {
+    publishTick();
+    return;
+  }
+  rate_timer_ = nh_.createWallTimer(period - elapsed, [this](const ros::WallTimerEvent&) { publishTick(); },
+                                    /*oneshot=*/true);
+}
+
+void ClockNode::publishTick() {
+  last_tick_wall_ = ros::WallTime::now();
+  glocal_msgs::Tick tick;
+  tick.tick = barrier_->currentTick();
+  tick.sim_time_s = tick.tick * params_.tick_s;
+  rosgraph_msgs::Clock clock;
+  clock.clock = ros::Time(tick.sim_time_s);
+  clock_pub_.publish(clock);
+  tick_pub_.publish(tick);
+}
+
+}  // namespace glocal_clock

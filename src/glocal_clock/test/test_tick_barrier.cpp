@@ -1,0 +1,54 @@
+#include <gtest/gtest.h>
+
+#include "glocal_clock/tick_barrier.h"
+
+using glocal_clock::TickBarrier;
+using R = TickBarrier::Result;
+
+TEST(TickBarrier, WaitsForEveryoneReadyThenEveryTick) {
+  TickBarrier b({"a", "b", "environment"});
+  EXPECT_EQ(b.report("a", 0, false), R::Ignored);  // not started
+  EXPECT_EQ(b.ready("a"), R::Waiting);
+  EXPECT_EQ(b.ready("b"), R::Waiting);
+  EXPECT_EQ(b.ready("x"), R::Ignored);
+  EXPECT_EQ(b.ready("environment"), R::Complete);
+  b.start();
+  EXPECT_EQ(b.report("a", 0, false), R::Waiting);
+  EXPECT_EQ(b.report("a", 0, false), R::Ignored);  // twice
+  EXPECT_EQ(b.report("b", 1, false), R::Ignored);  // future tick
+  EXPECT_EQ(b.report("b", 0, false), R::Waiting);
+  EXPECT_EQ(b.outstanding(), (std::set<std::string>{"environment"}));
+  EXPECT_EQ(b.report("environment", 0, false), R::Complete);
+  EXPECT_EQ(b.currentTick(), 1u);
+  EXPECT_EQ(b.report("a", 0, false), R::Ignored);  // stale
+}
+
+TEST(TickBarrier, DoesNotAdvanceWhileOneParticipantIsNegotiating) {
+  TickBarrier b({"a", "b", "environment"});
+  b.start();
+  EXPECT_EQ(b.report("environment", 0, false), R::Waiting);
+  EXPECT_EQ(b.report("a", 0, false), R::Waiting);
+  // b is negotiating and has not reported: however many other reports come, no advance.
+  EXPECT_EQ(b.report("a", 0, false), R::Ignored);
+  EXPECT_EQ(b.report("environment", 0, false), R::Ignored);
+  EXPECT_EQ(b.currentTick(), 0u);
+  EXPECT_EQ(b.report("b", 0, false), R::Complete);
+}
+
+TEST(TickBarrier, LeavingParticipantIsNoLongerAwaited) {
+  TickBarrier b({"a", "b", "environment"});
+  b.start();
+  b.report("a", 0, false);
+  b.report("environment", 0, false);
+  EXPECT_EQ(b.report("b", 0, true), R::Complete);  // b broke during tick 0
+  EXPECT_EQ(b.participants().count("b"), 0u);
+  b.report("a", 1, false);
+  EXPECT_EQ(b.report("b", 1, false), R::Ignored);
+  EXPECT_EQ(b.report("environment", 1, false), R::Complete);
+  EXPECT_EQ(b.currentTick(), 2u);
+}
+
+TEST(TickBarrier, RejectsBadParticipantLists) {
+  EXPECT_THROW(TickBarrier({}), std::invalid_argument);
+  EXPECT_THROW(TickBarrier({"a", "a"}), std::invalid_argument);
+}

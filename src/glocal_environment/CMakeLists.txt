@@ -1,0 +1,45 @@
+cmake_minimum_required(VERSION 3.10)
+project(glocal_environment)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+add_compile_options(-Wall -Wextra -Werror)
+
+find_package(catkin REQUIRED COMPONENTS glocal_core glocal_msgs glocal_ros roscpp)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(YAML_CPP REQUIRED yaml-cpp)
+
+catkin_package(
+  INCLUDE_DIRS include
+  LIBRARIES ${PROJECT_NAME}
+  CATKIN_DEPENDS glocal_core glocal_msgs glocal_ros roscpp
+)
+
+include_directories(include ${catkin_INCLUDE_DIRS} ${YAML_CPP_INCLUDE_DIRS})
+
+# ROS-free core.
+add_library(${PROJECT_NAME}
+  src/failure_injector.cpp
+  src/lock_table.cpp
+  src/mission_result.cpp
+  src/world_book.cpp
+)
+target_link_libraries(${PROJECT_NAME} ${catkin_LIBRARIES} ${YAML_CPP_LIBRARIES})
+
+add_executable(environment_node src/environment_main.cpp src/environment_node.cpp)
+target_link_libraries(environment_node ${PROJECT_NAME} ${catkin_LIBRARIES})
+add_dependencies(environment_node ${catkin_EXPORTED_TARGETS})
+
+install(TARGETS environment_node ${PROJECT_NAME}
+  ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING)
+  catkin_add_gtest(${PROJECT_NAME}_test
+    test/test_failure_injector.cpp
+    test/test_lock_table.cpp
+    test/test_world_book.cpp)
+  target_link_libraries(${PROJECT_NAME}_test ${PROJECT_NAME} ${GTEST_MAIN_LIBRARIES})
+endif()

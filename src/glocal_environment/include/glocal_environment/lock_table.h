@@ -1,0 +1,35 @@
+#pragma once
+// The environment's locks (paper section VI.A): one negotiation lock per task, so two agents
+// never negotiate the same task, and one planner lock, so nobody calls the planner while a call
+// is pending. Acquire is idempotent for the holder.
+#include <map>
+#include <string>
+
+namespace glocal_environment {
+
+struct LockResult {
+  bool granted = false;
+  std::string holder;  // after the call; empty when free
+};
+
+class LockTable {
+ public:
+  LockResult acquireTask(const std::string& agent, const std::string& task);
+  LockResult releaseTask(const std::string& agent, const std::string& task);
+  // Task locks last for the negotiation round of one tick; the environment clears them when the
+  // next tick's states are in, so a task negotiated once is not negotiated again in that round.
+  void clearTaskLocks() { tasks_.clear(); }
+
+  LockResult acquirePlanner(const std::string& agent);
+  LockResult releasePlanner(const std::string& agent);
+  // The new plan has been delivered: whoever holds the planner lock loses it.
+  void plannerDone() { planner_.clear(); }
+  bool plannerLocked() const { return !planner_.empty(); }
+  const std::string& plannerHolder() const { return planner_; }
+
+ private:
+  std::map<std::string, std::string> tasks_;  // task -> holder
+  std::string planner_;
+};
+
+}  // namespace glocal_environment

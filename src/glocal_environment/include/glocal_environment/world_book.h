@@ -1,0 +1,64 @@
+#pragma once
+// The environment's bookkeeping of the world (paper section VI.A): every agent's latest state,
+// broken agents, first completion of every task and every execution (repeats included).
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "glocal_core/mission.h"
+
+namespace glocal_environment {
+
+struct AgentReport {
+  int agent = -1;
+  std::uint32_t tick = 0;
+  glocal::Vec2 position;
+  std::uint8_t mode = 0;          // glocal_msgs::AgentState state code
+  int current_task = -1;
+  double work_done_s = 0.0;       // [s]
+  std::vector<int> allocated;     // tasks still to do, current first
+  std::vector<int> completed_now;
+};
+
+struct Completion {
+  int agent = -1;
+  std::uint32_t tick = 0;
+};
+
+class WorldBook {
+ public:
+  explicit WorldBook(const glocal::Mission& mission);
+
+  // Merge one agent's state; returns the completions it reports that break a rule (by an agent
+  // without the capability) — these are still counted, the caller reports them.
+  std::vector<int> apply(const AgentReport& report);
+  void markBroken(int agent);
+
+  bool broken(int agent) const { return broken_[agent]; }
+  std::vector<int> liveAgents() const;
+  const std::optional<AgentReport>& latest(int agent) const { return latest_[agent]; }
+  bool complete(int task) const { return completion_[task].has_value(); }
+  bool allComplete() const { return completed_count_ == completion_.size(); }
+  std::size_t completedCount() const { return completed_count_; }
+  std::size_t executions() const { return executions_; }
+  const std::vector<std::optional<Completion>>& completions() const { return completion_; }
+  // Ticks from the first tick to the last completion: last completion tick + 1.
+  std::uint32_t makespanTicks() const;
+
+  // Estimated remaining duration of the current allocation [s]: the longest remaining route of a
+  // live agent (from its position, work already done subtracted).
+  double remainingMakespan_s() const;
+  // Live agents that are executing (have tasks) and whose loss leaves every unfinished task
+  // with another live capable agent, in index order.
+  std::vector<int> failureCandidates() const;
+
+ private:
+  const glocal::Mission& mission_;
+  std::vector<std::optional<AgentReport>> latest_;
+  std::vector<bool> broken_;
+  std::vector<std::optional<Completion>> completion_;
+  std::size_t completed_count_ = 0;
+  std::size_t executions_ = 0;
+};
+
+}  // namespace glocal_environment

@@ -1,0 +1,345 @@
+#include "glocal_environment/environment_node.h"
+
+#include <glocal_msgs/FailureNotice.h>
+#include <glocal_msgs/MissionResult.h>
+#include <glocal_msgs/NotifyFailure.h>
+#include <glocal_msgs/TickReport.h>
+#include <glocal_msgs/WorldState.h>
+
+#include <cmath>
+
+#include "glocal_ros/conversions.h"
+#include "glocal_ros/params.h"
+
+namespace glocal_environment {
+
+namespace {
+const char* kMe = "environment";
+}
+
+void EnvironmentNode::loadParams(ros::NodeHandle& nh, ros::NodeHandle& nh_private) {
+  using namespace glocal_ros;
+  auto& p = params_;
+  p.approach = requireString(nh, "approach");
+  if (p.approach != "glocal" && p.approach != "planner") badParam(nh, "approach", p.approach, "must be glocal or planner");
+  const int seed = requireInt(nh, "seed");
+  if (seed < 0) badParam(nh, "seed", std::to_string(seed), "must be >= 0");
+  p.seed = static_cast<std::uint64_t>(seed);
+  p.tick_s = requireDouble(nh, "tick_s");
+  if (!std::isfinite(p.tick_s) || p.tick_s <= 0) badParam(nh, "tick_s", std::to_string(p.tick_s), "must be > 0");
+  const std::string model = requireString(nh, "replan_model");
+  if (model != "deterministic" && model != "realtime") badParam(nh, "replan_model", model, "must be deterministic or realtime");
+  p.deterministic_replan = model == "deterministic";
+  p.replan_ticks = requireInt(nh, "replan_ticks");
+  if (p.replan_ticks < 2) badParam(nh, "replan_ticks", std::to_string(p.replan_ticks), "must be >= 2");
+  p.failures = requireInt(nh_private, "failures");
+  if (p.failures < 0 || p.failures >= static_cast<int>(mission_.agents.size())) {
+    badParam(nh_private, "failures", std::to_string(p.failures), "must be in [0, agents - 1]");
+  }
+  p.window_low = requireDouble(nh_private, "failure_window_low");
+  p.window_high = requireDouble(nh_private, "failure_window_high");
+  if (!(p.window_low >= 0 && p.window_low <= p.window_high && std::isfinite(p.window_high))) {
+    badParam(nh_private, "failure_window_low", std::to_string(p.window_low), "need 0 <= low <= high");
+  }
+  p.local_repair_ticks = requireInt(nh_private, "local_repair_ticks");
+  if (p.local_repair_ticks < 0) badParam(nh_private, "local_repair_ticks", std::to_string(p.local_repair_ticks), "must be >= 0");
+  p.result_file = requireString(nh_private, "result_file");
+  p.stall_timeout_s = requireDouble(nh_private, "stall_timeout_s");
+  if (!(p.stall_timeout_s > 0)) badParam(nh_private, "stall_timeout_s", std::to_string(p.stall_timeout_s), "must be > 0");
+}
+
+EnvironmentNode::EnvironmentNode(ros::NodeHandle& nh, ros::NodeHandle& nh_private) : nh_(nh) {
+  started_ = ros::WallTime::now();
+  mission_ = glocal_ros::loadMissionParam(nh);
+  loadParams(nh, nh_private);
+  world_ = std::make_unique<WorldBook>(mission_);
+  injector_ = std::make_unique<FailureInjector>(params_.failures, params_.seed, params_.window_low, params_.window_high);
+  result_.approach = params_.approach;
+  result_.seed = params_.seed;
+  result_.tick_s = params_.tick_s;
+
+  const std::size_t n = mission_.agents.size();
+  world_pub_ = nh_.advertise<glocal_msgs::WorldState>("world_state", 4, /*latch=*/true);
+  report_pub_ = nh_.advertise<glocal_msgs::TickReport>("tick_report", 8, /*latch=*/true);
+  failure_pub_ = nh_.advertise<glocal_msgs::FailureNotice>("failure", 8, /*latch=*/true);
+  result_pub_ = nh_.advertise<glocal_msgs::MissionResult>("mission_result", 1, /*latch=*/true);
+  state_sub_ = nh_.subscribe("agent_state", n * 4, &EnvironmentNode::onAgentState, this);
+  plan_sub_ = nh_.subscribe("plan", 4, &EnvironmentNode::onPlan, this);
+  lock_task_srv_ = nh_.advertiseService("lock_task", &EnvironmentNode::onLockTask, this);
+  lock_planner_srv_ = nh_.advertiseService("lock_planner", &EnvironmentNode::onLockPlanner, this);
+  ready_timer_ = nh_.createWallTimer(ros::WallDuration(0.05), &EnvironmentNode::checkReady, this);
+  last_progress_ = ros::WallTime::now();
+  watchdog_timer_ = nh_.createWallTimer(ros::WallDuration(1.0), &EnvironmentNode::watchdog, this);
+  ROS_INFO("environment: mission %s, %zu agents, %zu tasks, approach %s, %d failures, seed %lu", mission_.name.c_str(),
+           n, mission_.tasks.size(), params_.approach.c_str(), params_.failures,
+           static_cast<unsigned long>(params_.seed));
+}
+
+void EnvironmentNode::checkReady(const ros::WallTimerEvent&) {
+  if (ready_) return;
+  const std::size_t n = mission_.agents.size();
+  bool ok = state_sub_.getNumPublishers() >= n && world_pub_.getNumSubscribers() >= n &&
+            report_pub_.getNumSubscribers() > 0 && plan_sub_.getNumPublishers() > 0;
+  for (std::size_t a = 0; ok && a < mission_.agents.size(); ++a) {
+    ok = ros::service::exists(nh_.resolveName(mission_.agents[a].name + "/notify_failure"), false);
+  }
+  if (!ok) return;
+  // Persistent clients only now: one made before its server exists stays invalid for good.
+  for (const auto& a : mission_.agents) {
+    notify_.push_back(nh_.serviceClient<glocal_msgs::NotifyFailure>(a.name + "/notify_failure", /*persistent=*/true));
+  }
+  ready_ = true;
+  ready_timer_.stop();
+  glocal_msgs::TickReport r;
+  r.reporter = kMe;
+  r.kind = glocal_msgs::TickReport::READY;
+  report_pub_.publish(r);
+}
+
+void EnvironmentNode::watchdog(const ros::WallTimerEvent&) {
+  if (finished_) return;
+  const double idle = (ros::WallTime::now() - last_progress_).toSec();
+  if (idle < params_.stall_timeout_s) return;
+  std::string waiting;
+  for (int a : world_->liveAgents()) {
+    if (!reports_.count(a)) waiting += " " + mission_.agents[a].name;
+  }
+  ROS_FATAL("environment: no progress for %.0f s at tick %u (states missing from:%s%s); giving up", idle,
+            current_tick_, waiting.empty() ? " none" : waiting.c_str(),
+            ready_ ? "" : "; not all nodes connected");
+  exit_code_ = 3;
+  finished_ = true;
+  ros::shutdown();
+}
+
+void EnvironmentNode::onAgentState(const glocal_msgs::AgentState& msg) {
+  if (finished_) return;
+  const int a = mission_.agentIndex(msg.agent);
+  if (a < 0 || world_->broken(a) || msg.tick != current_tick_) {
+    if (a < 0) ROS_ERROR("environment: state from unknown agent '%s'", msg.agent.c_str());
+    return;
+  }
+  AgentReport r;
+  r.agent = a;
+  r.tick = msg.tick;
+  r.position = {msg.x, msg.y};
+  r.mode = msg.state;
+  try {
+    r.allocated = glocal_ros::taskIndices(mission_, msg.allocated_tasks, "agent_state " + msg.agent);
+    r.completed_now = glocal_ros::taskIndices(mission_, msg.completed_now, "agent_state " + msg.agent);
+    r.current_task = msg.current_task.empty() ? -1 : mission_.taskIndex(msg.current_task);
+  } catch (const std::exception& e) {
+    ROS_ERROR("environment: %s", e.what());
+    return;
+  }
+  r.work_done_s = msg.work_done_s;
+  reports_[a] = std::move(r);
+  tryProcess();
+}
+
+void EnvironmentNode::onPlan(const glocal_msgs::Plan& plan) {
+  if (plan.plan_id == 0 || !replan_pending_ || plan.requested_tick != replan_requested_tick_) return;
+  replan_ = plan;
+  tryProcess();
+}
+
+void EnvironmentNode::tryProcess() {
+  for (int a : world_->liveAgents()) {
+    if (!reports_.count(a)) return;
+  }
+  // Deterministic model: the tick the plan is due at is not closed before the plan is here, so
+  // every world state says the same about the re-plan in every run.
+  if (replan_pending_ && params_.deterministic_replan && !replan_ &&
+      current_tick_ >= replan_requested_tick_ + static_cast<std::uint32_t>(params_.replan_ticks)) {
+    return;
+  }
+  processTick(current_tick_);
+}
+
+void EnvironmentNode::processTick(std::uint32_t t) {
+  last_progress_ = ros::WallTime::now();
+  for (const auto& [a, report] : reports_) {
+    for (int task : world_->apply(report)) {
+      ROS_ERROR("environment: %s completed %s without capability '%s'", mission_.agents[a].name.c_str(),
+                mission_.tasks[task].name.c_str(), mission_.capabilities[mission_.tasks[task].capability].c_str());
+    }
+  }
+  reports_.clear();
+  locks_.clearTaskLocks();
+  last_processed_tick_ = t;
+
+  // The negotiation round of the last failure is over: classify it.
+  if (open_failure_) {
+    FailureRecord& f = result_.failures[*open_failure_];
+    if (f.repaired_by.empty()) {
+      f.repaired_by = "agents";
+      ++result_.replans_agents;
+      reschedule_at_ = f.tick + static_cast<std::uint32_t>(params_.local_repair_ticks);
+    }
+    open_failure_.reset();
+  }
+  // The re-plan has arrived: t_rp is its arrival (paper section VI.B).
+  if (replan_pending_ && replan_ && (replan_->effective_tick == 0 || t >= replan_->effective_tick)) {
+    replan_pending_ = false;
+    replan_.reset();
+    locks_.plannerDone();
+    reschedule_at_ = t;
+  }
+  if (reschedule_at_ && t >= *reschedule_at_) {
+    injector_->schedule(t, world_->remainingMakespan_s() / params_.tick_s);
+    reschedule_at_.reset();
+    if (injector_->nextTick()) ROS_INFO("environment: next failure at tick %u", *injector_->nextTick());
+  }
+  if (world_->allComplete()) {
+    finish();
+    return;
+  }
+  if (injector_->due(t) && !replan_pending_) injectFailure(t);
+
+  publishWorld(t);
+  glocal_msgs::TickReport r;
+  r.reporter = kMe;
+  r.tick = t;
+  r.kind = glocal_msgs::TickReport::UPDATE;
+  current_tick_ = t + 1;
+  report_pub_.publish(r);
+}
+
+void EnvironmentNode::injectFailure(std::uint32_t t) {
+  const std::vector<int> candidates = world_->failureCandidates();
+  if (candidates.empty()) return;  // nobody executing can fail without making it infeasible: try next tick
+  const int victim = injector_->inject(candidates);
+  world_->markBroken(victim);
+  result_.failures.push_back(FailureRecord{victim, t, ""});
+  open_failure_ = result_.failures.size() - 1;
+  const std::string& name = mission_.agents[victim].name;
+  ROS_WARN("environment: %s fails at tick %u (%d of %d)", name.c_str(), t, injector_->injected(), injector_->planned());
+  glocal_msgs::FailureNotice notice;
+  notice.agent = name;
+  notice.tick = t;
+  failure_pub_.publish(notice);
+  // One by one (paper section VI.A), the victim first so it stops before anyone negotiates.
+  std::vector<int> order{victim};
+  for (int a : world_->liveAgents()) order.push_back(a);
+  for (int a : order) {
+    glocal_msgs::NotifyFailure call;
+    call.request.failed_agent = name;
+    call.request.tick = t;
+    if (!notify_[a].call(call)) ROS_ERROR("environment: could not notify %s of the failure", mission_.agents[a].name.c_str());
+  }
+}
+
+void EnvironmentNode::publishWorld(std::uint32_t t) {
+  glocal_msgs::WorldState w;
+  w.tick = t;
+  for (std::size_t a = 0; a < mission_.agents.size(); ++a) {
+    glocal_msgs::AgentState s;
+    s.agent = mission_.agents[a].name;
+    s.tick = t;
+    const auto& r = world_->latest(static_cast<int>(a));
+    if (r) {
+      s.x = r->position.x;
+      s.y = r->position.y;
+      s.state = r->mode;
+      s.current_task = r->current_task >= 0 ? mission_.tasks[r->current_task].name : "";
+      s.work_done_s = r->work_done_s;
+      s.allocated_tasks = glocal_ros::taskNames(mission_, r->allocated);
+      s.completed_now = glocal_ros::taskNames(mission_, r->completed_now);
+    }
+    if (world_->broken(static_cast<int>(a))) {
+      s.state = glocal_msgs::AgentState::BROKEN;
+      w.broken_agents.push_back(s.agent);
+    }
+    w.agents.push_back(s);
+  }
+  for (std::size_t task = 0; task < mission_.tasks.size(); ++task) {
+    if (world_->complete(static_cast<int>(task))) w.completed_tasks.push_back(mission_.tasks[task].name);
+  }
+  w.replan_pending = replan_pending_;
+  w.replan_requested_tick = replan_requested_tick_;
+  world_pub_.publish(w);
+}
+
+bool EnvironmentNode::onLockTask(glocal_msgs::LockTask::Request& req, glocal_msgs::LockTask::Response& res) {
+  const LockResult r = req.acquire ? locks_.acquireTask(req.agent, req.task) : locks_.releaseTask(req.agent, req.task);
+  res.granted = r.granted;
+  res.holder = r.holder;
+  return true;
+}
+
+bool EnvironmentNode::onLockPlanner(glocal_msgs::LockPlanner::Request& req, glocal_msgs::LockPlanner::Response& res) {
+  if (!req.acquire) {
+    const LockResult r = locks_.releasePlanner(req.agent);
+    res.granted = r.granted;
+    res.holder = r.holder;
+    return true;
+  }
+  const bool was_free = !locks_.plannerLocked();
+  const LockResult r = locks_.acquirePlanner(req.agent);
+  res.granted = r.granted;
+  res.holder = r.holder;
+  if (r.granted && was_free) {
+    replan_pending_ = true;
+    replan_requested_tick_ = last_processed_tick_;
+    replan_.reset();
+    ++result_.replans_planner;
+    if (open_failure_) result_.failures[*open_failure_].repaired_by = "planner";
+    ROS_INFO("environment: %s locked the planner at tick %u", req.agent.c_str(), last_processed_tick_);
+  }
+  return true;
+}
+
+void EnvironmentNode::finish() {
+  finished_ = true;
+  result_.makespan_ticks = world_->makespanTicks();
+  result_.wall_time_s = (ros::WallTime::now() - started_).toSec();
+  // Failures that never got injected because the mission ended first are simply absent.
+  const std::string yaml = resultToYaml(mission_, *world_, result_);
+  if (!params_.result_file.empty()) {
+    try {
+      writeResult(params_.result_file, yaml);
+    } catch (const std::exception& e) {
+      ROS_FATAL("environment: %s", e.what());
+      exit_code_ = 1;
+    }
+  }
+  glocal_msgs::MissionResult m;
+  m.mission = mission_.name;
+  m.approach = result_.approach;
+  m.seed = result_.seed;
+  m.makespan_ticks = result_.makespan_ticks;
+  m.tick_s = result_.tick_s;
+  for (const auto& f : result_.failures) {
+    glocal_msgs::FailureRecord r;
+    r.agent = mission_.agents[f.agent].name;
+    r.tick = f.tick;
+    r.repaired_by = f.repaired_by;
+    m.failures.push_back(r);
+  }
+  m.replans_planner = result_.replans_planner;
+  m.replans_agents = result_.replans_agents;
+  m.tasks_total = mission_.tasks.size();
+  m.tasks_completed = world_->completedCount();
+  m.executions = world_->executions();
+  for (std::size_t t = 0; t < mission_.tasks.size(); ++t) {
+    const auto& c = world_->completions()[t];
+    if (!c) continue;
+    glocal_msgs::TaskCompletion tc;
+    tc.task = mission_.tasks[t].name;
+    tc.agent = mission_.agents[c->agent].name;
+    tc.tick = c->tick;
+    m.completions.push_back(tc);
+  }
+  m.wall_time_s = result_.wall_time_s;
+  result_pub_.publish(m);
+  ROS_INFO("environment: mission %s complete: makespan %u ticks, %zu/%zu tasks, %zu executions, %zu failures "
+           "(planner %d, agents %d), wall %.2f s%s%s",
+           mission_.name.c_str(), m.makespan_ticks, world_->completedCount(), mission_.tasks.size(),
+           world_->executions(), result_.failures.size(), result_.replans_planner, result_.replans_agents,
+           result_.wall_time_s, params_.result_file.empty() ? "" : ", result ", params_.result_file.c_str());
+  // Give latched subscribers a moment to receive the result, then end the launch (required node).
+  shutdown_timer_ = nh_.createWallTimer(ros::WallDuration(0.3), [](const ros::WallTimerEvent&) { ros::shutdown(); },
+                                        /*oneshot=*/true);
+}
+
+}  // namespace glocal_environment

@@ -1,0 +1,59 @@
+#include "glocal_environment/mission_result.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cstdio>
+#include <fstream>
+#include <stdexcept>
+
+#include "glocal_core/number_format.h"
+
+namespace glocal_environment {
+
+std::string resultToYaml(const glocal::Mission& mission, const WorldBook& world, const MissionResult& r) {
+  YAML::Emitter out;
+  out << YAML::BeginMap;
+  out << YAML::Key << "mission" << YAML::Value << mission.name;
+  out << YAML::Key << "approach" << YAML::Value << r.approach;
+  out << YAML::Key << "seed" << YAML::Value << r.seed;
+  out << YAML::Key << "makespan_ticks" << YAML::Value << r.makespan_ticks;
+  out << YAML::Key << "tick_s" << YAML::Value << glocal::shortestDouble(r.tick_s);
+  out << YAML::Key << "failures" << YAML::Value << YAML::BeginSeq;
+  for (const auto& f : r.failures) {
+    out << YAML::Flow << YAML::BeginMap << YAML::Key << "agent" << YAML::Value << mission.agents[f.agent].name
+        << YAML::Key << "tick" << YAML::Value << f.tick << YAML::Key << "repaired_by" << YAML::Value
+        << (f.repaired_by.empty() ? "none" : f.repaired_by) << YAML::EndMap;
+  }
+  out << YAML::EndSeq;
+  out << YAML::Key << "replans" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "planner"
+      << YAML::Value << r.replans_planner << YAML::Key << "agents" << YAML::Value << r.replans_agents
+      << YAML::EndMap;
+  out << YAML::Key << "tasks" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "total"
+      << YAML::Value << mission.tasks.size() << YAML::Key << "completed" << YAML::Value << world.completedCount()
+      << YAML::Key << "executions" << YAML::Value << world.executions() << YAML::EndMap;
+  out << YAML::Key << "completions" << YAML::Value << YAML::BeginMap;
+  for (std::size_t t = 0; t < mission.tasks.size(); ++t) {
+    const auto& c = world.completions()[t];
+    if (!c) continue;
+    out << YAML::Key << mission.tasks[t].name << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "agent"
+        << YAML::Value << mission.agents[c->agent].name << YAML::Key << "tick" << YAML::Value << c->tick
+        << YAML::EndMap;
+  }
+  out << YAML::EndMap;
+  out << YAML::Key << "wall_time_s" << YAML::Value << glocal::shortestDouble(r.wall_time_s);
+  out << YAML::EndMap;
+  return std::string(out.c_str()) + "\n";
+}
+
+void writeResult(const std::string& path, const std::string& yaml) {
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp);
+    if (!out) throw std::runtime_error("cannot write result file " + tmp);
+    out << yaml;
+    if (!out) throw std::runtime_error("write failed: " + tmp);
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) throw std::runtime_error("cannot rename " + tmp + " to " + path);
+}
+
+}  // namespace glocal_environment

@@ -1,0 +1,93 @@
+#include <gtest/gtest.h>
+
+#include "glocal_environment/mission_result.h"
+#include "glocal_environment/world_book.h"
+
+using namespace glocal_environment;
+
+namespace {
+glocal::Mission mission() {
+  glocal::Mission m;
+  m.name = "book";
+  m.v_max = 10;
+  m.capabilities = {"c", "d"};
+  m.agents = {{"a0", {0, 0}, 0b01}, {"a1", {0, 0}, 0b11}, {"a2", {0, 0}, 0b10}};
+  m.tasks = {{"t0", {10, 0}, 0, 5}, {"t1", {0, 20}, 1, 0}, {"t2", {30, 0}, 0, 0}};
+  return m;
+}
+
+AgentReport report(int agent, std::uint32_t tick, std::vector<int> allocated, std::vector<int> done = {}) {
+  AgentReport r;
+  r.agent = agent;
+  r.tick = tick;
+  r.allocated = std::move(allocated);
+  r.completed_now = std::move(done);
+  if (!r.allocated.empty()) r.current_task = r.allocated.front();
+  return r;
+}
+}  // namespace
+
+TEST(WorldBook, FirstCompletionAndRepeatedExecutions) {
+  const auto m = mission();
+  WorldBook w(m);
+  w.apply(report(0, 3, {}, {0}));
+  w.apply(report(1, 5, {}, {0, 1}));  // t0 repeated
+  EXPECT_EQ(w.executions(), 3u);
+  EXPECT_EQ(w.completedCount(), 2u);
+  EXPECT_EQ(w.completions()[0]->agent, 0);
+  EXPECT_EQ(w.completions()[0]->tick, 3u);
+  EXPECT_FALSE(w.allComplete());
+  w.apply(report(0, 9, {}, {2}));
+  EXPECT_TRUE(w.allComplete());
+  EXPECT_EQ(w.makespanTicks(), 10u);
+}
+
+TEST(WorldBook, FlagsCompletionsWithoutCapability) {
+  const auto m = mission();
+  WorldBook w(m);
+  EXPECT_EQ(w.apply(report(0, 1, {}, {1})), std::vector<int>{1});  // a0 has no "d"
+}
+
+TEST(WorldBook, FailureCandidatesKeepTheMissionFeasible) {
+  const auto m = mission();
+  WorldBook w(m);
+  w.apply(report(0, 0, {0}));
+  w.apply(report(1, 0, {1}));
+  w.apply(report(2, 0, {}));  // idle: not executing
+  // a1 is the only executing "d" holder besides a2; losing a1 leaves a2 for t1 -> allowed.
+  EXPECT_EQ(w.failureCandidates(), (std::vector<int>{0, 1}));
+  w.markBroken(2);
+  // Now a1 is the last "d" agent and t1 is unfinished: a1 may not fail.
+  EXPECT_EQ(w.failureCandidates(), std::vector<int>{0});
+  EXPECT_EQ(w.liveAgents(), (std::vector<int>{0, 1}));
+}
+
+TEST(WorldBook, RemainingMakespanFromCurrentPositions) {
+  const auto m = mission();
+  WorldBook w(m);
+  AgentReport r = report(0, 0, {0, 2});
+  r.work_done_s = 2.0;  // 2 s of t0's 5 s done
+  w.apply(r);
+  w.apply(report(1, 0, {1}));
+  // a0: 1 s to t0 + 3 s work + 2 s to t2 = 6 s; a1: 2 s.
+  EXPECT_DOUBLE_EQ(w.remainingMakespan_s(), 6.0);
+}
+
+TEST(MissionResult, YamlHasTheDesignFields) {
+  const auto m = mission();
+  WorldBook w(m);
+  w.apply(report(0, 3, {}, {0, 2}));
+  w.apply(report(1, 4, {}, {1}));
+  MissionResult r;
+  r.approach = "glocal";
+  r.seed = 7;
+  r.makespan_ticks = w.makespanTicks();
+  r.failures = {{2, 1, "agents"}};
+  r.replans_agents = 1;
+  const std::string yaml = resultToYaml(m, w, r);
+  for (const char* needle : {"mission: book", "approach: glocal", "seed: 7", "makespan_ticks: 5",
+                             "{agent: a2, tick: 1, repaired_by: agents}", "replans: {planner: 0, agents: 1}",
+                             "tasks: {total: 3, completed: 3, executions: 3}", "t1: {agent: a1, tick: 4}"}) {
+    EXPECT_NE(yaml.find(needle), std::string::npos) << needle << "\n" << yaml;
+  }
+}

@@ -1,0 +1,56 @@
+#pragma once
+// ROS wrapper of the GA: plans the mission at start-up (plan 0, latched on `plan`) and serves
+// `request_replan`. A re-plan is computed on a worker thread from the first world state after
+// the request in which the agents have stopped, then published on `plan`.
+#include <glocal_msgs/RequestReplan.h>
+#include <glocal_msgs/WorldState.h>
+#include <ros/ros.h>
+
+#include <condition_variable>
+#include <mutex>
+#include <optional>
+#include <thread>
+
+#include "glocal_core/mission.h"
+#include "glocal_planner/ga_params.h"
+
+namespace glocal_planner {
+
+class PlannerNode {
+ public:
+  PlannerNode(ros::NodeHandle& nh, ros::NodeHandle& nh_private);
+  ~PlannerNode();
+  int exitCode() const { return exit_code_; }
+
+ private:
+  struct Request {
+    std::uint32_t tick = 0;
+    std::uint32_t effective_tick = 0;
+    std::uint64_t plan_id = 0;
+    std::optional<glocal_msgs::WorldState> world;  // set when the state to plan from is in
+  };
+
+  static GaParams loadGaParams(ros::NodeHandle& nh_private);
+  bool onRequest(glocal_msgs::RequestReplan::Request& req, glocal_msgs::RequestReplan::Response& res);
+  void onWorld(const glocal_msgs::WorldState& world);
+  void workerLoop();
+
+  ros::NodeHandle nh_;
+  glocal::Mission mission_;
+  GaParams ga_;
+  bool deterministic_ = true;
+  std::uint32_t replan_ticks_ = 2;
+  ros::Publisher plan_pub_;
+  ros::Subscriber world_sub_;
+  ros::ServiceServer replan_srv_;
+  std::uint64_t plans_made_ = 1;  // plan 0 is the initial one
+  int exit_code_ = 0;
+
+  std::thread worker_;
+  std::mutex mutex_;
+  std::condition_variable cv_;
+  std::optional<Request> request_;  // the one re-plan being prepared or computed
+  bool stopping_ = false;
+};
+
+}  // namespace glocal_planner

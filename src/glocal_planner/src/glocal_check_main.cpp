@@ -1,0 +1,80 @@
+// glocal_check: validate a run's inputs before any node starts. Used by launch/benchmark.launch
+// through a `command` parameter, so a bad mission or parameter ends roslaunch with a non-zero
+// exit and this message, instead of a node dying later.
+//   glocal_check MISSION.yaml --agents N --failures F --approach glocal|planner
+//                [--planner-config FILE] [--overlay FILE]
+// Prints the mission name on success (the value of the launch parameter), exit 2 otherwise.
+#include <yaml-cpp/yaml.h>
+
+#include <iostream>
+#include <string>
+
+#include "glocal_core/mission_error.h"
+#include "glocal_core/mission_io.h"
+#include "glocal_planner/ga_params.h"
+
+namespace {
+int fail(const std::string& message) {
+  std::cerr << "glocal_check: " << message << "\n";
+  return 2;
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string mission_path, planner_config, overlay, approach = "glocal";
+  long agents = -1, failures = 0;
+  try {
+    for (int i = 1; i < argc; ++i) {
+      const std::string flag = argv[i];
+      auto value = [&]() -> std::string {
+        if (i + 1 >= argc) throw std::invalid_argument(flag + " needs a value");
+        return argv[++i];
+      };
+      if (flag == "--agents") agents = std::stol(value());
+      else if (flag == "--failures") failures = std::stol(value());
+      else if (flag == "--approach") approach = value();
+      else if (flag == "--planner-config") planner_config = value();
+      else if (flag == "--overlay") overlay = value();
+      else if (mission_path.empty() && flag[0] != '-') mission_path = flag;
+      else return fail("unknown argument '" + flag + "'");
+    }
+    if (mission_path.empty()) return fail("no mission file given");
+    const glocal::Mission mission = glocal::loadMission(mission_path);
+    if (agents >= 0 && agents != static_cast<long>(mission.agents.size())) {
+      return fail("launch arg agents = '" + std::to_string(agents) + "': mission " + mission_path + " has " +
+                  std::to_string(mission.agents.size()) + " agents (pass agents:=" +
+                  std::to_string(mission.agents.size()) + ")");
+    }
+    if (failures < 0 || failures >= static_cast<long>(mission.agents.size())) {
+      return fail("launch arg failures = '" + std::to_string(failures) + "': must be in [0, " +
+                  std::to_string(mission.agents.size() - 1) + "]");
+    }
+    if (approach != "glocal" && approach != "planner") {
+      return fail("launch arg approach = '" + approach + "': must be glocal or planner");
+    }
+    if (!planner_config.empty()) {
+      glocal_planner::GaParams ga = glocal_planner::loadGaParams(planner_config);
+      if (!overlay.empty()) {
+        // The overlay may retune the planner in its `planner:` section.
+        const YAML::Node root = YAML::LoadFile(overlay);
+        const YAML::Node p = root["planner"];
+        if (p && p["population"]) ga.population = p["population"].as<int>();
+        if (p && p["generations"]) ga.generations = p["generations"].as<int>();
+        if (p && p["mutation_probability"]) ga.mutation_probability = p["mutation_probability"].as<double>();
+        if (p && p["elitism"]) ga.elitism = p["elitism"].as<double>();
+        if (p && p["tournament_size"]) ga.tournament_size = p["tournament_size"].as<int>();
+        if (p && p["time_limit_s"]) ga.time_limit_s = p["time_limit_s"].as<double>();
+        if (p && p["mode"]) ga.mode = p["mode"].as<std::string>();
+        glocal_planner::validate(ga, overlay + " (planner)");
+      }
+    }
+    std::cout << mission.name;
+    return 0;
+  } catch (const glocal::MissionError& e) {
+    return fail(std::string("bad mission: ") + e.what());
+  } catch (const YAML::Exception& e) {
+    return fail("bad overlay " + overlay + ": " + e.what());
+  } catch (const std::exception& e) {
+    return fail(e.what());
+  }
+}

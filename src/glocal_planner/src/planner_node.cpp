@@ -1,0 +1,149 @@
+#include "glocal_planner/planner_node.h"
+
+#include <glocal_msgs/Plan.h>
+
+#include "glocal_core/mission_error.h"
+#include "glocal_core/plan.h"
+#include "glocal_core/planning_problem.h"
+#include "glocal_planner/genetic_planner.h"
+#include "glocal_ros/conversions.h"
+#include "glocal_ros/params.h"
+
+namespace glocal_planner {
+
+namespace {
+// Every plan gets its own stream of random numbers, derived from the run seed.
+std::uint64_t planSeed(std::uint64_t seed, std::uint64_t plan_id) { return seed * 1000003ULL + plan_id; }
+
+glocal_msgs::Plan makePlan(const glocal::Mission& mission, const glocal::PlanningProblem& problem, const GaParams& ga,
+                           std::uint64_t plan_id) {
+  GaParams params = ga;
+  params.seed = planSeed(ga.seed, plan_id);
+  const PlanResult r = GeneticPlanner(params).plan(problem);
+  const glocal::Plan plan = glocal::planFromRoutes(
+      mission, problem, r.routes, glocal::PlannerInfo{params.population, r.generations, params.seed, r.wall_time_s, params.mode});
+  glocal_msgs::Plan msg = glocal_ros::planToMsg(mission, plan);
+  msg.plan_id = plan_id;
+  return msg;
+}
+}  // namespace
+
+GaParams PlannerNode::loadGaParams(ros::NodeHandle& p) {
+  using namespace glocal_ros;
+  GaParams ga;
+  ga.mode = requireString(p, "mode");
+  ga.population = requireInt(p, "population");
+  ga.generations = requireInt(p, "generations");
+  ga.mutation_probability = requireDouble(p, "mutation_probability");
+  ga.elitism = requireDouble(p, "elitism");
+  ga.tournament_size = requireInt(p, "tournament_size");
+  const int seed = requireInt(p, "seed");
+  if (seed < 0) badParam(p, "seed", std::to_string(seed), "must be >= 0");
+  ga.seed = static_cast<std::uint64_t>(seed);
+  ga.time_limit_s = requireDouble(p, "time_limit_s");
+  try {
+    validate(ga, "planner parameters");
+  } catch (const std::invalid_argument& e) {
+    throw ParamError(p.getNamespace() + ": " + e.what());
+  }
+  return ga;
+}
+
+PlannerNode::PlannerNode(ros::NodeHandle& nh, ros::NodeHandle& nh_private) : nh_(nh) {
+  mission_ = glocal_ros::loadMissionParam(nh);
+  ga_ = loadGaParams(nh_private);
+  // The run seed (launch arg `seed`) drives the planner too, so one seed fixes a whole run.
+  const int run_seed = glocal_ros::requireInt(nh, "seed");
+  if (run_seed < 0) glocal_ros::badParam(nh, "seed", std::to_string(run_seed), "must be >= 0");
+  ga_.seed = planSeed(ga_.seed, static_cast<std::uint64_t>(run_seed));
+  const std::string model = glocal_ros::requireString(nh, "replan_model");
+  if (model != "deterministic" && model != "realtime") {
+    glocal_ros::badParam(nh, "replan_model", model, "must be deterministic or realtime");
+  }
+  deterministic_ = model == "deterministic";
+  const int ticks = glocal_ros::requireInt(nh, "replan_ticks");
+  if (ticks < 2) glocal_ros::badParam(nh, "replan_ticks", std::to_string(ticks), "must be >= 2");
+  replan_ticks_ = static_cast<std::uint32_t>(ticks);
+
+  plan_pub_ = nh_.advertise<glocal_msgs::Plan>("plan", 4, /*latch=*/true);
+  const glocal_msgs::Plan initial = makePlan(mission_, glocal::initialProblem(mission_), ga_, 0);
+  ROS_INFO("planner: initial plan of %s: makespan %.1f s in %.3f s", mission_.name.c_str(), initial.makespan_s,
+           initial.planning_wall_time_s);
+  plan_pub_.publish(initial);
+  world_sub_ = nh_.subscribe("world_state", 4, &PlannerNode::onWorld, this);
+  replan_srv_ = nh_.advertiseService("request_replan", &PlannerNode::onRequest, this);
+  worker_ = std::thread(&PlannerNode::workerLoop, this);
+}
+
+PlannerNode::~PlannerNode() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    stopping_ = true;
+  }
+  cv_.notify_all();
+  if (worker_.joinable()) worker_.join();
+}
+
+bool PlannerNode::onRequest(glocal_msgs::RequestReplan::Request& req, glocal_msgs::RequestReplan::Response& res) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (request_) {
+    res.accepted = false;
+    res.message = "a re-plan requested at tick " + std::to_string(request_->tick) + " is still being computed";
+    return true;
+  }
+  Request r;
+  r.tick = req.tick;
+  r.effective_tick = deterministic_ ? req.tick + replan_ticks_ : 0;
+  r.plan_id = plans_made_++;
+  request_ = r;
+  res.accepted = true;
+  res.effective_tick = r.effective_tick;
+  ROS_INFO("planner: re-plan %lu requested by %s at tick %u", static_cast<unsigned long>(r.plan_id),
+           req.requester.c_str(), req.tick);
+  return true;
+}
+
+void PlannerNode::onWorld(const glocal_msgs::WorldState& world) {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    // Agents stop one tick after the request (they learn of it from that tick's world state), so
+    // the state at request + 1 is where they stand when the plan takes effect.
+    if (!request_ || request_->world || world.tick < request_->tick + 1) return;
+    request_->world = world;
+  }
+  cv_.notify_one();
+}
+
+void PlannerNode::workerLoop() {
+  for (;;) {
+    Request job;
+    {
+      std::unique_lock<std::mutex> lock(mutex_);
+      cv_.wait(lock, [&] { return stopping_ || (request_ && request_->world); });
+      if (stopping_) return;
+      job = *request_;
+    }
+    try {
+      // Agents drop their tasks while the re-plan is pending, so nothing stays in progress.
+      const glocal::MissionProgress progress = glocal_ros::progressFromWorld(mission_, *job.world, false);
+      glocal_msgs::Plan plan = makePlan(mission_, glocal::replanningProblem(mission_, progress), ga_, job.plan_id);
+      plan.requested_tick = job.tick;
+      plan.effective_tick = job.effective_tick;
+      ROS_INFO("planner: re-plan %lu (from tick %u): makespan %.1f s in %.3f s, effective %s",
+               static_cast<unsigned long>(job.plan_id), job.world->tick, plan.makespan_s, plan.planning_wall_time_s,
+               job.effective_tick ? ("at tick " + std::to_string(job.effective_tick)).c_str() : "on arrival");
+      {
+        std::lock_guard<std::mutex> lock(mutex_);
+        request_.reset();
+      }
+      plan_pub_.publish(plan);
+    } catch (const std::exception& e) {
+      ROS_FATAL("planner: cannot re-plan: %s", e.what());
+      exit_code_ = glocal_ros::kBadInputExit;
+      ros::shutdown();
+      return;
+    }
+  }
+}
+
+}  // namespace glocal_planner

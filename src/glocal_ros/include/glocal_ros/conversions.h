@@ -1,0 +1,31 @@
+#pragma once
+// glocal_msgs <-> core types. Names in messages, indices in the core.
+#include <glocal_msgs/Plan.h>
+#include <glocal_msgs/WorldState.h>
+
+#include <string>
+#include <vector>
+
+#include "glocal_core/mission.h"
+#include "glocal_core/plan.h"
+#include "glocal_core/planning_problem.h"
+
+namespace glocal_ros {
+
+// Mid-mission state for re-planning: positions, broken agents, completed tasks, and (with
+// keep_in_progress) a task kept with its owner when on-site work on it has started. Throws
+// MissionError on unknown names.
+glocal::MissionProgress progressFromWorld(const glocal::Mission& mission, const glocal_msgs::WorldState& world,
+                                          bool keep_in_progress);
+
+glocal_msgs::Plan planToMsg(const glocal::Mission& mission, const glocal::Plan& plan);
+
+// assignments[a] = mission task indices of mission agent a; agents absent from the message get
+// none. Throws MissionError on unknown names.
+std::vector<std::vector<int>> assignmentsFromMsg(const glocal::Mission& mission, const glocal_msgs::Plan& plan);
+
+std::vector<std::string> taskNames(const glocal::Mission& mission, const std::vector<int>& tasks);
+std::vector<int> taskIndices(const glocal::Mission& mission, const std::vector<std::string>& names,
+                             const std::string& context);
+
+}  // namespace glocal_ros

@@ -1,0 +1,42 @@
+#include "glocal_ros/params.h"
+
+#include "glocal_core/mission_io.h"
+
+namespace glocal_ros {
+
+namespace {
+template <typename T>
+T require(const ros::NodeHandle& nh, const std::string& key, const char* type) {
+  const std::string name = nh.resolveName(key);
+  if (!nh.hasParam(key)) throw ParamError("param " + name + ": required parameter is missing");
+  T value{};
+  if (!nh.getParam(key, value)) throw ParamError("param " + name + ": must be " + type);
+  return value;
+}
+}  // namespace
+
+double requireDouble(const ros::NodeHandle& nh, const std::string& key) {
+  const std::string name = nh.resolveName(key);
+  if (!nh.hasParam(key)) throw ParamError("param " + name + ": required parameter is missing");
+  double value = 0.0;
+  if (nh.getParam(key, value)) return value;
+  int integer = 0;  // YAML "5" is an int; accept it where a real is asked for
+  if (nh.getParam(key, integer)) return integer;
+  throw ParamError("param " + name + ": must be a number");
+}
+
+int requireInt(const ros::NodeHandle& nh, const std::string& key) { return require<int>(nh, key, "an integer"); }
+bool requireBool(const ros::NodeHandle& nh, const std::string& key) { return require<bool>(nh, key, "true or false"); }
+std::string requireString(const ros::NodeHandle& nh, const std::string& key) {
+  return require<std::string>(nh, key, "a string");
+}
+
+void badParam(const ros::NodeHandle& nh, const std::string& key, const std::string& value, const std::string& why) {
+  throw ParamError("param " + nh.resolveName(key) + " = '" + value + "': " + why);
+}
+
+glocal::Mission loadMissionParam(const ros::NodeHandle& nh) {
+  return glocal::loadMission(requireString(nh, "mission_file"));
+}
+
+}  // namespace glocal_ros
