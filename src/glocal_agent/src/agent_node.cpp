@@ -59,11 +59,11 @@ AgentNode::AgentNode(ros::NodeHandle& nh, ros::NodeHandle& nh_private) : nh_(nh)
   help_pub_ = nh_.advertise<glocal_msgs::HelpRequest>("help_request", 64);
   reply_pub_ = nh_.advertise<glocal_msgs::WillingnessReply>("willingness_reply", 64);
   allocation_pub_ = nh_.advertise<glocal_msgs::TaskAllocation>("task_allocation", 64);
-  tick_sub_ = nh_.subscribe("tick", 4, &AgentNode::onTick, this);
-  world_sub_ = nh_.subscribe("world_state", 4, &AgentNode::onWorld, this);
-  plan_sub_ = nh_.subscribe("plan", 4, &AgentNode::onPlan, this);
-  help_sub_ = nh_.subscribe("help_request", 256, &AgentNode::onHelpRequest, this);
-  reply_sub_ = nh_.subscribe("willingness_reply", 1024, &AgentNode::onReply, this);
+  tick_sub_ = nh_.subscribe("tick", 4, &AgentNode::onTick, this, ros::TransportHints().tcpNoDelay());
+  world_sub_ = nh_.subscribe("world_state", 4, &AgentNode::onWorld, this, ros::TransportHints().tcpNoDelay());
+  plan_sub_ = nh_.subscribe("plan", 4, &AgentNode::onPlan, this, ros::TransportHints().tcpNoDelay());
+  help_sub_ = nh_.subscribe("help_request", 256, &AgentNode::onHelpRequest, this, ros::TransportHints().tcpNoDelay());
+  reply_sub_ = nh_.subscribe("willingness_reply", 1024, &AgentNode::onReply, this, ros::TransportHints().tcpNoDelay());
   notify_srv_ = nh_.advertiseService(params_.agent + "/notify_failure", &AgentNode::onNotifyFailure, this);
   assign_srv_ = nh_.advertiseService(params_.agent + "/assign_task", &AgentNode::onAssignTask, this);
   worker_ = std::thread(&AgentNode::workerLoop, this);

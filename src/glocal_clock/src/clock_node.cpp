@@ -30,8 +30,8 @@ ClockNode::ClockNode(ros::NodeHandle& nh, ros::NodeHandle& nh_private) : nh_(nh)
   tick_pub_ = nh_.advertise<glocal_msgs::Tick>("tick", 1, /*latch=*/true);
   clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>("/clock", 1, /*latch=*/true);
   // Reports of every participant for one tick must all be kept: queue = participants * 4.
-  report_sub_ = nh_.subscribe("tick_report", participants.size() * 4, &ClockNode::onReport, this);
-  plan_sub_ = nh_.subscribe("plan", 4, &ClockNode::onPlan, this);
+  report_sub_ = nh_.subscribe("tick_report", participants.size() * 4, &ClockNode::onReport, this, ros::TransportHints().tcpNoDelay());
+  plan_sub_ = nh_.subscribe("plan", 4, &ClockNode::onPlan, this, ros::TransportHints().tcpNoDelay());
   rosgraph_msgs::Clock zero;
   clock_pub_.publish(zero);
   ROS_INFO("clock: waiting for the initial plan and %zu participants (tick_s %.3f s, max rate %.1f Hz)",

@@ -63,8 +63,8 @@ EnvironmentNode::EnvironmentNode(ros::NodeHandle& nh, ros::NodeHandle& nh_privat
   report_pub_ = nh_.advertise<glocal_msgs::TickReport>("tick_report", 8, /*latch=*/true);
   failure_pub_ = nh_.advertise<glocal_msgs::FailureNotice>("failure", 8, /*latch=*/true);
   result_pub_ = nh_.advertise<glocal_msgs::MissionResult>("mission_result", 1, /*latch=*/true);
-  state_sub_ = nh_.subscribe("agent_state", n * 4, &EnvironmentNode::onAgentState, this);
-  plan_sub_ = nh_.subscribe("plan", 4, &EnvironmentNode::onPlan, this);
+  state_sub_ = nh_.subscribe("agent_state", n * 4, &EnvironmentNode::onAgentState, this, ros::TransportHints().tcpNoDelay());
+  plan_sub_ = nh_.subscribe("plan", 4, &EnvironmentNode::onPlan, this, ros::TransportHints().tcpNoDelay());
   lock_task_srv_ = nh_.advertiseService("lock_task", &EnvironmentNode::onLockTask, this);
   lock_planner_srv_ = nh_.advertiseService("lock_planner", &EnvironmentNode::onLockPlanner, this);
   ready_timer_ = nh_.createWallTimer(ros::WallDuration(0.05), &EnvironmentNode::checkReady, this);

@@ -70,7 +70,7 @@ PlannerNode::PlannerNode(ros::NodeHandle& nh, ros::NodeHandle& nh_private) : nh_
   ROS_INFO("planner: initial plan of %s: makespan %.1f s in %.3f s", mission_.name.c_str(), initial.makespan_s,
            initial.planning_wall_time_s);
   plan_pub_.publish(initial);
-  world_sub_ = nh_.subscribe("world_state", 4, &PlannerNode::onWorld, this);
+  world_sub_ = nh_.subscribe("world_state", 4, &PlannerNode::onWorld, this, ros::TransportHints().tcpNoDelay());
   replan_srv_ = nh_.advertiseService("request_replan", &PlannerNode::onRequest, this);
   worker_ = std::thread(&PlannerNode::workerLoop, this);
 }
