@@ -7,3 +7,8 @@
 reply_policy: all
 # t_w, the longest wait for replies to one help request [s, wall clock], > 0. Default: 5.0 (paper).
 reply_timeout_s: 5.0
+# w_i(t), every agent's general disposition to help, in [-1, 1] (eq. 4 adds the task utility to
+# it; replies with negative willingness are ignored). The paper keeps it at 0. Default: 0.0.
+willingness: 0.0
+# Per-agent overrides of `willingness`, e.g. {agent_3: -0.5}. Default: none.
+willingness_by_agent: {}

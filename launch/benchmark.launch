@@ -15,6 +15,7 @@
   <arg name="result" default="" doc="result YAML file written at the end (DESIGN section 6); empty = none"/>
   <arg name="params" default="" doc="overlay parameter YAML (same layout as the config/ files, keys by namespace)"/>
   <arg name="output" default="log" doc="output of the agent, planner and clock nodes: log | screen"/>
+  <arg name="required" default="true" doc="end the launch when the environment ends (false lets a rostest checker finish)"/>
 
   <arg name="config" value="$(dirname)/../config"/>
   <arg name="mission_file" value="$(eval arg('mission') if ('/' in arg('mission') or arg('mission').endswith('.yaml')) else dirname() + '/../config/missions/' + arg('mission') + '.yaml')"/>
@@ -40,7 +41,7 @@
 
   <node pkg="glocal_planner" type="planner_node" name="planner" required="true" output="$(arg output)"/>
   <node pkg="glocal_clock" type="clock_node" name="clock" required="true" output="$(arg output)"/>
-  <node pkg="glocal_environment" type="environment_node" name="environment" required="true" output="screen"/>
+  <node pkg="glocal_environment" type="environment_node" name="environment" required="$(arg required)" output="screen"/>
   <include file="$(dirname)/agents.launch">
     <arg name="index" value="0"/>
     <arg name="count" value="$(arg agents)"/>

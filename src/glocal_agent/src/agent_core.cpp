@@ -4,8 +4,13 @@
 
 namespace glocal_agent {
 
-AgentCore::AgentCore(const glocal::Mission& mission, int self, double tick_s, ReplanTiming timing)
-    : mission_(mission), self_(self), tick_s_(tick_s), timing_(timing), executor_(mission, mission.agents.at(self).position) {
+AgentCore::AgentCore(const glocal::Mission& mission, int self, double tick_s, ReplanTiming timing, double disposition)
+    : mission_(mission),
+      self_(self),
+      tick_s_(tick_s),
+      timing_(timing),
+      disposition_(disposition),
+      executor_(mission, mission.agents.at(self).position) {
   world_.completed.assign(mission.tasks.size(), false);
   world_.allocated.assign(mission.agents.size(), {});
   world_.broken.assign(mission.agents.size(), false);
@@ -79,7 +84,7 @@ Reply AgentCore::replyTo(int task) const {
   const glocal::Task& t = mission_.tasks.at(task);
   Reply reply;
   reply.agent = mission_.agents[self_].name;
-  reply.willingness = willingness(mission_.agents[self_].capabilities, t.capability);
+  reply.willingness = willingness(mission_.agents[self_].capabilities, t.capability, disposition_);
   if (snapshot_active_) {
     reply.utility = utility(snapshot_position_, snapshot_allocated_, t.position);
   } else {

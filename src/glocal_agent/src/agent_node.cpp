@@ -34,6 +34,12 @@ void AgentNode::loadParams(ros::NodeHandle& nh, ros::NodeHandle& nh_private) {
   if (!std::isfinite(params_.reply_timeout_s) || params_.reply_timeout_s <= 0) {
     badParam(shared, "reply_timeout_s", std::to_string(params_.reply_timeout_s), "must be > 0 seconds");
   }
+  // w_i(t): agent/willingness for the team, agent/willingness_by_agent/<name> for one agent.
+  const std::string own = "willingness_by_agent/" + params_.agent;
+  params_.disposition = shared.hasParam(own) ? requireDouble(shared, own) : requireDouble(shared, "willingness");
+  if (!(params_.disposition >= -1.0 && params_.disposition <= 1.0)) {
+    badParam(shared, shared.hasParam(own) ? own : "willingness", std::to_string(params_.disposition), "must be in [-1, 1]");
+  }
   params_.tick_s = requireDouble(nh, "tick_s");
   if (!std::isfinite(params_.tick_s) || params_.tick_s <= 0) badParam(nh, "tick_s", std::to_string(params_.tick_s), "must be > 0");
   const std::string model = requireString(nh, "replan_model");
@@ -51,7 +57,7 @@ AgentNode::AgentNode(ros::NodeHandle& nh, ros::NodeHandle& nh_private) : nh_(nh)
   mission_ = glocal_ros::loadMissionParam(nh);
   self_ = mission_.agentIndex(params_.agent);
   if (self_ < 0) glocal_ros::badParam(nh_private, "agent", params_.agent, "not an agent of mission '" + mission_.name + "'");
-  core_ = std::make_unique<AgentCore>(mission_, self_, params_.tick_s, params_.replan);
+  core_ = std::make_unique<AgentCore>(mission_, self_, params_.tick_s, params_.replan, params_.disposition);
 
   const std::size_t n = mission_.agents.size();
   state_pub_ = nh_.advertise<glocal_msgs::AgentState>("agent_state", n * 2);

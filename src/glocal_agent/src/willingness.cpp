@@ -5,8 +5,8 @@
 
 namespace glocal_agent {
 
-double willingness(glocal::CapabilityMask capabilities, int task_capability) {
-  return glocal::canDo(capabilities, task_capability) ? 0.0 : -1.0;
+double willingness(glocal::CapabilityMask capabilities, int task_capability, double disposition) {
+  return glocal::canDo(capabilities, task_capability) ? std::clamp(disposition, -1.0, 1.0) : -1.0;
 }
 
 double utility(const glocal::Vec2& agent, const std::vector<glocal::Vec2>& allocated, const glocal::Vec2& task) {

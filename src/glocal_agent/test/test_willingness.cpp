@@ -43,3 +43,10 @@ TEST(Negotiation, ReplyPolicies) {
   EXPECT_TRUE(enoughReplies(ReplyPolicy::All, 3, 3));
   EXPECT_TRUE(enoughReplies(ReplyPolicy::All, 0, 0));
 }
+
+TEST(Willingness, DispositionShiftsCapableAgentsOnly) {
+  EXPECT_EQ(willingness(0b01, 0, -0.5), -0.5);
+  EXPECT_EQ(willingness(0b01, 0, 0.3), 0.3);
+  EXPECT_EQ(willingness(0b01, 1, 0.9), -1.0);   // still unable
+  EXPECT_EQ(willingness(0b01, 0, -7.0), -1.0);  // clamped to [-1, 1]
+}

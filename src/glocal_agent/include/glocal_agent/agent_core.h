@@ -38,7 +38,8 @@ struct ReplanTiming {
 
 class AgentCore {
  public:
-  AgentCore(const glocal::Mission& mission, int self, double tick_s, ReplanTiming timing);
+  // `disposition` is w_i(t), the agent's general willingness in [-1, 1] (0 in the paper).
+  AgentCore(const glocal::Mission& mission, int self, double tick_s, ReplanTiming timing, double disposition = 0.0);
 
   void observeWorld(WorldView world);
   void offerPlan(PlanView plan);
@@ -72,6 +73,7 @@ class AgentCore {
   int self_;
   double tick_s_;
   ReplanTiming timing_;
+  double disposition_;
   RouteExecutor executor_;
   AgentStateMachine machine_;
   WorldView world_;

@@ -32,6 +32,7 @@ struct AgentParams {
   bool glocal = true;                       // approach: glocal (negotiate first) or planner
   ReplyPolicy reply_policy = ReplyPolicy::All;
   double reply_timeout_s = 5.0;             // t_w [s, wall]
+  double disposition = 0.0;                 // w_i(t), general willingness in [-1, 1]
   double tick_s = 1.0;                      // [s]
   ReplanTiming replan;
 };

@@ -13,9 +13,9 @@ namespace glocal_agent {
 // utility 1/d.
 constexpr double kMinUtilityDistance_m = 1e-3;
 
-// w_i(t): the paper studies only the task utility, so the general disposition is 0 (neutral);
-// an agent without the capability the task needs is unwilling (-1).
-double willingness(glocal::CapabilityMask capabilities, int task_capability);
+// w_i(t): the agent's general disposition in [-1, 1] (the paper studies only the task utility
+// and keeps it at 0, neutral); an agent without the capability the task needs is unwilling (-1).
+double willingness(glocal::CapabilityMask capabilities, int task_capability, double disposition = 0.0);
 
 // u = 1/d, d = min distance from the task to the agent's location and to each of its allocated
 // tasks (eqs. 2, 3).

@@ -1,0 +1,28 @@
+cmake_minimum_required(VERSION 3.10)
+project(glocal_system_tests)
+
+find_package(catkin REQUIRED)
+catkin_package()
+
+if(CATKIN_ENABLE_TESTING)
+  find_package(rostest REQUIRED)
+  # Whole-system runs (problem_1: 10 agents, 50 tasks), each on its own master.
+  add_rostest(mission_zero_failures.test)
+  foreach(approach glocal planner)
+    foreach(failures 1 2 3)
+      add_rostest(mission_failures.test ARGS approach:=${approach} failures:=${failures})
+    endforeach()
+  endforeach()
+  add_rostest(local_repair.test)
+  add_rostest(planner_fallback.test)
+  add_rostest(locks.test)
+  add_rostest(clock_barrier.test)
+  # Bad input must end roslaunch with a non-zero exit (plain script: it runs roslaunch itself).
+  add_test(NAME glocal_launch_rejects_bad_input
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_launch_errors.py
+            ${CMAKE_CURRENT_SOURCE_DIR}/../launch/benchmark.launch)
+  # Deterministic re-plan model + same seed = same result file, for both approaches.
+  add_test(NAME glocal_runs_are_deterministic
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_determinism.py
+            ${CMAKE_CURRENT_SOURCE_DIR}/../launch/benchmark.launch)
+endif()

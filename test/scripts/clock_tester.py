@@ -1,0 +1,76 @@
+#!/usr/bin/python3
+"""rostest: the clock node's barrier, driven by a test that plays every participant."""
+import sys
+import threading
+import time
+import unittest
+
+import rospy
+import rostest
+from glocal_msgs.msg import Plan, Tick, TickReport
+from rosgraph_msgs.msg import Clock
+
+
+class ClockBarrier(unittest.TestCase):
+    def setUp(self):
+        rospy.init_node("clock_tester")
+        self.ticks = []
+        self.clock = None
+        self.cv = threading.Condition()
+        rospy.Subscriber("tick", Tick, self.on_tick, queue_size=100)
+        rospy.Subscriber("/clock", Clock, self.on_clock, queue_size=100)
+        self.reports = rospy.Publisher("tick_report", TickReport, queue_size=100)
+        self.plan = rospy.Publisher("plan", Plan, queue_size=1, latch=True)
+        deadline = time.time() + 20
+        while self.reports.get_num_connections() < 1 and time.time() < deadline:
+            time.sleep(0.05)  # waiting for the clock node to connect (test set-up only)
+        self.assertGreater(self.reports.get_num_connections(), 0, "clock node did not subscribe")
+
+    def on_tick(self, msg):
+        with self.cv:
+            self.ticks.append(msg.tick)
+            self.cv.notify_all()
+
+    def on_clock(self, msg):
+        self.clock = msg.clock.to_sec()
+
+    def report(self, who, tick, kind=TickReport.UPDATE):
+        self.reports.publish(TickReport(reporter=who, tick=tick, kind=kind))
+
+    def wait_tick(self, n, timeout=10.0):
+        with self.cv:
+            return self.cv.wait_for(lambda: n in self.ticks, timeout)
+
+    def test_barrier(self):
+        for who in ("agent_0", "agent_1"):
+            self.report(who, 0, TickReport.READY)
+        self.assertFalse(self.wait_tick(0, 1.0), "ticked before the plan and every READY")
+        self.plan.publish(Plan(mission="two_agents", plan_id=0))
+        self.assertFalse(self.wait_tick(0, 1.0), "ticked before the environment was READY")
+        self.report("environment", 0, TickReport.READY)
+        self.assertTrue(self.wait_tick(0), "no tick 0 after plan and READY")
+
+        # agent_1 is negotiating: it has not reported tick 0, so the clock must hold.
+        self.report("environment", 0)
+        self.report("agent_0", 0)
+        self.report("agent_0", 0)
+        self.report("agent_1", 7)  # a report for another tick does not count
+        self.assertFalse(self.wait_tick(1, 2.0), "clock advanced during a negotiation")
+        self.report("agent_1", 0)
+        self.assertTrue(self.wait_tick(1), "no tick 1 after the last report")
+        time.sleep(0.2)
+        self.assertAlmostEqual(self.clock, 1.0 * rospy.get_param("tick_s"))
+
+        # agent_1 breaks during tick 1 and leaves: from tick 2 on nobody waits for it.
+        self.report("agent_0", 1)
+        self.report("environment", 1)
+        self.report("agent_1", 1, TickReport.LEAVING)
+        self.assertTrue(self.wait_tick(2))
+        self.report("agent_0", 2)
+        self.report("environment", 2)
+        self.assertTrue(self.wait_tick(3), "still waiting for a participant that left")
+        self.assertEqual(self.ticks, [0, 1, 2, 3])
+
+
+if __name__ == "__main__":
+    rostest.rosrun("glocal_system_tests", "clock_tester", ClockBarrier, sys.argv)

@@ -1,0 +1,65 @@
+#!/usr/bin/python3
+"""Bad input ends roslaunch with a non-zero exit and a message naming the file, field and value."""
+import os
+import sys
+import tempfile
+import unittest
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from launch_util import roslaunch  # noqa: E402
+
+LAUNCH = sys.argv[1] if len(sys.argv) > 1 else "launch/benchmark.launch"
+
+BAD_MISSION = """mission: {name: bad}
+capabilities: [camera]
+agents:
+  - {name: agent_0, position: [0, 0], capabilities: [camera]}
+tasks:
+  - {name: t0, position: [1, 1], capability: laser, duration: 1}
+"""
+
+
+class LaunchRejectsBadInput(unittest.TestCase):
+    def setUp(self):
+        self.dir = tempfile.TemporaryDirectory()
+
+    def tearDown(self):
+        self.dir.cleanup()
+
+    def write(self, name, text):
+        path = os.path.join(self.dir.name, name)
+        with open(path, "w") as f:
+            f.write(text)
+        return path
+
+    def assertRejected(self, args, *needles):
+        r = roslaunch(LAUNCH, args, timeout=60)
+        out = r.stdout + r.stderr
+        self.assertNotEqual(r.returncode, 0, out[-2000:])
+        for needle in needles:
+            self.assertIn(needle, out)
+        self.assertNotIn("process[environment", out, "nodes were started despite the bad input")
+
+    def test_unknown_capability(self):
+        path = self.write("bad.yaml", BAD_MISSION)
+        self.assertRejected(["mission:=" + path, "agents:=1"], path, "tasks[0].capability", "laser")
+
+    def test_missing_mission_file(self):
+        self.assertRejected(["mission:=/nonexistent/m.yaml"], "/nonexistent/m.yaml", "cannot open")
+
+    def test_agent_count_mismatch(self):
+        self.assertRejected(["mission:=problem_1", "agents:=4"], "agents = '4'", "has 10 agents")
+
+    def test_failures_out_of_range(self):
+        self.assertRejected(["mission:=problem_1", "failures:=10"], "failures = '10'")
+
+    def test_bad_approach(self):
+        self.assertRejected(["mission:=problem_1", "approach:=magic"], "approach = 'magic'")
+
+    def test_bad_overlay_parameter(self):
+        overlay = self.write("overlay.yaml", "planner:\n  population: 1\n")
+        self.assertRejected(["mission:=problem_1", "params:=" + overlay], overlay, "population", "'1'")
+
+
+if __name__ == "__main__":
+    unittest.main(argv=sys.argv[:1], verbosity=2)
