@@ -1,0 +1,181 @@
+#!/usr/bin/python3
+"""Run the paper's benchmark grid through the real ROS nodes (paper section VII).
+
+Every run is one `roslaunch launch/benchmark.launch` on its own ROS master port, so --jobs 2
+runs two at once. Each finished run is appended to DIR/runs.csv at once; a second call with the
+same --out skips the runs already there, so an interrupted grid resumes and loses nothing.
+Afterwards the report and figures are (re)built by scripts/analyze.py.
+
+  scripts/benchmark.py --instances 1,2,3 --failures 0,1,2,3 --approaches planner,glocal \\
+                       --runs 30 --jobs 2 --seed 1 --out results/paper_grid
+"""
+import argparse
+import concurrent.futures
+import csv
+import os
+import subprocess
+import sys
+import threading
+import time
+
+import yaml
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(HERE)
+sys.path.insert(0, HERE)
+from launch_util import roslaunch  # noqa: E402
+
+COLUMNS = ["instance", "failures", "approach", "run", "seed", "status", "makespan_ticks", "replans_planner",
+           "replans_agents", "executions", "wall_time_s"]
+
+
+def int_list(text):
+    return [int(x) for x in text.split(",") if x]
+
+
+def run_seed(base, instance, failures, run):
+    """One seed per (instance, failures, run), shared by both approaches so they meet the same draws."""
+    return base * 100000 + instance * 10000 + failures * 1000 + run
+
+
+def key(row):
+    return (int(row["instance"]), int(row["failures"]), row["approach"], int(row["run"]))
+
+
+def run_one(job, out_dir, timeout, params):
+    instance, failures, approach, run, seed = job
+    result_path = os.path.join(out_dir, "results", "p%d_f%d_%s_r%02d.yaml" % (instance, failures, approach, run))
+    if os.path.exists(result_path):
+        os.remove(result_path)
+    args = ["mission:=problem_%d" % instance, "approach:=" + approach, "failures:=%d" % failures,
+            "seed:=%d" % seed, "result:=" + result_path]
+    if params:
+        args.append("params:=" + params)
+    row = dict(instance=instance, failures=failures, approach=approach, run=run, seed=seed, status="ok",
+               makespan_ticks="", replans_planner="", replans_agents="", executions="", wall_time_s="")
+    started = time.time()
+    try:
+        r = roslaunch(os.path.join(ROOT, "launch", "benchmark.launch"), args, timeout)
+    except subprocess.TimeoutExpired:
+        row["status"] = "failed:timeout after %ds" % timeout
+        row["wall_time_s"] = "%.2f" % (time.time() - started)
+        return row
+    row["wall_time_s"] = "%.2f" % (time.time() - started)
+    if r.returncode != 0 or not os.path.exists(result_path):
+        lines = (r.stdout + r.stderr).strip().splitlines()
+        why = [x for x in lines if "glocal_check" in x or "FATAL" in x or "RLException" in x] or lines[-1:] or ["no output"]
+        row["status"] = "failed:exit %d, no result (%s)" % (r.returncode, why[0].strip()[:160].replace(",", ";"))
+        return row
+    with open(result_path) as f:
+        res = yaml.safe_load(f)
+    if res["tasks"]["completed"] != res["tasks"]["total"]:
+        row["status"] = "failed:%d/%d tasks" % (res["tasks"]["completed"], res["tasks"]["total"])
+    if len(res["failures"]) != failures and row["status"] == "ok":
+        row["status"] = "failed:%d of %d failures injected" % (len(res["failures"]), failures)
+    row.update(makespan_ticks=res["makespan_ticks"], replans_planner=res["replans"]["planner"],
+               replans_agents=res["replans"]["agents"], executions=res["tasks"]["executions"])
+    return row
+
+
+class Progress:
+    def __init__(self, total, done):
+        self.total, self.done, self.start, self.started_done = total, done, time.time(), done
+        self.failed = 0
+
+    def step(self, row):
+        self.done += 1
+        self.failed += not row["status"].startswith("ok")
+        new = self.done - self.started_done
+        elapsed = time.time() - self.start
+        eta = elapsed / new * (self.total - self.done) if new else 0
+        width = 30
+        filled = int(width * self.done / max(1, self.total))
+        sys.stderr.write("\r[%s%s] %d/%d  failed %d  elapsed %s  ETA %s " % (
+            "#" * filled, "." * (width - filled), self.done, self.total, self.failed, hms(elapsed), hms(eta)))
+        sys.stderr.flush()
+
+
+def hms(s):
+    s = int(s)
+    return "%d:%02d:%02d" % (s // 3600, s // 60 % 60, s % 60)
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--instances", type=int_list, default=[1, 2, 3], help="problem numbers (default 1,2,3)")
+    ap.add_argument("--failures", type=int_list, default=[0, 1, 2, 3], help="failure counts (default 0,1,2,3)")
+    ap.add_argument("--approaches", default="planner,glocal", help="default planner,glocal")
+    ap.add_argument("--runs", type=int, default=3, help="runs per setting (default 3; the paper: 30)")
+    ap.add_argument("--jobs", type=int, default=1, help="runs at once, each on its own master (default 1)")
+    ap.add_argument("--seed", type=int, default=1, help="base seed; every run's seed derives from it (default 1)")
+    ap.add_argument("--out", default=os.path.join(ROOT, "results", "quick"), help="output folder")
+    ap.add_argument("--timeout", type=int, default=300, help="seconds per run before it is recorded as failed")
+    ap.add_argument("--params", default="", help="overlay parameter YAML passed to every run")
+    ap.add_argument("--retry-failed", action="store_true", help="run again the runs recorded as failed")
+    ap.add_argument("--no-analysis", action="store_true", help="skip the report and figures")
+    a = ap.parse_args()
+    approaches = [x for x in a.approaches.split(",") if x]
+    for x in approaches:
+        if x not in ("planner", "glocal"):
+            ap.error("--approaches: unknown approach '%s' (planner, glocal)" % x)
+    for i in a.instances:
+        if not os.path.exists(os.path.join(ROOT, "config", "missions", "problem_%d.yaml" % i)):
+            ap.error("--instances: no config/missions/problem_%d.yaml" % i)
+    if a.runs < 1 or a.jobs < 1:
+        ap.error("--runs and --jobs must be >= 1")
+    if a.params and not os.path.exists(a.params):
+        ap.error("--params: no file %s" % a.params)
+
+    os.makedirs(os.path.join(a.out, "results"), exist_ok=True)
+    csv_path = os.path.join(a.out, "runs.csv")
+    done = {}
+    if os.path.exists(csv_path):
+        with open(csv_path) as f:
+            for row in csv.DictReader(f):
+                done[key(row)] = row
+    if a.retry_failed:
+        kept = {k: r for k, r in done.items() if r["status"] == "ok"}
+        if len(kept) != len(done):
+            done = kept
+            with open(csv_path, "w", newline="") as f:
+                w = csv.DictWriter(f, fieldnames=COLUMNS)
+                w.writeheader()
+                w.writerows(done.values())
+    jobs = [(i, f, ap_, r, run_seed(a.seed, i, f, r)) for i in a.instances for f in a.failures
+            for r in range(1, a.runs + 1) for ap_ in approaches]
+    todo = [j for j in jobs if (j[0], j[1], j[2], j[3]) not in done]
+    print("benchmark: %d runs in the grid, %d already in %s, %d to run with %d job(s)" % (
+        len(jobs), len(jobs) - len(todo), csv_path, len(todo), a.jobs), flush=True)
+
+    new_file = not os.path.exists(csv_path)
+    lock = threading.Lock()
+    progress = Progress(len(jobs), len(jobs) - len(todo))
+    started = time.time()
+    with open(csv_path, "a", newline="") as f:
+        writer = csv.DictWriter(f, fieldnames=COLUMNS)
+        if new_file:
+            writer.writeheader()
+            f.flush()
+        with concurrent.futures.ThreadPoolExecutor(max_workers=a.jobs) as pool:
+            futures = [pool.submit(run_one, j, a.out, a.timeout, a.params) for j in todo]
+            try:
+                for fut in concurrent.futures.as_completed(futures):
+                    row = fut.result()
+                    with lock:
+                        writer.writerow(row)
+                        f.flush()
+                        os.fsync(f.fileno())
+                        progress.step(row)
+            except KeyboardInterrupt:
+                for fut in futures:
+                    fut.cancel()
+                sys.stderr.write("\ninterrupted: finished runs are in %s; run the same command to resume\n" % csv_path)
+                raise
+    sys.stderr.write("\n")
+    print("benchmark: grid done in %s (%d failed runs)" % (hms(time.time() - started), progress.failed))
+    if not a.no_analysis:
+        subprocess.run(["/usr/bin/python3", os.path.join(HERE, "analyze.py"), a.out], check=True)
+
+
+if __name__ == "__main__":
+    main()
