@@ -19,6 +19,9 @@
 
   <arg name="config" value="$(dirname)/../config"/>
   <arg name="mission_file" value="$(eval arg('mission') if ('/' in arg('mission') or arg('mission').endswith('.yaml')) else dirname() + '/../config/missions/' + arg('mission') + '.yaml')"/>
+  <!-- Nodes run in ~/.ros: make relative file args relative to where roslaunch was called. -->
+  <arg name="result_file" value="$(eval arg('result') if (not arg('result') or arg('result').startswith('/')) else env('PWD') + '/' + arg('result'))"/>
+  <arg name="bag_file" value="$(eval arg('bag') if arg('bag').startswith('/') else env('PWD') + '/' + arg('bag'))"/>
   <arg name="overlay_flag" value="$(eval ('--overlay ' + arg('params')) if arg('params') else '')"/>
 
   <!-- Validate everything first: a bad mission or parameter ends roslaunch here, non-zero. -->
@@ -37,7 +40,7 @@
   <param name="approach" value="$(arg approach)"/>
   <param name="seed" value="$(arg seed)"/>
   <param name="environment/failures" value="$(arg failures)"/>
-  <param name="environment/result_file" value="$(arg result)"/>
+  <param name="environment/result_file" value="$(arg result_file)"/>
 
   <node pkg="glocal_planner" type="planner_node" name="planner" required="true" output="$(arg output)"/>
   <node pkg="glocal_clock" type="clock_node" name="clock" required="true" output="$(arg output)"/>
@@ -49,5 +52,5 @@
   </include>
 
   <node if="$(arg record)" pkg="rosbag" type="record" name="record" output="log"
-        args="-O $(arg bag) tick tick_report agent_state world_state help_request willingness_reply task_allocation plan failure mission_result /clock"/>
+        args="-O $(arg bag_file) tick tick_report agent_state world_state help_request willingness_reply task_allocation plan failure mission_result /clock"/>
 </launch>

@@ -114,6 +114,9 @@ def main():
     ap.add_argument("--retry-failed", action="store_true", help="run again the runs recorded as failed")
     ap.add_argument("--no-analysis", action="store_true", help="skip the report and figures")
     a = ap.parse_args()
+    a.out = os.path.abspath(a.out)  # the nodes run in ~/.ros, not here
+    if a.params:
+        a.params = os.path.abspath(a.params)
     approaches = [x for x in a.approaches.split(",") if x]
     for x in approaches:
         if x not in ("planner", "glocal"):

@@ -1,8 +1,29 @@
 #!/usr/bin/env bash
-# The main job: plan the default mission (problem_3, 150 tasks, 10 agents) at the paper's
-# settings and print the planner's summary. Extra arguments go to glocal_plan.
+# The main job: run the default 10-agent GLocal mission (problem_3, 150 tasks, 3 failures,
+# seed 1) through roslaunch on a private ROS master and print the result file.
+# Extra name:=value arguments go to launch/benchmark.launch.
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 "$ROOT/scripts/setup.sh" >/dev/null
-exec "$ROOT/devel/lib/glocal_planner/glocal_plan" "$ROOT/config/missions/problem_3.yaml" \
-  -o "${PLAN_OUT:-/tmp/glocal_plan_problem_3.yaml}" "$@"
+export PATH="/usr/bin:$PATH"
+set +u
+source "$ROOT/devel/setup.bash"
+set -u
+RESULT="${RESULT:-/tmp/glocal_result_$$.yaml}"
+PORT="$(/usr/bin/python3 -c 'import socket; s=socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')"
+export ROS_MASTER_URI="http://127.0.0.1:$PORT"
+roslaunch -p "$PORT" "$ROOT/launch/benchmark.launch" mission:=problem_3 approach:=glocal failures:=3 seed:=1 \
+  result:="$RESULT" "$@" > "${LOG:-/tmp/glocal_run_$$.log}" 2>&1 || {
+  echo "run.sh: roslaunch failed; log: ${LOG:-/tmp/glocal_run_$$.log}" >&2
+  grep -E "glocal_check|FATAL|RLException" "${LOG:-/tmp/glocal_run_$$.log}" >&2 || true
+  exit 1
+}
+LOGFILE="${LOG:-/tmp/glocal_run_$$.log}"
+if [[ ! -s "$RESULT" ]]; then
+  echo "run.sh: the mission did not finish (no result file); log: $LOGFILE" >&2
+  grep -E "FATAL|ERROR" "$LOGFILE" | head -5 >&2 || true
+  exit 1
+fi
+grep -h "mission .* complete" "${LOG:-/tmp/glocal_run_$$.log}" | sed 's/.*environment: //; s/\x1b\[[0-9;]*m//g'
+echo "--- $RESULT"
+sed -n '/^completions:/q;p' "$RESULT"

@@ -25,4 +25,7 @@ if(CATKIN_ENABLE_TESTING)
   add_test(NAME glocal_runs_are_deterministic
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_determinism.py
             ${CMAKE_CURRENT_SOURCE_DIR}/../launch/benchmark.launch)
+  # The paper-grid tools: analysis on a fixed CSV, and the runner end to end on a tiny grid.
+  add_test(NAME glocal_analysis COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_analysis.py)
+  add_test(NAME glocal_benchmark_runner COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_runner.py)
 endif()

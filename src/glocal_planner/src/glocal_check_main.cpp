@@ -45,6 +45,16 @@ int main(int argc, char** argv) {
                   std::to_string(mission.agents.size()) + " agents (pass agents:=" +
                   std::to_string(mission.agents.size()) + ")");
     }
+    if (agents >= 0) {
+      // launch/agents.launch starts agent_0 .. agent_<N-1>: the mission must use those names.
+      for (std::size_t i = 0; i < mission.agents.size(); ++i) {
+        const std::string expected = "agent_" + std::to_string(i);
+        if (mission.agents[i].name != expected) {
+          return fail(mission_path + ": agents[" + std::to_string(i) + "].name = '" + mission.agents[i].name +
+                      "': the launch starts agent nodes named agent_0, agent_1, ...; expected '" + expected + "'");
+        }
+      }
+    }
     if (failures < 0 || failures >= static_cast<long>(mission.agents.size())) {
       return fail("launch arg failures = '" + std::to_string(failures) + "': must be in [0, " +
                   std::to_string(mission.agents.size() - 1) + "]");

@@ -1,0 +1,71 @@
+#!/usr/bin/python3
+"""scripts/analyze.py on a small fixed CSV: p-values against a hand computation, repair shares,
+and that the report and every figure are written."""
+import csv
+import math
+import os
+import sys
+import tempfile
+import unittest
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "scripts"))
+import analyze  # noqa: E402
+
+COLUMNS = ["instance", "failures", "approach", "run", "seed", "status", "makespan_ticks", "replans_planner",
+           "replans_agents", "executions", "wall_time_s"]
+PLANNER = [410, 420, 430, 440, 455]
+GLOCAL = [400, 405, 415, 425, 435]
+
+
+def ranksum_by_hand(x, y):
+    """Wilcoxon rank-sum statistic with the normal approximation (no ties in the data here)."""
+    pooled = sorted(x + y)
+    rank = {v: i + 1 for i, v in enumerate(pooled)}
+    n1, n2 = len(x), len(y)
+    w = sum(rank[v] for v in x)
+    mean = n1 * (n1 + n2 + 1) / 2.0
+    sd = math.sqrt(n1 * n2 * (n1 + n2 + 1) / 12.0)
+    z = (w - mean) / sd
+    return 2 * (1 - 0.5 * (1 + math.erf(abs(z) / math.sqrt(2))))
+
+
+class Analysis(unittest.TestCase):
+    def setUp(self):
+        self.dir = tempfile.TemporaryDirectory()
+        rows = []
+        for k, (p, g) in enumerate(zip(PLANNER, GLOCAL)):
+            rows.append(dict(instance=1, failures=1, approach="planner", run=k + 1, seed=k, status="ok",
+                             makespan_ticks=p, replans_planner=1, replans_agents=0, executions=50, wall_time_s=3.0))
+            # 4 of 5 GLocal failures repaired locally.
+            rows.append(dict(instance=1, failures=1, approach="glocal", run=k + 1, seed=k, status="ok",
+                             makespan_ticks=g, replans_planner=int(k == 0), replans_agents=int(k != 0),
+                             executions=50, wall_time_s=3.0))
+            rows.append(dict(instance=1, failures=0, approach="glocal", run=k + 1, seed=k, status="ok",
+                             makespan_ticks=300 + k, replans_planner=0, replans_agents=0, executions=50, wall_time_s=2.0))
+        rows.append(dict(instance=1, failures=1, approach="glocal", run=9, seed=9, status="failed:timeout after 300s",
+                         makespan_ticks="", replans_planner="", replans_agents="", executions="", wall_time_s=300))
+        with open(os.path.join(self.dir.name, "runs.csv"), "w", newline="") as f:
+            w = csv.DictWriter(f, fieldnames=COLUMNS)
+            w.writeheader()
+            w.writerows(rows)
+
+    def tearDown(self):
+        self.dir.cleanup()
+
+    def test_statistics_and_outputs(self):
+        pv, shares = analyze.analyze(self.dir.name)
+        self.assertAlmostEqual(pv[(1, 1)], ranksum_by_hand(PLANNER, GLOCAL), places=12)
+        self.assertIsNone(pv[(1, 0)])  # no planner runs at 0 failures in this CSV
+        self.assertEqual(shares[(1, 1)], (4, 1))
+        for name in ("report.md", "fig_makespan.png", "fig_distribution.png", "fig_replans.png"):
+            path = os.path.join(self.dir.name, name)
+            self.assertTrue(os.path.getsize(path) > 0, name)
+        report = open(os.path.join(self.dir.name, "report.md")).read()
+        self.assertIn("| 1 | 1 | 4 | 1 | 80 % |", report)
+        self.assertIn("%.1e" % ranksum_by_hand(PLANNER, GLOCAL), report)
+        self.assertIn("failed:timeout after 300s", report)
+        self.assertIn("| 1 | 1 | planner | 5 | 430 |", report)
+
+
+if __name__ == "__main__":
+    unittest.main(argv=sys.argv[:1], verbosity=2)

@@ -1,0 +1,47 @@
+#!/usr/bin/python3
+"""scripts/benchmark.py end to end on a tiny grid (problem 1, 1 failure, 2 runs per approach),
+including resuming: finished runs are never run twice."""
+import csv
+import os
+import subprocess
+import sys
+import tempfile
+import unittest
+
+BENCH = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "scripts", "benchmark.py")
+
+
+def bench(out, runs):
+    return subprocess.run(["/usr/bin/python3", BENCH, "--instances", "1", "--failures", "1", "--runs", str(runs),
+                           "--jobs", "2", "--seed", "3", "--out", out], capture_output=True, text=True, timeout=600)
+
+
+class Runner(unittest.TestCase):
+    def test_tiny_grid_and_resume(self):
+        with tempfile.TemporaryDirectory() as out:
+            first = bench(out, 1)
+            self.assertEqual(first.returncode, 0, first.stderr[-2000:])
+            self.assertIn("2 to run", first.stdout)
+            second = bench(out, 2)  # as if the 2-run grid had been interrupted after run 1
+            self.assertEqual(second.returncode, 0, second.stderr[-2000:])
+            self.assertIn("2 already in", second.stdout)
+            self.assertIn("2 to run", second.stdout)
+            rows = list(csv.DictReader(open(os.path.join(out, "runs.csv"))))
+            self.assertEqual(sorted((r["approach"], r["run"]) for r in rows),
+                             [("glocal", "1"), ("glocal", "2"), ("planner", "1"), ("planner", "2")])
+            for r in rows:
+                self.assertEqual(r["status"], "ok", r)
+                self.assertEqual(r["instance"], "1")
+                self.assertEqual(r["failures"], "1")
+                self.assertEqual(int(r["replans_planner"]) + int(r["replans_agents"]), 1)
+                self.assertGreater(int(r["makespan_ticks"]), 0)
+            self.assertEqual({r["seed"] for r in rows if r["run"] == "1"}, {"311001"})  # shared by approaches
+            for name in ("report.md", "fig_makespan.png", "fig_distribution.png", "fig_replans.png"):
+                self.assertTrue(os.path.exists(os.path.join(out, name)), name)
+            third = bench(out, 2)
+            self.assertIn("0 to run", third.stdout)
+            self.assertEqual(len(list(csv.DictReader(open(os.path.join(out, "runs.csv"))))), 4)
+
+
+if __name__ == "__main__":
+    unittest.main(argv=sys.argv[:1], verbosity=2)
