@@ -25,7 +25,7 @@
   <arg name="overlay_flag" value="$(eval ('--overlay ' + arg('params')) if arg('params') else '')"/>
 
   <!-- Validate everything first: a bad mission or parameter ends roslaunch here, non-zero. -->
-  <param name="mission_name" command="rosrun glocal_planner glocal_check $(arg mission_file) --agents $(arg agents) --failures $(arg failures) --approach $(arg approach) --planner-config $(arg config)/planner.yaml $(arg overlay_flag)"/>
+  <param name="mission_name" command="rosrun glocal_planner glocal_check $(arg mission_file) --agents $(arg agents) --failures $(arg failures) --approach $(arg approach) --config-dir $(arg config) $(arg overlay_flag)"/>
 
   <param name="/use_sim_time" value="true"/>
 

@@ -25,6 +25,7 @@ add_library(${PROJECT_NAME}
   src/plan.cpp
   src/planning_problem.cpp
   src/routes.cpp
+  src/run_config.cpp
   src/travel_table.cpp
   src/tsplib.cpp
 )
@@ -48,6 +49,7 @@ if(CATKIN_ENABLE_TESTING)
     test/test_instance_generator.cpp
     test/test_tsplib.cpp
     test/test_plan_io.cpp
+    test/test_run_config.cpp
     WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/test)
   # The committed benchmark missions live at the workspace top (config/missions).
   target_compile_definitions(${PROJECT_NAME}_test PRIVATE

@@ -60,6 +60,14 @@ class LaunchRejectsBadInput(unittest.TestCase):
         overlay = self.write("overlay.yaml", "planner:\n  population: 1\n")
         self.assertRejected(["mission:=problem_1", "params:=" + overlay], overlay, "population", "'1'")
 
+    def test_bad_node_parameter_in_overlay(self):
+        overlay = self.write("tick.yaml", "tick_s: -1\nagent: {reply_policy: sometimes}\n")
+        self.assertRejected(["mission:=problem_1", "params:=" + overlay], "tick_s = '-1.0'")
+
+    def test_unknown_parameter_in_overlay(self):
+        overlay = self.write("typo.yaml", "environment: {stall_timeout: 5}\n")
+        self.assertRejected(["mission:=problem_1", "params:=" + overlay], overlay, "environment/stall_timeout")
+
 
 if __name__ == "__main__":
     unittest.main(argv=sys.argv[:1], verbosity=2)

@@ -22,39 +22,29 @@ std::uint8_t stateCode(Mode mode) { return static_cast<std::uint8_t>(mode); }
 void AgentNode::loadParams(ros::NodeHandle& nh, ros::NodeHandle& nh_private) {
   using namespace glocal_ros;
   params_.agent = requireString(nh_private, "agent");
-  const std::string approach = requireString(nh, "approach");
-  if (approach != "glocal" && approach != "planner") badParam(nh, "approach", approach, "must be glocal or planner");
-  params_.glocal = approach == "glocal";
-  // Shared by all agents, so one overlay key retunes the whole team.
-  const ros::NodeHandle shared(nh, "agent");
-  const std::string policy = requireString(shared, "reply_policy");
-  if (policy != "all" && policy != "first") badParam(shared, "reply_policy", policy, "must be all or first");
-  params_.reply_policy = policy == "all" ? ReplyPolicy::All : ReplyPolicy::First;
-  params_.reply_timeout_s = requireDouble(shared, "reply_timeout_s");
-  if (!std::isfinite(params_.reply_timeout_s) || params_.reply_timeout_s <= 0) {
-    badParam(shared, "reply_timeout_s", std::to_string(params_.reply_timeout_s), "must be > 0 seconds");
-  }
-  // w_i(t): agent/willingness for the team, agent/willingness_by_agent/<name> for one agent.
-  const std::string own = "willingness_by_agent/" + params_.agent;
-  params_.disposition = shared.hasParam(own) ? requireDouble(shared, own) : requireDouble(shared, "willingness");
-  if (!(params_.disposition >= -1.0 && params_.disposition <= 1.0)) {
-    badParam(shared, shared.hasParam(own) ? own : "willingness", std::to_string(params_.disposition), "must be in [-1, 1]");
-  }
-  params_.tick_s = requireDouble(nh, "tick_s");
-  if (!std::isfinite(params_.tick_s) || params_.tick_s <= 0) badParam(nh, "tick_s", std::to_string(params_.tick_s), "must be > 0");
-  const std::string model = requireString(nh, "replan_model");
-  if (model != "deterministic" && model != "realtime") {
-    badParam(nh, "replan_model", model, "must be deterministic or realtime");
-  }
-  params_.replan.deterministic = model == "deterministic";
-  const int ticks = requireInt(nh, "replan_ticks");
-  if (ticks < 2) badParam(nh, "replan_ticks", std::to_string(ticks), "must be >= 2 (request tick + one tick to stop)");
-  params_.replan.ticks = static_cast<std::uint32_t>(ticks);
+  glocal::RunConfig c = loadSystemParams(nh);
+  // Shared by all agents (namespace agent/), so one overlay key retunes the whole team;
+  // agent/willingness_by_agent/<name> sets w_i(t) of one agent.
+  c.reply_policy = requireString(nh, "agent/reply_policy");
+  c.reply_timeout_s = requireDouble(nh, "agent/reply_timeout_s");
+  c.willingness = requireDouble(nh, "agent/willingness");
+  const std::string own = "agent/willingness_by_agent/" + params_.agent;
+  if (nh.hasParam(own)) c.willingness_by_agent[params_.agent] = requireDouble(nh, own);
+  std::vector<std::string> names;
+  for (const auto& a : mission_.agents) names.push_back(a.name);
+  checked(nh, [&] { glocal::validateAgent(c, names); });
+  params_.glocal = c.approach == "glocal";
+  params_.reply_policy = c.reply_policy == "all" ? ReplyPolicy::All : ReplyPolicy::First;
+  params_.reply_timeout_s = c.reply_timeout_s;
+  params_.disposition = c.willingness_by_agent.count(params_.agent) ? c.willingness_by_agent[params_.agent] : c.willingness;
+  params_.tick_s = c.tick_s;
+  params_.replan.deterministic = c.replan_model == "deterministic";
+  params_.replan.ticks = static_cast<std::uint32_t>(c.replan_ticks);
 }
 
 AgentNode::AgentNode(ros::NodeHandle& nh, ros::NodeHandle& nh_private) : nh_(nh) {
-  loadParams(nh, nh_private);
   mission_ = glocal_ros::loadMissionParam(nh);
+  loadParams(nh, nh_private);
   self_ = mission_.agentIndex(params_.agent);
   if (self_ < 0) glocal_ros::badParam(nh_private, "agent", params_.agent, "not an agent of mission '" + mission_.name + "'");
   core_ = std::make_unique<AgentCore>(mission_, self_, params_.tick_s, params_.replan, params_.disposition);

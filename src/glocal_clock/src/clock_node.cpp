@@ -14,14 +14,11 @@ const char* kEnvironment = "environment";
 }
 
 ClockNode::ClockNode(ros::NodeHandle& nh, ros::NodeHandle& nh_private) : nh_(nh) {
-  params_.tick_s = glocal_ros::requireDouble(nh, "tick_s");
-  params_.max_rate_hz = glocal_ros::requireDouble(nh_private, "max_rate_hz");
-  if (!std::isfinite(params_.tick_s) || params_.tick_s <= 0) {
-    glocal_ros::badParam(nh, "tick_s", std::to_string(params_.tick_s), "must be > 0 seconds");
-  }
-  if (!std::isfinite(params_.max_rate_hz) || params_.max_rate_hz < 0) {
-    glocal_ros::badParam(nh_private, "max_rate_hz", std::to_string(params_.max_rate_hz), "must be >= 0 (0 = no limit)");
-  }
+  glocal::RunConfig c = glocal_ros::loadSystemParams(nh);
+  c.max_rate_hz = glocal_ros::requireDouble(nh_private, "max_rate_hz");  // clock/max_rate_hz
+  glocal_ros::checked(nh, [&] { glocal::validateClock(c); });
+  params_.tick_s = c.tick_s;
+  params_.max_rate_hz = c.max_rate_hz;
   const glocal::Mission mission = glocal_ros::loadMissionParam(nh);
   std::vector<std::string> participants{kEnvironment};
   for (const auto& a : mission.agents) participants.push_back(a.name);

@@ -19,33 +19,29 @@ const char* kMe = "environment";
 
 void EnvironmentNode::loadParams(ros::NodeHandle& nh, ros::NodeHandle& nh_private) {
   using namespace glocal_ros;
-  auto& p = params_;
-  p.approach = requireString(nh, "approach");
-  if (p.approach != "glocal" && p.approach != "planner") badParam(nh, "approach", p.approach, "must be glocal or planner");
+  glocal::RunConfig c = loadSystemParams(nh);
   const int seed = requireInt(nh, "seed");
   if (seed < 0) badParam(nh, "seed", std::to_string(seed), "must be >= 0");
+  // nh_private is environment/: the keys below are environment/<key> on the server.
+  c.failures = requireInt(nh_private, "failures");
+  c.failure_window_low = requireDouble(nh_private, "failure_window_low");
+  c.failure_window_high = requireDouble(nh_private, "failure_window_high");
+  c.local_repair_ticks = requireInt(nh_private, "local_repair_ticks");
+  c.result_file = requireString(nh_private, "result_file");
+  c.stall_timeout_s = requireDouble(nh_private, "stall_timeout_s");
+  checked(nh, [&] { glocal::validateEnvironment(c, mission_.agents.size()); });
+  auto& p = params_;
+  p.approach = c.approach;
   p.seed = static_cast<std::uint64_t>(seed);
-  p.tick_s = requireDouble(nh, "tick_s");
-  if (!std::isfinite(p.tick_s) || p.tick_s <= 0) badParam(nh, "tick_s", std::to_string(p.tick_s), "must be > 0");
-  const std::string model = requireString(nh, "replan_model");
-  if (model != "deterministic" && model != "realtime") badParam(nh, "replan_model", model, "must be deterministic or realtime");
-  p.deterministic_replan = model == "deterministic";
-  p.replan_ticks = requireInt(nh, "replan_ticks");
-  if (p.replan_ticks < 2) badParam(nh, "replan_ticks", std::to_string(p.replan_ticks), "must be >= 2");
-  p.failures = requireInt(nh_private, "failures");
-  if (p.failures < 0 || p.failures >= static_cast<int>(mission_.agents.size())) {
-    badParam(nh_private, "failures", std::to_string(p.failures), "must be in [0, agents - 1]");
-  }
-  p.window_low = requireDouble(nh_private, "failure_window_low");
-  p.window_high = requireDouble(nh_private, "failure_window_high");
-  if (!(p.window_low >= 0 && p.window_low <= p.window_high && std::isfinite(p.window_high))) {
-    badParam(nh_private, "failure_window_low", std::to_string(p.window_low), "need 0 <= low <= high");
-  }
-  p.local_repair_ticks = requireInt(nh_private, "local_repair_ticks");
-  if (p.local_repair_ticks < 0) badParam(nh_private, "local_repair_ticks", std::to_string(p.local_repair_ticks), "must be >= 0");
-  p.result_file = requireString(nh_private, "result_file");
-  p.stall_timeout_s = requireDouble(nh_private, "stall_timeout_s");
-  if (!(p.stall_timeout_s > 0)) badParam(nh_private, "stall_timeout_s", std::to_string(p.stall_timeout_s), "must be > 0");
+  p.tick_s = c.tick_s;
+  p.deterministic_replan = c.replan_model == "deterministic";
+  p.replan_ticks = c.replan_ticks;
+  p.failures = c.failures;
+  p.window_low = c.failure_window_low;
+  p.window_high = c.failure_window_high;
+  p.local_repair_ticks = c.local_repair_ticks;
+  p.result_file = c.result_file;
+  p.stall_timeout_s = c.stall_timeout_s;
 }
 
 EnvironmentNode::EnvironmentNode(ros::NodeHandle& nh, ros::NodeHandle& nh_private) : nh_(nh) {

@@ -2,7 +2,9 @@
 // through a `command` parameter, so a bad mission or parameter ends roslaunch with a non-zero
 // exit and this message, instead of a node dying later.
 //   glocal_check MISSION.yaml --agents N --failures F --approach glocal|planner
-//                [--planner-config FILE] [--overlay FILE]
+//                [--config-dir DIR] [--overlay FILE]
+// With --config-dir, every parameter file of DIR (system, agent, environment, clock, planner)
+// plus the overlay is checked with the same rules the nodes apply.
 // Prints the mission name on success (the value of the launch parameter), exit 2 otherwise.
 #include <yaml-cpp/yaml.h>
 
@@ -11,6 +13,7 @@
 
 #include "glocal_core/mission_error.h"
 #include "glocal_core/mission_io.h"
+#include "glocal_core/run_config.h"
 #include "glocal_planner/ga_params.h"
 
 namespace {
@@ -21,7 +24,7 @@ int fail(const std::string& message) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string mission_path, planner_config, overlay, approach = "glocal";
+  std::string mission_path, config_dir, overlay, approach = "glocal";
   long agents = -1, failures = 0;
   try {
     for (int i = 1; i < argc; ++i) {
@@ -33,7 +36,7 @@ int main(int argc, char** argv) {
       if (flag == "--agents") agents = std::stol(value());
       else if (flag == "--failures") failures = std::stol(value());
       else if (flag == "--approach") approach = value();
-      else if (flag == "--planner-config") planner_config = value();
+      else if (flag == "--config-dir") config_dir = value();
       else if (flag == "--overlay") overlay = value();
       else if (mission_path.empty() && flag[0] != '-') mission_path = flag;
       else return fail("unknown argument '" + flag + "'");
@@ -62,8 +65,17 @@ int main(int argc, char** argv) {
     if (approach != "glocal" && approach != "planner") {
       return fail("launch arg approach = '" + approach + "': must be glocal or planner");
     }
-    if (!planner_config.empty()) {
-      glocal_planner::GaParams ga = glocal_planner::loadGaParams(planner_config);
+    if (!config_dir.empty()) {
+      glocal::RunConfig c = glocal::loadRunConfig(config_dir, overlay);
+      c.approach = approach;
+      c.failures = static_cast<int>(failures);
+      std::vector<std::string> names;
+      for (const auto& a : mission.agents) names.push_back(a.name);
+      glocal::validateSystem(c);
+      glocal::validateAgent(c, names);
+      glocal::validateEnvironment(c, mission.agents.size());
+      glocal::validateClock(c);
+      glocal_planner::GaParams ga = glocal_planner::loadGaParams(config_dir + "/planner.yaml");
       if (!overlay.empty()) {
         // The overlay may retune the planner in its `planner:` section.
         const YAML::Node root = YAML::LoadFile(overlay);

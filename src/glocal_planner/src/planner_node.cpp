@@ -56,14 +56,9 @@ PlannerNode::PlannerNode(ros::NodeHandle& nh, ros::NodeHandle& nh_private) : nh_
   const int run_seed = glocal_ros::requireInt(nh, "seed");
   if (run_seed < 0) glocal_ros::badParam(nh, "seed", std::to_string(run_seed), "must be >= 0");
   ga_.seed = planSeed(ga_.seed, static_cast<std::uint64_t>(run_seed));
-  const std::string model = glocal_ros::requireString(nh, "replan_model");
-  if (model != "deterministic" && model != "realtime") {
-    glocal_ros::badParam(nh, "replan_model", model, "must be deterministic or realtime");
-  }
-  deterministic_ = model == "deterministic";
-  const int ticks = glocal_ros::requireInt(nh, "replan_ticks");
-  if (ticks < 2) glocal_ros::badParam(nh, "replan_ticks", std::to_string(ticks), "must be >= 2");
-  replan_ticks_ = static_cast<std::uint32_t>(ticks);
+  const glocal::RunConfig system = glocal_ros::loadSystemParams(nh);
+  deterministic_ = system.replan_model == "deterministic";
+  replan_ticks_ = static_cast<std::uint32_t>(system.replan_ticks);
 
   plan_pub_ = nh_.advertise<glocal_msgs::Plan>("plan", 4, /*latch=*/true);
   const glocal_msgs::Plan initial = makePlan(mission_, glocal::initialProblem(mission_), ga_, 0);

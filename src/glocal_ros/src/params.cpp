@@ -35,6 +35,16 @@ void badParam(const ros::NodeHandle& nh, const std::string& key, const std::stri
   throw ParamError("param " + nh.resolveName(key) + " = '" + value + "': " + why);
 }
 
+glocal::RunConfig loadSystemParams(const ros::NodeHandle& nh) {
+  glocal::RunConfig c;
+  c.approach = requireString(nh, "approach");
+  c.tick_s = requireDouble(nh, "tick_s");
+  c.replan_model = requireString(nh, "replan_model");
+  c.replan_ticks = requireInt(nh, "replan_ticks");
+  checked(nh, [&] { glocal::validateSystem(c); });
+  return c;
+}
+
 glocal::Mission loadMissionParam(const ros::NodeHandle& nh) {
   return glocal::loadMission(requireString(nh, "mission_file"));
 }

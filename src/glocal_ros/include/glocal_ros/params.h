@@ -7,6 +7,7 @@
 #include <string>
 
 #include "glocal_core/mission.h"
+#include "glocal_core/run_config.h"
 
 namespace glocal_ros {
 
@@ -26,6 +27,21 @@ std::string requireString(const ros::NodeHandle& nh, const std::string& key);
 
 // Loads the mission named by the `mission_file` parameter (MissionError on a bad file).
 glocal::Mission loadMissionParam(const ros::NodeHandle& nh);
+
+// Runs a glocal::validate* rule and turns its std::invalid_argument into a ParamError that names
+// the parameter as resolved under `nh` (the run namespace).
+template <typename Rule>
+void checked(const ros::NodeHandle& nh, Rule rule) {
+  try {
+    rule();
+  } catch (const std::invalid_argument& e) {
+    const std::string ns = nh.getNamespace();
+    throw ParamError("param " + (ns == "/" ? ns : ns + "/") + e.what());
+  }
+}
+
+// The run-wide keys (approach, tick_s, replan_model, replan_ticks), read and validated.
+glocal::RunConfig loadSystemParams(const ros::NodeHandle& nh);
 
 // Exit code of a node that stops on bad input (as glocal_plan).
 constexpr int kBadInputExit = 2;

@@ -1,0 +1,76 @@
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <fstream>
+#include <functional>
+
+#include "glocal_core/run_config.h"
+
+using namespace glocal;
+
+namespace {
+std::string expectInvalid(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const std::invalid_argument& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "accepted";
+  return "";
+}
+}  // namespace
+
+TEST(RunConfig, CommittedDefaultsAreValid) {
+  const RunConfig c = loadRunConfig(std::string(GLOCAL_MISSIONS_DIR) + "/..", "");
+  EXPECT_EQ(c.tick_s, 1.0);
+  EXPECT_EQ(c.replan_model, "deterministic");
+  EXPECT_EQ(c.reply_policy, "all");
+  EXPECT_EQ(c.reply_timeout_s, 5.0);
+  EXPECT_EQ(c.failure_window_low, 0.2);
+  EXPECT_EQ(c.failure_window_high, 0.8);
+  EXPECT_EQ(c.local_repair_ticks, 3);
+  EXPECT_NO_THROW(validateSystem(c));
+  EXPECT_NO_THROW(validateAgent(c, {"agent_0"}));
+  EXPECT_NO_THROW(validateEnvironment(c, 10));
+  EXPECT_NO_THROW(validateClock(c));
+}
+
+TEST(RunConfig, RulesNameKeyAndValue) {
+  RunConfig c;
+  c.tick_s = -1;
+  EXPECT_EQ(expectInvalid([&] { validateSystem(c); }).rfind("tick_s = '-1.0'", 0), 0u);
+  c = RunConfig{};
+  c.replan_ticks = 1;
+  EXPECT_NE(expectInvalid([&] { validateSystem(c); }).find("replan_ticks = '1'"), std::string::npos);
+  c = RunConfig{};
+  c.reply_policy = "some";
+  EXPECT_NE(expectInvalid([&] { validateAgent(c, {}); }).find("agent/reply_policy = 'some'"), std::string::npos);
+  c = RunConfig{};
+  c.willingness_by_agent["ghost"] = 0.5;
+  EXPECT_NE(expectInvalid([&] { validateAgent(c, {"agent_0"}); }).find("no agent 'ghost'"), std::string::npos);
+  c = RunConfig{};
+  c.failures = 10;
+  EXPECT_NE(expectInvalid([&] { validateEnvironment(c, 10); }).find("environment/failures = '10'"), std::string::npos);
+  c = RunConfig{};
+  c.max_rate_hz = -3;
+  EXPECT_NE(expectInvalid([&] { validateClock(c); }).find("clock/max_rate_hz"), std::string::npos);
+}
+
+TEST(RunConfig, OverlayOverridesAndUnknownKeysFail) {
+  const std::string dir = std::string(GLOCAL_MISSIONS_DIR) + "/..";
+  const std::string overlay = ::testing::TempDir() + "glocal_overlay.yaml";
+  std::ofstream(overlay) << "replan_ticks: 9\nagent: {reply_policy: first, willingness_by_agent: {agent_1: -0.5}}\n"
+                            "planner: {generations: 10}\n";
+  const RunConfig c = loadRunConfig(dir, overlay);
+  EXPECT_EQ(c.replan_ticks, 9);
+  EXPECT_EQ(c.reply_policy, "first");
+  EXPECT_EQ(c.willingness_by_agent.at("agent_1"), -0.5);
+  EXPECT_EQ(c.tick_s, 1.0);  // untouched default
+  std::ofstream(overlay) << "agent: {reply_timout_s: 2}\n";
+  const std::string why = expectInvalid([&] { loadRunConfig(dir, overlay); });
+  EXPECT_NE(why.find(overlay), std::string::npos);
+  EXPECT_NE(why.find("agent/reply_timout_s"), std::string::npos);
+  std::ofstream(overlay) << "tick_s: fast\n";
+  EXPECT_NE(expectInvalid([&] { loadRunConfig(dir, overlay); }).find("tick_s = 'fast'"), std::string::npos);
+  std::remove(overlay.c_str());
+}
