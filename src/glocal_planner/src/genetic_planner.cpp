@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <chrono>
-#include <memory>
 #include <numeric>
 #include <stdexcept>
 
@@ -13,10 +12,49 @@
 namespace glocal_planner {
 
 namespace {
-// Individuals share their genes until mutated: selection copies a pointer, only a mutation
-// copies the array. Memory stays bounded by two populations of chromosomes.
+// Chromosomes live in a pool and individuals share them until mutated: selection copies a slot
+// number, only a mutation copies genes (into a recycled slot, reusing its memory). At most two
+// populations of chromosomes are alive, so memory is bounded by 2 x population x chromosome.
+class GenePool {
+ public:
+  explicit GenePool(std::size_t capacity) { genes_.reserve(capacity); }
+  int add(Genes genes) {
+    const int slot = freshSlot();
+    genes_[slot] = std::move(genes);
+    return slot;
+  }
+  int copyOf(int from) {
+    const int slot = freshSlot();
+    genes_[slot] = genes_[from];  // assignment keeps the slot's capacity
+    return slot;
+  }
+  void ref(int slot) { ++refs_[slot]; }
+  void unref(int slot) {
+    if (--refs_[slot] == 0) free_.push_back(slot);
+  }
+  Genes& at(int slot) { return genes_[slot]; }
+
+ private:
+  int freshSlot() {
+    int slot;
+    if (free_.empty()) {
+      slot = static_cast<int>(genes_.size());
+      genes_.emplace_back();
+      refs_.push_back(0);
+    } else {
+      slot = free_.back();
+      free_.pop_back();
+    }
+    refs_[slot] = 1;
+    return slot;
+  }
+  std::vector<Genes> genes_;
+  std::vector<int> refs_;
+  std::vector<int> free_;
+};
+
 struct Individual {
-  std::shared_ptr<const Genes> genes;
+  int slot = -1;
   double makespan = 0.0;
 };
 
@@ -50,11 +88,11 @@ PlanResult GeneticPlanner::plan(const glocal::PlanningProblem& problem) const {
   const int population = params_.population;
   const int elites = std::min(params_.eliteCount(), population);
 
+  GenePool pool(2 * static_cast<std::size_t>(population) + 1);
   std::vector<Individual> current(population), next(population);
   for (auto& individual : current) {
-    auto genes = std::make_shared<Genes>(randomChromosome(problem, rng));
-    individual.makespan = evaluator.makespan(*genes);
-    individual.genes = std::move(genes);
+    individual.slot = pool.add(randomChromosome(problem, rng));
+    individual.makespan = evaluator.makespan(pool.at(individual.slot));
   }
   auto better = [&](int a, int b) {  // ties broken by index: deterministic everywhere
     return current[a].makespan < current[b].makespan || (current[a].makespan == current[b].makespan && a < b);
@@ -76,7 +114,10 @@ PlanResult GeneticPlanner::plan(const glocal::PlanningProblem& problem) const {
     if (limited && Clock::now() >= deadline) break;
     std::iota(order.begin(), order.end(), 0);
     std::partial_sort(order.begin(), order.begin() + elites, order.end(), better);
-    for (int e = 0; e < elites; ++e) next[e] = current[order[e]];
+    for (int e = 0; e < elites; ++e) {
+      next[e] = current[order[e]];
+      pool.ref(next[e].slot);
+    }
     for (int k = elites; k < population; ++k) {
       int winner = static_cast<int>(rng.below(population));
       for (int round = 1; round < params_.tournament_size; ++round) {
@@ -84,19 +125,22 @@ PlanResult GeneticPlanner::plan(const glocal::PlanningProblem& problem) const {
         if (better(rival, winner)) winner = rival;
       }
       if (rng.chance(params_.mutation_probability)) {
-        auto genes = std::make_shared<Genes>(*current[winner].genes);
-        if (mutator.mutate(*genes, rng)) {
-          next[k].makespan = evaluator.makespan(*genes);
-          next[k].genes = std::move(genes);
+        const int slot = pool.copyOf(current[winner].slot);
+        if (mutator.mutate(pool.at(slot), rng)) {
+          next[k].makespan = evaluator.makespan(pool.at(slot));
+          next[k].slot = slot;
           continue;
         }
+        pool.unref(slot);
       }
       next[k] = current[winner];
+      pool.ref(next[k].slot);
     }
+    for (const Individual& individual : current) pool.unref(individual.slot);
     current.swap(next);
   }
   const Individual& best = current[best_index()];
-  result.routes = decode(problem, *best.genes);
+  result.routes = decode(problem, pool.at(best.slot));
   result.makespan_s = best.makespan;
   result.generations = generation;
   result.wall_time_s = std::chrono::duration<double>(Clock::now() - started).count();

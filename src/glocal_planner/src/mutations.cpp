@@ -33,10 +33,6 @@ int Mutator::ownerAt(const Genes& genes, std::size_t position) const {
   return -1;
 }
 
-bool Mutator::capable(int agent, int task) const {
-  return glocal::canDo(agent_capabilities_[agent], task_capability_[task]);
-}
-
 bool Mutator::taskSwap(Genes& genes, glocal::Rng& rng) const {
   for (int attempt = 0; attempt < kAttempts; ++attempt) {
     const int i = randomTaskPosition(genes, codec_, rng);
@@ -79,18 +75,26 @@ bool Mutator::taskInsert(Genes& genes, glocal::Rng& rng) const {
 }
 
 void Mutator::toSegments(const Genes& genes) {
-  std::size_t count = 0;
+  // Recycle the task lists of the previous call: the steady state allocates nothing.
+  for (Segment& seg : segments_) {
+    seg.tasks.clear();
+    spare_.push_back(std::move(seg.tasks));
+  }
+  segments_.clear();
   for (int g : genes) {
     if (!codec_.isAgent(g)) {
-      segments_[count - 1].tasks.push_back(g);
+      segments_.back().tasks.push_back(g);
       continue;
     }
-    if (segments_.size() <= count) segments_.emplace_back();
-    segments_[count].agent = codec_.agentOf(g);
-    segments_[count].tasks.clear();
-    ++count;
+    Segment seg;
+    seg.agent = codec_.agentOf(g);
+    if (!spare_.empty()) {
+      seg.tasks = std::move(spare_.back());
+      seg.tasks.clear();  // spare lists may still hold a removed agent's tasks
+      spare_.pop_back();
+    }
+    segments_.push_back(std::move(seg));
   }
-  segments_.resize(count);
 }
 
 void Mutator::fromSegments(Genes& genes) const {
@@ -144,7 +148,7 @@ bool Mutator::agentGrow(Genes& genes, glocal::Rng& rng) {
   scratch_.assign(keep, grown.tasks.end());
   grown.tasks.erase(keep, grown.tasks.end());
   segments_.insert(segments_.begin() + segment + 1, std::move(grown));
-  std::vector<std::size_t> candidates;
+  std::vector<std::size_t>& candidates = candidates_;
   for (int task : scratch_) {
     candidates.clear();
     for (std::size_t s = 0; s < segments_.size(); ++s) {
@@ -159,21 +163,24 @@ bool Mutator::agentGrow(Genes& genes, glocal::Rng& rng) {
 bool Mutator::agentShrink(Genes& genes, glocal::Rng& rng) {
   toSegments(genes);
   if (segments_.size() < 2) return false;
-  std::vector<std::size_t> candidates;
+  std::vector<std::size_t>& candidates = candidates_;
   for (int attempt = 0; attempt < kAttempts; ++attempt) {
     const std::size_t victim = rng.below(static_cast<std::uint32_t>(segments_.size()));
-    // Every task of the victim needs another capable agent in the chromosome.
+    // Every task of the victim needs another capable agent in the chromosome: one mask test each.
+    glocal::CapabilityMask others = 0;
+    for (std::size_t s = 0; s < segments_.size(); ++s) {
+      if (s != victim) others |= agent_capabilities_[segments_[s].agent];
+    }
     bool possible = true;
     for (int task : segments_[victim].tasks) {
-      bool any = false;
-      for (std::size_t s = 0; s < segments_.size() && !any; ++s) any = s != victim && capable(segments_[s].agent, task);
-      if (!any) {
+      if (!glocal::canDo(others, task_capability_[task])) {
         possible = false;
         break;
       }
     }
     if (!possible) continue;
     scratch_ = segments_[victim].tasks;
+    spare_.push_back(std::move(segments_[victim].tasks));
     segments_.erase(segments_.begin() + victim);
     for (int task : scratch_) {
       candidates.clear();

@@ -28,7 +28,9 @@ class Mutator {
 
  private:
   int ownerAt(const Genes& genes, std::size_t position) const;
-  bool capable(int agent, int task) const;
+  bool capable(int agent, int task) const {
+    return glocal::canDo(agent_capabilities_[agent], task_capability_[task]);
+  }
   void toSegments(const Genes& genes);
   void fromSegments(Genes& genes) const;
   void insertRandomly(std::size_t segment, int task, glocal::Rng& rng);
@@ -42,7 +44,9 @@ class Mutator {
     std::vector<int> tasks;
   };
   std::vector<Segment> segments_;
+  std::vector<std::vector<int>> spare_;  // task lists kept for reuse
   std::vector<int> scratch_;
+  std::vector<std::size_t> candidates_;
   std::vector<char> used_;
 };
 
