@@ -22,8 +22,13 @@ int randomTaskPosition(const Genes& genes, const GeneCodec& codec, glocal::Rng& 
 
 Mutator::Mutator(const glocal::PlanningProblem& problem) : codec_(static_cast<int>(problem.tasks.size())) {
   for (const auto& a : problem.agents) agent_capabilities_.push_back(a.capabilities);
-  for (const auto& t : problem.tasks) task_capability_.push_back(t.capability);
+  int capabilities = 0;
+  for (const auto& t : problem.tasks) {
+    task_capability_.push_back(t.capability);
+    capabilities = std::max(capabilities, t.capability + 1);
+  }
   used_.resize(problem.agents.size());
+  by_capability_.resize(capabilities);
 }
 
 int Mutator::ownerAt(const Genes& genes, std::size_t position) const {
@@ -76,24 +81,22 @@ bool Mutator::taskInsert(Genes& genes, glocal::Rng& rng) const {
 
 void Mutator::toSegments(const Genes& genes) {
   // Recycle the task lists of the previous call: the steady state allocates nothing.
-  for (Segment& seg : segments_) {
-    seg.tasks.clear();
-    spare_.push_back(std::move(seg.tasks));
-  }
+  for (Segment& seg : segments_) spare_.push_back(std::move(seg.tasks));
   segments_.clear();
-  for (int g : genes) {
-    if (!codec_.isAgent(g)) {
-      segments_.back().tasks.push_back(g);
-      continue;
-    }
+  const std::size_t size = genes.size();
+  std::size_t i = 0;
+  while (i < size) {
     Segment seg;
-    seg.agent = codec_.agentOf(g);
+    seg.agent = codec_.agentOf(genes[i]);
+    std::size_t end = i + 1;
+    while (end < size && !codec_.isAgent(genes[end])) ++end;
     if (!spare_.empty()) {
       seg.tasks = std::move(spare_.back());
-      seg.tasks.clear();  // spare lists may still hold a removed agent's tasks
       spare_.pop_back();
     }
+    seg.tasks.assign(genes.begin() + i + 1, genes.begin() + end);  // one bulk copy per agent
     segments_.push_back(std::move(seg));
+    i = end;
   }
 }
 
@@ -163,7 +166,6 @@ bool Mutator::agentGrow(Genes& genes, glocal::Rng& rng) {
 bool Mutator::agentShrink(Genes& genes, glocal::Rng& rng) {
   toSegments(genes);
   if (segments_.size() < 2) return false;
-  std::vector<std::size_t>& candidates = candidates_;
   for (int attempt = 0; attempt < kAttempts; ++attempt) {
     const std::size_t victim = rng.below(static_cast<std::uint32_t>(segments_.size()));
     // Every task of the victim needs another capable agent in the chromosome: one mask test each.
@@ -182,11 +184,17 @@ bool Mutator::agentShrink(Genes& genes, glocal::Rng& rng) {
     scratch_ = segments_[victim].tasks;
     spare_.push_back(std::move(segments_[victim].tasks));
     segments_.erase(segments_.begin() + victim);
-    for (int task : scratch_) {
-      candidates.clear();
-      for (std::size_t s = 0; s < segments_.size(); ++s) {
-        if (capable(segments_[s].agent, task)) candidates.push_back(s);
+    // Capable remaining agents per capability, in chromosome order (the segment set no longer
+    // changes below, so one pass serves every task).
+    for (auto& list : by_capability_) list.clear();
+    for (std::size_t seg = 0; seg < segments_.size(); ++seg) {
+      const glocal::CapabilityMask caps = agent_capabilities_[segments_[seg].agent];
+      for (std::size_t c = 0; c < by_capability_.size(); ++c) {
+        if (glocal::canDo(caps, static_cast<int>(c))) by_capability_[c].push_back(seg);
       }
+    }
+    for (int task : scratch_) {
+      const auto& candidates = by_capability_[task_capability_[task]];
       insertRandomly(candidates[rng.below(static_cast<std::uint32_t>(candidates.size()))], task, rng);
     }
     fromSegments(genes);

@@ -16,7 +16,11 @@ class Evaluator {
   const glocal::PlanningProblem& problem_;
   glocal::TravelTable table_;
   GeneCodec codec_;
-  std::vector<double> durations_;
+  std::size_t nodes_;
+  // leg_[from * nodes_ + task] = travel time from `from` to `task` + the task's duration: one
+  // look-up per gene. Summed exactly as travel + duration, so results stay bit-identical.
+  std::vector<double> leg_;
+  std::vector<double> home_leg_;  // leg_ to agent a's home, per (task or start node, agent)
   // Largest route time of any agent with no free tasks (task in progress, or the way home).
   // An agent's route time never drops below its empty-route time (triangle inequality), so agents
   // missing from the chromosome are covered by this floor.

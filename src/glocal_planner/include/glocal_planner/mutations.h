@@ -47,6 +47,7 @@ class Mutator {
   std::vector<std::vector<int>> spare_;  // task lists kept for reuse
   std::vector<int> scratch_;
   std::vector<std::size_t> candidates_;
+  std::vector<std::vector<std::size_t>> by_capability_;  // agent shrink: capable segments per capability
   std::vector<char> used_;
 };
 
