@@ -1,7 +1,12 @@
 # Parameters of the GA planner (paper section VI.B). Read by `glocal_plan` (override with its
 # flags) and by the planner node. Every key is required; unknown keys are rejected.
 
-# Algorithm variant. paper = the paper's GA (mutation only). Default: paper.
+# Algorithm variant. Default: paper.
+#   paper:    the paper's GA (mutation only), every key below applies.
+#   enhanced: not the paper's: ruin-and-recreate search on the min-max objective with 2-opt
+#             (glocal_planner/enhanced_planner.h); runs 10 x generations iterations, or until
+#             time_limit_s when that is > 0; population, mutation_probability, elitism and
+#             tournament_size do not apply.
 mode: paper
 # Individuals per generation. Default: 500 (paper).
 population: 500

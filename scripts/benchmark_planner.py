@@ -14,8 +14,8 @@ import subprocess
 import sys
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-PLAN = os.path.join(ROOT, "devel", "lib", "glocal_planner", "glocal_plan")
-SUMMARY = re.compile(r"makespan ([0-9.]+) s .* (\d+) generations.* wall ([0-9.]+) s")
+PLAN = os.environ.get("GLOCAL_PLAN", os.path.join(ROOT, "devel", "lib", "glocal_planner", "glocal_plan"))
+SUMMARY = re.compile(r"makespan ([0-9.]+) s .* (\d+) (?:generations|iterations).* wall ([0-9.]+) s")
 
 
 def plan(mission, *extra):

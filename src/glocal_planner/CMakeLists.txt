@@ -21,6 +21,7 @@ include_directories(include ${catkin_INCLUDE_DIRS} ${YAML_CPP_INCLUDE_DIRS})
 # ROS-free GA library.
 add_library(${PROJECT_NAME}
   src/chromosome.cpp
+  src/enhanced_planner.cpp
   src/evaluator.cpp
   src/ga_params.cpp
   src/genetic_planner.cpp

@@ -28,7 +28,7 @@ std::string show(const T& v) {
 }  // namespace
 
 void validate(const GaParams& p, const std::string& source) {
-  if (p.mode != "paper") bad(source, "mode", p.mode, "must be 'paper' (the enhanced mode is not part of this build)");
+  if (p.mode != "paper" && p.mode != "enhanced") bad(source, "mode", p.mode, "must be 'paper' or 'enhanced'");
   if (p.population < 2) bad(source, "population", show(p.population), "must be >= 2");
   if (p.generations < 0) bad(source, "generations", show(p.generations), "must be >= 0");
   if (!(p.mutation_probability >= 0.0 && p.mutation_probability <= 1.0)) {

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "glocal_core/rng.h"
+#include "glocal_planner/enhanced_planner.h"
 #include "glocal_planner/evaluator.h"
 #include "glocal_planner/mutations.h"
 
@@ -76,6 +77,7 @@ PlanResult GeneticPlanner::plan(const glocal::PlanningProblem& problem) const {
   requireFeasible(problem);
   PlanResult result;
   const Evaluator evaluator(problem);
+  if (params_.mode == "enhanced" && !problem.tasks.empty()) return planEnhanced(problem, params_);
   if (problem.tasks.empty()) {
     result.routes.assign(problem.agents.size(), {});
     result.makespan_s = result.best_initial_makespan_s = evaluator.makespan(Genes{});

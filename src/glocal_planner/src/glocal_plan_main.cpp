@@ -151,7 +151,7 @@ int main(int argc, char** argv) {
   std::cout << std::fixed << std::setprecision(2) << "glocal_plan: " << mission.name << ": makespan "
             << plan.makespan_s << " s (best initial " << result.best_initial_makespan_s << " s), "
             << mission.tasks.size() << " tasks, " << mission.agents.size() << " agents, " << result.generations
-            << " generations, population " << params.population << ", seed " << params.seed << ", mode "
+            << (params.mode == "enhanced" ? " iterations" : " generations") << ", population " << params.population << ", seed " << params.seed << ", mode "
             << params.mode << ", wall " << std::setprecision(3) << result.wall_time_s << " s"
             << (args.output.empty() ? "" : ", plan " + args.output) << "\n";
   return 0;

@@ -99,3 +99,40 @@ TEST(GeneticPlanner, NoTasksGivesEmptyRoutes) {
   ASSERT_EQ(r.routes.size(), 3u);
   for (const auto& route : r.routes) EXPECT_TRUE(route.empty());
 }
+
+TEST(EnhancedMode, PlansStayFeasible) {
+  for (std::uint64_t seed = 1; seed <= 30; ++seed) {
+    const auto p = glocal_test::randomProblem(seed, 1 + seed % 7, 5 + seed % 40, 1 + seed % 4, seed % 2 == 0, seed % 3 == 0);
+    GaParams params = smallParams(seed);
+    params.mode = "enhanced";
+    params.generations = 30;  // 300 iterations
+    const PlanResult r = GeneticPlanner(params).plan(p);
+    const glocal::TravelTable table(p);
+    ASSERT_TRUE(glocal::isFeasible(p, r.routes)) << seed;
+    EXPECT_NEAR(r.makespan_s, glocal::makespan(p, table, r.routes), 1e-9);
+    EXPECT_LE(r.makespan_s, r.best_initial_makespan_s + 1e-9);
+  }
+}
+
+TEST(EnhancedMode, BeatsPaperModeAtAFixedBudget) {
+  // A fixed, deterministic budget: the paper GA at its full 500 x 5000 against 2000 iterations of
+  // the enhanced search (which take less time than the GA here).
+  const auto p = glocal_test::randomProblem(77, 6, 80, 3, false);
+  GaParams paper;
+  paper.seed = 4;
+  GaParams enhanced = paper;
+  enhanced.mode = "enhanced";
+  enhanced.generations = 200;
+  const PlanResult a = GeneticPlanner(paper).plan(p);
+  const PlanResult b = GeneticPlanner(enhanced).plan(p);
+  EXPECT_LT(b.makespan_s, 0.95 * a.makespan_s) << "paper " << a.makespan_s << " enhanced " << b.makespan_s;
+  EXPECT_TRUE(glocal::isFeasible(p, b.routes));
+}
+
+TEST(EnhancedMode, SameSeedSamePlanWithoutTimeLimit) {
+  const auto p = glocal_test::randomProblem(9, 5, 40, 2, true);
+  GaParams params = smallParams(6);
+  params.mode = "enhanced";
+  params.generations = 50;
+  EXPECT_EQ(GeneticPlanner(params).plan(p).routes, GeneticPlanner(params).plan(p).routes);
+}

@@ -1,0 +1,16 @@
+#pragma once
+// mode: enhanced — not the paper's algorithm: a ruin-and-recreate large-neighbourhood search on
+// the min-max objective. Start: greedy insertion minimizing the makespan. Each iteration removes
+// a few tasks (random or mutually close ones), re-inserts each where the makespan (then the added
+// time) grows least among capable agents, 2-opts the touched routes, and keeps the result when it
+// is no worse than the current one by a shrinking tolerance. Capabilities hold at every step.
+// Runs 10 x `generations` iterations, or until `time_limit_s` when that is set.
+#include "glocal_core/planning_problem.h"
+#include "glocal_planner/ga_params.h"
+#include "glocal_planner/genetic_planner.h"
+
+namespace glocal_planner {
+
+PlanResult planEnhanced(const glocal::PlanningProblem& problem, const GaParams& params);
+
+}  // namespace glocal_planner
