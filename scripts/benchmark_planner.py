@@ -49,28 +49,31 @@ def main():
     extra = ["--mode", a.mode] + (["--time-limit", str(a.time_limit)] if a.time_limit > 0 else [])
 
     print("## Benchmark problems (10 agents, population 500, 5000 generations, mode %s)" % a.mode)
-    print("| problem | tasks | seeds | median wall [s] | median makespan [s] | best makespan [s] |")
-    print("|---|---|---|---|---|---|")
+    rate = "iterations/s" if a.mode == "enhanced" else "generations/s"
+    print("| problem | tasks | seeds | median wall [s] | %s | median makespan [s] | best makespan [s] |" % rate)
+    print("|---|---|---|---|---|---|---|")
     for i, tasks in ((1, 50), (2, 100), (3, 150)):
         runs = [plan(os.path.join(ROOT, "config", "missions", "problem_%d.yaml" % i), "--seed", str(s), *extra)
                 for s in range(1, a.seeds + 1)]
         walls = [w for _, _, w in runs]
         spans = [ms for ms, _, _ in runs]
-        print("| problem_%d | %d | %d | %.3f | %.1f | %.1f |" % (
-            i, tasks, a.seeds, statistics.median(walls), statistics.median(spans), min(spans)), flush=True)
+        speed = statistics.median([g / w for _, g, w in runs if w > 0])
+        print("| problem_%d | %d | %d | %.3f | %.0f | %.1f | %.1f |" % (
+            i, tasks, a.seeds, statistics.median(walls), speed, statistics.median(spans), min(spans)), flush=True)
 
     if not os.path.isdir(a.mtsp_dir):
         print("\n(no mtsp instances at %s)" % a.mtsp_dir)
         return
     print("\n## Min-max mTSP (closed tours from the depot, seed 1)")
-    print("| instance | m | wall [s] | makespan | best-known | gap % | LB |")
-    print("|---|---|---|---|---|---|---|")
+    print("| instance | m | wall [s] | %s | makespan | best-known | gap %% | LB |" % rate)
+    print("|---|---|---|---|---|---|---|---|")
     gaps = []
     for name, m, best, lb in best_knowns(a.mtsp_dir):
-        ms, _, wall = plan(os.path.join(a.mtsp_dir, name + ".tsp"), "--agents", str(m), "--seed", "1", *extra)
+        ms, gens, wall = plan(os.path.join(a.mtsp_dir, name + ".tsp"), "--agents", str(m), "--seed", "1", *extra)
         gap = 100.0 * (ms - best) / best
         gaps.append(gap)
-        print("| %s | %d | %.3f | %.2f | %.2f | %.1f | %.2f |" % (name, m, wall, ms, best, gap, lb), flush=True)
+        print("| %s | %d | %.3f | %.0f | %.2f | %.2f | %.1f | %.2f |" % (
+            name, m, wall, gens / wall if wall > 0 else 0, ms, best, gap, lb), flush=True)
     print("\nmean gap to best-known: %.1f %%" % statistics.mean(gaps))
 
 
