@@ -81,16 +81,31 @@ AgentNode::~AgentNode() {
 void AgentNode::checkReady(const ros::WallTimerEvent&) {
   if (ready_) return;
   const std::size_t n = mission_.agents.size();
-  bool ok = plan_seen_ && tick_sub_.getNumPublishers() > 0 && world_sub_.getNumPublishers() > 0 &&
-            state_pub_.getNumSubscribers() > 0 && report_pub_.getNumSubscribers() > 0 &&
-            help_pub_.getNumSubscribers() >= n && reply_pub_.getNumSubscribers() >= n &&
-            help_sub_.getNumPublishers() >= n && reply_sub_.getNumPublishers() >= n;
+  std::string missing;
+  auto need = [&](bool ok, const std::string& what) {
+    if (!ok) missing += (missing.empty() ? "" : ", ") + what;
+  };
+  need(plan_seen_, "initial plan");
+  need(tick_sub_.getNumPublishers() > 0, "tick publisher");
+  need(world_sub_.getNumPublishers() > 0, "world_state publisher");
+  need(state_pub_.getNumSubscribers() > 0, "agent_state subscriber");
+  need(report_pub_.getNumSubscribers() > 0, "tick_report subscriber");
+  need(help_pub_.getNumSubscribers() >= n, "help_request subscribers");
+  need(reply_pub_.getNumSubscribers() >= n, "willingness_reply subscribers");
+  need(help_sub_.getNumPublishers() >= n, "help_request publishers");
+  need(reply_sub_.getNumPublishers() >= n, "willingness_reply publishers");
   std::vector<std::string> services = {"lock_task", "lock_planner", "request_replan"};
   for (std::size_t a = 0; a < n; ++a) {
     if (static_cast<int>(a) != self_) services.push_back(mission_.agents[a].name + "/assign_task");
   }
-  for (std::size_t k = 0; ok && k < services.size(); ++k) ok = ros::service::exists(nh_.resolveName(services[k]), false);
-  if (!ok) return;
+  if (missing.empty()) {
+    for (const auto& service : services) need(ros::service::exists(nh_.resolveName(service), false), service);
+  }
+  if (!missing.empty()) {
+    // Say what is missing now and then, so a run that never starts can be diagnosed.
+    ROS_WARN_THROTTLE(10.0, "%s: not ready yet, waiting for: %s", params_.agent.c_str(), missing.c_str());
+    return;
+  }
   // Persistent clients only now: one made before its server exists stays invalid for good.
   lock_task_ = nh_.serviceClient<glocal_msgs::LockTask>("lock_task", /*persistent=*/true);
   lock_planner_ = nh_.serviceClient<glocal_msgs::LockPlanner>("lock_planner", true);

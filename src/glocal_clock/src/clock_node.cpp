@@ -29,6 +29,14 @@ ClockNode::ClockNode(ros::NodeHandle& nh, ros::NodeHandle& nh_private) : nh_(nh)
   // Reports of every participant for one tick must all be kept: queue = participants * 4.
   report_sub_ = nh_.subscribe("tick_report", participants.size() * 4, &ClockNode::onReport, this, ros::TransportHints().tcpNoDelay());
   plan_sub_ = nh_.subscribe("plan", 4, &ClockNode::onPlan, this, ros::TransportHints().tcpNoDelay());
+  // Until tick 0, say now and then whom the clock is waiting for (diagnosing a run that never starts).
+  wait_log_timer_ = nh_.createWallTimer(ros::WallDuration(10.0), [this](const ros::WallTimerEvent&) {
+    if (barrier_->started()) {
+      wait_log_timer_.stop();
+      return;
+    }
+    maybeStart();
+  });
   rosgraph_msgs::Clock zero;
   clock_pub_.publish(zero);
   ROS_INFO("clock: waiting for the initial plan and %zu participants (tick_s %.3f s, max rate %.1f Hz)",
@@ -54,7 +62,13 @@ void ClockNode::onReport(const glocal_msgs::TickReport& report) {
 }
 
 void ClockNode::maybeStart() {
-  if (!plan_received_ || !all_ready_ || barrier_->started()) return;
+  if (barrier_->started()) return;
+  if (!plan_received_ || !all_ready_) {
+    std::string waiting;
+    for (const auto& p : barrier_->outstanding()) waiting += " " + p;
+    ROS_INFO("clock: waiting for%s%s", plan_received_ ? "" : " the initial plan and", waiting.c_str());
+    return;
+  }
   barrier_->start();
   ROS_INFO("clock: initial plan and all participants ready, tick 0");
   publishTick();

@@ -19,29 +19,16 @@ const char* kMe = "environment";
 
 void EnvironmentNode::loadParams(ros::NodeHandle& nh, ros::NodeHandle& nh_private) {
   using namespace glocal_ros;
-  glocal::RunConfig c = loadSystemParams(nh);
-  const int seed = requireInt(nh, "seed");
-  if (seed < 0) badParam(nh, "seed", std::to_string(seed), "must be >= 0");
+  params_ = loadSystemParams(nh);
+  seed_ = requireSeed(nh);
   // nh_private is environment/: the keys below are environment/<key> on the server.
-  c.failures = requireInt(nh_private, "failures");
-  c.failure_window_low = requireDouble(nh_private, "failure_window_low");
-  c.failure_window_high = requireDouble(nh_private, "failure_window_high");
-  c.local_repair_ticks = requireInt(nh_private, "local_repair_ticks");
-  c.result_file = requireString(nh_private, "result_file");
-  c.stall_timeout_s = requireDouble(nh_private, "stall_timeout_s");
-  checked(nh, [&] { glocal::validateEnvironment(c, mission_.agents.size()); });
-  auto& p = params_;
-  p.approach = c.approach;
-  p.seed = static_cast<std::uint64_t>(seed);
-  p.tick_s = c.tick_s;
-  p.deterministic_replan = c.replan_model == "deterministic";
-  p.replan_ticks = c.replan_ticks;
-  p.failures = c.failures;
-  p.window_low = c.failure_window_low;
-  p.window_high = c.failure_window_high;
-  p.local_repair_ticks = c.local_repair_ticks;
-  p.result_file = c.result_file;
-  p.stall_timeout_s = c.stall_timeout_s;
+  params_.failures = requireInt(nh_private, "failures");
+  params_.failure_window_low = requireDouble(nh_private, "failure_window_low");
+  params_.failure_window_high = requireDouble(nh_private, "failure_window_high");
+  params_.local_repair_ticks = requireInt(nh_private, "local_repair_ticks");
+  params_.result_file = requireString(nh_private, "result_file");
+  params_.stall_timeout_s = requireDouble(nh_private, "stall_timeout_s");
+  checked(nh, [&] { glocal::validateEnvironment(params_, mission_.agents.size()); });
 }
 
 EnvironmentNode::EnvironmentNode(ros::NodeHandle& nh, ros::NodeHandle& nh_private) : nh_(nh) {
@@ -49,9 +36,9 @@ EnvironmentNode::EnvironmentNode(ros::NodeHandle& nh, ros::NodeHandle& nh_privat
   mission_ = glocal_ros::loadMissionParam(nh);
   loadParams(nh, nh_private);
   world_ = std::make_unique<WorldBook>(mission_);
-  injector_ = std::make_unique<FailureInjector>(params_.failures, params_.seed, params_.window_low, params_.window_high);
+  injector_ = std::make_unique<FailureInjector>(params_.failures, seed_, params_.failure_window_low, params_.failure_window_high);
   result_.approach = params_.approach;
-  result_.seed = params_.seed;
+  result_.seed = seed_;
   result_.tick_s = params_.tick_s;
 
   const std::size_t n = mission_.agents.size();
@@ -68,18 +55,28 @@ EnvironmentNode::EnvironmentNode(ros::NodeHandle& nh, ros::NodeHandle& nh_privat
   watchdog_timer_ = nh_.createWallTimer(ros::WallDuration(1.0), &EnvironmentNode::watchdog, this);
   ROS_INFO("environment: mission %s, %zu agents, %zu tasks, approach %s, %d failures, seed %lu", mission_.name.c_str(),
            n, mission_.tasks.size(), params_.approach.c_str(), params_.failures,
-           static_cast<unsigned long>(params_.seed));
+           static_cast<unsigned long>(seed_));
 }
 
 void EnvironmentNode::checkReady(const ros::WallTimerEvent&) {
   if (ready_) return;
   const std::size_t n = mission_.agents.size();
-  bool ok = state_sub_.getNumPublishers() >= n && world_pub_.getNumSubscribers() >= n &&
-            report_pub_.getNumSubscribers() > 0 && plan_sub_.getNumPublishers() > 0;
-  for (std::size_t a = 0; ok && a < mission_.agents.size(); ++a) {
-    ok = ros::service::exists(nh_.resolveName(mission_.agents[a].name + "/notify_failure"), false);
+  std::string missing;
+  auto need = [&](bool ok, const std::string& what) {
+    if (!ok) missing += (missing.empty() ? "" : ", ") + what;
+  };
+  need(state_sub_.getNumPublishers() >= n, "agent_state publishers");
+  need(world_pub_.getNumSubscribers() >= n, "world_state subscribers");
+  need(report_pub_.getNumSubscribers() > 0, "tick_report subscriber");
+  need(plan_sub_.getNumPublishers() > 0, "plan publisher");
+  for (std::size_t a = 0; missing.empty() && a < mission_.agents.size(); ++a) {
+    const std::string service = mission_.agents[a].name + "/notify_failure";
+    need(ros::service::exists(nh_.resolveName(service), false), service);
   }
-  if (!ok) return;
+  if (!missing.empty()) {
+    ROS_WARN_THROTTLE(10.0, "environment: not ready yet, waiting for: %s", missing.c_str());
+    return;
+  }
   // Persistent clients only now: one made before its server exists stays invalid for good.
   for (const auto& a : mission_.agents) {
     notify_.push_back(nh_.serviceClient<glocal_msgs::NotifyFailure>(a.name + "/notify_failure", /*persistent=*/true));
@@ -145,7 +142,7 @@ void EnvironmentNode::tryProcess() {
   }
   // Deterministic model: the tick the plan is due at is not closed before the plan is here, so
   // every world state says the same about the re-plan in every run.
-  if (replan_pending_ && params_.deterministic_replan && !replan_ &&
+  if (replan_pending_ && params_.replan_model == "deterministic" && !replan_ &&
       current_tick_ >= replan_requested_tick_ + static_cast<std::uint32_t>(params_.replan_ticks)) {
     return;
   }

@@ -53,9 +53,7 @@ PlannerNode::PlannerNode(ros::NodeHandle& nh, ros::NodeHandle& nh_private) : nh_
   mission_ = glocal_ros::loadMissionParam(nh);
   ga_ = loadGaParams(nh_private);
   // The run seed (launch arg `seed`) drives the planner too, so one seed fixes a whole run.
-  const int run_seed = glocal_ros::requireInt(nh, "seed");
-  if (run_seed < 0) glocal_ros::badParam(nh, "seed", std::to_string(run_seed), "must be >= 0");
-  ga_.seed = planSeed(ga_.seed, static_cast<std::uint64_t>(run_seed));
+  ga_.seed = planSeed(ga_.seed, glocal_ros::requireSeed(nh));
   const glocal::RunConfig system = glocal_ros::loadSystemParams(nh);
   deterministic_ = system.replan_model == "deterministic";
   replan_ticks_ = static_cast<std::uint32_t>(system.replan_ticks);

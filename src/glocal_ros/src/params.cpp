@@ -35,6 +35,12 @@ void badParam(const ros::NodeHandle& nh, const std::string& key, const std::stri
   throw ParamError("param " + nh.resolveName(key) + " = '" + value + "': " + why);
 }
 
+std::uint64_t requireSeed(const ros::NodeHandle& nh) {
+  const int seed = requireInt(nh, "seed");
+  if (seed < 0) badParam(nh, "seed", std::to_string(seed), "must be >= 0");
+  return static_cast<std::uint64_t>(seed);
+}
+
 glocal::RunConfig loadSystemParams(const ros::NodeHandle& nh) {
   glocal::RunConfig c;
   c.approach = requireString(nh, "approach");

@@ -37,6 +37,7 @@ class ClockNode {
   ros::Subscriber report_sub_;
   ros::Subscriber plan_sub_;
   ros::WallTimer rate_timer_;
+  ros::WallTimer wait_log_timer_;
   ros::WallTime last_tick_wall_;
   bool plan_received_ = false;
   bool all_ready_ = false;

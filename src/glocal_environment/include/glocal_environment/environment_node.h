@@ -13,6 +13,7 @@
 #include <optional>
 
 #include "glocal_core/mission.h"
+#include "glocal_core/run_config.h"
 #include "glocal_environment/failure_injector.h"
 #include "glocal_environment/lock_table.h"
 #include "glocal_environment/mission_result.h"
@@ -20,19 +21,6 @@
 
 namespace glocal_environment {
 
-struct EnvironmentParams {
-  std::string approach;            // glocal | planner (for the result)
-  std::uint64_t seed = 1;
-  int failures = 0;                // failures to inject, >= 0
-  double tick_s = 1.0;             // [s]
-  double window_low = 0.2;         // eq. 5 lower factor of m_D
-  double window_high = 0.8;        // eq. 5 upper factor of m_D
-  int local_repair_ticks = 3;      // t_rp = t_f + this after a local repair [ticks]
-  bool deterministic_replan = true;
-  int replan_ticks = 2;            // [ticks]
-  std::string result_file;         // "" = do not write
-  double stall_timeout_s = 60.0;   // wall seconds without a tick before giving up [s]
-};
 
 class EnvironmentNode {
  public:
@@ -54,7 +42,8 @@ class EnvironmentNode {
   void finish();
 
   ros::NodeHandle nh_;
-  EnvironmentParams params_;
+  glocal::RunConfig params_;  // run-wide and environment/ parameters, validated
+  std::uint64_t seed_ = 1;
   glocal::Mission mission_;
   std::unique_ptr<WorldBook> world_;
   std::unique_ptr<FailureInjector> injector_;

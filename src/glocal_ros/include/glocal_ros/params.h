@@ -40,6 +40,9 @@ void checked(const ros::NodeHandle& nh, Rule rule) {
   }
 }
 
+// The run seed (`seed`, >= 0).
+std::uint64_t requireSeed(const ros::NodeHandle& nh);
+
 // The run-wide keys (approach, tick_s, replan_model, replan_ticks), read and validated.
 glocal::RunConfig loadSystemParams(const ros::NodeHandle& nh);
 
