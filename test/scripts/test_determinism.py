@@ -7,7 +7,8 @@ import unittest
 
 import yaml
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+# The tools' launcher (scripts/launch_util.py): one implementation for tools and tests.
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "scripts"))
 from launch_util import roslaunch  # noqa: E402
 
 LAUNCH = sys.argv[1] if len(sys.argv) > 1 else "launch/benchmark.launch"
