@@ -18,6 +18,10 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 file(MAKE_DIRECTORY "${CATKIN_DEVEL_PREFIX}")
+# catkin bakes the environment of ctest's test commands (build/catkin_generated/env_cached.sh)
+# at configure time and only puts existing folders on PYTHONPATH: without this, the first build
+# of a fresh clone could not import the generated glocal_msgs Python modules in rostests.
+file(MAKE_DIRECTORY "${CATKIN_DEVEL_PREFIX}/lib/python3/dist-packages")
 file(WRITE "${CATKIN_DEVEL_PREFIX}/CATKIN_IGNORE" "")
 file(WRITE "${CMAKE_BINARY_DIR}/CATKIN_IGNORE" "")
 
