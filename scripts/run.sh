@@ -10,20 +10,20 @@ set +u
 source "$ROOT/devel/setup.bash"
 set -u
 RESULT="${RESULT:-/tmp/glocal_result_$$.yaml}"
+LOGFILE="${LOG:-/tmp/glocal_run_$$.log}"
 PORT="$(/usr/bin/python3 -c 'import socket; s=socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')"
 export ROS_MASTER_URI="http://127.0.0.1:$PORT"
 roslaunch -p "$PORT" "$ROOT/launch/benchmark.launch" mission:=problem_3 approach:=glocal failures:=3 seed:=1 \
-  result:="$RESULT" "$@" > "${LOG:-/tmp/glocal_run_$$.log}" 2>&1 || {
-  echo "run.sh: roslaunch failed; log: ${LOG:-/tmp/glocal_run_$$.log}" >&2
-  grep -E "glocal_check|FATAL|RLException" "${LOG:-/tmp/glocal_run_$$.log}" >&2 || true
+  result:="$RESULT" "$@" > "$LOGFILE" 2>&1 || {
+  echo "run.sh: roslaunch failed; log: $LOGFILE" >&2
+  grep -E "glocal_check|FATAL|RLException" "$LOGFILE" >&2 || true
   exit 1
 }
-LOGFILE="${LOG:-/tmp/glocal_run_$$.log}"
 if [[ ! -s "$RESULT" ]]; then
   echo "run.sh: the mission did not finish (no result file); log: $LOGFILE" >&2
   grep -E "FATAL|ERROR" "$LOGFILE" | head -5 >&2 || true
   exit 1
 fi
-grep -h "mission .* complete" "${LOG:-/tmp/glocal_run_$$.log}" | sed 's/.*environment: //; s/\x1b\[[0-9;]*m//g'
+grep -h "mission .* complete" "$LOGFILE" | sed 's/.*environment: //; s/\x1b\[[0-9;]*m//g'
 echo "--- $RESULT"
 sed -n '/^completions:/q;p' "$RESULT"

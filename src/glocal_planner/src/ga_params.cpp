@@ -43,30 +43,37 @@ void validate(const GaParams& p, const std::string& source) {
   }
 }
 
-GaParams loadGaParams(const std::string& path) {
-  YAML::Node root;
+namespace {
+YAML::Node loadFile(const std::string& path) {
   try {
-    root = YAML::LoadFile(path);
+    return YAML::LoadFile(path);
   } catch (const YAML::BadFile&) {
     bad(path, "(file)", path, "cannot open planner parameter file");
   } catch (const YAML::ParserException& e) {
     bad(path, "(syntax)", "line " + std::to_string(e.mark.line + 1), "malformed YAML: " + e.msg);
   }
-  if (!root.IsMap()) bad(path, "(document)", "", "must be a mapping of parameter: value");
+}
+
+// Reads the keys of `map` into `p`. With `required` every key must be there (the defaults file);
+// an overlay may set any subset. Unknown keys and wrong types are errors either way.
+void apply(const YAML::Node& map, const std::string& source, bool required, GaParams& p) {
+  if (!map.IsMap()) bad(source, "(document)", "", "must be a mapping of parameter: value");
   const std::set<std::string> keys = {"mode", "population", "generations", "mutation_probability",
                                       "elitism", "tournament_size", "seed", "time_limit_s"};
-  for (const auto& kv : root) {
+  for (const auto& kv : map) {
     const std::string key = kv.first.as<std::string>();
-    if (!keys.count(key)) bad(path, key, kv.second.IsScalar() ? kv.second.Scalar() : "", "unknown parameter");
+    if (!keys.count(key)) bad(source, key, kv.second.IsScalar() ? kv.second.Scalar() : "", "unknown parameter");
   }
-  GaParams p;
   auto get = [&](const char* key, auto& into) {
-    const YAML::Node node = root[key];
-    if (!node.IsDefined() || node.IsNull()) bad(path, key, "", "required parameter is missing");
+    const YAML::Node node = map[key];
+    if (!node.IsDefined() || node.IsNull()) {
+      if (required) bad(source, key, "", "required parameter is missing");
+      return;
+    }
     try {
       into = node.as<std::decay_t<decltype(into)>>();
     } catch (const YAML::Exception&) {
-      bad(path, key, node.IsScalar() ? node.Scalar() : "", "has the wrong type");
+      bad(source, key, node.IsScalar() ? node.Scalar() : "", "has the wrong type");
     }
   };
   get("mode", p.mode);
@@ -77,7 +84,24 @@ GaParams loadGaParams(const std::string& path) {
   get("tournament_size", p.tournament_size);
   get("seed", p.seed);
   get("time_limit_s", p.time_limit_s);
+}
+}  // namespace
+
+GaParams loadGaParams(const std::string& path) {
+  GaParams p;
+  apply(loadFile(path), path, /*required=*/true, p);
   validate(p, path);
+  return p;
+}
+
+GaParams loadGaParams(const std::string& path, const std::string& overlay) {
+  GaParams p = loadGaParams(path);
+  if (overlay.empty()) return p;
+  const YAML::Node section = loadFile(overlay)["planner"];
+  if (!section.IsDefined() || section.IsNull()) return p;
+  const std::string source = overlay + " (planner)";
+  apply(section, source, /*required=*/false, p);
+  validate(p, source);
   return p;
 }
 

@@ -75,20 +75,7 @@ int main(int argc, char** argv) {
       glocal::validateAgent(c, names);
       glocal::validateEnvironment(c, mission.agents.size());
       glocal::validateClock(c);
-      glocal_planner::GaParams ga = glocal_planner::loadGaParams(config_dir + "/planner.yaml");
-      if (!overlay.empty()) {
-        // The overlay may retune the planner in its `planner:` section.
-        const YAML::Node root = YAML::LoadFile(overlay);
-        const YAML::Node p = root["planner"];
-        if (p && p["population"]) ga.population = p["population"].as<int>();
-        if (p && p["generations"]) ga.generations = p["generations"].as<int>();
-        if (p && p["mutation_probability"]) ga.mutation_probability = p["mutation_probability"].as<double>();
-        if (p && p["elitism"]) ga.elitism = p["elitism"].as<double>();
-        if (p && p["tournament_size"]) ga.tournament_size = p["tournament_size"].as<int>();
-        if (p && p["time_limit_s"]) ga.time_limit_s = p["time_limit_s"].as<double>();
-        if (p && p["mode"]) ga.mode = p["mode"].as<std::string>();
-        glocal_planner::validate(ga, overlay + " (planner)");
-      }
+      glocal_planner::loadGaParams(config_dir + "/planner.yaml", overlay);
     }
     std::cout << mission.name;
     return 0;

@@ -25,5 +25,7 @@ void validate(const GaParams& params, const std::string& source);
 // Loads every key of a planner YAML file (all keys required, unknown keys rejected) and validates.
 // Throws std::invalid_argument naming the file, key and value.
 GaParams loadGaParams(const std::string& path);
+// The same, then the `planner:` section of an overlay file (any subset of the keys) on top.
+GaParams loadGaParams(const std::string& path, const std::string& overlay);
 
 }  // namespace glocal_planner
