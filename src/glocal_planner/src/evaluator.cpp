@@ -11,14 +11,19 @@ Evaluator::Evaluator(const glocal::PlanningProblem& problem)
       nodes_(problem.tasks.size() + problem.agents.size()) {
   const std::size_t n = problem.tasks.size();
   const std::size_t m = problem.agents.size();
-  // Rows: tasks 0..n-1, then agent starts n..n+m-1 (the nodes a leg can start from).
-  leg_.resize(nodes_ * n);
+  // Rows: tasks 0..n-1, then agent starts n..n+m-1 (the nodes a leg can start from). Columns: one
+  // per gene; an agent gene's column holds that agent's ready time (see timeSegments).
+  leg_.resize(nodes_ * nodes_);
   home_leg_.resize(nodes_ * m);
+  keep_.resize(nodes_);
   for (std::size_t from = 0; from < nodes_; ++from) {
     const int node = from < n ? static_cast<int>(from) : table_.startNode(static_cast<int>(from - n));
-    for (std::size_t t = 0; t < n; ++t) leg_[from * n + t] = table_.time(node, static_cast<int>(t)) + problem.tasks[t].duration_s;
+    for (std::size_t t = 0; t < n; ++t) leg_[from * nodes_ + t] = table_.time(node, static_cast<int>(t)) + problem.tasks[t].duration_s;
+    for (std::size_t a = 0; a < m; ++a) leg_[from * nodes_ + n + a] = problem.agents[a].ready_time_s;
     for (std::size_t a = 0; a < m; ++a) home_leg_[from * m + a] = table_.time(node, table_.homeNode(static_cast<int>(a)));
+    keep_[from] = from < n ? 1.0 : 0.0;
   }
+  prefix_.resize(nodes_);
   for (std::size_t a = 0; a < m; ++a) {
     idle_floor_ = std::max(idle_floor_, glocal::routeTime(problem, table_, static_cast<int>(a), nullptr, 0));
   }
@@ -43,7 +48,7 @@ double Evaluator::makespan(const Genes& genes) const {
       time = problem_.agents[agent].ready_time_s;
       at = n + static_cast<std::size_t>(agent);
     } else {
-      time += leg[at * n + static_cast<std::size_t>(g)];
+      time += leg[at * nodes_ + static_cast<std::size_t>(g)];
       at = static_cast<std::size_t>(g);
     }
   }
@@ -52,6 +57,125 @@ double Evaluator::makespan(const Genes& genes) const {
     worst = std::max(worst, time);
   }
   return worst;
+}
+
+double Evaluator::routeTime(const Genes& genes, std::size_t position) const {
+  const std::size_t n = problem_.tasks.size();
+  const std::size_t m = problem_.agents.size();
+  const std::size_t size = genes.size();
+  const int agent = codec_.agentOf(genes[position]);
+  const double* leg = leg_.data();
+  double time = problem_.agents[agent].ready_time_s;
+  std::size_t at = n + static_cast<std::size_t>(agent);
+  for (std::size_t i = position + 1; i < size && !codec_.isAgent(genes[i]); ++i) {
+    time += leg[at * nodes_ + static_cast<std::size_t>(genes[i])];
+    at = static_cast<std::size_t>(genes[i]);
+  }
+  if (problem_.return_to_start) time += home_leg_[at * m + agent];
+  return time;
+}
+
+double Evaluator::worst(const double* times) const {
+  double worst = idle_floor_;
+  for (std::size_t a = 0; a < problem_.agents.size(); ++a) worst = std::max(worst, times[a]);
+  return worst;
+}
+
+double Evaluator::timeRoutes(const Genes& genes, double* times) const {
+  // One pass, as makespan() does, writing each route's time where it ends.
+  const bool closed = problem_.return_to_start;
+  const std::size_t n = problem_.tasks.size();
+  const std::size_t m = problem_.agents.size();
+  const double* leg = leg_.data();
+  std::fill(times, times + m, 0.0);
+  double time = 0.0;
+  int agent = -1;
+  std::size_t at = 0;
+  for (int g : genes) {
+    if (codec_.isAgent(g)) {
+      if (agent >= 0) times[agent] = closed ? time + home_leg_[at * m + agent] : time;
+      agent = codec_.agentOf(g);
+      time = problem_.agents[agent].ready_time_s;
+      at = n + static_cast<std::size_t>(agent);
+    } else {
+      time += leg[at * nodes_ + static_cast<std::size_t>(g)];
+      at = static_cast<std::size_t>(g);
+    }
+  }
+  if (agent >= 0) times[agent] = closed ? time + home_leg_[at * m + agent] : time;
+  return worst(times);
+}
+
+
+double Evaluator::timeSegments(const Genes& genes, const int* starts, int count, double* times) const {
+  // A route's time is a chain of dependent additions; routes are independent of one another.
+  // Four chains, each a run of whole routes of about a quarter of the genes, advance in lockstep
+  // so their additions overlap in the pipeline. Each gene is one branch-free step (see keep_):
+  //   x = x * keep[g] + leg[previous node][g]
+  // resets x to the ready time on an agent gene and adds the leg on a task gene, with the same
+  // additions in the same order as the branching loop of makespan(), so the results are
+  // bit-identical. x after every gene goes to prefix_; a route's time is x at its last gene.
+  constexpr int kChains = 4;
+  const std::size_t m = problem_.agents.size();
+  const int size = static_cast<int>(genes.size());
+  const int* gene = genes.data();
+  const double* keep = keep_.data();
+  const double* leg = leg_.data();
+  double* prefix = prefix_.data();
+  int boundary[kChains + 1];
+  boundary[0] = 0;
+  boundary[kChains] = size;
+  int segment = 0;
+  for (int c = 1; c < kChains; ++c) {
+    // The agent gene nearest to c quarters of the way (routes are not split).
+    const int target = size * c / kChains;
+    while (segment + 1 < count && starts[segment + 1] <= target) ++segment;
+    int best = std::max(starts[segment], boundary[c - 1]);
+    if (segment + 1 < count && starts[segment + 1] - target < target - best) best = starts[segment + 1];
+    boundary[c] = best;
+  }
+  double x[kChains] = {0.0, 0.0, 0.0, 0.0};
+  const double* row[kChains] = {leg, leg, leg, leg};
+  int pos[kChains], end[kChains];
+  int common = size;
+  for (int c = 0; c < kChains; ++c) {
+    pos[c] = boundary[c];
+    end[c] = boundary[c + 1];
+    common = std::min(common, end[c] - pos[c]);
+  }
+  auto step = [&](int c) {
+    const int g = gene[pos[c]];
+    x[c] = x[c] * keep[g] + row[c][g];
+    row[c] = leg + static_cast<std::size_t>(g) * nodes_;
+    prefix[pos[c]++] = x[c];
+  };
+  for (int k = 0; k < common; ++k) {
+    step(0);
+    step(1);
+    step(2);
+    step(3);
+  }
+  for (int c = 0; c < kChains; ++c) {
+    while (pos[c] < end[c]) step(c);
+  }
+  std::fill(times, times + m, 0.0);
+  for (int s = 0; s < count; ++s) {
+    const int last = (s + 1 < count ? starts[s + 1] : size) - 1;  // the route's last gene
+    const auto agent = static_cast<std::size_t>(codec_.agentOf(gene[starts[s]]));
+    times[agent] = prefix[last];
+    if (problem_.return_to_start) times[agent] += home_leg_[static_cast<std::size_t>(gene[last]) * m + agent];
+  }
+  return worst(times);
+}
+
+double Evaluator::retime(const Genes& genes, double* times, const Change& change) const {
+  if (change.all) return change.starts ? timeSegments(genes, change.starts, change.segments, times) : timeRoutes(genes, times);
+  for (int k = 0; k < change.count; ++k) {
+    const int agent = change.agents[k];
+    const auto gene = std::find(genes.begin(), genes.end(), codec_.geneOf(agent));
+    times[agent] = routeTime(genes, static_cast<std::size_t>(gene - genes.begin()));
+  }
+  return worst(times);
 }
 
 }  // namespace glocal_planner

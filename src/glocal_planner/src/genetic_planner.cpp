@@ -16,9 +16,14 @@ namespace {
 // Chromosomes live in a pool and individuals share them until mutated: selection copies a slot
 // number, only a mutation copies genes (into a recycled slot, reusing its memory). At most two
 // populations of chromosomes are alive, so memory is bounded by 2 x population x chromosome.
+// Each slot also keeps its route times (one per agent) so a mutation re-times only the routes it
+// touched.
 class GenePool {
  public:
-  explicit GenePool(std::size_t capacity) { genes_.reserve(capacity); }
+  GenePool(std::size_t capacity, std::size_t agents) : agents_(agents) {
+    genes_.reserve(capacity);
+    times_.reserve(capacity);
+  }
   int add(Genes genes) {
     const int slot = freshSlot();
     genes_[slot] = std::move(genes);
@@ -27,6 +32,7 @@ class GenePool {
   int copyOf(int from) {
     const int slot = freshSlot();
     genes_[slot] = genes_[from];  // assignment keeps the slot's capacity
+    times_[slot] = times_[from];
     return slot;
   }
   void ref(int slot) { ++refs_[slot]; }
@@ -34,6 +40,7 @@ class GenePool {
     if (--refs_[slot] == 0) free_.push_back(slot);
   }
   Genes& at(int slot) { return genes_[slot]; }
+  double* times(int slot) { return times_[slot].data(); }
 
  private:
   int freshSlot() {
@@ -41,6 +48,7 @@ class GenePool {
     if (free_.empty()) {
       slot = static_cast<int>(genes_.size());
       genes_.emplace_back();
+      times_.emplace_back(agents_, 0.0);
       refs_.push_back(0);
     } else {
       slot = free_.back();
@@ -49,7 +57,9 @@ class GenePool {
     refs_[slot] = 1;
     return slot;
   }
+  std::size_t agents_;
   std::vector<Genes> genes_;
+  std::vector<std::vector<double>> times_;
   std::vector<int> refs_;
   std::vector<int> free_;
 };
@@ -90,11 +100,11 @@ PlanResult GeneticPlanner::plan(const glocal::PlanningProblem& problem) const {
   const int population = params_.population;
   const int elites = std::min(params_.eliteCount(), population);
 
-  GenePool pool(2 * static_cast<std::size_t>(population) + 1);
+  GenePool pool(2 * static_cast<std::size_t>(population) + 1, problem.agents.size());
   std::vector<Individual> current(population), next(population);
   for (auto& individual : current) {
     individual.slot = pool.add(randomChromosome(problem, rng));
-    individual.makespan = evaluator.makespan(pool.at(individual.slot));
+    individual.makespan = evaluator.timeRoutes(pool.at(individual.slot), pool.times(individual.slot));
   }
   auto better = [&](int a, int b) {  // ties broken by index: deterministic everywhere
     return current[a].makespan < current[b].makespan || (current[a].makespan == current[b].makespan && a < b);
@@ -124,12 +134,16 @@ PlanResult GeneticPlanner::plan(const glocal::PlanningProblem& problem) const {
       int winner = static_cast<int>(rng.below(population));
       for (int round = 1; round < params_.tournament_size; ++round) {
         const int rival = static_cast<int>(rng.below(population));
-        if (better(rival, winner)) winner = rival;
+        // Same rule as better(), without a branch: the outcome is a coin flip the predictor
+        // cannot learn, so a conditional move is cheaper than a jump.
+        const double r = current[rival].makespan, w = current[winner].makespan;
+        const int take = -static_cast<int>((r < w) | ((r == w) & (rival < winner)));  // all ones or 0
+        winner ^= (winner ^ rival) & take;
       }
       if (rng.chance(params_.mutation_probability)) {
         const int slot = pool.copyOf(current[winner].slot);
         if (mutator.mutate(pool.at(slot), rng)) {
-          next[k].makespan = evaluator.makespan(pool.at(slot));
+          next[k].makespan = evaluator.retime(pool.at(slot), pool.times(slot), mutator.lastChange());
           next[k].slot = slot;
           continue;
         }

@@ -27,8 +27,16 @@ Mutator::Mutator(const glocal::PlanningProblem& problem) : codec_(static_cast<in
     task_capability_.push_back(t.capability);
     capabilities = std::max(capabilities, t.capability + 1);
   }
-  used_.resize(problem.agents.size());
-  by_capability_.resize(capabilities);
+  by_capability_.resize(static_cast<std::size_t>(capabilities) * (problem.agents.size() + 1));
+  capable_count_.resize(capabilities);
+  // Capacity for the largest chromosome up front: the steady state never allocates.
+  const std::size_t agents = problem.agents.size();
+  for (auto* v : {&seg_agent_, &seg_begin_, &seg_length_, &final_starts_}) v->resize(agents + 2);
+  unused_.reserve(agents);
+  layout_.reserve(agents + 1);
+  insertions_.reserve(problem.tasks.size());
+  for (auto* v : {&kept_, &displaced_, &candidates_}) v->reserve(problem.tasks.size() + agents);
+  out_.reserve(problem.tasks.size() + agents);
 }
 
 int Mutator::ownerAt(const Genes& genes, std::size_t position) const {
@@ -38,7 +46,15 @@ int Mutator::ownerAt(const Genes& genes, std::size_t position) const {
   return -1;
 }
 
-bool Mutator::taskSwap(Genes& genes, glocal::Rng& rng) const {
+void Mutator::touched(int a, int b) {
+  change_.all = false;
+  change_.starts = nullptr;
+  change_.agents[0] = a;
+  change_.agents[1] = b;
+  change_.count = a == b ? 1 : 2;
+}
+
+bool Mutator::taskSwap(Genes& genes, glocal::Rng& rng) {
   for (int attempt = 0; attempt < kAttempts; ++attempt) {
     const int i = randomTaskPosition(genes, codec_, rng);
     const int j = randomTaskPosition(genes, codec_, rng);
@@ -47,13 +63,14 @@ bool Mutator::taskSwap(Genes& genes, glocal::Rng& rng) const {
     const int owner_j = ownerAt(genes, j);
     if (owner_i == owner_j || (capable(owner_i, genes[j]) && capable(owner_j, genes[i]))) {
       std::swap(genes[i], genes[j]);
+      touched(owner_i, owner_j);
       return true;
     }
   }
   return false;
 }
 
-bool Mutator::taskInsert(Genes& genes, glocal::Rng& rng) const {
+bool Mutator::taskInsert(Genes& genes, glocal::Rng& rng) {
   if (genes.size() < 3) return false;  // one agent and one task: nowhere else to go
   for (int attempt = 0; attempt < kAttempts; ++attempt) {
     const int from = randomTaskPosition(genes, codec_, rng);
@@ -72,6 +89,7 @@ bool Mutator::taskInsert(Genes& genes, glocal::Rng& rng) const {
       owner = ownerAt(genes, to - 1);
     }
     if (!capable(owner, genes[from])) continue;
+    touched(ownerAt(genes, from), owner);
     if (to > from) std::rotate(genes.begin() + from, genes.begin() + from + 1, genes.begin() + to + 1);
     else std::rotate(genes.begin() + to, genes.begin() + from, genes.begin() + from + 1);
     return true;
@@ -79,125 +97,136 @@ bool Mutator::taskInsert(Genes& genes, glocal::Rng& rng) const {
   return false;
 }
 
-void Mutator::toSegments(const Genes& genes) {
-  // Recycle the task lists of the previous call: the steady state allocates nothing.
-  for (Segment& seg : segments_) spare_.push_back(std::move(seg.tasks));
-  segments_.clear();
-  const std::size_t size = genes.size();
-  std::size_t i = 0;
-  while (i < size) {
-    Segment seg;
-    seg.agent = codec_.agentOf(genes[i]);
-    std::size_t end = i + 1;
-    while (end < size && !codec_.isAgent(genes[end])) ++end;
-    if (!spare_.empty()) {
-      seg.tasks = std::move(spare_.back());
-      spare_.pop_back();
-    }
-    seg.tasks.assign(genes.begin() + i + 1, genes.begin() + end);  // one bulk copy per agent
-    segments_.push_back(std::move(seg));
-    i = end;
+void Mutator::scanSegments(const Genes& genes) {
+  // Fixed-size arrays and a count instead of push_back: this runs on every grow and shrink.
+  // Branch-free: an agent gene is rare and unpredictable, so store every position and advance the
+  // count only on agent genes (seg_begin_ has one spare entry for the store past the last).
+  const int size = static_cast<int>(genes.size());
+  const int* g = genes.data();
+  int* begin = seg_begin_.data();
+  const int task_count = codec_.taskCount();
+  int count = 0;
+  for (int i = 0; i < size; ++i) {
+    begin[count] = i;
+    count += g[i] >= task_count;
   }
+  segments_ = count;
+  for (int s = 0; s < count; ++s) seg_agent_[s] = codec_.agentOf(g[begin[s]]);
+  for (int s = 0; s < count; ++s) seg_length_[s] = (s + 1 < count ? seg_begin_[s + 1] : size) - seg_begin_[s] - 1;
 }
 
-void Mutator::fromSegments(Genes& genes) const {
-  genes.clear();
-  for (const Segment& s : segments_) {
-    genes.push_back(codec_.geneOf(s.agent));
-    genes.insert(genes.end(), s.tasks.begin(), s.tasks.end());
+void Mutator::assemble(Genes& genes) {
+  std::size_t total = 0;
+  for (const Layout& l : layout_) total += 1 + static_cast<std::size_t>(l.final_length);
+  out_.resize(total);
+  int start = 0;
+  int segment = 0;
+  for (Layout& l : layout_) {
+    final_starts_[segment++] = start;
+    out_[start] = codec_.geneOf(l.agent);
+    std::copy(l.tasks, l.tasks + l.length, out_.begin() + start + 1);
+    l.start = start + 1;
+    l.filled = l.length;
+    start += 1 + l.final_length;
   }
-}
-
-void Mutator::insertRandomly(std::size_t segment, int task, glocal::Rng& rng) {
-  auto& tasks = segments_[segment].tasks;
-  const auto at = rng.below(static_cast<std::uint32_t>(tasks.size() + 1));
-  tasks.insert(tasks.begin() + at, task);
+  // Replay the insertions in draw order inside each segment's final extent.
+  for (const Insertion& ins : insertions_) {
+    Layout& l = layout_[ins.segment];
+    int* tasks = out_.data() + l.start;
+    // A short shift (a few genes): a plain loop beats a memmove call here.
+    for (int k = l.filled; k > ins.position; --k) tasks[k] = tasks[k - 1];
+    tasks[ins.position] = ins.task;
+    ++l.filled;
+  }
+  genes.swap(out_);  // the old buffer becomes next call's scratch
+  change_.all = true;
+  change_.count = 0;
+  change_.starts = final_starts_.data();
+  change_.segments = segment;
 }
 
 bool Mutator::agentGrow(Genes& genes, glocal::Rng& rng) {
-  std::fill(used_.begin(), used_.end(), 0);
-  for (int g : genes) {
-    if (codec_.isAgent(g)) used_[codec_.agentOf(g)] = 1;
+  // The chromosome has one gene per task plus one per agent used: all used, nothing to grow.
+  const int agents = static_cast<int>(agent_capabilities_.size());
+  if (genes.size() >= static_cast<std::size_t>(codec_.taskCount() + agents)) return false;
+  scanSegments(genes);
+  const auto first = seg_agent_.begin(), last = first + segments_;
+  unused_.clear();
+  for (int a = 0; a < agents; ++a) {
+    if (std::find(first, last, a) == last) unused_.push_back(a);
   }
-  scratch_.clear();
-  for (std::size_t a = 0; a < used_.size(); ++a) {
-    if (!used_[a]) scratch_.push_back(static_cast<int>(a));
-  }
-  if (scratch_.empty()) return false;
-  const int agent = scratch_[rng.below(static_cast<std::uint32_t>(scratch_.size()))];
+  const int agent = unused_[rng.below(static_cast<std::uint32_t>(unused_.size()))];
   // Insertion point in [1, size]: the new agent gene goes before genes[at].
-  const auto at = 1 + rng.below(static_cast<std::uint32_t>(genes.size()));
-  toSegments(genes);
-  // Locate the segment and offset that `at` falls into.
-  std::size_t position = 0, segment = 0, offset = 0;
-  for (segment = 0; segment < segments_.size(); ++segment) {
-    const std::size_t length = 1 + segments_[segment].tasks.size();
-    if (at <= position + length) {
-      offset = at - position - 1;
-      break;
+  const int at = 1 + static_cast<int>(rng.below(static_cast<std::uint32_t>(genes.size())));
+  // The donor segment `at` falls into, and how many of its tasks stay with it.
+  std::size_t donor = 0;
+  while (donor + 1 < segments_ && at > seg_begin_[donor + 1]) ++donor;
+  const int offset = at - seg_begin_[donor] - 1;
+  // The new agent takes the donor's tail, keeping the tasks it can do in order; the others go to
+  // random capable agents already in the chromosome (the donor is one, so there always is one).
+  const int* tail = genes.data() + at;
+  kept_.clear();
+  displaced_.clear();
+  for (int k = 0; k < seg_length_[donor] - offset; ++k) (capable(agent, tail[k]) ? kept_ : displaced_).push_back(tail[k]);
+  layout_.clear();
+  insertions_.clear();
+  for (std::size_t s = 0; s < segments_; ++s) {
+    const int* tasks = genes.data() + seg_begin_[s] + 1;
+    if (s != donor) {
+      addLayout(seg_agent_[s], tasks, seg_length_[s]);
+      continue;
     }
-    position += length;
+    addLayout(seg_agent_[s], tasks, offset);
+    addLayout(agent, kept_.data(), static_cast<int>(kept_.size()));
   }
-  Segment grown;
-  grown.agent = agent;
-  auto& donor = segments_[segment].tasks;
-  grown.tasks.assign(donor.begin() + offset, donor.end());
-  donor.resize(offset);
-  // Tasks the new agent cannot do go to random capable agents already in the chromosome (the
-  // donor is capable, so there is always at least one).
-  scratch_.clear();
-  auto keep = std::stable_partition(grown.tasks.begin(), grown.tasks.end(),
-                                    [&](int t) { return capable(agent, t); });
-  scratch_.assign(keep, grown.tasks.end());
-  grown.tasks.erase(keep, grown.tasks.end());
-  segments_.insert(segments_.begin() + segment + 1, std::move(grown));
-  std::vector<std::size_t>& candidates = candidates_;
-  for (int task : scratch_) {
-    candidates.clear();
-    for (std::size_t s = 0; s < segments_.size(); ++s) {
-      if (segments_[s].agent != agent && capable(segments_[s].agent, task)) candidates.push_back(s);
+  for (int task : displaced_) {
+    candidates_.clear();
+    for (std::size_t s = 0; s < layout_.size(); ++s) {
+      if (layout_[s].agent != agent && capable(layout_[s].agent, task)) candidates_.push_back(static_cast<int>(s));
     }
-    insertRandomly(candidates[rng.below(static_cast<std::uint32_t>(candidates.size()))], task, rng);
+    drawInsertion(candidates_[rng.below(static_cast<std::uint32_t>(candidates_.size()))], task, rng);
   }
-  fromSegments(genes);
+  assemble(genes);
   return true;
 }
 
 bool Mutator::agentShrink(Genes& genes, glocal::Rng& rng) {
-  toSegments(genes);
-  if (segments_.size() < 2) return false;
+  scanSegments(genes);
+  const std::size_t segments = segments_;
+  if (segments < 2) return false;
   for (int attempt = 0; attempt < kAttempts; ++attempt) {
-    const std::size_t victim = rng.below(static_cast<std::uint32_t>(segments_.size()));
+    const std::size_t victim = rng.below(static_cast<std::uint32_t>(segments));
     // Every task of the victim needs another capable agent in the chromosome: one mask test each.
     glocal::CapabilityMask others = 0;
-    for (std::size_t s = 0; s < segments_.size(); ++s) {
-      if (s != victim) others |= agent_capabilities_[segments_[s].agent];
+    for (std::size_t s = 0; s < segments; ++s) {
+      if (s != victim) others |= agent_capabilities_[seg_agent_[s]];
     }
+    const int* victim_tasks = genes.data() + seg_begin_[victim] + 1;
+    const int victim_length = seg_length_[victim];
     bool possible = true;
-    for (int task : segments_[victim].tasks) {
-      if (!glocal::canDo(others, task_capability_[task])) {
-        possible = false;
-        break;
-      }
-    }
+    for (int k = 0; k < victim_length && possible; ++k) possible = glocal::canDo(others, task_capability_[victim_tasks[k]]);
     if (!possible) continue;
-    scratch_ = segments_[victim].tasks;
-    spare_.push_back(std::move(segments_[victim].tasks));
-    segments_.erase(segments_.begin() + victim);
+    layout_.clear();
+    insertions_.clear();
+    for (std::size_t s = 0; s < segments; ++s) {
+      if (s != victim) addLayout(seg_agent_[s], genes.data() + seg_begin_[s] + 1, seg_length_[s]);
+    }
     // Capable remaining agents per capability, in chromosome order (the segment set no longer
     // changes below, so one pass serves every task).
-    for (auto& list : by_capability_) list.clear();
-    for (std::size_t seg = 0; seg < segments_.size(); ++seg) {
-      const glocal::CapabilityMask caps = agent_capabilities_[segments_[seg].agent];
-      for (std::size_t c = 0; c < by_capability_.size(); ++c) {
-        if (glocal::canDo(caps, static_cast<int>(c))) by_capability_[c].push_back(seg);
+    const std::size_t stride = layout_.size();
+    std::fill(capable_count_.begin(), capable_count_.end(), 0);
+    for (std::size_t s = 0; s < stride; ++s) {
+      const glocal::CapabilityMask caps = agent_capabilities_[layout_[s].agent];
+      for (std::size_t c = 0; c < capable_count_.size(); ++c) {
+        if (glocal::canDo(caps, static_cast<int>(c))) by_capability_[c * stride + capable_count_[c]++] = static_cast<int>(s);
       }
     }
-    for (int task : scratch_) {
-      const auto& candidates = by_capability_[task_capability_[task]];
-      insertRandomly(candidates[rng.below(static_cast<std::uint32_t>(candidates.size()))], task, rng);
+    for (int k = 0; k < victim_length; ++k) {
+      const int task = victim_tasks[k];
+      const auto c = static_cast<std::size_t>(task_capability_[task]);
+      drawInsertion(by_capability_[c * stride + rng.below(static_cast<std::uint32_t>(capable_count_[c]))], task, rng);
     }
-    fromSegments(genes);
+    assemble(genes);
     return true;
   }
   return false;

@@ -12,7 +12,20 @@ class Evaluator {
 
   double makespan(const Genes& genes) const;
 
+  // Incremental evaluation. times has one entry per planning agent: its route time, 0 for an agent
+  // without a gene. timeRoutes fills it from scratch; retime re-times only the routes `change`
+  // names (everything when change.all). Both return the makespan, bit-identical to makespan():
+  // every route is summed in the same order, and the maximum does not depend on the order.
+  double timeRoutes(const Genes& genes, double* times) const;
+  double retime(const Genes& genes, double* times, const Change& change) const;
+  // timeRoutes when the agent genes' positions (starts, count of them, in order) are known.
+  double timeSegments(const Genes& genes, const int* starts, int count, double* times) const;
+
  private:
+  // Time of the route whose agent gene is genes[position].
+  double routeTime(const Genes& genes, std::size_t position) const;
+  double worst(const double* times) const;
+
   const glocal::PlanningProblem& problem_;
   glocal::TravelTable table_;
   GeneCodec codec_;
@@ -20,7 +33,13 @@ class Evaluator {
   // leg_[from * nodes_ + task] = travel time from `from` to `task` + the task's duration: one
   // look-up per gene. Summed exactly as travel + duration, so results stay bit-identical.
   std::vector<double> leg_;
-  std::vector<double> home_leg_;  // leg_ to agent a's home, per (task or start node, agent)
+  std::vector<double> home_leg_;
+  // Per gene: 1 for a task gene, 0 for an agent gene. An agent gene's column of leg_ holds its ready
+  // time, so x * keep + leg is x + leg on a task gene and the ready time on an agent gene.
+  std::vector<double> keep_;
+  // timeSegments' scratch: the running route time after each gene. The one mutable member: an
+  // Evaluator serves one planning thread (each plan() builds its own).
+  mutable std::vector<double> prefix_;  // leg_ to agent a's home, per (task or start node, agent)
   // Largest route time of any agent with no free tasks (task in progress, or the way home).
   // An agent's route time never drops below its empty-route time (triangle inequality), so agents
   // missing from the chromosome are covered by this floor.
