@@ -24,6 +24,16 @@ Genes encode(const glocal::PlanningProblem& problem, const std::vector<glocal::R
   return genes;
 }
 
+Starts agentGenePositions(const glocal::PlanningProblem& problem, const Genes& genes) {
+  const GeneCodec codec(static_cast<int>(problem.tasks.size()));
+  Starts starts;
+  starts.reserve(problem.agents.size());
+  for (std::size_t i = 0; i < genes.size(); ++i) {
+    if (codec.isAgent(genes[i])) starts.push_back(static_cast<int>(i));
+  }
+  return starts;
+}
+
 bool isFeasible(const glocal::PlanningProblem& problem, const Genes& genes) {
   const int n = static_cast<int>(problem.tasks.size());
   const int m = static_cast<int>(problem.agents.size());

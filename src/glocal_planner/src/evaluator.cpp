@@ -12,7 +12,7 @@ Evaluator::Evaluator(const glocal::PlanningProblem& problem)
   const std::size_t n = problem.tasks.size();
   const std::size_t m = problem.agents.size();
   // Rows: tasks 0..n-1, then agent starts n..n+m-1 (the nodes a leg can start from). Columns: one
-  // per gene; an agent gene's column holds that agent's ready time (see timeSegments).
+  // per gene; an agent gene's column holds that agent's ready time (see timeRoutes).
   leg_.resize(nodes_ * nodes_);
   home_leg_.resize(nodes_ * m);
   keep_.resize(nodes_);
@@ -59,15 +59,13 @@ double Evaluator::makespan(const Genes& genes) const {
   return worst;
 }
 
-double Evaluator::routeTime(const Genes& genes, std::size_t position) const {
-  const std::size_t n = problem_.tasks.size();
+double Evaluator::routeTime(const Genes& genes, int begin, int end) const {
   const std::size_t m = problem_.agents.size();
-  const std::size_t size = genes.size();
-  const int agent = codec_.agentOf(genes[position]);
+  const int agent = codec_.agentOf(genes[begin]);
   const double* leg = leg_.data();
   double time = problem_.agents[agent].ready_time_s;
-  std::size_t at = n + static_cast<std::size_t>(agent);
-  for (std::size_t i = position + 1; i < size && !codec_.isAgent(genes[i]); ++i) {
+  auto at = static_cast<std::size_t>(genes[begin]);  // an agent gene's row is its start
+  for (int i = begin + 1; i < end; ++i) {
     time += leg[at * nodes_ + static_cast<std::size_t>(genes[i])];
     at = static_cast<std::size_t>(genes[i]);
   }
@@ -81,33 +79,7 @@ double Evaluator::worst(const double* times) const {
   return worst;
 }
 
-double Evaluator::timeRoutes(const Genes& genes, double* times) const {
-  // One pass, as makespan() does, writing each route's time where it ends.
-  const bool closed = problem_.return_to_start;
-  const std::size_t n = problem_.tasks.size();
-  const std::size_t m = problem_.agents.size();
-  const double* leg = leg_.data();
-  std::fill(times, times + m, 0.0);
-  double time = 0.0;
-  int agent = -1;
-  std::size_t at = 0;
-  for (int g : genes) {
-    if (codec_.isAgent(g)) {
-      if (agent >= 0) times[agent] = closed ? time + home_leg_[at * m + agent] : time;
-      agent = codec_.agentOf(g);
-      time = problem_.agents[agent].ready_time_s;
-      at = n + static_cast<std::size_t>(agent);
-    } else {
-      time += leg[at * nodes_ + static_cast<std::size_t>(g)];
-      at = static_cast<std::size_t>(g);
-    }
-  }
-  if (agent >= 0) times[agent] = closed ? time + home_leg_[at * m + agent] : time;
-  return worst(times);
-}
-
-
-double Evaluator::timeSegments(const Genes& genes, const int* starts, int count, double* times) const {
+double Evaluator::timeRoutes(const Genes& genes, const Starts& starts_vector, double* times) const {
   // A route's time is a chain of dependent additions; routes are independent of one another.
   // Four chains, each a run of whole routes of about a quarter of the genes, advance in lockstep
   // so their additions overlap in the pipeline. Each gene is one branch-free step (see keep_):
@@ -116,7 +88,13 @@ double Evaluator::timeSegments(const Genes& genes, const int* starts, int count,
   // additions in the same order as the branching loop of makespan(), so the results are
   // bit-identical. x after every gene goes to prefix_; a route's time is x at its last gene.
   constexpr int kChains = 4;
+  const int* starts = starts_vector.data();
+  const int count = static_cast<int>(starts_vector.size());
   const std::size_t m = problem_.agents.size();
+  if (count == 0) {
+    std::fill(times, times + m, 0.0);
+    return worst(times);
+  }
   const int size = static_cast<int>(genes.size());
   const int* gene = genes.data();
   const double* keep = keep_.data();
@@ -168,12 +146,16 @@ double Evaluator::timeSegments(const Genes& genes, const int* starts, int count,
   return worst(times);
 }
 
-double Evaluator::retime(const Genes& genes, double* times, const Change& change) const {
-  if (change.all) return change.starts ? timeSegments(genes, change.starts, change.segments, times) : timeRoutes(genes, times);
+double Evaluator::retime(const Genes& genes, const Starts& starts, double* times, const Change& change) const {
+  if (change.all) return timeRoutes(genes, starts, times);
   for (int k = 0; k < change.count; ++k) {
-    const int agent = change.agents[k];
-    const auto gene = std::find(genes.begin(), genes.end(), codec_.geneOf(agent));
-    times[agent] = routeTime(genes, static_cast<std::size_t>(gene - genes.begin()));
+    const int gene = codec_.geneOf(change.agents[k]);
+    for (std::size_t s = 0; s < starts.size(); ++s) {
+      if (genes[starts[s]] != gene) continue;
+      const int end = s + 1 < starts.size() ? starts[s + 1] : static_cast<int>(genes.size());
+      times[change.agents[k]] = routeTime(genes, starts[s], end);
+      break;
+    }
   }
   return worst(times);
 }

@@ -16,22 +16,24 @@ namespace {
 // Chromosomes live in a pool and individuals share them until mutated: selection copies a slot
 // number, only a mutation copies genes (into a recycled slot, reusing its memory). At most two
 // populations of chromosomes are alive, so memory is bounded by 2 x population x chromosome.
-// Each slot also keeps its route times (one per agent) so a mutation re-times only the routes it
-// touched.
+// Each slot also keeps its agent gene positions and route times (one per agent), so a mutation
+// neither scans for agent genes nor re-times routes it did not touch.
 class GenePool {
  public:
   GenePool(std::size_t capacity, std::size_t agents) : agents_(agents) {
     genes_.reserve(capacity);
+    starts_.reserve(capacity);
     times_.reserve(capacity);
   }
   int add(Genes genes) {
     const int slot = freshSlot();
     genes_[slot] = std::move(genes);
-    return slot;
+    return slot;  // starts and times: the caller fills them
   }
   int copyOf(int from) {
     const int slot = freshSlot();
     genes_[slot] = genes_[from];  // assignment keeps the slot's capacity
+    starts_[slot] = starts_[from];
     times_[slot] = times_[from];
     return slot;
   }
@@ -40,6 +42,7 @@ class GenePool {
     if (--refs_[slot] == 0) free_.push_back(slot);
   }
   Genes& at(int slot) { return genes_[slot]; }
+  Starts& starts(int slot) { return starts_[slot]; }
   double* times(int slot) { return times_[slot].data(); }
 
  private:
@@ -48,6 +51,7 @@ class GenePool {
     if (free_.empty()) {
       slot = static_cast<int>(genes_.size());
       genes_.emplace_back();
+      starts_.emplace_back();
       times_.emplace_back(agents_, 0.0);
       refs_.push_back(0);
     } else {
@@ -59,6 +63,7 @@ class GenePool {
   }
   std::size_t agents_;
   std::vector<Genes> genes_;
+  std::vector<Starts> starts_;
   std::vector<std::vector<double>> times_;
   std::vector<int> refs_;
   std::vector<int> free_;
@@ -104,7 +109,9 @@ PlanResult GeneticPlanner::plan(const glocal::PlanningProblem& problem) const {
   std::vector<Individual> current(population), next(population);
   for (auto& individual : current) {
     individual.slot = pool.add(randomChromosome(problem, rng));
-    individual.makespan = evaluator.timeRoutes(pool.at(individual.slot), pool.times(individual.slot));
+    const int slot = individual.slot;
+    pool.starts(slot) = agentGenePositions(problem, pool.at(slot));
+    individual.makespan = evaluator.timeRoutes(pool.at(slot), pool.starts(slot), pool.times(slot));
   }
   auto better = [&](int a, int b) {  // ties broken by index: deterministic everywhere
     return current[a].makespan < current[b].makespan || (current[a].makespan == current[b].makespan && a < b);
@@ -142,8 +149,8 @@ PlanResult GeneticPlanner::plan(const glocal::PlanningProblem& problem) const {
       }
       if (rng.chance(params_.mutation_probability)) {
         const int slot = pool.copyOf(current[winner].slot);
-        if (mutator.mutate(pool.at(slot), rng)) {
-          next[k].makespan = evaluator.retime(pool.at(slot), pool.times(slot), mutator.lastChange());
+        if (mutator.mutate(pool.at(slot), pool.starts(slot), rng)) {
+          next[k].makespan = evaluator.retime(pool.at(slot), pool.starts(slot), pool.times(slot), mutator.lastChange());
           next[k].slot = slot;
           continue;
         }

@@ -23,6 +23,8 @@ std::vector<int> sortedTasks(const glocal::PlanningProblem& p, const Genes& g) {
 }
 
 // `prepare` runs before each step (outside the checked operator), e.g. to make room for a grow.
+// Every step must keep the chromosome feasible, keep its task set, and leave the agent gene
+// positions it maintains equal to a fresh scan.
 template <typename Op, typename Prepare>
 void checkOperator(const char* name, Op op, Prepare prepare) {
   int applied = 0;
@@ -34,13 +36,15 @@ void checkOperator(const char* name, Op op, Prepare prepare) {
                                               rng.chance(0.5), rng.chance(0.5));
     Mutator mutator(p);
     Genes genes = randomChromosome(p, rng);
+    Starts starts = agentGenePositions(p, genes);
     ASSERT_TRUE(isFeasible(p, genes)) << "random chromosome, seed " << seed;
     for (int step = 0; step < 30; ++step) {
-      prepare(mutator, genes, rng);
+      prepare(mutator, genes, starts, rng);
       const Genes before = genes;
-      const bool changed = op(mutator, genes, rng);
+      const bool changed = op(mutator, genes, starts, rng);
       ASSERT_TRUE(isFeasible(p, genes)) << name << " seed " << seed << " step " << step;
       ASSERT_EQ(sortedTasks(p, genes), sortedTasks(p, before)) << name;
+      ASSERT_EQ(starts, agentGenePositions(p, genes)) << name << " seed " << seed << " step " << step;
       if (!changed) {
         ASSERT_EQ(genes, before) << name << " reported no change but changed the genes";
       }
@@ -52,29 +56,29 @@ void checkOperator(const char* name, Op op, Prepare prepare) {
 
 template <typename Op>
 void checkOperator(const char* name, Op op) {
-  checkOperator(name, op, [](Mutator&, Genes&, glocal::Rng&) {});
+  checkOperator(name, op, [](Mutator&, Genes&, Starts&, glocal::Rng&) {});
 }
 }  // namespace
 
 TEST(Mutations, TaskSwapKeepsFeasibility) {
-  checkOperator("taskSwap", [](Mutator& m, Genes& g, glocal::Rng& r) { return m.taskSwap(g, r); });
+  checkOperator("taskSwap", [](Mutator& m, Genes& g, Starts& s, glocal::Rng& r) { return m.taskSwap(g, s, r); });
 }
 TEST(Mutations, TaskInsertKeepsFeasibility) {
-  checkOperator("taskInsert", [](Mutator& m, Genes& g, glocal::Rng& r) { return m.taskInsert(g, r); });
+  checkOperator("taskInsert", [](Mutator& m, Genes& g, Starts& s, glocal::Rng& r) { return m.taskInsert(g, s, r); });
 }
 TEST(Mutations, AgentGrowKeepsFeasibility) {
   // Interleave shrinks so there is always an unused agent to grow.
   checkOperator(
-      "agentGrow", [](Mutator& m, Genes& g, glocal::Rng& r) { return m.agentGrow(g, r); },
-      [](Mutator& m, Genes& g, glocal::Rng& r) { m.agentShrink(g, r); });
+      "agentGrow", [](Mutator& m, Genes& g, Starts& s, glocal::Rng& r) { return m.agentGrow(g, s, r); },
+      [](Mutator& m, Genes& g, Starts& s, glocal::Rng& r) { m.agentShrink(g, s, r); });
 }
 TEST(Mutations, AgentShrinkKeepsFeasibility) {
   checkOperator(
-      "agentShrink", [](Mutator& m, Genes& g, glocal::Rng& r) { return m.agentShrink(g, r); },
-      [](Mutator& m, Genes& g, glocal::Rng& r) { m.agentGrow(g, r); });
+      "agentShrink", [](Mutator& m, Genes& g, Starts& s, glocal::Rng& r) { return m.agentShrink(g, s, r); },
+      [](Mutator& m, Genes& g, Starts& s, glocal::Rng& r) { m.agentGrow(g, s, r); });
 }
 TEST(Mutations, MixedKeepsFeasibility) {
-  checkOperator("mutate", [](Mutator& m, Genes& g, glocal::Rng& r) { return m.mutate(g, r); });
+  checkOperator("mutate", [](Mutator& m, Genes& g, Starts& s, glocal::Rng& r) { return m.mutate(g, s, r); });
 }
 
 TEST(Mutations, ShrinkRefusesWhenOnlyTheVictimIsCapable) {
@@ -83,10 +87,11 @@ TEST(Mutations, ShrinkRefusesWhenOnlyTheVictimIsCapable) {
   p.tasks = {{0, {2, 2}, 0, 1.0}, {1, {3, 3}, 1, 1.0}};
   Mutator mutator(p);
   Genes genes = {2, 0, 3, 1};  // agent 0: task 0; agent 1: task 1
+  Starts starts = {0, 2};
   glocal::Rng rng(1);
-  EXPECT_FALSE(mutator.agentShrink(genes, rng));
+  EXPECT_FALSE(mutator.agentShrink(genes, starts, rng));
   EXPECT_EQ(genes, (Genes{2, 0, 3, 1}));
-  EXPECT_FALSE(mutator.taskSwap(genes, rng));  // neither can do the other's task
+  EXPECT_FALSE(mutator.taskSwap(genes, starts, rng));  // neither can do the other's task
 }
 
 TEST(Evaluator, EqualsCoreMakespan) {

@@ -26,15 +26,17 @@ class GeneCodec {
   int task_count_;
 };
 
+// Positions of a chromosome's agent genes, in order: segment s (the agent of genes[starts[s]])
+// runs from there to starts[s + 1] or the end. The GA keeps them with each chromosome, and the
+// mutations keep them up to date, so neither mutations nor evaluation scan the genes for them.
+using Starts = std::vector<int>;
+Starts agentGenePositions(const glocal::PlanningProblem& problem, const Genes& genes);
+
 // Which routes a mutation changed, so the evaluator can re-time only those.
 struct Change {
-  bool all = true;     // agent set or many routes changed (grow, shrink): re-time everything
+  bool all = true;           // agent set or many routes changed (grow, shrink): re-time everything
   int agents[2] = {-1, -1};  // otherwise the one or two agents whose routes changed
   int count = 0;
-  // With `all`: where the agent genes now are (segments of them, in order), when the mutation
-  // knows it, so the evaluator need not search; nullptr otherwise. Valid until the next mutation.
-  const int* starts = nullptr;
-  int segments = 0;
 };
 
 // Routes (one per planning agent) from genes, and back; encode lists only agents with tasks.

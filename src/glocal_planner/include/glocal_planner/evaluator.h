@@ -12,18 +12,17 @@ class Evaluator {
 
   double makespan(const Genes& genes) const;
 
-  // Incremental evaluation. times has one entry per planning agent: its route time, 0 for an agent
-  // without a gene. timeRoutes fills it from scratch; retime re-times only the routes `change`
-  // names (everything when change.all). Both return the makespan, bit-identical to makespan():
-  // every route is summed in the same order, and the maximum does not depend on the order.
-  double timeRoutes(const Genes& genes, double* times) const;
-  double retime(const Genes& genes, double* times, const Change& change) const;
-  // timeRoutes when the agent genes' positions (starts, count of them, in order) are known.
-  double timeSegments(const Genes& genes, const int* starts, int count, double* times) const;
+  // Incremental evaluation, given the agent gene positions. times has one entry per planning
+  // agent: its route time, 0 for an agent without a gene. timeRoutes fills it from scratch; retime
+  // re-times only the routes `change` names (everything when change.all). Both return the
+  // makespan, bit-identical to makespan(): every route is summed in the same order, and the
+  // maximum does not depend on the order.
+  double timeRoutes(const Genes& genes, const Starts& starts, double* times) const;
+  double retime(const Genes& genes, const Starts& starts, double* times, const Change& change) const;
 
  private:
-  // Time of the route whose agent gene is genes[position].
-  double routeTime(const Genes& genes, std::size_t position) const;
+  // Time of the route whose agent gene is genes[begin], its tasks up to genes[end).
+  double routeTime(const Genes& genes, int begin, int end) const;
   double worst(const double* times) const;
 
   const glocal::PlanningProblem& problem_;

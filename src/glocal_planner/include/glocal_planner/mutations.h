@@ -1,7 +1,8 @@
 #pragma once
 // The paper's four mutations (section V), each keeping the chromosome feasible (every task only
 // after an agent with its capability). Each returns false, leaving the genes unchanged, when it
-// finds no legal move within a few random tries.
+// finds no legal move within a few random tries. Every operator takes the chromosome's agent gene
+// positions (Starts) and keeps them up to date, so none has to scan the genes for them.
 #include <vector>
 
 #include "glocal_core/planning_problem.h"
@@ -15,32 +16,42 @@ class Mutator {
   explicit Mutator(const glocal::PlanningProblem& problem);
 
   // Swap two task genes (within one agent or between two).
-  bool taskSwap(Genes& genes, glocal::Rng& rng);
+  bool taskSwap(Genes& genes, Starts& starts, glocal::Rng& rng);
   // Move one task gene to another place (within one agent or to another).
-  bool taskInsert(Genes& genes, glocal::Rng& rng);
+  bool taskInsert(Genes& genes, Starts& starts, glocal::Rng& rng);
   // Add an unused agent gene at a random place; it takes the tasks up to the next agent gene, and
   // those it cannot do are randomly re-allocated to capable agents.
-  bool agentGrow(Genes& genes, glocal::Rng& rng);
+  bool agentGrow(Genes& genes, Starts& starts, glocal::Rng& rng);
   // Remove an agent gene; its tasks are randomly re-allocated to capable remaining agents.
-  bool agentShrink(Genes& genes, glocal::Rng& rng);
+  bool agentShrink(Genes& genes, Starts& starts, glocal::Rng& rng);
   // One of the four, chosen uniformly; falls through to the others if the pick finds no move.
-  bool mutate(Genes& genes, glocal::Rng& rng);
+  bool mutate(Genes& genes, Starts& starts, glocal::Rng& rng);
   // The routes the last mutation that returned true changed.
   const Change& lastChange() const { return change_; }
 
  private:
-  int ownerAt(const Genes& genes, std::size_t position) const;
+  // Index of the segment holding gene `position`: the last agent gene at or before it.
+  static int segmentAt(const Starts& starts, int position) {
+    int count = 0;
+    for (int s : starts) count += s <= position;  // branch-free: at most one per agent
+    return count - 1;
+  }
+  int agentAt(const Genes& genes, const Starts& starts, int position) const {
+    return codec_.agentOf(genes[starts[segmentAt(starts, position)]]);
+  }
+  int segmentLength(const Genes& genes, const Starts& starts, std::size_t s) const {
+    const int end = s + 1 < starts.size() ? starts[s + 1] : static_cast<int>(genes.size());
+    return end - starts[s] - 1;
+  }
   bool capable(int agent, int task) const {
     return glocal::canDo(agent_capabilities_[agent], task_capability_[task]);
   }
   void touched(int a, int b);
-  // Agent genes of `genes`, in order: segment s is agent seg_agent_[s], its gene at seg_begin_[s],
-  // followed by seg_length_[s] task genes.
-  void scanSegments(const Genes& genes);
-  // The mutated chromosome is laid out as a list of segments (agent, source tasks) plus random
-  // insertions drawn in the paper's order; assemble() writes it in one pass into a second buffer
-  // and swaps it in, so grow and shrink work on flat arrays and allocate nothing once warm.
-  void addLayout(int agent, const int* tasks, int length) { layout_.push_back({agent, tasks, length, length, 0, 0}); }
+  // A grown or shrunk chromosome is described as a list of segments (agent, source tasks) plus
+  // random insertions drawn in the paper's order; assemble() then works out where each inserted
+  // task ends up, writes the result with a few bulk copies into a second buffer and swaps it in, so
+  // grow and shrink work on flat arrays and allocate nothing once warm.
+  void addLayout(int agent, const int* tasks, int length) { layout_.push_back({agent, tasks, length, length, 0, 0, 0}); }
   void drawInsertion(int segment, int task, glocal::Rng& rng) {
     // Position among the segment's tasks as they stand after the earlier insertions, exactly as
     // inserting into that segment's list one task at a time would draw it.
@@ -49,33 +60,34 @@ class Mutator {
     ++l.final_length;
     insertions_.push_back({segment, position, task});
   }
-  void assemble(Genes& genes);
+  void assemble(Genes& genes, Starts& starts);
 
   GeneCodec codec_;
   std::vector<glocal::CapabilityMask> agent_capabilities_;
   std::vector<int> task_capability_;
   Change change_;
   // Scratch space reused between calls (no allocation in the steady state).
-  std::vector<int> seg_agent_, seg_begin_, seg_length_;  // sized agents + 2; segments_ in use
-  std::size_t segments_ = 0;
   struct Layout {
     int agent;
     const int* tasks;
-    int length;  // source tasks
+    int length;        // source tasks
     int final_length;  // after the insertions drawn so far
     int start;         // assemble(): where its tasks begin in out_
-    int filled;        // assemble(): tasks written so far
+    int bucket, next;  // assemble(): its insertions in placed_, and the next free entry there
   };
   std::vector<Layout> layout_;
   struct Insertion {
     int segment, position, task;
   };
   std::vector<Insertion> insertions_;
+  struct Placed {
+    int index, task;  // drawn position, then final index within the segment
+  };
+  std::vector<Placed> placed_;
   std::vector<int> kept_, displaced_, unused_, candidates_;
   // Agent shrink: capable segments per capability, by_capability_[c * segments + k] for
   // k < capable_count_[c].
   std::vector<int> by_capability_, capable_count_;
-  std::vector<int> final_starts_;  // agent gene positions after assemble(), for Change::starts
   Genes out_;
 };
 
