@@ -14,7 +14,7 @@ namespace glocal_planner {
 
 namespace {
 // Chromosomes live in a pool and individuals share them until mutated: selection copies a slot
-// number, only a mutation copies genes (into a recycled slot, reusing its memory). At most two
+// number, only a mutation writes genes (into a recycled slot, reusing its memory). At most two
 // populations of chromosomes are alive, so memory is bounded by 2 x population x chromosome.
 // Each slot also keeps its agent gene positions and route times (one per agent), so a mutation
 // neither scans for agent genes nor re-times routes it did not touch.
@@ -30,13 +30,9 @@ class GenePool {
     genes_[slot] = std::move(genes);
     return slot;  // starts and times: the caller fills them
   }
-  int copyOf(int from) {
-    const int slot = freshSlot();
-    genes_[slot] = genes_[from];  // assignment keeps the slot's capacity
-    starts_[slot] = starts_[from];
-    times_[slot] = times_[from];
-    return slot;
-  }
+  // A slot for a new chromosome (its old contents are overwritten; the vectors keep their capacity).
+  int fresh() { return freshSlot(); }
+  void copyTimes(int from, int to) { times_[to] = times_[from]; }
   void ref(int slot) { ++refs_[slot]; }
   void unref(int slot) {
     if (--refs_[slot] == 0) free_.push_back(slot);
@@ -148,9 +144,12 @@ PlanResult GeneticPlanner::plan(const glocal::PlanningProblem& problem) const {
         winner ^= (winner ^ rival) & take;
       }
       if (rng.chance(params_.mutation_probability)) {
-        const int slot = pool.copyOf(current[winner].slot);
-        if (mutator.mutate(pool.at(slot), pool.starts(slot), rng)) {
-          next[k].makespan = evaluator.retime(pool.at(slot), pool.starts(slot), pool.times(slot), mutator.lastChange());
+        const int slot = pool.fresh();
+        const int parent = current[winner].slot;
+        if (mutator.mutate(pool.at(parent), pool.starts(parent), pool.at(slot), pool.starts(slot), rng)) {
+          const Change& change = mutator.lastChange();
+          if (!change.all) pool.copyTimes(parent, slot);  // the routes it did not touch keep theirs
+          next[k].makespan = evaluator.retime(pool.at(slot), pool.starts(slot), pool.times(slot), change);
           next[k].slot = slot;
           continue;
         }

@@ -38,6 +38,7 @@ Mutator::Mutator(const glocal::PlanningProblem& problem) : codec_(static_cast<in
   for (auto* v : {&kept_, &displaced_, &candidates_}) v->reserve(genes);
   placed_.reserve(problem.tasks.size());
   out_.reserve(genes);
+  out_starts_.reserve(agents);
 }
 
 void Mutator::touched(int a, int b) {
@@ -89,7 +90,7 @@ bool Mutator::taskInsert(Genes& genes, Starts& starts, glocal::Rng& rng) {
   return false;
 }
 
-void Mutator::assemble(Genes& genes, Starts& starts) {
+void Mutator::assemble(Genes& to, Starts& starts) {
   // Lay the segments out, and bucket the insertions by segment (draw order kept within each).
   const std::size_t segments = layout_.size();
   starts.resize(segments);
@@ -104,9 +105,9 @@ void Mutator::assemble(Genes& genes, Starts& starts) {
   }
   placed_.resize(insertions_.size());
   for (const Insertion& ins : insertions_) placed_[layout_[ins.segment].next++] = {ins.position, ins.task};
-  out_.resize(static_cast<std::size_t>(total));
+  to.resize(static_cast<std::size_t>(total));
   for (const Layout& l : layout_) {
-    int* out = out_.data() + l.start;
+    int* out = to.data() + l.start;
     out[-1] = codec_.geneOf(l.agent);
     Placed* inserted = placed_.data() + l.bucket;
     const int k = l.final_length - l.length;
@@ -134,12 +135,11 @@ void Mutator::assemble(Genes& genes, Starts& starts) {
     }
     std::copy(l.tasks + consumed, l.tasks + l.length, out + written);
   }
-  genes.swap(out_);  // the old buffer becomes next call's scratch
   change_.all = true;
   change_.count = 0;
 }
 
-bool Mutator::agentGrow(Genes& genes, Starts& starts, glocal::Rng& rng) {
+bool Mutator::growInto(const Genes& genes, const Starts& starts, Genes& to, Starts& to_starts, glocal::Rng& rng) {
   // The chromosome has one agent gene per agent used: all used, nothing to grow.
   const int agents = static_cast<int>(agent_capabilities_.size());
   if (starts.size() >= static_cast<std::size_t>(agents)) return false;
@@ -182,11 +182,11 @@ bool Mutator::agentGrow(Genes& genes, Starts& starts, glocal::Rng& rng) {
     }
     drawInsertion(candidates_[rng.below(static_cast<std::uint32_t>(candidates_.size()))], task, rng);
   }
-  assemble(genes, starts);
+  assemble(to, to_starts);
   return true;
 }
 
-bool Mutator::agentShrink(Genes& genes, Starts& starts, glocal::Rng& rng) {
+bool Mutator::shrinkInto(const Genes& genes, const Starts& starts, Genes& to, Starts& to_starts, glocal::Rng& rng) {
   const std::size_t segments = starts.size();
   if (segments < 2) return false;
   for (int attempt = 0; attempt < kAttempts; ++attempt) {
@@ -222,25 +222,54 @@ bool Mutator::agentShrink(Genes& genes, Starts& starts, glocal::Rng& rng) {
       const auto c = static_cast<std::size_t>(task_capability_[task]);
       drawInsertion(by_capability_[c * stride + rng.below(static_cast<std::uint32_t>(capable_count_[c]))], task, rng);
     }
-    assemble(genes, starts);
+    assemble(to, to_starts);
     return true;
   }
   return false;
 }
 
-bool Mutator::mutate(Genes& genes, Starts& starts, glocal::Rng& rng) {
+bool Mutator::agentGrow(Genes& genes, Starts& starts, glocal::Rng& rng) {
+  if (!growInto(genes, starts, out_, out_starts_, rng)) return false;
+  genes.swap(out_);
+  starts.swap(out_starts_);
+  return true;
+}
+
+bool Mutator::agentShrink(Genes& genes, Starts& starts, glocal::Rng& rng) {
+  if (!shrinkInto(genes, starts, out_, out_starts_, rng)) return false;
+  genes.swap(out_);
+  starts.swap(out_starts_);
+  return true;
+}
+
+bool Mutator::mutate(const Genes& from, const Starts& from_starts, Genes& to, Starts& to_starts, glocal::Rng& rng) {
+  // Grow and shrink build the child from the parent; swap and insert edit a copy, made only when
+  // one of them is tried.
+  bool copied = false;
+  auto copy = [&] {
+    if (copied) return;
+    to = from;  // assignment keeps the child's capacity
+    to_starts = from_starts;
+    copied = true;
+  };
   const auto first = rng.below(4);
   for (std::uint32_t k = 0; k < 4; ++k) {
     bool done = false;
     switch ((first + k) % 4) {
-      case 0: done = taskSwap(genes, starts, rng); break;
-      case 1: done = taskInsert(genes, starts, rng); break;
-      case 2: done = agentGrow(genes, starts, rng); break;
-      default: done = agentShrink(genes, starts, rng); break;
+      case 0: copy(); done = taskSwap(to, to_starts, rng); break;
+      case 1: copy(); done = taskInsert(to, to_starts, rng); break;
+      case 2: done = growInto(from, from_starts, to, to_starts, rng); break;
+      default: done = shrinkInto(from, from_starts, to, to_starts, rng); break;
     }
     if (done) return true;
   }
   return false;
+}
+
+bool Mutator::mutate(Genes& genes, Starts& starts, glocal::Rng& rng) {
+  const Genes from = genes;
+  const Starts from_starts = starts;
+  return mutate(from, from_starts, genes, starts, rng);
 }
 
 Genes randomChromosome(const glocal::PlanningProblem& problem, glocal::Rng& rng) {

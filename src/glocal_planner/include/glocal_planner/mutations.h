@@ -26,6 +26,10 @@ class Mutator {
   bool agentShrink(Genes& genes, Starts& starts, glocal::Rng& rng);
   // One of the four, chosen uniformly; falls through to the others if the pick finds no move.
   bool mutate(Genes& genes, Starts& starts, glocal::Rng& rng);
+  // The same, writing the mutated child of `from` into `to` (the GA's form: grow and shrink then
+  // build the child straight from the parent, with no copy to edit). `to` is unspecified when it
+  // returns false.
+  bool mutate(const Genes& from, const Starts& from_starts, Genes& to, Starts& to_starts, glocal::Rng& rng);
   // The routes the last mutation that returned true changed.
   const Change& lastChange() const { return change_; }
 
@@ -60,7 +64,9 @@ class Mutator {
     ++l.final_length;
     insertions_.push_back({segment, position, task});
   }
-  void assemble(Genes& genes, Starts& starts);
+  void assemble(Genes& to, Starts& starts);
+  bool growInto(const Genes& genes, const Starts& starts, Genes& to, Starts& to_starts, glocal::Rng& rng);
+  bool shrinkInto(const Genes& genes, const Starts& starts, Genes& to, Starts& to_starts, glocal::Rng& rng);
 
   GeneCodec codec_;
   std::vector<glocal::CapabilityMask> agent_capabilities_;
@@ -88,7 +94,8 @@ class Mutator {
   // Agent shrink: capable segments per capability, by_capability_[c * segments + k] for
   // k < capable_count_[c].
   std::vector<int> by_capability_, capable_count_;
-  Genes out_;
+  Genes out_;  // agentGrow/agentShrink in place: the child, then swapped in
+  Starts out_starts_;
 };
 
 // A random feasible chromosome: every task to a uniformly chosen capable agent, in random order.
