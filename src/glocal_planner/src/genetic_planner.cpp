@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <chrono>
-#include <numeric>
 #include <stdexcept>
 
 #include "glocal_core/rng.h"
@@ -64,6 +63,21 @@ class GenePool {
   std::vector<int> refs_;
   std::vector<int> free_;
 };
+
+// order[0, elites) = the `elites` best of [0, population) by `better`, best first: the list
+// std::partial_sort gives (`better` is a total order), found by one pass that keeps the best so far
+// sorted. Nearly every individual fails the first comparison, so the pass is cheap and predictable.
+template <typename Better>
+void selectElites(std::vector<int>& order, int elites, int population, Better better) {
+  if (elites <= 0) return;
+  int count = 0;
+  for (int i = 0; i < population; ++i) {
+    if (count == elites && !better(i, order[count - 1])) continue;
+    int c = count < elites ? count++ : elites - 1;  // when full, the last one drops out
+    for (; c > 0 && better(i, order[c - 1]); --c) order[c] = order[c - 1];
+    order[c] = i;
+  }
+}
 
 struct Individual {
   int slot = -1;
@@ -127,26 +141,31 @@ PlanResult GeneticPlanner::plan(const glocal::PlanningProblem& problem) const {
   int generation = 0;
   for (; generation < params_.generations; ++generation) {
     if (limited && Clock::now() >= deadline) break;
-    std::iota(order.begin(), order.end(), 0);
-    std::partial_sort(order.begin(), order.begin() + elites, order.end(), better);
+    selectElites(order, elites, population, better);
     for (int e = 0; e < elites; ++e) {
       next[e] = current[order[e]];
       pool.ref(next[e].slot);
     }
+    // Selection draws from a copy of the generator that never leaves this function, so the
+    // compiler keeps its state in registers; the mutation gets the shared one, synchronised.
+    glocal::Rng draw = rng;
     for (int k = elites; k < population; ++k) {
-      int winner = static_cast<int>(rng.below(population));
+      int winner = static_cast<int>(draw.below(population));
       for (int round = 1; round < params_.tournament_size; ++round) {
-        const int rival = static_cast<int>(rng.below(population));
+        const int rival = static_cast<int>(draw.below(population));
         // Same rule as better(), without a branch: the outcome is a coin flip the predictor
         // cannot learn, so a conditional move is cheaper than a jump.
         const double r = current[rival].makespan, w = current[winner].makespan;
         const int take = -static_cast<int>((r < w) | ((r == w) & (rival < winner)));  // all ones or 0
         winner ^= (winner ^ rival) & take;
       }
-      if (rng.chance(params_.mutation_probability)) {
+      if (draw.chance(params_.mutation_probability)) {
         const int slot = pool.fresh();
         const int parent = current[winner].slot;
-        if (mutator.mutate(pool.at(parent), pool.starts(parent), pool.at(slot), pool.starts(slot), rng)) {
+        rng = draw;
+        const bool mutated = mutator.mutate(pool.at(parent), pool.starts(parent), pool.at(slot), pool.starts(slot), rng);
+        draw = rng;
+        if (mutated) {
           const Change& change = mutator.lastChange();
           if (!change.all) pool.copyTimes(parent, slot);  // the routes it did not touch keep theirs
           next[k].makespan = evaluator.retime(pool.at(slot), pool.starts(slot), pool.times(slot), change);
@@ -158,6 +177,7 @@ PlanResult GeneticPlanner::plan(const glocal::PlanningProblem& problem) const {
       next[k] = current[winner];
       pool.ref(next[k].slot);
     }
+    rng = draw;
     for (const Individual& individual : current) pool.unref(individual.slot);
     current.swap(next);
   }
