@@ -4,6 +4,12 @@ project(glocal_planner)
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra -Werror)
+# The planner's hot loops call functions of their own library; by default a shared library's
+# exported functions may be interposed, so GCC neither inlines them nor calls them directly (every
+# call goes through the PLT). Nobody interposes these.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  add_compile_options(-fno-semantic-interposition)
+endif()
 
 find_package(catkin REQUIRED COMPONENTS glocal_core glocal_msgs glocal_ros roscpp)
 find_package(Threads REQUIRED)
