@@ -4,7 +4,13 @@
 Prints one row per plan for problems 1-3 (several seeds: median wall time) and for every
 min-max mTSP instance in shared/benchmarks/mtsp (gap to the best-known value).
 
+With --reference PLAN (a glocal_plan built from another commit), every plan of the benchmark
+problems is also run with that binary, interleaved seed by seed so both see the same machine
+load, and the table adds its median wall time, the median of the per-seed time ratios, and
+whether both binaries gave the same makespan on every seed (bit-identical search).
+
 usage: scripts/benchmark_planner.py [--seeds N] [--mtsp-dir DIR] [--mode paper] [--time-limit S]
+                                    [--reference PLAN] [--no-mtsp]
 """
 import argparse
 import os
@@ -12,20 +18,28 @@ import re
 import statistics
 import subprocess
 import sys
+import tempfile
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 PLAN = os.environ.get("GLOCAL_PLAN", os.path.join(ROOT, "devel", "lib", "glocal_planner", "glocal_plan"))
 SUMMARY = re.compile(r"makespan ([0-9.]+) s .* (\d+) (?:generations|iterations).* wall ([0-9.]+) s")
 
 
-def plan(mission, *extra):
-    r = subprocess.run([PLAN, mission, *extra], capture_output=True, text=True)
+def plan(mission, *extra, binary=PLAN):
+    r = subprocess.run([binary, mission, *extra], capture_output=True, text=True)
     if r.returncode != 0:
         sys.exit("glocal_plan failed on %s: %s" % (mission, r.stderr.strip()))
     m = SUMMARY.search(r.stdout)
     if not m:
         sys.exit("unexpected glocal_plan output: " + r.stdout)
     return float(m.group(1)), int(m.group(2)), float(m.group(3))
+
+
+def plan_body(path):
+    """A plan file without its planner line (which holds the wall time): equal bodies mean the
+    same makespan to the last digit and the same assignments."""
+    with open(path) as f:
+        return [line for line in f if not line.startswith("planner:")]
 
 
 def best_knowns(mtsp_dir):
@@ -45,22 +59,46 @@ def main():
     ap.add_argument("--mtsp-dir", default=os.path.join(ROOT, "..", "shared", "benchmarks", "mtsp"))
     ap.add_argument("--mode", default="paper")
     ap.add_argument("--time-limit", type=float, default=0.0, help="seconds per plan, 0 = paper's 5000 generations")
+    ap.add_argument("--reference", help="a second glocal_plan binary to compare with, run interleaved")
+    ap.add_argument("--no-mtsp", action="store_true", help="skip the mtsp instances")
     a = ap.parse_args()
+    if a.reference and not os.access(a.reference, os.X_OK):
+        sys.exit("--reference %s: not an executable" % a.reference)
     extra = ["--mode", a.mode] + (["--time-limit", str(a.time_limit)] if a.time_limit > 0 else [])
 
     print("## Benchmark problems (10 agents, population 500, 5000 generations, mode %s)" % a.mode)
     rate = "iterations/s" if a.mode == "enhanced" else "generations/s"
-    print("| problem | tasks | seeds | median wall [s] | %s | median makespan [s] | best makespan [s] |" % rate)
-    print("|---|---|---|---|---|---|---|")
+    header = "| problem | tasks | seeds | median wall [s] | %s | median makespan [s] | best makespan [s] |" % rate
+    rule = "|---|---|---|---|---|---|---|"
+    if a.reference:
+        header += " reference wall [s] | time ratio | same plans |"
+        rule += "---|---|---|"
+    print(header)
+    print(rule)
     for i, tasks in ((1, 50), (2, 100), (3, 150)):
-        runs = [plan(os.path.join(ROOT, "config", "missions", "problem_%d.yaml" % i), "--seed", str(s), *extra)
-                for s in range(1, a.seeds + 1)]
+        mission = os.path.join(ROOT, "config", "missions", "problem_%d.yaml" % i)
+        runs, refs, same = [], [], True
+        for s in range(1, a.seeds + 1):
+            if not a.reference:
+                runs.append(plan(mission, "--seed", str(s), *extra))
+                continue
+            with tempfile.TemporaryDirectory() as tmp:
+                mine, theirs = os.path.join(tmp, "plan.yaml"), os.path.join(tmp, "reference.yaml")
+                runs.append(plan(mission, "--seed", str(s), "-o", mine, *extra))
+                refs.append(plan(mission, "--seed", str(s), "-o", theirs, *extra, binary=a.reference))
+                same = same and plan_body(mine) == plan_body(theirs)
         walls = [w for _, _, w in runs]
         spans = [ms for ms, _, _ in runs]
         speed = statistics.median([g / w for _, g, w in runs if w > 0])
-        print("| problem_%d | %d | %d | %.3f | %.0f | %.1f | %.1f |" % (
-            i, tasks, a.seeds, statistics.median(walls), speed, statistics.median(spans), min(spans)), flush=True)
+        row = "| problem_%d | %d | %d | %.3f | %.0f | %.1f | %.1f |" % (
+            i, tasks, a.seeds, statistics.median(walls), speed, statistics.median(spans), min(spans))
+        if a.reference:
+            ratio = statistics.median([w / rw for (_, _, w), (_, _, rw) in zip(runs, refs) if rw > 0])
+            row += " %.3f | %.2f | %s |" % (statistics.median([w for _, _, w in refs]), ratio, "yes" if same else "NO")
+        print(row, flush=True)
 
+    if a.no_mtsp:
+        return
     if not os.path.isdir(a.mtsp_dir):
         print("\n(no mtsp instances at %s)" % a.mtsp_dir)
         return
