@@ -36,7 +36,8 @@ Mutator::Mutator(const glocal::PlanningProblem& problem) : codec_(static_cast<in
   layout_.reserve(agents + 1);
   insertions_.reserve(problem.tasks.size());
   for (auto* v : {&kept_, &displaced_, &candidates_}) v->reserve(genes);
-  placed_.reserve(problem.tasks.size());
+  placed_index_.reserve(problem.tasks.size());
+  placed_task_.reserve(problem.tasks.size());
   out_.reserve(genes);
   out_starts_.reserve(agents);
 }
@@ -103,35 +104,47 @@ void Mutator::assemble(Genes& to, Starts& starts) {
     bucketed += l.final_length - l.length;
     total += 1 + l.final_length;
   }
-  placed_.resize(insertions_.size());
-  for (const Insertion& ins : insertions_) placed_[layout_[ins.segment].next++] = {ins.position, ins.task};
+  // Indices and tasks in separate arrays: the index pass below writes 4-byte indices that the sort
+  // then reads back, and a wider read of a just-written narrower value stalls the pipeline.
+  placed_index_.resize(insertions_.size());
+  placed_task_.resize(insertions_.size());
+  for (const Insertion& ins : insertions_) {
+    const int at = layout_[ins.segment].next++;
+    placed_index_[at] = ins.position;
+    placed_task_[at] = ins.task;
+  }
   to.resize(static_cast<std::size_t>(total));
   for (const Layout& l : layout_) {
     int* out = to.data() + l.start;
     out[-1] = codec_.geneOf(l.agent);
-    Placed* inserted = placed_.data() + l.bucket;
+    int* index = placed_index_.data() + l.bucket;
+    int* task = placed_task_.data() + l.bucket;
     const int k = l.final_length - l.length;
     // Where each inserted task ends up: every later insertion into this segment at or before its
     // current index moves it one place right (a segment gets one or two, so this is short).
     for (int a = 0; a < k; ++a) {
-      int index = inserted[a].index;
-      for (int c = a + 1; c < k; ++c) index += inserted[c].index <= index;
-      inserted[a].index = index;
+      int final_index = index[a];
+      for (int c = a + 1; c < k; ++c) final_index += index[c] <= final_index;
+      index[a] = final_index;
     }
     for (int a = 1; a < k; ++a) {  // by final index
-      const Placed p = inserted[a];
+      const int moving_index = index[a], moving_task = task[a];
       int c = a;
-      for (; c > 0 && inserted[c - 1].index > p.index; --c) inserted[c] = inserted[c - 1];
-      inserted[c] = p;
+      for (; c > 0 && index[c - 1] > moving_index; --c) {
+        index[c] = index[c - 1];
+        task[c] = task[c - 1];
+      }
+      index[c] = moving_index;
+      task[c] = moving_task;
     }
     // The source tasks fill the slots between them, in order: one bulk copy per run.
     int written = 0, consumed = 0;
     for (int a = 0; a < k; ++a) {
-      const int run = inserted[a].index - written;
+      const int run = index[a] - written;
       std::copy(l.tasks + consumed, l.tasks + consumed + run, out + written);
       consumed += run;
       written += run;
-      out[written++] = inserted[a].task;
+      out[written++] = task[a];
     }
     std::copy(l.tasks + consumed, l.tasks + l.length, out + written);
   }

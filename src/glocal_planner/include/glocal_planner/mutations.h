@@ -79,17 +79,15 @@ class Mutator {
     int length;        // source tasks
     int final_length;  // after the insertions drawn so far
     int start;         // assemble(): where its tasks begin in out_
-    int bucket, next;  // assemble(): its insertions in placed_, and the next free entry there
+    int bucket, next;  // assemble(): its insertions in placed_*, and the next free entry there
   };
   std::vector<Layout> layout_;
   struct Insertion {
     int segment, position, task;
   };
   std::vector<Insertion> insertions_;
-  struct Placed {
-    int index, task;  // drawn position, then final index within the segment
-  };
-  std::vector<Placed> placed_;
+  // assemble(): the insertions bucketed by segment: drawn position, then final index; and task.
+  std::vector<int> placed_index_, placed_task_;
   std::vector<int> kept_, displaced_, unused_, candidates_;
   // Agent shrink: capable segments per capability, by_capability_[c * segments + k] for
   // k < capable_count_[c].
