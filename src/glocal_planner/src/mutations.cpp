@@ -36,6 +36,7 @@ Mutator::Mutator(const glocal::PlanningProblem& problem) : codec_(static_cast<in
   layout_.reserve(agents + 1);
   insertions_.reserve(problem.tasks.size());
   for (auto* v : {&kept_, &displaced_, &candidates_}) v->reserve(genes);
+  slot_.resize(genes);
   placed_index_.reserve(problem.tasks.size());
   placed_task_.reserve(problem.tasks.size());
   out_.reserve(genes);
@@ -127,26 +128,26 @@ void Mutator::assemble(Genes& to, Starts& starts) {
       for (int c = a + 1; c < k; ++c) final_index += index[c] <= final_index;
       index[a] = final_index;
     }
-    for (int a = 1; a < k; ++a) {  // by final index
-      const int moving_index = index[a], moving_task = task[a];
-      int c = a;
-      for (; c > 0 && index[c - 1] > moving_index; --c) {
-        index[c] = index[c - 1];
-        task[c] = task[c - 1];
-      }
-      index[c] = moving_index;
-      task[c] = moving_task;
+    // The inserted tasks at their slots, the source tasks in order in the others: one pass
+    // without a branch per gene (where insertions fall is random, so branches mispredict).
+    int* __restrict mark = slot_.data();
+    const int final_length = l.final_length;
+    std::fill(mark, mark + final_length, -1);
+    for (int a = 0; a < k; ++a) mark[index[a]] = task[a];
+    const int* __restrict source = l.tasks;
+    if (l.length == 0) {
+      std::copy(mark, mark + final_length, out);
+      continue;
     }
-    // The source tasks fill the slots between them, in order: one bulk copy per run.
-    int written = 0, consumed = 0;
-    for (int a = 0; a < k; ++a) {
-      const int run = index[a] - written;
-      std::copy(l.tasks + consumed, l.tasks + consumed + run, out + written);
-      consumed += run;
-      written += run;
-      out[written++] = task[a];
+    const int last = l.length - 1;
+    int next = 0;
+    for (int i = 0; i < final_length; ++i) {
+      const int m = mark[i];
+      const int inserted = ~(m >> 31);  // all ones where a task was inserted (m >= 0)
+      const int s = source[next < last ? next : last];
+      out[i] = (m & inserted) | (s & ~inserted);
+      next += 1 + inserted;
     }
-    std::copy(l.tasks + consumed, l.tasks + l.length, out + written);
   }
   change_.all = true;
   change_.count = 0;

@@ -88,7 +88,7 @@ class Mutator {
   std::vector<Insertion> insertions_;
   // assemble(): the insertions bucketed by segment: drawn position, then final index; and task.
   std::vector<int> placed_index_, placed_task_;
-  std::vector<int> kept_, displaced_, unused_, candidates_;
+  std::vector<int> kept_, displaced_, unused_, candidates_, slot_;
   // Agent shrink: capable segments per capability, by_capability_[c * segments + k] for
   // k < capable_count_[c].
   std::vector<int> by_capability_, capable_count_;
