@@ -55,14 +55,24 @@ class Mutator {
   // random insertions drawn in the paper's order; assemble() then works out where each inserted
   // task ends up, writes the result with a few bulk copies into a second buffer and swaps it in, so
   // grow and shrink work on flat arrays and allocate nothing once warm.
-  void addLayout(int agent, const int* tasks, int length) { layout_.push_back({agent, tasks, length, length, 0, 0, 0}); }
+  // Fields written in place: a braced temporary is built with narrow stores and copied with wide
+  // loads, which stalls on store forwarding in this hot path.
+  void addLayout(int agent, const int* tasks, int length) {
+    Layout& l = layout_.emplace_back();
+    l.agent = agent;
+    l.tasks = tasks;
+    l.length = l.final_length = length;
+  }
   void drawInsertion(int segment, int task, glocal::Rng& rng) {
     // Position among the segment's tasks as they stand after the earlier insertions, exactly as
     // inserting into that segment's list one task at a time would draw it.
     Layout& l = layout_[segment];
     const int position = static_cast<int>(rng.below(static_cast<std::uint32_t>(l.final_length + 1)));
     ++l.final_length;
-    insertions_.push_back({segment, position, task});
+    Insertion& ins = insertions_.emplace_back();
+    ins.segment = segment;
+    ins.position = position;
+    ins.task = task;
   }
   void assemble(Genes& to, Starts& starts);
   bool growInto(const Genes& genes, const Starts& starts, Genes& to, Starts& to_starts, glocal::Rng& rng);
