@@ -42,6 +42,16 @@ def key(row):
     return (int(row["instance"]), int(row["failures"]), row["approach"], int(row["run"]))
 
 
+def save_log(out_dir, result_path, text):
+    """A failed run's whole roslaunch output, next to the results: DIR/logs/<run>.log."""
+    logs = os.path.join(out_dir, "logs")
+    os.makedirs(logs, exist_ok=True)
+    if isinstance(text, bytes):
+        text = text.decode(errors="replace")
+    with open(os.path.join(logs, os.path.basename(result_path)[:-len(".yaml")] + ".log"), "w") as f:
+        f.write(text)
+
+
 def run_one(job, out_dir, timeout, params):
     instance, failures, approach, run, seed = job
     result_path = os.path.join(out_dir, "results", "p%d_f%d_%s_r%02d.yaml" % (instance, failures, approach, run))
@@ -56,12 +66,14 @@ def run_one(job, out_dir, timeout, params):
     started = time.time()
     try:
         r = roslaunch(os.path.join(ROOT, "launch", "benchmark.launch"), args, timeout)
-    except subprocess.TimeoutExpired:
+    except subprocess.TimeoutExpired as e:
+        save_log(out_dir, result_path, (e.stdout or "") + (e.stderr or ""))
         row["status"] = "failed:timeout after %ds" % timeout
         row["wall_time_s"] = "%.2f" % (time.time() - started)
         return row
     row["wall_time_s"] = "%.2f" % (time.time() - started)
     if r.returncode != 0 or not os.path.exists(result_path):
+        save_log(out_dir, result_path, r.stdout + r.stderr)
         lines = (r.stdout + r.stderr).strip().splitlines()
         why = [x for x in lines if "glocal_check" in x or "FATAL" in x or "RLException" in x] or lines[-1:] or ["no output"]
         row["status"] = "failed:exit %d, no result (%s)" % (r.returncode, why[0].strip()[:160].replace(",", ";"))

@@ -32,6 +32,6 @@ def roslaunch(launch_file, args, timeout):
         out, err = proc.communicate(timeout=timeout)
     except subprocess.TimeoutExpired:
         os.killpg(proc.pid, 9)
-        proc.communicate()
-        raise
+        out, err = proc.communicate()  # what it printed before it was killed, for the caller's log
+        raise subprocess.TimeoutExpired(cmd, timeout, output=out, stderr=err)
     return subprocess.CompletedProcess(cmd, proc.returncode, out, err)

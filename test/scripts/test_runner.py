@@ -11,9 +11,10 @@ import unittest
 BENCH = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "scripts", "benchmark.py")
 
 
-def bench(out, runs):
+def bench(out, runs, *extra):
     return subprocess.run(["/usr/bin/python3", BENCH, "--instances", "1", "--failures", "1", "--runs", str(runs),
-                           "--jobs", "2", "--seed", "3", "--out", out], capture_output=True, text=True, timeout=600)
+                           "--jobs", "2", "--seed", "3", "--out", out, *extra], capture_output=True, text=True,
+                          timeout=600)
 
 
 class Runner(unittest.TestCase):
@@ -41,6 +42,20 @@ class Runner(unittest.TestCase):
             third = bench(out, 2)
             self.assertIn("0 to run", third.stdout)
             self.assertEqual(len(list(csv.DictReader(open(os.path.join(out, "runs.csv"))))), 4)
+
+    def test_a_failed_run_is_recorded_with_its_log(self):
+        with tempfile.TemporaryDirectory() as out:
+            bad = os.path.join(out, "bad.yaml")
+            with open(bad, "w") as f:
+                f.write("planner:\n  population: -5\n")
+            r = bench(out, 1, "--params", bad, "--approaches", "planner", "--no-analysis")
+            self.assertEqual(r.returncode, 0, r.stderr[-2000:])  # the grid goes on; the run is marked
+            rows = list(csv.DictReader(open(os.path.join(out, "runs.csv"))))
+            self.assertEqual(len(rows), 1)
+            self.assertTrue(rows[0]["status"].startswith("failed:exit"), rows[0])
+            log = os.path.join(out, "logs", "p1_f1_planner_r01.log")
+            self.assertTrue(os.path.exists(log))
+            self.assertIn("population", open(log).read())
 
 
 if __name__ == "__main__":
