@@ -105,8 +105,8 @@ void Mutator::assemble(Genes& to, Starts& starts) {
     bucketed += l.final_length - l.length;
     total += 1 + l.final_length;
   }
-  // Indices and tasks in separate arrays: the index pass below writes 4-byte indices that the sort
-  // then reads back, and a wider read of a just-written narrower value stalls the pipeline.
+  // Indices and tasks in separate arrays: the index pass below rewrites indices in place, and a
+  // wide read of a just-written narrower field stalls the pipeline (store forwarding).
   placed_index_.resize(insertions_.size());
   placed_task_.resize(insertions_.size());
   for (const Insertion& ins : insertions_) {

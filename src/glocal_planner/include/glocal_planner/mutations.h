@@ -53,8 +53,8 @@ class Mutator {
   void touched(int a, int b);
   // A grown or shrunk chromosome is described as a list of segments (agent, source tasks) plus
   // random insertions drawn in the paper's order; assemble() then works out where each inserted
-  // task ends up, writes the result with a few bulk copies into a second buffer and swaps it in, so
-  // grow and shrink work on flat arrays and allocate nothing once warm.
+  // task ends up and writes the child in one branch-free pass straight from the parent, so grow
+  // and shrink work on flat arrays and allocate nothing once warm.
   // Fields written in place: a braced temporary is built with narrow stores and copied with wide
   // loads, which stalls on store forwarding in this hot path.
   void addLayout(int agent, const int* tasks, int length) {
@@ -98,7 +98,8 @@ class Mutator {
   std::vector<Insertion> insertions_;
   // assemble(): the insertions bucketed by segment: drawn position, then final index; and task.
   std::vector<int> placed_index_, placed_task_;
-  std::vector<int> kept_, displaced_, unused_, candidates_, slot_;
+  std::vector<int> kept_, displaced_, unused_, candidates_;
+  std::vector<int> slot_;  // assemble(): per slot of a segment, the task inserted there or -1
   // Agent shrink: capable segments per capability, by_capability_[c * segments + k] for
   // k < capable_count_[c].
   std::vector<int> by_capability_, capable_count_;
