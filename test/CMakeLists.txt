@@ -21,6 +21,10 @@ if(CATKIN_ENABLE_TESTING)
   add_test(NAME glocal_launch_rejects_bad_input
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_launch_errors.py
             ${CMAKE_CURRENT_SOURCE_DIR}/../launch/benchmark.launch)
+  # A run never outlives its launcher (timeouts, a roslaunch that dies).
+  add_test(NAME glocal_launch_cleanup
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_launch_cleanup.py
+            ${CMAKE_CURRENT_SOURCE_DIR}/../launch/benchmark.launch)
   # Deterministic re-plan model + same seed = same result file, for both approaches.
   add_test(NAME glocal_runs_are_deterministic
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_determinism.py
