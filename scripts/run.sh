@@ -13,6 +13,14 @@ RESULT="${RESULT:-/tmp/glocal_result_$$.yaml}"
 LOGFILE="${LOG:-/tmp/glocal_run_$$.log}"
 PORT="$(/usr/bin/python3 -c 'import socket; s=socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')"
 export ROS_MASTER_URI="http://127.0.0.1:$PORT"
+# Every process of the run inherits this id; whatever outlives roslaunch (its master and nodes,
+# if roslaunch itself dies) is killed on exit (scripts/launch_util.py).
+export GLOCAL_RUN_ID="run_sh_$$_$RANDOM$RANDOM"
+cleanup() {
+  /usr/bin/python3 -c 'import sys; sys.path.insert(0, sys.argv[1]); import launch_util; launch_util.kill_run(sys.argv[2])' \
+    "$ROOT/scripts" "$GLOCAL_RUN_ID" || true
+}
+trap cleanup EXIT
 roslaunch -p "$PORT" "$ROOT/launch/benchmark.launch" mission:=problem_3 approach:=glocal failures:=3 seed:=1 \
   result:="$RESULT" "$@" > "$LOGFILE" 2>&1 || {
   echo "run.sh: roslaunch failed; log: $LOGFILE" >&2
