@@ -152,8 +152,7 @@ double Evaluator::retime(const Genes& genes, const Starts& starts, double* times
     const int gene = codec_.geneOf(change.agents[k]);
     for (std::size_t s = 0; s < starts.size(); ++s) {
       if (genes[starts[s]] != gene) continue;
-      const int end = s + 1 < starts.size() ? starts[s + 1] : static_cast<int>(genes.size());
-      times[change.agents[k]] = routeTime(genes, starts[s], end);
+      times[change.agents[k]] = routeTime(genes, starts[s], segmentEnd(genes, starts, s));
       break;
     }
   }

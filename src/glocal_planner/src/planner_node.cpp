@@ -37,9 +37,7 @@ GaParams PlannerNode::loadGaParams(ros::NodeHandle& p) {
   ga.mutation_probability = requireDouble(p, "mutation_probability");
   ga.elitism = requireDouble(p, "elitism");
   ga.tournament_size = requireInt(p, "tournament_size");
-  const int seed = requireInt(p, "seed");
-  if (seed < 0) badParam(p, "seed", std::to_string(seed), "must be >= 0");
-  ga.seed = static_cast<std::uint64_t>(seed);
+  ga.seed = requireSeed(p);
   ga.time_limit_s = requireDouble(p, "time_limit_s");
   try {
     validate(ga, "planner parameters");

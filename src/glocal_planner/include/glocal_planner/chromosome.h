@@ -31,6 +31,10 @@ class GeneCodec {
 // mutations keep them up to date, so neither mutations nor evaluation scan the genes for them.
 using Starts = std::vector<int>;
 Starts agentGenePositions(const glocal::PlanningProblem& problem, const Genes& genes);
+// One past the last gene of segment s.
+inline int segmentEnd(const Genes& genes, const Starts& starts, std::size_t s) {
+  return s + 1 < starts.size() ? starts[s + 1] : static_cast<int>(genes.size());
+}
 
 // Which routes a mutation changed, so the evaluator can re-time only those.
 struct Change {

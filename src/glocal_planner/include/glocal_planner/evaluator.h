@@ -32,13 +32,13 @@ class Evaluator {
   // leg_[from * nodes_ + task] = travel time from `from` to `task` + the task's duration: one
   // look-up per gene. Summed exactly as travel + duration, so results stay bit-identical.
   std::vector<double> leg_;
-  std::vector<double> home_leg_;
+  std::vector<double> home_leg_;  // leg_ to agent a's home, per (task or start node, agent)
   // Per gene: 1 for a task gene, 0 for an agent gene. An agent gene's column of leg_ holds its ready
   // time, so x * keep + leg is x + leg on a task gene and the ready time on an agent gene.
   std::vector<double> keep_;
-  // timeSegments' scratch: the running route time after each gene. The one mutable member: an
+  // timeRoutes' scratch: the running route time after each gene. The one mutable member: an
   // Evaluator serves one planning thread (each plan() builds its own).
-  mutable std::vector<double> prefix_;  // leg_ to agent a's home, per (task or start node, agent)
+  mutable std::vector<double> prefix_;
   // Largest route time of any agent with no free tasks (task in progress, or the way home).
   // An agent's route time never drops below its empty-route time (triangle inequality), so agents
   // missing from the chromosome are covered by this floor.

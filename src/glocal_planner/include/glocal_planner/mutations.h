@@ -43,9 +43,8 @@ class Mutator {
   int agentAt(const Genes& genes, const Starts& starts, int position) const {
     return codec_.agentOf(genes[starts[segmentAt(starts, position)]]);
   }
-  int segmentLength(const Genes& genes, const Starts& starts, std::size_t s) const {
-    const int end = s + 1 < starts.size() ? starts[s + 1] : static_cast<int>(genes.size());
-    return end - starts[s] - 1;
+  static int segmentLength(const Genes& genes, const Starts& starts, std::size_t s) {
+    return segmentEnd(genes, starts, s) - starts[s] - 1;
   }
   bool capable(int agent, int task) const {
     return glocal::canDo(agent_capabilities_[agent], task_capability_[task]);
