@@ -20,10 +20,12 @@ include_directories(include ${catkin_INCLUDE_DIRS})
 add_library(${PROJECT_NAME}
   src/agent_core.cpp
   src/agent_state_machine.cpp
+  src/negotiator.cpp
+  src/reply_collector.cpp
   src/route_executor.cpp
   src/willingness.cpp
 )
-target_link_libraries(${PROJECT_NAME} ${catkin_LIBRARIES})
+target_link_libraries(${PROJECT_NAME} ${catkin_LIBRARIES} Threads::Threads)
 
 add_executable(agent_node src/agent_main.cpp src/agent_node.cpp)
 target_link_libraries(agent_node ${PROJECT_NAME} ${catkin_LIBRARIES} Threads::Threads)
@@ -38,6 +40,8 @@ install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(${PROJECT_NAME}_test
     test/test_agent_core.cpp
+    test/test_negotiator.cpp
+    test/test_reply_collector.cpp
     test/test_route_executor.cpp
     test/test_state_machine.cpp
     test/test_willingness.cpp)

@@ -22,6 +22,7 @@ add_library(${PROJECT_NAME}
   src/failure_injector.cpp
   src/lock_table.cpp
   src/mission_result.cpp
+  src/referee.cpp
   src/world_book.cpp
 )
 target_link_libraries(${PROJECT_NAME} ${catkin_LIBRARIES} ${YAML_CPP_LIBRARIES})
@@ -40,6 +41,7 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(${PROJECT_NAME}_test
     test/test_failure_injector.cpp
     test/test_lock_table.cpp
+    test/test_referee.cpp
     test/test_world_book.cpp)
   target_link_libraries(${PROJECT_NAME}_test ${PROJECT_NAME} ${GTEST_MAIN_LIBRARIES})
 endif()

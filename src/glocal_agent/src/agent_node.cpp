@@ -6,8 +6,6 @@
 #include <glocal_msgs/TaskAllocation.h>
 #include <glocal_msgs/TickReport.h>
 
-#include <chrono>
-#include <cmath>
 
 #include "glocal_core/mission_error.h"
 #include "glocal_ros/conversions.h"
@@ -62,6 +60,13 @@ AgentNode::AgentNode(ros::NodeHandle& nh, ros::NodeHandle& nh_private) : nh_(nh)
   reply_sub_ = nh_.subscribe("willingness_reply", 1024, &AgentNode::onReply, this, ros::TransportHints().tcpNoDelay());
   notify_srv_ = nh_.advertiseService(params_.agent + "/notify_failure", &AgentNode::onNotifyFailure, this);
   assign_srv_ = nh_.advertiseService(params_.agent + "/assign_task", &AgentNode::onAssignTask, this);
+  NegotiatorConfig negotiation;
+  negotiation.glocal = params_.glocal;
+  negotiation.reply_policy = params_.reply_policy;
+  negotiation.reply_timeout_s = params_.reply_timeout_s;
+  negotiation.self = params_.agent;
+  negotiation.request_tag = static_cast<std::uint32_t>(self_ + 1);
+  negotiator_ = std::make_unique<Negotiator>(negotiation, static_cast<NegotiationPort&>(*this));
   worker_ = std::thread(&AgentNode::workerLoop, this);
   ready_timer_ = nh_.createWallTimer(ros::WallDuration(0.05), &AgentNode::checkReady, this);
 }
@@ -72,7 +77,7 @@ AgentNode::~AgentNode() {
     stopping_ = true;
   }
   job_cv_.notify_all();
-  reply_cv_.notify_all();
+  negotiator_->replies().stop();
   if (worker_.joinable()) worker_.join();
 }
 
@@ -245,7 +250,7 @@ bool AgentNode::onNotifyFailure(glocal_msgs::NotifyFailure::Request& req, glocal
   }
   if (failed == self_) return true;
   // Only handled once the world state of this tick is in (onWorld): short callback, no calls.
-  job_ = Job{req.tick, failed, std::move(pending)};
+  job_ = NegotiationJob{req.tick, failed, std::move(pending)};
   return true;
 }
 
@@ -280,17 +285,12 @@ void AgentNode::onHelpRequest(const glocal_msgs::HelpRequest& request) {
 
 void AgentNode::onReply(const glocal_msgs::WillingnessReply& msg) {
   if (msg.requester != params_.agent) return;
-  {
-    std::lock_guard<std::mutex> lock(reply_mutex_);
-    if (msg.request_id != open_request_) return;  // late reply to a closed request
-    replies_.push_back(Reply{msg.responder, msg.willingness, msg.utility});
-  }
-  reply_cv_.notify_one();
+  negotiator_->replies().add(msg.request_id, Reply{msg.responder, msg.willingness, msg.utility});
 }
 
 void AgentNode::workerLoop() {
   for (;;) {
-    Job job;
+    NegotiationJob job;
     {
       std::unique_lock<std::mutex> lock(job_mutex_);
       job_cv_.wait(lock, [&] { return stopping_ || !jobs_.empty(); });
@@ -298,128 +298,116 @@ void AgentNode::workerLoop() {
       job = jobs_.front();
       jobs_.pop_front();
     }
-    negotiate(job);
+    const NegotiationSummary summary = negotiator_->run(job);
+    if (!summary.failed.empty()) {
+      ROS_INFO("%s: %zu of the tasks of %s found no helper%s", params_.agent.c_str(), summary.failed.size(),
+               mission_.agents[job.failed_agent].name.c_str(), summary.replan_requested ? "; re-plan requested" : "");
+    }
     report(job.tick, glocal_msgs::TickReport::UPDATE);
   }
 }
 
-void AgentNode::negotiate(const Job& job) {
-  if (job.pending.empty()) return;
-  if (!params_.glocal) {
-    requestReplan(job.tick);  // planner approach: no negotiation, the first lock holder re-plans
-    return;
+LockAnswer AgentNode::lockTask(int task) {
+  glocal_msgs::LockTask call;
+  call.request.agent = params_.agent;
+  call.request.task = mission_.tasks[task].name;
+  call.request.acquire = true;
+  if (!lock_task_.call(call)) {
+    ROS_ERROR("%s: lock_task call failed for %s", params_.agent.c_str(), call.request.task.c_str());
+    return LockAnswer::Error;
   }
-  {
-    std::lock_guard<std::mutex> lock(core_mutex_);
-    core_->stateMachine().negotiationStarted();
-  }
-  bool failed = false;
-  for (int task : job.pending) {
-    if (!ros::ok()) return;
-    negotiateTask(job, task, failed);
-  }
-  if (failed) requestReplan(job.tick);  // one failed negotiation is enough (paper section VI.B)
-  std::lock_guard<std::mutex> lock(core_mutex_);
-  core_->stateMachine().negotiationEnded();
+  return call.response.granted ? LockAnswer::Granted : LockAnswer::Held;
 }
 
-void AgentNode::negotiateTask(const Job& job, int task, bool& failed) {
-  glocal_msgs::LockTask lock_call;
-  lock_call.request.agent = params_.agent;
-  lock_call.request.task = mission_.tasks[task].name;
-  lock_call.request.acquire = true;
-  if (!lock_task_.call(lock_call)) {
-    ROS_ERROR("%s: lock_task call failed for %s", params_.agent.c_str(), lock_call.request.task.c_str());
-    failed = true;
-    return;
+LockAnswer AgentNode::lockPlanner() {
+  glocal_msgs::LockPlanner call;
+  call.request.agent = params_.agent;
+  call.request.acquire = true;
+  if (!lock_planner_.call(call)) {
+    ROS_ERROR("%s: lock_planner call failed", params_.agent.c_str());
+    return LockAnswer::Error;
   }
-  if (!lock_call.response.granted) return;  // another agent negotiates this task
+  return call.response.granted ? LockAnswer::Granted : LockAnswer::Held;
+}
 
+std::size_t AgentNode::expectedReplies() {
+  std::lock_guard<std::mutex> lock(core_mutex_);
+  const auto& broken = core_->world().broken;
   std::size_t expected = 0;
-  Reply own;
-  {
-    std::lock_guard<std::mutex> lock(core_mutex_);
-    const auto& broken = core_->world().broken;
-    for (std::size_t a = 0; a < broken.size(); ++a) expected += !broken[a] && static_cast<int>(a) != self_;
-    own = core_->replyTo(task);
-  }
-  glocal_msgs::HelpRequest request;
-  {
-    std::lock_guard<std::mutex> lock(reply_mutex_);
-    open_request_ = (static_cast<std::uint64_t>(self_ + 1) << 32) | ++next_request_;
-    replies_.clear();
-    request.request_id = open_request_;
-  }
+  for (std::size_t a = 0; a < broken.size(); ++a) expected += !broken[a] && static_cast<int>(a) != self_;
+  return expected;
+}
+
+Reply AgentNode::ownReply(int task) {
+  std::lock_guard<std::mutex> lock(core_mutex_);
+  return core_->replyTo(task);
+}
+
+void AgentNode::publishHelpRequest(int task, std::uint64_t request_id, std::uint32_t tick) {
   const glocal::Task& t = mission_.tasks[task];
+  glocal_msgs::HelpRequest request;
+  request.request_id = request_id;
   request.requester = params_.agent;
   request.task = t.name;
   request.capability = mission_.capabilities[t.capability];
   request.x = t.position.x;
   request.y = t.position.y;
   request.duration_s = t.duration_s;
-  request.tick = job.tick;
+  request.tick = tick;
   help_pub_.publish(request);
+}
 
-  std::vector<Reply> replies;
-  {
-    std::unique_lock<std::mutex> lock(reply_mutex_);
-    const bool enough = reply_cv_.wait_for(lock, std::chrono::duration<double>(params_.reply_timeout_s), [&] {
-      return stopping_ || enoughReplies(params_.reply_policy, replies_.size(), expected);
-    });
-    if (!enough) {
-      ROS_WARN("%s: t_w = %.1f s passed with %zu of %zu replies for %s", params_.agent.c_str(),
-               params_.reply_timeout_s, replies_.size(), expected, t.name.c_str());
-    }
-    replies = replies_;
-    open_request_ = 0;
-  }
-  replies.push_back(own);  // itself a candidate when capable (chooseWinner drops it otherwise)
-  const std::optional<Reply> winner = chooseWinner(replies);
+bool AgentNode::assignTask(const std::string& winner, int task, std::uint64_t request_id, std::uint32_t tick) {
+  glocal_msgs::AssignTask assign;
+  assign.request.negotiator = params_.agent;
+  assign.request.task = mission_.tasks[task].name;
+  assign.request.request_id = request_id;
+  assign.request.tick = tick;
+  const int w = mission_.agentIndex(winner);
+  const bool accepted = w >= 0 && assign_clients_.at(w).call(assign) && assign.response.accepted;
+  if (!accepted) ROS_WARN("%s: %s did not accept %s", params_.agent.c_str(), winner.c_str(), assign.request.task.c_str());
+  return accepted;
+}
 
+void AgentNode::awardSelf(int task) {
+  std::lock_guard<std::mutex> lock(core_mutex_);
+  core_->award(task);
+}
+
+void AgentNode::publishAllocation(int task, std::uint64_t request_id, std::uint32_t tick,
+                                  const std::optional<Reply>& winner) {
   glocal_msgs::TaskAllocation allocation;
-  allocation.request_id = request.request_id;
+  allocation.request_id = request_id;
   allocation.negotiator = params_.agent;
-  allocation.task = t.name;
-  allocation.tick = job.tick;
+  allocation.task = mission_.tasks[task].name;
+  allocation.tick = tick;
   if (winner) {
     allocation.winner = winner->agent;
     allocation.value = winner->value();
-    const int w = mission_.agentIndex(winner->agent);
-    if (w == self_) {
-      std::lock_guard<std::mutex> lock(core_mutex_);
-      core_->award(task);
-    } else {
-      glocal_msgs::AssignTask assign;
-      assign.request.negotiator = params_.agent;
-      assign.request.task = t.name;
-      assign.request.request_id = request.request_id;
-      assign.request.tick = job.tick;
-      if (!assign_clients_.at(w).call(assign) || !assign.response.accepted) {
-        ROS_WARN("%s: %s did not accept %s", params_.agent.c_str(), winner->agent.c_str(), t.name.c_str());
-        allocation.winner.clear();
-      }
-    }
   }
-  if (allocation.winner.empty()) failed = true;
   allocation_pub_.publish(allocation);
 }
 
-void AgentNode::requestReplan(std::uint32_t tick) {
-  glocal_msgs::LockPlanner lock;
-  lock.request.agent = params_.agent;
-  lock.request.acquire = true;
-  if (!lock_planner_.call(lock)) {
-    ROS_ERROR("%s: lock_planner call failed", params_.agent.c_str());
-    return;
-  }
-  if (!lock.response.granted) return;  // a re-plan is already under way
+bool AgentNode::requestReplan(std::uint32_t tick) {
   glocal_msgs::RequestReplan replan;
   replan.request.requester = params_.agent;
   replan.request.tick = tick;
   if (!request_replan_.call(replan) || !replan.response.accepted) {
     ROS_ERROR("%s: re-plan request at tick %u refused: %s", params_.agent.c_str(), tick,
               replan.response.message.c_str());
+    return false;
   }
+  return true;
+}
+
+void AgentNode::negotiationStarted() {
+  std::lock_guard<std::mutex> lock(core_mutex_);
+  core_->stateMachine().negotiationStarted();
+}
+
+void AgentNode::negotiationEnded() {
+  std::lock_guard<std::mutex> lock(core_mutex_);
+  core_->stateMachine().negotiationEnded();
 }
 
 }  // namespace glocal_agent

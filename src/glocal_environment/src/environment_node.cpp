@@ -35,11 +35,7 @@ EnvironmentNode::EnvironmentNode(ros::NodeHandle& nh, ros::NodeHandle& nh_privat
   started_ = ros::WallTime::now();
   mission_ = glocal_ros::loadMissionParam(nh);
   loadParams(nh, nh_private);
-  world_ = std::make_unique<WorldBook>(mission_);
-  injector_ = std::make_unique<FailureInjector>(params_.failures, seed_, params_.failure_window_low, params_.failure_window_high);
-  result_.approach = params_.approach;
-  result_.seed = seed_;
-  result_.tick_s = params_.tick_s;
+  referee_ = std::make_unique<Referee>(mission_, params_, seed_);
 
   const std::size_t n = mission_.agents.size();
   world_pub_ = nh_.advertise<glocal_msgs::WorldState>("world_state", 4, /*latch=*/true);
@@ -94,11 +90,9 @@ void EnvironmentNode::watchdog(const ros::WallTimerEvent&) {
   const double idle = (ros::WallTime::now() - last_progress_).toSec();
   if (idle < params_.stall_timeout_s) return;
   std::string waiting;
-  for (int a : world_->liveAgents()) {
-    if (!reports_.count(a)) waiting += " " + mission_.agents[a].name;
-  }
+  for (int a : referee_->missingReports()) waiting += " " + mission_.agents[a].name;
   ROS_FATAL("environment: no progress for %.0f s at tick %u (states missing from:%s%s); giving up", idle,
-            current_tick_, waiting.empty() ? " none" : waiting.c_str(),
+            referee_->collectingTick(), waiting.empty() ? " none" : waiting.c_str(),
             ready_ ? "" : "; not all nodes connected");
   exit_code_ = 3;
   finished_ = true;
@@ -108,8 +102,8 @@ void EnvironmentNode::watchdog(const ros::WallTimerEvent&) {
 void EnvironmentNode::onAgentState(const glocal_msgs::AgentState& msg) {
   if (finished_) return;
   const int a = mission_.agentIndex(msg.agent);
-  if (a < 0 || world_->broken(a) || msg.tick != current_tick_) {
-    if (a < 0) ROS_ERROR("environment: state from unknown agent '%s'", msg.agent.c_str());
+  if (a < 0) {
+    ROS_ERROR("environment: state from unknown agent '%s'", msg.agent.c_str());
     return;
   }
   AgentReport r;
@@ -126,94 +120,47 @@ void EnvironmentNode::onAgentState(const glocal_msgs::AgentState& msg) {
     return;
   }
   r.work_done_s = msg.work_done_s;
-  reports_[a] = std::move(r);
-  tryProcess();
+  if (referee_->acceptReport(std::move(r))) tryProcess();
 }
 
 void EnvironmentNode::onPlan(const glocal_msgs::Plan& plan) {
-  if (plan.plan_id == 0 || !replan_pending_ || plan.requested_tick != replan_requested_tick_) return;
-  replan_ = plan;
-  tryProcess();
+  if (referee_->planArrived(plan.plan_id, plan.requested_tick, plan.effective_tick)) tryProcess();
 }
 
 void EnvironmentNode::tryProcess() {
-  for (int a : world_->liveAgents()) {
-    if (!reports_.count(a)) return;
-  }
-  // Deterministic model: the tick the plan is due at is not closed before the plan is here, so
-  // every world state says the same about the re-plan in every run.
-  if (replan_pending_ && params_.replan_model == "deterministic" && !replan_ &&
-      current_tick_ >= replan_requested_tick_ + static_cast<std::uint32_t>(params_.replan_ticks)) {
-    return;
-  }
-  processTick(current_tick_);
-}
-
-void EnvironmentNode::processTick(std::uint32_t t) {
+  if (finished_ || !referee_->tickReady()) return;
   last_progress_ = ros::WallTime::now();
-  for (const auto& [a, report] : reports_) {
-    for (int task : world_->apply(report)) {
-      ROS_ERROR("environment: %s completed %s without capability '%s'", mission_.agents[a].name.c_str(),
-                mission_.tasks[task].name.c_str(), mission_.capabilities[mission_.tasks[task].capability].c_str());
-    }
+  const TickOutcome out = referee_->closeTick();
+  for (const auto& [a, task] : out.violations) {
+    ROS_ERROR("environment: %s completed %s without capability '%s'", mission_.agents[a].name.c_str(),
+              mission_.tasks[task].name.c_str(), mission_.capabilities[mission_.tasks[task].capability].c_str());
   }
-  reports_.clear();
-  locks_.clearTaskLocks();
-  last_processed_tick_ = t;
-
-  // The negotiation round of the last failure is over: classify it.
-  if (open_failure_) {
-    FailureRecord& f = result_.failures[*open_failure_];
-    if (f.repaired_by.empty()) {
-      f.repaired_by = "agents";
-      ++result_.replans_agents;
-      reschedule_at_ = f.tick + static_cast<std::uint32_t>(params_.local_repair_ticks);
-    }
-    open_failure_.reset();
-  }
-  // The re-plan has arrived: t_rp is its arrival (paper section VI.B).
-  if (replan_pending_ && replan_ && (replan_->effective_tick == 0 || t >= replan_->effective_tick)) {
-    replan_pending_ = false;
-    replan_.reset();
-    locks_.plannerDone();
-    reschedule_at_ = t;
-  }
-  if (reschedule_at_ && t >= *reschedule_at_) {
-    injector_->schedule(t, world_->remainingMakespan_s() / params_.tick_s);
-    reschedule_at_.reset();
-    if (injector_->nextTick()) ROS_INFO("environment: next failure at tick %u", *injector_->nextTick());
-  }
-  if (world_->allComplete()) {
+  if (out.scheduled_failure) ROS_INFO("environment: next failure at tick %u", *out.scheduled_failure);
+  if (out.finished) {
     finish();
     return;
   }
-  if (injector_->due(t) && !replan_pending_) injectFailure(t);
+  if (out.failed_agent) notifyFailure(*out.failed_agent, out.tick);
 
-  publishWorld(t);
+  publishWorld(out.tick);
   glocal_msgs::TickReport r;
   r.reporter = kMe;
-  r.tick = t;
+  r.tick = out.tick;
   r.kind = glocal_msgs::TickReport::UPDATE;
-  current_tick_ = t + 1;
   report_pub_.publish(r);
 }
 
-void EnvironmentNode::injectFailure(std::uint32_t t) {
-  const std::vector<int> candidates = world_->failureCandidates();
-  if (candidates.empty()) return;  // nobody executing can fail without making it infeasible: try next tick
-  const int victim = injector_->inject(candidates);
-  world_->markBroken(victim);
-  result_.failures.push_back(FailureRecord{victim, t, ""});
-  open_failure_ = result_.failures.size() - 1;
+void EnvironmentNode::notifyFailure(int victim, std::uint32_t t) {
   const std::string& name = mission_.agents[victim].name;
-  ROS_WARN("environment: %s fails at tick %u (%d of %d)", name.c_str(), t, injector_->injected(), injector_->planned());
+  ROS_WARN("environment: %s fails at tick %u (%d of %d)", name.c_str(), t, referee_->failuresInjected(),
+           referee_->failuresPlanned());
   glocal_msgs::FailureNotice notice;
   notice.agent = name;
   notice.tick = t;
   failure_pub_.publish(notice);
   // One by one (paper section VI.A), the victim first so it stops before anyone negotiates.
   std::vector<int> order{victim};
-  for (int a : world_->liveAgents()) order.push_back(a);
+  for (int a : referee_->world().liveAgents()) order.push_back(a);
   for (int a : order) {
     glocal_msgs::NotifyFailure call;
     call.request.failed_agent = name;
@@ -229,7 +176,7 @@ void EnvironmentNode::publishWorld(std::uint32_t t) {
     glocal_msgs::AgentState s;
     s.agent = mission_.agents[a].name;
     s.tick = t;
-    const auto& r = world_->latest(static_cast<int>(a));
+    const auto& r = referee_->world().latest(static_cast<int>(a));
     if (r) {
       s.x = r->position.x;
       s.y = r->position.y;
@@ -239,55 +186,45 @@ void EnvironmentNode::publishWorld(std::uint32_t t) {
       s.allocated_tasks = glocal_ros::taskNames(mission_, r->allocated);
       s.completed_now = glocal_ros::taskNames(mission_, r->completed_now);
     }
-    if (world_->broken(static_cast<int>(a))) {
+    if (referee_->world().broken(static_cast<int>(a))) {
       s.state = glocal_msgs::AgentState::BROKEN;
       w.broken_agents.push_back(s.agent);
     }
     w.agents.push_back(s);
   }
   for (std::size_t task = 0; task < mission_.tasks.size(); ++task) {
-    if (world_->complete(static_cast<int>(task))) w.completed_tasks.push_back(mission_.tasks[task].name);
+    if (referee_->world().complete(static_cast<int>(task))) w.completed_tasks.push_back(mission_.tasks[task].name);
   }
-  w.replan_pending = replan_pending_;
-  w.replan_requested_tick = replan_requested_tick_;
+  w.replan_pending = referee_->replanPending();
+  w.replan_requested_tick = referee_->replanRequestedTick();
   world_pub_.publish(w);
 }
 
 bool EnvironmentNode::onLockTask(glocal_msgs::LockTask::Request& req, glocal_msgs::LockTask::Response& res) {
-  const LockResult r = req.acquire ? locks_.acquireTask(req.agent, req.task) : locks_.releaseTask(req.agent, req.task);
+  const LockResult r = referee_->lockTask(req.agent, req.task, req.acquire);
   res.granted = r.granted;
   res.holder = r.holder;
   return true;
 }
 
 bool EnvironmentNode::onLockPlanner(glocal_msgs::LockPlanner::Request& req, glocal_msgs::LockPlanner::Response& res) {
-  if (!req.acquire) {
-    const LockResult r = locks_.releasePlanner(req.agent);
-    res.granted = r.granted;
-    res.holder = r.holder;
-    return true;
-  }
-  const bool was_free = !locks_.plannerLocked();
-  const LockResult r = locks_.acquirePlanner(req.agent);
+  const bool was_pending = referee_->replanPending();
+  const LockResult r = referee_->lockPlanner(req.agent, req.acquire);
   res.granted = r.granted;
   res.holder = r.holder;
-  if (r.granted && was_free) {
-    replan_pending_ = true;
-    replan_requested_tick_ = last_processed_tick_;
-    replan_.reset();
-    ++result_.replans_planner;
-    if (open_failure_) result_.failures[*open_failure_].repaired_by = "planner";
-    ROS_INFO("environment: %s locked the planner at tick %u", req.agent.c_str(), last_processed_tick_);
+  if (req.acquire && !was_pending && referee_->replanPending()) {
+    ROS_INFO("environment: %s locked the planner at tick %u", req.agent.c_str(), referee_->replanRequestedTick());
   }
   return true;
 }
 
 void EnvironmentNode::finish() {
   finished_ = true;
-  result_.makespan_ticks = world_->makespanTicks();
-  result_.wall_time_s = (ros::WallTime::now() - started_).toSec();
+  MissionResult result = referee_->result();
+  const WorldBook& world = referee_->world();
+  result.wall_time_s = (ros::WallTime::now() - started_).toSec();
   // Failures that never got injected because the mission ended first are simply absent.
-  const std::string yaml = resultToYaml(mission_, *world_, result_);
+  const std::string yaml = resultToYaml(mission_, world, result);
   if (!params_.result_file.empty()) {
     try {
       writeResult(params_.result_file, yaml);
@@ -298,24 +235,24 @@ void EnvironmentNode::finish() {
   }
   glocal_msgs::MissionResult m;
   m.mission = mission_.name;
-  m.approach = result_.approach;
-  m.seed = result_.seed;
-  m.makespan_ticks = result_.makespan_ticks;
-  m.tick_s = result_.tick_s;
-  for (const auto& f : result_.failures) {
+  m.approach = result.approach;
+  m.seed = result.seed;
+  m.makespan_ticks = result.makespan_ticks;
+  m.tick_s = result.tick_s;
+  for (const auto& f : result.failures) {
     glocal_msgs::FailureRecord r;
     r.agent = mission_.agents[f.agent].name;
     r.tick = f.tick;
     r.repaired_by = f.repaired_by;
     m.failures.push_back(r);
   }
-  m.replans_planner = result_.replans_planner;
-  m.replans_agents = result_.replans_agents;
+  m.replans_planner = result.replans_planner;
+  m.replans_agents = result.replans_agents;
   m.tasks_total = mission_.tasks.size();
-  m.tasks_completed = world_->completedCount();
-  m.executions = world_->executions();
+  m.tasks_completed = world.completedCount();
+  m.executions = world.executions();
   for (std::size_t t = 0; t < mission_.tasks.size(); ++t) {
-    const auto& c = world_->completions()[t];
+    const auto& c = world.completions()[t];
     if (!c) continue;
     glocal_msgs::TaskCompletion tc;
     tc.task = mission_.tasks[t].name;
@@ -323,13 +260,13 @@ void EnvironmentNode::finish() {
     tc.tick = c->tick;
     m.completions.push_back(tc);
   }
-  m.wall_time_s = result_.wall_time_s;
+  m.wall_time_s = result.wall_time_s;
   result_pub_.publish(m);
   ROS_INFO("environment: mission %s complete: makespan %u ticks, %zu/%zu tasks, %zu executions, %zu failures "
            "(planner %d, agents %d), wall %.2f s%s%s",
-           mission_.name.c_str(), m.makespan_ticks, world_->completedCount(), mission_.tasks.size(),
-           world_->executions(), result_.failures.size(), result_.replans_planner, result_.replans_agents,
-           result_.wall_time_s, params_.result_file.empty() ? "" : ", result ", params_.result_file.c_str());
+           mission_.name.c_str(), m.makespan_ticks, world.completedCount(), mission_.tasks.size(),
+           world.executions(), result.failures.size(), result.replans_planner, result.replans_agents,
+           result.wall_time_s, params_.result_file.empty() ? "" : ", result ", params_.result_file.c_str());
   // Give latched subscribers a moment to receive the result, then end the launch (required node).
   shutdown_timer_ = nh_.createWallTimer(ros::WallDuration(0.3), [](const ros::WallTimerEvent&) { ros::shutdown(); },
                                         /*oneshot=*/true);

@@ -1,7 +1,9 @@
 #pragma once
 // ROS wrapper of one agent: translates ticks, world states, plans, help requests and failure
-// notices into AgentCore calls, and runs negotiations on a worker thread so that the
-// single-threaded spinner that delivers replies is never blocked.
+// notices into AgentCore calls, and runs the Negotiator (the protocol, ROS-free) on a worker
+// thread so that the single-threaded spinner that delivers replies is never blocked. The node
+// is the negotiator's NegotiationPort: locks, assignments and re-plans are service calls, help
+// requests and allocations are messages.
 #include <glocal_msgs/AgentState.h>
 #include <glocal_msgs/AssignTask.h>
 #include <glocal_msgs/HelpRequest.h>
@@ -12,7 +14,6 @@
 #include <glocal_msgs/WorldState.h>
 #include <ros/ros.h>
 
-#include <atomic>
 #include <condition_variable>
 #include <deque>
 #include <map>
@@ -22,6 +23,7 @@
 #include <thread>
 
 #include "glocal_agent/agent_core.h"
+#include "glocal_agent/negotiator.h"
 #include "glocal_agent/willingness.h"
 #include "glocal_core/mission.h"
 
@@ -37,18 +39,12 @@ struct AgentParams {
   ReplanTiming replan;
 };
 
-class AgentNode {
+class AgentNode : private NegotiationPort {
  public:
   AgentNode(ros::NodeHandle& nh, ros::NodeHandle& nh_private);
   ~AgentNode();
 
  private:
-  struct Job {
-    std::uint32_t tick;
-    int failed_agent;
-    std::vector<int> pending;
-  };
-
   void loadParams(ros::NodeHandle& nh, ros::NodeHandle& nh_private);
   void onTick(const glocal_msgs::Tick& tick);
   void runTick(std::uint32_t tick);
@@ -63,9 +59,20 @@ class AgentNode {
   void report(std::uint32_t tick, std::uint8_t kind);
 
   void workerLoop();
-  void negotiate(const Job& job);
-  void negotiateTask(const Job& job, int task, bool& failed);
-  void requestReplan(std::uint32_t tick);
+
+  // NegotiationPort (called on the worker thread).
+  LockAnswer lockTask(int task) override;
+  LockAnswer lockPlanner() override;
+  std::size_t expectedReplies() override;
+  Reply ownReply(int task) override;
+  void publishHelpRequest(int task, std::uint64_t request_id, std::uint32_t tick) override;
+  bool assignTask(const std::string& winner, int task, std::uint64_t request_id, std::uint32_t tick) override;
+  void awardSelf(int task) override;
+  void publishAllocation(int task, std::uint64_t request_id, std::uint32_t tick,
+                         const std::optional<Reply>& winner) override;
+  bool requestReplan(std::uint32_t tick) override;
+  void negotiationStarted() override;
+  void negotiationEnded() override;
 
   ros::NodeHandle nh_;
   AgentParams params_;
@@ -84,22 +91,16 @@ class AgentNode {
   bool plan_seen_ = false;
 
   std::optional<std::uint32_t> waiting_tick_;  // a tick deferred until its plan arrives
-  std::optional<Job> job_;                     // negotiation queued by a failure notice
+  std::optional<NegotiationJob> job_;          // negotiation queued by a failure notice
   bool left_ = false;
 
   // Worker thread and its hand-off.
   std::thread worker_;
   std::mutex job_mutex_;
   std::condition_variable job_cv_;
-  std::deque<Job> jobs_;
-  std::atomic<bool> stopping_{false};
-
-  // Replies to this agent's own help request.
-  std::mutex reply_mutex_;
-  std::condition_variable reply_cv_;
-  std::uint64_t open_request_ = 0;
-  std::vector<Reply> replies_;
-  std::uint64_t next_request_ = 0;
+  std::deque<NegotiationJob> jobs_;
+  bool stopping_ = false;  // guarded by job_mutex_
+  std::unique_ptr<Negotiator> negotiator_;
 };
 
 }  // namespace glocal_agent

@@ -1,0 +1,73 @@
+#include "glocal_agent/negotiator.h"
+
+namespace glocal_agent {
+
+Negotiator::Negotiator(NegotiatorConfig config, NegotiationPort& port) : config_(std::move(config)), port_(port) {}
+
+NegotiationSummary Negotiator::run(const NegotiationJob& job) {
+  NegotiationSummary summary;
+  if (job.pending.empty()) return summary;
+  if (!config_.glocal) {
+    callPlanner(job.tick, summary);  // planner approach: no negotiation, the lock holder re-plans
+    return summary;
+  }
+  port_.negotiationStarted();
+  for (int task : job.pending) {
+    if (replies_.stopped()) break;
+    negotiateTask(job, task, summary);
+  }
+  // One failed negotiation is enough to call the planner (paper section VI.B).
+  if (!summary.failed.empty() && !replies_.stopped()) callPlanner(job.tick, summary);
+  port_.negotiationEnded();  // on every path, so the state machine never stays in interact
+  return summary;
+}
+
+void Negotiator::negotiateTask(const NegotiationJob& job, int task, NegotiationSummary& summary) {
+  switch (port_.lockTask(task)) {
+    case LockAnswer::Held:
+      summary.skipped.push_back(task);  // another agent negotiates this task
+      return;
+    case LockAnswer::Error:
+      summary.failed.push_back(task);   // cannot negotiate it: leave it to the planner
+      return;
+    case LockAnswer::Granted:
+      break;
+  }
+  const std::size_t expected = port_.expectedReplies();
+  const Reply own = port_.ownReply(task);
+  const std::uint64_t id = replies_.open(config_.request_tag, expected);
+  port_.publishHelpRequest(task, id, job.tick);
+  ReplyCollector::Outcome outcome = replies_.wait(config_.reply_policy, config_.reply_timeout_s);
+
+  std::vector<Reply> candidates = std::move(outcome.replies);
+  candidates.push_back(own);  // itself a candidate when capable (chooseWinner drops it otherwise)
+  std::optional<Reply> winner = chooseWinner(candidates);
+  if (winner) {
+    if (winner->agent == config_.self) {
+      port_.awardSelf(task);
+      summary.won_by_self.push_back(task);
+    } else if (port_.assignTask(winner->agent, task, id, job.tick)) {
+      summary.assigned.push_back(task);
+    } else {
+      winner.reset();  // the winner refused (it broke meanwhile) or could not be reached
+    }
+  }
+  if (!winner) summary.failed.push_back(task);
+  port_.publishAllocation(task, id, job.tick, winner);
+}
+
+void Negotiator::callPlanner(std::uint32_t tick, NegotiationSummary& summary) {
+  switch (port_.lockPlanner()) {
+    case LockAnswer::Granted:
+      summary.replan_requested = true;
+      port_.requestReplan(tick);
+      return;
+    case LockAnswer::Held:
+      summary.planner_locked_by_other = true;  // a re-plan is already under way
+      return;
+    case LockAnswer::Error:
+      return;
+  }
+}
+
+}  // namespace glocal_agent

@@ -1,0 +1,93 @@
+#pragma once
+// The environment's rules, without ROS (paper section VI): it collects every live agent's state
+// of the tick under way, closes the tick when all are in, classifies the last failure's repair,
+// schedules failures by eq. 5 from the right re-plan tick t_rp, postpones a failure while a
+// global re-plan is pending, gates the deterministic re-plan, serves the task and planner locks
+// and keeps the mission result. The environment node only translates messages and calls.
+//
+// Time model (README "How a run flows"): t_rp is tick 0 for the initial plan, the failure tick
+// t_f + local_repair_ticks after a local repair, and the tick the new plan takes effect after a
+// global re-plan. m_D is the longest remaining route of a live agent [s] over tick_s.
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "glocal_core/mission.h"
+#include "glocal_core/run_config.h"
+#include "glocal_environment/failure_injector.h"
+#include "glocal_environment/lock_table.h"
+#include "glocal_environment/mission_result.h"
+#include "glocal_environment/world_book.h"
+
+namespace glocal_environment {
+
+// What closing one tick did, for the node to publish.
+struct TickOutcome {
+  std::uint32_t tick = 0;
+  bool finished = false;                          // every task complete: write the result
+  std::optional<int> failed_agent;                // injected at this tick: notify everybody
+  std::vector<std::pair<int, int>> violations;    // (agent, task) completed without capability
+  std::optional<std::uint32_t> scheduled_failure; // a failure tick newly drawn at this tick
+  bool replan_delivered = false;                  // the pending re-plan took effect at this tick
+};
+
+class Referee {
+ public:
+  // `config` holds the run-wide and environment/ parameters, validated.
+  Referee(const glocal::Mission& mission, const glocal::RunConfig& config, std::uint64_t seed);
+
+  // An agent's state. Ignored (false) when the agent is broken or the state is not of the tick
+  // being collected.
+  bool acceptReport(AgentReport report);
+  // Every live agent has reported the tick, and (deterministic model) a re-plan due at this
+  // tick has arrived.
+  bool tickReady() const;
+  // Closes the tick being collected; call only when tickReady().
+  TickOutcome closeTick();
+
+  // The planner published a re-plan; false (ignored) unless it answers the pending request.
+  bool planArrived(std::uint64_t plan_id, std::uint32_t requested_tick, std::uint32_t effective_tick);
+
+  LockResult lockTask(const std::string& agent, const std::string& task, bool acquire);
+  // Acquiring a free planner lock starts a global re-plan from the last closed tick and counts
+  // it (and credits the open failure to the planner); the lock is released when the plan
+  // takes effect.
+  LockResult lockPlanner(const std::string& agent, bool acquire);
+
+  // The result so far (makespan set when finished).
+  const MissionResult& result() const { return result_; }
+  const WorldBook& world() const { return world_; }
+  const LockTable& locks() const { return locks_; }
+  std::uint32_t collectingTick() const { return current_tick_; }
+  std::uint32_t lastClosedTick() const { return last_closed_tick_; }
+  bool replanPending() const { return replan_pending_; }
+  std::uint32_t replanRequestedTick() const { return replan_requested_tick_; }
+  std::optional<std::uint32_t> nextFailureTick() const { return injector_.nextTick(); }
+  // Live agents whose state of the collecting tick is missing (for the stall watchdog's log).
+  std::vector<int> missingReports() const;
+  int failuresPlanned() const { return injector_.planned(); }
+  int failuresInjected() const { return injector_.injected(); }
+
+ private:
+  void injectFailure(std::uint32_t t, TickOutcome& out);
+
+  const glocal::Mission& mission_;
+  glocal::RunConfig config_;
+  WorldBook world_;
+  FailureInjector injector_;
+  LockTable locks_;
+  MissionResult result_;
+
+  std::uint32_t current_tick_ = 0;                 // tick whose states are being collected
+  std::uint32_t last_closed_tick_ = 0;
+  std::map<int, AgentReport> reports_;             // states of current_tick_ so far
+  std::optional<std::uint32_t> reschedule_at_{0};  // tick at which to schedule the next failure
+  std::optional<std::size_t> open_failure_;        // index into result_.failures, until classified
+  bool replan_pending_ = false;
+  std::uint32_t replan_requested_tick_ = 0;
+  std::optional<std::uint32_t> replan_effective_;  // the plan answering the request has arrived
+};
+
+}  // namespace glocal_environment
