@@ -16,6 +16,7 @@
   <arg name="params" default="" doc="overlay parameter YAML (same layout as the config/ files, keys by namespace)"/>
   <arg name="output" default="log" doc="output of the agent, planner and clock nodes: log | screen"/>
   <arg name="required" default="true" doc="end the launch when the environment ends (false lets a rostest checker finish)"/>
+  <arg name="observers" default="" doc="listening nodes the clock waits for (READY) before tick 0, e.g. [mission_checker]; empty = clock/observers"/>
 
   <arg name="config" value="$(dirname)/../config"/>
   <arg name="mission_file" value="$(eval arg('mission') if ('/' in arg('mission') or arg('mission').endswith('.yaml')) else dirname() + '/../config/missions/' + arg('mission') + '.yaml')"/>
@@ -41,6 +42,7 @@
   <param name="seed" value="$(arg seed)"/>
   <param name="environment/failures" value="$(arg failures)"/>
   <param name="environment/result_file" value="$(arg result_file)"/>
+  <rosparam if="$(eval arg('observers') != '')" param="clock/observers" subst_value="true">$(arg observers)</rosparam>
 
   <node pkg="glocal_planner" type="planner_node" name="planner" required="true" output="$(arg output)"/>
   <node pkg="glocal_clock" type="clock_node" name="clock" required="true" output="$(arg output)"/>

@@ -17,10 +17,17 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(planner_fallback.test)
   add_rostest(locks.test)
   add_rostest(clock_barrier.test)
+  add_rostest(clock_rate.test)
   # Bad input must end roslaunch with a non-zero exit (plain script: it runs roslaunch itself).
   add_test(NAME glocal_launch_rejects_bad_input
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_launch_errors.py
             ${CMAKE_CURRENT_SOURCE_DIR}/../launch/benchmark.launch)
+  # A node started by hand with a bad or missing parameter: FATAL naming it, exit 2; the stall
+  # watchdog's exit 3.
+  add_test(NAME glocal_node_parameters
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_node_params.py
+            ${CATKIN_DEVEL_PREFIX}/lib ${CMAKE_CURRENT_SOURCE_DIR}/../config
+            ${CMAKE_CURRENT_SOURCE_DIR}/missions/two_agents.yaml)
   # A run never outlives its launcher (timeouts, a roslaunch that dies).
   add_test(NAME glocal_launch_cleanup
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_launch_cleanup.py

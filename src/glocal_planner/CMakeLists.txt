@@ -70,5 +70,5 @@ if(CATKIN_ENABLE_TESTING)
   # The CLI's exit codes and messages, end to end.
   add_test(NAME ${PROJECT_NAME}_cli
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test/test_glocal_plan_cli.py
-            $<TARGET_FILE:glocal_plan> ${GLOCAL_CONFIG_DIR})
+            $<TARGET_FILE:glocal_plan> ${GLOCAL_CONFIG_DIR} $<TARGET_FILE:glocal_check>)
 endif()

@@ -1,23 +1,57 @@
 #!/usr/bin/python3
-"""rostest checker of one whole mission run.
+"""rostest checker of one whole mission run, judged from what the nodes publish.
 
-Waits for the environment's mission_result and checks, against the mission file:
-every task completed; every first completion by an agent with the task's capability and not
-after that agent broke; every completion seen on agent_state likewise; the expected number of
-failures and of planner / local repairs.
+The checker listens to every topic of the run and recomputes, independently of the environment,
+what the mission result must say; then it compares the environment's mission_result and result
+file with that:
+- completions: the first completion of every task as seen on agent_state (agent and tick), the
+  makespan (last first completion + 1), the executions (every completion event); capable agents
+  only, none after an agent broke;
+- failures: as announced on `failure`; the tick of each one lies in eq. 5's window,
+  [t_rp + ceil(low m_D), t_rp + floor(high m_D)], with m_D recomputed here from the world state of
+  tick t_rp (longest remaining route of a live agent / tick_s), t_rp = 0 for the first failure,
+  t_f + local_repair_ticks after a local repair and the new plan's effective tick after a re-plan;
+- local repair: every pending task of the failed agent (its allocation in the world state before
+  the failure, minus completed tasks) is awarded exactly once, to a live capable agent, at the
+  failure tick, and that agent completes it unless it breaks first;
+- re-plans: one plan per planner re-plan, effective replan_ticks after its request
+  (deterministic model), world_state's replan_pending raised once per re-plan, and every agent
+  idle (no tasks, no completions, not moving) from the tick after the agents saw the pending
+  re-plan until the plan takes effect.
 
 Private params: expect_failures (int), planner_replans (int, -1 = any), agent_replans (int,
--1 = any), min_planner_replans (int), single_execution (bool: every task executed exactly once),
-timeout_s (float).
+-1 = any), min_planner_replans (int), single_execution (bool), result_file (str, "" = none),
+check_failure_window (bool, default true), timeout_s (float).
 """
+import math
+import os
 import sys
 import threading
+import time
 import unittest
 
 import rospy
 import rostest
 import yaml
-from glocal_msgs.msg import AgentState, FailureNotice, MissionResult
+from glocal_msgs.msg import AgentState, FailureNotice, MissionResult, Plan, TaskAllocation, TickReport, WorldState
+
+
+def remaining_makespan_s(world, tasks, v_max):
+    """The longest remaining route of a live agent [s] in a world state (eq. 5's m_D in seconds)."""
+    broken = set(world.broken_agents)
+    worst = 0.0
+    for s in world.agents:
+        if s.agent in broken or s.state == AgentState.BROKEN:
+            continue
+        time, at = 0.0, (s.x, s.y)
+        for k, name in enumerate(s.allocated_tasks):
+            t = tasks[name]
+            time += math.hypot(t["position"][0] - at[0], t["position"][1] - at[1]) / v_max + t["duration"]
+            if k == 0 and name == s.current_task:
+                time -= min(s.work_done_s, t["duration"])
+            at = tuple(t["position"])
+        worst = max(worst, time)
+    return worst
 
 
 class MissionChecker(unittest.TestCase):
@@ -25,69 +59,240 @@ class MissionChecker(unittest.TestCase):
     def setUpClass(cls):
         rospy.init_node("mission_checker")
         cls.mission = yaml.safe_load(open(rospy.get_param("mission_file")))
+        cls.v_max = float(cls.mission["mission"].get("v_max", 10.0))
+        cls.tasks = {t["name"]: t for t in cls.mission["tasks"]}
         cls.caps = {a["name"]: set(a["capabilities"]) for a in cls.mission["agents"]}
+        cls.order = {a["name"]: i for i, a in enumerate(cls.mission["agents"])}
         cls.need = {t["name"]: t["capability"] for t in cls.mission["tasks"]}
+        cls.lock = threading.Lock()
         cls.done = threading.Event()
         cls.result = None
         cls.broken_at = {}
-        cls.seen_completions = []  # (agent, task, tick)
-        cls.after_break = []
-        rospy.Subscriber("failure", FailureNotice, cls.on_failure, queue_size=16)
-        rospy.Subscriber("agent_state", AgentState, cls.on_state, queue_size=1000)
+        cls.states = {}         # (agent, tick) -> AgentState
+        cls.worlds = {}         # tick -> WorldState
+        cls.allocations = []    # TaskAllocation
+        cls.plans = []          # Plan with plan_id > 0
+        cls.duplicates = []     # (agent, tick) published twice
+        subscribers = {
+            "failure": rospy.Subscriber("failure", FailureNotice, cls.on_failure, queue_size=None),
+            "agent_state": rospy.Subscriber("agent_state", AgentState, cls.on_state, queue_size=None),
+            "world_state": rospy.Subscriber("world_state", WorldState, cls.on_world, queue_size=None),
+            "task_allocation": rospy.Subscriber("task_allocation", TaskAllocation, cls.on_allocation, queue_size=None),
+            "plan": rospy.Subscriber("plan", Plan, cls.on_plan, queue_size=None),
+        }
         rospy.Subscriber("mission_result", MissionResult, cls.on_result, queue_size=1)
+        cls.announce_ready(subscribers)
+
+    @classmethod
+    def announce_ready(cls, subscribers):
+        """READY to the clock (an observer: benchmark.launch observers:=[mission_checker]) once
+        every publisher of the run is connected, so that the checker sees the mission from tick 0."""
+        n = len(cls.mission["agents"])
+        need = {"agent_state": n, "task_allocation": n, "world_state": 1, "failure": 1, "plan": 1}
+        deadline = time.time() + 60
+        while time.time() < deadline:
+            if all(subscribers[topic].get_num_connections() >= k for topic, k in need.items()):
+                break
+            time.sleep(0.05)  # waiting for the run's nodes to come up (test set-up only)
+        missing = [t for t, k in need.items() if subscribers[t].get_num_connections() < k]
+        if missing:
+            raise RuntimeError("mission_checker: publishers never connected: %s" % ", ".join(missing))
+        cls.ready_pub = rospy.Publisher("tick_report", TickReport, queue_size=1, latch=True)
+        cls.ready_pub.publish(TickReport(reporter="mission_checker", tick=0, kind=TickReport.READY))
 
     @classmethod
     def on_failure(cls, msg):
-        cls.broken_at.setdefault(msg.agent, msg.tick)
+        with cls.lock:
+            cls.broken_at.setdefault(msg.agent, msg.tick)
 
     @classmethod
     def on_state(cls, msg):
-        for task in msg.completed_now:
-            cls.seen_completions.append((msg.agent, task, msg.tick))
-        if msg.agent in cls.broken_at and msg.tick > cls.broken_at[msg.agent]:
-            cls.after_break.append((msg.agent, msg.tick))
+        with cls.lock:
+            if (msg.agent, msg.tick) in cls.states:
+                cls.duplicates.append((msg.agent, msg.tick))
+            cls.states[(msg.agent, msg.tick)] = msg
+
+    @classmethod
+    def on_world(cls, msg):
+        with cls.lock:
+            cls.worlds[msg.tick] = msg
+
+    @classmethod
+    def on_allocation(cls, msg):
+        with cls.lock:
+            cls.allocations.append(msg)
+
+    @classmethod
+    def on_plan(cls, msg):
+        with cls.lock:
+            if msg.plan_id > 0:
+                cls.plans.append(msg)
 
     @classmethod
     def on_result(cls, msg):
         cls.result = msg
         cls.done.set()
 
+    # ---- what the stream says -----------------------------------------------------------------
+
+    def first_completions(self):
+        """task -> (agent, tick) of its first completion; ties in a tick go to the lower agent index."""
+        first, events = {}, 0
+        for (agent, tick), s in sorted(self.states.items(), key=lambda kv: (kv[0][1], self.order[kv[0][0]])):
+            for task in s.completed_now:
+                events += 1
+                first.setdefault(task, (agent, tick))
+        return first, events
+
+    def world(self, tick):
+        self.assertIn(tick, self.worlds, "the checker missed world_state %d" % tick)
+        return self.worlds[tick]
+
+    # ---- the test -----------------------------------------------------------------------------
+
     def test_mission(self):
         timeout = rospy.get_param("~timeout_s", 120.0)
         self.assertTrue(self.done.wait(timeout), "no mission_result within %.0f s" % timeout)
+        time.sleep(0.5)  # wall time: /clock stops with the mission; late states and allocations arrive
+        with self.lock:
+            self.check_all()
+
+    def check_all(self):
         r = self.result
         total = len(self.mission["tasks"])
+        last_tick = max(t for _, t in self.states)
+        missing = [t for t in range(last_tick + 1) if t not in self.worlds and t < last_tick]
+        self.assertEqual(missing, [], "the checker missed world states: its checks would be blind there")
+        self.assertEqual(self.duplicates, [], "an agent published two states for one tick")
+        for agent in self.caps:
+            end = self.broken_at.get(agent, last_tick)
+            gaps = [t for t in range(end + 1) if (agent, t) not in self.states]
+            self.assertEqual(gaps, [], "the checker missed states of %s" % agent)
+
+        # Completions, from the agents' own reports.
+        first, events = self.first_completions()
+        self.assertEqual(sorted(first), sorted(self.need), "tasks never reported complete by any agent")
         self.assertEqual(r.tasks_total, total)
-        self.assertEqual(r.tasks_completed, total, "not every task completed")
-        self.assertEqual(sorted(c.task for c in r.completions), sorted(self.need))
-        self.assertGreaterEqual(r.executions, total)
+        self.assertEqual(r.tasks_completed, total)
+        self.assertEqual({c.task: (c.agent, c.tick) for c in r.completions}, first,
+                         "result completions differ from the agents' reports")
+        self.assertEqual(r.makespan_ticks, max(t for _, t in first.values()) + 1)
+        self.assertEqual(r.executions, events, "executions differ from the completion events reported")
         if rospy.get_param("~single_execution", False):
             self.assertEqual(r.executions, total, "some task was executed more than once")
+        for task, (agent, tick) in first.items():
+            self.assertIn(self.need[task], self.caps[agent], "%s done by %s without capability" % (task, agent))
+        for (agent, tick), s in self.states.items():
+            for task in s.completed_now:
+                self.assertIn(self.need[task], self.caps[agent], "%s done by %s without capability" % (task, agent))
+            if agent in self.broken_at:
+                self.assertLessEqual(tick, self.broken_at[agent], "%s reported tick %d after it broke" % (agent, tick))
 
-        failures = {f.agent: f for f in r.failures}
+        # Failures.
         self.assertEqual(len(r.failures), rospy.get_param("~expect_failures"))
+        self.assertEqual({f.agent: f.tick for f in r.failures}, self.broken_at)
         for f in r.failures:
             self.assertIn(f.repaired_by, ("agents", "planner"))
-            self.assertEqual(self.broken_at.get(f.agent, f.tick), f.tick)
-        for c in r.completions:
-            self.assertIn(self.need[c.task], self.caps[c.agent], "%s done by %s without capability" % (c.task, c.agent))
-            if c.agent in failures:
-                self.assertLessEqual(c.tick, failures[c.agent].tick, "%s completed %s after it broke" % (c.agent, c.task))
-        for agent, task, tick in self.seen_completions:
-            self.assertIn(self.need[task], self.caps[agent])
-            if agent in failures:
-                self.assertLessEqual(tick, failures[agent].tick)
-        self.assertEqual(self.after_break, [], "a broken agent kept publishing states")
-
         self.assertEqual(r.replans_planner + r.replans_agents, len(r.failures))
+        self.assertEqual(r.replans_agents, sum(f.repaired_by == "agents" for f in r.failures))
         planner = rospy.get_param("~planner_replans", -1)
         agents = rospy.get_param("~agent_replans", -1)
         if planner >= 0:
-            self.assertEqual(r.replans_planner, planner)
+            self.assertEqual(r.replans_planner, planner, "planner re-plans")
         if agents >= 0:
-            self.assertEqual(r.replans_agents, agents)
+            self.assertEqual(r.replans_agents, agents, "local repairs")
         self.assertGreaterEqual(r.replans_planner, rospy.get_param("~min_planner_replans", 0))
-        self.assertGreater(r.makespan_ticks, 0)
+
+        self.check_local_repairs(r, first)
+        self.check_replans(r)
+        if rospy.get_param("~check_failure_window", True):
+            self.check_failure_ticks(r)
+        self.check_result_file(r)
+
+    def check_local_repairs(self, r, first):
+        approach = rospy.get_param("approach")
+        for f in r.failures:
+            awarded = [a for a in self.allocations if a.tick == f.tick]
+            if approach == "planner":
+                self.assertEqual(awarded, [], "the planner approach negotiated")
+                continue
+            before = self.world(f.tick - 1) if f.tick > 0 else None
+            own = next(s for s in before.agents if s.agent == f.agent) if before else None
+            done = set(before.completed_tasks) if before else set()
+            pending = sorted(t for t in (own.allocated_tasks if own else []) if t not in done)
+            negotiated = sorted(a.task for a in awarded)
+            self.assertEqual(negotiated, pending, "failure of %s at %d: negotiated tasks" % (f.agent, f.tick))
+            won = [a for a in awarded if a.winner]
+            if f.repaired_by == "agents":
+                self.assertEqual(len(won), len(awarded), "a local repair with a failed negotiation")
+            else:
+                self.assertLess(len(won), len(awarded), "the planner was called although every negotiation succeeded")
+            for a in won:
+                self.assertIn(self.need[a.task], self.caps[a.winner], "%s awarded to incapable %s" % (a.task, a.winner))
+                self.assertNotIn(a.winner, [x.agent for x in r.failures if x.tick <= f.tick])
+                if f.repaired_by == "agents" and a.task not in done:
+                    doer, tick = first[a.task]
+                    broke = self.broken_at.get(a.winner)
+                    if broke is None or broke > tick:
+                        self.assertEqual(doer, a.winner, "%s awarded to %s but completed by %s" % (a.task, a.winner, doer))
+
+    def check_replans(self, r):
+        plans = sorted(self.plans, key=lambda p: p.requested_tick)
+        self.assertEqual(len(plans), r.replans_planner, "plans published vs planner re-plans")
+        rises = sum(1 for t in sorted(self.worlds) if self.worlds[t].replan_pending and
+                    not (t - 1 in self.worlds and self.worlds[t - 1].replan_pending))
+        self.assertEqual(rises, r.replans_planner, "replan_pending raised vs planner re-plans")
+        deterministic = rospy.get_param("replan_model") == "deterministic"
+        for p in plans:
+            req, eff = p.requested_tick, p.effective_tick
+            self.assertIn(req, [f.tick for f in r.failures], "a re-plan requested at a tick without failure")
+            if not deterministic:
+                continue
+            self.assertEqual(eff, req + rospy.get_param("replan_ticks"))
+            self.assertTrue(self.world(req + 1).replan_pending, "re-plan of %d not pending in world %d" % (req, req + 1))
+            # Agents see the pending re-plan in world(req + 1) and idle from tick req + 2 on.
+            for t in range(req + 2, eff):
+                for (agent, tick), s in self.states.items():
+                    if tick != t:
+                        continue
+                    prev = self.states.get((agent, t - 1))
+                    self.assertEqual(list(s.allocated_tasks), [], "%s kept tasks at tick %d during a re-plan" % (agent, t))
+                    self.assertEqual(list(s.completed_now), [], "%s completed a task during a re-plan" % agent)
+                    self.assertEqual((s.x, s.y), (prev.x, prev.y), "%s moved at tick %d during a re-plan" % (agent, t))
+
+    def check_failure_ticks(self, r):
+        low = rospy.get_param("environment/failure_window_low")
+        high = rospy.get_param("environment/failure_window_high")
+        repair = rospy.get_param("environment/local_repair_ticks")
+        tick_s = rospy.get_param("tick_s")
+        plans = {p.requested_tick: p for p in self.plans}
+        t_rp = 0
+        for f in sorted(r.failures, key=lambda f: f.tick):
+            m_d = remaining_makespan_s(self.world(t_rp), self.tasks, self.v_max) / tick_s
+            lo = t_rp + math.ceil(low * m_d)
+            hi = t_rp + max(math.ceil(low * m_d), math.floor(high * m_d))
+            self.assertTrue(lo <= f.tick <= hi, "failure of %s at %d outside eq. 5's window [%d, %d] (t_rp %d, m_D %.2f)"
+                            % (f.agent, f.tick, lo, hi, t_rp, m_d))
+            if f.repaired_by == "agents":
+                t_rp = f.tick + repair
+            else:
+                self.assertIn(f.tick, plans)
+                t_rp = plans[f.tick].effective_tick
+
+    def check_result_file(self, r):
+        path = rospy.get_param("~result_file", "")
+        if not path:
+            return
+        self.assertTrue(os.path.exists(path), "no result file " + path)
+        data = yaml.safe_load(open(path))
+        self.assertEqual(data["makespan_ticks"], r.makespan_ticks)
+        self.assertEqual(data["approach"], rospy.get_param("approach"))
+        self.assertEqual(data["tasks"], {"total": r.tasks_total, "completed": r.tasks_completed, "executions": r.executions})
+        self.assertEqual(data["replans"], {"planner": r.replans_planner, "agents": r.replans_agents})
+        self.assertEqual([(f["agent"], f["tick"], f["repaired_by"]) for f in data["failures"] or []],
+                         [(f.agent, f.tick, f.repaired_by) for f in r.failures])
+        self.assertEqual({k: (v["agent"], v["tick"]) for k, v in data["completions"].items()},
+                         {c.task: (c.agent, c.tick) for c in r.completions})
 
 
 if __name__ == "__main__":

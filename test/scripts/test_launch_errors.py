@@ -61,9 +61,17 @@ class LaunchRejectsBadInput(unittest.TestCase):
         overlay = self.write("overlay.yaml", "planner:\n  population: 1\n")
         self.assertRejected(["mission:=problem_1", "params:=" + overlay], overlay, "population", "'1'")
 
-    def test_bad_node_parameter_in_overlay(self):
-        overlay = self.write("tick.yaml", "tick_s: -1\nagent: {reply_policy: sometimes}\n")
-        self.assertRejected(["mission:=problem_1", "params:=" + overlay], "tick_s = '-1.0'")
+    def test_bad_run_wide_parameter_in_overlay(self):
+        overlay = self.write("tick.yaml", "tick_s: -1\n")
+        self.assertRejected(["mission:=problem_1", "params:=" + overlay], "tick_s = '-1.0'", "must be > 0")
+
+    def test_bad_agent_parameter_in_overlay(self):
+        overlay = self.write("policy.yaml", "agent: {reply_policy: sometimes}\n")
+        self.assertRejected(["mission:=problem_1", "params:=" + overlay], "agent/reply_policy = 'sometimes'")
+
+    def test_bad_environment_parameter_in_overlay(self):
+        overlay = self.write("window.yaml", "environment: {failure_window_high: 0.1}\n")
+        self.assertRejected(["mission:=problem_1", "params:=" + overlay], "environment/failure_window_high = '0.1'")
 
     def test_unknown_parameter_in_overlay(self):
         overlay = self.write("typo.yaml", "environment: {stall_timeout: 5}\n")

@@ -104,19 +104,31 @@ TEST(AgentCore, IdlesWhileReplanPendingAndWaitsForTheDeterministicPlan) {
   EXPECT_DOUBLE_EQ(core.executor().position().x, 30.0);
 }
 
-TEST(AgentCore, RealTimePlanIsAdoptedOnArrival) {
+TEST(AgentCore, RealTimeReplanIdlesUntilThePlanArrivesThenAdoptsIt) {
+  // a0 is on its way to t2 (150 m) when the re-plan is requested: from then on it drops its
+  // tasks and stands still, however long the planner takes, and never waits for a tick.
   const auto m = mission();
   AgentCore core(m, 0, 1.0, ReplanTiming{false, 2});
-  core.offerPlan(plan(0, {}));
+  core.offerPlan(plan(0, {2}));
   core.tick(0);
+  core.tick(1);
+  EXPECT_DOUBLE_EQ(core.executor().position().x, 20.0);  // 10 m per tick
   auto w = world(m);
   w.replan_pending = true;
   w.replan_requested_tick = 1;
   core.observeWorld(w);
-  for (std::uint32_t t = 2; t < 20; ++t) EXPECT_EQ(core.tick(t), AgentCore::TickStatus::Done);
-  core.offerPlan(plan(1, {0}, 1, 0));
+  for (std::uint32_t t = 2; t < 20; ++t) {
+    EXPECT_EQ(core.tick(t), AgentCore::TickStatus::Done) << "tick " << t;
+    EXPECT_TRUE(core.executor().empty()) << "tick " << t;
+    EXPECT_DOUBLE_EQ(core.executor().position().x, 20.0) << "moved while the re-plan was pending, tick " << t;
+    EXPECT_TRUE(core.completedNow().empty());
+    EXPECT_EQ(core.stateMachine().mode(), Mode::Idle);
+  }
+  core.offerPlan(plan(1, {1}, 1, 0));  // effective 0: on arrival
   core.tick(20);
-  EXPECT_EQ(core.completedNow(), std::vector<int>{0});
+  EXPECT_DOUBLE_EQ(core.executor().position().x, 30.0);  // on its way to t1 (x = 90)
+  EXPECT_EQ(core.executor().currentTask(), 1);
+  EXPECT_EQ(core.stateMachine().mode(), Mode::Execute);
 }
 
 TEST(AgentCore, BrokenAgentNeitherMovesNorCompletes) {

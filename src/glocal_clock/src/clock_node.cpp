@@ -16,13 +16,14 @@ const char* kEnvironment = "environment";
 ClockNode::ClockNode(ros::NodeHandle& nh, ros::NodeHandle& nh_private) : nh_(nh) {
   glocal::RunConfig c = glocal_ros::loadSystemParams(nh);
   c.max_rate_hz = glocal_ros::requireDouble(nh_private, "max_rate_hz");  // clock/max_rate_hz
+  c.clock_observers = glocal_ros::requireStringList(nh_private, "observers");  // clock/observers
   glocal_ros::checked(nh, [&] { glocal::validateClock(c); });
   params_.tick_s = c.tick_s;
   params_.max_rate_hz = c.max_rate_hz;
   const glocal::Mission mission = glocal_ros::loadMissionParam(nh);
   std::vector<std::string> participants{kEnvironment};
   for (const auto& a : mission.agents) participants.push_back(a.name);
-  barrier_ = std::make_unique<TickBarrier>(participants);
+  barrier_ = std::make_unique<TickBarrier>(participants, c.clock_observers);
 
   tick_pub_ = nh_.advertise<glocal_msgs::Tick>("tick", 1, /*latch=*/true);
   clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>("/clock", 1, /*latch=*/true);
@@ -39,8 +40,8 @@ ClockNode::ClockNode(ros::NodeHandle& nh, ros::NodeHandle& nh_private) : nh_(nh)
   });
   rosgraph_msgs::Clock zero;
   clock_pub_.publish(zero);
-  ROS_INFO("clock: waiting for the initial plan and %zu participants (tick_s %.3f s, max rate %.1f Hz)",
-           participants.size(), params_.tick_s, params_.max_rate_hz);
+  ROS_INFO("clock: waiting for the initial plan, %zu participants and %zu observers (tick_s %.3f s, max rate %.1f Hz)",
+           participants.size(), c.clock_observers.size(), params_.tick_s, params_.max_rate_hz);
 }
 
 void ClockNode::onPlan(const glocal_msgs::Plan& plan) {

@@ -5,16 +5,23 @@
 
 namespace glocal_clock {
 
-TickBarrier::TickBarrier(const std::vector<std::string>& participants)
-    : participants_(participants.begin(), participants.end()) {
+TickBarrier::TickBarrier(const std::vector<std::string>& participants, const std::vector<std::string>& observers)
+    : participants_(participants.begin(), participants.end()), observers_(observers.begin(), observers.end()) {
   if (participants_.empty()) throw std::invalid_argument("tick barrier needs at least one participant");
   if (participants_.size() != participants.size()) throw std::invalid_argument("duplicate barrier participant");
+  if (observers_.size() != observers.size()) throw std::invalid_argument("duplicate barrier observer");
+  for (const auto& o : observers_) {
+    if (participants_.count(o)) throw std::invalid_argument("observer '" + o + "' is a participant");
+  }
 }
 
 TickBarrier::Result TickBarrier::ready(const std::string& participant) {
-  if (started_ || !participants_.count(participant)) return Result::Ignored;
-  done_.insert(participant);
-  return done_.size() == participants_.size() ? Result::Complete : Result::Waiting;
+  if (started_) return Result::Ignored;
+  if (participants_.count(participant)) done_.insert(participant);
+  else if (observers_.count(participant)) observers_ready_.insert(participant);
+  else return Result::Ignored;
+  const bool all = done_.size() == participants_.size() && observers_ready_.size() == observers_.size();
+  return all ? Result::Complete : Result::Waiting;
 }
 
 void TickBarrier::start() {
@@ -42,6 +49,11 @@ std::set<std::string> TickBarrier::outstanding() const {
   std::set<std::string> out;
   for (const auto& p : participants_) {
     if (!done_.count(p)) out.insert(p);
+  }
+  if (!started_) {
+    for (const auto& o : observers_) {
+      if (!observers_ready_.count(o)) out.insert(o);
+    }
   }
   return out;
 }

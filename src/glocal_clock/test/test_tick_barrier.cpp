@@ -52,3 +52,21 @@ TEST(TickBarrier, RejectsBadParticipantLists) {
   EXPECT_THROW(TickBarrier({}), std::invalid_argument);
   EXPECT_THROW(TickBarrier({"a", "a"}), std::invalid_argument);
 }
+
+TEST(TickBarrier, ObserversGateTickZeroButNeverATick) {
+  TickBarrier b({"a", "environment"}, {"checker"});
+  EXPECT_EQ(b.ready("a"), R::Waiting);
+  EXPECT_EQ(b.ready("environment"), R::Waiting);  // the observer is not there yet
+  EXPECT_EQ(b.outstanding(), std::set<std::string>{"checker"});
+  EXPECT_EQ(b.ready("checker"), R::Complete);
+  b.start();
+  b.report("a", 0, false);
+  EXPECT_EQ(b.report("environment", 0, false), R::Complete);  // no report awaited from the observer
+  EXPECT_EQ(b.report("checker", 1, false), R::Ignored);
+  EXPECT_TRUE(b.outstanding().count("checker") == 0);
+}
+
+TEST(TickBarrier, ObserverListsAreChecked) {
+  EXPECT_THROW(TickBarrier({"a"}, {"o", "o"}), std::invalid_argument);
+  EXPECT_THROW(TickBarrier({"a"}, {"a"}), std::invalid_argument);
+}

@@ -68,6 +68,11 @@ void validateClock(const RunConfig& c) {
   if (!(c.max_rate_hz >= 0 && std::isfinite(c.max_rate_hz))) {
     bad("clock/max_rate_hz", num(c.max_rate_hz), "must be >= 0 (0 = no limit)");
   }
+  std::set<std::string> seen;
+  for (const auto& o : c.clock_observers) {
+    if (o.empty() || o == "environment") bad("clock/observers", o, "must name a node other than the environment");
+    if (!seen.insert(o).second) bad("clock/observers", o, "listed twice");
+  }
 }
 
 namespace {
@@ -83,8 +88,10 @@ class Reader {
       return;
     }
     if (!root.IsMap()) fail("(document)", "", "must be a mapping of parameter: value");
+    std::set<std::string> seen;
     for (const auto& kv : root) {
       const std::string key = kv.first.as<std::string>();
+      seen.insert(key);
       const YAML::Node v = kv.second;
       if (key == "tick_s") c_.tick_s = real(key, v);
       else if (key == "replan_model") c_.replan_model = text(key, v);
@@ -97,12 +104,17 @@ class Reader {
       else if (key == "seed" || key == "mission_file") continue;  // launch args
       else fail(key, show(v), "unknown parameter");
     }
+    if (required) requireAll("", {"tick_s", "replan_model", "replan_ticks"}, seen);
   }
 
-  void section(const std::string& ns, const YAML::Node& m) {
-    if (!m.IsMap()) fail(ns, show(m), "must be a mapping");
-    for (const auto& kv : m) {
+  // `required`: a defaults file, which must hold every key of its namespace.
+  void section(const std::string& ns, const YAML::Node& m, bool required = false) {
+    const bool empty = !m.IsDefined() || m.IsNull();  // a file of comments only: every key missing
+    if (!(required && empty) && !m.IsMap()) fail(ns, show(m), "must be a mapping");
+    std::set<std::string> seen;
+    for (const auto& kv : empty ? YAML::Node(YAML::NodeType::Map) : m) {
       const std::string key = kv.first.as<std::string>();
+      seen.insert(key);
       const std::string full = ns + "/" + key;
       const YAML::Node v = kv.second;
       if (ns == "agent" && key == "reply_policy") c_.reply_policy = text(full, v);
@@ -118,11 +130,31 @@ class Reader {
       else if (ns == "environment" && key == "result_file") c_.result_file = v.IsNull() ? "" : text(full, v);
       else if (ns == "environment" && key == "stall_timeout_s") c_.stall_timeout_s = real(full, v);
       else if (ns == "clock" && key == "max_rate_hz") c_.max_rate_hz = real(full, v);
+      else if (ns == "clock" && key == "observers") {
+        if (!v.IsSequence()) fail(full, show(v), "must be a list of node names");
+        c_.clock_observers.clear();
+        for (const auto& o : v) c_.clock_observers.push_back(text(full, o));
+      }
       else fail(full, show(v), "unknown parameter");
     }
+    if (!required) return;
+    if (ns == "agent") requireAll("agent/", {"reply_policy", "reply_timeout_s", "willingness", "willingness_by_agent"}, seen);
+    if (ns == "environment") {
+      requireAll("environment/", {"failures", "failure_window_low", "failure_window_high", "local_repair_ticks",
+                                  "result_file", "stall_timeout_s"}, seen);
+    }
+    if (ns == "clock") requireAll("clock/", {"max_rate_hz", "observers"}, seen);
   }
 
  private:
+  // The defaults files are the one source of every default: a key missing there is an error,
+  // not a silent fallback to the value compiled into RunConfig.
+  void requireAll(const std::string& prefix, const std::vector<std::string>& keys, const std::set<std::string>& seen) const {
+    for (const auto& key : keys) {
+      if (!seen.count(key)) fail(prefix + key, "", "required parameter is missing (a defaults file must set every key)");
+    }
+  }
+
   static std::string show(const YAML::Node& v) { return v.IsScalar() ? v.Scalar() : ""; }
   [[noreturn]] void fail(const std::string& key, const std::string& value, const std::string& why) const {
     throw std::invalid_argument(file_ + ": " + key + " = '" + value + "': " + why);
@@ -162,7 +194,7 @@ RunConfig loadRunConfig(const std::string& config_dir, const std::string& overla
   for (const char* ns : {"agent", "environment", "clock"}) {
     const std::string path = config_dir + "/" + ns + ".yaml";
     Reader reader(path, c);
-    reader.section(ns, loadYaml(path));
+    reader.section(ns, loadYaml(path), /*required=*/true);
   }
   if (!overlay.empty()) Reader(overlay, c).apply(loadYaml(overlay), false);
   return c;

@@ -3,6 +3,8 @@
 #include <cstdio>
 #include <fstream>
 #include <functional>
+#include <string>
+#include <vector>
 
 #include "glocal_core/run_config.h"
 
@@ -73,4 +75,43 @@ TEST(RunConfig, OverlayOverridesAndUnknownKeysFail) {
   std::ofstream(overlay) << "tick_s: fast\n";
   EXPECT_NE(expectInvalid([&] { loadRunConfig(dir, overlay); }).find("tick_s = 'fast'"), std::string::npos);
   std::remove(overlay.c_str());
+}
+
+TEST(RunConfig, EveryKeyOfEveryDefaultsFileIsRequired) {
+  // For each key line of the committed defaults (config/system, agent, environment, clock),
+  // a copy of config/ without that line is rejected with the file and the key named.
+  const std::string committed = std::string(GLOCAL_MISSIONS_DIR) + "/..";
+  const std::string copy = ::testing::TempDir() + "glocal_defaults_copy";
+  const std::vector<std::string> files = {"system", "agent", "environment", "clock"};
+  auto read = [](const std::string& path) {
+    std::ifstream in(path);
+    std::vector<std::string> lines;
+    for (std::string line; std::getline(in, line);) lines.push_back(line);
+    return lines;
+  };
+  auto write = [](const std::string& path, const std::vector<std::string>& lines, int skip) {
+    std::ofstream out(path);
+    for (int i = 0; i < static_cast<int>(lines.size()); ++i) {
+      if (i != skip) out << lines[i] << "\n";
+    }
+  };
+  std::system(("mkdir -p " + copy).c_str());
+  int checked_keys = 0;
+  for (const auto& victim : files) {
+    const auto lines = read(committed + "/" + victim + ".yaml");
+    for (int i = 0; i < static_cast<int>(lines.size()); ++i) {
+      const std::string& line = lines[i];
+      if (line.empty() || line[0] == '#' || line[0] == ' ' || line.find(':') == std::string::npos) continue;
+      const std::string key = line.substr(0, line.find(':'));
+      for (const auto& f : files) write(copy + "/" + f + ".yaml", read(committed + "/" + f + ".yaml"), f == victim ? i : -1);
+      const std::string why = expectInvalid([&] { loadRunConfig(copy, ""); });
+      EXPECT_NE(why.find(copy + "/" + victim + ".yaml"), std::string::npos) << why;
+      EXPECT_NE(why.find(key), std::string::npos) << victim << ".yaml without " << key << ": " << why;
+      EXPECT_NE(why.find("missing"), std::string::npos) << why;
+      ++checked_keys;
+    }
+  }
+  // 3 run-wide + 4 agent + 6 environment + 2 clock keys.
+  EXPECT_EQ(checked_keys, 15);
+  std::system(("rm -rf " + copy).c_str());
 }

@@ -1,6 +1,9 @@
 #include <gtest/gtest.h>
 
+#include <atomic>
+#include <string>
 #include <thread>
+#include <vector>
 
 #include "glocal_environment/lock_table.h"
 
@@ -32,12 +35,35 @@ TEST(LockTable, OnePlannerCallAtATime) {
   EXPECT_TRUE(locks.acquirePlanner("b").granted);
 }
 
-TEST(LockTable, ExactlyOneWinnerAmongManyContenders) {
-  // The node serves lock calls one at a time; emulate contenders arriving in every order.
-  for (int rotation = 0; rotation < 10; ++rotation) {
-    LockTable locks;
-    int granted = 0;
-    for (int k = 0; k < 10; ++k) granted += locks.acquireTask("agent_" + std::to_string((k + rotation) % 10), "t").granted;
-    EXPECT_EQ(granted, 1);
+TEST(LockTable, ExactlyOneWinnerAmongConcurrentContenders) {
+  // Eight threads race for the same 2000 task locks and the planner lock at the same moment:
+  // every lock has exactly one holder, and that holder is the one the table reports.
+  constexpr int kThreads = 8, kTasks = 2000;
+  LockTable locks;
+  std::vector<std::vector<int>> won(kThreads, std::vector<int>(kTasks, 0));
+  std::vector<int> planner(kThreads, 0);
+  std::atomic<int> waiting{kThreads};
+  std::vector<std::thread> threads;
+  for (int k = 0; k < kThreads; ++k) {
+    threads.emplace_back([&, k] {
+      const std::string me = "agent_" + std::to_string(k);
+      waiting.fetch_sub(1);
+      while (waiting.load() > 0) std::this_thread::yield();  // start together (test only)
+      for (int t = 0; t < kTasks; ++t) won[k][t] = locks.acquireTask(me, "t" + std::to_string(t)).granted;
+      planner[k] = locks.acquirePlanner(me).granted;
+    });
   }
+  for (auto& t : threads) t.join();
+  for (int t = 0; t < kTasks; ++t) {
+    int holders = 0, holder = -1;
+    for (int k = 0; k < kThreads; ++k) {
+      holders += won[k][t];
+      if (won[k][t]) holder = k;
+    }
+    ASSERT_EQ(holders, 1) << "task t" << t;
+    EXPECT_EQ(locks.acquireTask("x", "t" + std::to_string(t)).holder, "agent_" + std::to_string(holder));
+  }
+  int planner_holders = 0;
+  for (int k = 0; k < kThreads; ++k) planner_holders += planner[k];
+  EXPECT_EQ(planner_holders, 1);
 }

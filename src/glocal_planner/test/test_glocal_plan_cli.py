@@ -1,9 +1,10 @@
 #!/usr/bin/env python3
 """End-to-end checks of the glocal_plan CLI: exit codes, summary line, plan file, error messages.
 
-usage: test_glocal_plan_cli.py PATH/TO/glocal_plan CONFIG_DIR
+usage: test_glocal_plan_cli.py PATH/TO/glocal_plan CONFIG_DIR PATH/TO/glocal_check
 """
 import os
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -13,6 +14,7 @@ import yaml
 
 PLAN = sys.argv[1] if len(sys.argv) > 1 else "glocal_plan"
 CONFIG = sys.argv[2] if len(sys.argv) > 2 else "config"
+CHECK = sys.argv[3] if len(sys.argv) > 3 else "glocal_check"
 SMALL = ["--population", "40", "--generations", "200"]
 
 GOOD = """mission: {name: cli, v_max: 2.0}
@@ -115,6 +117,37 @@ class GlocalPlanCli(unittest.TestCase):
     def test_bad_config_file_exit_2(self):
         cfg = self.write("planner.yaml", open(os.path.join(CONFIG, "planner.yaml")).read().replace("elitism: 0.05", "elitism: 2"))
         self.assertBad([self.mission, "--config", cfg], cfg, "elitism", "'2'")
+
+    def defaults_copy(self, drop_file, drop_key):
+        """config/ copied, with the line setting drop_key removed from drop_file."""
+        copy = os.path.join(self.dir.name, "config")
+        shutil.copytree(CONFIG, copy, ignore=shutil.ignore_patterns("missions"))
+        path = os.path.join(copy, drop_file)
+        lines = open(path).read().splitlines(True)
+        kept = [x for x in lines if not x.startswith(drop_key + ":")]
+        self.assertEqual(len(kept), len(lines) - 1, "%s has no line for %s" % (drop_file, drop_key))
+        with open(path, "w") as f:
+            f.writelines(kept)
+        return copy, path
+
+    def test_glocal_check_accepts_the_committed_defaults(self):
+        r = subprocess.run([CHECK, self.mission, "--config-dir", CONFIG], capture_output=True, text=True, timeout=60)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertEqual(r.stdout, "cli")
+
+    def test_glocal_check_requires_every_default_key(self):
+        for drop_file, drop_key, named in [("system.yaml", "replan_ticks", "replan_ticks"),
+                                           ("agent.yaml", "reply_timeout_s", "agent/reply_timeout_s"),
+                                           ("environment.yaml", "local_repair_ticks", "environment/local_repair_ticks"),
+                                           ("clock.yaml", "max_rate_hz", "clock/max_rate_hz"),
+                                           ("planner.yaml", "elitism", "elitism")]:
+            with self.subTest(file=drop_file, key=drop_key):
+                copy, path = self.defaults_copy(drop_file, drop_key)
+                r = subprocess.run([CHECK, self.mission, "--config-dir", copy], capture_output=True, text=True, timeout=60)
+                self.assertEqual(r.returncode, 2, r.stdout + r.stderr)
+                self.assertIn(path, r.stderr)
+                self.assertIn(named, r.stderr)
+                shutil.rmtree(copy)
 
 
 if __name__ == "__main__":

@@ -31,6 +31,10 @@ std::string requireString(const ros::NodeHandle& nh, const std::string& key) {
   return require<std::string>(nh, key, "a string");
 }
 
+std::vector<std::string> requireStringList(const ros::NodeHandle& nh, const std::string& key) {
+  return require<std::vector<std::string>>(nh, key, "a list of strings");
+}
+
 void badParam(const ros::NodeHandle& nh, const std::string& key, const std::string& value, const std::string& why) {
   throw ParamError("param " + nh.resolveName(key) + " = '" + value + "': " + why);
 }

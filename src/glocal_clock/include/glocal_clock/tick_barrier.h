@@ -2,7 +2,9 @@
 // The clock's barrier (paper section VI.A): tick t+1 starts only when every participant still in
 // the mission (live agents and the environment) has reported that it is done with tick t.
 // Negotiations hold the clock simply by delaying their agent's report, so the clock never
-// advances during one. Before tick 0, every participant must report READY.
+// advances during one. Before tick 0, every participant must report READY, and so must every
+// observer: a node that only listens (a test checker, a recorder) and must not miss tick 0, but
+// never holds a tick.
 #include <cstdint>
 #include <set>
 #include <string>
@@ -12,11 +14,11 @@ namespace glocal_clock {
 
 class TickBarrier {
  public:
-  explicit TickBarrier(const std::vector<std::string>& participants);
+  explicit TickBarrier(const std::vector<std::string>& participants, const std::vector<std::string>& observers = {});
 
   enum class Result { Ignored, Waiting, Complete };
 
-  // A READY report before the start; Complete once all participants are ready.
+  // A READY report before the start; Complete once all participants and observers are ready.
   Result ready(const std::string& participant);
   // An UPDATE (leaving = false) or LEAVING (leaving = true) report for `tick`. Reports for other
   // ticks than the current one, from unknown or departed participants, are Ignored. Complete
@@ -33,6 +35,8 @@ class TickBarrier {
 
  private:
   std::set<std::string> participants_;
+  std::set<std::string> observers_;
+  std::set<std::string> observers_ready_;
   std::set<std::string> done_;
   bool started_ = false;
   std::uint32_t tick_ = 0;

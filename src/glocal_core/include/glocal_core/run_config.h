@@ -29,6 +29,7 @@ struct RunConfig {
   double stall_timeout_s = 60.0;            // [s, wall]
   // clock.yaml (clock/)
   double max_rate_hz = 0.0;                 // [ticks per wall second], 0 = no limit
+  std::vector<std::string> clock_observers; // clock/observers: READY awaited before tick 0
 };
 
 // Each throws std::invalid_argument "KEY = 'VALUE': why" (KEY as on the parameter server).

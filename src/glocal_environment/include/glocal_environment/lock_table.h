@@ -1,8 +1,10 @@
 #pragma once
 // The environment's locks (paper section VI.A): one negotiation lock per task, so two agents
 // never negotiate the same task, and one planner lock, so nobody calls the planner while a call
-// is pending. Acquire is idempotent for the holder.
+// is pending. Acquire is idempotent for the holder. Thread-safe: every call is atomic, so the
+// locks stay exclusive whatever threads serve the lock services.
 #include <map>
+#include <mutex>
 #include <string>
 
 namespace glocal_environment {
@@ -18,16 +20,17 @@ class LockTable {
   LockResult releaseTask(const std::string& agent, const std::string& task);
   // Task locks last for the negotiation round of one tick; the environment clears them when the
   // next tick's states are in, so a task negotiated once is not negotiated again in that round.
-  void clearTaskLocks() { tasks_.clear(); }
+  void clearTaskLocks();
 
   LockResult acquirePlanner(const std::string& agent);
   LockResult releasePlanner(const std::string& agent);
   // The new plan has been delivered: whoever holds the planner lock loses it.
-  void plannerDone() { planner_.clear(); }
-  bool plannerLocked() const { return !planner_.empty(); }
-  const std::string& plannerHolder() const { return planner_; }
+  void plannerDone();
+  bool plannerLocked() const;
+  std::string plannerHolder() const;
 
  private:
+  mutable std::mutex mutex_;
   std::map<std::string, std::string> tasks_;  // task -> holder
   std::string planner_;
 };

@@ -5,6 +5,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "glocal_core/mission.h"
 #include "glocal_core/run_config.h"
@@ -20,6 +21,7 @@ double requireDouble(const ros::NodeHandle& nh, const std::string& key);
 int requireInt(const ros::NodeHandle& nh, const std::string& key);
 bool requireBool(const ros::NodeHandle& nh, const std::string& key);
 std::string requireString(const ros::NodeHandle& nh, const std::string& key);
+std::vector<std::string> requireStringList(const ros::NodeHandle& nh, const std::string& key);
 
 // Throws ParamError "param /ns/key = 'value': why".
 [[noreturn]] void badParam(const ros::NodeHandle& nh, const std::string& key, const std::string& value,

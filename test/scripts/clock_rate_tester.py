@@ -1,0 +1,58 @@
+#!/usr/bin/python3
+"""rostest: clock/max_rate_hz caps the tick rate even when every participant answers at once.
+
+The test plays every participant of the two-agent mission and reports each tick the moment it
+arrives, so without the cap the clock would tick as fast as messages travel (well over 100
+ticks/s). With max_rate_hz = R, N consecutive ticks need at least (N - 1) / R wall seconds.
+Private param: max_rate_hz (float, the value the launch file set).
+"""
+import sys
+import threading
+import time
+import unittest
+
+import rospy
+import rostest
+from glocal_msgs.msg import Plan, Tick, TickReport
+
+PARTICIPANTS = ("agent_0", "agent_1", "environment")
+TICKS = 21
+
+
+class ClockRate(unittest.TestCase):
+    def setUp(self):
+        rospy.init_node("clock_rate_tester")
+        self.arrivals = {}
+        self.done = threading.Event()
+        self.reports = rospy.Publisher("tick_report", TickReport, queue_size=100)
+        self.plan = rospy.Publisher("plan", Plan, queue_size=1, latch=True)
+        rospy.Subscriber("tick", Tick, self.on_tick, queue_size=100)
+        deadline = time.time() + 20
+        while self.reports.get_num_connections() < 1 and time.time() < deadline:
+            time.sleep(0.05)  # waiting for the clock node to connect (test set-up only)
+        self.assertGreater(self.reports.get_num_connections(), 0, "clock node did not subscribe")
+
+    def on_tick(self, msg):
+        if msg.tick in self.arrivals:
+            return
+        self.arrivals[msg.tick] = time.monotonic()
+        if msg.tick + 1 >= TICKS:
+            self.done.set()
+            return
+        for who in PARTICIPANTS:  # everybody done with the tick at once
+            self.reports.publish(TickReport(reporter=who, tick=msg.tick, kind=TickReport.UPDATE))
+
+    def test_rate_is_capped(self):
+        rate = rospy.get_param("~max_rate_hz")
+        for who in PARTICIPANTS:
+            self.reports.publish(TickReport(reporter=who, tick=0, kind=TickReport.READY))
+        self.plan.publish(Plan(mission="two_agents", plan_id=0))
+        self.assertTrue(self.done.wait(60), "only ticks %s arrived" % sorted(self.arrivals))
+        span = self.arrivals[TICKS - 1] - self.arrivals[0]
+        floor = (TICKS - 1) / rate
+        # 5 % below the floor for timer granularity; an uncapped clock is ~100x faster.
+        self.assertGreaterEqual(span, 0.95 * floor, "%d ticks in %.3f s: faster than %.1f ticks/s" % (TICKS, span, rate))
+
+
+if __name__ == "__main__":
+    rostest.rosrun("glocal_system_tests", "clock_rate_tester", ClockRate, sys.argv)
