@@ -24,3 +24,13 @@ install(TARGETS ${PROJECT_NAME}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+
+if(CATKIN_ENABLE_TESTING)
+  # Message conversions: no master needed.
+  catkin_add_gtest(${PROJECT_NAME}_test test/test_conversions.cpp)
+  target_link_libraries(${PROJECT_NAME}_test ${PROJECT_NAME} ${catkin_LIBRARIES} ${GTEST_MAIN_LIBRARIES})
+  # Parameter helpers read the parameter server: a gtest inside a rostest (own master).
+  find_package(rostest REQUIRED)
+  add_rostest_gtest(${PROJECT_NAME}_params_test test/params.test test/test_params.cpp)
+  target_link_libraries(${PROJECT_NAME}_params_test ${PROJECT_NAME} ${catkin_LIBRARIES} ${GTEST_LIBRARIES})
+endif()

@@ -10,4 +10,5 @@
   <depend>glocal_core</depend>
   <depend>glocal_msgs</depend>
   <depend>roscpp</depend>
+  <test_depend>rostest</test_depend>
 </package>

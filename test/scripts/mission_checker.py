@@ -21,7 +21,7 @@ file with that:
 
 Private params: expect_failures (int), planner_replans (int, -1 = any), agent_replans (int,
 -1 = any), min_planner_replans (int), single_execution (bool), result_file (str, "" = none),
-check_failure_window (bool, default true), timeout_s (float).
+check_failure_window (bool, default true), expect_reply_policy (str, "" = any), timeout_s (float).
 """
 import math
 import os
@@ -187,6 +187,10 @@ class MissionChecker(unittest.TestCase):
                 self.assertIn(self.need[task], self.caps[agent], "%s done by %s without capability" % (task, agent))
             if agent in self.broken_at:
                 self.assertLessEqual(tick, self.broken_at[agent], "%s reported tick %d after it broke" % (agent, tick))
+
+        policy = rospy.get_param("~expect_reply_policy", "")
+        if policy:
+            self.assertEqual(rospy.get_param("agent/reply_policy"), policy, "the run did not use the reply policy under test")
 
         # Failures.
         self.assertEqual(len(r.failures), rospy.get_param("~expect_failures"))

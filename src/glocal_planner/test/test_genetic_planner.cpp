@@ -136,3 +136,21 @@ TEST(EnhancedMode, SameSeedSamePlanWithoutTimeLimit) {
   params.generations = 50;
   EXPECT_EQ(GeneticPlanner(params).plan(p).routes, GeneticPlanner(params).plan(p).routes);
 }
+
+TEST(GeneticPlanner, ElitismNeverLosesTheBestPlan) {
+  // The same seed replays the same generations, so a run of g + 1 generations extends the run of
+  // g: with at least one elite kept unchanged, its best makespan can only stay or improve.
+  for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+    const auto p = glocal_test::randomProblem(seed + 50, 4, 20, 2, false);
+    GaParams params = smallParams(seed);
+    params.population = 20;
+    params.mutation_probability = 0.9;  // many mutants, so a lost best would show quickly
+    double previous = 1e300;
+    for (int g = 0; g <= 40; ++g) {
+      params.generations = g;
+      const double makespan = GeneticPlanner(params).plan(p).makespan_s;
+      ASSERT_LE(makespan, previous) << "seed " << seed << ", generation " << g;
+      previous = makespan;
+    }
+  }
+}

@@ -25,7 +25,14 @@ double requireDouble(const ros::NodeHandle& nh, const std::string& key) {
   throw ParamError("param " + name + ": must be a number");
 }
 
-int requireInt(const ros::NodeHandle& nh, const std::string& key) { return require<int>(nh, key, "an integer"); }
+int requireInt(const ros::NodeHandle& nh, const std::string& key) {
+  // roscpp's getParam(int) truncates a real (5.7 -> 5): check the stored type instead.
+  const std::string name = nh.resolveName(key);
+  XmlRpc::XmlRpcValue value;
+  if (!nh.getParam(key, value)) throw ParamError("param " + name + ": required parameter is missing");
+  if (value.getType() != XmlRpc::XmlRpcValue::TypeInt) throw ParamError("param " + name + ": must be an integer");
+  return static_cast<int>(value);
+}
 bool requireBool(const ros::NodeHandle& nh, const std::string& key) { return require<bool>(nh, key, "true or false"); }
 std::string requireString(const ros::NodeHandle& nh, const std::string& key) {
   return require<std::string>(nh, key, "a string");

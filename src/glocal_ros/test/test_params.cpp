@@ -1,0 +1,95 @@
+// Required-parameter helpers: a missing, wrongly typed or invalid parameter is an error naming the
+// fully resolved parameter, never a silent default.
+#include <gtest/gtest.h>
+#include <ros/ros.h>
+
+#include "glocal_ros/params.h"
+
+using namespace glocal_ros;
+
+namespace {
+std::string errorOf(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const ParamError& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "accepted";
+  return "";
+}
+
+// The run namespace of this test (the launch file puts it under /run).
+ros::NodeHandle run() { return ros::NodeHandle(); }
+}  // namespace
+
+TEST(RequireParams, ReadsEachType) {
+  ros::NodeHandle nh = run();
+  nh.setParam("p/real", 2.5);
+  nh.setParam("p/integer", 7);
+  nh.setParam("p/flag", true);
+  nh.setParam("p/text", std::string("hello"));
+  nh.setParam("p/list", std::vector<std::string>{"a", "b"});
+  EXPECT_EQ(requireDouble(nh, "p/real"), 2.5);
+  EXPECT_EQ(requireDouble(nh, "p/integer"), 7.0);  // YAML "7" where a real is asked for
+  EXPECT_EQ(requireInt(nh, "p/integer"), 7);
+  EXPECT_TRUE(requireBool(nh, "p/flag"));
+  EXPECT_EQ(requireString(nh, "p/text"), "hello");
+  EXPECT_EQ(requireStringList(nh, "p/list"), (std::vector<std::string>{"a", "b"}));
+}
+
+TEST(RequireParams, MissingParameterNamesItsResolvedName) {
+  ros::NodeHandle nh = run();
+  EXPECT_EQ(errorOf([&] { requireDouble(nh, "p/absent"); }), "param /run/p/absent: required parameter is missing");
+  EXPECT_EQ(errorOf([&] { requireInt(nh, "p/absent"); }), "param /run/p/absent: required parameter is missing");
+  EXPECT_EQ(errorOf([&] { requireString(nh, "p/absent"); }), "param /run/p/absent: required parameter is missing");
+}
+
+TEST(RequireParams, WrongTypeIsAnError) {
+  ros::NodeHandle nh = run();
+  nh.setParam("q/text", std::string("five"));
+  nh.setParam("q/real", 1.5);
+  EXPECT_EQ(errorOf([&] { requireInt(nh, "q/text"); }), "param /run/q/text: must be an integer");
+  EXPECT_EQ(errorOf([&] { requireDouble(nh, "q/text"); }), "param /run/q/text: must be a number");
+  EXPECT_EQ(errorOf([&] { requireInt(nh, "q/real"); }), "param /run/q/real: must be an integer");
+  EXPECT_EQ(errorOf([&] { requireStringList(nh, "q/text"); }), "param /run/q/text: must be a list of strings");
+}
+
+TEST(RequireParams, SeedMustBeNonNegative) {
+  ros::NodeHandle nh = run();
+  nh.setParam("seed", 42);
+  EXPECT_EQ(requireSeed(nh), 42u);
+  nh.setParam("seed", -3);
+  EXPECT_EQ(errorOf([&] { requireSeed(nh); }), "param /run/seed = '-3': must be >= 0");
+}
+
+TEST(RequireParams, SystemParamsAreValidatedWithTheirResolvedNames) {
+  ros::NodeHandle nh = run();
+  nh.setParam("approach", std::string("glocal"));
+  nh.setParam("tick_s", 0.5);
+  nh.setParam("replan_model", std::string("realtime"));
+  nh.setParam("replan_ticks", 9);
+  const glocal::RunConfig c = loadSystemParams(nh);
+  EXPECT_EQ(c.approach, "glocal");
+  EXPECT_EQ(c.tick_s, 0.5);
+  EXPECT_EQ(c.replan_model, "realtime");
+  EXPECT_EQ(c.replan_ticks, 9);
+  nh.setParam("replan_ticks", 1);
+  EXPECT_EQ(errorOf([&] { loadSystemParams(nh); }).rfind("param /run/replan_ticks = '1': must be >= 2", 0), 0u);
+  nh.setParam("replan_ticks", 5);
+  nh.setParam("approach", std::string("magic"));
+  EXPECT_EQ(errorOf([&] { loadSystemParams(nh); }).rfind("param /run/approach = 'magic'", 0), 0u);
+  nh.deleteParam("approach");
+  EXPECT_EQ(errorOf([&] { loadSystemParams(nh); }), "param /run/approach: required parameter is missing");
+}
+
+TEST(RequireParams, BadParamNamesKeyValueAndReason) {
+  ros::NodeHandle nh = run();
+  EXPECT_EQ(errorOf([&] { badParam(nh, "x", "3", "too big"); }), "param /run/x = '3': too big");
+}
+
+int main(int argc, char** argv) {
+  ::testing::InitGoogleTest(&argc, argv);
+  ros::init(argc, argv, "glocal_ros_params_test");
+  ros::NodeHandle nh;  // starts the node (connects to the test's master)
+  return RUN_ALL_TESTS();
+}
