@@ -2,7 +2,9 @@
 """Run the paper's benchmark grid through the real ROS nodes (paper section VII).
 
 Every run is one `roslaunch launch/benchmark.launch` on its own ROS master port, so --jobs 2
-runs two at once. Each finished run is appended to DIR/runs.csv at once; a second call with the
+runs two at once (--backend ros, the default). --backend sim runs each through glocal_sim instead
+(the same cores in one process, no ROS master: the same result for the deterministic re-plan model
+and reply_policy all, in a fraction of the time — for sweeps). Each finished run is appended to DIR/runs.csv at once; a second call with the
 same --out skips the runs already there, so an interrupted grid resumes and loses nothing.
 Afterwards the report and figures are (re)built by scripts/analyze.py.
 
@@ -52,7 +54,18 @@ def save_log(out_dir, result_path, text):
         f.write(text)
 
 
-def run_one(job, out_dir, timeout, params):
+SIM = os.path.join(ROOT, "devel", "lib", "glocal_sim", "glocal_sim")
+
+
+def simulate(mission, approach, failures, seed, result_path, params, timeout):
+    """One run through glocal_sim; returns a CompletedProcess like roslaunch()."""
+    cmd = [SIM, mission, "--approach", approach, "--failures", str(failures), "--seed", str(seed), "-o", result_path]
+    if params:
+        cmd += ["--params", params]
+    return subprocess.run(cmd, capture_output=True, text=True, timeout=timeout, stdin=subprocess.DEVNULL)
+
+
+def run_one(job, out_dir, timeout, params, backend="ros"):
     instance, failures, approach, run, seed = job
     result_path = os.path.join(out_dir, "results", "p%d_f%d_%s_r%02d.yaml" % (instance, failures, approach, run))
     if os.path.exists(result_path):
@@ -65,7 +78,11 @@ def run_one(job, out_dir, timeout, params):
                makespan_ticks="", replans_planner="", replans_agents="", executions="", wall_time_s="")
     started = time.time()
     try:
-        r = roslaunch(os.path.join(ROOT, "launch", "benchmark.launch"), args, timeout)
+        if backend == "sim":
+            mission = os.path.join(ROOT, "config", "missions", "problem_%d.yaml" % instance)
+            r = simulate(mission, approach, failures, seed, result_path, params, timeout)
+        else:
+            r = roslaunch(os.path.join(ROOT, "launch", "benchmark.launch"), args, timeout)
     except subprocess.TimeoutExpired as e:
         save_log(out_dir, result_path, (e.stdout or "") + (e.stderr or ""))
         row["status"] = "failed:timeout after %ds" % timeout
@@ -75,7 +92,7 @@ def run_one(job, out_dir, timeout, params):
     if r.returncode != 0 or not os.path.exists(result_path):
         save_log(out_dir, result_path, r.stdout + r.stderr)
         lines = (r.stdout + r.stderr).strip().splitlines()
-        why = [x for x in lines if "glocal_check" in x or "FATAL" in x or "RLException" in x] or lines[-1:] or ["no output"]
+        why = [x for x in lines if "glocal_check" in x or "glocal_sim" in x or "FATAL" in x or "RLException" in x] or lines[-1:] or ["no output"]
         row["status"] = "failed:exit %d, no result (%s)" % (r.returncode, why[0].strip()[:160].replace(",", ";"))
         return row
     with open(result_path) as f:
@@ -125,6 +142,8 @@ def main():
     ap.add_argument("--params", default="", help="overlay parameter YAML passed to every run")
     ap.add_argument("--retry-failed", action="store_true", help="run again the runs recorded as failed")
     ap.add_argument("--no-analysis", action="store_true", help="skip the report and figures")
+    ap.add_argument("--backend", choices=["ros", "sim"], default="ros",
+                    help="ros: every run through roslaunch (default; the committed paper grid); sim: through glocal_sim")
     a = ap.parse_args()
     a.out = os.path.abspath(a.out)  # the nodes run in ~/.ros, not here
     if a.params:
@@ -140,6 +159,8 @@ def main():
         ap.error("--runs and --jobs must be >= 1")
     if a.params and not os.path.exists(a.params):
         ap.error("--params: no file %s" % a.params)
+    if a.backend == "sim" and not os.path.exists(SIM):
+        ap.error("--backend sim: no %s (run scripts/setup.sh)" % SIM)
 
     os.makedirs(os.path.join(a.out, "results"), exist_ok=True)
     csv_path = os.path.join(a.out, "runs.csv")
@@ -159,8 +180,8 @@ def main():
     jobs = [(i, f, ap_, r, run_seed(a.seed, i, f, r)) for i in a.instances for f in a.failures
             for r in range(1, a.runs + 1) for ap_ in approaches]
     todo = [j for j in jobs if (j[0], j[1], j[2], j[3]) not in done]
-    print("benchmark: %d runs in the grid, %d already in %s, %d to run with %d job(s)" % (
-        len(jobs), len(jobs) - len(todo), csv_path, len(todo), a.jobs), flush=True)
+    print("benchmark: %d runs in the grid, %d already in %s, %d to run with %d job(s), backend %s" % (
+        len(jobs), len(jobs) - len(todo), csv_path, len(todo), a.jobs, a.backend), flush=True)
 
     new_file = not os.path.exists(csv_path)
     lock = threading.Lock()
@@ -172,7 +193,7 @@ def main():
             writer.writeheader()
             f.flush()
         with concurrent.futures.ThreadPoolExecutor(max_workers=a.jobs) as pool:
-            futures = [pool.submit(run_one, j, a.out, a.timeout, a.params) for j in todo]
+            futures = [pool.submit(run_one, j, a.out, a.timeout, a.params, a.backend) for j in todo]
             try:
                 for fut in concurrent.futures.as_completed(futures):
                     row = fut.result()

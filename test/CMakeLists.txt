@@ -37,6 +37,11 @@ if(CATKIN_ENABLE_TESTING)
   add_test(NAME glocal_runs_are_deterministic
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_determinism.py
             ${CMAKE_CURRENT_SOURCE_DIR}/../launch/benchmark.launch)
+  # glocal_sim gives the roslaunch run's result file (deterministic model, every reply awaited).
+  add_test(NAME glocal_sim_matches_ros
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_sim_matches_ros.py
+            ${CMAKE_CURRENT_SOURCE_DIR}/../launch/benchmark.launch ${CATKIN_DEVEL_PREFIX}/lib/glocal_sim/glocal_sim
+            ${CMAKE_CURRENT_SOURCE_DIR}/../config/missions)
   # The paper-grid tools: analysis on a fixed CSV, and the runner end to end on a tiny grid.
   add_test(NAME glocal_analysis COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_analysis.py)
   add_test(NAME glocal_benchmark_runner COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_runner.py)

@@ -31,6 +31,7 @@ add_library(${PROJECT_NAME}
   src/evaluator.cpp
   src/ga_params.cpp
   src/genetic_planner.cpp
+  src/mission_planner.cpp
   src/mutations.cpp
 )
 target_link_libraries(${PROJECT_NAME} ${catkin_LIBRARIES} ${YAML_CPP_LIBRARIES})

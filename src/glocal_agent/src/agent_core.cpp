@@ -48,7 +48,7 @@ AgentCore::TickStatus AgentCore::tick(std::uint32_t t) {
     // While the planner works every agent drops its tasks and idles (paper section VI.B).
     executor_.clear();
     won_.clear();
-    if (timing_.deterministic && t >= world_.replan_requested_tick + timing_.ticks) return TickStatus::WaitForPlan;
+    if (timing_.mustWaitForPlan(t, world_.replan_requested_tick)) return TickStatus::WaitForPlan;
   }
 
   std::sort(won_.begin(), won_.end());

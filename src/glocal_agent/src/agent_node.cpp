@@ -36,8 +36,7 @@ void AgentNode::loadParams(ros::NodeHandle& nh, ros::NodeHandle& nh_private) {
   params_.reply_timeout_s = c.reply_timeout_s;
   params_.disposition = c.willingness_by_agent.count(params_.agent) ? c.willingness_by_agent[params_.agent] : c.willingness;
   params_.tick_s = c.tick_s;
-  params_.replan.deterministic = c.replan_model == "deterministic";
-  params_.replan.ticks = static_cast<std::uint32_t>(c.replan_ticks);
+  params_.replan = glocal::ReplanTiming::of(c);
 }
 
 AgentNode::AgentNode(ros::NodeHandle& nh, ros::NodeHandle& nh_private) : nh_(nh) {

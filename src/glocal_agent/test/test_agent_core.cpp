@@ -66,6 +66,21 @@ TEST(AgentCore, RepliesComeFromTheSnapshotOfTheRound) {
   EXPECT_EQ(core.replyTo(3).willingness, -1.0);
 }
 
+TEST(AgentCore, RepliesUseWhereTheAgentIsNowAndItsRoute) {
+  // a0 drives towards t2 (150, 0) at 10 m/s; after 5 ticks it stands at (50, 0). eq. 2-3 for t0
+  // at (10, 0): min(|50 - 10|, |150 - 10|) = 40 m; from its start (0, 0) it would be 10 m.
+  const auto m = mission();
+  AgentCore core(m, 0, 1.0, {});
+  core.offerPlan(plan(0, {2}));
+  for (std::uint32_t t = 0; t < 5; ++t) core.tick(t);
+  ASSERT_DOUBLE_EQ(core.executor().position().x, 50.0);
+  core.observeWorld(world(m));
+  core.onFailure(1);
+  EXPECT_DOUBLE_EQ(core.replyTo(0).utility, 1.0 / 40.0);
+  // t3 (210, 0) is closer to its allocated t2 (60 m) than to the agent (160 m).
+  EXPECT_DOUBLE_EQ(core.replyTo(3).utility, 1.0 / 60.0);
+}
+
 TEST(AgentCore, WonTasksJoinAtTheNextTickInTaskOrder) {
   const auto m = mission();
   AgentCore core(m, 1, 1.0, {});

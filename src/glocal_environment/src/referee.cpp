@@ -6,7 +6,8 @@ Referee::Referee(const glocal::Mission& mission, const glocal::RunConfig& config
     : mission_(mission),
       config_(config),
       world_(mission),
-      injector_(config.failures, seed, config.failure_window_low, config.failure_window_high) {
+      injector_(config.failures, seed, config.failure_window_low, config.failure_window_high),
+      timing_(glocal::ReplanTiming::of(config)) {
   result_.approach = config.approach;
   result_.seed = seed;
   result_.tick_s = config.tick_s;
@@ -26,8 +27,7 @@ bool Referee::tickReady() const {
   }
   // Deterministic model: the tick the plan is due at is not closed before the plan is here, so
   // every world state says the same about the re-plan in every run.
-  if (replan_pending_ && config_.replan_model == "deterministic" && !replan_effective_ &&
-      current_tick_ >= replan_requested_tick_ + static_cast<std::uint32_t>(config_.replan_ticks)) {
+  if (replan_pending_ && !replan_effective_ && timing_.mustWaitForPlan(current_tick_, replan_requested_tick_)) {
     return false;
   }
   return true;

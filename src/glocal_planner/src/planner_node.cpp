@@ -5,24 +5,16 @@
 #include "glocal_core/mission_error.h"
 #include "glocal_core/plan.h"
 #include "glocal_core/planning_problem.h"
-#include "glocal_planner/genetic_planner.h"
+#include "glocal_planner/mission_planner.h"
 #include "glocal_ros/conversions.h"
 #include "glocal_ros/params.h"
 
 namespace glocal_planner {
 
 namespace {
-// Every plan gets its own stream of random numbers, derived from the run seed.
-std::uint64_t planSeed(std::uint64_t seed, std::uint64_t plan_id) { return seed * 1000003ULL + plan_id; }
-
 glocal_msgs::Plan makePlan(const glocal::Mission& mission, const glocal::PlanningProblem& problem, const GaParams& ga,
                            std::uint64_t plan_id) {
-  GaParams params = ga;
-  params.seed = planSeed(ga.seed, plan_id);
-  const PlanResult r = GeneticPlanner(params).plan(problem);
-  const glocal::Plan plan = glocal::planFromRoutes(
-      mission, problem, r.routes, glocal::PlannerInfo{params.population, r.generations, params.seed, r.wall_time_s, params.mode});
-  glocal_msgs::Plan msg = glocal_ros::planToMsg(mission, plan);
+  glocal_msgs::Plan msg = glocal_ros::planToMsg(mission, planMission(mission, problem, ga, plan_id));
   msg.plan_id = plan_id;
   return msg;
 }
@@ -51,10 +43,8 @@ PlannerNode::PlannerNode(ros::NodeHandle& nh, ros::NodeHandle& nh_private) : nh_
   mission_ = glocal_ros::loadMissionParam(nh);
   ga_ = loadGaParams(nh_private);
   // The run seed (launch arg `seed`) drives the planner too, so one seed fixes a whole run.
-  ga_.seed = planSeed(ga_.seed, glocal_ros::requireSeed(nh));
-  const glocal::RunConfig system = glocal_ros::loadSystemParams(nh);
-  deterministic_ = system.replan_model == "deterministic";
-  replan_ticks_ = static_cast<std::uint32_t>(system.replan_ticks);
+  ga_ = runGaParams(ga_, glocal_ros::requireSeed(nh));
+  timing_ = glocal::ReplanTiming::of(glocal_ros::loadSystemParams(nh));
 
   plan_pub_ = nh_.advertise<glocal_msgs::Plan>("plan", 4, /*latch=*/true);
   const glocal_msgs::Plan initial = makePlan(mission_, glocal::initialProblem(mission_), ga_, 0);
@@ -84,7 +74,7 @@ bool PlannerNode::onRequest(glocal_msgs::RequestReplan::Request& req, glocal_msg
   }
   Request r;
   r.tick = req.tick;
-  r.effective_tick = deterministic_ ? req.tick + replan_ticks_ : 0;
+  r.effective_tick = timing_.effectiveTick(req.tick);
   r.plan_id = plans_made_++;
   request_ = r;
   res.accepted = true;

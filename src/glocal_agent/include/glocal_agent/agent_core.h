@@ -10,6 +10,7 @@
 #include "glocal_agent/route_executor.h"
 #include "glocal_agent/willingness.h"
 #include "glocal_core/mission.h"
+#include "glocal_core/replan_timing.h"
 
 namespace glocal_agent {
 
@@ -30,11 +31,7 @@ struct PlanView {
   std::vector<int> tasks;            // this agent's tasks in order
 };
 
-// How re-plan time is charged (DESIGN section 3).
-struct ReplanTiming {
-  bool deterministic = true;  // true: the plan takes effect `ticks` after the request
-  std::uint32_t ticks = 2;    // ticks per planner call (deterministic model)
-};
+using glocal::ReplanTiming;
 
 class AgentCore {
  public:

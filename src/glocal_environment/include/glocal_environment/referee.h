@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "glocal_core/mission.h"
+#include "glocal_core/replan_timing.h"
 #include "glocal_core/run_config.h"
 #include "glocal_environment/failure_injector.h"
 #include "glocal_environment/lock_table.h"
@@ -77,6 +78,7 @@ class Referee {
   glocal::RunConfig config_;
   WorldBook world_;
   FailureInjector injector_;
+  glocal::ReplanTiming timing_;
   LockTable locks_;
   MissionResult result_;
 

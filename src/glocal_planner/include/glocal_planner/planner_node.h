@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "glocal_core/mission.h"
+#include "glocal_core/replan_timing.h"
 #include "glocal_planner/ga_params.h"
 
 namespace glocal_planner {
@@ -38,8 +39,7 @@ class PlannerNode {
   ros::NodeHandle nh_;
   glocal::Mission mission_;
   GaParams ga_;
-  bool deterministic_ = true;
-  std::uint32_t replan_ticks_ = 2;
+  glocal::ReplanTiming timing_;
   ros::Publisher plan_pub_;
   ros::Subscriber world_sub_;
   ros::ServiceServer replan_srv_;

@@ -1,0 +1,114 @@
+// glocal_sim: run one mission in-process, without a ROS master (docs/design.md "glocal_sim").
+//   glocal_sim MISSION.yaml --approach glocal|planner --failures F --seed S
+//              [--params OVERLAY.yaml] [--config-dir DIR] [-o RESULT.yaml]
+// Reads the same parameter files as the launch (config/ defaults, then the overlay), writes the
+// same result file as the environment node and prints one summary line. Exit 2 on bad input
+// (naming the file, field and value), 1 if the run itself fails.
+#include <chrono>
+#include <iostream>
+#include <stdexcept>
+#include <string>
+
+#include "glocal_core/mission_error.h"
+#include "glocal_core/mission_io.h"
+#include "glocal_core/run_config.h"
+#include "glocal_environment/mission_result.h"
+#include "glocal_planner/ga_params.h"
+#include "glocal_sim/simulator.h"
+
+#ifndef GLOCAL_CONFIG_DIR
+#error "GLOCAL_CONFIG_DIR (the workspace's config/) must be defined by the build"
+#endif
+
+namespace {
+
+const char* kUsage =
+    "usage: glocal_sim MISSION.yaml [--approach glocal|planner] [--failures F] [--seed S]\n"
+    "                  [--params OVERLAY.yaml] [--config-dir DIR] [-o RESULT.yaml]\n"
+    "Runs the mission through the GLocal cores in one process (no ROS master) and writes the\n"
+    "result file of the ROS run (identical for the deterministic re-plan model and reply_policy all).\n"
+    "Defaults: approach glocal, failures 0, seed 1, config dir " GLOCAL_CONFIG_DIR ".\n";
+
+int bad(const std::string& message) {
+  std::cerr << "glocal_sim: " << message << "\n";
+  return 2;
+}
+
+long long integer(const std::string& flag, const std::string& text) {
+  std::size_t used = 0;
+  long long v = 0;
+  try {
+    v = std::stoll(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != text.size()) throw std::invalid_argument(flag + " expects an integer, got '" + text + "'");
+  return v;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string mission_path, overlay, config_dir = GLOCAL_CONFIG_DIR, output, approach = "glocal";
+  long long failures = 0, seed = 1;
+  glocal::Mission mission;
+  glocal::RunConfig config;
+  glocal_planner::GaParams ga;
+  try {
+    for (int i = 1; i < argc; ++i) {
+      const std::string flag = argv[i];
+      auto value = [&]() -> std::string {
+        if (i + 1 >= argc) throw std::invalid_argument(flag + " needs a value");
+        return argv[++i];
+      };
+      if (flag == "--help" || flag == "-h") {
+        std::cout << kUsage;
+        return 0;
+      } else if (flag == "--approach") approach = value();
+      else if (flag == "--failures") failures = integer(flag, value());
+      else if (flag == "--seed") seed = integer(flag, value());
+      else if (flag == "--params") overlay = value();
+      else if (flag == "--config-dir") config_dir = value();
+      else if (flag == "-o" || flag == "--output") output = value();
+      else if (mission_path.empty() && !flag.empty() && flag[0] != '-') mission_path = flag;
+      else throw std::invalid_argument("unknown argument '" + flag + "'\n" + kUsage);
+    }
+    if (mission_path.empty()) throw std::invalid_argument(std::string("no mission file given\n") + kUsage);
+    if (seed < 0) throw std::invalid_argument("--seed = '" + std::to_string(seed) + "': must be >= 0");
+    mission = glocal::loadMission(mission_path);
+    config = glocal::loadRunConfig(config_dir, overlay);
+    config.approach = approach;
+    config.failures = static_cast<int>(failures);
+    config.result_file = output;
+    std::vector<std::string> names;
+    for (const auto& a : mission.agents) names.push_back(a.name);
+    glocal::validateSystem(config);
+    glocal::validateAgent(config, names);
+    glocal::validateEnvironment(config, mission.agents.size());
+    ga = glocal_planner::loadGaParams(config_dir + "/planner.yaml", overlay);
+  } catch (const glocal::MissionError& e) {
+    return bad(std::string("bad mission: ") + e.what());
+  } catch (const std::exception& e) {
+    return bad(e.what());
+  }
+
+  const auto started = std::chrono::steady_clock::now();
+  try {
+    glocal_sim::Simulator sim(mission, config, ga, static_cast<std::uint64_t>(seed));
+    sim.run();
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    if (!output.empty()) glocal_environment::writeResult(output, sim.resultYaml(wall));
+    const auto& r = sim.referee().result();
+    std::cout << "glocal_sim: " << mission.name << ": makespan " << r.makespan_ticks << " ticks, "
+              << r.failures.size() << " failures (planner " << r.replans_planner << ", agents " << r.replans_agents
+              << "), " << sim.referee().world().executions() << " executions, approach " << approach << ", seed "
+              << seed << ", wall " << wall << " s" << (output.empty() ? "" : ", result " + output) << "\n";
+    return 0;
+  } catch (const glocal::MissionError& e) {
+    std::cerr << "glocal_sim: the run failed: " << e.what() << "\n";
+    return 1;
+  } catch (const std::exception& e) {
+    std::cerr << "glocal_sim: the run failed: " << e.what() << "\n";
+    return 1;
+  }
+}

@@ -1,0 +1,54 @@
+#!/usr/bin/python3
+"""glocal_sim reproduces the ROS system: for a sample of settings (all three benchmark problems,
+0-3 failures, both approaches, a different seed each) the result file of glocal_sim is identical,
+line for line except wall_time_s, to the one the environment node writes at the end of the
+roslaunch run with the same mission, parameters and seed.
+
+usage: test_sim_matches_ros.py LAUNCH_FILE GLOCAL_SIM MISSIONS_DIR
+"""
+import os
+import subprocess
+import sys
+import tempfile
+import unittest
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "scripts"))
+from launch_util import roslaunch  # noqa: E402
+
+LAUNCH = sys.argv[1] if len(sys.argv) > 1 else "launch/benchmark.launch"
+SIM = sys.argv[2] if len(sys.argv) > 2 else "devel/lib/glocal_sim/glocal_sim"
+MISSIONS = sys.argv[3] if len(sys.argv) > 3 else "config/missions"
+
+# (problem, failures, approach, seed): every problem, every failure count, both approaches.
+SAMPLE = [(1, 0, "glocal", 11), (1, 1, "planner", 12), (1, 2, "glocal", 13), (1, 3, "planner", 14),
+          (2, 0, "planner", 21), (2, 1, "glocal", 22), (2, 2, "planner", 23), (2, 3, "glocal", 24),
+          (3, 0, "glocal", 31), (3, 1, "planner", 32), (3, 2, "glocal", 33), (3, 3, "planner", 34),
+          (3, 3, "glocal", 34)]
+
+
+def without_wall_time(path):
+    with open(path) as f:
+        return [line for line in f if not line.startswith("wall_time_s:")]
+
+
+class SimMatchesRos(unittest.TestCase):
+    def test_result_files_identical(self):
+        with tempfile.TemporaryDirectory() as d:
+            for problem, failures, approach, seed in SAMPLE:
+                with self.subTest(problem=problem, failures=failures, approach=approach, seed=seed):
+                    mission = os.path.abspath(os.path.join(MISSIONS, "problem_%d.yaml" % problem))
+                    ros = os.path.join(d, "ros.yaml")
+                    sim = os.path.join(d, "sim.yaml")
+                    r = roslaunch(LAUNCH, ["mission:=" + mission, "approach:=" + approach, "failures:=%d" % failures,
+                                           "seed:=%d" % seed, "result:=" + ros], timeout=240)
+                    self.assertTrue(os.path.exists(ros), r.stdout[-3000:])
+                    s = subprocess.run([SIM, mission, "--approach", approach, "--failures", str(failures),
+                                        "--seed", str(seed), "-o", sim], capture_output=True, text=True, timeout=240)
+                    self.assertEqual(s.returncode, 0, s.stderr)
+                    self.assertEqual(without_wall_time(sim), without_wall_time(ros))
+                    os.remove(ros)
+                    os.remove(sim)
+
+
+if __name__ == "__main__":
+    unittest.main(argv=sys.argv[:1], verbosity=2)
