@@ -2,7 +2,7 @@
 
 # Simulated seconds per clock tick [s], > 0. Default: 1.0.
 tick_s: 1.0
-# How a re-plan is charged in ticks (DESIGN section 3). Default: deterministic.
+# How a re-plan is charged in ticks (docs/design.md §3). Default: deterministic.
 #   deterministic: the new plan takes effect replan_ticks ticks after the request; agents idle
 #                  meanwhile; the same seed gives the same result file.
 #   realtime:      the plan takes effect when it arrives; the clock keeps ticking (at most

@@ -12,7 +12,7 @@
   <arg name="agents" default="10" doc="number of agents in the mission (one agent node each)"/>
   <arg name="record" default="false" doc="record every glocal topic and /clock into a rosbag"/>
   <arg name="bag" default="/tmp/glocal_$(arg approach)_$(arg failures)_$(arg seed).bag" doc="bag file when record:=true"/>
-  <arg name="result" default="" doc="result YAML file written at the end (DESIGN section 6); empty = none"/>
+  <arg name="result" default="" doc="result YAML file written at the end (README, File formats: Result); empty = none"/>
   <arg name="params" default="" doc="overlay parameter YAML (same layout as the config/ files, keys by namespace)"/>
   <arg name="output" default="log" doc="output of the agent, planner and clock nodes: log | screen"/>
   <arg name="required" default="true" doc="end the launch when the environment ends (false lets a rostest checker finish)"/>

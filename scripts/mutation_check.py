@@ -9,8 +9,9 @@ must catch it:
     Rule: eq. 4: an agent without the task's capability is unwilling (w = -1)
     Tests: _ctest_glocal_agent_gtest_glocal_agent_test [more ctest names or regexes]
 
-The check copies the workspace (the files git knows) into a scratch folder and builds it once;
-then, for each mutant: apply the patch, rebuild incrementally, run the named tests (ctest -R),
+The check copies the workspace (the files git knows) into a scratch folder, builds it once and
+runs every named test once unmutated (they must all pass, or nothing would be learnt); then, for
+each mutant: apply the patch, rebuild incrementally, run the named tests (ctest -R),
 revert. A mutant is *killed* when at least one of its tests fails, *survived* when all pass, and
 *broken* when it does not apply or does not compile (the patch must then be brought up to date
 with the code). Prints a table and exits 1 unless every mutant was killed.
@@ -117,6 +118,16 @@ def main():
     if not ok:
         print(out[-3000:])
         raise SystemExit("mutation_check: the unmutated workspace does not build")
+
+    # A mutant only counts as killed if its tests pass without it: run them all once first.
+    every_test = sorted({t for m in mutants for t in m["tests"]})
+    ran, failed, out = ctest(scratch, every_test, args.test_timeout)
+    log.write(out)
+    if failed or not ran:
+        print(out[-3000:])
+        raise SystemExit("mutation_check: without any mutant these tests already fail: %s" % ", ".join(failed or every_test))
+    print("mutation_check: the %d tests the mutants name pass unmutated (%.0f s)" % (len(ran), time.time() - started),
+          flush=True)
 
     rows = []
     for k, m in enumerate(mutants, 1):

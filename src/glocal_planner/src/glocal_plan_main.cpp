@@ -1,4 +1,4 @@
-// glocal_plan: plan a mission with the GA, no ROS master needed (DESIGN section 5).
+// glocal_plan: plan a mission with the GA, no ROS master needed (docs/design.md §4–6, README "Plan").
 //   glocal_plan MISSION.yaml|FILE.tsp [--agents M] [-o PLAN.yaml] [--seed N] [--population P]
 //               [--generations G] [--time-limit S] [--mode paper] [--config PLANNER.yaml]
 // Exit 0 with one summary line; exit 2 on a bad mission, parameter or argument.

@@ -1,5 +1,5 @@
 #pragma once
-// The mission model of DESIGN section 4: agents with capability sets, tasks needing exactly one
+// The mission model of docs/design.md §4–6 (README "Mission"): agents with capability sets, tasks needing exactly one
 // capability. Plain data plus name look-ups; validation lives in mission_validation.h.
 #include <cstdint>
 #include <string>

@@ -1,5 +1,5 @@
 #pragma once
-// A mission-level plan (DESIGN section 5): every mission agent's tasks in execution order, plus
+// A mission-level plan (docs/design.md §4–6, README "Plan"): every mission agent's tasks in execution order, plus
 // what produced it. Conversion from the planner's PlanningProblem routes lives here too.
 #include <cstdint>
 #include <string>

@@ -1,5 +1,5 @@
 #pragma once
-// Route time and makespan (DESIGN section 4): route time = ready time + sum over the route of
+// Route time and makespan (docs/design.md §4–6, README "Mission"): route time = ready time + sum over the route of
 // (travel to the next task + its duration) (+ the way home for closed tours); makespan = max.
 #include <vector>
 

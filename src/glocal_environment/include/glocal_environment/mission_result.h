@@ -1,5 +1,5 @@
 #pragma once
-// The result of a finished run (DESIGN section 6) and its YAML file.
+// The result of a finished run (docs/design.md §4–6, README "Result") and its YAML file.
 #include <cstdint>
 #include <string>
 #include <vector>
