@@ -62,7 +62,12 @@ def copy_workspace(scratch):
             continue
         dst = os.path.join(scratch, rel)
         os.makedirs(os.path.dirname(dst), exist_ok=True)
-        shutil.copy2(src, dst)
+        if os.path.exists(dst):
+            with open(src, "rb") as a, open(dst, "rb") as b:
+                if a.read() == b.read():
+                    continue  # keep its time stamp: a reverted mutant's file is newer than its object
+        shutil.copyfile(src, dst)  # a fresh time stamp, so make rebuilds what changed
+        shutil.copymode(src, dst)
 
 
 def build(scratch, jobs, log):
@@ -77,7 +82,7 @@ def build(scratch, jobs, log):
 
 def ctest(scratch, tests, timeout):
     """Runs the ctest entries matching any of `tests`; returns (names run, names failed, output)."""
-    regex = "|".join("(%s)" % t for t in tests)
+    regex = "|".join(tests)  # CMake regexes allow few groups: plain alternatives
     cmd = "source devel/setup.bash >/dev/null && cd build && ctest --output-on-failure --timeout %d -R %s" % (
         timeout, "'" + regex.replace("'", "") + "'")
     env = dict(os.environ)
@@ -157,6 +162,7 @@ def main():
         m_, status, why, secs = rows[-1]
         print("[%2d/%d] %-8s %-42s %5.0f s  %s" % (k, len(mutants), status, m["name"], secs, why), flush=True)
 
+    build(scratch, args.jobs, log)  # leave the scratch copy built unmutated, for a later --scratch run
     killed = sum(r[1] == "killed" for r in rows)
     print("\n| mutant | rule | result | killed by |")
     print("|---|---|---|---|")

@@ -24,6 +24,7 @@ add_library(${PROJECT_NAME}
   src/number_format.cpp
   src/plan.cpp
   src/planning_problem.cpp
+  src/route_time.cpp
   src/routes.cpp
   src/run_config.cpp
   src/travel_table.cpp

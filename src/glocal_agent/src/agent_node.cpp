@@ -23,16 +23,11 @@ void AgentNode::loadParams(ros::NodeHandle& nh, ros::NodeHandle& nh_private) {
   glocal::RunConfig c = loadSystemParams(nh);
   // Shared by all agents (namespace agent/), so one overlay key retunes the whole team;
   // agent/willingness_by_agent/<name> sets w_i(t) of one agent.
-  c.reply_policy = requireString(nh, "agent/reply_policy");
-  c.reply_timeout_s = requireDouble(nh, "agent/reply_timeout_s");
-  c.willingness = requireDouble(nh, "agent/willingness");
-  const std::string own = "agent/willingness_by_agent/" + params_.agent;
-  if (nh.hasParam(own)) c.willingness_by_agent[params_.agent] = requireDouble(nh, own);
   std::vector<std::string> names;
   for (const auto& a : mission_.agents) names.push_back(a.name);
-  checked(nh, [&] { glocal::validateAgent(c, names); });
-  params_.glocal = c.approach == "glocal";
-  params_.reply_policy = c.reply_policy == "all" ? ReplyPolicy::All : ReplyPolicy::First;
+  loadAgentParams(nh, c, names);
+  params_.glocal = c.approach == glocal::Approach::Glocal;
+  params_.reply_policy = c.reply_policy;
   params_.reply_timeout_s = c.reply_timeout_s;
   params_.disposition = c.willingness_by_agent.count(params_.agent) ? c.willingness_by_agent[params_.agent] : c.willingness;
   params_.tick_s = c.tick_s;

@@ -8,10 +8,6 @@ namespace glocal_agent {
 RouteExecutor::RouteExecutor(const glocal::Mission& mission, glocal::Vec2 start)
     : mission_(mission), home_(start), position_(start) {}
 
-double RouteExecutor::legTime(const glocal::Vec2& from, int task) const {
-  return glocal::distance(from, mission_.tasks[task].position) / mission_.v_max + mission_.tasks[task].duration_s;
-}
-
 void RouteExecutor::setRoute(const std::vector<int>& tasks) {
   const int current = currentTask();
   route_.assign(tasks.begin(), tasks.end());

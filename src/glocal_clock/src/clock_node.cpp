@@ -14,10 +14,9 @@ const char* kEnvironment = "environment";
 }
 
 ClockNode::ClockNode(ros::NodeHandle& nh, ros::NodeHandle& nh_private) : nh_(nh) {
+  (void)nh_private;  // the clock's keys are clock/<key> of the run namespace
   glocal::RunConfig c = glocal_ros::loadSystemParams(nh);
-  c.max_rate_hz = glocal_ros::requireDouble(nh_private, "max_rate_hz");  // clock/max_rate_hz
-  c.clock_observers = glocal_ros::requireStringList(nh_private, "observers");  // clock/observers
-  glocal_ros::checked(nh, [&] { glocal::validateClock(c); });
+  glocal_ros::loadClockParams(nh, c);
   params_.tick_s = c.tick_s;
   params_.max_rate_hz = c.max_rate_hz;
   const glocal::Mission mission = glocal_ros::loadMissionParam(nh);

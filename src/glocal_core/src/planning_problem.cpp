@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "glocal_core/mission_error.h"
+#include "glocal_core/route_time.h"
 
 namespace glocal {
 
@@ -57,7 +58,7 @@ PlanningProblem replanningProblem(const Mission& mission, const MissionProgress&
       // The task stays with its owner: the free route starts at the task once it is finished.
       pa.fixed_task = t;
       pa.start = task.position;
-      pa.ready_time_s = distance(p.position, task.position) / mission.v_max +
+      pa.ready_time_s = travelTime_s(p.position, task.position, mission.v_max) +
                         std::max(0.0, task.duration_s - p.work_done_s);
       fixed[t] = true;
     }

@@ -6,6 +6,9 @@
 #include <set>
 #include <sstream>
 #include <stdexcept>
+#include <type_traits>
+#include <utility>
+#include <vector>
 
 #include "glocal_core/number_format.h"
 
@@ -17,25 +20,38 @@ namespace {
 }
 std::string num(double v) { return shortestDouble(v); }
 
-void oneOf(const std::string& key, const std::string& value, const std::set<std::string>& allowed) {
-  if (allowed.count(value)) return;
+template <typename E>
+E parseOne(const std::string& key, const std::string& text, const std::vector<std::pair<const char*, E>>& names) {
   std::string list;
-  for (const auto& a : allowed) list += (list.empty() ? "" : " | ") + a;
-  bad(key, value, "must be " + list);
+  for (const auto& [n, value] : names) {
+    if (text == n) return value;
+    list += (list.empty() ? "" : " | ") + std::string(n);
+  }
+  bad(key, text, "must be " + list);
 }
 }  // namespace
 
+Approach parseApproach(const std::string& key, const std::string& text) {
+  return parseOne<Approach>(key, text, {{"glocal", Approach::Glocal}, {"planner", Approach::Planner}});
+}
+ReplanModel parseReplanModel(const std::string& key, const std::string& text) {
+  return parseOne<ReplanModel>(key, text, {{"deterministic", ReplanModel::Deterministic}, {"realtime", ReplanModel::Realtime}});
+}
+ReplyPolicy parseReplyPolicy(const std::string& key, const std::string& text) {
+  return parseOne<ReplyPolicy>(key, text, {{"all", ReplyPolicy::All}, {"first", ReplyPolicy::First}});
+}
+const char* name(Approach a) { return a == Approach::Glocal ? "glocal" : "planner"; }
+const char* name(ReplanModel m) { return m == ReplanModel::Deterministic ? "deterministic" : "realtime"; }
+const char* name(ReplyPolicy p) { return p == ReplyPolicy::All ? "all" : "first"; }
+
 void validateSystem(const RunConfig& c) {
-  oneOf("approach", c.approach, {"glocal", "planner"});
   if (!std::isfinite(c.tick_s) || c.tick_s <= 0) bad("tick_s", num(c.tick_s), "must be > 0 seconds");
-  oneOf("replan_model", c.replan_model, {"deterministic", "realtime"});
   if (c.replan_ticks < 2) {
     bad("replan_ticks", std::to_string(c.replan_ticks), "must be >= 2 (the request tick and the tick the agents stop)");
   }
 }
 
 void validateAgent(const RunConfig& c, const std::vector<std::string>& agent_names) {
-  oneOf("agent/reply_policy", c.reply_policy, {"all", "first"});
   if (!std::isfinite(c.reply_timeout_s) || c.reply_timeout_s <= 0) {
     bad("agent/reply_timeout_s", num(c.reply_timeout_s), "must be > 0 seconds");
   }
@@ -76,8 +92,9 @@ void validateClock(const RunConfig& c) {
 }
 
 namespace {
-// Reads one file's keys into the config. `required` files must have every key (the defaults);
-// an overlay may have any subset. Unknown keys are errors either way.
+// Reads one file's keys into the config through the parameter tables. `required` files (the
+// defaults) must have every key of their tables; an overlay may have any subset. Unknown keys
+// are errors either way.
 class Reader {
  public:
   Reader(std::string file, RunConfig& c) : file_(std::move(file)), c_(c) {}
@@ -91,68 +108,89 @@ class Reader {
     std::set<std::string> seen;
     for (const auto& kv : root) {
       const std::string key = kv.first.as<std::string>();
-      seen.insert(key);
       const YAML::Node v = kv.second;
-      if (key == "tick_s") c_.tick_s = real(key, v);
-      else if (key == "replan_model") c_.replan_model = text(key, v);
-      else if (key == "replan_ticks") c_.replan_ticks = integer(key, v);
-      else if (key == "approach") c_.approach = text(key, v);
-      else if (key == "agent") section("agent", v);
-      else if (key == "environment") section("environment", v);
-      else if (key == "clock") section("clock", v);
-      else if (key == "planner") continue;  // the GA's keys: checked by loadGaParams
-      else if (key == "seed" || key == "mission_file") continue;  // launch args
-      else fail(key, show(v), "unknown parameter");
+      if (key == "agent" || key == "environment" || key == "clock") {
+        section(key, v);
+      } else if (key == "approach") {
+        read(key, v, c_.approach);  // a launch arg; an overlay may set it too
+      } else if (key == "planner" || key == "seed" || key == "mission_file") {
+        continue;  // the GA's keys (checked by loadGaParams) and launch args
+      } else if (!readFrom(key, "", v, seen, [&](auto&& f) { visitSystemParams(c_, f); })) {
+        fail(key, show(v), "unknown parameter");
+      }
     }
-    if (required) requireAll("", {"tick_s", "replan_model", "replan_ticks"}, seen);
+    if (required) requireAll("", seen, [&](auto&& f) { visitSystemParams(c_, f); });
   }
 
-  // `required`: a defaults file, which must hold every key of its namespace.
   void section(const std::string& ns, const YAML::Node& m, bool required = false) {
     const bool empty = !m.IsDefined() || m.IsNull();  // a file of comments only: every key missing
     if (!(required && empty) && !m.IsMap()) fail(ns, show(m), "must be a mapping");
+    auto table = [&](auto&& f) {
+      if (ns == "agent") visitAgentParams(c_, f);
+      else if (ns == "environment") visitEnvironmentParams(c_, f);
+      else visitClockParams(c_, f);
+    };
     std::set<std::string> seen;
     for (const auto& kv : empty ? YAML::Node(YAML::NodeType::Map) : m) {
       const std::string key = kv.first.as<std::string>();
-      seen.insert(key);
-      const std::string full = ns + "/" + key;
-      const YAML::Node v = kv.second;
-      if (ns == "agent" && key == "reply_policy") c_.reply_policy = text(full, v);
-      else if (ns == "agent" && key == "reply_timeout_s") c_.reply_timeout_s = real(full, v);
-      else if (ns == "agent" && key == "willingness") c_.willingness = real(full, v);
-      else if (ns == "agent" && key == "willingness_by_agent") {
-        if (!v.IsMap()) fail(full, show(v), "must be a mapping agent: willingness");
-        for (const auto& w : v) c_.willingness_by_agent[w.first.as<std::string>()] = real(full + "/" + w.first.as<std::string>(), w.second);
-      } else if (ns == "environment" && key == "failures") c_.failures = integer(full, v);
-      else if (ns == "environment" && key == "failure_window_low") c_.failure_window_low = real(full, v);
-      else if (ns == "environment" && key == "failure_window_high") c_.failure_window_high = real(full, v);
-      else if (ns == "environment" && key == "local_repair_ticks") c_.local_repair_ticks = integer(full, v);
-      else if (ns == "environment" && key == "result_file") c_.result_file = v.IsNull() ? "" : text(full, v);
-      else if (ns == "environment" && key == "stall_timeout_s") c_.stall_timeout_s = real(full, v);
-      else if (ns == "clock" && key == "max_rate_hz") c_.max_rate_hz = real(full, v);
-      else if (ns == "clock" && key == "observers") {
-        if (!v.IsSequence()) fail(full, show(v), "must be a list of node names");
-        c_.clock_observers.clear();
-        for (const auto& o : v) c_.clock_observers.push_back(text(full, o));
-      }
-      else fail(full, show(v), "unknown parameter");
+      if (!readFrom(key, ns + "/", kv.second, seen, table)) fail(ns + "/" + key, show(kv.second), "unknown parameter");
     }
-    if (!required) return;
-    if (ns == "agent") requireAll("agent/", {"reply_policy", "reply_timeout_s", "willingness", "willingness_by_agent"}, seen);
-    if (ns == "environment") {
-      requireAll("environment/", {"failures", "failure_window_low", "failure_window_high", "local_repair_ticks",
-                                  "result_file", "stall_timeout_s"}, seen);
-    }
-    if (ns == "clock") requireAll("clock/", {"max_rate_hz", "observers"}, seen);
+    if (required) requireAll(ns + "/", seen, table);
   }
 
  private:
+  // Reads `key` into its member if the table has it; false when it does not.
+  template <typename Table>
+  bool readFrom(const std::string& key, const std::string& prefix, const YAML::Node& v, std::set<std::string>& seen,
+                Table table) {
+    bool found = false;
+    table([&](const char* k, auto& member) {
+      if (found || key != k) return;
+      read(prefix + key, v, member);
+      found = true;
+    });
+    if (found) seen.insert(key);
+    return found;
+  }
+
   // The defaults files are the one source of every default: a key missing there is an error,
   // not a silent fallback to the value compiled into RunConfig.
-  void requireAll(const std::string& prefix, const std::vector<std::string>& keys, const std::set<std::string>& seen) const {
-    for (const auto& key : keys) {
+  template <typename Table>
+  void requireAll(const std::string& prefix, const std::set<std::string>& seen, Table table) const {
+    table([&](const char* key, auto&) {
       if (!seen.count(key)) fail(prefix + key, "", "required parameter is missing (a defaults file must set every key)");
+    });
+  }
+
+  void read(const std::string& key, const YAML::Node& v, double& into) const { into = as<double>(key, v, "a number"); }
+  void read(const std::string& key, const YAML::Node& v, int& into) const { into = as<int>(key, v, "an integer"); }
+  void read(const std::string& key, const YAML::Node& v, std::string& into) const {
+    into = v.IsNull() ? "" : as<std::string>(key, v, "a string");
+  }
+  void read(const std::string& key, const YAML::Node& v, std::vector<std::string>& into) const {
+    if (!v.IsSequence()) fail(key, show(v), "must be a list of node names");
+    into.clear();
+    for (const auto& item : v) into.push_back(as<std::string>(key, item, "a string"));
+  }
+  void read(const std::string& key, const YAML::Node& v, std::map<std::string, double>& into) const {
+    if (!v.IsMap()) fail(key, show(v), "must be a mapping agent: willingness");
+    for (const auto& w : v) into[w.first.as<std::string>()] = as<double>(key + "/" + w.first.as<std::string>(), w.second, "a number");
+  }
+  template <typename E, typename = std::enable_if_t<std::is_enum_v<E>>>
+  void read(const std::string& key, const YAML::Node& v, E& into) const {
+    const std::string text = as<std::string>(key, v, "a string");
+    try {
+      into = parseEnum(key, text, into);
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(file_ + ": " + e.what());
     }
+  }
+  static Approach parseEnum(const std::string& key, const std::string& text, Approach) { return parseApproach(key, text); }
+  static ReplanModel parseEnum(const std::string& key, const std::string& text, ReplanModel) {
+    return parseReplanModel(key, text);
+  }
+  static ReplyPolicy parseEnum(const std::string& key, const std::string& text, ReplyPolicy) {
+    return parseReplyPolicy(key, text);
   }
 
   static std::string show(const YAML::Node& v) { return v.IsScalar() ? v.Scalar() : ""; }
@@ -168,9 +206,6 @@ class Reader {
       fail(key, show(v), std::string("must be ") + what);
     }
   }
-  double real(const std::string& key, const YAML::Node& v) const { return as<double>(key, v, "a number"); }
-  int integer(const std::string& key, const YAML::Node& v) const { return as<int>(key, v, "an integer"); }
-  std::string text(const std::string& key, const YAML::Node& v) const { return as<std::string>(key, v, "a string"); }
 
   std::string file_;
   RunConfig& c_;

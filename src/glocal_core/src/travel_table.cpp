@@ -1,5 +1,7 @@
 #include "glocal_core/travel_table.h"
 
+#include "glocal_core/route_time.h"
+
 namespace glocal {
 
 TravelTable::TravelTable(const PlanningProblem& problem)
@@ -13,7 +15,7 @@ TravelTable::TravelTable(const PlanningProblem& problem)
   for (const auto& a : problem.agents) where.push_back(a.home);
   times_.resize(nodes_ * nodes_);
   for (std::size_t i = 0; i < nodes_; ++i) {
-    for (std::size_t j = 0; j < nodes_; ++j) times_[i * nodes_ + j] = distance(where[i], where[j]) / problem.v_max;
+    for (std::size_t j = 0; j < nodes_; ++j) times_[i * nodes_ + j] = travelTime_s(where[i], where[j], problem.v_max);
   }
 }
 

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "glocal_core/route_time.h"
 #include "glocal_core/routes.h"
 #include "test_helpers.h"
 
@@ -42,4 +43,22 @@ TEST(Routes, FeasibilityChecksCapabilityAndCoverage) {
   EXPECT_FALSE(isFeasible(p, {{0, 1, 2}, {}}));   // agent_a has no sonar
   EXPECT_FALSE(isFeasible(p, {{0}, {2}}));        // t1 missing
   EXPECT_FALSE(isFeasible(p, {{0, 1}, {2, 1}}));  // t1 twice
+}
+
+TEST(RouteTime, RemainingTimeHandComputed) {
+  // v_max 5 m/s; from (0, 0): 30 m to t0 (6 s) + 4 s work, 40 m on to t1 (8 s) + 2 s work = 20 s;
+  // 3 s of t0's work done: 17 s; the way home from t1 at (30, 40): 50 m = 10 s more.
+  glocal::Mission m;
+  m.v_max = 5.0;
+  m.capabilities = {"c"};
+  m.agents = {{"a", {0, 0}, 1}};
+  m.tasks = {{"t0", {30, 0}, 0, 4.0}, {"t1", {30, 40}, 0, 2.0}};
+  using glocal::WayHome;
+  EXPECT_DOUBLE_EQ(glocal::remainingRouteTime_s(m, {0, 0}, {0, 1}, -1, 0.0, WayHome::Excluded, {0, 0}), 20.0);
+  EXPECT_DOUBLE_EQ(glocal::remainingRouteTime_s(m, {0, 0}, {0, 1}, 0, 3.0, WayHome::Excluded, {0, 0}), 17.0);
+  EXPECT_DOUBLE_EQ(glocal::remainingRouteTime_s(m, {0, 0}, {0, 1}, 0, 3.0, WayHome::Included, {0, 0}), 27.0);
+  // Work done counts only for the task in progress, and never beyond its duration.
+  EXPECT_DOUBLE_EQ(glocal::remainingRouteTime_s(m, {0, 0}, {0, 1}, 1, 3.0, WayHome::Excluded, {0, 0}), 20.0);
+  EXPECT_DOUBLE_EQ(glocal::remainingRouteTime_s(m, {30, 0}, {0}, 0, 9.0, WayHome::Excluded, {0, 0}), 0.0);
+  EXPECT_DOUBLE_EQ(glocal::travelTime_s({0, 0}, {30, 40}, 5.0), 10.0);
 }

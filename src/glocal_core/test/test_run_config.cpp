@@ -25,8 +25,8 @@ std::string expectInvalid(const std::function<void()>& f) {
 TEST(RunConfig, CommittedDefaultsAreValid) {
   const RunConfig c = loadRunConfig(std::string(GLOCAL_MISSIONS_DIR) + "/..", "");
   EXPECT_EQ(c.tick_s, 1.0);
-  EXPECT_EQ(c.replan_model, "deterministic");
-  EXPECT_EQ(c.reply_policy, "all");
+  EXPECT_EQ(c.replan_model, ReplanModel::Deterministic);
+  EXPECT_EQ(c.reply_policy, ReplyPolicy::All);
   EXPECT_EQ(c.reply_timeout_s, 5.0);
   EXPECT_EQ(c.failure_window_low, 0.2);
   EXPECT_EQ(c.failure_window_high, 0.8);
@@ -44,9 +44,17 @@ TEST(RunConfig, RulesNameKeyAndValue) {
   c = RunConfig{};
   c.replan_ticks = 1;
   EXPECT_NE(expectInvalid([&] { validateSystem(c); }).find("replan_ticks = '1'"), std::string::npos);
-  c = RunConfig{};
-  c.reply_policy = "some";
-  EXPECT_NE(expectInvalid([&] { validateAgent(c, {}); }).find("agent/reply_policy = 'some'"), std::string::npos);
+  EXPECT_EQ(expectInvalid([&] { parseReplyPolicy("agent/reply_policy", "some"); }),
+            "agent/reply_policy = 'some': must be all | first");
+  EXPECT_EQ(expectInvalid([&] { parseApproach("approach", "magic"); }), "approach = 'magic': must be glocal | planner");
+  EXPECT_EQ(expectInvalid([&] { parseReplanModel("replan_model", "psychic"); }),
+            "replan_model = 'psychic': must be deterministic | realtime");
+  EXPECT_EQ(parseReplyPolicy("k", "first"), ReplyPolicy::First);
+  EXPECT_EQ(parseApproach("k", "planner"), Approach::Planner);
+  EXPECT_EQ(parseReplanModel("k", "realtime"), ReplanModel::Realtime);
+  EXPECT_STREQ(name(Approach::Glocal), "glocal");
+  EXPECT_STREQ(name(ReplanModel::Realtime), "realtime");
+  EXPECT_STREQ(name(ReplyPolicy::First), "first");
   c = RunConfig{};
   c.willingness_by_agent["ghost"] = 0.5;
   EXPECT_NE(expectInvalid([&] { validateAgent(c, {"agent_0"}); }).find("no agent 'ghost'"), std::string::npos);
@@ -65,7 +73,7 @@ TEST(RunConfig, OverlayOverridesAndUnknownKeysFail) {
                             "planner: {generations: 10}\n";
   const RunConfig c = loadRunConfig(dir, overlay);
   EXPECT_EQ(c.replan_ticks, 9);
-  EXPECT_EQ(c.reply_policy, "first");
+  EXPECT_EQ(c.reply_policy, ReplyPolicy::First);
   EXPECT_EQ(c.willingness_by_agent.at("agent_1"), -0.5);
   EXPECT_EQ(c.tick_s, 1.0);  // untouched default
   std::ofstream(overlay) << "agent: {reply_timout_s: 2}\n";
@@ -74,6 +82,12 @@ TEST(RunConfig, OverlayOverridesAndUnknownKeysFail) {
   EXPECT_NE(why.find("agent/reply_timout_s"), std::string::npos);
   std::ofstream(overlay) << "tick_s: fast\n";
   EXPECT_NE(expectInvalid([&] { loadRunConfig(dir, overlay); }).find("tick_s = 'fast'"), std::string::npos);
+  std::ofstream(overlay) << "agent: {reply_policy: sometimes}\n";
+  EXPECT_EQ(expectInvalid([&] { loadRunConfig(dir, overlay); }),
+            overlay + ": agent/reply_policy = 'sometimes': must be all | first");
+  std::ofstream(overlay) << "replan_model: psychic\n";
+  EXPECT_EQ(expectInvalid([&] { loadRunConfig(dir, overlay); }),
+            overlay + ": replan_model = 'psychic': must be deterministic | realtime");
   std::remove(overlay.c_str());
 }
 

@@ -17,24 +17,17 @@ namespace {
 const char* kMe = "environment";
 }
 
-void EnvironmentNode::loadParams(ros::NodeHandle& nh, ros::NodeHandle& nh_private) {
-  using namespace glocal_ros;
-  params_ = loadSystemParams(nh);
-  seed_ = requireSeed(nh);
-  // nh_private is environment/: the keys below are environment/<key> on the server.
-  params_.failures = requireInt(nh_private, "failures");
-  params_.failure_window_low = requireDouble(nh_private, "failure_window_low");
-  params_.failure_window_high = requireDouble(nh_private, "failure_window_high");
-  params_.local_repair_ticks = requireInt(nh_private, "local_repair_ticks");
-  params_.result_file = requireString(nh_private, "result_file");
-  params_.stall_timeout_s = requireDouble(nh_private, "stall_timeout_s");
-  checked(nh, [&] { glocal::validateEnvironment(params_, mission_.agents.size()); });
+void EnvironmentNode::loadParams(ros::NodeHandle& nh) {
+  params_ = glocal_ros::loadSystemParams(nh);
+  seed_ = glocal_ros::requireSeed(nh);
+  glocal_ros::loadEnvironmentParams(nh, params_, mission_.agents.size());  // environment/<key>
 }
 
 EnvironmentNode::EnvironmentNode(ros::NodeHandle& nh, ros::NodeHandle& nh_private) : nh_(nh) {
   started_ = ros::WallTime::now();
   mission_ = glocal_ros::loadMissionParam(nh);
-  loadParams(nh, nh_private);
+  (void)nh_private;  // the environment's keys are environment/<key> of the run namespace
+  loadParams(nh);
   referee_ = std::make_unique<Referee>(mission_, params_, seed_);
 
   const std::size_t n = mission_.agents.size();
@@ -50,7 +43,7 @@ EnvironmentNode::EnvironmentNode(ros::NodeHandle& nh, ros::NodeHandle& nh_privat
   last_progress_ = ros::WallTime::now();
   watchdog_timer_ = nh_.createWallTimer(ros::WallDuration(1.0), &EnvironmentNode::watchdog, this);
   ROS_INFO("environment: mission %s, %zu agents, %zu tasks, approach %s, %d failures, seed %lu", mission_.name.c_str(),
-           n, mission_.tasks.size(), params_.approach.c_str(), params_.failures,
+           n, mission_.tasks.size(), glocal::name(params_.approach), params_.failures,
            static_cast<unsigned long>(seed_));
 }
 

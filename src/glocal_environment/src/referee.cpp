@@ -8,7 +8,7 @@ Referee::Referee(const glocal::Mission& mission, const glocal::RunConfig& config
       world_(mission),
       injector_(config.failures, seed, config.failure_window_low, config.failure_window_high),
       timing_(glocal::ReplanTiming::of(config)) {
-  result_.approach = config.approach;
+  result_.approach = glocal::name(config.approach);
   result_.seed = seed;
   result_.tick_s = config.tick_s;
 }

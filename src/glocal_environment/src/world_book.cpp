@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "glocal_core/route_time.h"
+
 namespace glocal_environment {
 
 WorldBook::WorldBook(const glocal::Mission& mission)
@@ -53,16 +55,9 @@ double WorldBook::remainingMakespan_s() const {
   for (int a : liveAgents()) {
     const auto& r = latest_[a];
     if (!r) continue;
-    double time = 0.0;
-    glocal::Vec2 at = r->position;
-    bool first = true;
-    for (int task : r->allocated) {
-      const glocal::Task& t = mission_.tasks[task];
-      time += glocal::distance(at, t.position) / mission_.v_max + t.duration_s;
-      if (first && task == r->current_task) time -= std::min(r->work_done_s, t.duration_s);
-      first = false;
-      at = t.position;
-    }
+    // m_D counts to the last completion, as the makespan does: the robots do not drive home.
+    const double time = glocal::remainingRouteTime_s(mission_, r->position, r->allocated, r->current_task,
+                                                     r->work_done_s, glocal::WayHome::Excluded, r->position);
     worst = std::max(worst, time);
   }
   return worst;

@@ -25,9 +25,9 @@ glocal::Mission mission() {
 
 glocal::RunConfig config(int failures, double tick_s = 1.0) {
   glocal::RunConfig c;
-  c.approach = "glocal";
+  c.approach = glocal::Approach::Glocal;
   c.tick_s = tick_s;
-  c.replan_model = "deterministic";
+  c.replan_model = glocal::ReplanModel::Deterministic;
   c.replan_ticks = 5;
   c.failures = failures;
   c.failure_window_low = 0.5;
@@ -152,7 +152,7 @@ TEST(Referee, AfterAGlobalReplanTheNextFailureCountsFromThePlansArrival) {
 TEST(Referee, RealTimeModelNeverHoldsTheTickForThePlan) {
   const auto m = mission();
   auto c = config(1);
-  c.replan_model = "realtime";
+  c.replan_model = glocal::ReplanModel::Realtime;
   Referee r(m, c, 1);
   close(r, before(0));
   r.lockPlanner("a0", true);  // requested at tick 0

@@ -58,8 +58,8 @@ YAML::Node loadFile(const std::string& path) {
 // an overlay may set any subset. Unknown keys and wrong types are errors either way.
 void apply(const YAML::Node& map, const std::string& source, bool required, GaParams& p) {
   if (!map.IsMap()) bad(source, "(document)", "", "must be a mapping of parameter: value");
-  const std::set<std::string> keys = {"mode", "population", "generations", "mutation_probability",
-                                      "elitism", "tournament_size", "seed", "time_limit_s"};
+  std::set<std::string> keys;
+  visitGaParams(p, [&](const char* key, auto&) { keys.insert(key); });
   for (const auto& kv : map) {
     const std::string key = kv.first.as<std::string>();
     if (!keys.count(key)) bad(source, key, kv.second.IsScalar() ? kv.second.Scalar() : "", "unknown parameter");
@@ -76,14 +76,7 @@ void apply(const YAML::Node& map, const std::string& source, bool required, GaPa
       bad(source, key, node.IsScalar() ? node.Scalar() : "", "has the wrong type");
     }
   };
-  get("mode", p.mode);
-  get("population", p.population);
-  get("generations", p.generations);
-  get("mutation_probability", p.mutation_probability);
-  get("elitism", p.elitism);
-  get("tournament_size", p.tournament_size);
-  get("seed", p.seed);
-  get("time_limit_s", p.time_limit_s);
+  visitGaParams(p, get);
 }
 }  // namespace
 

@@ -67,7 +67,7 @@ int main(int argc, char** argv) {
     }
     if (!config_dir.empty()) {
       glocal::RunConfig c = glocal::loadRunConfig(config_dir, overlay);
-      c.approach = approach;
+      c.approach = glocal::parseApproach("approach", approach);
       c.failures = static_cast<int>(failures);
       std::vector<std::string> names;
       for (const auto& a : mission.agents) names.push_back(a.name);

@@ -2,6 +2,8 @@
 
 #include <glocal_msgs/Plan.h>
 
+#include <type_traits>
+
 #include "glocal_core/mission_error.h"
 #include "glocal_core/plan.h"
 #include "glocal_core/planning_problem.h"
@@ -23,14 +25,14 @@ glocal_msgs::Plan makePlan(const glocal::Mission& mission, const glocal::Plannin
 GaParams PlannerNode::loadGaParams(ros::NodeHandle& p) {
   using namespace glocal_ros;
   GaParams ga;
-  ga.mode = requireString(p, "mode");
-  ga.population = requireInt(p, "population");
-  ga.generations = requireInt(p, "generations");
-  ga.mutation_probability = requireDouble(p, "mutation_probability");
-  ga.elitism = requireDouble(p, "elitism");
-  ga.tournament_size = requireInt(p, "tournament_size");
-  ga.seed = requireSeed(p);
-  ga.time_limit_s = requireDouble(p, "time_limit_s");
+  visitGaParams(ga, [&](const char* key, auto& member) {
+    if constexpr (std::is_same_v<std::decay_t<decltype(member)>, std::uint64_t>) {
+      (void)key;
+      member = requireSeed(p);  // "seed", >= 0
+    } else {
+      readParam(p, key, member);
+    }
+  });
   try {
     validate(ga, "planner parameters");
   } catch (const std::invalid_argument& e) {

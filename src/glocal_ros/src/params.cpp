@@ -52,14 +52,56 @@ std::uint64_t requireSeed(const ros::NodeHandle& nh) {
   return static_cast<std::uint64_t>(seed);
 }
 
+void readParam(const ros::NodeHandle& nh, const std::string& key, double& into) { into = requireDouble(nh, key); }
+void readParam(const ros::NodeHandle& nh, const std::string& key, int& into) { into = requireInt(nh, key); }
+void readParam(const ros::NodeHandle& nh, const std::string& key, std::string& into) { into = requireString(nh, key); }
+void readParam(const ros::NodeHandle& nh, const std::string& key, std::vector<std::string>& into) {
+  into = requireStringList(nh, key);
+}
+void readParam(const ros::NodeHandle& nh, const std::string& key, std::map<std::string, double>& into) {
+  into.clear();
+  if (!nh.hasParam(key)) return;
+  XmlRpc::XmlRpcValue value;
+  nh.getParam(key, value);
+  if (value.getType() != XmlRpc::XmlRpcValue::TypeStruct) {
+    throw ParamError("param " + nh.resolveName(key) + ": must be a mapping name: number");
+  }
+  for (auto it = value.begin(); it != value.end(); ++it) into[it->first] = requireDouble(nh, key + "/" + it->first);
+}
+void readParam(const ros::NodeHandle& nh, const std::string& key, glocal::Approach& into) {
+  const std::string text = requireString(nh, key);
+  checked(nh, [&] { into = glocal::parseApproach(key, text); });
+}
+void readParam(const ros::NodeHandle& nh, const std::string& key, glocal::ReplanModel& into) {
+  const std::string text = requireString(nh, key);
+  checked(nh, [&] { into = glocal::parseReplanModel(key, text); });
+}
+void readParam(const ros::NodeHandle& nh, const std::string& key, glocal::ReplyPolicy& into) {
+  const std::string text = requireString(nh, key);
+  checked(nh, [&] { into = glocal::parseReplyPolicy(key, text); });
+}
+
 glocal::RunConfig loadSystemParams(const ros::NodeHandle& nh) {
   glocal::RunConfig c;
-  c.approach = requireString(nh, "approach");
-  c.tick_s = requireDouble(nh, "tick_s");
-  c.replan_model = requireString(nh, "replan_model");
-  c.replan_ticks = requireInt(nh, "replan_ticks");
+  readParam(nh, "approach", c.approach);
+  readTable(nh, "", [&](auto&& f) { glocal::visitSystemParams(c, f); });
   checked(nh, [&] { glocal::validateSystem(c); });
   return c;
+}
+
+void loadAgentParams(const ros::NodeHandle& nh, glocal::RunConfig& c, const std::vector<std::string>& agent_names) {
+  readTable(nh, "agent/", [&](auto&& f) { glocal::visitAgentParams(c, f); });
+  checked(nh, [&] { glocal::validateAgent(c, agent_names); });
+}
+
+void loadEnvironmentParams(const ros::NodeHandle& nh, glocal::RunConfig& c, std::size_t agent_count) {
+  readTable(nh, "environment/", [&](auto&& f) { glocal::visitEnvironmentParams(c, f); });
+  checked(nh, [&] { glocal::validateEnvironment(c, agent_count); });
+}
+
+void loadClockParams(const ros::NodeHandle& nh, glocal::RunConfig& c) {
+  readTable(nh, "clock/", [&](auto&& f) { glocal::visitClockParams(c, f); });
+  checked(nh, [&] { glocal::validateClock(c); });
 }
 
 glocal::Mission loadMissionParam(const ros::NodeHandle& nh) {

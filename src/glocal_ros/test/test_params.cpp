@@ -69,9 +69,9 @@ TEST(RequireParams, SystemParamsAreValidatedWithTheirResolvedNames) {
   nh.setParam("replan_model", std::string("realtime"));
   nh.setParam("replan_ticks", 9);
   const glocal::RunConfig c = loadSystemParams(nh);
-  EXPECT_EQ(c.approach, "glocal");
+  EXPECT_EQ(c.approach, glocal::Approach::Glocal);
   EXPECT_EQ(c.tick_s, 0.5);
-  EXPECT_EQ(c.replan_model, "realtime");
+  EXPECT_EQ(c.replan_model, glocal::ReplanModel::Realtime);
   EXPECT_EQ(c.replan_ticks, 9);
   nh.setParam("replan_ticks", 1);
   EXPECT_EQ(errorOf([&] { loadSystemParams(nh); }).rfind("param /run/replan_ticks = '1': must be >= 2", 0), 0u);
@@ -80,6 +80,28 @@ TEST(RequireParams, SystemParamsAreValidatedWithTheirResolvedNames) {
   EXPECT_EQ(errorOf([&] { loadSystemParams(nh); }).rfind("param /run/approach = 'magic'", 0), 0u);
   nh.deleteParam("approach");
   EXPECT_EQ(errorOf([&] { loadSystemParams(nh); }), "param /run/approach: required parameter is missing");
+}
+
+TEST(RequireParams, TablesReadEverySectionKeyByType) {
+  ros::NodeHandle nh = run();
+  nh.setParam("agent/reply_policy", std::string("first"));
+  nh.setParam("agent/reply_timeout_s", 2);  // an integer where a real is asked for
+  nh.setParam("agent/willingness", -0.25);
+  std::map<std::string, double> by_agent{{"a1", 0.5}};
+  nh.setParam("agent/willingness_by_agent", by_agent);
+  glocal::RunConfig c;
+  loadAgentParams(nh, c, {"a0", "a1"});
+  EXPECT_EQ(c.reply_policy, glocal::ReplyPolicy::First);
+  EXPECT_EQ(c.reply_timeout_s, 2.0);
+  EXPECT_EQ(c.willingness, -0.25);
+  EXPECT_EQ(c.willingness_by_agent, by_agent);
+  nh.setParam("agent/reply_policy", std::string("sometimes"));
+  EXPECT_EQ(errorOf([&] { loadAgentParams(nh, c, {"a0", "a1"}); }),
+            "param /run/agent/reply_policy = 'sometimes': must be all | first");
+  nh.setParam("agent/reply_policy", std::string("all"));
+  EXPECT_EQ(errorOf([&] { loadAgentParams(nh, c, {"a0"}); }).rfind("param /run/agent/willingness_by_agent/a1", 0), 0u);
+  nh.deleteParam("agent/willingness");
+  EXPECT_EQ(errorOf([&] { loadAgentParams(nh, c, {"a0", "a1"}); }), "param /run/agent/willingness: required parameter is missing");
 }
 
 TEST(RequireParams, BadParamNamesKeyValueAndReason) {

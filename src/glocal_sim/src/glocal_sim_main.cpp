@@ -77,7 +77,7 @@ int main(int argc, char** argv) {
     if (seed < 0) throw std::invalid_argument("--seed = '" + std::to_string(seed) + "': must be >= 0");
     mission = glocal::loadMission(mission_path);
     config = glocal::loadRunConfig(config_dir, overlay);
-    config.approach = approach;
+    config.approach = glocal::parseApproach("--approach", approach);
     config.failures = static_cast<int>(failures);
     config.result_file = output;
     std::vector<std::string> names;

@@ -76,8 +76,8 @@ Simulator::Simulator(const glocal::Mission& mission, const glocal::RunConfig& co
                                                                 disposition));
     ports_.push_back(std::make_unique<Port>(*this, static_cast<int>(a)));
     glocal_agent::NegotiatorConfig n;
-    n.glocal = config.approach == "glocal";
-    n.reply_policy = config.reply_policy == "all" ? glocal_agent::ReplyPolicy::All : glocal_agent::ReplyPolicy::First;
+    n.glocal = config.approach == glocal::Approach::Glocal;
+    n.reply_policy = config.reply_policy;
     n.reply_timeout_s = config.reply_timeout_s;
     n.self = name;
     n.request_tag = static_cast<std::uint32_t>(a + 1);

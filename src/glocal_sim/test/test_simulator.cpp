@@ -10,7 +10,7 @@ using namespace glocal_sim;
 namespace {
 glocal::RunConfig config(const std::string& approach, int failures) {
   glocal::RunConfig c;
-  c.approach = approach;
+  c.approach = glocal::parseApproach("approach", approach);
   c.failures = failures;
   return c;  // the committed defaults' values (tick_s 1, deterministic, replan_ticks 5, ...)
 }

@@ -30,8 +30,6 @@ class RouteExecutor {
   bool empty() const { return route_.empty(); }
 
  private:
-  double legTime(const glocal::Vec2& from, int task) const;
-
   const glocal::Mission& mission_;
   glocal::Vec2 home_;  // start position: where a closed tour ends
   glocal::Vec2 position_;

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "glocal_core/mission.h"
+#include "glocal_core/run_config.h"
 
 namespace glocal_agent {
 
@@ -33,11 +34,8 @@ struct Reply {
 // decision does not depend on reply order. Empty when nobody is left: the negotiation failed.
 std::optional<Reply> chooseWinner(const std::vector<Reply>& replies);
 
-// How long a negotiator waits for replies.
-enum class ReplyPolicy {
-  First,  // the paper: stop at the first check that finds any reply (racy: depends on timing)
-  All,    // wait for every live agent's reply (deterministic); t_w still bounds the wait
-};
+// How long a negotiator waits for replies (`agent/reply_policy`).
+using glocal::ReplyPolicy;
 
 // True when the negotiator may stop waiting, given how many replies it has and expects.
 bool enoughReplies(ReplyPolicy policy, std::size_t received, std::size_t expected);

@@ -16,7 +16,7 @@ struct ReplanTiming {
   std::uint32_t ticks = 5;  // ticks per planner call (deterministic model), >= 2
 
   static ReplanTiming of(const RunConfig& c) {
-    return ReplanTiming{c.replan_model == "deterministic", static_cast<std::uint32_t>(c.replan_ticks)};
+    return ReplanTiming{c.replan_model == ReplanModel::Deterministic, static_cast<std::uint32_t>(c.replan_ticks)};
   }
   // The plan's effective tick as the planner stamps it; 0 = on arrival.
   std::uint32_t effectiveTick(std::uint32_t requested) const { return deterministic ? requested + ticks : 0; }

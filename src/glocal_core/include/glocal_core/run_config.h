@@ -9,14 +9,30 @@
 
 namespace glocal {
 
+// The enum-like settings, parsed once where they are read (YAML file or parameter server).
+enum class Approach { Glocal, Planner };            // negotiate first, planner as fallback | re-plan always
+enum class ReplanModel { Deterministic, Realtime };  // docs/design.md §3
+enum class ReplyPolicy {
+  First,  // the paper: stop at the first check that finds any reply (racy: depends on timing)
+  All,    // wait for every live agent's reply (deterministic); t_w still bounds the wait
+};
+
+// Each throws std::invalid_argument "KEY = 'TEXT': must be a | b" (KEY as given).
+Approach parseApproach(const std::string& key, const std::string& text);
+ReplanModel parseReplanModel(const std::string& key, const std::string& text);
+ReplyPolicy parseReplyPolicy(const std::string& key, const std::string& text);
+const char* name(Approach approach);
+const char* name(ReplanModel model);
+const char* name(ReplyPolicy policy);
+
 struct RunConfig {
   // system.yaml (run namespace)
-  std::string approach = "glocal";          // glocal | planner (launch arg)
+  Approach approach = Approach::Glocal;     // launch arg `approach`
   double tick_s = 1.0;                      // [s]
-  std::string replan_model = "deterministic";
+  ReplanModel replan_model = ReplanModel::Deterministic;
   int replan_ticks = 5;                     // [ticks]
   // agent.yaml (agent/)
-  std::string reply_policy = "all";         // all | first
+  ReplyPolicy reply_policy = ReplyPolicy::All;
   double reply_timeout_s = 5.0;             // t_w [s, wall]
   double willingness = 0.0;                 // w_i(t) of every agent, [-1, 1]
   std::map<std::string, double> willingness_by_agent;
@@ -31,6 +47,37 @@ struct RunConfig {
   double max_rate_hz = 0.0;                 // [ticks per wall second], 0 = no limit
   std::vector<std::string> clock_observers; // clock/observers: READY awaited before tick 0
 };
+
+// The parameter tables: every key of a section (as in its defaults file) with the member it
+// sets. The YAML reader below and the nodes' parameter-server reader (glocal_ros) walk the same
+// tables, so each key is named once. `visit(key, member)` is called in file order.
+template <typename Visit>
+void visitSystemParams(RunConfig& c, Visit&& visit) {
+  visit("tick_s", c.tick_s);
+  visit("replan_model", c.replan_model);
+  visit("replan_ticks", c.replan_ticks);
+}
+template <typename Visit>
+void visitAgentParams(RunConfig& c, Visit&& visit) {
+  visit("reply_policy", c.reply_policy);
+  visit("reply_timeout_s", c.reply_timeout_s);
+  visit("willingness", c.willingness);
+  visit("willingness_by_agent", c.willingness_by_agent);
+}
+template <typename Visit>
+void visitEnvironmentParams(RunConfig& c, Visit&& visit) {
+  visit("failures", c.failures);
+  visit("failure_window_low", c.failure_window_low);
+  visit("failure_window_high", c.failure_window_high);
+  visit("local_repair_ticks", c.local_repair_ticks);
+  visit("result_file", c.result_file);
+  visit("stall_timeout_s", c.stall_timeout_s);
+}
+template <typename Visit>
+void visitClockParams(RunConfig& c, Visit&& visit) {
+  visit("max_rate_hz", c.max_rate_hz);
+  visit("observers", c.clock_observers);
+}
 
 // Each throws std::invalid_argument "KEY = 'VALUE': why" (KEY as on the parameter server).
 void validateSystem(const RunConfig& c);

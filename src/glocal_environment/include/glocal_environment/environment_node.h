@@ -25,7 +25,7 @@ class EnvironmentNode {
   int exitCode() const { return exit_code_; }
 
  private:
-  void loadParams(ros::NodeHandle& nh, ros::NodeHandle& nh_private);
+  void loadParams(ros::NodeHandle& nh);
   void onAgentState(const glocal_msgs::AgentState& state);
   void onPlan(const glocal_msgs::Plan& plan);
   bool onLockTask(glocal_msgs::LockTask::Request& req, glocal_msgs::LockTask::Response& res);

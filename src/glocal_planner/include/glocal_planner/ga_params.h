@@ -19,6 +19,20 @@ struct GaParams {
   int eliteCount() const;
 };
 
+// The parameter table: every key of config/planner.yaml with the member it sets, walked by the
+// YAML reader below and by the planner node's parameter-server reader, so each key is named once.
+template <typename Visit>
+void visitGaParams(GaParams& p, Visit&& visit) {
+  visit("mode", p.mode);
+  visit("population", p.population);
+  visit("generations", p.generations);
+  visit("mutation_probability", p.mutation_probability);
+  visit("elitism", p.elitism);
+  visit("tournament_size", p.tournament_size);
+  visit("seed", p.seed);
+  visit("time_limit_s", p.time_limit_s);
+}
+
 // Throws std::invalid_argument naming `source`, the parameter and its value.
 void validate(const GaParams& params, const std::string& source);
 

@@ -4,6 +4,7 @@
 #include <ros/node_handle.h>
 
 #include <stdexcept>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -45,8 +46,30 @@ void checked(const ros::NodeHandle& nh, Rule rule) {
 // The run seed (`seed`, >= 0).
 std::uint64_t requireSeed(const ros::NodeHandle& nh);
 
-// The run-wide keys (approach, tick_s, replan_model, replan_ticks), read and validated.
+// One parameter of a table (glocal/run_config.h), read by its member's type; an enum setting is
+// parsed here, so a bad one is a ParamError naming the resolved parameter.
+void readParam(const ros::NodeHandle& nh, const std::string& key, double& into);
+void readParam(const ros::NodeHandle& nh, const std::string& key, int& into);
+void readParam(const ros::NodeHandle& nh, const std::string& key, std::string& into);
+void readParam(const ros::NodeHandle& nh, const std::string& key, std::vector<std::string>& into);
+// A mapping name: number; absent = empty (an empty YAML mapping leaves no parameter behind).
+void readParam(const ros::NodeHandle& nh, const std::string& key, std::map<std::string, double>& into);
+void readParam(const ros::NodeHandle& nh, const std::string& key, glocal::Approach& into);
+void readParam(const ros::NodeHandle& nh, const std::string& key, glocal::ReplanModel& into);
+void readParam(const ros::NodeHandle& nh, const std::string& key, glocal::ReplyPolicy& into);
+
+// Reads every key of a parameter table under `prefix` (e.g. "environment/") of `nh`.
+template <typename Table>
+void readTable(const ros::NodeHandle& nh, const std::string& prefix, Table table) {
+  table([&](const char* key, auto& member) { readParam(nh, prefix + key, member); });
+}
+
+// The run-wide keys (approach and the system table), read and validated.
 glocal::RunConfig loadSystemParams(const ros::NodeHandle& nh);
+// The agent/, environment/ and clock/ tables, read into `c` and validated.
+void loadAgentParams(const ros::NodeHandle& nh, glocal::RunConfig& c, const std::vector<std::string>& agent_names);
+void loadEnvironmentParams(const ros::NodeHandle& nh, glocal::RunConfig& c, std::size_t agent_count);
+void loadClockParams(const ros::NodeHandle& nh, glocal::RunConfig& c);
 
 // Exit code of a node that stops on bad input (as glocal_plan).
 constexpr int kBadInputExit = 2;

@@ -1,0 +1,25 @@
+#pragma once
+// The one rule of route time (docs/design.md §3, README "Mission"): an agent drives straight to
+// each task in turn at v_max and works the task's duration there; a closed tour adds the drive
+// back home. Every place that needs a route's time uses these two functions — the travel table
+// the planner's routes and the GA are timed with, the environment's m_D, the re-planning
+// problem's ready times — so they cannot disagree.
+#include <vector>
+
+#include "glocal_core/mission.h"
+
+namespace glocal {
+
+// Driving time from `from` to `to` [s] at `v_max` [m/s].
+double travelTime_s(const Vec2& from, const Vec2& to, double v_max);
+
+// Whether a route's time includes the drive home after its last task.
+enum class WayHome { Excluded, Included };
+
+// Time [s] an agent at `from` needs for the mission tasks of `route` in order. When the first
+// task is `current_task`, its `work_done_s` of on-site work is already done. With
+// WayHome::Included the drive from the last task to `home` is added.
+double remainingRouteTime_s(const Mission& mission, const Vec2& from, const std::vector<int>& route, int current_task,
+                            double work_done_s, WayHome way_home, const Vec2& home);
+
+}  // namespace glocal

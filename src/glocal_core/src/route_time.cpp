@@ -1,0 +1,25 @@
+#include "glocal_core/route_time.h"
+
+#include <algorithm>
+
+namespace glocal {
+
+double travelTime_s(const Vec2& from, const Vec2& to, double v_max) { return distance(from, to) / v_max; }
+
+double remainingRouteTime_s(const Mission& mission, const Vec2& from, const std::vector<int>& route, int current_task,
+                            double work_done_s, WayHome way_home, const Vec2& home) {
+  double time = 0.0;
+  Vec2 at = from;
+  bool first = true;
+  for (int task : route) {
+    const Task& t = mission.tasks[task];
+    time += travelTime_s(at, t.position, mission.v_max) + t.duration_s;
+    if (first && task == current_task) time -= std::min(work_done_s, t.duration_s);
+    first = false;
+    at = t.position;
+  }
+  if (way_home == WayHome::Included) time += travelTime_s(at, home, mission.v_max);
+  return time;
+}
+
+}  // namespace glocal
