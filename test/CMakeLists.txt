@@ -29,6 +29,11 @@ if(CATKIN_ENABLE_TESTING)
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_node_params.py
             ${CATKIN_DEVEL_PREFIX}/lib ${CMAKE_CURRENT_SOURCE_DIR}/../config
             ${CMAKE_CURRENT_SOURCE_DIR}/missions/two_agents.yaml)
+  # An agent hanging inside a failure notification cannot stop the stall watchdog.
+  add_test(NAME glocal_environment_watchdog
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_environment_watchdog.py
+            ${CATKIN_DEVEL_PREFIX}/lib ${CMAKE_CURRENT_SOURCE_DIR}/../config
+            ${CMAKE_CURRENT_SOURCE_DIR}/missions/two_agents.yaml)
   # A run never outlives its launcher (timeouts, a roslaunch that dies).
   add_test(NAME glocal_launch_cleanup
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_launch_cleanup.py

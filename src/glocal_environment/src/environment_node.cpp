@@ -41,10 +41,22 @@ EnvironmentNode::EnvironmentNode(ros::NodeHandle& nh, ros::NodeHandle& nh_privat
   lock_planner_srv_ = nh_.advertiseService("lock_planner", &EnvironmentNode::onLockPlanner, this);
   ready_timer_ = nh_.createWallTimer(ros::WallDuration(0.05), &EnvironmentNode::checkReady, this);
   last_progress_ = ros::WallTime::now();
-  watchdog_timer_ = nh_.createWallTimer(ros::WallDuration(1.0), &EnvironmentNode::watchdog, this);
+  ros::NodeHandle watch(nh_);
+  watch.setCallbackQueue(&watchdog_queue_);
+  watchdog_timer_ = watch.createWallTimer(ros::WallDuration(1.0), &EnvironmentNode::watchdog, this);
+  watchdog_spinner_ = std::make_unique<ros::AsyncSpinner>(1, &watchdog_queue_);
+  watchdog_spinner_->start();
   ROS_INFO("environment: mission %s, %zu agents, %zu tasks, approach %s, %d failures, seed %lu", mission_.name.c_str(),
            n, mission_.tasks.size(), glocal::name(params_.approach), params_.failures,
            static_cast<unsigned long>(seed_));
+}
+
+EnvironmentNode::~EnvironmentNode() {
+  // The watchdog's thread, then its timer, before the queue they use goes.
+  if (watchdog_spinner_) watchdog_spinner_->stop();
+  watchdog_timer_.stop();
+  watchdog_timer_ = ros::WallTimer();
+  watchdog_queue_.clear();
 }
 
 void EnvironmentNode::checkReady(const ros::WallTimerEvent&) {
@@ -70,7 +82,10 @@ void EnvironmentNode::checkReady(const ros::WallTimerEvent&) {
   for (const auto& a : mission_.agents) {
     notify_.push_back(nh_.serviceClient<glocal_msgs::NotifyFailure>(a.name + "/notify_failure", /*persistent=*/true));
   }
-  ready_ = true;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    ready_ = true;
+  }
   ready_timer_.stop();
   glocal_msgs::TickReport r;
   r.reporter = kMe;
@@ -80,13 +95,20 @@ void EnvironmentNode::checkReady(const ros::WallTimerEvent&) {
 
 void EnvironmentNode::watchdog(const ros::WallTimerEvent&) {
   if (finished_) return;
-  const double idle = (ros::WallTime::now() - last_progress_).toSec();
-  if (idle < params_.stall_timeout_s) return;
   std::string waiting;
-  for (int a : referee_->missingReports()) waiting += " " + mission_.agents[a].name;
-  ROS_FATAL("environment: no progress for %.0f s at tick %u (states missing from:%s%s); giving up", idle,
-            referee_->collectingTick(), waiting.empty() ? " none" : waiting.c_str(),
-            ready_ ? "" : "; not all nodes connected");
+  double idle = 0.0;
+  std::uint32_t tick = 0;
+  bool ready = false;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    idle = (ros::WallTime::now() - last_progress_).toSec();
+    if (idle < params_.stall_timeout_s) return;
+    for (int a : referee_->missingReports()) waiting += " " + mission_.agents[a].name;
+    tick = referee_->collectingTick();
+    ready = ready_;
+  }
+  ROS_FATAL("environment: no progress for %.0f s at tick %u (states missing from:%s%s); giving up", idle, tick,
+            waiting.empty() ? " none" : waiting.c_str(), ready ? "" : "; not all nodes connected");
   exit_code_ = 3;
   finished_ = true;
   ros::shutdown();
@@ -113,17 +135,31 @@ void EnvironmentNode::onAgentState(const glocal_msgs::AgentState& msg) {
     return;
   }
   r.work_done_s = msg.work_done_s;
-  if (referee_->acceptReport(std::move(r))) tryProcess();
+  bool accepted = false;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    accepted = referee_->acceptReport(std::move(r));
+  }
+  if (accepted) tryProcess();
 }
 
 void EnvironmentNode::onPlan(const glocal_msgs::Plan& plan) {
-  if (referee_->planArrived(plan.plan_id, plan.requested_tick, plan.effective_tick)) tryProcess();
+  bool arrived = false;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    arrived = referee_->planArrived(plan.plan_id, plan.requested_tick, plan.effective_tick);
+  }
+  if (arrived) tryProcess();
 }
 
 void EnvironmentNode::tryProcess() {
-  if (finished_ || !referee_->tickReady()) return;
-  last_progress_ = ros::WallTime::now();
-  const TickOutcome out = referee_->closeTick();
+  TickOutcome out;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (finished_ || !referee_->tickReady()) return;
+    last_progress_ = ros::WallTime::now();
+    out = referee_->closeTick();
+  }
   for (const auto& [a, task] : out.violations) {
     ROS_ERROR("environment: %s completed %s without capability '%s'", mission_.agents[a].name.c_str(),
               mission_.tasks[task].name.c_str(), mission_.capabilities[mission_.tasks[task].capability].c_str());
@@ -133,7 +169,7 @@ void EnvironmentNode::tryProcess() {
     finish();
     return;
   }
-  if (out.failed_agent) notifyFailure(*out.failed_agent, out.tick);
+  if (out.failed_agent) notifyFailure(*out.failed_agent, out.tick);  // may block on a hung agent: no lock held
 
   publishWorld(out.tick);
   glocal_msgs::TickReport r;
@@ -145,16 +181,19 @@ void EnvironmentNode::tryProcess() {
 
 void EnvironmentNode::notifyFailure(int victim, std::uint32_t t) {
   const std::string& name = mission_.agents[victim].name;
+  std::vector<int> order{victim};  // one by one (paper section VI.A), the victim first
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    for (int a : referee_->world().liveAgents()) order.push_back(a);
+  }
   ROS_WARN("environment: %s fails at tick %u (%d of %d)", name.c_str(), t, referee_->failuresInjected(),
            referee_->failuresPlanned());
   glocal_msgs::FailureNotice notice;
   notice.agent = name;
   notice.tick = t;
   failure_pub_.publish(notice);
-  // One by one (paper section VI.A), the victim first so it stops before anyone negotiates.
-  std::vector<int> order{victim};
-  for (int a : referee_->world().liveAgents()) order.push_back(a);
   for (int a : order) {
+    if (finished_) return;  // the watchdog ended the run
     glocal_msgs::NotifyFailure call;
     call.request.failed_agent = name;
     call.request.tick = t;
@@ -163,6 +202,7 @@ void EnvironmentNode::notifyFailure(int victim, std::uint32_t t) {
 }
 
 void EnvironmentNode::publishWorld(std::uint32_t t) {
+  std::lock_guard<std::mutex> lock(mutex_);
   glocal_msgs::WorldState w;
   w.tick = t;
   for (std::size_t a = 0; a < mission_.agents.size(); ++a) {
@@ -194,6 +234,7 @@ void EnvironmentNode::publishWorld(std::uint32_t t) {
 }
 
 bool EnvironmentNode::onLockTask(glocal_msgs::LockTask::Request& req, glocal_msgs::LockTask::Response& res) {
+  std::lock_guard<std::mutex> lock(mutex_);
   const LockResult r = referee_->lockTask(req.agent, req.task, req.acquire);
   res.granted = r.granted;
   res.holder = r.holder;
@@ -201,6 +242,7 @@ bool EnvironmentNode::onLockTask(glocal_msgs::LockTask::Request& req, glocal_msg
 }
 
 bool EnvironmentNode::onLockPlanner(glocal_msgs::LockPlanner::Request& req, glocal_msgs::LockPlanner::Response& res) {
+  std::lock_guard<std::mutex> lock(mutex_);
   const bool was_pending = referee_->replanPending();
   const LockResult r = referee_->lockPlanner(req.agent, req.acquire);
   res.granted = r.granted;
@@ -213,6 +255,7 @@ bool EnvironmentNode::onLockPlanner(glocal_msgs::LockPlanner::Request& req, gloc
 
 void EnvironmentNode::finish() {
   finished_ = true;
+  // The mission is over: the referee no longer changes, the watchdog returns at once.
   MissionResult result = referee_->result();
   const WorldBook& world = referee_->world();
   result.wall_time_s = (ros::WallTime::now() - started_).toSec();

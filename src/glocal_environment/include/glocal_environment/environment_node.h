@@ -1,12 +1,18 @@
 #pragma once
 // ROS wrapper of the environment: translates agent states, plans and lock calls into Referee
 // calls (the rules, ROS-free), publishes the world state each tick, tells the agents of a
-// failure one by one, and ends the mission with the result.
+// failure one by one, and ends the mission with the result. Its stall watchdog runs on a callback
+// queue and thread of its own, so an agent that hangs while being told of a failure (the call
+// blocks the main spinner) cannot stop the watchdog from ending the run.
 #include <glocal_msgs/AgentState.h>
 #include <glocal_msgs/LockPlanner.h>
 #include <glocal_msgs/LockTask.h>
 #include <glocal_msgs/Plan.h>
+#include <ros/callback_queue.h>
 #include <ros/ros.h>
+
+#include <atomic>
+#include <mutex>
 
 #include <map>
 #include <memory>
@@ -22,6 +28,7 @@ namespace glocal_environment {
 class EnvironmentNode {
  public:
   EnvironmentNode(ros::NodeHandle& nh, ros::NodeHandle& nh_private);
+  ~EnvironmentNode();
   int exitCode() const { return exit_code_; }
 
  private:
@@ -48,10 +55,16 @@ class EnvironmentNode {
   ros::ServiceServer lock_task_srv_, lock_planner_srv_;
   std::vector<ros::ServiceClient> notify_;  // by mission agent index
   ros::WallTimer ready_timer_, watchdog_timer_, shutdown_timer_;
-  ros::WallTime started_, last_progress_;
+  ros::WallTime started_;
+  ros::CallbackQueue watchdog_queue_;
+  std::unique_ptr<ros::AsyncSpinner> watchdog_spinner_;
+  // Shared with the watchdog thread: the referee, the progress time and the ready flag are
+  // touched under mutex_, which is never held during a service call.
+  std::mutex mutex_;
+  ros::WallTime last_progress_;
   bool ready_ = false;
-  bool finished_ = false;
-  int exit_code_ = 0;
+  std::atomic<bool> finished_{false};
+  std::atomic<int> exit_code_{0};
 };
 
 }  // namespace glocal_environment
