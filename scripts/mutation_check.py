@@ -154,7 +154,10 @@ def main():
                     if not ran:
                         rows.append((m, "broken", "no ctest entry matches " + " ".join(m["tests"]), time.time() - t0))
                     elif failed:
-                        rows.append((m, "killed", ", ".join(failed), time.time() - t0))
+                        # The gtest cases that failed, where the killer is a gtest suite.
+                        cases = list(dict.fromkeys(re.findall(r"^\[  FAILED  \] (\w+\.\w+) \(", out, re.M)))
+                        detail = " [%s%s]" % (", ".join(cases[:3]), ", ..." if len(cases) > 3 else "") if cases else ""
+                        rows.append((m, "killed", ", ".join(failed) + detail, time.time() - t0))
                     else:
                         rows.append((m, "survived", "passed: " + ", ".join(ran), time.time() - t0))
             finally:
@@ -167,8 +170,7 @@ def main():
     print("\n| mutant | rule | result | killed by |")
     print("|---|---|---|---|")
     for m, status, why, _ in rows:
-        short = ", ".join(re.sub(r"^_ctest_glocal_(system_tests_rostest_)?", "", x).replace("_gtest_", ": ")
-                          for x in why.split(", ")) if status == "killed" else why
+        short = re.sub(r"_ctest_glocal_(system_tests_rostest_)?", "", why).replace("_gtest_", ": ") if status == "killed" else why
         print("| %s | %s | %s | %s |" % (m["name"], m["rule"], status, short))
     print("\nmutation_check: %d of %d mutants killed, %d survived, %d broken (%.0f s)" % (
         killed, len(rows), sum(r[1] == "survived" for r in rows), sum(r[1] == "broken" for r in rows),

@@ -6,6 +6,7 @@
 #include <glocal_msgs/WorldState.h>
 #include <ros/ros.h>
 
+#include <atomic>
 #include <condition_variable>
 #include <mutex>
 #include <optional>
@@ -44,7 +45,7 @@ class PlannerNode {
   ros::Subscriber world_sub_;
   ros::ServiceServer replan_srv_;
   std::uint64_t plans_made_ = 1;  // plan 0 is the initial one
-  int exit_code_ = 0;
+  std::atomic<int> exit_code_{0};  // written by the worker thread
 
   std::thread worker_;
   std::mutex mutex_;
