@@ -5,28 +5,28 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra -Werror)
 
-find_package(catkin REQUIRED COMPONENTS glocal_core glocal_agent glocal_environment glocal_planner)
+find_package(catkin REQUIRED COMPONENTS glocal_agent glocal_core glocal_environment glocal_planner)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(YAML_CPP REQUIRED yaml-cpp)
 
 catkin_package(
   INCLUDE_DIRS include
-  LIBRARIES glocal_simulator
-  CATKIN_DEPENDS glocal_core glocal_agent glocal_environment glocal_planner
+  LIBRARIES ${PROJECT_NAME}_core
+  CATKIN_DEPENDS glocal_agent glocal_core glocal_environment glocal_planner
 )
 
 include_directories(include ${catkin_INCLUDE_DIRS} ${YAML_CPP_INCLUDE_DIRS})
 
 # ROS-free driver of the cores.
-add_library(glocal_simulator src/simulator.cpp)
-target_link_libraries(glocal_simulator ${catkin_LIBRARIES})
+add_library(${PROJECT_NAME}_core src/simulator.cpp)
+target_link_libraries(${PROJECT_NAME}_core ${catkin_LIBRARIES})
 
 set(GLOCAL_CONFIG_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../../config")
-add_executable(glocal_sim src/glocal_sim_main.cpp)
-target_compile_definitions(glocal_sim PRIVATE GLOCAL_CONFIG_DIR="${GLOCAL_CONFIG_DIR}")
-target_link_libraries(glocal_sim glocal_simulator ${catkin_LIBRARIES} ${YAML_CPP_LIBRARIES})
+add_executable(${PROJECT_NAME} src/glocal_sim_main.cpp)
+target_compile_definitions(${PROJECT_NAME} PRIVATE GLOCAL_CONFIG_DIR="${GLOCAL_CONFIG_DIR}")
+target_link_libraries(${PROJECT_NAME} ${PROJECT_NAME}_core ${catkin_LIBRARIES} ${YAML_CPP_LIBRARIES})
 
-install(TARGETS glocal_sim glocal_simulator
+install(TARGETS ${PROJECT_NAME} ${PROJECT_NAME}_core
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -34,5 +34,5 @@ install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_
 
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(${PROJECT_NAME}_test test/test_simulator.cpp)
-  target_link_libraries(${PROJECT_NAME}_test glocal_simulator ${catkin_LIBRARIES} ${GTEST_MAIN_LIBRARIES})
+  target_link_libraries(${PROJECT_NAME}_test ${PROJECT_NAME}_core ${catkin_LIBRARIES} ${GTEST_MAIN_LIBRARIES})
 endif()
