@@ -7,6 +7,7 @@ add_compile_options(-Wall -Wextra -Werror)
 
 find_package(catkin REQUIRED COMPONENTS glocal_core glocal_msgs glocal_ros roscpp)
 find_package(PkgConfig REQUIRED)
+find_package(Threads REQUIRED)
 pkg_check_modules(YAML_CPP REQUIRED yaml-cpp)
 
 catkin_package(
@@ -25,10 +26,10 @@ add_library(${PROJECT_NAME}
   src/referee.cpp
   src/world_book.cpp
 )
-target_link_libraries(${PROJECT_NAME} ${catkin_LIBRARIES} ${YAML_CPP_LIBRARIES})
+target_link_libraries(${PROJECT_NAME} ${catkin_LIBRARIES} ${YAML_CPP_LIBRARIES} Threads::Threads)
 
 add_executable(environment_node src/environment_main.cpp src/environment_node.cpp)
-target_link_libraries(environment_node ${PROJECT_NAME} ${catkin_LIBRARIES})
+target_link_libraries(environment_node ${PROJECT_NAME} ${catkin_LIBRARIES} Threads::Threads)
 add_dependencies(environment_node ${catkin_EXPORTED_TARGETS})
 
 install(TARGETS environment_node ${PROJECT_NAME}

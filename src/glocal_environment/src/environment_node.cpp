@@ -46,12 +46,19 @@ EnvironmentNode::EnvironmentNode(ros::NodeHandle& nh, ros::NodeHandle& nh_privat
   watchdog_timer_ = watch.createWallTimer(ros::WallDuration(1.0), &EnvironmentNode::watchdog, this);
   watchdog_spinner_ = std::make_unique<ros::AsyncSpinner>(1, &watchdog_queue_);
   watchdog_spinner_->start();
+  notifier_ = std::thread(&EnvironmentNode::notifierLoop, this);
   ROS_INFO("environment: mission %s, %zu agents, %zu tasks, approach %s, %d failures, seed %lu", mission_.name.c_str(),
            n, mission_.tasks.size(), glocal::name(params_.approach), params_.failures,
            static_cast<unsigned long>(seed_));
 }
 
 EnvironmentNode::~EnvironmentNode() {
+  {
+    std::lock_guard<std::mutex> lock(notify_mutex_);
+    stop_notifier_ = true;
+  }
+  notify_cv_.notify_all();
+  if (notifier_.joinable()) notifier_.join();  // a call blocked on a hung agent returns at shutdown
   // The watchdog's thread, then its timer, before the queue they use goes.
   if (watchdog_spinner_) watchdog_spinner_->stop();
   watchdog_timer_.stop();
@@ -169,8 +176,32 @@ void EnvironmentNode::tryProcess() {
     finish();
     return;
   }
-  if (out.failed_agent) notifyFailure(*out.failed_agent, out.tick);  // may block on a hung agent: no lock held
+  {
+    std::lock_guard<std::mutex> lock(notify_mutex_);
+    to_announce_.push_back(std::move(out));
+  }
+  notify_cv_.notify_one();
+}
 
+// Nobody reports the next tick before its world state is out, so the notifier is always done
+// with tick t before tick t + 1 can close: announcements never overlap.
+void EnvironmentNode::notifierLoop() {
+  for (;;) {
+    TickOutcome out;
+    {
+      std::unique_lock<std::mutex> lock(notify_mutex_);
+      notify_cv_.wait(lock, [&] { return stop_notifier_ || !to_announce_.empty(); });
+      if (stop_notifier_) return;
+      out = std::move(to_announce_.front());
+      to_announce_.pop_front();
+    }
+    announce(out);
+  }
+}
+
+void EnvironmentNode::announce(const TickOutcome& out) {
+  if (out.failed_agent) notifyFailure(*out.failed_agent, out.tick);  // may block on a hung agent: no lock held
+  if (finished_) return;
   publishWorld(out.tick);
   glocal_msgs::TickReport r;
   r.reporter = kMe;

@@ -1,9 +1,10 @@
 #pragma once
 // ROS wrapper of the environment: translates agent states, plans and lock calls into Referee
 // calls (the rules, ROS-free), publishes the world state each tick, tells the agents of a
-// failure one by one, and ends the mission with the result. Its stall watchdog runs on a callback
-// queue and thread of its own, so an agent that hangs while being told of a failure (the call
-// blocks the main spinner) cannot stop the watchdog from ending the run.
+// failure one by one, and ends the mission with the result. The failure notices (blocking service
+// calls) and the world-state broadcast that follows them run on a notifier thread, and the stall
+// watchdog on a callback queue and thread of its own: an agent that hangs while being told of a
+// failure blocks neither the node's callbacks (lock services, states) nor the watchdog.
 #include <glocal_msgs/AgentState.h>
 #include <glocal_msgs/LockPlanner.h>
 #include <glocal_msgs/LockTask.h>
@@ -12,7 +13,10 @@
 #include <ros/ros.h>
 
 #include <atomic>
+#include <condition_variable>
+#include <deque>
 #include <mutex>
+#include <thread>
 
 #include <map>
 #include <memory>
@@ -40,6 +44,8 @@ class EnvironmentNode {
   void checkReady(const ros::WallTimerEvent&);
   void watchdog(const ros::WallTimerEvent&);
   void tryProcess();
+  void notifierLoop();
+  void announce(const TickOutcome& out);
   void notifyFailure(int victim, std::uint32_t tick);
   void publishWorld(std::uint32_t tick);
   void finish();
@@ -58,6 +64,12 @@ class EnvironmentNode {
   ros::WallTime started_;
   ros::CallbackQueue watchdog_queue_;
   std::unique_ptr<ros::AsyncSpinner> watchdog_spinner_;
+  // Closed ticks waiting to be announced (failure notices, world state, tick report), in order.
+  std::thread notifier_;
+  std::mutex notify_mutex_;
+  std::condition_variable notify_cv_;
+  std::deque<TickOutcome> to_announce_;
+  bool stop_notifier_ = false;  // guarded by notify_mutex_
   // Shared with the watchdog thread: the referee, the progress time and the ready flag are
   // touched under mutex_, which is never held during a service call.
   std::mutex mutex_;
