@@ -47,6 +47,10 @@ if(CATKIN_ENABLE_TESTING)
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_sim_matches_ros.py
             ${CMAKE_CURRENT_SOURCE_DIR}/../launch/benchmark.launch ${CATKIN_DEVEL_PREFIX}/lib/glocal_sim/glocal_sim
             ${CMAKE_CURRENT_SOURCE_DIR}/../config/missions)
+  # glocal_sim and glocal_generate: --help, result file, bad input.
+  add_test(NAME glocal_tools_cli
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_tools_cli.py
+            ${CATKIN_DEVEL_PREFIX}/lib ${CMAKE_CURRENT_SOURCE_DIR}/../config/missions)
   # The paper-grid tools: analysis on a fixed CSV, and the runner end to end on a tiny grid.
   add_test(NAME glocal_analysis COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_analysis.py)
   add_test(NAME glocal_benchmark_runner COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_runner.py)

@@ -17,6 +17,7 @@ catkin_package(
 include_directories(include ${YAML_CPP_INCLUDE_DIRS})
 
 add_library(${PROJECT_NAME}
+  src/cli_args.cpp
   src/instance_generator.cpp
   src/mission.cpp
   src/mission_io.cpp

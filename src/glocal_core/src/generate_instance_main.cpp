@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "glocal_core/cli_args.h"
 #include "glocal_core/instance_generator.h"
 #include "glocal_core/mission_io.h"
 
@@ -17,12 +18,6 @@ int usage(const std::string& problem) {
   return 2;
 }
 
-long long toInt(const std::string& flag, const std::string& value) {
-  std::size_t used = 0;
-  long long v = std::stoll(value, &used);
-  if (used != value.size()) throw std::invalid_argument(flag + " expects an integer, got '" + value + "'");
-  return v;
-}
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -35,13 +30,18 @@ int main(int argc, char** argv) {
         if (i + 1 >= argc) throw std::invalid_argument(flag + " needs a value");
         return argv[++i];
       };
+      if (flag == "--help" || flag == "-h") {
+        std::cout << "usage: glocal_generate --name NAME --tasks N [--agents M] [--capabilities K] "
+                     "[--failure-margin F] [--area METRES] [--seed S] [--return-to-start] -o FILE.yaml\n";
+        return 0;
+      }
       if (flag == "--name") spec.name = value();
-      else if (flag == "--tasks") spec.tasks = static_cast<int>(toInt(flag, value()));
-      else if (flag == "--agents") spec.agents = static_cast<int>(toInt(flag, value()));
-      else if (flag == "--capabilities") spec.capabilities = static_cast<int>(toInt(flag, value()));
-      else if (flag == "--failure-margin") spec.failure_margin = static_cast<int>(toInt(flag, value()));
-      else if (flag == "--area") spec.area_m = std::stod(value());
-      else if (flag == "--seed") spec.seed = static_cast<std::uint64_t>(toInt(flag, value()));
+      else if (flag == "--tasks") spec.tasks = static_cast<int>(glocal::integerArg(flag, value()));
+      else if (flag == "--agents") spec.agents = static_cast<int>(glocal::integerArg(flag, value()));
+      else if (flag == "--capabilities") spec.capabilities = static_cast<int>(glocal::integerArg(flag, value()));
+      else if (flag == "--failure-margin") spec.failure_margin = static_cast<int>(glocal::integerArg(flag, value()));
+      else if (flag == "--area") spec.area_m = glocal::realArg(flag, value());
+      else if (flag == "--seed") spec.seed = static_cast<std::uint64_t>(glocal::integerArg(flag, value()));
       else if (flag == "--return-to-start") spec.return_to_start = true;
       else if (flag == "-o" || flag == "--output") out = value();
       else return usage("unknown argument '" + flag + "'");

@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "glocal_core/cli_args.h"
 #include "glocal_core/mission_error.h"
 #include "glocal_core/mission_io.h"
 #include "glocal_core/plan.h"
@@ -38,29 +39,8 @@ const char* kUsage =
     "usage: glocal_plan MISSION.yaml|FILE.tsp [--agents M] [-o PLAN.yaml] [--seed N] [--population P]\n"
     "                   [--generations G] [--time-limit S] [--mode paper] [--config PLANNER.yaml]\n";
 
-long long integer(const std::string& flag, const std::string& text) {
-  std::size_t used = 0;
-  long long v = 0;
-  try {
-    v = std::stoll(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used == 0 || used != text.size()) throw std::invalid_argument(flag + " expects an integer, got '" + text + "'");
-  return v;
-}
-
-double real(const std::string& flag, const std::string& text) {
-  std::size_t used = 0;
-  double v = 0;
-  try {
-    v = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used == 0 || used != text.size()) throw std::invalid_argument(flag + " expects a number, got '" + text + "'");
-  return v;
-}
+long long integer(const std::string& flag, const std::string& text) { return glocal::integerArg(flag, text); }
+double real(const std::string& flag, const std::string& text) { return glocal::realArg(flag, text); }
 
 Arguments parse(int argc, char** argv) {
   Arguments a;

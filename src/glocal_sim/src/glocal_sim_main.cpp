@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "glocal_core/cli_args.h"
 #include "glocal_core/mission_error.h"
 #include "glocal_core/mission_io.h"
 #include "glocal_core/run_config.h"
@@ -34,18 +35,6 @@ int bad(const std::string& message) {
   return 2;
 }
 
-long long integer(const std::string& flag, const std::string& text) {
-  std::size_t used = 0;
-  long long v = 0;
-  try {
-    v = std::stoll(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used == 0 || used != text.size()) throw std::invalid_argument(flag + " expects an integer, got '" + text + "'");
-  return v;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -65,8 +54,8 @@ int main(int argc, char** argv) {
         std::cout << kUsage;
         return 0;
       } else if (flag == "--approach") approach = value();
-      else if (flag == "--failures") failures = integer(flag, value());
-      else if (flag == "--seed") seed = integer(flag, value());
+      else if (flag == "--failures") failures = glocal::integerArg(flag, value());
+      else if (flag == "--seed") seed = glocal::integerArg(flag, value());
       else if (flag == "--params") overlay = value();
       else if (flag == "--config-dir") config_dir = value();
       else if (flag == "-o" || flag == "--output") output = value();
