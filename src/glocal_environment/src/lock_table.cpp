@@ -35,6 +35,20 @@ void LockTable::clearTaskLocks() {
   tasks_.clear();
 }
 
+std::vector<std::string> LockTable::releaseTasksOf(const std::string& agent) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  std::vector<std::string> released;
+  for (auto it = tasks_.begin(); it != tasks_.end();) {
+    if (it->second == agent) {
+      released.push_back(it->first);
+      it = tasks_.erase(it);
+    } else {
+      ++it;
+    }
+  }
+  return released;
+}
+
 void LockTable::plannerDone() {
   std::lock_guard<std::mutex> lock(mutex_);
   planner_.clear();

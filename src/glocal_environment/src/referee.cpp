@@ -92,6 +92,7 @@ void Referee::injectFailure(std::uint32_t t, TickOutcome& out) {
   if (candidates.empty()) return;  // nobody executing can fail without making it infeasible: try next tick
   const int victim = injector_.inject(candidates);
   world_.markBroken(victim);
+  locks_.releaseTasksOf(mission_.agents[victim].name);  // none today: task locks were just cleared
   result_.failures.push_back(FailureRecord{victim, t, ""});
   open_failure_ = result_.failures.size() - 1;
   out.failed_agent = victim;

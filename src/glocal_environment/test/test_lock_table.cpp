@@ -67,3 +67,16 @@ TEST(LockTable, ExactlyOneWinnerAmongConcurrentContenders) {
   for (int k = 0; k < kThreads; ++k) planner_holders += planner[k];
   EXPECT_EQ(planner_holders, 1);
 }
+
+TEST(LockTable, FailedAgentReleasesItsTaskLocksOnly) {
+  LockTable locks;
+  locks.acquireTask("a", "t1");
+  locks.acquireTask("a", "t3");
+  locks.acquireTask("b", "t2");
+  locks.acquirePlanner("a");
+  EXPECT_EQ(locks.releaseTasksOf("a"), (std::vector<std::string>{"t1", "t3"}));
+  EXPECT_TRUE(locks.acquireTask("c", "t1").granted);   // free for a survivor
+  EXPECT_EQ(locks.acquireTask("c", "t2").holder, "b");  // others' locks untouched
+  EXPECT_EQ(locks.plannerHolder(), "a");                 // until its plan arrives
+  EXPECT_TRUE(locks.releaseTasksOf("nobody").empty());
+}

@@ -6,6 +6,7 @@
 #include <map>
 #include <mutex>
 #include <string>
+#include <vector>
 
 namespace glocal_environment {
 
@@ -21,6 +22,11 @@ class LockTable {
   // Task locks last for the negotiation round of one tick; the environment clears them when the
   // next tick's states are in, so a task negotiated once is not negotiated again in that round.
   void clearTaskLocks();
+  // A failed agent gives up every task lock it holds, so a survivor can negotiate those tasks
+  // at once. (Its planner lock, if any, stays until the plan it asked for arrives: that plan
+  // still comes, and a second call meanwhile would be refused by the planner.) Returns the
+  // tasks released.
+  std::vector<std::string> releaseTasksOf(const std::string& agent);
 
   LockResult acquirePlanner(const std::string& agent);
   LockResult releasePlanner(const std::string& agent);
