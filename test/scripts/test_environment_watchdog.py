@@ -1,17 +1,21 @@
 #!/usr/bin/python3
-"""The stall watchdog still ends a run when an agent hangs inside the failure notification.
+"""An agent that hangs inside the failure notification freezes neither the environment nor its
+stall watchdog.
 
-The environment tells agents of a failure by service calls from its main spinner. Here two fake
-agents (processes of this script) answer nothing: their notify_failure handlers never return,
-as a robot that hangs (SIGSTOP) would. With a failure due at tick 0 (eq. 5 window 0..0) the
-environment's call to the victim blocks forever; the watchdog, on a thread and queue of its
-own, must still end the run after stall_timeout_s with exit 3.
+Two fake agents (processes of this script) never answer notify_failure, as a robot that hangs
+(SIGSTOP) would. With a failure due at tick 0 (eq. 5 window 0..0) the environment's call to the
+victim blocks forever. While it does, the environment must still answer lock_task (its
+notifications run on a thread of their own), and the watchdog (on its own queue and thread) must
+end the run after stall_timeout_s with exit 3.
 
 usage: test_environment_watchdog.py DEVEL_LIB_DIR CONFIG_DIR MISSION.yaml
 """
 import os
+import shutil
 import subprocess
 import sys
+import tempfile
+import threading
 import time
 import unittest
 import uuid
@@ -21,7 +25,7 @@ sys.path.insert(0, os.path.join(HERE, "..", "..", "scripts"))
 sys.path.insert(0, HERE)
 
 
-def fake_agent(name, mission_path):
+def fake_agent(name, mission_path, marker_dir):
     """A participant that reports tick 0 and then hangs in notify_failure."""
     import rospy
     import yaml
@@ -32,7 +36,11 @@ def fake_agent(name, mission_path):
     mission = yaml.safe_load(open(mission_path))
     me = next(a for a in mission["agents"] if a["name"] == name)
     tasks = [t["name"] for t in mission["tasks"]]
-    rospy.Service(name + "/notify_failure", NotifyFailure, lambda req: time.sleep(3600))
+    def hang(req):
+        open(os.path.join(marker_dir, "notified_" + name), "w").close()
+        time.sleep(3600)
+
+    rospy.Service(name + "/notify_failure", NotifyFailure, hang)
     states = rospy.Publisher("agent_state", AgentState, queue_size=10)
     rospy.Publisher("plan", Plan, queue_size=1, latch=True)  # the environment waits for a plan publisher
     rospy.Subscriber("world_state", WorldState, lambda msg: None)
@@ -41,6 +49,26 @@ def fake_agent(name, mission_path):
         states.publish(AgentState(agent=name, tick=0, x=me["position"][0], y=me["position"][1],
                                   state=AgentState.EXECUTE, current_task=tasks[0], allocated_tasks=tasks))
         time.sleep(0.2)
+
+
+def lock_answered(env, ns, timeout_s=3.0):
+    """True when the environment answers one lock_task call within timeout_s (wall seconds)."""
+    os.environ.update({k: env[k] for k in ("ROS_MASTER_URI", "ROS_IP")})
+    import rospy
+    from glocal_msgs.srv import LockTask
+    rospy.init_node("watchdog_tester", anonymous=True, disable_signals=True)
+    answer = []
+    proxy = rospy.ServiceProxy(ns + "/lock_task", LockTask)
+
+    def call():
+        try:
+            answer.append(proxy(agent="agent_0", task="task_0", acquire=True).granted)
+        except Exception as e:  # noqa: BLE001 - any failure counts as no answer
+            answer.append(e)
+    caller = threading.Thread(target=call, daemon=True)
+    caller.start()
+    caller.join(timeout_s)
+    return bool(answer) and answer[0] is True
 
 
 class WatchdogOnItsOwnThread(unittest.TestCase):
@@ -52,24 +80,35 @@ class WatchdogOnItsOwnThread(unittest.TestCase):
             ns = "/hang"
             params = defaults()
             params.update({"environment/failures": 1, "environment/failure_window_low": 0.0,
-                           "environment/failure_window_high": 0.0, "environment/stall_timeout_s": 2.0,
-                           "use_sim_time": False})
+                           "environment/failure_window_high": 0.0, "environment/stall_timeout_s": 5.0})
+            markers = tempfile.mkdtemp(prefix="glocal_watchdog_")
             for key, value in params.items():
                 NodeParameters.proxy.setParam("/test", ns + "/" + key, value)
-            fakes = [subprocess.Popen([sys.executable, __file__, "--fake", name, MISSION, "__ns:=" + ns], env=env,
+            fakes = [subprocess.Popen([sys.executable, __file__, "--fake", name, MISSION, markers, "__ns:=" + ns], env=env,
                                       stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True)
                      for name in ("agent_0", "agent_1")]
             started = time.time()
+            node = subprocess.Popen([os.path.join(LIB, "glocal_environment", "environment_node"), "__ns:=" + ns,
+                                     "__name:=environment"], env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                                    text=True)
             try:
-                r = subprocess.run([os.path.join(LIB, "glocal_environment", "environment_node"), "__ns:=" + ns,
-                                    "__name:=environment"], env=env, capture_output=True, text=True, timeout=60)
+                deadline = time.time() + 30
+                while not any(f.startswith("notified_") for f in os.listdir(markers)) and time.time() < deadline:
+                    time.sleep(0.05)  # waiting for the environment to reach the hung agent (test set-up only)
+                self.assertTrue(os.listdir(markers), "the environment never called notify_failure")
+                self.assertTrue(lock_answered(env, ns), "lock_task unanswered while an agent hangs in notify_failure")
+                out, _ = node.communicate(timeout=60)
+                code = node.returncode
             finally:
+                if node.poll() is None:
+                    node.kill()
+                    node.wait()
                 for p in fakes:
                     p.kill()
                     p.wait()
-            out = r.stdout + r.stderr
+                shutil.rmtree(markers, ignore_errors=True)
             self.assertIn("fails at tick 0", out, "no failure was injected: the test did not reach the hang")
-            self.assertEqual(r.returncode, 3, out)
+            self.assertEqual(code, 3, out)
             self.assertIn("no progress for", out)
             self.assertLess(time.time() - started, 30, "the watchdog took far longer than stall_timeout_s")
         finally:
@@ -78,7 +117,7 @@ class WatchdogOnItsOwnThread(unittest.TestCase):
 
 if __name__ == "__main__":
     if len(sys.argv) > 1 and sys.argv[1] == "--fake":
-        fake_agent(sys.argv[2], sys.argv[3])
+        fake_agent(sys.argv[2], sys.argv[3], sys.argv[4])
         sys.exit(0)
     LIB = sys.argv[1] if len(sys.argv) > 1 else "devel/lib"
     CONFIG = sys.argv[2] if len(sys.argv) > 2 else "config"
