@@ -95,6 +95,12 @@ Reply AgentCore::replyTo(int task) const {
   return reply;
 }
 
+std::size_t AgentCore::othersAlive() const {
+  std::size_t alive = 0;
+  for (std::size_t a = 0; a < world_.broken.size(); ++a) alive += !world_.broken[a] && static_cast<int>(a) != self_;
+  return alive;
+}
+
 void AgentCore::award(int task) {
   if (!broken() && std::find(won_.begin(), won_.end(), task) == won_.end()) won_.push_back(task);
 }

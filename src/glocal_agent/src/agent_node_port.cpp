@@ -36,10 +36,7 @@ LockAnswer AgentNode::lockPlanner() {
 
 std::size_t AgentNode::expectedReplies() {
   std::lock_guard<std::mutex> lock(core_mutex_);
-  const auto& broken = core_->world().broken;
-  std::size_t expected = 0;
-  for (std::size_t a = 0; a < broken.size(); ++a) expected += !broken[a] && static_cast<int>(a) != self_;
-  return expected;
+  return core_->othersAlive();
 }
 
 Reply AgentNode::ownReply(int task) {

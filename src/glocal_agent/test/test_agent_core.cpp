@@ -52,6 +52,17 @@ TEST(AgentCore, PendingTasksOfTheFailedAgentMinusPerceivedComplete) {
   EXPECT_TRUE(core.broken());
 }
 
+TEST(AgentCore, ExpectsRepliesFromTheOtherLiveAgentsOnly) {
+  const auto m = mission();
+  AgentCore core(m, 0, 1.0, {});
+  auto w = world(m);
+  core.observeWorld(w);
+  EXPECT_EQ(core.othersAlive(), 2u);  // a1, a2; never itself
+  w.broken[1] = true;
+  core.observeWorld(w);
+  EXPECT_EQ(core.othersAlive(), 1u);
+}
+
 TEST(AgentCore, RepliesComeFromTheSnapshotOfTheRound) {
   const auto m = mission();
   AgentCore core(m, 1, 1.0, {});

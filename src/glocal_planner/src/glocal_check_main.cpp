@@ -62,12 +62,10 @@ int main(int argc, char** argv) {
       return fail("launch arg failures = '" + std::to_string(failures) + "': must be in [0, " +
                   std::to_string(mission.agents.size() - 1) + "]");
     }
-    if (approach != "glocal" && approach != "planner") {
-      return fail("launch arg approach = '" + approach + "': must be glocal or planner");
-    }
+    const glocal::Approach parsed = glocal::parseApproach("launch arg approach", approach);
     if (!config_dir.empty()) {
       glocal::RunConfig c = glocal::loadRunConfig(config_dir, overlay);
-      c.approach = glocal::parseApproach("approach", approach);
+      c.approach = parsed;
       c.failures = static_cast<int>(failures);
       std::vector<std::string> names;
       for (const auto& a : mission.agents) names.push_back(a.name);

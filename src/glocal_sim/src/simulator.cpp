@@ -24,12 +24,7 @@ class Simulator::Port : public glocal_agent::NegotiationPort {
   LockAnswer lockPlanner() override {
     return sim_.referee_->lockPlanner(name_, true).granted ? LockAnswer::Granted : LockAnswer::Held;
   }
-  std::size_t expectedReplies() override {
-    const auto& broken = sim_.agents_[self_]->world().broken;
-    std::size_t expected = 0;
-    for (std::size_t a = 0; a < broken.size(); ++a) expected += !broken[a] && static_cast<int>(a) != self_;
-    return expected;
-  }
+  std::size_t expectedReplies() override { return sim_.agents_[self_]->othersAlive(); }
   Reply ownReply(int task) override { return sim_.agents_[self_]->replyTo(task); }
   void publishHelpRequest(int task, std::uint64_t request_id, std::uint32_t) override {
     // Every live agent but the requester answers at once (a broken agent does not communicate).

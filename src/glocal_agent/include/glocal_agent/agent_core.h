@@ -52,6 +52,8 @@ class AgentCore {
   // reply of this negotiation round is independent of the order in which tasks get awarded.
   std::vector<int> onFailure(int failed_agent);
   Reply replyTo(int task) const;
+  // Replies a help request of this agent should get: the other agents not known to be broken.
+  std::size_t othersAlive() const;
   // A task this agent won; it joins the route at the start of the next tick (in task order).
   void award(int task);
 
