@@ -293,6 +293,10 @@ void AgentNode::workerLoop() {
       jobs_.pop_front();
     }
     const NegotiationSummary summary = negotiator_->run(job);
+    if (!summary.timed_out.empty()) {
+      ROS_WARN("%s: t_w = %.1f s passed before every reply came, for %zu task(s) of %s", params_.agent.c_str(),
+               params_.reply_timeout_s, summary.timed_out.size(), mission_.agents[job.failed_agent].name.c_str());
+    }
     if (!summary.failed.empty()) {
       ROS_INFO("%s: %zu of the tasks of %s found no helper%s", params_.agent.c_str(), summary.failed.size(),
                mission_.agents[job.failed_agent].name.c_str(), summary.replan_requested ? "; re-plan requested" : "");

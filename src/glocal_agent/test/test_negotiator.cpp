@@ -91,6 +91,7 @@ TEST(Negotiator, SuccessAwardsTheHighestValueAndNeverCallsThePlanner) {
   EXPECT_EQ(f.port.allocations, (std::vector<std::pair<int, std::string>>{{7, "c"}}));
   EXPECT_EQ(s.assigned, std::vector<int>{7});
   EXPECT_TRUE(s.failed.empty());
+  EXPECT_TRUE(s.timed_out.empty());  // both expected replies came
   EXPECT_EQ(f.port.planner_lock_calls, 0);
   EXPECT_TRUE(f.port.replans.empty());
   EXPECT_EQ(f.port.started, 1);
@@ -204,6 +205,7 @@ TEST(Negotiator, ReplyTimeoutDecidesOnTheRepliesReceived) {
   f.port.replies[1] = {{"c", 0.0, 0.2}};
   const auto s = f.negotiator.run(job({1}));
   EXPECT_EQ(s.assigned, std::vector<int>{1});
+  EXPECT_EQ(s.timed_out, std::vector<int>{1});
   ASSERT_EQ(f.port.assignments.size(), 1u);
   EXPECT_EQ(f.port.assignments[0].first, "c");
 }

@@ -72,6 +72,7 @@ struct NegotiationSummary {
   std::vector<int> assigned;          // tasks awarded to another agent (accepted)
   std::vector<int> failed;            // tasks left without a winner
   std::vector<int> skipped;           // tasks whose lock another agent held
+  std::vector<int> timed_out;         // tasks decided after t_w with fewer replies than expected
   bool replan_requested = false;      // this agent held the planner lock and asked for a re-plan
   bool planner_locked_by_other = false;
 };
