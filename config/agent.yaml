@@ -12,3 +12,14 @@ reply_timeout_s: 5.0
 willingness: 0.0
 # Per-agent overrides of `willingness`, e.g. {agent_3: -0.5}. Default: none.
 willingness_by_agent: {}
+# Wall seconds between two heartbeats (topic `heartbeat`, from the agent's main spinner), > 0;
+# keep it well under environment/agent_timeout_s. Default: 0.5.
+heartbeat_period_s: 0.5
+# A re-plan request that fails (the planner is down, e.g. respawning) or whose plan does not come
+# within replan_timeout_s is sent again, at most replan_retries more times, waiting replan_retry_s
+# before the first retry and twice as long before each next one (1 + 2 + 4 + 8 + 16 = 31 s in all
+# by default). After the last one the requester releases the planner lock and the environment ends
+# the mission with `aborted` in the result. Defaults: 5, 1.0 [s], 60.0 [s, wall].
+replan_retries: 5
+replan_retry_s: 1.0
+replan_timeout_s: 60.0

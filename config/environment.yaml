@@ -13,3 +13,6 @@ result_file: ""
 # Wall seconds without a completed tick before the environment gives up with an error (a dead
 # or hung node must not hang the run) [s], > 0. Default: 60.
 stall_timeout_s: 60.0
+# Wall seconds without a heartbeat after which a live agent is declared failed with cause `hang`
+# (a crashed agent is declared failed as soon as its connection drops), > 0. Default: 5.0.
+agent_timeout_s: 5.0

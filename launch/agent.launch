@@ -3,7 +3,8 @@
 <launch>
   <arg name="agent" doc="mission agent name this node plays"/>
   <arg name="output" default="log" doc="log | screen"/>
-  <node pkg="glocal_agent" type="agent_node" name="$(arg agent)_node" required="true" output="$(arg output)">
+  <!-- Not required: a robot that crashes is a failure the mission repairs (README "Faults"). -->
+  <node pkg="glocal_agent" type="agent_node" name="$(arg agent)_node" required="false" output="$(arg output)">
     <param name="agent" value="$(arg agent)"/>
   </node>
 </launch>

@@ -44,7 +44,8 @@
   <param name="environment/result_file" value="$(arg result_file)"/>
   <rosparam if="$(eval arg('observers') != '')" param="clock/observers" subst_value="true">$(arg observers)</rosparam>
 
-  <node pkg="glocal_planner" type="planner_node" name="planner" required="true" output="$(arg output)"/>
+  <!-- The planner respawns when it dies; a re-plan it was computing is asked again (README "Faults"). -->
+  <node pkg="glocal_planner" type="planner_node" name="planner" respawn="true" output="$(arg output)"/>
   <node pkg="glocal_clock" type="clock_node" name="clock" required="true" output="$(arg output)"/>
   <node pkg="glocal_environment" type="environment_node" name="environment" required="$(arg required)" output="screen"/>
   <include file="$(dirname)/agents.launch">

@@ -47,43 +47,70 @@ def kill_run(run_id):
             pass
 
 
+class Launch:
+    """One roslaunch of LAUNCH on a private master, started at once; wait() ends it.
+
+    Whatever happens, no process of the run outlives wait(): a timed-out roslaunch gets SIGINT
+    (it then stops its nodes and master), and anything left after that, or after a roslaunch that
+    died on its own, is killed. The output goes through a file, not a pipe, so a leftover process
+    holding it can never make the caller wait. run_id (default: a fresh one) tags every process
+    of the run (run_processes, node_pid).
+    """
+
+    def __init__(self, launch_file, args, run_id=None):
+        self.port = free_port()
+        self.run_id = run_id or uuid.uuid4().hex
+        self.env = dict(os.environ, ROS_MASTER_URI="http://127.0.0.1:%d" % self.port, GLOCAL_RUN_ID=self.run_id)
+        self.env["PATH"] = "/usr/bin:" + self.env.get("PATH", "")  # Debian's python3 sees the ROS modules
+        self.env.pop("ROS_HOSTNAME", None)
+        self.env.setdefault("ROS_IP", "127.0.0.1")
+        # The workspace's environment (package paths, message modules), whatever the caller sourced.
+        launch = " ".join(shlex.quote(x) for x in ["roslaunch", "-p", str(self.port), "--screen", launch_file] + list(args))
+        self.cmd = ["bash", "-c", "source %s >/dev/null && exec %s" % (shlex.quote(os.path.join(ROOT, "devel", "setup.bash")), launch)]
+        self.log = tempfile.TemporaryFile(mode="w+", prefix="glocal_launch_")
+        self.proc = subprocess.Popen(self.cmd, env=self.env, stdout=self.log, stderr=subprocess.STDOUT, text=True,
+                                     stdin=subprocess.DEVNULL, start_new_session=True)
+
+    def node_pid(self, node_name):
+        """PID of this run's node NODE_NAME (its __name), or None."""
+        marker = ("__name:=%s" % node_name).encode()
+        for pid in run_processes(self.run_id):
+            try:
+                with open("/proc/%d/cmdline" % pid, "rb") as f:
+                    if marker in f.read().split(b"\0"):
+                        return pid
+            except OSError:
+                continue
+        return None
+
+    def wait(self, timeout):
+        """Returns CompletedProcess (output in .stdout); raises TimeoutExpired after `timeout` s."""
+        timed_out = False
+        try:
+            self.proc.wait(timeout=timeout)
+        except subprocess.TimeoutExpired:
+            timed_out = True
+            os.killpg(self.proc.pid, signal.SIGINT)
+            deadline = time.time() + SHUTDOWN_GRACE_S
+            while self.proc.poll() is None and time.time() < deadline:
+                time.sleep(0.1)
+        finally:
+            if self.proc.poll() is None:
+                os.killpg(self.proc.pid, signal.SIGKILL)
+            self.proc.wait()
+            kill_run(self.run_id)
+        self.log.seek(0)
+        out = self.log.read()
+        self.log.close()
+        if timed_out:
+            raise subprocess.TimeoutExpired(self.cmd, timeout, output=out, stderr="")
+        return subprocess.CompletedProcess(self.cmd, self.proc.returncode, out, "")
+
+
 def roslaunch(launch_file, args, timeout, run_id=None):
     """roslaunch LAUNCH args... on its own master; returns CompletedProcess (output in .stdout).
 
-    Raises subprocess.TimeoutExpired after `timeout` seconds, with the output so far. Whatever
-    happens, no process of the run outlives this call: a timed-out roslaunch gets SIGINT (it then
-    stops its nodes and master), and anything left after that, or after a roslaunch that died on
-    its own, is killed. The output goes through a file, not a pipe, so a leftover process holding
-    it can never make the caller wait. run_id (default: a fresh one) tags every process of the run.
+    Raises subprocess.TimeoutExpired after `timeout` seconds, with the output so far; no process
+    of the run outlives this call (Launch.wait).
     """
-    port = free_port()
-    run_id = run_id or uuid.uuid4().hex
-    env = dict(os.environ, ROS_MASTER_URI="http://127.0.0.1:%d" % port, GLOCAL_RUN_ID=run_id)
-    env["PATH"] = "/usr/bin:" + env.get("PATH", "")  # Debian's python3 sees the ROS modules
-    env.pop("ROS_HOSTNAME", None)
-    env.setdefault("ROS_IP", "127.0.0.1")
-    # The workspace's environment (package paths, message modules), whatever the caller sourced.
-    launch = " ".join(shlex.quote(x) for x in ["roslaunch", "-p", str(port), "--screen", launch_file] + list(args))
-    cmd = ["bash", "-c", "source %s >/dev/null && exec %s" % (shlex.quote(os.path.join(ROOT, "devel", "setup.bash")), launch)]
-    with tempfile.TemporaryFile(mode="w+", prefix="glocal_launch_") as log:
-        proc = subprocess.Popen(cmd, env=env, stdout=log, stderr=subprocess.STDOUT, text=True,
-                                stdin=subprocess.DEVNULL, start_new_session=True)
-        timed_out = False
-        try:
-            proc.wait(timeout=timeout)
-        except subprocess.TimeoutExpired:
-            timed_out = True
-            os.killpg(proc.pid, signal.SIGINT)
-            deadline = time.time() + SHUTDOWN_GRACE_S
-            while proc.poll() is None and time.time() < deadline:
-                time.sleep(0.1)
-        finally:
-            if proc.poll() is None:
-                os.killpg(proc.pid, signal.SIGKILL)
-            proc.wait()
-            kill_run(run_id)
-        log.seek(0)
-        out = log.read()
-    if timed_out:
-        raise subprocess.TimeoutExpired(cmd, timeout, output=out, stderr="")
-    return subprocess.CompletedProcess(cmd, proc.returncode, out, "")
+    return Launch(launch_file, args, run_id).wait(timeout)

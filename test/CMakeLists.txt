@@ -34,6 +34,16 @@ if(CATKIN_ENABLE_TESTING)
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_environment_watchdog.py
             ${CATKIN_DEVEL_PREFIX}/lib ${CMAKE_CURRENT_SOURCE_DIR}/../config
             ${CMAKE_CURRENT_SOURCE_DIR}/missions/two_agents.yaml)
+  # Real faults (README "Faults"): SIGKILL / SIGSTOP of agents and of the planner in whole runs,
+  # one ctest entry per case (each joins its run's master as a listener).
+  execute_process(COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_faults.py --list
+                  OUTPUT_VARIABLE fault_cases OUTPUT_STRIP_TRAILING_WHITESPACE)
+  string(REPLACE "\n" ";" fault_cases "${fault_cases}")
+  foreach(case ${fault_cases})
+    add_test(NAME glocal_fault_${case}
+      COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_faults.py
+              ${CMAKE_CURRENT_SOURCE_DIR}/../launch/benchmark.launch ${case})
+  endforeach()
   # A run never outlives its launcher (timeouts, a roslaunch that dies).
   add_test(NAME glocal_launch_cleanup
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_launch_cleanup.py

@@ -25,6 +25,7 @@ add_library(${PROJECT_NAME}
   src/number_format.cpp
   src/plan.cpp
   src/planning_problem.cpp
+  src/replan_retry.cpp
   src/route_time.cpp
   src/routes.cpp
   src/run_config.cpp
@@ -52,6 +53,7 @@ if(CATKIN_ENABLE_TESTING)
     test/test_tsplib.cpp
     test/test_plan_io.cpp
     test/test_run_config.cpp
+    test/test_replan_retry.cpp
     WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/test)
   # The committed benchmark missions live at the workspace top (config/missions).
   target_compile_definitions(${PROJECT_NAME}_test PRIVATE

@@ -8,6 +8,7 @@ add_message_files(FILES
   Assignment.msg
   FailureNotice.msg
   FailureRecord.msg
+  Heartbeat.msg
   HelpRequest.msg
   MissionResult.msg
   Plan.msg

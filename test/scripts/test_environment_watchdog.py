@@ -80,7 +80,9 @@ class WatchdogOnItsOwnThread(unittest.TestCase):
             ns = "/hang"
             params = defaults()
             params.update({"environment/failures": 1, "environment/failure_window_low": 0.0,
-                           "environment/failure_window_high": 0.0, "environment/stall_timeout_s": 5.0})
+                           "environment/failure_window_high": 0.0, "environment/stall_timeout_s": 5.0,
+                           # the fakes send no heartbeats: this test is about the stall watchdog
+                           "environment/agent_timeout_s": 600.0})
             markers = tempfile.mkdtemp(prefix="glocal_watchdog_")
             for key, value in params.items():
                 NodeParameters.proxy.setParam("/test", ns + "/" + key, value)

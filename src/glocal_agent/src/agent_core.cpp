@@ -62,7 +62,7 @@ AgentCore::TickStatus AgentCore::tick(std::uint32_t t) {
   return TickStatus::Done;
 }
 
-std::vector<int> AgentCore::onFailure(int failed_agent) {
+std::vector<int> AgentCore::onFailure(int failed_agent, const std::vector<int>* tasks) {
   if (failed_agent == self_) {
     machine_.broke();
     executor_.clear();
@@ -70,7 +70,7 @@ std::vector<int> AgentCore::onFailure(int failed_agent) {
     return {};
   }
   std::vector<int> pending;
-  for (int task : world_.allocated.at(failed_agent)) {
+  for (int task : tasks ? *tasks : world_.allocated.at(failed_agent)) {
     if (!world_.completed[task]) pending.push_back(task);
   }
   snapshot_active_ = true;

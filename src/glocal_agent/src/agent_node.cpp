@@ -1,5 +1,6 @@
 #include "glocal_agent/agent_node.h"
 
+#include <glocal_msgs/Heartbeat.h>
 #include <glocal_msgs/LockPlanner.h>
 #include <glocal_msgs/LockTask.h>
 #include <glocal_msgs/RequestReplan.h>
@@ -32,6 +33,10 @@ void AgentNode::loadParams(ros::NodeHandle& nh, ros::NodeHandle& nh_private) {
   params_.disposition = c.willingness_by_agent.count(params_.agent) ? c.willingness_by_agent[params_.agent] : c.willingness;
   params_.tick_s = c.tick_s;
   params_.replan = glocal::ReplanTiming::of(c);
+  params_.heartbeat_period_s = c.heartbeat_period_s;
+  params_.replan_retry.retries = c.replan_retries;
+  params_.replan_retry.first_pause_s = c.replan_retry_s;
+  params_.replan_retry.timeout_s = c.replan_timeout_s;
 }
 
 AgentNode::AgentNode(ros::NodeHandle& nh, ros::NodeHandle& nh_private) : nh_(nh) {
@@ -54,6 +59,16 @@ AgentNode::AgentNode(ros::NodeHandle& nh, ros::NodeHandle& nh_private) : nh_(nh)
   reply_sub_ = nh_.subscribe("willingness_reply", 1024, &AgentNode::onReply, this, ros::TransportHints().tcpNoDelay());
   notify_srv_ = nh_.advertiseService(params_.agent + "/notify_failure", &AgentNode::onNotifyFailure, this);
   assign_srv_ = nh_.advertiseService(params_.agent + "/assign_task", &AgentNode::onAssignTask, this);
+  // Liveness (README "Faults"): heartbeats from the main spinner, so a hung process goes silent;
+  // and a link from the environment, which it sees drop when this process dies.
+  heartbeat_pub_ = nh_.advertise<glocal_msgs::Heartbeat>("heartbeat", n * 2);
+  liveness_sub_ = nh_.subscribe(params_.agent + "/liveness", 1, +[](const glocal_msgs::Heartbeat&) {});
+  heartbeat_timer_ = nh_.createWallTimer(ros::WallDuration(params_.heartbeat_period_s), [this](const ros::WallTimerEvent&) {
+    glocal_msgs::Heartbeat beat;
+    beat.agent = params_.agent;
+    beat.seq = heartbeat_seq_++;
+    heartbeat_pub_.publish(beat);
+  });
   NegotiatorConfig negotiation;
   negotiation.glocal = params_.glocal;
   negotiation.reply_policy = params_.reply_policy;
@@ -108,12 +123,8 @@ void AgentNode::checkReady(const ros::WallTimerEvent&) {
   // Persistent clients only now: one made before its server exists stays invalid for good.
   lock_task_ = nh_.serviceClient<glocal_msgs::LockTask>("lock_task", /*persistent=*/true);
   lock_planner_ = nh_.serviceClient<glocal_msgs::LockPlanner>("lock_planner", true);
-  request_replan_ = nh_.serviceClient<glocal_msgs::RequestReplan>("request_replan", true);
-  for (std::size_t a = 0; a < n; ++a) {
-    if (static_cast<int>(a) == self_) continue;
-    assign_clients_[static_cast<int>(a)] =
-        nh_.serviceClient<glocal_msgs::AssignTask>(mission_.agents[a].name + "/assign_task", true);
-  }
+  // assign_task and request_replan get a fresh, time-bounded connection per call
+  // (glocal_ros/service_call.h): their servers may die, hang or respawn.
   ready_ = true;
   ready_timer_.stop();
   report(0, glocal_msgs::TickReport::READY);
@@ -141,6 +152,12 @@ void AgentNode::onPlan(const glocal_msgs::Plan& msg) {
   {
     std::lock_guard<std::mutex> lock(core_mutex_);
     core_->offerPlan(std::move(plan));
+  }
+  {
+    std::lock_guard<std::mutex> lock(job_mutex_);
+    if (msg.plan_id > 0) served_request_tick_ = std::max<long long>(served_request_tick_, msg.requested_tick);
+    else ++planner_starts_;
+    job_cv_.notify_all();
   }
   plan_seen_ = true;
   if (waiting_tick_) {
@@ -209,7 +226,11 @@ void AgentNode::onWorld(const glocal_msgs::WorldState& msg) {
   bool broken;
   {
     std::lock_guard<std::mutex> lock(core_mutex_);
+    // The environment declared this agent failed (it was hung and has resumed, or its link
+    // dropped): it is out of the mission, whatever it thinks of itself.
+    const bool declared = world.broken[self_];
     core_->observeWorld(std::move(world));
+    if (declared && !core_->broken()) core_->onFailure(self_);
     broken = core_->broken();
   }
   if (broken) {
@@ -237,10 +258,24 @@ bool AgentNode::onNotifyFailure(glocal_msgs::NotifyFailure::Request& req, glocal
   res.ack = failed >= 0;
   if (failed < 0) return true;
   std::vector<int> pending;
+  // A real fault (crash, hang): the environment names the tasks to repair, since the failed
+  // agent's allocation may have changed after its last report (a task just awarded to it, a
+  // plan it never adopted). An injected failure: the paper's rule, from this agent's world view.
+  const bool real_fault = req.cause == "crash" || req.cause == "hang";
+  std::vector<int> named;
+  if (real_fault) {
+    try {
+      named = glocal_ros::taskIndices(mission_, req.tasks, "notify_failure");
+    } catch (const std::exception& e) {
+      ROS_ERROR("%s: %s", params_.agent.c_str(), e.what());
+      res.ack = false;
+      return true;
+    }
+  }
   {
     std::lock_guard<std::mutex> lock(core_mutex_);
     if (core_->broken()) return true;
-    pending = core_->onFailure(failed);
+    pending = core_->onFailure(failed, real_fault ? &named : nullptr);
   }
   if (failed == self_) return true;
   // Only handled once the world state of this tick is in (onWorld): short callback, no calls.
@@ -302,6 +337,20 @@ void AgentNode::workerLoop() {
                mission_.agents[job.failed_agent].name.c_str(), summary.replan_requested ? "; re-plan requested" : "");
     }
     report(job.tick, glocal_msgs::TickReport::UPDATE);
+    // After the report, so the clock can run up to the tick the plan is due at (the planner
+    // plans from the state after the request): see the re-plan through a planner crash.
+    if (summary.replan_requested) {
+      const glocal::ReplanFollowUp follow =
+          glocal::followReplan(static_cast<glocal::ReplanPort&>(*this), job.tick, summary.replan_accepted, params_.replan_retry);
+      if (follow.requests > 0 && follow.served) {
+        ROS_WARN("%s: re-plan of tick %u served after %d more request(s)", params_.agent.c_str(), job.tick, follow.requests);
+      }
+      if (!follow.served && !negotiator_->replies().stopped()) {
+        ROS_ERROR("%s: re-plan of tick %u not served after %d more request(s); releasing the planner lock",
+                  params_.agent.c_str(), job.tick, follow.requests);
+        releasePlanner();
+      }
+    }
   }
 }
 

@@ -7,7 +7,10 @@
 #include <glocal_msgs/RequestReplan.h>
 #include <glocal_msgs/TaskAllocation.h>
 
+#include <chrono>
+
 #include "glocal_agent/agent_node.h"
+#include "glocal_ros/service_call.h"
 
 namespace glocal_agent {
 
@@ -64,8 +67,13 @@ bool AgentNode::assignTask(const std::string& winner, int task, std::uint64_t re
   assign.request.task = mission_.tasks[task].name;
   assign.request.request_id = request_id;
   assign.request.tick = tick;
+  // Bounded by t_w: a winner that hung after replying must not hang this negotiation (and so
+  // the clock); it counts as a refusal, and the task goes to the planner.
   const int w = mission_.agentIndex(winner);
-  const bool accepted = w >= 0 && assign_clients_.at(w).call(assign) && assign.response.accepted;
+  const bool accepted = w >= 0 &&
+                        glocal_ros::callWithTimeout(nh_, winner + "/assign_task", assign, params_.reply_timeout_s) ==
+                            glocal_ros::CallResult::Ok &&
+                        assign.response.accepted;
   if (!accepted) ROS_WARN("%s: %s did not accept %s", params_.agent.c_str(), winner.c_str(), assign.request.task.c_str());
   return accepted;
 }
@@ -93,12 +101,64 @@ bool AgentNode::requestReplan(std::uint32_t tick) {
   glocal_msgs::RequestReplan replan;
   replan.request.requester = params_.agent;
   replan.request.tick = tick;
-  if (!request_replan_.call(replan) || !replan.response.accepted) {
-    ROS_ERROR("%s: re-plan request at tick %u refused: %s", params_.agent.c_str(), tick,
+  // A fresh connection each time: the planner may have died and respawned since the last call.
+  int starts = 0;
+  {
+    std::lock_guard<std::mutex> lock(job_mutex_);
+    starts = planner_starts_;
+  }
+  const glocal_ros::CallResult r = glocal_ros::callWithTimeout(nh_, "request_replan", replan, params_.reply_timeout_s);
+  if (r != glocal_ros::CallResult::Ok || !replan.response.accepted) {
+    ROS_ERROR("%s: re-plan request at tick %u %s%s", params_.agent.c_str(), tick,
+              r == glocal_ros::CallResult::Ok ? "refused: " : "failed: planner unreachable",
               replan.response.message.c_str());
     return false;
   }
+  std::lock_guard<std::mutex> lock(job_mutex_);
+  planner_starts_at_request_ = starts;
   return true;
+}
+
+bool AgentNode::awaitPlan(std::uint32_t tick, double timeout_s) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+  const std::string service = nh_.resolveName("request_replan");
+  std::unique_lock<std::mutex> lock(job_mutex_);
+  for (;;) {
+    if (stopping_) return false;
+    if (served_request_tick_ >= static_cast<long long>(tick)) return true;
+    if (planner_starts_ != planner_starts_at_request_) {
+      ROS_WARN("%s: the planner restarted while re-plan %u was pending", params_.agent.c_str(), tick);
+      return false;
+    }
+    if (std::chrono::steady_clock::now() >= deadline) return false;
+    // Check twice a second that the planner is still there: a dead one is asked again at once.
+    job_cv_.wait_for(lock, std::chrono::milliseconds(500));
+    if (served_request_tick_ >= static_cast<long long>(tick) || stopping_ || planner_starts_ != planner_starts_at_request_) {
+      continue;
+    }
+    lock.unlock();
+    const bool planner_up = ros::service::exists(service, false);
+    lock.lock();
+    if (!planner_up && served_request_tick_ < static_cast<long long>(tick)) {
+      ROS_WARN("%s: the planner is gone while re-plan %u is pending", params_.agent.c_str(), tick);
+      return false;
+    }
+  }
+}
+
+bool AgentNode::pause(double seconds) {
+  std::unique_lock<std::mutex> lock(job_mutex_);
+  job_cv_.wait_for(lock, std::chrono::duration<double>(seconds), [&] { return stopping_; });
+  return !stopping_;
+}
+
+void AgentNode::releasePlanner() {
+  glocal_msgs::LockPlanner call;
+  call.request.agent = params_.agent;
+  call.request.acquire = false;
+  if (glocal_ros::callWithTimeout(nh_, "lock_planner", call, 5.0) != glocal_ros::CallResult::Ok) {
+    ROS_ERROR("%s: could not release the planner lock", params_.agent.c_str());
+  }
 }
 
 void AgentNode::negotiationStarted() {

@@ -61,7 +61,7 @@ void Negotiator::callPlanner(std::uint32_t tick, NegotiationSummary& summary) {
   switch (port_.lockPlanner()) {
     case LockAnswer::Granted:
       summary.replan_requested = true;
-      port_.requestReplan(tick);
+      summary.replan_accepted = port_.requestReplan(tick);
       return;
     case LockAnswer::Held:
       summary.planner_locked_by_other = true;  // a re-plan is already under way

@@ -31,13 +31,15 @@ void TickBarrier::start() {
 }
 
 TickBarrier::Result TickBarrier::report(const std::string& participant, std::uint32_t tick, bool leaving) {
-  if (!started_ || tick != tick_ || !participants_.count(participant) || done_.count(participant)) {
-    return Result::Ignored;
-  }
-  done_.insert(participant);
+  if (!started_ || !participants_.count(participant)) return Result::Ignored;
   if (leaving) {
+    // Whatever tick it is in: a participant that dies is reported gone by the environment,
+    // possibly after it already reported the current tick, or while the clock waits for it.
     participants_.erase(participant);
     done_.erase(participant);
+  } else {
+    if (tick != tick_ || done_.count(participant)) return Result::Ignored;
+    done_.insert(participant);
   }
   if (!std::includes(done_.begin(), done_.end(), participants_.begin(), participants_.end())) return Result::Waiting;
   done_.clear();

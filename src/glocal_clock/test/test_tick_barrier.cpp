@@ -48,6 +48,25 @@ TEST(TickBarrier, LeavingParticipantIsNoLongerAwaited) {
   EXPECT_EQ(b.currentTick(), 2u);
 }
 
+TEST(TickBarrier, DeadParticipantReportedGoneInAnyTick) {
+  // The environment reports a crashed agent gone with the tick it was collecting, which may lag
+  // or lead the barrier's; and the agent may already have reported the current tick.
+  TickBarrier b({"a", "b", "c", "environment"});
+  b.start();
+  b.report("a", 0, false);
+  b.report("environment", 0, false);
+  b.report("c", 0, false);
+  EXPECT_EQ(b.report("b", 7, true), R::Complete);  // b died while the clock waited for it
+  EXPECT_EQ(b.currentTick(), 1u);
+  b.report("a", 1, false);
+  b.report("c", 1, false);             // c has reported tick 1, then dies
+  EXPECT_EQ(b.report("c", 0, true), R::Waiting);
+  EXPECT_EQ(b.outstanding(), std::set<std::string>{"environment"});
+  EXPECT_EQ(b.report("environment", 1, false), R::Complete);
+  EXPECT_EQ(b.report("c", 2, true), R::Ignored);  // gone already
+  EXPECT_EQ(b.participants(), (std::set<std::string>{"a", "environment"}));
+}
+
 TEST(TickBarrier, RejectsBadParticipantLists) {
   EXPECT_THROW(TickBarrier({}), std::invalid_argument);
   EXPECT_THROW(TickBarrier({"a", "a"}), std::invalid_argument);

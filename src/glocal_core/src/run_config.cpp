@@ -55,6 +55,16 @@ void validateAgent(const RunConfig& c, const std::vector<std::string>& agent_nam
   if (!std::isfinite(c.reply_timeout_s) || c.reply_timeout_s <= 0) {
     bad("agent/reply_timeout_s", num(c.reply_timeout_s), "must be > 0 seconds");
   }
+  if (!(c.heartbeat_period_s > 0 && std::isfinite(c.heartbeat_period_s))) {
+    bad("agent/heartbeat_period_s", num(c.heartbeat_period_s), "must be > 0 seconds");
+  }
+  if (c.replan_retries < 0) bad("agent/replan_retries", std::to_string(c.replan_retries), "must be >= 0");
+  if (!(c.replan_retry_s > 0 && std::isfinite(c.replan_retry_s))) {
+    bad("agent/replan_retry_s", num(c.replan_retry_s), "must be > 0 seconds");
+  }
+  if (!(c.replan_timeout_s > 0 && std::isfinite(c.replan_timeout_s))) {
+    bad("agent/replan_timeout_s", num(c.replan_timeout_s), "must be > 0 seconds");
+  }
   if (!(c.willingness >= -1 && c.willingness <= 1)) bad("agent/willingness", num(c.willingness), "must be in [-1, 1]");
   const std::set<std::string> names(agent_names.begin(), agent_names.end());
   for (const auto& [agent, w] : c.willingness_by_agent) {
@@ -77,6 +87,9 @@ void validateEnvironment(const RunConfig& c, std::size_t agent_count) {
   if (c.local_repair_ticks < 0) bad("environment/local_repair_ticks", std::to_string(c.local_repair_ticks), "must be >= 0");
   if (!(c.stall_timeout_s > 0 && std::isfinite(c.stall_timeout_s))) {
     bad("environment/stall_timeout_s", num(c.stall_timeout_s), "must be > 0 seconds");
+  }
+  if (!(c.agent_timeout_s > 0 && std::isfinite(c.agent_timeout_s))) {
+    bad("environment/agent_timeout_s", num(c.agent_timeout_s), "must be > 0 seconds");
   }
 }
 

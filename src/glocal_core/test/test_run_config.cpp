@@ -31,6 +31,9 @@ TEST(RunConfig, CommittedDefaultsAreValid) {
   EXPECT_EQ(c.failure_window_low, 0.2);
   EXPECT_EQ(c.failure_window_high, 0.8);
   EXPECT_EQ(c.local_repair_ticks, 3);
+  EXPECT_EQ(c.agent_timeout_s, 5.0);
+  EXPECT_EQ(c.heartbeat_period_s, 0.5);
+  EXPECT_EQ(c.replan_retries, 5);
   EXPECT_NO_THROW(validateSystem(c));
   EXPECT_NO_THROW(validateAgent(c, {"agent_0"}));
   EXPECT_NO_THROW(validateEnvironment(c, 10));
@@ -61,6 +64,22 @@ TEST(RunConfig, RulesNameKeyAndValue) {
   c = RunConfig{};
   c.failures = 10;
   EXPECT_NE(expectInvalid([&] { validateEnvironment(c, 10); }).find("environment/failures = '10'"), std::string::npos);
+  // The fault-handling keys (README "Faults").
+  const std::vector<std::pair<std::function<void(RunConfig&)>, std::string>> fault_keys = {
+      {[](RunConfig& k) { k.heartbeat_period_s = 0; }, "agent/heartbeat_period_s = '0.0'"},
+      {[](RunConfig& k) { k.replan_retries = -1; }, "agent/replan_retries = '-1'"},
+      {[](RunConfig& k) { k.replan_retry_s = -0.5; }, "agent/replan_retry_s = '-0.5'"},
+      {[](RunConfig& k) { k.replan_timeout_s = 0; }, "agent/replan_timeout_s = '0.0'"},
+  };
+  for (const auto& [breakIt, expected] : fault_keys) {
+    c = RunConfig{};
+    breakIt(c);
+    EXPECT_NE(expectInvalid([&] { validateAgent(c, {"agent_0"}); }).find(expected), std::string::npos) << expected;
+  }
+  c = RunConfig{};
+  c.agent_timeout_s = -1;
+  EXPECT_NE(expectInvalid([&] { validateEnvironment(c, 10); }).find("environment/agent_timeout_s = '-1.0'"),
+            std::string::npos);
   c = RunConfig{};
   c.max_rate_hz = -3;
   EXPECT_NE(expectInvalid([&] { validateClock(c); }).find("clock/max_rate_hz"), std::string::npos);
@@ -125,7 +144,7 @@ TEST(RunConfig, EveryKeyOfEveryDefaultsFileIsRequired) {
       ++checked_keys;
     }
   }
-  // 3 run-wide + 4 agent + 6 environment + 2 clock keys.
-  EXPECT_EQ(checked_keys, 15);
+  // 3 run-wide + 8 agent + 7 environment + 2 clock keys.
+  EXPECT_EQ(checked_keys, 20);
   std::system(("rm -rf " + copy).c_str());
 }

@@ -3,24 +3,35 @@
 #include <glocal_msgs/FailureNotice.h>
 #include <glocal_msgs/MissionResult.h>
 #include <glocal_msgs/NotifyFailure.h>
+#include <glocal_msgs/RequestReplan.h>
 #include <glocal_msgs/TickReport.h>
 #include <glocal_msgs/WorldState.h>
 
+#include <chrono>
 #include <cmath>
 
 #include "glocal_ros/conversions.h"
 #include "glocal_ros/params.h"
+#include "glocal_ros/service_call.h"
 
 namespace glocal_environment {
 
 namespace {
 const char* kMe = "environment";
-}
+}  // namespace
 
 void EnvironmentNode::loadParams(ros::NodeHandle& nh) {
   params_ = glocal_ros::loadSystemParams(nh);
   seed_ = glocal_ros::requireSeed(nh);
   glocal_ros::loadEnvironmentParams(nh, params_, mission_.agents.size());  // environment/<key>
+  // agent/replan_*: the environment follows up a re-plan whose requester died, as it would have.
+  std::vector<std::string> names;
+  for (const auto& a : mission_.agents) names.push_back(a.name);
+  glocal::RunConfig agent = params_;
+  glocal_ros::loadAgentParams(nh, agent, names);
+  replan_retry_.retries = agent.replan_retries;
+  replan_retry_.first_pause_s = agent.replan_retry_s;
+  replan_retry_.timeout_s = agent.replan_timeout_s;
 }
 
 EnvironmentNode::EnvironmentNode(ros::NodeHandle& nh, ros::NodeHandle& nh_private) : nh_(nh) {
@@ -44,6 +55,13 @@ EnvironmentNode::EnvironmentNode(ros::NodeHandle& nh, ros::NodeHandle& nh_privat
   ros::NodeHandle watch(nh_);
   watch.setCallbackQueue(&watchdog_queue_);
   watchdog_timer_ = watch.createWallTimer(ros::WallDuration(1.0), &EnvironmentNode::watchdog, this);
+  linked_.assign(n, false);
+  last_heartbeat_.assign(n, ros::WallTime::now());
+  for (const auto& a : mission_.agents) {
+    liveness_pub_.push_back(watch.advertise<glocal_msgs::Heartbeat>(a.name + "/liveness", 1));
+  }
+  heartbeat_sub_ = watch.subscribe("heartbeat", n * 4, &EnvironmentNode::onHeartbeat, this, ros::TransportHints().tcpNoDelay());
+  liveness_timer_ = watch.createWallTimer(ros::WallDuration(0.1), &EnvironmentNode::checkLiveness, this);
   watchdog_spinner_ = std::make_unique<ros::AsyncSpinner>(1, &watchdog_queue_);
   watchdog_spinner_->start();
   notifier_ = std::thread(&EnvironmentNode::notifierLoop, this);
@@ -58,11 +76,17 @@ EnvironmentNode::~EnvironmentNode() {
     stop_notifier_ = true;
   }
   notify_cv_.notify_all();
-  if (notifier_.joinable()) notifier_.join();  // a call blocked on a hung agent returns at shutdown
+  plan_cv_.notify_all();
+  if (notifier_.joinable()) notifier_.join();
+  if (replan_follower_.joinable()) replan_follower_.join();
   // The watchdog's thread, then its timer, before the queue they use goes.
   if (watchdog_spinner_) watchdog_spinner_->stop();
   watchdog_timer_.stop();
   watchdog_timer_ = ros::WallTimer();
+  liveness_timer_.stop();
+  liveness_timer_ = ros::WallTimer();
+  heartbeat_sub_.shutdown();
+  for (auto& p : liveness_pub_) p.shutdown();
   watchdog_queue_.clear();
 }
 
@@ -76,22 +100,22 @@ void EnvironmentNode::checkReady(const ros::WallTimerEvent&) {
   need(state_sub_.getNumPublishers() >= n, "agent_state publishers");
   need(world_pub_.getNumSubscribers() >= n, "world_state subscribers");
   need(report_pub_.getNumSubscribers() > 0, "tick_report subscriber");
+  const bool others_missing = !missing.empty();
   need(plan_sub_.getNumPublishers() > 0, "plan publisher");
   for (std::size_t a = 0; missing.empty() && a < mission_.agents.size(); ++a) {
     const std::string service = mission_.agents[a].name + "/notify_failure";
     need(ros::service::exists(nh_.resolveName(service), false), service);
   }
+  // A planner that is slow to come up delays the start, it never ends the run (watchdog).
+  waiting_for_planner_only_ = !others_missing && !missing.empty();
   if (!missing.empty()) {
     ROS_WARN_THROTTLE(10.0, "environment: not ready yet, waiting for: %s", missing.c_str());
     return;
   }
-  // Persistent clients only now: one made before its server exists stays invalid for good.
-  for (const auto& a : mission_.agents) {
-    notify_.push_back(nh_.serviceClient<glocal_msgs::NotifyFailure>(a.name + "/notify_failure", /*persistent=*/true));
-  }
   {
     std::lock_guard<std::mutex> lock(mutex_);
     ready_ = true;
+    for (auto& t : last_heartbeat_) t = ros::WallTime::now();
   }
   ready_timer_.stop();
   glocal_msgs::TickReport r;
@@ -108,6 +132,8 @@ void EnvironmentNode::watchdog(const ros::WallTimerEvent&) {
   bool ready = false;
   {
     std::lock_guard<std::mutex> lock(mutex_);
+    // Before tick 0 waiting for the planner (its initial plan, or the node itself) is no stall.
+    if (!ticking_ && (ready_ || waiting_for_planner_only_)) last_progress_ = ros::WallTime::now();
     idle = (ros::WallTime::now() - last_progress_).toSec();
     if (idle < params_.stall_timeout_s) return;
     for (int a : referee_->missingReports()) waiting += " " + mission_.agents[a].name;
@@ -119,6 +145,138 @@ void EnvironmentNode::watchdog(const ros::WallTimerEvent&) {
   exit_code_ = 3;
   finished_ = true;
   ros::shutdown();
+}
+
+void EnvironmentNode::onHeartbeat(const glocal_msgs::Heartbeat& beat) {
+  const int a = mission_.agentIndex(beat.agent);
+  if (a < 0) return;
+  std::lock_guard<std::mutex> lock(mutex_);
+  last_heartbeat_[a] = ros::WallTime::now();
+}
+
+// Watchdog thread, every 0.1 s: keep every liveness link busy (a write to a dead peer is what
+// drops the link), then look for agents whose link dropped or who went silent.
+void EnvironmentNode::checkLiveness(const ros::WallTimerEvent&) {
+  if (finished_) return;
+  glocal_msgs::Heartbeat ping;
+  ping.agent = kMe;
+  std::vector<std::pair<int, FailureCause>> failed;
+  std::vector<std::string> why;
+  const ros::WallTime now = ros::WallTime::now();
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    for (std::size_t a = 0; a < mission_.agents.size(); ++a) {
+      if (referee_->world().broken(static_cast<int>(a))) continue;
+      liveness_pub_[a].publish(ping);
+      const bool linked = liveness_pub_[a].getNumSubscribers() > 0;
+      if (!ready_) {
+        linked_[a] = linked_[a] || linked;
+        continue;  // before the start nobody is judged: the launch is still coming up
+      }
+      const double silent = (now - last_heartbeat_[a]).toSec();
+      if (linked_[a] && !linked) {
+        failed.emplace_back(static_cast<int>(a), FailureCause::Crash);
+        why.push_back("its connection dropped");
+      } else if (silent > params_.agent_timeout_s) {
+        failed.emplace_back(static_cast<int>(a), FailureCause::Hang);
+        char text[96];
+        std::snprintf(text, sizeof text, "no heartbeat for %.1f s", silent);
+        why.push_back(text);
+      }
+      linked_[a] = linked_[a] || linked;
+    }
+  }
+  for (std::size_t k = 0; k < failed.size(); ++k) declareFailed(failed[k].first, failed[k].second, why[k]);
+}
+
+void EnvironmentNode::declareFailed(int agent, FailureCause cause, const std::string& why) {
+  std::optional<std::uint32_t> orphaned;
+  std::uint32_t tick = 0;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!referee_->agentLeft(agent, cause)) return;
+    tick = referee_->collectingTick();
+    orphaned = referee_->takeOrphanedReplan();
+  }
+  const std::string& name = mission_.agents[agent].name;
+  ROS_WARN("environment: %s failed (%s: %s) while tick %u was being collected", name.c_str(), glocal_environment::name(cause),
+           why.c_str(), tick);
+  // The clock must stop waiting for it too: it leaves the barrier, whatever tick it was in.
+  glocal_msgs::TickReport leave;
+  leave.reporter = name;
+  leave.tick = tick;
+  leave.kind = glocal_msgs::TickReport::LEAVING;
+  report_pub_.publish(leave);
+  if (orphaned) {
+    ROS_WARN("environment: %s held the planner lock for the re-plan of tick %u; following it up", name.c_str(), *orphaned);
+    if (replan_follower_.joinable()) replan_follower_.join();  // at most one: the planner lock is one
+    replan_follower_ = std::thread(&EnvironmentNode::followOrphanedReplan, this, *orphaned);
+  }
+  tryProcess();
+}
+
+namespace {
+// The environment as the requester of a re-plan whose requester died (glocal_core/replan_retry.h).
+class EnvironmentReplanPort : public glocal::ReplanPort {
+ public:
+  EnvironmentReplanPort(ros::NodeHandle nh, std::mutex& mutex, std::condition_variable& cv, const Referee& referee,
+                        const std::atomic<bool>& finished, const int& planner_starts)
+      : nh_(nh), mutex_(mutex), cv_(cv), referee_(referee), finished_(finished), planner_starts_(planner_starts) {}
+  bool requestReplan(std::uint32_t tick) override {
+    glocal_msgs::RequestReplan call;
+    call.request.requester = kMe;
+    call.request.tick = tick;
+    int starts = 0;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      starts = planner_starts_;
+    }
+    const bool ok = glocal_ros::callWithTimeout(nh_, "request_replan", call, 10.0) == glocal_ros::CallResult::Ok &&
+                    call.response.accepted;
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (ok) starts_at_request_ = starts;
+    return ok;
+  }
+  // Until the plan is in, the planner restarts (a respawned one knows nothing of the request),
+  // or the timeout.
+  bool awaitPlan(std::uint32_t tick, double timeout_s) override {
+    (void)tick;
+    std::unique_lock<std::mutex> lock(mutex_);
+    cv_.wait_for(lock, std::chrono::duration<double>(timeout_s),
+                 [&] { return finished_ || !awaiting() || planner_starts_ != starts_at_request_; });
+    return !finished_ && !awaiting();
+  }
+  bool pause(double seconds) override {
+    std::unique_lock<std::mutex> lock(mutex_);
+    cv_.wait_for(lock, std::chrono::duration<double>(seconds), [&] { return finished_.load(); });
+    return !finished_ && awaiting();
+  }
+
+ private:
+  bool awaiting() const { return referee_.replanPending() && !referee_.planIn(); }
+  ros::NodeHandle nh_;
+  std::mutex& mutex_;
+  std::condition_variable& cv_;
+  const Referee& referee_;
+  const std::atomic<bool>& finished_;
+  const int& planner_starts_;  // guarded by mutex_
+  int starts_at_request_ = 0;
+};
+}  // namespace
+
+void EnvironmentNode::followOrphanedReplan(std::uint32_t tick) {
+  EnvironmentReplanPort port(nh_, mutex_, plan_cv_, *referee_, finished_, planner_starts_);
+  // Its requester may or may not have reached the planner before it died: ask (the planner
+  // answers a request it already has without computing twice), then follow up.
+  const bool requested = port.requestReplan(tick);
+  const glocal::ReplanFollowUp follow = glocal::followReplan(port, tick, requested, replan_retry_);
+  if (follow.served || finished_) return;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!referee_->replanPending() || referee_->planIn()) return;
+    referee_->abort("the re-plan of tick " + std::to_string(tick) + " was never served (planner unreachable)");
+  }
+  tryProcess();
 }
 
 void EnvironmentNode::onAgentState(const glocal_msgs::AgentState& msg) {
@@ -155,7 +313,9 @@ void EnvironmentNode::onPlan(const glocal_msgs::Plan& plan) {
   {
     std::lock_guard<std::mutex> lock(mutex_);
     arrived = referee_->planArrived(plan.plan_id, plan.requested_tick, plan.effective_tick);
+    if (plan.plan_id == 0) ++planner_starts_;
   }
+  plan_cv_.notify_all();
   if (arrived) tryProcess();
 }
 
@@ -166,6 +326,7 @@ void EnvironmentNode::tryProcess() {
     if (finished_ || !referee_->tickReady()) return;
     last_progress_ = ros::WallTime::now();
     out = referee_->closeTick();
+    ticking_ = true;
   }
   for (const auto& [a, task] : out.violations) {
     ROS_ERROR("environment: %s completed %s without capability '%s'", mission_.agents[a].name.c_str(),
@@ -173,6 +334,10 @@ void EnvironmentNode::tryProcess() {
   }
   if (out.scheduled_failure) ROS_INFO("environment: next failure at tick %u", *out.scheduled_failure);
   if (out.finished) {
+    if (!out.aborted.empty()) {
+      ROS_FATAL("environment: mission %s cannot be completed: %s", mission_.name.c_str(), out.aborted.c_str());
+      exit_code_ = kAbortedExit;
+    }
     finish();
     return;
   }
@@ -200,7 +365,7 @@ void EnvironmentNode::notifierLoop() {
 }
 
 void EnvironmentNode::announce(const TickOutcome& out) {
-  if (out.failed_agent) notifyFailure(*out.failed_agent, out.tick);  // may block on a hung agent: no lock held
+  if (out.failed_agent) notifyFailure(out);  // may wait on a hung agent: no lock held
   if (finished_) return;
   publishWorld(out.tick);
   glocal_msgs::TickReport r;
@@ -210,25 +375,44 @@ void EnvironmentNode::announce(const TickOutcome& out) {
   report_pub_.publish(r);
 }
 
-void EnvironmentNode::notifyFailure(int victim, std::uint32_t t) {
+void EnvironmentNode::notifyFailure(const TickOutcome& out) {
+  const int victim = *out.failed_agent;
+  const std::uint32_t t = out.tick;
   const std::string& name = mission_.agents[victim].name;
-  std::vector<int> order{victim};  // one by one (paper section VI.A), the victim first
+  const bool real = out.cause != FailureCause::Injected;
+  // One by one (paper section VI.A), the victim first — unless it is really gone: a dead or hung
+  // process is not asked anything.
+  std::vector<int> order;
+  if (!real) order.push_back(victim);
   {
     std::lock_guard<std::mutex> lock(mutex_);
     for (int a : referee_->world().liveAgents()) order.push_back(a);
   }
-  ROS_WARN("environment: %s fails at tick %u (%d of %d)", name.c_str(), t, referee_->failuresInjected(),
-           referee_->failuresPlanned());
+  if (real) {
+    ROS_WARN("environment: %s's failure (%s) announced at tick %u, %zu task(s) to repair", name.c_str(),
+             glocal_environment::name(out.cause), t, out.repair_tasks.size());
+  } else {
+    ROS_WARN("environment: %s fails at tick %u (%d of %d)", name.c_str(), t, referee_->failuresInjected(),
+             referee_->failuresPlanned());
+  }
   glocal_msgs::FailureNotice notice;
   notice.agent = name;
   notice.tick = t;
+  notice.cause = glocal_environment::name(out.cause);
   failure_pub_.publish(notice);
   for (int a : order) {
     if (finished_) return;  // the watchdog ended the run
     glocal_msgs::NotifyFailure call;
     call.request.failed_agent = name;
     call.request.tick = t;
-    if (!notify_[a].call(call)) ROS_ERROR("environment: could not notify %s of the failure", mission_.agents[a].name.c_str());
+    call.request.cause = notice.cause;
+    if (real) call.request.tasks = glocal_ros::taskNames(mission_, out.repair_tasks);
+    // Bounded: an agent that hangs meanwhile is found by the liveness check, not waited for.
+    const auto r = glocal_ros::callWithTimeout(nh_, mission_.agents[a].name + "/notify_failure", call, params_.agent_timeout_s);
+    if (r != glocal_ros::CallResult::Ok) {
+      ROS_ERROR("environment: could not notify %s of the failure (%s)", mission_.agents[a].name.c_str(),
+                r == glocal_ros::CallResult::TimedOut ? "no answer" : "call failed");
+    }
   }
 }
 
@@ -310,7 +494,8 @@ void EnvironmentNode::finish() {
     glocal_msgs::FailureRecord r;
     r.agent = mission_.agents[f.agent].name;
     r.tick = f.tick;
-    r.repaired_by = f.repaired_by;
+    r.repaired_by = f.repaired_by.empty() ? "none" : f.repaired_by;
+    r.cause = glocal_environment::name(f.cause);
     m.failures.push_back(r);
   }
   m.replans_planner = result.replans_planner;
@@ -328,6 +513,7 @@ void EnvironmentNode::finish() {
     m.completions.push_back(tc);
   }
   m.wall_time_s = result.wall_time_s;
+  m.aborted = result.aborted;
   result_pub_.publish(m);
   ROS_INFO("environment: mission %s complete: makespan %u ticks, %zu/%zu tasks, %zu executions, %zu failures "
            "(planner %d, agents %d), wall %.2f s%s%s",

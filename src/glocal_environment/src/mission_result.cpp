@@ -10,6 +10,15 @@
 
 namespace glocal_environment {
 
+const char* name(FailureCause cause) {
+  switch (cause) {
+    case FailureCause::Crash: return "crash";
+    case FailureCause::Hang: return "hang";
+    case FailureCause::Injected: break;
+  }
+  return "injected";
+}
+
 std::string resultToYaml(const glocal::Mission& mission, const WorldBook& world, const MissionResult& r) {
   YAML::Emitter out;
   out << YAML::BeginMap;
@@ -22,7 +31,9 @@ std::string resultToYaml(const glocal::Mission& mission, const WorldBook& world,
   for (const auto& f : r.failures) {
     out << YAML::Flow << YAML::BeginMap << YAML::Key << "agent" << YAML::Value << mission.agents[f.agent].name
         << YAML::Key << "tick" << YAML::Value << f.tick << YAML::Key << "repaired_by" << YAML::Value
-        << (f.repaired_by.empty() ? "none" : f.repaired_by) << YAML::EndMap;
+        << (f.repaired_by.empty() ? "none" : f.repaired_by) << YAML::Key << "cause" << YAML::Value << name(f.cause);
+    if (f.cause != FailureCause::Injected) out << YAML::Key << "detected_tick" << YAML::Value << f.detected_tick;
+    out << YAML::EndMap;
   }
   out << YAML::EndSeq;
   out << YAML::Key << "replans" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "planner"
@@ -41,6 +52,7 @@ std::string resultToYaml(const glocal::Mission& mission, const WorldBook& world,
   }
   out << YAML::EndMap;
   out << YAML::Key << "wall_time_s" << YAML::Value << glocal::shortestDouble(r.wall_time_s);
+  if (!r.aborted.empty()) out << YAML::Key << "aborted" << YAML::Value << r.aborted;
   out << YAML::EndMap;
   return std::string(out.c_str()) + "\n";
 }

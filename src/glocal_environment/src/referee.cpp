@@ -22,6 +22,7 @@ bool Referee::acceptReport(AgentReport report) {
 }
 
 bool Referee::tickReady() const {
+  if (!abort_.empty()) return true;
   for (int a : world_.liveAgents()) {
     if (!reports_.count(a)) return false;
   }
@@ -45,6 +46,13 @@ TickOutcome Referee::closeTick() {
   const std::uint32_t t = current_tick_;
   TickOutcome out;
   out.tick = t;
+  if (!abort_.empty()) {
+    result_.aborted = abort_;
+    result_.makespan_ticks = world_.makespanTicks();
+    out.finished = true;
+    out.aborted = abort_;
+    return out;
+  }
   for (const auto& [a, report] : reports_) {
     for (int task : world_.apply(report)) out.violations.emplace_back(a, task);
   }
@@ -81,8 +89,12 @@ TickOutcome Referee::closeTick() {
     result_.makespan_ticks = world_.makespanTicks();
     return out;
   }
-  // A failure due while a re-plan is pending waits until the plan is in.
-  if (injector_.due(t) && !replan_pending_) injectFailure(t, out);
+  // A failure due while a re-plan is pending waits until the plan is in. A real fault goes
+  // first, and waits one tick more after a re-plan, so that every live agent's state shows the
+  // new plan when its orphaned tasks are counted.
+  if (!faults_.empty() && !replan_pending_ && !out.replan_delivered) announceFault(t, out);
+  else if (injector_.due(t) && !replan_pending_) injectFailure(t, out);
+  if (out.finished) return out;
   current_tick_ = t + 1;
   return out;
 }
@@ -93,9 +105,81 @@ void Referee::injectFailure(std::uint32_t t, TickOutcome& out) {
   const int victim = injector_.inject(candidates);
   world_.markBroken(victim);
   locks_.releaseTasksOf(mission_.agents[victim].name);  // none today: task locks were just cleared
-  result_.failures.push_back(FailureRecord{victim, t, ""});
+  result_.failures.push_back(FailureRecord{victim, t, "", FailureCause::Injected, t});
   open_failure_ = result_.failures.size() - 1;
   out.failed_agent = victim;
+}
+
+bool Referee::agentLeft(int agent, FailureCause cause) {
+  if (agent < 0 || static_cast<std::size_t>(agent) >= mission_.agents.size() || world_.broken(agent)) return false;
+  world_.markBroken(agent);
+  reports_.erase(agent);  // a state it sent for the tick being collected no longer counts
+  const std::string& name = mission_.agents[agent].name;
+  locks_.releaseTasksOf(name);
+  if (replan_pending_ && !replan_effective_ && locks_.plannerHolder() == name) replan_orphaned_ = true;
+  faults_.push_back(Fault{agent, cause, current_tick_});
+  return true;
+}
+
+std::optional<std::uint32_t> Referee::takeOrphanedReplan() {
+  if (!replan_orphaned_ || !replan_pending_ || replan_effective_) return std::nullopt;
+  replan_orphaned_ = false;
+  return replan_requested_tick_;
+}
+
+void Referee::abort(const std::string& why) {
+  if (abort_.empty()) abort_ = why;
+}
+
+// Every unfinished task that no live agent's latest state holds: the dead agent's pending tasks
+// (its last allocation, in its order, first), then anything else left without an owner — a task
+// it had just been awarded, one a negotiator died before negotiating, one the last re-plan gave
+// to an agent that died before adopting it — in task order.
+std::vector<int> Referee::orphanTasks(int dead) const {
+  std::vector<bool> held(mission_.tasks.size(), false);
+  for (int a : world_.liveAgents()) {
+    const auto& r = world_.latest(a);
+    if (!r) continue;
+    for (int task : r->allocated) held[task] = true;
+    if (r->current_task >= 0) held[r->current_task] = true;
+  }
+  std::vector<int> orphans;
+  std::vector<bool> taken(mission_.tasks.size(), false);
+  auto add = [&](int task) {
+    if (world_.complete(task) || held[task] || taken[task]) return;
+    taken[task] = true;
+    orphans.push_back(task);
+  };
+  if (const auto& r = world_.latest(dead)) {
+    for (int task : r->allocated) add(task);
+  }
+  for (std::size_t task = 0; task < mission_.tasks.size(); ++task) add(static_cast<int>(task));
+  return orphans;
+}
+
+void Referee::announceFault(std::uint32_t t, TickOutcome& out) {
+  const Fault fault = faults_.front();
+  faults_.erase(faults_.begin());
+  out.failed_agent = fault.agent;
+  out.cause = fault.cause;
+  out.repair_tasks = orphanTasks(fault.agent);
+  result_.failures.push_back(FailureRecord{fault.agent, t, "", fault.cause, fault.detected_tick});
+  // A task no survivor can do ends the mission here, with the result so far: neither the
+  // negotiation nor the planner could place it.
+  glocal::CapabilityMask live = 0;
+  for (int a : world_.liveAgents()) live |= mission_.agents[a].capabilities;
+  for (int task : out.repair_tasks) {
+    if (glocal::canDo(live, mission_.tasks[task].capability)) continue;
+    abort_ = "no live agent has capability '" + mission_.capabilities[mission_.tasks[task].capability] + "' for " +
+             mission_.tasks[task].name + " after " + mission_.agents[fault.agent].name + "'s " + name(fault.cause);
+    result_.aborted = abort_;
+    result_.makespan_ticks = world_.makespanTicks();
+    out.finished = true;
+    out.aborted = abort_;
+    return;
+  }
+  // Nothing to repair (it had finished its tasks): no negotiation round to classify.
+  if (!out.repair_tasks.empty()) open_failure_ = result_.failures.size() - 1;
 }
 
 bool Referee::planArrived(std::uint64_t plan_id, std::uint32_t requested_tick, std::uint32_t effective_tick) {
@@ -109,7 +193,16 @@ LockResult Referee::lockTask(const std::string& agent, const std::string& task, 
 }
 
 LockResult Referee::lockPlanner(const std::string& agent, bool acquire) {
-  if (!acquire) return locks_.releasePlanner(agent);
+  if (!acquire) {
+    const LockResult r = locks_.releasePlanner(agent);
+    // The holder gave up before its plan came (the planner could not be reached after every
+    // retry): the tasks it stopped everybody for would never be placed.
+    if (r.granted && replan_pending_ && !replan_effective_) {
+      abort("the re-plan requested at tick " + std::to_string(replan_requested_tick_) + " by " + agent +
+            " was never served (planner unreachable)");
+    }
+    return r;
+  }
   const bool was_free = !locks_.plannerLocked();
   const LockResult r = locks_.acquirePlanner(agent);
   if (r.granted && was_free) {

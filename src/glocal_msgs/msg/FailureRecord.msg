@@ -1,4 +1,5 @@
-# One injected failure and how it was repaired (part of MissionResult).
+# One failure and how it was repaired (part of MissionResult).
 string agent                 # broken agent
-uint32 tick                  # tick of injection [ticks]
-string repaired_by           # "agents" (local negotiation) or "planner" (global re-plan)
+uint32 tick                  # tick the failure was announced [ticks]
+string repaired_by           # "agents" (local negotiation), "planner" (global re-plan) or "none"
+string cause                 # "injected" | "crash" | "hang" (NotifyFailure.srv)

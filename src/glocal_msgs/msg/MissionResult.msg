@@ -12,3 +12,5 @@ uint32 tasks_completed       # distinct tasks completed
 uint32 executions            # task completions including repeats
 TaskCompletion[] completions # first completion of every task
 float64 wall_time_s          # wall-clock duration of the run [s]
+string aborted               # "" when every task is complete; else why the mission had to stop
+                             # (a task no live agent can do, a re-plan the planner never served)

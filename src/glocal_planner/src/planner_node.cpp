@@ -69,6 +69,16 @@ PlannerNode::~PlannerNode() {
 
 bool PlannerNode::onRequest(glocal_msgs::RequestReplan::Request& req, glocal_msgs::RequestReplan::Response& res) {
   std::lock_guard<std::mutex> lock(mutex_);
+  // A retry (its requester lost sight of the planner, or the environment took over from a dead
+  // requester) of a request this planner already has: it is being computed or already out.
+  const bool same = (request_ && request_->tick == req.tick) || static_cast<long long>(req.tick) <= last_served_tick_;
+  if (same) {
+    res.accepted = true;
+    res.effective_tick = timing_.effectiveTick(req.tick);
+    ROS_INFO("planner: re-plan of tick %u asked again by %s: %s", req.tick, req.requester.c_str(),
+             request_ ? "being computed" : "already published");
+    return true;
+  }
   if (request_) {
     res.accepted = false;
     res.message = "a re-plan requested at tick " + std::to_string(request_->tick) + " is still being computed";
@@ -79,6 +89,10 @@ bool PlannerNode::onRequest(glocal_msgs::RequestReplan::Request& req, glocal_msg
   r.effective_tick = timing_.effectiveTick(req.tick);
   r.plan_id = plans_made_++;
   request_ = r;
+  if (latest_world_ && latest_world_->tick >= r.tick + 1) {
+    request_->world = latest_world_;
+    cv_.notify_one();
+  }
   res.accepted = true;
   res.effective_tick = r.effective_tick;
   ROS_INFO("planner: re-plan %lu requested by %s at tick %u", static_cast<unsigned long>(r.plan_id),
@@ -89,6 +103,7 @@ bool PlannerNode::onRequest(glocal_msgs::RequestReplan::Request& req, glocal_msg
 void PlannerNode::onWorld(const glocal_msgs::WorldState& world) {
   {
     std::lock_guard<std::mutex> lock(mutex_);
+    latest_world_ = world;
     // Agents stop one tick after the request (they learn of it from that tick's world state), so
     // the state at request + 1 is where they stand when the plan takes effect.
     if (!request_ || request_->world || world.tick < request_->tick + 1) return;
@@ -118,6 +133,7 @@ void PlannerNode::workerLoop() {
       {
         std::lock_guard<std::mutex> lock(mutex_);
         request_.reset();
+        last_served_tick_ = job.tick;
       }
       plan_pub_.publish(plan);
     } catch (const std::exception& e) {

@@ -89,12 +89,20 @@ TEST(RequireParams, TablesReadEverySectionKeyByType) {
   nh.setParam("agent/willingness", -0.25);
   std::map<std::string, double> by_agent{{"a1", 0.5}};
   nh.setParam("agent/willingness_by_agent", by_agent);
+  nh.setParam("agent/heartbeat_period_s", 0.25);
+  nh.setParam("agent/replan_retries", 3);
+  nh.setParam("agent/replan_retry_s", 0.5);
+  nh.setParam("agent/replan_timeout_s", 20.0);
   glocal::RunConfig c;
   loadAgentParams(nh, c, {"a0", "a1"});
   EXPECT_EQ(c.reply_policy, glocal::ReplyPolicy::First);
   EXPECT_EQ(c.reply_timeout_s, 2.0);
   EXPECT_EQ(c.willingness, -0.25);
   EXPECT_EQ(c.willingness_by_agent, by_agent);
+  EXPECT_EQ(c.heartbeat_period_s, 0.25);
+  EXPECT_EQ(c.replan_retries, 3);
+  EXPECT_EQ(c.replan_retry_s, 0.5);
+  EXPECT_EQ(c.replan_timeout_s, 20.0);
   nh.setParam("agent/reply_policy", std::string("sometimes"));
   EXPECT_EQ(errorOf([&] { loadAgentParams(nh, c, {"a0", "a1"}); }),
             "param /run/agent/reply_policy = 'sometimes': must be all | first");

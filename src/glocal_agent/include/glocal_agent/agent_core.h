@@ -50,7 +50,9 @@ class AgentCore {
   // A failure notice: returns the failed agent's pending tasks (its allocation minus those known
   // complete) and freezes the snapshot replies are computed from until the next tick, so every
   // reply of this negotiation round is independent of the order in which tasks get awarded.
-  std::vector<int> onFailure(int failed_agent);
+  // `tasks`, when given (a real fault: the environment names them), replaces the failed agent's
+  // allocation as this agent's world view has it.
+  std::vector<int> onFailure(int failed_agent, const std::vector<int>* tasks = nullptr);
   Reply replyTo(int task) const;
   // Replies a help request of this agent should get: the other agents not known to be broken.
   std::size_t othersAlive() const;

@@ -26,6 +26,7 @@
 #include "glocal_agent/negotiator.h"
 #include "glocal_agent/willingness.h"
 #include "glocal_core/mission.h"
+#include "glocal_core/replan_retry.h"
 
 namespace glocal_agent {
 
@@ -37,9 +38,11 @@ struct AgentParams {
   double disposition = 0.0;                 // w_i(t), general willingness in [-1, 1]
   double tick_s = 1.0;                      // [s]
   ReplanTiming replan;
+  double heartbeat_period_s = 0.5;          // [s, wall]
+  glocal::ReplanRetryPolicy replan_retry;   // agent/replan_retries, replan_retry_s, replan_timeout_s
 };
 
-class AgentNode : private NegotiationPort {
+class AgentNode : private NegotiationPort, private glocal::ReplanPort {
  public:
   AgentNode(ros::NodeHandle& nh, ros::NodeHandle& nh_private);
   ~AgentNode();
@@ -73,6 +76,10 @@ class AgentNode : private NegotiationPort {
   bool requestReplan(std::uint32_t tick) override;
   void negotiationStarted() override;
   void negotiationEnded() override;
+  // glocal::ReplanPort (worker thread): following up a re-plan this agent asked for.
+  bool awaitPlan(std::uint32_t tick, double timeout_s) override;
+  bool pause(double seconds) override;
+  void releasePlanner();
 
   ros::NodeHandle nh_;
   AgentParams params_;
@@ -84,9 +91,11 @@ class AgentNode : private NegotiationPort {
   ros::Publisher state_pub_, report_pub_, help_pub_, reply_pub_, allocation_pub_;
   ros::Subscriber tick_sub_, world_sub_, plan_sub_, help_sub_, reply_sub_;
   ros::ServiceServer notify_srv_, assign_srv_;
-  ros::ServiceClient lock_task_, lock_planner_, request_replan_;
-  std::map<int, ros::ServiceClient> assign_clients_;  // by mission agent index
-  ros::WallTimer ready_timer_;
+  ros::ServiceClient lock_task_, lock_planner_;  // the environment's: it outlives the agents
+  ros::WallTimer ready_timer_, heartbeat_timer_;
+  ros::Publisher heartbeat_pub_;
+  ros::Subscriber liveness_sub_;  // the environment sees this link drop when the process dies
+  std::uint64_t heartbeat_seq_ = 0;
   bool ready_ = false;
   bool plan_seen_ = false;
 
@@ -100,6 +109,12 @@ class AgentNode : private NegotiationPort {
   std::condition_variable job_cv_;
   std::deque<NegotiationJob> jobs_;
   bool stopping_ = false;  // guarded by job_mutex_
+  // Plans seen, for the re-plan follow-up: the latest requested_tick served (guarded by job_mutex_).
+  long long served_request_tick_ = -1;
+  // Planner (re)starts seen (each start publishes an initial plan, id 0), and their count when the
+  // last re-plan request was accepted: a planner that respawned since knows nothing of it.
+  int planner_starts_ = 0;
+  int planner_starts_at_request_ = 0;
   std::unique_ptr<Negotiator> negotiator_;
 };
 

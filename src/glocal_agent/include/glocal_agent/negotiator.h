@@ -74,6 +74,7 @@ struct NegotiationSummary {
   std::vector<int> skipped;           // tasks whose lock another agent held
   std::vector<int> timed_out;         // tasks decided after t_w with fewer replies than expected
   bool replan_requested = false;      // this agent held the planner lock and asked for a re-plan
+  bool replan_accepted = false;       // ... and the planner accepted (false: down; follow up)
   bool planner_locked_by_other = false;
 };
 

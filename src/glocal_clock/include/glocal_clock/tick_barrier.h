@@ -20,10 +20,12 @@ class TickBarrier {
 
   // A READY report before the start; Complete once all participants and observers are ready.
   Result ready(const std::string& participant);
-  // An UPDATE (leaving = false) or LEAVING (leaving = true) report for `tick`. Reports for other
-  // ticks than the current one, from unknown or departed participants, are Ignored. Complete
-  // when the last outstanding participant of the current tick reported; the barrier then moves
-  // to the next tick.
+  // An UPDATE (leaving = false) report for `tick`, or a LEAVING one (leaving = true): the
+  // participant is out of the barrier, whatever `tick` says (the environment reports a dead
+  // agent gone in the tick it finds out). UPDATEs for other ticks than the current one, and
+  // reports from unknown or departed participants, are Ignored. Complete when the last
+  // outstanding participant of the current tick reported or left; the barrier then moves to the
+  // next tick.
   Result report(const std::string& participant, std::uint32_t tick, bool leaving);
 
   bool started() const { return started_; }

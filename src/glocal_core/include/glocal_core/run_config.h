@@ -36,6 +36,10 @@ struct RunConfig {
   double reply_timeout_s = 5.0;             // t_w [s, wall]
   double willingness = 0.0;                 // w_i(t) of every agent, [-1, 1]
   std::map<std::string, double> willingness_by_agent;
+  double heartbeat_period_s = 0.5;          // [s, wall] between two heartbeats
+  int replan_retries = 5;                   // re-plan requests after the first, >= 0
+  double replan_retry_s = 1.0;              // [s, wall] before the first retry, doubling
+  double replan_timeout_s = 60.0;           // [s, wall] a requester waits for its plan
   // environment.yaml (environment/)
   int failures = 0;
   double failure_window_low = 0.2;
@@ -43,6 +47,7 @@ struct RunConfig {
   int local_repair_ticks = 3;               // [ticks]
   std::string result_file;
   double stall_timeout_s = 60.0;            // [s, wall]
+  double agent_timeout_s = 5.0;             // [s, wall] of silence that makes an agent hung
   // clock.yaml (clock/)
   double max_rate_hz = 0.0;                 // [ticks per wall second], 0 = no limit
   std::vector<std::string> clock_observers; // clock/observers: READY awaited before tick 0
@@ -63,6 +68,10 @@ void visitAgentParams(RunConfig& c, Visit&& visit) {
   visit("reply_timeout_s", c.reply_timeout_s);
   visit("willingness", c.willingness);
   visit("willingness_by_agent", c.willingness_by_agent);
+  visit("heartbeat_period_s", c.heartbeat_period_s);
+  visit("replan_retries", c.replan_retries);
+  visit("replan_retry_s", c.replan_retry_s);
+  visit("replan_timeout_s", c.replan_timeout_s);
 }
 template <typename Visit>
 void visitEnvironmentParams(RunConfig& c, Visit&& visit) {
@@ -72,6 +81,7 @@ void visitEnvironmentParams(RunConfig& c, Visit&& visit) {
   visit("local_repair_ticks", c.local_repair_ticks);
   visit("result_file", c.result_file);
   visit("stall_timeout_s", c.stall_timeout_s);
+  visit("agent_timeout_s", c.agent_timeout_s);
 }
 template <typename Visit>
 void visitClockParams(RunConfig& c, Visit&& visit) {

@@ -5,7 +5,14 @@
 // calls) and the world-state broadcast that follows them run on a notifier thread, and the stall
 // watchdog on a callback queue and thread of its own: an agent that hangs while being told of a
 // failure blocks neither the node's callbacks (lock services, states) nor the watchdog.
+//
+// Real faults (README "Faults") are detected on the watchdog's thread too: every agent
+// subscribes to `<agent>/liveness`, which this node publishes ten times a second, so the link
+// drops when the agent's process dies (crash); every agent sends `heartbeat` from its main
+// spinner, so one silent for agent_timeout_s has hung. Either way the referee declares it
+// failed, the clock is told it left, and the failure is repaired like an injected one.
 #include <glocal_msgs/AgentState.h>
+#include <glocal_msgs/Heartbeat.h>
 #include <glocal_msgs/LockPlanner.h>
 #include <glocal_msgs/LockTask.h>
 #include <glocal_msgs/Plan.h>
@@ -23,11 +30,15 @@
 #include <optional>
 
 #include "glocal_core/mission.h"
+#include "glocal_core/replan_retry.h"
 #include "glocal_core/run_config.h"
 #include "glocal_environment/referee.h"
 
 namespace glocal_environment {
 
+
+// Exit code of a mission that had to stop before every task was done (result `aborted`).
+constexpr int kAbortedExit = 4;
 
 class EnvironmentNode {
  public:
@@ -43,10 +54,14 @@ class EnvironmentNode {
   bool onLockPlanner(glocal_msgs::LockPlanner::Request& req, glocal_msgs::LockPlanner::Response& res);
   void checkReady(const ros::WallTimerEvent&);
   void watchdog(const ros::WallTimerEvent&);
+  void onHeartbeat(const glocal_msgs::Heartbeat& beat);
+  void checkLiveness(const ros::WallTimerEvent&);
+  void declareFailed(int agent, FailureCause cause, const std::string& why);
+  void followOrphanedReplan(std::uint32_t tick);
   void tryProcess();
   void notifierLoop();
   void announce(const TickOutcome& out);
-  void notifyFailure(int victim, std::uint32_t tick);
+  void notifyFailure(const TickOutcome& out);
   void publishWorld(std::uint32_t tick);
   void finish();
 
@@ -59,8 +74,17 @@ class EnvironmentNode {
   ros::Publisher world_pub_, report_pub_, failure_pub_, result_pub_;
   ros::Subscriber state_sub_, plan_sub_;
   ros::ServiceServer lock_task_srv_, lock_planner_srv_;
-  std::vector<ros::ServiceClient> notify_;  // by mission agent index
-  ros::WallTimer ready_timer_, watchdog_timer_, shutdown_timer_;
+  ros::WallTimer ready_timer_, watchdog_timer_, shutdown_timer_, liveness_timer_;
+  ros::Subscriber heartbeat_sub_;              // on the watchdog queue
+  std::vector<ros::Publisher> liveness_pub_;   // by mission agent index
+  std::vector<bool> linked_;                   // its liveness link was up once (watchdog thread)
+  std::vector<ros::WallTime> last_heartbeat_;  // guarded by mutex_
+  glocal::ReplanRetryPolicy replan_retry_;     // agent/replan_*: for a re-plan whose requester died
+  std::thread replan_follower_;
+  std::condition_variable plan_cv_;            // with mutex_: a plan arrived
+  int planner_starts_ = 0;                     // initial plans (id 0) seen, guarded by mutex_
+  std::atomic<bool> ticking_{false};           // tick 0 has been closed
+  std::atomic<bool> waiting_for_planner_only_{false};
   ros::WallTime started_;
   ros::CallbackQueue watchdog_queue_;
   std::unique_ptr<ros::AsyncSpinner> watchdog_spinner_;

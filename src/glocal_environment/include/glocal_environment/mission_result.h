@@ -9,10 +9,17 @@
 
 namespace glocal_environment {
 
+// Why an agent failed: the paper's injected failure, or a real fault the environment detected
+// (README "Faults"): its process died (crash) or it went silent for agent_timeout_s (hang).
+enum class FailureCause { Injected, Crash, Hang };
+const char* name(FailureCause cause);
+
 struct FailureRecord {
   int agent = -1;
-  std::uint32_t tick = 0;
-  std::string repaired_by;  // "agents" | "planner" | "" (mission ended first)
+  std::uint32_t tick = 0;   // tick the failure was announced (the repair's t_f)
+  std::string repaired_by;  // "agents" | "planner" | "" (mission ended first, or nothing to repair)
+  FailureCause cause = FailureCause::Injected;
+  std::uint32_t detected_tick = 0;  // crash | hang: the tick being collected when it was detected
 };
 
 struct MissionResult {
@@ -24,6 +31,7 @@ struct MissionResult {
   int replans_planner = 0;
   int replans_agents = 0;
   double wall_time_s = 0.0;
+  std::string aborted;  // "" = ran to the end; else why the mission had to stop
 };
 
 std::string resultToYaml(const glocal::Mission& mission, const WorldBook& world, const MissionResult& result);

@@ -32,6 +32,11 @@ struct TickOutcome {
   std::vector<std::pair<int, int>> violations;    // (agent, task) completed without capability
   std::optional<std::uint32_t> scheduled_failure; // a failure tick newly drawn at this tick
   bool replan_delivered = false;                  // the pending re-plan took effect at this tick
+  // The failure announced at this tick (with failed_agent) was a real fault: its cause, and the
+  // tasks the survivors must repair (every unfinished task no live agent has), in order.
+  FailureCause cause = FailureCause::Injected;
+  std::vector<int> repair_tasks;
+  std::string aborted;                            // with finished: why the mission had to stop
 };
 
 class Referee {
@@ -47,6 +52,20 @@ class Referee {
   bool tickReady() const;
   // Closes the tick being collected; call only when tickReady().
   TickOutcome closeTick();
+
+  // A real fault (README "Faults"): `agent` stopped taking part — its process died or it went
+  // silent. From now on it is broken as after an injected failure: the tick no longer waits for
+  // it, its reports are ignored, its task locks are free. The failure is announced at the next
+  // closed tick with no re-plan pending (one failure per tick, before any injected one), with
+  // every unfinished task no live agent holds as the tasks to repair. False when the agent was
+  // already broken.
+  bool agentLeft(int agent, FailureCause cause);
+  // The agent that held the planner lock died before its plan arrived: the re-plan it requested
+  // (at the returned tick) may never have reached the planner, so the environment asks for it.
+  // Returns the request tick once, then nothing.
+  std::optional<std::uint32_t> takeOrphanedReplan();
+  // The mission cannot go on (a re-plan never served); the next closeTick finishes it.
+  void abort(const std::string& why);
 
   // The planner published a re-plan; false (ignored) unless it answers the pending request.
   bool planArrived(std::uint64_t plan_id, std::uint32_t requested_tick, std::uint32_t effective_tick);
@@ -64,6 +83,7 @@ class Referee {
   std::uint32_t collectingTick() const { return current_tick_; }
   std::uint32_t lastClosedTick() const { return last_closed_tick_; }
   bool replanPending() const { return replan_pending_; }
+  bool planIn() const { return replan_effective_.has_value(); }  // the pending re-plan's plan arrived
   std::uint32_t replanRequestedTick() const { return replan_requested_tick_; }
   std::optional<std::uint32_t> nextFailureTick() const { return injector_.nextTick(); }
   // Live agents whose state of the collecting tick is missing (for the stall watchdog's log).
@@ -73,6 +93,8 @@ class Referee {
 
  private:
   void injectFailure(std::uint32_t t, TickOutcome& out);
+  void announceFault(std::uint32_t t, TickOutcome& out);
+  std::vector<int> orphanTasks(int dead) const;
 
   const glocal::Mission& mission_;
   glocal::RunConfig config_;
@@ -90,6 +112,14 @@ class Referee {
   bool replan_pending_ = false;
   std::uint32_t replan_requested_tick_ = 0;
   std::optional<std::uint32_t> replan_effective_;  // the plan answering the request has arrived
+  struct Fault {
+    int agent;
+    FailureCause cause;
+    std::uint32_t detected_tick;
+  };
+  std::vector<Fault> faults_;                      // real faults not yet announced, in order
+  bool replan_orphaned_ = false;                   // its requester died before the plan came
+  std::string abort_;
 };
 
 }  // namespace glocal_environment

@@ -51,6 +51,10 @@ class PlannerNode {
   std::mutex mutex_;
   std::condition_variable cv_;
   std::optional<Request> request_;  // the one re-plan being prepared or computed
+  long long last_served_tick_ = -1;
+  // The latest world state (latched): a planner that respawned gets it once, before the retried
+  // request that needs it, and no newer one comes while the clock waits for the plan.
+  std::optional<glocal_msgs::WorldState> latest_world_;  // requested_tick of the last plan published
   bool stopping_ = false;
 };
 

@@ -1,0 +1,242 @@
+#!/usr/bin/python3
+"""Fault-injection suite (README "Faults"): real faults in a whole roslaunch run, judged from the
+result file.
+
+One case per call (each needs its own ROS master and rospy can join only one per process):
+
+    test_faults.py LAUNCH CASE      run one case (a unittest)
+    test_faults.py --list           the case names
+
+The test joins the run's master as a listener, and at the moment its case names — a tick, the
+first help request, the first task allocation, the first world state with a re-plan pending —
+sends SIGKILL or SIGSTOP to processes of this run only (found by the run's GLOCAL_RUN_ID tag and
+the node's __name). The run must then end by itself (roslaunch exit 0) with a result in which
+every task is completed, no completion is credited to a dead agent at or after the tick it was
+detected in, every fault is recorded with its cause, and every injected failure happened too.
+It prints how long detection took (kill to the environment's log line, wall seconds).
+"""
+import os
+import re
+import signal
+import sys
+import tempfile
+import threading
+import time
+import unittest
+
+import yaml
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(HERE, "..", "..", "scripts"))
+from launch_util import Launch  # noqa: E402
+
+TIMEOUT_S = 240
+# Paced so a listener can act inside a tick (50 ticks per wall second); the hang timeout is the
+# default (config/environment.yaml).
+PARAMS = "clock: {max_rate_hz: 50.0}\n"
+
+KILL, STOP = signal.SIGKILL, signal.SIGSTOP
+# name: approach, injected failures, trigger, whom, signal.
+#   trigger: ("tick", N) | "help_request" | "allocation" | "replan_pending"
+#   whom: "busiest" (the live agent with most tasks) | "two_busiest" | "requester" | "other_helper"
+#         | "winner" | "planner"
+CASES = {
+    "agent_crash_mid_route_glocal": ("glocal", 0, ("tick", 40), "busiest", KILL),
+    "agent_crash_mid_route_planner": ("planner", 0, ("tick", 40), "busiest", KILL),
+    "agent_hang_glocal": ("glocal", 0, ("tick", 40), "busiest", STOP),
+    "agent_hang_planner": ("planner", 0, ("tick", 40), "busiest", STOP),
+    "negotiator_crash_mid_negotiation": ("glocal", 1, "help_request", "requester", KILL),  # STOP, then KILL
+    "helper_crash_before_reply": ("glocal", 1, "help_request", "other_helper", KILL),
+    "helper_crash_after_assignment": ("glocal", 1, "allocation", "winner", KILL),
+    "planner_crash_before_replan": ("planner", 1, ("tick", 20), "planner", KILL),
+    "planner_crash_during_replan": ("planner", 1, "replan_pending", "planner", KILL),
+    "two_crashes_at_once_glocal": ("glocal", 0, ("tick", 40), "two_busiest", KILL),
+    "two_crashes_at_once_planner": ("planner", 0, ("tick", 40), "two_busiest", KILL),
+    "crash_on_top_of_injected_glocal": ("glocal", 2, ("tick", 60), "busiest", KILL),
+    "crash_on_top_of_injected_planner": ("planner", 2, ("tick", 60), "busiest", KILL),
+}
+
+
+class Saboteur:
+    """Listens to one run and sends the case's signal at the case's moment (in a callback)."""
+
+    def __init__(self, launch, trigger, whom, sig):
+        self.launch, self.trigger, self.whom, self.sig = launch, trigger, whom, sig
+        self.lock = threading.Lock()
+        self.tick = 0
+        self.world = None
+        self.failed = set()  # agents the environment has announced broken
+        self.allocations = set()  # request ids with a published outcome
+        self.done = False
+        self.victims = []  # node names signalled
+        self.kill_tick = None
+        self.kill_wall = None
+        self.planner_pid_before = None
+        self.note = ""
+        self.open_at_death = None  # requester case: its watched request had no outcome yet
+        self.sigkill_wall = None   # requester case: the SIGKILL after the SIGSTOP
+
+    def start(self):
+        os.environ.update({k: self.launch.env[k] for k in ("ROS_MASTER_URI", "ROS_IP")})
+        import rospy
+        from glocal_msgs.msg import HelpRequest, MissionResult, TaskAllocation, Tick, WorldState
+        rospy.init_node("fault_saboteur", anonymous=True, disable_signals=True)
+        rospy.Subscriber("tick", Tick, self.on_tick, queue_size=10, tcp_nodelay=True)
+        rospy.Subscriber("world_state", WorldState, self.on_world, queue_size=10, tcp_nodelay=True)
+        rospy.Subscriber("help_request", HelpRequest, self.on_help, queue_size=100, tcp_nodelay=True)
+        rospy.Subscriber("task_allocation", TaskAllocation, self.on_allocation, queue_size=100, tcp_nodelay=True)
+        rospy.Subscriber("mission_result", MissionResult, self.on_result, queue_size=1)
+
+    def on_result(self, msg):
+        # A stopped process ignores roslaunch's SIGINT (15 s of grace): end our own at once.
+        if self.sig == STOP:
+            for node in self.victims:
+                pid = self.launch.node_pid(node)
+                if pid is not None:
+                    os.kill(pid, signal.SIGKILL)
+
+    def fire(self, nodes, why, signal_now=True):
+        if self.done:
+            return
+        self.done = True
+        if "planner" in nodes:
+            self.planner_pid_before = self.launch.node_pid("planner")
+        self.kill_tick, self.kill_wall, self.note = self.tick, time.time(), why
+        for node in nodes:
+            pid = self.launch.node_pid(node)
+            if pid is not None:
+                if signal_now:
+                    os.kill(pid, self.sig)
+                self.victims.append(node)
+
+    def busiest(self, count):
+        live = [a for a in self.world.agents if a.agent not in self.failed and a.state != a.BROKEN]
+        live.sort(key=lambda a: (-len(a.allocated_tasks), a.agent))
+        return [a.agent + "_node" for a in live[:count]]
+
+    def on_tick(self, msg):
+        with self.lock:
+            self.tick = msg.tick
+            if self.trigger[0] == "tick" and msg.tick >= self.trigger[1] and self.world is not None:
+                if self.whom == "planner":
+                    self.fire(["planner"], "tick %d" % msg.tick)
+                else:
+                    self.fire(self.busiest(2 if self.whom == "two_busiest" else 1), "tick %d" % msg.tick)
+
+    def on_world(self, msg):
+        with self.lock:
+            self.world = msg
+            self.failed.update(msg.broken_agents)
+            if self.trigger == "replan_pending" and msg.replan_pending:
+                self.fire(["planner"], "re-plan of tick %d pending" % msg.replan_requested_tick)
+
+    def on_help(self, msg):
+        with self.lock:
+            if self.trigger != "help_request" or self.done:
+                return
+            if self.whom == "requester":
+                # Frozen at once (SIGSTOP), so whether its negotiation of this request was still
+                # open can be read off the topics before it is killed (the environment sees the
+                # crash only at the SIGKILL: the connection drops then).
+                node = msg.requester + "_node"
+                pid = self.launch.node_pid(node)
+                os.kill(pid, signal.SIGSTOP)
+                self.fire([node], "help request %d of %s" % (msg.request_id, msg.requester), signal_now=False)
+                threading.Timer(0.5, self.kill_frozen, (pid, msg.request_id)).start()
+            else:  # a live agent that is neither asking nor the failed one: it never replies
+                names = sorted(a.agent for a in self.world.agents if a.agent != msg.requester
+                               and a.agent not in self.failed and a.state != a.BROKEN)
+                failed_now = set(self.world.broken_agents)
+                names = [n for n in names if n not in failed_now]
+                self.fire([names[0] + "_node"], "help request of %s" % msg.requester)
+
+    def kill_frozen(self, pid, request_id):
+        with self.lock:
+            self.open_at_death = request_id not in self.allocations
+            self.sigkill_wall = time.time()
+        os.kill(pid, signal.SIGKILL)
+
+    def on_allocation(self, msg):
+        with self.lock:
+            self.allocations.add(msg.request_id)
+            if self.trigger == "allocation" and msg.winner and msg.winner != msg.negotiator:
+                self.fire([msg.winner + "_node"], "%s just won %s from %s" % (msg.winner, msg.task, msg.negotiator))
+
+
+class Fault(unittest.TestCase):
+    CASE = None
+    LAUNCH = None
+
+    def test_case(self):
+        approach, failures, trigger, whom, sig = CASES[self.CASE]
+        with tempfile.TemporaryDirectory() as d:
+            result_path = os.path.join(d, "result.yaml")
+            params = os.path.join(d, "params.yaml")
+            with open(params, "w") as f:
+                f.write(PARAMS)
+            launch = Launch(self.LAUNCH, ["mission:=problem_1", "approach:=" + approach, "failures:=%d" % failures,
+                                          "seed:=3", "result:=" + result_path, "params:=" + params])
+            saboteur = Saboteur(launch, trigger, whom, sig)
+            try:
+                saboteur.start()
+            except BaseException:
+                try:
+                    launch.wait(0.1)  # ends every process of the run
+                finally:
+                    raise
+            r = launch.wait(TIMEOUT_S)
+            out = r.stdout
+            tail = out[-4000:]
+            self.assertTrue(saboteur.done, "the case's moment never came\n" + tail)
+            self.assertTrue(saboteur.victims, "nothing to signal\n" + tail)
+            self.assertEqual(r.returncode, 0, "the run did not end by itself\n" + tail)
+            self.assertTrue(os.path.exists(result_path), "no result file\n" + tail)
+            with open(result_path) as f:
+                res = yaml.safe_load(f)
+        self.assertNotIn("aborted", res)
+        self.assertEqual(res["tasks"]["completed"], res["tasks"]["total"], "tasks lost")
+        failures_by_agent = {f["agent"]: f for f in res["failures"]}
+        injected = [f for f in res["failures"] if f["cause"] == "injected"]
+        self.assertEqual(len(injected), failures, res["failures"])
+        report = []
+        if whom == "planner":
+            self.assertGreaterEqual(res["replans"]["planner"], 1)
+            self.assertEqual(len(re.findall(r"process\[planner-\d+\]: started", out)), 2,
+                             "the planner was not respawned exactly once")
+            report.append("planner respawned")
+        for node in saboteur.victims:
+            if node == "planner":
+                continue
+            agent = node[:-len("_node")]
+            cause = "crash" if sig == KILL else "hang"
+            self.assertIn(agent, failures_by_agent, "%s's %s is not in the result" % (agent, cause))
+            f = failures_by_agent[agent]
+            self.assertEqual(f["cause"], cause)
+            self.assertIn(f["repaired_by"], ("agents", "planner", "none"))
+            if f["repaired_by"] == "none":
+                pass  # it held nothing any more when it was announced
+            late = [(t, c["tick"]) for t, c in res["completions"].items()
+                    if c["agent"] == agent and c["tick"] >= f["detected_tick"]]
+            self.assertEqual(late, [], "completions credited to %s after its %s" % (agent, cause))
+            self.assertLessEqual(f["detected_tick"], f["tick"])
+            # How long detection took: the kill to the environment's line, wall seconds.
+            m = re.search(r"\[ WARN\] \[(\d+\.\d+), [\d.]+\]: environment: %s failed \(%s" % (agent, cause), out)
+            self.assertIsNotNone(m, "no detection line for " + agent)
+            report.append("%s %s detected in %.2f s (tick %d -> detected %d, announced %d, %s)" % (
+                agent, cause, float(m.group(1)) - (saboteur.sigkill_wall or saboteur.kill_wall), saboteur.kill_tick, f["detected_tick"],
+                f["tick"], f["repaired_by"]))
+        print("\n%s: signalled %s at %s; makespan %d ticks; replans planner %d, agents %d; %s" % (
+            self.CASE, ", ".join(saboteur.victims), saboteur.note, res["makespan_ticks"], res["replans"]["planner"],
+            res["replans"]["agents"], "; ".join(report)))
+        if whom == "requester":
+            self.assertTrue(saboteur.open_at_death, "the negotiator had finished that negotiation when it died")
+
+
+if __name__ == "__main__":
+    if sys.argv[1:] == ["--list"]:
+        print("\n".join(CASES))
+        sys.exit(0)
+    if len(sys.argv) != 3 or sys.argv[2] not in CASES:
+        sys.exit("usage: test_faults.py LAUNCH CASE | --list   (cases: %s)" % ", ".join(CASES))
+    Fault.LAUNCH, Fault.CASE = sys.argv[1], sys.argv[2]
+    unittest.main(argv=sys.argv[:1], verbosity=2)
