@@ -25,6 +25,25 @@ file(MAKE_DIRECTORY "${CATKIN_DEVEL_PREFIX}/lib/python3/dist-packages")
 file(WRITE "${CATKIN_DEVEL_PREFIX}/CATKIN_IGNORE" "")
 file(WRITE "${CMAKE_BINARY_DIR}/CATKIN_IGNORE" "")
 
+# Sanitizer builds (README "Sanitizers", scripts/sanitize.sh): -DGLOCAL_SANITIZE=address,undefined
+# or =thread instruments every package of the workspace; use a build tree and devel space of
+# their own (the script does), never the main one.
+set(GLOCAL_SANITIZE "" CACHE STRING "Sanitizers for every package: address,undefined | thread | empty = none")
+if(GLOCAL_SANITIZE)
+  if(NOT GLOCAL_SANITIZE MATCHES "^(address|undefined|thread)(,(address|undefined|thread))*$")
+    message(FATAL_ERROR "GLOCAL_SANITIZE = '${GLOCAL_SANITIZE}': must be a comma list of address, undefined, thread")
+  endif()
+  if(GLOCAL_SANITIZE MATCHES "thread" AND GLOCAL_SANITIZE MATCHES "address")
+    message(FATAL_ERROR "GLOCAL_SANITIZE = '${GLOCAL_SANITIZE}': thread and address cannot be combined")
+  endif()
+  add_compile_options(-fsanitize=${GLOCAL_SANITIZE} -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=${GLOCAL_SANITIZE})
+  if(GLOCAL_SANITIZE MATCHES "undefined")
+    add_compile_options(-fno-sanitize-recover=undefined)  # a finding fails the test, not a log line
+  endif()
+  message(STATUS "GLocal: building with -fsanitize=${GLOCAL_SANITIZE}")
+endif()
+
 set(CATKIN_TOPLEVEL TRUE)
 # As catkin's toplevel.cmake: makes find_package(catkin) pull in all of catkin's CMake API.
 set(CATKIN_TOPLEVEL_FIND_PACKAGE TRUE)

@@ -9,6 +9,9 @@ import time
 import uuid
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+# The devel space whose nodes a run starts: GLOCAL_DEVEL (e.g. a sanitizer build's, scripts/
+# sanitize.sh), else the workspace's devel/.
+DEVEL = os.environ.get("GLOCAL_DEVEL") or os.path.join(ROOT, "devel")
 # Grace period for roslaunch to shut its nodes and master down after SIGINT, as on Ctrl-C [s].
 SHUTDOWN_GRACE_S = 15.0
 
@@ -66,7 +69,7 @@ class Launch:
         self.env.setdefault("ROS_IP", "127.0.0.1")
         # The workspace's environment (package paths, message modules), whatever the caller sourced.
         launch = " ".join(shlex.quote(x) for x in ["roslaunch", "-p", str(self.port), "--screen", launch_file] + list(args))
-        self.cmd = ["bash", "-c", "source %s >/dev/null && exec %s" % (shlex.quote(os.path.join(ROOT, "devel", "setup.bash")), launch)]
+        self.cmd = ["bash", "-c", "source %s >/dev/null && exec %s" % (shlex.quote(os.path.join(DEVEL, "setup.bash")), launch)]
         self.log = tempfile.TemporaryFile(mode="w+", prefix="glocal_launch_")
         self.proc = subprocess.Popen(self.cmd, env=self.env, stdout=self.log, stderr=subprocess.STDOUT, text=True,
                                      stdin=subprocess.DEVNULL, start_new_session=True)

@@ -44,6 +44,11 @@ if(CATKIN_ENABLE_TESTING)
       COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_faults.py
               ${CMAKE_CURRENT_SOURCE_DIR}/../launch/benchmark.launch ${case})
   endforeach()
+  # Seeded mutation fuzzing of the mission, TSPLIB and planner-parameter readers (15 s each),
+  # then the CLI on inputs it rejected: message naming the file, exit 2.
+  add_test(NAME glocal_fuzz_readers
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_fuzz.py ${CATKIN_DEVEL_PREFIX}/lib
+            ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus ${CMAKE_CURRENT_SOURCE_DIR}/missions/two_agents.yaml)
   # A run never outlives its launcher (timeouts, a roslaunch that dies).
   add_test(NAME glocal_launch_cleanup
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_launch_cleanup.py

@@ -46,11 +46,14 @@ add_executable(glocal_check src/glocal_check_main.cpp)
 target_link_libraries(glocal_check ${PROJECT_NAME} ${catkin_LIBRARIES})
 
 # The planner node (ROS wrapper of the library).
+add_executable(glocal_fuzz src/glocal_fuzz_main.cpp)
+target_link_libraries(glocal_fuzz ${PROJECT_NAME} ${catkin_LIBRARIES} Threads::Threads)
+
 add_executable(planner_node src/planner_main.cpp src/planner_node.cpp)
 target_link_libraries(planner_node ${PROJECT_NAME} ${catkin_LIBRARIES} Threads::Threads)
 add_dependencies(planner_node ${catkin_EXPORTED_TARGETS})
 
-install(TARGETS glocal_check glocal_plan ${PROJECT_NAME} planner_node
+install(TARGETS glocal_check glocal_plan glocal_fuzz ${PROJECT_NAME} planner_node
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

@@ -45,7 +45,9 @@ class FieldReader {
 
   void onlyKeys(const YAML::Node& map, const std::string& prefix, const std::set<std::string>& keys) const {
     for (const auto& kv : map) {
-      const std::string key = kv.first.as<std::string>();
+      // `? [a, b]: 1` or `{x: 1}: 2` make keys that are not names (found by glocal_fuzz).
+      if (!kv.first.IsScalar()) fail(prefix.empty() ? "(key)" : prefix, kv.first, "a key must be a plain name");
+      const std::string key = kv.first.Scalar();
       if (!keys.count(key)) {
         fail(prefix.empty() ? key : prefix + "." + key, kv.second, "unknown field");
       }

@@ -92,7 +92,8 @@ Plan loadPlan(const Mission& mission, const std::string& path) {
     const YAML::Node assignments = root["assignments"];
     if (!assignments.IsMap()) throw MissionError(path, "assignments", "", "must be a mapping agent -> [tasks]");
     for (const auto& kv : assignments) {
-      const std::string agent = kv.first.as<std::string>();
+      if (!kv.first.IsScalar()) throw MissionError(path, "assignments", "", "agent names must be plain names");
+      const std::string agent = kv.first.Scalar();
       const int a = mission.agentIndex(agent);
       if (a < 0) throw MissionError(path, "assignments." + agent, agent, "unknown agent");
       for (const auto& task_node : kv.second) {

@@ -120,7 +120,7 @@ class Reader {
     if (!root.IsMap()) fail("(document)", "", "must be a mapping of parameter: value");
     std::set<std::string> seen;
     for (const auto& kv : root) {
-      const std::string key = kv.first.as<std::string>();
+      const std::string key = keyOf("", kv.first);
       const YAML::Node v = kv.second;
       if (key == "agent" || key == "environment" || key == "clock") {
         section(key, v);
@@ -145,13 +145,19 @@ class Reader {
     };
     std::set<std::string> seen;
     for (const auto& kv : empty ? YAML::Node(YAML::NodeType::Map) : m) {
-      const std::string key = kv.first.as<std::string>();
+      const std::string key = keyOf(ns, kv.first);
       if (!readFrom(key, ns + "/", kv.second, seen, table)) fail(ns + "/" + key, show(kv.second), "unknown parameter");
     }
     if (required) requireAll(ns + "/", seen, table);
   }
 
  private:
+  // `? [a, b]: 1` or `{x: 1}: 2` make keys that are not names (found by glocal_fuzz).
+  std::string keyOf(const std::string& where, const YAML::Node& key) const {
+    if (!key.IsScalar()) fail(where.empty() ? "(key)" : where, show(key), "a key must be a plain name");
+    return key.Scalar();
+  }
+
   // Reads `key` into its member if the table has it; false when it does not.
   template <typename Table>
   bool readFrom(const std::string& key, const std::string& prefix, const YAML::Node& v, std::set<std::string>& seen,
@@ -187,7 +193,10 @@ class Reader {
   }
   void read(const std::string& key, const YAML::Node& v, std::map<std::string, double>& into) const {
     if (!v.IsMap()) fail(key, show(v), "must be a mapping agent: willingness");
-    for (const auto& w : v) into[w.first.as<std::string>()] = as<double>(key + "/" + w.first.as<std::string>(), w.second, "a number");
+    for (const auto& w : v) {
+      const std::string agent = keyOf(key, w.first);
+      into[agent] = as<double>(key + "/" + agent, w.second, "a number");
+    }
   }
   template <typename E, typename = std::enable_if_t<std::is_enum_v<E>>>
   void read(const std::string& key, const YAML::Node& v, E& into) const {

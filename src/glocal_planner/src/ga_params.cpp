@@ -61,7 +61,9 @@ void apply(const YAML::Node& map, const std::string& source, bool required, GaPa
   std::set<std::string> keys;
   visitGaParams(p, [&](const char* key, auto&) { keys.insert(key); });
   for (const auto& kv : map) {
-    const std::string key = kv.first.as<std::string>();
+    // `? [a, b]: 1` makes a key that is not a name (found by glocal_fuzz).
+    if (!kv.first.IsScalar()) bad(source, "(key)", "", "a key must be a plain name");
+    const std::string key = kv.first.Scalar();
     if (!keys.count(key)) bad(source, key, kv.second.IsScalar() ? kv.second.Scalar() : "", "unknown parameter");
   }
   auto get = [&](const char* key, auto& into) {

@@ -1,0 +1,59 @@
+#!/usr/bin/env bash
+# Build the workspace with sanitizers into a tree of its own and run the sanitizer suite
+# (README "Sanitizers"): every gtest, and rostests and fault cases that drive every node.
+#
+#   scripts/sanitize.sh                     ASan + UBSan (build-asan/, devel-asan/)
+#   scripts/sanitize.sh thread              TSan         (build-tsan/, devel-tsan/)
+#   scripts/sanitize.sh thread -R locks     ... only the ctest entries matching "locks"
+#
+# A finding anywhere — a test binary, or a node that a rostest or a fault case started (an agent
+# node may die of it without failing its mission: agents are not required) — is written to
+# the run's report folder, and any report fails the suite: exit 1, the reports printed.
+set -euo pipefail
+ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+KIND="${1:-address,undefined}"
+shift || true
+case "$KIND" in
+  address,undefined|undefined,address|address|undefined) TAG=asan ;;
+  thread) TAG=tsan ;;
+  *) echo "sanitize.sh: '$KIND': must be address,undefined or thread" >&2; exit 2 ;;
+esac
+BUILD="$ROOT/build-$TAG"
+DEVEL="$ROOT/devel-$TAG"
+REPORTS="$BUILD/sanitizer-reports"
+export PATH="/usr/bin:$PATH"
+JOBS="${JOBS:-$(nproc)}"
+
+"$ROOT/scripts/setup.sh" > /dev/null  # the Debian packages (and the main build, used by tools)
+cmake -S "$ROOT" -B "$BUILD" -DPYTHON_EXECUTABLE=/usr/bin/python3 -DCATKIN_DEVEL_PREFIX="$DEVEL" \
+  -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCATKIN_ENABLE_TESTING=ON -DGLOCAL_SANITIZE="$KIND" > "$BUILD.cmake.log" 2>&1 ||
+  { cat "$BUILD.cmake.log"; exit 1; }
+cmake --build "$BUILD" -- -j"$JOBS"
+cmake --build "$BUILD" --target tests -- -j"$JOBS"
+
+rm -rf "$REPORTS"
+mkdir -p "$REPORTS"
+COMMON="log_path=$REPORTS/report:print_stacktrace=1:halt_on_error=1"
+# Leak checking stays off: roscpp keeps process-lifetime singletons that LSan would list.
+export ASAN_OPTIONS="$COMMON:detect_leaks=0:abort_on_error=1"
+export UBSAN_OPTIONS="$COMMON"
+export TSAN_OPTIONS="$COMMON:second_deadlock_stack=1:suppressions=$ROOT/test/sanitizers/tsan.supp"
+export GLOCAL_DEVEL="$DEVEL"  # the fault cases' launcher starts this build's nodes
+set +u
+source "$DEVEL/setup.bash"
+set -u
+
+# The default selection: every gtest; rostests whose nodes run the protocol end to end (both
+# approaches, a local repair, locks, the barrier); real faults (crash, hang, negotiator and
+# planner killed). Extra arguments replace it (ctest's -R/-E/-I).
+SELECTION=(-R "gtest|rostest_test_params|mission_failures__approach_glocal__failures_2|mission_failures__approach_planner__failures_1|local_repair|rostest_locks|clock_barrier|glocal_fault_(agent_crash_mid_route_glocal|agent_hang_planner|negotiator_crash_mid_negotiation|planner_crash_during_replan)")
+(( $# )) && SELECTION=("$@")
+status=0
+(cd "$BUILD" && ctest --output-on-failure "${SELECTION[@]}") || status=$?
+if compgen -G "$REPORTS/report*" > /dev/null; then
+  echo "sanitize.sh ($KIND): findings:"
+  for f in "$REPORTS"/report*; do echo "== $f"; head -60 "$f"; done
+  exit 1
+fi
+echo "sanitize.sh ($KIND): no findings"
+exit "$status"
