@@ -11,3 +11,11 @@ replan_model: deterministic
 # Ticks a planner call costs in the deterministic model, >= 2 (the request tick and the tick in
 # which the agents stop). Default: 5.
 replan_ticks: 5
+# Message loss, a fault to test against (README "Faults"): the fraction in [0, 1) of world_state,
+# agent_state, help_request and willingness_reply messages that each receiving node drops, drawn
+# from the run seed. Default: 0 (ROS's TCP links lose nothing).
+message_loss: 0.0
+# With message_loss > 0: wall seconds after which a message nobody acted on is sent again (an
+# agent's state until the tick's world state comes, the world state until the next tick, a help
+# request until every reply is in), > 0. Default: 0.05.
+resend_s: 0.05

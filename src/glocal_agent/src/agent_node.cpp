@@ -34,6 +34,9 @@ void AgentNode::loadParams(ros::NodeHandle& nh, ros::NodeHandle& nh_private) {
   params_.tick_s = c.tick_s;
   params_.replan = glocal::ReplanTiming::of(c);
   params_.heartbeat_period_s = c.heartbeat_period_s;
+  params_.message_loss = c.message_loss;
+  params_.resend_s = c.resend_s;
+  params_.seed = requireSeed(nh);
   params_.replan_retry.retries = c.replan_retries;
   params_.replan_retry.first_pause_s = c.replan_retry_s;
   params_.replan_retry.timeout_s = c.replan_timeout_s;
@@ -75,6 +78,15 @@ AgentNode::AgentNode(ros::NodeHandle& nh, ros::NodeHandle& nh_private) : nh_(nh)
   negotiation.reply_timeout_s = params_.reply_timeout_s;
   negotiation.self = params_.agent;
   negotiation.request_tag = static_cast<std::uint32_t>(self_ + 1);
+  loss_ = std::make_unique<glocal::MessageLoss>(params_.message_loss, params_.seed, static_cast<std::uint64_t>(self_ + 1));
+  if (loss_->enabled()) {
+    // Lossy links (README "Faults"): help requests go again until every reply is in, and this
+    // agent's state until the world state of its tick shows the environment has it.
+    negotiation.resend_s = params_.resend_s;
+    resend_timer_ = nh_.createWallTimer(ros::WallDuration(params_.resend_s), [this](const ros::WallTimerEvent&) {
+      if (last_state_ && static_cast<long long>(last_state_->tick) > last_world_tick_ && !left_) state_pub_.publish(*last_state_);
+    });
+  }
   negotiator_ = std::make_unique<Negotiator>(negotiation, static_cast<NegotiationPort&>(*this));
   worker_ = std::thread(&AgentNode::workerLoop, this);
   ready_timer_ = nh_.createWallTimer(ros::WallDuration(0.05), &AgentNode::checkReady, this);
@@ -200,10 +212,14 @@ void AgentNode::publishState(std::uint32_t tick) {
   s.allocated_tasks = glocal_ros::taskNames(mission_, std::vector<int>(ex.route().begin(), ex.route().end()));
   s.completed_now = glocal_ros::taskNames(mission_, core_->completedNow());
   state_pub_.publish(s);
+  if (loss_->enabled()) last_state_ = s;
 }
 
 void AgentNode::onWorld(const glocal_msgs::WorldState& msg) {
-  if (left_) return;
+  if (left_ || loss_->drop()) return;
+  // Under message loss the environment sends each world state again until the next tick.
+  if (static_cast<long long>(msg.tick) <= last_world_tick_) return;
+  last_world_tick_ = msg.tick;
   WorldView world;
   world.tick = msg.tick;
   world.completed.assign(mission_.tasks.size(), false);
@@ -292,7 +308,7 @@ bool AgentNode::onAssignTask(glocal_msgs::AssignTask::Request& req, glocal_msgs:
 }
 
 void AgentNode::onHelpRequest(const glocal_msgs::HelpRequest& request) {
-  if (request.requester == params_.agent || left_) return;
+  if (request.requester == params_.agent || left_ || loss_->drop()) return;
   const int task = mission_.taskIndex(request.task);
   if (task < 0) return;
   Reply reply;
@@ -313,7 +329,7 @@ void AgentNode::onHelpRequest(const glocal_msgs::HelpRequest& request) {
 }
 
 void AgentNode::onReply(const glocal_msgs::WillingnessReply& msg) {
-  if (msg.requester != params_.agent) return;
+  if (msg.requester != params_.agent || loss_->drop()) return;
   negotiator_->replies().add(msg.request_id, Reply{msg.responder, msg.willingness, msg.utility});
 }
 

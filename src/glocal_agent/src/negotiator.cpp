@@ -37,7 +37,9 @@ void Negotiator::negotiateTask(const NegotiationJob& job, int task, NegotiationS
   const Reply own = port_.ownReply(task);
   const std::uint64_t id = replies_.open(config_.request_tag, expected);
   port_.publishHelpRequest(task, id, job.tick);
-  ReplyCollector::Outcome outcome = replies_.wait(config_.reply_policy, config_.reply_timeout_s);
+  ReplyCollector::Outcome outcome = replies_.wait(
+      config_.reply_policy, config_.reply_timeout_s, [&] { port_.publishHelpRequest(task, id, job.tick); },
+      config_.resend_s);
   if (!outcome.complete && !replies_.stopped()) summary.timed_out.push_back(task);
 
   std::vector<Reply> candidates = std::move(outcome.replies);

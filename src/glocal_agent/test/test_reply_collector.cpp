@@ -98,3 +98,38 @@ TEST(ReplyCollector, StopWakesAWaitingNegotiator) {
   EXPECT_FALSE(out.complete);
   EXPECT_TRUE(c.stopped());
 }
+
+TEST(ReplyCollector, ASecondReplyOfTheSameResponderReplacesItsFirst) {
+  // A re-sent request is answered again: it must not count as a second helper.
+  ReplyCollector c;
+  const auto id = c.open(1, 2);
+  c.add(id, Reply{"b", 0.0, 1.0});
+  c.add(id, Reply{"b", 0.0, 2.0});
+  const auto out = c.wait(ReplyPolicy::All, 0.2);
+  EXPECT_FALSE(out.complete);  // still one of two helpers
+  ASSERT_EQ(out.replies.size(), 1u);
+  EXPECT_EQ(out.replies[0].utility, 2.0);
+}
+
+TEST(ReplyCollector, LostRequestIsSentAgainUntilTheRepliesAreIn) {
+  // The first two sends are "lost"; the third one is answered.
+  ReplyCollector c;
+  const auto id = c.open(1, 1);
+  int sends = 0;
+  const auto out = c.wait(ReplyPolicy::All, 30.0, [&] {
+    if (++sends == 2) std::thread([&c, id] { c.add(id, Reply{"b", 0.0, 1.0}); }).detach();
+  }, 0.02);
+  EXPECT_TRUE(out.complete);
+  EXPECT_EQ(out.resends, 2);
+  EXPECT_EQ(sends, 2);
+}
+
+TEST(ReplyCollector, NoResendWhenEveryReplyIsAlreadyThere) {
+  ReplyCollector c;
+  const auto id = c.open(1, 1);
+  c.add(id, Reply{"b", 0.0, 1.0});
+  int sends = 0;
+  const auto out = c.wait(ReplyPolicy::All, 30.0, [&] { ++sends; }, 0.01);
+  EXPECT_TRUE(out.complete);
+  EXPECT_EQ(sends, 0);
+}

@@ -58,7 +58,14 @@ void ClockNode::onReport(const glocal_msgs::TickReport& report) {
     return;
   }
   const bool leaving = report.kind == glocal_msgs::TickReport::LEAVING;
-  if (barrier_->report(report.reporter, report.tick, leaving) == TickBarrier::Result::Complete) scheduleTick();
+  const bool before_start = !barrier_->started();
+  if (barrier_->report(report.reporter, report.tick, leaving) != TickBarrier::Result::Complete) return;
+  if (before_start) {
+    all_ready_ = true;  // the one still missing left: everybody left is ready
+    maybeStart();
+  } else {
+    scheduleTick();
+  }
 }
 
 void ClockNode::maybeStart() {

@@ -20,7 +20,8 @@ TickBarrier::Result TickBarrier::ready(const std::string& participant) {
   if (participants_.count(participant)) done_.insert(participant);
   else if (observers_.count(participant)) observers_ready_.insert(participant);
   else return Result::Ignored;
-  const bool all = done_.size() == participants_.size() && observers_ready_.size() == observers_.size();
+  const bool all = std::includes(done_.begin(), done_.end(), participants_.begin(), participants_.end()) &&
+                   observers_ready_.size() == observers_.size();
   return all ? Result::Complete : Result::Waiting;
 }
 
@@ -31,7 +32,16 @@ void TickBarrier::start() {
 }
 
 TickBarrier::Result TickBarrier::report(const std::string& participant, std::uint32_t tick, bool leaving) {
-  if (!started_ || !participants_.count(participant)) return Result::Ignored;
+  if (!participants_.count(participant)) return Result::Ignored;
+  if (!started_) {
+    // Dead before tick 0: tick 0 no longer waits for its READY.
+    if (!leaving) return Result::Ignored;
+    participants_.erase(participant);
+    done_.erase(participant);
+    const bool all = std::includes(done_.begin(), done_.end(), participants_.begin(), participants_.end()) &&
+                     observers_ready_.size() == observers_.size();
+    return all ? Result::Complete : Result::Waiting;
+  }
   if (leaving) {
     // Whatever tick it is in: a participant that dies is reported gone by the environment,
     // possibly after it already reported the current tick, or while the clock waits for it.

@@ -89,3 +89,16 @@ TEST(TickBarrier, ObserverListsAreChecked) {
   EXPECT_THROW(TickBarrier({"a"}, {"o", "o"}), std::invalid_argument);
   EXPECT_THROW(TickBarrier({"a"}, {"a"}), std::invalid_argument);
 }
+
+TEST(TickBarrier, ParticipantDeadBeforeTickZeroIsNoLongerAwaitedForReady) {
+  TickBarrier b({"a", "b", "environment"});
+  EXPECT_EQ(b.ready("a"), R::Waiting);
+  EXPECT_EQ(b.report("b", 0, false), R::Ignored);  // an UPDATE before the start means nothing
+  EXPECT_EQ(b.report("b", 0, true), R::Waiting);   // b died; the environment is not ready yet
+  EXPECT_EQ(b.ready("environment"), R::Complete);
+  b.start();
+  EXPECT_EQ(b.participants(), (std::set<std::string>{"a", "environment"}));
+  TickBarrier c({"a", "b"});
+  c.ready("a");
+  EXPECT_EQ(c.report("b", 0, true), R::Complete);  // the last one missing left
+}

@@ -49,6 +49,8 @@ void validateSystem(const RunConfig& c) {
   if (c.replan_ticks < 2) {
     bad("replan_ticks", std::to_string(c.replan_ticks), "must be >= 2 (the request tick and the tick the agents stop)");
   }
+  if (!(c.message_loss >= 0 && c.message_loss < 1)) bad("message_loss", num(c.message_loss), "must be in [0, 1)");
+  if (!(c.resend_s > 0 && std::isfinite(c.resend_s))) bad("resend_s", num(c.resend_s), "must be > 0 seconds");
 }
 
 void validateAgent(const RunConfig& c, const std::vector<std::string>& agent_names) {

@@ -77,6 +77,12 @@ TEST(RunConfig, RulesNameKeyAndValue) {
     EXPECT_NE(expectInvalid([&] { validateAgent(c, {"agent_0"}); }).find(expected), std::string::npos) << expected;
   }
   c = RunConfig{};
+  c.message_loss = 1.0;
+  EXPECT_NE(expectInvalid([&] { validateSystem(c); }).find("message_loss = '1.0': must be in [0, 1)"), std::string::npos);
+  c = RunConfig{};
+  c.resend_s = 0;
+  EXPECT_NE(expectInvalid([&] { validateSystem(c); }).find("resend_s = '0.0'"), std::string::npos);
+  c = RunConfig{};
   c.agent_timeout_s = -1;
   EXPECT_NE(expectInvalid([&] { validateEnvironment(c, 10); }).find("environment/agent_timeout_s = '-1.0'"),
             std::string::npos);
@@ -144,7 +150,7 @@ TEST(RunConfig, EveryKeyOfEveryDefaultsFileIsRequired) {
       ++checked_keys;
     }
   }
-  // 3 run-wide + 8 agent + 7 environment + 2 clock keys.
-  EXPECT_EQ(checked_keys, 20);
+  // 5 run-wide + 8 agent + 7 environment + 2 clock keys.
+  EXPECT_EQ(checked_keys, 22);
   std::system(("rm -rf " + copy).c_str());
 }

@@ -40,6 +40,7 @@ EnvironmentNode::EnvironmentNode(ros::NodeHandle& nh, ros::NodeHandle& nh_privat
   (void)nh_private;  // the environment's keys are environment/<key> of the run namespace
   loadParams(nh);
   referee_ = std::make_unique<Referee>(mission_, params_, seed_);
+  loss_ = std::make_unique<glocal::MessageLoss>(params_.message_loss, seed_, 0);
 
   const std::size_t n = mission_.agents.size();
   world_pub_ = nh_.advertise<glocal_msgs::WorldState>("world_state", 4, /*latch=*/true);
@@ -51,6 +52,12 @@ EnvironmentNode::EnvironmentNode(ros::NodeHandle& nh, ros::NodeHandle& nh_privat
   lock_task_srv_ = nh_.advertiseService("lock_task", &EnvironmentNode::onLockTask, this);
   lock_planner_srv_ = nh_.advertiseService("lock_planner", &EnvironmentNode::onLockPlanner, this);
   ready_timer_ = nh_.createWallTimer(ros::WallDuration(0.05), &EnvironmentNode::checkReady, this);
+  if (loss_->enabled()) {
+    resend_timer_ = nh_.createWallTimer(ros::WallDuration(params_.resend_s), [this](const ros::WallTimerEvent&) {
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (last_world_ && !finished_) world_pub_.publish(*last_world_);
+    });
+  }
   last_progress_ = ros::WallTime::now();
   ros::NodeHandle watch(nh_);
   watch.setCallbackQueue(&watchdog_queue_);
@@ -118,6 +125,7 @@ void EnvironmentNode::checkReady(const ros::WallTimerEvent&) {
     for (auto& t : last_heartbeat_) t = ros::WallTime::now();
   }
   ready_timer_.stop();
+  ROS_INFO("environment: every node connected; liveness watched from now on");
   glocal_msgs::TickReport r;
   r.reporter = kMe;
   r.kind = glocal_msgs::TickReport::READY;
@@ -280,7 +288,7 @@ void EnvironmentNode::followOrphanedReplan(std::uint32_t tick) {
 }
 
 void EnvironmentNode::onAgentState(const glocal_msgs::AgentState& msg) {
-  if (finished_) return;
+  if (finished_ || loss_->drop()) return;
   const int a = mission_.agentIndex(msg.agent);
   if (a < 0) {
     ROS_ERROR("environment: state from unknown agent '%s'", msg.agent.c_str());
@@ -446,6 +454,7 @@ void EnvironmentNode::publishWorld(std::uint32_t t) {
   w.replan_pending = referee_->replanPending();
   w.replan_requested_tick = referee_->replanRequestedTick();
   world_pub_.publish(w);
+  if (loss_->enabled()) last_world_ = w;
 }
 
 bool EnvironmentNode::onLockTask(glocal_msgs::LockTask::Request& req, glocal_msgs::LockTask::Response& res) {

@@ -46,7 +46,9 @@ PlannerNode::PlannerNode(ros::NodeHandle& nh, ros::NodeHandle& nh_private) : nh_
   ga_ = loadGaParams(nh_private);
   // The run seed (launch arg `seed`) drives the planner too, so one seed fixes a whole run.
   ga_ = runGaParams(ga_, glocal_ros::requireSeed(nh));
-  timing_ = glocal::ReplanTiming::of(glocal_ros::loadSystemParams(nh));
+  const glocal::RunConfig system = glocal_ros::loadSystemParams(nh);
+  timing_ = glocal::ReplanTiming::of(system);
+  loss_ = std::make_unique<glocal::MessageLoss>(system.message_loss, glocal_ros::requireSeed(nh), 1000);
 
   plan_pub_ = nh_.advertise<glocal_msgs::Plan>("plan", 4, /*latch=*/true);
   const glocal_msgs::Plan initial = makePlan(mission_, glocal::initialProblem(mission_), ga_, 0);
@@ -101,6 +103,7 @@ bool PlannerNode::onRequest(glocal_msgs::RequestReplan::Request& req, glocal_msg
 }
 
 void PlannerNode::onWorld(const glocal_msgs::WorldState& world) {
+  if (loss_->drop()) return;
   {
     std::lock_guard<std::mutex> lock(mutex_);
     latest_world_ = world;

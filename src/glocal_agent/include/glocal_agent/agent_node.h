@@ -25,6 +25,7 @@
 #include "glocal_agent/agent_core.h"
 #include "glocal_agent/negotiator.h"
 #include "glocal_agent/willingness.h"
+#include "glocal_core/message_loss.h"
 #include "glocal_core/mission.h"
 #include "glocal_core/replan_retry.h"
 
@@ -40,6 +41,9 @@ struct AgentParams {
   ReplanTiming replan;
   double heartbeat_period_s = 0.5;          // [s, wall]
   glocal::ReplanRetryPolicy replan_retry;   // agent/replan_retries, replan_retry_s, replan_timeout_s
+  double message_loss = 0.0;                // fraction of lossy-topic messages dropped on receipt
+  double resend_s = 0.05;                   // [s, wall] re-send period under message loss
+  std::uint64_t seed = 1;                   // run seed (message loss draws)
 };
 
 class AgentNode : private NegotiationPort, private glocal::ReplanPort {
@@ -92,7 +96,10 @@ class AgentNode : private NegotiationPort, private glocal::ReplanPort {
   ros::Subscriber tick_sub_, world_sub_, plan_sub_, help_sub_, reply_sub_;
   ros::ServiceServer notify_srv_, assign_srv_;
   ros::ServiceClient lock_task_, lock_planner_;  // the environment's: it outlives the agents
-  ros::WallTimer ready_timer_, heartbeat_timer_;
+  ros::WallTimer ready_timer_, heartbeat_timer_, resend_timer_;
+  std::unique_ptr<glocal::MessageLoss> loss_;
+  std::optional<glocal_msgs::AgentState> last_state_;  // re-sent until its tick's world state comes
+  long long last_world_tick_ = -1;                     // latest world state taken (main spinner)
   ros::Publisher heartbeat_pub_;
   ros::Subscriber liveness_sub_;  // the environment sees this link drop when the process dies
   std::uint64_t heartbeat_seq_ = 0;

@@ -62,6 +62,7 @@ struct NegotiatorConfig {
   bool glocal = true;                        // false: planner-only approach
   ReplyPolicy reply_policy = ReplyPolicy::All;
   double reply_timeout_s = 5.0;              // t_w [s, wall]
+  double resend_s = 0.0;                     // > 0 (message loss): help requests go again this often
   std::string self;                          // this agent's mission name
   std::uint32_t request_tag = 0;             // keeps request ids of different agents apart
 };

@@ -4,6 +4,7 @@
 // called from any thread while wait() blocks.
 #include <condition_variable>
 #include <cstdint>
+#include <functional>
 #include <mutex>
 #include <vector>
 
@@ -16,16 +17,19 @@ class ReplyCollector {
   struct Outcome {
     std::vector<Reply> replies;  // in arrival order
     bool complete = false;       // the policy was satisfied (false: t_w passed, or stop())
+    int resends = 0;             // times `resend` was called
   };
 
   // Opens a new request expecting `expected` replies and returns its id; replies to any
   // earlier request are dropped from then on. `tag` keeps ids of different agents apart.
   std::uint64_t open(std::uint32_t tag, std::size_t expected);
-  // A reply to request `id`; false (and ignored) when that request is not the open one.
+  // A reply to request `id`; false (and ignored) when that request is not the open one. A second
+  // reply of the same responder (to a re-sent request) replaces its first.
   bool add(std::uint64_t id, Reply reply);
   // Blocks until the policy is satisfied, `timeout_s` (t_w, wall seconds) passes or stop() is
-  // called, then closes the request.
-  Outcome wait(ReplyPolicy policy, double timeout_s);
+  // called, then closes the request. With `resend` and resend_s > 0, calls resend() (on this
+  // thread, no lock held) every resend_s while waiting: the request may have been lost.
+  Outcome wait(ReplyPolicy policy, double timeout_s, const std::function<void()>& resend = {}, double resend_s = 0);
   // Wakes every wait() and makes later ones return at once (the node is shutting down).
   void stop();
   bool stopped() const;

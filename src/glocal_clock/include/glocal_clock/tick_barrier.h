@@ -23,7 +23,8 @@ class TickBarrier {
   // An UPDATE (leaving = false) report for `tick`, or a LEAVING one (leaving = true): the
   // participant is out of the barrier, whatever `tick` says (the environment reports a dead
   // agent gone in the tick it finds out). UPDATEs for other ticks than the current one, and
-  // reports from unknown or departed participants, are Ignored. Complete when the last
+  // reports from unknown or departed participants, are Ignored. Before the start a LEAVING
+  // participant is no longer awaited for READY (Complete when everybody else is ready). Complete when the last
   // outstanding participant of the current tick reported or left; the barrier then moves to the
   // next tick.
   Result report(const std::string& participant, std::uint32_t tick, bool leaving);

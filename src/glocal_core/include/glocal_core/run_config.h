@@ -31,6 +31,8 @@ struct RunConfig {
   double tick_s = 1.0;                      // [s]
   ReplanModel replan_model = ReplanModel::Deterministic;
   int replan_ticks = 5;                     // [ticks]
+  double message_loss = 0.0;                // fraction of lossy-topic messages each node drops, [0, 1)
+  double resend_s = 0.05;                   // [s, wall] before an unanswered message goes again
   // agent.yaml (agent/)
   ReplyPolicy reply_policy = ReplyPolicy::All;
   double reply_timeout_s = 5.0;             // t_w [s, wall]
@@ -61,6 +63,8 @@ void visitSystemParams(RunConfig& c, Visit&& visit) {
   visit("tick_s", c.tick_s);
   visit("replan_model", c.replan_model);
   visit("replan_ticks", c.replan_ticks);
+  visit("message_loss", c.message_loss);
+  visit("resend_s", c.resend_s);
 }
 template <typename Visit>
 void visitAgentParams(RunConfig& c, Visit&& visit) {

@@ -16,6 +16,7 @@
 #include <glocal_msgs/LockPlanner.h>
 #include <glocal_msgs/LockTask.h>
 #include <glocal_msgs/Plan.h>
+#include <glocal_msgs/WorldState.h>
 #include <ros/callback_queue.h>
 #include <ros/ros.h>
 
@@ -30,6 +31,7 @@
 #include <optional>
 
 #include "glocal_core/mission.h"
+#include "glocal_core/message_loss.h"
 #include "glocal_core/replan_retry.h"
 #include "glocal_core/run_config.h"
 #include "glocal_environment/referee.h"
@@ -76,6 +78,9 @@ class EnvironmentNode {
   ros::ServiceServer lock_task_srv_, lock_planner_srv_;
   ros::WallTimer ready_timer_, watchdog_timer_, shutdown_timer_, liveness_timer_;
   ros::Subscriber heartbeat_sub_;              // on the watchdog queue
+  std::unique_ptr<glocal::MessageLoss> loss_;  // agent_state messages dropped on receipt
+  ros::WallTimer resend_timer_;                // message loss: the latest world state again
+  std::optional<glocal_msgs::WorldState> last_world_;  // guarded by mutex_
   std::vector<ros::Publisher> liveness_pub_;   // by mission agent index
   std::vector<bool> linked_;                   // its liveness link was up once (watchdog thread)
   std::vector<ros::WallTime> last_heartbeat_;  // guarded by mutex_

@@ -8,10 +8,12 @@
 
 #include <atomic>
 #include <condition_variable>
+#include <memory>
 #include <mutex>
 #include <optional>
 #include <thread>
 
+#include "glocal_core/message_loss.h"
 #include "glocal_core/mission.h"
 #include "glocal_core/replan_timing.h"
 #include "glocal_planner/ga_params.h"
@@ -54,7 +56,8 @@ class PlannerNode {
   long long last_served_tick_ = -1;
   // The latest world state (latched): a planner that respawned gets it once, before the retried
   // request that needs it, and no newer one comes while the clock waits for the plan.
-  std::optional<glocal_msgs::WorldState> latest_world_;  // requested_tick of the last plan published
+  std::optional<glocal_msgs::WorldState> latest_world_;
+  std::unique_ptr<glocal::MessageLoss> loss_;  // world states dropped on receipt (fault parameter)  // requested_tick of the last plan published
   bool stopping_ = false;
 };
 
