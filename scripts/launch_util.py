@@ -74,6 +74,15 @@ class Launch:
         self.proc = subprocess.Popen(self.cmd, env=self.env, stdout=self.log, stderr=subprocess.STDOUT, text=True,
                                      stdin=subprocess.DEVNULL, start_new_session=True)
 
+    def output_so_far(self):
+        """The run's output up to now (read through a descriptor of its own: the log's offset
+        stays where the run writes)."""
+        try:
+            with open("/proc/self/fd/%d" % self.log.fileno(), errors="replace") as f:
+                return f.read()
+        except (OSError, ValueError):  # closed: the run is over
+            return ""
+
     def node_pid(self, node_name):
         """PID of this run's node NODE_NAME (its __name), or None."""
         marker = ("__name:=%s" % node_name).encode()
