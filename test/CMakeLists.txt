@@ -42,7 +42,7 @@ if(CATKIN_ENABLE_TESTING)
   foreach(case ${fault_cases})
     add_test(NAME glocal_fault_${case}
       COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_faults.py
-              ${CMAKE_CURRENT_SOURCE_DIR}/../launch/benchmark.launch ${case})
+              ${CMAKE_CURRENT_SOURCE_DIR}/../launch/benchmark.launch ${case} ${CATKIN_DEVEL_PREFIX}/lib/glocal_sim/glocal_sim)
   endforeach()
   # Seeded mutation fuzzing of the mission, TSPLIB and planner-parameter readers (15 s each),
   # then the CLI on inputs it rejected: message naming the file, exit 2.

@@ -4,7 +4,7 @@ result file.
 
 One case per call (each needs its own ROS master and rospy can join only one per process):
 
-    test_faults.py LAUNCH CASE      run one case (a unittest)
+    test_faults.py LAUNCH CASE [GLOCAL_SIM]   run one case (a unittest)
     test_faults.py --list           the case names
 
 The test joins the run's master as a listener, and at the moment its case names — a tick, the
@@ -14,10 +14,15 @@ the node's __name). The run must then end by itself (roslaunch exit 0) with a re
 every task is completed, no completion is credited to a dead agent at or after the tick it was
 detected in, every fault is recorded with its cause, and every injected failure happened too.
 It prints how long detection took (kill to the environment's log line, wall seconds).
+
+The message-loss cases signal nobody: every node drops the given fraction of the lossy topics'
+messages. The protocol sends again what goes unanswered, so the result file must be the one
+glocal_sim computes without any loss (deterministic model, every reply awaited).
 """
 import os
 import re
 import signal
+import subprocess
 import sys
 import tempfile
 import threading
@@ -54,6 +59,8 @@ CASES = {
     "two_crashes_at_once_planner": ("planner", 0, ("tick", 40), "two_busiest", KILL),
     "crash_on_top_of_injected_glocal": ("glocal", 2, ("tick", 60), "busiest", KILL),
     "crash_on_top_of_injected_planner": ("planner", 2, ("tick", 60), "busiest", KILL),
+    "message_loss_5_percent_glocal": ("glocal", 2, None, 0.05, None),
+    "message_loss_10_percent_planner": ("planner", 2, None, 0.10, None),
 }
 
 
@@ -166,9 +173,12 @@ class Saboteur:
 class Fault(unittest.TestCase):
     CASE = None
     LAUNCH = None
+    SIM = None
 
     def test_case(self):
         approach, failures, trigger, whom, sig = CASES[self.CASE]
+        if trigger is None:
+            return self.lossy_run(approach, failures, whom)
         with tempfile.TemporaryDirectory() as d:
             result_path = os.path.join(d, "result.yaml")
             params = os.path.join(d, "params.yaml")
@@ -232,11 +242,46 @@ class Fault(unittest.TestCase):
             self.assertTrue(saboteur.open_at_death, "the negotiator had finished that negotiation when it died")
 
 
+    def lossy_run(self, approach, failures, loss):
+        with tempfile.TemporaryDirectory() as d:
+            ros_path, sim_path = os.path.join(d, "ros.yaml"), os.path.join(d, "sim.yaml")
+            params = os.path.join(d, "params.yaml")
+            with open(params, "w") as f:
+                f.write("message_loss: %r\n" % loss)
+            launch = Launch(self.LAUNCH, ["mission:=problem_1", "approach:=" + approach, "failures:=%d" % failures,
+                                          "seed:=3", "result:=" + ros_path, "params:=" + params])
+            started = time.time()
+            r = launch.wait(TIMEOUT_S)
+            wall = time.time() - started
+            self.assertEqual(r.returncode, 0, r.stdout[-3000:])
+            self.assertTrue(os.path.exists(ros_path), "no result file\n" + r.stdout[-3000:])
+            mission = os.path.join(os.path.dirname(self.LAUNCH), "..", "config", "missions", "problem_1.yaml")
+            s = subprocess.run([self.SIM, mission, "--approach", approach, "--failures", str(failures), "--seed", "3",
+                                "-o", sim_path], capture_output=True, text=True, timeout=120)
+            self.assertEqual(s.returncode, 0, s.stderr)
+            with open(ros_path) as f:
+                ros = yaml.safe_load(f)
+            with open(sim_path) as f:
+                sim = yaml.safe_load(f)
+        ros.pop("wall_time_s")
+        sim.pop("wall_time_s")
+        self.assertEqual(ros, sim, "a lossy run's result differs from the loss-free computation")
+        dropped = re.search(r"message loss dropped (\d+) of (\d+) agent states", r.stdout)
+        self.assertIsNotNone(dropped, "the environment did not report its message loss")
+        self.assertGreater(int(dropped.group(1)), 0, "nothing was dropped")
+        print("\n%s: %g %% loss (the environment dropped %s of %s agent states), makespan %d ticks as without loss, "
+              "replans planner %d, agents %d; wall %.1f s" % (
+                  self.CASE, 100 * loss, dropped.group(1), dropped.group(2), ros["makespan_ticks"],
+                  ros["replans"]["planner"], ros["replans"]["agents"], wall))
+
+
 if __name__ == "__main__":
     if sys.argv[1:] == ["--list"]:
         print("\n".join(CASES))
         sys.exit(0)
-    if len(sys.argv) != 3 or sys.argv[2] not in CASES:
-        sys.exit("usage: test_faults.py LAUNCH CASE | --list   (cases: %s)" % ", ".join(CASES))
+    if len(sys.argv) not in (3, 4) or sys.argv[2] not in CASES:
+        sys.exit("usage: test_faults.py LAUNCH CASE [GLOCAL_SIM] | --list   (cases: %s)" % ", ".join(CASES))
     Fault.LAUNCH, Fault.CASE = sys.argv[1], sys.argv[2]
+    Fault.SIM = sys.argv[3] if len(sys.argv) > 3 else os.path.join(HERE, "..", "..", "devel", "lib", "glocal_sim",
+                                                                     "glocal_sim")
     unittest.main(argv=sys.argv[:1], verbosity=2)

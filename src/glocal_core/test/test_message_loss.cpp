@@ -36,3 +36,11 @@ TEST(MessageLoss, SeededPerRunAndNode) {
   EXPECT_NE(draws(5, 2), draws(5, 3));
   EXPECT_NE(draws(5, 2), draws(6, 2));
 }
+
+TEST(MessageLoss, CountsWhatItSawAndDropped) {
+  glocal::MessageLoss loss(0.5, 3, 4);
+  int dropped = 0;
+  for (int i = 0; i < 100; ++i) dropped += loss.drop();
+  EXPECT_EQ(loss.seen(), 100u);
+  EXPECT_EQ(loss.dropped(), static_cast<std::uint64_t>(dropped));
+}

@@ -529,6 +529,10 @@ void EnvironmentNode::finish() {
            mission_.name.c_str(), m.makespan_ticks, world.completedCount(), mission_.tasks.size(),
            world.executions(), result.failures.size(), result.replans_planner, result.replans_agents,
            result.wall_time_s, params_.result_file.empty() ? "" : ", result ", params_.result_file.c_str());
+  if (loss_->enabled()) {
+    ROS_INFO("environment: message loss dropped %lu of %lu agent states", static_cast<unsigned long>(loss_->dropped()),
+             static_cast<unsigned long>(loss_->seen()));
+  }
   // Give latched subscribers a moment to receive the result, then end the launch (required node).
   shutdown_timer_ = nh_.createWallTimer(ros::WallDuration(0.3), [](const ros::WallTimerEvent&) { ros::shutdown(); },
                                         /*oneshot=*/true);

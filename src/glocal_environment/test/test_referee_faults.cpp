@@ -25,11 +25,13 @@ TEST(RefereeFaults, CrashedAgentIsNoLongerAwaitedAndItsTasksAreAnnouncedAtTheNex
   const auto m = mission();
   Referee r(m, config(0), 1);
   for (std::uint32_t t = 0; t <= 4; ++t) close(r, before(t));
+  EXPECT_TRUE(r.lockTask("a0", "t3", true).granted);  // a0 dies holding a task lock
   for (auto& rep : without(before(5), 0)) EXPECT_TRUE(r.acceptReport(rep));
   EXPECT_FALSE(r.tickReady());  // a0's state of tick 5 is missing
   EXPECT_TRUE(r.agentLeft(0, FailureCause::Crash));
   EXPECT_FALSE(r.agentLeft(0, FailureCause::Hang));  // once
   EXPECT_TRUE(r.tickReady());
+  EXPECT_TRUE(r.lockTask("a2", "t3", true).granted);  // its lock was released at once
   EXPECT_FALSE(r.acceptReport(before(5)[0]));  // a dead agent's state no longer counts
   const TickOutcome t5 = r.closeTick();
   ASSERT_TRUE(t5.failed_agent);

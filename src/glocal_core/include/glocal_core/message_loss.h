@@ -23,7 +23,12 @@ class MessageLoss {
     std::lock_guard<std::mutex> lock(mutex_);
     const bool lost = rng_.chance(fraction_);
     dropped_ += lost;
+    ++seen_;
     return lost;
+  }
+  std::uint64_t seen() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return seen_;
   }
   std::uint64_t dropped() const {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -35,6 +40,7 @@ class MessageLoss {
   mutable std::mutex mutex_;
   Rng rng_;
   std::uint64_t dropped_ = 0;
+  std::uint64_t seen_ = 0;
 };
 
 }  // namespace glocal
