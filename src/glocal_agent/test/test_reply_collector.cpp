@@ -112,13 +112,16 @@ TEST(ReplyCollector, ASecondReplyOfTheSameResponderReplacesItsFirst) {
 }
 
 TEST(ReplyCollector, LostRequestIsSentAgainUntilTheRepliesAreIn) {
-  // The first two sends are "lost"; the third one is answered.
+  // The first send (the original request) and the first re-send are "lost"; the second re-send
+  // is answered (from another thread, as replies come).
   ReplyCollector c;
   const auto id = c.open(1, 1);
   int sends = 0;
+  std::thread helper;
   const auto out = c.wait(ReplyPolicy::All, 30.0, [&] {
-    if (++sends == 2) std::thread([&c, id] { c.add(id, Reply{"b", 0.0, 1.0}); }).detach();
+    if (++sends == 2) helper = std::thread([&c, id] { c.add(id, Reply{"b", 0.0, 1.0}); });
   }, 0.02);
+  helper.join();  // before c goes (TSan found the detached version racing with ~ReplyCollector)
   EXPECT_TRUE(out.complete);
   EXPECT_EQ(out.resends, 2);
   EXPECT_EQ(sends, 2);
