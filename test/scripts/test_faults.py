@@ -37,8 +37,8 @@ from launch_util import Launch  # noqa: E402
 
 TIMEOUT_S = 240
 # Paced so a listener can act inside a tick (50 ticks per wall second); the hang timeout is the
-# default (config/environment.yaml).
-PARAMS = "clock: {max_rate_hz: 50.0}\n"
+# default (config/environment.yaml); a run that stalls anyway fails after 20 s, not 60.
+PARAMS = "clock: {max_rate_hz: 50.0}\nenvironment: {stall_timeout_s: 20.0}\n"
 
 KILL, STOP = signal.SIGKILL, signal.SIGSTOP
 # name: approach, injected failures, trigger, whom, signal.
@@ -247,7 +247,7 @@ class Fault(unittest.TestCase):
             ros_path, sim_path = os.path.join(d, "ros.yaml"), os.path.join(d, "sim.yaml")
             params = os.path.join(d, "params.yaml")
             with open(params, "w") as f:
-                f.write("message_loss: %r\n" % loss)
+                f.write("message_loss: %r\nenvironment: {stall_timeout_s: 20.0}\n" % loss)
             launch = Launch(self.LAUNCH, ["mission:=problem_1", "approach:=" + approach, "failures:=%d" % failures,
                                           "seed:=3", "result:=" + ros_path, "params:=" + params])
             started = time.time()
