@@ -53,7 +53,7 @@ add_executable(planner_node src/planner_main.cpp src/planner_node.cpp)
 target_link_libraries(planner_node ${PROJECT_NAME} ${catkin_LIBRARIES} Threads::Threads)
 add_dependencies(planner_node ${catkin_EXPORTED_TARGETS})
 
-install(TARGETS glocal_check glocal_plan glocal_fuzz ${PROJECT_NAME} planner_node
+install(TARGETS glocal_check glocal_fuzz glocal_plan ${PROJECT_NAME} planner_node
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
