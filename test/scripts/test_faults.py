@@ -213,7 +213,10 @@ class Fault(unittest.TestCase):
             self.assertGreaterEqual(res["replans"]["planner"], 1)
             self.assertEqual(len(re.findall(r"process\[planner-\d+\]: started", out)), 2,
                              "the planner was not respawned exactly once")
-            report.append("planner respawned")
+            # Recovery: the kill to the log line of the plan that served the re-plan, wall seconds.
+            served = re.findall(r"\[ INFO\] \[(\d+\.\d+)(?:, [\d.]+)?\]: planner: re-plan \d+ \(from tick", out)
+            self.assertTrue(served, "no re-plan was served")
+            report.append("planner respawned; re-plan served %.2f s after the kill" % (float(served[-1]) - saboteur.kill_wall))
         for node in saboteur.victims:
             if node == "planner":
                 continue
