@@ -2,12 +2,12 @@
 """Fault benchmarks over whole roslaunch runs (README "Faults"): prints figures, never judges
 speed.
 
-  faults_benchmark.py soak --runs 200 --crash-rate 0.15 [--jobs 2] [--seed 1] [--out DIR]
-      Consecutive missions (problem_1, approaches and injected failures 0-2 in turn, seeds
-      counting up) while a killer SIGKILLs random agent processes of the run: each half second
-      of a run that is ticking, with probability crash-rate / 2 (crash-rate = expected kills per
-      wall second), at most 3 - failures per run so the mission stays feasible (the generated
-      missions survive any three failures). Counts runs lost (no result, a non-zero exit, a
+  faults_benchmark.py soak --runs 200 --crash-rate 0.3 [--jobs 2] [--seed 1] [--out DIR]
+      Consecutive missions (problem_1 paced at 100 ticks/s, approaches and injected failures 0-2
+      in turn, seeds counting up) while a killer SIGKILLs random agent processes of the run: each
+      half second after every node is connected, with probability crash-rate / 2 (crash-rate =
+      expected kills per wall second), at most 3 - failures per run so the mission stays
+      feasible (the generated missions survive any three failures). Counts runs lost (no result, a non-zero exit, a
       timeout), tasks lost (not completed), kills and the crashes the results record.
 
   faults_benchmark.py loss --seeds 5 [--losses 0,0.01,0.05,0.1] [--jobs 2] [--out DIR]
@@ -38,6 +38,9 @@ from launch_util import ROOT, Launch, run_processes  # noqa: E402
 LAUNCH = os.path.join(ROOT, "launch", "benchmark.launch")
 TIMEOUT_S = 600
 STARTED = "environment: every node connected"
+# Soak runs are paced (100 ticks per wall second: problem_1 ticks for about 5 s), so the killer
+# has a run to act in; a stalled run gives up after 20 s.
+SOAK_PARAMS = "clock: {max_rate_hz: 100.0}\nenvironment: {stall_timeout_s: 20.0}\n"
 
 
 def agent_pids(launch):
@@ -55,9 +58,25 @@ def agent_pids(launch):
     return out
 
 
-def killer(launch, rate, cap, rng, kills, stop):
-    """SIGKILLs random agents of `launch` (see the module doc) until `stop` is set."""
-    while not stop.is_set() and STARTED not in launch.output_so_far():
+def started(launch):
+    """True once the environment has logged that every node is connected. Read from the run's
+    rosout.log (written line by line; the launch's own output is block-buffered until the end)."""
+    pid = launch.node_pid("environment")
+    if pid is None:
+        return False
+    try:
+        with open("/proc/%d/cmdline" % pid, "rb") as f:
+            logs = [a[len(b"__log:="):].decode() for a in f.read().split(b"\0") if a.startswith(b"__log:=")]
+        with open(os.path.join(os.path.dirname(logs[0]), "rosout.log"), errors="replace") as f:
+            return STARTED in f.read()
+    except (OSError, IndexError):
+        return False
+
+
+def killer(launch, rate, cap, rng, kills, stop, result):
+    """SIGKILLs random agents of `launch` (see the module doc) until `stop` is set. A kill after
+    the result file exists (the mission is over) is listed as "late:<node>"."""
+    while not stop.is_set() and not started(launch):
         stop.wait(0.2)
     while not stop.is_set() and len(kills) < cap:
         stop.wait(0.5)
@@ -68,9 +87,10 @@ def killer(launch, rate, cap, rng, kills, stop):
         if not alive:
             return
         name, pid = rng.choice(alive)
+        late = os.path.exists(result)
         try:
             os.kill(pid, signal.SIGKILL)
-            kills.append(name)
+            kills.append(("late:" if late else "") + name)
         except OSError:
             pass
 
@@ -88,7 +108,8 @@ def one_run(job, out_dir, params_text=""):
         with open(params, "w") as f:
             f.write(params_text)
         args.append("params:=" + params)
-    row = dict(run=name, approach=approach, failures=failures, seed=seed, status="ok", kills=0, crashes_recorded=0,
+    row = dict(run=name, approach=approach, failures=failures, seed=seed, status="ok", kills=0, kills_after_end=0,
+               crashes_recorded=0,
                tasks_lost="", makespan_ticks="", replans_agents="", replans_planner="", wall_s="")
     started = time.time()
     launch = Launch(LAUNCH, args)
@@ -96,7 +117,7 @@ def one_run(job, out_dir, params_text=""):
     thread = None
     if rate > 0:
         thread = threading.Thread(target=killer, args=(launch, rate, 3 - failures, random.Random(seed * 7919 + 17),
-                                                       kills, stop), daemon=True)
+                                                       kills, stop, result), daemon=True)
         thread.start()
     try:
         r = launch.wait(TIMEOUT_S)
@@ -111,6 +132,7 @@ def one_run(job, out_dir, params_text=""):
             thread.join()
     row["wall_s"] = "%.1f" % (time.time() - started)
     row["kills"] = len(kills)
+    row["kills_after_end"] = sum(k.startswith("late:") for k in kills)
     if code != 0 or not os.path.exists(result):
         row["status"] = "lost: exit %s" % code
         if code != 0 and not str(code).startswith("timeout"):
@@ -125,6 +147,8 @@ def one_run(job, out_dir, params_text=""):
                crashes_recorded=sum(f["cause"] == "crash" for f in res["failures"] or []))
     if row["tasks_lost"] or res.get("aborted"):
         row["status"] = "tasks lost: %s" % res.get("aborted", "")
+    elif row["crashes_recorded"] > row["kills"] - row["kills_after_end"]:
+        row["status"] = "more crashes recorded than kills"
     return row
 
 
@@ -155,16 +179,17 @@ def soak(a):
         approach = ("glocal", "planner")[i % 2]
         failures = (i // 2) % 3
         jobs.append(dict(name="soak_%03d_%s_f%d" % (i, approach, failures), approach=approach, failures=failures,
-                         seed=a.seed + i, rate=a.crash_rate))
+                         seed=a.seed + i, rate=a.crash_rate, params=SOAK_PARAMS))
     rows = run_all(jobs, a.out, a.jobs)
     lost = [r for r in rows if r["status"].startswith("lost")]
     tasks_lost = sum(int(r["tasks_lost"] or 0) for r in rows)
     kills = sum(r["kills"] for r in rows)
+    late = sum(r["kills_after_end"] for r in rows)
     recorded = sum(r["crashes_recorded"] for r in rows)
-    print("\nsoak: %d runs, %d agent processes killed (%d recorded as crashes: the rest died after the mission "
-          "ended), %d injected failures planned; runs lost %d, tasks lost %d, runs with every task done %d; "
-          "wall %.0f s per run (mean)" % (
-              len(rows), kills, recorded, sum(r["failures"] for r in rows), len(lost), tasks_lost,
+    print("\nsoak: %d runs, %d agent processes killed (%d during a mission, %d recorded as crashes in the results "
+          "— a kill in the mission's last moments can precede its end; %d after the result was written), %d injected "
+          "failures planned; runs lost %d, tasks lost %d, runs with every task done %d; wall %.1f s per run (mean)" % (
+              len(rows), kills, kills - late, recorded, late, sum(r["failures"] for r in rows), len(lost), tasks_lost,
               sum(r["status"] == "ok" for r in rows), statistics.mean(float(r["wall_s"]) for r in rows)))
     for r in rows:
         if r["status"] != "ok":
@@ -202,7 +227,7 @@ def main():
     sub = ap.add_subparsers(dest="what", required=True)
     s = sub.add_parser("soak", help="missions with random agent crashes")
     s.add_argument("--runs", type=int, default=200)
-    s.add_argument("--crash-rate", type=float, default=0.15, help="expected agent kills per wall second of a run")
+    s.add_argument("--crash-rate", type=float, default=0.3, help="expected agent kills per wall second of a run")
     s.add_argument("--seed", type=int, default=1)
     l_ = sub.add_parser("loss", help="makespan and local-repair share under message loss")
     l_.add_argument("--seeds", type=int, default=5)
