@@ -42,9 +42,10 @@ PARAMS = "clock: {max_rate_hz: 50.0}\nenvironment: {stall_timeout_s: 20.0}\n"
 
 KILL, STOP = signal.SIGKILL, signal.SIGSTOP
 # name: approach, injected failures, trigger, whom, signal.
-#   trigger: ("tick", N) | "help_request" | "allocation" | "replan_pending"
+#   trigger: ("tick", N) | "help_request" | "allocation" | "replan_pending" | "environment_ready"
+#            (the environment's READY: every node connected, tick 0 not yet there)
 #   whom: "busiest" (the live agent with most tasks) | "two_busiest" | "requester" | "other_helper"
-#         | "winner" | "planner"
+#         | "winner" | "planner" | an agent's name
 CASES = {
     "agent_crash_mid_route_glocal": ("glocal", 0, ("tick", 40), "busiest", KILL),
     "agent_crash_mid_route_planner": ("planner", 0, ("tick", 40), "busiest", KILL),
@@ -55,6 +56,7 @@ CASES = {
     "helper_crash_after_assignment": ("glocal", 1, "allocation", "winner", KILL),
     "planner_crash_before_replan": ("planner", 1, ("tick", 20), "planner", KILL),
     "planner_crash_during_replan": ("planner", 1, "replan_pending", "planner", KILL),
+    "agent_crash_before_tick_zero": ("glocal", 0, "environment_ready", "agent_3", KILL),
     "two_crashes_at_once_glocal": ("glocal", 0, ("tick", 40), "two_busiest", KILL),
     "two_crashes_at_once_planner": ("planner", 0, ("tick", 40), "two_busiest", KILL),
     "crash_on_top_of_injected_glocal": ("glocal", 2, ("tick", 60), "busiest", KILL),
@@ -86,13 +88,19 @@ class Saboteur:
     def start(self):
         os.environ.update({k: self.launch.env[k] for k in ("ROS_MASTER_URI", "ROS_IP")})
         import rospy
-        from glocal_msgs.msg import HelpRequest, MissionResult, TaskAllocation, Tick, WorldState
+        from glocal_msgs.msg import HelpRequest, MissionResult, TaskAllocation, Tick, TickReport, WorldState
         rospy.init_node("fault_saboteur", anonymous=True, disable_signals=True)
         rospy.Subscriber("tick", Tick, self.on_tick, queue_size=10, tcp_nodelay=True)
         rospy.Subscriber("world_state", WorldState, self.on_world, queue_size=10, tcp_nodelay=True)
         rospy.Subscriber("help_request", HelpRequest, self.on_help, queue_size=100, tcp_nodelay=True)
         rospy.Subscriber("task_allocation", TaskAllocation, self.on_allocation, queue_size=100, tcp_nodelay=True)
         rospy.Subscriber("mission_result", MissionResult, self.on_result, queue_size=1)
+        rospy.Subscriber("tick_report", TickReport, self.on_report, queue_size=100, tcp_nodelay=True)
+
+    def on_report(self, msg):
+        with self.lock:
+            if self.trigger == "environment_ready" and msg.reporter == "environment" and msg.kind == msg.READY:
+                self.fire([self.whom + "_node"], "the environment's READY")
 
     def on_result(self, msg):
         # A stopped process ignores roslaunch's SIGINT (15 s of grace): end our own at once.
@@ -233,7 +241,7 @@ class Fault(unittest.TestCase):
             self.assertEqual(late, [], "completions credited to %s after its %s" % (agent, cause))
             self.assertLessEqual(f["detected_tick"], f["tick"])
             # How long detection took: the kill to the environment's line, wall seconds.
-            m = re.search(r"\[ WARN\] \[(\d+\.\d+), [\d.]+\]: environment: %s failed \(%s" % (agent, cause), out)
+            m = re.search(r"\[ WARN\] \[(\d+\.\d+)(?:, [\d.]+)?\]: environment: %s failed \(%s" % (agent, cause), out)
             self.assertIsNotNone(m, "no detection line for " + agent)
             report.append("%s %s detected in %.2f s (tick %d -> detected %d, announced %d, %s)" % (
                 agent, cause, float(m.group(1)) - (saboteur.sigkill_wall or saboteur.kill_wall), saboteur.kill_tick, f["detected_tick"],

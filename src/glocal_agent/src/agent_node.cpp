@@ -61,6 +61,11 @@ AgentNode::AgentNode(ros::NodeHandle& nh, ros::NodeHandle& nh_private) : nh_(nh)
   help_sub_ = nh_.subscribe("help_request", 256, &AgentNode::onHelpRequest, this, ros::TransportHints().tcpNoDelay());
   reply_sub_ = nh_.subscribe("willingness_reply", 1024, &AgentNode::onReply, this, ros::TransportHints().tcpNoDelay());
   notify_srv_ = nh_.advertiseService(params_.agent + "/notify_failure", &AgentNode::onNotifyFailure, this);
+  // Before tick 0 only: the environment reports a peer that died as LEAVING on its behalf; the
+  // links to it will never all be up, so readiness must not wait for them.
+  gone_sub_ = nh_.subscribe<glocal_msgs::TickReport>("tick_report", n * 4, [this](const glocal_msgs::TickReport::ConstPtr& r) {
+    if (!ready_ && r->kind == glocal_msgs::TickReport::LEAVING && r->reporter != params_.agent) gone_.insert(r->reporter);
+  });
   assign_srv_ = nh_.advertiseService(params_.agent + "/assign_task", &AgentNode::onAssignTask, this);
   // Liveness (README "Faults"): heartbeats from the main spinner, so a hung process goes silent;
   // and a link from the environment, which it sees drop when this process dies.
@@ -115,14 +120,19 @@ void AgentNode::checkReady(const ros::WallTimerEvent&) {
   need(tick_sub_.getNumPublishers() > 0, "tick publisher");
   need(world_sub_.getNumPublishers() > 0, "world_state publisher");
   need(state_pub_.getNumSubscribers() > 0, "agent_state subscriber");
-  need(report_pub_.getNumSubscribers() > 0, "tick_report subscriber");
-  need(help_pub_.getNumSubscribers() >= n, "help_request subscribers");
-  need(reply_pub_.getNumSubscribers() >= n, "willingness_reply subscribers");
-  need(help_sub_.getNumPublishers() >= n, "help_request publishers");
-  need(reply_sub_.getNumPublishers() >= n, "willingness_reply publishers");
+  // This node's own tick_report subscription (for peers gone before tick 0) counts as one.
+  need(report_pub_.getNumSubscribers() > 1, "tick_report subscriber");
+  // A peer the environment reported gone (it died before tick 0) is not waited for.
+  const std::size_t live = n - gone_.size();
+  need(help_pub_.getNumSubscribers() >= live, "help_request subscribers");
+  need(reply_pub_.getNumSubscribers() >= live, "willingness_reply subscribers");
+  need(help_sub_.getNumPublishers() >= live, "help_request publishers");
+  need(reply_sub_.getNumPublishers() >= live, "willingness_reply publishers");
   std::vector<std::string> services = {"lock_task", "lock_planner", "request_replan"};
   for (std::size_t a = 0; a < n; ++a) {
-    if (static_cast<int>(a) != self_) services.push_back(mission_.agents[a].name + "/assign_task");
+    if (static_cast<int>(a) != self_ && !gone_.count(mission_.agents[a].name)) {
+      services.push_back(mission_.agents[a].name + "/assign_task");
+    }
   }
   if (missing.empty()) {
     for (const auto& service : services) need(ros::service::exists(nh_.resolveName(service), false), service);
@@ -139,6 +149,7 @@ void AgentNode::checkReady(const ros::WallTimerEvent&) {
   // (glocal_ros/service_call.h): their servers may die, hang or respawn.
   ready_ = true;
   ready_timer_.stop();
+  gone_sub_.shutdown();  // from tick 0 on, a death is a failure the world state reports
   report(0, glocal_msgs::TickReport::READY);
 }
 

@@ -140,8 +140,9 @@ void EnvironmentNode::watchdog(const ros::WallTimerEvent&) {
   bool ready = false;
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    // Before tick 0 waiting for the planner (its initial plan, or the node itself) is no stall.
-    if (!ticking_ && (ready_ || waiting_for_planner_only_)) last_progress_ = ros::WallTime::now();
+    // Before tick 0 waiting for the planner (the node itself, or its initial plan) is no stall;
+    // once plan 0 is out, tick 0 must come within stall_timeout_s like any other tick.
+    if (!ticking_ && (waiting_for_planner_only_ || (ready_ && planner_starts_ == 0))) last_progress_ = ros::WallTime::now();
     idle = (ros::WallTime::now() - last_progress_).toSec();
     if (idle < params_.stall_timeout_s) return;
     for (int a : referee_->missingReports()) waiting += " " + mission_.agents[a].name;

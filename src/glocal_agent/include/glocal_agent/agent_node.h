@@ -20,6 +20,7 @@
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <set>
 #include <thread>
 
 #include "glocal_agent/agent_core.h"
@@ -102,6 +103,8 @@ class AgentNode : private NegotiationPort, private glocal::ReplanPort {
   long long last_world_tick_ = -1;                     // latest world state taken (main spinner)
   ros::Publisher heartbeat_pub_;
   ros::Subscriber liveness_sub_;  // the environment sees this link drop when the process dies
+  ros::Subscriber gone_sub_;      // tick_report: peers reported gone before tick 0
+  std::set<std::string> gone_;    // main spinner only
   std::uint64_t heartbeat_seq_ = 0;
   bool ready_ = false;
   bool plan_seen_ = false;
