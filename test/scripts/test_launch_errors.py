@@ -2,12 +2,14 @@
 """Bad input ends roslaunch with a non-zero exit and a message naming the file, field and value."""
 import os
 import sys
-import tempfile
 import unittest
 
 # The tools' launcher (scripts/launch_util.py): one implementation for tools and tests.
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "scripts"))
 from launch_util import roslaunch  # noqa: E402
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from temp_files import TempFilesCase  # noqa: E402
 
 LAUNCH = sys.argv[1] if len(sys.argv) > 1 else "launch/benchmark.launch"
 
@@ -20,19 +22,7 @@ tasks:
 """
 
 
-class LaunchRejectsBadInput(unittest.TestCase):
-    def setUp(self):
-        self.dir = tempfile.TemporaryDirectory()
-
-    def tearDown(self):
-        self.dir.cleanup()
-
-    def write(self, name, text):
-        path = os.path.join(self.dir.name, name)
-        with open(path, "w") as f:
-            f.write(text)
-        return path
-
+class LaunchRejectsBadInput(TempFilesCase):
     def assertRejected(self, args, *needles):
         r = roslaunch(LAUNCH, args, timeout=60)
         out = r.stdout + r.stderr

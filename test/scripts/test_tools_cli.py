@@ -7,10 +7,12 @@ usage: test_tools_cli.py DEVEL_LIB_DIR MISSIONS_DIR
 import os
 import subprocess
 import sys
-import tempfile
 import unittest
 
 import yaml
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from temp_files import TempFilesCase  # noqa: E402
 
 LIB = sys.argv[1] if len(sys.argv) > 1 else "devel/lib"
 MISSIONS = sys.argv[2] if len(sys.argv) > 2 else "config/missions"
@@ -23,19 +25,7 @@ def run(*cmd):
     return subprocess.run(list(cmd), capture_output=True, text=True, timeout=120)
 
 
-class ToolsCli(unittest.TestCase):
-    def setUp(self):
-        self.dir = tempfile.TemporaryDirectory()
-
-    def tearDown(self):
-        self.dir.cleanup()
-
-    def write(self, name, text):
-        path = os.path.join(self.dir.name, name)
-        with open(path, "w") as f:
-            f.write(text)
-        return path
-
+class ToolsCli(TempFilesCase):
     def assertBad(self, cmd, *needles):
         r = run(*cmd)
         self.assertEqual(r.returncode, 2, r.stdout + r.stderr)

@@ -24,9 +24,7 @@ void AgentNode::loadParams(ros::NodeHandle& nh, ros::NodeHandle& nh_private) {
   glocal::RunConfig c = loadSystemParams(nh);
   // Shared by all agents (namespace agent/), so one overlay key retunes the whole team;
   // agent/willingness_by_agent/<name> sets w_i(t) of one agent.
-  std::vector<std::string> names;
-  for (const auto& a : mission_.agents) names.push_back(a.name);
-  loadAgentParams(nh, c, names);
+  loadAgentParams(nh, c, mission_.agentNames());
   params_.glocal = c.approach == glocal::Approach::Glocal;
   params_.reply_policy = c.reply_policy;
   params_.reply_timeout_s = c.reply_timeout_s;
@@ -37,9 +35,7 @@ void AgentNode::loadParams(ros::NodeHandle& nh, ros::NodeHandle& nh_private) {
   params_.message_loss = c.message_loss;
   params_.resend_s = c.resend_s;
   params_.seed = requireSeed(nh);
-  params_.replan_retry.retries = c.replan_retries;
-  params_.replan_retry.first_pause_s = c.replan_retry_s;
-  params_.replan_retry.timeout_s = c.replan_timeout_s;
+  params_.replan_retry = glocal::ReplanRetryPolicy::of(c);
 }
 
 AgentNode::AgentNode(ros::NodeHandle& nh, ros::NodeHandle& nh_private) : nh_(nh) {

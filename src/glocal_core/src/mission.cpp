@@ -24,6 +24,11 @@ int Mission::capabilityIndex(const std::string& capability) const {
 }
 
 int Mission::agentIndex(const std::string& agent) const { return indexByName(agents, agent); }
+std::vector<std::string> Mission::agentNames() const {
+  std::vector<std::string> names;
+  for (const auto& a : agents) names.push_back(a.name);
+  return names;
+}
 int Mission::taskIndex(const std::string& task) const { return indexByName(tasks, task); }
 
 std::vector<std::string> Mission::capabilityNames(CapabilityMask mask) const {

@@ -47,10 +47,7 @@ TickOutcome Referee::closeTick() {
   TickOutcome out;
   out.tick = t;
   if (!abort_.empty()) {
-    result_.aborted = abort_;
-    result_.makespan_ticks = world_.makespanTicks();
-    out.finished = true;
-    out.aborted = abort_;
+    finishAborted(out);
     return out;
   }
   for (const auto& [a, report] : reports_) {
@@ -127,6 +124,13 @@ std::optional<std::uint32_t> Referee::takeOrphanedReplan() {
   return replan_requested_tick_;
 }
 
+void Referee::finishAborted(TickOutcome& out) {
+  result_.aborted = abort_;
+  result_.makespan_ticks = world_.makespanTicks();
+  out.finished = true;
+  out.aborted = abort_;
+}
+
 void Referee::abort(const std::string& why) {
   if (abort_.empty()) abort_ = why;
 }
@@ -172,10 +176,7 @@ void Referee::announceFault(std::uint32_t t, TickOutcome& out) {
     if (glocal::canDo(live, mission_.tasks[task].capability)) continue;
     abort_ = "no live agent has capability '" + mission_.capabilities[mission_.tasks[task].capability] + "' for " +
              mission_.tasks[task].name + " after " + mission_.agents[fault.agent].name + "'s " + name(fault.cause);
-    result_.aborted = abort_;
-    result_.makespan_ticks = world_.makespanTicks();
-    out.finished = true;
-    out.aborted = abort_;
+    finishAborted(out);
     return;
   }
   // Nothing to repair (it had finished its tasks): no negotiation round to classify.

@@ -67,10 +67,8 @@ int main(int argc, char** argv) {
       glocal::RunConfig c = glocal::loadRunConfig(config_dir, overlay);
       c.approach = parsed;
       c.failures = static_cast<int>(failures);
-      std::vector<std::string> names;
-      for (const auto& a : mission.agents) names.push_back(a.name);
       glocal::validateSystem(c);
-      glocal::validateAgent(c, names);
+      glocal::validateAgent(c, mission.agentNames());
       glocal::validateEnvironment(c, mission.agents.size());
       glocal::validateClock(c);
       glocal_planner::loadGaParams(config_dir + "/planner.yaml", overlay);

@@ -69,10 +69,8 @@ int main(int argc, char** argv) {
     config.approach = glocal::parseApproach("--approach", approach);
     config.failures = static_cast<int>(failures);
     config.result_file = output;
-    std::vector<std::string> names;
-    for (const auto& a : mission.agents) names.push_back(a.name);
     glocal::validateSystem(config);
-    glocal::validateAgent(config, names);
+    glocal::validateAgent(config, mission.agentNames());
     glocal::validateEnvironment(config, mission.agents.size());
     ga = glocal_planner::loadGaParams(config_dir + "/planner.yaml", overlay);
   } catch (const glocal::MissionError& e) {

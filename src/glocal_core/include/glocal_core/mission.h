@@ -44,6 +44,7 @@ struct Mission {
   int agentIndex(const std::string& agent) const;            // -1 when unknown
   int taskIndex(const std::string& task) const;              // -1 when unknown
   std::vector<std::string> capabilityNames(CapabilityMask mask) const;
+  std::vector<std::string> agentNames() const;  // in mission order
 };
 
 inline bool canDo(CapabilityMask agent_capabilities, int task_capability) {

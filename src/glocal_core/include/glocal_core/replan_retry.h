@@ -7,6 +7,8 @@
 // talking and the waiting.
 #include <cstdint>
 
+#include "glocal_core/run_config.h"
+
 namespace glocal {
 
 class ReplanPort {
@@ -25,6 +27,9 @@ struct ReplanRetryPolicy {
   int retries = 5;             // requests after the first
   double first_pause_s = 1.0;  // [s, wall], doubling
   double timeout_s = 60.0;     // [s, wall] wait for one request's plan
+
+  // agent/replan_retries, replan_retry_s, replan_timeout_s.
+  static ReplanRetryPolicy of(const RunConfig& c) { return ReplanRetryPolicy{c.replan_retries, c.replan_retry_s, c.replan_timeout_s}; }
 };
 
 struct ReplanFollowUp {

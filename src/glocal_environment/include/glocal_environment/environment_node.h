@@ -39,6 +39,9 @@
 namespace glocal_environment {
 
 
+// Its name as a reporter in tick_report and as a re-plan requester.
+constexpr const char* kEnvironment = "environment";
+
 // Exit code of a mission that had to stop before every task was done (result `aborted`).
 constexpr int kAbortedExit = 4;
 

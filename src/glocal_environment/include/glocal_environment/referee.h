@@ -94,6 +94,7 @@ class Referee {
  private:
   void injectFailure(std::uint32_t t, TickOutcome& out);
   void announceFault(std::uint32_t t, TickOutcome& out);
+  void finishAborted(TickOutcome& out);  // the mission ends here, with abort_ as the reason
   std::vector<int> orphanTasks(int dead) const;
 
   const glocal::Mission& mission_;
