@@ -4,9 +4,18 @@
 #   all:   until every live agent has replied (or t_w passed): deterministic.
 #   first: the paper's rule, stop at the first check that finds any reply: racy, results vary
 #          from run to run with message timing.
+#   first_seeded: the paper's rule on a reproducible model of the race: every reply is awaited,
+#          then each gets a seeded arrival delay, uniform in [0, seeded_reply_delay_s), drawn from
+#          the run seed, the tick, the task and the responder; the negotiator checks every
+#          seeded_check_s and keeps the replies that had arrived at the first check finding any.
+#          Deterministic, and the same through ROS and glocal_sim.
 reply_policy: all
 # t_w, the longest wait for replies to one help request [s, wall clock], > 0. Default: 5.0 (paper).
 reply_timeout_s: 5.0
+# first_seeded's model (model seconds: nobody waits them) [s], > 0. Defaults: 0.01 and 0.002,
+# which find 1.6 replies per request on average among 9 (README "Research: regimes").
+seeded_reply_delay_s: 0.01
+seeded_check_s: 0.002
 # w_i(t), every agent's general disposition to help, in [-1, 1] (eq. 4 adds the task utility to
 # it; replies with negative willingness are ignored). The paper keeps it at 0. Default: 0.0.
 willingness: 0.0
@@ -23,3 +32,22 @@ heartbeat_period_s: 0.5
 replan_retries: 5
 replan_retry_s: 1.0
 replan_timeout_s: 60.0
+# approach adaptive: the rule that decides, when a failure is announced, whether the survivors
+# repair it locally or call the planner at once (docs/design.md §11). Every survivor takes the same
+# decision from the same world state, predicting the local round's outcome. A local round that
+# fails still calls the planner (the paper's fallback). Default: latency.
+#   paper:      always repair locally (= approach glocal).
+#   task_count: call the planner when the failure leaves more than strategy_max_tasks tasks.
+#   makespan:   repair locally while the predicted makespan after the local repair is at most
+#               (1 + strategy_max_degradation) x the current plan's (before the failure).
+#   latency:    repair locally unless an estimate of the planner's result plus the re-plan's
+#               cost (replan_ticks in the deterministic model, expected_replan_ticks in the
+#               real-time one) beats the predicted local makespan.
+replan_strategy: latency
+# task_count's threshold [tasks], >= 0. Default: 3.
+strategy_max_tasks: 3
+# makespan's threshold, a fraction >= 0 (0.1 = 10 %). Default: 0.1.
+strategy_max_degradation: 0.1
+# latency in the real-time model: the expected cost of a re-plan [ticks], >= 0 (the agents idle
+# while the GA runs: its wall time x clock/max_rate_hz). Default: 5.
+expected_replan_ticks: 5

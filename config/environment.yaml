@@ -2,6 +2,12 @@
 
 # Failures to inject, in [0, agents - 1] (the launch arg `failures` sets it). Default: 0.
 failures: 0
+# What a failure takes from its victim (the launch arg `failure_kind` sets it). Default: full.
+#   full:    the agent breaks (the paper).
+#   partial: one capability, chosen among those its pending tasks need and that another live agent
+#            has; the agent keeps doing the tasks it still can, the others are repaired.
+#   mixed:   full or partial, drawn (seeded) for each failure; partial only where possible.
+failure_kind: full
 # Paper eq. 5: t_f = randint(low * m_D, high * m_D) + t_rp, m_D = estimated remaining mission
 # duration [ticks] at the last re-plan t_rp. Defaults: 0.2 and 0.8 (paper).
 failure_window_low: 0.2

@@ -6,8 +6,10 @@
 <launch>
   <arg name="mission" default="problem_3"
        doc="mission: a name under config/missions/ (problem_1|2|3) or a path to a mission YAML"/>
-  <arg name="approach" default="glocal" doc="glocal (negotiate first, planner as fallback) | planner (re-plan on every failure)"/>
+  <arg name="approach" default="glocal" doc="glocal (negotiate first, planner as fallback) | planner (re-plan on every failure) | agents (the agents allocate and repair everything themselves) | adaptive (agent/replan_strategy decides per failure)"/>
   <arg name="failures" default="0" doc="agent failures to inject, 0-3 in the paper"/>
+  <arg name="failure_kind" default="" doc="full (the agent breaks) | partial (it loses one capability) | mixed; empty = environment/failure_kind of the config (full)"/>
+  <arg name="replan_ticks" default="" doc="ticks a re-plan costs in the deterministic model (>= 2); empty = replan_ticks of the config (5)"/>
   <arg name="seed" default="1" doc="run seed: failure times and victims, and the planner's RNG"/>
   <arg name="agents" default="10" doc="number of agents in the mission (one agent node each)"/>
   <arg name="record" default="false" doc="record every glocal topic and /clock into a rosbag"/>
@@ -26,7 +28,7 @@
   <arg name="overlay_flag" value="$(eval ('--overlay ' + arg('params')) if arg('params') else '')"/>
 
   <!-- Validate everything first: a bad mission or parameter ends roslaunch here, non-zero. -->
-  <param name="mission_name" command="rosrun glocal_planner glocal_check $(arg mission_file) --agents $(arg agents) --failures $(arg failures) --approach $(arg approach) --config-dir $(arg config) $(arg overlay_flag)"/>
+  <param name="mission_name" command="rosrun glocal_planner glocal_check $(arg mission_file) --agents $(arg agents) --failures $(arg failures) --approach $(arg approach) --failure-kind '$(arg failure_kind)' --replan-ticks '$(arg replan_ticks)' --config-dir $(arg config) $(arg overlay_flag)"/>
 
   <param name="/use_sim_time" value="true"/>
 
@@ -41,6 +43,8 @@
   <param name="approach" value="$(arg approach)"/>
   <param name="seed" value="$(arg seed)"/>
   <param name="environment/failures" value="$(arg failures)"/>
+  <param if="$(eval arg('failure_kind') != '')" name="environment/failure_kind" value="$(arg failure_kind)"/>
+  <param if="$(eval arg('replan_ticks') != '')" name="replan_ticks" type="int" value="$(arg replan_ticks)"/>
   <param name="environment/result_file" value="$(arg result_file)"/>
   <rosparam if="$(eval arg('observers') != '')" param="clock/observers" subst_value="true">$(arg observers)</rosparam>
 

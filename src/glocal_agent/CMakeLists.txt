@@ -21,8 +21,11 @@ add_library(${PROJECT_NAME}
   src/agent_core.cpp
   src/agent_state_machine.cpp
   src/negotiator.cpp
+  src/repair_forecast.cpp
+  src/repair_strategy.cpp
   src/reply_collector.cpp
   src/route_executor.cpp
+  src/seeded_replies.cpp
   src/willingness.cpp
 )
 target_link_libraries(${PROJECT_NAME} ${catkin_LIBRARIES} Threads::Threads)

@@ -10,10 +10,13 @@ AgentCore::AgentCore(const glocal::Mission& mission, int self, double tick_s, Re
       tick_s_(tick_s),
       timing_(timing),
       disposition_(disposition),
+      capabilities_(mission.agents.at(self).capabilities),
       executor_(mission, mission.agents.at(self).position) {
   world_.completed.assign(mission.tasks.size(), false);
   world_.allocated.assign(mission.agents.size(), {});
   world_.broken.assign(mission.agents.size(), false);
+  world_.positions.assign(mission.agents.size(), glocal::Vec2{});
+  world_.lost.assign(mission.agents.size(), 0);
 }
 
 void AgentCore::observeWorld(WorldView world) { world_ = std::move(world); }
@@ -62,12 +65,22 @@ AgentCore::TickStatus AgentCore::tick(std::uint32_t t) {
   return TickStatus::Done;
 }
 
-std::vector<int> AgentCore::onFailure(int failed_agent, const std::vector<int>* tasks) {
-  if (failed_agent == self_) {
+std::vector<int> AgentCore::onFailure(int failed_agent, const std::vector<int>* tasks, int lost_capability) {
+  if (failed_agent == self_ && lost_capability < 0) {
     machine_.broke();
     executor_.clear();
     won_.clear();
     return {};
+  }
+  if (failed_agent == self_) {
+    // A partial failure of this agent: it can no longer do what needs the capability.
+    capabilities_ &= ~(glocal::CapabilityMask{1} << lost_capability);
+    std::vector<bool> drop(mission_.tasks.size(), false);
+    for (int task : *tasks) drop[task] = true;
+    executor_.dropCompleted(drop);  // drops the marked tasks, as it does completed ones
+    won_.erase(std::remove_if(won_.begin(), won_.end(), [&](int task) { return !glocal::canDo(capabilities_, mission_.tasks[task].capability); }),
+               won_.end());
+    refreshMode();
   }
   std::vector<int> pending;
   for (int task : tasks ? *tasks : world_.allocated.at(failed_agent)) {
@@ -84,7 +97,7 @@ Reply AgentCore::replyTo(int task) const {
   const glocal::Task& t = mission_.tasks.at(task);
   Reply reply;
   reply.agent = mission_.agents[self_].name;
-  reply.willingness = willingness(mission_.agents[self_].capabilities, t.capability, disposition_);
+  reply.willingness = willingness(capabilities_, t.capability, disposition_);
   if (snapshot_active_) {
     reply.utility = utility(snapshot_position_, snapshot_allocated_, t.position);
   } else {

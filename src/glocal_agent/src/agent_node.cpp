@@ -8,6 +8,7 @@
 #include <glocal_msgs/TickReport.h>
 
 
+#include "glocal_agent/repair_forecast.h"
 #include "glocal_core/mission_error.h"
 #include "glocal_ros/conversions.h"
 #include "glocal_ros/params.h"
@@ -25,7 +26,8 @@ void AgentNode::loadParams(ros::NodeHandle& nh, ros::NodeHandle& nh_private) {
   // Shared by all agents (namespace agent/), so one overlay key retunes the whole team;
   // agent/willingness_by_agent/<name> sets w_i(t) of one agent.
   loadAgentParams(nh, c, mission_.agentNames());
-  params_.glocal = c.approach == glocal::Approach::Glocal;
+  params_.run = c;
+  params_.glocal = c.approach != glocal::Approach::Planner;
   params_.reply_policy = c.reply_policy;
   params_.reply_timeout_s = c.reply_timeout_s;
   params_.disposition = c.willingness_by_agent.count(params_.agent) ? c.willingness_by_agent[params_.agent] : c.willingness;
@@ -73,9 +75,15 @@ AgentNode::AgentNode(ros::NodeHandle& nh, ros::NodeHandle& nh_private) : nh_(nh)
     beat.seq = heartbeat_seq_++;
     heartbeat_pub_.publish(beat);
   });
+  strategy_ = makeRepairStrategy(params_.run);
+  dispositions_ = teamDispositions(mission_, params_.run);
   NegotiatorConfig negotiation;
   negotiation.glocal = params_.glocal;
+  negotiation.planner_fallback = params_.run.approach != glocal::Approach::Agents;
   negotiation.reply_policy = params_.reply_policy;
+  negotiation.seed = params_.seed;
+  negotiation.seeded_reply_delay_s = params_.run.seeded_reply_delay_s;
+  negotiation.seeded_check_s = params_.run.seeded_check_s;
   negotiation.reply_timeout_s = params_.reply_timeout_s;
   negotiation.self = params_.agent;
   negotiation.request_tag = static_cast<std::uint32_t>(self_ + 1);
@@ -232,6 +240,8 @@ void AgentNode::onWorld(const glocal_msgs::WorldState& msg) {
   world.completed.assign(mission_.tasks.size(), false);
   world.allocated.assign(mission_.agents.size(), {});
   world.broken.assign(mission_.agents.size(), false);
+  world.positions.assign(mission_.agents.size(), glocal::Vec2{});
+  world.lost.assign(mission_.agents.size(), 0);
   world.replan_pending = msg.replan_pending;
   world.replan_requested_tick = msg.replan_requested_tick;
   try {
@@ -241,6 +251,12 @@ void AgentNode::onWorld(const glocal_msgs::WorldState& msg) {
       if (a < 0) continue;
       world.allocated[a] = glocal_ros::taskIndices(mission_, s.allocated_tasks, "world_state");
       world.broken[a] = s.state == glocal_msgs::AgentState::BROKEN;
+      world.positions[a] = glocal::Vec2{s.x, s.y};
+      for (const auto& c : s.lost_capabilities) {
+        const int k = mission_.capabilityIndex(c);
+        if (k < 0) throw std::invalid_argument("world_state: unknown capability '" + c + "' of " + s.agent);
+        world.lost[a] |= glocal::CapabilityMask{1} << k;
+      }
     }
   } catch (const std::exception& e) {
     ROS_ERROR("%s: ignoring world state %u: %s", params_.agent.c_str(), msg.tick, e.what());
@@ -277,16 +293,25 @@ void AgentNode::onWorld(const glocal_msgs::WorldState& msg) {
 }
 
 bool AgentNode::onNotifyFailure(glocal_msgs::NotifyFailure::Request& req, glocal_msgs::NotifyFailure::Response& res) {
-  const int failed = mission_.agentIndex(req.failed_agent);
-  res.ack = failed >= 0;
-  if (failed < 0) return true;
+  // kind "allocation" (approach agents): a round over the named tasks, nobody failed.
+  const bool allocation = req.kind == "allocation";
+  const bool partial = req.kind == "partial";
+  const int failed = allocation ? -1 : mission_.agentIndex(req.failed_agent);
+  const int lost = partial ? mission_.capabilityIndex(req.capability) : -1;
+  res.ack = (allocation || failed >= 0) && (!partial || lost >= 0);
+  if (!res.ack) {
+    ROS_ERROR("%s: notify_failure: unknown agent '%s' or capability '%s'", params_.agent.c_str(), req.failed_agent.c_str(),
+              req.capability.c_str());
+    return true;
+  }
   std::vector<int> pending;
   // A real fault (crash, hang): the environment names the tasks to repair, since the failed
   // agent's allocation may have changed after its last report (a task just awarded to it, a
-  // plan it never adopted). An injected failure: the paper's rule, from this agent's world view.
-  const bool real_fault = req.cause == "crash" || req.cause == "hang";
+  // plan it never adopted); so it does for a partial failure (the tasks needing the capability)
+  // and an allocation round. An injected full failure: the paper's rule, from this agent's world view.
+  const bool named_tasks = req.cause == "crash" || req.cause == "hang" || partial || allocation;
   std::vector<int> named;
-  if (real_fault) {
+  if (named_tasks) {
     try {
       named = glocal_ros::taskIndices(mission_, req.tasks, "notify_failure");
     } catch (const std::exception& e) {
@@ -298,11 +323,11 @@ bool AgentNode::onNotifyFailure(glocal_msgs::NotifyFailure::Request& req, glocal
   {
     std::lock_guard<std::mutex> lock(core_mutex_);
     if (core_->broken()) return true;
-    pending = core_->onFailure(failed, real_fault ? &named : nullptr);
+    pending = core_->onFailure(failed, named_tasks ? &named : nullptr, lost);
   }
-  if (failed == self_) return true;
+  if (failed == self_ && !partial) return true;
   // Only handled once the world state of this tick is in (onWorld): short callback, no calls.
-  job_ = NegotiationJob{req.tick, failed, std::move(pending)};
+  job_ = NegotiationJob{req.tick, failed, std::move(pending), lost};
   return true;
 }
 
@@ -351,13 +376,18 @@ void AgentNode::workerLoop() {
       jobs_.pop_front();
     }
     const NegotiationSummary summary = negotiator_->run(job);
+    const std::string whose = job.failed_agent < 0 ? "the allocation round" : mission_.agents[job.failed_agent].name;
     if (!summary.timed_out.empty()) {
       ROS_WARN("%s: t_w = %.1f s passed before every reply came, for %zu task(s) of %s", params_.agent.c_str(),
-               params_.reply_timeout_s, summary.timed_out.size(), mission_.agents[job.failed_agent].name.c_str());
+               params_.reply_timeout_s, summary.timed_out.size(), whose.c_str());
     }
     if (!summary.failed.empty()) {
       ROS_INFO("%s: %zu of the tasks of %s found no helper%s", params_.agent.c_str(), summary.failed.size(),
-               mission_.agents[job.failed_agent].name.c_str(), summary.replan_requested ? "; re-plan requested" : "");
+               whose.c_str(), summary.replan_requested ? "; re-plan requested" : "");
+    }
+    if (summary.planner_by_strategy) {
+      ROS_INFO("%s: %s sent to the planner by replan_strategy %s", params_.agent.c_str(), whose.c_str(),
+               glocal::name(params_.run.replan_strategy));
     }
     report(job.tick, glocal_msgs::TickReport::UPDATE);
     // After the report, so the clock can run up to the tick the plan is due at (the planner

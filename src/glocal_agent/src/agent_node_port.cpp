@@ -10,6 +10,8 @@
 #include <chrono>
 
 #include "glocal_agent/agent_node.h"
+
+#include "glocal_agent/repair_forecast.h"
 #include "glocal_ros/service_call.h"
 
 namespace glocal_agent {
@@ -169,6 +171,13 @@ void AgentNode::negotiationStarted() {
 void AgentNode::negotiationEnded() {
   std::lock_guard<std::mutex> lock(core_mutex_);
   core_->stateMachine().negotiationEnded();
+}
+
+RepairDecision AgentNode::decideRepair(const NegotiationJob& job) {
+  if (!strategy_ || job.failed_agent < 0) return RepairDecision::Local;
+  std::lock_guard<std::mutex> lock(core_mutex_);
+  return strategy_->decide(forecastRepair(mission_, core_->world(), job.pending, job.failed_agent, job.lost_capability,
+                                          dispositions_));
 }
 
 }  // namespace glocal_agent

@@ -1,5 +1,7 @@
 #include "glocal_agent/negotiator.h"
 
+#include "glocal_agent/seeded_replies.h"
+
 namespace glocal_agent {
 
 Negotiator::Negotiator(NegotiatorConfig config, NegotiationPort& port) : config_(std::move(config)), port_(port) {}
@@ -11,13 +13,18 @@ NegotiationSummary Negotiator::run(const NegotiationJob& job) {
     callPlanner(job.tick, summary);  // planner approach: no negotiation, the lock holder re-plans
     return summary;
   }
+  if (port_.decideRepair(job) == RepairDecision::Planner) {
+    summary.planner_by_strategy = true;  // adaptive: a local repair is predicted not to pay off
+    callPlanner(job.tick, summary);
+    return summary;
+  }
   port_.negotiationStarted();
   for (int task : job.pending) {
     if (replies_.stopped()) break;
     negotiateTask(job, task, summary);
   }
   // One failed negotiation is enough to call the planner (paper section VI.B).
-  if (!summary.failed.empty() && !replies_.stopped()) callPlanner(job.tick, summary);
+  if (!summary.failed.empty() && config_.planner_fallback && !replies_.stopped()) callPlanner(job.tick, summary);
   port_.negotiationEnded();  // on every path, so the state machine never stays in interact
   return summary;
 }
@@ -37,10 +44,16 @@ void Negotiator::negotiateTask(const NegotiationJob& job, int task, NegotiationS
   const Reply own = port_.ownReply(task);
   const std::uint64_t id = replies_.open(config_.request_tag, expected);
   port_.publishHelpRequest(task, id, job.tick);
+  // first_seeded awaits every reply, then keeps what its model says the first check found.
+  const bool seeded = config_.reply_policy == ReplyPolicy::FirstSeeded;
   ReplyCollector::Outcome outcome = replies_.wait(
-      config_.reply_policy, config_.reply_timeout_s, [&] { port_.publishHelpRequest(task, id, job.tick); },
-      config_.resend_s);
+      seeded ? ReplyPolicy::All : config_.reply_policy, config_.reply_timeout_s,
+      [&] { port_.publishHelpRequest(task, id, job.tick); }, config_.resend_s);
   if (!outcome.complete && !replies_.stopped()) summary.timed_out.push_back(task);
+  if (seeded) {
+    outcome.replies = firstSeededReplies(outcome.replies, config_.seed, job.tick, task, config_.seeded_reply_delay_s,
+                                         config_.seeded_check_s);
+  }
 
   std::vector<Reply> candidates = std::move(outcome.replies);
   candidates.push_back(own);  // itself a candidate when capable (chooseWinner drops it otherwise)

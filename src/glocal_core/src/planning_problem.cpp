@@ -47,7 +47,7 @@ PlanningProblem replanningProblem(const Mission& mission, const MissionProgress&
     pa.mission_index = static_cast<int>(a);
     pa.start = p.position;
     pa.home = agent.position;
-    pa.capabilities = agent.capabilities;
+    pa.capabilities = agent.capabilities & ~p.lost;
     const int t = p.task_in_progress;
     if (t >= 0 && !progress.completed.at(t)) {
       if (t >= static_cast<int>(mission.tasks.size()) || fixed[t]) {
@@ -62,7 +62,7 @@ PlanningProblem replanningProblem(const Mission& mission, const MissionProgress&
                         std::max(0.0, task.duration_s - p.work_done_s);
       fixed[t] = true;
     }
-    live |= agent.capabilities;
+    live |= pa.capabilities;
     problem.agents.push_back(pa);
   }
   for (std::size_t t = 0; t < mission.tasks.size(); ++t) {

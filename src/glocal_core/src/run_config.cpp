@@ -32,17 +32,59 @@ E parseOne(const std::string& key, const std::string& text, const std::vector<st
 }  // namespace
 
 Approach parseApproach(const std::string& key, const std::string& text) {
-  return parseOne<Approach>(key, text, {{"glocal", Approach::Glocal}, {"planner", Approach::Planner}});
+  return parseOne<Approach>(key, text, {{"glocal", Approach::Glocal}, {"planner", Approach::Planner},
+                                        {"agents", Approach::Agents}, {"adaptive", Approach::Adaptive}});
 }
 ReplanModel parseReplanModel(const std::string& key, const std::string& text) {
   return parseOne<ReplanModel>(key, text, {{"deterministic", ReplanModel::Deterministic}, {"realtime", ReplanModel::Realtime}});
 }
 ReplyPolicy parseReplyPolicy(const std::string& key, const std::string& text) {
-  return parseOne<ReplyPolicy>(key, text, {{"all", ReplyPolicy::All}, {"first", ReplyPolicy::First}});
+  return parseOne<ReplyPolicy>(key, text, {{"all", ReplyPolicy::All}, {"first", ReplyPolicy::First},
+                                           {"first_seeded", ReplyPolicy::FirstSeeded}});
 }
-const char* name(Approach a) { return a == Approach::Glocal ? "glocal" : "planner"; }
+FailureKind parseFailureKind(const std::string& key, const std::string& text) {
+  return parseOne<FailureKind>(key, text, {{"full", FailureKind::Full}, {"partial", FailureKind::Partial},
+                                           {"mixed", FailureKind::Mixed}});
+}
+ReplanStrategy parseReplanStrategy(const std::string& key, const std::string& text) {
+  return parseOne<ReplanStrategy>(key, text, {{"paper", ReplanStrategy::Paper}, {"task_count", ReplanStrategy::TaskCount},
+                                              {"makespan", ReplanStrategy::Makespan}, {"latency", ReplanStrategy::Latency}});
+}
+const char* name(Approach a) {
+  switch (a) {
+    case Approach::Glocal: return "glocal";
+    case Approach::Planner: return "planner";
+    case Approach::Agents: return "agents";
+    case Approach::Adaptive: return "adaptive";
+  }
+  return "?";
+}
 const char* name(ReplanModel m) { return m == ReplanModel::Deterministic ? "deterministic" : "realtime"; }
-const char* name(ReplyPolicy p) { return p == ReplyPolicy::All ? "all" : "first"; }
+const char* name(ReplyPolicy p) {
+  switch (p) {
+    case ReplyPolicy::All: return "all";
+    case ReplyPolicy::First: return "first";
+    case ReplyPolicy::FirstSeeded: return "first_seeded";
+  }
+  return "?";
+}
+const char* name(FailureKind k) {
+  switch (k) {
+    case FailureKind::Full: return "full";
+    case FailureKind::Partial: return "partial";
+    case FailureKind::Mixed: return "mixed";
+  }
+  return "?";
+}
+const char* name(ReplanStrategy s) {
+  switch (s) {
+    case ReplanStrategy::Paper: return "paper";
+    case ReplanStrategy::TaskCount: return "task_count";
+    case ReplanStrategy::Makespan: return "makespan";
+    case ReplanStrategy::Latency: return "latency";
+  }
+  return "?";
+}
 
 void validateSystem(const RunConfig& c) {
   if (!std::isfinite(c.tick_s) || c.tick_s <= 0) bad("tick_s", num(c.tick_s), "must be > 0 seconds");
@@ -66,6 +108,19 @@ void validateAgent(const RunConfig& c, const std::vector<std::string>& agent_nam
   }
   if (!(c.replan_timeout_s > 0 && std::isfinite(c.replan_timeout_s))) {
     bad("agent/replan_timeout_s", num(c.replan_timeout_s), "must be > 0 seconds");
+  }
+  if (!(c.seeded_reply_delay_s > 0 && std::isfinite(c.seeded_reply_delay_s))) {
+    bad("agent/seeded_reply_delay_s", num(c.seeded_reply_delay_s), "must be > 0 seconds");
+  }
+  if (!(c.seeded_check_s > 0 && std::isfinite(c.seeded_check_s))) {
+    bad("agent/seeded_check_s", num(c.seeded_check_s), "must be > 0 seconds");
+  }
+  if (c.strategy_max_tasks < 0) bad("agent/strategy_max_tasks", std::to_string(c.strategy_max_tasks), "must be >= 0");
+  if (!(c.strategy_max_degradation >= 0 && std::isfinite(c.strategy_max_degradation))) {
+    bad("agent/strategy_max_degradation", num(c.strategy_max_degradation), "must be >= 0 (a fraction: 0.1 = 10 %)");
+  }
+  if (c.expected_replan_ticks < 0) {
+    bad("agent/expected_replan_ticks", std::to_string(c.expected_replan_ticks), "must be >= 0 ticks");
   }
   if (!(c.willingness >= -1 && c.willingness <= 1)) bad("agent/willingness", num(c.willingness), "must be in [-1, 1]");
   const std::set<std::string> names(agent_names.begin(), agent_names.end());
@@ -215,6 +270,12 @@ class Reader {
   }
   static ReplyPolicy parseEnum(const std::string& key, const std::string& text, ReplyPolicy) {
     return parseReplyPolicy(key, text);
+  }
+  static FailureKind parseEnum(const std::string& key, const std::string& text, FailureKind) {
+    return parseFailureKind(key, text);
+  }
+  static ReplanStrategy parseEnum(const std::string& key, const std::string& text, ReplanStrategy) {
+    return parseReplanStrategy(key, text);
   }
 
   static std::string show(const YAML::Node& v) { return v.IsScalar() ? v.Scalar() : ""; }

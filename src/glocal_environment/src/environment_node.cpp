@@ -232,7 +232,7 @@ void EnvironmentNode::notifierLoop() {
 }
 
 void EnvironmentNode::announce(const TickOutcome& out) {
-  if (out.failed_agent) notifyFailure(out);  // may wait on a hung agent: no lock held
+  if (out.failed_agent || out.allocation_round) notifyFailure(out);  // may wait on a hung agent: no lock held
   if (finished_) return;
   publishWorld(out.tick);
   glocal_msgs::TickReport r;
@@ -243,19 +243,31 @@ void EnvironmentNode::announce(const TickOutcome& out) {
 }
 
 void EnvironmentNode::notifyFailure(const TickOutcome& out) {
-  const int victim = *out.failed_agent;
+  const int victim = out.failed_agent ? *out.failed_agent : -1;  // -1: an allocation round
   const std::uint32_t t = out.tick;
-  const std::string& name = mission_.agents[victim].name;
+  const std::string name = victim >= 0 ? mission_.agents[victim].name : "";
   const bool real = out.cause != FailureCause::Injected;
+  const bool partial = out.kind == FailureExtent::Partial;
   // One by one (paper section VI.A), the victim first — unless it is really gone: a dead or hung
-  // process is not asked anything.
+  // process is not asked anything. A partial victim is live: it comes first, and once only.
   std::vector<int> order;
-  if (!real) order.push_back(victim);
+  if (!real && victim >= 0) order.push_back(victim);
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    for (int a : referee_->world().liveAgents()) order.push_back(a);
+    for (int a : referee_->world().liveAgents()) {
+      if (a != victim || real) order.push_back(a);
+    }
   }
-  if (real) {
+  if (out.allocation_round) {
+    ROS_INFO("environment: allocation round at tick %u, %zu task(s) to place", t, out.repair_tasks.size());
+    notifyEach(order, out, "", "allocation");
+    return;
+  }
+  if (partial) {
+    ROS_WARN("environment: %s loses capability '%s' at tick %u (%d of %d), %zu task(s) to repair", name.c_str(),
+             mission_.capabilities[out.capability].c_str(), t, referee_->failuresInjected(), referee_->failuresPlanned(),
+             out.repair_tasks.size());
+  } else if (real) {
     ROS_WARN("environment: %s's failure (%s) announced at tick %u, %zu task(s) to repair", name.c_str(),
              glocal_environment::name(out.cause), t, out.repair_tasks.size());
   } else {
@@ -266,14 +278,26 @@ void EnvironmentNode::notifyFailure(const TickOutcome& out) {
   notice.agent = name;
   notice.tick = t;
   notice.cause = glocal_environment::name(out.cause);
+  notice.kind = glocal_environment::name(out.kind);
+  notice.capability = partial ? mission_.capabilities[out.capability] : "";
   failure_pub_.publish(notice);
+  notifyEach(order, out, name, notice.kind);
+}
+
+void EnvironmentNode::notifyEach(const std::vector<int>& order, const TickOutcome& out, const std::string& name,
+                                 const std::string& kind) {
+  const bool real = out.cause != FailureCause::Injected;
   for (int a : order) {
     if (finished_) return;  // the watchdog ended the run
     glocal_msgs::NotifyFailure call;
     call.request.failed_agent = name;
-    call.request.tick = t;
-    call.request.cause = notice.cause;
-    if (real) call.request.tasks = glocal_ros::taskNames(mission_, out.repair_tasks);
+    call.request.tick = out.tick;
+    call.request.cause = glocal_environment::name(out.cause);
+    call.request.kind = kind;
+    if (out.kind == FailureExtent::Partial) call.request.capability = mission_.capabilities[out.capability];
+    // The paper's injected full failure: each agent takes the victim's allocation from its world
+    // view; otherwise the environment names the tasks.
+    if (real || kind != "full") call.request.tasks = glocal_ros::taskNames(mission_, out.repair_tasks);
     // Bounded: an agent that hangs meanwhile is found by the liveness check, not waited for.
     const auto r = glocal_ros::callWithTimeout(nh_, mission_.agents[a].name + "/notify_failure", call, params_.agent_timeout_s);
     if (r != glocal_ros::CallResult::Ok) {
@@ -301,6 +325,7 @@ void EnvironmentNode::publishWorld(std::uint32_t t) {
       s.allocated_tasks = glocal_ros::taskNames(mission_, r->allocated);
       s.completed_now = glocal_ros::taskNames(mission_, r->completed_now);
     }
+    s.lost_capabilities = mission_.capabilityNames(referee_->world().lost(static_cast<int>(a)));
     if (referee_->world().broken(static_cast<int>(a))) {
       s.state = glocal_msgs::AgentState::BROKEN;
       w.broken_agents.push_back(s.agent);
@@ -364,6 +389,8 @@ void EnvironmentNode::finish() {
     r.tick = f.tick;
     r.repaired_by = f.repaired_by.empty() ? "none" : f.repaired_by;
     r.cause = glocal_environment::name(f.cause);
+    r.kind = glocal_environment::name(f.kind);
+    r.capability = f.kind == FailureExtent::Partial ? mission_.capabilities[f.capability] : "";
     m.failures.push_back(r);
   }
   m.replans_planner = result.replans_planner;

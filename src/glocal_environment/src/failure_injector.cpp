@@ -28,4 +28,11 @@ int FailureInjector::inject(const std::vector<int>& candidates) {
   return candidates[rng_.below(static_cast<std::uint32_t>(candidates.size()))];
 }
 
+std::pair<int, int> FailureInjector::injectPartial(const std::vector<std::pair<int, int>>& candidates) {
+  if (candidates.empty()) throw std::invalid_argument("no partial failure candidate");
+  ++injected_;
+  next_.reset();
+  return candidates[rng_.below(static_cast<std::uint32_t>(candidates.size()))];
+}
+
 }  // namespace glocal_environment

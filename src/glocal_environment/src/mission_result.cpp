@@ -19,6 +19,8 @@ const char* name(FailureCause cause) {
   return "injected";
 }
 
+const char* name(FailureExtent extent) { return extent == FailureExtent::Partial ? "partial" : "full"; }
+
 std::string resultToYaml(const glocal::Mission& mission, const WorldBook& world, const MissionResult& r) {
   YAML::Emitter out;
   out << YAML::BeginMap;
@@ -33,6 +35,10 @@ std::string resultToYaml(const glocal::Mission& mission, const WorldBook& world,
         << YAML::Key << "tick" << YAML::Value << f.tick << YAML::Key << "repaired_by" << YAML::Value
         << (f.repaired_by.empty() ? "none" : f.repaired_by) << YAML::Key << "cause" << YAML::Value << name(f.cause);
     if (f.cause != FailureCause::Injected) out << YAML::Key << "detected_tick" << YAML::Value << f.detected_tick;
+    out << YAML::Key << "kind" << YAML::Value << name(f.kind);
+    if (f.kind == FailureExtent::Partial) {
+      out << YAML::Key << "capability" << YAML::Value << mission.capabilities[f.capability];
+    }
     out << YAML::EndMap;
   }
   out << YAML::EndSeq;

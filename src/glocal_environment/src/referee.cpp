@@ -11,6 +11,12 @@ Referee::Referee(const glocal::Mission& mission, const glocal::RunConfig& config
   result_.approach = glocal::name(config.approach);
   result_.seed = seed;
   result_.tick_s = config.tick_s;
+  // Agents allocate the mission themselves in the round of tick 0: eq. 5's first failure is
+  // drawn once that allocation is in place (t_rp = the tick after the round).
+  if (config.approach == glocal::Approach::Agents) {
+    reschedule_at_.reset();
+    round_check_at_ = 0;
+  }
 }
 
 bool Referee::acceptReport(AgentReport report) {
@@ -68,6 +74,12 @@ TickOutcome Referee::closeTick() {
     }
     open_failure_.reset();
   }
+  // Approach agents: did the last round place every task? (Before eq. 5 is drawn: the initial
+  // allocation's t_rp is this tick.)
+  if (round_check_at_ && t >= *round_check_at_) {
+    allocationRound(t, out);
+    if (out.finished) return out;
+  }
   // The re-plan has taken effect: t_rp is its arrival (paper section VI.B).
   if (replan_pending_ && replan_effective_ && (*replan_effective_ == 0 || t >= *replan_effective_)) {
     replan_pending_ = false;
@@ -89,14 +101,69 @@ TickOutcome Referee::closeTick() {
   // A failure due while a re-plan is pending waits until the plan is in. A real fault goes
   // first, and waits one tick more after a re-plan, so that every live agent's state shows the
   // new plan when its orphaned tasks are counted.
-  if (!faults_.empty() && !replan_pending_ && !out.replan_delivered) announceFault(t, out);
-  else if (injector_.due(t) && !replan_pending_) injectFailure(t, out);
+  const bool round = out.allocation_round;  // one announcement per tick
+  if (!round && !faults_.empty() && !replan_pending_ && !out.replan_delivered) announceFault(t, out);
+  else if (!round && injector_.due(t) && !replan_pending_) injectFailure(t, out);
+  // Approach agents: whatever a failure round leaves unplaced goes to an allocation round next tick.
+  if (config_.approach == glocal::Approach::Agents && out.failed_agent) round_check_at_ = t + 1;
   if (out.finished) return out;
   current_tick_ = t + 1;
   return out;
 }
 
+// Approach agents: every unfinished task no live agent holds is put to a round of the protocol
+// (all of them at tick 0). A round that placed nothing of the last one's tasks ends the mission:
+// nobody willing and capable is left for them, and without a planner nobody else will place them.
+void Referee::allocationRound(std::uint32_t t, TickOutcome& out) {
+  round_check_at_.reset();
+  const std::vector<int> unplaced = orphanTasks(-1);
+  if (unplaced.empty()) {
+    if (!allocated_) {
+      allocated_ = true;
+      reschedule_at_ = t;  // the initial allocation is in every state of this tick: t_rp
+    }
+    round_tasks_.clear();
+    return;
+  }
+  if (!round_tasks_.empty() && unplaced == round_tasks_) {
+    abort_ = "no agent would take " + mission_.tasks[unplaced.front()].name + " (approach agents: " +
+             std::to_string(unplaced.size()) + " task(s) left unplaced by two rounds in a row)";
+    finishAborted(out);
+    return;
+  }
+  round_tasks_ = unplaced;
+  out.allocation_round = true;
+  out.repair_tasks = unplaced;
+  round_check_at_ = t + 1;
+}
+
+bool Referee::partialFailure(std::uint32_t t, TickOutcome& out) {
+  const auto candidates = world_.partialFailureCandidates();
+  if (candidates.empty()) return false;
+  const auto [victim, capability] = injector_.injectPartial(candidates);
+  out.repair_tasks = world_.pendingNeeding(victim, capability);
+  world_.loseCapability(victim, capability);
+  FailureRecord record{victim, t, "", FailureCause::Injected, t};
+  record.kind = FailureExtent::Partial;
+  record.capability = capability;
+  result_.failures.push_back(record);
+  open_failure_ = result_.failures.size() - 1;
+  out.failed_agent = victim;
+  out.kind = FailureExtent::Partial;
+  out.capability = capability;
+  return true;
+}
+
 void Referee::injectFailure(std::uint32_t t, TickOutcome& out) {
+  // The kind first: failure_kind full draws nothing more than the paper's injector, so its runs
+  // are the same as before partial failures existed.
+  const glocal::FailureKind kind = config_.failure_kind;
+  if (kind == glocal::FailureKind::Partial || (kind == glocal::FailureKind::Mixed && injector_.drawPartial())) {
+    if (partialFailure(t, out)) return;
+    // Nobody can lose a capability without making the mission infeasible or the failure empty:
+    // partial waits for a tick where one can, mixed falls back to a full failure.
+    if (kind == glocal::FailureKind::Partial) return;
+  }
   const std::vector<int> candidates = world_.failureCandidates();
   if (candidates.empty()) return;  // nobody executing can fail without making it infeasible: try next tick
   const int victim = injector_.inject(candidates);
@@ -154,8 +221,8 @@ std::vector<int> Referee::orphanTasks(int dead) const {
     taken[task] = true;
     orphans.push_back(task);
   };
-  if (const auto& r = world_.latest(dead)) {
-    for (int task : r->allocated) add(task);
+  if (dead >= 0 && world_.latest(dead)) {
+    for (int task : world_.latest(dead)->allocated) add(task);
   }
   for (std::size_t task = 0; task < mission_.tasks.size(); ++task) add(static_cast<int>(task));
   return orphans;
@@ -171,7 +238,7 @@ void Referee::announceFault(std::uint32_t t, TickOutcome& out) {
   // A task no survivor can do ends the mission here, with the result so far: neither the
   // negotiation nor the planner could place it.
   glocal::CapabilityMask live = 0;
-  for (int a : world_.liveAgents()) live |= mission_.agents[a].capabilities;
+  for (int a : world_.liveAgents()) live |= world_.capabilities(a);
   for (int task : out.repair_tasks) {
     if (glocal::canDo(live, mission_.tasks[task].capability)) continue;
     abort_ = "no live agent has capability '" + mission_.capabilities[mission_.tasks[task].capability] + "' for " +

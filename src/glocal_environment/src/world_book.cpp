@@ -10,13 +10,14 @@ WorldBook::WorldBook(const glocal::Mission& mission)
     : mission_(mission),
       latest_(mission.agents.size()),
       broken_(mission.agents.size(), false),
+      lost_(mission.agents.size(), 0),
       completion_(mission.tasks.size()) {}
 
 std::vector<int> WorldBook::apply(const AgentReport& report) {
   std::vector<int> violations;
   for (int task : report.completed_now) {
     ++executions_;
-    if (!glocal::canDo(mission_.agents[report.agent].capabilities, mission_.tasks[task].capability)) {
+    if (!glocal::canDo(capabilities(report.agent), mission_.tasks[task].capability)) {
       violations.push_back(task);
     }
     if (!completion_[task]) {
@@ -29,6 +30,14 @@ std::vector<int> WorldBook::apply(const AgentReport& report) {
 }
 
 void WorldBook::markBroken(int agent) { broken_[agent] = true; }
+
+void WorldBook::loseCapability(int agent, int capability) {
+  lost_[agent] |= glocal::CapabilityMask{1} << capability;
+}
+
+glocal::CapabilityMask WorldBook::capabilities(int agent) const {
+  return mission_.agents[agent].capabilities & ~lost_[agent];
+}
 
 std::vector<int> WorldBook::liveAgents() const {
   std::vector<int> live;
@@ -71,13 +80,42 @@ std::vector<int> WorldBook::failureCandidates() const {
     if (!r || r->allocated.empty()) continue;
     glocal::CapabilityMask others = 0;
     for (int b : live) {
-      if (b != a) others |= mission_.agents[b].capabilities;
+      if (b != a) others |= capabilities(b);
     }
     bool feasible = true;
     for (std::size_t t = 0; t < completion_.size() && feasible; ++t) {
       feasible = completion_[t] || glocal::canDo(others, mission_.tasks[t].capability);
     }
     if (feasible) candidates.push_back(a);
+  }
+  return candidates;
+}
+
+std::vector<int> WorldBook::pendingNeeding(int agent, int capability) const {
+  std::vector<int> tasks;
+  const auto& r = latest_[agent];
+  if (!r) return tasks;
+  for (int task : r->allocated) {
+    if (!completion_[task] && mission_.tasks[task].capability == capability) tasks.push_back(task);
+  }
+  return tasks;
+}
+
+std::vector<std::pair<int, int>> WorldBook::partialFailureCandidates() const {
+  std::vector<std::pair<int, int>> candidates;
+  const auto live = liveAgents();
+  for (int a : live) {
+    const auto& r = latest_[a];
+    if (!r || r->allocated.empty()) continue;
+    const glocal::CapabilityMask own = capabilities(a);
+    for (std::size_t c = 0; c < mission_.capabilities.size(); ++c) {
+      const glocal::CapabilityMask bit = glocal::CapabilityMask{1} << c;
+      if (!(own & bit) || own == bit) continue;  // it must keep something to work with
+      if (pendingNeeding(a, static_cast<int>(c)).empty()) continue;
+      bool other = false;
+      for (int b : live) other = other || (b != a && (capabilities(b) & bit));
+      if (other) candidates.emplace_back(a, static_cast<int>(c));
+    }
   }
   return candidates;
 }

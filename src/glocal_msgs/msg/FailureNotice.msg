@@ -1,4 +1,6 @@
-# Broadcast record that an agent has suffered a full failure.
+# Broadcast record that an agent has failed (fully, or partially: one capability lost).
 string agent                 # name of the broken agent
 uint32 tick                  # tick of the failure [ticks]
 string cause                 # "injected" | "crash" | "hang" (NotifyFailure.srv)
+string kind                  # "full" (the agent broke) | "partial" (it lost `capability` only)
+string capability            # partial: the capability lost; "" for a full failure

@@ -1,8 +1,8 @@
 // glocal_check: validate a run's inputs before any node starts. Used by launch/benchmark.launch
 // through a `command` parameter, so a bad mission or parameter ends roslaunch with a non-zero
 // exit and this message, instead of a node dying later.
-//   glocal_check MISSION.yaml --agents N --failures F --approach glocal|planner
-//                [--config-dir DIR] [--overlay FILE]
+//   glocal_check MISSION.yaml --agents N --failures F --approach glocal|planner|agents|adaptive
+//                [--failure-kind full|partial|mixed] [--replan-ticks N] [--config-dir DIR] [--overlay FILE]
 // With --config-dir, every parameter file of DIR (system, agent, environment, clock, planner)
 // plus the overlay is checked with the same rules the nodes apply.
 // Prints the mission name on success (the value of the launch parameter), exit 2 otherwise.
@@ -24,7 +24,7 @@ int fail(const std::string& message) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string mission_path, config_dir, overlay, approach = "glocal";
+  std::string mission_path, config_dir, overlay, approach = "glocal", failure_kind, replan_ticks;
   long agents = -1, failures = 0;
   try {
     for (int i = 1; i < argc; ++i) {
@@ -36,6 +36,8 @@ int main(int argc, char** argv) {
       if (flag == "--agents") agents = std::stol(value());
       else if (flag == "--failures") failures = std::stol(value());
       else if (flag == "--approach") approach = value();
+      else if (flag == "--failure-kind") failure_kind = value();  // "" (an unset launch arg) = the config's
+      else if (flag == "--replan-ticks") replan_ticks = value();
       else if (flag == "--config-dir") config_dir = value();
       else if (flag == "--overlay") overlay = value();
       else if (mission_path.empty() && flag[0] != '-') mission_path = flag;
@@ -63,10 +65,25 @@ int main(int argc, char** argv) {
                   std::to_string(mission.agents.size() - 1) + "]");
     }
     const glocal::Approach parsed = glocal::parseApproach("launch arg approach", approach);
+    if (!failure_kind.empty()) glocal::parseFailureKind("launch arg failure_kind", failure_kind);
+    int ticks = -1;
+    if (!replan_ticks.empty()) {
+      std::size_t used = 0;
+      try {
+        ticks = std::stoi(replan_ticks, &used);
+      } catch (const std::exception&) {
+        used = 0;
+      }
+      if (used != replan_ticks.size() || ticks < 2) {
+        return fail("launch arg replan_ticks = '" + replan_ticks + "': must be an integer >= 2");
+      }
+    }
     if (!config_dir.empty()) {
       glocal::RunConfig c = glocal::loadRunConfig(config_dir, overlay);
       c.approach = parsed;
       c.failures = static_cast<int>(failures);
+      if (!failure_kind.empty()) c.failure_kind = glocal::parseFailureKind("launch arg failure_kind", failure_kind);
+      if (ticks >= 0) c.replan_ticks = ticks;
       glocal::validateSystem(c);
       glocal::validateAgent(c, mission.agentNames());
       glocal::validateEnvironment(c, mission.agents.size());

@@ -18,4 +18,13 @@ glocal::Plan planMission(const glocal::Mission& mission, const glocal::PlanningP
                                 glocal::PlannerInfo{params.population, r.generations, params.seed, r.wall_time_s, params.mode});
 }
 
+glocal::Plan initialPlan(const glocal::Mission& mission, glocal::Approach approach, const GaParams& run_ga) {
+  if (approach != glocal::Approach::Agents) return planMission(mission, glocal::initialProblem(mission), run_ga, 0);
+  glocal::Plan empty;
+  empty.mission = mission.name;
+  empty.assignments.assign(mission.agents.size(), {});
+  empty.planner = glocal::PlannerInfo{0, 0, run_ga.seed, 0.0, "none (approach agents)"};
+  return empty;
+}
+
 }  // namespace glocal_planner

@@ -51,7 +51,10 @@ PlannerNode::PlannerNode(ros::NodeHandle& nh, ros::NodeHandle& nh_private) : nh_
   loss_ = std::make_unique<glocal::MessageLoss>(system.message_loss, glocal_ros::requireSeed(nh), 1000);
 
   plan_pub_ = nh_.advertise<glocal_msgs::Plan>("plan", 4, /*latch=*/true);
-  const glocal_msgs::Plan initial = makePlan(mission_, glocal::initialProblem(mission_), ga_, 0);
+  // Approach agents: the empty allocation, which the agents fill in the round of tick 0; no
+  // request ever comes (docs/design.md §11).
+  glocal_msgs::Plan initial = glocal_ros::planToMsg(mission_, initialPlan(mission_, system.approach, ga_));
+  initial.plan_id = 0;
   ROS_INFO("planner: initial plan of %s: makespan %.1f s in %.3f s", mission_.name.c_str(), initial.makespan_s,
            initial.planning_wall_time_s);
   plan_pub_.publish(initial);

@@ -35,6 +35,11 @@ glocal::MissionProgress progressFromWorld(const glocal::Mission& mission, const 
     glocal::AgentProgress& p = progress.agents[a];
     p.position = {s.x, s.y};
     p.broken = s.state == glocal_msgs::AgentState::BROKEN;
+    for (const auto& c : s.lost_capabilities) {
+      const int k = mission.capabilityIndex(c);
+      if (k < 0) throw glocal::MissionError("world_state", "agents.lost_capabilities", c, "unknown capability in message");
+      p.lost |= glocal::CapabilityMask{1} << k;
+    }
     if (keep_in_progress && !s.current_task.empty() && s.work_done_s > 0.0) {
       p.task_in_progress = taskIndices(mission, {s.current_task}, "world_state.current_task").front();
       p.work_done_s = s.work_done_s;

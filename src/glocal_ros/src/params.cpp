@@ -81,6 +81,15 @@ void readParam(const ros::NodeHandle& nh, const std::string& key, glocal::ReplyP
   checked(nh, [&] { into = glocal::parseReplyPolicy(key, text); });
 }
 
+void readParam(const ros::NodeHandle& nh, const std::string& key, glocal::FailureKind& into) {
+  const std::string text = requireString(nh, key);
+  checked(nh, [&] { into = glocal::parseFailureKind(key, text); });
+}
+void readParam(const ros::NodeHandle& nh, const std::string& key, glocal::ReplanStrategy& into) {
+  const std::string text = requireString(nh, key);
+  checked(nh, [&] { into = glocal::parseReplanStrategy(key, text); });
+}
+
 glocal::RunConfig loadSystemParams(const ros::NodeHandle& nh) {
   glocal::RunConfig c;
   readParam(nh, "approach", c.approach);

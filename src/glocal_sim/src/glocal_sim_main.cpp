@@ -6,6 +6,7 @@
 // (naming the file, field and value), 1 if the run itself fails.
 #include <chrono>
 #include <iostream>
+#include <optional>
 #include <stdexcept>
 #include <string>
 
@@ -24,7 +25,8 @@
 namespace {
 
 const char* kUsage =
-    "usage: glocal_sim MISSION.yaml [--approach glocal|planner] [--failures F] [--seed S]\n"
+    "usage: glocal_sim MISSION.yaml [--approach glocal|planner|agents|adaptive] [--failures F] [--seed S]\n"
+    "                  [--failure-kind full|partial|mixed] [--replan-ticks N]\n"
     "                  [--params OVERLAY.yaml] [--config-dir DIR] [-o RESULT.yaml]\n"
     "Runs the mission through the GLocal cores in one process (no ROS master) and writes the\n"
     "result file of the ROS run (identical for the deterministic re-plan model and reply_policy all).\n"
@@ -40,6 +42,8 @@ int bad(const std::string& message) {
 int main(int argc, char** argv) {
   std::string mission_path, overlay, config_dir = GLOCAL_CONFIG_DIR, output, approach = "glocal";
   long long failures = 0, seed = 1;
+  std::optional<long long> replan_ticks;
+  std::string failure_kind;
   glocal::Mission mission;
   glocal::RunConfig config;
   glocal_planner::GaParams ga;
@@ -57,6 +61,8 @@ int main(int argc, char** argv) {
       else if (flag == "--failures") failures = glocal::integerArg(flag, value());
       else if (flag == "--seed") seed = glocal::integerArg(flag, value());
       else if (flag == "--params") overlay = value();
+      else if (flag == "--failure-kind") failure_kind = value();
+      else if (flag == "--replan-ticks") replan_ticks = glocal::integerArg(flag, value());
       else if (flag == "--config-dir") config_dir = value();
       else if (flag == "-o" || flag == "--output") output = value();
       else if (mission_path.empty() && !flag.empty() && flag[0] != '-') mission_path = flag;
@@ -68,6 +74,11 @@ int main(int argc, char** argv) {
     config = glocal::loadRunConfig(config_dir, overlay);
     config.approach = glocal::parseApproach("--approach", approach);
     config.failures = static_cast<int>(failures);
+    if (!failure_kind.empty()) config.failure_kind = glocal::parseFailureKind("--failure-kind", failure_kind);
+    if (replan_ticks && *replan_ticks < 2) {
+      throw std::invalid_argument("--replan-ticks = '" + std::to_string(*replan_ticks) + "': must be >= 2");
+    }
+    if (replan_ticks) config.replan_ticks = static_cast<int>(*replan_ticks);
     config.result_file = output;
     glocal::validateSystem(config);
     glocal::validateAgent(config, mission.agentNames());
@@ -86,6 +97,10 @@ int main(int argc, char** argv) {
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     if (!output.empty()) glocal_environment::writeResult(output, sim.resultYaml(wall));
     const auto& r = sim.referee().result();
+    if (!r.aborted.empty()) {
+      std::cerr << "glocal_sim: mission " << mission.name << " cannot be completed: " << r.aborted << "\n";
+      return 4;
+    }
     std::cout << "glocal_sim: " << mission.name << ": makespan " << r.makespan_ticks << " ticks, "
               << r.failures.size() << " failures (planner " << r.replans_planner << ", agents " << r.replans_agents
               << "), " << sim.referee().world().executions() << " executions, approach " << approach << ", seed "

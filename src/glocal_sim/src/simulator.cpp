@@ -1,8 +1,12 @@
 #include "glocal_sim/simulator.h"
 
+#include <algorithm>
+#include <chrono>
+#include <cmath>
 #include <stdexcept>
 
 #include "glocal_environment/mission_result.h"
+#include "glocal_agent/repair_forecast.h"
 #include "glocal_planner/mission_planner.h"
 
 namespace glocal_sim {
@@ -48,6 +52,11 @@ class Simulator::Port : public glocal_agent::NegotiationPort {
   }
   void negotiationStarted() override { sim_.agents_[self_]->stateMachine().negotiationStarted(); }
   void negotiationEnded() override { sim_.agents_[self_]->stateMachine().negotiationEnded(); }
+  glocal_agent::RepairDecision decideRepair(const glocal_agent::NegotiationJob& job) override {
+    if (!sim_.strategy_ || job.failed_agent < 0) return glocal_agent::RepairDecision::Local;
+    return sim_.strategy_->decide(glocal_agent::forecastRepair(sim_.mission_, sim_.agents_[self_]->world(), job.pending,
+                                                               job.failed_agent, job.lost_capability, sim_.dispositions_));
+  }
 
  private:
   Simulator& sim_;
@@ -62,24 +71,28 @@ Simulator::Simulator(const glocal::Mission& mission, const glocal::RunConfig& co
       config_(config),
       ga_(glocal_planner::runGaParams(ga, seed)),
       timing_(glocal::ReplanTiming::of(config)),
-      referee_(std::make_unique<glocal_environment::Referee>(mission, config, seed)) {
+      referee_(std::make_unique<glocal_environment::Referee>(mission, config, seed)),
+      strategy_(glocal_agent::makeRepairStrategy(config)),
+      dispositions_(glocal_agent::teamDispositions(mission, config)) {
   for (std::size_t a = 0; a < mission.agents.size(); ++a) {
     const std::string& name = mission.agents[a].name;
-    const auto own = config.willingness_by_agent.find(name);
-    const double disposition = own != config.willingness_by_agent.end() ? own->second : config.willingness;
     agents_.push_back(std::make_unique<glocal_agent::AgentCore>(mission, static_cast<int>(a), config.tick_s, timing_,
-                                                                disposition));
+                                                                dispositions_[a]));
     ports_.push_back(std::make_unique<Port>(*this, static_cast<int>(a)));
     glocal_agent::NegotiatorConfig n;
-    n.glocal = config.approach == glocal::Approach::Glocal;
+    n.glocal = config.approach != glocal::Approach::Planner;
+    n.planner_fallback = config.approach != glocal::Approach::Agents;
     n.reply_policy = config.reply_policy;
+    n.seed = seed;
+    n.seeded_reply_delay_s = config.seeded_reply_delay_s;
+    n.seeded_check_s = config.seeded_check_s;
     n.reply_timeout_s = config.reply_timeout_s;
     n.self = name;
     n.request_tag = static_cast<std::uint32_t>(a + 1);
     negotiators_.push_back(std::make_unique<glocal_agent::Negotiator>(n, *ports_.back()));
     ports_.back()->attach(negotiators_.back().get());
   }
-  offerPlan(glocal_planner::planMission(mission, glocal::initialProblem(mission), ga_, 0), 0, 0, 0);
+  offerPlan(glocal_planner::initialPlan(mission, config.approach, ga_), 0, 0, 0);
 }
 
 Simulator::~Simulator() = default;
@@ -116,10 +129,14 @@ glocal_agent::WorldView Simulator::worldView(std::uint32_t tick) const {
   for (std::size_t t = 0; t < mission_.tasks.size(); ++t) w.completed[t] = book.complete(static_cast<int>(t));
   w.allocated.assign(mission_.agents.size(), {});
   w.broken.assign(mission_.agents.size(), false);
+  w.positions.assign(mission_.agents.size(), glocal::Vec2{});
+  w.lost.assign(mission_.agents.size(), 0);
   for (std::size_t a = 0; a < mission_.agents.size(); ++a) {
     const auto& latest = book.latest(static_cast<int>(a));
     if (latest) w.allocated[a] = latest->allocated;
+    if (latest) w.positions[a] = latest->position;
     w.broken[a] = book.broken(static_cast<int>(a));
+    w.lost[a] = book.lost(static_cast<int>(a));
   }
   w.replan_pending = referee_->replanPending();
   w.replan_requested_tick = referee_->replanRequestedTick();
@@ -136,6 +153,7 @@ glocal::MissionProgress Simulator::progress() const {
     const auto& latest = book.latest(static_cast<int>(a));
     p.agents[a].position = latest ? latest->position : glocal::Vec2{0.0, 0.0};  // as an empty AgentState
     p.agents[a].broken = book.broken(static_cast<int>(a));
+    p.agents[a].lost = book.lost(static_cast<int>(a));
   }
   return p;
 }
@@ -145,11 +163,18 @@ void Simulator::requestReplan(std::uint32_t tick) {
   request_ = Request{tick, plans_made_++};
 }
 
-void Simulator::computeReplan() {
+void Simulator::computeReplan(std::uint32_t now) {
   const Request r = *request_;
   request_.reset();
-  const glocal::Plan plan =
+  const auto started = std::chrono::steady_clock::now();
+  glocal::Plan plan =
       glocal_planner::planMission(mission_, glocal::replanningProblem(mission_, progress()), ga_, r.plan_id);
+  const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  if (config_.replan_model == glocal::ReplanModel::Realtime && config_.max_rate_hz > 0) {
+    const auto ticks = static_cast<std::uint32_t>(std::max(1.0, std::ceil(wall_s * config_.max_rate_hz)));
+    arriving_ = Arrival{std::move(plan), r, now + ticks - 1};
+    return;
+  }
   offerPlan(plan, r.plan_id, r.tick, timing_.effectiveTick(r.tick));
 }
 
@@ -168,12 +193,20 @@ void Simulator::run(std::uint32_t max_ticks) {
     if (!referee_->tickReady()) throw std::logic_error("glocal_sim: tick " + std::to_string(t) + " cannot close");
     const glocal_environment::TickOutcome out = referee_->closeTick();
     if (out.finished) return;
-    if (out.failed_agent) {
-      const int victim = *out.failed_agent;
-      agents_[victim]->onFailure(victim);  // the victim first, so it stops before anyone negotiates
+    if (out.failed_agent || out.allocation_round) {
+      // As the environment node tells them: the victim first, so it stops (or drops what it can
+      // no longer do) before anyone negotiates; the tasks named where the paper's rule (the
+      // victim's allocation in the world view) does not apply.
+      const int victim = out.failed_agent ? *out.failed_agent : -1;
+      const bool partial = out.kind == glocal_environment::FailureExtent::Partial;
+      const bool named = out.cause != glocal_environment::FailureCause::Injected || partial || out.allocation_round;
+      const std::vector<int>* tasks = named ? &out.repair_tasks : nullptr;
+      std::vector<int> victim_pending;
+      if (victim >= 0) victim_pending = agents_[victim]->onFailure(victim, tasks, out.capability);
       for (std::size_t a = 0; a < agents_.size(); ++a) {
         if (agents_[a]->broken()) continue;
-        jobs[a] = glocal_agent::NegotiationJob{t, victim, agents_[a]->onFailure(victim)};
+        std::vector<int> pending = static_cast<int>(a) == victim ? victim_pending : agents_[a]->onFailure(victim, tasks, out.capability);
+        jobs[a] = glocal_agent::NegotiationJob{t, victim, std::move(pending), out.capability};
       }
     }
     const glocal_agent::WorldView world = worldView(t);
@@ -181,7 +214,11 @@ void Simulator::run(std::uint32_t max_ticks) {
       if (!core->broken()) core->observeWorld(world);
     }
     // The planner plans from the first world state after the request (the agents stand still).
-    if (request_ && t >= request_->tick + 1) computeReplan();
+    if (request_ && t >= request_->tick + 1) computeReplan(t);
+    if (arriving_ && t >= arriving_->at_tick) {
+      offerPlan(arriving_->plan, arriving_->request.plan_id, arriving_->request.tick, 0);
+      arriving_.reset();
+    }
     for (std::size_t a = 0; a < agents_.size(); ++a) {
       if (!jobs[a]) continue;
       negotiators_[a]->run(*jobs[a]);

@@ -20,6 +20,8 @@ struct WorldView {
   std::vector<bool> completed;                // per mission task
   std::vector<std::vector<int>> allocated;    // per mission agent, tasks in order
   std::vector<bool> broken;                   // per mission agent
+  std::vector<glocal::Vec2> positions;        // per mission agent, as of its latest state
+  std::vector<glocal::CapabilityMask> lost;   // per mission agent: capabilities lost in partial failures
   bool replan_pending = false;
   std::uint32_t replan_requested_tick = 0;
 };
@@ -52,7 +54,11 @@ class AgentCore {
   // reply of this negotiation round is independent of the order in which tasks get awarded.
   // `tasks`, when given (a real fault: the environment names them), replaces the failed agent's
   // allocation as this agent's world view has it.
-  std::vector<int> onFailure(int failed_agent, const std::vector<int>* tasks = nullptr);
+  // `lost_capability` >= 0: a partial failure — the failed agent lost that capability and stays in
+  // the mission; `tasks` are its pending tasks that need it. The failed agent itself drops them
+  // and, like every other live agent, negotiates them.
+  // `failed_agent` < 0 (approach agents): an allocation round over `tasks`, nobody failed.
+  std::vector<int> onFailure(int failed_agent, const std::vector<int>* tasks = nullptr, int lost_capability = -1);
   Reply replyTo(int task) const;
   // Replies a help request of this agent should get: the other agents not known to be broken.
   std::size_t othersAlive() const;
@@ -64,6 +70,7 @@ class AgentCore {
   const RouteExecutor& executor() const { return executor_; }
   const WorldView& world() const { return world_; }
   bool broken() const { return machine_.mode() == Mode::Broken; }
+  glocal::CapabilityMask capabilities() const { return capabilities_; }
   int self() const { return self_; }
 
  private:
@@ -75,6 +82,7 @@ class AgentCore {
   double tick_s_;
   ReplanTiming timing_;
   double disposition_;
+  glocal::CapabilityMask capabilities_;          // the mission's, minus those lost in partial failures
   RouteExecutor executor_;
   AgentStateMachine machine_;
   WorldView world_;

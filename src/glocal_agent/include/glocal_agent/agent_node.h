@@ -25,6 +25,7 @@
 
 #include "glocal_agent/agent_core.h"
 #include "glocal_agent/negotiator.h"
+#include "glocal_agent/repair_strategy.h"
 #include "glocal_agent/willingness.h"
 #include "glocal_core/message_loss.h"
 #include "glocal_core/mission.h"
@@ -34,6 +35,7 @@ namespace glocal_agent {
 
 struct AgentParams {
   std::string agent;                        // mission agent this node is
+  glocal::RunConfig run;                    // every run and agent/ parameter, validated
   bool glocal = true;                       // approach: glocal (negotiate first) or planner
   ReplyPolicy reply_policy = ReplyPolicy::All;
   double reply_timeout_s = 5.0;             // t_w [s, wall]
@@ -81,6 +83,7 @@ class AgentNode : private NegotiationPort, private glocal::ReplanPort {
   bool requestReplan(std::uint32_t tick) override;
   void negotiationStarted() override;
   void negotiationEnded() override;
+  RepairDecision decideRepair(const NegotiationJob& job) override;
   // glocal::ReplanPort (worker thread): following up a re-plan this agent asked for.
   bool awaitPlan(std::uint32_t tick, double timeout_s) override;
   bool pause(double seconds) override;
@@ -126,6 +129,8 @@ class AgentNode : private NegotiationPort, private glocal::ReplanPort {
   int planner_starts_ = 0;
   int planner_starts_at_request_ = 0;
   std::unique_ptr<Negotiator> negotiator_;
+  std::unique_ptr<RepairStrategy> strategy_;  // glocal, adaptive: repair locally or call the planner
+  std::vector<double> dispositions_;          // every agent's w_i(t), for the strategy's forecast
 };
 
 }  // namespace glocal_agent

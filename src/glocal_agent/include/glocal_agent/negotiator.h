@@ -12,6 +12,7 @@
 #include <optional>
 #include <vector>
 
+#include "glocal_agent/repair_strategy.h"
 #include "glocal_agent/reply_collector.h"
 #include "glocal_agent/willingness.h"
 
@@ -21,8 +22,9 @@ namespace glocal_agent {
 // tasks, mission task indices) during tick `tick`.
 struct NegotiationJob {
   std::uint32_t tick = 0;
-  int failed_agent = -1;
+  int failed_agent = -1;         // -1: an allocation round (approach agents), nobody failed
   std::vector<int> pending;
+  int lost_capability = -1;      // a partial failure: the capability failed_agent lost
 };
 
 enum class LockAnswer {
@@ -56,11 +58,18 @@ class NegotiationPort {
   // The agent's state machine enters / leaves its interact state.
   virtual void negotiationStarted() = 0;
   virtual void negotiationEnded() = 0;
+  // Approach adaptive: repair `job` locally or call the planner at once (the run's
+  // RepairStrategy on the forecast of the round from this tick's world state).
+  virtual RepairDecision decideRepair(const NegotiationJob&) { return RepairDecision::Local; }
 };
 
 struct NegotiatorConfig {
   bool glocal = true;                        // false: planner-only approach
+  bool planner_fallback = true;              // false (approach agents): a failed round never calls the planner
   ReplyPolicy reply_policy = ReplyPolicy::All;
+  std::uint64_t seed = 0;                    // first_seeded: the run seed
+  double seeded_reply_delay_s = 0.01;        // first_seeded: the model's delays [s, model]
+  double seeded_check_s = 0.002;
   double reply_timeout_s = 5.0;              // t_w [s, wall]
   double resend_s = 0.0;                     // > 0 (message loss): help requests go again this often
   std::string self;                          // this agent's mission name
@@ -77,6 +86,7 @@ struct NegotiationSummary {
   bool replan_requested = false;      // this agent held the planner lock and asked for a re-plan
   bool replan_accepted = false;       // ... and the planner accepted (false: down; follow up)
   bool planner_locked_by_other = false;
+  bool planner_by_strategy = false;   // adaptive: the strategy sent this failure to the planner at once
 };
 
 class Negotiator {

@@ -37,6 +37,7 @@ struct AgentProgress {
   bool broken = false;
   int task_in_progress = -1;    // mission task index it is travelling to / working on, or -1
   double work_done_s = 0.0;     // on-site work already done on task_in_progress [s]
+  CapabilityMask lost = 0;      // capabilities lost in partial failures
 };
 
 struct MissionProgress {

@@ -10,20 +10,37 @@
 namespace glocal {
 
 // The enum-like settings, parsed once where they are read (YAML file or parameter server).
-enum class Approach { Glocal, Planner };            // negotiate first, planner as fallback | re-plan always
+// glocal: negotiate first, the planner as fallback (the paper's rule) | planner: re-plan always |
+// agents: the agents allocate the mission themselves and repair every failure locally, never
+// calling the planner | adaptive: glocal with a pluggable rule deciding, per failure, whether
+// to repair locally or call the planner (agent/replan_strategy). docs/design.md §11.
+enum class Approach { Glocal, Planner, Agents, Adaptive };
 enum class ReplanModel { Deterministic, Realtime };  // docs/design.md §3
 enum class ReplyPolicy {
   First,  // the paper: stop at the first check that finds any reply (racy: depends on timing)
   All,    // wait for every live agent's reply (deterministic); t_w still bounds the wait
+  // A reproducible model of `first`: every reply is awaited as with `all`, then each is given a
+  // seeded arrival delay (run seed, tick, task, responder) and only those that had arrived at the
+  // first check that finds any are kept (agent/seeded_reply_delay_s, agent/seeded_check_s).
+  FirstSeeded,
 };
+// What an injected failure takes from its victim (environment/failure_kind): everything (the
+// paper), one capability (the victim keeps doing the tasks it still can), or either, drawn.
+enum class FailureKind { Full, Partial, Mixed };
+// The adaptive approach's rule "repair locally or call the planner" (glocal_agent/replan_strategy.h).
+enum class ReplanStrategy { Paper, TaskCount, Makespan, Latency };
 
 // Each throws std::invalid_argument "KEY = 'TEXT': must be a | b" (KEY as given).
 Approach parseApproach(const std::string& key, const std::string& text);
 ReplanModel parseReplanModel(const std::string& key, const std::string& text);
 ReplyPolicy parseReplyPolicy(const std::string& key, const std::string& text);
+FailureKind parseFailureKind(const std::string& key, const std::string& text);
+ReplanStrategy parseReplanStrategy(const std::string& key, const std::string& text);
 const char* name(Approach approach);
 const char* name(ReplanModel model);
 const char* name(ReplyPolicy policy);
+const char* name(FailureKind kind);
+const char* name(ReplanStrategy strategy);
 
 struct RunConfig {
   // system.yaml (run namespace)
@@ -42,8 +59,15 @@ struct RunConfig {
   int replan_retries = 5;                   // re-plan requests after the first, >= 0
   double replan_retry_s = 1.0;              // [s, wall] before the first retry, doubling
   double replan_timeout_s = 60.0;           // [s, wall] a requester waits for its plan
+  double seeded_reply_delay_s = 0.01;       // first_seeded: replies arrive uniformly in [0, this) [s, model]
+  double seeded_check_s = 0.002;            // first_seeded: the negotiator checks every this [s, model]
+  ReplanStrategy replan_strategy = ReplanStrategy::Latency;  // approach adaptive only
+  int strategy_max_tasks = 3;               // task_count: repair locally up to this many tasks
+  double strategy_max_degradation = 0.1;    // makespan: local repair while <= (1 + this) x current plan's
+  int expected_replan_ticks = 5;            // latency, realtime model: a re-plan's expected cost [ticks]
   // environment.yaml (environment/)
   int failures = 0;
+  FailureKind failure_kind = FailureKind::Full;  // launch arg `failure_kind`
   double failure_window_low = 0.2;
   double failure_window_high = 0.8;
   int local_repair_ticks = 3;               // [ticks]
@@ -76,10 +100,17 @@ void visitAgentParams(RunConfig& c, Visit&& visit) {
   visit("replan_retries", c.replan_retries);
   visit("replan_retry_s", c.replan_retry_s);
   visit("replan_timeout_s", c.replan_timeout_s);
+  visit("seeded_reply_delay_s", c.seeded_reply_delay_s);
+  visit("seeded_check_s", c.seeded_check_s);
+  visit("replan_strategy", c.replan_strategy);
+  visit("strategy_max_tasks", c.strategy_max_tasks);
+  visit("strategy_max_degradation", c.strategy_max_degradation);
+  visit("expected_replan_ticks", c.expected_replan_ticks);
 }
 template <typename Visit>
 void visitEnvironmentParams(RunConfig& c, Visit&& visit) {
   visit("failures", c.failures);
+  visit("failure_kind", c.failure_kind);
   visit("failure_window_low", c.failure_window_low);
   visit("failure_window_high", c.failure_window_high);
   visit("local_repair_ticks", c.local_repair_ticks);

@@ -67,6 +67,9 @@ class EnvironmentNode {
   void notifierLoop();
   void announce(const TickOutcome& out);
   void notifyFailure(const TickOutcome& out);
+  // Calls notify_failure of each agent of `order` in turn (bounded by agent_timeout_s).
+  void notifyEach(const std::vector<int>& order, const TickOutcome& out, const std::string& name,
+                  const std::string& kind);
   void publishWorld(std::uint32_t tick);
   void finish();
 

@@ -5,6 +5,7 @@
 // leaves the mission feasible. Seeded: the same seed gives the same failures.
 #include <cstdint>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "glocal_core/rng.h"
@@ -22,6 +23,11 @@ class FailureInjector {
   std::optional<std::uint32_t> nextTick() const { return next_; }
   // Picks the victim among candidates (sorted agent indices) and counts the failure.
   int inject(const std::vector<int>& candidates);
+  // Partial failures (environment/failure_kind): picks one (agent, capability) of `candidates`
+  // and counts the failure.
+  std::pair<int, int> injectPartial(const std::vector<std::pair<int, int>>& candidates);
+  // failure_kind mixed: whether this failure is partial (one fair draw).
+  bool drawPartial() { return rng_.below(2) == 1; }
   int injected() const { return injected_; }
   int planned() const { return failures_; }
 

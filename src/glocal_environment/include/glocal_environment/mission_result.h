@@ -13,6 +13,10 @@ namespace glocal_environment {
 // (README "Faults"): its process died (crash) or it went silent for agent_timeout_s (hang).
 enum class FailureCause { Injected, Crash, Hang };
 const char* name(FailureCause cause);
+// What a failure took: the agent (full, the paper's and every real fault's) or one capability of
+// it (partial, environment/failure_kind; the agent keeps working on the tasks it still can).
+enum class FailureExtent { Full, Partial };
+const char* name(FailureExtent extent);
 
 struct FailureRecord {
   int agent = -1;
@@ -20,6 +24,8 @@ struct FailureRecord {
   std::string repaired_by;  // "agents" | "planner" | "" (mission ended first, or nothing to repair)
   FailureCause cause = FailureCause::Injected;
   std::uint32_t detected_tick = 0;  // crash | hang: the tick being collected when it was detected
+  FailureExtent kind = FailureExtent::Full;
+  int capability = -1;              // partial: the capability lost (mission index)
 };
 
 struct MissionResult {

@@ -36,6 +36,13 @@ struct TickOutcome {
   // tasks the survivors must repair (every unfinished task no live agent has), in order.
   FailureCause cause = FailureCause::Injected;
   std::vector<int> repair_tasks;
+  // A partial failure (environment/failure_kind): failed_agent lost `capability` and stays in
+  // the mission; repair_tasks are its pending tasks that need it.
+  FailureExtent kind = FailureExtent::Full;
+  int capability = -1;
+  // Approach agents (docs/design.md §11): no failure, but an allocation round — every live agent
+  // negotiates repair_tasks (at tick 0 every task; later the tasks a round left unplaced).
+  bool allocation_round = false;
   std::string aborted;                            // with finished: why the mission had to stop
 };
 
@@ -96,6 +103,8 @@ class Referee {
   void announceFault(std::uint32_t t, TickOutcome& out);
   void finishAborted(TickOutcome& out);  // the mission ends here, with abort_ as the reason
   std::vector<int> orphanTasks(int dead) const;
+  bool partialFailure(std::uint32_t t, TickOutcome& out);
+  void allocationRound(std::uint32_t t, TickOutcome& out);
 
   const glocal::Mission& mission_;
   glocal::RunConfig config_;
@@ -120,6 +129,11 @@ class Referee {
   };
   std::vector<Fault> faults_;                      // real faults not yet announced, in order
   bool replan_orphaned_ = false;                   // its requester died before the plan came
+  // Approach agents: the tick whose closing checks that the last round placed every task, and
+  // the tasks of that round (a round that places none of them cannot be retried usefully).
+  std::optional<std::uint32_t> round_check_at_;
+  std::vector<int> round_tasks_;
+  bool allocated_ = false;                         // the initial allocation round succeeded
   std::string abort_;
 };
 

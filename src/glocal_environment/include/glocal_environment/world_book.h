@@ -3,6 +3,7 @@
 // broken agents, first completion of every task and every execution (repeats included).
 #include <cstdint>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "glocal_core/mission.h"
@@ -33,6 +34,11 @@ class WorldBook {
   // without the capability) — these are still counted, the caller reports them.
   std::vector<int> apply(const AgentReport& report);
   void markBroken(int agent);
+  // A partial failure: `agent` can no longer do tasks needing `capability` (mission index).
+  void loseCapability(int agent, int capability);
+  // What the agent can still do: its mission capabilities minus those it lost.
+  glocal::CapabilityMask capabilities(int agent) const;
+  glocal::CapabilityMask lost(int agent) const { return lost_[agent]; }
 
   bool broken(int agent) const { return broken_[agent]; }
   std::vector<int> liveAgents() const;
@@ -51,11 +57,19 @@ class WorldBook {
   // Live agents that are executing (have tasks) and whose loss leaves every unfinished task
   // with another live capable agent, in index order.
   std::vector<int> failureCandidates() const;
+  // Partial failures: (agent, capability) pairs such that the agent is live and executing, keeps
+  // at least one other capability, has a pending task needing it (so there is something to
+  // repair), and another live agent has it (so the mission stays feasible); in agent, then
+  // capability order.
+  std::vector<std::pair<int, int>> partialFailureCandidates() const;
+  // The agent's pending tasks (its latest allocation) that need `capability`, in its order.
+  std::vector<int> pendingNeeding(int agent, int capability) const;
 
  private:
   const glocal::Mission& mission_;
   std::vector<std::optional<AgentReport>> latest_;
   std::vector<bool> broken_;
+  std::vector<glocal::CapabilityMask> lost_;
   std::vector<std::optional<Completion>> completion_;
   std::size_t completed_count_ = 0;
   std::size_t executions_ = 0;

@@ -7,6 +7,7 @@
 #include "glocal_core/mission.h"
 #include "glocal_core/plan.h"
 #include "glocal_core/planning_problem.h"
+#include "glocal_core/run_config.h"
 #include "glocal_planner/ga_params.h"
 
 namespace glocal_planner {
@@ -20,5 +21,10 @@ GaParams runGaParams(GaParams configured, std::uint64_t run_seed);
 // Plan `plan_id` of the run for `problem` (the initial problem or a re-planning one).
 glocal::Plan planMission(const glocal::Mission& mission, const glocal::PlanningProblem& problem, const GaParams& run_ga,
                          std::uint64_t plan_id);
+
+// Plan 0 of a run: the GA's plan of the whole mission — or, under approach agents, the empty
+// allocation (every route empty, no GA run): the agents allocate the mission themselves in the
+// round of tick 0 (docs/design.md §11).
+glocal::Plan initialPlan(const glocal::Mission& mission, glocal::Approach approach, const GaParams& run_ga);
 
 }  // namespace glocal_planner

@@ -57,6 +57,8 @@ void readParam(const ros::NodeHandle& nh, const std::string& key, std::map<std::
 void readParam(const ros::NodeHandle& nh, const std::string& key, glocal::Approach& into);
 void readParam(const ros::NodeHandle& nh, const std::string& key, glocal::ReplanModel& into);
 void readParam(const ros::NodeHandle& nh, const std::string& key, glocal::ReplyPolicy& into);
+void readParam(const ros::NodeHandle& nh, const std::string& key, glocal::FailureKind& into);
+void readParam(const ros::NodeHandle& nh, const std::string& key, glocal::ReplanStrategy& into);
 
 // Reads every key of a parameter table under `prefix` (e.g. "environment/") of `nh`.
 template <typename Table>

@@ -10,7 +10,9 @@
 // With the deterministic re-plan model and reply_policy all, a run gives the same result file as
 // the ROS run of the same mission, parameters and seed (wall time aside). Messages take no time
 // here: `first` sees every reply (as `all`), and in the real-time model a plan arrives at the
-// tick after the state it was planned from.
+// tick after the state it was planned from — unless clock/max_rate_hz > 0: then it arrives
+// ceil(GA wall time x max_rate_hz) ticks later (at least one), as through ROS, and the run is no
+// longer deterministic.
 #include <cstdint>
 #include <memory>
 #include <optional>
@@ -19,6 +21,7 @@
 
 #include "glocal_agent/agent_core.h"
 #include "glocal_agent/negotiator.h"
+#include "glocal_agent/repair_strategy.h"
 #include "glocal_core/mission.h"
 #include "glocal_core/plan.h"
 #include "glocal_core/planning_problem.h"
@@ -57,7 +60,7 @@ class Simulator {
   glocal::MissionProgress progress() const;
   glocal_environment::AgentReport report(int agent, std::uint32_t tick) const;
   void requestReplan(std::uint32_t tick);
-  void computeReplan();
+  void computeReplan(std::uint32_t now);
 
   const glocal::Mission& mission_;
   glocal::RunConfig config_;
@@ -69,6 +72,16 @@ class Simulator {
   std::vector<std::unique_ptr<glocal_agent::Negotiator>> negotiators_;
   std::optional<Request> request_;  // a planner call waiting for the state to plan from
   std::uint64_t plans_made_ = 1;    // plan 0 is the initial one
+  std::unique_ptr<glocal_agent::RepairStrategy> strategy_;  // glocal, adaptive: local or planner
+  std::vector<double> dispositions_;
+  // Real-time model with clock/max_rate_hz > 0: a computed plan arrives when the GA's wall time
+  // at that clock rate has passed, as the planner node's would.
+  struct Arrival {
+    glocal::Plan plan;
+    Request request;
+    std::uint32_t at_tick = 0;
+  };
+  std::optional<Arrival> arriving_;
 };
 
 }  // namespace glocal_sim

@@ -1,0 +1,63 @@
+#pragma once
+// The adaptive approach's decision (docs/design.md §11, config/agent.yaml `replan_strategy`):
+// when a failure is announced, repair it locally (the help-request protocol, the planner only as
+// the paper's fallback) or call the planner at once. ROS-free; each rule is one small class.
+#include <memory>
+
+#include "glocal_agent/repair_forecast.h"
+#include "glocal_core/run_config.h"
+
+namespace glocal_agent {
+
+enum class RepairDecision { Local, Planner };
+const char* name(RepairDecision decision);
+
+class RepairStrategy {
+ public:
+  virtual ~RepairStrategy() = default;
+  virtual RepairDecision decide(const RepairForecast& forecast) const = 0;
+};
+
+// The paper: always try locally first.
+class PaperStrategy : public RepairStrategy {
+ public:
+  RepairDecision decide(const RepairForecast&) const override { return RepairDecision::Local; }
+};
+
+// More than `max_tasks` tasks to repair: the planner.
+class TaskCountStrategy : public RepairStrategy {
+ public:
+  explicit TaskCountStrategy(int max_tasks) : max_tasks_(max_tasks) {}
+  RepairDecision decide(const RepairForecast& f) const override;
+
+ private:
+  int max_tasks_;
+};
+
+// Locally while the predicted makespan stays within (1 + max_degradation) x the current plan's.
+class MakespanStrategy : public RepairStrategy {
+ public:
+  explicit MakespanStrategy(double max_degradation) : max_degradation_(max_degradation) {}
+  RepairDecision decide(const RepairForecast& f) const override;
+
+ private:
+  double max_degradation_;
+};
+
+// The planner when its estimated result plus what the re-plan costs in mission time (every agent
+// idles meanwhile) beats the predicted local repair.
+class LatencyStrategy : public RepairStrategy {
+ public:
+  explicit LatencyStrategy(double replan_cost_s) : replan_cost_s_(replan_cost_s) {}
+  RepairDecision decide(const RepairForecast& f) const override;
+
+ private:
+  double replan_cost_s_;
+};
+
+// The strategy of a run: adaptive → agent/replan_strategy with its parameters (the re-plan cost
+// of `latency` is replan_ticks in the deterministic model, agent/expected_replan_ticks in the
+// real-time one, times tick_s); glocal → paper; planner and agents take no such decision (null).
+std::unique_ptr<RepairStrategy> makeRepairStrategy(const glocal::RunConfig& config);
+
+}  // namespace glocal_agent

@@ -1,0 +1,98 @@
+#include "glocal_agent/repair_forecast.h"
+
+#include <algorithm>
+#include <limits>
+
+#include "glocal_agent/route_executor.h"
+#include "glocal_agent/willingness.h"
+#include "glocal_core/route_time.h"
+
+namespace glocal_agent {
+
+namespace {
+double routeTime_s(const glocal::Mission& mission, const glocal::Vec2& from, const std::vector<int>& route) {
+  // The world state does not say how much work is done on the current task: a forecast ignores it.
+  return glocal::remainingRouteTime_s(mission, from, route, -1, 0.0, glocal::WayHome::Excluded, from);
+}
+}  // namespace
+
+RepairForecast forecastRepair(const glocal::Mission& mission, const WorldView& world, const std::vector<int>& tasks,
+                              int failed_agent, int lost_capability, const std::vector<double>& dispositions) {
+  const std::size_t n = mission.agents.size();
+  RepairForecast f;
+  f.tasks = tasks.size();
+  const bool partial = lost_capability >= 0;
+  std::vector<glocal::CapabilityMask> can(n);
+  std::vector<bool> live(n);
+  std::size_t live_before = 0;
+  for (std::size_t a = 0; a < n; ++a) {
+    can[a] = mission.agents[a].capabilities & ~world.lost[a];
+    live[a] = !world.broken[a] && (partial || static_cast<int>(a) != failed_agent);
+    live_before += !world.broken[a] || static_cast<int>(a) == failed_agent;
+    if (!world.broken[a] || static_cast<int>(a) == failed_agent) {
+      f.current_s = std::max(f.current_s, routeTime_s(mission, world.positions[a], world.allocated[a]));
+    }
+  }
+  if (partial) can[failed_agent] &= ~(glocal::CapabilityMask{1} << lost_capability);
+  const std::size_t live_after = static_cast<std::size_t>(std::count(live.begin(), live.end(), true));
+  f.planner_s = live_after == 0 ? std::numeric_limits<double>::infinity()
+                                : f.current_s * static_cast<double>(live_before) / static_cast<double>(live_after);
+
+  // The round: every reply from the responders' state at the notice, ties to the smaller name.
+  std::vector<bool> repaired(mission.tasks.size(), false);
+  for (int task : tasks) repaired[task] = true;
+  std::vector<std::vector<glocal::Vec2>> allocated(n);
+  std::vector<std::vector<int>> routes(n);
+  for (std::size_t a = 0; a < n; ++a) {
+    for (int k : world.allocated[a]) {
+      if (static_cast<int>(a) == failed_agent && repaired[k]) continue;  // a partial victim drops them
+      routes[a].push_back(k);
+      allocated[a].push_back(mission.tasks[k].position);
+    }
+  }
+  std::vector<std::vector<int>> won(n);
+  bool all_placed = true;
+  for (int task : tasks) {
+    std::vector<Reply> replies;
+    for (std::size_t a = 0; a < n; ++a) {
+      if (!live[a]) continue;
+      const glocal::Task& t = mission.tasks[task];
+      replies.push_back(Reply{mission.agents[a].name, willingness(can[a], t.capability, dispositions[a]),
+                              utility(world.positions[a], allocated[a], t.position)});
+    }
+    const auto winner = chooseWinner(replies);
+    if (!winner) {
+      all_placed = false;
+      continue;
+    }
+    won[mission.agentIndex(winner->agent)].push_back(task);
+  }
+  if (!all_placed) {
+    f.local_s = std::numeric_limits<double>::infinity();
+    return f;
+  }
+  // Won tasks join the route as AgentCore::tick inserts them: cheapest place, in task order.
+  for (std::size_t a = 0; a < n; ++a) {
+    if (!live[a]) continue;
+    RouteExecutor route(mission, world.positions[a]);
+    route.setRoute(routes[a]);
+    std::sort(won[a].begin(), won[a].end());
+    for (int task : won[a]) route.insertCheapest(task);
+    f.local_s = std::max(f.local_s, routeTime_s(mission, world.positions[a],
+                                                std::vector<int>(route.route().begin(), route.route().end())));
+  }
+  return f;
+}
+
+}  // namespace glocal_agent
+
+namespace glocal_agent {
+std::vector<double> teamDispositions(const glocal::Mission& mission, const glocal::RunConfig& config) {
+  std::vector<double> w;
+  for (const auto& agent : mission.agents) {
+    const auto own = config.willingness_by_agent.find(agent.name);
+    w.push_back(own != config.willingness_by_agent.end() ? own->second : config.willingness);
+  }
+  return w;
+}
+}  // namespace glocal_agent
