@@ -13,7 +13,7 @@ reply_policy: all
 # t_w, the longest wait for replies to one help request [s, wall clock], > 0. Default: 5.0 (paper).
 reply_timeout_s: 5.0
 # first_seeded's model (model seconds: nobody waits them) [s], > 0. Defaults: 0.01 and 0.002,
-# which find 1.6 replies per request on average among 9 (README "Research: regimes").
+# which find 2.1 replies per request on average among 9 (README "Research: regimes").
 seeded_reply_delay_s: 0.01
 seeded_check_s: 0.002
 # w_i(t), every agent's general disposition to help, in [-1, 1] (eq. 4 adds the task utility to

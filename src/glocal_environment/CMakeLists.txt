@@ -44,6 +44,7 @@ if(CATKIN_ENABLE_TESTING)
     test/test_lock_table.cpp
     test/test_referee.cpp
     test/test_referee_faults.cpp
+    test/test_referee_research.cpp
     test/test_world_book.cpp)
   target_link_libraries(${PROJECT_NAME}_test ${PROJECT_NAME} ${GTEST_MAIN_LIBRARIES})
 endif()

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "glocal_agent/negotiator.h"
+#include "glocal_agent/seeded_replies.h"
 
 using namespace glocal_agent;
 
@@ -29,6 +30,7 @@ class FakePort : public NegotiationPort {
   std::vector<std::uint32_t> replans;
   int planner_lock_calls = 0;
   int started = 0, ended = 0;
+  RepairDecision decision = RepairDecision::Local;
 
   LockAnswer lockTask(int task) override {
     locked.push_back(task);
@@ -58,6 +60,7 @@ class FakePort : public NegotiationPort {
   }
   void negotiationStarted() override { ++started; }
   void negotiationEnded() override { ++ended; }
+  RepairDecision decideRepair(const NegotiationJob&) override { return decision; }
 };
 
 NegotiatorConfig config(ReplyPolicy policy = ReplyPolicy::All, double timeout_s = 5.0, bool glocal = true) {
@@ -246,4 +249,61 @@ TEST(Negotiator, StoppedNegotiatorStillLeavesTheInteractState) {
   EXPECT_EQ(f.port.started, 1);
   EXPECT_EQ(f.port.ended, 1);
   EXPECT_TRUE(f.port.replans.empty());
+}
+
+TEST(Negotiator, AStrategyThatSaysPlannerSkipsTheNegotiationAndCallsThePlannerAtOnce) {
+  Fixture f(config());
+  f.port.decision = RepairDecision::Planner;
+  f.port.replies[4] = {{"b", 0.0, 0.5}};  // somebody would have taken it
+  const auto s = f.negotiator.run(job({4, 5}, 21));
+  EXPECT_TRUE(f.port.locked.empty());
+  EXPECT_TRUE(f.port.requested.empty());
+  EXPECT_EQ(f.port.replans, std::vector<std::uint32_t>{21});
+  EXPECT_TRUE(s.planner_by_strategy);
+  EXPECT_TRUE(s.replan_requested);
+  EXPECT_EQ(f.port.started, 0) << "no negotiation: the agent never enters its interact state";
+}
+
+TEST(Negotiator, WithoutPlannerFallbackAFailedNegotiationLeavesTheTaskUnplaced) {
+  NegotiatorConfig c = config();
+  c.planner_fallback = false;  // approach agents
+  Fixture f(c);
+  f.port.replies[4] = {{"b", -1.0, 9.0}, {"c", -1.0, 3.0}};
+  const auto s = f.negotiator.run(job({4}));
+  EXPECT_EQ(s.failed, std::vector<int>{4});
+  EXPECT_EQ(f.port.planner_lock_calls, 0);
+  EXPECT_TRUE(f.port.replans.empty());
+  EXPECT_EQ(f.port.allocations, (std::vector<std::pair<int, std::string>>{{4, ""}}));
+}
+
+TEST(Negotiator, FirstSeededDecidesOnTheRepliesItsModelLetsThroughTheFirstCheck) {
+  // b is willing, c is not. With a check period far below any gap between two delays only the
+  // earlier reply is seen: b wins when its modelled delay is the smaller, else the task fails
+  // and the planner is called. Seeds 1..40 give both orders.
+  int b_first_runs = 0, c_first_runs = 0;
+  for (std::uint64_t seed = 1; seed <= 40; ++seed) {
+    NegotiatorConfig c = config(ReplyPolicy::FirstSeeded);
+    c.seed = seed;
+    c.seeded_reply_delay_s = 0.01;
+    c.seeded_check_s = 1e-12;
+    Fixture f(c);
+    f.port.replies[6] = {{"b", 0.0, 0.5}, {"c", -1.0, 0.9}};
+    const auto s = f.negotiator.run(job({6}));
+    EXPECT_TRUE(s.timed_out.empty()) << "every reply was awaited, as with `all`";
+    if (seededReplyDelay_s(seed, 40, 6, "b", 0.01) < seededReplyDelay_s(seed, 40, 6, "c", 0.01)) {
+      ++b_first_runs;
+      EXPECT_EQ(s.assigned, std::vector<int>{6}) << "seed " << seed;
+    } else {
+      ++c_first_runs;
+      EXPECT_EQ(s.failed, std::vector<int>{6}) << "seed " << seed;
+      EXPECT_EQ(f.port.replans.size(), 1u);
+    }
+    // A check period longer than every delay sees both: b wins.
+    c.seeded_check_s = 1.0;
+    Fixture g(c);
+    g.port.replies[6] = f.port.replies[6];
+    EXPECT_EQ(g.negotiator.run(job({6})).assigned, std::vector<int>{6});
+  }
+  EXPECT_GT(b_first_runs, 5);
+  EXPECT_GT(c_first_runs, 5);
 }

@@ -48,8 +48,8 @@ TEST(RunConfig, RulesNameKeyAndValue) {
   c.replan_ticks = 1;
   EXPECT_NE(expectInvalid([&] { validateSystem(c); }).find("replan_ticks = '1'"), std::string::npos);
   EXPECT_EQ(expectInvalid([&] { parseReplyPolicy("agent/reply_policy", "some"); }),
-            "agent/reply_policy = 'some': must be all | first");
-  EXPECT_EQ(expectInvalid([&] { parseApproach("approach", "magic"); }), "approach = 'magic': must be glocal | planner");
+            "agent/reply_policy = 'some': must be all | first | first_seeded");
+  EXPECT_EQ(expectInvalid([&] { parseApproach("approach", "magic"); }), "approach = 'magic': must be glocal | planner | agents | adaptive");
   EXPECT_EQ(expectInvalid([&] { parseReplanModel("replan_model", "psychic"); }),
             "replan_model = 'psychic': must be deterministic | realtime");
   EXPECT_EQ(parseReplyPolicy("k", "first"), ReplyPolicy::First);
@@ -109,7 +109,7 @@ TEST(RunConfig, OverlayOverridesAndUnknownKeysFail) {
   EXPECT_NE(expectInvalid([&] { loadRunConfig(dir, overlay); }).find("tick_s = 'fast'"), std::string::npos);
   std::ofstream(overlay) << "agent: {reply_policy: sometimes}\n";
   EXPECT_EQ(expectInvalid([&] { loadRunConfig(dir, overlay); }),
-            overlay + ": agent/reply_policy = 'sometimes': must be all | first");
+            overlay + ": agent/reply_policy = 'sometimes': must be all | first | first_seeded");
   std::ofstream(overlay) << "replan_model: psychic\n";
   EXPECT_EQ(expectInvalid([&] { loadRunConfig(dir, overlay); }),
             overlay + ": replan_model = 'psychic': must be deterministic | realtime");
@@ -150,7 +150,7 @@ TEST(RunConfig, EveryKeyOfEveryDefaultsFileIsRequired) {
       ++checked_keys;
     }
   }
-  // 5 run-wide + 8 agent + 7 environment + 2 clock keys.
-  EXPECT_EQ(checked_keys, 22);
+  // 5 run-wide + 14 agent + 8 environment + 2 clock keys.
+  EXPECT_EQ(checked_keys, 29);
   std::system(("rm -rf " + copy).c_str());
 }

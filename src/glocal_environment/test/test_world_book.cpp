@@ -82,13 +82,15 @@ TEST(MissionResult, YamlHasTheDesignFields) {
   r.approach = "glocal";
   r.seed = 7;
   r.makespan_ticks = w.makespanTicks();
-  r.failures = {{2, 1, "agents", FailureCause::Injected, 1}, {1, 4, "", FailureCause::Hang, 2}};
+  r.failures = {{2, 1, "agents", FailureCause::Injected, 1}, {1, 4, "", FailureCause::Hang, 2},
+                {0, 3, "planner", FailureCause::Injected, 3, FailureExtent::Partial, 1}};
   r.replans_agents = 1;
   const std::string yaml = resultToYaml(m, w, r);
   EXPECT_EQ(yaml.find("aborted"), std::string::npos) << "a mission that ran to its end has no aborted key";
   for (const char* needle : {"mission: book", "approach: glocal", "seed: 7", "makespan_ticks: 5",
-                             "{agent: a2, tick: 1, repaired_by: agents, cause: injected}",
-                             "{agent: a1, tick: 4, repaired_by: none, cause: hang, detected_tick: 2}",
+                             "{agent: a2, tick: 1, repaired_by: agents, cause: injected, kind: full}",
+                             "{agent: a1, tick: 4, repaired_by: none, cause: hang, detected_tick: 2, kind: full}",
+                             "{agent: a0, tick: 3, repaired_by: planner, cause: injected, kind: partial, capability: d}",
                              "replans: {planner: 0, agents: 1}",
                              "tasks: {total: 3, completed: 3, executions: 3}", "t1: {agent: a1, tick: 4}"}) {
     EXPECT_NE(yaml.find(needle), std::string::npos) << needle << "\n" << yaml;
