@@ -12,10 +12,12 @@
 reply_policy: all
 # t_w, the longest wait for replies to one help request [s, wall clock], > 0. Default: 5.0 (paper).
 reply_timeout_s: 5.0
-# first_seeded's model (model seconds: nobody waits them) [s], > 0. Defaults: 0.01 and 0.002,
-# which find 2.1 replies per request on average among 9 (README "Research: regimes").
+# first_seeded's model (model seconds: nobody waits them) [s], > 0. Defaults: 0.01 and 0.005:
+# the first check finds 4.5 of 9 replies on average, and local repair succeeds for 68-85 % of
+# the failures of problems 1-3 (3 failures, 20 seeds each), the paper's 67-88 % (README
+# "Research: regimes").
 seeded_reply_delay_s: 0.01
-seeded_check_s: 0.002
+seeded_check_s: 0.005
 # w_i(t), every agent's general disposition to help, in [-1, 1] (eq. 4 adds the task utility to
 # it; replies with negative willingness are ignored). The paper keeps it at 0. Default: 0.0.
 willingness: 0.0
@@ -51,3 +53,7 @@ strategy_max_degradation: 0.1
 # latency in the real-time model: the expected cost of a re-plan [ticks], >= 0 (the agents idle
 # while the GA runs: its wall time x clock/max_rate_hz). Default: 5.
 expected_replan_ticks: 5
+# latency: the planner's result is estimated as this factor times the current plan's remaining
+# makespan spread evenly over the agents left (current x live before / live after; a partial
+# failure: current), > 0. Default: 1.0 (calibrated in README "Research: regimes").
+strategy_planner_factor: 1.0

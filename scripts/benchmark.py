@@ -10,6 +10,15 @@ Afterwards the report and figures are (re)built by scripts/analyze.py.
 
   scripts/benchmark.py --instances 1,2,3 --failures 0,1,2,3 --approaches planner,glocal \\
                        --runs 30 --jobs 2 --seed 1 --out results/paper_grid
+
+The regime study (README "Research: regimes") sweeps the re-plan cost and the failure kind too:
+
+  scripts/benchmark.py --backend sim --approaches planner,glocal,agents,adaptive --failures 1,2,3 \\
+                       --replan-ticks 2,5,10,20,40,60,100 --failure-kinds full,partial --runs 30 \\
+                       --jobs 2 --out results/regime_sweep/deterministic
+
+Every run of one (instance, failures, run) meets the same seed, whatever its approach, re-plan
+cost or failure kind (common random numbers: the paired differences are the approaches').
 """
 import argparse
 import concurrent.futures
@@ -27,8 +36,12 @@ ROOT = os.path.dirname(HERE)
 sys.path.insert(0, HERE)
 from launch_util import roslaunch  # noqa: E402
 
+# replan_ticks and failure_kind came later: a runs.csv without them is read as "" (the config's
+# replan_ticks) and "full", and rewritten with them the next time a run is added.
 COLUMNS = ["instance", "failures", "approach", "run", "seed", "status", "makespan_ticks", "replans_planner",
-           "replans_agents", "executions", "wall_time_s"]
+           "replans_agents", "executions", "wall_time_s", "replan_ticks", "failure_kind"]
+APPROACHES = ("planner", "glocal", "agents", "adaptive")
+FAILURE_KINDS = ("full", "partial", "mixed")
 
 
 def int_list(text):
@@ -41,7 +54,8 @@ def run_seed(base, instance, failures, run):
 
 
 def key(row):
-    return (int(row["instance"]), int(row["failures"]), row["approach"], int(row["run"]))
+    return (int(row["instance"]), int(row["failures"]), row["approach"], int(row["run"]),
+            str(row.get("replan_ticks") or ""), row.get("failure_kind") or "full")
 
 
 def save_log(out_dir, result_path, text):
@@ -54,33 +68,45 @@ def save_log(out_dir, result_path, text):
         f.write(text)
 
 
-SIM = os.path.join(ROOT, "devel", "lib", "glocal_sim", "glocal_sim")
+# GLOCAL_SIM: another glocal_sim binary (e.g. a copy, so a long sweep is not disturbed by a rebuild).
+SIM = os.environ.get("GLOCAL_SIM") or os.path.join(ROOT, "devel", "lib", "glocal_sim", "glocal_sim")
 
 
-def simulate(mission, approach, failures, seed, result_path, params, timeout):
+def simulate(mission, approach, failures, seed, result_path, params, timeout, replan_ticks="", failure_kind="full"):
     """One run through glocal_sim; returns a CompletedProcess like roslaunch()."""
-    cmd = [SIM, mission, "--approach", approach, "--failures", str(failures), "--seed", str(seed), "-o", result_path]
+    cmd = [SIM, mission, "--approach", approach, "--failures", str(failures), "--seed", str(seed), "-o", result_path,
+           "--failure-kind", failure_kind]
+    if replan_ticks:
+        cmd += ["--replan-ticks", str(replan_ticks)]
     if params:
         cmd += ["--params", params]
     return subprocess.run(cmd, capture_output=True, text=True, timeout=timeout, stdin=subprocess.DEVNULL)
 
 
 def run_one(job, out_dir, timeout, params, backend="ros"):
-    instance, failures, approach, run, seed = job
-    result_path = os.path.join(out_dir, "results", "p%d_f%d_%s_r%02d.yaml" % (instance, failures, approach, run))
+    instance, failures, approach, run, replan_ticks, failure_kind, seed = job
+    name = "p%d_f%d_%s_r%02d" % (instance, failures, approach, run)
+    if replan_ticks:
+        name += "_rt%s" % replan_ticks
+    if failure_kind != "full":
+        name += "_" + failure_kind
+    result_path = os.path.join(out_dir, "results", name + ".yaml")
     if os.path.exists(result_path):
         os.remove(result_path)
     args = ["mission:=problem_%d" % instance, "approach:=" + approach, "failures:=%d" % failures,
-            "seed:=%d" % seed, "result:=" + result_path]
+            "seed:=%d" % seed, "result:=" + result_path, "failure_kind:=" + failure_kind]
+    if replan_ticks:
+        args.append("replan_ticks:=%s" % replan_ticks)
     if params:
         args.append("params:=" + params)
     row = dict(instance=instance, failures=failures, approach=approach, run=run, seed=seed, status="ok",
-               makespan_ticks="", replans_planner="", replans_agents="", executions="", wall_time_s="")
+               makespan_ticks="", replans_planner="", replans_agents="", executions="", wall_time_s="",
+               replan_ticks=replan_ticks, failure_kind=failure_kind)
     started = time.time()
     try:
         if backend == "sim":
             mission = os.path.join(ROOT, "config", "missions", "problem_%d.yaml" % instance)
-            r = simulate(mission, approach, failures, seed, result_path, params, timeout)
+            r = simulate(mission, approach, failures, seed, result_path, params, timeout, replan_ticks, failure_kind)
         else:
             r = roslaunch(os.path.join(ROOT, "launch", "benchmark.launch"), args, timeout)
     except subprocess.TimeoutExpired as e:
@@ -133,7 +159,9 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--instances", type=int_list, default=[1, 2, 3], help="problem numbers (default 1,2,3)")
     ap.add_argument("--failures", type=int_list, default=[0, 1, 2, 3], help="failure counts (default 0,1,2,3)")
-    ap.add_argument("--approaches", default="planner,glocal", help="default planner,glocal")
+    ap.add_argument("--approaches", default="planner,glocal", help="of planner, glocal, agents, adaptive (default planner,glocal)")
+    ap.add_argument("--replan-ticks", default="", help="re-plan costs [ticks] to sweep, e.g. 2,5,10 (default: the config's)")
+    ap.add_argument("--failure-kinds", default="full", help="of full, partial, mixed (default full)")
     ap.add_argument("--runs", type=int, default=3, help="runs per setting (default 3; the paper: 30)")
     ap.add_argument("--jobs", type=int, default=1, help="runs at once, each on its own master (default 1)")
     ap.add_argument("--seed", type=int, default=1, help="base seed; every run's seed derives from it (default 1)")
@@ -150,8 +178,19 @@ def main():
         a.params = os.path.abspath(a.params)
     approaches = [x for x in a.approaches.split(",") if x]
     for x in approaches:
-        if x not in ("planner", "glocal"):
-            ap.error("--approaches: unknown approach '%s' (planner, glocal)" % x)
+        if x not in APPROACHES:
+            ap.error("--approaches: unknown approach '%s' (%s)" % (x, ", ".join(APPROACHES)))
+    kinds = [x for x in a.failure_kinds.split(",") if x]
+    for x in kinds:
+        if x not in FAILURE_KINDS:
+            ap.error("--failure-kinds: unknown kind '%s' (%s)" % (x, ", ".join(FAILURE_KINDS)))
+    try:
+        costs = [str(int(x)) for x in a.replan_ticks.split(",") if x] or [""]
+    except ValueError:
+        ap.error("--replan-ticks: '%s' is not a list of integers" % a.replan_ticks)
+    for x in costs:
+        if x and int(x) < 2:
+            ap.error("--replan-ticks: %s must be >= 2 (the request tick and the tick the agents stop)" % x)
     for i in a.instances:
         if not os.path.exists(os.path.join(ROOT, "config", "missions", "problem_%d.yaml" % i)):
             ap.error("--instances: no config/missions/problem_%d.yaml" % i)
@@ -165,10 +204,21 @@ def main():
     os.makedirs(os.path.join(a.out, "results"), exist_ok=True)
     csv_path = os.path.join(a.out, "runs.csv")
     done = {}
+    old_header = False
     if os.path.exists(csv_path):
         with open(csv_path) as f:
-            for row in csv.DictReader(f):
+            reader = csv.DictReader(f)
+            old_header = reader.fieldnames != COLUMNS
+            for row in reader:
+                row.setdefault("replan_ticks", "")
+                row["replan_ticks"] = row["replan_ticks"] or ""
+                row["failure_kind"] = row.get("failure_kind") or "full"
                 done[key(row)] = row
+    if old_header:  # a runs.csv from before the replan_ticks and failure_kind columns
+        with open(csv_path, "w", newline="") as f:
+            w = csv.DictWriter(f, fieldnames=COLUMNS)
+            w.writeheader()
+            w.writerows(done.values())
     if a.retry_failed:
         kept = {k: r for k, r in done.items() if r["status"] == "ok"}
         if len(kept) != len(done):
@@ -177,9 +227,9 @@ def main():
                 w = csv.DictWriter(f, fieldnames=COLUMNS)
                 w.writeheader()
                 w.writerows(done.values())
-    jobs = [(i, f, ap_, r, run_seed(a.seed, i, f, r)) for i in a.instances for f in a.failures
-            for r in range(1, a.runs + 1) for ap_ in approaches]
-    todo = [j for j in jobs if (j[0], j[1], j[2], j[3]) not in done]
+    jobs = [(i, f, ap_, r, rt, k, run_seed(a.seed, i, f, r)) for i in a.instances for f in a.failures
+            for r in range(1, a.runs + 1) for rt in costs for k in kinds for ap_ in approaches]
+    todo = [j for j in jobs if j[:6] not in done]
     print("benchmark: %d runs in the grid, %d already in %s, %d to run with %d job(s), backend %s" % (
         len(jobs), len(jobs) - len(todo), csv_path, len(todo), a.jobs, a.backend), flush=True)
 
@@ -210,7 +260,10 @@ def main():
     sys.stderr.write("\n")
     print("benchmark: grid done in %s (%d failed runs)" % (hms(time.time() - started), progress.failed))
     if not a.no_analysis:
-        subprocess.run(["/usr/bin/python3", os.path.join(HERE, "analyze.py"), a.out], check=True)
+        # The paper's report compares planner and glocal at one regime; a sweep has its own.
+        one_regime = len(costs) == 1 and kinds == ["full"] and set(approaches) <= {"planner", "glocal"}
+        script = "analyze.py" if one_regime else "regime_analysis.py"
+        subprocess.run(["/usr/bin/python3", os.path.join(HERE, script), a.out], check=True)
 
 
 if __name__ == "__main__":

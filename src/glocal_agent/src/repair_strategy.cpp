@@ -13,7 +13,7 @@ RepairDecision MakespanStrategy::decide(const RepairForecast& f) const {
 }
 
 RepairDecision LatencyStrategy::decide(const RepairForecast& f) const {
-  return f.planner_s + replan_cost_s_ < f.local_s ? RepairDecision::Planner : RepairDecision::Local;
+  return planner_factor_ * f.planner_s + replan_cost_s_ < f.local_s ? RepairDecision::Planner : RepairDecision::Local;
 }
 
 std::unique_ptr<RepairStrategy> makeRepairStrategy(const glocal::RunConfig& c) {
@@ -26,7 +26,7 @@ std::unique_ptr<RepairStrategy> makeRepairStrategy(const glocal::RunConfig& c) {
     case glocal::ReplanStrategy::Makespan: return std::make_unique<MakespanStrategy>(c.strategy_max_degradation);
     case glocal::ReplanStrategy::Latency: {
       const int ticks = c.replan_model == glocal::ReplanModel::Deterministic ? c.replan_ticks : c.expected_replan_ticks;
-      return std::make_unique<LatencyStrategy>(ticks * c.tick_s);
+      return std::make_unique<LatencyStrategy>(ticks * c.tick_s, c.strategy_planner_factor);
     }
   }
   return nullptr;

@@ -112,6 +112,7 @@ TEST(RepairStrategy, EachRuleAtItsThreshold) {
   EXPECT_EQ(MakespanStrategy(0.09).decide(f), RepairDecision::Planner);
   EXPECT_EQ(LatencyStrategy(10.0).decide(f), RepairDecision::Local);    // 100 + 10 is not < 110
   EXPECT_EQ(LatencyStrategy(9.0).decide(f), RepairDecision::Planner);   // 100 + 9 < 110
+  EXPECT_EQ(LatencyStrategy(9.0, 1.02).decide(f), RepairDecision::Local);  // 102 + 9 is not < 110
 }
 
 TEST(RepairStrategy, TheRunsStrategyFromItsParameters) {

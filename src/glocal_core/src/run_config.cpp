@@ -119,6 +119,9 @@ void validateAgent(const RunConfig& c, const std::vector<std::string>& agent_nam
   if (!(c.strategy_max_degradation >= 0 && std::isfinite(c.strategy_max_degradation))) {
     bad("agent/strategy_max_degradation", num(c.strategy_max_degradation), "must be >= 0 (a fraction: 0.1 = 10 %)");
   }
+  if (!(c.strategy_planner_factor > 0 && std::isfinite(c.strategy_planner_factor))) {
+    bad("agent/strategy_planner_factor", num(c.strategy_planner_factor), "must be > 0");
+  }
   if (c.expected_replan_ticks < 0) {
     bad("agent/expected_replan_ticks", std::to_string(c.expected_replan_ticks), "must be >= 0 ticks");
   }

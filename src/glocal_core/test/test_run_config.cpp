@@ -150,7 +150,7 @@ TEST(RunConfig, EveryKeyOfEveryDefaultsFileIsRequired) {
       ++checked_keys;
     }
   }
-  // 5 run-wide + 14 agent + 8 environment + 2 clock keys.
-  EXPECT_EQ(checked_keys, 29);
+  // 5 run-wide + 15 agent + 8 environment + 2 clock keys.
+  EXPECT_EQ(checked_keys, 30);
   std::system(("rm -rf " + copy).c_str());
 }

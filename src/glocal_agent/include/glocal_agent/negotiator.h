@@ -69,7 +69,7 @@ struct NegotiatorConfig {
   ReplyPolicy reply_policy = ReplyPolicy::All;
   std::uint64_t seed = 0;                    // first_seeded: the run seed
   double seeded_reply_delay_s = 0.01;        // first_seeded: the model's delays [s, model]
-  double seeded_check_s = 0.002;
+  double seeded_check_s = 0.005;
   double reply_timeout_s = 5.0;              // t_w [s, wall]
   double resend_s = 0.0;                     // > 0 (message loss): help requests go again this often
   std::string self;                          // this agent's mission name

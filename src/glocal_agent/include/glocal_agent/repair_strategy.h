@@ -44,15 +44,17 @@ class MakespanStrategy : public RepairStrategy {
   double max_degradation_;
 };
 
-// The planner when its estimated result plus what the re-plan costs in mission time (every agent
-// idles meanwhile) beats the predicted local repair.
+// The planner when its estimated result (planner_factor x the forecast's even spread) plus what
+// the re-plan costs in mission time (every agent idles meanwhile) beats the predicted local repair.
 class LatencyStrategy : public RepairStrategy {
  public:
-  explicit LatencyStrategy(double replan_cost_s) : replan_cost_s_(replan_cost_s) {}
+  LatencyStrategy(double replan_cost_s, double planner_factor = 1.0)
+      : replan_cost_s_(replan_cost_s), planner_factor_(planner_factor) {}
   RepairDecision decide(const RepairForecast& f) const override;
 
  private:
   double replan_cost_s_;
+  double planner_factor_;
 };
 
 // The strategy of a run: adaptive → agent/replan_strategy with its parameters (the re-plan cost

@@ -60,11 +60,12 @@ struct RunConfig {
   double replan_retry_s = 1.0;              // [s, wall] before the first retry, doubling
   double replan_timeout_s = 60.0;           // [s, wall] a requester waits for its plan
   double seeded_reply_delay_s = 0.01;       // first_seeded: replies arrive uniformly in [0, this) [s, model]
-  double seeded_check_s = 0.002;            // first_seeded: the negotiator checks every this [s, model]
+  double seeded_check_s = 0.005;            // first_seeded: the negotiator checks every this [s, model]
   ReplanStrategy replan_strategy = ReplanStrategy::Latency;  // approach adaptive only
   int strategy_max_tasks = 3;               // task_count: repair locally up to this many tasks
   double strategy_max_degradation = 0.1;    // makespan: local repair while <= (1 + this) x current plan's
   int expected_replan_ticks = 5;            // latency, realtime model: a re-plan's expected cost [ticks]
+  double strategy_planner_factor = 1.0;     // latency: the planner's result estimated as this x the even spread
   // environment.yaml (environment/)
   int failures = 0;
   FailureKind failure_kind = FailureKind::Full;  // launch arg `failure_kind`
@@ -106,6 +107,7 @@ void visitAgentParams(RunConfig& c, Visit&& visit) {
   visit("strategy_max_tasks", c.strategy_max_tasks);
   visit("strategy_max_degradation", c.strategy_max_degradation);
   visit("expected_replan_ticks", c.expected_replan_ticks);
+  visit("strategy_planner_factor", c.strategy_planner_factor);
 }
 template <typename Visit>
 void visitEnvironmentParams(RunConfig& c, Visit&& visit) {
