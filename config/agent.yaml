@@ -7,8 +7,10 @@
 #   first_seeded: the paper's rule on a reproducible model of the race: every reply is awaited,
 #          then each gets a seeded arrival delay, uniform in [0, seeded_reply_delay_s), drawn from
 #          the run seed, the tick, the task and the responder; the negotiator checks every
-#          seeded_check_s and keeps the replies that had arrived at the first check finding any.
-#          Deterministic, and the same through ROS and glocal_sim.
+#          seeded_check_s and keeps the replies that had arrived at the first check finding any
+#          (its own willingness counts as one of them, with its own delay: so the outcome does not
+#          depend on which survivor negotiates the task). Deterministic, the same through ROS and
+#          glocal_sim.
 reply_policy: all
 # t_w, the longest wait for replies to one help request [s, wall clock], > 0. Default: 5.0 (paper).
 reply_timeout_s: 5.0

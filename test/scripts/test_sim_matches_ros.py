@@ -1,8 +1,9 @@
 #!/usr/bin/python3
 """glocal_sim reproduces the ROS system: for a sample of settings (all three benchmark problems,
-0-3 failures, both approaches, a different seed each) the result file of glocal_sim is identical,
-line for line except wall_time_s, to the one the environment node writes at the end of the
-roslaunch run with the same mission, parameters and seed.
+0-3 failures, all four approaches, full, partial and mixed failures, the seeded first-replies
+model, a different seed each) the result file of glocal_sim is identical, line for line except
+wall_time_s, to the one the environment node writes at the end of the roslaunch run with the same
+mission, parameters and seed.
 
 usage: test_sim_matches_ros.py LAUNCH_FILE GLOCAL_SIM MISSIONS_DIR
 """
@@ -24,6 +25,13 @@ SAMPLE = [(1, 0, "glocal", 11), (1, 1, "planner", 12), (1, 2, "glocal", 13), (1,
           (2, 0, "planner", 21), (2, 1, "glocal", 22), (2, 2, "planner", 23), (2, 3, "glocal", 24),
           (3, 0, "glocal", 31), (3, 1, "planner", 32), (3, 2, "glocal", 33), (3, 3, "planner", 34),
           (3, 3, "glocal", 34)]
+# The research settings (docs/design.md §11): (problem, failures, approach, seed, failure_kind,
+# overlay text or "").
+RESEARCH = [(1, 2, "agents", 15, "full", ""), (2, 2, "agents", 25, "partial", ""),
+            (1, 3, "adaptive", 16, "mixed", ""), (2, 2, "glocal", 26, "partial", ""),
+            (3, 2, "planner", 35, "partial", ""),
+            (3, 3, "adaptive", 36, "full", "agent: {replan_strategy: makespan, strategy_max_degradation: 0.05}\n"),
+            (1, 3, "glocal", 17, "full", "agent: {reply_policy: first_seeded}\n")]
 
 
 def without_wall_time(path):
@@ -32,22 +40,40 @@ def without_wall_time(path):
 
 
 class SimMatchesRos(unittest.TestCase):
+    def compare(self, d, problem, failures, approach, seed, kind="full", overlay=""):
+        mission = os.path.abspath(os.path.join(MISSIONS, "problem_%d.yaml" % problem))
+        ros = os.path.join(d, "ros.yaml")
+        sim = os.path.join(d, "sim.yaml")
+        args = ["mission:=" + mission, "approach:=" + approach, "failures:=%d" % failures, "seed:=%d" % seed,
+                "result:=" + ros, "failure_kind:=" + kind]
+        cmd = [SIM, mission, "--approach", approach, "--failures", str(failures), "--seed", str(seed), "-o", sim,
+               "--failure-kind", kind]
+        if overlay:
+            params = os.path.join(d, "overlay.yaml")
+            with open(params, "w") as f:
+                f.write(overlay)
+            args.append("params:=" + params)
+            cmd += ["--params", params]
+        r = roslaunch(LAUNCH, args, timeout=240)
+        self.assertTrue(os.path.exists(ros), r.stdout[-3000:])
+        s = subprocess.run(cmd, capture_output=True, text=True, timeout=240)
+        self.assertEqual(s.returncode, 0, s.stderr)
+        self.assertEqual(without_wall_time(sim), without_wall_time(ros))
+        os.remove(ros)
+        os.remove(sim)
+
     def test_result_files_identical(self):
         with tempfile.TemporaryDirectory() as d:
             for problem, failures, approach, seed in SAMPLE:
                 with self.subTest(problem=problem, failures=failures, approach=approach, seed=seed):
-                    mission = os.path.abspath(os.path.join(MISSIONS, "problem_%d.yaml" % problem))
-                    ros = os.path.join(d, "ros.yaml")
-                    sim = os.path.join(d, "sim.yaml")
-                    r = roslaunch(LAUNCH, ["mission:=" + mission, "approach:=" + approach, "failures:=%d" % failures,
-                                           "seed:=%d" % seed, "result:=" + ros], timeout=240)
-                    self.assertTrue(os.path.exists(ros), r.stdout[-3000:])
-                    s = subprocess.run([SIM, mission, "--approach", approach, "--failures", str(failures),
-                                        "--seed", str(seed), "-o", sim], capture_output=True, text=True, timeout=240)
-                    self.assertEqual(s.returncode, 0, s.stderr)
-                    self.assertEqual(without_wall_time(sim), without_wall_time(ros))
-                    os.remove(ros)
-                    os.remove(sim)
+                    self.compare(d, problem, failures, approach, seed)
+
+    def test_research_settings_identical(self):
+        with tempfile.TemporaryDirectory() as d:
+            for problem, failures, approach, seed, kind, overlay in RESEARCH:
+                with self.subTest(problem=problem, failures=failures, approach=approach, seed=seed, kind=kind,
+                                  overlay=overlay.strip()):
+                    self.compare(d, problem, failures, approach, seed, kind, overlay)
 
 
 if __name__ == "__main__":

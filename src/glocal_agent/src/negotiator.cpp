@@ -50,13 +50,14 @@ void Negotiator::negotiateTask(const NegotiationJob& job, int task, NegotiationS
       seeded ? ReplyPolicy::All : config_.reply_policy, config_.reply_timeout_s,
       [&] { port_.publishHelpRequest(task, id, job.tick); }, config_.resend_s);
   if (!outcome.complete && !replies_.stopped()) summary.timed_out.push_back(task);
-  if (seeded) {
-    outcome.replies = firstSeededReplies(outcome.replies, config_.seed, job.tick, task, config_.seeded_reply_delay_s,
-                                         config_.seeded_check_s);
-  }
-
   std::vector<Reply> candidates = std::move(outcome.replies);
   candidates.push_back(own);  // itself a candidate when capable (chooseWinner drops it otherwise)
+  // The model filters the negotiator's own reply too, so what is "seen" does not depend on which
+  // survivor won the task's lock (a race through ROS): the same set whoever negotiates.
+  if (seeded) {
+    candidates = firstSeededReplies(candidates, config_.seed, job.tick, task, config_.seeded_reply_delay_s,
+                                    config_.seeded_check_s);
+  }
   std::optional<Reply> winner = chooseWinner(candidates);
   if (winner) {
     if (winner->agent == config_.self) {

@@ -277,9 +277,10 @@ TEST(Negotiator, WithoutPlannerFallbackAFailedNegotiationLeavesTheTaskUnplaced) 
 }
 
 TEST(Negotiator, FirstSeededDecidesOnTheRepliesItsModelLetsThroughTheFirstCheck) {
-  // b is willing, c is not. With a check period far below any gap between two delays only the
-  // earlier reply is seen: b wins when its modelled delay is the smaller, else the task fails
-  // and the planner is called. Seeds 1..40 give both orders.
+  // b is willing; c and the negotiator itself ("me", the fake's own reply) are not. With a check
+  // period far below any gap between two delays only the earliest reply is seen — the
+  // negotiator's own included: b wins when its modelled delay is the smallest, else the task
+  // fails and the planner is called. Seeds 1..40 give both.
   int b_first_runs = 0, c_first_runs = 0;
   for (std::uint64_t seed = 1; seed <= 40; ++seed) {
     NegotiatorConfig c = config(ReplyPolicy::FirstSeeded);
@@ -290,7 +291,8 @@ TEST(Negotiator, FirstSeededDecidesOnTheRepliesItsModelLetsThroughTheFirstCheck)
     f.port.replies[6] = {{"b", 0.0, 0.5}, {"c", -1.0, 0.9}};
     const auto s = f.negotiator.run(job({6}));
     EXPECT_TRUE(s.timed_out.empty()) << "every reply was awaited, as with `all`";
-    if (seededReplyDelay_s(seed, 40, 6, "b", 0.01) < seededReplyDelay_s(seed, 40, 6, "c", 0.01)) {
+    const double b = seededReplyDelay_s(seed, 40, 6, "b", 0.01);
+    if (b < seededReplyDelay_s(seed, 40, 6, "c", 0.01) && b < seededReplyDelay_s(seed, 40, 6, "me", 0.01)) {
       ++b_first_runs;
       EXPECT_EQ(s.assigned, std::vector<int>{6}) << "seed " << seed;
     } else {

@@ -3,7 +3,9 @@
 // first-replies race. Each reply is given an arrival delay, uniform in [0, delay_s), drawn from
 // (run seed, tick, task, responder) alone — not from the order replies really came in — and the
 // negotiator is taken to check every check_s: it keeps the replies that had arrived at the first
-// check that finds any. Same inputs, same replies, through ROS and glocal_sim alike.
+// check that finds any. Same inputs, same replies, through ROS and glocal_sim alike. The
+// negotiator's own reply is one of them (with its own delay): otherwise what is seen would depend
+// on which survivor happened to win the task's lock.
 #include <cstdint>
 #include <string>
 #include <vector>
