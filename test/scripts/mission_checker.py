@@ -17,7 +17,15 @@ file with that:
 - re-plans: one plan per planner re-plan, effective replan_ticks after its request
   (deterministic model), world_state's replan_pending raised once per re-plan, and every agent
   idle (no tasks, no completions, not moving) from the tick after the agents saw the pending
-  re-plan until the plan takes effect.
+  re-plan until the plan takes effect;
+- partial failures (docs/design.md §11): the victim keeps reporting and working, never completes
+  a task needing the capability it lost after the failure, and the tasks negotiated are its
+  pending tasks (its state of the failure tick) that need it;
+- approach agents: tick 0 is an allocation round in which every task is awarded once, to the
+  capable agent nearest to it from the start positions (w = 0, no allocation yet; ties to the
+  smaller name) — worked out here — and nobody calls the planner; eq. 5's first t_rp is tick 1;
+- approach adaptive: a failure the planner repaired without any negotiation was sent there by
+  the strategy (the node logs it); one with negotiations follows the paper's fallback rule.
 
 Private params: expect_failures (int), planner_replans (int, -1 = any), agent_replans (int,
 -1 = any), min_planner_replans (int), single_execution (bool), result_file (str, "" = none),
@@ -67,7 +75,9 @@ class MissionChecker(unittest.TestCase):
         cls.lock = threading.Lock()
         cls.done = threading.Event()
         cls.result = None
-        cls.broken_at = {}
+        cls.broken_at = {}      # agent -> tick of its full failure
+        cls.lost_at = {}        # agent -> [(tick, capability)] of its partial failures
+        cls.notices = []        # (agent, tick, kind, capability) as announced
         cls.states = {}         # (agent, tick) -> AgentState
         cls.worlds = {}         # tick -> WorldState
         cls.allocations = []    # TaskAllocation
@@ -103,7 +113,11 @@ class MissionChecker(unittest.TestCase):
     @classmethod
     def on_failure(cls, msg):
         with cls.lock:
-            cls.broken_at.setdefault(msg.agent, msg.tick)
+            cls.notices.append((msg.agent, msg.tick, msg.kind or "full", msg.capability))
+            if msg.kind == "partial":
+                cls.lost_at.setdefault(msg.agent, []).append((msg.tick, msg.capability))
+            else:
+                cls.broken_at.setdefault(msg.agent, msg.tick)
 
     @classmethod
     def on_state(cls, msg):
@@ -144,6 +158,13 @@ class MissionChecker(unittest.TestCase):
                 first.setdefault(task, (agent, tick))
         return first, events
 
+    def can(self, agent, task, tick):
+        """Whether `agent` may complete `task` in `tick`: it has the capability and has not lost it
+        in a partial failure announced before that tick."""
+        need = self.need[task]
+        lost = any(c == need and t < tick for t, c in self.lost_at.get(agent, []))
+        return need in self.caps[agent] and not lost
+
     def world(self, tick):
         self.assertIn(tick, self.worlds, "the checker missed world_state %d" % tick)
         return self.worlds[tick]
@@ -181,10 +202,10 @@ class MissionChecker(unittest.TestCase):
         if rospy.get_param("~single_execution", False):
             self.assertEqual(r.executions, total, "some task was executed more than once")
         for task, (agent, tick) in first.items():
-            self.assertIn(self.need[task], self.caps[agent], "%s done by %s without capability" % (task, agent))
+            self.assertTrue(self.can(agent, task, tick), "%s done by %s without capability" % (task, agent))
         for (agent, tick), s in self.states.items():
             for task in s.completed_now:
-                self.assertIn(self.need[task], self.caps[agent], "%s done by %s without capability" % (task, agent))
+                self.assertTrue(self.can(agent, task, tick), "%s done by %s at %d without capability" % (task, agent, tick))
             if agent in self.broken_at:
                 self.assertLessEqual(tick, self.broken_at[agent], "%s reported tick %d after it broke" % (agent, tick))
 
@@ -194,7 +215,16 @@ class MissionChecker(unittest.TestCase):
 
         # Failures.
         self.assertEqual(len(r.failures), rospy.get_param("~expect_failures"))
-        self.assertEqual({f.agent: f.tick for f in r.failures}, self.broken_at)
+        self.assertEqual(sorted((f.agent, f.tick, f.kind, f.capability) for f in r.failures), sorted(self.notices))
+        kind = rospy.get_param("environment/failure_kind")
+        for f in r.failures:
+            self.assertEqual(f.kind, "partial" if kind == "partial" else f.kind, "failure_kind %s" % kind)
+            if kind == "full":
+                self.assertEqual(f.kind, "full")
+            if f.kind == "partial":
+                self.assertIn(f.capability, self.caps[f.agent], "%s lost a capability it never had" % f.agent)
+                self.assertTrue(any(s.agent == f.agent for s in self.world(f.tick + 1).agents
+                                    if s.state != AgentState.BROKEN), "a partial victim left the mission")
         for f in r.failures:
             self.assertIn(f.repaired_by, ("agents", "planner"))
         self.assertEqual(r.replans_planner + r.replans_agents, len(r.failures))
@@ -207,11 +237,27 @@ class MissionChecker(unittest.TestCase):
             self.assertEqual(r.replans_agents, agents, "local repairs")
         self.assertGreaterEqual(r.replans_planner, rospy.get_param("~min_planner_replans", 0))
 
+        if rospy.get_param("approach") == "agents":
+            self.check_allocation_round(first)
         self.check_local_repairs(r, first)
         self.check_replans(r)
         if rospy.get_param("~check_failure_window", True):
             self.check_failure_ticks(r)
         self.check_result_file(r)
+
+    def check_allocation_round(self, first):
+        """Approach agents: the round of tick 0, recomputed from the mission alone."""
+        round0 = [a for a in self.allocations if a.tick == 0]
+        self.assertEqual(sorted(a.task for a in round0), sorted(self.need), "tick 0 must allocate every task once")
+        for a in round0:
+            task = self.tasks[a.task]
+            best = min((math.hypot(ag["position"][0] - task["position"][0], ag["position"][1] - task["position"][1]),
+                        ag["name"]) for ag in self.mission["agents"] if task["capability"] in ag["capabilities"])
+            self.assertEqual(a.winner, best[1], "%s: the nearest capable agent is %s" % (a.task, best[1]))
+            doer, tick = first[a.task]
+            if a.winner not in self.broken_at and a.winner not in self.lost_at:
+                self.assertEqual(doer, a.winner, "%s allocated to %s but completed by %s" % (a.task, a.winner, doer))
+        self.assertEqual(self.plans, [], "approach agents published a re-plan")
 
     def check_local_repairs(self, r, first):
         approach = rospy.get_param("approach")
@@ -220,10 +266,18 @@ class MissionChecker(unittest.TestCase):
             if approach == "planner":
                 self.assertEqual(awarded, [], "the planner approach negotiated")
                 continue
-            before = self.world(f.tick - 1) if f.tick > 0 else None
-            own = next(s for s in before.agents if s.agent == f.agent) if before else None
-            done = set(before.completed_tasks) if before else set()
-            pending = sorted(t for t in (own.allocated_tasks if own else []) if t not in done)
+            if approach == "adaptive" and f.repaired_by == "planner" and not awarded:
+                continue  # the strategy sent it to the planner at once
+            if f.kind == "partial":
+                # The victim's pending tasks (its state of the failure tick) that need the capability.
+                own = self.states[(f.agent, f.tick)]
+                done = set(self.world(f.tick).completed_tasks)
+                pending = sorted(t for t in own.allocated_tasks if t not in done and self.need[t] == f.capability)
+            else:
+                before = self.world(f.tick - 1) if f.tick > 0 else None
+                own = next(s for s in before.agents if s.agent == f.agent) if before else None
+                done = set(before.completed_tasks) if before else set()
+                pending = sorted(t for t in (own.allocated_tasks if own else []) if t not in done)
             negotiated = sorted(a.task for a in awarded)
             self.assertEqual(negotiated, pending, "failure of %s at %d: negotiated tasks" % (f.agent, f.tick))
             won = [a for a in awarded if a.winner]
@@ -232,8 +286,8 @@ class MissionChecker(unittest.TestCase):
             else:
                 self.assertLess(len(won), len(awarded), "the planner was called although every negotiation succeeded")
             for a in won:
-                self.assertIn(self.need[a.task], self.caps[a.winner], "%s awarded to incapable %s" % (a.task, a.winner))
-                self.assertNotIn(a.winner, [x.agent for x in r.failures if x.tick <= f.tick])
+                self.assertTrue(self.can(a.winner, a.task, f.tick + 1), "%s awarded to incapable %s" % (a.task, a.winner))
+                self.assertNotIn(a.winner, [x.agent for x in r.failures if x.tick <= f.tick and x.kind != "partial"])
                 if f.repaired_by == "agents" and a.task not in done:
                     doer, tick = first[a.task]
                     broke = self.broken_at.get(a.winner)
@@ -270,7 +324,7 @@ class MissionChecker(unittest.TestCase):
         repair = rospy.get_param("environment/local_repair_ticks")
         tick_s = rospy.get_param("tick_s")
         plans = {p.requested_tick: p for p in self.plans}
-        t_rp = 0
+        t_rp = 1 if rospy.get_param("approach") == "agents" else 0  # after the allocation round
         for f in sorted(r.failures, key=lambda f: f.tick):
             m_d = remaining_makespan_s(self.world(t_rp), self.tasks, self.v_max) / tick_s
             lo = t_rp + math.ceil(low * m_d)
@@ -293,8 +347,9 @@ class MissionChecker(unittest.TestCase):
         self.assertEqual(data["approach"], rospy.get_param("approach"))
         self.assertEqual(data["tasks"], {"total": r.tasks_total, "completed": r.tasks_completed, "executions": r.executions})
         self.assertEqual(data["replans"], {"planner": r.replans_planner, "agents": r.replans_agents})
-        self.assertEqual([(f["agent"], f["tick"], f["repaired_by"]) for f in data["failures"] or []],
-                         [(f.agent, f.tick, f.repaired_by) for f in r.failures])
+        self.assertEqual([(f["agent"], f["tick"], f["repaired_by"], f["kind"], f.get("capability", ""))
+                          for f in data["failures"] or []],
+                         [(f.agent, f.tick, f.repaired_by, f.kind, f.capability) for f in r.failures])
         self.assertEqual({k: (v["agent"], v["tick"]) for k, v in data["completions"].items()},
                          {c.task: (c.agent, c.tick) for c in r.completions})
 

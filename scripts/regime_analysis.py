@@ -1,0 +1,277 @@
+#!/usr/bin/python3
+"""The regime study's report and figures, from the sweeps' runs.csv files alone.
+
+  scripts/regime_analysis.py DIR      DIR/deterministic/runs.csv (re-plan cost swept in ticks) and,
+                                      if present, DIR/realtime_*/runs.csv (the real-time model,
+                                      one folder per clock rate); or DIR/runs.csv of one sweep
+  ->  DIR/report.md, DIR/fig_break_even.png, DIR/fig_adaptive.png
+
+What it computes (README "Research: regimes"):
+- per (problem, failure kind, re-plan cost): the median makespan of every approach over failures
+  1-3 pooled, and median(planner-only) - median(approach) with a 95 % bootstrap interval (runs
+  resampled jointly: every approach of one run index met the same seed);
+- the break-even re-plan cost per problem and failure kind: where median(planner) -
+  median(glocal) turns from negative to >= 0 (linear between the swept costs);
+- the adaptive approach's goal: in how many (problem, failures, kind, cost) cells its median is
+  no worse than the better of planner-only and GLocal, with Wilcoxon rank-sum p-values against
+  each;
+- for the real-time folders: medians per approach and cell, and the re-plan cost it amounted to.
+"""
+import csv
+import os
+import random
+import statistics
+import sys
+from collections import defaultdict
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+from scipy.stats import ranksums  # noqa: E402
+
+APPROACHES = ("planner", "glocal", "agents", "adaptive")
+COLORS = {"planner": "tab:red", "glocal": "tab:blue", "agents": "tab:green", "adaptive": "tab:purple"}
+BOOTSTRAP = 2000
+
+
+def load(path):
+    """Rows of one runs.csv with status ok, typed; and how many were not ok."""
+    rows, bad = [], 0
+    with open(path) as f:
+        for r in csv.DictReader(f):
+            if r["status"] != "ok":
+                bad += 1
+                continue
+            rows.append(dict(instance=int(r["instance"]), failures=int(r["failures"]), approach=r["approach"],
+                             run=int(r["run"]), makespan=int(r["makespan_ticks"]), planner=int(r["replans_planner"]),
+                             agents=int(r["replans_agents"]), cost=int(r.get("replan_ticks") or 0),
+                             kind=r.get("failure_kind") or "full", wall=float(r["wall_time_s"] or 0)))
+    return rows, bad
+
+
+def index(rows):
+    """(instance, kind, cost, approach) -> {(failures, run): makespan}."""
+    g = defaultdict(dict)
+    for r in rows:
+        g[(r["instance"], r["kind"], r["cost"], r["approach"])][(r["failures"], r["run"])] = r["makespan"]
+    return g
+
+
+def median_diff_ci(a, b, rng):
+    """median(a) - median(b) over the keys both have, with a 95 % bootstrap interval (paired keys)."""
+    keys = sorted(set(a) & set(b))
+    if not keys:
+        return None
+    d = statistics.median(a[k] for k in keys) - statistics.median(b[k] for k in keys)
+    boot = []
+    for _ in range(BOOTSTRAP):
+        sample = [keys[rng.randrange(len(keys))] for _ in keys]
+        boot.append(statistics.median(a[k] for k in sample) - statistics.median(b[k] for k in sample))
+    boot.sort()
+    return d, boot[int(0.025 * BOOTSTRAP)], boot[int(0.975 * BOOTSTRAP) - 1], len(keys)
+
+
+def break_even(costs, diffs):
+    """The re-plan cost where the difference (planner - glocal) first reaches >= 0, linear between
+    swept costs; None if it never does, the first cost if it already does there."""
+    prev = None
+    for c in costs:
+        d = diffs.get(c)
+        if d is None:
+            continue
+        if d >= 0:
+            if prev is None:
+                return "<= %d" % c
+            c0, d0 = prev
+            return "%.1f" % (c0 + (c - c0) * (-d0) / (d - d0))
+        prev = (c, d)
+    return None
+
+
+def deterministic_section(rows, bad, out_dir, lines):
+    g = index(rows)
+    rng = random.Random(1)
+    instances = sorted({r["instance"] for r in rows})
+    kinds = [k for k in ("full", "partial", "mixed") if any(r["kind"] == k for r in rows)]
+    costs = sorted({r["cost"] for r in rows})
+    fails = sorted({r["failures"] for r in rows})
+    runs = sorted({r["run"] for r in rows})
+    lines += ["## Deterministic re-plan model: re-plan cost swept", "",
+              "%d runs ok, %d not ok (excluded; see below); problems %s, failures %s, failure kinds %s, "
+              "re-plan costs %s ticks, %d runs per cell." % (len(rows), bad, instances, fails, kinds, costs, len(runs)),
+              ""]
+    # Medians and differences, failures pooled.
+    diffs = {}
+    lines += ["### Median makespan [ticks], failures %s pooled; planner − approach with 95 %% bootstrap interval" % fails,
+              "", "| problem | kind | cost | planner | glocal | agents | adaptive | planner − glocal | planner − agents | planner − adaptive |",
+              "|---|---|---|---|---|---|---|---|---|---|"]
+    for i in instances:
+        for k in kinds:
+            for c in costs:
+                med = {}
+                for a in APPROACHES:
+                    v = g.get((i, k, c, a), {})
+                    med[a] = "%.0f" % statistics.median(v.values()) if v else "–"
+                cells = []
+                for a in ("glocal", "agents", "adaptive"):
+                    res = median_diff_ci(g.get((i, k, c, "planner"), {}), g.get((i, k, c, a), {}), rng)
+                    diffs[(i, k, c, a)] = res
+                    cells.append("–" if res is None else "%+.0f [%+.0f, %+.0f]" % res[:3])
+                lines.append("| %d | %s | %d | %s | %s | %s | %s | %s |" % (
+                    i, k, c, med["planner"], med["glocal"], med["agents"], med["adaptive"], " | ".join(cells)))
+    # Break-even costs.
+    lines += ["", "### Break-even re-plan cost [ticks]: where GLocal's median stops being worse than planner-only's",
+              "", "| problem | " + " | ".join(kinds) + " |", "|---|" + "---|" * len(kinds)]
+    breaks = {}
+    for i in instances:
+        row = []
+        for k in kinds:
+            d = {c: diffs[(i, k, c, "glocal")][0] for c in costs if diffs.get((i, k, c, "glocal"))}
+            breaks[(i, k)] = break_even(costs, d)
+            row.append(breaks[(i, k)] or "> %d (never within the sweep)" % costs[-1])
+        lines.append("| %d | %s |" % (i, " | ".join(row)))
+    # The adaptive approach's goal, per (problem, failures, kind, cost) cell.
+    lines += ["", "### Adaptive vs the better of planner-only and GLocal, per cell",
+              "", "A cell is achieved when adaptive's median is no worse than min(median planner, median glocal). "
+              "p: Wilcoxon rank-sum, two-sided.", "",
+              "| problem | failures | kind | cost | adaptive | planner | glocal | achieved | p vs planner | p vs glocal |",
+              "|---|---|---|---|---|---|---|---|---|---|"]
+    achieved = total = 0
+    misses = []
+    for i in instances:
+        for f in fails:
+            for k in kinds:
+                for c in costs:
+                    v = {a: [m for (ff, _), m in g.get((i, k, c, a), {}).items() if ff == f] for a in APPROACHES}
+                    if not (v["adaptive"] and v["planner"] and v["glocal"]):
+                        continue
+                    med = {a: statistics.median(v[a]) for a in ("adaptive", "planner", "glocal")}
+                    ok = med["adaptive"] <= min(med["planner"], med["glocal"])
+                    achieved += ok
+                    total += 1
+                    if not ok:
+                        misses.append((i, f, k, c, med["adaptive"] - min(med["planner"], med["glocal"])))
+                    lines.append("| %d | %d | %s | %d | %.0f | %.0f | %.0f | %s | %.2g | %.2g |" % (
+                        i, f, k, c, med["adaptive"], med["planner"], med["glocal"], "yes" if ok else "**no**",
+                        ranksums(v["adaptive"], v["planner"]).pvalue, ranksums(v["adaptive"], v["glocal"]).pvalue))
+    lines += ["", "**Adaptive achieves %d of %d cells.**" % (achieved, total)]
+    if misses:
+        worst = max(misses, key=lambda m: m[4])
+        lines.append("Missed by %s ticks (median; worst: problem %d, %d failures, %s, cost %d: +%.0f)." % (
+            ", ".join("%+.0f" % m[4] for m in sorted(misses, key=lambda m: -m[4])[:12]) +
+            (" …" if len(misses) > 12 else ""), worst[0], worst[1], worst[2], worst[3], worst[4]))
+    lines.append("")
+    fig_break_even(diffs, instances, kinds, costs, os.path.join(out_dir, "fig_break_even.png"))
+    fig_adaptive(g, instances, kinds, costs, os.path.join(out_dir, "fig_adaptive.png"))
+    return breaks, (achieved, total)
+
+
+def fig_break_even(diffs, instances, kinds, costs, path):
+    fig, axes = plt.subplots(len(kinds), len(instances), figsize=(4.3 * len(instances), 3.3 * len(kinds)),
+                             squeeze=False, sharex=True)
+    for r, k in enumerate(kinds):
+        for col, i in enumerate(instances):
+            ax = axes[r][col]
+            for a in ("glocal", "agents", "adaptive"):
+                pts = [(c, diffs[(i, k, c, a)]) for c in costs if diffs.get((i, k, c, a))]
+                if not pts:
+                    continue
+                xs = [c for c, _ in pts]
+                ys = [d[0] for _, d in pts]
+                ax.plot(xs, ys, marker="o", color=COLORS[a], label=a)
+                ax.fill_between(xs, [d[1] for _, d in pts], [d[2] for _, d in pts], color=COLORS[a], alpha=0.15)
+            ax.axhline(0, color="black", linewidth=0.8)
+            ax.set_xscale("log")
+            ax.set_xticks(costs)
+            ax.set_xticklabels([str(c) for c in costs], fontsize=8)
+            ax.set_title("problem %d, %s failures" % (i, k), fontsize=10)
+            ax.set_xlabel("re-plan cost [ticks]")
+            ax.set_ylabel("median planner − approach [ticks]", fontsize=8)
+            ax.grid(alpha=0.3)
+            if r == 0 and col == 0:
+                ax.legend(fontsize=8)
+    fig.suptitle("Above 0 the approach beats planner-only (95 % bootstrap bands); failures 1–3 pooled")
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def fig_adaptive(g, instances, kinds, costs, path):
+    fig, axes = plt.subplots(len(kinds), len(instances), figsize=(4.3 * len(instances), 3.3 * len(kinds)),
+                             squeeze=False, sharex=True)
+    for r, k in enumerate(kinds):
+        for col, i in enumerate(instances):
+            ax = axes[r][col]
+            for a in APPROACHES:
+                pts = [(c, statistics.median(g[(i, k, c, a)].values())) for c in costs if g.get((i, k, c, a))]
+                if pts:
+                    ax.plot([c for c, _ in pts], [m for _, m in pts], marker="o", color=COLORS[a], label=a)
+            ax.set_xscale("log")
+            ax.set_xticks(costs)
+            ax.set_xticklabels([str(c) for c in costs], fontsize=8)
+            ax.set_title("problem %d, %s failures" % (i, k), fontsize=10)
+            ax.set_xlabel("re-plan cost [ticks]")
+            ax.set_ylabel("median makespan [ticks]", fontsize=8)
+            ax.grid(alpha=0.3)
+            if r == 0 and col == 0:
+                ax.legend(fontsize=8)
+    fig.suptitle("Median makespan vs re-plan cost, failures 1–3 pooled")
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def realtime_section(name, rows, bad, lines):
+    g = defaultdict(list)
+    planner_replans = defaultdict(int)
+    for r in rows:
+        g[(r["instance"], r["failures"], r["kind"], r["approach"])].append(r["makespan"])
+        planner_replans[r["approach"]] += r["planner"]
+    instances = sorted({r["instance"] for r in rows})
+    fails = sorted({r["failures"] for r in rows})
+    kinds = [k for k in ("full", "partial", "mixed") if any(r["kind"] == k for r in rows)]
+    lines += ["## Real-time re-plan model: %s" % name, "",
+              "%d runs ok, %d not ok. The plan takes effect when it arrives; the GA's wall time at the clock's rate "
+              "is the re-plan cost." % (len(rows), bad), "",
+              "| problem | failures | kind | planner | glocal | agents | adaptive | best |", "|---|---|---|---|---|---|---|---|"]
+    wins = defaultdict(int)
+    for i in instances:
+        for f in fails:
+            for k in kinds:
+                med = {a: statistics.median(g[(i, f, k, a)]) for a in APPROACHES if g.get((i, f, k, a))}
+                if not med:
+                    continue
+                best = min(med, key=lambda a: (med[a], APPROACHES.index(a)))
+                wins[best] += 1
+                lines.append("| %d | %d | %s | %s | %s |" % (i, f, k, " | ".join(
+                    "%.0f" % med[a] if a in med else "–" for a in APPROACHES), best))
+    lines += ["", "Lowest median per cell: " + ", ".join("%s %d" % (a, wins[a]) for a in APPROACHES) + ".", ""]
+
+
+def main():
+    if len(sys.argv) != 2 or sys.argv[1] in ("-h", "--help"):
+        print(__doc__)
+        sys.exit(0 if len(sys.argv) == 2 else 2)
+    out_dir = sys.argv[1]
+    det = os.path.join(out_dir, "deterministic", "runs.csv")
+    if not os.path.exists(det):
+        det = os.path.join(out_dir, "runs.csv")
+    if not os.path.exists(det):
+        sys.exit("regime_analysis: no %s/deterministic/runs.csv or %s/runs.csv" % (out_dir, out_dir))
+    lines = ["# Regime study", ""]
+    rows, bad = load(det)
+    breaks, (achieved, total) = deterministic_section(rows, bad, out_dir, lines)
+    for sub in sorted(os.listdir(out_dir)):
+        path = os.path.join(out_dir, sub, "runs.csv")
+        if sub.startswith("realtime") and os.path.exists(path):
+            rt_rows, rt_bad = load(path)
+            realtime_section(sub, rt_rows, rt_bad, lines)
+    with open(os.path.join(out_dir, "report.md"), "w") as f:
+        f.write("\n".join(lines) + "\n")
+    print("regime_analysis: %s/report.md; break-even %s; adaptive achieves %d of %d cells" % (
+        out_dir, ", ".join("P%d %s: %s" % (i, k, v) for (i, k), v in sorted(breaks.items())), achieved, total))
+
+
+if __name__ == "__main__":
+    main()
