@@ -57,5 +57,7 @@ strategy_max_degradation: 0.1
 expected_replan_ticks: 5
 # latency: the planner's result is estimated as this factor times the current plan's remaining
 # makespan spread evenly over the agents left (current x live before / live after; a partial
-# failure: current), > 0. Default: 1.0 (calibrated in README "Research: regimes").
-strategy_planner_factor: 1.0
+# failure: current), > 0. Default: 1.25, calibrated on seeds apart from the sweep's (README
+# "Research: regimes": the GA's mid-mission re-plans come out about that much worse than the
+# even spread).
+strategy_planner_factor: 1.25

@@ -68,8 +68,10 @@ def save_log(out_dir, result_path, text):
         f.write(text)
 
 
-# GLOCAL_SIM: another glocal_sim binary (e.g. a copy, so a long sweep is not disturbed by a rebuild).
+# GLOCAL_SIM, GLOCAL_SIM_CONFIG: another glocal_sim binary and config folder (e.g. copies, so that
+# a long sweep is not disturbed by a rebuild or an edit of config/).
 SIM = os.environ.get("GLOCAL_SIM") or os.path.join(ROOT, "devel", "lib", "glocal_sim", "glocal_sim")
+SIM_CONFIG = os.environ.get("GLOCAL_SIM_CONFIG", "")
 
 
 def simulate(mission, approach, failures, seed, result_path, params, timeout, replan_ticks="", failure_kind="full"):
@@ -78,6 +80,8 @@ def simulate(mission, approach, failures, seed, result_path, params, timeout, re
            "--failure-kind", failure_kind]
     if replan_ticks:
         cmd += ["--replan-ticks", str(replan_ticks)]
+    if SIM_CONFIG:
+        cmd += ["--config-dir", SIM_CONFIG]
     if params:
         cmd += ["--params", params]
     return subprocess.run(cmd, capture_output=True, text=True, timeout=timeout, stdin=subprocess.DEVNULL)

@@ -1,6 +1,7 @@
 #!/usr/bin/python3
 """scripts/analyze.py on a small fixed CSV: p-values against a hand computation, repair shares,
-and that the report and every figure are written."""
+and that the report and every figure are written; scripts/regime_analysis.py on a sweep whose
+medians, break-even cost and adaptive cell count are worked out by hand."""
 import csv
 import math
 import os
@@ -10,6 +11,7 @@ import unittest
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "scripts"))
 import analyze  # noqa: E402
+import regime_analysis  # noqa: E402
 
 COLUMNS = ["instance", "failures", "approach", "run", "seed", "status", "makespan_ticks", "replans_planner",
            "replans_agents", "executions", "wall_time_s"]
@@ -66,6 +68,50 @@ class Analysis(unittest.TestCase):
         self.assertIn("failed:timeout after 300s", report)
         self.assertIn("| 1 | 1 | planner | 5 | 430 |", report)
 
+
+
+class RegimeAnalysis(unittest.TestCase):
+    """Problem 1, full failures, 1 failure, re-plan costs 2 and 10, three runs each:
+    planner  cost 2: 100 110 120 (median 110)   cost 10: 130 140 150 (median 140)
+    glocal   both:   120 125 130 (median 125)
+    adaptive cost 2: 100 110 120 (median 110)   cost 10: 126 126 126 (median 126)
+    agents   both:   200 200 200
+    planner - glocal: -15 at cost 2, +15 at cost 10 -> break-even 2 + 8 x 15 / 30 = 6.0.
+    Adaptive reaches min(planner, glocal) at cost 2 (110 <= 110) but not at 10 (126 > 125): 1 of 2."""
+
+    def test_break_even_and_adaptive_cells(self):
+        data = {("planner", 2): [100, 110, 120], ("planner", 10): [130, 140, 150],
+                ("glocal", 2): [120, 125, 130], ("glocal", 10): [120, 125, 130],
+                ("adaptive", 2): [100, 110, 120], ("adaptive", 10): [126, 126, 126],
+                ("agents", 2): [200] * 3, ("agents", 10): [200] * 3}
+        with tempfile.TemporaryDirectory() as d:
+            os.makedirs(os.path.join(d, "deterministic"))
+            with open(os.path.join(d, "deterministic", "runs.csv"), "w", newline="") as f:
+                w = csv.DictWriter(f, fieldnames=COLUMNS + ["replan_ticks", "failure_kind"])
+                w.writeheader()
+                for (approach, cost), spans in data.items():
+                    for run, m in enumerate(spans, 1):
+                        w.writerow(dict(instance=1, failures=1, approach=approach, run=run, seed=run, status="ok",
+                                        makespan_ticks=m, replans_planner=1, replans_agents=0, executions=50,
+                                        wall_time_s=0.1, replan_ticks=cost, failure_kind="full"))
+                w.writerow(dict(instance=1, failures=1, approach="glocal", run=9, seed=9, status="failed:x",
+                                makespan_ticks="", replans_planner="", replans_agents="", executions="",
+                                wall_time_s=0.1, replan_ticks=2, failure_kind="full"))
+            sys.argv = ["regime_analysis.py", d]
+            regime_analysis.main()
+            report = open(os.path.join(d, "report.md")).read()
+            self.assertIn("24 runs ok, 1 not ok", report)
+            self.assertIn("| 1 | full | 2 | 110 | 125 | 200 | 110 | -15 ", report)
+            self.assertIn("| 1 | full | 10 | 140 | 125 | 200 | 126 | +15 ", report)
+            self.assertIn("| 1 | 6.0 |", report)
+            self.assertIn("**Adaptive achieves 1 of 2 cells.**", report)
+            for name in ("fig_break_even.png", "fig_adaptive.png"):
+                self.assertGreater(os.path.getsize(os.path.join(d, name)), 10000, name)
+
+    def test_break_even_rule(self):
+        self.assertEqual(regime_analysis.break_even([2, 10], {2: -15, 10: 15}), "6.0")
+        self.assertEqual(regime_analysis.break_even([2, 10], {2: 0, 10: 15}), "<= 2")
+        self.assertIsNone(regime_analysis.break_even([2, 10], {2: -15, 10: -1}))
 
 if __name__ == "__main__":
     unittest.main(argv=sys.argv[:1], verbosity=2)

@@ -58,5 +58,42 @@ class Runner(unittest.TestCase):
             self.assertIn("population", open(log).read())
 
 
+    def test_sweep_over_replan_cost_and_failure_kind(self):
+        with tempfile.TemporaryDirectory() as out:
+            # A runs.csv from before the replan_ticks and failure_kind columns: kept, read as the
+            # config's re-plan cost and full failures, and rewritten with the new header.
+            old = ["instance", "failures", "approach", "run", "seed", "status", "makespan_ticks", "replans_planner",
+                   "replans_agents", "executions", "wall_time_s"]
+            with open(os.path.join(out, "runs.csv"), "w", newline="") as f:
+                w = csv.writer(f)
+                w.writerow(old)
+                w.writerow([1, 1, "glocal", 1, 311001, "ok", 400, 0, 1, 50, 3.0])
+            args = ["--backend", "sim", "--approaches", "agents,adaptive", "--replan-ticks", "5,60",
+                    "--failure-kinds", "full,partial", "--no-analysis"]
+            r = bench(out, 1, *args)
+            self.assertEqual(r.returncode, 0, r.stderr[-2000:])
+            self.assertIn("8 runs in the grid, 0 already in", r.stdout)
+            rows = list(csv.DictReader(open(os.path.join(out, "runs.csv"))))
+            self.assertEqual(len(rows), 9)
+            self.assertEqual((rows[0]["approach"], rows[0]["replan_ticks"], rows[0]["failure_kind"]), ("glocal", "", "full"))
+            new = rows[1:]
+            self.assertEqual(sorted((x["approach"], x["replan_ticks"], x["failure_kind"]) for x in new),
+                             sorted((a, c, k) for a in ("agents", "adaptive") for c in ("5", "60")
+                                    for k in ("full", "partial")))
+            for x in new:
+                self.assertEqual(x["status"], "ok", x)
+                self.assertEqual(x["seed"], "311001", "every run of a setting meets the same seed")
+                if x["approach"] == "agents":
+                    self.assertEqual(x["replans_planner"], "0")
+            self.assertTrue(os.path.exists(os.path.join(out, "results", "p1_f1_adaptive_r01_rt60_partial.yaml")))
+            again = bench(out, 1, *args)
+            self.assertIn("8 already in", again.stdout)
+            bad = bench(out, 1, "--backend", "sim", "--failure-kinds", "half")
+            self.assertEqual(bad.returncode, 2)
+            self.assertIn("--failure-kinds: unknown kind 'half'", bad.stderr)
+            bad = bench(out, 1, "--backend", "sim", "--replan-ticks", "1")
+            self.assertEqual(bad.returncode, 2)
+            self.assertIn("must be >= 2", bad.stderr)
+
 if __name__ == "__main__":
     unittest.main(argv=sys.argv[:1], verbosity=2)

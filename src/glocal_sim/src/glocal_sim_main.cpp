@@ -1,5 +1,5 @@
 // glocal_sim: run one mission in-process, without a ROS master (docs/design.md "glocal_sim").
-//   glocal_sim MISSION.yaml --approach glocal|planner --failures F --seed S
+//   glocal_sim MISSION.yaml --approach glocal|planner|agents|adaptive --failures F --seed S
 //              [--params OVERLAY.yaml] [--config-dir DIR] [-o RESULT.yaml]
 // Reads the same parameter files as the launch (config/ defaults, then the overlay), writes the
 // same result file as the environment node and prints one summary line. Exit 2 on bad input

@@ -65,7 +65,7 @@ struct RunConfig {
   int strategy_max_tasks = 3;               // task_count: repair locally up to this many tasks
   double strategy_max_degradation = 0.1;    // makespan: local repair while <= (1 + this) x current plan's
   int expected_replan_ticks = 5;            // latency, realtime model: a re-plan's expected cost [ticks]
-  double strategy_planner_factor = 1.0;     // latency: the planner's result estimated as this x the even spread
+  double strategy_planner_factor = 1.25;    // latency: the planner's result estimated as this x the even spread
   // environment.yaml (environment/)
   int failures = 0;
   FailureKind failure_kind = FailureKind::Full;  // launch arg `failure_kind`

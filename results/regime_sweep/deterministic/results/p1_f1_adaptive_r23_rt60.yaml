@@ -1,0 +1,61 @@
+mission: problem_1
+approach: adaptive
+seed: 111023
+makespan_ticks: 406
+tick_s: 1.0
+failures:
+  - {agent: agent_2, tick: 150, repaired_by: agents, cause: injected, kind: full}
+replans: {planner: 0, agents: 1}
+tasks: {total: 50, completed: 50, executions: 50}
+completions:
+  task_0: {agent: agent_4, tick: 170}
+  task_1: {agent: agent_5, tick: 318}
+  task_2: {agent: agent_0, tick: 102}
+  task_3: {agent: agent_0, tick: 285}
+  task_4: {agent: agent_4, tick: 222}
+  task_5: {agent: agent_0, tick: 161}
+  task_6: {agent: agent_6, tick: 179}
+  task_7: {agent: agent_4, tick: 304}
+  task_8: {agent: agent_2, tick: 102}
+  task_9: {agent: agent_7, tick: 59}
+  task_10: {agent: agent_5, tick: 405}
+  task_11: {agent: agent_8, tick: 25}
+  task_12: {agent: agent_6, tick: 128}
+  task_13: {agent: agent_1, tick: 167}
+  task_14: {agent: agent_8, tick: 288}
+  task_15: {agent: agent_7, tick: 179}
+  task_16: {agent: agent_6, tick: 238}
+  task_17: {agent: agent_9, tick: 139}
+  task_18: {agent: agent_5, tick: 125}
+  task_19: {agent: agent_8, tick: 215}
+  task_20: {agent: agent_6, tick: 78}
+  task_21: {agent: agent_5, tick: 275}
+  task_22: {agent: agent_3, tick: 99}
+  task_23: {agent: agent_1, tick: 42}
+  task_24: {agent: agent_7, tick: 304}
+  task_25: {agent: agent_3, tick: 133}
+  task_26: {agent: agent_0, tick: 63}
+  task_27: {agent: agent_6, tick: 302}
+  task_28: {agent: agent_1, tick: 291}
+  task_29: {agent: agent_0, tick: 367}
+  task_30: {agent: agent_0, tick: 86}
+  task_31: {agent: agent_3, tick: 251}
+  task_32: {agent: agent_9, tick: 56}
+  task_33: {agent: agent_5, tick: 216}
+  task_34: {agent: agent_3, tick: 203}
+  task_35: {agent: agent_2, tick: 33}
+  task_36: {agent: agent_1, tick: 119}
+  task_37: {agent: agent_1, tick: 226}
+  task_38: {agent: agent_4, tick: 125}
+  task_39: {agent: agent_9, tick: 270}
+  task_40: {agent: agent_6, tick: 209}
+  task_41: {agent: agent_3, tick: 295}
+  task_42: {agent: agent_0, tick: 206}
+  task_43: {agent: agent_7, tick: 249}
+  task_44: {agent: agent_7, tick: 26}
+  task_45: {agent: agent_8, tick: 136}
+  task_46: {agent: agent_5, tick: 168}
+  task_47: {agent: agent_0, tick: 324}
+  task_48: {agent: agent_5, tick: 63}
+  task_49: {agent: agent_7, tick: 98}
+wall_time_s: 0.104835193

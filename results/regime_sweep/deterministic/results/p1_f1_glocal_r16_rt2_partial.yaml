@@ -1,0 +1,61 @@
+mission: problem_1
+approach: glocal
+seed: 111016
+makespan_ticks: 392
+tick_s: 1.0
+failures:
+  - {agent: agent_6, tick: 114, repaired_by: agents, cause: injected, kind: partial, capability: sonar}
+replans: {planner: 0, agents: 1}
+tasks: {total: 50, completed: 50, executions: 50}
+completions:
+  task_0: {agent: agent_3, tick: 391}
+  task_1: {agent: agent_3, tick: 341}
+  task_2: {agent: agent_0, tick: 23}
+  task_3: {agent: agent_1, tick: 288}
+  task_4: {agent: agent_4, tick: 38}
+  task_5: {agent: agent_1, tick: 206}
+  task_6: {agent: agent_3, tick: 181}
+  task_7: {agent: agent_0, tick: 214}
+  task_8: {agent: agent_3, tick: 319}
+  task_9: {agent: agent_7, tick: 113}
+  task_10: {agent: agent_3, tick: 69}
+  task_11: {agent: agent_8, tick: 25}
+  task_12: {agent: agent_3, tick: 261}
+  task_13: {agent: agent_0, tick: 141}
+  task_14: {agent: agent_7, tick: 261}
+  task_15: {agent: agent_7, tick: 71}
+  task_16: {agent: agent_7, tick: 210}
+  task_17: {agent: agent_2, tick: 100}
+  task_18: {agent: agent_5, tick: 262}
+  task_19: {agent: agent_8, tick: 289}
+  task_20: {agent: agent_9, tick: 184}
+  task_21: {agent: agent_5, tick: 172}
+  task_22: {agent: agent_3, tick: 128}
+  task_23: {agent: agent_1, tick: 42}
+  task_24: {agent: agent_6, tick: 78}
+  task_25: {agent: agent_7, tick: 290}
+  task_26: {agent: agent_4, tick: 188}
+  task_27: {agent: agent_2, tick: 200}
+  task_28: {agent: agent_4, tick: 91}
+  task_29: {agent: agent_5, tick: 283}
+  task_30: {agent: agent_9, tick: 219}
+  task_31: {agent: agent_8, tick: 57}
+  task_32: {agent: agent_9, tick: 286}
+  task_33: {agent: agent_5, tick: 218}
+  task_34: {agent: agent_2, tick: 289}
+  task_35: {agent: agent_3, tick: 210}
+  task_36: {agent: agent_0, tick: 93}
+  task_37: {agent: agent_0, tick: 268}
+  task_38: {agent: agent_1, tick: 176}
+  task_39: {agent: agent_6, tick: 166}
+  task_40: {agent: agent_2, tick: 237}
+  task_41: {agent: agent_2, tick: 152}
+  task_42: {agent: agent_9, tick: 111}
+  task_43: {agent: agent_8, tick: 199}
+  task_44: {agent: agent_8, tick: 120}
+  task_45: {agent: agent_5, tick: 58}
+  task_46: {agent: agent_5, tick: 121}
+  task_47: {agent: agent_9, tick: 51}
+  task_48: {agent: agent_4, tick: 251}
+  task_49: {agent: agent_7, tick: 152}
+wall_time_s: 0.159376309

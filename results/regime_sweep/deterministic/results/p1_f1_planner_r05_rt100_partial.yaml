@@ -1,0 +1,61 @@
+mission: problem_1
+approach: planner
+seed: 111005
+makespan_ticks: 417
+tick_s: 1.0
+failures:
+  - {agent: agent_2, tick: 110, repaired_by: planner, cause: injected, kind: partial, capability: lidar}
+replans: {planner: 1, agents: 0}
+tasks: {total: 50, completed: 50, executions: 50}
+completions:
+  task_0: {agent: agent_6, tick: 358}
+  task_1: {agent: agent_4, tick: 321}
+  task_2: {agent: agent_9, tick: 270}
+  task_3: {agent: agent_0, tick: 291}
+  task_4: {agent: agent_0, tick: 327}
+  task_5: {agent: agent_4, tick: 414}
+  task_6: {agent: agent_2, tick: 94}
+  task_7: {agent: agent_2, tick: 71}
+  task_8: {agent: agent_6, tick: 416}
+  task_9: {agent: agent_8, tick: 76}
+  task_10: {agent: agent_5, tick: 415}
+  task_11: {agent: agent_8, tick: 25}
+  task_12: {agent: agent_2, tick: 406}
+  task_13: {agent: agent_3, tick: 344}
+  task_14: {agent: agent_5, tick: 354}
+  task_15: {agent: agent_7, tick: 355}
+  task_16: {agent: agent_3, tick: 283}
+  task_17: {agent: agent_0, tick: 405}
+  task_18: {agent: agent_6, tick: 55}
+  task_19: {agent: agent_5, tick: 281}
+  task_20: {agent: agent_9, tick: 357}
+  task_21: {agent: agent_6, tick: 287}
+  task_22: {agent: agent_2, tick: 300}
+  task_23: {agent: agent_4, tick: 95}
+  task_24: {agent: agent_3, tick: 414}
+  task_25: {agent: agent_5, tick: 383}
+  task_26: {agent: agent_1, tick: 334}
+  task_27: {agent: agent_3, tick: 249}
+  task_28: {agent: agent_4, tick: 55}
+  task_29: {agent: agent_4, tick: 263}
+  task_30: {agent: agent_0, tick: 18}
+  task_31: {agent: agent_8, tick: 270}
+  task_32: {agent: agent_9, tick: 56}
+  task_33: {agent: agent_6, tick: 102}
+  task_34: {agent: agent_3, tick: 26}
+  task_35: {agent: agent_2, tick: 355}
+  task_36: {agent: agent_1, tick: 56}
+  task_37: {agent: agent_1, tick: 413}
+  task_38: {agent: agent_4, tick: 384}
+  task_39: {agent: agent_9, tick: 411}
+  task_40: {agent: agent_2, tick: 223}
+  task_41: {agent: agent_3, tick: 82}
+  task_42: {agent: agent_0, tick: 78}
+  task_43: {agent: agent_7, tick: 77}
+  task_44: {agent: agent_7, tick: 231}
+  task_45: {agent: agent_5, tick: 58}
+  task_46: {agent: agent_8, tick: 367}
+  task_47: {agent: agent_6, tick: 237}
+  task_48: {agent: agent_1, tick: 272}
+  task_49: {agent: agent_7, tick: 274}
+wall_time_s: 0.287882204

@@ -1,0 +1,61 @@
+mission: problem_1
+approach: planner
+seed: 111005
+makespan_ticks: 357
+tick_s: 1.0
+failures:
+  - {agent: agent_2, tick: 110, repaired_by: planner, cause: injected, kind: partial, capability: lidar}
+replans: {planner: 1, agents: 0}
+tasks: {total: 50, completed: 50, executions: 50}
+completions:
+  task_0: {agent: agent_6, tick: 298}
+  task_1: {agent: agent_4, tick: 261}
+  task_2: {agent: agent_9, tick: 210}
+  task_3: {agent: agent_0, tick: 231}
+  task_4: {agent: agent_0, tick: 267}
+  task_5: {agent: agent_4, tick: 354}
+  task_6: {agent: agent_2, tick: 94}
+  task_7: {agent: agent_2, tick: 71}
+  task_8: {agent: agent_6, tick: 356}
+  task_9: {agent: agent_8, tick: 76}
+  task_10: {agent: agent_5, tick: 355}
+  task_11: {agent: agent_8, tick: 25}
+  task_12: {agent: agent_2, tick: 346}
+  task_13: {agent: agent_3, tick: 284}
+  task_14: {agent: agent_5, tick: 294}
+  task_15: {agent: agent_7, tick: 295}
+  task_16: {agent: agent_3, tick: 223}
+  task_17: {agent: agent_0, tick: 345}
+  task_18: {agent: agent_6, tick: 55}
+  task_19: {agent: agent_5, tick: 221}
+  task_20: {agent: agent_9, tick: 297}
+  task_21: {agent: agent_6, tick: 227}
+  task_22: {agent: agent_2, tick: 240}
+  task_23: {agent: agent_4, tick: 95}
+  task_24: {agent: agent_3, tick: 354}
+  task_25: {agent: agent_5, tick: 323}
+  task_26: {agent: agent_1, tick: 274}
+  task_27: {agent: agent_3, tick: 189}
+  task_28: {agent: agent_4, tick: 55}
+  task_29: {agent: agent_4, tick: 203}
+  task_30: {agent: agent_0, tick: 18}
+  task_31: {agent: agent_8, tick: 210}
+  task_32: {agent: agent_9, tick: 56}
+  task_33: {agent: agent_6, tick: 102}
+  task_34: {agent: agent_3, tick: 26}
+  task_35: {agent: agent_2, tick: 295}
+  task_36: {agent: agent_1, tick: 56}
+  task_37: {agent: agent_1, tick: 353}
+  task_38: {agent: agent_4, tick: 324}
+  task_39: {agent: agent_9, tick: 351}
+  task_40: {agent: agent_2, tick: 163}
+  task_41: {agent: agent_3, tick: 82}
+  task_42: {agent: agent_0, tick: 78}
+  task_43: {agent: agent_7, tick: 77}
+  task_44: {agent: agent_7, tick: 171}
+  task_45: {agent: agent_5, tick: 58}
+  task_46: {agent: agent_8, tick: 307}
+  task_47: {agent: agent_6, tick: 177}
+  task_48: {agent: agent_1, tick: 212}
+  task_49: {agent: agent_7, tick: 214}
+wall_time_s: 0.239155017

@@ -1,0 +1,61 @@
+mission: problem_1
+approach: planner
+seed: 111005
+makespan_ticks: 322
+tick_s: 1.0
+failures:
+  - {agent: agent_2, tick: 110, repaired_by: planner, cause: injected, kind: partial, capability: lidar}
+replans: {planner: 1, agents: 0}
+tasks: {total: 50, completed: 50, executions: 50}
+completions:
+  task_0: {agent: agent_6, tick: 263}
+  task_1: {agent: agent_4, tick: 226}
+  task_2: {agent: agent_9, tick: 175}
+  task_3: {agent: agent_0, tick: 196}
+  task_4: {agent: agent_0, tick: 232}
+  task_5: {agent: agent_4, tick: 319}
+  task_6: {agent: agent_2, tick: 94}
+  task_7: {agent: agent_2, tick: 71}
+  task_8: {agent: agent_6, tick: 321}
+  task_9: {agent: agent_8, tick: 76}
+  task_10: {agent: agent_5, tick: 320}
+  task_11: {agent: agent_8, tick: 25}
+  task_12: {agent: agent_2, tick: 311}
+  task_13: {agent: agent_3, tick: 249}
+  task_14: {agent: agent_5, tick: 259}
+  task_15: {agent: agent_7, tick: 260}
+  task_16: {agent: agent_3, tick: 188}
+  task_17: {agent: agent_0, tick: 310}
+  task_18: {agent: agent_6, tick: 55}
+  task_19: {agent: agent_5, tick: 186}
+  task_20: {agent: agent_9, tick: 262}
+  task_21: {agent: agent_6, tick: 192}
+  task_22: {agent: agent_2, tick: 205}
+  task_23: {agent: agent_4, tick: 95}
+  task_24: {agent: agent_3, tick: 319}
+  task_25: {agent: agent_5, tick: 288}
+  task_26: {agent: agent_1, tick: 239}
+  task_27: {agent: agent_3, tick: 154}
+  task_28: {agent: agent_4, tick: 55}
+  task_29: {agent: agent_4, tick: 168}
+  task_30: {agent: agent_0, tick: 18}
+  task_31: {agent: agent_8, tick: 175}
+  task_32: {agent: agent_9, tick: 56}
+  task_33: {agent: agent_6, tick: 102}
+  task_34: {agent: agent_3, tick: 26}
+  task_35: {agent: agent_2, tick: 260}
+  task_36: {agent: agent_1, tick: 56}
+  task_37: {agent: agent_1, tick: 318}
+  task_38: {agent: agent_4, tick: 289}
+  task_39: {agent: agent_9, tick: 316}
+  task_40: {agent: agent_2, tick: 128}
+  task_41: {agent: agent_3, tick: 82}
+  task_42: {agent: agent_0, tick: 78}
+  task_43: {agent: agent_7, tick: 77}
+  task_44: {agent: agent_7, tick: 136}
+  task_45: {agent: agent_5, tick: 58}
+  task_46: {agent: agent_8, tick: 272}
+  task_47: {agent: agent_6, tick: 142}
+  task_48: {agent: agent_1, tick: 177}
+  task_49: {agent: agent_7, tick: 179}
+wall_time_s: 0.170724683

@@ -1,0 +1,61 @@
+mission: problem_1
+approach: planner
+seed: 111006
+makespan_ticks: 322
+tick_s: 1.0
+failures:
+  - {agent: agent_0, tick: 101, repaired_by: planner, cause: injected, kind: partial, capability: lidar}
+replans: {planner: 1, agents: 0}
+tasks: {total: 50, completed: 50, executions: 50}
+completions:
+  task_0: {agent: agent_2, tick: 252}
+  task_1: {agent: agent_2, tick: 150}
+  task_2: {agent: agent_9, tick: 222}
+  task_3: {agent: agent_4, tick: 270}
+  task_4: {agent: agent_1, tick: 91}
+  task_5: {agent: agent_4, tick: 314}
+  task_6: {agent: agent_2, tick: 43}
+  task_7: {agent: agent_2, tick: 94}
+  task_8: {agent: agent_2, tick: 201}
+  task_9: {agent: agent_8, tick: 317}
+  task_10: {agent: agent_5, tick: 147}
+  task_11: {agent: agent_8, tick: 46}
+  task_12: {agent: agent_5, tick: 240}
+  task_13: {agent: agent_1, tick: 259}
+  task_14: {agent: agent_7, tick: 277}
+  task_15: {agent: agent_7, tick: 155}
+  task_16: {agent: agent_6, tick: 174}
+  task_17: {agent: agent_0, tick: 266}
+  task_18: {agent: agent_8, tick: 277}
+  task_19: {agent: agent_6, tick: 319}
+  task_20: {agent: agent_9, tick: 100}
+  task_21: {agent: agent_3, tick: 269}
+  task_22: {agent: agent_5, tick: 126}
+  task_23: {agent: agent_6, tick: 80}
+  task_24: {agent: agent_8, tick: 143}
+  task_25: {agent: agent_7, tick: 307}
+  task_26: {agent: agent_1, tick: 172}
+  task_27: {agent: agent_3, tick: 52}
+  task_28: {agent: agent_1, tick: 69}
+  task_29: {agent: agent_3, tick: 202}
+  task_30: {agent: agent_9, tick: 312}
+  task_31: {agent: agent_3, tick: 128}
+  task_32: {agent: agent_9, tick: 283}
+  task_33: {agent: agent_3, tick: 315}
+  task_34: {agent: agent_6, tick: 150}
+  task_35: {agent: agent_6, tick: 247}
+  task_36: {agent: agent_4, tick: 50}
+  task_37: {agent: agent_1, tick: 318}
+  task_38: {agent: agent_2, tick: 308}
+  task_39: {agent: agent_9, tick: 159}
+  task_40: {agent: agent_0, tick: 321}
+  task_41: {agent: agent_3, tick: 97}
+  task_42: {agent: agent_0, tick: 54}
+  task_43: {agent: agent_7, tick: 77}
+  task_44: {agent: agent_7, tick: 188}
+  task_45: {agent: agent_5, tick: 288}
+  task_46: {agent: agent_8, tick: 223}
+  task_47: {agent: agent_0, tick: 153}
+  task_48: {agent: agent_4, tick: 191}
+  task_49: {agent: agent_8, tick: 23}
+wall_time_s: 0.320321064

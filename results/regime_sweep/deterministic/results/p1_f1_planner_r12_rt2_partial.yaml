@@ -1,0 +1,61 @@
+mission: problem_1
+approach: planner
+seed: 111012
+makespan_ticks: 373
+tick_s: 1.0
+failures:
+  - {agent: agent_2, tick: 111, repaired_by: planner, cause: injected, kind: partial, capability: gripper}
+replans: {planner: 1, agents: 0}
+tasks: {total: 50, completed: 50, executions: 50}
+completions:
+  task_0: {agent: agent_4, tick: 197}
+  task_1: {agent: agent_1, tick: 253}
+  task_2: {agent: agent_9, tick: 32}
+  task_3: {agent: agent_4, tick: 291}
+  task_4: {agent: agent_0, tick: 26}
+  task_5: {agent: agent_5, tick: 33}
+  task_6: {agent: agent_2, tick: 94}
+  task_7: {agent: agent_1, tick: 343}
+  task_8: {agent: agent_2, tick: 286}
+  task_9: {agent: agent_7, tick: 36}
+  task_10: {agent: agent_5, tick: 372}
+  task_11: {agent: agent_3, tick: 219}
+  task_12: {agent: agent_3, tick: 109}
+  task_13: {agent: agent_2, tick: 186}
+  task_14: {agent: agent_8, tick: 199}
+  task_15: {agent: agent_7, tick: 182}
+  task_16: {agent: agent_3, tick: 312}
+  task_17: {agent: agent_9, tick: 362}
+  task_18: {agent: agent_7, tick: 83}
+  task_19: {agent: agent_8, tick: 126}
+  task_20: {agent: agent_9, tick: 194}
+  task_21: {agent: agent_5, tick: 208}
+  task_22: {agent: agent_5, tick: 350}
+  task_23: {agent: agent_0, tick: 82}
+  task_24: {agent: agent_8, tick: 322}
+  task_25: {agent: agent_8, tick: 228}
+  task_26: {agent: agent_4, tick: 368}
+  task_27: {agent: agent_3, tick: 278}
+  task_28: {agent: agent_1, tick: 191}
+  task_29: {agent: agent_6, tick: 308}
+  task_30: {agent: agent_0, tick: 177}
+  task_31: {agent: agent_6, tick: 234}
+  task_32: {agent: agent_9, tick: 280}
+  task_33: {agent: agent_6, tick: 356}
+  task_34: {agent: agent_3, tick: 348}
+  task_35: {agent: agent_2, tick: 123}
+  task_36: {agent: agent_6, tick: 175}
+  task_37: {agent: agent_4, tick: 64}
+  task_38: {agent: agent_2, tick: 353}
+  task_39: {agent: agent_0, tick: 371}
+  task_40: {agent: agent_2, tick: 46}
+  task_41: {agent: agent_6, tick: 110}
+  task_42: {agent: agent_0, tick: 303}
+  task_43: {agent: agent_7, tick: 294}
+  task_44: {agent: agent_7, tick: 215}
+  task_45: {agent: agent_7, tick: 364}
+  task_46: {agent: agent_5, tick: 158}
+  task_47: {agent: agent_0, tick: 243}
+  task_48: {agent: agent_5, tick: 107}
+  task_49: {agent: agent_3, tick: 197}
+wall_time_s: 0.493372009

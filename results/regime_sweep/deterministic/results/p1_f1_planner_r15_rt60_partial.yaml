@@ -1,0 +1,61 @@
+mission: problem_1
+approach: planner
+seed: 111015
+makespan_ticks: 367
+tick_s: 1.0
+failures:
+  - {agent: agent_2, tick: 85, repaired_by: planner, cause: injected, kind: partial, capability: gripper}
+replans: {planner: 1, agents: 0}
+tasks: {total: 50, completed: 50, executions: 50}
+completions:
+  task_0: {agent: agent_4, tick: 366}
+  task_1: {agent: agent_0, tick: 163}
+  task_2: {agent: agent_9, tick: 80}
+  task_3: {agent: agent_4, tick: 221}
+  task_4: {agent: agent_1, tick: 280}
+  task_5: {agent: agent_4, tick: 266}
+  task_6: {agent: agent_2, tick: 177}
+  task_7: {agent: agent_1, tick: 362}
+  task_8: {agent: agent_5, tick: 353}
+  task_9: {agent: agent_8, tick: 302}
+  task_10: {agent: agent_2, tick: 279}
+  task_11: {agent: agent_3, tick: 81}
+  task_12: {agent: agent_2, tick: 50}
+  task_13: {agent: agent_1, tick: 77}
+  task_14: {agent: agent_7, tick: 230}
+  task_15: {agent: agent_8, tick: 80}
+  task_16: {agent: agent_7, tick: 302}
+  task_17: {agent: agent_0, tick: 360}
+  task_18: {agent: agent_6, tick: 55}
+  task_19: {agent: agent_5, tick: 228}
+  task_20: {agent: agent_0, tick: 74}
+  task_21: {agent: agent_6, tick: 203}
+  task_22: {agent: agent_2, tick: 339}
+  task_23: {agent: agent_4, tick: 39}
+  task_24: {agent: agent_5, tick: 285}
+  task_25: {agent: agent_7, tick: 260}
+  task_26: {agent: agent_1, tick: 249}
+  task_27: {agent: agent_3, tick: 52}
+  task_28: {agent: agent_3, tick: 189}
+  task_29: {agent: agent_6, tick: 363}
+  task_30: {agent: agent_6, tick: 306}
+  task_31: {agent: agent_7, tick: 359}
+  task_32: {agent: agent_9, tick: 56}
+  task_33: {agent: agent_6, tick: 249}
+  task_34: {agent: agent_3, tick: 327}
+  task_35: {agent: agent_2, tick: 84}
+  task_36: {agent: agent_2, tick: 230}
+  task_37: {agent: agent_0, tick: 277}
+  task_38: {agent: agent_4, tick: 321}
+  task_39: {agent: agent_9, tick: 336}
+  task_40: {agent: agent_0, tick: 227}
+  task_41: {agent: agent_3, tick: 285}
+  task_42: {agent: agent_9, tick: 268}
+  task_43: {agent: agent_8, tick: 220}
+  task_44: {agent: agent_8, tick: 269}
+  task_45: {agent: agent_7, tick: 79}
+  task_46: {agent: agent_8, tick: 362}
+  task_47: {agent: agent_9, tick: 207}
+  task_48: {agent: agent_5, tick: 63}
+  task_49: {agent: agent_3, tick: 219}
+wall_time_s: 0.379433381
