@@ -19,7 +19,18 @@ AgentCore::AgentCore(const glocal::Mission& mission, int self, double tick_s, Re
   world_.lost.assign(mission.agents.size(), 0);
 }
 
-void AgentCore::observeWorld(WorldView world) { world_ = std::move(world); }
+void AgentCore::observeWorld(WorldView world) {
+  world_ = std::move(world);
+  // A capability the world state says this agent lost that it was never told of (its notice
+  // failed): lose it now, as onFailure would have.
+  if (self_ < static_cast<int>(world_.lost.size()) && (capabilities_ & world_.lost[self_])) {
+    capabilities_ &= ~world_.lost[self_];
+    std::vector<bool> drop(mission_.tasks.size(), false);
+    for (int task : executor_.route()) drop[task] = !glocal::canDo(capabilities_, mission_.tasks[task].capability);
+    executor_.dropCompleted(drop);
+    refreshMode();
+  }
+}
 
 void AgentCore::offerPlan(PlanView plan) {
   if (plan.plan_id == 0 && initial_adopted_) return;

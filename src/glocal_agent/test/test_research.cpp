@@ -53,6 +53,19 @@ TEST(PartialFailure, TheAgentDropsTheTasksItCanNoLongerDoAndKeepsTheRest) {
   EXPECT_EQ(core.replyTo(3).willingness, 0.0);
 }
 
+TEST(PartialFailure, AnAgentNeverToldOfItsLossLearnsItFromTheWorldState) {
+  const auto m = mission();
+  AgentCore core(m, 2, 1.0, {});
+  core.offerPlan(PlanView{0, 0, 0, {1, 3}});
+  ASSERT_EQ(core.tick(0), AgentCore::TickStatus::Done);
+  auto w = world(m, {{0}, {}, {1, 3}});
+  w.lost[2] = 0b01;  // the environment says a2 lost c; its notice never arrived
+  core.observeWorld(w);
+  EXPECT_EQ(core.capabilities(), glocal::CapabilityMask{0b10});
+  EXPECT_EQ(std::vector<int>(core.executor().route().begin(), core.executor().route().end()), std::vector<int>{3});
+  EXPECT_FALSE(core.broken());
+}
+
 TEST(PartialFailure, AnAllocationRoundNegotiatesTheNamedTasksNotDoneYet) {
   const auto m = mission();
   AgentCore core(m, 0, 1.0, {});
@@ -130,6 +143,7 @@ TEST(RepairStrategy, TheRunsStrategyFromItsParameters) {
   EXPECT_EQ(makeRepairStrategy(c)->decide(f), RepairDecision::Local) << "glocal is the paper's rule";
   c.approach = glocal::Approach::Adaptive;
   c.replan_strategy = glocal::ReplanStrategy::Latency;
+  c.strategy_planner_factor = 1.0;
   c.replan_ticks = 20;
   c.tick_s = 2.0;
   c.expected_replan_ticks = 1;
@@ -140,6 +154,8 @@ TEST(RepairStrategy, TheRunsStrategyFromItsParameters) {
   c.replan_model = glocal::ReplanModel::Realtime;  // now expected_replan_ticks: 2 s
   f.local_s = 103.0;
   EXPECT_EQ(makeRepairStrategy(c)->decide(f), RepairDecision::Planner);
+  c.strategy_planner_factor = 1.25;  // the planner estimated at 125 s: 127 is not < 103
+  EXPECT_EQ(makeRepairStrategy(c)->decide(f), RepairDecision::Local);
   c.replan_strategy = glocal::ReplanStrategy::TaskCount;
   c.strategy_max_tasks = 100;
   EXPECT_EQ(makeRepairStrategy(c)->decide(f), RepairDecision::Local);

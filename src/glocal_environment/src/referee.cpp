@@ -112,9 +112,13 @@ TickOutcome Referee::closeTick() {
 }
 
 // Approach agents: every unfinished task no live agent holds is put to a round of the protocol
-// (all of them at tick 0). A round that placed nothing of the last one's tasks ends the mission:
-// nobody willing and capable is left for them, and without a planner nobody else will place them.
+// (all of them at tick 0). Without a planner nobody else will place a task, so the mission ends
+// when one is left with no live agent both capable and willing (w_i >= 0) to take it, or when
+// kMaxFruitlessRounds rounds in a row placed none of their tasks (replies keep missing: t_w, the
+// first-replies rules). A real fault waiting to be announced goes first: its round re-places
+// what the dead agent held.
 void Referee::allocationRound(std::uint32_t t, TickOutcome& out) {
+  constexpr int kMaxFruitlessRounds = 10;
   round_check_at_.reset();
   const std::vector<int> unplaced = orphanTasks(-1);
   if (unplaced.empty()) {
@@ -123,11 +127,31 @@ void Referee::allocationRound(std::uint32_t t, TickOutcome& out) {
       reschedule_at_ = t;  // the initial allocation is in every state of this tick: t_rp
     }
     round_tasks_.clear();
+    fruitless_rounds_ = 0;
     return;
   }
-  if (!round_tasks_.empty() && unplaced == round_tasks_) {
-    abort_ = "no agent would take " + mission_.tasks[unplaced.front()].name + " (approach agents: " +
-             std::to_string(unplaced.size()) + " task(s) left unplaced by two rounds in a row)";
+  if (!faults_.empty()) {
+    round_check_at_ = t + 1;  // after the fault's own round
+    return;
+  }
+  for (int task : unplaced) {
+    bool someone = false;
+    for (int a : world_.liveAgents()) {
+      const auto own = config_.willingness_by_agent.find(mission_.agents[a].name);
+      const double w = own != config_.willingness_by_agent.end() ? own->second : config_.willingness;
+      someone = someone || (glocal::canDo(world_.capabilities(a), mission_.tasks[task].capability) && w >= 0);
+    }
+    if (!someone) {
+      abort_ = "no live agent is capable of and willing to take " + mission_.tasks[task].name +
+               " (approach agents: no planner to fall back on)";
+      finishAborted(out);
+      return;
+    }
+  }
+  fruitless_rounds_ = !round_tasks_.empty() && unplaced == round_tasks_ ? fruitless_rounds_ + 1 : 0;
+  if (fruitless_rounds_ >= kMaxFruitlessRounds) {
+    abort_ = "no agent took " + mission_.tasks[unplaced.front()].name + " in " + std::to_string(kMaxFruitlessRounds) +
+             " rounds in a row (approach agents: " + std::to_string(unplaced.size()) + " task(s) unplaced)";
     finishAborted(out);
     return;
   }

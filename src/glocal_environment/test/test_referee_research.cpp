@@ -114,19 +114,58 @@ TEST(RefereeAgents, TickZeroIsAnAllocationRoundOverEveryTaskAndNoFailureIsDrawnB
   EXPECT_TRUE(r.result().failures.empty()) << "an allocation round is not a failure";
 }
 
-TEST(RefereeAgents, WhatARoundLeavesUnplacedGoesToTheNextAndTwoFruitlessRoundsAbort) {
+TEST(RefereeAgents, WhatARoundLeavesUnplacedIsRetriedUntilTenRoundsInARowPlaceNothing) {
+  // t3 (c) has capable, willing agents (a0, a1, a2 at w = 0): replies that keep missing (t_w, the
+  // first-replies rules) are retried, each tick, and only ten fruitless rounds in a row give up.
   const auto m = mission();
   glocal::RunConfig c = config(0);
   c.approach = glocal::Approach::Agents;
   Referee r(m, c, 1);
   close(r, nobodyHolds(0));
-  const TickOutcome t1 = close(r, before(1));  // t3 found no winner in round 0
-  EXPECT_TRUE(t1.allocation_round);
+  for (std::uint32_t t = 1; t <= 10; ++t) {
+    const TickOutcome out = close(r, before(t));  // t3 found no winner in the round before
+    ASSERT_FALSE(out.finished) << "tick " << t;
+    EXPECT_TRUE(out.allocation_round);
+    EXPECT_EQ(out.repair_tasks, std::vector<int>{3});
+  }
+  const TickOutcome t11 = close(r, before(11));
+  EXPECT_TRUE(t11.finished);
+  EXPECT_NE(t11.aborted.find("t3 in 10 rounds"), std::string::npos) << t11.aborted;
+  EXPECT_EQ(r.result().aborted, t11.aborted);
+}
+
+TEST(RefereeAgents, ATaskNoLiveAgentWouldTakeAbortsAtOnce) {
+  // Every agent with c unwilling (w < 0): nobody will ever take t3.
+  const auto m = mission();
+  glocal::RunConfig c = config(0);
+  c.approach = glocal::Approach::Agents;
+  c.willingness = -0.5;
+  c.willingness_by_agent = {{"a1", 0.0}};  // a1 has c and d but only a1 is willing ...
+  Referee willing(m, c, 1);
+  close(willing, nobodyHolds(0));
+  EXPECT_FALSE(close(willing, before(1)).finished) << "a1 is capable and willing: retried";
+  c.willingness_by_agent = {};
+  Referee nobody(m, c, 1);
+  const TickOutcome t0 = close(nobody, nobodyHolds(0));  // already the round of tick 0 is hopeless
+  EXPECT_TRUE(t0.finished);
+  EXPECT_FALSE(t0.allocation_round);
+  EXPECT_NE(t0.aborted.find("capable of and willing to take t0"), std::string::npos) << t0.aborted;
+}
+
+TEST(RefereeAgents, AnAgentThatDiedAfterWinningIsLeftToItsFaultsRound) {
+  const auto m = mission();
+  glocal::RunConfig c = config(0);
+  c.approach = glocal::Approach::Agents;
+  Referee r(m, c, 1);
+  close(r, nobodyHolds(0));
+  // a2 won t3 in round 0 and died before reporting tick 1: t3 is in nobody's state, but the
+  // crash's round (announced at tick 1) re-places it; no allocation round competes with it.
+  EXPECT_TRUE(r.agentLeft(2, FailureCause::Crash));
+  const TickOutcome t1 = close(r, {report(0, 1, {0, 0}, {0, 1}), report(1, 1, {0, 0}, {2})});
+  EXPECT_FALSE(t1.allocation_round);
+  ASSERT_TRUE(t1.failed_agent);
+  EXPECT_EQ(*t1.failed_agent, 2);
   EXPECT_EQ(t1.repair_tasks, std::vector<int>{3});
-  const TickOutcome t2 = close(r, before(2));  // nor in round 1: nobody will take it
-  EXPECT_TRUE(t2.finished);
-  EXPECT_NE(t2.aborted.find("t3"), std::string::npos) << t2.aborted;
-  EXPECT_EQ(r.result().aborted, t2.aborted);
 }
 
 TEST(RefereeAgents, AFailureRoundThatLeavesATaskUnplacedIsFollowedByAnAllocationRound) {

@@ -4,6 +4,7 @@
 // Reads the same parameter files as the launch (config/ defaults, then the overlay), writes the
 // same result file as the environment node and prints one summary line. Exit 2 on bad input
 // (naming the file, field and value), 1 if the run itself fails.
+#include <algorithm>
 #include <chrono>
 #include <iostream>
 #include <optional>
@@ -104,7 +105,17 @@ int main(int argc, char** argv) {
     std::cout << "glocal_sim: " << mission.name << ": makespan " << r.makespan_ticks << " ticks, "
               << r.failures.size() << " failures (planner " << r.replans_planner << ", agents " << r.replans_agents
               << "), " << sim.referee().world().executions() << " executions, approach " << approach << ", seed "
-              << seed << ", wall " << wall << " s" << (output.empty() ? "" : ", result " + output) << "\n";
+              << seed << ", wall " << wall << " s";
+    const auto& replans = sim.replanWallTimes();
+    if (!replans.empty()) {
+      double sum = 0, worst = 0;
+      for (double w : replans) {
+        sum += w;
+        worst = std::max(worst, w);
+      }
+      std::cout << ", GA re-plans " << sum / static_cast<double>(replans.size()) << " s mean, " << worst << " s max";
+    }
+    std::cout << (output.empty() ? "" : ", result " + output) << "\n";
     return 0;
   } catch (const glocal::MissionError& e) {
     std::cerr << "glocal_sim: the run failed: " << e.what() << "\n";

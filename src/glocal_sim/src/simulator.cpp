@@ -170,6 +170,7 @@ void Simulator::computeReplan(std::uint32_t now) {
   glocal::Plan plan =
       glocal_planner::planMission(mission_, glocal::replanningProblem(mission_, progress()), ga_, r.plan_id);
   const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  replan_wall_s_.push_back(wall_s);
   if (config_.replan_model == glocal::ReplanModel::Realtime && config_.max_rate_hz > 0) {
     const auto ticks = static_cast<std::uint32_t>(std::max(1.0, std::ceil(wall_s * config_.max_rate_hz)));
     arriving_ = Arrival{std::move(plan), r, now + ticks - 1};

@@ -133,6 +133,7 @@ class Referee {
   // the tasks of that round (a round that places none of them cannot be retried usefully).
   std::optional<std::uint32_t> round_check_at_;
   std::vector<int> round_tasks_;
+  int fruitless_rounds_ = 0;                       // rounds in a row that placed none of their tasks
   bool allocated_ = false;                         // the initial allocation round succeeded
   std::string abort_;
 };

@@ -45,6 +45,8 @@ class Simulator {
   void run(std::uint32_t max_ticks = 1000000);
 
   const glocal_environment::Referee& referee() const { return *referee_; }
+  // Wall time of each re-plan's GA run, in order [s] (in the real-time model, the re-plan's cost).
+  const std::vector<double>& replanWallTimes() const { return replan_wall_s_; }
   // The result file's text (the environment's format), wall_time_s = the simulation's.
   std::string resultYaml(double wall_time_s) const;
 
@@ -82,6 +84,7 @@ class Simulator {
     std::uint32_t at_tick = 0;
   };
   std::optional<Arrival> arriving_;
+  std::vector<double> replan_wall_s_;
 };
 
 }  // namespace glocal_sim

@@ -1,0 +1,62 @@
+mission: problem_1
+approach: adaptive
+seed: 112006
+makespan_ticks: 413
+tick_s: 1.0
+failures:
+  - {agent: agent_6, tick: 121, repaired_by: planner, cause: injected, kind: partial, capability: camera}
+  - {agent: agent_3, tick: 220, repaired_by: agents, cause: injected, kind: partial, capability: camera}
+replans: {planner: 1, agents: 1}
+tasks: {total: 50, completed: 50, executions: 50}
+completions:
+  task_0: {agent: agent_1, tick: 333}
+  task_1: {agent: agent_0, tick: 148}
+  task_2: {agent: agent_6, tick: 172}
+  task_3: {agent: agent_4, tick: 121}
+  task_4: {agent: agent_6, tick: 35}
+  task_5: {agent: agent_0, tick: 107}
+  task_6: {agent: agent_5, tick: 70}
+  task_7: {agent: agent_6, tick: 117}
+  task_8: {agent: agent_2, tick: 108}
+  task_9: {agent: agent_8, tick: 35}
+  task_10: {agent: agent_3, tick: 207}
+  task_11: {agent: agent_8, tick: 153}
+  task_12: {agent: agent_2, tick: 50}
+  task_13: {agent: agent_4, tick: 274}
+  task_14: {agent: agent_7, tick: 382}
+  task_15: {agent: agent_8, tick: 268}
+  task_16: {agent: agent_3, tick: 89}
+  task_17: {agent: agent_9, tick: 84}
+  task_18: {agent: agent_8, tick: 82}
+  task_19: {agent: agent_7, tick: 310}
+  task_20: {agent: agent_0, tick: 331}
+  task_21: {agent: agent_5, tick: 284}
+  task_22: {agent: agent_3, tick: 185}
+  task_23: {agent: agent_1, tick: 42}
+  task_24: {agent: agent_7, tick: 238}
+  task_25: {agent: agent_7, tick: 412}
+  task_26: {agent: agent_0, tick: 211}
+  task_27: {agent: agent_2, tick: 298}
+  task_28: {agent: agent_6, tick: 295}
+  task_29: {agent: agent_1, tick: 111}
+  task_30: {agent: agent_6, tick: 335}
+  task_31: {agent: agent_3, tick: 46}
+  task_32: {agent: agent_6, tick: 234}
+  task_33: {agent: agent_5, tick: 330}
+  task_34: {agent: agent_2, tick: 335}
+  task_35: {agent: agent_3, tick: 290}
+  task_36: {agent: agent_4, tick: 319}
+  task_37: {agent: agent_4, tick: 223}
+  task_38: {agent: agent_1, tick: 288}
+  task_39: {agent: agent_9, tick: 286}
+  task_40: {agent: agent_9, tick: 184}
+  task_41: {agent: agent_2, tick: 249}
+  task_42: {agent: agent_0, tick: 259}
+  task_43: {agent: agent_7, tick: 182}
+  task_44: {agent: agent_8, tick: 301}
+  task_45: {agent: agent_7, tick: 79}
+  task_46: {agent: agent_5, tick: 233}
+  task_47: {agent: agent_0, tick: 64}
+  task_48: {agent: agent_1, tick: 224}
+  task_49: {agent: agent_8, tick: 186}
+wall_time_s: 0.188351496

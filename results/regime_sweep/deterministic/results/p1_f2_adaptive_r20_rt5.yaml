@@ -1,0 +1,62 @@
+mission: problem_1
+approach: adaptive
+seed: 112020
+makespan_ticks: 431
+tick_s: 1.0
+failures:
+  - {agent: agent_9, tick: 85, repaired_by: planner, cause: injected, kind: full}
+  - {agent: agent_3, tick: 232, repaired_by: agents, cause: injected, kind: full}
+replans: {planner: 1, agents: 1}
+tasks: {total: 50, completed: 50, executions: 50}
+completions:
+  task_0: {agent: agent_0, tick: 353}
+  task_1: {agent: agent_1, tick: 133}
+  task_2: {agent: agent_0, tick: 23}
+  task_3: {agent: agent_1, tick: 347}
+  task_4: {agent: agent_2, tick: 184}
+  task_5: {agent: agent_5, tick: 33}
+  task_6: {agent: agent_6, tick: 69}
+  task_7: {agent: agent_4, tick: 292}
+  task_8: {agent: agent_6, tick: 168}
+  task_9: {agent: agent_7, tick: 36}
+  task_10: {agent: agent_5, tick: 189}
+  task_11: {agent: agent_7, tick: 195}
+  task_12: {agent: agent_6, tick: 216}
+  task_13: {agent: agent_4, tick: 345}
+  task_14: {agent: agent_8, tick: 316}
+  task_15: {agent: agent_7, tick: 310}
+  task_16: {agent: agent_3, tick: 50}
+  task_17: {agent: agent_2, tick: 352}
+  task_18: {agent: agent_8, tick: 61}
+  task_19: {agent: agent_6, tick: 286}
+  task_20: {agent: agent_0, tick: 307}
+  task_21: {agent: agent_2, tick: 137}
+  task_22: {agent: agent_5, tick: 249}
+  task_23: {agent: agent_2, tick: 368}
+  task_24: {agent: agent_8, tick: 254}
+  task_25: {agent: agent_8, tick: 346}
+  task_26: {agent: agent_4, tick: 145}
+  task_27: {agent: agent_5, tick: 347}
+  task_28: {agent: agent_2, tick: 430}
+  task_29: {agent: agent_0, tick: 125}
+  task_30: {agent: agent_9, tick: 37}
+  task_31: {agent: agent_5, tick: 380}
+  task_32: {agent: agent_0, tick: 84}
+  task_33: {agent: agent_3, tick: 181}
+  task_34: {agent: agent_3, tick: 26}
+  task_35: {agent: agent_2, tick: 33}
+  task_36: {agent: agent_1, tick: 56}
+  task_37: {agent: agent_4, tick: 225}
+  task_38: {agent: agent_1, tick: 196}
+  task_39: {agent: agent_6, tick: 339}
+  task_40: {agent: agent_2, tick: 226}
+  task_41: {agent: agent_2, tick: 301}
+  task_42: {agent: agent_0, tick: 235}
+  task_43: {agent: agent_7, tick: 141}
+  task_44: {agent: agent_7, tick: 343}
+  task_45: {agent: agent_8, tick: 186}
+  task_46: {agent: agent_8, tick: 108}
+  task_47: {agent: agent_0, tick: 175}
+  task_48: {agent: agent_1, tick: 269}
+  task_49: {agent: agent_7, tick: 228}
+wall_time_s: 0.311204229

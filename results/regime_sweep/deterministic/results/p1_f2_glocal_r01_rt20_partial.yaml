@@ -1,0 +1,62 @@
+mission: problem_1
+approach: glocal
+seed: 112001
+makespan_ticks: 373
+tick_s: 1.0
+failures:
+  - {agent: agent_0, tick: 183, repaired_by: agents, cause: injected, kind: partial, capability: gripper}
+  - {agent: agent_3, tick: 231, repaired_by: agents, cause: injected, kind: partial, capability: sonar}
+replans: {planner: 0, agents: 2}
+tasks: {total: 50, completed: 50, executions: 50}
+completions:
+  task_0: {agent: agent_0, tick: 235}
+  task_1: {agent: agent_4, tick: 202}
+  task_2: {agent: agent_0, tick: 23}
+  task_3: {agent: agent_4, tick: 286}
+  task_4: {agent: agent_5, tick: 136}
+  task_5: {agent: agent_1, tick: 279}
+  task_6: {agent: agent_2, tick: 119}
+  task_7: {agent: agent_1, tick: 199}
+  task_8: {agent: agent_6, tick: 145}
+  task_9: {agent: agent_8, tick: 146}
+  task_10: {agent: agent_3, tick: 121}
+  task_11: {agent: agent_8, tick: 248}
+  task_12: {agent: agent_2, tick: 50}
+  task_13: {agent: agent_1, tick: 127}
+  task_14: {agent: agent_3, tick: 157}
+  task_15: {agent: agent_8, tick: 80}
+  task_16: {agent: agent_3, tick: 196}
+  task_17: {agent: agent_2, tick: 235}
+  task_18: {agent: agent_6, tick: 55}
+  task_19: {agent: agent_7, tick: 158}
+  task_20: {agent: agent_9, tick: 227}
+  task_21: {agent: agent_5, tick: 90}
+  task_22: {agent: agent_3, tick: 99}
+  task_23: {agent: agent_2, tick: 197}
+  task_24: {agent: agent_7, tick: 216}
+  task_25: {agent: agent_6, tick: 284}
+  task_26: {agent: agent_0, tick: 107}
+  task_27: {agent: agent_2, tick: 334}
+  task_28: {agent: agent_5, tick: 189}
+  task_29: {agent: agent_4, tick: 76}
+  task_30: {agent: agent_0, tick: 38}
+  task_31: {agent: agent_8, tick: 229}
+  task_32: {agent: agent_9, tick: 132}
+  task_33: {agent: agent_5, tick: 276}
+  task_34: {agent: agent_2, tick: 372}
+  task_35: {agent: agent_2, tick: 84}
+  task_36: {agent: agent_6, tick: 235}
+  task_37: {agent: agent_1, tick: 75}
+  task_38: {agent: agent_4, tick: 173}
+  task_39: {agent: agent_9, tick: 345}
+  task_40: {agent: agent_6, tick: 207}
+  task_41: {agent: agent_2, tick: 286}
+  task_42: {agent: agent_9, tick: 277}
+  task_43: {agent: agent_7, tick: 286}
+  task_44: {agent: agent_8, tick: 113}
+  task_45: {agent: agent_7, tick: 79}
+  task_46: {agent: agent_5, tick: 39}
+  task_47: {agent: agent_9, tick: 51}
+  task_48: {agent: agent_0, tick: 171}
+  task_49: {agent: agent_8, tick: 184}
+wall_time_s: 0.092194344

@@ -1,0 +1,62 @@
+mission: problem_1
+approach: glocal
+seed: 112020
+makespan_ticks: 481
+tick_s: 1.0
+failures:
+  - {agent: agent_9, tick: 85, repaired_by: agents, cause: injected, kind: full}
+  - {agent: agent_2, tick: 312, repaired_by: agents, cause: injected, kind: full}
+replans: {planner: 0, agents: 2}
+tasks: {total: 50, completed: 50, executions: 50}
+completions:
+  task_0: {agent: agent_5, tick: 133}
+  task_1: {agent: agent_1, tick: 130}
+  task_2: {agent: agent_0, tick: 23}
+  task_3: {agent: agent_1, tick: 214}
+  task_4: {agent: agent_4, tick: 210}
+  task_5: {agent: agent_5, tick: 33}
+  task_6: {agent: agent_6, tick: 69}
+  task_7: {agent: agent_6, tick: 120}
+  task_8: {agent: agent_5, tick: 192}
+  task_9: {agent: agent_7, tick: 36}
+  task_10: {agent: agent_6, tick: 297}
+  task_11: {agent: agent_3, tick: 297}
+  task_12: {agent: agent_5, tick: 240}
+  task_13: {agent: agent_6, tick: 214}
+  task_14: {agent: agent_6, tick: 173}
+  task_15: {agent: agent_8, tick: 212}
+  task_16: {agent: agent_3, tick: 50}
+  task_17: {agent: agent_0, tick: 226}
+  task_18: {agent: agent_8, tick: 61}
+  task_19: {agent: agent_7, tick: 276}
+  task_20: {agent: agent_6, tick: 480}
+  task_21: {agent: agent_2, tick: 134}
+  task_22: {agent: agent_6, tick: 275}
+  task_23: {agent: agent_0, tick: 187}
+  task_24: {agent: agent_5, tick: 292}
+  task_25: {agent: agent_8, tick: 297}
+  task_26: {agent: agent_4, tick: 112}
+  task_27: {agent: agent_3, tick: 245}
+  task_28: {agent: agent_1, tick: 293}
+  task_29: {agent: agent_0, tick: 122}
+  task_30: {agent: agent_9, tick: 37}
+  task_31: {agent: agent_3, tick: 278}
+  task_32: {agent: agent_0, tick: 84}
+  task_33: {agent: agent_2, tick: 181}
+  task_34: {agent: agent_3, tick: 26}
+  task_35: {agent: agent_2, tick: 33}
+  task_36: {agent: agent_1, tick: 56}
+  task_37: {agent: agent_4, tick: 274}
+  task_38: {agent: agent_5, tick: 88}
+  task_39: {agent: agent_6, tick: 399}
+  task_40: {agent: agent_0, tick: 280}
+  task_41: {agent: agent_3, tick: 366}
+  task_42: {agent: agent_2, tick: 279}
+  task_43: {agent: agent_7, tick: 127}
+  task_44: {agent: agent_3, tick: 133}
+  task_45: {agent: agent_7, tick: 197}
+  task_46: {agent: agent_8, tick: 105}
+  task_47: {agent: agent_2, tick: 218}
+  task_48: {agent: agent_4, tick: 175}
+  task_49: {agent: agent_3, tick: 175}
+wall_time_s: 0.179932259

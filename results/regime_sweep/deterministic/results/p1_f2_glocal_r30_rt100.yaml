@@ -1,0 +1,62 @@
+mission: problem_1
+approach: glocal
+seed: 112030
+makespan_ticks: 401
+tick_s: 1.0
+failures:
+  - {agent: agent_1, tick: 180, repaired_by: agents, cause: injected, kind: full}
+  - {agent: agent_5, tick: 248, repaired_by: agents, cause: injected, kind: full}
+replans: {planner: 0, agents: 2}
+tasks: {total: 50, completed: 50, executions: 50}
+completions:
+  task_0: {agent: agent_4, tick: 218}
+  task_1: {agent: agent_4, tick: 246}
+  task_2: {agent: agent_9, tick: 190}
+  task_3: {agent: agent_5, tick: 222}
+  task_4: {agent: agent_0, tick: 94}
+  task_5: {agent: agent_4, tick: 287}
+  task_6: {agent: agent_2, tick: 140}
+  task_7: {agent: agent_3, tick: 299}
+  task_8: {agent: agent_2, tick: 58}
+  task_9: {agent: agent_7, tick: 217}
+  task_10: {agent: agent_3, tick: 123}
+  task_11: {agent: agent_8, tick: 136}
+  task_12: {agent: agent_6, tick: 303}
+  task_13: {agent: agent_3, tick: 226}
+  task_14: {agent: agent_3, tick: 96}
+  task_15: {agent: agent_7, tick: 175}
+  task_16: {agent: agent_8, tick: 60}
+  task_17: {agent: agent_9, tick: 84}
+  task_18: {agent: agent_8, tick: 213}
+  task_19: {agent: agent_3, tick: 400}
+  task_20: {agent: agent_0, tick: 252}
+  task_21: {agent: agent_5, tick: 62}
+  task_22: {agent: agent_3, tick: 183}
+  task_23: {agent: agent_6, tick: 80}
+  task_24: {agent: agent_7, tick: 79}
+  task_25: {agent: agent_3, tick: 60}
+  task_26: {agent: agent_1, tick: 166}
+  task_27: {agent: agent_2, tick: 299}
+  task_28: {agent: agent_1, tick: 69}
+  task_29: {agent: agent_5, tick: 141}
+  task_30: {agent: agent_2, tick: 90}
+  task_31: {agent: agent_8, tick: 117}
+  task_32: {agent: agent_0, tick: 72}
+  task_33: {agent: agent_5, tick: 108}
+  task_34: {agent: agent_2, tick: 243}
+  task_35: {agent: agent_3, tick: 328}
+  task_36: {agent: agent_2, tick: 193}
+  task_37: {agent: agent_4, tick: 64}
+  task_38: {agent: agent_4, tick: 173}
+  task_39: {agent: agent_0, tick: 306}
+  task_40: {agent: agent_9, tick: 138}
+  task_41: {agent: agent_6, tick: 135}
+  task_42: {agent: agent_9, tick: 252}
+  task_43: {agent: agent_6, tick: 241}
+  task_44: {agent: agent_7, tick: 299}
+  task_45: {agent: agent_6, tick: 350}
+  task_46: {agent: agent_8, tick: 257}
+  task_47: {agent: agent_9, tick: 300}
+  task_48: {agent: agent_0, tick: 180}
+  task_49: {agent: agent_7, tick: 256}
+wall_time_s: 0.091238949

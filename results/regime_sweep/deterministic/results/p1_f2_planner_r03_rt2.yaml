@@ -1,0 +1,62 @@
+mission: problem_1
+approach: planner
+seed: 112003
+makespan_ticks: 434
+tick_s: 1.0
+failures:
+  - {agent: agent_4, tick: 87, repaired_by: planner, cause: injected, kind: full}
+  - {agent: agent_6, tick: 180, repaired_by: planner, cause: injected, kind: full}
+replans: {planner: 2, agents: 0}
+tasks: {total: 50, completed: 50, executions: 50}
+completions:
+  task_0: {agent: agent_2, tick: 141}
+  task_1: {agent: agent_5, tick: 24}
+  task_2: {agent: agent_2, tick: 38}
+  task_3: {agent: agent_1, tick: 342}
+  task_4: {agent: agent_0, tick: 334}
+  task_5: {agent: agent_1, tick: 386}
+  task_6: {agent: agent_2, tick: 216}
+  task_7: {agent: agent_1, tick: 159}
+  task_8: {agent: agent_5, tick: 75}
+  task_9: {agent: agent_8, tick: 232}
+  task_10: {agent: agent_3, tick: 353}
+  task_11: {agent: agent_7, tick: 169}
+  task_12: {agent: agent_2, tick: 297}
+  task_13: {agent: agent_3, tick: 70}
+  task_14: {agent: agent_8, tick: 357}
+  task_15: {agent: agent_8, tick: 190}
+  task_16: {agent: agent_8, tick: 306}
+  task_17: {agent: agent_6, tick: 135}
+  task_18: {agent: agent_5, tick: 361}
+  task_19: {agent: agent_7, tick: 372}
+  task_20: {agent: agent_9, tick: 170}
+  task_21: {agent: agent_5, tick: 313}
+  task_22: {agent: agent_3, tick: 412}
+  task_23: {agent: agent_1, tick: 42}
+  task_24: {agent: agent_7, tick: 301}
+  task_25: {agent: agent_3, tick: 122}
+  task_26: {agent: agent_5, tick: 169}
+  task_27: {agent: agent_3, tick: 246}
+  task_28: {agent: agent_1, tick: 239}
+  task_29: {agent: agent_5, tick: 382}
+  task_30: {agent: agent_2, tick: 23}
+  task_31: {agent: agent_7, tick: 201}
+  task_32: {agent: agent_0, tick: 311}
+  task_33: {agent: agent_5, tick: 255}
+  task_34: {agent: agent_3, tick: 191}
+  task_35: {agent: agent_2, tick: 246}
+  task_36: {agent: agent_3, tick: 303}
+  task_37: {agent: agent_0, tick: 397}
+  task_38: {agent: agent_0, tick: 147}
+  task_39: {agent: agent_9, tick: 346}
+  task_40: {agent: agent_0, tick: 415}
+  task_41: {agent: agent_2, tick: 413}
+  task_42: {agent: agent_0, tick: 235}
+  task_43: {agent: agent_8, tick: 112}
+  task_44: {agent: agent_7, tick: 26}
+  task_45: {agent: agent_7, tick: 433}
+  task_46: {agent: agent_7, tick: 83}
+  task_47: {agent: agent_9, tick: 254}
+  task_48: {agent: agent_0, tick: 70}
+  task_49: {agent: agent_8, tick: 23}
+wall_time_s: 0.366714581

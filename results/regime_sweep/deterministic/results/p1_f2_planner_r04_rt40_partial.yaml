@@ -1,0 +1,62 @@
+mission: problem_1
+approach: planner
+seed: 112004
+makespan_ticks: 476
+tick_s: 1.0
+failures:
+  - {agent: agent_0, tick: 78, repaired_by: planner, cause: injected, kind: partial, capability: lidar}
+  - {agent: agent_5, tick: 216, repaired_by: planner, cause: injected, kind: partial, capability: camera}
+replans: {planner: 2, agents: 0}
+tasks: {total: 50, completed: 50, executions: 50}
+completions:
+  task_0: {agent: agent_1, tick: 175}
+  task_1: {agent: agent_6, tick: 68}
+  task_2: {agent: agent_6, tick: 31}
+  task_3: {agent: agent_1, tick: 343}
+  task_4: {agent: agent_0, tick: 36}
+  task_5: {agent: agent_4, tick: 406}
+  task_6: {agent: agent_5, tick: 458}
+  task_7: {agent: agent_2, tick: 204}
+  task_8: {agent: agent_5, tick: 187}
+  task_9: {agent: agent_3, tick: 186}
+  task_10: {agent: agent_5, tick: 398}
+  task_11: {agent: agent_8, tick: 158}
+  task_12: {agent: agent_3, tick: 398}
+  task_13: {agent: agent_2, tick: 297}
+  task_14: {agent: agent_8, tick: 444}
+  task_15: {agent: agent_7, tick: 371}
+  task_16: {agent: agent_7, tick: 71}
+  task_17: {agent: agent_9, tick: 301}
+  task_18: {agent: agent_7, tick: 432}
+  task_19: {agent: agent_3, tick: 468}
+  task_20: {agent: agent_2, tick: 76}
+  task_21: {agent: agent_6, tick: 197}
+  task_22: {agent: agent_5, tick: 376}
+  task_23: {agent: agent_1, tick: 461}
+  task_24: {agent: agent_8, tick: 381}
+  task_25: {agent: agent_8, tick: 473}
+  task_26: {agent: agent_4, tick: 195}
+  task_27: {agent: agent_2, tick: 466}
+  task_28: {agent: agent_1, tick: 422}
+  task_29: {agent: agent_4, tick: 465}
+  task_30: {agent: agent_0, tick: 18}
+  task_31: {agent: agent_6, tick: 408}
+  task_32: {agent: agent_0, tick: 211}
+  task_33: {agent: agent_6, tick: 311}
+  task_34: {agent: agent_3, tick: 26}
+  task_35: {agent: agent_5, tick: 290}
+  task_36: {agent: agent_2, tick: 396}
+  task_37: {agent: agent_2, tick: 356}
+  task_38: {agent: agent_4, tick: 377}
+  task_39: {agent: agent_9, tick: 432}
+  task_40: {agent: agent_0, tick: 307}
+  task_41: {agent: agent_6, tick: 453}
+  task_42: {agent: agent_9, tick: 152}
+  task_43: {agent: agent_8, tick: 325}
+  task_44: {agent: agent_8, tick: 67}
+  task_45: {agent: agent_3, tick: 348}
+  task_46: {agent: agent_7, tick: 475}
+  task_47: {agent: agent_9, tick: 51}
+  task_48: {agent: agent_4, tick: 312}
+  task_49: {agent: agent_8, tick: 23}
+wall_time_s: 0.666148261

@@ -1,0 +1,62 @@
+mission: problem_1
+approach: planner
+seed: 112006
+makespan_ticks: 578
+tick_s: 1.0
+failures:
+  - {agent: agent_6, tick: 121, repaired_by: planner, cause: injected, kind: partial, capability: camera}
+  - {agent: agent_3, tick: 310, repaired_by: planner, cause: injected, kind: partial, capability: camera}
+replans: {planner: 2, agents: 0}
+tasks: {total: 50, completed: 50, executions: 50}
+completions:
+  task_0: {agent: agent_1, tick: 464}
+  task_1: {agent: agent_0, tick: 238}
+  task_2: {agent: agent_6, tick: 262}
+  task_3: {agent: agent_4, tick: 121}
+  task_4: {agent: agent_6, tick: 35}
+  task_5: {agent: agent_0, tick: 107}
+  task_6: {agent: agent_5, tick: 70}
+  task_7: {agent: agent_6, tick: 117}
+  task_8: {agent: agent_2, tick: 108}
+  task_9: {agent: agent_8, tick: 35}
+  task_10: {agent: agent_3, tick: 297}
+  task_11: {agent: agent_8, tick: 243}
+  task_12: {agent: agent_2, tick: 50}
+  task_13: {agent: agent_3, tick: 462}
+  task_14: {agent: agent_8, tick: 548}
+  task_15: {agent: agent_8, tick: 469}
+  task_16: {agent: agent_3, tick: 89}
+  task_17: {agent: agent_9, tick: 84}
+  task_18: {agent: agent_8, tick: 82}
+  task_19: {agent: agent_7, tick: 481}
+  task_20: {agent: agent_9, tick: 494}
+  task_21: {agent: agent_6, tick: 527}
+  task_22: {agent: agent_3, tick: 275}
+  task_23: {agent: agent_1, tick: 42}
+  task_24: {agent: agent_7, tick: 538}
+  task_25: {agent: agent_8, tick: 577}
+  task_26: {agent: agent_0, tick: 301}
+  task_27: {agent: agent_2, tick: 458}
+  task_28: {agent: agent_3, tick: 576}
+  task_29: {agent: agent_1, tick: 111}
+  task_30: {agent: agent_0, tick: 547}
+  task_31: {agent: agent_3, tick: 46}
+  task_32: {agent: agent_6, tick: 457}
+  task_33: {agent: agent_6, tick: 573}
+  task_34: {agent: agent_2, tick: 495}
+  task_35: {agent: agent_5, tick: 551}
+  task_36: {agent: agent_3, tick: 506}
+  task_37: {agent: agent_4, tick: 447}
+  task_38: {agent: agent_1, tick: 520}
+  task_39: {agent: agent_9, tick: 549}
+  task_40: {agent: agent_9, tick: 274}
+  task_41: {agent: agent_2, tick: 551}
+  task_42: {agent: agent_0, tick: 512}
+  task_43: {agent: agent_7, tick: 272}
+  task_44: {agent: agent_5, tick: 488}
+  task_45: {agent: agent_7, tick: 79}
+  task_46: {agent: agent_5, tick: 426}
+  task_47: {agent: agent_0, tick: 64}
+  task_48: {agent: agent_0, tick: 471}
+  task_49: {agent: agent_8, tick: 276}
+wall_time_s: 0.282073783

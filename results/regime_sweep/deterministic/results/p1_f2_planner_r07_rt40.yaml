@@ -1,0 +1,62 @@
+mission: problem_1
+approach: planner
+seed: 112007
+makespan_ticks: 457
+tick_s: 1.0
+failures:
+  - {agent: agent_8, tick: 188, repaired_by: planner, cause: injected, kind: full}
+  - {agent: agent_9, tick: 299, repaired_by: planner, cause: injected, kind: full}
+replans: {planner: 2, agents: 0}
+tasks: {total: 50, completed: 50, executions: 50}
+completions:
+  task_0: {agent: agent_0, tick: 263}
+  task_1: {agent: agent_0, tick: 116}
+  task_2: {agent: agent_0, tick: 349}
+  task_3: {agent: agent_2, tick: 177}
+  task_4: {agent: agent_2, tick: 29}
+  task_5: {agent: agent_2, tick: 360}
+  task_6: {agent: agent_5, tick: 134}
+  task_7: {agent: agent_4, tick: 171}
+  task_8: {agent: agent_6, tick: 122}
+  task_9: {agent: agent_3, tick: 142}
+  task_10: {agent: agent_6, tick: 418}
+  task_11: {agent: agent_5, tick: 237}
+  task_12: {agent: agent_5, tick: 66}
+  task_13: {agent: agent_4, tick: 98}
+  task_14: {agent: agent_7, tick: 389}
+  task_15: {agent: agent_8, tick: 112}
+  task_16: {agent: agent_6, tick: 258}
+  task_17: {agent: agent_9, tick: 139}
+  task_18: {agent: agent_3, tick: 189}
+  task_19: {agent: agent_7, tick: 278}
+  task_20: {agent: agent_2, tick: 439}
+  task_21: {agent: agent_5, tick: 383}
+  task_22: {agent: agent_6, tick: 396}
+  task_23: {agent: agent_4, tick: 288}
+  task_24: {agent: agent_7, tick: 133}
+  task_25: {agent: agent_6, tick: 452}
+  task_26: {agent: agent_1, tick: 126}
+  task_27: {agent: agent_3, tick: 52}
+  task_28: {agent: agent_1, tick: 374}
+  task_29: {agent: agent_0, tick: 400}
+  task_30: {agent: agent_0, tick: 451}
+  task_31: {agent: agent_8, tick: 172}
+  task_32: {agent: agent_9, tick: 56}
+  task_33: {agent: agent_5, tick: 456}
+  task_34: {agent: agent_3, tick: 417}
+  task_35: {agent: agent_5, tick: 100}
+  task_36: {agent: agent_4, tick: 50}
+  task_37: {agent: agent_1, tick: 441}
+  task_38: {agent: agent_0, tick: 179}
+  task_39: {agent: agent_0, tick: 69}
+  task_40: {agent: agent_6, tick: 183}
+  task_41: {agent: agent_3, tick: 374}
+  task_42: {agent: agent_2, tick: 282}
+  task_43: {agent: agent_7, tick: 77}
+  task_44: {agent: agent_8, tick: 41}
+  task_45: {agent: agent_6, tick: 63}
+  task_46: {agent: agent_5, tick: 407}
+  task_47: {agent: agent_2, tick: 100}
+  task_48: {agent: agent_1, tick: 189}
+  task_49: {agent: agent_3, tick: 103}
+wall_time_s: 0.891189728

@@ -1,0 +1,62 @@
+mission: problem_1
+approach: planner
+seed: 112008
+makespan_ticks: 434
+tick_s: 1.0
+failures:
+  - {agent: agent_5, tick: 177, repaired_by: planner, cause: injected, kind: full}
+  - {agent: agent_0, tick: 239, repaired_by: planner, cause: injected, kind: full}
+replans: {planner: 2, agents: 0}
+tasks: {total: 50, completed: 50, executions: 50}
+completions:
+  task_0: {agent: agent_1, tick: 429}
+  task_1: {agent: agent_4, tick: 218}
+  task_2: {agent: agent_0, tick: 211}
+  task_3: {agent: agent_1, tick: 170}
+  task_4: {agent: agent_4, tick: 275}
+  task_5: {agent: agent_4, tick: 342}
+  task_6: {agent: agent_5, tick: 142}
+  task_7: {agent: agent_6, tick: 147}
+  task_8: {agent: agent_2, tick: 58}
+  task_9: {agent: agent_8, tick: 138}
+  task_10: {agent: agent_6, tick: 320}
+  task_11: {agent: agent_3, tick: 110}
+  task_12: {agent: agent_6, tick: 69}
+  task_13: {agent: agent_6, tick: 423}
+  task_14: {agent: agent_6, tick: 240}
+  task_15: {agent: agent_7, tick: 71}
+  task_16: {agent: agent_7, tick: 340}
+  task_17: {agent: agent_9, tick: 326}
+  task_18: {agent: agent_8, tick: 61}
+  task_19: {agent: agent_8, tick: 342}
+  task_20: {agent: agent_2, tick: 315}
+  task_21: {agent: agent_2, tick: 138}
+  task_22: {agent: agent_6, tick: 380}
+  task_23: {agent: agent_3, tick: 341}
+  task_24: {agent: agent_8, tick: 399}
+  task_25: {agent: agent_6, tick: 289}
+  task_26: {agent: agent_1, tick: 314}
+  task_27: {agent: agent_3, tick: 81}
+  task_28: {agent: agent_0, tick: 73}
+  task_29: {agent: agent_1, tick: 88}
+  task_30: {agent: agent_0, tick: 176}
+  task_31: {agent: agent_3, tick: 427}
+  task_32: {agent: agent_0, tick: 147}
+  task_33: {agent: agent_2, tick: 433}
+  task_34: {agent: agent_3, tick: 26}
+  task_35: {agent: agent_5, tick: 108}
+  task_36: {agent: agent_4, tick: 50}
+  task_37: {agent: agent_4, tick: 101}
+  task_38: {agent: agent_1, tick: 384}
+  task_39: {agent: agent_9, tick: 143}
+  task_40: {agent: agent_6, tick: 177}
+  task_41: {agent: agent_3, tick: 396}
+  task_42: {agent: agent_2, tick: 366}
+  task_43: {agent: agent_7, tick: 141}
+  task_44: {agent: agent_8, tick: 105}
+  task_45: {agent: agent_5, tick: 58}
+  task_46: {agent: agent_3, tick: 231}
+  task_47: {agent: agent_9, tick: 51}
+  task_48: {agent: agent_4, tick: 416}
+  task_49: {agent: agent_8, tick: 177}
+wall_time_s: 0.304540933

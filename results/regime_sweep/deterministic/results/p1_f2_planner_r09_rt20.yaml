@@ -1,0 +1,62 @@
+mission: problem_1
+approach: planner
+seed: 112009
+makespan_ticks: 466
+tick_s: 1.0
+failures:
+  - {agent: agent_3, tick: 170, repaired_by: planner, cause: injected, kind: full}
+  - {agent: agent_6, tick: 251, repaired_by: planner, cause: injected, kind: full}
+replans: {planner: 2, agents: 0}
+tasks: {total: 50, completed: 50, executions: 50}
+completions:
+  task_0: {agent: agent_0, tick: 152}
+  task_1: {agent: agent_0, tick: 293}
+  task_2: {agent: agent_9, tick: 32}
+  task_3: {agent: agent_4, tick: 121}
+  task_4: {agent: agent_1, tick: 224}
+  task_5: {agent: agent_0, tick: 52}
+  task_6: {agent: agent_2, tick: 212}
+  task_7: {agent: agent_2, tick: 71}
+  task_8: {agent: agent_2, tick: 465}
+  task_9: {agent: agent_8, tick: 417}
+  task_10: {agent: agent_5, tick: 221}
+  task_11: {agent: agent_3, tick: 165}
+  task_12: {agent: agent_2, tick: 407}
+  task_13: {agent: agent_1, tick: 77}
+  task_14: {agent: agent_7, tick: 409}
+  task_15: {agent: agent_8, tick: 375}
+  task_16: {agent: agent_5, tick: 132}
+  task_17: {agent: agent_9, tick: 427}
+  task_18: {agent: agent_8, tick: 464}
+  task_19: {agent: agent_8, tick: 240}
+  task_20: {agent: agent_0, tick: 359}
+  task_21: {agent: agent_5, tick: 461}
+  task_22: {agent: agent_2, tick: 320}
+  task_23: {agent: agent_1, tick: 157}
+  task_24: {agent: agent_7, tick: 79}
+  task_25: {agent: agent_7, tick: 439}
+  task_26: {agent: agent_4, tick: 245}
+  task_27: {agent: agent_3, tick: 137}
+  task_28: {agent: agent_1, tick: 306}
+  task_29: {agent: agent_6, tick: 142}
+  task_30: {agent: agent_9, tick: 128}
+  task_31: {agent: agent_3, tick: 86}
+  task_32: {agent: agent_9, tick: 345}
+  task_33: {agent: agent_6, tick: 61}
+  task_34: {agent: agent_5, tick: 108}
+  task_35: {agent: agent_5, tick: 300}
+  task_36: {agent: agent_4, tick: 344}
+  task_37: {agent: agent_2, tick: 125}
+  task_38: {agent: agent_0, tick: 108}
+  task_39: {agent: agent_0, tick: 413}
+  task_40: {agent: agent_2, tick: 143}
+  task_41: {agent: agent_3, tick: 55}
+  task_42: {agent: agent_9, tick: 93}
+  task_43: {agent: agent_5, tick: 371}
+  task_44: {agent: agent_7, tick: 320}
+  task_45: {agent: agent_8, tick: 126}
+  task_46: {agent: agent_6, tick: 96}
+  task_47: {agent: agent_9, tick: 245}
+  task_48: {agent: agent_1, tick: 409}
+  task_49: {agent: agent_8, tick: 23}
+wall_time_s: 0.314240837

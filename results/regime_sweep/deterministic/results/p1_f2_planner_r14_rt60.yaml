@@ -1,0 +1,62 @@
+mission: problem_1
+approach: planner
+seed: 112014
+makespan_ticks: 597
+tick_s: 1.0
+failures:
+  - {agent: agent_8, tick: 161, repaired_by: planner, cause: injected, kind: full}
+  - {agent: agent_5, tick: 327, repaired_by: planner, cause: injected, kind: full}
+replans: {planner: 2, agents: 0}
+tasks: {total: 50, completed: 50, executions: 50}
+completions:
+  task_0: {agent: agent_4, tick: 558}
+  task_1: {agent: agent_2, tick: 299}
+  task_2: {agent: agent_6, tick: 578}
+  task_3: {agent: agent_1, tick: 568}
+  task_4: {agent: agent_6, tick: 91}
+  task_5: {agent: agent_1, tick: 265}
+  task_6: {agent: agent_5, tick: 70}
+  task_7: {agent: agent_2, tick: 95}
+  task_8: {agent: agent_2, tick: 445}
+  task_9: {agent: agent_3, tick: 141}
+  task_10: {agent: agent_6, tick: 301}
+  task_11: {agent: agent_8, tick: 25}
+  task_12: {agent: agent_2, tick: 494}
+  task_13: {agent: agent_0, tick: 316}
+  task_14: {agent: agent_5, tick: 296}
+  task_15: {agent: agent_7, tick: 155}
+  task_16: {agent: agent_3, tick: 21}
+  task_17: {agent: agent_0, tick: 483}
+  task_18: {agent: agent_3, tick: 492}
+  task_19: {agent: agent_7, tick: 492}
+  task_20: {agent: agent_9, tick: 562}
+  task_21: {agent: agent_3, tick: 445}
+  task_22: {agent: agent_2, tick: 596}
+  task_23: {agent: agent_4, tick: 322}
+  task_24: {agent: agent_8, tick: 157}
+  task_25: {agent: agent_5, tick: 260}
+  task_26: {agent: agent_0, tick: 63}
+  task_27: {agent: agent_6, tick: 518}
+  task_28: {agent: agent_1, tick: 465}
+  task_29: {agent: agent_1, tick: 88}
+  task_30: {agent: agent_0, tick: 86}
+  task_31: {agent: agent_8, tick: 57}
+  task_32: {agent: agent_6, tick: 69}
+  task_33: {agent: agent_3, tick: 539}
+  task_34: {agent: agent_3, tick: 58}
+  task_35: {agent: agent_2, tick: 33}
+  task_36: {agent: agent_2, tick: 148}
+  task_37: {agent: agent_5, tick: 124}
+  task_38: {agent: agent_4, tick: 514}
+  task_39: {agent: agent_9, tick: 97}
+  task_40: {agent: agent_9, tick: 445}
+  task_41: {agent: agent_6, tick: 470}
+  task_42: {agent: agent_0, tick: 593}
+  task_43: {agent: agent_7, tick: 77}
+  task_44: {agent: agent_7, tick: 254}
+  task_45: {agent: agent_7, tick: 552}
+  task_46: {agent: agent_7, tick: 311}
+  task_47: {agent: agent_9, tick: 284}
+  task_48: {agent: agent_4, tick: 118}
+  task_49: {agent: agent_3, tick: 278}
+wall_time_s: 0.931406992

@@ -1,0 +1,62 @@
+mission: problem_1
+approach: planner
+seed: 112015
+makespan_ticks: 564
+tick_s: 1.0
+failures:
+  - {agent: agent_0, tick: 110, repaired_by: planner, cause: injected, kind: partial, capability: gripper}
+  - {agent: agent_6, tick: 316, repaired_by: planner, cause: injected, kind: partial, capability: gripper}
+replans: {planner: 2, agents: 0}
+tasks: {total: 50, completed: 50, executions: 50}
+completions:
+  task_0: {agent: agent_0, tick: 491}
+  task_1: {agent: agent_4, tick: 561}
+  task_2: {agent: agent_2, tick: 240}
+  task_3: {agent: agent_4, tick: 312}
+  task_4: {agent: agent_2, tick: 41}
+  task_5: {agent: agent_1, tick: 553}
+  task_6: {agent: agent_3, tick: 72}
+  task_7: {agent: agent_5, tick: 559}
+  task_8: {agent: agent_5, tick: 315}
+  task_9: {agent: agent_6, tick: 296}
+  task_10: {agent: agent_3, tick: 553}
+  task_11: {agent: agent_8, tick: 425}
+  task_12: {agent: agent_5, tick: 257}
+  task_13: {agent: agent_3, tick: 240}
+  task_14: {agent: agent_7, tick: 534}
+  task_15: {agent: agent_7, tick: 71}
+  task_16: {agent: agent_8, tick: 268}
+  task_17: {agent: agent_2, tick: 562}
+  task_18: {agent: agent_7, tick: 237}
+  task_19: {agent: agent_8, tick: 558}
+  task_20: {agent: agent_9, tick: 479}
+  task_21: {agent: agent_6, tick: 59}
+  task_22: {agent: agent_3, tick: 531}
+  task_23: {agent: agent_1, tick: 288}
+  task_24: {agent: agent_7, tick: 471}
+  task_25: {agent: agent_7, tick: 563}
+  task_26: {agent: agent_1, tick: 508}
+  task_27: {agent: agent_6, tick: 528}
+  task_28: {agent: agent_4, tick: 498}
+  task_29: {agent: agent_0, tick: 302}
+  task_30: {agent: agent_2, tick: 23}
+  task_31: {agent: agent_6, tick: 561}
+  task_32: {agent: agent_9, tick: 286}
+  task_33: {agent: agent_6, tick: 240}
+  task_34: {agent: agent_2, tick: 492}
+  task_35: {agent: agent_5, tick: 108}
+  task_36: {agent: agent_1, tick: 56}
+  task_37: {agent: agent_4, tick: 64}
+  task_38: {agent: agent_0, tick: 547}
+  task_39: {agent: agent_9, tick: 533}
+  task_40: {agent: agent_2, tick: 83}
+  task_41: {agent: agent_6, tick: 480}
+  task_42: {agent: agent_9, tick: 111}
+  task_43: {agent: agent_5, tick: 491}
+  task_44: {agent: agent_8, tick: 67}
+  task_45: {agent: agent_5, tick: 58}
+  task_46: {agent: agent_6, tick: 84}
+  task_47: {agent: agent_9, tick: 51}
+  task_48: {agent: agent_0, tick: 70}
+  task_49: {agent: agent_8, tick: 23}
+wall_time_s: 0.26004368

@@ -1,0 +1,62 @@
+mission: problem_1
+approach: planner
+seed: 112015
+makespan_ticks: 521
+tick_s: 1.0
+failures:
+  - {agent: agent_0, tick: 110, repaired_by: planner, cause: injected, kind: full}
+  - {agent: agent_8, tick: 354, repaired_by: planner, cause: injected, kind: full}
+replans: {planner: 2, agents: 0}
+tasks: {total: 50, completed: 50, executions: 50}
+completions:
+  task_0: {agent: agent_1, tick: 254}
+  task_1: {agent: agent_2, tick: 214}
+  task_2: {agent: agent_2, tick: 339}
+  task_3: {agent: agent_1, tick: 481}
+  task_4: {agent: agent_2, tick: 41}
+  task_5: {agent: agent_1, tick: 340}
+  task_6: {agent: agent_3, tick: 72}
+  task_7: {agent: agent_4, tick: 353}
+  task_8: {agent: agent_3, tick: 310}
+  task_9: {agent: agent_7, tick: 209}
+  task_10: {agent: agent_5, tick: 281}
+  task_11: {agent: agent_7, tick: 250}
+  task_12: {agent: agent_3, tick: 253}
+  task_13: {agent: agent_4, tick: 464}
+  task_14: {agent: agent_8, tick: 288}
+  task_15: {agent: agent_7, tick: 71}
+  task_16: {agent: agent_8, tick: 327}
+  task_17: {agent: agent_9, tick: 468}
+  task_18: {agent: agent_3, tick: 469}
+  task_19: {agent: agent_7, tick: 474}
+  task_20: {agent: agent_9, tick: 242}
+  task_21: {agent: agent_6, tick: 59}
+  task_22: {agent: agent_5, tick: 259}
+  task_23: {agent: agent_6, tick: 251}
+  task_24: {agent: agent_6, tick: 520}
+  task_25: {agent: agent_5, tick: 315}
+  task_26: {agent: agent_4, tick: 266}
+  task_27: {agent: agent_6, tick: 316}
+  task_28: {agent: agent_2, tick: 483}
+  task_29: {agent: agent_3, tick: 436}
+  task_30: {agent: agent_2, tick: 23}
+  task_31: {agent: agent_7, tick: 281}
+  task_32: {agent: agent_9, tick: 327}
+  task_33: {agent: agent_3, tick: 516}
+  task_34: {agent: agent_5, tick: 463}
+  task_35: {agent: agent_5, tick: 108}
+  task_36: {agent: agent_1, tick: 56}
+  task_37: {agent: agent_4, tick: 64}
+  task_38: {agent: agent_1, tick: 310}
+  task_39: {agent: agent_2, tick: 276}
+  task_40: {agent: agent_2, tick: 83}
+  task_41: {agent: agent_5, tick: 519}
+  task_42: {agent: agent_9, tick: 111}
+  task_43: {agent: agent_8, tick: 221}
+  task_44: {agent: agent_8, tick: 67}
+  task_45: {agent: agent_5, tick: 58}
+  task_46: {agent: agent_6, tick: 84}
+  task_47: {agent: agent_9, tick: 51}
+  task_48: {agent: agent_0, tick: 70}
+  task_49: {agent: agent_8, tick: 23}
+wall_time_s: 0.953862555

@@ -1,0 +1,62 @@
+mission: problem_1
+approach: planner
+seed: 112021
+makespan_ticks: 463
+tick_s: 1.0
+failures:
+  - {agent: agent_3, tick: 85, repaired_by: planner, cause: injected, kind: full}
+  - {agent: agent_9, tick: 283, repaired_by: planner, cause: injected, kind: full}
+replans: {planner: 2, agents: 0}
+tasks: {total: 50, completed: 50, executions: 50}
+completions:
+  task_0: {agent: agent_1, tick: 261}
+  task_1: {agent: agent_4, tick: 402}
+  task_2: {agent: agent_0, tick: 23}
+  task_3: {agent: agent_4, tick: 269}
+  task_4: {agent: agent_0, tick: 37}
+  task_5: {agent: agent_6, tick: 37}
+  task_6: {agent: agent_6, tick: 397}
+  task_7: {agent: agent_6, tick: 374}
+  task_8: {agent: agent_5, tick: 168}
+  task_9: {agent: agent_8, tick: 191}
+  task_10: {agent: agent_2, tick: 68}
+  task_11: {agent: agent_8, tick: 46}
+  task_12: {agent: agent_6, tick: 459}
+  task_13: {agent: agent_0, tick: 259}
+  task_14: {agent: agent_7, tick: 369}
+  task_15: {agent: agent_7, tick: 71}
+  task_16: {agent: agent_8, tick: 444}
+  task_17: {agent: agent_2, tick: 367}
+  task_18: {agent: agent_8, tick: 238}
+  task_19: {agent: agent_5, tick: 392}
+  task_20: {agent: agent_9, tick: 197}
+  task_21: {agent: agent_6, tick: 218}
+  task_22: {agent: agent_2, tick: 174}
+  task_23: {agent: agent_1, tick: 409}
+  task_24: {agent: agent_8, tick: 378}
+  task_25: {agent: agent_7, tick: 399}
+  task_26: {agent: agent_5, tick: 236}
+  task_27: {agent: agent_2, tick: 272}
+  task_28: {agent: agent_1, tick: 69}
+  task_29: {agent: agent_4, tick: 188}
+  task_30: {agent: agent_0, tick: 60}
+  task_31: {agent: agent_7, tick: 252}
+  task_32: {agent: agent_2, tick: 462}
+  task_33: {agent: agent_6, tick: 160}
+  task_34: {agent: agent_3, tick: 26}
+  task_35: {agent: agent_5, tick: 431}
+  task_36: {agent: agent_0, tick: 211}
+  task_37: {agent: agent_4, tick: 64}
+  task_38: {agent: agent_1, tick: 216}
+  task_39: {agent: agent_0, tick: 393}
+  task_40: {agent: agent_0, tick: 182}
+  task_41: {agent: agent_3, tick: 82}
+  task_42: {agent: agent_9, tick: 247}
+  task_43: {agent: agent_7, tick: 181}
+  task_44: {agent: agent_8, tick: 158}
+  task_45: {agent: agent_5, tick: 58}
+  task_46: {agent: agent_6, tick: 73}
+  task_47: {agent: agent_9, tick: 51}
+  task_48: {agent: agent_4, tick: 382}
+  task_49: {agent: agent_8, tick: 23}
+wall_time_s: 0.487039181

@@ -1,0 +1,62 @@
+mission: problem_1
+approach: planner
+seed: 112022
+makespan_ticks: 356
+tick_s: 1.0
+failures:
+  - {agent: agent_6, tick: 116, repaired_by: planner, cause: injected, kind: partial, capability: lidar}
+  - {agent: agent_2, tick: 215, repaired_by: planner, cause: injected, kind: partial, capability: gripper}
+replans: {planner: 2, agents: 0}
+tasks: {total: 50, completed: 50, executions: 50}
+completions:
+  task_0: {agent: agent_2, tick: 247}
+  task_1: {agent: agent_0, tick: 252}
+  task_2: {agent: agent_9, tick: 80}
+  task_3: {agent: agent_0, tick: 202}
+  task_4: {agent: agent_2, tick: 351}
+  task_5: {agent: agent_1, tick: 311}
+  task_6: {agent: agent_2, tick: 43}
+  task_7: {agent: agent_4, tick: 293}
+  task_8: {agent: agent_5, tick: 61}
+  task_9: {agent: agent_8, tick: 197}
+  task_10: {agent: agent_2, tick: 92}
+  task_11: {agent: agent_8, tick: 237}
+  task_12: {agent: agent_2, tick: 306}
+  task_13: {agent: agent_1, tick: 77}
+  task_14: {agent: agent_7, tick: 184}
+  task_15: {agent: agent_8, tick: 80}
+  task_16: {agent: agent_3, tick: 248}
+  task_17: {agent: agent_6, tick: 351}
+  task_18: {agent: agent_6, tick: 163}
+  task_19: {agent: agent_7, tick: 287}
+  task_20: {agent: agent_0, tick: 100}
+  task_21: {agent: agent_6, tick: 59}
+  task_22: {agent: agent_3, tick: 201}
+  task_23: {agent: agent_5, tick: 234}
+  task_24: {agent: agent_7, tick: 344}
+  task_25: {agent: agent_8, tick: 323}
+  task_26: {agent: agent_1, tick: 209}
+  task_27: {agent: agent_3, tick: 340}
+  task_28: {agent: agent_5, tick: 194}
+  task_29: {agent: agent_4, tick: 175}
+  task_30: {agent: agent_0, tick: 18}
+  task_31: {agent: agent_3, tick: 86}
+  task_32: {agent: agent_9, tick: 56}
+  task_33: {agent: agent_5, tick: 334}
+  task_34: {agent: agent_3, tick: 285}
+  task_35: {agent: agent_2, tick: 172}
+  task_36: {agent: agent_4, tick: 346}
+  task_37: {agent: agent_4, tick: 64}
+  task_38: {agent: agent_0, tick: 355}
+  task_39: {agent: agent_9, tick: 162}
+  task_40: {agent: agent_9, tick: 353}
+  task_41: {agent: agent_3, tick: 55}
+  task_42: {agent: agent_0, tick: 296}
+  task_43: {agent: agent_6, tick: 261}
+  task_44: {agent: agent_8, tick: 113}
+  task_45: {agent: agent_7, tick: 79}
+  task_46: {agent: agent_6, tick: 84}
+  task_47: {agent: agent_9, tick: 265}
+  task_48: {agent: agent_1, tick: 272}
+  task_49: {agent: agent_8, tick: 158}
+wall_time_s: 0.261430403

@@ -1,0 +1,62 @@
+mission: problem_1
+approach: planner
+seed: 112024
+makespan_ticks: 399
+tick_s: 1.0
+failures:
+  - {agent: agent_3, tick: 83, repaired_by: planner, cause: injected, kind: partial, capability: lidar}
+  - {agent: agent_3, tick: 206, repaired_by: planner, cause: injected, kind: partial, capability: sonar}
+replans: {planner: 2, agents: 0}
+tasks: {total: 50, completed: 50, executions: 50}
+completions:
+  task_0: {agent: agent_1, tick: 318}
+  task_1: {agent: agent_1, tick: 186}
+  task_2: {agent: agent_0, tick: 312}
+  task_3: {agent: agent_4, tick: 349}
+  task_4: {agent: agent_1, tick: 52}
+  task_5: {agent: agent_4, tick: 394}
+  task_6: {agent: agent_6, tick: 69}
+  task_7: {agent: agent_0, tick: 78}
+  task_8: {agent: agent_5, tick: 61}
+  task_9: {agent: agent_7, tick: 334}
+  task_10: {agent: agent_3, tick: 78}
+  task_11: {agent: agent_5, tick: 280}
+  task_12: {agent: agent_2, tick: 398}
+  task_13: {agent: agent_4, tick: 151}
+  task_14: {agent: agent_3, tick: 367}
+  task_15: {agent: agent_7, tick: 292}
+  task_16: {agent: agent_3, tick: 21}
+  task_17: {agent: agent_2, tick: 180}
+  task_18: {agent: agent_8, tick: 375}
+  task_19: {agent: agent_7, tick: 158}
+  task_20: {agent: agent_0, tick: 192}
+  task_21: {agent: agent_2, tick: 313}
+  task_22: {agent: agent_3, tick: 156}
+  task_23: {agent: agent_5, tick: 257}
+  task_24: {agent: agent_3, tick: 304}
+  task_25: {agent: agent_3, tick: 191}
+  task_26: {agent: agent_1, tick: 396}
+  task_27: {agent: agent_5, tick: 382}
+  task_28: {agent: agent_0, tick: 374}
+  task_29: {agent: agent_4, tick: 268}
+  task_30: {agent: agent_9, tick: 260}
+  task_31: {agent: agent_5, tick: 195}
+  task_32: {agent: agent_9, tick: 56}
+  task_33: {agent: agent_6, tick: 348}
+  task_34: {agent: agent_6, tick: 203}
+  task_35: {agent: agent_2, tick: 33}
+  task_36: {agent: agent_6, tick: 153}
+  task_37: {agent: agent_4, tick: 64}
+  task_38: {agent: agent_1, tick: 273}
+  task_39: {agent: agent_9, tick: 166}
+  task_40: {agent: agent_2, tick: 75}
+  task_41: {agent: agent_5, tick: 333}
+  task_42: {agent: agent_0, tick: 276}
+  task_43: {agent: agent_8, tick: 172}
+  task_44: {agent: agent_7, tick: 26}
+  task_45: {agent: agent_8, tick: 288}
+  task_46: {agent: agent_7, tick: 394}
+  task_47: {agent: agent_6, tick: 386}
+  task_48: {agent: agent_1, tick: 166}
+  task_49: {agent: agent_8, tick: 23}
+wall_time_s: 0.33993104

@@ -1,0 +1,62 @@
+mission: problem_1
+approach: planner
+seed: 112026
+makespan_ticks: 600
+tick_s: 1.0
+failures:
+  - {agent: agent_0, tick: 85, repaired_by: planner, cause: injected, kind: partial, capability: gripper}
+  - {agent: agent_5, tick: 355, repaired_by: planner, cause: injected, kind: partial, capability: sonar}
+replans: {planner: 2, agents: 0}
+tasks: {total: 50, completed: 50, executions: 50}
+completions:
+  task_0: {agent: agent_5, tick: 85}
+  task_1: {agent: agent_0, tick: 238}
+  task_2: {agent: agent_2, tick: 60}
+  task_3: {agent: agent_4, tick: 318}
+  task_4: {agent: agent_2, tick: 41}
+  task_5: {agent: agent_5, tick: 33}
+  task_6: {agent: agent_5, tick: 293}
+  task_7: {agent: agent_0, tick: 327}
+  task_8: {agent: agent_2, tick: 498}
+  task_9: {agent: agent_8, tick: 217}
+  task_10: {agent: agent_3, tick: 536}
+  task_11: {agent: agent_6, tick: 329}
+  task_12: {agent: agent_2, tick: 547}
+  task_13: {agent: agent_4, tick: 523}
+  task_14: {agent: agent_3, tick: 301}
+  task_15: {agent: agent_7, tick: 514}
+  task_16: {agent: agent_7, tick: 71}
+  task_17: {agent: agent_9, tick: 584}
+  task_18: {agent: agent_8, tick: 264}
+  task_19: {agent: agent_8, tick: 532}
+  task_20: {agent: agent_9, tick: 340}
+  task_21: {agent: agent_6, tick: 59}
+  task_22: {agent: agent_3, tick: 514}
+  task_23: {agent: agent_1, tick: 42}
+  task_24: {agent: agent_5, tick: 258}
+  task_25: {agent: agent_3, tick: 330}
+  task_26: {agent: agent_0, tick: 567}
+  task_27: {agent: agent_2, tick: 274}
+  task_28: {agent: agent_4, tick: 55}
+  task_29: {agent: agent_4, tick: 237}
+  task_30: {agent: agent_2, tick: 23}
+  task_31: {agent: agent_8, tick: 47}
+  task_32: {agent: agent_0, tick: 72}
+  task_33: {agent: agent_6, tick: 254}
+  task_34: {agent: agent_6, tick: 533}
+  task_35: {agent: agent_3, tick: 239}
+  task_36: {agent: agent_5, tick: 489}
+  task_37: {agent: agent_5, tick: 348}
+  task_38: {agent: agent_1, tick: 295}
+  task_39: {agent: agent_2, tick: 599}
+  task_40: {agent: agent_9, tick: 65}
+  task_41: {agent: agent_6, tick: 490}
+  task_42: {agent: agent_9, tick: 268}
+  task_43: {agent: agent_7, tick: 289}
+  task_44: {agent: agent_5, tick: 596}
+  task_45: {agent: agent_8, tick: 355}
+  task_46: {agent: agent_6, tick: 84}
+  task_47: {agent: agent_6, tick: 208}
+  task_48: {agent: agent_1, tick: 511}
+  task_49: {agent: agent_5, tick: 552}
+wall_time_s: 0.254206606

@@ -1,0 +1,62 @@
+mission: problem_1
+approach: planner
+seed: 112028
+makespan_ticks: 391
+tick_s: 1.0
+failures:
+  - {agent: agent_5, tick: 101, repaired_by: planner, cause: injected, kind: full}
+  - {agent: agent_9, tick: 255, repaired_by: planner, cause: injected, kind: full}
+replans: {planner: 2, agents: 0}
+tasks: {total: 50, completed: 50, executions: 50}
+completions:
+  task_0: {agent: agent_4, tick: 157}
+  task_1: {agent: agent_4, tick: 256}
+  task_2: {agent: agent_0, tick: 23}
+  task_3: {agent: agent_0, tick: 238}
+  task_4: {agent: agent_6, tick: 209}
+  task_5: {agent: agent_4, tick: 100}
+  task_6: {agent: agent_6, tick: 295}
+  task_7: {agent: agent_1, tick: 324}
+  task_8: {agent: agent_2, tick: 211}
+  task_9: {agent: agent_7, tick: 59}
+  task_10: {agent: agent_3, tick: 69}
+  task_11: {agent: agent_8, tick: 315}
+  task_12: {agent: agent_2, tick: 50}
+  task_13: {agent: agent_1, tick: 158}
+  task_14: {agent: agent_8, tick: 135}
+  task_15: {agent: agent_6, tick: 201}
+  task_16: {agent: agent_8, tick: 81}
+  task_17: {agent: agent_9, tick: 84}
+  task_18: {agent: agent_8, tick: 253}
+  task_19: {agent: agent_7, tick: 388}
+  task_20: {agent: agent_9, tick: 224}
+  task_21: {agent: agent_2, tick: 302}
+  task_22: {agent: agent_3, tick: 176}
+  task_23: {agent: agent_3, tick: 384}
+  task_24: {agent: agent_7, tick: 317}
+  task_25: {agent: agent_3, tick: 102}
+  task_26: {agent: agent_4, tick: 235}
+  task_27: {agent: agent_3, tick: 308}
+  task_28: {agent: agent_0, tick: 84}
+  task_29: {agent: agent_4, tick: 387}
+  task_30: {agent: agent_6, tick: 231}
+  task_31: {agent: agent_8, tick: 347}
+  task_32: {agent: agent_0, tick: 161}
+  task_33: {agent: agent_2, tick: 349}
+  task_34: {agent: agent_3, tick: 250}
+  task_35: {agent: agent_6, tick: 324}
+  task_36: {agent: agent_1, tick: 203}
+  task_37: {agent: agent_1, tick: 253}
+  task_38: {agent: agent_4, tick: 322}
+  task_39: {agent: agent_6, tick: 390}
+  task_40: {agent: agent_2, tick: 111}
+  task_41: {agent: agent_3, tick: 353}
+  task_42: {agent: agent_0, tick: 332}
+  task_43: {agent: agent_7, tick: 157}
+  task_44: {agent: agent_7, tick: 26}
+  task_45: {agent: agent_7, tick: 228}
+  task_46: {agent: agent_6, tick: 65}
+  task_47: {agent: agent_6, tick: 45}
+  task_48: {agent: agent_5, tick: 63}
+  task_49: {agent: agent_8, tick: 23}
+wall_time_s: 0.239767484

@@ -1,0 +1,63 @@
+mission: problem_1
+approach: adaptive
+seed: 113021
+makespan_ticks: 410
+tick_s: 1.0
+failures:
+  - {agent: agent_1, tick: 233, repaired_by: planner, cause: injected, kind: full}
+  - {agent: agent_7, tick: 289, repaired_by: agents, cause: injected, kind: full}
+  - {agent: agent_6, tick: 337, repaired_by: agents, cause: injected, kind: full}
+replans: {planner: 1, agents: 2}
+tasks: {total: 50, completed: 50, executions: 50}
+completions:
+  task_0: {agent: agent_4, tick: 328}
+  task_1: {agent: agent_4, tick: 118}
+  task_2: {agent: agent_0, tick: 33}
+  task_3: {agent: agent_1, tick: 143}
+  task_4: {agent: agent_1, tick: 52}
+  task_5: {agent: agent_5, tick: 33}
+  task_6: {agent: agent_5, tick: 208}
+  task_7: {agent: agent_4, tick: 207}
+  task_8: {agent: agent_5, tick: 151}
+  task_9: {agent: agent_7, tick: 201}
+  task_10: {agent: agent_5, tick: 319}
+  task_11: {agent: agent_8, tick: 409}
+  task_12: {agent: agent_3, tick: 340}
+  task_13: {agent: agent_3, tick: 169}
+  task_14: {agent: agent_8, tick: 296}
+  task_15: {agent: agent_7, tick: 71}
+  task_16: {agent: agent_3, tick: 21}
+  task_17: {agent: agent_0, tick: 291}
+  task_18: {agent: agent_6, tick: 55}
+  task_19: {agent: agent_8, tick: 205}
+  task_20: {agent: agent_9, tick: 138}
+  task_21: {agent: agent_6, tick: 209}
+  task_22: {agent: agent_2, tick: 119}
+  task_23: {agent: agent_0, tick: 307}
+  task_24: {agent: agent_3, tick: 289}
+  task_25: {agent: agent_5, tick: 287}
+  task_26: {agent: agent_0, tick: 105}
+  task_27: {agent: agent_2, tick: 292}
+  task_28: {agent: agent_4, tick: 55}
+  task_29: {agent: agent_6, tick: 333}
+  task_30: {agent: agent_0, tick: 18}
+  task_31: {agent: agent_7, tick: 284}
+  task_32: {agent: agent_0, tick: 176}
+  task_33: {agent: agent_6, tick: 301}
+  task_34: {agent: agent_2, tick: 193}
+  task_35: {agent: agent_2, tick: 33}
+  task_36: {agent: agent_3, tick: 66}
+  task_37: {agent: agent_3, tick: 117}
+  task_38: {agent: agent_5, tick: 88}
+  task_39: {agent: agent_9, tick: 193}
+  task_40: {agent: agent_9, tick: 289}
+  task_41: {agent: agent_2, tick: 337}
+  task_42: {agent: agent_9, tick: 66}
+  task_43: {agent: agent_7, tick: 141}
+  task_44: {agent: agent_6, tick: 98}
+  task_45: {agent: agent_8, tick: 126}
+  task_46: {agent: agent_6, tick: 234}
+  task_47: {agent: agent_6, tick: 160}
+  task_48: {agent: agent_1, tick: 218}
+  task_49: {agent: agent_8, tick: 23}
+wall_time_s: 0.171057717

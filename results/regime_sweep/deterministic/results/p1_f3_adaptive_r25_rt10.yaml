@@ -1,0 +1,63 @@
+mission: problem_1
+approach: adaptive
+seed: 113025
+makespan_ticks: 480
+tick_s: 1.0
+failures:
+  - {agent: agent_3, tick: 97, repaired_by: planner, cause: injected, kind: full}
+  - {agent: agent_6, tick: 254, repaired_by: planner, cause: injected, kind: full}
+  - {agent: agent_2, tick: 348, repaired_by: agents, cause: injected, kind: full}
+replans: {planner: 2, agents: 1}
+tasks: {total: 50, completed: 50, executions: 50}
+completions:
+  task_0: {agent: agent_1, tick: 441}
+  task_1: {agent: agent_5, tick: 382}
+  task_2: {agent: agent_2, tick: 243}
+  task_3: {agent: agent_1, tick: 192}
+  task_4: {agent: agent_1, tick: 91}
+  task_5: {agent: agent_4, tick: 151}
+  task_6: {agent: agent_5, tick: 162}
+  task_7: {agent: agent_4, tick: 438}
+  task_8: {agent: agent_2, tick: 150}
+  task_9: {agent: agent_6, tick: 83}
+  task_10: {agent: agent_5, tick: 275}
+  task_11: {agent: agent_7, tick: 47}
+  task_12: {agent: agent_2, tick: 199}
+  task_13: {agent: agent_4, tick: 365}
+  task_14: {agent: agent_8, tick: 87}
+  task_15: {agent: agent_7, tick: 377}
+  task_16: {agent: agent_3, tick: 50}
+  task_17: {agent: agent_0, tick: 433}
+  task_18: {agent: agent_7, tick: 438}
+  task_19: {agent: agent_8, tick: 402}
+  task_20: {agent: agent_2, tick: 76}
+  task_21: {agent: agent_5, tick: 455}
+  task_22: {agent: agent_5, tick: 242}
+  task_23: {agent: agent_0, tick: 395}
+  task_24: {agent: agent_8, tick: 331}
+  task_25: {agent: agent_8, tick: 125}
+  task_26: {agent: agent_1, tick: 383}
+  task_27: {agent: agent_6, tick: 223}
+  task_28: {agent: agent_1, tick: 69}
+  task_29: {agent: agent_4, tick: 76}
+  task_30: {agent: agent_6, tick: 31}
+  task_31: {agent: agent_7, tick: 79}
+  task_32: {agent: agent_9, tick: 218}
+  task_33: {agent: agent_2, tick: 326}
+  task_34: {agent: agent_3, tick: 26}
+  task_35: {agent: agent_5, tick: 337}
+  task_36: {agent: agent_4, tick: 317}
+  task_37: {agent: agent_0, tick: 203}
+  task_38: {agent: agent_0, tick: 76}
+  task_39: {agent: agent_9, tick: 386}
+  task_40: {agent: agent_0, tick: 331}
+  task_41: {agent: agent_6, tick: 175}
+  task_42: {agent: agent_9, tick: 141}
+  task_43: {agent: agent_8, tick: 237}
+  task_44: {agent: agent_5, tick: 53}
+  task_45: {agent: agent_7, tick: 231}
+  task_46: {agent: agent_5, tick: 479}
+  task_47: {agent: agent_9, tick: 51}
+  task_48: {agent: agent_1, tick: 320}
+  task_49: {agent: agent_7, tick: 129}
+wall_time_s: 0.267525249

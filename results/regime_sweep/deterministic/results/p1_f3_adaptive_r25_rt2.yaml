@@ -1,0 +1,63 @@
+mission: problem_1
+approach: adaptive
+seed: 113025
+makespan_ticks: 452
+tick_s: 1.0
+failures:
+  - {agent: agent_3, tick: 97, repaired_by: planner, cause: injected, kind: full}
+  - {agent: agent_6, tick: 296, repaired_by: planner, cause: injected, kind: full}
+  - {agent: agent_1, tick: 363, repaired_by: planner, cause: injected, kind: full}
+replans: {planner: 3, agents: 0}
+tasks: {total: 50, completed: 50, executions: 50}
+completions:
+  task_0: {agent: agent_2, tick: 451}
+  task_1: {agent: agent_1, tick: 280}
+  task_2: {agent: agent_2, tick: 217}
+  task_3: {agent: agent_1, tick: 184}
+  task_4: {agent: agent_1, tick: 91}
+  task_5: {agent: agent_4, tick: 143}
+  task_6: {agent: agent_5, tick: 154}
+  task_7: {agent: agent_4, tick: 251}
+  task_8: {agent: agent_2, tick: 125}
+  task_9: {agent: agent_6, tick: 83}
+  task_10: {agent: agent_5, tick: 255}
+  task_11: {agent: agent_7, tick: 47}
+  task_12: {agent: agent_2, tick: 174}
+  task_13: {agent: agent_4, tick: 352}
+  task_14: {agent: agent_8, tick: 87}
+  task_15: {agent: agent_5, tick: 413}
+  task_16: {agent: agent_3, tick: 50}
+  task_17: {agent: agent_9, tick: 271}
+  task_18: {agent: agent_8, tick: 352}
+  task_19: {agent: agent_7, tick: 303}
+  task_20: {agent: agent_2, tick: 76}
+  task_21: {agent: agent_2, tick: 294}
+  task_22: {agent: agent_5, tick: 234}
+  task_23: {agent: agent_6, tick: 253}
+  task_24: {agent: agent_7, tick: 360}
+  task_25: {agent: agent_8, tick: 117}
+  task_26: {agent: agent_1, tick: 343}
+  task_27: {agent: agent_6, tick: 215}
+  task_28: {agent: agent_1, tick: 69}
+  task_29: {agent: agent_4, tick: 76}
+  task_30: {agent: agent_6, tick: 31}
+  task_31: {agent: agent_7, tick: 79}
+  task_32: {agent: agent_9, tick: 188}
+  task_33: {agent: agent_2, tick: 340}
+  task_34: {agent: agent_3, tick: 26}
+  task_35: {agent: agent_5, tick: 316}
+  task_36: {agent: agent_4, tick: 304}
+  task_37: {agent: agent_0, tick: 195}
+  task_38: {agent: agent_0, tick: 76}
+  task_39: {agent: agent_0, tick: 288}
+  task_40: {agent: agent_9, tick: 392}
+  task_41: {agent: agent_6, tick: 167}
+  task_42: {agent: agent_9, tick: 111}
+  task_43: {agent: agent_8, tick: 229}
+  task_44: {agent: agent_5, tick: 53}
+  task_45: {agent: agent_7, tick: 223}
+  task_46: {agent: agent_7, tick: 444}
+  task_47: {agent: agent_9, tick: 51}
+  task_48: {agent: agent_1, tick: 260}
+  task_49: {agent: agent_7, tick: 121}
+wall_time_s: 0.330300117

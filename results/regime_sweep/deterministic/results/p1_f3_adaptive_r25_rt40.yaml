@@ -1,0 +1,63 @@
+mission: problem_1
+approach: adaptive
+seed: 113025
+makespan_ticks: 482
+tick_s: 1.0
+failures:
+  - {agent: agent_3, tick: 97, repaired_by: planner, cause: injected, kind: full}
+  - {agent: agent_6, tick: 284, repaired_by: agents, cause: injected, kind: full}
+  - {agent: agent_4, tick: 392, repaired_by: agents, cause: injected, kind: full}
+replans: {planner: 1, agents: 2}
+tasks: {total: 50, completed: 50, executions: 50}
+completions:
+  task_0: {agent: agent_0, tick: 386}
+  task_1: {agent: agent_1, tick: 318}
+  task_2: {agent: agent_2, tick: 273}
+  task_3: {agent: agent_1, tick: 222}
+  task_4: {agent: agent_1, tick: 91}
+  task_5: {agent: agent_4, tick: 181}
+  task_6: {agent: agent_5, tick: 192}
+  task_7: {agent: agent_4, tick: 289}
+  task_8: {agent: agent_2, tick: 180}
+  task_9: {agent: agent_6, tick: 83}
+  task_10: {agent: agent_5, tick: 293}
+  task_11: {agent: agent_7, tick: 47}
+  task_12: {agent: agent_2, tick: 229}
+  task_13: {agent: agent_4, tick: 390}
+  task_14: {agent: agent_8, tick: 87}
+  task_15: {agent: agent_8, tick: 362}
+  task_16: {agent: agent_3, tick: 50}
+  task_17: {agent: agent_9, tick: 331}
+  task_18: {agent: agent_8, tick: 481}
+  task_19: {agent: agent_7, tick: 341}
+  task_20: {agent: agent_2, tick: 76}
+  task_21: {agent: agent_2, tick: 349}
+  task_22: {agent: agent_5, tick: 272}
+  task_23: {agent: agent_1, tick: 472}
+  task_24: {agent: agent_5, tick: 393}
+  task_25: {agent: agent_8, tick: 155}
+  task_26: {agent: agent_1, tick: 381}
+  task_27: {agent: agent_6, tick: 253}
+  task_28: {agent: agent_1, tick: 69}
+  task_29: {agent: agent_4, tick: 76}
+  task_30: {agent: agent_6, tick: 31}
+  task_31: {agent: agent_7, tick: 79}
+  task_32: {agent: agent_9, tick: 248}
+  task_33: {agent: agent_2, tick: 396}
+  task_34: {agent: agent_3, tick: 26}
+  task_35: {agent: agent_5, tick: 354}
+  task_36: {agent: agent_4, tick: 342}
+  task_37: {agent: agent_0, tick: 233}
+  task_38: {agent: agent_0, tick: 76}
+  task_39: {agent: agent_0, tick: 326}
+  task_40: {agent: agent_9, tick: 385}
+  task_41: {agent: agent_6, tick: 205}
+  task_42: {agent: agent_9, tick: 171}
+  task_43: {agent: agent_8, tick: 267}
+  task_44: {agent: agent_5, tick: 53}
+  task_45: {agent: agent_7, tick: 261}
+  task_46: {agent: agent_8, tick: 426}
+  task_47: {agent: agent_9, tick: 51}
+  task_48: {agent: agent_1, tick: 298}
+  task_49: {agent: agent_7, tick: 159}
+wall_time_s: 0.226792921

@@ -1,0 +1,63 @@
+mission: problem_1
+approach: adaptive
+seed: 113026
+makespan_ticks: 496
+tick_s: 1.0
+failures:
+  - {agent: agent_0, tick: 213, repaired_by: planner, cause: injected, kind: partial, capability: gripper}
+  - {agent: agent_6, tick: 305, repaired_by: planner, cause: injected, kind: partial, capability: sonar}
+  - {agent: agent_3, tick: 374, repaired_by: planner, cause: injected, kind: partial, capability: sonar}
+replans: {planner: 3, agents: 0}
+tasks: {total: 50, completed: 50, executions: 50}
+completions:
+  task_0: {agent: agent_0, tick: 77}
+  task_1: {agent: agent_0, tick: 27}
+  task_2: {agent: agent_6, tick: 161}
+  task_3: {agent: agent_1, tick: 277}
+  task_4: {agent: agent_6, tick: 176}
+  task_5: {agent: agent_0, tick: 212}
+  task_6: {agent: agent_2, tick: 204}
+  task_7: {agent: agent_4, tick: 171}
+  task_8: {agent: agent_5, tick: 61}
+  task_9: {agent: agent_5, tick: 131}
+  task_10: {agent: agent_3, tick: 91}
+  task_11: {agent: agent_8, tick: 25}
+  task_12: {agent: agent_2, tick: 366}
+  task_13: {agent: agent_4, tick: 98}
+  task_14: {agent: agent_8, tick: 424}
+  task_15: {agent: agent_8, tick: 288}
+  task_16: {agent: agent_8, tick: 146}
+  task_17: {agent: agent_9, tick: 139}
+  task_18: {agent: agent_5, tick: 178}
+  task_19: {agent: agent_7, tick: 268}
+  task_20: {agent: agent_9, tick: 366}
+  task_21: {agent: agent_5, tick: 352}
+  task_22: {agent: agent_3, tick: 151}
+  task_23: {agent: agent_1, tick: 42}
+  task_24: {agent: agent_3, tick: 275}
+  task_25: {agent: agent_3, tick: 60}
+  task_26: {agent: agent_1, tick: 164}
+  task_27: {agent: agent_6, tick: 265}
+  task_28: {agent: agent_4, tick: 253}
+  task_29: {agent: agent_0, tick: 277}
+  task_30: {agent: agent_2, tick: 252}
+  task_31: {agent: agent_8, tick: 102}
+  task_32: {agent: agent_9, tick: 56}
+  task_33: {agent: agent_5, tick: 248}
+  task_34: {agent: agent_2, tick: 88}
+  task_35: {agent: agent_3, tick: 237}
+  task_36: {agent: agent_4, tick: 50}
+  task_37: {agent: agent_2, tick: 165}
+  task_38: {agent: agent_0, tick: 134}
+  task_39: {agent: agent_9, tick: 424}
+  task_40: {agent: agent_9, tick: 193}
+  task_41: {agent: agent_2, tick: 495}
+  task_42: {agent: agent_0, tick: 179}
+  task_43: {agent: agent_7, tick: 77}
+  task_44: {agent: agent_8, tick: 331}
+  task_45: {agent: agent_7, tick: 147}
+  task_46: {agent: agent_5, tick: 283}
+  task_47: {agent: agent_6, tick: 45}
+  task_48: {agent: agent_6, tick: 131}
+  task_49: {agent: agent_8, tick: 58}
+wall_time_s: 0.383300943

@@ -1,0 +1,63 @@
+mission: problem_1
+approach: planner
+seed: 113008
+makespan_ticks: 552
+tick_s: 1.0
+failures:
+  - {agent: agent_4, tick: 183, repaired_by: planner, cause: injected, kind: full}
+  - {agent: agent_8, tick: 274, repaired_by: planner, cause: injected, kind: full}
+  - {agent: agent_2, tick: 363, repaired_by: planner, cause: injected, kind: full}
+replans: {planner: 3, agents: 0}
+tasks: {total: 50, completed: 50, executions: 50}
+completions:
+  task_0: {agent: agent_1, tick: 551}
+  task_1: {agent: agent_1, tick: 137}
+  task_2: {agent: agent_9, tick: 251}
+  task_3: {agent: agent_0, tick: 462}
+  task_4: {agent: agent_1, tick: 91}
+  task_5: {agent: agent_1, tick: 499}
+  task_6: {agent: agent_5, tick: 123}
+  task_7: {agent: agent_2, tick: 95}
+  task_8: {agent: agent_6, tick: 549}
+  task_9: {agent: agent_3, tick: 123}
+  task_10: {agent: agent_5, tick: 173}
+  task_11: {agent: agent_3, tick: 325}
+  task_12: {agent: agent_2, tick: 348}
+  task_13: {agent: agent_5, tick: 433}
+  task_14: {agent: agent_5, tick: 343}
+  task_15: {agent: agent_8, tick: 80}
+  task_16: {agent: agent_7, tick: 138}
+  task_17: {agent: agent_9, tick: 482}
+  task_18: {agent: agent_6, tick: 358}
+  task_19: {agent: agent_7, tick: 453}
+  task_20: {agent: agent_9, tick: 100}
+  task_21: {agent: agent_3, tick: 517}
+  task_22: {agent: agent_5, tick: 272}
+  task_23: {agent: agent_1, tick: 42}
+  task_24: {agent: agent_7, tick: 511}
+  task_25: {agent: agent_7, tick: 96}
+  task_26: {agent: agent_0, tick: 540}
+  task_27: {agent: agent_5, tick: 520}
+  task_28: {agent: agent_4, tick: 166}
+  task_29: {agent: agent_3, tick: 450}
+  task_30: {agent: agent_9, tick: 547}
+  task_31: {agent: agent_3, tick: 267}
+  task_32: {agent: agent_9, tick: 361}
+  task_33: {agent: agent_6, tick: 454}
+  task_34: {agent: agent_6, tick: 120}
+  task_35: {agent: agent_2, tick: 33}
+  task_36: {agent: agent_4, tick: 50}
+  task_37: {agent: agent_4, tick: 101}
+  task_38: {agent: agent_0, tick: 113}
+  task_39: {agent: agent_0, tick: 176}
+  task_40: {agent: agent_6, tick: 68}
+  task_41: {agent: agent_3, tick: 55}
+  task_42: {agent: agent_0, tick: 54}
+  task_43: {agent: agent_8, tick: 150}
+  task_44: {agent: agent_3, tick: 157}
+  task_45: {agent: agent_5, tick: 58}
+  task_46: {agent: agent_3, tick: 541}
+  task_47: {agent: agent_9, tick: 163}
+  task_48: {agent: agent_1, tick: 459}
+  task_49: {agent: agent_3, tick: 358}
+wall_time_s: 0.310736322

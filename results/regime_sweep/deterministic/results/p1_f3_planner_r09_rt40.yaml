@@ -1,0 +1,63 @@
+mission: problem_1
+approach: planner
+seed: 113009
+makespan_ticks: 559
+tick_s: 1.0
+failures:
+  - {agent: agent_2, tick: 215, repaired_by: planner, cause: injected, kind: full}
+  - {agent: agent_1, tick: 356, repaired_by: planner, cause: injected, kind: full}
+  - {agent: agent_7, tick: 450, repaired_by: planner, cause: injected, kind: full}
+replans: {planner: 3, agents: 0}
+tasks: {total: 50, completed: 50, executions: 50}
+completions:
+  task_0: {agent: agent_0, tick: 77}
+  task_1: {agent: agent_0, tick: 27}
+  task_2: {agent: agent_2, tick: 28}
+  task_3: {agent: agent_0, tick: 549}
+  task_4: {agent: agent_1, tick: 156}
+  task_5: {agent: agent_0, tick: 279}
+  task_6: {agent: agent_5, tick: 289}
+  task_7: {agent: agent_4, tick: 540}
+  task_8: {agent: agent_2, tick: 110}
+  task_9: {agent: agent_5, tick: 558}
+  task_10: {agent: agent_3, tick: 505}
+  task_11: {agent: agent_8, tick: 25}
+  task_12: {agent: agent_2, tick: 158}
+  task_13: {agent: agent_6, tick: 140}
+  task_14: {agent: agent_8, tick: 158}
+  task_15: {agent: agent_7, tick: 155}
+  task_16: {agent: agent_8, tick: 74}
+  task_17: {agent: agent_9, tick: 84}
+  task_18: {agent: agent_3, tick: 104}
+  task_19: {agent: agent_8, tick: 326}
+  task_20: {agent: agent_0, tick: 144}
+  task_21: {agent: agent_3, tick: 166}
+  task_22: {agent: agent_3, tick: 445}
+  task_23: {agent: agent_4, tick: 39}
+  task_24: {agent: agent_8, tick: 432}
+  task_25: {agent: agent_8, tick: 122}
+  task_26: {agent: agent_1, tick: 126}
+  task_27: {agent: agent_6, tick: 301}
+  task_28: {agent: agent_4, tick: 102}
+  task_29: {agent: agent_1, tick: 210}
+  task_30: {agent: agent_2, tick: 44}
+  task_31: {agent: agent_7, tick: 316}
+  task_32: {agent: agent_9, tick: 179}
+  task_33: {agent: agent_5, tick: 87}
+  task_34: {agent: agent_6, tick: 205}
+  task_35: {agent: agent_3, tick: 285}
+  task_36: {agent: agent_4, tick: 346}
+  task_37: {agent: agent_6, tick: 88}
+  task_38: {agent: agent_0, tick: 207}
+  task_39: {agent: agent_9, tick: 425}
+  task_40: {agent: agent_6, tick: 338}
+  task_41: {agent: agent_5, tick: 431}
+  task_42: {agent: agent_9, tick: 289}
+  task_43: {agent: agent_7, tick: 77}
+  task_44: {agent: agent_7, tick: 188}
+  task_45: {agent: agent_5, tick: 180}
+  task_46: {agent: agent_5, tick: 39}
+  task_47: {agent: agent_0, tick: 323}
+  task_48: {agent: agent_4, tick: 204}
+  task_49: {agent: agent_7, tick: 416}
+wall_time_s: 0.317463369

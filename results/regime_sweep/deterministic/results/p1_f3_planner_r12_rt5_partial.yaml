@@ -1,0 +1,63 @@
+mission: problem_1
+approach: planner
+seed: 113012
+makespan_ticks: 494
+tick_s: 1.0
+failures:
+  - {agent: agent_3, tick: 131, repaired_by: planner, cause: injected, kind: partial, capability: camera}
+  - {agent: agent_2, tick: 285, repaired_by: planner, cause: injected, kind: partial, capability: sonar}
+  - {agent: agent_5, tick: 321, repaired_by: planner, cause: injected, kind: partial, capability: sonar}
+replans: {planner: 3, agents: 0}
+tasks: {total: 50, completed: 50, executions: 50}
+completions:
+  task_0: {agent: agent_2, tick: 122}
+  task_1: {agent: agent_5, tick: 189}
+  task_2: {agent: agent_0, tick: 367}
+  task_3: {agent: agent_0, tick: 450}
+  task_4: {agent: agent_1, tick: 153}
+  task_5: {agent: agent_1, tick: 276}
+  task_6: {agent: agent_3, tick: 491}
+  task_7: {agent: agent_4, tick: 393}
+  task_8: {agent: agent_6, tick: 449}
+  task_9: {agent: agent_5, tick: 367}
+  task_10: {agent: agent_5, tick: 96}
+  task_11: {agent: agent_7, tick: 366}
+  task_12: {agent: agent_2, tick: 184}
+  task_13: {agent: agent_4, tick: 71}
+  task_14: {agent: agent_3, tick: 92}
+  task_15: {agent: agent_7, tick: 97}
+  task_16: {agent: agent_7, tick: 161}
+  task_17: {agent: agent_9, tick: 84}
+  task_18: {agent: agent_7, tick: 483}
+  task_19: {agent: agent_8, tick: 186}
+  task_20: {agent: agent_2, tick: 76}
+  task_21: {agent: agent_6, tick: 368}
+  task_22: {agent: agent_3, tick: 222}
+  task_23: {agent: agent_6, tick: 80}
+  task_24: {agent: agent_8, tick: 244}
+  task_25: {agent: agent_7, tick: 208}
+  task_26: {agent: agent_4, tick: 227}
+  task_27: {agent: agent_3, tick: 365}
+  task_28: {agent: agent_1, tick: 127}
+  task_29: {agent: agent_0, tick: 168}
+  task_30: {agent: agent_2, tick: 222}
+  task_31: {agent: agent_7, tick: 398}
+  task_32: {agent: agent_0, tick: 238}
+  task_33: {agent: agent_5, tick: 264}
+  task_34: {agent: agent_3, tick: 26}
+  task_35: {agent: agent_6, tick: 493}
+  task_36: {agent: agent_1, tick: 56}
+  task_37: {agent: agent_2, tick: 418}
+  task_38: {agent: agent_1, tick: 246}
+  task_39: {agent: agent_9, tick: 227}
+  task_40: {agent: agent_6, tick: 180}
+  task_41: {agent: agent_3, tick: 410}
+  task_42: {agent: agent_9, tick: 360}
+  task_43: {agent: agent_8, tick: 377}
+  task_44: {agent: agent_7, tick: 26}
+  task_45: {agent: agent_8, tick: 448}
+  task_46: {agent: agent_5, tick: 428}
+  task_47: {agent: agent_0, tick: 122}
+  task_48: {agent: agent_0, tick: 70}
+  task_49: {agent: agent_8, tick: 23}
+wall_time_s: 0.377448035

@@ -1,0 +1,63 @@
+mission: problem_1
+approach: planner
+seed: 113013
+makespan_ticks: 354
+tick_s: 1.0
+failures:
+  - {agent: agent_6, tick: 126, repaired_by: planner, cause: injected, kind: partial, capability: camera}
+  - {agent: agent_5, tick: 206, repaired_by: planner, cause: injected, kind: partial, capability: camera}
+  - {agent: agent_0, tick: 311, repaired_by: planner, cause: injected, kind: partial, capability: gripper}
+replans: {planner: 3, agents: 0}
+tasks: {total: 50, completed: 50, executions: 50}
+completions:
+  task_0: {agent: agent_1, tick: 279}
+  task_1: {agent: agent_6, tick: 27}
+  task_2: {agent: agent_9, tick: 151}
+  task_3: {agent: agent_0, tick: 197}
+  task_4: {agent: agent_6, tick: 64}
+  task_5: {agent: agent_4, tick: 237}
+  task_6: {agent: agent_2, tick: 136}
+  task_7: {agent: agent_1, tick: 194}
+  task_8: {agent: agent_2, tick: 58}
+  task_9: {agent: agent_8, tick: 35}
+  task_10: {agent: agent_5, tick: 334}
+  task_11: {agent: agent_6, tick: 106}
+  task_12: {agent: agent_5, tick: 125}
+  task_13: {agent: agent_2, tick: 190}
+  task_14: {agent: agent_7, tick: 338}
+  task_15: {agent: agent_8, tick: 116}
+  task_16: {agent: agent_8, tick: 336}
+  task_17: {agent: agent_2, tick: 319}
+  task_18: {agent: agent_3, tick: 295}
+  task_19: {agent: agent_7, tick: 110}
+  task_20: {agent: agent_9, tick: 250}
+  task_21: {agent: agent_3, tick: 175}
+  task_22: {agent: agent_5, tick: 266}
+  task_23: {agent: agent_4, tick: 95}
+  task_24: {agent: agent_5, tick: 177}
+  task_25: {agent: agent_7, tick: 302}
+  task_26: {agent: agent_0, tick: 63}
+  task_27: {agent: agent_3, tick: 52}
+  task_28: {agent: agent_4, tick: 55}
+  task_29: {agent: agent_4, tick: 296}
+  task_30: {agent: agent_9, tick: 167}
+  task_31: {agent: agent_8, tick: 293}
+  task_32: {agent: agent_0, tick: 262}
+  task_33: {agent: agent_3, tick: 251}
+  task_34: {agent: agent_6, tick: 185}
+  task_35: {agent: agent_2, tick: 102}
+  task_36: {agent: agent_1, tick: 114}
+  task_37: {agent: agent_1, tick: 75}
+  task_38: {agent: agent_1, tick: 335}
+  task_39: {agent: agent_9, tick: 304}
+  task_40: {agent: agent_6, tick: 353}
+  task_41: {agent: agent_6, tick: 241}
+  task_42: {agent: agent_9, tick: 66}
+  task_43: {agent: agent_8, tick: 186}
+  task_44: {agent: agent_3, tick: 338}
+  task_45: {agent: agent_7, tick: 171}
+  task_46: {agent: agent_3, tick: 200}
+  task_47: {agent: agent_0, tick: 120}
+  task_48: {agent: agent_5, tick: 63}
+  task_49: {agent: agent_8, tick: 249}
+wall_time_s: 0.334620972

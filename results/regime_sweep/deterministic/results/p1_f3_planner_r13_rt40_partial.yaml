@@ -1,0 +1,63 @@
+mission: problem_1
+approach: planner
+seed: 113013
+makespan_ticks: 488
+tick_s: 1.0
+failures:
+  - {agent: agent_6, tick: 126, repaired_by: planner, cause: injected, kind: partial, capability: camera}
+  - {agent: agent_5, tick: 244, repaired_by: planner, cause: injected, kind: partial, capability: camera}
+  - {agent: agent_0, tick: 368, repaired_by: planner, cause: injected, kind: partial, capability: gripper}
+replans: {planner: 3, agents: 0}
+tasks: {total: 50, completed: 50, executions: 50}
+completions:
+  task_0: {agent: agent_1, tick: 355}
+  task_1: {agent: agent_6, tick: 27}
+  task_2: {agent: agent_9, tick: 189}
+  task_3: {agent: agent_0, tick: 235}
+  task_4: {agent: agent_6, tick: 64}
+  task_5: {agent: agent_4, tick: 313}
+  task_6: {agent: agent_2, tick: 188}
+  task_7: {agent: agent_1, tick: 232}
+  task_8: {agent: agent_2, tick: 58}
+  task_9: {agent: agent_8, tick: 35}
+  task_10: {agent: agent_5, tick: 364}
+  task_11: {agent: agent_6, tick: 106}
+  task_12: {agent: agent_5, tick: 125}
+  task_13: {agent: agent_2, tick: 242}
+  task_14: {agent: agent_7, tick: 428}
+  task_15: {agent: agent_8, tick: 116}
+  task_16: {agent: agent_8, tick: 450}
+  task_17: {agent: agent_6, tick: 442}
+  task_18: {agent: agent_3, tick: 435}
+  task_19: {agent: agent_7, tick: 110}
+  task_20: {agent: agent_9, tick: 340}
+  task_21: {agent: agent_3, tick: 213}
+  task_22: {agent: agent_5, tick: 342}
+  task_23: {agent: agent_4, tick: 95}
+  task_24: {agent: agent_5, tick: 215}
+  task_25: {agent: agent_7, tick: 458}
+  task_26: {agent: agent_0, tick: 63}
+  task_27: {agent: agent_3, tick: 52}
+  task_28: {agent: agent_4, tick: 55}
+  task_29: {agent: agent_4, tick: 423}
+  task_30: {agent: agent_9, tick: 205}
+  task_31: {agent: agent_8, tick: 369}
+  task_32: {agent: agent_0, tick: 338}
+  task_33: {agent: agent_3, tick: 482}
+  task_34: {agent: agent_6, tick: 223}
+  task_35: {agent: agent_2, tick: 102}
+  task_36: {agent: agent_1, tick: 114}
+  task_37: {agent: agent_1, tick: 75}
+  task_38: {agent: agent_1, tick: 455}
+  task_39: {agent: agent_9, tick: 437}
+  task_40: {agent: agent_2, tick: 487}
+  task_41: {agent: agent_6, tick: 319}
+  task_42: {agent: agent_9, tick: 66}
+  task_43: {agent: agent_8, tick: 224}
+  task_44: {agent: agent_3, tick: 338}
+  task_45: {agent: agent_7, tick: 209}
+  task_46: {agent: agent_3, tick: 238}
+  task_47: {agent: agent_0, tick: 120}
+  task_48: {agent: agent_5, tick: 63}
+  task_49: {agent: agent_8, tick: 325}
+wall_time_s: 0.32810038

@@ -1,0 +1,63 @@
+mission: problem_1
+approach: planner
+seed: 113016
+makespan_ticks: 692
+tick_s: 1.0
+failures:
+  - {agent: agent_2, tick: 141, repaired_by: planner, cause: injected, kind: partial, capability: sonar}
+  - {agent: agent_5, tick: 315, repaired_by: planner, cause: injected, kind: partial, capability: camera}
+  - {agent: agent_0, tick: 457, repaired_by: planner, cause: injected, kind: partial, capability: gripper}
+replans: {planner: 3, agents: 0}
+tasks: {total: 50, completed: 50, executions: 50}
+completions:
+  task_0: {agent: agent_0, tick: 676}
+  task_1: {agent: agent_0, tick: 85}
+  task_2: {agent: agent_9, tick: 32}
+  task_3: {agent: agent_1, tick: 644}
+  task_4: {agent: agent_1, tick: 141}
+  task_5: {agent: agent_5, tick: 613}
+  task_6: {agent: agent_2, tick: 67}
+  task_7: {agent: agent_1, tick: 104}
+  task_8: {agent: agent_5, tick: 61}
+  task_9: {agent: agent_8, tick: 280}
+  task_10: {agent: agent_3, tick: 78}
+  task_11: {agent: agent_8, tick: 25}
+  task_12: {agent: agent_6, tick: 69}
+  task_13: {agent: agent_3, tick: 131}
+  task_14: {agent: agent_8, tick: 643}
+  task_15: {agent: agent_8, tick: 139}
+  task_16: {agent: agent_3, tick: 21}
+  task_17: {agent: agent_9, tick: 595}
+  task_18: {agent: agent_3, tick: 687}
+  task_19: {agent: agent_6, tick: 138}
+  task_20: {agent: agent_9, tick: 118}
+  task_21: {agent: agent_5, tick: 141}
+  task_22: {agent: agent_3, tick: 299}
+  task_23: {agent: agent_2, tick: 296}
+  task_24: {agent: agent_7, tick: 593}
+  task_25: {agent: agent_8, tick: 607}
+  task_26: {agent: agent_0, tick: 63}
+  task_27: {agent: agent_6, tick: 684}
+  task_28: {agent: agent_1, tick: 294}
+  task_29: {agent: agent_4, tick: 76}
+  task_30: {agent: agent_9, tick: 262}
+  task_31: {agent: agent_7, tick: 680}
+  task_32: {agent: agent_9, tick: 691}
+  task_33: {agent: agent_5, tick: 680}
+  task_34: {agent: agent_3, tick: 578}
+  task_35: {agent: agent_2, tick: 33}
+  task_36: {agent: agent_2, tick: 126}
+  task_37: {agent: agent_4, tick: 605}
+  task_38: {agent: agent_0, tick: 632}
+  task_39: {agent: agent_0, tick: 270}
+  task_40: {agent: agent_2, tick: 98}
+  task_41: {agent: agent_6, tick: 636}
+  task_42: {agent: agent_2, tick: 673}
+  task_43: {agent: agent_7, tick: 77}
+  task_44: {agent: agent_8, tick: 313}
+  task_45: {agent: agent_7, tick: 272}
+  task_46: {agent: agent_5, tick: 266}
+  task_47: {agent: agent_2, tick: 612}
+  task_48: {agent: agent_4, tick: 297}
+  task_49: {agent: agent_8, tick: 58}
+wall_time_s: 0.34276133

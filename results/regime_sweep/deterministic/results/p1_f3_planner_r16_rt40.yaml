@@ -1,0 +1,63 @@
+mission: problem_1
+approach: planner
+seed: 113016
+makespan_ticks: 570
+tick_s: 1.0
+failures:
+  - {agent: agent_3, tick: 141, repaired_by: planner, cause: injected, kind: full}
+  - {agent: agent_4, tick: 300, repaired_by: planner, cause: injected, kind: full}
+  - {agent: agent_0, tick: 419, repaired_by: planner, cause: injected, kind: full}
+replans: {planner: 3, agents: 0}
+tasks: {total: 50, completed: 50, executions: 50}
+completions:
+  task_0: {agent: agent_1, tick: 384}
+  task_1: {agent: agent_0, tick: 85}
+  task_2: {agent: agent_9, tick: 32}
+  task_3: {agent: agent_6, tick: 535}
+  task_4: {agent: agent_1, tick: 141}
+  task_5: {agent: agent_1, tick: 536}
+  task_6: {agent: agent_2, tick: 67}
+  task_7: {agent: agent_1, tick: 104}
+  task_8: {agent: agent_5, tick: 61}
+  task_9: {agent: agent_7, tick: 479}
+  task_10: {agent: agent_3, tick: 78}
+  task_11: {agent: agent_8, tick: 25}
+  task_12: {agent: agent_6, tick: 69}
+  task_13: {agent: agent_3, tick: 131}
+  task_14: {agent: agent_5, tick: 536}
+  task_15: {agent: agent_8, tick: 139}
+  task_16: {agent: agent_3, tick: 21}
+  task_17: {agent: agent_2, tick: 493}
+  task_18: {agent: agent_7, tick: 526}
+  task_19: {agent: agent_6, tick: 138}
+  task_20: {agent: agent_9, tick: 118}
+  task_21: {agent: agent_5, tick: 141}
+  task_22: {agent: agent_5, tick: 392}
+  task_23: {agent: agent_2, tick: 387}
+  task_24: {agent: agent_7, tick: 280}
+  task_25: {agent: agent_5, tick: 500}
+  task_26: {agent: agent_0, tick: 63}
+  task_27: {agent: agent_2, tick: 290}
+  task_28: {agent: agent_0, tick: 292}
+  task_29: {agent: agent_4, tick: 76}
+  task_30: {agent: agent_6, tick: 230}
+  task_31: {agent: agent_8, tick: 242}
+  task_32: {agent: agent_9, tick: 242}
+  task_33: {agent: agent_6, tick: 379}
+  task_34: {agent: agent_2, tick: 551}
+  task_35: {agent: agent_2, tick: 33}
+  task_36: {agent: agent_2, tick: 126}
+  task_37: {agent: agent_1, tick: 246}
+  task_38: {agent: agent_1, tick: 506}
+  task_39: {agent: agent_9, tick: 488}
+  task_40: {agent: agent_2, tick: 98}
+  task_41: {agent: agent_2, tick: 242}
+  task_42: {agent: agent_9, tick: 374}
+  task_43: {agent: agent_7, tick: 77}
+  task_44: {agent: agent_5, tick: 235}
+  task_45: {agent: agent_7, tick: 212}
+  task_46: {agent: agent_6, tick: 569}
+  task_47: {agent: agent_6, tick: 296}
+  task_48: {agent: agent_4, tick: 237}
+  task_49: {agent: agent_8, tick: 58}
+wall_time_s: 0.368234492

@@ -1,0 +1,63 @@
+mission: problem_1
+approach: planner
+seed: 113018
+makespan_ticks: 542
+tick_s: 1.0
+failures:
+  - {agent: agent_6, tick: 132, repaired_by: planner, cause: injected, kind: partial, capability: gripper}
+  - {agent: agent_2, tick: 308, repaired_by: planner, cause: injected, kind: partial, capability: lidar}
+  - {agent: agent_5, tick: 404, repaired_by: planner, cause: injected, kind: partial, capability: sonar}
+replans: {planner: 3, agents: 0}
+tasks: {total: 50, completed: 50, executions: 50}
+completions:
+  task_0: {agent: agent_0, tick: 62}
+  task_1: {agent: agent_0, tick: 202}
+  task_2: {agent: agent_2, tick: 284}
+  task_3: {agent: agent_6, tick: 503}
+  task_4: {agent: agent_1, tick: 91}
+  task_5: {agent: agent_1, tick: 216}
+  task_6: {agent: agent_6, tick: 277}
+  task_7: {agent: agent_4, tick: 513}
+  task_8: {agent: agent_2, tick: 58}
+  task_9: {agent: agent_7, tick: 116}
+  task_10: {agent: agent_2, tick: 541}
+  task_11: {agent: agent_7, tick: 215}
+  task_12: {agent: agent_2, tick: 230}
+  task_13: {agent: agent_1, tick: 496}
+  task_14: {agent: agent_5, tick: 479}
+  task_15: {agent: agent_8, tick: 80}
+  task_16: {agent: agent_8, tick: 286}
+  task_17: {agent: agent_9, tick: 478}
+  task_18: {agent: agent_7, tick: 76}
+  task_19: {agent: agent_7, tick: 398}
+  task_20: {agent: agent_9, tick: 100}
+  task_21: {agent: agent_6, tick: 94}
+  task_22: {agent: agent_5, tick: 221}
+  task_23: {agent: agent_4, tick: 39}
+  task_24: {agent: agent_5, tick: 77}
+  task_25: {agent: agent_8, tick: 378}
+  task_26: {agent: agent_1, tick: 295}
+  task_27: {agent: agent_3, tick: 52}
+  task_28: {agent: agent_1, tick: 69}
+  task_29: {agent: agent_4, tick: 250}
+  task_30: {agent: agent_2, tick: 268}
+  task_31: {agent: agent_8, tick: 242}
+  task_32: {agent: agent_9, tick: 234}
+  task_33: {agent: agent_3, tick: 257}
+  task_34: {agent: agent_5, tick: 296}
+  task_35: {agent: agent_6, tick: 307}
+  task_36: {agent: agent_4, tick: 116}
+  task_37: {agent: agent_4, tick: 390}
+  task_38: {agent: agent_0, tick: 119}
+  task_39: {agent: agent_0, tick: 265}
+  task_40: {agent: agent_0, tick: 381}
+  task_41: {agent: agent_3, tick: 97}
+  task_42: {agent: agent_2, tick: 109}
+  task_43: {agent: agent_6, tick: 238}
+  task_44: {agent: agent_7, tick: 26}
+  task_45: {agent: agent_7, tick: 497}
+  task_46: {agent: agent_3, tick: 291}
+  task_47: {agent: agent_6, tick: 45}
+  task_48: {agent: agent_3, tick: 500}
+  task_49: {agent: agent_7, tick: 192}
+wall_time_s: 0.343027735

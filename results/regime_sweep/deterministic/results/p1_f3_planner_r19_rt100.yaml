@@ -1,0 +1,63 @@
+mission: problem_1
+approach: planner
+seed: 113019
+makespan_ticks: 744
+tick_s: 1.0
+failures:
+  - {agent: agent_0, tick: 116, repaired_by: planner, cause: injected, kind: full}
+  - {agent: agent_4, tick: 284, repaired_by: planner, cause: injected, kind: full}
+  - {agent: agent_1, tick: 481, repaired_by: planner, cause: injected, kind: full}
+replans: {planner: 3, agents: 0}
+tasks: {total: 50, completed: 50, executions: 50}
+completions:
+  task_0: {agent: agent_5, tick: 743}
+  task_1: {agent: agent_1, tick: 412}
+  task_2: {agent: agent_0, tick: 23}
+  task_3: {agent: agent_4, tick: 275}
+  task_4: {agent: agent_1, tick: 106}
+  task_5: {agent: agent_1, tick: 453}
+  task_6: {agent: agent_5, tick: 70}
+  task_7: {agent: agent_3, tick: 454}
+  task_8: {agent: agent_2, tick: 58}
+  task_9: {agent: agent_8, tick: 35}
+  task_10: {agent: agent_5, tick: 249}
+  task_11: {agent: agent_8, tick: 97}
+  task_12: {agent: agent_2, tick: 107}
+  task_13: {agent: agent_6, tick: 269}
+  task_14: {agent: agent_7, tick: 601}
+  task_15: {agent: agent_6, tick: 89}
+  task_16: {agent: agent_8, tick: 683}
+  task_17: {agent: agent_2, tick: 741}
+  task_18: {agent: agent_7, tick: 107}
+  task_19: {agent: agent_8, tick: 455}
+  task_20: {agent: agent_9, tick: 637}
+  task_21: {agent: agent_5, tick: 623}
+  task_22: {agent: agent_6, tick: 442}
+  task_23: {agent: agent_2, tick: 635}
+  task_24: {agent: agent_8, tick: 617}
+  task_25: {agent: agent_7, tick: 631}
+  task_26: {agent: agent_3, tick: 685}
+  task_27: {agent: agent_3, tick: 52}
+  task_28: {agent: agent_4, tick: 55}
+  task_29: {agent: agent_2, tick: 472}
+  task_30: {agent: agent_9, tick: 37}
+  task_31: {agent: agent_8, tick: 740}
+  task_32: {agent: agent_9, tick: 104}
+  task_33: {agent: agent_6, tick: 692}
+  task_34: {agent: agent_3, tick: 89}
+  task_35: {agent: agent_3, tick: 598}
+  task_36: {agent: agent_3, tick: 265}
+  task_37: {agent: agent_1, tick: 75}
+  task_38: {agent: agent_5, tick: 699}
+  task_39: {agent: agent_2, tick: 274}
+  task_40: {agent: agent_6, tick: 476}
+  task_41: {agent: agent_2, tick: 690}
+  task_42: {agent: agent_9, tick: 434}
+  task_43: {agent: agent_7, tick: 435}
+  task_44: {agent: agent_7, tick: 249}
+  task_45: {agent: agent_3, tick: 743}
+  task_46: {agent: agent_7, tick: 53}
+  task_47: {agent: agent_9, tick: 701}
+  task_48: {agent: agent_0, tick: 100}
+  task_49: {agent: agent_8, tick: 74}
+wall_time_s: 0.338129527

@@ -1,0 +1,63 @@
+mission: problem_1
+approach: planner
+seed: 113019
+makespan_ticks: 564
+tick_s: 1.0
+failures:
+  - {agent: agent_0, tick: 116, repaired_by: planner, cause: injected, kind: full}
+  - {agent: agent_4, tick: 224, repaired_by: planner, cause: injected, kind: full}
+  - {agent: agent_1, tick: 361, repaired_by: planner, cause: injected, kind: full}
+replans: {planner: 3, agents: 0}
+tasks: {total: 50, completed: 50, executions: 50}
+completions:
+  task_0: {agent: agent_5, tick: 563}
+  task_1: {agent: agent_1, tick: 292}
+  task_2: {agent: agent_0, tick: 23}
+  task_3: {agent: agent_4, tick: 215}
+  task_4: {agent: agent_1, tick: 106}
+  task_5: {agent: agent_1, tick: 333}
+  task_6: {agent: agent_5, tick: 70}
+  task_7: {agent: agent_3, tick: 334}
+  task_8: {agent: agent_2, tick: 58}
+  task_9: {agent: agent_8, tick: 35}
+  task_10: {agent: agent_5, tick: 189}
+  task_11: {agent: agent_8, tick: 97}
+  task_12: {agent: agent_2, tick: 107}
+  task_13: {agent: agent_6, tick: 209}
+  task_14: {agent: agent_7, tick: 421}
+  task_15: {agent: agent_6, tick: 89}
+  task_16: {agent: agent_8, tick: 503}
+  task_17: {agent: agent_2, tick: 561}
+  task_18: {agent: agent_7, tick: 107}
+  task_19: {agent: agent_8, tick: 335}
+  task_20: {agent: agent_9, tick: 457}
+  task_21: {agent: agent_5, tick: 443}
+  task_22: {agent: agent_6, tick: 322}
+  task_23: {agent: agent_2, tick: 455}
+  task_24: {agent: agent_8, tick: 437}
+  task_25: {agent: agent_7, tick: 451}
+  task_26: {agent: agent_3, tick: 505}
+  task_27: {agent: agent_3, tick: 52}
+  task_28: {agent: agent_4, tick: 55}
+  task_29: {agent: agent_2, tick: 352}
+  task_30: {agent: agent_9, tick: 37}
+  task_31: {agent: agent_8, tick: 560}
+  task_32: {agent: agent_9, tick: 104}
+  task_33: {agent: agent_6, tick: 512}
+  task_34: {agent: agent_3, tick: 89}
+  task_35: {agent: agent_3, tick: 418}
+  task_36: {agent: agent_3, tick: 205}
+  task_37: {agent: agent_1, tick: 75}
+  task_38: {agent: agent_5, tick: 519}
+  task_39: {agent: agent_2, tick: 214}
+  task_40: {agent: agent_6, tick: 356}
+  task_41: {agent: agent_2, tick: 510}
+  task_42: {agent: agent_9, tick: 314}
+  task_43: {agent: agent_7, tick: 315}
+  task_44: {agent: agent_7, tick: 189}
+  task_45: {agent: agent_3, tick: 563}
+  task_46: {agent: agent_7, tick: 53}
+  task_47: {agent: agent_9, tick: 521}
+  task_48: {agent: agent_0, tick: 100}
+  task_49: {agent: agent_8, tick: 74}
+wall_time_s: 0.33839857

@@ -1,0 +1,63 @@
+mission: problem_1
+approach: planner
+seed: 113025
+makespan_ticks: 558
+tick_s: 1.0
+failures:
+  - {agent: agent_3, tick: 97, repaired_by: planner, cause: injected, kind: partial, capability: camera}
+  - {agent: agent_5, tick: 272, repaired_by: planner, cause: injected, kind: partial, capability: sonar}
+  - {agent: agent_2, tick: 326, repaired_by: planner, cause: injected, kind: partial, capability: sonar}
+replans: {planner: 3, agents: 0}
+tasks: {total: 50, completed: 50, executions: 50}
+completions:
+  task_0: {agent: agent_5, tick: 199}
+  task_1: {agent: agent_2, tick: 182}
+  task_2: {agent: agent_2, tick: 533}
+  task_3: {agent: agent_4, tick: 407}
+  task_4: {agent: agent_1, tick: 91}
+  task_5: {agent: agent_5, tick: 238}
+  task_6: {agent: agent_6, tick: 418}
+  task_7: {agent: agent_1, tick: 261}
+  task_8: {agent: agent_2, tick: 160}
+  task_9: {agent: agent_6, tick: 83}
+  task_10: {agent: agent_3, tick: 303}
+  task_11: {agent: agent_7, tick: 47}
+  task_12: {agent: agent_3, tick: 417}
+  task_13: {agent: agent_3, tick: 198}
+  task_14: {agent: agent_8, tick: 87}
+  task_15: {agent: agent_7, tick: 220}
+  task_16: {agent: agent_3, tick: 50}
+  task_17: {agent: agent_0, tick: 240}
+  task_18: {agent: agent_8, tick: 491}
+  task_19: {agent: agent_7, tick: 435}
+  task_20: {agent: agent_2, tick: 76}
+  task_21: {agent: agent_3, tick: 511}
+  task_22: {agent: agent_3, tick: 259}
+  task_23: {agent: agent_4, tick: 483}
+  task_24: {agent: agent_8, tick: 229}
+  task_25: {agent: agent_8, tick: 135}
+  task_26: {agent: agent_4, tick: 254}
+  task_27: {agent: agent_6, tick: 510}
+  task_28: {agent: agent_1, tick: 69}
+  task_29: {agent: agent_4, tick: 76}
+  task_30: {agent: agent_6, tick: 31}
+  task_31: {agent: agent_7, tick: 79}
+  task_32: {agent: agent_9, tick: 408}
+  task_33: {agent: agent_3, tick: 557}
+  task_34: {agent: agent_3, tick: 26}
+  task_35: {agent: agent_6, tick: 237}
+  task_36: {agent: agent_1, tick: 184}
+  task_37: {agent: agent_6, tick: 192}
+  task_38: {agent: agent_0, tick: 76}
+  task_39: {agent: agent_2, tick: 471}
+  task_40: {agent: agent_9, tick: 223}
+  task_41: {agent: agent_6, tick: 554}
+  task_42: {agent: agent_9, tick: 151}
+  task_43: {agent: agent_8, tick: 416}
+  task_44: {agent: agent_5, tick: 53}
+  task_45: {agent: agent_5, tick: 436}
+  task_46: {agent: agent_8, tick: 534}
+  task_47: {agent: agent_9, tick: 51}
+  task_48: {agent: agent_4, tick: 192}
+  task_49: {agent: agent_7, tick: 139}
+wall_time_s: 0.362977778

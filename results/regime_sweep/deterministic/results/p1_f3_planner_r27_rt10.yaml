@@ -1,0 +1,63 @@
+mission: problem_1
+approach: planner
+seed: 113027
+makespan_ticks: 448
+tick_s: 1.0
+failures:
+  - {agent: agent_7, tick: 129, repaired_by: planner, cause: injected, kind: full}
+  - {agent: agent_2, tick: 282, repaired_by: planner, cause: injected, kind: full}
+  - {agent: agent_4, tick: 326, repaired_by: planner, cause: injected, kind: full}
+replans: {planner: 3, agents: 0}
+tasks: {total: 50, completed: 50, executions: 50}
+completions:
+  task_0: {agent: agent_1, tick: 127}
+  task_1: {agent: agent_0, tick: 314}
+  task_2: {agent: agent_9, tick: 199}
+  task_3: {agent: agent_5, tick: 433}
+  task_4: {agent: agent_0, tick: 26}
+  task_5: {agent: agent_0, tick: 439}
+  task_6: {agent: agent_3, tick: 249}
+  task_7: {agent: agent_3, tick: 225}
+  task_8: {agent: agent_2, tick: 258}
+  task_9: {agent: agent_6, tick: 107}
+  task_10: {agent: agent_3, tick: 129}
+  task_11: {agent: agent_6, tick: 210}
+  task_12: {agent: agent_2, tick: 201}
+  task_13: {agent: agent_1, tick: 366}
+  task_14: {agent: agent_8, tick: 87}
+  task_15: {agent: agent_3, tick: 395}
+  task_16: {agent: agent_3, tick: 50}
+  task_17: {agent: agent_6, tick: 189}
+  task_18: {agent: agent_5, tick: 239}
+  task_19: {agent: agent_8, tick: 280}
+  task_20: {agent: agent_9, tick: 392}
+  task_21: {agent: agent_5, tick: 192}
+  task_22: {agent: agent_2, tick: 98}
+  task_23: {agent: agent_0, tick: 118}
+  task_24: {agent: agent_8, tick: 372}
+  task_25: {agent: agent_3, tick: 97}
+  task_26: {agent: agent_0, tick: 265}
+  task_27: {agent: agent_6, tick: 375}
+  task_28: {agent: agent_0, tick: 79}
+  task_29: {agent: agent_4, tick: 222}
+  task_30: {agent: agent_0, tick: 196}
+  task_31: {agent: agent_7, tick: 113}
+  task_32: {agent: agent_9, tick: 56}
+  task_33: {agent: agent_5, tick: 87}
+  task_34: {agent: agent_3, tick: 26}
+  task_35: {agent: agent_3, tick: 278}
+  task_36: {agent: agent_6, tick: 432}
+  task_37: {agent: agent_4, tick: 64}
+  task_38: {agent: agent_1, tick: 195}
+  task_39: {agent: agent_9, tick: 447}
+  task_40: {agent: agent_6, tick: 440}
+  task_41: {agent: agent_6, tick: 264}
+  task_42: {agent: agent_9, tick: 260}
+  task_43: {agent: agent_8, tick: 443}
+  task_44: {agent: agent_7, tick: 26}
+  task_45: {agent: agent_8, tick: 201}
+  task_46: {agent: agent_5, tick: 39}
+  task_47: {agent: agent_6, tick: 45}
+  task_48: {agent: agent_0, tick: 400}
+  task_49: {agent: agent_7, tick: 68}
+wall_time_s: 0.326844009

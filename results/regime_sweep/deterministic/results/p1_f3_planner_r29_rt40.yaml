@@ -1,0 +1,63 @@
+mission: problem_1
+approach: planner
+seed: 113029
+makespan_ticks: 618
+tick_s: 1.0
+failures:
+  - {agent: agent_9, tick: 183, repaired_by: planner, cause: injected, kind: full}
+  - {agent: agent_6, tick: 277, repaired_by: planner, cause: injected, kind: full}
+  - {agent: agent_2, tick: 419, repaired_by: planner, cause: injected, kind: full}
+replans: {planner: 3, agents: 0}
+tasks: {total: 50, completed: 50, executions: 50}
+completions:
+  task_0: {agent: agent_0, tick: 528}
+  task_1: {agent: agent_3, tick: 258}
+  task_2: {agent: agent_9, tick: 32}
+  task_3: {agent: agent_4, tick: 518}
+  task_4: {agent: agent_5, tick: 243}
+  task_5: {agent: agent_4, tick: 356}
+  task_6: {agent: agent_5, tick: 389}
+  task_7: {agent: agent_1, tick: 160}
+  task_8: {agent: agent_3, tick: 360}
+  task_9: {agent: agent_7, tick: 59}
+  task_10: {agent: agent_3, tick: 91}
+  task_11: {agent: agent_7, tick: 366}
+  task_12: {agent: agent_3, tick: 587}
+  task_13: {agent: agent_4, tick: 116}
+  task_14: {agent: agent_8, tick: 132}
+  task_15: {agent: agent_7, tick: 140}
+  task_16: {agent: agent_8, tick: 81}
+  task_17: {agent: agent_2, tick: 148}
+  task_18: {agent: agent_5, tick: 153}
+  task_19: {agent: agent_8, tick: 396}
+  task_20: {agent: agent_0, tick: 159}
+  task_21: {agent: agent_3, tick: 501}
+  task_22: {agent: agent_6, tick: 125}
+  task_23: {agent: agent_2, tick: 110}
+  task_24: {agent: agent_5, tick: 353}
+  task_25: {agent: agent_3, tick: 60}
+  task_26: {agent: agent_0, tick: 86}
+  task_27: {agent: agent_5, tick: 573}
+  task_28: {agent: agent_1, tick: 69}
+  task_29: {agent: agent_5, tick: 120}
+  task_30: {agent: agent_0, tick: 18}
+  task_31: {agent: agent_7, tick: 398}
+  task_32: {agent: agent_9, tick: 169}
+  task_33: {agent: agent_5, tick: 87}
+  task_34: {agent: agent_6, tick: 244}
+  task_35: {agent: agent_3, tick: 152}
+  task_36: {agent: agent_4, tick: 160}
+  task_37: {agent: agent_4, tick: 64}
+  task_38: {agent: agent_0, tick: 395}
+  task_39: {agent: agent_0, tick: 277}
+  task_40: {agent: agent_2, tick: 46}
+  task_41: {agent: agent_5, tick: 617}
+  task_42: {agent: agent_9, tick: 93}
+  task_43: {agent: agent_7, tick: 274}
+  task_44: {agent: agent_7, tick: 26}
+  task_45: {agent: agent_7, tick: 575}
+  task_46: {agent: agent_5, tick: 39}
+  task_47: {agent: agent_0, tick: 588}
+  task_48: {agent: agent_1, tick: 390}
+  task_49: {agent: agent_8, tick: 23}
+wall_time_s: 0.420361914

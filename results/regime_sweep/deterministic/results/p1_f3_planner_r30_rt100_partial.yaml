@@ -1,0 +1,63 @@
+mission: problem_1
+approach: planner
+seed: 113030
+makespan_ticks: 688
+tick_s: 1.0
+failures:
+  - {agent: agent_0, tick: 138, repaired_by: planner, cause: injected, kind: partial, capability: lidar}
+  - {agent: agent_5, tick: 316, repaired_by: planner, cause: injected, kind: partial, capability: camera}
+  - {agent: agent_6, tick: 517, repaired_by: planner, cause: injected, kind: partial, capability: camera}
+replans: {planner: 3, agents: 0}
+tasks: {total: 50, completed: 50, executions: 50}
+completions:
+  task_0: {agent: agent_1, tick: 462}
+  task_1: {agent: agent_5, tick: 105}
+  task_2: {agent: agent_0, tick: 102}
+  task_3: {agent: agent_4, tick: 503}
+  task_4: {agent: agent_4, tick: 38}
+  task_5: {agent: agent_1, tick: 500}
+  task_6: {agent: agent_2, tick: 307}
+  task_7: {agent: agent_3, tick: 501}
+  task_8: {agent: agent_2, tick: 108}
+  task_9: {agent: agent_7, tick: 297}
+  task_10: {agent: agent_6, tick: 648}
+  task_11: {agent: agent_8, tick: 132}
+  task_12: {agent: agent_2, tick: 50}
+  task_13: {agent: agent_2, tick: 468}
+  task_14: {agent: agent_6, tick: 494}
+  task_15: {agent: agent_7, tick: 71}
+  task_16: {agent: agent_8, tick: 81}
+  task_17: {agent: agent_0, tick: 297}
+  task_18: {agent: agent_7, tick: 451}
+  task_19: {agent: agent_8, tick: 487}
+  task_20: {agent: agent_9, tick: 472}
+  task_21: {agent: agent_5, tick: 62}
+  task_22: {agent: agent_2, tick: 666}
+  task_23: {agent: agent_5, tick: 637}
+  task_24: {agent: agent_3, tick: 655}
+  task_25: {agent: agent_8, tick: 687}
+  task_26: {agent: agent_0, tick: 63}
+  task_27: {agent: agent_3, tick: 103}
+  task_28: {agent: agent_5, tick: 499}
+  task_29: {agent: agent_4, tick: 296}
+  task_30: {agent: agent_0, tick: 86}
+  task_31: {agent: agent_3, tick: 136}
+  task_32: {agent: agent_9, tick: 56}
+  task_33: {agent: agent_6, tick: 61}
+  task_34: {agent: agent_3, tick: 288}
+  task_35: {agent: agent_3, tick: 674}
+  task_36: {agent: agent_1, tick: 56}
+  task_37: {agent: agent_1, tick: 107}
+  task_38: {agent: agent_4, tick: 132}
+  task_39: {agent: agent_0, tick: 646}
+  task_40: {agent: agent_9, tick: 637}
+  task_41: {agent: agent_3, tick: 55}
+  task_42: {agent: agent_9, tick: 281}
+  task_43: {agent: agent_6, tick: 306}
+  task_44: {agent: agent_7, tick: 104}
+  task_45: {agent: agent_5, tick: 269}
+  task_46: {agent: agent_7, tick: 494}
+  task_47: {agent: agent_9, tick: 112}
+  task_48: {agent: agent_1, tick: 310}
+  task_49: {agent: agent_8, tick: 23}
+wall_time_s: 0.365771724

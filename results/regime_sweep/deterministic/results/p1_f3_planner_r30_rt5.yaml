@@ -1,0 +1,63 @@
+mission: problem_1
+approach: planner
+seed: 113030
+makespan_ticks: 476
+tick_s: 1.0
+failures:
+  - {agent: agent_1, tick: 138, repaired_by: planner, cause: injected, kind: full}
+  - {agent: agent_6, tick: 287, repaired_by: planner, cause: injected, kind: full}
+  - {agent: agent_7, tick: 365, repaired_by: planner, cause: injected, kind: full}
+replans: {planner: 3, agents: 0}
+tasks: {total: 50, completed: 50, executions: 50}
+completions:
+  task_0: {agent: agent_4, tick: 327}
+  task_1: {agent: agent_5, tick: 105}
+  task_2: {agent: agent_0, tick: 102}
+  task_3: {agent: agent_0, tick: 245}
+  task_4: {agent: agent_4, tick: 38}
+  task_5: {agent: agent_4, tick: 164}
+  task_6: {agent: agent_2, tick: 366}
+  task_7: {agent: agent_2, tick: 342}
+  task_8: {agent: agent_2, tick: 108}
+  task_9: {agent: agent_7, tick: 254}
+  task_10: {agent: agent_5, tick: 363}
+  task_11: {agent: agent_8, tick: 132}
+  task_12: {agent: agent_2, tick: 50}
+  task_13: {agent: agent_6, tick: 274}
+  task_14: {agent: agent_5, tick: 268}
+  task_15: {agent: agent_7, tick: 71}
+  task_16: {agent: agent_8, tick: 81}
+  task_17: {agent: agent_0, tick: 347}
+  task_18: {agent: agent_8, tick: 475}
+  task_19: {agent: agent_8, tick: 351}
+  task_20: {agent: agent_2, tick: 215}
+  task_21: {agent: agent_5, tick: 62}
+  task_22: {agent: agent_5, tick: 341}
+  task_23: {agent: agent_0, tick: 363}
+  task_24: {agent: agent_6, tick: 192}
+  task_25: {agent: agent_8, tick: 232}
+  task_26: {agent: agent_0, tick: 63}
+  task_27: {agent: agent_3, tick: 103}
+  task_28: {agent: agent_3, tick: 327}
+  task_29: {agent: agent_3, tick: 215}
+  task_30: {agent: agent_0, tick: 86}
+  task_31: {agent: agent_3, tick: 136}
+  task_32: {agent: agent_9, tick: 56}
+  task_33: {agent: agent_6, tick: 61}
+  task_34: {agent: agent_3, tick: 393}
+  task_35: {agent: agent_6, tick: 211}
+  task_36: {agent: agent_1, tick: 56}
+  task_37: {agent: agent_1, tick: 107}
+  task_38: {agent: agent_4, tick: 132}
+  task_39: {agent: agent_9, tick: 254}
+  task_40: {agent: agent_9, tick: 335}
+  task_41: {agent: agent_3, tick: 55}
+  task_42: {agent: agent_9, tick: 186}
+  task_43: {agent: agent_7, tick: 194}
+  task_44: {agent: agent_7, tick: 104}
+  task_45: {agent: agent_5, tick: 174}
+  task_46: {agent: agent_7, tick: 335}
+  task_47: {agent: agent_9, tick: 112}
+  task_48: {agent: agent_4, tick: 239}
+  task_49: {agent: agent_8, tick: 23}
+wall_time_s: 0.376071016

@@ -1,0 +1,111 @@
+mission: problem_2
+approach: adaptive
+seed: 121005
+makespan_ticks: 691
+tick_s: 1.0
+failures:
+  - {agent: agent_6, tick: 419, repaired_by: agents, cause: injected, kind: partial, capability: gripper}
+replans: {planner: 0, agents: 1}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_5, tick: 585}
+  task_1: {agent: agent_7, tick: 99}
+  task_2: {agent: agent_2, tick: 153}
+  task_3: {agent: agent_3, tick: 38}
+  task_4: {agent: agent_0, tick: 75}
+  task_5: {agent: agent_2, tick: 225}
+  task_6: {agent: agent_7, tick: 331}
+  task_7: {agent: agent_1, tick: 240}
+  task_8: {agent: agent_4, tick: 617}
+  task_9: {agent: agent_7, tick: 570}
+  task_10: {agent: agent_9, tick: 542}
+  task_11: {agent: agent_8, tick: 302}
+  task_12: {agent: agent_0, tick: 569}
+  task_13: {agent: agent_0, tick: 305}
+  task_14: {agent: agent_6, tick: 276}
+  task_15: {agent: agent_4, tick: 242}
+  task_16: {agent: agent_5, tick: 226}
+  task_17: {agent: agent_1, tick: 188}
+  task_18: {agent: agent_8, tick: 458}
+  task_19: {agent: agent_5, tick: 312}
+  task_20: {agent: agent_0, tick: 153}
+  task_21: {agent: agent_4, tick: 140}
+  task_22: {agent: agent_8, tick: 516}
+  task_23: {agent: agent_7, tick: 200}
+  task_24: {agent: agent_7, tick: 427}
+  task_25: {agent: agent_4, tick: 464}
+  task_26: {agent: agent_9, tick: 129}
+  task_27: {agent: agent_4, tick: 435}
+  task_28: {agent: agent_2, tick: 497}
+  task_29: {agent: agent_6, tick: 336}
+  task_30: {agent: agent_2, tick: 97}
+  task_31: {agent: agent_7, tick: 482}
+  task_32: {agent: agent_4, tick: 193}
+  task_33: {agent: agent_6, tick: 229}
+  task_34: {agent: agent_3, tick: 211}
+  task_35: {agent: agent_8, tick: 245}
+  task_36: {agent: agent_8, tick: 397}
+  task_37: {agent: agent_8, tick: 138}
+  task_38: {agent: agent_6, tick: 103}
+  task_39: {agent: agent_2, tick: 421}
+  task_40: {agent: agent_5, tick: 152}
+  task_41: {agent: agent_1, tick: 81}
+  task_42: {agent: agent_4, tick: 347}
+  task_43: {agent: agent_1, tick: 297}
+  task_44: {agent: agent_8, tick: 97}
+  task_45: {agent: agent_6, tick: 51}
+  task_46: {agent: agent_1, tick: 571}
+  task_47: {agent: agent_9, tick: 69}
+  task_48: {agent: agent_0, tick: 324}
+  task_49: {agent: agent_4, tick: 562}
+  task_50: {agent: agent_4, tick: 501}
+  task_51: {agent: agent_9, tick: 222}
+  task_52: {agent: agent_0, tick: 214}
+  task_53: {agent: agent_0, tick: 261}
+  task_54: {agent: agent_1, tick: 431}
+  task_55: {agent: agent_8, tick: 214}
+  task_56: {agent: agent_8, tick: 348}
+  task_57: {agent: agent_2, tick: 292}
+  task_58: {agent: agent_5, tick: 58}
+  task_59: {agent: agent_5, tick: 119}
+  task_60: {agent: agent_9, tick: 277}
+  task_61: {agent: agent_9, tick: 497}
+  task_62: {agent: agent_1, tick: 115}
+  task_63: {agent: agent_9, tick: 434}
+  task_64: {agent: agent_3, tick: 123}
+  task_65: {agent: agent_3, tick: 465}
+  task_66: {agent: agent_0, tick: 42}
+  task_67: {agent: agent_9, tick: 359}
+  task_68: {agent: agent_7, tick: 77}
+  task_69: {agent: agent_3, tick: 377}
+  task_70: {agent: agent_2, tick: 520}
+  task_71: {agent: agent_0, tick: 393}
+  task_72: {agent: agent_0, tick: 173}
+  task_73: {agent: agent_9, tick: 187}
+  task_74: {agent: agent_3, tick: 270}
+  task_75: {agent: agent_3, tick: 310}
+  task_76: {agent: agent_4, tick: 50}
+  task_77: {agent: agent_6, tick: 165}
+  task_78: {agent: agent_2, tick: 368}
+  task_79: {agent: agent_5, tick: 175}
+  task_80: {agent: agent_5, tick: 535}
+  task_81: {agent: agent_0, tick: 469}
+  task_82: {agent: agent_3, tick: 580}
+  task_83: {agent: agent_6, tick: 374}
+  task_84: {agent: agent_4, tick: 410}
+  task_85: {agent: agent_8, tick: 578}
+  task_86: {agent: agent_5, tick: 417}
+  task_87: {agent: agent_1, tick: 376}
+  task_88: {agent: agent_5, tick: 468}
+  task_89: {agent: agent_2, tick: 589}
+  task_90: {agent: agent_4, tick: 690}
+  task_91: {agent: agent_6, tick: 462}
+  task_92: {agent: agent_4, tick: 278}
+  task_93: {agent: agent_2, tick: 67}
+  task_94: {agent: agent_3, tick: 165}
+  task_95: {agent: agent_3, tick: 429}
+  task_96: {agent: agent_1, tick: 487}
+  task_97: {agent: agent_7, tick: 233}
+  task_98: {agent: agent_3, tick: 524}
+  task_99: {agent: agent_5, tick: 384}
+wall_time_s: 0.12511963

@@ -1,0 +1,111 @@
+mission: problem_2
+approach: adaptive
+seed: 121006
+makespan_ticks: 705
+tick_s: 1.0
+failures:
+  - {agent: agent_0, tick: 198, repaired_by: planner, cause: injected, kind: full}
+replans: {planner: 1, agents: 0}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_8, tick: 633}
+  task_1: {agent: agent_1, tick: 142}
+  task_2: {agent: agent_4, tick: 489}
+  task_3: {agent: agent_2, tick: 170}
+  task_4: {agent: agent_1, tick: 465}
+  task_5: {agent: agent_2, tick: 467}
+  task_6: {agent: agent_1, tick: 114}
+  task_7: {agent: agent_9, tick: 325}
+  task_8: {agent: agent_9, tick: 552}
+  task_9: {agent: agent_1, tick: 617}
+  task_10: {agent: agent_1, tick: 669}
+  task_11: {agent: agent_4, tick: 546}
+  task_12: {agent: agent_6, tick: 639}
+  task_13: {agent: agent_4, tick: 578}
+  task_14: {agent: agent_2, tick: 134}
+  task_15: {agent: agent_3, tick: 344}
+  task_16: {agent: agent_5, tick: 265}
+  task_17: {agent: agent_7, tick: 618}
+  task_18: {agent: agent_4, tick: 344}
+  task_19: {agent: agent_3, tick: 438}
+  task_20: {agent: agent_6, tick: 124}
+  task_21: {agent: agent_4, tick: 660}
+  task_22: {agent: agent_4, tick: 402}
+  task_23: {agent: agent_7, tick: 335}
+  task_24: {agent: agent_7, tick: 181}
+  task_25: {agent: agent_6, tick: 445}
+  task_26: {agent: agent_9, tick: 39}
+  task_27: {agent: agent_3, tick: 697}
+  task_28: {agent: agent_2, tick: 302}
+  task_29: {agent: agent_9, tick: 290}
+  task_30: {agent: agent_5, tick: 70}
+  task_31: {agent: agent_7, tick: 258}
+  task_32: {agent: agent_3, tick: 658}
+  task_33: {agent: agent_6, tick: 198}
+  task_34: {agent: agent_8, tick: 298}
+  task_35: {agent: agent_4, tick: 236}
+  task_36: {agent: agent_4, tick: 283}
+  task_37: {agent: agent_8, tick: 461}
+  task_38: {agent: agent_6, tick: 66}
+  task_39: {agent: agent_6, tick: 686}
+  task_40: {agent: agent_5, tick: 308}
+  task_41: {agent: agent_7, tick: 658}
+  task_42: {agent: agent_6, tick: 405}
+  task_43: {agent: agent_7, tick: 59}
+  task_44: {agent: agent_8, tick: 420}
+  task_45: {agent: agent_0, tick: 59}
+  task_46: {agent: agent_9, tick: 692}
+  task_47: {agent: agent_9, tick: 177}
+  task_48: {agent: agent_4, tick: 597}
+  task_49: {agent: agent_5, tick: 453}
+  task_50: {agent: agent_5, tick: 487}
+  task_51: {agent: agent_6, tick: 238}
+  task_52: {agent: agent_3, tick: 87}
+  task_53: {agent: agent_0, tick: 153}
+  task_54: {agent: agent_7, tick: 421}
+  task_55: {agent: agent_4, tick: 196}
+  task_56: {agent: agent_4, tick: 704}
+  task_57: {agent: agent_2, tick: 600}
+  task_58: {agent: agent_3, tick: 62}
+  task_59: {agent: agent_2, tick: 569}
+  task_60: {agent: agent_6, tick: 293}
+  task_61: {agent: agent_6, tick: 505}
+  task_62: {agent: agent_8, tick: 122}
+  task_63: {agent: agent_9, tick: 482}
+  task_64: {agent: agent_4, tick: 124}
+  task_65: {agent: agent_3, tick: 555}
+  task_66: {agent: agent_8, tick: 530}
+  task_67: {agent: agent_1, tick: 522}
+  task_68: {agent: agent_1, tick: 54}
+  task_69: {agent: agent_8, tick: 176}
+  task_70: {agent: agent_6, tick: 16}
+  task_71: {agent: agent_9, tick: 420}
+  task_72: {agent: agent_9, tick: 233}
+  task_73: {agent: agent_9, tick: 96}
+  task_74: {agent: agent_4, tick: 79}
+  task_75: {agent: agent_8, tick: 340}
+  task_76: {agent: agent_5, tick: 175}
+  task_77: {agent: agent_2, tick: 252}
+  task_78: {agent: agent_2, tick: 676}
+  task_79: {agent: agent_5, tick: 331}
+  task_80: {agent: agent_8, tick: 78}
+  task_81: {agent: agent_8, tick: 664}
+  task_82: {agent: agent_5, tick: 566}
+  task_83: {agent: agent_3, tick: 677}
+  task_84: {agent: agent_3, tick: 639}
+  task_85: {agent: agent_4, tick: 464}
+  task_86: {agent: agent_5, tick: 643}
+  task_87: {agent: agent_1, tick: 311}
+  task_88: {agent: agent_5, tick: 694}
+  task_89: {agent: agent_2, tick: 94}
+  task_90: {agent: agent_3, tick: 261}
+  task_91: {agent: agent_9, tick: 653}
+  task_92: {agent: agent_3, tick: 314}
+  task_93: {agent: agent_5, tick: 105}
+  task_94: {agent: agent_2, tick: 404}
+  task_95: {agent: agent_8, tick: 698}
+  task_96: {agent: agent_1, tick: 397}
+  task_97: {agent: agent_7, tick: 517}
+  task_98: {agent: agent_8, tick: 598}
+  task_99: {agent: agent_3, tick: 510}
+wall_time_s: 0.252310038

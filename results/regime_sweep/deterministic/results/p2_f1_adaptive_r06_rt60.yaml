@@ -1,0 +1,111 @@
+mission: problem_2
+approach: adaptive
+seed: 121006
+makespan_ticks: 760
+tick_s: 1.0
+failures:
+  - {agent: agent_0, tick: 198, repaired_by: planner, cause: injected, kind: full}
+replans: {planner: 1, agents: 0}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_8, tick: 688}
+  task_1: {agent: agent_1, tick: 142}
+  task_2: {agent: agent_4, tick: 544}
+  task_3: {agent: agent_2, tick: 170}
+  task_4: {agent: agent_1, tick: 520}
+  task_5: {agent: agent_2, tick: 522}
+  task_6: {agent: agent_1, tick: 114}
+  task_7: {agent: agent_9, tick: 380}
+  task_8: {agent: agent_9, tick: 607}
+  task_9: {agent: agent_1, tick: 672}
+  task_10: {agent: agent_1, tick: 724}
+  task_11: {agent: agent_4, tick: 601}
+  task_12: {agent: agent_6, tick: 694}
+  task_13: {agent: agent_4, tick: 633}
+  task_14: {agent: agent_2, tick: 134}
+  task_15: {agent: agent_3, tick: 399}
+  task_16: {agent: agent_5, tick: 320}
+  task_17: {agent: agent_7, tick: 673}
+  task_18: {agent: agent_4, tick: 399}
+  task_19: {agent: agent_3, tick: 493}
+  task_20: {agent: agent_6, tick: 124}
+  task_21: {agent: agent_4, tick: 715}
+  task_22: {agent: agent_4, tick: 457}
+  task_23: {agent: agent_7, tick: 390}
+  task_24: {agent: agent_7, tick: 181}
+  task_25: {agent: agent_6, tick: 500}
+  task_26: {agent: agent_9, tick: 39}
+  task_27: {agent: agent_3, tick: 752}
+  task_28: {agent: agent_2, tick: 357}
+  task_29: {agent: agent_9, tick: 345}
+  task_30: {agent: agent_5, tick: 70}
+  task_31: {agent: agent_7, tick: 313}
+  task_32: {agent: agent_3, tick: 713}
+  task_33: {agent: agent_6, tick: 198}
+  task_34: {agent: agent_8, tick: 353}
+  task_35: {agent: agent_4, tick: 291}
+  task_36: {agent: agent_4, tick: 338}
+  task_37: {agent: agent_8, tick: 516}
+  task_38: {agent: agent_6, tick: 66}
+  task_39: {agent: agent_6, tick: 741}
+  task_40: {agent: agent_5, tick: 363}
+  task_41: {agent: agent_7, tick: 713}
+  task_42: {agent: agent_6, tick: 460}
+  task_43: {agent: agent_7, tick: 59}
+  task_44: {agent: agent_8, tick: 475}
+  task_45: {agent: agent_0, tick: 59}
+  task_46: {agent: agent_9, tick: 747}
+  task_47: {agent: agent_9, tick: 177}
+  task_48: {agent: agent_4, tick: 652}
+  task_49: {agent: agent_5, tick: 508}
+  task_50: {agent: agent_5, tick: 542}
+  task_51: {agent: agent_6, tick: 293}
+  task_52: {agent: agent_3, tick: 87}
+  task_53: {agent: agent_0, tick: 153}
+  task_54: {agent: agent_7, tick: 476}
+  task_55: {agent: agent_4, tick: 196}
+  task_56: {agent: agent_4, tick: 759}
+  task_57: {agent: agent_2, tick: 655}
+  task_58: {agent: agent_3, tick: 62}
+  task_59: {agent: agent_2, tick: 624}
+  task_60: {agent: agent_6, tick: 348}
+  task_61: {agent: agent_6, tick: 560}
+  task_62: {agent: agent_8, tick: 122}
+  task_63: {agent: agent_9, tick: 537}
+  task_64: {agent: agent_4, tick: 124}
+  task_65: {agent: agent_3, tick: 610}
+  task_66: {agent: agent_8, tick: 585}
+  task_67: {agent: agent_1, tick: 577}
+  task_68: {agent: agent_1, tick: 54}
+  task_69: {agent: agent_8, tick: 176}
+  task_70: {agent: agent_6, tick: 16}
+  task_71: {agent: agent_9, tick: 475}
+  task_72: {agent: agent_9, tick: 288}
+  task_73: {agent: agent_9, tick: 96}
+  task_74: {agent: agent_4, tick: 79}
+  task_75: {agent: agent_8, tick: 395}
+  task_76: {agent: agent_5, tick: 175}
+  task_77: {agent: agent_2, tick: 307}
+  task_78: {agent: agent_2, tick: 731}
+  task_79: {agent: agent_5, tick: 386}
+  task_80: {agent: agent_8, tick: 78}
+  task_81: {agent: agent_8, tick: 719}
+  task_82: {agent: agent_5, tick: 621}
+  task_83: {agent: agent_3, tick: 732}
+  task_84: {agent: agent_3, tick: 694}
+  task_85: {agent: agent_4, tick: 519}
+  task_86: {agent: agent_5, tick: 698}
+  task_87: {agent: agent_1, tick: 366}
+  task_88: {agent: agent_5, tick: 749}
+  task_89: {agent: agent_2, tick: 94}
+  task_90: {agent: agent_3, tick: 316}
+  task_91: {agent: agent_9, tick: 708}
+  task_92: {agent: agent_3, tick: 369}
+  task_93: {agent: agent_5, tick: 105}
+  task_94: {agent: agent_2, tick: 459}
+  task_95: {agent: agent_8, tick: 753}
+  task_96: {agent: agent_1, tick: 452}
+  task_97: {agent: agent_7, tick: 572}
+  task_98: {agent: agent_8, tick: 653}
+  task_99: {agent: agent_3, tick: 565}
+wall_time_s: 0.204863166

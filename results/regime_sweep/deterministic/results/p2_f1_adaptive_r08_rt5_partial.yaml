@@ -1,0 +1,111 @@
+mission: problem_2
+approach: adaptive
+seed: 121008
+makespan_ticks: 586
+tick_s: 1.0
+failures:
+  - {agent: agent_9, tick: 275, repaired_by: agents, cause: injected, kind: partial, capability: lidar}
+replans: {planner: 0, agents: 1}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_8, tick: 89}
+  task_1: {agent: agent_0, tick: 512}
+  task_2: {agent: agent_4, tick: 523}
+  task_3: {agent: agent_6, tick: 576}
+  task_4: {agent: agent_1, tick: 519}
+  task_5: {agent: agent_4, tick: 299}
+  task_6: {agent: agent_7, tick: 401}
+  task_7: {agent: agent_5, tick: 434}
+  task_8: {agent: agent_8, tick: 522}
+  task_9: {agent: agent_1, tick: 248}
+  task_10: {agent: agent_1, tick: 199}
+  task_11: {agent: agent_5, tick: 147}
+  task_12: {agent: agent_9, tick: 83}
+  task_13: {agent: agent_0, tick: 585}
+  task_14: {agent: agent_3, tick: 480}
+  task_15: {agent: agent_4, tick: 67}
+  task_16: {agent: agent_3, tick: 50}
+  task_17: {agent: agent_1, tick: 507}
+  task_18: {agent: agent_4, tick: 435}
+  task_19: {agent: agent_8, tick: 271}
+  task_20: {agent: agent_9, tick: 466}
+  task_21: {agent: agent_5, tick: 227}
+  task_22: {agent: agent_9, tick: 220}
+  task_23: {agent: agent_1, tick: 72}
+  task_24: {agent: agent_0, tick: 189}
+  task_25: {agent: agent_5, tick: 327}
+  task_26: {agent: agent_9, tick: 39}
+  task_27: {agent: agent_4, tick: 86}
+  task_28: {agent: agent_5, tick: 561}
+  task_29: {agent: agent_9, tick: 397}
+  task_30: {agent: agent_2, tick: 304}
+  task_31: {agent: agent_5, tick: 166}
+  task_32: {agent: agent_4, tick: 100}
+  task_33: {agent: agent_2, tick: 575}
+  task_34: {agent: agent_4, tick: 342}
+  task_35: {agent: agent_5, tick: 91}
+  task_36: {agent: agent_4, tick: 374}
+  task_37: {agent: agent_6, tick: 462}
+  task_38: {agent: agent_6, tick: 54}
+  task_39: {agent: agent_3, tick: 247}
+  task_40: {agent: agent_3, tick: 336}
+  task_41: {agent: agent_7, tick: 546}
+  task_42: {agent: agent_2, tick: 157}
+  task_43: {agent: agent_1, tick: 418}
+  task_44: {agent: agent_3, tick: 278}
+  task_45: {agent: agent_3, tick: 159}
+  task_46: {agent: agent_0, tick: 550}
+  task_47: {agent: agent_9, tick: 547}
+  task_48: {agent: agent_9, tick: 295}
+  task_49: {agent: agent_8, tick: 574}
+  task_50: {agent: agent_5, tick: 290}
+  task_51: {agent: agent_6, tick: 300}
+  task_52: {agent: agent_3, tick: 416}
+  task_53: {agent: agent_9, tick: 153}
+  task_54: {agent: agent_7, tick: 237}
+  task_55: {agent: agent_5, tick: 60}
+  task_56: {agent: agent_4, tick: 576}
+  task_57: {agent: agent_6, tick: 345}
+  task_58: {agent: agent_3, tick: 390}
+  task_59: {agent: agent_2, tick: 512}
+  task_60: {agent: agent_0, tick: 262}
+  task_61: {agent: agent_8, tick: 467}
+  task_62: {agent: agent_1, tick: 342}
+  task_63: {agent: agent_7, tick: 487}
+  task_64: {agent: agent_2, tick: 371}
+  task_65: {agent: agent_5, tick: 407}
+  task_66: {agent: agent_7, tick: 115}
+  task_67: {agent: agent_7, tick: 54}
+  task_68: {agent: agent_0, tick: 302}
+  task_69: {agent: agent_8, tick: 309}
+  task_70: {agent: agent_3, tick: 174}
+  task_71: {agent: agent_6, tick: 245}
+  task_72: {agent: agent_1, tick: 457}
+  task_73: {agent: agent_0, tick: 109}
+  task_74: {agent: agent_4, tick: 198}
+  task_75: {agent: agent_4, tick: 238}
+  task_76: {agent: agent_8, tick: 369}
+  task_77: {agent: agent_6, tick: 529}
+  task_78: {agent: agent_6, tick: 421}
+  task_79: {agent: agent_3, tick: 438}
+  task_80: {agent: agent_8, tick: 183}
+  task_81: {agent: agent_8, tick: 120}
+  task_82: {agent: agent_2, tick: 203}
+  task_83: {agent: agent_0, tick: 409}
+  task_84: {agent: agent_6, tick: 187}
+  task_85: {agent: agent_4, tick: 498}
+  task_86: {agent: agent_3, tick: 106}
+  task_87: {agent: agent_7, tick: 182}
+  task_88: {agent: agent_3, tick: 574}
+  task_89: {agent: agent_6, tick: 111}
+  task_90: {agent: agent_2, tick: 71}
+  task_91: {agent: agent_0, tick: 496}
+  task_92: {agent: agent_0, tick: 386}
+  task_93: {agent: agent_2, tick: 274}
+  task_94: {agent: agent_2, tick: 413}
+  task_95: {agent: agent_3, tick: 531}
+  task_96: {agent: agent_7, tick: 292}
+  task_97: {agent: agent_9, tick: 245}
+  task_98: {agent: agent_8, tick: 55}
+  task_99: {agent: agent_5, tick: 497}
+wall_time_s: 0.119814174

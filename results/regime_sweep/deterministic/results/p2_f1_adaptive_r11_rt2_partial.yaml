@@ -1,0 +1,111 @@
+mission: problem_2
+approach: adaptive
+seed: 121011
+makespan_ticks: 733
+tick_s: 1.0
+failures:
+  - {agent: agent_8, tick: 406, repaired_by: agents, cause: injected, kind: partial, capability: sonar}
+replans: {planner: 0, agents: 1}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_5, tick: 606}
+  task_1: {agent: agent_8, tick: 343}
+  task_2: {agent: agent_4, tick: 421}
+  task_3: {agent: agent_2, tick: 219}
+  task_4: {agent: agent_7, tick: 163}
+  task_5: {agent: agent_4, tick: 620}
+  task_6: {agent: agent_1, tick: 197}
+  task_7: {agent: agent_7, tick: 219}
+  task_8: {agent: agent_0, tick: 338}
+  task_9: {agent: agent_7, tick: 104}
+  task_10: {agent: agent_9, tick: 449}
+  task_11: {agent: agent_3, tick: 603}
+  task_12: {agent: agent_9, tick: 135}
+  task_13: {agent: agent_4, tick: 339}
+  task_14: {agent: agent_2, tick: 529}
+  task_15: {agent: agent_3, tick: 314}
+  task_16: {agent: agent_3, tick: 66}
+  task_17: {agent: agent_1, tick: 77}
+  task_18: {agent: agent_4, tick: 492}
+  task_19: {agent: agent_5, tick: 371}
+  task_20: {agent: agent_3, tick: 128}
+  task_21: {agent: agent_3, tick: 546}
+  task_22: {agent: agent_9, tick: 257}
+  task_23: {agent: agent_1, tick: 330}
+  task_24: {agent: agent_7, tick: 351}
+  task_25: {agent: agent_6, tick: 146}
+  task_26: {agent: agent_6, tick: 298}
+  task_27: {agent: agent_3, tick: 448}
+  task_28: {agent: agent_6, tick: 459}
+  task_29: {agent: agent_4, tick: 245}
+  task_30: {agent: agent_2, tick: 631}
+  task_31: {agent: agent_1, tick: 253}
+  task_32: {agent: agent_3, tick: 338}
+  task_33: {agent: agent_2, tick: 363}
+  task_34: {agent: agent_4, tick: 565}
+  task_35: {agent: agent_5, tick: 249}
+  task_36: {agent: agent_4, tick: 522}
+  task_37: {agent: agent_9, tick: 91}
+  task_38: {agent: agent_4, tick: 134}
+  task_39: {agent: agent_2, tick: 423}
+  task_40: {agent: agent_6, tick: 341}
+  task_41: {agent: agent_8, tick: 464}
+  task_42: {agent: agent_3, tick: 277}
+  task_43: {agent: agent_7, tick: 613}
+  task_44: {agent: agent_5, tick: 62}
+  task_45: {agent: agent_6, tick: 526}
+  task_46: {agent: agent_0, tick: 419}
+  task_47: {agent: agent_0, tick: 88}
+  task_48: {agent: agent_4, tick: 309}
+  task_49: {agent: agent_3, tick: 417}
+  task_50: {agent: agent_8, tick: 391}
+  task_51: {agent: agent_0, tick: 540}
+  task_52: {agent: agent_8, tick: 135}
+  task_53: {agent: agent_0, tick: 503}
+  task_54: {agent: agent_1, tick: 474}
+  task_55: {agent: agent_8, tick: 195}
+  task_56: {agent: agent_4, tick: 388}
+  task_57: {agent: agent_6, tick: 251}
+  task_58: {agent: agent_8, tick: 109}
+  task_59: {agent: agent_2, tick: 299}
+  task_60: {agent: agent_0, tick: 466}
+  task_61: {agent: agent_0, tick: 283}
+  task_62: {agent: agent_7, tick: 460}
+  task_63: {agent: agent_1, tick: 595}
+  task_64: {agent: agent_3, tick: 650}
+  task_65: {agent: agent_5, tick: 513}
+  task_66: {agent: agent_7, tick: 555}
+  task_67: {agent: agent_8, tick: 549}
+  task_68: {agent: agent_1, tick: 137}
+  task_69: {agent: agent_4, tick: 83}
+  task_70: {agent: agent_2, tick: 475}
+  task_71: {agent: agent_0, tick: 626}
+  task_72: {agent: agent_7, tick: 514}
+  task_73: {agent: agent_9, tick: 62}
+  task_74: {agent: agent_8, tick: 300}
+  task_75: {agent: agent_8, tick: 244}
+  task_76: {agent: agent_4, tick: 50}
+  task_77: {agent: agent_6, tick: 409}
+  task_78: {agent: agent_5, tick: 132}
+  task_79: {agent: agent_3, tick: 16}
+  task_80: {agent: agent_5, tick: 732}
+  task_81: {agent: agent_8, tick: 499}
+  task_82: {agent: agent_2, tick: 142}
+  task_83: {agent: agent_6, tick: 65}
+  task_84: {agent: agent_6, tick: 625}
+  task_85: {agent: agent_9, tick: 596}
+  task_86: {agent: agent_4, tick: 180}
+  task_87: {agent: agent_0, tick: 177}
+  task_88: {agent: agent_5, tick: 666}
+  task_89: {agent: agent_3, tick: 181}
+  task_90: {agent: agent_2, tick: 71}
+  task_91: {agent: agent_9, tick: 367}
+  task_92: {agent: agent_6, tick: 114}
+  task_93: {agent: agent_2, tick: 601}
+  task_94: {agent: agent_5, tick: 225}
+  task_95: {agent: agent_5, tick: 406}
+  task_96: {agent: agent_1, tick: 432}
+  task_97: {agent: agent_9, tick: 624}
+  task_98: {agent: agent_5, tick: 572}
+  task_99: {agent: agent_5, tick: 469}
+wall_time_s: 0.116504754

@@ -1,0 +1,111 @@
+mission: problem_2
+approach: adaptive
+seed: 121012
+makespan_ticks: 660
+tick_s: 1.0
+failures:
+  - {agent: agent_4, tick: 156, repaired_by: agents, cause: injected, kind: partial, capability: gripper}
+replans: {planner: 0, agents: 1}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_8, tick: 557}
+  task_1: {agent: agent_9, tick: 526}
+  task_2: {agent: agent_6, tick: 319}
+  task_3: {agent: agent_2, tick: 190}
+  task_4: {agent: agent_1, tick: 154}
+  task_5: {agent: agent_6, tick: 225}
+  task_6: {agent: agent_1, tick: 134}
+  task_7: {agent: agent_8, tick: 385}
+  task_8: {agent: agent_4, tick: 313}
+  task_9: {agent: agent_1, tick: 360}
+  task_10: {agent: agent_1, tick: 412}
+  task_11: {agent: agent_4, tick: 491}
+  task_12: {agent: agent_0, tick: 413}
+  task_13: {agent: agent_6, tick: 367}
+  task_14: {agent: agent_6, tick: 500}
+  task_15: {agent: agent_3, tick: 297}
+  task_16: {agent: agent_8, tick: 334}
+  task_17: {agent: agent_0, tick: 273}
+  task_18: {agent: agent_9, tick: 381}
+  task_19: {agent: agent_8, tick: 511}
+  task_20: {agent: agent_0, tick: 348}
+  task_21: {agent: agent_4, tick: 134}
+  task_22: {agent: agent_9, tick: 461}
+  task_23: {agent: agent_7, tick: 448}
+  task_24: {agent: agent_0, tick: 589}
+  task_25: {agent: agent_3, tick: 330}
+  task_26: {agent: agent_9, tick: 39}
+  task_27: {agent: agent_4, tick: 391}
+  task_28: {agent: agent_5, tick: 456}
+  task_29: {agent: agent_8, tick: 62}
+  task_30: {agent: agent_2, tick: 288}
+  task_31: {agent: agent_1, tick: 611}
+  task_32: {agent: agent_3, tick: 191}
+  task_33: {agent: agent_5, tick: 395}
+  task_34: {agent: agent_4, tick: 540}
+  task_35: {agent: agent_3, tick: 88}
+  task_36: {agent: agent_4, tick: 573}
+  task_37: {agent: agent_6, tick: 604}
+  task_38: {agent: agent_6, tick: 66}
+  task_39: {agent: agent_6, tick: 659}
+  task_40: {agent: agent_3, tick: 37}
+  task_41: {agent: agent_8, tick: 450}
+  task_42: {agent: agent_3, tick: 409}
+  task_43: {agent: agent_7, tick: 139}
+  task_44: {agent: agent_5, tick: 139}
+  task_45: {agent: agent_3, tick: 582}
+  task_46: {agent: agent_1, tick: 33}
+  task_47: {agent: agent_0, tick: 477}
+  task_48: {agent: agent_9, tick: 281}
+  task_49: {agent: agent_4, tick: 258}
+  task_50: {agent: agent_4, tick: 197}
+  task_51: {agent: agent_0, tick: 208}
+  task_52: {agent: agent_9, tick: 133}
+  task_53: {agent: agent_8, tick: 242}
+  task_54: {agent: agent_1, tick: 234}
+  task_55: {agent: agent_5, tick: 297}
+  task_56: {agent: agent_4, tick: 79}
+  task_57: {agent: agent_5, tick: 91}
+  task_58: {agent: agent_5, tick: 58}
+  task_59: {agent: agent_2, tick: 412}
+  task_60: {agent: agent_0, tick: 183}
+  task_61: {agent: agent_4, tick: 364}
+  task_62: {agent: agent_1, tick: 502}
+  task_63: {agent: agent_7, tick: 311}
+  task_64: {agent: agent_6, tick: 419}
+  task_65: {agent: agent_2, tick: 74}
+  task_66: {agent: agent_7, tick: 184}
+  task_67: {agent: agent_7, tick: 236}
+  task_68: {agent: agent_1, tick: 74}
+  task_69: {agent: agent_8, tick: 92}
+  task_70: {agent: agent_6, tick: 16}
+  task_71: {agent: agent_9, tick: 248}
+  task_72: {agent: agent_1, tick: 188}
+  task_73: {agent: agent_9, tick: 96}
+  task_74: {agent: agent_8, tick: 186}
+  task_75: {agent: agent_8, tick: 226}
+  task_76: {agent: agent_3, tick: 163}
+  task_77: {agent: agent_6, tick: 565}
+  task_78: {agent: agent_5, tick: 210}
+  task_79: {agent: agent_5, tick: 330}
+  task_80: {agent: agent_5, tick: 613}
+  task_81: {agent: agent_8, tick: 414}
+  task_82: {agent: agent_3, tick: 256}
+  task_83: {agent: agent_9, tick: 192}
+  task_84: {agent: agent_2, tick: 516}
+  task_85: {agent: agent_6, tick: 294}
+  task_86: {agent: agent_3, tick: 613}
+  task_87: {agent: agent_7, tick: 63}
+  task_88: {agent: agent_3, tick: 514}
+  task_89: {agent: agent_2, tick: 144}
+  task_90: {agent: agent_2, tick: 610}
+  task_91: {agent: agent_0, tick: 123}
+  task_92: {agent: agent_9, tick: 601}
+  task_93: {agent: agent_2, tick: 259}
+  task_94: {agent: agent_6, tick: 163}
+  task_95: {agent: agent_3, tick: 471}
+  task_96: {agent: agent_7, tick: 549}
+  task_97: {agent: agent_9, tick: 406}
+  task_98: {agent: agent_8, tick: 606}
+  task_99: {agent: agent_5, tick: 532}
+wall_time_s: 0.118178502

@@ -1,0 +1,111 @@
+mission: problem_2
+approach: adaptive
+seed: 121015
+makespan_ticks: 670
+tick_s: 1.0
+failures:
+  - {agent: agent_0, tick: 361, repaired_by: agents, cause: injected, kind: partial, capability: lidar}
+replans: {planner: 0, agents: 1}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_8, tick: 303}
+  task_1: {agent: agent_1, tick: 557}
+  task_2: {agent: agent_3, tick: 251}
+  task_3: {agent: agent_2, tick: 167}
+  task_4: {agent: agent_7, tick: 135}
+  task_5: {agent: agent_4, tick: 362}
+  task_6: {agent: agent_1, tick: 490}
+  task_7: {agent: agent_0, tick: 25}
+  task_8: {agent: agent_0, tick: 252}
+  task_9: {agent: agent_1, tick: 128}
+  task_10: {agent: agent_0, tick: 199}
+  task_11: {agent: agent_3, tick: 308}
+  task_12: {agent: agent_9, tick: 146}
+  task_13: {agent: agent_0, tick: 328}
+  task_14: {agent: agent_2, tick: 131}
+  task_15: {agent: agent_5, tick: 222}
+  task_16: {agent: agent_8, tick: 78}
+  task_17: {agent: agent_7, tick: 175}
+  task_18: {agent: agent_4, tick: 429}
+  task_19: {agent: agent_8, tick: 416}
+  task_20: {agent: agent_9, tick: 407}
+  task_21: {agent: agent_4, tick: 539}
+  task_22: {agent: agent_0, tick: 477}
+  task_23: {agent: agent_9, tick: 636}
+  task_24: {agent: agent_7, tick: 314}
+  task_25: {agent: agent_5, tick: 180}
+  task_26: {agent: agent_9, tick: 39}
+  task_27: {agent: agent_5, tick: 65}
+  task_28: {agent: agent_2, tick: 351}
+  task_29: {agent: agent_9, tick: 464}
+  task_30: {agent: agent_4, tick: 569}
+  task_31: {agent: agent_1, tick: 40}
+  task_32: {agent: agent_5, tick: 50}
+  task_33: {agent: agent_6, tick: 566}
+  task_34: {agent: agent_3, tick: 189}
+  task_35: {agent: agent_3, tick: 88}
+  task_36: {agent: agent_3, tick: 222}
+  task_37: {agent: agent_3, tick: 422}
+  task_38: {agent: agent_2, tick: 95}
+  task_39: {agent: agent_3, tick: 574}
+  task_40: {agent: agent_3, tick: 37}
+  task_41: {agent: agent_1, tick: 215}
+  task_42: {agent: agent_6, tick: 167}
+  task_43: {agent: agent_9, tick: 333}
+  task_44: {agent: agent_3, tick: 534}
+  task_45: {agent: agent_9, tick: 290}
+  task_46: {agent: agent_7, tick: 228}
+  task_47: {agent: agent_9, tick: 211}
+  task_48: {agent: agent_0, tick: 298}
+  task_49: {agent: agent_5, tick: 138}
+  task_50: {agent: agent_8, tick: 568}
+  task_51: {agent: agent_6, tick: 427}
+  task_52: {agent: agent_4, tick: 113}
+  task_53: {agent: agent_4, tick: 304}
+  task_54: {agent: agent_7, tick: 382}
+  task_55: {agent: agent_4, tick: 270}
+  task_56: {agent: agent_4, tick: 484}
+  task_57: {agent: agent_4, tick: 201}
+  task_58: {agent: agent_4, tick: 168}
+  task_59: {agent: agent_6, tick: 502}
+  task_60: {agent: agent_9, tick: 549}
+  task_61: {agent: agent_0, tick: 154}
+  task_62: {agent: agent_1, tick: 341}
+  task_63: {agent: agent_7, tick: 92}
+  task_64: {agent: agent_6, tick: 349}
+  task_65: {agent: agent_6, tick: 73}
+  task_66: {agent: agent_1, tick: 296}
+  task_67: {agent: agent_7, tick: 544}
+  task_68: {agent: agent_1, tick: 534}
+  task_69: {agent: agent_8, tick: 111}
+  task_70: {agent: agent_6, tick: 16}
+  task_71: {agent: agent_8, tick: 184}
+  task_72: {agent: agent_1, tick: 255}
+  task_73: {agent: agent_9, tick: 96}
+  task_74: {agent: agent_3, tick: 139}
+  task_75: {agent: agent_3, tick: 358}
+  task_76: {agent: agent_4, tick: 50}
+  task_77: {agent: agent_2, tick: 302}
+  task_78: {agent: agent_3, tick: 499}
+  task_79: {agent: agent_4, tick: 87}
+  task_80: {agent: agent_5, tick: 516}
+  task_81: {agent: agent_8, tick: 334}
+  task_82: {agent: agent_6, tick: 213}
+  task_83: {agent: agent_0, tick: 75}
+  task_84: {agent: agent_2, tick: 449}
+  task_85: {agent: agent_0, tick: 419}
+  task_86: {agent: agent_5, tick: 431}
+  task_87: {agent: agent_1, tick: 429}
+  task_88: {agent: agent_5, tick: 559}
+  task_89: {agent: agent_2, tick: 227}
+  task_90: {agent: agent_2, tick: 543}
+  task_91: {agent: agent_8, tick: 523}
+  task_92: {agent: agent_8, tick: 240}
+  task_93: {agent: agent_6, tick: 284}
+  task_94: {agent: agent_6, tick: 391}
+  task_95: {agent: agent_5, tick: 336}
+  task_96: {agent: agent_7, tick: 438}
+  task_97: {agent: agent_9, tick: 669}
+  task_98: {agent: agent_5, tick: 289}
+  task_99: {agent: agent_5, tick: 399}
+wall_time_s: 0.124197925

@@ -1,0 +1,111 @@
+mission: problem_2
+approach: adaptive
+seed: 121016
+makespan_ticks: 643
+tick_s: 1.0
+failures:
+  - {agent: agent_3, tick: 425, repaired_by: agents, cause: injected, kind: partial, capability: sonar}
+replans: {planner: 0, agents: 1}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_3, tick: 317}
+  task_1: {agent: agent_1, tick: 604}
+  task_2: {agent: agent_5, tick: 320}
+  task_3: {agent: agent_4, tick: 349}
+  task_4: {agent: agent_7, tick: 485}
+  task_5: {agent: agent_2, tick: 441}
+  task_6: {agent: agent_1, tick: 132}
+  task_7: {agent: agent_1, tick: 217}
+  task_8: {agent: agent_0, tick: 594}
+  task_9: {agent: agent_1, tick: 552}
+  task_10: {agent: agent_0, tick: 634}
+  task_11: {agent: agent_8, tick: 633}
+  task_12: {agent: agent_8, tick: 245}
+  task_13: {agent: agent_0, tick: 490}
+  task_14: {agent: agent_6, tick: 634}
+  task_15: {agent: agent_3, tick: 104}
+  task_16: {agent: agent_4, tick: 265}
+  task_17: {agent: agent_7, tick: 474}
+  task_18: {agent: agent_6, tick: 432}
+  task_19: {agent: agent_8, tick: 68}
+  task_20: {agent: agent_0, tick: 411}
+  task_21: {agent: agent_5, tick: 394}
+  task_22: {agent: agent_6, tick: 305}
+  task_23: {agent: agent_1, tick: 361}
+  task_24: {agent: agent_9, tick: 426}
+  task_25: {agent: agent_2, tick: 30}
+  task_26: {agent: agent_8, tick: 159}
+  task_27: {agent: agent_4, tick: 628}
+  task_28: {agent: agent_6, tick: 122}
+  task_29: {agent: agent_3, tick: 388}
+  task_30: {agent: agent_4, tick: 487}
+  task_31: {agent: agent_7, tick: 131}
+  task_32: {agent: agent_4, tick: 642}
+  task_33: {agent: agent_2, tick: 156}
+  task_34: {agent: agent_4, tick: 141}
+  task_35: {agent: agent_4, tick: 172}
+  task_36: {agent: agent_8, tick: 583}
+  task_37: {agent: agent_9, tick: 340}
+  task_38: {agent: agent_4, tick: 306}
+  task_39: {agent: agent_2, tick: 637}
+  task_40: {agent: agent_2, tick: 191}
+  task_41: {agent: agent_1, tick: 189}
+  task_42: {agent: agent_3, tick: 221}
+  task_43: {agent: agent_7, tick: 622}
+  task_44: {agent: agent_8, tick: 196}
+  task_45: {agent: agent_6, tick: 51}
+  task_46: {agent: agent_7, tick: 405}
+  task_47: {agent: agent_9, tick: 621}
+  task_48: {agent: agent_0, tick: 296}
+  task_49: {agent: agent_4, tick: 572}
+  task_50: {agent: agent_4, tick: 606}
+  task_51: {agent: agent_4, tick: 199}
+  task_52: {agent: agent_9, tick: 471}
+  task_53: {agent: agent_8, tick: 545}
+  task_54: {agent: agent_7, tick: 266}
+  task_55: {agent: agent_4, tick: 424}
+  task_56: {agent: agent_4, tick: 79}
+  task_57: {agent: agent_2, tick: 508}
+  task_58: {agent: agent_5, tick: 243}
+  task_59: {agent: agent_2, tick: 255}
+  task_60: {agent: agent_0, tick: 263}
+  task_61: {agent: agent_3, tick: 546}
+  task_62: {agent: agent_7, tick: 546}
+  task_63: {agent: agent_1, tick: 489}
+  task_64: {agent: agent_2, tick: 336}
+  task_65: {agent: agent_5, tick: 511}
+  task_66: {agent: agent_0, tick: 42}
+  task_67: {agent: agent_9, tick: 134}
+  task_68: {agent: agent_0, tick: 214}
+  task_69: {agent: agent_3, tick: 35}
+  task_70: {agent: agent_6, tick: 66}
+  task_71: {agent: agent_9, tick: 255}
+  task_72: {agent: agent_1, tick: 58}
+  task_73: {agent: agent_9, tick: 540}
+  task_74: {agent: agent_8, tick: 489}
+  task_75: {agent: agent_8, tick: 528}
+  task_76: {agent: agent_8, tick: 408}
+  task_77: {agent: agent_6, tick: 180}
+  task_78: {agent: agent_2, tick: 584}
+  task_79: {agent: agent_5, tick: 20}
+  task_80: {agent: agent_5, tick: 627}
+  task_81: {agent: agent_9, tick: 84}
+  task_82: {agent: agent_3, tick: 157}
+  task_83: {agent: agent_0, tick: 84}
+  task_84: {agent: agent_3, tick: 461}
+  task_85: {agent: agent_6, tick: 366}
+  task_86: {agent: agent_5, tick: 87}
+  task_87: {agent: agent_7, tick: 63}
+  task_88: {agent: agent_5, tick: 561}
+  task_89: {agent: agent_6, tick: 594}
+  task_90: {agent: agent_3, tick: 614}
+  task_91: {agent: agent_0, tick: 171}
+  task_92: {agent: agent_9, tick: 191}
+  task_93: {agent: agent_6, tick: 497}
+  task_94: {agent: agent_2, tick: 379}
+  task_95: {agent: agent_8, tick: 315}
+  task_96: {agent: agent_7, tick: 321}
+  task_97: {agent: agent_7, tick: 170}
+  task_98: {agent: agent_3, tick: 282}
+  task_99: {agent: agent_5, tick: 146}
+wall_time_s: 0.166815956

@@ -1,0 +1,111 @@
+mission: problem_2
+approach: adaptive
+seed: 121017
+makespan_ticks: 686
+tick_s: 1.0
+failures:
+  - {agent: agent_3, tick: 280, repaired_by: planner, cause: injected, kind: partial, capability: gripper}
+replans: {planner: 1, agents: 0}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_5, tick: 375}
+  task_1: {agent: agent_1, tick: 461}
+  task_2: {agent: agent_4, tick: 581}
+  task_3: {agent: agent_6, tick: 187}
+  task_4: {agent: agent_7, tick: 200}
+  task_5: {agent: agent_2, tick: 405}
+  task_6: {agent: agent_7, tick: 606}
+  task_7: {agent: agent_7, tick: 154}
+  task_8: {agent: agent_9, tick: 505}
+  task_9: {agent: agent_1, tick: 605}
+  task_10: {agent: agent_0, tick: 426}
+  task_11: {agent: agent_4, tick: 548}
+  task_12: {agent: agent_6, tick: 128}
+  task_13: {agent: agent_0, tick: 592}
+  task_14: {agent: agent_2, tick: 534}
+  task_15: {agent: agent_8, tick: 414}
+  task_16: {agent: agent_3, tick: 619}
+  task_17: {agent: agent_1, tick: 235}
+  task_18: {agent: agent_9, tick: 372}
+  task_19: {agent: agent_8, tick: 549}
+  task_20: {agent: agent_3, tick: 680}
+  task_21: {agent: agent_3, tick: 454}
+  task_22: {agent: agent_4, tick: 649}
+  task_23: {agent: agent_1, tick: 399}
+  task_24: {agent: agent_1, tick: 72}
+  task_25: {agent: agent_4, tick: 156}
+  task_26: {agent: agent_9, tick: 155}
+  task_27: {agent: agent_4, tick: 407}
+  task_28: {agent: agent_2, tick: 649}
+  task_29: {agent: agent_9, tick: 614}
+  task_30: {agent: agent_5, tick: 473}
+  task_31: {agent: agent_7, tick: 518}
+  task_32: {agent: agent_8, tick: 366}
+  task_33: {agent: agent_5, tick: 219}
+  task_34: {agent: agent_5, tick: 551}
+  task_35: {agent: agent_5, tick: 617}
+  task_36: {agent: agent_4, tick: 683}
+  task_37: {agent: agent_8, tick: 275}
+  task_38: {agent: agent_5, tick: 271}
+  task_39: {agent: agent_6, tick: 544}
+  task_40: {agent: agent_2, tick: 246}
+  task_41: {agent: agent_7, tick: 335}
+  task_42: {agent: agent_2, tick: 157}
+  task_43: {agent: agent_7, tick: 118}
+  task_44: {agent: agent_8, tick: 233}
+  task_45: {agent: agent_8, tick: 160}
+  task_46: {agent: agent_1, tick: 677}
+  task_47: {agent: agent_6, tick: 78}
+  task_48: {agent: agent_3, tick: 122}
+  task_49: {agent: agent_3, tick: 206}
+  task_50: {agent: agent_3, tick: 240}
+  task_51: {agent: agent_3, tick: 24}
+  task_52: {agent: agent_9, tick: 44}
+  task_53: {agent: agent_9, tick: 281}
+  task_54: {agent: agent_7, tick: 53}
+  task_55: {agent: agent_3, tick: 76}
+  task_56: {agent: agent_5, tick: 682}
+  task_57: {agent: agent_5, tick: 91}
+  task_58: {agent: agent_5, tick: 58}
+  task_59: {agent: agent_5, tick: 155}
+  task_60: {agent: agent_3, tick: 529}
+  task_61: {agent: agent_0, tick: 482}
+  task_62: {agent: agent_7, tick: 679}
+  task_63: {agent: agent_1, tick: 541}
+  task_64: {agent: agent_4, tick: 501}
+  task_65: {agent: agent_6, tick: 685}
+  task_66: {agent: agent_7, tick: 250}
+  task_67: {agent: agent_9, tick: 665}
+  task_68: {agent: agent_7, tick: 422}
+  task_69: {agent: agent_8, tick: 471}
+  task_70: {agent: agent_2, tick: 672}
+  task_71: {agent: agent_0, tick: 136}
+  task_72: {agent: agent_1, tick: 184}
+  task_73: {agent: agent_9, tick: 114}
+  task_74: {agent: agent_3, tick: 381}
+  task_75: {agent: agent_5, tick: 593}
+  task_76: {agent: agent_4, tick: 50}
+  task_77: {agent: agent_2, tick: 599}
+  task_78: {agent: agent_6, tick: 491}
+  task_79: {agent: agent_3, tick: 568}
+  task_80: {agent: agent_8, tick: 659}
+  task_81: {agent: agent_0, tick: 31}
+  task_82: {agent: agent_6, tick: 276}
+  task_83: {agent: agent_0, tick: 524}
+  task_84: {agent: agent_4, tick: 382}
+  task_85: {agent: agent_0, tick: 683}
+  task_86: {agent: agent_8, tick: 107}
+  task_87: {agent: agent_1, tick: 158}
+  task_88: {agent: agent_6, tick: 643}
+  task_89: {agent: agent_6, tick: 376}
+  task_90: {agent: agent_2, tick: 71}
+  task_91: {agent: agent_0, tick: 211}
+  task_92: {agent: agent_4, tick: 202}
+  task_93: {agent: agent_4, tick: 98}
+  task_94: {agent: agent_2, tick: 453}
+  task_95: {agent: agent_8, tick: 584}
+  task_96: {agent: agent_9, tick: 204}
+  task_97: {agent: agent_7, tick: 484}
+  task_98: {agent: agent_4, tick: 271}
+  task_99: {agent: agent_8, tick: 74}
+wall_time_s: 0.300681377

@@ -1,0 +1,111 @@
+mission: problem_2
+approach: adaptive
+seed: 121017
+makespan_ticks: 770
+tick_s: 1.0
+failures:
+  - {agent: agent_1, tick: 280, repaired_by: planner, cause: injected, kind: full}
+replans: {planner: 1, agents: 0}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_3, tick: 550}
+  task_1: {agent: agent_9, tick: 579}
+  task_2: {agent: agent_5, tick: 677}
+  task_3: {agent: agent_6, tick: 187}
+  task_4: {agent: agent_7, tick: 200}
+  task_5: {agent: agent_5, tick: 580}
+  task_6: {agent: agent_7, tick: 417}
+  task_7: {agent: agent_7, tick: 154}
+  task_8: {agent: agent_9, tick: 727}
+  task_9: {agent: agent_0, tick: 451}
+  task_10: {agent: agent_7, tick: 707}
+  task_11: {agent: agent_5, tick: 734}
+  task_12: {agent: agent_6, tick: 128}
+  task_13: {agent: agent_8, tick: 638}
+  task_14: {agent: agent_2, tick: 648}
+  task_15: {agent: agent_3, tick: 613}
+  task_16: {agent: agent_8, tick: 382}
+  task_17: {agent: agent_1, tick: 235}
+  task_18: {agent: agent_4, tick: 649}
+  task_19: {agent: agent_4, tick: 397}
+  task_20: {agent: agent_0, tick: 690}
+  task_21: {agent: agent_3, tick: 725}
+  task_22: {agent: agent_8, tick: 768}
+  task_23: {agent: agent_7, tick: 517}
+  task_24: {agent: agent_1, tick: 72}
+  task_25: {agent: agent_4, tick: 156}
+  task_26: {agent: agent_9, tick: 155}
+  task_27: {agent: agent_4, tick: 761}
+  task_28: {agent: agent_2, tick: 404}
+  task_29: {agent: agent_8, tick: 498}
+  task_30: {agent: agent_6, tick: 391}
+  task_31: {agent: agent_8, tick: 668}
+  task_32: {agent: agent_4, tick: 722}
+  task_33: {agent: agent_5, tick: 219}
+  task_34: {agent: agent_4, tick: 583}
+  task_35: {agent: agent_5, tick: 769}
+  task_36: {agent: agent_8, tick: 709}
+  task_37: {agent: agent_8, tick: 275}
+  task_38: {agent: agent_5, tick: 271}
+  task_39: {agent: agent_6, tick: 613}
+  task_40: {agent: agent_2, tick: 246}
+  task_41: {agent: agent_9, tick: 412}
+  task_42: {agent: agent_2, tick: 157}
+  task_43: {agent: agent_7, tick: 118}
+  task_44: {agent: agent_8, tick: 233}
+  task_45: {agent: agent_8, tick: 160}
+  task_46: {agent: agent_9, tick: 616}
+  task_47: {agent: agent_6, tick: 78}
+  task_48: {agent: agent_3, tick: 122}
+  task_49: {agent: agent_3, tick: 206}
+  task_50: {agent: agent_3, tick: 240}
+  task_51: {agent: agent_3, tick: 24}
+  task_52: {agent: agent_9, tick: 44}
+  task_53: {agent: agent_9, tick: 281}
+  task_54: {agent: agent_7, tick: 53}
+  task_55: {agent: agent_3, tick: 76}
+  task_56: {agent: agent_3, tick: 769}
+  task_57: {agent: agent_5, tick: 91}
+  task_58: {agent: agent_5, tick: 58}
+  task_59: {agent: agent_5, tick: 155}
+  task_60: {agent: agent_9, tick: 548}
+  task_61: {agent: agent_0, tick: 517}
+  task_62: {agent: agent_0, tick: 597}
+  task_63: {agent: agent_7, tick: 645}
+  task_64: {agent: agent_5, tick: 636}
+  task_65: {agent: agent_6, tick: 765}
+  task_66: {agent: agent_7, tick: 250}
+  task_67: {agent: agent_0, tick: 756}
+  task_68: {agent: agent_9, tick: 498}
+  task_69: {agent: agent_3, tick: 392}
+  task_70: {agent: agent_6, tick: 666}
+  task_71: {agent: agent_0, tick: 136}
+  task_72: {agent: agent_1, tick: 184}
+  task_73: {agent: agent_9, tick: 114}
+  task_74: {agent: agent_4, tick: 533}
+  task_75: {agent: agent_8, tick: 593}
+  task_76: {agent: agent_4, tick: 50}
+  task_77: {agent: agent_5, tick: 382}
+  task_78: {agent: agent_5, tick: 474}
+  task_79: {agent: agent_4, tick: 449}
+  task_80: {agent: agent_3, tick: 499}
+  task_81: {agent: agent_0, tick: 31}
+  task_82: {agent: agent_6, tick: 276}
+  task_83: {agent: agent_4, tick: 742}
+  task_84: {agent: agent_2, tick: 732}
+  task_85: {agent: agent_6, tick: 495}
+  task_86: {agent: agent_8, tick: 107}
+  task_87: {agent: agent_1, tick: 158}
+  task_88: {agent: agent_6, tick: 722}
+  task_89: {agent: agent_2, tick: 470}
+  task_90: {agent: agent_2, tick: 71}
+  task_91: {agent: agent_0, tick: 211}
+  task_92: {agent: agent_4, tick: 202}
+  task_93: {agent: agent_4, tick: 98}
+  task_94: {agent: agent_2, tick: 567}
+  task_95: {agent: agent_8, tick: 435}
+  task_96: {agent: agent_9, tick: 204}
+  task_97: {agent: agent_0, tick: 345}
+  task_98: {agent: agent_4, tick: 271}
+  task_99: {agent: agent_8, tick: 74}
+wall_time_s: 0.242483096

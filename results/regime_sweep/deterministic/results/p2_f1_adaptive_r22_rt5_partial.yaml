@@ -1,0 +1,111 @@
+mission: problem_2
+approach: adaptive
+seed: 121022
+makespan_ticks: 696
+tick_s: 1.0
+failures:
+  - {agent: agent_6, tick: 180, repaired_by: planner, cause: injected, kind: partial, capability: gripper}
+replans: {planner: 1, agents: 0}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_8, tick: 81}
+  task_1: {agent: agent_0, tick: 318}
+  task_2: {agent: agent_2, tick: 695}
+  task_3: {agent: agent_4, tick: 683}
+  task_4: {agent: agent_1, tick: 295}
+  task_5: {agent: agent_3, tick: 346}
+  task_6: {agent: agent_7, tick: 250}
+  task_7: {agent: agent_0, tick: 244}
+  task_8: {agent: agent_0, tick: 470}
+  task_9: {agent: agent_7, tick: 648}
+  task_10: {agent: agent_7, tick: 109}
+  task_11: {agent: agent_8, tick: 420}
+  task_12: {agent: agent_6, tick: 160}
+  task_13: {agent: agent_6, tick: 672}
+  task_14: {agent: agent_3, tick: 114}
+  task_15: {agent: agent_8, tick: 573}
+  task_16: {agent: agent_4, tick: 648}
+  task_17: {agent: agent_9, tick: 265}
+  task_18: {agent: agent_6, tick: 382}
+  task_19: {agent: agent_5, tick: 115}
+  task_20: {agent: agent_0, tick: 152}
+  task_21: {agent: agent_5, tick: 374}
+  task_22: {agent: agent_6, tick: 317}
+  task_23: {agent: agent_1, tick: 407}
+  task_24: {agent: agent_9, tick: 587}
+  task_25: {agent: agent_4, tick: 109}
+  task_26: {agent: agent_9, tick: 129}
+  task_27: {agent: agent_4, tick: 122}
+  task_28: {agent: agent_4, tick: 539}
+  task_29: {agent: agent_0, tick: 64}
+  task_30: {agent: agent_3, tick: 680}
+  task_31: {agent: agent_1, tick: 80}
+  task_32: {agent: agent_4, tick: 24}
+  task_33: {agent: agent_5, tick: 633}
+  task_34: {agent: agent_8, tick: 371}
+  task_35: {agent: agent_3, tick: 279}
+  task_36: {agent: agent_8, tick: 459}
+  task_37: {agent: agent_6, tick: 115}
+  task_38: {agent: agent_3, tick: 154}
+  task_39: {agent: agent_2, tick: 455}
+  task_40: {agent: agent_3, tick: 37}
+  task_41: {agent: agent_9, tick: 384}
+  task_42: {agent: agent_2, tick: 244}
+  task_43: {agent: agent_7, tick: 426}
+  task_44: {agent: agent_5, tick: 555}
+  task_45: {agent: agent_6, tick: 51}
+  task_46: {agent: agent_7, tick: 287}
+  task_47: {agent: agent_9, tick: 69}
+  task_48: {agent: agent_6, tick: 690}
+  task_49: {agent: agent_4, tick: 231}
+  task_50: {agent: agent_4, tick: 266}
+  task_51: {agent: agent_6, tick: 432}
+  task_52: {agent: agent_3, tick: 64}
+  task_53: {agent: agent_6, tick: 470}
+  task_54: {agent: agent_7, tick: 362}
+  task_55: {agent: agent_8, tick: 255}
+  task_56: {agent: agent_5, tick: 418}
+  task_57: {agent: agent_5, tick: 507}
+  task_58: {agent: agent_5, tick: 695}
+  task_59: {agent: agent_2, tick: 616}
+  task_60: {agent: agent_6, tick: 631}
+  task_61: {agent: agent_0, tick: 674}
+  task_62: {agent: agent_9, tick: 356}
+  task_63: {agent: agent_0, tick: 536}
+  task_64: {agent: agent_3, tick: 477}
+  task_65: {agent: agent_5, tick: 154}
+  task_66: {agent: agent_9, tick: 311}
+  task_67: {agent: agent_0, tick: 583}
+  task_68: {agent: agent_9, tick: 493}
+  task_69: {agent: agent_3, tick: 543}
+  task_70: {agent: agent_4, tick: 484}
+  task_71: {agent: agent_4, tick: 69}
+  task_72: {agent: agent_0, tick: 93}
+  task_73: {agent: agent_9, tick: 664}
+  task_74: {agent: agent_8, tick: 321}
+  task_75: {agent: agent_3, tick: 388}
+  task_76: {agent: agent_3, tick: 603}
+  task_77: {agent: agent_4, tick: 597}
+  task_78: {agent: agent_2, tick: 534}
+  task_79: {agent: agent_5, tick: 20}
+  task_80: {agent: agent_8, tick: 688}
+  task_81: {agent: agent_0, tick: 210}
+  task_82: {agent: agent_2, tick: 290}
+  task_83: {agent: agent_9, tick: 424}
+  task_84: {agent: agent_2, tick: 156}
+  task_85: {agent: agent_6, tick: 546}
+  task_86: {agent: agent_4, tick: 466}
+  task_87: {agent: agent_1, tick: 277}
+  task_88: {agent: agent_4, tick: 421}
+  task_89: {agent: agent_2, tick: 369}
+  task_90: {agent: agent_2, tick: 71}
+  task_91: {agent: agent_0, tick: 379}
+  task_92: {agent: agent_4, tick: 328}
+  task_93: {agent: agent_3, tick: 651}
+  task_94: {agent: agent_3, tick: 433}
+  task_95: {agent: agent_8, tick: 32}
+  task_96: {agent: agent_7, tick: 505}
+  task_97: {agent: agent_1, tick: 46}
+  task_98: {agent: agent_8, tick: 130}
+  task_99: {agent: agent_5, tick: 238}
+wall_time_s: 0.306810883

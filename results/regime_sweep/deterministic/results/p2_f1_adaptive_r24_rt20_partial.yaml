@@ -1,0 +1,111 @@
+mission: problem_2
+approach: adaptive
+seed: 121024
+makespan_ticks: 766
+tick_s: 1.0
+failures:
+  - {agent: agent_8, tick: 138, repaired_by: agents, cause: injected, kind: partial, capability: sonar}
+replans: {planner: 0, agents: 1}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_5, tick: 641}
+  task_1: {agent: agent_9, tick: 351}
+  task_2: {agent: agent_4, tick: 112}
+  task_3: {agent: agent_6, tick: 338}
+  task_4: {agent: agent_0, tick: 285}
+  task_5: {agent: agent_4, tick: 270}
+  task_6: {agent: agent_7, tick: 81}
+  task_7: {agent: agent_1, tick: 610}
+  task_8: {agent: agent_8, tick: 471}
+  task_9: {agent: agent_7, tick: 378}
+  task_10: {agent: agent_1, tick: 510}
+  task_11: {agent: agent_5, tick: 395}
+  task_12: {agent: agent_3, tick: 289}
+  task_13: {agent: agent_9, tick: 592}
+  task_14: {agent: agent_6, tick: 302}
+  task_15: {agent: agent_5, tick: 126}
+  task_16: {agent: agent_3, tick: 453}
+  task_17: {agent: agent_1, tick: 158}
+  task_18: {agent: agent_4, tick: 183}
+  task_19: {agent: agent_8, tick: 68}
+  task_20: {agent: agent_0, tick: 364}
+  task_21: {agent: agent_5, tick: 338}
+  task_22: {agent: agent_0, tick: 557}
+  task_23: {agent: agent_9, tick: 452}
+  task_24: {agent: agent_0, tick: 640}
+  task_25: {agent: agent_6, tick: 546}
+  task_26: {agent: agent_6, tick: 106}
+  task_27: {agent: agent_5, tick: 145}
+  task_28: {agent: agent_3, tick: 546}
+  task_29: {agent: agent_0, tick: 64}
+  task_30: {agent: agent_2, tick: 210}
+  task_31: {agent: agent_7, tick: 290}
+  task_32: {agent: agent_4, tick: 607}
+  task_33: {agent: agent_6, tick: 255}
+  task_34: {agent: agent_4, tick: 313}
+  task_35: {agent: agent_4, tick: 703}
+  task_36: {agent: agent_4, tick: 213}
+  task_37: {agent: agent_6, tick: 65}
+  task_38: {agent: agent_3, tick: 494}
+  task_39: {agent: agent_3, tick: 610}
+  task_40: {agent: agent_6, tick: 381}
+  task_41: {agent: agent_7, tick: 191}
+  task_42: {agent: agent_2, tick: 407}
+  task_43: {agent: agent_1, tick: 347}
+  task_44: {agent: agent_3, tick: 641}
+  task_45: {agent: agent_0, tick: 163}
+  task_46: {agent: agent_9, tick: 515}
+  task_47: {agent: agent_9, tick: 69}
+  task_48: {agent: agent_8, tick: 185}
+  task_49: {agent: agent_5, tick: 242}
+  task_50: {agent: agent_5, tick: 181}
+  task_51: {agent: agent_0, tick: 249}
+  task_52: {agent: agent_0, tick: 230}
+  task_53: {agent: agent_9, tick: 473}
+  task_54: {agent: agent_7, tick: 566}
+  task_55: {agent: agent_4, tick: 439}
+  task_56: {agent: agent_4, tick: 79}
+  task_57: {agent: agent_3, tick: 336}
+  task_58: {agent: agent_3, tick: 391}
+  task_59: {agent: agent_2, tick: 642}
+  task_60: {agent: agent_8, tick: 254}
+  task_61: {agent: agent_9, tick: 293}
+  task_62: {agent: agent_1, tick: 405}
+  task_63: {agent: agent_1, tick: 240}
+  task_64: {agent: agent_6, tick: 463}
+  task_65: {agent: agent_6, tick: 638}
+  task_66: {agent: agent_0, tick: 93}
+  task_67: {agent: agent_7, tick: 150}
+  task_68: {agent: agent_9, tick: 556}
+  task_69: {agent: agent_5, tick: 57}
+  task_70: {agent: agent_3, tick: 221}
+  task_71: {agent: agent_8, tick: 390}
+  task_72: {agent: agent_1, tick: 58}
+  task_73: {agent: agent_9, tick: 152}
+  task_74: {agent: agent_4, tick: 372}
+  task_75: {agent: agent_5, tick: 481}
+  task_76: {agent: agent_4, tick: 508}
+  task_77: {agent: agent_2, tick: 561}
+  task_78: {agent: agent_6, tick: 176}
+  task_79: {agent: agent_5, tick: 20}
+  task_80: {agent: agent_5, tick: 722}
+  task_81: {agent: agent_3, tick: 129}
+  task_82: {agent: agent_2, tick: 132}
+  task_83: {agent: agent_6, tick: 574}
+  task_84: {agent: agent_2, tick: 76}
+  task_85: {agent: agent_0, tick: 499}
+  task_86: {agent: agent_3, tick: 204}
+  task_87: {agent: agent_1, tick: 113}
+  task_88: {agent: agent_5, tick: 765}
+  task_89: {agent: agent_2, tick: 486}
+  task_90: {agent: agent_2, tick: 320}
+  task_91: {agent: agent_8, tick: 331}
+  task_92: {agent: agent_4, tick: 583}
+  task_93: {agent: agent_4, tick: 654}
+  task_94: {agent: agent_5, tick: 441}
+  task_95: {agent: agent_3, tick: 163}
+  task_96: {agent: agent_7, tick: 523}
+  task_97: {agent: agent_9, tick: 645}
+  task_98: {agent: agent_5, tick: 607}
+  task_99: {agent: agent_3, tick: 93}
+wall_time_s: 0.206342833

@@ -1,0 +1,111 @@
+mission: problem_2
+approach: adaptive
+seed: 121025
+makespan_ticks: 710
+tick_s: 1.0
+failures:
+  - {agent: agent_4, tick: 306, repaired_by: planner, cause: injected, kind: full}
+replans: {planner: 1, agents: 0}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_8, tick: 36}
+  task_1: {agent: agent_0, tick: 79}
+  task_2: {agent: agent_2, tick: 272}
+  task_3: {agent: agent_2, tick: 184}
+  task_4: {agent: agent_9, tick: 586}
+  task_5: {agent: agent_5, tick: 235}
+  task_6: {agent: agent_1, tick: 448}
+  task_7: {agent: agent_7, tick: 35}
+  task_8: {agent: agent_8, tick: 709}
+  task_9: {agent: agent_1, tick: 97}
+  task_10: {agent: agent_1, tick: 233}
+  task_11: {agent: agent_5, tick: 289}
+  task_12: {agent: agent_6, tick: 344}
+  task_13: {agent: agent_6, tick: 543}
+  task_14: {agent: agent_6, tick: 139}
+  task_15: {agent: agent_3, tick: 674}
+  task_16: {agent: agent_3, tick: 50}
+  task_17: {agent: agent_9, tick: 626}
+  task_18: {agent: agent_9, tick: 264}
+  task_19: {agent: agent_3, tick: 235}
+  task_20: {agent: agent_3, tick: 112}
+  task_21: {agent: agent_5, tick: 366}
+  task_22: {agent: agent_0, tick: 707}
+  task_23: {agent: agent_7, tick: 671}
+  task_24: {agent: agent_9, tick: 91}
+  task_25: {agent: agent_6, tick: 452}
+  task_26: {agent: agent_0, tick: 457}
+  task_27: {agent: agent_3, tick: 693}
+  task_28: {agent: agent_6, tick: 61}
+  task_29: {agent: agent_3, tick: 169}
+  task_30: {agent: agent_2, tick: 692}
+  task_31: {agent: agent_7, tick: 209}
+  task_32: {agent: agent_3, tick: 708}
+  task_33: {agent: agent_6, tick: 268}
+  task_34: {agent: agent_8, tick: 474}
+  task_35: {agent: agent_5, tick: 456}
+  task_36: {agent: agent_8, tick: 506}
+  task_37: {agent: agent_0, tick: 578}
+  task_38: {agent: agent_6, tick: 103}
+  task_39: {agent: agent_5, tick: 627}
+  task_40: {agent: agent_5, tick: 56}
+  task_41: {agent: agent_1, tick: 505}
+  task_42: {agent: agent_3, tick: 478}
+  task_43: {agent: agent_9, tick: 702}
+  task_44: {agent: agent_5, tick: 588}
+  task_45: {agent: agent_6, tick: 705}
+  task_46: {agent: agent_7, tick: 121}
+  task_47: {agent: agent_0, tick: 532}
+  task_48: {agent: agent_0, tick: 231}
+  task_49: {agent: agent_8, tick: 654}
+  task_50: {agent: agent_8, tick: 593}
+  task_51: {agent: agent_0, tick: 614}
+  task_52: {agent: agent_6, tick: 607}
+  task_53: {agent: agent_9, tick: 123}
+  task_54: {agent: agent_7, tick: 412}
+  task_55: {agent: agent_5, tick: 519}
+  task_56: {agent: agent_5, tick: 410}
+  task_57: {agent: agent_5, tick: 143}
+  task_58: {agent: agent_5, tick: 110}
+  task_59: {agent: agent_2, tick: 522}
+  task_60: {agent: agent_9, tick: 376}
+  task_61: {agent: agent_3, tick: 619}
+  task_62: {agent: agent_1, tick: 347}
+  task_63: {agent: agent_1, tick: 172}
+  task_64: {agent: agent_2, tick: 421}
+  task_65: {agent: agent_3, tick: 274}
+  task_66: {agent: agent_9, tick: 485}
+  task_67: {agent: agent_1, tick: 304}
+  task_68: {agent: agent_7, tick: 498}
+  task_69: {agent: agent_4, tick: 38}
+  task_70: {agent: agent_4, tick: 262}
+  task_71: {agent: agent_0, tick: 198}
+  task_72: {agent: agent_7, tick: 287}
+  task_73: {agent: agent_0, tick: 416}
+  task_74: {agent: agent_8, tick: 386}
+  task_75: {agent: agent_8, tick: 425}
+  task_76: {agent: agent_8, tick: 233}
+  task_77: {agent: agent_6, tick: 204}
+  task_78: {agent: agent_5, tick: 707}
+  task_79: {agent: agent_5, tick: 20}
+  task_80: {agent: agent_3, tick: 366}
+  task_81: {agent: agent_9, tick: 527}
+  task_82: {agent: agent_2, tick: 59}
+  task_83: {agent: agent_9, tick: 427}
+  task_84: {agent: agent_2, tick: 626}
+  task_85: {agent: agent_9, tick: 198}
+  task_86: {agent: agent_4, tick: 98}
+  task_87: {agent: agent_7, tick: 565}
+  task_88: {agent: agent_4, tick: 228}
+  task_89: {agent: agent_2, tick: 138}
+  task_90: {agent: agent_3, tick: 564}
+  task_91: {agent: agent_0, tick: 139}
+  task_92: {agent: agent_8, tick: 148}
+  task_93: {agent: agent_6, tick: 510}
+  task_94: {agent: agent_2, tick: 376}
+  task_95: {agent: agent_4, tick: 185}
+  task_96: {agent: agent_7, tick: 369}
+  task_97: {agent: agent_7, tick: 176}
+  task_98: {agent: agent_8, tick: 85}
+  task_99: {agent: agent_4, tick: 157}
+wall_time_s: 0.304931751

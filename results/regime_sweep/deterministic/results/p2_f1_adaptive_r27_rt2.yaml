@@ -1,0 +1,111 @@
+mission: problem_2
+approach: adaptive
+seed: 121027
+makespan_ticks: 776
+tick_s: 1.0
+failures:
+  - {agent: agent_4, tick: 224, repaired_by: planner, cause: injected, kind: full}
+replans: {planner: 1, agents: 0}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_8, tick: 111}
+  task_1: {agent: agent_7, tick: 58}
+  task_2: {agent: agent_6, tick: 774}
+  task_3: {agent: agent_2, tick: 90}
+  task_4: {agent: agent_1, tick: 135}
+  task_5: {agent: agent_6, tick: 684}
+  task_6: {agent: agent_0, tick: 318}
+  task_7: {agent: agent_1, tick: 90}
+  task_8: {agent: agent_0, tick: 581}
+  task_9: {agent: agent_7, tick: 191}
+  task_10: {agent: agent_7, tick: 142}
+  task_11: {agent: agent_5, tick: 228}
+  task_12: {agent: agent_9, tick: 506}
+  task_13: {agent: agent_0, tick: 220}
+  task_14: {agent: agent_5, tick: 535}
+  task_15: {agent: agent_3, tick: 495}
+  task_16: {agent: agent_5, tick: 56}
+  task_17: {agent: agent_1, tick: 294}
+  task_18: {agent: agent_9, tick: 126}
+  task_19: {agent: agent_8, tick: 597}
+  task_20: {agent: agent_0, tick: 127}
+  task_21: {agent: agent_5, tick: 330}
+  task_22: {agent: agent_6, tick: 744}
+  task_23: {agent: agent_7, tick: 352}
+  task_24: {agent: agent_7, tick: 426}
+  task_25: {agent: agent_3, tick: 377}
+  task_26: {agent: agent_0, tick: 717}
+  task_27: {agent: agent_3, tick: 348}
+  task_28: {agent: agent_6, tick: 350}
+  task_29: {agent: agent_0, tick: 465}
+  task_30: {agent: agent_3, tick: 664}
+  task_31: {agent: agent_7, tick: 737}
+  task_32: {agent: agent_3, tick: 587}
+  task_33: {agent: agent_2, tick: 758}
+  task_34: {agent: agent_8, tick: 715}
+  task_35: {agent: agent_5, tick: 378}
+  task_36: {agent: agent_3, tick: 775}
+  task_37: {agent: agent_9, tick: 766}
+  task_38: {agent: agent_5, tick: 575}
+  task_39: {agent: agent_2, tick: 278}
+  task_40: {agent: agent_2, tick: 132}
+  task_41: {agent: agent_7, tick: 566}
+  task_42: {agent: agent_3, tick: 563}
+  task_43: {agent: agent_9, tick: 379}
+  task_44: {agent: agent_4, tick: 148}
+  task_45: {agent: agent_9, tick: 433}
+  task_46: {agent: agent_5, tick: 168}
+  task_47: {agent: agent_6, tick: 417}
+  task_48: {agent: agent_0, tick: 241}
+  task_49: {agent: agent_8, tick: 308}
+  task_50: {agent: agent_8, tick: 247}
+  task_51: {agent: agent_3, tick: 41}
+  task_52: {agent: agent_3, tick: 221}
+  task_53: {agent: agent_8, tick: 773}
+  task_54: {agent: agent_9, tick: 314}
+  task_55: {agent: agent_3, tick: 92}
+  task_56: {agent: agent_5, tick: 275}
+  task_57: {agent: agent_2, tick: 170}
+  task_58: {agent: agent_3, tick: 277}
+  task_59: {agent: agent_4, tick: 98}
+  task_60: {agent: agent_6, tick: 602}
+  task_61: {agent: agent_8, tick: 364}
+  task_62: {agent: agent_8, tick: 27}
+  task_63: {agent: agent_1, tick: 215}
+  task_64: {agent: agent_3, tick: 731}
+  task_65: {agent: agent_2, tick: 464}
+  task_66: {agent: agent_7, tick: 602}
+  task_67: {agent: agent_8, tick: 143}
+  task_68: {agent: agent_7, tick: 498}
+  task_69: {agent: agent_5, tick: 494}
+  task_70: {agent: agent_6, tick: 452}
+  task_71: {agent: agent_0, tick: 384}
+  task_72: {agent: agent_0, tick: 146}
+  task_73: {agent: agent_9, tick: 737}
+  task_74: {agent: agent_5, tick: 430}
+  task_75: {agent: agent_8, tick: 757}
+  task_76: {agent: agent_5, tick: 127}
+  task_77: {agent: agent_2, tick: 695}
+  task_78: {agent: agent_2, tick: 358}
+  task_79: {agent: agent_3, tick: 16}
+  task_80: {agent: agent_5, tick: 739}
+  task_81: {agent: agent_0, tick: 31}
+  task_82: {agent: agent_6, tick: 95}
+  task_83: {agent: agent_3, tick: 153}
+  task_84: {agent: agent_6, tick: 161}
+  task_85: {agent: agent_9, tick: 189}
+  task_86: {agent: agent_5, tick: 622}
+  task_87: {agent: agent_7, tick: 669}
+  task_88: {agent: agent_5, tick: 672}
+  task_89: {agent: agent_6, tick: 520}
+  task_90: {agent: agent_3, tick: 447}
+  task_91: {agent: agent_9, tick: 629}
+  task_92: {agent: agent_8, tick: 200}
+  task_93: {agent: agent_3, tick: 634}
+  task_94: {agent: agent_2, tick: 585}
+  task_95: {agent: agent_8, tick: 459}
+  task_96: {agent: agent_0, tick: 767}
+  task_97: {agent: agent_9, tick: 217}
+  task_98: {agent: agent_8, tick: 77}
+  task_99: {agent: agent_8, tick: 522}
+wall_time_s: 0.271081144

@@ -1,0 +1,111 @@
+mission: problem_2
+approach: adaptive
+seed: 121028
+makespan_ticks: 674
+tick_s: 1.0
+failures:
+  - {agent: agent_8, tick: 392, repaired_by: planner, cause: injected, kind: full}
+replans: {planner: 1, agents: 0}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_8, tick: 36}
+  task_1: {agent: agent_7, tick: 175}
+  task_2: {agent: agent_4, tick: 154}
+  task_3: {agent: agent_6, tick: 386}
+  task_4: {agent: agent_7, tick: 606}
+  task_5: {agent: agent_2, tick: 446}
+  task_6: {agent: agent_7, tick: 587}
+  task_7: {agent: agent_1, tick: 349}
+  task_8: {agent: agent_0, tick: 492}
+  task_9: {agent: agent_1, tick: 128}
+  task_10: {agent: agent_1, tick: 180}
+  task_11: {agent: agent_4, tick: 257}
+  task_12: {agent: agent_0, tick: 669}
+  task_13: {agent: agent_4, tick: 542}
+  task_14: {agent: agent_6, tick: 424}
+  task_15: {agent: agent_4, tick: 632}
+  task_16: {agent: agent_5, tick: 278}
+  task_17: {agent: agent_1, tick: 646}
+  task_18: {agent: agent_9, tick: 268}
+  task_19: {agent: agent_3, tick: 171}
+  task_20: {agent: agent_6, tick: 523}
+  task_21: {agent: agent_4, tick: 517}
+  task_22: {agent: agent_9, tick: 141}
+  task_23: {agent: agent_1, tick: 549}
+  task_24: {agent: agent_7, tick: 497}
+  task_25: {agent: agent_2, tick: 658}
+  task_26: {agent: agent_9, tick: 389}
+  task_27: {agent: agent_5, tick: 595}
+  task_28: {agent: agent_6, tick: 111}
+  task_29: {agent: agent_6, tick: 671}
+  task_30: {agent: agent_2, tick: 274}
+  task_31: {agent: agent_1, tick: 40}
+  task_32: {agent: agent_5, tick: 579}
+  task_33: {agent: agent_3, tick: 338}
+  task_34: {agent: agent_4, tick: 306}
+  task_35: {agent: agent_8, tick: 200}
+  task_36: {agent: agent_4, tick: 124}
+  task_37: {agent: agent_9, tick: 29}
+  task_38: {agent: agent_6, tick: 465}
+  task_39: {agent: agent_3, tick: 545}
+  task_40: {agent: agent_3, tick: 279}
+  task_41: {agent: agent_7, tick: 364}
+  task_42: {agent: agent_2, tick: 618}
+  task_43: {agent: agent_1, tick: 313}
+  task_44: {agent: agent_5, tick: 199}
+  task_45: {agent: agent_6, tick: 51}
+  task_46: {agent: agent_7, tick: 144}
+  task_47: {agent: agent_0, tick: 138}
+  task_48: {agent: agent_6, tick: 303}
+  task_49: {agent: agent_5, tick: 667}
+  task_50: {agent: agent_8, tick: 388}
+  task_51: {agent: agent_3, tick: 391}
+  task_52: {agent: agent_3, tick: 372}
+  task_53: {agent: agent_4, tick: 86}
+  task_54: {agent: agent_0, tick: 624}
+  task_55: {agent: agent_8, tick: 262}
+  task_56: {agent: agent_4, tick: 206}
+  task_57: {agent: agent_5, tick: 150}
+  task_58: {agent: agent_5, tick: 58}
+  task_59: {agent: agent_5, tick: 119}
+  task_60: {agent: agent_0, tick: 344}
+  task_61: {agent: agent_9, tick: 542}
+  task_62: {agent: agent_8, tick: 59}
+  task_63: {agent: agent_7, tick: 304}
+  task_64: {agent: agent_2, tick: 341}
+  task_65: {agent: agent_3, tick: 101}
+  task_66: {agent: agent_7, tick: 28}
+  task_67: {agent: agent_9, tick: 640}
+  task_68: {agent: agent_7, tick: 215}
+  task_69: {agent: agent_3, tick: 209}
+  task_70: {agent: agent_6, tick: 554}
+  task_71: {agent: agent_8, tick: 350}
+  task_72: {agent: agent_0, tick: 578}
+  task_73: {agent: agent_0, tick: 263}
+  task_74: {agent: agent_4, tick: 443}
+  task_75: {agent: agent_4, tick: 69}
+  task_76: {agent: agent_8, tick: 152}
+  task_77: {agent: agent_6, tick: 169}
+  task_78: {agent: agent_3, tick: 492}
+  task_79: {agent: agent_3, tick: 243}
+  task_80: {agent: agent_5, tick: 463}
+  task_81: {agent: agent_0, tick: 31}
+  task_82: {agent: agent_2, tick: 142}
+  task_83: {agent: agent_0, tick: 405}
+  task_84: {agent: agent_2, tick: 207}
+  task_85: {agent: agent_9, tick: 203}
+  task_86: {agent: agent_3, tick: 622}
+  task_87: {agent: agent_7, tick: 96}
+  task_88: {agent: agent_3, tick: 673}
+  task_89: {agent: agent_6, tick: 623}
+  task_90: {agent: agent_2, tick: 71}
+  task_91: {agent: agent_6, tick: 283}
+  task_92: {agent: agent_9, tick: 601}
+  task_93: {agent: agent_2, tick: 512}
+  task_94: {agent: agent_4, tick: 351}
+  task_95: {agent: agent_3, tick: 64}
+  task_96: {agent: agent_0, tick: 191}
+  task_97: {agent: agent_9, tick: 293}
+  task_98: {agent: agent_5, tick: 537}
+  task_99: {agent: agent_5, tick: 360}
+wall_time_s: 0.296892326

@@ -1,0 +1,111 @@
+mission: problem_2
+approach: glocal
+seed: 121001
+makespan_ticks: 595
+tick_s: 1.0
+failures:
+  - {agent: agent_4, tick: 306, repaired_by: agents, cause: injected, kind: partial, capability: camera}
+replans: {planner: 0, agents: 1}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_5, tick: 124}
+  task_1: {agent: agent_7, tick: 58}
+  task_2: {agent: agent_3, tick: 190}
+  task_3: {agent: agent_4, tick: 102}
+  task_4: {agent: agent_0, tick: 515}
+  task_5: {agent: agent_6, tick: 480}
+  task_6: {agent: agent_7, tick: 388}
+  task_7: {agent: agent_0, tick: 25}
+  task_8: {agent: agent_0, tick: 391}
+  task_9: {agent: agent_7, tick: 128}
+  task_10: {agent: agent_7, tick: 180}
+  task_11: {agent: agent_8, tick: 565}
+  task_12: {agent: agent_9, tick: 39}
+  task_13: {agent: agent_8, tick: 323}
+  task_14: {agent: agent_2, tick: 487}
+  task_15: {agent: agent_5, tick: 499}
+  task_16: {agent: agent_4, tick: 146}
+  task_17: {agent: agent_1, tick: 326}
+  task_18: {agent: agent_9, tick: 353}
+  task_19: {agent: agent_5, tick: 247}
+  task_20: {agent: agent_0, tick: 594}
+  task_21: {agent: agent_8, tick: 248}
+  task_22: {agent: agent_9, tick: 411}
+  task_23: {agent: agent_1, tick: 562}
+  task_24: {agent: agent_7, tick: 565}
+  task_25: {agent: agent_5, tick: 532}
+  task_26: {agent: agent_9, tick: 572}
+  task_27: {agent: agent_4, tick: 420}
+  task_28: {agent: agent_2, tick: 545}
+  task_29: {agent: agent_4, tick: 269}
+  task_30: {agent: agent_4, tick: 546}
+  task_31: {agent: agent_7, tick: 267}
+  task_32: {agent: agent_8, tick: 149}
+  task_33: {agent: agent_3, tick: 411}
+  task_34: {agent: agent_3, tick: 95}
+  task_35: {agent: agent_3, tick: 269}
+  task_36: {agent: agent_3, tick: 232}
+  task_37: {agent: agent_9, tick: 70}
+  task_38: {agent: agent_6, tick: 117}
+  task_39: {agent: agent_6, tick: 295}
+  task_40: {agent: agent_4, tick: 189}
+  task_41: {agent: agent_5, tick: 186}
+  task_42: {agent: agent_2, tick: 367}
+  task_43: {agent: agent_0, tick: 83}
+  task_44: {agent: agent_3, tick: 561}
+  task_45: {agent: agent_0, tick: 136}
+  task_46: {agent: agent_7, tick: 426}
+  task_47: {agent: agent_6, tick: 247}
+  task_48: {agent: agent_8, tick: 185}
+  task_49: {agent: agent_4, tick: 492}
+  task_50: {agent: agent_5, tick: 569}
+  task_51: {agent: agent_3, tick: 24}
+  task_52: {agent: agent_9, tick: 107}
+  task_53: {agent: agent_9, tick: 438}
+  task_54: {agent: agent_1, tick: 388}
+  task_55: {agent: agent_8, tick: 458}
+  task_56: {agent: agent_8, tick: 292}
+  task_57: {agent: agent_3, tick: 512}
+  task_58: {agent: agent_3, tick: 346}
+  task_59: {agent: agent_3, tick: 481}
+  task_60: {agent: agent_9, tick: 170}
+  task_61: {agent: agent_0, tick: 337}
+  task_62: {agent: agent_5, tick: 95}
+  task_63: {agent: agent_1, tick: 166}
+  task_64: {agent: agent_6, tick: 572}
+  task_65: {agent: agent_5, tick: 163}
+  task_66: {agent: agent_5, tick: 280}
+  task_67: {agent: agent_1, tick: 213}
+  task_68: {agent: agent_7, tick: 328}
+  task_69: {agent: agent_5, tick: 430}
+  task_70: {agent: agent_2, tick: 569}
+  task_71: {agent: agent_0, tick: 465}
+  task_72: {agent: agent_1, tick: 276}
+  task_73: {agent: agent_9, tick: 531}
+  task_74: {agent: agent_8, tick: 391}
+  task_75: {agent: agent_8, tick: 508}
+  task_76: {agent: agent_4, tick: 50}
+  task_77: {agent: agent_6, tick: 179}
+  task_78: {agent: agent_6, tick: 375}
+  task_79: {agent: agent_5, tick: 20}
+  task_80: {agent: agent_8, tick: 78}
+  task_81: {agent: agent_0, tick: 178}
+  task_82: {agent: agent_2, tick: 228}
+  task_83: {agent: agent_0, tick: 488}
+  task_84: {agent: agent_2, tick: 294}
+  task_85: {agent: agent_3, tick: 164}
+  task_86: {agent: agent_5, tick: 381}
+  task_87: {agent: agent_1, tick: 76}
+  task_88: {agent: agent_6, tick: 50}
+  task_89: {agent: agent_2, tick: 447}
+  task_90: {agent: agent_2, tick: 71}
+  task_91: {agent: agent_9, tick: 247}
+  task_92: {agent: agent_0, tick: 266}
+  task_93: {agent: agent_2, tick: 137}
+  task_94: {agent: agent_6, tick: 528}
+  task_95: {agent: agent_4, tick: 308}
+  task_96: {agent: agent_1, tick: 443}
+  task_97: {agent: agent_7, tick: 480}
+  task_98: {agent: agent_4, tick: 377}
+  task_99: {agent: agent_5, tick: 348}
+wall_time_s: 0.114663156

@@ -1,0 +1,111 @@
+mission: problem_2
+approach: glocal
+seed: 121003
+makespan_ticks: 736
+tick_s: 1.0
+failures:
+  - {agent: agent_3, tick: 136, repaired_by: agents, cause: injected, kind: full}
+replans: {planner: 0, agents: 1}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_5, tick: 420}
+  task_1: {agent: agent_7, tick: 202}
+  task_2: {agent: agent_4, tick: 413}
+  task_3: {agent: agent_2, tick: 355}
+  task_4: {agent: agent_0, tick: 326}
+  task_5: {agent: agent_2, tick: 269}
+  task_6: {agent: agent_1, tick: 75}
+  task_7: {agent: agent_7, tick: 328}
+  task_8: {agent: agent_9, tick: 423}
+  task_9: {agent: agent_1, tick: 341}
+  task_10: {agent: agent_7, tick: 528}
+  task_11: {agent: agent_5, tick: 234}
+  task_12: {agent: agent_3, tick: 62}
+  task_13: {agent: agent_9, tick: 562}
+  task_14: {agent: agent_6, tick: 317}
+  task_15: {agent: agent_4, tick: 645}
+  task_16: {agent: agent_8, tick: 469}
+  task_17: {agent: agent_1, tick: 432}
+  task_18: {agent: agent_4, tick: 268}
+  task_19: {agent: agent_8, tick: 68}
+  task_20: {agent: agent_9, tick: 298}
+  task_21: {agent: agent_4, tick: 486}
+  task_22: {agent: agent_4, tick: 326}
+  task_23: {agent: agent_1, tick: 231}
+  task_24: {agent: agent_1, tick: 565}
+  task_25: {agent: agent_2, tick: 103}
+  task_26: {agent: agent_0, tick: 431}
+  task_27: {agent: agent_4, tick: 602}
+  task_28: {agent: agent_6, tick: 239}
+  task_29: {agent: agent_6, tick: 421}
+  task_30: {agent: agent_4, tick: 516}
+  task_31: {agent: agent_7, tick: 154}
+  task_32: {agent: agent_4, tick: 587}
+  task_33: {agent: agent_2, tick: 648}
+  task_34: {agent: agent_4, tick: 149}
+  task_35: {agent: agent_4, tick: 96}
+  task_36: {agent: agent_4, tick: 207}
+  task_37: {agent: agent_0, tick: 391}
+  task_38: {agent: agent_6, tick: 281}
+  task_39: {agent: agent_3, tick: 109}
+  task_40: {agent: agent_2, tick: 397}
+  task_41: {agent: agent_7, tick: 395}
+  task_42: {agent: agent_6, tick: 568}
+  task_43: {agent: agent_8, tick: 242}
+  task_44: {agent: agent_8, tick: 312}
+  task_45: {agent: agent_6, tick: 168}
+  task_46: {agent: agent_1, tick: 113}
+  task_47: {agent: agent_0, tick: 506}
+  task_48: {agent: agent_4, tick: 529}
+  task_49: {agent: agent_8, tick: 706}
+  task_50: {agent: agent_8, tick: 645}
+  task_51: {agent: agent_9, tick: 97}
+  task_52: {agent: agent_8, tick: 507}
+  task_53: {agent: agent_4, tick: 168}
+  task_54: {agent: agent_9, tick: 222}
+  task_55: {agent: agent_8, tick: 567}
+  task_56: {agent: agent_5, tick: 183}
+  task_57: {agent: agent_2, tick: 493}
+  task_58: {agent: agent_8, tick: 392}
+  task_59: {agent: agent_2, tick: 462}
+  task_60: {agent: agent_9, tick: 153}
+  task_61: {agent: agent_0, tick: 155}
+  task_62: {agent: agent_7, tick: 367}
+  task_63: {agent: agent_0, tick: 216}
+  task_64: {agent: agent_4, tick: 69}
+  task_65: {agent: agent_6, tick: 93}
+  task_66: {agent: agent_7, tick: 28}
+  task_67: {agent: agent_7, tick: 438}
+  task_68: {agent: agent_7, tick: 109}
+  task_69: {agent: agent_5, tick: 354}
+  task_70: {agent: agent_6, tick: 183}
+  task_71: {agent: agent_0, tick: 276}
+  task_72: {agent: agent_1, tick: 462}
+  task_73: {agent: agent_9, tick: 62}
+  task_74: {agent: agent_5, tick: 78}
+  task_75: {agent: agent_5, tick: 118}
+  task_76: {agent: agent_5, tick: 321}
+  task_77: {agent: agent_2, tick: 710}
+  task_78: {agent: agent_2, tick: 569}
+  task_79: {agent: agent_8, tick: 419}
+  task_80: {agent: agent_5, tick: 558}
+  task_81: {agent: agent_0, tick: 31}
+  task_82: {agent: agent_4, tick: 735}
+  task_83: {agent: agent_0, tick: 299}
+  task_84: {agent: agent_6, tick: 494}
+  task_85: {agent: agent_4, tick: 387}
+  task_86: {agent: agent_8, tick: 198}
+  task_87: {agent: agent_7, tick: 271}
+  task_88: {agent: agent_6, tick: 50}
+  task_89: {agent: agent_6, tick: 373}
+  task_90: {agent: agent_2, tick: 71}
+  task_91: {agent: agent_9, tick: 523}
+  task_92: {agent: agent_4, tick: 681}
+  task_93: {agent: agent_4, tick: 556}
+  task_94: {agent: agent_2, tick: 207}
+  task_95: {agent: agent_8, tick: 103}
+  task_96: {agent: agent_0, tick: 559}
+  task_97: {agent: agent_1, tick: 167}
+  task_98: {agent: agent_5, tick: 469}
+  task_99: {agent: agent_8, tick: 165}
+wall_time_s: 0.123158086

@@ -1,0 +1,111 @@
+mission: problem_2
+approach: glocal
+seed: 121006
+makespan_ticks: 868
+tick_s: 1.0
+failures:
+  - {agent: agent_0, tick: 198, repaired_by: agents, cause: injected, kind: full}
+replans: {planner: 0, agents: 1}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_4, tick: 305}
+  task_1: {agent: agent_1, tick: 142}
+  task_2: {agent: agent_2, tick: 588}
+  task_3: {agent: agent_2, tick: 170}
+  task_4: {agent: agent_7, tick: 285}
+  task_5: {agent: agent_5, tick: 598}
+  task_6: {agent: agent_1, tick: 114}
+  task_7: {agent: agent_1, tick: 478}
+  task_8: {agent: agent_9, tick: 427}
+  task_9: {agent: agent_7, tick: 428}
+  task_10: {agent: agent_1, tick: 225}
+  task_11: {agent: agent_8, tick: 867}
+  task_12: {agent: agent_6, tick: 271}
+  task_13: {agent: agent_8, tick: 814}
+  task_14: {agent: agent_2, tick: 134}
+  task_15: {agent: agent_3, tick: 306}
+  task_16: {agent: agent_5, tick: 400}
+  task_17: {agent: agent_8, tick: 217}
+  task_18: {agent: agent_8, tick: 650}
+  task_19: {agent: agent_5, tick: 267}
+  task_20: {agent: agent_6, tick: 124}
+  task_21: {agent: agent_8, tick: 761}
+  task_22: {agent: agent_8, tick: 523}
+  task_23: {agent: agent_7, tick: 558}
+  task_24: {agent: agent_7, tick: 181}
+  task_25: {agent: agent_4, tick: 545}
+  task_26: {agent: agent_9, tick: 39}
+  task_27: {agent: agent_4, tick: 559}
+  task_28: {agent: agent_6, tick: 394}
+  task_29: {agent: agent_9, tick: 264}
+  task_30: {agent: agent_5, tick: 70}
+  task_31: {agent: agent_1, tick: 584}
+  task_32: {agent: agent_4, tick: 460}
+  task_33: {agent: agent_6, tick: 198}
+  task_34: {agent: agent_5, tick: 542}
+  task_35: {agent: agent_8, tick: 417}
+  task_36: {agent: agent_8, tick: 464}
+  task_37: {agent: agent_6, tick: 226}
+  task_38: {agent: agent_6, tick: 66}
+  task_39: {agent: agent_6, tick: 318}
+  task_40: {agent: agent_2, tick: 282}
+  task_41: {agent: agent_5, tick: 285}
+  task_42: {agent: agent_6, tick: 598}
+  task_43: {agent: agent_7, tick: 59}
+  task_44: {agent: agent_3, tick: 597}
+  task_45: {agent: agent_0, tick: 59}
+  task_46: {agent: agent_8, tick: 389}
+  task_47: {agent: agent_9, tick: 177}
+  task_48: {agent: agent_8, tick: 784}
+  task_49: {agent: agent_4, tick: 655}
+  task_50: {agent: agent_4, tick: 594}
+  task_51: {agent: agent_4, tick: 210}
+  task_52: {agent: agent_3, tick: 87}
+  task_53: {agent: agent_0, tick: 153}
+  task_54: {agent: agent_1, tick: 388}
+  task_55: {agent: agent_4, tick: 196}
+  task_56: {agent: agent_8, tick: 706}
+  task_57: {agent: agent_2, tick: 471}
+  task_58: {agent: agent_3, tick: 62}
+  task_59: {agent: agent_2, tick: 347}
+  task_60: {agent: agent_8, tick: 363}
+  task_61: {agent: agent_9, tick: 373}
+  task_62: {agent: agent_8, tick: 122}
+  task_63: {agent: agent_7, tick: 365}
+  task_64: {agent: agent_4, tick: 124}
+  task_65: {agent: agent_5, tick: 321}
+  task_66: {agent: agent_1, tick: 447}
+  task_67: {agent: agent_1, tick: 296}
+  task_68: {agent: agent_1, tick: 54}
+  task_69: {agent: agent_8, tick: 176}
+  task_70: {agent: agent_6, tick: 16}
+  task_71: {agent: agent_4, tick: 506}
+  task_72: {agent: agent_9, tick: 513}
+  task_73: {agent: agent_9, tick: 96}
+  task_74: {agent: agent_4, tick: 79}
+  task_75: {agent: agent_5, tick: 493}
+  task_76: {agent: agent_5, tick: 175}
+  task_77: {agent: agent_2, tick: 237}
+  task_78: {agent: agent_2, tick: 427}
+  task_79: {agent: agent_5, tick: 425}
+  task_80: {agent: agent_8, tick: 78}
+  task_81: {agent: agent_6, tick: 451}
+  task_82: {agent: agent_6, tick: 533}
+  task_83: {agent: agent_4, tick: 445}
+  task_84: {agent: agent_4, tick: 430}
+  task_85: {agent: agent_8, tick: 585}
+  task_86: {agent: agent_3, tick: 522}
+  task_87: {agent: agent_7, tick: 267}
+  task_88: {agent: agent_3, tick: 419}
+  task_89: {agent: agent_2, tick: 94}
+  task_90: {agent: agent_3, tick: 223}
+  task_91: {agent: agent_8, tick: 303}
+  task_92: {agent: agent_3, tick: 276}
+  task_93: {agent: agent_5, tick: 105}
+  task_94: {agent: agent_2, tick: 548}
+  task_95: {agent: agent_3, tick: 375}
+  task_96: {agent: agent_9, tick: 592}
+  task_97: {agent: agent_7, tick: 591}
+  task_98: {agent: agent_4, tick: 354}
+  task_99: {agent: agent_3, tick: 489}
+wall_time_s: 0.165172041

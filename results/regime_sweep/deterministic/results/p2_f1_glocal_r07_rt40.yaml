@@ -1,0 +1,111 @@
+mission: problem_2
+approach: glocal
+seed: 121007
+makespan_ticks: 845
+tick_s: 1.0
+failures:
+  - {agent: agent_2, tick: 219, repaired_by: agents, cause: injected, kind: full}
+replans: {planner: 0, agents: 1}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_8, tick: 580}
+  task_1: {agent: agent_0, tick: 391}
+  task_2: {agent: agent_3, tick: 648}
+  task_3: {agent: agent_4, tick: 589}
+  task_4: {agent: agent_7, tick: 156}
+  task_5: {agent: agent_3, tick: 585}
+  task_6: {agent: agent_1, tick: 255}
+  task_7: {agent: agent_7, tick: 593}
+  task_8: {agent: agent_0, tick: 332}
+  task_9: {agent: agent_1, tick: 97}
+  task_10: {agent: agent_1, tick: 149}
+  task_11: {agent: agent_3, tick: 519}
+  task_12: {agent: agent_3, tick: 170}
+  task_13: {agent: agent_6, tick: 383}
+  task_14: {agent: agent_2, tick: 217}
+  task_15: {agent: agent_5, tick: 222}
+  task_16: {agent: agent_8, tick: 411}
+  task_17: {agent: agent_7, tick: 373}
+  task_18: {agent: agent_9, tick: 491}
+  task_19: {agent: agent_8, tick: 68}
+  task_20: {agent: agent_0, tick: 159}
+  task_21: {agent: agent_3, tick: 463}
+  task_22: {agent: agent_9, tick: 612}
+  task_23: {agent: agent_1, tick: 509}
+  task_24: {agent: agent_1, tick: 437}
+  task_25: {agent: agent_6, tick: 219}
+  task_26: {agent: agent_9, tick: 39}
+  task_27: {agent: agent_3, tick: 305}
+  task_28: {agent: agent_6, tick: 700}
+  task_29: {agent: agent_0, tick: 217}
+  task_30: {agent: agent_3, tick: 404}
+  task_31: {agent: agent_9, tick: 391}
+  task_32: {agent: agent_3, tick: 319}
+  task_33: {agent: agent_6, tick: 589}
+  task_34: {agent: agent_4, tick: 155}
+  task_35: {agent: agent_8, tick: 328}
+  task_36: {agent: agent_3, tick: 619}
+  task_37: {agent: agent_3, tick: 79}
+  task_38: {agent: agent_2, tick: 181}
+  task_39: {agent: agent_6, tick: 765}
+  task_40: {agent: agent_6, tick: 529}
+  task_41: {agent: agent_7, tick: 414}
+  task_42: {agent: agent_5, tick: 185}
+  task_43: {agent: agent_7, tick: 59}
+  task_44: {agent: agent_3, tick: 122}
+  task_45: {agent: agent_6, tick: 51}
+  task_46: {agent: agent_1, tick: 610}
+  task_47: {agent: agent_0, tick: 513}
+  task_48: {agent: agent_9, tick: 203}
+  task_49: {agent: agent_4, tick: 329}
+  task_50: {agent: agent_3, tick: 359}
+  task_51: {agent: agent_8, tick: 179}
+  task_52: {agent: agent_9, tick: 80}
+  task_53: {agent: agent_4, tick: 110}
+  task_54: {agent: agent_7, tick: 106}
+  task_55: {agent: agent_4, tick: 75}
+  task_56: {agent: agent_3, tick: 701}
+  task_57: {agent: agent_3, tick: 46}
+  task_58: {agent: agent_8, tick: 242}
+  task_59: {agent: agent_6, tick: 496}
+  task_60: {agent: agent_6, tick: 342}
+  task_61: {agent: agent_4, tick: 385}
+  task_62: {agent: agent_0, tick: 46}
+  task_63: {agent: agent_7, tick: 300}
+  task_64: {agent: agent_5, tick: 571}
+  task_65: {agent: agent_6, tick: 103}
+  task_66: {agent: agent_1, tick: 317}
+  task_67: {agent: agent_5, tick: 259}
+  task_68: {agent: agent_1, tick: 581}
+  task_69: {agent: agent_5, tick: 40}
+  task_70: {agent: agent_2, tick: 132}
+  task_71: {agent: agent_9, tick: 170}
+  task_72: {agent: agent_0, tick: 100}
+  task_73: {agent: agent_0, tick: 595}
+  task_74: {agent: agent_4, tick: 214}
+  task_75: {agent: agent_8, tick: 304}
+  task_76: {agent: agent_8, tick: 147}
+  task_77: {agent: agent_6, tick: 651}
+  task_78: {agent: agent_6, tick: 844}
+  task_79: {agent: agent_4, tick: 611}
+  task_80: {agent: agent_5, tick: 355}
+  task_81: {agent: agent_8, tick: 612}
+  task_82: {agent: agent_6, tick: 175}
+  task_83: {agent: agent_9, tick: 253}
+  task_84: {agent: agent_5, tick: 111}
+  task_85: {agent: agent_9, tick: 554}
+  task_86: {agent: agent_8, tick: 466}
+  task_87: {agent: agent_7, tick: 210}
+  task_88: {agent: agent_2, tick: 98}
+  task_89: {agent: agent_3, tick: 254}
+  task_90: {agent: agent_4, tick: 453}
+  task_91: {agent: agent_9, tick: 340}
+  task_92: {agent: agent_4, tick: 505}
+  task_93: {agent: agent_6, tick: 277}
+  task_94: {agent: agent_5, tick: 613}
+  task_95: {agent: agent_5, tick: 393}
+  task_96: {agent: agent_7, tick: 514}
+  task_97: {agent: agent_9, tick: 431}
+  task_98: {agent: agent_8, tick: 546}
+  task_99: {agent: agent_5, tick: 456}
+wall_time_s: 0.126136046

@@ -1,0 +1,111 @@
+mission: problem_2
+approach: glocal
+seed: 121013
+makespan_ticks: 779
+tick_s: 1.0
+failures:
+  - {agent: agent_6, tick: 349, repaired_by: agents, cause: injected, kind: partial, capability: gripper}
+replans: {planner: 0, agents: 1}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_4, tick: 399}
+  task_1: {agent: agent_9, tick: 388}
+  task_2: {agent: agent_2, tick: 778}
+  task_3: {agent: agent_4, tick: 160}
+  task_4: {agent: agent_1, tick: 85}
+  task_5: {agent: agent_2, tick: 742}
+  task_6: {agent: agent_7, tick: 473}
+  task_7: {agent: agent_9, tick: 132}
+  task_8: {agent: agent_9, tick: 330}
+  task_9: {agent: agent_7, tick: 296}
+  task_10: {agent: agent_1, tick: 573}
+  task_11: {agent: agent_8, tick: 279}
+  task_12: {agent: agent_0, tick: 474}
+  task_13: {agent: agent_0, tick: 247}
+  task_14: {agent: agent_4, tick: 124}
+  task_15: {agent: agent_3, tick: 519}
+  task_16: {agent: agent_4, tick: 204}
+  task_17: {agent: agent_7, tick: 574}
+  task_18: {agent: agent_9, tick: 511}
+  task_19: {agent: agent_3, tick: 403}
+  task_20: {agent: agent_6, tick: 162}
+  task_21: {agent: agent_8, tick: 455}
+  task_22: {agent: agent_0, tick: 334}
+  task_23: {agent: agent_1, tick: 197}
+  task_24: {agent: agent_1, tick: 314}
+  task_25: {agent: agent_3, tick: 552}
+  task_26: {agent: agent_0, tick: 518}
+  task_27: {agent: agent_5, tick: 475}
+  task_28: {agent: agent_6, tick: 61}
+  task_29: {agent: agent_3, tick: 338}
+  task_30: {agent: agent_6, tick: 338}
+  task_31: {agent: agent_9, tick: 438}
+  task_32: {agent: agent_3, tick: 574}
+  task_33: {agent: agent_2, tick: 268}
+  task_34: {agent: agent_5, tick: 95}
+  task_35: {agent: agent_5, tick: 42}
+  task_36: {agent: agent_5, tick: 128}
+  task_37: {agent: agent_0, tick: 429}
+  task_38: {agent: agent_6, tick: 103}
+  task_39: {agent: agent_2, tick: 432}
+  task_40: {agent: agent_2, tick: 302}
+  task_41: {agent: agent_7, tick: 382}
+  task_42: {agent: agent_5, tick: 451}
+  task_43: {agent: agent_7, tick: 87}
+  task_44: {agent: agent_3, tick: 86}
+  task_45: {agent: agent_4, tick: 554}
+  task_46: {agent: agent_0, tick: 212}
+  task_47: {agent: agent_9, tick: 69}
+  task_48: {agent: agent_6, tick: 314}
+  task_49: {agent: agent_5, tick: 572}
+  task_50: {agent: agent_5, tick: 511}
+  task_51: {agent: agent_8, tick: 511}
+  task_52: {agent: agent_3, tick: 26}
+  task_53: {agent: agent_0, tick: 361}
+  task_54: {agent: agent_1, tick: 438}
+  task_55: {agent: agent_5, tick: 241}
+  task_56: {agent: agent_8, tick: 400}
+  task_57: {agent: agent_2, tick: 556}
+  task_58: {agent: agent_8, tick: 574}
+  task_59: {agent: agent_2, tick: 367}
+  task_60: {agent: agent_0, tick: 186}
+  task_61: {agent: agent_9, tick: 275}
+  task_62: {agent: agent_7, tick: 144}
+  task_63: {agent: agent_7, tick: 232}
+  task_64: {agent: agent_2, tick: 637}
+  task_65: {agent: agent_4, tick: 437}
+  task_66: {agent: agent_7, tick: 28}
+  task_67: {agent: agent_9, tick: 183}
+  task_68: {agent: agent_1, tick: 54}
+  task_69: {agent: agent_4, tick: 83}
+  task_70: {agent: agent_4, tick: 569}
+  task_71: {agent: agent_8, tick: 189}
+  task_72: {agent: agent_5, tick: 304}
+  task_73: {agent: agent_0, tick: 576}
+  task_74: {agent: agent_8, tick: 340}
+  task_75: {agent: agent_5, tick: 175}
+  task_76: {agent: agent_4, tick: 50}
+  task_77: {agent: agent_2, tick: 204}
+  task_78: {agent: agent_2, tick: 512}
+  task_79: {agent: agent_5, tick: 274}
+  task_80: {agent: agent_4, tick: 348}
+  task_81: {agent: agent_4, tick: 285}
+  task_82: {agent: agent_5, tick: 387}
+  task_83: {agent: agent_8, tick: 43}
+  task_84: {agent: agent_6, tick: 245}
+  task_85: {agent: agent_9, tick: 574}
+  task_86: {agent: agent_3, tick: 167}
+  task_87: {agent: agent_7, tick: 529}
+  task_88: {agent: agent_4, tick: 487}
+  task_89: {agent: agent_3, tick: 289}
+  task_90: {agent: agent_2, tick: 71}
+  task_91: {agent: agent_8, tick: 130}
+  task_92: {agent: agent_0, tick: 91}
+  task_93: {agent: agent_6, tick: 304}
+  task_94: {agent: agent_2, tick: 680}
+  task_95: {agent: agent_4, tick: 257}
+  task_96: {agent: agent_1, tick: 396}
+  task_97: {agent: agent_1, tick: 230}
+  task_98: {agent: agent_3, tick: 463}
+  task_99: {agent: agent_3, tick: 226}
+wall_time_s: 0.117040467

@@ -1,0 +1,111 @@
+mission: problem_2
+approach: glocal
+seed: 121014
+makespan_ticks: 826
+tick_s: 1.0
+failures:
+  - {agent: agent_8, tick: 264, repaired_by: agents, cause: injected, kind: partial, capability: camera}
+replans: {planner: 0, agents: 1}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_4, tick: 365}
+  task_1: {agent: agent_7, tick: 100}
+  task_2: {agent: agent_6, tick: 262}
+  task_3: {agent: agent_6, tick: 120}
+  task_4: {agent: agent_9, tick: 338}
+  task_5: {agent: agent_6, tick: 226}
+  task_6: {agent: agent_9, tick: 275}
+  task_7: {agent: agent_0, tick: 25}
+  task_8: {agent: agent_0, tick: 549}
+  task_9: {agent: agent_0, tick: 484}
+  task_10: {agent: agent_7, tick: 242}
+  task_11: {agent: agent_8, tick: 392}
+  task_12: {agent: agent_3, tick: 270}
+  task_13: {agent: agent_0, tick: 620}
+  task_14: {agent: agent_3, tick: 41}
+  task_15: {agent: agent_4, tick: 226}
+  task_16: {agent: agent_3, tick: 84}
+  task_17: {agent: agent_9, tick: 326}
+  task_18: {agent: agent_6, tick: 333}
+  task_19: {agent: agent_8, tick: 68}
+  task_20: {agent: agent_6, tick: 79}
+  task_21: {agent: agent_4, tick: 84}
+  task_22: {agent: agent_6, tick: 454}
+  task_23: {agent: agent_1, tick: 453}
+  task_24: {agent: agent_7, tick: 484}
+  task_25: {agent: agent_4, tick: 185}
+  task_26: {agent: agent_9, tick: 39}
+  task_27: {agent: agent_3, tick: 623}
+  task_28: {agent: agent_6, tick: 689}
+  task_29: {agent: agent_8, tick: 119}
+  task_30: {agent: agent_2, tick: 148}
+  task_31: {agent: agent_0, tick: 309}
+  task_32: {agent: agent_4, tick: 467}
+  task_33: {agent: agent_3, tick: 151}
+  task_34: {agent: agent_8, tick: 284}
+  task_35: {agent: agent_5, tick: 42}
+  task_36: {agent: agent_8, tick: 240}
+  task_37: {agent: agent_3, tick: 179}
+  task_38: {agent: agent_2, tick: 558}
+  task_39: {agent: agent_2, tick: 456}
+  task_40: {agent: agent_6, tick: 622}
+  task_41: {agent: agent_0, tick: 49}
+  task_42: {agent: agent_2, tick: 75}
+  task_43: {agent: agent_7, tick: 591}
+  task_44: {agent: agent_3, tick: 222}
+  task_45: {agent: agent_3, tick: 358}
+  task_46: {agent: agent_7, tick: 69}
+  task_47: {agent: agent_6, tick: 757}
+  task_48: {agent: agent_0, tick: 342}
+  task_49: {agent: agent_4, tick: 620}
+  task_50: {agent: agent_4, tick: 147}
+  task_51: {agent: agent_9, tick: 552}
+  task_52: {agent: agent_6, tick: 586}
+  task_53: {agent: agent_6, tick: 481}
+  task_54: {agent: agent_9, tick: 610}
+  task_55: {agent: agent_5, tick: 554}
+  task_56: {agent: agent_8, tick: 341}
+  task_57: {agent: agent_2, tick: 327}
+  task_58: {agent: agent_5, tick: 618}
+  task_59: {agent: agent_2, tick: 296}
+  task_60: {agent: agent_0, tick: 263}
+  task_61: {agent: agent_0, tick: 431}
+  task_62: {agent: agent_1, tick: 302}
+  task_63: {agent: agent_7, tick: 181}
+  task_64: {agent: agent_6, tick: 532}
+  task_65: {agent: agent_2, tick: 617}
+  task_66: {agent: agent_9, tick: 498}
+  task_67: {agent: agent_1, tick: 265}
+  task_68: {agent: agent_9, tick: 394}
+  task_69: {agent: agent_8, tick: 150}
+  task_70: {agent: agent_2, tick: 508}
+  task_71: {agent: agent_0, tick: 189}
+  task_72: {agent: agent_7, tick: 331}
+  task_73: {agent: agent_9, tick: 96}
+  task_74: {agent: agent_5, tick: 136}
+  task_75: {agent: agent_5, tick: 81}
+  task_76: {agent: agent_5, tick: 258}
+  task_77: {agent: agent_6, tick: 825}
+  task_78: {agent: agent_2, tick: 403}
+  task_79: {agent: agent_5, tick: 488}
+  task_80: {agent: agent_3, tick: 477}
+  task_81: {agent: agent_0, tick: 84}
+  task_82: {agent: agent_3, tick: 595}
+  task_83: {agent: agent_9, tick: 440}
+  task_84: {agent: agent_4, tick: 448}
+  task_85: {agent: agent_6, tick: 396}
+  task_86: {agent: agent_5, tick: 435}
+  task_87: {agent: agent_7, tick: 386}
+  task_88: {agent: agent_3, tick: 410}
+  task_89: {agent: agent_5, tick: 329}
+  task_90: {agent: agent_4, tick: 554}
+  task_91: {agent: agent_9, tick: 212}
+  task_92: {agent: agent_4, tick: 262}
+  task_93: {agent: agent_2, tick: 182}
+  task_94: {agent: agent_5, tick: 177}
+  task_95: {agent: agent_3, tick: 514}
+  task_96: {agent: agent_1, tick: 158}
+  task_97: {agent: agent_1, tick: 46}
+  task_98: {agent: agent_4, tick: 331}
+  task_99: {agent: agent_5, tick: 402}
+wall_time_s: 0.121683823

@@ -1,0 +1,111 @@
+mission: problem_2
+approach: glocal
+seed: 121018
+makespan_ticks: 737
+tick_s: 1.0
+failures:
+  - {agent: agent_7, tick: 226, repaired_by: agents, cause: injected, kind: full}
+replans: {planner: 0, agents: 1}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_5, tick: 502}
+  task_1: {agent: agent_9, tick: 666}
+  task_2: {agent: agent_2, tick: 627}
+  task_3: {agent: agent_5, tick: 366}
+  task_4: {agent: agent_9, tick: 533}
+  task_5: {agent: agent_3, tick: 174}
+  task_6: {agent: agent_1, tick: 433}
+  task_7: {agent: agent_0, tick: 25}
+  task_8: {agent: agent_6, tick: 499}
+  task_9: {agent: agent_1, tick: 199}
+  task_10: {agent: agent_1, tick: 251}
+  task_11: {agent: agent_4, tick: 269}
+  task_12: {agent: agent_0, tick: 472}
+  task_13: {agent: agent_4, tick: 169}
+  task_14: {agent: agent_5, tick: 430}
+  task_15: {agent: agent_5, tick: 627}
+  task_16: {agent: agent_8, tick: 258}
+  task_17: {agent: agent_9, tick: 573}
+  task_18: {agent: agent_9, tick: 193}
+  task_19: {agent: agent_8, tick: 68}
+  task_20: {agent: agent_0, tick: 672}
+  task_21: {agent: agent_5, tick: 180}
+  task_22: {agent: agent_0, tick: 264}
+  task_23: {agent: agent_0, tick: 326}
+  task_24: {agent: agent_7, tick: 186}
+  task_25: {agent: agent_4, tick: 99}
+  task_26: {agent: agent_6, tick: 301}
+  task_27: {agent: agent_8, tick: 646}
+  task_28: {agent: agent_2, tick: 297}
+  task_29: {agent: agent_9, tick: 429}
+  task_30: {agent: agent_5, tick: 121}
+  task_31: {agent: agent_8, tick: 458}
+  task_32: {agent: agent_8, tick: 631}
+  task_33: {agent: agent_6, tick: 91}
+  task_34: {agent: agent_3, tick: 217}
+  task_35: {agent: agent_8, tick: 374}
+  task_36: {agent: agent_4, tick: 355}
+  task_37: {agent: agent_6, tick: 260}
+  task_38: {agent: agent_2, tick: 245}
+  task_39: {agent: agent_6, tick: 213}
+  task_40: {agent: agent_6, tick: 344}
+  task_41: {agent: agent_8, tick: 86}
+  task_42: {agent: agent_5, tick: 590}
+  task_43: {agent: agent_1, tick: 736}
+  task_44: {agent: agent_3, tick: 308}
+  task_45: {agent: agent_3, tick: 452}
+  task_46: {agent: agent_1, tick: 367}
+  task_47: {agent: agent_0, tick: 586}
+  task_48: {agent: agent_0, tick: 164}
+  task_49: {agent: agent_8, tick: 594}
+  task_50: {agent: agent_8, tick: 533}
+  task_51: {agent: agent_3, tick: 24}
+  task_52: {agent: agent_6, tick: 370}
+  task_53: {agent: agent_3, tick: 117}
+  task_54: {agent: agent_1, tick: 72}
+  task_55: {agent: agent_5, tick: 310}
+  task_56: {agent: agent_4, tick: 218}
+  task_57: {agent: agent_2, tick: 440}
+  task_58: {agent: agent_8, tick: 328}
+  task_59: {agent: agent_2, tick: 505}
+  task_60: {agent: agent_3, tick: 80}
+  task_61: {agent: agent_9, tick: 324}
+  task_62: {agent: agent_8, tick: 172}
+  task_63: {agent: agent_1, tick: 569}
+  task_64: {agent: agent_2, tick: 586}
+  task_65: {agent: agent_2, tick: 74}
+  task_66: {agent: agent_1, tick: 677}
+  task_67: {agent: agent_1, tick: 616}
+  task_68: {agent: agent_1, tick: 339}
+  task_69: {agent: agent_4, tick: 482}
+  task_70: {agent: agent_3, tick: 364}
+  task_71: {agent: agent_4, tick: 60}
+  task_72: {agent: agent_1, tick: 472}
+  task_73: {agent: agent_0, tick: 423}
+  task_74: {agent: agent_8, tick: 426}
+  task_75: {agent: agent_5, tick: 62}
+  task_76: {agent: agent_4, tick: 449}
+  task_77: {agent: agent_6, tick: 152}
+  task_78: {agent: agent_2, tick: 396}
+  task_79: {agent: agent_5, tick: 388}
+  task_80: {agent: agent_3, tick: 617}
+  task_81: {agent: agent_9, tick: 474}
+  task_82: {agent: agent_4, tick: 623}
+  task_83: {agent: agent_4, tick: 568}
+  task_84: {agent: agent_4, tick: 553}
+  task_85: {agent: agent_9, tick: 127}
+  task_86: {agent: agent_3, tick: 400}
+  task_87: {agent: agent_9, tick: 625}
+  task_88: {agent: agent_2, tick: 124}
+  task_89: {agent: agent_2, tick: 201}
+  task_90: {agent: agent_6, tick: 572}
+  task_91: {agent: agent_0, tick: 144}
+  task_92: {agent: agent_6, tick: 625}
+  task_93: {agent: agent_5, tick: 223}
+  task_94: {agent: agent_4, tick: 315}
+  task_95: {agent: agent_3, tick: 542}
+  task_96: {agent: agent_0, tick: 519}
+  task_97: {agent: agent_7, tick: 101}
+  task_98: {agent: agent_8, tick: 144}
+  task_99: {agent: agent_3, tick: 515}
+wall_time_s: 0.127498373

@@ -1,0 +1,111 @@
+mission: problem_2
+approach: glocal
+seed: 121019
+makespan_ticks: 684
+tick_s: 1.0
+failures:
+  - {agent: agent_4, tick: 160, repaired_by: agents, cause: injected, kind: partial, capability: gripper}
+replans: {planner: 0, agents: 1}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_5, tick: 634}
+  task_1: {agent: agent_7, tick: 183}
+  task_2: {agent: agent_6, tick: 257}
+  task_3: {agent: agent_2, tick: 214}
+  task_4: {agent: agent_7, tick: 212}
+  task_5: {agent: agent_2, tick: 360}
+  task_6: {agent: agent_1, tick: 358}
+  task_7: {agent: agent_7, tick: 365}
+  task_8: {agent: agent_9, tick: 462}
+  task_9: {agent: agent_1, tick: 261}
+  task_10: {agent: agent_1, tick: 600}
+  task_11: {agent: agent_4, tick: 307}
+  task_12: {agent: agent_0, tick: 181}
+  task_13: {agent: agent_3, tick: 288}
+  task_14: {agent: agent_2, tick: 178}
+  task_15: {agent: agent_3, tick: 405}
+  task_16: {agent: agent_3, tick: 66}
+  task_17: {agent: agent_7, tick: 252}
+  task_18: {agent: agent_6, tick: 230}
+  task_19: {agent: agent_3, tick: 603}
+  task_20: {agent: agent_9, tick: 155}
+  task_21: {agent: agent_4, tick: 498}
+  task_22: {agent: agent_0, tick: 596}
+  task_23: {agent: agent_7, tick: 597}
+  task_24: {agent: agent_9, tick: 262}
+  task_25: {agent: agent_6, tick: 562}
+  task_26: {agent: agent_8, tick: 584}
+  task_27: {agent: agent_3, tick: 342}
+  task_28: {agent: agent_2, tick: 605}
+  task_29: {agent: agent_8, tick: 94}
+  task_30: {agent: agent_6, tick: 315}
+  task_31: {agent: agent_7, tick: 135}
+  task_32: {agent: agent_3, tick: 356}
+  task_33: {agent: agent_2, tick: 494}
+  task_34: {agent: agent_5, tick: 128}
+  task_35: {agent: agent_3, tick: 189}
+  task_36: {agent: agent_5, tick: 160}
+  task_37: {agent: agent_0, tick: 431}
+  task_38: {agent: agent_6, tick: 54}
+  task_39: {agent: agent_2, tick: 670}
+  task_40: {agent: agent_2, tick: 434}
+  task_41: {agent: agent_1, tick: 493}
+  task_42: {agent: agent_3, tick: 473}
+  task_43: {agent: agent_7, tick: 328}
+  task_44: {agent: agent_4, tick: 192}
+  task_45: {agent: agent_0, tick: 108}
+  task_46: {agent: agent_1, tick: 176}
+  task_47: {agent: agent_9, tick: 69}
+  task_48: {agent: agent_8, tick: 253}
+  task_49: {agent: agent_8, tick: 337}
+  task_50: {agent: agent_8, tick: 371}
+  task_51: {agent: agent_9, tick: 295}
+  task_52: {agent: agent_4, tick: 48}
+  task_53: {agent: agent_3, tick: 244}
+  task_54: {agent: agent_7, tick: 479}
+  task_55: {agent: agent_8, tick: 206}
+  task_56: {agent: agent_4, tick: 443}
+  task_57: {agent: agent_5, tick: 233}
+  task_58: {agent: agent_8, tick: 534}
+  task_59: {agent: agent_4, tick: 116}
+  task_60: {agent: agent_0, tick: 370}
+  task_61: {agent: agent_9, tick: 514}
+  task_62: {agent: agent_1, tick: 465}
+  task_63: {agent: agent_9, tick: 575}
+  task_64: {agent: agent_6, tick: 153}
+  task_65: {agent: agent_3, tick: 533}
+  task_66: {agent: agent_7, tick: 403}
+  task_67: {agent: agent_1, tick: 428}
+  task_68: {agent: agent_0, tick: 320}
+  task_69: {agent: agent_8, tick: 125}
+  task_70: {agent: agent_5, tick: 374}
+  task_71: {agent: agent_9, tick: 381}
+  task_72: {agent: agent_7, tick: 433}
+  task_73: {agent: agent_0, tick: 490}
+  task_74: {agent: agent_5, tick: 78}
+  task_75: {agent: agent_3, tick: 227}
+  task_76: {agent: agent_8, tick: 453}
+  task_77: {agent: agent_2, tick: 556}
+  task_78: {agent: agent_5, tick: 309}
+  task_79: {agent: agent_3, tick: 16}
+  task_80: {agent: agent_5, tick: 584}
+  task_81: {agent: agent_0, tick: 31}
+  task_82: {agent: agent_2, tick: 59}
+  task_83: {agent: agent_9, tick: 601}
+  task_84: {agent: agent_6, tick: 476}
+  task_85: {agent: agent_4, tick: 382}
+  task_86: {agent: agent_5, tick: 409}
+  task_87: {agent: agent_0, tick: 263}
+  task_88: {agent: agent_5, tick: 517}
+  task_89: {agent: agent_2, tick: 138}
+  task_90: {agent: agent_6, tick: 632}
+  task_91: {agent: agent_6, tick: 396}
+  task_92: {agent: agent_6, tick: 530}
+  task_93: {agent: agent_3, tick: 140}
+  task_94: {agent: agent_2, tick: 297}
+  task_95: {agent: agent_8, tick: 32}
+  task_96: {agent: agent_1, tick: 92}
+  task_97: {agent: agent_7, tick: 101}
+  task_98: {agent: agent_5, tick: 683}
+  task_99: {agent: agent_5, tick: 468}
+wall_time_s: 0.152075768

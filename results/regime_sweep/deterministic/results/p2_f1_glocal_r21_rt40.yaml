@@ -1,0 +1,111 @@
+mission: problem_2
+approach: glocal
+seed: 121021
+makespan_ticks: 726
+tick_s: 1.0
+failures:
+  - {agent: agent_0, tick: 171, repaired_by: agents, cause: injected, kind: full}
+replans: {planner: 0, agents: 1}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_8, tick: 692}
+  task_1: {agent: agent_7, tick: 185}
+  task_2: {agent: agent_5, tick: 466}
+  task_3: {agent: agent_2, tick: 558}
+  task_4: {agent: agent_1, tick: 95}
+  task_5: {agent: agent_3, tick: 568}
+  task_6: {agent: agent_1, tick: 75}
+  task_7: {agent: agent_0, tick: 25}
+  task_8: {agent: agent_4, tick: 190}
+  task_9: {agent: agent_7, tick: 376}
+  task_10: {agent: agent_7, tick: 327}
+  task_11: {agent: agent_5, tick: 397}
+  task_12: {agent: agent_6, tick: 644}
+  task_13: {agent: agent_3, tick: 396}
+  task_14: {agent: agent_2, tick: 522}
+  task_15: {agent: agent_8, tick: 110}
+  task_16: {agent: agent_5, tick: 136}
+  task_17: {agent: agent_7, tick: 524}
+  task_18: {agent: agent_9, tick: 330}
+  task_19: {agent: agent_8, tick: 646}
+  task_20: {agent: agent_6, tick: 471}
+  task_21: {agent: agent_5, tick: 573}
+  task_22: {agent: agent_9, tick: 203}
+  task_23: {agent: agent_1, tick: 389}
+  task_24: {agent: agent_1, tick: 316}
+  task_25: {agent: agent_2, tick: 103}
+  task_26: {agent: agent_9, tick: 39}
+  task_27: {agent: agent_4, tick: 117}
+  task_28: {agent: agent_6, tick: 527}
+  task_29: {agent: agent_3, tick: 72}
+  task_30: {agent: agent_5, tick: 603}
+  task_31: {agent: agent_1, tick: 429}
+  task_32: {agent: agent_4, tick: 101}
+  task_33: {agent: agent_2, tick: 418}
+  task_34: {agent: agent_5, tick: 348}
+  task_35: {agent: agent_5, tick: 257}
+  task_36: {agent: agent_5, tick: 436}
+  task_37: {agent: agent_8, tick: 268}
+  task_38: {agent: agent_3, tick: 121}
+  task_39: {agent: agent_6, tick: 691}
+  task_40: {agent: agent_2, tick: 253}
+  task_41: {agent: agent_7, tick: 565}
+  task_42: {agent: agent_6, tick: 229}
+  task_43: {agent: agent_8, tick: 398}
+  task_44: {agent: agent_8, tick: 311}
+  task_45: {agent: agent_8, tick: 452}
+  task_46: {agent: agent_7, tick: 69}
+  task_47: {agent: agent_6, tick: 595}
+  task_48: {agent: agent_6, tick: 285}
+  task_49: {agent: agent_4, tick: 243}
+  task_50: {agent: agent_4, tick: 277}
+  task_51: {agent: agent_4, tick: 345}
+  task_52: {agent: agent_8, tick: 229}
+  task_53: {agent: agent_9, tick: 356}
+  task_54: {agent: agent_1, tick: 160}
+  task_55: {agent: agent_4, tick: 397}
+  task_56: {agent: agent_5, tick: 518}
+  task_57: {agent: agent_4, tick: 442}
+  task_58: {agent: agent_5, tick: 58}
+  task_59: {agent: agent_4, tick: 506}
+  task_60: {agent: agent_9, tick: 422}
+  task_61: {agent: agent_0, tick: 144}
+  task_62: {agent: agent_1, tick: 574}
+  task_63: {agent: agent_7, tick: 266}
+  task_64: {agent: agent_3, tick: 449}
+  task_65: {agent: agent_6, tick: 93}
+  task_66: {agent: agent_8, tick: 581}
+  task_67: {agent: agent_8, tick: 725}
+  task_68: {agent: agent_1, tick: 490}
+  task_69: {agent: agent_5, tick: 169}
+  task_70: {agent: agent_3, tick: 149}
+  task_71: {agent: agent_9, tick: 559}
+  task_72: {agent: agent_5, tick: 196}
+  task_73: {agent: agent_9, tick: 96}
+  task_74: {agent: agent_3, tick: 503}
+  task_75: {agent: agent_4, tick: 571}
+  task_76: {agent: agent_4, tick: 50}
+  task_77: {agent: agent_2, tick: 479}
+  task_78: {agent: agent_2, tick: 338}
+  task_79: {agent: agent_5, tick: 85}
+  task_80: {agent: agent_3, tick: 258}
+  task_81: {agent: agent_3, tick: 195}
+  task_82: {agent: agent_6, tick: 165}
+  task_83: {agent: agent_4, tick: 86}
+  task_84: {agent: agent_2, tick: 177}
+  task_85: {agent: agent_9, tick: 264}
+  task_86: {agent: agent_8, tick: 483}
+  task_87: {agent: agent_7, tick: 479}
+  task_88: {agent: agent_6, tick: 50}
+  task_89: {agent: agent_6, tick: 408}
+  task_90: {agent: agent_2, tick: 71}
+  task_91: {agent: agent_9, tick: 500}
+  task_92: {agent: agent_8, tick: 147}
+  task_93: {agent: agent_6, tick: 311}
+  task_94: {agent: agent_5, tick: 302}
+  task_95: {agent: agent_3, tick: 296}
+  task_96: {agent: agent_1, tick: 215}
+  task_97: {agent: agent_7, tick: 124}
+  task_98: {agent: agent_8, tick: 55}
+  task_99: {agent: agent_8, tick: 542}
+wall_time_s: 0.146744002

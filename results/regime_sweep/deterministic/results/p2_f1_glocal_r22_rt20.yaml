@@ -1,0 +1,111 @@
+mission: problem_2
+approach: glocal
+seed: 121022
+makespan_ticks: 787
+tick_s: 1.0
+failures:
+  - {agent: agent_6, tick: 180, repaired_by: agents, cause: injected, kind: full}
+replans: {planner: 0, agents: 1}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_8, tick: 81}
+  task_1: {agent: agent_0, tick: 369}
+  task_2: {agent: agent_4, tick: 384}
+  task_3: {agent: agent_3, tick: 360}
+  task_4: {agent: agent_9, tick: 299}
+  task_5: {agent: agent_3, tick: 608}
+  task_6: {agent: agent_7, tick: 258}
+  task_7: {agent: agent_1, tick: 315}
+  task_8: {agent: agent_9, tick: 596}
+  task_9: {agent: agent_7, tick: 341}
+  task_10: {agent: agent_7, tick: 109}
+  task_11: {agent: agent_3, tick: 503}
+  task_12: {agent: agent_6, tick: 160}
+  task_13: {agent: agent_4, tick: 431}
+  task_14: {agent: agent_3, tick: 114}
+  task_15: {agent: agent_5, tick: 442}
+  task_16: {agent: agent_3, tick: 404}
+  task_17: {agent: agent_0, tick: 564}
+  task_18: {agent: agent_8, tick: 675}
+  task_19: {agent: agent_5, tick: 115}
+  task_20: {agent: agent_0, tick: 152}
+  task_21: {agent: agent_4, tick: 307}
+  task_22: {agent: agent_8, tick: 548}
+  task_23: {agent: agent_1, tick: 496}
+  task_24: {agent: agent_1, tick: 569}
+  task_25: {agent: agent_4, tick: 109}
+  task_26: {agent: agent_9, tick: 129}
+  task_27: {agent: agent_4, tick: 122}
+  task_28: {agent: agent_2, tick: 515}
+  task_29: {agent: agent_0, tick: 64}
+  task_30: {agent: agent_4, tick: 248}
+  task_31: {agent: agent_1, tick: 80}
+  task_32: {agent: agent_4, tick: 24}
+  task_33: {agent: agent_2, tick: 454}
+  task_34: {agent: agent_3, tick: 553}
+  task_35: {agent: agent_8, tick: 426}
+  task_36: {agent: agent_8, tick: 705}
+  task_37: {agent: agent_6, tick: 115}
+  task_38: {agent: agent_3, tick: 154}
+  task_39: {agent: agent_4, tick: 767}
+  task_40: {agent: agent_3, tick: 37}
+  task_41: {agent: agent_7, tick: 508}
+  task_42: {agent: agent_2, tick: 229}
+  task_43: {agent: agent_1, tick: 278}
+  task_44: {agent: agent_4, tick: 728}
+  task_45: {agent: agent_6, tick: 51}
+  task_46: {agent: agent_7, tick: 193}
+  task_47: {agent: agent_9, tick: 69}
+  task_48: {agent: agent_0, tick: 449}
+  task_49: {agent: agent_4, tick: 195}
+  task_50: {agent: agent_5, tick: 490}
+  task_51: {agent: agent_9, tick: 339}
+  task_52: {agent: agent_3, tick: 64}
+  task_53: {agent: agent_8, tick: 481}
+  task_54: {agent: agent_1, tick: 378}
+  task_55: {agent: agent_8, tick: 396}
+  task_56: {agent: agent_4, tick: 351}
+  task_57: {agent: agent_2, tick: 385}
+  task_58: {agent: agent_8, tick: 247}
+  task_59: {agent: agent_2, tick: 354}
+  task_60: {agent: agent_9, tick: 267}
+  task_61: {agent: agent_9, tick: 458}
+  task_62: {agent: agent_7, tick: 435}
+  task_63: {agent: agent_7, tick: 598}
+  task_64: {agent: agent_5, tick: 600}
+  task_65: {agent: agent_5, tick: 154}
+  task_66: {agent: agent_0, tick: 261}
+  task_67: {agent: agent_7, tick: 468}
+  task_68: {agent: agent_0, tick: 501}
+  task_69: {agent: agent_8, tick: 786}
+  task_70: {agent: agent_3, tick: 299}
+  task_71: {agent: agent_4, tick: 69}
+  task_72: {agent: agent_0, tick: 93}
+  task_73: {agent: agent_9, tick: 187}
+  task_74: {agent: agent_8, tick: 329}
+  task_75: {agent: agent_8, tick: 465}
+  task_76: {agent: agent_4, tick: 511}
+  task_77: {agent: agent_4, tick: 600}
+  task_78: {agent: agent_4, tick: 692}
+  task_79: {agent: agent_5, tick: 20}
+  task_80: {agent: agent_3, tick: 255}
+  task_81: {agent: agent_0, tick: 207}
+  task_82: {agent: agent_5, tick: 401}
+  task_83: {agent: agent_0, tick: 595}
+  task_84: {agent: agent_2, tick: 156}
+  task_85: {agent: agent_8, tick: 609}
+  task_86: {agent: agent_5, tick: 260}
+  task_87: {agent: agent_0, tick: 328}
+  task_88: {agent: agent_2, tick: 584}
+  task_89: {agent: agent_5, tick: 325}
+  task_90: {agent: agent_2, tick: 71}
+  task_91: {agent: agent_0, tick: 429}
+  task_92: {agent: agent_9, tick: 517}
+  task_93: {agent: agent_5, tick: 535}
+  task_94: {agent: agent_3, tick: 656}
+  task_95: {agent: agent_8, tick: 32}
+  task_96: {agent: agent_1, tick: 196}
+  task_97: {agent: agent_1, tick: 46}
+  task_98: {agent: agent_8, tick: 130}
+  task_99: {agent: agent_5, tick: 227}
+wall_time_s: 0.131235477

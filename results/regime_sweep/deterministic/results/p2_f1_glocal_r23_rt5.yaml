@@ -1,0 +1,111 @@
+mission: problem_2
+approach: glocal
+seed: 121023
+makespan_ticks: 670
+tick_s: 1.0
+failures:
+  - {agent: agent_1, tick: 265, repaired_by: agents, cause: injected, kind: full}
+replans: {planner: 0, agents: 1}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_4, tick: 223}
+  task_1: {agent: agent_0, tick: 371}
+  task_2: {agent: agent_2, tick: 271}
+  task_3: {agent: agent_3, tick: 470}
+  task_4: {agent: agent_7, tick: 317}
+  task_5: {agent: agent_2, tick: 343}
+  task_6: {agent: agent_7, tick: 81}
+  task_7: {agent: agent_7, tick: 148}
+  task_8: {agent: agent_6, tick: 286}
+  task_9: {agent: agent_7, tick: 605}
+  task_10: {agent: agent_7, tick: 657}
+  task_11: {agent: agent_8, tick: 362}
+  task_12: {agent: agent_9, tick: 83}
+  task_13: {agent: agent_0, tick: 409}
+  task_14: {agent: agent_4, tick: 103}
+  task_15: {agent: agent_3, tick: 201}
+  task_16: {agent: agent_4, tick: 72}
+  task_17: {agent: agent_7, tick: 356}
+  task_18: {agent: agent_0, tick: 622}
+  task_19: {agent: agent_5, tick: 183}
+  task_20: {agent: agent_9, tick: 213}
+  task_21: {agent: agent_8, tick: 425}
+  task_22: {agent: agent_8, tick: 577}
+  task_23: {agent: agent_1, tick: 72}
+  task_24: {agent: agent_5, tick: 669}
+  task_25: {agent: agent_6, tick: 171}
+  task_26: {agent: agent_9, tick: 39}
+  task_27: {agent: agent_3, tick: 220}
+  task_28: {agent: agent_4, tick: 385}
+  task_29: {agent: agent_3, tick: 72}
+  task_30: {agent: agent_2, tick: 215}
+  task_31: {agent: agent_7, tick: 476}
+  task_32: {agent: agent_3, tick: 351}
+  task_33: {agent: agent_4, tick: 559}
+  task_34: {agent: agent_8, tick: 312}
+  task_35: {agent: agent_5, tick: 594}
+  task_36: {agent: agent_8, tick: 518}
+  task_37: {agent: agent_9, tick: 412}
+  task_38: {agent: agent_2, tick: 485}
+  task_39: {agent: agent_4, tick: 450}
+  task_40: {agent: agent_4, tick: 594}
+  task_41: {agent: agent_9, tick: 552}
+  task_42: {agent: agent_3, tick: 164}
+  task_43: {agent: agent_0, tick: 103}
+  task_44: {agent: agent_4, tick: 481}
+  task_45: {agent: agent_0, tick: 59}
+  task_46: {agent: agent_7, tick: 520}
+  task_47: {agent: agent_9, tick: 487}
+  task_48: {agent: agent_0, tick: 428}
+  task_49: {agent: agent_3, tick: 293}
+  task_50: {agent: agent_3, tick: 327}
+  task_51: {agent: agent_8, tick: 181}
+  task_52: {agent: agent_3, tick: 505}
+  task_53: {agent: agent_8, tick: 268}
+  task_54: {agent: agent_9, tick: 115}
+  task_55: {agent: agent_8, tick: 233}
+  task_56: {agent: agent_8, tick: 469}
+  task_57: {agent: agent_3, tick: 593}
+  task_58: {agent: agent_3, tick: 560}
+  task_59: {agent: agent_6, tick: 514}
+  task_60: {agent: agent_9, tick: 293}
+  task_61: {agent: agent_6, tick: 232}
+  task_62: {agent: agent_5, tick: 315}
+  task_63: {agent: agent_7, tick: 274}
+  task_64: {agent: agent_6, tick: 413}
+  task_65: {agent: agent_2, tick: 544}
+  task_66: {agent: agent_5, tick: 62}
+  task_67: {agent: agent_7, tick: 199}
+  task_68: {agent: agent_5, tick: 463}
+  task_69: {agent: agent_8, tick: 122}
+  task_70: {agent: agent_4, tick: 330}
+  task_71: {agent: agent_0, tick: 280}
+  task_72: {agent: agent_9, tick: 153}
+  task_73: {agent: agent_9, tick: 384}
+  task_74: {agent: agent_5, tick: 531}
+  task_75: {agent: agent_5, tick: 571}
+  task_76: {agent: agent_3, tick: 419}
+  task_77: {agent: agent_6, tick: 77}
+  task_78: {agent: agent_6, tick: 594}
+  task_79: {agent: agent_8, tick: 156}
+  task_80: {agent: agent_5, tick: 270}
+  task_81: {agent: agent_9, tick: 586}
+  task_82: {agent: agent_2, tick: 59}
+  task_83: {agent: agent_0, tick: 224}
+  task_84: {agent: agent_5, tick: 395}
+  task_85: {agent: agent_0, tick: 533}
+  task_86: {agent: agent_8, tick: 73}
+  task_87: {agent: agent_7, tick: 408}
+  task_88: {agent: agent_2, tick: 593}
+  task_89: {agent: agent_5, tick: 112}
+  task_90: {agent: agent_2, tick: 148}
+  task_91: {agent: agent_0, tick: 355}
+  task_92: {agent: agent_0, tick: 201}
+  task_93: {agent: agent_6, tick: 348}
+  task_94: {agent: agent_2, tick: 391}
+  task_95: {agent: agent_8, tick: 32}
+  task_96: {agent: agent_1, tick: 173}
+  task_97: {agent: agent_0, tick: 561}
+  task_98: {agent: agent_4, tick: 189}
+  task_99: {agent: agent_4, tick: 308}
+wall_time_s: 0.123360535

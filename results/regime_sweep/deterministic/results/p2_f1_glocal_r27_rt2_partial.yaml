@@ -1,0 +1,111 @@
+mission: problem_2
+approach: glocal
+seed: 121027
+makespan_ticks: 679
+tick_s: 1.0
+failures:
+  - {agent: agent_4, tick: 224, repaired_by: agents, cause: injected, kind: partial, capability: gripper}
+replans: {planner: 0, agents: 1}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_8, tick: 111}
+  task_1: {agent: agent_7, tick: 58}
+  task_2: {agent: agent_6, tick: 678}
+  task_3: {agent: agent_2, tick: 90}
+  task_4: {agent: agent_1, tick: 135}
+  task_5: {agent: agent_6, tick: 588}
+  task_6: {agent: agent_1, tick: 420}
+  task_7: {agent: agent_1, tick: 90}
+  task_8: {agent: agent_6, tick: 364}
+  task_9: {agent: agent_7, tick: 191}
+  task_10: {agent: agent_7, tick: 142}
+  task_11: {agent: agent_5, tick: 228}
+  task_12: {agent: agent_0, tick: 594}
+  task_13: {agent: agent_0, tick: 220}
+  task_14: {agent: agent_3, tick: 389}
+  task_15: {agent: agent_5, tick: 489}
+  task_16: {agent: agent_5, tick: 56}
+  task_17: {agent: agent_0, tick: 420}
+  task_18: {agent: agent_9, tick: 126}
+  task_19: {agent: agent_3, tick: 587}
+  task_20: {agent: agent_0, tick: 127}
+  task_21: {agent: agent_5, tick: 291}
+  task_22: {agent: agent_6, tick: 648}
+  task_23: {agent: agent_1, tick: 520}
+  task_24: {agent: agent_1, tick: 594}
+  task_25: {agent: agent_5, tick: 522}
+  task_26: {agent: agent_9, tick: 375}
+  task_27: {agent: agent_8, tick: 339}
+  task_28: {agent: agent_2, tick: 429}
+  task_29: {agent: agent_3, tick: 522}
+  task_30: {agent: agent_5, tick: 375}
+  task_31: {agent: agent_1, tick: 299}
+  task_32: {agent: agent_5, tick: 441}
+  task_33: {agent: agent_3, tick: 342}
+  task_34: {agent: agent_4, tick: 368}
+  task_35: {agent: agent_4, tick: 314}
+  task_36: {agent: agent_4, tick: 400}
+  task_37: {agent: agent_9, tick: 536}
+  task_38: {agent: agent_2, tick: 471}
+  task_39: {agent: agent_2, tick: 299}
+  task_40: {agent: agent_2, tick: 132}
+  task_41: {agent: agent_7, tick: 277}
+  task_42: {agent: agent_5, tick: 601}
+  task_43: {agent: agent_7, tick: 515}
+  task_44: {agent: agent_4, tick: 148}
+  task_45: {agent: agent_9, tick: 471}
+  task_46: {agent: agent_5, tick: 168}
+  task_47: {agent: agent_0, tick: 544}
+  task_48: {agent: agent_4, tick: 446}
+  task_49: {agent: agent_8, tick: 308}
+  task_50: {agent: agent_8, tick: 247}
+  task_51: {agent: agent_3, tick: 41}
+  task_52: {agent: agent_3, tick: 221}
+  task_53: {agent: agent_6, tick: 531}
+  task_54: {agent: agent_0, tick: 481}
+  task_55: {agent: agent_3, tick: 92}
+  task_56: {agent: agent_5, tick: 335}
+  task_57: {agent: agent_2, tick: 170}
+  task_58: {agent: agent_3, tick: 277}
+  task_59: {agent: agent_4, tick: 98}
+  task_60: {agent: agent_9, tick: 295}
+  task_61: {agent: agent_6, tick: 310}
+  task_62: {agent: agent_8, tick: 27}
+  task_63: {agent: agent_1, tick: 215}
+  task_64: {agent: agent_6, tick: 470}
+  task_65: {agent: agent_2, tick: 598}
+  task_66: {agent: agent_7, tick: 457}
+  task_67: {agent: agent_8, tick: 143}
+  task_68: {agent: agent_1, tick: 360}
+  task_69: {agent: agent_3, tick: 419}
+  task_70: {agent: agent_2, tick: 498}
+  task_71: {agent: agent_0, tick: 360}
+  task_72: {agent: agent_0, tick: 146}
+  task_73: {agent: agent_9, tick: 594}
+  task_74: {agent: agent_4, tick: 294}
+  task_75: {agent: agent_4, tick: 238}
+  task_76: {agent: agent_5, tick: 127}
+  task_77: {agent: agent_2, tick: 380}
+  task_78: {agent: agent_2, tick: 246}
+  task_79: {agent: agent_3, tick: 16}
+  task_80: {agent: agent_8, tick: 464}
+  task_81: {agent: agent_0, tick: 31}
+  task_82: {agent: agent_6, tick: 95}
+  task_83: {agent: agent_3, tick: 153}
+  task_84: {agent: agent_6, tick: 161}
+  task_85: {agent: agent_9, tick: 189}
+  task_86: {agent: agent_8, tick: 597}
+  task_87: {agent: agent_7, tick: 594}
+  task_88: {agent: agent_2, tick: 555}
+  task_89: {agent: agent_3, tick: 474}
+  task_90: {agent: agent_6, tick: 255}
+  task_91: {agent: agent_0, tick: 301}
+  task_92: {agent: agent_8, tick: 200}
+  task_93: {agent: agent_5, tick: 409}
+  task_94: {agent: agent_6, tick: 512}
+  task_95: {agent: agent_8, tick: 502}
+  task_96: {agent: agent_7, tick: 377}
+  task_97: {agent: agent_9, tick: 217}
+  task_98: {agent: agent_8, tick: 77}
+  task_99: {agent: agent_8, tick: 564}
+wall_time_s: 0.131696119

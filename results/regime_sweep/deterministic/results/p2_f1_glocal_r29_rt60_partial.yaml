@@ -1,0 +1,111 @@
+mission: problem_2
+approach: glocal
+seed: 121029
+makespan_ticks: 708
+tick_s: 1.0
+failures:
+  - {agent: agent_6, tick: 144, repaired_by: agents, cause: injected, kind: partial, capability: camera}
+replans: {planner: 0, agents: 1}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_5, tick: 469}
+  task_1: {agent: agent_7, tick: 553}
+  task_2: {agent: agent_6, tick: 257}
+  task_3: {agent: agent_4, tick: 505}
+  task_4: {agent: agent_7, tick: 29}
+  task_5: {agent: agent_6, tick: 391}
+  task_6: {agent: agent_1, tick: 454}
+  task_7: {agent: agent_1, tick: 557}
+  task_8: {agent: agent_9, tick: 416}
+  task_9: {agent: agent_7, tick: 623}
+  task_10: {agent: agent_7, tick: 403}
+  task_11: {agent: agent_4, tick: 259}
+  task_12: {agent: agent_0, tick: 302}
+  task_13: {agent: agent_4, tick: 421}
+  task_14: {agent: agent_2, tick: 194}
+  task_15: {agent: agent_3, tick: 159}
+  task_16: {agent: agent_5, tick: 95}
+  task_17: {agent: agent_1, tick: 505}
+  task_18: {agent: agent_8, tick: 707}
+  task_19: {agent: agent_3, tick: 94}
+  task_20: {agent: agent_9, tick: 613}
+  task_21: {agent: agent_4, tick: 361}
+  task_22: {agent: agent_9, tick: 273}
+  task_23: {agent: agent_7, tick: 276}
+  task_24: {agent: agent_1, tick: 119}
+  task_25: {agent: agent_2, tick: 557}
+  task_26: {agent: agent_0, tick: 346}
+  task_27: {agent: agent_3, tick: 316}
+  task_28: {agent: agent_6, tick: 61}
+  task_29: {agent: agent_0, tick: 596}
+  task_30: {agent: agent_4, tick: 391}
+  task_31: {agent: agent_9, tick: 138}
+  task_32: {agent: agent_3, tick: 300}
+  task_33: {agent: agent_2, tick: 376}
+  task_34: {agent: agent_8, tick: 613}
+  task_35: {agent: agent_4, tick: 203}
+  task_36: {agent: agent_8, tick: 646}
+  task_37: {agent: agent_0, tick: 510}
+  task_38: {agent: agent_2, tick: 429}
+  task_39: {agent: agent_5, tick: 197}
+  task_40: {agent: agent_6, tick: 114}
+  task_41: {agent: agent_7, tick: 74}
+  task_42: {agent: agent_2, tick: 75}
+  task_43: {agent: agent_7, tick: 139}
+  task_44: {agent: agent_5, tick: 157}
+  task_45: {agent: agent_9, tick: 685}
+  task_46: {agent: agent_1, tick: 33}
+  task_47: {agent: agent_0, tick: 463}
+  task_48: {agent: agent_9, tick: 326}
+  task_49: {agent: agent_8, tick: 500}
+  task_50: {agent: agent_4, tick: 108}
+  task_51: {agent: agent_3, tick: 449}
+  task_52: {agent: agent_3, tick: 580}
+  task_53: {agent: agent_8, tick: 187}
+  task_54: {agent: agent_0, tick: 258}
+  task_55: {agent: agent_3, tick: 501}
+  task_56: {agent: agent_4, tick: 306}
+  task_57: {agent: agent_3, tick: 547}
+  task_58: {agent: agent_3, tick: 635}
+  task_59: {agent: agent_6, tick: 178}
+  task_60: {agent: agent_8, tick: 102}
+  task_61: {agent: agent_3, tick: 266}
+  task_62: {agent: agent_1, tick: 596}
+  task_63: {agent: agent_1, tick: 365}
+  task_64: {agent: agent_6, tick: 323}
+  task_65: {agent: agent_4, tick: 628}
+  task_66: {agent: agent_0, tick: 625}
+  task_67: {agent: agent_1, tick: 290}
+  task_68: {agent: agent_9, tick: 501}
+  task_69: {agent: agent_5, tick: 40}
+  task_70: {agent: agent_5, tick: 624}
+  task_71: {agent: agent_0, tick: 100}
+  task_72: {agent: agent_9, tick: 553}
+  task_73: {agent: agent_9, tick: 62}
+  task_74: {agent: agent_8, tick: 166}
+  task_75: {agent: agent_8, tick: 223}
+  task_76: {agent: agent_4, tick: 50}
+  task_77: {agent: agent_5, tick: 278}
+  task_78: {agent: agent_2, tick: 297}
+  task_79: {agent: agent_8, tick: 274}
+  task_80: {agent: agent_5, tick: 550}
+  task_81: {agent: agent_8, tick: 367}
+  task_82: {agent: agent_2, tick: 121}
+  task_83: {agent: agent_3, tick: 338}
+  task_84: {agent: agent_3, tick: 394}
+  task_85: {agent: agent_9, tick: 215}
+  task_86: {agent: agent_5, tick: 606}
+  task_87: {agent: agent_7, tick: 512}
+  task_88: {agent: agent_4, tick: 585}
+  task_89: {agent: agent_2, tick: 486}
+  task_90: {agent: agent_2, tick: 627}
+  task_91: {agent: agent_0, tick: 175}
+  task_92: {agent: agent_3, tick: 196}
+  task_93: {agent: agent_4, tick: 154}
+  task_94: {agent: agent_6, tick: 439}
+  task_95: {agent: agent_8, tick: 339}
+  task_96: {agent: agent_0, tick: 396}
+  task_97: {agent: agent_1, tick: 171}
+  task_98: {agent: agent_5, tick: 435}
+  task_99: {agent: agent_5, tick: 360}
+wall_time_s: 0.124740139

@@ -1,0 +1,111 @@
+mission: problem_2
+approach: planner
+seed: 121002
+makespan_ticks: 745
+tick_s: 1.0
+failures:
+  - {agent: agent_7, tick: 370, repaired_by: planner, cause: injected, kind: full}
+replans: {planner: 1, agents: 0}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_8, tick: 741}
+  task_1: {agent: agent_5, tick: 642}
+  task_2: {agent: agent_6, tick: 742}
+  task_3: {agent: agent_5, tick: 98}
+  task_4: {agent: agent_1, tick: 633}
+  task_5: {agent: agent_6, tick: 648}
+  task_6: {agent: agent_1, tick: 614}
+  task_7: {agent: agent_0, tick: 25}
+  task_8: {agent: agent_9, tick: 580}
+  task_9: {agent: agent_7, tick: 177}
+  task_10: {agent: agent_7, tick: 229}
+  task_11: {agent: agent_4, tick: 304}
+  task_12: {agent: agent_0, tick: 514}
+  task_13: {agent: agent_8, tick: 162}
+  task_14: {agent: agent_6, tick: 162}
+  task_15: {agent: agent_5, tick: 348}
+  task_16: {agent: agent_5, tick: 142}
+  task_17: {agent: agent_5, tick: 601}
+  task_18: {agent: agent_6, tick: 715}
+  task_19: {agent: agent_8, tick: 695}
+  task_20: {agent: agent_6, tick: 128}
+  task_21: {agent: agent_8, tick: 216}
+  task_22: {agent: agent_9, tick: 230}
+  task_23: {agent: agent_1, tick: 146}
+  task_24: {agent: agent_1, tick: 523}
+  task_25: {agent: agent_2, tick: 103}
+  task_26: {agent: agent_9, tick: 39}
+  task_27: {agent: agent_8, tick: 98}
+  task_28: {agent: agent_5, tick: 254}
+  task_29: {agent: agent_0, tick: 602}
+  task_30: {agent: agent_4, tick: 236}
+  task_31: {agent: agent_7, tick: 89}
+  task_32: {agent: agent_4, tick: 24}
+  task_33: {agent: agent_2, tick: 521}
+  task_34: {agent: agent_4, tick: 353}
+  task_35: {agent: agent_8, tick: 354}
+  task_36: {agent: agent_5, tick: 735}
+  task_37: {agent: agent_4, tick: 662}
+  task_38: {agent: agent_2, tick: 342}
+  task_39: {agent: agent_4, tick: 744}
+  task_40: {agent: agent_5, tick: 36}
+  task_41: {agent: agent_1, tick: 707}
+  task_42: {agent: agent_2, tick: 182}
+  task_43: {agent: agent_0, tick: 664}
+  task_44: {agent: agent_4, tick: 704}
+  task_45: {agent: agent_6, tick: 51}
+  task_46: {agent: agent_5, tick: 679}
+  task_47: {agent: agent_0, tick: 740}
+  task_48: {agent: agent_9, tick: 489}
+  task_49: {agent: agent_4, tick: 157}
+  task_50: {agent: agent_4, tick: 191}
+  task_51: {agent: agent_3, tick: 569}
+  task_52: {agent: agent_3, tick: 657}
+  task_53: {agent: agent_9, tick: 257}
+  task_54: {agent: agent_1, tick: 233}
+  task_55: {agent: agent_8, tick: 517}
+  task_56: {agent: agent_8, tick: 260}
+  task_57: {agent: agent_2, tick: 622}
+  task_58: {agent: agent_3, tick: 631}
+  task_59: {agent: agent_2, tick: 591}
+  task_60: {agent: agent_9, tick: 323}
+  task_61: {agent: agent_4, tick: 100}
+  task_62: {agent: agent_1, tick: 741}
+  task_63: {agent: agent_7, tick: 299}
+  task_64: {agent: agent_6, tick: 544}
+  task_65: {agent: agent_3, tick: 741}
+  task_66: {agent: agent_9, tick: 721}
+  task_67: {agent: agent_7, tick: 346}
+  task_68: {agent: agent_1, tick: 54}
+  task_69: {agent: agent_5, tick: 560}
+  task_70: {agent: agent_2, tick: 293}
+  task_71: {agent: agent_9, tick: 654}
+  task_72: {agent: agent_1, tick: 667}
+  task_73: {agent: agent_9, tick: 96}
+  task_74: {agent: agent_8, tick: 333}
+  task_75: {agent: agent_8, tick: 567}
+  task_76: {agent: agent_3, tick: 536}
+  task_77: {agent: agent_5, tick: 204}
+  task_78: {agent: agent_2, tick: 698}
+  task_79: {agent: agent_5, tick: 59}
+  task_80: {agent: agent_3, tick: 264}
+  task_81: {agent: agent_0, tick: 54}
+  task_82: {agent: agent_2, tick: 227}
+  task_83: {agent: agent_6, tick: 258}
+  task_84: {agent: agent_6, tick: 314}
+  task_85: {agent: agent_0, tick: 292}
+  task_86: {agent: agent_3, tick: 67}
+  task_87: {agent: agent_5, tick: 534}
+  task_88: {agent: agent_3, tick: 197}
+  task_89: {agent: agent_6, tick: 218}
+  task_90: {agent: agent_2, tick: 71}
+  task_91: {agent: agent_4, tick: 584}
+  task_92: {agent: agent_0, tick: 143}
+  task_93: {agent: agent_4, tick: 517}
+  task_94: {agent: agent_6, tick: 586}
+  task_95: {agent: agent_3, tick: 153}
+  task_96: {agent: agent_1, tick: 288}
+  task_97: {agent: agent_9, tick: 174}
+  task_98: {agent: agent_8, tick: 55}
+  task_99: {agent: agent_3, tick: 126}
+wall_time_s: 0.291447143

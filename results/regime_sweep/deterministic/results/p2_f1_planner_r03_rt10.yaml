@@ -1,0 +1,111 @@
+mission: problem_2
+approach: planner
+seed: 121003
+makespan_ticks: 714
+tick_s: 1.0
+failures:
+  - {agent: agent_3, tick: 136, repaired_by: planner, cause: injected, kind: full}
+replans: {planner: 1, agents: 0}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_5, tick: 380}
+  task_1: {agent: agent_8, tick: 426}
+  task_2: {agent: agent_6, tick: 712}
+  task_3: {agent: agent_2, tick: 537}
+  task_4: {agent: agent_8, tick: 390}
+  task_5: {agent: agent_2, tick: 411}
+  task_6: {agent: agent_1, tick: 75}
+  task_7: {agent: agent_7, tick: 686}
+  task_8: {agent: agent_9, tick: 658}
+  task_9: {agent: agent_9, tick: 707}
+  task_10: {agent: agent_1, tick: 580}
+  task_11: {agent: agent_5, tick: 184}
+  task_12: {agent: agent_3, tick: 62}
+  task_13: {agent: agent_8, tick: 548}
+  task_14: {agent: agent_2, tick: 571}
+  task_15: {agent: agent_4, tick: 621}
+  task_16: {agent: agent_8, tick: 358}
+  task_17: {agent: agent_1, tick: 315}
+  task_18: {agent: agent_0, tick: 675}
+  task_19: {agent: agent_8, tick: 68}
+  task_20: {agent: agent_9, tick: 395}
+  task_21: {agent: agent_8, tick: 602}
+  task_22: {agent: agent_0, tick: 549}
+  task_23: {agent: agent_7, tick: 422}
+  task_24: {agent: agent_1, tick: 227}
+  task_25: {agent: agent_2, tick: 103}
+  task_26: {agent: agent_6, tick: 319}
+  task_27: {agent: agent_4, tick: 641}
+  task_28: {agent: agent_6, tick: 255}
+  task_29: {agent: agent_9, tick: 452}
+  task_30: {agent: agent_5, tick: 271}
+  task_31: {agent: agent_1, tick: 474}
+  task_32: {agent: agent_8, tick: 452}
+  task_33: {agent: agent_6, tick: 468}
+  task_34: {agent: agent_8, tick: 669}
+  task_35: {agent: agent_4, tick: 96}
+  task_36: {agent: agent_8, tick: 702}
+  task_37: {agent: agent_0, tick: 376}
+  task_38: {agent: agent_5, tick: 583}
+  task_39: {agent: agent_3, tick: 109}
+  task_40: {agent: agent_5, tick: 690}
+  task_41: {agent: agent_7, tick: 711}
+  task_42: {agent: agent_4, tick: 584}
+  task_43: {agent: agent_1, tick: 713}
+  task_44: {agent: agent_8, tick: 278}
+  task_45: {agent: agent_6, tick: 194}
+  task_46: {agent: agent_1, tick: 113}
+  task_47: {agent: agent_0, tick: 330}
+  task_48: {agent: agent_0, tick: 193}
+  task_49: {agent: agent_4, tick: 713}
+  task_50: {agent: agent_8, tick: 492}
+  task_51: {agent: agent_9, tick: 97}
+  task_52: {agent: agent_4, tick: 324}
+  task_53: {agent: agent_4, tick: 164}
+  task_54: {agent: agent_7, tick: 304}
+  task_55: {agent: agent_4, tick: 235}
+  task_56: {agent: agent_5, tick: 231}
+  task_57: {agent: agent_2, tick: 319}
+  task_58: {agent: agent_4, tick: 299}
+  task_59: {agent: agent_2, tick: 288}
+  task_60: {agent: agent_0, tick: 457}
+  task_61: {agent: agent_9, tick: 604}
+  task_62: {agent: agent_9, tick: 497}
+  task_63: {agent: agent_7, tick: 613}
+  task_64: {agent: agent_4, tick: 69}
+  task_65: {agent: agent_6, tick: 93}
+  task_66: {agent: agent_7, tick: 28}
+  task_67: {agent: agent_7, tick: 538}
+  task_68: {agent: agent_7, tick: 109}
+  task_69: {agent: agent_4, tick: 426}
+  task_70: {agent: agent_5, tick: 534}
+  task_71: {agent: agent_9, tick: 221}
+  task_72: {agent: agent_1, tick: 394}
+  task_73: {agent: agent_9, tick: 62}
+  task_74: {agent: agent_5, tick: 78}
+  task_75: {agent: agent_5, tick: 118}
+  task_76: {agent: agent_4, tick: 393}
+  task_77: {agent: agent_5, tick: 645}
+  task_78: {agent: agent_6, tick: 389}
+  task_79: {agent: agent_5, tick: 713}
+  task_80: {agent: agent_5, tick: 460}
+  task_81: {agent: agent_0, tick: 31}
+  task_82: {agent: agent_2, tick: 711}
+  task_83: {agent: agent_9, tick: 301}
+  task_84: {agent: agent_2, tick: 654}
+  task_85: {agent: agent_0, tick: 610}
+  task_86: {agent: agent_5, tick: 516}
+  task_87: {agent: agent_1, tick: 367}
+  task_88: {agent: agent_6, tick: 50}
+  task_89: {agent: agent_6, tick: 543}
+  task_90: {agent: agent_2, tick: 71}
+  task_91: {agent: agent_6, tick: 644}
+  task_92: {agent: agent_9, tick: 278}
+  task_93: {agent: agent_2, tick: 175}
+  task_94: {agent: agent_2, tick: 459}
+  task_95: {agent: agent_8, tick: 103}
+  task_96: {agent: agent_7, tick: 262}
+  task_97: {agent: agent_0, tick: 700}
+  task_98: {agent: agent_4, tick: 504}
+  task_99: {agent: agent_8, tick: 199}
+wall_time_s: 0.259543509

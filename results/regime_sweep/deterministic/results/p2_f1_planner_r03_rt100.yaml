@@ -1,0 +1,111 @@
+mission: problem_2
+approach: planner
+seed: 121003
+makespan_ticks: 804
+tick_s: 1.0
+failures:
+  - {agent: agent_3, tick: 136, repaired_by: planner, cause: injected, kind: full}
+replans: {planner: 1, agents: 0}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_5, tick: 470}
+  task_1: {agent: agent_8, tick: 516}
+  task_2: {agent: agent_6, tick: 802}
+  task_3: {agent: agent_2, tick: 627}
+  task_4: {agent: agent_8, tick: 480}
+  task_5: {agent: agent_2, tick: 501}
+  task_6: {agent: agent_1, tick: 75}
+  task_7: {agent: agent_7, tick: 776}
+  task_8: {agent: agent_9, tick: 748}
+  task_9: {agent: agent_9, tick: 797}
+  task_10: {agent: agent_1, tick: 670}
+  task_11: {agent: agent_5, tick: 274}
+  task_12: {agent: agent_3, tick: 62}
+  task_13: {agent: agent_8, tick: 638}
+  task_14: {agent: agent_2, tick: 661}
+  task_15: {agent: agent_4, tick: 711}
+  task_16: {agent: agent_8, tick: 448}
+  task_17: {agent: agent_1, tick: 405}
+  task_18: {agent: agent_0, tick: 765}
+  task_19: {agent: agent_8, tick: 68}
+  task_20: {agent: agent_9, tick: 485}
+  task_21: {agent: agent_8, tick: 692}
+  task_22: {agent: agent_0, tick: 639}
+  task_23: {agent: agent_7, tick: 512}
+  task_24: {agent: agent_1, tick: 317}
+  task_25: {agent: agent_2, tick: 103}
+  task_26: {agent: agent_6, tick: 409}
+  task_27: {agent: agent_4, tick: 731}
+  task_28: {agent: agent_6, tick: 345}
+  task_29: {agent: agent_9, tick: 542}
+  task_30: {agent: agent_5, tick: 361}
+  task_31: {agent: agent_1, tick: 564}
+  task_32: {agent: agent_8, tick: 542}
+  task_33: {agent: agent_6, tick: 558}
+  task_34: {agent: agent_8, tick: 759}
+  task_35: {agent: agent_4, tick: 96}
+  task_36: {agent: agent_8, tick: 792}
+  task_37: {agent: agent_0, tick: 466}
+  task_38: {agent: agent_5, tick: 673}
+  task_39: {agent: agent_3, tick: 109}
+  task_40: {agent: agent_5, tick: 780}
+  task_41: {agent: agent_7, tick: 801}
+  task_42: {agent: agent_4, tick: 674}
+  task_43: {agent: agent_1, tick: 803}
+  task_44: {agent: agent_8, tick: 368}
+  task_45: {agent: agent_6, tick: 284}
+  task_46: {agent: agent_1, tick: 113}
+  task_47: {agent: agent_0, tick: 420}
+  task_48: {agent: agent_0, tick: 283}
+  task_49: {agent: agent_4, tick: 803}
+  task_50: {agent: agent_8, tick: 582}
+  task_51: {agent: agent_9, tick: 97}
+  task_52: {agent: agent_4, tick: 414}
+  task_53: {agent: agent_4, tick: 254}
+  task_54: {agent: agent_7, tick: 394}
+  task_55: {agent: agent_4, tick: 325}
+  task_56: {agent: agent_5, tick: 321}
+  task_57: {agent: agent_2, tick: 409}
+  task_58: {agent: agent_4, tick: 389}
+  task_59: {agent: agent_2, tick: 378}
+  task_60: {agent: agent_0, tick: 547}
+  task_61: {agent: agent_9, tick: 694}
+  task_62: {agent: agent_9, tick: 587}
+  task_63: {agent: agent_7, tick: 703}
+  task_64: {agent: agent_4, tick: 69}
+  task_65: {agent: agent_6, tick: 93}
+  task_66: {agent: agent_7, tick: 28}
+  task_67: {agent: agent_7, tick: 628}
+  task_68: {agent: agent_7, tick: 109}
+  task_69: {agent: agent_4, tick: 516}
+  task_70: {agent: agent_5, tick: 624}
+  task_71: {agent: agent_9, tick: 311}
+  task_72: {agent: agent_1, tick: 484}
+  task_73: {agent: agent_9, tick: 62}
+  task_74: {agent: agent_5, tick: 78}
+  task_75: {agent: agent_5, tick: 118}
+  task_76: {agent: agent_4, tick: 483}
+  task_77: {agent: agent_5, tick: 735}
+  task_78: {agent: agent_6, tick: 479}
+  task_79: {agent: agent_5, tick: 803}
+  task_80: {agent: agent_5, tick: 550}
+  task_81: {agent: agent_0, tick: 31}
+  task_82: {agent: agent_2, tick: 801}
+  task_83: {agent: agent_9, tick: 391}
+  task_84: {agent: agent_2, tick: 744}
+  task_85: {agent: agent_0, tick: 700}
+  task_86: {agent: agent_5, tick: 606}
+  task_87: {agent: agent_1, tick: 457}
+  task_88: {agent: agent_6, tick: 50}
+  task_89: {agent: agent_6, tick: 633}
+  task_90: {agent: agent_2, tick: 71}
+  task_91: {agent: agent_6, tick: 734}
+  task_92: {agent: agent_9, tick: 368}
+  task_93: {agent: agent_2, tick: 265}
+  task_94: {agent: agent_2, tick: 549}
+  task_95: {agent: agent_8, tick: 103}
+  task_96: {agent: agent_7, tick: 352}
+  task_97: {agent: agent_0, tick: 790}
+  task_98: {agent: agent_4, tick: 594}
+  task_99: {agent: agent_8, tick: 289}
+wall_time_s: 0.300086886

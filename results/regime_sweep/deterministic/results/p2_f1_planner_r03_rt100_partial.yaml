@@ -1,0 +1,111 @@
+mission: problem_2
+approach: planner
+seed: 121003
+makespan_ticks: 725
+tick_s: 1.0
+failures:
+  - {agent: agent_4, tick: 136, repaired_by: planner, cause: injected, kind: partial, capability: camera}
+replans: {planner: 1, agents: 0}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_5, tick: 724}
+  task_1: {agent: agent_7, tick: 283}
+  task_2: {agent: agent_2, tick: 510}
+  task_3: {agent: agent_6, tick: 439}
+  task_4: {agent: agent_9, tick: 685}
+  task_5: {agent: agent_2, tick: 474}
+  task_6: {agent: agent_1, tick: 75}
+  task_7: {agent: agent_7, tick: 549}
+  task_8: {agent: agent_0, tick: 290}
+  task_9: {agent: agent_7, tick: 716}
+  task_10: {agent: agent_7, tick: 667}
+  task_11: {agent: agent_4, tick: 366}
+  task_12: {agent: agent_3, tick: 62}
+  task_13: {agent: agent_0, tick: 682}
+  task_14: {agent: agent_6, tick: 403}
+  task_15: {agent: agent_5, tick: 394}
+  task_16: {agent: agent_3, tick: 337}
+  task_17: {agent: agent_7, tick: 497}
+  task_18: {agent: agent_8, tick: 723}
+  task_19: {agent: agent_8, tick: 68}
+  task_20: {agent: agent_6, tick: 504}
+  task_21: {agent: agent_4, tick: 429}
+  task_22: {agent: agent_0, tick: 569}
+  task_23: {agent: agent_1, tick: 633}
+  task_24: {agent: agent_1, tick: 707}
+  task_25: {agent: agent_2, tick: 103}
+  task_26: {agent: agent_3, tick: 400}
+  task_27: {agent: agent_8, tick: 452}
+  task_28: {agent: agent_4, tick: 589}
+  task_29: {agent: agent_6, tick: 606}
+  task_30: {agent: agent_5, tick: 280}
+  task_31: {agent: agent_0, tick: 712}
+  task_32: {agent: agent_5, tick: 346}
+  task_33: {agent: agent_2, tick: 637}
+  task_34: {agent: agent_4, tick: 273}
+  task_35: {agent: agent_4, tick: 96}
+  task_36: {agent: agent_3, tick: 705}
+  task_37: {agent: agent_9, tick: 515}
+  task_38: {agent: agent_4, tick: 537}
+  task_39: {agent: agent_3, tick: 109}
+  task_40: {agent: agent_2, tick: 376}
+  task_41: {agent: agent_8, tick: 359}
+  task_42: {agent: agent_6, tick: 697}
+  task_43: {agent: agent_1, tick: 496}
+  task_44: {agent: agent_3, tick: 257}
+  task_45: {agent: agent_6, tick: 284}
+  task_46: {agent: agent_1, tick: 113}
+  task_47: {agent: agent_9, tick: 469}
+  task_48: {agent: agent_9, tick: 588}
+  task_49: {agent: agent_8, tick: 548}
+  task_50: {agent: agent_8, tick: 487}
+  task_51: {agent: agent_9, tick: 97}
+  task_52: {agent: agent_3, tick: 490}
+  task_53: {agent: agent_3, tick: 666}
+  task_54: {agent: agent_9, tick: 346}
+  task_55: {agent: agent_3, tick: 631}
+  task_56: {agent: agent_8, tick: 644}
+  task_57: {agent: agent_3, tick: 530}
+  task_58: {agent: agent_3, tick: 464}
+  task_59: {agent: agent_2, tick: 343}
+  task_60: {agent: agent_9, tick: 276}
+  task_61: {agent: agent_0, tick: 342}
+  task_62: {agent: agent_1, tick: 371}
+  task_63: {agent: agent_7, tick: 363}
+  task_64: {agent: agent_4, tick: 69}
+  task_65: {agent: agent_6, tick: 93}
+  task_66: {agent: agent_7, tick: 28}
+  task_67: {agent: agent_1, tick: 404}
+  task_68: {agent: agent_7, tick: 109}
+  task_69: {agent: agent_5, tick: 613}
+  task_70: {agent: agent_4, tick: 686}
+  task_71: {agent: agent_9, tick: 657}
+  task_72: {agent: agent_1, tick: 311}
+  task_73: {agent: agent_9, tick: 62}
+  task_74: {agent: agent_5, tick: 78}
+  task_75: {agent: agent_5, tick: 118}
+  task_76: {agent: agent_5, tick: 580}
+  task_77: {agent: agent_6, tick: 361}
+  task_78: {agent: agent_2, tick: 721}
+  task_79: {agent: agent_3, tick: 565}
+  task_80: {agent: agent_8, tick: 317}
+  task_81: {agent: agent_0, tick: 31}
+  task_82: {agent: agent_5, tick: 447}
+  task_83: {agent: agent_6, tick: 716}
+  task_84: {agent: agent_5, tick: 512}
+  task_85: {agent: agent_0, tick: 630}
+  task_86: {agent: agent_4, tick: 721}
+  task_87: {agent: agent_7, tick: 452}
+  task_88: {agent: agent_6, tick: 50}
+  task_89: {agent: agent_6, tick: 557}
+  task_90: {agent: agent_2, tick: 71}
+  task_91: {agent: agent_0, tick: 442}
+  task_92: {agent: agent_8, tick: 433}
+  task_93: {agent: agent_5, tick: 315}
+  task_94: {agent: agent_4, tick: 318}
+  task_95: {agent: agent_8, tick: 103}
+  task_96: {agent: agent_9, tick: 402}
+  task_97: {agent: agent_0, tick: 513}
+  task_98: {agent: agent_5, tick: 690}
+  task_99: {agent: agent_4, tick: 664}
+wall_time_s: 0.290151645

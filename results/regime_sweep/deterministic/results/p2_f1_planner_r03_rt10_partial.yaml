@@ -1,0 +1,111 @@
+mission: problem_2
+approach: planner
+seed: 121003
+makespan_ticks: 635
+tick_s: 1.0
+failures:
+  - {agent: agent_4, tick: 136, repaired_by: planner, cause: injected, kind: partial, capability: camera}
+replans: {planner: 1, agents: 0}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_5, tick: 634}
+  task_1: {agent: agent_7, tick: 193}
+  task_2: {agent: agent_2, tick: 420}
+  task_3: {agent: agent_6, tick: 349}
+  task_4: {agent: agent_9, tick: 595}
+  task_5: {agent: agent_2, tick: 384}
+  task_6: {agent: agent_1, tick: 75}
+  task_7: {agent: agent_7, tick: 459}
+  task_8: {agent: agent_0, tick: 200}
+  task_9: {agent: agent_7, tick: 626}
+  task_10: {agent: agent_7, tick: 577}
+  task_11: {agent: agent_4, tick: 276}
+  task_12: {agent: agent_3, tick: 62}
+  task_13: {agent: agent_0, tick: 592}
+  task_14: {agent: agent_6, tick: 313}
+  task_15: {agent: agent_5, tick: 304}
+  task_16: {agent: agent_3, tick: 247}
+  task_17: {agent: agent_7, tick: 407}
+  task_18: {agent: agent_8, tick: 633}
+  task_19: {agent: agent_8, tick: 68}
+  task_20: {agent: agent_6, tick: 414}
+  task_21: {agent: agent_4, tick: 339}
+  task_22: {agent: agent_0, tick: 479}
+  task_23: {agent: agent_1, tick: 543}
+  task_24: {agent: agent_1, tick: 617}
+  task_25: {agent: agent_2, tick: 103}
+  task_26: {agent: agent_3, tick: 310}
+  task_27: {agent: agent_8, tick: 362}
+  task_28: {agent: agent_4, tick: 499}
+  task_29: {agent: agent_6, tick: 516}
+  task_30: {agent: agent_5, tick: 190}
+  task_31: {agent: agent_0, tick: 622}
+  task_32: {agent: agent_5, tick: 256}
+  task_33: {agent: agent_2, tick: 547}
+  task_34: {agent: agent_4, tick: 183}
+  task_35: {agent: agent_4, tick: 96}
+  task_36: {agent: agent_3, tick: 615}
+  task_37: {agent: agent_9, tick: 425}
+  task_38: {agent: agent_4, tick: 447}
+  task_39: {agent: agent_3, tick: 109}
+  task_40: {agent: agent_2, tick: 286}
+  task_41: {agent: agent_8, tick: 269}
+  task_42: {agent: agent_6, tick: 607}
+  task_43: {agent: agent_1, tick: 406}
+  task_44: {agent: agent_3, tick: 167}
+  task_45: {agent: agent_6, tick: 194}
+  task_46: {agent: agent_1, tick: 113}
+  task_47: {agent: agent_9, tick: 379}
+  task_48: {agent: agent_9, tick: 498}
+  task_49: {agent: agent_8, tick: 458}
+  task_50: {agent: agent_8, tick: 397}
+  task_51: {agent: agent_9, tick: 97}
+  task_52: {agent: agent_3, tick: 400}
+  task_53: {agent: agent_3, tick: 576}
+  task_54: {agent: agent_9, tick: 256}
+  task_55: {agent: agent_3, tick: 541}
+  task_56: {agent: agent_8, tick: 554}
+  task_57: {agent: agent_3, tick: 440}
+  task_58: {agent: agent_3, tick: 374}
+  task_59: {agent: agent_2, tick: 253}
+  task_60: {agent: agent_9, tick: 186}
+  task_61: {agent: agent_0, tick: 252}
+  task_62: {agent: agent_1, tick: 281}
+  task_63: {agent: agent_7, tick: 273}
+  task_64: {agent: agent_4, tick: 69}
+  task_65: {agent: agent_6, tick: 93}
+  task_66: {agent: agent_7, tick: 28}
+  task_67: {agent: agent_1, tick: 314}
+  task_68: {agent: agent_7, tick: 109}
+  task_69: {agent: agent_5, tick: 523}
+  task_70: {agent: agent_4, tick: 596}
+  task_71: {agent: agent_9, tick: 567}
+  task_72: {agent: agent_1, tick: 221}
+  task_73: {agent: agent_9, tick: 62}
+  task_74: {agent: agent_5, tick: 78}
+  task_75: {agent: agent_5, tick: 118}
+  task_76: {agent: agent_5, tick: 490}
+  task_77: {agent: agent_6, tick: 271}
+  task_78: {agent: agent_2, tick: 631}
+  task_79: {agent: agent_3, tick: 475}
+  task_80: {agent: agent_8, tick: 227}
+  task_81: {agent: agent_0, tick: 31}
+  task_82: {agent: agent_5, tick: 357}
+  task_83: {agent: agent_6, tick: 626}
+  task_84: {agent: agent_5, tick: 422}
+  task_85: {agent: agent_0, tick: 540}
+  task_86: {agent: agent_4, tick: 631}
+  task_87: {agent: agent_7, tick: 362}
+  task_88: {agent: agent_6, tick: 50}
+  task_89: {agent: agent_6, tick: 467}
+  task_90: {agent: agent_2, tick: 71}
+  task_91: {agent: agent_0, tick: 352}
+  task_92: {agent: agent_8, tick: 343}
+  task_93: {agent: agent_5, tick: 225}
+  task_94: {agent: agent_4, tick: 228}
+  task_95: {agent: agent_8, tick: 103}
+  task_96: {agent: agent_9, tick: 312}
+  task_97: {agent: agent_0, tick: 423}
+  task_98: {agent: agent_5, tick: 600}
+  task_99: {agent: agent_4, tick: 574}
+wall_time_s: 0.296067675

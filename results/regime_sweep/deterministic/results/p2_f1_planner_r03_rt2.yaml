@@ -1,0 +1,111 @@
+mission: problem_2
+approach: planner
+seed: 121003
+makespan_ticks: 706
+tick_s: 1.0
+failures:
+  - {agent: agent_3, tick: 136, repaired_by: planner, cause: injected, kind: full}
+replans: {planner: 1, agents: 0}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_5, tick: 372}
+  task_1: {agent: agent_8, tick: 392}
+  task_2: {agent: agent_6, tick: 685}
+  task_3: {agent: agent_2, tick: 529}
+  task_4: {agent: agent_8, tick: 356}
+  task_5: {agent: agent_2, tick: 403}
+  task_6: {agent: agent_1, tick: 75}
+  task_7: {agent: agent_7, tick: 678}
+  task_8: {agent: agent_9, tick: 650}
+  task_9: {agent: agent_9, tick: 699}
+  task_10: {agent: agent_1, tick: 572}
+  task_11: {agent: agent_5, tick: 176}
+  task_12: {agent: agent_3, tick: 62}
+  task_13: {agent: agent_8, tick: 513}
+  task_14: {agent: agent_2, tick: 563}
+  task_15: {agent: agent_4, tick: 613}
+  task_16: {agent: agent_8, tick: 323}
+  task_17: {agent: agent_1, tick: 307}
+  task_18: {agent: agent_0, tick: 667}
+  task_19: {agent: agent_8, tick: 68}
+  task_20: {agent: agent_9, tick: 387}
+  task_21: {agent: agent_8, tick: 568}
+  task_22: {agent: agent_0, tick: 541}
+  task_23: {agent: agent_7, tick: 414}
+  task_24: {agent: agent_1, tick: 219}
+  task_25: {agent: agent_2, tick: 103}
+  task_26: {agent: agent_6, tick: 292}
+  task_27: {agent: agent_4, tick: 633}
+  task_28: {agent: agent_6, tick: 228}
+  task_29: {agent: agent_9, tick: 444}
+  task_30: {agent: agent_5, tick: 263}
+  task_31: {agent: agent_1, tick: 466}
+  task_32: {agent: agent_8, tick: 418}
+  task_33: {agent: agent_6, tick: 442}
+  task_34: {agent: agent_8, tick: 635}
+  task_35: {agent: agent_4, tick: 96}
+  task_36: {agent: agent_8, tick: 667}
+  task_37: {agent: agent_0, tick: 368}
+  task_38: {agent: agent_5, tick: 575}
+  task_39: {agent: agent_3, tick: 109}
+  task_40: {agent: agent_5, tick: 682}
+  task_41: {agent: agent_7, tick: 703}
+  task_42: {agent: agent_4, tick: 576}
+  task_43: {agent: agent_1, tick: 705}
+  task_44: {agent: agent_8, tick: 244}
+  task_45: {agent: agent_6, tick: 168}
+  task_46: {agent: agent_1, tick: 113}
+  task_47: {agent: agent_0, tick: 322}
+  task_48: {agent: agent_0, tick: 185}
+  task_49: {agent: agent_4, tick: 705}
+  task_50: {agent: agent_8, tick: 458}
+  task_51: {agent: agent_9, tick: 97}
+  task_52: {agent: agent_4, tick: 316}
+  task_53: {agent: agent_4, tick: 156}
+  task_54: {agent: agent_7, tick: 296}
+  task_55: {agent: agent_4, tick: 227}
+  task_56: {agent: agent_5, tick: 223}
+  task_57: {agent: agent_2, tick: 311}
+  task_58: {agent: agent_4, tick: 291}
+  task_59: {agent: agent_2, tick: 280}
+  task_60: {agent: agent_0, tick: 449}
+  task_61: {agent: agent_9, tick: 596}
+  task_62: {agent: agent_9, tick: 489}
+  task_63: {agent: agent_7, tick: 605}
+  task_64: {agent: agent_4, tick: 69}
+  task_65: {agent: agent_6, tick: 93}
+  task_66: {agent: agent_7, tick: 28}
+  task_67: {agent: agent_7, tick: 530}
+  task_68: {agent: agent_7, tick: 109}
+  task_69: {agent: agent_4, tick: 418}
+  task_70: {agent: agent_5, tick: 526}
+  task_71: {agent: agent_9, tick: 213}
+  task_72: {agent: agent_1, tick: 386}
+  task_73: {agent: agent_9, tick: 62}
+  task_74: {agent: agent_5, tick: 78}
+  task_75: {agent: agent_5, tick: 118}
+  task_76: {agent: agent_4, tick: 385}
+  task_77: {agent: agent_5, tick: 637}
+  task_78: {agent: agent_6, tick: 362}
+  task_79: {agent: agent_5, tick: 705}
+  task_80: {agent: agent_5, tick: 452}
+  task_81: {agent: agent_0, tick: 31}
+  task_82: {agent: agent_2, tick: 703}
+  task_83: {agent: agent_9, tick: 293}
+  task_84: {agent: agent_2, tick: 646}
+  task_85: {agent: agent_0, tick: 602}
+  task_86: {agent: agent_5, tick: 508}
+  task_87: {agent: agent_1, tick: 359}
+  task_88: {agent: agent_6, tick: 50}
+  task_89: {agent: agent_6, tick: 516}
+  task_90: {agent: agent_2, tick: 71}
+  task_91: {agent: agent_6, tick: 618}
+  task_92: {agent: agent_9, tick: 270}
+  task_93: {agent: agent_2, tick: 167}
+  task_94: {agent: agent_2, tick: 451}
+  task_95: {agent: agent_8, tick: 103}
+  task_96: {agent: agent_7, tick: 254}
+  task_97: {agent: agent_0, tick: 692}
+  task_98: {agent: agent_4, tick: 496}
+  task_99: {agent: agent_8, tick: 165}
+wall_time_s: 0.307223655

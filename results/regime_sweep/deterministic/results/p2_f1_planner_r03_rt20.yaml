@@ -1,0 +1,111 @@
+mission: problem_2
+approach: planner
+seed: 121003
+makespan_ticks: 724
+tick_s: 1.0
+failures:
+  - {agent: agent_3, tick: 136, repaired_by: planner, cause: injected, kind: full}
+replans: {planner: 1, agents: 0}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_5, tick: 390}
+  task_1: {agent: agent_8, tick: 436}
+  task_2: {agent: agent_6, tick: 722}
+  task_3: {agent: agent_2, tick: 547}
+  task_4: {agent: agent_8, tick: 400}
+  task_5: {agent: agent_2, tick: 421}
+  task_6: {agent: agent_1, tick: 75}
+  task_7: {agent: agent_7, tick: 696}
+  task_8: {agent: agent_9, tick: 668}
+  task_9: {agent: agent_9, tick: 717}
+  task_10: {agent: agent_1, tick: 590}
+  task_11: {agent: agent_5, tick: 194}
+  task_12: {agent: agent_3, tick: 62}
+  task_13: {agent: agent_8, tick: 558}
+  task_14: {agent: agent_2, tick: 581}
+  task_15: {agent: agent_4, tick: 631}
+  task_16: {agent: agent_8, tick: 368}
+  task_17: {agent: agent_1, tick: 325}
+  task_18: {agent: agent_0, tick: 685}
+  task_19: {agent: agent_8, tick: 68}
+  task_20: {agent: agent_9, tick: 405}
+  task_21: {agent: agent_8, tick: 612}
+  task_22: {agent: agent_0, tick: 559}
+  task_23: {agent: agent_7, tick: 432}
+  task_24: {agent: agent_1, tick: 237}
+  task_25: {agent: agent_2, tick: 103}
+  task_26: {agent: agent_6, tick: 329}
+  task_27: {agent: agent_4, tick: 651}
+  task_28: {agent: agent_6, tick: 265}
+  task_29: {agent: agent_9, tick: 462}
+  task_30: {agent: agent_5, tick: 281}
+  task_31: {agent: agent_1, tick: 484}
+  task_32: {agent: agent_8, tick: 462}
+  task_33: {agent: agent_6, tick: 478}
+  task_34: {agent: agent_8, tick: 679}
+  task_35: {agent: agent_4, tick: 96}
+  task_36: {agent: agent_8, tick: 712}
+  task_37: {agent: agent_0, tick: 386}
+  task_38: {agent: agent_5, tick: 593}
+  task_39: {agent: agent_3, tick: 109}
+  task_40: {agent: agent_5, tick: 700}
+  task_41: {agent: agent_7, tick: 721}
+  task_42: {agent: agent_4, tick: 594}
+  task_43: {agent: agent_1, tick: 723}
+  task_44: {agent: agent_8, tick: 288}
+  task_45: {agent: agent_6, tick: 204}
+  task_46: {agent: agent_1, tick: 113}
+  task_47: {agent: agent_0, tick: 340}
+  task_48: {agent: agent_0, tick: 203}
+  task_49: {agent: agent_4, tick: 723}
+  task_50: {agent: agent_8, tick: 502}
+  task_51: {agent: agent_9, tick: 97}
+  task_52: {agent: agent_4, tick: 334}
+  task_53: {agent: agent_4, tick: 174}
+  task_54: {agent: agent_7, tick: 314}
+  task_55: {agent: agent_4, tick: 245}
+  task_56: {agent: agent_5, tick: 241}
+  task_57: {agent: agent_2, tick: 329}
+  task_58: {agent: agent_4, tick: 309}
+  task_59: {agent: agent_2, tick: 298}
+  task_60: {agent: agent_0, tick: 467}
+  task_61: {agent: agent_9, tick: 614}
+  task_62: {agent: agent_9, tick: 507}
+  task_63: {agent: agent_7, tick: 623}
+  task_64: {agent: agent_4, tick: 69}
+  task_65: {agent: agent_6, tick: 93}
+  task_66: {agent: agent_7, tick: 28}
+  task_67: {agent: agent_7, tick: 548}
+  task_68: {agent: agent_7, tick: 109}
+  task_69: {agent: agent_4, tick: 436}
+  task_70: {agent: agent_5, tick: 544}
+  task_71: {agent: agent_9, tick: 231}
+  task_72: {agent: agent_1, tick: 404}
+  task_73: {agent: agent_9, tick: 62}
+  task_74: {agent: agent_5, tick: 78}
+  task_75: {agent: agent_5, tick: 118}
+  task_76: {agent: agent_4, tick: 403}
+  task_77: {agent: agent_5, tick: 655}
+  task_78: {agent: agent_6, tick: 399}
+  task_79: {agent: agent_5, tick: 723}
+  task_80: {agent: agent_5, tick: 470}
+  task_81: {agent: agent_0, tick: 31}
+  task_82: {agent: agent_2, tick: 721}
+  task_83: {agent: agent_9, tick: 311}
+  task_84: {agent: agent_2, tick: 664}
+  task_85: {agent: agent_0, tick: 620}
+  task_86: {agent: agent_5, tick: 526}
+  task_87: {agent: agent_1, tick: 377}
+  task_88: {agent: agent_6, tick: 50}
+  task_89: {agent: agent_6, tick: 553}
+  task_90: {agent: agent_2, tick: 71}
+  task_91: {agent: agent_6, tick: 654}
+  task_92: {agent: agent_9, tick: 288}
+  task_93: {agent: agent_2, tick: 185}
+  task_94: {agent: agent_2, tick: 469}
+  task_95: {agent: agent_8, tick: 103}
+  task_96: {agent: agent_7, tick: 272}
+  task_97: {agent: agent_0, tick: 710}
+  task_98: {agent: agent_4, tick: 514}
+  task_99: {agent: agent_8, tick: 209}
+wall_time_s: 0.302014842

@@ -1,0 +1,111 @@
+mission: problem_2
+approach: planner
+seed: 121003
+makespan_ticks: 645
+tick_s: 1.0
+failures:
+  - {agent: agent_4, tick: 136, repaired_by: planner, cause: injected, kind: partial, capability: camera}
+replans: {planner: 1, agents: 0}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_5, tick: 644}
+  task_1: {agent: agent_7, tick: 203}
+  task_2: {agent: agent_2, tick: 430}
+  task_3: {agent: agent_6, tick: 359}
+  task_4: {agent: agent_9, tick: 605}
+  task_5: {agent: agent_2, tick: 394}
+  task_6: {agent: agent_1, tick: 75}
+  task_7: {agent: agent_7, tick: 469}
+  task_8: {agent: agent_0, tick: 210}
+  task_9: {agent: agent_7, tick: 636}
+  task_10: {agent: agent_7, tick: 587}
+  task_11: {agent: agent_4, tick: 286}
+  task_12: {agent: agent_3, tick: 62}
+  task_13: {agent: agent_0, tick: 602}
+  task_14: {agent: agent_6, tick: 323}
+  task_15: {agent: agent_5, tick: 314}
+  task_16: {agent: agent_3, tick: 257}
+  task_17: {agent: agent_7, tick: 417}
+  task_18: {agent: agent_8, tick: 643}
+  task_19: {agent: agent_8, tick: 68}
+  task_20: {agent: agent_6, tick: 424}
+  task_21: {agent: agent_4, tick: 349}
+  task_22: {agent: agent_0, tick: 489}
+  task_23: {agent: agent_1, tick: 553}
+  task_24: {agent: agent_1, tick: 627}
+  task_25: {agent: agent_2, tick: 103}
+  task_26: {agent: agent_3, tick: 320}
+  task_27: {agent: agent_8, tick: 372}
+  task_28: {agent: agent_4, tick: 509}
+  task_29: {agent: agent_6, tick: 526}
+  task_30: {agent: agent_5, tick: 200}
+  task_31: {agent: agent_0, tick: 632}
+  task_32: {agent: agent_5, tick: 266}
+  task_33: {agent: agent_2, tick: 557}
+  task_34: {agent: agent_4, tick: 193}
+  task_35: {agent: agent_4, tick: 96}
+  task_36: {agent: agent_3, tick: 625}
+  task_37: {agent: agent_9, tick: 435}
+  task_38: {agent: agent_4, tick: 457}
+  task_39: {agent: agent_3, tick: 109}
+  task_40: {agent: agent_2, tick: 296}
+  task_41: {agent: agent_8, tick: 279}
+  task_42: {agent: agent_6, tick: 617}
+  task_43: {agent: agent_1, tick: 416}
+  task_44: {agent: agent_3, tick: 177}
+  task_45: {agent: agent_6, tick: 204}
+  task_46: {agent: agent_1, tick: 113}
+  task_47: {agent: agent_9, tick: 389}
+  task_48: {agent: agent_9, tick: 508}
+  task_49: {agent: agent_8, tick: 468}
+  task_50: {agent: agent_8, tick: 407}
+  task_51: {agent: agent_9, tick: 97}
+  task_52: {agent: agent_3, tick: 410}
+  task_53: {agent: agent_3, tick: 586}
+  task_54: {agent: agent_9, tick: 266}
+  task_55: {agent: agent_3, tick: 551}
+  task_56: {agent: agent_8, tick: 564}
+  task_57: {agent: agent_3, tick: 450}
+  task_58: {agent: agent_3, tick: 384}
+  task_59: {agent: agent_2, tick: 263}
+  task_60: {agent: agent_9, tick: 196}
+  task_61: {agent: agent_0, tick: 262}
+  task_62: {agent: agent_1, tick: 291}
+  task_63: {agent: agent_7, tick: 283}
+  task_64: {agent: agent_4, tick: 69}
+  task_65: {agent: agent_6, tick: 93}
+  task_66: {agent: agent_7, tick: 28}
+  task_67: {agent: agent_1, tick: 324}
+  task_68: {agent: agent_7, tick: 109}
+  task_69: {agent: agent_5, tick: 533}
+  task_70: {agent: agent_4, tick: 606}
+  task_71: {agent: agent_9, tick: 577}
+  task_72: {agent: agent_1, tick: 231}
+  task_73: {agent: agent_9, tick: 62}
+  task_74: {agent: agent_5, tick: 78}
+  task_75: {agent: agent_5, tick: 118}
+  task_76: {agent: agent_5, tick: 500}
+  task_77: {agent: agent_6, tick: 281}
+  task_78: {agent: agent_2, tick: 641}
+  task_79: {agent: agent_3, tick: 485}
+  task_80: {agent: agent_8, tick: 237}
+  task_81: {agent: agent_0, tick: 31}
+  task_82: {agent: agent_5, tick: 367}
+  task_83: {agent: agent_6, tick: 636}
+  task_84: {agent: agent_5, tick: 432}
+  task_85: {agent: agent_0, tick: 550}
+  task_86: {agent: agent_4, tick: 641}
+  task_87: {agent: agent_7, tick: 372}
+  task_88: {agent: agent_6, tick: 50}
+  task_89: {agent: agent_6, tick: 477}
+  task_90: {agent: agent_2, tick: 71}
+  task_91: {agent: agent_0, tick: 362}
+  task_92: {agent: agent_8, tick: 353}
+  task_93: {agent: agent_5, tick: 235}
+  task_94: {agent: agent_4, tick: 238}
+  task_95: {agent: agent_8, tick: 103}
+  task_96: {agent: agent_9, tick: 322}
+  task_97: {agent: agent_0, tick: 433}
+  task_98: {agent: agent_5, tick: 610}
+  task_99: {agent: agent_4, tick: 584}
+wall_time_s: 0.301628299

@@ -1,0 +1,111 @@
+mission: problem_2
+approach: planner
+seed: 121003
+makespan_ticks: 627
+tick_s: 1.0
+failures:
+  - {agent: agent_4, tick: 136, repaired_by: planner, cause: injected, kind: partial, capability: camera}
+replans: {planner: 1, agents: 0}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_5, tick: 626}
+  task_1: {agent: agent_7, tick: 185}
+  task_2: {agent: agent_2, tick: 412}
+  task_3: {agent: agent_6, tick: 323}
+  task_4: {agent: agent_9, tick: 562}
+  task_5: {agent: agent_2, tick: 376}
+  task_6: {agent: agent_1, tick: 75}
+  task_7: {agent: agent_7, tick: 451}
+  task_8: {agent: agent_0, tick: 192}
+  task_9: {agent: agent_7, tick: 618}
+  task_10: {agent: agent_7, tick: 569}
+  task_11: {agent: agent_4, tick: 242}
+  task_12: {agent: agent_3, tick: 62}
+  task_13: {agent: agent_0, tick: 584}
+  task_14: {agent: agent_6, tick: 287}
+  task_15: {agent: agent_5, tick: 296}
+  task_16: {agent: agent_3, tick: 220}
+  task_17: {agent: agent_7, tick: 399}
+  task_18: {agent: agent_8, tick: 625}
+  task_19: {agent: agent_8, tick: 68}
+  task_20: {agent: agent_6, tick: 387}
+  task_21: {agent: agent_4, tick: 305}
+  task_22: {agent: agent_0, tick: 471}
+  task_23: {agent: agent_1, tick: 535}
+  task_24: {agent: agent_1, tick: 609}
+  task_25: {agent: agent_2, tick: 103}
+  task_26: {agent: agent_3, tick: 283}
+  task_27: {agent: agent_8, tick: 354}
+  task_28: {agent: agent_4, tick: 465}
+  task_29: {agent: agent_6, tick: 489}
+  task_30: {agent: agent_5, tick: 182}
+  task_31: {agent: agent_0, tick: 614}
+  task_32: {agent: agent_5, tick: 248}
+  task_33: {agent: agent_2, tick: 539}
+  task_34: {agent: agent_4, tick: 149}
+  task_35: {agent: agent_4, tick: 96}
+  task_36: {agent: agent_3, tick: 588}
+  task_37: {agent: agent_9, tick: 391}
+  task_38: {agent: agent_4, tick: 413}
+  task_39: {agent: agent_3, tick: 109}
+  task_40: {agent: agent_2, tick: 278}
+  task_41: {agent: agent_8, tick: 261}
+  task_42: {agent: agent_6, tick: 581}
+  task_43: {agent: agent_1, tick: 398}
+  task_44: {agent: agent_3, tick: 140}
+  task_45: {agent: agent_6, tick: 168}
+  task_46: {agent: agent_1, tick: 113}
+  task_47: {agent: agent_9, tick: 345}
+  task_48: {agent: agent_9, tick: 464}
+  task_49: {agent: agent_8, tick: 450}
+  task_50: {agent: agent_8, tick: 389}
+  task_51: {agent: agent_9, tick: 97}
+  task_52: {agent: agent_3, tick: 373}
+  task_53: {agent: agent_3, tick: 549}
+  task_54: {agent: agent_9, tick: 222}
+  task_55: {agent: agent_3, tick: 514}
+  task_56: {agent: agent_8, tick: 546}
+  task_57: {agent: agent_3, tick: 413}
+  task_58: {agent: agent_3, tick: 347}
+  task_59: {agent: agent_2, tick: 245}
+  task_60: {agent: agent_9, tick: 153}
+  task_61: {agent: agent_0, tick: 244}
+  task_62: {agent: agent_1, tick: 273}
+  task_63: {agent: agent_7, tick: 265}
+  task_64: {agent: agent_4, tick: 69}
+  task_65: {agent: agent_6, tick: 93}
+  task_66: {agent: agent_7, tick: 28}
+  task_67: {agent: agent_1, tick: 306}
+  task_68: {agent: agent_7, tick: 109}
+  task_69: {agent: agent_5, tick: 515}
+  task_70: {agent: agent_4, tick: 562}
+  task_71: {agent: agent_9, tick: 534}
+  task_72: {agent: agent_1, tick: 213}
+  task_73: {agent: agent_9, tick: 62}
+  task_74: {agent: agent_5, tick: 78}
+  task_75: {agent: agent_5, tick: 118}
+  task_76: {agent: agent_5, tick: 482}
+  task_77: {agent: agent_6, tick: 244}
+  task_78: {agent: agent_2, tick: 623}
+  task_79: {agent: agent_3, tick: 447}
+  task_80: {agent: agent_8, tick: 219}
+  task_81: {agent: agent_0, tick: 31}
+  task_82: {agent: agent_5, tick: 349}
+  task_83: {agent: agent_6, tick: 600}
+  task_84: {agent: agent_5, tick: 414}
+  task_85: {agent: agent_0, tick: 532}
+  task_86: {agent: agent_4, tick: 597}
+  task_87: {agent: agent_7, tick: 354}
+  task_88: {agent: agent_6, tick: 50}
+  task_89: {agent: agent_6, tick: 441}
+  task_90: {agent: agent_2, tick: 71}
+  task_91: {agent: agent_0, tick: 344}
+  task_92: {agent: agent_8, tick: 335}
+  task_93: {agent: agent_5, tick: 217}
+  task_94: {agent: agent_4, tick: 194}
+  task_95: {agent: agent_8, tick: 103}
+  task_96: {agent: agent_9, tick: 278}
+  task_97: {agent: agent_0, tick: 415}
+  task_98: {agent: agent_5, tick: 592}
+  task_99: {agent: agent_4, tick: 540}
+wall_time_s: 0.305648032

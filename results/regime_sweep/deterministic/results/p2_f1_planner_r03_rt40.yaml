@@ -1,0 +1,111 @@
+mission: problem_2
+approach: planner
+seed: 121003
+makespan_ticks: 744
+tick_s: 1.0
+failures:
+  - {agent: agent_3, tick: 136, repaired_by: planner, cause: injected, kind: full}
+replans: {planner: 1, agents: 0}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_5, tick: 410}
+  task_1: {agent: agent_8, tick: 456}
+  task_2: {agent: agent_6, tick: 742}
+  task_3: {agent: agent_2, tick: 567}
+  task_4: {agent: agent_8, tick: 420}
+  task_5: {agent: agent_2, tick: 441}
+  task_6: {agent: agent_1, tick: 75}
+  task_7: {agent: agent_7, tick: 716}
+  task_8: {agent: agent_9, tick: 688}
+  task_9: {agent: agent_9, tick: 737}
+  task_10: {agent: agent_1, tick: 610}
+  task_11: {agent: agent_5, tick: 214}
+  task_12: {agent: agent_3, tick: 62}
+  task_13: {agent: agent_8, tick: 578}
+  task_14: {agent: agent_2, tick: 601}
+  task_15: {agent: agent_4, tick: 651}
+  task_16: {agent: agent_8, tick: 388}
+  task_17: {agent: agent_1, tick: 345}
+  task_18: {agent: agent_0, tick: 705}
+  task_19: {agent: agent_8, tick: 68}
+  task_20: {agent: agent_9, tick: 425}
+  task_21: {agent: agent_8, tick: 632}
+  task_22: {agent: agent_0, tick: 579}
+  task_23: {agent: agent_7, tick: 452}
+  task_24: {agent: agent_1, tick: 257}
+  task_25: {agent: agent_2, tick: 103}
+  task_26: {agent: agent_6, tick: 349}
+  task_27: {agent: agent_4, tick: 671}
+  task_28: {agent: agent_6, tick: 285}
+  task_29: {agent: agent_9, tick: 482}
+  task_30: {agent: agent_5, tick: 301}
+  task_31: {agent: agent_1, tick: 504}
+  task_32: {agent: agent_8, tick: 482}
+  task_33: {agent: agent_6, tick: 498}
+  task_34: {agent: agent_8, tick: 699}
+  task_35: {agent: agent_4, tick: 96}
+  task_36: {agent: agent_8, tick: 732}
+  task_37: {agent: agent_0, tick: 406}
+  task_38: {agent: agent_5, tick: 613}
+  task_39: {agent: agent_3, tick: 109}
+  task_40: {agent: agent_5, tick: 720}
+  task_41: {agent: agent_7, tick: 741}
+  task_42: {agent: agent_4, tick: 614}
+  task_43: {agent: agent_1, tick: 743}
+  task_44: {agent: agent_8, tick: 308}
+  task_45: {agent: agent_6, tick: 224}
+  task_46: {agent: agent_1, tick: 113}
+  task_47: {agent: agent_0, tick: 360}
+  task_48: {agent: agent_0, tick: 223}
+  task_49: {agent: agent_4, tick: 743}
+  task_50: {agent: agent_8, tick: 522}
+  task_51: {agent: agent_9, tick: 97}
+  task_52: {agent: agent_4, tick: 354}
+  task_53: {agent: agent_4, tick: 194}
+  task_54: {agent: agent_7, tick: 334}
+  task_55: {agent: agent_4, tick: 265}
+  task_56: {agent: agent_5, tick: 261}
+  task_57: {agent: agent_2, tick: 349}
+  task_58: {agent: agent_4, tick: 329}
+  task_59: {agent: agent_2, tick: 318}
+  task_60: {agent: agent_0, tick: 487}
+  task_61: {agent: agent_9, tick: 634}
+  task_62: {agent: agent_9, tick: 527}
+  task_63: {agent: agent_7, tick: 643}
+  task_64: {agent: agent_4, tick: 69}
+  task_65: {agent: agent_6, tick: 93}
+  task_66: {agent: agent_7, tick: 28}
+  task_67: {agent: agent_7, tick: 568}
+  task_68: {agent: agent_7, tick: 109}
+  task_69: {agent: agent_4, tick: 456}
+  task_70: {agent: agent_5, tick: 564}
+  task_71: {agent: agent_9, tick: 251}
+  task_72: {agent: agent_1, tick: 424}
+  task_73: {agent: agent_9, tick: 62}
+  task_74: {agent: agent_5, tick: 78}
+  task_75: {agent: agent_5, tick: 118}
+  task_76: {agent: agent_4, tick: 423}
+  task_77: {agent: agent_5, tick: 675}
+  task_78: {agent: agent_6, tick: 419}
+  task_79: {agent: agent_5, tick: 743}
+  task_80: {agent: agent_5, tick: 490}
+  task_81: {agent: agent_0, tick: 31}
+  task_82: {agent: agent_2, tick: 741}
+  task_83: {agent: agent_9, tick: 331}
+  task_84: {agent: agent_2, tick: 684}
+  task_85: {agent: agent_0, tick: 640}
+  task_86: {agent: agent_5, tick: 546}
+  task_87: {agent: agent_1, tick: 397}
+  task_88: {agent: agent_6, tick: 50}
+  task_89: {agent: agent_6, tick: 573}
+  task_90: {agent: agent_2, tick: 71}
+  task_91: {agent: agent_6, tick: 674}
+  task_92: {agent: agent_9, tick: 308}
+  task_93: {agent: agent_2, tick: 205}
+  task_94: {agent: agent_2, tick: 489}
+  task_95: {agent: agent_8, tick: 103}
+  task_96: {agent: agent_7, tick: 292}
+  task_97: {agent: agent_0, tick: 730}
+  task_98: {agent: agent_4, tick: 534}
+  task_99: {agent: agent_8, tick: 229}
+wall_time_s: 0.295396781

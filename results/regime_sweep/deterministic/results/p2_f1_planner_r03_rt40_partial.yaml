@@ -1,0 +1,111 @@
+mission: problem_2
+approach: planner
+seed: 121003
+makespan_ticks: 665
+tick_s: 1.0
+failures:
+  - {agent: agent_4, tick: 136, repaired_by: planner, cause: injected, kind: partial, capability: camera}
+replans: {planner: 1, agents: 0}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_5, tick: 664}
+  task_1: {agent: agent_7, tick: 223}
+  task_2: {agent: agent_2, tick: 450}
+  task_3: {agent: agent_6, tick: 379}
+  task_4: {agent: agent_9, tick: 625}
+  task_5: {agent: agent_2, tick: 414}
+  task_6: {agent: agent_1, tick: 75}
+  task_7: {agent: agent_7, tick: 489}
+  task_8: {agent: agent_0, tick: 230}
+  task_9: {agent: agent_7, tick: 656}
+  task_10: {agent: agent_7, tick: 607}
+  task_11: {agent: agent_4, tick: 306}
+  task_12: {agent: agent_3, tick: 62}
+  task_13: {agent: agent_0, tick: 622}
+  task_14: {agent: agent_6, tick: 343}
+  task_15: {agent: agent_5, tick: 334}
+  task_16: {agent: agent_3, tick: 277}
+  task_17: {agent: agent_7, tick: 437}
+  task_18: {agent: agent_8, tick: 663}
+  task_19: {agent: agent_8, tick: 68}
+  task_20: {agent: agent_6, tick: 444}
+  task_21: {agent: agent_4, tick: 369}
+  task_22: {agent: agent_0, tick: 509}
+  task_23: {agent: agent_1, tick: 573}
+  task_24: {agent: agent_1, tick: 647}
+  task_25: {agent: agent_2, tick: 103}
+  task_26: {agent: agent_3, tick: 340}
+  task_27: {agent: agent_8, tick: 392}
+  task_28: {agent: agent_4, tick: 529}
+  task_29: {agent: agent_6, tick: 546}
+  task_30: {agent: agent_5, tick: 220}
+  task_31: {agent: agent_0, tick: 652}
+  task_32: {agent: agent_5, tick: 286}
+  task_33: {agent: agent_2, tick: 577}
+  task_34: {agent: agent_4, tick: 213}
+  task_35: {agent: agent_4, tick: 96}
+  task_36: {agent: agent_3, tick: 645}
+  task_37: {agent: agent_9, tick: 455}
+  task_38: {agent: agent_4, tick: 477}
+  task_39: {agent: agent_3, tick: 109}
+  task_40: {agent: agent_2, tick: 316}
+  task_41: {agent: agent_8, tick: 299}
+  task_42: {agent: agent_6, tick: 637}
+  task_43: {agent: agent_1, tick: 436}
+  task_44: {agent: agent_3, tick: 197}
+  task_45: {agent: agent_6, tick: 224}
+  task_46: {agent: agent_1, tick: 113}
+  task_47: {agent: agent_9, tick: 409}
+  task_48: {agent: agent_9, tick: 528}
+  task_49: {agent: agent_8, tick: 488}
+  task_50: {agent: agent_8, tick: 427}
+  task_51: {agent: agent_9, tick: 97}
+  task_52: {agent: agent_3, tick: 430}
+  task_53: {agent: agent_3, tick: 606}
+  task_54: {agent: agent_9, tick: 286}
+  task_55: {agent: agent_3, tick: 571}
+  task_56: {agent: agent_8, tick: 584}
+  task_57: {agent: agent_3, tick: 470}
+  task_58: {agent: agent_3, tick: 404}
+  task_59: {agent: agent_2, tick: 283}
+  task_60: {agent: agent_9, tick: 216}
+  task_61: {agent: agent_0, tick: 282}
+  task_62: {agent: agent_1, tick: 311}
+  task_63: {agent: agent_7, tick: 303}
+  task_64: {agent: agent_4, tick: 69}
+  task_65: {agent: agent_6, tick: 93}
+  task_66: {agent: agent_7, tick: 28}
+  task_67: {agent: agent_1, tick: 344}
+  task_68: {agent: agent_7, tick: 109}
+  task_69: {agent: agent_5, tick: 553}
+  task_70: {agent: agent_4, tick: 626}
+  task_71: {agent: agent_9, tick: 597}
+  task_72: {agent: agent_1, tick: 251}
+  task_73: {agent: agent_9, tick: 62}
+  task_74: {agent: agent_5, tick: 78}
+  task_75: {agent: agent_5, tick: 118}
+  task_76: {agent: agent_5, tick: 520}
+  task_77: {agent: agent_6, tick: 301}
+  task_78: {agent: agent_2, tick: 661}
+  task_79: {agent: agent_3, tick: 505}
+  task_80: {agent: agent_8, tick: 257}
+  task_81: {agent: agent_0, tick: 31}
+  task_82: {agent: agent_5, tick: 387}
+  task_83: {agent: agent_6, tick: 656}
+  task_84: {agent: agent_5, tick: 452}
+  task_85: {agent: agent_0, tick: 570}
+  task_86: {agent: agent_4, tick: 661}
+  task_87: {agent: agent_7, tick: 392}
+  task_88: {agent: agent_6, tick: 50}
+  task_89: {agent: agent_6, tick: 497}
+  task_90: {agent: agent_2, tick: 71}
+  task_91: {agent: agent_0, tick: 382}
+  task_92: {agent: agent_8, tick: 373}
+  task_93: {agent: agent_5, tick: 255}
+  task_94: {agent: agent_4, tick: 258}
+  task_95: {agent: agent_8, tick: 103}
+  task_96: {agent: agent_9, tick: 342}
+  task_97: {agent: agent_0, tick: 453}
+  task_98: {agent: agent_5, tick: 630}
+  task_99: {agent: agent_4, tick: 604}
+wall_time_s: 0.278300655

@@ -1,0 +1,111 @@
+mission: problem_2
+approach: planner
+seed: 121003
+makespan_ticks: 709
+tick_s: 1.0
+failures:
+  - {agent: agent_3, tick: 136, repaired_by: planner, cause: injected, kind: full}
+replans: {planner: 1, agents: 0}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_5, tick: 375}
+  task_1: {agent: agent_8, tick: 421}
+  task_2: {agent: agent_6, tick: 707}
+  task_3: {agent: agent_2, tick: 532}
+  task_4: {agent: agent_8, tick: 385}
+  task_5: {agent: agent_2, tick: 406}
+  task_6: {agent: agent_1, tick: 75}
+  task_7: {agent: agent_7, tick: 681}
+  task_8: {agent: agent_9, tick: 653}
+  task_9: {agent: agent_9, tick: 702}
+  task_10: {agent: agent_1, tick: 575}
+  task_11: {agent: agent_5, tick: 179}
+  task_12: {agent: agent_3, tick: 62}
+  task_13: {agent: agent_8, tick: 543}
+  task_14: {agent: agent_2, tick: 566}
+  task_15: {agent: agent_4, tick: 616}
+  task_16: {agent: agent_8, tick: 353}
+  task_17: {agent: agent_1, tick: 310}
+  task_18: {agent: agent_0, tick: 670}
+  task_19: {agent: agent_8, tick: 68}
+  task_20: {agent: agent_9, tick: 390}
+  task_21: {agent: agent_8, tick: 597}
+  task_22: {agent: agent_0, tick: 544}
+  task_23: {agent: agent_7, tick: 417}
+  task_24: {agent: agent_1, tick: 222}
+  task_25: {agent: agent_2, tick: 103}
+  task_26: {agent: agent_6, tick: 314}
+  task_27: {agent: agent_4, tick: 636}
+  task_28: {agent: agent_6, tick: 250}
+  task_29: {agent: agent_9, tick: 447}
+  task_30: {agent: agent_5, tick: 266}
+  task_31: {agent: agent_1, tick: 469}
+  task_32: {agent: agent_8, tick: 447}
+  task_33: {agent: agent_6, tick: 463}
+  task_34: {agent: agent_8, tick: 664}
+  task_35: {agent: agent_4, tick: 96}
+  task_36: {agent: agent_8, tick: 697}
+  task_37: {agent: agent_0, tick: 371}
+  task_38: {agent: agent_5, tick: 578}
+  task_39: {agent: agent_3, tick: 109}
+  task_40: {agent: agent_5, tick: 685}
+  task_41: {agent: agent_7, tick: 706}
+  task_42: {agent: agent_4, tick: 579}
+  task_43: {agent: agent_1, tick: 708}
+  task_44: {agent: agent_8, tick: 273}
+  task_45: {agent: agent_6, tick: 189}
+  task_46: {agent: agent_1, tick: 113}
+  task_47: {agent: agent_0, tick: 325}
+  task_48: {agent: agent_0, tick: 188}
+  task_49: {agent: agent_4, tick: 708}
+  task_50: {agent: agent_8, tick: 487}
+  task_51: {agent: agent_9, tick: 97}
+  task_52: {agent: agent_4, tick: 319}
+  task_53: {agent: agent_4, tick: 159}
+  task_54: {agent: agent_7, tick: 299}
+  task_55: {agent: agent_4, tick: 230}
+  task_56: {agent: agent_5, tick: 226}
+  task_57: {agent: agent_2, tick: 314}
+  task_58: {agent: agent_4, tick: 294}
+  task_59: {agent: agent_2, tick: 283}
+  task_60: {agent: agent_0, tick: 452}
+  task_61: {agent: agent_9, tick: 599}
+  task_62: {agent: agent_9, tick: 492}
+  task_63: {agent: agent_7, tick: 608}
+  task_64: {agent: agent_4, tick: 69}
+  task_65: {agent: agent_6, tick: 93}
+  task_66: {agent: agent_7, tick: 28}
+  task_67: {agent: agent_7, tick: 533}
+  task_68: {agent: agent_7, tick: 109}
+  task_69: {agent: agent_4, tick: 421}
+  task_70: {agent: agent_5, tick: 529}
+  task_71: {agent: agent_9, tick: 216}
+  task_72: {agent: agent_1, tick: 389}
+  task_73: {agent: agent_9, tick: 62}
+  task_74: {agent: agent_5, tick: 78}
+  task_75: {agent: agent_5, tick: 118}
+  task_76: {agent: agent_4, tick: 388}
+  task_77: {agent: agent_5, tick: 640}
+  task_78: {agent: agent_6, tick: 384}
+  task_79: {agent: agent_5, tick: 708}
+  task_80: {agent: agent_5, tick: 455}
+  task_81: {agent: agent_0, tick: 31}
+  task_82: {agent: agent_2, tick: 706}
+  task_83: {agent: agent_9, tick: 296}
+  task_84: {agent: agent_2, tick: 649}
+  task_85: {agent: agent_0, tick: 605}
+  task_86: {agent: agent_5, tick: 511}
+  task_87: {agent: agent_1, tick: 362}
+  task_88: {agent: agent_6, tick: 50}
+  task_89: {agent: agent_6, tick: 538}
+  task_90: {agent: agent_2, tick: 71}
+  task_91: {agent: agent_6, tick: 639}
+  task_92: {agent: agent_9, tick: 273}
+  task_93: {agent: agent_2, tick: 170}
+  task_94: {agent: agent_2, tick: 454}
+  task_95: {agent: agent_8, tick: 103}
+  task_96: {agent: agent_7, tick: 257}
+  task_97: {agent: agent_0, tick: 695}
+  task_98: {agent: agent_4, tick: 499}
+  task_99: {agent: agent_8, tick: 194}
+wall_time_s: 0.265360493

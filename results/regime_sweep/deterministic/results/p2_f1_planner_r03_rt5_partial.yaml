@@ -1,0 +1,111 @@
+mission: problem_2
+approach: planner
+seed: 121003
+makespan_ticks: 630
+tick_s: 1.0
+failures:
+  - {agent: agent_4, tick: 136, repaired_by: planner, cause: injected, kind: partial, capability: camera}
+replans: {planner: 1, agents: 0}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_5, tick: 629}
+  task_1: {agent: agent_7, tick: 188}
+  task_2: {agent: agent_2, tick: 415}
+  task_3: {agent: agent_6, tick: 344}
+  task_4: {agent: agent_9, tick: 590}
+  task_5: {agent: agent_2, tick: 379}
+  task_6: {agent: agent_1, tick: 75}
+  task_7: {agent: agent_7, tick: 454}
+  task_8: {agent: agent_0, tick: 195}
+  task_9: {agent: agent_7, tick: 621}
+  task_10: {agent: agent_7, tick: 572}
+  task_11: {agent: agent_4, tick: 271}
+  task_12: {agent: agent_3, tick: 62}
+  task_13: {agent: agent_0, tick: 587}
+  task_14: {agent: agent_6, tick: 308}
+  task_15: {agent: agent_5, tick: 299}
+  task_16: {agent: agent_3, tick: 242}
+  task_17: {agent: agent_7, tick: 402}
+  task_18: {agent: agent_8, tick: 628}
+  task_19: {agent: agent_8, tick: 68}
+  task_20: {agent: agent_6, tick: 409}
+  task_21: {agent: agent_4, tick: 334}
+  task_22: {agent: agent_0, tick: 474}
+  task_23: {agent: agent_1, tick: 538}
+  task_24: {agent: agent_1, tick: 612}
+  task_25: {agent: agent_2, tick: 103}
+  task_26: {agent: agent_3, tick: 305}
+  task_27: {agent: agent_8, tick: 357}
+  task_28: {agent: agent_4, tick: 494}
+  task_29: {agent: agent_6, tick: 511}
+  task_30: {agent: agent_5, tick: 185}
+  task_31: {agent: agent_0, tick: 617}
+  task_32: {agent: agent_5, tick: 251}
+  task_33: {agent: agent_2, tick: 542}
+  task_34: {agent: agent_4, tick: 178}
+  task_35: {agent: agent_4, tick: 96}
+  task_36: {agent: agent_3, tick: 610}
+  task_37: {agent: agent_9, tick: 420}
+  task_38: {agent: agent_4, tick: 442}
+  task_39: {agent: agent_3, tick: 109}
+  task_40: {agent: agent_2, tick: 281}
+  task_41: {agent: agent_8, tick: 264}
+  task_42: {agent: agent_6, tick: 602}
+  task_43: {agent: agent_1, tick: 401}
+  task_44: {agent: agent_3, tick: 162}
+  task_45: {agent: agent_6, tick: 189}
+  task_46: {agent: agent_1, tick: 113}
+  task_47: {agent: agent_9, tick: 374}
+  task_48: {agent: agent_9, tick: 493}
+  task_49: {agent: agent_8, tick: 453}
+  task_50: {agent: agent_8, tick: 392}
+  task_51: {agent: agent_9, tick: 97}
+  task_52: {agent: agent_3, tick: 395}
+  task_53: {agent: agent_3, tick: 571}
+  task_54: {agent: agent_9, tick: 251}
+  task_55: {agent: agent_3, tick: 536}
+  task_56: {agent: agent_8, tick: 549}
+  task_57: {agent: agent_3, tick: 435}
+  task_58: {agent: agent_3, tick: 369}
+  task_59: {agent: agent_2, tick: 248}
+  task_60: {agent: agent_9, tick: 181}
+  task_61: {agent: agent_0, tick: 247}
+  task_62: {agent: agent_1, tick: 276}
+  task_63: {agent: agent_7, tick: 268}
+  task_64: {agent: agent_4, tick: 69}
+  task_65: {agent: agent_6, tick: 93}
+  task_66: {agent: agent_7, tick: 28}
+  task_67: {agent: agent_1, tick: 309}
+  task_68: {agent: agent_7, tick: 109}
+  task_69: {agent: agent_5, tick: 518}
+  task_70: {agent: agent_4, tick: 591}
+  task_71: {agent: agent_9, tick: 562}
+  task_72: {agent: agent_1, tick: 216}
+  task_73: {agent: agent_9, tick: 62}
+  task_74: {agent: agent_5, tick: 78}
+  task_75: {agent: agent_5, tick: 118}
+  task_76: {agent: agent_5, tick: 485}
+  task_77: {agent: agent_6, tick: 266}
+  task_78: {agent: agent_2, tick: 626}
+  task_79: {agent: agent_3, tick: 470}
+  task_80: {agent: agent_8, tick: 222}
+  task_81: {agent: agent_0, tick: 31}
+  task_82: {agent: agent_5, tick: 352}
+  task_83: {agent: agent_6, tick: 621}
+  task_84: {agent: agent_5, tick: 417}
+  task_85: {agent: agent_0, tick: 535}
+  task_86: {agent: agent_4, tick: 626}
+  task_87: {agent: agent_7, tick: 357}
+  task_88: {agent: agent_6, tick: 50}
+  task_89: {agent: agent_6, tick: 462}
+  task_90: {agent: agent_2, tick: 71}
+  task_91: {agent: agent_0, tick: 347}
+  task_92: {agent: agent_8, tick: 338}
+  task_93: {agent: agent_5, tick: 220}
+  task_94: {agent: agent_4, tick: 223}
+  task_95: {agent: agent_8, tick: 103}
+  task_96: {agent: agent_9, tick: 307}
+  task_97: {agent: agent_0, tick: 418}
+  task_98: {agent: agent_5, tick: 595}
+  task_99: {agent: agent_4, tick: 569}
+wall_time_s: 0.230841882

@@ -1,0 +1,111 @@
+mission: problem_2
+approach: planner
+seed: 121003
+makespan_ticks: 764
+tick_s: 1.0
+failures:
+  - {agent: agent_3, tick: 136, repaired_by: planner, cause: injected, kind: full}
+replans: {planner: 1, agents: 0}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_5, tick: 430}
+  task_1: {agent: agent_8, tick: 476}
+  task_2: {agent: agent_6, tick: 762}
+  task_3: {agent: agent_2, tick: 587}
+  task_4: {agent: agent_8, tick: 440}
+  task_5: {agent: agent_2, tick: 461}
+  task_6: {agent: agent_1, tick: 75}
+  task_7: {agent: agent_7, tick: 736}
+  task_8: {agent: agent_9, tick: 708}
+  task_9: {agent: agent_9, tick: 757}
+  task_10: {agent: agent_1, tick: 630}
+  task_11: {agent: agent_5, tick: 234}
+  task_12: {agent: agent_3, tick: 62}
+  task_13: {agent: agent_8, tick: 598}
+  task_14: {agent: agent_2, tick: 621}
+  task_15: {agent: agent_4, tick: 671}
+  task_16: {agent: agent_8, tick: 408}
+  task_17: {agent: agent_1, tick: 365}
+  task_18: {agent: agent_0, tick: 725}
+  task_19: {agent: agent_8, tick: 68}
+  task_20: {agent: agent_9, tick: 445}
+  task_21: {agent: agent_8, tick: 652}
+  task_22: {agent: agent_0, tick: 599}
+  task_23: {agent: agent_7, tick: 472}
+  task_24: {agent: agent_1, tick: 277}
+  task_25: {agent: agent_2, tick: 103}
+  task_26: {agent: agent_6, tick: 369}
+  task_27: {agent: agent_4, tick: 691}
+  task_28: {agent: agent_6, tick: 305}
+  task_29: {agent: agent_9, tick: 502}
+  task_30: {agent: agent_5, tick: 321}
+  task_31: {agent: agent_1, tick: 524}
+  task_32: {agent: agent_8, tick: 502}
+  task_33: {agent: agent_6, tick: 518}
+  task_34: {agent: agent_8, tick: 719}
+  task_35: {agent: agent_4, tick: 96}
+  task_36: {agent: agent_8, tick: 752}
+  task_37: {agent: agent_0, tick: 426}
+  task_38: {agent: agent_5, tick: 633}
+  task_39: {agent: agent_3, tick: 109}
+  task_40: {agent: agent_5, tick: 740}
+  task_41: {agent: agent_7, tick: 761}
+  task_42: {agent: agent_4, tick: 634}
+  task_43: {agent: agent_1, tick: 763}
+  task_44: {agent: agent_8, tick: 328}
+  task_45: {agent: agent_6, tick: 244}
+  task_46: {agent: agent_1, tick: 113}
+  task_47: {agent: agent_0, tick: 380}
+  task_48: {agent: agent_0, tick: 243}
+  task_49: {agent: agent_4, tick: 763}
+  task_50: {agent: agent_8, tick: 542}
+  task_51: {agent: agent_9, tick: 97}
+  task_52: {agent: agent_4, tick: 374}
+  task_53: {agent: agent_4, tick: 214}
+  task_54: {agent: agent_7, tick: 354}
+  task_55: {agent: agent_4, tick: 285}
+  task_56: {agent: agent_5, tick: 281}
+  task_57: {agent: agent_2, tick: 369}
+  task_58: {agent: agent_4, tick: 349}
+  task_59: {agent: agent_2, tick: 338}
+  task_60: {agent: agent_0, tick: 507}
+  task_61: {agent: agent_9, tick: 654}
+  task_62: {agent: agent_9, tick: 547}
+  task_63: {agent: agent_7, tick: 663}
+  task_64: {agent: agent_4, tick: 69}
+  task_65: {agent: agent_6, tick: 93}
+  task_66: {agent: agent_7, tick: 28}
+  task_67: {agent: agent_7, tick: 588}
+  task_68: {agent: agent_7, tick: 109}
+  task_69: {agent: agent_4, tick: 476}
+  task_70: {agent: agent_5, tick: 584}
+  task_71: {agent: agent_9, tick: 271}
+  task_72: {agent: agent_1, tick: 444}
+  task_73: {agent: agent_9, tick: 62}
+  task_74: {agent: agent_5, tick: 78}
+  task_75: {agent: agent_5, tick: 118}
+  task_76: {agent: agent_4, tick: 443}
+  task_77: {agent: agent_5, tick: 695}
+  task_78: {agent: agent_6, tick: 439}
+  task_79: {agent: agent_5, tick: 763}
+  task_80: {agent: agent_5, tick: 510}
+  task_81: {agent: agent_0, tick: 31}
+  task_82: {agent: agent_2, tick: 761}
+  task_83: {agent: agent_9, tick: 351}
+  task_84: {agent: agent_2, tick: 704}
+  task_85: {agent: agent_0, tick: 660}
+  task_86: {agent: agent_5, tick: 566}
+  task_87: {agent: agent_1, tick: 417}
+  task_88: {agent: agent_6, tick: 50}
+  task_89: {agent: agent_6, tick: 593}
+  task_90: {agent: agent_2, tick: 71}
+  task_91: {agent: agent_6, tick: 694}
+  task_92: {agent: agent_9, tick: 328}
+  task_93: {agent: agent_2, tick: 225}
+  task_94: {agent: agent_2, tick: 509}
+  task_95: {agent: agent_8, tick: 103}
+  task_96: {agent: agent_7, tick: 312}
+  task_97: {agent: agent_0, tick: 750}
+  task_98: {agent: agent_4, tick: 554}
+  task_99: {agent: agent_8, tick: 249}
+wall_time_s: 0.32622339

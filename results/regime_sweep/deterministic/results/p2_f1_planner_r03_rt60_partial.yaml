@@ -1,0 +1,111 @@
+mission: problem_2
+approach: planner
+seed: 121003
+makespan_ticks: 685
+tick_s: 1.0
+failures:
+  - {agent: agent_4, tick: 136, repaired_by: planner, cause: injected, kind: partial, capability: camera}
+replans: {planner: 1, agents: 0}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_5, tick: 684}
+  task_1: {agent: agent_7, tick: 243}
+  task_2: {agent: agent_2, tick: 470}
+  task_3: {agent: agent_6, tick: 399}
+  task_4: {agent: agent_9, tick: 645}
+  task_5: {agent: agent_2, tick: 434}
+  task_6: {agent: agent_1, tick: 75}
+  task_7: {agent: agent_7, tick: 509}
+  task_8: {agent: agent_0, tick: 250}
+  task_9: {agent: agent_7, tick: 676}
+  task_10: {agent: agent_7, tick: 627}
+  task_11: {agent: agent_4, tick: 326}
+  task_12: {agent: agent_3, tick: 62}
+  task_13: {agent: agent_0, tick: 642}
+  task_14: {agent: agent_6, tick: 363}
+  task_15: {agent: agent_5, tick: 354}
+  task_16: {agent: agent_3, tick: 297}
+  task_17: {agent: agent_7, tick: 457}
+  task_18: {agent: agent_8, tick: 683}
+  task_19: {agent: agent_8, tick: 68}
+  task_20: {agent: agent_6, tick: 464}
+  task_21: {agent: agent_4, tick: 389}
+  task_22: {agent: agent_0, tick: 529}
+  task_23: {agent: agent_1, tick: 593}
+  task_24: {agent: agent_1, tick: 667}
+  task_25: {agent: agent_2, tick: 103}
+  task_26: {agent: agent_3, tick: 360}
+  task_27: {agent: agent_8, tick: 412}
+  task_28: {agent: agent_4, tick: 549}
+  task_29: {agent: agent_6, tick: 566}
+  task_30: {agent: agent_5, tick: 240}
+  task_31: {agent: agent_0, tick: 672}
+  task_32: {agent: agent_5, tick: 306}
+  task_33: {agent: agent_2, tick: 597}
+  task_34: {agent: agent_4, tick: 233}
+  task_35: {agent: agent_4, tick: 96}
+  task_36: {agent: agent_3, tick: 665}
+  task_37: {agent: agent_9, tick: 475}
+  task_38: {agent: agent_4, tick: 497}
+  task_39: {agent: agent_3, tick: 109}
+  task_40: {agent: agent_2, tick: 336}
+  task_41: {agent: agent_8, tick: 319}
+  task_42: {agent: agent_6, tick: 657}
+  task_43: {agent: agent_1, tick: 456}
+  task_44: {agent: agent_3, tick: 217}
+  task_45: {agent: agent_6, tick: 244}
+  task_46: {agent: agent_1, tick: 113}
+  task_47: {agent: agent_9, tick: 429}
+  task_48: {agent: agent_9, tick: 548}
+  task_49: {agent: agent_8, tick: 508}
+  task_50: {agent: agent_8, tick: 447}
+  task_51: {agent: agent_9, tick: 97}
+  task_52: {agent: agent_3, tick: 450}
+  task_53: {agent: agent_3, tick: 626}
+  task_54: {agent: agent_9, tick: 306}
+  task_55: {agent: agent_3, tick: 591}
+  task_56: {agent: agent_8, tick: 604}
+  task_57: {agent: agent_3, tick: 490}
+  task_58: {agent: agent_3, tick: 424}
+  task_59: {agent: agent_2, tick: 303}
+  task_60: {agent: agent_9, tick: 236}
+  task_61: {agent: agent_0, tick: 302}
+  task_62: {agent: agent_1, tick: 331}
+  task_63: {agent: agent_7, tick: 323}
+  task_64: {agent: agent_4, tick: 69}
+  task_65: {agent: agent_6, tick: 93}
+  task_66: {agent: agent_7, tick: 28}
+  task_67: {agent: agent_1, tick: 364}
+  task_68: {agent: agent_7, tick: 109}
+  task_69: {agent: agent_5, tick: 573}
+  task_70: {agent: agent_4, tick: 646}
+  task_71: {agent: agent_9, tick: 617}
+  task_72: {agent: agent_1, tick: 271}
+  task_73: {agent: agent_9, tick: 62}
+  task_74: {agent: agent_5, tick: 78}
+  task_75: {agent: agent_5, tick: 118}
+  task_76: {agent: agent_5, tick: 540}
+  task_77: {agent: agent_6, tick: 321}
+  task_78: {agent: agent_2, tick: 681}
+  task_79: {agent: agent_3, tick: 525}
+  task_80: {agent: agent_8, tick: 277}
+  task_81: {agent: agent_0, tick: 31}
+  task_82: {agent: agent_5, tick: 407}
+  task_83: {agent: agent_6, tick: 676}
+  task_84: {agent: agent_5, tick: 472}
+  task_85: {agent: agent_0, tick: 590}
+  task_86: {agent: agent_4, tick: 681}
+  task_87: {agent: agent_7, tick: 412}
+  task_88: {agent: agent_6, tick: 50}
+  task_89: {agent: agent_6, tick: 517}
+  task_90: {agent: agent_2, tick: 71}
+  task_91: {agent: agent_0, tick: 402}
+  task_92: {agent: agent_8, tick: 393}
+  task_93: {agent: agent_5, tick: 275}
+  task_94: {agent: agent_4, tick: 278}
+  task_95: {agent: agent_8, tick: 103}
+  task_96: {agent: agent_9, tick: 362}
+  task_97: {agent: agent_0, tick: 473}
+  task_98: {agent: agent_5, tick: 650}
+  task_99: {agent: agent_4, tick: 624}
+wall_time_s: 0.235302432

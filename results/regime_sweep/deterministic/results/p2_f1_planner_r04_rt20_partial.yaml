@@ -1,0 +1,111 @@
+mission: problem_2
+approach: planner
+seed: 121004
+makespan_ticks: 670
+tick_s: 1.0
+failures:
+  - {agent: agent_9, tick: 294, repaired_by: planner, cause: injected, kind: partial, capability: lidar}
+replans: {planner: 1, agents: 0}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_4, tick: 668}
+  task_1: {agent: agent_0, tick: 346}
+  task_2: {agent: agent_5, tick: 660}
+  task_3: {agent: agent_3, tick: 38}
+  task_4: {agent: agent_0, tick: 162}
+  task_5: {agent: agent_2, tick: 382}
+  task_6: {agent: agent_8, tick: 380}
+  task_7: {agent: agent_7, tick: 658}
+  task_8: {agent: agent_6, tick: 501}
+  task_9: {agent: agent_1, tick: 190}
+  task_10: {agent: agent_7, tick: 109}
+  task_11: {agent: agent_8, tick: 649}
+  task_12: {agent: agent_9, tick: 363}
+  task_13: {agent: agent_0, tick: 254}
+  task_14: {agent: agent_2, tick: 175}
+  task_15: {agent: agent_3, tick: 631}
+  task_16: {agent: agent_8, tick: 270}
+  task_17: {agent: agent_7, tick: 263}
+  task_18: {agent: agent_4, tick: 381}
+  task_19: {agent: agent_8, tick: 147}
+  task_20: {agent: agent_8, tick: 223}
+  task_21: {agent: agent_5, tick: 583}
+  task_22: {agent: agent_4, tick: 282}
+  task_23: {agent: agent_1, tick: 621}
+  task_24: {agent: agent_1, tick: 420}
+  task_25: {agent: agent_3, tick: 589}
+  task_26: {agent: agent_0, tick: 451}
+  task_27: {agent: agent_8, tick: 463}
+  task_28: {agent: agent_5, tick: 205}
+  task_29: {agent: agent_6, tick: 156}
+  task_30: {agent: agent_6, tick: 560}
+  task_31: {agent: agent_7, tick: 499}
+  task_32: {agent: agent_8, tick: 478}
+  task_33: {agent: agent_2, tick: 489}
+  task_34: {agent: agent_4, tick: 220}
+  task_35: {agent: agent_4, tick: 448}
+  task_36: {agent: agent_4, tick: 411}
+  task_37: {agent: agent_9, tick: 29}
+  task_38: {agent: agent_2, tick: 138}
+  task_39: {agent: agent_2, tick: 659}
+  task_40: {agent: agent_2, tick: 221}
+  task_41: {agent: agent_8, tick: 86}
+  task_42: {agent: agent_3, tick: 195}
+  task_43: {agent: agent_0, tick: 664}
+  task_44: {agent: agent_5, tick: 263}
+  task_45: {agent: agent_0, tick: 548}
+  task_46: {agent: agent_0, tick: 293}
+  task_47: {agent: agent_9, tick: 428}
+  task_48: {agent: agent_8, tick: 582}
+  task_49: {agent: agent_3, tick: 479}
+  task_50: {agent: agent_3, tick: 248}
+  task_51: {agent: agent_0, tick: 387}
+  task_52: {agent: agent_9, tick: 223}
+  task_53: {agent: agent_4, tick: 175}
+  task_54: {agent: agent_0, tick: 600}
+  task_55: {agent: agent_4, tick: 109}
+  task_56: {agent: agent_5, tick: 627}
+  task_57: {agent: agent_2, tick: 530}
+  task_58: {agent: agent_5, tick: 429}
+  task_59: {agent: agent_5, tick: 378}
+  task_60: {agent: agent_9, tick: 591}
+  task_61: {agent: agent_6, tick: 447}
+  task_62: {agent: agent_7, tick: 390}
+  task_63: {agent: agent_1, tick: 265}
+  task_64: {agent: agent_6, tick: 627}
+  task_65: {agent: agent_6, tick: 93}
+  task_66: {agent: agent_1, tick: 84}
+  task_67: {agent: agent_7, tick: 606}
+  task_68: {agent: agent_0, tick: 218}
+  task_69: {agent: agent_3, tick: 371}
+  task_70: {agent: agent_5, tick: 149}
+  task_71: {agent: agent_8, tick: 447}
+  task_72: {agent: agent_0, tick: 90}
+  task_73: {agent: agent_9, tick: 510}
+  task_74: {agent: agent_5, tick: 510}
+  task_75: {agent: agent_4, tick: 159}
+  task_76: {agent: agent_8, tick: 545}
+  task_77: {agent: agent_6, tick: 280}
+  task_78: {agent: agent_2, tick: 606}
+  task_79: {agent: agent_4, tick: 42}
+  task_80: {agent: agent_4, tick: 617}
+  task_81: {agent: agent_0, tick: 31}
+  task_82: {agent: agent_2, tick: 59}
+  task_83: {agent: agent_0, tick: 135}
+  task_84: {agent: agent_3, tick: 122}
+  task_85: {agent: agent_9, tick: 151}
+  task_86: {agent: agent_5, tick: 132}
+  task_87: {agent: agent_7, tick: 218}
+  task_88: {agent: agent_6, tick: 50}
+  task_89: {agent: agent_6, tick: 206}
+  task_90: {agent: agent_3, tick: 557}
+  task_91: {agent: agent_9, tick: 668}
+  task_92: {agent: agent_3, tick: 667}
+  task_93: {agent: agent_3, tick: 294}
+  task_94: {agent: agent_6, tick: 669}
+  task_95: {agent: agent_4, tick: 543}
+  task_96: {agent: agent_1, tick: 502}
+  task_97: {agent: agent_1, tick: 654}
+  task_98: {agent: agent_8, tick: 55}
+  task_99: {agent: agent_5, tick: 99}
+wall_time_s: 0.230315087

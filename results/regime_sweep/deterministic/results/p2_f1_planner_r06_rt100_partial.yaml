@@ -1,0 +1,111 @@
+mission: problem_2
+approach: planner
+seed: 121006
+makespan_ticks: 764
+tick_s: 1.0
+failures:
+  - {agent: agent_0, tick: 198, repaired_by: planner, cause: injected, kind: partial, capability: lidar}
+replans: {planner: 1, agents: 0}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_5, tick: 755}
+  task_1: {agent: agent_1, tick: 142}
+  task_2: {agent: agent_2, tick: 512}
+  task_3: {agent: agent_2, tick: 170}
+  task_4: {agent: agent_7, tick: 682}
+  task_5: {agent: agent_4, tick: 380}
+  task_6: {agent: agent_1, tick: 114}
+  task_7: {agent: agent_7, tick: 637}
+  task_8: {agent: agent_0, tick: 489}
+  task_9: {agent: agent_1, tick: 517}
+  task_10: {agent: agent_1, tick: 333}
+  task_11: {agent: agent_8, tick: 411}
+  task_12: {agent: agent_6, tick: 466}
+  task_13: {agent: agent_6, tick: 725}
+  task_14: {agent: agent_2, tick: 134}
+  task_15: {agent: agent_5, tick: 550}
+  task_16: {agent: agent_5, tick: 360}
+  task_17: {agent: agent_1, tick: 428}
+  task_18: {agent: agent_0, tick: 762}
+  task_19: {agent: agent_8, tick: 632}
+  task_20: {agent: agent_6, tick: 124}
+  task_21: {agent: agent_3, tick: 594}
+  task_22: {agent: agent_9, tick: 757}
+  task_23: {agent: agent_1, tick: 743}
+  task_24: {agent: agent_7, tick: 181}
+  task_25: {agent: agent_2, tick: 690}
+  task_26: {agent: agent_9, tick: 39}
+  task_27: {agent: agent_8, tick: 679}
+  task_28: {agent: agent_6, tick: 410}
+  task_29: {agent: agent_8, tick: 567}
+  task_30: {agent: agent_5, tick: 70}
+  task_31: {agent: agent_9, tick: 596}
+  task_32: {agent: agent_5, tick: 502}
+  task_33: {agent: agent_6, tick: 198}
+  task_34: {agent: agent_4, tick: 424}
+  task_35: {agent: agent_3, tick: 642}
+  task_36: {agent: agent_4, tick: 456}
+  task_37: {agent: agent_6, tick: 497}
+  task_38: {agent: agent_6, tick: 66}
+  task_39: {agent: agent_3, tick: 763}
+  task_40: {agent: agent_6, tick: 535}
+  task_41: {agent: agent_1, tick: 604}
+  task_42: {agent: agent_5, tick: 618}
+  task_43: {agent: agent_7, tick: 59}
+  task_44: {agent: agent_3, tick: 723}
+  task_45: {agent: agent_0, tick: 59}
+  task_46: {agent: agent_8, tick: 351}
+  task_47: {agent: agent_9, tick: 177}
+  task_48: {agent: agent_0, tick: 661}
+  task_49: {agent: agent_8, tick: 752}
+  task_50: {agent: agent_3, tick: 506}
+  task_51: {agent: agent_6, tick: 626}
+  task_52: {agent: agent_3, tick: 87}
+  task_53: {agent: agent_0, tick: 153}
+  task_54: {agent: agent_7, tick: 355}
+  task_55: {agent: agent_4, tick: 196}
+  task_56: {agent: agent_4, tick: 512}
+  task_57: {agent: agent_2, tick: 434}
+  task_58: {agent: agent_3, tick: 62}
+  task_59: {agent: agent_6, tick: 599}
+  task_60: {agent: agent_8, tick: 479}
+  task_61: {agent: agent_0, tick: 541}
+  task_62: {agent: agent_8, tick: 122}
+  task_63: {agent: agent_9, tick: 512}
+  task_64: {agent: agent_4, tick: 124}
+  task_65: {agent: agent_3, tick: 384}
+  task_66: {agent: agent_7, tick: 490}
+  task_67: {agent: agent_7, tick: 584}
+  task_68: {agent: agent_1, tick: 54}
+  task_69: {agent: agent_8, tick: 176}
+  task_70: {agent: agent_6, tick: 16}
+  task_71: {agent: agent_0, tick: 409}
+  task_72: {agent: agent_7, tick: 520}
+  task_73: {agent: agent_9, tick: 96}
+  task_74: {agent: agent_4, tick: 79}
+  task_75: {agent: agent_5, tick: 439}
+  task_76: {agent: agent_5, tick: 175}
+  task_77: {agent: agent_6, tick: 360}
+  task_78: {agent: agent_2, tick: 390}
+  task_79: {agent: agent_4, tick: 587}
+  task_80: {agent: agent_8, tick: 78}
+  task_81: {agent: agent_9, tick: 351}
+  task_82: {agent: agent_5, tick: 664}
+  task_83: {agent: agent_9, tick: 410}
+  task_84: {agent: agent_2, tick: 644}
+  task_85: {agent: agent_9, tick: 673}
+  task_86: {agent: agent_4, tick: 654}
+  task_87: {agent: agent_7, tick: 736}
+  task_88: {agent: agent_4, tick: 762}
+  task_89: {agent: agent_2, tick: 94}
+  task_90: {agent: agent_2, tick: 760}
+  task_91: {agent: agent_0, tick: 641}
+  task_92: {agent: agent_9, tick: 459}
+  task_93: {agent: agent_5, tick: 105}
+  task_94: {agent: agent_6, tick: 689}
+  task_95: {agent: agent_3, tick: 414}
+  task_96: {agent: agent_7, tick: 410}
+  task_97: {agent: agent_9, tick: 701}
+  task_98: {agent: agent_5, tick: 721}
+  task_99: {agent: agent_4, tick: 713}
+wall_time_s: 0.243260717

@@ -1,0 +1,111 @@
+mission: problem_2
+approach: planner
+seed: 121006
+makespan_ticks: 684
+tick_s: 1.0
+failures:
+  - {agent: agent_0, tick: 198, repaired_by: planner, cause: injected, kind: partial, capability: lidar}
+replans: {planner: 1, agents: 0}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_5, tick: 675}
+  task_1: {agent: agent_1, tick: 142}
+  task_2: {agent: agent_2, tick: 432}
+  task_3: {agent: agent_2, tick: 170}
+  task_4: {agent: agent_7, tick: 602}
+  task_5: {agent: agent_4, tick: 300}
+  task_6: {agent: agent_1, tick: 114}
+  task_7: {agent: agent_7, tick: 557}
+  task_8: {agent: agent_0, tick: 409}
+  task_9: {agent: agent_1, tick: 437}
+  task_10: {agent: agent_1, tick: 253}
+  task_11: {agent: agent_8, tick: 331}
+  task_12: {agent: agent_6, tick: 386}
+  task_13: {agent: agent_6, tick: 645}
+  task_14: {agent: agent_2, tick: 134}
+  task_15: {agent: agent_5, tick: 470}
+  task_16: {agent: agent_5, tick: 280}
+  task_17: {agent: agent_1, tick: 348}
+  task_18: {agent: agent_0, tick: 682}
+  task_19: {agent: agent_8, tick: 552}
+  task_20: {agent: agent_6, tick: 124}
+  task_21: {agent: agent_3, tick: 514}
+  task_22: {agent: agent_9, tick: 677}
+  task_23: {agent: agent_1, tick: 663}
+  task_24: {agent: agent_7, tick: 181}
+  task_25: {agent: agent_2, tick: 610}
+  task_26: {agent: agent_9, tick: 39}
+  task_27: {agent: agent_8, tick: 599}
+  task_28: {agent: agent_6, tick: 330}
+  task_29: {agent: agent_8, tick: 487}
+  task_30: {agent: agent_5, tick: 70}
+  task_31: {agent: agent_9, tick: 516}
+  task_32: {agent: agent_5, tick: 422}
+  task_33: {agent: agent_6, tick: 198}
+  task_34: {agent: agent_4, tick: 344}
+  task_35: {agent: agent_3, tick: 562}
+  task_36: {agent: agent_4, tick: 376}
+  task_37: {agent: agent_6, tick: 417}
+  task_38: {agent: agent_6, tick: 66}
+  task_39: {agent: agent_3, tick: 683}
+  task_40: {agent: agent_6, tick: 455}
+  task_41: {agent: agent_1, tick: 524}
+  task_42: {agent: agent_5, tick: 538}
+  task_43: {agent: agent_7, tick: 59}
+  task_44: {agent: agent_3, tick: 643}
+  task_45: {agent: agent_0, tick: 59}
+  task_46: {agent: agent_8, tick: 271}
+  task_47: {agent: agent_9, tick: 177}
+  task_48: {agent: agent_0, tick: 581}
+  task_49: {agent: agent_8, tick: 672}
+  task_50: {agent: agent_3, tick: 426}
+  task_51: {agent: agent_6, tick: 546}
+  task_52: {agent: agent_3, tick: 87}
+  task_53: {agent: agent_0, tick: 153}
+  task_54: {agent: agent_7, tick: 275}
+  task_55: {agent: agent_4, tick: 196}
+  task_56: {agent: agent_4, tick: 432}
+  task_57: {agent: agent_2, tick: 354}
+  task_58: {agent: agent_3, tick: 62}
+  task_59: {agent: agent_6, tick: 519}
+  task_60: {agent: agent_8, tick: 399}
+  task_61: {agent: agent_0, tick: 461}
+  task_62: {agent: agent_8, tick: 122}
+  task_63: {agent: agent_9, tick: 432}
+  task_64: {agent: agent_4, tick: 124}
+  task_65: {agent: agent_3, tick: 304}
+  task_66: {agent: agent_7, tick: 410}
+  task_67: {agent: agent_7, tick: 504}
+  task_68: {agent: agent_1, tick: 54}
+  task_69: {agent: agent_8, tick: 176}
+  task_70: {agent: agent_6, tick: 16}
+  task_71: {agent: agent_0, tick: 329}
+  task_72: {agent: agent_7, tick: 440}
+  task_73: {agent: agent_9, tick: 96}
+  task_74: {agent: agent_4, tick: 79}
+  task_75: {agent: agent_5, tick: 359}
+  task_76: {agent: agent_5, tick: 175}
+  task_77: {agent: agent_6, tick: 280}
+  task_78: {agent: agent_2, tick: 310}
+  task_79: {agent: agent_4, tick: 507}
+  task_80: {agent: agent_8, tick: 78}
+  task_81: {agent: agent_9, tick: 271}
+  task_82: {agent: agent_5, tick: 584}
+  task_83: {agent: agent_9, tick: 330}
+  task_84: {agent: agent_2, tick: 564}
+  task_85: {agent: agent_9, tick: 593}
+  task_86: {agent: agent_4, tick: 574}
+  task_87: {agent: agent_7, tick: 656}
+  task_88: {agent: agent_4, tick: 682}
+  task_89: {agent: agent_2, tick: 94}
+  task_90: {agent: agent_2, tick: 680}
+  task_91: {agent: agent_0, tick: 561}
+  task_92: {agent: agent_9, tick: 379}
+  task_93: {agent: agent_5, tick: 105}
+  task_94: {agent: agent_6, tick: 609}
+  task_95: {agent: agent_3, tick: 334}
+  task_96: {agent: agent_7, tick: 330}
+  task_97: {agent: agent_9, tick: 621}
+  task_98: {agent: agent_5, tick: 641}
+  task_99: {agent: agent_4, tick: 633}
+wall_time_s: 0.246379826

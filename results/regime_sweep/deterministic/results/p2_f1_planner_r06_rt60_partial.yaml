@@ -1,0 +1,111 @@
+mission: problem_2
+approach: planner
+seed: 121006
+makespan_ticks: 724
+tick_s: 1.0
+failures:
+  - {agent: agent_0, tick: 198, repaired_by: planner, cause: injected, kind: partial, capability: lidar}
+replans: {planner: 1, agents: 0}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_5, tick: 715}
+  task_1: {agent: agent_1, tick: 142}
+  task_2: {agent: agent_2, tick: 472}
+  task_3: {agent: agent_2, tick: 170}
+  task_4: {agent: agent_7, tick: 642}
+  task_5: {agent: agent_4, tick: 340}
+  task_6: {agent: agent_1, tick: 114}
+  task_7: {agent: agent_7, tick: 597}
+  task_8: {agent: agent_0, tick: 449}
+  task_9: {agent: agent_1, tick: 477}
+  task_10: {agent: agent_1, tick: 293}
+  task_11: {agent: agent_8, tick: 371}
+  task_12: {agent: agent_6, tick: 426}
+  task_13: {agent: agent_6, tick: 685}
+  task_14: {agent: agent_2, tick: 134}
+  task_15: {agent: agent_5, tick: 510}
+  task_16: {agent: agent_5, tick: 320}
+  task_17: {agent: agent_1, tick: 388}
+  task_18: {agent: agent_0, tick: 722}
+  task_19: {agent: agent_8, tick: 592}
+  task_20: {agent: agent_6, tick: 124}
+  task_21: {agent: agent_3, tick: 554}
+  task_22: {agent: agent_9, tick: 717}
+  task_23: {agent: agent_1, tick: 703}
+  task_24: {agent: agent_7, tick: 181}
+  task_25: {agent: agent_2, tick: 650}
+  task_26: {agent: agent_9, tick: 39}
+  task_27: {agent: agent_8, tick: 639}
+  task_28: {agent: agent_6, tick: 370}
+  task_29: {agent: agent_8, tick: 527}
+  task_30: {agent: agent_5, tick: 70}
+  task_31: {agent: agent_9, tick: 556}
+  task_32: {agent: agent_5, tick: 462}
+  task_33: {agent: agent_6, tick: 198}
+  task_34: {agent: agent_4, tick: 384}
+  task_35: {agent: agent_3, tick: 602}
+  task_36: {agent: agent_4, tick: 416}
+  task_37: {agent: agent_6, tick: 457}
+  task_38: {agent: agent_6, tick: 66}
+  task_39: {agent: agent_3, tick: 723}
+  task_40: {agent: agent_6, tick: 495}
+  task_41: {agent: agent_1, tick: 564}
+  task_42: {agent: agent_5, tick: 578}
+  task_43: {agent: agent_7, tick: 59}
+  task_44: {agent: agent_3, tick: 683}
+  task_45: {agent: agent_0, tick: 59}
+  task_46: {agent: agent_8, tick: 311}
+  task_47: {agent: agent_9, tick: 177}
+  task_48: {agent: agent_0, tick: 621}
+  task_49: {agent: agent_8, tick: 712}
+  task_50: {agent: agent_3, tick: 466}
+  task_51: {agent: agent_6, tick: 586}
+  task_52: {agent: agent_3, tick: 87}
+  task_53: {agent: agent_0, tick: 153}
+  task_54: {agent: agent_7, tick: 315}
+  task_55: {agent: agent_4, tick: 196}
+  task_56: {agent: agent_4, tick: 472}
+  task_57: {agent: agent_2, tick: 394}
+  task_58: {agent: agent_3, tick: 62}
+  task_59: {agent: agent_6, tick: 559}
+  task_60: {agent: agent_8, tick: 439}
+  task_61: {agent: agent_0, tick: 501}
+  task_62: {agent: agent_8, tick: 122}
+  task_63: {agent: agent_9, tick: 472}
+  task_64: {agent: agent_4, tick: 124}
+  task_65: {agent: agent_3, tick: 344}
+  task_66: {agent: agent_7, tick: 450}
+  task_67: {agent: agent_7, tick: 544}
+  task_68: {agent: agent_1, tick: 54}
+  task_69: {agent: agent_8, tick: 176}
+  task_70: {agent: agent_6, tick: 16}
+  task_71: {agent: agent_0, tick: 369}
+  task_72: {agent: agent_7, tick: 480}
+  task_73: {agent: agent_9, tick: 96}
+  task_74: {agent: agent_4, tick: 79}
+  task_75: {agent: agent_5, tick: 399}
+  task_76: {agent: agent_5, tick: 175}
+  task_77: {agent: agent_6, tick: 320}
+  task_78: {agent: agent_2, tick: 350}
+  task_79: {agent: agent_4, tick: 547}
+  task_80: {agent: agent_8, tick: 78}
+  task_81: {agent: agent_9, tick: 311}
+  task_82: {agent: agent_5, tick: 624}
+  task_83: {agent: agent_9, tick: 370}
+  task_84: {agent: agent_2, tick: 604}
+  task_85: {agent: agent_9, tick: 633}
+  task_86: {agent: agent_4, tick: 614}
+  task_87: {agent: agent_7, tick: 696}
+  task_88: {agent: agent_4, tick: 722}
+  task_89: {agent: agent_2, tick: 94}
+  task_90: {agent: agent_2, tick: 720}
+  task_91: {agent: agent_0, tick: 601}
+  task_92: {agent: agent_9, tick: 419}
+  task_93: {agent: agent_5, tick: 105}
+  task_94: {agent: agent_6, tick: 649}
+  task_95: {agent: agent_3, tick: 374}
+  task_96: {agent: agent_7, tick: 370}
+  task_97: {agent: agent_9, tick: 661}
+  task_98: {agent: agent_5, tick: 681}
+  task_99: {agent: agent_4, tick: 673}
+wall_time_s: 0.213364155

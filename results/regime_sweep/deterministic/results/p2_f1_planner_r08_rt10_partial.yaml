@@ -1,0 +1,111 @@
+mission: problem_2
+approach: planner
+seed: 121008
+makespan_ticks: 654
+tick_s: 1.0
+failures:
+  - {agent: agent_9, tick: 275, repaired_by: planner, cause: injected, kind: partial, capability: lidar}
+replans: {planner: 1, agents: 0}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_8, tick: 89}
+  task_1: {agent: agent_1, tick: 329}
+  task_2: {agent: agent_6, tick: 391}
+  task_3: {agent: agent_4, tick: 533}
+  task_4: {agent: agent_1, tick: 358}
+  task_5: {agent: agent_5, tick: 474}
+  task_6: {agent: agent_7, tick: 524}
+  task_7: {agent: agent_7, tick: 427}
+  task_8: {agent: agent_9, tick: 388}
+  task_9: {agent: agent_1, tick: 248}
+  task_10: {agent: agent_1, tick: 199}
+  task_11: {agent: agent_5, tick: 147}
+  task_12: {agent: agent_9, tick: 83}
+  task_13: {agent: agent_0, tick: 424}
+  task_14: {agent: agent_4, tick: 567}
+  task_15: {agent: agent_4, tick: 67}
+  task_16: {agent: agent_3, tick: 50}
+  task_17: {agent: agent_7, tick: 575}
+  task_18: {agent: agent_6, tick: 462}
+  task_19: {agent: agent_8, tick: 271}
+  task_20: {agent: agent_9, tick: 560}
+  task_21: {agent: agent_5, tick: 227}
+  task_22: {agent: agent_9, tick: 220}
+  task_23: {agent: agent_1, tick: 72}
+  task_24: {agent: agent_0, tick: 189}
+  task_25: {agent: agent_3, tick: 590}
+  task_26: {agent: agent_9, tick: 39}
+  task_27: {agent: agent_4, tick: 86}
+  task_28: {agent: agent_2, tick: 522}
+  task_29: {agent: agent_0, tick: 645}
+  task_30: {agent: agent_4, tick: 346}
+  task_31: {agent: agent_5, tick: 166}
+  task_32: {agent: agent_4, tick: 100}
+  task_33: {agent: agent_6, tick: 624}
+  task_34: {agent: agent_3, tick: 444}
+  task_35: {agent: agent_5, tick: 91}
+  task_36: {agent: agent_5, tick: 417}
+  task_37: {agent: agent_6, tick: 652}
+  task_38: {agent: agent_6, tick: 54}
+  task_39: {agent: agent_3, tick: 247}
+  task_40: {agent: agent_6, tick: 564}
+  task_41: {agent: agent_7, tick: 398}
+  task_42: {agent: agent_2, tick: 157}
+  task_43: {agent: agent_1, tick: 648}
+  task_44: {agent: agent_5, tick: 653}
+  task_45: {agent: agent_3, tick: 159}
+  task_46: {agent: agent_7, tick: 629}
+  task_47: {agent: agent_9, tick: 641}
+  task_48: {agent: agent_8, tick: 399}
+  task_49: {agent: agent_4, tick: 431}
+  task_50: {agent: agent_8, tick: 368}
+  task_51: {agent: agent_8, tick: 451}
+  task_52: {agent: agent_6, tick: 529}
+  task_53: {agent: agent_9, tick: 153}
+  task_54: {agent: agent_7, tick: 237}
+  task_55: {agent: agent_5, tick: 60}
+  task_56: {agent: agent_3, tick: 502}
+  task_57: {agent: agent_5, tick: 541}
+  task_58: {agent: agent_3, tick: 364}
+  task_59: {agent: agent_2, tick: 399}
+  task_60: {agent: agent_0, tick: 262}
+  task_61: {agent: agent_3, tick: 651}
+  task_62: {agent: agent_1, tick: 452}
+  task_63: {agent: agent_1, tick: 540}
+  task_64: {agent: agent_6, tick: 349}
+  task_65: {agent: agent_2, tick: 633}
+  task_66: {agent: agent_7, tick: 115}
+  task_67: {agent: agent_7, tick: 54}
+  task_68: {agent: agent_0, tick: 316}
+  task_69: {agent: agent_8, tick: 591}
+  task_70: {agent: agent_3, tick: 174}
+  task_71: {agent: agent_6, tick: 245}
+  task_72: {agent: agent_1, tick: 392}
+  task_73: {agent: agent_0, tick: 109}
+  task_74: {agent: agent_4, tick: 198}
+  task_75: {agent: agent_4, tick: 238}
+  task_76: {agent: agent_8, tick: 518}
+  task_77: {agent: agent_2, tick: 472}
+  task_78: {agent: agent_5, tick: 617}
+  task_79: {agent: agent_8, tick: 554}
+  task_80: {agent: agent_8, tick: 183}
+  task_81: {agent: agent_8, tick: 120}
+  task_82: {agent: agent_2, tick: 203}
+  task_83: {agent: agent_8, tick: 320}
+  task_84: {agent: agent_6, tick: 187}
+  task_85: {agent: agent_0, tick: 515}
+  task_86: {agent: agent_3, tick: 106}
+  task_87: {agent: agent_7, tick: 182}
+  task_88: {agent: agent_2, tick: 591}
+  task_89: {agent: agent_6, tick: 111}
+  task_90: {agent: agent_2, tick: 71}
+  task_91: {agent: agent_0, tick: 385}
+  task_92: {agent: agent_9, tick: 453}
+  task_93: {agent: agent_2, tick: 274}
+  task_94: {agent: agent_5, tick: 378}
+  task_95: {agent: agent_8, tick: 643}
+  task_96: {agent: agent_7, tick: 319}
+  task_97: {agent: agent_9, tick: 245}
+  task_98: {agent: agent_8, tick: 55}
+  task_99: {agent: agent_4, tick: 647}
+wall_time_s: 0.289124324

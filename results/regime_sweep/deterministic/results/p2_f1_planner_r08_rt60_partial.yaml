@@ -1,0 +1,111 @@
+mission: problem_2
+approach: planner
+seed: 121008
+makespan_ticks: 704
+tick_s: 1.0
+failures:
+  - {agent: agent_9, tick: 275, repaired_by: planner, cause: injected, kind: partial, capability: lidar}
+replans: {planner: 1, agents: 0}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_8, tick: 89}
+  task_1: {agent: agent_1, tick: 379}
+  task_2: {agent: agent_6, tick: 441}
+  task_3: {agent: agent_4, tick: 583}
+  task_4: {agent: agent_1, tick: 408}
+  task_5: {agent: agent_5, tick: 524}
+  task_6: {agent: agent_7, tick: 574}
+  task_7: {agent: agent_7, tick: 477}
+  task_8: {agent: agent_9, tick: 438}
+  task_9: {agent: agent_1, tick: 248}
+  task_10: {agent: agent_1, tick: 199}
+  task_11: {agent: agent_5, tick: 147}
+  task_12: {agent: agent_9, tick: 83}
+  task_13: {agent: agent_0, tick: 474}
+  task_14: {agent: agent_4, tick: 617}
+  task_15: {agent: agent_4, tick: 67}
+  task_16: {agent: agent_3, tick: 50}
+  task_17: {agent: agent_7, tick: 625}
+  task_18: {agent: agent_6, tick: 512}
+  task_19: {agent: agent_8, tick: 271}
+  task_20: {agent: agent_9, tick: 610}
+  task_21: {agent: agent_5, tick: 227}
+  task_22: {agent: agent_9, tick: 220}
+  task_23: {agent: agent_1, tick: 72}
+  task_24: {agent: agent_0, tick: 189}
+  task_25: {agent: agent_3, tick: 640}
+  task_26: {agent: agent_9, tick: 39}
+  task_27: {agent: agent_4, tick: 86}
+  task_28: {agent: agent_2, tick: 572}
+  task_29: {agent: agent_0, tick: 695}
+  task_30: {agent: agent_4, tick: 396}
+  task_31: {agent: agent_5, tick: 166}
+  task_32: {agent: agent_4, tick: 100}
+  task_33: {agent: agent_6, tick: 674}
+  task_34: {agent: agent_3, tick: 494}
+  task_35: {agent: agent_5, tick: 91}
+  task_36: {agent: agent_5, tick: 467}
+  task_37: {agent: agent_6, tick: 702}
+  task_38: {agent: agent_6, tick: 54}
+  task_39: {agent: agent_3, tick: 247}
+  task_40: {agent: agent_6, tick: 614}
+  task_41: {agent: agent_7, tick: 448}
+  task_42: {agent: agent_2, tick: 157}
+  task_43: {agent: agent_1, tick: 698}
+  task_44: {agent: agent_5, tick: 703}
+  task_45: {agent: agent_3, tick: 159}
+  task_46: {agent: agent_7, tick: 679}
+  task_47: {agent: agent_9, tick: 691}
+  task_48: {agent: agent_8, tick: 449}
+  task_49: {agent: agent_4, tick: 481}
+  task_50: {agent: agent_8, tick: 418}
+  task_51: {agent: agent_8, tick: 501}
+  task_52: {agent: agent_6, tick: 579}
+  task_53: {agent: agent_9, tick: 153}
+  task_54: {agent: agent_7, tick: 237}
+  task_55: {agent: agent_5, tick: 60}
+  task_56: {agent: agent_3, tick: 552}
+  task_57: {agent: agent_5, tick: 591}
+  task_58: {agent: agent_3, tick: 414}
+  task_59: {agent: agent_2, tick: 449}
+  task_60: {agent: agent_0, tick: 262}
+  task_61: {agent: agent_3, tick: 701}
+  task_62: {agent: agent_1, tick: 502}
+  task_63: {agent: agent_1, tick: 590}
+  task_64: {agent: agent_6, tick: 399}
+  task_65: {agent: agent_2, tick: 683}
+  task_66: {agent: agent_7, tick: 115}
+  task_67: {agent: agent_7, tick: 54}
+  task_68: {agent: agent_0, tick: 366}
+  task_69: {agent: agent_8, tick: 641}
+  task_70: {agent: agent_3, tick: 174}
+  task_71: {agent: agent_6, tick: 245}
+  task_72: {agent: agent_1, tick: 442}
+  task_73: {agent: agent_0, tick: 109}
+  task_74: {agent: agent_4, tick: 198}
+  task_75: {agent: agent_4, tick: 238}
+  task_76: {agent: agent_8, tick: 568}
+  task_77: {agent: agent_2, tick: 522}
+  task_78: {agent: agent_5, tick: 667}
+  task_79: {agent: agent_8, tick: 604}
+  task_80: {agent: agent_8, tick: 183}
+  task_81: {agent: agent_8, tick: 120}
+  task_82: {agent: agent_2, tick: 203}
+  task_83: {agent: agent_8, tick: 370}
+  task_84: {agent: agent_6, tick: 187}
+  task_85: {agent: agent_0, tick: 565}
+  task_86: {agent: agent_3, tick: 106}
+  task_87: {agent: agent_7, tick: 182}
+  task_88: {agent: agent_2, tick: 641}
+  task_89: {agent: agent_6, tick: 111}
+  task_90: {agent: agent_2, tick: 71}
+  task_91: {agent: agent_0, tick: 435}
+  task_92: {agent: agent_9, tick: 503}
+  task_93: {agent: agent_2, tick: 274}
+  task_94: {agent: agent_5, tick: 428}
+  task_95: {agent: agent_8, tick: 693}
+  task_96: {agent: agent_7, tick: 369}
+  task_97: {agent: agent_9, tick: 245}
+  task_98: {agent: agent_8, tick: 55}
+  task_99: {agent: agent_4, tick: 697}
+wall_time_s: 0.201877786

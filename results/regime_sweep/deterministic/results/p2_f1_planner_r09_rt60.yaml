@@ -1,0 +1,111 @@
+mission: problem_2
+approach: planner
+seed: 121009
+makespan_ticks: 809
+tick_s: 1.0
+failures:
+  - {agent: agent_2, tick: 381, repaired_by: planner, cause: injected, kind: full}
+replans: {planner: 1, agents: 0}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_3, tick: 317}
+  task_1: {agent: agent_1, tick: 229}
+  task_2: {agent: agent_3, tick: 769}
+  task_3: {agent: agent_4, tick: 321}
+  task_4: {agent: agent_1, tick: 46}
+  task_5: {agent: agent_6, tick: 800}
+  task_6: {agent: agent_7, tick: 202}
+  task_7: {agent: agent_0, tick: 134}
+  task_8: {agent: agent_9, tick: 795}
+  task_9: {agent: agent_7, tick: 104}
+  task_10: {agent: agent_7, tick: 727}
+  task_11: {agent: agent_5, tick: 154}
+  task_12: {agent: agent_0, tick: 277}
+  task_13: {agent: agent_8, tick: 149}
+  task_14: {agent: agent_4, tick: 285}
+  task_15: {agent: agent_8, tick: 271}
+  task_16: {agent: agent_4, tick: 254}
+  task_17: {agent: agent_9, tick: 340}
+  task_18: {agent: agent_9, tick: 609}
+  task_19: {agent: agent_8, tick: 607}
+  task_20: {agent: agent_9, tick: 285}
+  task_21: {agent: agent_3, tick: 726}
+  task_22: {agent: agent_9, tick: 544}
+  task_23: {agent: agent_1, tick: 513}
+  task_24: {agent: agent_7, tick: 595}
+  task_25: {agent: agent_3, tick: 168}
+  task_26: {agent: agent_9, tick: 39}
+  task_27: {agent: agent_5, tick: 661}
+  task_28: {agent: agent_6, tick: 325}
+  task_29: {agent: agent_6, tick: 602}
+  task_30: {agent: agent_5, tick: 545}
+  task_31: {agent: agent_7, tick: 291}
+  task_32: {agent: agent_3, tick: 550}
+  task_33: {agent: agent_6, tick: 522}
+  task_34: {agent: agent_4, tick: 632}
+  task_35: {agent: agent_5, tick: 236}
+  task_36: {agent: agent_5, tick: 105}
+  task_37: {agent: agent_0, tick: 233}
+  task_38: {agent: agent_3, tick: 497}
+  task_39: {agent: agent_4, tick: 804}
+  task_40: {agent: agent_5, tick: 345}
+  task_41: {agent: agent_7, tick: 465}
+  task_42: {agent: agent_6, tick: 225}
+  task_43: {agent: agent_1, tick: 708}
+  task_44: {agent: agent_4, tick: 765}
+  task_45: {agent: agent_0, tick: 59}
+  task_46: {agent: agent_9, tick: 169}
+  task_47: {agent: agent_0, tick: 774}
+  task_48: {agent: agent_8, tick: 168}
+  task_49: {agent: agent_5, tick: 630}
+  task_50: {agent: agent_8, tick: 214}
+  task_51: {agent: agent_9, tick: 198}
+  task_52: {agent: agent_9, tick: 80}
+  task_53: {agent: agent_3, tick: 808}
+  task_54: {agent: agent_0, tick: 198}
+  task_55: {agent: agent_5, tick: 299}
+  task_56: {agent: agent_8, tick: 726}
+  task_57: {agent: agent_2, tick: 241}
+  task_58: {agent: agent_4, tick: 488}
+  task_59: {agent: agent_4, tick: 549}
+  task_60: {agent: agent_9, tick: 143}
+  task_61: {agent: agent_9, tick: 740}
+  task_62: {agent: agent_1, tick: 632}
+  task_63: {agent: agent_1, tick: 178}
+  task_64: {agent: agent_5, tick: 501}
+  task_65: {agent: agent_3, tick: 356}
+  task_66: {agent: agent_0, tick: 532}
+  task_67: {agent: agent_1, tick: 104}
+  task_68: {agent: agent_7, tick: 246}
+  task_69: {agent: agent_8, tick: 49}
+  task_70: {agent: agent_6, tick: 16}
+  task_71: {agent: agent_3, tick: 129}
+  task_72: {agent: agent_0, tick: 624}
+  task_73: {agent: agent_6, tick: 702}
+  task_74: {agent: agent_5, tick: 215}
+  task_75: {agent: agent_5, tick: 62}
+  task_76: {agent: agent_3, tick: 64}
+  task_77: {agent: agent_4, tick: 95}
+  task_78: {agent: agent_2, tick: 317}
+  task_79: {agent: agent_8, tick: 83}
+  task_80: {agent: agent_8, tick: 496}
+  task_81: {agent: agent_0, tick: 100}
+  task_82: {agent: agent_6, tick: 161}
+  task_83: {agent: agent_0, tick: 574}
+  task_84: {agent: agent_2, tick: 156}
+  task_85: {agent: agent_8, tick: 807}
+  task_86: {agent: agent_5, tick: 808}
+  task_87: {agent: agent_0, tick: 679}
+  task_88: {agent: agent_4, tick: 171}
+  task_89: {agent: agent_6, tick: 85}
+  task_90: {agent: agent_2, tick: 71}
+  task_91: {agent: agent_3, tick: 628}
+  task_92: {agent: agent_3, tick: 214}
+  task_93: {agent: agent_3, tick: 659}
+  task_94: {agent: agent_4, tick: 676}
+  task_95: {agent: agent_8, tick: 534}
+  task_96: {agent: agent_0, tick: 324}
+  task_97: {agent: agent_1, tick: 299}
+  task_98: {agent: agent_3, tick: 283}
+  task_99: {agent: agent_5, tick: 775}
+wall_time_s: 0.211976681

@@ -1,0 +1,111 @@
+mission: problem_2
+approach: planner
+seed: 121010
+makespan_ticks: 669
+tick_s: 1.0
+failures:
+  - {agent: agent_6, tick: 423, repaired_by: planner, cause: injected, kind: full}
+replans: {planner: 1, agents: 0}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_3, tick: 278}
+  task_1: {agent: agent_9, tick: 131}
+  task_2: {agent: agent_5, tick: 176}
+  task_3: {agent: agent_3, tick: 38}
+  task_4: {agent: agent_0, tick: 231}
+  task_5: {agent: agent_4, tick: 667}
+  task_6: {agent: agent_1, tick: 616}
+  task_7: {agent: agent_7, tick: 536}
+  task_8: {agent: agent_9, tick: 225}
+  task_9: {agent: agent_1, tick: 242}
+  task_10: {agent: agent_1, tick: 294}
+  task_11: {agent: agent_4, tick: 600}
+  task_12: {agent: agent_0, tick: 424}
+  task_13: {agent: agent_9, tick: 387}
+  task_14: {agent: agent_3, tick: 592}
+  task_15: {agent: agent_3, tick: 462}
+  task_16: {agent: agent_3, tick: 82}
+  task_17: {agent: agent_9, tick: 582}
+  task_18: {agent: agent_8, tick: 662}
+  task_19: {agent: agent_3, tick: 168}
+  task_20: {agent: agent_8, tick: 273}
+  task_21: {agent: agent_5, tick: 99}
+  task_22: {agent: agent_9, tick: 480}
+  task_23: {agent: agent_7, tick: 319}
+  task_24: {agent: agent_1, tick: 72}
+  task_25: {agent: agent_2, tick: 579}
+  task_26: {agent: agent_0, tick: 496}
+  task_27: {agent: agent_4, tick: 40}
+  task_28: {agent: agent_6, tick: 122}
+  task_29: {agent: agent_0, tick: 64}
+  task_30: {agent: agent_6, tick: 333}
+  task_31: {agent: agent_7, tick: 359}
+  task_32: {agent: agent_4, tick: 24}
+  task_33: {agent: agent_4, tick: 412}
+  task_34: {agent: agent_5, tick: 652}
+  task_35: {agent: agent_8, tick: 339}
+  task_36: {agent: agent_5, tick: 608}
+  task_37: {agent: agent_0, tick: 455}
+  task_38: {agent: agent_2, tick: 95}
+  task_39: {agent: agent_3, tick: 668}
+  task_40: {agent: agent_5, tick: 406}
+  task_41: {agent: agent_7, tick: 28}
+  task_42: {agent: agent_2, tick: 539}
+  task_43: {agent: agent_7, tick: 122}
+  task_44: {agent: agent_8, tick: 505}
+  task_45: {agent: agent_6, tick: 51}
+  task_46: {agent: agent_1, tick: 124}
+  task_47: {agent: agent_0, tick: 374}
+  task_48: {agent: agent_6, tick: 309}
+  task_49: {agent: agent_8, tick: 143}
+  task_50: {agent: agent_8, tick: 82}
+  task_51: {agent: agent_0, tick: 537}
+  task_52: {agent: agent_4, tick: 461}
+  task_53: {agent: agent_0, tick: 575}
+  task_54: {agent: agent_0, tick: 311}
+  task_55: {agent: agent_5, tick: 309}
+  task_56: {agent: agent_5, tick: 143}
+  task_57: {agent: agent_2, tick: 293}
+  task_58: {agent: agent_5, tick: 373}
+  task_59: {agent: agent_2, tick: 358}
+  task_60: {agent: agent_9, tick: 651}
+  task_61: {agent: agent_9, tick: 277}
+  task_62: {agent: agent_1, tick: 482}
+  task_63: {agent: agent_1, tick: 364}
+  task_64: {agent: agent_6, tick: 400}
+  task_65: {agent: agent_3, tick: 239}
+  task_66: {agent: agent_7, tick: 63}
+  task_67: {agent: agent_1, tick: 515}
+  task_68: {agent: agent_1, tick: 165}
+  task_69: {agent: agent_4, tick: 505}
+  task_70: {agent: agent_6, tick: 66}
+  task_71: {agent: agent_0, tick: 203}
+  task_72: {agent: agent_0, tick: 265}
+  task_73: {agent: agent_9, tick: 62}
+  task_74: {agent: agent_8, tick: 391}
+  task_75: {agent: agent_5, tick: 565}
+  task_76: {agent: agent_5, tick: 496}
+  task_77: {agent: agent_2, tick: 157}
+  task_78: {agent: agent_2, tick: 249}
+  task_79: {agent: agent_5, tick: 429}
+  task_80: {agent: agent_4, tick: 177}
+  task_81: {agent: agent_4, tick: 114}
+  task_82: {agent: agent_3, tick: 384}
+  task_83: {agent: agent_9, tick: 319}
+  task_84: {agent: agent_3, tick: 530}
+  task_85: {agent: agent_0, tick: 650}
+  task_86: {agent: agent_4, tick: 323}
+  task_87: {agent: agent_7, tick: 480}
+  task_88: {agent: agent_4, tick: 221}
+  task_89: {agent: agent_6, tick: 188}
+  task_90: {agent: agent_2, tick: 649}
+  task_91: {agent: agent_6, tick: 289}
+  task_92: {agent: agent_0, tick: 139}
+  task_93: {agent: agent_2, tick: 434}
+  task_94: {agent: agent_5, tick: 238}
+  task_95: {agent: agent_3, tick: 203}
+  task_96: {agent: agent_7, tick: 200}
+  task_97: {agent: agent_8, tick: 602}
+  task_98: {agent: agent_3, tick: 327}
+  task_99: {agent: agent_4, tick: 291}
+wall_time_s: 0.222514986

@@ -1,0 +1,111 @@
+mission: problem_2
+approach: planner
+seed: 121011
+makespan_ticks: 725
+tick_s: 1.0
+failures:
+  - {agent: agent_7, tick: 406, repaired_by: planner, cause: injected, kind: full}
+replans: {planner: 1, agents: 0}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_5, tick: 487}
+  task_1: {agent: agent_8, tick: 343}
+  task_2: {agent: agent_6, tick: 642}
+  task_3: {agent: agent_2, tick: 219}
+  task_4: {agent: agent_7, tick: 163}
+  task_5: {agent: agent_6, tick: 544}
+  task_6: {agent: agent_1, tick: 197}
+  task_7: {agent: agent_7, tick: 219}
+  task_8: {agent: agent_0, tick: 338}
+  task_9: {agent: agent_7, tick: 104}
+  task_10: {agent: agent_8, tick: 486}
+  task_11: {agent: agent_8, tick: 691}
+  task_12: {agent: agent_9, tick: 135}
+  task_13: {agent: agent_4, tick: 339}
+  task_14: {agent: agent_3, tick: 632}
+  task_15: {agent: agent_3, tick: 314}
+  task_16: {agent: agent_3, tick: 66}
+  task_17: {agent: agent_1, tick: 77}
+  task_18: {agent: agent_0, tick: 505}
+  task_19: {agent: agent_5, tick: 371}
+  task_20: {agent: agent_3, tick: 128}
+  task_21: {agent: agent_8, tick: 635}
+  task_22: {agent: agent_9, tick: 257}
+  task_23: {agent: agent_1, tick: 330}
+  task_24: {agent: agent_7, tick: 351}
+  task_25: {agent: agent_6, tick: 146}
+  task_26: {agent: agent_6, tick: 298}
+  task_27: {agent: agent_8, tick: 421}
+  task_28: {agent: agent_2, tick: 492}
+  task_29: {agent: agent_4, tick: 245}
+  task_30: {agent: agent_3, tick: 469}
+  task_31: {agent: agent_1, tick: 253}
+  task_32: {agent: agent_3, tick: 338}
+  task_33: {agent: agent_2, tick: 363}
+  task_34: {agent: agent_5, tick: 666}
+  task_35: {agent: agent_5, tick: 249}
+  task_36: {agent: agent_5, tick: 698}
+  task_37: {agent: agent_9, tick: 91}
+  task_38: {agent: agent_4, tick: 134}
+  task_39: {agent: agent_2, tick: 611}
+  task_40: {agent: agent_6, tick: 341}
+  task_41: {agent: agent_0, tick: 610}
+  task_42: {agent: agent_3, tick: 277}
+  task_43: {agent: agent_9, tick: 679}
+  task_44: {agent: agent_5, tick: 62}
+  task_45: {agent: agent_0, tick: 722}
+  task_46: {agent: agent_9, tick: 544}
+  task_47: {agent: agent_0, tick: 88}
+  task_48: {agent: agent_4, tick: 309}
+  task_49: {agent: agent_8, tick: 539}
+  task_50: {agent: agent_8, tick: 391}
+  task_51: {agent: agent_9, tick: 572}
+  task_52: {agent: agent_8, tick: 135}
+  task_53: {agent: agent_6, tick: 487}
+  task_54: {agent: agent_1, tick: 458}
+  task_55: {agent: agent_8, tick: 195}
+  task_56: {agent: agent_4, tick: 388}
+  task_57: {agent: agent_6, tick: 251}
+  task_58: {agent: agent_8, tick: 109}
+  task_59: {agent: agent_2, tick: 299}
+  task_60: {agent: agent_3, tick: 569}
+  task_61: {agent: agent_0, tick: 283}
+  task_62: {agent: agent_5, tick: 458}
+  task_63: {agent: agent_1, tick: 654}
+  task_64: {agent: agent_6, tick: 600}
+  task_65: {agent: agent_2, tick: 720}
+  task_66: {agent: agent_9, tick: 723}
+  task_67: {agent: agent_1, tick: 701}
+  task_68: {agent: agent_1, tick: 137}
+  task_69: {agent: agent_4, tick: 83}
+  task_70: {agent: agent_2, tick: 663}
+  task_71: {agent: agent_9, tick: 488}
+  task_72: {agent: agent_9, tick: 615}
+  task_73: {agent: agent_9, tick: 62}
+  task_74: {agent: agent_8, tick: 300}
+  task_75: {agent: agent_8, tick: 244}
+  task_76: {agent: agent_4, tick: 50}
+  task_77: {agent: agent_2, tick: 550}
+  task_78: {agent: agent_5, tick: 132}
+  task_79: {agent: agent_3, tick: 16}
+  task_80: {agent: agent_4, tick: 599}
+  task_81: {agent: agent_0, tick: 645}
+  task_82: {agent: agent_2, tick: 142}
+  task_83: {agent: agent_6, tick: 65}
+  task_84: {agent: agent_3, tick: 715}
+  task_85: {agent: agent_6, tick: 708}
+  task_86: {agent: agent_4, tick: 180}
+  task_87: {agent: agent_0, tick: 177}
+  task_88: {agent: agent_4, tick: 643}
+  task_89: {agent: agent_3, tick: 181}
+  task_90: {agent: agent_2, tick: 71}
+  task_91: {agent: agent_9, tick: 367}
+  task_92: {agent: agent_6, tick: 114}
+  task_93: {agent: agent_3, tick: 504}
+  task_94: {agent: agent_5, tick: 225}
+  task_95: {agent: agent_5, tick: 406}
+  task_96: {agent: agent_1, tick: 513}
+  task_97: {agent: agent_5, tick: 724}
+  task_98: {agent: agent_5, tick: 536}
+  task_99: {agent: agent_4, tick: 713}
+wall_time_s: 0.202011674

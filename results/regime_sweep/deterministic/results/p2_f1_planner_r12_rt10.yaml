@@ -1,0 +1,111 @@
+mission: problem_2
+approach: planner
+seed: 121012
+makespan_ticks: 762
+tick_s: 1.0
+failures:
+  - {agent: agent_3, tick: 156, repaired_by: planner, cause: injected, kind: full}
+replans: {planner: 1, agents: 0}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_8, tick: 409}
+  task_1: {agent: agent_0, tick: 709}
+  task_2: {agent: agent_6, tick: 389}
+  task_3: {agent: agent_6, tick: 674}
+  task_4: {agent: agent_1, tick: 154}
+  task_5: {agent: agent_6, tick: 228}
+  task_6: {agent: agent_1, tick: 134}
+  task_7: {agent: agent_7, tick: 759}
+  task_8: {agent: agent_9, tick: 433}
+  task_9: {agent: agent_9, tick: 368}
+  task_10: {agent: agent_9, tick: 319}
+  task_11: {agent: agent_8, tick: 654}
+  task_12: {agent: agent_0, tick: 610}
+  task_13: {agent: agent_4, tick: 397}
+  task_14: {agent: agent_2, tick: 197}
+  task_15: {agent: agent_5, tick: 354}
+  task_16: {agent: agent_8, tick: 539}
+  task_17: {agent: agent_7, tick: 707}
+  task_18: {agent: agent_6, tick: 362}
+  task_19: {agent: agent_5, tick: 679}
+  task_20: {agent: agent_0, tick: 334}
+  task_21: {agent: agent_4, tick: 134}
+  task_22: {agent: agent_8, tick: 751}
+  task_23: {agent: agent_1, tick: 376}
+  task_24: {agent: agent_7, tick: 619}
+  task_25: {agent: agent_5, tick: 387}
+  task_26: {agent: agent_9, tick: 39}
+  task_27: {agent: agent_5, tick: 516}
+  task_28: {agent: agent_2, tick: 436}
+  task_29: {agent: agent_8, tick: 62}
+  task_30: {agent: agent_6, tick: 487}
+  task_31: {agent: agent_0, tick: 211}
+  task_32: {agent: agent_5, tick: 305}
+  task_33: {agent: agent_2, tick: 557}
+  task_34: {agent: agent_4, tick: 461}
+  task_35: {agent: agent_3, tick: 88}
+  task_36: {agent: agent_8, tick: 692}
+  task_37: {agent: agent_0, tick: 641}
+  task_38: {agent: agent_6, tick: 66}
+  task_39: {agent: agent_2, tick: 761}
+  task_40: {agent: agent_3, tick: 37}
+  task_41: {agent: agent_1, tick: 477}
+  task_42: {agent: agent_5, tick: 594}
+  task_43: {agent: agent_7, tick: 139}
+  task_44: {agent: agent_5, tick: 139}
+  task_45: {agent: agent_0, tick: 514}
+  task_46: {agent: agent_1, tick: 33}
+  task_47: {agent: agent_9, tick: 636}
+  task_48: {agent: agent_4, tick: 368}
+  task_49: {agent: agent_5, tick: 485}
+  task_50: {agent: agent_5, tick: 424}
+  task_51: {agent: agent_9, tick: 695}
+  task_52: {agent: agent_9, tick: 133}
+  task_53: {agent: agent_4, tick: 480}
+  task_54: {agent: agent_0, tick: 565}
+  task_55: {agent: agent_5, tick: 253}
+  task_56: {agent: agent_4, tick: 79}
+  task_57: {agent: agent_5, tick: 91}
+  task_58: {agent: agent_5, tick: 58}
+  task_59: {agent: agent_2, tick: 627}
+  task_60: {agent: agent_9, tick: 751}
+  task_61: {agent: agent_4, tick: 247}
+  task_62: {agent: agent_7, tick: 476}
+  task_63: {agent: agent_9, tick: 498}
+  task_64: {agent: agent_6, tick: 554}
+  task_65: {agent: agent_2, tick: 74}
+  task_66: {agent: agent_0, tick: 394}
+  task_67: {agent: agent_1, tick: 223}
+  task_68: {agent: agent_1, tick: 74}
+  task_69: {agent: agent_8, tick: 92}
+  task_70: {agent: agent_6, tick: 16}
+  task_71: {agent: agent_6, tick: 758}
+  task_72: {agent: agent_0, tick: 353}
+  task_73: {agent: agent_9, tick: 96}
+  task_74: {agent: agent_4, tick: 536}
+  task_75: {agent: agent_8, tick: 205}
+  task_76: {agent: agent_8, tick: 288}
+  task_77: {agent: agent_2, tick: 494}
+  task_78: {agent: agent_2, tick: 708}
+  task_79: {agent: agent_8, tick: 565}
+  task_80: {agent: agent_4, tick: 745}
+  task_81: {agent: agent_0, tick: 436}
+  task_82: {agent: agent_2, tick: 338}
+  task_83: {agent: agent_9, tick: 200}
+  task_84: {agent: agent_2, tick: 281}
+  task_85: {agent: agent_6, tick: 296}
+  task_86: {agent: agent_8, tick: 473}
+  task_87: {agent: agent_7, tick: 63}
+  task_88: {agent: agent_4, tick: 678}
+  task_89: {agent: agent_2, tick: 144}
+  task_90: {agent: agent_4, tick: 315}
+  task_91: {agent: agent_0, tick: 123}
+  task_92: {agent: agent_9, tick: 249}
+  task_93: {agent: agent_6, tick: 458}
+  task_94: {agent: agent_6, tick: 596}
+  task_95: {agent: agent_4, tick: 635}
+  task_96: {agent: agent_7, tick: 254}
+  task_97: {agent: agent_7, tick: 353}
+  task_98: {agent: agent_8, tick: 375}
+  task_99: {agent: agent_5, tick: 752}
+wall_time_s: 0.225897861

@@ -1,0 +1,111 @@
+mission: problem_2
+approach: planner
+seed: 121012
+makespan_ticks: 852
+tick_s: 1.0
+failures:
+  - {agent: agent_3, tick: 156, repaired_by: planner, cause: injected, kind: full}
+replans: {planner: 1, agents: 0}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_8, tick: 499}
+  task_1: {agent: agent_0, tick: 799}
+  task_2: {agent: agent_6, tick: 479}
+  task_3: {agent: agent_6, tick: 764}
+  task_4: {agent: agent_1, tick: 154}
+  task_5: {agent: agent_6, tick: 318}
+  task_6: {agent: agent_1, tick: 134}
+  task_7: {agent: agent_7, tick: 849}
+  task_8: {agent: agent_9, tick: 523}
+  task_9: {agent: agent_9, tick: 458}
+  task_10: {agent: agent_9, tick: 409}
+  task_11: {agent: agent_8, tick: 744}
+  task_12: {agent: agent_0, tick: 700}
+  task_13: {agent: agent_4, tick: 487}
+  task_14: {agent: agent_2, tick: 287}
+  task_15: {agent: agent_5, tick: 444}
+  task_16: {agent: agent_8, tick: 629}
+  task_17: {agent: agent_7, tick: 797}
+  task_18: {agent: agent_6, tick: 452}
+  task_19: {agent: agent_5, tick: 769}
+  task_20: {agent: agent_0, tick: 424}
+  task_21: {agent: agent_4, tick: 134}
+  task_22: {agent: agent_8, tick: 841}
+  task_23: {agent: agent_1, tick: 466}
+  task_24: {agent: agent_7, tick: 709}
+  task_25: {agent: agent_5, tick: 477}
+  task_26: {agent: agent_9, tick: 39}
+  task_27: {agent: agent_5, tick: 606}
+  task_28: {agent: agent_2, tick: 526}
+  task_29: {agent: agent_8, tick: 62}
+  task_30: {agent: agent_6, tick: 577}
+  task_31: {agent: agent_0, tick: 301}
+  task_32: {agent: agent_5, tick: 395}
+  task_33: {agent: agent_2, tick: 647}
+  task_34: {agent: agent_4, tick: 551}
+  task_35: {agent: agent_3, tick: 88}
+  task_36: {agent: agent_8, tick: 782}
+  task_37: {agent: agent_0, tick: 731}
+  task_38: {agent: agent_6, tick: 66}
+  task_39: {agent: agent_2, tick: 851}
+  task_40: {agent: agent_3, tick: 37}
+  task_41: {agent: agent_1, tick: 567}
+  task_42: {agent: agent_5, tick: 684}
+  task_43: {agent: agent_7, tick: 139}
+  task_44: {agent: agent_5, tick: 139}
+  task_45: {agent: agent_0, tick: 604}
+  task_46: {agent: agent_1, tick: 33}
+  task_47: {agent: agent_9, tick: 726}
+  task_48: {agent: agent_4, tick: 458}
+  task_49: {agent: agent_5, tick: 575}
+  task_50: {agent: agent_5, tick: 514}
+  task_51: {agent: agent_9, tick: 785}
+  task_52: {agent: agent_9, tick: 133}
+  task_53: {agent: agent_4, tick: 570}
+  task_54: {agent: agent_0, tick: 655}
+  task_55: {agent: agent_5, tick: 343}
+  task_56: {agent: agent_4, tick: 79}
+  task_57: {agent: agent_5, tick: 91}
+  task_58: {agent: agent_5, tick: 58}
+  task_59: {agent: agent_2, tick: 717}
+  task_60: {agent: agent_9, tick: 841}
+  task_61: {agent: agent_4, tick: 337}
+  task_62: {agent: agent_7, tick: 566}
+  task_63: {agent: agent_9, tick: 588}
+  task_64: {agent: agent_6, tick: 644}
+  task_65: {agent: agent_2, tick: 74}
+  task_66: {agent: agent_0, tick: 484}
+  task_67: {agent: agent_1, tick: 313}
+  task_68: {agent: agent_1, tick: 74}
+  task_69: {agent: agent_8, tick: 92}
+  task_70: {agent: agent_6, tick: 16}
+  task_71: {agent: agent_6, tick: 848}
+  task_72: {agent: agent_0, tick: 443}
+  task_73: {agent: agent_9, tick: 96}
+  task_74: {agent: agent_4, tick: 626}
+  task_75: {agent: agent_8, tick: 295}
+  task_76: {agent: agent_8, tick: 378}
+  task_77: {agent: agent_2, tick: 584}
+  task_78: {agent: agent_2, tick: 798}
+  task_79: {agent: agent_8, tick: 655}
+  task_80: {agent: agent_4, tick: 835}
+  task_81: {agent: agent_0, tick: 526}
+  task_82: {agent: agent_2, tick: 428}
+  task_83: {agent: agent_9, tick: 290}
+  task_84: {agent: agent_2, tick: 371}
+  task_85: {agent: agent_6, tick: 386}
+  task_86: {agent: agent_8, tick: 563}
+  task_87: {agent: agent_7, tick: 63}
+  task_88: {agent: agent_4, tick: 768}
+  task_89: {agent: agent_2, tick: 144}
+  task_90: {agent: agent_4, tick: 405}
+  task_91: {agent: agent_0, tick: 123}
+  task_92: {agent: agent_9, tick: 339}
+  task_93: {agent: agent_6, tick: 548}
+  task_94: {agent: agent_6, tick: 686}
+  task_95: {agent: agent_4, tick: 725}
+  task_96: {agent: agent_7, tick: 344}
+  task_97: {agent: agent_7, tick: 443}
+  task_98: {agent: agent_8, tick: 465}
+  task_99: {agent: agent_5, tick: 842}
+wall_time_s: 0.22928384

@@ -1,0 +1,111 @@
+mission: problem_2
+approach: planner
+seed: 121012
+makespan_ticks: 821
+tick_s: 1.0
+failures:
+  - {agent: agent_4, tick: 156, repaired_by: planner, cause: injected, kind: partial, capability: gripper}
+replans: {planner: 1, agents: 0}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_4, tick: 820}
+  task_1: {agent: agent_0, tick: 493}
+  task_2: {agent: agent_6, tick: 680}
+  task_3: {agent: agent_2, tick: 288}
+  task_4: {agent: agent_1, tick: 154}
+  task_5: {agent: agent_3, tick: 408}
+  task_6: {agent: agent_1, tick: 134}
+  task_7: {agent: agent_8, tick: 724}
+  task_8: {agent: agent_8, tick: 540}
+  task_9: {agent: agent_8, tick: 475}
+  task_10: {agent: agent_7, tick: 567}
+  task_11: {agent: agent_4, tick: 346}
+  task_12: {agent: agent_0, tick: 340}
+  task_13: {agent: agent_4, tick: 293}
+  task_14: {agent: agent_2, tick: 618}
+  task_15: {agent: agent_8, tick: 600}
+  task_16: {agent: agent_5, tick: 416}
+  task_17: {agent: agent_7, tick: 661}
+  task_18: {agent: agent_8, tick: 372}
+  task_19: {agent: agent_8, tick: 693}
+  task_20: {agent: agent_4, tick: 636}
+  task_21: {agent: agent_4, tick: 134}
+  task_22: {agent: agent_0, tick: 595}
+  task_23: {agent: agent_9, tick: 415}
+  task_24: {agent: agent_7, tick: 768}
+  task_25: {agent: agent_2, tick: 481}
+  task_26: {agent: agent_9, tick: 39}
+  task_27: {agent: agent_3, tick: 813}
+  task_28: {agent: agent_2, tick: 676}
+  task_29: {agent: agent_8, tick: 62}
+  task_30: {agent: agent_6, tick: 738}
+  task_31: {agent: agent_9, tick: 322}
+  task_32: {agent: agent_3, tick: 570}
+  task_33: {agent: agent_6, tick: 407}
+  task_34: {agent: agent_8, tick: 305}
+  task_35: {agent: agent_3, tick: 88}
+  task_36: {agent: agent_4, tick: 385}
+  task_37: {agent: agent_6, tick: 507}
+  task_38: {agent: agent_6, tick: 66}
+  task_39: {agent: agent_2, tick: 740}
+  task_40: {agent: agent_3, tick: 37}
+  task_41: {agent: agent_0, tick: 785}
+  task_42: {agent: agent_2, tick: 441}
+  task_43: {agent: agent_7, tick: 139}
+  task_44: {agent: agent_5, tick: 139}
+  task_45: {agent: agent_9, tick: 818}
+  task_46: {agent: agent_1, tick: 33}
+  task_47: {agent: agent_4, tick: 550}
+  task_48: {agent: agent_0, tick: 648}
+  task_49: {agent: agent_3, tick: 781}
+  task_50: {agent: agent_3, tick: 546}
+  task_51: {agent: agent_8, tick: 792}
+  task_52: {agent: agent_9, tick: 133}
+  task_53: {agent: agent_9, tick: 353}
+  task_54: {agent: agent_0, tick: 372}
+  task_55: {agent: agent_3, tick: 328}
+  task_56: {agent: agent_4, tick: 79}
+  task_57: {agent: agent_5, tick: 91}
+  task_58: {agent: agent_5, tick: 58}
+  task_59: {agent: agent_5, tick: 337}
+  task_60: {agent: agent_6, tick: 317}
+  task_61: {agent: agent_9, tick: 682}
+  task_62: {agent: agent_1, tick: 350}
+  task_63: {agent: agent_9, tick: 619}
+  task_64: {agent: agent_6, tick: 638}
+  task_65: {agent: agent_2, tick: 74}
+  task_66: {agent: agent_0, tick: 431}
+  task_67: {agent: agent_1, tick: 313}
+  task_68: {agent: agent_1, tick: 74}
+  task_69: {agent: agent_8, tick: 92}
+  task_70: {agent: agent_6, tick: 16}
+  task_71: {agent: agent_6, tick: 814}
+  task_72: {agent: agent_5, tick: 437}
+  task_73: {agent: agent_9, tick: 96}
+  task_74: {agent: agent_3, tick: 470}
+  task_75: {agent: agent_4, tick: 432}
+  task_76: {agent: agent_5, tick: 504}
+  task_77: {agent: agent_6, tick: 469}
+  task_78: {agent: agent_2, tick: 820}
+  task_79: {agent: agent_5, tick: 365}
+  task_80: {agent: agent_4, tick: 769}
+  task_81: {agent: agent_0, tick: 749}
+  task_82: {agent: agent_2, tick: 377}
+  task_83: {agent: agent_3, tick: 590}
+  task_84: {agent: agent_2, tick: 556}
+  task_85: {agent: agent_9, tick: 486}
+  task_86: {agent: agent_4, tick: 685}
+  task_87: {agent: agent_7, tick: 63}
+  task_88: {agent: agent_5, tick: 722}
+  task_89: {agent: agent_2, tick: 144}
+  task_90: {agent: agent_3, tick: 715}
+  task_91: {agent: agent_0, tick: 123}
+  task_92: {agent: agent_3, tick: 639}
+  task_93: {agent: agent_5, tick: 552}
+  task_94: {agent: agent_6, tick: 594}
+  task_95: {agent: agent_5, tick: 820}
+  task_96: {agent: agent_7, tick: 344}
+  task_97: {agent: agent_7, tick: 443}
+  task_98: {agent: agent_5, tick: 656}
+  task_99: {agent: agent_5, tick: 792}
+wall_time_s: 0.23424056

@@ -1,0 +1,111 @@
+mission: problem_2
+approach: planner
+seed: 121012
+makespan_ticks: 731
+tick_s: 1.0
+failures:
+  - {agent: agent_4, tick: 156, repaired_by: planner, cause: injected, kind: partial, capability: gripper}
+replans: {planner: 1, agents: 0}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_4, tick: 730}
+  task_1: {agent: agent_0, tick: 403}
+  task_2: {agent: agent_6, tick: 590}
+  task_3: {agent: agent_2, tick: 198}
+  task_4: {agent: agent_1, tick: 154}
+  task_5: {agent: agent_3, tick: 318}
+  task_6: {agent: agent_1, tick: 134}
+  task_7: {agent: agent_8, tick: 634}
+  task_8: {agent: agent_8, tick: 450}
+  task_9: {agent: agent_8, tick: 385}
+  task_10: {agent: agent_7, tick: 477}
+  task_11: {agent: agent_4, tick: 256}
+  task_12: {agent: agent_0, tick: 250}
+  task_13: {agent: agent_4, tick: 203}
+  task_14: {agent: agent_2, tick: 528}
+  task_15: {agent: agent_8, tick: 510}
+  task_16: {agent: agent_5, tick: 326}
+  task_17: {agent: agent_7, tick: 571}
+  task_18: {agent: agent_8, tick: 282}
+  task_19: {agent: agent_8, tick: 603}
+  task_20: {agent: agent_4, tick: 546}
+  task_21: {agent: agent_4, tick: 134}
+  task_22: {agent: agent_0, tick: 505}
+  task_23: {agent: agent_9, tick: 325}
+  task_24: {agent: agent_7, tick: 678}
+  task_25: {agent: agent_2, tick: 391}
+  task_26: {agent: agent_9, tick: 39}
+  task_27: {agent: agent_3, tick: 723}
+  task_28: {agent: agent_2, tick: 586}
+  task_29: {agent: agent_8, tick: 62}
+  task_30: {agent: agent_6, tick: 648}
+  task_31: {agent: agent_9, tick: 232}
+  task_32: {agent: agent_3, tick: 480}
+  task_33: {agent: agent_6, tick: 317}
+  task_34: {agent: agent_8, tick: 215}
+  task_35: {agent: agent_3, tick: 88}
+  task_36: {agent: agent_4, tick: 295}
+  task_37: {agent: agent_6, tick: 417}
+  task_38: {agent: agent_6, tick: 66}
+  task_39: {agent: agent_2, tick: 650}
+  task_40: {agent: agent_3, tick: 37}
+  task_41: {agent: agent_0, tick: 695}
+  task_42: {agent: agent_2, tick: 351}
+  task_43: {agent: agent_7, tick: 139}
+  task_44: {agent: agent_5, tick: 139}
+  task_45: {agent: agent_9, tick: 728}
+  task_46: {agent: agent_1, tick: 33}
+  task_47: {agent: agent_4, tick: 460}
+  task_48: {agent: agent_0, tick: 558}
+  task_49: {agent: agent_3, tick: 691}
+  task_50: {agent: agent_3, tick: 456}
+  task_51: {agent: agent_8, tick: 702}
+  task_52: {agent: agent_9, tick: 133}
+  task_53: {agent: agent_9, tick: 263}
+  task_54: {agent: agent_0, tick: 282}
+  task_55: {agent: agent_3, tick: 238}
+  task_56: {agent: agent_4, tick: 79}
+  task_57: {agent: agent_5, tick: 91}
+  task_58: {agent: agent_5, tick: 58}
+  task_59: {agent: agent_5, tick: 247}
+  task_60: {agent: agent_6, tick: 227}
+  task_61: {agent: agent_9, tick: 592}
+  task_62: {agent: agent_1, tick: 260}
+  task_63: {agent: agent_9, tick: 529}
+  task_64: {agent: agent_6, tick: 548}
+  task_65: {agent: agent_2, tick: 74}
+  task_66: {agent: agent_0, tick: 341}
+  task_67: {agent: agent_1, tick: 223}
+  task_68: {agent: agent_1, tick: 74}
+  task_69: {agent: agent_8, tick: 92}
+  task_70: {agent: agent_6, tick: 16}
+  task_71: {agent: agent_6, tick: 724}
+  task_72: {agent: agent_5, tick: 347}
+  task_73: {agent: agent_9, tick: 96}
+  task_74: {agent: agent_3, tick: 380}
+  task_75: {agent: agent_4, tick: 342}
+  task_76: {agent: agent_5, tick: 414}
+  task_77: {agent: agent_6, tick: 379}
+  task_78: {agent: agent_2, tick: 730}
+  task_79: {agent: agent_5, tick: 275}
+  task_80: {agent: agent_4, tick: 679}
+  task_81: {agent: agent_0, tick: 659}
+  task_82: {agent: agent_2, tick: 287}
+  task_83: {agent: agent_3, tick: 500}
+  task_84: {agent: agent_2, tick: 466}
+  task_85: {agent: agent_9, tick: 396}
+  task_86: {agent: agent_4, tick: 595}
+  task_87: {agent: agent_7, tick: 63}
+  task_88: {agent: agent_5, tick: 632}
+  task_89: {agent: agent_2, tick: 144}
+  task_90: {agent: agent_3, tick: 625}
+  task_91: {agent: agent_0, tick: 123}
+  task_92: {agent: agent_3, tick: 549}
+  task_93: {agent: agent_5, tick: 462}
+  task_94: {agent: agent_6, tick: 504}
+  task_95: {agent: agent_5, tick: 730}
+  task_96: {agent: agent_7, tick: 254}
+  task_97: {agent: agent_7, tick: 353}
+  task_98: {agent: agent_5, tick: 566}
+  task_99: {agent: agent_5, tick: 702}
+wall_time_s: 0.212497883

@@ -1,0 +1,111 @@
+mission: problem_2
+approach: planner
+seed: 121012
+makespan_ticks: 754
+tick_s: 1.0
+failures:
+  - {agent: agent_3, tick: 156, repaired_by: planner, cause: injected, kind: full}
+replans: {planner: 1, agents: 0}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_8, tick: 401}
+  task_1: {agent: agent_0, tick: 701}
+  task_2: {agent: agent_6, tick: 381}
+  task_3: {agent: agent_6, tick: 666}
+  task_4: {agent: agent_1, tick: 154}
+  task_5: {agent: agent_6, tick: 220}
+  task_6: {agent: agent_1, tick: 134}
+  task_7: {agent: agent_7, tick: 751}
+  task_8: {agent: agent_9, tick: 425}
+  task_9: {agent: agent_9, tick: 360}
+  task_10: {agent: agent_9, tick: 311}
+  task_11: {agent: agent_8, tick: 646}
+  task_12: {agent: agent_0, tick: 602}
+  task_13: {agent: agent_4, tick: 389}
+  task_14: {agent: agent_2, tick: 189}
+  task_15: {agent: agent_5, tick: 346}
+  task_16: {agent: agent_8, tick: 531}
+  task_17: {agent: agent_7, tick: 699}
+  task_18: {agent: agent_6, tick: 354}
+  task_19: {agent: agent_5, tick: 671}
+  task_20: {agent: agent_0, tick: 326}
+  task_21: {agent: agent_4, tick: 134}
+  task_22: {agent: agent_8, tick: 743}
+  task_23: {agent: agent_1, tick: 368}
+  task_24: {agent: agent_7, tick: 611}
+  task_25: {agent: agent_5, tick: 379}
+  task_26: {agent: agent_9, tick: 39}
+  task_27: {agent: agent_5, tick: 508}
+  task_28: {agent: agent_2, tick: 428}
+  task_29: {agent: agent_8, tick: 62}
+  task_30: {agent: agent_6, tick: 479}
+  task_31: {agent: agent_0, tick: 203}
+  task_32: {agent: agent_5, tick: 297}
+  task_33: {agent: agent_2, tick: 549}
+  task_34: {agent: agent_4, tick: 453}
+  task_35: {agent: agent_3, tick: 88}
+  task_36: {agent: agent_8, tick: 684}
+  task_37: {agent: agent_0, tick: 633}
+  task_38: {agent: agent_6, tick: 66}
+  task_39: {agent: agent_2, tick: 753}
+  task_40: {agent: agent_3, tick: 37}
+  task_41: {agent: agent_1, tick: 469}
+  task_42: {agent: agent_5, tick: 586}
+  task_43: {agent: agent_7, tick: 139}
+  task_44: {agent: agent_5, tick: 139}
+  task_45: {agent: agent_0, tick: 506}
+  task_46: {agent: agent_1, tick: 33}
+  task_47: {agent: agent_9, tick: 628}
+  task_48: {agent: agent_4, tick: 360}
+  task_49: {agent: agent_5, tick: 477}
+  task_50: {agent: agent_5, tick: 416}
+  task_51: {agent: agent_9, tick: 687}
+  task_52: {agent: agent_9, tick: 133}
+  task_53: {agent: agent_4, tick: 472}
+  task_54: {agent: agent_0, tick: 557}
+  task_55: {agent: agent_5, tick: 245}
+  task_56: {agent: agent_4, tick: 79}
+  task_57: {agent: agent_5, tick: 91}
+  task_58: {agent: agent_5, tick: 58}
+  task_59: {agent: agent_2, tick: 619}
+  task_60: {agent: agent_9, tick: 743}
+  task_61: {agent: agent_4, tick: 239}
+  task_62: {agent: agent_7, tick: 468}
+  task_63: {agent: agent_9, tick: 490}
+  task_64: {agent: agent_6, tick: 546}
+  task_65: {agent: agent_2, tick: 74}
+  task_66: {agent: agent_0, tick: 386}
+  task_67: {agent: agent_1, tick: 215}
+  task_68: {agent: agent_1, tick: 74}
+  task_69: {agent: agent_8, tick: 92}
+  task_70: {agent: agent_6, tick: 16}
+  task_71: {agent: agent_6, tick: 750}
+  task_72: {agent: agent_0, tick: 345}
+  task_73: {agent: agent_9, tick: 96}
+  task_74: {agent: agent_4, tick: 528}
+  task_75: {agent: agent_8, tick: 197}
+  task_76: {agent: agent_8, tick: 280}
+  task_77: {agent: agent_2, tick: 486}
+  task_78: {agent: agent_2, tick: 700}
+  task_79: {agent: agent_8, tick: 557}
+  task_80: {agent: agent_4, tick: 737}
+  task_81: {agent: agent_0, tick: 428}
+  task_82: {agent: agent_2, tick: 330}
+  task_83: {agent: agent_9, tick: 192}
+  task_84: {agent: agent_2, tick: 273}
+  task_85: {agent: agent_6, tick: 288}
+  task_86: {agent: agent_8, tick: 465}
+  task_87: {agent: agent_7, tick: 63}
+  task_88: {agent: agent_4, tick: 670}
+  task_89: {agent: agent_2, tick: 144}
+  task_90: {agent: agent_4, tick: 307}
+  task_91: {agent: agent_0, tick: 123}
+  task_92: {agent: agent_9, tick: 241}
+  task_93: {agent: agent_6, tick: 450}
+  task_94: {agent: agent_6, tick: 588}
+  task_95: {agent: agent_4, tick: 627}
+  task_96: {agent: agent_7, tick: 246}
+  task_97: {agent: agent_7, tick: 345}
+  task_98: {agent: agent_8, tick: 367}
+  task_99: {agent: agent_5, tick: 744}
+wall_time_s: 0.23808285

@@ -1,0 +1,111 @@
+mission: problem_2
+approach: planner
+seed: 121012
+makespan_ticks: 772
+tick_s: 1.0
+failures:
+  - {agent: agent_3, tick: 156, repaired_by: planner, cause: injected, kind: full}
+replans: {planner: 1, agents: 0}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_8, tick: 419}
+  task_1: {agent: agent_0, tick: 719}
+  task_2: {agent: agent_6, tick: 399}
+  task_3: {agent: agent_6, tick: 684}
+  task_4: {agent: agent_1, tick: 154}
+  task_5: {agent: agent_6, tick: 238}
+  task_6: {agent: agent_1, tick: 134}
+  task_7: {agent: agent_7, tick: 769}
+  task_8: {agent: agent_9, tick: 443}
+  task_9: {agent: agent_9, tick: 378}
+  task_10: {agent: agent_9, tick: 329}
+  task_11: {agent: agent_8, tick: 664}
+  task_12: {agent: agent_0, tick: 620}
+  task_13: {agent: agent_4, tick: 407}
+  task_14: {agent: agent_2, tick: 207}
+  task_15: {agent: agent_5, tick: 364}
+  task_16: {agent: agent_8, tick: 549}
+  task_17: {agent: agent_7, tick: 717}
+  task_18: {agent: agent_6, tick: 372}
+  task_19: {agent: agent_5, tick: 689}
+  task_20: {agent: agent_0, tick: 344}
+  task_21: {agent: agent_4, tick: 134}
+  task_22: {agent: agent_8, tick: 761}
+  task_23: {agent: agent_1, tick: 386}
+  task_24: {agent: agent_7, tick: 629}
+  task_25: {agent: agent_5, tick: 397}
+  task_26: {agent: agent_9, tick: 39}
+  task_27: {agent: agent_5, tick: 526}
+  task_28: {agent: agent_2, tick: 446}
+  task_29: {agent: agent_8, tick: 62}
+  task_30: {agent: agent_6, tick: 497}
+  task_31: {agent: agent_0, tick: 221}
+  task_32: {agent: agent_5, tick: 315}
+  task_33: {agent: agent_2, tick: 567}
+  task_34: {agent: agent_4, tick: 471}
+  task_35: {agent: agent_3, tick: 88}
+  task_36: {agent: agent_8, tick: 702}
+  task_37: {agent: agent_0, tick: 651}
+  task_38: {agent: agent_6, tick: 66}
+  task_39: {agent: agent_2, tick: 771}
+  task_40: {agent: agent_3, tick: 37}
+  task_41: {agent: agent_1, tick: 487}
+  task_42: {agent: agent_5, tick: 604}
+  task_43: {agent: agent_7, tick: 139}
+  task_44: {agent: agent_5, tick: 139}
+  task_45: {agent: agent_0, tick: 524}
+  task_46: {agent: agent_1, tick: 33}
+  task_47: {agent: agent_9, tick: 646}
+  task_48: {agent: agent_4, tick: 378}
+  task_49: {agent: agent_5, tick: 495}
+  task_50: {agent: agent_5, tick: 434}
+  task_51: {agent: agent_9, tick: 705}
+  task_52: {agent: agent_9, tick: 133}
+  task_53: {agent: agent_4, tick: 490}
+  task_54: {agent: agent_0, tick: 575}
+  task_55: {agent: agent_5, tick: 263}
+  task_56: {agent: agent_4, tick: 79}
+  task_57: {agent: agent_5, tick: 91}
+  task_58: {agent: agent_5, tick: 58}
+  task_59: {agent: agent_2, tick: 637}
+  task_60: {agent: agent_9, tick: 761}
+  task_61: {agent: agent_4, tick: 257}
+  task_62: {agent: agent_7, tick: 486}
+  task_63: {agent: agent_9, tick: 508}
+  task_64: {agent: agent_6, tick: 564}
+  task_65: {agent: agent_2, tick: 74}
+  task_66: {agent: agent_0, tick: 404}
+  task_67: {agent: agent_1, tick: 233}
+  task_68: {agent: agent_1, tick: 74}
+  task_69: {agent: agent_8, tick: 92}
+  task_70: {agent: agent_6, tick: 16}
+  task_71: {agent: agent_6, tick: 768}
+  task_72: {agent: agent_0, tick: 363}
+  task_73: {agent: agent_9, tick: 96}
+  task_74: {agent: agent_4, tick: 546}
+  task_75: {agent: agent_8, tick: 215}
+  task_76: {agent: agent_8, tick: 298}
+  task_77: {agent: agent_2, tick: 504}
+  task_78: {agent: agent_2, tick: 718}
+  task_79: {agent: agent_8, tick: 575}
+  task_80: {agent: agent_4, tick: 755}
+  task_81: {agent: agent_0, tick: 446}
+  task_82: {agent: agent_2, tick: 348}
+  task_83: {agent: agent_9, tick: 210}
+  task_84: {agent: agent_2, tick: 291}
+  task_85: {agent: agent_6, tick: 306}
+  task_86: {agent: agent_8, tick: 483}
+  task_87: {agent: agent_7, tick: 63}
+  task_88: {agent: agent_4, tick: 688}
+  task_89: {agent: agent_2, tick: 144}
+  task_90: {agent: agent_4, tick: 325}
+  task_91: {agent: agent_0, tick: 123}
+  task_92: {agent: agent_9, tick: 259}
+  task_93: {agent: agent_6, tick: 468}
+  task_94: {agent: agent_6, tick: 606}
+  task_95: {agent: agent_4, tick: 645}
+  task_96: {agent: agent_7, tick: 264}
+  task_97: {agent: agent_7, tick: 363}
+  task_98: {agent: agent_8, tick: 385}
+  task_99: {agent: agent_5, tick: 762}
+wall_time_s: 0.222292932

@@ -1,0 +1,111 @@
+mission: problem_2
+approach: planner
+seed: 121012
+makespan_ticks: 741
+tick_s: 1.0
+failures:
+  - {agent: agent_4, tick: 156, repaired_by: planner, cause: injected, kind: partial, capability: gripper}
+replans: {planner: 1, agents: 0}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_4, tick: 740}
+  task_1: {agent: agent_0, tick: 413}
+  task_2: {agent: agent_6, tick: 600}
+  task_3: {agent: agent_2, tick: 208}
+  task_4: {agent: agent_1, tick: 154}
+  task_5: {agent: agent_3, tick: 328}
+  task_6: {agent: agent_1, tick: 134}
+  task_7: {agent: agent_8, tick: 644}
+  task_8: {agent: agent_8, tick: 460}
+  task_9: {agent: agent_8, tick: 395}
+  task_10: {agent: agent_7, tick: 487}
+  task_11: {agent: agent_4, tick: 266}
+  task_12: {agent: agent_0, tick: 260}
+  task_13: {agent: agent_4, tick: 213}
+  task_14: {agent: agent_2, tick: 538}
+  task_15: {agent: agent_8, tick: 520}
+  task_16: {agent: agent_5, tick: 336}
+  task_17: {agent: agent_7, tick: 581}
+  task_18: {agent: agent_8, tick: 292}
+  task_19: {agent: agent_8, tick: 613}
+  task_20: {agent: agent_4, tick: 556}
+  task_21: {agent: agent_4, tick: 134}
+  task_22: {agent: agent_0, tick: 515}
+  task_23: {agent: agent_9, tick: 335}
+  task_24: {agent: agent_7, tick: 688}
+  task_25: {agent: agent_2, tick: 401}
+  task_26: {agent: agent_9, tick: 39}
+  task_27: {agent: agent_3, tick: 733}
+  task_28: {agent: agent_2, tick: 596}
+  task_29: {agent: agent_8, tick: 62}
+  task_30: {agent: agent_6, tick: 658}
+  task_31: {agent: agent_9, tick: 242}
+  task_32: {agent: agent_3, tick: 490}
+  task_33: {agent: agent_6, tick: 327}
+  task_34: {agent: agent_8, tick: 225}
+  task_35: {agent: agent_3, tick: 88}
+  task_36: {agent: agent_4, tick: 305}
+  task_37: {agent: agent_6, tick: 427}
+  task_38: {agent: agent_6, tick: 66}
+  task_39: {agent: agent_2, tick: 660}
+  task_40: {agent: agent_3, tick: 37}
+  task_41: {agent: agent_0, tick: 705}
+  task_42: {agent: agent_2, tick: 361}
+  task_43: {agent: agent_7, tick: 139}
+  task_44: {agent: agent_5, tick: 139}
+  task_45: {agent: agent_9, tick: 738}
+  task_46: {agent: agent_1, tick: 33}
+  task_47: {agent: agent_4, tick: 470}
+  task_48: {agent: agent_0, tick: 568}
+  task_49: {agent: agent_3, tick: 701}
+  task_50: {agent: agent_3, tick: 466}
+  task_51: {agent: agent_8, tick: 712}
+  task_52: {agent: agent_9, tick: 133}
+  task_53: {agent: agent_9, tick: 273}
+  task_54: {agent: agent_0, tick: 292}
+  task_55: {agent: agent_3, tick: 248}
+  task_56: {agent: agent_4, tick: 79}
+  task_57: {agent: agent_5, tick: 91}
+  task_58: {agent: agent_5, tick: 58}
+  task_59: {agent: agent_5, tick: 257}
+  task_60: {agent: agent_6, tick: 237}
+  task_61: {agent: agent_9, tick: 602}
+  task_62: {agent: agent_1, tick: 270}
+  task_63: {agent: agent_9, tick: 539}
+  task_64: {agent: agent_6, tick: 558}
+  task_65: {agent: agent_2, tick: 74}
+  task_66: {agent: agent_0, tick: 351}
+  task_67: {agent: agent_1, tick: 233}
+  task_68: {agent: agent_1, tick: 74}
+  task_69: {agent: agent_8, tick: 92}
+  task_70: {agent: agent_6, tick: 16}
+  task_71: {agent: agent_6, tick: 734}
+  task_72: {agent: agent_5, tick: 357}
+  task_73: {agent: agent_9, tick: 96}
+  task_74: {agent: agent_3, tick: 390}
+  task_75: {agent: agent_4, tick: 352}
+  task_76: {agent: agent_5, tick: 424}
+  task_77: {agent: agent_6, tick: 389}
+  task_78: {agent: agent_2, tick: 740}
+  task_79: {agent: agent_5, tick: 285}
+  task_80: {agent: agent_4, tick: 689}
+  task_81: {agent: agent_0, tick: 669}
+  task_82: {agent: agent_2, tick: 297}
+  task_83: {agent: agent_3, tick: 510}
+  task_84: {agent: agent_2, tick: 476}
+  task_85: {agent: agent_9, tick: 406}
+  task_86: {agent: agent_4, tick: 605}
+  task_87: {agent: agent_7, tick: 63}
+  task_88: {agent: agent_5, tick: 642}
+  task_89: {agent: agent_2, tick: 144}
+  task_90: {agent: agent_3, tick: 635}
+  task_91: {agent: agent_0, tick: 123}
+  task_92: {agent: agent_3, tick: 559}
+  task_93: {agent: agent_5, tick: 472}
+  task_94: {agent: agent_6, tick: 514}
+  task_95: {agent: agent_5, tick: 740}
+  task_96: {agent: agent_7, tick: 264}
+  task_97: {agent: agent_7, tick: 363}
+  task_98: {agent: agent_5, tick: 576}
+  task_99: {agent: agent_5, tick: 712}
+wall_time_s: 0.225686633

@@ -1,0 +1,111 @@
+mission: problem_2
+approach: planner
+seed: 121012
+makespan_ticks: 723
+tick_s: 1.0
+failures:
+  - {agent: agent_4, tick: 156, repaired_by: planner, cause: injected, kind: partial, capability: gripper}
+replans: {planner: 1, agents: 0}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_4, tick: 722}
+  task_1: {agent: agent_0, tick: 395}
+  task_2: {agent: agent_6, tick: 582}
+  task_3: {agent: agent_2, tick: 190}
+  task_4: {agent: agent_1, tick: 154}
+  task_5: {agent: agent_3, tick: 310}
+  task_6: {agent: agent_1, tick: 134}
+  task_7: {agent: agent_8, tick: 626}
+  task_8: {agent: agent_8, tick: 442}
+  task_9: {agent: agent_8, tick: 377}
+  task_10: {agent: agent_7, tick: 469}
+  task_11: {agent: agent_4, tick: 248}
+  task_12: {agent: agent_0, tick: 242}
+  task_13: {agent: agent_4, tick: 195}
+  task_14: {agent: agent_2, tick: 520}
+  task_15: {agent: agent_8, tick: 502}
+  task_16: {agent: agent_5, tick: 318}
+  task_17: {agent: agent_7, tick: 563}
+  task_18: {agent: agent_8, tick: 274}
+  task_19: {agent: agent_8, tick: 595}
+  task_20: {agent: agent_4, tick: 538}
+  task_21: {agent: agent_4, tick: 134}
+  task_22: {agent: agent_0, tick: 497}
+  task_23: {agent: agent_9, tick: 317}
+  task_24: {agent: agent_7, tick: 670}
+  task_25: {agent: agent_2, tick: 383}
+  task_26: {agent: agent_9, tick: 39}
+  task_27: {agent: agent_3, tick: 715}
+  task_28: {agent: agent_2, tick: 578}
+  task_29: {agent: agent_8, tick: 62}
+  task_30: {agent: agent_6, tick: 640}
+  task_31: {agent: agent_9, tick: 224}
+  task_32: {agent: agent_3, tick: 472}
+  task_33: {agent: agent_6, tick: 309}
+  task_34: {agent: agent_8, tick: 207}
+  task_35: {agent: agent_3, tick: 88}
+  task_36: {agent: agent_4, tick: 287}
+  task_37: {agent: agent_6, tick: 409}
+  task_38: {agent: agent_6, tick: 66}
+  task_39: {agent: agent_2, tick: 642}
+  task_40: {agent: agent_3, tick: 37}
+  task_41: {agent: agent_0, tick: 687}
+  task_42: {agent: agent_2, tick: 343}
+  task_43: {agent: agent_7, tick: 139}
+  task_44: {agent: agent_5, tick: 139}
+  task_45: {agent: agent_9, tick: 720}
+  task_46: {agent: agent_1, tick: 33}
+  task_47: {agent: agent_4, tick: 452}
+  task_48: {agent: agent_0, tick: 550}
+  task_49: {agent: agent_3, tick: 683}
+  task_50: {agent: agent_3, tick: 448}
+  task_51: {agent: agent_8, tick: 694}
+  task_52: {agent: agent_9, tick: 133}
+  task_53: {agent: agent_9, tick: 255}
+  task_54: {agent: agent_0, tick: 274}
+  task_55: {agent: agent_3, tick: 230}
+  task_56: {agent: agent_4, tick: 79}
+  task_57: {agent: agent_5, tick: 91}
+  task_58: {agent: agent_5, tick: 58}
+  task_59: {agent: agent_5, tick: 239}
+  task_60: {agent: agent_6, tick: 219}
+  task_61: {agent: agent_9, tick: 584}
+  task_62: {agent: agent_1, tick: 252}
+  task_63: {agent: agent_9, tick: 521}
+  task_64: {agent: agent_6, tick: 540}
+  task_65: {agent: agent_2, tick: 74}
+  task_66: {agent: agent_0, tick: 333}
+  task_67: {agent: agent_1, tick: 215}
+  task_68: {agent: agent_1, tick: 74}
+  task_69: {agent: agent_8, tick: 92}
+  task_70: {agent: agent_6, tick: 16}
+  task_71: {agent: agent_6, tick: 716}
+  task_72: {agent: agent_5, tick: 339}
+  task_73: {agent: agent_9, tick: 96}
+  task_74: {agent: agent_3, tick: 372}
+  task_75: {agent: agent_4, tick: 334}
+  task_76: {agent: agent_5, tick: 406}
+  task_77: {agent: agent_6, tick: 371}
+  task_78: {agent: agent_2, tick: 722}
+  task_79: {agent: agent_5, tick: 267}
+  task_80: {agent: agent_4, tick: 671}
+  task_81: {agent: agent_0, tick: 651}
+  task_82: {agent: agent_2, tick: 279}
+  task_83: {agent: agent_3, tick: 492}
+  task_84: {agent: agent_2, tick: 458}
+  task_85: {agent: agent_9, tick: 388}
+  task_86: {agent: agent_4, tick: 587}
+  task_87: {agent: agent_7, tick: 63}
+  task_88: {agent: agent_5, tick: 624}
+  task_89: {agent: agent_2, tick: 144}
+  task_90: {agent: agent_3, tick: 617}
+  task_91: {agent: agent_0, tick: 123}
+  task_92: {agent: agent_3, tick: 541}
+  task_93: {agent: agent_5, tick: 454}
+  task_94: {agent: agent_6, tick: 496}
+  task_95: {agent: agent_5, tick: 722}
+  task_96: {agent: agent_7, tick: 246}
+  task_97: {agent: agent_7, tick: 345}
+  task_98: {agent: agent_5, tick: 558}
+  task_99: {agent: agent_5, tick: 694}
+wall_time_s: 0.231824382

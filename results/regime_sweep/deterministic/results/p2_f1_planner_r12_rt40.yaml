@@ -1,0 +1,111 @@
+mission: problem_2
+approach: planner
+seed: 121012
+makespan_ticks: 792
+tick_s: 1.0
+failures:
+  - {agent: agent_3, tick: 156, repaired_by: planner, cause: injected, kind: full}
+replans: {planner: 1, agents: 0}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_8, tick: 439}
+  task_1: {agent: agent_0, tick: 739}
+  task_2: {agent: agent_6, tick: 419}
+  task_3: {agent: agent_6, tick: 704}
+  task_4: {agent: agent_1, tick: 154}
+  task_5: {agent: agent_6, tick: 258}
+  task_6: {agent: agent_1, tick: 134}
+  task_7: {agent: agent_7, tick: 789}
+  task_8: {agent: agent_9, tick: 463}
+  task_9: {agent: agent_9, tick: 398}
+  task_10: {agent: agent_9, tick: 349}
+  task_11: {agent: agent_8, tick: 684}
+  task_12: {agent: agent_0, tick: 640}
+  task_13: {agent: agent_4, tick: 427}
+  task_14: {agent: agent_2, tick: 227}
+  task_15: {agent: agent_5, tick: 384}
+  task_16: {agent: agent_8, tick: 569}
+  task_17: {agent: agent_7, tick: 737}
+  task_18: {agent: agent_6, tick: 392}
+  task_19: {agent: agent_5, tick: 709}
+  task_20: {agent: agent_0, tick: 364}
+  task_21: {agent: agent_4, tick: 134}
+  task_22: {agent: agent_8, tick: 781}
+  task_23: {agent: agent_1, tick: 406}
+  task_24: {agent: agent_7, tick: 649}
+  task_25: {agent: agent_5, tick: 417}
+  task_26: {agent: agent_9, tick: 39}
+  task_27: {agent: agent_5, tick: 546}
+  task_28: {agent: agent_2, tick: 466}
+  task_29: {agent: agent_8, tick: 62}
+  task_30: {agent: agent_6, tick: 517}
+  task_31: {agent: agent_0, tick: 241}
+  task_32: {agent: agent_5, tick: 335}
+  task_33: {agent: agent_2, tick: 587}
+  task_34: {agent: agent_4, tick: 491}
+  task_35: {agent: agent_3, tick: 88}
+  task_36: {agent: agent_8, tick: 722}
+  task_37: {agent: agent_0, tick: 671}
+  task_38: {agent: agent_6, tick: 66}
+  task_39: {agent: agent_2, tick: 791}
+  task_40: {agent: agent_3, tick: 37}
+  task_41: {agent: agent_1, tick: 507}
+  task_42: {agent: agent_5, tick: 624}
+  task_43: {agent: agent_7, tick: 139}
+  task_44: {agent: agent_5, tick: 139}
+  task_45: {agent: agent_0, tick: 544}
+  task_46: {agent: agent_1, tick: 33}
+  task_47: {agent: agent_9, tick: 666}
+  task_48: {agent: agent_4, tick: 398}
+  task_49: {agent: agent_5, tick: 515}
+  task_50: {agent: agent_5, tick: 454}
+  task_51: {agent: agent_9, tick: 725}
+  task_52: {agent: agent_9, tick: 133}
+  task_53: {agent: agent_4, tick: 510}
+  task_54: {agent: agent_0, tick: 595}
+  task_55: {agent: agent_5, tick: 283}
+  task_56: {agent: agent_4, tick: 79}
+  task_57: {agent: agent_5, tick: 91}
+  task_58: {agent: agent_5, tick: 58}
+  task_59: {agent: agent_2, tick: 657}
+  task_60: {agent: agent_9, tick: 781}
+  task_61: {agent: agent_4, tick: 277}
+  task_62: {agent: agent_7, tick: 506}
+  task_63: {agent: agent_9, tick: 528}
+  task_64: {agent: agent_6, tick: 584}
+  task_65: {agent: agent_2, tick: 74}
+  task_66: {agent: agent_0, tick: 424}
+  task_67: {agent: agent_1, tick: 253}
+  task_68: {agent: agent_1, tick: 74}
+  task_69: {agent: agent_8, tick: 92}
+  task_70: {agent: agent_6, tick: 16}
+  task_71: {agent: agent_6, tick: 788}
+  task_72: {agent: agent_0, tick: 383}
+  task_73: {agent: agent_9, tick: 96}
+  task_74: {agent: agent_4, tick: 566}
+  task_75: {agent: agent_8, tick: 235}
+  task_76: {agent: agent_8, tick: 318}
+  task_77: {agent: agent_2, tick: 524}
+  task_78: {agent: agent_2, tick: 738}
+  task_79: {agent: agent_8, tick: 595}
+  task_80: {agent: agent_4, tick: 775}
+  task_81: {agent: agent_0, tick: 466}
+  task_82: {agent: agent_2, tick: 368}
+  task_83: {agent: agent_9, tick: 230}
+  task_84: {agent: agent_2, tick: 311}
+  task_85: {agent: agent_6, tick: 326}
+  task_86: {agent: agent_8, tick: 503}
+  task_87: {agent: agent_7, tick: 63}
+  task_88: {agent: agent_4, tick: 708}
+  task_89: {agent: agent_2, tick: 144}
+  task_90: {agent: agent_4, tick: 345}
+  task_91: {agent: agent_0, tick: 123}
+  task_92: {agent: agent_9, tick: 279}
+  task_93: {agent: agent_6, tick: 488}
+  task_94: {agent: agent_6, tick: 626}
+  task_95: {agent: agent_4, tick: 665}
+  task_96: {agent: agent_7, tick: 284}
+  task_97: {agent: agent_7, tick: 383}
+  task_98: {agent: agent_8, tick: 405}
+  task_99: {agent: agent_5, tick: 782}
+wall_time_s: 0.218153778

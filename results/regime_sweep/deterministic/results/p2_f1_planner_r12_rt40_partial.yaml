@@ -1,0 +1,111 @@
+mission: problem_2
+approach: planner
+seed: 121012
+makespan_ticks: 761
+tick_s: 1.0
+failures:
+  - {agent: agent_4, tick: 156, repaired_by: planner, cause: injected, kind: partial, capability: gripper}
+replans: {planner: 1, agents: 0}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_4, tick: 760}
+  task_1: {agent: agent_0, tick: 433}
+  task_2: {agent: agent_6, tick: 620}
+  task_3: {agent: agent_2, tick: 228}
+  task_4: {agent: agent_1, tick: 154}
+  task_5: {agent: agent_3, tick: 348}
+  task_6: {agent: agent_1, tick: 134}
+  task_7: {agent: agent_8, tick: 664}
+  task_8: {agent: agent_8, tick: 480}
+  task_9: {agent: agent_8, tick: 415}
+  task_10: {agent: agent_7, tick: 507}
+  task_11: {agent: agent_4, tick: 286}
+  task_12: {agent: agent_0, tick: 280}
+  task_13: {agent: agent_4, tick: 233}
+  task_14: {agent: agent_2, tick: 558}
+  task_15: {agent: agent_8, tick: 540}
+  task_16: {agent: agent_5, tick: 356}
+  task_17: {agent: agent_7, tick: 601}
+  task_18: {agent: agent_8, tick: 312}
+  task_19: {agent: agent_8, tick: 633}
+  task_20: {agent: agent_4, tick: 576}
+  task_21: {agent: agent_4, tick: 134}
+  task_22: {agent: agent_0, tick: 535}
+  task_23: {agent: agent_9, tick: 355}
+  task_24: {agent: agent_7, tick: 708}
+  task_25: {agent: agent_2, tick: 421}
+  task_26: {agent: agent_9, tick: 39}
+  task_27: {agent: agent_3, tick: 753}
+  task_28: {agent: agent_2, tick: 616}
+  task_29: {agent: agent_8, tick: 62}
+  task_30: {agent: agent_6, tick: 678}
+  task_31: {agent: agent_9, tick: 262}
+  task_32: {agent: agent_3, tick: 510}
+  task_33: {agent: agent_6, tick: 347}
+  task_34: {agent: agent_8, tick: 245}
+  task_35: {agent: agent_3, tick: 88}
+  task_36: {agent: agent_4, tick: 325}
+  task_37: {agent: agent_6, tick: 447}
+  task_38: {agent: agent_6, tick: 66}
+  task_39: {agent: agent_2, tick: 680}
+  task_40: {agent: agent_3, tick: 37}
+  task_41: {agent: agent_0, tick: 725}
+  task_42: {agent: agent_2, tick: 381}
+  task_43: {agent: agent_7, tick: 139}
+  task_44: {agent: agent_5, tick: 139}
+  task_45: {agent: agent_9, tick: 758}
+  task_46: {agent: agent_1, tick: 33}
+  task_47: {agent: agent_4, tick: 490}
+  task_48: {agent: agent_0, tick: 588}
+  task_49: {agent: agent_3, tick: 721}
+  task_50: {agent: agent_3, tick: 486}
+  task_51: {agent: agent_8, tick: 732}
+  task_52: {agent: agent_9, tick: 133}
+  task_53: {agent: agent_9, tick: 293}
+  task_54: {agent: agent_0, tick: 312}
+  task_55: {agent: agent_3, tick: 268}
+  task_56: {agent: agent_4, tick: 79}
+  task_57: {agent: agent_5, tick: 91}
+  task_58: {agent: agent_5, tick: 58}
+  task_59: {agent: agent_5, tick: 277}
+  task_60: {agent: agent_6, tick: 257}
+  task_61: {agent: agent_9, tick: 622}
+  task_62: {agent: agent_1, tick: 290}
+  task_63: {agent: agent_9, tick: 559}
+  task_64: {agent: agent_6, tick: 578}
+  task_65: {agent: agent_2, tick: 74}
+  task_66: {agent: agent_0, tick: 371}
+  task_67: {agent: agent_1, tick: 253}
+  task_68: {agent: agent_1, tick: 74}
+  task_69: {agent: agent_8, tick: 92}
+  task_70: {agent: agent_6, tick: 16}
+  task_71: {agent: agent_6, tick: 754}
+  task_72: {agent: agent_5, tick: 377}
+  task_73: {agent: agent_9, tick: 96}
+  task_74: {agent: agent_3, tick: 410}
+  task_75: {agent: agent_4, tick: 372}
+  task_76: {agent: agent_5, tick: 444}
+  task_77: {agent: agent_6, tick: 409}
+  task_78: {agent: agent_2, tick: 760}
+  task_79: {agent: agent_5, tick: 305}
+  task_80: {agent: agent_4, tick: 709}
+  task_81: {agent: agent_0, tick: 689}
+  task_82: {agent: agent_2, tick: 317}
+  task_83: {agent: agent_3, tick: 530}
+  task_84: {agent: agent_2, tick: 496}
+  task_85: {agent: agent_9, tick: 426}
+  task_86: {agent: agent_4, tick: 625}
+  task_87: {agent: agent_7, tick: 63}
+  task_88: {agent: agent_5, tick: 662}
+  task_89: {agent: agent_2, tick: 144}
+  task_90: {agent: agent_3, tick: 655}
+  task_91: {agent: agent_0, tick: 123}
+  task_92: {agent: agent_3, tick: 579}
+  task_93: {agent: agent_5, tick: 492}
+  task_94: {agent: agent_6, tick: 534}
+  task_95: {agent: agent_5, tick: 760}
+  task_96: {agent: agent_7, tick: 284}
+  task_97: {agent: agent_7, tick: 383}
+  task_98: {agent: agent_5, tick: 596}
+  task_99: {agent: agent_5, tick: 732}
+wall_time_s: 0.215504625

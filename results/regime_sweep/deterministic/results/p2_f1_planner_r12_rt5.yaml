@@ -1,0 +1,111 @@
+mission: problem_2
+approach: planner
+seed: 121012
+makespan_ticks: 757
+tick_s: 1.0
+failures:
+  - {agent: agent_3, tick: 156, repaired_by: planner, cause: injected, kind: full}
+replans: {planner: 1, agents: 0}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_8, tick: 404}
+  task_1: {agent: agent_0, tick: 704}
+  task_2: {agent: agent_6, tick: 384}
+  task_3: {agent: agent_6, tick: 669}
+  task_4: {agent: agent_1, tick: 154}
+  task_5: {agent: agent_6, tick: 223}
+  task_6: {agent: agent_1, tick: 134}
+  task_7: {agent: agent_7, tick: 754}
+  task_8: {agent: agent_9, tick: 428}
+  task_9: {agent: agent_9, tick: 363}
+  task_10: {agent: agent_9, tick: 314}
+  task_11: {agent: agent_8, tick: 649}
+  task_12: {agent: agent_0, tick: 605}
+  task_13: {agent: agent_4, tick: 392}
+  task_14: {agent: agent_2, tick: 192}
+  task_15: {agent: agent_5, tick: 349}
+  task_16: {agent: agent_8, tick: 534}
+  task_17: {agent: agent_7, tick: 702}
+  task_18: {agent: agent_6, tick: 357}
+  task_19: {agent: agent_5, tick: 674}
+  task_20: {agent: agent_0, tick: 329}
+  task_21: {agent: agent_4, tick: 134}
+  task_22: {agent: agent_8, tick: 746}
+  task_23: {agent: agent_1, tick: 371}
+  task_24: {agent: agent_7, tick: 614}
+  task_25: {agent: agent_5, tick: 382}
+  task_26: {agent: agent_9, tick: 39}
+  task_27: {agent: agent_5, tick: 511}
+  task_28: {agent: agent_2, tick: 431}
+  task_29: {agent: agent_8, tick: 62}
+  task_30: {agent: agent_6, tick: 482}
+  task_31: {agent: agent_0, tick: 206}
+  task_32: {agent: agent_5, tick: 300}
+  task_33: {agent: agent_2, tick: 552}
+  task_34: {agent: agent_4, tick: 456}
+  task_35: {agent: agent_3, tick: 88}
+  task_36: {agent: agent_8, tick: 687}
+  task_37: {agent: agent_0, tick: 636}
+  task_38: {agent: agent_6, tick: 66}
+  task_39: {agent: agent_2, tick: 756}
+  task_40: {agent: agent_3, tick: 37}
+  task_41: {agent: agent_1, tick: 472}
+  task_42: {agent: agent_5, tick: 589}
+  task_43: {agent: agent_7, tick: 139}
+  task_44: {agent: agent_5, tick: 139}
+  task_45: {agent: agent_0, tick: 509}
+  task_46: {agent: agent_1, tick: 33}
+  task_47: {agent: agent_9, tick: 631}
+  task_48: {agent: agent_4, tick: 363}
+  task_49: {agent: agent_5, tick: 480}
+  task_50: {agent: agent_5, tick: 419}
+  task_51: {agent: agent_9, tick: 690}
+  task_52: {agent: agent_9, tick: 133}
+  task_53: {agent: agent_4, tick: 475}
+  task_54: {agent: agent_0, tick: 560}
+  task_55: {agent: agent_5, tick: 248}
+  task_56: {agent: agent_4, tick: 79}
+  task_57: {agent: agent_5, tick: 91}
+  task_58: {agent: agent_5, tick: 58}
+  task_59: {agent: agent_2, tick: 622}
+  task_60: {agent: agent_9, tick: 746}
+  task_61: {agent: agent_4, tick: 242}
+  task_62: {agent: agent_7, tick: 471}
+  task_63: {agent: agent_9, tick: 493}
+  task_64: {agent: agent_6, tick: 549}
+  task_65: {agent: agent_2, tick: 74}
+  task_66: {agent: agent_0, tick: 389}
+  task_67: {agent: agent_1, tick: 218}
+  task_68: {agent: agent_1, tick: 74}
+  task_69: {agent: agent_8, tick: 92}
+  task_70: {agent: agent_6, tick: 16}
+  task_71: {agent: agent_6, tick: 753}
+  task_72: {agent: agent_0, tick: 348}
+  task_73: {agent: agent_9, tick: 96}
+  task_74: {agent: agent_4, tick: 531}
+  task_75: {agent: agent_8, tick: 200}
+  task_76: {agent: agent_8, tick: 283}
+  task_77: {agent: agent_2, tick: 489}
+  task_78: {agent: agent_2, tick: 703}
+  task_79: {agent: agent_8, tick: 560}
+  task_80: {agent: agent_4, tick: 740}
+  task_81: {agent: agent_0, tick: 431}
+  task_82: {agent: agent_2, tick: 333}
+  task_83: {agent: agent_9, tick: 195}
+  task_84: {agent: agent_2, tick: 276}
+  task_85: {agent: agent_6, tick: 291}
+  task_86: {agent: agent_8, tick: 468}
+  task_87: {agent: agent_7, tick: 63}
+  task_88: {agent: agent_4, tick: 673}
+  task_89: {agent: agent_2, tick: 144}
+  task_90: {agent: agent_4, tick: 310}
+  task_91: {agent: agent_0, tick: 123}
+  task_92: {agent: agent_9, tick: 244}
+  task_93: {agent: agent_6, tick: 453}
+  task_94: {agent: agent_6, tick: 591}
+  task_95: {agent: agent_4, tick: 630}
+  task_96: {agent: agent_7, tick: 249}
+  task_97: {agent: agent_7, tick: 348}
+  task_98: {agent: agent_8, tick: 370}
+  task_99: {agent: agent_5, tick: 747}
+wall_time_s: 0.236172545

@@ -1,0 +1,111 @@
+mission: problem_2
+approach: planner
+seed: 121012
+makespan_ticks: 726
+tick_s: 1.0
+failures:
+  - {agent: agent_4, tick: 156, repaired_by: planner, cause: injected, kind: partial, capability: gripper}
+replans: {planner: 1, agents: 0}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_4, tick: 725}
+  task_1: {agent: agent_0, tick: 398}
+  task_2: {agent: agent_6, tick: 585}
+  task_3: {agent: agent_2, tick: 193}
+  task_4: {agent: agent_1, tick: 154}
+  task_5: {agent: agent_3, tick: 313}
+  task_6: {agent: agent_1, tick: 134}
+  task_7: {agent: agent_8, tick: 629}
+  task_8: {agent: agent_8, tick: 445}
+  task_9: {agent: agent_8, tick: 380}
+  task_10: {agent: agent_7, tick: 472}
+  task_11: {agent: agent_4, tick: 251}
+  task_12: {agent: agent_0, tick: 245}
+  task_13: {agent: agent_4, tick: 198}
+  task_14: {agent: agent_2, tick: 523}
+  task_15: {agent: agent_8, tick: 505}
+  task_16: {agent: agent_5, tick: 321}
+  task_17: {agent: agent_7, tick: 566}
+  task_18: {agent: agent_8, tick: 277}
+  task_19: {agent: agent_8, tick: 598}
+  task_20: {agent: agent_4, tick: 541}
+  task_21: {agent: agent_4, tick: 134}
+  task_22: {agent: agent_0, tick: 500}
+  task_23: {agent: agent_9, tick: 320}
+  task_24: {agent: agent_7, tick: 673}
+  task_25: {agent: agent_2, tick: 386}
+  task_26: {agent: agent_9, tick: 39}
+  task_27: {agent: agent_3, tick: 718}
+  task_28: {agent: agent_2, tick: 581}
+  task_29: {agent: agent_8, tick: 62}
+  task_30: {agent: agent_6, tick: 643}
+  task_31: {agent: agent_9, tick: 227}
+  task_32: {agent: agent_3, tick: 475}
+  task_33: {agent: agent_6, tick: 312}
+  task_34: {agent: agent_8, tick: 210}
+  task_35: {agent: agent_3, tick: 88}
+  task_36: {agent: agent_4, tick: 290}
+  task_37: {agent: agent_6, tick: 412}
+  task_38: {agent: agent_6, tick: 66}
+  task_39: {agent: agent_2, tick: 645}
+  task_40: {agent: agent_3, tick: 37}
+  task_41: {agent: agent_0, tick: 690}
+  task_42: {agent: agent_2, tick: 346}
+  task_43: {agent: agent_7, tick: 139}
+  task_44: {agent: agent_5, tick: 139}
+  task_45: {agent: agent_9, tick: 723}
+  task_46: {agent: agent_1, tick: 33}
+  task_47: {agent: agent_4, tick: 455}
+  task_48: {agent: agent_0, tick: 553}
+  task_49: {agent: agent_3, tick: 686}
+  task_50: {agent: agent_3, tick: 451}
+  task_51: {agent: agent_8, tick: 697}
+  task_52: {agent: agent_9, tick: 133}
+  task_53: {agent: agent_9, tick: 258}
+  task_54: {agent: agent_0, tick: 277}
+  task_55: {agent: agent_3, tick: 233}
+  task_56: {agent: agent_4, tick: 79}
+  task_57: {agent: agent_5, tick: 91}
+  task_58: {agent: agent_5, tick: 58}
+  task_59: {agent: agent_5, tick: 242}
+  task_60: {agent: agent_6, tick: 222}
+  task_61: {agent: agent_9, tick: 587}
+  task_62: {agent: agent_1, tick: 255}
+  task_63: {agent: agent_9, tick: 524}
+  task_64: {agent: agent_6, tick: 543}
+  task_65: {agent: agent_2, tick: 74}
+  task_66: {agent: agent_0, tick: 336}
+  task_67: {agent: agent_1, tick: 218}
+  task_68: {agent: agent_1, tick: 74}
+  task_69: {agent: agent_8, tick: 92}
+  task_70: {agent: agent_6, tick: 16}
+  task_71: {agent: agent_6, tick: 719}
+  task_72: {agent: agent_5, tick: 342}
+  task_73: {agent: agent_9, tick: 96}
+  task_74: {agent: agent_3, tick: 375}
+  task_75: {agent: agent_4, tick: 337}
+  task_76: {agent: agent_5, tick: 409}
+  task_77: {agent: agent_6, tick: 374}
+  task_78: {agent: agent_2, tick: 725}
+  task_79: {agent: agent_5, tick: 270}
+  task_80: {agent: agent_4, tick: 674}
+  task_81: {agent: agent_0, tick: 654}
+  task_82: {agent: agent_2, tick: 282}
+  task_83: {agent: agent_3, tick: 495}
+  task_84: {agent: agent_2, tick: 461}
+  task_85: {agent: agent_9, tick: 391}
+  task_86: {agent: agent_4, tick: 590}
+  task_87: {agent: agent_7, tick: 63}
+  task_88: {agent: agent_5, tick: 627}
+  task_89: {agent: agent_2, tick: 144}
+  task_90: {agent: agent_3, tick: 620}
+  task_91: {agent: agent_0, tick: 123}
+  task_92: {agent: agent_3, tick: 544}
+  task_93: {agent: agent_5, tick: 457}
+  task_94: {agent: agent_6, tick: 499}
+  task_95: {agent: agent_5, tick: 725}
+  task_96: {agent: agent_7, tick: 249}
+  task_97: {agent: agent_7, tick: 348}
+  task_98: {agent: agent_5, tick: 561}
+  task_99: {agent: agent_5, tick: 697}
+wall_time_s: 0.213183959

@@ -1,0 +1,111 @@
+mission: problem_2
+approach: planner
+seed: 121012
+makespan_ticks: 812
+tick_s: 1.0
+failures:
+  - {agent: agent_3, tick: 156, repaired_by: planner, cause: injected, kind: full}
+replans: {planner: 1, agents: 0}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_8, tick: 459}
+  task_1: {agent: agent_0, tick: 759}
+  task_2: {agent: agent_6, tick: 439}
+  task_3: {agent: agent_6, tick: 724}
+  task_4: {agent: agent_1, tick: 154}
+  task_5: {agent: agent_6, tick: 278}
+  task_6: {agent: agent_1, tick: 134}
+  task_7: {agent: agent_7, tick: 809}
+  task_8: {agent: agent_9, tick: 483}
+  task_9: {agent: agent_9, tick: 418}
+  task_10: {agent: agent_9, tick: 369}
+  task_11: {agent: agent_8, tick: 704}
+  task_12: {agent: agent_0, tick: 660}
+  task_13: {agent: agent_4, tick: 447}
+  task_14: {agent: agent_2, tick: 247}
+  task_15: {agent: agent_5, tick: 404}
+  task_16: {agent: agent_8, tick: 589}
+  task_17: {agent: agent_7, tick: 757}
+  task_18: {agent: agent_6, tick: 412}
+  task_19: {agent: agent_5, tick: 729}
+  task_20: {agent: agent_0, tick: 384}
+  task_21: {agent: agent_4, tick: 134}
+  task_22: {agent: agent_8, tick: 801}
+  task_23: {agent: agent_1, tick: 426}
+  task_24: {agent: agent_7, tick: 669}
+  task_25: {agent: agent_5, tick: 437}
+  task_26: {agent: agent_9, tick: 39}
+  task_27: {agent: agent_5, tick: 566}
+  task_28: {agent: agent_2, tick: 486}
+  task_29: {agent: agent_8, tick: 62}
+  task_30: {agent: agent_6, tick: 537}
+  task_31: {agent: agent_0, tick: 261}
+  task_32: {agent: agent_5, tick: 355}
+  task_33: {agent: agent_2, tick: 607}
+  task_34: {agent: agent_4, tick: 511}
+  task_35: {agent: agent_3, tick: 88}
+  task_36: {agent: agent_8, tick: 742}
+  task_37: {agent: agent_0, tick: 691}
+  task_38: {agent: agent_6, tick: 66}
+  task_39: {agent: agent_2, tick: 811}
+  task_40: {agent: agent_3, tick: 37}
+  task_41: {agent: agent_1, tick: 527}
+  task_42: {agent: agent_5, tick: 644}
+  task_43: {agent: agent_7, tick: 139}
+  task_44: {agent: agent_5, tick: 139}
+  task_45: {agent: agent_0, tick: 564}
+  task_46: {agent: agent_1, tick: 33}
+  task_47: {agent: agent_9, tick: 686}
+  task_48: {agent: agent_4, tick: 418}
+  task_49: {agent: agent_5, tick: 535}
+  task_50: {agent: agent_5, tick: 474}
+  task_51: {agent: agent_9, tick: 745}
+  task_52: {agent: agent_9, tick: 133}
+  task_53: {agent: agent_4, tick: 530}
+  task_54: {agent: agent_0, tick: 615}
+  task_55: {agent: agent_5, tick: 303}
+  task_56: {agent: agent_4, tick: 79}
+  task_57: {agent: agent_5, tick: 91}
+  task_58: {agent: agent_5, tick: 58}
+  task_59: {agent: agent_2, tick: 677}
+  task_60: {agent: agent_9, tick: 801}
+  task_61: {agent: agent_4, tick: 297}
+  task_62: {agent: agent_7, tick: 526}
+  task_63: {agent: agent_9, tick: 548}
+  task_64: {agent: agent_6, tick: 604}
+  task_65: {agent: agent_2, tick: 74}
+  task_66: {agent: agent_0, tick: 444}
+  task_67: {agent: agent_1, tick: 273}
+  task_68: {agent: agent_1, tick: 74}
+  task_69: {agent: agent_8, tick: 92}
+  task_70: {agent: agent_6, tick: 16}
+  task_71: {agent: agent_6, tick: 808}
+  task_72: {agent: agent_0, tick: 403}
+  task_73: {agent: agent_9, tick: 96}
+  task_74: {agent: agent_4, tick: 586}
+  task_75: {agent: agent_8, tick: 255}
+  task_76: {agent: agent_8, tick: 338}
+  task_77: {agent: agent_2, tick: 544}
+  task_78: {agent: agent_2, tick: 758}
+  task_79: {agent: agent_8, tick: 615}
+  task_80: {agent: agent_4, tick: 795}
+  task_81: {agent: agent_0, tick: 486}
+  task_82: {agent: agent_2, tick: 388}
+  task_83: {agent: agent_9, tick: 250}
+  task_84: {agent: agent_2, tick: 331}
+  task_85: {agent: agent_6, tick: 346}
+  task_86: {agent: agent_8, tick: 523}
+  task_87: {agent: agent_7, tick: 63}
+  task_88: {agent: agent_4, tick: 728}
+  task_89: {agent: agent_2, tick: 144}
+  task_90: {agent: agent_4, tick: 365}
+  task_91: {agent: agent_0, tick: 123}
+  task_92: {agent: agent_9, tick: 299}
+  task_93: {agent: agent_6, tick: 508}
+  task_94: {agent: agent_6, tick: 646}
+  task_95: {agent: agent_4, tick: 685}
+  task_96: {agent: agent_7, tick: 304}
+  task_97: {agent: agent_7, tick: 403}
+  task_98: {agent: agent_8, tick: 425}
+  task_99: {agent: agent_5, tick: 802}
+wall_time_s: 0.226228885

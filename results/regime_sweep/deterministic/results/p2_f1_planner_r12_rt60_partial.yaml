@@ -1,0 +1,111 @@
+mission: problem_2
+approach: planner
+seed: 121012
+makespan_ticks: 781
+tick_s: 1.0
+failures:
+  - {agent: agent_4, tick: 156, repaired_by: planner, cause: injected, kind: partial, capability: gripper}
+replans: {planner: 1, agents: 0}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_4, tick: 780}
+  task_1: {agent: agent_0, tick: 453}
+  task_2: {agent: agent_6, tick: 640}
+  task_3: {agent: agent_2, tick: 248}
+  task_4: {agent: agent_1, tick: 154}
+  task_5: {agent: agent_3, tick: 368}
+  task_6: {agent: agent_1, tick: 134}
+  task_7: {agent: agent_8, tick: 684}
+  task_8: {agent: agent_8, tick: 500}
+  task_9: {agent: agent_8, tick: 435}
+  task_10: {agent: agent_7, tick: 527}
+  task_11: {agent: agent_4, tick: 306}
+  task_12: {agent: agent_0, tick: 300}
+  task_13: {agent: agent_4, tick: 253}
+  task_14: {agent: agent_2, tick: 578}
+  task_15: {agent: agent_8, tick: 560}
+  task_16: {agent: agent_5, tick: 376}
+  task_17: {agent: agent_7, tick: 621}
+  task_18: {agent: agent_8, tick: 332}
+  task_19: {agent: agent_8, tick: 653}
+  task_20: {agent: agent_4, tick: 596}
+  task_21: {agent: agent_4, tick: 134}
+  task_22: {agent: agent_0, tick: 555}
+  task_23: {agent: agent_9, tick: 375}
+  task_24: {agent: agent_7, tick: 728}
+  task_25: {agent: agent_2, tick: 441}
+  task_26: {agent: agent_9, tick: 39}
+  task_27: {agent: agent_3, tick: 773}
+  task_28: {agent: agent_2, tick: 636}
+  task_29: {agent: agent_8, tick: 62}
+  task_30: {agent: agent_6, tick: 698}
+  task_31: {agent: agent_9, tick: 282}
+  task_32: {agent: agent_3, tick: 530}
+  task_33: {agent: agent_6, tick: 367}
+  task_34: {agent: agent_8, tick: 265}
+  task_35: {agent: agent_3, tick: 88}
+  task_36: {agent: agent_4, tick: 345}
+  task_37: {agent: agent_6, tick: 467}
+  task_38: {agent: agent_6, tick: 66}
+  task_39: {agent: agent_2, tick: 700}
+  task_40: {agent: agent_3, tick: 37}
+  task_41: {agent: agent_0, tick: 745}
+  task_42: {agent: agent_2, tick: 401}
+  task_43: {agent: agent_7, tick: 139}
+  task_44: {agent: agent_5, tick: 139}
+  task_45: {agent: agent_9, tick: 778}
+  task_46: {agent: agent_1, tick: 33}
+  task_47: {agent: agent_4, tick: 510}
+  task_48: {agent: agent_0, tick: 608}
+  task_49: {agent: agent_3, tick: 741}
+  task_50: {agent: agent_3, tick: 506}
+  task_51: {agent: agent_8, tick: 752}
+  task_52: {agent: agent_9, tick: 133}
+  task_53: {agent: agent_9, tick: 313}
+  task_54: {agent: agent_0, tick: 332}
+  task_55: {agent: agent_3, tick: 288}
+  task_56: {agent: agent_4, tick: 79}
+  task_57: {agent: agent_5, tick: 91}
+  task_58: {agent: agent_5, tick: 58}
+  task_59: {agent: agent_5, tick: 297}
+  task_60: {agent: agent_6, tick: 277}
+  task_61: {agent: agent_9, tick: 642}
+  task_62: {agent: agent_1, tick: 310}
+  task_63: {agent: agent_9, tick: 579}
+  task_64: {agent: agent_6, tick: 598}
+  task_65: {agent: agent_2, tick: 74}
+  task_66: {agent: agent_0, tick: 391}
+  task_67: {agent: agent_1, tick: 273}
+  task_68: {agent: agent_1, tick: 74}
+  task_69: {agent: agent_8, tick: 92}
+  task_70: {agent: agent_6, tick: 16}
+  task_71: {agent: agent_6, tick: 774}
+  task_72: {agent: agent_5, tick: 397}
+  task_73: {agent: agent_9, tick: 96}
+  task_74: {agent: agent_3, tick: 430}
+  task_75: {agent: agent_4, tick: 392}
+  task_76: {agent: agent_5, tick: 464}
+  task_77: {agent: agent_6, tick: 429}
+  task_78: {agent: agent_2, tick: 780}
+  task_79: {agent: agent_5, tick: 325}
+  task_80: {agent: agent_4, tick: 729}
+  task_81: {agent: agent_0, tick: 709}
+  task_82: {agent: agent_2, tick: 337}
+  task_83: {agent: agent_3, tick: 550}
+  task_84: {agent: agent_2, tick: 516}
+  task_85: {agent: agent_9, tick: 446}
+  task_86: {agent: agent_4, tick: 645}
+  task_87: {agent: agent_7, tick: 63}
+  task_88: {agent: agent_5, tick: 682}
+  task_89: {agent: agent_2, tick: 144}
+  task_90: {agent: agent_3, tick: 675}
+  task_91: {agent: agent_0, tick: 123}
+  task_92: {agent: agent_3, tick: 599}
+  task_93: {agent: agent_5, tick: 512}
+  task_94: {agent: agent_6, tick: 554}
+  task_95: {agent: agent_5, tick: 780}
+  task_96: {agent: agent_7, tick: 304}
+  task_97: {agent: agent_7, tick: 403}
+  task_98: {agent: agent_5, tick: 616}
+  task_99: {agent: agent_5, tick: 752}
+wall_time_s: 0.214209808

@@ -1,0 +1,111 @@
+mission: problem_2
+approach: planner
+seed: 121019
+makespan_ticks: 664
+tick_s: 1.0
+failures:
+  - {agent: agent_4, tick: 160, repaired_by: planner, cause: injected, kind: full}
+replans: {planner: 1, agents: 0}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_8, tick: 520}
+  task_1: {agent: agent_7, tick: 330}
+  task_2: {agent: agent_6, tick: 645}
+  task_3: {agent: agent_2, tick: 657}
+  task_4: {agent: agent_1, tick: 484}
+  task_5: {agent: agent_6, tick: 609}
+  task_6: {agent: agent_7, tick: 302}
+  task_7: {agent: agent_1, tick: 379}
+  task_8: {agent: agent_9, tick: 410}
+  task_9: {agent: agent_7, tick: 400}
+  task_10: {agent: agent_9, tick: 357}
+  task_11: {agent: agent_5, tick: 220}
+  task_12: {agent: agent_0, tick: 203}
+  task_13: {agent: agent_6, tick: 249}
+  task_14: {agent: agent_2, tick: 197}
+  task_15: {agent: agent_8, tick: 441}
+  task_16: {agent: agent_3, tick: 66}
+  task_17: {agent: agent_1, tick: 238}
+  task_18: {agent: agent_0, tick: 453}
+  task_19: {agent: agent_5, tick: 662}
+  task_20: {agent: agent_9, tick: 155}
+  task_21: {agent: agent_5, tick: 322}
+  task_22: {agent: agent_0, tick: 326}
+  task_23: {agent: agent_1, tick: 662}
+  task_24: {agent: agent_1, tick: 590}
+  task_25: {agent: agent_6, tick: 453}
+  task_26: {agent: agent_9, tick: 661}
+  task_27: {agent: agent_8, tick: 399}
+  task_28: {agent: agent_2, tick: 312}
+  task_29: {agent: agent_8, tick: 94}
+  task_30: {agent: agent_6, tick: 514}
+  task_31: {agent: agent_7, tick: 135}
+  task_32: {agent: agent_8, tick: 267}
+  task_33: {agent: agent_5, tick: 561}
+  task_34: {agent: agent_5, tick: 128}
+  task_35: {agent: agent_3, tick: 197}
+  task_36: {agent: agent_5, tick: 160}
+  task_37: {agent: agent_3, tick: 419}
+  task_38: {agent: agent_6, tick: 54}
+  task_39: {agent: agent_3, tick: 663}
+  task_40: {agent: agent_5, tick: 502}
+  task_41: {agent: agent_1, tick: 446}
+  task_42: {agent: agent_2, tick: 529}
+  task_43: {agent: agent_1, tick: 342}
+  task_44: {agent: agent_3, tick: 623}
+  task_45: {agent: agent_0, tick: 108}
+  task_46: {agent: agent_7, tick: 237}
+  task_47: {agent: agent_9, tick: 69}
+  task_48: {agent: agent_9, tick: 278}
+  task_49: {agent: agent_8, tick: 367}
+  task_50: {agent: agent_8, tick: 306}
+  task_51: {agent: agent_9, tick: 544}
+  task_52: {agent: agent_4, tick: 48}
+  task_53: {agent: agent_0, tick: 479}
+  task_54: {agent: agent_7, tick: 651}
+  task_55: {agent: agent_5, tick: 455}
+  task_56: {agent: agent_5, tick: 266}
+  task_57: {agent: agent_3, tick: 512}
+  task_58: {agent: agent_3, tick: 479}
+  task_59: {agent: agent_4, tick: 116}
+  task_60: {agent: agent_9, tick: 245}
+  task_61: {agent: agent_9, tick: 461}
+  task_62: {agent: agent_1, tick: 418}
+  task_63: {agent: agent_7, tick: 475}
+  task_64: {agent: agent_6, tick: 153}
+  task_65: {agent: agent_2, tick: 435}
+  task_66: {agent: agent_1, tick: 284}
+  task_67: {agent: agent_8, tick: 478}
+  task_68: {agent: agent_7, tick: 208}
+  task_69: {agent: agent_8, tick: 125}
+  task_70: {agent: agent_2, tick: 336}
+  task_71: {agent: agent_0, tick: 637}
+  task_72: {agent: agent_7, tick: 541}
+  task_73: {agent: agent_9, tick: 621}
+  task_74: {agent: agent_5, tick: 78}
+  task_75: {agent: agent_5, tick: 388}
+  task_76: {agent: agent_8, tick: 238}
+  task_77: {agent: agent_2, tick: 262}
+  task_78: {agent: agent_3, tick: 588}
+  task_79: {agent: agent_3, tick: 16}
+  task_80: {agent: agent_8, tick: 658}
+  task_81: {agent: agent_0, tick: 31}
+  task_82: {agent: agent_2, tick: 59}
+  task_83: {agent: agent_0, tick: 660}
+  task_84: {agent: agent_2, tick: 593}
+  task_85: {agent: agent_0, tick: 387}
+  task_86: {agent: agent_3, tick: 355}
+  task_87: {agent: agent_7, tick: 596}
+  task_88: {agent: agent_2, tick: 392}
+  task_89: {agent: agent_2, tick: 138}
+  task_90: {agent: agent_6, tick: 421}
+  task_91: {agent: agent_0, tick: 578}
+  task_92: {agent: agent_6, tick: 344}
+  task_93: {agent: agent_3, tick: 140}
+  task_94: {agent: agent_6, tick: 212}
+  task_95: {agent: agent_8, tick: 32}
+  task_96: {agent: agent_1, tick: 92}
+  task_97: {agent: agent_7, tick: 101}
+  task_98: {agent: agent_8, tick: 569}
+  task_99: {agent: agent_3, tick: 322}
+wall_time_s: 0.340656473

@@ -1,0 +1,111 @@
+mission: problem_2
+approach: planner
+seed: 121019
+makespan_ticks: 754
+tick_s: 1.0
+failures:
+  - {agent: agent_4, tick: 160, repaired_by: planner, cause: injected, kind: full}
+replans: {planner: 1, agents: 0}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_8, tick: 610}
+  task_1: {agent: agent_7, tick: 420}
+  task_2: {agent: agent_6, tick: 735}
+  task_3: {agent: agent_2, tick: 747}
+  task_4: {agent: agent_1, tick: 574}
+  task_5: {agent: agent_6, tick: 699}
+  task_6: {agent: agent_7, tick: 392}
+  task_7: {agent: agent_1, tick: 469}
+  task_8: {agent: agent_9, tick: 500}
+  task_9: {agent: agent_7, tick: 490}
+  task_10: {agent: agent_9, tick: 447}
+  task_11: {agent: agent_5, tick: 310}
+  task_12: {agent: agent_0, tick: 293}
+  task_13: {agent: agent_6, tick: 339}
+  task_14: {agent: agent_2, tick: 287}
+  task_15: {agent: agent_8, tick: 531}
+  task_16: {agent: agent_3, tick: 66}
+  task_17: {agent: agent_1, tick: 328}
+  task_18: {agent: agent_0, tick: 543}
+  task_19: {agent: agent_5, tick: 752}
+  task_20: {agent: agent_9, tick: 155}
+  task_21: {agent: agent_5, tick: 412}
+  task_22: {agent: agent_0, tick: 416}
+  task_23: {agent: agent_1, tick: 752}
+  task_24: {agent: agent_1, tick: 680}
+  task_25: {agent: agent_6, tick: 543}
+  task_26: {agent: agent_9, tick: 751}
+  task_27: {agent: agent_8, tick: 489}
+  task_28: {agent: agent_2, tick: 402}
+  task_29: {agent: agent_8, tick: 94}
+  task_30: {agent: agent_6, tick: 604}
+  task_31: {agent: agent_7, tick: 135}
+  task_32: {agent: agent_8, tick: 357}
+  task_33: {agent: agent_5, tick: 651}
+  task_34: {agent: agent_5, tick: 128}
+  task_35: {agent: agent_3, tick: 287}
+  task_36: {agent: agent_5, tick: 160}
+  task_37: {agent: agent_3, tick: 509}
+  task_38: {agent: agent_6, tick: 54}
+  task_39: {agent: agent_3, tick: 753}
+  task_40: {agent: agent_5, tick: 592}
+  task_41: {agent: agent_1, tick: 536}
+  task_42: {agent: agent_2, tick: 619}
+  task_43: {agent: agent_1, tick: 432}
+  task_44: {agent: agent_3, tick: 713}
+  task_45: {agent: agent_0, tick: 108}
+  task_46: {agent: agent_7, tick: 327}
+  task_47: {agent: agent_9, tick: 69}
+  task_48: {agent: agent_9, tick: 368}
+  task_49: {agent: agent_8, tick: 457}
+  task_50: {agent: agent_8, tick: 396}
+  task_51: {agent: agent_9, tick: 634}
+  task_52: {agent: agent_4, tick: 48}
+  task_53: {agent: agent_0, tick: 569}
+  task_54: {agent: agent_7, tick: 741}
+  task_55: {agent: agent_5, tick: 545}
+  task_56: {agent: agent_5, tick: 356}
+  task_57: {agent: agent_3, tick: 602}
+  task_58: {agent: agent_3, tick: 569}
+  task_59: {agent: agent_4, tick: 116}
+  task_60: {agent: agent_9, tick: 335}
+  task_61: {agent: agent_9, tick: 551}
+  task_62: {agent: agent_1, tick: 508}
+  task_63: {agent: agent_7, tick: 565}
+  task_64: {agent: agent_6, tick: 153}
+  task_65: {agent: agent_2, tick: 525}
+  task_66: {agent: agent_1, tick: 374}
+  task_67: {agent: agent_8, tick: 568}
+  task_68: {agent: agent_7, tick: 298}
+  task_69: {agent: agent_8, tick: 125}
+  task_70: {agent: agent_2, tick: 426}
+  task_71: {agent: agent_0, tick: 727}
+  task_72: {agent: agent_7, tick: 631}
+  task_73: {agent: agent_9, tick: 711}
+  task_74: {agent: agent_5, tick: 78}
+  task_75: {agent: agent_5, tick: 478}
+  task_76: {agent: agent_8, tick: 328}
+  task_77: {agent: agent_2, tick: 352}
+  task_78: {agent: agent_3, tick: 678}
+  task_79: {agent: agent_3, tick: 16}
+  task_80: {agent: agent_8, tick: 748}
+  task_81: {agent: agent_0, tick: 31}
+  task_82: {agent: agent_2, tick: 59}
+  task_83: {agent: agent_0, tick: 750}
+  task_84: {agent: agent_2, tick: 683}
+  task_85: {agent: agent_0, tick: 477}
+  task_86: {agent: agent_3, tick: 445}
+  task_87: {agent: agent_7, tick: 686}
+  task_88: {agent: agent_2, tick: 482}
+  task_89: {agent: agent_2, tick: 138}
+  task_90: {agent: agent_6, tick: 511}
+  task_91: {agent: agent_0, tick: 668}
+  task_92: {agent: agent_6, tick: 434}
+  task_93: {agent: agent_3, tick: 140}
+  task_94: {agent: agent_6, tick: 302}
+  task_95: {agent: agent_8, tick: 32}
+  task_96: {agent: agent_1, tick: 92}
+  task_97: {agent: agent_7, tick: 101}
+  task_98: {agent: agent_8, tick: 659}
+  task_99: {agent: agent_3, tick: 412}
+wall_time_s: 0.296264772

@@ -1,0 +1,111 @@
+mission: problem_2
+approach: planner
+seed: 121019
+makespan_ticks: 744
+tick_s: 1.0
+failures:
+  - {agent: agent_4, tick: 160, repaired_by: planner, cause: injected, kind: partial, capability: gripper}
+replans: {planner: 1, agents: 0}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_3, tick: 515}
+  task_1: {agent: agent_1, tick: 528}
+  task_2: {agent: agent_6, tick: 342}
+  task_3: {agent: agent_5, tick: 735}
+  task_4: {agent: agent_0, tick: 374}
+  task_5: {agent: agent_5, tick: 315}
+  task_6: {agent: agent_1, tick: 325}
+  task_7: {agent: agent_0, tick: 329}
+  task_8: {agent: agent_4, tick: 720}
+  task_9: {agent: agent_7, tick: 332}
+  task_10: {agent: agent_8, tick: 743}
+  task_11: {agent: agent_4, tick: 440}
+  task_12: {agent: agent_9, tick: 742}
+  task_13: {agent: agent_0, tick: 434}
+  task_14: {agent: agent_5, tick: 699}
+  task_15: {agent: agent_8, tick: 591}
+  task_16: {agent: agent_3, tick: 66}
+  task_17: {agent: agent_0, tick: 565}
+  task_18: {agent: agent_9, tick: 566}
+  task_19: {agent: agent_3, tick: 377}
+  task_20: {agent: agent_9, tick: 155}
+  task_21: {agent: agent_4, tick: 542}
+  task_22: {agent: agent_9, tick: 439}
+  task_23: {agent: agent_7, tick: 542}
+  task_24: {agent: agent_7, tick: 469}
+  task_25: {agent: agent_5, tick: 474}
+  task_26: {agent: agent_4, tick: 339}
+  task_27: {agent: agent_5, tick: 568}
+  task_28: {agent: agent_6, tick: 606}
+  task_29: {agent: agent_8, tick: 94}
+  task_30: {agent: agent_6, tick: 400}
+  task_31: {agent: agent_7, tick: 135}
+  task_32: {agent: agent_5, tick: 436}
+  task_33: {agent: agent_2, tick: 617}
+  task_34: {agent: agent_5, tick: 128}
+  task_35: {agent: agent_5, tick: 381}
+  task_36: {agent: agent_5, tick: 160}
+  task_37: {agent: agent_9, tick: 698}
+  task_38: {agent: agent_6, tick: 54}
+  task_39: {agent: agent_2, tick: 472}
+  task_40: {agent: agent_2, tick: 306}
+  task_41: {agent: agent_7, tick: 728}
+  task_42: {agent: agent_2, tick: 741}
+  task_43: {agent: agent_1, tick: 716}
+  task_44: {agent: agent_4, tick: 290}
+  task_45: {agent: agent_0, tick: 108}
+  task_46: {agent: agent_0, tick: 497}
+  task_47: {agent: agent_9, tick: 69}
+  task_48: {agent: agent_0, tick: 453}
+  task_49: {agent: agent_4, tick: 666}
+  task_50: {agent: agent_4, tick: 605}
+  task_51: {agent: agent_6, tick: 524}
+  task_52: {agent: agent_4, tick: 48}
+  task_53: {agent: agent_9, tick: 372}
+  task_54: {agent: agent_9, tick: 662}
+  task_55: {agent: agent_8, tick: 307}
+  task_56: {agent: agent_4, tick: 487}
+  task_57: {agent: agent_2, tick: 344}
+  task_58: {agent: agent_8, tick: 371}
+  task_59: {agent: agent_4, tick: 116}
+  task_60: {agent: agent_9, tick: 335}
+  task_61: {agent: agent_8, tick: 698}
+  task_62: {agent: agent_0, tick: 623}
+  task_63: {agent: agent_1, tick: 609}
+  task_64: {agent: agent_6, tick: 153}
+  task_65: {agent: agent_6, tick: 729}
+  task_66: {agent: agent_1, tick: 406}
+  task_67: {agent: agent_1, tick: 458}
+  task_68: {agent: agent_7, tick: 613}
+  task_69: {agent: agent_8, tick: 125}
+  task_70: {agent: agent_6, tick: 630}
+  task_71: {agent: agent_0, tick: 712}
+  task_72: {agent: agent_1, tick: 365}
+  task_73: {agent: agent_3, tick: 741}
+  task_74: {agent: agent_5, tick: 78}
+  task_75: {agent: agent_5, tick: 357}
+  task_76: {agent: agent_8, tick: 448}
+  task_77: {agent: agent_2, tick: 553}
+  task_78: {agent: agent_2, tick: 420}
+  task_79: {agent: agent_3, tick: 16}
+  task_80: {agent: agent_3, tick: 464}
+  task_81: {agent: agent_0, tick: 31}
+  task_82: {agent: agent_2, tick: 59}
+  task_83: {agent: agent_0, tick: 735}
+  task_84: {agent: agent_5, tick: 637}
+  task_85: {agent: agent_9, tick: 500}
+  task_86: {agent: agent_3, tick: 578}
+  task_87: {agent: agent_7, tick: 681}
+  task_88: {agent: agent_6, tick: 686}
+  task_89: {agent: agent_2, tick: 138}
+  task_90: {agent: agent_5, tick: 544}
+  task_91: {agent: agent_6, tick: 481}
+  task_92: {agent: agent_8, tick: 627}
+  task_93: {agent: agent_3, tick: 140}
+  task_94: {agent: agent_6, tick: 302}
+  task_95: {agent: agent_8, tick: 32}
+  task_96: {agent: agent_1, tick: 92}
+  task_97: {agent: agent_7, tick: 101}
+  task_98: {agent: agent_8, tick: 535}
+  task_99: {agent: agent_3, tick: 637}
+wall_time_s: 0.287018986

@@ -1,0 +1,111 @@
+mission: problem_2
+approach: planner
+seed: 121019
+makespan_ticks: 654
+tick_s: 1.0
+failures:
+  - {agent: agent_4, tick: 160, repaired_by: planner, cause: injected, kind: partial, capability: gripper}
+replans: {planner: 1, agents: 0}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_3, tick: 425}
+  task_1: {agent: agent_1, tick: 438}
+  task_2: {agent: agent_6, tick: 252}
+  task_3: {agent: agent_5, tick: 645}
+  task_4: {agent: agent_0, tick: 284}
+  task_5: {agent: agent_5, tick: 225}
+  task_6: {agent: agent_1, tick: 235}
+  task_7: {agent: agent_0, tick: 239}
+  task_8: {agent: agent_4, tick: 630}
+  task_9: {agent: agent_7, tick: 242}
+  task_10: {agent: agent_8, tick: 653}
+  task_11: {agent: agent_4, tick: 350}
+  task_12: {agent: agent_9, tick: 652}
+  task_13: {agent: agent_0, tick: 344}
+  task_14: {agent: agent_5, tick: 609}
+  task_15: {agent: agent_8, tick: 501}
+  task_16: {agent: agent_3, tick: 66}
+  task_17: {agent: agent_0, tick: 475}
+  task_18: {agent: agent_9, tick: 476}
+  task_19: {agent: agent_3, tick: 287}
+  task_20: {agent: agent_9, tick: 155}
+  task_21: {agent: agent_4, tick: 452}
+  task_22: {agent: agent_9, tick: 349}
+  task_23: {agent: agent_7, tick: 452}
+  task_24: {agent: agent_7, tick: 379}
+  task_25: {agent: agent_5, tick: 384}
+  task_26: {agent: agent_4, tick: 249}
+  task_27: {agent: agent_5, tick: 478}
+  task_28: {agent: agent_6, tick: 516}
+  task_29: {agent: agent_8, tick: 94}
+  task_30: {agent: agent_6, tick: 310}
+  task_31: {agent: agent_7, tick: 135}
+  task_32: {agent: agent_5, tick: 346}
+  task_33: {agent: agent_2, tick: 527}
+  task_34: {agent: agent_5, tick: 128}
+  task_35: {agent: agent_5, tick: 291}
+  task_36: {agent: agent_5, tick: 160}
+  task_37: {agent: agent_9, tick: 608}
+  task_38: {agent: agent_6, tick: 54}
+  task_39: {agent: agent_2, tick: 382}
+  task_40: {agent: agent_2, tick: 216}
+  task_41: {agent: agent_7, tick: 638}
+  task_42: {agent: agent_2, tick: 651}
+  task_43: {agent: agent_1, tick: 626}
+  task_44: {agent: agent_4, tick: 200}
+  task_45: {agent: agent_0, tick: 108}
+  task_46: {agent: agent_0, tick: 407}
+  task_47: {agent: agent_9, tick: 69}
+  task_48: {agent: agent_0, tick: 363}
+  task_49: {agent: agent_4, tick: 576}
+  task_50: {agent: agent_4, tick: 515}
+  task_51: {agent: agent_6, tick: 434}
+  task_52: {agent: agent_4, tick: 48}
+  task_53: {agent: agent_9, tick: 282}
+  task_54: {agent: agent_9, tick: 572}
+  task_55: {agent: agent_8, tick: 217}
+  task_56: {agent: agent_4, tick: 397}
+  task_57: {agent: agent_2, tick: 254}
+  task_58: {agent: agent_8, tick: 281}
+  task_59: {agent: agent_4, tick: 116}
+  task_60: {agent: agent_9, tick: 245}
+  task_61: {agent: agent_8, tick: 608}
+  task_62: {agent: agent_0, tick: 533}
+  task_63: {agent: agent_1, tick: 519}
+  task_64: {agent: agent_6, tick: 153}
+  task_65: {agent: agent_6, tick: 639}
+  task_66: {agent: agent_1, tick: 316}
+  task_67: {agent: agent_1, tick: 368}
+  task_68: {agent: agent_7, tick: 523}
+  task_69: {agent: agent_8, tick: 125}
+  task_70: {agent: agent_6, tick: 540}
+  task_71: {agent: agent_0, tick: 622}
+  task_72: {agent: agent_1, tick: 275}
+  task_73: {agent: agent_3, tick: 651}
+  task_74: {agent: agent_5, tick: 78}
+  task_75: {agent: agent_5, tick: 267}
+  task_76: {agent: agent_8, tick: 358}
+  task_77: {agent: agent_2, tick: 463}
+  task_78: {agent: agent_2, tick: 330}
+  task_79: {agent: agent_3, tick: 16}
+  task_80: {agent: agent_3, tick: 374}
+  task_81: {agent: agent_0, tick: 31}
+  task_82: {agent: agent_2, tick: 59}
+  task_83: {agent: agent_0, tick: 645}
+  task_84: {agent: agent_5, tick: 547}
+  task_85: {agent: agent_9, tick: 410}
+  task_86: {agent: agent_3, tick: 488}
+  task_87: {agent: agent_7, tick: 591}
+  task_88: {agent: agent_6, tick: 596}
+  task_89: {agent: agent_2, tick: 138}
+  task_90: {agent: agent_5, tick: 454}
+  task_91: {agent: agent_6, tick: 391}
+  task_92: {agent: agent_8, tick: 537}
+  task_93: {agent: agent_3, tick: 140}
+  task_94: {agent: agent_6, tick: 212}
+  task_95: {agent: agent_8, tick: 32}
+  task_96: {agent: agent_1, tick: 92}
+  task_97: {agent: agent_7, tick: 101}
+  task_98: {agent: agent_8, tick: 445}
+  task_99: {agent: agent_3, tick: 547}
+wall_time_s: 0.328896819

@@ -1,0 +1,111 @@
+mission: problem_2
+approach: planner
+seed: 121019
+makespan_ticks: 674
+tick_s: 1.0
+failures:
+  - {agent: agent_4, tick: 160, repaired_by: planner, cause: injected, kind: full}
+replans: {planner: 1, agents: 0}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_8, tick: 530}
+  task_1: {agent: agent_7, tick: 340}
+  task_2: {agent: agent_6, tick: 655}
+  task_3: {agent: agent_2, tick: 667}
+  task_4: {agent: agent_1, tick: 494}
+  task_5: {agent: agent_6, tick: 619}
+  task_6: {agent: agent_7, tick: 312}
+  task_7: {agent: agent_1, tick: 389}
+  task_8: {agent: agent_9, tick: 420}
+  task_9: {agent: agent_7, tick: 410}
+  task_10: {agent: agent_9, tick: 367}
+  task_11: {agent: agent_5, tick: 230}
+  task_12: {agent: agent_0, tick: 213}
+  task_13: {agent: agent_6, tick: 259}
+  task_14: {agent: agent_2, tick: 207}
+  task_15: {agent: agent_8, tick: 451}
+  task_16: {agent: agent_3, tick: 66}
+  task_17: {agent: agent_1, tick: 248}
+  task_18: {agent: agent_0, tick: 463}
+  task_19: {agent: agent_5, tick: 672}
+  task_20: {agent: agent_9, tick: 155}
+  task_21: {agent: agent_5, tick: 332}
+  task_22: {agent: agent_0, tick: 336}
+  task_23: {agent: agent_1, tick: 672}
+  task_24: {agent: agent_1, tick: 600}
+  task_25: {agent: agent_6, tick: 463}
+  task_26: {agent: agent_9, tick: 671}
+  task_27: {agent: agent_8, tick: 409}
+  task_28: {agent: agent_2, tick: 322}
+  task_29: {agent: agent_8, tick: 94}
+  task_30: {agent: agent_6, tick: 524}
+  task_31: {agent: agent_7, tick: 135}
+  task_32: {agent: agent_8, tick: 277}
+  task_33: {agent: agent_5, tick: 571}
+  task_34: {agent: agent_5, tick: 128}
+  task_35: {agent: agent_3, tick: 207}
+  task_36: {agent: agent_5, tick: 160}
+  task_37: {agent: agent_3, tick: 429}
+  task_38: {agent: agent_6, tick: 54}
+  task_39: {agent: agent_3, tick: 673}
+  task_40: {agent: agent_5, tick: 512}
+  task_41: {agent: agent_1, tick: 456}
+  task_42: {agent: agent_2, tick: 539}
+  task_43: {agent: agent_1, tick: 352}
+  task_44: {agent: agent_3, tick: 633}
+  task_45: {agent: agent_0, tick: 108}
+  task_46: {agent: agent_7, tick: 247}
+  task_47: {agent: agent_9, tick: 69}
+  task_48: {agent: agent_9, tick: 288}
+  task_49: {agent: agent_8, tick: 377}
+  task_50: {agent: agent_8, tick: 316}
+  task_51: {agent: agent_9, tick: 554}
+  task_52: {agent: agent_4, tick: 48}
+  task_53: {agent: agent_0, tick: 489}
+  task_54: {agent: agent_7, tick: 661}
+  task_55: {agent: agent_5, tick: 465}
+  task_56: {agent: agent_5, tick: 276}
+  task_57: {agent: agent_3, tick: 522}
+  task_58: {agent: agent_3, tick: 489}
+  task_59: {agent: agent_4, tick: 116}
+  task_60: {agent: agent_9, tick: 255}
+  task_61: {agent: agent_9, tick: 471}
+  task_62: {agent: agent_1, tick: 428}
+  task_63: {agent: agent_7, tick: 485}
+  task_64: {agent: agent_6, tick: 153}
+  task_65: {agent: agent_2, tick: 445}
+  task_66: {agent: agent_1, tick: 294}
+  task_67: {agent: agent_8, tick: 488}
+  task_68: {agent: agent_7, tick: 218}
+  task_69: {agent: agent_8, tick: 125}
+  task_70: {agent: agent_2, tick: 346}
+  task_71: {agent: agent_0, tick: 647}
+  task_72: {agent: agent_7, tick: 551}
+  task_73: {agent: agent_9, tick: 631}
+  task_74: {agent: agent_5, tick: 78}
+  task_75: {agent: agent_5, tick: 398}
+  task_76: {agent: agent_8, tick: 248}
+  task_77: {agent: agent_2, tick: 272}
+  task_78: {agent: agent_3, tick: 598}
+  task_79: {agent: agent_3, tick: 16}
+  task_80: {agent: agent_8, tick: 668}
+  task_81: {agent: agent_0, tick: 31}
+  task_82: {agent: agent_2, tick: 59}
+  task_83: {agent: agent_0, tick: 670}
+  task_84: {agent: agent_2, tick: 603}
+  task_85: {agent: agent_0, tick: 397}
+  task_86: {agent: agent_3, tick: 365}
+  task_87: {agent: agent_7, tick: 606}
+  task_88: {agent: agent_2, tick: 402}
+  task_89: {agent: agent_2, tick: 138}
+  task_90: {agent: agent_6, tick: 431}
+  task_91: {agent: agent_0, tick: 588}
+  task_92: {agent: agent_6, tick: 354}
+  task_93: {agent: agent_3, tick: 140}
+  task_94: {agent: agent_6, tick: 222}
+  task_95: {agent: agent_8, tick: 32}
+  task_96: {agent: agent_1, tick: 92}
+  task_97: {agent: agent_7, tick: 101}
+  task_98: {agent: agent_8, tick: 579}
+  task_99: {agent: agent_3, tick: 332}
+wall_time_s: 0.288437906

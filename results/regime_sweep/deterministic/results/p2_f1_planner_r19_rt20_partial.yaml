@@ -1,0 +1,111 @@
+mission: problem_2
+approach: planner
+seed: 121019
+makespan_ticks: 664
+tick_s: 1.0
+failures:
+  - {agent: agent_4, tick: 160, repaired_by: planner, cause: injected, kind: partial, capability: gripper}
+replans: {planner: 1, agents: 0}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_3, tick: 435}
+  task_1: {agent: agent_1, tick: 448}
+  task_2: {agent: agent_6, tick: 262}
+  task_3: {agent: agent_5, tick: 655}
+  task_4: {agent: agent_0, tick: 294}
+  task_5: {agent: agent_5, tick: 235}
+  task_6: {agent: agent_1, tick: 245}
+  task_7: {agent: agent_0, tick: 249}
+  task_8: {agent: agent_4, tick: 640}
+  task_9: {agent: agent_7, tick: 252}
+  task_10: {agent: agent_8, tick: 663}
+  task_11: {agent: agent_4, tick: 360}
+  task_12: {agent: agent_9, tick: 662}
+  task_13: {agent: agent_0, tick: 354}
+  task_14: {agent: agent_5, tick: 619}
+  task_15: {agent: agent_8, tick: 511}
+  task_16: {agent: agent_3, tick: 66}
+  task_17: {agent: agent_0, tick: 485}
+  task_18: {agent: agent_9, tick: 486}
+  task_19: {agent: agent_3, tick: 297}
+  task_20: {agent: agent_9, tick: 155}
+  task_21: {agent: agent_4, tick: 462}
+  task_22: {agent: agent_9, tick: 359}
+  task_23: {agent: agent_7, tick: 462}
+  task_24: {agent: agent_7, tick: 389}
+  task_25: {agent: agent_5, tick: 394}
+  task_26: {agent: agent_4, tick: 259}
+  task_27: {agent: agent_5, tick: 488}
+  task_28: {agent: agent_6, tick: 526}
+  task_29: {agent: agent_8, tick: 94}
+  task_30: {agent: agent_6, tick: 320}
+  task_31: {agent: agent_7, tick: 135}
+  task_32: {agent: agent_5, tick: 356}
+  task_33: {agent: agent_2, tick: 537}
+  task_34: {agent: agent_5, tick: 128}
+  task_35: {agent: agent_5, tick: 301}
+  task_36: {agent: agent_5, tick: 160}
+  task_37: {agent: agent_9, tick: 618}
+  task_38: {agent: agent_6, tick: 54}
+  task_39: {agent: agent_2, tick: 392}
+  task_40: {agent: agent_2, tick: 226}
+  task_41: {agent: agent_7, tick: 648}
+  task_42: {agent: agent_2, tick: 661}
+  task_43: {agent: agent_1, tick: 636}
+  task_44: {agent: agent_4, tick: 210}
+  task_45: {agent: agent_0, tick: 108}
+  task_46: {agent: agent_0, tick: 417}
+  task_47: {agent: agent_9, tick: 69}
+  task_48: {agent: agent_0, tick: 373}
+  task_49: {agent: agent_4, tick: 586}
+  task_50: {agent: agent_4, tick: 525}
+  task_51: {agent: agent_6, tick: 444}
+  task_52: {agent: agent_4, tick: 48}
+  task_53: {agent: agent_9, tick: 292}
+  task_54: {agent: agent_9, tick: 582}
+  task_55: {agent: agent_8, tick: 227}
+  task_56: {agent: agent_4, tick: 407}
+  task_57: {agent: agent_2, tick: 264}
+  task_58: {agent: agent_8, tick: 291}
+  task_59: {agent: agent_4, tick: 116}
+  task_60: {agent: agent_9, tick: 255}
+  task_61: {agent: agent_8, tick: 618}
+  task_62: {agent: agent_0, tick: 543}
+  task_63: {agent: agent_1, tick: 529}
+  task_64: {agent: agent_6, tick: 153}
+  task_65: {agent: agent_6, tick: 649}
+  task_66: {agent: agent_1, tick: 326}
+  task_67: {agent: agent_1, tick: 378}
+  task_68: {agent: agent_7, tick: 533}
+  task_69: {agent: agent_8, tick: 125}
+  task_70: {agent: agent_6, tick: 550}
+  task_71: {agent: agent_0, tick: 632}
+  task_72: {agent: agent_1, tick: 285}
+  task_73: {agent: agent_3, tick: 661}
+  task_74: {agent: agent_5, tick: 78}
+  task_75: {agent: agent_5, tick: 277}
+  task_76: {agent: agent_8, tick: 368}
+  task_77: {agent: agent_2, tick: 473}
+  task_78: {agent: agent_2, tick: 340}
+  task_79: {agent: agent_3, tick: 16}
+  task_80: {agent: agent_3, tick: 384}
+  task_81: {agent: agent_0, tick: 31}
+  task_82: {agent: agent_2, tick: 59}
+  task_83: {agent: agent_0, tick: 655}
+  task_84: {agent: agent_5, tick: 557}
+  task_85: {agent: agent_9, tick: 420}
+  task_86: {agent: agent_3, tick: 498}
+  task_87: {agent: agent_7, tick: 601}
+  task_88: {agent: agent_6, tick: 606}
+  task_89: {agent: agent_2, tick: 138}
+  task_90: {agent: agent_5, tick: 464}
+  task_91: {agent: agent_6, tick: 401}
+  task_92: {agent: agent_8, tick: 547}
+  task_93: {agent: agent_3, tick: 140}
+  task_94: {agent: agent_6, tick: 222}
+  task_95: {agent: agent_8, tick: 32}
+  task_96: {agent: agent_1, tick: 92}
+  task_97: {agent: agent_7, tick: 101}
+  task_98: {agent: agent_8, tick: 455}
+  task_99: {agent: agent_3, tick: 557}
+wall_time_s: 0.250776447

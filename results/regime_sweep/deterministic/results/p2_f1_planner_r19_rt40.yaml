@@ -1,0 +1,111 @@
+mission: problem_2
+approach: planner
+seed: 121019
+makespan_ticks: 694
+tick_s: 1.0
+failures:
+  - {agent: agent_4, tick: 160, repaired_by: planner, cause: injected, kind: full}
+replans: {planner: 1, agents: 0}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_8, tick: 550}
+  task_1: {agent: agent_7, tick: 360}
+  task_2: {agent: agent_6, tick: 675}
+  task_3: {agent: agent_2, tick: 687}
+  task_4: {agent: agent_1, tick: 514}
+  task_5: {agent: agent_6, tick: 639}
+  task_6: {agent: agent_7, tick: 332}
+  task_7: {agent: agent_1, tick: 409}
+  task_8: {agent: agent_9, tick: 440}
+  task_9: {agent: agent_7, tick: 430}
+  task_10: {agent: agent_9, tick: 387}
+  task_11: {agent: agent_5, tick: 250}
+  task_12: {agent: agent_0, tick: 233}
+  task_13: {agent: agent_6, tick: 279}
+  task_14: {agent: agent_2, tick: 227}
+  task_15: {agent: agent_8, tick: 471}
+  task_16: {agent: agent_3, tick: 66}
+  task_17: {agent: agent_1, tick: 268}
+  task_18: {agent: agent_0, tick: 483}
+  task_19: {agent: agent_5, tick: 692}
+  task_20: {agent: agent_9, tick: 155}
+  task_21: {agent: agent_5, tick: 352}
+  task_22: {agent: agent_0, tick: 356}
+  task_23: {agent: agent_1, tick: 692}
+  task_24: {agent: agent_1, tick: 620}
+  task_25: {agent: agent_6, tick: 483}
+  task_26: {agent: agent_9, tick: 691}
+  task_27: {agent: agent_8, tick: 429}
+  task_28: {agent: agent_2, tick: 342}
+  task_29: {agent: agent_8, tick: 94}
+  task_30: {agent: agent_6, tick: 544}
+  task_31: {agent: agent_7, tick: 135}
+  task_32: {agent: agent_8, tick: 297}
+  task_33: {agent: agent_5, tick: 591}
+  task_34: {agent: agent_5, tick: 128}
+  task_35: {agent: agent_3, tick: 227}
+  task_36: {agent: agent_5, tick: 160}
+  task_37: {agent: agent_3, tick: 449}
+  task_38: {agent: agent_6, tick: 54}
+  task_39: {agent: agent_3, tick: 693}
+  task_40: {agent: agent_5, tick: 532}
+  task_41: {agent: agent_1, tick: 476}
+  task_42: {agent: agent_2, tick: 559}
+  task_43: {agent: agent_1, tick: 372}
+  task_44: {agent: agent_3, tick: 653}
+  task_45: {agent: agent_0, tick: 108}
+  task_46: {agent: agent_7, tick: 267}
+  task_47: {agent: agent_9, tick: 69}
+  task_48: {agent: agent_9, tick: 308}
+  task_49: {agent: agent_8, tick: 397}
+  task_50: {agent: agent_8, tick: 336}
+  task_51: {agent: agent_9, tick: 574}
+  task_52: {agent: agent_4, tick: 48}
+  task_53: {agent: agent_0, tick: 509}
+  task_54: {agent: agent_7, tick: 681}
+  task_55: {agent: agent_5, tick: 485}
+  task_56: {agent: agent_5, tick: 296}
+  task_57: {agent: agent_3, tick: 542}
+  task_58: {agent: agent_3, tick: 509}
+  task_59: {agent: agent_4, tick: 116}
+  task_60: {agent: agent_9, tick: 275}
+  task_61: {agent: agent_9, tick: 491}
+  task_62: {agent: agent_1, tick: 448}
+  task_63: {agent: agent_7, tick: 505}
+  task_64: {agent: agent_6, tick: 153}
+  task_65: {agent: agent_2, tick: 465}
+  task_66: {agent: agent_1, tick: 314}
+  task_67: {agent: agent_8, tick: 508}
+  task_68: {agent: agent_7, tick: 238}
+  task_69: {agent: agent_8, tick: 125}
+  task_70: {agent: agent_2, tick: 366}
+  task_71: {agent: agent_0, tick: 667}
+  task_72: {agent: agent_7, tick: 571}
+  task_73: {agent: agent_9, tick: 651}
+  task_74: {agent: agent_5, tick: 78}
+  task_75: {agent: agent_5, tick: 418}
+  task_76: {agent: agent_8, tick: 268}
+  task_77: {agent: agent_2, tick: 292}
+  task_78: {agent: agent_3, tick: 618}
+  task_79: {agent: agent_3, tick: 16}
+  task_80: {agent: agent_8, tick: 688}
+  task_81: {agent: agent_0, tick: 31}
+  task_82: {agent: agent_2, tick: 59}
+  task_83: {agent: agent_0, tick: 690}
+  task_84: {agent: agent_2, tick: 623}
+  task_85: {agent: agent_0, tick: 417}
+  task_86: {agent: agent_3, tick: 385}
+  task_87: {agent: agent_7, tick: 626}
+  task_88: {agent: agent_2, tick: 422}
+  task_89: {agent: agent_2, tick: 138}
+  task_90: {agent: agent_6, tick: 451}
+  task_91: {agent: agent_0, tick: 608}
+  task_92: {agent: agent_6, tick: 374}
+  task_93: {agent: agent_3, tick: 140}
+  task_94: {agent: agent_6, tick: 242}
+  task_95: {agent: agent_8, tick: 32}
+  task_96: {agent: agent_1, tick: 92}
+  task_97: {agent: agent_7, tick: 101}
+  task_98: {agent: agent_8, tick: 599}
+  task_99: {agent: agent_3, tick: 352}
+wall_time_s: 0.241633508

@@ -1,0 +1,111 @@
+mission: problem_2
+approach: planner
+seed: 121019
+makespan_ticks: 684
+tick_s: 1.0
+failures:
+  - {agent: agent_4, tick: 160, repaired_by: planner, cause: injected, kind: partial, capability: gripper}
+replans: {planner: 1, agents: 0}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_3, tick: 455}
+  task_1: {agent: agent_1, tick: 468}
+  task_2: {agent: agent_6, tick: 282}
+  task_3: {agent: agent_5, tick: 675}
+  task_4: {agent: agent_0, tick: 314}
+  task_5: {agent: agent_5, tick: 255}
+  task_6: {agent: agent_1, tick: 265}
+  task_7: {agent: agent_0, tick: 269}
+  task_8: {agent: agent_4, tick: 660}
+  task_9: {agent: agent_7, tick: 272}
+  task_10: {agent: agent_8, tick: 683}
+  task_11: {agent: agent_4, tick: 380}
+  task_12: {agent: agent_9, tick: 682}
+  task_13: {agent: agent_0, tick: 374}
+  task_14: {agent: agent_5, tick: 639}
+  task_15: {agent: agent_8, tick: 531}
+  task_16: {agent: agent_3, tick: 66}
+  task_17: {agent: agent_0, tick: 505}
+  task_18: {agent: agent_9, tick: 506}
+  task_19: {agent: agent_3, tick: 317}
+  task_20: {agent: agent_9, tick: 155}
+  task_21: {agent: agent_4, tick: 482}
+  task_22: {agent: agent_9, tick: 379}
+  task_23: {agent: agent_7, tick: 482}
+  task_24: {agent: agent_7, tick: 409}
+  task_25: {agent: agent_5, tick: 414}
+  task_26: {agent: agent_4, tick: 279}
+  task_27: {agent: agent_5, tick: 508}
+  task_28: {agent: agent_6, tick: 546}
+  task_29: {agent: agent_8, tick: 94}
+  task_30: {agent: agent_6, tick: 340}
+  task_31: {agent: agent_7, tick: 135}
+  task_32: {agent: agent_5, tick: 376}
+  task_33: {agent: agent_2, tick: 557}
+  task_34: {agent: agent_5, tick: 128}
+  task_35: {agent: agent_5, tick: 321}
+  task_36: {agent: agent_5, tick: 160}
+  task_37: {agent: agent_9, tick: 638}
+  task_38: {agent: agent_6, tick: 54}
+  task_39: {agent: agent_2, tick: 412}
+  task_40: {agent: agent_2, tick: 246}
+  task_41: {agent: agent_7, tick: 668}
+  task_42: {agent: agent_2, tick: 681}
+  task_43: {agent: agent_1, tick: 656}
+  task_44: {agent: agent_4, tick: 230}
+  task_45: {agent: agent_0, tick: 108}
+  task_46: {agent: agent_0, tick: 437}
+  task_47: {agent: agent_9, tick: 69}
+  task_48: {agent: agent_0, tick: 393}
+  task_49: {agent: agent_4, tick: 606}
+  task_50: {agent: agent_4, tick: 545}
+  task_51: {agent: agent_6, tick: 464}
+  task_52: {agent: agent_4, tick: 48}
+  task_53: {agent: agent_9, tick: 312}
+  task_54: {agent: agent_9, tick: 602}
+  task_55: {agent: agent_8, tick: 247}
+  task_56: {agent: agent_4, tick: 427}
+  task_57: {agent: agent_2, tick: 284}
+  task_58: {agent: agent_8, tick: 311}
+  task_59: {agent: agent_4, tick: 116}
+  task_60: {agent: agent_9, tick: 275}
+  task_61: {agent: agent_8, tick: 638}
+  task_62: {agent: agent_0, tick: 563}
+  task_63: {agent: agent_1, tick: 549}
+  task_64: {agent: agent_6, tick: 153}
+  task_65: {agent: agent_6, tick: 669}
+  task_66: {agent: agent_1, tick: 346}
+  task_67: {agent: agent_1, tick: 398}
+  task_68: {agent: agent_7, tick: 553}
+  task_69: {agent: agent_8, tick: 125}
+  task_70: {agent: agent_6, tick: 570}
+  task_71: {agent: agent_0, tick: 652}
+  task_72: {agent: agent_1, tick: 305}
+  task_73: {agent: agent_3, tick: 681}
+  task_74: {agent: agent_5, tick: 78}
+  task_75: {agent: agent_5, tick: 297}
+  task_76: {agent: agent_8, tick: 388}
+  task_77: {agent: agent_2, tick: 493}
+  task_78: {agent: agent_2, tick: 360}
+  task_79: {agent: agent_3, tick: 16}
+  task_80: {agent: agent_3, tick: 404}
+  task_81: {agent: agent_0, tick: 31}
+  task_82: {agent: agent_2, tick: 59}
+  task_83: {agent: agent_0, tick: 675}
+  task_84: {agent: agent_5, tick: 577}
+  task_85: {agent: agent_9, tick: 440}
+  task_86: {agent: agent_3, tick: 518}
+  task_87: {agent: agent_7, tick: 621}
+  task_88: {agent: agent_6, tick: 626}
+  task_89: {agent: agent_2, tick: 138}
+  task_90: {agent: agent_5, tick: 484}
+  task_91: {agent: agent_6, tick: 421}
+  task_92: {agent: agent_8, tick: 567}
+  task_93: {agent: agent_3, tick: 140}
+  task_94: {agent: agent_6, tick: 242}
+  task_95: {agent: agent_8, tick: 32}
+  task_96: {agent: agent_1, tick: 92}
+  task_97: {agent: agent_7, tick: 101}
+  task_98: {agent: agent_8, tick: 475}
+  task_99: {agent: agent_3, tick: 577}
+wall_time_s: 0.276148859

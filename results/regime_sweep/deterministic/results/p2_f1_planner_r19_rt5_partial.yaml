@@ -1,0 +1,111 @@
+mission: problem_2
+approach: planner
+seed: 121019
+makespan_ticks: 649
+tick_s: 1.0
+failures:
+  - {agent: agent_4, tick: 160, repaired_by: planner, cause: injected, kind: partial, capability: gripper}
+replans: {planner: 1, agents: 0}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_3, tick: 420}
+  task_1: {agent: agent_1, tick: 433}
+  task_2: {agent: agent_6, tick: 247}
+  task_3: {agent: agent_5, tick: 640}
+  task_4: {agent: agent_0, tick: 279}
+  task_5: {agent: agent_5, tick: 220}
+  task_6: {agent: agent_1, tick: 230}
+  task_7: {agent: agent_0, tick: 234}
+  task_8: {agent: agent_4, tick: 625}
+  task_9: {agent: agent_7, tick: 237}
+  task_10: {agent: agent_8, tick: 648}
+  task_11: {agent: agent_4, tick: 345}
+  task_12: {agent: agent_9, tick: 647}
+  task_13: {agent: agent_0, tick: 339}
+  task_14: {agent: agent_5, tick: 604}
+  task_15: {agent: agent_8, tick: 496}
+  task_16: {agent: agent_3, tick: 66}
+  task_17: {agent: agent_0, tick: 470}
+  task_18: {agent: agent_9, tick: 471}
+  task_19: {agent: agent_3, tick: 282}
+  task_20: {agent: agent_9, tick: 155}
+  task_21: {agent: agent_4, tick: 447}
+  task_22: {agent: agent_9, tick: 344}
+  task_23: {agent: agent_7, tick: 447}
+  task_24: {agent: agent_7, tick: 374}
+  task_25: {agent: agent_5, tick: 379}
+  task_26: {agent: agent_4, tick: 244}
+  task_27: {agent: agent_5, tick: 473}
+  task_28: {agent: agent_6, tick: 511}
+  task_29: {agent: agent_8, tick: 94}
+  task_30: {agent: agent_6, tick: 305}
+  task_31: {agent: agent_7, tick: 135}
+  task_32: {agent: agent_5, tick: 341}
+  task_33: {agent: agent_2, tick: 522}
+  task_34: {agent: agent_5, tick: 128}
+  task_35: {agent: agent_5, tick: 286}
+  task_36: {agent: agent_5, tick: 160}
+  task_37: {agent: agent_9, tick: 603}
+  task_38: {agent: agent_6, tick: 54}
+  task_39: {agent: agent_2, tick: 377}
+  task_40: {agent: agent_2, tick: 211}
+  task_41: {agent: agent_7, tick: 633}
+  task_42: {agent: agent_2, tick: 646}
+  task_43: {agent: agent_1, tick: 621}
+  task_44: {agent: agent_4, tick: 195}
+  task_45: {agent: agent_0, tick: 108}
+  task_46: {agent: agent_0, tick: 402}
+  task_47: {agent: agent_9, tick: 69}
+  task_48: {agent: agent_0, tick: 358}
+  task_49: {agent: agent_4, tick: 571}
+  task_50: {agent: agent_4, tick: 510}
+  task_51: {agent: agent_6, tick: 429}
+  task_52: {agent: agent_4, tick: 48}
+  task_53: {agent: agent_9, tick: 277}
+  task_54: {agent: agent_9, tick: 567}
+  task_55: {agent: agent_8, tick: 212}
+  task_56: {agent: agent_4, tick: 392}
+  task_57: {agent: agent_2, tick: 249}
+  task_58: {agent: agent_8, tick: 276}
+  task_59: {agent: agent_4, tick: 116}
+  task_60: {agent: agent_9, tick: 240}
+  task_61: {agent: agent_8, tick: 603}
+  task_62: {agent: agent_0, tick: 528}
+  task_63: {agent: agent_1, tick: 514}
+  task_64: {agent: agent_6, tick: 153}
+  task_65: {agent: agent_6, tick: 634}
+  task_66: {agent: agent_1, tick: 311}
+  task_67: {agent: agent_1, tick: 363}
+  task_68: {agent: agent_7, tick: 518}
+  task_69: {agent: agent_8, tick: 125}
+  task_70: {agent: agent_6, tick: 535}
+  task_71: {agent: agent_0, tick: 617}
+  task_72: {agent: agent_1, tick: 270}
+  task_73: {agent: agent_3, tick: 646}
+  task_74: {agent: agent_5, tick: 78}
+  task_75: {agent: agent_5, tick: 262}
+  task_76: {agent: agent_8, tick: 353}
+  task_77: {agent: agent_2, tick: 458}
+  task_78: {agent: agent_2, tick: 325}
+  task_79: {agent: agent_3, tick: 16}
+  task_80: {agent: agent_3, tick: 369}
+  task_81: {agent: agent_0, tick: 31}
+  task_82: {agent: agent_2, tick: 59}
+  task_83: {agent: agent_0, tick: 640}
+  task_84: {agent: agent_5, tick: 542}
+  task_85: {agent: agent_9, tick: 405}
+  task_86: {agent: agent_3, tick: 483}
+  task_87: {agent: agent_7, tick: 586}
+  task_88: {agent: agent_6, tick: 591}
+  task_89: {agent: agent_2, tick: 138}
+  task_90: {agent: agent_5, tick: 449}
+  task_91: {agent: agent_6, tick: 386}
+  task_92: {agent: agent_8, tick: 532}
+  task_93: {agent: agent_3, tick: 140}
+  task_94: {agent: agent_6, tick: 207}
+  task_95: {agent: agent_8, tick: 32}
+  task_96: {agent: agent_1, tick: 92}
+  task_97: {agent: agent_7, tick: 101}
+  task_98: {agent: agent_8, tick: 440}
+  task_99: {agent: agent_3, tick: 542}
+wall_time_s: 0.270533613

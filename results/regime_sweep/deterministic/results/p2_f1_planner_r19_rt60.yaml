@@ -1,0 +1,111 @@
+mission: problem_2
+approach: planner
+seed: 121019
+makespan_ticks: 714
+tick_s: 1.0
+failures:
+  - {agent: agent_4, tick: 160, repaired_by: planner, cause: injected, kind: full}
+replans: {planner: 1, agents: 0}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_8, tick: 570}
+  task_1: {agent: agent_7, tick: 380}
+  task_2: {agent: agent_6, tick: 695}
+  task_3: {agent: agent_2, tick: 707}
+  task_4: {agent: agent_1, tick: 534}
+  task_5: {agent: agent_6, tick: 659}
+  task_6: {agent: agent_7, tick: 352}
+  task_7: {agent: agent_1, tick: 429}
+  task_8: {agent: agent_9, tick: 460}
+  task_9: {agent: agent_7, tick: 450}
+  task_10: {agent: agent_9, tick: 407}
+  task_11: {agent: agent_5, tick: 270}
+  task_12: {agent: agent_0, tick: 253}
+  task_13: {agent: agent_6, tick: 299}
+  task_14: {agent: agent_2, tick: 247}
+  task_15: {agent: agent_8, tick: 491}
+  task_16: {agent: agent_3, tick: 66}
+  task_17: {agent: agent_1, tick: 288}
+  task_18: {agent: agent_0, tick: 503}
+  task_19: {agent: agent_5, tick: 712}
+  task_20: {agent: agent_9, tick: 155}
+  task_21: {agent: agent_5, tick: 372}
+  task_22: {agent: agent_0, tick: 376}
+  task_23: {agent: agent_1, tick: 712}
+  task_24: {agent: agent_1, tick: 640}
+  task_25: {agent: agent_6, tick: 503}
+  task_26: {agent: agent_9, tick: 711}
+  task_27: {agent: agent_8, tick: 449}
+  task_28: {agent: agent_2, tick: 362}
+  task_29: {agent: agent_8, tick: 94}
+  task_30: {agent: agent_6, tick: 564}
+  task_31: {agent: agent_7, tick: 135}
+  task_32: {agent: agent_8, tick: 317}
+  task_33: {agent: agent_5, tick: 611}
+  task_34: {agent: agent_5, tick: 128}
+  task_35: {agent: agent_3, tick: 247}
+  task_36: {agent: agent_5, tick: 160}
+  task_37: {agent: agent_3, tick: 469}
+  task_38: {agent: agent_6, tick: 54}
+  task_39: {agent: agent_3, tick: 713}
+  task_40: {agent: agent_5, tick: 552}
+  task_41: {agent: agent_1, tick: 496}
+  task_42: {agent: agent_2, tick: 579}
+  task_43: {agent: agent_1, tick: 392}
+  task_44: {agent: agent_3, tick: 673}
+  task_45: {agent: agent_0, tick: 108}
+  task_46: {agent: agent_7, tick: 287}
+  task_47: {agent: agent_9, tick: 69}
+  task_48: {agent: agent_9, tick: 328}
+  task_49: {agent: agent_8, tick: 417}
+  task_50: {agent: agent_8, tick: 356}
+  task_51: {agent: agent_9, tick: 594}
+  task_52: {agent: agent_4, tick: 48}
+  task_53: {agent: agent_0, tick: 529}
+  task_54: {agent: agent_7, tick: 701}
+  task_55: {agent: agent_5, tick: 505}
+  task_56: {agent: agent_5, tick: 316}
+  task_57: {agent: agent_3, tick: 562}
+  task_58: {agent: agent_3, tick: 529}
+  task_59: {agent: agent_4, tick: 116}
+  task_60: {agent: agent_9, tick: 295}
+  task_61: {agent: agent_9, tick: 511}
+  task_62: {agent: agent_1, tick: 468}
+  task_63: {agent: agent_7, tick: 525}
+  task_64: {agent: agent_6, tick: 153}
+  task_65: {agent: agent_2, tick: 485}
+  task_66: {agent: agent_1, tick: 334}
+  task_67: {agent: agent_8, tick: 528}
+  task_68: {agent: agent_7, tick: 258}
+  task_69: {agent: agent_8, tick: 125}
+  task_70: {agent: agent_2, tick: 386}
+  task_71: {agent: agent_0, tick: 687}
+  task_72: {agent: agent_7, tick: 591}
+  task_73: {agent: agent_9, tick: 671}
+  task_74: {agent: agent_5, tick: 78}
+  task_75: {agent: agent_5, tick: 438}
+  task_76: {agent: agent_8, tick: 288}
+  task_77: {agent: agent_2, tick: 312}
+  task_78: {agent: agent_3, tick: 638}
+  task_79: {agent: agent_3, tick: 16}
+  task_80: {agent: agent_8, tick: 708}
+  task_81: {agent: agent_0, tick: 31}
+  task_82: {agent: agent_2, tick: 59}
+  task_83: {agent: agent_0, tick: 710}
+  task_84: {agent: agent_2, tick: 643}
+  task_85: {agent: agent_0, tick: 437}
+  task_86: {agent: agent_3, tick: 405}
+  task_87: {agent: agent_7, tick: 646}
+  task_88: {agent: agent_2, tick: 442}
+  task_89: {agent: agent_2, tick: 138}
+  task_90: {agent: agent_6, tick: 471}
+  task_91: {agent: agent_0, tick: 628}
+  task_92: {agent: agent_6, tick: 394}
+  task_93: {agent: agent_3, tick: 140}
+  task_94: {agent: agent_6, tick: 262}
+  task_95: {agent: agent_8, tick: 32}
+  task_96: {agent: agent_1, tick: 92}
+  task_97: {agent: agent_7, tick: 101}
+  task_98: {agent: agent_8, tick: 619}
+  task_99: {agent: agent_3, tick: 372}
+wall_time_s: 0.338943466

@@ -1,0 +1,111 @@
+mission: problem_2
+approach: planner
+seed: 121019
+makespan_ticks: 704
+tick_s: 1.0
+failures:
+  - {agent: agent_4, tick: 160, repaired_by: planner, cause: injected, kind: partial, capability: gripper}
+replans: {planner: 1, agents: 0}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_3, tick: 475}
+  task_1: {agent: agent_1, tick: 488}
+  task_2: {agent: agent_6, tick: 302}
+  task_3: {agent: agent_5, tick: 695}
+  task_4: {agent: agent_0, tick: 334}
+  task_5: {agent: agent_5, tick: 275}
+  task_6: {agent: agent_1, tick: 285}
+  task_7: {agent: agent_0, tick: 289}
+  task_8: {agent: agent_4, tick: 680}
+  task_9: {agent: agent_7, tick: 292}
+  task_10: {agent: agent_8, tick: 703}
+  task_11: {agent: agent_4, tick: 400}
+  task_12: {agent: agent_9, tick: 702}
+  task_13: {agent: agent_0, tick: 394}
+  task_14: {agent: agent_5, tick: 659}
+  task_15: {agent: agent_8, tick: 551}
+  task_16: {agent: agent_3, tick: 66}
+  task_17: {agent: agent_0, tick: 525}
+  task_18: {agent: agent_9, tick: 526}
+  task_19: {agent: agent_3, tick: 337}
+  task_20: {agent: agent_9, tick: 155}
+  task_21: {agent: agent_4, tick: 502}
+  task_22: {agent: agent_9, tick: 399}
+  task_23: {agent: agent_7, tick: 502}
+  task_24: {agent: agent_7, tick: 429}
+  task_25: {agent: agent_5, tick: 434}
+  task_26: {agent: agent_4, tick: 299}
+  task_27: {agent: agent_5, tick: 528}
+  task_28: {agent: agent_6, tick: 566}
+  task_29: {agent: agent_8, tick: 94}
+  task_30: {agent: agent_6, tick: 360}
+  task_31: {agent: agent_7, tick: 135}
+  task_32: {agent: agent_5, tick: 396}
+  task_33: {agent: agent_2, tick: 577}
+  task_34: {agent: agent_5, tick: 128}
+  task_35: {agent: agent_5, tick: 341}
+  task_36: {agent: agent_5, tick: 160}
+  task_37: {agent: agent_9, tick: 658}
+  task_38: {agent: agent_6, tick: 54}
+  task_39: {agent: agent_2, tick: 432}
+  task_40: {agent: agent_2, tick: 266}
+  task_41: {agent: agent_7, tick: 688}
+  task_42: {agent: agent_2, tick: 701}
+  task_43: {agent: agent_1, tick: 676}
+  task_44: {agent: agent_4, tick: 250}
+  task_45: {agent: agent_0, tick: 108}
+  task_46: {agent: agent_0, tick: 457}
+  task_47: {agent: agent_9, tick: 69}
+  task_48: {agent: agent_0, tick: 413}
+  task_49: {agent: agent_4, tick: 626}
+  task_50: {agent: agent_4, tick: 565}
+  task_51: {agent: agent_6, tick: 484}
+  task_52: {agent: agent_4, tick: 48}
+  task_53: {agent: agent_9, tick: 332}
+  task_54: {agent: agent_9, tick: 622}
+  task_55: {agent: agent_8, tick: 267}
+  task_56: {agent: agent_4, tick: 447}
+  task_57: {agent: agent_2, tick: 304}
+  task_58: {agent: agent_8, tick: 331}
+  task_59: {agent: agent_4, tick: 116}
+  task_60: {agent: agent_9, tick: 295}
+  task_61: {agent: agent_8, tick: 658}
+  task_62: {agent: agent_0, tick: 583}
+  task_63: {agent: agent_1, tick: 569}
+  task_64: {agent: agent_6, tick: 153}
+  task_65: {agent: agent_6, tick: 689}
+  task_66: {agent: agent_1, tick: 366}
+  task_67: {agent: agent_1, tick: 418}
+  task_68: {agent: agent_7, tick: 573}
+  task_69: {agent: agent_8, tick: 125}
+  task_70: {agent: agent_6, tick: 590}
+  task_71: {agent: agent_0, tick: 672}
+  task_72: {agent: agent_1, tick: 325}
+  task_73: {agent: agent_3, tick: 701}
+  task_74: {agent: agent_5, tick: 78}
+  task_75: {agent: agent_5, tick: 317}
+  task_76: {agent: agent_8, tick: 408}
+  task_77: {agent: agent_2, tick: 513}
+  task_78: {agent: agent_2, tick: 380}
+  task_79: {agent: agent_3, tick: 16}
+  task_80: {agent: agent_3, tick: 424}
+  task_81: {agent: agent_0, tick: 31}
+  task_82: {agent: agent_2, tick: 59}
+  task_83: {agent: agent_0, tick: 695}
+  task_84: {agent: agent_5, tick: 597}
+  task_85: {agent: agent_9, tick: 460}
+  task_86: {agent: agent_3, tick: 538}
+  task_87: {agent: agent_7, tick: 641}
+  task_88: {agent: agent_6, tick: 646}
+  task_89: {agent: agent_2, tick: 138}
+  task_90: {agent: agent_5, tick: 504}
+  task_91: {agent: agent_6, tick: 441}
+  task_92: {agent: agent_8, tick: 587}
+  task_93: {agent: agent_3, tick: 140}
+  task_94: {agent: agent_6, tick: 262}
+  task_95: {agent: agent_8, tick: 32}
+  task_96: {agent: agent_1, tick: 92}
+  task_97: {agent: agent_7, tick: 101}
+  task_98: {agent: agent_8, tick: 495}
+  task_99: {agent: agent_3, tick: 597}
+wall_time_s: 0.374459449

@@ -1,0 +1,111 @@
+mission: problem_2
+approach: planner
+seed: 121021
+makespan_ticks: 791
+tick_s: 1.0
+failures:
+  - {agent: agent_0, tick: 171, repaired_by: planner, cause: injected, kind: full}
+replans: {planner: 1, agents: 0}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_5, tick: 779}
+  task_1: {agent: agent_7, tick: 766}
+  task_2: {agent: agent_3, tick: 519}
+  task_3: {agent: agent_2, tick: 385}
+  task_4: {agent: agent_1, tick: 95}
+  task_5: {agent: agent_2, tick: 668}
+  task_6: {agent: agent_1, tick: 75}
+  task_7: {agent: agent_0, tick: 25}
+  task_8: {agent: agent_9, tick: 773}
+  task_9: {agent: agent_1, tick: 551}
+  task_10: {agent: agent_1, tick: 502}
+  task_11: {agent: agent_5, tick: 384}
+  task_12: {agent: agent_6, tick: 789}
+  task_13: {agent: agent_3, tick: 437}
+  task_14: {agent: agent_6, tick: 542}
+  task_15: {agent: agent_8, tick: 110}
+  task_16: {agent: agent_5, tick: 136}
+  task_17: {agent: agent_7, tick: 332}
+  task_18: {agent: agent_9, tick: 449}
+  task_19: {agent: agent_5, tick: 718}
+  task_20: {agent: agent_3, tick: 358}
+  task_21: {agent: agent_3, tick: 636}
+  task_22: {agent: agent_9, tick: 322}
+  task_23: {agent: agent_7, tick: 672}
+  task_24: {agent: agent_1, tick: 370}
+  task_25: {agent: agent_2, tick: 103}
+  task_26: {agent: agent_9, tick: 39}
+  task_27: {agent: agent_4, tick: 117}
+  task_28: {agent: agent_2, tick: 495}
+  task_29: {agent: agent_3, tick: 72}
+  task_30: {agent: agent_3, tick: 665}
+  task_31: {agent: agent_5, tick: 342}
+  task_32: {agent: agent_4, tick: 101}
+  task_33: {agent: agent_6, tick: 650}
+  task_34: {agent: agent_5, tick: 433}
+  task_35: {agent: agent_8, tick: 789}
+  task_36: {agent: agent_3, tick: 561}
+  task_37: {agent: agent_4, tick: 584}
+  task_38: {agent: agent_3, tick: 121}
+  task_39: {agent: agent_5, tick: 595}
+  task_40: {agent: agent_2, tick: 427}
+  task_41: {agent: agent_5, tick: 736}
+  task_42: {agent: agent_4, tick: 369}
+  task_43: {agent: agent_7, tick: 475}
+  task_44: {agent: agent_5, tick: 556}
+  task_45: {agent: agent_8, tick: 486}
+  task_46: {agent: agent_7, tick: 69}
+  task_47: {agent: agent_4, tick: 538}
+  task_48: {agent: agent_6, tick: 387}
+  task_49: {agent: agent_3, tick: 776}
+  task_50: {agent: agent_3, tick: 715}
+  task_51: {agent: agent_8, tick: 755}
+  task_52: {agent: agent_6, tick: 582}
+  task_53: {agent: agent_9, tick: 476}
+  task_54: {agent: agent_1, tick: 160}
+  task_55: {agent: agent_8, tick: 741}
+  task_56: {agent: agent_3, tick: 486}
+  task_57: {agent: agent_4, tick: 621}
+  task_58: {agent: agent_5, tick: 58}
+  task_59: {agent: agent_2, tick: 770}
+  task_60: {agent: agent_6, tick: 479}
+  task_61: {agent: agent_0, tick: 144}
+  task_62: {agent: agent_8, tick: 328}
+  task_63: {agent: agent_1, tick: 703}
+  task_64: {agent: agent_4, tick: 790}
+  task_65: {agent: agent_6, tick: 93}
+  task_66: {agent: agent_8, tick: 645}
+  task_67: {agent: agent_1, tick: 628}
+  task_68: {agent: agent_7, tick: 744}
+  task_69: {agent: agent_5, tick: 169}
+  task_70: {agent: agent_3, tick: 149}
+  task_71: {agent: agent_9, tick: 693}
+  task_72: {agent: agent_7, tick: 411}
+  task_73: {agent: agent_9, tick: 96}
+  task_74: {agent: agent_4, tick: 706}
+  task_75: {agent: agent_5, tick: 475}
+  task_76: {agent: agent_4, tick: 50}
+  task_77: {agent: agent_2, tick: 552}
+  task_78: {agent: agent_6, tick: 734}
+  task_79: {agent: agent_5, tick: 85}
+  task_80: {agent: agent_8, tick: 408}
+  task_81: {agent: agent_9, tick: 588}
+  task_82: {agent: agent_6, tick: 165}
+  task_83: {agent: agent_4, tick: 86}
+  task_84: {agent: agent_2, tick: 320}
+  task_85: {agent: agent_9, tick: 384}
+  task_86: {agent: agent_8, tick: 518}
+  task_87: {agent: agent_7, tick: 384}
+  task_88: {agent: agent_6, tick: 50}
+  task_89: {agent: agent_4, tick: 449}
+  task_90: {agent: agent_2, tick: 71}
+  task_91: {agent: agent_6, tick: 367}
+  task_92: {agent: agent_8, tick: 147}
+  task_93: {agent: agent_6, tick: 414}
+  task_94: {agent: agent_4, tick: 746}
+  task_95: {agent: agent_8, tick: 604}
+  task_96: {agent: agent_7, tick: 553}
+  task_97: {agent: agent_7, tick: 124}
+  task_98: {agent: agent_8, tick: 55}
+  task_99: {agent: agent_8, tick: 577}
+wall_time_s: 0.278342367

@@ -1,0 +1,111 @@
+mission: problem_2
+approach: planner
+seed: 121021
+makespan_ticks: 748
+tick_s: 1.0
+failures:
+  - {agent: agent_0, tick: 171, repaired_by: planner, cause: injected, kind: partial, capability: lidar}
+replans: {planner: 1, agents: 0}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_3, tick: 395}
+  task_1: {agent: agent_7, tick: 738}
+  task_2: {agent: agent_5, tick: 568}
+  task_3: {agent: agent_6, tick: 702}
+  task_4: {agent: agent_1, tick: 95}
+  task_5: {agent: agent_2, tick: 566}
+  task_6: {agent: agent_1, tick: 75}
+  task_7: {agent: agent_0, tick: 25}
+  task_8: {agent: agent_0, tick: 354}
+  task_9: {agent: agent_7, tick: 478}
+  task_10: {agent: agent_1, tick: 666}
+  task_11: {agent: agent_5, tick: 535}
+  task_12: {agent: agent_8, tick: 745}
+  task_13: {agent: agent_4, tick: 459}
+  task_14: {agent: agent_6, tick: 736}
+  task_15: {agent: agent_8, tick: 110}
+  task_16: {agent: agent_5, tick: 136}
+  task_17: {agent: agent_7, tick: 332}
+  task_18: {agent: agent_9, tick: 676}
+  task_19: {agent: agent_3, tick: 349}
+  task_20: {agent: agent_0, tick: 697}
+  task_21: {agent: agent_4, tick: 560}
+  task_22: {agent: agent_8, tick: 588}
+  task_23: {agent: agent_8, tick: 650}
+  task_24: {agent: agent_1, tick: 370}
+  task_25: {agent: agent_2, tick: 103}
+  task_26: {agent: agent_9, tick: 39}
+  task_27: {agent: agent_4, tick: 117}
+  task_28: {agent: agent_6, tick: 414}
+  task_29: {agent: agent_3, tick: 72}
+  task_30: {agent: agent_4, tick: 502}
+  task_31: {agent: agent_5, tick: 494}
+  task_32: {agent: agent_4, tick: 101}
+  task_33: {agent: agent_2, tick: 432}
+  task_34: {agent: agent_5, tick: 431}
+  task_35: {agent: agent_5, tick: 378}
+  task_36: {agent: agent_5, tick: 464}
+  task_37: {agent: agent_0, tick: 747}
+  task_38: {agent: agent_3, tick: 121}
+  task_39: {agent: agent_6, tick: 530}
+  task_40: {agent: agent_6, tick: 656}
+  task_41: {agent: agent_8, tick: 359}
+  task_42: {agent: agent_2, tick: 737}
+  task_43: {agent: agent_7, tick: 660}
+  task_44: {agent: agent_3, tick: 677}
+  task_45: {agent: agent_0, tick: 619}
+  task_46: {agent: agent_7, tick: 69}
+  task_47: {agent: agent_6, tick: 481}
+  task_48: {agent: agent_4, tick: 478}
+  task_49: {agent: agent_5, tick: 729}
+  task_50: {agent: agent_4, tick: 307}
+  task_51: {agent: agent_9, tick: 368}
+  task_52: {agent: agent_9, tick: 350}
+  task_53: {agent: agent_9, tick: 297}
+  task_54: {agent: agent_1, tick: 160}
+  task_55: {agent: agent_5, tick: 348}
+  task_56: {agent: agent_5, tick: 621}
+  task_57: {agent: agent_2, tick: 474}
+  task_58: {agent: agent_5, tick: 58}
+  task_59: {agent: agent_6, tick: 623}
+  task_60: {agent: agent_4, tick: 679}
+  task_61: {agent: agent_0, tick: 144}
+  task_62: {agent: agent_9, tick: 483}
+  task_63: {agent: agent_7, tick: 553}
+  task_64: {agent: agent_4, tick: 620}
+  task_65: {agent: agent_6, tick: 93}
+  task_66: {agent: agent_9, tick: 438}
+  task_67: {agent: agent_1, tick: 737}
+  task_68: {agent: agent_9, tick: 579}
+  task_69: {agent: agent_5, tick: 169}
+  task_70: {agent: agent_3, tick: 149}
+  task_71: {agent: agent_0, tick: 427}
+  task_72: {agent: agent_1, tick: 434}
+  task_73: {agent: agent_9, tick: 96}
+  task_74: {agent: agent_8, tick: 478}
+  task_75: {agent: agent_8, tick: 517}
+  task_76: {agent: agent_4, tick: 50}
+  task_77: {agent: agent_2, tick: 369}
+  task_78: {agent: agent_3, tick: 747}
+  task_79: {agent: agent_5, tick: 85}
+  task_80: {agent: agent_3, tick: 489}
+  task_81: {agent: agent_3, tick: 426}
+  task_82: {agent: agent_6, tick: 165}
+  task_83: {agent: agent_4, tick: 86}
+  task_84: {agent: agent_4, tick: 390}
+  task_85: {agent: agent_9, tick: 739}
+  task_86: {agent: agent_3, tick: 602}
+  task_87: {agent: agent_7, tick: 384}
+  task_88: {agent: agent_6, tick: 50}
+  task_89: {agent: agent_6, tick: 350}
+  task_90: {agent: agent_2, tick: 71}
+  task_91: {agent: agent_0, tick: 503}
+  task_92: {agent: agent_8, tick: 147}
+  task_93: {agent: agent_2, tick: 631}
+  task_94: {agent: agent_4, tick: 736}
+  task_95: {agent: agent_8, tick: 332}
+  task_96: {agent: agent_1, tick: 513}
+  task_97: {agent: agent_7, tick: 124}
+  task_98: {agent: agent_8, tick: 55}
+  task_99: {agent: agent_3, tick: 569}
+wall_time_s: 0.273566294

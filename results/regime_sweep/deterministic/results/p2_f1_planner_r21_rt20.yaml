@@ -1,0 +1,111 @@
+mission: problem_2
+approach: planner
+seed: 121021
+makespan_ticks: 711
+tick_s: 1.0
+failures:
+  - {agent: agent_0, tick: 171, repaired_by: planner, cause: injected, kind: full}
+replans: {planner: 1, agents: 0}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_5, tick: 699}
+  task_1: {agent: agent_7, tick: 686}
+  task_2: {agent: agent_3, tick: 439}
+  task_3: {agent: agent_2, tick: 305}
+  task_4: {agent: agent_1, tick: 95}
+  task_5: {agent: agent_2, tick: 588}
+  task_6: {agent: agent_1, tick: 75}
+  task_7: {agent: agent_0, tick: 25}
+  task_8: {agent: agent_9, tick: 693}
+  task_9: {agent: agent_1, tick: 471}
+  task_10: {agent: agent_1, tick: 422}
+  task_11: {agent: agent_5, tick: 304}
+  task_12: {agent: agent_6, tick: 709}
+  task_13: {agent: agent_3, tick: 357}
+  task_14: {agent: agent_6, tick: 462}
+  task_15: {agent: agent_8, tick: 110}
+  task_16: {agent: agent_5, tick: 136}
+  task_17: {agent: agent_7, tick: 252}
+  task_18: {agent: agent_9, tick: 369}
+  task_19: {agent: agent_5, tick: 638}
+  task_20: {agent: agent_3, tick: 278}
+  task_21: {agent: agent_3, tick: 556}
+  task_22: {agent: agent_9, tick: 242}
+  task_23: {agent: agent_7, tick: 592}
+  task_24: {agent: agent_1, tick: 290}
+  task_25: {agent: agent_2, tick: 103}
+  task_26: {agent: agent_9, tick: 39}
+  task_27: {agent: agent_4, tick: 117}
+  task_28: {agent: agent_2, tick: 415}
+  task_29: {agent: agent_3, tick: 72}
+  task_30: {agent: agent_3, tick: 585}
+  task_31: {agent: agent_5, tick: 262}
+  task_32: {agent: agent_4, tick: 101}
+  task_33: {agent: agent_6, tick: 570}
+  task_34: {agent: agent_5, tick: 353}
+  task_35: {agent: agent_8, tick: 709}
+  task_36: {agent: agent_3, tick: 481}
+  task_37: {agent: agent_4, tick: 504}
+  task_38: {agent: agent_3, tick: 121}
+  task_39: {agent: agent_5, tick: 515}
+  task_40: {agent: agent_2, tick: 347}
+  task_41: {agent: agent_5, tick: 656}
+  task_42: {agent: agent_4, tick: 289}
+  task_43: {agent: agent_7, tick: 395}
+  task_44: {agent: agent_5, tick: 476}
+  task_45: {agent: agent_8, tick: 406}
+  task_46: {agent: agent_7, tick: 69}
+  task_47: {agent: agent_4, tick: 458}
+  task_48: {agent: agent_6, tick: 307}
+  task_49: {agent: agent_3, tick: 696}
+  task_50: {agent: agent_3, tick: 635}
+  task_51: {agent: agent_8, tick: 675}
+  task_52: {agent: agent_6, tick: 502}
+  task_53: {agent: agent_9, tick: 396}
+  task_54: {agent: agent_1, tick: 160}
+  task_55: {agent: agent_8, tick: 661}
+  task_56: {agent: agent_3, tick: 406}
+  task_57: {agent: agent_4, tick: 541}
+  task_58: {agent: agent_5, tick: 58}
+  task_59: {agent: agent_2, tick: 690}
+  task_60: {agent: agent_6, tick: 399}
+  task_61: {agent: agent_0, tick: 144}
+  task_62: {agent: agent_8, tick: 248}
+  task_63: {agent: agent_1, tick: 623}
+  task_64: {agent: agent_4, tick: 710}
+  task_65: {agent: agent_6, tick: 93}
+  task_66: {agent: agent_8, tick: 565}
+  task_67: {agent: agent_1, tick: 548}
+  task_68: {agent: agent_7, tick: 664}
+  task_69: {agent: agent_5, tick: 169}
+  task_70: {agent: agent_3, tick: 149}
+  task_71: {agent: agent_9, tick: 613}
+  task_72: {agent: agent_7, tick: 331}
+  task_73: {agent: agent_9, tick: 96}
+  task_74: {agent: agent_4, tick: 626}
+  task_75: {agent: agent_5, tick: 395}
+  task_76: {agent: agent_4, tick: 50}
+  task_77: {agent: agent_2, tick: 472}
+  task_78: {agent: agent_6, tick: 654}
+  task_79: {agent: agent_5, tick: 85}
+  task_80: {agent: agent_8, tick: 328}
+  task_81: {agent: agent_9, tick: 508}
+  task_82: {agent: agent_6, tick: 165}
+  task_83: {agent: agent_4, tick: 86}
+  task_84: {agent: agent_2, tick: 240}
+  task_85: {agent: agent_9, tick: 304}
+  task_86: {agent: agent_8, tick: 438}
+  task_87: {agent: agent_7, tick: 304}
+  task_88: {agent: agent_6, tick: 50}
+  task_89: {agent: agent_4, tick: 369}
+  task_90: {agent: agent_2, tick: 71}
+  task_91: {agent: agent_6, tick: 287}
+  task_92: {agent: agent_8, tick: 147}
+  task_93: {agent: agent_6, tick: 334}
+  task_94: {agent: agent_4, tick: 666}
+  task_95: {agent: agent_8, tick: 524}
+  task_96: {agent: agent_7, tick: 473}
+  task_97: {agent: agent_7, tick: 124}
+  task_98: {agent: agent_8, tick: 55}
+  task_99: {agent: agent_8, tick: 497}
+wall_time_s: 0.213879358

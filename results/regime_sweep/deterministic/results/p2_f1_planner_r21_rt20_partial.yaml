@@ -1,0 +1,111 @@
+mission: problem_2
+approach: planner
+seed: 121021
+makespan_ticks: 668
+tick_s: 1.0
+failures:
+  - {agent: agent_0, tick: 171, repaired_by: planner, cause: injected, kind: partial, capability: lidar}
+replans: {planner: 1, agents: 0}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_3, tick: 315}
+  task_1: {agent: agent_7, tick: 658}
+  task_2: {agent: agent_5, tick: 488}
+  task_3: {agent: agent_6, tick: 622}
+  task_4: {agent: agent_1, tick: 95}
+  task_5: {agent: agent_2, tick: 486}
+  task_6: {agent: agent_1, tick: 75}
+  task_7: {agent: agent_0, tick: 25}
+  task_8: {agent: agent_0, tick: 274}
+  task_9: {agent: agent_7, tick: 398}
+  task_10: {agent: agent_1, tick: 586}
+  task_11: {agent: agent_5, tick: 455}
+  task_12: {agent: agent_8, tick: 665}
+  task_13: {agent: agent_4, tick: 379}
+  task_14: {agent: agent_6, tick: 656}
+  task_15: {agent: agent_8, tick: 110}
+  task_16: {agent: agent_5, tick: 136}
+  task_17: {agent: agent_7, tick: 252}
+  task_18: {agent: agent_9, tick: 596}
+  task_19: {agent: agent_3, tick: 269}
+  task_20: {agent: agent_0, tick: 617}
+  task_21: {agent: agent_4, tick: 480}
+  task_22: {agent: agent_8, tick: 508}
+  task_23: {agent: agent_8, tick: 570}
+  task_24: {agent: agent_1, tick: 290}
+  task_25: {agent: agent_2, tick: 103}
+  task_26: {agent: agent_9, tick: 39}
+  task_27: {agent: agent_4, tick: 117}
+  task_28: {agent: agent_6, tick: 334}
+  task_29: {agent: agent_3, tick: 72}
+  task_30: {agent: agent_4, tick: 422}
+  task_31: {agent: agent_5, tick: 414}
+  task_32: {agent: agent_4, tick: 101}
+  task_33: {agent: agent_2, tick: 352}
+  task_34: {agent: agent_5, tick: 351}
+  task_35: {agent: agent_5, tick: 298}
+  task_36: {agent: agent_5, tick: 384}
+  task_37: {agent: agent_0, tick: 667}
+  task_38: {agent: agent_3, tick: 121}
+  task_39: {agent: agent_6, tick: 450}
+  task_40: {agent: agent_6, tick: 576}
+  task_41: {agent: agent_8, tick: 279}
+  task_42: {agent: agent_2, tick: 657}
+  task_43: {agent: agent_7, tick: 580}
+  task_44: {agent: agent_3, tick: 597}
+  task_45: {agent: agent_0, tick: 539}
+  task_46: {agent: agent_7, tick: 69}
+  task_47: {agent: agent_6, tick: 401}
+  task_48: {agent: agent_4, tick: 398}
+  task_49: {agent: agent_5, tick: 649}
+  task_50: {agent: agent_4, tick: 227}
+  task_51: {agent: agent_9, tick: 288}
+  task_52: {agent: agent_9, tick: 270}
+  task_53: {agent: agent_9, tick: 217}
+  task_54: {agent: agent_1, tick: 160}
+  task_55: {agent: agent_5, tick: 268}
+  task_56: {agent: agent_5, tick: 541}
+  task_57: {agent: agent_2, tick: 394}
+  task_58: {agent: agent_5, tick: 58}
+  task_59: {agent: agent_6, tick: 543}
+  task_60: {agent: agent_4, tick: 599}
+  task_61: {agent: agent_0, tick: 144}
+  task_62: {agent: agent_9, tick: 403}
+  task_63: {agent: agent_7, tick: 473}
+  task_64: {agent: agent_4, tick: 540}
+  task_65: {agent: agent_6, tick: 93}
+  task_66: {agent: agent_9, tick: 358}
+  task_67: {agent: agent_1, tick: 657}
+  task_68: {agent: agent_9, tick: 499}
+  task_69: {agent: agent_5, tick: 169}
+  task_70: {agent: agent_3, tick: 149}
+  task_71: {agent: agent_0, tick: 347}
+  task_72: {agent: agent_1, tick: 354}
+  task_73: {agent: agent_9, tick: 96}
+  task_74: {agent: agent_8, tick: 398}
+  task_75: {agent: agent_8, tick: 437}
+  task_76: {agent: agent_4, tick: 50}
+  task_77: {agent: agent_2, tick: 289}
+  task_78: {agent: agent_3, tick: 667}
+  task_79: {agent: agent_5, tick: 85}
+  task_80: {agent: agent_3, tick: 409}
+  task_81: {agent: agent_3, tick: 346}
+  task_82: {agent: agent_6, tick: 165}
+  task_83: {agent: agent_4, tick: 86}
+  task_84: {agent: agent_4, tick: 310}
+  task_85: {agent: agent_9, tick: 659}
+  task_86: {agent: agent_3, tick: 522}
+  task_87: {agent: agent_7, tick: 304}
+  task_88: {agent: agent_6, tick: 50}
+  task_89: {agent: agent_6, tick: 270}
+  task_90: {agent: agent_2, tick: 71}
+  task_91: {agent: agent_0, tick: 423}
+  task_92: {agent: agent_8, tick: 147}
+  task_93: {agent: agent_2, tick: 551}
+  task_94: {agent: agent_4, tick: 656}
+  task_95: {agent: agent_8, tick: 252}
+  task_96: {agent: agent_1, tick: 433}
+  task_97: {agent: agent_7, tick: 124}
+  task_98: {agent: agent_8, tick: 55}
+  task_99: {agent: agent_3, tick: 489}
+wall_time_s: 0.278695285

@@ -1,0 +1,111 @@
+mission: problem_2
+approach: planner
+seed: 121021
+makespan_ticks: 688
+tick_s: 1.0
+failures:
+  - {agent: agent_0, tick: 171, repaired_by: planner, cause: injected, kind: partial, capability: lidar}
+replans: {planner: 1, agents: 0}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_3, tick: 335}
+  task_1: {agent: agent_7, tick: 678}
+  task_2: {agent: agent_5, tick: 508}
+  task_3: {agent: agent_6, tick: 642}
+  task_4: {agent: agent_1, tick: 95}
+  task_5: {agent: agent_2, tick: 506}
+  task_6: {agent: agent_1, tick: 75}
+  task_7: {agent: agent_0, tick: 25}
+  task_8: {agent: agent_0, tick: 294}
+  task_9: {agent: agent_7, tick: 418}
+  task_10: {agent: agent_1, tick: 606}
+  task_11: {agent: agent_5, tick: 475}
+  task_12: {agent: agent_8, tick: 685}
+  task_13: {agent: agent_4, tick: 399}
+  task_14: {agent: agent_6, tick: 676}
+  task_15: {agent: agent_8, tick: 110}
+  task_16: {agent: agent_5, tick: 136}
+  task_17: {agent: agent_7, tick: 272}
+  task_18: {agent: agent_9, tick: 616}
+  task_19: {agent: agent_3, tick: 289}
+  task_20: {agent: agent_0, tick: 637}
+  task_21: {agent: agent_4, tick: 500}
+  task_22: {agent: agent_8, tick: 528}
+  task_23: {agent: agent_8, tick: 590}
+  task_24: {agent: agent_1, tick: 310}
+  task_25: {agent: agent_2, tick: 103}
+  task_26: {agent: agent_9, tick: 39}
+  task_27: {agent: agent_4, tick: 117}
+  task_28: {agent: agent_6, tick: 354}
+  task_29: {agent: agent_3, tick: 72}
+  task_30: {agent: agent_4, tick: 442}
+  task_31: {agent: agent_5, tick: 434}
+  task_32: {agent: agent_4, tick: 101}
+  task_33: {agent: agent_2, tick: 372}
+  task_34: {agent: agent_5, tick: 371}
+  task_35: {agent: agent_5, tick: 318}
+  task_36: {agent: agent_5, tick: 404}
+  task_37: {agent: agent_0, tick: 687}
+  task_38: {agent: agent_3, tick: 121}
+  task_39: {agent: agent_6, tick: 470}
+  task_40: {agent: agent_6, tick: 596}
+  task_41: {agent: agent_8, tick: 299}
+  task_42: {agent: agent_2, tick: 677}
+  task_43: {agent: agent_7, tick: 600}
+  task_44: {agent: agent_3, tick: 617}
+  task_45: {agent: agent_0, tick: 559}
+  task_46: {agent: agent_7, tick: 69}
+  task_47: {agent: agent_6, tick: 421}
+  task_48: {agent: agent_4, tick: 418}
+  task_49: {agent: agent_5, tick: 669}
+  task_50: {agent: agent_4, tick: 247}
+  task_51: {agent: agent_9, tick: 308}
+  task_52: {agent: agent_9, tick: 290}
+  task_53: {agent: agent_9, tick: 237}
+  task_54: {agent: agent_1, tick: 160}
+  task_55: {agent: agent_5, tick: 288}
+  task_56: {agent: agent_5, tick: 561}
+  task_57: {agent: agent_2, tick: 414}
+  task_58: {agent: agent_5, tick: 58}
+  task_59: {agent: agent_6, tick: 563}
+  task_60: {agent: agent_4, tick: 619}
+  task_61: {agent: agent_0, tick: 144}
+  task_62: {agent: agent_9, tick: 423}
+  task_63: {agent: agent_7, tick: 493}
+  task_64: {agent: agent_4, tick: 560}
+  task_65: {agent: agent_6, tick: 93}
+  task_66: {agent: agent_9, tick: 378}
+  task_67: {agent: agent_1, tick: 677}
+  task_68: {agent: agent_9, tick: 519}
+  task_69: {agent: agent_5, tick: 169}
+  task_70: {agent: agent_3, tick: 149}
+  task_71: {agent: agent_0, tick: 367}
+  task_72: {agent: agent_1, tick: 374}
+  task_73: {agent: agent_9, tick: 96}
+  task_74: {agent: agent_8, tick: 418}
+  task_75: {agent: agent_8, tick: 457}
+  task_76: {agent: agent_4, tick: 50}
+  task_77: {agent: agent_2, tick: 309}
+  task_78: {agent: agent_3, tick: 687}
+  task_79: {agent: agent_5, tick: 85}
+  task_80: {agent: agent_3, tick: 429}
+  task_81: {agent: agent_3, tick: 366}
+  task_82: {agent: agent_6, tick: 165}
+  task_83: {agent: agent_4, tick: 86}
+  task_84: {agent: agent_4, tick: 330}
+  task_85: {agent: agent_9, tick: 679}
+  task_86: {agent: agent_3, tick: 542}
+  task_87: {agent: agent_7, tick: 324}
+  task_88: {agent: agent_6, tick: 50}
+  task_89: {agent: agent_6, tick: 290}
+  task_90: {agent: agent_2, tick: 71}
+  task_91: {agent: agent_0, tick: 443}
+  task_92: {agent: agent_8, tick: 147}
+  task_93: {agent: agent_2, tick: 571}
+  task_94: {agent: agent_4, tick: 676}
+  task_95: {agent: agent_8, tick: 272}
+  task_96: {agent: agent_1, tick: 453}
+  task_97: {agent: agent_7, tick: 124}
+  task_98: {agent: agent_8, tick: 55}
+  task_99: {agent: agent_3, tick: 509}
+wall_time_s: 0.302427082

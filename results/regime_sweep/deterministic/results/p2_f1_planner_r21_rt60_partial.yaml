@@ -1,0 +1,111 @@
+mission: problem_2
+approach: planner
+seed: 121021
+makespan_ticks: 708
+tick_s: 1.0
+failures:
+  - {agent: agent_0, tick: 171, repaired_by: planner, cause: injected, kind: partial, capability: lidar}
+replans: {planner: 1, agents: 0}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_3, tick: 355}
+  task_1: {agent: agent_7, tick: 698}
+  task_2: {agent: agent_5, tick: 528}
+  task_3: {agent: agent_6, tick: 662}
+  task_4: {agent: agent_1, tick: 95}
+  task_5: {agent: agent_2, tick: 526}
+  task_6: {agent: agent_1, tick: 75}
+  task_7: {agent: agent_0, tick: 25}
+  task_8: {agent: agent_0, tick: 314}
+  task_9: {agent: agent_7, tick: 438}
+  task_10: {agent: agent_1, tick: 626}
+  task_11: {agent: agent_5, tick: 495}
+  task_12: {agent: agent_8, tick: 705}
+  task_13: {agent: agent_4, tick: 419}
+  task_14: {agent: agent_6, tick: 696}
+  task_15: {agent: agent_8, tick: 110}
+  task_16: {agent: agent_5, tick: 136}
+  task_17: {agent: agent_7, tick: 292}
+  task_18: {agent: agent_9, tick: 636}
+  task_19: {agent: agent_3, tick: 309}
+  task_20: {agent: agent_0, tick: 657}
+  task_21: {agent: agent_4, tick: 520}
+  task_22: {agent: agent_8, tick: 548}
+  task_23: {agent: agent_8, tick: 610}
+  task_24: {agent: agent_1, tick: 330}
+  task_25: {agent: agent_2, tick: 103}
+  task_26: {agent: agent_9, tick: 39}
+  task_27: {agent: agent_4, tick: 117}
+  task_28: {agent: agent_6, tick: 374}
+  task_29: {agent: agent_3, tick: 72}
+  task_30: {agent: agent_4, tick: 462}
+  task_31: {agent: agent_5, tick: 454}
+  task_32: {agent: agent_4, tick: 101}
+  task_33: {agent: agent_2, tick: 392}
+  task_34: {agent: agent_5, tick: 391}
+  task_35: {agent: agent_5, tick: 338}
+  task_36: {agent: agent_5, tick: 424}
+  task_37: {agent: agent_0, tick: 707}
+  task_38: {agent: agent_3, tick: 121}
+  task_39: {agent: agent_6, tick: 490}
+  task_40: {agent: agent_6, tick: 616}
+  task_41: {agent: agent_8, tick: 319}
+  task_42: {agent: agent_2, tick: 697}
+  task_43: {agent: agent_7, tick: 620}
+  task_44: {agent: agent_3, tick: 637}
+  task_45: {agent: agent_0, tick: 579}
+  task_46: {agent: agent_7, tick: 69}
+  task_47: {agent: agent_6, tick: 441}
+  task_48: {agent: agent_4, tick: 438}
+  task_49: {agent: agent_5, tick: 689}
+  task_50: {agent: agent_4, tick: 267}
+  task_51: {agent: agent_9, tick: 328}
+  task_52: {agent: agent_9, tick: 310}
+  task_53: {agent: agent_9, tick: 257}
+  task_54: {agent: agent_1, tick: 160}
+  task_55: {agent: agent_5, tick: 308}
+  task_56: {agent: agent_5, tick: 581}
+  task_57: {agent: agent_2, tick: 434}
+  task_58: {agent: agent_5, tick: 58}
+  task_59: {agent: agent_6, tick: 583}
+  task_60: {agent: agent_4, tick: 639}
+  task_61: {agent: agent_0, tick: 144}
+  task_62: {agent: agent_9, tick: 443}
+  task_63: {agent: agent_7, tick: 513}
+  task_64: {agent: agent_4, tick: 580}
+  task_65: {agent: agent_6, tick: 93}
+  task_66: {agent: agent_9, tick: 398}
+  task_67: {agent: agent_1, tick: 697}
+  task_68: {agent: agent_9, tick: 539}
+  task_69: {agent: agent_5, tick: 169}
+  task_70: {agent: agent_3, tick: 149}
+  task_71: {agent: agent_0, tick: 387}
+  task_72: {agent: agent_1, tick: 394}
+  task_73: {agent: agent_9, tick: 96}
+  task_74: {agent: agent_8, tick: 438}
+  task_75: {agent: agent_8, tick: 477}
+  task_76: {agent: agent_4, tick: 50}
+  task_77: {agent: agent_2, tick: 329}
+  task_78: {agent: agent_3, tick: 707}
+  task_79: {agent: agent_5, tick: 85}
+  task_80: {agent: agent_3, tick: 449}
+  task_81: {agent: agent_3, tick: 386}
+  task_82: {agent: agent_6, tick: 165}
+  task_83: {agent: agent_4, tick: 86}
+  task_84: {agent: agent_4, tick: 350}
+  task_85: {agent: agent_9, tick: 699}
+  task_86: {agent: agent_3, tick: 562}
+  task_87: {agent: agent_7, tick: 344}
+  task_88: {agent: agent_6, tick: 50}
+  task_89: {agent: agent_6, tick: 310}
+  task_90: {agent: agent_2, tick: 71}
+  task_91: {agent: agent_0, tick: 463}
+  task_92: {agent: agent_8, tick: 147}
+  task_93: {agent: agent_2, tick: 591}
+  task_94: {agent: agent_4, tick: 696}
+  task_95: {agent: agent_8, tick: 292}
+  task_96: {agent: agent_1, tick: 473}
+  task_97: {agent: agent_7, tick: 124}
+  task_98: {agent: agent_8, tick: 55}
+  task_99: {agent: agent_3, tick: 529}
+wall_time_s: 0.315282258

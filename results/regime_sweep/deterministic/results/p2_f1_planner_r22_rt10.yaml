@@ -1,0 +1,111 @@
+mission: problem_2
+approach: planner
+seed: 121022
+makespan_ticks: 687
+tick_s: 1.0
+failures:
+  - {agent: agent_6, tick: 180, repaired_by: planner, cause: injected, kind: full}
+replans: {planner: 1, agents: 0}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_8, tick: 81}
+  task_1: {agent: agent_7, tick: 221}
+  task_2: {agent: agent_4, tick: 673}
+  task_3: {agent: agent_3, tick: 641}
+  task_4: {agent: agent_9, tick: 577}
+  task_5: {agent: agent_4, tick: 498}
+  task_6: {agent: agent_7, tick: 388}
+  task_7: {agent: agent_0, tick: 212}
+  task_8: {agent: agent_9, tick: 411}
+  task_9: {agent: agent_7, tick: 291}
+  task_10: {agent: agent_7, tick: 109}
+  task_11: {agent: agent_8, tick: 281}
+  task_12: {agent: agent_6, tick: 160}
+  task_13: {agent: agent_9, tick: 649}
+  task_14: {agent: agent_3, tick: 114}
+  task_15: {agent: agent_8, tick: 577}
+  task_16: {agent: agent_3, tick: 685}
+  task_17: {agent: agent_1, tick: 422}
+  task_18: {agent: agent_4, tick: 593}
+  task_19: {agent: agent_5, tick: 115}
+  task_20: {agent: agent_0, tick: 152}
+  task_21: {agent: agent_8, tick: 382}
+  task_22: {agent: agent_0, tick: 610}
+  task_23: {agent: agent_0, tick: 549}
+  task_24: {agent: agent_7, tick: 657}
+  task_25: {agent: agent_4, tick: 109}
+  task_26: {agent: agent_9, tick: 129}
+  task_27: {agent: agent_4, tick: 122}
+  task_28: {agent: agent_5, tick: 253}
+  task_29: {agent: agent_0, tick: 64}
+  task_30: {agent: agent_2, tick: 373}
+  task_31: {agent: agent_1, tick: 80}
+  task_32: {agent: agent_4, tick: 24}
+  task_33: {agent: agent_2, tick: 586}
+  task_34: {agent: agent_4, tick: 639}
+  task_35: {agent: agent_3, tick: 379}
+  task_36: {agent: agent_4, tick: 532}
+  task_37: {agent: agent_6, tick: 115}
+  task_38: {agent: agent_3, tick: 154}
+  task_39: {agent: agent_5, tick: 584}
+  task_40: {agent: agent_3, tick: 37}
+  task_41: {agent: agent_1, tick: 316}
+  task_42: {agent: agent_2, tick: 249}
+  task_43: {agent: agent_7, tick: 478}
+  task_44: {agent: agent_5, tick: 616}
+  task_45: {agent: agent_6, tick: 51}
+  task_46: {agent: agent_1, tick: 476}
+  task_47: {agent: agent_9, tick: 69}
+  task_48: {agent: agent_9, tick: 619}
+  task_49: {agent: agent_4, tick: 236}
+  task_50: {agent: agent_4, tick: 271}
+  task_51: {agent: agent_0, tick: 358}
+  task_52: {agent: agent_3, tick: 64}
+  task_53: {agent: agent_0, tick: 396}
+  task_54: {agent: agent_1, tick: 232}
+  task_55: {agent: agent_3, tick: 348}
+  task_56: {agent: agent_8, tick: 327}
+  task_57: {agent: agent_2, tick: 686}
+  task_58: {agent: agent_3, tick: 589}
+  task_59: {agent: agent_2, tick: 655}
+  task_60: {agent: agent_0, tick: 462}
+  task_61: {agent: agent_9, tick: 463}
+  task_62: {agent: agent_1, tick: 350}
+  task_63: {agent: agent_9, tick: 523}
+  task_64: {agent: agent_3, tick: 428}
+  task_65: {agent: agent_5, tick: 154}
+  task_66: {agent: agent_1, tick: 291}
+  task_67: {agent: agent_1, tick: 681}
+  task_68: {agent: agent_1, tick: 603}
+  task_69: {agent: agent_5, tick: 298}
+  task_70: {agent: agent_5, tick: 512}
+  task_71: {agent: agent_4, tick: 69}
+  task_72: {agent: agent_0, tick: 93}
+  task_73: {agent: agent_0, tick: 323}
+  task_74: {agent: agent_4, tick: 433}
+  task_75: {agent: agent_3, tick: 510}
+  task_76: {agent: agent_8, tick: 471}
+  task_77: {agent: agent_2, tick: 522}
+  task_78: {agent: agent_5, tick: 686}
+  task_79: {agent: agent_5, tick: 20}
+  task_80: {agent: agent_5, tick: 405}
+  task_81: {agent: agent_9, tick: 278}
+  task_82: {agent: agent_2, tick: 295}
+  task_83: {agent: agent_9, tick: 549}
+  task_84: {agent: agent_2, tick: 156}
+  task_85: {agent: agent_0, tick: 672}
+  task_86: {agent: agent_5, tick: 494}
+  task_87: {agent: agent_1, tick: 546}
+  task_88: {agent: agent_5, tick: 449}
+  task_89: {agent: agent_3, tick: 258}
+  task_90: {agent: agent_2, tick: 71}
+  task_91: {agent: agent_4, tick: 354}
+  task_92: {agent: agent_8, tick: 546}
+  task_93: {agent: agent_2, tick: 407}
+  task_94: {agent: agent_3, tick: 470}
+  task_95: {agent: agent_8, tick: 32}
+  task_96: {agent: agent_7, tick: 556}
+  task_97: {agent: agent_1, tick: 46}
+  task_98: {agent: agent_8, tick: 130}
+  task_99: {agent: agent_8, tick: 686}
+wall_time_s: 0.300179514

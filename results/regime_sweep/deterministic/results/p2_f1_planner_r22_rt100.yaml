@@ -1,0 +1,111 @@
+mission: problem_2
+approach: planner
+seed: 121022
+makespan_ticks: 777
+tick_s: 1.0
+failures:
+  - {agent: agent_6, tick: 180, repaired_by: planner, cause: injected, kind: full}
+replans: {planner: 1, agents: 0}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_8, tick: 81}
+  task_1: {agent: agent_7, tick: 311}
+  task_2: {agent: agent_4, tick: 763}
+  task_3: {agent: agent_3, tick: 731}
+  task_4: {agent: agent_9, tick: 667}
+  task_5: {agent: agent_4, tick: 588}
+  task_6: {agent: agent_7, tick: 478}
+  task_7: {agent: agent_0, tick: 302}
+  task_8: {agent: agent_9, tick: 501}
+  task_9: {agent: agent_7, tick: 381}
+  task_10: {agent: agent_7, tick: 109}
+  task_11: {agent: agent_8, tick: 371}
+  task_12: {agent: agent_6, tick: 160}
+  task_13: {agent: agent_9, tick: 739}
+  task_14: {agent: agent_3, tick: 114}
+  task_15: {agent: agent_8, tick: 667}
+  task_16: {agent: agent_3, tick: 775}
+  task_17: {agent: agent_1, tick: 512}
+  task_18: {agent: agent_4, tick: 683}
+  task_19: {agent: agent_5, tick: 115}
+  task_20: {agent: agent_0, tick: 152}
+  task_21: {agent: agent_8, tick: 472}
+  task_22: {agent: agent_0, tick: 700}
+  task_23: {agent: agent_0, tick: 639}
+  task_24: {agent: agent_7, tick: 747}
+  task_25: {agent: agent_4, tick: 109}
+  task_26: {agent: agent_9, tick: 129}
+  task_27: {agent: agent_4, tick: 122}
+  task_28: {agent: agent_5, tick: 343}
+  task_29: {agent: agent_0, tick: 64}
+  task_30: {agent: agent_2, tick: 463}
+  task_31: {agent: agent_1, tick: 80}
+  task_32: {agent: agent_4, tick: 24}
+  task_33: {agent: agent_2, tick: 676}
+  task_34: {agent: agent_4, tick: 729}
+  task_35: {agent: agent_3, tick: 469}
+  task_36: {agent: agent_4, tick: 622}
+  task_37: {agent: agent_6, tick: 115}
+  task_38: {agent: agent_3, tick: 154}
+  task_39: {agent: agent_5, tick: 674}
+  task_40: {agent: agent_3, tick: 37}
+  task_41: {agent: agent_1, tick: 406}
+  task_42: {agent: agent_2, tick: 339}
+  task_43: {agent: agent_7, tick: 568}
+  task_44: {agent: agent_5, tick: 706}
+  task_45: {agent: agent_6, tick: 51}
+  task_46: {agent: agent_1, tick: 566}
+  task_47: {agent: agent_9, tick: 69}
+  task_48: {agent: agent_9, tick: 709}
+  task_49: {agent: agent_4, tick: 326}
+  task_50: {agent: agent_4, tick: 361}
+  task_51: {agent: agent_0, tick: 448}
+  task_52: {agent: agent_3, tick: 64}
+  task_53: {agent: agent_0, tick: 486}
+  task_54: {agent: agent_1, tick: 322}
+  task_55: {agent: agent_3, tick: 438}
+  task_56: {agent: agent_8, tick: 417}
+  task_57: {agent: agent_2, tick: 776}
+  task_58: {agent: agent_3, tick: 679}
+  task_59: {agent: agent_2, tick: 745}
+  task_60: {agent: agent_0, tick: 552}
+  task_61: {agent: agent_9, tick: 553}
+  task_62: {agent: agent_1, tick: 440}
+  task_63: {agent: agent_9, tick: 613}
+  task_64: {agent: agent_3, tick: 518}
+  task_65: {agent: agent_5, tick: 154}
+  task_66: {agent: agent_1, tick: 381}
+  task_67: {agent: agent_1, tick: 771}
+  task_68: {agent: agent_1, tick: 693}
+  task_69: {agent: agent_5, tick: 388}
+  task_70: {agent: agent_5, tick: 602}
+  task_71: {agent: agent_4, tick: 69}
+  task_72: {agent: agent_0, tick: 93}
+  task_73: {agent: agent_0, tick: 413}
+  task_74: {agent: agent_4, tick: 523}
+  task_75: {agent: agent_3, tick: 600}
+  task_76: {agent: agent_8, tick: 561}
+  task_77: {agent: agent_2, tick: 612}
+  task_78: {agent: agent_5, tick: 776}
+  task_79: {agent: agent_5, tick: 20}
+  task_80: {agent: agent_5, tick: 495}
+  task_81: {agent: agent_9, tick: 368}
+  task_82: {agent: agent_2, tick: 385}
+  task_83: {agent: agent_9, tick: 639}
+  task_84: {agent: agent_2, tick: 156}
+  task_85: {agent: agent_0, tick: 762}
+  task_86: {agent: agent_5, tick: 584}
+  task_87: {agent: agent_1, tick: 636}
+  task_88: {agent: agent_5, tick: 539}
+  task_89: {agent: agent_3, tick: 348}
+  task_90: {agent: agent_2, tick: 71}
+  task_91: {agent: agent_4, tick: 444}
+  task_92: {agent: agent_8, tick: 636}
+  task_93: {agent: agent_2, tick: 497}
+  task_94: {agent: agent_3, tick: 560}
+  task_95: {agent: agent_8, tick: 32}
+  task_96: {agent: agent_7, tick: 646}
+  task_97: {agent: agent_1, tick: 46}
+  task_98: {agent: agent_8, tick: 130}
+  task_99: {agent: agent_8, tick: 776}
+wall_time_s: 0.244515865

@@ -1,0 +1,111 @@
+mission: problem_2
+approach: planner
+seed: 121022
+makespan_ticks: 701
+tick_s: 1.0
+failures:
+  - {agent: agent_6, tick: 180, repaired_by: planner, cause: injected, kind: partial, capability: gripper}
+replans: {planner: 1, agents: 0}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_8, tick: 81}
+  task_1: {agent: agent_0, tick: 323}
+  task_2: {agent: agent_2, tick: 700}
+  task_3: {agent: agent_4, tick: 688}
+  task_4: {agent: agent_1, tick: 300}
+  task_5: {agent: agent_3, tick: 351}
+  task_6: {agent: agent_7, tick: 255}
+  task_7: {agent: agent_0, tick: 249}
+  task_8: {agent: agent_0, tick: 475}
+  task_9: {agent: agent_7, tick: 653}
+  task_10: {agent: agent_7, tick: 109}
+  task_11: {agent: agent_8, tick: 425}
+  task_12: {agent: agent_6, tick: 160}
+  task_13: {agent: agent_6, tick: 677}
+  task_14: {agent: agent_3, tick: 114}
+  task_15: {agent: agent_8, tick: 578}
+  task_16: {agent: agent_4, tick: 653}
+  task_17: {agent: agent_9, tick: 270}
+  task_18: {agent: agent_6, tick: 387}
+  task_19: {agent: agent_5, tick: 115}
+  task_20: {agent: agent_0, tick: 152}
+  task_21: {agent: agent_5, tick: 379}
+  task_22: {agent: agent_6, tick: 322}
+  task_23: {agent: agent_1, tick: 412}
+  task_24: {agent: agent_9, tick: 592}
+  task_25: {agent: agent_4, tick: 109}
+  task_26: {agent: agent_9, tick: 129}
+  task_27: {agent: agent_4, tick: 122}
+  task_28: {agent: agent_4, tick: 544}
+  task_29: {agent: agent_0, tick: 64}
+  task_30: {agent: agent_3, tick: 685}
+  task_31: {agent: agent_1, tick: 80}
+  task_32: {agent: agent_4, tick: 24}
+  task_33: {agent: agent_5, tick: 638}
+  task_34: {agent: agent_8, tick: 376}
+  task_35: {agent: agent_3, tick: 284}
+  task_36: {agent: agent_8, tick: 464}
+  task_37: {agent: agent_6, tick: 115}
+  task_38: {agent: agent_3, tick: 154}
+  task_39: {agent: agent_2, tick: 460}
+  task_40: {agent: agent_3, tick: 37}
+  task_41: {agent: agent_9, tick: 389}
+  task_42: {agent: agent_2, tick: 249}
+  task_43: {agent: agent_7, tick: 431}
+  task_44: {agent: agent_5, tick: 560}
+  task_45: {agent: agent_6, tick: 51}
+  task_46: {agent: agent_7, tick: 292}
+  task_47: {agent: agent_9, tick: 69}
+  task_48: {agent: agent_6, tick: 695}
+  task_49: {agent: agent_4, tick: 236}
+  task_50: {agent: agent_4, tick: 271}
+  task_51: {agent: agent_6, tick: 437}
+  task_52: {agent: agent_3, tick: 64}
+  task_53: {agent: agent_6, tick: 475}
+  task_54: {agent: agent_7, tick: 367}
+  task_55: {agent: agent_8, tick: 260}
+  task_56: {agent: agent_5, tick: 423}
+  task_57: {agent: agent_5, tick: 512}
+  task_58: {agent: agent_5, tick: 700}
+  task_59: {agent: agent_2, tick: 621}
+  task_60: {agent: agent_6, tick: 636}
+  task_61: {agent: agent_0, tick: 679}
+  task_62: {agent: agent_9, tick: 361}
+  task_63: {agent: agent_0, tick: 541}
+  task_64: {agent: agent_3, tick: 482}
+  task_65: {agent: agent_5, tick: 154}
+  task_66: {agent: agent_9, tick: 316}
+  task_67: {agent: agent_0, tick: 588}
+  task_68: {agent: agent_9, tick: 498}
+  task_69: {agent: agent_3, tick: 548}
+  task_70: {agent: agent_4, tick: 489}
+  task_71: {agent: agent_4, tick: 69}
+  task_72: {agent: agent_0, tick: 93}
+  task_73: {agent: agent_9, tick: 669}
+  task_74: {agent: agent_8, tick: 326}
+  task_75: {agent: agent_3, tick: 393}
+  task_76: {agent: agent_3, tick: 608}
+  task_77: {agent: agent_4, tick: 602}
+  task_78: {agent: agent_2, tick: 539}
+  task_79: {agent: agent_5, tick: 20}
+  task_80: {agent: agent_8, tick: 693}
+  task_81: {agent: agent_0, tick: 215}
+  task_82: {agent: agent_2, tick: 295}
+  task_83: {agent: agent_9, tick: 429}
+  task_84: {agent: agent_2, tick: 156}
+  task_85: {agent: agent_6, tick: 551}
+  task_86: {agent: agent_4, tick: 471}
+  task_87: {agent: agent_1, tick: 282}
+  task_88: {agent: agent_4, tick: 426}
+  task_89: {agent: agent_2, tick: 374}
+  task_90: {agent: agent_2, tick: 71}
+  task_91: {agent: agent_0, tick: 384}
+  task_92: {agent: agent_4, tick: 333}
+  task_93: {agent: agent_3, tick: 656}
+  task_94: {agent: agent_3, tick: 438}
+  task_95: {agent: agent_8, tick: 32}
+  task_96: {agent: agent_7, tick: 510}
+  task_97: {agent: agent_1, tick: 46}
+  task_98: {agent: agent_8, tick: 130}
+  task_99: {agent: agent_5, tick: 243}
+wall_time_s: 0.316004548

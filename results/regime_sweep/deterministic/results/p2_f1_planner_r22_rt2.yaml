@@ -1,0 +1,111 @@
+mission: problem_2
+approach: planner
+seed: 121022
+makespan_ticks: 679
+tick_s: 1.0
+failures:
+  - {agent: agent_6, tick: 180, repaired_by: planner, cause: injected, kind: full}
+replans: {planner: 1, agents: 0}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_8, tick: 81}
+  task_1: {agent: agent_7, tick: 213}
+  task_2: {agent: agent_4, tick: 631}
+  task_3: {agent: agent_3, tick: 633}
+  task_4: {agent: agent_9, tick: 569}
+  task_5: {agent: agent_4, tick: 456}
+  task_6: {agent: agent_7, tick: 380}
+  task_7: {agent: agent_0, tick: 204}
+  task_8: {agent: agent_9, tick: 403}
+  task_9: {agent: agent_7, tick: 283}
+  task_10: {agent: agent_7, tick: 109}
+  task_11: {agent: agent_8, tick: 273}
+  task_12: {agent: agent_6, tick: 160}
+  task_13: {agent: agent_9, tick: 641}
+  task_14: {agent: agent_3, tick: 114}
+  task_15: {agent: agent_8, tick: 569}
+  task_16: {agent: agent_3, tick: 677}
+  task_17: {agent: agent_1, tick: 414}
+  task_18: {agent: agent_4, tick: 551}
+  task_19: {agent: agent_5, tick: 115}
+  task_20: {agent: agent_0, tick: 152}
+  task_21: {agent: agent_8, tick: 374}
+  task_22: {agent: agent_0, tick: 602}
+  task_23: {agent: agent_0, tick: 541}
+  task_24: {agent: agent_7, tick: 649}
+  task_25: {agent: agent_4, tick: 109}
+  task_26: {agent: agent_9, tick: 129}
+  task_27: {agent: agent_4, tick: 122}
+  task_28: {agent: agent_5, tick: 245}
+  task_29: {agent: agent_0, tick: 64}
+  task_30: {agent: agent_2, tick: 352}
+  task_31: {agent: agent_1, tick: 80}
+  task_32: {agent: agent_4, tick: 24}
+  task_33: {agent: agent_2, tick: 565}
+  task_34: {agent: agent_4, tick: 597}
+  task_35: {agent: agent_3, tick: 371}
+  task_36: {agent: agent_4, tick: 490}
+  task_37: {agent: agent_6, tick: 115}
+  task_38: {agent: agent_3, tick: 154}
+  task_39: {agent: agent_5, tick: 576}
+  task_40: {agent: agent_3, tick: 37}
+  task_41: {agent: agent_1, tick: 308}
+  task_42: {agent: agent_2, tick: 229}
+  task_43: {agent: agent_7, tick: 470}
+  task_44: {agent: agent_5, tick: 608}
+  task_45: {agent: agent_6, tick: 51}
+  task_46: {agent: agent_1, tick: 468}
+  task_47: {agent: agent_9, tick: 69}
+  task_48: {agent: agent_9, tick: 611}
+  task_49: {agent: agent_4, tick: 195}
+  task_50: {agent: agent_4, tick: 229}
+  task_51: {agent: agent_0, tick: 350}
+  task_52: {agent: agent_3, tick: 64}
+  task_53: {agent: agent_0, tick: 388}
+  task_54: {agent: agent_1, tick: 224}
+  task_55: {agent: agent_3, tick: 340}
+  task_56: {agent: agent_8, tick: 319}
+  task_57: {agent: agent_2, tick: 666}
+  task_58: {agent: agent_3, tick: 581}
+  task_59: {agent: agent_2, tick: 635}
+  task_60: {agent: agent_0, tick: 454}
+  task_61: {agent: agent_9, tick: 455}
+  task_62: {agent: agent_1, tick: 342}
+  task_63: {agent: agent_9, tick: 515}
+  task_64: {agent: agent_3, tick: 420}
+  task_65: {agent: agent_5, tick: 154}
+  task_66: {agent: agent_1, tick: 283}
+  task_67: {agent: agent_1, tick: 673}
+  task_68: {agent: agent_1, tick: 595}
+  task_69: {agent: agent_5, tick: 290}
+  task_70: {agent: agent_5, tick: 504}
+  task_71: {agent: agent_4, tick: 69}
+  task_72: {agent: agent_0, tick: 93}
+  task_73: {agent: agent_0, tick: 315}
+  task_74: {agent: agent_4, tick: 391}
+  task_75: {agent: agent_3, tick: 502}
+  task_76: {agent: agent_8, tick: 463}
+  task_77: {agent: agent_2, tick: 501}
+  task_78: {agent: agent_5, tick: 678}
+  task_79: {agent: agent_5, tick: 20}
+  task_80: {agent: agent_5, tick: 397}
+  task_81: {agent: agent_9, tick: 270}
+  task_82: {agent: agent_2, tick: 275}
+  task_83: {agent: agent_9, tick: 541}
+  task_84: {agent: agent_2, tick: 156}
+  task_85: {agent: agent_0, tick: 664}
+  task_86: {agent: agent_5, tick: 486}
+  task_87: {agent: agent_1, tick: 538}
+  task_88: {agent: agent_5, tick: 441}
+  task_89: {agent: agent_3, tick: 250}
+  task_90: {agent: agent_2, tick: 71}
+  task_91: {agent: agent_4, tick: 312}
+  task_92: {agent: agent_8, tick: 538}
+  task_93: {agent: agent_2, tick: 387}
+  task_94: {agent: agent_3, tick: 462}
+  task_95: {agent: agent_8, tick: 32}
+  task_96: {agent: agent_7, tick: 548}
+  task_97: {agent: agent_1, tick: 46}
+  task_98: {agent: agent_8, tick: 130}
+  task_99: {agent: agent_8, tick: 678}
+wall_time_s: 0.252853032

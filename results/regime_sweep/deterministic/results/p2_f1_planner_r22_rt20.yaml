@@ -1,0 +1,111 @@
+mission: problem_2
+approach: planner
+seed: 121022
+makespan_ticks: 697
+tick_s: 1.0
+failures:
+  - {agent: agent_6, tick: 180, repaired_by: planner, cause: injected, kind: full}
+replans: {planner: 1, agents: 0}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_8, tick: 81}
+  task_1: {agent: agent_7, tick: 231}
+  task_2: {agent: agent_4, tick: 683}
+  task_3: {agent: agent_3, tick: 651}
+  task_4: {agent: agent_9, tick: 587}
+  task_5: {agent: agent_4, tick: 508}
+  task_6: {agent: agent_7, tick: 398}
+  task_7: {agent: agent_0, tick: 222}
+  task_8: {agent: agent_9, tick: 421}
+  task_9: {agent: agent_7, tick: 301}
+  task_10: {agent: agent_7, tick: 109}
+  task_11: {agent: agent_8, tick: 291}
+  task_12: {agent: agent_6, tick: 160}
+  task_13: {agent: agent_9, tick: 659}
+  task_14: {agent: agent_3, tick: 114}
+  task_15: {agent: agent_8, tick: 587}
+  task_16: {agent: agent_3, tick: 695}
+  task_17: {agent: agent_1, tick: 432}
+  task_18: {agent: agent_4, tick: 603}
+  task_19: {agent: agent_5, tick: 115}
+  task_20: {agent: agent_0, tick: 152}
+  task_21: {agent: agent_8, tick: 392}
+  task_22: {agent: agent_0, tick: 620}
+  task_23: {agent: agent_0, tick: 559}
+  task_24: {agent: agent_7, tick: 667}
+  task_25: {agent: agent_4, tick: 109}
+  task_26: {agent: agent_9, tick: 129}
+  task_27: {agent: agent_4, tick: 122}
+  task_28: {agent: agent_5, tick: 263}
+  task_29: {agent: agent_0, tick: 64}
+  task_30: {agent: agent_2, tick: 383}
+  task_31: {agent: agent_1, tick: 80}
+  task_32: {agent: agent_4, tick: 24}
+  task_33: {agent: agent_2, tick: 596}
+  task_34: {agent: agent_4, tick: 649}
+  task_35: {agent: agent_3, tick: 389}
+  task_36: {agent: agent_4, tick: 542}
+  task_37: {agent: agent_6, tick: 115}
+  task_38: {agent: agent_3, tick: 154}
+  task_39: {agent: agent_5, tick: 594}
+  task_40: {agent: agent_3, tick: 37}
+  task_41: {agent: agent_1, tick: 326}
+  task_42: {agent: agent_2, tick: 259}
+  task_43: {agent: agent_7, tick: 488}
+  task_44: {agent: agent_5, tick: 626}
+  task_45: {agent: agent_6, tick: 51}
+  task_46: {agent: agent_1, tick: 486}
+  task_47: {agent: agent_9, tick: 69}
+  task_48: {agent: agent_9, tick: 629}
+  task_49: {agent: agent_4, tick: 246}
+  task_50: {agent: agent_4, tick: 281}
+  task_51: {agent: agent_0, tick: 368}
+  task_52: {agent: agent_3, tick: 64}
+  task_53: {agent: agent_0, tick: 406}
+  task_54: {agent: agent_1, tick: 242}
+  task_55: {agent: agent_3, tick: 358}
+  task_56: {agent: agent_8, tick: 337}
+  task_57: {agent: agent_2, tick: 696}
+  task_58: {agent: agent_3, tick: 599}
+  task_59: {agent: agent_2, tick: 665}
+  task_60: {agent: agent_0, tick: 472}
+  task_61: {agent: agent_9, tick: 473}
+  task_62: {agent: agent_1, tick: 360}
+  task_63: {agent: agent_9, tick: 533}
+  task_64: {agent: agent_3, tick: 438}
+  task_65: {agent: agent_5, tick: 154}
+  task_66: {agent: agent_1, tick: 301}
+  task_67: {agent: agent_1, tick: 691}
+  task_68: {agent: agent_1, tick: 613}
+  task_69: {agent: agent_5, tick: 308}
+  task_70: {agent: agent_5, tick: 522}
+  task_71: {agent: agent_4, tick: 69}
+  task_72: {agent: agent_0, tick: 93}
+  task_73: {agent: agent_0, tick: 333}
+  task_74: {agent: agent_4, tick: 443}
+  task_75: {agent: agent_3, tick: 520}
+  task_76: {agent: agent_8, tick: 481}
+  task_77: {agent: agent_2, tick: 532}
+  task_78: {agent: agent_5, tick: 696}
+  task_79: {agent: agent_5, tick: 20}
+  task_80: {agent: agent_5, tick: 415}
+  task_81: {agent: agent_9, tick: 288}
+  task_82: {agent: agent_2, tick: 305}
+  task_83: {agent: agent_9, tick: 559}
+  task_84: {agent: agent_2, tick: 156}
+  task_85: {agent: agent_0, tick: 682}
+  task_86: {agent: agent_5, tick: 504}
+  task_87: {agent: agent_1, tick: 556}
+  task_88: {agent: agent_5, tick: 459}
+  task_89: {agent: agent_3, tick: 268}
+  task_90: {agent: agent_2, tick: 71}
+  task_91: {agent: agent_4, tick: 364}
+  task_92: {agent: agent_8, tick: 556}
+  task_93: {agent: agent_2, tick: 417}
+  task_94: {agent: agent_3, tick: 480}
+  task_95: {agent: agent_8, tick: 32}
+  task_96: {agent: agent_7, tick: 566}
+  task_97: {agent: agent_1, tick: 46}
+  task_98: {agent: agent_8, tick: 130}
+  task_99: {agent: agent_8, tick: 696}
+wall_time_s: 0.344493786

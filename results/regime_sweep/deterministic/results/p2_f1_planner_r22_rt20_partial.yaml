@@ -1,0 +1,111 @@
+mission: problem_2
+approach: planner
+seed: 121022
+makespan_ticks: 711
+tick_s: 1.0
+failures:
+  - {agent: agent_6, tick: 180, repaired_by: planner, cause: injected, kind: partial, capability: gripper}
+replans: {planner: 1, agents: 0}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_8, tick: 81}
+  task_1: {agent: agent_0, tick: 333}
+  task_2: {agent: agent_2, tick: 710}
+  task_3: {agent: agent_4, tick: 698}
+  task_4: {agent: agent_1, tick: 310}
+  task_5: {agent: agent_3, tick: 361}
+  task_6: {agent: agent_7, tick: 265}
+  task_7: {agent: agent_0, tick: 259}
+  task_8: {agent: agent_0, tick: 485}
+  task_9: {agent: agent_7, tick: 663}
+  task_10: {agent: agent_7, tick: 109}
+  task_11: {agent: agent_8, tick: 435}
+  task_12: {agent: agent_6, tick: 160}
+  task_13: {agent: agent_6, tick: 687}
+  task_14: {agent: agent_3, tick: 114}
+  task_15: {agent: agent_8, tick: 588}
+  task_16: {agent: agent_4, tick: 663}
+  task_17: {agent: agent_9, tick: 280}
+  task_18: {agent: agent_6, tick: 397}
+  task_19: {agent: agent_5, tick: 115}
+  task_20: {agent: agent_0, tick: 152}
+  task_21: {agent: agent_5, tick: 389}
+  task_22: {agent: agent_6, tick: 332}
+  task_23: {agent: agent_1, tick: 422}
+  task_24: {agent: agent_9, tick: 602}
+  task_25: {agent: agent_4, tick: 109}
+  task_26: {agent: agent_9, tick: 129}
+  task_27: {agent: agent_4, tick: 122}
+  task_28: {agent: agent_4, tick: 554}
+  task_29: {agent: agent_0, tick: 64}
+  task_30: {agent: agent_3, tick: 695}
+  task_31: {agent: agent_1, tick: 80}
+  task_32: {agent: agent_4, tick: 24}
+  task_33: {agent: agent_5, tick: 648}
+  task_34: {agent: agent_8, tick: 386}
+  task_35: {agent: agent_3, tick: 294}
+  task_36: {agent: agent_8, tick: 474}
+  task_37: {agent: agent_6, tick: 115}
+  task_38: {agent: agent_3, tick: 154}
+  task_39: {agent: agent_2, tick: 470}
+  task_40: {agent: agent_3, tick: 37}
+  task_41: {agent: agent_9, tick: 399}
+  task_42: {agent: agent_2, tick: 259}
+  task_43: {agent: agent_7, tick: 441}
+  task_44: {agent: agent_5, tick: 570}
+  task_45: {agent: agent_6, tick: 51}
+  task_46: {agent: agent_7, tick: 302}
+  task_47: {agent: agent_9, tick: 69}
+  task_48: {agent: agent_6, tick: 705}
+  task_49: {agent: agent_4, tick: 246}
+  task_50: {agent: agent_4, tick: 281}
+  task_51: {agent: agent_6, tick: 447}
+  task_52: {agent: agent_3, tick: 64}
+  task_53: {agent: agent_6, tick: 485}
+  task_54: {agent: agent_7, tick: 377}
+  task_55: {agent: agent_8, tick: 270}
+  task_56: {agent: agent_5, tick: 433}
+  task_57: {agent: agent_5, tick: 522}
+  task_58: {agent: agent_5, tick: 710}
+  task_59: {agent: agent_2, tick: 631}
+  task_60: {agent: agent_6, tick: 646}
+  task_61: {agent: agent_0, tick: 689}
+  task_62: {agent: agent_9, tick: 371}
+  task_63: {agent: agent_0, tick: 551}
+  task_64: {agent: agent_3, tick: 492}
+  task_65: {agent: agent_5, tick: 154}
+  task_66: {agent: agent_9, tick: 326}
+  task_67: {agent: agent_0, tick: 598}
+  task_68: {agent: agent_9, tick: 508}
+  task_69: {agent: agent_3, tick: 558}
+  task_70: {agent: agent_4, tick: 499}
+  task_71: {agent: agent_4, tick: 69}
+  task_72: {agent: agent_0, tick: 93}
+  task_73: {agent: agent_9, tick: 679}
+  task_74: {agent: agent_8, tick: 336}
+  task_75: {agent: agent_3, tick: 403}
+  task_76: {agent: agent_3, tick: 618}
+  task_77: {agent: agent_4, tick: 612}
+  task_78: {agent: agent_2, tick: 549}
+  task_79: {agent: agent_5, tick: 20}
+  task_80: {agent: agent_8, tick: 703}
+  task_81: {agent: agent_0, tick: 225}
+  task_82: {agent: agent_2, tick: 305}
+  task_83: {agent: agent_9, tick: 439}
+  task_84: {agent: agent_2, tick: 156}
+  task_85: {agent: agent_6, tick: 561}
+  task_86: {agent: agent_4, tick: 481}
+  task_87: {agent: agent_1, tick: 292}
+  task_88: {agent: agent_4, tick: 436}
+  task_89: {agent: agent_2, tick: 384}
+  task_90: {agent: agent_2, tick: 71}
+  task_91: {agent: agent_0, tick: 394}
+  task_92: {agent: agent_4, tick: 343}
+  task_93: {agent: agent_3, tick: 666}
+  task_94: {agent: agent_3, tick: 448}
+  task_95: {agent: agent_8, tick: 32}
+  task_96: {agent: agent_7, tick: 520}
+  task_97: {agent: agent_1, tick: 46}
+  task_98: {agent: agent_8, tick: 130}
+  task_99: {agent: agent_5, tick: 253}
+wall_time_s: 0.338426712

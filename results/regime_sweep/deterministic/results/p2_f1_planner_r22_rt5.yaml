@@ -1,0 +1,111 @@
+mission: problem_2
+approach: planner
+seed: 121022
+makespan_ticks: 682
+tick_s: 1.0
+failures:
+  - {agent: agent_6, tick: 180, repaired_by: planner, cause: injected, kind: full}
+replans: {planner: 1, agents: 0}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_8, tick: 81}
+  task_1: {agent: agent_7, tick: 216}
+  task_2: {agent: agent_4, tick: 668}
+  task_3: {agent: agent_3, tick: 636}
+  task_4: {agent: agent_9, tick: 572}
+  task_5: {agent: agent_4, tick: 493}
+  task_6: {agent: agent_7, tick: 383}
+  task_7: {agent: agent_0, tick: 207}
+  task_8: {agent: agent_9, tick: 406}
+  task_9: {agent: agent_7, tick: 286}
+  task_10: {agent: agent_7, tick: 109}
+  task_11: {agent: agent_8, tick: 276}
+  task_12: {agent: agent_6, tick: 160}
+  task_13: {agent: agent_9, tick: 644}
+  task_14: {agent: agent_3, tick: 114}
+  task_15: {agent: agent_8, tick: 572}
+  task_16: {agent: agent_3, tick: 680}
+  task_17: {agent: agent_1, tick: 417}
+  task_18: {agent: agent_4, tick: 588}
+  task_19: {agent: agent_5, tick: 115}
+  task_20: {agent: agent_0, tick: 152}
+  task_21: {agent: agent_8, tick: 377}
+  task_22: {agent: agent_0, tick: 605}
+  task_23: {agent: agent_0, tick: 544}
+  task_24: {agent: agent_7, tick: 652}
+  task_25: {agent: agent_4, tick: 109}
+  task_26: {agent: agent_9, tick: 129}
+  task_27: {agent: agent_4, tick: 122}
+  task_28: {agent: agent_5, tick: 248}
+  task_29: {agent: agent_0, tick: 64}
+  task_30: {agent: agent_2, tick: 368}
+  task_31: {agent: agent_1, tick: 80}
+  task_32: {agent: agent_4, tick: 24}
+  task_33: {agent: agent_2, tick: 581}
+  task_34: {agent: agent_4, tick: 634}
+  task_35: {agent: agent_3, tick: 374}
+  task_36: {agent: agent_4, tick: 527}
+  task_37: {agent: agent_6, tick: 115}
+  task_38: {agent: agent_3, tick: 154}
+  task_39: {agent: agent_5, tick: 579}
+  task_40: {agent: agent_3, tick: 37}
+  task_41: {agent: agent_1, tick: 311}
+  task_42: {agent: agent_2, tick: 244}
+  task_43: {agent: agent_7, tick: 473}
+  task_44: {agent: agent_5, tick: 611}
+  task_45: {agent: agent_6, tick: 51}
+  task_46: {agent: agent_1, tick: 471}
+  task_47: {agent: agent_9, tick: 69}
+  task_48: {agent: agent_9, tick: 614}
+  task_49: {agent: agent_4, tick: 231}
+  task_50: {agent: agent_4, tick: 266}
+  task_51: {agent: agent_0, tick: 353}
+  task_52: {agent: agent_3, tick: 64}
+  task_53: {agent: agent_0, tick: 391}
+  task_54: {agent: agent_1, tick: 227}
+  task_55: {agent: agent_3, tick: 343}
+  task_56: {agent: agent_8, tick: 322}
+  task_57: {agent: agent_2, tick: 681}
+  task_58: {agent: agent_3, tick: 584}
+  task_59: {agent: agent_2, tick: 650}
+  task_60: {agent: agent_0, tick: 457}
+  task_61: {agent: agent_9, tick: 458}
+  task_62: {agent: agent_1, tick: 345}
+  task_63: {agent: agent_9, tick: 518}
+  task_64: {agent: agent_3, tick: 423}
+  task_65: {agent: agent_5, tick: 154}
+  task_66: {agent: agent_1, tick: 286}
+  task_67: {agent: agent_1, tick: 676}
+  task_68: {agent: agent_1, tick: 598}
+  task_69: {agent: agent_5, tick: 293}
+  task_70: {agent: agent_5, tick: 507}
+  task_71: {agent: agent_4, tick: 69}
+  task_72: {agent: agent_0, tick: 93}
+  task_73: {agent: agent_0, tick: 318}
+  task_74: {agent: agent_4, tick: 428}
+  task_75: {agent: agent_3, tick: 505}
+  task_76: {agent: agent_8, tick: 466}
+  task_77: {agent: agent_2, tick: 517}
+  task_78: {agent: agent_5, tick: 681}
+  task_79: {agent: agent_5, tick: 20}
+  task_80: {agent: agent_5, tick: 400}
+  task_81: {agent: agent_9, tick: 273}
+  task_82: {agent: agent_2, tick: 290}
+  task_83: {agent: agent_9, tick: 544}
+  task_84: {agent: agent_2, tick: 156}
+  task_85: {agent: agent_0, tick: 667}
+  task_86: {agent: agent_5, tick: 489}
+  task_87: {agent: agent_1, tick: 541}
+  task_88: {agent: agent_5, tick: 444}
+  task_89: {agent: agent_3, tick: 253}
+  task_90: {agent: agent_2, tick: 71}
+  task_91: {agent: agent_4, tick: 349}
+  task_92: {agent: agent_8, tick: 541}
+  task_93: {agent: agent_2, tick: 402}
+  task_94: {agent: agent_3, tick: 465}
+  task_95: {agent: agent_8, tick: 32}
+  task_96: {agent: agent_7, tick: 551}
+  task_97: {agent: agent_1, tick: 46}
+  task_98: {agent: agent_8, tick: 130}
+  task_99: {agent: agent_8, tick: 681}
+wall_time_s: 0.24251301

@@ -1,0 +1,111 @@
+mission: problem_2
+approach: planner
+seed: 121022
+makespan_ticks: 737
+tick_s: 1.0
+failures:
+  - {agent: agent_6, tick: 180, repaired_by: planner, cause: injected, kind: full}
+replans: {planner: 1, agents: 0}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_8, tick: 81}
+  task_1: {agent: agent_7, tick: 271}
+  task_2: {agent: agent_4, tick: 723}
+  task_3: {agent: agent_3, tick: 691}
+  task_4: {agent: agent_9, tick: 627}
+  task_5: {agent: agent_4, tick: 548}
+  task_6: {agent: agent_7, tick: 438}
+  task_7: {agent: agent_0, tick: 262}
+  task_8: {agent: agent_9, tick: 461}
+  task_9: {agent: agent_7, tick: 341}
+  task_10: {agent: agent_7, tick: 109}
+  task_11: {agent: agent_8, tick: 331}
+  task_12: {agent: agent_6, tick: 160}
+  task_13: {agent: agent_9, tick: 699}
+  task_14: {agent: agent_3, tick: 114}
+  task_15: {agent: agent_8, tick: 627}
+  task_16: {agent: agent_3, tick: 735}
+  task_17: {agent: agent_1, tick: 472}
+  task_18: {agent: agent_4, tick: 643}
+  task_19: {agent: agent_5, tick: 115}
+  task_20: {agent: agent_0, tick: 152}
+  task_21: {agent: agent_8, tick: 432}
+  task_22: {agent: agent_0, tick: 660}
+  task_23: {agent: agent_0, tick: 599}
+  task_24: {agent: agent_7, tick: 707}
+  task_25: {agent: agent_4, tick: 109}
+  task_26: {agent: agent_9, tick: 129}
+  task_27: {agent: agent_4, tick: 122}
+  task_28: {agent: agent_5, tick: 303}
+  task_29: {agent: agent_0, tick: 64}
+  task_30: {agent: agent_2, tick: 423}
+  task_31: {agent: agent_1, tick: 80}
+  task_32: {agent: agent_4, tick: 24}
+  task_33: {agent: agent_2, tick: 636}
+  task_34: {agent: agent_4, tick: 689}
+  task_35: {agent: agent_3, tick: 429}
+  task_36: {agent: agent_4, tick: 582}
+  task_37: {agent: agent_6, tick: 115}
+  task_38: {agent: agent_3, tick: 154}
+  task_39: {agent: agent_5, tick: 634}
+  task_40: {agent: agent_3, tick: 37}
+  task_41: {agent: agent_1, tick: 366}
+  task_42: {agent: agent_2, tick: 299}
+  task_43: {agent: agent_7, tick: 528}
+  task_44: {agent: agent_5, tick: 666}
+  task_45: {agent: agent_6, tick: 51}
+  task_46: {agent: agent_1, tick: 526}
+  task_47: {agent: agent_9, tick: 69}
+  task_48: {agent: agent_9, tick: 669}
+  task_49: {agent: agent_4, tick: 286}
+  task_50: {agent: agent_4, tick: 321}
+  task_51: {agent: agent_0, tick: 408}
+  task_52: {agent: agent_3, tick: 64}
+  task_53: {agent: agent_0, tick: 446}
+  task_54: {agent: agent_1, tick: 282}
+  task_55: {agent: agent_3, tick: 398}
+  task_56: {agent: agent_8, tick: 377}
+  task_57: {agent: agent_2, tick: 736}
+  task_58: {agent: agent_3, tick: 639}
+  task_59: {agent: agent_2, tick: 705}
+  task_60: {agent: agent_0, tick: 512}
+  task_61: {agent: agent_9, tick: 513}
+  task_62: {agent: agent_1, tick: 400}
+  task_63: {agent: agent_9, tick: 573}
+  task_64: {agent: agent_3, tick: 478}
+  task_65: {agent: agent_5, tick: 154}
+  task_66: {agent: agent_1, tick: 341}
+  task_67: {agent: agent_1, tick: 731}
+  task_68: {agent: agent_1, tick: 653}
+  task_69: {agent: agent_5, tick: 348}
+  task_70: {agent: agent_5, tick: 562}
+  task_71: {agent: agent_4, tick: 69}
+  task_72: {agent: agent_0, tick: 93}
+  task_73: {agent: agent_0, tick: 373}
+  task_74: {agent: agent_4, tick: 483}
+  task_75: {agent: agent_3, tick: 560}
+  task_76: {agent: agent_8, tick: 521}
+  task_77: {agent: agent_2, tick: 572}
+  task_78: {agent: agent_5, tick: 736}
+  task_79: {agent: agent_5, tick: 20}
+  task_80: {agent: agent_5, tick: 455}
+  task_81: {agent: agent_9, tick: 328}
+  task_82: {agent: agent_2, tick: 345}
+  task_83: {agent: agent_9, tick: 599}
+  task_84: {agent: agent_2, tick: 156}
+  task_85: {agent: agent_0, tick: 722}
+  task_86: {agent: agent_5, tick: 544}
+  task_87: {agent: agent_1, tick: 596}
+  task_88: {agent: agent_5, tick: 499}
+  task_89: {agent: agent_3, tick: 308}
+  task_90: {agent: agent_2, tick: 71}
+  task_91: {agent: agent_4, tick: 404}
+  task_92: {agent: agent_8, tick: 596}
+  task_93: {agent: agent_2, tick: 457}
+  task_94: {agent: agent_3, tick: 520}
+  task_95: {agent: agent_8, tick: 32}
+  task_96: {agent: agent_7, tick: 606}
+  task_97: {agent: agent_1, tick: 46}
+  task_98: {agent: agent_8, tick: 130}
+  task_99: {agent: agent_8, tick: 736}
+wall_time_s: 0.303939713

@@ -1,0 +1,111 @@
+mission: problem_2
+approach: planner
+seed: 121022
+makespan_ticks: 751
+tick_s: 1.0
+failures:
+  - {agent: agent_6, tick: 180, repaired_by: planner, cause: injected, kind: partial, capability: gripper}
+replans: {planner: 1, agents: 0}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_8, tick: 81}
+  task_1: {agent: agent_0, tick: 373}
+  task_2: {agent: agent_2, tick: 750}
+  task_3: {agent: agent_4, tick: 738}
+  task_4: {agent: agent_1, tick: 350}
+  task_5: {agent: agent_3, tick: 401}
+  task_6: {agent: agent_7, tick: 305}
+  task_7: {agent: agent_0, tick: 299}
+  task_8: {agent: agent_0, tick: 525}
+  task_9: {agent: agent_7, tick: 703}
+  task_10: {agent: agent_7, tick: 109}
+  task_11: {agent: agent_8, tick: 475}
+  task_12: {agent: agent_6, tick: 160}
+  task_13: {agent: agent_6, tick: 727}
+  task_14: {agent: agent_3, tick: 114}
+  task_15: {agent: agent_8, tick: 628}
+  task_16: {agent: agent_4, tick: 703}
+  task_17: {agent: agent_9, tick: 320}
+  task_18: {agent: agent_6, tick: 437}
+  task_19: {agent: agent_5, tick: 115}
+  task_20: {agent: agent_0, tick: 152}
+  task_21: {agent: agent_5, tick: 429}
+  task_22: {agent: agent_6, tick: 372}
+  task_23: {agent: agent_1, tick: 462}
+  task_24: {agent: agent_9, tick: 642}
+  task_25: {agent: agent_4, tick: 109}
+  task_26: {agent: agent_9, tick: 129}
+  task_27: {agent: agent_4, tick: 122}
+  task_28: {agent: agent_4, tick: 594}
+  task_29: {agent: agent_0, tick: 64}
+  task_30: {agent: agent_3, tick: 735}
+  task_31: {agent: agent_1, tick: 80}
+  task_32: {agent: agent_4, tick: 24}
+  task_33: {agent: agent_5, tick: 688}
+  task_34: {agent: agent_8, tick: 426}
+  task_35: {agent: agent_3, tick: 334}
+  task_36: {agent: agent_8, tick: 514}
+  task_37: {agent: agent_6, tick: 115}
+  task_38: {agent: agent_3, tick: 154}
+  task_39: {agent: agent_2, tick: 510}
+  task_40: {agent: agent_3, tick: 37}
+  task_41: {agent: agent_9, tick: 439}
+  task_42: {agent: agent_2, tick: 299}
+  task_43: {agent: agent_7, tick: 481}
+  task_44: {agent: agent_5, tick: 610}
+  task_45: {agent: agent_6, tick: 51}
+  task_46: {agent: agent_7, tick: 342}
+  task_47: {agent: agent_9, tick: 69}
+  task_48: {agent: agent_6, tick: 745}
+  task_49: {agent: agent_4, tick: 286}
+  task_50: {agent: agent_4, tick: 321}
+  task_51: {agent: agent_6, tick: 487}
+  task_52: {agent: agent_3, tick: 64}
+  task_53: {agent: agent_6, tick: 525}
+  task_54: {agent: agent_7, tick: 417}
+  task_55: {agent: agent_8, tick: 310}
+  task_56: {agent: agent_5, tick: 473}
+  task_57: {agent: agent_5, tick: 562}
+  task_58: {agent: agent_5, tick: 750}
+  task_59: {agent: agent_2, tick: 671}
+  task_60: {agent: agent_6, tick: 686}
+  task_61: {agent: agent_0, tick: 729}
+  task_62: {agent: agent_9, tick: 411}
+  task_63: {agent: agent_0, tick: 591}
+  task_64: {agent: agent_3, tick: 532}
+  task_65: {agent: agent_5, tick: 154}
+  task_66: {agent: agent_9, tick: 366}
+  task_67: {agent: agent_0, tick: 638}
+  task_68: {agent: agent_9, tick: 548}
+  task_69: {agent: agent_3, tick: 598}
+  task_70: {agent: agent_4, tick: 539}
+  task_71: {agent: agent_4, tick: 69}
+  task_72: {agent: agent_0, tick: 93}
+  task_73: {agent: agent_9, tick: 719}
+  task_74: {agent: agent_8, tick: 376}
+  task_75: {agent: agent_3, tick: 443}
+  task_76: {agent: agent_3, tick: 658}
+  task_77: {agent: agent_4, tick: 652}
+  task_78: {agent: agent_2, tick: 589}
+  task_79: {agent: agent_5, tick: 20}
+  task_80: {agent: agent_8, tick: 743}
+  task_81: {agent: agent_0, tick: 265}
+  task_82: {agent: agent_2, tick: 345}
+  task_83: {agent: agent_9, tick: 479}
+  task_84: {agent: agent_2, tick: 156}
+  task_85: {agent: agent_6, tick: 601}
+  task_86: {agent: agent_4, tick: 521}
+  task_87: {agent: agent_1, tick: 332}
+  task_88: {agent: agent_4, tick: 476}
+  task_89: {agent: agent_2, tick: 424}
+  task_90: {agent: agent_2, tick: 71}
+  task_91: {agent: agent_0, tick: 434}
+  task_92: {agent: agent_4, tick: 383}
+  task_93: {agent: agent_3, tick: 706}
+  task_94: {agent: agent_3, tick: 488}
+  task_95: {agent: agent_8, tick: 32}
+  task_96: {agent: agent_7, tick: 560}
+  task_97: {agent: agent_1, tick: 46}
+  task_98: {agent: agent_8, tick: 130}
+  task_99: {agent: agent_5, tick: 293}
+wall_time_s: 0.231736812

@@ -1,0 +1,111 @@
+mission: problem_2
+approach: planner
+seed: 121023
+makespan_ticks: 727
+tick_s: 1.0
+failures:
+  - {agent: agent_3, tick: 265, repaired_by: planner, cause: injected, kind: partial, capability: camera}
+replans: {planner: 1, agents: 0}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_4, tick: 223}
+  task_1: {agent: agent_8, tick: 676}
+  task_2: {agent: agent_2, tick: 298}
+  task_3: {agent: agent_3, tick: 554}
+  task_4: {agent: agent_9, tick: 317}
+  task_5: {agent: agent_3, tick: 437}
+  task_6: {agent: agent_7, tick: 81}
+  task_7: {agent: agent_7, tick: 148}
+  task_8: {agent: agent_6, tick: 333}
+  task_9: {agent: agent_9, tick: 619}
+  task_10: {agent: agent_8, tick: 536}
+  task_11: {agent: agent_5, tick: 669}
+  task_12: {agent: agent_9, tick: 83}
+  task_13: {agent: agent_4, tick: 724}
+  task_14: {agent: agent_4, tick: 103}
+  task_15: {agent: agent_3, tick: 201}
+  task_16: {agent: agent_4, tick: 72}
+  task_17: {agent: agent_5, tick: 400}
+  task_18: {agent: agent_0, tick: 454}
+  task_19: {agent: agent_5, tick: 183}
+  task_20: {agent: agent_9, tick: 213}
+  task_21: {agent: agent_4, tick: 699}
+  task_22: {agent: agent_0, tick: 512}
+  task_23: {agent: agent_1, tick: 72}
+  task_24: {agent: agent_7, tick: 422}
+  task_25: {agent: agent_6, tick: 171}
+  task_26: {agent: agent_9, tick: 39}
+  task_27: {agent: agent_3, tick: 220}
+  task_28: {agent: agent_6, tick: 563}
+  task_29: {agent: agent_3, tick: 72}
+  task_30: {agent: agent_2, tick: 215}
+  task_31: {agent: agent_0, tick: 721}
+  task_32: {agent: agent_3, tick: 321}
+  task_33: {agent: agent_4, tick: 375}
+  task_34: {agent: agent_8, tick: 366}
+  task_35: {agent: agent_8, tick: 721}
+  task_36: {agent: agent_8, tick: 323}
+  task_37: {agent: agent_6, tick: 726}
+  task_38: {agent: agent_2, tick: 525}
+  task_39: {agent: agent_6, tick: 679}
+  task_40: {agent: agent_4, tick: 410}
+  task_41: {agent: agent_7, tick: 559}
+  task_42: {agent: agent_3, tick: 164}
+  task_43: {agent: agent_0, tick: 103}
+  task_44: {agent: agent_4, tick: 518}
+  task_45: {agent: agent_0, tick: 59}
+  task_46: {agent: agent_0, tick: 681}
+  task_47: {agent: agent_6, tick: 631}
+  task_48: {agent: agent_8, tick: 410}
+  task_49: {agent: agent_8, tick: 494}
+  task_50: {agent: agent_8, tick: 576}
+  task_51: {agent: agent_8, tick: 181}
+  task_52: {agent: agent_4, tick: 574}
+  task_53: {agent: agent_4, tick: 621}
+  task_54: {agent: agent_9, tick: 115}
+  task_55: {agent: agent_8, tick: 233}
+  task_56: {agent: agent_5, tick: 716}
+  task_57: {agent: agent_2, tick: 645}
+  task_58: {agent: agent_4, tick: 465}
+  task_59: {agent: agent_2, tick: 613}
+  task_60: {agent: agent_0, tick: 359}
+  task_61: {agent: agent_6, tick: 232}
+  task_62: {agent: agent_7, tick: 531}
+  task_63: {agent: agent_9, tick: 694}
+  task_64: {agent: agent_5, tick: 622}
+  task_65: {agent: agent_5, tick: 329}
+  task_66: {agent: agent_5, tick: 62}
+  task_67: {agent: agent_7, tick: 199}
+  task_68: {agent: agent_1, tick: 427}
+  task_69: {agent: agent_8, tick: 122}
+  task_70: {agent: agent_6, tick: 508}
+  task_71: {agent: agent_9, tick: 555}
+  task_72: {agent: agent_9, tick: 153}
+  task_73: {agent: agent_0, tick: 618}
+  task_74: {agent: agent_5, tick: 537}
+  task_75: {agent: agent_3, tick: 479}
+  task_76: {agent: agent_5, tick: 457}
+  task_77: {agent: agent_6, tick: 77}
+  task_78: {agent: agent_2, tick: 721}
+  task_79: {agent: agent_8, tick: 156}
+  task_80: {agent: agent_3, tick: 721}
+  task_81: {agent: agent_6, tick: 430}
+  task_82: {agent: agent_2, tick: 59}
+  task_83: {agent: agent_0, tick: 224}
+  task_84: {agent: agent_2, tick: 455}
+  task_85: {agent: agent_9, tick: 441}
+  task_86: {agent: agent_8, tick: 73}
+  task_87: {agent: agent_1, tick: 370}
+  task_88: {agent: agent_6, tick: 474}
+  task_89: {agent: agent_5, tick: 112}
+  task_90: {agent: agent_2, tick: 148}
+  task_91: {agent: agent_8, tick: 660}
+  task_92: {agent: agent_0, tick: 201}
+  task_93: {agent: agent_2, tick: 368}
+  task_94: {agent: agent_5, tick: 577}
+  task_95: {agent: agent_8, tick: 32}
+  task_96: {agent: agent_1, tick: 173}
+  task_97: {agent: agent_1, tick: 489}
+  task_98: {agent: agent_4, tick: 189}
+  task_99: {agent: agent_3, tick: 639}
+wall_time_s: 0.232574112

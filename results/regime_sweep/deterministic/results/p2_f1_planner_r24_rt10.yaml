@@ -1,0 +1,111 @@
+mission: problem_2
+approach: planner
+seed: 121024
+makespan_ticks: 684
+tick_s: 1.0
+failures:
+  - {agent: agent_8, tick: 138, repaired_by: planner, cause: injected, kind: full}
+replans: {planner: 1, agents: 0}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_5, tick: 638}
+  task_1: {agent: agent_7, tick: 218}
+  task_2: {agent: agent_4, tick: 112}
+  task_3: {agent: agent_3, tick: 642}
+  task_4: {agent: agent_0, tick: 524}
+  task_5: {agent: agent_4, tick: 234}
+  task_6: {agent: agent_7, tick: 81}
+  task_7: {agent: agent_0, tick: 232}
+  task_8: {agent: agent_0, tick: 402}
+  task_9: {agent: agent_7, tick: 515}
+  task_10: {agent: agent_7, tick: 466}
+  task_11: {agent: agent_4, tick: 348}
+  task_12: {agent: agent_9, tick: 429}
+  task_13: {agent: agent_6, tick: 514}
+  task_14: {agent: agent_3, tick: 675}
+  task_15: {agent: agent_5, tick: 126}
+  task_16: {agent: agent_3, tick: 607}
+  task_17: {agent: agent_0, tick: 564}
+  task_18: {agent: agent_9, tick: 681}
+  task_19: {agent: agent_8, tick: 68}
+  task_20: {agent: agent_9, tick: 341}
+  task_21: {agent: agent_4, tick: 411}
+  task_22: {agent: agent_6, tick: 680}
+  task_23: {agent: agent_7, tick: 339}
+  task_24: {agent: agent_9, tick: 525}
+  task_25: {agent: agent_4, tick: 661}
+  task_26: {agent: agent_6, tick: 106}
+  task_27: {agent: agent_5, tick: 153}
+  task_28: {agent: agent_2, tick: 387}
+  task_29: {agent: agent_0, tick: 64}
+  task_30: {agent: agent_4, tick: 440}
+  task_31: {agent: agent_7, tick: 643}
+  task_32: {agent: agent_4, tick: 683}
+  task_33: {agent: agent_2, tick: 619}
+  task_34: {agent: agent_4, tick: 298}
+  task_35: {agent: agent_5, tick: 305}
+  task_36: {agent: agent_4, tick: 177}
+  task_37: {agent: agent_6, tick: 65}
+  task_38: {agent: agent_2, tick: 336}
+  task_39: {agent: agent_2, tick: 679}
+  task_40: {agent: agent_2, tick: 559}
+  task_41: {agent: agent_1, tick: 188}
+  task_42: {agent: agent_2, tick: 210}
+  task_43: {agent: agent_1, tick: 555}
+  task_44: {agent: agent_5, tick: 476}
+  task_45: {agent: agent_0, tick: 196}
+  task_46: {agent: agent_7, tick: 255}
+  task_47: {agent: agent_9, tick: 69}
+  task_48: {agent: agent_0, tick: 312}
+  task_49: {agent: agent_4, tick: 551}
+  task_50: {agent: agent_4, tick: 490}
+  task_51: {agent: agent_9, tick: 254}
+  task_52: {agent: agent_9, tick: 235}
+  task_53: {agent: agent_4, tick: 254}
+  task_54: {agent: agent_9, tick: 385}
+  task_55: {agent: agent_3, tick: 537}
+  task_56: {agent: agent_4, tick: 79}
+  task_57: {agent: agent_6, tick: 249}
+  task_58: {agent: agent_5, tick: 423}
+  task_59: {agent: agent_2, tick: 526}
+  task_60: {agent: agent_6, tick: 324}
+  task_61: {agent: agent_0, tick: 454}
+  task_62: {agent: agent_1, tick: 359}
+  task_63: {agent: agent_1, tick: 668}
+  task_64: {agent: agent_6, tick: 567}
+  task_65: {agent: agent_2, tick: 271}
+  task_66: {agent: agent_0, tick: 93}
+  task_67: {agent: agent_0, tick: 673}
+  task_68: {agent: agent_1, tick: 275}
+  task_69: {agent: agent_5, tick: 57}
+  task_70: {agent: agent_3, tick: 325}
+  task_71: {agent: agent_6, tick: 400}
+  task_72: {agent: agent_1, tick: 58}
+  task_73: {agent: agent_9, tick: 198}
+  task_74: {agent: agent_5, tick: 284}
+  task_75: {agent: agent_5, tick: 343}
+  task_76: {agent: agent_3, tick: 464}
+  task_77: {agent: agent_2, tick: 445}
+  task_78: {agent: agent_6, tick: 204}
+  task_79: {agent: agent_5, tick: 20}
+  task_80: {agent: agent_3, tick: 218}
+  task_81: {agent: agent_3, tick: 129}
+  task_82: {agent: agent_2, tick: 132}
+  task_83: {agent: agent_0, tick: 497}
+  task_84: {agent: agent_2, tick: 76}
+  task_85: {agent: agent_9, tick: 615}
+  task_86: {agent: agent_3, tick: 307}
+  task_87: {agent: agent_1, tick: 113}
+  task_88: {agent: agent_3, tick: 262}
+  task_89: {agent: agent_3, tick: 393}
+  task_90: {agent: agent_4, tick: 629}
+  task_91: {agent: agent_6, tick: 475}
+  task_92: {agent: agent_0, tick: 634}
+  task_93: {agent: agent_5, tick: 206}
+  task_94: {agent: agent_6, tick: 609}
+  task_95: {agent: agent_5, tick: 680}
+  task_96: {agent: agent_1, tick: 473}
+  task_97: {agent: agent_7, tick: 610}
+  task_98: {agent: agent_5, tick: 604}
+  task_99: {agent: agent_3, tick: 93}
+wall_time_s: 0.301720836

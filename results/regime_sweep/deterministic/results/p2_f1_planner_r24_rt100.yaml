@@ -1,0 +1,111 @@
+mission: problem_2
+approach: planner
+seed: 121024
+makespan_ticks: 774
+tick_s: 1.0
+failures:
+  - {agent: agent_8, tick: 138, repaired_by: planner, cause: injected, kind: full}
+replans: {planner: 1, agents: 0}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_5, tick: 728}
+  task_1: {agent: agent_7, tick: 308}
+  task_2: {agent: agent_4, tick: 112}
+  task_3: {agent: agent_3, tick: 732}
+  task_4: {agent: agent_0, tick: 614}
+  task_5: {agent: agent_4, tick: 324}
+  task_6: {agent: agent_7, tick: 81}
+  task_7: {agent: agent_0, tick: 322}
+  task_8: {agent: agent_0, tick: 492}
+  task_9: {agent: agent_7, tick: 605}
+  task_10: {agent: agent_7, tick: 556}
+  task_11: {agent: agent_4, tick: 438}
+  task_12: {agent: agent_9, tick: 519}
+  task_13: {agent: agent_6, tick: 604}
+  task_14: {agent: agent_3, tick: 765}
+  task_15: {agent: agent_5, tick: 126}
+  task_16: {agent: agent_3, tick: 697}
+  task_17: {agent: agent_0, tick: 654}
+  task_18: {agent: agent_9, tick: 771}
+  task_19: {agent: agent_8, tick: 68}
+  task_20: {agent: agent_9, tick: 431}
+  task_21: {agent: agent_4, tick: 501}
+  task_22: {agent: agent_6, tick: 770}
+  task_23: {agent: agent_7, tick: 429}
+  task_24: {agent: agent_9, tick: 615}
+  task_25: {agent: agent_4, tick: 751}
+  task_26: {agent: agent_6, tick: 106}
+  task_27: {agent: agent_5, tick: 243}
+  task_28: {agent: agent_2, tick: 477}
+  task_29: {agent: agent_0, tick: 64}
+  task_30: {agent: agent_4, tick: 530}
+  task_31: {agent: agent_7, tick: 733}
+  task_32: {agent: agent_4, tick: 773}
+  task_33: {agent: agent_2, tick: 709}
+  task_34: {agent: agent_4, tick: 388}
+  task_35: {agent: agent_5, tick: 395}
+  task_36: {agent: agent_4, tick: 267}
+  task_37: {agent: agent_6, tick: 65}
+  task_38: {agent: agent_2, tick: 426}
+  task_39: {agent: agent_2, tick: 769}
+  task_40: {agent: agent_2, tick: 649}
+  task_41: {agent: agent_1, tick: 278}
+  task_42: {agent: agent_2, tick: 300}
+  task_43: {agent: agent_1, tick: 645}
+  task_44: {agent: agent_5, tick: 566}
+  task_45: {agent: agent_0, tick: 286}
+  task_46: {agent: agent_7, tick: 345}
+  task_47: {agent: agent_9, tick: 69}
+  task_48: {agent: agent_0, tick: 402}
+  task_49: {agent: agent_4, tick: 641}
+  task_50: {agent: agent_4, tick: 580}
+  task_51: {agent: agent_9, tick: 344}
+  task_52: {agent: agent_9, tick: 325}
+  task_53: {agent: agent_4, tick: 344}
+  task_54: {agent: agent_9, tick: 475}
+  task_55: {agent: agent_3, tick: 627}
+  task_56: {agent: agent_4, tick: 79}
+  task_57: {agent: agent_6, tick: 339}
+  task_58: {agent: agent_5, tick: 513}
+  task_59: {agent: agent_2, tick: 616}
+  task_60: {agent: agent_6, tick: 414}
+  task_61: {agent: agent_0, tick: 544}
+  task_62: {agent: agent_1, tick: 449}
+  task_63: {agent: agent_1, tick: 758}
+  task_64: {agent: agent_6, tick: 657}
+  task_65: {agent: agent_2, tick: 361}
+  task_66: {agent: agent_0, tick: 93}
+  task_67: {agent: agent_0, tick: 763}
+  task_68: {agent: agent_1, tick: 365}
+  task_69: {agent: agent_5, tick: 57}
+  task_70: {agent: agent_3, tick: 415}
+  task_71: {agent: agent_6, tick: 490}
+  task_72: {agent: agent_1, tick: 58}
+  task_73: {agent: agent_9, tick: 288}
+  task_74: {agent: agent_5, tick: 374}
+  task_75: {agent: agent_5, tick: 433}
+  task_76: {agent: agent_3, tick: 554}
+  task_77: {agent: agent_2, tick: 535}
+  task_78: {agent: agent_6, tick: 294}
+  task_79: {agent: agent_5, tick: 20}
+  task_80: {agent: agent_3, tick: 308}
+  task_81: {agent: agent_3, tick: 129}
+  task_82: {agent: agent_2, tick: 132}
+  task_83: {agent: agent_0, tick: 587}
+  task_84: {agent: agent_2, tick: 76}
+  task_85: {agent: agent_9, tick: 705}
+  task_86: {agent: agent_3, tick: 397}
+  task_87: {agent: agent_1, tick: 113}
+  task_88: {agent: agent_3, tick: 352}
+  task_89: {agent: agent_3, tick: 483}
+  task_90: {agent: agent_4, tick: 719}
+  task_91: {agent: agent_6, tick: 565}
+  task_92: {agent: agent_0, tick: 724}
+  task_93: {agent: agent_5, tick: 296}
+  task_94: {agent: agent_6, tick: 699}
+  task_95: {agent: agent_5, tick: 770}
+  task_96: {agent: agent_1, tick: 563}
+  task_97: {agent: agent_7, tick: 700}
+  task_98: {agent: agent_5, tick: 694}
+  task_99: {agent: agent_3, tick: 93}
+wall_time_s: 0.342155012

@@ -1,0 +1,111 @@
+mission: problem_2
+approach: planner
+seed: 121024
+makespan_ticks: 772
+tick_s: 1.0
+failures:
+  - {agent: agent_8, tick: 138, repaired_by: planner, cause: injected, kind: partial, capability: sonar}
+replans: {planner: 1, agents: 0}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_5, tick: 350}
+  task_1: {agent: agent_1, tick: 398}
+  task_2: {agent: agent_4, tick: 112}
+  task_3: {agent: agent_4, tick: 395}
+  task_4: {agent: agent_7, tick: 588}
+  task_5: {agent: agent_6, tick: 689}
+  task_6: {agent: agent_7, tick: 81}
+  task_7: {agent: agent_0, tick: 586}
+  task_8: {agent: agent_9, tick: 699}
+  task_9: {agent: agent_1, tick: 589}
+  task_10: {agent: agent_1, tick: 540}
+  task_11: {agent: agent_3, tick: 718}
+  task_12: {agent: agent_9, tick: 522}
+  task_13: {agent: agent_6, tick: 608}
+  task_14: {agent: agent_4, tick: 471}
+  task_15: {agent: agent_5, tick: 126}
+  task_16: {agent: agent_4, tick: 439}
+  task_17: {agent: agent_0, tick: 721}
+  task_18: {agent: agent_8, tick: 629}
+  task_19: {agent: agent_8, tick: 68}
+  task_20: {agent: agent_0, tick: 665}
+  task_21: {agent: agent_4, tick: 770}
+  task_22: {agent: agent_6, tick: 749}
+  task_23: {agent: agent_7, tick: 722}
+  task_24: {agent: agent_9, tick: 394}
+  task_25: {agent: agent_4, tick: 563}
+  task_26: {agent: agent_6, tick: 106}
+  task_27: {agent: agent_4, tick: 534}
+  task_28: {agent: agent_2, tick: 698}
+  task_29: {agent: agent_0, tick: 64}
+  task_30: {agent: agent_4, tick: 711}
+  task_31: {agent: agent_7, tick: 377}
+  task_32: {agent: agent_4, tick: 519}
+  task_33: {agent: agent_2, tick: 409}
+  task_34: {agent: agent_4, tick: 311}
+  task_35: {agent: agent_5, tick: 643}
+  task_36: {agent: agent_4, tick: 267}
+  task_37: {agent: agent_6, tick: 65}
+  task_38: {agent: agent_2, tick: 500}
+  task_39: {agent: agent_3, tick: 425}
+  task_40: {agent: agent_2, tick: 444}
+  task_41: {agent: agent_7, tick: 474}
+  task_42: {agent: agent_6, tick: 444}
+  task_43: {agent: agent_7, tick: 539}
+  task_44: {agent: agent_3, tick: 457}
+  task_45: {agent: agent_0, tick: 286}
+  task_46: {agent: agent_7, tick: 638}
+  task_47: {agent: agent_9, tick: 69}
+  task_48: {agent: agent_8, tick: 358}
+  task_49: {agent: agent_4, tick: 632}
+  task_50: {agent: agent_4, tick: 666}
+  task_51: {agent: agent_0, tick: 510}
+  task_52: {agent: agent_8, tick: 764}
+  task_53: {agent: agent_8, tick: 272}
+  task_54: {agent: agent_9, tick: 554}
+  task_55: {agent: agent_3, tick: 600}
+  task_56: {agent: agent_4, tick: 79}
+  task_57: {agent: agent_2, tick: 620}
+  task_58: {agent: agent_3, tick: 536}
+  task_59: {agent: agent_2, tick: 589}
+  task_60: {agent: agent_0, tick: 390}
+  task_61: {agent: agent_9, tick: 750}
+  task_62: {agent: agent_1, tick: 295}
+  task_63: {agent: agent_1, tick: 479}
+  task_64: {agent: agent_5, tick: 771}
+  task_65: {agent: agent_5, tick: 389}
+  task_66: {agent: agent_0, tick: 93}
+  task_67: {agent: agent_1, tick: 328}
+  task_68: {agent: agent_7, tick: 332}
+  task_69: {agent: agent_5, tick: 57}
+  task_70: {agent: agent_3, tick: 353}
+  task_71: {agent: agent_8, tick: 427}
+  task_72: {agent: agent_1, tick: 58}
+  task_73: {agent: agent_9, tick: 472}
+  task_74: {agent: agent_3, tick: 666}
+  task_75: {agent: agent_5, tick: 681}
+  task_76: {agent: agent_5, tick: 596}
+  task_77: {agent: agent_2, tick: 346}
+  task_78: {agent: agent_6, tick: 294}
+  task_79: {agent: agent_5, tick: 20}
+  task_80: {agent: agent_3, tick: 308}
+  task_81: {agent: agent_3, tick: 129}
+  task_82: {agent: agent_2, tick: 132}
+  task_83: {agent: agent_0, tick: 751}
+  task_84: {agent: agent_2, tick: 76}
+  task_85: {agent: agent_8, tick: 691}
+  task_86: {agent: agent_5, tick: 459}
+  task_87: {agent: agent_1, tick: 113}
+  task_88: {agent: agent_2, tick: 767}
+  task_89: {agent: agent_5, tick: 525}
+  task_90: {agent: agent_6, tick: 530}
+  task_91: {agent: agent_0, tick: 468}
+  task_92: {agent: agent_8, tick: 484}
+  task_93: {agent: agent_3, tick: 770}
+  task_94: {agent: agent_5, tick: 727}
+  task_95: {agent: agent_5, tick: 418}
+  task_96: {agent: agent_9, tick: 294}
+  task_97: {agent: agent_8, tick: 308}
+  task_98: {agent: agent_5, tick: 316}
+  task_99: {agent: agent_3, tick: 93}
+wall_time_s: 0.285967418

@@ -1,0 +1,111 @@
+mission: problem_2
+approach: planner
+seed: 121024
+makespan_ticks: 682
+tick_s: 1.0
+failures:
+  - {agent: agent_8, tick: 138, repaired_by: planner, cause: injected, kind: partial, capability: sonar}
+replans: {planner: 1, agents: 0}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_5, tick: 260}
+  task_1: {agent: agent_1, tick: 308}
+  task_2: {agent: agent_4, tick: 112}
+  task_3: {agent: agent_4, tick: 305}
+  task_4: {agent: agent_7, tick: 498}
+  task_5: {agent: agent_6, tick: 599}
+  task_6: {agent: agent_7, tick: 81}
+  task_7: {agent: agent_0, tick: 496}
+  task_8: {agent: agent_9, tick: 609}
+  task_9: {agent: agent_1, tick: 499}
+  task_10: {agent: agent_1, tick: 450}
+  task_11: {agent: agent_3, tick: 628}
+  task_12: {agent: agent_9, tick: 432}
+  task_13: {agent: agent_6, tick: 518}
+  task_14: {agent: agent_4, tick: 381}
+  task_15: {agent: agent_5, tick: 126}
+  task_16: {agent: agent_4, tick: 349}
+  task_17: {agent: agent_0, tick: 631}
+  task_18: {agent: agent_8, tick: 539}
+  task_19: {agent: agent_8, tick: 68}
+  task_20: {agent: agent_0, tick: 575}
+  task_21: {agent: agent_4, tick: 680}
+  task_22: {agent: agent_6, tick: 659}
+  task_23: {agent: agent_7, tick: 632}
+  task_24: {agent: agent_9, tick: 304}
+  task_25: {agent: agent_4, tick: 473}
+  task_26: {agent: agent_6, tick: 106}
+  task_27: {agent: agent_4, tick: 444}
+  task_28: {agent: agent_2, tick: 608}
+  task_29: {agent: agent_0, tick: 64}
+  task_30: {agent: agent_4, tick: 621}
+  task_31: {agent: agent_7, tick: 287}
+  task_32: {agent: agent_4, tick: 429}
+  task_33: {agent: agent_2, tick: 319}
+  task_34: {agent: agent_4, tick: 221}
+  task_35: {agent: agent_5, tick: 553}
+  task_36: {agent: agent_4, tick: 177}
+  task_37: {agent: agent_6, tick: 65}
+  task_38: {agent: agent_2, tick: 410}
+  task_39: {agent: agent_3, tick: 335}
+  task_40: {agent: agent_2, tick: 354}
+  task_41: {agent: agent_7, tick: 384}
+  task_42: {agent: agent_6, tick: 354}
+  task_43: {agent: agent_7, tick: 449}
+  task_44: {agent: agent_3, tick: 367}
+  task_45: {agent: agent_0, tick: 196}
+  task_46: {agent: agent_7, tick: 548}
+  task_47: {agent: agent_9, tick: 69}
+  task_48: {agent: agent_8, tick: 268}
+  task_49: {agent: agent_4, tick: 542}
+  task_50: {agent: agent_4, tick: 576}
+  task_51: {agent: agent_0, tick: 420}
+  task_52: {agent: agent_8, tick: 674}
+  task_53: {agent: agent_8, tick: 182}
+  task_54: {agent: agent_9, tick: 464}
+  task_55: {agent: agent_3, tick: 510}
+  task_56: {agent: agent_4, tick: 79}
+  task_57: {agent: agent_2, tick: 530}
+  task_58: {agent: agent_3, tick: 446}
+  task_59: {agent: agent_2, tick: 499}
+  task_60: {agent: agent_0, tick: 300}
+  task_61: {agent: agent_9, tick: 660}
+  task_62: {agent: agent_1, tick: 205}
+  task_63: {agent: agent_1, tick: 389}
+  task_64: {agent: agent_5, tick: 681}
+  task_65: {agent: agent_5, tick: 299}
+  task_66: {agent: agent_0, tick: 93}
+  task_67: {agent: agent_1, tick: 238}
+  task_68: {agent: agent_7, tick: 242}
+  task_69: {agent: agent_5, tick: 57}
+  task_70: {agent: agent_3, tick: 263}
+  task_71: {agent: agent_8, tick: 337}
+  task_72: {agent: agent_1, tick: 58}
+  task_73: {agent: agent_9, tick: 382}
+  task_74: {agent: agent_3, tick: 576}
+  task_75: {agent: agent_5, tick: 591}
+  task_76: {agent: agent_5, tick: 506}
+  task_77: {agent: agent_2, tick: 256}
+  task_78: {agent: agent_6, tick: 204}
+  task_79: {agent: agent_5, tick: 20}
+  task_80: {agent: agent_3, tick: 218}
+  task_81: {agent: agent_3, tick: 129}
+  task_82: {agent: agent_2, tick: 132}
+  task_83: {agent: agent_0, tick: 661}
+  task_84: {agent: agent_2, tick: 76}
+  task_85: {agent: agent_8, tick: 601}
+  task_86: {agent: agent_5, tick: 369}
+  task_87: {agent: agent_1, tick: 113}
+  task_88: {agent: agent_2, tick: 677}
+  task_89: {agent: agent_5, tick: 435}
+  task_90: {agent: agent_6, tick: 440}
+  task_91: {agent: agent_0, tick: 378}
+  task_92: {agent: agent_8, tick: 394}
+  task_93: {agent: agent_3, tick: 680}
+  task_94: {agent: agent_5, tick: 637}
+  task_95: {agent: agent_5, tick: 328}
+  task_96: {agent: agent_9, tick: 204}
+  task_97: {agent: agent_8, tick: 218}
+  task_98: {agent: agent_5, tick: 226}
+  task_99: {agent: agent_3, tick: 93}
+wall_time_s: 0.285068006

@@ -1,0 +1,111 @@
+mission: problem_2
+approach: planner
+seed: 121024
+makespan_ticks: 676
+tick_s: 1.0
+failures:
+  - {agent: agent_8, tick: 138, repaired_by: planner, cause: injected, kind: full}
+replans: {planner: 1, agents: 0}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_5, tick: 630}
+  task_1: {agent: agent_7, tick: 210}
+  task_2: {agent: agent_4, tick: 112}
+  task_3: {agent: agent_3, tick: 634}
+  task_4: {agent: agent_0, tick: 491}
+  task_5: {agent: agent_4, tick: 226}
+  task_6: {agent: agent_7, tick: 81}
+  task_7: {agent: agent_0, tick: 199}
+  task_8: {agent: agent_0, tick: 369}
+  task_9: {agent: agent_7, tick: 507}
+  task_10: {agent: agent_7, tick: 458}
+  task_11: {agent: agent_4, tick: 340}
+  task_12: {agent: agent_9, tick: 382}
+  task_13: {agent: agent_6, tick: 486}
+  task_14: {agent: agent_3, tick: 667}
+  task_15: {agent: agent_5, tick: 126}
+  task_16: {agent: agent_3, tick: 599}
+  task_17: {agent: agent_0, tick: 530}
+  task_18: {agent: agent_9, tick: 634}
+  task_19: {agent: agent_8, tick: 68}
+  task_20: {agent: agent_9, tick: 295}
+  task_21: {agent: agent_4, tick: 403}
+  task_22: {agent: agent_6, tick: 651}
+  task_23: {agent: agent_7, tick: 331}
+  task_24: {agent: agent_9, tick: 479}
+  task_25: {agent: agent_4, tick: 653}
+  task_26: {agent: agent_6, tick: 106}
+  task_27: {agent: agent_5, tick: 145}
+  task_28: {agent: agent_2, tick: 379}
+  task_29: {agent: agent_0, tick: 64}
+  task_30: {agent: agent_4, tick: 432}
+  task_31: {agent: agent_7, tick: 635}
+  task_32: {agent: agent_4, tick: 675}
+  task_33: {agent: agent_2, tick: 611}
+  task_34: {agent: agent_4, tick: 290}
+  task_35: {agent: agent_5, tick: 297}
+  task_36: {agent: agent_4, tick: 169}
+  task_37: {agent: agent_6, tick: 65}
+  task_38: {agent: agent_2, tick: 328}
+  task_39: {agent: agent_2, tick: 671}
+  task_40: {agent: agent_2, tick: 551}
+  task_41: {agent: agent_1, tick: 180}
+  task_42: {agent: agent_2, tick: 202}
+  task_43: {agent: agent_1, tick: 547}
+  task_44: {agent: agent_5, tick: 468}
+  task_45: {agent: agent_0, tick: 163}
+  task_46: {agent: agent_7, tick: 247}
+  task_47: {agent: agent_9, tick: 69}
+  task_48: {agent: agent_0, tick: 279}
+  task_49: {agent: agent_4, tick: 543}
+  task_50: {agent: agent_4, tick: 482}
+  task_51: {agent: agent_9, tick: 207}
+  task_52: {agent: agent_9, tick: 188}
+  task_53: {agent: agent_4, tick: 246}
+  task_54: {agent: agent_9, tick: 338}
+  task_55: {agent: agent_3, tick: 529}
+  task_56: {agent: agent_4, tick: 79}
+  task_57: {agent: agent_6, tick: 220}
+  task_58: {agent: agent_5, tick: 415}
+  task_59: {agent: agent_2, tick: 518}
+  task_60: {agent: agent_6, tick: 296}
+  task_61: {agent: agent_0, tick: 421}
+  task_62: {agent: agent_1, tick: 351}
+  task_63: {agent: agent_1, tick: 660}
+  task_64: {agent: agent_6, tick: 539}
+  task_65: {agent: agent_2, tick: 263}
+  task_66: {agent: agent_0, tick: 93}
+  task_67: {agent: agent_0, tick: 639}
+  task_68: {agent: agent_1, tick: 267}
+  task_69: {agent: agent_5, tick: 57}
+  task_70: {agent: agent_3, tick: 317}
+  task_71: {agent: agent_6, tick: 372}
+  task_72: {agent: agent_1, tick: 58}
+  task_73: {agent: agent_9, tick: 152}
+  task_74: {agent: agent_5, tick: 276}
+  task_75: {agent: agent_5, tick: 335}
+  task_76: {agent: agent_3, tick: 456}
+  task_77: {agent: agent_2, tick: 437}
+  task_78: {agent: agent_6, tick: 176}
+  task_79: {agent: agent_5, tick: 20}
+  task_80: {agent: agent_3, tick: 210}
+  task_81: {agent: agent_3, tick: 129}
+  task_82: {agent: agent_2, tick: 132}
+  task_83: {agent: agent_0, tick: 464}
+  task_84: {agent: agent_2, tick: 76}
+  task_85: {agent: agent_9, tick: 569}
+  task_86: {agent: agent_3, tick: 299}
+  task_87: {agent: agent_1, tick: 113}
+  task_88: {agent: agent_3, tick: 254}
+  task_89: {agent: agent_3, tick: 385}
+  task_90: {agent: agent_4, tick: 621}
+  task_91: {agent: agent_6, tick: 447}
+  task_92: {agent: agent_0, tick: 601}
+  task_93: {agent: agent_5, tick: 198}
+  task_94: {agent: agent_6, tick: 581}
+  task_95: {agent: agent_5, tick: 672}
+  task_96: {agent: agent_1, tick: 465}
+  task_97: {agent: agent_7, tick: 602}
+  task_98: {agent: agent_5, tick: 596}
+  task_99: {agent: agent_3, tick: 93}
+wall_time_s: 0.279477277

@@ -1,0 +1,111 @@
+mission: problem_2
+approach: planner
+seed: 121024
+makespan_ticks: 694
+tick_s: 1.0
+failures:
+  - {agent: agent_8, tick: 138, repaired_by: planner, cause: injected, kind: full}
+replans: {planner: 1, agents: 0}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_5, tick: 648}
+  task_1: {agent: agent_7, tick: 228}
+  task_2: {agent: agent_4, tick: 112}
+  task_3: {agent: agent_3, tick: 652}
+  task_4: {agent: agent_0, tick: 534}
+  task_5: {agent: agent_4, tick: 244}
+  task_6: {agent: agent_7, tick: 81}
+  task_7: {agent: agent_0, tick: 242}
+  task_8: {agent: agent_0, tick: 412}
+  task_9: {agent: agent_7, tick: 525}
+  task_10: {agent: agent_7, tick: 476}
+  task_11: {agent: agent_4, tick: 358}
+  task_12: {agent: agent_9, tick: 439}
+  task_13: {agent: agent_6, tick: 524}
+  task_14: {agent: agent_3, tick: 685}
+  task_15: {agent: agent_5, tick: 126}
+  task_16: {agent: agent_3, tick: 617}
+  task_17: {agent: agent_0, tick: 574}
+  task_18: {agent: agent_9, tick: 691}
+  task_19: {agent: agent_8, tick: 68}
+  task_20: {agent: agent_9, tick: 351}
+  task_21: {agent: agent_4, tick: 421}
+  task_22: {agent: agent_6, tick: 690}
+  task_23: {agent: agent_7, tick: 349}
+  task_24: {agent: agent_9, tick: 535}
+  task_25: {agent: agent_4, tick: 671}
+  task_26: {agent: agent_6, tick: 106}
+  task_27: {agent: agent_5, tick: 163}
+  task_28: {agent: agent_2, tick: 397}
+  task_29: {agent: agent_0, tick: 64}
+  task_30: {agent: agent_4, tick: 450}
+  task_31: {agent: agent_7, tick: 653}
+  task_32: {agent: agent_4, tick: 693}
+  task_33: {agent: agent_2, tick: 629}
+  task_34: {agent: agent_4, tick: 308}
+  task_35: {agent: agent_5, tick: 315}
+  task_36: {agent: agent_4, tick: 187}
+  task_37: {agent: agent_6, tick: 65}
+  task_38: {agent: agent_2, tick: 346}
+  task_39: {agent: agent_2, tick: 689}
+  task_40: {agent: agent_2, tick: 569}
+  task_41: {agent: agent_1, tick: 198}
+  task_42: {agent: agent_2, tick: 220}
+  task_43: {agent: agent_1, tick: 565}
+  task_44: {agent: agent_5, tick: 486}
+  task_45: {agent: agent_0, tick: 206}
+  task_46: {agent: agent_7, tick: 265}
+  task_47: {agent: agent_9, tick: 69}
+  task_48: {agent: agent_0, tick: 322}
+  task_49: {agent: agent_4, tick: 561}
+  task_50: {agent: agent_4, tick: 500}
+  task_51: {agent: agent_9, tick: 264}
+  task_52: {agent: agent_9, tick: 245}
+  task_53: {agent: agent_4, tick: 264}
+  task_54: {agent: agent_9, tick: 395}
+  task_55: {agent: agent_3, tick: 547}
+  task_56: {agent: agent_4, tick: 79}
+  task_57: {agent: agent_6, tick: 259}
+  task_58: {agent: agent_5, tick: 433}
+  task_59: {agent: agent_2, tick: 536}
+  task_60: {agent: agent_6, tick: 334}
+  task_61: {agent: agent_0, tick: 464}
+  task_62: {agent: agent_1, tick: 369}
+  task_63: {agent: agent_1, tick: 678}
+  task_64: {agent: agent_6, tick: 577}
+  task_65: {agent: agent_2, tick: 281}
+  task_66: {agent: agent_0, tick: 93}
+  task_67: {agent: agent_0, tick: 683}
+  task_68: {agent: agent_1, tick: 285}
+  task_69: {agent: agent_5, tick: 57}
+  task_70: {agent: agent_3, tick: 335}
+  task_71: {agent: agent_6, tick: 410}
+  task_72: {agent: agent_1, tick: 58}
+  task_73: {agent: agent_9, tick: 208}
+  task_74: {agent: agent_5, tick: 294}
+  task_75: {agent: agent_5, tick: 353}
+  task_76: {agent: agent_3, tick: 474}
+  task_77: {agent: agent_2, tick: 455}
+  task_78: {agent: agent_6, tick: 214}
+  task_79: {agent: agent_5, tick: 20}
+  task_80: {agent: agent_3, tick: 228}
+  task_81: {agent: agent_3, tick: 129}
+  task_82: {agent: agent_2, tick: 132}
+  task_83: {agent: agent_0, tick: 507}
+  task_84: {agent: agent_2, tick: 76}
+  task_85: {agent: agent_9, tick: 625}
+  task_86: {agent: agent_3, tick: 317}
+  task_87: {agent: agent_1, tick: 113}
+  task_88: {agent: agent_3, tick: 272}
+  task_89: {agent: agent_3, tick: 403}
+  task_90: {agent: agent_4, tick: 639}
+  task_91: {agent: agent_6, tick: 485}
+  task_92: {agent: agent_0, tick: 644}
+  task_93: {agent: agent_5, tick: 216}
+  task_94: {agent: agent_6, tick: 619}
+  task_95: {agent: agent_5, tick: 690}
+  task_96: {agent: agent_1, tick: 483}
+  task_97: {agent: agent_7, tick: 620}
+  task_98: {agent: agent_5, tick: 614}
+  task_99: {agent: agent_3, tick: 93}
+wall_time_s: 0.283687272

@@ -1,0 +1,111 @@
+mission: problem_2
+approach: planner
+seed: 121024
+makespan_ticks: 692
+tick_s: 1.0
+failures:
+  - {agent: agent_8, tick: 138, repaired_by: planner, cause: injected, kind: partial, capability: sonar}
+replans: {planner: 1, agents: 0}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_5, tick: 270}
+  task_1: {agent: agent_1, tick: 318}
+  task_2: {agent: agent_4, tick: 112}
+  task_3: {agent: agent_4, tick: 315}
+  task_4: {agent: agent_7, tick: 508}
+  task_5: {agent: agent_6, tick: 609}
+  task_6: {agent: agent_7, tick: 81}
+  task_7: {agent: agent_0, tick: 506}
+  task_8: {agent: agent_9, tick: 619}
+  task_9: {agent: agent_1, tick: 509}
+  task_10: {agent: agent_1, tick: 460}
+  task_11: {agent: agent_3, tick: 638}
+  task_12: {agent: agent_9, tick: 442}
+  task_13: {agent: agent_6, tick: 528}
+  task_14: {agent: agent_4, tick: 391}
+  task_15: {agent: agent_5, tick: 126}
+  task_16: {agent: agent_4, tick: 359}
+  task_17: {agent: agent_0, tick: 641}
+  task_18: {agent: agent_8, tick: 549}
+  task_19: {agent: agent_8, tick: 68}
+  task_20: {agent: agent_0, tick: 585}
+  task_21: {agent: agent_4, tick: 690}
+  task_22: {agent: agent_6, tick: 669}
+  task_23: {agent: agent_7, tick: 642}
+  task_24: {agent: agent_9, tick: 314}
+  task_25: {agent: agent_4, tick: 483}
+  task_26: {agent: agent_6, tick: 106}
+  task_27: {agent: agent_4, tick: 454}
+  task_28: {agent: agent_2, tick: 618}
+  task_29: {agent: agent_0, tick: 64}
+  task_30: {agent: agent_4, tick: 631}
+  task_31: {agent: agent_7, tick: 297}
+  task_32: {agent: agent_4, tick: 439}
+  task_33: {agent: agent_2, tick: 329}
+  task_34: {agent: agent_4, tick: 231}
+  task_35: {agent: agent_5, tick: 563}
+  task_36: {agent: agent_4, tick: 187}
+  task_37: {agent: agent_6, tick: 65}
+  task_38: {agent: agent_2, tick: 420}
+  task_39: {agent: agent_3, tick: 345}
+  task_40: {agent: agent_2, tick: 364}
+  task_41: {agent: agent_7, tick: 394}
+  task_42: {agent: agent_6, tick: 364}
+  task_43: {agent: agent_7, tick: 459}
+  task_44: {agent: agent_3, tick: 377}
+  task_45: {agent: agent_0, tick: 206}
+  task_46: {agent: agent_7, tick: 558}
+  task_47: {agent: agent_9, tick: 69}
+  task_48: {agent: agent_8, tick: 278}
+  task_49: {agent: agent_4, tick: 552}
+  task_50: {agent: agent_4, tick: 586}
+  task_51: {agent: agent_0, tick: 430}
+  task_52: {agent: agent_8, tick: 684}
+  task_53: {agent: agent_8, tick: 192}
+  task_54: {agent: agent_9, tick: 474}
+  task_55: {agent: agent_3, tick: 520}
+  task_56: {agent: agent_4, tick: 79}
+  task_57: {agent: agent_2, tick: 540}
+  task_58: {agent: agent_3, tick: 456}
+  task_59: {agent: agent_2, tick: 509}
+  task_60: {agent: agent_0, tick: 310}
+  task_61: {agent: agent_9, tick: 670}
+  task_62: {agent: agent_1, tick: 215}
+  task_63: {agent: agent_1, tick: 399}
+  task_64: {agent: agent_5, tick: 691}
+  task_65: {agent: agent_5, tick: 309}
+  task_66: {agent: agent_0, tick: 93}
+  task_67: {agent: agent_1, tick: 248}
+  task_68: {agent: agent_7, tick: 252}
+  task_69: {agent: agent_5, tick: 57}
+  task_70: {agent: agent_3, tick: 273}
+  task_71: {agent: agent_8, tick: 347}
+  task_72: {agent: agent_1, tick: 58}
+  task_73: {agent: agent_9, tick: 392}
+  task_74: {agent: agent_3, tick: 586}
+  task_75: {agent: agent_5, tick: 601}
+  task_76: {agent: agent_5, tick: 516}
+  task_77: {agent: agent_2, tick: 266}
+  task_78: {agent: agent_6, tick: 214}
+  task_79: {agent: agent_5, tick: 20}
+  task_80: {agent: agent_3, tick: 228}
+  task_81: {agent: agent_3, tick: 129}
+  task_82: {agent: agent_2, tick: 132}
+  task_83: {agent: agent_0, tick: 671}
+  task_84: {agent: agent_2, tick: 76}
+  task_85: {agent: agent_8, tick: 611}
+  task_86: {agent: agent_5, tick: 379}
+  task_87: {agent: agent_1, tick: 113}
+  task_88: {agent: agent_2, tick: 687}
+  task_89: {agent: agent_5, tick: 445}
+  task_90: {agent: agent_6, tick: 450}
+  task_91: {agent: agent_0, tick: 388}
+  task_92: {agent: agent_8, tick: 404}
+  task_93: {agent: agent_3, tick: 690}
+  task_94: {agent: agent_5, tick: 647}
+  task_95: {agent: agent_5, tick: 338}
+  task_96: {agent: agent_9, tick: 214}
+  task_97: {agent: agent_8, tick: 228}
+  task_98: {agent: agent_5, tick: 236}
+  task_99: {agent: agent_3, tick: 93}
+wall_time_s: 0.283373653

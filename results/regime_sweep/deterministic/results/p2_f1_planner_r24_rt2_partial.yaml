@@ -1,0 +1,111 @@
+mission: problem_2
+approach: planner
+seed: 121024
+makespan_ticks: 674
+tick_s: 1.0
+failures:
+  - {agent: agent_8, tick: 138, repaired_by: planner, cause: injected, kind: partial, capability: sonar}
+replans: {planner: 1, agents: 0}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_5, tick: 252}
+  task_1: {agent: agent_1, tick: 300}
+  task_2: {agent: agent_4, tick: 112}
+  task_3: {agent: agent_4, tick: 297}
+  task_4: {agent: agent_7, tick: 490}
+  task_5: {agent: agent_6, tick: 571}
+  task_6: {agent: agent_7, tick: 81}
+  task_7: {agent: agent_0, tick: 463}
+  task_8: {agent: agent_9, tick: 601}
+  task_9: {agent: agent_1, tick: 491}
+  task_10: {agent: agent_1, tick: 442}
+  task_11: {agent: agent_3, tick: 620}
+  task_12: {agent: agent_9, tick: 424}
+  task_13: {agent: agent_6, tick: 490}
+  task_14: {agent: agent_4, tick: 373}
+  task_15: {agent: agent_5, tick: 126}
+  task_16: {agent: agent_4, tick: 341}
+  task_17: {agent: agent_0, tick: 598}
+  task_18: {agent: agent_8, tick: 531}
+  task_19: {agent: agent_8, tick: 68}
+  task_20: {agent: agent_0, tick: 542}
+  task_21: {agent: agent_4, tick: 672}
+  task_22: {agent: agent_6, tick: 630}
+  task_23: {agent: agent_7, tick: 624}
+  task_24: {agent: agent_9, tick: 296}
+  task_25: {agent: agent_4, tick: 465}
+  task_26: {agent: agent_6, tick: 106}
+  task_27: {agent: agent_4, tick: 436}
+  task_28: {agent: agent_2, tick: 600}
+  task_29: {agent: agent_0, tick: 64}
+  task_30: {agent: agent_4, tick: 613}
+  task_31: {agent: agent_7, tick: 279}
+  task_32: {agent: agent_4, tick: 421}
+  task_33: {agent: agent_2, tick: 311}
+  task_34: {agent: agent_4, tick: 213}
+  task_35: {agent: agent_5, tick: 545}
+  task_36: {agent: agent_4, tick: 169}
+  task_37: {agent: agent_6, tick: 65}
+  task_38: {agent: agent_2, tick: 402}
+  task_39: {agent: agent_3, tick: 327}
+  task_40: {agent: agent_2, tick: 346}
+  task_41: {agent: agent_7, tick: 376}
+  task_42: {agent: agent_6, tick: 326}
+  task_43: {agent: agent_7, tick: 441}
+  task_44: {agent: agent_3, tick: 359}
+  task_45: {agent: agent_0, tick: 163}
+  task_46: {agent: agent_7, tick: 540}
+  task_47: {agent: agent_9, tick: 69}
+  task_48: {agent: agent_8, tick: 260}
+  task_49: {agent: agent_4, tick: 534}
+  task_50: {agent: agent_4, tick: 568}
+  task_51: {agent: agent_0, tick: 387}
+  task_52: {agent: agent_8, tick: 666}
+  task_53: {agent: agent_8, tick: 174}
+  task_54: {agent: agent_9, tick: 456}
+  task_55: {agent: agent_3, tick: 502}
+  task_56: {agent: agent_4, tick: 79}
+  task_57: {agent: agent_2, tick: 522}
+  task_58: {agent: agent_3, tick: 438}
+  task_59: {agent: agent_2, tick: 491}
+  task_60: {agent: agent_0, tick: 267}
+  task_61: {agent: agent_9, tick: 652}
+  task_62: {agent: agent_1, tick: 197}
+  task_63: {agent: agent_1, tick: 381}
+  task_64: {agent: agent_5, tick: 673}
+  task_65: {agent: agent_5, tick: 291}
+  task_66: {agent: agent_0, tick: 93}
+  task_67: {agent: agent_1, tick: 230}
+  task_68: {agent: agent_7, tick: 234}
+  task_69: {agent: agent_5, tick: 57}
+  task_70: {agent: agent_3, tick: 255}
+  task_71: {agent: agent_8, tick: 329}
+  task_72: {agent: agent_1, tick: 58}
+  task_73: {agent: agent_9, tick: 374}
+  task_74: {agent: agent_3, tick: 568}
+  task_75: {agent: agent_5, tick: 583}
+  task_76: {agent: agent_5, tick: 498}
+  task_77: {agent: agent_2, tick: 248}
+  task_78: {agent: agent_6, tick: 176}
+  task_79: {agent: agent_5, tick: 20}
+  task_80: {agent: agent_3, tick: 210}
+  task_81: {agent: agent_3, tick: 129}
+  task_82: {agent: agent_2, tick: 132}
+  task_83: {agent: agent_0, tick: 628}
+  task_84: {agent: agent_2, tick: 76}
+  task_85: {agent: agent_8, tick: 593}
+  task_86: {agent: agent_5, tick: 361}
+  task_87: {agent: agent_1, tick: 113}
+  task_88: {agent: agent_2, tick: 669}
+  task_89: {agent: agent_5, tick: 427}
+  task_90: {agent: agent_6, tick: 412}
+  task_91: {agent: agent_0, tick: 345}
+  task_92: {agent: agent_8, tick: 386}
+  task_93: {agent: agent_3, tick: 672}
+  task_94: {agent: agent_5, tick: 629}
+  task_95: {agent: agent_5, tick: 320}
+  task_96: {agent: agent_9, tick: 196}
+  task_97: {agent: agent_8, tick: 210}
+  task_98: {agent: agent_5, tick: 218}
+  task_99: {agent: agent_3, tick: 93}
+wall_time_s: 0.264086066

@@ -1,0 +1,111 @@
+mission: problem_2
+approach: planner
+seed: 121024
+makespan_ticks: 714
+tick_s: 1.0
+failures:
+  - {agent: agent_8, tick: 138, repaired_by: planner, cause: injected, kind: full}
+replans: {planner: 1, agents: 0}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_5, tick: 668}
+  task_1: {agent: agent_7, tick: 248}
+  task_2: {agent: agent_4, tick: 112}
+  task_3: {agent: agent_3, tick: 672}
+  task_4: {agent: agent_0, tick: 554}
+  task_5: {agent: agent_4, tick: 264}
+  task_6: {agent: agent_7, tick: 81}
+  task_7: {agent: agent_0, tick: 262}
+  task_8: {agent: agent_0, tick: 432}
+  task_9: {agent: agent_7, tick: 545}
+  task_10: {agent: agent_7, tick: 496}
+  task_11: {agent: agent_4, tick: 378}
+  task_12: {agent: agent_9, tick: 459}
+  task_13: {agent: agent_6, tick: 544}
+  task_14: {agent: agent_3, tick: 705}
+  task_15: {agent: agent_5, tick: 126}
+  task_16: {agent: agent_3, tick: 637}
+  task_17: {agent: agent_0, tick: 594}
+  task_18: {agent: agent_9, tick: 711}
+  task_19: {agent: agent_8, tick: 68}
+  task_20: {agent: agent_9, tick: 371}
+  task_21: {agent: agent_4, tick: 441}
+  task_22: {agent: agent_6, tick: 710}
+  task_23: {agent: agent_7, tick: 369}
+  task_24: {agent: agent_9, tick: 555}
+  task_25: {agent: agent_4, tick: 691}
+  task_26: {agent: agent_6, tick: 106}
+  task_27: {agent: agent_5, tick: 183}
+  task_28: {agent: agent_2, tick: 417}
+  task_29: {agent: agent_0, tick: 64}
+  task_30: {agent: agent_4, tick: 470}
+  task_31: {agent: agent_7, tick: 673}
+  task_32: {agent: agent_4, tick: 713}
+  task_33: {agent: agent_2, tick: 649}
+  task_34: {agent: agent_4, tick: 328}
+  task_35: {agent: agent_5, tick: 335}
+  task_36: {agent: agent_4, tick: 207}
+  task_37: {agent: agent_6, tick: 65}
+  task_38: {agent: agent_2, tick: 366}
+  task_39: {agent: agent_2, tick: 709}
+  task_40: {agent: agent_2, tick: 589}
+  task_41: {agent: agent_1, tick: 218}
+  task_42: {agent: agent_2, tick: 240}
+  task_43: {agent: agent_1, tick: 585}
+  task_44: {agent: agent_5, tick: 506}
+  task_45: {agent: agent_0, tick: 226}
+  task_46: {agent: agent_7, tick: 285}
+  task_47: {agent: agent_9, tick: 69}
+  task_48: {agent: agent_0, tick: 342}
+  task_49: {agent: agent_4, tick: 581}
+  task_50: {agent: agent_4, tick: 520}
+  task_51: {agent: agent_9, tick: 284}
+  task_52: {agent: agent_9, tick: 265}
+  task_53: {agent: agent_4, tick: 284}
+  task_54: {agent: agent_9, tick: 415}
+  task_55: {agent: agent_3, tick: 567}
+  task_56: {agent: agent_4, tick: 79}
+  task_57: {agent: agent_6, tick: 279}
+  task_58: {agent: agent_5, tick: 453}
+  task_59: {agent: agent_2, tick: 556}
+  task_60: {agent: agent_6, tick: 354}
+  task_61: {agent: agent_0, tick: 484}
+  task_62: {agent: agent_1, tick: 389}
+  task_63: {agent: agent_1, tick: 698}
+  task_64: {agent: agent_6, tick: 597}
+  task_65: {agent: agent_2, tick: 301}
+  task_66: {agent: agent_0, tick: 93}
+  task_67: {agent: agent_0, tick: 703}
+  task_68: {agent: agent_1, tick: 305}
+  task_69: {agent: agent_5, tick: 57}
+  task_70: {agent: agent_3, tick: 355}
+  task_71: {agent: agent_6, tick: 430}
+  task_72: {agent: agent_1, tick: 58}
+  task_73: {agent: agent_9, tick: 228}
+  task_74: {agent: agent_5, tick: 314}
+  task_75: {agent: agent_5, tick: 373}
+  task_76: {agent: agent_3, tick: 494}
+  task_77: {agent: agent_2, tick: 475}
+  task_78: {agent: agent_6, tick: 234}
+  task_79: {agent: agent_5, tick: 20}
+  task_80: {agent: agent_3, tick: 248}
+  task_81: {agent: agent_3, tick: 129}
+  task_82: {agent: agent_2, tick: 132}
+  task_83: {agent: agent_0, tick: 527}
+  task_84: {agent: agent_2, tick: 76}
+  task_85: {agent: agent_9, tick: 645}
+  task_86: {agent: agent_3, tick: 337}
+  task_87: {agent: agent_1, tick: 113}
+  task_88: {agent: agent_3, tick: 292}
+  task_89: {agent: agent_3, tick: 423}
+  task_90: {agent: agent_4, tick: 659}
+  task_91: {agent: agent_6, tick: 505}
+  task_92: {agent: agent_0, tick: 664}
+  task_93: {agent: agent_5, tick: 236}
+  task_94: {agent: agent_6, tick: 639}
+  task_95: {agent: agent_5, tick: 710}
+  task_96: {agent: agent_1, tick: 503}
+  task_97: {agent: agent_7, tick: 640}
+  task_98: {agent: agent_5, tick: 634}
+  task_99: {agent: agent_3, tick: 93}
+wall_time_s: 0.334197344

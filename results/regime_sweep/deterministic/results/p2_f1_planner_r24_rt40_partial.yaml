@@ -1,0 +1,111 @@
+mission: problem_2
+approach: planner
+seed: 121024
+makespan_ticks: 712
+tick_s: 1.0
+failures:
+  - {agent: agent_8, tick: 138, repaired_by: planner, cause: injected, kind: partial, capability: sonar}
+replans: {planner: 1, agents: 0}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_5, tick: 290}
+  task_1: {agent: agent_1, tick: 338}
+  task_2: {agent: agent_4, tick: 112}
+  task_3: {agent: agent_4, tick: 335}
+  task_4: {agent: agent_7, tick: 528}
+  task_5: {agent: agent_6, tick: 629}
+  task_6: {agent: agent_7, tick: 81}
+  task_7: {agent: agent_0, tick: 526}
+  task_8: {agent: agent_9, tick: 639}
+  task_9: {agent: agent_1, tick: 529}
+  task_10: {agent: agent_1, tick: 480}
+  task_11: {agent: agent_3, tick: 658}
+  task_12: {agent: agent_9, tick: 462}
+  task_13: {agent: agent_6, tick: 548}
+  task_14: {agent: agent_4, tick: 411}
+  task_15: {agent: agent_5, tick: 126}
+  task_16: {agent: agent_4, tick: 379}
+  task_17: {agent: agent_0, tick: 661}
+  task_18: {agent: agent_8, tick: 569}
+  task_19: {agent: agent_8, tick: 68}
+  task_20: {agent: agent_0, tick: 605}
+  task_21: {agent: agent_4, tick: 710}
+  task_22: {agent: agent_6, tick: 689}
+  task_23: {agent: agent_7, tick: 662}
+  task_24: {agent: agent_9, tick: 334}
+  task_25: {agent: agent_4, tick: 503}
+  task_26: {agent: agent_6, tick: 106}
+  task_27: {agent: agent_4, tick: 474}
+  task_28: {agent: agent_2, tick: 638}
+  task_29: {agent: agent_0, tick: 64}
+  task_30: {agent: agent_4, tick: 651}
+  task_31: {agent: agent_7, tick: 317}
+  task_32: {agent: agent_4, tick: 459}
+  task_33: {agent: agent_2, tick: 349}
+  task_34: {agent: agent_4, tick: 251}
+  task_35: {agent: agent_5, tick: 583}
+  task_36: {agent: agent_4, tick: 207}
+  task_37: {agent: agent_6, tick: 65}
+  task_38: {agent: agent_2, tick: 440}
+  task_39: {agent: agent_3, tick: 365}
+  task_40: {agent: agent_2, tick: 384}
+  task_41: {agent: agent_7, tick: 414}
+  task_42: {agent: agent_6, tick: 384}
+  task_43: {agent: agent_7, tick: 479}
+  task_44: {agent: agent_3, tick: 397}
+  task_45: {agent: agent_0, tick: 226}
+  task_46: {agent: agent_7, tick: 578}
+  task_47: {agent: agent_9, tick: 69}
+  task_48: {agent: agent_8, tick: 298}
+  task_49: {agent: agent_4, tick: 572}
+  task_50: {agent: agent_4, tick: 606}
+  task_51: {agent: agent_0, tick: 450}
+  task_52: {agent: agent_8, tick: 704}
+  task_53: {agent: agent_8, tick: 212}
+  task_54: {agent: agent_9, tick: 494}
+  task_55: {agent: agent_3, tick: 540}
+  task_56: {agent: agent_4, tick: 79}
+  task_57: {agent: agent_2, tick: 560}
+  task_58: {agent: agent_3, tick: 476}
+  task_59: {agent: agent_2, tick: 529}
+  task_60: {agent: agent_0, tick: 330}
+  task_61: {agent: agent_9, tick: 690}
+  task_62: {agent: agent_1, tick: 235}
+  task_63: {agent: agent_1, tick: 419}
+  task_64: {agent: agent_5, tick: 711}
+  task_65: {agent: agent_5, tick: 329}
+  task_66: {agent: agent_0, tick: 93}
+  task_67: {agent: agent_1, tick: 268}
+  task_68: {agent: agent_7, tick: 272}
+  task_69: {agent: agent_5, tick: 57}
+  task_70: {agent: agent_3, tick: 293}
+  task_71: {agent: agent_8, tick: 367}
+  task_72: {agent: agent_1, tick: 58}
+  task_73: {agent: agent_9, tick: 412}
+  task_74: {agent: agent_3, tick: 606}
+  task_75: {agent: agent_5, tick: 621}
+  task_76: {agent: agent_5, tick: 536}
+  task_77: {agent: agent_2, tick: 286}
+  task_78: {agent: agent_6, tick: 234}
+  task_79: {agent: agent_5, tick: 20}
+  task_80: {agent: agent_3, tick: 248}
+  task_81: {agent: agent_3, tick: 129}
+  task_82: {agent: agent_2, tick: 132}
+  task_83: {agent: agent_0, tick: 691}
+  task_84: {agent: agent_2, tick: 76}
+  task_85: {agent: agent_8, tick: 631}
+  task_86: {agent: agent_5, tick: 399}
+  task_87: {agent: agent_1, tick: 113}
+  task_88: {agent: agent_2, tick: 707}
+  task_89: {agent: agent_5, tick: 465}
+  task_90: {agent: agent_6, tick: 470}
+  task_91: {agent: agent_0, tick: 408}
+  task_92: {agent: agent_8, tick: 424}
+  task_93: {agent: agent_3, tick: 710}
+  task_94: {agent: agent_5, tick: 667}
+  task_95: {agent: agent_5, tick: 358}
+  task_96: {agent: agent_9, tick: 234}
+  task_97: {agent: agent_8, tick: 248}
+  task_98: {agent: agent_5, tick: 256}
+  task_99: {agent: agent_3, tick: 93}
+wall_time_s: 0.316220774

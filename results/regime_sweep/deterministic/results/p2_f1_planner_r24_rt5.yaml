@@ -1,0 +1,111 @@
+mission: problem_2
+approach: planner
+seed: 121024
+makespan_ticks: 679
+tick_s: 1.0
+failures:
+  - {agent: agent_8, tick: 138, repaired_by: planner, cause: injected, kind: full}
+replans: {planner: 1, agents: 0}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_5, tick: 633}
+  task_1: {agent: agent_7, tick: 213}
+  task_2: {agent: agent_4, tick: 112}
+  task_3: {agent: agent_3, tick: 637}
+  task_4: {agent: agent_0, tick: 519}
+  task_5: {agent: agent_4, tick: 229}
+  task_6: {agent: agent_7, tick: 81}
+  task_7: {agent: agent_0, tick: 227}
+  task_8: {agent: agent_0, tick: 397}
+  task_9: {agent: agent_7, tick: 510}
+  task_10: {agent: agent_7, tick: 461}
+  task_11: {agent: agent_4, tick: 343}
+  task_12: {agent: agent_9, tick: 424}
+  task_13: {agent: agent_6, tick: 509}
+  task_14: {agent: agent_3, tick: 670}
+  task_15: {agent: agent_5, tick: 126}
+  task_16: {agent: agent_3, tick: 602}
+  task_17: {agent: agent_0, tick: 559}
+  task_18: {agent: agent_9, tick: 676}
+  task_19: {agent: agent_8, tick: 68}
+  task_20: {agent: agent_9, tick: 336}
+  task_21: {agent: agent_4, tick: 406}
+  task_22: {agent: agent_6, tick: 675}
+  task_23: {agent: agent_7, tick: 334}
+  task_24: {agent: agent_9, tick: 520}
+  task_25: {agent: agent_4, tick: 656}
+  task_26: {agent: agent_6, tick: 106}
+  task_27: {agent: agent_5, tick: 148}
+  task_28: {agent: agent_2, tick: 382}
+  task_29: {agent: agent_0, tick: 64}
+  task_30: {agent: agent_4, tick: 435}
+  task_31: {agent: agent_7, tick: 638}
+  task_32: {agent: agent_4, tick: 678}
+  task_33: {agent: agent_2, tick: 614}
+  task_34: {agent: agent_4, tick: 293}
+  task_35: {agent: agent_5, tick: 300}
+  task_36: {agent: agent_4, tick: 172}
+  task_37: {agent: agent_6, tick: 65}
+  task_38: {agent: agent_2, tick: 331}
+  task_39: {agent: agent_2, tick: 674}
+  task_40: {agent: agent_2, tick: 554}
+  task_41: {agent: agent_1, tick: 183}
+  task_42: {agent: agent_2, tick: 205}
+  task_43: {agent: agent_1, tick: 550}
+  task_44: {agent: agent_5, tick: 471}
+  task_45: {agent: agent_0, tick: 191}
+  task_46: {agent: agent_7, tick: 250}
+  task_47: {agent: agent_9, tick: 69}
+  task_48: {agent: agent_0, tick: 307}
+  task_49: {agent: agent_4, tick: 546}
+  task_50: {agent: agent_4, tick: 485}
+  task_51: {agent: agent_9, tick: 249}
+  task_52: {agent: agent_9, tick: 230}
+  task_53: {agent: agent_4, tick: 249}
+  task_54: {agent: agent_9, tick: 380}
+  task_55: {agent: agent_3, tick: 532}
+  task_56: {agent: agent_4, tick: 79}
+  task_57: {agent: agent_6, tick: 244}
+  task_58: {agent: agent_5, tick: 418}
+  task_59: {agent: agent_2, tick: 521}
+  task_60: {agent: agent_6, tick: 319}
+  task_61: {agent: agent_0, tick: 449}
+  task_62: {agent: agent_1, tick: 354}
+  task_63: {agent: agent_1, tick: 663}
+  task_64: {agent: agent_6, tick: 562}
+  task_65: {agent: agent_2, tick: 266}
+  task_66: {agent: agent_0, tick: 93}
+  task_67: {agent: agent_0, tick: 668}
+  task_68: {agent: agent_1, tick: 270}
+  task_69: {agent: agent_5, tick: 57}
+  task_70: {agent: agent_3, tick: 320}
+  task_71: {agent: agent_6, tick: 395}
+  task_72: {agent: agent_1, tick: 58}
+  task_73: {agent: agent_9, tick: 193}
+  task_74: {agent: agent_5, tick: 279}
+  task_75: {agent: agent_5, tick: 338}
+  task_76: {agent: agent_3, tick: 459}
+  task_77: {agent: agent_2, tick: 440}
+  task_78: {agent: agent_6, tick: 199}
+  task_79: {agent: agent_5, tick: 20}
+  task_80: {agent: agent_3, tick: 213}
+  task_81: {agent: agent_3, tick: 129}
+  task_82: {agent: agent_2, tick: 132}
+  task_83: {agent: agent_0, tick: 492}
+  task_84: {agent: agent_2, tick: 76}
+  task_85: {agent: agent_9, tick: 610}
+  task_86: {agent: agent_3, tick: 302}
+  task_87: {agent: agent_1, tick: 113}
+  task_88: {agent: agent_3, tick: 257}
+  task_89: {agent: agent_3, tick: 388}
+  task_90: {agent: agent_4, tick: 624}
+  task_91: {agent: agent_6, tick: 470}
+  task_92: {agent: agent_0, tick: 629}
+  task_93: {agent: agent_5, tick: 201}
+  task_94: {agent: agent_6, tick: 604}
+  task_95: {agent: agent_5, tick: 675}
+  task_96: {agent: agent_1, tick: 468}
+  task_97: {agent: agent_7, tick: 605}
+  task_98: {agent: agent_5, tick: 599}
+  task_99: {agent: agent_3, tick: 93}
+wall_time_s: 0.30921225

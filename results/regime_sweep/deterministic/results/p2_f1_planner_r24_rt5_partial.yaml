@@ -1,0 +1,111 @@
+mission: problem_2
+approach: planner
+seed: 121024
+makespan_ticks: 677
+tick_s: 1.0
+failures:
+  - {agent: agent_8, tick: 138, repaired_by: planner, cause: injected, kind: partial, capability: sonar}
+replans: {planner: 1, agents: 0}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_5, tick: 255}
+  task_1: {agent: agent_1, tick: 303}
+  task_2: {agent: agent_4, tick: 112}
+  task_3: {agent: agent_4, tick: 300}
+  task_4: {agent: agent_7, tick: 493}
+  task_5: {agent: agent_6, tick: 594}
+  task_6: {agent: agent_7, tick: 81}
+  task_7: {agent: agent_0, tick: 491}
+  task_8: {agent: agent_9, tick: 604}
+  task_9: {agent: agent_1, tick: 494}
+  task_10: {agent: agent_1, tick: 445}
+  task_11: {agent: agent_3, tick: 623}
+  task_12: {agent: agent_9, tick: 427}
+  task_13: {agent: agent_6, tick: 513}
+  task_14: {agent: agent_4, tick: 376}
+  task_15: {agent: agent_5, tick: 126}
+  task_16: {agent: agent_4, tick: 344}
+  task_17: {agent: agent_0, tick: 626}
+  task_18: {agent: agent_8, tick: 534}
+  task_19: {agent: agent_8, tick: 68}
+  task_20: {agent: agent_0, tick: 570}
+  task_21: {agent: agent_4, tick: 675}
+  task_22: {agent: agent_6, tick: 654}
+  task_23: {agent: agent_7, tick: 627}
+  task_24: {agent: agent_9, tick: 299}
+  task_25: {agent: agent_4, tick: 468}
+  task_26: {agent: agent_6, tick: 106}
+  task_27: {agent: agent_4, tick: 439}
+  task_28: {agent: agent_2, tick: 603}
+  task_29: {agent: agent_0, tick: 64}
+  task_30: {agent: agent_4, tick: 616}
+  task_31: {agent: agent_7, tick: 282}
+  task_32: {agent: agent_4, tick: 424}
+  task_33: {agent: agent_2, tick: 314}
+  task_34: {agent: agent_4, tick: 216}
+  task_35: {agent: agent_5, tick: 548}
+  task_36: {agent: agent_4, tick: 172}
+  task_37: {agent: agent_6, tick: 65}
+  task_38: {agent: agent_2, tick: 405}
+  task_39: {agent: agent_3, tick: 330}
+  task_40: {agent: agent_2, tick: 349}
+  task_41: {agent: agent_7, tick: 379}
+  task_42: {agent: agent_6, tick: 349}
+  task_43: {agent: agent_7, tick: 444}
+  task_44: {agent: agent_3, tick: 362}
+  task_45: {agent: agent_0, tick: 191}
+  task_46: {agent: agent_7, tick: 543}
+  task_47: {agent: agent_9, tick: 69}
+  task_48: {agent: agent_8, tick: 263}
+  task_49: {agent: agent_4, tick: 537}
+  task_50: {agent: agent_4, tick: 571}
+  task_51: {agent: agent_0, tick: 415}
+  task_52: {agent: agent_8, tick: 669}
+  task_53: {agent: agent_8, tick: 177}
+  task_54: {agent: agent_9, tick: 459}
+  task_55: {agent: agent_3, tick: 505}
+  task_56: {agent: agent_4, tick: 79}
+  task_57: {agent: agent_2, tick: 525}
+  task_58: {agent: agent_3, tick: 441}
+  task_59: {agent: agent_2, tick: 494}
+  task_60: {agent: agent_0, tick: 295}
+  task_61: {agent: agent_9, tick: 655}
+  task_62: {agent: agent_1, tick: 200}
+  task_63: {agent: agent_1, tick: 384}
+  task_64: {agent: agent_5, tick: 676}
+  task_65: {agent: agent_5, tick: 294}
+  task_66: {agent: agent_0, tick: 93}
+  task_67: {agent: agent_1, tick: 233}
+  task_68: {agent: agent_7, tick: 237}
+  task_69: {agent: agent_5, tick: 57}
+  task_70: {agent: agent_3, tick: 258}
+  task_71: {agent: agent_8, tick: 332}
+  task_72: {agent: agent_1, tick: 58}
+  task_73: {agent: agent_9, tick: 377}
+  task_74: {agent: agent_3, tick: 571}
+  task_75: {agent: agent_5, tick: 586}
+  task_76: {agent: agent_5, tick: 501}
+  task_77: {agent: agent_2, tick: 251}
+  task_78: {agent: agent_6, tick: 199}
+  task_79: {agent: agent_5, tick: 20}
+  task_80: {agent: agent_3, tick: 213}
+  task_81: {agent: agent_3, tick: 129}
+  task_82: {agent: agent_2, tick: 132}
+  task_83: {agent: agent_0, tick: 656}
+  task_84: {agent: agent_2, tick: 76}
+  task_85: {agent: agent_8, tick: 596}
+  task_86: {agent: agent_5, tick: 364}
+  task_87: {agent: agent_1, tick: 113}
+  task_88: {agent: agent_2, tick: 672}
+  task_89: {agent: agent_5, tick: 430}
+  task_90: {agent: agent_6, tick: 435}
+  task_91: {agent: agent_0, tick: 373}
+  task_92: {agent: agent_8, tick: 389}
+  task_93: {agent: agent_3, tick: 675}
+  task_94: {agent: agent_5, tick: 632}
+  task_95: {agent: agent_5, tick: 323}
+  task_96: {agent: agent_9, tick: 199}
+  task_97: {agent: agent_8, tick: 213}
+  task_98: {agent: agent_5, tick: 221}
+  task_99: {agent: agent_3, tick: 93}
+wall_time_s: 0.256786677

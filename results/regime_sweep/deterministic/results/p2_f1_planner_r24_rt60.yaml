@@ -1,0 +1,111 @@
+mission: problem_2
+approach: planner
+seed: 121024
+makespan_ticks: 734
+tick_s: 1.0
+failures:
+  - {agent: agent_8, tick: 138, repaired_by: planner, cause: injected, kind: full}
+replans: {planner: 1, agents: 0}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_5, tick: 688}
+  task_1: {agent: agent_7, tick: 268}
+  task_2: {agent: agent_4, tick: 112}
+  task_3: {agent: agent_3, tick: 692}
+  task_4: {agent: agent_0, tick: 574}
+  task_5: {agent: agent_4, tick: 284}
+  task_6: {agent: agent_7, tick: 81}
+  task_7: {agent: agent_0, tick: 282}
+  task_8: {agent: agent_0, tick: 452}
+  task_9: {agent: agent_7, tick: 565}
+  task_10: {agent: agent_7, tick: 516}
+  task_11: {agent: agent_4, tick: 398}
+  task_12: {agent: agent_9, tick: 479}
+  task_13: {agent: agent_6, tick: 564}
+  task_14: {agent: agent_3, tick: 725}
+  task_15: {agent: agent_5, tick: 126}
+  task_16: {agent: agent_3, tick: 657}
+  task_17: {agent: agent_0, tick: 614}
+  task_18: {agent: agent_9, tick: 731}
+  task_19: {agent: agent_8, tick: 68}
+  task_20: {agent: agent_9, tick: 391}
+  task_21: {agent: agent_4, tick: 461}
+  task_22: {agent: agent_6, tick: 730}
+  task_23: {agent: agent_7, tick: 389}
+  task_24: {agent: agent_9, tick: 575}
+  task_25: {agent: agent_4, tick: 711}
+  task_26: {agent: agent_6, tick: 106}
+  task_27: {agent: agent_5, tick: 203}
+  task_28: {agent: agent_2, tick: 437}
+  task_29: {agent: agent_0, tick: 64}
+  task_30: {agent: agent_4, tick: 490}
+  task_31: {agent: agent_7, tick: 693}
+  task_32: {agent: agent_4, tick: 733}
+  task_33: {agent: agent_2, tick: 669}
+  task_34: {agent: agent_4, tick: 348}
+  task_35: {agent: agent_5, tick: 355}
+  task_36: {agent: agent_4, tick: 227}
+  task_37: {agent: agent_6, tick: 65}
+  task_38: {agent: agent_2, tick: 386}
+  task_39: {agent: agent_2, tick: 729}
+  task_40: {agent: agent_2, tick: 609}
+  task_41: {agent: agent_1, tick: 238}
+  task_42: {agent: agent_2, tick: 260}
+  task_43: {agent: agent_1, tick: 605}
+  task_44: {agent: agent_5, tick: 526}
+  task_45: {agent: agent_0, tick: 246}
+  task_46: {agent: agent_7, tick: 305}
+  task_47: {agent: agent_9, tick: 69}
+  task_48: {agent: agent_0, tick: 362}
+  task_49: {agent: agent_4, tick: 601}
+  task_50: {agent: agent_4, tick: 540}
+  task_51: {agent: agent_9, tick: 304}
+  task_52: {agent: agent_9, tick: 285}
+  task_53: {agent: agent_4, tick: 304}
+  task_54: {agent: agent_9, tick: 435}
+  task_55: {agent: agent_3, tick: 587}
+  task_56: {agent: agent_4, tick: 79}
+  task_57: {agent: agent_6, tick: 299}
+  task_58: {agent: agent_5, tick: 473}
+  task_59: {agent: agent_2, tick: 576}
+  task_60: {agent: agent_6, tick: 374}
+  task_61: {agent: agent_0, tick: 504}
+  task_62: {agent: agent_1, tick: 409}
+  task_63: {agent: agent_1, tick: 718}
+  task_64: {agent: agent_6, tick: 617}
+  task_65: {agent: agent_2, tick: 321}
+  task_66: {agent: agent_0, tick: 93}
+  task_67: {agent: agent_0, tick: 723}
+  task_68: {agent: agent_1, tick: 325}
+  task_69: {agent: agent_5, tick: 57}
+  task_70: {agent: agent_3, tick: 375}
+  task_71: {agent: agent_6, tick: 450}
+  task_72: {agent: agent_1, tick: 58}
+  task_73: {agent: agent_9, tick: 248}
+  task_74: {agent: agent_5, tick: 334}
+  task_75: {agent: agent_5, tick: 393}
+  task_76: {agent: agent_3, tick: 514}
+  task_77: {agent: agent_2, tick: 495}
+  task_78: {agent: agent_6, tick: 254}
+  task_79: {agent: agent_5, tick: 20}
+  task_80: {agent: agent_3, tick: 268}
+  task_81: {agent: agent_3, tick: 129}
+  task_82: {agent: agent_2, tick: 132}
+  task_83: {agent: agent_0, tick: 547}
+  task_84: {agent: agent_2, tick: 76}
+  task_85: {agent: agent_9, tick: 665}
+  task_86: {agent: agent_3, tick: 357}
+  task_87: {agent: agent_1, tick: 113}
+  task_88: {agent: agent_3, tick: 312}
+  task_89: {agent: agent_3, tick: 443}
+  task_90: {agent: agent_4, tick: 679}
+  task_91: {agent: agent_6, tick: 525}
+  task_92: {agent: agent_0, tick: 684}
+  task_93: {agent: agent_5, tick: 256}
+  task_94: {agent: agent_6, tick: 659}
+  task_95: {agent: agent_5, tick: 730}
+  task_96: {agent: agent_1, tick: 523}
+  task_97: {agent: agent_7, tick: 660}
+  task_98: {agent: agent_5, tick: 654}
+  task_99: {agent: agent_3, tick: 93}
+wall_time_s: 0.339948455

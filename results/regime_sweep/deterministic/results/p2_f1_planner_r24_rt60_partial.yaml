@@ -1,0 +1,111 @@
+mission: problem_2
+approach: planner
+seed: 121024
+makespan_ticks: 732
+tick_s: 1.0
+failures:
+  - {agent: agent_8, tick: 138, repaired_by: planner, cause: injected, kind: partial, capability: sonar}
+replans: {planner: 1, agents: 0}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_5, tick: 310}
+  task_1: {agent: agent_1, tick: 358}
+  task_2: {agent: agent_4, tick: 112}
+  task_3: {agent: agent_4, tick: 355}
+  task_4: {agent: agent_7, tick: 548}
+  task_5: {agent: agent_6, tick: 649}
+  task_6: {agent: agent_7, tick: 81}
+  task_7: {agent: agent_0, tick: 546}
+  task_8: {agent: agent_9, tick: 659}
+  task_9: {agent: agent_1, tick: 549}
+  task_10: {agent: agent_1, tick: 500}
+  task_11: {agent: agent_3, tick: 678}
+  task_12: {agent: agent_9, tick: 482}
+  task_13: {agent: agent_6, tick: 568}
+  task_14: {agent: agent_4, tick: 431}
+  task_15: {agent: agent_5, tick: 126}
+  task_16: {agent: agent_4, tick: 399}
+  task_17: {agent: agent_0, tick: 681}
+  task_18: {agent: agent_8, tick: 589}
+  task_19: {agent: agent_8, tick: 68}
+  task_20: {agent: agent_0, tick: 625}
+  task_21: {agent: agent_4, tick: 730}
+  task_22: {agent: agent_6, tick: 709}
+  task_23: {agent: agent_7, tick: 682}
+  task_24: {agent: agent_9, tick: 354}
+  task_25: {agent: agent_4, tick: 523}
+  task_26: {agent: agent_6, tick: 106}
+  task_27: {agent: agent_4, tick: 494}
+  task_28: {agent: agent_2, tick: 658}
+  task_29: {agent: agent_0, tick: 64}
+  task_30: {agent: agent_4, tick: 671}
+  task_31: {agent: agent_7, tick: 337}
+  task_32: {agent: agent_4, tick: 479}
+  task_33: {agent: agent_2, tick: 369}
+  task_34: {agent: agent_4, tick: 271}
+  task_35: {agent: agent_5, tick: 603}
+  task_36: {agent: agent_4, tick: 227}
+  task_37: {agent: agent_6, tick: 65}
+  task_38: {agent: agent_2, tick: 460}
+  task_39: {agent: agent_3, tick: 385}
+  task_40: {agent: agent_2, tick: 404}
+  task_41: {agent: agent_7, tick: 434}
+  task_42: {agent: agent_6, tick: 404}
+  task_43: {agent: agent_7, tick: 499}
+  task_44: {agent: agent_3, tick: 417}
+  task_45: {agent: agent_0, tick: 246}
+  task_46: {agent: agent_7, tick: 598}
+  task_47: {agent: agent_9, tick: 69}
+  task_48: {agent: agent_8, tick: 318}
+  task_49: {agent: agent_4, tick: 592}
+  task_50: {agent: agent_4, tick: 626}
+  task_51: {agent: agent_0, tick: 470}
+  task_52: {agent: agent_8, tick: 724}
+  task_53: {agent: agent_8, tick: 232}
+  task_54: {agent: agent_9, tick: 514}
+  task_55: {agent: agent_3, tick: 560}
+  task_56: {agent: agent_4, tick: 79}
+  task_57: {agent: agent_2, tick: 580}
+  task_58: {agent: agent_3, tick: 496}
+  task_59: {agent: agent_2, tick: 549}
+  task_60: {agent: agent_0, tick: 350}
+  task_61: {agent: agent_9, tick: 710}
+  task_62: {agent: agent_1, tick: 255}
+  task_63: {agent: agent_1, tick: 439}
+  task_64: {agent: agent_5, tick: 731}
+  task_65: {agent: agent_5, tick: 349}
+  task_66: {agent: agent_0, tick: 93}
+  task_67: {agent: agent_1, tick: 288}
+  task_68: {agent: agent_7, tick: 292}
+  task_69: {agent: agent_5, tick: 57}
+  task_70: {agent: agent_3, tick: 313}
+  task_71: {agent: agent_8, tick: 387}
+  task_72: {agent: agent_1, tick: 58}
+  task_73: {agent: agent_9, tick: 432}
+  task_74: {agent: agent_3, tick: 626}
+  task_75: {agent: agent_5, tick: 641}
+  task_76: {agent: agent_5, tick: 556}
+  task_77: {agent: agent_2, tick: 306}
+  task_78: {agent: agent_6, tick: 254}
+  task_79: {agent: agent_5, tick: 20}
+  task_80: {agent: agent_3, tick: 268}
+  task_81: {agent: agent_3, tick: 129}
+  task_82: {agent: agent_2, tick: 132}
+  task_83: {agent: agent_0, tick: 711}
+  task_84: {agent: agent_2, tick: 76}
+  task_85: {agent: agent_8, tick: 651}
+  task_86: {agent: agent_5, tick: 419}
+  task_87: {agent: agent_1, tick: 113}
+  task_88: {agent: agent_2, tick: 727}
+  task_89: {agent: agent_5, tick: 485}
+  task_90: {agent: agent_6, tick: 490}
+  task_91: {agent: agent_0, tick: 428}
+  task_92: {agent: agent_8, tick: 444}
+  task_93: {agent: agent_3, tick: 730}
+  task_94: {agent: agent_5, tick: 687}
+  task_95: {agent: agent_5, tick: 378}
+  task_96: {agent: agent_9, tick: 254}
+  task_97: {agent: agent_8, tick: 268}
+  task_98: {agent: agent_5, tick: 276}
+  task_99: {agent: agent_3, tick: 93}
+wall_time_s: 0.356445575

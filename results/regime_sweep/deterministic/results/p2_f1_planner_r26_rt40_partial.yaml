@@ -1,0 +1,111 @@
+mission: problem_2
+approach: planner
+seed: 121026
+makespan_ticks: 694
+tick_s: 1.0
+failures:
+  - {agent: agent_3, tick: 466, repaired_by: planner, cause: injected, kind: partial, capability: sonar}
+replans: {planner: 1, agents: 0}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_3, tick: 443}
+  task_1: {agent: agent_1, tick: 44}
+  task_2: {agent: agent_6, tick: 336}
+  task_3: {agent: agent_3, tick: 621}
+  task_4: {agent: agent_7, tick: 123}
+  task_5: {agent: agent_3, tick: 97}
+  task_6: {agent: agent_7, tick: 313}
+  task_7: {agent: agent_1, tick: 232}
+  task_8: {agent: agent_8, tick: 692}
+  task_9: {agent: agent_7, tick: 396}
+  task_10: {agent: agent_1, tick: 680}
+  task_11: {agent: agent_3, tick: 223}
+  task_12: {agent: agent_9, tick: 691}
+  task_13: {agent: agent_9, tick: 139}
+  task_14: {agent: agent_5, tick: 281}
+  task_15: {agent: agent_8, tick: 612}
+  task_16: {agent: agent_4, tick: 632}
+  task_17: {agent: agent_7, tick: 53}
+  task_18: {agent: agent_0, tick: 398}
+  task_19: {agent: agent_8, tick: 68}
+  task_20: {agent: agent_4, tick: 693}
+  task_21: {agent: agent_3, tick: 325}
+  task_22: {agent: agent_6, tick: 404}
+  task_23: {agent: agent_7, tick: 643}
+  task_24: {agent: agent_8, tick: 243}
+  task_25: {agent: agent_6, tick: 146}
+  task_26: {agent: agent_6, tick: 621}
+  task_27: {agent: agent_5, tick: 426}
+  task_28: {agent: agent_2, tick: 402}
+  task_29: {agent: agent_0, tick: 233}
+  task_30: {agent: agent_6, tick: 280}
+  task_31: {agent: agent_7, tick: 192}
+  task_32: {agent: agent_5, tick: 441}
+  task_33: {agent: agent_2, tick: 340}
+  task_34: {agent: agent_3, tick: 141}
+  task_35: {agent: agent_4, tick: 303}
+  task_36: {agent: agent_3, tick: 173}
+  task_37: {agent: agent_9, tick: 29}
+  task_38: {agent: agent_2, tick: 443}
+  task_39: {agent: agent_5, tick: 126}
+  task_40: {agent: agent_2, tick: 212}
+  task_41: {agent: agent_5, tick: 324}
+  task_42: {agent: agent_2, tick: 124}
+  task_43: {agent: agent_9, tick: 622}
+  task_44: {agent: agent_5, tick: 158}
+  task_45: {agent: agent_9, tick: 578}
+  task_46: {agent: agent_9, tick: 104}
+  task_47: {agent: agent_0, tick: 677}
+  task_48: {agent: agent_0, tick: 298}
+  task_49: {agent: agent_8, tick: 451}
+  task_50: {agent: agent_8, tick: 390}
+  task_51: {agent: agent_9, tick: 65}
+  task_52: {agent: agent_6, tick: 564}
+  task_53: {agent: agent_9, tick: 363}
+  task_54: {agent: agent_1, tick: 351}
+  task_55: {agent: agent_8, tick: 169}
+  task_56: {agent: agent_3, tick: 270}
+  task_57: {agent: agent_6, tick: 530}
+  task_58: {agent: agent_5, tick: 58}
+  task_59: {agent: agent_2, tick: 277}
+  task_60: {agent: agent_3, tick: 691}
+  task_61: {agent: agent_8, tick: 557}
+  task_62: {agent: agent_1, tick: 271}
+  task_63: {agent: agent_1, tick: 618}
+  task_64: {agent: agent_4, tick: 431}
+  task_65: {agent: agent_3, tick: 549}
+  task_66: {agent: agent_1, tick: 410}
+  task_67: {agent: agent_0, tick: 81}
+  task_68: {agent: agent_7, tick: 253}
+  task_69: {agent: agent_4, tick: 38}
+  task_70: {agent: agent_4, tick: 203}
+  task_71: {agent: agent_6, tick: 206}
+  task_72: {agent: agent_9, tick: 432}
+  task_73: {agent: agent_0, tick: 596}
+  task_74: {agent: agent_8, tick: 315}
+  task_75: {agent: agent_4, tick: 342}
+  task_76: {agent: agent_4, tick: 566}
+  task_77: {agent: agent_5, tick: 238}
+  task_78: {agent: agent_6, tick: 691}
+  task_79: {agent: agent_4, tick: 254}
+  task_80: {agent: agent_5, tick: 665}
+  task_81: {agent: agent_0, tick: 31}
+  task_82: {agent: agent_2, tick: 59}
+  task_83: {agent: agent_0, tick: 161}
+  task_84: {agent: agent_6, tick: 100}
+  task_85: {agent: agent_9, tick: 331}
+  task_86: {agent: agent_4, tick: 186}
+  task_87: {agent: agent_7, tick: 105}
+  task_88: {agent: agent_5, tick: 598}
+  task_89: {agent: agent_2, tick: 549}
+  task_90: {agent: agent_2, tick: 669}
+  task_91: {agent: agent_9, tick: 220}
+  task_92: {agent: agent_0, tick: 138}
+  task_93: {agent: agent_6, tick: 250}
+  task_94: {agent: agent_4, tick: 387}
+  task_95: {agent: agent_4, tick: 90}
+  task_96: {agent: agent_1, tick: 153}
+  task_97: {agent: agent_7, tick: 676}
+  task_98: {agent: agent_5, tick: 383}
+  task_99: {agent: agent_4, tick: 153}
+wall_time_s: 0.251281745

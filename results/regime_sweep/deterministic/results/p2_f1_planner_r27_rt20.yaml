@@ -1,0 +1,111 @@
+mission: problem_2
+approach: planner
+seed: 121027
+makespan_ticks: 794
+tick_s: 1.0
+failures:
+  - {agent: agent_4, tick: 224, repaired_by: planner, cause: injected, kind: full}
+replans: {planner: 1, agents: 0}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_8, tick: 111}
+  task_1: {agent: agent_7, tick: 58}
+  task_2: {agent: agent_6, tick: 792}
+  task_3: {agent: agent_2, tick: 90}
+  task_4: {agent: agent_1, tick: 135}
+  task_5: {agent: agent_6, tick: 702}
+  task_6: {agent: agent_0, tick: 336}
+  task_7: {agent: agent_1, tick: 90}
+  task_8: {agent: agent_0, tick: 599}
+  task_9: {agent: agent_7, tick: 191}
+  task_10: {agent: agent_7, tick: 142}
+  task_11: {agent: agent_5, tick: 281}
+  task_12: {agent: agent_9, tick: 524}
+  task_13: {agent: agent_0, tick: 220}
+  task_14: {agent: agent_5, tick: 588}
+  task_15: {agent: agent_3, tick: 513}
+  task_16: {agent: agent_5, tick: 56}
+  task_17: {agent: agent_1, tick: 312}
+  task_18: {agent: agent_9, tick: 126}
+  task_19: {agent: agent_8, tick: 615}
+  task_20: {agent: agent_0, tick: 127}
+  task_21: {agent: agent_5, tick: 383}
+  task_22: {agent: agent_6, tick: 762}
+  task_23: {agent: agent_7, tick: 370}
+  task_24: {agent: agent_7, tick: 444}
+  task_25: {agent: agent_3, tick: 395}
+  task_26: {agent: agent_0, tick: 735}
+  task_27: {agent: agent_3, tick: 366}
+  task_28: {agent: agent_6, tick: 368}
+  task_29: {agent: agent_0, tick: 483}
+  task_30: {agent: agent_3, tick: 682}
+  task_31: {agent: agent_7, tick: 755}
+  task_32: {agent: agent_3, tick: 605}
+  task_33: {agent: agent_2, tick: 776}
+  task_34: {agent: agent_8, tick: 733}
+  task_35: {agent: agent_5, tick: 432}
+  task_36: {agent: agent_3, tick: 793}
+  task_37: {agent: agent_9, tick: 784}
+  task_38: {agent: agent_5, tick: 629}
+  task_39: {agent: agent_2, tick: 296}
+  task_40: {agent: agent_2, tick: 132}
+  task_41: {agent: agent_7, tick: 584}
+  task_42: {agent: agent_3, tick: 581}
+  task_43: {agent: agent_9, tick: 397}
+  task_44: {agent: agent_4, tick: 148}
+  task_45: {agent: agent_9, tick: 451}
+  task_46: {agent: agent_5, tick: 168}
+  task_47: {agent: agent_6, tick: 435}
+  task_48: {agent: agent_0, tick: 259}
+  task_49: {agent: agent_8, tick: 326}
+  task_50: {agent: agent_8, tick: 265}
+  task_51: {agent: agent_3, tick: 41}
+  task_52: {agent: agent_3, tick: 221}
+  task_53: {agent: agent_8, tick: 791}
+  task_54: {agent: agent_9, tick: 332}
+  task_55: {agent: agent_3, tick: 92}
+  task_56: {agent: agent_5, tick: 328}
+  task_57: {agent: agent_2, tick: 170}
+  task_58: {agent: agent_3, tick: 295}
+  task_59: {agent: agent_4, tick: 98}
+  task_60: {agent: agent_6, tick: 620}
+  task_61: {agent: agent_8, tick: 382}
+  task_62: {agent: agent_8, tick: 27}
+  task_63: {agent: agent_1, tick: 215}
+  task_64: {agent: agent_3, tick: 749}
+  task_65: {agent: agent_2, tick: 482}
+  task_66: {agent: agent_7, tick: 620}
+  task_67: {agent: agent_8, tick: 143}
+  task_68: {agent: agent_7, tick: 516}
+  task_69: {agent: agent_5, tick: 548}
+  task_70: {agent: agent_6, tick: 470}
+  task_71: {agent: agent_0, tick: 402}
+  task_72: {agent: agent_0, tick: 146}
+  task_73: {agent: agent_9, tick: 755}
+  task_74: {agent: agent_5, tick: 484}
+  task_75: {agent: agent_8, tick: 775}
+  task_76: {agent: agent_5, tick: 127}
+  task_77: {agent: agent_2, tick: 713}
+  task_78: {agent: agent_2, tick: 376}
+  task_79: {agent: agent_3, tick: 16}
+  task_80: {agent: agent_5, tick: 793}
+  task_81: {agent: agent_0, tick: 31}
+  task_82: {agent: agent_6, tick: 95}
+  task_83: {agent: agent_3, tick: 153}
+  task_84: {agent: agent_6, tick: 161}
+  task_85: {agent: agent_9, tick: 189}
+  task_86: {agent: agent_5, tick: 675}
+  task_87: {agent: agent_7, tick: 687}
+  task_88: {agent: agent_5, tick: 726}
+  task_89: {agent: agent_6, tick: 538}
+  task_90: {agent: agent_3, tick: 465}
+  task_91: {agent: agent_9, tick: 647}
+  task_92: {agent: agent_8, tick: 200}
+  task_93: {agent: agent_3, tick: 652}
+  task_94: {agent: agent_2, tick: 603}
+  task_95: {agent: agent_8, tick: 477}
+  task_96: {agent: agent_0, tick: 785}
+  task_97: {agent: agent_9, tick: 217}
+  task_98: {agent: agent_8, tick: 77}
+  task_99: {agent: agent_8, tick: 540}
+wall_time_s: 0.256722341

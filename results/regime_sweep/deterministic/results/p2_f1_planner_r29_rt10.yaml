@@ -1,0 +1,111 @@
+mission: problem_2
+approach: planner
+seed: 121029
+makespan_ticks: 703
+tick_s: 1.0
+failures:
+  - {agent: agent_6, tick: 144, repaired_by: planner, cause: injected, kind: full}
+replans: {planner: 1, agents: 0}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_4, tick: 312}
+  task_1: {agent: agent_1, tick: 429}
+  task_2: {agent: agent_5, tick: 370}
+  task_3: {agent: agent_2, tick: 471}
+  task_4: {agent: agent_7, tick: 29}
+  task_5: {agent: agent_5, tick: 292}
+  task_6: {agent: agent_1, tick: 631}
+  task_7: {agent: agent_9, tick: 485}
+  task_8: {agent: agent_9, tick: 354}
+  task_9: {agent: agent_7, tick: 371}
+  task_10: {agent: agent_7, tick: 630}
+  task_11: {agent: agent_8, tick: 476}
+  task_12: {agent: agent_0, tick: 655}
+  task_13: {agent: agent_9, tick: 191}
+  task_14: {agent: agent_2, tick: 505}
+  task_15: {agent: agent_3, tick: 182}
+  task_16: {agent: agent_5, tick: 95}
+  task_17: {agent: agent_1, tick: 252}
+  task_18: {agent: agent_8, tick: 638}
+  task_19: {agent: agent_3, tick: 94}
+  task_20: {agent: agent_9, tick: 613}
+  task_21: {agent: agent_5, tick: 477}
+  task_22: {agent: agent_8, tick: 574}
+  task_23: {agent: agent_0, tick: 361}
+  task_24: {agent: agent_1, tick: 119}
+  task_25: {agent: agent_5, tick: 686}
+  task_26: {agent: agent_0, tick: 610}
+  task_27: {agent: agent_5, tick: 699}
+  task_28: {agent: agent_6, tick: 61}
+  task_29: {agent: agent_9, tick: 545}
+  task_30: {agent: agent_2, tick: 284}
+  task_31: {agent: agent_9, tick: 138}
+  task_32: {agent: agent_3, tick: 207}
+  task_33: {agent: agent_4, tick: 525}
+  task_34: {agent: agent_5, tick: 335}
+  task_35: {agent: agent_8, tick: 372}
+  task_36: {agent: agent_8, tick: 515}
+  task_37: {agent: agent_0, tick: 231}
+  task_38: {agent: agent_2, tick: 545}
+  task_39: {agent: agent_3, tick: 483}
+  task_40: {agent: agent_6, tick: 114}
+  task_41: {agent: agent_7, tick: 74}
+  task_42: {agent: agent_2, tick: 75}
+  task_43: {agent: agent_7, tick: 139}
+  task_44: {agent: agent_5, tick: 175}
+  task_45: {agent: agent_9, tick: 686}
+  task_46: {agent: agent_1, tick: 33}
+  task_47: {agent: agent_3, tick: 550}
+  task_48: {agent: agent_9, tick: 210}
+  task_49: {agent: agent_5, tick: 576}
+  task_50: {agent: agent_4, tick: 108}
+  task_51: {agent: agent_8, tick: 290}
+  task_52: {agent: agent_0, tick: 267}
+  task_53: {agent: agent_8, tick: 210}
+  task_54: {agent: agent_1, tick: 313}
+  task_55: {agent: agent_8, tick: 342}
+  task_56: {agent: agent_5, tick: 422}
+  task_57: {agent: agent_3, tick: 354}
+  task_58: {agent: agent_4, tick: 460}
+  task_59: {agent: agent_3, tick: 323}
+  task_60: {agent: agent_8, tick: 102}
+  task_61: {agent: agent_9, tick: 299}
+  task_62: {agent: agent_7, tick: 213}
+  task_63: {agent: agent_7, tick: 445}
+  task_64: {agent: agent_2, tick: 351}
+  task_65: {agent: agent_2, tick: 653}
+  task_66: {agent: agent_7, tick: 520}
+  task_67: {agent: agent_1, tick: 701}
+  task_68: {agent: agent_1, tick: 571}
+  task_69: {agent: agent_5, tick: 40}
+  task_70: {agent: agent_3, tick: 585}
+  task_71: {agent: agent_0, tick: 100}
+  task_72: {agent: agent_7, tick: 267}
+  task_73: {agent: agent_9, tick: 62}
+  task_74: {agent: agent_8, tick: 424}
+  task_75: {agent: agent_8, tick: 193}
+  task_76: {agent: agent_4, tick: 50}
+  task_77: {agent: agent_4, tick: 586}
+  task_78: {agent: agent_3, tick: 430}
+  task_79: {agent: agent_8, tick: 265}
+  task_80: {agent: agent_3, tick: 694}
+  task_81: {agent: agent_3, tick: 631}
+  task_82: {agent: agent_2, tick: 121}
+  task_83: {agent: agent_0, tick: 507}
+  task_84: {agent: agent_2, tick: 218}
+  task_85: {agent: agent_8, tick: 701}
+  task_86: {agent: agent_4, tick: 640}
+  task_87: {agent: agent_1, tick: 388}
+  task_88: {agent: agent_2, tick: 702}
+  task_89: {agent: agent_2, tick: 602}
+  task_90: {agent: agent_5, tick: 654}
+  task_91: {agent: agent_0, tick: 468}
+  task_92: {agent: agent_9, tick: 418}
+  task_93: {agent: agent_4, tick: 174}
+  task_94: {agent: agent_2, tick: 394}
+  task_95: {agent: agent_4, tick: 355}
+  task_96: {agent: agent_0, tick: 701}
+  task_97: {agent: agent_1, tick: 499}
+  task_98: {agent: agent_4, tick: 278}
+  task_99: {agent: agent_4, tick: 699}
+wall_time_s: 0.267815338

@@ -1,0 +1,111 @@
+mission: problem_2
+approach: planner
+seed: 121029
+makespan_ticks: 793
+tick_s: 1.0
+failures:
+  - {agent: agent_6, tick: 144, repaired_by: planner, cause: injected, kind: full}
+replans: {planner: 1, agents: 0}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_4, tick: 402}
+  task_1: {agent: agent_1, tick: 519}
+  task_2: {agent: agent_5, tick: 460}
+  task_3: {agent: agent_2, tick: 561}
+  task_4: {agent: agent_7, tick: 29}
+  task_5: {agent: agent_5, tick: 382}
+  task_6: {agent: agent_1, tick: 721}
+  task_7: {agent: agent_9, tick: 575}
+  task_8: {agent: agent_9, tick: 444}
+  task_9: {agent: agent_7, tick: 461}
+  task_10: {agent: agent_7, tick: 720}
+  task_11: {agent: agent_8, tick: 566}
+  task_12: {agent: agent_0, tick: 745}
+  task_13: {agent: agent_9, tick: 281}
+  task_14: {agent: agent_2, tick: 595}
+  task_15: {agent: agent_3, tick: 272}
+  task_16: {agent: agent_5, tick: 95}
+  task_17: {agent: agent_1, tick: 342}
+  task_18: {agent: agent_8, tick: 728}
+  task_19: {agent: agent_3, tick: 94}
+  task_20: {agent: agent_9, tick: 703}
+  task_21: {agent: agent_5, tick: 567}
+  task_22: {agent: agent_8, tick: 664}
+  task_23: {agent: agent_0, tick: 451}
+  task_24: {agent: agent_1, tick: 119}
+  task_25: {agent: agent_5, tick: 776}
+  task_26: {agent: agent_0, tick: 700}
+  task_27: {agent: agent_5, tick: 789}
+  task_28: {agent: agent_6, tick: 61}
+  task_29: {agent: agent_9, tick: 635}
+  task_30: {agent: agent_2, tick: 374}
+  task_31: {agent: agent_9, tick: 138}
+  task_32: {agent: agent_3, tick: 297}
+  task_33: {agent: agent_4, tick: 615}
+  task_34: {agent: agent_5, tick: 425}
+  task_35: {agent: agent_8, tick: 462}
+  task_36: {agent: agent_8, tick: 605}
+  task_37: {agent: agent_0, tick: 321}
+  task_38: {agent: agent_2, tick: 635}
+  task_39: {agent: agent_3, tick: 573}
+  task_40: {agent: agent_6, tick: 114}
+  task_41: {agent: agent_7, tick: 74}
+  task_42: {agent: agent_2, tick: 75}
+  task_43: {agent: agent_7, tick: 139}
+  task_44: {agent: agent_5, tick: 265}
+  task_45: {agent: agent_9, tick: 776}
+  task_46: {agent: agent_1, tick: 33}
+  task_47: {agent: agent_3, tick: 640}
+  task_48: {agent: agent_9, tick: 300}
+  task_49: {agent: agent_5, tick: 666}
+  task_50: {agent: agent_4, tick: 108}
+  task_51: {agent: agent_8, tick: 380}
+  task_52: {agent: agent_0, tick: 357}
+  task_53: {agent: agent_8, tick: 300}
+  task_54: {agent: agent_1, tick: 403}
+  task_55: {agent: agent_8, tick: 432}
+  task_56: {agent: agent_5, tick: 512}
+  task_57: {agent: agent_3, tick: 444}
+  task_58: {agent: agent_4, tick: 550}
+  task_59: {agent: agent_3, tick: 413}
+  task_60: {agent: agent_8, tick: 102}
+  task_61: {agent: agent_9, tick: 389}
+  task_62: {agent: agent_7, tick: 303}
+  task_63: {agent: agent_7, tick: 535}
+  task_64: {agent: agent_2, tick: 441}
+  task_65: {agent: agent_2, tick: 743}
+  task_66: {agent: agent_7, tick: 610}
+  task_67: {agent: agent_1, tick: 791}
+  task_68: {agent: agent_1, tick: 661}
+  task_69: {agent: agent_5, tick: 40}
+  task_70: {agent: agent_3, tick: 675}
+  task_71: {agent: agent_0, tick: 100}
+  task_72: {agent: agent_7, tick: 357}
+  task_73: {agent: agent_9, tick: 62}
+  task_74: {agent: agent_8, tick: 514}
+  task_75: {agent: agent_8, tick: 283}
+  task_76: {agent: agent_4, tick: 50}
+  task_77: {agent: agent_4, tick: 676}
+  task_78: {agent: agent_3, tick: 520}
+  task_79: {agent: agent_8, tick: 355}
+  task_80: {agent: agent_3, tick: 784}
+  task_81: {agent: agent_3, tick: 721}
+  task_82: {agent: agent_2, tick: 121}
+  task_83: {agent: agent_0, tick: 597}
+  task_84: {agent: agent_2, tick: 308}
+  task_85: {agent: agent_8, tick: 791}
+  task_86: {agent: agent_4, tick: 730}
+  task_87: {agent: agent_1, tick: 478}
+  task_88: {agent: agent_2, tick: 792}
+  task_89: {agent: agent_2, tick: 692}
+  task_90: {agent: agent_5, tick: 744}
+  task_91: {agent: agent_0, tick: 558}
+  task_92: {agent: agent_9, tick: 508}
+  task_93: {agent: agent_4, tick: 264}
+  task_94: {agent: agent_2, tick: 484}
+  task_95: {agent: agent_4, tick: 445}
+  task_96: {agent: agent_0, tick: 791}
+  task_97: {agent: agent_1, tick: 589}
+  task_98: {agent: agent_4, tick: 368}
+  task_99: {agent: agent_4, tick: 789}
+wall_time_s: 0.274252761

@@ -1,0 +1,111 @@
+mission: problem_2
+approach: planner
+seed: 121029
+makespan_ticks: 795
+tick_s: 1.0
+failures:
+  - {agent: agent_6, tick: 144, repaired_by: planner, cause: injected, kind: partial, capability: camera}
+replans: {planner: 1, agents: 0}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_5, tick: 478}
+  task_1: {agent: agent_7, tick: 592}
+  task_2: {agent: agent_3, tick: 461}
+  task_3: {agent: agent_6, tick: 295}
+  task_4: {agent: agent_7, tick: 29}
+  task_5: {agent: agent_6, tick: 791}
+  task_6: {agent: agent_7, tick: 336}
+  task_7: {agent: agent_1, tick: 673}
+  task_8: {agent: agent_0, tick: 658}
+  task_9: {agent: agent_1, tick: 434}
+  task_10: {agent: agent_7, tick: 676}
+  task_11: {agent: agent_3, tick: 428}
+  task_12: {agent: agent_9, tick: 394}
+  task_13: {agent: agent_0, tick: 549}
+  task_14: {agent: agent_5, tick: 787}
+  task_15: {agent: agent_4, tick: 323}
+  task_16: {agent: agent_5, tick: 95}
+  task_17: {agent: agent_7, tick: 387}
+  task_18: {agent: agent_3, tick: 594}
+  task_19: {agent: agent_3, tick: 94}
+  task_20: {agent: agent_8, tick: 794}
+  task_21: {agent: agent_4, tick: 496}
+  task_22: {agent: agent_3, tick: 530}
+  task_23: {agent: agent_1, tick: 564}
+  task_24: {agent: agent_1, tick: 119}
+  task_25: {agent: agent_2, tick: 385}
+  task_26: {agent: agent_9, tick: 438}
+  task_27: {agent: agent_4, tick: 714}
+  task_28: {agent: agent_6, tick: 61}
+  task_29: {agent: agent_0, tick: 777}
+  task_30: {agent: agent_2, tick: 319}
+  task_31: {agent: agent_9, tick: 138}
+  task_32: {agent: agent_4, tick: 275}
+  task_33: {agent: agent_6, tick: 583}
+  task_34: {agent: agent_4, tick: 601}
+  task_35: {agent: agent_3, tick: 660}
+  task_36: {agent: agent_3, tick: 624}
+  task_37: {agent: agent_8, tick: 494}
+  task_38: {agent: agent_3, tick: 745}
+  task_39: {agent: agent_5, tick: 283}
+  task_40: {agent: agent_6, tick: 114}
+  task_41: {agent: agent_7, tick: 74}
+  task_42: {agent: agent_2, tick: 75}
+  task_43: {agent: agent_7, tick: 139}
+  task_44: {agent: agent_8, tick: 536}
+  task_45: {agent: agent_8, tick: 688}
+  task_46: {agent: agent_1, tick: 33}
+  task_47: {agent: agent_8, tick: 609}
+  task_48: {agent: agent_0, tick: 568}
+  task_49: {agent: agent_3, tick: 324}
+  task_50: {agent: agent_4, tick: 108}
+  task_51: {agent: agent_9, tick: 786}
+  task_52: {agent: agent_9, tick: 767}
+  task_53: {agent: agent_9, tick: 302}
+  task_54: {agent: agent_0, tick: 363}
+  task_55: {agent: agent_8, tick: 397}
+  task_56: {agent: agent_4, tick: 540}
+  task_57: {agent: agent_2, tick: 682}
+  task_58: {agent: agent_8, tick: 461}
+  task_59: {agent: agent_6, tick: 652}
+  task_60: {agent: agent_8, tick: 102}
+  task_61: {agent: agent_9, tick: 628}
+  task_62: {agent: agent_7, tick: 765}
+  task_63: {agent: agent_1, tick: 370}
+  task_64: {agent: agent_4, tick: 653}
+  task_65: {agent: agent_6, tick: 407}
+  task_66: {agent: agent_5, tick: 740}
+  task_67: {agent: agent_5, tick: 393}
+  task_68: {agent: agent_0, tick: 286}
+  task_69: {agent: agent_5, tick: 40}
+  task_70: {agent: agent_6, tick: 448}
+  task_71: {agent: agent_0, tick: 100}
+  task_72: {agent: agent_7, tick: 539}
+  task_73: {agent: agent_9, tick: 62}
+  task_74: {agent: agent_8, tick: 290}
+  task_75: {agent: agent_8, tick: 330}
+  task_76: {agent: agent_4, tick: 50}
+  task_77: {agent: agent_6, tick: 519}
+  task_78: {agent: agent_2, tick: 758}
+  task_79: {agent: agent_3, tick: 780}
+  task_80: {agent: agent_5, tick: 558}
+  task_81: {agent: agent_4, tick: 789}
+  task_82: {agent: agent_2, tick: 121}
+  task_83: {agent: agent_0, tick: 705}
+  task_84: {agent: agent_2, tick: 540}
+  task_85: {agent: agent_0, tick: 497}
+  task_86: {agent: agent_8, tick: 719}
+  task_87: {agent: agent_9, tick: 730}
+  task_88: {agent: agent_5, tick: 602}
+  task_89: {agent: agent_6, tick: 356}
+  task_90: {agent: agent_2, tick: 455}
+  task_91: {agent: agent_4, tick: 420}
+  task_92: {agent: agent_9, tick: 557}
+  task_93: {agent: agent_2, tick: 599}
+  task_94: {agent: agent_6, tick: 729}
+  task_95: {agent: agent_5, tick: 700}
+  task_96: {agent: agent_7, tick: 481}
+  task_97: {agent: agent_9, tick: 276}
+  task_98: {agent: agent_5, tick: 444}
+  task_99: {agent: agent_5, tick: 672}
+wall_time_s: 0.353121617

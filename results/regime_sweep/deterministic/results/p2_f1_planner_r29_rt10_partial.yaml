@@ -1,0 +1,111 @@
+mission: problem_2
+approach: planner
+seed: 121029
+makespan_ticks: 705
+tick_s: 1.0
+failures:
+  - {agent: agent_6, tick: 144, repaired_by: planner, cause: injected, kind: partial, capability: camera}
+replans: {planner: 1, agents: 0}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_5, tick: 388}
+  task_1: {agent: agent_7, tick: 502}
+  task_2: {agent: agent_3, tick: 371}
+  task_3: {agent: agent_6, tick: 205}
+  task_4: {agent: agent_7, tick: 29}
+  task_5: {agent: agent_6, tick: 701}
+  task_6: {agent: agent_7, tick: 246}
+  task_7: {agent: agent_1, tick: 583}
+  task_8: {agent: agent_0, tick: 568}
+  task_9: {agent: agent_1, tick: 344}
+  task_10: {agent: agent_7, tick: 586}
+  task_11: {agent: agent_3, tick: 338}
+  task_12: {agent: agent_9, tick: 304}
+  task_13: {agent: agent_0, tick: 459}
+  task_14: {agent: agent_5, tick: 697}
+  task_15: {agent: agent_4, tick: 233}
+  task_16: {agent: agent_5, tick: 95}
+  task_17: {agent: agent_7, tick: 297}
+  task_18: {agent: agent_3, tick: 504}
+  task_19: {agent: agent_3, tick: 94}
+  task_20: {agent: agent_8, tick: 704}
+  task_21: {agent: agent_4, tick: 406}
+  task_22: {agent: agent_3, tick: 440}
+  task_23: {agent: agent_1, tick: 474}
+  task_24: {agent: agent_1, tick: 119}
+  task_25: {agent: agent_2, tick: 295}
+  task_26: {agent: agent_9, tick: 348}
+  task_27: {agent: agent_4, tick: 624}
+  task_28: {agent: agent_6, tick: 61}
+  task_29: {agent: agent_0, tick: 687}
+  task_30: {agent: agent_2, tick: 229}
+  task_31: {agent: agent_9, tick: 138}
+  task_32: {agent: agent_4, tick: 185}
+  task_33: {agent: agent_6, tick: 493}
+  task_34: {agent: agent_4, tick: 511}
+  task_35: {agent: agent_3, tick: 570}
+  task_36: {agent: agent_3, tick: 534}
+  task_37: {agent: agent_8, tick: 404}
+  task_38: {agent: agent_3, tick: 655}
+  task_39: {agent: agent_5, tick: 193}
+  task_40: {agent: agent_6, tick: 114}
+  task_41: {agent: agent_7, tick: 74}
+  task_42: {agent: agent_2, tick: 75}
+  task_43: {agent: agent_7, tick: 139}
+  task_44: {agent: agent_8, tick: 446}
+  task_45: {agent: agent_8, tick: 598}
+  task_46: {agent: agent_1, tick: 33}
+  task_47: {agent: agent_8, tick: 519}
+  task_48: {agent: agent_0, tick: 478}
+  task_49: {agent: agent_3, tick: 234}
+  task_50: {agent: agent_4, tick: 108}
+  task_51: {agent: agent_9, tick: 696}
+  task_52: {agent: agent_9, tick: 677}
+  task_53: {agent: agent_9, tick: 212}
+  task_54: {agent: agent_0, tick: 273}
+  task_55: {agent: agent_8, tick: 307}
+  task_56: {agent: agent_4, tick: 450}
+  task_57: {agent: agent_2, tick: 592}
+  task_58: {agent: agent_8, tick: 371}
+  task_59: {agent: agent_6, tick: 562}
+  task_60: {agent: agent_8, tick: 102}
+  task_61: {agent: agent_9, tick: 538}
+  task_62: {agent: agent_7, tick: 675}
+  task_63: {agent: agent_1, tick: 280}
+  task_64: {agent: agent_4, tick: 563}
+  task_65: {agent: agent_6, tick: 317}
+  task_66: {agent: agent_5, tick: 650}
+  task_67: {agent: agent_5, tick: 303}
+  task_68: {agent: agent_0, tick: 196}
+  task_69: {agent: agent_5, tick: 40}
+  task_70: {agent: agent_6, tick: 358}
+  task_71: {agent: agent_0, tick: 100}
+  task_72: {agent: agent_7, tick: 449}
+  task_73: {agent: agent_9, tick: 62}
+  task_74: {agent: agent_8, tick: 200}
+  task_75: {agent: agent_8, tick: 240}
+  task_76: {agent: agent_4, tick: 50}
+  task_77: {agent: agent_6, tick: 429}
+  task_78: {agent: agent_2, tick: 668}
+  task_79: {agent: agent_3, tick: 690}
+  task_80: {agent: agent_5, tick: 468}
+  task_81: {agent: agent_4, tick: 699}
+  task_82: {agent: agent_2, tick: 121}
+  task_83: {agent: agent_0, tick: 615}
+  task_84: {agent: agent_2, tick: 450}
+  task_85: {agent: agent_0, tick: 407}
+  task_86: {agent: agent_8, tick: 629}
+  task_87: {agent: agent_9, tick: 640}
+  task_88: {agent: agent_5, tick: 512}
+  task_89: {agent: agent_6, tick: 266}
+  task_90: {agent: agent_2, tick: 365}
+  task_91: {agent: agent_4, tick: 330}
+  task_92: {agent: agent_9, tick: 467}
+  task_93: {agent: agent_2, tick: 509}
+  task_94: {agent: agent_6, tick: 639}
+  task_95: {agent: agent_5, tick: 610}
+  task_96: {agent: agent_7, tick: 391}
+  task_97: {agent: agent_9, tick: 186}
+  task_98: {agent: agent_5, tick: 354}
+  task_99: {agent: agent_5, tick: 582}
+wall_time_s: 0.248188384

@@ -1,0 +1,111 @@
+mission: problem_2
+approach: planner
+seed: 121029
+makespan_ticks: 695
+tick_s: 1.0
+failures:
+  - {agent: agent_6, tick: 144, repaired_by: planner, cause: injected, kind: full}
+replans: {planner: 1, agents: 0}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_4, tick: 292}
+  task_1: {agent: agent_1, tick: 421}
+  task_2: {agent: agent_5, tick: 352}
+  task_3: {agent: agent_2, tick: 463}
+  task_4: {agent: agent_7, tick: 29}
+  task_5: {agent: agent_5, tick: 274}
+  task_6: {agent: agent_1, tick: 623}
+  task_7: {agent: agent_9, tick: 477}
+  task_8: {agent: agent_9, tick: 346}
+  task_9: {agent: agent_7, tick: 363}
+  task_10: {agent: agent_7, tick: 622}
+  task_11: {agent: agent_8, tick: 468}
+  task_12: {agent: agent_0, tick: 647}
+  task_13: {agent: agent_9, tick: 183}
+  task_14: {agent: agent_2, tick: 497}
+  task_15: {agent: agent_3, tick: 159}
+  task_16: {agent: agent_5, tick: 95}
+  task_17: {agent: agent_1, tick: 244}
+  task_18: {agent: agent_8, tick: 630}
+  task_19: {agent: agent_3, tick: 94}
+  task_20: {agent: agent_9, tick: 605}
+  task_21: {agent: agent_5, tick: 459}
+  task_22: {agent: agent_8, tick: 566}
+  task_23: {agent: agent_0, tick: 353}
+  task_24: {agent: agent_1, tick: 119}
+  task_25: {agent: agent_5, tick: 668}
+  task_26: {agent: agent_0, tick: 602}
+  task_27: {agent: agent_5, tick: 681}
+  task_28: {agent: agent_6, tick: 61}
+  task_29: {agent: agent_9, tick: 537}
+  task_30: {agent: agent_2, tick: 276}
+  task_31: {agent: agent_9, tick: 138}
+  task_32: {agent: agent_3, tick: 184}
+  task_33: {agent: agent_4, tick: 504}
+  task_34: {agent: agent_5, tick: 317}
+  task_35: {agent: agent_8, tick: 364}
+  task_36: {agent: agent_8, tick: 507}
+  task_37: {agent: agent_0, tick: 223}
+  task_38: {agent: agent_2, tick: 537}
+  task_39: {agent: agent_3, tick: 460}
+  task_40: {agent: agent_6, tick: 114}
+  task_41: {agent: agent_7, tick: 74}
+  task_42: {agent: agent_2, tick: 75}
+  task_43: {agent: agent_7, tick: 139}
+  task_44: {agent: agent_5, tick: 157}
+  task_45: {agent: agent_9, tick: 678}
+  task_46: {agent: agent_1, tick: 33}
+  task_47: {agent: agent_3, tick: 527}
+  task_48: {agent: agent_9, tick: 202}
+  task_49: {agent: agent_5, tick: 558}
+  task_50: {agent: agent_4, tick: 108}
+  task_51: {agent: agent_8, tick: 282}
+  task_52: {agent: agent_0, tick: 259}
+  task_53: {agent: agent_8, tick: 202}
+  task_54: {agent: agent_1, tick: 305}
+  task_55: {agent: agent_8, tick: 334}
+  task_56: {agent: agent_5, tick: 404}
+  task_57: {agent: agent_3, tick: 331}
+  task_58: {agent: agent_4, tick: 439}
+  task_59: {agent: agent_3, tick: 300}
+  task_60: {agent: agent_8, tick: 102}
+  task_61: {agent: agent_9, tick: 291}
+  task_62: {agent: agent_7, tick: 205}
+  task_63: {agent: agent_7, tick: 437}
+  task_64: {agent: agent_2, tick: 343}
+  task_65: {agent: agent_2, tick: 645}
+  task_66: {agent: agent_7, tick: 512}
+  task_67: {agent: agent_1, tick: 693}
+  task_68: {agent: agent_1, tick: 563}
+  task_69: {agent: agent_5, tick: 40}
+  task_70: {agent: agent_3, tick: 561}
+  task_71: {agent: agent_0, tick: 100}
+  task_72: {agent: agent_7, tick: 259}
+  task_73: {agent: agent_9, tick: 62}
+  task_74: {agent: agent_8, tick: 416}
+  task_75: {agent: agent_8, tick: 185}
+  task_76: {agent: agent_4, tick: 50}
+  task_77: {agent: agent_4, tick: 566}
+  task_78: {agent: agent_3, tick: 407}
+  task_79: {agent: agent_8, tick: 257}
+  task_80: {agent: agent_3, tick: 671}
+  task_81: {agent: agent_3, tick: 608}
+  task_82: {agent: agent_2, tick: 121}
+  task_83: {agent: agent_0, tick: 499}
+  task_84: {agent: agent_2, tick: 210}
+  task_85: {agent: agent_8, tick: 693}
+  task_86: {agent: agent_4, tick: 620}
+  task_87: {agent: agent_1, tick: 380}
+  task_88: {agent: agent_2, tick: 694}
+  task_89: {agent: agent_2, tick: 594}
+  task_90: {agent: agent_5, tick: 636}
+  task_91: {agent: agent_0, tick: 460}
+  task_92: {agent: agent_9, tick: 410}
+  task_93: {agent: agent_4, tick: 154}
+  task_94: {agent: agent_2, tick: 386}
+  task_95: {agent: agent_4, tick: 334}
+  task_96: {agent: agent_0, tick: 693}
+  task_97: {agent: agent_1, tick: 491}
+  task_98: {agent: agent_4, tick: 258}
+  task_99: {agent: agent_4, tick: 678}
+wall_time_s: 0.261007517

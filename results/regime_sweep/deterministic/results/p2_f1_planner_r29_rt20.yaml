@@ -1,0 +1,111 @@
+mission: problem_2
+approach: planner
+seed: 121029
+makespan_ticks: 713
+tick_s: 1.0
+failures:
+  - {agent: agent_6, tick: 144, repaired_by: planner, cause: injected, kind: full}
+replans: {planner: 1, agents: 0}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_4, tick: 322}
+  task_1: {agent: agent_1, tick: 439}
+  task_2: {agent: agent_5, tick: 380}
+  task_3: {agent: agent_2, tick: 481}
+  task_4: {agent: agent_7, tick: 29}
+  task_5: {agent: agent_5, tick: 302}
+  task_6: {agent: agent_1, tick: 641}
+  task_7: {agent: agent_9, tick: 495}
+  task_8: {agent: agent_9, tick: 364}
+  task_9: {agent: agent_7, tick: 381}
+  task_10: {agent: agent_7, tick: 640}
+  task_11: {agent: agent_8, tick: 486}
+  task_12: {agent: agent_0, tick: 665}
+  task_13: {agent: agent_9, tick: 201}
+  task_14: {agent: agent_2, tick: 515}
+  task_15: {agent: agent_3, tick: 192}
+  task_16: {agent: agent_5, tick: 95}
+  task_17: {agent: agent_1, tick: 262}
+  task_18: {agent: agent_8, tick: 648}
+  task_19: {agent: agent_3, tick: 94}
+  task_20: {agent: agent_9, tick: 623}
+  task_21: {agent: agent_5, tick: 487}
+  task_22: {agent: agent_8, tick: 584}
+  task_23: {agent: agent_0, tick: 371}
+  task_24: {agent: agent_1, tick: 119}
+  task_25: {agent: agent_5, tick: 696}
+  task_26: {agent: agent_0, tick: 620}
+  task_27: {agent: agent_5, tick: 709}
+  task_28: {agent: agent_6, tick: 61}
+  task_29: {agent: agent_9, tick: 555}
+  task_30: {agent: agent_2, tick: 294}
+  task_31: {agent: agent_9, tick: 138}
+  task_32: {agent: agent_3, tick: 217}
+  task_33: {agent: agent_4, tick: 535}
+  task_34: {agent: agent_5, tick: 345}
+  task_35: {agent: agent_8, tick: 382}
+  task_36: {agent: agent_8, tick: 525}
+  task_37: {agent: agent_0, tick: 241}
+  task_38: {agent: agent_2, tick: 555}
+  task_39: {agent: agent_3, tick: 493}
+  task_40: {agent: agent_6, tick: 114}
+  task_41: {agent: agent_7, tick: 74}
+  task_42: {agent: agent_2, tick: 75}
+  task_43: {agent: agent_7, tick: 139}
+  task_44: {agent: agent_5, tick: 185}
+  task_45: {agent: agent_9, tick: 696}
+  task_46: {agent: agent_1, tick: 33}
+  task_47: {agent: agent_3, tick: 560}
+  task_48: {agent: agent_9, tick: 220}
+  task_49: {agent: agent_5, tick: 586}
+  task_50: {agent: agent_4, tick: 108}
+  task_51: {agent: agent_8, tick: 300}
+  task_52: {agent: agent_0, tick: 277}
+  task_53: {agent: agent_8, tick: 220}
+  task_54: {agent: agent_1, tick: 323}
+  task_55: {agent: agent_8, tick: 352}
+  task_56: {agent: agent_5, tick: 432}
+  task_57: {agent: agent_3, tick: 364}
+  task_58: {agent: agent_4, tick: 470}
+  task_59: {agent: agent_3, tick: 333}
+  task_60: {agent: agent_8, tick: 102}
+  task_61: {agent: agent_9, tick: 309}
+  task_62: {agent: agent_7, tick: 223}
+  task_63: {agent: agent_7, tick: 455}
+  task_64: {agent: agent_2, tick: 361}
+  task_65: {agent: agent_2, tick: 663}
+  task_66: {agent: agent_7, tick: 530}
+  task_67: {agent: agent_1, tick: 711}
+  task_68: {agent: agent_1, tick: 581}
+  task_69: {agent: agent_5, tick: 40}
+  task_70: {agent: agent_3, tick: 595}
+  task_71: {agent: agent_0, tick: 100}
+  task_72: {agent: agent_7, tick: 277}
+  task_73: {agent: agent_9, tick: 62}
+  task_74: {agent: agent_8, tick: 434}
+  task_75: {agent: agent_8, tick: 203}
+  task_76: {agent: agent_4, tick: 50}
+  task_77: {agent: agent_4, tick: 596}
+  task_78: {agent: agent_3, tick: 440}
+  task_79: {agent: agent_8, tick: 275}
+  task_80: {agent: agent_3, tick: 704}
+  task_81: {agent: agent_3, tick: 641}
+  task_82: {agent: agent_2, tick: 121}
+  task_83: {agent: agent_0, tick: 517}
+  task_84: {agent: agent_2, tick: 228}
+  task_85: {agent: agent_8, tick: 711}
+  task_86: {agent: agent_4, tick: 650}
+  task_87: {agent: agent_1, tick: 398}
+  task_88: {agent: agent_2, tick: 712}
+  task_89: {agent: agent_2, tick: 612}
+  task_90: {agent: agent_5, tick: 664}
+  task_91: {agent: agent_0, tick: 478}
+  task_92: {agent: agent_9, tick: 428}
+  task_93: {agent: agent_4, tick: 184}
+  task_94: {agent: agent_2, tick: 404}
+  task_95: {agent: agent_4, tick: 365}
+  task_96: {agent: agent_0, tick: 711}
+  task_97: {agent: agent_1, tick: 509}
+  task_98: {agent: agent_4, tick: 288}
+  task_99: {agent: agent_4, tick: 709}
+wall_time_s: 0.242660778

@@ -1,0 +1,111 @@
+mission: problem_2
+approach: planner
+seed: 121029
+makespan_ticks: 715
+tick_s: 1.0
+failures:
+  - {agent: agent_6, tick: 144, repaired_by: planner, cause: injected, kind: partial, capability: camera}
+replans: {planner: 1, agents: 0}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_5, tick: 398}
+  task_1: {agent: agent_7, tick: 512}
+  task_2: {agent: agent_3, tick: 381}
+  task_3: {agent: agent_6, tick: 215}
+  task_4: {agent: agent_7, tick: 29}
+  task_5: {agent: agent_6, tick: 711}
+  task_6: {agent: agent_7, tick: 256}
+  task_7: {agent: agent_1, tick: 593}
+  task_8: {agent: agent_0, tick: 578}
+  task_9: {agent: agent_1, tick: 354}
+  task_10: {agent: agent_7, tick: 596}
+  task_11: {agent: agent_3, tick: 348}
+  task_12: {agent: agent_9, tick: 314}
+  task_13: {agent: agent_0, tick: 469}
+  task_14: {agent: agent_5, tick: 707}
+  task_15: {agent: agent_4, tick: 243}
+  task_16: {agent: agent_5, tick: 95}
+  task_17: {agent: agent_7, tick: 307}
+  task_18: {agent: agent_3, tick: 514}
+  task_19: {agent: agent_3, tick: 94}
+  task_20: {agent: agent_8, tick: 714}
+  task_21: {agent: agent_4, tick: 416}
+  task_22: {agent: agent_3, tick: 450}
+  task_23: {agent: agent_1, tick: 484}
+  task_24: {agent: agent_1, tick: 119}
+  task_25: {agent: agent_2, tick: 305}
+  task_26: {agent: agent_9, tick: 358}
+  task_27: {agent: agent_4, tick: 634}
+  task_28: {agent: agent_6, tick: 61}
+  task_29: {agent: agent_0, tick: 697}
+  task_30: {agent: agent_2, tick: 239}
+  task_31: {agent: agent_9, tick: 138}
+  task_32: {agent: agent_4, tick: 195}
+  task_33: {agent: agent_6, tick: 503}
+  task_34: {agent: agent_4, tick: 521}
+  task_35: {agent: agent_3, tick: 580}
+  task_36: {agent: agent_3, tick: 544}
+  task_37: {agent: agent_8, tick: 414}
+  task_38: {agent: agent_3, tick: 665}
+  task_39: {agent: agent_5, tick: 203}
+  task_40: {agent: agent_6, tick: 114}
+  task_41: {agent: agent_7, tick: 74}
+  task_42: {agent: agent_2, tick: 75}
+  task_43: {agent: agent_7, tick: 139}
+  task_44: {agent: agent_8, tick: 456}
+  task_45: {agent: agent_8, tick: 608}
+  task_46: {agent: agent_1, tick: 33}
+  task_47: {agent: agent_8, tick: 529}
+  task_48: {agent: agent_0, tick: 488}
+  task_49: {agent: agent_3, tick: 244}
+  task_50: {agent: agent_4, tick: 108}
+  task_51: {agent: agent_9, tick: 706}
+  task_52: {agent: agent_9, tick: 687}
+  task_53: {agent: agent_9, tick: 222}
+  task_54: {agent: agent_0, tick: 283}
+  task_55: {agent: agent_8, tick: 317}
+  task_56: {agent: agent_4, tick: 460}
+  task_57: {agent: agent_2, tick: 602}
+  task_58: {agent: agent_8, tick: 381}
+  task_59: {agent: agent_6, tick: 572}
+  task_60: {agent: agent_8, tick: 102}
+  task_61: {agent: agent_9, tick: 548}
+  task_62: {agent: agent_7, tick: 685}
+  task_63: {agent: agent_1, tick: 290}
+  task_64: {agent: agent_4, tick: 573}
+  task_65: {agent: agent_6, tick: 327}
+  task_66: {agent: agent_5, tick: 660}
+  task_67: {agent: agent_5, tick: 313}
+  task_68: {agent: agent_0, tick: 206}
+  task_69: {agent: agent_5, tick: 40}
+  task_70: {agent: agent_6, tick: 368}
+  task_71: {agent: agent_0, tick: 100}
+  task_72: {agent: agent_7, tick: 459}
+  task_73: {agent: agent_9, tick: 62}
+  task_74: {agent: agent_8, tick: 210}
+  task_75: {agent: agent_8, tick: 250}
+  task_76: {agent: agent_4, tick: 50}
+  task_77: {agent: agent_6, tick: 439}
+  task_78: {agent: agent_2, tick: 678}
+  task_79: {agent: agent_3, tick: 700}
+  task_80: {agent: agent_5, tick: 478}
+  task_81: {agent: agent_4, tick: 709}
+  task_82: {agent: agent_2, tick: 121}
+  task_83: {agent: agent_0, tick: 625}
+  task_84: {agent: agent_2, tick: 460}
+  task_85: {agent: agent_0, tick: 417}
+  task_86: {agent: agent_8, tick: 639}
+  task_87: {agent: agent_9, tick: 650}
+  task_88: {agent: agent_5, tick: 522}
+  task_89: {agent: agent_6, tick: 276}
+  task_90: {agent: agent_2, tick: 375}
+  task_91: {agent: agent_4, tick: 340}
+  task_92: {agent: agent_9, tick: 477}
+  task_93: {agent: agent_2, tick: 519}
+  task_94: {agent: agent_6, tick: 649}
+  task_95: {agent: agent_5, tick: 620}
+  task_96: {agent: agent_7, tick: 401}
+  task_97: {agent: agent_9, tick: 196}
+  task_98: {agent: agent_5, tick: 364}
+  task_99: {agent: agent_5, tick: 592}
+wall_time_s: 0.242264392

@@ -1,0 +1,111 @@
+mission: problem_2
+approach: planner
+seed: 121029
+makespan_ticks: 694
+tick_s: 1.0
+failures:
+  - {agent: agent_6, tick: 144, repaired_by: planner, cause: injected, kind: partial, capability: camera}
+replans: {planner: 1, agents: 0}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_5, tick: 380}
+  task_1: {agent: agent_7, tick: 494}
+  task_2: {agent: agent_3, tick: 363}
+  task_3: {agent: agent_6, tick: 197}
+  task_4: {agent: agent_7, tick: 29}
+  task_5: {agent: agent_6, tick: 693}
+  task_6: {agent: agent_7, tick: 238}
+  task_7: {agent: agent_1, tick: 575}
+  task_8: {agent: agent_0, tick: 560}
+  task_9: {agent: agent_1, tick: 336}
+  task_10: {agent: agent_7, tick: 578}
+  task_11: {agent: agent_3, tick: 330}
+  task_12: {agent: agent_9, tick: 296}
+  task_13: {agent: agent_0, tick: 451}
+  task_14: {agent: agent_5, tick: 689}
+  task_15: {agent: agent_4, tick: 225}
+  task_16: {agent: agent_5, tick: 95}
+  task_17: {agent: agent_7, tick: 289}
+  task_18: {agent: agent_3, tick: 496}
+  task_19: {agent: agent_3, tick: 94}
+  task_20: {agent: agent_8, tick: 670}
+  task_21: {agent: agent_4, tick: 398}
+  task_22: {agent: agent_3, tick: 432}
+  task_23: {agent: agent_1, tick: 466}
+  task_24: {agent: agent_1, tick: 119}
+  task_25: {agent: agent_2, tick: 287}
+  task_26: {agent: agent_9, tick: 340}
+  task_27: {agent: agent_4, tick: 616}
+  task_28: {agent: agent_6, tick: 61}
+  task_29: {agent: agent_0, tick: 679}
+  task_30: {agent: agent_2, tick: 221}
+  task_31: {agent: agent_9, tick: 138}
+  task_32: {agent: agent_4, tick: 177}
+  task_33: {agent: agent_6, tick: 485}
+  task_34: {agent: agent_4, tick: 503}
+  task_35: {agent: agent_3, tick: 562}
+  task_36: {agent: agent_3, tick: 526}
+  task_37: {agent: agent_8, tick: 370}
+  task_38: {agent: agent_3, tick: 647}
+  task_39: {agent: agent_5, tick: 185}
+  task_40: {agent: agent_6, tick: 114}
+  task_41: {agent: agent_7, tick: 74}
+  task_42: {agent: agent_2, tick: 75}
+  task_43: {agent: agent_7, tick: 139}
+  task_44: {agent: agent_8, tick: 412}
+  task_45: {agent: agent_8, tick: 564}
+  task_46: {agent: agent_1, tick: 33}
+  task_47: {agent: agent_8, tick: 485}
+  task_48: {agent: agent_0, tick: 470}
+  task_49: {agent: agent_3, tick: 226}
+  task_50: {agent: agent_4, tick: 108}
+  task_51: {agent: agent_9, tick: 688}
+  task_52: {agent: agent_9, tick: 669}
+  task_53: {agent: agent_9, tick: 204}
+  task_54: {agent: agent_0, tick: 265}
+  task_55: {agent: agent_8, tick: 273}
+  task_56: {agent: agent_4, tick: 442}
+  task_57: {agent: agent_2, tick: 584}
+  task_58: {agent: agent_8, tick: 336}
+  task_59: {agent: agent_6, tick: 554}
+  task_60: {agent: agent_8, tick: 102}
+  task_61: {agent: agent_9, tick: 530}
+  task_62: {agent: agent_7, tick: 667}
+  task_63: {agent: agent_1, tick: 272}
+  task_64: {agent: agent_4, tick: 555}
+  task_65: {agent: agent_6, tick: 309}
+  task_66: {agent: agent_5, tick: 642}
+  task_67: {agent: agent_5, tick: 295}
+  task_68: {agent: agent_0, tick: 188}
+  task_69: {agent: agent_5, tick: 40}
+  task_70: {agent: agent_6, tick: 350}
+  task_71: {agent: agent_0, tick: 100}
+  task_72: {agent: agent_7, tick: 441}
+  task_73: {agent: agent_9, tick: 62}
+  task_74: {agent: agent_8, tick: 166}
+  task_75: {agent: agent_8, tick: 206}
+  task_76: {agent: agent_4, tick: 50}
+  task_77: {agent: agent_6, tick: 421}
+  task_78: {agent: agent_2, tick: 660}
+  task_79: {agent: agent_3, tick: 682}
+  task_80: {agent: agent_5, tick: 460}
+  task_81: {agent: agent_4, tick: 691}
+  task_82: {agent: agent_2, tick: 121}
+  task_83: {agent: agent_0, tick: 607}
+  task_84: {agent: agent_2, tick: 442}
+  task_85: {agent: agent_0, tick: 399}
+  task_86: {agent: agent_8, tick: 595}
+  task_87: {agent: agent_9, tick: 632}
+  task_88: {agent: agent_5, tick: 504}
+  task_89: {agent: agent_6, tick: 258}
+  task_90: {agent: agent_2, tick: 357}
+  task_91: {agent: agent_4, tick: 322}
+  task_92: {agent: agent_9, tick: 459}
+  task_93: {agent: agent_2, tick: 501}
+  task_94: {agent: agent_6, tick: 631}
+  task_95: {agent: agent_5, tick: 602}
+  task_96: {agent: agent_7, tick: 383}
+  task_97: {agent: agent_9, tick: 178}
+  task_98: {agent: agent_5, tick: 346}
+  task_99: {agent: agent_5, tick: 574}
+wall_time_s: 0.280610275

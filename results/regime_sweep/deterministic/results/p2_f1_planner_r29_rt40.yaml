@@ -1,0 +1,111 @@
+mission: problem_2
+approach: planner
+seed: 121029
+makespan_ticks: 733
+tick_s: 1.0
+failures:
+  - {agent: agent_6, tick: 144, repaired_by: planner, cause: injected, kind: full}
+replans: {planner: 1, agents: 0}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_4, tick: 342}
+  task_1: {agent: agent_1, tick: 459}
+  task_2: {agent: agent_5, tick: 400}
+  task_3: {agent: agent_2, tick: 501}
+  task_4: {agent: agent_7, tick: 29}
+  task_5: {agent: agent_5, tick: 322}
+  task_6: {agent: agent_1, tick: 661}
+  task_7: {agent: agent_9, tick: 515}
+  task_8: {agent: agent_9, tick: 384}
+  task_9: {agent: agent_7, tick: 401}
+  task_10: {agent: agent_7, tick: 660}
+  task_11: {agent: agent_8, tick: 506}
+  task_12: {agent: agent_0, tick: 685}
+  task_13: {agent: agent_9, tick: 221}
+  task_14: {agent: agent_2, tick: 535}
+  task_15: {agent: agent_3, tick: 212}
+  task_16: {agent: agent_5, tick: 95}
+  task_17: {agent: agent_1, tick: 282}
+  task_18: {agent: agent_8, tick: 668}
+  task_19: {agent: agent_3, tick: 94}
+  task_20: {agent: agent_9, tick: 643}
+  task_21: {agent: agent_5, tick: 507}
+  task_22: {agent: agent_8, tick: 604}
+  task_23: {agent: agent_0, tick: 391}
+  task_24: {agent: agent_1, tick: 119}
+  task_25: {agent: agent_5, tick: 716}
+  task_26: {agent: agent_0, tick: 640}
+  task_27: {agent: agent_5, tick: 729}
+  task_28: {agent: agent_6, tick: 61}
+  task_29: {agent: agent_9, tick: 575}
+  task_30: {agent: agent_2, tick: 314}
+  task_31: {agent: agent_9, tick: 138}
+  task_32: {agent: agent_3, tick: 237}
+  task_33: {agent: agent_4, tick: 555}
+  task_34: {agent: agent_5, tick: 365}
+  task_35: {agent: agent_8, tick: 402}
+  task_36: {agent: agent_8, tick: 545}
+  task_37: {agent: agent_0, tick: 261}
+  task_38: {agent: agent_2, tick: 575}
+  task_39: {agent: agent_3, tick: 513}
+  task_40: {agent: agent_6, tick: 114}
+  task_41: {agent: agent_7, tick: 74}
+  task_42: {agent: agent_2, tick: 75}
+  task_43: {agent: agent_7, tick: 139}
+  task_44: {agent: agent_5, tick: 205}
+  task_45: {agent: agent_9, tick: 716}
+  task_46: {agent: agent_1, tick: 33}
+  task_47: {agent: agent_3, tick: 580}
+  task_48: {agent: agent_9, tick: 240}
+  task_49: {agent: agent_5, tick: 606}
+  task_50: {agent: agent_4, tick: 108}
+  task_51: {agent: agent_8, tick: 320}
+  task_52: {agent: agent_0, tick: 297}
+  task_53: {agent: agent_8, tick: 240}
+  task_54: {agent: agent_1, tick: 343}
+  task_55: {agent: agent_8, tick: 372}
+  task_56: {agent: agent_5, tick: 452}
+  task_57: {agent: agent_3, tick: 384}
+  task_58: {agent: agent_4, tick: 490}
+  task_59: {agent: agent_3, tick: 353}
+  task_60: {agent: agent_8, tick: 102}
+  task_61: {agent: agent_9, tick: 329}
+  task_62: {agent: agent_7, tick: 243}
+  task_63: {agent: agent_7, tick: 475}
+  task_64: {agent: agent_2, tick: 381}
+  task_65: {agent: agent_2, tick: 683}
+  task_66: {agent: agent_7, tick: 550}
+  task_67: {agent: agent_1, tick: 731}
+  task_68: {agent: agent_1, tick: 601}
+  task_69: {agent: agent_5, tick: 40}
+  task_70: {agent: agent_3, tick: 615}
+  task_71: {agent: agent_0, tick: 100}
+  task_72: {agent: agent_7, tick: 297}
+  task_73: {agent: agent_9, tick: 62}
+  task_74: {agent: agent_8, tick: 454}
+  task_75: {agent: agent_8, tick: 223}
+  task_76: {agent: agent_4, tick: 50}
+  task_77: {agent: agent_4, tick: 616}
+  task_78: {agent: agent_3, tick: 460}
+  task_79: {agent: agent_8, tick: 295}
+  task_80: {agent: agent_3, tick: 724}
+  task_81: {agent: agent_3, tick: 661}
+  task_82: {agent: agent_2, tick: 121}
+  task_83: {agent: agent_0, tick: 537}
+  task_84: {agent: agent_2, tick: 248}
+  task_85: {agent: agent_8, tick: 731}
+  task_86: {agent: agent_4, tick: 670}
+  task_87: {agent: agent_1, tick: 418}
+  task_88: {agent: agent_2, tick: 732}
+  task_89: {agent: agent_2, tick: 632}
+  task_90: {agent: agent_5, tick: 684}
+  task_91: {agent: agent_0, tick: 498}
+  task_92: {agent: agent_9, tick: 448}
+  task_93: {agent: agent_4, tick: 204}
+  task_94: {agent: agent_2, tick: 424}
+  task_95: {agent: agent_4, tick: 385}
+  task_96: {agent: agent_0, tick: 731}
+  task_97: {agent: agent_1, tick: 529}
+  task_98: {agent: agent_4, tick: 308}
+  task_99: {agent: agent_4, tick: 729}
+wall_time_s: 0.246886086

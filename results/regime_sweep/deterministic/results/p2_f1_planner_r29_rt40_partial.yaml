@@ -1,0 +1,111 @@
+mission: problem_2
+approach: planner
+seed: 121029
+makespan_ticks: 735
+tick_s: 1.0
+failures:
+  - {agent: agent_6, tick: 144, repaired_by: planner, cause: injected, kind: partial, capability: camera}
+replans: {planner: 1, agents: 0}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_5, tick: 418}
+  task_1: {agent: agent_7, tick: 532}
+  task_2: {agent: agent_3, tick: 401}
+  task_3: {agent: agent_6, tick: 235}
+  task_4: {agent: agent_7, tick: 29}
+  task_5: {agent: agent_6, tick: 731}
+  task_6: {agent: agent_7, tick: 276}
+  task_7: {agent: agent_1, tick: 613}
+  task_8: {agent: agent_0, tick: 598}
+  task_9: {agent: agent_1, tick: 374}
+  task_10: {agent: agent_7, tick: 616}
+  task_11: {agent: agent_3, tick: 368}
+  task_12: {agent: agent_9, tick: 334}
+  task_13: {agent: agent_0, tick: 489}
+  task_14: {agent: agent_5, tick: 727}
+  task_15: {agent: agent_4, tick: 263}
+  task_16: {agent: agent_5, tick: 95}
+  task_17: {agent: agent_7, tick: 327}
+  task_18: {agent: agent_3, tick: 534}
+  task_19: {agent: agent_3, tick: 94}
+  task_20: {agent: agent_8, tick: 734}
+  task_21: {agent: agent_4, tick: 436}
+  task_22: {agent: agent_3, tick: 470}
+  task_23: {agent: agent_1, tick: 504}
+  task_24: {agent: agent_1, tick: 119}
+  task_25: {agent: agent_2, tick: 325}
+  task_26: {agent: agent_9, tick: 378}
+  task_27: {agent: agent_4, tick: 654}
+  task_28: {agent: agent_6, tick: 61}
+  task_29: {agent: agent_0, tick: 717}
+  task_30: {agent: agent_2, tick: 259}
+  task_31: {agent: agent_9, tick: 138}
+  task_32: {agent: agent_4, tick: 215}
+  task_33: {agent: agent_6, tick: 523}
+  task_34: {agent: agent_4, tick: 541}
+  task_35: {agent: agent_3, tick: 600}
+  task_36: {agent: agent_3, tick: 564}
+  task_37: {agent: agent_8, tick: 434}
+  task_38: {agent: agent_3, tick: 685}
+  task_39: {agent: agent_5, tick: 223}
+  task_40: {agent: agent_6, tick: 114}
+  task_41: {agent: agent_7, tick: 74}
+  task_42: {agent: agent_2, tick: 75}
+  task_43: {agent: agent_7, tick: 139}
+  task_44: {agent: agent_8, tick: 476}
+  task_45: {agent: agent_8, tick: 628}
+  task_46: {agent: agent_1, tick: 33}
+  task_47: {agent: agent_8, tick: 549}
+  task_48: {agent: agent_0, tick: 508}
+  task_49: {agent: agent_3, tick: 264}
+  task_50: {agent: agent_4, tick: 108}
+  task_51: {agent: agent_9, tick: 726}
+  task_52: {agent: agent_9, tick: 707}
+  task_53: {agent: agent_9, tick: 242}
+  task_54: {agent: agent_0, tick: 303}
+  task_55: {agent: agent_8, tick: 337}
+  task_56: {agent: agent_4, tick: 480}
+  task_57: {agent: agent_2, tick: 622}
+  task_58: {agent: agent_8, tick: 401}
+  task_59: {agent: agent_6, tick: 592}
+  task_60: {agent: agent_8, tick: 102}
+  task_61: {agent: agent_9, tick: 568}
+  task_62: {agent: agent_7, tick: 705}
+  task_63: {agent: agent_1, tick: 310}
+  task_64: {agent: agent_4, tick: 593}
+  task_65: {agent: agent_6, tick: 347}
+  task_66: {agent: agent_5, tick: 680}
+  task_67: {agent: agent_5, tick: 333}
+  task_68: {agent: agent_0, tick: 226}
+  task_69: {agent: agent_5, tick: 40}
+  task_70: {agent: agent_6, tick: 388}
+  task_71: {agent: agent_0, tick: 100}
+  task_72: {agent: agent_7, tick: 479}
+  task_73: {agent: agent_9, tick: 62}
+  task_74: {agent: agent_8, tick: 230}
+  task_75: {agent: agent_8, tick: 270}
+  task_76: {agent: agent_4, tick: 50}
+  task_77: {agent: agent_6, tick: 459}
+  task_78: {agent: agent_2, tick: 698}
+  task_79: {agent: agent_3, tick: 720}
+  task_80: {agent: agent_5, tick: 498}
+  task_81: {agent: agent_4, tick: 729}
+  task_82: {agent: agent_2, tick: 121}
+  task_83: {agent: agent_0, tick: 645}
+  task_84: {agent: agent_2, tick: 480}
+  task_85: {agent: agent_0, tick: 437}
+  task_86: {agent: agent_8, tick: 659}
+  task_87: {agent: agent_9, tick: 670}
+  task_88: {agent: agent_5, tick: 542}
+  task_89: {agent: agent_6, tick: 296}
+  task_90: {agent: agent_2, tick: 395}
+  task_91: {agent: agent_4, tick: 360}
+  task_92: {agent: agent_9, tick: 497}
+  task_93: {agent: agent_2, tick: 539}
+  task_94: {agent: agent_6, tick: 669}
+  task_95: {agent: agent_5, tick: 640}
+  task_96: {agent: agent_7, tick: 421}
+  task_97: {agent: agent_9, tick: 216}
+  task_98: {agent: agent_5, tick: 384}
+  task_99: {agent: agent_5, tick: 612}
+wall_time_s: 0.247774902

@@ -1,0 +1,111 @@
+mission: problem_2
+approach: planner
+seed: 121029
+makespan_ticks: 698
+tick_s: 1.0
+failures:
+  - {agent: agent_6, tick: 144, repaired_by: planner, cause: injected, kind: full}
+replans: {planner: 1, agents: 0}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_4, tick: 307}
+  task_1: {agent: agent_1, tick: 424}
+  task_2: {agent: agent_5, tick: 365}
+  task_3: {agent: agent_2, tick: 466}
+  task_4: {agent: agent_7, tick: 29}
+  task_5: {agent: agent_5, tick: 287}
+  task_6: {agent: agent_1, tick: 626}
+  task_7: {agent: agent_9, tick: 480}
+  task_8: {agent: agent_9, tick: 349}
+  task_9: {agent: agent_7, tick: 366}
+  task_10: {agent: agent_7, tick: 625}
+  task_11: {agent: agent_8, tick: 471}
+  task_12: {agent: agent_0, tick: 650}
+  task_13: {agent: agent_9, tick: 186}
+  task_14: {agent: agent_2, tick: 500}
+  task_15: {agent: agent_3, tick: 177}
+  task_16: {agent: agent_5, tick: 95}
+  task_17: {agent: agent_1, tick: 247}
+  task_18: {agent: agent_8, tick: 633}
+  task_19: {agent: agent_3, tick: 94}
+  task_20: {agent: agent_9, tick: 608}
+  task_21: {agent: agent_5, tick: 472}
+  task_22: {agent: agent_8, tick: 569}
+  task_23: {agent: agent_0, tick: 356}
+  task_24: {agent: agent_1, tick: 119}
+  task_25: {agent: agent_5, tick: 681}
+  task_26: {agent: agent_0, tick: 605}
+  task_27: {agent: agent_5, tick: 694}
+  task_28: {agent: agent_6, tick: 61}
+  task_29: {agent: agent_9, tick: 540}
+  task_30: {agent: agent_2, tick: 279}
+  task_31: {agent: agent_9, tick: 138}
+  task_32: {agent: agent_3, tick: 202}
+  task_33: {agent: agent_4, tick: 520}
+  task_34: {agent: agent_5, tick: 330}
+  task_35: {agent: agent_8, tick: 367}
+  task_36: {agent: agent_8, tick: 510}
+  task_37: {agent: agent_0, tick: 226}
+  task_38: {agent: agent_2, tick: 540}
+  task_39: {agent: agent_3, tick: 478}
+  task_40: {agent: agent_6, tick: 114}
+  task_41: {agent: agent_7, tick: 74}
+  task_42: {agent: agent_2, tick: 75}
+  task_43: {agent: agent_7, tick: 139}
+  task_44: {agent: agent_5, tick: 170}
+  task_45: {agent: agent_9, tick: 681}
+  task_46: {agent: agent_1, tick: 33}
+  task_47: {agent: agent_3, tick: 545}
+  task_48: {agent: agent_9, tick: 205}
+  task_49: {agent: agent_5, tick: 571}
+  task_50: {agent: agent_4, tick: 108}
+  task_51: {agent: agent_8, tick: 285}
+  task_52: {agent: agent_0, tick: 262}
+  task_53: {agent: agent_8, tick: 205}
+  task_54: {agent: agent_1, tick: 308}
+  task_55: {agent: agent_8, tick: 337}
+  task_56: {agent: agent_5, tick: 417}
+  task_57: {agent: agent_3, tick: 349}
+  task_58: {agent: agent_4, tick: 455}
+  task_59: {agent: agent_3, tick: 318}
+  task_60: {agent: agent_8, tick: 102}
+  task_61: {agent: agent_9, tick: 294}
+  task_62: {agent: agent_7, tick: 208}
+  task_63: {agent: agent_7, tick: 440}
+  task_64: {agent: agent_2, tick: 346}
+  task_65: {agent: agent_2, tick: 648}
+  task_66: {agent: agent_7, tick: 515}
+  task_67: {agent: agent_1, tick: 696}
+  task_68: {agent: agent_1, tick: 566}
+  task_69: {agent: agent_5, tick: 40}
+  task_70: {agent: agent_3, tick: 580}
+  task_71: {agent: agent_0, tick: 100}
+  task_72: {agent: agent_7, tick: 262}
+  task_73: {agent: agent_9, tick: 62}
+  task_74: {agent: agent_8, tick: 419}
+  task_75: {agent: agent_8, tick: 188}
+  task_76: {agent: agent_4, tick: 50}
+  task_77: {agent: agent_4, tick: 581}
+  task_78: {agent: agent_3, tick: 425}
+  task_79: {agent: agent_8, tick: 260}
+  task_80: {agent: agent_3, tick: 689}
+  task_81: {agent: agent_3, tick: 626}
+  task_82: {agent: agent_2, tick: 121}
+  task_83: {agent: agent_0, tick: 502}
+  task_84: {agent: agent_2, tick: 213}
+  task_85: {agent: agent_8, tick: 696}
+  task_86: {agent: agent_4, tick: 635}
+  task_87: {agent: agent_1, tick: 383}
+  task_88: {agent: agent_2, tick: 697}
+  task_89: {agent: agent_2, tick: 597}
+  task_90: {agent: agent_5, tick: 649}
+  task_91: {agent: agent_0, tick: 463}
+  task_92: {agent: agent_9, tick: 413}
+  task_93: {agent: agent_4, tick: 169}
+  task_94: {agent: agent_2, tick: 389}
+  task_95: {agent: agent_4, tick: 350}
+  task_96: {agent: agent_0, tick: 696}
+  task_97: {agent: agent_1, tick: 494}
+  task_98: {agent: agent_4, tick: 273}
+  task_99: {agent: agent_4, tick: 694}
+wall_time_s: 0.294244576

@@ -1,0 +1,111 @@
+mission: problem_2
+approach: planner
+seed: 121029
+makespan_ticks: 700
+tick_s: 1.0
+failures:
+  - {agent: agent_6, tick: 144, repaired_by: planner, cause: injected, kind: partial, capability: camera}
+replans: {planner: 1, agents: 0}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_5, tick: 383}
+  task_1: {agent: agent_7, tick: 497}
+  task_2: {agent: agent_3, tick: 366}
+  task_3: {agent: agent_6, tick: 200}
+  task_4: {agent: agent_7, tick: 29}
+  task_5: {agent: agent_6, tick: 696}
+  task_6: {agent: agent_7, tick: 241}
+  task_7: {agent: agent_1, tick: 578}
+  task_8: {agent: agent_0, tick: 563}
+  task_9: {agent: agent_1, tick: 339}
+  task_10: {agent: agent_7, tick: 581}
+  task_11: {agent: agent_3, tick: 333}
+  task_12: {agent: agent_9, tick: 299}
+  task_13: {agent: agent_0, tick: 454}
+  task_14: {agent: agent_5, tick: 692}
+  task_15: {agent: agent_4, tick: 228}
+  task_16: {agent: agent_5, tick: 95}
+  task_17: {agent: agent_7, tick: 292}
+  task_18: {agent: agent_3, tick: 499}
+  task_19: {agent: agent_3, tick: 94}
+  task_20: {agent: agent_8, tick: 699}
+  task_21: {agent: agent_4, tick: 401}
+  task_22: {agent: agent_3, tick: 435}
+  task_23: {agent: agent_1, tick: 469}
+  task_24: {agent: agent_1, tick: 119}
+  task_25: {agent: agent_2, tick: 290}
+  task_26: {agent: agent_9, tick: 343}
+  task_27: {agent: agent_4, tick: 619}
+  task_28: {agent: agent_6, tick: 61}
+  task_29: {agent: agent_0, tick: 682}
+  task_30: {agent: agent_2, tick: 224}
+  task_31: {agent: agent_9, tick: 138}
+  task_32: {agent: agent_4, tick: 180}
+  task_33: {agent: agent_6, tick: 488}
+  task_34: {agent: agent_4, tick: 506}
+  task_35: {agent: agent_3, tick: 565}
+  task_36: {agent: agent_3, tick: 529}
+  task_37: {agent: agent_8, tick: 399}
+  task_38: {agent: agent_3, tick: 650}
+  task_39: {agent: agent_5, tick: 188}
+  task_40: {agent: agent_6, tick: 114}
+  task_41: {agent: agent_7, tick: 74}
+  task_42: {agent: agent_2, tick: 75}
+  task_43: {agent: agent_7, tick: 139}
+  task_44: {agent: agent_8, tick: 441}
+  task_45: {agent: agent_8, tick: 593}
+  task_46: {agent: agent_1, tick: 33}
+  task_47: {agent: agent_8, tick: 514}
+  task_48: {agent: agent_0, tick: 473}
+  task_49: {agent: agent_3, tick: 229}
+  task_50: {agent: agent_4, tick: 108}
+  task_51: {agent: agent_9, tick: 691}
+  task_52: {agent: agent_9, tick: 672}
+  task_53: {agent: agent_9, tick: 207}
+  task_54: {agent: agent_0, tick: 268}
+  task_55: {agent: agent_8, tick: 302}
+  task_56: {agent: agent_4, tick: 445}
+  task_57: {agent: agent_2, tick: 587}
+  task_58: {agent: agent_8, tick: 366}
+  task_59: {agent: agent_6, tick: 557}
+  task_60: {agent: agent_8, tick: 102}
+  task_61: {agent: agent_9, tick: 533}
+  task_62: {agent: agent_7, tick: 670}
+  task_63: {agent: agent_1, tick: 275}
+  task_64: {agent: agent_4, tick: 558}
+  task_65: {agent: agent_6, tick: 312}
+  task_66: {agent: agent_5, tick: 645}
+  task_67: {agent: agent_5, tick: 298}
+  task_68: {agent: agent_0, tick: 191}
+  task_69: {agent: agent_5, tick: 40}
+  task_70: {agent: agent_6, tick: 353}
+  task_71: {agent: agent_0, tick: 100}
+  task_72: {agent: agent_7, tick: 444}
+  task_73: {agent: agent_9, tick: 62}
+  task_74: {agent: agent_8, tick: 195}
+  task_75: {agent: agent_8, tick: 235}
+  task_76: {agent: agent_4, tick: 50}
+  task_77: {agent: agent_6, tick: 424}
+  task_78: {agent: agent_2, tick: 663}
+  task_79: {agent: agent_3, tick: 685}
+  task_80: {agent: agent_5, tick: 463}
+  task_81: {agent: agent_4, tick: 694}
+  task_82: {agent: agent_2, tick: 121}
+  task_83: {agent: agent_0, tick: 610}
+  task_84: {agent: agent_2, tick: 445}
+  task_85: {agent: agent_0, tick: 402}
+  task_86: {agent: agent_8, tick: 624}
+  task_87: {agent: agent_9, tick: 635}
+  task_88: {agent: agent_5, tick: 507}
+  task_89: {agent: agent_6, tick: 261}
+  task_90: {agent: agent_2, tick: 360}
+  task_91: {agent: agent_4, tick: 325}
+  task_92: {agent: agent_9, tick: 462}
+  task_93: {agent: agent_2, tick: 504}
+  task_94: {agent: agent_6, tick: 634}
+  task_95: {agent: agent_5, tick: 605}
+  task_96: {agent: agent_7, tick: 386}
+  task_97: {agent: agent_9, tick: 181}
+  task_98: {agent: agent_5, tick: 349}
+  task_99: {agent: agent_5, tick: 577}
+wall_time_s: 0.301881715

@@ -1,0 +1,111 @@
+mission: problem_2
+approach: planner
+seed: 121029
+makespan_ticks: 753
+tick_s: 1.0
+failures:
+  - {agent: agent_6, tick: 144, repaired_by: planner, cause: injected, kind: full}
+replans: {planner: 1, agents: 0}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_4, tick: 362}
+  task_1: {agent: agent_1, tick: 479}
+  task_2: {agent: agent_5, tick: 420}
+  task_3: {agent: agent_2, tick: 521}
+  task_4: {agent: agent_7, tick: 29}
+  task_5: {agent: agent_5, tick: 342}
+  task_6: {agent: agent_1, tick: 681}
+  task_7: {agent: agent_9, tick: 535}
+  task_8: {agent: agent_9, tick: 404}
+  task_9: {agent: agent_7, tick: 421}
+  task_10: {agent: agent_7, tick: 680}
+  task_11: {agent: agent_8, tick: 526}
+  task_12: {agent: agent_0, tick: 705}
+  task_13: {agent: agent_9, tick: 241}
+  task_14: {agent: agent_2, tick: 555}
+  task_15: {agent: agent_3, tick: 232}
+  task_16: {agent: agent_5, tick: 95}
+  task_17: {agent: agent_1, tick: 302}
+  task_18: {agent: agent_8, tick: 688}
+  task_19: {agent: agent_3, tick: 94}
+  task_20: {agent: agent_9, tick: 663}
+  task_21: {agent: agent_5, tick: 527}
+  task_22: {agent: agent_8, tick: 624}
+  task_23: {agent: agent_0, tick: 411}
+  task_24: {agent: agent_1, tick: 119}
+  task_25: {agent: agent_5, tick: 736}
+  task_26: {agent: agent_0, tick: 660}
+  task_27: {agent: agent_5, tick: 749}
+  task_28: {agent: agent_6, tick: 61}
+  task_29: {agent: agent_9, tick: 595}
+  task_30: {agent: agent_2, tick: 334}
+  task_31: {agent: agent_9, tick: 138}
+  task_32: {agent: agent_3, tick: 257}
+  task_33: {agent: agent_4, tick: 575}
+  task_34: {agent: agent_5, tick: 385}
+  task_35: {agent: agent_8, tick: 422}
+  task_36: {agent: agent_8, tick: 565}
+  task_37: {agent: agent_0, tick: 281}
+  task_38: {agent: agent_2, tick: 595}
+  task_39: {agent: agent_3, tick: 533}
+  task_40: {agent: agent_6, tick: 114}
+  task_41: {agent: agent_7, tick: 74}
+  task_42: {agent: agent_2, tick: 75}
+  task_43: {agent: agent_7, tick: 139}
+  task_44: {agent: agent_5, tick: 225}
+  task_45: {agent: agent_9, tick: 736}
+  task_46: {agent: agent_1, tick: 33}
+  task_47: {agent: agent_3, tick: 600}
+  task_48: {agent: agent_9, tick: 260}
+  task_49: {agent: agent_5, tick: 626}
+  task_50: {agent: agent_4, tick: 108}
+  task_51: {agent: agent_8, tick: 340}
+  task_52: {agent: agent_0, tick: 317}
+  task_53: {agent: agent_8, tick: 260}
+  task_54: {agent: agent_1, tick: 363}
+  task_55: {agent: agent_8, tick: 392}
+  task_56: {agent: agent_5, tick: 472}
+  task_57: {agent: agent_3, tick: 404}
+  task_58: {agent: agent_4, tick: 510}
+  task_59: {agent: agent_3, tick: 373}
+  task_60: {agent: agent_8, tick: 102}
+  task_61: {agent: agent_9, tick: 349}
+  task_62: {agent: agent_7, tick: 263}
+  task_63: {agent: agent_7, tick: 495}
+  task_64: {agent: agent_2, tick: 401}
+  task_65: {agent: agent_2, tick: 703}
+  task_66: {agent: agent_7, tick: 570}
+  task_67: {agent: agent_1, tick: 751}
+  task_68: {agent: agent_1, tick: 621}
+  task_69: {agent: agent_5, tick: 40}
+  task_70: {agent: agent_3, tick: 635}
+  task_71: {agent: agent_0, tick: 100}
+  task_72: {agent: agent_7, tick: 317}
+  task_73: {agent: agent_9, tick: 62}
+  task_74: {agent: agent_8, tick: 474}
+  task_75: {agent: agent_8, tick: 243}
+  task_76: {agent: agent_4, tick: 50}
+  task_77: {agent: agent_4, tick: 636}
+  task_78: {agent: agent_3, tick: 480}
+  task_79: {agent: agent_8, tick: 315}
+  task_80: {agent: agent_3, tick: 744}
+  task_81: {agent: agent_3, tick: 681}
+  task_82: {agent: agent_2, tick: 121}
+  task_83: {agent: agent_0, tick: 557}
+  task_84: {agent: agent_2, tick: 268}
+  task_85: {agent: agent_8, tick: 751}
+  task_86: {agent: agent_4, tick: 690}
+  task_87: {agent: agent_1, tick: 438}
+  task_88: {agent: agent_2, tick: 752}
+  task_89: {agent: agent_2, tick: 652}
+  task_90: {agent: agent_5, tick: 704}
+  task_91: {agent: agent_0, tick: 518}
+  task_92: {agent: agent_9, tick: 468}
+  task_93: {agent: agent_4, tick: 224}
+  task_94: {agent: agent_2, tick: 444}
+  task_95: {agent: agent_4, tick: 405}
+  task_96: {agent: agent_0, tick: 751}
+  task_97: {agent: agent_1, tick: 549}
+  task_98: {agent: agent_4, tick: 328}
+  task_99: {agent: agent_4, tick: 749}
+wall_time_s: 0.248003991

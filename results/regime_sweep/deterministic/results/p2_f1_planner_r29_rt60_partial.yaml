@@ -1,0 +1,111 @@
+mission: problem_2
+approach: planner
+seed: 121029
+makespan_ticks: 755
+tick_s: 1.0
+failures:
+  - {agent: agent_6, tick: 144, repaired_by: planner, cause: injected, kind: partial, capability: camera}
+replans: {planner: 1, agents: 0}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_5, tick: 438}
+  task_1: {agent: agent_7, tick: 552}
+  task_2: {agent: agent_3, tick: 421}
+  task_3: {agent: agent_6, tick: 255}
+  task_4: {agent: agent_7, tick: 29}
+  task_5: {agent: agent_6, tick: 751}
+  task_6: {agent: agent_7, tick: 296}
+  task_7: {agent: agent_1, tick: 633}
+  task_8: {agent: agent_0, tick: 618}
+  task_9: {agent: agent_1, tick: 394}
+  task_10: {agent: agent_7, tick: 636}
+  task_11: {agent: agent_3, tick: 388}
+  task_12: {agent: agent_9, tick: 354}
+  task_13: {agent: agent_0, tick: 509}
+  task_14: {agent: agent_5, tick: 747}
+  task_15: {agent: agent_4, tick: 283}
+  task_16: {agent: agent_5, tick: 95}
+  task_17: {agent: agent_7, tick: 347}
+  task_18: {agent: agent_3, tick: 554}
+  task_19: {agent: agent_3, tick: 94}
+  task_20: {agent: agent_8, tick: 754}
+  task_21: {agent: agent_4, tick: 456}
+  task_22: {agent: agent_3, tick: 490}
+  task_23: {agent: agent_1, tick: 524}
+  task_24: {agent: agent_1, tick: 119}
+  task_25: {agent: agent_2, tick: 345}
+  task_26: {agent: agent_9, tick: 398}
+  task_27: {agent: agent_4, tick: 674}
+  task_28: {agent: agent_6, tick: 61}
+  task_29: {agent: agent_0, tick: 737}
+  task_30: {agent: agent_2, tick: 279}
+  task_31: {agent: agent_9, tick: 138}
+  task_32: {agent: agent_4, tick: 235}
+  task_33: {agent: agent_6, tick: 543}
+  task_34: {agent: agent_4, tick: 561}
+  task_35: {agent: agent_3, tick: 620}
+  task_36: {agent: agent_3, tick: 584}
+  task_37: {agent: agent_8, tick: 454}
+  task_38: {agent: agent_3, tick: 705}
+  task_39: {agent: agent_5, tick: 243}
+  task_40: {agent: agent_6, tick: 114}
+  task_41: {agent: agent_7, tick: 74}
+  task_42: {agent: agent_2, tick: 75}
+  task_43: {agent: agent_7, tick: 139}
+  task_44: {agent: agent_8, tick: 496}
+  task_45: {agent: agent_8, tick: 648}
+  task_46: {agent: agent_1, tick: 33}
+  task_47: {agent: agent_8, tick: 569}
+  task_48: {agent: agent_0, tick: 528}
+  task_49: {agent: agent_3, tick: 284}
+  task_50: {agent: agent_4, tick: 108}
+  task_51: {agent: agent_9, tick: 746}
+  task_52: {agent: agent_9, tick: 727}
+  task_53: {agent: agent_9, tick: 262}
+  task_54: {agent: agent_0, tick: 323}
+  task_55: {agent: agent_8, tick: 357}
+  task_56: {agent: agent_4, tick: 500}
+  task_57: {agent: agent_2, tick: 642}
+  task_58: {agent: agent_8, tick: 421}
+  task_59: {agent: agent_6, tick: 612}
+  task_60: {agent: agent_8, tick: 102}
+  task_61: {agent: agent_9, tick: 588}
+  task_62: {agent: agent_7, tick: 725}
+  task_63: {agent: agent_1, tick: 330}
+  task_64: {agent: agent_4, tick: 613}
+  task_65: {agent: agent_6, tick: 367}
+  task_66: {agent: agent_5, tick: 700}
+  task_67: {agent: agent_5, tick: 353}
+  task_68: {agent: agent_0, tick: 246}
+  task_69: {agent: agent_5, tick: 40}
+  task_70: {agent: agent_6, tick: 408}
+  task_71: {agent: agent_0, tick: 100}
+  task_72: {agent: agent_7, tick: 499}
+  task_73: {agent: agent_9, tick: 62}
+  task_74: {agent: agent_8, tick: 250}
+  task_75: {agent: agent_8, tick: 290}
+  task_76: {agent: agent_4, tick: 50}
+  task_77: {agent: agent_6, tick: 479}
+  task_78: {agent: agent_2, tick: 718}
+  task_79: {agent: agent_3, tick: 740}
+  task_80: {agent: agent_5, tick: 518}
+  task_81: {agent: agent_4, tick: 749}
+  task_82: {agent: agent_2, tick: 121}
+  task_83: {agent: agent_0, tick: 665}
+  task_84: {agent: agent_2, tick: 500}
+  task_85: {agent: agent_0, tick: 457}
+  task_86: {agent: agent_8, tick: 679}
+  task_87: {agent: agent_9, tick: 690}
+  task_88: {agent: agent_5, tick: 562}
+  task_89: {agent: agent_6, tick: 316}
+  task_90: {agent: agent_2, tick: 415}
+  task_91: {agent: agent_4, tick: 380}
+  task_92: {agent: agent_9, tick: 517}
+  task_93: {agent: agent_2, tick: 559}
+  task_94: {agent: agent_6, tick: 689}
+  task_95: {agent: agent_5, tick: 660}
+  task_96: {agent: agent_7, tick: 441}
+  task_97: {agent: agent_9, tick: 236}
+  task_98: {agent: agent_5, tick: 404}
+  task_99: {agent: agent_5, tick: 632}
+wall_time_s: 0.252171272

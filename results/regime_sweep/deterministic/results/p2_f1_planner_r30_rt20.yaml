@@ -1,0 +1,111 @@
+mission: problem_2
+approach: planner
+seed: 121030
+makespan_ticks: 726
+tick_s: 1.0
+failures:
+  - {agent: agent_5, tick: 440, repaired_by: planner, cause: injected, kind: full}
+replans: {planner: 1, agents: 0}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_8, tick: 631}
+  task_1: {agent: agent_0, tick: 79}
+  task_2: {agent: agent_6, tick: 706}
+  task_3: {agent: agent_6, tick: 392}
+  task_4: {agent: agent_5, tick: 58}
+  task_5: {agent: agent_5, tick: 370}
+  task_6: {agent: agent_7, tick: 238}
+  task_7: {agent: agent_7, tick: 389}
+  task_8: {agent: agent_3, tick: 238}
+  task_9: {agent: agent_1, tick: 601}
+  task_10: {agent: agent_1, tick: 552}
+  task_11: {agent: agent_8, tick: 511}
+  task_12: {agent: agent_9, tick: 684}
+  task_13: {agent: agent_4, tick: 632}
+  task_14: {agent: agent_2, tick: 371}
+  task_15: {agent: agent_3, tick: 359}
+  task_16: {agent: agent_8, tick: 78}
+  task_17: {agent: agent_7, tick: 53}
+  task_18: {agent: agent_0, tick: 651}
+  task_19: {agent: agent_3, tick: 604}
+  task_20: {agent: agent_9, tick: 375}
+  task_21: {agent: agent_4, tick: 607}
+  task_22: {agent: agent_0, tick: 439}
+  task_23: {agent: agent_1, tick: 406}
+  task_24: {agent: agent_1, tick: 72}
+  task_25: {agent: agent_2, tick: 30}
+  task_26: {agent: agent_6, tick: 93}
+  task_27: {agent: agent_5, tick: 93}
+  task_28: {agent: agent_2, tick: 581}
+  task_29: {agent: agent_4, tick: 368}
+  task_30: {agent: agent_4, tick: 75}
+  task_31: {agent: agent_0, tick: 367}
+  task_32: {agent: agent_5, tick: 107}
+  task_33: {agent: agent_6, tick: 345}
+  task_34: {agent: agent_8, tick: 376}
+  task_35: {agent: agent_8, tick: 323}
+  task_36: {agent: agent_8, tick: 408}
+  task_37: {agent: agent_8, tick: 143}
+  task_38: {agent: agent_2, tick: 411}
+  task_39: {agent: agent_2, tick: 646}
+  task_40: {agent: agent_6, tick: 250}
+  task_41: {agent: agent_7, tick: 360}
+  task_42: {agent: agent_2, tick: 109}
+  task_43: {agent: agent_0, tick: 242}
+  task_44: {agent: agent_8, tick: 186}
+  task_45: {agent: agent_9, tick: 555}
+  task_46: {agent: agent_0, tick: 327}
+  task_47: {agent: agent_9, tick: 634}
+  task_48: {agent: agent_4, tick: 51}
+  task_49: {agent: agent_3, tick: 183}
+  task_50: {agent: agent_3, tick: 122}
+  task_51: {agent: agent_8, tick: 289}
+  task_52: {agent: agent_6, tick: 277}
+  task_53: {agent: agent_0, tick: 578}
+  task_54: {agent: agent_9, tick: 716}
+  task_55: {agent: agent_5, tick: 203}
+  task_56: {agent: agent_4, tick: 552}
+  task_57: {agent: agent_4, tick: 713}
+  task_58: {agent: agent_8, tick: 265}
+  task_59: {agent: agent_6, tick: 217}
+  task_60: {agent: agent_0, tick: 541}
+  task_61: {agent: agent_9, tick: 249}
+  task_62: {agent: agent_1, tick: 181}
+  task_63: {agent: agent_1, tick: 269}
+  task_64: {agent: agent_4, tick: 497}
+  task_65: {agent: agent_4, tick: 304}
+  task_66: {agent: agent_7, tick: 427}
+  task_67: {agent: agent_9, tick: 121}
+  task_68: {agent: agent_7, tick: 526}
+  task_69: {agent: agent_5, tick: 40}
+  task_70: {agent: agent_6, tick: 16}
+  task_71: {agent: agent_3, tick: 85}
+  task_72: {agent: agent_7, tick: 320}
+  task_73: {agent: agent_6, tick: 150}
+  task_74: {agent: agent_5, tick: 269}
+  task_75: {agent: agent_5, tick: 309}
+  task_76: {agent: agent_4, tick: 159}
+  task_77: {agent: agent_2, tick: 532}
+  task_78: {agent: agent_2, tick: 725}
+  task_79: {agent: agent_8, tick: 103}
+  task_80: {agent: agent_3, tick: 515}
+  task_81: {agent: agent_3, tick: 703}
+  task_82: {agent: agent_2, tick: 155}
+  task_83: {agent: agent_9, tick: 79}
+  task_84: {agent: agent_2, tick: 310}
+  task_85: {agent: agent_0, tick: 713}
+  task_86: {agent: agent_8, tick: 714}
+  task_87: {agent: agent_7, tick: 293}
+  task_88: {agent: agent_6, tick: 536}
+  task_89: {agent: agent_2, tick: 234}
+  task_90: {agent: agent_3, tick: 311}
+  task_91: {agent: agent_0, tick: 139}
+  task_92: {agent: agent_9, tick: 178}
+  task_93: {agent: agent_4, tick: 41}
+  task_94: {agent: agent_6, tick: 666}
+  task_95: {agent: agent_8, tick: 673}
+  task_96: {agent: agent_7, tick: 628}
+  task_97: {agent: agent_7, tick: 140}
+  task_98: {agent: agent_3, tick: 664}
+  task_99: {agent: agent_4, tick: 259}
+wall_time_s: 0.258953285

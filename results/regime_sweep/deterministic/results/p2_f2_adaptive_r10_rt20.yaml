@@ -1,0 +1,112 @@
+mission: problem_2
+approach: adaptive
+seed: 122010
+makespan_ticks: 763
+tick_s: 1.0
+failures:
+  - {agent: agent_1, tick: 234, repaired_by: planner, cause: injected, kind: full}
+  - {agent: agent_9, tick: 599, repaired_by: agents, cause: injected, kind: full}
+replans: {planner: 1, agents: 1}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_8, tick: 421}
+  task_1: {agent: agent_5, tick: 519}
+  task_2: {agent: agent_3, tick: 686}
+  task_3: {agent: agent_5, tick: 44}
+  task_4: {agent: agent_7, tick: 560}
+  task_5: {agent: agent_2, tick: 538}
+  task_6: {agent: agent_1, tick: 162}
+  task_7: {agent: agent_0, tick: 762}
+  task_8: {agent: agent_0, tick: 485}
+  task_9: {agent: agent_0, tick: 420}
+  task_10: {agent: agent_5, tick: 687}
+  task_11: {agent: agent_5, tick: 373}
+  task_12: {agent: agent_9, tick: 419}
+  task_13: {agent: agent_3, tick: 561}
+  task_14: {agent: agent_5, tick: 77}
+  task_15: {agent: agent_8, tick: 685}
+  task_16: {agent: agent_4, tick: 523}
+  task_17: {agent: agent_7, tick: 600}
+  task_18: {agent: agent_0, tick: 234}
+  task_19: {agent: agent_8, tick: 150}
+  task_20: {agent: agent_0, tick: 79}
+  task_21: {agent: agent_5, tick: 474}
+  task_22: {agent: agent_0, tick: 310}
+  task_23: {agent: agent_7, tick: 221}
+  task_24: {agent: agent_1, tick: 72}
+  task_25: {agent: agent_5, tick: 576}
+  task_26: {agent: agent_6, tick: 206}
+  task_27: {agent: agent_8, tick: 349}
+  task_28: {agent: agent_4, tick: 580}
+  task_29: {agent: agent_0, tick: 679}
+  task_30: {agent: agent_3, tick: 100}
+  task_31: {agent: agent_7, tick: 144}
+  task_32: {agent: agent_8, tick: 288}
+  task_33: {agent: agent_6, tick: 305}
+  task_34: {agent: agent_3, tick: 178}
+  task_35: {agent: agent_3, tick: 602}
+  task_36: {agent: agent_5, tick: 293}
+  task_37: {agent: agent_9, tick: 505}
+  task_38: {agent: agent_2, tick: 673}
+  task_39: {agent: agent_4, tick: 678}
+  task_40: {agent: agent_6, tick: 445}
+  task_41: {agent: agent_0, tick: 733}
+  task_42: {agent: agent_2, tick: 157}
+  task_43: {agent: agent_7, tick: 511}
+  task_44: {agent: agent_4, tick: 638}
+  task_45: {agent: agent_4, tick: 197}
+  task_46: {agent: agent_0, tick: 145}
+  task_47: {agent: agent_4, tick: 377}
+  task_48: {agent: agent_3, tick: 76}
+  task_49: {agent: agent_5, tick: 645}
+  task_50: {agent: agent_8, tick: 328}
+  task_51: {agent: agent_3, tick: 391}
+  task_52: {agent: agent_9, tick: 44}
+  task_53: {agent: agent_3, tick: 197}
+  task_54: {agent: agent_7, tick: 53}
+  task_55: {agent: agent_5, tick: 157}
+  task_56: {agent: agent_5, tick: 419}
+  task_57: {agent: agent_2, tick: 605}
+  task_58: {agent: agent_4, tick: 462}
+  task_59: {agent: agent_6, tick: 158}
+  task_60: {agent: agent_3, tick: 446}
+  task_61: {agent: agent_0, tick: 536}
+  task_62: {agent: agent_8, tick: 546}
+  task_63: {agent: agent_7, tick: 403}
+  task_64: {agent: agent_2, tick: 434}
+  task_65: {agent: agent_2, tick: 313}
+  task_66: {agent: agent_0, tick: 709}
+  task_67: {agent: agent_8, tick: 579}
+  task_68: {agent: agent_7, tick: 314}
+  task_69: {agent: agent_3, tick: 494}
+  task_70: {agent: agent_4, tick: 143}
+  task_71: {agent: agent_9, tick: 159}
+  task_72: {agent: agent_7, tick: 629}
+  task_73: {agent: agent_9, tick: 564}
+  task_74: {agent: agent_5, tick: 224}
+  task_75: {agent: agent_3, tick: 641}
+  task_76: {agent: agent_8, tick: 229}
+  task_77: {agent: agent_6, tick: 77}
+  task_78: {agent: agent_6, tick: 390}
+  task_79: {agent: agent_3, tick: 366}
+  task_80: {agent: agent_8, tick: 501}
+  task_81: {agent: agent_6, tick: 603}
+  task_82: {agent: agent_2, tick: 203}
+  task_83: {agent: agent_9, tick: 103}
+  task_84: {agent: agent_6, tick: 544}
+  task_85: {agent: agent_9, tick: 308}
+  task_86: {agent: agent_4, tick: 125}
+  task_87: {agent: agent_7, tick: 684}
+  task_88: {agent: agent_6, tick: 647}
+  task_89: {agent: agent_4, tick: 76}
+  task_90: {agent: agent_2, tick: 71}
+  task_91: {agent: agent_3, tick: 313}
+  task_92: {agent: agent_0, tick: 596}
+  task_93: {agent: agent_3, tick: 65}
+  task_94: {agent: agent_2, tick: 476}
+  task_95: {agent: agent_4, tick: 283}
+  task_96: {agent: agent_9, tick: 465}
+  task_97: {agent: agent_5, tick: 319}
+  task_98: {agent: agent_8, tick: 629}
+  task_99: {agent: agent_8, tick: 74}
+wall_time_s: 0.315991509

@@ -1,0 +1,112 @@
+mission: problem_2
+approach: adaptive
+seed: 122025
+makespan_ticks: 741
+tick_s: 1.0
+failures:
+  - {agent: agent_4, tick: 173, repaired_by: planner, cause: injected, kind: partial, capability: sonar}
+  - {agent: agent_5, tick: 535, repaired_by: agents, cause: injected, kind: partial, capability: sonar}
+replans: {planner: 1, agents: 1}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_8, tick: 375}
+  task_1: {agent: agent_7, tick: 411}
+  task_2: {agent: agent_3, tick: 181}
+  task_3: {agent: agent_4, tick: 388}
+  task_4: {agent: agent_0, tick: 140}
+  task_5: {agent: agent_2, tick: 400}
+  task_6: {agent: agent_9, tick: 453}
+  task_7: {agent: agent_7, tick: 35}
+  task_8: {agent: agent_9, tick: 657}
+  task_9: {agent: agent_7, tick: 529}
+  task_10: {agent: agent_7, tick: 581}
+  task_11: {agent: agent_3, tick: 285}
+  task_12: {agent: agent_6, tick: 656}
+  task_13: {agent: agent_9, tick: 130}
+  task_14: {agent: agent_5, tick: 547}
+  task_15: {agent: agent_5, tick: 431}
+  task_16: {agent: agent_8, tick: 600}
+  task_17: {agent: agent_1, tick: 77}
+  task_18: {agent: agent_3, tick: 356}
+  task_19: {agent: agent_8, tick: 68}
+  task_20: {agent: agent_9, tick: 272}
+  task_21: {agent: agent_5, tick: 254}
+  task_22: {agent: agent_3, tick: 477}
+  task_23: {agent: agent_5, tick: 137}
+  task_24: {agent: agent_1, tick: 262}
+  task_25: {agent: agent_4, tick: 656}
+  task_26: {agent: agent_4, tick: 488}
+  task_27: {agent: agent_5, tick: 451}
+  task_28: {agent: agent_6, tick: 600}
+  task_29: {agent: agent_0, tick: 255}
+  task_30: {agent: agent_5, tick: 284}
+  task_31: {agent: agent_1, tick: 170}
+  task_32: {agent: agent_8, tick: 467}
+  task_33: {agent: agent_2, tick: 242}
+  task_34: {agent: agent_3, tick: 147}
+  task_35: {agent: agent_3, tick: 48}
+  task_36: {agent: agent_5, tick: 73}
+  task_37: {agent: agent_6, tick: 215}
+  task_38: {agent: agent_6, tick: 326}
+  task_39: {agent: agent_6, tick: 78}
+  task_40: {agent: agent_2, tick: 475}
+  task_41: {agent: agent_0, tick: 200}
+  task_42: {agent: agent_2, tick: 75}
+  task_43: {agent: agent_0, tick: 564}
+  task_44: {agent: agent_8, tick: 740}
+  task_45: {agent: agent_6, tick: 408}
+  task_46: {agent: agent_1, tick: 130}
+  task_47: {agent: agent_0, tick: 348}
+  task_48: {agent: agent_9, tick: 149}
+  task_49: {agent: agent_5, tick: 368}
+  task_50: {agent: agent_4, tick: 114}
+  task_51: {agent: agent_9, tick: 315}
+  task_52: {agent: agent_9, tick: 342}
+  task_53: {agent: agent_3, tick: 103}
+  task_54: {agent: agent_1, tick: 331}
+  task_55: {agent: agent_3, tick: 650}
+  task_56: {agent: agent_3, tick: 234}
+  task_57: {agent: agent_4, tick: 441}
+  task_58: {agent: agent_8, tick: 687}
+  task_59: {agent: agent_4, tick: 560}
+  task_60: {agent: agent_9, tick: 89}
+  task_61: {agent: agent_9, tick: 602}
+  task_62: {agent: agent_1, tick: 409}
+  task_63: {agent: agent_7, tick: 244}
+  task_64: {agent: agent_2, tick: 332}
+  task_65: {agent: agent_2, tick: 135}
+  task_66: {agent: agent_0, tick: 506}
+  task_67: {agent: agent_7, tick: 86}
+  task_68: {agent: agent_7, tick: 452}
+  task_69: {agent: agent_5, tick: 506}
+  task_70: {agent: agent_6, tick: 354}
+  task_71: {agent: agent_0, tick: 112}
+  task_72: {agent: agent_9, tick: 380}
+  task_73: {agent: agent_0, tick: 431}
+  task_74: {agent: agent_3, tick: 583}
+  task_75: {agent: agent_3, tick: 86}
+  task_76: {agent: agent_8, tick: 535}
+  task_77: {agent: agent_6, tick: 282}
+  task_78: {agent: agent_6, tick: 157}
+  task_79: {agent: agent_8, tick: 626}
+  task_80: {agent: agent_8, tick: 325}
+  task_81: {agent: agent_8, tick: 131}
+  task_82: {agent: agent_4, tick: 258}
+  task_83: {agent: agent_0, tick: 56}
+  task_84: {agent: agent_4, tick: 324}
+  task_85: {agent: agent_3, tick: 419}
+  task_86: {agent: agent_8, tick: 241}
+  task_87: {agent: agent_0, tick: 643}
+  task_88: {agent: agent_6, tick: 460}
+  task_89: {agent: agent_6, tick: 536}
+  task_90: {agent: agent_2, tick: 654}
+  task_91: {agent: agent_4, tick: 69}
+  task_92: {agent: agent_9, tick: 531}
+  task_93: {agent: agent_2, tick: 549}
+  task_94: {agent: agent_3, tick: 532}
+  task_95: {agent: agent_8, tick: 103}
+  task_96: {agent: agent_1, tick: 523}
+  task_97: {agent: agent_7, tick: 350}
+  task_98: {agent: agent_8, tick: 425}
+  task_99: {agent: agent_8, tick: 208}
+wall_time_s: 0.238221475

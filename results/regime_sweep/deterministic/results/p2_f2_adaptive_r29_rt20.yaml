@@ -1,0 +1,112 @@
+mission: problem_2
+approach: adaptive
+seed: 122029
+makespan_ticks: 809
+tick_s: 1.0
+failures:
+  - {agent: agent_0, tick: 237, repaired_by: planner, cause: injected, kind: full}
+  - {agent: agent_5, tick: 558, repaired_by: planner, cause: injected, kind: full}
+replans: {planner: 2, agents: 0}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_8, tick: 718}
+  task_1: {agent: agent_1, tick: 44}
+  task_2: {agent: agent_2, tick: 537}
+  task_3: {agent: agent_3, tick: 735}
+  task_4: {agent: agent_7, tick: 29}
+  task_5: {agent: agent_3, tick: 222}
+  task_6: {agent: agent_7, tick: 90}
+  task_7: {agent: agent_1, tick: 699}
+  task_8: {agent: agent_9, tick: 626}
+  task_9: {agent: agent_7, tick: 351}
+  task_10: {agent: agent_1, tick: 128}
+  task_11: {agent: agent_8, tick: 516}
+  task_12: {agent: agent_4, tick: 686}
+  task_13: {agent: agent_9, tick: 482}
+  task_14: {agent: agent_4, tick: 59}
+  task_15: {agent: agent_3, tick: 433}
+  task_16: {agent: agent_3, tick: 700}
+  task_17: {agent: agent_1, tick: 647}
+  task_18: {agent: agent_8, tick: 465}
+  task_19: {agent: agent_4, tick: 327}
+  task_20: {agent: agent_0, tick: 79}
+  task_21: {agent: agent_5, tick: 342}
+  task_22: {agent: agent_9, tick: 369}
+  task_23: {agent: agent_1, tick: 449}
+  task_24: {agent: agent_1, tick: 376}
+  task_25: {agent: agent_5, tick: 133}
+  task_26: {agent: agent_9, tick: 39}
+  task_27: {agent: agent_5, tick: 104}
+  task_28: {agent: agent_5, tick: 549}
+  task_29: {agent: agent_6, tick: 139}
+  task_30: {agent: agent_2, tick: 440}
+  task_31: {agent: agent_8, tick: 535}
+  task_32: {agent: agent_3, tick: 384}
+  task_33: {agent: agent_2, tick: 764}
+  task_34: {agent: agent_3, tick: 166}
+  task_35: {agent: agent_8, tick: 349}
+  task_36: {agent: agent_4, tick: 798}
+  task_37: {agent: agent_6, tick: 368}
+  task_38: {agent: agent_4, tick: 99}
+  task_39: {agent: agent_2, tick: 682}
+  task_40: {agent: agent_4, tick: 493}
+  task_41: {agent: agent_7, tick: 768}
+  task_42: {agent: agent_2, tick: 367}
+  task_43: {agent: agent_7, tick: 508}
+  task_44: {agent: agent_8, tick: 190}
+  task_45: {agent: agent_6, tick: 71}
+  task_46: {agent: agent_9, tick: 282}
+  task_47: {agent: agent_9, tick: 113}
+  task_48: {agent: agent_9, tick: 501}
+  task_49: {agent: agent_5, tick: 202}
+  task_50: {agent: agent_5, tick: 236}
+  task_51: {agent: agent_4, tick: 733}
+  task_52: {agent: agent_6, tick: 497}
+  task_53: {agent: agent_3, tick: 273}
+  task_54: {agent: agent_9, tick: 149}
+  task_55: {agent: agent_4, tick: 446}
+  task_56: {agent: agent_5, tick: 386}
+  task_57: {agent: agent_2, tick: 806}
+  task_58: {agent: agent_8, tick: 137}
+  task_59: {agent: agent_6, tick: 338}
+  task_60: {agent: agent_9, tick: 238}
+  task_61: {agent: agent_9, tick: 678}
+  task_62: {agent: agent_7, tick: 211}
+  task_63: {agent: agent_7, tick: 708}
+  task_64: {agent: agent_3, tick: 78}
+  task_65: {agent: agent_6, tick: 657}
+  task_66: {agent: agent_7, tick: 449}
+  task_67: {agent: agent_7, tick: 634}
+  task_68: {agent: agent_5, tick: 452}
+  task_69: {agent: agent_4, tick: 365}
+  task_70: {agent: agent_6, tick: 16}
+  task_71: {agent: agent_6, tick: 808}
+  task_72: {agent: agent_1, tick: 217}
+  task_73: {agent: agent_0, tick: 166}
+  task_74: {agent: agent_3, tick: 329}
+  task_75: {agent: agent_8, tick: 388}
+  task_76: {agent: agent_5, tick: 66}
+  task_77: {agent: agent_3, tick: 802}
+  task_78: {agent: agent_6, tick: 445}
+  task_79: {agent: agent_8, tick: 300}
+  task_80: {agent: agent_4, tick: 200}
+  task_81: {agent: agent_4, tick: 220}
+  task_82: {agent: agent_6, tick: 729}
+  task_83: {agent: agent_6, tick: 752}
+  task_84: {agent: agent_2, tick: 156}
+  task_85: {agent: agent_9, tick: 430}
+  task_86: {agent: agent_3, tick: 633}
+  task_87: {agent: agent_7, tick: 145}
+  task_88: {agent: agent_2, tick: 238}
+  task_89: {agent: agent_6, tick: 188}
+  task_90: {agent: agent_2, tick: 71}
+  task_91: {agent: agent_9, tick: 778}
+  task_92: {agent: agent_3, tick: 469}
+  task_93: {agent: agent_2, tick: 475}
+  task_94: {agent: agent_3, tick: 120}
+  task_95: {agent: agent_8, tick: 32}
+  task_96: {agent: agent_8, tick: 231}
+  task_97: {agent: agent_1, tick: 482}
+  task_98: {agent: agent_8, tick: 684}
+  task_99: {agent: agent_8, tick: 803}
+wall_time_s: 0.300425007

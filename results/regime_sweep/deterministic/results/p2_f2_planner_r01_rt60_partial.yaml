@@ -1,0 +1,112 @@
+mission: problem_2
+approach: planner
+seed: 122001
+makespan_ticks: 864
+tick_s: 1.0
+failures:
+  - {agent: agent_8, tick: 256, repaired_by: planner, cause: injected, kind: partial, capability: sonar}
+  - {agent: agent_5, tick: 548, repaired_by: planner, cause: injected, kind: partial, capability: sonar}
+replans: {planner: 2, agents: 0}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_4, tick: 391}
+  task_1: {agent: agent_7, tick: 509}
+  task_2: {agent: agent_5, tick: 382}
+  task_3: {agent: agent_2, tick: 747}
+  task_4: {agent: agent_8, tick: 354}
+  task_5: {agent: agent_2, tick: 464}
+  task_6: {agent: agent_1, tick: 422}
+  task_7: {agent: agent_1, tick: 195}
+  task_8: {agent: agent_8, tick: 535}
+  task_9: {agent: agent_1, tick: 834}
+  task_10: {agent: agent_7, tick: 816}
+  task_11: {agent: agent_3, tick: 443}
+  task_12: {agent: agent_9, tick: 39}
+  task_13: {agent: agent_9, tick: 812}
+  task_14: {agent: agent_2, tick: 132}
+  task_15: {agent: agent_3, tick: 748}
+  task_16: {agent: agent_4, tick: 767}
+  task_17: {agent: agent_1, tick: 473}
+  task_18: {agent: agent_0, tick: 386}
+  task_19: {agent: agent_4, tick: 244}
+  task_20: {agent: agent_9, tick: 405}
+  task_21: {agent: agent_3, tick: 506}
+  task_22: {agent: agent_0, tick: 210}
+  task_23: {agent: agent_7, tick: 448}
+  task_24: {agent: agent_1, tick: 718}
+  task_25: {agent: agent_3, tick: 126}
+  task_26: {agent: agent_9, tick: 240}
+  task_27: {agent: agent_4, tick: 669}
+  task_28: {agent: agent_4, tick: 89}
+  task_29: {agent: agent_8, tick: 419}
+  task_30: {agent: agent_2, tick: 824}
+  task_31: {agent: agent_7, tick: 228}
+  task_32: {agent: agent_4, tick: 683}
+  task_33: {agent: agent_5, tick: 840}
+  task_34: {agent: agent_5, tick: 195}
+  task_35: {agent: agent_5, tick: 42}
+  task_36: {agent: agent_5, tick: 227}
+  task_37: {agent: agent_9, tick: 542}
+  task_38: {agent: agent_4, tick: 131}
+  task_39: {agent: agent_5, tick: 758}
+  task_40: {agent: agent_6, tick: 663}
+  task_41: {agent: agent_1, tick: 219}
+  task_42: {agent: agent_6, tick: 161}
+  task_43: {agent: agent_7, tick: 124}
+  task_44: {agent: agent_4, tick: 830}
+  task_45: {agent: agent_9, tick: 478}
+  task_46: {agent: agent_1, tick: 357}
+  task_47: {agent: agent_9, tick: 152}
+  task_48: {agent: agent_3, tick: 529}
+  task_49: {agent: agent_3, tick: 685}
+  task_50: {agent: agent_3, tick: 350}
+  task_51: {agent: agent_9, tick: 758}
+  task_52: {agent: agent_8, tick: 180}
+  task_53: {agent: agent_9, tick: 852}
+  task_54: {agent: agent_9, tick: 188}
+  task_55: {agent: agent_5, tick: 511}
+  task_56: {agent: agent_5, tick: 349}
+  task_57: {agent: agent_6, tick: 428}
+  task_58: {agent: agent_8, tick: 235}
+  task_59: {agent: agent_6, tick: 492}
+  task_60: {agent: agent_0, tick: 119}
+  task_61: {agent: agent_3, tick: 250}
+  task_62: {agent: agent_7, tick: 48}
+  task_63: {agent: agent_0, tick: 512}
+  task_64: {agent: agent_5, tick: 91}
+  task_65: {agent: agent_6, tick: 745}
+  task_66: {agent: agent_7, tick: 706}
+  task_67: {agent: agent_1, tick: 142}
+  task_68: {agent: agent_1, tick: 533}
+  task_69: {agent: agent_4, tick: 624}
+  task_70: {agent: agent_4, tick: 158}
+  task_71: {agent: agent_8, tick: 853}
+  task_72: {agent: agent_0, tick: 44}
+  task_73: {agent: agent_8, tick: 745}
+  task_74: {agent: agent_5, tick: 145}
+  task_75: {agent: agent_5, tick: 444}
+  task_76: {agent: agent_3, tick: 64}
+  task_77: {agent: agent_2, tick: 197}
+  task_78: {agent: agent_5, tick: 706}
+  task_79: {agent: agent_5, tick: 544}
+  task_80: {agent: agent_3, tick: 863}
+  task_81: {agent: agent_8, tick: 94}
+  task_82: {agent: agent_2, tick: 59}
+  task_83: {agent: agent_6, tick: 229}
+  task_84: {agent: agent_2, tick: 683}
+  task_85: {agent: agent_0, tick: 735}
+  task_86: {agent: agent_4, tick: 455}
+  task_87: {agent: agent_1, tick: 76}
+  task_88: {agent: agent_6, tick: 50}
+  task_89: {agent: agent_6, tick: 814}
+  task_90: {agent: agent_3, tick: 196}
+  task_91: {agent: agent_9, tick: 715}
+  task_92: {agent: agent_6, tick: 205}
+  task_93: {agent: agent_6, tick: 344}
+  task_94: {agent: agent_2, tick: 402}
+  task_95: {agent: agent_4, tick: 342}
+  task_96: {agent: agent_9, tick: 85}
+  task_97: {agent: agent_7, tick: 384}
+  task_98: {agent: agent_8, tick: 55}
+  task_99: {agent: agent_4, tick: 513}
+wall_time_s: 0.321412286

@@ -1,0 +1,112 @@
+mission: problem_2
+approach: planner
+seed: 122007
+makespan_ticks: 667
+tick_s: 1.0
+failures:
+  - {agent: agent_6, tick: 312, repaired_by: planner, cause: injected, kind: partial, capability: camera}
+  - {agent: agent_5, tick: 557, repaired_by: planner, cause: injected, kind: partial, capability: sonar}
+replans: {planner: 2, agents: 0}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_8, tick: 292}
+  task_1: {agent: agent_1, tick: 521}
+  task_2: {agent: agent_5, tick: 113}
+  task_3: {agent: agent_6, tick: 457}
+  task_4: {agent: agent_7, tick: 135}
+  task_5: {agent: agent_6, tick: 219}
+  task_6: {agent: agent_1, tick: 255}
+  task_7: {agent: agent_7, tick: 191}
+  task_8: {agent: agent_8, tick: 666}
+  task_9: {agent: agent_1, tick: 97}
+  task_10: {agent: agent_1, tick: 149}
+  task_11: {agent: agent_5, tick: 453}
+  task_12: {agent: agent_9, tick: 39}
+  task_13: {agent: agent_3, tick: 367}
+  task_14: {agent: agent_4, tick: 373}
+  task_15: {agent: agent_4, tick: 666}
+  task_16: {agent: agent_4, tick: 138}
+  task_17: {agent: agent_1, tick: 583}
+  task_18: {agent: agent_3, tick: 544}
+  task_19: {agent: agent_8, tick: 131}
+  task_20: {agent: agent_0, tick: 196}
+  task_21: {agent: agent_3, tick: 421}
+  task_22: {agent: agent_6, tick: 161}
+  task_23: {agent: agent_1, tick: 460}
+  task_24: {agent: agent_7, tick: 387}
+  task_25: {agent: agent_4, tick: 625}
+  task_26: {agent: agent_9, tick: 83}
+  task_27: {agent: agent_4, tick: 596}
+  task_28: {agent: agent_6, tick: 665}
+  task_29: {agent: agent_0, tick: 303}
+  task_30: {agent: agent_4, tick: 241}
+  task_31: {agent: agent_1, tick: 383}
+  task_32: {agent: agent_8, tick: 453}
+  task_33: {agent: agent_2, tick: 384}
+  task_34: {agent: agent_5, tick: 79}
+  task_35: {agent: agent_3, tick: 325}
+  task_36: {agent: agent_5, tick: 522}
+  task_37: {agent: agent_0, tick: 463}
+  task_38: {agent: agent_2, tick: 199}
+  task_39: {agent: agent_3, tick: 243}
+  task_40: {agent: agent_6, tick: 500}
+  task_41: {agent: agent_9, tick: 305}
+  task_42: {agent: agent_2, tick: 75}
+  task_43: {agent: agent_7, tick: 594}
+  task_44: {agent: agent_3, tick: 203}
+  task_45: {agent: agent_0, tick: 59}
+  task_46: {agent: agent_9, tick: 171}
+  task_47: {agent: agent_0, tick: 417}
+  task_48: {agent: agent_4, tick: 254}
+  task_49: {agent: agent_8, tick: 554}
+  task_50: {agent: agent_8, tick: 493}
+  task_51: {agent: agent_3, tick: 608}
+  task_52: {agent: agent_9, tick: 124}
+  task_53: {agent: agent_3, tick: 572}
+  task_54: {agent: agent_7, tick: 456}
+  task_55: {agent: agent_3, tick: 660}
+  task_56: {agent: agent_3, tick: 465}
+  task_57: {agent: agent_6, tick: 537}
+  task_58: {agent: agent_5, tick: 261}
+  task_59: {agent: agent_5, tick: 636}
+  task_60: {agent: agent_0, tick: 544}
+  task_61: {agent: agent_8, tick: 611}
+  task_62: {agent: agent_8, tick: 263}
+  task_63: {agent: agent_7, tick: 92}
+  task_64: {agent: agent_6, tick: 275}
+  task_65: {agent: agent_2, tick: 656}
+  task_66: {agent: agent_0, tick: 256}
+  task_67: {agent: agent_7, tick: 662}
+  task_68: {agent: agent_1, tick: 643}
+  task_69: {agent: agent_4, tick: 83}
+  task_70: {agent: agent_6, tick: 16}
+  task_71: {agent: agent_9, tick: 249}
+  task_72: {agent: agent_0, tick: 215}
+  task_73: {agent: agent_9, tick: 649}
+  task_74: {agent: agent_3, tick: 83}
+  task_75: {agent: agent_3, tick: 123}
+  task_76: {agent: agent_4, tick: 50}
+  task_77: {agent: agent_6, tick: 615}
+  task_78: {agent: agent_2, tick: 303}
+  task_79: {agent: agent_5, tick: 365}
+  task_80: {agent: agent_8, tick: 218}
+  task_81: {agent: agent_0, tick: 100}
+  task_82: {agent: agent_2, tick: 599}
+  task_83: {agent: agent_9, tick: 529}
+  task_84: {agent: agent_6, tick: 393}
+  task_85: {agent: agent_0, tick: 644}
+  task_86: {agent: agent_8, tick: 390}
+  task_87: {agent: agent_1, tick: 311}
+  task_88: {agent: agent_4, tick: 502}
+  task_89: {agent: agent_2, tick: 155}
+  task_90: {agent: agent_2, tick: 528}
+  task_91: {agent: agent_9, tick: 490}
+  task_92: {agent: agent_9, tick: 394}
+  task_93: {agent: agent_4, tick: 212}
+  task_94: {agent: agent_5, tick: 175}
+  task_95: {agent: agent_4, tick: 532}
+  task_96: {agent: agent_7, tick: 511}
+  task_97: {agent: agent_5, tick: 491}
+  task_98: {agent: agent_8, tick: 55}
+  task_99: {agent: agent_4, tick: 453}
+wall_time_s: 0.347262836

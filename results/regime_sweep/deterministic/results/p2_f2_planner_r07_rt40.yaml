@@ -1,0 +1,112 @@
+mission: problem_2
+approach: planner
+seed: 122007
+makespan_ticks: 828
+tick_s: 1.0
+failures:
+  - {agent: agent_7, tick: 312, repaired_by: planner, cause: injected, kind: full}
+  - {agent: agent_5, tick: 570, repaired_by: planner, cause: injected, kind: full}
+replans: {planner: 2, agents: 0}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_8, tick: 292}
+  task_1: {agent: agent_1, tick: 393}
+  task_2: {agent: agent_5, tick: 113}
+  task_3: {agent: agent_2, tick: 824}
+  task_4: {agent: agent_7, tick: 135}
+  task_5: {agent: agent_6, tick: 219}
+  task_6: {agent: agent_1, tick: 255}
+  task_7: {agent: agent_7, tick: 191}
+  task_8: {agent: agent_6, tick: 443}
+  task_9: {agent: agent_1, tick: 97}
+  task_10: {agent: agent_1, tick: 149}
+  task_11: {agent: agent_3, tick: 784}
+  task_12: {agent: agent_9, tick: 39}
+  task_13: {agent: agent_0, tick: 826}
+  task_14: {agent: agent_2, tick: 788}
+  task_15: {agent: agent_4, tick: 446}
+  task_16: {agent: agent_4, tick: 138}
+  task_17: {agent: agent_9, tick: 676}
+  task_18: {agent: agent_8, tick: 670}
+  task_19: {agent: agent_8, tick: 131}
+  task_20: {agent: agent_0, tick: 196}
+  task_21: {agent: agent_4, tick: 654}
+  task_22: {agent: agent_6, tick: 161}
+  task_23: {agent: agent_9, tick: 498}
+  task_24: {agent: agent_1, tick: 663}
+  task_25: {agent: agent_4, tick: 479}
+  task_26: {agent: agent_9, tick: 83}
+  task_27: {agent: agent_4, tick: 492}
+  task_28: {agent: agent_2, tick: 659}
+  task_29: {agent: agent_0, tick: 303}
+  task_30: {agent: agent_4, tick: 241}
+  task_31: {agent: agent_1, tick: 443}
+  task_32: {agent: agent_8, tick: 418}
+  task_33: {agent: agent_2, tick: 550}
+  task_34: {agent: agent_5, tick: 79}
+  task_35: {agent: agent_8, tick: 710}
+  task_36: {agent: agent_3, tick: 823}
+  task_37: {agent: agent_0, tick: 424}
+  task_38: {agent: agent_2, tick: 199}
+  task_39: {agent: agent_3, tick: 243}
+  task_40: {agent: agent_2, tick: 491}
+  task_41: {agent: agent_9, tick: 305}
+  task_42: {agent: agent_2, tick: 75}
+  task_43: {agent: agent_1, tick: 827}
+  task_44: {agent: agent_3, tick: 203}
+  task_45: {agent: agent_0, tick: 59}
+  task_46: {agent: agent_9, tick: 171}
+  task_47: {agent: agent_0, tick: 563}
+  task_48: {agent: agent_4, tick: 254}
+  task_49: {agent: agent_3, tick: 489}
+  task_50: {agent: agent_3, tick: 428}
+  task_51: {agent: agent_9, tick: 411}
+  task_52: {agent: agent_9, tick: 124}
+  task_53: {agent: agent_4, tick: 739}
+  task_54: {agent: agent_5, tick: 394}
+  task_55: {agent: agent_4, tick: 810}
+  task_56: {agent: agent_4, tick: 699}
+  task_57: {agent: agent_2, tick: 393}
+  task_58: {agent: agent_5, tick: 261}
+  task_59: {agent: agent_2, tick: 457}
+  task_60: {agent: agent_0, tick: 710}
+  task_61: {agent: agent_9, tick: 818}
+  task_62: {agent: agent_8, tick: 263}
+  task_63: {agent: agent_7, tick: 92}
+  task_64: {agent: agent_6, tick: 275}
+  task_65: {agent: agent_2, tick: 723}
+  task_66: {agent: agent_0, tick: 256}
+  task_67: {agent: agent_8, tick: 377}
+  task_68: {agent: agent_1, tick: 504}
+  task_69: {agent: agent_4, tick: 83}
+  task_70: {agent: agent_6, tick: 16}
+  task_71: {agent: agent_9, tick: 249}
+  task_72: {agent: agent_0, tick: 215}
+  task_73: {agent: agent_0, tick: 482}
+  task_74: {agent: agent_3, tick: 83}
+  task_75: {agent: agent_3, tick: 123}
+  task_76: {agent: agent_4, tick: 50}
+  task_77: {agent: agent_3, tick: 677}
+  task_78: {agent: agent_2, tick: 303}
+  task_79: {agent: agent_5, tick: 564}
+  task_80: {agent: agent_8, tick: 218}
+  task_81: {agent: agent_0, tick: 100}
+  task_82: {agent: agent_6, tick: 650}
+  task_83: {agent: agent_6, tick: 555}
+  task_84: {agent: agent_6, tick: 716}
+  task_85: {agent: agent_8, tick: 548}
+  task_86: {agent: agent_5, tick: 452}
+  task_87: {agent: agent_1, tick: 311}
+  task_88: {agent: agent_6, tick: 798}
+  task_89: {agent: agent_2, tick: 155}
+  task_90: {agent: agent_6, tick: 516}
+  task_91: {agent: agent_0, tick: 787}
+  task_92: {agent: agent_9, tick: 747}
+  task_93: {agent: agent_4, tick: 212}
+  task_94: {agent: agent_5, tick: 175}
+  task_95: {agent: agent_8, tick: 805}
+  task_96: {agent: agent_1, tick: 745}
+  task_97: {agent: agent_9, tick: 531}
+  task_98: {agent: agent_8, tick: 55}
+  task_99: {agent: agent_5, tick: 511}
+wall_time_s: 0.410242433

@@ -1,0 +1,112 @@
+mission: problem_2
+approach: planner
+seed: 122013
+makespan_ticks: 799
+tick_s: 1.0
+failures:
+  - {agent: agent_5, tick: 362, repaired_by: planner, cause: injected, kind: partial, capability: sonar}
+  - {agent: agent_6, tick: 629, repaired_by: planner, cause: injected, kind: partial, capability: gripper}
+replans: {planner: 2, agents: 0}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_8, tick: 206}
+  task_1: {agent: agent_1, tick: 317}
+  task_2: {agent: agent_3, tick: 731}
+  task_3: {agent: agent_5, tick: 726}
+  task_4: {agent: agent_1, tick: 570}
+  task_5: {agent: agent_6, tick: 355}
+  task_6: {agent: agent_7, tick: 81}
+  task_7: {agent: agent_9, tick: 250}
+  task_8: {agent: agent_0, tick: 207}
+  task_9: {agent: agent_1, tick: 266}
+  task_10: {agent: agent_1, tick: 217}
+  task_11: {agent: agent_5, tick: 228}
+  task_12: {agent: agent_9, tick: 83}
+  task_13: {agent: agent_6, tick: 467}
+  task_14: {agent: agent_4, tick: 486}
+  task_15: {agent: agent_8, tick: 67}
+  task_16: {agent: agent_3, tick: 362}
+  task_17: {agent: agent_1, tick: 121}
+  task_18: {agent: agent_0, tick: 624}
+  task_19: {agent: agent_4, tick: 338}
+  task_20: {agent: agent_9, tick: 329}
+  task_21: {agent: agent_8, tick: 769}
+  task_22: {agent: agent_0, tick: 746}
+  task_23: {agent: agent_7, tick: 474}
+  task_24: {agent: agent_1, tick: 742}
+  task_25: {agent: agent_4, tick: 136}
+  task_26: {agent: agent_9, tick: 39}
+  task_27: {agent: agent_4, tick: 150}
+  task_28: {agent: agent_5, tick: 615}
+  task_29: {agent: agent_4, tick: 273}
+  task_30: {agent: agent_3, tick: 155}
+  task_31: {agent: agent_5, tick: 453}
+  task_32: {agent: agent_3, tick: 229}
+  task_33: {agent: agent_2, tick: 550}
+  task_34: {agent: agent_8, tick: 592}
+  task_35: {agent: agent_3, tick: 557}
+  task_36: {agent: agent_8, tick: 624}
+  task_37: {agent: agent_9, tick: 471}
+  task_38: {agent: agent_6, tick: 116}
+  task_39: {agent: agent_2, tick: 798}
+  task_40: {agent: agent_6, tick: 167}
+  task_41: {agent: agent_0, tick: 288}
+  task_42: {agent: agent_2, tick: 157}
+  task_43: {agent: agent_9, tick: 213}
+  task_44: {agent: agent_3, tick: 482}
+  task_45: {agent: agent_6, tick: 51}
+  task_46: {agent: agent_1, tick: 533}
+  task_47: {agent: agent_9, tick: 147}
+  task_48: {agent: agent_6, tick: 486}
+  task_49: {agent: agent_4, tick: 93}
+  task_50: {agent: agent_3, tick: 204}
+  task_51: {agent: agent_3, tick: 45}
+  task_52: {agent: agent_3, tick: 26}
+  task_53: {agent: agent_0, tick: 551}
+  task_54: {agent: agent_1, tick: 460}
+  task_55: {agent: agent_8, tick: 469}
+  task_56: {agent: agent_5, tick: 332}
+  task_57: {agent: agent_6, tick: 263}
+  task_58: {agent: agent_5, tick: 58}
+  task_59: {agent: agent_6, tick: 232}
+  task_60: {agent: agent_8, tick: 525}
+  task_61: {agent: agent_0, tick: 152}
+  task_62: {agent: agent_0, tick: 46}
+  task_63: {agent: agent_7, tick: 166}
+  task_64: {agent: agent_3, tick: 110}
+  task_65: {agent: agent_5, tick: 794}
+  task_66: {agent: agent_0, tick: 324}
+  task_67: {agent: agent_7, tick: 590}
+  task_68: {agent: agent_7, tick: 243}
+  task_69: {agent: agent_4, tick: 216}
+  task_70: {agent: agent_6, tick: 66}
+  task_71: {agent: agent_6, tick: 555}
+  task_72: {agent: agent_7, tick: 751}
+  task_73: {agent: agent_9, tick: 530}
+  task_74: {agent: agent_5, tick: 176}
+  task_75: {agent: agent_5, tick: 121}
+  task_76: {agent: agent_3, tick: 296}
+  task_77: {agent: agent_2, tick: 486}
+  task_78: {agent: agent_2, tick: 745}
+  task_79: {agent: agent_4, tick: 514}
+  task_80: {agent: agent_4, tick: 746}
+  task_81: {agent: agent_6, tick: 714}
+  task_82: {agent: agent_2, tick: 203}
+  task_83: {agent: agent_4, tick: 172}
+  task_84: {agent: agent_2, tick: 269}
+  task_85: {agent: agent_3, tick: 798}
+  task_86: {agent: agent_4, tick: 581}
+  task_87: {agent: agent_1, tick: 76}
+  task_88: {agent: agent_4, tick: 789}
+  task_89: {agent: agent_2, tick: 339}
+  task_90: {agent: agent_2, tick: 71}
+  task_91: {agent: agent_0, tick: 499}
+  task_92: {agent: agent_8, tick: 103}
+  task_93: {agent: agent_5, tick: 505}
+  task_94: {agent: agent_5, tick: 274}
+  task_95: {agent: agent_4, tick: 613}
+  task_96: {agent: agent_9, tick: 586}
+  task_97: {agent: agent_7, tick: 306}
+  task_98: {agent: agent_8, tick: 172}
+  task_99: {agent: agent_8, tick: 291}
+wall_time_s: 0.315285884

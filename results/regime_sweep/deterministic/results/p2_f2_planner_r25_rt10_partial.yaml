@@ -1,0 +1,112 @@
+mission: problem_2
+approach: planner
+seed: 122025
+makespan_ticks: 707
+tick_s: 1.0
+failures:
+  - {agent: agent_4, tick: 173, repaired_by: planner, cause: injected, kind: partial, capability: sonar}
+  - {agent: agent_5, tick: 445, repaired_by: planner, cause: injected, kind: partial, capability: gripper}
+replans: {planner: 2, agents: 0}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_8, tick: 404}
+  task_1: {agent: agent_7, tick: 419}
+  task_2: {agent: agent_3, tick: 196}
+  task_3: {agent: agent_4, tick: 396}
+  task_4: {agent: agent_0, tick: 140}
+  task_5: {agent: agent_2, tick: 408}
+  task_6: {agent: agent_7, tick: 515}
+  task_7: {agent: agent_7, tick: 35}
+  task_8: {agent: agent_4, tick: 649}
+  task_9: {agent: agent_7, tick: 637}
+  task_10: {agent: agent_1, tick: 675}
+  task_11: {agent: agent_3, tick: 300}
+  task_12: {agent: agent_9, tick: 688}
+  task_13: {agent: agent_9, tick: 130}
+  task_14: {agent: agent_2, tick: 700}
+  task_15: {agent: agent_5, tick: 439}
+  task_16: {agent: agent_5, tick: 702}
+  task_17: {agent: agent_1, tick: 77}
+  task_18: {agent: agent_3, tick: 371}
+  task_19: {agent: agent_8, tick: 68}
+  task_20: {agent: agent_9, tick: 280}
+  task_21: {agent: agent_5, tick: 262}
+  task_22: {agent: agent_0, tick: 564}
+  task_23: {agent: agent_5, tick: 137}
+  task_24: {agent: agent_1, tick: 270}
+  task_25: {agent: agent_6, tick: 625}
+  task_26: {agent: agent_9, tick: 644}
+  task_27: {agent: agent_5, tick: 467}
+  task_28: {agent: agent_6, tick: 532}
+  task_29: {agent: agent_0, tick: 263}
+  task_30: {agent: agent_5, tick: 292}
+  task_31: {agent: agent_1, tick: 170}
+  task_32: {agent: agent_8, tick: 584}
+  task_33: {agent: agent_2, tick: 250}
+  task_34: {agent: agent_3, tick: 147}
+  task_35: {agent: agent_3, tick: 48}
+  task_36: {agent: agent_5, tick: 73}
+  task_37: {agent: agent_6, tick: 223}
+  task_38: {agent: agent_6, tick: 334}
+  task_39: {agent: agent_6, tick: 78}
+  task_40: {agent: agent_2, tick: 491}
+  task_41: {agent: agent_0, tick: 208}
+  task_42: {agent: agent_2, tick: 75}
+  task_43: {agent: agent_1, tick: 545}
+  task_44: {agent: agent_3, tick: 706}
+  task_45: {agent: agent_6, tick: 416}
+  task_46: {agent: agent_1, tick: 130}
+  task_47: {agent: agent_0, tick: 356}
+  task_48: {agent: agent_9, tick: 149}
+  task_49: {agent: agent_5, tick: 376}
+  task_50: {agent: agent_4, tick: 114}
+  task_51: {agent: agent_9, tick: 323}
+  task_52: {agent: agent_9, tick: 350}
+  task_53: {agent: agent_3, tick: 103}
+  task_54: {agent: agent_1, tick: 339}
+  task_55: {agent: agent_8, tick: 679}
+  task_56: {agent: agent_3, tick: 249}
+  task_57: {agent: agent_4, tick: 479}
+  task_58: {agent: agent_5, tick: 624}
+  task_59: {agent: agent_3, tick: 655}
+  task_60: {agent: agent_9, tick: 89}
+  task_61: {agent: agent_4, tick: 701}
+  task_62: {agent: agent_1, tick: 417}
+  task_63: {agent: agent_7, tick: 252}
+  task_64: {agent: agent_2, tick: 340}
+  task_65: {agent: agent_2, tick: 135}
+  task_66: {agent: agent_1, tick: 487}
+  task_67: {agent: agent_7, tick: 86}
+  task_68: {agent: agent_7, tick: 559}
+  task_69: {agent: agent_8, tick: 549}
+  task_70: {agent: agent_6, tick: 362}
+  task_71: {agent: agent_0, tick: 112}
+  task_72: {agent: agent_9, tick: 388}
+  task_73: {agent: agent_0, tick: 439}
+  task_74: {agent: agent_3, tick: 560}
+  task_75: {agent: agent_3, tick: 86}
+  task_76: {agent: agent_5, tick: 544}
+  task_77: {agent: agent_6, tick: 290}
+  task_78: {agent: agent_6, tick: 157}
+  task_79: {agent: agent_5, tick: 651}
+  task_80: {agent: agent_8, tick: 354}
+  task_81: {agent: agent_8, tick: 131}
+  task_82: {agent: agent_4, tick: 266}
+  task_83: {agent: agent_0, tick: 56}
+  task_84: {agent: agent_4, tick: 332}
+  task_85: {agent: agent_3, tick: 434}
+  task_86: {agent: agent_8, tick: 269}
+  task_87: {agent: agent_9, tick: 510}
+  task_88: {agent: agent_2, tick: 583}
+  task_89: {agent: agent_2, tick: 660}
+  task_90: {agent: agent_6, tick: 695}
+  task_91: {agent: agent_4, tick: 69}
+  task_92: {agent: agent_0, tick: 690}
+  task_93: {agent: agent_4, tick: 559}
+  task_94: {agent: agent_3, tick: 509}
+  task_95: {agent: agent_8, tick: 103}
+  task_96: {agent: agent_9, tick: 595}
+  task_97: {agent: agent_7, tick: 358}
+  task_98: {agent: agent_8, tick: 495}
+  task_99: {agent: agent_8, tick: 236}
+wall_time_s: 0.329061192

@@ -1,0 +1,113 @@
+mission: problem_2
+approach: planner
+seed: 123001
+makespan_ticks: 850
+tick_s: 1.0
+failures:
+  - {agent: agent_3, tick: 239, repaired_by: planner, cause: injected, kind: partial, capability: gripper}
+  - {agent: agent_9, tick: 574, repaired_by: planner, cause: injected, kind: partial, capability: camera}
+  - {agent: agent_0, tick: 641, repaired_by: planner, cause: injected, kind: partial, capability: camera}
+replans: {planner: 3, agents: 0}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_3, tick: 143}
+  task_1: {agent: agent_5, tick: 487}
+  task_2: {agent: agent_2, tick: 702}
+  task_3: {agent: agent_3, tick: 38}
+  task_4: {agent: agent_1, tick: 528}
+  task_5: {agent: agent_6, tick: 401}
+  task_6: {agent: agent_1, tick: 453}
+  task_7: {agent: agent_7, tick: 35}
+  task_8: {agent: agent_0, tick: 143}
+  task_9: {agent: agent_7, tick: 225}
+  task_10: {agent: agent_0, tick: 782}
+  task_11: {agent: agent_3, tick: 408}
+  task_12: {agent: agent_9, tick: 39}
+  task_13: {agent: agent_3, tick: 533}
+  task_14: {agent: agent_2, tick: 370}
+  task_15: {agent: agent_8, tick: 399}
+  task_16: {agent: agent_4, tick: 162}
+  task_17: {agent: agent_7, tick: 454}
+  task_18: {agent: agent_4, tick: 742}
+  task_19: {agent: agent_8, tick: 131}
+  task_20: {agent: agent_6, tick: 139}
+  task_21: {agent: agent_5, tick: 846}
+  task_22: {agent: agent_8, tick: 787}
+  task_23: {agent: agent_1, tick: 358}
+  task_24: {agent: agent_9, tick: 135}
+  task_25: {agent: agent_2, tick: 103}
+  task_26: {agent: agent_4, tick: 839}
+  task_27: {agent: agent_8, tick: 357}
+  task_28: {agent: agent_6, tick: 227}
+  task_29: {agent: agent_6, tick: 70}
+  task_30: {agent: agent_2, tick: 612}
+  task_31: {agent: agent_9, tick: 202}
+  task_32: {agent: agent_8, tick: 295}
+  task_33: {agent: agent_4, tick: 108}
+  task_34: {agent: agent_5, tick: 374}
+  task_35: {agent: agent_5, tick: 768}
+  task_36: {agent: agent_3, tick: 446}
+  task_37: {agent: agent_0, tick: 357}
+  task_38: {agent: agent_6, tick: 175}
+  task_39: {agent: agent_4, tick: 474}
+  task_40: {agent: agent_6, tick: 304}
+  task_41: {agent: agent_8, tick: 556}
+  task_42: {agent: agent_2, tick: 522}
+  task_43: {agent: agent_9, tick: 496}
+  task_44: {agent: agent_5, tick: 191}
+  task_45: {agent: agent_6, tick: 734}
+  task_46: {agent: agent_5, tick: 456}
+  task_47: {agent: agent_4, tick: 426}
+  task_48: {agent: agent_3, tick: 630}
+  task_49: {agent: agent_3, tick: 841}
+  task_50: {agent: agent_3, tick: 780}
+  task_51: {agent: agent_9, tick: 558}
+  task_52: {agent: agent_3, tick: 325}
+  task_53: {agent: agent_9, tick: 167}
+  task_54: {agent: agent_7, tick: 380}
+  task_55: {agent: agent_5, tick: 122}
+  task_56: {agent: agent_3, tick: 502}
+  task_57: {agent: agent_5, tick: 625}
+  task_58: {agent: agent_5, tick: 58}
+  task_59: {agent: agent_6, tick: 841}
+  task_60: {agent: agent_9, tick: 305}
+  task_61: {agent: agent_0, tick: 195}
+  task_62: {agent: agent_7, tick: 118}
+  task_63: {agent: agent_1, tick: 166}
+  task_64: {agent: agent_5, tick: 741}
+  task_65: {agent: agent_6, tick: 560}
+  task_66: {agent: agent_7, tick: 73}
+  task_67: {agent: agent_7, tick: 510}
+  task_68: {agent: agent_1, tick: 497}
+  task_69: {agent: agent_8, tick: 169}
+  task_70: {agent: agent_6, tick: 680}
+  task_71: {agent: agent_8, tick: 340}
+  task_72: {agent: agent_0, tick: 465}
+  task_73: {agent: agent_0, tick: 416}
+  task_74: {agent: agent_8, tick: 713}
+  task_75: {agent: agent_5, tick: 416}
+  task_76: {agent: agent_8, tick: 229}
+  task_77: {agent: agent_4, tick: 555}
+  task_78: {agent: agent_2, tick: 836}
+  task_79: {agent: agent_4, tick: 42}
+  task_80: {agent: agent_8, tick: 514}
+  task_81: {agent: agent_3, tick: 174}
+  task_82: {agent: agent_2, tick: 457}
+  task_83: {agent: agent_0, tick: 56}
+  task_84: {agent: agent_2, tick: 308}
+  task_85: {agent: agent_8, tick: 849}
+  task_86: {agent: agent_4, tick: 346}
+  task_87: {agent: agent_1, tick: 76}
+  task_88: {agent: agent_6, tick: 628}
+  task_89: {agent: agent_4, tick: 222}
+  task_90: {agent: agent_2, tick: 71}
+  task_91: {agent: agent_3, tick: 735}
+  task_92: {agent: agent_9, tick: 394}
+  task_93: {agent: agent_2, tick: 161}
+  task_94: {agent: agent_6, tick: 449}
+  task_95: {agent: agent_3, tick: 94}
+  task_96: {agent: agent_5, tick: 231}
+  task_97: {agent: agent_7, tick: 682}
+  task_98: {agent: agent_8, tick: 55}
+  task_99: {agent: agent_4, tick: 313}
+wall_time_s: 0.386819863

@@ -1,0 +1,113 @@
+mission: problem_2
+approach: planner
+seed: 123001
+makespan_ticks: 970
+tick_s: 1.0
+failures:
+  - {agent: agent_3, tick: 239, repaired_by: planner, cause: injected, kind: partial, capability: gripper}
+  - {agent: agent_9, tick: 614, repaired_by: planner, cause: injected, kind: partial, capability: camera}
+  - {agent: agent_0, tick: 721, repaired_by: planner, cause: injected, kind: partial, capability: camera}
+replans: {planner: 3, agents: 0}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_3, tick: 143}
+  task_1: {agent: agent_5, tick: 527}
+  task_2: {agent: agent_2, tick: 822}
+  task_3: {agent: agent_3, tick: 38}
+  task_4: {agent: agent_1, tick: 568}
+  task_5: {agent: agent_6, tick: 441}
+  task_6: {agent: agent_1, tick: 493}
+  task_7: {agent: agent_7, tick: 35}
+  task_8: {agent: agent_0, tick: 143}
+  task_9: {agent: agent_7, tick: 225}
+  task_10: {agent: agent_0, tick: 902}
+  task_11: {agent: agent_3, tick: 448}
+  task_12: {agent: agent_9, tick: 39}
+  task_13: {agent: agent_3, tick: 573}
+  task_14: {agent: agent_2, tick: 410}
+  task_15: {agent: agent_8, tick: 439}
+  task_16: {agent: agent_4, tick: 162}
+  task_17: {agent: agent_7, tick: 494}
+  task_18: {agent: agent_4, tick: 862}
+  task_19: {agent: agent_8, tick: 131}
+  task_20: {agent: agent_6, tick: 139}
+  task_21: {agent: agent_5, tick: 966}
+  task_22: {agent: agent_8, tick: 907}
+  task_23: {agent: agent_1, tick: 398}
+  task_24: {agent: agent_9, tick: 135}
+  task_25: {agent: agent_2, tick: 103}
+  task_26: {agent: agent_4, tick: 959}
+  task_27: {agent: agent_8, tick: 397}
+  task_28: {agent: agent_6, tick: 227}
+  task_29: {agent: agent_6, tick: 70}
+  task_30: {agent: agent_2, tick: 692}
+  task_31: {agent: agent_9, tick: 202}
+  task_32: {agent: agent_8, tick: 335}
+  task_33: {agent: agent_4, tick: 108}
+  task_34: {agent: agent_5, tick: 414}
+  task_35: {agent: agent_5, tick: 888}
+  task_36: {agent: agent_3, tick: 486}
+  task_37: {agent: agent_0, tick: 397}
+  task_38: {agent: agent_6, tick: 175}
+  task_39: {agent: agent_4, tick: 514}
+  task_40: {agent: agent_6, tick: 344}
+  task_41: {agent: agent_8, tick: 596}
+  task_42: {agent: agent_2, tick: 562}
+  task_43: {agent: agent_9, tick: 536}
+  task_44: {agent: agent_5, tick: 191}
+  task_45: {agent: agent_6, tick: 854}
+  task_46: {agent: agent_5, tick: 496}
+  task_47: {agent: agent_4, tick: 466}
+  task_48: {agent: agent_3, tick: 710}
+  task_49: {agent: agent_3, tick: 961}
+  task_50: {agent: agent_3, tick: 900}
+  task_51: {agent: agent_9, tick: 598}
+  task_52: {agent: agent_3, tick: 365}
+  task_53: {agent: agent_9, tick: 167}
+  task_54: {agent: agent_7, tick: 420}
+  task_55: {agent: agent_5, tick: 122}
+  task_56: {agent: agent_3, tick: 542}
+  task_57: {agent: agent_5, tick: 705}
+  task_58: {agent: agent_5, tick: 58}
+  task_59: {agent: agent_6, tick: 961}
+  task_60: {agent: agent_9, tick: 345}
+  task_61: {agent: agent_0, tick: 195}
+  task_62: {agent: agent_7, tick: 118}
+  task_63: {agent: agent_1, tick: 166}
+  task_64: {agent: agent_5, tick: 861}
+  task_65: {agent: agent_6, tick: 600}
+  task_66: {agent: agent_7, tick: 73}
+  task_67: {agent: agent_7, tick: 550}
+  task_68: {agent: agent_1, tick: 537}
+  task_69: {agent: agent_8, tick: 169}
+  task_70: {agent: agent_6, tick: 800}
+  task_71: {agent: agent_8, tick: 380}
+  task_72: {agent: agent_0, tick: 505}
+  task_73: {agent: agent_0, tick: 456}
+  task_74: {agent: agent_8, tick: 833}
+  task_75: {agent: agent_5, tick: 456}
+  task_76: {agent: agent_8, tick: 229}
+  task_77: {agent: agent_4, tick: 595}
+  task_78: {agent: agent_2, tick: 956}
+  task_79: {agent: agent_4, tick: 42}
+  task_80: {agent: agent_8, tick: 554}
+  task_81: {agent: agent_3, tick: 174}
+  task_82: {agent: agent_2, tick: 497}
+  task_83: {agent: agent_0, tick: 56}
+  task_84: {agent: agent_2, tick: 348}
+  task_85: {agent: agent_8, tick: 969}
+  task_86: {agent: agent_4, tick: 386}
+  task_87: {agent: agent_1, tick: 76}
+  task_88: {agent: agent_6, tick: 708}
+  task_89: {agent: agent_4, tick: 222}
+  task_90: {agent: agent_2, tick: 71}
+  task_91: {agent: agent_3, tick: 855}
+  task_92: {agent: agent_9, tick: 434}
+  task_93: {agent: agent_2, tick: 161}
+  task_94: {agent: agent_6, tick: 489}
+  task_95: {agent: agent_3, tick: 94}
+  task_96: {agent: agent_5, tick: 231}
+  task_97: {agent: agent_7, tick: 802}
+  task_98: {agent: agent_8, tick: 55}
+  task_99: {agent: agent_4, tick: 353}
+wall_time_s: 0.38450456

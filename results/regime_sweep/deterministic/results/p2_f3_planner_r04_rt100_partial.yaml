@@ -1,0 +1,113 @@
+mission: problem_2
+approach: planner
+seed: 123004
+makespan_ticks: 1014
+tick_s: 1.0
+failures:
+  - {agent: agent_5, tick: 193, repaired_by: planner, cause: injected, kind: partial, capability: sonar}
+  - {agent: agent_8, tick: 610, repaired_by: planner, cause: injected, kind: partial, capability: lidar}
+  - {agent: agent_4, tick: 791, repaired_by: planner, cause: injected, kind: partial, capability: gripper}
+replans: {planner: 3, agents: 0}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_8, tick: 318}
+  task_1: {agent: agent_9, tick: 370}
+  task_2: {agent: agent_5, tick: 485}
+  task_3: {agent: agent_5, tick: 398}
+  task_4: {agent: agent_9, tick: 776}
+  task_5: {agent: agent_3, tick: 596}
+  task_6: {agent: agent_7, tick: 439}
+  task_7: {agent: agent_0, tick: 741}
+  task_8: {agent: agent_6, tick: 597}
+  task_9: {agent: agent_1, tick: 923}
+  task_10: {agent: agent_1, tick: 771}
+  task_11: {agent: agent_3, tick: 967}
+  task_12: {agent: agent_0, tick: 925}
+  task_13: {agent: agent_4, tick: 363}
+  task_14: {agent: agent_5, tick: 362}
+  task_15: {agent: agent_8, tick: 382}
+  task_16: {agent: agent_5, tick: 56}
+  task_17: {agent: agent_9, tick: 84}
+  task_18: {agent: agent_9, tick: 522}
+  task_19: {agent: agent_8, tick: 68}
+  task_20: {agent: agent_6, tick: 91}
+  task_21: {agent: agent_4, tick: 337}
+  task_22: {agent: agent_3, tick: 761}
+  task_23: {agent: agent_7, tick: 943}
+  task_24: {agent: agent_7, tick: 115}
+  task_25: {agent: agent_6, tick: 742}
+  task_26: {agent: agent_0, tick: 385}
+  task_27: {agent: agent_8, tick: 402}
+  task_28: {agent: agent_2, tick: 759}
+  task_29: {agent: agent_9, tick: 938}
+  task_30: {agent: agent_3, tick: 1013}
+  task_31: {agent: agent_7, tick: 579}
+  task_32: {agent: agent_4, tick: 925}
+  task_33: {agent: agent_2, tick: 599}
+  task_34: {agent: agent_4, tick: 560}
+  task_35: {agent: agent_4, tick: 97}
+  task_36: {agent: agent_3, tick: 917}
+  task_37: {agent: agent_0, tick: 134}
+  task_38: {agent: agent_2, tick: 997}
+  task_39: {agent: agent_2, tick: 517}
+  task_40: {agent: agent_2, tick: 319}
+  task_41: {agent: agent_5, tick: 734}
+  task_42: {agent: agent_2, tick: 75}
+  task_43: {agent: agent_0, tick: 468}
+  task_44: {agent: agent_3, tick: 479}
+  task_45: {agent: agent_0, tick: 521}
+  task_46: {agent: agent_5, tick: 546}
+  task_47: {agent: agent_0, tick: 88}
+  task_48: {agent: agent_9, tick: 340}
+  task_49: {agent: agent_4, tick: 1004}
+  task_50: {agent: agent_8, tick: 438}
+  task_51: {agent: agent_3, tick: 336}
+  task_52: {agent: agent_0, tick: 328}
+  task_53: {agent: agent_3, tick: 84}
+  task_54: {agent: agent_7, tick: 184}
+  task_55: {agent: agent_4, tick: 494}
+  task_56: {agent: agent_8, tick: 986}
+  task_57: {agent: agent_3, tick: 431}
+  task_58: {agent: agent_3, tick: 398}
+  task_59: {agent: agent_2, tick: 384}
+  task_60: {agent: agent_9, tick: 428}
+  task_61: {agent: agent_9, tick: 194}
+  task_62: {agent: agent_5, tick: 926}
+  task_63: {agent: agent_1, tick: 336}
+  task_64: {agent: agent_4, tick: 146}
+  task_65: {agent: agent_5, tick: 769}
+  task_66: {agent: agent_7, tick: 355}
+  task_67: {agent: agent_0, tick: 589}
+  task_68: {agent: agent_7, tick: 484}
+  task_69: {agent: agent_4, tick: 792}
+  task_70: {agent: agent_6, tick: 16}
+  task_71: {agent: agent_6, tick: 401}
+  task_72: {agent: agent_1, tick: 102}
+  task_73: {agent: agent_0, tick: 193}
+  task_74: {agent: agent_3, tick: 140}
+  task_75: {agent: agent_3, tick: 67}
+  task_76: {agent: agent_4, tick: 50}
+  task_77: {agent: agent_2, tick: 953}
+  task_78: {agent: agent_2, tick: 465}
+  task_79: {agent: agent_4, tick: 427}
+  task_80: {agent: agent_8, tick: 169}
+  task_81: {agent: agent_8, tick: 106}
+  task_82: {agent: agent_2, tick: 121}
+  task_83: {agent: agent_9, tick: 114}
+  task_84: {agent: agent_6, tick: 342}
+  task_85: {agent: agent_9, tick: 585}
+  task_86: {agent: agent_5, tick: 112}
+  task_87: {agent: agent_1, tick: 76}
+  task_88: {agent: agent_5, tick: 985}
+  task_89: {agent: agent_6, tick: 145}
+  task_90: {agent: agent_6, tick: 966}
+  task_91: {agent: agent_6, tick: 477}
+  task_92: {agent: agent_6, tick: 787}
+  task_93: {agent: agent_6, tick: 507}
+  task_94: {agent: agent_3, tick: 180}
+  task_95: {agent: agent_8, tick: 578}
+  task_96: {agent: agent_0, tick: 971}
+  task_97: {agent: agent_7, tick: 546}
+  task_98: {agent: agent_8, tick: 532}
+  task_99: {agent: agent_5, tick: 171}
+wall_time_s: 0.473132778

@@ -1,0 +1,113 @@
+mission: problem_2
+approach: planner
+seed: 123004
+makespan_ticks: 774
+tick_s: 1.0
+failures:
+  - {agent: agent_5, tick: 193, repaired_by: planner, cause: injected, kind: partial, capability: sonar}
+  - {agent: agent_8, tick: 530, repaired_by: planner, cause: injected, kind: partial, capability: lidar}
+  - {agent: agent_4, tick: 631, repaired_by: planner, cause: injected, kind: partial, capability: gripper}
+replans: {planner: 3, agents: 0}
+tasks: {total: 100, completed: 100, executions: 100}
+completions:
+  task_0: {agent: agent_8, tick: 238}
+  task_1: {agent: agent_9, tick: 290}
+  task_2: {agent: agent_5, tick: 405}
+  task_3: {agent: agent_5, tick: 318}
+  task_4: {agent: agent_9, tick: 616}
+  task_5: {agent: agent_3, tick: 516}
+  task_6: {agent: agent_7, tick: 359}
+  task_7: {agent: agent_0, tick: 581}
+  task_8: {agent: agent_6, tick: 517}
+  task_9: {agent: agent_1, tick: 683}
+  task_10: {agent: agent_1, tick: 611}
+  task_11: {agent: agent_3, tick: 727}
+  task_12: {agent: agent_0, tick: 685}
+  task_13: {agent: agent_4, tick: 283}
+  task_14: {agent: agent_5, tick: 282}
+  task_15: {agent: agent_8, tick: 302}
+  task_16: {agent: agent_5, tick: 56}
+  task_17: {agent: agent_9, tick: 84}
+  task_18: {agent: agent_9, tick: 442}
+  task_19: {agent: agent_8, tick: 68}
+  task_20: {agent: agent_6, tick: 91}
+  task_21: {agent: agent_4, tick: 257}
+  task_22: {agent: agent_3, tick: 601}
+  task_23: {agent: agent_7, tick: 703}
+  task_24: {agent: agent_7, tick: 115}
+  task_25: {agent: agent_6, tick: 582}
+  task_26: {agent: agent_0, tick: 305}
+  task_27: {agent: agent_8, tick: 322}
+  task_28: {agent: agent_2, tick: 599}
+  task_29: {agent: agent_9, tick: 698}
+  task_30: {agent: agent_3, tick: 773}
+  task_31: {agent: agent_7, tick: 499}
+  task_32: {agent: agent_4, tick: 685}
+  task_33: {agent: agent_2, tick: 519}
+  task_34: {agent: agent_4, tick: 480}
+  task_35: {agent: agent_4, tick: 97}
+  task_36: {agent: agent_3, tick: 677}
+  task_37: {agent: agent_0, tick: 134}
+  task_38: {agent: agent_2, tick: 757}
+  task_39: {agent: agent_2, tick: 437}
+  task_40: {agent: agent_2, tick: 239}
+  task_41: {agent: agent_5, tick: 574}
+  task_42: {agent: agent_2, tick: 75}
+  task_43: {agent: agent_0, tick: 388}
+  task_44: {agent: agent_3, tick: 399}
+  task_45: {agent: agent_0, tick: 441}
+  task_46: {agent: agent_5, tick: 466}
+  task_47: {agent: agent_0, tick: 88}
+  task_48: {agent: agent_9, tick: 260}
+  task_49: {agent: agent_4, tick: 764}
+  task_50: {agent: agent_8, tick: 358}
+  task_51: {agent: agent_3, tick: 256}
+  task_52: {agent: agent_0, tick: 248}
+  task_53: {agent: agent_3, tick: 84}
+  task_54: {agent: agent_7, tick: 184}
+  task_55: {agent: agent_4, tick: 414}
+  task_56: {agent: agent_8, tick: 746}
+  task_57: {agent: agent_3, tick: 351}
+  task_58: {agent: agent_3, tick: 318}
+  task_59: {agent: agent_2, tick: 304}
+  task_60: {agent: agent_9, tick: 348}
+  task_61: {agent: agent_9, tick: 194}
+  task_62: {agent: agent_5, tick: 686}
+  task_63: {agent: agent_1, tick: 256}
+  task_64: {agent: agent_4, tick: 146}
+  task_65: {agent: agent_5, tick: 609}
+  task_66: {agent: agent_7, tick: 275}
+  task_67: {agent: agent_0, tick: 509}
+  task_68: {agent: agent_7, tick: 404}
+  task_69: {agent: agent_4, tick: 632}
+  task_70: {agent: agent_6, tick: 16}
+  task_71: {agent: agent_6, tick: 321}
+  task_72: {agent: agent_1, tick: 102}
+  task_73: {agent: agent_0, tick: 193}
+  task_74: {agent: agent_3, tick: 140}
+  task_75: {agent: agent_3, tick: 67}
+  task_76: {agent: agent_4, tick: 50}
+  task_77: {agent: agent_2, tick: 713}
+  task_78: {agent: agent_2, tick: 385}
+  task_79: {agent: agent_4, tick: 347}
+  task_80: {agent: agent_8, tick: 169}
+  task_81: {agent: agent_8, tick: 106}
+  task_82: {agent: agent_2, tick: 121}
+  task_83: {agent: agent_9, tick: 114}
+  task_84: {agent: agent_6, tick: 262}
+  task_85: {agent: agent_9, tick: 505}
+  task_86: {agent: agent_5, tick: 112}
+  task_87: {agent: agent_1, tick: 76}
+  task_88: {agent: agent_5, tick: 745}
+  task_89: {agent: agent_6, tick: 145}
+  task_90: {agent: agent_6, tick: 726}
+  task_91: {agent: agent_6, tick: 397}
+  task_92: {agent: agent_6, tick: 627}
+  task_93: {agent: agent_6, tick: 427}
+  task_94: {agent: agent_3, tick: 180}
+  task_95: {agent: agent_8, tick: 498}
+  task_96: {agent: agent_0, tick: 731}
+  task_97: {agent: agent_7, tick: 466}
+  task_98: {agent: agent_8, tick: 452}
+  task_99: {agent: agent_5, tick: 171}
+wall_time_s: 0.427230755
