@@ -291,7 +291,12 @@ class MissionChecker(unittest.TestCase):
                 if f.repaired_by == "agents" and a.task not in done:
                     doer, tick = first[a.task]
                     broke = self.broken_at.get(a.winner)
-                    if broke is None or broke > tick:
+                    # A later re-plan redistributes every unfinished task, and a later partial
+                    # failure of the winner may take the task from it: then anybody may do it.
+                    moved = any(f.tick < x.tick < tick and (x.repaired_by == "planner" or
+                                                            (x.kind == "partial" and x.agent == a.winner))
+                                for x in r.failures)
+                    if (broke is None or broke > tick) and not moved:
                         self.assertEqual(doer, a.winner, "%s awarded to %s but completed by %s" % (a.task, a.winner, doer))
 
     def check_replans(self, r):

@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_9, tick: 51}
   task_48: {agent: agent_4, tick: 295}
   task_49: {agent: agent_8, tick: 23}
-wall_time_s: 0.129001579
+wall_time_s: 0.093176218

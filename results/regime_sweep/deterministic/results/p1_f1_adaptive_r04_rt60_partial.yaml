@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_9, tick: 51}
   task_48: {agent: agent_4, tick: 181}
   task_49: {agent: agent_7, tick: 113}
-wall_time_s: 0.157605477
+wall_time_s: 0.08951082

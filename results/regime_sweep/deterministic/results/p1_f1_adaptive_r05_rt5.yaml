@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_6, tick: 142}
   task_48: {agent: agent_4, tick: 263}
   task_49: {agent: agent_8, tick: 157}
-wall_time_s: 0.171217784
+wall_time_s: 0.170795969

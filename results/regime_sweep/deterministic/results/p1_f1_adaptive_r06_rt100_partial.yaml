@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_0, tick: 153}
   task_48: {agent: agent_1, tick: 235}
   task_49: {agent: agent_8, tick: 23}
-wall_time_s: 0.181548302
+wall_time_s: 0.10170656

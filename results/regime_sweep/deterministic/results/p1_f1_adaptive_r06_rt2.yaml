@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_6, tick: 235}
   task_48: {agent: agent_0, tick: 206}
   task_49: {agent: agent_8, tick: 23}
-wall_time_s: 0.241924148
+wall_time_s: 0.173818675

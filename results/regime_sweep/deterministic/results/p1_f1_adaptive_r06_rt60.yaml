@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_0, tick: 240}
   task_48: {agent: agent_2, tick: 278}
   task_49: {agent: agent_8, tick: 23}
-wall_time_s: 0.12648338
+wall_time_s: 0.091919107

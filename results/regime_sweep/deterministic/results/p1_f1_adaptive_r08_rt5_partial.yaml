@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_2, tick: 324}
   task_48: {agent: agent_0, tick: 126}
   task_49: {agent: agent_6, tick: 199}
-wall_time_s: 0.091480266
+wall_time_s: 0.089683165

@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_6, tick: 142}
   task_48: {agent: agent_4, tick: 183}
   task_49: {agent: agent_8, tick: 58}
-wall_time_s: 0.174512984
+wall_time_s: 0.188278282

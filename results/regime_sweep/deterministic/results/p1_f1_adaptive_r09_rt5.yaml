@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_6, tick: 137}
   task_48: {agent: agent_1, tick: 215}
   task_49: {agent: agent_8, tick: 58}
-wall_time_s: 0.190722537
+wall_time_s: 0.171837962

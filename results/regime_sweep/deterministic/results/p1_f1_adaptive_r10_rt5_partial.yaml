@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_9, tick: 208}
   task_48: {agent: agent_1, tick: 275}
   task_49: {agent: agent_8, tick: 23}
-wall_time_s: 0.088901437
+wall_time_s: 0.089812467

@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_9, tick: 291}
   task_48: {agent: agent_1, tick: 293}
   task_49: {agent: agent_7, tick: 141}
-wall_time_s: 0.325426936
+wall_time_s: 0.093613486

@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_9, tick: 349}
   task_48: {agent: agent_4, tick: 277}
   task_49: {agent: agent_7, tick: 141}
-wall_time_s: 0.332326568
+wall_time_s: 0.164506415

@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_9, tick: 387}
   task_48: {agent: agent_4, tick: 315}
   task_49: {agent: agent_7, tick: 141}
-wall_time_s: 0.304019981
+wall_time_s: 0.172460664

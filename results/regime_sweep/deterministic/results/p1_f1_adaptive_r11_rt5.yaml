@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_9, tick: 352}
   task_48: {agent: agent_4, tick: 280}
   task_49: {agent: agent_7, tick: 141}
-wall_time_s: 0.330629626
+wall_time_s: 0.217936777

@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_9, tick: 51}
   task_48: {agent: agent_1, tick: 268}
   task_49: {agent: agent_3, tick: 279}
-wall_time_s: 0.937720372
+wall_time_s: 0.376409898

@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_9, tick: 51}
   task_48: {agent: agent_1, tick: 260}
   task_49: {agent: agent_3, tick: 251}
-wall_time_s: 1.509256718
+wall_time_s: 0.296494602

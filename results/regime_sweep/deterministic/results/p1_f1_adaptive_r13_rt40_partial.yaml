@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_9, tick: 51}
   task_48: {agent: agent_1, tick: 298}
   task_49: {agent: agent_3, tick: 309}
-wall_time_s: 1.390499289
+wall_time_s: 0.507497812

@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_9, tick: 51}
   task_48: {agent: agent_1, tick: 263}
   task_49: {agent: agent_3, tick: 274}
-wall_time_s: 1.2284956
+wall_time_s: 0.217384929

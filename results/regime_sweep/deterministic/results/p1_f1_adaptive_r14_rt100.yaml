@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_6, tick: 45}
   task_48: {agent: agent_4, tick: 175}
   task_49: {agent: agent_3, tick: 265}
-wall_time_s: 0.106445057
+wall_time_s: 0.090761932

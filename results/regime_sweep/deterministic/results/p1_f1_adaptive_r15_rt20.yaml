@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_9, tick: 210}
   task_48: {agent: agent_5, tick: 63}
   task_49: {agent: agent_7, tick: 369}
-wall_time_s: 0.360226243
+wall_time_s: 0.203737199

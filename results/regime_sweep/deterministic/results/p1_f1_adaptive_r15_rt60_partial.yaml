@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_9, tick: 283}
   task_48: {agent: agent_5, tick: 63}
   task_49: {agent: agent_8, tick: 122}
-wall_time_s: 0.192214337
+wall_time_s: 0.120650933

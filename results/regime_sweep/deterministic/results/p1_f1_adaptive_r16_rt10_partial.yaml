@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_9, tick: 51}
   task_48: {agent: agent_1, tick: 304}
   task_49: {agent: agent_7, tick: 160}
-wall_time_s: 0.190768044
+wall_time_s: 0.189422853

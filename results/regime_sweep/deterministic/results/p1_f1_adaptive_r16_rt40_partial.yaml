@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_9, tick: 51}
   task_48: {agent: agent_1, tick: 334}
   task_49: {agent: agent_7, tick: 190}
-wall_time_s: 0.177647666
+wall_time_s: 0.182150774

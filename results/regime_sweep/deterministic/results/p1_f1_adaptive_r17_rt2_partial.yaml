@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_2, tick: 72}
   task_48: {agent: agent_0, tick: 359}
   task_49: {agent: agent_7, tick: 310}
-wall_time_s: 0.270991762
+wall_time_s: 0.169172135

@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_0, tick: 250}
   task_48: {agent: agent_4, tick: 298}
   task_49: {agent: agent_6, tick: 94}
-wall_time_s: 0.186779268
+wall_time_s: 0.093604332

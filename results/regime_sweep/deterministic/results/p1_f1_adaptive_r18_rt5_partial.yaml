@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_0, tick: 242}
   task_48: {agent: agent_1, tick: 275}
   task_49: {agent: agent_6, tick: 94}
-wall_time_s: 0.359372739
+wall_time_s: 0.170818342

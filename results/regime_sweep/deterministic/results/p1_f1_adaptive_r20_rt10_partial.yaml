@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_0, tick: 316}
   task_48: {agent: agent_1, tick: 211}
   task_49: {agent: agent_7, tick: 178}
-wall_time_s: 0.292256657
+wall_time_s: 0.170984889

@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_0, tick: 326}
   task_48: {agent: agent_1, tick: 221}
   task_49: {agent: agent_7, tick: 188}
-wall_time_s: 0.235801602
+wall_time_s: 0.170924729

@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_6, tick: 89}
   task_48: {agent: agent_4, tick: 306}
   task_49: {agent: agent_3, tick: 129}
-wall_time_s: 0.352558608
+wall_time_s: 0.171315904

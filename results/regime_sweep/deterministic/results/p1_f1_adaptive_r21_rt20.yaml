@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_6, tick: 89}
   task_48: {agent: agent_4, tick: 324}
   task_49: {agent: agent_3, tick: 129}
-wall_time_s: 0.304696453
+wall_time_s: 0.423573174

@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_6, tick: 213}
   task_48: {agent: agent_5, tick: 64}
   task_49: {agent: agent_8, tick: 75}
-wall_time_s: 0.00212725
+wall_time_s: 0.003609815

@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_6, tick: 226}
   task_48: {agent: agent_5, tick: 64}
   task_49: {agent: agent_8, tick: 75}
-wall_time_s: 0.001835508
+wall_time_s: 0.00254631

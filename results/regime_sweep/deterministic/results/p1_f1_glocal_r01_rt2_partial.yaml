@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_9, tick: 283}
   task_48: {agent: agent_1, tick: 174}
   task_49: {agent: agent_8, tick: 23}
-wall_time_s: 0.094456013
+wall_time_s: 0.097038948

@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_0, tick: 281}
   task_48: {agent: agent_1, tick: 174}
   task_49: {agent: agent_7, tick: 169}
-wall_time_s: 0.090818676
+wall_time_s: 0.090478092

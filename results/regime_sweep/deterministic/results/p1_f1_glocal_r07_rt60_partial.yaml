@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_2, tick: 116}
   task_48: {agent: agent_4, tick: 118}
   task_49: {agent: agent_8, tick: 23}
-wall_time_s: 0.089496559
+wall_time_s: 0.09024053

@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_6, tick: 133}
   task_48: {agent: agent_4, tick: 216}
   task_49: {agent: agent_8, tick: 58}
-wall_time_s: 0.089468848
+wall_time_s: 0.089512443

@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_9, tick: 235}
   task_48: {agent: agent_5, tick: 107}
   task_49: {agent: agent_5, tick: 271}
-wall_time_s: 0.313032157
+wall_time_s: 0.170005744

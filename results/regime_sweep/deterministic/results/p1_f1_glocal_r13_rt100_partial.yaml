@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_9, tick: 51}
   task_48: {agent: agent_4, tick: 191}
   task_49: {agent: agent_5, tick: 139}
-wall_time_s: 0.196205647
+wall_time_s: 0.142964255

@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_9, tick: 51}
   task_48: {agent: agent_4, tick: 251}
   task_49: {agent: agent_7, tick: 152}
-wall_time_s: 0.09879624
+wall_time_s: 0.093627987

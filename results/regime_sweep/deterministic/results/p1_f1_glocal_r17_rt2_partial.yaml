@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_2, tick: 72}
   task_48: {agent: agent_4, tick: 333}
   task_49: {agent: agent_8, tick: 312}
-wall_time_s: 0.089776604
+wall_time_s: 0.090964042

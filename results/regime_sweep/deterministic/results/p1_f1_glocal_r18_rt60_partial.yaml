@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_0, tick: 244}
   task_48: {agent: agent_4, tick: 291}
   task_49: {agent: agent_6, tick: 94}
-wall_time_s: 0.199452535
+wall_time_s: 0.114798497

@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_9, tick: 112}
   task_48: {agent: agent_4, tick: 211}
   task_49: {agent: agent_3, tick: 133}
-wall_time_s: 0.185615153
+wall_time_s: 0.091022449

@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_9, tick: 143}
   task_48: {agent: agent_1, tick: 283}
   task_49: {agent: agent_3, tick: 134}
-wall_time_s: 0.09131385
+wall_time_s: 0.091836104

@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_0, tick: 271}
   task_48: {agent: agent_1, tick: 316}
   task_49: {agent: agent_8, tick: 23}
-wall_time_s: 0.369823445
+wall_time_s: 0.191022151

@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_9, tick: 324}
   task_48: {agent: agent_1, tick: 272}
   task_49: {agent: agent_8, tick: 23}
-wall_time_s: 0.414945162
+wall_time_s: 0.177169458

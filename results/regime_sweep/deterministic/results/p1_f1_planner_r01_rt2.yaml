@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_0, tick: 235}
   task_48: {agent: agent_1, tick: 308}
   task_49: {agent: agent_8, tick: 23}
-wall_time_s: 0.277551951
+wall_time_s: 0.215922393

@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_0, tick: 321}
   task_48: {agent: agent_1, tick: 366}
   task_49: {agent: agent_8, tick: 23}
-wall_time_s: 0.328003817
+wall_time_s: 0.188216396

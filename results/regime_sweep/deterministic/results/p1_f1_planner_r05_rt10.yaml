@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_6, tick: 147}
   task_48: {agent: agent_4, tick: 268}
   task_49: {agent: agent_8, tick: 162}
-wall_time_s: 0.215800403
+wall_time_s: 0.173406875

@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_6, tick: 237}
   task_48: {agent: agent_4, tick: 358}
   task_49: {agent: agent_8, tick: 252}
-wall_time_s: 0.287975322
+wall_time_s: 0.25197371

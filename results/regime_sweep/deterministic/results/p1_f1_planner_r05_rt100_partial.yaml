@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_6, tick: 237}
   task_48: {agent: agent_1, tick: 272}
   task_49: {agent: agent_7, tick: 274}
-wall_time_s: 0.287882204
+wall_time_s: 0.201574747

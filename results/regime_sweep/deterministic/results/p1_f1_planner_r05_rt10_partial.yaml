@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_6, tick: 147}
   task_48: {agent: agent_1, tick: 182}
   task_49: {agent: agent_7, tick: 184}
-wall_time_s: 0.25016375
+wall_time_s: 0.170432782

@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_6, tick: 139}
   task_48: {agent: agent_4, tick: 260}
   task_49: {agent: agent_8, tick: 154}
-wall_time_s: 0.239093467
+wall_time_s: 0.182994683

@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_6, tick: 157}
   task_48: {agent: agent_4, tick: 278}
   task_49: {agent: agent_8, tick: 172}
-wall_time_s: 0.235855611
+wall_time_s: 0.171705797

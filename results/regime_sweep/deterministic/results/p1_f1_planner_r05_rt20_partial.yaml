@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_6, tick: 157}
   task_48: {agent: agent_1, tick: 192}
   task_49: {agent: agent_7, tick: 194}
-wall_time_s: 0.246164948
+wall_time_s: 0.170284762

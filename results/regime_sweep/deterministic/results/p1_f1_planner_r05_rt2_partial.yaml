@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_6, tick: 139}
   task_48: {agent: agent_1, tick: 174}
   task_49: {agent: agent_7, tick: 169}
-wall_time_s: 0.171688832
+wall_time_s: 0.172270883

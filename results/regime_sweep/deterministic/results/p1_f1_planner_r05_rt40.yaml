@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_6, tick: 177}
   task_48: {agent: agent_4, tick: 298}
   task_49: {agent: agent_8, tick: 192}
-wall_time_s: 0.200154864
+wall_time_s: 0.174324069

@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_6, tick: 177}
   task_48: {agent: agent_1, tick: 212}
   task_49: {agent: agent_7, tick: 214}
-wall_time_s: 0.239155017
+wall_time_s: 0.182104876

@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_6, tick: 142}
   task_48: {agent: agent_1, tick: 177}
   task_49: {agent: agent_7, tick: 179}
-wall_time_s: 0.170724683
+wall_time_s: 0.173934908

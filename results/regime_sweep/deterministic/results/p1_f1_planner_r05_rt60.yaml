@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_6, tick: 197}
   task_48: {agent: agent_4, tick: 318}
   task_49: {agent: agent_8, tick: 212}
-wall_time_s: 0.181977106
+wall_time_s: 0.174084078

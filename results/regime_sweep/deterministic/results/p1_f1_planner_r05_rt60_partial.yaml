@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_6, tick: 197}
   task_48: {agent: agent_1, tick: 232}
   task_49: {agent: agent_7, tick: 234}
-wall_time_s: 0.296242804
+wall_time_s: 0.183689132

@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_6, tick: 333}
   task_48: {agent: agent_0, tick: 304}
   task_49: {agent: agent_8, tick: 23}
-wall_time_s: 0.286457899
+wall_time_s: 0.181620869

@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_0, tick: 161}
   task_48: {agent: agent_4, tick: 199}
   task_49: {agent: agent_8, tick: 23}
-wall_time_s: 0.336643341
+wall_time_s: 0.206318913

@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_6, tick: 253}
   task_48: {agent: agent_0, tick: 224}
   task_49: {agent: agent_8, tick: 23}
-wall_time_s: 0.303429742
+wall_time_s: 0.175972755

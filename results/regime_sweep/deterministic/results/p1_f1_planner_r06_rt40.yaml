@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_6, tick: 273}
   task_48: {agent: agent_0, tick: 244}
   task_49: {agent: agent_8, tick: 23}
-wall_time_s: 0.300456889
+wall_time_s: 0.182254127

@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_0, tick: 156}
   task_48: {agent: agent_4, tick: 194}
   task_49: {agent: agent_8, tick: 23}
-wall_time_s: 0.229738182
+wall_time_s: 0.173620152

@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_0, tick: 211}
   task_48: {agent: agent_4, tick: 249}
   task_49: {agent: agent_8, tick: 23}
-wall_time_s: 0.319138373
+wall_time_s: 0.17150527

@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_6, tick: 109}
   task_48: {agent: agent_4, tick: 212}
   task_49: {agent: agent_8, tick: 23}
-wall_time_s: 0.342091008
+wall_time_s: 0.174359276

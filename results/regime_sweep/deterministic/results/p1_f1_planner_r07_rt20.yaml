@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_6, tick: 127}
   task_48: {agent: agent_4, tick: 230}
   task_49: {agent: agent_8, tick: 23}
-wall_time_s: 0.173643115
+wall_time_s: 0.223062748

@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_6, tick: 147}
   task_48: {agent: agent_4, tick: 250}
   task_49: {agent: agent_8, tick: 23}
-wall_time_s: 0.176501298
+wall_time_s: 0.173689714

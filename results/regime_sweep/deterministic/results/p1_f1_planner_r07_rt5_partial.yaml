@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_9, tick: 345}
   task_48: {agent: agent_4, tick: 199}
   task_49: {agent: agent_8, tick: 23}
-wall_time_s: 0.342883781
+wall_time_s: 0.173509097

@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_2, tick: 406}
   task_48: {agent: agent_1, tick: 234}
   task_49: {agent: agent_8, tick: 294}
-wall_time_s: 0.17605722
+wall_time_s: 0.172306436

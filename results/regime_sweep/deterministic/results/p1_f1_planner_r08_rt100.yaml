@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_2, tick: 496}
   task_48: {agent: agent_1, tick: 324}
   task_49: {agent: agent_8, tick: 384}
-wall_time_s: 0.180854995
+wall_time_s: 0.175035377

@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_9, tick: 321}
   task_48: {agent: agent_4, tick: 307}
   task_49: {agent: agent_7, tick: 342}
-wall_time_s: 0.181910358
+wall_time_s: 0.178074167

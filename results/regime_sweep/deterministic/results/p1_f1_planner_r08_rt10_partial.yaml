@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_9, tick: 231}
   task_48: {agent: agent_4, tick: 217}
   task_49: {agent: agent_7, tick: 252}
-wall_time_s: 0.194061592
+wall_time_s: 0.17552373

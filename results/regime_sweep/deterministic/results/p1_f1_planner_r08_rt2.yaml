@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_2, tick: 391}
   task_48: {agent: agent_1, tick: 226}
   task_49: {agent: agent_8, tick: 275}
-wall_time_s: 0.176786324
+wall_time_s: 0.176903844

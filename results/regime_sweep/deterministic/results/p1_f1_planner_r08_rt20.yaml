@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_2, tick: 416}
   task_48: {agent: agent_1, tick: 244}
   task_49: {agent: agent_8, tick: 304}
-wall_time_s: 0.175014065
+wall_time_s: 0.171782069

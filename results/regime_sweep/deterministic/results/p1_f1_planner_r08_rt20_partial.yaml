@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_9, tick: 241}
   task_48: {agent: agent_4, tick: 227}
   task_49: {agent: agent_7, tick: 262}
-wall_time_s: 0.176330675
+wall_time_s: 0.242424419

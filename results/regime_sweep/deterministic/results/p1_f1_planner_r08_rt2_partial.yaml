@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_9, tick: 223}
   task_48: {agent: agent_4, tick: 209}
   task_49: {agent: agent_7, tick: 244}
-wall_time_s: 0.175851295
+wall_time_s: 0.176224248

@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_2, tick: 436}
   task_48: {agent: agent_1, tick: 264}
   task_49: {agent: agent_8, tick: 324}
-wall_time_s: 0.182086819
+wall_time_s: 0.191227865

@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_9, tick: 261}
   task_48: {agent: agent_4, tick: 247}
   task_49: {agent: agent_7, tick: 282}
-wall_time_s: 0.182959382
+wall_time_s: 0.178851848

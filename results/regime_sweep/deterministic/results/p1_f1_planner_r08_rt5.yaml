@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_2, tick: 401}
   task_48: {agent: agent_1, tick: 229}
   task_49: {agent: agent_8, tick: 289}
-wall_time_s: 0.188951705
+wall_time_s: 0.181565978

@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_9, tick: 226}
   task_48: {agent: agent_4, tick: 212}
   task_49: {agent: agent_7, tick: 247}
-wall_time_s: 0.177425407
+wall_time_s: 0.174218908

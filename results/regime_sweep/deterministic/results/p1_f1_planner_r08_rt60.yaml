@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_2, tick: 456}
   task_48: {agent: agent_1, tick: 284}
   task_49: {agent: agent_8, tick: 344}
-wall_time_s: 0.17398368
+wall_time_s: 0.216483996

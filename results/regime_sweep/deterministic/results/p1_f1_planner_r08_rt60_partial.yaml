@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_9, tick: 281}
   task_48: {agent: agent_4, tick: 267}
   task_49: {agent: agent_7, tick: 302}
-wall_time_s: 0.177593355
+wall_time_s: 0.17483845

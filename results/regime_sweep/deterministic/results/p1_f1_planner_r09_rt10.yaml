@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_6, tick: 142}
   task_48: {agent: agent_1, tick: 220}
   task_49: {agent: agent_8, tick: 58}
-wall_time_s: 0.191296007
+wall_time_s: 0.173325345

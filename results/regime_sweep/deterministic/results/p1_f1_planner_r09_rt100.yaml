@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_6, tick: 232}
   task_48: {agent: agent_1, tick: 310}
   task_49: {agent: agent_8, tick: 58}
-wall_time_s: 0.171577141
+wall_time_s: 0.169991518

@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_6, tick: 232}
   task_48: {agent: agent_4, tick: 273}
   task_49: {agent: agent_8, tick: 58}
-wall_time_s: 0.170658486
+wall_time_s: 0.173386446

@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_6, tick: 152}
   task_48: {agent: agent_4, tick: 193}
   task_49: {agent: agent_8, tick: 58}
-wall_time_s: 0.36048763
+wall_time_s: 0.176568698

@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_6, tick: 192}
   task_48: {agent: agent_4, tick: 233}
   task_49: {agent: agent_8, tick: 58}
-wall_time_s: 0.17556391
+wall_time_s: 0.171636464

@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_9, tick: 208}
   task_48: {agent: agent_1, tick: 341}
   task_49: {agent: agent_8, tick: 23}
-wall_time_s: 0.218500822
+wall_time_s: 0.172377111

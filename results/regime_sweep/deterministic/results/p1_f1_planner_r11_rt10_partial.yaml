@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_2, tick: 331}
   task_48: {agent: agent_4, tick: 285}
   task_49: {agent: agent_7, tick: 141}
-wall_time_s: 0.306822652
+wall_time_s: 0.165668837

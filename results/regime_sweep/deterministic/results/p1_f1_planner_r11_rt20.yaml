@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_9, tick: 367}
   task_48: {agent: agent_4, tick: 295}
   task_49: {agent: agent_7, tick: 141}
-wall_time_s: 0.202430259
+wall_time_s: 0.171069654

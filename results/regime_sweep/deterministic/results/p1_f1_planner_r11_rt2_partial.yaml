@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_2, tick: 323}
   task_48: {agent: agent_4, tick: 277}
   task_49: {agent: agent_7, tick: 141}
-wall_time_s: 0.235565907
+wall_time_s: 0.167801214

@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_2, tick: 381}
   task_48: {agent: agent_4, tick: 335}
   task_49: {agent: agent_7, tick: 141}
-wall_time_s: 0.345698545
+wall_time_s: 0.170990688

@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_0, tick: 355}
   task_48: {agent: agent_5, tick: 107}
   task_49: {agent: agent_8, tick: 358}
-wall_time_s: 1.404847997
+wall_time_s: 0.214291609

@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_0, tick: 445}
   task_48: {agent: agent_5, tick: 107}
   task_49: {agent: agent_8, tick: 448}
-wall_time_s: 0.682170938
+wall_time_s: 0.553762121

@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_0, tick: 347}
   task_48: {agent: agent_5, tick: 107}
   task_49: {agent: agent_8, tick: 350}
-wall_time_s: 0.526371535
+wall_time_s: 0.223757496

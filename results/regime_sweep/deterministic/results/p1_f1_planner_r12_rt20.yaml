@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_0, tick: 365}
   task_48: {agent: agent_5, tick: 107}
   task_49: {agent: agent_8, tick: 368}
-wall_time_s: 1.002398533
+wall_time_s: 0.270169429

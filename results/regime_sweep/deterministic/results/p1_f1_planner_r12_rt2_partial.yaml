@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_0, tick: 243}
   task_48: {agent: agent_5, tick: 107}
   task_49: {agent: agent_3, tick: 197}
-wall_time_s: 0.493372009
+wall_time_s: 0.246903196

@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_0, tick: 281}
   task_48: {agent: agent_5, tick: 107}
   task_49: {agent: agent_3, tick: 235}
-wall_time_s: 0.46722547
+wall_time_s: 0.192877478

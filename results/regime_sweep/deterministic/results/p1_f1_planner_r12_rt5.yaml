@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_0, tick: 350}
   task_48: {agent: agent_5, tick: 107}
   task_49: {agent: agent_8, tick: 353}
-wall_time_s: 0.518413186
+wall_time_s: 0.27315864

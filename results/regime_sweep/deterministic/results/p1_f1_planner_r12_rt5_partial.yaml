@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_0, tick: 246}
   task_48: {agent: agent_5, tick: 107}
   task_49: {agent: agent_3, tick: 200}
-wall_time_s: 1.040892247
+wall_time_s: 0.359991625

@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_9, tick: 51}
   task_48: {agent: agent_0, tick: 350}
   task_49: {agent: agent_5, tick: 160}
-wall_time_s: 1.210954675
+wall_time_s: 0.274272685

@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_9, tick: 51}
   task_48: {agent: agent_0, tick: 440}
   task_49: {agent: agent_5, tick: 250}
-wall_time_s: 0.373695819
+wall_time_s: 0.179212407

@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_9, tick: 51}
   task_48: {agent: agent_1, tick: 358}
   task_49: {agent: agent_3, tick: 369}
-wall_time_s: 0.405559735
+wall_time_s: 0.202113065

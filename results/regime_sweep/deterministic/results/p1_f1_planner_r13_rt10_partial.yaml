@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_9, tick: 51}
   task_48: {agent: agent_1, tick: 268}
   task_49: {agent: agent_3, tick: 279}
-wall_time_s: 1.460616565
+wall_time_s: 0.265618065

@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_9, tick: 51}
   task_48: {agent: agent_0, tick: 360}
   task_49: {agent: agent_5, tick: 170}
-wall_time_s: 1.26092988
+wall_time_s: 0.37242021

@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_9, tick: 51}
   task_48: {agent: agent_0, tick: 380}
   task_49: {agent: agent_5, tick: 190}
-wall_time_s: 0.327597225
+wall_time_s: 0.786049344

@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_9, tick: 51}
   task_48: {agent: agent_0, tick: 345}
   task_49: {agent: agent_5, tick: 155}
-wall_time_s: 1.545598144
+wall_time_s: 0.244595113

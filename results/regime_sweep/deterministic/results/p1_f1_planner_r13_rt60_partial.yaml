@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_9, tick: 51}
   task_48: {agent: agent_1, tick: 318}
   task_49: {agent: agent_3, tick: 329}
-wall_time_s: 0.327831882
+wall_time_s: 0.381516554

@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_6, tick: 45}
   task_48: {agent: agent_4, tick: 175}
   task_49: {agent: agent_6, tick: 362}
-wall_time_s: 0.393110289
+wall_time_s: 0.162352677

@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_6, tick: 45}
   task_48: {agent: agent_4, tick: 175}
   task_49: {agent: agent_6, tick: 327}
-wall_time_s: 0.319153371
+wall_time_s: 0.20722175

@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_9, tick: 290}
   task_48: {agent: agent_5, tick: 63}
   task_49: {agent: agent_7, tick: 449}
-wall_time_s: 0.373521671
+wall_time_s: 0.350348125

@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_9, tick: 247}
   task_48: {agent: agent_5, tick: 63}
   task_49: {agent: agent_3, tick: 259}
-wall_time_s: 0.364623459
+wall_time_s: 0.380515397

@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_9, tick: 157}
   task_48: {agent: agent_5, tick: 63}
   task_49: {agent: agent_3, tick: 169}
-wall_time_s: 0.376593831
+wall_time_s: 0.32637171

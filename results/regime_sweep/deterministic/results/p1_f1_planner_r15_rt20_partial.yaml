@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_9, tick: 167}
   task_48: {agent: agent_5, tick: 63}
   task_49: {agent: agent_3, tick: 179}
-wall_time_s: 0.232651046
+wall_time_s: 0.187247521

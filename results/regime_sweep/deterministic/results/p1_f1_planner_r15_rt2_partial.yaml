@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_9, tick: 149}
   task_48: {agent: agent_5, tick: 63}
   task_49: {agent: agent_3, tick: 161}
-wall_time_s: 0.377382589
+wall_time_s: 0.180599166

@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_9, tick: 187}
   task_48: {agent: agent_5, tick: 63}
   task_49: {agent: agent_3, tick: 199}
-wall_time_s: 0.270707015
+wall_time_s: 0.543323743

@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_9, tick: 51}
   task_48: {agent: agent_1, tick: 253}
   task_49: {agent: agent_7, tick: 374}
-wall_time_s: 0.507969375
+wall_time_s: 0.198998482

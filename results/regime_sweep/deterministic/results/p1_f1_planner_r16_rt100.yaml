@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_9, tick: 51}
   task_48: {agent: agent_1, tick: 343}
   task_49: {agent: agent_7, tick: 464}
-wall_time_s: 0.176500627
+wall_time_s: 0.173728221

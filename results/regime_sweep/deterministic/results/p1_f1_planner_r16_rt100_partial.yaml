@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_9, tick: 51}
   task_48: {agent: agent_1, tick: 394}
   task_49: {agent: agent_7, tick: 250}
-wall_time_s: 0.177952847
+wall_time_s: 0.174623126

@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_9, tick: 51}
   task_48: {agent: agent_1, tick: 283}
   task_49: {agent: agent_7, tick: 404}
-wall_time_s: 0.683005943
+wall_time_s: 0.178197961

@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_2, tick: 72}
   task_48: {agent: agent_0, tick: 457}
   task_49: {agent: agent_7, tick: 408}
-wall_time_s: 0.180484957
+wall_time_s: 0.167071484

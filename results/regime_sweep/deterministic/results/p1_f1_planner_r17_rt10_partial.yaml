@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_2, tick: 72}
   task_48: {agent: agent_0, tick: 367}
   task_49: {agent: agent_7, tick: 318}
-wall_time_s: 0.300755196
+wall_time_s: 0.238527719

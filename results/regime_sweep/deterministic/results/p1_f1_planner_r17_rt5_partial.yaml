@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_2, tick: 72}
   task_48: {agent: agent_0, tick: 362}
   task_49: {agent: agent_7, tick: 313}
-wall_time_s: 0.199164359
+wall_time_s: 0.191666725

@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_2, tick: 284}
   task_48: {agent: agent_4, tick: 390}
   task_49: {agent: agent_6, tick: 94}
-wall_time_s: 0.326570965
+wall_time_s: 0.167358759

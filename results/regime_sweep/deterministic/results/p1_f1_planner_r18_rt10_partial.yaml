@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_0, tick: 247}
   task_48: {agent: agent_1, tick: 280}
   task_49: {agent: agent_6, tick: 94}
-wall_time_s: 0.382695205
+wall_time_s: 0.172355659

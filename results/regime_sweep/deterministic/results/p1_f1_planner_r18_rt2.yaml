@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_2, tick: 186}
   task_48: {agent: agent_4, tick: 233}
   task_49: {agent: agent_6, tick: 94}
-wall_time_s: 0.318469959
+wall_time_s: 0.172429844

@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_0, tick: 257}
   task_48: {agent: agent_1, tick: 290}
   task_49: {agent: agent_6, tick: 94}
-wall_time_s: 0.347234855
+wall_time_s: 0.171791523

@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_2, tick: 224}
   task_48: {agent: agent_4, tick: 330}
   task_49: {agent: agent_6, tick: 94}
-wall_time_s: 0.208878704
+wall_time_s: 0.17016142

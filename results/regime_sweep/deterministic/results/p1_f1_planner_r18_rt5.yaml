@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_2, tick: 189}
   task_48: {agent: agent_4, tick: 295}
   task_49: {agent: agent_6, tick: 94}
-wall_time_s: 0.250291073
+wall_time_s: 0.172530979

@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_0, tick: 297}
   task_48: {agent: agent_1, tick: 330}
   task_49: {agent: agent_6, tick: 94}
-wall_time_s: 0.374397032
+wall_time_s: 0.175790775

@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_9, tick: 112}
   task_48: {agent: agent_1, tick: 418}
   task_49: {agent: agent_3, tick: 133}
-wall_time_s: 0.182324321
+wall_time_s: 0.169334275

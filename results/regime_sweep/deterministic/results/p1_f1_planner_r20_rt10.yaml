@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_9, tick: 222}
   task_48: {agent: agent_1, tick: 211}
   task_49: {agent: agent_3, tick: 142}
-wall_time_s: 0.26482475
+wall_time_s: 0.169225283

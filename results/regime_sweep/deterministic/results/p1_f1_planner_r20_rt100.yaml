@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_9, tick: 312}
   task_48: {agent: agent_1, tick: 301}
   task_49: {agent: agent_3, tick: 232}
-wall_time_s: 0.338495138
+wall_time_s: 0.170123994

@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_0, tick: 406}
   task_48: {agent: agent_1, tick: 301}
   task_49: {agent: agent_7, tick: 268}
-wall_time_s: 0.340668421
+wall_time_s: 0.170813655

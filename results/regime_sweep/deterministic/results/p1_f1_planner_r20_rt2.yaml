@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_9, tick: 214}
   task_48: {agent: agent_1, tick: 203}
   task_49: {agent: agent_3, tick: 134}
-wall_time_s: 0.305659284
+wall_time_s: 0.17526336

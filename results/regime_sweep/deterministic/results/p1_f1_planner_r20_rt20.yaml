@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_9, tick: 232}
   task_48: {agent: agent_1, tick: 221}
   task_49: {agent: agent_3, tick: 152}
-wall_time_s: 0.198641298
+wall_time_s: 0.173676284

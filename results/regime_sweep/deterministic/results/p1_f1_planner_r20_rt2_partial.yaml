@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_0, tick: 308}
   task_48: {agent: agent_1, tick: 203}
   task_49: {agent: agent_7, tick: 170}
-wall_time_s: 0.265857799
+wall_time_s: 0.171034893

@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_9, tick: 252}
   task_48: {agent: agent_1, tick: 241}
   task_49: {agent: agent_3, tick: 172}
-wall_time_s: 0.251301213
+wall_time_s: 0.172735171

@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_0, tick: 346}
   task_48: {agent: agent_1, tick: 241}
   task_49: {agent: agent_7, tick: 208}
-wall_time_s: 0.224058271
+wall_time_s: 0.17251177

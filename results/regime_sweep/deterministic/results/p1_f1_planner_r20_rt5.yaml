@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_9, tick: 217}
   task_48: {agent: agent_1, tick: 206}
   task_49: {agent: agent_3, tick: 137}
-wall_time_s: 0.298976913
+wall_time_s: 0.186904513

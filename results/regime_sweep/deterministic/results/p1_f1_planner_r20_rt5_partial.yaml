@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_0, tick: 311}
   task_48: {agent: agent_1, tick: 206}
   task_49: {agent: agent_7, tick: 173}
-wall_time_s: 0.17655682
+wall_time_s: 0.171700359

@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_9, tick: 272}
   task_48: {agent: agent_1, tick: 261}
   task_49: {agent: agent_3, tick: 192}
-wall_time_s: 0.220111948
+wall_time_s: 0.170076243

@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_0, tick: 366}
   task_48: {agent: agent_1, tick: 261}
   task_49: {agent: agent_7, tick: 228}
-wall_time_s: 0.182288708
+wall_time_s: 0.174272978

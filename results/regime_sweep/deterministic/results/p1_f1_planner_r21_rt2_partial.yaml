@@ -58,4 +58,4 @@ completions:
   task_47: {agent: agent_6, tick: 89}
   task_48: {agent: agent_1, tick: 329}
   task_49: {agent: agent_3, tick: 129}
-wall_time_s: 0.333756645
+wall_time_s: 0.166722757
