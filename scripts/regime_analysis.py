@@ -139,6 +139,7 @@ def deterministic_section(rows, bad, out_dir, lines):
               "|---|---|---|---|---|---|---|---|---|---|"]
     achieved = total = 0
     misses = []
+    worse_sig = better_both = 0  # misses significantly worse than the better one; cells beating both
     for i in instances:
         for f in fails:
             for k in kinds:
@@ -150,12 +151,20 @@ def deterministic_section(rows, bad, out_dir, lines):
                     ok = med["adaptive"] <= min(med["planner"], med["glocal"])
                     achieved += ok
                     total += 1
+                    p_planner = ranksums(v["adaptive"], v["planner"]).pvalue
+                    p_glocal = ranksums(v["adaptive"], v["glocal"]).pvalue
                     if not ok:
                         misses.append((i, f, k, c, med["adaptive"] - min(med["planner"], med["glocal"])))
+                        better = "planner" if med["planner"] <= med["glocal"] else "glocal"
+                        worse_sig += (p_planner if better == "planner" else p_glocal) < 0.05
+                    better_both += (med["adaptive"] < min(med["planner"], med["glocal"]) and p_planner < 0.05 and
+                                    p_glocal < 0.05)
                     lines.append("| %d | %d | %s | %d | %.0f | %.0f | %.0f | %s | %.2g | %.2g |" % (
                         i, f, k, c, med["adaptive"], med["planner"], med["glocal"], "yes" if ok else "**no**",
-                        ranksums(v["adaptive"], v["planner"]).pvalue, ranksums(v["adaptive"], v["glocal"]).pvalue))
-    lines += ["", "**Adaptive achieves %d of %d cells.**" % (achieved, total)]
+                        p_planner, p_glocal))
+    lines += ["", "**Adaptive achieves %d of %d cells.**" % (achieved, total),
+              "Of the %d missed, %d are significantly worse (p < 0.05) than the better of the two; in %d cell(s) "
+              "adaptive is significantly better than both." % (total - achieved, worse_sig, better_both)]
     if misses:
         worst = max(misses, key=lambda m: m[4])
         lines.append("Missed by %s ticks (median; worst: problem %d, %d failures, %s, cost %d: +%.0f)." % (
@@ -173,6 +182,7 @@ def fig_break_even(diffs, instances, kinds, costs, path):
     for r, k in enumerate(kinds):
         for col, i in enumerate(instances):
             ax = axes[r][col]
+            lows, highs, agents = [], [], []
             for a in ("glocal", "agents", "adaptive"):
                 pts = [(c, diffs[(i, k, c, a)]) for c in costs if diffs.get((i, k, c, a))]
                 if not pts:
@@ -181,7 +191,21 @@ def fig_break_even(diffs, instances, kinds, costs, path):
                 ys = [d[0] for _, d in pts]
                 ax.plot(xs, ys, marker="o", color=COLORS[a], label=a)
                 ax.fill_between(xs, [d[1] for _, d in pts], [d[2] for _, d in pts], color=COLORS[a], alpha=0.15)
+                if a == "agents":
+                    agents = ys
+                else:
+                    lows += [d[1] for _, d in pts]
+                    highs += [d[2] for _, d in pts]
             ax.axhline(0, color="black", linewidth=0.8)
+            if lows:
+                # Scaled to the hybrid approaches; agents-only, far below on large missions, is
+                # named where it leaves the plot.
+                lo, hi = min(lows + [0]), max(highs + [0])
+                pad = 0.1 * (hi - lo)
+                ax.set_ylim(lo - pad, hi + pad)
+                if agents and min(agents) < lo - pad:
+                    ax.text(0.02, 0.03, "agents: %+.0f to %+.0f (below)" % (min(agents), max(agents)),
+                            transform=ax.transAxes, color=COLORS["agents"], fontsize=8)
             ax.set_xscale("log")
             ax.set_xticks(costs)
             ax.set_xticklabels([str(c) for c in costs], fontsize=8)
