@@ -98,7 +98,7 @@ def deterministic_section(rows, bad, out_dir, lines):
     fails = sorted({r["failures"] for r in rows})
     runs = sorted({r["run"] for r in rows})
     lines += ["## Deterministic re-plan model: re-plan cost swept", "",
-              "%d runs ok, %d not ok (excluded; see below); problems %s, failures %s, failure kinds %s, "
+              "%d runs ok, %d not ok (excluded; their status is in runs.csv); problems %s, failures %s, failure kinds %s, "
               "re-plan costs %s ticks, %d runs per cell." % (len(rows), bad, instances, fails, kinds, costs, len(runs)),
               ""]
     # Medians and differences, failures pooled.
