@@ -42,12 +42,20 @@ def run_processes(run_id):
     return pids
 
 
-def kill_run(run_id):
-    for pid in run_processes(run_id):
-        try:
-            os.kill(pid, signal.SIGKILL)
-        except OSError:
-            pass
+def kill_run(run_id, within_s=5.0):
+    """SIGKILL every process of the run, again until none is left: a roslaunch still alive while
+    its nodes die respawns the planner (respawn="true"), and the new one must go too."""
+    deadline = time.time() + within_s
+    while True:
+        pids = run_processes(run_id)
+        for pid in pids:
+            try:
+                os.kill(pid, signal.SIGKILL)
+            except OSError:
+                pass
+        if not pids or time.time() > deadline:
+            return
+        time.sleep(0.05)  # let the kernel reap them (and roslaunch, if alive, respawn) before looking again
 
 
 class Launch:

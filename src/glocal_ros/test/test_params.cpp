@@ -97,8 +97,22 @@ TEST(RequireParams, TablesReadEverySectionKeyByType) {
   nh.setParam("agent/replan_retries", 3);
   nh.setParam("agent/replan_retry_s", 0.5);
   nh.setParam("agent/replan_timeout_s", 20.0);
+  nh.setParam("agent/seeded_reply_delay_s", 0.02);
+  nh.setParam("agent/seeded_check_s", 0.004);
+  nh.setParam("agent/replan_strategy", std::string("task_count"));
+  nh.setParam("agent/strategy_max_tasks", 7);
+  nh.setParam("agent/strategy_max_degradation", 0.2);
+  nh.setParam("agent/strategy_planner_factor", 1.5);
+  nh.setParam("agent/expected_replan_ticks", 12);
   glocal::RunConfig c;
   loadAgentParams(nh, c, {"a0", "a1"});
+  EXPECT_EQ(c.seeded_reply_delay_s, 0.02);
+  EXPECT_EQ(c.seeded_check_s, 0.004);
+  EXPECT_EQ(c.replan_strategy, glocal::ReplanStrategy::TaskCount);
+  EXPECT_EQ(c.strategy_max_tasks, 7);
+  EXPECT_EQ(c.strategy_max_degradation, 0.2);
+  EXPECT_EQ(c.strategy_planner_factor, 1.5);
+  EXPECT_EQ(c.expected_replan_ticks, 12);
   EXPECT_EQ(c.reply_policy, glocal::ReplyPolicy::First);
   EXPECT_EQ(c.reply_timeout_s, 2.0);
   EXPECT_EQ(c.willingness, -0.25);
@@ -109,7 +123,7 @@ TEST(RequireParams, TablesReadEverySectionKeyByType) {
   EXPECT_EQ(c.replan_timeout_s, 20.0);
   nh.setParam("agent/reply_policy", std::string("sometimes"));
   EXPECT_EQ(errorOf([&] { loadAgentParams(nh, c, {"a0", "a1"}); }),
-            "param /run/agent/reply_policy = 'sometimes': must be all | first");
+            "param /run/agent/reply_policy = 'sometimes': must be all | first | first_seeded");
   nh.setParam("agent/reply_policy", std::string("all"));
   EXPECT_EQ(errorOf([&] { loadAgentParams(nh, c, {"a0"}); }).rfind("param /run/agent/willingness_by_agent/a1", 0), 0u);
   nh.deleteParam("agent/willingness");
