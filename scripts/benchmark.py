@@ -214,8 +214,7 @@ def main():
             reader = csv.DictReader(f)
             old_header = reader.fieldnames != COLUMNS
             for row in reader:
-                row.setdefault("replan_ticks", "")
-                row["replan_ticks"] = row["replan_ticks"] or ""
+                row["replan_ticks"] = row.get("replan_ticks") or ""
                 row["failure_kind"] = row.get("failure_kind") or "full"
                 done[key(row)] = row
     if old_header:  # a runs.csv from before the replan_ticks and failure_kind columns

@@ -176,6 +176,19 @@ def deterministic_section(rows, bad, out_dir, lines):
     return breaks, (achieved, total)
 
 
+def style(ax, i, k, costs, ylabel, legend):
+    """The axes every panel of both figures shares: re-plan cost on a log scale."""
+    ax.set_xscale("log")
+    ax.set_xticks(costs)
+    ax.set_xticklabels([str(c) for c in costs], fontsize=8)
+    ax.set_title("problem %d, %s failures" % (i, k), fontsize=10)
+    ax.set_xlabel("re-plan cost [ticks]")
+    ax.set_ylabel(ylabel, fontsize=8)
+    ax.grid(alpha=0.3)
+    if legend:
+        ax.legend(fontsize=8)
+
+
 def fig_break_even(diffs, instances, kinds, costs, path):
     fig, axes = plt.subplots(len(kinds), len(instances), figsize=(4.3 * len(instances), 3.3 * len(kinds)),
                              squeeze=False, sharex=True)
@@ -206,15 +219,7 @@ def fig_break_even(diffs, instances, kinds, costs, path):
                 if agents and min(agents) < lo - pad:
                     ax.text(0.02, 0.03, "agents: %+.0f to %+.0f (below)" % (min(agents), max(agents)),
                             transform=ax.transAxes, color=COLORS["agents"], fontsize=8)
-            ax.set_xscale("log")
-            ax.set_xticks(costs)
-            ax.set_xticklabels([str(c) for c in costs], fontsize=8)
-            ax.set_title("problem %d, %s failures" % (i, k), fontsize=10)
-            ax.set_xlabel("re-plan cost [ticks]")
-            ax.set_ylabel("median planner − approach [ticks]", fontsize=8)
-            ax.grid(alpha=0.3)
-            if r == 0 and col == 0:
-                ax.legend(fontsize=8)
+            style(ax, i, k, costs, "median planner − approach [ticks]", r == 0 and col == 0)
     fig.suptitle("Above 0 the approach beats planner-only (95 % bootstrap bands); failures 1–3 pooled")
     fig.tight_layout()
     fig.savefig(path, dpi=110)
@@ -231,15 +236,7 @@ def fig_adaptive(g, instances, kinds, costs, path):
                 pts = [(c, statistics.median(g[(i, k, c, a)].values())) for c in costs if g.get((i, k, c, a))]
                 if pts:
                     ax.plot([c for c, _ in pts], [m for _, m in pts], marker="o", color=COLORS[a], label=a)
-            ax.set_xscale("log")
-            ax.set_xticks(costs)
-            ax.set_xticklabels([str(c) for c in costs], fontsize=8)
-            ax.set_title("problem %d, %s failures" % (i, k), fontsize=10)
-            ax.set_xlabel("re-plan cost [ticks]")
-            ax.set_ylabel("median makespan [ticks]", fontsize=8)
-            ax.grid(alpha=0.3)
-            if r == 0 and col == 0:
-                ax.legend(fontsize=8)
+            style(ax, i, k, costs, "median makespan [ticks]", r == 0 and col == 0)
     fig.suptitle("Median makespan vs re-plan cost, failures 1–3 pooled")
     fig.tight_layout()
     fig.savefig(path, dpi=110)

@@ -28,7 +28,8 @@ add_library(${PROJECT_NAME}
 )
 target_link_libraries(${PROJECT_NAME} ${catkin_LIBRARIES} ${YAML_CPP_LIBRARIES} Threads::Threads)
 
-add_executable(environment_node src/environment_main.cpp src/environment_node.cpp src/environment_node_faults.cpp)
+add_executable(environment_node src/environment_main.cpp src/environment_node.cpp src/environment_node_faults.cpp
+  src/environment_node_notices.cpp)
 target_link_libraries(environment_node ${PROJECT_NAME} ${catkin_LIBRARIES} Threads::Threads)
 add_dependencies(environment_node ${catkin_EXPORTED_TARGETS})
 

@@ -218,9 +218,8 @@ class MissionChecker(unittest.TestCase):
         self.assertEqual(sorted((f.agent, f.tick, f.kind, f.capability) for f in r.failures), sorted(self.notices))
         kind = rospy.get_param("environment/failure_kind")
         for f in r.failures:
-            self.assertEqual(f.kind, "partial" if kind == "partial" else f.kind, "failure_kind %s" % kind)
-            if kind == "full":
-                self.assertEqual(f.kind, "full")
+            if kind in ("full", "partial"):
+                self.assertEqual(f.kind, kind, "failure_kind %s" % kind)
             if f.kind == "partial":
                 self.assertIn(f.capability, self.caps[f.agent], "%s lost a capability it never had" % f.agent)
                 self.assertTrue(any(s.agent == f.agent for s in self.world(f.tick + 1).agents

@@ -24,12 +24,18 @@ void AgentCore::observeWorld(WorldView world) {
   // A capability the world state says this agent lost that it was never told of (its notice
   // failed): lose it now, as onFailure would have.
   if (self_ < static_cast<int>(world_.lost.size()) && (capabilities_ & world_.lost[self_])) {
-    capabilities_ &= ~world_.lost[self_];
-    std::vector<bool> drop(mission_.tasks.size(), false);
-    for (int task : executor_.route()) drop[task] = !glocal::canDo(capabilities_, mission_.tasks[task].capability);
-    executor_.dropCompleted(drop);
-    refreshMode();
+    loseCapabilities(world_.lost[self_]);
   }
+}
+
+void AgentCore::loseCapabilities(glocal::CapabilityMask lost) {
+  capabilities_ &= ~lost;
+  auto cannot = [&](int task) { return !glocal::canDo(capabilities_, mission_.tasks[task].capability); };
+  std::vector<bool> drop(mission_.tasks.size(), false);
+  for (int task : executor_.route()) drop[task] = cannot(task);
+  executor_.dropCompleted(drop);  // drops the marked tasks, as it does completed ones
+  won_.erase(std::remove_if(won_.begin(), won_.end(), cannot), won_.end());
+  refreshMode();
 }
 
 void AgentCore::offerPlan(PlanView plan) {
@@ -83,16 +89,8 @@ std::vector<int> AgentCore::onFailure(int failed_agent, const std::vector<int>* 
     won_.clear();
     return {};
   }
-  if (failed_agent == self_) {
-    // A partial failure of this agent: it can no longer do what needs the capability.
-    capabilities_ &= ~(glocal::CapabilityMask{1} << lost_capability);
-    std::vector<bool> drop(mission_.tasks.size(), false);
-    for (int task : *tasks) drop[task] = true;
-    executor_.dropCompleted(drop);  // drops the marked tasks, as it does completed ones
-    won_.erase(std::remove_if(won_.begin(), won_.end(), [&](int task) { return !glocal::canDo(capabilities_, mission_.tasks[task].capability); }),
-               won_.end());
-    refreshMode();
-  }
+  // A partial failure of this agent: its route's tasks needing the capability are `tasks`.
+  if (failed_agent == self_) loseCapabilities(glocal::CapabilityMask{1} << lost_capability);
   std::vector<int> pending;
   for (int task : tasks ? *tasks : world_.allocated.at(failed_agent)) {
     if (!world_.completed[task]) pending.push_back(task);

@@ -30,7 +30,7 @@ void AgentNode::loadParams(ros::NodeHandle& nh, ros::NodeHandle& nh_private) {
   params_.glocal = c.approach != glocal::Approach::Planner;
   params_.reply_policy = c.reply_policy;
   params_.reply_timeout_s = c.reply_timeout_s;
-  params_.disposition = c.willingness_by_agent.count(params_.agent) ? c.willingness_by_agent[params_.agent] : c.willingness;
+  params_.disposition = c.dispositionOf(params_.agent);
   params_.tick_s = c.tick_s;
   params_.replan = glocal::ReplanTiming::of(c);
   params_.heartbeat_period_s = c.heartbeat_period_s;
@@ -363,48 +363,6 @@ void AgentNode::onHelpRequest(const glocal_msgs::HelpRequest& request) {
 void AgentNode::onReply(const glocal_msgs::WillingnessReply& msg) {
   if (msg.requester != params_.agent || loss_->drop()) return;
   negotiator_->replies().add(msg.request_id, Reply{msg.responder, msg.willingness, msg.utility});
-}
-
-void AgentNode::workerLoop() {
-  for (;;) {
-    NegotiationJob job;
-    {
-      std::unique_lock<std::mutex> lock(job_mutex_);
-      job_cv_.wait(lock, [&] { return stopping_ || !jobs_.empty(); });
-      if (stopping_) return;
-      job = jobs_.front();
-      jobs_.pop_front();
-    }
-    const NegotiationSummary summary = negotiator_->run(job);
-    const std::string whose = job.failed_agent < 0 ? "the allocation round" : mission_.agents[job.failed_agent].name;
-    if (!summary.timed_out.empty()) {
-      ROS_WARN("%s: t_w = %.1f s passed before every reply came, for %zu task(s) of %s", params_.agent.c_str(),
-               params_.reply_timeout_s, summary.timed_out.size(), whose.c_str());
-    }
-    if (!summary.failed.empty()) {
-      ROS_INFO("%s: %zu of the tasks of %s found no helper%s", params_.agent.c_str(), summary.failed.size(),
-               whose.c_str(), summary.replan_requested ? "; re-plan requested" : "");
-    }
-    if (summary.planner_by_strategy) {
-      ROS_INFO("%s: %s sent to the planner by replan_strategy %s", params_.agent.c_str(), whose.c_str(),
-               glocal::name(params_.run.replan_strategy));
-    }
-    report(job.tick, glocal_msgs::TickReport::UPDATE);
-    // After the report, so the clock can run up to the tick the plan is due at (the planner
-    // plans from the state after the request): see the re-plan through a planner crash.
-    if (summary.replan_requested) {
-      const glocal::ReplanFollowUp follow =
-          glocal::followReplan(static_cast<glocal::ReplanPort&>(*this), job.tick, summary.replan_accepted, params_.replan_retry);
-      if (follow.requests > 0 && follow.served) {
-        ROS_WARN("%s: re-plan of tick %u served after %d more request(s)", params_.agent.c_str(), job.tick, follow.requests);
-      }
-      if (!follow.served && !negotiator_->replies().stopped()) {
-        ROS_ERROR("%s: re-plan of tick %u not served after %d more request(s); releasing the planner lock",
-                  params_.agent.c_str(), job.tick, follow.requests);
-        releasePlanner();
-      }
-    }
-  }
 }
 
 }  // namespace glocal_agent

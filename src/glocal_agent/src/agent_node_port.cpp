@@ -1,17 +1,18 @@
 // The agent node as the Negotiator's NegotiationPort: locks, assignments and re-plan requests
-// are service calls, help requests and allocations are messages (called on the worker thread).
+// are service calls, help requests and allocations are messages (called on the worker thread);
+// and the worker thread itself.
 #include <glocal_msgs/AssignTask.h>
 #include <glocal_msgs/HelpRequest.h>
 #include <glocal_msgs/LockPlanner.h>
 #include <glocal_msgs/LockTask.h>
 #include <glocal_msgs/RequestReplan.h>
 #include <glocal_msgs/TaskAllocation.h>
+#include <glocal_msgs/TickReport.h>
 
 #include <chrono>
 
 #include "glocal_agent/agent_node.h"
 
-#include "glocal_agent/repair_forecast.h"
 #include "glocal_ros/service_call.h"
 
 namespace glocal_agent {
@@ -174,10 +175,52 @@ void AgentNode::negotiationEnded() {
 }
 
 RepairDecision AgentNode::decideRepair(const NegotiationJob& job) {
-  if (!strategy_ || job.failed_agent < 0) return RepairDecision::Local;
   std::lock_guard<std::mutex> lock(core_mutex_);
-  return strategy_->decide(forecastRepair(mission_, core_->world(), job.pending, job.failed_agent, job.lost_capability,
-                                          dispositions_));
+  return glocal_agent::decideRepair(strategy_.get(), mission_, core_->world(), job.pending, job.failed_agent,
+                                    job.lost_capability, dispositions_);
+}
+
+// The worker thread: runs each negotiation job, reports the tick, follows up a re-plan.
+void AgentNode::workerLoop() {
+  for (;;) {
+    NegotiationJob job;
+    {
+      std::unique_lock<std::mutex> lock(job_mutex_);
+      job_cv_.wait(lock, [&] { return stopping_ || !jobs_.empty(); });
+      if (stopping_) return;
+      job = jobs_.front();
+      jobs_.pop_front();
+    }
+    const NegotiationSummary summary = negotiator_->run(job);
+    const std::string whose = job.failed_agent < 0 ? "the allocation round" : mission_.agents[job.failed_agent].name;
+    if (!summary.timed_out.empty()) {
+      ROS_WARN("%s: t_w = %.1f s passed before every reply came, for %zu task(s) of %s", params_.agent.c_str(),
+               params_.reply_timeout_s, summary.timed_out.size(), whose.c_str());
+    }
+    if (!summary.failed.empty()) {
+      ROS_INFO("%s: %zu of the tasks of %s found no helper%s", params_.agent.c_str(), summary.failed.size(),
+               whose.c_str(), summary.replan_requested ? "; re-plan requested" : "");
+    }
+    if (summary.planner_by_strategy) {
+      ROS_INFO("%s: %s sent to the planner by replan_strategy %s", params_.agent.c_str(), whose.c_str(),
+               glocal::name(params_.run.replan_strategy));
+    }
+    report(job.tick, glocal_msgs::TickReport::UPDATE);
+    // After the report, so the clock can run up to the tick the plan is due at (the planner
+    // plans from the state after the request): see the re-plan through a planner crash.
+    if (summary.replan_requested) {
+      const glocal::ReplanFollowUp follow =
+          glocal::followReplan(static_cast<glocal::ReplanPort&>(*this), job.tick, summary.replan_accepted, params_.replan_retry);
+      if (follow.requests > 0 && follow.served) {
+        ROS_WARN("%s: re-plan of tick %u served after %d more request(s)", params_.agent.c_str(), job.tick, follow.requests);
+      }
+      if (!follow.served && !negotiator_->replies().stopped()) {
+        ROS_ERROR("%s: re-plan of tick %u not served after %d more request(s); releasing the planner lock",
+                  params_.agent.c_str(), job.tick, follow.requests);
+        releasePlanner();
+      }
+    }
+  }
 }
 
 }  // namespace glocal_agent

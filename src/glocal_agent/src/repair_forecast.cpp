@@ -90,8 +90,7 @@ namespace glocal_agent {
 std::vector<double> teamDispositions(const glocal::Mission& mission, const glocal::RunConfig& config) {
   std::vector<double> w;
   for (const auto& agent : mission.agents) {
-    const auto own = config.willingness_by_agent.find(agent.name);
-    w.push_back(own != config.willingness_by_agent.end() ? own->second : config.willingness);
+    w.push_back(config.dispositionOf(agent.name));
   }
   return w;
 }

@@ -3,6 +3,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
+#include <initializer_list>
 #include <set>
 #include <sstream>
 #include <stdexcept>
@@ -20,8 +21,24 @@ namespace {
 }
 std::string num(double v) { return shortestDouble(v); }
 
+// Each enum's names, once: parsing and printing both read these tables.
 template <typename E>
-E parseOne(const std::string& key, const std::string& text, const std::vector<std::pair<const char*, E>>& names) {
+using Names = std::initializer_list<std::pair<const char*, E>>;
+constexpr Names<Approach> kApproaches = {{"glocal", Approach::Glocal}, {"planner", Approach::Planner},
+                                         {"agents", Approach::Agents}, {"adaptive", Approach::Adaptive}};
+constexpr Names<ReplanModel> kReplanModels = {{"deterministic", ReplanModel::Deterministic},
+                                              {"realtime", ReplanModel::Realtime}};
+constexpr Names<ReplyPolicy> kReplyPolicies = {{"all", ReplyPolicy::All}, {"first", ReplyPolicy::First},
+                                               {"first_seeded", ReplyPolicy::FirstSeeded}};
+constexpr Names<FailureKind> kFailureKinds = {{"full", FailureKind::Full}, {"partial", FailureKind::Partial},
+                                              {"mixed", FailureKind::Mixed}};
+constexpr Names<ReplanStrategy> kReplanStrategies = {{"paper", ReplanStrategy::Paper},
+                                                     {"task_count", ReplanStrategy::TaskCount},
+                                                     {"makespan", ReplanStrategy::Makespan},
+                                                     {"latency", ReplanStrategy::Latency}};
+
+template <typename E>
+E parseOne(const std::string& key, const std::string& text, Names<E> names) {
   std::string list;
   for (const auto& [n, value] : names) {
     if (text == n) return value;
@@ -29,62 +46,33 @@ E parseOne(const std::string& key, const std::string& text, const std::vector<st
   }
   bad(key, text, "must be " + list);
 }
+template <typename E>
+const char* nameOf(E value, Names<E> names) {
+  for (const auto& [n, v] : names) {
+    if (v == value) return n;
+  }
+  return "?";
+}
 }  // namespace
 
-Approach parseApproach(const std::string& key, const std::string& text) {
-  return parseOne<Approach>(key, text, {{"glocal", Approach::Glocal}, {"planner", Approach::Planner},
-                                        {"agents", Approach::Agents}, {"adaptive", Approach::Adaptive}});
-}
+Approach parseApproach(const std::string& key, const std::string& text) { return parseOne(key, text, kApproaches); }
 ReplanModel parseReplanModel(const std::string& key, const std::string& text) {
-  return parseOne<ReplanModel>(key, text, {{"deterministic", ReplanModel::Deterministic}, {"realtime", ReplanModel::Realtime}});
+  return parseOne(key, text, kReplanModels);
 }
 ReplyPolicy parseReplyPolicy(const std::string& key, const std::string& text) {
-  return parseOne<ReplyPolicy>(key, text, {{"all", ReplyPolicy::All}, {"first", ReplyPolicy::First},
-                                           {"first_seeded", ReplyPolicy::FirstSeeded}});
+  return parseOne(key, text, kReplyPolicies);
 }
 FailureKind parseFailureKind(const std::string& key, const std::string& text) {
-  return parseOne<FailureKind>(key, text, {{"full", FailureKind::Full}, {"partial", FailureKind::Partial},
-                                           {"mixed", FailureKind::Mixed}});
+  return parseOne(key, text, kFailureKinds);
 }
 ReplanStrategy parseReplanStrategy(const std::string& key, const std::string& text) {
-  return parseOne<ReplanStrategy>(key, text, {{"paper", ReplanStrategy::Paper}, {"task_count", ReplanStrategy::TaskCount},
-                                              {"makespan", ReplanStrategy::Makespan}, {"latency", ReplanStrategy::Latency}});
+  return parseOne(key, text, kReplanStrategies);
 }
-const char* name(Approach a) {
-  switch (a) {
-    case Approach::Glocal: return "glocal";
-    case Approach::Planner: return "planner";
-    case Approach::Agents: return "agents";
-    case Approach::Adaptive: return "adaptive";
-  }
-  return "?";
-}
-const char* name(ReplanModel m) { return m == ReplanModel::Deterministic ? "deterministic" : "realtime"; }
-const char* name(ReplyPolicy p) {
-  switch (p) {
-    case ReplyPolicy::All: return "all";
-    case ReplyPolicy::First: return "first";
-    case ReplyPolicy::FirstSeeded: return "first_seeded";
-  }
-  return "?";
-}
-const char* name(FailureKind k) {
-  switch (k) {
-    case FailureKind::Full: return "full";
-    case FailureKind::Partial: return "partial";
-    case FailureKind::Mixed: return "mixed";
-  }
-  return "?";
-}
-const char* name(ReplanStrategy s) {
-  switch (s) {
-    case ReplanStrategy::Paper: return "paper";
-    case ReplanStrategy::TaskCount: return "task_count";
-    case ReplanStrategy::Makespan: return "makespan";
-    case ReplanStrategy::Latency: return "latency";
-  }
-  return "?";
-}
+const char* name(Approach a) { return nameOf(a, kApproaches); }
+const char* name(ReplanModel m) { return nameOf(m, kReplanModels); }
+const char* name(ReplyPolicy p) { return nameOf(p, kReplyPolicies); }
+const char* name(FailureKind k) { return nameOf(k, kFailureKinds); }
+const char* name(ReplanStrategy s) { return nameOf(s, kReplanStrategies); }
 
 void validateSystem(const RunConfig& c) {
   if (!std::isfinite(c.tick_s) || c.tick_s <= 0) bad("tick_s", num(c.tick_s), "must be > 0 seconds");

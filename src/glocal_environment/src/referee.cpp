@@ -137,9 +137,8 @@ void Referee::allocationRound(std::uint32_t t, TickOutcome& out) {
   for (int task : unplaced) {
     bool someone = false;
     for (int a : world_.liveAgents()) {
-      const auto own = config_.willingness_by_agent.find(mission_.agents[a].name);
-      const double w = own != config_.willingness_by_agent.end() ? own->second : config_.willingness;
-      someone = someone || (glocal::canDo(world_.capabilities(a), mission_.tasks[task].capability) && w >= 0);
+      someone = someone || (glocal::canDo(world_.capabilities(a), mission_.tasks[task].capability) &&
+                            config_.dispositionOf(mission_.agents[a].name) >= 0);
     }
     if (!someone) {
       abort_ = "no live agent is capable of and willing to take " + mission_.tasks[task].name +

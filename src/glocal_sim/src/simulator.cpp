@@ -53,9 +53,8 @@ class Simulator::Port : public glocal_agent::NegotiationPort {
   void negotiationStarted() override { sim_.agents_[self_]->stateMachine().negotiationStarted(); }
   void negotiationEnded() override { sim_.agents_[self_]->stateMachine().negotiationEnded(); }
   glocal_agent::RepairDecision decideRepair(const glocal_agent::NegotiationJob& job) override {
-    if (!sim_.strategy_ || job.failed_agent < 0) return glocal_agent::RepairDecision::Local;
-    return sim_.strategy_->decide(glocal_agent::forecastRepair(sim_.mission_, sim_.agents_[self_]->world(), job.pending,
-                                                               job.failed_agent, job.lost_capability, sim_.dispositions_));
+    return glocal_agent::decideRepair(sim_.strategy_.get(), sim_.mission_, sim_.agents_[self_]->world(), job.pending,
+                                      job.failed_agent, job.lost_capability, sim_.dispositions_);
   }
 
  private:
@@ -199,9 +198,7 @@ void Simulator::run(std::uint32_t max_ticks) {
       // no longer do) before anyone negotiates; the tasks named where the paper's rule (the
       // victim's allocation in the world view) does not apply.
       const int victim = out.failed_agent ? *out.failed_agent : -1;
-      const bool partial = out.kind == glocal_environment::FailureExtent::Partial;
-      const bool named = out.cause != glocal_environment::FailureCause::Injected || partial || out.allocation_round;
-      const std::vector<int>* tasks = named ? &out.repair_tasks : nullptr;
+      const std::vector<int>* tasks = out.namesTasks() ? &out.repair_tasks : nullptr;
       std::vector<int> victim_pending;
       if (victim >= 0) victim_pending = agents_[victim]->onFailure(victim, tasks, out.capability);
       for (std::size_t a = 0; a < agents_.size(); ++a) {

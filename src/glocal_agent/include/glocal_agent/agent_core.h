@@ -75,6 +75,8 @@ class AgentCore {
 
  private:
   bool replanPendingForMe() const;
+  // A partial failure: drop `lost` and every task of the route (or won) that needs it.
+  void loseCapabilities(glocal::CapabilityMask lost);
   void refreshMode();
 
   const glocal::Mission& mission_;

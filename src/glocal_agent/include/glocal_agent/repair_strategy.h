@@ -62,4 +62,10 @@ class LatencyStrategy : public RepairStrategy {
 // real-time one, times tick_s); glocal → paper; planner and agents take no such decision (null).
 std::unique_ptr<RepairStrategy> makeRepairStrategy(const glocal::RunConfig& config);
 
+// The decision of a NegotiationPort for one job, from this agent's world view: Local without a
+// strategy or for an allocation round (failed_agent < 0), else the strategy on the forecast.
+RepairDecision decideRepair(const RepairStrategy* strategy, const glocal::Mission& mission, const WorldView& world,
+                            const std::vector<int>& tasks, int failed_agent, int lost_capability,
+                            const std::vector<double>& dispositions);
+
 }  // namespace glocal_agent

@@ -78,6 +78,12 @@ struct RunConfig {
   // clock.yaml (clock/)
   double max_rate_hz = 0.0;                 // [ticks per wall second], 0 = no limit
   std::vector<std::string> clock_observers; // clock/observers: READY awaited before tick 0
+
+  // w_i(t) of `agent`: its willingness_by_agent entry, else willingness.
+  double dispositionOf(const std::string& agent) const {
+    const auto own = willingness_by_agent.find(agent);
+    return own != willingness_by_agent.end() ? own->second : willingness;
+  }
 };
 
 // The parameter tables: every key of a section (as in its defaults file) with the member it

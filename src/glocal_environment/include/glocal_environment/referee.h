@@ -43,6 +43,12 @@ struct TickOutcome {
   // Approach agents (docs/design.md §11): no failure, but an allocation round — every live agent
   // negotiates repair_tasks (at tick 0 every task; later the tasks a round left unplaced).
   bool allocation_round = false;
+  // Whether the notices name the tasks to negotiate (repair_tasks): always, except for the
+  // paper's injected full failure, where every agent takes the victim's allocation from its
+  // own world view.
+  bool namesTasks() const {
+    return cause != FailureCause::Injected || kind == FailureExtent::Partial || allocation_round;
+  }
   std::string aborted;                            // with finished: why the mission had to stop
 };
 
