@@ -19,3 +19,8 @@ message_loss: 0.0
 # agent's state until the tick's world state comes, the world state until the next tick, a help
 # request until every reply is in), > 0. Default: 0.05.
 resend_s: 0.05
+# Wall seconds between two checks of a node's subscriptions against the publishers the master
+# lists, > 0. roscpp never retries a link whose negotiation failed (a refused XML-RPC call, e.g.
+# under load at start-up); a subscription short of links in two checks in a row is made anew.
+# Agents, environment and clock check until they start, the planner for good. Default: 2.0.
+relink_check_s: 2.0

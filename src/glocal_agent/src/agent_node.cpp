@@ -53,22 +53,32 @@ AgentNode::AgentNode(ros::NodeHandle& nh, ros::NodeHandle& nh_private) : nh_(nh)
   help_pub_ = nh_.advertise<glocal_msgs::HelpRequest>("help_request", 64);
   reply_pub_ = nh_.advertise<glocal_msgs::WillingnessReply>("willingness_reply", 64);
   allocation_pub_ = nh_.advertise<glocal_msgs::TaskAllocation>("task_allocation", 64);
-  tick_sub_ = nh_.subscribe("tick", 4, &AgentNode::onTick, this, ros::TransportHints().tcpNoDelay());
-  world_sub_ = nh_.subscribe("world_state", 4, &AgentNode::onWorld, this, ros::TransportHints().tcpNoDelay());
-  plan_sub_ = nh_.subscribe("plan", 4, &AgentNode::onPlan, this, ros::TransportHints().tcpNoDelay());
-  help_sub_ = nh_.subscribe("help_request", 256, &AgentNode::onHelpRequest, this, ros::TransportHints().tcpNoDelay());
-  reply_sub_ = nh_.subscribe("willingness_reply", 1024, &AgentNode::onReply, this, ros::TransportHints().tcpNoDelay());
+  link_watch_ = std::make_unique<glocal_ros::LinkWatch>(nh_, params_.run.relink_check_s, params_.agent);
+  const ros::TransportHints fast = ros::TransportHints().tcpNoDelay();
+  link_watch_->watch(tick_sub_, [this, fast] { return nh_.subscribe("tick", 4, &AgentNode::onTick, this, fast); });
+  link_watch_->watch(world_sub_, [this, fast] { return nh_.subscribe("world_state", 4, &AgentNode::onWorld, this, fast); });
+  link_watch_->watch(plan_sub_, [this, fast] { return nh_.subscribe("plan", 4, &AgentNode::onPlan, this, fast); });
+  link_watch_->watch(help_sub_, [this, fast] {
+    return nh_.subscribe("help_request", 256, &AgentNode::onHelpRequest, this, fast);
+  });
+  link_watch_->watch(reply_sub_, [this, fast] {
+    return nh_.subscribe("willingness_reply", 1024, &AgentNode::onReply, this, fast);
+  });
   notify_srv_ = nh_.advertiseService(params_.agent + "/notify_failure", &AgentNode::onNotifyFailure, this);
   // Before tick 0 only: the environment reports a peer that died as LEAVING on its behalf; the
   // links to it will never all be up, so readiness must not wait for them.
-  gone_sub_ = nh_.subscribe<glocal_msgs::TickReport>("tick_report", n * 4, [this](const glocal_msgs::TickReport::ConstPtr& r) {
-    if (!ready_ && r->kind == glocal_msgs::TickReport::LEAVING && r->reporter != params_.agent) gone_.insert(r->reporter);
+  link_watch_->watch(gone_sub_, [this, n] {
+    return nh_.subscribe<glocal_msgs::TickReport>("tick_report", n * 4, [this](const glocal_msgs::TickReport::ConstPtr& r) {
+      if (!ready_ && r->kind == glocal_msgs::TickReport::LEAVING && r->reporter != params_.agent) gone_.insert(r->reporter);
+    });
   });
   assign_srv_ = nh_.advertiseService(params_.agent + "/assign_task", &AgentNode::onAssignTask, this);
   // Liveness (README "Faults"): heartbeats from the main spinner, so a hung process goes silent;
   // and a link from the environment, which it sees drop when this process dies.
   heartbeat_pub_ = nh_.advertise<glocal_msgs::Heartbeat>("heartbeat", n * 2);
-  liveness_sub_ = nh_.subscribe(params_.agent + "/liveness", 1, +[](const glocal_msgs::Heartbeat&) {});
+  link_watch_->watch(liveness_sub_, [this] {
+    return nh_.subscribe(params_.agent + "/liveness", 1, +[](const glocal_msgs::Heartbeat&) {});
+  });
   heartbeat_timer_ = nh_.createWallTimer(ros::WallDuration(params_.heartbeat_period_s), [this](const ros::WallTimerEvent&) {
     glocal_msgs::Heartbeat beat;
     beat.agent = params_.agent;
@@ -132,6 +142,7 @@ void AgentNode::checkReady(const ros::WallTimerEvent&) {
   need(reply_pub_.getNumSubscribers() >= live, "willingness_reply subscribers");
   need(help_sub_.getNumPublishers() >= live, "help_request publishers");
   need(reply_sub_.getNumPublishers() >= live, "willingness_reply publishers");
+  need(liveness_sub_.getNumPublishers() > 0, "liveness link");
   std::vector<std::string> services = {"lock_task", "lock_planner", "request_replan"};
   for (std::size_t a = 0; a < n; ++a) {
     if (static_cast<int>(a) != self_ && !gone_.count(mission_.agents[a].name)) {
@@ -153,6 +164,7 @@ void AgentNode::checkReady(const ros::WallTimerEvent&) {
   // (glocal_ros/service_call.h): their servers may die, hang or respawn.
   ready_ = true;
   ready_timer_.stop();
+  link_watch_->stop();  // every link is up; a subscription made anew now could miss a message
   gone_sub_.shutdown();  // from tick 0 on, a death is a failure the world state reports
   report(0, glocal_msgs::TickReport::READY);
 }

@@ -27,8 +27,15 @@ ClockNode::ClockNode(ros::NodeHandle& nh, ros::NodeHandle& nh_private) : nh_(nh)
   tick_pub_ = nh_.advertise<glocal_msgs::Tick>("tick", 1, /*latch=*/true);
   clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>("/clock", 1, /*latch=*/true);
   // Reports of every participant for one tick must all be kept: queue = participants * 4.
-  report_sub_ = nh_.subscribe("tick_report", participants.size() * 4, &ClockNode::onReport, this, ros::TransportHints().tcpNoDelay());
-  plan_sub_ = nh_.subscribe("plan", 4, &ClockNode::onPlan, this, ros::TransportHints().tcpNoDelay());
+  // A READY lost with a link that never formed would hold tick 0 for good; made anew, the
+  // subscription gets every participant's latched READY again (TickBarrier::ready is idempotent).
+  link_watch_ = std::make_unique<glocal_ros::LinkWatch>(nh_, c.relink_check_s, "clock");
+  const ros::TransportHints fast = ros::TransportHints().tcpNoDelay();
+  const std::size_t queue = participants.size() * 4;
+  link_watch_->watch(report_sub_, [this, queue, fast] {
+    return nh_.subscribe("tick_report", queue, &ClockNode::onReport, this, fast);
+  });
+  link_watch_->watch(plan_sub_, [this, fast] { return nh_.subscribe("plan", 4, &ClockNode::onPlan, this, fast); });
   // Until tick 0, say now and then whom the clock is waiting for (diagnosing a run that never starts).
   wait_log_timer_ = nh_.createWallTimer(ros::WallDuration(10.0), [this](const ros::WallTimerEvent&) {
     if (barrier_->started()) {
@@ -73,10 +80,12 @@ void ClockNode::maybeStart() {
   if (!plan_received_ || !all_ready_) {
     std::string waiting;
     for (const auto& p : barrier_->outstanding()) waiting += " " + p;
-    ROS_INFO("clock: waiting for%s%s", plan_received_ ? "" : " the initial plan and", waiting.c_str());
+    ROS_INFO("clock: waiting for%s%s (tick_report links: %u)", plan_received_ ? "" : " the initial plan and", waiting.c_str(),
+             report_sub_.getNumPublishers());
     return;
   }
   barrier_->start();
+  link_watch_->stop();  // from tick 0 on a subscription made anew could miss a report
   ROS_INFO("clock: initial plan and all participants ready, tick 0");
   publishTick();
 }

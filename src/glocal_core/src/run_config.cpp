@@ -81,6 +81,9 @@ void validateSystem(const RunConfig& c) {
   }
   if (!(c.message_loss >= 0 && c.message_loss < 1)) bad("message_loss", num(c.message_loss), "must be in [0, 1)");
   if (!(c.resend_s > 0 && std::isfinite(c.resend_s))) bad("resend_s", num(c.resend_s), "must be > 0 seconds");
+  if (!(c.relink_check_s > 0 && std::isfinite(c.relink_check_s))) {
+    bad("relink_check_s", num(c.relink_check_s), "must be > 0 seconds");
+  }
 }
 
 void validateAgent(const RunConfig& c, const std::vector<std::string>& agent_names) {

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include <cstdio>
 #include <fstream>
 #include <functional>
@@ -83,6 +85,9 @@ TEST(RunConfig, RulesNameKeyAndValue) {
   c.resend_s = 0;
   EXPECT_NE(expectInvalid([&] { validateSystem(c); }).find("resend_s = '0.0'"), std::string::npos);
   c = RunConfig{};
+  c.relink_check_s = std::numeric_limits<double>::infinity();
+  EXPECT_NE(expectInvalid([&] { validateSystem(c); }).find("relink_check_s = '.inf': must be > 0 seconds"), std::string::npos);
+  c = RunConfig{};
   c.agent_timeout_s = -1;
   EXPECT_NE(expectInvalid([&] { validateEnvironment(c, 10); }).find("environment/agent_timeout_s = '-1.0'"),
             std::string::npos);
@@ -150,7 +155,7 @@ TEST(RunConfig, EveryKeyOfEveryDefaultsFileIsRequired) {
       ++checked_keys;
     }
   }
-  // 5 run-wide + 15 agent + 8 environment + 2 clock keys.
-  EXPECT_EQ(checked_keys, 30);
+  // 6 run-wide + 15 agent + 8 environment + 2 clock keys.
+  EXPECT_EQ(checked_keys, 31);
   std::system(("rm -rf " + copy).c_str());
 }

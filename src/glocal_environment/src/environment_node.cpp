@@ -37,8 +37,12 @@ EnvironmentNode::EnvironmentNode(ros::NodeHandle& nh, ros::NodeHandle& nh_privat
   report_pub_ = nh_.advertise<glocal_msgs::TickReport>("tick_report", 8, /*latch=*/true);
   failure_pub_ = nh_.advertise<glocal_msgs::FailureNotice>("failure", 8, /*latch=*/true);
   result_pub_ = nh_.advertise<glocal_msgs::MissionResult>("mission_result", 1, /*latch=*/true);
-  state_sub_ = nh_.subscribe("agent_state", n * 4, &EnvironmentNode::onAgentState, this, ros::TransportHints().tcpNoDelay());
-  plan_sub_ = nh_.subscribe("plan", 4, &EnvironmentNode::onPlan, this, ros::TransportHints().tcpNoDelay());
+  link_watch_ = std::make_unique<glocal_ros::LinkWatch>(nh_, params_.relink_check_s, kEnvironment);
+  const ros::TransportHints fast = ros::TransportHints().tcpNoDelay();
+  link_watch_->watch(state_sub_, [this, n, fast] {
+    return nh_.subscribe("agent_state", n * 4, &EnvironmentNode::onAgentState, this, fast);
+  });
+  link_watch_->watch(plan_sub_, [this, fast] { return nh_.subscribe("plan", 4, &EnvironmentNode::onPlan, this, fast); });
   lock_task_srv_ = nh_.advertiseService("lock_task", &EnvironmentNode::onLockTask, this);
   lock_planner_srv_ = nh_.advertiseService("lock_planner", &EnvironmentNode::onLockPlanner, this);
   ready_timer_ = nh_.createWallTimer(ros::WallDuration(0.05), &EnvironmentNode::checkReady, this);
@@ -57,7 +61,11 @@ EnvironmentNode::EnvironmentNode(ros::NodeHandle& nh, ros::NodeHandle& nh_privat
   for (const auto& a : mission_.agents) {
     liveness_pub_.push_back(watch.advertise<glocal_msgs::Heartbeat>(a.name + "/liveness", 1));
   }
-  heartbeat_sub_ = watch.subscribe("heartbeat", n * 4, &EnvironmentNode::onHeartbeat, this, ros::TransportHints().tcpNoDelay());
+  link_watch_->watch(heartbeat_sub_, [this, n, fast] {
+    ros::NodeHandle on_watchdog(nh_);
+    on_watchdog.setCallbackQueue(&watchdog_queue_);
+    return on_watchdog.subscribe("heartbeat", n * 4, &EnvironmentNode::onHeartbeat, this, fast);
+  });
   liveness_timer_ = watch.createWallTimer(ros::WallDuration(0.1), &EnvironmentNode::checkLiveness, this);
   watchdog_spinner_ = std::make_unique<ros::AsyncSpinner>(1, &watchdog_queue_);
   watchdog_spinner_->start();
@@ -95,8 +103,19 @@ void EnvironmentNode::checkReady(const ros::WallTimerEvent&) {
     if (!ok) missing += (missing.empty() ? "" : ", ") + what;
   };
   need(state_sub_.getNumPublishers() >= n, "agent_state publishers");
+  need(heartbeat_sub_.getNumPublishers() >= n, "heartbeat publishers");
   need(world_pub_.getNumSubscribers() >= n, "world_state subscribers");
   need(report_pub_.getNumSubscribers() > 0, "tick_report subscriber");
+  {
+    // A crash is told from a hang by a liveness link that dropped (checkLiveness): an agent whose
+    // link the watchdog has not yet seen up would, killed now, only be found silent 5 s later.
+    std::lock_guard<std::mutex> lock(mutex_);
+    std::string unlinked;
+    for (std::size_t a = 0; a < n; ++a) {
+      if (!linked_[a]) unlinked += (unlinked.empty() ? "" : " ") + mission_.agents[a].name;
+    }
+    need(unlinked.empty(), "liveness links (" + unlinked + ")");
+  }
   const bool others_missing = !missing.empty();
   need(plan_sub_.getNumPublishers() > 0, "plan publisher");
   for (std::size_t a = 0; missing.empty() && a < mission_.agents.size(); ++a) {
@@ -115,6 +134,7 @@ void EnvironmentNode::checkReady(const ros::WallTimerEvent&) {
     for (auto& t : last_heartbeat_) t = ros::WallTime::now();
   }
   ready_timer_.stop();
+  link_watch_->stop();  // every link is up; a subscription made anew now could miss a message
   ROS_INFO("environment: every node connected; liveness watched from now on");
   glocal_msgs::TickReport r;
   r.reporter = kEnvironment;

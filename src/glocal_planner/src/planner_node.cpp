@@ -58,7 +58,12 @@ PlannerNode::PlannerNode(ros::NodeHandle& nh, ros::NodeHandle& nh_private) : nh_
   ROS_INFO("planner: initial plan of %s: makespan %.1f s in %.3f s", mission_.name.c_str(), initial.makespan_s,
            initial.planning_wall_time_s);
   plan_pub_.publish(initial);
-  world_sub_ = nh_.subscribe("world_state", 4, &PlannerNode::onWorld, this, ros::TransportHints().tcpNoDelay());
+  // Watched for good: a re-plan needs the world state, and the planner has no "start" after which
+  // its links are known to be up.
+  link_watch_ = std::make_unique<glocal_ros::LinkWatch>(nh_, system.relink_check_s, "planner");
+  link_watch_->watch(world_sub_, [this] {
+    return nh_.subscribe("world_state", 4, &PlannerNode::onWorld, this, ros::TransportHints().tcpNoDelay());
+  });
   replan_srv_ = nh_.advertiseService("request_replan", &PlannerNode::onRequest, this);
   worker_ = std::thread(&PlannerNode::workerLoop, this);
 }

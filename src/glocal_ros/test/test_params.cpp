@@ -70,9 +70,11 @@ TEST(RequireParams, SystemParamsAreValidatedWithTheirResolvedNames) {
   nh.setParam("replan_ticks", 9);
   nh.setParam("message_loss", 0.05);
   nh.setParam("resend_s", 0.2);
+  nh.setParam("relink_check_s", 3.5);
   const glocal::RunConfig c = loadSystemParams(nh);
   EXPECT_EQ(c.message_loss, 0.05);
   EXPECT_EQ(c.resend_s, 0.2);
+  EXPECT_EQ(c.relink_check_s, 3.5);
   EXPECT_EQ(c.approach, glocal::Approach::Glocal);
   EXPECT_EQ(c.tick_s, 0.5);
   EXPECT_EQ(c.replan_model, glocal::ReplanModel::Realtime);

@@ -30,6 +30,7 @@
 #include "glocal_core/message_loss.h"
 #include "glocal_core/mission.h"
 #include "glocal_core/replan_retry.h"
+#include "glocal_ros/link_watch.h"
 
 namespace glocal_agent {
 
@@ -107,6 +108,8 @@ class AgentNode : private NegotiationPort, private glocal::ReplanPort {
   ros::Publisher heartbeat_pub_;
   ros::Subscriber liveness_sub_;  // the environment sees this link drop when the process dies
   ros::Subscriber gone_sub_;      // tick_report: peers reported gone before tick 0
+  // Until ready: subscriptions a failed negotiation left short are made anew (after the subscribers).
+  std::unique_ptr<glocal_ros::LinkWatch> link_watch_;
   std::set<std::string> gone_;    // main spinner only
   std::uint64_t heartbeat_seq_ = 0;
   bool ready_ = false;

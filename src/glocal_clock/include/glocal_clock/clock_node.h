@@ -9,6 +9,7 @@
 #include <memory>
 
 #include "glocal_clock/tick_barrier.h"
+#include "glocal_ros/link_watch.h"
 
 namespace glocal_clock {
 
@@ -36,6 +37,7 @@ class ClockNode {
   ros::Publisher clock_pub_;
   ros::Subscriber report_sub_;
   ros::Subscriber plan_sub_;
+  std::unique_ptr<glocal_ros::LinkWatch> link_watch_;  // until tick 0 (after the subscribers)
   ros::WallTimer rate_timer_;
   ros::WallTimer wait_log_timer_;
   ros::WallTime last_tick_wall_;

@@ -50,6 +50,7 @@ struct RunConfig {
   int replan_ticks = 5;                     // [ticks]
   double message_loss = 0.0;                // fraction of lossy-topic messages each node drops, [0, 1)
   double resend_s = 0.05;                   // [s, wall] before an unanswered message goes again
+  double relink_check_s = 2.0;              // [s, wall] between two checks of a node's links (glocal_ros/link_watch.h)
   // agent.yaml (agent/)
   ReplyPolicy reply_policy = ReplyPolicy::All;
   double reply_timeout_s = 5.0;             // t_w [s, wall]
@@ -96,6 +97,7 @@ void visitSystemParams(RunConfig& c, Visit&& visit) {
   visit("replan_ticks", c.replan_ticks);
   visit("message_loss", c.message_loss);
   visit("resend_s", c.resend_s);
+  visit("relink_check_s", c.relink_check_s);
 }
 template <typename Visit>
 void visitAgentParams(RunConfig& c, Visit&& visit) {

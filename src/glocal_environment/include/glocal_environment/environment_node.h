@@ -34,6 +34,7 @@
 #include "glocal_core/message_loss.h"
 #include "glocal_core/replan_retry.h"
 #include "glocal_core/run_config.h"
+#include "glocal_ros/link_watch.h"
 #include "glocal_environment/referee.h"
 
 namespace glocal_environment {
@@ -84,6 +85,7 @@ class EnvironmentNode {
   ros::ServiceServer lock_task_srv_, lock_planner_srv_;
   ros::WallTimer ready_timer_, watchdog_timer_, shutdown_timer_, liveness_timer_;
   ros::Subscriber heartbeat_sub_;              // on the watchdog queue
+  std::unique_ptr<glocal_ros::LinkWatch> link_watch_;  // until ready (after the subscribers)
   std::unique_ptr<glocal::MessageLoss> loss_;  // agent_state messages dropped on receipt
   ros::WallTimer resend_timer_;                // message loss: the latest world state again
   std::optional<glocal_msgs::WorldState> last_world_;  // guarded by mutex_

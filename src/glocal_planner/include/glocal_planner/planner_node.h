@@ -17,6 +17,7 @@
 #include "glocal_core/mission.h"
 #include "glocal_core/replan_timing.h"
 #include "glocal_planner/ga_params.h"
+#include "glocal_ros/link_watch.h"
 
 namespace glocal_planner {
 
@@ -45,6 +46,7 @@ class PlannerNode {
   glocal::ReplanTiming timing_;
   ros::Publisher plan_pub_;
   ros::Subscriber world_sub_;
+  std::unique_ptr<glocal_ros::LinkWatch> link_watch_;  // world_state, for good (after the subscriber)
   ros::ServiceServer replan_srv_;
   std::uint64_t plans_made_ = 1;  // plan 0 is the initial one
   std::atomic<int> exit_code_{0};  // written by the worker thread

@@ -1,0 +1,29 @@
+#pragma once
+// When a subscription must be made anew (docs/design.md §10, "links before tick 0").
+//
+// roscpp never retries a link whose negotiation failed: if the requestTopic call to a
+// publisher's XML-RPC server fails (refused or reset, e.g. under load at start-up), the
+// subscriber lacks that publisher for good, and a node waiting for the link before tick 0 waits
+// until the stall watchdog ends the run. Making the subscription anew negotiates every link
+// again (and latched messages come again). A link still being negotiated is not missing: the
+// rule asks for the shortfall in two checks in a row, a check period apart.
+#include <cstddef>
+
+namespace glocal {
+
+class RelinkRule {
+ public:
+  // One check: `linked` publisher links of the subscription, `registered` publishers the
+  // master lists for its topic. True: make the subscription anew now (the rule starts over).
+  bool check(std::size_t linked, std::size_t registered) {
+    const bool short_now = linked < registered;
+    const bool due = short_now && short_before_;
+    short_before_ = short_now && !due;
+    return due;
+  }
+
+ private:
+  bool short_before_ = false;
+};
+
+}  // namespace glocal
