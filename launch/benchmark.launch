@@ -18,6 +18,9 @@
   <arg name="params" default="" doc="overlay parameter YAML (same layout as the config/ files, keys by namespace)"/>
   <arg name="output" default="log" doc="output of the agent, planner and clock nodes: log | screen"/>
   <arg name="required" default="true" doc="end the launch when the environment ends (false lets a rostest checker finish)"/>
+  <arg name="rviz" default="false" doc="open RViz (config/glocal.rviz) on the viz node's markers (README &quot;Watching a mission&quot;)"/>
+  <arg name="viz" default="$(arg rviz)" doc="run the viz node (topic markers) even without RViz"/>
+  <arg name="rate" default="" doc="at most this many ticks per wall second (clock/max_rate_hz), e.g. 10 to watch a run in RViz; empty = clock/max_rate_hz of the config (no limit)"/>
   <arg name="observers" default="" doc="listening nodes the clock waits for (READY) before tick 0, e.g. [mission_checker]; empty = clock/observers"/>
 
   <arg name="config" value="$(dirname)/../config"/>
@@ -38,6 +41,7 @@
   <rosparam command="load" file="$(arg config)/environment.yaml" ns="environment"/>
   <rosparam command="load" file="$(arg config)/clock.yaml" ns="clock"/>
   <rosparam command="load" file="$(arg config)/planner.yaml" ns="planner"/>
+  <rosparam command="load" file="$(arg config)/viz.yaml" ns="viz"/>
   <rosparam command="load" file="$(arg params)" if="$(eval arg('params') != '')"/>
   <param name="mission_file" value="$(arg mission_file)"/>
   <param name="approach" value="$(arg approach)"/>
@@ -46,6 +50,7 @@
   <param if="$(eval arg('failure_kind') != '')" name="environment/failure_kind" value="$(arg failure_kind)"/>
   <param if="$(eval arg('replan_ticks') != '')" name="replan_ticks" type="int" value="$(arg replan_ticks)"/>
   <param name="environment/result_file" value="$(arg result_file)"/>
+  <param if="$(eval arg('rate') != '')" name="clock/max_rate_hz" type="double" value="$(arg rate)"/>
   <rosparam if="$(eval arg('observers') != '')" param="clock/observers" subst_value="true">$(arg observers)</rosparam>
 
   <!-- The planner respawns when it dies; a re-plan it was computing is asked again (README "Faults"). -->
@@ -57,6 +62,10 @@
     <arg name="count" value="$(arg agents)"/>
     <arg name="output" value="$(arg output)"/>
   </include>
+
+  <!-- Watching (README "Watching a mission"): markers from the system's own topics, and RViz. -->
+  <node if="$(arg viz)" pkg="glocal_viz" type="viz_node" name="viz" output="$(arg output)"/>
+  <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(arg config)/glocal.rviz" required="false"/>
 
   <node if="$(arg record)" pkg="rosbag" type="record" name="record" output="log"
         args="-O $(arg bag_file) tick tick_report agent_state world_state help_request willingness_reply task_allocation plan failure mission_result /clock"/>

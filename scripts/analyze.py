@@ -217,6 +217,9 @@ def analyze(out_dir):
 
 
 def main():
+    if len(sys.argv) == 2 and sys.argv[1] in ("-h", "--help"):
+        print(__doc__.strip())
+        return
     if len(sys.argv) != 2:
         sys.exit("usage: analyze.py DIR   (DIR/runs.csv)")
     out_dir = sys.argv[1]

@@ -137,21 +137,23 @@ def run_one(job, out_dir, timeout, params, backend="ros"):
 
 
 class Progress:
+    """A tqdm bar (Debian's python3-tqdm) over the grid, resumed runs counted as done, with the
+    failed runs in its postfix."""
+
     def __init__(self, total, done):
-        self.total, self.done, self.start, self.started_done = total, done, time.time(), done
+        from tqdm import tqdm
         self.failed = 0
+        self.bar = tqdm(total=total, initial=done, unit="run", file=sys.stderr, dynamic_ncols=True,
+                        bar_format="{l_bar}{bar}| {n_fmt}/{total_fmt} [{elapsed}<{remaining}, {rate_fmt}] {postfix}")
+        self.bar.set_postfix_str("failed 0")
 
     def step(self, row):
-        self.done += 1
         self.failed += not row["status"].startswith("ok")
-        new = self.done - self.started_done
-        elapsed = time.time() - self.start
-        eta = elapsed / new * (self.total - self.done) if new else 0
-        width = 30
-        filled = int(width * self.done / max(1, self.total))
-        sys.stderr.write("\r[%s%s] %d/%d  failed %d  elapsed %s  ETA %s " % (
-            "#" * filled, "." * (width - filled), self.done, self.total, self.failed, hms(elapsed), hms(eta)))
-        sys.stderr.flush()
+        self.bar.set_postfix_str("failed %d" % self.failed, refresh=False)
+        self.bar.update(1)
+
+    def close(self):
+        self.bar.close()
 
 
 def hms(s):
@@ -260,7 +262,7 @@ def main():
                     fut.cancel()
                 sys.stderr.write("\ninterrupted: finished runs are in %s; run the same command to resume\n" % csv_path)
                 raise
-    sys.stderr.write("\n")
+    progress.close()
     print("benchmark: grid done in %s (%d failed runs)" % (hms(time.time() - started), progress.failed))
     if not a.no_analysis:
         # The paper's report compares planner and glocal at one regime; a sweep has its own.

@@ -3,6 +3,10 @@
 # mission through roslaunch (master start-up included), for both approaches, one run at a time.
 #   scripts/benchmark_system.sh [RUNS]    (default 5)
 set -euo pipefail
+if [[ "${1:-}" == "-h" || "${1:-}" == "--help" ]]; then  # usage: the comment above
+  sed -n '2,/^set -euo pipefail/{/^#/{s/^# \{0,1\}//;p}}' "$0"
+  exit 0
+fi
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 RUNS="${1:-5}"
 OUT="$(mktemp -d /tmp/glocal_speed.XXXXXX)"

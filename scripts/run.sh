@@ -3,6 +3,10 @@
 # seed 1) through roslaunch on a private ROS master and print the result file.
 # Extra name:=value arguments go to launch/benchmark.launch.
 set -euo pipefail
+if [[ "${1:-}" == "-h" || "${1:-}" == "--help" ]]; then  # usage: the comment above
+  sed -n '2,/^set -euo pipefail/{/^#/{s/^# \{0,1\}//;p}}' "$0"
+  exit 0
+fi
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 "$ROOT/scripts/setup.sh" >/dev/null
 export PATH="/usr/bin:$PATH"

@@ -10,6 +10,10 @@
 # node may die of it without failing its mission: agents are not required) — is written to
 # the run's report folder, and any report fails the suite: exit 1, the reports printed.
 set -euo pipefail
+if [[ "${1:-}" == "-h" || "${1:-}" == "--help" ]]; then  # usage: the comment above
+  sed -n '2,/^set -euo pipefail/{/^#/{s/^# \{0,1\}//;p}}' "$0"
+  exit 0
+fi
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 KIND="${1:-address,undefined}"
 shift || true

@@ -6,6 +6,10 @@
 #   scripts/setup.sh            install + build
 #   SKIP_INSTALL=1 scripts/setup.sh   build only
 set -euo pipefail
+if [[ "${1:-}" == "-h" || "${1:-}" == "--help" ]]; then  # usage: the comment above
+  sed -n '2,/^set -euo pipefail/{/^#/{s/^# \{0,1\}//;p}}' "$0"
+  exit 0
+fi
 
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 
@@ -16,7 +20,9 @@ PACKAGES=(
   rosbash catkin-lint ros-std-msgs libstd-msgs-dev ros-rosgraph-msgs libros-rosgraph-msgs-dev python3-rosgraph-msgs python3-std-msgs
   libeigen3-dev libboost-dev libboost-thread-dev libboost-system-dev libboost-filesystem-dev
   libboost-program-options-dev libgtest-dev libyaml-cpp-dev libbenchmark-dev
-  python3-yaml python3-scipy python3-matplotlib python3-numpy
+  python3-yaml python3-scipy python3-matplotlib python3-numpy python3-tqdm
+  libvisualization-msgs-dev ros-visualization-msgs python3-visualization-msgs libgeometry-msgs-dev python3-geometry-msgs
+  rviz xvfb libgl1-mesa-dri python3-pil
 )
 
 if [[ "${SKIP_INSTALL:-0}" != "1" ]]; then

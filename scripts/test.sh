@@ -1,7 +1,12 @@
 #!/usr/bin/env bash
 # Run every test of the workspace: installs/builds via setup.sh, builds the test binaries, then
 # runs gtest, CLI and rostest suites through ctest (one summary line at the end).
+#   scripts/test.sh [CTEST ARGS...]   e.g. -R glocal_viz, or -j2
 set -euo pipefail
+if [[ "${1:-}" == "-h" || "${1:-}" == "--help" ]]; then  # usage: the comment above
+  sed -n '2,/^set -euo pipefail/{/^#/{s/^# \{0,1\}//;p}}' "$0"
+  exit 0
+fi
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 "$ROOT/scripts/setup.sh"
 export PATH="/usr/bin:$PATH"

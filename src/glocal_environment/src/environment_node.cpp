@@ -225,6 +225,8 @@ void EnvironmentNode::tryProcess() {
       ROS_FATAL("environment: mission %s cannot be completed: %s", mission_.name.c_str(), out.aborted.c_str());
       exit_code_ = kAbortedExit;
     }
+    // The last tick's world state too: its completions end the timeline of a bag and the viz.
+    publishWorld(out.tick);
     finish();
     return;
   }

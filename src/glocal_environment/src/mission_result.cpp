@@ -39,12 +39,20 @@ std::string resultToYaml(const glocal::Mission& mission, const WorldBook& world,
     if (f.kind == FailureExtent::Partial) {
       out << YAML::Key << "capability" << YAML::Value << mission.capabilities[f.capability];
     }
-    out << YAML::EndMap;
+    out << YAML::Key << "tasks" << YAML::Value << YAML::Flow << YAML::BeginSeq;
+    for (int task : f.tasks) out << mission.tasks[task].name;
+    out << YAML::EndSeq << YAML::EndMap;
   }
   out << YAML::EndSeq;
   out << YAML::Key << "replans" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "planner"
       << YAML::Value << r.replans_planner << YAML::Key << "agents" << YAML::Value << r.replans_agents
       << YAML::EndMap;
+  out << YAML::Key << "replan_intervals" << YAML::Value << YAML::BeginSeq;
+  for (const auto& interval : r.replan_intervals) {
+    out << YAML::Flow << YAML::BeginMap << YAML::Key << "requested_tick" << YAML::Value << interval.requested_tick
+        << YAML::Key << "effective_tick" << YAML::Value << interval.effective_tick << YAML::EndMap;
+  }
+  out << YAML::EndSeq;
   out << YAML::Key << "tasks" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "total"
       << YAML::Value << mission.tasks.size() << YAML::Key << "completed" << YAML::Value << world.completedCount()
       << YAML::Key << "executions" << YAML::Value << world.executions() << YAML::EndMap;
@@ -54,7 +62,8 @@ std::string resultToYaml(const glocal::Mission& mission, const WorldBook& world,
     if (!c) continue;
     out << YAML::Key << mission.tasks[t].name << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "agent"
         << YAML::Value << mission.agents[c->agent].name << YAML::Key << "tick" << YAML::Value << c->tick
-        << YAML::EndMap;
+        << YAML::Key << "travel_start_tick" << YAML::Value << c->travel_start_tick << YAML::Key
+        << "work_start_tick" << YAML::Value << c->work_start_tick << YAML::EndMap;
   }
   out << YAML::EndMap;
   out << YAML::Key << "wall_time_s" << YAML::Value << glocal::shortestDouble(r.wall_time_s);

@@ -84,6 +84,7 @@ TickOutcome Referee::closeTick() {
   if (replan_pending_ && replan_effective_ && (*replan_effective_ == 0 || t >= *replan_effective_)) {
     replan_pending_ = false;
     replan_effective_.reset();
+    result_.replan_intervals.push_back({replan_requested_tick_, t});
     locks_.plannerDone();
     reschedule_at_ = t;
     out.replan_delivered = true;
@@ -169,6 +170,7 @@ bool Referee::partialFailure(std::uint32_t t, TickOutcome& out) {
   FailureRecord record{victim, t, "", FailureCause::Injected, t};
   record.kind = FailureExtent::Partial;
   record.capability = capability;
+  record.tasks = out.repair_tasks;
   result_.failures.push_back(record);
   open_failure_ = result_.failures.size() - 1;
   out.failed_agent = victim;
@@ -192,7 +194,10 @@ void Referee::injectFailure(std::uint32_t t, TickOutcome& out) {
   const int victim = injector_.inject(candidates);
   world_.markBroken(victim);
   locks_.releaseTasksOf(mission_.agents[victim].name);  // none today: task locks were just cleared
-  result_.failures.push_back(FailureRecord{victim, t, "", FailureCause::Injected, t});
+  FailureRecord record{victim, t, "", FailureCause::Injected, t};
+  // The survivors take the victim's allocation from the world state (current task first).
+  if (world_.latest(victim)) record.tasks = world_.latest(victim)->allocated;
+  result_.failures.push_back(record);
   open_failure_ = result_.failures.size() - 1;
   out.failed_agent = victim;
 }
@@ -257,7 +262,9 @@ void Referee::announceFault(std::uint32_t t, TickOutcome& out) {
   out.failed_agent = fault.agent;
   out.cause = fault.cause;
   out.repair_tasks = orphanTasks(fault.agent);
-  result_.failures.push_back(FailureRecord{fault.agent, t, "", fault.cause, fault.detected_tick});
+  FailureRecord record{fault.agent, t, "", fault.cause, fault.detected_tick};
+  record.tasks = out.repair_tasks;
+  result_.failures.push_back(record);
   // A task no survivor can do ends the mission here, with the result so far: neither the
   // negotiation nor the planner could place it.
   glocal::CapabilityMask live = 0;

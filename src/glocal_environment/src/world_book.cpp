@@ -11,7 +11,8 @@ WorldBook::WorldBook(const glocal::Mission& mission)
       latest_(mission.agents.size()),
       broken_(mission.agents.size(), false),
       lost_(mission.agents.size(), 0),
-      completion_(mission.tasks.size()) {}
+      completion_(mission.tasks.size()),
+      stretch_(mission.agents.size()) {}
 
 std::vector<int> WorldBook::apply(const AgentReport& report) {
   std::vector<int> violations;
@@ -21,10 +22,19 @@ std::vector<int> WorldBook::apply(const AgentReport& report) {
       violations.push_back(task);
     }
     if (!completion_[task]) {
-      completion_[task] = Completion{report.agent, report.tick};
+      Completion c{report.agent, report.tick, report.tick, report.tick};
+      const Stretch& s = stretch_[report.agent];
+      if (s.task == task) {
+        c.travel_start_tick = s.since;
+        c.work_start_tick = s.working_since.value_or(report.tick);
+      }
+      completion_[task] = c;
       ++completed_count_;
     }
   }
+  Stretch& s = stretch_[report.agent];
+  if (report.current_task != s.task) s = Stretch{report.current_task, report.tick, std::nullopt};
+  if (s.task >= 0 && !s.working_since && report.work_done_s > 0) s.working_since = report.tick;
   latest_[report.agent] = report;
   return violations;
 }

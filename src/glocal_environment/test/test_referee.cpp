@@ -38,6 +38,8 @@ TEST(Referee, AfterALocalRepairTheNextFailureCountsFromFailurePlusLocalRepairTic
   Referee r(m, config(2), 1);
   run(r, 0, 15, before);  // a0 fails at 15
   ASSERT_EQ(r.result().failures.size(), 1u);
+  // The tasks it leaves (in the result file): its allocation in its state of tick 15, t0 then t1.
+  EXPECT_EQ(r.result().failures[0].tasks, (std::vector<int>{0, 1}));
   // Nobody called the planner during the round: closing tick 16 credits the survivors.
   const TickOutcome t16 = close(r, after(16));
   EXPECT_EQ(r.result().failures[0].repaired_by, "agents");
@@ -81,6 +83,10 @@ TEST(Referee, AfterAGlobalReplanTheNextFailureCountsFromThePlansArrival) {
   EXPECT_TRUE(t20.replan_delivered);
   EXPECT_FALSE(r.replanPending());
   EXPECT_FALSE(r.locks().plannerLocked());
+  // The timeline's re-plan: requested at the end of tick 15, in effect from tick 20.
+  ASSERT_EQ(r.result().replan_intervals.size(), 1u);
+  EXPECT_EQ(r.result().replan_intervals[0].requested_tick, 15u);
+  EXPECT_EQ(r.result().replan_intervals[0].effective_tick, 20u);
   // t_rp = 20 (arrival), m_D = 20 ticks: 20 + 10.
   EXPECT_EQ(t20.scheduled_failure, std::optional<std::uint32_t>(30));
 }

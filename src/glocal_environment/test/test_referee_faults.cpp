@@ -41,6 +41,7 @@ TEST(RefereeFaults, CrashedAgentIsNoLongerAwaitedAndItsTasksAreAnnouncedAtTheNex
   // the dead agent would look the same: in nobody's state).
   EXPECT_EQ(t5.repair_tasks, (std::vector<int>{0, 1, 3}));
   ASSERT_EQ(r.result().failures.size(), 1u);
+  EXPECT_EQ(r.result().failures[0].tasks, (std::vector<int>{0, 1, 3}));  // what the result file lists
   EXPECT_EQ(r.result().failures[0].cause, FailureCause::Crash);
   EXPECT_EQ(r.result().failures[0].tick, 5u);
   EXPECT_EQ(r.result().failures[0].detected_tick, 5u);

@@ -73,6 +73,42 @@ TEST(WorldBook, RemainingMakespanFromCurrentPositions) {
   EXPECT_DOUBLE_EQ(w.remainingMakespan_s(), 6.0);
 }
 
+// The timeline's ticks (scripts/plot_run.py), worked by hand: a0 heads for t0 from tick 2 (its
+// state first shows t0 as current), does work on it from tick 4, completes it in tick 6 and
+// heads for t2 in the same tick, which it completes in tick 7 without a tick of travel or work
+// before. a1 takes t1 at tick 1, is pulled off it at tick 2 (current: none) and back at tick 3:
+// only the unbroken stretch from 3 counts.
+TEST(WorldBook, EachCompletionKnowsWhenItsTravelAndItsWorkStarted) {
+  const auto m = mission();
+  WorldBook w(m);
+  auto at = [&](int agent, std::uint32_t tick, int current, double work, std::vector<int> done = {}) {
+    AgentReport r = report(agent, tick, current >= 0 ? std::vector<int>{current} : std::vector<int>{}, std::move(done));
+    r.work_done_s = work;
+    w.apply(r);
+  };
+  at(0, 1, -1, 0);
+  at(0, 2, 0, 0);
+  at(0, 3, 0, 0);
+  at(0, 4, 0, 1.5);
+  at(0, 5, 0, 3.5);
+  at(0, 6, 2, 0, {0});
+  at(0, 7, -1, 0, {2});
+  at(1, 1, 1, 0);
+  at(1, 2, -1, 0);
+  at(1, 3, 1, 0);
+  at(1, 5, 1, 0.5);
+  at(1, 6, -1, 0, {1});
+  const auto& c = w.completions();
+  EXPECT_EQ(c[0]->travel_start_tick, 2u);
+  EXPECT_EQ(c[0]->work_start_tick, 4u);
+  EXPECT_EQ(c[0]->tick, 6u);
+  EXPECT_EQ(c[2]->travel_start_tick, 6u);  // became current in tick 6, done in tick 7, no work seen before
+  EXPECT_EQ(c[2]->work_start_tick, 7u);
+  EXPECT_EQ(c[2]->tick, 7u);
+  EXPECT_EQ(c[1]->travel_start_tick, 3u);
+  EXPECT_EQ(c[1]->work_start_tick, 5u);
+}
+
 TEST(MissionResult, YamlHasTheDesignFields) {
   const auto m = mission();
   WorldBook w(m);
@@ -84,15 +120,19 @@ TEST(MissionResult, YamlHasTheDesignFields) {
   r.makespan_ticks = w.makespanTicks();
   r.failures = {{2, 1, "agents", FailureCause::Injected, 1}, {1, 4, "", FailureCause::Hang, 2},
                 {0, 3, "planner", FailureCause::Injected, 3, FailureExtent::Partial, 1}};
+  r.failures[0].tasks = {1, 0};
   r.replans_agents = 1;
+  r.replan_intervals = {{3, 8}};
   const std::string yaml = resultToYaml(m, w, r);
   EXPECT_EQ(yaml.find("aborted"), std::string::npos) << "a mission that ran to its end has no aborted key";
   for (const char* needle : {"mission: book", "approach: glocal", "seed: 7", "makespan_ticks: 5",
-                             "{agent: a2, tick: 1, repaired_by: agents, cause: injected, kind: full}",
-                             "{agent: a1, tick: 4, repaired_by: none, cause: hang, detected_tick: 2, kind: full}",
-                             "{agent: a0, tick: 3, repaired_by: planner, cause: injected, kind: partial, capability: d}",
-                             "replans: {planner: 0, agents: 1}",
-                             "tasks: {total: 3, completed: 3, executions: 3}", "t1: {agent: a1, tick: 4}"}) {
+                             "{agent: a2, tick: 1, repaired_by: agents, cause: injected, kind: full, tasks: [t1, t0]}",
+                             "{agent: a1, tick: 4, repaired_by: none, cause: hang, detected_tick: 2, kind: full, tasks: []}",
+                             "{agent: a0, tick: 3, repaired_by: planner, cause: injected, kind: partial, capability: d, "
+                             "tasks: []}",
+                             "replans: {planner: 0, agents: 1}", "replan_intervals:\n  - {requested_tick: 3, effective_tick: 8}",
+                             "tasks: {total: 3, completed: 3, executions: 3}",
+                             "t1: {agent: a1, tick: 4, travel_start_tick: 4, work_start_tick: 4}"}) {
     EXPECT_NE(yaml.find(needle), std::string::npos) << needle << "\n" << yaml;
   }
   r.aborted = "no live agent has capability 'c' for t1";

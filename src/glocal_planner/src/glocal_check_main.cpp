@@ -21,6 +21,14 @@ int fail(const std::string& message) {
   std::cerr << "glocal_check: " << message << "\n";
   return 2;
 }
+
+const char* kUsage =
+    "usage: glocal_check MISSION.yaml [--agents N] [--failures F] [--approach glocal|planner|agents|adaptive]\n"
+    "                    [--failure-kind full|partial|mixed] [--replan-ticks N] [--config-dir DIR] [--overlay FILE]\n"
+    "Validates a run's inputs before any node starts (launch/benchmark.launch calls it): the mission,\n"
+    "the agent count and names, the failure count, and with --config-dir every parameter file of DIR\n"
+    "(system, agent, environment, clock, planner) plus the overlay, by the nodes' own rules.\n"
+    "Prints the mission name and exits 0; exit 2 with a message naming file, field and value otherwise.\n";
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -29,6 +37,10 @@ int main(int argc, char** argv) {
   try {
     for (int i = 1; i < argc; ++i) {
       const std::string flag = argv[i];
+      if (flag == "--help" || flag == "-h") {
+        std::cout << kUsage;
+        return 0;
+      }
       auto value = [&]() -> std::string {
         if (i + 1 >= argc) throw std::invalid_argument(flag + " needs a value");
         return argv[++i];

@@ -26,6 +26,13 @@ struct FailureRecord {
   std::uint32_t detected_tick = 0;  // crash | hang: the tick being collected when it was detected
   FailureExtent kind = FailureExtent::Full;
   int capability = -1;              // partial: the capability lost (mission index)
+  std::vector<int> tasks = {};      // the tasks it left to repair (mission indices), in order
+};
+
+// A planner re-plan on the timeline: requested at the end of one tick, in effect from another.
+struct ReplanInterval {
+  std::uint32_t requested_tick = 0;
+  std::uint32_t effective_tick = 0;
 };
 
 struct MissionResult {
@@ -36,6 +43,7 @@ struct MissionResult {
   std::vector<FailureRecord> failures;
   int replans_planner = 0;
   int replans_agents = 0;
+  std::vector<ReplanInterval> replan_intervals;  // in request order
   double wall_time_s = 0.0;
   std::string aborted;  // "" = ran to the end; else why the mission had to stop
 };

@@ -24,6 +24,11 @@ struct AgentReport {
 struct Completion {
   int agent = -1;
   std::uint32_t tick = 0;
+  // The completer's run at it (the timeline, scripts/plot_run.py): the first tick of the
+  // unbroken stretch in which its state had it as current task (travel starts), and the first
+  // tick with work done on it. Both are `tick` for a task done within one tick.
+  std::uint32_t travel_start_tick = 0;
+  std::uint32_t work_start_tick = 0;
 };
 
 class WorldBook {
@@ -71,6 +76,13 @@ class WorldBook {
   std::vector<bool> broken_;
   std::vector<glocal::CapabilityMask> lost_;
   std::vector<std::optional<Completion>> completion_;
+  // Per agent: the task its state has had as current since `since`, and since when with work done.
+  struct Stretch {
+    int task = -1;
+    std::uint32_t since = 0;
+    std::optional<std::uint32_t> working_since;
+  };
+  std::vector<Stretch> stretch_;
   std::size_t completed_count_ = 0;
   std::size_t executions_ = 0;
 };

@@ -1,0 +1,132 @@
+#!/usr/bin/python3
+"""RViz's view of a mission just after a failure, taken headless (README "Watching a mission").
+
+  scripts/screenshot_rviz.py -o docs/images/rviz_problem_3.png [--mission problem_3]
+                             [--approach glocal] [--failures 3] [--seed 1] [--bag RUN.bag]
+
+1. Runs the mission with record:=true on a private master (or takes --bag, recorded so).
+2. Cuts the bag just after the replies to the first help request that follows the first
+   failure, so the frame shows the failed agent, the task being negotiated and an arrow to each
+   capable helper.
+3. Plays the cut bag through launch/replay.launch (viz node + RViz with config/glocal.rviz) on a
+   virtual display (Xvfb, software OpenGL) and grabs the screen when the bag has ended.
+
+Exit codes: 0 written; 1 the run, RViz or Xvfb failed (the log says which); 2 bad arguments.
+"""
+import argparse
+import os
+import shutil
+import signal
+import subprocess
+import sys
+import tempfile
+import time
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from launch_util import ROOT, Launch  # noqa: E402
+
+TOPICS = ["/world_state", "/help_request", "/willingness_reply", "/task_allocation", "/failure", "/plan", "/tick"]
+SCREEN = (1280, 960)
+
+
+def record_run(d, a):
+    bag = os.path.join(d, "run.bag")
+    args = ["mission:=" + a.mission, "approach:=" + a.approach, "failures:=%d" % a.failures, "seed:=%d" % a.seed,
+            "record:=true", "bag:=" + bag, "result:=" + os.path.join(d, "result.yaml")]
+    print("screenshot: running %s (%s, %d failures, seed %d) with record:=true" % (a.mission, a.approach, a.failures,
+                                                                                  a.seed), flush=True)
+    r = Launch(os.path.join(ROOT, "launch", "benchmark.launch"), args).wait(600)
+    if not os.path.exists(bag):
+        sys.exit("screenshot: the run left no bag\n" + r.stdout[-3000:])
+    return bag
+
+
+def cut_bag(src, dst):
+    """Everything up to the last reply to the first help request after the first failure."""
+    import rosbag
+    with rosbag.Bag(src) as bag:
+        msgs = list(bag.read_messages(topics=TOPICS))
+    failure = next((i for i, (t, _, _) in enumerate(msgs) if t == "/failure"), None)
+    if failure is None:
+        sys.exit("screenshot: no failure in the bag (run with --failures 1 or more)")
+    request = next((i for i in range(failure, len(msgs)) if msgs[i][0] == "/help_request"), None)
+    if request is None:
+        sys.exit("screenshot: no help request after the failure (approach planner? use glocal)")
+    key = (msgs[request][1].requester, msgs[request][1].request_id)
+    end = request
+    for i in range(request, len(msgs)):
+        t, m, _ = msgs[i]
+        if t == "/willingness_reply" and (m.requester, m.request_id) == key:
+            end = i
+        if t == "/task_allocation" and (m.negotiator, m.request_id) == key:
+            break
+    with rosbag.Bag(dst, "w") as out:
+        for t, m, stamp in msgs[:end + 1]:
+            out.write(t, m, stamp)
+    f = msgs[failure][1]
+    print("screenshot: bag cut at the replies to %s's help request for %s (failure of %s at tick %d)" % (
+        key[0], msgs[request][1].task, f.agent, f.tick), flush=True)
+
+
+def free_display():
+    for n in range(90, 200):
+        if not os.path.exists("/tmp/.X%d-lock" % n) and not os.path.exists("/tmp/.X11-unix/X%d" % n):
+            return n
+    sys.exit("screenshot: no free X display number")
+
+
+def main(argv):
+    p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0], epilog=__doc__.split("\n\n", 1)[1],
+                                formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("-o", "--output", required=True, help="PNG file to write")
+    p.add_argument("--mission", default="problem_3")
+    p.add_argument("--approach", default="glocal", help="glocal | adaptive | agents (a help request must follow the failure)")
+    p.add_argument("--failures", type=int, default=3)
+    p.add_argument("--seed", type=int, default=1)
+    p.add_argument("--bag", help="a bag recorded with record:=true instead of a new run")
+    p.add_argument("--settle", type=float, default=10.0, help="seconds RViz gets to draw once the bag ended (default 10)")
+    a = p.parse_args(argv)
+    for tool in ("Xvfb", "rviz"):
+        if not shutil.which(tool, path="/usr/bin:" + os.environ.get("PATH", "")):
+            print("screenshot: %s is not installed (scripts/setup.sh installs it)" % tool, file=sys.stderr)
+            return 1
+    from PIL import ImageGrab
+    with tempfile.TemporaryDirectory(prefix="glocal_shot_") as d:
+        bag = a.bag or record_run(d, a)
+        cut = os.path.join(d, "cut.bag")
+        cut_bag(bag, cut)
+        display = ":%d" % free_display()
+        xvfb = subprocess.Popen(["Xvfb", display, "-screen", "0", "%dx%dx24" % SCREEN, "-nolisten", "tcp"],
+                                stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True)
+        try:
+            time.sleep(1.0)
+            if xvfb.poll() is not None:
+                print("screenshot: Xvfb did not start on %s" % display, file=sys.stderr)
+                return 1
+            os.environ.update(DISPLAY=display, LIBGL_ALWAYS_SOFTWARE="1")
+            launch = Launch(os.path.join(ROOT, "launch", "replay.launch"),
+                            ["bag:=" + cut, "mission:=" + a.mission, "rviz:=true"])
+            deadline = time.time() + 120
+            while "Done." not in launch.output_so_far() and time.time() < deadline:
+                time.sleep(0.2)  # rosbag play prints "Done." at the end of the bag
+            played = "Done." in launch.output_so_far()
+            time.sleep(a.settle)
+            shot = ImageGrab.grab(xdisplay=display)
+            try:
+                launch.wait(0.1)
+            except subprocess.TimeoutExpired:
+                pass  # RViz stays up until told: the launch is ended, as intended
+            if not played:
+                print("screenshot: the bag never finished playing", file=sys.stderr)
+                return 1
+        finally:
+            os.killpg(xvfb.pid, signal.SIGTERM)
+            xvfb.wait()
+        os.makedirs(os.path.dirname(os.path.abspath(a.output)), exist_ok=True)
+        shot.save(a.output)
+        print("screenshot: wrote %s (%dx%d)" % (a.output, shot.size[0], shot.size[1]))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
