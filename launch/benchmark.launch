@@ -51,7 +51,10 @@
   <param if="$(eval arg('replan_ticks') != '')" name="replan_ticks" type="int" value="$(arg replan_ticks)"/>
   <param name="environment/result_file" value="$(arg result_file)"/>
   <param if="$(eval arg('rate') != '')" name="clock/max_rate_hz" type="double" value="$(arg rate)"/>
-  <rosparam if="$(eval arg('observers') != '')" param="clock/observers" subst_value="true">$(arg observers)</rosparam>
+  <!-- With record:=true the recorder is a clock observer too (record_ready stands in for it), so
+       a bag starts at tick 0. -->
+  <arg name="observer_list" value="$(eval '[' + ', '.join([o.strip() for o in arg('observers').strip('[]').split(',') if o.strip()] + (['record'] if str(arg('record')).lower() == 'true' else [])) + ']')"/>
+  <rosparam if="$(eval arg('observer_list') != '[]')" param="clock/observers" subst_value="true">$(arg observer_list)</rosparam>
 
   <!-- The planner respawns when it dies; a re-plan it was computing is asked again (README "Faults"). -->
   <node pkg="glocal_planner" type="planner_node" name="planner" respawn="true" output="$(arg output)"/>
@@ -67,6 +70,8 @@
   <node if="$(arg viz)" pkg="glocal_viz" type="viz_node" name="viz" output="$(arg output)"/>
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(arg config)/glocal.rviz" required="false"/>
 
-  <node if="$(arg record)" pkg="rosbag" type="record" name="record" output="log"
-        args="-O $(arg bag_file) tick tick_report agent_state world_state help_request willingness_reply task_allocation plan failure mission_result /clock"/>
+  <arg name="record_topics" value="tick tick_report agent_state world_state help_request willingness_reply task_allocation plan failure mission_result /clock"/>
+  <node if="$(arg record)" pkg="rosbag" type="record" name="record" output="log" args="-O $(arg bag_file) $(arg record_topics)"/>
+  <node if="$(arg record)" pkg="glocal_viz" type="record_ready.py" name="record_ready" output="log"
+        args="record $(arg record_topics)"/>
 </launch>

@@ -72,12 +72,13 @@ def from_result(path, doc):
         agents.add(c["agent"])
         # A task done within a tick has no travel: a zero-length segment, skipped when drawn.
         add_completion(t, task, c["agent"], int(c["travel_start_tick"]), int(c["work_start_tick"]), int(c["tick"]))
-    for f in doc.get("failures") or []:
+    for f in sorted(doc.get("failures") or [], key=lambda f: int(f["tick"])):
         agents.add(f["agent"])
         t.failures.append((f["agent"], int(f["tick"]), f.get("cause", "injected"), f.get("kind", "full")))
+        # A task handed on more than once was last taken from the latest failure that listed it.
         for task in f.get("tasks") or []:
             if task in completions and completions[task]["agent"] != f["agent"]:
-                t.repaired.setdefault(task, f["agent"])
+                t.repaired[task] = f["agent"]
     t.replans = [(int(r["requested_tick"]), int(r["effective_tick"])) for r in doc.get("replan_intervals") or []]
     t.agents = sorted(agents, key=agent_order)
     return t
@@ -107,7 +108,10 @@ def from_bag(path):
     except Exception as e:  # rosbag raises its own ROSBagException, or OSError
         raise BadInput("%s: not a readable bag: %s" % (path, e))
     with bag:
-        for topic, msg, _ in bag.read_messages(topics=["/world_state", "/failure", "/plan"]):
+        # record:=true stores the topics by their relative names ("world_state"); accept both.
+        wanted = ["world_state", "failure", "plan"]
+        for topic, msg, _ in bag.read_messages(topics=wanted + ["/" + t for t in wanted]):
+            topic = "/" + topic.lstrip("/")
             if topic == "/plan":
                 t.mission = t.mission or msg.mission
                 continue
@@ -143,13 +147,13 @@ def from_bag(path):
         raise BadInput("%s: no world_state messages (record with record:=true)" % path)
     for task, (agent, tick, travel, work) in done.items():
         add_completion(t, task, agent, travel, work, tick)
-    for agent, tick, cause, kind in failures:
+    for agent, tick, cause, kind in sorted(failures, key=lambda f: f[1]):
         t.failures.append((agent, tick, cause, kind))
         # The tasks it left: its allocation in the world state of the failure's tick; a repaired
         # one is any of them that another agent completed.
         for task in allocated_at.get((agent, tick), []):
             if task in done and done[task][0] != agent:
-                t.repaired.setdefault(task, agent)
+                t.repaired[task] = agent
     t.agents.sort(key=agent_order)
     return t
 
@@ -213,7 +217,7 @@ def plot(t, out, title):
                Patch(facecolor="0.4", edgecolor="white", hatch="////", label="repaired task (hatch: failed agent's colour)"),
                Line2D([], [], marker="X", ls="", color="red", mec="black", label="failure"),
                Patch(color="0.6", alpha=0.25, label="planner re-plan")]
-    ax.legend(handles=handles, loc="upper center", bbox_to_anchor=(0.5, -0.12 - 0.8 / (len(t.agents) + 3)), ncol=5,
+    ax.legend(handles=handles, loc="upper center", bbox_to_anchor=(0.5, -0.09 - 0.4 / (len(t.agents) + 2)), ncol=5,
               fontsize=8, frameon=False)
     fig.tight_layout()
     fig.savefig(out, dpi=150)

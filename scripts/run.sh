@@ -2,6 +2,7 @@
 # The main job: run the default 10-agent GLocal mission (problem_3, 150 tasks, 3 failures,
 # seed 1) through roslaunch on a private ROS master and print the result file.
 # Extra name:=value arguments go to launch/benchmark.launch.
+#   scripts/run.sh [name:=value ...]   e.g. approach:=planner failures:=2, or rviz:=true rate:=20
 set -euo pipefail
 if [[ "${1:-}" == "-h" || "${1:-}" == "--help" ]]; then  # usage: the comment above
   sed -n '2,/^set -euo pipefail/{/^#/{s/^# \{0,1\}//;p}}' "$0"

@@ -5,9 +5,9 @@
                              [--approach glocal] [--failures 3] [--seed 1] [--bag RUN.bag]
 
 1. Runs the mission with record:=true on a private master (or takes --bag, recorded so).
-2. Cuts the bag just after the replies to the first help request that follows the first
-   failure, so the frame shows the failed agent, the task being negotiated and an arrow to each
-   capable helper.
+2. Cuts the bag in the negotiations of the first failure (after the help requests and their
+   replies, before the outcomes), so the frame shows the failed agent, the tasks being
+   negotiated and an arrow from each negotiator to each capable helper.
 3. Plays the cut bag through launch/replay.launch (viz node + RViz with config/glocal.rviz) on a
    virtual display (Xvfb, software OpenGL) and grabs the screen when the bag has ended.
 
@@ -42,30 +42,32 @@ def record_run(d, a):
 
 
 def cut_bag(src, dst):
-    """Everything up to the last reply to the first help request after the first failure."""
+    """The run up to the negotiations of the first failure that has any, stopped before their
+    outcomes: everything stamped before them, then the world state of the failure's tick, its
+    help requests and its replies, in that order. (A bag stamps a tick's messages with the same
+    simulated second and replays those in any order; the cut writes them a microsecond apart.)"""
     import rosbag
+    import rospy
     with rosbag.Bag(src) as bag:
-        msgs = list(bag.read_messages(topics=TOPICS))
-    failure = next((i for i, (t, _, _) in enumerate(msgs) if t == "/failure"), None)
-    if failure is None:
-        sys.exit("screenshot: no failure in the bag (run with --failures 1 or more)")
-    request = next((i for i in range(failure, len(msgs)) if msgs[i][0] == "/help_request"), None)
-    if request is None:
-        sys.exit("screenshot: no help request after the failure (approach planner? use glocal)")
-    key = (msgs[request][1].requester, msgs[request][1].request_id)
-    end = request
-    for i in range(request, len(msgs)):
-        t, m, _ = msgs[i]
-        if t == "/willingness_reply" and (m.requester, m.request_id) == key:
-            end = i
-        if t == "/task_allocation" and (m.negotiator, m.request_id) == key:
+        # record:=true stores the topics by their relative names; replay.launch plays absolute ones.
+        msgs = [("/" + t.lstrip("/"), m, s) for t, m, s in bag.read_messages(topics=TOPICS + [t[1:] for t in TOPICS])]
+    for failure in (m for t, m, _ in msgs if t == "/failure"):
+        asks = [(t, m, s) for t, m, s in msgs if t == "/help_request" and m.tick == failure.tick]
+        if asks:
             break
+    else:
+        sys.exit("screenshot: no failure followed by help requests in the bag (approach planner? use glocal)")
+    stamp = min(s for _, _, s in asks)
+    before = [(t, m, s) for t, m, s in msgs if s < stamp]
+    world = [(t, m, s) for t, m, s in msgs if t == "/world_state" and s >= stamp and m.tick == failure.tick]
+    replies = [(t, m, s) for t, m, s in msgs if t == "/willingness_reply" and m.tick == failure.tick]
     with rosbag.Bag(dst, "w") as out:
-        for t, m, stamp in msgs[:end + 1]:
-            out.write(t, m, stamp)
-    f = msgs[failure][1]
-    print("screenshot: bag cut at the replies to %s's help request for %s (failure of %s at tick %d)" % (
-        key[0], msgs[request][1].task, f.agent, f.tick), flush=True)
+        for t, m, s in before:
+            out.write(t, m, s)
+        for k, (t, m, _) in enumerate(world + asks + replies):
+            out.write(t, m, stamp + rospy.Duration(0, 1000 * (k + 1)))
+    print("screenshot: bag cut in the negotiations of %s's failure at tick %d: %d help requests, %d replies" % (
+        failure.agent, failure.tick, len(asks), len(replies)), flush=True)
 
 
 def free_display():
@@ -84,6 +86,8 @@ def main(argv):
     p.add_argument("--failures", type=int, default=3)
     p.add_argument("--seed", type=int, default=1)
     p.add_argument("--bag", help="a bag recorded with record:=true instead of a new run")
+    p.add_argument("--playback-rate", type=float, default=40.0,
+                   help="rosbag play's rate: bag time is the run's simulated time, 1 s per tick (default 40)")
     p.add_argument("--settle", type=float, default=10.0, help="seconds RViz gets to draw once the bag ended (default 10)")
     a = p.parse_args(argv)
     for tool in ("Xvfb", "rviz"):
@@ -105,7 +109,8 @@ def main(argv):
                 return 1
             os.environ.update(DISPLAY=display, LIBGL_ALWAYS_SOFTWARE="1")
             launch = Launch(os.path.join(ROOT, "launch", "replay.launch"),
-                            ["bag:=" + cut, "mission:=" + a.mission, "rviz:=true"])
+                            ["bag:=" + cut, "mission:=" + a.mission, "rviz:=true",
+                             "playback_rate:=%g" % a.playback_rate])
             deadline = time.time() + 120
             while "Done." not in launch.output_so_far() and time.time() < deadline:
                 time.sleep(0.2)  # rosbag play prints "Done." at the end of the bag

@@ -19,6 +19,8 @@ MISSIONS = sys.argv[2] if len(sys.argv) > 2 else "config/missions"
 SIM = os.path.join(LIB, "glocal_sim", "glocal_sim")
 GENERATE = os.path.join(LIB, "glocal_core", "glocal_generate")
 PROBLEM_1 = os.path.join(MISSIONS, "problem_1.yaml")
+ROOT = os.path.abspath(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", ".."))
+SCRIPTS = os.path.join(ROOT, "scripts")
 
 
 def run(*cmd):
@@ -37,6 +39,25 @@ class ToolsCli(TempFilesCase):
             r = run(tool, "--help")
             self.assertEqual(r.returncode, 0, r.stderr)
             self.assertIn("usage:", r.stdout)
+
+    def test_every_command_answers_help(self):
+        """Every installed command and every script: --help prints its usage and exits 0, without
+        doing anything else (test.sh and setup.sh would otherwise build, benchmark.sh run)."""
+        commands = [[os.path.join(LIB, "glocal_planner", b)] for b in ("glocal_plan", "glocal_check", "glocal_fuzz")]
+        commands += [[SIM], [GENERATE]]
+        for name in sorted(os.listdir(SCRIPTS)):
+            path = os.path.join(SCRIPTS, name)
+            if name.endswith(".py") and name != "launch_util.py":
+                commands.append(["/usr/bin/python3", path])
+            elif name.endswith(".sh"):
+                commands.append(["bash", path])
+        commands.append(["/usr/bin/python3", os.path.join(ROOT, "src", "glocal_viz", "scripts", "record_ready.py")])
+        for cmd in commands:
+            with self.subTest(command=os.path.basename(cmd[-1])):
+                r = run(*cmd, "--help")
+                self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
+                # The usage names the command (a usage line, or the script's own name in its synopsis).
+                self.assertIn(os.path.basename(cmd[-1]).rsplit(".", 1)[0], r.stdout, r.stdout[:300])
 
     def test_sim_writes_a_complete_result_file(self):
         out = os.path.join(self.dir.name, "r.yaml")

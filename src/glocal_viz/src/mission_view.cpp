@@ -52,7 +52,7 @@ MissionView::MissionView(glocal::Mission mission) : mission_(std::move(mission))
   if (!std::isfinite(lo_x)) lo_x = lo_y = hi_x = hi_y = 0;
   // 1/60 of the mission's extent: a 1000 m area gives 17 m task markers, legible when zoomed out.
   unit_ = std::max(std::max(hi_x - lo_x, hi_y - lo_y) / 60.0, 0.05);
-  corner_ = {lo_x, hi_y + 4 * unit_};
+  corner_ = {(lo_x + hi_x) / 2, hi_y + 6 * unit_};  // text is centred on its position
   // Before the first world state: every agent at its start, idle.
   for (const auto& a : mission_.agents) world_.agents.push_back({a.name, a.position, AgentMode::Idle, {}, {}});
 }
@@ -61,26 +61,41 @@ void MissionView::onWorld(const WorldView& world) {
   world_ = world;
   have_world_ = true;
   for (auto it = open_.begin(); it != open_.end();) {
-    it = it->second.tick <= world.tick ? open_.erase(it) : std::next(it);
+    it = it->second.tick < world.tick ? open_.erase(it) : std::next(it);
   }
+  for (auto it = closed_.begin(); it != closed_.end();) {
+    it = it->second < world.tick ? closed_.erase(it) : std::next(it);
+  }
+}
+
+// Live, a request comes before its replies and its outcome; a bag stamps all three with the
+// same simulated second and may replay them in any order. So any of them opens the
+// negotiation, and the outcome closes it for good.
+MissionView::Negotiation* MissionView::negotiation(const std::string& requester, std::uint64_t request_id,
+                                                   const std::string& task, std::uint32_t tick) {
+  const std::pair<std::string, std::uint64_t> key{requester, request_id};
+  // A world state of a later tick is in: the negotiation is already over (a late message).
+  if ((have_world_ && tick < world_.tick) || closed_.count(key)) return nullptr;
+  Negotiation& n = open_[key];
+  if (n.task.empty()) n = {task, tick, n.helpers};
+  return &n;
 }
 
 void MissionView::onHelpRequest(const std::string& requester, std::uint64_t request_id, const std::string& task,
                                 std::uint32_t tick) {
-  // A world state of this tick or later is in: the negotiation is already over (late message).
-  if (have_world_ && tick <= world_.tick) return;
-  open_[{requester, request_id}] = {task, tick, {}};
+  negotiation(requester, request_id, task, tick);
 }
 
 void MissionView::onReply(const std::string& requester, std::uint64_t request_id, const std::string& responder,
-                          double willingness) {
-  const auto it = open_.find({requester, request_id});
-  if (it == open_.end() || willingness < 0 || responder == requester) return;
-  it->second.helpers.insert(responder);
+                          const std::string& task, double willingness, std::uint32_t tick) {
+  Negotiation* n = negotiation(requester, request_id, task, tick);
+  if (!n || willingness < 0 || responder == requester) return;
+  n->helpers.insert(responder);
 }
 
-void MissionView::onAllocation(const std::string& negotiator, std::uint64_t request_id) {
+void MissionView::onAllocation(const std::string& negotiator, std::uint64_t request_id, std::uint32_t tick) {
   open_.erase({negotiator, request_id});
+  closed_[{negotiator, request_id}] = tick;
 }
 
 void MissionView::onFailure(const std::string& agent, const std::string& cause, const std::string& kind) {
@@ -224,7 +239,7 @@ std::vector<MarkerSpec> MissionView::markers() const {
   out.push_back(tick);
   MarkerSpec planner = tick;
   planner.id = 1;
-  planner.position.y -= 3.5 * u;
+  planner.position.y -= 3.2 * u;
   planner.color = world_.replan_pending ? kPlanning : kIdle;
   planner.text = world_.replan_pending
                      ? "planner: planning (requested at tick " + std::to_string(world_.replan_requested_tick) + ")"

@@ -110,11 +110,11 @@ void VizNode::onHelpRequest(const glocal_msgs::HelpRequest& msg) {
   changed_ = true;
 }
 void VizNode::onReply(const glocal_msgs::WillingnessReply& msg) {
-  view_->onReply(msg.requester, msg.request_id, msg.responder, msg.willingness);
+  view_->onReply(msg.requester, msg.request_id, msg.responder, msg.task, msg.willingness, msg.tick);
   changed_ = true;
 }
 void VizNode::onAllocation(const glocal_msgs::TaskAllocation& msg) {
-  view_->onAllocation(msg.negotiator, msg.request_id);
+  view_->onAllocation(msg.negotiator, msg.request_id, msg.tick);
   changed_ = true;
 }
 void VizNode::onFailure(const glocal_msgs::FailureNotice& msg) {

@@ -112,11 +112,10 @@ TEST(MissionView, OpenNegotiationHighlightsItsTaskAndPointsAtEachCapableHelper) 
   WorldView w = midMission();
   w.agents.push_back({"agent_2", {0, 60}, AgentMode::Idle, {}, {}});
   view.onWorld(w);
-  view.onHelpRequest("agent_0", 7, "t2", 5);
-  view.onReply("agent_0", 7, "agent_2", -1.0);  // cannot do t2 (gripper): no arrow
-  view.onReply("agent_0", 7, "agent_1", 0.0);
-  view.onReply("agent_0", 7, "agent_0", 0.0);   // its own reply: no arrow to itself
-  view.onReply("agent_0", 8, "agent_2", 0.0);   // another request, never opened
+  view.onHelpRequest("agent_0", 7, "t2", 4);  // negotiated after world state 4 (as a failure of tick 4)
+  view.onReply("agent_0", 7, "agent_2", "t2", -1.0, 4);  // cannot do t2 (gripper): no arrow
+  view.onReply("agent_0", 7, "agent_1", "t2", 0.0, 4);
+  view.onReply("agent_0", 7, "agent_0", "t2", 0.0, 4);   // its own reply: no arrow to itself
   auto m = view.markers();
   EXPECT_EQ(view.negotiatedTasks(), std::set<std::string>{"t2"});
   const MarkerSpec& task = one(m, "tasks", 2);
@@ -130,24 +129,41 @@ TEST(MissionView, OpenNegotiationHighlightsItsTaskAndPointsAtEachCapableHelper) 
   EXPECT_EQ(arrows[0].points[0].x, 10.0);  // from the negotiator (agent_0, at 10,0)
   EXPECT_EQ(arrows[0].points[1].x, 60.0);  // to the helper (agent_1, at 60,0)
   // The outcome closes it.
-  view.onAllocation("agent_0", 7);
+  view.onAllocation("agent_0", 7, 4);
   m = view.markers();
   EXPECT_TRUE(inNs(m, "negotiations").empty());
   EXPECT_DOUBLE_EQ(one(m, "tasks", 2).scale.x, 1.2);
 }
 
-TEST(MissionView, WorldStateOfTheNegotiationsTickClosesIt) {
+TEST(MissionView, TheNextTicksWorldStateClosesANegotiation) {
   MissionView view(handMission());
   view.onWorld(midMission());           // tick 4
-  view.onHelpRequest("agent_0", 1, "t1", 5);
-  view.onReply("agent_0", 1, "agent_1", 0.5);
+  view.onHelpRequest("agent_0", 1, "t1", 4);
+  view.onReply("agent_0", 1, "agent_1", "t1", 0.5, 4);
+  EXPECT_EQ(inNs(view.markers(), "negotiations").size(), 1u);
+  view.onWorld(midMission());           // world state 4 again (a resend): still open
   EXPECT_EQ(inNs(view.markers(), "negotiations").size(), 1u);
   WorldView next = midMission();
   next.tick = 5;                        // the negotiator died before its outcome: tick 5 closed anyway
   view.onWorld(next);
   EXPECT_TRUE(inNs(view.markers(), "negotiations").empty());
-  view.onHelpRequest("agent_0", 2, "t1", 5);  // late: tick 5 is over
+  view.onHelpRequest("agent_0", 2, "t1", 4);  // late: tick 4 is over
   EXPECT_TRUE(view.negotiatedTasks().empty());
+}
+
+// A bag replays the messages of one simulated second in any order.
+TEST(MissionView, RepliesAndOutcomeOutOfOrderStillShowOneNegotiationThenNone) {
+  MissionView view(handMission());
+  view.onWorld(midMission());
+  view.onReply("agent_0", 3, "agent_1", "t2", 0.0, 4);  // before its request
+  EXPECT_EQ(view.negotiatedTasks(), std::set<std::string>{"t2"});
+  EXPECT_EQ(inNs(view.markers(), "negotiations").size(), 1u);
+  view.onHelpRequest("agent_0", 3, "t2", 4);
+  EXPECT_EQ(inNs(view.markers(), "negotiations").size(), 1u);  // the same negotiation, not a second
+  view.onAllocation("agent_0", 4, 4);                   // another request's outcome before its request
+  view.onHelpRequest("agent_0", 4, "t1", 4);
+  view.onReply("agent_0", 4, "agent_1", "t1", 0.0, 4);
+  EXPECT_EQ(view.negotiatedTasks(), std::set<std::string>{"t2"});  // request 4 is over: not reopened
 }
 
 TEST(MissionView, PartialFailureIsOnTheLabelNotACross) {

@@ -70,13 +70,15 @@ class MissionView {
   explicit MissionView(glocal::Mission mission);
 
   // The world state of a tick: agents, routes, done tasks, failures, the planner's state. It
-  // also closes every negotiation of its tick or earlier (a tick closes after its negotiations).
+  // also closes every negotiation of an earlier tick: the negotiations of tick t (help requests
+  // with tick t, e.g. of a failure announced at t) run after world state t and before t + 1.
   void onWorld(const WorldView& world);
   // Negotiation events, keyed by (requester, request id).
   void onHelpRequest(const std::string& requester, std::uint64_t request_id, const std::string& task, std::uint32_t tick);
   // Only capable helpers (willingness >= 0) get an arrow.
-  void onReply(const std::string& requester, std::uint64_t request_id, const std::string& responder, double willingness);
-  void onAllocation(const std::string& negotiator, std::uint64_t request_id);
+  void onReply(const std::string& requester, std::uint64_t request_id, const std::string& responder,
+               const std::string& task, double willingness, std::uint32_t tick);
+  void onAllocation(const std::string& negotiator, std::uint64_t request_id, std::uint32_t tick);
   // What the failure notice says of a failure ("injected", "crash", "hang"), shown on the label.
   void onFailure(const std::string& agent, const std::string& cause, const std::string& kind);
 
@@ -98,13 +100,17 @@ class MissionView {
     std::set<std::string> helpers;
   };
   glocal::Vec2 agentPosition(const std::string& agent) const;
+  // The open negotiation of (requester, id), opened now if need be; null when it is over.
+  Negotiation* negotiation(const std::string& requester, std::uint64_t request_id, const std::string& task,
+                           std::uint32_t tick);
   glocal::Mission mission_;
   double unit_ = 1.0;
-  glocal::Vec2 corner_;  // top left of the mission area, where the status text goes
+  glocal::Vec2 corner_;  // above the middle of the mission area, where the status text goes
   bool have_world_ = false;
   WorldView world_;
   std::map<std::string, std::string> failure_text_;  // agent -> "crash", "partial: sonar", ...
   std::map<std::pair<std::string, std::uint64_t>, Negotiation> open_;
+  std::map<std::pair<std::string, std::uint64_t>, std::uint32_t> closed_;  // outcome seen, by tick
 };
 
 }  // namespace glocal_viz
