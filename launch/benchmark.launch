@@ -53,7 +53,7 @@
   <param if="$(eval arg('rate') != '')" name="clock/max_rate_hz" type="double" value="$(arg rate)"/>
   <!-- With record:=true the recorder is a clock observer too (record_ready stands in for it), so
        a bag starts at tick 0. -->
-  <arg name="observer_list" value="$(eval '[' + ', '.join([o.strip() for o in arg('observers').strip('[]').split(',') if o.strip()] + (['record'] if str(arg('record')).lower() == 'true' else [])) + ']')"/>
+  <arg name="observer_list" value="$(eval '[' + ', '.join([o.strip() for o in arg('observers').strip('[]').split(',') if o.strip()] + (['record'] if str(arg('record')).lower() in ('true', '1') else [])) + ']')"/>
   <rosparam if="$(eval arg('observer_list') != '[]')" param="clock/observers" subst_value="true">$(arg observer_list)</rosparam>
 
   <!-- The planner respawns when it dies; a re-plan it was computing is asked again (README "Faults"). -->

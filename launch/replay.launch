@@ -1,7 +1,8 @@
 <?xml version="1.0"?>
 <!-- A recorded run (benchmark.launch record:=true) played back into the viz node and RViz:
      roslaunch launch/replay.launch bag:=/tmp/glocal_glocal_3_1.bag mission:=problem_3
-     The bag's own /clock (the run's simulated time) is left out: the clock rosbag play publishes
+     Topics are listed in both spellings: record:=true stores them by relative name (world_state),
+     and rosbag play matches names exactly. The bag's own /clock (the run's simulated time) is left out: the clock rosbag play publishes
      itself is the only one, so RViz never sees time jump. The viz node keeps drawing the last state when
      the bag ends. -->
 <launch>
@@ -19,7 +20,7 @@
   <param name="mission_file" value="$(arg mission_file)"/>
   <rosparam command="load" file="$(arg config)/viz.yaml" ns="viz"/>
   <node pkg="rosbag" type="play" name="play" required="false" output="screen"
-        args="--clock -r $(arg playback_rate) -s $(arg start) $(arg bag_file) --topics /world_state /help_request /willingness_reply /task_allocation /failure /plan /tick /mission_result"/>
+        args="--clock -r $(arg playback_rate) -s $(arg start) $(arg bag_file) --topics world_state /world_state help_request /help_request willingness_reply /willingness_reply task_allocation /task_allocation failure /failure plan /plan tick /tick mission_result /mission_result"/>
   <node pkg="glocal_viz" type="viz_node" name="viz" output="screen"/>
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(arg config)/glocal.rviz"/>
 </launch>

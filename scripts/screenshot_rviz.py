@@ -60,6 +60,7 @@ def cut_bag(src, dst):
     stamp = min(s for _, _, s in asks)
     before = [(t, m, s) for t, m, s in msgs if s < stamp]
     world = [(t, m, s) for t, m, s in msgs if t == "/world_state" and s >= stamp and m.tick == failure.tick]
+    world += [(t, m, s) for t, m, s in msgs if t == "/failure" and s >= stamp and m.tick == failure.tick]  # its cause
     replies = [(t, m, s) for t, m, s in msgs if t == "/willingness_reply" and m.tick == failure.tick]
     with rosbag.Bag(dst, "w") as out:
         for t, m, s in before:

@@ -13,7 +13,9 @@
   <test_depend>glocal_environment</test_depend>
   <test_depend>glocal_msgs</test_depend>
   <test_depend>glocal_planner</test_depend>
+  <test_depend>glocal_viz</test_depend>
   <test_depend>rospy</test_depend>
   <test_depend>rostest</test_depend>
   <test_depend>rosgraph_msgs</test_depend>
+  <test_depend>visualization_msgs</test_depend>
 </package>

@@ -29,7 +29,7 @@ def fake_agent(name, mission_path, marker_dir):
     """A participant that reports tick 0 and then hangs in notify_failure."""
     import rospy
     import yaml
-    from glocal_msgs.msg import AgentState, Plan, TickReport, WorldState
+    from glocal_msgs.msg import AgentState, Heartbeat, Plan, TickReport, WorldState
     from glocal_msgs.srv import NotifyFailure
 
     rospy.init_node(name + "_fake")
@@ -45,7 +45,12 @@ def fake_agent(name, mission_path, marker_dir):
     rospy.Publisher("plan", Plan, queue_size=1, latch=True)  # the environment waits for a plan publisher
     rospy.Subscriber("world_state", WorldState, lambda msg: None)
     rospy.Subscriber("tick_report", TickReport, lambda msg: None)
+    # Heartbeats and the liveness link, as a real agent has them: the environment is ready (every
+    # node connected) only with both.
+    rospy.Subscriber(name + "/liveness", Heartbeat, lambda msg: None)
+    beats = rospy.Publisher("heartbeat", Heartbeat, queue_size=10)
     while not rospy.is_shutdown():  # until the environment is gone (wall time: no /clock here)
+        beats.publish(Heartbeat(agent=name))
         states.publish(AgentState(agent=name, tick=0, x=me["position"][0], y=me["position"][1],
                                   state=AgentState.EXECUTE, current_task=tasks[0], allocated_tasks=tasks))
         time.sleep(0.2)
@@ -81,7 +86,8 @@ class WatchdogOnItsOwnThread(unittest.TestCase):
             params = defaults()
             params.update({"environment/failures": 1, "environment/failure_window_low": 0.0,
                            "environment/failure_window_high": 0.0, "environment/stall_timeout_s": 5.0,
-                           # the fakes send no heartbeats: this test is about the stall watchdog
+                           # the hung fake still beats (its main thread does): nobody is found hung;
+                           # this test is about the stall watchdog
                            "environment/agent_timeout_s": 600.0})
             markers = tempfile.mkdtemp(prefix="glocal_watchdog_")
             for key, value in params.items():
@@ -110,6 +116,7 @@ class WatchdogOnItsOwnThread(unittest.TestCase):
                     p.wait()
                 shutil.rmtree(markers, ignore_errors=True)
             self.assertIn("fails at tick 0", out, "no failure was injected: the test did not reach the hang")
+            self.assertIn("every node connected", out, "the environment never saw the fakes' links")
             self.assertEqual(code, 3, out)
             self.assertIn("no progress for", out)
             self.assertLess(time.time() - started, 30, "the watchdog took far longer than stall_timeout_s")

@@ -46,6 +46,31 @@ EnvironmentNode::EnvironmentNode(ros::NodeHandle& nh, ros::NodeHandle& nh_privat
   lock_task_srv_ = nh_.advertiseService("lock_task", &EnvironmentNode::onLockTask, this);
   lock_planner_srv_ = nh_.advertiseService("lock_planner", &EnvironmentNode::onLockPlanner, this);
   ready_timer_ = nh_.createWallTimer(ros::WallDuration(0.05), &EnvironmentNode::checkReady, this);
+  prestart_timer_ = nh_.createWallTimer(ros::WallDuration(params_.relink_check_s), [this](const ros::WallTimerEvent&) {
+    if (ticking_ || finished_) {
+      prestart_timer_.stop();
+      return;
+    }
+    std::vector<std::string> gone;
+    bool ready = false;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      gone = gone_before_start_;
+      ready = ready_;
+    }
+    for (const auto& name : gone) {
+      glocal_msgs::TickReport leave;
+      leave.reporter = name;
+      leave.kind = glocal_msgs::TickReport::LEAVING;
+      report_pub_.publish(leave);  // the barrier and the agents take a repeat as a no-op
+    }
+    if (ready) {
+      glocal_msgs::TickReport r;
+      r.reporter = kEnvironment;
+      r.kind = glocal_msgs::TickReport::READY;
+      report_pub_.publish(r);
+    }
+  });
   if (loss_->enabled()) {
     resend_timer_ = nh_.createWallTimer(ros::WallDuration(params_.resend_s), [this](const ros::WallTimerEvent&) {
       std::lock_guard<std::mutex> lock(mutex_);

@@ -97,6 +97,11 @@ class EnvironmentNode {
   std::condition_variable plan_cv_;            // with mutex_: a plan arrived
   int planner_starts_ = 0;                     // initial plans (id 0) seen, guarded by mutex_
   std::atomic<bool> ticking_{false};           // tick 0 has been closed
+  // Before tick 0 the environment's READY and every LEAVING it sent go out again each
+  // relink_check_s: a latched publisher keeps only its last message, and a subscription made
+  // anew (glocal_ros/link_watch.h) must get them all.
+  ros::WallTimer prestart_timer_;
+  std::vector<std::string> gone_before_start_;  // guarded by mutex_
   std::atomic<bool> waiting_for_planner_only_{false};
   ros::WallTime started_;
   ros::CallbackQueue watchdog_queue_;
