@@ -81,4 +81,7 @@ if(CATKIN_ENABLE_TESTING)
   add_test(NAME glocal_benchmark_runner COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_runner.py)
   # The timeline figure from a committed result and from the bag of the same run (test/runs/).
   add_test(NAME glocal_plot_run COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_plot_run.py)
+  # The viz node from a bag: replay.launch plays the committed run; the last frame shows its end.
+  add_test(NAME glocal_viz_replay
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_viz_replay.py ${CMAKE_CURRENT_SOURCE_DIR}/../launch)
 endif()
