@@ -46,31 +46,8 @@ EnvironmentNode::EnvironmentNode(ros::NodeHandle& nh, ros::NodeHandle& nh_privat
   lock_task_srv_ = nh_.advertiseService("lock_task", &EnvironmentNode::onLockTask, this);
   lock_planner_srv_ = nh_.advertiseService("lock_planner", &EnvironmentNode::onLockPlanner, this);
   ready_timer_ = nh_.createWallTimer(ros::WallDuration(0.05), &EnvironmentNode::checkReady, this);
-  prestart_timer_ = nh_.createWallTimer(ros::WallDuration(params_.relink_check_s), [this](const ros::WallTimerEvent&) {
-    if (ticking_ || finished_) {
-      prestart_timer_.stop();
-      return;
-    }
-    std::vector<std::string> gone;
-    bool ready = false;
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      gone = gone_before_start_;
-      ready = ready_;
-    }
-    for (const auto& name : gone) {
-      glocal_msgs::TickReport leave;
-      leave.reporter = name;
-      leave.kind = glocal_msgs::TickReport::LEAVING;
-      report_pub_.publish(leave);  // the barrier and the agents take a repeat as a no-op
-    }
-    if (ready) {
-      glocal_msgs::TickReport r;
-      r.reporter = kEnvironment;
-      r.kind = glocal_msgs::TickReport::READY;
-      report_pub_.publish(r);
-    }
-  });
+  prestart_timer_ =
+      nh_.createWallTimer(ros::WallDuration(params_.relink_check_s), &EnvironmentNode::repeatPrestartReports, this);
   if (loss_->enabled()) {
     resend_timer_ = nh_.createWallTimer(ros::WallDuration(params_.resend_s), [this](const ros::WallTimerEvent&) {
       std::lock_guard<std::mutex> lock(mutex_);
@@ -161,9 +138,31 @@ void EnvironmentNode::checkReady(const ros::WallTimerEvent&) {
   ready_timer_.stop();
   link_watch_->stop();  // every link is up; a subscription made anew now could miss a message
   ROS_INFO("environment: every node connected; liveness watched from now on");
+  publishReport(kEnvironment, 0, glocal_msgs::TickReport::READY);
+}
+
+void EnvironmentNode::repeatPrestartReports(const ros::WallTimerEvent&) {
+  if (ticking_ || finished_) {
+    prestart_timer_.stop();
+    return;
+  }
+  std::vector<std::string> gone;
+  bool ready = false;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    gone = gone_before_start_;
+    ready = ready_;
+  }
+  // The barrier and the agents take a repeat as a no-op.
+  for (const auto& name : gone) publishReport(name, 0, glocal_msgs::TickReport::LEAVING);
+  if (ready) publishReport(kEnvironment, 0, glocal_msgs::TickReport::READY);
+}
+
+void EnvironmentNode::publishReport(const std::string& reporter, std::uint32_t tick, std::uint8_t kind) {
   glocal_msgs::TickReport r;
-  r.reporter = kEnvironment;
-  r.kind = glocal_msgs::TickReport::READY;
+  r.reporter = reporter;
+  r.tick = tick;
+  r.kind = kind;
   report_pub_.publish(r);
 }
 

@@ -68,11 +68,7 @@ void EnvironmentNode::declareFailed(int agent, FailureCause cause, const std::st
   ROS_WARN("environment: %s failed (%s: %s) while tick %u was being collected", name.c_str(), glocal_environment::name(cause),
            why.c_str(), tick);
   // The clock must stop waiting for it too: it leaves the barrier, whatever tick it was in.
-  glocal_msgs::TickReport leave;
-  leave.reporter = name;
-  leave.tick = tick;
-  leave.kind = glocal_msgs::TickReport::LEAVING;
-  report_pub_.publish(leave);
+  publishReport(name, tick, glocal_msgs::TickReport::LEAVING);
   if (orphaned) {
     ROS_WARN("environment: %s held the planner lock for the re-plan of tick %u; following it up", name.c_str(), *orphaned);
     if (replan_follower_.joinable()) replan_follower_.join();  // at most one: the planner lock is one

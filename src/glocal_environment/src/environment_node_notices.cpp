@@ -31,11 +31,7 @@ void EnvironmentNode::announce(const TickOutcome& out) {
   if (out.failed_agent || out.allocation_round) notifyFailure(out);  // may wait on a hung agent: no lock held
   if (finished_) return;
   publishWorld(out.tick);
-  glocal_msgs::TickReport r;
-  r.reporter = kEnvironment;
-  r.tick = out.tick;
-  r.kind = glocal_msgs::TickReport::UPDATE;
-  report_pub_.publish(r);
+  publishReport(kEnvironment, out.tick, glocal_msgs::TickReport::UPDATE);
 }
 
 void EnvironmentNode::notifyFailure(const TickOutcome& out) {

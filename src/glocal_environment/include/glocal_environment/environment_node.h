@@ -59,6 +59,10 @@ class EnvironmentNode {
   bool onLockTask(glocal_msgs::LockTask::Request& req, glocal_msgs::LockTask::Response& res);
   bool onLockPlanner(glocal_msgs::LockPlanner::Request& req, glocal_msgs::LockPlanner::Response& res);
   void checkReady(const ros::WallTimerEvent&);
+  // Before tick 0: this node's READY (once ready) and every LEAVING it sent, again.
+  void repeatPrestartReports(const ros::WallTimerEvent&);
+  // One barrier report on tick_report (READY, UPDATE, or LEAVING on a failed agent's behalf).
+  void publishReport(const std::string& reporter, std::uint32_t tick, std::uint8_t kind);
   void watchdog(const ros::WallTimerEvent&);
   void onHeartbeat(const glocal_msgs::Heartbeat& beat);
   void checkLiveness(const ros::WallTimerEvent&);
