@@ -60,6 +60,9 @@
   <node pkg="glocal_planner" type="planner_node" name="planner" respawn="true" output="$(arg output)"/>
   <node pkg="glocal_clock" type="clock_node" name="clock" required="true" output="$(arg output)"/>
   <node pkg="glocal_environment" type="environment_node" name="environment" required="$(arg required)" output="screen"/>
+  <!-- The medium of help requests and willingness replies (README "Scale"): without it no
+       negotiation can happen, so it ends the launch when it dies. -->
+  <node pkg="glocal_environment" type="relay_node" name="relay" required="true" output="$(arg output)"/>
   <include file="$(dirname)/agents.launch">
     <arg name="index" value="0"/>
     <arg name="count" value="$(arg agents)"/>

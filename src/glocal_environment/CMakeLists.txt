@@ -33,7 +33,11 @@ add_executable(environment_node src/environment_main.cpp src/environment_node.cp
 target_link_libraries(environment_node ${PROJECT_NAME} ${catkin_LIBRARIES} Threads::Threads)
 add_dependencies(environment_node ${catkin_EXPORTED_TARGETS})
 
-install(TARGETS environment_node ${PROJECT_NAME}
+add_executable(relay_node src/relay_main.cpp src/relay_node.cpp)
+target_link_libraries(relay_node ${catkin_LIBRARIES})
+add_dependencies(relay_node ${catkin_EXPORTED_TARGETS})
+
+install(TARGETS environment_node relay_node ${PROJECT_NAME}
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

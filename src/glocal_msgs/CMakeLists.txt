@@ -5,6 +5,7 @@ find_package(catkin REQUIRED COMPONENTS message_generation)
 
 add_message_files(FILES
   AgentState.msg
+  Departures.msg
   Assignment.msg
   FailureNotice.msg
   FailureRecord.msg

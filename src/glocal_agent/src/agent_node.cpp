@@ -11,6 +11,7 @@
 #include "glocal_agent/repair_forecast.h"
 #include "glocal_core/mission_error.h"
 #include "glocal_ros/conversions.h"
+#include "glocal_ros/master_state.h"
 #include "glocal_ros/params.h"
 
 namespace glocal_agent {
@@ -50,8 +51,10 @@ AgentNode::AgentNode(ros::NodeHandle& nh, ros::NodeHandle& nh_private) : nh_(nh)
   const std::size_t n = mission_.agents.size();
   state_pub_ = nh_.advertise<glocal_msgs::AgentState>("agent_state", n * 2);
   report_pub_ = nh_.advertise<glocal_msgs::TickReport>("tick_report", 8, /*latch=*/true);
-  help_pub_ = nh_.advertise<glocal_msgs::HelpRequest>("help_request", 64);
-  reply_pub_ = nh_.advertise<glocal_msgs::WillingnessReply>("willingness_reply", 64);
+  // Requests and replies go through the relay (glocal_environment/relay_node.h): four links per
+  // agent instead of 2 n, and only the replies to its own requests reach an agent.
+  help_pub_ = nh_.advertise<glocal_msgs::HelpRequest>("to_relay/help_request", 64);
+  reply_pub_ = nh_.advertise<glocal_msgs::WillingnessReply>("to_relay/willingness_reply", 64);
   allocation_pub_ = nh_.advertise<glocal_msgs::TaskAllocation>("task_allocation", 64);
   link_watch_ = std::make_unique<glocal_ros::LinkWatch>(nh_, params_.run.relink_check_s, params_.agent);
   const ros::TransportHints fast = ros::TransportHints().tcpNoDelay();
@@ -62,14 +65,16 @@ AgentNode::AgentNode(ros::NodeHandle& nh, ros::NodeHandle& nh_private) : nh_(nh)
     return nh_.subscribe("help_request", 256, &AgentNode::onHelpRequest, this, fast);
   });
   link_watch_->watch(reply_sub_, [this, fast] {
-    return nh_.subscribe("willingness_reply", 1024, &AgentNode::onReply, this, fast);
+    return nh_.subscribe(params_.agent + "/willingness_reply", 1024, &AgentNode::onReply, this, fast);
   });
   notify_srv_ = nh_.advertiseService(params_.agent + "/notify_failure", &AgentNode::onNotifyFailure, this);
-  // Before tick 0 only: the environment reports a peer that died as LEAVING on its behalf; the
-  // links to it will never all be up, so readiness must not wait for them.
-  link_watch_->watch(gone_sub_, [this, n] {
-    return nh_.subscribe<glocal_msgs::TickReport>("tick_report", n * 4, [this](const glocal_msgs::TickReport::ConstPtr& r) {
-      if (!ready_ && r->kind == glocal_msgs::TickReport::LEAVING && r->reporter != params_.agent) gone_.insert(r->reporter);
+  // Before tick 0 only: the environment lists the peers that died (latched `departures`); their
+  // services will never all be up, so readiness must not wait for them.
+  link_watch_->watch(gone_sub_, [this] {
+    return nh_.subscribe<glocal_msgs::Departures>("departures", 4, [this](const glocal_msgs::Departures::ConstPtr& d) {
+      for (const auto& name : d->agents) {
+        if (!ready_ && name != params_.agent) gone_.insert(name);
+      }
     });
   });
   assign_srv_ = nh_.advertiseService(params_.agent + "/assign_task", &AgentNode::onAssignTask, this);
@@ -134,15 +139,16 @@ void AgentNode::checkReady(const ros::WallTimerEvent&) {
   need(tick_sub_.getNumPublishers() > 0, "tick publisher");
   need(world_sub_.getNumPublishers() > 0, "world_state publisher");
   need(state_pub_.getNumSubscribers() > 0, "agent_state subscriber");
-  // This node's own tick_report subscription (for peers gone before tick 0) counts as one.
-  need(report_pub_.getNumSubscribers() > 1, "tick_report subscriber");
-  // A peer the environment reported gone (it died before tick 0) is not waited for.
-  const std::size_t live = n - gone_.size();
-  need(help_pub_.getNumSubscribers() >= live, "help_request subscribers");
-  need(reply_pub_.getNumSubscribers() >= live, "willingness_reply subscribers");
-  need(help_sub_.getNumPublishers() >= live, "help_request publishers");
-  need(reply_sub_.getNumPublishers() >= live, "willingness_reply publishers");
+  need(report_pub_.getNumSubscribers() > 0, "tick_report subscriber");
+  // The relay's four links: it hears this agent's requests and replies, and sends it every
+  // request and the replies to its own.
+  need(help_pub_.getNumSubscribers() > 0, "relay of help_request");
+  need(reply_pub_.getNumSubscribers() > 0, "relay of willingness_reply");
+  need(help_sub_.getNumPublishers() > 0, "help_request from the relay");
+  need(reply_sub_.getNumPublishers() > 0, "willingness_reply from the relay");
+  need(gone_sub_.getNumPublishers() > 0, "departures publisher");
   need(liveness_sub_.getNumPublishers() > 0, "liveness link");
+  // A peer the environment reported gone (it died before tick 0) is not waited for.
   std::vector<std::string> services = {"lock_task", "lock_planner", "request_replan"};
   for (std::size_t a = 0; a < n; ++a) {
     if (static_cast<int>(a) != self_ && !gone_.count(mission_.agents[a].name)) {
@@ -150,11 +156,13 @@ void AgentNode::checkReady(const ros::WallTimerEvent&) {
     }
   }
   if (missing.empty()) {
-    for (const auto& service : services) need(ros::service::exists(nh_.resolveName(service), false), service);
+    // One master call for every service (a service is registered once its server listens).
+    const glocal_ros::MasterState master = glocal_ros::queryMasterState();
+    for (const auto& service : services) need(master.services.count(nh_.resolveName(service)) > 0, service);
   }
   if (!missing.empty()) {
     // Say what is missing now and then, so a run that never starts can be diagnosed.
-    ROS_WARN_THROTTLE(10.0, "%s: not ready yet, waiting for: %s", params_.agent.c_str(), missing.c_str());
+    if (wait_log_.due()) ROS_WARN("%s: not ready yet, waiting for: %s", params_.agent.c_str(), missing.c_str());
     return;
   }
   // Persistent clients only now: one made before its server exists stays invalid for good.

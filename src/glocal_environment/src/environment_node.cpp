@@ -9,6 +9,7 @@
 #include <cmath>
 
 #include "glocal_ros/conversions.h"
+#include "glocal_ros/master_state.h"
 #include "glocal_ros/params.h"
 #include "glocal_ros/service_call.h"
 
@@ -35,6 +36,8 @@ EnvironmentNode::EnvironmentNode(ros::NodeHandle& nh, ros::NodeHandle& nh_privat
   const std::size_t n = mission_.agents.size();
   world_pub_ = nh_.advertise<glocal_msgs::WorldState>("world_state", 4, /*latch=*/true);
   report_pub_ = nh_.advertise<glocal_msgs::TickReport>("tick_report", 8, /*latch=*/true);
+  departures_pub_ = nh_.advertise<glocal_msgs::Departures>("departures", 1, /*latch=*/true);
+  departures_pub_.publish(glocal_msgs::Departures());  // nobody gone yet: the agents may count on it
   failure_pub_ = nh_.advertise<glocal_msgs::FailureNotice>("failure", 8, /*latch=*/true);
   result_pub_ = nh_.advertise<glocal_msgs::MissionResult>("mission_result", 1, /*latch=*/true);
   link_watch_ = std::make_unique<glocal_ros::LinkWatch>(nh_, params_.relink_check_s, kEnvironment);
@@ -120,14 +123,18 @@ void EnvironmentNode::checkReady(const ros::WallTimerEvent&) {
   }
   const bool others_missing = !missing.empty();
   need(plan_sub_.getNumPublishers() > 0, "plan publisher");
-  for (std::size_t a = 0; missing.empty() && a < mission_.agents.size(); ++a) {
-    const std::string service = mission_.agents[a].name + "/notify_failure";
-    need(ros::service::exists(nh_.resolveName(service), false), service);
+  if (missing.empty()) {
+    // One master call for every service (a service is registered once its server listens).
+    const glocal_ros::MasterState master = glocal_ros::queryMasterState();
+    for (const auto& a : mission_.agents) {
+      const std::string service = a.name + "/notify_failure";
+      need(master.services.count(nh_.resolveName(service)) > 0, service);
+    }
   }
   // A planner that is slow to come up delays the start, it never ends the run (watchdog).
   waiting_for_planner_only_ = !others_missing && !missing.empty();
   if (!missing.empty()) {
-    ROS_WARN_THROTTLE(10.0, "environment: not ready yet, waiting for: %s", missing.c_str());
+    if (wait_log_.due()) ROS_WARN("environment: not ready yet, waiting for: %s", missing.c_str());
     return;
   }
   {

@@ -61,7 +61,12 @@ void EnvironmentNode::declareFailed(int agent, FailureCause cause, const std::st
     std::lock_guard<std::mutex> lock(mutex_);
     if (!referee_->agentLeft(agent, cause)) return;
     tick = referee_->collectingTick();
-    if (!ticking_) gone_before_start_.push_back(mission_.agents[agent].name);
+    if (!ticking_) {
+      gone_before_start_.push_back(mission_.agents[agent].name);
+      glocal_msgs::Departures departures;
+      departures.agents = gone_before_start_;
+      departures_pub_.publish(departures);
+    }
     orphaned = referee_->takeOrphanedReplan();
   }
   const std::string& name = mission_.agents[agent].name;

@@ -1,30 +1,43 @@
 #include "glocal_ros/link_watch.h"
 
+#include <ros/network.h>
+#include <ros/xmlrpc_manager.h>
+
+#include "glocal_ros/master_state.h"
+
 #include <map>
 #include <utility>
 
 namespace glocal_ros {
 
 namespace {
-// Publishers per topic as the master lists them (empty if the master cannot be reached: then
-// nothing is judged short).
-std::map<std::string, std::size_t> registeredPublishers() {
-  XmlRpc::XmlRpcValue args, result, payload;
+// The XML-RPC URIs of a topic's publishers, as the master answers a (repeated, idempotent)
+// registerSubscriber; "*" leaves the topic's known type as it is.
+bool publisherUris(const std::string& topic, XmlRpc::XmlRpcValue& uris) {
+  XmlRpc::XmlRpcValue args, result;
   args[0] = ros::this_node::getName();
-  std::map<std::string, std::size_t> out;
-  if (!ros::master::execute("getSystemState", args, result, payload, /*wait_for_master=*/false)) return out;
-  if (payload.getType() != XmlRpc::XmlRpcValue::TypeArray || payload.size() < 1) return out;
-  XmlRpc::XmlRpcValue& publishers = payload[0];
-  if (publishers.getType() != XmlRpc::XmlRpcValue::TypeArray) return out;
-  for (int i = 0; i < publishers.size(); ++i) {
-    XmlRpc::XmlRpcValue& entry = publishers[i];
-    if (entry.getType() != XmlRpc::XmlRpcValue::TypeArray || entry.size() < 2 ||
-        entry[0].getType() != XmlRpc::XmlRpcValue::TypeString || entry[1].getType() != XmlRpc::XmlRpcValue::TypeArray) {
-      continue;
-    }
-    out[static_cast<std::string>(entry[0])] = static_cast<std::size_t>(entry[1].size());
-  }
-  return out;
+  args[1] = topic;
+  args[2] = std::string("*");
+  args[3] = ros::XMLRPCManager::instance()->getServerURI();
+  if (!ros::master::execute("registerSubscriber", args, result, uris, /*wait_for_master=*/false)) return false;
+  return uris.getType() == XmlRpc::XmlRpcValue::TypeArray;
+}
+
+// Tells this node's own XML-RPC server the topic's publishers, exactly as the master's
+// publisherUpdate call does. roscpp then negotiates with every publisher that has neither a link
+// nor a negotiation under way (Subscription::pubUpdate) and leaves working links alone.
+bool sendPublisherUpdate(const std::string& topic, XmlRpc::XmlRpcValue& uris) {
+  std::string host;
+  uint32_t port = 0;
+  if (!ros::network::splitURI(ros::XMLRPCManager::instance()->getServerURI(), host, port)) return false;
+  XmlRpc::XmlRpcClient self(host.c_str(), static_cast<int>(port), "/");
+  XmlRpc::XmlRpcValue args, result;
+  args[0] = std::string("/master");
+  args[1] = topic;
+  args[2] = uris;
+  const bool ok = self.execute("publisherUpdate", args, result);
+  self.close();
+  return ok;
 }
 }  // namespace
 
@@ -34,7 +47,7 @@ LinkWatch::LinkWatch(ros::NodeHandle nh, double period_s, std::string owner) : n
 
 void LinkWatch::watch(ros::Subscriber& sub, Make make) {
   sub = make();
-  watched_.push_back({&sub, std::move(make), glocal::RelinkRule()});
+  watched_.push_back({&sub, glocal::RelinkRule()});
 }
 
 void LinkWatch::stop() {
@@ -44,19 +57,24 @@ void LinkWatch::stop() {
 
 void LinkWatch::check(const ros::WallTimerEvent&) {
   if (watched_.empty()) return;
-  const std::map<std::string, std::size_t> registered = registeredPublishers();
+  // Master not reached: nothing is judged short.
+  const MasterState master = queryMasterState();
+  if (!master.reached) return;
+  const std::map<std::string, std::size_t>& registered = master.publishers;
   for (Watched& w : watched_) {
     const std::string topic = w.sub->getTopic();
     const auto found = registered.find(topic);
     const std::size_t listed = found == registered.end() ? 0 : found->second;
     const std::size_t linked = w.sub->getNumPublishers();
     if (!w.rule.check(linked, listed)) continue;
+    // Remaking the whole subscription instead would drop every working link too; at 100 agents
+    // linking them again takes longer than the check period, and start-up never converged.
+    XmlRpc::XmlRpcValue uris;
+    if (!publisherUris(topic, uris)) continue;
     ROS_WARN("%s: %s has %zu publisher links but the master lists %zu publishers, for two checks in a row; "
-             "subscribing anew (roscpp does not retry a failed link negotiation)",
+             "negotiating the missing links again (roscpp does not retry a failed link negotiation)",
              owner_.c_str(), topic.c_str(), linked, listed);
-    w.sub->shutdown();
-    *w.sub = w.make();
-    ++relinked_;
+    if (sendPublisherUpdate(topic, uris)) ++retried_;
   }
 }
 

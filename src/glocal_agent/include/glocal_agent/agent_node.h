@@ -6,6 +6,7 @@
 // requests and allocations are messages.
 #include <glocal_msgs/AgentState.h>
 #include <glocal_msgs/AssignTask.h>
+#include <glocal_msgs/Departures.h>
 #include <glocal_msgs/HelpRequest.h>
 #include <glocal_msgs/NotifyFailure.h>
 #include <glocal_msgs/Plan.h>
@@ -31,6 +32,7 @@
 #include "glocal_core/mission.h"
 #include "glocal_core/replan_retry.h"
 #include "glocal_ros/link_watch.h"
+#include "glocal_ros/wall_throttle.h"
 
 namespace glocal_agent {
 
@@ -107,7 +109,8 @@ class AgentNode : private NegotiationPort, private glocal::ReplanPort {
   long long last_world_tick_ = -1;                     // latest world state taken (main spinner)
   ros::Publisher heartbeat_pub_;
   ros::Subscriber liveness_sub_;  // the environment sees this link drop when the process dies
-  ros::Subscriber gone_sub_;      // tick_report: peers reported gone before tick 0
+  glocal_ros::WallThrottle wait_log_{10.0};  // "not ready yet" lines before tick 0
+  ros::Subscriber gone_sub_;      // departures: peers the environment reported gone before tick 0
   // Until ready: subscriptions a failed negotiation left short are made anew (after the subscribers).
   std::unique_ptr<glocal_ros::LinkWatch> link_watch_;
   std::set<std::string> gone_;    // main spinner only

@@ -1,11 +1,12 @@
 #pragma once
-// When a subscription must be made anew (docs/design.md §10, "links before tick 0").
+// When a subscription's missing links must be negotiated again (docs/design.md §10, "links
+// before tick 0").
 //
 // roscpp never retries a link whose negotiation failed: if the requestTopic call to a
 // publisher's XML-RPC server fails (refused or reset, e.g. under load at start-up), the
 // subscriber lacks that publisher for good, and a node waiting for the link before tick 0 waits
-// until the stall watchdog ends the run. Making the subscription anew negotiates every link
-// again (and latched messages come again). A link still being negotiated is not missing: the
+// until the stall watchdog ends the run. glocal_ros::LinkWatch then negotiates again with the
+// publishers that have no link (a latched message comes with the new link). A link still being negotiated is not missing: the
 // rule asks for the shortfall in two checks in a row, a check period apart.
 #include <cstddef>
 
@@ -14,7 +15,7 @@ namespace glocal {
 class RelinkRule {
  public:
   // One check: `linked` publisher links of the subscription, `registered` publishers the
-  // master lists for its topic. True: make the subscription anew now (the rule starts over).
+  // master lists for its topic. True: negotiate the missing links again now (the rule starts over).
   bool check(std::size_t linked, std::size_t registered) {
     const bool short_now = linked < registered;
     const bool due = short_now && short_before_;

@@ -12,6 +12,7 @@
 // spinner, so one silent for agent_timeout_s has hung. Either way the referee declares it
 // failed, the clock is told it left, and the failure is repaired like an injected one.
 #include <glocal_msgs/AgentState.h>
+#include <glocal_msgs/Departures.h>
 #include <glocal_msgs/Heartbeat.h>
 #include <glocal_msgs/LockPlanner.h>
 #include <glocal_msgs/LockTask.h>
@@ -35,6 +36,7 @@
 #include "glocal_core/replan_retry.h"
 #include "glocal_core/run_config.h"
 #include "glocal_ros/link_watch.h"
+#include "glocal_ros/wall_throttle.h"
 #include "glocal_environment/referee.h"
 
 namespace glocal_environment {
@@ -85,6 +87,8 @@ class EnvironmentNode {
   std::unique_ptr<Referee> referee_;
 
   ros::Publisher world_pub_, report_pub_, failure_pub_, result_pub_;
+  glocal_ros::WallThrottle wait_log_{10.0};  // "not ready yet" lines before tick 0
+  ros::Publisher departures_pub_;  // latched: agents gone before tick 0 (the others do not wait for them)
   ros::Subscriber state_sub_, plan_sub_;
   ros::ServiceServer lock_task_srv_, lock_planner_srv_;
   ros::WallTimer ready_timer_, watchdog_timer_, shutdown_timer_, liveness_timer_;

@@ -1,0 +1,35 @@
+#pragma once
+// The radio medium of the help-request protocol (docs/design.md §13 "scale").
+//
+// Every agent used to publish and subscribe `help_request` and `willingness_reply` itself: n
+// publishers times n subscribers, 2 n^2 TCP links to negotiate before tick 0 (19,800 at 100
+// agents) and every reply delivered to every agent. Through the relay an agent has four links:
+// it publishes `to_relay/help_request` and `to_relay/willingness_reply` (the relay is their one
+// subscriber), and hears `help_request` (every request, as before: a broadcast) and
+// `<self>/willingness_reply` (the replies to its own requests only). The relay also publishes
+// every reply on `willingness_reply`, for observers (rosbag, the viz node, test checkers), at no
+// cost when nobody listens. Messages of one sender keep their order (one TCP link, one queue).
+#include <glocal_msgs/HelpRequest.h>
+#include <glocal_msgs/WillingnessReply.h>
+#include <ros/ros.h>
+
+#include <map>
+#include <string>
+
+namespace glocal_environment {
+
+class RelayNode {
+ public:
+  RelayNode(ros::NodeHandle& nh, ros::NodeHandle& nh_private);
+
+ private:
+  void onHelpRequest(const glocal_msgs::HelpRequest::ConstPtr& request);
+  void onReply(const glocal_msgs::WillingnessReply::ConstPtr& reply);
+
+  ros::NodeHandle nh_;
+  ros::Subscriber help_in_, reply_in_;
+  ros::Publisher help_out_, replies_seen_;
+  std::map<std::string, ros::Publisher> reply_to_;  // requester -> <requester>/willingness_reply
+};
+
+}  // namespace glocal_environment

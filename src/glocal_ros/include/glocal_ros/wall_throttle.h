@@ -1,0 +1,25 @@
+#pragma once
+// Log throttling on wall time. rosconsole's *_THROTTLE macros measure ros::Time, which with
+// use_sim_time stays 0 until the clock's first tick: before tick 0 (exactly when "waiting for"
+// lines matter) they never print at all.
+#include <ros/time.h>
+
+namespace glocal_ros {
+
+class WallThrottle {
+ public:
+  explicit WallThrottle(double period_s) : period_(period_s) {}
+  // True at the first call and then at most once per period.
+  bool due() {
+    const ros::WallTime now = ros::WallTime::now();
+    if (!last_.isZero() && now - last_ < period_) return false;
+    last_ = now;
+    return true;
+  }
+
+ private:
+  ros::WallDuration period_;
+  ros::WallTime last_;
+};
+
+}  // namespace glocal_ros
