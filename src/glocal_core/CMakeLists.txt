@@ -56,6 +56,7 @@ if(CATKIN_ENABLE_TESTING)
     test/test_replan_retry.cpp
     test/test_message_loss.cpp
     test/test_relink_rule.cpp
+    test/test_name_index.cpp
     WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/test)
   # The committed benchmark missions live at the workspace top (config/missions).
   target_compile_definitions(${PROJECT_NAME}_test PRIVATE

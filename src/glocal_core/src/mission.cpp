@@ -6,15 +6,6 @@ namespace glocal {
 
 double distance(const Vec2& a, const Vec2& b) { return std::hypot(a.x - b.x, a.y - b.y); }
 
-namespace {
-template <typename Items>
-int indexByName(const Items& items, const std::string& name) {
-  for (std::size_t i = 0; i < items.size(); ++i) {
-    if (items[i].name == name) return static_cast<int>(i);
-  }
-  return -1;
-}
-}  // namespace
 
 int Mission::capabilityIndex(const std::string& capability) const {
   for (std::size_t i = 0; i < capabilities.size(); ++i) {
@@ -23,13 +14,13 @@ int Mission::capabilityIndex(const std::string& capability) const {
   return -1;
 }
 
-int Mission::agentIndex(const std::string& agent) const { return indexByName(agents, agent); }
+int Mission::agentIndex(const std::string& agent) const { return agent_index_.find(agents, agent); }
 std::vector<std::string> Mission::agentNames() const {
   std::vector<std::string> names;
   for (const auto& a : agents) names.push_back(a.name);
   return names;
 }
-int Mission::taskIndex(const std::string& task) const { return indexByName(tasks, task); }
+int Mission::taskIndex(const std::string& task) const { return task_index_.find(tasks, task); }
 
 std::vector<std::string> Mission::capabilityNames(CapabilityMask mask) const {
   std::vector<std::string> names;

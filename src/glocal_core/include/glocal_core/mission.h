@@ -2,7 +2,9 @@
 // The mission model of docs/design.md §4–6 (README "Mission"): agents with capability sets, tasks needing exactly one
 // capability. Plain data plus name look-ups; validation lives in mission_validation.h.
 #include <cstdint>
+#include <mutex>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 namespace glocal {
@@ -32,6 +34,48 @@ struct Task {
   double duration_s = 0.0;      // on-site work [s]
 };
 
+// Name -> index cache of a vector of named items, for look-ups that run for every name of every
+// world state (1000 tasks x 100 agents per tick at scale; a linear scan there took 60 % of the
+// agents' CPU). Mission stays plain data: a hit is checked against the item it points to, and a
+// miss or stale hit rebuilds the cache, so editing the vectors directly is always safe. Copies
+// start empty; thread-safe for concurrent look-ups.
+class NameIndex {
+ public:
+  NameIndex() = default;
+  NameIndex(const NameIndex&) {}
+  NameIndex& operator=(const NameIndex&) { return *this; }
+  template <typename Items>
+  int find(const Items& items, const std::string& name) const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    auto hit = [&](int i) { return i >= 0 && static_cast<std::size_t>(i) < items.size() && items[i].name == name; };
+    const auto it = index_.find(name);
+    if (it != index_.end() && hit(it->second)) return it->second;
+    if (it != index_.end() || built_for_ != items.data() || built_size_ != items.size()) {
+      rebuild(items);  // stale: the vector moved, grew, shrank or was edited
+      const auto again = index_.find(name);
+      return again != index_.end() && hit(again->second) ? again->second : -1;
+    }
+    // Absent from an index of this very vector: unknown, unless an item was renamed in place.
+    for (std::size_t i = 0; i < items.size(); ++i) {
+      if (items[i].name == name) return static_cast<int>(i);
+    }
+    return -1;
+  }
+
+ private:
+  mutable std::mutex mutex_;
+  template <typename Items>
+  void rebuild(const Items& items) const {
+    index_.clear();
+    for (std::size_t i = 0; i < items.size(); ++i) index_.emplace(items[i].name, static_cast<int>(i));  // first duplicate wins
+    built_for_ = items.data();
+    built_size_ = items.size();
+  }
+  mutable std::unordered_map<std::string, int> index_;
+  mutable const void* built_for_ = nullptr;
+  mutable std::size_t built_size_ = 0;
+};
+
 struct Mission {
   std::string name;
   double v_max = 10.0;          // [m/s], all agents
@@ -45,6 +89,9 @@ struct Mission {
   int taskIndex(const std::string& task) const;              // -1 when unknown
   std::vector<std::string> capabilityNames(CapabilityMask mask) const;
   std::vector<std::string> agentNames() const;  // in mission order
+
+ private:
+  NameIndex agent_index_, task_index_;
 };
 
 inline bool canDo(CapabilityMask agent_capabilities, int task_capability) {
