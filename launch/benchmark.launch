@@ -22,6 +22,7 @@
   <arg name="viz" default="$(arg rviz)" doc="run the viz node (topic markers) even without RViz"/>
   <arg name="rate" default="" doc="at most this many ticks per wall second (clock/max_rate_hz), e.g. 10 to watch a run in RViz; empty = clock/max_rate_hz of the config (no limit)"/>
   <arg name="observers" default="" doc="listening nodes the clock waits for (READY) before tick 0, e.g. [mission_checker]; empty = clock/observers"/>
+  <arg name="machines" default="" doc="machines YAML (README &quot;Several machines&quot;): which agents run on which other machine, started there by ssh; empty = every node here"/>
 
   <arg name="config" value="$(dirname)/../config"/>
   <arg name="mission_file" value="$(eval arg('mission') if ('/' in arg('mission') or arg('mission').endswith('.yaml')) else dirname() + '/../config/missions/' + arg('mission') + '.yaml')"/>
@@ -29,6 +30,9 @@
   <arg name="result_file" value="$(eval arg('result') if (not arg('result') or arg('result').startswith('/')) else env('PWD') + '/' + arg('result'))"/>
   <arg name="bag_file" value="$(eval arg('bag') if arg('bag').startswith('/') else env('PWD') + '/' + arg('bag'))"/>
   <arg name="overlay_flag" value="$(eval ('--overlay ' + arg('params')) if arg('params') else '')"/>
+  <arg name="machines_file" value="$(eval arg('machines') if (not arg('machines') or arg('machines').startswith('/')) else env('PWD') + '/' + arg('machines'))"/>
+  <!-- The agents' launch file for machines:=, written anew for this launch (one name per launch). -->
+  <arg name="machines_launch" value="/tmp/$(anon glocal_machines).launch"/>
 
   <!-- Validate everything first: a bad mission or parameter ends roslaunch here, non-zero. -->
   <param name="mission_name" command="rosrun glocal_planner glocal_check $(arg mission_file) --agents $(arg agents) --failures $(arg failures) --approach $(arg approach) --failure-kind '$(arg failure_kind)' --replan-ticks '$(arg replan_ticks)' --config-dir $(arg config) $(arg overlay_flag)"/>
@@ -63,11 +67,16 @@
   <!-- The medium of help requests and willingness replies (README "Scale"): without it no
        negotiation can happen, so it ends the launch when it dies. -->
   <node pkg="glocal_environment" type="relay_node" name="relay" required="true" output="$(arg output)"/>
-  <include file="$(dirname)/agents.launch">
+  <include unless="$(eval arg('machines') != '')" file="$(dirname)/agents.launch">
     <arg name="index" value="0"/>
     <arg name="count" value="$(arg agents)"/>
     <arg name="output" value="$(arg output)"/>
   </include>
+  <!-- Several machines: a bad machines file ends roslaunch here, before any node starts. The
+       command runs while this file is read, so the include below finds the file it wrote. -->
+  <param if="$(eval arg('machines') != '')" name="machines"
+         command="/usr/bin/python3 $(dirname)/../scripts/machines_launch.py $(arg machines_file) --agents $(arg agents) --out $(arg machines_launch) --output $(arg output)"/>
+  <include if="$(eval arg('machines') != '')" file="$(arg machines_launch)"/>
 
   <!-- Watching (README "Watching a mission"): markers from the system's own topics, and RViz. -->
   <node if="$(arg viz)" pkg="glocal_viz" type="viz_node" name="viz" output="$(arg output)"/>

@@ -37,7 +37,7 @@ add_executable(relay_node src/relay_main.cpp src/relay_node.cpp)
 target_link_libraries(relay_node ${catkin_LIBRARIES})
 add_dependencies(relay_node ${catkin_EXPORTED_TARGETS})
 
-install(TARGETS environment_node relay_node ${PROJECT_NAME}
+install(TARGETS environment_node ${PROJECT_NAME} relay_node
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

@@ -5,8 +5,8 @@ find_package(catkin REQUIRED COMPONENTS message_generation)
 
 add_message_files(FILES
   AgentState.msg
-  Departures.msg
   Assignment.msg
+  Departures.msg
   FailureNotice.msg
   FailureRecord.msg
   Heartbeat.msg
