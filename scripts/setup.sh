@@ -23,6 +23,7 @@ PACKAGES=(
   python3-yaml python3-scipy python3-matplotlib python3-numpy python3-tqdm
   libvisualization-msgs-dev ros-visualization-msgs python3-visualization-msgs libgeometry-msgs-dev python3-geometry-msgs
   rviz xvfb libgl1-mesa-dri python3-pil
+  openssh-server openssh-client python3-paramiko iproute2
 )
 
 if [[ "${SKIP_INSTALL:-0}" != "1" ]]; then

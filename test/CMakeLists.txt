@@ -72,6 +72,10 @@ if(CATKIN_ENABLE_TESTING)
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_sim_matches_ros.py
             ${CMAKE_CURRENT_SOURCE_DIR}/../launch/benchmark.launch ${CATKIN_DEVEL_PREFIX}/lib/glocal_sim/glocal_sim
             ${CMAKE_CURRENT_SOURCE_DIR}/../config/missions)
+  # One mission split across two network namespaces (ssh to the second) = the single-host run.
+  # Skipped (77) where namespaces, sshd or paramiko are missing; it says why.
+  add_test(NAME glocal_multi_machine COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_multi_machine.py)
+  set_tests_properties(glocal_multi_machine PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
   # glocal_sim and glocal_generate: --help, result file, bad input.
   add_test(NAME glocal_tools_cli
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_tools_cli.py

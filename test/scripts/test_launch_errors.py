@@ -67,6 +67,25 @@ class LaunchRejectsBadInput(TempFilesCase):
         overlay = self.write("typo.yaml", "environment: {stall_timeout: 5}\n")
         self.assertRejected(["mission:=problem_1", "params:=" + overlay], overlay, "environment/stall_timeout")
 
+    # machines:= (README "Several machines"): the file is checked before any node starts.
+    def test_machines_file_with_an_unknown_agent(self):
+        machines = self.write("m.yaml", "machines:\n  - {name: field, address: 10.0.0.2, agents: [agent_3, agent_12]}\n")
+        self.assertRejected(["mission:=problem_1", "machines:=" + machines], machines, "machines[0].agents", "'agent_12'")
+
+    def test_machines_file_placing_an_agent_twice(self):
+        machines = self.write("twice.yaml", "machines:\n  - {name: a, address: h1, agents: [agent_1]}\n"
+                                            "  - {name: b, address: h2, agents: [agent_1]}\n")
+        self.assertRejected(["mission:=problem_1", "machines:=" + machines], "machines[1].agents",
+                            "'agent_1' already runs on machine 'a'")
+
+    def test_machines_file_with_a_bad_port(self):
+        machines = self.write("port.yaml", "machines:\n  - {name: field, address: h, ssh_port: 0, agents: []}\n")
+        self.assertRejected(["mission:=problem_1", "machines:=" + machines], "machines[0].ssh_port", "0")
+
+    def test_missing_machines_file(self):
+        self.assertRejected(["mission:=problem_1", "machines:=/nonexistent/machines.yaml"],
+                            "/nonexistent/machines.yaml", "cannot read")
+
 
 if __name__ == "__main__":
     unittest.main(argv=sys.argv[:1], verbosity=2)
