@@ -3,7 +3,6 @@
 #include <glocal_msgs/Heartbeat.h>
 #include <glocal_msgs/LockPlanner.h>
 #include <glocal_msgs/LockTask.h>
-#include <glocal_msgs/MissionResult.h>
 #include <glocal_msgs/RequestReplan.h>
 #include <glocal_msgs/TaskAllocation.h>
 #include <glocal_msgs/TickReport.h>
@@ -79,12 +78,6 @@ AgentNode::AgentNode(ros::NodeHandle& nh, ros::NodeHandle& nh_private) : nh_(nh)
     });
   });
   assign_srv_ = nh_.advertiseService(params_.agent + "/assign_task", &AgentNode::onAssignTask, this);
-  // The mission is over: end at once instead of waiting for roslaunch to stop every agent one
-  // SIGINT at a time (that was most of a run's shut-down; README "Scale").
-  end_sub_ = nh_.subscribe<glocal_msgs::MissionResult>("mission_result", 1, [this](const glocal_msgs::MissionResult::ConstPtr&) {
-    ROS_INFO("%s: mission over, leaving", params_.agent.c_str());
-    ros::requestShutdown();
-  });
   // Liveness (README "Faults"): heartbeats from the main spinner, so a hung process goes silent;
   // and a link from the environment, which it sees drop when this process dies.
   heartbeat_pub_ = nh_.advertise<glocal_msgs::Heartbeat>("heartbeat", n * 2);

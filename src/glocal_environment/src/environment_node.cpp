@@ -381,9 +381,7 @@ void EnvironmentNode::finish() {
              static_cast<unsigned long>(loss_->seen()));
   }
   // Give latched subscribers a moment to receive the result, then end the launch (required node).
-  // publish() has handed the message to every linked subscriber's socket already; the delay
-  // covers a subscriber still linking (0.3 s before; README "Scale").
-  shutdown_timer_ = nh_.createWallTimer(ros::WallDuration(0.1), [](const ros::WallTimerEvent&) { ros::shutdown(); },
+  shutdown_timer_ = nh_.createWallTimer(ros::WallDuration(0.3), [](const ros::WallTimerEvent&) { ros::shutdown(); },
                                         /*oneshot=*/true);
 }
 

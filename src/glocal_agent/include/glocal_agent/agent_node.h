@@ -110,7 +110,6 @@ class AgentNode : private NegotiationPort, private glocal::ReplanPort {
   ros::Publisher heartbeat_pub_;
   ros::Subscriber liveness_sub_;  // the environment sees this link drop when the process dies
   glocal_ros::WallThrottle wait_log_{10.0};  // "not ready yet" lines before tick 0
-  ros::Subscriber end_sub_;       // mission_result: the mission is over, the node ends
   ros::Subscriber gone_sub_;      // departures: peers the environment reported gone before tick 0
   // Until ready: subscriptions a failed negotiation left short are made anew (after the subscribers).
   std::unique_ptr<glocal_ros::LinkWatch> link_watch_;
