@@ -11,7 +11,6 @@
 #include "glocal_agent/repair_forecast.h"
 #include "glocal_core/mission_error.h"
 #include "glocal_ros/conversions.h"
-#include "glocal_ros/master_state.h"
 #include "glocal_ros/params.h"
 
 namespace glocal_agent {
@@ -155,11 +154,7 @@ void AgentNode::checkReady(const ros::WallTimerEvent&) {
       services.push_back(mission_.agents[a].name + "/assign_task");
     }
   }
-  if (missing.empty()) {
-    // One master call for every service (a service is registered once its server listens).
-    const glocal_ros::MasterState master = glocal_ros::queryMasterState();
-    for (const auto& service : services) need(master.services.count(nh_.resolveName(service)) > 0, service);
-  }
+  if (missing.empty() && !services_.allRegistered(nh_, services)) need(false, "services " + services_.missing());
   if (!missing.empty()) {
     // Say what is missing now and then, so a run that never starts can be diagnosed.
     if (wait_log_.due()) ROS_WARN("%s: not ready yet, waiting for: %s", params_.agent.c_str(), missing.c_str());

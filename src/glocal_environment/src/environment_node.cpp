@@ -9,7 +9,6 @@
 #include <cmath>
 
 #include "glocal_ros/conversions.h"
-#include "glocal_ros/master_state.h"
 #include "glocal_ros/params.h"
 #include "glocal_ros/service_call.h"
 
@@ -124,12 +123,9 @@ void EnvironmentNode::checkReady(const ros::WallTimerEvent&) {
   const bool others_missing = !missing.empty();
   need(plan_sub_.getNumPublishers() > 0, "plan publisher");
   if (missing.empty()) {
-    // One master call for every service (a service is registered once its server listens).
-    const glocal_ros::MasterState master = glocal_ros::queryMasterState();
-    for (const auto& a : mission_.agents) {
-      const std::string service = a.name + "/notify_failure";
-      need(master.services.count(nh_.resolveName(service)) > 0, service);
-    }
+    std::vector<std::string> services;
+    for (const auto& a : mission_.agents) services.push_back(a.name + "/notify_failure");
+    if (!services_.allRegistered(nh_, services)) need(false, "services " + services_.missing());
   }
   // A planner that is slow to come up delays the start, it never ends the run (watchdog).
   waiting_for_planner_only_ = !others_missing && !missing.empty();

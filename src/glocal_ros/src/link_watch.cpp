@@ -3,8 +3,6 @@
 #include <ros/network.h>
 #include <ros/xmlrpc_manager.h>
 
-#include "glocal_ros/master_state.h"
-
 #include <map>
 #include <utility>
 
@@ -56,21 +54,18 @@ void LinkWatch::stop() {
 }
 
 void LinkWatch::check(const ros::WallTimerEvent&) {
-  if (watched_.empty()) return;
-  // Master not reached: nothing is judged short.
-  const MasterState master = queryMasterState();
-  if (!master.reached) return;
-  const std::map<std::string, std::size_t>& registered = master.publishers;
   for (Watched& w : watched_) {
     const std::string topic = w.sub->getTopic();
-    const auto found = registered.find(topic);
-    const std::size_t listed = found == registered.end() ? 0 : found->second;
+    // One small master call per subscription (its topic's publishers only): getSystemState
+    // lists every topic of the run, some 200 kB at 200 agents, and every node asking for it
+    // every check saturated the master before tick 0.
+    XmlRpc::XmlRpcValue uris;
+    if (!publisherUris(topic, uris)) continue;  // master not reached: nothing is judged short
+    const std::size_t listed = static_cast<std::size_t>(uris.size());
     const std::size_t linked = w.sub->getNumPublishers();
     if (!w.rule.check(linked, listed)) continue;
     // Remaking the whole subscription instead would drop every working link too; at 100 agents
     // linking them again takes longer than the check period, and start-up never converged.
-    XmlRpc::XmlRpcValue uris;
-    if (!publisherUris(topic, uris)) continue;
     ROS_WARN("%s: %s has %zu publisher links but the master lists %zu publishers, for two checks in a row; "
              "negotiating the missing links again (roscpp does not retry a failed link negotiation)",
              owner_.c_str(), topic.c_str(), linked, listed);

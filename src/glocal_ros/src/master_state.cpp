@@ -32,4 +32,25 @@ MasterState queryMasterState() {
   return state;
 }
 
+bool ServiceCensus::allRegistered(const ros::NodeHandle& nh, const std::vector<std::string>& services) {
+  std::vector<std::string> missing;
+  for (const auto& s : services) {
+    const std::string name = nh.resolveName(s);
+    if (!found_.count(name)) missing.push_back(name);
+  }
+  if (missing.empty()) return true;
+  if (ask_.due()) {
+    const MasterState master = queryMasterState();
+    std::vector<std::string> still;
+    for (const auto& name : missing) {
+      if (master.services.count(name)) found_.insert(name);
+      else still.push_back(name);
+    }
+    missing.swap(still);
+  }
+  missing_.clear();
+  for (const auto& name : missing) missing_ += (missing_.empty() ? "" : " ") + name;
+  return missing.empty();
+}
+
 }  // namespace glocal_ros

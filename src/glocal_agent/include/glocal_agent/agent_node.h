@@ -32,6 +32,7 @@
 #include "glocal_core/mission.h"
 #include "glocal_core/replan_retry.h"
 #include "glocal_ros/link_watch.h"
+#include "glocal_ros/master_state.h"
 #include "glocal_ros/wall_throttle.h"
 
 namespace glocal_agent {
@@ -109,6 +110,7 @@ class AgentNode : private NegotiationPort, private glocal::ReplanPort {
   long long last_world_tick_ = -1;                     // latest world state taken (main spinner)
   ros::Publisher heartbeat_pub_;
   ros::Subscriber liveness_sub_;  // the environment sees this link drop when the process dies
+  glocal_ros::ServiceCensus services_;  // readiness: the services the master lists
   glocal_ros::WallThrottle wait_log_{10.0};  // "not ready yet" lines before tick 0
   ros::Subscriber gone_sub_;      // departures: peers the environment reported gone before tick 0
   // Until ready: subscriptions a failed negotiation left short are made anew (after the subscribers).

@@ -36,6 +36,7 @@
 #include "glocal_core/replan_retry.h"
 #include "glocal_core/run_config.h"
 #include "glocal_ros/link_watch.h"
+#include "glocal_ros/master_state.h"
 #include "glocal_ros/wall_throttle.h"
 #include "glocal_environment/referee.h"
 
@@ -87,6 +88,7 @@ class EnvironmentNode {
   std::unique_ptr<Referee> referee_;
 
   ros::Publisher world_pub_, report_pub_, failure_pub_, result_pub_;
+  glocal_ros::ServiceCensus services_;  // readiness: the services the master lists
   glocal_ros::WallThrottle wait_log_{10.0};  // "not ready yet" lines before tick 0
   ros::Publisher departures_pub_;  // latched: agents gone before tick 0 (the others do not wait for them)
   ros::Subscriber state_sub_, plan_sub_;

@@ -2,10 +2,15 @@
 // What the master lists right now (its getSystemState): publishers per topic and the services.
 // One XML-RPC call answers for every topic and service at once, where a ros::service::exists
 // per service costs a master lookup and a TCP probe each (n^2 of them at start-up with n agents).
+#include <ros/node_handle.h>
+
 #include <cstddef>
 #include <map>
 #include <set>
 #include <string>
+#include <vector>
+
+#include "glocal_ros/wall_throttle.h"
 
 namespace glocal_ros {
 
@@ -16,5 +21,21 @@ struct MasterState {
 };
 
 MasterState queryMasterState();
+
+// Readiness: are these services (names relative to nh) registered? A service found stays found
+// (it is registered once its server listens), and the master is asked at most twice a second,
+// because at 200 agents its whole state is some 200 kB that every node waiting would ask for
+// every 50 ms.
+class ServiceCensus {
+ public:
+  bool allRegistered(const ros::NodeHandle& nh, const std::vector<std::string>& services);
+  // After allRegistered() returned false: the services not found yet, for the "waiting for" line.
+  std::string missing() const { return missing_; }
+
+ private:
+  std::string missing_;
+  std::set<std::string> found_;
+  WallThrottle ask_{0.5};
+};
 
 }  // namespace glocal_ros
