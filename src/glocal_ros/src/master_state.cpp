@@ -2,6 +2,8 @@
 
 #include <ros/ros.h>
 
+#include <algorithm>
+
 namespace glocal_ros {
 
 namespace {
@@ -39,7 +41,10 @@ bool ServiceCensus::allRegistered(const ros::NodeHandle& nh, const std::vector<s
     if (!found_.count(name)) missing.push_back(name);
   }
   if (missing.empty()) return true;
-  if (ask_.due()) {
+  const ros::WallDuration period(std::max(0.05, 0.005 * static_cast<double>(services.size())));
+  const ros::WallTime now = ros::WallTime::now();
+  if (last_ask_.isZero() || now - last_ask_ >= period) {
+    last_ask_ = now;
     const MasterState master = queryMasterState();
     std::vector<std::string> still;
     for (const auto& name : missing) {

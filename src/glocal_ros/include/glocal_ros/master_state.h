@@ -3,6 +3,7 @@
 // One XML-RPC call answers for every topic and service at once, where a ros::service::exists
 // per service costs a master lookup and a TCP probe each (n^2 of them at start-up with n agents).
 #include <ros/node_handle.h>
+#include <ros/time.h>
 
 #include <cstddef>
 #include <map>
@@ -10,7 +11,6 @@
 #include <string>
 #include <vector>
 
-#include "glocal_ros/wall_throttle.h"
 
 namespace glocal_ros {
 
@@ -23,9 +23,9 @@ struct MasterState {
 MasterState queryMasterState();
 
 // Readiness: are these services (names relative to nh) registered? A service found stays found
-// (it is registered once its server listens), and the master is asked at most twice a second,
-// because at 200 agents its whole state is some 200 kB that every node waiting would ask for
-// every 50 ms.
+// (it is registered once its server listens), and the master is asked at most every 5 ms per
+// service looked for (50 ms at 10 agents, 1 s at 200): its whole state grows with the team,
+// some 200 kB at 200 agents, and every node waiting asking for it every 50 ms saturated it.
 class ServiceCensus {
  public:
   bool allRegistered(const ros::NodeHandle& nh, const std::vector<std::string>& services);
@@ -35,7 +35,7 @@ class ServiceCensus {
  private:
   std::string missing_;
   std::set<std::string> found_;
-  WallThrottle ask_{0.5};
+  ros::WallTime last_ask_;
 };
 
 }  // namespace glocal_ros
