@@ -21,10 +21,17 @@ source "$DEVEL/setup.bash"
 if [[ -z "${ROS_IP:-}" && -z "${ROS_HOSTNAME:-}" && -n "${ROS_MASTER_URI:-}" ]]; then
   master_host="${ROS_MASTER_URI#*://}"
   master_host="${master_host%%[:/]*}"
-  master_ip="$(getent ahostsv4 "$master_host" | awk 'NR == 1 {print $1}')"
+  master_ip="$(getent ahostsv4 "$master_host" | awk 'NR == 1 {print $1}' || true)"
   if [[ -n "$master_ip" ]]; then
-    ROS_IP="$(ip -o -4 route get "$master_ip" 2>/dev/null | sed -n 's/.* src \([0-9.]*\).*/\1/p')"
-    [[ -n "$ROS_IP" ]] && export ROS_IP
+    ROS_IP="$(ip -o -4 route get "$master_ip" 2>/dev/null | sed -n 's/.* src \([0-9.]*\).*/\1/p' || true)"
+    if [[ -n "$ROS_IP" ]]; then
+      export ROS_IP
+    else
+      unset ROS_IP
+    fi
+  fi
+  if [[ -z "${ROS_IP:-}" ]]; then
+    echo "remote_env: no route from $(hostname) to the master host '$master_host': set ROS_IP or ROS_HOSTNAME in the env_loader" >&2
   fi
 fi
 exec "$@"

@@ -84,6 +84,7 @@ class Saboteur:
         self.note = ""
         self.open_at_death = None  # requester case: its watched request had no outcome yet
         self.sigkill_wall = None   # requester case: the SIGKILL after the SIGSTOP
+        self.agent_pids = {}       # node -> pid, read at the first tick (finding one scans /proc)
 
     def start(self):
         os.environ.update({k: self.launch.env[k] for k in ("ROS_MASTER_URI", "ROS_IP")})
@@ -92,7 +93,9 @@ class Saboteur:
         rospy.init_node("fault_saboteur", anonymous=True, disable_signals=True)
         rospy.Subscriber("tick", Tick, self.on_tick, queue_size=10, tcp_nodelay=True)
         rospy.Subscriber("world_state", WorldState, self.on_world, queue_size=10, tcp_nodelay=True)
-        rospy.Subscriber("help_request", HelpRequest, self.on_help, queue_size=100, tcp_nodelay=True)
+        # Help requests as their requester sends them (to the relay): one hop, not two, so a
+        # requester is frozen before its round, which needs four hops, can be over.
+        rospy.Subscriber("to_relay/help_request", HelpRequest, self.on_help, queue_size=100, tcp_nodelay=True)
         rospy.Subscriber("task_allocation", TaskAllocation, self.on_allocation, queue_size=100, tcp_nodelay=True)
         rospy.Subscriber("mission_result", MissionResult, self.on_result, queue_size=1)
         rospy.Subscriber("tick_report", TickReport, self.on_report, queue_size=100, tcp_nodelay=True)
@@ -132,6 +135,11 @@ class Saboteur:
     def on_tick(self, msg):
         with self.lock:
             self.tick = msg.tick
+            if not self.agent_pids and self.world is not None:
+                for a in self.world.agents:
+                    pid = self.launch.node_pid(a.agent + "_node")
+                    if pid is not None:
+                        self.agent_pids[a.agent + "_node"] = pid
             if self.trigger[0] == "tick" and msg.tick >= self.trigger[1] and self.world is not None:
                 if self.whom == "planner":
                     self.fire(["planner"], "tick %d" % msg.tick)
@@ -154,7 +162,7 @@ class Saboteur:
                 # open can be read off the topics before it is killed (the environment sees the
                 # crash only at the SIGKILL: the connection drops then).
                 node = msg.requester + "_node"
-                pid = self.launch.node_pid(node)
+                pid = self.agent_pids.get(node) or self.launch.node_pid(node)
                 os.kill(pid, signal.SIGSTOP)
                 self.fire([node], "help request %d of %s" % (msg.request_id, msg.requester), signal_now=False)
                 threading.Timer(0.5, self.kill_frozen, (pid, msg.request_id)).start()

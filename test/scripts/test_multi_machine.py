@@ -82,6 +82,14 @@ class MultiMachine(unittest.TestCase):
     def setUpClass(cls):
         cls.tmp = tempfile.mkdtemp(prefix="glocal_multi_machine_")
         cls.sshd = None
+        try:
+            cls.set_up()
+        except BaseException:
+            cls.tearDownClass()  # unittest skips it when set-up fails: nothing may be left behind
+            raise
+
+    @classmethod
+    def set_up(cls):
         sh("ip", "netns", "add", NS_BASE)
         sh("ip", "netns", "add", NS_FIELD)
         veth_a, veth_b = TAG + "va", TAG + "vb"
@@ -177,6 +185,10 @@ class MultiMachine(unittest.TestCase):
         self.assertIn("remote[%s-0]: ssh connection created" % IP_FIELD, out)
         self.assertEqual(sorted(n for n in on_field if n.startswith("agent_")), sorted(a + "_node" for a in REMOTE),
                          "the agents in the second namespace")
+        # roslaunch does not wait for the remote nodes to exit: let them go before the next run.
+        deadline = time.time() + 30
+        while time.time() < deadline and any(n.startswith("agent_") for n in node_names(netns_pids(NS_FIELD))):
+            time.sleep(0.2)  # waiting for the remote agents to exit (test only)
         single, on_field_single, _ = self.launch("single", [])
         self.assertFalse(on_field_single, "the single-machine run started nodes in the second namespace")
         self.assertEqual(len(split["failures"]), 2)

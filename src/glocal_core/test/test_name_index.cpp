@@ -47,6 +47,18 @@ TEST(NameIndex, ACopyAnswersForItsOwnVectors) {
   EXPECT_EQ(m.taskIndex("t2"), 2);
 }
 
+TEST(NameIndex, AnAssignedMissionAnswersForItsNewVectors) {
+  glocal::Mission m = threeTasks();
+  ASSERT_EQ(m.taskIndex("t1"), 1);
+  glocal::Mission other = threeTasks();
+  other.tasks[0].name = "u0";
+  other.tasks[1].name = "u1";
+  m = other;  // same sizes: the vectors may keep their buffers
+  EXPECT_EQ(m.taskIndex("t1"), -1);
+  EXPECT_EQ(m.taskIndex("u1"), 1);
+  EXPECT_EQ(m.taskIndex("t2"), 2);
+}
+
 TEST(NameIndex, FirstOfADuplicateWinsAsInAScan) {
   glocal::Mission m = threeTasks();
   m.tasks[2].name = "t0";

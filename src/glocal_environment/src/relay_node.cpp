@@ -16,8 +16,22 @@ RelayNode::RelayNode(ros::NodeHandle& nh, ros::NodeHandle& nh_private) : nh_(nh)
     reply_to_[a.name] = nh_.advertise<glocal_msgs::WillingnessReply>(a.name + "/willingness_reply", queue);
   }
   const ros::TransportHints fast = ros::TransportHints().tcpNoDelay();
-  help_in_ = nh_.subscribe("to_relay/help_request", queue, &RelayNode::onHelpRequest, this, fast);
-  reply_in_ = nh_.subscribe("to_relay/willingness_reply", queue, &RelayNode::onReply, this, fast);
+  // The relay is the subscriber of every agent's requests and replies, so it makes those links:
+  // one whose negotiation failed is negotiated again (docs/design.md §10), until both
+  // subscriptions have had every agent at once (an agent that dies later stays registered).
+  const glocal::RunConfig c = glocal_ros::loadSystemParams(nh);
+  link_watch_ = std::make_unique<glocal_ros::LinkWatch>(nh_, c.relink_check_s, "relay");
+  link_watch_->watch(help_in_, [this, queue, fast] {
+    return nh_.subscribe("to_relay/help_request", queue, &RelayNode::onHelpRequest, this, fast);
+  });
+  link_watch_->watch(reply_in_, [this, queue, fast] {
+    return nh_.subscribe("to_relay/willingness_reply", queue, &RelayNode::onReply, this, fast);
+  });
+  linked_timer_ = nh_.createWallTimer(ros::WallDuration(0.1), [this, n](const ros::WallTimerEvent&) {
+    if (help_in_.getNumPublishers() < n || reply_in_.getNumPublishers() < n) return;
+    link_watch_->stop();
+    linked_timer_.stop();
+  });
   ROS_INFO("relay: help requests and willingness replies of %zu agents", n);
 }
 
@@ -26,8 +40,10 @@ void RelayNode::onHelpRequest(const glocal_msgs::HelpRequest::ConstPtr& request)
 void RelayNode::onReply(const glocal_msgs::WillingnessReply::ConstPtr& reply) {
   const auto to = reply_to_.find(reply->requester);
   if (to == reply_to_.end()) {
-    ROS_WARN_THROTTLE(5.0, "relay: dropping a reply from '%s' to '%s', not an agent of the mission",
-                      reply->responder.c_str(), reply->requester.c_str());
+    if (drop_log_.due()) {
+      ROS_WARN("relay: dropping a reply from '%s' to '%s', not an agent of the mission", reply->responder.c_str(),
+               reply->requester.c_str());
+    }
     return;
   }
   to->second.publish(reply);

@@ -43,7 +43,13 @@ class NameIndex {
  public:
   NameIndex() = default;
   NameIndex(const NameIndex&) {}
-  NameIndex& operator=(const NameIndex&) { return *this; }
+  NameIndex& operator=(const NameIndex&) {  // the vectors are replaced: start empty
+    std::lock_guard<std::mutex> lock(mutex_);
+    index_.clear();
+    built_for_ = nullptr;
+    built_size_ = 0;
+    return *this;
+  }
   template <typename Items>
   int find(const Items& items, const std::string& name) const {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -57,7 +63,10 @@ class NameIndex {
     }
     // Absent from an index of this very vector: unknown, unless an item was renamed in place.
     for (std::size_t i = 0; i < items.size(); ++i) {
-      if (items[i].name == name) return static_cast<int>(i);
+      if (items[i].name == name) {
+        rebuild(items);  // renamed in place: the index is stale
+        return static_cast<int>(i);
+      }
     }
     return -1;
   }

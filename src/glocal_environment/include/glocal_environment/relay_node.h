@@ -14,7 +14,11 @@
 #include <ros/ros.h>
 
 #include <map>
+#include <memory>
 #include <string>
+
+#include "glocal_ros/link_watch.h"
+#include "glocal_ros/wall_throttle.h"
 
 namespace glocal_environment {
 
@@ -30,6 +34,9 @@ class RelayNode {
   ros::Subscriber help_in_, reply_in_;
   ros::Publisher help_out_, replies_seen_;
   std::map<std::string, ros::Publisher> reply_to_;  // requester -> <requester>/willingness_reply
+  std::unique_ptr<glocal_ros::LinkWatch> link_watch_;
+  ros::WallTimer linked_timer_;
+  glocal_ros::WallThrottle drop_log_{5.0};
 };
 
 }  // namespace glocal_environment

@@ -5,8 +5,11 @@
 // One wall timer on the node handle's queue compares, every period, each watched subscription's
 // publisher links with the publishers the master lists for its topic; short in two checks in a
 // row, the subscription negotiates again with exactly the publishers it has no link to and no
-// negotiation under way with. Links that work are never touched. The nodes watch their
-// subscriptions until they start; the planner watches its world_state for good.
+// negotiation under way with. Links to the publishers the master listed are left alone (roscpp
+// drops a link whose publisher is missing from the list: one that registered within the few
+// milliseconds between the master's answer and the update loses its link, and gets it back two
+// checks later). The nodes watch their subscriptions until they start, the relay until it has
+// every agent; the planner watches its world_state for good.
 #include <ros/ros.h>
 
 #include <functional>
