@@ -3,7 +3,6 @@
 #include <ros/network.h>
 #include <ros/xmlrpc_manager.h>
 
-#include <map>
 #include <utility>
 
 namespace glocal_ros {
@@ -23,7 +22,7 @@ bool publisherUris(const std::string& topic, XmlRpc::XmlRpcValue& uris) {
 
 // Tells this node's own XML-RPC server the topic's publishers, exactly as the master's
 // publisherUpdate call does. roscpp then negotiates with every publisher that has neither a link
-// nor a negotiation under way (Subscription::pubUpdate) and leaves working links alone.
+// nor a negotiation under way (Subscription::pubUpdate) and leaves the links to listed ones alone.
 bool sendPublisherUpdate(const std::string& topic, XmlRpc::XmlRpcValue& uris) {
   std::string host;
   uint32_t port = 0;

@@ -8,31 +8,24 @@ namespace glocal_ros {
 
 namespace {
 bool isArray(XmlRpc::XmlRpcValue& v) { return v.getType() == XmlRpc::XmlRpcValue::TypeArray; }
-}  // namespace
 
-MasterState queryMasterState() {
-  MasterState state;
+// The resolved names of the services the master lists (empty when it cannot be reached).
+std::set<std::string> registeredServices() {
+  std::set<std::string> services;
   XmlRpc::XmlRpcValue args, result, payload;
   args[0] = ros::this_node::getName();
-  if (!ros::master::execute("getSystemState", args, result, payload, /*wait_for_master=*/false)) return state;
+  if (!ros::master::execute("getSystemState", args, result, payload, /*wait_for_master=*/false)) return services;
   // payload = [publishers, subscribers, services], each a list of [name, [node, ...]].
-  if (!isArray(payload) || payload.size() < 3) return state;
-  state.reached = true;
-  auto entries = [](XmlRpc::XmlRpcValue& list, auto&& take) {
-    if (!isArray(list)) return;
-    for (int i = 0; i < list.size(); ++i) {
-      XmlRpc::XmlRpcValue& entry = list[i];
-      if (!isArray(entry) || entry.size() < 2 || entry[0].getType() != XmlRpc::XmlRpcValue::TypeString ||
-          !isArray(entry[1])) {
-        continue;
-      }
-      take(static_cast<std::string>(entry[0]), static_cast<std::size_t>(entry[1].size()));
+  if (!isArray(payload) || payload.size() < 3 || !isArray(payload[2])) return services;
+  for (int i = 0; i < payload[2].size(); ++i) {
+    XmlRpc::XmlRpcValue& entry = payload[2][i];
+    if (isArray(entry) && entry.size() >= 1 && entry[0].getType() == XmlRpc::XmlRpcValue::TypeString) {
+      services.insert(static_cast<std::string>(entry[0]));
     }
-  };
-  entries(payload[0], [&](const std::string& topic, std::size_t count) { state.publishers[topic] = count; });
-  entries(payload[2], [&](const std::string& service, std::size_t) { state.services.insert(service); });
-  return state;
+  }
+  return services;
 }
+}  // namespace
 
 bool ServiceCensus::allRegistered(const ros::NodeHandle& nh, const std::vector<std::string>& services) {
   std::vector<std::string> missing;
@@ -45,10 +38,10 @@ bool ServiceCensus::allRegistered(const ros::NodeHandle& nh, const std::vector<s
   const ros::WallTime now = ros::WallTime::now();
   if (last_ask_.isZero() || now - last_ask_ >= period) {
     last_ask_ = now;
-    const MasterState master = queryMasterState();
+    const std::set<std::string> registered = registeredServices();
     std::vector<std::string> still;
     for (const auto& name : missing) {
-      if (master.services.count(name)) found_.insert(name);
+      if (registered.count(name)) found_.insert(name);
       else still.push_back(name);
     }
     missing.swap(still);

@@ -1,31 +1,20 @@
 #pragma once
-// What the master lists right now (its getSystemState): publishers per topic and the services.
-// One XML-RPC call answers for every topic and service at once, where a ros::service::exists
-// per service costs a master lookup and a TCP probe each (n^2 of them at start-up with n agents).
+// Readiness checks against what the master lists (its getSystemState). One XML-RPC call answers
+// for every service at once, where a ros::service::exists per service costs a master lookup and
+// a TCP probe each (n^2 of them at start-up with n agents).
 #include <ros/node_handle.h>
 #include <ros/time.h>
 
-#include <cstddef>
-#include <map>
 #include <set>
 #include <string>
 #include <vector>
 
-
 namespace glocal_ros {
 
-struct MasterState {
-  bool reached = false;                             // false: the master did not answer
-  std::map<std::string, std::size_t> publishers;    // topic -> number of publishers
-  std::set<std::string> services;                   // resolved service names
-};
-
-MasterState queryMasterState();
-
-// Readiness: are these services (names relative to nh) registered? A service found stays found
-// (it is registered once its server listens), and the master is asked at most every 5 ms per
-// service looked for (50 ms at 10 agents, 1 s at 200): its whole state grows with the team,
-// some 200 kB at 200 agents, and every node waiting asking for it every 50 ms saturated it.
+// Are these services (names relative to nh) registered? A service found stays found (it is
+// registered once its server listens), and the master is asked at most every 5 ms per service
+// looked for (50 ms at 10 agents, 1 s at 200): its whole state grows with the team, some 200 kB
+// at 200 agents, and every node waiting asking for it every 50 ms saturated it.
 class ServiceCensus {
  public:
   bool allRegistered(const ros::NodeHandle& nh, const std::vector<std::string>& services);
