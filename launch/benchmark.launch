@@ -34,8 +34,9 @@
   <!-- The agents' launch file for machines:=, written anew for this launch (one name per launch). -->
   <arg name="machines_launch" value="/tmp/$(anon glocal_machines).launch"/>
 
-  <!-- Validate everything first: a bad mission or parameter ends roslaunch here, non-zero. -->
-  <param name="mission_name" command="rosrun glocal_planner glocal_check $(arg mission_file) --agents $(arg agents) --failures $(arg failures) --approach $(arg approach) --failure-kind '$(arg failure_kind)' --replan-ticks '$(arg replan_ticks)' --config-dir $(arg config) $(arg overlay_flag)"/>
+  <!-- Validate everything first: a bad mission or parameter ends roslaunch here, non-zero
+       (scripts/glocal_check.bash is rosrun glocal_planner glocal_check without its 0.3 s). -->
+  <param name="mission_name" command="bash $(find glocal_planner)/scripts/glocal_check.bash $(arg mission_file) --agents $(arg agents) --failures $(arg failures) --approach $(arg approach) --failure-kind '$(arg failure_kind)' --replan-ticks '$(arg replan_ticks)' --config-dir $(arg config) $(arg overlay_flag)"/>
 
   <param name="/use_sim_time" value="true"/>
 

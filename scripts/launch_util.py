@@ -76,7 +76,10 @@ class Launch:
         self.env.pop("ROS_HOSTNAME", None)
         self.env.setdefault("ROS_IP", "127.0.0.1")
         # The workspace's environment (package paths, message modules), whatever the caller sourced.
-        launch = " ".join(shlex.quote(x) for x in ["roslaunch", "-p", str(self.port), "--screen", launch_file] + list(args))
+        # --skip-log-check: roslaunch would first measure ~/.ros/log (du of every earlier run's
+        # logs), a third of a second here and growing with every run; `rosclean` is the tool for that.
+        launch = " ".join(shlex.quote(x) for x in ["roslaunch", "-p", str(self.port), "--screen", "--skip-log-check",
+                                                    launch_file] + list(args))
         self.cmd = ["bash", "-c", "source %s >/dev/null && exec %s" % (shlex.quote(os.path.join(DEVEL, "setup.bash")), launch)]
         self.log = tempfile.TemporaryFile(mode="w+", prefix="glocal_launch_")
         self.proc = subprocess.Popen(self.cmd, env=self.env, stdout=self.log, stderr=subprocess.STDOUT, text=True,

@@ -58,6 +58,8 @@ install(TARGETS glocal_check glocal_fuzz glocal_plan ${PROJECT_NAME} planner_nod
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+# The launch files run it as bash $(find glocal_planner)/scripts/glocal_check.bash (share/ once installed).
+install(FILES scripts/glocal_check.bash DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/scripts)
 
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(${PROJECT_NAME}_test

@@ -15,7 +15,8 @@ catkin_package(
 
 include_directories(include ${catkin_INCLUDE_DIRS})
 
-add_library(${PROJECT_NAME} src/conversions.cpp src/link_watch.cpp src/master_state.cpp src/params.cpp)
+add_library(${PROJECT_NAME} src/conversions.cpp src/link_watch.cpp src/master_state.cpp src/params.cpp
+            src/xmlrpc_backlog.cpp)
 target_link_libraries(${PROJECT_NAME} ${catkin_LIBRARIES})
 add_dependencies(${PROJECT_NAME} ${catkin_EXPORTED_TARGETS})
 

@@ -34,8 +34,8 @@ class ClockBarrier(unittest.TestCase):
     def on_clock(self, msg):
         self.clock = msg.clock.to_sec()
 
-    def report(self, who, tick, kind=TickReport.UPDATE):
-        self.reports.publish(TickReport(reporter=who, tick=tick, kind=kind))
+    def report(self, who, tick, kind=TickReport.UPDATE, awaited=()):
+        self.reports.publish(TickReport(reporter=who, tick=tick, kind=kind, awaited=list(awaited)))
 
     def wait_tick(self, n, timeout=10.0):
         with self.cv:
@@ -50,8 +50,9 @@ class ClockBarrier(unittest.TestCase):
         self.report("environment", 0, TickReport.READY)
         self.assertTrue(self.wait_tick(0), "no tick 0 after plan and READY")
 
-        # agent_1 is negotiating: it has not reported tick 0, so the clock must hold.
-        self.report("environment", 0)
+        # Both agents were told of a failure in tick 0; agent_1 is negotiating: it has not
+        # reported tick 0, so the clock must hold.
+        self.report("environment", 0, awaited=["agent_0", "agent_1"])
         self.report("agent_0", 0)
         self.report("agent_0", 0)
         self.report("agent_1", 7)  # a report for another tick does not count
@@ -61,15 +62,20 @@ class ClockBarrier(unittest.TestCase):
         time.sleep(0.2)
         self.assertAlmostEqual(self.clock, 1.0 * rospy.get_param("tick_s"))
 
-        # agent_1 breaks during tick 1 and leaves: from tick 2 on nobody waits for it.
-        self.report("agent_0", 1)
+        # A tick without a notice: the environment's report alone closes it.
         self.report("environment", 1)
-        self.report("agent_1", 1, TickReport.LEAVING)
-        self.assertTrue(self.wait_tick(2))
+        self.assertTrue(self.wait_tick(2), "a tick without a notice waited for the agents")
+
+        # agent_1 breaks during tick 2 and leaves: from then on nobody waits for it.
         self.report("agent_0", 2)
-        self.report("environment", 2)
-        self.assertTrue(self.wait_tick(3), "still waiting for a participant that left")
-        self.assertEqual(self.ticks, [0, 1, 2, 3])
+        self.report("environment", 2, awaited=["agent_0", "agent_1"])
+        self.assertFalse(self.wait_tick(3, 1.0), "advanced without agent_1's report")
+        self.report("agent_1", 2, TickReport.LEAVING)
+        self.assertTrue(self.wait_tick(3))
+        self.report("agent_0", 3)
+        self.report("environment", 3, awaited=["agent_0", "agent_1"])
+        self.assertTrue(self.wait_tick(4), "still waiting for a participant that left")
+        self.assertEqual(self.ticks, [0, 1, 2, 3, 4])
 
 
 if __name__ == "__main__":

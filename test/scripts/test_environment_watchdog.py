@@ -133,4 +133,4 @@ if __name__ == "__main__":
     MISSION = os.path.abspath(sys.argv[3] if len(sys.argv) > 3 else "test/missions/two_agents.yaml")
     # The harness module reads its paths from argv too.
     sys.argv = [sys.argv[0], LIB, CONFIG, MISSION]
-    unittest.main(argv=sys.argv[:1], verbosity=2)
+    unittest.main(argv=sys.argv[:1], verbosity=2, warnings=False)  # see test_faults.py

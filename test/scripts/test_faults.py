@@ -303,4 +303,6 @@ if __name__ == "__main__":
     Fault.LAUNCH, Fault.CASE = sys.argv[1], sys.argv[2]
     Fault.SIM = sys.argv[3] if len(sys.argv) > 3 else os.path.join(HERE, "..", "..", "devel", "lib", "glocal_sim",
                                                                      "glocal_sim")
-    unittest.main(argv=sys.argv[:1], verbosity=2)
+    # warnings=False: Python's default filters, not unittest's "default", which prints rospy's
+    # ResourceWarnings by the hundred and pushes a failure's message out of CI's excerpt.
+    unittest.main(argv=sys.argv[:1], verbosity=2, warnings=False)

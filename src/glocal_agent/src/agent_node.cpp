@@ -77,6 +77,10 @@ AgentNode::AgentNode(ros::NodeHandle& nh, ros::NodeHandle& nh_private) : nh_(nh)
     });
   });
   assign_srv_ = nh_.advertiseService(params_.agent + "/assign_task", &AgentNode::onAssignTask, this);
+  // The mission is over: end now, while the environment ends, rather than when roslaunch stops
+  // the agents ten at a time (0.6 s of a 10-agent launch's end, docs/design.md §13).
+  const boost::function<void(const glocal_msgs::MissionResult::ConstPtr&)> end = [](const auto&) { ros::shutdown(); };
+  result_sub_ = nh_.subscribe<glocal_msgs::MissionResult>("mission_result", 1, end);
   // Liveness (README "Faults"): heartbeats from the main spinner, so a hung process goes silent;
   // and a link from the environment, which it sees drop when this process dies.
   heartbeat_pub_ = nh_.advertise<glocal_msgs::Heartbeat>("heartbeat", n * 2);
@@ -211,6 +215,10 @@ void AgentNode::onPlan(const glocal_msgs::Plan& msg) {
 
 void AgentNode::onTick(const glocal_msgs::Tick& tick) {
   if (left_) return;
+  if (!tickRunnable(tick.tick, last_world_tick_)) {
+    early_tick_ = tick.tick;
+    return;
+  }
   runTick(tick.tick);
 }
 
@@ -302,12 +310,18 @@ void AgentNode::onWorld(const glocal_msgs::WorldState& msg) {
     }
     job_.reset();
     job_cv_.notify_one();
-    return;
+  } else if (notified_tick_ == static_cast<long long>(msg.tick)) {
+    report(msg.tick, glocal_msgs::TickReport::UPDATE);  // told, with nothing to negotiate
   }
-  report(msg.tick, glocal_msgs::TickReport::UPDATE);
+  if (early_tick_ && tickRunnable(*early_tick_, last_world_tick_)) {
+    const std::uint32_t t = *early_tick_;
+    early_tick_.reset();
+    runTick(t);
+  }
 }
 
 bool AgentNode::onNotifyFailure(glocal_msgs::NotifyFailure::Request& req, glocal_msgs::NotifyFailure::Response& res) {
+  notified_tick_ = req.tick;  // whatever follows, the clock now awaits this agent's report of the tick
   // kind "allocation" (approach agents): a round over the named tasks, nobody failed.
   const bool allocation = req.kind == "allocation";
   const bool partial = req.kind == "partial";

@@ -171,3 +171,12 @@ TEST(AgentCore, BrokenAgentNeitherMovesNorCompletes) {
   core.tick(2);
   EXPECT_TRUE(core.executor().empty());
 }
+
+TEST(TickRunnable, ATickWaitsForTheWorldStateOfTheTickBefore) {
+  EXPECT_TRUE(tickRunnable(0, -1));   // tick 0 needs no world state
+  EXPECT_FALSE(tickRunnable(1, -1));  // tick 1 needs world state 0
+  EXPECT_TRUE(tickRunnable(1, 0));
+  EXPECT_FALSE(tickRunnable(8, 6));   // the clock's tick 8 overtook world state 7
+  EXPECT_TRUE(tickRunnable(8, 7));
+  EXPECT_TRUE(tickRunnable(7, 7));    // a tick already run is the caller's business, not a wait
+}

@@ -20,9 +20,9 @@ ClockNode::ClockNode(ros::NodeHandle& nh, ros::NodeHandle& nh_private) : nh_(nh)
   params_.tick_s = c.tick_s;
   params_.max_rate_hz = c.max_rate_hz;
   const glocal::Mission mission = glocal_ros::loadMissionParam(nh);
-  std::vector<std::string> participants{kEnvironment};
-  for (const auto& a : mission.agents) participants.push_back(a.name);
-  barrier_ = std::make_unique<TickBarrier>(participants, c.clock_observers);
+  std::vector<std::string> agents;
+  for (const auto& a : mission.agents) agents.push_back(a.name);
+  barrier_ = std::make_unique<TickBarrier>(kEnvironment, agents, c.clock_observers);
 
   tick_pub_ = nh_.advertise<glocal_msgs::Tick>("tick", 1, /*latch=*/true);
   clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>("/clock", 1, /*latch=*/true);
@@ -31,7 +31,7 @@ ClockNode::ClockNode(ros::NodeHandle& nh, ros::NodeHandle& nh_private) : nh_(nh)
   // subscription gets every participant's latched READY again (TickBarrier::ready is idempotent).
   link_watch_ = std::make_unique<glocal_ros::LinkWatch>(nh_, c.relink_check_s, "clock");
   const ros::TransportHints fast = ros::TransportHints().tcpNoDelay();
-  const std::size_t queue = participants.size() * 4;
+  const std::size_t queue = (agents.size() + 1) * 4;
   link_watch_->watch(report_sub_, [this, queue, fast] {
     return nh_.subscribe("tick_report", queue, &ClockNode::onReport, this, fast);
   });
@@ -47,7 +47,7 @@ ClockNode::ClockNode(ros::NodeHandle& nh, ros::NodeHandle& nh_private) : nh_(nh)
   rosgraph_msgs::Clock zero;
   clock_pub_.publish(zero);
   ROS_INFO("clock: waiting for the initial plan, %zu participants and %zu observers (tick_s %.3f s, max rate %.1f Hz)",
-           participants.size(), c.clock_observers.size(), params_.tick_s, params_.max_rate_hz);
+           agents.size() + 1, c.clock_observers.size(), params_.tick_s, params_.max_rate_hz);
 }
 
 void ClockNode::onPlan(const glocal_msgs::Plan& plan) {
@@ -66,7 +66,7 @@ void ClockNode::onReport(const glocal_msgs::TickReport& report) {
   }
   const bool leaving = report.kind == glocal_msgs::TickReport::LEAVING;
   const bool before_start = !barrier_->started();
-  if (barrier_->report(report.reporter, report.tick, leaving) != TickBarrier::Result::Complete) return;
+  if (barrier_->report(report.reporter, report.tick, leaving, report.awaited) != TickBarrier::Result::Complete) return;
   if (before_start) {
     all_ready_ = true;  // the one still missing left: everybody left is ready
     maybeStart();

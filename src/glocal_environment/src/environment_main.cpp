@@ -2,10 +2,12 @@
 
 #include "glocal_environment/environment_node.h"
 #include "glocal_ros/params.h"
+#include "glocal_ros/xmlrpc_backlog.h"
 
 int main(int argc, char** argv) {
   ros::init(argc, argv, "environment");
   ros::NodeHandle nh, nh_private("~");
+  glocal_ros::widenXmlRpcBacklog();  // before any peer knows this node: no 1 s retries at start-up
   try {
     glocal_environment::EnvironmentNode node(nh, nh_private);
     ros::spin();

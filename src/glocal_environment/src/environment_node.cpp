@@ -161,11 +161,13 @@ void EnvironmentNode::repeatPrestartReports(const ros::WallTimerEvent&) {
   if (ready) publishReport(kEnvironment, 0, glocal_msgs::TickReport::READY);
 }
 
-void EnvironmentNode::publishReport(const std::string& reporter, std::uint32_t tick, std::uint8_t kind) {
+void EnvironmentNode::publishReport(const std::string& reporter, std::uint32_t tick, std::uint8_t kind,
+                                    const std::vector<std::string>& awaited) {
   glocal_msgs::TickReport r;
   r.reporter = reporter;
   r.tick = tick;
   r.kind = kind;
+  r.awaited = awaited;
   report_pub_.publish(r);
 }
 
@@ -377,7 +379,9 @@ void EnvironmentNode::finish() {
              static_cast<unsigned long>(loss_->seen()));
   }
   // Give latched subscribers a moment to receive the result, then end the launch (required node).
-  shutdown_timer_ = nh_.createWallTimer(ros::WallDuration(0.3), [](const ros::WallTimerEvent&) { ros::shutdown(); },
+  // A connected subscriber has it once publish() returns (written to its socket at once); the
+  // moment is for one still connecting.
+  shutdown_timer_ = nh_.createWallTimer(ros::WallDuration(0.1), [](const ros::WallTimerEvent&) { ros::shutdown(); },
                                         /*oneshot=*/true);
 }
 

@@ -27,14 +27,17 @@ void EnvironmentNode::notifierLoop() {
   }
 }
 
+// The report closes the tick for the clock; it names the agents told of this tick's notice, which
+// negotiate once the world state is in and hold the clock until they report (TickBarrier).
 void EnvironmentNode::announce(const TickOutcome& out) {
-  if (out.failed_agent || out.allocation_round) notifyFailure(out);  // may wait on a hung agent: no lock held
+  std::vector<std::string> told;
+  if (out.failed_agent || out.allocation_round) told = notifyFailure(out);  // may wait on a hung agent: no lock held
   if (finished_) return;
   publishWorld(out.tick);
-  publishReport(kEnvironment, out.tick, glocal_msgs::TickReport::UPDATE);
+  publishReport(kEnvironment, out.tick, glocal_msgs::TickReport::UPDATE, told);
 }
 
-void EnvironmentNode::notifyFailure(const TickOutcome& out) {
+std::vector<std::string> EnvironmentNode::notifyFailure(const TickOutcome& out) {
   const int victim = out.failed_agent ? *out.failed_agent : -1;  // -1: an allocation round
   const std::uint32_t t = out.tick;
   const std::string name = victim >= 0 ? mission_.agents[victim].name : "";
@@ -52,8 +55,7 @@ void EnvironmentNode::notifyFailure(const TickOutcome& out) {
   }
   if (out.allocation_round) {
     ROS_INFO("environment: allocation round at tick %u, %zu task(s) to place", t, out.repair_tasks.size());
-    notifyEach(order, out, "", "allocation");
-    return;
+    return notifyEach(order, out, "", "allocation");
   }
   if (partial) {
     ROS_WARN("environment: %s loses capability '%s' at tick %u (%d of %d), %zu task(s) to repair", name.c_str(),
@@ -73,11 +75,13 @@ void EnvironmentNode::notifyFailure(const TickOutcome& out) {
   notice.kind = glocal_environment::name(out.kind);
   notice.capability = partial ? mission_.capabilities[out.capability] : "";
   failure_pub_.publish(notice);
-  notifyEach(order, out, name, notice.kind);
+  return notifyEach(order, out, name, notice.kind);
 }
 
-void EnvironmentNode::notifyEach(const std::vector<int>& order, const TickOutcome& out, const std::string& name,
-                                 const std::string& kind) {
+// Returns the agents the notice may have reached: only they know of it, so only they will report.
+std::vector<std::string> EnvironmentNode::notifyEach(const std::vector<int>& order, const TickOutcome& out,
+                                                     const std::string& name, const std::string& kind) {
+  std::vector<std::string> told;
   glocal_msgs::NotifyFailure notice;  // the same request for everybody
   notice.request.failed_agent = name;
   notice.request.tick = out.tick;
@@ -86,7 +90,7 @@ void EnvironmentNode::notifyEach(const std::vector<int>& order, const TickOutcom
   if (out.kind == FailureExtent::Partial) notice.request.capability = mission_.capabilities[out.capability];
   if (out.namesTasks()) notice.request.tasks = glocal_ros::taskNames(mission_, out.repair_tasks);
   for (int a : order) {
-    if (finished_) return;  // the watchdog ended the run
+    if (finished_) return told;  // the watchdog ended the run
     glocal_msgs::NotifyFailure call = notice;
     // Bounded: an agent that hangs meanwhile is found by the liveness check, not waited for.
     const auto r = glocal_ros::callWithTimeout(nh_, mission_.agents[a].name + "/notify_failure", call, params_.agent_timeout_s);
@@ -94,7 +98,11 @@ void EnvironmentNode::notifyEach(const std::vector<int>& order, const TickOutcom
       ROS_ERROR("environment: could not notify %s of the failure (%s)", mission_.agents[a].name.c_str(),
                 r == glocal_ros::CallResult::TimedOut ? "no answer" : "call failed");
     }
+    // A call that timed out may still have been delivered: awaited too (a hung agent is found
+    // by the liveness check and leaves the barrier). One that failed never reached the agent.
+    if (r != glocal_ros::CallResult::Failed) told.push_back(mission_.agents[a].name);
   }
+  return told;
 }
 
 }  // namespace glocal_environment

@@ -35,6 +35,14 @@ struct PlanView {
 
 using glocal::ReplanTiming;
 
+// Tick t is run from world state t - 1 (docs/design.md §2, step 3). The clock's tick and the
+// environment's world state travel on different links, and the clock no longer waits for every
+// agent to have the world state (glocal_clock/tick_barrier.h): a tick that arrives first waits.
+// `last_world_tick` is -1 before the first world state.
+inline bool tickRunnable(std::uint32_t tick, long long last_world_tick) {
+  return static_cast<long long>(tick) <= last_world_tick + 1;
+}
+
 class AgentCore {
  public:
   // `disposition` is w_i(t), the agent's general willingness in [-1, 1] (0 in the paper).

@@ -8,6 +8,7 @@
 #include <glocal_msgs/AssignTask.h>
 #include <glocal_msgs/Departures.h>
 #include <glocal_msgs/HelpRequest.h>
+#include <glocal_msgs/MissionResult.h>
 #include <glocal_msgs/NotifyFailure.h>
 #include <glocal_msgs/Plan.h>
 #include <glocal_msgs/Tick.h>
@@ -113,6 +114,7 @@ class AgentNode : private NegotiationPort, private glocal::ReplanPort {
   glocal_ros::ServiceCensus services_;  // readiness: the services the master lists
   glocal_ros::WallThrottle wait_log_{10.0};  // "not ready yet" lines before tick 0
   ros::Subscriber gone_sub_;      // departures: peers the environment reported gone before tick 0
+  ros::Subscriber result_sub_;    // mission_result: the mission is over, this node ends
   // Until ready: subscriptions a failed negotiation left short are made anew (after the subscribers).
   std::unique_ptr<glocal_ros::LinkWatch> link_watch_;
   std::set<std::string> gone_;    // main spinner only
@@ -121,7 +123,13 @@ class AgentNode : private NegotiationPort, private glocal::ReplanPort {
   bool plan_seen_ = false;
 
   std::optional<std::uint32_t> waiting_tick_;  // a tick deferred until its plan arrives
+  // A tick that came before the world state of the tick before it (the clock's tick and the
+  // environment's world state travel on different links): run when that world state is in.
+  std::optional<std::uint32_t> early_tick_;
   std::optional<NegotiationJob> job_;          // negotiation queued by a failure notice
+  // Tick of the last failure notice or allocation round told (main spinner): only in such a tick
+  // does the clock wait for this agent's report (glocal_clock/tick_barrier.h).
+  long long notified_tick_ = -1;
   bool left_ = false;
 
   // Worker thread and its hand-off.

@@ -64,8 +64,10 @@ class EnvironmentNode {
   void checkReady(const ros::WallTimerEvent&);
   // Before tick 0: this node's READY (once ready) and every LEAVING it sent, again.
   void repeatPrestartReports(const ros::WallTimerEvent&);
-  // One barrier report on tick_report (READY, UPDATE, or LEAVING on a failed agent's behalf).
-  void publishReport(const std::string& reporter, std::uint32_t tick, std::uint8_t kind);
+  // One barrier report on tick_report (READY, UPDATE, or LEAVING on a failed agent's behalf);
+  // an UPDATE names the agents whose reports the tick still needs (TickBarrier).
+  void publishReport(const std::string& reporter, std::uint32_t tick, std::uint8_t kind,
+                     const std::vector<std::string>& awaited = {});
   void watchdog(const ros::WallTimerEvent&);
   void onHeartbeat(const glocal_msgs::Heartbeat& beat);
   void checkLiveness(const ros::WallTimerEvent&);
@@ -74,10 +76,11 @@ class EnvironmentNode {
   void tryProcess();
   void notifierLoop();
   void announce(const TickOutcome& out);
-  void notifyFailure(const TickOutcome& out);
+  // Both return the agents the notice may have reached (their reports are awaited).
+  std::vector<std::string> notifyFailure(const TickOutcome& out);
   // Calls notify_failure of each agent of `order` in turn (bounded by agent_timeout_s).
-  void notifyEach(const std::vector<int>& order, const TickOutcome& out, const std::string& name,
-                  const std::string& kind);
+  std::vector<std::string> notifyEach(const std::vector<int>& order, const TickOutcome& out, const std::string& name,
+                                      const std::string& kind);
   void publishWorld(std::uint32_t tick);
   void finish();
 
