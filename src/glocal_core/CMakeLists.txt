@@ -31,6 +31,8 @@ add_library(${PROJECT_NAME}
   src/run_config.cpp
   src/travel_table.cpp
   src/tsplib.cpp
+  src/ectsp.cpp
+  src/plan_cost.cpp
 )
 target_link_libraries(${PROJECT_NAME} ${YAML_CPP_LIBRARIES})
 
@@ -57,10 +59,12 @@ if(CATKIN_ENABLE_TESTING)
     test/test_message_loss.cpp
     test/test_relink_rule.cpp
     test/test_name_index.cpp
+    test/test_ectsp.cpp
     WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/test)
   # The committed benchmark missions live at the workspace top (config/missions).
   target_compile_definitions(${PROJECT_NAME}_test PRIVATE
-    GLOCAL_MISSIONS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../config/missions")
+    GLOCAL_MISSIONS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../config/missions"
+    GLOCAL_ECTSP_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../benchmarks/ectsp")
   target_link_libraries(${PROJECT_NAME}_test ${PROJECT_NAME} ${GTEST_MAIN_LIBRARIES})
 endif()
 

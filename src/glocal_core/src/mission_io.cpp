@@ -2,10 +2,12 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <cmath>
 #include <fstream>
 #include <set>
 #include <sstream>
 
+#include "glocal_core/ectsp.h"
 #include "glocal_core/mission_error.h"
 #include "glocal_core/mission_validation.h"
 #include "glocal_core/number_format.h"
@@ -104,16 +106,25 @@ class FieldReader {
 
 Mission parseRoot(const YAML::Node& root, const FieldReader& r) {
   r.requireMap(root, "(document)");
-  r.onlyKeys(root, "", {"mission", "capabilities", "agents", "tasks"});
+  r.onlyKeys(root, "", {"mission", "capabilities", "agents", "tasks", "depots"});
   Mission m;
 
   const YAML::Node header = r.child(root, "mission", "mission", true);
   r.requireMap(header, "mission");
-  r.onlyKeys(header, "mission", {"name", "v_max", "return_to_start"});
+  r.onlyKeys(header, "mission", {"name", "v_max", "return_to_start", "objective"});
   m.name = r.text(r.child(header, "name", "mission.name", true), "mission.name");
   if (header["v_max"].IsDefined()) m.v_max = r.number(header["v_max"], "mission.v_max");
   if (header["return_to_start"].IsDefined()) {
     m.return_to_start = r.boolean(header["return_to_start"], "mission.return_to_start");
+  }
+  if (header["objective"].IsDefined()) {
+    const YAML::Node objective = header["objective"];
+    r.requireMap(objective, "mission.objective");
+    r.onlyKeys(objective, "mission.objective", {"makespan", "sum"});
+    // A weight left out is 0 when the other is given: {sum: 1} is the sum of route times alone.
+    m.objective.makespan = 0.0;
+    if (objective["makespan"].IsDefined()) m.objective.makespan = r.number(objective["makespan"], "mission.objective.makespan");
+    if (objective["sum"].IsDefined()) m.objective.sum = r.number(objective["sum"], "mission.objective.sum");
   }
 
   m.capabilities = r.texts(r.child(root, "capabilities", "capabilities", true), "capabilities");
@@ -124,7 +135,7 @@ Mission parseRoot(const YAML::Node& root, const FieldReader& r) {
     const std::string at = "agents[" + std::to_string(i) + "]";
     const YAML::Node a = agents[i];
     r.requireMap(a, at);
-    r.onlyKeys(a, at, {"name", "position", "capabilities"});
+    r.onlyKeys(a, at, {"name", "position", "capabilities", "speed"});
     Agent agent;
     agent.name = r.text(r.child(a, "name", at + ".name", true), at + ".name");
     agent.position = r.position(r.child(a, "position", at + ".position", true), at + ".position");
@@ -139,6 +150,10 @@ Mission parseRoot(const YAML::Node& root, const FieldReader& r) {
       }
       agent.capabilities |= CapabilityMask{1} << index;
     }
+    if (a["speed"].IsDefined()) {
+      agent.speed = r.number(a["speed"], at + ".speed");
+      if (!(agent.speed > 0.0) || !std::isfinite(agent.speed)) r.fail(at + ".speed", a["speed"], "must be a finite speed > 0 m/s");
+    }
     m.agents.push_back(agent);
   }
 
@@ -148,7 +163,7 @@ Mission parseRoot(const YAML::Node& root, const FieldReader& r) {
     const std::string at = "tasks[" + std::to_string(i) + "]";
     const YAML::Node t = tasks[i];
     r.requireMap(t, at);
-    r.onlyKeys(t, at, {"name", "position", "capability", "duration"});
+    r.onlyKeys(t, at, {"name", "position", "capability", "duration", "before"});
     Task task;
     task.name = r.text(r.child(t, "name", at + ".name", true), at + ".name");
     task.position = r.position(r.child(t, "position", at + ".position", true), at + ".position");
@@ -161,6 +176,27 @@ Mission parseRoot(const YAML::Node& root, const FieldReader& r) {
     }
     task.duration_s = r.number(r.child(t, "duration", at + ".duration", true), at + ".duration");
     m.tasks.push_back(task);
+  }
+  // Precedence names may point forward: resolved once every task is known.
+  for (std::size_t i = 0; i < tasks.size(); ++i) {
+    const YAML::Node before = tasks[i]["before"];
+    if (!before.IsDefined()) continue;
+    const std::string field = "tasks[" + std::to_string(i) + "].before";
+    const auto names = r.texts(before, field);
+    for (std::size_t k = 0; k < names.size(); ++k) {
+      const int successor = m.taskIndex(names[k]);
+      if (successor < 0) {
+        throw MissionError(r.source(), field + "[" + std::to_string(k) + "]", names[k], "unknown task (not in 'tasks')");
+      }
+      m.tasks[i].before.push_back(successor);
+    }
+  }
+  const YAML::Node depots = root["depots"];
+  if (depots.IsDefined()) {
+    r.requireSequence(depots, "depots");
+    for (std::size_t d = 0; d < depots.size(); ++d) {
+      m.depots.push_back(r.position(depots[d], "depots[" + std::to_string(d) + "]"));
+    }
   }
   validateMission(m, r.source());
   return m;
@@ -199,6 +235,12 @@ std::string missionToYaml(const Mission& m) {
   out << YAML::Key << "name" << YAML::Value << m.name;
   out << YAML::Key << "v_max" << YAML::Value << shortestDouble(m.v_max);
   out << YAML::Key << "return_to_start" << YAML::Value << m.return_to_start;
+  // The ECTSP extensions only when used: every older mission file reads and writes as before.
+  if (!m.objective.isDefault()) {
+    out << YAML::Key << "objective" << YAML::Value << YAML::Flow << YAML::BeginMap;
+    out << YAML::Key << "makespan" << YAML::Value << shortestDouble(m.objective.makespan);
+    out << YAML::Key << "sum" << YAML::Value << shortestDouble(m.objective.sum) << YAML::EndMap;
+  }
   out << YAML::EndMap;
   out << YAML::Key << "capabilities" << YAML::Value << YAML::Flow << m.capabilities;
   out << YAML::Key << "agents" << YAML::Value << YAML::BeginSeq;
@@ -208,6 +250,7 @@ std::string missionToYaml(const Mission& m) {
     out << YAML::Key << "position" << YAML::Value << YAML::Flow << YAML::BeginSeq << shortestDouble(a.position.x) << shortestDouble(a.position.y)
         << YAML::EndSeq;
     out << YAML::Key << "capabilities" << YAML::Value << YAML::Flow << m.capabilityNames(a.capabilities);
+    if (a.speed > 0.0) out << YAML::Key << "speed" << YAML::Value << shortestDouble(a.speed);
     out << YAML::EndMap;
   }
   out << YAML::EndSeq;
@@ -219,9 +262,21 @@ std::string missionToYaml(const Mission& m) {
         << YAML::EndSeq;
     out << YAML::Key << "capability" << YAML::Value << m.capabilities[t.capability];
     out << YAML::Key << "duration" << YAML::Value << shortestDouble(t.duration_s);
+    if (!t.before.empty()) {
+      out << YAML::Key << "before" << YAML::Value << YAML::Flow << YAML::BeginSeq;
+      for (int successor : t.before) out << m.tasks[successor].name;
+      out << YAML::EndSeq;
+    }
     out << YAML::EndMap;
   }
   out << YAML::EndSeq;
+  if (!m.depots.empty()) {
+    out << YAML::Key << "depots" << YAML::Value << YAML::BeginSeq;
+    for (const Vec2& d : m.depots) {
+      out << YAML::Flow << YAML::BeginSeq << shortestDouble(d.x) << shortestDouble(d.y) << YAML::EndSeq;
+    }
+    out << YAML::EndSeq;
+  }
   out << YAML::EndMap;
   return std::string(out.c_str()) + "\n";
 }
@@ -235,6 +290,7 @@ void saveMission(const Mission& mission, const std::string& path) {
 
 Mission loadMissionOrTsplib(const std::string& path, int tsp_agents) {
   if (endsWith(path, ".tsp")) return loadTsplib(path, tsp_agents);
+  if (isEctspFolder(path)) return loadEctsp(path);
   return loadMission(path);
 }
 

@@ -11,6 +11,7 @@
 #include "glocal_core/cli_args.h"
 #include "glocal_core/mission_error.h"
 #include "glocal_core/mission_io.h"
+#include "glocal_core/mission_validation.h"
 #include "glocal_core/plan.h"
 #include "glocal_core/planning_problem.h"
 #include "glocal_planner/genetic_planner.h"
@@ -107,6 +108,7 @@ int main(int argc, char** argv) {
     if (args.has_mode) params.mode = args.mode;
     glocal_planner::validate(params, "command line");
     mission = glocal::loadMissionOrTsplib(args.mission, args.tsp_agents);
+    glocal::requirePlannable(mission, args.mission);
   } catch (const glocal::MissionError& e) {
     std::cerr << "glocal_plan: bad mission: " << e.what() << "\n";
     return kBadInput;

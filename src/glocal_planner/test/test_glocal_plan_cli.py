@@ -105,6 +105,35 @@ class GlocalPlanCli(unittest.TestCase):
             with self.subTest(name=name):
                 self.assertBad([path, *SMALL], path, field, value)
 
+    def test_ectsp_folders(self):
+        """An ECTSP instance folder is read (benchmarks/ectsp); a malformed table exits 2 naming
+        file, line and text; a mission with precedence, depots, own speeds or objective weights
+        exits 2 naming the field, as neither planner honours them yet (docs/design.md §14)."""
+        ectsp = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", "benchmarks", "ectsp")
+        self.assertBad([os.path.join(ectsp, "instance_3"), *SMALL], "instance_3", "tasks[3].before", "city_42",
+                       "not planned or executed yet")
+        folder = os.path.join(self.dir.name, "instance_7")
+        os.mkdir(folder)
+        for name, text in (("Cities_7.txt", "City X Y Duration Color Precede\r\n0 1 2 3 0 -1\r\n1 1 x 3 0 -1\r\n"),
+                           ("Depots_7.txt", "destinationDepot X Y\r\n0 0 0\r\n"),
+                           ("Salespersons_7.txt", "Salesperson X Y Color Velocity sourceDepot\r\n0 0 0 0 10 0\r\n")):
+            self.write(os.path.join("instance_7", name), text)
+        self.assertBad([folder, *SMALL], "Cities_7.txt: line 3 = 'x': not a number")
+        extended = [
+            ("before.yaml", GOOD.replace("duration: 2}", "duration: 2, before: [t2]}"), "tasks[0].before", "t2"),
+            ("speed.yaml", GOOD.replace("[camera]}", "[camera], speed: 3}"), "agents[0].speed", "3"),
+            ("depots.yaml", GOOD + "depots: [[0, 0]]\n", "depots", "1 depots"),
+            ("objective.yaml", GOOD.replace("v_max: 2.0}", "v_max: 2.0, objective: {makespan: 1, sum: 0.1}}"),
+             "mission.objective", "sum: 0.1"),
+        ]
+        for name, text, field, value in extended:
+            path = self.write(name, text)
+            with self.subTest(name=name):
+                self.assertBad([path, *SMALL], path, field, value, "not planned or executed yet")
+                r = subprocess.run([CHECK, path, "--agents", "2", "--config-dir", CONFIG], capture_output=True, text=True)
+                self.assertEqual(r.returncode, 2, r.stdout + r.stderr)
+                self.assertIn(field, r.stderr)
+
     def test_bad_arguments_exit_2(self):
         self.assertBad([], "no mission file")
         self.assertBad([os.path.join(self.dir.name, "absent.yaml")], "absent.yaml", "cannot open")

@@ -1,6 +1,7 @@
 #include "glocal_ros/params.h"
 
 #include "glocal_core/mission_io.h"
+#include "glocal_core/mission_validation.h"
 
 namespace glocal_ros {
 
@@ -114,7 +115,10 @@ void loadClockParams(const ros::NodeHandle& nh, glocal::RunConfig& c) {
 }
 
 glocal::Mission loadMissionParam(const ros::NodeHandle& nh) {
-  return glocal::loadMission(requireString(nh, "mission_file"));
+  const std::string path = requireString(nh, "mission_file");
+  glocal::Mission mission = glocal::loadMission(path);
+  glocal::requirePlannable(mission, path);
+  return mission;
 }
 
 }  // namespace glocal_ros

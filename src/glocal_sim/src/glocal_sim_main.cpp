@@ -14,6 +14,7 @@
 #include "glocal_core/cli_args.h"
 #include "glocal_core/mission_error.h"
 #include "glocal_core/mission_io.h"
+#include "glocal_core/mission_validation.h"
 #include "glocal_core/run_config.h"
 #include "glocal_environment/mission_result.h"
 #include "glocal_planner/ga_params.h"
@@ -72,6 +73,7 @@ int main(int argc, char** argv) {
     if (mission_path.empty()) throw std::invalid_argument(std::string("no mission file given\n") + kUsage);
     if (seed < 0) throw std::invalid_argument("--seed = '" + std::to_string(seed) + "': must be >= 0");
     mission = glocal::loadMission(mission_path);
+    glocal::requirePlannable(mission, mission_path);
     config = glocal::loadRunConfig(config_dir, overlay);
     config.approach = glocal::parseApproach("--approach", approach);
     config.failures = static_cast<int>(failures);

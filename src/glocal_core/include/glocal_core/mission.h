@@ -1,6 +1,8 @@
 #pragma once
 // The mission model of docs/design.md §4–6 (README "Mission"): agents with capability sets, tasks needing exactly one
 // capability. Plain data plus name look-ups; validation lives in mission_validation.h.
+// The full ECTSP's extensions (docs/design.md §14) are optional and off by default: per-task
+// precedence, per-agent speed, destination depots and the objective's weights.
 #include <cstdint>
 #include <mutex>
 #include <string>
@@ -25,6 +27,7 @@ struct Agent {
   std::string name;
   Vec2 position;                // start position [m]
   CapabilityMask capabilities = 0;
+  double speed = 0.0;           // [m/s]; 0: the mission's v_max (Mission::speedOf)
 };
 
 struct Task {
@@ -32,6 +35,17 @@ struct Task {
   Vec2 position;                // [m]
   int capability = -1;          // index into Mission::capabilities
   double duration_s = 0.0;      // on-site work [s]
+  // Precedence: tasks (indices into Mission::tasks) this one must come before, on the same agent
+  // (the YAML's `before: [names]`; ECTSP's Precede column).
+  std::vector<int> before{};
+};
+
+// What a plan minimises: makespan * `makespan` + (sum of the agents' route times) * `sum`.
+// Default: the makespan (the paper); the ECTSP benchmark weighs 1 and 0.1.
+struct Objective {
+  double makespan = 1.0;
+  double sum = 0.0;
+  bool isDefault() const { return makespan == 1.0 && sum == 0.0; }
 };
 
 // Name -> index cache of a vector of named items, for look-ups that run for every name of every
@@ -92,7 +106,13 @@ struct Mission {
   std::vector<std::string> capabilities;
   std::vector<Agent> agents;
   std::vector<Task> tasks;
+  // Destination depots [m]: with any, every route ends at the depot nearest its last stop (the
+  // agent's start for an empty route), and return_to_start does not apply.
+  std::vector<Vec2> depots;
+  Objective objective;
 
+  double speedOf(int agent) const { return agents[agent].speed > 0.0 ? agents[agent].speed : v_max; }
+  bool hasPrecedence() const;
   int capabilityIndex(const std::string& capability) const;  // -1 when unknown
   int agentIndex(const std::string& agent) const;            // -1 when unknown
   int taskIndex(const std::string& task) const;              // -1 when unknown

@@ -14,7 +14,8 @@ Mission parseMission(const std::string& yaml_text, const std::string& source);
 std::string missionToYaml(const Mission& mission);
 void saveMission(const Mission& mission, const std::string& path);
 
-// Loads a mission YAML, or a TSPLIB .tsp file (by extension) with `tsp_agents` agents.
+// Loads a mission YAML, a TSPLIB .tsp file (by extension) with `tsp_agents` agents, or an ECTSP
+// instance folder (glocal_core/ectsp.h).
 Mission loadMissionOrTsplib(const std::string& path, int tsp_agents);
 
 }  // namespace glocal
