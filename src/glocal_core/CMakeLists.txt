@@ -18,12 +18,14 @@ include_directories(include ${YAML_CPP_INCLUDE_DIRS})
 
 add_library(${PROJECT_NAME}
   src/cli_args.cpp
+  src/ectsp.cpp
   src/instance_generator.cpp
   src/mission.cpp
   src/mission_io.cpp
   src/mission_validation.cpp
   src/number_format.cpp
   src/plan.cpp
+  src/plan_cost.cpp
   src/planning_problem.cpp
   src/replan_retry.cpp
   src/route_time.cpp
@@ -31,8 +33,6 @@ add_library(${PROJECT_NAME}
   src/run_config.cpp
   src/travel_table.cpp
   src/tsplib.cpp
-  src/ectsp.cpp
-  src/plan_cost.cpp
 )
 target_link_libraries(${PROJECT_NAME} ${YAML_CPP_LIBRARIES})
 
