@@ -1,19 +1,4 @@
-#include <ros/ros.h>
-
 #include "glocal_environment/relay_node.h"
-#include "glocal_ros/params.h"
-#include "glocal_ros/xmlrpc_backlog.h"
+#include "glocal_ros/node_main.h"
 
-int main(int argc, char** argv) {
-  ros::init(argc, argv, "relay");
-  ros::NodeHandle nh, nh_private("~");
-  glocal_ros::widenXmlRpcBacklog();  // before any peer knows this node: no 1 s retries at start-up
-  try {
-    glocal_environment::RelayNode node(nh, nh_private);
-    ros::spin();
-    return 0;
-  } catch (const std::exception& e) {
-    ROS_FATAL("relay: %s", e.what());
-    return glocal_ros::kBadInputExit;
-  }
-}
+int main(int argc, char** argv) { return glocal_ros::runNode<glocal_environment::RelayNode>(argc, argv, "relay"); }
