@@ -6,12 +6,6 @@ namespace glocal {
 
 double distance(const Vec2& a, const Vec2& b) { return std::hypot(a.x - b.x, a.y - b.y); }
 
-bool Mission::hasPrecedence() const {
-  for (const Task& t : tasks) {
-    if (!t.before.empty()) return true;
-  }
-  return false;
-}
 
 int Mission::capabilityIndex(const std::string& capability) const {
   for (std::size_t i = 0; i < capabilities.size(); ++i) {

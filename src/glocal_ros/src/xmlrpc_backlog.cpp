@@ -10,13 +10,12 @@
 
 namespace glocal_ros {
 
-int widenXmlRpcBacklog() {
+void widenXmlRpcBacklog() {
   const int port = ros::XMLRPCManager::instance()->getServerPort();
-  if (port <= 0) return 0;
+  if (port <= 0) return;
   // XMLRPCManager does not hand out its socket: find this process's listening TCP socket on that port.
   DIR* dir = opendir("/proc/self/fd");
-  if (dir == nullptr) return 0;
-  int widened = 0;
+  if (dir == nullptr) return;
   while (const dirent* entry = readdir(dir)) {
     char* end = nullptr;
     const long fd = std::strtol(entry->d_name, &end, 10);
@@ -30,10 +29,9 @@ int widenXmlRpcBacklog() {
     int bound = -1;
     if (address.ss_family == AF_INET) bound = ntohs(reinterpret_cast<const sockaddr_in&>(address).sin_port);
     if (address.ss_family == AF_INET6) bound = ntohs(reinterpret_cast<const sockaddr_in6&>(address).sin6_port);
-    if (bound == port && listen(static_cast<int>(fd), SOMAXCONN) == 0) widened = SOMAXCONN;
+    if (bound == port) listen(static_cast<int>(fd), SOMAXCONN);  // a failure leaves roscpp's backlog
   }
   closedir(dir);
-  return widened;
 }
 
 }  // namespace glocal_ros

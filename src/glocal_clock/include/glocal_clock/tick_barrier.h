@@ -42,7 +42,6 @@ class TickBarrier {
   // Start ticking (after READY and the initial plan); tick 0 becomes current.
   void start();
   const std::set<std::string>& participants() const { return participants_; }
-  const std::string& leader() const { return leader_; }
   // Whom the current tick (or, before the start, tick 0) still waits for.
   std::set<std::string> outstanding() const;
 

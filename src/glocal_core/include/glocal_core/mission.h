@@ -112,7 +112,6 @@ struct Mission {
   Objective objective;
 
   double speedOf(int agent) const { return agents[agent].speed > 0.0 ? agents[agent].speed : v_max; }
-  bool hasPrecedence() const;
   int capabilityIndex(const std::string& capability) const;  // -1 when unknown
   int agentIndex(const std::string& agent) const;            // -1 when unknown
   int taskIndex(const std::string& task) const;              // -1 when unknown

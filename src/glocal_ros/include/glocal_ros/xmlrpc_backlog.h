@@ -7,8 +7,8 @@
 
 namespace glocal_ros {
 
-// Call once after the first NodeHandle (roscpp's XML-RPC server runs from then on). Returns the
-// backlog set, or 0 when the server's socket was not found (nothing changed: roscpp's default).
-int widenXmlRpcBacklog();
+// Call once after the first NodeHandle (roscpp's XML-RPC server runs from then on). When the
+// server's socket is not found, nothing changes: roscpp's default stays.
+void widenXmlRpcBacklog();
 
 }  // namespace glocal_ros
