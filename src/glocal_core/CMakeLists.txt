@@ -27,6 +27,7 @@ add_library(${PROJECT_NAME}
   src/plan.cpp
   src/plan_cost.cpp
   src/planning_problem.cpp
+  src/precedence.cpp
   src/replan_retry.cpp
   src/route_time.cpp
   src/routes.cpp

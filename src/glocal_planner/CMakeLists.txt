@@ -33,6 +33,7 @@ add_library(${PROJECT_NAME}
   src/genetic_planner.cpp
   src/mission_planner.cpp
   src/mutations.cpp
+  src/precedence_repair.cpp
 )
 target_link_libraries(${PROJECT_NAME} ${catkin_LIBRARIES} ${YAML_CPP_LIBRARIES})
 

@@ -122,8 +122,8 @@ std::vector<int> precedenceGroups(const Mission& m) {
   return group;
 }
 
-void requirePlannable(const Mission& m, const std::string& source) {
-  const std::string why = "read and validated, but not planned or executed yet (docs/design.md §14): the planner would ignore it";
+void requireExecutable(const Mission& m, const std::string& source) {
+  const std::string why = "planned, but not executed yet (docs/design.md §14): the nodes would ignore it";
   for (std::size_t i = 0; i < m.tasks.size(); ++i) {
     if (!m.tasks[i].before.empty()) {
       throw MissionError(source, indexed("tasks", i, "before"), m.tasks[m.tasks[i].before.front()].name, "precedence is " + why);

@@ -23,7 +23,9 @@ Plan planFromRoutes(const Mission& mission, const PlanningProblem& problem, cons
     for (int t : routes.at(a)) tasks.push_back(problem.tasks[t].mission_index);
   }
   TravelTable table(problem);
-  plan.makespan_s = makespan(problem, table, routes);
+  const RouteScore score = glocal::score(problem, table, routes);
+  plan.makespan_s = score.makespan_s;
+  plan.objective = score.objective;
   return plan;
 }
 
@@ -40,6 +42,7 @@ std::string planToYaml(const Mission& mission, const Plan& plan) {
   out << YAML::BeginMap;
   out << YAML::Key << "mission" << YAML::Value << plan.mission;
   out << YAML::Key << "makespan" << YAML::Value << shortestDouble(plan.makespan_s);
+  if (!mission.objective.isDefault()) out << YAML::Key << "objective" << YAML::Value << shortestDouble(plan.objective);
   out << YAML::Key << "planner" << YAML::Value << YAML::Flow << YAML::BeginMap;
   out << YAML::Key << "population" << YAML::Value << plan.planner.population;
   out << YAML::Key << "generations" << YAML::Value << plan.planner.generations;
@@ -80,6 +83,7 @@ Plan loadPlan(const Mission& mission, const std::string& path) {
       throw MissionError(path, "mission", plan.mission, "plan is for another mission than '" + mission.name + "'");
     }
     plan.makespan_s = root["makespan"].as<double>();
+    plan.objective = root["objective"] ? root["objective"].as<double>() : plan.makespan_s;
     if (const YAML::Node p = root["planner"]) {
       plan.planner.population = p["population"].as<int>(0);
       plan.planner.generations = p["generations"].as<int>(0);

@@ -10,11 +10,10 @@ double routeTime(const PlanningProblem& problem, const TravelTable& table, int a
   int at = table.startNode(agent);
   for (std::size_t i = 0; i < count; ++i) {
     const int t = tasks[i];
-    time += table.time(at, t) + problem.tasks[t].duration_s;
+    time += table.time(agent, at, t) + problem.tasks[t].duration_s;
     at = t;
   }
-  if (problem.return_to_start) time += table.time(at, table.homeNode(agent));
-  return time;
+  return time + table.endTime(agent, at);
 }
 
 double routeTime(const PlanningProblem& problem, const TravelTable& table, int agent, const Route& route) {
@@ -27,6 +26,24 @@ double makespan(const PlanningProblem& problem, const TravelTable& table, const 
     worst = std::max(worst, routeTime(problem, table, static_cast<int>(a), routes[a]));
   }
   return worst;
+}
+
+double objectiveOf(const PlanningProblem& problem, double makespan_s, double sum_s) {
+  // Exactly the makespan for the paper's objective (no rounding through the weights).
+  if (problem.makespan_weight == 1.0 && problem.sum_weight == 0.0) return makespan_s;
+  return problem.makespan_weight * makespan_s + problem.sum_weight * sum_s;
+}
+
+RouteScore score(const PlanningProblem& problem, const TravelTable& table, const std::vector<Route>& routes) {
+  RouteScore s;
+  for (std::size_t a = 0; a < problem.agents.size(); ++a) {
+    static const Route kEmpty;
+    const double t = routeTime(problem, table, static_cast<int>(a), a < routes.size() ? routes[a] : kEmpty);
+    s.makespan_s = std::max(s.makespan_s, t);
+    s.sum_s += t;
+  }
+  s.objective = objectiveOf(problem, s.makespan_s, s.sum_s);
+  return s;
 }
 
 bool isFeasible(const PlanningProblem& problem, const std::vector<Route>& routes) {

@@ -1,5 +1,8 @@
 #include "glocal_core/travel_table.h"
 
+#include <algorithm>
+#include <limits>
+
 #include "glocal_core/route_time.h"
 
 namespace glocal {
@@ -7,7 +10,9 @@ namespace glocal {
 TravelTable::TravelTable(const PlanningProblem& problem)
     : task_count_(static_cast<int>(problem.tasks.size())),
       agent_count_(static_cast<int>(problem.agents.size())),
-      nodes_(problem.tasks.size() + 2 * problem.agents.size()) {
+      nodes_(problem.tasks.size() + 2 * problem.agents.size()),
+      has_depots_(!problem.depots.empty()),
+      return_to_start_(problem.return_to_start) {
   std::vector<Vec2> where;
   where.reserve(nodes_);
   for (const auto& t : problem.tasks) where.push_back(t.position);
@@ -16,6 +21,19 @@ TravelTable::TravelTable(const PlanningProblem& problem)
   times_.resize(nodes_ * nodes_);
   for (std::size_t i = 0; i < nodes_; ++i) {
     for (std::size_t j = 0; j < nodes_; ++j) times_[i * nodes_ + j] = travelTime_s(where[i], where[j], problem.v_max);
+  }
+  depot_times_.assign(nodes_, 0.0);
+  if (has_depots_) {
+    for (std::size_t i = 0; i < nodes_; ++i) {
+      double nearest = std::numeric_limits<double>::infinity();
+      for (const Vec2& d : problem.depots) nearest = std::min(nearest, travelTime_s(where[i], d, problem.v_max));
+      depot_times_[i] = nearest;
+    }
+  }
+  for (std::size_t a = 0; a < problem.agents.size(); ++a) {
+    const double speed = problem.speedOf(static_cast<int>(a));
+    slowness_.push_back(speed == problem.v_max ? 1.0 : problem.v_max / speed);
+    uniform_speed_ = uniform_speed_ && slowness_.back() == 1.0;
   }
 }
 

@@ -8,7 +8,9 @@ Evaluator::Evaluator(const glocal::PlanningProblem& problem)
     : problem_(problem),
       table_(problem),
       codec_(static_cast<int>(problem.tasks.size())),
-      nodes_(problem.tasks.size() + problem.agents.size()) {
+      nodes_(problem.tasks.size() + problem.agents.size()),
+      fast_(table_.uniformSpeed()),
+      has_end_(problem.return_to_start || !problem.depots.empty()) {
   const std::size_t n = problem.tasks.size();
   const std::size_t m = problem.agents.size();
   // Rows: tasks 0..n-1, then agent starts n..n+m-1 (the nodes a leg can start from). Columns: one
@@ -20,17 +22,22 @@ Evaluator::Evaluator(const glocal::PlanningProblem& problem)
     const int node = from < n ? static_cast<int>(from) : table_.startNode(static_cast<int>(from - n));
     for (std::size_t t = 0; t < n; ++t) leg_[from * nodes_ + t] = table_.time(node, static_cast<int>(t)) + problem.tasks[t].duration_s;
     for (std::size_t a = 0; a < m; ++a) leg_[from * nodes_ + n + a] = problem.agents[a].ready_time_s;
-    for (std::size_t a = 0; a < m; ++a) home_leg_[from * m + a] = table_.time(node, table_.homeNode(static_cast<int>(a)));
+    for (std::size_t a = 0; a < m; ++a) home_leg_[from * m + a] = table_.endTime(static_cast<int>(a), node);
     keep_[from] = from < n ? 1.0 : 0.0;
   }
   prefix_.resize(nodes_);
   for (std::size_t a = 0; a < m; ++a) {
-    idle_floor_ = std::max(idle_floor_, glocal::routeTime(problem, table_, static_cast<int>(a), nullptr, 0));
+    empty_time_.push_back(glocal::routeTime(problem, table_, static_cast<int>(a), nullptr, 0));
+    idle_floor_ = std::max(idle_floor_, empty_time_.back());
   }
 }
 
-double Evaluator::makespan(const Genes& genes) const {
-  const bool closed = problem_.return_to_start;
+double Evaluator::objective(const Genes& genes) const {
+  if (!fast_ || !problem_.isPaperProblem()) {
+    std::vector<double> times(problem_.agents.size());
+    return timeRoutes(genes, agentGenePositions(problem_, genes), times.data());
+  }
+  const bool closed = has_end_;
   const std::size_t n = problem_.tasks.size();
   const std::size_t m = problem_.agents.size();
   const double* leg = leg_.data();
@@ -62,6 +69,7 @@ double Evaluator::makespan(const Genes& genes) const {
 double Evaluator::routeTime(const Genes& genes, int begin, int end) const {
   const std::size_t m = problem_.agents.size();
   const int agent = codec_.agentOf(genes[begin]);
+  if (!fast_) return glocal::routeTime(problem_, table_, agent, genes.data() + begin + 1, static_cast<std::size_t>(end - begin - 1));
   const double* leg = leg_.data();
   double time = problem_.agents[agent].ready_time_s;
   auto at = static_cast<std::size_t>(genes[begin]);  // an agent gene's row is its start
@@ -69,14 +77,17 @@ double Evaluator::routeTime(const Genes& genes, int begin, int end) const {
     time += leg[at * nodes_ + static_cast<std::size_t>(genes[i])];
     at = static_cast<std::size_t>(genes[i]);
   }
-  if (problem_.return_to_start) time += home_leg_[at * m + agent];
+  if (has_end_) time += home_leg_[at * m + agent];
   return time;
 }
 
-double Evaluator::worst(const double* times) const {
-  double worst = idle_floor_;
-  for (std::size_t a = 0; a < problem_.agents.size(); ++a) worst = std::max(worst, times[a]);
-  return worst;
+double Evaluator::combine(const double* times) const {
+  double worst = idle_floor_, sum = 0.0;
+  for (std::size_t a = 0; a < problem_.agents.size(); ++a) {
+    worst = std::max(worst, times[a]);
+    sum += times[a];
+  }
+  return glocal::objectiveOf(problem_, worst, sum);
 }
 
 double Evaluator::timeRoutes(const Genes& genes, const Starts& starts_vector, double* times) const {
@@ -92,8 +103,15 @@ double Evaluator::timeRoutes(const Genes& genes, const Starts& starts_vector, do
   const int count = static_cast<int>(starts_vector.size());
   const std::size_t m = problem_.agents.size();
   if (count == 0) {
-    std::fill(times, times + m, 0.0);
-    return worst(times);
+    std::copy(empty_time_.begin(), empty_time_.end(), times);
+    return combine(times);
+  }
+  if (!fast_) {
+    std::copy(empty_time_.begin(), empty_time_.end(), times);
+    for (int s = 0; s < count; ++s) {
+      times[codec_.agentOf(genes[starts[s]])] = routeTime(genes, starts[s], segmentEnd(genes, starts_vector, s));
+    }
+    return combine(times);
   }
   const int size = static_cast<int>(genes.size());
   const int* gene = genes.data();
@@ -136,14 +154,14 @@ double Evaluator::timeRoutes(const Genes& genes, const Starts& starts_vector, do
   for (int c = 0; c < kChains; ++c) {
     while (pos[c] < end[c]) step(c);
   }
-  std::fill(times, times + m, 0.0);
+  std::copy(empty_time_.begin(), empty_time_.end(), times);
   for (int s = 0; s < count; ++s) {
     const int last = (s + 1 < count ? starts[s + 1] : size) - 1;  // the route's last gene
     const auto agent = static_cast<std::size_t>(codec_.agentOf(gene[starts[s]]));
     times[agent] = prefix[last];
-    if (problem_.return_to_start) times[agent] += home_leg_[static_cast<std::size_t>(gene[last]) * m + agent];
+    if (has_end_) times[agent] += home_leg_[static_cast<std::size_t>(gene[last]) * m + agent];
   }
-  return worst(times);
+  return combine(times);
 }
 
 double Evaluator::retime(const Genes& genes, const Starts& starts, double* times, const Change& change) const {
@@ -156,7 +174,7 @@ double Evaluator::retime(const Genes& genes, const Starts& starts, double* times
       break;
     }
   }
-  return worst(times);
+  return combine(times);
 }
 
 }  // namespace glocal_planner

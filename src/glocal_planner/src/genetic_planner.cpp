@@ -8,6 +8,7 @@
 #include "glocal_planner/enhanced_planner.h"
 #include "glocal_planner/evaluator.h"
 #include "glocal_planner/mutations.h"
+#include "glocal_planner/precedence_repair.h"
 
 namespace glocal_planner {
 
@@ -81,7 +82,7 @@ void selectElites(std::vector<int>& order, int elites, int population, Better be
 
 struct Individual {
   int slot = -1;
-  double makespan = 0.0;
+  double fitness = 0.0;  // the objective: lower is better
 };
 
 void requireFeasible(const glocal::PlanningProblem& problem) {
@@ -103,15 +104,19 @@ PlanResult GeneticPlanner::plan(const glocal::PlanningProblem& problem) const {
   PlanResult result;
   const Evaluator evaluator(problem);
   if (params_.mode == "enhanced" && !problem.tasks.empty()) return planEnhanced(problem, params_);
+  const glocal::TravelTable table(problem);
   if (problem.tasks.empty()) {
     result.routes.assign(problem.agents.size(), {});
-    result.makespan_s = result.best_initial_makespan_s = evaluator.makespan(Genes{});
+    const glocal::RouteScore score = glocal::score(problem, table, result.routes);
+    result.makespan_s = score.makespan_s;
+    result.objective = result.best_initial_objective = evaluator.objective(Genes{});
     result.wall_time_s = std::chrono::duration<double>(Clock::now() - started).count();
     return result;
   }
 
   glocal::Rng rng(params_.seed);
   Mutator mutator(problem);
+  PrecedenceRepair repair(problem);
   const int population = params_.population;
   const int elites = std::min(params_.eliteCount(), population);
 
@@ -121,10 +126,11 @@ PlanResult GeneticPlanner::plan(const glocal::PlanningProblem& problem) const {
     individual.slot = pool.add(randomChromosome(problem, rng));
     const int slot = individual.slot;
     pool.starts(slot) = agentGenePositions(problem, pool.at(slot));
-    individual.makespan = evaluator.timeRoutes(pool.at(slot), pool.starts(slot), pool.times(slot));
+    repair.repair(pool.at(slot), pool.starts(slot));
+    individual.fitness = evaluator.timeRoutes(pool.at(slot), pool.starts(slot), pool.times(slot));
   }
   auto better = [&](int a, int b) {  // ties broken by index: deterministic everywhere
-    return current[a].makespan < current[b].makespan || (current[a].makespan == current[b].makespan && a < b);
+    return current[a].fitness < current[b].fitness || (current[a].fitness == current[b].fitness && a < b);
   };
   std::vector<int> order(population);
   auto best_index = [&]() {
@@ -134,7 +140,7 @@ PlanResult GeneticPlanner::plan(const glocal::PlanningProblem& problem) const {
     }
     return best;
   };
-  result.best_initial_makespan_s = current[best_index()].makespan;
+  result.best_initial_objective = current[best_index()].fitness;
 
   const bool limited = params_.time_limit_s > 0.0;
   const auto deadline = started + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(params_.time_limit_s));
@@ -155,7 +161,7 @@ PlanResult GeneticPlanner::plan(const glocal::PlanningProblem& problem) const {
         const int rival = static_cast<int>(draw.below(population));
         // Same rule as better(), without a branch: the outcome is a coin flip the predictor
         // cannot learn, so a conditional move is cheaper than a jump.
-        const double r = current[rival].makespan, w = current[winner].makespan;
+        const double r = current[rival].fitness, w = current[winner].fitness;
         const int take = -static_cast<int>((r < w) | ((r == w) & (rival < winner)));  // all ones or 0
         winner ^= (winner ^ rival) & take;
       }
@@ -166,9 +172,9 @@ PlanResult GeneticPlanner::plan(const glocal::PlanningProblem& problem) const {
         const bool mutated = mutator.mutate(pool.at(parent), pool.starts(parent), pool.at(slot), pool.starts(slot), rng);
         draw = rng;
         if (mutated) {
-          const Change& change = mutator.lastChange();
+          const Change& change = repair.repair(pool.at(slot), pool.starts(slot)) ? Change{} : mutator.lastChange();
           if (!change.all) pool.copyTimes(parent, slot);  // the routes it did not touch keep theirs
-          next[k].makespan = evaluator.retime(pool.at(slot), pool.starts(slot), pool.times(slot), change);
+          next[k].fitness = evaluator.retime(pool.at(slot), pool.starts(slot), pool.times(slot), change);
           next[k].slot = slot;
           continue;
         }
@@ -183,7 +189,8 @@ PlanResult GeneticPlanner::plan(const glocal::PlanningProblem& problem) const {
   }
   const Individual& best = current[best_index()];
   result.routes = decode(problem, pool.at(best.slot));
-  result.makespan_s = best.makespan;
+  result.objective = best.fitness;
+  result.makespan_s = glocal::score(problem, table, result.routes).makespan_s;
   result.generations = generation;
   result.wall_time_s = std::chrono::duration<double>(Clock::now() - started).count();
   return result;

@@ -108,7 +108,6 @@ int main(int argc, char** argv) {
     if (args.has_mode) params.mode = args.mode;
     glocal_planner::validate(params, "command line");
     mission = glocal::loadMissionOrTsplib(args.mission, args.tsp_agents);
-    glocal::requirePlannable(mission, args.mission);
   } catch (const glocal::MissionError& e) {
     std::cerr << "glocal_plan: bad mission: " << e.what() << "\n";
     return kBadInput;
@@ -131,7 +130,7 @@ int main(int argc, char** argv) {
     }
   }
   std::cout << std::fixed << std::setprecision(2) << "glocal_plan: " << mission.name << ": makespan "
-            << plan.makespan_s << " s (best initial " << result.best_initial_makespan_s << " s), "
+            << plan.makespan_s << " s, objective " << plan.objective << " (best initial " << result.best_initial_objective << "), "
             << mission.tasks.size() << " tasks, " << mission.agents.size() << " agents, " << result.generations
             << (params.mode == "enhanced" ? " iterations" : " generations") << ", population " << params.population << ", seed " << params.seed << ", mode "
             << params.mode << ", wall " << std::setprecision(3) << result.wall_time_s << " s"

@@ -29,7 +29,7 @@ TEST(GeneticPlanner, FeasibleAndNeverWorseThanBestInitial) {
     const glocal::TravelTable table(p);
     ASSERT_TRUE(glocal::isFeasible(p, r.routes)) << seed;
     EXPECT_NEAR(r.makespan_s, glocal::makespan(p, table, r.routes), 1e-9);
-    EXPECT_LE(r.makespan_s, r.best_initial_makespan_s);
+    EXPECT_LE(r.makespan_s, r.best_initial_objective);
     EXPECT_EQ(r.generations, 300);
   }
 }
@@ -44,7 +44,7 @@ TEST(GeneticPlanner, BeatsRandomFeasiblePlans) {
   const Evaluator evaluator(p);
   glocal::Rng rng(99);
   std::vector<double> random;
-  for (int i = 0; i < 500; ++i) random.push_back(evaluator.makespan(randomChromosome(p, rng)));
+  for (int i = 0; i < 500; ++i) random.push_back(evaluator.objective(randomChromosome(p, rng)));
   std::sort(random.begin(), random.end());
   EXPECT_LT(r.makespan_s, random.front());
   EXPECT_LT(r.makespan_s, 0.8 * random[random.size() / 2]);
@@ -110,7 +110,7 @@ TEST(EnhancedMode, PlansStayFeasible) {
     const glocal::TravelTable table(p);
     ASSERT_TRUE(glocal::isFeasible(p, r.routes)) << seed;
     EXPECT_NEAR(r.makespan_s, glocal::makespan(p, table, r.routes), 1e-9);
-    EXPECT_LE(r.makespan_s, r.best_initial_makespan_s + 1e-9);
+    EXPECT_LE(r.makespan_s, r.best_initial_objective + 1e-9);
   }
 }
 

@@ -33,7 +33,7 @@ TEST(IncrementalEvaluation, EqualsFullEvaluationOnEveryMutation) {
     Genes genes = randomChromosome(p, rng);
     Starts starts = agentGenePositions(p, genes);
     std::vector<double> times(p.agents.size()), fresh(p.agents.size());
-    ASSERT_EQ(evaluator.timeRoutes(genes, starts, times.data()), evaluator.makespan(genes)) << seed;
+    ASSERT_EQ(evaluator.timeRoutes(genes, starts, times.data()), evaluator.objective(genes)) << seed;
     for (int step = 0; step < 60; ++step) {
       bool changed = false;
       switch (step % 5) {  // each operator on its own, and the GA's mixed pick
@@ -47,7 +47,7 @@ TEST(IncrementalEvaluation, EqualsFullEvaluationOnEveryMutation) {
       const double incremental = evaluator.retime(genes, starts, times.data(), mutator.lastChange());
       (mutator.lastChange().all ? retimed_fully : retimed_partially)++;
       // Exact equality: the same additions in the same order, not merely close.
-      ASSERT_EQ(incremental, evaluator.makespan(genes)) << "seed " << seed << " step " << step;
+      ASSERT_EQ(incremental, evaluator.objective(genes)) << "seed " << seed << " step " << step;
       evaluator.timeRoutes(genes, starts, fresh.data());
       ASSERT_EQ(times, fresh) << "route times, seed " << seed << " step " << step;
     }
@@ -65,7 +65,7 @@ TEST(IncrementalEvaluation, FourChainTimingEqualsOneRouteAtATime) {
     glocal::Rng rng(seed);
     const Genes genes = randomChromosome(p, rng);
     std::vector<double> times(p.agents.size());
-    ASSERT_EQ(evaluator.timeRoutes(genes, agentGenePositions(p, genes), times.data()), evaluator.makespan(genes)) << seed;
+    ASSERT_EQ(evaluator.timeRoutes(genes, agentGenePositions(p, genes), times.data()), evaluator.objective(genes)) << seed;
   }
 }
 

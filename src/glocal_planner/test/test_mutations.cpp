@@ -102,7 +102,7 @@ TEST(Evaluator, EqualsCoreMakespan) {
     const Evaluator evaluator(p);
     const glocal::TravelTable table(p);
     const Genes genes = randomChromosome(p, rng);
-    EXPECT_NEAR(evaluator.makespan(genes), glocal::makespan(p, table, decode(p, genes)), 1e-9) << seed;
+    EXPECT_NEAR(evaluator.objective(genes), glocal::makespan(p, table, decode(p, genes)), 1e-9) << seed;
     EXPECT_EQ(encode(p, decode(p, genes)).size(), genes.size());
   }
 }

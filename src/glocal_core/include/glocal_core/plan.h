@@ -22,6 +22,10 @@ struct PlannerInfo {
 struct Plan {
   std::string mission;
   double makespan_s = 0.0;      // [s], evaluated by glocal_core
+  // The problem's objective (docs/design.md §14): the makespan for the paper's, else
+  // makespan_weight * makespan + sum_weight * sum of the route times. YAML `objective`, written
+  // only when the mission's objective is not the paper's.
+  double objective = 0.0;
   PlannerInfo planner;
   // assignments[a] = mission task indices of mission agent a, in execution order.
   std::vector<std::vector<int>> assignments;

@@ -15,6 +15,7 @@ struct PlanningAgent {
   double ready_time_s = 0.0;    // time before the free route can start (task in progress) [s]
   int fixed_task = -1;          // mission task index kept first (in progress), -1 when none
   CapabilityMask capabilities = 0;
+  double speed = 0.0;           // [m/s]; 0: the problem's v_max (PlanningProblem::speedOf)
 };
 
 struct PlanningTask {
@@ -22,6 +23,12 @@ struct PlanningTask {
   Vec2 position;                // [m]
   int capability = -1;
   double duration_s = 0.0;      // [s]
+  // Precedence (docs/design.md §14): planning-task indices this task must come before, on the same
+  // agent. Completed predecessors are gone from the problem: they count as satisfied.
+  std::vector<int> before{};
+  // Planning agent that must do this task, -1 when any capable one may: a predecessor is that
+  // agent's task in progress (its fixed_task), so the task is bound to it.
+  int pinned_agent = -1;
 };
 
 struct PlanningProblem {
@@ -29,6 +36,17 @@ struct PlanningProblem {
   bool return_to_start = false;
   std::vector<PlanningAgent> agents;
   std::vector<PlanningTask> tasks;
+  // Destination depots [m]: with any, a route ends at the one nearest its last stop (its start for
+  // an empty route) and return_to_start does not apply.
+  std::vector<Vec2> depots{};
+  // Objective = makespan_weight * max route time + sum_weight * sum of the route times.
+  double makespan_weight = 1.0;
+  double sum_weight = 0.0;
+
+  double speedOf(int agent) const { return agents[agent].speed > 0.0 ? agents[agent].speed : v_max; }
+  bool hasPrecedence() const;
+  // The paper's problem: makespan only, one speed, no depots, no precedence (the planner's fast paths).
+  bool isPaperProblem() const;
 };
 
 // Where each mission agent stands mid-mission.

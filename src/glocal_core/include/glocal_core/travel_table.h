@@ -16,12 +16,24 @@ class TravelTable {
   int homeNode(int agent) const { return task_count_ + agent_count_ + agent; }
   // Travel time between two nodes at v_max [s].
   double time(int from, int to) const { return times_[static_cast<std::size_t>(from) * nodes_ + to]; }
+  // Agent a's travel time between two nodes at its own speed [s] (exactly time() at v_max).
+  double time(int agent, int from, int to) const { return time(from, to) * slowness_[agent]; }
+  // Agent a's drive at the end of its route when its last stop is `node` [s]: to the nearest
+  // depot when the problem has depots, else home for closed tours, else nothing.
+  double endTime(int agent, int node) const {
+    if (has_depots_) return depot_times_[node] * slowness_[agent];
+    return return_to_start_ ? time(node, homeNode(agent)) * slowness_[agent] : 0.0;
+  }
+  bool uniformSpeed() const { return uniform_speed_; }
 
  private:
   int task_count_;
   int agent_count_;
   std::size_t nodes_;
   std::vector<double> times_;
+  std::vector<double> depot_times_;  // per node: to the nearest depot at v_max [s]
+  std::vector<double> slowness_;     // per agent: v_max / its speed (1 at v_max)
+  bool has_depots_ = false, return_to_start_ = false, uniform_speed_ = true;
 };
 
 }  // namespace glocal

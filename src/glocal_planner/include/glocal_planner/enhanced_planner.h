@@ -1,9 +1,11 @@
 #pragma once
 // mode: enhanced — not the paper's algorithm: a ruin-and-recreate large-neighbourhood search on
-// the min-max objective. Start: greedy insertion minimizing the makespan. Each iteration removes
-// a few tasks (random or mutually close ones), re-inserts each where the makespan (then the added
-// time) grows least among capable agents, 2-opts the touched routes, and keeps the result when it
-// is no worse than the current one by a shrinking tolerance. Capabilities hold at every step.
+// the problem's objective (the makespan, or makespan and sum weighted). Start: greedy insertion
+// minimizing the objective. Each iteration removes a few tasks (random or mutually close ones,
+// whole precedence groups), re-inserts each group where the objective (then the added time) grows
+// least among the agents that can take it, 2-opts the touched routes without reversing a linked
+// pair, and keeps the result when it is no worse than the current one by a shrinking tolerance.
+// Capabilities, pins and precedence hold at every step.
 // Runs 10 x `generations` iterations, or until `time_limit_s` when that is set.
 #include "glocal_core/planning_problem.h"
 #include "glocal_planner/ga_params.h"

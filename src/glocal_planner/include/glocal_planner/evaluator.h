@@ -1,5 +1,8 @@
 #pragma once
-// Makespan of a chromosome straight from its genes: one pass, table look-ups, no allocation.
+// Objective of a chromosome straight from its genes: one pass, table look-ups, no allocation. For
+// the paper's problem the objective is the makespan; in general it is makespan_weight * makespan +
+// sum_weight * (sum of every planning agent's route time), with routes ending at the nearest depot
+// when the problem has depots (glocal::routeTime is the reference, docs/design.md §14).
 #include "glocal_core/planning_problem.h"
 #include "glocal_core/travel_table.h"
 #include "glocal_planner/chromosome.h"
@@ -10,29 +13,34 @@ class Evaluator {
  public:
   explicit Evaluator(const glocal::PlanningProblem& problem);
 
-  double makespan(const Genes& genes) const;
+  double objective(const Genes& genes) const;
 
   // Incremental evaluation, given the agent gene positions. times has one entry per planning
-  // agent: its route time, 0 for an agent without a gene. timeRoutes fills it from scratch; retime
-  // re-times only the routes `change` names (everything when change.all). Both return the
-  // makespan, bit-identical to makespan(): every route is summed in the same order, and the
-  // maximum does not depend on the order.
+  // agent: its route time, its empty-route time for an agent without a gene. timeRoutes fills it
+  // from scratch; retime re-times only the routes `change` names (everything when change.all).
+  // Both return the objective, bit-identical to objective() for the paper's problem: every route is
+  // summed in the same order, and the maximum does not depend on the order.
   double timeRoutes(const Genes& genes, const Starts& starts, double* times) const;
   double retime(const Genes& genes, const Starts& starts, double* times, const Change& change) const;
 
  private:
   // Time of the route whose agent gene is genes[begin], its tasks up to genes[end).
   double routeTime(const Genes& genes, int begin, int end) const;
-  double worst(const double* times) const;
+  double combine(const double* times) const;  // the objective of route times
 
   const glocal::PlanningProblem& problem_;
   glocal::TravelTable table_;
   GeneCodec codec_;
   std::size_t nodes_;
+  // The table below times routes only when every agent drives at v_max; otherwise each route is
+  // timed by glocal::routeTime (agent-specific speeds, slower).
+  bool fast_;
+  bool has_end_;  // routes end with a drive (home, or to the nearest depot)
   // leg_[from * nodes_ + task] = travel time from `from` to `task` + the task's duration: one
   // look-up per gene. Summed exactly as travel + duration, so results stay bit-identical.
   std::vector<double> leg_;
-  std::vector<double> home_leg_;  // leg_ to agent a's home, per (task or start node, agent)
+  std::vector<double> home_leg_;  // agent a's drive at the end (TravelTable::endTime), per (task or start node, agent)
+  std::vector<double> empty_time_;  // per agent: its route time with no free task
   // Per gene: 1 for a task gene, 0 for an agent gene. An agent gene's column of leg_ holds its ready
   // time, so x * keep + leg is x + leg on a task gene and the ready time on an agent gene.
   std::vector<double> keep_;

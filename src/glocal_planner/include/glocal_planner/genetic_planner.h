@@ -2,6 +2,8 @@
 // The paper's GA (sections V and VI.B): random feasible initial population, mutation only (no
 // crossover), elitism, tournament selection of the other parents, seeded and optionally
 // time-limited. Plans a PlanningProblem, so the same code serves the initial plan and re-plans.
+// It minimises the problem's objective; with precedence, every child is repaired after its
+// mutation (PrecedenceRepair) so the population keeps every pair.
 #include <vector>
 
 #include "glocal_core/planning_problem.h"
@@ -13,7 +15,8 @@ namespace glocal_planner {
 struct PlanResult {
   std::vector<glocal::Route> routes;   // one per planning agent
   double makespan_s = 0.0;             // of `routes` [s]
-  double best_initial_makespan_s = 0.0;  // best individual of the initial population [s]
+  double objective = 0.0;              // of `routes` (the makespan for the paper's objective)
+  double best_initial_objective = 0.0;  // best individual of the initial population
   int generations = 0;                 // generations actually run
   double wall_time_s = 0.0;            // [s]
 };

@@ -1,0 +1,111 @@
+#include "glocal_core/precedence.h"
+
+#include <algorithm>
+#include <functional>
+#include <queue>
+
+#include "glocal_core/mission_error.h"
+
+namespace glocal {
+
+PrecedenceGroups precedenceGroups(const PlanningProblem& problem, const std::string& source) {
+  const int n = static_cast<int>(problem.tasks.size());
+  PrecedenceGroups g;
+  // Union-find over the pairs.
+  std::vector<int> parent(n);
+  for (int t = 0; t < n; ++t) parent[t] = t;
+  std::function<int(int)> root = [&](int t) { return parent[t] == t ? t : parent[t] = root(parent[t]); };
+  std::vector<int> indegree(n, 0);
+  for (int t = 0; t < n; ++t) {
+    for (int s : problem.tasks[t].before) {
+      if (s < 0 || s >= n || s == t) {
+        throw MissionError(source, "tasks[" + std::to_string(t) + "].before", std::to_string(s), "not another task of the problem");
+      }
+      ++indegree[s];
+      const int a = root(t), b = root(s);
+      parent[std::max(a, b)] = std::min(a, b);
+    }
+  }
+  // Groups numbered in the order of their smallest task.
+  std::vector<int> number(n, -1);
+  g.group_of.resize(n);
+  for (int t = 0; t < n; ++t) {
+    const int r = root(t);
+    if (number[r] < 0) {
+      number[r] = static_cast<int>(g.members.size());
+      g.members.emplace_back();
+      g.needs.push_back(0);
+      g.pinned.push_back(-1);
+    }
+    const int k = number[r];
+    g.group_of[t] = k;
+    g.needs[k] |= CapabilityMask{1} << problem.tasks[t].capability;
+    const int pin = problem.tasks[t].pinned_agent;
+    if (pin >= 0) {
+      if (g.pinned[k] >= 0 && g.pinned[k] != pin) {
+        throw MissionError(source, "tasks[" + std::to_string(t) + "].pinned_agent", std::to_string(pin),
+                           "its precedence group is already bound to another agent's task in progress");
+      }
+      g.pinned[k] = pin;
+    }
+  }
+  // Kahn's algorithm per group, smallest ready index first.
+  std::priority_queue<int, std::vector<int>, std::greater<int>> ready;
+  for (int t = 0; t < n; ++t) {
+    if (indegree[t] == 0) ready.push(t);
+  }
+  int placed = 0;
+  while (!ready.empty()) {
+    const int t = ready.top();
+    ready.pop();
+    g.members[g.group_of[t]].push_back(t);
+    ++placed;
+    for (int s : problem.tasks[t].before) {
+      if (--indegree[s] == 0) ready.push(s);
+    }
+  }
+  if (placed != n) {
+    for (int t = 0; t < n; ++t) {
+      if (indegree[t] > 0) {
+        throw MissionError(source, "tasks[" + std::to_string(t) + "].before", std::to_string(t), "is on a precedence cycle");
+      }
+    }
+  }
+  // Transitive successors: a depth-first walk per task (groups are small).
+  g.ancestors.assign(n, {});
+  g.descendants.assign(n, {});
+  std::vector<int> seen(n, -1), stack;
+  for (int t = 0; t < n; ++t) {
+    stack.assign(problem.tasks[t].before.begin(), problem.tasks[t].before.end());
+    while (!stack.empty()) {
+      const int s = stack.back();
+      stack.pop_back();
+      if (seen[s] == t) continue;
+      seen[s] = t;
+      g.descendants[t].push_back(s);
+      g.ancestors[s].push_back(t);
+      stack.insert(stack.end(), problem.tasks[s].before.begin(), problem.tasks[s].before.end());
+    }
+  }
+  return g;
+}
+
+std::vector<std::pair<int, int>> brokenPrecedence(const PlanningProblem& problem, const std::vector<Route>& routes) {
+  std::vector<std::pair<int, int>> where(problem.tasks.size(), {-1, -1});  // (agent, position)
+  for (std::size_t a = 0; a < routes.size(); ++a) {
+    for (std::size_t i = 0; i < routes[a].size(); ++i) where.at(routes[a][i]) = {static_cast<int>(a), static_cast<int>(i)};
+  }
+  std::vector<std::pair<int, int>> broken;
+  for (std::size_t t = 0; t < problem.tasks.size(); ++t) {
+    const int pin = problem.tasks[t].pinned_agent;
+    if (pin >= 0 && where[t].first != pin) broken.emplace_back(static_cast<int>(t), -1);
+    for (int s : problem.tasks[t].before) {
+      const auto& a = where[t];
+      const auto& b = where[s];
+      if (a.first < 0 || a.first != b.first || a.second >= b.second) broken.emplace_back(static_cast<int>(t), s);
+    }
+  }
+  return broken;
+}
+
+}  // namespace glocal
