@@ -68,6 +68,7 @@ if(CATKIN_ENABLE_TESTING)
     test/test_genetic_planner.cpp
     test/test_ga_params.cpp
     test/test_incremental.cpp
+    test/test_precedence.cpp
     test/reference_mutations.cpp
     test/test_helpers.cpp)
   target_compile_definitions(${PROJECT_NAME}_test PRIVATE

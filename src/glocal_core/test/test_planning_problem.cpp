@@ -53,3 +53,64 @@ TEST(PlanningProblem, InfeasibleWhenNoLiveAgentHasTheCapability) {
   progress.completed[2] = true;      // ... unless the sonar task is already done
   EXPECT_NO_THROW(replanningProblem(m, progress));
 }
+
+namespace {
+// lineWorld with t0 before t1 before t2: one group, which only agent_b (camera and sonar) can do.
+Mission chainWorld() {
+  Mission m = glocal_test::lineWorld();
+  m.tasks[0].before = {1};
+  m.tasks[1].before = {2};
+  return m;
+}
+}  // namespace
+
+TEST(PlanningProblem, PrecedenceAndTheObjectiveCarryIntoTheProblem) {
+  Mission m = chainWorld();
+  m.depots = {{5, 5}};
+  m.objective = {1.0, 0.1};
+  m.agents[0].speed = 2.0;
+  const PlanningProblem p = initialProblem(m);
+  EXPECT_EQ(p.tasks[0].before, std::vector<int>{1});
+  EXPECT_EQ(p.tasks[1].before, std::vector<int>{2});
+  EXPECT_TRUE(p.tasks[2].before.empty());
+  EXPECT_EQ(p.depots.size(), 1u);
+  EXPECT_EQ(p.sum_weight, 0.1);
+  EXPECT_EQ(p.speedOf(0), 2.0);
+  EXPECT_EQ(p.speedOf(1), 10.0);
+  EXPECT_FALSE(p.isPaperProblem());
+  EXPECT_TRUE(initialProblem(glocal_test::lineWorld()).isPaperProblem());
+}
+
+TEST(PlanningProblem, ACompletedPredecessorIsSatisfied) {
+  const Mission m = chainWorld();
+  MissionProgress progress = startProgress(m);
+  progress.completed[0] = true;
+  const PlanningProblem p = replanningProblem(m, progress);
+  ASSERT_EQ(p.tasks.size(), 2u);  // t1, t2 as planning tasks 0, 1
+  EXPECT_EQ(p.tasks[0].before, std::vector<int>{1});
+  EXPECT_EQ(p.tasks[0].pinned_agent, -1);
+  EXPECT_EQ(p.tasks[1].pinned_agent, -1);
+}
+
+TEST(PlanningProblem, ASuccessorOfATaskInProgressIsBoundToItsAgent) {
+  const Mission m = chainWorld();
+  MissionProgress progress = startProgress(m);
+  progress.agents[1].task_in_progress = 0;  // agent_b (planning agent 1) is on its way to t0
+  const PlanningProblem p = replanningProblem(m, progress);
+  ASSERT_EQ(p.tasks.size(), 2u);
+  EXPECT_EQ(p.tasks[0].mission_index, 1);
+  EXPECT_EQ(p.tasks[0].pinned_agent, 1);
+  EXPECT_EQ(p.tasks[0].before, std::vector<int>{1});
+}
+
+TEST(PlanningProblem, AGroupNoLiveAgentCanDoIsInfeasible) {
+  const Mission m = chainWorld();
+  MissionProgress progress = startProgress(m);
+  progress.agents[0].task_in_progress = 0;  // agent_a has t0, so t1 and t2 are bound to it: no sonar
+  try {
+    replanningProblem(m, progress);
+    FAIL() << "a group bound to an agent that cannot do it was accepted";
+  } catch (const MissionError& e) {
+    EXPECT_NE(std::string(e.what()).find("t1, t2"), std::string::npos) << e.what();
+  }
+}
