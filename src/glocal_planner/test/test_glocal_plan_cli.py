@@ -106,12 +106,26 @@ class GlocalPlanCli(unittest.TestCase):
                 self.assertBad([path, *SMALL], path, field, value)
 
     def test_ectsp_folders(self):
-        """An ECTSP instance folder is read (benchmarks/ectsp); a malformed table exits 2 naming
-        file, line and text; a mission with precedence, depots, own speeds or objective weights
-        exits 2 naming the field, as neither planner honours them yet (docs/design.md §14)."""
+        """An ECTSP instance folder is planned in both modes (benchmarks/ectsp): instance 0 (10
+        cities, one salesperson, one pair) to its optimum 79095.49, found by exhaustive search in
+        test_ectsp.cpp, with the plan file reporting that objective beside the makespan and the
+        pair in order; a malformed table exits 2 naming file, line and text."""
         ectsp = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..", "benchmarks", "ectsp")
-        self.assertBad([os.path.join(ectsp, "instance_3"), *SMALL], "instance_3", "tasks[3].before", "city_42",
-                       "not planned or executed yet")
+        cities = [line.split() for line in open(os.path.join(ectsp, "instance_0", "Cities_0.txt")).read().splitlines()[1:]]
+        pairs = [("city_" + c[0], "city_" + c[5]) for c in cities if c and c[5] != "-1"]
+        self.assertEqual(len(pairs), 1)
+        for mode, extra in (("enhanced", ["--generations", "300"]), ("paper", [])):
+            with self.subTest(mode=mode):
+                out = os.path.join(self.dir.name, "ectsp_%s.yaml" % mode)
+                r = run(os.path.join(ectsp, "instance_0"), "--mode", mode, "-o", out, *extra)
+                self.assertEqual(r.returncode, 0, r.stderr)
+                self.assertIn("objective 79095.49", r.stdout)
+                plan = yaml.safe_load(open(out))
+                self.assertAlmostEqual(plan["objective"], 79095.49, delta=0.01)
+                self.assertLess(plan["makespan"], plan["objective"])
+                route = plan["assignments"]["salesperson_0"]
+                self.assertEqual(len(route), 10)
+                self.assertLess(route.index(pairs[0][0]), route.index(pairs[0][1]))
         folder = os.path.join(self.dir.name, "instance_7")
         os.mkdir(folder)
         for name, text in (("Cities_7.txt", "City X Y Duration Color Precede\r\n0 1 2 3 0 -1\r\n1 1 x 3 0 -1\r\n"),
@@ -119,20 +133,41 @@ class GlocalPlanCli(unittest.TestCase):
                            ("Salespersons_7.txt", "Salesperson X Y Color Velocity sourceDepot\r\n0 0 0 0 10 0\r\n")):
             self.write(os.path.join("instance_7", name), text)
         self.assertBad([folder, *SMALL], "Cities_7.txt: line 3 = 'x': not a number")
+
+    def test_extended_missions_are_planned(self):
+        """Precedence, own speeds, depots and objective weights in a mission YAML are planned by
+        both modes: t0 before t2 on one agent, and the objective written beside the makespan."""
+        text = (GOOD.replace("duration: 2}", "duration: 2, before: [t2]}").replace("[camera]}", "[camera], speed: 3}")
+                .replace("v_max: 2.0}", "v_max: 2.0, objective: {makespan: 1, sum: 0.1}}") + "depots: [[0, 0]]\n")
+        path = self.write("extended.yaml", text)
+        for mode in ("paper", "enhanced"):
+            with self.subTest(mode=mode):
+                out = os.path.join(self.dir.name, "extended_%s.yaml" % mode)
+                r = run(path, "--mode", mode, "-o", out, *SMALL)
+                self.assertEqual(r.returncode, 0, r.stderr)
+                plan = yaml.safe_load(open(out))
+                self.assertIn("objective", plan)
+                owner = [a for a, tasks in plan["assignments"].items() if "t0" in tasks]
+                self.assertEqual(len(owner), 1)
+                tasks = plan["assignments"][owner[0]]
+                self.assertIn("t2", tasks)
+                self.assertLess(tasks.index("t0"), tasks.index("t2"))
+
+    def test_extensions_not_executed_yet_are_refused_by_the_checker(self):
+        """glocal_check (and the nodes, through the same rule) refuse what execution does not
+        honour yet, naming the field (docs/design.md §14)."""
         extended = [
-            ("before.yaml", GOOD.replace("duration: 2}", "duration: 2, before: [t2]}"), "tasks[0].before", "t2"),
             ("speed.yaml", GOOD.replace("[camera]}", "[camera], speed: 3}"), "agents[0].speed", "3"),
-            ("depots.yaml", GOOD + "depots: [[0, 0]]\n", "depots", "1 depots"),
             ("objective.yaml", GOOD.replace("v_max: 2.0}", "v_max: 2.0, objective: {makespan: 1, sum: 0.1}}"),
              "mission.objective", "sum: 0.1"),
         ]
         for name, text, field, value in extended:
             path = self.write(name, text)
             with self.subTest(name=name):
-                self.assertBad([path, *SMALL], path, field, value, "not planned or executed yet")
                 r = subprocess.run([CHECK, path, "--agents", "2", "--config-dir", CONFIG], capture_output=True, text=True)
                 self.assertEqual(r.returncode, 2, r.stdout + r.stderr)
                 self.assertIn(field, r.stderr)
+                self.assertIn(value, r.stderr)
 
     def test_bad_arguments_exit_2(self):
         self.assertBad([], "no mission file")
