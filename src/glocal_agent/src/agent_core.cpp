@@ -6,12 +6,13 @@ namespace glocal_agent {
 
 AgentCore::AgentCore(const glocal::Mission& mission, int self, double tick_s, ReplanTiming timing, double disposition)
     : mission_(mission),
+      groups_(glocal::missionGroups(mission)),
       self_(self),
       tick_s_(tick_s),
       timing_(timing),
       disposition_(disposition),
       capabilities_(mission.agents.at(self).capabilities),
-      executor_(mission, mission.agents.at(self).position) {
+      executor_(mission, mission.agents.at(self).position, mission.speedOf(self)) {
   world_.completed.assign(mission.tasks.size(), false);
   world_.allocated.assign(mission.agents.size(), {});
   world_.broken.assign(mission.agents.size(), false);
@@ -30,7 +31,11 @@ void AgentCore::observeWorld(WorldView world) {
 
 void AgentCore::loseCapabilities(glocal::CapabilityMask lost) {
   capabilities_ &= ~lost;
-  auto cannot = [&](int task) { return !glocal::canDo(capabilities_, mission_.tasks[task].capability); };
+  // A task goes when this agent can no longer do it, or any task linked to it (the unit moves whole).
+  auto cannot = [&](int task) {
+    const glocal::CapabilityMask needs = glocal::unitNeeds(mission_, unitOf(task));
+    return (capabilities_ & needs) != needs;
+  };
   std::vector<bool> drop(mission_.tasks.size(), false);
   for (int task : executor_.route()) drop[task] = cannot(task);
   executor_.dropCompleted(drop);  // drops the marked tasks, as it does completed ones
@@ -73,11 +78,15 @@ AgentCore::TickStatus AgentCore::tick(std::uint32_t t) {
 
   std::sort(won_.begin(), won_.end());
   for (int task : won_) {
-    if (!world_.completed[task]) executor_.insertCheapest(task);
+    if (world_.completed[task]) continue;
+    const std::vector<int> unit = unitOf(task);
+    if (unit.size() == 1) executor_.insertCheapest(task);
+    else executor_.insertInOrder(unit);
   }
   won_.clear();
   executor_.dropCompleted(world_.completed);
-  completed_now_ = executor_.advance(tick_s_);
+  // After its last task a robot drives to its depot, unless a re-plan is pending (it idles then).
+  completed_now_ = executor_.advance(tick_s_, !replanPendingForMe());
   refreshMode();
   return TickStatus::Done;
 }
@@ -95,6 +104,7 @@ std::vector<int> AgentCore::onFailure(int failed_agent, const std::vector<int>* 
   for (int task : tasks ? *tasks : world_.allocated.at(failed_agent)) {
     if (!world_.completed[task]) pending.push_back(task);
   }
+  pending = glocal::unitHeads(groups_, pending, world_.completed);
   snapshot_active_ = true;
   snapshot_position_ = executor_.position();
   snapshot_allocated_.clear();
@@ -106,7 +116,12 @@ Reply AgentCore::replyTo(int task) const {
   const glocal::Task& t = mission_.tasks.at(task);
   Reply reply;
   reply.agent = mission_.agents[self_].name;
-  reply.willingness = willingness(capabilities_, t.capability, disposition_);
+  // The unit's capabilities: a missing one makes the agent unwilling, as a missing one of the task does.
+  int needed = t.capability;
+  for (int member : unitOf(task)) {
+    if (!glocal::canDo(capabilities_, mission_.tasks[member].capability)) needed = mission_.tasks[member].capability;
+  }
+  reply.willingness = willingness(capabilities_, needed, disposition_);
   if (snapshot_active_) {
     reply.utility = utility(snapshot_position_, snapshot_allocated_, t.position);
   } else {

@@ -3,10 +3,12 @@
 #include <algorithm>
 #include <limits>
 
+#include "glocal_core/route_time.h"
+
 namespace glocal_agent {
 
-RouteExecutor::RouteExecutor(const glocal::Mission& mission, glocal::Vec2 start)
-    : mission_(mission), home_(start), position_(start) {}
+RouteExecutor::RouteExecutor(const glocal::Mission& mission, glocal::Vec2 start, double speed)
+    : mission_(mission), home_(start), position_(start), speed_(speed > 0.0 ? speed : mission.v_max) {}
 
 void RouteExecutor::setRoute(const std::vector<int>& tasks) {
   const int current = currentTask();
@@ -19,28 +21,57 @@ void RouteExecutor::clear() {
   work_done_s_ = 0.0;
 }
 
-void RouteExecutor::insertCheapest(int task) {
-  if (std::find(route_.begin(), route_.end(), task) != route_.end()) return;
-  // Position k means "before route_[k]"; k = 0 is not allowed once work on route_[0] has begun.
-  const std::size_t first = work_done_s_ > 0.0 ? 1 : 0;
+double RouteExecutor::insertionCost(std::size_t k, const glocal::Vec2& p) const {
+  const glocal::Vec2& before = k == 0 ? position_ : mission_.tasks[route_[k - 1]].position;
+  double cost = glocal::distance(before, p);
+  if (k < route_.size()) {
+    const glocal::Vec2& after = mission_.tasks[route_[k]].position;
+    cost += glocal::distance(p, after) - glocal::distance(before, after);
+  } else if (!mission_.depots.empty()) {
+    cost += glocal::depotDistance_m(mission_, p) - glocal::depotDistance_m(mission_, before);  // the drive to the depot moves
+  } else if (mission_.return_to_start) {
+    cost += glocal::distance(p, home_) - glocal::distance(before, home_);  // the closing leg moves
+  }
+  return cost;
+}
+
+std::size_t RouteExecutor::cheapestPosition(std::size_t first, int task) const {
   double best_cost = std::numeric_limits<double>::infinity();
   std::size_t best_at = route_.size();
   const glocal::Vec2& p = mission_.tasks[task].position;
   for (std::size_t k = first; k <= route_.size(); ++k) {
-    const glocal::Vec2& before = k == 0 ? position_ : mission_.tasks[route_[k - 1]].position;
-    double cost = glocal::distance(before, p);
-    if (k < route_.size()) {
-      const glocal::Vec2& after = mission_.tasks[route_[k]].position;
-      cost += glocal::distance(p, after) - glocal::distance(before, after);
-    } else if (mission_.return_to_start) {
-      cost += glocal::distance(p, home_) - glocal::distance(before, home_);  // the closing leg moves
-    }
+    const double cost = insertionCost(k, p);
     if (cost < best_cost) {
       best_cost = cost;
       best_at = k;
     }
   }
-  route_.insert(route_.begin() + best_at, task);
+  return best_at;
+}
+
+void RouteExecutor::insertCheapest(int task) {
+  if (std::find(route_.begin(), route_.end(), task) != route_.end()) return;
+  // Position k means "before route_[k]"; k = 0 is not allowed once work on route_[0] has begun.
+  const std::size_t first = work_done_s_ > 0.0 ? 1 : 0;
+  route_.insert(route_.begin() + static_cast<long>(cheapestPosition(first, task)), task);
+}
+
+void RouteExecutor::insertInOrder(const std::vector<int>& tasks) {
+  std::size_t first = work_done_s_ > 0.0 ? 1 : 0;
+  for (int task : tasks) {
+    auto present = std::find(route_.begin(), route_.end(), task);
+    if (present != route_.end()) {
+      first = std::max(first, static_cast<std::size_t>(present - route_.begin()) + 1);
+      continue;
+    }
+    const std::size_t at = cheapestPosition(first, task);
+    route_.insert(route_.begin() + static_cast<long>(at), task);
+    first = at + 1;
+  }
+}
+
+bool RouteExecutor::arrived() const {
+  return route_.empty() && (mission_.depots.empty() || glocal::depotDistance_m(mission_, position_) <= 1e-9);
 }
 
 void RouteExecutor::dropCompleted(const std::vector<bool>& completed) {
@@ -49,7 +80,7 @@ void RouteExecutor::dropCompleted(const std::vector<bool>& completed) {
   if (currentTask() != current) work_done_s_ = 0.0;
 }
 
-std::vector<int> RouteExecutor::advance(double dt_s) {
+std::vector<int> RouteExecutor::advance(double dt_s, bool to_depot) {
   std::vector<int> done;
   double budget = dt_s;
   // Tolerance against floating-point crumbs: a leg that needs less than this is done.
@@ -58,9 +89,9 @@ std::vector<int> RouteExecutor::advance(double dt_s) {
     const glocal::Task& task = mission_.tasks[route_.front()];
     const double to_go = glocal::distance(position_, task.position);
     if (to_go > kEps) {
-      const double travel = to_go / mission_.v_max;
+      const double travel = to_go / speed_;
       if (travel > budget) {
-        const double f = budget * mission_.v_max / to_go;
+        const double f = budget * speed_ / to_go;
         position_.x += (task.position.x - position_.x) * f;
         position_.y += (task.position.y - position_.y) * f;
         budget = 0.0;
@@ -80,7 +111,23 @@ std::vector<int> RouteExecutor::advance(double dt_s) {
     route_.pop_front();
     work_done_s_ = 0.0;
   }
+  if (to_depot && route_.empty() && !mission_.depots.empty() && budget > kEps) driveToDepot(budget);
   return done;
+}
+
+void RouteExecutor::driveToDepot(double budget_s) {
+  const glocal::Vec2* nearest = nullptr;
+  for (const glocal::Vec2& d : mission_.depots) {
+    if (!nearest || glocal::distance(position_, d) < glocal::distance(position_, *nearest)) nearest = &d;
+  }
+  const double to_go = glocal::distance(position_, *nearest);
+  if (to_go <= budget_s * speed_) {
+    position_ = *nearest;
+    return;
+  }
+  const double f = budget_s * speed_ / to_go;
+  position_.x += (nearest->x - position_.x) * f;
+  position_.y += (nearest->y - position_.y) * f;
 }
 
 }  // namespace glocal_agent

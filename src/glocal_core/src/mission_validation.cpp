@@ -122,25 +122,6 @@ std::vector<int> precedenceGroups(const Mission& m) {
   return group;
 }
 
-void requireExecutable(const Mission& m, const std::string& source) {
-  const std::string why = "planned, but not executed yet (docs/design.md §14): the nodes would ignore it";
-  for (std::size_t i = 0; i < m.tasks.size(); ++i) {
-    if (!m.tasks[i].before.empty()) {
-      throw MissionError(source, indexed("tasks", i, "before"), m.tasks[m.tasks[i].before.front()].name, "precedence is " + why);
-    }
-  }
-  for (std::size_t i = 0; i < m.agents.size(); ++i) {
-    if (m.agents[i].speed > 0.0 && m.agents[i].speed != m.v_max) {
-      throw MissionError(source, indexed("agents", i, "speed"), num(m.agents[i].speed), "a speed of its own is " + why);
-    }
-  }
-  if (!m.depots.empty()) throw MissionError(source, "depots", std::to_string(m.depots.size()) + " depots", "destination depots are " + why);
-  if (!m.objective.isDefault()) {
-    throw MissionError(source, "mission.objective", "{makespan: " + num(m.objective.makespan) + ", sum: " + num(m.objective.sum) + "}",
-                       "an objective other than the makespan is " + why);
-  }
-}
-
 bool isValidRosName(const std::string& name) {
   if (name.empty() || !std::isalpha(static_cast<unsigned char>(name[0]))) return false;
   for (char c : name) {

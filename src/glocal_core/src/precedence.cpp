@@ -108,4 +108,30 @@ std::vector<std::pair<int, int>> brokenPrecedence(const PlanningProblem& problem
   return broken;
 }
 
+PrecedenceGroups missionGroups(const Mission& mission) { return precedenceGroups(initialProblem(mission), "(mission)"); }
+
+std::vector<int> pendingUnit(const PrecedenceGroups& groups, int task, const std::vector<bool>& completed) {
+  std::vector<int> unit;
+  for (int t : groups.members.at(groups.group_of.at(task))) {
+    if (!completed.at(t)) unit.push_back(t);
+  }
+  return unit;
+}
+
+std::vector<int> unitHeads(const PrecedenceGroups& groups, const std::vector<int>& tasks, const std::vector<bool>& completed) {
+  std::vector<int> heads;
+  for (int task : tasks) {
+    const std::vector<int> unit = pendingUnit(groups, task, completed);
+    if (unit.empty()) continue;
+    if (std::find(heads.begin(), heads.end(), unit.front()) == heads.end()) heads.push_back(unit.front());
+  }
+  return heads;
+}
+
+CapabilityMask unitNeeds(const Mission& mission, const std::vector<int>& unit) {
+  CapabilityMask needs = 0;
+  for (int t : unit) needs |= CapabilityMask{1} << mission.tasks[t].capability;
+  return needs;
+}
+
 }  // namespace glocal

@@ -1,6 +1,7 @@
 #include "glocal_core/route_time.h"
 
 #include <algorithm>
+#include <limits>
 
 namespace glocal {
 
@@ -19,6 +20,30 @@ double remainingRouteTime_s(const Mission& mission, const Vec2& from, const std:
     at = t.position;
   }
   if (way_home == WayHome::Included) time += travelTime_s(at, home, mission.v_max);
+  return time;
+}
+
+double depotDistance_m(const Mission& mission, const Vec2& from) {
+  if (mission.depots.empty()) return 0.0;
+  double nearest = std::numeric_limits<double>::infinity();
+  for (const Vec2& d : mission.depots) nearest = std::min(nearest, distance(from, d));
+  return nearest;
+}
+
+double remainingAgentTime_s(const Mission& mission, int agent, const Vec2& from, const std::vector<int>& route,
+                            int current_task, double work_done_s) {
+  const double speed = mission.speedOf(agent);
+  double time = 0.0;
+  Vec2 at = from;
+  bool first = true;
+  for (int task : route) {
+    const Task& t = mission.tasks[task];
+    time += travelTime_s(at, t.position, speed) + t.duration_s;
+    if (first && task == current_task) time -= std::min(work_done_s, t.duration_s);
+    first = false;
+    at = t.position;
+  }
+  if (!mission.depots.empty()) time += depotDistance_m(mission, at) / speed;
   return time;
 }
 

@@ -94,7 +94,7 @@ TickOutcome Referee::closeTick() {
     reschedule_at_.reset();
     out.scheduled_failure = injector_.nextTick();
   }
-  if (world_.allComplete()) {
+  if (world_.missionDone()) {
     out.finished = true;
     result_.makespan_ticks = world_.makespanTicks();
     return out;
@@ -267,12 +267,16 @@ void Referee::announceFault(std::uint32_t t, TickOutcome& out) {
   result_.failures.push_back(record);
   // A task no survivor can do ends the mission here, with the result so far: neither the
   // negotiation nor the planner could place it.
+  // Linked tasks go as one unit, which one live agent must be able to do whole.
   glocal::CapabilityMask live = 0;
   for (int a : world_.liveAgents()) live |= world_.capabilities(a);
   for (int task : out.repair_tasks) {
-    if (glocal::canDo(live, mission_.tasks[task].capability)) continue;
-    abort_ = "no live agent has capability '" + mission_.capabilities[mission_.tasks[task].capability] + "' for " +
-             mission_.tasks[task].name + " after " + mission_.agents[fault.agent].name + "'s " + name(fault.cause);
+    const bool lone_ok = glocal::canDo(live, mission_.tasks[task].capability);
+    if (lone_ok && world_.othersCanTake(-1, {task})) continue;
+    abort_ = (lone_ok ? "no live agent can do every task linked by precedence to " + mission_.tasks[task].name
+                      : "no live agent has capability '" + mission_.capabilities[mission_.tasks[task].capability] + "' for " +
+                            mission_.tasks[task].name) +
+             " after " + mission_.agents[fault.agent].name + "'s " + name(fault.cause);
     finishAborted(out);
     return;
   }

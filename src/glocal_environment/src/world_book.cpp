@@ -8,6 +8,8 @@ namespace glocal_environment {
 
 WorldBook::WorldBook(const glocal::Mission& mission)
     : mission_(mission),
+      groups_(glocal::missionGroups(mission)),
+      arrival_(mission.agents.size()),
       latest_(mission.agents.size()),
       broken_(mission.agents.size(), false),
       lost_(mission.agents.size(), 0),
@@ -31,6 +33,12 @@ std::vector<int> WorldBook::apply(const AgentReport& report) {
       completion_[task] = c;
       ++completed_count_;
     }
+  }
+  if (!mission_.depots.empty()) {
+    const bool there = report.allocated.empty() && glocal::depotDistance_m(mission_, report.position) <= 1e-9;
+    auto& arrival = arrival_[report.agent];
+    if (!there) arrival.reset();
+    else if (!arrival) arrival = report.tick;
   }
   Stretch& s = stretch_[report.agent];
   if (report.current_task != s.task) s = Stretch{report.current_task, report.tick, std::nullopt};
@@ -66,7 +74,43 @@ std::uint32_t WorldBook::makespanTicks() const {
       any = true;
     }
   }
+  if (!mission_.depots.empty()) {
+    for (int a : liveAgents()) {
+      if (arrival_[a]) {
+        last = std::max(last, *arrival_[a]);
+        any = true;
+      }
+    }
+  }
   return any ? last + 1 : 0;
+}
+
+bool WorldBook::missionDone() const {
+  if (!allComplete()) return false;
+  if (mission_.depots.empty()) return true;
+  for (int a : liveAgents()) {
+    if (!arrival_[a]) return false;
+  }
+  return true;
+}
+
+std::vector<bool> WorldBook::completedFlags() const {
+  std::vector<bool> done(completion_.size());
+  for (std::size_t t = 0; t < done.size(); ++t) done[t] = completion_[t].has_value();
+  return done;
+}
+
+bool WorldBook::othersCanTake(int except, const std::vector<int>& tasks) const {
+  const std::vector<bool> done = completedFlags();
+  const auto live = liveAgents();
+  for (int task : tasks) {
+    if (done[task]) continue;
+    const glocal::CapabilityMask needs = glocal::unitNeeds(mission_, glocal::pendingUnit(groups_, task, done));
+    bool someone = false;
+    for (int b : live) someone = someone || (b != except && (capabilities(b) & needs) == needs);
+    if (!someone) return false;
+  }
+  return true;
 }
 
 double WorldBook::remainingMakespan_s() const {
@@ -74,9 +118,9 @@ double WorldBook::remainingMakespan_s() const {
   for (int a : liveAgents()) {
     const auto& r = latest_[a];
     if (!r) continue;
-    // m_D counts to the last completion, as the makespan does: the robots do not drive home.
-    const double time = glocal::remainingRouteTime_s(mission_, r->position, r->allocated, r->current_task,
-                                                     r->work_done_s, glocal::WayHome::Excluded, r->position);
+    // m_D counts to the last completion, as the makespan does: the robots do not drive home (with
+    // destination depots they do drive there, and the makespan counts the arrival).
+    const double time = glocal::remainingAgentTime_s(mission_, a, r->position, r->allocated, r->current_task, r->work_done_s);
     worst = std::max(worst, time);
   }
   return worst;
@@ -84,19 +128,14 @@ double WorldBook::remainingMakespan_s() const {
 
 std::vector<int> WorldBook::failureCandidates() const {
   std::vector<int> candidates;
-  const auto live = liveAgents();
-  for (int a : live) {
+  std::vector<int> unfinished;
+  for (std::size_t t = 0; t < completion_.size(); ++t) {
+    if (!completion_[t]) unfinished.push_back(static_cast<int>(t));
+  }
+  for (int a : liveAgents()) {
     const auto& r = latest_[a];
     if (!r || r->allocated.empty()) continue;
-    glocal::CapabilityMask others = 0;
-    for (int b : live) {
-      if (b != a) others |= capabilities(b);
-    }
-    bool feasible = true;
-    for (std::size_t t = 0; t < completion_.size() && feasible; ++t) {
-      feasible = completion_[t] || glocal::canDo(others, mission_.tasks[t].capability);
-    }
-    if (feasible) candidates.push_back(a);
+    if (othersCanTake(a, unfinished)) candidates.push_back(a);
   }
   return candidates;
 }
@@ -105,8 +144,10 @@ std::vector<int> WorldBook::pendingNeeding(int agent, int capability) const {
   std::vector<int> tasks;
   const auto& r = latest_[agent];
   if (!r) return tasks;
+  const glocal::CapabilityMask bit = glocal::CapabilityMask{1} << capability;
+  const std::vector<bool> done = completedFlags();
   for (int task : r->allocated) {
-    if (!completion_[task] && mission_.tasks[task].capability == capability) tasks.push_back(task);
+    if (!done[task] && (glocal::unitNeeds(mission_, glocal::pendingUnit(groups_, task, done)) & bit)) tasks.push_back(task);
   }
   return tasks;
 }
@@ -121,10 +162,8 @@ std::vector<std::pair<int, int>> WorldBook::partialFailureCandidates() const {
     for (std::size_t c = 0; c < mission_.capabilities.size(); ++c) {
       const glocal::CapabilityMask bit = glocal::CapabilityMask{1} << c;
       if (!(own & bit) || own == bit) continue;  // it must keep something to work with
-      if (pendingNeeding(a, static_cast<int>(c)).empty()) continue;
-      bool other = false;
-      for (int b : live) other = other || (b != a && (capabilities(b) & bit));
-      if (other) candidates.emplace_back(a, static_cast<int>(c));
+      const std::vector<int> tasks = pendingNeeding(a, static_cast<int>(c));
+      if (!tasks.empty() && othersCanTake(a, tasks)) candidates.emplace_back(a, static_cast<int>(c));
     }
   }
   return candidates;

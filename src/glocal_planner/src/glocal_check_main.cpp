@@ -58,7 +58,6 @@ int main(int argc, char** argv) {
     }
     if (mission_path.empty()) return fail("no mission file given");
     const glocal::Mission mission = glocal::loadMission(mission_path);
-    glocal::requireExecutable(mission, mission_path);
     if (agents >= 0 && agents != static_cast<long>(mission.agents.size())) {
       return fail("launch arg agents = '" + std::to_string(agents) + "': mission " + mission_path + " has " +
                   std::to_string(mission.agents.size()) + " agents (pass agents:=" +

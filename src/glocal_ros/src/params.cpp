@@ -117,7 +117,6 @@ void loadClockParams(const ros::NodeHandle& nh, glocal::RunConfig& c) {
 glocal::Mission loadMissionParam(const ros::NodeHandle& nh) {
   const std::string path = requireString(nh, "mission_file");
   glocal::Mission mission = glocal::loadMission(path);
-  glocal::requireExecutable(mission, path);
   return mission;
 }
 

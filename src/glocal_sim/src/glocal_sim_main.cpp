@@ -73,7 +73,6 @@ int main(int argc, char** argv) {
     if (mission_path.empty()) throw std::invalid_argument(std::string("no mission file given\n") + kUsage);
     if (seed < 0) throw std::invalid_argument("--seed = '" + std::to_string(seed) + "': must be >= 0");
     mission = glocal::loadMission(mission_path);
-    glocal::requireExecutable(mission, mission_path);
     config = glocal::loadRunConfig(config_dir, overlay);
     config.approach = glocal::parseApproach("--approach", approach);
     config.failures = static_cast<int>(failures);

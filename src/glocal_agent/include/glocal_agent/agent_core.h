@@ -10,6 +10,7 @@
 #include "glocal_agent/route_executor.h"
 #include "glocal_agent/willingness.h"
 #include "glocal_core/mission.h"
+#include "glocal_core/precedence.h"
 #include "glocal_core/replan_timing.h"
 
 namespace glocal_agent {
@@ -66,11 +67,18 @@ class AgentCore {
   // the mission; `tasks` are its pending tasks that need it. The failed agent itself drops them
   // and, like every other live agent, negotiates them.
   // `failed_agent` < 0 (approach agents): an allocation round over `tasks`, nobody failed.
+  // Tasks linked by precedence are negotiated as one unit (docs/design.md §14): what this returns
+  // is one task per unit, its head (glocal::unitHeads); a task alone is its own unit.
   std::vector<int> onFailure(int failed_agent, const std::vector<int>* tasks = nullptr, int lost_capability = -1);
+  // The reply to a help request for `task`'s unit: unwilling without every capability the unit
+  // needs; the utility is the head's.
   Reply replyTo(int task) const;
+  // The unit a help request for `task` moves: its group's tasks not known to be complete.
+  std::vector<int> unitOf(int task) const { return glocal::pendingUnit(groups_, task, world_.completed); }
   // Replies a help request of this agent should get: the other agents not known to be broken.
   std::size_t othersAlive() const;
-  // A task this agent won; it joins the route at the start of the next tick (in task order).
+  // A task (a unit's head) this agent won; its unit joins the route at the start of the next tick
+  // (in task order, a unit's tasks in their order).
   void award(int task);
 
   AgentStateMachine& stateMachine() { return machine_; }
@@ -88,6 +96,7 @@ class AgentCore {
   void refreshMode();
 
   const glocal::Mission& mission_;
+  glocal::PrecedenceGroups groups_;  // the mission's linked tasks
   int self_;
   double tick_s_;
   ReplanTiming timing_;

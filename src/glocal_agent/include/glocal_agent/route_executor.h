@@ -1,6 +1,8 @@
 #pragma once
-// Motion and work of one agent along its route, one tick at a time: travel at v_max, then work
-// the task's duration on site, then the next task, until the tick's time is used up.
+// Motion and work of one agent along its route, one tick at a time: travel at its speed (v_max
+// unless the mission gives it one), then work the task's duration on site, then the next task,
+// until the tick's time is used up. With destination depots, an agent whose route is done drives
+// on to the depot nearest to it (docs/design.md §14).
 #include <deque>
 #include <vector>
 
@@ -10,18 +12,26 @@ namespace glocal_agent {
 
 class RouteExecutor {
  public:
-  RouteExecutor(const glocal::Mission& mission, glocal::Vec2 start);
+  // `speed` [m/s]: 0 for the mission's v_max.
+  RouteExecutor(const glocal::Mission& mission, glocal::Vec2 start, double speed = 0.0);
 
   // Replace the route (tasks in order); work on the current task is kept only if it stays first.
   void setRoute(const std::vector<int>& tasks);
   // Insert a task where it lengthens the route least; never before a task whose work has begun.
   void insertCheapest(int task);
+  // Insert linked tasks (docs/design.md §14) in their order: each where it lengthens the route
+  // least after the one before it, so the route keeps their order.
+  void insertInOrder(const std::vector<int>& tasks);
   // Drop tasks that are known to be complete (by anyone).
   void dropCompleted(const std::vector<bool>& completed);
   void clear();
 
-  // Advance by dt seconds; returns the tasks completed during it, in order.
-  std::vector<int> advance(double dt_s);
+  // Advance by dt seconds; returns the tasks completed during it, in order. With `to_depot` and a
+  // mission with depots, time left after the last task drives the agent to its nearest depot.
+  std::vector<int> advance(double dt_s, bool to_depot = false);
+  // At a destination depot with nothing left to do (always true for a mission without depots
+  // once the route is done).
+  bool arrived() const;
 
   const glocal::Vec2& position() const { return position_; }
   const std::deque<int>& route() const { return route_; }
@@ -33,7 +43,12 @@ class RouteExecutor {
   const glocal::Mission& mission_;
   glocal::Vec2 home_;  // start position: where a closed tour ends
   glocal::Vec2 position_;
+  double speed_;  // [m/s]
   std::deque<int> route_;
+  // Where the cheapest-insertion cost puts `p` at position k: the extra distance.
+  double insertionCost(std::size_t k, const glocal::Vec2& p) const;
+  std::size_t cheapestPosition(std::size_t first, int task) const;
+  void driveToDepot(double budget_s);
   double work_done_s_ = 0.0;  // on route_.front(), once there
 };
 

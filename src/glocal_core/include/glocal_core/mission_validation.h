@@ -19,10 +19,6 @@ void validateMission(const Mission& mission, const std::string& source);
 // do: per task, the smallest task index of its group (its own index when it is unlinked).
 std::vector<int> precedenceGroups(const Mission& mission);
 
-// The planners honour every ECTSP extension (docs/design.md §14); the simulator and the nodes not
-// all of them yet: throws MissionError naming the first extension a mission uses that execution
-// does not honour, so nothing runs such a mission as if it were a plain one.
-void requireExecutable(const Mission& mission, const std::string& source);
 
 // A valid ROS graph resource base name: [A-Za-z][A-Za-z0-9_]*.
 bool isValidRosName(const std::string& name);

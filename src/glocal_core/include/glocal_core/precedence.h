@@ -37,4 +37,17 @@ PrecedenceGroups precedenceGroups(const PlanningProblem& problem, const std::str
 // an agent other than their pin (reported as (task, -1)).
 std::vector<std::pair<int, int>> brokenPrecedence(const PlanningProblem& problem, const std::vector<Route>& routes);
 
+// The mission's groups, in mission task indices (those of its initial problem).
+PrecedenceGroups missionGroups(const Mission& mission);
+
+// Local repair moves linked tasks as one unit (docs/design.md §14): the unit of `task` is its
+// group's tasks not yet completed, in the group's order. A task alone in its group is its own unit.
+std::vector<int> pendingUnit(const PrecedenceGroups& groups, int task, const std::vector<bool>& completed);
+// One task per unit among `tasks`, the unit's first (its head), in the order the units first
+// appear: what a negotiation round negotiates. Every agent computes the same heads from the same
+// completed tasks, so a unit's lock is its head's.
+std::vector<int> unitHeads(const PrecedenceGroups& groups, const std::vector<int>& tasks, const std::vector<bool>& completed);
+// The capabilities a unit needs.
+CapabilityMask unitNeeds(const Mission& mission, const std::vector<int>& unit);
+
 }  // namespace glocal

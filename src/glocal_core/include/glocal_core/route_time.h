@@ -22,4 +22,14 @@ enum class WayHome { Excluded, Included };
 double remainingRouteTime_s(const Mission& mission, const Vec2& from, const std::vector<int>& route, int current_task,
                             double work_done_s, WayHome way_home, const Vec2& home);
 
+// Distance [m] from `from` to the mission's nearest destination depot; 0 when it has none.
+double depotDistance_m(const Mission& mission, const Vec2& from);
+
+// Time [s] mission agent `agent` at `from` needs to finish `route` as it executes it: at its own
+// speed (Mission::speedOf), then to the nearest depot when the mission has depots (the robots drive
+// there at the end, docs/design.md §14; without depots they stay at their last task). For a
+// mission without speeds or depots this is remainingRouteTime_s with WayHome::Excluded.
+double remainingAgentTime_s(const Mission& mission, int agent, const Vec2& from, const std::vector<int>& route,
+                            int current_task, double work_done_s);
+
 }  // namespace glocal

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "glocal_core/mission.h"
+#include "glocal_core/precedence.h"
 
 namespace glocal_environment {
 
@@ -50,28 +51,45 @@ class WorldBook {
   const std::optional<AgentReport>& latest(int agent) const { return latest_[agent]; }
   bool complete(int task) const { return completion_[task].has_value(); }
   bool allComplete() const { return completed_count_ == completion_.size(); }
+  // Every task complete and, when the mission has destination depots, every live agent at one
+  // with nothing left to do (docs/design.md §14): the mission is over.
+  bool missionDone() const;
+  // Per agent: the tick of its latest state from which on it has stood at a depot with nothing to
+  // do, if it does now (missions with depots).
+  const std::vector<std::optional<std::uint32_t>>& arrivals() const { return arrival_; }
   std::size_t completedCount() const { return completed_count_; }
   std::size_t executions() const { return executions_; }
   const std::vector<std::optional<Completion>>& completions() const { return completion_; }
-  // Ticks from the first tick to the last completion: last completion tick + 1.
+  // Ticks from the first tick to the last completion, or with depots to the last live agent's
+  // arrival at its depot when that is later: that tick + 1.
   std::uint32_t makespanTicks() const;
 
   // Estimated remaining duration of the current allocation [s]: the longest remaining route of a
-  // live agent (from its position, work already done subtracted).
+  // live agent (from its position at its speed, work already done subtracted, to its depot when
+  // the mission has depots).
   double remainingMakespan_s() const;
   // Live agents that are executing (have tasks) and whose loss leaves every unfinished task
-  // with another live capable agent, in index order.
+  // with another live capable agent — for linked tasks, one that can do all of the unit — in
+  // index order.
   std::vector<int> failureCandidates() const;
   // Partial failures: (agent, capability) pairs such that the agent is live and executing, keeps
   // at least one other capability, has a pending task needing it (so there is something to
   // repair), and another live agent has it (so the mission stays feasible); in agent, then
   // capability order.
   std::vector<std::pair<int, int>> partialFailureCandidates() const;
-  // The agent's pending tasks (its latest allocation) that need `capability`, in its order.
+  // Whether every unit of `tasks` (glocal::pendingUnit) has a live agent other than `except` (-1: any) that
+  // can do all of it.
+  bool othersCanTake(int except, const std::vector<int>& tasks) const;
+  // The agent's pending tasks (its latest allocation) that need `capability`, or are linked to
+  // one that does (the unit moves whole), in its order.
   std::vector<int> pendingNeeding(int agent, int capability) const;
 
  private:
+  std::vector<bool> completedFlags() const;
+
   const glocal::Mission& mission_;
+  glocal::PrecedenceGroups groups_;
+  std::vector<std::optional<std::uint32_t>> arrival_;
   std::vector<std::optional<AgentReport>> latest_;
   std::vector<bool> broken_;
   std::vector<glocal::CapabilityMask> lost_;
