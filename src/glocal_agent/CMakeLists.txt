@@ -44,6 +44,7 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(${PROJECT_NAME}_test
     test/test_agent_core.cpp
     test/test_negotiator.cpp
+    test/test_precedence_execution.cpp
     test/test_research.cpp
     test/test_reply_collector.cpp
     test/test_route_executor.cpp

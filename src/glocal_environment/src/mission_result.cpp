@@ -66,6 +66,15 @@ std::string resultToYaml(const glocal::Mission& mission, const WorldBook& world,
         << "work_start_tick" << YAML::Value << c->work_start_tick << YAML::EndMap;
   }
   out << YAML::EndMap;
+  if (!mission.depots.empty()) {
+    // The tick each agent stood at its depot with nothing left to do (docs/design.md §14); absent
+    // for an agent that never got there (it failed first, or the mission was aborted).
+    out << YAML::Key << "depot_arrivals" << YAML::Value << YAML::Flow << YAML::BeginMap;
+    for (std::size_t a = 0; a < mission.agents.size(); ++a) {
+      if (world.arrivals()[a]) out << YAML::Key << mission.agents[a].name << YAML::Value << *world.arrivals()[a];
+    }
+    out << YAML::EndMap;
+  }
   out << YAML::Key << "wall_time_s" << YAML::Value << glocal::shortestDouble(r.wall_time_s);
   if (!r.aborted.empty()) out << YAML::Key << "aborted" << YAML::Value << r.aborted;
   out << YAML::EndMap;

@@ -139,3 +139,62 @@ TEST(MissionResult, YamlHasTheDesignFields) {
   EXPECT_NE(resultToYaml(m, w, r).find("\naborted: no live agent has capability 'c' for t1\n"), std::string::npos)
       << resultToYaml(m, w, r);
 }
+
+namespace {
+// mission() with t0 -> t1 (linked: one agent needs "c" and "d", only a1 has both) and a depot at (0, 0).
+glocal::Mission linkedMission() {
+  glocal::Mission m = mission();
+  m.tasks[0].before = {1};
+  m.depots = {{50, 50}};
+  return m;
+}
+}  // namespace
+
+TEST(WorldBook, WithDepotsTheMissionEndsWhenEveryLiveAgentIsThere) {
+  const auto m = linkedMission();
+  WorldBook w(m);
+  w.apply(report(0, 4, {}, {0, 2}));
+  w.apply(report(1, 6, {}, {1}));
+  EXPECT_TRUE(w.allComplete());
+  EXPECT_FALSE(w.missionDone());  // nobody at the depot
+  AgentReport there = report(0, 9, {});
+  there.position = {50, 50};
+  w.apply(there);
+  there.agent = 1;
+  there.tick = 12;
+  w.apply(there);
+  there.agent = 2;
+  there.tick = 13;  // a2 stood there before (its report of tick 2 would have been the arrival)
+  w.apply(there);
+  EXPECT_TRUE(w.missionDone());
+  EXPECT_EQ(w.makespanTicks(), 14u);  // the last arrival, tick 13, + 1; the last completion was tick 6
+  EXPECT_EQ(*w.arrivals()[0], 9u);
+  // A broken agent is not waited for.
+  WorldBook v(m);
+  v.apply(report(1, 6, {}, {0, 1, 2}));
+  v.markBroken(0);
+  v.markBroken(2);
+  EXPECT_FALSE(v.missionDone());
+  there.agent = 1;
+  there.tick = 8;
+  v.apply(there);
+  EXPECT_TRUE(v.missionDone());
+  EXPECT_EQ(v.makespanTicks(), 9u);
+}
+
+TEST(WorldBook, LinkedTasksNeedOneAgentForTheWholeUnit) {
+  const auto m = linkedMission();
+  WorldBook w(m);
+  w.apply(report(0, 1, {2}));
+  w.apply(report(1, 1, {0, 1}));
+  w.apply(report(2, 1, {}));
+  // Losing a1 would leave t0 -> t1 with a0 ("c") and a2 ("d") but nobody with both.
+  EXPECT_EQ(w.failureCandidates(), std::vector<int>{0});
+  // a1 losing "d" cannot be repaired either (nobody else has c and d); losing "c" neither.
+  EXPECT_TRUE(w.partialFailureCandidates().empty());
+  // t0 needs "c" only, but is linked to t1, which needs "d": both are what losing "d" leaves.
+  EXPECT_EQ(w.pendingNeeding(1, 1), (std::vector<int>{0, 1}));
+  w.apply(report(1, 2, {1}, {0}));  // t0 done: the unit is t1 alone
+  EXPECT_EQ(w.pendingNeeding(1, 0), std::vector<int>{});
+  EXPECT_EQ(w.failureCandidates(), (std::vector<int>{0, 1}));
+}

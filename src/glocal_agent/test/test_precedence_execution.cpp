@@ -1,0 +1,119 @@
+// Executing the ECTSP extensions (docs/design.md §14): own speeds, the drive to the nearest depot,
+// linked tasks inserted in their order, and a local repair that moves a chain as one unit.
+#include <gtest/gtest.h>
+
+#include "glocal_agent/agent_core.h"
+#include "glocal_agent/route_executor.h"
+
+using namespace glocal_agent;
+
+namespace {
+// Two agents on the x axis; a0 does "c" only, a1 "c" and "d". t0 -> t1 (linked), t2 alone.
+// Depots at (0, 50) and (100, 30).
+glocal::Mission mission() {
+  glocal::Mission m;
+  m.name = "chain";
+  m.v_max = 10.0;
+  m.capabilities = {"c", "d"};
+  m.agents = {{"a0", {0, 0}, 0b01}, {"a1", {100, 0}, 0b11}};
+  m.tasks = {{"t0", {40, 0}, 0, 0.0}, {"t1", {20, 0}, 1, 0.0}, {"t2", {60, 0}, 0, 0.0}};
+  m.tasks[0].before = {1};
+  m.depots = {{0, 50}, {100, 30}};
+  return m;
+}
+
+WorldView world(const glocal::Mission& m) {
+  WorldView w;
+  w.completed.assign(m.tasks.size(), false);
+  w.allocated.assign(m.agents.size(), {});
+  w.broken.assign(m.agents.size(), false);
+  w.positions.assign(m.agents.size(), {});
+  w.lost.assign(m.agents.size(), 0);
+  return w;
+}
+
+std::vector<int> route(const RouteExecutor& ex) { return {ex.route().begin(), ex.route().end()}; }
+}  // namespace
+
+TEST(RouteExecutor, DrivesAtItsOwnSpeed) {
+  auto m = mission();
+  m.depots.clear();
+  RouteExecutor ex(m, {0, 0}, 4.0);  // 40 m to t0 at 4 m/s: 10 s
+  ex.setRoute({0});
+  EXPECT_TRUE(ex.advance(9.5).empty());
+  EXPECT_DOUBLE_EQ(ex.position().x, 38.0);
+  EXPECT_EQ(ex.advance(0.5), std::vector<int>{0});
+}
+
+TEST(RouteExecutor, DrivesToTheNearestDepotAfterItsLastTask) {
+  const auto m = mission();
+  RouteExecutor ex(m, {100, 0});
+  ex.setRoute({2});  // t2 at (60, 0) after 4 s; nearest depot (100, 30): 50 m, 5 s; (0, 50): 78 m
+  EXPECT_EQ(ex.advance(4.0, true), std::vector<int>{2});
+  EXPECT_FALSE(ex.arrived());
+  ex.advance(2.5, true);
+  EXPECT_DOUBLE_EQ(ex.position().x, 80.0);  // half-way: 25 m of 50
+  EXPECT_DOUBLE_EQ(ex.position().y, 15.0);
+  ex.advance(2.5, false);  // told to stay (a re-plan is pending): it does not move
+  EXPECT_DOUBLE_EQ(ex.position().x, 80.0);
+  ex.advance(3.0, true);
+  EXPECT_TRUE(ex.arrived());
+  EXPECT_DOUBLE_EQ(ex.position().x, 100.0);
+  EXPECT_DOUBLE_EQ(ex.position().y, 30.0);
+}
+
+TEST(RouteExecutor, InsertsLinkedTasksInTheirOrder) {
+  auto m = mission();
+  m.depots.clear();
+  RouteExecutor ex(m, {0, 0});
+  ex.setRoute({2});
+  // Alone, t1 (x = 20) would go first and t0 (x = 40) second; linked, t0 comes first.
+  ex.insertInOrder({0, 1});
+  const auto r = route(ex);
+  ASSERT_EQ(r.size(), 3u);
+  EXPECT_LT(std::find(r.begin(), r.end(), 0) - r.begin(), std::find(r.begin(), r.end(), 1) - r.begin());
+  EXPECT_EQ(r, (std::vector<int>{0, 1, 2}));  // t0, then t1 right after it (cheapest after t0), then t2
+}
+
+TEST(AgentCore, NegotiatesAChainAsOneUnitAndInsertsItWhole) {
+  const auto m = mission();
+  AgentCore helper(m, 1, 1.0, {});
+  auto w = world(m);
+  w.allocated[0] = {0, 1, 2};
+  helper.observeWorld(w);
+  helper.offerPlan(PlanView{0, 0, 0, {}});
+  helper.tick(0);
+  // a0 failed with t0 -> t1 and t2 pending: two units, heads t0 and t2.
+  EXPECT_EQ(helper.onFailure(0), (std::vector<int>{0, 2}));
+  EXPECT_EQ(helper.unitOf(0), (std::vector<int>{0, 1}));
+  EXPECT_GE(helper.replyTo(0).willingness, 0.0);  // a1 has both capabilities
+  helper.award(0);
+  helper.tick(1);
+  EXPECT_EQ(route(helper.executor()), (std::vector<int>{0, 1}));  // t0 (x = 40) before t1 (x = 20)
+}
+
+TEST(AgentCore, UnwillingWithoutEveryCapabilityOfTheUnit) {
+  const auto m = mission();
+  AgentCore a0(m, 0, 1.0, {});
+  auto w = world(m);
+  w.allocated[1] = {0, 1};
+  a0.observeWorld(w);
+  EXPECT_EQ(a0.onFailure(1), std::vector<int>{0});
+  EXPECT_LT(a0.replyTo(0).willingness, 0.0);  // it can do t0, not t1 ("d")
+  w.completed[1] = true;
+  a0.observeWorld(w);
+  EXPECT_GE(a0.replyTo(0).willingness, 0.0);  // t1 done: the unit is t0 alone
+}
+
+TEST(AgentCore, APartialFailureDropsTheWholeUnit) {
+  const auto m = mission();
+  AgentCore a1(m, 1, 1.0, {});
+  auto w = world(m);
+  a1.observeWorld(w);
+  a1.offerPlan(PlanView{0, 0, 0, {2, 0, 1}});
+  a1.tick(0);
+  // a1 loses "d" (t1 needs it): t1 and its linked t0 go; t2 stays.
+  const std::vector<int> needing{1};
+  EXPECT_EQ(a1.onFailure(1, &needing, 1), std::vector<int>{0});  // the unit's head
+  EXPECT_EQ(route(a1.executor()), std::vector<int>{2});
+}
