@@ -8,7 +8,8 @@
 using namespace glocal_agent;
 
 namespace {
-// Two agents on the x axis; a0 does "c" only, a1 "c" and "d". t0 -> t1 (linked), t2 alone.
+// Two agents on the x axis; a0 does "c" only, a1 "c" and "d". t0 (x = 40) -> t1 (x = 80), linked;
+// t2 (x = 60) alone.
 // Depots at (0, 50) and (100, 30).
 glocal::Mission mission() {
   glocal::Mission m;
@@ -16,7 +17,7 @@ glocal::Mission mission() {
   m.v_max = 10.0;
   m.capabilities = {"c", "d"};
   m.agents = {{"a0", {0, 0}, 0b01}, {"a1", {100, 0}, 0b11}};
-  m.tasks = {{"t0", {40, 0}, 0, 0.0}, {"t1", {20, 0}, 1, 0.0}, {"t2", {60, 0}, 0, 0.0}};
+  m.tasks = {{"t0", {40, 0}, 0, 0.0}, {"t1", {80, 0}, 1, 0.0}, {"t2", {60, 0}, 0, 0.0}};
   m.tasks[0].before = {1};
   m.depots = {{0, 50}, {100, 30}};
   return m;
@@ -65,6 +66,7 @@ TEST(RouteExecutor, DrivesToTheNearestDepotAfterItsLastTask) {
 TEST(RouteExecutor, InsertsLinkedTasksInTheirOrder) {
   auto m = mission();
   m.depots.clear();
+  m.tasks[1].position = {20, 0};
   RouteExecutor ex(m, {0, 0});
   ex.setRoute({2});
   // Alone, t1 (x = 20) would go first and t0 (x = 40) second; linked, t0 comes first.
@@ -89,7 +91,33 @@ TEST(AgentCore, NegotiatesAChainAsOneUnitAndInsertsItWhole) {
   EXPECT_GE(helper.replyTo(0).willingness, 0.0);  // a1 has both capabilities
   helper.award(0);
   helper.tick(1);
-  EXPECT_EQ(route(helper.executor()), (std::vector<int>{0, 1}));  // t0 (x = 40) before t1 (x = 20)
+  // From x = 100, t1 (x = 80) alone would go before t0 (x = 40); linked, t0 comes first.
+  EXPECT_EQ(route(helper.executor()), (std::vector<int>{0, 1}));
+}
+
+TEST(AgentCore, DrivesToItsDepotAfterItsLastTaskButNotDuringAReplan) {
+  const auto m = mission();
+  AgentCore a1(m, 1, 1.0, ReplanTiming{});
+  auto w = world(m);
+  a1.observeWorld(w);
+  a1.offerPlan(PlanView{0, 0, 0, {2}});
+  for (std::uint32_t t = 0; t < 4; ++t) a1.tick(t);  // t2 at x = 60: 40 m, done in tick 3
+  w.completed[2] = true;
+  w.tick = 3;
+  w.replan_pending = true;  // a re-plan is pending: it stays where it is
+  w.replan_requested_tick = 3;
+  a1.observeWorld(w);
+  const glocal::Vec2 at = a1.executor().position();
+  a1.tick(4);
+  EXPECT_EQ(a1.executor().position().x, at.x);
+  EXPECT_EQ(a1.executor().position().y, at.y);
+  w.replan_pending = false;
+  a1.observeWorld(w);
+  a1.offerPlan(PlanView{1, 3, 0, {}});  // the re-plan: nothing more for a1
+  for (std::uint32_t t = 5; t < 20; ++t) a1.tick(t);  // 50 m to the depot at (100, 30)
+  EXPECT_TRUE(a1.executor().arrived());
+  EXPECT_DOUBLE_EQ(a1.executor().position().x, 100.0);
+  EXPECT_DOUBLE_EQ(a1.executor().position().y, 30.0);
 }
 
 TEST(AgentCore, UnwillingWithoutEveryCapabilityOfTheUnit) {

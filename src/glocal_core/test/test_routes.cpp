@@ -62,3 +62,20 @@ TEST(RouteTime, RemainingTimeHandComputed) {
   EXPECT_DOUBLE_EQ(glocal::remainingRouteTime_s(m, {30, 0}, {0}, 0, 9.0, WayHome::Excluded, {0, 0}), 0.0);
   EXPECT_DOUBLE_EQ(glocal::travelTime_s({0, 0}, {30, 40}, 5.0), 10.0);
 }
+
+TEST(RouteTime, AnAgentAtItsOwnSpeedEndsAtTheNearestDepot) {
+  // Speed 2.5 m/s: 30 m to t0 = 12 s + 4 s work; 40 m to t1 = 16 s + 2 s; the nearest depot from
+  // t1 (30, 40) is (0, 40), 30 m = 12 s (the other, (30, 100), is 60 m): 46 s; 3 s of t0 done: 43 s.
+  glocal::Mission m;
+  m.v_max = 5.0;
+  m.capabilities = {"c"};
+  m.agents = {{"a", {0, 0}, 1}};
+  m.agents[0].speed = 2.5;
+  m.tasks = {{"t0", {30, 0}, 0, 4.0}, {"t1", {30, 40}, 0, 2.0}};
+  m.depots = {{30, 100}, {0, 40}};
+  EXPECT_DOUBLE_EQ(glocal::remainingAgentTime_s(m, 0, {0, 0}, {0, 1}, -1, 0.0), 46.0);
+  EXPECT_DOUBLE_EQ(glocal::remainingAgentTime_s(m, 0, {0, 0}, {0, 1}, 0, 3.0), 43.0);
+  EXPECT_DOUBLE_EQ(glocal::depotDistance_m(m, {30, 40}), 30.0);
+  m.depots.clear();  // no depots: it stays at its last task
+  EXPECT_DOUBLE_EQ(glocal::remainingAgentTime_s(m, 0, {0, 0}, {0, 1}, -1, 0.0), 34.0);
+}

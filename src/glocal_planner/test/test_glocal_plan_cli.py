@@ -153,21 +153,19 @@ class GlocalPlanCli(unittest.TestCase):
                 self.assertIn("t2", tasks)
                 self.assertLess(tasks.index("t0"), tasks.index("t2"))
 
-    def test_extensions_not_executed_yet_are_refused_by_the_checker(self):
-        """glocal_check (and the nodes, through the same rule) refuse what execution does not
-        honour yet, naming the field (docs/design.md §14)."""
-        extended = [
-            ("speed.yaml", GOOD.replace("[camera]}", "[camera], speed: 3}"), "agents[0].speed", "3"),
-            ("objective.yaml", GOOD.replace("v_max: 2.0}", "v_max: 2.0, objective: {makespan: 1, sum: 0.1}}"),
-             "mission.objective", "sum: 0.1"),
-        ]
-        for name, text, field, value in extended:
-            path = self.write(name, text)
-            with self.subTest(name=name):
-                r = subprocess.run([CHECK, path, "--agents", "2", "--config-dir", CONFIG], capture_output=True, text=True)
-                self.assertEqual(r.returncode, 2, r.stdout + r.stderr)
-                self.assertIn(field, r.stderr)
-                self.assertIn(value, r.stderr)
+    def test_the_checker_accepts_extended_missions(self):
+        """glocal_check (roslaunch's first step) accepts precedence, own speeds, depots and weights:
+        the nodes execute them (docs/design.md §14); a bad extension still exits 2 naming it."""
+        text = (GOOD.replace("duration: 2}", "duration: 2, before: [t2]}").replace("[camera]}", "[camera], speed: 3}")
+                .replace("v_max: 2.0}", "v_max: 2.0, objective: {makespan: 1, sum: 0.1}}") + "depots: [[0, 0]]\n")
+        text = text.replace("name: a0", "name: agent_0").replace("name: a1", "name: agent_1")  # the launch's names
+        path = self.write("extended.yaml", text)
+        r = subprocess.run([CHECK, path, "--agents", "2", "--config-dir", CONFIG], capture_output=True, text=True)
+        self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
+        bad = self.write("cycle.yaml", text.replace("duration: 0}", "duration: 0, before: [t0]}"))
+        r = subprocess.run([CHECK, bad, "--agents", "2", "--config-dir", CONFIG], capture_output=True, text=True)
+        self.assertEqual(r.returncode, 2, r.stdout + r.stderr)
+        self.assertIn("precedence cycle", r.stderr)
 
     def test_bad_arguments_exit_2(self):
         self.assertBad([], "no mission file")
