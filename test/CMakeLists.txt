@@ -75,6 +75,9 @@ if(CATKIN_ENABLE_TESTING)
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_determinism.py
             ${CMAKE_CURRENT_SOURCE_DIR}/../launch/benchmark.launch)
   # glocal_sim gives the roslaunch run's result file (deterministic model, every reply awaited).
+  add_test(NAME glocal_precedence_sim
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_precedence_sim.py
+            ${CATKIN_DEVEL_PREFIX}/lib/glocal_sim/glocal_sim ${CMAKE_CURRENT_SOURCE_DIR}/../config/missions/precedence_1.yaml)
   add_test(NAME glocal_sim_matches_ros
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_sim_matches_ros.py
             ${CMAKE_CURRENT_SOURCE_DIR}/../launch/benchmark.launch ${CATKIN_DEVEL_PREFIX}/lib/glocal_sim/glocal_sim

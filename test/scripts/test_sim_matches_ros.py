@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """glocal_sim reproduces the ROS system: for a sample of settings (all three benchmark problems,
 0-3 failures, all four approaches, full, partial and mixed failures, the seeded first-replies
-model, a different seed each) the result file of glocal_sim is identical, line for line except
+model, a mission with precedence, depots and own speeds, a different seed each) the result file of glocal_sim is identical, line for line except
 wall_time_s, to the one the environment node writes at the end of the roslaunch run with the same
 mission, parameters and seed.
 
@@ -32,6 +32,10 @@ RESEARCH = [(1, 2, "agents", 15, "full", ""), (2, 2, "agents", 25, "partial", ""
             (3, 2, "planner", 35, "partial", ""),
             (3, 3, "adaptive", 36, "full", "agent: {replan_strategy: makespan, strategy_max_degradation: 0.05}\n"),
             (1, 3, "glocal", 17, "full", "agent: {reply_policy: first_seeded}\n")]
+# The ECTSP extensions (docs/design.md §14): precedence_1 (chains, depots, own speeds), each
+# setting with a failure that hits a chain.
+PRECEDENCE = [("precedence_1", 2, "glocal", 3, "full"), ("precedence_1", 2, "planner", 3, "full"),
+              ("precedence_1", 2, "agents", 22, "full"), ("precedence_1", 3, "adaptive", 3, "partial")]
 
 
 def without_wall_time(path):
@@ -41,7 +45,8 @@ def without_wall_time(path):
 
 class SimMatchesRos(unittest.TestCase):
     def compare(self, d, problem, failures, approach, seed, kind="full", overlay=""):
-        mission = os.path.abspath(os.path.join(MISSIONS, "problem_%d.yaml" % problem))
+        name = problem if isinstance(problem, str) else "problem_%d" % problem
+        mission = os.path.abspath(os.path.join(MISSIONS, name + ".yaml"))
         ros = os.path.join(d, "ros.yaml")
         sim = os.path.join(d, "sim.yaml")
         args = ["mission:=" + mission, "approach:=" + approach, "failures:=%d" % failures, "seed:=%d" % seed,
@@ -74,6 +79,12 @@ class SimMatchesRos(unittest.TestCase):
                 with self.subTest(problem=problem, failures=failures, approach=approach, seed=seed, kind=kind,
                                   overlay=overlay.strip()):
                     self.compare(d, problem, failures, approach, seed, kind, overlay)
+
+    def test_precedence_mission_identical(self):
+        with tempfile.TemporaryDirectory() as d:
+            for mission, failures, approach, seed, kind in PRECEDENCE:
+                with self.subTest(mission=mission, failures=failures, approach=approach, seed=seed, kind=kind):
+                    self.compare(d, mission, failures, approach, seed, kind)
 
 
 if __name__ == "__main__":
