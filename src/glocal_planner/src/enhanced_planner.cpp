@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <tuple>
 
 #include "glocal_core/precedence.h"
 #include "glocal_core/rng.h"
