@@ -22,7 +22,7 @@ import tempfile
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 PLAN = os.environ.get("GLOCAL_PLAN", os.path.join(ROOT, "devel", "lib", "glocal_planner", "glocal_plan"))
-SUMMARY = re.compile(r"makespan ([0-9.]+) s .* (\d+) (?:generations|iterations).* wall ([0-9.]+) s")
+SUMMARY = re.compile(r"makespan ([0-9.]+) s.* (\d+) (?:generations|iterations).* wall ([0-9.]+) s")
 
 
 def plan(mission, *extra, binary=PLAN):

@@ -29,7 +29,7 @@ from launch_util import DEVEL, ROOT, Launch  # noqa: E402
 STAMP = re.compile(r"\[ ?INFO\] \[(\d+\.\d+)(?:, [0-9.]+)?\]: ")
 TICK0 = "clock: initial plan and all participants ready, tick 0"
 DONE = re.compile(r"environment: mission \S+ complete: makespan (\d+) ticks")
-PLAN_SUMMARY = re.compile(r"makespan ([0-9.]+) s .* wall ([0-9.]+) s")
+PLAN_SUMMARY = re.compile(r"makespan ([0-9.]+) s.* wall ([0-9.]+) s")
 
 
 def generate(n, out_dir):
