@@ -28,6 +28,7 @@ include_directories(include ${catkin_INCLUDE_DIRS} ${YAML_CPP_INCLUDE_DIRS})
 add_library(${PROJECT_NAME}
   src/chromosome.cpp
   src/enhanced_planner.cpp
+  src/enhanced_search.cpp
   src/evaluator.cpp
   src/ga_params.cpp
   src/genetic_planner.cpp

@@ -11,6 +11,7 @@
 #include "glocal_core/routes.h"
 #include "glocal_core/travel_table.h"
 #include "glocal_planner/chromosome.h"
+#include "glocal_planner/enhanced_search.h"
 #include "glocal_planner/evaluator.h"
 #include "glocal_planner/genetic_planner.h"
 #include "glocal_planner/mutations.h"
@@ -209,4 +210,30 @@ TEST(GeneticPlanner, BothModesKeepPrecedenceAndReportTheObjective) {
       EXPECT_LE(r.objective, r.best_initial_objective + 1e-9) << mode << " seed " << seed;
     }
   }
+}
+
+// Every state of the enhanced search, not only the plan it returns: the start and each of 40
+// ruin-and-recreate moves (all taken, so the walk goes where acceptance would not) keep every
+// task once, capabilities, pins and pairs, over 300 seeds; the state's times are its routes'.
+TEST(EnhancedSearch, EveryMoveKeepsPrecedencePinsAndCapabilities) {
+  int linked_moves = 0;
+  for (std::uint64_t seed = 1; seed <= 300; ++seed) {
+    const auto p = precedenceProblem(seed, seed % 2 == 0);
+    const bool linked = p.hasPrecedence();
+    glocal::Rng rng(seed);
+    EnhancedSearch search(p, rng);
+    EnhancedSearch::State state = search.initial();
+    for (int step = 0; step <= 40; ++step) {
+      if (step > 0) search.move(state);
+      ASSERT_TRUE(glocal::isFeasible(p, state.routes)) << "seed " << seed << " step " << step;
+      const auto broken = glocal::brokenPrecedence(p, state.routes);
+      ASSERT_TRUE(broken.empty()) << "seed " << seed << " step " << step << ": task " << broken.front().first << " before "
+                                  << broken.front().second;
+      EnhancedSearch::State fresh = state;
+      search.refresh(fresh);
+      ASSERT_EQ(fresh.times, state.times) << "seed " << seed << " step " << step;
+      linked_moves += linked && step > 0;
+    }
+  }
+  EXPECT_GT(linked_moves, 5000);
 }
