@@ -78,10 +78,9 @@ AgentCore::TickStatus AgentCore::tick(std::uint32_t t) {
 
   std::sort(won_.begin(), won_.end());
   for (int task : won_) {
-    if (world_.completed[task]) continue;
-    const std::vector<int> unit = unitOf(task);
-    if (unit.size() == 1) executor_.insertCheapest(task);
-    else executor_.insertInOrder(unit);
+    const std::vector<int> unit = unitOf(task);  // what is left of it, even if its head got done
+    if (unit.size() == 1) executor_.insertCheapest(unit.front());
+    else if (!unit.empty()) executor_.insertInOrder(unit);
   }
   won_.clear();
   executor_.dropCompleted(world_.completed);

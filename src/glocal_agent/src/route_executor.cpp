@@ -35,11 +35,12 @@ double RouteExecutor::insertionCost(std::size_t k, const glocal::Vec2& p) const 
   return cost;
 }
 
-std::size_t RouteExecutor::cheapestPosition(std::size_t first, int task) const {
+std::size_t RouteExecutor::cheapestPosition(std::size_t first, int task, std::size_t last) const {
   double best_cost = std::numeric_limits<double>::infinity();
-  std::size_t best_at = route_.size();
+  last = std::min(last, route_.size());
+  std::size_t best_at = last;
   const glocal::Vec2& p = mission_.tasks[task].position;
-  for (std::size_t k = first; k <= route_.size(); ++k) {
+  for (std::size_t k = first; k <= last; ++k) {
     const double cost = insertionCost(k, p);
     if (cost < best_cost) {
       best_cost = cost;
@@ -53,19 +54,26 @@ void RouteExecutor::insertCheapest(int task) {
   if (std::find(route_.begin(), route_.end(), task) != route_.end()) return;
   // Position k means "before route_[k]"; k = 0 is not allowed once work on route_[0] has begun.
   const std::size_t first = work_done_s_ > 0.0 ? 1 : 0;
-  route_.insert(route_.begin() + static_cast<long>(cheapestPosition(first, task)), task);
+  route_.insert(route_.begin() + static_cast<long>(cheapestPosition(first, task, route_.size())), task);
 }
 
 void RouteExecutor::insertInOrder(const std::vector<int>& tasks) {
+  // Each task goes after the one before it and before the next one already in the route, so the
+  // route ends up with all of them in this order.
   std::size_t first = work_done_s_ > 0.0 ? 1 : 0;
-  for (int task : tasks) {
-    auto present = std::find(route_.begin(), route_.end(), task);
+  for (std::size_t i = 0; i < tasks.size(); ++i) {
+    const auto present = std::find(route_.begin(), route_.end(), tasks[i]);
     if (present != route_.end()) {
       first = std::max(first, static_cast<std::size_t>(present - route_.begin()) + 1);
       continue;
     }
-    const std::size_t at = cheapestPosition(first, task);
-    route_.insert(route_.begin() + static_cast<long>(at), task);
+    std::size_t last = route_.size();
+    for (std::size_t j = i + 1; j < tasks.size() && last == route_.size(); ++j) {
+      const auto later = std::find(route_.begin(), route_.end(), tasks[j]);
+      if (later != route_.end()) last = static_cast<std::size_t>(later - route_.begin());
+    }
+    const std::size_t at = cheapestPosition(first, tasks[i], std::max(first, last));
+    route_.insert(route_.begin() + static_cast<long>(at), tasks[i]);
     first = at + 1;
   }
 }

@@ -145,3 +145,14 @@ TEST(AgentCore, APartialFailureDropsTheWholeUnit) {
   EXPECT_EQ(a1.onFailure(1, &needing, 1), std::vector<int>{0});  // the unit's head
   EXPECT_EQ(route(a1.executor()), std::vector<int>{2});
 }
+
+TEST(RouteExecutor, InsertsBeforeALaterLinkedTaskAlreadyInTheRoute) {
+  auto m = mission();
+  m.depots.clear();
+  // From x = 100 with t1 (x = 80) then t2 (x = 60) in the route, the cheapest place for t0
+  // (x = 40) alone is the end (20 m more), which would reverse t0 -> t1; it must go before t1.
+  RouteExecutor far(m, {100, 0});
+  far.setRoute({1, 2});
+  far.insertInOrder({0, 1});
+  EXPECT_EQ(route(far), (std::vector<int>{0, 1, 2}));
+}

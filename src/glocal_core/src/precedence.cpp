@@ -74,6 +74,13 @@ PrecedenceGroups precedenceGroups(const PlanningProblem& problem, const std::str
   // Transitive successors: a depth-first walk per task (groups are small).
   g.ancestors.assign(n, {});
   g.descendants.assign(n, {});
+  g.linked.assign(n, {});
+  for (int t = 0; t < n; ++t) {
+    for (int s : problem.tasks[t].before) {
+      g.linked[t].push_back(s);
+      g.linked[s].push_back(t);
+    }
+  }
   std::vector<int> seen(n, -1), stack;
   for (int t = 0; t < n; ++t) {
     stack.assign(problem.tasks[t].before.begin(), problem.tasks[t].before.end());
@@ -111,9 +118,23 @@ std::vector<std::pair<int, int>> brokenPrecedence(const PlanningProblem& problem
 PrecedenceGroups missionGroups(const Mission& mission) { return precedenceGroups(initialProblem(mission), "(mission)"); }
 
 std::vector<int> pendingUnit(const PrecedenceGroups& groups, int task, const std::vector<bool>& completed) {
+  const auto& members = groups.members.at(groups.group_of.at(task));
+  if (members.size() == 1) return completed.at(task) ? std::vector<int>{} : std::vector<int>{task};
+  // Walk the pairs from `task` through uncompleted tasks only (the group is small).
+  std::vector<int> reached, stack{task};
+  while (!stack.empty()) {
+    const int t = stack.back();
+    stack.pop_back();
+    if (std::find(reached.begin(), reached.end(), t) != reached.end()) continue;
+    reached.push_back(t);
+    if (completed.at(t) && t != task) continue;
+    for (int u : groups.linked[t]) {
+      if (!completed.at(u)) stack.push_back(u);
+    }
+  }
   std::vector<int> unit;
-  for (int t : groups.members.at(groups.group_of.at(task))) {
-    if (!completed.at(t)) unit.push_back(t);
+  for (int t : members) {
+    if (!completed.at(t) && std::find(reached.begin(), reached.end(), t) != reached.end()) unit.push_back(t);
   }
   return unit;
 }

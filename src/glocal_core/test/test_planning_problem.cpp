@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include "glocal_core/mission_error.h"
+#include "glocal_core/precedence.h"
 #include "glocal_core/routes.h"
 #include "test_helpers.h"
 
@@ -113,4 +114,24 @@ TEST(PlanningProblem, AGroupNoLiveAgentCanDoIsInfeasible) {
   } catch (const MissionError& e) {
     EXPECT_NE(std::string(e.what()).find("t1, t2"), std::string::npos) << e.what();
   }
+}
+
+// a -> b and a -> c: linked while a is pending; once a is done, b and c are two units, as they are
+// two groups of the re-planning problem (pairs count only between uncompleted tasks).
+TEST(Precedence, UnitsFollowThePairsBetweenUncompletedTasks) {
+  Mission m = glocal_test::lineWorld();
+  m.tasks[0].before = {1, 2};
+  const PrecedenceGroups groups = missionGroups(m);
+  std::vector<bool> done(3, false);
+  EXPECT_EQ(pendingUnit(groups, 1, done), (std::vector<int>{0, 1, 2}));
+  EXPECT_EQ(unitHeads(groups, {2, 1}, done), std::vector<int>{0});
+  done[0] = true;
+  EXPECT_EQ(pendingUnit(groups, 1, done), std::vector<int>{1});
+  EXPECT_EQ(pendingUnit(groups, 2, done), std::vector<int>{2});
+  EXPECT_EQ(unitHeads(groups, {2, 1}, done), (std::vector<int>{2, 1}));
+  EXPECT_EQ(pendingUnit(groups, 0, done), (std::vector<int>{1, 2}));  // what is left of a's unit
+  MissionProgress progress = startProgress(m);
+  progress.completed[0] = true;
+  const PlanningProblem p = replanningProblem(m, progress);
+  EXPECT_EQ(precedenceGroups(p, "test").size(), 2u);
 }

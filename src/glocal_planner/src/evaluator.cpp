@@ -10,7 +10,8 @@ Evaluator::Evaluator(const glocal::PlanningProblem& problem)
       codec_(static_cast<int>(problem.tasks.size())),
       nodes_(problem.tasks.size() + problem.agents.size()),
       fast_(table_.uniformSpeed()),
-      has_end_(problem.return_to_start || !problem.depots.empty()) {
+      has_end_(problem.return_to_start || !problem.depots.empty()),
+      paper_(problem.isPaperProblem()) {
   const std::size_t n = problem.tasks.size();
   const std::size_t m = problem.agents.size();
   // Rows: tasks 0..n-1, then agent starts n..n+m-1 (the nodes a leg can start from). Columns: one
@@ -33,7 +34,7 @@ Evaluator::Evaluator(const glocal::PlanningProblem& problem)
 }
 
 double Evaluator::objective(const Genes& genes) const {
-  if (!fast_ || !problem_.isPaperProblem()) {
+  if (!fast_ || !paper_) {
     std::vector<double> times(problem_.agents.size());
     return timeRoutes(genes, agentGenePositions(problem_, genes), times.data());
   }

@@ -20,7 +20,8 @@ class RouteExecutor {
   // Insert a task where it lengthens the route least; never before a task whose work has begun.
   void insertCheapest(int task);
   // Insert linked tasks (docs/design.md §14) in their order: each where it lengthens the route
-  // least after the one before it, so the route keeps their order.
+  // least after the one before it and before the next one already in the route, so the route
+  // holds them in this order.
   void insertInOrder(const std::vector<int>& tasks);
   // Drop tasks that are known to be complete (by anyone).
   void dropCompleted(const std::vector<bool>& completed);
@@ -47,7 +48,8 @@ class RouteExecutor {
   std::deque<int> route_;
   // Where the cheapest-insertion cost puts `p` at position k: the extra distance.
   double insertionCost(std::size_t k, const glocal::Vec2& p) const;
-  std::size_t cheapestPosition(std::size_t first, int task) const;
+  // The position in [first, last] where `task` lengthens the route least.
+  std::size_t cheapestPosition(std::size_t first, int task, std::size_t last) const;
   void driveToDepot(double budget_s);
   double work_done_s_ = 0.0;  // on route_.front(), once there
 };

@@ -21,6 +21,8 @@ struct PrecedenceGroups {
   std::vector<int> pinned;
   // Per task: the tasks that must come before it / after it (transitively, all in its group).
   std::vector<std::vector<int>> ancestors, descendants;
+  // Per task: the tasks it shares a pair with (direct predecessors and successors).
+  std::vector<std::vector<int>> linked;
 
   std::size_t size() const { return members.size(); }
   // Whether agent `a` of `problem` may take group g: every capability, and the group's pin.
@@ -40,8 +42,11 @@ std::vector<std::pair<int, int>> brokenPrecedence(const PlanningProblem& problem
 // The mission's groups, in mission task indices (those of its initial problem).
 PrecedenceGroups missionGroups(const Mission& mission);
 
-// Local repair moves linked tasks as one unit (docs/design.md §14): the unit of `task` is its
-// group's tasks not yet completed, in the group's order. A task alone in its group is its own unit.
+// Local repair moves linked tasks as one unit (docs/design.md §14): the unit of `task` is the
+// uncompleted tasks it reaches through pairs whose two tasks are both uncompleted (a completed
+// task links nothing: once done it is satisfied, exactly as in the re-planning problem), in the
+// group's order. `task` itself belongs to it unless completed; from a completed `task` the walk
+// still starts (what is left of a unit whose head got done). A task alone is its own unit.
 std::vector<int> pendingUnit(const PrecedenceGroups& groups, int task, const std::vector<bool>& completed);
 // One task per unit among `tasks`, the unit's first (its head), in the order the units first
 // appear: what a negotiation round negotiates. Every agent computes the same heads from the same

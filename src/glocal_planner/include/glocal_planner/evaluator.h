@@ -36,6 +36,7 @@ class Evaluator {
   // timed by glocal::routeTime (agent-specific speeds, slower).
   bool fast_;
   bool has_end_;  // routes end with a drive (home, or to the nearest depot)
+  bool paper_;    // the paper's problem: objective() may take the makespan loop
   // leg_[from * nodes_ + task] = travel time from `from` to `task` + the task's duration: one
   // look-up per gene. Summed exactly as travel + duration, so results stay bit-identical.
   std::vector<double> leg_;
