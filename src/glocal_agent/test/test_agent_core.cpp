@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include "glocal_agent/agent_core.h"
+#include "test_worlds.h"
 
 using namespace glocal_agent;
 
@@ -16,13 +17,7 @@ glocal::Mission mission() {
   return m;
 }
 
-WorldView world(const glocal::Mission& m) {
-  WorldView w;
-  w.completed.assign(m.tasks.size(), false);
-  w.allocated.assign(m.agents.size(), {});
-  w.broken.assign(m.agents.size(), false);
-  return w;
-}
+WorldView world(const glocal::Mission& m) { return glocal_test::startWorld(m); }
 
 PlanView plan(std::uint64_t id, std::vector<int> tasks, std::uint32_t requested = 0, std::uint32_t effective = 0) {
   return PlanView{id, requested, effective, std::move(tasks)};

@@ -4,6 +4,7 @@
 
 #include "glocal_agent/agent_core.h"
 #include "glocal_agent/route_executor.h"
+#include "test_worlds.h"
 
 using namespace glocal_agent;
 
@@ -23,15 +24,7 @@ glocal::Mission mission() {
   return m;
 }
 
-WorldView world(const glocal::Mission& m) {
-  WorldView w;
-  w.completed.assign(m.tasks.size(), false);
-  w.allocated.assign(m.agents.size(), {});
-  w.broken.assign(m.agents.size(), false);
-  w.positions.assign(m.agents.size(), {});
-  w.lost.assign(m.agents.size(), 0);
-  return w;
-}
+WorldView world(const glocal::Mission& m) { return glocal_test::startWorld(m); }
 
 std::vector<int> route(const RouteExecutor& ex) { return {ex.route().begin(), ex.route().end()}; }
 }  // namespace

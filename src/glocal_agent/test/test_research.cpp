@@ -10,6 +10,7 @@
 #include "glocal_agent/repair_forecast.h"
 #include "glocal_agent/repair_strategy.h"
 #include "glocal_agent/seeded_replies.h"
+#include "test_worlds.h"
 
 using namespace glocal_agent;
 
@@ -28,12 +29,8 @@ glocal::Mission mission() {
 }
 
 WorldView world(const glocal::Mission& m, std::vector<std::vector<int>> allocated) {
-  WorldView w;
-  w.completed.assign(m.tasks.size(), false);
+  WorldView w = glocal_test::startWorld(m);
   w.allocated = std::move(allocated);
-  w.broken.assign(m.agents.size(), false);
-  for (const auto& a : m.agents) w.positions.push_back(a.position);
-  w.lost.assign(m.agents.size(), 0);
   return w;
 }
 }  // namespace

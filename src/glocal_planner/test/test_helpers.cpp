@@ -37,6 +37,16 @@ glocal::PlanningProblem randomProblem(std::uint64_t seed, int agents, int tasks,
   return p;
 }
 
+std::vector<int> sortedTasks(const glocal::PlanningProblem& p, const glocal_planner::Genes& genes) {
+  std::vector<int> tasks;
+  const glocal_planner::GeneCodec codec(static_cast<int>(p.tasks.size()));
+  for (int x : genes) {
+    if (!codec.isAgent(x)) tasks.push_back(x);
+  }
+  std::sort(tasks.begin(), tasks.end());
+  return tasks;
+}
+
 int addRandomPrecedence(glocal::PlanningProblem& p, std::uint64_t seed, bool pins) {
   glocal::Rng rng(seed * 7919 + 13);
   const int n = static_cast<int>(p.tasks.size());

@@ -12,16 +12,6 @@
 using namespace glocal_planner;
 
 namespace {
-std::vector<int> sortedTasks(const glocal::PlanningProblem& p, const Genes& g) {
-  std::vector<int> tasks;
-  const GeneCodec codec(static_cast<int>(p.tasks.size()));
-  for (int x : g) {
-    if (!codec.isAgent(x)) tasks.push_back(x);
-  }
-  std::sort(tasks.begin(), tasks.end());
-  return tasks;
-}
-
 // `prepare` runs before each step (outside the checked operator), e.g. to make room for a grow.
 // Every step must keep the chromosome feasible, keep its task set, and leave the agent gene
 // positions it maintains equal to a fresh scan.
@@ -43,7 +33,7 @@ void checkOperator(const char* name, Op op, Prepare prepare) {
       const Genes before = genes;
       const bool changed = op(mutator, genes, starts, rng);
       ASSERT_TRUE(isFeasible(p, genes)) << name << " seed " << seed << " step " << step;
-      ASSERT_EQ(sortedTasks(p, genes), sortedTasks(p, before)) << name;
+      ASSERT_EQ(glocal_test::sortedTasks(p, genes), glocal_test::sortedTasks(p, before)) << name;
       ASSERT_EQ(starts, agentGenePositions(p, genes)) << name << " seed " << seed << " step " << step;
       if (!changed) {
         ASSERT_EQ(genes, before) << name << " reported no change but changed the genes";

@@ -32,16 +32,6 @@ glocal::PlanningProblem precedenceProblem(std::uint64_t seed, bool extensions) {
   return p;
 }
 
-std::vector<int> sortedTasks(const glocal::PlanningProblem& p, const Genes& g) {
-  std::vector<int> tasks;
-  const GeneCodec codec(static_cast<int>(p.tasks.size()));
-  for (int x : g) {
-    if (!codec.isAgent(x)) tasks.push_back(x);
-  }
-  std::sort(tasks.begin(), tasks.end());
-  return tasks;
-}
-
 // Two agents that can do everything, three tasks; task 0 must come before task 1.
 glocal::PlanningProblem handProblem() {
   glocal::PlanningProblem p;
@@ -129,7 +119,7 @@ TEST(PrecedenceRepair, EveryMutationFollowedByTheRepairKeepsPrecedence) {
       if (!mutator.mutate(genes, starts, rng)) continue;
       repaired += repair.repair(genes, starts);
       ASSERT_TRUE(isFeasible(p, genes)) << "seed " << seed << " step " << step;
-      ASSERT_EQ(sortedTasks(p, genes), sortedTasks(p, before));
+      ASSERT_EQ(glocal_test::sortedTasks(p, genes), glocal_test::sortedTasks(p, before));
       ASSERT_EQ(starts, agentGenePositions(p, genes)) << "seed " << seed << " step " << step;
       const auto broken = glocal::brokenPrecedence(p, decode(p, genes));
       ASSERT_TRUE(broken.empty()) << "seed " << seed << " step " << step << ": task " << broken.front().first << " before "
