@@ -127,9 +127,8 @@ std::vector<int> pendingUnit(const PrecedenceGroups& groups, int task, const std
     stack.pop_back();
     if (std::find(reached.begin(), reached.end(), t) != reached.end()) continue;
     reached.push_back(t);
-    if (completed.at(t) && t != task) continue;
     for (int u : groups.linked[t]) {
-      if (!completed.at(u)) stack.push_back(u);
+      if (!completed.at(u)) stack.push_back(u);  // a completed task links nothing
     }
   }
   std::vector<int> unit;
