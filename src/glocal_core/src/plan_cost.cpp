@@ -1,7 +1,8 @@
 #include "glocal_core/plan_cost.h"
 
 #include <algorithm>
-#include <limits>
+
+#include "glocal_core/route_time.h"
 
 namespace glocal {
 
@@ -15,9 +16,7 @@ double routeCost_s(const Mission& mission, int agent, const std::vector<int>& ro
     at = mission.tasks[t].position;
   }
   if (!mission.depots.empty()) {
-    double nearest = std::numeric_limits<double>::infinity();
-    for (const Vec2& d : mission.depots) nearest = std::min(nearest, distance(at, d));
-    time += nearest / speed;
+    time += depotDistance_m(mission, at) / speed;
   } else if (mission.return_to_start) {
     time += distance(at, start) / speed;
   }
