@@ -44,6 +44,19 @@ if(GLOCAL_SANITIZE)
   message(STATUS "GLocal: building with -fsanitize=${GLOCAL_SANITIZE}")
 endif()
 
+# ccache (docs/testing.md, "CI and its time budget"), when installed: one cache per clone, with paths
+# relative to the clone, so the mutation check's scratch tree (build-mutation/ws) compiles from the
+# main tree's objects. CCACHE_NOHASHDIR: the -g objects of the sanitizer trees still match.
+find_program(GLOCAL_CCACHE_PROGRAM ccache)
+option(GLOCAL_CCACHE "Compile through ccache when it is installed" ON)
+set(GLOCAL_CCACHE_DIR "${CMAKE_SOURCE_DIR}/.ccache" CACHE PATH "ccache's cache folder")
+set(GLOCAL_CCACHE_BASEDIR "${CMAKE_SOURCE_DIR}" CACHE PATH "ccache's base_dir (paths below it are hashed relative)")
+if(GLOCAL_CCACHE AND GLOCAL_CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CMAKE_COMMAND} -E env CCACHE_DIR=${GLOCAL_CCACHE_DIR}
+      CCACHE_BASEDIR=${GLOCAL_CCACHE_BASEDIR} CCACHE_NOHASHDIR=1 ${GLOCAL_CCACHE_PROGRAM})
+  set(CMAKE_C_COMPILER_LAUNCHER ${CMAKE_CXX_COMPILER_LAUNCHER})
+endif()
+
 set(CATKIN_TOPLEVEL TRUE)
 # As catkin's toplevel.cmake: makes find_package(catkin) pull in all of catkin's CMake API.
 set(CATKIN_TOPLEVEL_FIND_PACKAGE TRUE)

@@ -1,184 +1,314 @@
 #!/usr/bin/python3
-"""Mutation check: do the tests catch the bugs they exist for?
+"""Mutation check: do the tests catch the bugs they exist for? (docs/testing.md)
 
-Each file test/mutants/NN_name.patch is one deliberate bug in a rule of the paper or an invariant
-of the system (a small unified diff), with a header naming the rule and the ctest entries that
-must catch it:
+Each file test/mutants/NN_name.yaml is one deliberate bug in a rule of the paper or an invariant
+of the system: the rule, the ctest entries that must catch it, and its edits (an anchor text that
+must occur exactly once in a file, and its replacement). A mutant is *killed* when one of its tests
+fails, *survived* when all pass, *broken* when it does not compile; a mutant whose anchor occurs
+zero or several times is *stale* and fails the check before anything is built.
 
-    Mutant: willingness_sign
-    Rule: eq. 4: an agent without the task's capability is unwilling (w = -1)
-    Tests: _ctest_glocal_agent_gtest_glocal_agent_test [more ctest names or regexes]
+The check copies the workspace into a scratch tree (build-mutation/ws, kept between runs), builds
+it, runs the named tests unmutated (they must pass), then for each mutant: write it, rebuild
+incrementally, run its tests, restore the file. Exit 1 unless every mutant run was killed.
 
-The check copies the workspace (the files git knows) into a scratch folder, builds it once and
-runs every named test once unmutated (they must all pass, or nothing would be learnt); then, for
-each mutant: apply the patch, rebuild incrementally, run the named tests (ctest -R),
-revert. A mutant is *killed* when at least one of its tests fails, *survived* when all pass, and
-*broken* when it does not apply or does not compile (the patch must then be brought up to date
-with the code). Prints a table and exits 1 unless every mutant was killed.
-
-  scripts/mutation_check.py                 # every mutant (about half an hour on 2 cores)
-  scripts/mutation_check.py --only 01,eq5   # mutants whose file name contains one of these
-  scripts/mutation_check.py --list          # the mutants and their tests, nothing run
+  scripts/mutation_check.py                  # the full check: every mutant; when all are killed on
+                                             # a committed tree, records the commit and timings in
+                                             # test/mutants/full_check.yaml
+  scripts/mutation_check.py --budget-s 900   # the bounded check CI runs: every mutant whose files
+                                             # changed since that commit, plus a sample of the rest
+                                             # drawn from HEAD's hash that fills the budget
+  scripts/mutation_check.py --budget-s 900 --select   # what the bounded check would run, nothing run
+  scripts/mutation_check.py --only 01,eq5    # mutants whose name contains one of these
+  scripts/mutation_check.py --stale          # only check that every anchor occurs exactly once
+  scripts/mutation_check.py --list           # the mutants, their rules and tests
+  scripts/mutation_check.py --generate --budget-s 3600 [--seed 1] [--files 'src/glocal_core/*']
+                                             # the generated operator sweep (mutation/generate.py):
+                                             # resumable, results in test/mutants/generated/
+  scripts/mutation_check.py --generate --report   # only rewrite the sweep's report.md
 """
 import argparse
+import datetime
 import os
 import re
-import shutil
-import subprocess
 import sys
-import tempfile
 import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
+sys.path.insert(0, HERE)
+
+import yaml  # noqa: E402
+
+from mutation import generate, manifest, selection, sweep, workspace  # noqa: E402
+
 MUTANTS = os.path.join(ROOT, "test", "mutants")
+RECORD = os.path.join(MUTANTS, "full_check.yaml")
+DEFAULT_SCRATCH = os.path.join(ROOT, "build-mutation", "ws")
+GENERATED = os.path.join(MUTANTS, "generated")
 
 
-def read_mutant(path):
-    header, rule, tests = os.path.basename(path)[:-len(".patch")], "", []
-    with open(path) as f:
-        for line in f:
-            if line.startswith("--- "):
-                break
-            if line.startswith("Rule:"):
-                rule = line[len("Rule:"):].strip()
-            elif line.startswith("Tests:"):
-                tests = line[len("Tests:"):].split()
-    if not tests:
-        raise SystemExit("mutation_check: %s names no tests (a 'Tests:' line)" % path)
-    return {"name": header, "path": path, "rule": rule, "tests": tests}
-
-
-def run(cmd, cwd, env=None, timeout=None):
-    return subprocess.run(cmd, cwd=cwd, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
-                          timeout=timeout, stdin=subprocess.DEVNULL)
-
-
-def copy_workspace(scratch):
-    files = run(["git", "ls-files", "-co", "--exclude-standard", "-z"], ROOT).stdout.split("\0")
-    for rel in filter(None, files):
-        src = os.path.join(ROOT, rel)
-        if not os.path.isfile(src) or rel.startswith("results/"):
-            continue
-        dst = os.path.join(scratch, rel)
-        os.makedirs(os.path.dirname(dst), exist_ok=True)
-        if os.path.exists(dst):
-            with open(src, "rb") as a, open(dst, "rb") as b:
-                if a.read() == b.read():
-                    continue  # keep its time stamp: a reverted mutant's file is newer than its object
-        shutil.copyfile(src, dst)  # a fresh time stamp, so make rebuilds what changed
-        shutil.copymode(src, dst)
-
-
-def build(scratch, jobs, log):
-    env = dict(os.environ, SKIP_INSTALL="1", JOBS=str(jobs))
-    env["PATH"] = "/usr/bin:" + env.get("PATH", "")
-    r = run(["bash", "scripts/setup.sh"], scratch, env)
-    if r.returncode == 0:
-        r = run(["cmake", "--build", "build", "--target", "tests", "--", "-j%d" % jobs], scratch, env)
-    log.write(r.stdout)
-    return r.returncode == 0, r.stdout
-
-
-def ctest(scratch, tests, timeout):
-    """Runs the ctest entries matching any of `tests`; returns (names run, names failed, output)."""
-    regex = "|".join(tests)  # CMake regexes allow few groups: plain alternatives
-    cmd = "source devel/setup.bash >/dev/null && cd build && ctest --output-on-failure --timeout %d -R %s" % (
-        timeout, "'" + regex.replace("'", "") + "'")
-    env = dict(os.environ)
-    env["PATH"] = "/usr/bin:" + env.get("PATH", "")
-    r = run(["bash", "-c", cmd], scratch, env)
-    ran = re.findall(r"Test\s+#\d+: (\S+) \.", r.stdout)
-    failed = re.findall(r"^\s*\d+ - (\S+) \(", r.stdout, re.M)
-    return ran, failed, r.stdout
-
-
-def main():
+def parse_args(argv):
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--only", default="", help="comma-separated parts of mutant file names to run")
-    ap.add_argument("--list", action="store_true", help="list the mutants and their tests, run nothing")
-    ap.add_argument("--scratch", default="", help="scratch folder (default: a new temporary one, removed after)")
+    ap.add_argument("--only", default="", help="comma-separated parts of mutant names to run")
+    ap.add_argument("--budget-s", type=float, default=None,
+                    help="bounded check: seconds for the whole check (changed mutants always run; the sample fills the rest)")
+    ap.add_argument("--select", action="store_true", help="with --budget-s: print the selection, run nothing")
+    ap.add_argument("--since", default="", help="the commit changes are counted from (default: the recorded full check)")
+    ap.add_argument("--changed", nargs="*", default=None,
+                    help="count exactly these files as changed (instead of git's diff since the full check)")
+    ap.add_argument("--commit", default="", help="the commit whose hash draws the sample (default: HEAD)")
+    ap.add_argument("--assume-baseline", action="store_true",
+                    help="skip the unmutated run of the named tests (the caller has just run every ctest entry on this tree)")
+    ap.add_argument("--stale", action="store_true", help="only check every mutant's anchors against the tree")
+    ap.add_argument("--list", action="store_true", help="list the mutants, their rules and tests, run nothing")
+    ap.add_argument("--mutants", default=MUTANTS, help="the manifest folder (default: test/mutants)")
+    ap.add_argument("--scratch", default=DEFAULT_SCRATCH, help="scratch workspace (default: build-mutation/ws)")
     ap.add_argument("--jobs", type=int, default=os.cpu_count() or 2, help="build jobs")
     ap.add_argument("--test-timeout", type=int, default=300, help="seconds per ctest entry")
     ap.add_argument("--log", default="", help="write every build and test output here")
-    args = ap.parse_args()
+    gen = ap.add_argument_group("the generated sweep")
+    gen.add_argument("--generate", action="store_true", help="run the generated operator sweep (outside CI)")
+    gen.add_argument("--seed", type=int, default=1, help="the sweep's order (default 1)")
+    gen.add_argument("--files", default="", help="comma-separated globs of the source files to mutate (default: all)")
+    gen.add_argument("--limit", type=int, default=0, help="at most this many mutants in this call (0: no limit)")
+    gen.add_argument("--results", default=os.path.join(GENERATED, "results.jsonl"), help="the results file (resumed)")
+    gen.add_argument("--report", action="store_true", help="with --generate: only write report.md from the results")
+    gen.add_argument("--count", action="store_true", help="with --generate: count the candidates by operator, run nothing")
+    args = ap.parse_args(argv)
+    if args.budget_s is not None and args.budget_s <= 0:
+        ap.error("--budget-s must be > 0 seconds, got %g" % args.budget_s)
+    if (args.report or args.count) and not args.generate:
+        ap.error("--report and --count go with --generate")
+    if args.limit < 0:
+        ap.error("--limit must be >= 0, got %d" % args.limit)
+    if args.select and args.budget_s is None:
+        ap.error("--select goes with --budget-s")
+    if args.jobs < 1:
+        ap.error("--jobs must be >= 1, got %d" % args.jobs)
+    return args
 
-    mutants = [read_mutant(os.path.join(MUTANTS, f)) for f in sorted(os.listdir(MUTANTS)) if f.endswith(".patch")]
-    if args.only:
-        parts = [p for p in args.only.split(",") if p]
-        mutants = [m for m in mutants if any(p in m["name"] for p in parts)]
-    if not mutants:
-        raise SystemExit("mutation_check: no mutant selected")
-    if args.list:
-        for m in mutants:
-            print("%-44s %s\n%44s tests: %s" % (m["name"], m["rule"], "", " ".join(m["tests"])))
-        return 0
 
-    scratch = args.scratch or tempfile.mkdtemp(prefix="glocal_mutation_")
-    log = open(args.log, "w") if args.log else open(os.devnull, "w")
+def load_mutants(directory):
+    try:
+        mutants = manifest.load(directory)
+    except manifest.ManifestError as e:
+        raise SystemExit("mutation_check: %s" % e)
+    for m in mutants:
+        m["manifest"] = os.path.relpath(m["path"], ROOT)
+    return mutants
+
+
+def read_record():
+    if not os.path.exists(RECORD):
+        return {}
+    with open(RECORD) as f:
+        return yaml.safe_load(f) or {}
+
+
+def tests_files():
+    """{ctest name: files it runs}, from the main build tree (configured by scripts/setup.sh)."""
+    build = os.path.join(ROOT, "build")
+    if not os.path.exists(os.path.join(build, "CTestTestfile.cmake")):
+        raise SystemExit("mutation_check: %s is not configured: run scripts/setup.sh first" % build)
+    return {name: workspace.files_of_test(ROOT, cmd) for name, cmd in workspace.test_commands(build).items()}
+
+
+def bounded_selection(mutants, args, record):
+    since = args.since or record.get("commit", "")
+    if args.changed is not None:
+        changed, origin = set(args.changed), "the files given"
+    else:
+        if not since:
+            raise SystemExit("mutation_check: no full check is recorded in %s: run the full check "
+                             "(scripts/mutation_check.py) or name --since" % os.path.relpath(RECORD, ROOT))
+        try:
+            changed = selection.changed_files(ROOT, since)
+        except RuntimeError as e:
+            raise SystemExit("mutation_check: cannot diff against the recorded full check %s (%s): "
+                             "run the full check to record a commit of this history" % (since, e))
+        origin = "since %s" % since[:12]
+    commit = args.commit or selection.git(ROOT, "rev-parse", "HEAD").strip()
+    seconds = {k: float(v) for k, v in (record.get("seconds") or {}).items()}
+    # The scratch build and the unmutated test run come out of the budget first.
+    overhead = float(record.get("overhead_s", 120.0))
+    picked, sample = selection.select(mutants, changed, tests_files(), commit, seconds,
+                                      args.budget_s - overhead)
+    print("mutation_check: %d files changed %s; %d mutants follow them, %d sampled from %s (budget %.0f s, "
+          "estimated %.0f s)" % (len(changed), origin, len(picked), len(sample), commit[:12], args.budget_s, overhead +
+                                 sum(seconds.get(m["name"], selection.DEFAULT_SECONDS) for m in picked + sample)),
+          flush=True)
+    return picked, sample
+
+
+def list_mutants(mutants, record):
+    results = record.get("results") or {}
+    for m in mutants:
+        files = sorted({e["file"] for e in m["edits"]})
+        print("%s\n    rule:  %s\n    edits: %s\n    tests: %s\n    last full check: %s" % (
+            m["name"], m["rule"], " ".join(files), " ".join(m["tests"]), results.get(m["name"], "not run")))
+
+
+def try_mutant(m, args, log):
+    """Returns (status, detail)."""
+    with manifest.Applied(args.scratch, m):
+        ok, out = workspace.build(args.scratch, args.jobs, log)
+        if not ok:
+            return "broken", "does not compile: " + workspace.compile_errors(out)[0][:120]
+        ran, failed, out = workspace.ctest(args.scratch, m["tests"], args.test_timeout)
+        log.write(out)
+    if not ran:
+        return "broken", "no ctest entry matches " + " ".join(m["tests"])
+    if failed:
+        cases = workspace.failed_cases(out)
+        detail = " [%s%s]" % (", ".join(cases[:3]), ", ..." if len(cases) > 3 else "") if cases else ""
+        return "killed", ", ".join(failed) + detail
+    return "survived", "passed: " + ", ".join(ran)
+
+
+def prepare_scratch(args, tests, log):
     started = time.time()
-    print("mutation_check: %d mutants; building a scratch copy in %s" % (len(mutants), scratch), flush=True)
-    copy_workspace(scratch)
-    ok, out = build(scratch, args.jobs, log)
+    args.lock = workspace.lock(args.scratch)
+    if os.path.realpath(args.scratch).startswith(os.path.realpath(ROOT) + os.sep):
+        # The main tree's package crawl must not find the scratch copy's packages.
+        open(os.path.join(os.path.dirname(os.path.realpath(args.scratch)), "CATKIN_IGNORE"), "w").close()
+    workspace.copy(ROOT, args.scratch)
+    ok, out = workspace.configure(ROOT, args.scratch, log)
+    if ok:
+        ok, out = workspace.build(args.scratch, args.jobs, log)
     if not ok:
         print(out[-3000:])
         raise SystemExit("mutation_check: the unmutated workspace does not build")
-
-    # A mutant only counts as killed if its tests pass without it: run them all once first.
-    every_test = sorted({t for m in mutants for t in m["tests"]})
-    ran, failed, out = ctest(scratch, every_test, args.test_timeout)
+    print("mutation_check: scratch tree built in %.0f s" % (time.time() - started), flush=True)
+    if args.assume_baseline:
+        return
+    # A mutant only counts as killed if its tests pass without it.
+    ran, failed, out = workspace.ctest(args.scratch, tests, args.test_timeout)
     log.write(out)
     if failed or not ran:
         print(out[-3000:])
-        raise SystemExit("mutation_check: without any mutant these tests already fail: %s" % ", ".join(failed or every_test))
+        raise SystemExit("mutation_check: without any mutant these tests already fail: %s" % ", ".join(failed or tests))
     print("mutation_check: the %d tests the mutants name pass unmutated (%.0f s)" % (len(ran), time.time() - started),
           flush=True)
 
-    rows = []
-    for k, m in enumerate(mutants, 1):
-        t0 = time.time()
-        patch = ["patch", "-p1", "--forward", "--no-backup-if-mismatch", "-i", m["path"]]
-        applied = run(patch + ["--dry-run"], scratch)
-        if applied.returncode != 0:
-            rows.append((m, "broken", "patch does not apply: " + applied.stdout.strip().splitlines()[-1], 0.0))
-        else:
-            run(patch, scratch)
-            try:
-                ok, out = build(scratch, args.jobs, log)
-                if not ok:
-                    errors = [x for x in out.splitlines() if "error" in x] or ["build failed"]
-                    rows.append((m, "broken", "does not compile: " + errors[0].strip()[:120], time.time() - t0))
-                else:
-                    ran, failed, out = ctest(scratch, m["tests"], args.test_timeout)
-                    log.write(out)
-                    if not ran:
-                        rows.append((m, "broken", "no ctest entry matches " + " ".join(m["tests"]), time.time() - t0))
-                    elif failed:
-                        # The gtest cases that failed, where the killer is a gtest suite.
-                        cases = list(dict.fromkeys(re.findall(r"^\[  FAILED  \] (\w+\.\w+) \(", out, re.M)))
-                        detail = " [%s%s]" % (", ".join(cases[:3]), ", ..." if len(cases) > 3 else "") if cases else ""
-                        rows.append((m, "killed", ", ".join(failed) + detail, time.time() - t0))
-                    else:
-                        rows.append((m, "survived", "passed: " + ", ".join(ran), time.time() - t0))
-            finally:
-                run(patch + ["--reverse"], scratch)
-        m_, status, why, secs = rows[-1]
-        print("[%2d/%d] %-8s %-42s %5.0f s  %s" % (k, len(mutants), status, m["name"], secs, why), flush=True)
 
-    build(scratch, args.jobs, log)  # leave the scratch copy built unmutated, for a later --scratch run
-    killed = sum(r[1] == "killed" for r in rows)
+def tree_is_clean():
+    status = selection.git(ROOT, "status", "--porcelain").splitlines()
+    return all(line[3:] == os.path.relpath(RECORD, ROOT) for line in status)
+
+
+def write_record(rows, minutes, overhead_s):
+    doc = {
+        "commit": selection.git(ROOT, "rev-parse", "HEAD").strip(),
+        "date": datetime.date.today().isoformat(),
+        "mutants": len(rows),
+        "killed": sum(r[1] == "killed" for r in rows),
+        "minutes": round(minutes, 1),
+        "overhead_s": round(overhead_s),
+        "seconds": {m["name"]: round(secs, 1) for m, _, _, secs in rows},
+        "results": {m["name"]: "%s: %s" % (status, why) for m, status, why, _ in rows},
+    }
+    with open(RECORD, "w") as f:
+        f.write("# Written by the full mutation check (scripts/mutation_check.py with no budget) when every\n"
+                "# mutant was killed on a committed tree: the bounded check counts changes from `commit`\n"
+                "# and fills its budget with `seconds`.\n")
+        yaml.safe_dump(doc, f, sort_keys=False, width=200)
+
+
+def print_table(rows):
     print("\n| mutant | rule | result | killed by |")
     print("|---|---|---|---|")
     for m, status, why, _ in rows:
-        short = re.sub(r"_ctest_glocal_(system_tests_rostest_)?", "", why).replace("_gtest_", ": ") if status == "killed" else why
+        short = re.sub(r"_ctest_glocal_(system_tests_rostest_)?", "", why).replace("_gtest_", ": ") \
+            if status == "killed" else why
         print("| %s | %s | %s | %s |" % (m["name"], m["rule"], status, short))
-    print("\nmutation_check: %d of %d mutants killed, %d survived, %d broken (%.0f s)" % (
-        killed, len(rows), sum(r[1] == "survived" for r in rows), sum(r[1] == "broken" for r in rows),
-        time.time() - started))
+
+
+def generated_sweep(args, hand_mutants):
+    equivalent = sweep.read_equivalent(os.path.join(GENERATED, "equivalent.yaml"))
+    if args.count:
+        cands = generate.candidates(ROOT, args.files)
+        by_op = {op: sum(c["op"] == op for c in cands) for op in generate.OPERATORS}
+        print("mutation_check --generate: %d candidates (%s)" % (len(cands), ", ".join("%s %d" % kv for kv in by_op.items())))
+        return 0
+    if not args.report:
+        log = open(args.log, "w") if args.log else open(os.devnull, "w")
+        results = sweep.run(ROOT, args.scratch, hand_mutants, args, log,
+                            lambda: prepare_scratch(args, ["_gtest_"], log))
+    else:
+        results = sweep.read_results(args.results)
+    counts = sweep.report(results, equivalent, os.path.join(os.path.dirname(args.results), "report.md"), args.seed)
+    killed, judged = counts["killed"], counts["killed"] + counts["survived"]
+    print("mutation_check --generate: %d killed, %d survived, %d equivalent, %d stillborn: score %s" % (
+        killed, counts["survived"], counts["equivalent"], counts["stillborn"],
+        "%.1f %%" % (100.0 * killed / judged) if judged else "-"))
+    return 0
+
+
+def main(argv=None):
+    args = parse_args(argv if argv is not None else sys.argv[1:])
+    mutants = load_mutants(args.mutants)
+    record = read_record()
+    if args.generate:
+        return generated_sweep(args, mutants)
+    if args.list:
+        list_mutants(mutants, record)
+        return 0
+    problems = manifest.stale(ROOT, mutants)
+    if problems:
+        for p in problems:
+            print("mutation_check: STALE %s" % p)
+        print("mutation_check: %d of %d mutants are stale: a stale mutant is a broken test" % (len(problems), len(mutants)))
+        return 1
+    if args.stale:
+        print("mutation_check: every anchor of the %d mutants occurs exactly once" % len(mutants))
+        return 0
+
+    full = not args.only and args.budget_s is None
+    sampled = []
+    if args.only:
+        parts = [p for p in args.only.split(",") if p]
+        mutants = [m for m in mutants if any(p in m["name"] for p in parts)]
+    if args.budget_s is not None:
+        picked, sampled = bounded_selection(mutants, args, record)
+        if args.select:
+            for m in picked:
+                print("changed  %s" % m["name"])
+            for m in sampled:
+                print("sampled  %s" % m["name"])
+            return 0
+        mutants = picked + sampled
+    if not mutants:
+        raise SystemExit("mutation_check: no mutant selected")
+
+    started = time.time()
+    log = open(args.log, "w") if args.log else open(os.devnull, "w")
+    print("mutation_check: %d mutants; scratch tree %s" % (len(mutants), args.scratch), flush=True)
+    prepare_scratch(args, sorted({t for m in mutants for t in m["tests"]}), log)
+    overhead = time.time() - started
+
+    rows = []
+    for k, m in enumerate(mutants, 1):
+        if m in sampled and time.time() - started > args.budget_s:
+            print("[%2d/%d] %-8s %s: the budget of %.0f s is spent" % (k, len(mutants), "not run", m["name"], args.budget_s))
+            continue
+        t0 = time.time()
+        status, why = try_mutant(m, args, log)
+        rows.append((m, status, why, time.time() - t0))
+        print("[%2d/%d] %-8s %-42s %5.0f s  %s" % (k, len(mutants), status, m["name"], rows[-1][3], why), flush=True)
+
+    killed = sum(r[1] == "killed" for r in rows)
+    print_table(rows)
+    minutes = (time.time() - started) / 60
+    print("\nmutation_check: %d of %d mutants killed, %d survived, %d broken (%.1f min)" % (
+        killed, len(rows), sum(r[1] == "survived" for r in rows), sum(r[1] == "broken" for r in rows), minutes))
+    if full and killed == len(rows):
+        if tree_is_clean():
+            write_record(rows, minutes, overhead)
+            print("mutation_check: recorded the full check in %s: commit it" % os.path.relpath(RECORD, ROOT))
+        else:
+            print("mutation_check: the tree has uncommitted changes: the full check is not recorded")
     # The plain closing line CI reads: killed mutants count as passed checks.
     print("%d passed, %d failed" % (killed, len(rows) - killed))
-    if not args.scratch:
-        shutil.rmtree(scratch, ignore_errors=True)
     return 0 if killed == len(rows) else 1
 
 

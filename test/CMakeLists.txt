@@ -90,6 +90,9 @@ if(CATKIN_ENABLE_TESTING)
   add_test(NAME glocal_tools_cli
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_tools_cli.py
             ${CATKIN_DEVEL_PREFIX}/lib ${CMAKE_CURRENT_SOURCE_DIR}/../config/missions)
+  # The mutation check's machinery: manifest anchors, stale mutants refused, bounded selection,
+  # the generated sweep's operators (nothing built).
+  add_test(NAME glocal_mutation_tools COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_mutation_tools.py)
   # The paper-grid tools: analysis on a fixed CSV, and the runner end to end on a tiny grid.
   add_test(NAME glocal_analysis COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_analysis.py)
   add_test(NAME glocal_benchmark_runner COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_runner.py)

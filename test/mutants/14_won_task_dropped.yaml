@@ -1,0 +1,9 @@
+rule: a won task joins the winner's route at the next tick
+tests:
+- _ctest_glocal_agent_gtest_glocal_agent_test
+edits:
+- file: src/glocal_agent/src/agent_core.cpp
+  anchor: |2
+        if (unit.size() == 1) executor_.insertCheapest(unit.front());
+  replacement: |2
+        if (true) continue;

@@ -1,0 +1,9 @@
+rule: a route ends at the nearest destination depot
+tests:
+- _ctest_glocal_core_gtest_glocal_core_test
+edits:
+- file: src/glocal_core/src/route_time.cpp
+  anchor: |2
+      for (const Vec2& d : mission.depots) nearest = std::min(nearest, distance(from, d));
+  replacement: |2
+      nearest = distance(from, mission.depots.front());
