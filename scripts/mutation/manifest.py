@@ -12,9 +12,10 @@
 
 An anchor is matched as text, line-aligned, so it survives any edit elsewhere in the file; when
 it occurs zero or several times the mutant is stale and the check refuses it, naming it.
-The file name (NN_name.yaml) is the mutant's name.
+The file name (NN_name.yaml) is the mutant's name; other files of the folder are not mutants.
 """
 import os
+import re
 
 import yaml
 
@@ -31,7 +32,7 @@ def load(directory):
     test_files, edits. Raises ManifestError naming the file and the field."""
     mutants = []
     for f in sorted(os.listdir(directory)):
-        if f.endswith(".yaml"):
+        if re.match(r"\d+_\w+\.yaml$", f):  # NN_name.yaml (full_check.yaml is the check's record)
             mutants.append(read(os.path.join(directory, f)))
     return mutants
 

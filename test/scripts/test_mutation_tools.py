@@ -35,7 +35,7 @@ class Manifest(unittest.TestCase):
     def test_every_mutant_applies_to_the_tree(self):
         rc, out = check("--stale")
         self.assertEqual(rc, 0, out)
-        count = len([f for f in os.listdir(os.path.join(ROOT, "test", "mutants")) if f.endswith(".yaml")])
+        count = len([f for f in os.listdir(os.path.join(ROOT, "test", "mutants")) if re.match(r"\d+_\w+\.yaml$", f)])
         self.assertIn("the %d mutants" % count, out)
 
     def copy_mutant(self, tmp, name, anchor_edit):
@@ -137,7 +137,7 @@ class Selection(unittest.TestCase):
         folder = os.path.join(ROOT, "test", "mutants")
         expected = []
         for f in sorted(os.listdir(folder)):
-            if f.endswith(".yaml"):
+            if re.match(r"\d+_\w+\.yaml$", f):
                 with open(os.path.join(folder, f)) as text:
                     if "file: %s\n" % WILLINGNESS in text.read():
                         expected.append(f[:-len(".yaml")])
