@@ -52,15 +52,10 @@ def configure(root, scratch, log):
 
 def build(scratch, jobs, log):
     """Builds every target and the test binaries; returns (ok, output)."""
-    env = ros_env()
-    out = ""
-    for target in ([], ["--target", "tests"]):
-        r = run(["cmake", "--build", os.path.join(scratch, "build")] + target + ["--", "-j%d" % jobs], scratch, env)
-        log.write(r.stdout)
-        out += r.stdout
-        if r.returncode != 0:
-            return False, out
-    return True, out
+    r = run(["cmake", "--build", os.path.join(scratch, "build"), "--target", "all", "tests", "--", "-j%d" % jobs],
+            scratch, ros_env())
+    log.write(r.stdout)
+    return r.returncode == 0, r.stdout
 
 
 def compile_errors(output):
