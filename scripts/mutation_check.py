@@ -30,6 +30,7 @@ import argparse
 import datetime
 import os
 import re
+import signal
 import sys
 import time
 
@@ -245,6 +246,8 @@ def generated_sweep(args, hand_mutants):
 
 
 def main(argv=None):
+    # A SIGTERM unwinds like Ctrl-C, so the mutant's files are restored before the process ends.
+    signal.signal(signal.SIGTERM, lambda *_: sys.exit(143))
     args = parse_args(argv if argv is not None else sys.argv[1:])
     mutants = load_mutants(args.mutants)
     record = read_record()

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Build the workspace with sanitizers into a tree of its own and run the sanitizer suite
-# (README "Sanitizers"): every gtest, and rostests and fault cases that drive every node.
+# (docs/testing.md, "Sanitizers"): every gtest, and rostests and fault cases that drive every node.
 #
 #   scripts/sanitize.sh                     ASan + UBSan (build-asan/, devel-asan/)
 #   scripts/sanitize.sh thread              TSan         (build-tsan/, devel-tsan/)
@@ -32,8 +32,12 @@ JOBS="${JOBS:-$(nproc)}"
 cmake -S "$ROOT" -B "$BUILD" -DPYTHON_EXECUTABLE=/usr/bin/python3 -DCATKIN_DEVEL_PREFIX="$DEVEL" \
   -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCATKIN_ENABLE_TESTING=ON -DGLOCAL_SANITIZE="$KIND" > "$BUILD.cmake.log" 2>&1 ||
   { cat "$BUILD.cmake.log"; exit 1; }
-cmake --build "$BUILD" -- -j"$JOBS"
-cmake --build "$BUILD" --target tests -- -j"$JOBS"
+# The default selection runs the test binaries and the nodes and the pre-launch check that its
+# rostests and fault cases start (glocal_sim: the fault cases' loss-free reference); the other
+# command-line tools and the viz node are built only when extra arguments choose the tests.
+TARGETS=(tests agent_node clock_node environment_node relay_node planner_node glocal_check glocal_sim)
+(( $# )) && TARGETS=(all tests)
+cmake --build "$BUILD" --target "${TARGETS[@]}" -- -j"$JOBS"
 
 rm -rf "$REPORTS"
 mkdir -p "$REPORTS"

@@ -131,12 +131,37 @@ def candidates(root, pattern=None):
             if not code.strip():
                 continue
             digest = hashlib.sha1(line.strip().encode()).hexdigest()[:8]
+            lo, hi = unique_window(lines, n - 1)
             for k, (op, mutated) in enumerate(line_mutants(code, line)):
                 if mutated == line:
                     continue
                 result.append({"id": "%s:%s:%s:%d" % (rel, digest, op, k), "file": rel, "line": n, "op": op,
-                               "original": line.rstrip("\n"), "mutated": mutated.rstrip("\n")})
+                               "original": line.rstrip("\n"), "mutated": mutated.rstrip("\n"),
+                               "before": lines[lo:n - 1], "after": lines[n:hi]})
     return result
+
+
+def unique_window(lines, i):
+    """The smallest window of lines around line i whose text occurs once in the file, so that a
+    line repeated elsewhere (a `return false;`) is still one place."""
+    content = "".join(lines)
+    for size in range(0, len(lines)):
+        for up in range(0, size + 1):
+            lo, hi = i - up, i + 1 + size - up
+            if lo < 0 or hi > len(lines):
+                continue
+            if occurrences(content, "".join(lines[lo:hi])) == 1:
+                return lo, hi
+    return 0, len(lines)
+
+
+def occurrences(content, anchor):
+    hay, needle = "\n" + content, "\n" + anchor
+    count, at = 0, hay.find(needle)
+    while at != -1:
+        count += 1
+        at = hay.find(needle, at + 1)
+    return count
 
 
 def ordered(cands, seed):
@@ -149,8 +174,8 @@ def as_manifest_mutant(c, tests):
     """A generated mutant in the shape of a manifest mutant (one edit: its line)."""
     return {"name": c["id"], "path": c["file"], "rule": "generated %s at %s:%d" % (c["op"], c["file"], c["line"]),
             "tests": tests, "test_files": [],
-            "edits": [{"file": c["file"], "anchor": c["original"] + "\n", "replacement": (
-                c["mutated"] + "\n") if c["mutated"] else ""}]}
+            "edits": [{"file": c["file"], "anchor": "".join(c["before"]) + c["original"] + "\n" + "".join(c["after"]),
+                       "replacement": "".join(c["before"]) + c["mutated"] + "\n" + "".join(c["after"])}]}
 
 
 # The ctest entries run against a generated mutant, by where its file is: every gtest suite (they

@@ -72,7 +72,8 @@ def run(root, scratch, hand_mutants, args, log, prepare):
                         detail = ", ".join(failed) if failed else "passed: %d entries" % len(ran)
             except manifest.ManifestError as e:  # the line is no longer in the file (edited since)
                 status, detail = "stale", str(e)[:160]
-            r = dict(c, status=status, detail=detail, tests=tests, seconds=round(time.time() - t0, 1))
+            r = {k: v for k, v in c.items() if k not in ("before", "after")}
+            r.update(status=status, detail=detail, tests=tests, seconds=round(time.time() - t0, 1))
             out.write(json.dumps(r) + "\n")
             out.flush()
             done[c["id"]] = r
