@@ -73,13 +73,14 @@ def parse_args(argv):
     gen.add_argument("--files", default="", help="comma-separated globs of the source files to mutate (default: all)")
     gen.add_argument("--limit", type=int, default=0, help="at most this many mutants in this call (0: no limit)")
     gen.add_argument("--results", default=os.path.join(GENERATED, "results.jsonl"), help="the results file (resumed)")
+    gen.add_argument("--retry-survivors", action="store_true", help="with --generate: judge the survivors again")
     gen.add_argument("--report", action="store_true", help="with --generate: only write report.md from the results")
     gen.add_argument("--count", action="store_true", help="with --generate: count the candidates by operator, run nothing")
     args = ap.parse_args(argv)
     if args.budget_s is not None and args.budget_s <= 0:
         ap.error("--budget-s must be > 0 seconds, got %g" % args.budget_s)
-    if (args.report or args.count) and not args.generate:
-        ap.error("--report and --count go with --generate")
+    if (args.report or args.count or args.retry_survivors) and not args.generate:
+        ap.error("--report, --count and --retry-survivors go with --generate")
     if args.limit < 0:
         ap.error("--limit must be >= 0, got %d" % args.limit)
     if args.select and args.budget_s is None:
@@ -237,7 +238,8 @@ def generated_sweep(args, hand_mutants):
                             lambda: prepare_scratch(args, ["_gtest_"], log))
     else:
         results = sweep.read_results(args.results)
-    counts = sweep.report(results, equivalent, os.path.join(os.path.dirname(args.results), "report.md"), args.seed)
+    counts = sweep.report(results, sweep.read_results(args.results, first=True), equivalent,
+                          os.path.join(os.path.dirname(args.results), "report.md"), args.seed)
     killed, judged = counts["killed"], counts["killed"] + counts["survived"]
     print("mutation_check --generate: %d killed, %d survived, %d equivalent, %d stillborn: score %s" % (
         killed, counts["survived"], counts["equivalent"], counts["stillborn"],

@@ -1,7 +1,9 @@
 """Runs the generated sweep (generate.py) in the scratch workspace and writes its report.
 
 Results go to a JSON-lines file, one line per mutant as soon as it is judged, so an interrupted
-sweep loses nothing and the next call resumes after it (same seed, same order). Survivors that a
+sweep loses nothing and the next call resumes after it (same seed, same order). With
+--retry-survivors the survivors are judged again (after tests were added); the last line of an
+id is its result, and the earlier ones stay as the history the "before" score is read from. Survivors that a
 person has judged equivalent (no test could tell them apart: the behaviour is the same) are listed
 with the reason in equivalent.yaml beside it; the report counts them apart.
 """
@@ -16,14 +18,16 @@ import yaml
 from . import generate, manifest, workspace
 
 
-def read_results(path):
+def read_results(path, first=False):
+    """{id: result}: the last line of each id (its current result), or with first=True the first."""
     results = {}
     if os.path.exists(path):
         with open(path) as f:
             for line in f:
                 if line.strip():
                     r = json.loads(line)
-                    results[r["id"]] = r
+                    if not (first and r["id"] in results):
+                        results[r["id"]] = r
     return results
 
 
@@ -42,7 +46,11 @@ def run(root, scratch, hand_mutants, args, log, prepare):
     results_path = args.results
     os.makedirs(os.path.dirname(os.path.abspath(results_path)), exist_ok=True)
     done = read_results(results_path)
-    todo = [c for c in generate.ordered(generate.candidates(root, args.files), args.seed) if c["id"] not in done]
+    if args.retry_survivors:  # judged again (after new tests): the later line of an id is the one that counts
+        again = {i for i, r in done.items() if r["status"] == "survived"}
+        todo = [c for c in generate.ordered(generate.candidates(root, args.files), args.seed) if c["id"] in again]
+    else:
+        todo = [c for c in generate.ordered(generate.candidates(root, args.files), args.seed) if c["id"] not in done]
     if args.limit:
         todo = todo[:args.limit]
     print("mutation_check --generate: %d candidates to go (%d judged before, seed %d, budget %s)" % (
@@ -95,12 +103,19 @@ def score(rows):
     return killed, judged
 
 
-def report(results, equivalent, path, seed):
-    """Writes the sweep's Markdown report: counts, score by part and package, every survivor."""
-    rows = [r for r in results.values() if r["status"] != "stale"]
+def judged(results, equivalent):
+    rows = [dict(r) for r in results.values() if r["status"] != "stale"]
     for r in rows:
         if r["status"] == "survived" and r["id"] in equivalent:
             r["status"] = "equivalent"
+    return rows
+
+
+def report(results, first_results, equivalent, path, seed):
+    """Writes the sweep's Markdown report: counts, score by part and package before the tests
+    written for its survivors (each mutant's first result) and now, and every survivor."""
+    rows = judged(results, equivalent)
+    before = judged(first_results, equivalent)
     counts = collections.Counter(r["status"] for r in rows)
     lines = ["# Generated mutants: the sweep's report", "",
              "Written by `scripts/mutation_check.py --generate --report` from `results.jsonl` and",
@@ -108,18 +123,27 @@ def report(results, equivalent, path, seed):
              "survived): mutants that do not compile (stillborn) and survivors judged equivalent are not counted.",
              "", "Seed %d; %d mutants judged: %d killed, %d survived, %d equivalent, %d stillborn." % (
                  seed, len(rows), counts["killed"], counts["survived"], counts["equivalent"], counts["stillborn"]), "",
-             "| part | killed | survived | equivalent | stillborn | score |", "|---|---|---|---|---|---|"]
-    groups = collections.defaultdict(list)
-    for r in rows:
-        groups[part_of(r["file"])].append(r)
-        groups[r["file"].split("/")[1]].append(r)
-    order = ["core libraries", "nodes"] + sorted(k for k in groups if k not in ("core libraries", "nodes"))
-    for name in order + ["all"]:
-        g = rows if name == "all" else groups.get(name, [])
-        c = collections.Counter(r["status"] for r in g)
-        killed, judged = score(g)
-        lines.append("| %s | %d | %d | %d | %d | %s |" % (name, c["killed"], c["survived"], c["equivalent"], c["stillborn"],
-                                                         "%.1f %%" % (100.0 * killed / judged) if judged else "-"))
+             "| part | killed | survived | equivalent | stillborn | score before | score now |",
+             "|---|---|---|---|---|---|---|"]
+
+    def grouped(rs):
+        groups = collections.defaultdict(list)
+        for r in rs:
+            groups[part_of(r["file"])].append(r)
+            groups[r["file"].split("/")[1]].append(r)
+            groups["all"].append(r)
+        return groups
+
+    def pct(rs):
+        killed, total = score(rs)
+        return "%.1f %%" % (100.0 * killed / total) if total else "-"
+
+    now, then = grouped(rows), grouped(before)
+    order = ["core libraries", "nodes"] + sorted(k for k in now if k not in ("core libraries", "nodes", "all")) + ["all"]
+    for name in order:
+        c = collections.Counter(r["status"] for r in now.get(name, []))
+        lines.append("| %s | %d | %d | %d | %d | %s | %s |" % (name, c["killed"], c["survived"], c["equivalent"],
+                                                               c["stillborn"], pct(then.get(name, [])), pct(now.get(name, []))))
     lines += ["", "## Survivors", "", "| file:line | operator | original | mutated |", "|---|---|---|---|"]
     for r in sorted((r for r in rows if r["status"] == "survived"), key=lambda r: (r["file"], r["line"])):
         lines.append("| %s:%d | %s | `%s` | `%s` |" % (r["file"], r["line"], r["op"], r["original"].strip().replace("|", "\\|"),

@@ -63,9 +63,10 @@ def compile_errors(output):
 
 
 def ctest(scratch, tests, timeout):
-    """Runs the ctest entries matching any of `tests`; returns (names run, names failed, output)."""
+    """Runs the ctest entries matching any of `tests`, up to the first that fails (one failure kills a
+    mutant); returns (names run, names failed, output)."""
     regex = "|".join(tests)  # CMake regexes allow few groups: plain alternatives
-    cmd = "source devel/setup.bash >/dev/null && cd build && ctest --output-on-failure --timeout %d -R '%s'" % (
+    cmd = "source devel/setup.bash >/dev/null && cd build && ctest --output-on-failure --stop-on-failure --timeout %d -R '%s'" % (
         timeout, regex.replace("'", ""))
     r = run(["bash", "-c", cmd], scratch, ros_env())
     ran = re.findall(r"Test\s+#\d+: (\S+) \.", r.stdout)

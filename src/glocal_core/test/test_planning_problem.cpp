@@ -135,3 +135,20 @@ TEST(Precedence, UnitsFollowThePairsBetweenUncompletedTasks) {
   const PlanningProblem p = replanningProblem(m, progress);
   EXPECT_EQ(precedenceGroups(p, "test").size(), 2u);
 }
+
+// The checker every planner test trusts: a pair whose predecessor is in no route, or a pinned task
+// in no route, is broken, whichever agent the other task is on. Tasks 0 -> 1, task 2 pinned to
+// agent 0; two agents.
+TEST(Precedence, ATaskInNoRouteBreaksItsPairsAndItsPin) {
+  PlanningProblem p;
+  p.tasks.resize(3);
+  p.tasks[0].before = {1};
+  p.tasks[2].pinned_agent = 0;
+  p.agents.resize(2);
+  using Broken = std::vector<std::pair<int, int>>;
+  EXPECT_EQ(brokenPrecedence(p, {{0, 1, 2}, {}}), Broken{});
+  EXPECT_EQ(brokenPrecedence(p, {{1, 0, 2}, {}}), (Broken{{0, 1}}));
+  EXPECT_EQ(brokenPrecedence(p, {{2}, {0, 1}}), Broken{});
+  EXPECT_EQ(brokenPrecedence(p, {{1}, {}}), (Broken{{0, 1}, {2, -1}}));  // 0 and 2 in no route
+  EXPECT_EQ(brokenPrecedence(p, {{2}, {1}}), (Broken{{0, 1}}));
+}

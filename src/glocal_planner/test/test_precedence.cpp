@@ -180,6 +180,35 @@ TEST(Evaluator, HandWorkedObjective) {
   EXPECT_NEAR(evaluator.objective(Genes{1, 0}), 10.0 + 0.5 * (10.0 + idle), 1e-12);
 }
 
+// No task left (a re-plan after the last one was done): the plan is empty, but the agents still
+// drive to their nearest depot, and the result reports what that costs. Agent 0 at (0, 0), speed
+// 2 m/s: 6 m to (6, 0) = 3 s; agent 1 at (0, 3) at v_max 10 m/s: sqrt(45) / 10 s; sum weight 0.5.
+TEST(GeneticPlanner, AnEmptyProblemReportsTheDriveToTheDepots) {
+  glocal::PlanningProblem p;
+  p.v_max = 10.0;
+  p.depots = {{6.0, 0.0}, {100.0, 100.0}};
+  p.sum_weight = 0.5;
+  for (int a = 0; a < 2; ++a) {
+    glocal::PlanningAgent agent;
+    agent.mission_index = a;
+    agent.capabilities = 1;
+    agent.start = agent.home = {0.0, 3.0 * a};
+    agent.speed = a == 0 ? 2.0 : 0.0;
+    p.agents.push_back(agent);
+  }
+  const double idle = std::sqrt(45.0) / 10.0;
+  for (const char* mode : {"paper", "enhanced"}) {
+    GaParams params;
+    params.mode = mode;
+    const PlanResult r = GeneticPlanner(params).plan(p);
+    ASSERT_EQ(r.routes.size(), 2u) << mode;
+    EXPECT_TRUE(r.routes[0].empty() && r.routes[1].empty()) << mode;
+    EXPECT_NEAR(r.makespan_s, 3.0, 1e-12) << mode;
+    EXPECT_NEAR(r.objective, 3.0 + 0.5 * (3.0 + idle), 1e-12) << mode;
+    EXPECT_NEAR(r.best_initial_objective, r.objective, 1e-12) << mode;
+  }
+}
+
 // Both modes: the plan keeps every pair and pin, and its reported objective is the reference's.
 TEST(GeneticPlanner, BothModesKeepPrecedenceAndReportTheObjective) {
   for (const char* mode : {"paper", "enhanced"}) {

@@ -1,3 +1,23 @@
 # Generated mutants judged equivalent by hand (docs/testing.md, "Generated mutants"):
 # id: why no test could tell the mutant from the original.
-{}
+src/glocal_environment/include/glocal_environment/world_book.h:e6265e37:const:0: >-
+  Completion's default tick is never used: its only construction (WorldBook::record) sets every field.
+src/glocal_core/include/glocal_core/planning_problem.h:2398b010:const:0: >-
+  task_in_progress is only ever tested as >= 0 (planning_problem.cpp); -2 and -1 both mean "none".
+src/glocal_core/src/planning_problem.cpp:1f5be176:const:2: >-
+  planning_index holds -1 or an index, so ps < -1 is never true where ps < 0 was; ps = -1 only for a
+  successor done or in progress, which execution allows only once its predecessor is completed, and
+  then completed[t] skips the pair as before.
+src/glocal_core/src/precedence.cpp:3f8c64ed:const:2: >-
+  The singleton fast path: without it the walk reaches only the task itself and returns the same
+  one-task unit, or none when it is completed.
+src/glocal_agent/include/glocal_agent/agent_node.h:6ab1c9bd:const:0: >-
+  last_world_tick_ only means "no world state yet" below 0: it is compared with ticks >= 0 (<=, >),
+  for which -2 and -1 give the same answers.
+src/glocal_core/include/glocal_core/planning_problem.h:78307522:const:0: >-
+  fixed_task is only ever tested as >= 0 (plan.cpp); -2 and -1 both mean "none".
+src/glocal_planner/src/chromosome.cpp:fb73233b:const:1: >-
+  isValidChromosome returns before the loop unless the first gene is an agent, and that gene sets
+  owner; its initial value is never read.
+src/glocal_planner/src/glocal_check_main.cpp:34db4ab0:delete:2: >-
+  std::stoi writes `used` only when it returns, so in the catch `used` still holds its initial 0.
