@@ -14,10 +14,10 @@ incrementally, run its tests, restore the file. Exit 1 unless every mutant run w
   scripts/mutation_check.py                  # the full check: every mutant; when all are killed on
                                              # a committed tree, records the commit and timings in
                                              # test/mutants/full_check.yaml
-  scripts/mutation_check.py --budget-s 900   # the bounded check CI runs: every mutant whose files
+  scripts/mutation_check.py --budget-s 600   # the bounded check CI runs: every mutant whose files
                                              # changed since that commit, plus a sample of the rest
                                              # drawn from HEAD's hash that fills the budget
-  scripts/mutation_check.py --budget-s 900 --select   # what the bounded check would run, nothing run
+  scripts/mutation_check.py --budget-s 600 --select   # what the bounded check would run, nothing run
   scripts/mutation_check.py --only 01,eq5    # mutants whose name contains one of these
   scripts/mutation_check.py --stale          # only check that every anchor occurs exactly once
   scripts/mutation_check.py --list           # the mutants, their rules and tests
