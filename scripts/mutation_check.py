@@ -238,7 +238,11 @@ def generated_sweep(args, hand_mutants):
                             lambda: prepare_scratch(args, ["_gtest_"], log))
     else:
         results = sweep.read_results(args.results)
-    counts = sweep.report(results, sweep.read_results(args.results, first=True), equivalent,
+    # Only the files the sweep mutates count (a file excluded since, like the fuzzer, drops out).
+    files = set(generate.source_files(ROOT))
+    results = {i: r for i, r in results.items() if r["file"] in files}
+    first = {i: r for i, r in sweep.read_results(args.results, first=True).items() if r["file"] in files}
+    counts = sweep.report(results, first, equivalent,
                           os.path.join(os.path.dirname(args.results), "report.md"), args.seed)
     killed, judged = counts["killed"], counts["killed"] + counts["survived"]
     print("mutation_check --generate: %d killed, %d survived, %d equivalent, %d stillborn: score %s" % (

@@ -29,10 +29,11 @@ OPERATORS = ("rel", "const", "negate", "delete")
 
 
 def source_files(root, pattern=None):
-    """The non-test C++ files of src/: every package's src/ and include/."""
+    """The non-test C++ files of src/: every package's src/ and include/, but the fuzzer."""
     files = sorted(glob.glob(os.path.join(root, "src", "*", "src", "*.cpp")) +
                    glob.glob(os.path.join(root, "src", "*", "include", "**", "*.h"), recursive=True))
-    rels = [os.path.relpath(f, root) for f in files]
+    # glocal_fuzz is a test harness (the fuzzer of glocal_fuzz_readers), not code under test.
+    rels = [os.path.relpath(f, root) for f in files if not f.endswith("_fuzz_main.cpp")]
     if pattern:
         rels = [r for r in rels if any(fnmatch.fnmatch(r, p) for p in pattern.split(","))]
     return rels

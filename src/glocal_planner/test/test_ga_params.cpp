@@ -45,3 +45,25 @@ TEST(GaParams, BadFilesNameKeyAndValue) {
   expectBad(s.replace(s.find("paper"), 5, "quantum"), "mode = 'quantum'");
   std::remove(path.c_str());
 }
+
+// An overlay (a run's params file) changes only what its planner section names; one without a
+// planner section changes nothing; a bad value in it names the overlay.
+TEST(GaParams, AnOverlayChangesWhatItsPlannerSectionNames) {
+  const std::string base = std::string(GLOCAL_CONFIG_DIR) + "/planner.yaml";
+  const std::string overlay = ::testing::TempDir() + "glocal_overlay.yaml";
+  std::ofstream(overlay) << "planner:\n  population: 40\n  seed: 7\nenvironment:\n  failures: 2\n";
+  const GaParams p = loadGaParams(base, overlay);
+  EXPECT_EQ(p.population, 40);
+  EXPECT_EQ(p.seed, 7u);
+  EXPECT_EQ(p.generations, 5000);  // the base file's
+  std::ofstream(overlay) << "environment:\n  failures: 2\n";
+  EXPECT_EQ(loadGaParams(base, overlay).population, 500);
+  std::ofstream(overlay) << "planner:\n  population: -3\n";
+  try {
+    loadGaParams(base, overlay);
+    ADD_FAILURE() << "a negative population was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find(overlay), std::string::npos) << e.what();
+  }
+  std::remove(overlay.c_str());
+}

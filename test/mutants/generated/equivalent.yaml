@@ -21,3 +21,6 @@ src/glocal_planner/src/chromosome.cpp:fb73233b:const:1: >-
   owner; its initial value is never read.
 src/glocal_planner/src/glocal_check_main.cpp:34db4ab0:delete:2: >-
   std::stoi writes `used` only when it returns, so in the catch `used` still holds its initial 0.
+src/glocal_planner/src/enhanced_planner.cpp:c888157d:const:4: >-
+  The deadline is still looked at every 16th iteration, one iteration later in each block: a time
+  limit ends the search at most one iteration later, which no deterministic test can observe.
