@@ -116,6 +116,24 @@ TEST(PlanningProblem, AGroupNoLiveAgentCanDoIsInfeasible) {
   }
 }
 
+// t0 -> t2 only: agent_a (planning agent 0, camera only) has t0 in progress, so t2 alone is bound
+// to it, and agent_a cannot do t2 (sonar). A lone bound task is checked like a group.
+TEST(PlanningProblem, ALoneTaskBoundToAnAgentThatCannotDoItIsInfeasible) {
+  Mission m = glocal_test::lineWorld();
+  m.tasks[0].before = {2};
+  MissionProgress progress = startProgress(m);
+  progress.agents[0].task_in_progress = 0;
+  try {
+    replanningProblem(m, progress);
+    FAIL() << "t2, bound to agent_a that has no sonar, was accepted";
+  } catch (const MissionError& e) {
+    EXPECT_NE(std::string(e.what()).find("t2"), std::string::npos) << e.what();
+  }
+  progress.agents[0].task_in_progress = -1;
+  progress.agents[1].task_in_progress = 0;  // agent_b has sonar: t2 bound to it is fine
+  EXPECT_EQ(replanningProblem(m, progress).tasks.size(), 2u);
+}
+
 // a -> b and a -> c: linked while a is pending; once a is done, b and c are two units, as they are
 // two groups of the re-planning problem (pairs count only between uncompleted tasks).
 TEST(Precedence, UnitsFollowThePairsBetweenUncompletedTasks) {

@@ -24,3 +24,6 @@ src/glocal_planner/src/glocal_check_main.cpp:34db4ab0:delete:2: >-
 src/glocal_planner/src/enhanced_planner.cpp:c888157d:const:4: >-
   The deadline is still looked at every 16th iteration, one iteration later in each block: a time
   limit ends the search at most one iteration later, which no deterministic test can observe.
+src/glocal_core/src/number_format.cpp:dcdebef5:const:3: >-
+  %g drops trailing zeros: a value that reads back from one significant digit prints the same
+  with two, so starting the search at two digits finds the same shortest text.
