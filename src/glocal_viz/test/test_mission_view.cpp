@@ -59,6 +59,9 @@ TEST(MissionView, BeforeAnyWorldStateEveryAgentIsAtItsStart) {
   EXPECT_EQ(inNs(m, "routes").size(), 0u);
   EXPECT_EQ(one(m, "agents", 1).position.x, 60.0);
   EXPECT_EQ(one(m, "agent_labels", 0).text, "agent_0 \xC2\xB7 idle");
+  // RViz sizes text by scale.z alone (2 units, 2 m here); a zero height draws nothing.
+  EXPECT_EQ(one(m, "agent_labels", 0).scale.z, 2.0);
+  EXPECT_EQ(one(m, "agent_labels", 1).position.z, 3.0);
   EXPECT_EQ(one(m, "status", 0).text, "hand \xC2\xB7 waiting for the first world state");
   EXPECT_EQ(one(m, "status", 1).text, "planner: idle");
 }
