@@ -91,6 +91,14 @@ TEST(RunConfig, RulesNameKeyAndValue) {
   c.agent_timeout_s = -1;
   EXPECT_NE(expectInvalid([&] { validateEnvironment(c, 10); }).find("environment/agent_timeout_s = '-1.0'"),
             std::string::npos);
+  for (double zero_or_less : {0.0, -0.5}) {  // a watchdog of no time would fire at once
+    c = RunConfig{};
+    c.stall_timeout_s = zero_or_less;
+    EXPECT_NE(expectInvalid([&] { validateEnvironment(c, 10); }).find("environment/stall_timeout_s = '"), std::string::npos);
+    c = RunConfig{};
+    c.agent_timeout_s = zero_or_less;
+    EXPECT_NE(expectInvalid([&] { validateEnvironment(c, 10); }).find("environment/agent_timeout_s = '"), std::string::npos);
+  }
   c = RunConfig{};
   c.max_rate_hz = -3;
   EXPECT_NE(expectInvalid([&] { validateClock(c); }).find("clock/max_rate_hz"), std::string::npos);
