@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
+#include <fstream>
 #include <functional>
 #include <numeric>
 
@@ -119,6 +121,23 @@ TEST(Ectsp, EveryBenchmarkInstanceReads) {
     EXPECT_EQ(m.name, "instance_" + std::to_string(k));
   }
   EXPECT_FALSE(isEctspFolder(GLOCAL_MISSIONS_DIR));
+}
+
+// A folder is an instance by its one Cities_<k>.txt with a non-empty k: "Cities_.txt" names none.
+TEST(Ectsp, AFolderNeedsOneCitiesTableWithAKey) {
+  const std::string folder = ::testing::TempDir() + "glocal_ectsp_key";
+  ASSERT_EQ(system(("rm -rf '" + folder + "' && mkdir -p '" + folder + "'").c_str()), 0);
+  std::ofstream(folder + "/Cities_.txt") << "1\n";
+  EXPECT_FALSE(isEctspFolder(folder));
+  try {
+    loadEctsp(folder);
+    ADD_FAILURE() << "a folder with only Cities_.txt was read";
+  } catch (const MissionError& e) {
+    EXPECT_NE(std::string(e.what()).find("0 Cities_<k>.txt files"), std::string::npos) << e.what();
+  }
+  std::ofstream(folder + "/Cities_3.txt") << "1\n";
+  EXPECT_TRUE(isEctspFolder(folder));  // the folder test looks at the file names only
+  ASSERT_EQ(system(("rm -rf '" + folder + "'").c_str()), 0);
 }
 
 TEST(Ectsp, MalformedTablesNameFileAndLine) {

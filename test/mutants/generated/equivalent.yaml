@@ -27,3 +27,6 @@ src/glocal_planner/src/enhanced_planner.cpp:c888157d:const:4: >-
 src/glocal_core/src/number_format.cpp:dcdebef5:const:3: >-
   %g drops trailing zeros: a value that reads back from one significant digit prints the same
   with two, so starting the search at two digits finds the same shortest text.
+src/glocal_viz/include/glocal_viz/mission_view.h:3ce93a9b:const:5: >-
+  Rgba's default is never drawn: every marker MissionView makes sets its colour (tasks, agents,
+  crosses, labels, routes, arrows, the two status lines).
