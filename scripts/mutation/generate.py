@@ -183,7 +183,8 @@ def as_manifest_mutant(c, tests):
 # cover the core libraries, a second or less each), the entries the hand-written mutants of the same
 # file name, and for the code only whole runs reach (nodes, command-line mains) these:
 NODE_TESTS = ["mission_failures__approach_glocal__failures_2", "mission_failures__approach_planner__failures_1",
-              "rostest_local_repair"]
+              "rostest_local_repair", "research__approach_glocal__failure_kind_partial",
+              "precedence__approach_glocal__failures_2"]
 SYSTEM_TESTS = [
     ("src/glocal_viz/src/viz_*", ["rostest_viz"]),
     ("src/*/src/*_main.cpp", ["glocal_tools_cli", "glocal_planner_cli"]),

@@ -116,6 +116,21 @@ TEST(PlanningProblem, AGroupNoLiveAgentCanDoIsInfeasible) {
   }
 }
 
+// Capability 0 (camera) is the first bit of the live mask: with agent_a (camera) broken and
+// agent_b given sonar only, no live agent has a camera, and t0 and t1 need one.
+TEST(PlanningProblem, InfeasibleWhenNoLiveAgentHasCapabilityZero) {
+  Mission m = glocal_test::lineWorld();
+  m.agents[1].capabilities = 0b10;
+  MissionProgress progress = startProgress(m);
+  progress.agents[0].broken = true;
+  try {
+    replanningProblem(m, progress);
+    FAIL() << "tasks needing a camera were accepted with no live camera";
+  } catch (const MissionError& e) {
+    EXPECT_NE(std::string(e.what()).find("camera"), std::string::npos) << e.what();
+  }
+}
+
 // t0 -> t2 only: agent_a (planning agent 0, camera only) has t0 in progress, so t2 alone is bound
 // to it, and agent_a cannot do t2 (sonar). A lone bound task is checked like a group.
 TEST(PlanningProblem, ALoneTaskBoundToAnAgentThatCannotDoItIsInfeasible) {

@@ -99,6 +99,16 @@ TEST(RunConfig, RulesNameKeyAndValue) {
     c.agent_timeout_s = zero_or_less;
     EXPECT_NE(expectInvalid([&] { validateEnvironment(c, 10); }).find("environment/agent_timeout_s = '"), std::string::npos);
   }
+  for (double w : {-1.0, -0.5, 0.0, 1.0}) {  // eq. 4's whole range, the unwilling end included
+    c = RunConfig{};
+    c.willingness = w;
+    EXPECT_NO_THROW(validateAgent(c, {"agent_0"})) << w;
+  }
+  for (double w : {-1.5, 1.5}) {
+    c = RunConfig{};
+    c.willingness = w;
+    EXPECT_NE(expectInvalid([&] { validateAgent(c, {"agent_0"}); }).find("agent/willingness = '"), std::string::npos) << w;
+  }
   c = RunConfig{};
   c.max_rate_hz = -3;
   EXPECT_NE(expectInvalid([&] { validateClock(c); }).find("clock/max_rate_hz"), std::string::npos);

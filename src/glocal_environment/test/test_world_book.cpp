@@ -42,6 +42,16 @@ TEST(WorldBook, FirstCompletionAndRepeatedExecutions) {
   EXPECT_EQ(w.makespanTicks(), 10u);
 }
 
+// Nothing done yet (a mission aborted before its first completion): the makespan is 0 ticks, and
+// the first completion at tick 0 makes it 1 (ticks count from 0).
+TEST(WorldBook, MakespanBeforeAndAtTheFirstCompletion) {
+  const auto m = mission();
+  WorldBook w(m);
+  EXPECT_EQ(w.makespanTicks(), 0u);
+  w.apply(report(1, 0, {}, {1}));
+  EXPECT_EQ(w.makespanTicks(), 1u);
+}
+
 TEST(WorldBook, FlagsCompletionsWithoutCapability) {
   const auto m = mission();
   WorldBook w(m);

@@ -30,3 +30,7 @@ src/glocal_core/src/number_format.cpp:dcdebef5:const:3: >-
 src/glocal_viz/include/glocal_viz/mission_view.h:3ce93a9b:const:5: >-
   Rgba's default is never drawn: every marker MissionView makes sets its colour (tasks, agents,
   crosses, labels, routes, arrows, the two status lines).
+src/glocal_core/src/precedence.cpp:29ba37a8:const:0: >-
+  number[] marks an unnumbered group by any negative value: it is only tested as < 0 and then overwritten.
+src/glocal_agent/src/route_executor.cpp:8c8a36d4:delete:0: >-
+  After this break the route still holds the task being worked on, so the depot drive, the only later reader of budget, does not run.
