@@ -52,6 +52,16 @@ TEST(Referee, AfterALocalRepairTheNextFailureCountsFromFailurePlusLocalRepairTic
   EXPECT_EQ(r.nextFailureTick(), std::optional<std::uint32_t>(28));
 }
 
+// An agent lost before tick 0 closes (killed at start-up) under the planner approach: the re-plan
+// is requested at tick 0, not at a tick that has not been.
+TEST(Referee, APlannerLockBeforeTheFirstClosedTickRequestsTickZero) {
+  const auto m = mission();
+  Referee r(m, config(1), 1);
+  EXPECT_TRUE(r.lockPlanner("a1", true).granted);
+  EXPECT_TRUE(r.replanPending());
+  EXPECT_EQ(r.replanRequestedTick(), 0u);
+}
+
 TEST(Referee, AfterAGlobalReplanTheNextFailureCountsFromThePlansArrival) {
   const auto m = mission();
   Referee r(m, config(2), 1);
