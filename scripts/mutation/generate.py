@@ -192,7 +192,7 @@ SYSTEM_TESTS = [
     ("src/glocal_environment/src/environment_node*", NODE_TESTS),
     ("src/glocal_environment/src/relay_node*", NODE_TESTS),
     ("src/glocal_clock/src/clock_node*", NODE_TESTS + ["clock_barrier"]),
-    ("src/glocal_planner/src/planner_node*", NODE_TESTS),
+    ("src/glocal_planner/src/planner_node*", NODE_TESTS + ["rostest_planner_requests"]),
     ("src/glocal_ros/src/*", NODE_TESTS),
 ]
 
