@@ -2,8 +2,6 @@
 
 namespace glocal_agent {
 
-const char* name(RepairDecision decision) { return decision == RepairDecision::Local ? "local" : "planner"; }
-
 RepairDecision TaskCountStrategy::decide(const RepairForecast& f) const {
   return f.tasks > static_cast<std::size_t>(max_tasks_) ? RepairDecision::Planner : RepairDecision::Local;
 }

@@ -10,7 +10,6 @@
 namespace glocal_agent {
 
 enum class RepairDecision { Local, Planner };
-const char* name(RepairDecision decision);
 
 class RepairStrategy {
  public:
