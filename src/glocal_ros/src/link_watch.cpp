@@ -68,7 +68,7 @@ void LinkWatch::check(const ros::WallTimerEvent&) {
     ROS_WARN("%s: %s has %zu publisher links but the master lists %zu publishers, for two checks in a row; "
              "negotiating the missing links again (roscpp does not retry a failed link negotiation)",
              owner_.c_str(), topic.c_str(), linked, listed);
-    if (sendPublisherUpdate(topic, uris)) ++retried_;
+    sendPublisherUpdate(topic, uris);  // one that does not get through is seen short at a later check
   }
 }
 

@@ -31,8 +31,6 @@ class LinkWatch {
   void watch(ros::Subscriber& sub, Make make);
   // Watch no more (idempotent).
   void stop();
-  // Times missing links were negotiated again so far.
-  int retried() const { return retried_; }
 
  private:
   struct Watched {
@@ -44,7 +42,6 @@ class LinkWatch {
   std::string owner_;
   std::vector<Watched> watched_;
   ros::WallTimer timer_;
-  int retried_ = 0;
 };
 
 }  // namespace glocal_ros
