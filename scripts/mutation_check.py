@@ -65,7 +65,9 @@ def parse_args(argv):
     ap.add_argument("--mutants", default=MUTANTS, help="the manifest folder (default: test/mutants)")
     ap.add_argument("--scratch", default=DEFAULT_SCRATCH, help="scratch workspace (default: build-mutation/ws)")
     ap.add_argument("--jobs", type=int, default=os.cpu_count() or 2, help="build jobs")
-    ap.add_argument("--test-timeout", type=int, default=300, help="seconds per ctest entry")
+    ap.add_argument("--test-timeout", type=int, default=None,
+                    help="seconds per ctest entry (default 300; 120 for --generate, whose tests take under a minute "
+                         "unmutated: a mutant that hangs one is killed by the timeout)")
     ap.add_argument("--log", default="", help="write every build and test output here")
     gen = ap.add_argument_group("the generated sweep")
     gen.add_argument("--generate", action="store_true", help="run the generated operator sweep (outside CI)")
@@ -77,6 +79,8 @@ def parse_args(argv):
     gen.add_argument("--report", action="store_true", help="with --generate: only write report.md from the results")
     gen.add_argument("--count", action="store_true", help="with --generate: count the candidates by operator, run nothing")
     args = ap.parse_args(argv)
+    if args.test_timeout is None:
+        args.test_timeout = 120 if args.generate else 300
     if args.budget_s is not None and args.budget_s <= 0:
         ap.error("--budget-s must be > 0 seconds, got %g" % args.budget_s)
     if (args.report or args.count or args.retry_survivors) and not args.generate:
