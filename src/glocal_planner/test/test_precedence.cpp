@@ -233,7 +233,8 @@ TEST(GeneticPlanner, BothModesKeepPrecedenceAndReportTheObjective) {
 
 // Every state of the enhanced search, not only the plan it returns: the start and each of 40
 // ruin-and-recreate moves (all taken, so the walk goes where acceptance would not) keep every
-// task once, capabilities, pins and pairs, over 300 seeds; the state's times are its routes'.
+// task once, capabilities, pins and pairs, over 300 seeds; the state's times, makespan, sum and
+// objective are its routes'.
 TEST(EnhancedSearch, EveryMoveKeepsPrecedencePinsAndCapabilities) {
   int linked_moves = 0;
   for (std::uint64_t seed = 1; seed <= 300; ++seed) {
@@ -241,6 +242,7 @@ TEST(EnhancedSearch, EveryMoveKeepsPrecedencePinsAndCapabilities) {
     const bool linked = p.hasPrecedence();
     glocal::Rng rng(seed);
     EnhancedSearch search(p, rng);
+    const glocal::TravelTable table(p);
     EnhancedSearch::State state = search.initial();
     for (int step = 0; step <= 40; ++step) {
       if (step > 0) search.move(state);
@@ -251,6 +253,13 @@ TEST(EnhancedSearch, EveryMoveKeepsPrecedencePinsAndCapabilities) {
       EnhancedSearch::State fresh = state;
       search.refresh(fresh);
       ASSERT_EQ(fresh.times, state.times) << "seed " << seed << " step " << step;
+      // The state's figures are its routes', as glocal::score computes them from scratch.
+      const glocal::RouteScore ref = glocal::score(p, table, state.routes);
+      for (const EnhancedSearch::State* st : {&state, &fresh}) {
+        ASSERT_NEAR(st->makespan, ref.makespan_s, 1e-9 * (1 + ref.makespan_s)) << "seed " << seed << " step " << step;
+        ASSERT_NEAR(st->total, ref.sum_s, 1e-9 * (1 + ref.sum_s)) << "seed " << seed << " step " << step;
+        ASSERT_NEAR(st->objective, ref.objective, 1e-9 * (1 + ref.objective)) << "seed " << seed << " step " << step;
+      }
       linked_moves += linked && step > 0;
     }
   }

@@ -34,3 +34,6 @@ src/glocal_core/src/precedence.cpp:29ba37a8:const:0: >-
   number[] marks an unnumbered group by any negative value: it is only tested as < 0 and then overwritten.
 src/glocal_agent/src/route_executor.cpp:8c8a36d4:delete:0: >-
   After this break the route still holds the task being worked on, so the depot drive, the only later reader of budget, does not run.
+src/glocal_agent/src/agent_node.cpp:f6c0cf81:const:1: >-
+  The clock sends the next tick only when every report of the last is in (the tick barrier),
+  so an agent never has more than one tick queued: a queue of 3 drops nothing that 4 would keep.
