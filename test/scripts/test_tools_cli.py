@@ -70,6 +70,19 @@ class ToolsCli(TempFilesCase):
         self.assertEqual(len(res["failures"]), 2)
         self.assertEqual(res["replans"], {"planner": 2, "agents": 0})
 
+    def test_sim_defaults_are_its_usage(self):
+        # "Defaults: approach glocal, failures 0, seed 1" (glocal_sim --help): a run naming none.
+        out = os.path.join(self.dir.name, "defaults.yaml")
+        r = run(SIM, PROBLEM_1, "-o", out)
+        self.assertEqual(r.returncode, 0, r.stderr)
+        self.assertIn("approach glocal, failures 0, seed 1", run(SIM, "--help").stdout)
+        with open(out) as f:
+            res = yaml.safe_load(f)
+        self.assertEqual(res["approach"], "glocal")
+        self.assertEqual(res["seed"], 1)
+        self.assertEqual(res["failures"], [])
+        self.assertEqual(res["replans"], {"planner": 0, "agents": 0})
+
     def test_sim_bad_input(self):
         bad = self.write("bad.yaml", "mission: {name: bad}\ncapabilities: [camera]\nagents:\n"
                                      "  - {name: agent_0, position: [0, 0], capabilities: [camera]}\n"
