@@ -64,6 +64,12 @@ TEST(MissionView, BeforeAnyWorldStateEveryAgentIsAtItsStart) {
   EXPECT_EQ(one(m, "agent_labels", 1).position.z, 3.0);
   EXPECT_EQ(one(m, "status", 0).text, "hand \xC2\xB7 waiting for the first world state");
   EXPECT_EQ(one(m, "status", 1).text, "planner: idle");
+  // The two status lines are centred over the mission (x from 0 to 60) and stand above it (y up
+  // to 60), the planner line under the tick line.
+  EXPECT_EQ(one(m, "status", 0).position.x, 30.0);
+  EXPECT_EQ(one(m, "status", 1).position.x, 30.0);
+  EXPECT_GT(one(m, "status", 1).position.y, 60.0 + 1.0);
+  EXPECT_GT(one(m, "status", 0).position.y, one(m, "status", 1).position.y);
 }
 
 TEST(MissionView, TasksTakeShapeAndColourFromTheirCapability) {
