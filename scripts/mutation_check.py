@@ -239,7 +239,7 @@ def generated_sweep(args, hand_mutants):
     if not args.report:
         log = open(args.log, "w") if args.log else open(os.devnull, "w")
         results = sweep.run(ROOT, args.scratch, hand_mutants, args, log,
-                            lambda: prepare_scratch(args, ["_gtest_"], log))
+                            lambda: prepare_scratch(args, ["_gtest_"], log), equivalent)
     else:
         results = sweep.read_results(args.results)
     # Only the files the sweep mutates count (a file excluded since, like the fuzzer, drops out).

@@ -41,13 +41,14 @@ def read_equivalent(path):
     return doc
 
 
-def run(root, scratch, hand_mutants, args, log, prepare):
-    """Sweeps the candidates in the seed's order until the budget is spent; returns the results."""
+def run(root, scratch, hand_mutants, args, log, prepare, equivalent=()):
+    """Sweeps the candidates in the seed's order until the budget is spent; returns the results.
+    With args.retry_survivors, judges again the survivors not judged equivalent."""
     results_path = args.results
     os.makedirs(os.path.dirname(os.path.abspath(results_path)), exist_ok=True)
     done = read_results(results_path)
     if args.retry_survivors:  # judged again (after new tests): the later line of an id is the one that counts
-        again = {i for i, r in done.items() if r["status"] == "survived"}
+        again = {i for i, r in done.items() if r["status"] == "survived" and i not in equivalent}
         todo = [c for c in generate.ordered(generate.candidates(root, args.files), args.seed) if c["id"] in again]
     else:
         todo = [c for c in generate.ordered(generate.candidates(root, args.files), args.seed) if c["id"] not in done]
