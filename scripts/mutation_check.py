@@ -242,9 +242,11 @@ def generated_sweep(args, hand_mutants):
                             lambda: prepare_scratch(args, ["_gtest_"], log), equivalent)
     else:
         results = sweep.read_results(args.results)
-    # Only the files the sweep mutates count (a file excluded since, like the fuzzer, drops out).
+    # Only the files the sweep mutates count (a file excluded since, like the fuzzer, drops out); a
+    # result whose line has changed or gone since is no longer a result about the code.
     files = set(generate.source_files(ROOT))
-    results = {i: r for i, r in results.items() if r["file"] in files}
+    current = {c["id"] for c in generate.candidates(ROOT)}
+    results = {i: (r if i in current else dict(r, status="gone")) for i, r in results.items() if r["file"] in files}
     first = {i: r for i, r in sweep.read_results(args.results, first=True).items() if r["file"] in files}
     counts = sweep.report(results, first, equivalent,
                           os.path.join(os.path.dirname(args.results), "report.md"), args.seed)

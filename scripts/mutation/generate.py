@@ -122,16 +122,22 @@ def line_mutants(code, line):
 
 def candidates(root, pattern=None):
     """Every generated mutant of the tree: dicts id, file, line, op, original, mutated. The id
-    names the file, the line's text (by hash, so it survives edits elsewhere), the operator and its
-    place in the line."""
+    names the file, the line's text (by hash, so it survives edits elsewhere; with its rank when the
+    same text stands on several lines), the operator and its place in the line."""
     result = []
     for rel in source_files(root, pattern):
         with open(os.path.join(root, rel)) as f:
             lines = f.readlines()
+        seen = {}
         for n, (code, line) in enumerate(zip(mask(lines), lines), 1):
             if not code.strip():
                 continue
             digest = hashlib.sha1(line.strip().encode()).hexdigest()[:8]
+            # The same text on several lines of a file: the second and later ones are told apart by
+            # their rank among them.
+            seen[digest] = seen.get(digest, 0) + 1
+            if seen[digest] > 1:
+                digest += "#%d" % seen[digest]
             lo, hi = unique_window(lines, n - 1)
             for k, (op, mutated) in enumerate(line_mutants(code, line)):
                 if mutated == line:

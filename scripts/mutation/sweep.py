@@ -105,7 +105,7 @@ def score(rows):
 
 
 def judged(results, equivalent):
-    rows = [dict(r) for r in results.values() if r["status"] != "stale"]
+    rows = [dict(r) for r in results.values() if r["status"] not in ("stale", "gone")]
     for r in rows:
         if r["status"] == "survived" and r["id"] in equivalent:
             r["status"] = "equivalent"
@@ -149,6 +149,14 @@ def report(results, first_results, equivalent, path, seed):
     for r in sorted((r for r in rows if r["status"] == "survived"), key=lambda r: (r["file"], r["line"])):
         lines.append("| %s:%d | %s | `%s` | `%s` |" % (r["file"], r["line"], r["op"], r["original"].strip().replace("|", "\\|"),
                                                        r["mutated"].strip().replace("|", "\\|")))
+    gone = sorted((r for r in results.values() if r["status"] == "gone"), key=lambda r: (r["file"], r["line"]))
+    if gone:
+        lines += ["", "## Gone since (the line changed or was removed; not counted now)", "",
+                  "| file:line | operator | original | its last result |", "|---|---|---|---|"]
+        last = {r["id"]: r["status"] for r in first_results.values()}
+        for r in gone:
+            lines.append("| %s:%d | %s | `%s` | %s |" % (r["file"], r["line"], r["op"],
+                                                        r["original"].strip().replace("|", "\\|"), last.get(r["id"], "-")))
     lines += ["", "## Equivalent (judged by hand)", "", "| file:line | operator | mutated | why equivalent |",
               "|---|---|---|---|"]
     for r in sorted((r for r in rows if r["status"] == "equivalent"), key=lambda r: (r["file"], r["line"])):

@@ -186,6 +186,10 @@ class Generator(unittest.TestCase):
         self.assertEqual(self.mutants_of(5), [("delete", "\n")])
         self.assertEqual(self.mutants_of(8), [("delete", "\n")])
 
+    def test_ids_are_unique_over_the_tree(self):
+        ids = [c["id"] for c in generate.candidates(ROOT)]
+        self.assertEqual(len(set(ids)), len(ids))
+
     def test_candidates_of_a_tree_file_change_one_line(self):
         cands = generate.candidates(ROOT, WILLINGNESS)
         self.assertTrue(cands)

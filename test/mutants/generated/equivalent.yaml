@@ -37,3 +37,6 @@ src/glocal_agent/src/route_executor.cpp:8c8a36d4:delete:0: >-
 src/glocal_agent/src/agent_node.cpp:f6c0cf81:const:1: >-
   The clock sends the next tick only when every report of the last is in (the tick barrier),
   so an agent never has more than one tick queued: a queue of 3 drops nothing that 4 would keep.
+src/glocal_environment/src/environment_node.cpp:3760e8c3:const:0: >-
+  A longer queue only keeps more: it drops nothing the queue of 4 n keeps, and the referee takes
+  a state once whatever number of copies arrive.
