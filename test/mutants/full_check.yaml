@@ -1,0 +1,256 @@
+# Written by the full mutation check (scripts/mutation_check.py with no budget) when every
+# mutant was killed on a committed tree: the bounded check counts changes from `commit`
+# and fills its budget with `seconds`.
+commit: ea2be5a0997cfe81088bcc0bb17b089e1e785ccb
+date: '2026-12-17'
+mutants: 113
+killed: 113
+minutes: 23.6
+overhead_s: 344
+seconds:
+  01_willingness_sign: 3.3
+  02_utility_ignores_allocated_tasks: 3.6
+  03_utility_is_distance: 3.5
+  04_tie_break_larger_name: 3.6
+  05_negative_willingness_kept: 3.6
+  06_first_waits_for_all: 3.8
+  07_first_waits_with_nobody_to_ask: 8.7
+  08_refused_assignment_counts_as_success: 4.0
+  09_own_reply_ignored: 4.0
+  100_unit_willingness_ignores_members: 4.3
+  101_partial_failure_keeps_linked: 3.3
+  102_pending_needing_ignores_links: 3.4
+  103_failure_candidate_by_capability_union: 3.3
+  104_remaining_time_without_depot: 4.5
+  105_executor_ignores_speed: 4.9
+  106_unit_through_completed_tasks: 4.9
+  107_unit_inserted_after_a_later_member: 4.9
+  108_empty_plan_objective_unreported: 4.4
+  109_unrouted_task_placed_on_agent_0: 4.9
+  10_planner_called_after_success: 4.8
+  110_overlay_planner_section_ignored: 5.5
+  111_lone_bound_task_unchecked: 5.0
+  112_live_mask_claims_capability_0: 4.6
+  113_replan_retry_refused: 10.4
+  11_interact_state_left_open: 3.9
+  12_no_idle_during_replan: 4.5
+  13_replies_from_start_position: 4.8
+  14_won_task_dropped: 4.3
+  15_helpers_never_accept: 10.4
+  16_eq5_draw_pinned_low: 3.0
+  17_eq5_upper_bound_rounded_out: 3.1
+  18_t_rp_local_repair_without_3: 5.2
+  19_t_rp_replan_is_request_tick: 4.8
+  20_m_d_in_seconds: 4.1
+  21_victim_always_first_candidate: 3.0
+  22_idle_agent_can_fail: 3.6
+  23_failure_during_pending_replan: 4.2
+  24_deterministic_tick_not_held: 4.1
+  25_task_locks_never_released: 3.9
+  26_planner_lock_kept_after_plan: 3.9
+  27_planner_repair_credited_to_agents: 3.9
+  28_task_lock_not_exclusive: 3.2
+  29_lock_table_unsynchronised: 3.2
+  30_makespan_without_last_tick: 3.4
+  31_executions_count_first_completions: 3.5
+  32_barrier_one_short: 3.2
+  33_barrier_waits_for_departed: 2.8
+  34_clock_rate_cap_ignored: 9.0
+  35_ga_swap_ignores_capability: 4.2
+  36_ga_insert_ignores_capability: 4.1
+  37_ga_initial_ignores_capability: 3.7
+  38_ga_swap_no_op: 4.6
+  39_ga_no_elitism: 4.7
+  40_ga_tournament_picks_worse: 4.8
+  41_defaults_key_optional: 6.2
+  42_route_time_ignores_duration: 4.6
+  43_hung_agent_blocks_everything: 14.9
+  44_integer_param_truncates_reals: 7.6
+  45_sim_broken_helper_replies: 5.9
+  46_failed_agent_releases_every_lock: 3.0
+  47_notices_on_the_main_spinner: 14.2
+  48_crash_not_detected: 22.9
+  49_hang_not_detected: 47.5
+  50_dead_agent_still_awaited: 2.5
+  51_orphans_only_from_the_dead_agent: 4.0
+  52_dead_agent_keeps_task_locks: 4.4
+  53_clock_keeps_waiting_for_the_dead: 32.4
+  54_leaving_only_in_its_tick: 3.1
+  55_restarted_planner_not_noticed: 33.6
+  56_respawned_planner_waits_for_a_newer_world: 34.7
+  57_replan_never_retried: 5.5
+  58_replies_not_deduplicated: 5.0
+  59_help_request_not_resent: 34.1
+  60_state_not_resent: 35.9
+  61_world_state_not_resent: 33.6
+  62_non_scalar_key_escapes: 51.6
+  63_real_fault_during_pending_replan: 5.0
+  64_task_nobody_can_do_not_aborted: 3.9
+  65_partial_victim_keeps_lost_tasks: 4.4
+  66_partial_takes_an_unshared_capability: 3.5
+  67_partial_victim_breaks: 4.2
+  68_agents_fall_back_to_the_planner: 4.1
+  69_strategy_ignored: 14.7
+  70_allocation_round_misses_a_task: 4.5
+  71_first_failure_drawn_before_allocation: 4.3
+  72_forecast_appends_won_tasks: 4.5
+  73_latency_ignores_replan_cost: 4.6
+  74_seeded_model_lets_every_reply_through: 5.3
+  75_seeded_own_reply_always_seen: 4.5
+  76_failure_kind_not_recorded: 4.4
+  77_failed_link_never_remade: 25.8
+  78_relink_on_first_shortfall: 35.5
+  79_failed_agent_not_marked: 5.5
+  80_work_starts_with_travel: 3.6
+  81_reply_routed_to_responder: 21.6
+  82_name_index_trusts_stale_hit: 104.7
+  83_machines_file_ignored: 9.3
+  84_tick_before_its_world_state: 24.2
+  85_negotiators_not_awaited: 13.0
+  86_precede_read_backwards: 7.5
+  87_depot_not_nearest: 4.8
+  88_precedence_cycle_accepted: 5.5
+  89_repair_keeps_order: 5.2
+  90_group_pin_ignored: 47.6
+  91_enhanced_slot_ignores_predecessors: 5.3
+  92_two_opt_reverses_linked: 4.4
+  93_evaluator_ignores_depots: 4.0
+  94_objective_ignores_sum: 4.6
+  95_replan_forgets_fixed_predecessor: 5.0
+  96_depot_drive_skipped: 5.0
+  97_chain_negotiated_task_by_task: 4.3
+  98_unit_inserted_out_of_order: 4.3
+  99_makespan_ignores_arrival: 3.4
+results:
+  01_willingness_sign: 'killed: _ctest_glocal_agent_gtest_glocal_agent_test [AgentCore.RepliesComeFromTheSnapshotOfTheRound, AgentCore.UnwillingWithoutEveryCapabilityOfTheUnit, PartialFailure.TheAgentDropsTheTasksItCanNoLongerDoAndKeepsTheRest,
+    ...]'
+  02_utility_ignores_allocated_tasks: 'killed: _ctest_glocal_agent_gtest_glocal_agent_test [AgentCore.RepliesUseWhereTheAgentIsNowAndItsRoute, Willingness.UtilityIsOneOverMinimumDistance]'
+  03_utility_is_distance: 'killed: _ctest_glocal_agent_gtest_glocal_agent_test [AgentCore.RepliesComeFromTheSnapshotOfTheRound, AgentCore.RepliesUseWhereTheAgentIsNowAndItsRoute, RepairForecast.FullFailureRoundWinnersRoutesAndEstimates,
+    ...]'
+  04_tie_break_larger_name: 'killed: _ctest_glocal_agent_gtest_glocal_agent_test [Negotiator.TieGoesToTheSmallerNameWhateverTheArrivalOrder, Negotiation.TiesGoToTheSmallerNameWhateverTheOrder]'
+  05_negative_willingness_kept: 'killed: _ctest_glocal_agent_gtest_glocal_agent_test [Negotiator.NobodyWillingFailsAndCallsThePlannerOnce, Negotiator.OneFailedTaskOfSeveralStillCallsThePlannerAfterAllAreNegotiated,
+    Negotiator.IncapableNegotiatorIsNoCandidate, ...]'
+  06_first_waits_for_all: 'killed: _ctest_glocal_agent_gtest_glocal_agent_test [ReplyCollector.FirstStopsAtTheFirstCheckThatFindsAReply, Negotiation.ReplyPolicies]'
+  07_first_waits_with_nobody_to_ask: 'killed: _ctest_glocal_agent_gtest_glocal_agent_test [ReplyCollector.FirstWithNobodyToAskDoesNotWait]'
+  08_refused_assignment_counts_as_success: 'killed: _ctest_glocal_agent_gtest_glocal_agent_test [Negotiator.WinnerThatRefusesTheAssignmentFailsTheNegotiation]'
+  09_own_reply_ignored: 'killed: _ctest_glocal_agent_gtest_glocal_agent_test [Negotiator.OwnReplyCompetesAndWinsWithoutAnAssignCall, Negotiator.FirstSeededDecidesOnTheRepliesItsModelLetsThroughTheFirstCheck]'
+  100_unit_willingness_ignores_members: 'killed: _ctest_glocal_agent_gtest_glocal_agent_test [AgentCore.UnwillingWithoutEveryCapabilityOfTheUnit]'
+  101_partial_failure_keeps_linked: 'killed: _ctest_glocal_agent_gtest_glocal_agent_test [AgentCore.APartialFailureDropsTheWholeUnit]'
+  102_pending_needing_ignores_links: 'killed: _ctest_glocal_environment_gtest_glocal_environment_test [WorldBook.LinkedTasksNeedOneAgentForTheWholeUnit]'
+  103_failure_candidate_by_capability_union: 'killed: _ctest_glocal_environment_gtest_glocal_environment_test [WorldBook.LinkedTasksNeedOneAgentForTheWholeUnit]'
+  104_remaining_time_without_depot: 'killed: _ctest_glocal_core_gtest_glocal_core_test [RouteTime.AnAgentAtItsOwnSpeedEndsAtTheNearestDepot]'
+  105_executor_ignores_speed: 'killed: _ctest_glocal_agent_gtest_glocal_agent_test [RouteExecutor.DrivesAtItsOwnSpeed]'
+  106_unit_through_completed_tasks: 'killed: _ctest_glocal_core_gtest_glocal_core_test [Precedence.UnitsFollowThePairsBetweenUncompletedTasks]'
+  107_unit_inserted_after_a_later_member: 'killed: _ctest_glocal_agent_gtest_glocal_agent_test [RouteExecutor.InsertsBeforeALaterLinkedTaskAlreadyInTheRoute]'
+  108_empty_plan_objective_unreported: 'killed: _ctest_glocal_planner_gtest_glocal_planner_test [GeneticPlanner.AnEmptyProblemReportsTheDriveToTheDepots]'
+  109_unrouted_task_placed_on_agent_0: 'killed: _ctest_glocal_core_gtest_glocal_core_test [Precedence.ATaskInNoRouteBreaksItsPairsAndItsPin]'
+  10_planner_called_after_success: 'killed: _ctest_glocal_agent_gtest_glocal_agent_test [Negotiator.SuccessAwardsTheHighestValueAndNeverCallsThePlanner, Negotiator.LockHeldByAnotherAgentSkipsTheTaskWithoutARequest]'
+  110_overlay_planner_section_ignored: 'killed: _ctest_glocal_planner_gtest_glocal_planner_test [GaParams.AnOverlayChangesWhatItsPlannerSectionNames]'
+  111_lone_bound_task_unchecked: 'killed: _ctest_glocal_core_gtest_glocal_core_test [PlanningProblem.ALoneTaskBoundToAnAgentThatCannotDoItIsInfeasible]'
+  112_live_mask_claims_capability_0: 'killed: _ctest_glocal_core_gtest_glocal_core_test [PlanningProblem.InfeasibleWhenNoLiveAgentHasCapabilityZero]'
+  113_replan_retry_refused: 'killed: _ctest_glocal_system_tests_rostest_planner_requests.test'
+  11_interact_state_left_open: 'killed: _ctest_glocal_agent_gtest_glocal_agent_test [Negotiator.StoppedNegotiatorStillLeavesTheInteractState]'
+  12_no_idle_during_replan: 'killed: _ctest_glocal_agent_gtest_glocal_agent_test [AgentCore.IdlesWhileReplanPendingAndWaitsForTheDeterministicPlan, AgentCore.RealTimeReplanIdlesUntilThePlanArrivesThenAdoptsIt]'
+  13_replies_from_start_position: 'killed: _ctest_glocal_agent_gtest_glocal_agent_test [AgentCore.RepliesUseWhereTheAgentIsNowAndItsRoute]'
+  14_won_task_dropped: 'killed: _ctest_glocal_agent_gtest_glocal_agent_test [AgentCore.WonTasksJoinAtTheNextTickInTaskOrder, AgentCore.NegotiatesAChainAsOneUnitAndInsertsItWhole]'
+  15_helpers_never_accept: 'killed: _ctest_glocal_system_tests_rostest_mission_failures__approach_glocal__failures_1.test'
+  16_eq5_draw_pinned_low: 'killed: _ctest_glocal_environment_gtest_glocal_environment_test [FailureInjector.DrawsSpreadOverTheWholeWindow, FailureInjector.WindowBoundsRoundInward]'
+  17_eq5_upper_bound_rounded_out: 'killed: _ctest_glocal_environment_gtest_glocal_environment_test [FailureInjector.WindowBoundsRoundInward]'
+  18_t_rp_local_repair_without_3: 'killed: _ctest_glocal_environment_gtest_glocal_environment_test [Referee.AfterALocalRepairTheNextFailureCountsFromFailurePlusLocalRepairTicks, RefereeFaults.RealFaultGoesFirstAndAnInjectedFailureDueThenFollowsAtTheNextTick]'
+  19_t_rp_replan_is_request_tick: 'killed: _ctest_glocal_environment_gtest_glocal_environment_test [Referee.AfterAGlobalReplanTheNextFailureCountsFromThePlansArrival, Referee.FailureDueDuringAPendingReplanWaitsForThePlan]'
+  20_m_d_in_seconds: 'killed: _ctest_glocal_environment_gtest_glocal_environment_test [Referee.MissionDurationIsConvertedFromSecondsToTicks]'
+  21_victim_always_first_candidate: 'killed: _ctest_glocal_environment_gtest_glocal_environment_test [FailureInjector.VictimIsAnyCandidate, Referee.VictimIsDrawnAmongAllCandidates]'
+  22_idle_agent_can_fail: 'killed: _ctest_glocal_environment_gtest_glocal_environment_test [Referee.FirstFailureTickIsEquationFiveFromTickZero, Referee.AfterALocalRepairTheNextFailureCountsFromFailurePlusLocalRepairTicks,
+    Referee.AfterAGlobalReplanTheNextFailureCountsFromThePlansArrival, ...]'
+  23_failure_during_pending_replan: 'killed: _ctest_glocal_environment_gtest_glocal_environment_test [Referee.FailureDueDuringAPendingReplanWaitsForThePlan]'
+  24_deterministic_tick_not_held: 'killed: _ctest_glocal_environment_gtest_glocal_environment_test [Referee.AfterAGlobalReplanTheNextFailureCountsFromThePlansArrival, RefereeFaults.PlannerLockGivenUpBeforeThePlanEndsTheMission]'
+  25_task_locks_never_released: 'killed: _ctest_glocal_environment_gtest_glocal_environment_test [Referee.TaskLocksLastOneTickAndAreExclusive]'
+  26_planner_lock_kept_after_plan: 'killed: _ctest_glocal_environment_gtest_glocal_environment_test [Referee.AfterAGlobalReplanTheNextFailureCountsFromThePlansArrival]'
+  27_planner_repair_credited_to_agents: 'killed: _ctest_glocal_environment_gtest_glocal_environment_test [Referee.AfterAGlobalReplanTheNextFailureCountsFromThePlansArrival]'
+  28_task_lock_not_exclusive: 'killed: _ctest_glocal_environment_gtest_glocal_environment_test [LockTable.OneNegotiatorPerTask, LockTable.ExactlyOneWinnerAmongConcurrentContenders, Referee.TaskLocksLastOneTickAndAreExclusive]'
+  29_lock_table_unsynchronised: 'killed: _ctest_glocal_environment_gtest_glocal_environment_test'
+  30_makespan_without_last_tick: 'killed: _ctest_glocal_environment_gtest_glocal_environment_test [Referee.MissionEndsAtTheLastCompletionWithoutAnotherFailure, WorldBook.FirstCompletionAndRepeatedExecutions,
+    WorldBook.MakespanBeforeAndAtTheFirstCompletion, ...]'
+  31_executions_count_first_completions: 'killed: _ctest_glocal_environment_gtest_glocal_environment_test [WorldBook.FirstCompletionAndRepeatedExecutions, MissionResult.YamlHasTheDesignFields]'
+  32_barrier_one_short: 'killed: _ctest_glocal_clock_gtest_glocal_clock_test [TickBarrier.DoesNotAdvanceWhileANotifiedAgentIsNegotiating, TickBarrier.AnAgentMayReportBeforeTheLeaderNamesIt, TickBarrier.LeavingParticipantIsNoLongerAwaited,
+    ...]'
+  33_barrier_waits_for_departed: 'killed: _ctest_glocal_clock_gtest_glocal_clock_test [TickBarrier.LeavingParticipantIsNoLongerAwaited, TickBarrier.DeadParticipantReportedGoneInAnyTick]'
+  34_clock_rate_cap_ignored: 'killed: _ctest_glocal_system_tests_rostest_clock_rate.test'
+  35_ga_swap_ignores_capability: 'killed: _ctest_glocal_planner_gtest_glocal_planner_test [Mutations.TaskSwapKeepsFeasibility, Mutations.MixedKeepsFeasibility, Mutations.ShrinkRefusesWhenOnlyTheVictimIsCapable,
+    ...]'
+  36_ga_insert_ignores_capability: 'killed: _ctest_glocal_planner_gtest_glocal_planner_test [Mutations.TaskInsertKeepsFeasibility, Mutations.MixedKeepsFeasibility, GeneticPlanner.FeasibleAndNeverWorseThanBestInitial,
+    ...]'
+  37_ga_initial_ignores_capability: 'killed: _ctest_glocal_planner_gtest_glocal_planner_test [Mutations.TaskSwapKeepsFeasibility, Mutations.TaskInsertKeepsFeasibility, Mutations.AgentGrowKeepsFeasibility,
+    ...]'
+  38_ga_swap_no_op: 'killed: _ctest_glocal_planner_gtest_glocal_planner_test [ReferenceMutations.GeneticPlannerGivesTheSeedImplementationsMakespans]'
+  39_ga_no_elitism: 'killed: _ctest_glocal_planner_gtest_glocal_planner_test [GeneticPlanner.ElitismNeverLosesTheBestPlan, ReferenceMutations.GeneticPlannerGivesTheSeedImplementationsMakespans]'
+  40_ga_tournament_picks_worse: 'killed: _ctest_glocal_planner_gtest_glocal_planner_test [GeneticPlanner.BeatsRandomFeasiblePlans, ReferenceMutations.GeneticPlannerGivesTheSeedImplementationsMakespans]'
+  41_defaults_key_optional: 'killed: _ctest_glocal_core_gtest_glocal_core_test [RunConfig.EveryKeyOfEveryDefaultsFileIsRequired]'
+  42_route_time_ignores_duration: 'killed: _ctest_glocal_core_gtest_glocal_core_test [Routes.OpenTourHandComputed, Routes.ClosedTourAddsWayHome, PlanIo.RoundTripAndMakespan]'
+  43_hung_agent_blocks_everything: 'killed: glocal_environment_watchdog'
+  44_integer_param_truncates_reals: 'killed: _ctest_glocal_ros_rostest_test_params.test'
+  45_sim_broken_helper_replies: 'killed: _ctest_glocal_sim_gtest_glocal_sim_test [Simulator.EveryTaskDoneAndEveryFailureRepairedUnderBothApproaches, Simulator.EveryApproachAndFailureKindFinishesEveryTaskWithinTheRules,
+    Simulator.AdaptiveStrategiesAtTheirExtremesBehaveAsPlannerOnlyOrAsGlocal]'
+  46_failed_agent_releases_every_lock: 'killed: _ctest_glocal_environment_gtest_glocal_environment_test [LockTable.FailedAgentReleasesItsTaskLocksOnly]'
+  47_notices_on_the_main_spinner: 'killed: glocal_environment_watchdog'
+  48_crash_not_detected: 'killed: glocal_fault_agent_crash_mid_route_glocal'
+  49_hang_not_detected: 'killed: glocal_fault_agent_hang_glocal'
+  50_dead_agent_still_awaited: 'killed: _ctest_glocal_environment_gtest_glocal_environment_test [RefereeFaults.CrashedAgentIsNoLongerAwaitedAndItsTasksAreAnnouncedAtTheNextClosedTick, RefereeFaults.CompletedTasksAreNotRepairedAndADeadAgentsStateOfTheTickIsDropped,
+    RefereeFaults.RealFaultDuringAPendingReplanWaitsForThePlanAndOneTickMore, ...]'
+  51_orphans_only_from_the_dead_agent: 'killed: _ctest_glocal_environment_gtest_glocal_environment_test [RefereeFaults.CrashedAgentIsNoLongerAwaitedAndItsTasksAreAnnouncedAtTheNextClosedTick, RefereeFaults.CompletedTasksAreNotRepairedAndADeadAgentsStateOfTheTickIsDropped,
+    RefereeAgents.TickZeroIsAnAllocationRoundOverEveryTaskAndNoFailureIsDrawnBeforeItIsInPlace, ...]'
+  52_dead_agent_keeps_task_locks: 'killed: _ctest_glocal_environment_gtest_glocal_environment_test [RefereeFaults.CrashedAgentIsNoLongerAwaitedAndItsTasksAreAnnouncedAtTheNextClosedTick]'
+  53_clock_keeps_waiting_for_the_dead: 'killed: glocal_fault_negotiator_crash_mid_negotiation'
+  54_leaving_only_in_its_tick: 'killed: _ctest_glocal_clock_gtest_glocal_clock_test [TickBarrier.DeadParticipantReportedGoneInAnyTick]'
+  55_restarted_planner_not_noticed: 'killed: glocal_fault_planner_crash_during_replan'
+  56_respawned_planner_waits_for_a_newer_world: 'killed: glocal_fault_planner_crash_during_replan'
+  57_replan_never_retried: 'killed: _ctest_glocal_core_gtest_glocal_core_test [ReplanRetry.FailedFirstRequestIsRetriedWithoutWaiting, ReplanRetry.PlannerLostAfterAcceptingIsAskedAgain, ReplanRetry.GivesUpAfterTheLastRetry,
+    ...]'
+  58_replies_not_deduplicated: 'killed: _ctest_glocal_agent_gtest_glocal_agent_test [ReplyCollector.ASecondReplyOfTheSameResponderReplacesItsFirst]'
+  59_help_request_not_resent: 'killed: _ctest_glocal_agent_gtest_glocal_agent_test [ReplyCollector.LostRequestIsSentAgainUntilTheRepliesAreIn]'
+  60_state_not_resent: 'killed: glocal_fault_message_loss_5_percent_glocal'
+  61_world_state_not_resent: 'killed: glocal_fault_message_loss_5_percent_glocal'
+  62_non_scalar_key_escapes: 'killed: glocal_fuzz_readers'
+  63_real_fault_during_pending_replan: 'killed: _ctest_glocal_environment_gtest_glocal_environment_test [RefereeFaults.RealFaultDuringAPendingReplanWaitsForThePlanAndOneTickMore]'
+  64_task_nobody_can_do_not_aborted: 'killed: _ctest_glocal_environment_gtest_glocal_environment_test [RefereeFaults.ATaskNoSurvivorCanDoEndsTheMissionWithTheReason]'
+  65_partial_victim_keeps_lost_tasks: 'killed: _ctest_glocal_agent_gtest_glocal_agent_test [AgentCore.APartialFailureDropsTheWholeUnit, PartialFailure.TheAgentDropsTheTasksItCanNoLongerDoAndKeepsTheRest,
+    PartialFailure.AnAgentNeverToldOfItsLossLearnsItFromTheWorldState]'
+  66_partial_takes_an_unshared_capability: 'killed: _ctest_glocal_environment_gtest_glocal_environment_test [RefereePartial.APartialFailureTakesTheOnlyCapabilityAnotherLiveAgentAlsoHas, RefereePartial.TheOutcomeNamesTheLostCapabilityAndTheTasksThatNeedIt,
+    RefereePartial.PartialWaitsWhileNoCapabilityCanGoAndMixedFallsBackToAFullFailure, ...]'
+  67_partial_victim_breaks: 'killed: _ctest_glocal_environment_gtest_glocal_environment_test [RefereePartial.APartialFailureTakesTheOnlyCapabilityAnotherLiveAgentAlsoHas]'
+  68_agents_fall_back_to_the_planner: 'killed: _ctest_glocal_agent_gtest_glocal_agent_test [Negotiator.WithoutPlannerFallbackAFailedNegotiationLeavesTheTaskUnplaced]'
+  69_strategy_ignored: 'killed: _ctest_glocal_agent_gtest_glocal_agent_test [Negotiator.AStrategyThatSaysPlannerSkipsTheNegotiationAndCallsThePlannerAtOnce]'
+  70_allocation_round_misses_a_task: 'killed: _ctest_glocal_environment_gtest_glocal_environment_test [RefereeAgents.TickZeroIsAnAllocationRoundOverEveryTaskAndNoFailureIsDrawnBeforeItIsInPlace]'
+  71_first_failure_drawn_before_allocation: 'killed: _ctest_glocal_environment_gtest_glocal_environment_test [RefereeAgents.TickZeroIsAnAllocationRoundOverEveryTaskAndNoFailureIsDrawnBeforeItIsInPlace]'
+  72_forecast_appends_won_tasks: 'killed: _ctest_glocal_agent_gtest_glocal_agent_test [RepairForecast.FullFailureRoundWinnersRoutesAndEstimates]'
+  73_latency_ignores_replan_cost: 'killed: _ctest_glocal_agent_gtest_glocal_agent_test [RepairStrategy.EachRuleAtItsThreshold, RepairStrategy.TheRunsStrategyFromItsParameters]'
+  74_seeded_model_lets_every_reply_through: 'killed: _ctest_glocal_agent_gtest_glocal_agent_test [Negotiator.FirstSeededDecidesOnTheRepliesItsModelLetsThroughTheFirstCheck, SeededReplies.TheFirstCheckFindsWhatHadArrivedAndNothingDependsOnArrivalOrder,
+    SeededReplies.DelaysAreUniformOverTheirRange]'
+  75_seeded_own_reply_always_seen: 'killed: _ctest_glocal_agent_gtest_glocal_agent_test [Negotiator.FirstSeededDecidesOnTheRepliesItsModelLetsThroughTheFirstCheck]'
+  76_failure_kind_not_recorded: 'killed: _ctest_glocal_environment_gtest_glocal_environment_test [MissionResult.YamlHasTheDesignFields]'
+  77_failed_link_never_remade: 'killed: _ctest_glocal_system_tests_rostest_relink.test'
+  78_relink_on_first_shortfall: 'killed: _ctest_glocal_core_gtest_glocal_core_test [RelinkRule.ShortInTwoChecksInARowIsRemade, RelinkRule.ShortOnceThenWholeIsNotRemade, RelinkRule.StartsOverAfterRemaking]'
+  79_failed_agent_not_marked: 'killed: _ctest_glocal_viz_gtest_glocal_viz_test [MissionView.WorldStateShowsRoutesDoneTasksFailuresAndThePlanner]'
+  80_work_starts_with_travel: 'killed: _ctest_glocal_environment_gtest_glocal_environment_test [WorldBook.EachCompletionKnowsWhenItsTravelAndItsWorkStarted]'
+  81_reply_routed_to_responder: 'killed: _ctest_glocal_system_tests_rostest_local_repair.test'
+  82_name_index_trusts_stale_hit: 'killed: _ctest_glocal_core_gtest_glocal_core_test [NameIndex.FollowsEditsMadeAfterALookUp]'
+  83_machines_file_ignored: 'killed: glocal_multi_machine'
+  84_tick_before_its_world_state: 'killed: _ctest_glocal_agent_gtest_glocal_agent_test [TickRunnable.ATickWaitsForTheWorldStateOfTheTickBefore]'
+  85_negotiators_not_awaited: 'killed: _ctest_glocal_system_tests_rostest_local_repair.test'
+  86_precede_read_backwards: 'killed: _ctest_glocal_core_gtest_glocal_core_test [Ectsp.ReadsTheTablesAsAMission, Ectsp.ObjectiveMatchesAHandComputation, Ectsp.InstanceZeroOptimumByExhaustiveSearch]'
+  87_depot_not_nearest: 'killed: _ctest_glocal_core_gtest_glocal_core_test [RouteTime.AnAgentAtItsOwnSpeedEndsAtTheNearestDepot, Ectsp.ObjectiveMatchesAHandComputation]'
+  88_precedence_cycle_accepted: 'killed: _ctest_glocal_core_gtest_glocal_core_test [Ectsp.MalformedTablesNameFileAndLine, MissionExtensions.BadPrecedenceAndWeightsAreRejected]'
+  89_repair_keeps_order: 'killed: _ctest_glocal_planner_gtest_glocal_planner_test [GeneticPlanner.BothModesKeepPrecedenceAndReportTheObjective, PrecedenceRepair.SwapsAPairThatIsOutOfOrderInItsSlots, PrecedenceRepair.LeavesGenesThatKeepEveryPairAlone,
+    ...]'
+  90_group_pin_ignored: 'killed: _ctest_glocal_planner_gtest_glocal_planner_test [GeneticPlanner.BothModesKeepPrecedenceAndReportTheObjective, EnhancedSearch.EveryMoveKeepsPrecedencePinsAndCapabilities]'
+  91_enhanced_slot_ignores_predecessors: 'killed: _ctest_glocal_planner_gtest_glocal_planner_test [GeneticPlanner.BothModesKeepPrecedenceAndReportTheObjective, EnhancedSearch.EveryMoveKeepsPrecedencePinsAndCapabilities]'
+  92_two_opt_reverses_linked: 'killed: _ctest_glocal_planner_gtest_glocal_planner_test [GeneticPlanner.BothModesKeepPrecedenceAndReportTheObjective, EnhancedSearch.EveryMoveKeepsPrecedencePinsAndCapabilities]'
+  93_evaluator_ignores_depots: 'killed: _ctest_glocal_planner_gtest_glocal_planner_test [Evaluator.EqualsCoreMakespan, Evaluator.ObjectiveWithDepotsWeightsAndSpeedsMatchesTheReference, GeneticPlanner.BothModesKeepPrecedenceAndReportTheObjective,
+    ...]'
+  94_objective_ignores_sum: 'killed: _ctest_glocal_planner_gtest_glocal_planner_test [Evaluator.HandWorkedObjective, GeneticPlanner.AnEmptyProblemReportsTheDriveToTheDepots]'
+  95_replan_forgets_fixed_predecessor: 'killed: _ctest_glocal_core_gtest_glocal_core_test [PlanningProblem.ASuccessorOfATaskInProgressIsBoundToItsAgent, PlanningProblem.AGroupNoLiveAgentCanDoIsInfeasible,
+    PlanningProblem.ALoneTaskBoundToAnAgentThatCannotDoItIsInfeasible]'
+  96_depot_drive_skipped: 'killed: _ctest_glocal_agent_gtest_glocal_agent_test [AgentCore.DrivesToItsDepotAfterItsLastTaskButNotDuringAReplan]'
+  97_chain_negotiated_task_by_task: 'killed: _ctest_glocal_agent_gtest_glocal_agent_test [AgentCore.NegotiatesAChainAsOneUnitAndInsertsItWhole, AgentCore.UnwillingWithoutEveryCapabilityOfTheUnit, AgentCore.APartialFailureDropsTheWholeUnit]'
+  98_unit_inserted_out_of_order: 'killed: _ctest_glocal_agent_gtest_glocal_agent_test [AgentCore.NegotiatesAChainAsOneUnitAndInsertsItWhole]'
+  99_makespan_ignores_arrival: 'killed: _ctest_glocal_environment_gtest_glocal_environment_test [WorldBook.WithDepotsTheMissionEndsWhenEveryLiveAgentIsThere]'
