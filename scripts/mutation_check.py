@@ -135,8 +135,11 @@ def bounded_selection(mutants, args, record):
         origin = "since %s" % since[:12]
     commit = args.commit or selection.git(ROOT, "rev-parse", "HEAD").strip()
     seconds = {k: float(v) for k, v in (record.get("seconds") or {}).items()}
-    # The scratch build and the unmutated test run come out of the budget first.
-    overhead = float(record.get("overhead_s", 120.0))
+    # The scratch build and (unless the caller vouches for it) the unmutated test run come out of
+    # the budget first.
+    overhead = float(record.get("build_s", 120.0))
+    if not args.assume_baseline:
+        overhead += float(record.get("baseline_s", record.get("overhead_s", 300.0)))
     picked, sample = selection.select(mutants, changed, tests_files(), commit, seconds,
                                       args.budget_s - overhead)
     print("mutation_check: %d files changed %s; %d mutants follow them, %d sampled from %s (budget %.0f s, "
@@ -172,6 +175,8 @@ def try_mutant(m, args, log):
 
 
 def prepare_scratch(args, tests, log):
+    """Copies, configures and builds the scratch tree, then runs `tests` unmutated (unless
+    --assume-baseline); returns (seconds of the build, seconds of the unmutated run)."""
     started = time.time()
     args.lock = workspace.lock(args.scratch)
     if os.path.realpath(args.scratch).startswith(os.path.realpath(ROOT) + os.sep):
@@ -184,9 +189,10 @@ def prepare_scratch(args, tests, log):
     if not ok:
         print(out[-3000:])
         raise SystemExit("mutation_check: the unmutated workspace does not build")
-    print("mutation_check: scratch tree built in %.0f s" % (time.time() - started), flush=True)
+    built = time.time() - started
+    print("mutation_check: scratch tree built in %.0f s" % built, flush=True)
     if args.assume_baseline:
-        return
+        return built, 0.0
     # A mutant only counts as killed if its tests pass without it.
     ran, failed, out = workspace.ctest(args.scratch, tests, args.test_timeout)
     log.write(out)
@@ -195,6 +201,7 @@ def prepare_scratch(args, tests, log):
         raise SystemExit("mutation_check: without any mutant these tests already fail: %s" % ", ".join(failed or tests))
     print("mutation_check: the %d tests the mutants name pass unmutated (%.0f s)" % (len(ran), time.time() - started),
           flush=True)
+    return built, time.time() - started - built
 
 
 def tree_is_clean():
@@ -202,14 +209,15 @@ def tree_is_clean():
     return all(line[3:] == os.path.relpath(RECORD, ROOT) for line in status)
 
 
-def write_record(rows, minutes, overhead_s):
+def write_record(commit, rows, minutes, build_s, baseline_s):
     doc = {
-        "commit": selection.git(ROOT, "rev-parse", "HEAD").strip(),
+        "commit": commit,
         "date": datetime.date.today().isoformat(),
         "mutants": len(rows),
         "killed": sum(r[1] == "killed" for r in rows),
         "minutes": round(minutes, 1),
-        "overhead_s": round(overhead_s),
+        "build_s": round(build_s),        # copy, configure and build of the scratch tree
+        "baseline_s": round(baseline_s),  # the named tests, unmutated
         "seconds": {m["name"]: round(secs, 1) for m, _, _, secs in rows},
         "results": {m["name"]: "%s: %s" % (status, why) for m, status, why, _ in rows},
     }
@@ -296,10 +304,12 @@ def main(argv=None):
         raise SystemExit("mutation_check: no mutant selected")
 
     started = time.time()
+    # What is checked is the tree as it is now: the commit to record, if it is clean.
+    commit = selection.git(ROOT, "rev-parse", "HEAD").strip()
+    clean = tree_is_clean()
     log = open(args.log, "w") if args.log else open(os.devnull, "w")
     print("mutation_check: %d mutants; scratch tree %s" % (len(mutants), args.scratch), flush=True)
-    prepare_scratch(args, sorted({t for m in mutants for t in m["tests"]}), log)
-    overhead = time.time() - started
+    build_s, baseline_s = prepare_scratch(args, sorted({t for m in mutants for t in m["tests"]}), log)
 
     rows = []
     for k, m in enumerate(mutants, 1):
@@ -317,8 +327,8 @@ def main(argv=None):
     print("\nmutation_check: %d of %d mutants killed, %d survived, %d broken (%.1f min)" % (
         killed, len(rows), sum(r[1] == "survived" for r in rows), sum(r[1] == "broken" for r in rows), minutes))
     if full and killed == len(rows):
-        if tree_is_clean():
-            write_record(rows, minutes, overhead)
+        if clean:
+            write_record(commit, rows, minutes, build_s, baseline_s)
             print("mutation_check: recorded the full check in %s: commit it" % os.path.relpath(RECORD, ROOT))
         else:
             print("mutation_check: the tree has uncommitted changes: the full check is not recorded")
