@@ -18,6 +18,8 @@ import os
 import random
 import re
 
+from .manifest import occurrences
+
 REL_FLIPS = {"<": "<=", "<=": "<", ">": ">=", ">=": ">", "==": "!=", "!=": "=="}
 REL = re.compile(r"(?<=\s)(<=|>=|==|!=|<|>)(?=\s)")
 INT = re.compile(r"(?<![\w.'])(?<![pPeE][+-])(\d+)(?![\w.'])")
@@ -161,14 +163,6 @@ def unique_window(lines, i):
                 return lo, hi
     return 0, len(lines)
 
-
-def occurrences(content, anchor):
-    hay, needle = "\n" + content, "\n" + anchor
-    count, at = 0, hay.find(needle)
-    while at != -1:
-        count += 1
-        at = hay.find(needle, at + 1)
-    return count
 
 
 def ordered(cands, seed):

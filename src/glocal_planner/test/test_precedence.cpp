@@ -153,10 +153,10 @@ TEST(Evaluator, ObjectiveWithDepotsWeightsAndSpeedsMatchesTheReference) {
   }
 }
 
-// A hand-worked objective: one agent at (0, 0) with speed 2 (v_max 10), one task at (6, 8) of 1 s,
-// depots at (6, 0) and (100, 100); sum weight 0.5, and a second, idle agent at (0, 3) whose way to
-// the nearest depot, (6, 0), is sqrt(45) m at v_max.
-TEST(Evaluator, HandWorkedObjective) {
+namespace {
+// Two agents, (0, 0) at 2 m/s and (0, 3) at v_max 10 m/s; depots at (6, 0) and (100, 100); sum
+// weight 0.5; no task.
+glocal::PlanningProblem twoAgentsTwoDepots() {
   glocal::PlanningProblem p;
   p.v_max = 10.0;
   p.depots = {{6.0, 0.0}, {100.0, 100.0}};
@@ -169,6 +169,15 @@ TEST(Evaluator, HandWorkedObjective) {
     agent.speed = a == 0 ? 2.0 : 0.0;
     p.agents.push_back(agent);
   }
+  return p;
+}
+}  // namespace
+
+// A hand-worked objective: one agent at (0, 0) with speed 2 (v_max 10), one task at (6, 8) of 1 s,
+// depots at (6, 0) and (100, 100); sum weight 0.5, and a second, idle agent at (0, 3) whose way to
+// the nearest depot, (6, 0), is sqrt(45) m at v_max.
+TEST(Evaluator, HandWorkedObjective) {
+  glocal::PlanningProblem p = twoAgentsTwoDepots();
   glocal::PlanningTask task;
   task.capability = 0;
   task.position = {6.0, 8.0};
@@ -184,18 +193,7 @@ TEST(Evaluator, HandWorkedObjective) {
 // drive to their nearest depot, and the result reports what that costs. Agent 0 at (0, 0), speed
 // 2 m/s: 6 m to (6, 0) = 3 s; agent 1 at (0, 3) at v_max 10 m/s: sqrt(45) / 10 s; sum weight 0.5.
 TEST(GeneticPlanner, AnEmptyProblemReportsTheDriveToTheDepots) {
-  glocal::PlanningProblem p;
-  p.v_max = 10.0;
-  p.depots = {{6.0, 0.0}, {100.0, 100.0}};
-  p.sum_weight = 0.5;
-  for (int a = 0; a < 2; ++a) {
-    glocal::PlanningAgent agent;
-    agent.mission_index = a;
-    agent.capabilities = 1;
-    agent.start = agent.home = {0.0, 3.0 * a};
-    agent.speed = a == 0 ? 2.0 : 0.0;
-    p.agents.push_back(agent);
-  }
+  const glocal::PlanningProblem p = twoAgentsTwoDepots();
   const double idle = std::sqrt(45.0) / 10.0;
   for (const char* mode : {"paper", "enhanced"}) {
     GaParams params;
