@@ -5,6 +5,7 @@ import fcntl
 import json
 import os
 import re
+import shlex
 import shutil
 import subprocess
 
@@ -90,19 +91,41 @@ def test_commands(build_dir):
 
 def files_of_test(root, command):
     """The repository files a ctest entry runs: the files its command names inside the repository
-    (a .test file, a script, a launch file) and, for a gtest binary devel/lib/PKG/BIN, the folder
-    src/PKG/test/ (its sources). Paths are relative to `root`, folders end in '/'."""
+    (a .test file, a script, a launch file; catkin quotes a test's own command as one word), for a
+    gtest binary devel/lib/PKG/*_test the folder src/PKG/test/ (its sources), and for a .test file
+    the scripts it starts from this repository's test package and the files it includes. Paths
+    are relative to `root`, folders end in '/'."""
     files = set()
     for word in command:
-        for part in word.split("="):
-            m = re.search(r"/lib/(glocal_\w+)/[^/]*_test$", part)
-            if m and os.path.isdir(os.path.join(root, "src", m.group(1), "test")):
-                files.add("src/%s/test/" % m.group(1))
-            path = os.path.realpath(part) if os.path.isabs(part) else None
-            if path and path.startswith(root + os.sep) and os.path.isfile(path):
-                files.add(os.path.relpath(path, root))
+        for token in shlex.split(word):
+            for part in token.split("="):
+                m = re.search(r"/lib/(glocal_\w+)/[^/]*_test$", part)
+                if m and os.path.isdir(os.path.join(root, "src", m.group(1), "test")):
+                    files.add("src/%s/test/" % m.group(1))
+                path = os.path.realpath(part) if os.path.isabs(part) else None
+                rel = os.path.relpath(path, root) if path and path.startswith(root + os.sep) else None
+                if rel and os.path.isfile(path) and not rel.startswith(("build", "devel")):  # not the build's own
+                    files.add(rel)
+                    if path.endswith(".test"):
+                        files |= files_of_rostest(root, path)
     return files
 
+
+def files_of_rostest(root, path):
+    """What a .test file starts or includes: <test>/<node> types of the test package found in
+    test/scripts/, and `$(dirname)/...` files."""
+    with open(path) as f:
+        text = f.read()
+    files = set()
+    for script in re.findall(r'type="([^"]+)"', text):
+        candidate = os.path.join(root, "test", "scripts", script)
+        if os.path.isfile(candidate):
+            files.add(os.path.relpath(candidate, root))
+    for included in re.findall(r'"\$\(dirname\)/([^"]+)"', text):
+        candidate = os.path.realpath(os.path.join(os.path.dirname(path), included))
+        if candidate.startswith(root + os.sep) and os.path.isfile(candidate):
+            files.add(os.path.relpath(candidate, root))
+    return files
 
 def lock(scratch):
     """Holds the scratch tree for this process (a second check in the same tree would build over

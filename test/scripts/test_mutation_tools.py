@@ -148,6 +148,40 @@ class Selection(unittest.TestCase):
         self.assertEqual(re.findall(r"^sampled", out, re.M), [])  # no time left for a sample
 
 
+class FilesOfTests(unittest.TestCase):
+    """What a change to a test's own files selects, read from this tree's real ctest entries."""
+
+    @classmethod
+    def setUpClass(cls):
+        from mutation import workspace
+        cls.files = {n: workspace.files_of_test(ROOT, c) for n, c in workspace.test_commands(os.path.join(ROOT, "build")).items()}
+
+    def test_a_gtest_is_its_package_test_folder(self):
+        self.assertEqual(self.files["_ctest_glocal_planner_gtest_glocal_planner_test"], {"src/glocal_planner/test/"})
+
+    def test_a_rostest_is_its_test_file_its_scripts_and_what_it_includes(self):
+        files = self.files["_ctest_glocal_system_tests_rostest_mission_failures__approach_glocal__failures_2.test"]
+        self.assertEqual(files, {"test/mission_failures.test", "test/scripts/mission_checker.py", "launch/benchmark.launch"})
+        self.assertIn("test/scripts/lock_tester.py", self.files["_ctest_glocal_system_tests_rostest_locks.test"])
+
+    def test_a_script_test_is_its_script_and_arguments(self):
+        self.assertEqual(self.files["glocal_fault_agent_hang_glocal"], {"test/scripts/test_faults.py", "launch/benchmark.launch"})
+
+    def test_a_changed_gtest_source_selects_the_mutants_it_must_kill(self):
+        rc, out = check("--budget-s", "1", "--select", "--changed", "src/glocal_planner/test/test_precedence.cpp")
+        self.assertEqual(rc, 0, out)
+        picked = set(re.findall(r"^changed  (\S+)$", out, re.M))
+        folder = os.path.join(ROOT, "test", "mutants")
+        expected = set()
+        for f in os.listdir(folder):
+            if re.match(r"\d+_\w+\.yaml$", f):
+                with open(os.path.join(folder, f)) as text:
+                    if "_ctest_glocal_planner_gtest_glocal_planner_test" in text.read():
+                        expected.add(f[:-len(".yaml")])
+        self.assertGreaterEqual(len(expected), 10)
+        self.assertEqual(picked, expected)
+
+
 class Generator(unittest.TestCase):
     SNIPPET = [
         'int f(int a, int b) {\n',
