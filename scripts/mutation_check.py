@@ -144,7 +144,7 @@ def bounded_selection(mutants, args, record):
                                       args.budget_s - overhead)
     print("mutation_check: %d files changed %s; %d mutants follow them, %d sampled from %s (budget %.0f s, "
           "estimated %.0f s)" % (len(changed), origin, len(picked), len(sample), commit[:12], args.budget_s, overhead +
-                                 sum(seconds.get(m["name"], selection.DEFAULT_SECONDS) for m in picked + sample)),
+                                 selection.estimate(picked + sample, seconds)),
           flush=True)
     return picked, sample
 
@@ -258,10 +258,8 @@ def generated_sweep(args, hand_mutants):
     first = {i: r for i, r in sweep.read_results(args.results, first=True).items() if r["file"] in files}
     counts = sweep.report(results, first, equivalent,
                           os.path.join(os.path.dirname(args.results), "report.md"), args.seed)
-    killed, judged = counts["killed"], counts["killed"] + counts["survived"]
     print("mutation_check --generate: %d killed, %d survived, %d equivalent, %d stillborn: score %s" % (
-        killed, counts["survived"], counts["equivalent"], counts["stillborn"],
-        "%.1f %%" % (100.0 * killed / judged) if judged else "-"))
+        counts["killed"], counts["survived"], counts["equivalent"], counts["stillborn"], sweep.percent(counts)))
     return 0
 
 

@@ -60,16 +60,21 @@ def sample_order(mutants, commit):
     return sorted(mutants, key=lambda m: hashlib.sha256((commit + ":" + m["name"]).encode()).hexdigest())
 
 
+def estimate(mutants, seconds):
+    """Seconds the mutants took in the last full check (DEFAULT_SECONDS for one it did not time)."""
+    return sum(seconds.get(m["name"], DEFAULT_SECONDS) for m in mutants)
+
+
 def select(mutants, changed, tests_files, commit, seconds, budget_s):
     """Returns (changed_mutants, sampled_mutants). `seconds` maps a mutant's name to what it took in
     the last full check; the sample takes mutants in the commit's order while their estimates fit
     in what the changed mutants leave of `budget_s` (a mutant that does not fit is passed over and
     the next tried, so the budget fills)."""
     picked = [m for m in mutants if touches(files_of(m, tests_files), changed)]
-    left = budget_s - sum(seconds.get(m["name"], DEFAULT_SECONDS) for m in picked)
+    left = budget_s - estimate(picked, seconds)
     sample = []
     for m in sample_order([m for m in mutants if m not in picked], commit):
-        cost = seconds.get(m["name"], DEFAULT_SECONDS)
+        cost = estimate([m], seconds)
         if cost <= left:
             sample.append(m)
             left -= cost

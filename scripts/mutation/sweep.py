@@ -98,10 +98,10 @@ def part_of(rel):
     return "nodes" if any(fnmatch.fnmatch(rel, p) for p in CORE_NODES) else "core libraries"
 
 
-def score(rows):
-    killed = sum(r["status"] == "killed" for r in rows)
-    judged = sum(r["status"] in ("killed", "survived") for r in rows)
-    return killed, judged
+def percent(counts):
+    """The score, killed / (killed + survived), of a Counter of statuses, as text."""
+    judged = counts["killed"] + counts["survived"]
+    return "%.1f %%" % (100.0 * counts["killed"] / judged) if judged else "-"
 
 
 def judged(results, equivalent):
@@ -136,8 +136,7 @@ def report(results, first_results, equivalent, path, seed):
         return groups
 
     def pct(rs):
-        killed, total = score(rs)
-        return "%.1f %%" % (100.0 * killed / total) if total else "-"
+        return percent(collections.Counter(r["status"] for r in rs))
 
     now, then = grouped(rows), grouped(before)
     order = ["core libraries", "nodes"] + sorted(k for k in now if k not in ("core libraries", "nodes", "all")) + ["all"]

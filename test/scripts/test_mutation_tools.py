@@ -26,6 +26,19 @@ def check(*args):
     return r.returncode, r.stdout
 
 
+def manifests_containing(text):
+    """The names of the manifest's mutants whose file holds `text`, read as plain text (the oracle
+    the tool's own YAML reading is checked against)."""
+    folder = os.path.join(ROOT, "test", "mutants")
+    names = []
+    for f in sorted(os.listdir(folder)):
+        if re.match(r"\d+_\w+\.yaml$", f):
+            with open(os.path.join(folder, f)) as mutant:
+                if text in mutant.read():
+                    names.append(f[:-len(".yaml")])
+    return names
+
+
 def fake(name, file, tests=("_gtest_x",), test_files=()):
     return {"name": name, "manifest": "test/mutants/%s.yaml" % name, "tests": list(tests), "test_files": list(test_files),
             "edits": [{"file": file, "anchor": "a\n", "replacement": "b\n"}]}
@@ -35,7 +48,7 @@ class Manifest(unittest.TestCase):
     def test_every_mutant_applies_to_the_tree(self):
         rc, out = check("--stale")
         self.assertEqual(rc, 0, out)
-        count = len([f for f in os.listdir(os.path.join(ROOT, "test", "mutants")) if re.match(r"\d+_\w+\.yaml$", f)])
+        count = len(manifests_containing(""))
         self.assertIn("the %d mutants" % count, out)
 
     def copy_mutant(self, tmp, name, anchor_edit):
@@ -134,13 +147,7 @@ class Selection(unittest.TestCase):
 
     def test_the_cli_lists_what_a_changed_file_selects(self):
         # The oracle: the manifest files that name willingness.cpp, read as plain text.
-        folder = os.path.join(ROOT, "test", "mutants")
-        expected = []
-        for f in sorted(os.listdir(folder)):
-            if re.match(r"\d+_\w+\.yaml$", f):
-                with open(os.path.join(folder, f)) as text:
-                    if "file: %s\n" % WILLINGNESS in text.read():
-                        expected.append(f[:-len(".yaml")])
+        expected = manifests_containing("file: %s\n" % WILLINGNESS)
         self.assertGreaterEqual(len(expected), 5)
         rc, out = check("--budget-s", "1", "--select", "--changed", WILLINGNESS)
         self.assertEqual(rc, 0, out)
@@ -171,15 +178,9 @@ class FilesOfTests(unittest.TestCase):
         rc, out = check("--budget-s", "1", "--select", "--changed", "src/glocal_planner/test/test_precedence.cpp")
         self.assertEqual(rc, 0, out)
         picked = set(re.findall(r"^changed  (\S+)$", out, re.M))
-        folder = os.path.join(ROOT, "test", "mutants")
-        expected = set()
-        for f in os.listdir(folder):
-            if re.match(r"\d+_\w+\.yaml$", f):
-                with open(os.path.join(folder, f)) as text:
-                    if "_ctest_glocal_planner_gtest_glocal_planner_test" in text.read():
-                        expected.add(f[:-len(".yaml")])
+        expected = manifests_containing("_ctest_glocal_planner_gtest_glocal_planner_test")
         self.assertGreaterEqual(len(expected), 10)
-        self.assertEqual(picked, expected)
+        self.assertEqual(picked, set(expected))
 
 
 class Generator(unittest.TestCase):
