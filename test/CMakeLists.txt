@@ -36,6 +36,7 @@ if(CATKIN_ENABLE_TESTING)
   add_rostest(clock_barrier.test)
   add_rostest(relink.test)
   add_rostest(viz.test)
+  add_rostest(viz_negotiation.test)
   add_rostest(clock_rate.test)
   # Bad input must end roslaunch with a non-zero exit (plain script: it runs roslaunch itself).
   add_test(NAME glocal_launch_rejects_bad_input

@@ -21,6 +21,7 @@ add_library(${PROJECT_NAME}
   src/agent_core.cpp
   src/agent_state_machine.cpp
   src/negotiator.cpp
+  src/plan_watch.cpp
   src/repair_forecast.cpp
   src/repair_strategy.cpp
   src/reply_collector.cpp
@@ -44,6 +45,7 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(${PROJECT_NAME}_test
     test/test_agent_core.cpp
     test/test_negotiator.cpp
+    test/test_plan_watch.cpp
     test/test_precedence_execution.cpp
     test/test_research.cpp
     test/test_reply_collector.cpp

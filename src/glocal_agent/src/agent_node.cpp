@@ -125,6 +125,7 @@ AgentNode::~AgentNode() {
     stopping_ = true;
   }
   job_cv_.notify_all();
+  plan_watch_.stop();
   negotiator_->replies().stop();
   if (worker_.joinable()) worker_.join();
 }
@@ -199,12 +200,7 @@ void AgentNode::onPlan(const glocal_msgs::Plan& msg) {
     std::lock_guard<std::mutex> lock(core_mutex_);
     core_->offerPlan(std::move(plan));
   }
-  {
-    std::lock_guard<std::mutex> lock(job_mutex_);
-    if (msg.plan_id > 0) served_request_tick_ = std::max<long long>(served_request_tick_, msg.requested_tick);
-    else ++planner_starts_;
-    job_cv_.notify_all();
-  }
+  plan_watch_.planSeen(msg.plan_id, msg.requested_tick);
   plan_seen_ = true;
   if (waiting_tick_) {
     const std::uint32_t t = *waiting_tick_;

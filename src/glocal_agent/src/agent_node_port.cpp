@@ -105,11 +105,7 @@ bool AgentNode::requestReplan(std::uint32_t tick) {
   replan.request.requester = params_.agent;
   replan.request.tick = tick;
   // A fresh connection each time: the planner may have died and respawned since the last call.
-  int starts = 0;
-  {
-    std::lock_guard<std::mutex> lock(job_mutex_);
-    starts = planner_starts_;
-  }
+  const int starts = plan_watch_.plannerStarts();
   const glocal_ros::CallResult r = glocal_ros::callWithTimeout(nh_, "request_replan", replan, params_.reply_timeout_s);
   if (r != glocal_ros::CallResult::Ok || !replan.response.accepted) {
     ROS_ERROR("%s: re-plan request at tick %u %s%s", params_.agent.c_str(), tick,
@@ -117,43 +113,22 @@ bool AgentNode::requestReplan(std::uint32_t tick) {
               replan.response.message.c_str());
     return false;
   }
-  std::lock_guard<std::mutex> lock(job_mutex_);
-  planner_starts_at_request_ = starts;
+  plan_watch_.requestAccepted(starts);
   return true;
 }
 
 bool AgentNode::awaitPlan(std::uint32_t tick, double timeout_s) {
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
   const std::string service = nh_.resolveName("request_replan");
-  std::unique_lock<std::mutex> lock(job_mutex_);
-  for (;;) {
-    if (stopping_) return false;
-    if (served_request_tick_ >= static_cast<long long>(tick)) return true;
-    if (planner_starts_ != planner_starts_at_request_) {
-      ROS_WARN("%s: the planner restarted while re-plan %u was pending", params_.agent.c_str(), tick);
-      return false;
-    }
-    if (std::chrono::steady_clock::now() >= deadline) return false;
-    // Check twice a second that the planner is still there: a dead one is asked again at once.
-    job_cv_.wait_for(lock, std::chrono::milliseconds(500));
-    if (served_request_tick_ >= static_cast<long long>(tick) || stopping_ || planner_starts_ != planner_starts_at_request_) {
-      continue;
-    }
-    lock.unlock();
-    const bool planner_up = ros::service::exists(service, false);
-    lock.lock();
-    if (!planner_up && served_request_tick_ < static_cast<long long>(tick)) {
-      ROS_WARN("%s: the planner is gone while re-plan %u is pending", params_.agent.c_str(), tick);
-      return false;
-    }
+  // Twice a second without news, check that the planner is still there: a dead one is asked again at once.
+  const PlanWatch::Outcome outcome =
+      plan_watch_.await(tick, timeout_s, 0.5, [&service] { return ros::service::exists(service, false); });
+  if (outcome == PlanWatch::Outcome::PlannerRestarted || outcome == PlanWatch::Outcome::PlannerGone) {
+    ROS_WARN("%s: %s while re-plan %u was pending", params_.agent.c_str(), name(outcome), tick);
   }
+  return outcome == PlanWatch::Outcome::Served;
 }
 
-bool AgentNode::pause(double seconds) {
-  std::unique_lock<std::mutex> lock(job_mutex_);
-  job_cv_.wait_for(lock, std::chrono::duration<double>(seconds), [&] { return stopping_; });
-  return !stopping_;
-}
+bool AgentNode::pause(double seconds) { return plan_watch_.pause(seconds); }
 
 void AgentNode::releasePlanner() {
   glocal_msgs::LockPlanner call;

@@ -27,6 +27,7 @@
 
 #include "glocal_agent/agent_core.h"
 #include "glocal_agent/negotiator.h"
+#include "glocal_agent/plan_watch.h"
 #include "glocal_agent/repair_strategy.h"
 #include "glocal_agent/willingness.h"
 #include "glocal_core/message_loss.h"
@@ -138,12 +139,7 @@ class AgentNode : private NegotiationPort, private glocal::ReplanPort {
   std::condition_variable job_cv_;
   std::deque<NegotiationJob> jobs_;
   bool stopping_ = false;  // guarded by job_mutex_
-  // Plans seen, for the re-plan follow-up: the latest requested_tick served (guarded by job_mutex_).
-  long long served_request_tick_ = -1;
-  // Planner (re)starts seen (each start publishes an initial plan, id 0), and their count when the
-  // last re-plan request was accepted: a planner that respawned since knows nothing of it.
-  int planner_starts_ = 0;
-  int planner_starts_at_request_ = 0;
+  PlanWatch plan_watch_;  // plans seen, for the re-plan follow-up (spinner and worker)
   std::unique_ptr<Negotiator> negotiator_;
   std::unique_ptr<RepairStrategy> strategy_;  // glocal, adaptive: repair locally or call the planner
   std::vector<double> dispositions_;          // every agent's w_i(t), for the strategy's forecast
