@@ -24,8 +24,8 @@
   <arg name="observers" default="" doc="listening nodes the clock waits for (READY) before tick 0, e.g. [mission_checker]; empty = clock/observers"/>
   <arg name="machines" default="" doc="machines YAML (README &quot;Several machines&quot;): which agents run on which other machine, started there by ssh; empty = every node here"/>
 
-  <arg name="config" value="$(dirname)/../config"/>
-  <arg name="mission_file" value="$(eval arg('mission') if ('/' in arg('mission') or arg('mission').endswith('.yaml')) else dirname() + '/../config/missions/' + arg('mission') + '.yaml')"/>
+  <arg name="config" value="$(find glocal_bringup)/config"/>
+  <arg name="mission_file" value="$(eval arg('mission') if ('/' in arg('mission') or arg('mission').endswith('.yaml')) else arg('config') + '/missions/' + arg('mission') + '.yaml')"/>
   <!-- Nodes run in ~/.ros: make relative file args relative to where roslaunch was called. -->
   <arg name="result_file" value="$(eval arg('result') if (not arg('result') or arg('result').startswith('/')) else env('PWD') + '/' + arg('result'))"/>
   <arg name="bag_file" value="$(eval arg('bag') if arg('bag').startswith('/') else env('PWD') + '/' + arg('bag'))"/>
@@ -34,6 +34,10 @@
   <!-- The agents' launch file for machines:=, written anew for this launch (one name per launch). -->
   <arg name="machines_launch" value="/tmp/$(anon glocal_machines).launch"/>
 
+  <!-- roslaunch ignores an argument this file does not declare (approch:=planner would run the
+       default): refused here, naming it and the nearest declared one (when this is the file
+       roslaunch was asked for; a file that includes it declares its own). -->
+  <param name="launch_args" command="/usr/bin/python3 $(find glocal_bringup)/scripts/check_launch_args.py $(dirname)/benchmark.launch --roslaunch-parent"/>
   <!-- Validate everything first: a bad mission or parameter ends roslaunch here, non-zero
        (scripts/glocal_check.bash is rosrun glocal_planner glocal_check without its 0.3 s). -->
   <param name="mission_name" command="bash $(find glocal_planner)/scripts/glocal_check.bash $(arg mission_file) --agents $(arg agents) --failures $(arg failures) --approach $(arg approach) --failure-kind '$(arg failure_kind)' --replan-ticks '$(arg replan_ticks)' --config-dir $(arg config) $(arg overlay_flag)"/>
@@ -76,7 +80,7 @@
   <!-- Several machines: a bad machines file ends roslaunch here, before any node starts. The
        command runs while this file is read, so the include below finds the file it wrote. -->
   <param if="$(eval arg('machines') != '')" name="machines"
-         command="/usr/bin/python3 $(dirname)/../scripts/machines_launch.py $(arg machines_file) --agents $(arg agents) --out $(arg machines_launch) --output $(arg output)"/>
+         command="/usr/bin/python3 $(find glocal_bringup)/scripts/machines_launch.py $(arg machines_file) --agents $(arg agents) --out $(arg machines_launch) --output $(arg output)"/>
   <include if="$(eval arg('machines') != '')" file="$(arg machines_launch)"/>
 
   <!-- Watching (README "Watching a mission"): markers from the system's own topics, and RViz. -->

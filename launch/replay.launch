@@ -12,8 +12,8 @@
   <arg name="start" default="0" doc="seconds into the bag to start from"/>
   <arg name="rviz" default="true" doc="open RViz (config/glocal.rviz); false: only the viz node (topic markers)"/>
 
-  <arg name="config" value="$(dirname)/../config"/>
-  <arg name="mission_file" value="$(eval arg('mission') if ('/' in arg('mission') or arg('mission').endswith('.yaml')) else dirname() + '/../config/missions/' + arg('mission') + '.yaml')"/>
+  <arg name="config" value="$(find glocal_bringup)/config"/>
+  <arg name="mission_file" value="$(eval arg('mission') if ('/' in arg('mission') or arg('mission').endswith('.yaml')) else arg('config') + '/missions/' + arg('mission') + '.yaml')"/>
   <arg name="bag_file" value="$(eval arg('bag') if arg('bag').startswith('/') else env('PWD') + '/' + arg('bag'))"/>
 
   <param name="/use_sim_time" value="true"/>

@@ -65,22 +65,27 @@ class Launch:
     (it then stops its nodes and master), and anything left after that, or after a roslaunch that
     died on its own, is killed. The output goes through a file, not a pipe, so a leftover process
     holding it can never make the caller wait. run_id (default: a fresh one) tags every process
-    of the run (run_processes, node_pid).
+    of the run (run_processes, node_pid). launch_file may be a list ([package, file]); setup is the
+    setup.bash sourced first (default: DEVEL's) and base_env the environment it starts from
+    (default: this process's).
     """
 
-    def __init__(self, launch_file, args, run_id=None):
+    def __init__(self, launch_file, args, run_id=None, setup=None, base_env=None):
         self.port = free_port()
         self.run_id = run_id or uuid.uuid4().hex
-        self.env = dict(os.environ, ROS_MASTER_URI="http://127.0.0.1:%d" % self.port, GLOCAL_RUN_ID=self.run_id)
+        self.env = dict(os.environ if base_env is None else base_env,
+                        ROS_MASTER_URI="http://127.0.0.1:%d" % self.port, GLOCAL_RUN_ID=self.run_id)
         self.env["PATH"] = "/usr/bin:" + self.env.get("PATH", "")  # Debian's python3 sees the ROS modules
         self.env.pop("ROS_HOSTNAME", None)
         self.env.setdefault("ROS_IP", "127.0.0.1")
         # The workspace's environment (package paths, message modules), whatever the caller sourced.
         # --skip-log-check: roslaunch would first measure ~/.ros/log (du of every earlier run's
         # logs), a third of a second here and growing with every run; `rosclean` is the tool for that.
-        launch = " ".join(shlex.quote(x) for x in ["roslaunch", "-p", str(self.port), "--screen", "--skip-log-check",
-                                                    launch_file] + list(args))
-        self.cmd = ["bash", "-c", "source %s >/dev/null && exec %s" % (shlex.quote(os.path.join(DEVEL, "setup.bash")), launch)]
+        files = [launch_file] if isinstance(launch_file, str) else list(launch_file)
+        launch = " ".join(shlex.quote(x) for x in ["roslaunch", "-p", str(self.port), "--screen", "--skip-log-check"]
+                          + files + list(args))
+        setup = setup or os.path.join(DEVEL, "setup.bash")
+        self.cmd = ["bash", "-c", "source %s >/dev/null && exec %s" % (shlex.quote(setup), launch)]
         self.log = tempfile.TemporaryFile(mode="w+", prefix="glocal_launch_")
         self.proc = subprocess.Popen(self.cmd, env=self.env, stdout=self.log, stderr=subprocess.STDOUT, text=True,
                                      stdin=subprocess.DEVNULL, start_new_session=True)

@@ -9,6 +9,8 @@ if [[ "${1:-}" == "-h" || "${1:-}" == "--help" ]]; then  # usage: the comment ab
   exit 0
 fi
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+# A misspelled argument is refused before anything is built or started.
+/usr/bin/python3 "$ROOT/src/glocal_bringup/scripts/check_launch_args.py" "$ROOT/launch/benchmark.launch" "$@" || exit 2
 "$ROOT/scripts/setup.sh" >/dev/null
 export PATH="/usr/bin:$PATH"
 set +u
@@ -26,7 +28,7 @@ cleanup() {
     "$ROOT/scripts" "$GLOCAL_RUN_ID" || true
 }
 trap cleanup EXIT
-roslaunch -p "$PORT" "$ROOT/launch/benchmark.launch" mission:=problem_3 approach:=glocal failures:=3 seed:=1 \
+roslaunch -p "$PORT" glocal_bringup benchmark.launch mission:=problem_3 approach:=glocal failures:=3 seed:=1 \
   result:="$RESULT" "$@" > "$LOGFILE" 2>&1 || {
   echo "run.sh: roslaunch failed; log: $LOGFILE" >&2
   grep -E "glocal_check|FATAL|RLException" "$LOGFILE" >&2 || true

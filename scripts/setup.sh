@@ -26,10 +26,32 @@ PACKAGES=(
   openssh-server openssh-client python3-paramiko iproute2
 )
 
+# Debian's ROS Python modules live under /usr/bin/python3; a pyenv python3 on PATH cannot see them.
+export PATH="/usr/bin:$PATH"
+JOBS="${JOBS:-$(nproc)}"
+CONFIGURE=(-DPYTHON_EXECUTABLE=/usr/bin/python3 -DCATKIN_DEVEL_PREFIX="$ROOT/devel"
+           -DCMAKE_BUILD_TYPE="${CMAKE_BUILD_TYPE:-Release}" -DCATKIN_ENABLE_TESTING=ON)
+
+# Nothing to do (the usual case for scripts/run.sh): the stamp of the last successful set-up names
+# the package list and the configure options, and no file of the sources, the package database
+# or the build's cache changed since. `find -newer` sees an edited, added or removed file (a
+# removal changes its folder). Delete build/.setup_stamp to force a full pass.
+STAMP="$ROOT/build/.setup_stamp"
+KEY="$(printf '%s\n' "${PACKAGES[@]}" "${CONFIGURE[@]}" "SKIP_INSTALL=${SKIP_INSTALL:-0}" | sha1sum | cut -d' ' -f1)"
+if [[ -f "$STAMP" && "$(cat "$STAMP")" == "$KEY" && -f "$ROOT/devel/setup.bash" && ! /var/lib/dpkg/status -nt "$STAMP" \
+      && ! "$ROOT/build/CMakeCache.txt" -nt "$STAMP" ]] \
+   && [[ -z "$(find "$ROOT/CMakeLists.txt" "$ROOT/src" "$ROOT/test" "$ROOT/launch" "$ROOT/config" -newer "$STAMP" \
+                 -not -path "$ROOT/test/mutants/*" -print -quit)" ]]; then
+  echo "setup: up to date. Run: source $ROOT/devel/setup.bash"
+  exit 0
+fi
+
 if [[ "${SKIP_INSTALL:-0}" != "1" ]]; then
+  # One query for the whole list: a package not installed has no "install ok installed" line.
+  installed="$(dpkg-query -W -f='${Package} ${Status}\n' "${PACKAGES[@]}" 2>/dev/null || true)"
   missing=()
   for p in "${PACKAGES[@]}"; do
-    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+    grep -qx "$p install ok installed" <<< "$installed" || missing+=("$p")
   done
   if ((${#missing[@]})); then
     echo "setup: installing ${#missing[@]} missing Debian packages: ${missing[*]}"
@@ -43,13 +65,10 @@ if [[ "${SKIP_INSTALL:-0}" != "1" ]]; then
   fi
 fi
 
-# Debian's ROS Python modules live under /usr/bin/python3; a pyenv python3 on PATH cannot see them.
-export PATH="/usr/bin:$PATH"
-JOBS="${JOBS:-$(nproc)}"
-cmake -S "$ROOT" -B "$ROOT/build" \
-  -DPYTHON_EXECUTABLE=/usr/bin/python3 \
-  -DCATKIN_DEVEL_PREFIX="$ROOT/devel" \
-  -DCMAKE_BUILD_TYPE="${CMAKE_BUILD_TYPE:-Release}" \
-  -DCATKIN_ENABLE_TESTING=ON > "$ROOT/build.cmake.log" 2>&1 || { cat "$ROOT/build.cmake.log"; exit 1; }
+rm -f "$STAMP"
+STARTED="$(date +%s)"  # the stamp's time: a file edited while this builds is seen by the next run
+cmake -S "$ROOT" -B "$ROOT/build" "${CONFIGURE[@]}" > "$ROOT/build.cmake.log" 2>&1 || { cat "$ROOT/build.cmake.log"; exit 1; }
 cmake --build "$ROOT/build" -- -j"$JOBS"
+echo "$KEY" > "$STAMP"
+touch -d "@$STARTED" "$STAMP"
 echo "setup: built. Run: source $ROOT/devel/setup.bash"

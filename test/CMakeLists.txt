@@ -3,6 +3,8 @@ project(glocal_system_tests)
 
 find_package(catkin REQUIRED)
 catkin_package()
+# The scripts here are rostest nodes and test programs run from the source tree, never installed.
+#catkin_lint: ignore uninstalled_script
 
 if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
@@ -100,6 +102,12 @@ if(CATKIN_ENABLE_TESTING)
   add_test(NAME glocal_benchmark_runner COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_runner.py)
   # The timeline figure from a committed result and from the bag of the same run (test/runs/).
   add_test(NAME glocal_plot_run COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_plot_run.py)
+  # The install space on its own: configured anew in a temporary prefix, installed, and only its
+  # setup.bash sourced to run a mission (roslaunch glocal_bringup benchmark.launch), glocal_plan, glocal_sim.
+  add_test(NAME glocal_install_space COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_install_space.py)
+  set_tests_properties(glocal_install_space PROPERTIES TIMEOUT 900)
+  # Every package's CMakeLists.txt and package.xml as catkin wants them.
+  add_test(NAME glocal_catkin_lint COMMAND catkin_lint --strict -W1 ${CMAKE_CURRENT_SOURCE_DIR}/..)
   # The viz node from a bag: replay.launch plays the committed run; the last frame shows its end.
   add_test(NAME glocal_viz_replay
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_viz_replay.py ${CMAKE_CURRENT_SOURCE_DIR}/../launch)

@@ -1,5 +1,5 @@
 <?xml version="1.0"?>
-<package format="2">
+<package format="3">
   <name>glocal_system_tests</name>
   <version>0.1.0</version>
   <description>rostest integration tests of the whole GLocal system: missions with and without
@@ -9,6 +9,7 @@
   <license>BSD-3-Clause</license>
   <buildtool_depend>catkin</buildtool_depend>
   <test_depend>glocal_agent</test_depend>
+  <test_depend>glocal_bringup</test_depend>
   <test_depend>glocal_clock</test_depend>
   <test_depend>glocal_environment</test_depend>
   <test_depend>glocal_msgs</test_depend>

@@ -113,18 +113,24 @@ def files_of_test(root, command):
 
 def files_of_rostest(root, path):
     """What a .test file starts or includes: <test>/<node> types of the test package found in
-    test/scripts/, and `$(dirname)/...` files."""
+    test/scripts/, and `$(dirname)/...` and `$(find PKG)/...` files (PKG a package under src/, or
+    the test package itself), followed through symbolic links to the file they name."""
     with open(path) as f:
         text = f.read()
+    real_root = os.path.realpath(root)
     files = set()
     for script in re.findall(r'type="([^"]+)"', text):
         candidate = os.path.join(root, "test", "scripts", script)
         if os.path.isfile(candidate):
             files.add(os.path.relpath(candidate, root))
-    for included in re.findall(r'"\$\(dirname\)/([^"]+)"', text):
-        candidate = os.path.realpath(os.path.join(os.path.dirname(path), included))
-        if candidate.startswith(root + os.sep) and os.path.isfile(candidate):
-            files.add(os.path.relpath(candidate, root))
+    named = [os.path.join(os.path.dirname(path), f) for f in re.findall(r'"\$\(dirname\)/([^"]+)"', text)]
+    for package, f in re.findall(r'"\$\(find ([\w-]+)\)/([^"]+)"', text):
+        folder = os.path.join(root, "test") if package == "glocal_system_tests" else os.path.join(root, "src", package)
+        named.append(os.path.join(folder, f))
+    for included in named:
+        candidate = os.path.realpath(included)
+        if candidate.startswith(real_root + os.sep) and os.path.isfile(candidate):
+            files.add(os.path.relpath(candidate, real_root))
     return files
 
 def lock(scratch):

@@ -1,5 +1,5 @@
 <?xml version="1.0"?>
-<package format="2">
+<package format="3">
   <name>glocal_agent</name>
   <version>0.1.0</version>
   <description>GLocal operative agent: ROS-free core (four-state machine, motion, willingness to

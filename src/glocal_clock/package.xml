@@ -1,5 +1,5 @@
 <?xml version="1.0"?>
-<package format="2">
+<package format="3">
   <name>glocal_clock</name>
   <version>0.1.0</version>
   <description>GLocal clock: a tick barrier over the live agents and the environment (ROS-free

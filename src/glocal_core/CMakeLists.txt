@@ -17,6 +17,7 @@ catkin_package(
 include_directories(include ${YAML_CPP_INCLUDE_DIRS})
 
 add_library(${PROJECT_NAME}
+  src/bringup_config.cpp
   src/cli_args.cpp
   src/ectsp.cpp
   src/instance_generator.cpp
@@ -61,6 +62,7 @@ if(CATKIN_ENABLE_TESTING)
     test/test_relink_rule.cpp
     test/test_name_index.cpp
     test/test_ectsp.cpp
+    test/test_bringup_config.cpp
     WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/test)
   # The committed benchmark missions live at the workspace top (config/missions).
   target_compile_definitions(${PROJECT_NAME}_test PRIVATE

@@ -1,5 +1,5 @@
 <?xml version="1.0"?>
-<package format="2">
+<package format="3">
   <name>glocal_core</name>
   <version>0.1.0</version>
   <description>ROS-free core of GLocal: mission model, mission/plan YAML I/O with validation,

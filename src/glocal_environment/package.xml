@@ -1,5 +1,5 @@
 <?xml version="1.0"?>
-<package format="2">
+<package format="3">
   <name>glocal_environment</name>
   <version>0.1.0</version>
   <description>GLocal environment: ROS-free world bookkeeping, failure injection (paper eq. 5),

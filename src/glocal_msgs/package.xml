@@ -1,5 +1,5 @@
 <?xml version="1.0"?>
-<package format="2">
+<package format="3">
   <name>glocal_msgs</name>
   <version>0.1.0</version>
   <description>Messages and services of the GLocal multi-robot re-planning suite: help requests,

@@ -38,10 +38,8 @@ add_library(${PROJECT_NAME}
 )
 target_link_libraries(${PROJECT_NAME} ${catkin_LIBRARIES} ${YAML_CPP_LIBRARIES})
 
-# The workspace's config/planner.yaml is the one source of the GA's parameters.
-set(GLOCAL_CONFIG_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../../config")
+# glocal_plan reads planner.yaml from glocal_bringup's config/ at run time (glocal_core/bringup_config.h).
 add_executable(glocal_plan src/glocal_plan_main.cpp)
-target_compile_definitions(glocal_plan PRIVATE GLOCAL_PLANNER_CONFIG="${GLOCAL_CONFIG_DIR}/planner.yaml")
 target_link_libraries(glocal_plan ${PROJECT_NAME} ${catkin_LIBRARIES})
 
 add_executable(glocal_check src/glocal_check_main.cpp)
@@ -64,6 +62,8 @@ install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_
 install(FILES scripts/glocal_check.bash DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/scripts)
 
 if(CATKIN_ENABLE_TESTING)
+  # The tests read the committed parameter files.
+  set(GLOCAL_CONFIG_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../../config")
   catkin_add_gtest(${PROJECT_NAME}_test
     test/test_mutations.cpp
     test/test_genetic_planner.cpp

@@ -1,5 +1,5 @@
 <?xml version="1.0"?>
-<package format="2">
+<package format="3">
   <name>glocal_planner</name>
   <version>0.1.0</version>
   <description>The paper's Genetic-Algorithm planner for the relaxed Extended Colored TSP

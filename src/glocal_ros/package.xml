@@ -1,5 +1,5 @@
 <?xml version="1.0"?>
-<package format="2">
+<package format="3">
   <name>glocal_ros</name>
   <version>0.1.0</version>
   <description>ROS glue shared by the GLocal nodes: required-parameter loading that fails loudly,

@@ -21,9 +21,7 @@ include_directories(include ${catkin_INCLUDE_DIRS} ${YAML_CPP_INCLUDE_DIRS})
 add_library(${PROJECT_NAME}_core src/simulator.cpp)
 target_link_libraries(${PROJECT_NAME}_core ${catkin_LIBRARIES})
 
-set(GLOCAL_CONFIG_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../../config")
 add_executable(${PROJECT_NAME} src/glocal_sim_main.cpp)
-target_compile_definitions(${PROJECT_NAME} PRIVATE GLOCAL_CONFIG_DIR="${GLOCAL_CONFIG_DIR}")
 target_link_libraries(${PROJECT_NAME} ${PROJECT_NAME}_core ${catkin_LIBRARIES} ${YAML_CPP_LIBRARIES})
 
 install(TARGETS ${PROJECT_NAME} ${PROJECT_NAME}_core

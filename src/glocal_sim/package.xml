@@ -1,5 +1,5 @@
 <?xml version="1.0"?>
-<package format="2">
+<package format="3">
   <name>glocal_sim</name>
   <version>0.1.0</version>
   <description>glocal_sim: the GLocal system in one process without a ROS master, driving the same

@@ -1,5 +1,5 @@
 <?xml version="1.0"?>
-<package format="2">
+<package format="3">
   <name>glocal_viz</name>
   <version>0.1.0</version>
   <description>GLocal visualization: what a mission looks like as RViz markers (ROS-free core) and

@@ -28,6 +28,15 @@ TEST(PlanWatch, APlanAlreadyInServesAtOnceAndServesEveryEarlierRequest) {
   EXPECT_EQ(watch.await(5, 5.0, 0.5, kUp), Outcome::Served);
 }
 
+// The planner numbers its plans from 0 (the initial plan) up: plan 1 is the first re-plan.
+TEST(PlanWatch, OnlyPlanZeroIsAStartEvenPlanOneServes) {
+  PlanWatch watch;
+  acceptRequest(watch);
+  watch.planSeen(1, 20);
+  EXPECT_EQ(watch.plannerStarts(), 1);
+  EXPECT_EQ(watch.await(20, 5.0, 0.5, kUp), Outcome::Served);
+}
+
 TEST(PlanWatch, APlanForAnEarlierRequestDoesNotServeALaterOne) {
   PlanWatch watch;
   acceptRequest(watch);

@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "glocal_core/bringup_config.h"
 #include "glocal_core/cli_args.h"
 #include "glocal_core/mission_error.h"
 #include "glocal_core/mission_io.h"
@@ -16,10 +17,6 @@
 #include "glocal_core/planning_problem.h"
 #include "glocal_planner/genetic_planner.h"
 
-#ifndef GLOCAL_PLANNER_CONFIG
-#error "GLOCAL_PLANNER_CONFIG (path of config/planner.yaml) must be defined by the build"
-#endif
-
 namespace {
 
 constexpr int kBadInput = 2;
@@ -27,7 +24,7 @@ constexpr int kBadInput = 2;
 struct Arguments {
   std::string mission;
   std::string output;
-  std::string config = GLOCAL_PLANNER_CONFIG;
+  std::string config;  // empty: planner.yaml of glocal_bringup's config/
   int tsp_agents = 0;
   bool has_seed = false, has_population = false, has_generations = false, has_time_limit = false, has_mode = false;
   std::uint64_t seed = 0;
@@ -100,6 +97,7 @@ int main(int argc, char** argv) {
   glocal::Mission mission;
   try {
     args = parse(argc, argv);
+    if (args.config.empty()) args.config = glocal::bringupConfigDir() + "/planner.yaml";
     params = glocal_planner::loadGaParams(args.config);
     if (args.has_seed) params.seed = args.seed;
     if (args.has_population) params.population = args.population;

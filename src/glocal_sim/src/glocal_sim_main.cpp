@@ -11,6 +11,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "glocal_core/bringup_config.h"
 #include "glocal_core/cli_args.h"
 #include "glocal_core/mission_error.h"
 #include "glocal_core/mission_io.h"
@@ -20,10 +21,6 @@
 #include "glocal_planner/ga_params.h"
 #include "glocal_sim/simulator.h"
 
-#ifndef GLOCAL_CONFIG_DIR
-#error "GLOCAL_CONFIG_DIR (the workspace's config/) must be defined by the build"
-#endif
-
 namespace {
 
 const char* kUsage =
@@ -32,7 +29,8 @@ const char* kUsage =
     "                  [--params OVERLAY.yaml] [--config-dir DIR] [-o RESULT.yaml]\n"
     "Runs the mission through the GLocal cores in one process (no ROS master) and writes the\n"
     "result file of the ROS run (identical for the deterministic re-plan model and reply_policy all).\n"
-    "Defaults: approach glocal, failures 0, seed 1, config dir " GLOCAL_CONFIG_DIR ".\n";
+    "Defaults: approach glocal, failures 0, seed 1, config dir glocal_bringup's config/\n"
+    "(share/glocal_bringup/config of this binary's devel or install space).\n";
 
 int bad(const std::string& message) {
   std::cerr << "glocal_sim: " << message << "\n";
@@ -42,7 +40,7 @@ int bad(const std::string& message) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string mission_path, overlay, config_dir = GLOCAL_CONFIG_DIR, output, approach = "glocal";
+  std::string mission_path, overlay, config_dir, output, approach = "glocal";
   long long failures = 0, seed = 1;
   std::optional<long long> replan_ticks;
   std::string failure_kind;
@@ -73,6 +71,7 @@ int main(int argc, char** argv) {
     if (mission_path.empty()) throw std::invalid_argument(std::string("no mission file given\n") + kUsage);
     if (seed < 0) throw std::invalid_argument("--seed = '" + std::to_string(seed) + "': must be >= 0");
     mission = glocal::loadMission(mission_path);
+    if (config_dir.empty()) config_dir = glocal::bringupConfigDir();
     config = glocal::loadRunConfig(config_dir, overlay);
     config.approach = glocal::parseApproach("--approach", approach);
     config.failures = static_cast<int>(failures);

@@ -40,3 +40,7 @@ src/glocal_agent/src/agent_node.cpp:f6c0cf81:const:1: >-
 src/glocal_environment/src/environment_node.cpp:3760e8c3:const:0: >-
   A longer queue only keeps more: it drops nothing the queue of 4 n keeps, and the referee takes
   a state once whatever number of copies arrive.
+src/glocal_agent/src/plan_watch.cpp:24c44659:rel:0: >-
+  At now == deadline exactly the wait that follows returns at once (its end is the deadline), so
+  `>` only adds one probe of the planner before the next pass returns TimedOut: the same outcome,
+  at the same time.
