@@ -25,7 +25,7 @@ file(MAKE_DIRECTORY "${CATKIN_DEVEL_PREFIX}/lib/python3/dist-packages")
 file(WRITE "${CATKIN_DEVEL_PREFIX}/CATKIN_IGNORE" "")
 file(WRITE "${CMAKE_BINARY_DIR}/CATKIN_IGNORE" "")
 
-# Sanitizer builds (README "Sanitizers", scripts/sanitize.sh): -DGLOCAL_SANITIZE=address,undefined
+# Sanitizer builds (docs/testing.md, "Sanitizers", scripts/sanitize.sh): -DGLOCAL_SANITIZE=address,undefined
 # or =thread instruments every package of the workspace; use a build tree and devel space of
 # their own (the script does), never the main one.
 set(GLOCAL_SANITIZE "" CACHE STRING "Sanitizers for every package: address,undefined | thread | empty = none")

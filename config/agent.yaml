@@ -15,9 +15,9 @@ reply_policy: all
 # t_w, the longest wait for replies to one help request [s, wall clock], > 0. Default: 5.0 (paper).
 reply_timeout_s: 5.0
 # first_seeded's model (model seconds: nobody waits them) [s], > 0. Defaults: 0.01 and 0.005:
-# the first check finds 4.5 of 9 replies on average, and local repair succeeds for 68-85 % of
-# the failures of problems 1-3 (3 failures, 20 seeds each), the paper's 67-88 % (README
-# "Research: regimes").
+# the first check finds 4.5 of 9 replies on average, and local repair succeeds for 47-87 % of
+# the failures in results/regime_sweep/paper_regime_60 (73-87 % on problems 1-2, 47-56 % on
+# problem 3), against the paper's 67-88 % (docs/research.md).
 seeded_reply_delay_s: 0.01
 seeded_check_s: 0.005
 # w_i(t), every agent's general disposition to help, in [-1, 1] (eq. 4 adds the task utility to
@@ -57,7 +57,7 @@ strategy_max_degradation: 0.1
 expected_replan_ticks: 5
 # latency: the planner's result is estimated as this factor times the current plan's remaining
 # makespan spread evenly over the agents left (current x live before / live after; a partial
-# failure: current), > 0. Default: 1.25, calibrated on seeds apart from the sweep's (README
-# "Research: regimes": the GA's mid-mission re-plans come out about that much worse than the
+# failure: current), > 0. Default: 1.25, calibrated on seeds apart from the sweep's (docs/research.md:
+# the GA's mid-mission re-plans come out about that much worse than the
 # even spread).
 strategy_planner_factor: 1.25

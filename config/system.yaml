@@ -11,7 +11,7 @@ replan_model: deterministic
 # Ticks a planner call costs in the deterministic model, >= 2 (the request tick and the tick in
 # which the agents stop). Default: 5.
 replan_ticks: 5
-# Message loss, a fault to test against (README "Faults"): the fraction in [0, 1) of world_state,
+# Message loss, a fault to test against (docs/faults.md: the fraction in [0, 1) of world_state,
 # agent_state, help_request and willingness_reply messages that each receiving node drops, drawn
 # from the run seed. Default: 0 (ROS's TCP links lose nothing).
 message_loss: 0.0

@@ -14,15 +14,15 @@
   <arg name="agents" default="10" doc="number of agents in the mission (one agent node each)"/>
   <arg name="record" default="false" doc="record every glocal topic and /clock into a rosbag"/>
   <arg name="bag" default="/tmp/glocal_$(arg approach)_$(arg failures)_$(arg seed).bag" doc="bag file when record:=true"/>
-  <arg name="result" default="" doc="result YAML file written at the end (README, File formats: Result); empty = none"/>
+  <arg name="result" default="" doc="result YAML file written at the end (docs/file-formats.md, Result); empty = none"/>
   <arg name="params" default="" doc="overlay parameter YAML (same layout as the config/ files, keys by namespace)"/>
   <arg name="output" default="log" doc="output of the agent, planner and clock nodes: log | screen"/>
   <arg name="required" default="true" doc="end the launch when the environment ends (false lets a rostest checker finish)"/>
-  <arg name="rviz" default="false" doc="open RViz (config/glocal.rviz) on the viz node's markers (README &quot;Watching a mission&quot;)"/>
+  <arg name="rviz" default="false" doc="open RViz (config/glocal.rviz) on the viz node's markers (docs/running.md, &quot;Watching a mission&quot;"/>
   <arg name="viz" default="$(arg rviz)" doc="run the viz node (topic markers) even without RViz"/>
   <arg name="rate" default="" doc="at most this many ticks per wall second (clock/max_rate_hz), e.g. 10 to watch a run in RViz; empty = clock/max_rate_hz of the config (no limit)"/>
   <arg name="observers" default="" doc="listening nodes the clock waits for (READY) before tick 0, e.g. [mission_checker]; empty = clock/observers"/>
-  <arg name="machines" default="" doc="machines YAML (README &quot;Several machines&quot;): which agents run on which other machine, started there by ssh; empty = every node here"/>
+  <arg name="machines" default="" doc="machines YAML (docs/scale.md, &quot;Several machines&quot;: which agents run on which other machine, started there by ssh; empty = every node here"/>
 
   <arg name="config" value="$(find glocal_bringup)/config"/>
   <arg name="mission_file" value="$(eval arg('mission') if ('/' in arg('mission') or arg('mission').endswith('.yaml')) else arg('config') + '/missions/' + arg('mission') + '.yaml')"/>
@@ -65,11 +65,11 @@
   <arg name="observer_list" value="$(eval '[' + ', '.join([o.strip() for o in arg('observers').strip('[]').split(',') if o.strip()] + (['record'] if str(arg('record')).lower() in ('true', '1') else [])) + ']')"/>
   <rosparam if="$(eval arg('observer_list') != '[]')" param="clock/observers" subst_value="true">$(arg observer_list)</rosparam>
 
-  <!-- The planner respawns when it dies; a re-plan it was computing is asked again (README "Faults"). -->
+  <!-- The planner respawns when it dies; a re-plan it was computing is asked again (docs/faults.md. -->
   <node pkg="glocal_planner" type="planner_node" name="planner" respawn="true" output="$(arg output)"/>
   <node pkg="glocal_clock" type="clock_node" name="clock" required="true" output="$(arg output)"/>
   <node pkg="glocal_environment" type="environment_node" name="environment" required="$(arg required)" output="screen"/>
-  <!-- The medium of help requests and willingness replies (README "Scale"): without it no
+  <!-- The medium of help requests and willingness replies (docs/scale.md: without it no
        negotiation can happen, so it ends the launch when it dies. -->
   <node pkg="glocal_environment" type="relay_node" name="relay" required="true" output="$(arg output)"/>
   <include unless="$(eval arg('machines') != '')" file="$(dirname)/agents.launch">
@@ -83,7 +83,7 @@
          command="/usr/bin/python3 $(find glocal_bringup)/scripts/machines_launch.py $(arg machines_file) --agents $(arg agents) --out $(arg machines_launch) --output $(arg output)"/>
   <include if="$(eval arg('machines') != '')" file="$(arg machines_launch)"/>
 
-  <!-- Watching (README "Watching a mission"): markers from the system's own topics, and RViz. -->
+  <!-- Watching (docs/running.md, &quot;Watching a mission&quot;: markers from the system's own topics, and RViz. -->
   <node if="$(arg viz)" pkg="glocal_viz" type="viz_node" name="viz" output="$(arg output)"/>
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(arg config)/glocal.rviz" required="false"/>
 

@@ -11,7 +11,7 @@ Afterwards the report and figures are (re)built by scripts/analyze.py.
   scripts/benchmark.py --instances 1,2,3 --failures 0,1,2,3 --approaches planner,glocal \\
                        --runs 30 --jobs 2 --seed 1 --out results/paper_grid
 
-The regime study (README "Research: regimes") sweeps the re-plan cost and the failure kind too:
+The regime study (docs/research.md sweeps the re-plan cost and the failure kind too:
 
   scripts/benchmark.py --backend sim --approaches planner,glocal,agents,adaptive --failures 1,2,3 \\
                        --replan-ticks 2,5,10,20,40,60,100 --failure-kinds full,partial --runs 30 \\

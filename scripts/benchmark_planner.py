@@ -2,7 +2,7 @@
 """Planner benchmark (not a test): wall time and makespan of glocal_plan at the paper's settings.
 
 Prints one row per plan for problems 1-3 (several seeds: median wall time) and for every
-min-max mTSP instance in shared/benchmarks/mtsp (gap to the best-known value).
+min-max mTSP instance in benchmarks/mtsp (gap to the best-known value).
 
 With --reference PLAN (a glocal_plan built from another commit), every plan of the benchmark
 problems is also run with that binary, interleaved seed by seed so both see the same machine
@@ -56,7 +56,7 @@ def best_knowns(mtsp_dir):
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--seeds", type=int, default=5, help="seeds per benchmark problem (default 5)")
-    ap.add_argument("--mtsp-dir", default=os.path.join(ROOT, "..", "shared", "benchmarks", "mtsp"))
+    ap.add_argument("--mtsp-dir", default=os.path.join(ROOT, "benchmarks", "mtsp"))
     ap.add_argument("--mode", default="paper")
     ap.add_argument("--time-limit", type=float, default=0.0, help="seconds per plan, 0 = paper's 5000 generations")
     ap.add_argument("--reference", help="a second glocal_plan binary to compare with, run interleaved")

@@ -2,7 +2,7 @@
 """Scale benchmark (not a test): the whole system through roslaunch at 10, 30, 100 and 200 agents.
 
 For each team size N it generates a mission of 10 N tasks (glocal_generate --capabilities 4
---failure-margin 3 --seed 5, as README "Scale" says), runs benchmark.launch with 3 failures on
+--failure-margin 3 --seed 5, as docs/scale.md says), runs benchmark.launch with 3 failures on
 a private master, one run at a time, and prints a Markdown table:
 
   launch-to-exit [s]   roslaunch started .. roslaunch exited (master start-up and shutdown included)

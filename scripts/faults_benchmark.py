@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Fault benchmarks over whole roslaunch runs (README "Faults"): prints figures, never judges
+"""Fault benchmarks over whole roslaunch runs (docs/faults.md: prints figures, never judges
 speed.
 
   faults_benchmark.py soak --runs 200 --crash-rate 0.3 [--jobs 2] [--seed 1] [--out DIR]

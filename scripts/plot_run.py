@@ -1,10 +1,10 @@
 #!/usr/bin/python3
 """A mission's timeline: one row per agent, its travel and work on each task, the failures,
-who took each repaired task, and the planner's re-plans (README "Watching a mission").
+who took each repaired task, and the planner's re-plans (docs/running.md, "Watching a mission".
 
   scripts/plot_run.py RUN -o timeline.png [--title TEXT] [--print]
 
-RUN is a result file (README "File formats: Result") or a bag recorded with record:=true (its
+RUN is a result file (docs/file-formats.md, "Result" or a bag recorded with record:=true (its
 world_state and failure topics); both give the same timeline. --print writes the timeline as
 text lines instead of (or besides, with -o) the figure.
 

@@ -6,7 +6,7 @@
                                       one folder per clock rate); or DIR/runs.csv of one sweep
   ->  DIR/report.md, DIR/fig_break_even.png, DIR/fig_adaptive.png
 
-What it computes (README "Research: regimes"):
+What it computes (docs/research.md:
 - per (problem, failure kind, re-plan cost): the median makespan of every approach over failures
   1-3 pooled, and median(planner-only) - median(approach) with a 95 % bootstrap interval (runs
   resampled jointly: every approach of one run index met the same seed);

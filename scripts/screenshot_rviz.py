@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""RViz's view of a mission just after a failure, taken headless (README "Watching a mission").
+"""RViz's view of a mission just after a failure, taken headless (docs/running.md, "Watching a mission".
 
   scripts/screenshot_rviz.py -o docs/images/rviz_problem_3.png [--mission problem_3]
                              [--approach glocal] [--failures 3] [--seed 1] [--bag RUN.bag]

@@ -20,7 +20,7 @@ PACKAGES=(
   rosbash catkin-lint ros-std-msgs libstd-msgs-dev ros-rosgraph-msgs libros-rosgraph-msgs-dev python3-rosgraph-msgs python3-std-msgs
   libeigen3-dev libboost-dev libboost-thread-dev libboost-system-dev libboost-filesystem-dev
   libboost-program-options-dev libgtest-dev libyaml-cpp-dev libbenchmark-dev
-  python3-yaml python3-scipy python3-matplotlib python3-numpy python3-tqdm
+  python3-yaml python3-scipy python3-matplotlib python3-numpy python3-tqdm python3-sphinx python3-myst-parser
   libvisualization-msgs-dev ros-visualization-msgs python3-visualization-msgs libgeometry-msgs-dev python3-geometry-msgs
   rviz xvfb libgl1-mesa-dri python3-pil
   openssh-server openssh-client python3-paramiko iproute2

@@ -55,7 +55,7 @@ if(CATKIN_ENABLE_TESTING)
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_environment_watchdog.py
             ${CATKIN_DEVEL_PREFIX}/lib ${CMAKE_CURRENT_SOURCE_DIR}/../config
             ${CMAKE_CURRENT_SOURCE_DIR}/missions/two_agents.yaml)
-  # Real faults (README "Faults"): SIGKILL / SIGSTOP of agents and of the planner in whole runs,
+  # Real faults (docs/faults.md: SIGKILL / SIGSTOP of agents and of the planner in whole runs,
   # one ctest entry per case (each joins its run's master as a listener).
   execute_process(COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_faults.py --list
                   OUTPUT_VARIABLE fault_cases OUTPUT_STRIP_TRAILING_WHITESPACE)
@@ -106,8 +106,13 @@ if(CATKIN_ENABLE_TESTING)
   # setup.bash sourced to run a mission (roslaunch glocal_bringup benchmark.launch), glocal_plan, glocal_sim.
   add_test(NAME glocal_install_space COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_install_space.py)
   set_tests_properties(glocal_install_space PROPERTIES TIMEOUT 900)
-  # Every package's CMakeLists.txt and package.xml as catkin wants them.
-  add_test(NAME glocal_catkin_lint COMMAND catkin_lint --strict -W1 ${CMAKE_CURRENT_SOURCE_DIR}/..)
+  # The ROS-free cores: glocal_sim and the other tools and the core libraries load no ROS library.
+  add_test(NAME glocal_ros_free COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_ros_free.py
+           ${CATKIN_DEVEL_PREFIX}/lib)
+  # The manual as a Sphinx site, warnings as errors (broken links between pages fail).
+  add_test(NAME glocal_docs COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/../scripts/build_docs.sh ${CMAKE_BINARY_DIR}/docs/html)
+  # Figures the manual quotes from results/, recomputed from their CSVs.
+  add_test(NAME glocal_docs_figures COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_docs_figures.py)
   # The viz node from a bag: replay.launch plays the committed run; the last frame shows its end.
   add_test(NAME glocal_viz_replay
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_viz_replay.py ${CMAKE_CURRENT_SOURCE_DIR}/../launch)

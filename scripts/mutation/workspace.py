@@ -22,14 +22,26 @@ def ros_env():
 
 
 def copy(root, scratch):
-    """Copies the files git knows (tracked, and untracked but not ignored) into `scratch`; a file
-    whose content is unchanged keeps its time stamp, so make rebuilds only what differs."""
+    """Copies the files git knows (tracked, and untracked but not ignored) into `scratch`, symbolic
+    links as links; a file whose content is unchanged keeps its time stamp, so make rebuilds only
+    what differs."""
     out = run(["git", "ls-files", "-co", "--exclude-standard", "-z"], root).stdout
     for rel in filter(None, out.split("\0")):
         src = os.path.join(root, rel)
-        if not os.path.isfile(src) or rel.startswith("results/"):
+        if rel.startswith("results/"):
             continue
         dst = os.path.join(scratch, rel)
+        if os.path.islink(src):  # glocal_bringup's launch/ and config/: a link, relative, as in git
+            os.makedirs(os.path.dirname(dst), exist_ok=True)
+            if not os.path.islink(dst) or os.readlink(dst) != os.readlink(src):
+                if os.path.islink(dst) or os.path.isfile(dst):
+                    os.remove(dst)
+                elif os.path.isdir(dst):
+                    shutil.rmtree(dst)
+                os.symlink(os.readlink(src), dst)
+            continue
+        if not os.path.isfile(src):
+            continue
         os.makedirs(os.path.dirname(dst), exist_ok=True)
         if os.path.exists(dst):
             with open(src, "rb") as a, open(dst, "rb") as b:

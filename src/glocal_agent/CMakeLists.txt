@@ -29,7 +29,8 @@ add_library(${PROJECT_NAME}
   src/seeded_replies.cpp
   src/willingness.cpp
 )
-target_link_libraries(${PROJECT_NAME} ${catkin_LIBRARIES} Threads::Threads)
+target_link_libraries(${PROJECT_NAME} glocal_core Threads::Threads)
+glocal_ros_free(${PROJECT_NAME})
 
 add_executable(agent_node src/agent_main.cpp src/agent_node.cpp src/agent_node_port.cpp)
 target_link_libraries(agent_node ${PROJECT_NAME} ${catkin_LIBRARIES} Threads::Threads)

@@ -16,9 +16,18 @@ if(NOT EXISTS "${GLOCAL_DEVEL_CONFIG}")
   file(CREATE_LINK "${GLOCAL_CONFIG_SOURCE}" "${GLOCAL_DEVEL_CONFIG}" SYMBOLIC)
 endif()
 
-# In an install space, copies (the trailing slash: the folders' contents, through the links).
-install(DIRECTORY launch/ DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/launch)
-install(DIRECTORY config/ DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/config)
+# In an install space, copies of the folders the links point at (install(DIRECTORY) would copy
+# a link as a link, pointing back into the source tree).
+foreach(entry launch config)
+  get_filename_component(GLOCAL_${entry}_DIR "${CMAKE_CURRENT_SOURCE_DIR}/${entry}" REALPATH)
+endforeach()
+#catkin_lint: ignore_once missing_install_target external_directory
+install(DIRECTORY "${GLOCAL_launch_DIR}/" DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/launch)
+#catkin_lint: ignore_once missing_install_target external_directory
+install(DIRECTORY "${GLOCAL_config_DIR}/" DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/config)
 # Run as /usr/bin/python3 $(find glocal_bringup)/scripts/machines_launch.py by benchmark.launch
 # (scripts/machines_launch.py of the repository links here).
 install(FILES scripts/check_launch_args.py scripts/machines_launch.py DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/scripts)
+# The env-loader roslaunch runs on the other machines of a multi-machine run (an executable path).
+#catkin_lint: ignore_once wrong_bin_install_destination
+install(PROGRAMS scripts/remote_env.sh DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/scripts)

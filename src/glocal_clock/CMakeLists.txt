@@ -17,6 +17,8 @@ include_directories(include ${catkin_INCLUDE_DIRS})
 
 # ROS-free core.
 add_library(${PROJECT_NAME} src/tick_barrier.cpp)
+target_link_libraries(${PROJECT_NAME} glocal_core)
+glocal_ros_free(${PROJECT_NAME})
 
 add_executable(clock_node src/clock_main.cpp src/clock_node.cpp)
 target_link_libraries(clock_node ${PROJECT_NAME} ${catkin_LIBRARIES})

@@ -12,7 +12,9 @@ pkg_check_modules(YAML_CPP REQUIRED yaml-cpp)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}
+  CFG_EXTRAS ${PROJECT_NAME}-extras.cmake  # glocal_ros_free(), for the packages that use the core
 )
+include(cmake/${PROJECT_NAME}-extras.cmake)
 
 include_directories(include ${YAML_CPP_INCLUDE_DIRS})
 
@@ -37,9 +39,11 @@ add_library(${PROJECT_NAME}
   src/tsplib.cpp
 )
 target_link_libraries(${PROJECT_NAME} ${YAML_CPP_LIBRARIES})
+glocal_ros_free(${PROJECT_NAME})
 
 add_executable(glocal_generate src/generate_instance_main.cpp)
 target_link_libraries(glocal_generate ${PROJECT_NAME})
+glocal_ros_free(glocal_generate)
 
 install(TARGETS ${PROJECT_NAME} glocal_generate
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}

@@ -26,7 +26,8 @@ add_library(${PROJECT_NAME}
   src/referee.cpp
   src/world_book.cpp
 )
-target_link_libraries(${PROJECT_NAME} ${catkin_LIBRARIES} ${YAML_CPP_LIBRARIES} Threads::Threads)
+target_link_libraries(${PROJECT_NAME} glocal_core ${YAML_CPP_LIBRARIES} Threads::Threads)
+glocal_ros_free(${PROJECT_NAME})
 
 add_executable(environment_node src/environment_main.cpp src/environment_node.cpp src/environment_node_faults.cpp
   src/environment_node_notices.cpp)

@@ -36,18 +36,22 @@ add_library(${PROJECT_NAME}
   src/mutations.cpp
   src/precedence_repair.cpp
 )
-target_link_libraries(${PROJECT_NAME} ${catkin_LIBRARIES} ${YAML_CPP_LIBRARIES})
+target_link_libraries(${PROJECT_NAME} glocal_core ${YAML_CPP_LIBRARIES})
+glocal_ros_free(${PROJECT_NAME})
 
 # glocal_plan reads planner.yaml from glocal_bringup's config/ at run time (glocal_core/bringup_config.h).
 add_executable(glocal_plan src/glocal_plan_main.cpp)
-target_link_libraries(glocal_plan ${PROJECT_NAME} ${catkin_LIBRARIES})
+target_link_libraries(glocal_plan ${PROJECT_NAME})
+glocal_ros_free(glocal_plan)
 
 add_executable(glocal_check src/glocal_check_main.cpp)
-target_link_libraries(glocal_check ${PROJECT_NAME} ${catkin_LIBRARIES})
+target_link_libraries(glocal_check ${PROJECT_NAME})
+glocal_ros_free(glocal_check)
 
 # The planner node (ROS wrapper of the library).
 add_executable(glocal_fuzz src/glocal_fuzz_main.cpp)
-target_link_libraries(glocal_fuzz ${PROJECT_NAME} ${catkin_LIBRARIES} Threads::Threads)
+target_link_libraries(glocal_fuzz ${PROJECT_NAME} Threads::Threads)
+glocal_ros_free(glocal_fuzz)
 
 add_executable(planner_node src/planner_main.cpp src/planner_node.cpp)
 target_link_libraries(planner_node ${PROJECT_NAME} ${catkin_LIBRARIES} Threads::Threads)

@@ -19,10 +19,12 @@ include_directories(include ${catkin_INCLUDE_DIRS} ${YAML_CPP_INCLUDE_DIRS})
 
 # ROS-free driver of the cores.
 add_library(${PROJECT_NAME}_core src/simulator.cpp)
-target_link_libraries(${PROJECT_NAME}_core ${catkin_LIBRARIES})
+target_link_libraries(${PROJECT_NAME}_core glocal_agent glocal_environment glocal_planner glocal_core)
+glocal_ros_free(${PROJECT_NAME}_core)
 
 add_executable(${PROJECT_NAME} src/glocal_sim_main.cpp)
-target_link_libraries(${PROJECT_NAME} ${PROJECT_NAME}_core ${catkin_LIBRARIES} ${YAML_CPP_LIBRARIES})
+target_link_libraries(${PROJECT_NAME} ${PROJECT_NAME}_core ${YAML_CPP_LIBRARIES})
+glocal_ros_free(${PROJECT_NAME})
 
 install(TARGETS ${PROJECT_NAME} ${PROJECT_NAME}_core
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}

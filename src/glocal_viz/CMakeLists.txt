@@ -17,7 +17,8 @@ include_directories(include ${catkin_INCLUDE_DIRS})
 
 # ROS-free core: what a mission looks like, as marker specifications.
 add_library(${PROJECT_NAME} src/mission_view.cpp)
-target_link_libraries(${PROJECT_NAME} ${catkin_LIBRARIES})
+target_link_libraries(${PROJECT_NAME} glocal_core)
+glocal_ros_free(${PROJECT_NAME})
 
 add_executable(viz_node src/viz_main.cpp src/viz_node.cpp)
 target_link_libraries(viz_node ${PROJECT_NAME} ${catkin_LIBRARIES})

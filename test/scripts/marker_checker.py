@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""rostest: the viz node's markers agree with the world state they show (README "Watching a mission").
+"""rostest: the viz node's markers agree with the world state they show (docs/running.md, "Watching a mission".
 
 Every MarkerArray names its tick in the status line ("... tick N ..."); the checker keeps every
 world state by tick and compares each frame with the world state of its tick: one agent marker

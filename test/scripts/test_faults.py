@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Fault-injection suite (README "Faults"): real faults in a whole roslaunch run, judged from the
+"""Fault-injection suite (docs/faults.md: real faults in a whole roslaunch run, judged from the
 result file.
 
 One case per call (each needs its own ROS master and rospy can join only one per process):

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Fuzzing the bad-input paths (README "Fuzzing"): glocal_fuzz for a bounded time per reader
+"""Fuzzing the bad-input paths (docs/testing.md, "Fuzzing": glocal_fuzz for a bounded time per reader
 on the committed seed corpus (test/fuzz/corpus/), then the command-line tool on some of the
 inputs it rejected: no crash, no hang, every rejection a message naming the file and exit 2.
 

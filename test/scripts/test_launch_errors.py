@@ -67,7 +67,7 @@ class LaunchRejectsBadInput(TempFilesCase):
         overlay = self.write("typo.yaml", "environment: {stall_timeout: 5}\n")
         self.assertRejected(["mission:=problem_1", "params:=" + overlay], overlay, "environment/stall_timeout")
 
-    # machines:= (README "Several machines"): the file is checked before any node starts.
+    # machines:= (docs/scale.md, "Several machines": the file is checked before any node starts.
     def test_machines_file_with_an_unknown_agent(self):
         machines = self.write("m.yaml", "machines:\n  - {name: field, address: 10.0.0.2, agents: [agent_3, agent_12]}\n")
         self.assertRejected(["mission:=problem_1", "machines:=" + machines], machines, "machines[0].agents", "'agent_12'")

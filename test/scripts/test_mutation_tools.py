@@ -155,6 +155,23 @@ class Selection(unittest.TestCase):
         self.assertEqual(re.findall(r"^sampled", out, re.M), [])  # no time left for a sample
 
 
+class ScratchCopy(unittest.TestCase):
+    """The scratch tree is the tree as git knows it: glocal_bringup's launch/ and config/ stay
+    links (relative, so into the scratch tree's own folders), or every rostest there would miss
+    its launch file and count as a kill."""
+
+    def test_links_are_copied_as_links(self):
+        from mutation import workspace
+        with tempfile.TemporaryDirectory() as scratch:
+            workspace.copy(ROOT, scratch)
+            for link in ("src/glocal_bringup/launch", "src/glocal_bringup/config", "scripts/machines_launch.py"):
+                self.assertTrue(os.path.islink(os.path.join(scratch, link)), link)
+                self.assertEqual(os.readlink(os.path.join(scratch, link)), os.readlink(os.path.join(ROOT, link)))
+            self.assertTrue(os.path.isfile(os.path.join(scratch, "src/glocal_bringup/launch/benchmark.launch")))
+            workspace.copy(ROOT, scratch)  # a second copy over the first keeps them
+            self.assertTrue(os.path.isfile(os.path.join(scratch, "src/glocal_bringup/config/planner.yaml")))
+
+
 class FilesOfTests(unittest.TestCase):
     """What a change to a test's own files selects, read from this tree's real ctest entries."""
 
@@ -170,6 +187,8 @@ class FilesOfTests(unittest.TestCase):
         files = self.files["_ctest_glocal_system_tests_rostest_mission_failures__approach_glocal__failures_2.test"]
         self.assertEqual(files, {"test/mission_failures.test", "test/scripts/mission_checker.py", "launch/benchmark.launch"})
         self.assertIn("test/scripts/lock_tester.py", self.files["_ctest_glocal_system_tests_rostest_locks.test"])
+        # $(find glocal_bringup)/config/... through the package's link to the top-level config/
+        self.assertIn("config/system.yaml", self.files["_ctest_glocal_system_tests_rostest_locks.test"])
 
     def test_a_script_test_is_its_script_and_arguments(self):
         self.assertEqual(self.files["glocal_fault_agent_hang_glocal"], {"test/scripts/test_faults.py", "launch/benchmark.launch"})

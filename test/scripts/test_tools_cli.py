@@ -89,7 +89,7 @@ class ToolsCli(TempFilesCase):
                                      "tasks:\n  - {name: t0, position: [1, 1], capability: laser, duration: 1}\n")
         self.assertBad([SIM, bad], bad, "tasks[0].capability", "laser")
         self.assertBad([SIM, PROBLEM_1, "--approach", "magic"], "--approach = 'magic'")
-        self.assertBad([SIM, PROBLEM_1, "--failures", "10"], "environment/failures = '10'")
+        self.assertBad([SIM, PROBLEM_1, "--failures", "10"], "--failures = '10': must be in [0, 9]")
         self.assertBad([SIM, PROBLEM_1, "--seed", "x"], "--seed expects an integer, got 'x'")
         self.assertBad([SIM, PROBLEM_1, "--frobnicate"], "--frobnicate")
         overlay = self.write("o.yaml", "agent: {reply_policy: sometimes}\n")

@@ -81,7 +81,7 @@ AgentNode::AgentNode(ros::NodeHandle& nh, ros::NodeHandle& nh_private) : nh_(nh)
   // the agents ten at a time (0.6 s of a 10-agent launch's end, docs/design.md §13).
   const boost::function<void(const glocal_msgs::MissionResult::ConstPtr&)> end = [](const auto&) { ros::shutdown(); };
   result_sub_ = nh_.subscribe<glocal_msgs::MissionResult>("mission_result", 1, end);
-  // Liveness (README "Faults"): heartbeats from the main spinner, so a hung process goes silent;
+  // Liveness (docs/faults.md: heartbeats from the main spinner, so a hung process goes silent;
   // and a link from the environment, which it sees drop when this process dies.
   heartbeat_pub_ = nh_.advertise<glocal_msgs::Heartbeat>("heartbeat", n * 2);
   link_watch_->watch(liveness_sub_, [this] {
@@ -107,7 +107,7 @@ AgentNode::AgentNode(ros::NodeHandle& nh, ros::NodeHandle& nh_private) : nh_(nh)
   negotiation.request_tag = static_cast<std::uint32_t>(self_ + 1);
   loss_ = std::make_unique<glocal::MessageLoss>(params_.message_loss, params_.seed, static_cast<std::uint64_t>(self_ + 1));
   if (loss_->enabled()) {
-    // Lossy links (README "Faults"): help requests go again until every reply is in, and this
+    // Lossy links (docs/faults.md: help requests go again until every reply is in, and this
     // agent's state until the world state of its tick shows the environment has it.
     negotiation.resend_s = params_.resend_s;
     resend_timer_ = nh_.createWallTimer(ros::WallDuration(params_.resend_s), [this](const ros::WallTimerEvent&) {
@@ -161,8 +161,12 @@ void AgentNode::checkReady(const ros::WallTimerEvent&) {
   }
   if (missing.empty() && !services_.allRegistered(nh_, services)) need(false, "services " + services_.missing());
   if (!missing.empty()) {
-    // Say what is missing now and then, so a run that never starts can be diagnosed.
-    if (wait_log_.due()) ROS_WARN("%s: not ready yet, waiting for: %s", params_.agent.c_str(), missing.c_str());
+    // Say what is missing now and then, so a run that never starts can be diagnosed: the first
+    // line is every normal start (INFO), one still waiting a period later is worth a warning.
+    if (wait_log_.due()) {
+      if (wait_log_.times() == 1) ROS_INFO("%s: not ready yet, waiting for: %s", params_.agent.c_str(), missing.c_str());
+      else ROS_WARN("%s: still not ready, waiting for: %s", params_.agent.c_str(), missing.c_str());
+    }
     return;
   }
   // Persistent clients only now: one made before its server exists stays invalid for good.

@@ -6,14 +6,14 @@
 benchmark.launch runs this (launch arg machines:=MACHINES.yaml) and includes FILE.launch in place
 of launch/agents.launch: one <machine> element per remote machine and one agent node per robot,
 on the machine the file names, or on the machine roslaunch runs on when it names none.
-README "Several machines" gives the format and the ROS_IP / ROS_MASTER_URI / ssh set-up:
+docs/scale.md, "Several machines" gives the format and the ROS_IP / ROS_MASTER_URI / ssh set-up:
 
     machines:
       - name: field                 # [A-Za-z][A-Za-z0-9_]*, not "local"
         address: 10.77.0.2          # host name or IP address roslaunch reaches by ssh
         user: root                  # optional: ssh user (default: roslaunch's ~/.ssh/config)
         ssh_port: 22                # optional
-        env_loader: /path/env.sh    # optional: default scripts/remote_env.sh of this workspace
+        env_loader: /path/env.sh    # optional: default remote_env.sh of glocal_bringup's scripts/
         timeout_s: 30               # optional: how long roslaunch waits for the machine [s]
         agents: [agent_5, agent_6]  # the agents this machine runs
 
@@ -28,8 +28,9 @@ from xml.sax.saxutils import quoteattr
 
 import yaml
 
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-DEFAULT_ENV_LOADER = os.path.join(ROOT, "scripts", "remote_env.sh")
+# The env-loader next to this file: src/glocal_bringup/scripts/ in the source tree,
+# share/glocal_bringup/scripts/ installed.
+DEFAULT_ENV_LOADER = os.path.join(os.path.dirname(os.path.realpath(__file__)), "remote_env.sh")
 NAME = re.compile(r"^[A-Za-z][A-Za-z0-9_]*$")
 KNOWN = {"name", "address", "user", "ssh_port", "env_loader", "timeout_s", "agents"}
 
@@ -97,7 +98,7 @@ def parse(path, agent_count):
 
 
 def launch_xml(machines, placed, agent_count, output):
-    agent_launch = os.path.join(ROOT, "launch", "agent.launch")
+    agent_launch = "$(find glocal_bringup)/launch/agent.launch"  # resolved by roslaunch, in any workspace
     lines = ['<?xml version="1.0"?>',
              "<!-- Written by scripts/machines_launch.py for one run; every run writes it anew. -->",
              "<launch>"]

@@ -66,7 +66,7 @@ TEST(RunConfig, RulesNameKeyAndValue) {
   c = RunConfig{};
   c.failures = 10;
   EXPECT_NE(expectInvalid([&] { validateEnvironment(c, 10); }).find("environment/failures = '10'"), std::string::npos);
-  // The fault-handling keys (README "Faults").
+  // The fault-handling keys (docs/faults.md.
   const std::vector<std::pair<std::function<void(RunConfig&)>, std::string>> fault_keys = {
       {[](RunConfig& k) { k.heartbeat_period_s = 0; }, "agent/heartbeat_period_s = '0.0'"},
       {[](RunConfig& k) { k.replan_retries = -1; }, "agent/replan_retries = '-1'"},

@@ -1,4 +1,4 @@
-// The environment node's handling of real faults (README "Faults", docs/design.md §10):
+// The environment node's handling of real faults (docs/faults.md, docs/design.md §10):
 // heartbeats and liveness links watched on the watchdog's thread, an agent that stopped taking
 // part declared failed (referee, clock), and the follow-up of a re-plan whose requester died.
 #include <glocal_msgs/RequestReplan.h>

@@ -1,4 +1,4 @@
-// Real faults in the referee (README "Faults"): an agent whose process died or hung is declared
+// Real faults in the referee (docs/faults.md: an agent whose process died or hung is declared
 // failed, the tick stops waiting for it, and its tasks are announced for repair at the next
 // closed tick — computed here by hand from the fixture's allocations (referee_fixtures.h:
 // a0 holds t0, t1; a1 holds t2, the only task needing d, and a1 is the only agent with d; a2 is

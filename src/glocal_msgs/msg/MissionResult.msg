@@ -1,4 +1,4 @@
-# Published once by the environment when every task is complete (docs/design.md §4–6, README "Result").
+# Published once by the environment when every task is complete (docs/design.md §4–6, docs/file-formats.md, "Result".
 string mission               # mission name
 string approach              # "glocal" or "planner"
 uint64 seed                  # run seed

@@ -1,4 +1,4 @@
-// glocal_fuzz: a seeded mutation fuzzer for the bad-input paths (README "Fuzzing").
+// glocal_fuzz: a seeded mutation fuzzer for the bad-input paths (docs/testing.md, "Fuzzing".
 //
 //   glocal_fuzz TARGET CORPUS_DIR [--seconds S] [--seed N] [--work DIR] [--max-inputs K] [--keep-rejected R]
 //   TARGET: mission (the mission YAML loader), tsplib (the TSPLIB reader), planner (the planner

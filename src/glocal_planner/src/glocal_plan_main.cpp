@@ -1,6 +1,6 @@
-// glocal_plan: plan a mission with the GA, no ROS master needed (docs/design.md §4–6, README "Plan").
+// glocal_plan: plan a mission with the GA, no ROS master needed (docs/design.md §4–6, docs/file-formats.md, "Plan".
 //   glocal_plan MISSION.yaml|FILE.tsp|ECTSP_FOLDER [--agents M] [-o PLAN.yaml] [--seed N] [--population P]
-//               [--generations G] [--time-limit S] [--mode paper] [--config PLANNER.yaml]
+//               [--generations G] [--time-limit S] [--mode paper|enhanced] [--config PLANNER.yaml]
 // Exit 0 with one summary line; exit 2 on a bad mission, parameter or argument.
 #include <cstdlib>
 #include <iomanip>
@@ -35,7 +35,7 @@ struct Arguments {
 
 const char* kUsage =
     "usage: glocal_plan MISSION.yaml|FILE.tsp|ECTSP_FOLDER [--agents M] [-o PLAN.yaml] [--seed N] [--population P]\n"
-    "                   [--generations G] [--time-limit S] [--mode paper] [--config PLANNER.yaml]\n";
+    "                   [--generations G] [--time-limit S] [--mode paper|enhanced] [--config PLANNER.yaml]\n";
 
 long long integer(const std::string& flag, const std::string& text) { return glocal::integerArg(flag, text); }
 double real(const std::string& flag, const std::string& text) { return glocal::realArg(flag, text); }

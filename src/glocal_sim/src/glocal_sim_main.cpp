@@ -6,6 +6,7 @@
 // (naming the file, field and value), 1 if the run itself fails.
 #include <algorithm>
 #include <chrono>
+#include <iomanip>
 #include <iostream>
 #include <optional>
 #include <stdexcept>
@@ -74,6 +75,13 @@ int main(int argc, char** argv) {
     if (config_dir.empty()) config_dir = glocal::bringupConfigDir();
     config = glocal::loadRunConfig(config_dir, overlay);
     config.approach = glocal::parseApproach("--approach", approach);
+    // Named as the user typed it (validateEnvironment would name the parameter environment/failures).
+    const long long agents = static_cast<long long>(mission.agents.size());
+    if (failures < 0 || failures >= agents) {
+      throw std::invalid_argument("--failures = '" + std::to_string(failures) + "': must be in [0, " +
+                                  std::to_string(agents - 1) + "] (fewer than the mission's " + std::to_string(agents) +
+                                  " agents)");
+    }
     config.failures = static_cast<int>(failures);
     if (!failure_kind.empty()) config.failure_kind = glocal::parseFailureKind("--failure-kind", failure_kind);
     if (replan_ticks && *replan_ticks < 2) {
@@ -105,7 +113,7 @@ int main(int argc, char** argv) {
     std::cout << "glocal_sim: " << mission.name << ": makespan " << r.makespan_ticks << " ticks, "
               << r.failures.size() << " failures (planner " << r.replans_planner << ", agents " << r.replans_agents
               << "), " << sim.referee().world().executions() << " executions, approach " << approach << ", seed "
-              << seed << ", wall " << wall << " s";
+              << seed << std::fixed << std::setprecision(2) << ", wall " << wall << " s";  // centiseconds: noise below
     const auto& replans = sim.replanWallTimes();
     if (!replans.empty()) {
       double sum = 0, worst = 0;
@@ -113,7 +121,8 @@ int main(int argc, char** argv) {
         sum += w;
         worst = std::max(worst, w);
       }
-      std::cout << ", GA re-plans " << sum / static_cast<double>(replans.size()) << " s mean, " << worst << " s max";
+      std::cout << std::setprecision(3) << ", GA re-plans " << sum / static_cast<double>(replans.size()) << " s mean, "
+                << worst << " s max";
     }
     std::cout << (output.empty() ? "" : ", result " + output) << "\n";
     return 0;

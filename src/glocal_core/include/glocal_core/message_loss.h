@@ -1,5 +1,5 @@
 #pragma once
-// Seeded message loss (README "Faults", parameter message_loss): each receiving node drops the
+// Seeded message loss (docs/faults.md, parameter message_loss): each receiving node drops the
 // given fraction of the world_state, agent_state, help_request and willingness_reply messages it
 // gets, as a lossy radio link would. The protocol copes by sending again what is not answered
 // within resend_s. Thread-safe (callbacks of several threads may ask).

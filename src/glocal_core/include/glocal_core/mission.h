@@ -1,5 +1,5 @@
 #pragma once
-// The mission model of docs/design.md §4–6 (README "Mission"): agents with capability sets, tasks needing exactly one
+// The mission model of docs/design.md §4–6 (docs/file-formats.md, "Mission": agents with capability sets, tasks needing exactly one
 // capability. Plain data plus name look-ups; validation lives in mission_validation.h.
 // The full ECTSP's extensions (docs/design.md §14) are optional and off by default: per-task
 // precedence, per-agent speed, destination depots and the objective's weights.

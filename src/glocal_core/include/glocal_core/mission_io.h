@@ -1,5 +1,5 @@
 #pragma once
-// Mission YAML (docs/design.md §4–6, README "Mission"): load with full validation, save in the same layout.
+// Mission YAML (docs/design.md §4–6, docs/file-formats.md, "Mission": load with full validation, save in the same layout.
 #include <string>
 
 #include "glocal_core/mission.h"

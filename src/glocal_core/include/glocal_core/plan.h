@@ -1,5 +1,5 @@
 #pragma once
-// A mission-level plan (docs/design.md §4–6, README "Plan"): every mission agent's tasks in execution order, plus
+// A mission-level plan (docs/design.md §4–6, docs/file-formats.md, "Plan": every mission agent's tasks in execution order, plus
 // what produced it. Conversion from the planner's PlanningProblem routes lives here too.
 #include <cstdint>
 #include <string>

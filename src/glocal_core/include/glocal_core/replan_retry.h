@@ -1,5 +1,5 @@
 #pragma once
-// Seeing a global re-plan through when the planner may crash (README "Faults"): the holder of
+// Seeing a global re-plan through when the planner may crash (docs/faults.md: the holder of
 // the planner lock — an agent, or the environment for a holder that died — waits for the plan
 // it asked for; when the request failed, or the planner is gone, or no plan came within the
 // timeout, it asks again, at most `retries` more times, pausing `first_pause_s` and then twice

@@ -1,5 +1,5 @@
 #pragma once
-// The one rule of route time (docs/design.md §3, README "Mission"): an agent drives straight to
+// The one rule of route time (docs/design.md §3, docs/file-formats.md, "Mission": an agent drives straight to
 // each task in turn at v_max and works the task's duration there; a closed tour adds the drive
 // back home. Every place that needs a route's time uses these two functions — the travel table
 // the planner's routes and the GA are timed with, the environment's m_D, the re-planning

@@ -1,5 +1,5 @@
 #pragma once
-// Route time and makespan (docs/design.md §4–6, README "Mission"): route time = ready time + sum over the route of
+// Route time and makespan (docs/design.md §4–6, docs/file-formats.md, "Mission": route time = ready time + sum over the route of
 // (travel to the next task at the agent's speed + its duration) + the drive at the end (to the nearest depot when the
 // problem has depots, else home for closed tours); makespan = max; the objective weighs makespan and sum (§14).
 #include <vector>

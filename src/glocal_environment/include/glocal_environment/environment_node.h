@@ -6,7 +6,7 @@
 // watchdog on a callback queue and thread of its own: an agent that hangs while being told of a
 // failure blocks neither the node's callbacks (lock services, states) nor the watchdog.
 //
-// Real faults (README "Faults") are detected on the watchdog's thread too: every agent
+// Real faults (docs/faults.md are detected on the watchdog's thread too: every agent
 // subscribes to `<agent>/liveness`, which this node publishes ten times a second, so the link
 // drops when the agent's process dies (crash); every agent sends `heartbeat` from its main
 // spinner, so one silent for agent_timeout_s has hung. Either way the referee declares it

@@ -1,5 +1,5 @@
 #pragma once
-// The result of a finished run (docs/design.md §4–6, README "Result") and its YAML file.
+// The result of a finished run (docs/design.md §4–6, docs/file-formats.md, "Result" and its YAML file.
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -10,7 +10,7 @@
 namespace glocal_environment {
 
 // Why an agent failed: the paper's injected failure, or a real fault the environment detected
-// (README "Faults"): its process died (crash) or it went silent for agent_timeout_s (hang).
+// (docs/faults.md: its process died (crash) or it went silent for agent_timeout_s (hang).
 enum class FailureCause { Injected, Crash, Hang };
 const char* name(FailureCause cause);
 // What a failure took: the agent (full, the paper's and every real fault's) or one capability of

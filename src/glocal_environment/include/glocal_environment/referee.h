@@ -5,7 +5,7 @@
 // global re-plan is pending, gates the deterministic re-plan, serves the task and planner locks
 // and keeps the mission result. The environment node only translates messages and calls.
 //
-// Time model (README "How a run flows"): t_rp is tick 0 for the initial plan, the failure tick
+// Time model (docs/running.md, "How a run flows": t_rp is tick 0 for the initial plan, the failure tick
 // t_f + local_repair_ticks after a local repair, and the tick the new plan takes effect after a
 // global re-plan. m_D is the longest remaining route of a live agent [s] over tick_s.
 #include <cstdint>
@@ -66,7 +66,7 @@ class Referee {
   // Closes the tick being collected; call only when tickReady().
   TickOutcome closeTick();
 
-  // A real fault (README "Faults"): `agent` stopped taking part — its process died or it went
+  // A real fault (docs/faults.md: `agent` stopped taking part — its process died or it went
   // silent. From now on it is broken as after an injected failure: the tick no longer waits for
   // it, its reports are ignored, its task locks are free. The failure is announced at the next
   // closed tick with no re-plan pending (one failure per tick, before any injected one), with

@@ -14,12 +14,16 @@ class WallThrottle {
     const ros::WallTime now = ros::WallTime::now();
     if (!last_.isZero() && now - last_ < period_) return false;
     last_ = now;
+    ++times_;
     return true;
   }
+  // How many times due() said true: 1 after the first.
+  int times() const { return times_; }
 
  private:
   ros::WallDuration period_;
   ros::WallTime last_;
+  int times_ = 0;
 };
 
 }  // namespace glocal_ros

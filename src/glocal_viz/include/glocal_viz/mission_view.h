@@ -1,5 +1,5 @@
 #pragma once
-// What RViz shows of a mission (README "Watching a mission"), ROS-free: the latest world state
+// What RViz shows of a mission (docs/running.md, "Watching a mission", ROS-free: the latest world state
 // and the open negotiations, turned into a list of markers. The viz node feeds it the system's
 // own topics and converts the markers to visualization_msgs; nothing else drives it, so a
 // replayed bag shows what the live run showed.

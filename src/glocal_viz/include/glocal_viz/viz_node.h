@@ -1,5 +1,5 @@
 #pragma once
-// The viz node (README "Watching a mission"): world_state, help_request, willingness_reply,
+// The viz node (docs/running.md, "Watching a mission": world_state, help_request, willingness_reply,
 // task_allocation and failure in, visualization_msgs/MarkerArray `markers` out. The translation
 // is MissionView's (ROS-free); this node only converts and paces it.
 #include <glocal_msgs/FailureNotice.h>
