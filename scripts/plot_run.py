@@ -17,8 +17,9 @@ import sys
 
 import yaml
 
-# Matplotlib's tab10, as the viz node's agent colours (src/glocal_viz/src/mission_view.cpp).
-AGENT_COLORS = ["#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b", "#e377c2", "#7f7f7f",
+# Matplotlib's tab10 with its grey replaced by indigo (a grey row would read like a failed agent's
+# greyed-out one), as the viz node's agent colours (src/glocal_viz/src/mission_view.cpp).
+AGENT_COLORS = ["#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b", "#e377c2", "#393b79",
                 "#bcbd22", "#17becf"]
 
 

@@ -14,7 +14,7 @@ fi
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 
 PACKAGES=(
-  build-essential cmake pkg-config ccache
+  build-essential cmake pkg-config ccache clang-format
   ros-core-dev python3-rospy python3-rostest python3-roslaunch python3-rosbag
   python3-rostopic python3-rosnode python3-rosservice python3-rosparam python3-rosmsg
   rosbash catkin-lint ros-std-msgs libstd-msgs-dev ros-rosgraph-msgs libros-rosgraph-msgs-dev python3-rosgraph-msgs python3-std-msgs

@@ -111,6 +111,10 @@ if(CATKIN_ENABLE_TESTING)
            ${CATKIN_DEVEL_PREFIX}/lib)
   # The manual as a Sphinx site, warnings as errors (broken links between pages fail).
   add_test(NAME glocal_docs COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/../scripts/build_docs.sh ${CMAKE_BINARY_DIR}/docs/html)
+  # docs/your-own-mission.md, its commands run exactly as written.
+  add_test(NAME glocal_your_own_mission COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_your_own_mission.py)
+  # clang-format on the C++ lines changed since the last full mutation check (.clang-format).
+  add_test(NAME glocal_format COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/../scripts/format_check.sh)
   # Figures the manual quotes from results/, recomputed from their CSVs.
   add_test(NAME glocal_docs_figures COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_docs_figures.py)
   # The viz node from a bag: replay.launch plays the committed run; the last frame shows its end.

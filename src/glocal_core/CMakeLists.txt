@@ -8,6 +8,7 @@ add_compile_options(-Wall -Wextra -Werror)
 find_package(catkin REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(YAML_CPP REQUIRED yaml-cpp)
+find_package(Boost REQUIRED COMPONENTS program_options)
 
 catkin_package(
   INCLUDE_DIRS include
@@ -21,6 +22,7 @@ include_directories(include ${YAML_CPP_INCLUDE_DIRS})
 add_library(${PROJECT_NAME}
   src/bringup_config.cpp
   src/cli_args.cpp
+  src/command_line.cpp
   src/ectsp.cpp
   src/instance_generator.cpp
   src/mission.cpp
@@ -38,7 +40,7 @@ add_library(${PROJECT_NAME}
   src/travel_table.cpp
   src/tsplib.cpp
 )
-target_link_libraries(${PROJECT_NAME} ${YAML_CPP_LIBRARIES})
+target_link_libraries(${PROJECT_NAME} ${YAML_CPP_LIBRARIES} Boost::program_options)
 glocal_ros_free(${PROJECT_NAME})
 
 add_executable(glocal_generate src/generate_instance_main.cpp)
@@ -67,6 +69,7 @@ if(CATKIN_ENABLE_TESTING)
     test/test_name_index.cpp
     test/test_ectsp.cpp
     test/test_bringup_config.cpp
+    test/test_command_line.cpp
     WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/test)
   # The committed benchmark missions live at the workspace top (config/missions).
   target_compile_definitions(${PROJECT_NAME}_test PRIVATE

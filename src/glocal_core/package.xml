@@ -8,6 +8,7 @@
   <maintainer email="glocal@example.org">GLocal developers</maintainer>
   <license>BSD-3-Clause</license>
   <buildtool_depend>catkin</buildtool_depend>
+  <depend>boost</depend>
   <depend>yaml-cpp</depend>
   <test_depend>gtest</test_depend>
 </package>

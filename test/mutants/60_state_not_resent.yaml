@@ -4,6 +4,6 @@ tests:
 edits:
 - file: src/glocal_agent/src/agent_node.cpp
   anchor: |2
-          if (last_state_ && static_cast<long long>(last_state_->tick) > last_world_tick_ && !left_) state_pub_.publish(*last_state_);
+          if (last_state_ && static_cast<long long>(last_state_->tick) > last_world_tick_ && !left_)
   replacement: |2
-          if (false && last_state_ && static_cast<long long>(last_state_->tick) > last_world_tick_ && !left_) state_pub_.publish(*last_state_);
+          if (false && last_state_ && static_cast<long long>(last_state_->tick) > last_world_tick_ && !left_)

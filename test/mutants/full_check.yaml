@@ -1,126 +1,129 @@
 # Written by the full mutation check (scripts/mutation_check.py with no budget) when every
 # mutant was killed on a committed tree: the bounded check counts changes from `commit`
 # and fills its budget with `seconds`.
-commit: ea2be5a0997cfe81088bcc0bb17b089e1e785ccb
-date: '2026-12-17'
-mutants: 113
-killed: 113
-minutes: 23.6
-overhead_s: 344
+commit: 4f22cd3ff9a462600f0dc5d887e69e8f67a05038
+date: '2026-12-18'
+mutants: 115
+killed: 115
+minutes: 21.2
+build_s: 11
+baseline_s: 353
 seconds:
-  01_willingness_sign: 3.3
-  02_utility_ignores_allocated_tasks: 3.6
-  03_utility_is_distance: 3.5
-  04_tie_break_larger_name: 3.6
-  05_negative_willingness_kept: 3.6
-  06_first_waits_for_all: 3.8
-  07_first_waits_with_nobody_to_ask: 8.7
-  08_refused_assignment_counts_as_success: 4.0
-  09_own_reply_ignored: 4.0
-  100_unit_willingness_ignores_members: 4.3
-  101_partial_failure_keeps_linked: 3.3
-  102_pending_needing_ignores_links: 3.4
-  103_failure_candidate_by_capability_union: 3.3
-  104_remaining_time_without_depot: 4.5
-  105_executor_ignores_speed: 4.9
-  106_unit_through_completed_tasks: 4.9
-  107_unit_inserted_after_a_later_member: 4.9
-  108_empty_plan_objective_unreported: 4.4
-  109_unrouted_task_placed_on_agent_0: 4.9
+  01_willingness_sign: 3.9
+  02_utility_ignores_allocated_tasks: 3.7
+  03_utility_is_distance: 3.7
+  04_tie_break_larger_name: 3.8
+  05_negative_willingness_kept: 3.8
+  06_first_waits_for_all: 4.0
+  07_first_waits_with_nobody_to_ask: 9.1
+  08_refused_assignment_counts_as_success: 3.9
+  09_own_reply_ignored: 3.9
+  100_unit_willingness_ignores_members: 3.9
+  101_partial_failure_keeps_linked: 4.6
+  102_pending_needing_ignores_links: 3.1
+  103_failure_candidate_by_capability_union: 2.8
+  104_remaining_time_without_depot: 4.9
+  105_executor_ignores_speed: 5.0
+  106_unit_through_completed_tasks: 4.4
+  107_unit_inserted_after_a_later_member: 4.8
+  108_empty_plan_objective_unreported: 3.6
+  109_unrouted_task_placed_on_agent_0: 4.8
   10_planner_called_after_success: 4.8
-  110_overlay_planner_section_ignored: 5.5
-  111_lone_bound_task_unchecked: 5.0
-  112_live_mask_claims_capability_0: 4.6
-  113_replan_retry_refused: 10.4
-  11_interact_state_left_open: 3.9
-  12_no_idle_during_replan: 4.5
-  13_replies_from_start_position: 4.8
-  14_won_task_dropped: 4.3
-  15_helpers_never_accept: 10.4
-  16_eq5_draw_pinned_low: 3.0
-  17_eq5_upper_bound_rounded_out: 3.1
-  18_t_rp_local_repair_without_3: 5.2
-  19_t_rp_replan_is_request_tick: 4.8
-  20_m_d_in_seconds: 4.1
-  21_victim_always_first_candidate: 3.0
-  22_idle_agent_can_fail: 3.6
-  23_failure_during_pending_replan: 4.2
-  24_deterministic_tick_not_held: 4.1
-  25_task_locks_never_released: 3.9
-  26_planner_lock_kept_after_plan: 3.9
-  27_planner_repair_credited_to_agents: 3.9
-  28_task_lock_not_exclusive: 3.2
-  29_lock_table_unsynchronised: 3.2
-  30_makespan_without_last_tick: 3.4
-  31_executions_count_first_completions: 3.5
-  32_barrier_one_short: 3.2
-  33_barrier_waits_for_departed: 2.8
-  34_clock_rate_cap_ignored: 9.0
-  35_ga_swap_ignores_capability: 4.2
-  36_ga_insert_ignores_capability: 4.1
-  37_ga_initial_ignores_capability: 3.7
-  38_ga_swap_no_op: 4.6
-  39_ga_no_elitism: 4.7
-  40_ga_tournament_picks_worse: 4.8
-  41_defaults_key_optional: 6.2
-  42_route_time_ignores_duration: 4.6
-  43_hung_agent_blocks_everything: 14.9
-  44_integer_param_truncates_reals: 7.6
-  45_sim_broken_helper_replies: 5.9
-  46_failed_agent_releases_every_lock: 3.0
-  47_notices_on_the_main_spinner: 14.2
-  48_crash_not_detected: 22.9
-  49_hang_not_detected: 47.5
-  50_dead_agent_still_awaited: 2.5
-  51_orphans_only_from_the_dead_agent: 4.0
-  52_dead_agent_keeps_task_locks: 4.4
-  53_clock_keeps_waiting_for_the_dead: 32.4
-  54_leaving_only_in_its_tick: 3.1
-  55_restarted_planner_not_noticed: 33.6
-  56_respawned_planner_waits_for_a_newer_world: 34.7
-  57_replan_never_retried: 5.5
-  58_replies_not_deduplicated: 5.0
-  59_help_request_not_resent: 34.1
-  60_state_not_resent: 35.9
-  61_world_state_not_resent: 33.6
-  62_non_scalar_key_escapes: 51.6
-  63_real_fault_during_pending_replan: 5.0
-  64_task_nobody_can_do_not_aborted: 3.9
-  65_partial_victim_keeps_lost_tasks: 4.4
-  66_partial_takes_an_unshared_capability: 3.5
-  67_partial_victim_breaks: 4.2
-  68_agents_fall_back_to_the_planner: 4.1
-  69_strategy_ignored: 14.7
-  70_allocation_round_misses_a_task: 4.5
-  71_first_failure_drawn_before_allocation: 4.3
-  72_forecast_appends_won_tasks: 4.5
-  73_latency_ignores_replan_cost: 4.6
-  74_seeded_model_lets_every_reply_through: 5.3
-  75_seeded_own_reply_always_seen: 4.5
-  76_failure_kind_not_recorded: 4.4
-  77_failed_link_never_remade: 25.8
-  78_relink_on_first_shortfall: 35.5
-  79_failed_agent_not_marked: 5.5
-  80_work_starts_with_travel: 3.6
-  81_reply_routed_to_responder: 21.6
-  82_name_index_trusts_stale_hit: 104.7
-  83_machines_file_ignored: 9.3
-  84_tick_before_its_world_state: 24.2
-  85_negotiators_not_awaited: 13.0
-  86_precede_read_backwards: 7.5
-  87_depot_not_nearest: 4.8
-  88_precedence_cycle_accepted: 5.5
-  89_repair_keeps_order: 5.2
-  90_group_pin_ignored: 47.6
-  91_enhanced_slot_ignores_predecessors: 5.3
-  92_two_opt_reverses_linked: 4.4
-  93_evaluator_ignores_depots: 4.0
-  94_objective_ignores_sum: 4.6
-  95_replan_forgets_fixed_predecessor: 5.0
+  110_overlay_planner_section_ignored: 3.4
+  111_lone_bound_task_unchecked: 4.3
+  112_live_mask_claims_capability_0: 4.4
+  113_replan_retry_refused: 6.5
+  114_viz_ignores_help_requests: 35.7
+  115_gone_planner_waited_out: 9.5
+  11_interact_state_left_open: 4.0
+  12_no_idle_during_replan: 3.8
+  13_replies_from_start_position: 3.8
+  14_won_task_dropped: 3.9
+  15_helpers_never_accept: 11.2
+  16_eq5_draw_pinned_low: 2.8
+  17_eq5_upper_bound_rounded_out: 2.8
+  18_t_rp_local_repair_without_3: 3.0
+  19_t_rp_replan_is_request_tick: 2.7
+  20_m_d_in_seconds: 2.6
+  21_victim_always_first_candidate: 2.5
+  22_idle_agent_can_fail: 2.6
+  23_failure_during_pending_replan: 2.7
+  24_deterministic_tick_not_held: 2.6
+  25_task_locks_never_released: 2.8
+  26_planner_lock_kept_after_plan: 3.3
+  27_planner_repair_credited_to_agents: 3.6
+  28_task_lock_not_exclusive: 3.0
+  29_lock_table_unsynchronised: 2.9
+  30_makespan_without_last_tick: 2.9
+  31_executions_count_first_completions: 2.6
+  32_barrier_one_short: 2.8
+  33_barrier_waits_for_departed: 2.5
+  34_clock_rate_cap_ignored: 5.7
+  35_ga_swap_ignores_capability: 3.4
+  36_ga_insert_ignores_capability: 3.2
+  37_ga_initial_ignores_capability: 2.9
+  38_ga_swap_no_op: 3.5
+  39_ga_no_elitism: 3.5
+  40_ga_tournament_picks_worse: 3.3
+  41_defaults_key_optional: 4.3
+  42_route_time_ignores_duration: 4.4
+  43_hung_agent_blocks_everything: 15.2
+  44_integer_param_truncates_reals: 5.1
+  45_sim_broken_helper_replies: 3.5
+  46_failed_agent_releases_every_lock: 2.8
+  47_notices_on_the_main_spinner: 14.7
+  48_crash_not_detected: 23.6
+  49_hang_not_detected: 47.3
+  50_dead_agent_still_awaited: 2.8
+  51_orphans_only_from_the_dead_agent: 2.8
+  52_dead_agent_keeps_task_locks: 2.6
+  53_clock_keeps_waiting_for_the_dead: 33.1
+  54_leaving_only_in_its_tick: 2.5
+  55_restarted_planner_not_noticed: 9.0
+  56_respawned_planner_waits_for_a_newer_world: 29.5
+  57_replan_never_retried: 4.5
+  58_replies_not_deduplicated: 4.8
+  59_help_request_not_resent: 33.8
+  60_state_not_resent: 36.6
+  61_world_state_not_resent: 36.9
+  62_non_scalar_key_escapes: 49.6
+  63_real_fault_during_pending_replan: 3.7
+  64_task_nobody_can_do_not_aborted: 2.5
+  65_partial_victim_keeps_lost_tasks: 4.0
+  66_partial_takes_an_unshared_capability: 2.7
+  67_partial_victim_breaks: 2.5
+  68_agents_fall_back_to_the_planner: 4.0
+  69_strategy_ignored: 13.8
+  70_allocation_round_misses_a_task: 2.7
+  71_first_failure_drawn_before_allocation: 2.5
+  72_forecast_appends_won_tasks: 4.0
+  73_latency_ignores_replan_cost: 3.8
+  74_seeded_model_lets_every_reply_through: 3.8
+  75_seeded_own_reply_always_seen: 3.7
+  76_failure_kind_not_recorded: 2.6
+  77_failed_link_never_remade: 21.2
+  78_relink_on_first_shortfall: 25.8
+  79_failed_agent_not_marked: 3.4
+  80_work_starts_with_travel: 2.9
+  81_reply_routed_to_responder: 20.9
+  82_name_index_trusts_stale_hit: 35.2
+  83_machines_file_ignored: 10.2
+  84_tick_before_its_world_state: 15.4
+  85_negotiators_not_awaited: 11.1
+  86_precede_read_backwards: 4.6
+  87_depot_not_nearest: 4.6
+  88_precedence_cycle_accepted: 5.4
+  89_repair_keeps_order: 4.7
+  90_group_pin_ignored: 28.8
+  91_enhanced_slot_ignores_predecessors: 4.8
+  92_two_opt_reverses_linked: 3.2
+  93_evaluator_ignores_depots: 3.3
+  94_objective_ignores_sum: 4.4
+  95_replan_forgets_fixed_predecessor: 4.5
   96_depot_drive_skipped: 5.0
-  97_chain_negotiated_task_by_task: 4.3
-  98_unit_inserted_out_of_order: 4.3
-  99_makespan_ignores_arrival: 3.4
+  97_chain_negotiated_task_by_task: 4.1
+  98_unit_inserted_out_of_order: 3.9
+  99_makespan_ignores_arrival: 2.8
 results:
   01_willingness_sign: 'killed: _ctest_glocal_agent_gtest_glocal_agent_test [AgentCore.RepliesComeFromTheSnapshotOfTheRound, AgentCore.UnwillingWithoutEveryCapabilityOfTheUnit, PartialFailure.TheAgentDropsTheTasksItCanNoLongerDoAndKeepsTheRest,
     ...]'
@@ -149,6 +152,8 @@ results:
   111_lone_bound_task_unchecked: 'killed: _ctest_glocal_core_gtest_glocal_core_test [PlanningProblem.ALoneTaskBoundToAnAgentThatCannotDoItIsInfeasible]'
   112_live_mask_claims_capability_0: 'killed: _ctest_glocal_core_gtest_glocal_core_test [PlanningProblem.InfeasibleWhenNoLiveAgentHasCapabilityZero]'
   113_replan_retry_refused: 'killed: _ctest_glocal_system_tests_rostest_planner_requests.test'
+  114_viz_ignores_help_requests: 'killed: _ctest_glocal_system_tests_rostest_viz_negotiation.test'
+  115_gone_planner_waited_out: 'killed: _ctest_glocal_agent_gtest_glocal_agent_test [PlanWatch.APlannerSeenGoneEndsTheWaitAtTheFirstProbe]'
   11_interact_state_left_open: 'killed: _ctest_glocal_agent_gtest_glocal_agent_test [Negotiator.StoppedNegotiatorStillLeavesTheInteractState]'
   12_no_idle_during_replan: 'killed: _ctest_glocal_agent_gtest_glocal_agent_test [AgentCore.IdlesWhileReplanPendingAndWaitsForTheDeterministicPlan, AgentCore.RealTimeReplanIdlesUntilThePlanArrivesThenAdoptsIt]'
   13_replies_from_start_position: 'killed: _ctest_glocal_agent_gtest_glocal_agent_test [AgentCore.RepliesUseWhereTheAgentIsNowAndItsRoute]'
@@ -202,7 +207,7 @@ results:
   52_dead_agent_keeps_task_locks: 'killed: _ctest_glocal_environment_gtest_glocal_environment_test [RefereeFaults.CrashedAgentIsNoLongerAwaitedAndItsTasksAreAnnouncedAtTheNextClosedTick]'
   53_clock_keeps_waiting_for_the_dead: 'killed: glocal_fault_negotiator_crash_mid_negotiation'
   54_leaving_only_in_its_tick: 'killed: _ctest_glocal_clock_gtest_glocal_clock_test [TickBarrier.DeadParticipantReportedGoneInAnyTick]'
-  55_restarted_planner_not_noticed: 'killed: glocal_fault_planner_crash_during_replan'
+  55_restarted_planner_not_noticed: 'killed: _ctest_glocal_agent_gtest_glocal_agent_test [PlanWatch.APlannerThatStartsAgainAfterTheRequestKnowsNothingOfIt]'
   56_respawned_planner_waits_for_a_newer_world: 'killed: glocal_fault_planner_crash_during_replan'
   57_replan_never_retried: 'killed: _ctest_glocal_core_gtest_glocal_core_test [ReplanRetry.FailedFirstRequestIsRetriedWithoutWaiting, ReplanRetry.PlannerLostAfterAcceptingIsAskedAgain, ReplanRetry.GivesUpAfterTheLastRetry,
     ...]'

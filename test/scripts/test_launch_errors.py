@@ -1,6 +1,7 @@
 #!/usr/bin/python3
 """Bad input ends roslaunch with a non-zero exit and a message naming the file, field and value."""
 import os
+import subprocess
 import sys
 import unittest
 
@@ -30,6 +31,25 @@ class LaunchRejectsBadInput(TempFilesCase):
         for needle in needles:
             self.assertIn(needle, out)
         self.assertNotIn("process[environment", out, "nodes were started despite the bad input")
+
+    # roslaunch itself ignores an argument the file does not declare; the launch's first check does not.
+    def test_a_misspelled_argument_names_the_nearest_one(self):
+        self.assertRejected(["mission:=problem_1", "approch:=planner"], "unknown argument 'approch'",
+                            "did you mean 'approach'?")
+
+    def test_a_misspelled_argument_through_the_package(self):
+        r = roslaunch(["glocal_bringup", "benchmark.launch"], ["mission:=problem_1", "failurs:=2"], timeout=60)
+        self.assertNotEqual(r.returncode, 0, r.stdout[-2000:])
+        self.assertIn("unknown argument 'failurs' (did you mean 'failures'?)", r.stdout)
+        self.assertNotIn("process[environment", r.stdout)
+
+    def test_run_sh_refuses_a_misspelled_argument_before_building_anything(self):
+        run_sh = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "scripts", "run.sh")
+        r = subprocess.run([run_sh, "approch:=planner"], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                           timeout=30)
+        self.assertEqual(r.returncode, 2, r.stderr)
+        self.assertIn("unknown argument 'approch' (did you mean 'approach'?)", r.stderr)
+        self.assertNotIn("setup:", r.stdout + r.stderr)  # refused before the set-up check
 
     def test_unknown_capability(self):
         path = self.write("bad.yaml", BAD_MISSION)

@@ -27,17 +27,8 @@ void AgentNode::loadParams(ros::NodeHandle& nh, ros::NodeHandle& nh_private) {
   // agent/willingness_by_agent/<name> sets w_i(t) of one agent.
   loadAgentParams(nh, c, mission_.agentNames());
   params_.run = c;
-  params_.glocal = c.approach != glocal::Approach::Planner;
-  params_.reply_policy = c.reply_policy;
-  params_.reply_timeout_s = c.reply_timeout_s;
   params_.disposition = c.dispositionOf(params_.agent);
-  params_.tick_s = c.tick_s;
-  params_.replan = glocal::ReplanTiming::of(c);
-  params_.heartbeat_period_s = c.heartbeat_period_s;
-  params_.message_loss = c.message_loss;
-  params_.resend_s = c.resend_s;
   params_.seed = requireSeed(nh);
-  params_.replan_retry = glocal::ReplanRetryPolicy::of(c);
 }
 
 AgentNode::AgentNode(ros::NodeHandle& nh, ros::NodeHandle& nh_private) : nh_(nh) {
@@ -45,7 +36,8 @@ AgentNode::AgentNode(ros::NodeHandle& nh, ros::NodeHandle& nh_private) : nh_(nh)
   loadParams(nh, nh_private);
   self_ = mission_.agentIndex(params_.agent);
   if (self_ < 0) glocal_ros::badParam(nh_private, "agent", params_.agent, "not an agent of mission '" + mission_.name + "'");
-  core_ = std::make_unique<AgentCore>(mission_, self_, params_.tick_s, params_.replan, params_.disposition);
+  core_ = std::make_unique<AgentCore>(mission_, self_, params_.run.tick_s, glocal::ReplanTiming::of(params_.run),
+                                      params_.disposition);
 
   const std::size_t n = mission_.agents.size();
   state_pub_ = nh_.advertise<glocal_msgs::AgentState>("agent_state", n * 2);
@@ -87,34 +79,27 @@ AgentNode::AgentNode(ros::NodeHandle& nh, ros::NodeHandle& nh_private) : nh_(nh)
   link_watch_->watch(liveness_sub_, [this] {
     return nh_.subscribe(params_.agent + "/liveness", 1, +[](const glocal_msgs::Heartbeat&) {});
   });
-  heartbeat_timer_ = nh_.createWallTimer(ros::WallDuration(params_.heartbeat_period_s), [this](const ros::WallTimerEvent&) {
-    glocal_msgs::Heartbeat beat;
-    beat.agent = params_.agent;
-    beat.seq = heartbeat_seq_++;
-    heartbeat_pub_.publish(beat);
-  });
+  heartbeat_timer_ =
+      nh_.createWallTimer(ros::WallDuration(params_.run.heartbeat_period_s), [this](const ros::WallTimerEvent&) {
+        glocal_msgs::Heartbeat beat;
+        beat.agent = params_.agent;
+        beat.seq = heartbeat_seq_++;
+        heartbeat_pub_.publish(beat);
+      });
   strategy_ = makeRepairStrategy(params_.run);
   dispositions_ = teamDispositions(mission_, params_.run);
-  NegotiatorConfig negotiation;
-  negotiation.glocal = params_.glocal;
-  negotiation.planner_fallback = params_.run.approach != glocal::Approach::Agents;
-  negotiation.reply_policy = params_.reply_policy;
-  negotiation.seed = params_.seed;
-  negotiation.seeded_reply_delay_s = params_.run.seeded_reply_delay_s;
-  negotiation.seeded_check_s = params_.run.seeded_check_s;
-  negotiation.reply_timeout_s = params_.reply_timeout_s;
-  negotiation.self = params_.agent;
-  negotiation.request_tag = static_cast<std::uint32_t>(self_ + 1);
-  loss_ = std::make_unique<glocal::MessageLoss>(params_.message_loss, params_.seed, static_cast<std::uint64_t>(self_ + 1));
+  loss_ = std::make_unique<glocal::MessageLoss>(params_.run.message_loss, params_.seed,
+                                                static_cast<std::uint64_t>(self_ + 1));
   if (loss_->enabled()) {
-    // Lossy links (docs/faults.md: help requests go again until every reply is in, and this
-    // agent's state until the world state of its tick shows the environment has it.
-    negotiation.resend_s = params_.resend_s;
-    resend_timer_ = nh_.createWallTimer(ros::WallDuration(params_.resend_s), [this](const ros::WallTimerEvent&) {
-      if (last_state_ && static_cast<long long>(last_state_->tick) > last_world_tick_ && !left_) state_pub_.publish(*last_state_);
+    // Lossy links (docs/faults.md): this agent's state goes again until the world state of its
+    // tick shows the environment has it (help requests: NegotiatorConfig::of).
+    resend_timer_ = nh_.createWallTimer(ros::WallDuration(params_.run.resend_s), [this](const ros::WallTimerEvent&) {
+      if (last_state_ && static_cast<long long>(last_state_->tick) > last_world_tick_ && !left_)
+        state_pub_.publish(*last_state_);
     });
   }
-  negotiator_ = std::make_unique<Negotiator>(negotiation, static_cast<NegotiationPort&>(*this));
+  negotiator_ = std::make_unique<Negotiator>(NegotiatorConfig::of(params_.run, params_.agent, self_, params_.seed),
+                                             static_cast<NegotiationPort&>(*this));
   worker_ = std::thread(&AgentNode::workerLoop, this);
   ready_timer_ = nh_.createWallTimer(ros::WallDuration(0.05), &AgentNode::checkReady, this);
 }

@@ -74,8 +74,8 @@ bool AgentNode::assignTask(const std::string& winner, int task, std::uint64_t re
   // the clock); it counts as a refusal, and the task goes to the planner.
   const int w = mission_.agentIndex(winner);
   const bool accepted = w >= 0 &&
-                        glocal_ros::callWithTimeout(nh_, winner + "/assign_task", assign, params_.reply_timeout_s) ==
-                            glocal_ros::CallResult::Ok &&
+                        glocal_ros::callWithTimeout(nh_, winner + "/assign_task", assign,
+                                                    params_.run.reply_timeout_s) == glocal_ros::CallResult::Ok &&
                         assign.response.accepted;
   if (!accepted) ROS_WARN("%s: %s did not accept %s", params_.agent.c_str(), winner.c_str(), assign.request.task.c_str());
   return accepted;
@@ -106,7 +106,8 @@ bool AgentNode::requestReplan(std::uint32_t tick) {
   replan.request.tick = tick;
   // A fresh connection each time: the planner may have died and respawned since the last call.
   const int starts = plan_watch_.plannerStarts();
-  const glocal_ros::CallResult r = glocal_ros::callWithTimeout(nh_, "request_replan", replan, params_.reply_timeout_s);
+  const glocal_ros::CallResult r =
+      glocal_ros::callWithTimeout(nh_, "request_replan", replan, params_.run.reply_timeout_s);
   if (r != glocal_ros::CallResult::Ok || !replan.response.accepted) {
     ROS_ERROR("%s: re-plan request at tick %u %s%s", params_.agent.c_str(), tick,
               r == glocal_ros::CallResult::Ok ? "refused: " : "failed: planner unreachable",
@@ -170,7 +171,7 @@ void AgentNode::workerLoop() {
     const std::string whose = job.failed_agent < 0 ? "the allocation round" : mission_.agents[job.failed_agent].name;
     if (!summary.timed_out.empty()) {
       ROS_WARN("%s: t_w = %.1f s passed before every reply came, for %zu task(s) of %s", params_.agent.c_str(),
-               params_.reply_timeout_s, summary.timed_out.size(), whose.c_str());
+               params_.run.reply_timeout_s, summary.timed_out.size(), whose.c_str());
     }
     if (!summary.failed.empty()) {
       ROS_INFO("%s: %zu of the tasks of %s found no helper%s", params_.agent.c_str(), summary.failed.size(),
@@ -185,7 +186,8 @@ void AgentNode::workerLoop() {
     // plans from the state after the request): see the re-plan through a planner crash.
     if (summary.replan_requested) {
       const glocal::ReplanFollowUp follow =
-          glocal::followReplan(static_cast<glocal::ReplanPort&>(*this), job.tick, summary.replan_accepted, params_.replan_retry);
+          glocal::followReplan(static_cast<glocal::ReplanPort&>(*this), job.tick, summary.replan_accepted,
+                               glocal::ReplanRetryPolicy::of(params_.run));
       if (follow.requests > 0 && follow.served) {
         ROS_WARN("%s: re-plan of tick %u served after %d more request(s)", params_.agent.c_str(), job.tick, follow.requests);
       }

@@ -4,6 +4,23 @@
 
 namespace glocal_agent {
 
+NegotiatorConfig NegotiatorConfig::of(const glocal::RunConfig& run, const std::string& self, int index,
+                                      std::uint64_t seed) {
+  NegotiatorConfig n;
+  n.glocal = run.approach != glocal::Approach::Planner;
+  n.planner_fallback = run.approach != glocal::Approach::Agents;
+  n.reply_policy = run.reply_policy;
+  n.seed = seed;
+  n.seeded_reply_delay_s = run.seeded_reply_delay_s;
+  n.seeded_check_s = run.seeded_check_s;
+  n.reply_timeout_s = run.reply_timeout_s;
+  // Under message loss help requests go again until every reply is in (docs/faults.md).
+  n.resend_s = run.message_loss > 0 ? run.resend_s : 0.0;
+  n.self = self;
+  n.request_tag = static_cast<std::uint32_t>(index + 1);
+  return n;
+}
+
 Negotiator::Negotiator(NegotiatorConfig config, NegotiationPort& port) : config_(std::move(config)), port_(port) {}
 
 NegotiationSummary Negotiator::run(const NegotiationJob& job) {

@@ -309,3 +309,52 @@ TEST(Negotiator, FirstSeededDecidesOnTheRepliesItsModelLetsThroughTheFirstCheck)
   EXPECT_GT(b_first_runs, 5);
   EXPECT_GT(c_first_runs, 5);
 }
+
+namespace glocal_agent {
+namespace {
+
+// NegotiatorConfig::of, the one place a run's parameters become negotiation settings.
+TEST(NegotiatorConfigOf, EveryFieldComesFromTheRunAndTheAgent) {
+  glocal::RunConfig run;
+  run.approach = glocal::Approach::Glocal;
+  run.reply_policy = ReplyPolicy::FirstSeeded;
+  run.seeded_reply_delay_s = 0.25;
+  run.seeded_check_s = 0.125;
+  run.reply_timeout_s = 7.5;
+  run.message_loss = 0.0;
+  run.resend_s = 0.05;
+  const NegotiatorConfig c = NegotiatorConfig::of(run, "agent_3", 3, 42);
+  EXPECT_TRUE(c.glocal);
+  EXPECT_TRUE(c.planner_fallback);
+  EXPECT_EQ(c.reply_policy, ReplyPolicy::FirstSeeded);
+  EXPECT_EQ(c.seed, 42u);
+  EXPECT_EQ(c.seeded_reply_delay_s, 0.25);
+  EXPECT_EQ(c.seeded_check_s, 0.125);
+  EXPECT_EQ(c.reply_timeout_s, 7.5);
+  EXPECT_EQ(c.resend_s, 0.0);  // no loss: nothing is sent again
+  EXPECT_EQ(c.self, "agent_3");
+  EXPECT_EQ(c.request_tag, 4u);  // index + 1: agent 0's ids are apart from a tag of 0
+}
+
+TEST(NegotiatorConfigOf, TheApproachDecidesNegotiationAndFallback) {
+  glocal::RunConfig run;
+  run.approach = glocal::Approach::Planner;
+  EXPECT_FALSE(NegotiatorConfig::of(run, "a", 0, 1).glocal);
+  EXPECT_TRUE(NegotiatorConfig::of(run, "a", 0, 1).planner_fallback);
+  run.approach = glocal::Approach::Agents;
+  EXPECT_TRUE(NegotiatorConfig::of(run, "a", 0, 1).glocal);
+  EXPECT_FALSE(NegotiatorConfig::of(run, "a", 0, 1).planner_fallback);
+  run.approach = glocal::Approach::Adaptive;
+  EXPECT_TRUE(NegotiatorConfig::of(run, "a", 0, 1).glocal);
+  EXPECT_TRUE(NegotiatorConfig::of(run, "a", 0, 1).planner_fallback);
+}
+
+TEST(NegotiatorConfigOf, UnderMessageLossHelpRequestsGoAgainEveryResendPeriod) {
+  glocal::RunConfig run;
+  run.message_loss = 0.1;
+  run.resend_s = 0.05;
+  EXPECT_EQ(NegotiatorConfig::of(run, "a", 0, 1).resend_s, 0.05);
+}
+
+}  // namespace
+}  // namespace glocal_agent

@@ -9,8 +9,10 @@
 #include <yaml-cpp/yaml.h>
 
 #include <iostream>
+#include <limits>
 #include <string>
 
+#include "glocal_core/command_line.h"
 #include "glocal_core/mission_error.h"
 #include "glocal_core/mission_io.h"
 #include "glocal_core/mission_validation.h"
@@ -23,42 +25,32 @@ int fail(const std::string& message) {
   return 2;
 }
 
-const char* kUsage =
-    "usage: glocal_check MISSION.yaml [--agents N] [--failures F] [--approach glocal|planner|agents|adaptive]\n"
-    "                    [--failure-kind full|partial|mixed] [--replan-ticks N] [--config-dir DIR] [--overlay FILE]\n"
-    "Validates a run's inputs before any node starts (launch/benchmark.launch calls it): the mission,\n"
-    "the agent count and names, the failure count, and with --config-dir every parameter file of DIR\n"
-    "(system, agent, environment, clock, planner) plus the overlay, by the nodes' own rules.\n"
-    "Prints the mission name and exits 0; exit 2 with a message naming file, field and value otherwise.\n";
 }  // namespace
 
 int main(int argc, char** argv) {
   std::string mission_path, config_dir, overlay, approach = "glocal", failure_kind, replan_ticks;
-  long agents = -1, failures = 0;
+  long long agents = -1, failures = 0;
   try {
-    for (int i = 1; i < argc; ++i) {
-      const std::string flag = argv[i];
-      if (flag == "--help" || flag == "-h") {
-        std::cout << kUsage;
-        return 0;
-      }
-      auto value = [&]() -> std::string {
-        if (i + 1 >= argc) throw std::invalid_argument(flag + " needs a value");
-        return argv[++i];
-      };
-      if (flag == "--agents") agents = std::stol(value());
-      else if (flag == "--failures") failures = std::stol(value());
-      else if (flag == "--approach") approach = value();
-      else if (flag == "--failure-kind") failure_kind = value();  // "" (an unset launch arg) = the config's
-      else if (flag == "--replan-ticks") replan_ticks = value();
-      else if (flag == "--config-dir") config_dir = value();
-      else if (flag == "--overlay") overlay = value();
-      else if (mission_path.empty() && flag[0] != '-') mission_path = flag;
-      else return fail("unknown argument '" + flag + "'");
-    }
-    if (mission_path.empty()) return fail("no mission file given");
+    glocal::CommandLine cli(
+        "glocal_check", "MISSION.yaml [options]",
+        "Validates a run's inputs before any node starts (launch/benchmark.launch calls it): the mission,\n"
+        "the agent count and names, the failure count, and with --config-dir every parameter file of DIR\n"
+        "(system, agent, environment, clock, planner) plus the overlay, by the nodes' own rules.");
+    const long long most = std::numeric_limits<long long>::max();
+    cli.positional("MISSION.yaml", &mission_path, "mission file")
+        .integer("agents", &agents, "agent nodes the launch starts (agent_0 ...); the mission must have as many", 0,
+                 most)
+        .integer("failures", &failures, "failures to inject (fewer than the agents)",
+                 std::numeric_limits<long long>::min(), most)
+        .text("approach", &approach, "glocal | planner | agents | adaptive (default: glocal)")
+        .text("failure-kind", &failure_kind, "full | partial | mixed; empty = the config's")
+        .text("replan-ticks", &replan_ticks, "ticks a re-plan costs (>= 2); empty = the config's")
+        .text("config-dir", &config_dir, "check every parameter file of this folder too")
+        .text("overlay", &overlay, "an overlay parameter file on top of them")
+        .epilog("Prints the mission name and exits 0; exit 2 with a message naming file, field and value otherwise.");
+    if (!cli.parse(argc, argv)) return 0;
     const glocal::Mission mission = glocal::loadMission(mission_path);
-    if (agents >= 0 && agents != static_cast<long>(mission.agents.size())) {
+    if (agents >= 0 && agents != static_cast<long long>(mission.agents.size())) {
       return fail("launch arg agents = '" + std::to_string(agents) + "': mission " + mission_path + " has " +
                   std::to_string(mission.agents.size()) + " agents (pass agents:=" +
                   std::to_string(mission.agents.size()) + ")");
@@ -73,7 +65,7 @@ int main(int argc, char** argv) {
         }
       }
     }
-    if (failures < 0 || failures >= static_cast<long>(mission.agents.size())) {
+    if (failures < 0 || failures >= static_cast<long long>(mission.agents.size())) {
       return fail("launch arg failures = '" + std::to_string(failures) + "': must be in [0, " +
                   std::to_string(mission.agents.size() - 1) + "]");
     }

@@ -23,6 +23,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <limits>
 #include <mutex>
 #include <random>
 #include <sstream>
@@ -30,7 +31,7 @@
 #include <thread>
 #include <vector>
 
-#include "glocal_core/cli_args.h"
+#include "glocal_core/command_line.h"
 #include "glocal_core/mission_error.h"
 #include "glocal_core/mission_io.h"
 #include "glocal_core/tsplib.h"
@@ -39,10 +40,6 @@
 namespace fs = std::filesystem;
 
 namespace {
-
-const char* kUsage =
-    "usage: glocal_fuzz mission|tsplib|planner CORPUS_DIR [--seconds S] [--seed N] [--work DIR] [--max-inputs K]\n"
-    "                   [--keep-rejected R]\n";
 
 std::string readFile(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
@@ -155,39 +152,36 @@ std::string judge(const std::string& target, const std::string& path, bool& acce
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::vector<std::string> args(argv + 1, argv + argc);
-  if (args.size() == 1 && (args[0] == "--help" || args[0] == "-h")) {
-    std::cout << kUsage;
-    return 0;
-  }
-  if (args.size() < 2 || (args[0] != "mission" && args[0] != "tsplib" && args[0] != "planner")) {
-    std::cerr << kUsage;
-    return 2;
-  }
-  const std::string target = args[0];
-  const fs::path corpus_dir = args[1];
+  std::string target, corpus_arg, work_arg;
   double seconds = 10.0;
   long long seed = 1;
   long long max_inputs = -1;
   long long keep_rejected = 0;
-  fs::path work = fs::temp_directory_path() / ("glocal_fuzz_" + target);
   try {
-    for (std::size_t i = 2; i < args.size(); ++i) {
-      const std::string& flag = args[i];
-      if (i + 1 >= args.size()) throw std::invalid_argument(flag + ": missing value");
-      const std::string& value = args[++i];
-      if (flag == "--seconds") seconds = glocal::realArg(flag, value);
-      else if (flag == "--seed") seed = glocal::integerArg(flag, value);
-      else if (flag == "--max-inputs") max_inputs = glocal::integerArg(flag, value);
-      else if (flag == "--keep-rejected") keep_rejected = glocal::integerArg(flag, value);
-      else if (flag == "--work") work = value;
-      else throw std::invalid_argument(flag + ": unknown option");
+    const long long most = std::numeric_limits<long long>::max();
+    glocal::CommandLine cli(
+        "glocal_fuzz", "mission|tsplib|planner CORPUS_DIR [options]",
+        "A seeded mutation fuzzer of the suite's readers: every input must be read or refused with a\n"
+        "clear error, never a crash or a hang.");
+    cli.positional("TARGET", &target, "reader to fuzz: mission, tsplib or planner")
+        .positional("CORPUS_DIR", &corpus_arg, "corpus folder (seed inputs)")
+        .real("seconds", &seconds, "how long to fuzz (default: 10)")
+        .integer("seed", &seed, "the mutations' seed (default: 1)", 0, most)
+        .integer("max-inputs", &max_inputs, "stop after this many inputs (default: no limit)", 1, most)
+        .integer("keep-rejected", &keep_rejected, "keep this many refused inputs in the work folder (default: 0)", 0,
+                 most)
+        .text("work", &work_arg, "work folder (default: a temporary one)");
+    if (!cli.parse(argc, argv)) return 0;
+    if (target != "mission" && target != "tsplib" && target != "planner") {
+      throw std::invalid_argument("target = '" + target + "': must be mission, tsplib or planner\n" + cli.usageLine());
     }
     if (!(seconds > 0)) throw std::invalid_argument("--seconds = '" + std::to_string(seconds) + "': must be > 0");
   } catch (const std::exception& e) {
-    std::cerr << "glocal_fuzz: " << e.what() << "\n" << kUsage;
+    std::cerr << "glocal_fuzz: " << e.what() << "\n";
     return 2;
   }
+  const fs::path corpus_dir = corpus_arg;
+  const fs::path work = work_arg.empty() ? fs::temp_directory_path() / ("glocal_fuzz_" + target) : fs::path(work_arg);
   std::vector<std::string> corpus;
   std::error_code ec;
   for (const auto& entry : fs::directory_iterator(corpus_dir, ec)) {

@@ -5,11 +5,12 @@
 #include <cstdlib>
 #include <iomanip>
 #include <iostream>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
 #include "glocal_core/bringup_config.h"
-#include "glocal_core/cli_args.h"
+#include "glocal_core/command_line.h"
 #include "glocal_core/mission_error.h"
 #include "glocal_core/mission_io.h"
 #include "glocal_core/mission_validation.h"
@@ -25,68 +26,41 @@ struct Arguments {
   std::string mission;
   std::string output;
   std::string config;  // empty: planner.yaml of glocal_bringup's config/
-  int tsp_agents = 0;
-  bool has_seed = false, has_population = false, has_generations = false, has_time_limit = false, has_mode = false;
-  std::uint64_t seed = 0;
-  int population = 0, generations = 0;
+  long long tsp_agents = 0;
+  bool has_seed = false, has_population = false, has_generations = false, has_time_limit = false;
+  long long seed = 0, population = 0, generations = 0;
   double time_limit_s = 0.0;
   std::string mode;
 };
 
-const char* kUsage =
-    "usage: glocal_plan MISSION.yaml|FILE.tsp|ECTSP_FOLDER [--agents M] [-o PLAN.yaml] [--seed N] [--population P]\n"
-    "                   [--generations G] [--time-limit S] [--mode paper|enhanced] [--config PLANNER.yaml]\n";
+glocal::CommandLine commandLine(Arguments& a) {
+  glocal::CommandLine cli(
+      "glocal_plan", "MISSION.yaml|FILE.tsp|ECTSP_FOLDER [options]",
+      "Plans the mission with the GA (no ROS master) and prints one summary line; -o writes the plan.");
+  cli.positional("MISSION", &a.mission, "mission file")
+      .text("output,o", &a.output, "write the plan file here (docs/file-formats.md, \"Plan\")")
+      .integer("agents", &a.tsp_agents, "salespeople of a .tsp file (only for .tsp)", 1, 100000)
+      .integer("seed", &a.seed, "the GA's seed (default: planner.yaml's)", 0, std::numeric_limits<long long>::max(),
+               &a.has_seed)
+      .integer("population", &a.population, "population size (default: planner.yaml's)", 1, 100000000,
+               &a.has_population)
+      .integer("generations", &a.generations, "generations (default: planner.yaml's)", 0, 1000000000,
+               &a.has_generations)
+      .real("time-limit", &a.time_limit_s, "seconds the search may take, 0 = none (default: planner.yaml's)",
+            &a.has_time_limit)
+      .text("mode", &a.mode, "paper | enhanced (default: planner.yaml's)")
+      .text("config", &a.config, "the GA's parameter file (default: glocal_bringup's config/planner.yaml)")
+      .epilog("Exit 0 planned, 2 bad mission, parameter or argument (naming the file, field and value).");
+  return cli;
+}
 
-long long integer(const std::string& flag, const std::string& text) { return glocal::integerArg(flag, text); }
-double real(const std::string& flag, const std::string& text) { return glocal::realArg(flag, text); }
-
-Arguments parse(int argc, char** argv) {
-  Arguments a;
-  for (int i = 1; i < argc; ++i) {
-    const std::string flag = argv[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= argc) throw std::invalid_argument(flag + " needs a value");
-      return argv[++i];
-    };
-    if (flag == "-h" || flag == "--help") {
-      std::cout << kUsage;
-      std::exit(0);
-    } else if (flag == "-o" || flag == "--output") {
-      a.output = value();
-    } else if (flag == "--agents") {
-      a.tsp_agents = static_cast<int>(integer(flag, value()));
-    } else if (flag == "--seed") {
-      const long long s = integer(flag, value());
-      if (s < 0) throw std::invalid_argument("--seed must be >= 0, got " + std::to_string(s));
-      a.seed = static_cast<std::uint64_t>(s);
-      a.has_seed = true;
-    } else if (flag == "--population") {
-      a.population = static_cast<int>(integer(flag, value()));
-      a.has_population = true;
-    } else if (flag == "--generations") {
-      a.generations = static_cast<int>(integer(flag, value()));
-      a.has_generations = true;
-    } else if (flag == "--time-limit") {
-      a.time_limit_s = real(flag, value());
-      a.has_time_limit = true;
-    } else if (flag == "--mode") {
-      a.mode = value();
-      a.has_mode = true;
-    } else if (flag == "--config") {
-      a.config = value();
-    } else if (!flag.empty() && flag[0] == '-') {
-      throw std::invalid_argument("unknown option '" + flag + "'");
-    } else if (a.mission.empty()) {
-      a.mission = flag;
-    } else {
-      throw std::invalid_argument("more than one mission file given ('" + a.mission + "', '" + flag + "')");
-    }
-  }
-  if (a.mission.empty()) throw std::invalid_argument("no mission file given");
+// false: --help was asked for (printed).
+bool parse(int argc, char** argv, Arguments& a) {
+  if (!commandLine(a).parse(argc, argv)) return false;
   const bool tsp = a.mission.size() > 4 && a.mission.compare(a.mission.size() - 4, 4, ".tsp") == 0;
   if (tsp && a.tsp_agents < 1) throw std::invalid_argument("a .tsp mission needs --agents M (M >= 1)");
   if (!tsp && a.tsp_agents != 0) throw std::invalid_argument("--agents only applies to .tsp files");
-  return a;
+  return true;
 }
 
 }  // namespace
@@ -96,21 +70,21 @@ int main(int argc, char** argv) {
   glocal_planner::GaParams params;
   glocal::Mission mission;
   try {
-    args = parse(argc, argv);
+    if (!parse(argc, argv, args)) return 0;
     if (args.config.empty()) args.config = glocal::bringupConfigDir() + "/planner.yaml";
     params = glocal_planner::loadGaParams(args.config);
-    if (args.has_seed) params.seed = args.seed;
-    if (args.has_population) params.population = args.population;
-    if (args.has_generations) params.generations = args.generations;
+    if (args.has_seed) params.seed = static_cast<std::uint64_t>(args.seed);
+    if (args.has_population) params.population = static_cast<int>(args.population);
+    if (args.has_generations) params.generations = static_cast<int>(args.generations);
     if (args.has_time_limit) params.time_limit_s = args.time_limit_s;
-    if (args.has_mode) params.mode = args.mode;
+    if (!args.mode.empty()) params.mode = args.mode;
     glocal_planner::validate(params, "command line");
-    mission = glocal::loadMissionOrTsplib(args.mission, args.tsp_agents);
+    mission = glocal::loadMissionOrTsplib(args.mission, static_cast<int>(args.tsp_agents));
   } catch (const glocal::MissionError& e) {
     std::cerr << "glocal_plan: bad mission: " << e.what() << "\n";
     return kBadInput;
   } catch (const std::exception& e) {
-    std::cerr << "glocal_plan: " << e.what() << "\n" << kUsage;
+    std::cerr << "glocal_plan: " << e.what() << "\n";
     return kBadInput;
   }
 

@@ -8,12 +8,13 @@
 #include <chrono>
 #include <iomanip>
 #include <iostream>
+#include <limits>
 #include <optional>
 #include <stdexcept>
 #include <string>
 
 #include "glocal_core/bringup_config.h"
-#include "glocal_core/cli_args.h"
+#include "glocal_core/command_line.h"
 #include "glocal_core/mission_error.h"
 #include "glocal_core/mission_io.h"
 #include "glocal_core/mission_validation.h"
@@ -24,15 +25,6 @@
 
 namespace {
 
-const char* kUsage =
-    "usage: glocal_sim MISSION.yaml [--approach glocal|planner|agents|adaptive] [--failures F] [--seed S]\n"
-    "                  [--failure-kind full|partial|mixed] [--replan-ticks N]\n"
-    "                  [--params OVERLAY.yaml] [--config-dir DIR] [-o RESULT.yaml]\n"
-    "Runs the mission through the GLocal cores in one process (no ROS master) and writes the\n"
-    "result file of the ROS run (identical for the deterministic re-plan model and reply_policy all).\n"
-    "Defaults: approach glocal, failures 0, seed 1, config dir glocal_bringup's config/\n"
-    "(share/glocal_bringup/config of this binary's devel or install space).\n";
-
 int bad(const std::string& message) {
   std::cerr << "glocal_sim: " << message << "\n";
   return 2;
@@ -42,35 +34,34 @@ int bad(const std::string& message) {
 
 int main(int argc, char** argv) {
   std::string mission_path, overlay, config_dir, output, approach = "glocal";
-  long long failures = 0, seed = 1;
-  std::optional<long long> replan_ticks;
+  long long failures = 0, seed = 1, replan_ticks = 0;
+  bool has_replan_ticks = false;
   std::string failure_kind;
   glocal::Mission mission;
   glocal::RunConfig config;
   glocal_planner::GaParams ga;
   try {
-    for (int i = 1; i < argc; ++i) {
-      const std::string flag = argv[i];
-      auto value = [&]() -> std::string {
-        if (i + 1 >= argc) throw std::invalid_argument(flag + " needs a value");
-        return argv[++i];
-      };
-      if (flag == "--help" || flag == "-h") {
-        std::cout << kUsage;
-        return 0;
-      } else if (flag == "--approach") approach = value();
-      else if (flag == "--failures") failures = glocal::integerArg(flag, value());
-      else if (flag == "--seed") seed = glocal::integerArg(flag, value());
-      else if (flag == "--params") overlay = value();
-      else if (flag == "--failure-kind") failure_kind = value();
-      else if (flag == "--replan-ticks") replan_ticks = glocal::integerArg(flag, value());
-      else if (flag == "--config-dir") config_dir = value();
-      else if (flag == "-o" || flag == "--output") output = value();
-      else if (mission_path.empty() && !flag.empty() && flag[0] != '-') mission_path = flag;
-      else throw std::invalid_argument("unknown argument '" + flag + "'\n" + kUsage);
-    }
-    if (mission_path.empty()) throw std::invalid_argument(std::string("no mission file given\n") + kUsage);
-    if (seed < 0) throw std::invalid_argument("--seed = '" + std::to_string(seed) + "': must be >= 0");
+    glocal::CommandLine cli(
+        "glocal_sim", "MISSION.yaml [options]",
+        "Runs the mission through the GLocal cores in one process (no ROS master) and writes the\n"
+        "result file of the ROS run (identical for the deterministic re-plan model and reply_policy all).");
+    cli.positional("MISSION.yaml", &mission_path, "mission file")
+        .text("approach", &approach, "glocal | planner | agents | adaptive (default: glocal)")
+        .integer("failures", &failures, "failures to inject, fewer than the agents (default: 0)", 0, 1000000)
+        .integer("seed", &seed, "run seed: failure times and victims, the GA (default: 1)", 0,
+                 std::numeric_limits<long long>::max())
+        .text("failure-kind", &failure_kind, "full | partial | mixed (default: environment/failure_kind of the config)")
+        .integer("replan-ticks", &replan_ticks,
+                 "ticks a re-plan costs in the deterministic model (default: the config's)", 2, 1000000000,
+                 &has_replan_ticks)
+        .text("params", &overlay, "overlay parameter file (the layout of config/, keys by namespace)")
+        .text("config-dir", &config_dir, "the parameter files' folder (default: glocal_bringup's config/)")
+        .text("output,o", &output, "write the result file here")
+        .epilog(
+            "Defaults: approach glocal, failures 0, seed 1, config dir glocal_bringup's config/\n"
+            "(share/glocal_bringup/config of this binary's devel or install space).\n"
+            "Exit 0 done, 1 the run failed, 2 bad input (naming the file, field and value), 4 aborted.");
+    if (!cli.parse(argc, argv)) return 0;
     mission = glocal::loadMission(mission_path);
     if (config_dir.empty()) config_dir = glocal::bringupConfigDir();
     config = glocal::loadRunConfig(config_dir, overlay);
@@ -84,10 +75,7 @@ int main(int argc, char** argv) {
     }
     config.failures = static_cast<int>(failures);
     if (!failure_kind.empty()) config.failure_kind = glocal::parseFailureKind("--failure-kind", failure_kind);
-    if (replan_ticks && *replan_ticks < 2) {
-      throw std::invalid_argument("--replan-ticks = '" + std::to_string(*replan_ticks) + "': must be >= 2");
-    }
-    if (replan_ticks) config.replan_ticks = static_cast<int>(*replan_ticks);
+    if (has_replan_ticks) config.replan_ticks = static_cast<int>(replan_ticks);
     config.result_file = output;
     glocal::validateSystem(config);
     glocal::validateAgent(config, mission.agentNames());

@@ -78,17 +78,10 @@ Simulator::Simulator(const glocal::Mission& mission, const glocal::RunConfig& co
     agents_.push_back(std::make_unique<glocal_agent::AgentCore>(mission, static_cast<int>(a), config.tick_s, timing_,
                                                                 dispositions_[a]));
     ports_.push_back(std::make_unique<Port>(*this, static_cast<int>(a)));
-    glocal_agent::NegotiatorConfig n;
-    n.glocal = config.approach != glocal::Approach::Planner;
-    n.planner_fallback = config.approach != glocal::Approach::Agents;
-    n.reply_policy = config.reply_policy;
-    n.seed = seed;
-    n.seeded_reply_delay_s = config.seeded_reply_delay_s;
-    n.seeded_check_s = config.seeded_check_s;
-    n.reply_timeout_s = config.reply_timeout_s;
-    n.self = name;
-    n.request_tag = static_cast<std::uint32_t>(a + 1);
-    negotiators_.push_back(std::make_unique<glocal_agent::Negotiator>(n, *ports_.back()));
+    glocal_agent::NegotiatorConfig negotiation =
+        glocal_agent::NegotiatorConfig::of(config, name, static_cast<int>(a), seed);
+    negotiation.resend_s = 0.0;  // in one process no message is lost: nothing to send again
+    negotiators_.push_back(std::make_unique<glocal_agent::Negotiator>(negotiation, *ports_.back()));
     ports_.back()->attach(negotiators_.back().get());
   }
   offerPlan(glocal_planner::initialPlan(mission, config.approach, ga_), 0, 0, 0);

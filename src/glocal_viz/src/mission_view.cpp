@@ -7,10 +7,11 @@
 namespace glocal_viz {
 
 namespace {
-// Agents: the ten colours of matplotlib's tab10 (also the timeline's, scripts/plot_run.py).
+// Agents: matplotlib's tab10 with indigo for its grey, which would read like a failed agent's dark
+// grey (also the timeline's, scripts/plot_run.py).
 const Rgba kAgentPalette[] = {{0.122f, 0.467f, 0.706f, 1}, {1.000f, 0.498f, 0.055f, 1}, {0.173f, 0.627f, 0.173f, 1},
                               {0.839f, 0.153f, 0.157f, 1}, {0.580f, 0.404f, 0.741f, 1}, {0.549f, 0.337f, 0.294f, 1},
-                              {0.890f, 0.467f, 0.761f, 1}, {0.498f, 0.498f, 0.498f, 1}, {0.737f, 0.741f, 0.133f, 1},
+                              {0.890f, 0.467f, 0.761f, 1}, {0.224f, 0.231f, 0.475f, 1}, {0.737f, 0.741f, 0.133f, 1},
                               {0.090f, 0.745f, 0.812f, 1}};
 // Capabilities: muted colours, apart from the agents' and from the highlight.
 const Rgba kCapabilityPalette[] = {{0.40f, 0.76f, 0.65f, 1}, {0.55f, 0.63f, 0.80f, 1}, {0.91f, 0.54f, 0.76f, 1},
@@ -120,13 +121,10 @@ glocal::Vec2 MissionView::agentPosition(const std::string& agent) const {
   return i >= 0 ? mission_.agents[i].position : glocal::Vec2{};
 }
 
-std::vector<MarkerSpec> MissionView::markers() const {
-  std::vector<MarkerSpec> out;
+// Every task: shape and colour by capability, dimmed once done, large and yellow while negotiated.
+void MissionView::addTasks(std::vector<MarkerSpec>& out, const std::set<std::string>& done,
+                           const std::set<std::string>& negotiated) const {
   const double u = unit_;
-  const std::set<std::string> done(world_.completed_tasks.begin(), world_.completed_tasks.end());
-  const std::set<std::string> broken(world_.broken_agents.begin(), world_.broken_agents.end());
-  const std::set<std::string> negotiated = negotiatedTasks();
-
   for (std::size_t t = 0; t < mission_.tasks.size(); ++t) {
     const glocal::Task& task = mission_.tasks[t];
     MarkerSpec m;
@@ -144,7 +142,11 @@ std::vector<MarkerSpec> MissionView::markers() const {
     }
     out.push_back(m);
   }
+}
 
+// Every agent: its body, a cross once failed, its label and its remaining route.
+void MissionView::addAgents(std::vector<MarkerSpec>& out, const std::set<std::string>& broken) const {
+  const double u = unit_;
   for (std::size_t a = 0; a < world_.agents.size(); ++a) {
     const AgentView& agent = world_.agents[a];
     const int index = mission_.agentIndex(agent.name);
@@ -172,43 +174,59 @@ std::vector<MarkerSpec> MissionView::markers() const {
       out.push_back(cross);
     }
 
-    MarkerSpec label;
-    label.ns = ns::kLabels;
-    label.id = index;
-    label.shape = Shape::Text;
-    label.position = {p.x, p.y + 2.8 * u, 3.0 * u};
-    label.scale = {0, 0, 2.0 * u};
-    label.color = failed ? kFailedMark : kText;
-    label.text = agent.name + " \xC2\xB7 ";  // a middle dot
-    const auto why = failure_text_.find(agent.name);
-    if (failed) {
-      label.text += "FAILED" + (why != failure_text_.end() ? " (" + why->second + ")" : std::string());
-    } else {
-      label.text += name(agent.mode);
-    }
-    if (!agent.lost_capabilities.empty()) {
-      label.text += " \xC2\xB7 lost";
-      for (const auto& c : agent.lost_capabilities) label.text += " " + c;
-    }
-    out.push_back(label);
-
-    if (!failed && !agent.route.empty()) {
-      MarkerSpec route;
-      route.ns = ns::kRoutes;
-      route.id = index;
-      route.shape = Shape::LineStrip;
-      route.scale = {0.35 * u, 0, 0};
-      route.color = agentColor(index);
-      route.color.a = 0.8f;
-      route.points.push_back({p.x, p.y, 0.3 * u});
-      for (const auto& name : agent.route) {
-        const int t = mission_.taskIndex(name);
-        if (t >= 0) route.points.push_back({mission_.tasks[t].position.x, mission_.tasks[t].position.y, 0.3 * u});
-      }
-      if (route.points.size() >= 2) out.push_back(route);
-    }
+    out.push_back(agentLabel(agent, index, failed));
+    if (!failed) addRoute(out, agent, index);
   }
+}
 
+// The agent's name and state ("FAILED (cause)" once failed), and a partial failure's lost capabilities.
+MarkerSpec MissionView::agentLabel(const AgentView& agent, int index, bool failed) const {
+  const double u = unit_;
+  const glocal::Vec2 p = agent.position;
+  MarkerSpec label;
+  label.ns = ns::kLabels;
+  label.id = index;
+  label.shape = Shape::Text;
+  label.position = {p.x, p.y + 2.8 * u, 3.0 * u};
+  label.scale = {0, 0, 2.0 * u};
+  label.color = failed ? kFailedMark : kText;
+  label.text = agent.name + " \xC2\xB7 ";  // a middle dot
+  const auto why = failure_text_.find(agent.name);
+  if (failed) {
+    label.text += "FAILED" + (why != failure_text_.end() ? " (" + why->second + ")" : std::string());
+  } else {
+    label.text += name(agent.mode);
+  }
+  if (!agent.lost_capabilities.empty()) {
+    label.text += " \xC2\xB7 lost";
+    for (const auto& c : agent.lost_capabilities) label.text += " " + c;
+  }
+  return label;
+}
+
+// A live agent's remaining route: its position, then its tasks in order (none when it has no task).
+void MissionView::addRoute(std::vector<MarkerSpec>& out, const AgentView& agent, int index) const {
+  const double u = unit_;
+  const glocal::Vec2 p = agent.position;
+  if (agent.route.empty()) return;
+  MarkerSpec route;
+  route.ns = ns::kRoutes;
+  route.id = index;
+  route.shape = Shape::LineStrip;
+  route.scale = {0.35 * u, 0, 0};
+  route.color = agentColor(index);
+  route.color.a = 0.8f;
+  route.points.push_back({p.x, p.y, 0.3 * u});
+  for (const auto& name : agent.route) {
+    const int t = mission_.taskIndex(name);
+    if (t >= 0) route.points.push_back({mission_.tasks[t].position.x, mission_.tasks[t].position.y, 0.3 * u});
+  }
+  if (route.points.size() >= 2) out.push_back(route);
+}
+
+// While a negotiation is open, an arrow from the negotiator to each helper that replied willing.
+void MissionView::addNegotiations(std::vector<MarkerSpec>& out) const {
+  const double u = unit_;
   int arrow_id = 0;
   for (const auto& [key, negotiation] : open_) {
     const glocal::Vec2 from = agentPosition(key.first);
@@ -224,7 +242,11 @@ std::vector<MarkerSpec> MissionView::markers() const {
       out.push_back(arrow);
     }
   }
+}
 
+// The two status lines above the mission: mission, tick, failures and tasks done; the planner.
+void MissionView::addStatus(std::vector<MarkerSpec>& out, std::size_t failed, std::size_t done) const {
+  const double u = unit_;
   MarkerSpec tick;
   tick.ns = ns::kStatus;
   tick.id = 0;
@@ -234,8 +256,8 @@ std::vector<MarkerSpec> MissionView::markers() const {
   tick.color = kText;
   tick.text = !have_world_ ? mission_.name + " \xC2\xB7 waiting for the first world state"
                            : mission_.name + " \xC2\xB7 tick " + std::to_string(world_.tick) + " \xC2\xB7 " +
-                                 std::to_string(broken.size()) + " failed \xC2\xB7 " + std::to_string(done.size()) +
-                                 "/" + std::to_string(mission_.tasks.size()) + " tasks done";
+                                 std::to_string(failed) + " failed \xC2\xB7 " + std::to_string(done) + "/" +
+                                 std::to_string(mission_.tasks.size()) + " tasks done";
   out.push_back(tick);
   MarkerSpec planner = tick;
   planner.id = 1;
@@ -245,6 +267,16 @@ std::vector<MarkerSpec> MissionView::markers() const {
                      ? "planner: planning (requested at tick " + std::to_string(world_.replan_requested_tick) + ")"
                      : std::string("planner: idle");
   out.push_back(planner);
+}
+
+std::vector<MarkerSpec> MissionView::markers() const {
+  std::vector<MarkerSpec> out;
+  const std::set<std::string> done(world_.completed_tasks.begin(), world_.completed_tasks.end());
+  const std::set<std::string> broken(world_.broken_agents.begin(), world_.broken_agents.end());
+  addTasks(out, done, negotiatedTasks());
+  addAgents(out, broken);
+  addNegotiations(out);
+  addStatus(out, broken.size(), done.size());
   return out;
 }
 

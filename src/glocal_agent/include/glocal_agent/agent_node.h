@@ -40,19 +40,10 @@
 namespace glocal_agent {
 
 struct AgentParams {
-  std::string agent;                        // mission agent this node is
-  glocal::RunConfig run;                    // every run and agent/ parameter, validated
-  bool glocal = true;                       // approach: glocal (negotiate first) or planner
-  ReplyPolicy reply_policy = ReplyPolicy::All;
-  double reply_timeout_s = 5.0;             // t_w [s, wall]
-  double disposition = 0.0;                 // w_i(t), general willingness in [-1, 1]
-  double tick_s = 1.0;                      // [s]
-  ReplanTiming replan;
-  double heartbeat_period_s = 0.5;          // [s, wall]
-  glocal::ReplanRetryPolicy replan_retry;   // agent/replan_retries, replan_retry_s, replan_timeout_s
-  double message_loss = 0.0;                // fraction of lossy-topic messages dropped on receipt
-  double resend_s = 0.05;                   // [s, wall] re-send period under message loss
-  std::uint64_t seed = 1;                   // run seed (message loss draws)
+  std::string agent;         // mission agent this node is
+  glocal::RunConfig run;     // every run and agent/ parameter, validated (the one copy)
+  double disposition = 0.0;  // w_i(t) of this agent, in [-1, 1]
+  std::uint64_t seed = 1;    // run seed (message loss draws, the first-replies model)
 };
 
 class AgentNode : private NegotiationPort, private glocal::ReplanPort {

@@ -15,6 +15,7 @@
 #include "glocal_agent/repair_strategy.h"
 #include "glocal_agent/reply_collector.h"
 #include "glocal_agent/willingness.h"
+#include "glocal_core/run_config.h"
 
 namespace glocal_agent {
 
@@ -74,6 +75,10 @@ struct NegotiatorConfig {
   double resend_s = 0.0;                     // > 0 (message loss): help requests go again this often
   std::string self;                          // this agent's mission name
   std::uint32_t request_tag = 0;             // keeps request ids of different agents apart
+
+  // The one place a run's parameters become an agent's negotiation settings (the agent node and
+  // glocal_sim alike): agent `self`, index `index` in the mission, run seed `seed`.
+  static NegotiatorConfig of(const glocal::RunConfig& run, const std::string& self, int index, std::uint64_t seed);
 };
 
 // What one job did, for the caller's log and for tests.

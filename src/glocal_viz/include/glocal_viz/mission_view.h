@@ -100,6 +100,14 @@ class MissionView {
     std::set<std::string> helpers;
   };
   glocal::Vec2 agentPosition(const std::string& agent) const;
+  // The parts of markers(), in drawing order.
+  void addTasks(std::vector<MarkerSpec>& out, const std::set<std::string>& done,
+                const std::set<std::string>& negotiated) const;
+  void addAgents(std::vector<MarkerSpec>& out, const std::set<std::string>& broken) const;
+  MarkerSpec agentLabel(const AgentView& agent, int index, bool failed) const;
+  void addRoute(std::vector<MarkerSpec>& out, const AgentView& agent, int index) const;
+  void addNegotiations(std::vector<MarkerSpec>& out) const;
+  void addStatus(std::vector<MarkerSpec>& out, std::size_t failed, std::size_t done) const;
   // The open negotiation of (requester, id), opened now if need be; null when it is over.
   Negotiation* negotiation(const std::string& requester, std::uint64_t request_id, const std::string& task,
                            std::uint32_t tick);
