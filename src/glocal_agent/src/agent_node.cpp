@@ -51,7 +51,9 @@ AgentNode::AgentNode(ros::NodeHandle& nh, ros::NodeHandle& nh_private) : nh_(nh)
   const ros::TransportHints fast = ros::TransportHints().tcpNoDelay();
   link_watch_->watch(tick_sub_, [this, fast] { return nh_.subscribe("tick", 4, &AgentNode::onTick, this, fast); });
   link_watch_->watch(world_sub_, [this, fast] { return nh_.subscribe("world_state", 4, &AgentNode::onWorld, this, fast); });
-  link_watch_->watch(plan_sub_, [this, fast] { return nh_.subscribe("plan", 4, &AgentNode::onPlan, this, fast); });
+  link_watch_->watchLatched(
+      plan_sub_, [this, fast] { return nh_.subscribe("plan", 4, &AgentNode::onPlan, this, fast); },
+      [this] { return plan_seen_; });
   link_watch_->watch(help_sub_, [this, fast] {
     return nh_.subscribe("help_request", 256, &AgentNode::onHelpRequest, this, fast);
   });

@@ -132,8 +132,10 @@ bool CommandLine::parse(int argc, const char* const* argv) {
   for (std::size_t i = 0; i < impl_->positionals.size(); ++i) {
     const auto& p = impl_->positionals[i];
     const std::string slot = "__positional_" + std::to_string(i);
-    if (vm.count(slot)) *p.out = vm[slot].as<std::string>();
-    else if (!p.optional) throw std::invalid_argument("no " + p.what + " given\n" + usageLine());
+    if (vm.count(slot))
+      *p.out = vm[slot].as<std::string>();
+    else if (!p.optional)
+      throw std::invalid_argument("no " + p.what + " given\n" + usageLine());
   }
   return true;
 }

@@ -36,4 +36,39 @@ TEST(RelinkRule, StartsOverAfterRemaking) {
   EXPECT_TRUE(rule.check(0, 1));
 }
 
+// LatchedRule: a subscription linked to its publisher(s) whose latched message does not come.
+TEST(LatchedRule, LinkedWithoutTheMessageForThreeChecksIsMadeAnew) {
+  glocal::LatchedRule rule;
+  EXPECT_FALSE(rule.check(false, 1, 1));
+  EXPECT_FALSE(rule.check(false, 1, 1));
+  EXPECT_TRUE(rule.check(false, 1, 1));
+  // Made anew: three more checks before the next time.
+  EXPECT_FALSE(rule.check(false, 1, 1));
+  EXPECT_FALSE(rule.check(false, 1, 1));
+  EXPECT_TRUE(rule.check(false, 1, 1));
+}
+
+TEST(LatchedRule, TheMessageEndsTheWait) {
+  glocal::LatchedRule rule;
+  EXPECT_FALSE(rule.check(false, 1, 1));
+  EXPECT_FALSE(rule.check(false, 1, 1));
+  EXPECT_FALSE(rule.check(true, 1, 1));
+  EXPECT_FALSE(rule.check(true, 1, 1));
+  EXPECT_FALSE(rule.check(true, 1, 1));
+}
+
+// Without a link, or short of links, it is RelinkRule's case (negotiate the links), not this one;
+// and the count starts over whenever the wait is interrupted.
+TEST(LatchedRule, OnlyAWaitOverLinksThatAreAllUpCounts) {
+  glocal::LatchedRule rule;
+  for (int i = 0; i < 5; ++i) EXPECT_FALSE(rule.check(false, 0, 0));  // no publisher yet
+  for (int i = 0; i < 5; ++i) EXPECT_FALSE(rule.check(false, 0, 1));  // its link not up
+  EXPECT_FALSE(rule.check(false, 1, 1));
+  EXPECT_FALSE(rule.check(false, 1, 1));
+  EXPECT_FALSE(rule.check(false, 1, 2));  // a second publisher, not yet linked: start over
+  EXPECT_FALSE(rule.check(false, 2, 2));
+  EXPECT_FALSE(rule.check(false, 2, 2));
+  EXPECT_TRUE(rule.check(false, 2, 2));
+}
+
 }  // namespace

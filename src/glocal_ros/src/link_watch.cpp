@@ -44,7 +44,12 @@ LinkWatch::LinkWatch(ros::NodeHandle nh, double period_s, std::string owner) : n
 
 void LinkWatch::watch(ros::Subscriber& sub, Make make) {
   sub = make();
-  watched_.push_back({&sub, glocal::RelinkRule()});
+  watched_.push_back({&sub, glocal::RelinkRule(), std::move(make), {}, glocal::LatchedRule()});
+}
+
+void LinkWatch::watchLatched(ros::Subscriber& sub, Make make, std::function<bool()> received) {
+  sub = make();
+  watched_.push_back({&sub, glocal::RelinkRule(), std::move(make), std::move(received), glocal::LatchedRule()});
 }
 
 void LinkWatch::stop() {
@@ -62,6 +67,16 @@ void LinkWatch::check(const ros::WallTimerEvent&) {
     if (!publisherUris(topic, uris)) continue;  // master not reached: nothing is judged short
     const std::size_t listed = static_cast<std::size_t>(uris.size());
     const std::size_t linked = w.sub->getNumPublishers();
+    if (w.received && w.latched.check(w.received(), linked, listed)) {
+      // INFO: a planner still computing plan 0 looks the same, and is normal.
+      ROS_INFO(
+          "%s: %s is linked to its %zu publisher(s) but its latched message has not come in three checks; "
+          "subscribing anew (a new link brings it)",
+          owner_.c_str(), topic.c_str(), linked);
+      *w.sub = w.make();
+      w.rule = glocal::RelinkRule();
+      continue;
+    }
     if (!w.rule.check(linked, listed)) continue;
     // Remaking the whole subscription instead would drop every working link too; at 100 agents
     // linking them again takes longer than the check period, and start-up never converged.

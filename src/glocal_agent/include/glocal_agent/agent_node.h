@@ -112,7 +112,7 @@ class AgentNode : private NegotiationPort, private glocal::ReplanPort {
   std::set<std::string> gone_;    // main spinner only
   std::uint64_t heartbeat_seq_ = 0;
   bool ready_ = false;
-  bool plan_seen_ = false;
+  bool plan_seen_ = false;  // set by onPlan, read by checkReady and the link watch (all on the main spinner)
 
   std::optional<std::uint32_t> waiting_tick_;  // a tick deferred until its plan arrives
   // A tick that came before the world state of the tick before it (the clock's tick and the

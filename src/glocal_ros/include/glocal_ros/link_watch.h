@@ -29,6 +29,10 @@ class LinkWatch {
   // Makes the subscription (sub = make()) and watches it. `sub` must outlive this watch or its
   // stop().
   void watch(ros::Subscriber& sub, Make make);
+  // The same, for a subscription that waits for a latched message: once `received` says it is
+  // in, only its links are watched; until then a subscription whose links are all up but whose
+  // message has not come in three checks in a row is made anew (glocal::LatchedRule).
+  void watchLatched(ros::Subscriber& sub, Make make, std::function<bool()> received);
   // Watch no more (idempotent).
   void stop();
 
@@ -36,6 +40,9 @@ class LinkWatch {
   struct Watched {
     ros::Subscriber* sub;
     glocal::RelinkRule rule;
+    Make make;
+    std::function<bool()> received;  // empty: no latched message awaited
+    glocal::LatchedRule latched;
   };
   void check(const ros::WallTimerEvent&);
   ros::NodeHandle nh_;
