@@ -35,7 +35,10 @@ ClockNode::ClockNode(ros::NodeHandle& nh, ros::NodeHandle& nh_private) : nh_(nh)
   link_watch_->watch(report_sub_, [this, queue, fast] {
     return nh_.subscribe("tick_report", queue, &ClockNode::onReport, this, fast);
   });
-  link_watch_->watch(plan_sub_, [this, fast] { return nh_.subscribe("plan", 4, &ClockNode::onPlan, this, fast); });
+  // Tick 0 waits for the latched plan 0: a link that is up but never brings it is made anew.
+  link_watch_->watchLatched(
+      plan_sub_, [this, fast] { return nh_.subscribe("plan", 4, &ClockNode::onPlan, this, fast); },
+      [this] { return plan_received_; });
   // Until tick 0, say now and then whom the clock is waiting for (diagnosing a run that never starts).
   wait_log_timer_ = nh_.createWallTimer(ros::WallDuration(10.0), [this](const ros::WallTimerEvent&) {
     if (barrier_->started()) {
