@@ -53,7 +53,10 @@ MissionView::MissionView(glocal::Mission mission) : mission_(std::move(mission))
   if (!std::isfinite(lo_x)) lo_x = lo_y = hi_x = hi_y = 0;
   // 1/60 of the mission's extent: a 1000 m area gives 17 m task markers, legible when zoomed out.
   unit_ = std::max(std::max(hi_x - lo_x, hi_y - lo_y) / 60.0, 0.05);
-  corner_ = {(lo_x + hi_x) / 2, hi_y + 6 * unit_};  // text is centred on its position
+  // Text is centred on its position. The planner line (3 units high, 3.2 under the tick line)
+  // must clear the label of an agent on the top edge (2 units high, 2.8 above the agent):
+  // y - 3.2 - 1.5 >= hi_y + 2.8 + 1.0, so y >= hi_y + 8.5 units.
+  corner_ = {(lo_x + hi_x) / 2, hi_y + 9 * unit_};
   // Before the first world state: every agent at its start, idle.
   for (const auto& a : mission_.agents) world_.agents.push_back({a.name, a.position, AgentMode::Idle, {}, {}});
 }

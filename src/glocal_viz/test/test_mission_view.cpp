@@ -72,6 +72,21 @@ TEST(MissionView, BeforeAnyWorldStateEveryAgentIsAtItsStart) {
   EXPECT_GT(one(m, "status", 0).position.y, one(m, "status", 1).position.y);
 }
 
+// Text is centred on its position and scale.z high. The status lines stand above the mission
+// clear of everything in it: the planner line's lower edge above the upper edge of the label of an
+// agent on the top edge, the tick line above the planner line.
+TEST(MissionView, TheStatusLinesClearTheLabelOfAnAgentOnTheTopEdge) {
+  glocal::Mission mission = handMission();
+  mission.agents[1].position = {30, 60};  // the top edge, under the status lines
+  const auto m = MissionView(mission).markers();
+  const auto& tick = one(m, "status", 0);
+  const auto& planner = one(m, "status", 1);
+  const auto& label = one(m, "agent_labels", 1);
+  EXPECT_EQ(one(m, "agents", 1).position.y, 60.0);
+  EXPECT_GE(planner.position.y - planner.scale.z / 2, label.position.y + label.scale.z / 2);
+  EXPECT_GE(tick.position.y - tick.scale.z / 2, planner.position.y + planner.scale.z / 2 - 1e-9);
+}
+
 TEST(MissionView, TasksTakeShapeAndColourFromTheirCapability) {
   MissionView view(handMission());
   const auto m = view.markers();
