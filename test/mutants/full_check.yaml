@@ -1,127 +1,127 @@
 # Written by the full mutation check (scripts/mutation_check.py with no budget) when every
 # mutant was killed on a committed tree: the bounded check counts changes from `commit`
 # and fills its budget with `seconds`.
-commit: 4f22cd3ff9a462600f0dc5d887e69e8f67a05038
+commit: 45406e835ca881af1dfdd240cacde577df476f24
 date: '2026-12-18'
 mutants: 115
 killed: 115
-minutes: 21.2
+minutes: 22.5
 build_s: 11
-baseline_s: 353
+baseline_s: 372
 seconds:
   01_willingness_sign: 3.9
-  02_utility_ignores_allocated_tasks: 3.7
-  03_utility_is_distance: 3.7
-  04_tie_break_larger_name: 3.8
-  05_negative_willingness_kept: 3.8
-  06_first_waits_for_all: 4.0
+  02_utility_ignores_allocated_tasks: 4.1
+  03_utility_is_distance: 4.1
+  04_tie_break_larger_name: 4.2
+  05_negative_willingness_kept: 3.9
+  06_first_waits_for_all: 3.9
   07_first_waits_with_nobody_to_ask: 9.1
-  08_refused_assignment_counts_as_success: 3.9
-  09_own_reply_ignored: 3.9
-  100_unit_willingness_ignores_members: 3.9
-  101_partial_failure_keeps_linked: 4.6
-  102_pending_needing_ignores_links: 3.1
-  103_failure_candidate_by_capability_union: 2.8
-  104_remaining_time_without_depot: 4.9
-  105_executor_ignores_speed: 5.0
-  106_unit_through_completed_tasks: 4.4
-  107_unit_inserted_after_a_later_member: 4.8
-  108_empty_plan_objective_unreported: 3.6
-  109_unrouted_task_placed_on_agent_0: 4.8
-  10_planner_called_after_success: 4.8
-  110_overlay_planner_section_ignored: 3.4
-  111_lone_bound_task_unchecked: 4.3
+  08_refused_assignment_counts_as_success: 5.1
+  09_own_reply_ignored: 5.2
+  100_unit_willingness_ignores_members: 4.4
+  101_partial_failure_keeps_linked: 4.4
+  102_pending_needing_ignores_links: 3.8
+  103_failure_candidate_by_capability_union: 3.4
+  104_remaining_time_without_depot: 5.7
+  105_executor_ignores_speed: 6.5
+  106_unit_through_completed_tasks: 5.7
+  107_unit_inserted_after_a_later_member: 5.7
+  108_empty_plan_objective_unreported: 3.5
+  109_unrouted_task_placed_on_agent_0: 4.5
+  10_planner_called_after_success: 5.6
+  110_overlay_planner_section_ignored: 3.6
+  111_lone_bound_task_unchecked: 4.5
   112_live_mask_claims_capability_0: 4.4
-  113_replan_retry_refused: 6.5
-  114_viz_ignores_help_requests: 35.7
-  115_gone_planner_waited_out: 9.5
-  11_interact_state_left_open: 4.0
-  12_no_idle_during_replan: 3.8
+  113_replan_retry_refused: 10.1
+  114_viz_ignores_help_requests: 39.7
+  115_gone_planner_waited_out: 9.2
+  11_interact_state_left_open: 4.2
+  12_no_idle_during_replan: 3.7
   13_replies_from_start_position: 3.8
-  14_won_task_dropped: 3.9
-  15_helpers_never_accept: 11.2
-  16_eq5_draw_pinned_low: 2.8
-  17_eq5_upper_bound_rounded_out: 2.8
-  18_t_rp_local_repair_without_3: 3.0
-  19_t_rp_replan_is_request_tick: 2.7
-  20_m_d_in_seconds: 2.6
-  21_victim_always_first_candidate: 2.5
-  22_idle_agent_can_fail: 2.6
-  23_failure_during_pending_replan: 2.7
-  24_deterministic_tick_not_held: 2.6
-  25_task_locks_never_released: 2.8
-  26_planner_lock_kept_after_plan: 3.3
-  27_planner_repair_credited_to_agents: 3.6
-  28_task_lock_not_exclusive: 3.0
-  29_lock_table_unsynchronised: 2.9
-  30_makespan_without_last_tick: 2.9
-  31_executions_count_first_completions: 2.6
-  32_barrier_one_short: 2.8
-  33_barrier_waits_for_departed: 2.5
-  34_clock_rate_cap_ignored: 5.7
-  35_ga_swap_ignores_capability: 3.4
-  36_ga_insert_ignores_capability: 3.2
-  37_ga_initial_ignores_capability: 2.9
-  38_ga_swap_no_op: 3.5
-  39_ga_no_elitism: 3.5
-  40_ga_tournament_picks_worse: 3.3
-  41_defaults_key_optional: 4.3
-  42_route_time_ignores_duration: 4.4
-  43_hung_agent_blocks_everything: 15.2
-  44_integer_param_truncates_reals: 5.1
-  45_sim_broken_helper_replies: 3.5
-  46_failed_agent_releases_every_lock: 2.8
-  47_notices_on_the_main_spinner: 14.7
-  48_crash_not_detected: 23.6
-  49_hang_not_detected: 47.3
-  50_dead_agent_still_awaited: 2.8
-  51_orphans_only_from_the_dead_agent: 2.8
-  52_dead_agent_keeps_task_locks: 2.6
-  53_clock_keeps_waiting_for_the_dead: 33.1
-  54_leaving_only_in_its_tick: 2.5
-  55_restarted_planner_not_noticed: 9.0
-  56_respawned_planner_waits_for_a_newer_world: 29.5
-  57_replan_never_retried: 4.5
-  58_replies_not_deduplicated: 4.8
-  59_help_request_not_resent: 33.8
-  60_state_not_resent: 36.6
-  61_world_state_not_resent: 36.9
-  62_non_scalar_key_escapes: 49.6
-  63_real_fault_during_pending_replan: 3.7
-  64_task_nobody_can_do_not_aborted: 2.5
-  65_partial_victim_keeps_lost_tasks: 4.0
-  66_partial_takes_an_unshared_capability: 2.7
-  67_partial_victim_breaks: 2.5
-  68_agents_fall_back_to_the_planner: 4.0
-  69_strategy_ignored: 13.8
-  70_allocation_round_misses_a_task: 2.7
+  14_won_task_dropped: 3.8
+  15_helpers_never_accept: 9.9
+  16_eq5_draw_pinned_low: 2.5
+  17_eq5_upper_bound_rounded_out: 2.4
+  18_t_rp_local_repair_without_3: 2.4
+  19_t_rp_replan_is_request_tick: 2.4
+  20_m_d_in_seconds: 2.4
+  21_victim_always_first_candidate: 2.4
+  22_idle_agent_can_fail: 2.4
+  23_failure_during_pending_replan: 2.5
+  24_deterministic_tick_not_held: 2.4
+  25_task_locks_never_released: 2.4
+  26_planner_lock_kept_after_plan: 2.4
+  27_planner_repair_credited_to_agents: 2.4
+  28_task_lock_not_exclusive: 2.5
+  29_lock_table_unsynchronised: 2.4
+  30_makespan_without_last_tick: 2.5
+  31_executions_count_first_completions: 2.5
+  32_barrier_one_short: 2.6
+  33_barrier_waits_for_departed: 2.2
+  34_clock_rate_cap_ignored: 8.9
+  35_ga_swap_ignores_capability: 3.2
+  36_ga_insert_ignores_capability: 3.1
+  37_ga_initial_ignores_capability: 2.6
+  38_ga_swap_no_op: 3.2
+  39_ga_no_elitism: 3.3
+  40_ga_tournament_picks_worse: 3.2
+  41_defaults_key_optional: 4.4
+  42_route_time_ignores_duration: 4.6
+  43_hung_agent_blocks_everything: 14.8
+  44_integer_param_truncates_reals: 7.1
+  45_sim_broken_helper_replies: 4.6
+  46_failed_agent_releases_every_lock: 2.4
+  47_notices_on_the_main_spinner: 14.0
+  48_crash_not_detected: 23.3
+  49_hang_not_detected: 47.9
+  50_dead_agent_still_awaited: 2.9
+  51_orphans_only_from_the_dead_agent: 2.7
+  52_dead_agent_keeps_task_locks: 2.9
+  53_clock_keeps_waiting_for_the_dead: 33.8
+  54_leaving_only_in_its_tick: 3.6
+  55_restarted_planner_not_noticed: 10.0
+  56_respawned_planner_waits_for_a_newer_world: 34.3
+  57_replan_never_retried: 4.6
+  58_replies_not_deduplicated: 4.9
+  59_help_request_not_resent: 33.9
+  60_state_not_resent: 35.2
+  61_world_state_not_resent: 32.5
+  62_non_scalar_key_escapes: 48.8
+  63_real_fault_during_pending_replan: 3.8
+  64_task_nobody_can_do_not_aborted: 2.8
+  65_partial_victim_keeps_lost_tasks: 4.2
+  66_partial_takes_an_unshared_capability: 2.9
+  67_partial_victim_breaks: 2.7
+  68_agents_fall_back_to_the_planner: 4.6
+  69_strategy_ignored: 14.8
+  70_allocation_round_misses_a_task: 2.9
   71_first_failure_drawn_before_allocation: 2.5
   72_forecast_appends_won_tasks: 4.0
-  73_latency_ignores_replan_cost: 3.8
-  74_seeded_model_lets_every_reply_through: 3.8
-  75_seeded_own_reply_always_seen: 3.7
-  76_failure_kind_not_recorded: 2.6
-  77_failed_link_never_remade: 21.2
-  78_relink_on_first_shortfall: 25.8
-  79_failed_agent_not_marked: 3.4
-  80_work_starts_with_travel: 2.9
-  81_reply_routed_to_responder: 20.9
-  82_name_index_trusts_stale_hit: 35.2
-  83_machines_file_ignored: 10.2
-  84_tick_before_its_world_state: 15.4
-  85_negotiators_not_awaited: 11.1
-  86_precede_read_backwards: 4.6
-  87_depot_not_nearest: 4.6
-  88_precedence_cycle_accepted: 5.4
-  89_repair_keeps_order: 4.7
-  90_group_pin_ignored: 28.8
-  91_enhanced_slot_ignores_predecessors: 4.8
-  92_two_opt_reverses_linked: 3.2
-  93_evaluator_ignores_depots: 3.3
-  94_objective_ignores_sum: 4.4
-  95_replan_forgets_fixed_predecessor: 4.5
-  96_depot_drive_skipped: 5.0
-  97_chain_negotiated_task_by_task: 4.1
+  73_latency_ignores_replan_cost: 3.9
+  74_seeded_model_lets_every_reply_through: 3.9
+  75_seeded_own_reply_always_seen: 4.5
+  76_failure_kind_not_recorded: 2.9
+  77_failed_link_never_remade: 24.7
+  78_relink_on_first_shortfall: 36.7
+  79_failed_agent_not_marked: 5.0
+  80_work_starts_with_travel: 2.8
+  81_reply_routed_to_responder: 21.5
+  82_name_index_trusts_stale_hit: 57.5
+  83_machines_file_ignored: 8.8
+  84_tick_before_its_world_state: 19.9
+  85_negotiators_not_awaited: 10.6
+  86_precede_read_backwards: 4.4
+  87_depot_not_nearest: 4.5
+  88_precedence_cycle_accepted: 4.4
+  89_repair_keeps_order: 4.4
+  90_group_pin_ignored: 26.8
+  91_enhanced_slot_ignores_predecessors: 4.5
+  92_two_opt_reverses_linked: 3.4
+  93_evaluator_ignores_depots: 3.5
+  94_objective_ignores_sum: 4.7
+  95_replan_forgets_fixed_predecessor: 4.7
+  96_depot_drive_skipped: 5.1
+  97_chain_negotiated_task_by_task: 3.9
   98_unit_inserted_out_of_order: 3.9
   99_makespan_ignores_arrival: 2.8
 results:
