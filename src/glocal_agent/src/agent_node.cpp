@@ -148,12 +148,7 @@ void AgentNode::checkReady(const ros::WallTimerEvent&) {
   }
   if (missing.empty() && !services_.allRegistered(nh_, services)) need(false, "services " + services_.missing());
   if (!missing.empty()) {
-    // Say what is missing now and then, so a run that never starts can be diagnosed: the first
-    // line is every normal start (INFO), one still waiting a period later is worth a warning.
-    if (wait_log_.due()) {
-      if (wait_log_.times() == 1) ROS_INFO("%s: not ready yet, waiting for: %s", params_.agent.c_str(), missing.c_str());
-      else ROS_WARN("%s: still not ready, waiting for: %s", params_.agent.c_str(), missing.c_str());
-    }
+    glocal_ros::logNotReady(wait_log_, params_.agent, missing);
     return;
   }
   // Persistent clients only now: one made before its server exists stays invalid for good.

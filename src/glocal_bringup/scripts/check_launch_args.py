@@ -22,10 +22,9 @@ def settable(launch_file):
     return names
 
 
-def unknown_args(launch_file, argv):
+def unknown_args(declared, argv):
     """(name, nearest declared name or None) for every NAME:=VALUE of argv that is not declared;
     remappings and private parameters (names starting with _ or containing /) are roslaunch's."""
-    declared = settable(launch_file)
     out = []
     for token in argv:
         if ":=" not in token:
@@ -53,11 +52,12 @@ def roslaunch_args(launch_file, cmdline):
     return None
 
 
-def report(launch_file, bad):
+def report(launch_file, declared, argv):
+    bad = unknown_args(declared, argv)
     for name, near in bad:
         sys.stderr.write("%s: unknown argument '%s'%s; its arguments: %s\n" % (
             os.path.basename(launch_file), name, " (did you mean '%s'?)" % near if near else "",
-            ", ".join(settable(launch_file))))
+            ", ".join(declared)))
     return 2 if bad else 0
 
 
@@ -66,15 +66,16 @@ def main(argv):
         sys.stdout.write(__doc__)
         return 0 if len(argv) >= 2 else 2
     launch_file = argv[1]
+    declared = settable(launch_file)
     if argv[2:] == ["--roslaunch-parent"]:
         with open("/proc/%d/cmdline" % os.getppid(), "rb") as f:
             cmdline = [t.decode(errors="replace") for t in f.read().split(b"\0") if t]
         args = roslaunch_args(launch_file, cmdline)
-        code = report(launch_file, unknown_args(launch_file, args or []))
+        code = report(launch_file, declared, args or [])
         if code == 0:
             print("ok")
         return code
-    return report(launch_file, unknown_args(launch_file, argv[2:]))
+    return report(launch_file, declared, argv[2:])
 
 
 if __name__ == "__main__":

@@ -130,10 +130,7 @@ void EnvironmentNode::checkReady(const ros::WallTimerEvent&) {
   // A planner that is slow to come up delays the start, it never ends the run (watchdog).
   waiting_for_planner_only_ = !others_missing && !missing.empty();
   if (!missing.empty()) {
-    if (wait_log_.due()) {  // the first line is every normal start; one a period later is a warning
-      if (wait_log_.times() == 1) ROS_INFO("environment: not ready yet, waiting for: %s", missing.c_str());
-      else ROS_WARN("environment: still not ready, waiting for: %s", missing.c_str());
-    }
+    glocal_ros::logNotReady(wait_log_, kEnvironment, missing);
     return;
   }
   {

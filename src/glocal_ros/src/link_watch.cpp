@@ -42,10 +42,7 @@ LinkWatch::LinkWatch(ros::NodeHandle nh, double period_s, std::string owner) : n
   timer_ = nh_.createWallTimer(ros::WallDuration(period_s), &LinkWatch::check, this);
 }
 
-void LinkWatch::watch(ros::Subscriber& sub, Make make) {
-  sub = make();
-  watched_.push_back({&sub, glocal::RelinkRule(), std::move(make), {}, glocal::LatchedRule()});
-}
+void LinkWatch::watch(ros::Subscriber& sub, Make make) { watchLatched(sub, std::move(make), nullptr); }
 
 void LinkWatch::watchLatched(ros::Subscriber& sub, Make make, std::function<bool()> received) {
   sub = make();

@@ -31,7 +31,8 @@ class LinkWatch {
   void watch(ros::Subscriber& sub, Make make);
   // The same, for a subscription that waits for a latched message: once `received` says it is
   // in, only its links are watched; until then a subscription whose links are all up but whose
-  // message has not come in three checks in a row is made anew (glocal::LatchedRule).
+  // message has not come in three checks in a row is made anew (glocal::LatchedRule). A null
+  // `received` is watch().
   void watchLatched(ros::Subscriber& sub, Make make, std::function<bool()> received);
   // Watch no more (idempotent).
   void stop();
