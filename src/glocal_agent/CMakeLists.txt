@@ -19,6 +19,7 @@ include_directories(include ${catkin_INCLUDE_DIRS})
 # ROS-free core.
 add_library(${PROJECT_NAME}
   src/agent_core.cpp
+  src/agent_session.cpp
   src/agent_state_machine.cpp
   src/negotiator.cpp
   src/plan_watch.cpp
@@ -32,7 +33,7 @@ add_library(${PROJECT_NAME}
 target_link_libraries(${PROJECT_NAME} glocal_core Threads::Threads)
 glocal_ros_free(${PROJECT_NAME})
 
-add_executable(agent_node src/agent_main.cpp src/agent_node.cpp src/agent_node_port.cpp)
+add_executable(agent_node src/agent_main.cpp src/agent_messages.cpp src/agent_node.cpp src/agent_node_port.cpp)
 target_link_libraries(agent_node ${PROJECT_NAME} ${catkin_LIBRARIES} Threads::Threads)
 add_dependencies(agent_node ${catkin_EXPORTED_TARGETS})
 
@@ -45,6 +46,7 @@ install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(${PROJECT_NAME}_test
     test/test_agent_core.cpp
+    test/test_agent_session.cpp
     test/test_negotiator.cpp
     test/test_plan_watch.cpp
     test/test_precedence_execution.cpp

@@ -20,17 +20,20 @@ include_directories(include ${catkin_INCLUDE_DIRS} ${YAML_CPP_INCLUDE_DIRS})
 
 # ROS-free core.
 add_library(${PROJECT_NAME}
+  src/environment_session.cpp
   src/failure_injector.cpp
+  src/liveness_monitor.cpp
   src/lock_table.cpp
   src/mission_result.cpp
+  src/orphaned_replan.cpp
   src/referee.cpp
   src/world_book.cpp
 )
 target_link_libraries(${PROJECT_NAME} glocal_core ${YAML_CPP_LIBRARIES} Threads::Threads)
 glocal_ros_free(${PROJECT_NAME})
 
-add_executable(environment_node src/environment_main.cpp src/environment_node.cpp src/environment_node_faults.cpp
-  src/environment_node_notices.cpp)
+add_executable(environment_node src/environment_main.cpp src/environment_messages.cpp src/environment_node.cpp
+  src/environment_node_faults.cpp)
 target_link_libraries(environment_node ${PROJECT_NAME} ${catkin_LIBRARIES} Threads::Threads)
 add_dependencies(environment_node ${catkin_EXPORTED_TARGETS})
 
@@ -46,7 +49,9 @@ install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_
 
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(${PROJECT_NAME}_test
+    test/test_environment_session.cpp
     test/test_failure_injector.cpp
+    test/test_liveness_monitor.cpp
     test/test_lock_table.cpp
     test/test_referee.cpp
     test/test_referee_faults.cpp

@@ -10,7 +10,7 @@ edits:
   anchor: |2
       {
         std::lock_guard<std::mutex> lock(notify_mutex_);
-        to_announce_.push_back(std::move(out));
+        to_announce_.push_back(std::move(*out));
       }
       notify_cv_.notify_one();
   replacement: |2

@@ -4,6 +4,6 @@ tests:
 edits:
 - file: src/glocal_environment/src/environment_node.cpp
   anchor: |2
-          if (last_world_ && !finished_) world_pub_.publish(*last_world_);
+          if (last_world_ && !session_->finished()) world_pub_.publish(*last_world_);
   replacement: |2
-          if (false && last_world_ && !finished_) world_pub_.publish(*last_world_);
+          if (false && last_world_ && !session_->finished()) world_pub_.publish(*last_world_);

@@ -24,7 +24,7 @@ TOOLS = ["glocal_sim/glocal_sim", "glocal_planner/glocal_plan", "glocal_planner/
 CORES = ["libglocal_core.so", "libglocal_agent.so", "libglocal_environment.so", "libglocal_planner.so",
          "libglocal_clock.so", "libglocal_viz.so", "libglocal_sim_core.so"]
 # The ROS side: each node's wrapper and main, and the glocal_ros package (shared ROS helpers).
-NODE_FILE = re.compile(r"(_node(_\w+)?|_main)\.(cpp|h)$")
+NODE_FILE = re.compile(r"(_node(_\w+)?|_main|_messages)\.(cpp|h)$")  # node side: wrappers, mains, msg conversions
 ROS_INCLUDE = re.compile(r'^\s*#\s*include\s*[<"](ros/|glocal_msgs/|glocal_ros/|rosgraph_msgs/|visualization_msgs/|'
                          r'geometry_msgs/|std_msgs/)', re.M)
 

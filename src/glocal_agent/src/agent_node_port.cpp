@@ -11,6 +11,7 @@
 
 #include <chrono>
 
+#include "glocal_agent/agent_messages.h"
 #include "glocal_agent/agent_node.h"
 
 #include "glocal_ros/service_call.h"
@@ -40,28 +41,8 @@ LockAnswer AgentNode::lockPlanner() {
   return call.response.granted ? LockAnswer::Granted : LockAnswer::Held;
 }
 
-std::size_t AgentNode::expectedReplies() {
-  std::lock_guard<std::mutex> lock(core_mutex_);
-  return core_->othersAlive();
-}
-
-Reply AgentNode::ownReply(int task) {
-  std::lock_guard<std::mutex> lock(core_mutex_);
-  return core_->replyTo(task);
-}
-
 void AgentNode::publishHelpRequest(int task, std::uint64_t request_id, std::uint32_t tick) {
-  const glocal::Task& t = mission_.tasks[task];
-  glocal_msgs::HelpRequest request;
-  request.request_id = request_id;
-  request.requester = params_.agent;
-  request.task = t.name;
-  request.capability = mission_.capabilities[t.capability];
-  request.x = t.position.x;
-  request.y = t.position.y;
-  request.duration_s = t.duration_s;
-  request.tick = tick;
-  help_pub_.publish(request);
+  help_pub_.publish(helpRequestMsg(mission_, params_.agent, task, request_id, tick));
 }
 
 bool AgentNode::assignTask(const std::string& winner, int task, std::uint64_t request_id, std::uint32_t tick) {
@@ -81,23 +62,9 @@ bool AgentNode::assignTask(const std::string& winner, int task, std::uint64_t re
   return accepted;
 }
 
-void AgentNode::awardSelf(int task) {
-  std::lock_guard<std::mutex> lock(core_mutex_);
-  core_->award(task);
-}
-
 void AgentNode::publishAllocation(int task, std::uint64_t request_id, std::uint32_t tick,
                                   const std::optional<Reply>& winner) {
-  glocal_msgs::TaskAllocation allocation;
-  allocation.request_id = request_id;
-  allocation.negotiator = params_.agent;
-  allocation.task = mission_.tasks[task].name;
-  allocation.tick = tick;
-  if (winner) {
-    allocation.winner = winner->agent;
-    allocation.value = winner->value();
-  }
-  allocation_pub_.publish(allocation);
+  allocation_pub_.publish(allocationMsg(mission_, params_.agent, task, request_id, tick, winner));
 }
 
 bool AgentNode::requestReplan(std::uint32_t tick) {
@@ -129,8 +96,6 @@ bool AgentNode::awaitPlan(std::uint32_t tick, double timeout_s) {
   return outcome == PlanWatch::Outcome::Served;
 }
 
-bool AgentNode::pause(double seconds) { return plan_watch_.pause(seconds); }
-
 void AgentNode::releasePlanner() {
   glocal_msgs::LockPlanner call;
   call.request.agent = params_.agent;
@@ -140,20 +105,20 @@ void AgentNode::releasePlanner() {
   }
 }
 
-void AgentNode::negotiationStarted() {
-  std::lock_guard<std::mutex> lock(core_mutex_);
-  core_->stateMachine().negotiationStarted();
-}
-
-void AgentNode::negotiationEnded() {
-  std::lock_guard<std::mutex> lock(core_mutex_);
-  core_->stateMachine().negotiationEnded();
-}
-
-RepairDecision AgentNode::decideRepair(const NegotiationJob& job) {
-  std::lock_guard<std::mutex> lock(core_mutex_);
-  return glocal_agent::decideRepair(strategy_.get(), mission_, core_->world(), job.pending, job.failed_agent,
-                                    job.lost_capability, dispositions_);
+void AgentNode::logSummary(const NegotiationJob& job, const NegotiationSummary& summary) {
+  const std::string whose = job.failed_agent < 0 ? "the allocation round" : mission_.agents[job.failed_agent].name;
+  if (!summary.timed_out.empty()) {
+    ROS_WARN("%s: t_w = %.1f s passed before every reply came, for %zu task(s) of %s", params_.agent.c_str(),
+             params_.run.reply_timeout_s, summary.timed_out.size(), whose.c_str());
+  }
+  if (!summary.failed.empty()) {
+    ROS_INFO("%s: %zu of the tasks of %s found no helper%s", params_.agent.c_str(), summary.failed.size(),
+             whose.c_str(), summary.replan_requested ? "; re-plan requested" : "");
+  }
+  if (summary.planner_by_strategy) {
+    ROS_INFO("%s: %s sent to the planner by replan_strategy %s", params_.agent.c_str(), whose.c_str(),
+             glocal::name(params_.run.replan_strategy));
+  }
 }
 
 // The worker thread: runs each negotiation job, reports the tick, follows up a re-plan.
@@ -168,20 +133,8 @@ void AgentNode::workerLoop() {
       jobs_.pop_front();
     }
     const NegotiationSummary summary = negotiator_->run(job);
-    const std::string whose = job.failed_agent < 0 ? "the allocation round" : mission_.agents[job.failed_agent].name;
-    if (!summary.timed_out.empty()) {
-      ROS_WARN("%s: t_w = %.1f s passed before every reply came, for %zu task(s) of %s", params_.agent.c_str(),
-               params_.run.reply_timeout_s, summary.timed_out.size(), whose.c_str());
-    }
-    if (!summary.failed.empty()) {
-      ROS_INFO("%s: %zu of the tasks of %s found no helper%s", params_.agent.c_str(), summary.failed.size(),
-               whose.c_str(), summary.replan_requested ? "; re-plan requested" : "");
-    }
-    if (summary.planner_by_strategy) {
-      ROS_INFO("%s: %s sent to the planner by replan_strategy %s", params_.agent.c_str(), whose.c_str(),
-               glocal::name(params_.run.replan_strategy));
-    }
-    report(job.tick, glocal_msgs::TickReport::UPDATE);
+    logSummary(job, summary);
+    report(job.tick, false);
     // After the report, so the clock can run up to the tick the plan is due at (the planner
     // plans from the state after the request): see the re-plan through a planner crash.
     if (summary.replan_requested) {

@@ -104,11 +104,8 @@ class FieldReader {
   std::string source_;
 };
 
-Mission parseRoot(const YAML::Node& root, const FieldReader& r) {
-  r.requireMap(root, "(document)");
-  r.onlyKeys(root, "", {"mission", "capabilities", "agents", "tasks", "depots"});
-  Mission m;
-
+// mission: name, v_max, return_to_start, objective.
+void parseHeader(const YAML::Node& root, const FieldReader& r, Mission& m) {
   const YAML::Node header = r.child(root, "mission", "mission", true);
   r.requireMap(header, "mission");
   r.onlyKeys(header, "mission", {"name", "v_max", "return_to_start", "objective"});
@@ -126,57 +123,51 @@ Mission parseRoot(const YAML::Node& root, const FieldReader& r) {
     if (objective["makespan"].IsDefined()) m.objective.makespan = r.number(objective["makespan"], "mission.objective.makespan");
     if (objective["sum"].IsDefined()) m.objective.sum = r.number(objective["sum"], "mission.objective.sum");
   }
+}
 
-  m.capabilities = r.texts(r.child(root, "capabilities", "capabilities", true), "capabilities");
-
-  const YAML::Node agents = r.child(root, "agents", "agents", true);
-  r.requireSequence(agents, "agents");
-  for (std::size_t i = 0; i < agents.size(); ++i) {
-    const std::string at = "agents[" + std::to_string(i) + "]";
-    const YAML::Node a = agents[i];
-    r.requireMap(a, at);
-    r.onlyKeys(a, at, {"name", "position", "capabilities", "speed"});
-    Agent agent;
-    agent.name = r.text(r.child(a, "name", at + ".name", true), at + ".name");
-    agent.position = r.position(r.child(a, "position", at + ".position", true), at + ".position");
-    const std::string caps_field = at + ".capabilities";
-    const auto caps = r.texts(r.child(a, "capabilities", caps_field, true), caps_field);
-    for (std::size_t c = 0; c < caps.size(); ++c) {
-      const int index = m.capabilityIndex(caps[c]);
-      const std::string field = caps_field + "[" + std::to_string(c) + "]";
-      if (index < 0) throw MissionError(r.source(), field, caps[c], "unknown capability (not in 'capabilities')");
-      if (index >= static_cast<int>(kMaxCapabilities)) {
-        throw MissionError(r.source(), field, caps[c], "capability index beyond the supported 64");
-      }
-      agent.capabilities |= CapabilityMask{1} << index;
+Agent parseAgent(const YAML::Node& a, const std::string& at, const FieldReader& r, const Mission& m) {
+  r.requireMap(a, at);
+  r.onlyKeys(a, at, {"name", "position", "capabilities", "speed"});
+  Agent agent;
+  agent.name = r.text(r.child(a, "name", at + ".name", true), at + ".name");
+  agent.position = r.position(r.child(a, "position", at + ".position", true), at + ".position");
+  const std::string caps_field = at + ".capabilities";
+  const auto caps = r.texts(r.child(a, "capabilities", caps_field, true), caps_field);
+  for (std::size_t c = 0; c < caps.size(); ++c) {
+    const int index = m.capabilityIndex(caps[c]);
+    const std::string field = caps_field + "[" + std::to_string(c) + "]";
+    if (index < 0) throw MissionError(r.source(), field, caps[c], "unknown capability (not in 'capabilities')");
+    if (index >= static_cast<int>(kMaxCapabilities)) {
+      throw MissionError(r.source(), field, caps[c], "capability index beyond the supported 64");
     }
-    if (a["speed"].IsDefined()) {
-      agent.speed = r.number(a["speed"], at + ".speed");
-      if (!(agent.speed > 0.0) || !std::isfinite(agent.speed)) r.fail(at + ".speed", a["speed"], "must be a finite speed > 0 m/s");
-    }
-    m.agents.push_back(agent);
+    agent.capabilities |= CapabilityMask{1} << index;
   }
-
-  const YAML::Node tasks = r.child(root, "tasks", "tasks", true);
-  r.requireSequence(tasks, "tasks");
-  for (std::size_t i = 0; i < tasks.size(); ++i) {
-    const std::string at = "tasks[" + std::to_string(i) + "]";
-    const YAML::Node t = tasks[i];
-    r.requireMap(t, at);
-    r.onlyKeys(t, at, {"name", "position", "capability", "duration", "before"});
-    Task task;
-    task.name = r.text(r.child(t, "name", at + ".name", true), at + ".name");
-    task.position = r.position(r.child(t, "position", at + ".position", true), at + ".position");
-    const YAML::Node cap = r.child(t, "capability", at + ".capability", true);
-    if (cap.IsSequence()) r.fail(at + ".capability", cap, "a task needs exactly one capability");
-    const std::string cap_name = r.text(cap, at + ".capability");
-    task.capability = m.capabilityIndex(cap_name);
-    if (task.capability < 0) {
-      throw MissionError(r.source(), at + ".capability", cap_name, "unknown capability (not in 'capabilities')");
-    }
-    task.duration_s = r.number(r.child(t, "duration", at + ".duration", true), at + ".duration");
-    m.tasks.push_back(task);
+  if (a["speed"].IsDefined()) {
+    agent.speed = r.number(a["speed"], at + ".speed");
+    if (!(agent.speed > 0.0) || !std::isfinite(agent.speed))
+      r.fail(at + ".speed", a["speed"], "must be a finite speed > 0 m/s");
   }
+  return agent;
+}
+
+Task parseTask(const YAML::Node& t, const std::string& at, const FieldReader& r, const Mission& m) {
+  r.requireMap(t, at);
+  r.onlyKeys(t, at, {"name", "position", "capability", "duration", "before"});
+  Task task;
+  task.name = r.text(r.child(t, "name", at + ".name", true), at + ".name");
+  task.position = r.position(r.child(t, "position", at + ".position", true), at + ".position");
+  const YAML::Node cap = r.child(t, "capability", at + ".capability", true);
+  if (cap.IsSequence()) r.fail(at + ".capability", cap, "a task needs exactly one capability");
+  const std::string cap_name = r.text(cap, at + ".capability");
+  task.capability = m.capabilityIndex(cap_name);
+  if (task.capability < 0) {
+    throw MissionError(r.source(), at + ".capability", cap_name, "unknown capability (not in 'capabilities')");
+  }
+  task.duration_s = r.number(r.child(t, "duration", at + ".duration", true), at + ".duration");
+  return task;
+}
+
+void parsePrecedence(const YAML::Node& tasks, const FieldReader& r, Mission& m) {
   // Precedence names may point forward: resolved once every task is known.
   for (std::size_t i = 0; i < tasks.size(); ++i) {
     const YAML::Node before = tasks[i]["before"];
@@ -191,6 +182,23 @@ Mission parseRoot(const YAML::Node& root, const FieldReader& r) {
       m.tasks[i].before.push_back(successor);
     }
   }
+}
+
+Mission parseRoot(const YAML::Node& root, const FieldReader& r) {
+  r.requireMap(root, "(document)");
+  r.onlyKeys(root, "", {"mission", "capabilities", "agents", "tasks", "depots"});
+  Mission m;
+  parseHeader(root, r, m);
+  m.capabilities = r.texts(r.child(root, "capabilities", "capabilities", true), "capabilities");
+  const YAML::Node agents = r.child(root, "agents", "agents", true);
+  r.requireSequence(agents, "agents");
+  for (std::size_t i = 0; i < agents.size(); ++i)
+    m.agents.push_back(parseAgent(agents[i], "agents[" + std::to_string(i) + "]", r, m));
+  const YAML::Node tasks = r.child(root, "tasks", "tasks", true);
+  r.requireSequence(tasks, "tasks");
+  for (std::size_t i = 0; i < tasks.size(); ++i)
+    m.tasks.push_back(parseTask(tasks[i], "tasks[" + std::to_string(i) + "]", r, m));
+  parsePrecedence(tasks, r, m);
   const YAML::Node depots = root["depots"];
   if (depots.IsDefined()) {
     r.requireSequence(depots, "depots");

@@ -10,6 +10,7 @@
 
 #include <iostream>
 #include <limits>
+#include <stdexcept>
 #include <string>
 
 #include "glocal_core/command_line.h"
@@ -23,6 +24,53 @@ namespace {
 int fail(const std::string& message) {
   std::cerr << "glocal_check: " << message << "\n";
   return 2;
+}
+
+}  // namespace
+
+namespace {
+
+// launch/agents.launch starts agent_0 .. agent_<N-1> (`agents` of them; -1: not checked): the
+// mission must have as many, with those names.
+void checkAgents(const glocal::Mission& mission, const std::string& path, long long agents) {
+  if (agents < 0) return;
+  const std::string n = std::to_string(mission.agents.size());
+  if (agents != static_cast<long long>(mission.agents.size())) {
+    throw std::invalid_argument("launch arg agents = '" + std::to_string(agents) + "': mission " + path + " has " + n +
+                                " agents (pass agents:=" + n + ")");
+  }
+  for (std::size_t i = 0; i < mission.agents.size(); ++i) {
+    const std::string expected = "agent_" + std::to_string(i);
+    if (mission.agents[i].name != expected) {
+      throw std::invalid_argument(path + ": agents[" + std::to_string(i) + "].name = '" + mission.agents[i].name +
+                                  "': the launch starts agent nodes named agent_0, agent_1, ...; expected '" +
+                                  expected + "'");
+    }
+  }
+}
+
+int parseReplanTicks(const std::string& text) {
+  std::size_t used = 0;
+  int ticks = -1;
+  try {
+    ticks = std::stoi(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != text.size() || ticks < 2) {
+    throw std::invalid_argument("launch arg replan_ticks = '" + text + "': must be an integer >= 2");
+  }
+  return ticks;
+}
+
+// Every parameter file by the nodes' own rules.
+void checkConfig(const glocal::RunConfig& c, const glocal::Mission& mission, const std::string& config_dir,
+                 const std::string& overlay) {
+  glocal::validateSystem(c);
+  glocal::validateAgent(c, mission.agentNames());
+  glocal::validateEnvironment(c, mission.agents.size());
+  glocal::validateClock(c);
+  glocal_planner::loadGaParams(config_dir + "/planner.yaml", overlay);
 }
 
 }  // namespace
@@ -50,50 +98,21 @@ int main(int argc, char** argv) {
         .epilog("Prints the mission name and exits 0; exit 2 with a message naming file, field and value otherwise.");
     if (!cli.parse(argc, argv)) return 0;
     const glocal::Mission mission = glocal::loadMission(mission_path);
-    if (agents >= 0 && agents != static_cast<long long>(mission.agents.size())) {
-      return fail("launch arg agents = '" + std::to_string(agents) + "': mission " + mission_path + " has " +
-                  std::to_string(mission.agents.size()) + " agents (pass agents:=" +
-                  std::to_string(mission.agents.size()) + ")");
-    }
-    if (agents >= 0) {
-      // launch/agents.launch starts agent_0 .. agent_<N-1>: the mission must use those names.
-      for (std::size_t i = 0; i < mission.agents.size(); ++i) {
-        const std::string expected = "agent_" + std::to_string(i);
-        if (mission.agents[i].name != expected) {
-          return fail(mission_path + ": agents[" + std::to_string(i) + "].name = '" + mission.agents[i].name +
-                      "': the launch starts agent nodes named agent_0, agent_1, ...; expected '" + expected + "'");
-        }
-      }
-    }
+    checkAgents(mission, mission_path, agents);
     if (failures < 0 || failures >= static_cast<long long>(mission.agents.size())) {
       return fail("launch arg failures = '" + std::to_string(failures) + "': must be in [0, " +
                   std::to_string(mission.agents.size() - 1) + "]");
     }
     const glocal::Approach parsed = glocal::parseApproach("launch arg approach", approach);
     if (!failure_kind.empty()) glocal::parseFailureKind("launch arg failure_kind", failure_kind);
-    int ticks = -1;
-    if (!replan_ticks.empty()) {
-      std::size_t used = 0;
-      try {
-        ticks = std::stoi(replan_ticks, &used);
-      } catch (const std::exception&) {
-        used = 0;
-      }
-      if (used != replan_ticks.size() || ticks < 2) {
-        return fail("launch arg replan_ticks = '" + replan_ticks + "': must be an integer >= 2");
-      }
-    }
+    const int ticks = replan_ticks.empty() ? -1 : parseReplanTicks(replan_ticks);
     if (!config_dir.empty()) {
       glocal::RunConfig c = glocal::loadRunConfig(config_dir, overlay);
       c.approach = parsed;
       c.failures = static_cast<int>(failures);
       if (!failure_kind.empty()) c.failure_kind = glocal::parseFailureKind("launch arg failure_kind", failure_kind);
       if (ticks >= 0) c.replan_ticks = ticks;
-      glocal::validateSystem(c);
-      glocal::validateAgent(c, mission.agentNames());
-      glocal::validateEnvironment(c, mission.agents.size());
-      glocal::validateClock(c);
-      glocal_planner::loadGaParams(config_dir + "/planner.yaml", overlay);
+      checkConfig(c, mission, config_dir, overlay);
     }
     std::cout << mission.name;
     return 0;

@@ -149,39 +149,123 @@ std::string judge(const std::string& target, const std::string& path, bool& acce
   }
 }
 
+struct Options {
+  std::string target, corpus, work;
+  double seconds = 10.0;
+  long long seed = 1, max_inputs = -1, keep_rejected = 0;
+};
+
+// False when only --help was asked for; throws on a bad option.
+bool parseOptions(int argc, char** argv, Options& o) {
+  const long long most = std::numeric_limits<long long>::max();
+  glocal::CommandLine cli(
+      "glocal_fuzz", "mission|tsplib|planner CORPUS_DIR [options]",
+      "A seeded mutation fuzzer of the suite's readers: every input must be read or refused with a\n"
+      "clear error, never a crash or a hang.");
+  cli.positional("TARGET", &o.target, "reader to fuzz: mission, tsplib or planner")
+      .positional("CORPUS_DIR", &o.corpus, "corpus folder (seed inputs)")
+      .real("seconds", &o.seconds, "how long to fuzz (default: 10)")
+      .integer("seed", &o.seed, "the mutations' seed (default: 1)", 0, most)
+      .integer("max-inputs", &o.max_inputs, "stop after this many inputs (default: no limit)", 1, most)
+      .integer("keep-rejected", &o.keep_rejected, "keep this many refused inputs in the work folder (default: 0)", 0,
+               most)
+      .text("work", &o.work, "work folder (default: a temporary one)");
+  if (!cli.parse(argc, argv)) return false;
+  if (o.target != "mission" && o.target != "tsplib" && o.target != "planner") {
+    throw std::invalid_argument("target = '" + o.target + "': must be mission, tsplib or planner\n" + cli.usageLine());
+  }
+  if (!(o.seconds > 0)) throw std::invalid_argument("--seconds = '" + std::to_string(o.seconds) + "': must be > 0");
+  return true;
+}
+
+// Hang guard: an input that takes over 10 s is a finding, reported from this guard's thread.
+class HangGuard {
+ public:
+  HangGuard(fs::path current, fs::path work) : current_(std::move(current)), work_(std::move(work)) {
+    thread_ = std::thread([this] { watch(); });
+  }
+  ~HangGuard() {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      done_ = true;
+    }
+    cv_.notify_all();
+    thread_.join();
+  }
+  void started(long long input) {
+    std::lock_guard<std::mutex> lock(mutex_);
+    input_ = input;
+    started_at_ = std::chrono::steady_clock::now();
+  }
+  void finished() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    input_ = -1;
+  }
+
+ private:
+  void watch() {
+    std::unique_lock<std::mutex> lock(mutex_);
+    while (!done_) {
+      cv_.wait_for(lock, std::chrono::milliseconds(200));
+      if (input_ >= 0 && std::chrono::steady_clock::now() - started_at_ > std::chrono::seconds(10)) {
+        fs::copy_file(current_, work_ / "finding-hang", fs::copy_options::overwrite_existing);
+        std::cerr << "glocal_fuzz: input " << input_ << " hangs (over 10 s): " << (work_ / "finding-hang") << "\n";
+        std::_Exit(1);
+      }
+    }
+  }
+  fs::path current_, work_;
+  std::mutex mutex_;
+  std::condition_variable cv_;
+  long long input_ = -1;
+  std::chrono::steady_clock::time_point started_at_;
+  bool done_ = false;
+  std::thread thread_;
+};
+
+struct Tally {
+  long long inputs = 0, accepted = 0, findings = 0, kept = 0;
+};
+
+Tally fuzz(const Options& o, const std::vector<std::string>& corpus, const fs::path& work) {
+  const fs::path current = work / "current";
+  HangGuard guard(current, work);
+  Mutator mutator(static_cast<std::uint64_t>(o.seed), corpus);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(o.seconds);
+  Tally t;
+  while (std::chrono::steady_clock::now() < deadline && (o.max_inputs < 0 || t.inputs < o.max_inputs)) {
+    const std::string input = mutator.next();
+    writeFile(current, input);
+    guard.started(t.inputs);
+    bool ok = false;
+    const std::string why = judge(o.target, current.string(), ok);
+    t.accepted += ok;
+    guard.finished();
+    if (!why.empty()) {
+      const fs::path finding = work / ("finding-" + std::to_string(t.findings++));
+      writeFile(finding, input);
+      writeFile(finding.string() + ".why", why + "\n");
+      if (t.findings <= 5) std::cerr << "glocal_fuzz: finding " << finding << ": " << why << "\n";
+    } else if (!ok && t.kept < o.keep_rejected) {
+      writeFile(work / ("rejected-" + std::to_string(t.kept++)), input);
+    }
+    ++t.inputs;
+  }
+  return t;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string target, corpus_arg, work_arg;
-  double seconds = 10.0;
-  long long seed = 1;
-  long long max_inputs = -1;
-  long long keep_rejected = 0;
+  Options o;
   try {
-    const long long most = std::numeric_limits<long long>::max();
-    glocal::CommandLine cli(
-        "glocal_fuzz", "mission|tsplib|planner CORPUS_DIR [options]",
-        "A seeded mutation fuzzer of the suite's readers: every input must be read or refused with a\n"
-        "clear error, never a crash or a hang.");
-    cli.positional("TARGET", &target, "reader to fuzz: mission, tsplib or planner")
-        .positional("CORPUS_DIR", &corpus_arg, "corpus folder (seed inputs)")
-        .real("seconds", &seconds, "how long to fuzz (default: 10)")
-        .integer("seed", &seed, "the mutations' seed (default: 1)", 0, most)
-        .integer("max-inputs", &max_inputs, "stop after this many inputs (default: no limit)", 1, most)
-        .integer("keep-rejected", &keep_rejected, "keep this many refused inputs in the work folder (default: 0)", 0,
-                 most)
-        .text("work", &work_arg, "work folder (default: a temporary one)");
-    if (!cli.parse(argc, argv)) return 0;
-    if (target != "mission" && target != "tsplib" && target != "planner") {
-      throw std::invalid_argument("target = '" + target + "': must be mission, tsplib or planner\n" + cli.usageLine());
-    }
-    if (!(seconds > 0)) throw std::invalid_argument("--seconds = '" + std::to_string(seconds) + "': must be > 0");
+    if (!parseOptions(argc, argv, o)) return 0;
   } catch (const std::exception& e) {
     std::cerr << "glocal_fuzz: " << e.what() << "\n";
     return 2;
   }
-  const fs::path corpus_dir = corpus_arg;
-  const fs::path work = work_arg.empty() ? fs::temp_directory_path() / ("glocal_fuzz_" + target) : fs::path(work_arg);
+  const fs::path corpus_dir = o.corpus;
+  const fs::path work = o.work.empty() ? fs::temp_directory_path() / ("glocal_fuzz_" + o.target) : fs::path(o.work);
   std::vector<std::string> corpus;
   std::error_code ec;
   for (const auto& entry : fs::directory_iterator(corpus_dir, ec)) {
@@ -192,62 +276,9 @@ int main(int argc, char** argv) {
     return 2;
   }
   fs::create_directories(work, ec);
-  const fs::path current = work / "current";
-
-  // Hang guard: an input that takes over 10 s is a finding, reported from this thread.
-  std::mutex mutex;
-  std::condition_variable cv;
-  long long started_input = -1;
-  auto started_at = std::chrono::steady_clock::now();
-  bool done = false;
-  std::thread guard([&] {
-    std::unique_lock<std::mutex> lock(mutex);
-    while (!done) {
-      cv.wait_for(lock, std::chrono::milliseconds(200));
-      if (started_input >= 0 && std::chrono::steady_clock::now() - started_at > std::chrono::seconds(10)) {
-        fs::copy_file(current, work / "finding-hang", fs::copy_options::overwrite_existing);
-        std::cerr << "glocal_fuzz: input " << started_input << " hangs (over 10 s): " << (work / "finding-hang") << "\n";
-        std::_Exit(1);
-      }
-    }
-  });
-
-  Mutator mutator(static_cast<std::uint64_t>(seed), corpus);
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
-  long long inputs = 0, accepted = 0, findings = 0, kept = 0;
-  while (std::chrono::steady_clock::now() < deadline && (max_inputs < 0 || inputs < max_inputs)) {
-    const std::string input = mutator.next();
-    writeFile(current, input);
-    {
-      std::lock_guard<std::mutex> lock(mutex);
-      started_input = inputs;
-      started_at = std::chrono::steady_clock::now();
-    }
-    bool ok = false;
-    const std::string why = judge(target, current.string(), ok);
-    accepted += ok;
-    {
-      std::lock_guard<std::mutex> lock(mutex);
-      started_input = -1;
-    }
-    if (!why.empty()) {
-      const fs::path finding = work / ("finding-" + std::to_string(findings++));
-      writeFile(finding, input);
-      writeFile(finding.string() + ".why", why + "\n");
-      if (findings <= 5) std::cerr << "glocal_fuzz: finding " << finding << ": " << why << "\n";
-    } else if (!ok && kept < keep_rejected) {
-      writeFile(work / ("rejected-" + std::to_string(kept++)), input);
-    }
-    ++inputs;
-  }
-  {
-    std::lock_guard<std::mutex> lock(mutex);
-    done = true;
-  }
-  cv.notify_all();
-  guard.join();
-  std::cout << "glocal_fuzz " << target << ": " << inputs << " inputs, " << accepted << " accepted, "
-            << inputs - accepted - findings << " rejected cleanly, " << findings << " findings (seed " << seed << ", work "
-            << work.string() << ")\n";
-  return findings ? 1 : 0;
+  const Tally t = fuzz(o, corpus, work);
+  std::cout << "glocal_fuzz " << o.target << ": " << t.inputs << " inputs, " << t.accepted << " accepted, "
+            << t.inputs - t.accepted - t.findings << " rejected cleanly, " << t.findings << " findings (seed " << o.seed
+            << ", work " << work.string() << ")\n";
+  return t.findings ? 1 : 0;
 }

@@ -6,7 +6,6 @@
 #include <stdexcept>
 
 #include "glocal_environment/mission_result.h"
-#include "glocal_agent/repair_forecast.h"
 #include "glocal_planner/mission_planner.h"
 
 namespace glocal_sim {
@@ -15,46 +14,57 @@ using glocal_agent::LockAnswer;
 using glocal_agent::Reply;
 
 // One agent's view of the rest of the system, in memory: the calls the agent node makes as
-// service calls and messages, made here as function calls on the other cores.
-class Simulator::Port : public glocal_agent::NegotiationPort {
+// service calls and messages, made here as function calls on the other sessions.
+class Simulator::Port : public glocal_agent::NegotiationPort, public glocal_agent::AgentSessionPort {
  public:
   Port(Simulator& sim, int self) : sim_(sim), self_(self), name_(sim.mission_.agents[self].name) {}
   void attach(glocal_agent::Negotiator* negotiator) { negotiator_ = negotiator; }
 
+  // AgentSessionPort: the state goes to the environment's session, the job waits for the world.
+  void publishState(const glocal_agent::StateReport& s) override {
+    glocal_environment::AgentReport r;
+    r.agent = self_;
+    r.tick = s.tick;
+    r.position = s.position;
+    r.mode = static_cast<std::uint8_t>(s.mode);
+    r.current_task = s.current_task;
+    r.work_done_s = s.work_done_s;
+    r.allocated = s.allocated;
+    r.completed_now = s.completed_now;
+    sim_.session_->acceptReport(std::move(r));
+  }
+  void report(std::uint32_t, bool) override {}  // no clock to hold: the loop runs in order
+  void negotiate(glocal_agent::NegotiationJob job) override { sim_.jobs_[self_] = std::move(job); }
+
   LockAnswer lockTask(int task) override {
-    return sim_.referee_->lockTask(name_, sim_.mission_.tasks[task].name, true).granted ? LockAnswer::Granted
-                                                                                          : LockAnswer::Held;
+    return sim_.session_->lockTask(name_, sim_.mission_.tasks[task].name, true).granted ? LockAnswer::Granted
+                                                                                        : LockAnswer::Held;
   }
   LockAnswer lockPlanner() override {
-    return sim_.referee_->lockPlanner(name_, true).granted ? LockAnswer::Granted : LockAnswer::Held;
+    return sim_.session_->lockPlanner(name_, true).result.granted ? LockAnswer::Granted : LockAnswer::Held;
   }
-  std::size_t expectedReplies() override { return sim_.agents_[self_]->othersAlive(); }
-  Reply ownReply(int task) override { return sim_.agents_[self_]->replyTo(task); }
+  std::size_t expectedReplies() override { return sim_.agents_[self_]->expectedReplies(); }
+  Reply ownReply(int task) override { return sim_.agents_[self_]->ownReply(task); }
   void publishHelpRequest(int task, std::uint64_t request_id, std::uint32_t) override {
     // Every live agent but the requester answers at once (a broken agent does not communicate).
     for (std::size_t a = 0; a < sim_.agents_.size(); ++a) {
-      const auto& helper = *sim_.agents_[a];
-      if (static_cast<int>(a) == self_ || helper.broken()) continue;
-      negotiator_->replies().add(request_id, helper.replyTo(task));
+      if (static_cast<int>(a) == self_) continue;
+      if (const auto reply = sim_.agents_[a]->replyTo(task)) negotiator_->replies().add(request_id, *reply);
     }
   }
   bool assignTask(const std::string& winner, int task, std::uint64_t, std::uint32_t) override {
-    auto& core = *sim_.agents_.at(sim_.mission_.agentIndex(winner));
-    if (core.broken()) return false;
-    core.award(task);
-    return true;
+    return sim_.agents_.at(sim_.mission_.agentIndex(winner))->award(task);
   }
-  void awardSelf(int task) override { sim_.agents_[self_]->award(task); }
+  void awardSelf(int task) override { sim_.agents_[self_]->awardSelf(task); }
   void publishAllocation(int, std::uint64_t, std::uint32_t, const std::optional<Reply>&) override {}
   bool requestReplan(std::uint32_t tick) override {
     sim_.requestReplan(tick);
     return true;
   }
-  void negotiationStarted() override { sim_.agents_[self_]->stateMachine().negotiationStarted(); }
-  void negotiationEnded() override { sim_.agents_[self_]->stateMachine().negotiationEnded(); }
+  void negotiationStarted() override { sim_.agents_[self_]->negotiationStarted(); }
+  void negotiationEnded() override { sim_.agents_[self_]->negotiationEnded(); }
   glocal_agent::RepairDecision decideRepair(const glocal_agent::NegotiationJob& job) override {
-    return glocal_agent::decideRepair(sim_.strategy_.get(), sim_.mission_, sim_.agents_[self_]->world(), job.pending,
-                                      job.failed_agent, job.lost_capability, sim_.dispositions_);
+    return sim_.agents_[self_]->decideRepair(job);
   }
 
  private:
@@ -70,14 +80,13 @@ Simulator::Simulator(const glocal::Mission& mission, const glocal::RunConfig& co
       config_(config),
       ga_(glocal_planner::runGaParams(ga, seed)),
       timing_(glocal::ReplanTiming::of(config)),
-      referee_(std::make_unique<glocal_environment::Referee>(mission, config, seed)),
-      strategy_(glocal_agent::makeRepairStrategy(config)),
-      dispositions_(glocal_agent::teamDispositions(mission, config)) {
+      session_(std::make_unique<glocal_environment::EnvironmentSession>(mission, config, seed, 0.0)),
+      jobs_(mission.agents.size()) {
   for (std::size_t a = 0; a < mission.agents.size(); ++a) {
     const std::string& name = mission.agents[a].name;
-    agents_.push_back(std::make_unique<glocal_agent::AgentCore>(mission, static_cast<int>(a), config.tick_s, timing_,
-                                                                dispositions_[a]));
     ports_.push_back(std::make_unique<Port>(*this, static_cast<int>(a)));
+    agents_.push_back(
+        std::make_unique<glocal_agent::AgentSession>(mission, static_cast<int>(a), config, *ports_.back()));
     glocal_agent::NegotiatorConfig negotiation =
         glocal_agent::NegotiatorConfig::of(config, name, static_cast<int>(a), seed);
     negotiation.resend_s = 0.0;  // in one process no message is lost: nothing to send again
@@ -92,60 +101,39 @@ Simulator::~Simulator() = default;
 void Simulator::offerPlan(const glocal::Plan& plan, std::uint64_t plan_id, std::uint32_t requested,
                           std::uint32_t effective) {
   for (std::size_t a = 0; a < agents_.size(); ++a) {
-    agents_[a]->offerPlan(glocal_agent::PlanView{plan_id, requested, effective, plan.assignments.at(a)});
+    agents_[a]->plan(glocal_agent::PlanView{plan_id, requested, effective, plan.assignments.at(a)});
   }
-  if (plan_id > 0) referee_->planArrived(plan_id, requested, effective);
-}
-
-glocal_environment::AgentReport Simulator::report(int agent, std::uint32_t tick) const {
-  const auto& core = *agents_[agent];
-  const auto& ex = core.executor();
-  glocal_environment::AgentReport r;
-  r.agent = agent;
-  r.tick = tick;
-  r.position = ex.position();
-  r.mode = static_cast<std::uint8_t>(core.stateMachine().mode());
-  r.current_task = ex.currentTask();
-  r.work_done_s = ex.workDone();
-  r.allocated.assign(ex.route().begin(), ex.route().end());
-  r.completed_now = core.completedNow();
-  return r;
+  if (plan_id > 0) session_->planArrived(plan_id, requested, effective);
 }
 
 // What the environment's world_state says, as the agent node reads it.
 glocal_agent::WorldView Simulator::worldView(std::uint32_t tick) const {
-  const auto& book = referee_->world();
+  const glocal_environment::WorldSnapshot snap = session_->snapshot(tick);
   glocal_agent::WorldView w;
   w.tick = tick;
-  w.completed.assign(mission_.tasks.size(), false);
-  for (std::size_t t = 0; t < mission_.tasks.size(); ++t) w.completed[t] = book.complete(static_cast<int>(t));
-  w.allocated.assign(mission_.agents.size(), {});
-  w.broken.assign(mission_.agents.size(), false);
-  w.positions.assign(mission_.agents.size(), glocal::Vec2{});
-  w.lost.assign(mission_.agents.size(), 0);
-  for (std::size_t a = 0; a < mission_.agents.size(); ++a) {
-    const auto& latest = book.latest(static_cast<int>(a));
-    if (latest) w.allocated[a] = latest->allocated;
-    if (latest) w.positions[a] = latest->position;
-    w.broken[a] = book.broken(static_cast<int>(a));
-    w.lost[a] = book.lost(static_cast<int>(a));
+  w.completed = snap.completed;
+  for (const auto& agent : snap.agents) {
+    w.allocated.push_back(agent.latest ? agent.latest->allocated : std::vector<int>{});
+    w.positions.push_back(agent.latest ? agent.latest->position : glocal::Vec2{});
+    w.broken.push_back(agent.broken);
+    w.lost.push_back(agent.lost);
   }
-  w.replan_pending = referee_->replanPending();
-  w.replan_requested_tick = referee_->replanRequestedTick();
+  w.replan_pending = snap.replan_pending;
+  w.replan_requested_tick = snap.replan_requested_tick;
   return w;
 }
 
 // What the planner node reads from a world state (glocal_ros::progressFromWorld, no task kept in
 // progress: agents have dropped their tasks by then).
 glocal::MissionProgress Simulator::progress() const {
-  const auto& book = referee_->world();
+  const glocal_environment::WorldSnapshot snap = session_->snapshot(0);
   glocal::MissionProgress p = glocal::startProgress(mission_);
-  for (std::size_t t = 0; t < mission_.tasks.size(); ++t) p.completed[t] = book.complete(static_cast<int>(t));
+  for (std::size_t t = 0; t < mission_.tasks.size(); ++t) p.completed[t] = snap.completed[t];
   for (std::size_t a = 0; a < mission_.agents.size(); ++a) {
-    const auto& latest = book.latest(static_cast<int>(a));
-    p.agents[a].position = latest ? latest->position : glocal::Vec2{0.0, 0.0};  // as an empty AgentState
-    p.agents[a].broken = book.broken(static_cast<int>(a));
-    p.agents[a].lost = book.lost(static_cast<int>(a));
+    const auto& agent = snap.agents[a];
+    p.agents[a].position = agent.latest ? agent.latest->position : glocal::Vec2{0.0, 0.0};  // as an empty AgentState
+    p.agents[a].broken = agent.broken;
+    p.agents[a].lost = agent.lost;
   }
   return p;
 }
@@ -172,38 +160,32 @@ void Simulator::computeReplan(std::uint32_t now) {
 }
 
 void Simulator::run(std::uint32_t max_ticks) {
-  std::vector<std::optional<glocal_agent::NegotiationJob>> jobs(agents_.size());
   for (std::uint32_t t = 0; t < max_ticks; ++t) {
     for (std::size_t a = 0; a < agents_.size(); ++a) {
-      auto& core = *agents_[a];
-      if (core.broken()) continue;
-      if (core.tick(t) == glocal_agent::AgentCore::TickStatus::WaitForPlan) {
+      agents_[a]->tick(t);  // its state goes to the environment's session (Port::publishState)
+      if (agents_[a]->waitingForPlan()) {
         throw std::logic_error("glocal_sim: agent " + mission_.agents[a].name + " waits for a plan at tick " +
                                std::to_string(t) + " that was never requested");
       }
-      referee_->acceptReport(report(static_cast<int>(a), t));
     }
-    if (!referee_->tickReady()) throw std::logic_error("glocal_sim: tick " + std::to_string(t) + " cannot close");
-    const glocal_environment::TickOutcome out = referee_->closeTick();
+    const std::optional<glocal_environment::TickOutcome> closed = session_->closeTick(0.0);
+    if (!closed) throw std::logic_error("glocal_sim: tick " + std::to_string(t) + " cannot close");
+    const glocal_environment::TickOutcome& out = *closed;
     if (out.finished) return;
     if (out.failed_agent || out.allocation_round) {
-      // As the environment node tells them: the victim first, so it stops (or drops what it can
-      // no longer do) before anyone negotiates; the tasks named where the paper's rule (the
-      // victim's allocation in the world view) does not apply.
-      const int victim = out.failed_agent ? *out.failed_agent : -1;
-      const std::vector<int>* tasks = out.namesTasks() ? &out.repair_tasks : nullptr;
-      std::vector<int> victim_pending;
-      if (victim >= 0) victim_pending = agents_[victim]->onFailure(victim, tasks, out.capability);
-      for (std::size_t a = 0; a < agents_.size(); ++a) {
-        if (agents_[a]->broken()) continue;
-        std::vector<int> pending = static_cast<int>(a) == victim ? victim_pending : agents_[a]->onFailure(victim, tasks, out.capability);
-        jobs[a] = glocal_agent::NegotiationJob{t, victim, std::move(pending), out.capability};
-      }
+      // As the environment node tells them (EnvironmentSession::noticeOrder): the victim first,
+      // so it stops (or drops what it can no longer do) before anyone negotiates.
+      glocal_agent::Notice notice;
+      notice.tick = t;
+      notice.failed_agent = out.failed_agent ? *out.failed_agent : -1;
+      notice.real = out.cause != glocal_environment::FailureCause::Injected;
+      notice.lost_capability = out.kind == glocal_environment::FailureExtent::Partial ? out.capability : -1;
+      if (out.namesTasks()) notice.tasks = out.repair_tasks;
+      for (int a : session_->noticeOrder(out)) agents_[a]->notice(notice);
     }
+    // Each session takes world state t; one told of a notice queues its negotiation (Port::negotiate).
     const glocal_agent::WorldView world = worldView(t);
-    for (auto& core : agents_) {
-      if (!core->broken()) core->observeWorld(world);
-    }
+    for (auto& agent : agents_) agent->world(world);
     // The planner plans from the first world state after the request (the agents stand still).
     if (request_ && t >= request_->tick + 1) computeReplan(t);
     if (arriving_ && t >= arriving_->at_tick) {
@@ -211,9 +193,9 @@ void Simulator::run(std::uint32_t max_ticks) {
       arriving_.reset();
     }
     for (std::size_t a = 0; a < agents_.size(); ++a) {
-      if (!jobs[a]) continue;
-      negotiators_[a]->run(*jobs[a]);
-      jobs[a].reset();
+      if (!jobs_[a]) continue;
+      negotiators_[a]->run(*jobs_[a]);
+      jobs_[a].reset();
     }
   }
   throw std::runtime_error("glocal_sim: mission " + mission_.name + " did not end within " + std::to_string(max_ticks) +
@@ -221,9 +203,9 @@ void Simulator::run(std::uint32_t max_ticks) {
 }
 
 std::string Simulator::resultYaml(double wall_time_s) const {
-  glocal_environment::MissionResult result = referee_->result();
+  glocal_environment::MissionResult result = session_->referee().result();
   result.wall_time_s = wall_time_s;
-  return glocal_environment::resultToYaml(mission_, referee_->world(), result);
+  return glocal_environment::resultToYaml(mission_, session_->referee().world(), result);
 }
 
 }  // namespace glocal_sim

@@ -13,7 +13,6 @@
 // failed, the clock is told it left, and the failure is repaired like an injected one.
 #include <glocal_msgs/AgentState.h>
 #include <glocal_msgs/Departures.h>
-#include <glocal_msgs/Heartbeat.h>
 #include <glocal_msgs/LockPlanner.h>
 #include <glocal_msgs/LockTask.h>
 #include <glocal_msgs/Plan.h>
@@ -31,14 +30,15 @@
 #include <memory>
 #include <optional>
 
-#include "glocal_core/mission.h"
 #include "glocal_core/message_loss.h"
+#include "glocal_core/mission.h"
 #include "glocal_core/replan_retry.h"
 #include "glocal_core/run_config.h"
+#include "glocal_environment/environment_session.h"
+#include "glocal_environment/liveness_monitor.h"
 #include "glocal_ros/link_watch.h"
 #include "glocal_ros/master_state.h"
 #include "glocal_ros/wall_throttle.h"
-#include "glocal_environment/referee.h"
 
 namespace glocal_environment {
 
@@ -57,6 +57,8 @@ class EnvironmentNode {
 
  private:
   void loadParams(ros::NodeHandle& nh);
+  void advertise();
+  void startWatchdog();
   void onAgentState(const glocal_msgs::AgentState& state);
   void onPlan(const glocal_msgs::Plan& plan);
   bool onLockTask(glocal_msgs::LockTask::Request& req, glocal_msgs::LockTask::Response& res);
@@ -69,18 +71,16 @@ class EnvironmentNode {
   void publishReport(const std::string& reporter, std::uint32_t tick, std::uint8_t kind,
                      const std::vector<std::string>& awaited = {});
   void watchdog(const ros::WallTimerEvent&);
-  void onHeartbeat(const glocal_msgs::Heartbeat& beat);
   void checkLiveness(const ros::WallTimerEvent&);
   void declareFailed(int agent, FailureCause cause, const std::string& why);
-  void followOrphanedReplan(std::uint32_t tick);
+  bool requestOrphanedReplan(std::uint32_t tick);
   void tryProcess();
   void notifierLoop();
   void announce(const TickOutcome& out);
   // Both return the agents the notice may have reached (their reports are awaited).
   std::vector<std::string> notifyFailure(const TickOutcome& out);
   // Calls notify_failure of each agent of `order` in turn (bounded by agent_timeout_s).
-  std::vector<std::string> notifyEach(const std::vector<int>& order, const TickOutcome& out, const std::string& name,
-                                      const std::string& kind);
+  std::vector<std::string> notifyEach(const std::vector<int>& order, const TickOutcome& out);
   void publishWorld(std::uint32_t tick);
   void finish();
 
@@ -88,7 +88,8 @@ class EnvironmentNode {
   glocal::RunConfig params_;  // run-wide and environment/ parameters, validated
   std::uint64_t seed_ = 1;
   glocal::Mission mission_;
-  std::unique_ptr<Referee> referee_;
+  std::unique_ptr<EnvironmentSession> session_;  // the rules and their state (thread-safe)
+  std::unique_ptr<LivenessMonitor> liveness_;    // crashes and hangs (thread-safe)
 
   ros::Publisher world_pub_, report_pub_, failure_pub_, result_pub_;
   glocal_ros::ServiceCensus services_;  // readiness: the services the master lists
@@ -101,20 +102,15 @@ class EnvironmentNode {
   std::unique_ptr<glocal_ros::LinkWatch> link_watch_;  // until ready (after the subscribers)
   std::unique_ptr<glocal::MessageLoss> loss_;  // agent_state messages dropped on receipt
   ros::WallTimer resend_timer_;                // message loss: the latest world state again
-  std::optional<glocal_msgs::WorldState> last_world_;  // guarded by mutex_
-  std::vector<ros::Publisher> liveness_pub_;   // by mission agent index
-  std::vector<bool> linked_;                   // its liveness link was up once (watchdog thread)
-  std::vector<ros::WallTime> last_heartbeat_;  // guarded by mutex_
+  std::mutex world_mutex_;
+  std::optional<glocal_msgs::WorldState> last_world_;  // guarded by world_mutex_
+  std::vector<ros::Publisher> liveness_pub_;           // by mission agent index
   glocal::ReplanRetryPolicy replan_retry_;     // agent/replan_*: for a re-plan whose requester died
   std::thread replan_follower_;
-  std::condition_variable plan_cv_;            // with mutex_: a plan arrived
-  int planner_starts_ = 0;                     // initial plans (id 0) seen, guarded by mutex_
-  std::atomic<bool> ticking_{false};           // tick 0 has been closed
   // Before tick 0 the environment's READY and every LEAVING it sent go out again each
   // relink_check_s: a latched publisher keeps only its last message, and a subscription made
   // anew (glocal_ros/link_watch.h) must get them all.
   ros::WallTimer prestart_timer_;
-  std::vector<std::string> gone_before_start_;  // guarded by mutex_
   std::atomic<bool> waiting_for_planner_only_{false};
   ros::WallTime started_;
   ros::CallbackQueue watchdog_queue_;
@@ -125,12 +121,6 @@ class EnvironmentNode {
   std::condition_variable notify_cv_;
   std::deque<TickOutcome> to_announce_;
   bool stop_notifier_ = false;  // guarded by notify_mutex_
-  // Shared with the watchdog thread: the referee, the progress time and the ready flag are
-  // touched under mutex_, which is never held during a service call.
-  std::mutex mutex_;
-  ros::WallTime last_progress_;
-  bool ready_ = false;
-  std::atomic<bool> finished_{false};
   std::atomic<int> exit_code_{0};
 };
 

@@ -19,15 +19,14 @@
 #include <string>
 #include <vector>
 
-#include "glocal_agent/agent_core.h"
+#include "glocal_agent/agent_session.h"
 #include "glocal_agent/negotiator.h"
-#include "glocal_agent/repair_strategy.h"
 #include "glocal_core/mission.h"
 #include "glocal_core/plan.h"
 #include "glocal_core/planning_problem.h"
 #include "glocal_core/replan_timing.h"
 #include "glocal_core/run_config.h"
-#include "glocal_environment/referee.h"
+#include "glocal_environment/environment_session.h"
 #include "glocal_planner/ga_params.h"
 
 namespace glocal_sim {
@@ -44,7 +43,7 @@ class Simulator {
   // `max_ticks` ticks (a stalled protocol) and MissionError if a re-plan is infeasible.
   void run(std::uint32_t max_ticks = 1000000);
 
-  const glocal_environment::Referee& referee() const { return *referee_; }
+  const glocal_environment::Referee& referee() const { return session_->referee(); }
   // Wall time of each re-plan's GA run, in order [s] (in the real-time model, the re-plan's cost).
   const std::vector<double>& replanWallTimes() const { return replan_wall_s_; }
   // The result file's text (the environment's format), wall_time_s = the simulation's.
@@ -60,7 +59,6 @@ class Simulator {
   void offerPlan(const glocal::Plan& plan, std::uint64_t plan_id, std::uint32_t requested, std::uint32_t effective);
   glocal_agent::WorldView worldView(std::uint32_t tick) const;
   glocal::MissionProgress progress() const;
-  glocal_environment::AgentReport report(int agent, std::uint32_t tick) const;
   void requestReplan(std::uint32_t tick);
   void computeReplan(std::uint32_t now);
 
@@ -68,14 +66,13 @@ class Simulator {
   glocal::RunConfig config_;
   glocal_planner::GaParams ga_;
   glocal::ReplanTiming timing_;
-  std::unique_ptr<glocal_environment::Referee> referee_;
-  std::vector<std::unique_ptr<glocal_agent::AgentCore>> agents_;
-  std::vector<std::unique_ptr<Port>> ports_;
+  std::unique_ptr<glocal_environment::EnvironmentSession> session_;  // the environment node's own
+  std::vector<std::unique_ptr<Port>> ports_;                         // before the sessions that use them
+  std::vector<std::unique_ptr<glocal_agent::AgentSession>> agents_;  // the agent nodes' own
+  std::vector<std::optional<glocal_agent::NegotiationJob>> jobs_;    // queued by world state t, run after it
   std::vector<std::unique_ptr<glocal_agent::Negotiator>> negotiators_;
   std::optional<Request> request_;  // a planner call waiting for the state to plan from
   std::uint64_t plans_made_ = 1;    // plan 0 is the initial one
-  std::unique_ptr<glocal_agent::RepairStrategy> strategy_;  // glocal, adaptive: local or planner
-  std::vector<double> dispositions_;
   // Real-time model with clock/max_rate_hz > 0: a computed plan arrives when the GA's wall time
   // at that clock rate has passed, as the planner node's would.
   struct Arrival {

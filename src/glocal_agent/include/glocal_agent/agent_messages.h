@@ -1,0 +1,34 @@
+#pragma once
+// glocal_msgs <-> the agent's core types (names in messages, indices in the core), for the agent
+// node. Conversions only: no rule lives here.
+#include <glocal_msgs/AgentState.h>
+#include <glocal_msgs/HelpRequest.h>
+#include <glocal_msgs/NotifyFailure.h>
+#include <glocal_msgs/Plan.h>
+#include <glocal_msgs/TaskAllocation.h>
+#include <glocal_msgs/WorldState.h>
+
+#include <optional>
+#include <string>
+
+#include "glocal_agent/agent_session.h"
+#include "glocal_core/mission.h"
+
+namespace glocal_agent {
+
+// Throws on an unknown task or capability name (agents not in the mission are skipped).
+WorldView worldFromMsg(const glocal::Mission& mission, const glocal_msgs::WorldState& msg);
+// Agent `self`'s part of a plan; throws on unknown names.
+PlanView planFromMsg(const glocal::Mission& mission, int self, const glocal_msgs::Plan& msg);
+glocal_msgs::AgentState stateToMsg(const glocal::Mission& mission, const std::string& agent, const StateReport& s);
+// Nothing (and `error` set) when the request names an agent, capability or task the mission does
+// not have. kind "allocation": a round over the named tasks, nobody failed.
+std::optional<Notice> noticeFromRequest(const glocal::Mission& mission, const glocal_msgs::NotifyFailure::Request& req,
+                                        std::string& error);
+glocal_msgs::HelpRequest helpRequestMsg(const glocal::Mission& mission, const std::string& requester, int task,
+                                        std::uint64_t request_id, std::uint32_t tick);
+glocal_msgs::TaskAllocation allocationMsg(const glocal::Mission& mission, const std::string& negotiator, int task,
+                                          std::uint64_t request_id, std::uint32_t tick,
+                                          const std::optional<Reply>& winner);
+
+}  // namespace glocal_agent

@@ -1,0 +1,110 @@
+#include "glocal_agent/agent_messages.h"
+
+#include <stdexcept>
+
+#include "glocal_ros/conversions.h"
+
+namespace glocal_agent {
+
+WorldView worldFromMsg(const glocal::Mission& mission, const glocal_msgs::WorldState& msg) {
+  WorldView world;
+  world.tick = msg.tick;
+  world.completed.assign(mission.tasks.size(), false);
+  world.allocated.assign(mission.agents.size(), {});
+  world.broken.assign(mission.agents.size(), false);
+  world.positions.assign(mission.agents.size(), glocal::Vec2{});
+  world.lost.assign(mission.agents.size(), 0);
+  world.replan_pending = msg.replan_pending;
+  world.replan_requested_tick = msg.replan_requested_tick;
+  for (int t : glocal_ros::taskIndices(mission, msg.completed_tasks, "world_state")) world.completed[t] = true;
+  for (const auto& s : msg.agents) {
+    const int a = mission.agentIndex(s.agent);
+    if (a < 0) continue;
+    world.allocated[a] = glocal_ros::taskIndices(mission, s.allocated_tasks, "world_state");
+    world.broken[a] = s.state == glocal_msgs::AgentState::BROKEN;
+    world.positions[a] = glocal::Vec2{s.x, s.y};
+    for (const auto& c : s.lost_capabilities) {
+      const int k = mission.capabilityIndex(c);
+      if (k < 0) throw std::invalid_argument("world_state: unknown capability '" + c + "' of " + s.agent);
+      world.lost[a] |= glocal::CapabilityMask{1} << k;
+    }
+  }
+  return world;
+}
+
+PlanView planFromMsg(const glocal::Mission& mission, int self, const glocal_msgs::Plan& msg) {
+  PlanView plan;
+  plan.plan_id = msg.plan_id;
+  plan.requested_tick = msg.requested_tick;
+  plan.effective_tick = msg.effective_tick;
+  plan.tasks = glocal_ros::assignmentsFromMsg(mission, msg).at(self);
+  return plan;
+}
+
+glocal_msgs::AgentState stateToMsg(const glocal::Mission& mission, const std::string& agent, const StateReport& r) {
+  glocal_msgs::AgentState s;
+  s.agent = agent;
+  s.tick = r.tick;
+  s.x = r.position.x;
+  s.y = r.position.y;
+  s.state = static_cast<std::uint8_t>(r.mode);
+  s.current_task = r.current_task >= 0 ? mission.tasks[r.current_task].name : "";
+  s.work_done_s = r.work_done_s;
+  s.allocated_tasks = glocal_ros::taskNames(mission, r.allocated);
+  s.completed_now = glocal_ros::taskNames(mission, r.completed_now);
+  return s;
+}
+
+std::optional<Notice> noticeFromRequest(const glocal::Mission& mission, const glocal_msgs::NotifyFailure::Request& req,
+                                        std::string& error) {
+  const bool allocation = req.kind == "allocation";
+  const bool partial = req.kind == "partial";
+  Notice n;
+  n.tick = req.tick;
+  n.failed_agent = allocation ? -1 : mission.agentIndex(req.failed_agent);
+  n.lost_capability = partial ? mission.capabilityIndex(req.capability) : -1;
+  n.real = req.cause == "crash" || req.cause == "hang";
+  if ((!allocation && n.failed_agent < 0) || (partial && n.lost_capability < 0)) {
+    error = "notify_failure: unknown agent '" + req.failed_agent + "' or capability '" + req.capability + "'";
+    return std::nullopt;
+  }
+  try {
+    n.tasks = glocal_ros::taskIndices(mission, req.tasks, "notify_failure");
+  } catch (const std::exception& e) {
+    error = e.what();
+    return std::nullopt;
+  }
+  return n;
+}
+
+glocal_msgs::HelpRequest helpRequestMsg(const glocal::Mission& mission, const std::string& requester, int task,
+                                        std::uint64_t request_id, std::uint32_t tick) {
+  const glocal::Task& t = mission.tasks[task];
+  glocal_msgs::HelpRequest request;
+  request.request_id = request_id;
+  request.requester = requester;
+  request.task = t.name;
+  request.capability = mission.capabilities[t.capability];
+  request.x = t.position.x;
+  request.y = t.position.y;
+  request.duration_s = t.duration_s;
+  request.tick = tick;
+  return request;
+}
+
+glocal_msgs::TaskAllocation allocationMsg(const glocal::Mission& mission, const std::string& negotiator, int task,
+                                          std::uint64_t request_id, std::uint32_t tick,
+                                          const std::optional<Reply>& winner) {
+  glocal_msgs::TaskAllocation allocation;
+  allocation.request_id = request_id;
+  allocation.negotiator = negotiator;
+  allocation.task = mission.tasks[task].name;
+  allocation.tick = tick;
+  if (winner) {
+    allocation.winner = winner->agent;
+    allocation.value = winner->value();
+  }
+  return allocation;
+}
+
+}  // namespace glocal_agent

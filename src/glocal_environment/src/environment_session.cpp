@@ -1,0 +1,196 @@
+#include "glocal_environment/environment_session.h"
+
+#include <chrono>
+#include <cstdio>
+
+namespace glocal_environment {
+
+EnvironmentSession::EnvironmentSession(const glocal::Mission& mission, const glocal::RunConfig& config,
+                                       std::uint64_t seed, double now_s)
+    : mission_(mission), config_(config), referee_(mission, config, seed), last_progress_s_(now_s) {}
+
+bool EnvironmentSession::acceptReport(AgentReport report) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return !finished_ && referee_.acceptReport(std::move(report));
+}
+
+bool EnvironmentSession::planArrived(std::uint64_t plan_id, std::uint32_t requested_tick,
+                                     std::uint32_t effective_tick) {
+  bool arrived = false;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (finished_) return false;
+    arrived = referee_.planArrived(plan_id, requested_tick, effective_tick);
+    if (plan_id == 0) ++planner_starts_;
+  }
+  plan_cv_.notify_all();
+  return arrived;
+}
+
+LockResult EnvironmentSession::lockTask(const std::string& agent, const std::string& task, bool acquire) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return referee_.lockTask(agent, task, acquire);
+}
+
+EnvironmentSession::PlannerLock EnvironmentSession::lockPlanner(const std::string& agent, bool acquire) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  PlannerLock out;
+  const bool was_pending = referee_.replanPending();
+  out.result = referee_.lockPlanner(agent, acquire);
+  out.started_replan = acquire && !was_pending && referee_.replanPending();
+  out.tick = referee_.replanRequestedTick();
+  return out;
+}
+
+std::optional<Departure> EnvironmentSession::agentLeft(int agent, FailureCause cause) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (finished_ || !referee_.agentLeft(agent, cause)) return std::nullopt;
+  Departure d;
+  d.tick = referee_.collectingTick();
+  d.before_start = !ticking_;
+  if (d.before_start) gone_before_start_.push_back(mission_.agents[agent].name);
+  d.gone_before_start = gone_before_start_;
+  d.orphaned_replan = referee_.takeOrphanedReplan();
+  return d;
+}
+
+bool EnvironmentSession::abortUnservedReplan(std::uint32_t tick) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (finished_ || !awaitingPlan()) return false;
+  referee_.abort("the re-plan of tick " + std::to_string(tick) + " was never served (planner unreachable)");
+  return true;
+}
+
+std::optional<TickOutcome> EnvironmentSession::closeTick(double now_s) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (finished_ || !referee_.tickReady()) return std::nullopt;
+  last_progress_s_ = now_s;
+  TickOutcome out = referee_.closeTick();
+  ticking_ = true;
+  return out;
+}
+
+void EnvironmentSession::markReady() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  ready_ = true;
+}
+
+bool EnvironmentSession::ready() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return ready_;
+}
+
+std::vector<bool> EnvironmentSession::brokenAgents() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  std::vector<bool> broken;
+  for (std::size_t a = 0; a < mission_.agents.size(); ++a) broken.push_back(referee_.world().broken(static_cast<int>(a)));
+  return broken;
+}
+
+std::vector<std::string> EnvironmentSession::goneBeforeStart() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return gone_before_start_;
+}
+
+int EnvironmentSession::plannerStarts() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return planner_starts_;
+}
+
+std::optional<Stall> EnvironmentSession::stalled(double now_s, bool waiting_for_planner_only) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (finished_) return std::nullopt;
+  // Once plan 0 is out, tick 0 must come within stall_timeout_s like any other tick.
+  if (!ticking_ && (waiting_for_planner_only || (ready_ && planner_starts_ == 0))) last_progress_s_ = now_s;
+  const double idle = now_s - last_progress_s_;
+  if (idle < config_.stall_timeout_s) return std::nullopt;
+  return Stall{idle, referee_.collectingTick(), referee_.missingReports(), ready_};
+}
+
+std::vector<int> EnvironmentSession::noticeOrder(const TickOutcome& out) const {
+  const int victim = out.failed_agent ? *out.failed_agent : -1;  // -1: an allocation round
+  const bool real = out.cause != FailureCause::Injected;
+  std::vector<int> order;
+  if (!real && victim >= 0) order.push_back(victim);
+  std::lock_guard<std::mutex> lock(mutex_);
+  for (int a : referee_.world().liveAgents()) {
+    if (a != victim || real) order.push_back(a);
+  }
+  return order;
+}
+
+std::string EnvironmentSession::noticeLine(const TickOutcome& out) const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  char line[512];
+  if (out.allocation_round) {
+    std::snprintf(line, sizeof line, "allocation round at tick %u, %zu task(s) to place", out.tick,
+                  out.repair_tasks.size());
+    return line;
+  }
+  const std::string& name = mission_.agents[*out.failed_agent].name;
+  if (out.kind == FailureExtent::Partial) {
+    std::snprintf(line, sizeof line, "%s loses capability '%s' at tick %u (%d of %d), %zu task(s) to repair",
+                  name.c_str(), mission_.capabilities[out.capability].c_str(), out.tick, referee_.failuresInjected(),
+                  referee_.failuresPlanned(), out.repair_tasks.size());
+  } else if (out.cause != FailureCause::Injected) {
+    std::snprintf(line, sizeof line, "%s's failure (%s) announced at tick %u, %zu task(s) to repair", name.c_str(),
+                  glocal_environment::name(out.cause), out.tick, out.repair_tasks.size());
+  } else {
+    std::snprintf(line, sizeof line, "%s fails at tick %u (%d of %d)", name.c_str(), out.tick,
+                  referee_.failuresInjected(), referee_.failuresPlanned());
+  }
+  return line;
+}
+
+WorldSnapshot EnvironmentSession::snapshot(std::uint32_t tick) const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  const WorldBook& book = referee_.world();
+  WorldSnapshot w;
+  w.tick = tick;
+  for (std::size_t a = 0; a < mission_.agents.size(); ++a) {
+    const int i = static_cast<int>(a);
+    w.agents.push_back(WorldSnapshot::Agent{book.latest(i), book.broken(i), book.lost(i)});
+  }
+  for (std::size_t t = 0; t < mission_.tasks.size(); ++t) w.completed.push_back(book.complete(static_cast<int>(t)));
+  w.replan_pending = referee_.replanPending();
+  w.replan_requested_tick = referee_.replanRequestedTick();
+  return w;
+}
+
+std::optional<MissionResult> EnvironmentSession::finish(double wall_time_s) {
+  std::optional<MissionResult> result;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (finished_) return std::nullopt;
+    finished_ = true;
+    result = referee_.result();
+    result->wall_time_s = wall_time_s;
+  }
+  plan_cv_.notify_all();
+  return result;
+}
+
+void EnvironmentSession::stop() {
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    finished_ = true;
+  }
+  plan_cv_.notify_all();
+}
+
+bool EnvironmentSession::awaitingPlan() const { return referee_.replanPending() && !referee_.planIn(); }
+
+bool EnvironmentSession::awaitPlan(int starts_at_request, double timeout_s) {
+  std::unique_lock<std::mutex> lock(mutex_);
+  plan_cv_.wait_for(lock, std::chrono::duration<double>(timeout_s),
+                    [&] { return finished_ || !awaitingPlan() || planner_starts_ != starts_at_request; });
+  return !finished_ && !awaitingPlan();
+}
+
+bool EnvironmentSession::pause(double seconds) {
+  std::unique_lock<std::mutex> lock(mutex_);
+  plan_cv_.wait_for(lock, std::chrono::duration<double>(seconds), [&] { return finished_.load(); });
+  return !finished_ && awaitingPlan();
+}
+
+}  // namespace glocal_environment

@@ -1,0 +1,182 @@
+// The environment's orchestration (EnvironmentSession, OrphanedReplan) on the Referee tests'
+// analytic world (referee_fixtures.h: a0 holds t0, t1; a1 holds t2, the only task needing d, and
+// is the only agent with d; a2 is idle; t3 is held by nobody; a0 fails at tick 15 with one
+// failure). Times are made-up seconds: the session never reads a clock.
+#include <gtest/gtest.h>
+
+#include "glocal_environment/environment_session.h"
+#include "glocal_environment/orphaned_replan.h"
+#include "referee_fixtures.h"
+
+using namespace glocal_environment;
+using namespace glocal_environment::fixtures;
+
+namespace {
+void closeWith(EnvironmentSession& s, std::vector<AgentReport> reports, double now_s = 0.0) {
+  for (auto& r : reports) EXPECT_TRUE(s.acceptReport(r)) << "agent " << r.agent << " tick " << r.tick;
+  ASSERT_TRUE(s.closeTick(now_s));
+}
+std::vector<AgentReport> without(std::vector<AgentReport> reports, int agent) {
+  std::vector<AgentReport> out;
+  for (auto& r : reports) {
+    if (r.agent != agent) out.push_back(std::move(r));
+  }
+  return out;
+}
+}  // namespace
+
+TEST(EnvironmentSession, TheEndComesOnceAndNoInputIsTakenAfterIt) {
+  const auto m = mission();
+  EnvironmentSession s(m, config(0), 1, 0.0);
+  for (std::uint32_t t = 0; t <= 2; ++t) closeWith(s, before(t));
+  const std::optional<MissionResult> result = s.finish(1.5);
+  ASSERT_TRUE(result);
+  EXPECT_DOUBLE_EQ(result->wall_time_s, 1.5);
+  EXPECT_TRUE(s.finished());
+  EXPECT_FALSE(s.finish(2.0));  // once
+  for (auto& r : before(3)) EXPECT_FALSE(s.acceptReport(r));
+  EXPECT_FALSE(s.closeTick(3.0));
+  EXPECT_FALSE(s.planArrived(0, 0, 0));
+  EXPECT_FALSE(s.agentLeft(0, FailureCause::Crash));
+  EXPECT_FALSE(s.stalled(1e6, false));  // a finished run never stalls
+  EXPECT_EQ(s.referee().collectingTick(), 3u);  // nothing after the end got in
+}
+
+TEST(EnvironmentSession, ATickClosesOnlyWhenEveryLiveAgentIsIn) {
+  const auto m = mission();
+  EnvironmentSession s(m, config(0), 1, 0.0);
+  EXPECT_FALSE(s.ticking());
+  const auto reports = before(0);
+  EXPECT_TRUE(s.acceptReport(reports[0]));
+  EXPECT_TRUE(s.acceptReport(reports[1]));
+  EXPECT_FALSE(s.closeTick(0.0));  // a2's state is missing
+  EXPECT_FALSE(s.ticking());
+  EXPECT_TRUE(s.acceptReport(reports[2]));
+  const auto out = s.closeTick(0.0);
+  ASSERT_TRUE(out);
+  EXPECT_EQ(out->tick, 0u);
+  EXPECT_TRUE(s.ticking());
+}
+
+TEST(EnvironmentSession, AnInjectedVictimIsToldFirstThenEverySurvivor) {
+  const auto m = mission();
+  EnvironmentSession s(m, config(1), 1, 0.0);
+  for (std::uint32_t t = 0; t <= 14; ++t) closeWith(s, before(t));
+  for (auto& r : before(15)) s.acceptReport(r);
+  const auto out = s.closeTick(0.0);
+  ASSERT_TRUE(out && out->failed_agent);
+  EXPECT_EQ(*out->failed_agent, 0);
+  EXPECT_EQ(s.noticeOrder(*out), (std::vector<int>{0, 1, 2}));
+  EXPECT_EQ(s.noticeLine(*out), "a0 fails at tick 15 (1 of 1)");
+  const WorldSnapshot w = s.snapshot(15);
+  EXPECT_TRUE(w.agents[0].broken);
+  EXPECT_FALSE(w.agents[1].broken);
+  ASSERT_TRUE(w.agents[1].latest);
+  EXPECT_EQ(w.agents[1].latest->allocated, std::vector<int>{2});
+  EXPECT_EQ(w.completed, (std::vector<bool>{false, false, false, false}));
+}
+
+TEST(EnvironmentSession, ADeadAgentIsAskedNothing) {
+  const auto m = mission();
+  EnvironmentSession s(m, config(0), 1, 0.0);
+  for (std::uint32_t t = 0; t <= 4; ++t) closeWith(s, before(t));
+  const auto left = s.agentLeft(2, FailureCause::Crash);
+  ASSERT_TRUE(left);
+  EXPECT_FALSE(left->before_start);
+  EXPECT_EQ(left->tick, 5u);
+  EXPECT_FALSE(s.agentLeft(2, FailureCause::Hang));  // once
+  for (auto& r : without(before(5), 2)) s.acceptReport(r);
+  const auto out = s.closeTick(0.0);
+  ASSERT_TRUE(out && out->failed_agent);
+  EXPECT_EQ(s.noticeOrder(*out), (std::vector<int>{0, 1}));
+  // a2 held nothing; t3 is held by nobody: one task to repair.
+  EXPECT_EQ(s.noticeLine(*out), "a2's failure (crash) announced at tick 5, 1 task(s) to repair");
+}
+
+TEST(EnvironmentSession, AgentsGoneBeforeTheStartAreListedInOrder) {
+  const auto m = mission();
+  EnvironmentSession s(m, config(0), 1, 0.0);
+  auto left = s.agentLeft(1, FailureCause::Hang);
+  ASSERT_TRUE(left);
+  EXPECT_TRUE(left->before_start);
+  EXPECT_EQ(left->gone_before_start, std::vector<std::string>{"a1"});
+  left = s.agentLeft(0, FailureCause::Crash);
+  ASSERT_TRUE(left);
+  EXPECT_EQ(left->gone_before_start, (std::vector<std::string>{"a1", "a0"}));
+  EXPECT_EQ(s.goneBeforeStart(), (std::vector<std::string>{"a1", "a0"}));
+  EXPECT_EQ(s.brokenAgents(), (std::vector<bool>{true, true, false}));
+}
+
+TEST(EnvironmentSession, TheStallClockWaitsForThePlannerBeforeTickZeroOnly) {
+  const auto m = mission();
+  glocal::RunConfig c = config(0);
+  c.stall_timeout_s = 10.0;
+  EnvironmentSession s(m, c, 1, 0.0);
+  EXPECT_FALSE(s.stalled(9.0, false));
+  EXPECT_FALSE(s.stalled(30.0, true));  // only the planner is missing: no stall, the clock restarts
+  const auto unready = s.stalled(41.0, false);
+  ASSERT_TRUE(unready);  // 11 s with nodes missing
+  EXPECT_DOUBLE_EQ(unready->idle_s, 11.0);
+  EXPECT_FALSE(unready->ready);
+  s.markReady();
+  EXPECT_FALSE(s.stalled(60.0, false));  // ready, but plan 0 not out yet
+  s.planArrived(0, 0, 0);  // plan 0 is out
+  EXPECT_EQ(s.plannerStarts(), 1);
+  EXPECT_FALSE(s.stalled(69.0, false));
+  const auto stall = s.stalled(70.5, false);  // plan 0 out at 60: tick 0 was due by 70
+  ASSERT_TRUE(stall);
+  EXPECT_TRUE(stall->ready);
+  EXPECT_EQ(stall->tick, 0u);
+  EXPECT_EQ(stall->missing, (std::vector<int>{0, 1, 2}));
+  closeWith(s, before(0), 71.0);  // a close is progress
+  EXPECT_FALSE(s.stalled(80.0, false));
+  EXPECT_TRUE(s.stalled(81.0, false));
+}
+
+TEST(EnvironmentSession, OnlyTheFirstPlannerLockStartsAReplan) {
+  const auto m = mission();
+  EnvironmentSession s(m, config(0), 1, 0.0);
+  for (std::uint32_t t = 0; t <= 9; ++t) closeWith(s, before(t));
+  const auto first = s.lockPlanner("a1", true);
+  EXPECT_TRUE(first.result.granted);
+  EXPECT_TRUE(first.started_replan);
+  EXPECT_EQ(first.tick, 9u);
+  const auto second = s.lockPlanner("a2", true);
+  EXPECT_FALSE(second.result.granted);
+  EXPECT_EQ(second.result.holder, "a1");
+  EXPECT_FALSE(second.started_replan);
+}
+
+TEST(OrphanedReplan, AReplanNeverServedAbortsTheMission) {
+  const auto m = mission();
+  EnvironmentSession s(m, config(0), 1, 0.0);
+  for (std::uint32_t t = 0; t <= 9; ++t) closeWith(s, before(t));
+  s.lockPlanner("a2", true);
+  const auto left = s.agentLeft(2, FailureCause::Crash);
+  ASSERT_TRUE(left && left->orphaned_replan);
+  EXPECT_EQ(*left->orphaned_replan, 9u);
+  int requests = 0;
+  OrphanedReplan follower(s, [&](std::uint32_t tick) {
+    EXPECT_EQ(tick, 9u);
+    ++requests;
+    return false;  // the planner is unreachable
+  });
+  EXPECT_TRUE(follower.follow(9, glocal::ReplanRetryPolicy{2, 0.001, 0.01}));
+  EXPECT_EQ(requests, 3);  // the first and two retries
+  for (auto& r : without(before(10), 2)) s.acceptReport(r);
+  const auto out = s.closeTick(0.0);
+  ASSERT_TRUE(out);
+  EXPECT_TRUE(out->finished);
+  EXPECT_EQ(out->aborted, "the re-plan of tick 9 was never served (planner unreachable)");
+}
+
+TEST(OrphanedReplan, AServedReplanLeavesTheMissionAlone) {
+  const auto m = mission();
+  EnvironmentSession s(m, config(0), 1, 0.0);
+  for (std::uint32_t t = 0; t <= 9; ++t) closeWith(s, before(t));
+  s.lockPlanner("a2", true);
+  ASSERT_TRUE(s.agentLeft(2, FailureCause::Crash));
+  OrphanedReplan follower(s, [&](std::uint32_t tick) { return s.planArrived(1, tick, 14); });
+  EXPECT_FALSE(follower.follow(9, glocal::ReplanRetryPolicy{2, 0.001, 5.0}));
+  EXPECT_FALSE(s.abortUnservedReplan(9));  // served: nothing to abort
+}
