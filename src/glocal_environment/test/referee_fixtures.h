@@ -63,6 +63,15 @@ inline TickOutcome close(Referee& r, std::vector<AgentReport> reports) {
   return r.closeTick();
 }
 
+// `reports` without the one of `agent` (it died or hung).
+inline std::vector<AgentReport> without(std::vector<AgentReport> reports, int agent) {
+  std::vector<AgentReport> out;
+  for (auto& r : reports) {
+    if (r.agent != agent) out.push_back(std::move(r));
+  }
+  return out;
+}
+
 // Closes ticks from..to (inclusive) with `states`; returns the first failure injected, if any.
 inline std::optional<std::pair<std::uint32_t, int>> run(Referee& r, std::uint32_t from, std::uint32_t to,
                                                  std::vector<AgentReport> (*states)(std::uint32_t)) {

@@ -16,13 +16,6 @@ void closeWith(EnvironmentSession& s, std::vector<AgentReport> reports, double n
   for (auto& r : reports) EXPECT_TRUE(s.acceptReport(r)) << "agent " << r.agent << " tick " << r.tick;
   ASSERT_TRUE(s.closeTick(now_s));
 }
-std::vector<AgentReport> without(std::vector<AgentReport> reports, int agent) {
-  std::vector<AgentReport> out;
-  for (auto& r : reports) {
-    if (r.agent != agent) out.push_back(std::move(r));
-  }
-  return out;
-}
 }  // namespace
 
 TEST(EnvironmentSession, TheEndComesOnceAndNoInputIsTakenAfterIt) {

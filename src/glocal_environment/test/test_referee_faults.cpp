@@ -11,16 +11,6 @@
 using namespace glocal_environment;
 using namespace glocal_environment::fixtures;
 
-namespace {
-std::vector<AgentReport> without(std::vector<AgentReport> reports, int agent) {
-  std::vector<AgentReport> out;
-  for (auto& r : reports) {
-    if (r.agent != agent) out.push_back(std::move(r));
-  }
-  return out;
-}
-}  // namespace
-
 TEST(RefereeFaults, CrashedAgentIsNoLongerAwaitedAndItsTasksAreAnnouncedAtTheNextClosedTick) {
   const auto m = mission();
   Referee r(m, config(0), 1);
