@@ -91,7 +91,7 @@ TEST(AgentSession, ANoticeBecomesANegotiationOnceItsWorldStateIsIn) {
   EXPECT_EQ(port.jobs[0].tick, 5u);
   EXPECT_EQ(port.jobs[0].failed_agent, 1);
   EXPECT_EQ(port.jobs[0].pending, (std::vector<int>{2, 1}));  // a1's allocation, from this agent's view
-  EXPECT_TRUE(port.reports.empty());  // the negotiation's end reports the tick
+  EXPECT_TRUE(port.reports.empty());                          // the negotiation's end reports the tick
 }
 
 TEST(AgentSession, ARealFaultsTasksAreTakenAsNamed) {

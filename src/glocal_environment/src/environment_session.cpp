@@ -83,7 +83,8 @@ bool EnvironmentSession::ready() const {
 std::vector<bool> EnvironmentSession::brokenAgents() const {
   std::lock_guard<std::mutex> lock(mutex_);
   std::vector<bool> broken;
-  for (std::size_t a = 0; a < mission_.agents.size(); ++a) broken.push_back(referee_.world().broken(static_cast<int>(a)));
+  for (std::size_t a = 0; a < mission_.agents.size(); ++a)
+    broken.push_back(referee_.world().broken(static_cast<int>(a)));
   return broken;
 }
 

@@ -18,8 +18,7 @@ void LivenessMonitor::restart(double now_s) {
 }
 
 std::vector<LivenessMonitor::Verdict> LivenessMonitor::check(const std::vector<bool>& linked,
-                                                             const std::vector<bool>& out, bool judging,
-                                                             double now_s) {
+                                                             const std::vector<bool>& out, bool judging, double now_s) {
   std::lock_guard<std::mutex> lock(mutex_);
   std::vector<Verdict> failed;
   for (std::size_t a = 0; a < was_linked_.size(); ++a) {

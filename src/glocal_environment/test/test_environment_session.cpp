@@ -31,7 +31,7 @@ TEST(EnvironmentSession, TheEndComesOnceAndNoInputIsTakenAfterIt) {
   EXPECT_FALSE(s.closeTick(3.0));
   EXPECT_FALSE(s.planArrived(0, 0, 0));
   EXPECT_FALSE(s.agentLeft(0, FailureCause::Crash));
-  EXPECT_FALSE(s.stalled(1e6, false));  // a finished run never stalls
+  EXPECT_FALSE(s.stalled(1e6, false));          // a finished run never stalls
   EXPECT_EQ(s.referee().collectingTick(), 3u);  // nothing after the end got in
 }
 
@@ -113,7 +113,7 @@ TEST(EnvironmentSession, TheStallClockWaitsForThePlannerBeforeTickZeroOnly) {
   EXPECT_FALSE(unready->ready);
   s.markReady();
   EXPECT_FALSE(s.stalled(60.0, false));  // ready, but plan 0 not out yet
-  s.planArrived(0, 0, 0);  // plan 0 is out
+  s.planArrived(0, 0, 0);                // plan 0 is out
   EXPECT_EQ(s.plannerStarts(), 1);
   EXPECT_FALSE(s.stalled(69.0, false));
   const auto stall = s.stalled(70.5, false);  // plan 0 out at 60: tick 0 was due by 70

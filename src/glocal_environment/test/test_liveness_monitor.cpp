@@ -40,5 +40,5 @@ TEST(LivenessMonitor, SilenceUpToTheTimeoutAndAgentsAlreadyOutAreNotFailures) {
   m.restart(10.0);
   EXPECT_TRUE(m.check({true, true}, {false, false}, true, 15.0).empty());  // exactly 5 s: not yet
   EXPECT_TRUE(m.check({false, false}, {true, true}, true, 30.0).empty());  // both out already
-  m.heartbeat(7, 30.0);  // not an agent of the mission: ignored
+  m.heartbeat(7, 30.0);                                                    // not an agent of the mission: ignored
 }

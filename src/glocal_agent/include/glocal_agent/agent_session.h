@@ -29,18 +29,18 @@ struct StateReport {
   glocal::Vec2 position;
   Mode mode = Mode::Idle;
   int current_task = -1;
-  double work_done_s = 0.0;       // [s]
-  std::vector<int> allocated;     // tasks still to do, current first
+  double work_done_s = 0.0;    // [s]
+  std::vector<int> allocated;  // tasks still to do, current first
   std::vector<int> completed_now;
 };
 
 // A failure notice (notify_failure) as the agent takes it.
 struct Notice {
   std::uint32_t tick = 0;
-  int failed_agent = -1;          // -1: an allocation round (approach agents)
-  bool real = false;              // a crash or hang, not an injected failure
-  int lost_capability = -1;       // >= 0: a partial failure
-  std::vector<int> tasks;         // the tasks the environment names (see AgentSession::notice)
+  int failed_agent = -1;     // -1: an allocation round (approach agents)
+  bool real = false;         // a crash or hang, not an injected failure
+  int lost_capability = -1;  // >= 0: a partial failure
+  std::vector<int> tasks;    // the tasks the environment names (see AgentSession::notice)
 };
 
 class AgentSessionPort {
@@ -100,14 +100,14 @@ class AgentSession {
   std::unique_ptr<RepairStrategy> strategy_;  // glocal, adaptive: repair locally or call the planner
   std::vector<double> dispositions_;          // every agent's w_i(t), for the strategy's forecast
   std::mutex core_mutex_;
-  std::unique_ptr<AgentCore> core_;           // guarded by core_mutex_
+  std::unique_ptr<AgentCore> core_;  // guarded by core_mutex_
   // The inputs' thread only:
-  long long last_world_tick_ = -1;            // latest world state taken
-  std::optional<std::uint32_t> waiting_tick_; // a tick deferred until its plan arrives
+  long long last_world_tick_ = -1;             // latest world state taken
+  std::optional<std::uint32_t> waiting_tick_;  // a tick deferred until its plan arrives
   // A tick that came before the world state of the tick before it (the clock's tick and the
   // environment's world state travel on different links): run when that world state is in.
   std::optional<std::uint32_t> early_tick_;
-  std::optional<NegotiationJob> job_;         // negotiation queued by a failure notice
+  std::optional<NegotiationJob> job_;  // negotiation queued by a failure notice
   // Tick of the last failure notice or allocation round told: only in such a tick does the clock
   // wait for this agent's report (glocal_clock/tick_barrier.h).
   long long notified_tick_ = -1;

@@ -25,37 +25,36 @@ struct WorldSnapshot {
   struct Agent {
     std::optional<AgentReport> latest;  // its latest state (none before its first)
     bool broken = false;
-    glocal::CapabilityMask lost = 0;    // capabilities lost in partial failures
+    glocal::CapabilityMask lost = 0;  // capabilities lost in partial failures
   };
   std::uint32_t tick = 0;
-  std::vector<Agent> agents;            // by mission index
-  std::vector<bool> completed;          // by task index
+  std::vector<Agent> agents;    // by mission index
+  std::vector<bool> completed;  // by task index
   bool replan_pending = false;
   std::uint32_t replan_requested_tick = 0;
 };
 
 // An agent that stopped taking part, as the session took it.
 struct Departure {
-  std::uint32_t tick = 0;                       // the tick being collected when it left
-  bool before_start = false;                    // before tick 0 closed
-  std::vector<std::string> gone_before_start;   // every agent gone before the start, in order
-  std::optional<std::uint32_t> orphaned_replan; // the re-plan it requested and never saw served
+  std::uint32_t tick = 0;                        // the tick being collected when it left
+  bool before_start = false;                     // before tick 0 closed
+  std::vector<std::string> gone_before_start;    // every agent gone before the start, in order
+  std::optional<std::uint32_t> orphaned_replan;  // the re-plan it requested and never saw served
 };
 
 // The stall watchdog's finding: nothing progressed for stall_timeout_s.
 struct Stall {
   double idle_s = 0.0;
-  std::uint32_t tick = 0;        // the tick being collected
-  std::vector<int> missing;      // live agents whose state of that tick is missing
-  bool ready = false;            // every node had connected
+  std::uint32_t tick = 0;    // the tick being collected
+  std::vector<int> missing;  // live agents whose state of that tick is missing
+  bool ready = false;        // every node had connected
 };
 
 class EnvironmentSession {
  public:
   // `config` holds the run-wide and environment/ parameters, validated; `now_s` starts the
   // stall clock.
-  EnvironmentSession(const glocal::Mission& mission, const glocal::RunConfig& config, std::uint64_t seed,
-                     double now_s);
+  EnvironmentSession(const glocal::Mission& mission, const glocal::RunConfig& config, std::uint64_t seed, double now_s);
 
   // Inputs. Each returns whether it was taken; after the end nothing is.
   bool acceptReport(AgentReport report);
@@ -80,10 +79,10 @@ class EnvironmentSession {
   // Every node connected: the start may come.
   void markReady();
   bool ready() const;
-  bool ticking() const { return ticking_; }  // tick 0 has closed
-  std::vector<bool> brokenAgents() const;    // by mission index: out of the mission
+  bool ticking() const { return ticking_; }          // tick 0 has closed
+  std::vector<bool> brokenAgents() const;            // by mission index: out of the mission
   std::vector<std::string> goneBeforeStart() const;  // agents that left before tick 0, in order
-  int plannerStarts() const;                 // initial plans (id 0) seen: a respawn adds one
+  int plannerStarts() const;                         // initial plans (id 0) seen: a respawn adds one
 
   // Nothing progressed for stall_timeout_s: why. Before tick 0, waiting for the planner (the
   // node itself — `waiting_for_planner_only` — or its initial plan) is no stall.
@@ -121,11 +120,11 @@ class EnvironmentSession {
   const glocal::Mission& mission_;
   glocal::RunConfig config_;
   mutable std::mutex mutex_;
-  std::condition_variable plan_cv_;  // with mutex_: a plan arrived, or the end
-  Referee referee_;                  // guarded by mutex_
-  double last_progress_s_ = 0.0;     // guarded by mutex_
-  bool ready_ = false;               // guarded by mutex_
-  int planner_starts_ = 0;           // guarded by mutex_
+  std::condition_variable plan_cv_;             // with mutex_: a plan arrived, or the end
+  Referee referee_;                             // guarded by mutex_
+  double last_progress_s_ = 0.0;                // guarded by mutex_
+  bool ready_ = false;                          // guarded by mutex_
+  int planner_starts_ = 0;                      // guarded by mutex_
   std::vector<std::string> gone_before_start_;  // guarded by mutex_
   std::atomic<bool> ticking_{false};
   std::atomic<bool> finished_{false};

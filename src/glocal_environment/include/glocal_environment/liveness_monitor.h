@@ -28,8 +28,7 @@ class LivenessMonitor {
   void restart(double now_s);
   // One check. `linked[a]`: a's liveness link is up now; `out[a]`: a is out of the mission
   // already (not judged). Before the start (`judging` false) only the links are recorded.
-  std::vector<Verdict> check(const std::vector<bool>& linked, const std::vector<bool>& out, bool judging,
-                             double now_s);
+  std::vector<Verdict> check(const std::vector<bool>& linked, const std::vector<bool>& out, bool judging, double now_s);
   // Agents whose link has never been seen up (a crash of one could only be found as a hang).
   std::vector<int> neverLinked() const;
 
