@@ -14,4 +14,4 @@ edits:
       }
       notify_cv_.notify_one();
   replacement: |2
-      announce(out);
+      announce(*out);

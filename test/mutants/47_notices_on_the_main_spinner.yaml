@@ -10,4 +10,4 @@ edits:
       }
       notify_cv_.notify_one();
   replacement: |2
-      announce(out);
+      announce(*out);
