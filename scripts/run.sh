@@ -31,7 +31,9 @@ trap cleanup EXIT
 roslaunch -p "$PORT" glocal_bringup benchmark.launch mission:=problem_3 approach:=glocal failures:=3 seed:=1 \
   result:="$RESULT" "$@" > "$LOGFILE" 2>&1 || {
   echo "run.sh: roslaunch failed; log: $LOGFILE" >&2
-  grep -E "glocal_check|FATAL|RLException" "$LOGFILE" >&2 || true
+  # The pre-launch check's own line names the file, field and value; roslaunch's RLException
+  # that follows it only repeats the command, so it is shown only when there is no such line.
+  grep -h "glocal_check:" "$LOGFILE" >&2 || grep -hE "FATAL|RLException" "$LOGFILE" | cut -c1-300 >&2 || true
   exit 1
 }
 if [[ ! -s "$RESULT" ]]; then

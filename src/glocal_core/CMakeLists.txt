@@ -70,6 +70,7 @@ if(CATKIN_ENABLE_TESTING)
     test/test_ectsp.cpp
     test/test_bringup_config.cpp
     test/test_command_line.cpp
+    test/test_work_queue.cpp
     WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/test)
   # The committed benchmark missions live at the workspace top (config/missions).
   target_compile_definitions(${PROJECT_NAME}_test PRIVATE

@@ -8,10 +8,6 @@ edits:
   replacement: ""
 - file: src/glocal_environment/src/environment_node.cpp
   anchor: |2
-      {
-        std::lock_guard<std::mutex> lock(notify_mutex_);
-        to_announce_.push_back(std::move(*out));
-      }
-      notify_cv_.notify_one();
+      notifier_->push(std::move(*out));
   replacement: |2
       announce(*out);

@@ -49,7 +49,7 @@ AgentNode::AgentNode(ros::NodeHandle& nh, ros::NodeHandle& nh_private) : nh_(nh)
   }
   negotiator_ = std::make_unique<Negotiator>(NegotiatorConfig::of(params_.run, params_.agent, self_, params_.seed),
                                              static_cast<NegotiationPort&>(*this));
-  worker_ = std::thread(&AgentNode::workerLoop, this);
+  worker_ = std::make_unique<glocal::WorkQueue<NegotiationJob>>([this](NegotiationJob& job) { runNegotiation(job); });
   ready_timer_ = nh_.createWallTimer(ros::WallDuration(0.05), &AgentNode::checkReady, this);
 }
 
@@ -123,14 +123,10 @@ void AgentNode::watchLiveness() {
 }
 
 AgentNode::~AgentNode() {
-  {
-    std::lock_guard<std::mutex> lock(job_mutex_);
-    stopping_ = true;
-  }
-  job_cv_.notify_all();
-  plan_watch_.stop();
+  worker_->requestStop();
+  plan_watch_.stop();  // unblocks a running negotiation or re-plan follow-up
   negotiator_->replies().stop();
-  if (worker_.joinable()) worker_.join();
+  worker_->stop();
 }
 
 // Every link of the protocol must be connected before the clock may start, or the first
@@ -192,13 +188,7 @@ void AgentNode::publishState(const StateReport& state) {
   state_pub_.publish(stateToMsg(mission_, params_.agent, state));
 }
 
-void AgentNode::negotiate(NegotiationJob job) {
-  {
-    std::lock_guard<std::mutex> lock(job_mutex_);
-    jobs_.push_back(std::move(job));
-  }
-  job_cv_.notify_one();
-}
+void AgentNode::negotiate(NegotiationJob job) { worker_->push(std::move(job)); }
 
 void AgentNode::onPlan(const glocal_msgs::Plan& msg) {
   try {

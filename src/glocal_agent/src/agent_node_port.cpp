@@ -121,35 +121,25 @@ void AgentNode::logSummary(const NegotiationJob& job, const NegotiationSummary& 
   }
 }
 
-// The worker thread: runs each negotiation job, reports the tick, follows up a re-plan.
-void AgentNode::workerLoop() {
-  for (;;) {
-    NegotiationJob job;
-    {
-      std::unique_lock<std::mutex> lock(job_mutex_);
-      job_cv_.wait(lock, [&] { return stopping_ || !jobs_.empty(); });
-      if (stopping_) return;
-      job = jobs_.front();
-      jobs_.pop_front();
-    }
-    const NegotiationSummary summary = negotiator_->run(job);
-    logSummary(job, summary);
-    report(job.tick, false);
-    // After the report, so the clock can run up to the tick the plan is due at (the planner
-    // plans from the state after the request): see the re-plan through a planner crash.
-    if (summary.replan_requested) {
-      const glocal::ReplanFollowUp follow =
-          glocal::followReplan(static_cast<glocal::ReplanPort&>(*this), job.tick, summary.replan_accepted,
-                               glocal::ReplanRetryPolicy::of(params_.run));
-      if (follow.requests > 0 && follow.served) {
-        ROS_WARN("%s: re-plan of tick %u served after %d more request(s)", params_.agent.c_str(), job.tick, follow.requests);
-      }
-      if (!follow.served && !negotiator_->replies().stopped()) {
-        ROS_ERROR("%s: re-plan of tick %u not served after %d more request(s); releasing the planner lock",
-                  params_.agent.c_str(), job.tick, follow.requests);
-        releasePlanner();
-      }
-    }
+// On the worker thread: one negotiation, the tick's report, and the follow-up of a re-plan.
+void AgentNode::runNegotiation(const NegotiationJob& job) {
+  const NegotiationSummary summary = negotiator_->run(job);
+  logSummary(job, summary);
+  report(job.tick, false);
+  // After the report, so the clock can run up to the tick the plan is due at (the planner
+  // plans from the state after the request): see the re-plan through a planner crash.
+  if (!summary.replan_requested) return;
+  const glocal::ReplanFollowUp follow =
+      glocal::followReplan(static_cast<glocal::ReplanPort&>(*this), job.tick, summary.replan_accepted,
+                           glocal::ReplanRetryPolicy::of(params_.run));
+  if (follow.requests > 0 && follow.served) {
+    ROS_WARN("%s: re-plan of tick %u served after %d more request(s)", params_.agent.c_str(), job.tick,
+             follow.requests);
+  }
+  if (!follow.served && !negotiator_->replies().stopped()) {
+    ROS_ERROR("%s: re-plan of tick %u not served after %d more request(s); releasing the planner lock",
+              params_.agent.c_str(), job.tick, follow.requests);
+    releasePlanner();
   }
 }
 

@@ -36,7 +36,9 @@ EnvironmentNode::EnvironmentNode(ros::NodeHandle& nh, ros::NodeHandle& nh_privat
   loss_ = std::make_unique<glocal::MessageLoss>(params_.message_loss, seed_, 0);
   advertise();
   startWatchdog();
-  notifier_ = std::thread(&EnvironmentNode::notifierLoop, this);
+  // Nobody reports the next tick before its world state is out, so the notifier is always done
+  // with tick t before tick t + 1 can close: announcements never overlap.
+  notifier_ = std::make_unique<glocal::WorkQueue<TickOutcome>>([this](TickOutcome& out) { announce(out); });
   ROS_INFO("environment: mission %s, %zu agents, %zu tasks, approach %s, %d failures, seed %lu", mission_.name.c_str(),
            mission_.agents.size(), mission_.tasks.size(), glocal::name(params_.approach), params_.failures,
            static_cast<unsigned long>(seed_));
@@ -96,13 +98,8 @@ void EnvironmentNode::startWatchdog() {
 }
 
 EnvironmentNode::~EnvironmentNode() {
-  {
-    std::lock_guard<std::mutex> lock(notify_mutex_);
-    stop_notifier_ = true;
-  }
-  notify_cv_.notify_all();
-  session_->stop();  // a re-plan follow-up stops waiting
-  if (notifier_.joinable()) notifier_.join();
+  session_->stop();  // a re-plan follow-up stops waiting, a notice round ends
+  notifier_.reset();
   if (replan_follower_.joinable()) replan_follower_.join();
   // The watchdog's thread, then its timer, before the queue they use goes.
   if (watchdog_spinner_) watchdog_spinner_->stop();
@@ -216,11 +213,7 @@ void EnvironmentNode::tryProcess() {
     finish();
     return;
   }
-  {
-    std::lock_guard<std::mutex> lock(notify_mutex_);
-    to_announce_.push_back(std::move(*out));
-  }
-  notify_cv_.notify_one();
+  notifier_->push(std::move(*out));
 }
 
 void EnvironmentNode::publishWorld(std::uint32_t t) {

@@ -63,22 +63,6 @@ bool EnvironmentNode::requestOrphanedReplan(std::uint32_t tick) {
          call.response.accepted;
 }
 
-// Nobody reports the next tick before its world state is out, so the notifier is always done
-// with tick t before tick t + 1 can close: announcements never overlap.
-void EnvironmentNode::notifierLoop() {
-  for (;;) {
-    TickOutcome out;
-    {
-      std::unique_lock<std::mutex> lock(notify_mutex_);
-      notify_cv_.wait(lock, [&] { return stop_notifier_ || !to_announce_.empty(); });
-      if (stop_notifier_) return;
-      out = std::move(to_announce_.front());
-      to_announce_.pop_front();
-    }
-    announce(out);
-  }
-}
-
 // The report closes the tick for the clock; it names the agents told of this tick's notice, which
 // negotiate once the world state is in and hold the clock until they report (TickBarrier).
 void EnvironmentNode::announce(const TickOutcome& out) {

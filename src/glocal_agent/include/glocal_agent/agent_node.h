@@ -10,14 +10,10 @@
 #include <glocal_msgs/WorldState.h>
 #include <ros/ros.h>
 
-#include <condition_variable>
-#include <deque>
-#include <map>
 #include <memory>
 #include <mutex>
 #include <optional>
 #include <set>
-#include <thread>
 
 #include "glocal_agent/agent_core.h"
 #include "glocal_agent/agent_session.h"
@@ -26,6 +22,7 @@
 #include "glocal_core/message_loss.h"
 #include "glocal_core/mission.h"
 #include "glocal_core/replan_retry.h"
+#include "glocal_core/work_queue.h"
 #include "glocal_ros/link_watch.h"
 #include "glocal_ros/master_state.h"
 #include "glocal_ros/wall_throttle.h"
@@ -54,7 +51,7 @@ class AgentNode : private NegotiationPort, private glocal::ReplanPort, private A
   bool onNotifyFailure(glocal_msgs::NotifyFailure::Request& req, glocal_msgs::NotifyFailure::Response& res);
   void checkReady(const ros::WallTimerEvent&);
 
-  void workerLoop();
+  void runNegotiation(const NegotiationJob& job);
   void logSummary(const NegotiationJob& job, const NegotiationSummary& summary);
 
   // AgentSessionPort (the main spinner).
@@ -105,14 +102,11 @@ class AgentNode : private NegotiationPort, private glocal::ReplanPort, private A
   bool ready_ = false;
   bool plan_seen_ = false;  // set by onPlan, read by checkReady and the link watch (all on the main spinner)
 
-  // Worker thread and its hand-off.
-  std::thread worker_;
-  std::mutex job_mutex_;
-  std::condition_variable job_cv_;
-  std::deque<NegotiationJob> jobs_;
-  bool stopping_ = false;  // guarded by job_mutex_
   PlanWatch plan_watch_;  // plans seen, for the re-plan follow-up (spinner and worker)
   std::unique_ptr<Negotiator> negotiator_;
+  // Negotiations run on their own thread, so the single-threaded spinner that delivers replies
+  // is never blocked (last member: it stops first).
+  std::unique_ptr<glocal::WorkQueue<NegotiationJob>> worker_;
 };
 
 }  // namespace glocal_agent

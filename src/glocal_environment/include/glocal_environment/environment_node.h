@@ -21,12 +21,9 @@
 #include <ros/ros.h>
 
 #include <atomic>
-#include <condition_variable>
-#include <deque>
 #include <mutex>
 #include <thread>
 
-#include <map>
 #include <memory>
 #include <optional>
 
@@ -34,6 +31,7 @@
 #include "glocal_core/mission.h"
 #include "glocal_core/replan_retry.h"
 #include "glocal_core/run_config.h"
+#include "glocal_core/work_queue.h"
 #include "glocal_environment/environment_session.h"
 #include "glocal_environment/liveness_monitor.h"
 #include "glocal_ros/link_watch.h"
@@ -75,7 +73,6 @@ class EnvironmentNode {
   void declareFailed(int agent, FailureCause cause, const std::string& why);
   bool requestOrphanedReplan(std::uint32_t tick);
   void tryProcess();
-  void notifierLoop();
   void announce(const TickOutcome& out);
   // Both return the agents the notice may have reached (their reports are awaited).
   std::vector<std::string> notifyFailure(const TickOutcome& out);
@@ -115,12 +112,8 @@ class EnvironmentNode {
   ros::WallTime started_;
   ros::CallbackQueue watchdog_queue_;
   std::unique_ptr<ros::AsyncSpinner> watchdog_spinner_;
-  // Closed ticks waiting to be announced (failure notices, world state, tick report), in order.
-  std::thread notifier_;
-  std::mutex notify_mutex_;
-  std::condition_variable notify_cv_;
-  std::deque<TickOutcome> to_announce_;
-  bool stop_notifier_ = false;  // guarded by notify_mutex_
+  // Closed ticks announced in order (failure notices, world state, tick report) on its thread.
+  std::unique_ptr<glocal::WorkQueue<TickOutcome>> notifier_;
   std::atomic<int> exit_code_{0};
 };
 
