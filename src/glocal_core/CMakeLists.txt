@@ -46,6 +46,7 @@ glocal_ros_free(${PROJECT_NAME})
 add_executable(glocal_generate src/generate_instance_main.cpp)
 target_link_libraries(glocal_generate ${PROJECT_NAME})
 glocal_ros_free(glocal_generate)
+glocal_tool(glocal_generate)
 
 install(TARGETS ${PROJECT_NAME} glocal_generate
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}

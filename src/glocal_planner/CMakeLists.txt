@@ -43,15 +43,18 @@ glocal_ros_free(${PROJECT_NAME})
 add_executable(glocal_plan src/glocal_plan_main.cpp)
 target_link_libraries(glocal_plan ${PROJECT_NAME})
 glocal_ros_free(glocal_plan)
+glocal_tool(glocal_plan)
 
 add_executable(glocal_check src/glocal_check_main.cpp)
 target_link_libraries(glocal_check ${PROJECT_NAME})
 glocal_ros_free(glocal_check)
+glocal_tool(glocal_check)
 
 # The planner node (ROS wrapper of the library).
 add_executable(glocal_fuzz src/glocal_fuzz_main.cpp)
 target_link_libraries(glocal_fuzz ${PROJECT_NAME} Threads::Threads)
 glocal_ros_free(glocal_fuzz)
+glocal_tool(glocal_fuzz)
 
 add_executable(planner_node src/planner_main.cpp src/planner_node.cpp)
 target_link_libraries(planner_node ${PROJECT_NAME} ${catkin_LIBRARIES} Threads::Threads)

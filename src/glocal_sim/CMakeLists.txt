@@ -25,6 +25,7 @@ glocal_ros_free(${PROJECT_NAME}_core)
 add_executable(${PROJECT_NAME} src/glocal_sim_main.cpp)
 target_link_libraries(${PROJECT_NAME} ${PROJECT_NAME}_core ${YAML_CPP_LIBRARIES})
 glocal_ros_free(${PROJECT_NAME})
+glocal_tool(${PROJECT_NAME})
 
 install(TARGETS ${PROJECT_NAME} ${PROJECT_NAME}_core
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}

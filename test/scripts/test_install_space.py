@@ -106,6 +106,17 @@ class InstallSpace(unittest.TestCase):
         self.assertEqual(r.returncode, 0, r.stdout)
         self.assertIn("problem_1: makespan", r.stdout)
 
+    def test_the_commands_are_on_the_path_once_sourced(self):
+        bin_dir = os.path.join(self.prefix, "bin")
+        for tool in ("glocal_plan", "glocal_check", "glocal_generate", "glocal_sim", "glocal_fuzz"):
+            r = self.sourced("command -v %s && %s --help" % (tool, tool))
+            self.assertEqual(r.returncode, 0, r.stdout)
+            self.assertTrue(r.stdout.startswith(os.path.join(bin_dir, tool)), r.stdout)  # the install space's own
+        # Found by its place in bin/ too (no CMAKE_PREFIX_PATH): the config of its own install space.
+        mission = os.path.join(self.prefix, "share", "glocal_bringup", "config", "missions", "problem_1.yaml")
+        r = self.sourced("env -u CMAKE_PREFIX_PATH glocal_sim %s --failures 1" % mission)
+        self.assertEqual(r.returncode, 0, r.stdout)
+
 
 if __name__ == "__main__":
     unittest.main()

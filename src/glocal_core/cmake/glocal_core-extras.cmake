@@ -14,3 +14,15 @@ function(glocal_ros_free target)
     target_link_options(${target} PRIVATE -Wl,--no-undefined)
   endif()
 endfunction()
+
+# glocal_tool(TARGET): TARGET is one of the suite's commands (docs/getting-started.md): on PATH once
+# a workspace's setup.bash is sourced — a link in the devel space's bin/, a copy in the install
+# space's bin/ — and still where rosrun finds it (lib/<package>). Call it after add_executable.
+function(glocal_tool target)
+  set(bin ${CATKIN_DEVEL_PREFIX}/${CATKIN_GLOBAL_BIN_DESTINATION})
+  add_custom_command(TARGET ${target} POST_BUILD
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${bin}
+    COMMAND ${CMAKE_COMMAND} -E create_symlink $<TARGET_FILE:${target}> ${bin}/$<TARGET_FILE_NAME:${target}>
+    VERBATIM)
+  install(TARGETS ${target} RUNTIME DESTINATION ${CATKIN_GLOBAL_BIN_DESTINATION})
+endfunction()

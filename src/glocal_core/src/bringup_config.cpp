@@ -25,8 +25,10 @@ bool holdsConfig(const fs::path& dir) {
 std::string bringupConfigDir(const std::string& binary, const std::string& cmake_prefix_path) {
   std::vector<fs::path> tried;
   if (!binary.empty()) {
-    // <prefix>/lib/<package>/<binary>
-    tried.push_back(fs::path(binary).parent_path().parent_path().parent_path() / kShare);
+    // <prefix>/lib/<package>/<binary> (rosrun's), or <prefix>/bin/<binary> (the command on PATH)
+    const fs::path dir = fs::path(binary).parent_path();
+    if (dir.filename() == "bin") tried.push_back(dir.parent_path() / kShare);
+    tried.push_back(dir.parent_path().parent_path() / kShare);
   }
   std::stringstream prefixes(cmake_prefix_path);
   for (std::string prefix; std::getline(prefixes, prefix, ':');) {

@@ -38,6 +38,11 @@ TEST_F(BringupConfig, TheBinarysOwnWorkspaceComesFirst) {
             install + "/share/glocal_bringup/config");
 }
 
+TEST_F(BringupConfig, ACommandInTheWorkspacesBinFindsItToo) {
+  const std::string install = workspace("install"), devel = workspace("devel");
+  EXPECT_EQ(bringupConfigDir(install + "/bin/glocal_sim", devel), install + "/share/glocal_bringup/config");
+}
+
 TEST_F(BringupConfig, ElseTheFirstWorkspaceOnThePrefixPathThatHasOne) {
   const std::string a = workspace("a"), b = workspace("b");
   const std::string empty = (root_ / "empty").string();
