@@ -4,6 +4,6 @@ tests:
 edits:
 - file: src/glocal_planner/src/genetic_planner.cpp
   anchor: |2
-        result.objective = result.best_initial_objective = evaluator.objective(Genes{});
+      result.objective = result.best_initial_objective = evaluator.objective(Genes{});
   replacement: |2
-        result.best_initial_objective = evaluator.objective(Genes{});
+      result.best_initial_objective = evaluator.objective(Genes{});

@@ -4,6 +4,6 @@ tests:
 edits:
 - file: src/glocal_environment/src/referee.cpp
   anchor: |2
-      else if (!round && injector_.due(t) && !replan_pending_) injectFailure(t, out);
+      else if (!round && injector_.due(t) && !replan_pending_)
   replacement: |2
-      else if (!round && injector_.due(t)) injectFailure(t, out);
+      else if (!round && injector_.due(t))

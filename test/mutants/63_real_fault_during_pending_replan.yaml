@@ -4,6 +4,6 @@ tests:
 edits:
 - file: src/glocal_environment/src/referee.cpp
   anchor: |2
-      if (!round && !faults_.empty() && !replan_pending_ && !out.replan_delivered) announceFault(t, out);
+      if (!round && !faults_.empty() && !replan_pending_ && !out.replan_delivered)
   replacement: |2
-      if (!round && !faults_.empty()) announceFault(t, out);
+      if (!round && !faults_.empty())

@@ -130,15 +130,11 @@ Mission loadEctsp(const std::string& folder) {
   return parseEctsp(t, name);
 }
 
-Mission parseEctsp(const EctspTables& t, const std::string& name) {
-  Mission m;
-  m.name = name;
-  m.objective = Objective{1.0, 0.1};  // the benchmark's w1, w2
-  const auto cities = readRows(t.cities, t.cities_source, 6, "'City X Y Duration Color Precede'");
-  const auto depots = readRows(t.depots, t.depots_source, 3, "'destinationDepot X Y'");
-  const auto persons = readRows(t.salespersons, t.salespersons_source, 6,
-                                "'Salesperson X Y Color... Velocity sourceDepot'");
-  // Colours: every one a city needs or a salesperson has, in numeric order.
+namespace {
+
+// Colours: every one a city needs or a salesperson has, in numeric order, as capabilities.
+std::map<long, int> colourCapabilities(const EctspTables& t, const std::vector<Row>& cities,
+                                       const std::vector<Row>& persons, Mission& m) {
   std::set<long> colours;
   for (const Row& r : cities) colours.insert(wholeNumber(r.values[4], t.cities_source, r, "Color"));
   for (const Row& r : persons) {
@@ -150,6 +146,11 @@ Mission parseEctsp(const EctspTables& t, const std::string& name) {
     capability[c] = static_cast<int>(m.capabilities.size());
     m.capabilities.push_back("color_" + std::to_string(c));
   }
+  return capability;
+}
+
+void readCities(const EctspTables& t, const std::vector<Row>& cities, const std::map<long, int>& capability,
+                Mission& m) {
   std::map<long, int> city_index;
   std::vector<std::pair<const Row*, long>> precede;
   for (const Row& r : cities) {
@@ -175,7 +176,10 @@ Mission parseEctsp(const EctspTables& t, const std::string& name) {
     }
     m.tasks[city_index.at(static_cast<long>(row->values[0]))].before.push_back(it->second);
   }
-  for (const Row& r : depots) m.depots.push_back(Vec2{r.values[1], r.values[2]});
+}
+
+void readSalespersons(const EctspTables& t, const std::vector<Row>& persons, const std::map<long, int>& capability,
+                      Mission& m) {
   std::set<long> person_ids;
   m.v_max = 0.0;
   for (const Row& r : persons) {
@@ -202,6 +206,22 @@ Mission parseEctsp(const EctspTables& t, const std::string& name) {
     m.v_max = std::max(m.v_max, a.speed);
     m.agents.push_back(a);
   }
+}
+
+}  // namespace
+
+Mission parseEctsp(const EctspTables& t, const std::string& name) {
+  Mission m;
+  m.name = name;
+  m.objective = Objective{1.0, 0.1};  // the benchmark's w1, w2
+  const auto cities = readRows(t.cities, t.cities_source, 6, "'City X Y Duration Color Precede'");
+  const auto depots = readRows(t.depots, t.depots_source, 3, "'destinationDepot X Y'");
+  const auto persons =
+      readRows(t.salespersons, t.salespersons_source, 6, "'Salesperson X Y Color... Velocity sourceDepot'");
+  const std::map<long, int> capability = colourCapabilities(t, cities, persons, m);
+  readCities(t, cities, capability, m);
+  for (const Row& r : depots) m.depots.push_back(Vec2{r.values[1], r.values[2]});
+  readSalespersons(t, persons, capability, m);
   validateMission(m, t.cities_source);
   return m;
 }

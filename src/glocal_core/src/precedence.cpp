@@ -8,29 +8,40 @@
 
 namespace glocal {
 
-PrecedenceGroups precedenceGroups(const PlanningProblem& problem, const std::string& source) {
+namespace {
+
+// Union-find over the pairs: each task's group root (the group's smallest task). Counts each
+// task's predecessors into `indegree`.
+std::vector<int> groupRoots(const PlanningProblem& problem, const std::string& source, std::vector<int>& indegree) {
   const int n = static_cast<int>(problem.tasks.size());
-  PrecedenceGroups g;
-  // Union-find over the pairs.
   std::vector<int> parent(n);
   for (int t = 0; t < n; ++t) parent[t] = t;
   std::function<int(int)> root = [&](int t) { return parent[t] == t ? t : parent[t] = root(parent[t]); };
-  std::vector<int> indegree(n, 0);
+  indegree.assign(n, 0);
   for (int t = 0; t < n; ++t) {
     for (int s : problem.tasks[t].before) {
       if (s < 0 || s >= n || s == t) {
-        throw MissionError(source, "tasks[" + std::to_string(t) + "].before", std::to_string(s), "not another task of the problem");
+        throw MissionError(source, "tasks[" + std::to_string(t) + "].before", std::to_string(s),
+                           "not another task of the problem");
       }
       ++indegree[s];
       const int a = root(t), b = root(s);
       parent[std::max(a, b)] = std::min(a, b);
     }
   }
-  // Groups numbered in the order of their smallest task.
+  std::vector<int> roots(n);
+  for (int t = 0; t < n; ++t) roots[t] = root(t);
+  return roots;
+}
+
+// Groups numbered in the order of their smallest task, with what they need and their pin.
+void numberGroups(const PlanningProblem& problem, const std::string& source, const std::vector<int>& roots,
+                  PrecedenceGroups& g) {
+  const int n = static_cast<int>(problem.tasks.size());
   std::vector<int> number(n, -1);
   g.group_of.resize(n);
   for (int t = 0; t < n; ++t) {
-    const int r = root(t);
+    const int r = roots[t];
     if (number[r] < 0) {
       number[r] = static_cast<int>(g.members.size());
       g.members.emplace_back();
@@ -49,7 +60,12 @@ PrecedenceGroups precedenceGroups(const PlanningProblem& problem, const std::str
       g.pinned[k] = pin;
     }
   }
-  // Kahn's algorithm per group, smallest ready index first.
+}
+
+// Kahn's algorithm per group, smallest ready index first; a task left over is on a cycle.
+void orderMembers(const PlanningProblem& problem, const std::string& source, std::vector<int> indegree,
+                  PrecedenceGroups& g) {
+  const int n = static_cast<int>(problem.tasks.size());
   std::priority_queue<int, std::vector<int>, std::greater<int>> ready;
   for (int t = 0; t < n; ++t) {
     if (indegree[t] == 0) ready.push(t);
@@ -64,14 +80,18 @@ PrecedenceGroups precedenceGroups(const PlanningProblem& problem, const std::str
       if (--indegree[s] == 0) ready.push(s);
     }
   }
-  if (placed != n) {
-    for (int t = 0; t < n; ++t) {
-      if (indegree[t] > 0) {
-        throw MissionError(source, "tasks[" + std::to_string(t) + "].before", std::to_string(t), "is on a precedence cycle");
-      }
+  if (placed == n) return;
+  for (int t = 0; t < n; ++t) {
+    if (indegree[t] > 0) {
+      throw MissionError(source, "tasks[" + std::to_string(t) + "].before", std::to_string(t),
+                         "is on a precedence cycle");
     }
   }
-  // Transitive successors: a depth-first walk per task (groups are small).
+}
+
+// Direct links both ways, and transitive successors: a depth-first walk per task (groups are small).
+void linkTasks(const PlanningProblem& problem, PrecedenceGroups& g) {
+  const int n = static_cast<int>(problem.tasks.size());
   g.ancestors.assign(n, {});
   g.descendants.assign(n, {});
   g.linked.assign(n, {});
@@ -94,6 +114,17 @@ PrecedenceGroups precedenceGroups(const PlanningProblem& problem, const std::str
       stack.insert(stack.end(), problem.tasks[s].before.begin(), problem.tasks[s].before.end());
     }
   }
+}
+
+}  // namespace
+
+PrecedenceGroups precedenceGroups(const PlanningProblem& problem, const std::string& source) {
+  PrecedenceGroups g;
+  std::vector<int> indegree;
+  const std::vector<int> roots = groupRoots(problem, source, indegree);
+  numberGroups(problem, source, roots, g);
+  orderMembers(problem, source, indegree, g);
+  linkTasks(problem, g);
   return g;
 }
 

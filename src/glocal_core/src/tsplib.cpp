@@ -23,15 +23,18 @@ std::string baseName(const std::string& path) {
   const auto dot = name.rfind('.');
   return dot == std::string::npos ? name : name.substr(0, dot);
 }
-}  // namespace
 
-Mission parseTsplib(const std::string& text, const std::string& source, int agents) {
-  if (agents < 1) throw MissionError(source, "--agents", std::to_string(agents), "a TSPLIB mission needs >= 1 agent");
-  std::istringstream in(text);
+// The file's header (KEY : VALUE) and its NODE_COORD_SECTION; `in_coords`: the section was found.
+struct TsplibFile {
   std::map<std::string, std::string> header;
-  std::string line;
-  bool in_coords = false;
   std::map<long, Vec2> nodes;
+  bool in_coords = false;
+};
+
+TsplibFile readTsplib(const std::string& text, const std::string& source) {
+  TsplibFile f;
+  std::istringstream in(text);
+  std::string line;
   int line_no = 0;
   while (std::getline(in, line)) {
     ++line_no;
@@ -39,15 +42,15 @@ Mission parseTsplib(const std::string& text, const std::string& source, int agen
     if (t.empty()) continue;
     if (t == "EOF") break;
     if (t == "NODE_COORD_SECTION") {
-      in_coords = true;
+      f.in_coords = true;
       continue;
     }
-    if (!in_coords) {
+    if (!f.in_coords) {
       const auto colon = t.find(':');
       if (colon == std::string::npos) {
         throw MissionError(source, "line " + std::to_string(line_no), t, "expected 'KEY : VALUE' or NODE_COORD_SECTION");
       }
-      header[trim(t.substr(0, colon))] = trim(t.substr(colon + 1));
+      f.header[trim(t.substr(0, colon))] = trim(t.substr(colon + 1));
       continue;
     }
     std::istringstream row(t);
@@ -57,13 +60,23 @@ Mission parseTsplib(const std::string& text, const std::string& source, int agen
       throw MissionError(source, "NODE_COORD_SECTION line " + std::to_string(line_no), t,
                          "expected 'id x y' with finite coordinates");
     }
-    if (!nodes.emplace(id, Vec2{x, y}).second) {
-      throw MissionError(source, "NODE_COORD_SECTION line " + std::to_string(line_no), std::to_string(id), "duplicate node id");
+    if (!f.nodes.emplace(id, Vec2{x, y}).second) {
+      throw MissionError(source, "NODE_COORD_SECTION line " + std::to_string(line_no), std::to_string(id),
+                         "duplicate node id");
     }
   }
+  return f;
+}
+}  // namespace
+
+Mission parseTsplib(const std::string& text, const std::string& source, int agents) {
+  if (agents < 1) throw MissionError(source, "--agents", std::to_string(agents), "a TSPLIB mission needs >= 1 agent");
+  TsplibFile f = readTsplib(text, source);
+  auto& header = f.header;
+  const auto& nodes = f.nodes;
   const std::string type = header.count("EDGE_WEIGHT_TYPE") ? header["EDGE_WEIGHT_TYPE"] : "";
   if (type != "EUC_2D") throw MissionError(source, "EDGE_WEIGHT_TYPE", type, "only EUC_2D is supported");
-  if (!in_coords) throw MissionError(source, "NODE_COORD_SECTION", "", "missing");
+  if (!f.in_coords) throw MissionError(source, "NODE_COORD_SECTION", "", "missing");
   if (header.count("DIMENSION")) {
     const std::string dim = header["DIMENSION"];
     if (dim != std::to_string(nodes.size())) {

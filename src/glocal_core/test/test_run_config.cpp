@@ -66,7 +66,11 @@ TEST(RunConfig, RulesNameKeyAndValue) {
   c = RunConfig{};
   c.failures = 10;
   EXPECT_NE(expectInvalid([&] { validateEnvironment(c, 10); }).find("environment/failures = '10'"), std::string::npos);
-  // The fault-handling keys (docs/faults.md.
+}
+
+TEST(RunConfig, FaultAndTimingRulesNameKeyAndValue) {
+  RunConfig c;
+  // The fault-handling keys (docs/faults.md).
   const std::vector<std::pair<std::function<void(RunConfig&)>, std::string>> fault_keys = {
       {[](RunConfig& k) { k.heartbeat_period_s = 0; }, "agent/heartbeat_period_s = '0.0'"},
       {[](RunConfig& k) { k.replan_retries = -1; }, "agent/replan_retries = '-1'"},
@@ -99,6 +103,10 @@ TEST(RunConfig, RulesNameKeyAndValue) {
     c.agent_timeout_s = zero_or_less;
     EXPECT_NE(expectInvalid([&] { validateEnvironment(c, 10); }).find("environment/agent_timeout_s = '"), std::string::npos);
   }
+}
+
+TEST(RunConfig, WillingnessAndClockRulesNameKeyAndValue) {
+  RunConfig c;
   for (double w : {-1.0, -0.5, 0.0, 1.0}) {  // eq. 4's whole range, the unwilling end included
     c = RunConfig{};
     c.willingness = w;

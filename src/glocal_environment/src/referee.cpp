@@ -63,37 +63,15 @@ TickOutcome Referee::closeTick() {
   locks_.clearTaskLocks();  // a task lock lasts for the negotiation round of one tick
   last_closed_tick_ = t;
 
-  // The negotiation round of the last failure is over: nobody called the planner, so the
-  // survivors repaired it; the next failure is drawn local_repair_ticks later (t_rp = t_f + 3).
-  if (open_failure_) {
-    FailureRecord& f = result_.failures[*open_failure_];
-    if (f.repaired_by.empty()) {
-      f.repaired_by = "agents";
-      ++result_.replans_agents;
-      reschedule_at_ = f.tick + static_cast<std::uint32_t>(config_.local_repair_ticks);
-    }
-    open_failure_.reset();
-  }
+  classifyLastRound();
   // Approach agents: did the last round place every task? (Before eq. 5 is drawn: the initial
   // allocation's t_rp is this tick.)
   if (round_check_at_ && t >= *round_check_at_) {
     allocationRound(t, out);
     if (out.finished) return out;
   }
-  // The re-plan has taken effect: t_rp is its arrival (paper section VI.B).
-  if (replan_pending_ && replan_effective_ && (*replan_effective_ == 0 || t >= *replan_effective_)) {
-    replan_pending_ = false;
-    replan_effective_.reset();
-    result_.replan_intervals.push_back({replan_requested_tick_, t});
-    locks_.plannerDone();
-    reschedule_at_ = t;
-    out.replan_delivered = true;
-  }
-  if (reschedule_at_ && t >= *reschedule_at_) {
-    injector_.schedule(t, world_.remainingMakespan_s() / config_.tick_s);
-    reschedule_at_.reset();
-    out.scheduled_failure = injector_.nextTick();
-  }
+  deliverReplan(t, out);
+  scheduleFailure(t, out);
   if (world_.missionDone()) {
     out.finished = true;
     result_.makespan_ticks = world_.makespanTicks();
@@ -103,13 +81,49 @@ TickOutcome Referee::closeTick() {
   // first, and waits one tick more after a re-plan, so that every live agent's state shows the
   // new plan when its orphaned tasks are counted.
   const bool round = out.allocation_round;  // one announcement per tick
-  if (!round && !faults_.empty() && !replan_pending_ && !out.replan_delivered) announceFault(t, out);
-  else if (!round && injector_.due(t) && !replan_pending_) injectFailure(t, out);
+  if (!round && !faults_.empty() && !replan_pending_ && !out.replan_delivered)
+    announceFault(t, out);
+  else if (!round && injector_.due(t) && !replan_pending_)
+    injectFailure(t, out);
   // Approach agents: whatever a failure round leaves unplaced goes to an allocation round next tick.
   if (config_.approach == glocal::Approach::Agents && out.failed_agent) round_check_at_ = t + 1;
   if (out.finished) return out;
   current_tick_ = t + 1;
   return out;
+}
+
+// The negotiation round of the last failure is over: nobody called the planner, so the
+// survivors repaired it; the next failure is drawn local_repair_ticks later (t_rp = t_f + 3).
+void Referee::classifyLastRound() {
+  if (open_failure_) {
+    FailureRecord& f = result_.failures[*open_failure_];
+    if (f.repaired_by.empty()) {
+      f.repaired_by = "agents";
+      ++result_.replans_agents;
+      reschedule_at_ = f.tick + static_cast<std::uint32_t>(config_.local_repair_ticks);
+    }
+    open_failure_.reset();
+  }
+}
+
+void Referee::deliverReplan(std::uint32_t t, TickOutcome& out) {
+  // The re-plan has taken effect: t_rp is its arrival (paper section VI.B).
+  if (replan_pending_ && replan_effective_ && (*replan_effective_ == 0 || t >= *replan_effective_)) {
+    replan_pending_ = false;
+    replan_effective_.reset();
+    result_.replan_intervals.push_back({replan_requested_tick_, t});
+    locks_.plannerDone();
+    reschedule_at_ = t;
+    out.replan_delivered = true;
+  }
+}
+
+void Referee::scheduleFailure(std::uint32_t t, TickOutcome& out) {
+  if (reschedule_at_ && t >= *reschedule_at_) {
+    injector_.schedule(t, world_.remainingMakespan_s() / config_.tick_s);
+    reschedule_at_.reset();
+    out.scheduled_failure = injector_.nextTick();
+  }
 }
 
 // Approach agents: every unfinished task no live agent holds is put to a round of the protocol

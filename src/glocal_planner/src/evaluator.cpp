@@ -91,6 +91,32 @@ double Evaluator::combine(const double* times) const {
   return glocal::objectiveOf(problem_, worst, sum);
 }
 
+double Evaluator::timeRoutesOneByOne(const Genes& genes, const Starts& starts, double* times) const {
+  std::copy(empty_time_.begin(), empty_time_.end(), times);
+  for (int s = 0; s < static_cast<int>(starts.size()); ++s) {
+    times[codec_.agentOf(genes[starts[s]])] = routeTime(genes, starts[s], segmentEnd(genes, starts, s));
+  }
+  return combine(times);
+}
+
+namespace {
+// Where each of `Chains` chains starts: the agent gene nearest to c / Chains of the way (routes
+// are not split); boundary[Chains] = size.
+template <int Chains>
+void chainBoundaries(const int* starts, int count, int size, int* boundary) {
+  boundary[0] = 0;
+  boundary[Chains] = size;
+  int segment = 0;
+  for (int c = 1; c < Chains; ++c) {
+    const int target = size * c / Chains;
+    while (segment + 1 < count && starts[segment + 1] <= target) ++segment;
+    int best = std::max(starts[segment], boundary[c - 1]);
+    if (segment + 1 < count && starts[segment + 1] - target < target - best) best = starts[segment + 1];
+    boundary[c] = best;
+  }
+}
+}  // namespace
+
 double Evaluator::timeRoutes(const Genes& genes, const Starts& starts_vector, double* times) const {
   // A route's time is a chain of dependent additions; routes are independent of one another.
   // Four chains, each a run of whole routes of about a quarter of the genes, advance in lockstep
@@ -107,30 +133,14 @@ double Evaluator::timeRoutes(const Genes& genes, const Starts& starts_vector, do
     std::copy(empty_time_.begin(), empty_time_.end(), times);
     return combine(times);
   }
-  if (!fast_) {
-    std::copy(empty_time_.begin(), empty_time_.end(), times);
-    for (int s = 0; s < count; ++s) {
-      times[codec_.agentOf(genes[starts[s]])] = routeTime(genes, starts[s], segmentEnd(genes, starts_vector, s));
-    }
-    return combine(times);
-  }
+  if (!fast_) return timeRoutesOneByOne(genes, starts_vector, times);
   const int size = static_cast<int>(genes.size());
   const int* gene = genes.data();
   const double* keep = keep_.data();
   const double* leg = leg_.data();
   double* prefix = prefix_.data();
   int boundary[kChains + 1];
-  boundary[0] = 0;
-  boundary[kChains] = size;
-  int segment = 0;
-  for (int c = 1; c < kChains; ++c) {
-    // The agent gene nearest to c quarters of the way (routes are not split).
-    const int target = size * c / kChains;
-    while (segment + 1 < count && starts[segment + 1] <= target) ++segment;
-    int best = std::max(starts[segment], boundary[c - 1]);
-    if (segment + 1 < count && starts[segment + 1] - target < target - best) best = starts[segment + 1];
-    boundary[c] = best;
-  }
+  chainBoundaries<kChains>(starts, count, size, boundary);
   double x[kChains] = {0.0, 0.0, 0.0, 0.0};
   const double* row[kChains] = {leg, leg, leg, leg};
   int pos[kChains], end[kChains];

@@ -93,26 +93,84 @@ void requireFeasible(const glocal::PlanningProblem& problem) {
     if (!any) throw std::invalid_argument("task " + std::to_string(t.mission_index) + " has no capable agent");
   }
 }
+
+using Clock = std::chrono::steady_clock;
+
+double secondsSince(Clock::time_point started) { return std::chrono::duration<double>(Clock::now() - started).count(); }
+
+// Nothing to plan: every agent stays where it is.
+PlanResult emptyPlan(const glocal::PlanningProblem& problem, const Evaluator& evaluator, Clock::time_point started) {
+  const glocal::TravelTable table(problem);
+  PlanResult result;
+  result.routes.assign(problem.agents.size(), {});
+  const glocal::RouteScore score = glocal::score(problem, table, result.routes);
+  result.makespan_s = score.makespan_s;
+  result.objective = result.best_initial_objective = evaluator.objective(Genes{});
+  result.wall_time_s = secondsSince(started);
+  return result;
+}
+
+// One generation's offspring after its elites, next[elites, population): each the winner of a
+// tournament, mutated with mutation_probability.
+struct Breeder {
+  const GaParams& params;
+  const Evaluator& evaluator;
+  Mutator& mutator;
+  PrecedenceRepair& repair;
+  GenePool& pool;
+
+  void breed(const std::vector<Individual>& current, std::vector<Individual>& next, int elites,
+             glocal::Rng& rng) const {
+    const int population = static_cast<int>(current.size());
+    const int tournament = params.tournament_size;
+    const double mutation = params.mutation_probability;
+    // Selection draws from a copy of the generator that never leaves this function, so the
+    // compiler keeps its state in registers; the mutation gets the shared one, synchronised.
+    glocal::Rng draw = rng;
+    for (int k = elites; k < population; ++k) {
+      int winner = static_cast<int>(draw.below(population));
+      for (int round = 1; round < tournament; ++round) {
+        const int rival = static_cast<int>(draw.below(population));
+        // Same rule as better(), without a branch: the outcome is a coin flip the predictor
+        // cannot learn, so a conditional move is cheaper than a jump.
+        const double r = current[rival].fitness, w = current[winner].fitness;
+        const int take = -static_cast<int>((r < w) | ((r == w) & (rival < winner)));  // all ones or 0
+        winner ^= (winner ^ rival) & take;
+      }
+      if (draw.chance(mutation)) {
+        const int slot = pool.fresh();
+        const int parent = current[winner].slot;
+        rng = draw;
+        const bool mutated =
+            mutator.mutate(pool.at(parent), pool.starts(parent), pool.at(slot), pool.starts(slot), rng);
+        draw = rng;
+        if (mutated) {
+          const Change& change = repair.repair(pool.at(slot), pool.starts(slot)) ? Change{} : mutator.lastChange();
+          if (!change.all) pool.copyTimes(parent, slot);  // the routes it did not touch keep theirs
+          next[k].fitness = evaluator.retime(pool.at(slot), pool.starts(slot), pool.times(slot), change);
+          next[k].slot = slot;
+          continue;
+        }
+        pool.unref(slot);
+      }
+      next[k] = current[winner];
+      pool.ref(next[k].slot);
+    }
+    rng = draw;
+  }
+};
 }  // namespace
 
 GeneticPlanner::GeneticPlanner(GaParams params) : params_(std::move(params)) { validate(params_, "GeneticPlanner"); }
 
 PlanResult GeneticPlanner::plan(const glocal::PlanningProblem& problem) const {
-  using Clock = std::chrono::steady_clock;
   const auto started = Clock::now();
   requireFeasible(problem);
-  PlanResult result;
   const Evaluator evaluator(problem);
   if (params_.mode == "enhanced" && !problem.tasks.empty()) return planEnhanced(problem, params_);
+  if (problem.tasks.empty()) return emptyPlan(problem, evaluator, started);
   const glocal::TravelTable table(problem);
-  if (problem.tasks.empty()) {
-    result.routes.assign(problem.agents.size(), {});
-    const glocal::RouteScore score = glocal::score(problem, table, result.routes);
-    result.makespan_s = score.makespan_s;
-    result.objective = result.best_initial_objective = evaluator.objective(Genes{});
-    result.wall_time_s = std::chrono::duration<double>(Clock::now() - started).count();
-    return result;
-  }
+  PlanResult result;
 
   glocal::Rng rng(params_.seed);
   Mutator mutator(problem);
@@ -142,6 +200,7 @@ PlanResult GeneticPlanner::plan(const glocal::PlanningProblem& problem) const {
   };
   result.best_initial_objective = current[best_index()].fitness;
 
+  const Breeder breeder{params_, evaluator, mutator, repair, pool};
   const bool limited = params_.time_limit_s > 0.0;
   const auto deadline = started + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(params_.time_limit_s));
   int generation = 0;
@@ -152,38 +211,7 @@ PlanResult GeneticPlanner::plan(const glocal::PlanningProblem& problem) const {
       next[e] = current[order[e]];
       pool.ref(next[e].slot);
     }
-    // Selection draws from a copy of the generator that never leaves this function, so the
-    // compiler keeps its state in registers; the mutation gets the shared one, synchronised.
-    glocal::Rng draw = rng;
-    for (int k = elites; k < population; ++k) {
-      int winner = static_cast<int>(draw.below(population));
-      for (int round = 1; round < params_.tournament_size; ++round) {
-        const int rival = static_cast<int>(draw.below(population));
-        // Same rule as better(), without a branch: the outcome is a coin flip the predictor
-        // cannot learn, so a conditional move is cheaper than a jump.
-        const double r = current[rival].fitness, w = current[winner].fitness;
-        const int take = -static_cast<int>((r < w) | ((r == w) & (rival < winner)));  // all ones or 0
-        winner ^= (winner ^ rival) & take;
-      }
-      if (draw.chance(params_.mutation_probability)) {
-        const int slot = pool.fresh();
-        const int parent = current[winner].slot;
-        rng = draw;
-        const bool mutated = mutator.mutate(pool.at(parent), pool.starts(parent), pool.at(slot), pool.starts(slot), rng);
-        draw = rng;
-        if (mutated) {
-          const Change& change = repair.repair(pool.at(slot), pool.starts(slot)) ? Change{} : mutator.lastChange();
-          if (!change.all) pool.copyTimes(parent, slot);  // the routes it did not touch keep theirs
-          next[k].fitness = evaluator.retime(pool.at(slot), pool.starts(slot), pool.times(slot), change);
-          next[k].slot = slot;
-          continue;
-        }
-        pool.unref(slot);
-      }
-      next[k] = current[winner];
-      pool.ref(next[k].slot);
-    }
-    rng = draw;
+    breeder.breed(current, next, elites, rng);
     for (const Individual& individual : current) pool.unref(individual.slot);
     current.swap(next);
   }
@@ -192,7 +220,7 @@ PlanResult GeneticPlanner::plan(const glocal::PlanningProblem& problem) const {
   result.objective = best.fitness;
   result.makespan_s = glocal::score(problem, table, result.routes).makespan_s;
   result.generations = generation;
-  result.wall_time_s = std::chrono::duration<double>(Clock::now() - started).count();
+  result.wall_time_s = secondsSince(started);
   return result;
 }
 

@@ -105,6 +105,10 @@ class Referee {
   int failuresInjected() const { return injector_.injected(); }
 
  private:
+  // The steps of closeTick, in order.
+  void classifyLastRound();
+  void deliverReplan(std::uint32_t t, TickOutcome& out);
+  void scheduleFailure(std::uint32_t t, TickOutcome& out);
   void injectFailure(std::uint32_t t, TickOutcome& out);
   void announceFault(std::uint32_t t, TickOutcome& out);
   void finishAborted(TickOutcome& out);  // the mission ends here, with abort_ as the reason

@@ -27,6 +27,8 @@ class Evaluator {
   // Time of the route whose agent gene is genes[begin], its tasks up to genes[end).
   double routeTime(const Genes& genes, int begin, int end) const;
   double combine(const double* times) const;  // the objective of route times
+  // timeRoutes when agents drive at their own speeds: route by route with glocal::routeTime.
+  double timeRoutesOneByOne(const Genes& genes, const Starts& starts, double* times) const;
 
   const glocal::PlanningProblem& problem_;
   glocal::TravelTable table_;
