@@ -116,7 +116,7 @@ if(CATKIN_ENABLE_TESTING)
   # clang-format on the C++ lines changed since the last full mutation check (.clang-format).
   add_test(NAME glocal_format COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/../scripts/format_check.sh)
   add_test(NAME glocal_function_lengths COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/../scripts/function_lengths.py
-           --max 100 ${CMAKE_CURRENT_SOURCE_DIR}/../src)
+           --max 60 ${CMAKE_CURRENT_SOURCE_DIR}/../src)
   # Figures the manual quotes from results/, recomputed from their CSVs.
   add_test(NAME glocal_docs_figures COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_docs_figures.py)
   # The viz node from a bag: replay.launch plays the committed run; the last frame shows its end.

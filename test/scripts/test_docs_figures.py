@@ -7,6 +7,10 @@ file, a pattern whose first group is the quoted figure, and how to compute it fr
 import csv
 import os
 import re
+import shutil
+import statistics
+import subprocess
+import tempfile
 import unittest
 from collections import defaultdict
 
@@ -43,6 +47,52 @@ def local_share_range(folder, instances=None):
     return "%d-%d" % (round(min(shares)), round(max(shares)))
 
 
+def medians(folder):
+    """{(instance, failures): (median planner, median glocal)} over the failure settings."""
+    by = defaultdict(list)
+    for r in runs(folder):
+        by[(r["instance"], r["failures"], r["approach"])].append(int(r["makespan_ticks"]))
+    return {(i, f): (statistics.median(by[(i, f, "planner")]), statistics.median(by[(i, f, "glocal")]))
+            for i, f, _ in by if f != "0"}
+
+
+def glocal_ahead(folder):
+    """Settings where GLocal's median is lower; of those, significant; settings planner-only is
+    significantly ahead."""
+    by = defaultdict(list)
+    for r in runs(folder):
+        by[(r["instance"], r["failures"], r["approach"])].append(int(r["makespan_ticks"]))
+    ahead = sig_glocal = sig_planner = 0
+    for (i, f), (planner, glocal) in medians(folder).items():
+        p = ranksums(by[(i, f, "planner")], by[(i, f, "glocal")]).pvalue
+        ahead += glocal < planner
+        sig_glocal += glocal < planner and p < 0.05
+        sig_planner += planner < glocal and p < 0.05
+    return ahead, sig_glocal, sig_planner
+
+
+def signed(x):
+    """A figure as the manual prints it: a real minus sign, a plus on positives, a half kept."""
+    text = "%+.1f" % x if x != int(x) else "%+d" % x
+    return text.replace("-", "\u2212")
+
+
+def table_rows(text, header_start):
+    """The rows (cells, stripped) of the first markdown table after the line starting `header_start`."""
+    lines = text.splitlines()
+    start = next(k for k, line in enumerate(lines) if line.startswith(header_start))
+    rows = []
+    for line in lines[start + 1:]:
+        if not line.startswith("|"):
+            if rows:
+                break
+            continue
+        cells = [c.strip() for c in line.strip("|").split("|")]
+        if not set(cells[0]) <= set("-"):
+            rows.append(cells)
+    return rows
+
+
 def quoted(path, pattern):
     with open(os.path.join(ROOT, path)) as f:
         found = re.findall(pattern, f.read())
@@ -71,6 +121,129 @@ class DocsFigures(unittest.TestCase):
                          local_share_range(folder, {"1", "2"}).replace("-", "–"))
         self.assertEqual(quoted("docs/research.md", r"on problems 1–2 and (\d+–\d+) % on problem 3"),
                          local_share_range(folder, {"3"}).replace("-", "–"))
+
+
+    def test_reproducing_the_paper_summary(self):
+        ahead, _, _ = glocal_ahead("replan_cost_60")
+        self.assertEqual(int(quoted("docs/research.md", r"at 60 ticks per re-plan GLocal wins in (\d) of 9 failure")), ahead)
+        self.assertEqual(quoted("docs/research.md", r"and for (\d+–\d+) % under the first-replies rule"),
+                         local_share_range("first_replies").replace("-", "–"))
+
+    def test_the_paper_regime_paragraph(self):
+        folder = "regime_sweep/paper_regime_60"
+        ahead, _, _ = glocal_ahead(folder)
+        self.assertEqual(int(quoted("docs/research.md", r"GLocal has the lower median in\n(\d) of 9 failure settings")), ahead)
+        diffs = [planner - glocal for planner, glocal in medians(folder).values()]
+        self.assertEqual(quoted("docs/research.md", r"\(planner − GLocal from (\S+ to \S+) ticks\)"),
+                         "%s to %s" % (signed(min(diffs)), signed(max(diffs))))
+        ahead, sig_glocal, sig_planner = glocal_ahead("regime_sweep/paper_regime_40")
+        self.assertEqual(quoted("docs/research.md", r"GLocal is ahead in (\d of 9, significantly so in \d)"),
+                         "%d of 9, significantly so in %d" % (ahead, sig_glocal))
+        self.assertEqual(quoted("docs/research.md", r"planner-only significantly in (\w+)"), {1: "one", 2: "two"}.get(sig_planner))
+
+    def test_the_results_readmes(self):
+        def diff_range(folder):
+            d = [planner - glocal for planner, glocal in medians(folder).values()]
+            return "%s to %s" % (signed(min(d)), signed(max(d)))
+
+        def lower(folder, approach):
+            m = medians(folder).values()
+            return sum((p < g) if approach == "planner" else (g < p) for p, g in m)
+
+        def all_local(folder):
+            return local_share_range(folder) == "100-100"
+
+        self.assertEqual(quoted("results/paper_grid/README.md", r"median planner − GLocal from (\S+ to \S+) ticks"),
+                         diff_range("paper_grid"))
+        self.assertIn("the *lower* makespan here** in every setting", open(os.path.join(ROOT, "results/paper_grid/README.md")).read())
+        self.assertEqual(lower("paper_grid", "planner"), 9)
+        self.assertTrue(all_local("paper_grid"))
+        self.assertEqual(quoted("results/replan_cost_60/README.md", r"planner − GLocal from (\S+ to \S+) ticks"),
+                         diff_range("replan_cost_60"))
+        self.assertEqual(int(quoted("results/replan_cost_60/README.md", r"lower median makespan in (\d) of 9")),
+                         lower("replan_cost_60", "glocal"))
+        self.assertTrue(all_local("replan_cost_60"))
+        self.assertEqual(quoted("results/first_replies/README.md", r"planner − GLocal from (\S+ to \S+) ticks"),
+                         diff_range("first_replies"))
+        self.assertEqual(int(quoted("results/first_replies/README.md", r"planner-only has the lower median in (\d) of 9")),
+                         lower("first_replies", "planner"))
+        self.assertEqual(quoted("results/first_replies/README.md", r"succeeds for (\d+–\d+) % of the failures"),
+                         local_share_range("first_replies").replace("-", "–"))
+
+
+class RegimeReport(unittest.TestCase):
+    """results/regime_sweep/report.md is scripts/regime_analysis.py's output from the committed runs,
+    and docs/research.md quotes it."""
+
+    @classmethod
+    def setUpClass(cls):
+        sweep = os.path.join(ROOT, "results", "regime_sweep")
+        cls.tmp = tempfile.mkdtemp(prefix="glocal_regime_")
+        for sub in os.listdir(sweep):
+            csv_path = os.path.join(sweep, sub, "runs.csv")
+            if os.path.isfile(csv_path) and (sub == "deterministic" or sub.startswith("realtime")):
+                os.makedirs(os.path.join(cls.tmp, sub))
+                shutil.copy(csv_path, os.path.join(cls.tmp, sub, "runs.csv"))
+        env = dict(os.environ, MPLBACKEND="Agg")
+        subprocess.run(["/usr/bin/python3", os.path.join(ROOT, "scripts", "regime_analysis.py"), cls.tmp], check=True,
+                       stdout=subprocess.DEVNULL, env=env)
+        with open(os.path.join(cls.tmp, "report.md")) as f:
+            cls.report = f.read()
+        with open(os.path.join(ROOT, "docs", "research.md")) as f:
+            cls.research = f.read()
+
+    @classmethod
+    def tearDownClass(cls):
+        shutil.rmtree(cls.tmp)
+
+    def test_the_committed_report_is_what_the_runs_give(self):
+        with open(os.path.join(ROOT, "results", "regime_sweep", "report.md")) as f:
+            self.assertEqual(f.read(), self.report)
+
+    def test_the_break_even_table(self):
+        report = table_rows(self.report, "| problem | full | partial |")
+        docs = table_rows(self.research, "| problem | full failures | partial failures |")
+        self.assertEqual(len(docs), len(report))
+        for mine, theirs in zip(docs, report):
+            self.assertEqual([c.split(" ")[0] for c in mine[1:]], theirs[1:], mine)
+
+    def test_the_excluded_runs(self):
+        ok, bad = re.search(r"^(\d+) runs ok, (\d+) not ok", self.report, re.M).groups()
+        self.assertEqual(quoted("docs/research.md", r"so the comparisons are paired\. (\d+) of the"), bad)
+        self.assertEqual(quoted("docs/research.md", r"of the (\d+,\d+) runs are excluded").replace(",", ""),
+                         str(int(ok) + int(bad)))
+
+    def test_the_adaptive_paragraph(self):
+        achieved, total = re.search(r"Adaptive achieves (\d+) of (\d+) cells", self.report).groups()
+        missed, worse = re.search(r"Of the (\d+) missed, (\d+) are significantly worse", self.report).groups()
+        worst = re.search(r"worst: [^:]+: (\+\d+)\)", self.report).group(1)
+        self.assertEqual(quoted("docs/research.md", r"it achieves \*\*(\d+ of \d+) cells\*\*"), "%s of %s" % (achieved, total))
+        self.assertEqual(quoted("docs/research.md", r"Of the (\d+ it misses, \d+) are\nsignificantly worse"),
+                         "%s it misses, %s" % (missed, worse))
+        self.assertEqual(quoted("docs/research.md", r"the largest is (\+\d+) ticks"), worst)
+
+    def test_agents_only_against_planner_only_at_the_cheapest_re_plan(self):
+        rows = table_rows(self.report, "### Median makespan")
+        ratios = defaultdict(list)  # problem -> agents / planner, cost 2, each kind
+        for r in rows:
+            if r[2] == "2":
+                ratios[r[0]].append(float(r[5]) / float(r[3]))
+        small = ratios["1"] + ratios["2"]
+        self.assertEqual(quoted("docs/research.md", r"its makespans run (\S+)×\n\(problems 1–2\)"),
+                         "%.1f–%.1f" % (min(small), max(small)))
+        self.assertEqual(quoted("docs/research.md", r"to (\S+)× \(problem 3\)"),
+                         "%.1f–%.1f" % (min(ratios["3"]), max(ratios["3"])))
+
+    def test_the_real_time_counts(self):
+        counts = re.findall(r"## Real-time re-plan model: (\w+)[\s\S]*?Lowest median per cell: planner (\d+), glocal "
+                            r"(\d+), agents \d+, adaptive (\d+)", self.report)
+        by = {name: (p, g, a) for name, p, g, a in counts}
+        for name, label in (("realtime_50hz", "50 Hz"), ("realtime_500hz", "500 Hz")):
+            p, g, a = by[name]
+            self.assertIn("at %s" % label, self.research)
+            found = re.findall(r"at %s \(≈\d+ ticks(?:\s+per\s+re-plan)?\) planner (\d+), GLocal (\d+),\s+adaptive (\d+)"
+                               % re.escape(label), self.research)
+            self.assertEqual(found, [(p, g, a)], label)
 
 
 if __name__ == "__main__":
