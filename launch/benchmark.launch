@@ -62,13 +62,12 @@
   <param if="$(eval arg('rate') != '')" name="clock/max_rate_hz" type="double" value="$(arg rate)"/>
   <!-- With record:=true the recorder is a clock observer too (record_ready stands in for it), so
        a bag starts at tick 0. -->
-  <arg name="observer_list" value="$(eval '[' + ', '.join([o.strip() for o in arg('observers').strip('[]').split(',') if o.strip()] + (['record'] if str(arg('record')).lower() in ('true', '1') else [])) + ']')"/>
+  <arg name="observer_list" value="$(eval '[' + ', '.join([o.strip() for o in arg('observers').strip('[]').split(',') if o.strip()] + (['record_ready'] if str(arg('record')).lower() in ('true', '1') else [])) + ']')"/>
   <rosparam if="$(eval arg('observer_list') != '[]')" param="clock/observers" subst_value="true">$(arg observer_list)</rosparam>
 
   <!-- The planner respawns when it dies; a re-plan it was computing is asked again (docs/faults.md. -->
   <node pkg="glocal_planner" type="planner_node" name="planner" respawn="true" output="$(arg output)"/>
   <node pkg="glocal_clock" type="clock_node" name="clock" required="true" output="$(arg output)"/>
-  <node pkg="glocal_environment" type="environment_node" name="environment" required="$(arg required)" output="screen"/>
   <!-- The medium of help requests and willingness replies (docs/scale.md: without it no
        negotiation can happen, so it ends the launch when it dies. -->
   <node pkg="glocal_environment" type="relay_node" name="relay" required="true" output="$(arg output)"/>
@@ -82,6 +81,10 @@
   <param if="$(eval arg('machines') != '')" name="machines"
          command="/usr/bin/python3 $(find glocal_bringup)/scripts/machines_launch.py $(arg machines_file) --agents $(arg agents) --out $(arg machines_launch) --output $(arg output)"/>
   <include if="$(eval arg('machines') != '')" file="$(arg machines_launch)"/>
+  <!-- The environment after the agents: roslaunch stops nodes in the reverse order, so at the end
+       of a launch the environment is told first and records the mission as shut down, before it
+       could mistake an agent stopped by roslaunch for a crash (docs/faults.md). -->
+  <node pkg="glocal_environment" type="environment_node" name="environment" required="$(arg required)" output="screen"/>
 
   <!-- Watching (docs/running.md, &quot;Watching a mission&quot;: markers from the system's own topics, and RViz. -->
   <node if="$(arg viz)" pkg="glocal_viz" type="viz_node" name="viz" output="$(arg output)"/>

@@ -119,7 +119,7 @@ def run_one(job, out_dir, timeout, params, backend="ros"):
         row["wall_time_s"] = "%.2f" % (time.time() - started)
         return row
     row["wall_time_s"] = "%.2f" % (time.time() - started)
-    if r.returncode != 0 or not os.path.exists(result_path):
+    if not os.path.exists(result_path):
         save_log(out_dir, result_path, r.stdout + r.stderr)
         lines = (r.stdout + r.stderr).strip().splitlines()
         why = [x for x in lines if "glocal_check" in x or "glocal_sim" in x or "FATAL" in x or "RLException" in x] or lines[-1:] or ["no output"]
@@ -127,8 +127,12 @@ def run_one(job, out_dir, timeout, params, backend="ros"):
         return row
     with open(result_path) as f:
         res = yaml.safe_load(f)
-    if res["tasks"]["completed"] != res["tasks"]["total"]:
-        row["status"] = "failed:%d/%d tasks" % (res["tasks"]["completed"], res["tasks"]["total"])
+    if res.get("aborted"):  # the run ended early; the file holds what it finished, and why
+        save_log(out_dir, result_path, r.stdout + r.stderr)
+        row["status"] = "failed:%d/%d tasks, %s" % (res["tasks"]["completed"], res["tasks"]["total"],
+                                                    str(res["aborted"])[:120].replace(",", ";"))
+    elif res["tasks"]["completed"] != res["tasks"]["total"] or r.returncode != 0:
+        row["status"] = "failed:%d/%d tasks, exit %d" % (res["tasks"]["completed"], res["tasks"]["total"], r.returncode)
     if len(res["failures"]) != failures and row["status"] == "ok":
         row["status"] = "failed:%d of %d failures injected" % (len(res["failures"]), failures)
     row.update(makespan_ticks=res["makespan_ticks"], replans_planner=res["replans"]["planner"],

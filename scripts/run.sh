@@ -41,6 +41,12 @@ if [[ ! -s "$RESULT" ]]; then
   grep -E "FATAL|ERROR" "$LOGFILE" | head -5 >&2 || true
   exit 1
 fi
-grep -h "mission .* complete" "$LOGFILE" | sed 's/.*environment: //; s/\x1b\[[0-9;]*m//g'
+grep -h "mission .* \(complete\|ended early\)" "$LOGFILE" | sed 's/.*environment: //; s/\x1b\[[0-9;]*m//g'
 echo "--- $RESULT"
 sed -n '/^completions:/q;p' "$RESULT"
+# A result file that says the mission ended early (stalled, aborted, shut down) is a failed run,
+# whatever roslaunch's own exit code (0 when a required node died).
+if grep -q "^aborted:" "$RESULT"; then
+  echo "run.sh: the mission did not complete: $(sed -n 's/^aborted: //p' "$RESULT")" >&2
+  exit 1
+fi

@@ -20,6 +20,7 @@ include(cmake/${PROJECT_NAME}-extras.cmake)
 include_directories(include ${YAML_CPP_INCLUDE_DIRS})
 
 add_library(${PROJECT_NAME}
+  src/atomic_file.cpp
   src/bringup_config.cpp
   src/cli_args.cpp
   src/command_line.cpp
@@ -72,6 +73,7 @@ if(CATKIN_ENABLE_TESTING)
     test/test_bringup_config.cpp
     test/test_command_line.cpp
     test/test_work_queue.cpp
+    test/test_atomic_file.cpp
     WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/test)
   # The committed benchmark missions live at the workspace top (config/missions).
   target_compile_definitions(${PROJECT_NAME}_test PRIVATE

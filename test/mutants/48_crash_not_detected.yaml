@@ -5,6 +5,6 @@ tests:
 edits:
 - file: src/glocal_environment/src/liveness_monitor.cpp
   anchor: |2
-        if (was_linked && !linked[a]) {
+        if (down_checks_[a] >= kDropChecks) {
   replacement: |2
-        if (false && was_linked && !linked[a]) {
+        if (false && down_checks_[a] >= kDropChecks) {

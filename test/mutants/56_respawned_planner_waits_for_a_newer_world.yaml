@@ -4,6 +4,6 @@ tests:
 edits:
 - file: src/glocal_planner/src/planner_node.cpp
   anchor: |2
-      if (latest_world_ && latest_world_->tick >= r.tick + 1) {
+      if (latest_world_->tick >= r.tick + 1) planFrom(*latest_world_);
   replacement: |2
-      if (false) {
+      if (false) planFrom(*latest_world_);

@@ -24,13 +24,19 @@ class ClockRate(unittest.TestCase):
         rospy.init_node("clock_rate_tester")
         self.arrivals = {}
         self.done = threading.Event()
-        self.reports = rospy.Publisher("tick_report", TickReport, queue_size=100)
-        self.plan = rospy.Publisher("plan", Plan, queue_size=1, latch=True)
+        # Through the stand-ins (test/scripts/stand_in.py): the clock takes a report only from its
+        # reporter's node, the plan only from the planner's.
+        self.reports = {who: rospy.Publisher("/stand_in/%s/tick_report" % who, TickReport, queue_size=100)
+                        for who in PARTICIPANTS}
+        self.plan = rospy.Publisher("/stand_in/planner/plan", Plan, queue_size=1, latch=True)
         rospy.Subscriber("tick", Tick, self.on_tick, queue_size=100)
+        watch = rospy.Subscriber("tick_report", TickReport, lambda msg: None)
         deadline = time.time() + 20
-        while self.reports.get_num_connections() < 1 and time.time() < deadline:
-            time.sleep(0.05)  # waiting for the clock node to connect (test set-up only)
-        self.assertGreater(self.reports.get_num_connections(), 0, "clock node did not subscribe")
+        while time.time() < deadline and not (all(p.get_num_connections() for p in self.reports.values())
+                                              and self.plan.get_num_connections() and watch.get_num_connections() >= 3):
+            time.sleep(0.05)  # waiting for the stand-ins and the clock to connect (test set-up only)
+        self.assertTrue(all(p.get_num_connections() for p in self.reports.values()), "a stand-in did not subscribe")
+        time.sleep(1.0)  # the clock's own links to the stand-ins (no way to ask it; set-up only)
 
     def on_tick(self, msg):
         if msg.tick in self.arrivals:
@@ -40,12 +46,12 @@ class ClockRate(unittest.TestCase):
             self.done.set()
             return
         for who in PARTICIPANTS:  # everybody done with the tick at once
-            self.reports.publish(TickReport(reporter=who, tick=msg.tick, kind=TickReport.UPDATE))
+            self.reports[who].publish(TickReport(reporter=who, tick=msg.tick, kind=TickReport.UPDATE))
 
     def test_rate_is_capped(self):
         rate = rospy.get_param("~max_rate_hz")
         for who in PARTICIPANTS:
-            self.reports.publish(TickReport(reporter=who, tick=0, kind=TickReport.READY))
+            self.reports[who].publish(TickReport(reporter=who, tick=0, kind=TickReport.READY))
         self.plan.publish(Plan(mission="two_agents", plan_id=0))
         self.assertTrue(self.done.wait(60), "only ticks %s arrived" % sorted(self.arrivals))
         span = self.arrivals[TICKS - 1] - self.arrivals[0]

@@ -19,12 +19,19 @@ class ClockBarrier(unittest.TestCase):
         self.cv = threading.Condition()
         rospy.Subscriber("tick", Tick, self.on_tick, queue_size=100)
         rospy.Subscriber("/clock", Clock, self.on_clock, queue_size=100)
-        self.reports = rospy.Publisher("tick_report", TickReport, queue_size=100)
-        self.plan = rospy.Publisher("plan", Plan, queue_size=1, latch=True)
+        # Each participant's reports go out from its stand-in node (test/scripts/stand_in.py): the
+        # clock takes a report only from its reporter's node, the plan only from the planner's.
+        self.reports = {who: rospy.Publisher("/stand_in/%s/tick_report" % who, TickReport, queue_size=100)
+                        for who in ("agent_0", "agent_1", "environment")}
+        self.plan = rospy.Publisher("/stand_in/planner/plan", Plan, queue_size=1, latch=True)
+        self.clock_reports = rospy.Subscriber("tick_report", TickReport, lambda msg: None)
         deadline = time.time() + 20
-        while self.reports.get_num_connections() < 1 and time.time() < deadline:
-            time.sleep(0.05)  # waiting for the clock node to connect (test set-up only)
-        self.assertGreater(self.reports.get_num_connections(), 0, "clock node did not subscribe")
+        while time.time() < deadline and not (all(p.get_num_connections() for p in self.reports.values())
+                                              and self.plan.get_num_connections()
+                                              and self.clock_reports.get_num_connections() >= 3):
+            time.sleep(0.05)  # waiting for the stand-ins and the clock to connect (test set-up only)
+        self.assertTrue(all(p.get_num_connections() for p in self.reports.values()), "a stand-in did not subscribe")
+        time.sleep(1.0)  # the clock's own links to the stand-ins (no way to ask it; set-up only)
 
     def on_tick(self, msg):
         with self.cv:
@@ -35,7 +42,8 @@ class ClockBarrier(unittest.TestCase):
         self.clock = msg.clock.to_sec()
 
     def report(self, who, tick, kind=TickReport.UPDATE, awaited=()):
-        self.reports.publish(TickReport(reporter=who, tick=tick, kind=kind, awaited=list(awaited)))
+        self.reports[who].publish(TickReport(reporter=who, tick=tick, kind=kind, awaited=list(awaited)))
+        time.sleep(0.05)  # through another node: keep the order the test means
 
     def wait_tick(self, n, timeout=10.0):
         with self.cv:

@@ -26,6 +26,13 @@ def race(n, call):
     return results
 
 
+def as_node(service, kind, name):
+    """A client of `service` that calls in the name of node `name`: rospy lets a client set its
+    caller id, so the test can stand in for every agent (and shows what the boundary cannot stop)."""
+    node = name + "_node" if name.startswith("agent_") else name  # an agent's node is <agent>_node
+    return rospy.ServiceProxy(service, kind, headers={"callerid": rospy.resolve_name(node)})
+
+
 class Locks(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
@@ -36,30 +43,49 @@ class Locks(unittest.TestCase):
     def test_task_lock_exclusive(self):
         for task in ("task_0", "task_1", "task_2"):
             def call(i):
-                return rospy.ServiceProxy("lock_task", LockTask)("agent_%d" % i, task, True)
+                return as_node("lock_task", LockTask, "agent_%d" % i)("agent_%d" % i, task, True)
             results = race(10, call)
             winners = [i for i, r in enumerate(results) if r.granted]
             self.assertEqual(len(winners), 1, "task %s: %s" % (task, winners))
             holder = "agent_%d" % winners[0]
             self.assertTrue(all(r.holder == holder for r in results))
-            lock = rospy.ServiceProxy("lock_task", LockTask)
             other = "agent_%d" % ((winners[0] + 1) % 10)
-            self.assertFalse(lock(other, task, False).granted)  # only the holder releases
-            self.assertTrue(lock(holder, task, False).granted)
-            self.assertTrue(lock(other, task, True).granted)
+            self.assertFalse(as_node("lock_task", LockTask, other)(other, task, False).granted)  # only the holder releases
+            self.assertTrue(as_node("lock_task", LockTask, holder)(holder, task, False).granted)
+            self.assertTrue(as_node("lock_task", LockTask, other)(other, task, True).granted)
 
     def test_planner_lock_exclusive(self):
         def call(i):
-            return rospy.ServiceProxy("lock_planner", LockPlanner)("agent_%d" % i, True)
+            return as_node("lock_planner", LockPlanner, "agent_%d" % i)("agent_%d" % i, True)
         results = race(10, call)
         winners = [i for i, r in enumerate(results) if r.granted]
         self.assertEqual(len(winners), 1, winners)
-        lock = rospy.ServiceProxy("lock_planner", LockPlanner)
         holder = "agent_%d" % winners[0]
-        self.assertFalse(lock("agent_x", True).granted)
-        self.assertEqual(lock("agent_x", True).holder, holder)
-        self.assertTrue(lock(holder, False).granted)
-        self.assertTrue(lock("agent_x", True).granted)
+        other = "agent_%d" % ((winners[0] + 1) % 10)
+        lock_other = as_node("lock_planner", LockPlanner, other)
+        self.assertFalse(lock_other(other, True).granted)
+        self.assertEqual(lock_other(other, True).holder, holder)
+        self.assertTrue(as_node("lock_planner", LockPlanner, holder)(holder, False).granted)
+        self.assertTrue(lock_other(other, True).granted)
+
+    def test_an_intruder_gets_no_lock(self):
+        # A name not in the mission, from its own node or from an agent's; an agent's name from
+        # another node; a task not in the mission. None is granted, none changes a lock.
+        calls = [
+            (as_node("lock_task", LockTask, "intruder"), ("intruder", "task_5", True)),
+            (as_node("lock_task", LockTask, "agent_3"), ("intruder", "task_5", True)),
+            (rospy.ServiceProxy("lock_task", LockTask), ("agent_3", "task_5", True)),  # from lock_tester
+            (as_node("lock_task", LockTask, "agent_3"), ("agent_3", "no_such_task", True)),
+        ]
+        for proxy, args in calls:
+            r = proxy(*args)
+            self.assertFalse(r.granted, args)
+            self.assertEqual(r.holder, "", args)
+        # task_5 is still free for a real agent.
+        self.assertTrue(as_node("lock_task", LockTask, "agent_4")("agent_4", "task_5", True).granted)
+        for proxy, args in [(as_node("lock_planner", LockPlanner, "intruder"), ("intruder", True)),
+                            (rospy.ServiceProxy("lock_planner", LockPlanner), ("agent_3", True))]:
+            self.assertFalse(proxy(*args).granted, args)
 
 
 if __name__ == "__main__":

@@ -1,8 +1,10 @@
 #!/usr/bin/python3
 """rostest: a link whose negotiation failed is made anew (glocal_ros/link_watch.h).
 
-This node plays every participant of the clock's barrier and refuses the clock's first
-requestTopic for tick_report, as a publisher's XML-RPC server refused or reset under load does.
+This node is the environment of the clock's barrier (launched with that name) and refuses the
+clock's first requestTopic for tick_report, as a publisher's XML-RPC server refused or reset under
+load does; it reports READY for itself and the agents as LEAVING (an environment may speak for
+agents that left), and the plan comes from a stand-in planner (test/scripts/stand_in.py).
 roscpp never retries such a link: without the link watch the clock would never hear a READY
 and tick 0 would never come.
 """
@@ -43,7 +45,7 @@ class Relink(unittest.TestCase):
 
         rospy.Subscriber("tick", Tick, on_tick, queue_size=10)
         reports = rospy.Publisher("tick_report", TickReport, queue_size=10)
-        plan = rospy.Publisher("plan", Plan, queue_size=1, latch=True)
+        plan = rospy.Publisher("/stand_in/planner/plan", Plan, queue_size=1, latch=True)
         plan.publish(Plan(mission="two_agents", plan_id=0))
         check_s = rospy.get_param("relink_check_s")
         # Two checks find the link missing, then the clock subscribes anew: within 3 check periods.
@@ -53,8 +55,9 @@ class Relink(unittest.TestCase):
         self.assertEqual(len(REFUSED), 1, "the clock never tried to link: the test did not exercise a failed negotiation")
         self.assertGreater(reports.get_num_connections(), 0,
                            "the clock never linked again after its negotiation failed")
-        for who in ("environment", "agent_0", "agent_1"):
-            reports.publish(TickReport(reporter=who, tick=0, kind=TickReport.READY))
+        reports.publish(TickReport(reporter="environment", tick=0, kind=TickReport.READY))
+        for who in ("agent_0", "agent_1"):
+            reports.publish(TickReport(reporter=who, tick=0, kind=TickReport.LEAVING))
         with cv:
             self.assertTrue(cv.wait_for(lambda: 0 in ticks, 10.0), "no tick 0 after every READY")
 

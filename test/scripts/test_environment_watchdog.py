@@ -32,7 +32,7 @@ def fake_agent(name, mission_path, marker_dir):
     from glocal_msgs.msg import AgentState, Heartbeat, Plan, TickReport, WorldState
     from glocal_msgs.srv import NotifyFailure
 
-    rospy.init_node(name + "_fake")
+    rospy.init_node(name + "_node")  # agent `name`'s node: the environment takes its state only from it
     mission = yaml.safe_load(open(mission_path))
     me = next(a for a in mission["agents"] if a["name"] == name)
     tasks = [t["name"] for t in mission["tasks"]]
@@ -63,7 +63,8 @@ def lock_answered(env, ns, timeout_s=3.0):
     from glocal_msgs.srv import LockTask
     rospy.init_node("watchdog_tester", anonymous=True, disable_signals=True)
     answer = []
-    proxy = rospy.ServiceProxy(ns + "/lock_task", LockTask)
+    # In agent_0's name, as agent_0's node calls it (the environment checks the caller).
+    proxy = rospy.ServiceProxy(ns + "/lock_task", LockTask, headers={"callerid": ns + "/agent_0_node"})
 
     def call():
         try:
@@ -90,6 +91,8 @@ class WatchdogOnItsOwnThread(unittest.TestCase):
                            # this test is about the stall watchdog
                            "environment/agent_timeout_s": 600.0})
             markers = tempfile.mkdtemp(prefix="glocal_watchdog_")
+            result = os.path.join(markers, "result.yaml")
+            params["environment/result_file"] = result  # a stall keeps what was finished, and why
             for key, value in params.items():
                 NodeParameters.proxy.setParam("/test", ns + "/" + key, value)
             fakes = [subprocess.Popen([sys.executable, __file__, "--fake", name, MISSION, markers, "__ns:=" + ns], env=env,
@@ -107,6 +110,8 @@ class WatchdogOnItsOwnThread(unittest.TestCase):
                 self.assertTrue(lock_answered(env, ns), "lock_task unanswered while an agent hangs in notify_failure")
                 out, _ = node.communicate(timeout=60)
                 code = node.returncode
+                with open(result) as f:
+                    recorded = f.read()
             finally:
                 if node.poll() is None:
                     node.kill()
@@ -119,6 +124,8 @@ class WatchdogOnItsOwnThread(unittest.TestCase):
             self.assertIn("every node connected", out, "the environment never saw the fakes' links")
             self.assertEqual(code, 3, out)
             self.assertIn("no progress for", out)
+            self.assertIn("\naborted: stalled at tick ", recorded)
+            self.assertIn("waiting for agent_", recorded)
             self.assertLess(time.time() - started, 30, "the watchdog took far longer than stall_timeout_s")
         finally:
             NodeParameters.tearDownClass()

@@ -41,6 +41,7 @@ TIMEOUT_S = 240
 PARAMS = "clock: {max_rate_hz: 50.0}\nenvironment: {stall_timeout_s: 20.0}\n"
 
 KILL, STOP = signal.SIGKILL, signal.SIGSTOP
+ENDINGS = ("relay", "roslaunch")  # whom: cases whose mission cannot complete
 # name: approach, injected failures, trigger, whom, signal.
 #   trigger: ("tick", N) | "help_request" | "allocation" | "replan_pending" | "environment_ready"
 #            (the environment's READY: every node connected, tick 0 not yet there)
@@ -61,6 +62,10 @@ CASES = {
     "two_crashes_at_once_planner": ("planner", 0, ("tick", 40), "two_busiest", KILL),
     "crash_on_top_of_injected_glocal": ("glocal", 2, ("tick", 60), "busiest", KILL),
     "crash_on_top_of_injected_planner": ("planner", 2, ("tick", 60), "busiest", KILL),
+    # Endings that cannot complete: the result keeps what was finished and names the cause; the
+    # agents roslaunch then stops are not recorded as crashes.
+    "relay_crash_ends_truthfully": ("glocal", 1, ("tick", 30), "relay", KILL),
+    "launch_interrupted_ends_truthfully": ("planner", 1, ("tick", 30), "roslaunch", signal.SIGINT),
     "message_loss_5_percent_glocal": ("glocal", 2, None, 0.05, None),
     "message_loss_10_percent_planner": ("planner", 2, None, 0.10, None),
 }
@@ -141,8 +146,13 @@ class Saboteur:
                     if pid is not None:
                         self.agent_pids[a.agent + "_node"] = pid
             if self.trigger[0] == "tick" and msg.tick >= self.trigger[1] and self.world is not None:
-                if self.whom == "planner":
-                    self.fire(["planner"], "tick %d" % msg.tick)
+                if self.whom in ("planner", "relay"):
+                    self.fire([self.whom], "tick %d" % msg.tick)
+                elif self.whom == "roslaunch":  # Ctrl-C: the signal to the whole process group
+                    if not self.done:
+                        self.done, self.kill_tick, self.note = True, msg.tick, "tick %d" % msg.tick
+                        self.victims.append("roslaunch")
+                        os.killpg(self.launch.proc.pid, signal.SIGINT)
                 else:
                     self.fire(self.busiest(2 if self.whom == "two_busiest" else 1), "tick %d" % msg.tick)
 
@@ -215,6 +225,10 @@ class Fault(unittest.TestCase):
             tail = out[-4000:]
             self.assertTrue(saboteur.done, "the case's moment never came\n" + tail)
             self.assertTrue(saboteur.victims, "nothing to signal\n" + tail)
+            if whom in ENDINGS:
+                self.assertTrue(os.path.exists(result_path), "no result file\n" + tail)
+                with open(result_path) as f:
+                    return self.ended_truthfully(yaml.safe_load(f), saboteur, tail)
             self.assertEqual(r.returncode, 0, "the run did not end by itself\n" + tail)
             self.assertTrue(os.path.exists(result_path), "no result file\n" + tail)
             with open(result_path) as f:
@@ -260,6 +274,20 @@ class Fault(unittest.TestCase):
         if whom == "requester":
             self.assertTrue(saboteur.open_at_death, "the negotiator had finished that negotiation when it died")
 
+
+    def ended_truthfully(self, res, saboteur, tail):
+        self.assertIn("shut down before the end", res.get("aborted", ""), tail)
+        if "relay" in saboteur.victims:
+            self.assertTrue(res["aborted"].startswith("the relay died; "), res["aborted"])
+        self.assertLess(res["tasks"]["completed"], res["tasks"]["total"])
+        real = [f for f in res["failures"] if f["cause"] != "injected"]
+        self.assertEqual(real, [], "agents stopped by the shutdown recorded as failed\n" + tail)
+        # Recorded up to the signal: the tick it was collecting then is at least the one seen.
+        collecting = int(re.search(r"while tick (\d+) was being collected", res["aborted"]).group(1))
+        self.assertGreaterEqual(collecting, saboteur.kill_tick, "the work up to the signal is missing")
+        print("\n%s: %s at %s; result kept %d of %d tasks, aborted: %s" % (
+            self.CASE, ", ".join(saboteur.victims), saboteur.note, res["tasks"]["completed"], res["tasks"]["total"],
+            res["aborted"]))
 
     def lossy_run(self, approach, failures, loss):
         with tempfile.TemporaryDirectory() as d:

@@ -14,6 +14,8 @@
 #include "glocal_agent/agent_messages.h"
 #include "glocal_ros/params.h"
 
+#include <limits>
+
 namespace glocal_agent {
 
 void AgentNode::loadParams(ros::NodeHandle& nh, ros::NodeHandle& nh_private) {
@@ -77,33 +79,16 @@ void AgentNode::advertise() {
     return nh_.subscribe("help_request", 256, &AgentNode::onHelpRequest, this, fast);
   });
   link_watch_->watch(reply_sub_, [this, fast] {
-    return nh_.subscribe<glocal_msgs::WillingnessReply>(
-        params_.agent + "/willingness_reply", 1024,
-        [this](const glocal_msgs::WillingnessReply::ConstPtr& msg) {
-          if (msg->requester != params_.agent || loss_->drop()) return;
-          negotiator_->replies().add(msg->request_id, Reply{msg->responder, msg->willingness, msg->utility});
-        },
-        ros::VoidConstPtr(), fast);
+    return nh_.subscribe(params_.agent + "/willingness_reply", 1024, &AgentNode::onReply, this, fast);
   });
   notify_srv_ = nh_.advertiseService(params_.agent + "/notify_failure", &AgentNode::onNotifyFailure, this);
   // Before tick 0 only: the environment lists the peers that died (latched `departures`); their
   // services will never all be up, so readiness must not wait for them.
-  link_watch_->watch(gone_sub_, [this] {
-    return nh_.subscribe<glocal_msgs::Departures>("departures", 4, [this](const glocal_msgs::Departures::ConstPtr& d) {
-      for (const auto& name : d->agents) {
-        if (!ready_ && name != params_.agent) gone_.insert(name);
-      }
-    });
-  });
-  assign_srv_ = nh_.advertiseService<glocal_msgs::AssignTask::Request, glocal_msgs::AssignTask::Response>(
-      params_.agent + "/assign_task", [this](auto& req, auto& res) {
-        res.accepted = session_->award(mission_.taskIndex(req.task));
-        return true;
-      });
+  link_watch_->watch(gone_sub_, [this] { return nh_.subscribe("departures", 4, &AgentNode::onDepartures, this); });
+  assign_srv_ = nh_.advertiseService(params_.agent + "/assign_task", &AgentNode::onAssignTask, this);
   // The mission is over: end now, while the environment ends, rather than when roslaunch stops
   // the agents ten at a time (0.6 s of a 10-agent launch's end, docs/design.md §13).
-  const boost::function<void(const glocal_msgs::MissionResult::ConstPtr&)> end = [](const auto&) { ros::shutdown(); };
-  result_sub_ = nh_.subscribe<glocal_msgs::MissionResult>("mission_result", 1, end);
+  result_sub_ = nh_.subscribe("mission_result", 1, &AgentNode::onResult, this);
 }
 
 // Liveness (docs/faults.md): heartbeats from the main spinner, so a hung process goes silent;
@@ -190,7 +175,20 @@ void AgentNode::publishState(const StateReport& state) {
 
 void AgentNode::negotiate(NegotiationJob job) { worker_->push(std::move(job)); }
 
-void AgentNode::onPlan(const glocal_msgs::Plan& msg) {
+bool AgentNode::from(const std::string& caller, const std::string& node, const char* what) {
+  if (senders_.is(caller, node)) return true;
+  GLOCAL_REFUSED("%s: refused %s from %s (only %s sends it)", params_.agent.c_str(), what, caller.c_str(),
+                 node.c_str());
+  return false;
+}
+
+void AgentNode::onTick(const ros::MessageEvent<const glocal_msgs::Tick>& event) {
+  if (from(event.getPublisherName(), "clock", "a tick")) session_->tick(event.getMessage()->tick);
+}
+
+void AgentNode::onPlan(const ros::MessageEvent<const glocal_msgs::Plan>& event) {
+  if (!from(event.getPublisherName(), "planner", "a plan")) return;
+  const glocal_msgs::Plan& msg = *event.getMessage();
   try {
     session_->plan(planFromMsg(mission_, self_, msg));
   } catch (const std::exception& e) {
@@ -201,28 +199,65 @@ void AgentNode::onPlan(const glocal_msgs::Plan& msg) {
   plan_seen_ = true;
 }
 
-void AgentNode::onWorld(const glocal_msgs::WorldState& msg) {
+void AgentNode::onWorld(const ros::MessageEvent<const glocal_msgs::WorldState>& event) {
+  if (!from(event.getPublisherName(), "environment", "a world state")) return;
+  const glocal_msgs::WorldState& msg = *event.getMessage();
   if (session_->left() || loss_->drop()) return;
   if (static_cast<long long>(msg.tick) <= session_->lastWorldTick()) return;  // sent again (message loss)
   try {
     session_->world(worldFromMsg(mission_, msg));
   } catch (const std::exception& e) {
-    ROS_ERROR("%s: ignoring world state %u: %s", params_.agent.c_str(), msg.tick, e.what());
+    GLOCAL_REFUSED("%s: ignoring world state %u: %s", params_.agent.c_str(), msg.tick, e.what());
   }
 }
 
-bool AgentNode::onNotifyFailure(glocal_msgs::NotifyFailure::Request& req, glocal_msgs::NotifyFailure::Response& res) {
+void AgentNode::onDepartures(const ros::MessageEvent<const glocal_msgs::Departures>& event) {
+  if (!from(event.getPublisherName(), "environment", "departures")) return;
+  for (const auto& name : event.getMessage()->agents) {
+    if (!ready_ && name != params_.agent && mission_.agentIndex(name) >= 0) gone_.insert(name);
+  }
+}
+
+void AgentNode::onResult(const ros::MessageEvent<const glocal_msgs::MissionResult>& event) {
+  // The mission is over: end now, while the environment ends, rather than when roslaunch stops
+  // the agents ten at a time (0.6 s of a 10-agent launch's end, docs/design.md §13).
+  if (from(event.getPublisherName(), "environment", "the mission result")) ros::shutdown();
+}
+
+bool AgentNode::onNotifyFailure(
+    ros::ServiceEvent<glocal_msgs::NotifyFailure::Request, glocal_msgs::NotifyFailure::Response>& event) {
+  auto& res = event.getResponse();
+  res.ack = false;
+  if (!from(event.getCallerName(), "environment", "notify_failure")) return true;
   std::string error;
-  const std::optional<Notice> notice = noticeFromRequest(mission_, req, error);
+  const std::optional<Notice> notice = noticeFromRequest(mission_, event.getRequest(), error);
   if (!notice) ROS_ERROR("%s: %s", params_.agent.c_str(), error.c_str());
   res.ack = notice && session_->notice(*notice);
   return true;
 }
 
-void AgentNode::onHelpRequest(const glocal_msgs::HelpRequest& request) {
+bool AgentNode::onAssignTask(
+    ros::ServiceEvent<glocal_msgs::AssignTask::Request, glocal_msgs::AssignTask::Response>& event) {
+  const auto& req = event.getRequest();
+  auto& res = event.getResponse();
+  res.accepted = false;
+  if (mission_.agentIndex(req.negotiator) < 0 ||
+      !from(event.getCallerName(), req.negotiator + glocal_ros::Senders::kAgentNodeSuffix, "assign_task"))
+    return true;
+  res.accepted = session_->award(mission_.taskIndex(req.task));
+  return true;
+}
+
+void AgentNode::onHelpRequest(const ros::MessageEvent<const glocal_msgs::HelpRequest>& event) {
+  if (!from(event.getPublisherName(), "relay", "a help request")) return;
+  const glocal_msgs::HelpRequest& request = *event.getMessage();
   if (request.requester == params_.agent || session_->left() || loss_->drop()) return;
   const int task = mission_.taskIndex(request.task);
-  if (task < 0) return;
+  if (task < 0 || mission_.agentIndex(request.requester) < 0) {
+    GLOCAL_REFUSED("%s: refused a help request of '%s' for '%s'", params_.agent.c_str(), request.requester.c_str(),
+                   request.task.c_str());
+    return;
+  }
   const std::optional<Reply> reply = session_->replyTo(task);
   if (!reply) return;
   glocal_msgs::WillingnessReply msg;
@@ -234,6 +269,21 @@ void AgentNode::onHelpRequest(const glocal_msgs::HelpRequest& request) {
   msg.utility = reply->utility;
   msg.tick = request.tick;
   reply_pub_.publish(msg);
+}
+
+void AgentNode::onReply(const ros::MessageEvent<const glocal_msgs::WillingnessReply>& event) {
+  if (!from(event.getPublisherName(), "relay", "a willingness reply")) return;
+  const glocal_msgs::WillingnessReply& msg = *event.getMessage();
+  if (msg.requester != params_.agent || loss_->drop()) return;
+  const bool valid = mission_.agentIndex(msg.responder) >= 0 && msg.responder != params_.agent &&
+                     glocal_ros::finiteIn(msg.willingness, -1.0, 1.0) &&
+                     glocal_ros::finiteIn(msg.utility, 0.0, std::numeric_limits<double>::max());
+  if (!valid) {
+    GLOCAL_REFUSED("%s: refused a reply of '%s' (willingness %g, utility %g)", params_.agent.c_str(),
+                   msg.responder.c_str(), msg.willingness, msg.utility);
+    return;
+  }
+  negotiator_->replies().add(msg.request_id, Reply{msg.responder, msg.willingness, msg.utility});
 }
 
 }  // namespace glocal_agent

@@ -22,6 +22,7 @@ ClockNode::ClockNode(ros::NodeHandle& nh, ros::NodeHandle& nh_private) : nh_(nh)
   const glocal::Mission mission = glocal_ros::loadMissionParam(nh);
   std::vector<std::string> agents;
   for (const auto& a : mission.agents) agents.push_back(a.name);
+  agents_.insert(agents.begin(), agents.end());
   barrier_ = std::make_unique<TickBarrier>(kEnvironment, agents, c.clock_observers);
 
   tick_pub_ = nh_.advertise<glocal_msgs::Tick>("tick", 1, /*latch=*/true);
@@ -53,13 +54,30 @@ ClockNode::ClockNode(ros::NodeHandle& nh, ros::NodeHandle& nh_private) : nh_(nh)
            agents.size() + 1, c.clock_observers.size(), params_.tick_s, params_.max_rate_hz);
 }
 
-void ClockNode::onPlan(const glocal_msgs::Plan& plan) {
+void ClockNode::onPlan(const ros::MessageEvent<const glocal_msgs::Plan>& event) {
+  if (!senders_.is(event.getPublisherName(), "planner")) {
+    GLOCAL_REFUSED("clock: refused a plan from %s", event.getPublisherName().c_str());
+    return;
+  }
+  const glocal_msgs::Plan& plan = *event.getMessage();
   if (plan.plan_id != 0 || plan_received_) return;
   plan_received_ = true;
   maybeStart();
 }
 
-void ClockNode::onReport(const glocal_msgs::TickReport& report) {
+// A report is its reporter's own, or the environment's about an agent that left (it speaks for
+// the dead and the hung): nobody else may move the barrier.
+void ClockNode::onReport(const ros::MessageEvent<const glocal_msgs::TickReport>& event) {
+  const glocal_msgs::TickReport& report = *event.getMessage();
+  const std::string& from = event.getPublisherName();
+  // Agents report from <agent>_node; the environment and observers under their node names.
+  const bool own =
+      agents_.count(report.reporter) ? senders_.isAgent(from, report.reporter) : senders_.is(from, report.reporter);
+  const bool for_the_departed = senders_.is(from, kEnvironment) && report.kind == glocal_msgs::TickReport::LEAVING;
+  if (!own && !for_the_departed) {
+    GLOCAL_REFUSED("clock: refused a report of '%s' from %s", report.reporter.c_str(), from.c_str());
+    return;
+  }
   if (report.kind == glocal_msgs::TickReport::READY) {
     if (barrier_->ready(report.reporter) == TickBarrier::Result::Complete) {
       all_ready_ = true;

@@ -1,5 +1,7 @@
 #include "glocal_core/mission_io.h"
 
+#include "glocal_core/atomic_file.h"
+
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
@@ -290,10 +292,11 @@ std::string missionToYaml(const Mission& m) {
 }
 
 void saveMission(const Mission& mission, const std::string& path) {
-  std::ofstream out(path);
-  if (!out) throw MissionError(path, "(file)", path, "cannot write mission file");
-  out << missionToYaml(mission);
-  if (!out) throw MissionError(path, "(file)", path, "write failed");
+  try {
+    writeFileAtomically(path, missionToYaml(mission));
+  } catch (const std::runtime_error& e) {
+    throw MissionError(path, "(file)", path, std::string("cannot write mission file: ") + e.what());
+  }
 }
 
 Mission loadMissionOrTsplib(const std::string& path, int tsp_agents) {

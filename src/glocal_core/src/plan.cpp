@@ -1,5 +1,7 @@
 #include "glocal_core/plan.h"
 
+#include "glocal_core/atomic_file.h"
+
 #include <yaml-cpp/yaml.h>
 
 #include <fstream>
@@ -61,10 +63,11 @@ std::string planToYaml(const Mission& mission, const Plan& plan) {
 }
 
 void savePlan(const Mission& mission, const Plan& plan, const std::string& path) {
-  std::ofstream out(path);
-  if (!out) throw MissionError(path, "(file)", path, "cannot write plan file");
-  out << planToYaml(mission, plan);
-  if (!out) throw MissionError(path, "(file)", path, "write failed");
+  try {
+    writeFileAtomically(path, planToYaml(mission, plan));
+  } catch (const std::runtime_error& e) {
+    throw MissionError(path, "(file)", path, std::string("cannot write plan file: ") + e.what());
+  }
 }
 
 Plan loadPlan(const Mission& mission, const std::string& path) {

@@ -1,5 +1,7 @@
 #include "glocal_core/run_config.h"
 
+#include "glocal_core/atomic_file.h"
+
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
@@ -141,6 +143,11 @@ void validateEnvironment(const RunConfig& c, std::size_t agent_count) {
   }
   if (!(c.agent_timeout_s > 0 && std::isfinite(c.agent_timeout_s))) {
     bad("environment/agent_timeout_s", num(c.agent_timeout_s), "must be > 0 seconds");
+  }
+  // Found before the mission starts, not when its result is due.
+  if (!c.result_file.empty()) {
+    const std::string why = unwritableReason(c.result_file);
+    if (!why.empty()) bad("environment/result_file", c.result_file, "cannot be written: " + why);
   }
 }
 

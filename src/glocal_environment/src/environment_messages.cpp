@@ -16,6 +16,9 @@ AgentReport reportFromMsg(const glocal::Mission& mission, const glocal_msgs::Age
   r.allocated = glocal_ros::taskIndices(mission, msg.allocated_tasks, "agent_state " + msg.agent);
   r.completed_now = glocal_ros::taskIndices(mission, msg.completed_now, "agent_state " + msg.agent);
   r.current_task = msg.current_task.empty() ? -1 : mission.taskIndex(msg.current_task);
+  if (!msg.current_task.empty() && r.current_task < 0) {
+    throw std::invalid_argument("agent_state " + msg.agent + ": unknown current_task '" + msg.current_task + "'");
+  }
   r.work_done_s = msg.work_done_s;
   return r;
 }

@@ -7,6 +7,8 @@
 #include <glocal_msgs/TickReport.h>
 
 #include "glocal_environment/environment_messages.h"
+#include "glocal_ros/master_state.h"
+#include "glocal_ros/node_main.h"
 #include "glocal_ros/params.h"
 #include "glocal_ros/service_call.h"
 
@@ -36,6 +38,7 @@ EnvironmentNode::EnvironmentNode(ros::NodeHandle& nh, ros::NodeHandle& nh_privat
   loss_ = std::make_unique<glocal::MessageLoss>(params_.message_loss, seed_, 0);
   advertise();
   startWatchdog();
+  signal_timer_ = nh_.createWallTimer(ros::WallDuration(0.02), &EnvironmentNode::checkSignal, this);
   // Nobody reports the next tick before its world state is out, so the notifier is always done
   // with tick t before tick t + 1 can close: announcements never overlap.
   notifier_ = std::make_unique<glocal::WorkQueue<TickOutcome>>([this](TickOutcome& out) { announce(out); });
@@ -85,12 +88,7 @@ void EnvironmentNode::startWatchdog() {
   link_watch_->watch(heartbeat_sub_, [this, n, fast] {
     ros::NodeHandle on_watchdog(nh_);
     on_watchdog.setCallbackQueue(&watchdog_queue_);
-    return on_watchdog.subscribe<glocal_msgs::Heartbeat>(
-        "heartbeat", n * 4,
-        [this](const glocal_msgs::Heartbeat::ConstPtr& beat) {
-          liveness_->heartbeat(mission_.agentIndex(beat->agent), now_s());
-        },
-        ros::VoidConstPtr(), fast);
+    return on_watchdog.subscribe("heartbeat", n * 4, &EnvironmentNode::onHeartbeat, this, fast);
   });
   liveness_timer_ = watch.createWallTimer(ros::WallDuration(0.1), &EnvironmentNode::checkLiveness, this);
   watchdog_spinner_ = std::make_unique<ros::AsyncSpinner>(1, &watchdog_queue_);
@@ -174,24 +172,67 @@ void EnvironmentNode::watchdog(const ros::WallTimerEvent&) {
   const std::optional<Stall> stall = session_->stalled(now_s(), waiting_for_planner_only_);
   if (!stall) return;
   std::string waiting;
-  for (int a : stall->missing) waiting += " " + mission_.agents[a].name;
-  ROS_FATAL("environment: no progress for %.0f s at tick %u (states missing from:%s%s); giving up", stall->idle_s,
-            stall->tick, waiting.empty() ? " none" : waiting.c_str(), stall->ready ? "" : "; not all nodes connected");
+  for (int a : stall->missing) waiting += (waiting.empty() ? "" : ", ") + mission_.agents[a].name;
+  ROS_FATAL("environment: no progress for %.0f s at tick %u (states missing from: %s%s); giving up", stall->idle_s,
+            stall->tick, waiting.empty() ? "none" : waiting.c_str(), stall->ready ? "" : "; not all nodes connected");
   exit_code_ = 3;
-  session_->stop();
+  // What was finished is kept: the result so far, with the cause.
+  const std::string why = !stall->ready ? "stalled before the start: not all nodes connected"
+                          : waiting.empty()
+                              ? "stalled at tick " + std::to_string(stall->tick)
+                              : "stalled at tick " + std::to_string(stall->tick) + " waiting for " + waiting;
+  if (const auto result = session_->finishEarly((ros::WallTime::now() - started_).toSec(), why)) record(*result);
   ros::shutdown();
 }
 
-void EnvironmentNode::onAgentState(const glocal_msgs::AgentState& msg) {
+void EnvironmentNode::checkSignal(const ros::WallTimerEvent&) {
+  if (!glocal_ros::signalled()) return;
+  signal_timer_.stop();
+  onShutdown();
+  ros::shutdown();
+}
+
+std::string EnvironmentNode::shutdownCause() {
+  std::string gone;
+  for (const char* role : {"relay", "clock"}) {
+    if (!glocal_ros::nodeAnswers(nh_.resolveName(role))) gone += (gone.empty() ? "" : " and the ") + std::string(role);
+  }
+  return gone.empty() ? "" : "the " + gone + " died; ";
+}
+
+void EnvironmentNode::onShutdown() {
+  // Shut down (roslaunch, a signal) before the mission ended: the result so far, with the cause.
+  if (session_->finished()) return;
+  const std::string cause = ros::ok() ? shutdownCause() : "";
+  const std::string why = cause + "shut down before the end, while tick " +
+                          std::to_string(session_->referee().collectingTick()) + " was being collected";
+  const auto result = session_->finishEarly((ros::WallTime::now() - started_).toSec(), why);
+  if (!result) return;
+  exit_code_ = kShutDownExit;
+  record(*result);
+}
+
+void EnvironmentNode::onAgentState(const ros::MessageEvent<const glocal_msgs::AgentState>& event) {
+  const glocal_msgs::AgentState& msg = *event.getMessage();
   if (session_->finished() || loss_->drop()) return;
+  if (!senders_.isAgent(event.getPublisherName(), msg.agent)) {
+    GLOCAL_REFUSED("environment: refused agent_state about '%s' from %s", msg.agent.c_str(),
+                   event.getPublisherName().c_str());
+    return;
+  }
   try {
     if (session_->acceptReport(reportFromMsg(mission_, msg))) tryProcess();
   } catch (const std::exception& e) {
-    ROS_ERROR("environment: %s", e.what());
+    GLOCAL_REFUSED("environment: refused %s", e.what());
   }
 }
 
-void EnvironmentNode::onPlan(const glocal_msgs::Plan& plan) {
+void EnvironmentNode::onPlan(const ros::MessageEvent<const glocal_msgs::Plan>& event) {
+  if (!senders_.is(event.getPublisherName(), "planner")) {
+    GLOCAL_REFUSED("environment: refused a plan from %s", event.getPublisherName().c_str());
+    return;
+  }
+  const glocal_msgs::Plan& plan = *event.getMessage();
   if (session_->planArrived(plan.plan_id, plan.requested_tick, plan.effective_tick)) tryProcess();
 }
 
@@ -223,14 +264,29 @@ void EnvironmentNode::publishWorld(std::uint32_t t) {
   if (loss_->enabled()) last_world_ = w;
 }
 
-bool EnvironmentNode::onLockTask(glocal_msgs::LockTask::Request& req, glocal_msgs::LockTask::Response& res) {
+bool EnvironmentNode::onLockTask(
+    ros::ServiceEvent<glocal_msgs::LockTask::Request, glocal_msgs::LockTask::Response>& event) {
+  const auto& req = event.getRequest();
+  auto& res = event.getResponse();
+  if (!senders_.isAgent(event.getCallerName(), req.agent)) {
+    GLOCAL_REFUSED("environment: refused lock_task for '%s' from %s", req.agent.c_str(), event.getCallerName().c_str());
+    return true;  // not granted
+  }
   const LockResult r = session_->lockTask(req.agent, req.task, req.acquire);
   res.granted = r.granted;
   res.holder = r.holder;
   return true;
 }
 
-bool EnvironmentNode::onLockPlanner(glocal_msgs::LockPlanner::Request& req, glocal_msgs::LockPlanner::Response& res) {
+bool EnvironmentNode::onLockPlanner(
+    ros::ServiceEvent<glocal_msgs::LockPlanner::Request, glocal_msgs::LockPlanner::Response>& event) {
+  const auto& req = event.getRequest();
+  auto& res = event.getResponse();
+  if (!senders_.isAgent(event.getCallerName(), req.agent)) {
+    GLOCAL_REFUSED("environment: refused lock_planner for '%s' from %s", req.agent.c_str(),
+                   event.getCallerName().c_str());
+    return true;  // not granted
+  }
   const EnvironmentSession::PlannerLock r = session_->lockPlanner(req.agent, req.acquire);
   res.granted = r.result.granted;
   res.holder = r.result.holder;
@@ -242,23 +298,7 @@ void EnvironmentNode::finish() {
   // The mission is over: the session takes no input from now on, the watchdog returns at once.
   const std::optional<MissionResult> result = session_->finish((ros::WallTime::now() - started_).toSec());
   if (!result) return;
-  const WorldBook& world = session_->referee().world();
-  // Failures that never got injected because the mission ended first are simply absent.
-  if (!params_.result_file.empty()) {
-    try {
-      writeResult(params_.result_file, resultToYaml(mission_, world, *result));
-    } catch (const std::exception& e) {
-      ROS_FATAL("environment: %s", e.what());
-      exit_code_ = 1;
-    }
-  }
-  result_pub_.publish(resultToMsg(mission_, world, *result));
-  ROS_INFO(
-      "environment: mission %s complete: makespan %u ticks, %zu/%zu tasks, %zu executions, %zu failures "
-      "(planner %d, agents %d), wall %.2f s%s%s",
-      mission_.name.c_str(), result->makespan_ticks, world.completedCount(), mission_.tasks.size(), world.executions(),
-      result->failures.size(), result->replans_planner, result->replans_agents, result->wall_time_s,
-      params_.result_file.empty() ? "" : ", result ", params_.result_file.c_str());
+  record(*result);
   if (loss_->enabled()) {
     ROS_INFO("environment: message loss dropped %lu of %lu agent states", static_cast<unsigned long>(loss_->dropped()),
              static_cast<unsigned long>(loss_->seen()));
@@ -266,8 +306,32 @@ void EnvironmentNode::finish() {
   // Give latched subscribers a moment to receive the result, then end the launch (required node).
   // A connected subscriber has it once publish() returns (written to its socket at once); the
   // moment is for one still connecting.
-  shutdown_timer_ = nh_.createWallTimer(ros::WallDuration(0.1), [](const ros::WallTimerEvent&) { ros::shutdown(); },
-                                        /*oneshot=*/true);
+  shutdown_timer_ = nh_.createWallTimer(
+      ros::WallDuration(0.1), [](const ros::WallTimerEvent&) { ros::shutdown(); },
+      /*oneshot=*/true);
+}
+
+// The result file (atomically: glocal_environment/mission_result.h), the latched result message
+// while ROS still runs, and the summary line.
+void EnvironmentNode::record(const MissionResult& result) {
+  const WorldBook& world = session_->referee().world();
+  // Failures that never got injected because the mission ended first are simply absent.
+  if (!params_.result_file.empty()) {
+    try {
+      writeResult(params_.result_file, resultToYaml(mission_, world, result));
+    } catch (const std::exception& e) {
+      ROS_FATAL("environment: %s", e.what());
+      exit_code_ = 1;
+    }
+  }
+  if (ros::ok()) result_pub_.publish(resultToMsg(mission_, world, result));
+  ROS_INFO(
+      "environment: mission %s %s: makespan %u ticks, %zu/%zu tasks, %zu executions, %zu failures "
+      "(planner %d, agents %d), wall %.2f s%s%s",
+      mission_.name.c_str(), result.aborted.empty() ? "complete" : "ended early", result.makespan_ticks,
+      world.completedCount(), mission_.tasks.size(), world.executions(), result.failures.size(), result.replans_planner,
+      result.replans_agents, result.wall_time_s, params_.result_file.empty() ? "" : ", result ",
+      params_.result_file.c_str());
 }
 
 }  // namespace glocal_environment

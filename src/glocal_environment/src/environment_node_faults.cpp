@@ -9,14 +9,25 @@
 #include "glocal_environment/environment_messages.h"
 #include "glocal_environment/environment_node.h"
 #include "glocal_environment/orphaned_replan.h"
+#include "glocal_ros/node_main.h"
 #include "glocal_ros/service_call.h"
 
 namespace glocal_environment {
 
+void EnvironmentNode::onHeartbeat(const ros::MessageEvent<const glocal_msgs::Heartbeat>& event) {
+  const std::string& agent = event.getMessage()->agent;
+  if (!senders_.isAgent(event.getPublisherName(), agent)) {
+    GLOCAL_REFUSED("environment: refused a heartbeat of '%s' from %s", agent.c_str(), event.getPublisherName().c_str());
+    return;
+  }
+  liveness_->heartbeat(mission_.agentIndex(agent), ros::WallTime::now().toSec());
+}
+
 // Watchdog thread, every 0.1 s: keep every liveness link busy (a write to a dead peer is what
 // drops the link), then look for agents whose link dropped or who went silent.
 void EnvironmentNode::checkLiveness(const ros::WallTimerEvent&) {
-  if (session_->finished()) return;
+  // A link dropping in a shutdown is no crash.
+  if (session_->finished() || !ros::ok() || glocal_ros::signalled()) return;
   glocal_msgs::Heartbeat ping;
   ping.agent = kEnvironment;
   const std::vector<bool> out = session_->brokenAgents();
@@ -27,7 +38,9 @@ void EnvironmentNode::checkLiveness(const ros::WallTimerEvent&) {
     linked[a] = liveness_pub_[a].getNumSubscribers() > 0;
   }
   const auto failed = liveness_->check(linked, out, session_->ready(), ros::WallTime::now().toSec());
-  for (const LivenessMonitor::Verdict& f : failed) declareFailed(f.agent, f.cause, f.why);
+  for (const LivenessMonitor::Verdict& f : failed) {
+    if (ros::ok() && !glocal_ros::signalled()) declareFailed(f.agent, f.cause, f.why);
+  }
 }
 
 void EnvironmentNode::declareFailed(int agent, FailureCause cause, const std::string& why) {

@@ -1,6 +1,7 @@
 #include "glocal_environment/environment_session.h"
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 
 namespace glocal_environment {
@@ -9,7 +10,26 @@ EnvironmentSession::EnvironmentSession(const glocal::Mission& mission, const glo
                                        std::uint64_t seed, double now_s)
     : mission_(mission), config_(config), referee_(mission, config, seed), last_progress_s_(now_s) {}
 
+namespace {
+bool validTask(const glocal::Mission& m, int task) { return task >= 0 && task < static_cast<int>(m.tasks.size()); }
+}  // namespace
+
+bool EnvironmentSession::validReport(const AgentReport& r) const {
+  const auto finite = [](double v) { return std::isfinite(v); };
+  if (r.agent < 0 || r.agent >= static_cast<int>(mission_.agents.size())) return false;
+  if (!finite(r.position.x) || !finite(r.position.y) || !finite(r.work_done_s) || r.work_done_s < 0.0) return false;
+  if (r.mode > kMaxMode || (r.current_task != -1 && !validTask(mission_, r.current_task))) return false;
+  for (int t : r.allocated) {
+    if (!validTask(mission_, t)) return false;
+  }
+  for (int t : r.completed_now) {
+    if (!validTask(mission_, t)) return false;
+  }
+  return true;
+}
+
 bool EnvironmentSession::acceptReport(AgentReport report) {
+  if (!validReport(report)) return false;
   std::lock_guard<std::mutex> lock(mutex_);
   return !finished_ && referee_.acceptReport(std::move(report));
 }
@@ -27,14 +47,21 @@ bool EnvironmentSession::planArrived(std::uint64_t plan_id, std::uint32_t reques
   return arrived;
 }
 
+bool EnvironmentSession::mayLock(const std::string& agent) const {
+  const int a = mission_.agentIndex(agent);
+  return a >= 0 && !referee_.world().broken(a);
+}
+
 LockResult EnvironmentSession::lockTask(const std::string& agent, const std::string& task, bool acquire) {
   std::lock_guard<std::mutex> lock(mutex_);
+  if (finished_ || !mayLock(agent) || mission_.taskIndex(task) < 0) return LockResult{false, ""};  // refused
   return referee_.lockTask(agent, task, acquire);
 }
 
 EnvironmentSession::PlannerLock EnvironmentSession::lockPlanner(const std::string& agent, bool acquire) {
   std::lock_guard<std::mutex> lock(mutex_);
   PlannerLock out;
+  if (finished_ || !mayLock(agent)) return out;  // refused: not granted, nothing changes
   const bool was_pending = referee_.replanPending();
   out.result = referee_.lockPlanner(agent, acquire);
   out.started_replan = acquire && !was_pending && referee_.replanPending();
@@ -169,6 +196,26 @@ std::optional<MissionResult> EnvironmentSession::finish(double wall_time_s) {
   }
   plan_cv_.notify_all();
   return result;
+}
+
+std::optional<MissionResult> EnvironmentSession::finishEarly(double wall_time_s, const std::string& why) {
+  std::optional<MissionResult> result;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (finished_) return std::nullopt;
+    finished_ = true;
+    result = referee_.result();
+    result->wall_time_s = wall_time_s;
+    result->aborted = why;
+    result->makespan_ticks = referee_.world().makespanTicks();
+  }
+  plan_cv_.notify_all();
+  return result;
+}
+
+std::uint32_t EnvironmentSession::lastClosedTick() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return referee_.lastClosedTick();
 }
 
 void EnvironmentSession::stop() {

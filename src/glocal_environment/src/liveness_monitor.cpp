@@ -5,7 +5,7 @@
 namespace glocal_environment {
 
 LivenessMonitor::LivenessMonitor(std::size_t agents, double timeout_s, double now_s)
-    : timeout_s_(timeout_s), was_linked_(agents, false), last_heartbeat_s_(agents, now_s) {}
+    : timeout_s_(timeout_s), was_linked_(agents, false), down_checks_(agents, 0), last_heartbeat_s_(agents, now_s) {}
 
 void LivenessMonitor::heartbeat(int agent, double now_s) {
   std::lock_guard<std::mutex> lock(mutex_);
@@ -25,9 +25,10 @@ std::vector<LivenessMonitor::Verdict> LivenessMonitor::check(const std::vector<b
     if (out[a]) continue;
     const bool was_linked = was_linked_[a];
     was_linked_[a] = was_linked || linked[a];
+    down_checks_[a] = was_linked && !linked[a] ? down_checks_[a] + 1 : 0;
     if (!judging) continue;  // before the start nobody is judged: the launch is still coming up
     const double silent = now_s - last_heartbeat_s_[a];
-    if (was_linked && !linked[a]) {
+    if (down_checks_[a] >= kDropChecks) {
       failed.push_back({static_cast<int>(a), FailureCause::Crash, "its connection dropped"});
     } else if (silent > timeout_s_) {
       char text[96];

@@ -1,5 +1,7 @@
 #include "glocal_environment/mission_result.h"
 
+#include "glocal_core/atomic_file.h"
+
 #include <yaml-cpp/yaml.h>
 
 #include <cstdio>
@@ -81,15 +83,6 @@ std::string resultToYaml(const glocal::Mission& mission, const WorldBook& world,
   return std::string(out.c_str()) + "\n";
 }
 
-void writeResult(const std::string& path, const std::string& yaml) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp);
-    if (!out) throw std::runtime_error("cannot write result file " + tmp);
-    out << yaml;
-    if (!out) throw std::runtime_error("write failed: " + tmp);
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) throw std::runtime_error("cannot rename " + tmp + " to " + path);
-}
+void writeResult(const std::string& path, const std::string& yaml) { glocal::writeFileAtomically(path, yaml); }
 
 }  // namespace glocal_environment

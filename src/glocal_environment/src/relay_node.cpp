@@ -35,9 +35,25 @@ RelayNode::RelayNode(ros::NodeHandle& nh, ros::NodeHandle& nh_private) : nh_(nh)
   ROS_INFO("relay: help requests and willingness replies of %zu agents", n);
 }
 
-void RelayNode::onHelpRequest(const glocal_msgs::HelpRequest::ConstPtr& request) { help_out_.publish(request); }
+// Relayed only when written by the agent it names: the agents take requests and replies from the
+// relay alone, so the relay checks who wrote them (glocal_ros/senders.h).
+void RelayNode::onHelpRequest(const ros::MessageEvent<const glocal_msgs::HelpRequest>& event) {
+  const auto& request = event.getMessage();
+  if (!reply_to_.count(request->requester) || !senders_.isAgent(event.getPublisherName(), request->requester)) {
+    GLOCAL_REFUSED("relay: refused a help request of '%s' from %s", request->requester.c_str(),
+                   event.getPublisherName().c_str());
+    return;
+  }
+  help_out_.publish(request);
+}
 
-void RelayNode::onReply(const glocal_msgs::WillingnessReply::ConstPtr& reply) {
+void RelayNode::onReply(const ros::MessageEvent<const glocal_msgs::WillingnessReply>& event) {
+  const auto& reply = event.getMessage();
+  if (!reply_to_.count(reply->responder) || !senders_.isAgent(event.getPublisherName(), reply->responder)) {
+    GLOCAL_REFUSED("relay: refused a reply of '%s' from %s", reply->responder.c_str(),
+                   event.getPublisherName().c_str());
+    return;
+  }
   const auto to = reply_to_.find(reply->requester);
   if (to == reply_to_.end()) {
     if (drop_log_.due()) {

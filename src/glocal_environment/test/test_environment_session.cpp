@@ -4,6 +4,8 @@
 // failure). Times are made-up seconds: the session never reads a clock.
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include "glocal_environment/environment_session.h"
 #include "glocal_environment/orphaned_replan.h"
 #include "referee_fixtures.h"
@@ -172,4 +174,50 @@ TEST(OrphanedReplan, AServedReplanLeavesTheMissionAlone) {
   OrphanedReplan follower(s, [&](std::uint32_t tick) { return s.planArrived(1, tick, 14); });
   EXPECT_FALSE(follower.follow(9, glocal::ReplanRetryPolicy{2, 0.001, 5.0}));
   EXPECT_FALSE(s.abortUnservedReplan(9));  // served: nothing to abort
+}
+
+TEST(EnvironmentSessionBoundary, ALockInAnUnknownOrDeadNameOrForAnUnknownTaskIsRefusedAndChangesNothing) {
+  const auto m = mission();
+  EnvironmentSession s(m, config(0), 1, 0.0);
+  for (std::uint32_t t = 0; t <= 9; ++t) closeWith(s, before(t));
+  for (const auto& [agent, task] :
+       std::vector<std::pair<std::string, std::string>>{{"intruder", "t3"}, {"", "t3"}, {"a0", "no_such_task"}}) {
+    const LockResult r = s.lockTask(agent, task, true);
+    EXPECT_FALSE(r.granted) << agent << " " << task;
+    EXPECT_EQ(r.holder, "") << agent << " " << task;
+  }
+  EXPECT_TRUE(s.lockTask("a2", "t3", true).granted);  // t3 stayed free
+  const auto intruder = s.lockPlanner("intruder", true);
+  EXPECT_FALSE(intruder.result.granted);
+  EXPECT_FALSE(intruder.started_replan);
+  EXPECT_FALSE(s.referee().replanPending());
+  ASSERT_TRUE(s.agentLeft(0, FailureCause::Crash));
+  EXPECT_FALSE(s.lockPlanner("a0", true).result.granted);  // out of the mission
+  EXPECT_FALSE(s.lockTask("a0", "t1", true).granted);
+  const auto real = s.lockPlanner("a1", true);
+  EXPECT_TRUE(real.result.granted);
+  EXPECT_TRUE(real.started_replan);
+}
+
+TEST(EnvironmentSessionBoundary, AStateWithABadNumberCodeOrTaskIsRefused) {
+  const auto m = mission();
+  EnvironmentSession s(m, config(0), 1, 0.0);
+  const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
+  std::vector<AgentReport> bad(6, before(0)[0]);
+  bad[0].position.x = nan;
+  bad[1].position.y = inf;
+  bad[2].work_done_s = -1.0;
+  bad[3].mode = 9;
+  bad[4].current_task = 4;  // the mission has t0..t3
+  bad[5].allocated = {0, 7};
+  for (const auto& r : bad) EXPECT_FALSE(s.acceptReport(r));
+  AgentReport stranger = before(0)[0];
+  stranger.agent = 3;
+  EXPECT_FALSE(s.acceptReport(stranger));
+  const auto good = before(0);
+  EXPECT_TRUE(s.acceptReport(good[1]));
+  EXPECT_TRUE(s.acceptReport(good[2]));
+  EXPECT_FALSE(s.closeTick(0.0));  // no refused state stood in for a0's
+  EXPECT_TRUE(s.acceptReport(good[0]));
+  EXPECT_TRUE(s.closeTick(0.0));
 }

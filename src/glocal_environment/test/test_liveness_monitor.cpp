@@ -23,7 +23,10 @@ TEST(LivenessMonitor, ADroppedLinkIsACrashAndSilenceIsAHang) {
   m.restart(10.0);
   m.heartbeat(0, 14.0);
   m.heartbeat(2, 15.0);
-  // At 15.5: a0's link dropped; a1 has been silent 5.5 s (> 5); a2 beat 0.5 s ago.
+  // At 15.4 a0's link is down once: not yet a crash (a shutdown may be under way).
+  EXPECT_TRUE(m.check({false, true, true}, {false, false, false}, true, 14.9).empty());
+  // At 15.5: a0's link is down a second time in a row; a1 has been silent 5.5 s (> 5); a2 beat
+  // 0.5 s ago.
   const auto v = m.check({false, true, true}, {false, false, false}, true, 15.5);
   ASSERT_EQ(v.size(), 2u);
   EXPECT_EQ(v[0].agent, 0);
@@ -32,6 +35,16 @@ TEST(LivenessMonitor, ADroppedLinkIsACrashAndSilenceIsAHang) {
   EXPECT_EQ(v[1].agent, 1);
   EXPECT_EQ(v[1].cause, FailureCause::Hang);
   EXPECT_EQ(v[1].why, "no heartbeat for 5.5 s");
+}
+
+TEST(LivenessMonitor, ALinkDownOnceAndBackUpIsNoCrash) {
+  LivenessMonitor m(1, 5.0, 0.0);
+  m.check({true}, {false}, false, 0.0);
+  m.restart(1.0);
+  EXPECT_TRUE(m.check({false}, {false}, true, 1.1).empty());
+  EXPECT_TRUE(m.check({true}, {false}, true, 1.2).empty());
+  EXPECT_TRUE(m.check({false}, {false}, true, 1.3).empty());  // the count starts again
+  EXPECT_EQ(m.check({false}, {false}, true, 1.4).size(), 1u);
 }
 
 TEST(LivenessMonitor, SilenceUpToTheTimeoutAndAgentsAlreadyOutAreNotFailures) {

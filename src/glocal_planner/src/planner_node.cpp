@@ -77,8 +77,39 @@ PlannerNode::~PlannerNode() {
   if (worker_.joinable()) worker_.join();
 }
 
-bool PlannerNode::onRequest(glocal_msgs::RequestReplan::Request& req, glocal_msgs::RequestReplan::Response& res) {
+// No re-plan comes before the first world state (a failure is announced with one), nor for a
+// tick ahead of the mission; the requester retries one refused too early. With mutex_ held.
+std::string PlannerNode::outOfTime(std::uint32_t tick) const {
+  if (!latest_world_) return "refused: no world state yet";
+  if (tick > latest_world_->tick + 1) {
+    return "refused: tick " + std::to_string(tick) + " is ahead of the mission (world state " +
+           std::to_string(latest_world_->tick) + ")";
+  }
+  return "";
+}
+
+bool PlannerNode::onRequest(
+    ros::ServiceEvent<glocal_msgs::RequestReplan::Request, glocal_msgs::RequestReplan::Response>& event) {
+  const auto& req = event.getRequest();
+  auto& res = event.getResponse();
+  // Only a mission agent or the environment asks, each in its own name.
+  const bool own = req.requester == "environment" ? senders_.is(event.getCallerName(), "environment")
+                                                  : mission_.agentIndex(req.requester) >= 0 &&
+                                                        senders_.isAgent(event.getCallerName(), req.requester);
+  if (!own) {
+    GLOCAL_REFUSED("planner: refused request_replan for '%s' from %s", req.requester.c_str(),
+                   event.getCallerName().c_str());
+    res.accepted = false;
+    res.message = "refused: '" + req.requester + "' asked from " + event.getCallerName();
+    return true;
+  }
   std::lock_guard<std::mutex> lock(mutex_);
+  res.message = outOfTime(req.tick);
+  if (!res.message.empty()) {
+    GLOCAL_REFUSED("planner: refused request_replan of tick %u: %s", req.tick, res.message.c_str());
+    res.accepted = false;
+    return true;
+  }
   // A retry (its requester lost sight of the planner, or the environment took over from a dead
   // requester) of a request this planner already has: it is being computed or already out.
   const bool same = (request_ && request_->tick == req.tick) || static_cast<long long>(req.tick) <= last_served_tick_;
@@ -94,32 +125,56 @@ bool PlannerNode::onRequest(glocal_msgs::RequestReplan::Request& req, glocal_msg
     res.message = "a re-plan requested at tick " + std::to_string(request_->tick) + " is still being computed";
     return true;
   }
+  // The world state after the request's tick is in already: the environment's planner lock must
+  // stand behind the request (an accepted one occupies the planner until it is served).
+  if (latest_world_->tick >= req.tick + 1 && !lockedFor(*latest_world_, req.tick)) {
+    GLOCAL_REFUSED("planner: refused request_replan of tick %u: world state %u shows no planner lock for it", req.tick,
+                   latest_world_->tick);
+    res.accepted = false;
+    res.message = "refused: no planner lock stands behind a re-plan of tick " + std::to_string(req.tick);
+    return true;
+  }
   Request r;
   r.tick = req.tick;
   r.effective_tick = timing_.effectiveTick(req.tick);
-  r.plan_id = plans_made_++;
   request_ = r;
-  if (latest_world_ && latest_world_->tick >= r.tick + 1) {
-    request_->world = latest_world_;
-    cv_.notify_one();
-  }
   res.accepted = true;
   res.effective_tick = r.effective_tick;
-  ROS_INFO("planner: re-plan %lu requested by %s at tick %u", static_cast<unsigned long>(r.plan_id),
-           req.requester.c_str(), req.tick);
+  ROS_INFO("planner: re-plan of tick %u requested by %s", req.tick, req.requester.c_str());
+  if (latest_world_->tick >= r.tick + 1) planFrom(*latest_world_);
   return true;
 }
 
-void PlannerNode::onWorld(const glocal_msgs::WorldState& world) {
-  if (loss_->drop()) return;
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    latest_world_ = world;
-    // Agents stop one tick after the request (they learn of it from that tick's world state), so
-    // the state at request + 1 is where they stand when the plan takes effect.
-    if (!request_ || request_->world || world.tick < request_->tick + 1) return;
-    request_->world = world;
+void PlannerNode::onWorld(const ros::MessageEvent<const glocal_msgs::WorldState>& event) {
+  if (!senders_.is(event.getPublisherName(), "environment")) {
+    GLOCAL_REFUSED("planner: refused a world state from %s", event.getPublisherName().c_str());
+    return;
   }
+  const glocal_msgs::WorldState& world = *event.getMessage();
+  if (loss_->drop()) return;
+  std::lock_guard<std::mutex> lock(mutex_);
+  latest_world_ = world;
+  // Agents stop one tick after the request (they learn of it from that tick's world state), so
+  // the state at request + 1 is where they stand when the plan takes effect.
+  if (!request_ || request_->world || world.tick < request_->tick + 1) return;
+  planFrom(world);
+}
+
+// With mutex_ held. A request the environment's planner lock does not stand behind (the world
+// state after it shows no pending re-plan of its tick) is dropped, not computed.
+bool PlannerNode::lockedFor(const glocal_msgs::WorldState& world, std::uint32_t tick) {
+  return world.replan_pending && world.replan_requested_tick == tick;
+}
+
+void PlannerNode::planFrom(const glocal_msgs::WorldState& world) {
+  if (!lockedFor(world, request_->tick)) {
+    ROS_WARN("planner: re-plan of tick %u dropped: world state %u shows no planner lock for it", request_->tick,
+             world.tick);
+    request_.reset();
+    return;
+  }
+  request_->world = world;
+  request_->plan_id = plans_made_++;  // only a plan computed takes an id: ids follow the served re-plans
   cv_.notify_one();
 }
 

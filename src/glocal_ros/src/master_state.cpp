@@ -1,6 +1,8 @@
 #include "glocal_ros/master_state.h"
 
+#include <ros/network.h>
 #include <ros/ros.h>
+#include <xmlrpcpp/XmlRpcClient.h>
 
 #include <algorithm>
 
@@ -49,6 +51,24 @@ bool ServiceCensus::allRegistered(const ros::NodeHandle& nh, const std::vector<s
   missing_.clear();
   for (const auto& name : missing) missing_ += (missing_.empty() ? "" : " ") + name;
   return missing.empty();
+}
+
+bool nodeAnswers(const std::string& name) {
+  XmlRpc::XmlRpcValue args, result, payload;
+  args[0] = ros::this_node::getName();
+  args[1] = name;
+  if (!ros::master::execute("lookupNode", args, result, payload, /*wait_for_master=*/false)) return false;
+  if (payload.getType() != XmlRpc::XmlRpcValue::TypeString) return false;
+  std::string host;
+  uint32_t port = 0;
+  if (!ros::network::splitURI(static_cast<std::string>(payload), host, port)) return false;
+  XmlRpc::XmlRpcClient client(host.c_str(), static_cast<int>(port), "/");
+  XmlRpc::XmlRpcValue ping_args, ping_result;
+  ping_args[0] = ros::this_node::getName();
+  // A dead node's port refuses the connection at once.
+  const bool answered = client.execute("getPid", ping_args, ping_result) && !client.isFault();
+  client.close();
+  return answered;
 }
 
 }  // namespace glocal_ros

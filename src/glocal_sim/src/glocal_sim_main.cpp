@@ -12,6 +12,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "glocal_core/atomic_file.h"
 #include "glocal_core/bringup_config.h"
 #include "glocal_core/command_line.h"
 #include "glocal_core/mission_error.h"
@@ -75,6 +76,9 @@ glocal::RunConfig loadRun(Arguments& a, const glocal::Mission& mission) {
   config.failures = static_cast<int>(a.failures);
   if (!a.failure_kind.empty()) config.failure_kind = glocal::parseFailureKind("--failure-kind", a.failure_kind);
   if (a.has_replan_ticks) config.replan_ticks = static_cast<int>(a.replan_ticks);
+  if (!a.output.empty() && !glocal::unwritableReason(a.output).empty()) {
+    throw std::invalid_argument("-o = '" + a.output + "': cannot be written: " + glocal::unwritableReason(a.output));
+  }
   config.result_file = a.output;
   glocal::validateSystem(config);
   glocal::validateAgent(config, mission.agentNames());

@@ -6,7 +6,7 @@
 rosbag record cannot report READY, so without this the clock could start before the recorder
 is linked and a bag would miss the first ticks. This node asks the recorder itself (its
 getBusInfo) which publishers it is linked to and, once it has a link to every publisher the
-master lists for each of TOPIC..., reports READY as the clock observer "record".
+master lists for each of TOPIC..., reports READY as the clock observer named after this node (record_ready): the clock takes a report only from its reporter.
 """
 import sys
 import time
@@ -50,7 +50,7 @@ def main(argv):
         time.sleep(0.1)  # polling another node's links: nothing to wait on (a start-up helper only)
     while ready.get_num_connections() < 1 and not rospy.is_shutdown():
         time.sleep(0.05)
-    ready.publish(TickReport(reporter="record", tick=0, kind=TickReport.READY))
+    ready.publish(TickReport(reporter=rospy.get_name().split("/")[-1], tick=0, kind=TickReport.READY))
     rospy.loginfo("record_ready: recorder linked to every publisher; READY sent")
     rospy.spin()
     return 0

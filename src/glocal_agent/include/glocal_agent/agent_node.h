@@ -4,9 +4,14 @@
 // thread so that the single-threaded spinner that delivers replies is never blocked. The node
 // is the negotiator's NegotiationPort: locks, assignments and re-plans are service calls, help
 // requests and allocations are messages.
+#include <glocal_msgs/AssignTask.h>
+#include <glocal_msgs/Departures.h>
 #include <glocal_msgs/HelpRequest.h>
+#include <glocal_msgs/MissionResult.h>
 #include <glocal_msgs/NotifyFailure.h>
 #include <glocal_msgs/Plan.h>
+#include <glocal_msgs/Tick.h>
+#include <glocal_msgs/WillingnessReply.h>
 #include <glocal_msgs/WorldState.h>
 #include <ros/ros.h>
 
@@ -25,6 +30,7 @@
 #include "glocal_core/work_queue.h"
 #include "glocal_ros/link_watch.h"
 #include "glocal_ros/master_state.h"
+#include "glocal_ros/senders.h"
 #include "glocal_ros/wall_throttle.h"
 
 namespace glocal_agent {
@@ -45,10 +51,21 @@ class AgentNode : private NegotiationPort, private glocal::ReplanPort, private A
   void loadParams(ros::NodeHandle& nh, ros::NodeHandle& nh_private);
   void advertise();
   void watchLiveness();
-  void onWorld(const glocal_msgs::WorldState& world);
-  void onPlan(const glocal_msgs::Plan& plan);
-  void onHelpRequest(const glocal_msgs::HelpRequest& request);
-  bool onNotifyFailure(glocal_msgs::NotifyFailure::Request& req, glocal_msgs::NotifyFailure::Response& res);
+  // Inputs, each taken only from the node that sends it (glocal_ros/senders.h): ticks from the
+  // clock; world states, departures, the result and notices from the environment; plans from the
+  // planner; help requests and replies from the relay (which checks who wrote them); awards
+  // from the negotiating agent.
+  bool from(const std::string& caller, const std::string& node, const char* what);
+  void onTick(const ros::MessageEvent<const glocal_msgs::Tick>& event);
+  void onWorld(const ros::MessageEvent<const glocal_msgs::WorldState>& event);
+  void onPlan(const ros::MessageEvent<const glocal_msgs::Plan>& event);
+  void onDepartures(const ros::MessageEvent<const glocal_msgs::Departures>& event);
+  void onResult(const ros::MessageEvent<const glocal_msgs::MissionResult>& event);
+  void onHelpRequest(const ros::MessageEvent<const glocal_msgs::HelpRequest>& event);
+  void onReply(const ros::MessageEvent<const glocal_msgs::WillingnessReply>& event);
+  bool onNotifyFailure(
+      ros::ServiceEvent<glocal_msgs::NotifyFailure::Request, glocal_msgs::NotifyFailure::Response>& event);
+  bool onAssignTask(ros::ServiceEvent<glocal_msgs::AssignTask::Request, glocal_msgs::AssignTask::Response>& event);
   void checkReady(const ros::WallTimerEvent&);
 
   void runNegotiation(const NegotiationJob& job);
@@ -78,6 +95,7 @@ class AgentNode : private NegotiationPort, private glocal::ReplanPort, private A
   void releasePlanner();
 
   ros::NodeHandle nh_;
+  glocal_ros::Senders senders_{nh_};
   AgentParams params_;
   glocal::Mission mission_;
   int self_ = -1;

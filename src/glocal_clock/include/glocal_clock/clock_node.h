@@ -7,9 +7,12 @@
 #include <ros/ros.h>
 
 #include <memory>
+#include <set>
+#include <string>
 
 #include "glocal_clock/tick_barrier.h"
 #include "glocal_ros/link_watch.h"
+#include "glocal_ros/senders.h"
 
 namespace glocal_clock {
 
@@ -24,13 +27,17 @@ class ClockNode {
   ClockNode(ros::NodeHandle& nh, ros::NodeHandle& nh_private);
 
  private:
-  void onReport(const glocal_msgs::TickReport& report);
-  void onPlan(const glocal_msgs::Plan& plan);
+  // Taken only from their senders (glocal_ros/senders.h): reports from their reporters (or the
+  // environment's LEAVING for an agent that left), the plan from the planner.
+  void onReport(const ros::MessageEvent<const glocal_msgs::TickReport>& event);
+  void onPlan(const ros::MessageEvent<const glocal_msgs::Plan>& event);
   void maybeStart();
   void scheduleTick();
   void publishTick();
 
   ros::NodeHandle nh_;
+  glocal_ros::Senders senders_{nh_};
+  std::set<std::string> agents_;  // the mission's agents: they report from <agent>_node
   ClockParams params_;
   std::unique_ptr<TickBarrier> barrier_;
   ros::Publisher tick_pub_;

@@ -13,6 +13,7 @@
 // failed, the clock is told it left, and the failure is repaired like an injected one.
 #include <glocal_msgs/AgentState.h>
 #include <glocal_msgs/Departures.h>
+#include <glocal_msgs/Heartbeat.h>
 #include <glocal_msgs/LockPlanner.h>
 #include <glocal_msgs/LockTask.h>
 #include <glocal_msgs/Plan.h>
@@ -36,6 +37,7 @@
 #include "glocal_environment/liveness_monitor.h"
 #include "glocal_ros/link_watch.h"
 #include "glocal_ros/master_state.h"
+#include "glocal_ros/senders.h"
 #include "glocal_ros/wall_throttle.h"
 
 namespace glocal_environment {
@@ -46,21 +48,29 @@ constexpr const char* kEnvironment = "environment";
 
 // Exit code of a mission that had to stop before every task was done (result `aborted`).
 constexpr int kAbortedExit = 4;
+// Exit code of an environment shut down (roslaunch, a signal) before the mission ended.
+constexpr int kShutDownExit = 5;
 
 class EnvironmentNode {
  public:
   EnvironmentNode(ros::NodeHandle& nh, ros::NodeHandle& nh_private);
   ~EnvironmentNode();
   int exitCode() const { return exit_code_; }
+  // SIGINT/SIGTERM (roslaunch ending the launch, Ctrl-C) are handled here, not by roscpp: a
+  // mission not yet ended is recorded with the cause — a required node that died, or the signal.
+  void onSignal() {}
+  // After the spinner stopped: a mission not yet ended is recorded as shut down before the end.
+  void onShutdown();
 
  private:
   void loadParams(ros::NodeHandle& nh);
   void advertise();
   void startWatchdog();
-  void onAgentState(const glocal_msgs::AgentState& state);
-  void onPlan(const glocal_msgs::Plan& plan);
-  bool onLockTask(glocal_msgs::LockTask::Request& req, glocal_msgs::LockTask::Response& res);
-  bool onLockPlanner(glocal_msgs::LockPlanner::Request& req, glocal_msgs::LockPlanner::Response& res);
+  // Inputs, each taken only from the node it is about (glocal_ros/senders.h).
+  void onAgentState(const ros::MessageEvent<const glocal_msgs::AgentState>& event);
+  void onPlan(const ros::MessageEvent<const glocal_msgs::Plan>& event);
+  bool onLockTask(ros::ServiceEvent<glocal_msgs::LockTask::Request, glocal_msgs::LockTask::Response>& event);
+  bool onLockPlanner(ros::ServiceEvent<glocal_msgs::LockPlanner::Request, glocal_msgs::LockPlanner::Response>& event);
   void checkReady(const ros::WallTimerEvent&);
   // Before tick 0: this node's READY (once ready) and every LEAVING it sent, again.
   void repeatPrestartReports(const ros::WallTimerEvent&);
@@ -69,6 +79,7 @@ class EnvironmentNode {
   void publishReport(const std::string& reporter, std::uint32_t tick, std::uint8_t kind,
                      const std::vector<std::string>& awaited = {});
   void watchdog(const ros::WallTimerEvent&);
+  void onHeartbeat(const ros::MessageEvent<const glocal_msgs::Heartbeat>& event);  // watchdog thread
   void checkLiveness(const ros::WallTimerEvent&);
   void declareFailed(int agent, FailureCause cause, const std::string& why);
   bool requestOrphanedReplan(std::uint32_t tick);
@@ -80,8 +91,13 @@ class EnvironmentNode {
   std::vector<std::string> notifyEach(const std::vector<int>& order, const TickOutcome& out);
   void publishWorld(std::uint32_t tick);
   void finish();
+  void record(const MissionResult& result);
+  void checkSignal(const ros::WallTimerEvent&);
+  // Why the launch is ending: the infrastructure nodes the master no longer lists, if any.
+  std::string shutdownCause();
 
   ros::NodeHandle nh_;
+  glocal_ros::Senders senders_{nh_};
   glocal::RunConfig params_;  // run-wide and environment/ parameters, validated
   std::uint64_t seed_ = 1;
   glocal::Mission mission_;
@@ -94,7 +110,7 @@ class EnvironmentNode {
   ros::Publisher departures_pub_;  // latched: agents gone before tick 0 (the others do not wait for them)
   ros::Subscriber state_sub_, plan_sub_;
   ros::ServiceServer lock_task_srv_, lock_planner_srv_;
-  ros::WallTimer ready_timer_, watchdog_timer_, shutdown_timer_, liveness_timer_;
+  ros::WallTimer ready_timer_, watchdog_timer_, shutdown_timer_, liveness_timer_, signal_timer_;
   ros::Subscriber heartbeat_sub_;              // on the watchdog queue
   std::unique_ptr<glocal_ros::LinkWatch> link_watch_;  // until ready (after the subscribers)
   std::unique_ptr<glocal::MessageLoss> loss_;  // agent_state messages dropped on receipt

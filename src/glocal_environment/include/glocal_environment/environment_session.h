@@ -56,7 +56,10 @@ class EnvironmentSession {
   // stall clock.
   EnvironmentSession(const glocal::Mission& mission, const glocal::RunConfig& config, std::uint64_t seed, double now_s);
 
-  // Inputs. Each returns whether it was taken; after the end nothing is.
+  // Inputs. Each returns whether it was taken; after the end nothing is. A report with a number
+  // that is not finite, a negative work time, an unknown state code or a task out of range is
+  // refused; so is a lock asked in the name of an agent not in the mission, or already out of it,
+  // or for a task not in the mission (not granted, no holder named, nothing changes).
   bool acceptReport(AgentReport report);
   bool planArrived(std::uint64_t plan_id, std::uint32_t requested_tick, std::uint32_t effective_tick);
   LockResult lockTask(const std::string& agent, const std::string& task, bool acquire);
@@ -100,6 +103,11 @@ class EnvironmentSession {
   // its result, with `wall_time_s`; later calls return nothing. `stop` ends it without a result
   // (the watchdog gave up).
   std::optional<MissionResult> finish(double wall_time_s);
+  // The mission ends before every task is done (the run stalled, or it is being shut down): the
+  // result so far — completions, failures and re-plans up to the last closed tick — with
+  // `aborted` = `why`; nothing when it had already ended.
+  std::optional<MissionResult> finishEarly(double wall_time_s, const std::string& why);
+  std::uint32_t lastClosedTick() const;  // the tick whose world state is the latest out
   void stop();
   bool finished() const { return finished_; }
   // The rules' state, to read without the lock: once finished (nothing changes it then), or
@@ -116,6 +124,9 @@ class EnvironmentSession {
 
  private:
   bool awaitingPlan() const;  // with mutex_ held
+  bool mayLock(const std::string& agent) const;  // with mutex_ held: a live mission agent
+  bool validReport(const AgentReport& report) const;
+  static constexpr std::uint8_t kMaxMode = 4;  // glocal_msgs::AgentState::BROKEN
 
   const glocal::Mission& mission_;
   glocal::RunConfig config_;

@@ -27,7 +27,10 @@ class LivenessMonitor {
   // The start: every agent's silence counts from now.
   void restart(double now_s);
   // One check. `linked[a]`: a's liveness link is up now; `out[a]`: a is out of the mission
-  // already (not judged). Before the start (`judging` false) only the links are recorded.
+  // already (not judged). Before the start (`judging` false) only the links are recorded. A
+  // crash is a link seen down at kDropChecks checks in a row after it was up: at the end of a
+  // launch every process gets its signal at about the same time, and the environment's own
+  // shutdown must win that race (an agent stopped by roslaunch is not a crash).
   std::vector<Verdict> check(const std::vector<bool>& linked, const std::vector<bool>& out, bool judging, double now_s);
   // Agents whose link has never been seen up (a crash of one could only be found as a hang).
   std::vector<int> neverLinked() const;
@@ -35,7 +38,9 @@ class LivenessMonitor {
  private:
   mutable std::mutex mutex_;
   double timeout_s_;
+  static constexpr int kDropChecks = 2;
   std::vector<bool> was_linked_;
+  std::vector<int> down_checks_;  // checks in a row with the link down, after it was up
   std::vector<double> last_heartbeat_s_;
 };
 

@@ -18,6 +18,7 @@
 #include <string>
 
 #include "glocal_ros/link_watch.h"
+#include "glocal_ros/senders.h"
 #include "glocal_ros/wall_throttle.h"
 
 namespace glocal_environment {
@@ -27,10 +28,11 @@ class RelayNode {
   RelayNode(ros::NodeHandle& nh, ros::NodeHandle& nh_private);
 
  private:
-  void onHelpRequest(const glocal_msgs::HelpRequest::ConstPtr& request);
-  void onReply(const glocal_msgs::WillingnessReply::ConstPtr& reply);
+  void onHelpRequest(const ros::MessageEvent<const glocal_msgs::HelpRequest>& event);
+  void onReply(const ros::MessageEvent<const glocal_msgs::WillingnessReply>& event);
 
   ros::NodeHandle nh_;
+  glocal_ros::Senders senders_{nh_};
   ros::Subscriber help_in_, reply_in_;
   ros::Publisher help_out_, replies_seen_;
   std::map<std::string, ros::Publisher> reply_to_;  // requester -> <requester>/willingness_reply

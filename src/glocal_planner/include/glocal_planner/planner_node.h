@@ -18,6 +18,7 @@
 #include "glocal_core/replan_timing.h"
 #include "glocal_planner/ga_params.h"
 #include "glocal_ros/link_watch.h"
+#include "glocal_ros/senders.h"
 
 namespace glocal_planner {
 
@@ -36,11 +37,16 @@ class PlannerNode {
   };
 
   static GaParams loadGaParams(ros::NodeHandle& nh_private);
-  bool onRequest(glocal_msgs::RequestReplan::Request& req, glocal_msgs::RequestReplan::Response& res);
-  void onWorld(const glocal_msgs::WorldState& world);
+  // Taken only from a mission agent or the environment in its own name (glocal_ros/senders.h).
+  bool onRequest(ros::ServiceEvent<glocal_msgs::RequestReplan::Request, glocal_msgs::RequestReplan::Response>& event);
+  void onWorld(const ros::MessageEvent<const glocal_msgs::WorldState>& event);  // from the environment only
+  void planFrom(const glocal_msgs::WorldState& world);
+  static bool lockedFor(const glocal_msgs::WorldState& world, std::uint32_t tick);
+  std::string outOfTime(std::uint32_t tick) const;  // why a request's tick cannot be served now, or ""
   void workerLoop();
 
   ros::NodeHandle nh_;
+  glocal_ros::Senders senders_{nh_};
   glocal::Mission mission_;
   GaParams ga_;
   glocal::ReplanTiming timing_;

@@ -27,4 +27,9 @@ class ServiceCensus {
   ros::WallTime last_ask_;
 };
 
+// Whether the node `name` (resolved) still answers: the master keeps a killed node registered,
+// so its own XML-RPC server is asked for its pid (what `rosnode ping` does). False when the
+// master does not know it or it does not answer.
+bool nodeAnswers(const std::string& name);
+
 }  // namespace glocal_ros

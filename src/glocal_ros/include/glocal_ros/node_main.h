@@ -2,9 +2,13 @@
 // The main() of every node: ros::init, the wider XML-RPC backlog (xmlrpc_backlog.h), the node
 // object, ros::spin. A bad parameter or mission (an exception from the node's constructor or its
 // callbacks) is logged as FATAL with the node's name and exits kBadInputExit; otherwise the
-// node's exitCode() when it has one, else 0.
+// node's exitCode() when it has one, else 0. A node with onShutdown() has it called once the
+// spinner stopped (a shutdown of its own, or a signal), before it is destroyed; one with
+// onSignal() has SIGINT and SIGTERM reported through signalled() instead of roscpp's handler.
 #include <ros/ros.h>
 
+#include <atomic>
+#include <csignal>
 #include <exception>
 #include <type_traits>
 
@@ -18,14 +22,41 @@ struct HasExitCode : std::false_type {};
 template <class Node>
 struct HasExitCode<Node, std::void_t<decltype(std::declval<const Node&>().exitCode())>> : std::true_type {};
 
+// SIGINT (and SIGTERM), seen by a node that handles them itself (one with onSignal()): a signal
+// handler can reach only static storage, so the flag is this function's; the node polls it.
+inline std::atomic<bool>& signalled() {
+  static std::atomic<bool> flag{false};
+  return flag;
+}
+inline void noteSignal(int) { signalled() = true; }
+
+template <class Node, class = void>
+struct HasOnSignal : std::false_type {};
+template <class Node>
+struct HasOnSignal<Node, std::void_t<decltype(std::declval<Node&>().onSignal())>> : std::true_type {};
+
+template <class Node, class = void>
+struct HasOnShutdown : std::false_type {};
+template <class Node>
+struct HasOnShutdown<Node, std::void_t<decltype(std::declval<Node&>().onShutdown())>> : std::true_type {};
+
 template <class Node>
 int runNode(int argc, char** argv, const char* default_name) {
-  ros::init(argc, argv, default_name);
+  // A node with onSignal() is told of SIGINT/SIGTERM while ROS still runs (it may still ask the
+  // master who else is gone, and must call ros::shutdown itself); the others get roscpp's handler.
+  if constexpr (HasOnSignal<Node>::value) {
+    ros::init(argc, argv, default_name, ros::init_options::NoSigintHandler);
+    std::signal(SIGINT, noteSignal);
+    std::signal(SIGTERM, noteSignal);
+  } else {
+    ros::init(argc, argv, default_name);
+  }
   ros::NodeHandle nh, nh_private("~");
   widenXmlRpcBacklog();  // before any peer knows this node: no 1 s retries at start-up
   try {
     Node node(nh, nh_private);
     ros::spin();
+    if constexpr (HasOnShutdown<Node>::value) node.onShutdown();
     if constexpr (HasExitCode<Node>::value) return node.exitCode();
     return 0;
   } catch (const std::exception& e) {
