@@ -6,9 +6,5 @@ edits:
   anchor: |2
         finished_ = true;
         result = referee_.result();
-        result->wall_time_s = wall_time_s;
-      }
   replacement: |2
         result = referee_.result();
-        result->wall_time_s = wall_time_s;
-      }

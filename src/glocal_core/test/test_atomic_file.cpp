@@ -1,11 +1,11 @@
 // writeFileAtomically / unwritableReason: whole files or none, errors that name the path.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
-#include <unistd.h>
 
 #include "glocal_core/atomic_file.h"
 

@@ -185,20 +185,13 @@ WorldSnapshot EnvironmentSession::snapshot(std::uint32_t tick) const {
   return w;
 }
 
-std::optional<MissionResult> EnvironmentSession::finish(double wall_time_s) {
-  std::optional<MissionResult> result;
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    if (finished_) return std::nullopt;
-    finished_ = true;
-    result = referee_.result();
-    result->wall_time_s = wall_time_s;
-  }
-  plan_cv_.notify_all();
-  return result;
-}
+std::optional<MissionResult> EnvironmentSession::finish(double wall_time_s) { return end(wall_time_s, nullptr); }
 
 std::optional<MissionResult> EnvironmentSession::finishEarly(double wall_time_s, const std::string& why) {
+  return end(wall_time_s, &why);
+}
+
+std::optional<MissionResult> EnvironmentSession::end(double wall_time_s, const std::string* why) {
   std::optional<MissionResult> result;
   {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -206,8 +199,10 @@ std::optional<MissionResult> EnvironmentSession::finishEarly(double wall_time_s,
     finished_ = true;
     result = referee_.result();
     result->wall_time_s = wall_time_s;
-    result->aborted = why;
-    result->makespan_ticks = referee_.world().makespanTicks();
+    if (why) {  // ended early: what was done so far, and why
+      result->aborted = *why;
+      result->makespan_ticks = referee_.world().makespanTicks();
+    }
   }
   plan_cv_.notify_all();
   return result;

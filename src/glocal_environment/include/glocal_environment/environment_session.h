@@ -123,6 +123,7 @@ class EnvironmentSession {
   const glocal::Mission& mission() const { return mission_; }
 
  private:
+  std::optional<MissionResult> end(double wall_time_s, const std::string* why);  // why: early
   bool awaitingPlan() const;  // with mutex_ held
   bool mayLock(const std::string& agent) const;  // with mutex_ held: a live mission agent
   bool validReport(const AgentReport& report) const;

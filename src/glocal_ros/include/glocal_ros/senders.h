@@ -39,10 +39,10 @@ inline bool finiteIn(double v, double lo, double hi) { return std::isfinite(v) &
 
 // Log a refused input, at most every 5 wall seconds per call site (simulated time stands still
 // before tick 0): a flood of forged messages must not flood the log too.
-#define GLOCAL_REFUSED(...)                                                \
-  do {                                                                     \
-    static std::mutex glocal_refused_mutex_;                               \
-    static glocal_ros::WallThrottle glocal_refused_throttle_{5.0};         \
+#define GLOCAL_REFUSED(...)                                                  \
+  do {                                                                       \
+    static std::mutex glocal_refused_mutex_;                                 \
+    static glocal_ros::WallThrottle glocal_refused_throttle_{5.0};           \
     std::lock_guard<std::mutex> glocal_refused_lock_(glocal_refused_mutex_); \
-    if (glocal_refused_throttle_.due()) ROS_WARN(__VA_ARGS__);             \
+    if (glocal_refused_throttle_.due()) ROS_WARN(__VA_ARGS__);               \
   } while (0)
