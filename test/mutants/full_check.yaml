@@ -1,130 +1,132 @@
 # Written by the full mutation check (scripts/mutation_check.py with no budget) when every
 # mutant was killed on a committed tree: the bounded check counts changes from `commit`
 # and fills its budget with `seconds`.
-commit: 91cd426fb35bf8a24284fe30b86094909290f8e5
+commit: af766ab424fba032abea7c26251445395d39b310
 date: '2026-12-18'
-mutants: 116
-killed: 116
-minutes: 21.8
-build_s: 14
-baseline_s: 347
+mutants: 118
+killed: 118
+minutes: 19.9
+build_s: 6
+baseline_s: 343
 seconds:
   01_willingness_sign: 3.8
-  02_utility_ignores_allocated_tasks: 3.9
+  02_utility_ignores_allocated_tasks: 3.8
   03_utility_is_distance: 4.1
-  04_tie_break_larger_name: 3.9
+  04_tie_break_larger_name: 4.1
   05_negative_willingness_kept: 4.0
-  06_first_waits_for_all: 3.9
+  06_first_waits_for_all: 4.0
   07_first_waits_with_nobody_to_ask: 8.9
-  08_refused_assignment_counts_as_success: 4.2
-  09_own_reply_ignored: 4.0
-  100_unit_willingness_ignores_members: 4.0
-  101_partial_failure_keeps_linked: 4.0
-  102_pending_needing_ignores_links: 3.0
-  103_failure_candidate_by_capability_union: 2.9
-  104_remaining_time_without_depot: 5.7
-  105_executor_ignores_speed: 5.5
-  106_unit_through_completed_tasks: 5.1
-  107_unit_inserted_after_a_later_member: 4.9
-  108_empty_plan_objective_unreported: 4.2
-  109_unrouted_task_placed_on_agent_0: 5.0
+  08_refused_assignment_counts_as_success: 3.9
+  09_own_reply_ignored: 3.8
+  100_unit_willingness_ignores_members: 3.8
+  101_partial_failure_keeps_linked: 3.8
+  102_pending_needing_ignores_links: 2.7
+  103_failure_candidate_by_capability_union: 2.5
+  104_remaining_time_without_depot: 4.4
+  105_executor_ignores_speed: 4.8
+  106_unit_through_completed_tasks: 4.2
+  107_unit_inserted_after_a_later_member: 5.0
+  108_empty_plan_objective_unreported: 3.5
+  109_unrouted_task_placed_on_agent_0: 4.3
   10_planner_called_after_success: 4.9
-  110_overlay_planner_section_ignored: 4.3
-  111_lone_bound_task_unchecked: 5.8
-  112_live_mask_claims_capability_0: 5.9
-  113_replan_retry_refused: 11.9
-  114_viz_ignores_help_requests: 36.2
-  115_gone_planner_waited_out: 9.9
-  116_finished_mission_takes_input: 6.2
-  11_interact_state_left_open: 5.2
-  12_no_idle_during_replan: 4.1
-  13_replies_from_start_position: 4.0
-  14_won_task_dropped: 4.2
-  15_helpers_never_accept: 12.7
-  16_eq5_draw_pinned_low: 3.3
-  17_eq5_upper_bound_rounded_out: 2.9
-  18_t_rp_local_repair_without_3: 4.5
-  19_t_rp_replan_is_request_tick: 5.6
-  20_m_d_in_seconds: 5.4
-  21_victim_always_first_candidate: 3.1
+  110_overlay_planner_section_ignored: 3.3
+  111_lone_bound_task_unchecked: 4.3
+  112_live_mask_claims_capability_0: 4.3
+  113_replan_retry_refused: 11.2
+  114_viz_ignores_help_requests: 34.8
+  115_gone_planner_waited_out: 9.2
+  116_finished_mission_takes_input: 2.7
+  117_intruder_holds_a_lock: 2.5
+  118_report_with_nan_taken: 2.5
+  11_interact_state_left_open: 4.0
+  12_no_idle_during_replan: 3.9
+  13_replies_from_start_position: 4.1
+  14_won_task_dropped: 4.4
+  15_helpers_never_accept: 11.0
+  16_eq5_draw_pinned_low: 2.9
+  17_eq5_upper_bound_rounded_out: 2.5
+  18_t_rp_local_repair_without_3: 2.5
+  19_t_rp_replan_is_request_tick: 2.4
+  20_m_d_in_seconds: 2.4
+  21_victim_always_first_candidate: 2.5
   22_idle_agent_can_fail: 2.7
-  23_failure_during_pending_replan: 4.2
-  24_deterministic_tick_not_held: 3.9
-  25_task_locks_never_released: 3.9
-  26_planner_lock_kept_after_plan: 4.1
-  27_planner_repair_credited_to_agents: 3.9
-  28_task_lock_not_exclusive: 2.6
-  29_lock_table_unsynchronised: 2.7
-  30_makespan_without_last_tick: 3.1
-  31_executions_count_first_completions: 3.1
-  32_barrier_one_short: 3.4
-  33_barrier_waits_for_departed: 2.5
-  34_clock_rate_cap_ignored: 9.7
-  35_ga_swap_ignores_capability: 4.0
+  23_failure_during_pending_replan: 2.9
+  24_deterministic_tick_not_held: 2.6
+  25_task_locks_never_released: 2.4
+  26_planner_lock_kept_after_plan: 2.5
+  27_planner_repair_credited_to_agents: 2.5
+  28_task_lock_not_exclusive: 2.5
+  29_lock_table_unsynchronised: 2.5
+  30_makespan_without_last_tick: 2.5
+  31_executions_count_first_completions: 2.5
+  32_barrier_one_short: 2.7
+  33_barrier_waits_for_departed: 2.4
+  34_clock_rate_cap_ignored: 10.9
+  35_ga_swap_ignores_capability: 3.8
   36_ga_insert_ignores_capability: 3.2
-  37_ga_initial_ignores_capability: 2.8
-  38_ga_swap_no_op: 3.4
-  39_ga_no_elitism: 4.4
-  40_ga_tournament_picks_worse: 4.3
-  41_defaults_key_optional: 4.5
-  42_route_time_ignores_duration: 4.5
-  43_hung_agent_blocks_everything: 15.5
+  37_ga_initial_ignores_capability: 2.7
+  38_ga_swap_no_op: 3.5
+  39_ga_no_elitism: 3.4
+  40_ga_tournament_picks_worse: 3.5
+  41_defaults_key_optional: 6.1
+  42_route_time_ignores_duration: 4.4
+  43_hung_agent_blocks_everything: 15.1
   44_integer_param_truncates_reals: 4.4
   45_sim_broken_helper_replies: 4.5
-  46_failed_agent_releases_every_lock: 2.8
-  47_notices_on_the_main_spinner: 14.1
-  48_crash_not_detected: 3.4
-  49_hang_not_detected: 3.6
-  50_dead_agent_still_awaited: 4.7
-  51_orphans_only_from_the_dead_agent: 4.3
-  52_dead_agent_keeps_task_locks: 4.0
-  53_clock_keeps_waiting_for_the_dead: 32.5
-  54_leaving_only_in_its_tick: 2.4
-  55_restarted_planner_not_noticed: 9.2
-  56_respawned_planner_waits_for_a_newer_world: 34.9
-  57_replan_never_retried: 6.2
-  58_replies_not_deduplicated: 6.3
-  59_help_request_not_resent: 35.3
-  60_state_not_resent: 5.4
-  61_world_state_not_resent: 34.1
-  62_non_scalar_key_escapes: 52.0
-  63_real_fault_during_pending_replan: 5.3
-  64_task_nobody_can_do_not_aborted: 4.3
-  65_partial_victim_keeps_lost_tasks: 4.5
-  66_partial_takes_an_unshared_capability: 3.4
-  67_partial_victim_breaks: 4.3
-  68_agents_fall_back_to_the_planner: 4.1
-  69_strategy_ignored: 14.6
-  70_allocation_round_misses_a_task: 4.3
-  71_first_failure_drawn_before_allocation: 4.0
-  72_forecast_appends_won_tasks: 4.8
-  73_latency_ignores_replan_cost: 4.0
-  74_seeded_model_lets_every_reply_through: 4.1
-  75_seeded_own_reply_always_seen: 4.2
-  76_failure_kind_not_recorded: 3.1
-  77_failed_link_never_remade: 26.4
-  78_relink_on_first_shortfall: 34.1
-  79_failed_agent_not_marked: 3.9
-  80_work_starts_with_travel: 3.9
-  81_reply_routed_to_responder: 23.7
-  82_name_index_trusts_stale_hit: 60.9
-  83_machines_file_ignored: 9.5
-  84_tick_before_its_world_state: 19.4
-  85_negotiators_not_awaited: 11.6
-  86_precede_read_backwards: 6.1
-  87_depot_not_nearest: 5.3
-  88_precedence_cycle_accepted: 5.1
-  89_repair_keeps_order: 4.9
-  90_group_pin_ignored: 42.3
-  91_enhanced_slot_ignores_predecessors: 4.9
-  92_two_opt_reverses_linked: 3.5
-  93_evaluator_ignores_depots: 3.9
+  46_failed_agent_releases_every_lock: 2.9
+  47_notices_on_the_main_spinner: 14.4
+  48_crash_not_detected: 3.0
+  49_hang_not_detected: 2.9
+  50_dead_agent_still_awaited: 2.5
+  51_orphans_only_from_the_dead_agent: 2.5
+  52_dead_agent_keeps_task_locks: 2.6
+  53_clock_keeps_waiting_for_the_dead: 33.4
+  54_leaving_only_in_its_tick: 2.5
+  55_restarted_planner_not_noticed: 8.9
+  56_respawned_planner_waits_for_a_newer_world: 33.8
+  57_replan_never_retried: 4.6
+  58_replies_not_deduplicated: 4.8
+  59_help_request_not_resent: 33.8
+  60_state_not_resent: 3.9
+  61_world_state_not_resent: 33.9
+  62_non_scalar_key_escapes: 51.0
+  63_real_fault_during_pending_replan: 3.8
+  64_task_nobody_can_do_not_aborted: 2.5
+  65_partial_victim_keeps_lost_tasks: 4.0
+  66_partial_takes_an_unshared_capability: 2.8
+  67_partial_victim_breaks: 2.8
+  68_agents_fall_back_to_the_planner: 4.5
+  69_strategy_ignored: 14.0
+  70_allocation_round_misses_a_task: 2.6
+  71_first_failure_drawn_before_allocation: 2.5
+  72_forecast_appends_won_tasks: 4.2
+  73_latency_ignores_replan_cost: 4.3
+  74_seeded_model_lets_every_reply_through: 3.9
+  75_seeded_own_reply_always_seen: 3.8
+  76_failure_kind_not_recorded: 4.0
+  77_failed_link_never_remade: 21.7
+  78_relink_on_first_shortfall: 31.9
+  79_failed_agent_not_marked: 3.4
+  80_work_starts_with_travel: 2.6
+  81_reply_routed_to_responder: 21.1
+  82_name_index_trusts_stale_hit: 45.6
+  83_machines_file_ignored: 9.0
+  84_tick_before_its_world_state: 16.7
+  85_negotiators_not_awaited: 11.5
+  86_precede_read_backwards: 4.6
+  87_depot_not_nearest: 4.4
+  88_precedence_cycle_accepted: 4.4
+  89_repair_keeps_order: 4.3
+  90_group_pin_ignored: 28.1
+  91_enhanced_slot_ignores_predecessors: 4.8
+  92_two_opt_reverses_linked: 3.4
+  93_evaluator_ignores_depots: 3.4
   94_objective_ignores_sum: 4.3
-  95_replan_forgets_fixed_predecessor: 4.3
-  96_depot_drive_skipped: 4.8
-  97_chain_negotiated_task_by_task: 3.7
-  98_unit_inserted_out_of_order: 3.8
-  99_makespan_ignores_arrival: 3.5
+  95_replan_forgets_fixed_predecessor: 4.6
+  96_depot_drive_skipped: 5.1
+  97_chain_negotiated_task_by_task: 3.8
+  98_unit_inserted_out_of_order: 4.0
+  99_makespan_ignores_arrival: 2.8
 results:
   01_willingness_sign: 'killed: _ctest_glocal_agent_gtest_glocal_agent_test [AgentCore.RepliesComeFromTheSnapshotOfTheRound, AgentCore.UnwillingWithoutEveryCapabilityOfTheUnit, PartialFailure.TheAgentDropsTheTasksItCanNoLongerDoAndKeepsTheRest,
     ...]'
@@ -156,6 +158,8 @@ results:
   114_viz_ignores_help_requests: 'killed: _ctest_glocal_system_tests_rostest_viz_negotiation.test'
   115_gone_planner_waited_out: 'killed: _ctest_glocal_agent_gtest_glocal_agent_test [PlanWatch.APlannerSeenGoneEndsTheWaitAtTheFirstProbe]'
   116_finished_mission_takes_input: 'killed: _ctest_glocal_environment_gtest_glocal_environment_test [EnvironmentSession.TheEndComesOnceAndNoInputIsTakenAfterIt]'
+  117_intruder_holds_a_lock: 'killed: _ctest_glocal_environment_gtest_glocal_environment_test [EnvironmentSessionBoundary.ALockInAnUnknownOrDeadNameOrForAnUnknownTaskIsRefusedAndChangesNothing]'
+  118_report_with_nan_taken: 'killed: _ctest_glocal_environment_gtest_glocal_environment_test [EnvironmentSessionBoundary.AStateWithABadNumberCodeOrTaskIsRefused]'
   11_interact_state_left_open: 'killed: _ctest_glocal_agent_gtest_glocal_agent_test [Negotiator.StoppedNegotiatorStillLeavesTheInteractState]'
   12_no_idle_during_replan: 'killed: _ctest_glocal_agent_gtest_glocal_agent_test [AgentCore.IdlesWhileReplanPendingAndWaitsForTheDeterministicPlan, AgentCore.RealTimeReplanIdlesUntilThePlanArrivesThenAdoptsIt]'
   13_replies_from_start_position: 'killed: _ctest_glocal_agent_gtest_glocal_agent_test [AgentCore.RepliesUseWhereTheAgentIsNowAndItsRoute]'
@@ -199,10 +203,10 @@ results:
   45_sim_broken_helper_replies: 'killed: _ctest_glocal_agent_gtest_glocal_agent_test [AgentSession.TheVictimNegotiatesNothingAndLeavesWithItsWorldState]'
   46_failed_agent_releases_every_lock: 'killed: _ctest_glocal_environment_gtest_glocal_environment_test [LockTable.FailedAgentReleasesItsTaskLocksOnly]'
   47_notices_on_the_main_spinner: 'killed: glocal_environment_watchdog'
-  48_crash_not_detected: 'killed: _ctest_glocal_environment_gtest_glocal_environment_test [LivenessMonitor.ADroppedLinkIsACrashAndSilenceIsAHang]'
+  48_crash_not_detected: 'killed: _ctest_glocal_environment_gtest_glocal_environment_test [LivenessMonitor.ADroppedLinkIsACrashAndSilenceIsAHang, LivenessMonitor.ALinkDownOnceAndBackUpIsNoCrash]'
   49_hang_not_detected: 'killed: _ctest_glocal_environment_gtest_glocal_environment_test [LivenessMonitor.ADroppedLinkIsACrashAndSilenceIsAHang]'
   50_dead_agent_still_awaited: 'killed: _ctest_glocal_environment_gtest_glocal_environment_test [EnvironmentSession.ADeadAgentIsAskedNothing, EnvironmentSession.AgentsGoneBeforeTheStartAreListedInOrder,
-    RefereeFaults.CrashedAgentIsNoLongerAwaitedAndItsTasksAreAnnouncedAtTheNextClosedTick, ...]'
+    EnvironmentSessionBoundary.ALockInAnUnknownOrDeadNameOrForAnUnknownTaskIsRefusedAndChangesNothing, ...]'
   51_orphans_only_from_the_dead_agent: 'killed: _ctest_glocal_environment_gtest_glocal_environment_test [EnvironmentSession.ADeadAgentIsAskedNothing, RefereeFaults.CrashedAgentIsNoLongerAwaitedAndItsTasksAreAnnouncedAtTheNextClosedTick,
     RefereeFaults.CompletedTasksAreNotRepairedAndADeadAgentsStateOfTheTickIsDropped, ...]'
   52_dead_agent_keeps_task_locks: 'killed: _ctest_glocal_environment_gtest_glocal_environment_test [RefereeFaults.CrashedAgentIsNoLongerAwaitedAndItsTasksAreAnnouncedAtTheNextClosedTick]'
