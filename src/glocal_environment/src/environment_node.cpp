@@ -204,8 +204,8 @@ void EnvironmentNode::onShutdown() {
   // Shut down (roslaunch, a signal) before the mission ended: the result so far, with the cause.
   if (session_->finished()) return;
   const std::string cause = ros::ok() ? shutdownCause() : "";
-  const std::string why = cause + "shut down before the end, while tick " +
-                          std::to_string(session_->referee().collectingTick()) + " was being collected";
+  const std::string why = cause + "shut down before the end, while tick " + std::to_string(session_->collectingTick()) +
+                          " was being collected";
   const auto result = session_->finishEarly((ros::WallTime::now() - started_).toSec(), why);
   if (!result) return;
   exit_code_ = kShutDownExit;
@@ -214,12 +214,13 @@ void EnvironmentNode::onShutdown() {
 
 void EnvironmentNode::onAgentState(const ros::MessageEvent<const glocal_msgs::AgentState>& event) {
   const glocal_msgs::AgentState& msg = *event.getMessage();
-  if (session_->finished() || loss_->drop()) return;
+  // The sender first: a forged state must not take a draw of the message-loss model.
   if (!senders_.isAgent(event.getPublisherName(), msg.agent)) {
     GLOCAL_REFUSED("environment: refused agent_state about '%s' from %s", msg.agent.c_str(),
                    event.getPublisherName().c_str());
     return;
   }
+  if (session_->finished() || loss_->drop()) return;
   try {
     if (session_->acceptReport(reportFromMsg(mission_, msg))) tryProcess();
   } catch (const std::exception& e) {

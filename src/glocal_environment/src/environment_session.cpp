@@ -208,9 +208,9 @@ std::optional<MissionResult> EnvironmentSession::end(double wall_time_s, const s
   return result;
 }
 
-std::uint32_t EnvironmentSession::lastClosedTick() const {
+std::uint32_t EnvironmentSession::collectingTick() const {
   std::lock_guard<std::mutex> lock(mutex_);
-  return referee_.lastClosedTick();
+  return referee_.collectingTick();
 }
 
 void EnvironmentSession::stop() {

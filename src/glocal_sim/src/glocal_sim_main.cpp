@@ -76,9 +76,8 @@ glocal::RunConfig loadRun(Arguments& a, const glocal::Mission& mission) {
   config.failures = static_cast<int>(a.failures);
   if (!a.failure_kind.empty()) config.failure_kind = glocal::parseFailureKind("--failure-kind", a.failure_kind);
   if (a.has_replan_ticks) config.replan_ticks = static_cast<int>(a.replan_ticks);
-  if (!a.output.empty() && !glocal::unwritableReason(a.output).empty()) {
-    throw std::invalid_argument("-o = '" + a.output + "': cannot be written: " + glocal::unwritableReason(a.output));
-  }
+  const std::string unwritable = a.output.empty() ? "" : glocal::unwritableReason(a.output);
+  if (!unwritable.empty()) throw std::invalid_argument("-o = '" + a.output + "': cannot be written: " + unwritable);
   config.result_file = a.output;
   glocal::validateSystem(config);
   glocal::validateAgent(config, mission.agentNames());

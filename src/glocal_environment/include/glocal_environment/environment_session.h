@@ -107,7 +107,7 @@ class EnvironmentSession {
   // result so far — completions, failures and re-plans up to the last closed tick — with
   // `aborted` = `why`; nothing when it had already ended.
   std::optional<MissionResult> finishEarly(double wall_time_s, const std::string& why);
-  std::uint32_t lastClosedTick() const;  // the tick whose world state is the latest out
+  std::uint32_t collectingTick() const;  // the tick whose states are being collected
   void stop();
   bool finished() const { return finished_; }
   // The rules' state, to read without the lock: once finished (nothing changes it then), or
