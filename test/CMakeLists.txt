@@ -86,6 +86,13 @@ if(CATKIN_ENABLE_TESTING)
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_sim_matches_ros.py
             ${CMAKE_CURRENT_SOURCE_DIR}/../launch/benchmark.launch ${CATKIN_DEVEL_PREFIX}/lib/glocal_sim/glocal_sim
             ${CMAKE_CURRENT_SOURCE_DIR}/../config/missions)
+  # The trust boundary: a seeded rogue node forges inputs on every topic and service during real
+  # missions; every forgery refused, no node dies, the result equals glocal_sim's (docs/trust.md).
+  add_test(NAME glocal_intruder
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_intruder.py
+            ${CMAKE_CURRENT_SOURCE_DIR}/../launch/benchmark.launch ${CATKIN_DEVEL_PREFIX}/lib/glocal_sim/glocal_sim
+            ${CMAKE_CURRENT_SOURCE_DIR}/../config/missions)
+  set_tests_properties(glocal_intruder PROPERTIES TIMEOUT 900)
   # One mission split across two network namespaces (ssh to the second) = the single-host run.
   # Skipped (77) where namespaces, sshd or paramiko are missing; it says why.
   add_test(NAME glocal_multi_machine COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_multi_machine.py)

@@ -2,11 +2,9 @@
 """The trust boundary (docs/trust.md), tried on real missions: while roslaunch runs a mission, a
 seeded rogue node (test/scripts/rogue_node.py) publishes forged and malformed messages on every
 topic the nodes subscribe to and calls every service with forged arguments. Judged: no node dies,
-no forged call is granted, the nodes log their refusals, and the mission completes every task.
-Whether the result file also equals glocal_sim's (what the undisturbed run gives) is printed, not
-required. Each kind of forged input alone leaves it identical, but under the rogue's combined load
-some runs end with another makespan, or not at all, so this test is not in ctest yet
-(docs/known-limits.md).
+no forged call is granted, the nodes log their refusals, the mission completes every task, and
+the result file equals glocal_sim's (what the undisturbed run gives) line for line, wall time
+aside. Several seeds, both approaches.
 
 usage: test_intruder.py LAUNCH_FILE GLOCAL_SIM MISSIONS_DIR
 """
@@ -25,7 +23,8 @@ LAUNCH = sys.argv[1] if len(sys.argv) > 1 else "launch/benchmark.launch"
 SIM = sys.argv[2] if len(sys.argv) > 2 else "devel/lib/glocal_sim/glocal_sim"
 MISSIONS = sys.argv[3] if len(sys.argv) > 3 else "config/missions"
 # (problem, failures, approach, run seed, rogue seed): both approaches, local repair and re-plans.
-CASES = [(1, 2, "glocal", 13, 1), (1, 2, "planner", 12, 2), (2, 1, "glocal", 22, 3)]
+CASES = [(1, 2, "glocal", 13, 1), (1, 2, "planner", 12, 2), (2, 1, "glocal", 22, 3), (3, 3, "planner", 31, 4),
+         (3, 3, "glocal", 32, 5)]
 
 
 def without_wall_time(path):
@@ -64,8 +63,8 @@ class Intruder(unittest.TestCase):
         s = subprocess.run([SIM, mission, "--approach", approach, "--failures", str(failures), "--seed", str(seed),
                             "-o", sim], capture_output=True, text=True, timeout=240)
         self.assertEqual(s.returncode, 0, s.stderr)
-        same = without_wall_time(sim) == without_wall_time(ros)
-        return "%s; result %s glocal_sim's" % (rogue_out.strip().splitlines()[-1], "equal to" if same else "DIFFERENT from")
+        self.assertEqual(without_wall_time(sim), without_wall_time(ros), "the rogue changed the result")
+        return "%s; result equal to glocal_sim's" % rogue_out.strip().splitlines()[-1]
 
     def test_forged_inputs_change_nothing(self):
         with tempfile.TemporaryDirectory() as d:

@@ -66,11 +66,7 @@ void AgentNode::advertise() {
   allocation_pub_ = nh_.advertise<glocal_msgs::TaskAllocation>("task_allocation", 64);
   link_watch_ = std::make_unique<glocal_ros::LinkWatch>(nh_, params_.run.relink_check_s, params_.agent);
   const ros::TransportHints fast = ros::TransportHints().tcpNoDelay();
-  link_watch_->watch(tick_sub_, [this, fast] {
-    return nh_.subscribe<glocal_msgs::Tick>(
-        "tick", 4, [this](const glocal_msgs::Tick::ConstPtr& t) { session_->tick(t->tick); }, ros::VoidConstPtr(),
-        fast);
-  });
+  link_watch_->watch(tick_sub_, [this, fast] { return nh_.subscribe("tick", 4, &AgentNode::onTick, this, fast); });
   link_watch_->watch(world_sub_, [this, fast] { return nh_.subscribe("world_state", 4, &AgentNode::onWorld, this, fast); });
   link_watch_->watchLatched(
       plan_sub_, [this, fast] { return nh_.subscribe("plan", 4, &AgentNode::onPlan, this, fast); },
