@@ -124,6 +124,8 @@ if(CATKIN_ENABLE_TESTING)
   add_test(NAME glocal_format COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/../scripts/format_check.sh)
   add_test(NAME glocal_function_lengths COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/../scripts/function_lengths.py
            --max 60 ${CMAKE_CURRENT_SOURCE_DIR}/../src)
+  add_test(NAME glocal_node_sizes COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/../scripts/node_sizes.py
+           --max 300 ${CMAKE_CURRENT_SOURCE_DIR}/../src)
   # Figures the manual quotes from results/, recomputed from their CSVs.
   add_test(NAME glocal_docs_figures COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_docs_figures.py)
   # The viz node from a bag: replay.launch plays the committed run; the last frame shows its end.

@@ -21,6 +21,7 @@ add_library(${PROJECT_NAME}
   src/agent_core.cpp
   src/agent_session.cpp
   src/agent_state_machine.cpp
+  src/negotiation_log.cpp
   src/negotiator.cpp
   src/plan_watch.cpp
   src/repair_forecast.cpp
@@ -33,7 +34,7 @@ add_library(${PROJECT_NAME}
 target_link_libraries(${PROJECT_NAME} glocal_core Threads::Threads)
 glocal_ros_free(${PROJECT_NAME})
 
-add_executable(agent_node src/agent_main.cpp src/agent_messages.cpp src/agent_node.cpp src/agent_node_port.cpp)
+add_executable(agent_node src/agent_main.cpp src/agent_messages.cpp src/agent_node.cpp src/agent_node_port.cpp src/agent_node_params.cpp)
 target_link_libraries(agent_node ${PROJECT_NAME} ${catkin_LIBRARIES} Threads::Threads)
 add_dependencies(agent_node ${catkin_EXPORTED_TARGETS})
 
@@ -47,6 +48,7 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(${PROJECT_NAME}_test
     test/test_agent_core.cpp
     test/test_agent_session.cpp
+    test/test_negotiation_log.cpp
     test/test_negotiator.cpp
     test/test_plan_watch.cpp
     test/test_precedence_execution.cpp

@@ -33,7 +33,7 @@ target_link_libraries(${PROJECT_NAME} glocal_core ${YAML_CPP_LIBRARIES} Threads:
 glocal_ros_free(${PROJECT_NAME})
 
 add_executable(environment_node src/environment_main.cpp src/environment_messages.cpp src/environment_node.cpp
-  src/environment_node_faults.cpp)
+  src/environment_node_faults.cpp src/environment_node_params.cpp)
 target_link_libraries(environment_node ${PROJECT_NAME} ${catkin_LIBRARIES} Threads::Threads)
 add_dependencies(environment_node ${catkin_EXPORTED_TARGETS})
 

@@ -1,5 +1,6 @@
 #include "glocal_agent/agent_messages.h"
 
+#include <cmath>
 #include <stdexcept>
 
 #include "glocal_ros/conversions.h"
@@ -75,6 +76,59 @@ std::optional<Notice> noticeFromRequest(const glocal::Mission& mission, const gl
     return std::nullopt;
   }
   return n;
+}
+
+std::optional<int> helpTask(const glocal::Mission& mission, const glocal_msgs::HelpRequest& request) {
+  const int task = mission.taskIndex(request.task);
+  if (task < 0 || mission.agentIndex(request.requester) < 0) return std::nullopt;
+  return task;
+}
+
+glocal_msgs::LockTask lockTaskCall(const glocal::Mission& mission, const std::string& agent, int task) {
+  glocal_msgs::LockTask call;
+  call.request.agent = agent;
+  call.request.task = mission.tasks[task].name;
+  call.request.acquire = true;
+  return call;
+}
+
+glocal_msgs::LockPlanner lockPlannerCall(const std::string& agent, bool acquire) {
+  glocal_msgs::LockPlanner call;
+  call.request.agent = agent;
+  call.request.acquire = acquire;
+  return call;
+}
+
+glocal_msgs::AssignTask assignCall(const glocal::Mission& mission, const std::string& negotiator, int task,
+                                   std::uint64_t request_id, std::uint32_t tick) {
+  glocal_msgs::AssignTask call;
+  call.request.negotiator = negotiator;
+  call.request.task = mission.tasks[task].name;
+  call.request.request_id = request_id;
+  call.request.tick = tick;
+  return call;
+}
+
+glocal_msgs::WillingnessReply replyMsg(const glocal_msgs::HelpRequest& request, const std::string& responder,
+                                       const Reply& reply) {
+  glocal_msgs::WillingnessReply msg;
+  msg.request_id = request.request_id;
+  msg.requester = request.requester;
+  msg.responder = responder;
+  msg.task = request.task;
+  msg.willingness = reply.willingness;
+  msg.utility = reply.utility;
+  msg.tick = request.tick;
+  return msg;
+}
+
+std::optional<Reply> replyFromMsg(const glocal::Mission& mission, const std::string& requester,
+                                  const glocal_msgs::WillingnessReply& msg) {
+  const bool valid = mission.agentIndex(msg.responder) >= 0 && msg.responder != requester &&
+                     std::isfinite(msg.willingness) && msg.willingness >= -1.0 && msg.willingness <= 1.0 &&
+                     std::isfinite(msg.utility) && msg.utility >= 0.0;
+  if (!valid) return std::nullopt;
+  return Reply{msg.responder, msg.willingness, msg.utility};
 }
 
 glocal_msgs::HelpRequest helpRequestMsg(const glocal::Mission& mission, const std::string& requester, int task,

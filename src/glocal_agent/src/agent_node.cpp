@@ -12,29 +12,15 @@
 #include <glocal_msgs/WillingnessReply.h>
 
 #include "glocal_agent/agent_messages.h"
+#include "glocal_ros/conversions.h"
 #include "glocal_ros/params.h"
-
-#include <limits>
 
 namespace glocal_agent {
 
-void AgentNode::loadParams(ros::NodeHandle& nh, ros::NodeHandle& nh_private) {
-  using namespace glocal_ros;
-  params_.agent = requireString(nh_private, "agent");
-  glocal::RunConfig c = loadSystemParams(nh);
-  // Shared by all agents (namespace agent/), so one overlay key retunes the whole team;
-  // agent/willingness_by_agent/<name> sets w_i(t) of one agent.
-  loadAgentParams(nh, c, mission_.agentNames());
-  params_.run = c;
-  params_.disposition = c.dispositionOf(params_.agent);
-  params_.seed = requireSeed(nh);
-}
-
 AgentNode::AgentNode(ros::NodeHandle& nh, ros::NodeHandle& nh_private) : nh_(nh) {
   mission_ = glocal_ros::loadMissionParam(nh);
-  loadParams(nh, nh_private);
+  params_ = loadAgentNodeParams(nh, nh_private, mission_);
   self_ = mission_.agentIndex(params_.agent);
-  if (self_ < 0) glocal_ros::badParam(nh_private, "agent", params_.agent, "not an agent of mission '" + mission_.name + "'");
   loss_ = std::make_unique<glocal::MessageLoss>(params_.run.message_loss, params_.seed,
                                                 static_cast<std::uint64_t>(self_ + 1));
   session_ = std::make_unique<AgentSession>(mission_, self_, params_.run, static_cast<AgentSessionPort&>(*this),
@@ -52,6 +38,7 @@ AgentNode::AgentNode(ros::NodeHandle& nh, ros::NodeHandle& nh_private) : nh_(nh)
   negotiator_ = std::make_unique<Negotiator>(NegotiatorConfig::of(params_.run, params_.agent, self_, params_.seed),
                                              static_cast<NegotiationPort&>(*this));
   worker_ = std::make_unique<glocal::WorkQueue<NegotiationJob>>([this](NegotiationJob& job) { runNegotiation(job); });
+  readiness_ = std::make_unique<glocal_ros::Readiness>(params_.agent);
   ready_timer_ = nh_.createWallTimer(ros::WallDuration(0.05), &AgentNode::checkReady, this);
 }
 
@@ -65,22 +52,15 @@ void AgentNode::advertise() {
   reply_pub_ = nh_.advertise<glocal_msgs::WillingnessReply>("to_relay/willingness_reply", 64);
   allocation_pub_ = nh_.advertise<glocal_msgs::TaskAllocation>("task_allocation", 64);
   link_watch_ = std::make_unique<glocal_ros::LinkWatch>(nh_, params_.run.relink_check_s, params_.agent);
-  const ros::TransportHints fast = ros::TransportHints().tcpNoDelay();
-  link_watch_->watch(tick_sub_, [this, fast] { return nh_.subscribe("tick", 4, &AgentNode::onTick, this, fast); });
-  link_watch_->watch(world_sub_, [this, fast] { return nh_.subscribe("world_state", 4, &AgentNode::onWorld, this, fast); });
-  link_watch_->watchLatched(
-      plan_sub_, [this, fast] { return nh_.subscribe("plan", 4, &AgentNode::onPlan, this, fast); },
-      [this] { return plan_seen_; });
-  link_watch_->watch(help_sub_, [this, fast] {
-    return nh_.subscribe("help_request", 256, &AgentNode::onHelpRequest, this, fast);
-  });
-  link_watch_->watch(reply_sub_, [this, fast] {
-    return nh_.subscribe(params_.agent + "/willingness_reply", 1024, &AgentNode::onReply, this, fast);
-  });
+  link_watch_->subscribe(tick_sub_, nh_, "tick", 4, &AgentNode::onTick, this);
+  link_watch_->subscribe(world_sub_, nh_, "world_state", 4, &AgentNode::onWorld, this);
+  link_watch_->subscribe(plan_sub_, nh_, "plan", 4, &AgentNode::onPlan, this, [this] { return plan_seen_; });
+  link_watch_->subscribe(help_sub_, nh_, "help_request", 256, &AgentNode::onHelpRequest, this);
+  link_watch_->subscribe(reply_sub_, nh_, params_.agent + "/willingness_reply", 1024, &AgentNode::onReply, this);
   notify_srv_ = nh_.advertiseService(params_.agent + "/notify_failure", &AgentNode::onNotifyFailure, this);
   // Before tick 0 only: the environment lists the peers that died (latched `departures`); their
   // services will never all be up, so readiness must not wait for them.
-  link_watch_->watch(gone_sub_, [this] { return nh_.subscribe("departures", 4, &AgentNode::onDepartures, this); });
+  link_watch_->subscribe(gone_sub_, nh_, "departures", 4, &AgentNode::onDepartures, this);
   assign_srv_ = nh_.advertiseService(params_.agent + "/assign_task", &AgentNode::onAssignTask, this);
   // The mission is over: end now, while the environment ends, rather than when roslaunch stops
   // the agents ten at a time (0.6 s of a 10-agent launch's end, docs/design.md §13).
@@ -96,10 +76,7 @@ void AgentNode::watchLiveness() {
   });
   heartbeat_timer_ =
       nh_.createWallTimer(ros::WallDuration(params_.run.heartbeat_period_s), [this](const ros::WallTimerEvent&) {
-        glocal_msgs::Heartbeat beat;
-        beat.agent = params_.agent;
-        beat.seq = heartbeat_seq_++;
-        heartbeat_pub_.publish(beat);
+        heartbeat_pub_.publish(glocal_ros::heartbeat(params_.agent, heartbeat_seq_++));
       });
 }
 
@@ -114,33 +91,28 @@ AgentNode::~AgentNode() {
 // messages would be lost. Counts include this node's own (intra-process) links.
 void AgentNode::checkReady(const ros::WallTimerEvent&) {
   if (ready_) return;
-  std::string missing;
-  auto need = [&](bool ok, const std::string& what) {
-    if (!ok) missing += (missing.empty() ? "" : ", ") + what;
-  };
-  need(plan_seen_, "initial plan");
-  need(tick_sub_.getNumPublishers() > 0, "tick publisher");
-  need(world_sub_.getNumPublishers() > 0, "world_state publisher");
-  need(state_pub_.getNumSubscribers() > 0, "agent_state subscriber");
-  need(report_pub_.getNumSubscribers() > 0, "tick_report subscriber");
+  glocal_ros::Readiness& r = *readiness_;
+  r.begin();
+  r.need(plan_seen_, "initial plan");
+  r.need(tick_sub_.getNumPublishers() > 0, "tick publisher");
+  r.need(world_sub_.getNumPublishers() > 0, "world_state publisher");
+  r.need(state_pub_.getNumSubscribers() > 0, "agent_state subscriber");
+  r.need(report_pub_.getNumSubscribers() > 0, "tick_report subscriber");
   // The relay's four links: it hears this agent's requests and replies, and sends it every
   // request and the replies to its own.
-  need(help_pub_.getNumSubscribers() > 0, "relay of help_request");
-  need(reply_pub_.getNumSubscribers() > 0, "relay of willingness_reply");
-  need(help_sub_.getNumPublishers() > 0, "help_request from the relay");
-  need(reply_sub_.getNumPublishers() > 0, "willingness_reply from the relay");
-  need(gone_sub_.getNumPublishers() > 0, "departures publisher");
-  need(liveness_sub_.getNumPublishers() > 0, "liveness link");
+  r.need(help_pub_.getNumSubscribers() > 0, "relay of help_request");
+  r.need(reply_pub_.getNumSubscribers() > 0, "relay of willingness_reply");
+  r.need(help_sub_.getNumPublishers() > 0, "help_request from the relay");
+  r.need(reply_sub_.getNumPublishers() > 0, "willingness_reply from the relay");
+  r.need(gone_sub_.getNumPublishers() > 0, "departures publisher");
+  r.need(liveness_sub_.getNumPublishers() > 0, "liveness link");
   // A peer the environment reported gone (it died before tick 0) is not waited for.
   std::vector<std::string> services = {"lock_task", "lock_planner", "request_replan"};
   for (const auto& a : mission_.agents) {
     if (a.name != params_.agent && !gone_.count(a.name)) services.push_back(a.name + "/assign_task");
   }
-  if (missing.empty() && !services_.allRegistered(nh_, services)) need(false, "services " + services_.missing());
-  if (!missing.empty()) {
-    glocal_ros::logNotReady(wait_log_, params_.agent, missing);
-    return;
-  }
+  r.needServices(nh_, services);
+  if (!r.done()) return;
   // Persistent clients only now: one made before its server exists stays invalid for good.
   lock_task_ = nh_.serviceClient<glocal_msgs::LockTask>("lock_task", /*persistent=*/true);
   lock_planner_ = nh_.serviceClient<glocal_msgs::LockPlanner>("lock_planner", true);
@@ -150,18 +122,12 @@ void AgentNode::checkReady(const ros::WallTimerEvent&) {
   ready_timer_.stop();
   link_watch_->stop();  // every link is up; a subscription made anew now could miss a message
   gone_sub_.shutdown();  // from tick 0 on, a death is a failure the world state reports
-  glocal_msgs::TickReport r;
-  r.reporter = params_.agent;
-  r.kind = glocal_msgs::TickReport::READY;
-  report_pub_.publish(r);
+  report_pub_.publish(glocal_ros::tickReport(params_.agent, 0, glocal_msgs::TickReport::READY));
 }
 
 void AgentNode::report(std::uint32_t tick, bool leaving) {
-  glocal_msgs::TickReport r;
-  r.reporter = params_.agent;
-  r.tick = tick;
-  r.kind = leaving ? glocal_msgs::TickReport::LEAVING : glocal_msgs::TickReport::UPDATE;
-  report_pub_.publish(r);
+  report_pub_.publish(glocal_ros::tickReport(
+      params_.agent, tick, leaving ? glocal_msgs::TickReport::LEAVING : glocal_msgs::TickReport::UPDATE));
   if (leaving) ROS_WARN("%s: broken at tick %u, leaving the mission", params_.agent.c_str(), tick);
 }
 
@@ -248,38 +214,27 @@ void AgentNode::onHelpRequest(const ros::MessageEvent<const glocal_msgs::HelpReq
   if (!from(event.getPublisherName(), "relay", "a help request")) return;
   const glocal_msgs::HelpRequest& request = *event.getMessage();
   if (request.requester == params_.agent || session_->left() || loss_->drop()) return;
-  const int task = mission_.taskIndex(request.task);
-  if (task < 0 || mission_.agentIndex(request.requester) < 0) {
+  const std::optional<int> task = helpTask(mission_, request);
+  if (!task) {
     GLOCAL_REFUSED("%s: refused a help request of '%s' for '%s'", params_.agent.c_str(), request.requester.c_str(),
                    request.task.c_str());
     return;
   }
-  const std::optional<Reply> reply = session_->replyTo(task);
-  if (!reply) return;
-  glocal_msgs::WillingnessReply msg;
-  msg.request_id = request.request_id;
-  msg.requester = request.requester;
-  msg.responder = params_.agent;
-  msg.task = request.task;
-  msg.willingness = reply->willingness;
-  msg.utility = reply->utility;
-  msg.tick = request.tick;
-  reply_pub_.publish(msg);
+  if (const std::optional<Reply> reply = session_->replyTo(*task))
+    reply_pub_.publish(replyMsg(request, params_.agent, *reply));
 }
 
 void AgentNode::onReply(const ros::MessageEvent<const glocal_msgs::WillingnessReply>& event) {
   if (!from(event.getPublisherName(), "relay", "a willingness reply")) return;
   const glocal_msgs::WillingnessReply& msg = *event.getMessage();
   if (msg.requester != params_.agent || loss_->drop()) return;
-  const bool valid = mission_.agentIndex(msg.responder) >= 0 && msg.responder != params_.agent &&
-                     glocal_ros::finiteIn(msg.willingness, -1.0, 1.0) &&
-                     glocal_ros::finiteIn(msg.utility, 0.0, std::numeric_limits<double>::max());
-  if (!valid) {
+  const std::optional<Reply> reply = replyFromMsg(mission_, params_.agent, msg);
+  if (!reply) {
     GLOCAL_REFUSED("%s: refused a reply of '%s' (willingness %g, utility %g)", params_.agent.c_str(),
                    msg.responder.c_str(), msg.willingness, msg.utility);
     return;
   }
-  negotiator_->replies().add(msg.request_id, Reply{msg.responder, msg.willingness, msg.utility});
+  negotiator_->replies().add(msg.request_id, *reply);
 }
 
 }  // namespace glocal_agent

@@ -13,32 +13,33 @@
 
 #include "glocal_agent/agent_messages.h"
 #include "glocal_agent/agent_node.h"
+#include "glocal_agent/negotiation_log.h"
 
+#include "glocal_ros/conversions.h"
 #include "glocal_ros/service_call.h"
 
 namespace glocal_agent {
 
-LockAnswer AgentNode::lockTask(int task) {
-  glocal_msgs::LockTask call;
-  call.request.agent = params_.agent;
-  call.request.task = mission_.tasks[task].name;
-  call.request.acquire = true;
-  if (!lock_task_.call(call)) {
-    ROS_ERROR("%s: lock_task call failed for %s", params_.agent.c_str(), call.request.task.c_str());
+namespace {
+// A lock asked of the environment (a persistent client): Error when the call itself failed.
+template <class Call>
+LockAnswer lockAnswer(ros::ServiceClient& client, Call& call, const std::string& what) {
+  if (!client.call(call)) {
+    ROS_ERROR("%s call failed", what.c_str());
     return LockAnswer::Error;
   }
   return call.response.granted ? LockAnswer::Granted : LockAnswer::Held;
 }
+}  // namespace
+
+LockAnswer AgentNode::lockTask(int task) {
+  glocal_msgs::LockTask call = lockTaskCall(mission_, params_.agent, task);
+  return lockAnswer(lock_task_, call, params_.agent + ": lock_task of " + call.request.task);
+}
 
 LockAnswer AgentNode::lockPlanner() {
-  glocal_msgs::LockPlanner call;
-  call.request.agent = params_.agent;
-  call.request.acquire = true;
-  if (!lock_planner_.call(call)) {
-    ROS_ERROR("%s: lock_planner call failed", params_.agent.c_str());
-    return LockAnswer::Error;
-  }
-  return call.response.granted ? LockAnswer::Granted : LockAnswer::Held;
+  glocal_msgs::LockPlanner call = lockPlannerCall(params_.agent, true);
+  return lockAnswer(lock_planner_, call, params_.agent + ": lock_planner");
 }
 
 void AgentNode::publishHelpRequest(int task, std::uint64_t request_id, std::uint32_t tick) {
@@ -46,11 +47,7 @@ void AgentNode::publishHelpRequest(int task, std::uint64_t request_id, std::uint
 }
 
 bool AgentNode::assignTask(const std::string& winner, int task, std::uint64_t request_id, std::uint32_t tick) {
-  glocal_msgs::AssignTask assign;
-  assign.request.negotiator = params_.agent;
-  assign.request.task = mission_.tasks[task].name;
-  assign.request.request_id = request_id;
-  assign.request.tick = tick;
+  glocal_msgs::AssignTask assign = assignCall(mission_, params_.agent, task, request_id, tick);
   // Bounded by t_w: a winner that hung after replying must not hang this negotiation (and so
   // the clock); it counts as a refusal, and the task goes to the planner.
   const int w = mission_.agentIndex(winner);
@@ -68,9 +65,7 @@ void AgentNode::publishAllocation(int task, std::uint64_t request_id, std::uint3
 }
 
 bool AgentNode::requestReplan(std::uint32_t tick) {
-  glocal_msgs::RequestReplan replan;
-  replan.request.requester = params_.agent;
-  replan.request.tick = tick;
+  glocal_msgs::RequestReplan replan = glocal_ros::replanCall(params_.agent, tick);
   // A fresh connection each time: the planner may have died and respawned since the last call.
   const int starts = plan_watch_.plannerStarts();
   const glocal_ros::CallResult r =
@@ -97,34 +92,24 @@ bool AgentNode::awaitPlan(std::uint32_t tick, double timeout_s) {
 }
 
 void AgentNode::releasePlanner() {
-  glocal_msgs::LockPlanner call;
-  call.request.agent = params_.agent;
-  call.request.acquire = false;
+  glocal_msgs::LockPlanner call = lockPlannerCall(params_.agent, false);
   if (glocal_ros::callWithTimeout(nh_, "lock_planner", call, 5.0) != glocal_ros::CallResult::Ok) {
     ROS_ERROR("%s: could not release the planner lock", params_.agent.c_str());
   }
 }
 
-void AgentNode::logSummary(const NegotiationJob& job, const NegotiationSummary& summary) {
-  const std::string whose = job.failed_agent < 0 ? "the allocation round" : mission_.agents[job.failed_agent].name;
-  if (!summary.timed_out.empty()) {
-    ROS_WARN("%s: t_w = %.1f s passed before every reply came, for %zu task(s) of %s", params_.agent.c_str(),
-             params_.run.reply_timeout_s, summary.timed_out.size(), whose.c_str());
-  }
-  if (!summary.failed.empty()) {
-    ROS_INFO("%s: %zu of the tasks of %s found no helper%s", params_.agent.c_str(), summary.failed.size(),
-             whose.c_str(), summary.replan_requested ? "; re-plan requested" : "");
-  }
-  if (summary.planner_by_strategy) {
-    ROS_INFO("%s: %s sent to the planner by replan_strategy %s", params_.agent.c_str(), whose.c_str(),
-             glocal::name(params_.run.replan_strategy));
+void AgentNode::log(const std::vector<LogLine>& lines) {
+  for (const LogLine& line : lines) {
+    if (line.level == LogLevel::Info) ROS_INFO("%s", line.text.c_str());
+    if (line.level == LogLevel::Warn) ROS_WARN("%s", line.text.c_str());
+    if (line.level == LogLevel::Error) ROS_ERROR("%s", line.text.c_str());
   }
 }
 
 // On the worker thread: one negotiation, the tick's report, and the follow-up of a re-plan.
 void AgentNode::runNegotiation(const NegotiationJob& job) {
   const NegotiationSummary summary = negotiator_->run(job);
-  logSummary(job, summary);
+  log(negotiationLines(mission_, params_.agent, job, summary, params_.run));
   report(job.tick, false);
   // After the report, so the clock can run up to the tick the plan is due at (the planner
   // plans from the state after the request): see the re-plan through a planner crash.
@@ -132,15 +117,9 @@ void AgentNode::runNegotiation(const NegotiationJob& job) {
   const glocal::ReplanFollowUp follow =
       glocal::followReplan(static_cast<glocal::ReplanPort&>(*this), job.tick, summary.replan_accepted,
                            glocal::ReplanRetryPolicy::of(params_.run));
-  if (follow.requests > 0 && follow.served) {
-    ROS_WARN("%s: re-plan of tick %u served after %d more request(s)", params_.agent.c_str(), job.tick,
-             follow.requests);
-  }
-  if (!follow.served && !negotiator_->replies().stopped()) {
-    ROS_ERROR("%s: re-plan of tick %u not served after %d more request(s); releasing the planner lock",
-              params_.agent.c_str(), job.tick, follow.requests);
-    releasePlanner();
-  }
+  const bool stopped = negotiator_->replies().stopped();
+  log(followUpLines(params_.agent, job.tick, follow, stopped));
+  if (!follow.served && !stopped) releasePlanner();
 }
 
 }  // namespace glocal_agent

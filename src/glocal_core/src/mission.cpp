@@ -20,6 +20,11 @@ std::vector<std::string> Mission::agentNames() const {
   for (const auto& a : agents) names.push_back(a.name);
   return names;
 }
+std::string Mission::agentList(const std::vector<int>& indices, const std::string& separator) const {
+  std::string list;
+  for (int a : indices) list += (list.empty() ? "" : separator) + agents[a].name;
+  return list;
+}
 int Mission::taskIndex(const std::string& task) const { return task_index_.find(tasks, task); }
 
 std::vector<std::string> Mission::capabilityNames(CapabilityMask mask) const {

@@ -6,6 +6,12 @@
 
 namespace glocal_environment {
 
+glocal_msgs::Departures departuresMsg(const std::vector<std::string>& agents) {
+  glocal_msgs::Departures msg;
+  msg.agents = agents;
+  return msg;
+}
+
 AgentReport reportFromMsg(const glocal::Mission& mission, const glocal_msgs::AgentState& msg) {
   AgentReport r;
   r.agent = mission.agentIndex(msg.agent);

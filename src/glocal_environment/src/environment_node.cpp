@@ -7,6 +7,7 @@
 #include <glocal_msgs/TickReport.h>
 
 #include "glocal_environment/environment_messages.h"
+#include "glocal_ros/conversions.h"
 #include "glocal_ros/master_state.h"
 #include "glocal_ros/node_main.h"
 #include "glocal_ros/params.h"
@@ -18,127 +19,87 @@ namespace {
 double now_s() { return ros::WallTime::now().toSec(); }
 }  // namespace
 
-void EnvironmentNode::loadParams(ros::NodeHandle& nh) {
-  params_ = glocal_ros::loadSystemParams(nh);
-  seed_ = glocal_ros::requireSeed(nh);
-  glocal_ros::loadEnvironmentParams(nh, params_, mission_.agents.size());  // environment/<key>
-  // agent/replan_*: the environment follows up a re-plan whose requester died, as it would have.
-  glocal::RunConfig agent = params_;
-  glocal_ros::loadAgentParams(nh, agent, mission_.agentNames());
-  replan_retry_ = glocal::ReplanRetryPolicy::of(agent);
-}
+double EnvironmentNode::elapsed_s() const { return (ros::WallTime::now() - started_).toSec(); }
 
 EnvironmentNode::EnvironmentNode(ros::NodeHandle& nh, ros::NodeHandle& nh_private) : nh_(nh) {
   started_ = ros::WallTime::now();
   mission_ = glocal_ros::loadMissionParam(nh);
   (void)nh_private;  // the environment's keys are environment/<key> of the run namespace
-  loadParams(nh);
-  session_ = std::make_unique<EnvironmentSession>(mission_, params_, seed_, now_s());
-  liveness_ = std::make_unique<LivenessMonitor>(mission_.agents.size(), params_.agent_timeout_s, now_s());
-  loss_ = std::make_unique<glocal::MessageLoss>(params_.message_loss, seed_, 0);
+  params_ = loadEnvironmentNodeParams(nh, mission_);
+  session_ = std::make_unique<EnvironmentSession>(mission_, params_.run, params_.seed, now_s());
+  liveness_ = std::make_unique<LivenessMonitor>(mission_.agents.size(), params_.run.agent_timeout_s, now_s());
+  loss_ = std::make_unique<glocal::MessageLoss>(params_.run.message_loss, params_.seed, 0);
   advertise();
   startWatchdog();
-  signal_timer_ = nh_.createWallTimer(ros::WallDuration(0.02), &EnvironmentNode::checkSignal, this);
   // Nobody reports the next tick before its world state is out, so the notifier is always done
   // with tick t before tick t + 1 can close: announcements never overlap.
+  replan_follower_ = std::make_unique<OrphanedReplanFollower>(
+      *session_, [this](std::uint32_t t) { return requestOrphanedReplan(t); }, [this] { tryProcess(); });
   notifier_ = std::make_unique<glocal::WorkQueue<TickOutcome>>([this](TickOutcome& out) { announce(out); });
-  ROS_INFO("environment: mission %s, %zu agents, %zu tasks, approach %s, %d failures, seed %lu", mission_.name.c_str(),
-           mission_.agents.size(), mission_.tasks.size(), glocal::name(params_.approach), params_.failures,
-           static_cast<unsigned long>(seed_));
+  ROS_INFO("environment: %s", startLine(mission_, params_).c_str());
 }
 
 void EnvironmentNode::advertise() {
   const std::size_t n = mission_.agents.size();
-  world_pub_ = nh_.advertise<glocal_msgs::WorldState>("world_state", 4, /*latch=*/true);
+  // Lossy links: the latest world state goes again until the mission ends.
+  world_pub_.advertise(nh_, "world_state", 4, loss_->enabled() ? params_.run.resend_s : 0.0,
+                       [this] { return !session_->finished(); });
   report_pub_ = nh_.advertise<glocal_msgs::TickReport>("tick_report", 8, /*latch=*/true);
   departures_pub_ = nh_.advertise<glocal_msgs::Departures>("departures", 1, /*latch=*/true);
-  departures_pub_.publish(glocal_msgs::Departures());  // nobody gone yet: the agents may count on it
+  departures_pub_.publish(departuresMsg({}));  // nobody gone yet: the agents may count on it
   failure_pub_ = nh_.advertise<glocal_msgs::FailureNotice>("failure", 8, /*latch=*/true);
   result_pub_ = nh_.advertise<glocal_msgs::MissionResult>("mission_result", 1, /*latch=*/true);
-  link_watch_ = std::make_unique<glocal_ros::LinkWatch>(nh_, params_.relink_check_s, kEnvironment);
-  const ros::TransportHints fast = ros::TransportHints().tcpNoDelay();
-  link_watch_->watch(state_sub_, [this, n, fast] {
-    return nh_.subscribe("agent_state", n * 4, &EnvironmentNode::onAgentState, this, fast);
-  });
-  link_watch_->watch(plan_sub_, [this, fast] { return nh_.subscribe("plan", 4, &EnvironmentNode::onPlan, this, fast); });
+  link_watch_ = std::make_unique<glocal_ros::LinkWatch>(nh_, params_.run.relink_check_s, kEnvironment);
+  link_watch_->subscribe(state_sub_, nh_, "agent_state", n * 4, &EnvironmentNode::onAgentState, this);
+  link_watch_->subscribe(plan_sub_, nh_, "plan", 4, &EnvironmentNode::onPlan, this);
   lock_task_srv_ = nh_.advertiseService("lock_task", &EnvironmentNode::onLockTask, this);
   lock_planner_srv_ = nh_.advertiseService("lock_planner", &EnvironmentNode::onLockPlanner, this);
   ready_timer_ = nh_.createWallTimer(ros::WallDuration(0.05), &EnvironmentNode::checkReady, this);
   prestart_timer_ =
-      nh_.createWallTimer(ros::WallDuration(params_.relink_check_s), &EnvironmentNode::repeatPrestartReports, this);
-  if (loss_->enabled()) {
-    resend_timer_ = nh_.createWallTimer(ros::WallDuration(params_.resend_s), [this](const ros::WallTimerEvent&) {
-      std::lock_guard<std::mutex> lock(world_mutex_);
-      if (last_world_ && !session_->finished()) world_pub_.publish(*last_world_);
-    });
-  }
+      nh_.createWallTimer(ros::WallDuration(params_.run.relink_check_s), &EnvironmentNode::repeatPrestartReports, this);
 }
 
 // The stall watchdog, the liveness links and the heartbeats run on a queue and thread of their
 // own: an agent that hangs while being told of a failure does not block them.
 void EnvironmentNode::startWatchdog() {
   const std::size_t n = mission_.agents.size();
-  ros::NodeHandle watch(nh_);
-  watch.setCallbackQueue(&watchdog_queue_);
+  ros::NodeHandle watch = watchdog_queue_.handle(nh_);
   watchdog_timer_ = watch.createWallTimer(ros::WallDuration(1.0), &EnvironmentNode::watchdog, this);
   for (const auto& a : mission_.agents) {
     liveness_pub_.push_back(watch.advertise<glocal_msgs::Heartbeat>(a.name + "/liveness", 1));
   }
-  const ros::TransportHints fast = ros::TransportHints().tcpNoDelay();
-  link_watch_->watch(heartbeat_sub_, [this, n, fast] {
-    ros::NodeHandle on_watchdog(nh_);
-    on_watchdog.setCallbackQueue(&watchdog_queue_);
-    return on_watchdog.subscribe("heartbeat", n * 4, &EnvironmentNode::onHeartbeat, this, fast);
-  });
+  link_watch_->subscribe(heartbeat_sub_, watch, "heartbeat", n * 4, &EnvironmentNode::onHeartbeat, this);
   liveness_timer_ = watch.createWallTimer(ros::WallDuration(0.1), &EnvironmentNode::checkLiveness, this);
-  watchdog_spinner_ = std::make_unique<ros::AsyncSpinner>(1, &watchdog_queue_);
-  watchdog_spinner_->start();
+  watchdog_queue_.start();
 }
 
 EnvironmentNode::~EnvironmentNode() {
   session_->stop();  // a re-plan follow-up stops waiting, a notice round ends
+  replan_follower_.reset();  // its waits ended; one that aborts the mission still has the notifier
   notifier_.reset();
-  if (replan_follower_.joinable()) replan_follower_.join();
-  // The watchdog's thread, then its timer, before the queue they use goes.
-  if (watchdog_spinner_) watchdog_spinner_->stop();
-  watchdog_timer_.stop();
-  watchdog_timer_ = ros::WallTimer();
-  liveness_timer_.stop();
-  liveness_timer_ = ros::WallTimer();
-  heartbeat_sub_.shutdown();
-  for (auto& p : liveness_pub_) p.shutdown();
-  watchdog_queue_.clear();
+  watchdog_queue_.stop();  // its thread; its timers, subscription and publishers go before it
 }
 
 void EnvironmentNode::checkReady(const ros::WallTimerEvent&) {
   if (session_->ready()) return;
   const std::size_t n = mission_.agents.size();
-  std::string missing;
-  auto need = [&](bool ok, const std::string& what) {
-    if (!ok) missing += (missing.empty() ? "" : ", ") + what;
-  };
-  need(state_sub_.getNumPublishers() >= n, "agent_state publishers");
-  need(heartbeat_sub_.getNumPublishers() >= n, "heartbeat publishers");
-  need(world_pub_.getNumSubscribers() >= n, "world_state subscribers");
-  need(report_pub_.getNumSubscribers() > 0, "tick_report subscriber");
+  readiness_.begin();
+  readiness_.need(state_sub_.getNumPublishers() >= n, "agent_state publishers");
+  readiness_.need(heartbeat_sub_.getNumPublishers() >= n, "heartbeat publishers");
+  readiness_.need(world_pub_.subscribers() >= n, "world_state subscribers");
+  readiness_.need(report_pub_.getNumSubscribers() > 0, "tick_report subscriber");
   // A crash is told from a hang by a liveness link that dropped: an agent whose link the
   // watchdog has not yet seen up would, killed now, only be found silent 5 s later.
-  std::string unlinked;
-  for (int a : liveness_->neverLinked()) unlinked += (unlinked.empty() ? "" : " ") + mission_.agents[a].name;
-  need(unlinked.empty(), "liveness links (" + unlinked + ")");
-  const bool others_missing = !missing.empty();
-  need(plan_sub_.getNumPublishers() > 0, "plan publisher");
-  if (missing.empty()) {
-    std::vector<std::string> services;
-    for (const auto& a : mission_.agents) services.push_back(a.name + "/notify_failure");
-    if (!services_.allRegistered(nh_, services)) need(false, "services " + services_.missing());
-  }
+  const std::vector<int> unlinked = liveness_->neverLinked();
+  readiness_.need(unlinked.empty(), "liveness links (" + mission_.agentList(unlinked, " ") + ")");
+  const bool others_missing = readiness_.anyMissing();
+  readiness_.need(plan_sub_.getNumPublishers() > 0, "plan publisher");
+  std::vector<std::string> services;
+  for (const auto& a : mission_.agents) services.push_back(a.name + "/notify_failure");
+  readiness_.needServices(nh_, services);
   // A planner that is slow to come up delays the start, it never ends the run (watchdog).
-  waiting_for_planner_only_ = !others_missing && !missing.empty();
-  if (!missing.empty()) {
-    glocal_ros::logNotReady(wait_log_, kEnvironment, missing);
-    return;
-  }
+  waiting_for_planner_only_ = !others_missing && readiness_.anyMissing();
+  if (!readiness_.done()) return;
   liveness_->restart(now_s());
   session_->markReady();
   ready_timer_.stop();
@@ -160,53 +121,29 @@ void EnvironmentNode::repeatPrestartReports(const ros::WallTimerEvent&) {
 
 void EnvironmentNode::publishReport(const std::string& reporter, std::uint32_t tick, std::uint8_t kind,
                                     const std::vector<std::string>& awaited) {
-  glocal_msgs::TickReport r;
-  r.reporter = reporter;
-  r.tick = tick;
-  r.kind = kind;
-  r.awaited = awaited;
-  report_pub_.publish(r);
+  report_pub_.publish(glocal_ros::tickReport(reporter, tick, kind, awaited));
 }
 
 void EnvironmentNode::watchdog(const ros::WallTimerEvent&) {
   const std::optional<Stall> stall = session_->stalled(now_s(), waiting_for_planner_only_);
   if (!stall) return;
-  std::string waiting;
-  for (int a : stall->missing) waiting += (waiting.empty() ? "" : ", ") + mission_.agents[a].name;
   ROS_FATAL("environment: no progress for %.0f s at tick %u (states missing from: %s%s); giving up", stall->idle_s,
-            stall->tick, waiting.empty() ? "none" : waiting.c_str(), stall->ready ? "" : "; not all nodes connected");
+            stall->tick, stall->waitingFor(mission_).c_str(), stall->ready ? "" : "; not all nodes connected");
   exit_code_ = 3;
   // What was finished is kept: the result so far, with the cause.
-  const std::string why = !stall->ready ? "stalled before the start: not all nodes connected"
-                          : waiting.empty()
-                              ? "stalled at tick " + std::to_string(stall->tick)
-                              : "stalled at tick " + std::to_string(stall->tick) + " waiting for " + waiting;
-  if (const auto result = session_->finishEarly((ros::WallTime::now() - started_).toSec(), why)) record(*result);
-  ros::shutdown();
-}
-
-void EnvironmentNode::checkSignal(const ros::WallTimerEvent&) {
-  if (!glocal_ros::signalled()) return;
-  signal_timer_.stop();
-  onShutdown();
+  if (const auto result = session_->finishEarly(elapsed_s(), stall->why(mission_))) record(*result);
   ros::shutdown();
 }
 
 std::string EnvironmentNode::shutdownCause() {
-  std::string gone;
-  for (const char* role : {"relay", "clock"}) {
-    if (!glocal_ros::nodeAnswers(nh_.resolveName(role))) gone += (gone.empty() ? "" : " and the ") + std::string(role);
-  }
+  const std::string gone = glocal_ros::silentNodes(nh_, {"relay", "clock"}, " and the ");
   return gone.empty() ? "" : "the " + gone + " died; ";
 }
 
 void EnvironmentNode::onShutdown() {
   // Shut down (roslaunch, a signal) before the mission ended: the result so far, with the cause.
   if (session_->finished()) return;
-  const std::string cause = ros::ok() ? shutdownCause() : "";
-  const std::string why = cause + "shut down before the end, while tick " + std::to_string(session_->collectingTick()) +
-                          " was being collected";
-  const auto result = session_->finishEarly((ros::WallTime::now() - started_).toSec(), why);
+  const auto result = session_->finishShutDown(elapsed_s(), ros::ok() ? shutdownCause() : "");
   if (!result) return;
   exit_code_ = kShutDownExit;
   record(*result);
@@ -215,11 +152,7 @@ void EnvironmentNode::onShutdown() {
 void EnvironmentNode::onAgentState(const ros::MessageEvent<const glocal_msgs::AgentState>& event) {
   const glocal_msgs::AgentState& msg = *event.getMessage();
   // The sender first: a forged state must not take a draw of the message-loss model.
-  if (!senders_.isAgent(event.getPublisherName(), msg.agent)) {
-    GLOCAL_REFUSED("environment: refused agent_state about '%s' from %s", msg.agent.c_str(),
-                   event.getPublisherName().c_str());
-    return;
-  }
+  if (!fromAgent(event.getPublisherName(), msg.agent, "agent_state")) return;
   if (session_->finished() || loss_->drop()) return;
   try {
     if (session_->acceptReport(reportFromMsg(mission_, msg))) tryProcess();
@@ -258,46 +191,38 @@ void EnvironmentNode::tryProcess() {
   notifier_->push(std::move(*out));
 }
 
-void EnvironmentNode::publishWorld(std::uint32_t t) {
-  std::lock_guard<std::mutex> lock(world_mutex_);
-  const glocal_msgs::WorldState w = worldToMsg(mission_, session_->snapshot(t));
-  world_pub_.publish(w);
-  if (loss_->enabled()) last_world_ = w;
+void EnvironmentNode::publishWorld(std::uint32_t t) { world_pub_.publish(worldToMsg(mission_, session_->snapshot(t))); }
+
+bool EnvironmentNode::fromAgent(const std::string& caller, const std::string& agent, const char* what) {
+  if (senders_.isAgent(caller, agent)) return true;
+  GLOCAL_REFUSED("environment: refused %s of '%s' from %s", what, agent.c_str(), caller.c_str());
+  return false;
 }
 
 bool EnvironmentNode::onLockTask(
     ros::ServiceEvent<glocal_msgs::LockTask::Request, glocal_msgs::LockTask::Response>& event) {
   const auto& req = event.getRequest();
-  auto& res = event.getResponse();
-  if (!senders_.isAgent(event.getCallerName(), req.agent)) {
-    GLOCAL_REFUSED("environment: refused lock_task for '%s' from %s", req.agent.c_str(), event.getCallerName().c_str());
-    return true;  // not granted
-  }
+  if (!fromAgent(event.getCallerName(), req.agent, "lock_task")) return true;  // not granted
   const LockResult r = session_->lockTask(req.agent, req.task, req.acquire);
-  res.granted = r.granted;
-  res.holder = r.holder;
+  event.getResponse().granted = r.granted;
+  event.getResponse().holder = r.holder;
   return true;
 }
 
 bool EnvironmentNode::onLockPlanner(
     ros::ServiceEvent<glocal_msgs::LockPlanner::Request, glocal_msgs::LockPlanner::Response>& event) {
   const auto& req = event.getRequest();
-  auto& res = event.getResponse();
-  if (!senders_.isAgent(event.getCallerName(), req.agent)) {
-    GLOCAL_REFUSED("environment: refused lock_planner for '%s' from %s", req.agent.c_str(),
-                   event.getCallerName().c_str());
-    return true;  // not granted
-  }
+  if (!fromAgent(event.getCallerName(), req.agent, "lock_planner")) return true;  // not granted
   const EnvironmentSession::PlannerLock r = session_->lockPlanner(req.agent, req.acquire);
-  res.granted = r.result.granted;
-  res.holder = r.result.holder;
+  event.getResponse().granted = r.result.granted;
+  event.getResponse().holder = r.result.holder;
   if (r.started_replan) ROS_INFO("environment: %s locked the planner at tick %u", req.agent.c_str(), r.tick);
   return true;
 }
 
 void EnvironmentNode::finish() {
   // The mission is over: the session takes no input from now on, the watchdog returns at once.
-  const std::optional<MissionResult> result = session_->finish((ros::WallTime::now() - started_).toSec());
+  const std::optional<MissionResult> result = session_->finish(elapsed_s());
   if (!result) return;
   record(*result);
   if (loss_->enabled()) {
@@ -316,23 +241,16 @@ void EnvironmentNode::finish() {
 // while ROS still runs, and the summary line.
 void EnvironmentNode::record(const MissionResult& result) {
   const WorldBook& world = session_->referee().world();
-  // Failures that never got injected because the mission ended first are simply absent.
-  if (!params_.result_file.empty()) {
+  if (!params_.run.result_file.empty()) {
     try {
-      writeResult(params_.result_file, resultToYaml(mission_, world, result));
+      writeResult(params_.run.result_file, resultToYaml(mission_, world, result));
     } catch (const std::exception& e) {
       ROS_FATAL("environment: %s", e.what());
       exit_code_ = 1;
     }
   }
   if (ros::ok()) result_pub_.publish(resultToMsg(mission_, world, result));
-  ROS_INFO(
-      "environment: mission %s %s: makespan %u ticks, %zu/%zu tasks, %zu executions, %zu failures "
-      "(planner %d, agents %d), wall %.2f s%s%s",
-      mission_.name.c_str(), result.aborted.empty() ? "complete" : "ended early", result.makespan_ticks,
-      world.completedCount(), mission_.tasks.size(), world.executions(), result.failures.size(), result.replans_planner,
-      result.replans_agents, result.wall_time_s, params_.result_file.empty() ? "" : ", result ",
-      params_.result_file.c_str());
+  ROS_INFO("environment: %s", summaryLine(mission_, world, result, params_.run.result_file).c_str());
 }
 
 }  // namespace glocal_environment

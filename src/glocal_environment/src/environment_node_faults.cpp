@@ -9,6 +9,7 @@
 #include "glocal_environment/environment_messages.h"
 #include "glocal_environment/environment_node.h"
 #include "glocal_environment/orphaned_replan.h"
+#include "glocal_ros/conversions.h"
 #include "glocal_ros/node_main.h"
 #include "glocal_ros/service_call.h"
 
@@ -16,11 +17,8 @@ namespace glocal_environment {
 
 void EnvironmentNode::onHeartbeat(const ros::MessageEvent<const glocal_msgs::Heartbeat>& event) {
   const std::string& agent = event.getMessage()->agent;
-  if (!senders_.isAgent(event.getPublisherName(), agent)) {
-    GLOCAL_REFUSED("environment: refused a heartbeat of '%s' from %s", agent.c_str(), event.getPublisherName().c_str());
-    return;
-  }
-  liveness_->heartbeat(mission_.agentIndex(agent), ros::WallTime::now().toSec());
+  if (fromAgent(event.getPublisherName(), agent, "a heartbeat"))
+    liveness_->heartbeat(mission_.agentIndex(agent), ros::WallTime::now().toSec());
 }
 
 // Watchdog thread, every 0.1 s: keep every liveness link busy (a write to a dead peer is what
@@ -28,8 +26,8 @@ void EnvironmentNode::onHeartbeat(const ros::MessageEvent<const glocal_msgs::Hea
 void EnvironmentNode::checkLiveness(const ros::WallTimerEvent&) {
   // A link dropping in a shutdown is no crash.
   if (session_->finished() || !ros::ok() || glocal_ros::signalled()) return;
-  glocal_msgs::Heartbeat ping;
-  ping.agent = kEnvironment;
+  const glocal_msgs::Heartbeat ping = glocal_ros::heartbeat(kEnvironment, 0);
+
   const std::vector<bool> out = session_->brokenAgents();
   std::vector<bool> linked(out.size(), false);
   for (std::size_t a = 0; a < out.size(); ++a) {
@@ -47,11 +45,7 @@ void EnvironmentNode::declareFailed(int agent, FailureCause cause, const std::st
   const std::optional<Departure> left = session_->agentLeft(agent, cause);
   if (!left) return;
   const std::uint32_t tick = left->tick;
-  if (left->before_start) {
-    glocal_msgs::Departures departures;
-    departures.agents = left->gone_before_start;
-    departures_pub_.publish(departures);
-  }
+  if (left->before_start) departures_pub_.publish(departuresMsg(left->gone_before_start));
   const std::string& name = mission_.agents[agent].name;
   ROS_WARN("environment: %s failed (%s: %s) while tick %u was being collected", name.c_str(), glocal_environment::name(cause),
            why.c_str(), tick);
@@ -59,19 +53,13 @@ void EnvironmentNode::declareFailed(int agent, FailureCause cause, const std::st
   publishReport(name, tick, glocal_msgs::TickReport::LEAVING);
   if (const auto orphaned = left->orphaned_replan) {
     ROS_WARN("environment: %s held the planner lock for the re-plan of tick %u; following it up", name.c_str(), *orphaned);
-    if (replan_follower_.joinable()) replan_follower_.join();  // at most one: the planner lock is one
-    replan_follower_ = std::thread([this, tick = *orphaned] {
-      OrphanedReplan follower(*session_, [this](std::uint32_t t) { return requestOrphanedReplan(t); });
-      if (follower.follow(tick, replan_retry_)) tryProcess();
-    });
+    replan_follower_->follow(*orphaned, params_.replan_retry);
   }
   tryProcess();
 }
 
 bool EnvironmentNode::requestOrphanedReplan(std::uint32_t tick) {
-  glocal_msgs::RequestReplan call;
-  call.request.requester = kEnvironment;
-  call.request.tick = tick;
+  glocal_msgs::RequestReplan call = glocal_ros::replanCall(kEnvironment, tick);
   return glocal_ros::callWithTimeout(nh_, "request_replan", call, 10.0) == glocal_ros::CallResult::Ok &&
          call.response.accepted;
 }
@@ -94,29 +82,26 @@ std::vector<std::string> EnvironmentNode::notifyFailure(const TickOutcome& out) 
     ROS_WARN("environment: %s", line.c_str());
     failure_pub_.publish(failureNotice(mission_, out));
   }
-  return notifyEach(session_->noticeOrder(out), out);
+  return notifyEach(out);
 }
 
-// Returns the agents the notice may have reached: only they know of it, so only they will report.
-std::vector<std::string> EnvironmentNode::notifyEach(const std::vector<int>& order, const TickOutcome& out) {
-  std::vector<std::string> told;
+std::vector<std::string> EnvironmentNode::notifyEach(const TickOutcome& out) {
   glocal_msgs::NotifyFailure notice;  // the same request for everybody
   notice.request = noticeRequest(mission_, out);
-  for (int a : order) {
-    if (session_->finished()) return told;  // the watchdog ended the run
+  const std::vector<int> told = session_->tellInOrder(out, [&](int a) {
     glocal_msgs::NotifyFailure call = notice;
     // Bounded: an agent that hangs meanwhile is found by the liveness check, not waited for.
-    const auto r =
-        glocal_ros::callWithTimeout(nh_, mission_.agents[a].name + "/notify_failure", call, params_.agent_timeout_s);
-    if (r != glocal_ros::CallResult::Ok) {
-      ROS_ERROR("environment: could not notify %s of the failure (%s)", mission_.agents[a].name.c_str(),
-                r == glocal_ros::CallResult::TimedOut ? "no answer" : "call failed");
-    }
-    // A call that timed out may still have been delivered: awaited too (a hung agent is found
-    // by the liveness check and leaves the barrier). One that failed never reached the agent.
-    if (r != glocal_ros::CallResult::Failed) told.push_back(mission_.agents[a].name);
-  }
-  return told;
+    const auto r = glocal_ros::callWithTimeout(nh_, mission_.agents[a].name + "/notify_failure", call,
+                                               params_.run.agent_timeout_s);
+    if (r == glocal_ros::CallResult::Ok) return EnvironmentSession::Delivery::Answered;
+    ROS_ERROR("environment: could not notify %s of the failure (%s)", mission_.agents[a].name.c_str(),
+              r == glocal_ros::CallResult::TimedOut ? "no answer" : "call failed");
+    return r == glocal_ros::CallResult::TimedOut ? EnvironmentSession::Delivery::Unanswered
+                                                 : EnvironmentSession::Delivery::Failed;
+  });
+  std::vector<std::string> names;
+  for (int a : told) names.push_back(mission_.agents[a].name);
+  return names;
 }
 
 }  // namespace glocal_environment

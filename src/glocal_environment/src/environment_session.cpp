@@ -125,6 +125,16 @@ int EnvironmentSession::plannerStarts() const {
   return planner_starts_;
 }
 
+std::string Stall::waitingFor(const glocal::Mission& mission) const {
+  return missing.empty() ? "none" : mission.agentList(missing);
+}
+
+std::string Stall::why(const glocal::Mission& mission) const {
+  if (!ready) return "stalled before the start: not all nodes connected";
+  const std::string at = "stalled at tick " + std::to_string(tick);
+  return missing.empty() ? at : at + " waiting for " + mission.agentList(missing);
+}
+
 std::optional<Stall> EnvironmentSession::stalled(double now_s, bool waiting_for_planner_only) {
   std::lock_guard<std::mutex> lock(mutex_);
   if (finished_) return std::nullopt;
@@ -133,6 +143,16 @@ std::optional<Stall> EnvironmentSession::stalled(double now_s, bool waiting_for_
   const double idle = now_s - last_progress_s_;
   if (idle < config_.stall_timeout_s) return std::nullopt;
   return Stall{idle, referee_.collectingTick(), referee_.missingReports(), ready_};
+}
+
+std::vector<int> EnvironmentSession::tellInOrder(const TickOutcome& out,
+                                                 const std::function<Delivery(int agent)>& tell) const {
+  std::vector<int> told;
+  for (int a : noticeOrder(out)) {
+    if (finished()) break;
+    if (tell(a) != Delivery::Failed) told.push_back(a);
+  }
+  return told;
 }
 
 std::vector<int> EnvironmentSession::noticeOrder(const TickOutcome& out) const {
@@ -191,7 +211,7 @@ std::optional<MissionResult> EnvironmentSession::finishEarly(double wall_time_s,
   return end(wall_time_s, &why);
 }
 
-std::optional<MissionResult> EnvironmentSession::end(double wall_time_s, const std::string* why) {
+std::optional<MissionResult> EnvironmentSession::end(double wall_time_s, const std::string* why, bool shut_down) {
   std::optional<MissionResult> result;
   {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -201,6 +221,10 @@ std::optional<MissionResult> EnvironmentSession::end(double wall_time_s, const s
     result->wall_time_s = wall_time_s;
     if (why) {  // ended early: what was done so far, and why
       result->aborted = *why;
+      if (shut_down) {
+        result->aborted += "shut down before the end, while tick " + std::to_string(referee_.collectingTick()) +
+                           " was being collected";
+      }
       result->makespan_ticks = referee_.world().makespanTicks();
     }
   }
@@ -208,9 +232,8 @@ std::optional<MissionResult> EnvironmentSession::end(double wall_time_s, const s
   return result;
 }
 
-std::uint32_t EnvironmentSession::collectingTick() const {
-  std::lock_guard<std::mutex> lock(mutex_);
-  return referee_.collectingTick();
+std::optional<MissionResult> EnvironmentSession::finishShutDown(double wall_time_s, const std::string& cause) {
+  return end(wall_time_s, &cause, /*shut_down=*/true);
 }
 
 void EnvironmentSession::stop() {

@@ -6,6 +6,8 @@
 
 #include <cstdio>
 #include <fstream>
+#include <iomanip>
+#include <sstream>
 #include <stdexcept>
 
 #include "glocal_core/number_format.h"
@@ -84,5 +86,17 @@ std::string resultToYaml(const glocal::Mission& mission, const WorldBook& world,
 }
 
 void writeResult(const std::string& path, const std::string& yaml) { glocal::writeFileAtomically(path, yaml); }
+
+std::string summaryLine(const glocal::Mission& mission, const WorldBook& world, const MissionResult& result,
+                        const std::string& result_file) {
+  std::ostringstream line;
+  line << "mission " << mission.name << (result.aborted.empty() ? " complete" : " ended early") << ": makespan "
+       << result.makespan_ticks << " ticks, " << world.completedCount() << "/" << mission.tasks.size() << " tasks, "
+       << world.executions() << " executions, " << result.failures.size() << " failures (planner "
+       << result.replans_planner << ", agents " << result.replans_agents << "), wall " << std::fixed
+       << std::setprecision(2) << result.wall_time_s << " s";
+  if (!result_file.empty()) line << ", result " << result_file;
+  return line.str();
+}
 
 }  // namespace glocal_environment

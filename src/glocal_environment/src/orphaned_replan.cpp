@@ -20,4 +20,12 @@ bool OrphanedReplan::follow(std::uint32_t tick, const glocal::ReplanRetryPolicy&
   return session_.abortUnservedReplan(tick);
 }
 
+void OrphanedReplanFollower::follow(std::uint32_t tick, const glocal::ReplanRetryPolicy& policy) {
+  join();
+  thread_ = std::thread([this, tick, policy] {
+    OrphanedReplan follower(session_, request_);
+    if (follower.follow(tick, policy)) aborted_();
+  });
+}
+
 }  // namespace glocal_environment

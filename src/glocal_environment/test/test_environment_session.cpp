@@ -37,6 +37,57 @@ TEST(EnvironmentSession, TheEndComesOnceAndNoInputIsTakenAfterIt) {
   EXPECT_EQ(s.referee().collectingTick(), 3u);  // nothing after the end got in
 }
 
+TEST(EnvironmentSession, AShutdownKeepsWhatWasDoneAndSaysWhichTickItInterrupted) {
+  const auto m = mission();
+  EnvironmentSession s(m, config(0), 1, 0.0);
+  for (std::uint32_t t = 0; t <= 2; ++t) closeWith(s, before(t));
+  const std::optional<MissionResult> result = s.finishShutDown(0.5, "the relay died; ");
+  ASSERT_TRUE(result);
+  EXPECT_EQ(result->aborted, "the relay died; shut down before the end, while tick 3 was being collected");
+  EXPECT_FALSE(s.finishShutDown(0.6, ""));  // once
+}
+
+TEST(EnvironmentSession, ANoticeGoesInOrderAndOnlyThoseItMayHaveReachedAreAwaited) {
+  const auto m = mission();
+  EnvironmentSession s(m, config(1), 1, 0.0);
+  for (std::uint32_t t = 0; t <= 14; ++t) closeWith(s, before(t));
+  for (auto& r : before(15)) s.acceptReport(r);
+  const auto out = s.closeTick(0.0);
+  ASSERT_TRUE(out && out->failed_agent);
+  using D = EnvironmentSession::Delivery;
+  std::vector<int> asked;
+  // a0 answers, a1's call fails (never sent), a2 does not answer in time (it may have it).
+  const std::vector<int> told = s.tellInOrder(*out, [&](int a) {
+    asked.push_back(a);
+    return a == 0 ? D::Answered : a == 1 ? D::Failed : D::Unanswered;
+  });
+  EXPECT_EQ(asked, (std::vector<int>{0, 1, 2}));
+  EXPECT_EQ(told, (std::vector<int>{0, 2}));
+  // The mission ends during the round (the watchdog): nobody is asked after that.
+  asked.clear();
+  s.tellInOrder(*out, [&](int a) {
+    asked.push_back(a);
+    s.finish(1.0);
+    return D::Answered;
+  });
+  EXPECT_EQ(asked, std::vector<int>{0});
+}
+
+TEST(EnvironmentSession, AStallNamesTheTickAndTheAgentsItWaitsFor) {
+  const auto m = mission();
+  Stall stall;
+  stall.tick = 7;
+  stall.missing = {0, 2};
+  stall.ready = true;
+  EXPECT_EQ(stall.why(m), "stalled at tick 7 waiting for a0, a2");
+  EXPECT_EQ(stall.waitingFor(m), "a0, a2");
+  stall.missing.clear();
+  EXPECT_EQ(stall.why(m), "stalled at tick 7");
+  EXPECT_EQ(stall.waitingFor(m), "none");
+  stall.ready = false;
+  EXPECT_EQ(stall.why(m), "stalled before the start: not all nodes connected");
+}
+
 TEST(EnvironmentSession, ATickClosesOnlyWhenEveryLiveAgentIsIn) {
   const auto m = mission();
   EnvironmentSession s(m, config(0), 1, 0.0);

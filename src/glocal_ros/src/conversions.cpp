@@ -77,4 +77,28 @@ std::vector<std::vector<int>> assignmentsFromMsg(const glocal::Mission& mission,
   return out;
 }
 
+glocal_msgs::TickReport tickReport(const std::string& reporter, std::uint32_t tick, std::uint8_t kind,
+                                   const std::vector<std::string>& awaited) {
+  glocal_msgs::TickReport r;
+  r.reporter = reporter;
+  r.tick = tick;
+  r.kind = kind;
+  r.awaited = awaited;
+  return r;
+}
+
+glocal_msgs::RequestReplan replanCall(const std::string& requester, std::uint32_t tick) {
+  glocal_msgs::RequestReplan call;
+  call.request.requester = requester;
+  call.request.tick = tick;
+  return call;
+}
+
+glocal_msgs::Heartbeat heartbeat(const std::string& sender, std::uint64_t seq) {
+  glocal_msgs::Heartbeat beat;
+  beat.agent = sender;
+  beat.seq = seq;
+  return beat;
+}
+
 }  // namespace glocal_ros

@@ -71,4 +71,13 @@ bool nodeAnswers(const std::string& name) {
   return answered;
 }
 
+std::string silentNodes(const ros::NodeHandle& nh, const std::vector<std::string>& nodes,
+                        const std::string& separator) {
+  std::string silent;
+  for (const std::string& node : nodes) {
+    if (!nodeAnswers(nh.resolveName(node))) silent += (silent.empty() ? "" : separator) + node;
+  }
+  return silent;
+}
+
 }  // namespace glocal_ros

@@ -181,7 +181,10 @@ void Simulator::run(std::uint32_t max_ticks) {
       notice.real = out.cause != glocal_environment::FailureCause::Injected;
       notice.lost_capability = out.kind == glocal_environment::FailureExtent::Partial ? out.capability : -1;
       if (out.namesTasks()) notice.tasks = out.repair_tasks;
-      for (int a : session_->noticeOrder(out)) agents_[a]->notice(notice);
+      session_->tellInOrder(out, [&](int a) {
+        agents_[a]->notice(notice);
+        return glocal_environment::EnvironmentSession::Delivery::Answered;
+      });
     }
     // Each session takes world state t; one told of a notice queues its negotiation (Port::negotiate).
     const glocal_agent::WorldView world = worldView(t);

@@ -2,10 +2,14 @@
 // glocal_msgs <-> the agent's core types (names in messages, indices in the core), for the agent
 // node. Conversions only: no rule lives here.
 #include <glocal_msgs/AgentState.h>
+#include <glocal_msgs/AssignTask.h>
 #include <glocal_msgs/HelpRequest.h>
+#include <glocal_msgs/LockPlanner.h>
+#include <glocal_msgs/LockTask.h>
 #include <glocal_msgs/NotifyFailure.h>
 #include <glocal_msgs/Plan.h>
 #include <glocal_msgs/TaskAllocation.h>
+#include <glocal_msgs/WillingnessReply.h>
 #include <glocal_msgs/WorldState.h>
 
 #include <optional>
@@ -30,5 +34,20 @@ glocal_msgs::HelpRequest helpRequestMsg(const glocal::Mission& mission, const st
 glocal_msgs::TaskAllocation allocationMsg(const glocal::Mission& mission, const std::string& negotiator, int task,
                                           std::uint64_t request_id, std::uint32_t tick,
                                           const std::optional<Reply>& winner);
+
+// The task a help request is for, or nothing when its requester or task is not in the mission.
+std::optional<int> helpTask(const glocal::Mission& mission, const glocal_msgs::HelpRequest& request);
+// Calls this agent makes: task and planner locks (acquire or release), and the award of a task.
+glocal_msgs::LockTask lockTaskCall(const glocal::Mission& mission, const std::string& agent, int task);
+glocal_msgs::LockPlanner lockPlannerCall(const std::string& agent, bool acquire);
+glocal_msgs::AssignTask assignCall(const glocal::Mission& mission, const std::string& negotiator, int task,
+                                   std::uint64_t request_id, std::uint32_t tick);
+// This agent's (`responder`) reply to a help request.
+glocal_msgs::WillingnessReply replyMsg(const glocal_msgs::HelpRequest& request, const std::string& responder,
+                                       const Reply& reply);
+// A reply to `requester`'s request, or nothing when it comes from no other agent of the mission or
+// carries a willingness outside [-1, 1] or a utility that is negative or not finite.
+std::optional<Reply> replyFromMsg(const glocal::Mission& mission, const std::string& requester,
+                                  const glocal_msgs::WillingnessReply& msg);
 
 }  // namespace glocal_agent

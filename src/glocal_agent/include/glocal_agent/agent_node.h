@@ -21,7 +21,9 @@
 #include <set>
 
 #include "glocal_agent/agent_core.h"
+#include "glocal_agent/agent_node_params.h"
 #include "glocal_agent/agent_session.h"
+#include "glocal_agent/negotiation_log.h"
 #include "glocal_agent/negotiator.h"
 #include "glocal_agent/plan_watch.h"
 #include "glocal_core/message_loss.h"
@@ -29,18 +31,10 @@
 #include "glocal_core/replan_retry.h"
 #include "glocal_core/work_queue.h"
 #include "glocal_ros/link_watch.h"
-#include "glocal_ros/master_state.h"
+#include "glocal_ros/readiness.h"
 #include "glocal_ros/senders.h"
-#include "glocal_ros/wall_throttle.h"
 
 namespace glocal_agent {
-
-struct AgentParams {
-  std::string agent;         // mission agent this node is
-  glocal::RunConfig run;     // every run and agent/ parameter, validated (the one copy)
-  double disposition = 0.0;  // w_i(t) of this agent, in [-1, 1]
-  std::uint64_t seed = 1;    // run seed (message loss draws, the first-replies model)
-};
 
 class AgentNode : private NegotiationPort, private glocal::ReplanPort, private AgentSessionPort {
  public:
@@ -48,7 +42,6 @@ class AgentNode : private NegotiationPort, private glocal::ReplanPort, private A
   ~AgentNode();
 
  private:
-  void loadParams(ros::NodeHandle& nh, ros::NodeHandle& nh_private);
   void advertise();
   void watchLiveness();
   // Inputs, each taken only from the node that sends it (glocal_ros/senders.h): ticks from the
@@ -69,7 +62,7 @@ class AgentNode : private NegotiationPort, private glocal::ReplanPort, private A
   void checkReady(const ros::WallTimerEvent&);
 
   void runNegotiation(const NegotiationJob& job);
-  void logSummary(const NegotiationJob& job, const NegotiationSummary& summary);
+  void log(const std::vector<LogLine>& lines);
 
   // AgentSessionPort (the main spinner).
   void publishState(const StateReport& state) override;
@@ -109,8 +102,7 @@ class AgentNode : private NegotiationPort, private glocal::ReplanPort, private A
   std::unique_ptr<glocal::MessageLoss> loss_;
   ros::Publisher heartbeat_pub_;
   ros::Subscriber liveness_sub_;  // the environment sees this link drop when the process dies
-  glocal_ros::ServiceCensus services_;  // readiness: the services the master lists
-  glocal_ros::WallThrottle wait_log_{10.0};  // "not ready yet" lines before tick 0
+  std::unique_ptr<glocal_ros::Readiness> readiness_;  // before tick 0: what it waits for
   ros::Subscriber gone_sub_;      // departures: peers the environment reported gone before tick 0
   ros::Subscriber result_sub_;    // mission_result: the mission is over, this node ends
   // Until ready: subscriptions a failed negotiation left short are made anew (after the subscribers).

@@ -117,6 +117,8 @@ struct Mission {
   int taskIndex(const std::string& task) const;              // -1 when unknown
   std::vector<std::string> capabilityNames(CapabilityMask mask) const;
   std::vector<std::string> agentNames() const;  // in mission order
+  // The names of these agents (indices) joined by `separator`, for log lines.
+  std::string agentList(const std::vector<int>& indices, const std::string& separator = ", ") const;
 
  private:
   NameIndex agent_index_, task_index_;

@@ -2,6 +2,7 @@
 // glocal_msgs <-> the environment's core types (names in messages, indices in the core), for the
 // environment node. Conversions only: no rule lives here.
 #include <glocal_msgs/AgentState.h>
+#include <glocal_msgs/Departures.h>
 #include <glocal_msgs/FailureNotice.h>
 #include <glocal_msgs/MissionResult.h>
 #include <glocal_msgs/NotifyFailure.h>
@@ -11,6 +12,9 @@
 #include "glocal_environment/environment_session.h"
 
 namespace glocal_environment {
+
+// The agents gone before tick 0 (latched: the others do not wait for them).
+glocal_msgs::Departures departuresMsg(const std::vector<std::string>& agents);
 
 // An agent's state as the Referee takes it; throws on an unknown agent or task name.
 AgentReport reportFromMsg(const glocal::Mission& mission, const glocal_msgs::AgentState& msg);

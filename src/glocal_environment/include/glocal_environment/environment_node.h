@@ -18,7 +18,6 @@
 #include <glocal_msgs/LockTask.h>
 #include <glocal_msgs/Plan.h>
 #include <glocal_msgs/WorldState.h>
-#include <ros/callback_queue.h>
 #include <ros/ros.h>
 
 #include <atomic>
@@ -33,12 +32,15 @@
 #include "glocal_core/replan_retry.h"
 #include "glocal_core/run_config.h"
 #include "glocal_core/work_queue.h"
+#include "glocal_environment/environment_node_params.h"
 #include "glocal_environment/environment_session.h"
 #include "glocal_environment/liveness_monitor.h"
+#include "glocal_environment/orphaned_replan.h"
 #include "glocal_ros/link_watch.h"
-#include "glocal_ros/master_state.h"
+#include "glocal_ros/own_queue.h"
+#include "glocal_ros/readiness.h"
+#include "glocal_ros/repeating_publisher.h"
 #include "glocal_ros/senders.h"
-#include "glocal_ros/wall_throttle.h"
 
 namespace glocal_environment {
 
@@ -58,15 +60,15 @@ class EnvironmentNode {
   int exitCode() const { return exit_code_; }
   // SIGINT/SIGTERM (roslaunch ending the launch, Ctrl-C) are handled here, not by roscpp: a
   // mission not yet ended is recorded with the cause — a required node that died, or the signal.
-  void onSignal() {}
+  void onSignal() { onShutdown(); }
   // After the spinner stopped: a mission not yet ended is recorded as shut down before the end.
   void onShutdown();
 
  private:
-  void loadParams(ros::NodeHandle& nh);
   void advertise();
   void startWatchdog();
   // Inputs, each taken only from the node it is about (glocal_ros/senders.h).
+  bool fromAgent(const std::string& caller, const std::string& agent, const char* what);
   void onAgentState(const ros::MessageEvent<const glocal_msgs::AgentState>& event);
   void onPlan(const ros::MessageEvent<const glocal_msgs::Plan>& event);
   bool onLockTask(ros::ServiceEvent<glocal_msgs::LockTask::Request, glocal_msgs::LockTask::Response>& event);
@@ -87,47 +89,42 @@ class EnvironmentNode {
   void announce(const TickOutcome& out);
   // Both return the agents the notice may have reached (their reports are awaited).
   std::vector<std::string> notifyFailure(const TickOutcome& out);
-  // Calls notify_failure of each agent of `order` in turn (bounded by agent_timeout_s).
-  std::vector<std::string> notifyEach(const std::vector<int>& order, const TickOutcome& out);
+  // Calls notify_failure of each agent in the notice order (bounded by agent_timeout_s).
+  std::vector<std::string> notifyEach(const TickOutcome& out);
   void publishWorld(std::uint32_t tick);
   void finish();
+  double elapsed_s() const;  // wall time since the node started
   void record(const MissionResult& result);
-  void checkSignal(const ros::WallTimerEvent&);
   // Why the launch is ending: the infrastructure nodes the master no longer lists, if any.
   std::string shutdownCause();
 
   ros::NodeHandle nh_;
   glocal_ros::Senders senders_{nh_};
-  glocal::RunConfig params_;  // run-wide and environment/ parameters, validated
-  std::uint64_t seed_ = 1;
+  // The stall watchdog and liveness (before what is made on it).
+  glocal_ros::OwnQueue watchdog_queue_;
+  EnvironmentParams params_;
   glocal::Mission mission_;
   std::unique_ptr<EnvironmentSession> session_;  // the rules and their state (thread-safe)
   std::unique_ptr<LivenessMonitor> liveness_;    // crashes and hangs (thread-safe)
 
-  ros::Publisher world_pub_, report_pub_, failure_pub_, result_pub_;
-  glocal_ros::ServiceCensus services_;  // readiness: the services the master lists
-  glocal_ros::WallThrottle wait_log_{10.0};  // "not ready yet" lines before tick 0
+  ros::Publisher report_pub_, failure_pub_, result_pub_;
+  glocal_ros::RepeatingPublisher<glocal_msgs::WorldState> world_pub_;
+  glocal_ros::Readiness readiness_{kEnvironment};  // before tick 0: what it waits for
   ros::Publisher departures_pub_;  // latched: agents gone before tick 0 (the others do not wait for them)
   ros::Subscriber state_sub_, plan_sub_;
   ros::ServiceServer lock_task_srv_, lock_planner_srv_;
-  ros::WallTimer ready_timer_, watchdog_timer_, shutdown_timer_, liveness_timer_, signal_timer_;
+  ros::WallTimer ready_timer_, watchdog_timer_, shutdown_timer_, liveness_timer_;
   ros::Subscriber heartbeat_sub_;              // on the watchdog queue
   std::unique_ptr<glocal_ros::LinkWatch> link_watch_;  // until ready (after the subscribers)
-  std::unique_ptr<glocal::MessageLoss> loss_;  // agent_state messages dropped on receipt
-  ros::WallTimer resend_timer_;                // message loss: the latest world state again
-  std::mutex world_mutex_;
-  std::optional<glocal_msgs::WorldState> last_world_;  // guarded by world_mutex_
+  std::unique_ptr<glocal::MessageLoss> loss_;          // agent_state messages dropped on receipt
   std::vector<ros::Publisher> liveness_pub_;           // by mission agent index
-  glocal::ReplanRetryPolicy replan_retry_;     // agent/replan_*: for a re-plan whose requester died
-  std::thread replan_follower_;
+  std::unique_ptr<OrphanedReplanFollower> replan_follower_;  // a re-plan whose requester died
   // Before tick 0 the environment's READY and every LEAVING it sent go out again each
   // relink_check_s: a latched publisher keeps only its last message, and a subscription made
   // anew (glocal_ros/link_watch.h) must get them all.
   ros::WallTimer prestart_timer_;
   std::atomic<bool> waiting_for_planner_only_{false};
   ros::WallTime started_;
-  ros::CallbackQueue watchdog_queue_;
-  std::unique_ptr<ros::AsyncSpinner> watchdog_spinner_;
   // Closed ticks announced in order (failure notices, world state, tick report) on its thread.
   std::unique_ptr<glocal::WorkQueue<TickOutcome>> notifier_;
   std::atomic<int> exit_code_{0};

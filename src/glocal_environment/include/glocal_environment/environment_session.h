@@ -9,6 +9,7 @@
 #include <atomic>
 #include <condition_variable>
 #include <cstdint>
+#include <functional>
 #include <mutex>
 #include <optional>
 #include <string>
@@ -48,6 +49,9 @@ struct Stall {
   std::uint32_t tick = 0;    // the tick being collected
   std::vector<int> missing;  // live agents whose state of that tick is missing
   bool ready = false;        // every node had connected
+  // The agents waited for ("none" when every state is in), and the result's `aborted:` text.
+  std::string waitingFor(const glocal::Mission& mission) const;
+  std::string why(const glocal::Mission& mission) const;
 };
 
 class EnvironmentSession {
@@ -95,6 +99,13 @@ class EnvironmentSession {
   // victim first — unless it is really gone (a dead or hung process is asked nothing) — then
   // every other live agent by index. A partial victim is live: first, and once only.
   std::vector<int> noticeOrder(const TickOutcome& out) const;
+  // How a notice went to one agent: answered; sent but not answered in time (it may have it: a
+  // hung agent is found by the liveness check); or never sent (the call failed).
+  enum class Delivery { Answered, Unanswered, Failed };
+  // Tells the agents of noticeOrder(out) in turn through `tell`, until the mission ends (the
+  // watchdog may end it meanwhile). Returns the agents the notice may have reached: only they
+  // know of it, so only their reports are awaited.
+  std::vector<int> tellInOrder(const TickOutcome& out, const std::function<Delivery(int agent)>& tell) const;
   // The log line of that notice.
   std::string noticeLine(const TickOutcome& out) const;
   WorldSnapshot snapshot(std::uint32_t tick) const;
@@ -107,7 +118,9 @@ class EnvironmentSession {
   // result so far — completions, failures and re-plans up to the last closed tick — with
   // `aborted` = `why`; nothing when it had already ended.
   std::optional<MissionResult> finishEarly(double wall_time_s, const std::string& why);
-  std::uint32_t collectingTick() const;  // the tick whose states are being collected
+  // The same for a shutdown (roslaunch, a signal): `aborted` = `cause` (what died, or empty)
+  // + "shut down before the end, while tick N was being collected", N read under the same lock.
+  std::optional<MissionResult> finishShutDown(double wall_time_s, const std::string& cause);
   void stop();
   bool finished() const { return finished_; }
   // The rules' state, to read without the lock: once finished (nothing changes it then), or
@@ -123,7 +136,8 @@ class EnvironmentSession {
   const glocal::Mission& mission() const { return mission_; }
 
  private:
-  std::optional<MissionResult> end(double wall_time_s, const std::string* why);  // why: early
+  // why: ended early; shut_down: by a shutdown (finishShutDown)
+  std::optional<MissionResult> end(double wall_time_s, const std::string* why, bool shut_down = false);
   bool awaitingPlan() const;  // with mutex_ held
   bool mayLock(const std::string& agent) const;  // with mutex_ held: a live mission agent
   bool validReport(const AgentReport& report) const;

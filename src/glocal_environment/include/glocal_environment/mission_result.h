@@ -51,5 +51,8 @@ struct MissionResult {
 std::string resultToYaml(const glocal::Mission& mission, const WorldBook& world, const MissionResult& result);
 // Written to PATH.tmp and renamed, so a reader never sees half a file. Throws on I/O errors.
 void writeResult(const std::string& path, const std::string& yaml);
+// The one line that ends the environment's log: how the mission ended, its figures, the file.
+std::string summaryLine(const glocal::Mission& mission, const WorldBook& world, const MissionResult& result,
+                        const std::string& result_file);
 
 }  // namespace glocal_environment

@@ -6,6 +6,7 @@
 // itself is the caller's (a service call in the node).
 #include <cstdint>
 #include <functional>
+#include <thread>
 
 #include "glocal_core/replan_retry.h"
 #include "glocal_environment/environment_session.h"
@@ -31,6 +32,30 @@ class OrphanedReplan : public glocal::ReplanPort {
   EnvironmentSession& session_;
   std::function<bool(std::uint32_t)> request_;
   int starts_at_request_ = 0;
+};
+
+// Follows orphaned re-plans up on a thread of its own, one at a time (the planner lock is one),
+// so the thread that found the requester dead goes on. `aborted()` is called when one had to
+// abort the mission. The destructor waits for the one under way (EnvironmentSession::stop() ends
+// its waits first).
+class OrphanedReplanFollower {
+ public:
+  OrphanedReplanFollower(EnvironmentSession& session, std::function<bool(std::uint32_t)> request,
+                         std::function<void()> aborted)
+      : session_(session), request_(std::move(request)), aborted_(std::move(aborted)) {}
+  OrphanedReplanFollower(const OrphanedReplanFollower&) = delete;
+  OrphanedReplanFollower& operator=(const OrphanedReplanFollower&) = delete;
+  ~OrphanedReplanFollower() { join(); }
+  void follow(std::uint32_t tick, const glocal::ReplanRetryPolicy& policy);
+  void join() {
+    if (thread_.joinable()) thread_.join();
+  }
+
+ private:
+  EnvironmentSession& session_;
+  std::function<bool(std::uint32_t)> request_;
+  std::function<void()> aborted_;
+  std::thread thread_;
 };
 
 }  // namespace glocal_environment

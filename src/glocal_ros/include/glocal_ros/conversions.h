@@ -1,6 +1,9 @@
 #pragma once
 // glocal_msgs <-> core types. Names in messages, indices in the core.
+#include <glocal_msgs/Heartbeat.h>
 #include <glocal_msgs/Plan.h>
+#include <glocal_msgs/RequestReplan.h>
+#include <glocal_msgs/TickReport.h>
 #include <glocal_msgs/WorldState.h>
 
 #include <string>
@@ -27,5 +30,13 @@ std::vector<std::vector<int>> assignmentsFromMsg(const glocal::Mission& mission,
 std::vector<std::string> taskNames(const glocal::Mission& mission, const std::vector<int>& tasks);
 std::vector<int> taskIndices(const glocal::Mission& mission, const std::vector<std::string>& names,
                              const std::string& context);
+
+// One barrier report (READY, UPDATE or LEAVING); an UPDATE of the environment names the agents
+// whose reports the tick still needs (glocal_clock/tick_barrier.h).
+glocal_msgs::TickReport tickReport(const std::string& reporter, std::uint32_t tick, std::uint8_t kind,
+                                   const std::vector<std::string>& awaited = {});
+
+glocal_msgs::RequestReplan replanCall(const std::string& requester, std::uint32_t tick);
+glocal_msgs::Heartbeat heartbeat(const std::string& sender, std::uint64_t seq);
 
 }  // namespace glocal_ros

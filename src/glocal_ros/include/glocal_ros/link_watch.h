@@ -12,6 +12,7 @@
 // every agent; the planner watches its world_state for good.
 #include <ros/ros.h>
 
+#include <cstdint>
 #include <functional>
 #include <memory>
 #include <string>
@@ -34,6 +35,19 @@ class LinkWatch {
   // message has not come in three checks in a row is made anew (glocal::LatchedRule). A null
   // `received` is watch().
   void watchLatched(ros::Subscriber& sub, Make make, std::function<bool()> received);
+  // watch() of nh.subscribe(topic, queue, callback, obj) over TCP_NODELAY (the protocol's small
+  // messages go out at once), for a member-function callback.
+  // With `received`, watchLatched().
+  template <class M, class T>
+  void subscribe(ros::Subscriber& sub, ros::NodeHandle nh, const std::string& topic, std::uint32_t queue,
+                 void (T::*callback)(M), T* obj, std::function<bool()> received = nullptr) {
+    watchLatched(
+        sub,
+        [nh, topic, queue, callback, obj]() mutable {
+          return nh.subscribe(topic, queue, callback, obj, ros::TransportHints().tcpNoDelay());
+        },
+        std::move(received));
+  }
   // Watch no more (idempotent).
   void stop();
 

@@ -31,5 +31,7 @@ class ServiceCensus {
 // so its own XML-RPC server is asked for its pid (what `rosnode ping` does). False when the
 // master does not know it or it does not answer.
 bool nodeAnswers(const std::string& name);
+// Those of `nodes` (names relative to nh) that do not answer, joined by `separator`.
+std::string silentNodes(const ros::NodeHandle& nh, const std::vector<std::string>& nodes, const std::string& separator);
 
 }  // namespace glocal_ros

@@ -4,7 +4,8 @@
 // callbacks) is logged as FATAL with the node's name and exits kBadInputExit; otherwise the
 // node's exitCode() when it has one, else 0. A node with onShutdown() has it called once the
 // spinner stopped (a shutdown of its own, or a signal), before it is destroyed; one with
-// onSignal() has SIGINT and SIGTERM reported through signalled() instead of roscpp's handler.
+// onSignal() has it called on SIGINT or SIGTERM instead of roscpp's handler, while ROS still
+// runs, and the spinner is stopped after it.
 #include <ros/ros.h>
 
 #include <atomic>
@@ -55,6 +56,15 @@ int runNode(int argc, char** argv, const char* default_name) {
   widenXmlRpcBacklog();  // before any peer knows this node: no 1 s retries at start-up
   try {
     Node node(nh, nh_private);
+    ros::WallTimer signal_watch;  // a signal handler may only set a flag: polled on the spinner
+    if constexpr (HasOnSignal<Node>::value) {
+      signal_watch = nh.createWallTimer(ros::WallDuration(0.02), [&node, &signal_watch](const ros::WallTimerEvent&) {
+        if (!signalled()) return;
+        signal_watch.stop();
+        node.onSignal();
+        ros::shutdown();
+      });
+    }
     ros::spin();
     if constexpr (HasOnShutdown<Node>::value) node.onShutdown();
     if constexpr (HasExitCode<Node>::value) return node.exitCode();
