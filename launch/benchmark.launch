@@ -39,8 +39,10 @@
        roslaunch was asked for; a file that includes it declares its own). -->
   <param name="launch_args" command="/usr/bin/python3 $(find glocal_bringup)/scripts/check_launch_args.py $(dirname)/benchmark.launch --roslaunch-parent"/>
   <!-- Validate everything first: a bad mission or parameter ends roslaunch here, non-zero
-       (scripts/glocal_check.bash is rosrun glocal_planner glocal_check without its 0.3 s). -->
-  <param name="mission_name" command="bash $(find glocal_planner)/scripts/glocal_check.bash $(arg mission_file) --agents $(arg agents) --failures $(arg failures) --approach $(arg approach) --failure-kind '$(arg failure_kind)' --replan-ticks '$(arg replan_ticks)' --config-dir $(arg config) $(arg overlay_flag)"/>
+       (scripts/glocal_check.bash is rosrun glocal_planner glocal_check without its 0.3 s). Each
+       check that fails stops roslaunch itself (launch_stop.py), so its line naming the file, field
+       and value is the last one, not buried under roslaunch's RLException. -->
+  <param name="mission_name" command="/usr/bin/python3 $(find glocal_bringup)/scripts/launch_stop.py bash $(find glocal_planner)/scripts/glocal_check.bash $(arg mission_file) --agents $(arg agents) --failures $(arg failures) --approach $(arg approach) --failure-kind '$(arg failure_kind)' --replan-ticks '$(arg replan_ticks)' --config-dir $(arg config) $(arg overlay_flag)"/>
 
   <param name="/use_sim_time" value="true"/>
 

@@ -27,7 +27,7 @@ install(DIRECTORY "${GLOCAL_launch_DIR}/" DESTINATION ${CATKIN_PACKAGE_SHARE_DES
 install(DIRECTORY "${GLOCAL_config_DIR}/" DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/config)
 # Run as /usr/bin/python3 $(find glocal_bringup)/scripts/machines_launch.py by benchmark.launch
 # (scripts/machines_launch.py of the repository links here).
-install(FILES scripts/check_launch_args.py scripts/machines_launch.py DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/scripts)
+install(FILES scripts/check_launch_args.py scripts/launch_stop.py scripts/machines_launch.py DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/scripts)
 # The env-loader roslaunch runs on the other machines of a multi-machine run (an executable path).
 #catkin_lint: ignore_once wrong_bin_install_destination
 install(PROGRAMS scripts/remote_env.sh DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}/scripts)

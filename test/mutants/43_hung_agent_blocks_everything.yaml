@@ -4,8 +4,9 @@ tests:
 edits:
 - file: src/glocal_environment/src/environment_node.cpp
   anchor: |2
-      watch.setCallbackQueue(&watchdog_queue_);
-  replacement: ""
+      ros::NodeHandle watch = watchdog_queue_.handle(nh_);
+  replacement: |2
+      ros::NodeHandle watch(nh_);
 - file: src/glocal_environment/src/environment_node.cpp
   anchor: |2
       notifier_->push(std::move(*out));

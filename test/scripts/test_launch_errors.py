@@ -31,6 +31,9 @@ class LaunchRejectsBadInput(TempFilesCase):
         for needle in needles:
             self.assertIn(needle, out)
         self.assertNotIn("process[environment", out, "nodes were started despite the bad input")
+        # The check's line is the last word: roslaunch is stopped before its RLException dump.
+        self.assertIn("the launch stops here; no node was started", out)
+        self.assertNotIn("RLException", out)
 
     # roslaunch itself ignores an argument the file does not declare; the launch's first check does not.
     def test_a_misspelled_argument_names_the_nearest_one(self):
@@ -42,6 +45,7 @@ class LaunchRejectsBadInput(TempFilesCase):
         self.assertNotEqual(r.returncode, 0, r.stdout[-2000:])
         self.assertIn("unknown argument 'failurs' (did you mean 'failures'?)", r.stdout)
         self.assertNotIn("process[environment", r.stdout)
+        self.assertNotIn("RLException", r.stdout)
 
     def test_run_sh_refuses_a_misspelled_argument_before_building_anything(self):
         run_sh = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "scripts", "run.sh")

@@ -9,7 +9,8 @@ AgentParams loadAgentNodeParams(const ros::NodeHandle& nh, const ros::NodeHandle
   using namespace glocal_ros;
   AgentParams params;
   params.agent = requireString(nh_private, "agent");
-  if (mission.agentIndex(params.agent) < 0) badParam(nh_private, "agent", params.agent, "not an agent of mission '" + mission.name + "'");
+  if (mission.agentIndex(params.agent) < 0)
+    badParam(nh_private, "agent", params.agent, "not an agent of mission '" + mission.name + "'");
   params.run = loadSystemParams(nh);
   // Shared by all agents (namespace agent/), so one overlay key retunes the whole team;
   // agent/willingness_by_agent/<name> sets w_i(t) of one agent.

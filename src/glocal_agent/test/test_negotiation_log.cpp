@@ -46,7 +46,8 @@ TEST(NegotiationLog, TimeoutsFailuresAndTheStrategyAreEachOneLine) {
   job.failed_agent = -1;  // an allocation round: nobody failed
   summary = NegotiationSummary();
   summary.failed = {1, 2};
-  EXPECT_EQ(negotiationLines(m, "a0", job, summary, run)[0].text, "a0: 2 of the tasks of the allocation round found no helper");
+  EXPECT_EQ(negotiationLines(m, "a0", job, summary, run)[0].text,
+            "a0: 2 of the tasks of the allocation round found no helper");
 }
 
 TEST(NegotiationLog, AFollowUpIsReportedWhenItTookMoreRequestsOrFailed) {

@@ -13,6 +13,9 @@ import os
 import sys
 import xml.etree.ElementTree as ET
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import launch_stop  # noqa: E402
+
 
 def settable(launch_file):
     names = []
@@ -74,6 +77,8 @@ def main(argv):
         code = report(launch_file, declared, args or [])
         if code == 0:
             print("ok")
+        else:
+            launch_stop.stop_roslaunch(os.path.basename(launch_file))
         return code
     return report(launch_file, declared, argv[2:])
 

@@ -28,6 +28,9 @@ from xml.sax.saxutils import quoteattr
 
 import yaml
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import launch_stop  # noqa: E402
+
 # The env-loader next to this file: src/glocal_bringup/scripts/ in the source tree,
 # share/glocal_bringup/scripts/ installed.
 DEFAULT_ENV_LOADER = os.path.join(os.path.dirname(os.path.realpath(__file__)), "remote_env.sh")
@@ -129,11 +132,13 @@ def main(argv):
     args = p.parse_args(argv)
     if args.agents < 1:
         print("machines_launch: --agents: %d is not a number of agents (>= 1)" % args.agents, file=sys.stderr)
+        launch_stop.stop_roslaunch("machines_launch")
         return 2
     try:
         machines, placed = parse(args.machines, args.agents)
     except BadMachines as e:
         print("machines_launch: %s" % e, file=sys.stderr)
+        launch_stop.stop_roslaunch("machines_launch")
         return 2
     tmp = args.out + ".tmp"
     with open(tmp, "w") as f:

@@ -13,8 +13,8 @@
 namespace glocal_environment {
 
 struct EnvironmentParams {
-  glocal::RunConfig run;               // run-wide and environment/ parameters
-  std::uint64_t seed = 1;              // run seed (failure injection, message loss)
+  glocal::RunConfig run;   // run-wide and environment/ parameters
+  std::uint64_t seed = 1;  // run seed (failure injection, message loss)
   // agent/replan_*: the environment follows up a re-plan whose requester died, as it would have.
   glocal::ReplanRetryPolicy replan_retry;
 };
