@@ -28,6 +28,11 @@ willingness_by_agent: {}
 # Wall seconds between two heartbeats (topic `heartbeat`, from the agent's main spinner), > 0;
 # keep it well under environment/agent_timeout_s. Default: 0.5.
 heartbeat_period_s: 0.5
+# Wall seconds after which a help request still missing replies goes again, > 0 (a relay that
+# died and respawned lost it, or the replies; under message loss, system resend_s applies
+# instead). A responder answers each copy; the negotiator keeps one reply per responder.
+# Default: 1.0.
+help_resend_s: 1.0
 # A re-plan request that fails (the planner is down, e.g. respawning) or whose plan does not come
 # within replan_timeout_s is sent again, at most replan_retries more times, waiting replan_retry_s
 # before the first retry and twice as long before each next one (1 + 2 + 4 + 8 + 16 = 31 s in all

@@ -69,10 +69,13 @@
 
   <!-- The planner respawns when it dies; a re-plan it was computing is asked again (docs/faults.md. -->
   <node pkg="glocal_planner" type="planner_node" name="planner" respawn="true" output="$(arg output)"/>
-  <node pkg="glocal_clock" type="clock_node" name="clock" required="true" output="$(arg output)"/>
-  <!-- The medium of help requests and willingness replies (docs/scale.md: without it no
-       negotiation can happen, so it ends the launch when it dies. -->
-  <node pkg="glocal_environment" type="relay_node" name="relay" required="true" output="$(arg output)"/>
+  <!-- The clock respawns when it dies and resumes at the current tick (docs/faults.md); it sets
+       clock/started once tick 0 is out, so a respawned one knows it is one. -->
+  <param name="clock/started" type="bool" value="false"/>
+  <node pkg="glocal_clock" type="clock_node" name="clock" respawn="true" output="$(arg output)"/>
+  <!-- The medium of help requests and willingness replies (docs/scale.md. Stateless: it respawns
+       when it dies, and a help request it lost goes again (agent/help_resend_s). -->
+  <node pkg="glocal_environment" type="relay_node" name="relay" respawn="true" output="$(arg output)"/>
   <include unless="$(eval arg('machines') != '')" file="$(dirname)/agents.launch">
     <arg name="index" value="0"/>
     <arg name="count" value="$(arg agents)"/>

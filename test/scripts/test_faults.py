@@ -41,12 +41,13 @@ TIMEOUT_S = 240
 PARAMS = "clock: {max_rate_hz: 50.0}\nenvironment: {stall_timeout_s: 20.0}\n"
 
 KILL, STOP = signal.SIGKILL, signal.SIGSTOP
-ENDINGS = ("relay", "roslaunch")  # whom: cases whose mission cannot complete
+ENDINGS = ("roslaunch",)  # whom: cases whose mission cannot complete
+INFRASTRUCTURE = ("relay", "clock")  # whom: respawned nodes; the result must be the undisturbed run's
 # name: approach, injected failures, trigger, whom, signal.
 #   trigger: ("tick", N) | "help_request" | "allocation" | "replan_pending" | "environment_ready"
 #            (the environment's READY: every node connected, tick 0 not yet there)
 #   whom: "busiest" (the live agent with most tasks) | "two_busiest" | "requester" | "other_helper"
-#         | "winner" | "planner" | an agent's name
+#         | "winner" | "planner" | "relay" | "clock" | an agent's name
 CASES = {
     "agent_crash_mid_route_glocal": ("glocal", 0, ("tick", 40), "busiest", KILL),
     "agent_crash_mid_route_planner": ("planner", 0, ("tick", 40), "busiest", KILL),
@@ -62,9 +63,15 @@ CASES = {
     "two_crashes_at_once_planner": ("planner", 0, ("tick", 40), "two_busiest", KILL),
     "crash_on_top_of_injected_glocal": ("glocal", 2, ("tick", 60), "busiest", KILL),
     "crash_on_top_of_injected_planner": ("planner", 2, ("tick", 60), "busiest", KILL),
+    # Infrastructure that respawns: the relay (stateless) and the clock (it resumes at the
+    # current tick); the result is glocal_sim's, as if nothing had happened.
+    "relay_crash_mid_route": ("glocal", 1, ("tick", 30), "relay", KILL),
+    "relay_crash_during_negotiation": ("glocal", 1, "help_request", "relay", KILL),
+    "clock_crash_mid_route": ("glocal", 1, ("tick", 30), "clock", KILL),
+    "clock_crash_during_negotiation": ("glocal", 1, "help_request", "clock", KILL),
+    "clock_crash_during_replan": ("planner", 1, "replan_pending", "clock", KILL),
     # Endings that cannot complete: the result keeps what was finished and names the cause; the
     # agents roslaunch then stops are not recorded as crashes.
-    "relay_crash_ends_truthfully": ("glocal", 1, ("tick", 30), "relay", KILL),
     "launch_interrupted_ends_truthfully": ("planner", 1, ("tick", 30), "roslaunch", signal.SIGINT),
     "message_loss_5_percent_glocal": ("glocal", 2, None, 0.05, None),
     "message_loss_10_percent_planner": ("planner", 2, None, 0.10, None),
@@ -146,7 +153,7 @@ class Saboteur:
                     if pid is not None:
                         self.agent_pids[a.agent + "_node"] = pid
             if self.trigger[0] == "tick" and msg.tick >= self.trigger[1] and self.world is not None:
-                if self.whom in ("planner", "relay"):
+                if self.whom in ("planner",) + INFRASTRUCTURE:
                     self.fire([self.whom], "tick %d" % msg.tick)
                 elif self.whom == "roslaunch":  # Ctrl-C: the signal to the whole process group
                     if not self.done:
@@ -161,13 +168,15 @@ class Saboteur:
             self.world = msg
             self.failed.update(msg.broken_agents)
             if self.trigger == "replan_pending" and msg.replan_pending:
-                self.fire(["planner"], "re-plan of tick %d pending" % msg.replan_requested_tick)
+                self.fire([self.whom], "re-plan of tick %d pending" % msg.replan_requested_tick)
 
     def on_help(self, msg):
         with self.lock:
             if self.trigger != "help_request" or self.done:
                 return
-            if self.whom == "requester":
+            if self.whom in INFRASTRUCTURE:
+                self.fire([self.whom], "help request %d of %s" % (msg.request_id, msg.requester))
+            elif self.whom == "requester":
                 # Frozen at once (SIGSTOP), so whether its negotiation of this request was still
                 # open can be read off the topics before it is killed (the environment sees the
                 # crash only at the SIGKILL: the connection drops then).
@@ -233,6 +242,8 @@ class Fault(unittest.TestCase):
             self.assertTrue(os.path.exists(result_path), "no result file\n" + tail)
             with open(result_path) as f:
                 res = yaml.safe_load(f)
+            if whom in INFRASTRUCTURE:
+                return self.survived_as_undisturbed(res, approach, failures, saboteur, out, d)
         self.assertNotIn("aborted", res)
         self.assertEqual(res["tasks"]["completed"], res["tasks"]["total"], "tasks lost")
         failures_by_agent = {f["agent"]: f for f in res["failures"]}
@@ -275,10 +286,32 @@ class Fault(unittest.TestCase):
             self.assertTrue(saboteur.open_at_death, "the negotiator had finished that negotiation when it died")
 
 
+    def survived_as_undisturbed(self, res, approach, failures, saboteur, out, d):
+        node = saboteur.victims[0]
+        self.assertEqual(len(re.findall(r"process\[%s-\d+\]: started" % node, out)), 2,
+                         "the %s was not respawned exactly once\n%s" % (node, out[-3000:]))
+        if node == "clock":
+            self.assertIn("clock: respawned; resuming at tick", out)
+        sim = self.glocal_sim(approach, failures, os.path.join(d, "sim.yaml"))
+        res.pop("wall_time_s")
+        self.assertEqual(res, sim, "the run with the %s killed differs from the undisturbed one" % node)
+        print("\n%s: killed the %s at %s (tick %d); respawned; result equal to glocal_sim's (makespan %d ticks, "
+              "replans planner %d, agents %d)" % (self.CASE, node, saboteur.note, saboteur.kill_tick, res["makespan_ticks"],
+                                                  res["replans"]["planner"], res["replans"]["agents"]))
+
+    def glocal_sim(self, approach, failures, sim_path):
+        """The undisturbed run's result (deterministic model, every reply awaited), wall time aside."""
+        mission = os.path.join(os.path.dirname(self.LAUNCH), "..", "config", "missions", "problem_1.yaml")
+        s = subprocess.run([self.SIM, mission, "--approach", approach, "--failures", str(failures), "--seed", "3",
+                            "-o", sim_path], capture_output=True, text=True, timeout=120)
+        self.assertEqual(s.returncode, 0, s.stderr)
+        with open(sim_path) as f:
+            sim = yaml.safe_load(f)
+        sim.pop("wall_time_s")
+        return sim
+
     def ended_truthfully(self, res, saboteur, tail):
         self.assertIn("shut down before the end", res.get("aborted", ""), tail)
-        if "relay" in saboteur.victims:
-            self.assertTrue(res["aborted"].startswith("the relay died; "), res["aborted"])
         self.assertLess(res["tasks"]["completed"], res["tasks"]["total"])
         real = [f for f in res["failures"] if f["cause"] != "injected"]
         self.assertEqual(real, [], "agents stopped by the shutdown recorded as failed\n" + tail)
@@ -302,16 +335,10 @@ class Fault(unittest.TestCase):
             wall = time.time() - started
             self.assertEqual(r.returncode, 0, r.stdout[-3000:])
             self.assertTrue(os.path.exists(ros_path), "no result file\n" + r.stdout[-3000:])
-            mission = os.path.join(os.path.dirname(self.LAUNCH), "..", "config", "missions", "problem_1.yaml")
-            s = subprocess.run([self.SIM, mission, "--approach", approach, "--failures", str(failures), "--seed", "3",
-                                "-o", sim_path], capture_output=True, text=True, timeout=120)
-            self.assertEqual(s.returncode, 0, s.stderr)
+            sim = self.glocal_sim(approach, failures, sim_path)
             with open(ros_path) as f:
                 ros = yaml.safe_load(f)
-            with open(sim_path) as f:
-                sim = yaml.safe_load(f)
         ros.pop("wall_time_s")
-        sim.pop("wall_time_s")
         self.assertEqual(ros, sim, "a lossy run's result differs from the loss-free computation")
         dropped = re.search(r"message loss dropped (\d+) of (\d+) agent states", r.stdout)
         self.assertIsNotNone(dropped, "the environment did not report its message loss")

@@ -29,6 +29,9 @@ void AgentSession::plan(PlanView plan) {
 
 void AgentSession::tick(std::uint32_t t) {
   if (left_) return;
+  // Each tick once: a clock that respawned sends the current one again.
+  if (static_cast<long long>(t) <= last_tick_) return;
+  last_tick_ = t;
   if (!tickRunnable(t, last_world_tick_)) {
     early_tick_ = t;
     return;

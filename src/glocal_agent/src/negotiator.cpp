@@ -14,8 +14,9 @@ NegotiatorConfig NegotiatorConfig::of(const glocal::RunConfig& run, const std::s
   n.seeded_reply_delay_s = run.seeded_reply_delay_s;
   n.seeded_check_s = run.seeded_check_s;
   n.reply_timeout_s = run.reply_timeout_s;
-  // Under message loss help requests go again until every reply is in (docs/faults.md).
-  n.resend_s = run.message_loss > 0 ? run.resend_s : 0.0;
+  // A help request goes again until every reply is in (docs/faults.md): often under message
+  // loss, now and then otherwise (a relay that respawned lost it, or its replies).
+  n.resend_s = run.message_loss > 0 ? run.resend_s : run.help_resend_s;
   n.self = self;
   n.request_tag = static_cast<std::uint32_t>(index + 1);
   return n;

@@ -71,6 +71,28 @@ TEST(AgentSession, ATickAheadOfItsWorldStateRunsWhenThatWorldStateComes) {
   EXPECT_EQ(s.lastWorldTick(), 0);
 }
 
+TEST(AgentSession, ATickSentAgainIsTakenOnce) {
+  const auto m = mission();
+  Recorder port;
+  AgentSession s(m, 0, run(), port);
+  s.plan(PlanView{0, 0, 0, {0, 1}});
+  s.tick(0);
+  s.tick(0);  // a respawned clock sends its current tick again
+  ASSERT_EQ(port.states.size(), 1u);
+  EXPECT_TRUE(s.world(worldAt(m, 0)));
+  s.tick(1);
+  s.tick(1);
+  s.tick(0);  // nor an older one
+  ASSERT_EQ(port.states.size(), 2u);
+  EXPECT_EQ(port.states[1].tick, 1u);
+  // A tick waiting for its world state counts as taken too.
+  s.tick(2);
+  s.tick(2);
+  EXPECT_TRUE(s.world(worldAt(m, 1)));
+  ASSERT_EQ(port.states.size(), 3u);
+  EXPECT_EQ(port.states[2].tick, 2u);
+}
+
 TEST(AgentSession, ANoticeBecomesANegotiationOnceItsWorldStateIsIn) {
   const auto m = mission();
   Recorder port;

@@ -36,6 +36,14 @@ ClockNode::ClockNode(ros::NodeHandle& nh, ros::NodeHandle& nh_private) : nh_(nh)
   link_watch_->watch(report_sub_, [this, queue, fast] {
     return nh_.subscribe("tick_report", queue, &ClockNode::onReport, this, fast);
   });
+  // A clock that respawned (the launch sets clock/started false, the first clock true once tick
+  // 0 is out) takes up the current tick from the environment's latched tick_state and every
+  // participant's latched report, instead of waiting for tick 0 again.
+  nh_.getParam("clock/started", resuming_);
+  if (resuming_) {
+    link_watch_->subscribe(tick_state_sub_, nh_, "tick_state", 1, &ClockNode::onTickState, this,
+                           [this] { return barrier_->started(); });
+  }
   // Tick 0 waits for the latched plan 0: a link that is up but never brings it is made anew.
   link_watch_->watchLatched(
       plan_sub_, [this, fast] { return nh_.subscribe("plan", 4, &ClockNode::onPlan, this, fast); },
@@ -49,7 +57,7 @@ ClockNode::ClockNode(ros::NodeHandle& nh, ros::NodeHandle& nh_private) : nh_(nh)
     maybeStart();
   });
   rosgraph_msgs::Clock zero;
-  clock_pub_.publish(zero);
+  if (!resuming_) clock_pub_.publish(zero);
   ROS_INFO("clock: waiting for the initial plan, %zu participants and %zu observers (tick_s %.3f s, max rate %.1f Hz)",
            agents.size() + 1, c.clock_observers.size(), params_.tick_s, params_.max_rate_hz);
 }
@@ -78,6 +86,35 @@ void ClockNode::onReport(const ros::MessageEvent<const glocal_msgs::TickReport>&
     GLOCAL_REFUSED("clock: refused a report of '%s' from %s", report.reporter.c_str(), from.c_str());
     return;
   }
+  if (resuming_ && !barrier_->started()) {
+    // Until tick_state says where the barrier was, keep each reporter's latest report.
+    if (report.kind != glocal_msgs::TickReport::READY) held_[report.reporter] = report;
+    return;
+  }
+  take(report);
+}
+
+void ClockNode::onTickState(const ros::MessageEvent<const glocal_msgs::TickReport>& event) {
+  if (!senders_.is(event.getPublisherName(), kEnvironment)) {
+    GLOCAL_REFUSED("clock: refused a tick_state from %s", event.getPublisherName().c_str());
+    return;
+  }
+  if (barrier_->started()) return;  // resumed already: reports move the barrier from now on
+  const glocal_msgs::TickReport& state = *event.getMessage();
+  const bool complete = barrier_->resume(state.tick, state.awaited) == TickBarrier::Result::Complete;
+  link_watch_->stop();
+  ROS_WARN("clock: respawned; resuming at tick %u, which the environment closed (%zu agent(s) awaited)", state.tick,
+           state.awaited.size());
+  rosgraph_msgs::Clock now;
+  now.clock = ros::Time(state.tick * params_.tick_s);
+  clock_pub_.publish(now);
+  if (complete) return scheduleTick();
+  std::map<std::string, glocal_msgs::TickReport> held;
+  held.swap(held_);
+  for (const auto& [reporter, report] : held) take(report);
+}
+
+void ClockNode::take(const glocal_msgs::TickReport& report) {
   if (report.kind == glocal_msgs::TickReport::READY) {
     if (barrier_->ready(report.reporter) == TickBarrier::Result::Complete) {
       all_ready_ = true;
@@ -98,6 +135,11 @@ void ClockNode::onReport(const ros::MessageEvent<const glocal_msgs::TickReport>&
 
 void ClockNode::maybeStart() {
   if (barrier_->started()) return;
+  if (resuming_) {
+    ROS_INFO("clock: respawned; waiting for the environment's tick_state (tick_state links: %u)",
+             tick_state_sub_.getNumPublishers());
+    return;
+  }
   if (!plan_received_ || !all_ready_) {
     std::string waiting;
     for (const auto& p : barrier_->outstanding()) waiting += " " + p;
@@ -137,6 +179,7 @@ void ClockNode::publishTick() {
   clock.clock = ros::Time(tick.sim_time_s);
   clock_pub_.publish(clock);
   tick_pub_.publish(tick);
+  if (tick.tick == 0 && !resuming_) nh_.setParam("clock/started", true);  // for a clock that respawns
 }
 
 }  // namespace glocal_clock

@@ -40,6 +40,12 @@ void TickBarrier::start() {
   awaited_.clear();
 }
 
+TickBarrier::Result TickBarrier::resume(std::uint32_t tick, const std::vector<std::string>& awaited) {
+  start();
+  tick_ = tick;
+  return report(leader_, tick, false, awaited);
+}
+
 TickBarrier::Result TickBarrier::report(const std::string& participant, std::uint32_t tick, bool leaving,
                                         const std::vector<std::string>& awaited) {
   if (!participants_.count(participant)) return Result::Ignored;

@@ -130,3 +130,25 @@ TEST(TickBarrier, ParticipantDeadBeforeTickZeroIsNoLongerAwaitedForReady) {
   c.ready("environment");
   EXPECT_EQ(c.report("b", 0, true), R::Complete);  // the last one missing left
 }
+
+TEST(TickBarrier, ARespawnedClockResumesAtTheClosedTickAndWaitsOnlyForWhomItAwaited) {
+  TickBarrier b("environment", {"a", "b", "c"});
+  // The environment closed tick 7 awaiting a and b; a's report of 7 (latched) is in.
+  EXPECT_EQ(b.resume(7, {"a", "b"}), R::Waiting);
+  EXPECT_TRUE(b.started());
+  EXPECT_EQ(b.currentTick(), 7u);
+  EXPECT_EQ(b.outstanding(), (Names{"a", "b"}));
+  EXPECT_EQ(b.report("a", 7, false), R::Waiting);
+  EXPECT_EQ(b.report("c", 6, false), R::Ignored);  // an older latched report
+  EXPECT_EQ(b.ready("c"), R::Ignored);             // a READY latched since the start
+  EXPECT_EQ(b.report("b", 7, false), R::Complete);
+  EXPECT_EQ(b.currentTick(), 8u);
+  EXPECT_EQ(b.outstanding(), Names{"environment"});
+}
+
+TEST(TickBarrier, ARespawnedClockWithNobodyAwaitedMovesOnAtOnce) {
+  TickBarrier b("environment", {"a"});
+  EXPECT_EQ(b.resume(3, {}), R::Complete);
+  EXPECT_EQ(b.currentTick(), 4u);
+  EXPECT_EQ(b.report("a", 3, false), R::Ignored);  // its latched report of the closed tick
+}

@@ -92,6 +92,9 @@ void validateAgent(const RunConfig& c, const std::vector<std::string>& agent_nam
   if (!std::isfinite(c.reply_timeout_s) || c.reply_timeout_s <= 0) {
     bad("agent/reply_timeout_s", num(c.reply_timeout_s), "must be > 0 seconds");
   }
+  if (!(c.help_resend_s > 0 && std::isfinite(c.help_resend_s))) {
+    bad("agent/help_resend_s", num(c.help_resend_s), "must be > 0 seconds");
+  }
   if (!(c.heartbeat_period_s > 0 && std::isfinite(c.heartbeat_period_s))) {
     bad("agent/heartbeat_period_s", num(c.heartbeat_period_s), "must be > 0 seconds");
   }

@@ -45,6 +45,7 @@ void EnvironmentNode::advertise() {
   world_pub_.advertise(nh_, "world_state", 4, loss_->enabled() ? params_.run.resend_s : 0.0,
                        [this] { return !session_->finished(); });
   report_pub_ = nh_.advertise<glocal_msgs::TickReport>("tick_report", 8, /*latch=*/true);
+  tick_state_pub_ = nh_.advertise<glocal_msgs::TickReport>("tick_state", 1, /*latch=*/true);
   departures_pub_ = nh_.advertise<glocal_msgs::Departures>("departures", 1, /*latch=*/true);
   departures_pub_.publish(departuresMsg({}));  // nobody gone yet: the agents may count on it
   failure_pub_ = nh_.advertise<glocal_msgs::FailureNotice>("failure", 8, /*latch=*/true);
@@ -121,7 +122,12 @@ void EnvironmentNode::repeatPrestartReports(const ros::WallTimerEvent&) {
 
 void EnvironmentNode::publishReport(const std::string& reporter, std::uint32_t tick, std::uint8_t kind,
                                     const std::vector<std::string>& awaited) {
+  std::lock_guard<std::mutex> lock(report_mutex_);  // the notifier and the watchdog both report
+  if (kind == glocal_msgs::TickReport::UPDATE) session_->announced(tick, awaited);
   report_pub_.publish(glocal_ros::tickReport(reporter, tick, kind, awaited));
+  // Latched, what a respawned clock resumes from: the barrier as this node left it.
+  if (const auto b = session_->barrierState())
+    tick_state_pub_.publish(glocal_ros::tickReport(kEnvironment, b->tick, glocal_msgs::TickReport::UPDATE, b->awaited));
 }
 
 void EnvironmentNode::watchdog(const ros::WallTimerEvent&) {
@@ -225,10 +231,7 @@ void EnvironmentNode::finish() {
   const std::optional<MissionResult> result = session_->finish(elapsed_s());
   if (!result) return;
   record(*result);
-  if (loss_->enabled()) {
-    ROS_INFO("environment: message loss dropped %lu of %lu agent states", static_cast<unsigned long>(loss_->dropped()),
-             static_cast<unsigned long>(loss_->seen()));
-  }
+  if (loss_->enabled()) ROS_INFO("environment: %s", loss_->summary("agent states").c_str());
   // Give latched subscribers a moment to receive the result, then end the launch (required node).
   // A connected subscriber has it once publish() returns (written to its socket at once); the
   // moment is for one still connecting.

@@ -1,5 +1,7 @@
 #include "glocal_environment/environment_session.h"
 
+#include <algorithm>
+
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -78,7 +80,21 @@ std::optional<Departure> EnvironmentSession::agentLeft(int agent, FailureCause c
   if (d.before_start) gone_before_start_.push_back(mission_.agents[agent].name);
   d.gone_before_start = gone_before_start_;
   d.orphaned_replan = referee_.takeOrphanedReplan();
+  if (barrier_) {
+    auto& awaited = barrier_->awaited;
+    awaited.erase(std::remove(awaited.begin(), awaited.end(), mission_.agents[agent].name), awaited.end());
+  }
   return d;
+}
+
+void EnvironmentSession::announced(std::uint32_t tick, const std::vector<std::string>& told) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  barrier_ = BarrierState{tick, told};
+}
+
+std::optional<BarrierState> EnvironmentSession::barrierState() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return barrier_;
 }
 
 bool EnvironmentSession::abortUnservedReplan(std::uint32_t tick) {

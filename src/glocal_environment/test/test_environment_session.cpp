@@ -73,6 +73,22 @@ TEST(EnvironmentSession, ANoticeGoesInOrderAndOnlyThoseItMayHaveReachedAreAwaite
   EXPECT_EQ(asked, std::vector<int>{0});
 }
 
+TEST(EnvironmentSession, TheBarrierStateIsTheLastAnnouncedTickLessWhoLeftSince) {
+  const auto m = mission();
+  EnvironmentSession s(m, config(0), 1, 0.0);
+  EXPECT_FALSE(s.barrierState());  // nothing announced yet
+  for (std::uint32_t t = 0; t <= 4; ++t) closeWith(s, before(t));
+  s.announced(4, {"a0", "a2"});
+  ASSERT_TRUE(s.barrierState());
+  EXPECT_EQ(s.barrierState()->tick, 4u);
+  EXPECT_EQ(s.barrierState()->awaited, (std::vector<std::string>{"a0", "a2"}));
+  ASSERT_TRUE(s.agentLeft(2, FailureCause::Crash));
+  EXPECT_EQ(s.barrierState()->awaited, std::vector<std::string>{"a0"});
+  s.announced(5, {});
+  EXPECT_EQ(s.barrierState()->tick, 5u);
+  EXPECT_TRUE(s.barrierState()->awaited.empty());
+}
+
 TEST(EnvironmentSession, AStallNamesTheTickAndTheAgentsItWaitsFor) {
   const auto m = mission();
   Stall stall;

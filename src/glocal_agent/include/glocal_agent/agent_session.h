@@ -103,6 +103,7 @@ class AgentSession {
   std::unique_ptr<AgentCore> core_;  // guarded by core_mutex_
   // The inputs' thread only:
   long long last_world_tick_ = -1;             // latest world state taken
+  long long last_tick_ = -1;                   // latest tick taken
   std::optional<std::uint32_t> waiting_tick_;  // a tick deferred until its plan arrives
   // A tick that came before the world state of the tick before it (the clock's tick and the
   // environment's world state travel on different links): run when that world state is in.

@@ -72,7 +72,7 @@ struct NegotiatorConfig {
   double seeded_reply_delay_s = 0.01;        // first_seeded: the model's delays [s, model]
   double seeded_check_s = 0.005;
   double reply_timeout_s = 5.0;              // t_w [s, wall]
-  double resend_s = 0.0;                     // > 0 (message loss): help requests go again this often
+  double resend_s = 0.0;                     // > 0: an unanswered help request goes again this often
   std::string self;                          // this agent's mission name
   std::uint32_t request_tag = 0;             // keeps request ids of different agents apart
 

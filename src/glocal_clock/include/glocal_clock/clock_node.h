@@ -6,6 +6,7 @@
 #include <glocal_msgs/TickReport.h>
 #include <ros/ros.h>
 
+#include <map>
 #include <memory>
 #include <set>
 #include <string>
@@ -31,6 +32,9 @@ class ClockNode {
   // environment's LEAVING for an agent that left), the plan from the planner.
   void onReport(const ros::MessageEvent<const glocal_msgs::TickReport>& event);
   void onPlan(const ros::MessageEvent<const glocal_msgs::Plan>& event);
+  // A respawned clock: the environment's latched barrier state (TickBarrier::resume).
+  void onTickState(const ros::MessageEvent<const glocal_msgs::TickReport>& event);
+  void take(const glocal_msgs::TickReport& report);  // a report from its sender, to the barrier
   void maybeStart();
   void scheduleTick();
   void publishTick();
@@ -49,6 +53,9 @@ class ClockNode {
   ros::WallTimer wait_log_timer_;
   ros::WallTime last_tick_wall_;
   bool plan_received_ = false;
+  bool resuming_ = false;  // this clock respawned mid-mission
+  ros::Subscriber tick_state_sub_;
+  std::map<std::string, glocal_msgs::TickReport> held_;  // resuming: each reporter's latest report
   bool all_ready_ = false;
 };
 

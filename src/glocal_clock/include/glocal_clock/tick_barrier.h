@@ -41,6 +41,11 @@ class TickBarrier {
   std::uint32_t currentTick() const { return tick_; }
   // Start ticking (after READY and the initial plan); tick 0 becomes current.
   void start();
+  // A clock that respawned picks up where its predecessor was: ticking, with `tick` current and
+  // already closed by the leader, which awaited `awaited` (the environment's latched
+  // tick_state); the agents' reports of `tick` are then given to report() as usual. Complete
+  // when nobody is awaited: the barrier is then at tick + 1.
+  Result resume(std::uint32_t tick, const std::vector<std::string>& awaited);
   const std::set<std::string>& participants() const { return participants_; }
   // Whom the current tick (or, before the start, tick 0) still waits for.
   std::set<std::string> outstanding() const;

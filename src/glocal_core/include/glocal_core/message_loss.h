@@ -5,6 +5,7 @@
 // within resend_s. Thread-safe (callbacks of several threads may ask).
 #include <cstdint>
 #include <mutex>
+#include <string>
 
 #include "glocal_core/rng.h"
 
@@ -33,6 +34,10 @@ class MessageLoss {
   std::uint64_t dropped() const {
     std::lock_guard<std::mutex> lock(mutex_);
     return dropped_;
+  }
+  // "message loss dropped D of N <what>", for the end of a run's log.
+  std::string summary(const std::string& what) const {
+    return "message loss dropped " + std::to_string(dropped()) + " of " + std::to_string(seen()) + " " + what;
   }
 
  private:

@@ -57,6 +57,7 @@ struct RunConfig {
   double willingness = 0.0;                 // w_i(t) of every agent, [-1, 1]
   std::map<std::string, double> willingness_by_agent;
   double heartbeat_period_s = 0.5;          // [s, wall] between two heartbeats
+  double help_resend_s = 1.0;               // [s, wall] an unanswered help request goes again
   int replan_retries = 5;                   // re-plan requests after the first, >= 0
   double replan_retry_s = 1.0;              // [s, wall] before the first retry, doubling
   double replan_timeout_s = 60.0;           // [s, wall] a requester waits for its plan
@@ -106,6 +107,7 @@ void visitAgentParams(RunConfig& c, Visit&& visit) {
   visit("willingness", c.willingness);
   visit("willingness_by_agent", c.willingness_by_agent);
   visit("heartbeat_period_s", c.heartbeat_period_s);
+  visit("help_resend_s", c.help_resend_s);
   visit("replan_retries", c.replan_retries);
   visit("replan_retry_s", c.replan_retry_s);
   visit("replan_timeout_s", c.replan_timeout_s);

@@ -77,7 +77,8 @@ class EnvironmentNode {
   // Before tick 0: this node's READY (once ready) and every LEAVING it sent, again.
   void repeatPrestartReports(const ros::WallTimerEvent&);
   // One barrier report on tick_report (READY, UPDATE, or LEAVING on a failed agent's behalf);
-  // an UPDATE names the agents whose reports the tick still needs (TickBarrier).
+  // an UPDATE names the agents whose reports the tick still needs (TickBarrier). Then the
+  // barrier's state on tick_state.
   void publishReport(const std::string& reporter, std::uint32_t tick, std::uint8_t kind,
                      const std::vector<std::string>& awaited = {});
   void watchdog(const ros::WallTimerEvent&);
@@ -108,6 +109,8 @@ class EnvironmentNode {
   std::unique_ptr<LivenessMonitor> liveness_;    // crashes and hangs (thread-safe)
 
   ros::Publisher report_pub_, failure_pub_, result_pub_;
+  ros::Publisher tick_state_pub_;  // latched: the clock's barrier as this node left it
+  std::mutex report_mutex_;
   glocal_ros::RepeatingPublisher<glocal_msgs::WorldState> world_pub_;
   glocal_ros::Readiness readiness_{kEnvironment};  // before tick 0: what it waits for
   ros::Publisher departures_pub_;  // latched: agents gone before tick 0 (the others do not wait for them)

@@ -43,6 +43,13 @@ struct Departure {
   std::optional<std::uint32_t> orphaned_replan;  // the re-plan it requested and never saw served
 };
 
+// The clock's barrier as the environment left it: the last closed tick and the agents its notice
+// reached that have not left since. A clock that respawned resumes from it (tick_state).
+struct BarrierState {
+  std::uint32_t tick = 0;
+  std::vector<std::string> awaited;
+};
+
 // The stall watchdog's finding: nothing progressed for stall_timeout_s.
 struct Stall {
   double idle_s = 0.0;
@@ -99,6 +106,9 @@ class EnvironmentSession {
   // victim first — unless it is really gone (a dead or hung process is asked nothing) — then
   // every other live agent by index. A partial victim is live: first, and once only.
   std::vector<int> noticeOrder(const TickOutcome& out) const;
+  // Tick `tick` was announced: its report awaits `told`. Nothing before the first one.
+  void announced(std::uint32_t tick, const std::vector<std::string>& told);
+  std::optional<BarrierState> barrierState() const;
   // How a notice went to one agent: answered; sent but not answered in time (it may have it: a
   // hung agent is found by the liveness check); or never sent (the call failed).
   enum class Delivery { Answered, Unanswered, Failed };
@@ -152,6 +162,7 @@ class EnvironmentSession {
   bool ready_ = false;                          // guarded by mutex_
   int planner_starts_ = 0;                      // guarded by mutex_
   std::vector<std::string> gone_before_start_;  // guarded by mutex_
+  std::optional<BarrierState> barrier_;         // guarded by mutex_
   std::atomic<bool> ticking_{false};
   std::atomic<bool> finished_{false};
 };
