@@ -62,6 +62,7 @@ def main():
         "plan": rospy.Publisher("plan", Plan, queue_size=10),
         "tick": rospy.Publisher("tick", Tick, queue_size=10),
         "tick_report": ready,
+        "tick_state": rospy.Publisher("tick_state", TickReport, queue_size=10),
         "to_relay/help_request": rospy.Publisher("to_relay/help_request", HelpRequest, queue_size=10),
         "to_relay/willingness_reply": rospy.Publisher("to_relay/willingness_reply", WillingnessReply, queue_size=10),
         "help_request": rospy.Publisher("help_request", HelpRequest, queue_size=10),
@@ -89,7 +90,7 @@ def main():
                         requested_tick=pick(TICKS), effective_tick=pick(TICKS), makespan_s=number())
         if kind == "tick":
             return Tick(tick=pick(TICKS), sim_time_s=number())
-        if kind == "tick_report":
+        if kind in ("tick_report", "tick_state"):
             return TickReport(reporter=pick(names), tick=pick(TICKS), kind=pick([0, 1, 2, 9]), awaited=[pick(names)])
         if kind in ("to_relay/help_request", "help_request"):
             return HelpRequest(request_id=rng.randrange(2 ** 63), requester=pick(names), task=pick(tasks + ["bogus"]),

@@ -323,7 +323,8 @@ TEST(NegotiatorConfigOf, EveryFieldComesFromTheRunAndTheAgent) {
   run.reply_timeout_s = 7.5;
   run.message_loss = 0.0;
   run.resend_s = 0.05;
-  const NegotiatorConfig c = NegotiatorConfig::of(run, "agent_3", 3, 42);
+  run.help_resend_s = 2.5;
+  NegotiatorConfig c = NegotiatorConfig::of(run, "agent_3", 3, 42);
   EXPECT_TRUE(c.glocal);
   EXPECT_TRUE(c.planner_fallback);
   EXPECT_EQ(c.reply_policy, ReplyPolicy::FirstSeeded);
@@ -331,9 +332,12 @@ TEST(NegotiatorConfigOf, EveryFieldComesFromTheRunAndTheAgent) {
   EXPECT_EQ(c.seeded_reply_delay_s, 0.25);
   EXPECT_EQ(c.seeded_check_s, 0.125);
   EXPECT_EQ(c.reply_timeout_s, 7.5);
-  EXPECT_EQ(c.resend_s, 0.0);  // no loss: nothing is sent again
+  EXPECT_EQ(c.resend_s, 2.5);  // no loss: now and then (a respawned relay lost the request)
   EXPECT_EQ(c.self, "agent_3");
   EXPECT_EQ(c.request_tag, 4u);  // index + 1: agent 0's ids are apart from a tag of 0
+  run.message_loss = 0.05;
+  c = NegotiatorConfig::of(run, "agent_3", 3, 42);
+  EXPECT_EQ(c.resend_s, 0.05);  // under loss: often
 }
 
 TEST(NegotiatorConfigOf, TheApproachDecidesNegotiationAndFallback) {
