@@ -2,13 +2,17 @@
 """Fault benchmarks over whole roslaunch runs (docs/faults.md: prints figures, never judges
 speed.
 
-  faults_benchmark.py soak --runs 200 --crash-rate 0.3 [--jobs 2] [--seed 1] [--out DIR]
+  faults_benchmark.py soak --runs 200 --crash-rate 0.3 [--infra-crash-rate R] [--jobs 2] [--seed 1] [--out DIR]
       Consecutive missions (problem_1 paced at 100 ticks/s, approaches and injected failures 0-2
       in turn, seeds counting up) while a killer SIGKILLs random agent processes of the run: each
       half second after every node is connected, with probability crash-rate / 2 (crash-rate =
       expected kills per wall second), at most 3 - failures per run so the mission stays
       feasible (the generated missions survive any three failures). Counts runs lost (no result, a non-zero exit, a
       timeout), tasks lost (not completed), kills and the crashes the results record.
+      --infra-crash-rate R kills the relay, the clock or the planner the same way (R expected
+      kills per wall second, at most 3 per run); they respawn. With --crash-rate 0 every run's
+      result must then also equal glocal_sim's for its mission (deterministic model): the runs
+      that differ are counted.
 
   faults_benchmark.py loss --seeds 5 [--losses 0,0.01,0.05,0.1] [--jobs 2] [--out DIR]
       The same missions (problem_1, 2 injected failures, both approaches) at each message_loss:
@@ -25,6 +29,7 @@ import os
 import random
 import signal
 import statistics
+import subprocess
 import sys
 import threading
 import time
@@ -95,6 +100,44 @@ def killer(launch, rate, cap, rng, kills, stop, result):
             pass
 
 
+INFRASTRUCTURE = ("relay", "clock", "planner")
+
+
+def infra_killer(launch, rate, rng, kills, stop, result):
+    """SIGKILLs the run's relay, clock or planner (they respawn) like killer() kills agents, at
+    most 3 times a run; each kill is listed as "infra:<node>"."""
+    while not stop.is_set() and not started(launch):
+        stop.wait(0.2)
+    while not stop.is_set() and len(kills) < 3:
+        stop.wait(0.5)
+        if stop.is_set() or rng.random() >= rate * 0.5 or os.path.exists(result):
+            continue
+        node = rng.choice(INFRASTRUCTURE)
+        pid = launch.node_pid(node)
+        if pid is None:
+            continue
+        try:
+            os.kill(pid, signal.SIGKILL)
+            kills.append("infra:" + node)
+        except OSError:
+            pass
+
+
+def same_as_sim(approach, failures, seed, result, out_dir, name):
+    """Whether the result file equals glocal_sim's for the run's mission, wall time aside."""
+    sim_path = os.path.join(out_dir, name + ".sim.yaml")
+    mission = os.path.join(ROOT, "config", "missions", "problem_1.yaml")
+    s = subprocess.run(["glocal_sim", mission, "--approach", approach, "--failures", str(failures), "--seed", str(seed),
+                        "-o", sim_path], capture_output=True, text=True, timeout=120)
+    if s.returncode != 0:
+        return False
+    with open(result) as f, open(sim_path) as g:
+        ros, sim = yaml.safe_load(f), yaml.safe_load(g)
+    ros.pop("wall_time_s", None)
+    sim.pop("wall_time_s", None)
+    return ros == sim
+
+
 def one_run(job, out_dir, params_text=""):
     """Runs one mission; returns its CSV row."""
     name, approach, failures, seed, rate = job["name"], job["approach"], job["failures"], job["seed"], job["rate"]
@@ -109,7 +152,7 @@ def one_run(job, out_dir, params_text=""):
             f.write(params_text)
         args.append("params:=" + params)
     row = dict(run=name, approach=approach, failures=failures, seed=seed, status="ok", kills=0, kills_after_end=0,
-               crashes_recorded=0,
+               infra_kills=0, crashes_recorded=0,
                tasks_lost="", makespan_ticks="", replans_agents="", replans_planner="", wall_s="")
     started = time.time()
     launch = Launch(LAUNCH, args)
@@ -119,6 +162,11 @@ def one_run(job, out_dir, params_text=""):
         thread = threading.Thread(target=killer, args=(launch, rate, 3 - failures, random.Random(seed * 7919 + 17),
                                                        kills, stop, result), daemon=True)
         thread.start()
+    infra_kills, infra_thread = [], None
+    if job.get("infra_rate", 0) > 0:
+        infra_thread = threading.Thread(target=infra_killer, args=(launch, job["infra_rate"], random.Random(seed * 104729 + 3),
+                                                                   infra_kills, stop, result), daemon=True)
+        infra_thread.start()
     try:
         r = launch.wait(TIMEOUT_S)
         code = r.returncode
@@ -128,8 +176,10 @@ def one_run(job, out_dir, params_text=""):
             f.write(getattr(e, "output", "") or "")
     finally:
         stop.set()
-        if thread:
-            thread.join()
+        for t in (thread, infra_thread):
+            if t:
+                t.join()
+    row["infra_kills"] = " ".join(k[len("infra:"):] for k in infra_kills)
     row["wall_s"] = "%.1f" % (time.time() - started)
     row["kills"] = len(kills)
     row["kills_after_end"] = sum(k.startswith("late:") for k in kills)
@@ -149,6 +199,8 @@ def one_run(job, out_dir, params_text=""):
         row["status"] = "tasks lost: %s" % res.get("aborted", "")
     elif row["crashes_recorded"] > row["kills"] - row["kills_after_end"]:
         row["status"] = "more crashes recorded than kills"
+    elif infra_kills and rate == 0 and not same_as_sim(approach, failures, seed, result, out_dir, name):
+        row["status"] = "result differs from glocal_sim's"
     return row
 
 
@@ -179,7 +231,7 @@ def soak(a):
         approach = ("glocal", "planner")[i % 2]
         failures = (i // 2) % 3
         jobs.append(dict(name="soak_%03d_%s_f%d" % (i, approach, failures), approach=approach, failures=failures,
-                         seed=a.seed + i, rate=a.crash_rate, params=SOAK_PARAMS))
+                         seed=a.seed + i, rate=a.crash_rate, infra_rate=a.infra_crash_rate, params=SOAK_PARAMS))
     rows = run_all(jobs, a.out, a.jobs)
     lost = [r for r in rows if r["status"].startswith("lost")]
     tasks_lost = sum(int(r["tasks_lost"] or 0) for r in rows)
@@ -191,10 +243,17 @@ def soak(a):
           "failures planned; runs lost %d, tasks lost %d, runs with every task done %d; wall %.1f s per run (mean)" % (
               len(rows), kills, kills - late, recorded, late, sum(r["failures"] for r in rows), len(lost), tasks_lost,
               sum(r["status"] == "ok" for r in rows), statistics.mean(float(r["wall_s"]) for r in rows)))
+    infra = [k for r in rows for k in r["infra_kills"].split()]
+    if a.infra_crash_rate > 0:
+        differ = sum(r["status"].startswith("result differs") for r in rows)
+        print("soak: infrastructure killed %d times (%s); %s" % (
+            len(infra), ", ".join("%s %d" % (n, infra.count(n)) for n in INFRASTRUCTURE),
+            "runs whose result differs from glocal_sim's: %d" % differ if a.crash_rate == 0 else
+            "results not compared (agents were killed too)"))
     for r in rows:
         if r["status"] != "ok":
             print("  %s: %s" % (r["run"], r["status"]))
-    return 0 if not lost and not tasks_lost else 1
+    return 0 if all(r["status"] == "ok" for r in rows) else 1
 
 
 def loss(a):
@@ -228,6 +287,8 @@ def main():
     s = sub.add_parser("soak", help="missions with random agent crashes")
     s.add_argument("--runs", type=int, default=200)
     s.add_argument("--crash-rate", type=float, default=0.3, help="expected agent kills per wall second of a run")
+    s.add_argument("--infra-crash-rate", type=float, default=0.0,
+                   help="expected kills of the relay, clock or planner per wall second of a run (default 0)")
     s.add_argument("--seed", type=int, default=1)
     l_ = sub.add_parser("loss", help="makespan and local-repair share under message loss")
     l_.add_argument("--seeds", type=int, default=5)
@@ -236,8 +297,8 @@ def main():
         p.add_argument("--jobs", type=int, default=2)
         p.add_argument("--out", default="/tmp/glocal_faults_benchmark")
     a = ap.parse_args()
-    if a.what == "soak" and not (a.runs > 0 and a.crash_rate >= 0):
-        ap.error("--runs must be > 0 and --crash-rate >= 0")
+    if a.what == "soak" and not (a.runs > 0 and a.crash_rate >= 0 and a.infra_crash_rate >= 0):
+        ap.error("--runs must be > 0, --crash-rate and --infra-crash-rate >= 0")
     sys.exit(soak(a) if a.what == "soak" else loss(a))
 
 

@@ -7,4 +7,5 @@ edits:
   anchor: |2
       return report(leader_, tick, false, awaited);
   replacement: |2
+      (void)awaited;
       return report(leader_, tick, false, {});

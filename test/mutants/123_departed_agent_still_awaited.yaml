@@ -5,4 +5,5 @@ edits:
 - file: src/glocal_environment/src/environment_session.cpp
   anchor: |2
         awaited.erase(std::remove(awaited.begin(), awaited.end(), mission_.agents[agent].name), awaited.end());
-  replacement: ""
+  replacement: |2
+        (void)awaited;

@@ -3,6 +3,7 @@
 #include <glocal_msgs/Tick.h>
 #include <rosgraph_msgs/Clock.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "glocal_ros/params.h"
@@ -105,13 +106,14 @@ void ClockNode::onTickState(const ros::MessageEvent<const glocal_msgs::TickRepor
   link_watch_->stop();
   ROS_WARN("clock: respawned; resuming at tick %u, which the environment closed (%zu agent(s) awaited)", state.tick,
            state.awaited.size());
-  rosgraph_msgs::Clock now;
-  now.clock = ros::Time(state.tick * params_.tick_s);
-  clock_pub_.publish(now);
-  if (complete) return scheduleTick();
-  std::map<std::string, glocal_msgs::TickReport> held;
-  held.swap(held_);
-  for (const auto& [reporter, report] : held) take(report);
+  if (complete) scheduleTick();
+  // The reports held meanwhile, oldest tick first: one of a later tick (the environment's, or an
+  // agent's that came before the tick_state) counts once the barrier gets there.
+  std::vector<glocal_msgs::TickReport> held;
+  for (const auto& entry : held_) held.push_back(entry.second);
+  held_.clear();
+  std::stable_sort(held.begin(), held.end(), [](const auto& a, const auto& b) { return a.tick < b.tick; });
+  for (const auto& report : held) take(report);
 }
 
 void ClockNode::take(const glocal_msgs::TickReport& report) {

@@ -76,9 +76,9 @@ void EnvironmentNode::startWatchdog() {
 
 EnvironmentNode::~EnvironmentNode() {
   session_->stop();  // a re-plan follow-up stops waiting, a notice round ends
+  watchdog_queue_.stop();    // no liveness verdict or stall from now on
   replan_follower_.reset();  // its waits ended; one that aborts the mission still has the notifier
   notifier_.reset();
-  watchdog_queue_.stop();  // its thread; its timers, subscription and publishers go before it
 }
 
 void EnvironmentNode::checkReady(const ros::WallTimerEvent&) {

@@ -89,7 +89,12 @@ std::optional<Departure> EnvironmentSession::agentLeft(int agent, FailureCause c
 
 void EnvironmentSession::announced(std::uint32_t tick, const std::vector<std::string>& told) {
   std::lock_guard<std::mutex> lock(mutex_);
-  barrier_ = BarrierState{tick, told};
+  barrier_ = BarrierState{tick, {}};
+  // One told and then declared failed before this (a hung agent) is awaited no more.
+  for (const std::string& name : told) {
+    const int a = mission_.agentIndex(name);
+    if (a >= 0 && !referee_.world().broken(a)) barrier_->awaited.push_back(name);
+  }
 }
 
 std::optional<BarrierState> EnvironmentSession::barrierState() const {

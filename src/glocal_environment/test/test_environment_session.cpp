@@ -87,6 +87,9 @@ TEST(EnvironmentSession, TheBarrierStateIsTheLastAnnouncedTickLessWhoLeftSince) 
   s.announced(5, {});
   EXPECT_EQ(s.barrierState()->tick, 5u);
   EXPECT_TRUE(s.barrierState()->awaited.empty());
+  // Told, then declared failed before the tick's report went out: not awaited.
+  s.announced(5, {"a0", "a2"});
+  EXPECT_EQ(s.barrierState()->awaited, std::vector<std::string>{"a0"});
 }
 
 TEST(EnvironmentSession, AStallNamesTheTickAndTheAgentsItWaitsFor) {
