@@ -35,6 +35,7 @@ TEST(RunConfig, CommittedDefaultsAreValid) {
   EXPECT_EQ(c.local_repair_ticks, 3);
   EXPECT_EQ(c.agent_timeout_s, 5.0);
   EXPECT_EQ(c.heartbeat_period_s, 0.5);
+  EXPECT_EQ(c.help_resend_s, 1.0);
   EXPECT_EQ(c.replan_retries, 5);
   EXPECT_NO_THROW(validateSystem(c));
   EXPECT_NO_THROW(validateAgent(c, {"agent_0"}));
@@ -73,6 +74,7 @@ TEST(RunConfig, FaultAndTimingRulesNameKeyAndValue) {
   // The fault-handling keys (docs/faults.md).
   const std::vector<std::pair<std::function<void(RunConfig&)>, std::string>> fault_keys = {
       {[](RunConfig& k) { k.heartbeat_period_s = 0; }, "agent/heartbeat_period_s = '0.0'"},
+      {[](RunConfig& k) { k.help_resend_s = -1; }, "agent/help_resend_s = '-1.0'"},
       {[](RunConfig& k) { k.replan_retries = -1; }, "agent/replan_retries = '-1'"},
       {[](RunConfig& k) { k.replan_retry_s = -0.5; }, "agent/replan_retry_s = '-0.5'"},
       {[](RunConfig& k) { k.replan_timeout_s = 0; }, "agent/replan_timeout_s = '0.0'"},
@@ -181,7 +183,7 @@ TEST(RunConfig, EveryKeyOfEveryDefaultsFileIsRequired) {
       ++checked_keys;
     }
   }
-  // 6 run-wide + 15 agent + 8 environment + 2 clock keys.
-  EXPECT_EQ(checked_keys, 31);
+  // 6 run-wide + 16 agent + 8 environment + 2 clock keys.
+  EXPECT_EQ(checked_keys, 32);
   std::system(("rm -rf " + copy).c_str());
 }

@@ -96,6 +96,7 @@ TEST(RequireParams, TablesReadEverySectionKeyByType) {
   std::map<std::string, double> by_agent{{"a1", 0.5}};
   nh.setParam("agent/willingness_by_agent", by_agent);
   nh.setParam("agent/heartbeat_period_s", 0.25);
+  nh.setParam("agent/help_resend_s", 0.75);
   nh.setParam("agent/replan_retries", 3);
   nh.setParam("agent/replan_retry_s", 0.5);
   nh.setParam("agent/replan_timeout_s", 20.0);
@@ -120,6 +121,7 @@ TEST(RequireParams, TablesReadEverySectionKeyByType) {
   EXPECT_EQ(c.willingness, -0.25);
   EXPECT_EQ(c.willingness_by_agent, by_agent);
   EXPECT_EQ(c.heartbeat_period_s, 0.25);
+  EXPECT_EQ(c.help_resend_s, 0.75);
   EXPECT_EQ(c.replan_retries, 3);
   EXPECT_EQ(c.replan_retry_s, 0.5);
   EXPECT_EQ(c.replan_timeout_s, 20.0);
