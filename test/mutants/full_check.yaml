@@ -1,132 +1,137 @@
 # Written by the full mutation check (scripts/mutation_check.py with no budget) when every
 # mutant was killed on a committed tree: the bounded check counts changes from `commit`
 # and fills its budget with `seconds`.
-commit: af766ab424fba032abea7c26251445395d39b310
+commit: 4760ee6e33e712aa85e44ef84cc539e57b4f55e1
 date: '2026-12-18'
-mutants: 118
-killed: 118
-minutes: 19.9
-build_s: 6
-baseline_s: 343
+mutants: 123
+killed: 123
+minutes: 24.9
+build_s: 9
+baseline_s: 406
 seconds:
-  01_willingness_sign: 3.8
-  02_utility_ignores_allocated_tasks: 3.8
+  01_willingness_sign: 4.2
+  02_utility_ignores_allocated_tasks: 4.4
   03_utility_is_distance: 4.1
-  04_tie_break_larger_name: 4.1
-  05_negative_willingness_kept: 4.0
-  06_first_waits_for_all: 4.0
-  07_first_waits_with_nobody_to_ask: 8.9
-  08_refused_assignment_counts_as_success: 3.9
-  09_own_reply_ignored: 3.8
-  100_unit_willingness_ignores_members: 3.8
-  101_partial_failure_keeps_linked: 3.8
-  102_pending_needing_ignores_links: 2.7
-  103_failure_candidate_by_capability_union: 2.5
-  104_remaining_time_without_depot: 4.4
-  105_executor_ignores_speed: 4.8
-  106_unit_through_completed_tasks: 4.2
-  107_unit_inserted_after_a_later_member: 5.0
-  108_empty_plan_objective_unreported: 3.5
-  109_unrouted_task_placed_on_agent_0: 4.3
-  10_planner_called_after_success: 4.9
-  110_overlay_planner_section_ignored: 3.3
-  111_lone_bound_task_unchecked: 4.3
-  112_live_mask_claims_capability_0: 4.3
+  04_tie_break_larger_name: 4.8
+  05_negative_willingness_kept: 5.1
+  06_first_waits_for_all: 4.4
+  07_first_waits_with_nobody_to_ask: 9.6
+  08_refused_assignment_counts_as_success: 4.4
+  09_own_reply_ignored: 4.3
+  100_unit_willingness_ignores_members: 4.6
+  101_partial_failure_keeps_linked: 4.7
+  102_pending_needing_ignores_links: 3.3
+  103_failure_candidate_by_capability_union: 3.2
+  104_remaining_time_without_depot: 4.5
+  105_executor_ignores_speed: 5.3
+  106_unit_through_completed_tasks: 4.9
+  107_unit_inserted_after_a_later_member: 5.3
+  108_empty_plan_objective_unreported: 4.3
+  109_unrouted_task_placed_on_agent_0: 5.1
+  10_planner_called_after_success: 5.2
+  110_overlay_planner_section_ignored: 3.5
+  111_lone_bound_task_unchecked: 4.9
+  112_live_mask_claims_capability_0: 4.9
   113_replan_retry_refused: 11.2
-  114_viz_ignores_help_requests: 34.8
-  115_gone_planner_waited_out: 9.2
-  116_finished_mission_takes_input: 2.7
-  117_intruder_holds_a_lock: 2.5
-  118_report_with_nan_taken: 2.5
-  11_interact_state_left_open: 4.0
-  12_no_idle_during_replan: 3.9
-  13_replies_from_start_position: 4.1
-  14_won_task_dropped: 4.4
-  15_helpers_never_accept: 11.0
-  16_eq5_draw_pinned_low: 2.9
-  17_eq5_upper_bound_rounded_out: 2.5
-  18_t_rp_local_repair_without_3: 2.5
-  19_t_rp_replan_is_request_tick: 2.4
-  20_m_d_in_seconds: 2.4
-  21_victim_always_first_candidate: 2.5
-  22_idle_agent_can_fail: 2.7
-  23_failure_during_pending_replan: 2.9
-  24_deterministic_tick_not_held: 2.6
-  25_task_locks_never_released: 2.4
-  26_planner_lock_kept_after_plan: 2.5
-  27_planner_repair_credited_to_agents: 2.5
-  28_task_lock_not_exclusive: 2.5
-  29_lock_table_unsynchronised: 2.5
-  30_makespan_without_last_tick: 2.5
-  31_executions_count_first_completions: 2.5
-  32_barrier_one_short: 2.7
-  33_barrier_waits_for_departed: 2.4
+  114_viz_ignores_help_requests: 39.8
+  115_gone_planner_waited_out: 9.0
+  116_finished_mission_takes_input: 4.1
+  117_intruder_holds_a_lock: 4.1
+  118_report_with_nan_taken: 4.1
+  119_help_request_never_resent: 4.1
+  11_interact_state_left_open: 4.3
+  120_tick_taken_twice: 3.8
+  121_respawned_clock_restarts_at_zero: 32.1
+  122_resumed_barrier_awaits_nobody: 2.5
+  123_departed_agent_still_awaited: 4.2
+  12_no_idle_during_replan: 4.7
+  13_replies_from_start_position: 4.6
+  14_won_task_dropped: 4.6
+  15_helpers_never_accept: 10.0
+  16_eq5_draw_pinned_low: 2.5
+  17_eq5_upper_bound_rounded_out: 2.4
+  18_t_rp_local_repair_without_3: 3.7
+  19_t_rp_replan_is_request_tick: 3.8
+  20_m_d_in_seconds: 3.8
+  21_victim_always_first_candidate: 2.6
+  22_idle_agent_can_fail: 3.3
+  23_failure_during_pending_replan: 3.9
+  24_deterministic_tick_not_held: 3.9
+  25_task_locks_never_released: 4.0
+  26_planner_lock_kept_after_plan: 4.1
+  27_planner_repair_credited_to_agents: 4.3
+  28_task_lock_not_exclusive: 2.7
+  29_lock_table_unsynchronised: 2.9
+  30_makespan_without_last_tick: 3.4
+  31_executions_count_first_completions: 3.4
+  32_barrier_one_short: 3.0
+  33_barrier_waits_for_departed: 2.6
   34_clock_rate_cap_ignored: 10.9
-  35_ga_swap_ignores_capability: 3.8
-  36_ga_insert_ignores_capability: 3.2
-  37_ga_initial_ignores_capability: 2.7
-  38_ga_swap_no_op: 3.5
-  39_ga_no_elitism: 3.4
-  40_ga_tournament_picks_worse: 3.5
-  41_defaults_key_optional: 6.1
-  42_route_time_ignores_duration: 4.4
+  35_ga_swap_ignores_capability: 4.2
+  36_ga_insert_ignores_capability: 4.0
+  37_ga_initial_ignores_capability: 3.5
+  38_ga_swap_no_op: 4.1
+  39_ga_no_elitism: 4.1
+  40_ga_tournament_picks_worse: 4.1
+  41_defaults_key_optional: 6.0
+  42_route_time_ignores_duration: 4.6
   43_hung_agent_blocks_everything: 15.1
-  44_integer_param_truncates_reals: 4.4
-  45_sim_broken_helper_replies: 4.5
-  46_failed_agent_releases_every_lock: 2.9
-  47_notices_on_the_main_spinner: 14.4
+  44_integer_param_truncates_reals: 7.2
+  45_sim_broken_helper_replies: 4.8
+  46_failed_agent_releases_every_lock: 2.7
+  47_notices_on_the_main_spinner: 13.9
   48_crash_not_detected: 3.0
-  49_hang_not_detected: 2.9
-  50_dead_agent_still_awaited: 2.5
-  51_orphans_only_from_the_dead_agent: 2.5
-  52_dead_agent_keeps_task_locks: 2.6
-  53_clock_keeps_waiting_for_the_dead: 33.4
-  54_leaving_only_in_its_tick: 2.5
-  55_restarted_planner_not_noticed: 8.9
-  56_respawned_planner_waits_for_a_newer_world: 33.8
+  49_hang_not_detected: 3.0
+  50_dead_agent_still_awaited: 3.9
+  51_orphans_only_from_the_dead_agent: 4.1
+  52_dead_agent_keeps_task_locks: 4.4
+  53_clock_keeps_waiting_for_the_dead: 33.3
+  54_leaving_only_in_its_tick: 2.8
+  55_restarted_planner_not_noticed: 9.1
+  56_respawned_planner_waits_for_a_newer_world: 33.2
   57_replan_never_retried: 4.6
-  58_replies_not_deduplicated: 4.8
-  59_help_request_not_resent: 33.8
-  60_state_not_resent: 3.9
-  61_world_state_not_resent: 33.9
-  62_non_scalar_key_escapes: 51.0
-  63_real_fault_during_pending_replan: 3.8
-  64_task_nobody_can_do_not_aborted: 2.5
-  65_partial_victim_keeps_lost_tasks: 4.0
-  66_partial_takes_an_unshared_capability: 2.8
-  67_partial_victim_breaks: 2.8
-  68_agents_fall_back_to_the_planner: 4.5
-  69_strategy_ignored: 14.0
-  70_allocation_round_misses_a_task: 2.6
-  71_first_failure_drawn_before_allocation: 2.5
-  72_forecast_appends_won_tasks: 4.2
+  58_replies_not_deduplicated: 5.0
+  59_help_request_not_resent: 34.3
+  60_state_not_resent: 4.6
+  61_world_state_not_resent: 33.3
+  62_non_scalar_key_escapes: 51.3
+  63_real_fault_during_pending_replan: 5.3
+  64_task_nobody_can_do_not_aborted: 4.3
+  65_partial_victim_keeps_lost_tasks: 5.2
+  66_partial_takes_an_unshared_capability: 3.6
+  67_partial_victim_breaks: 4.0
+  68_agents_fall_back_to_the_planner: 4.6
+  69_strategy_ignored: 14.6
+  70_allocation_round_misses_a_task: 4.1
+  71_first_failure_drawn_before_allocation: 4.0
+  72_forecast_appends_won_tasks: 4.9
   73_latency_ignores_replan_cost: 4.3
-  74_seeded_model_lets_every_reply_through: 3.9
-  75_seeded_own_reply_always_seen: 3.8
-  76_failure_kind_not_recorded: 4.0
-  77_failed_link_never_remade: 21.7
-  78_relink_on_first_shortfall: 31.9
-  79_failed_agent_not_marked: 3.4
-  80_work_starts_with_travel: 2.6
-  81_reply_routed_to_responder: 21.1
-  82_name_index_trusts_stale_hit: 45.6
-  83_machines_file_ignored: 9.0
-  84_tick_before_its_world_state: 16.7
+  74_seeded_model_lets_every_reply_through: 4.7
+  75_seeded_own_reply_always_seen: 4.4
+  76_failure_kind_not_recorded: 3.8
+  77_failed_link_never_remade: 24.7
+  78_relink_on_first_shortfall: 33.4
+  79_failed_agent_not_marked: 4.9
+  80_work_starts_with_travel: 3.3
+  81_reply_routed_to_responder: 20.8
+  82_name_index_trusts_stale_hit: 115.5
+  83_machines_file_ignored: 9.1
+  84_tick_before_its_world_state: 27.6
   85_negotiators_not_awaited: 11.5
-  86_precede_read_backwards: 4.6
-  87_depot_not_nearest: 4.4
-  88_precedence_cycle_accepted: 4.4
-  89_repair_keeps_order: 4.3
-  90_group_pin_ignored: 28.1
-  91_enhanced_slot_ignores_predecessors: 4.8
-  92_two_opt_reverses_linked: 3.4
-  93_evaluator_ignores_depots: 3.4
-  94_objective_ignores_sum: 4.3
-  95_replan_forgets_fixed_predecessor: 4.6
-  96_depot_drive_skipped: 5.1
-  97_chain_negotiated_task_by_task: 3.8
-  98_unit_inserted_out_of_order: 4.0
-  99_makespan_ignores_arrival: 2.8
+  86_precede_read_backwards: 5.7
+  87_depot_not_nearest: 4.6
+  88_precedence_cycle_accepted: 5.2
+  89_repair_keeps_order: 4.6
+  90_group_pin_ignored: 55.0
+  91_enhanced_slot_ignores_predecessors: 6.3
+  92_two_opt_reverses_linked: 5.4
+  93_evaluator_ignores_depots: 4.3
+  94_objective_ignores_sum: 5.4
+  95_replan_forgets_fixed_predecessor: 5.2
+  96_depot_drive_skipped: 5.9
+  97_chain_negotiated_task_by_task: 5.0
+  98_unit_inserted_out_of_order: 4.8
+  99_makespan_ignores_arrival: 3.5
 results:
   01_willingness_sign: 'killed: _ctest_glocal_agent_gtest_glocal_agent_test [AgentCore.RepliesComeFromTheSnapshotOfTheRound, AgentCore.UnwillingWithoutEveryCapabilityOfTheUnit, PartialFailure.TheAgentDropsTheTasksItCanNoLongerDoAndKeepsTheRest,
     ...]'
@@ -157,10 +162,16 @@ results:
   113_replan_retry_refused: 'killed: _ctest_glocal_system_tests_rostest_planner_requests.test'
   114_viz_ignores_help_requests: 'killed: _ctest_glocal_system_tests_rostest_viz_negotiation.test'
   115_gone_planner_waited_out: 'killed: _ctest_glocal_agent_gtest_glocal_agent_test [PlanWatch.APlannerSeenGoneEndsTheWaitAtTheFirstProbe]'
-  116_finished_mission_takes_input: 'killed: _ctest_glocal_environment_gtest_glocal_environment_test [EnvironmentSession.TheEndComesOnceAndNoInputIsTakenAfterIt]'
+  116_finished_mission_takes_input: 'killed: _ctest_glocal_environment_gtest_glocal_environment_test [EnvironmentSession.TheEndComesOnceAndNoInputIsTakenAfterIt, EnvironmentSession.AShutdownKeepsWhatWasDoneAndSaysWhichTickItInterrupted,
+    EnvironmentSession.ANoticeGoesInOrderAndOnlyThoseItMayHaveReachedAreAwaited]'
   117_intruder_holds_a_lock: 'killed: _ctest_glocal_environment_gtest_glocal_environment_test [EnvironmentSessionBoundary.ALockInAnUnknownOrDeadNameOrForAnUnknownTaskIsRefusedAndChangesNothing]'
   118_report_with_nan_taken: 'killed: _ctest_glocal_environment_gtest_glocal_environment_test [EnvironmentSessionBoundary.AStateWithABadNumberCodeOrTaskIsRefused]'
+  119_help_request_never_resent: 'killed: _ctest_glocal_agent_gtest_glocal_agent_test [NegotiatorConfigOf.EveryFieldComesFromTheRunAndTheAgent]'
   11_interact_state_left_open: 'killed: _ctest_glocal_agent_gtest_glocal_agent_test [Negotiator.StoppedNegotiatorStillLeavesTheInteractState]'
+  120_tick_taken_twice: 'killed: _ctest_glocal_agent_gtest_glocal_agent_test [AgentSession.ATickSentAgainIsTakenOnce]'
+  121_respawned_clock_restarts_at_zero: 'killed: glocal_fault_clock_crash_mid_route'
+  122_resumed_barrier_awaits_nobody: 'killed: _ctest_glocal_clock_gtest_glocal_clock_test [TickBarrier.ARespawnedClockResumesAtTheClosedTickAndWaitsOnlyForWhomItAwaited]'
+  123_departed_agent_still_awaited: 'killed: _ctest_glocal_environment_gtest_glocal_environment_test [EnvironmentSession.TheBarrierStateIsTheLastAnnouncedTickLessWhoLeftSince]'
   12_no_idle_during_replan: 'killed: _ctest_glocal_agent_gtest_glocal_agent_test [AgentCore.IdlesWhileReplanPendingAndWaitsForTheDeterministicPlan, AgentCore.RealTimeReplanIdlesUntilThePlanArrivesThenAdoptsIt]'
   13_replies_from_start_position: 'killed: _ctest_glocal_agent_gtest_glocal_agent_test [AgentCore.RepliesUseWhereTheAgentIsNowAndItsRoute]'
   14_won_task_dropped: 'killed: _ctest_glocal_agent_gtest_glocal_agent_test [AgentCore.WonTasksJoinAtTheNextTickInTaskOrder, AgentCore.NegotiatesAChainAsOneUnitAndInsertsItWhole]'
@@ -171,8 +182,8 @@ results:
   19_t_rp_replan_is_request_tick: 'killed: _ctest_glocal_environment_gtest_glocal_environment_test [Referee.AfterAGlobalReplanTheNextFailureCountsFromThePlansArrival, Referee.FailureDueDuringAPendingReplanWaitsForThePlan]'
   20_m_d_in_seconds: 'killed: _ctest_glocal_environment_gtest_glocal_environment_test [Referee.MissionDurationIsConvertedFromSecondsToTicks]'
   21_victim_always_first_candidate: 'killed: _ctest_glocal_environment_gtest_glocal_environment_test [FailureInjector.VictimIsAnyCandidate, Referee.VictimIsDrawnAmongAllCandidates]'
-  22_idle_agent_can_fail: 'killed: _ctest_glocal_environment_gtest_glocal_environment_test [EnvironmentSession.AnInjectedVictimIsToldFirstThenEverySurvivor, Referee.FirstFailureTickIsEquationFiveFromTickZero,
-    Referee.AfterALocalRepairTheNextFailureCountsFromFailurePlusLocalRepairTicks, ...]'
+  22_idle_agent_can_fail: 'killed: _ctest_glocal_environment_gtest_glocal_environment_test [EnvironmentSession.ANoticeGoesInOrderAndOnlyThoseItMayHaveReachedAreAwaited, EnvironmentSession.AnInjectedVictimIsToldFirstThenEverySurvivor,
+    Referee.FirstFailureTickIsEquationFiveFromTickZero, ...]'
   23_failure_during_pending_replan: 'killed: _ctest_glocal_environment_gtest_glocal_environment_test [Referee.FailureDueDuringAPendingReplanWaitsForThePlan]'
   24_deterministic_tick_not_held: 'killed: _ctest_glocal_environment_gtest_glocal_environment_test [Referee.AfterAGlobalReplanTheNextFailureCountsFromThePlansArrival, RefereeFaults.PlannerLockGivenUpBeforeThePlanEndsTheMission]'
   25_task_locks_never_released: 'killed: _ctest_glocal_environment_gtest_glocal_environment_test [Referee.TaskLocksLastOneTickAndAreExclusive]'
@@ -205,8 +216,8 @@ results:
   47_notices_on_the_main_spinner: 'killed: glocal_environment_watchdog'
   48_crash_not_detected: 'killed: _ctest_glocal_environment_gtest_glocal_environment_test [LivenessMonitor.ADroppedLinkIsACrashAndSilenceIsAHang, LivenessMonitor.ALinkDownOnceAndBackUpIsNoCrash]'
   49_hang_not_detected: 'killed: _ctest_glocal_environment_gtest_glocal_environment_test [LivenessMonitor.ADroppedLinkIsACrashAndSilenceIsAHang]'
-  50_dead_agent_still_awaited: 'killed: _ctest_glocal_environment_gtest_glocal_environment_test [EnvironmentSession.ADeadAgentIsAskedNothing, EnvironmentSession.AgentsGoneBeforeTheStartAreListedInOrder,
-    EnvironmentSessionBoundary.ALockInAnUnknownOrDeadNameOrForAnUnknownTaskIsRefusedAndChangesNothing, ...]'
+  50_dead_agent_still_awaited: 'killed: _ctest_glocal_environment_gtest_glocal_environment_test [EnvironmentSession.TheBarrierStateIsTheLastAnnouncedTickLessWhoLeftSince, EnvironmentSession.ADeadAgentIsAskedNothing,
+    EnvironmentSession.AgentsGoneBeforeTheStartAreListedInOrder, ...]'
   51_orphans_only_from_the_dead_agent: 'killed: _ctest_glocal_environment_gtest_glocal_environment_test [EnvironmentSession.ADeadAgentIsAskedNothing, RefereeFaults.CrashedAgentIsNoLongerAwaitedAndItsTasksAreAnnouncedAtTheNextClosedTick,
     RefereeFaults.CompletedTasksAreNotRepairedAndADeadAgentsStateOfTheTickIsDropped, ...]'
   52_dead_agent_keeps_task_locks: 'killed: _ctest_glocal_environment_gtest_glocal_environment_test [RefereeFaults.CrashedAgentIsNoLongerAwaitedAndItsTasksAreAnnouncedAtTheNextClosedTick]'
