@@ -1,9 +1,10 @@
 #include "glocal_agent/agent_messages.h"
 
-#include <cmath>
+#include <limits>
 #include <stdexcept>
 
 #include "glocal_ros/conversions.h"
+#include "glocal_ros/senders.h"
 
 namespace glocal_agent {
 
@@ -125,8 +126,8 @@ glocal_msgs::WillingnessReply replyMsg(const glocal_msgs::HelpRequest& request, 
 std::optional<Reply> replyFromMsg(const glocal::Mission& mission, const std::string& requester,
                                   const glocal_msgs::WillingnessReply& msg) {
   const bool valid = mission.agentIndex(msg.responder) >= 0 && msg.responder != requester &&
-                     std::isfinite(msg.willingness) && msg.willingness >= -1.0 && msg.willingness <= 1.0 &&
-                     std::isfinite(msg.utility) && msg.utility >= 0.0;
+                     glocal_ros::finiteIn(msg.willingness, -1.0, 1.0) &&
+                     glocal_ros::finiteIn(msg.utility, 0.0, std::numeric_limits<double>::max());
   if (!valid) return std::nullopt;
   return Reply{msg.responder, msg.willingness, msg.utility};
 }
