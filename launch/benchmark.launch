@@ -1,6 +1,6 @@
 <?xml version="1.0"?>
 <!-- One GLocal benchmark mission: planner, clock, environment and one agent node per robot.
-     Ends by itself when every task is complete (the environment is a required node).
+     Ends by itself when the mission ends (mission_end is the required node).
      roslaunch launch/benchmark.launch mission:=problem_3 approach:=glocal failures:=3 seed:=1 \
                record:=true result:=/tmp/r.yaml -->
 <launch>
@@ -17,7 +17,7 @@
   <arg name="result" default="" doc="result YAML file written at the end (docs/file-formats.md, Result); empty = none"/>
   <arg name="params" default="" doc="overlay parameter YAML (same layout as the config/ files, keys by namespace)"/>
   <arg name="output" default="log" doc="output of the agent, planner and clock nodes: log | screen"/>
-  <arg name="required" default="true" doc="end the launch when the environment ends (false lets a rostest checker finish)"/>
+  <arg name="required" default="true" doc="end the launch when the mission ends (false lets a rostest checker finish)"/>
   <arg name="rviz" default="false" doc="open RViz (config/glocal.rviz) on the viz node's markers (docs/running.md, &quot;Watching a mission&quot;"/>
   <arg name="viz" default="$(arg rviz)" doc="run the viz node (topic markers) even without RViz"/>
   <arg name="rate" default="" doc="at most this many ticks per wall second (clock/max_rate_hz), e.g. 10 to watch a run in RViz; empty = clock/max_rate_hz of the config (no limit)"/>
@@ -88,8 +88,14 @@
   <include if="$(eval arg('machines') != '')" file="$(arg machines_launch)"/>
   <!-- The environment after the agents: roslaunch stops nodes in the reverse order, so at the end
        of a launch the environment is told first and records the mission as shut down, before it
-       could mistake an agent stopped by roslaunch for a crash (docs/faults.md). -->
-  <node pkg="glocal_environment" type="environment_node" name="environment" required="$(arg required)" output="screen"/>
+       could mistake an agent stopped by roslaunch for a crash (docs/faults.md). It respawns when
+       it dies and resumes from its journal (docs/faults.md, "The environment respawns"); with
+       environment/respawn it stays up after the end, and mission_end, the required node, ends
+       the launch once the result is out. -->
+  <param name="environment/respawn" type="bool" value="true"/>
+  <node pkg="glocal_environment" type="environment_node" name="environment" respawn="true" output="screen"/>
+  <node if="$(arg required)" pkg="glocal_environment" type="mission_end_node" name="mission_end" required="true"
+        output="$(arg output)"/>
 
   <!-- Watching (docs/running.md, &quot;Watching a mission&quot;: markers from the system's own topics, and RViz. -->
   <node if="$(arg viz)" pkg="glocal_viz" type="viz_node" name="viz" output="$(arg output)"/>

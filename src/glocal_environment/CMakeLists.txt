@@ -27,21 +27,26 @@ add_library(${PROJECT_NAME}
   src/mission_result.cpp
   src/orphaned_replan.cpp
   src/referee.cpp
+  src/session_journal.cpp
   src/world_book.cpp
 )
 target_link_libraries(${PROJECT_NAME} glocal_core ${YAML_CPP_LIBRARIES} Threads::Threads)
 glocal_ros_free(${PROJECT_NAME})
 
-add_executable(environment_node src/environment_main.cpp src/environment_messages.cpp src/environment_node.cpp
-  src/environment_node_faults.cpp src/environment_node_params.cpp)
+add_executable(environment_node src/environment_main.cpp src/environment_journal.cpp src/environment_messages.cpp
+  src/environment_node.cpp src/environment_node_faults.cpp src/environment_node_params.cpp src/notice_sender.cpp)
 target_link_libraries(environment_node ${PROJECT_NAME} ${catkin_LIBRARIES} Threads::Threads)
 add_dependencies(environment_node ${catkin_EXPORTED_TARGETS})
+
+add_executable(mission_end_node src/mission_end_node.cpp)
+target_link_libraries(mission_end_node ${catkin_LIBRARIES})
+add_dependencies(mission_end_node ${catkin_EXPORTED_TARGETS})
 
 add_executable(relay_node src/relay_main.cpp src/relay_node.cpp)
 target_link_libraries(relay_node ${catkin_LIBRARIES})
 add_dependencies(relay_node ${catkin_EXPORTED_TARGETS})
 
-install(TARGETS environment_node ${PROJECT_NAME} relay_node
+install(TARGETS environment_node mission_end_node ${PROJECT_NAME} relay_node
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
@@ -56,6 +61,7 @@ if(CATKIN_ENABLE_TESTING)
     test/test_referee.cpp
     test/test_referee_faults.cpp
     test/test_referee_research.cpp
+    test/test_session_journal.cpp
     test/test_world_book.cpp)
   target_link_libraries(${PROJECT_NAME}_test ${PROJECT_NAME} ${GTEST_MAIN_LIBRARIES})
 endif()

@@ -42,7 +42,7 @@ PARAMS = "clock: {max_rate_hz: 50.0}\nenvironment: {stall_timeout_s: 20.0}\n"
 
 KILL, STOP = signal.SIGKILL, signal.SIGSTOP
 ENDINGS = ("roslaunch",)  # whom: cases whose mission cannot complete
-INFRASTRUCTURE = ("relay", "clock")  # whom: respawned nodes; the result must be the undisturbed run's
+INFRASTRUCTURE = ("relay", "clock", "environment")  # whom: respawned nodes; the result must be the undisturbed run's
 # name: approach, injected failures, trigger, whom, signal.
 #   trigger: ("tick", N) | "help_request" | "allocation" | "replan_pending" | "environment_ready"
 #            (the environment's READY: every node connected, tick 0 not yet there)
@@ -63,13 +63,17 @@ CASES = {
     "two_crashes_at_once_planner": ("planner", 0, ("tick", 40), "two_busiest", KILL),
     "crash_on_top_of_injected_glocal": ("glocal", 2, ("tick", 60), "busiest", KILL),
     "crash_on_top_of_injected_planner": ("planner", 2, ("tick", 60), "busiest", KILL),
-    # Infrastructure that respawns: the relay (stateless) and the clock (it resumes at the
-    # current tick); the result is glocal_sim's, as if nothing had happened.
+    # Infrastructure that respawns: the relay (stateless), the clock (it resumes at the current
+    # tick) and the environment; the result is glocal_sim's, as if nothing had happened.
     "relay_crash_mid_route": ("glocal", 1, ("tick", 30), "relay", KILL),
     "relay_crash_during_negotiation": ("glocal", 1, "help_request", "relay", KILL),
     "clock_crash_mid_route": ("glocal", 1, ("tick", 30), "clock", KILL),
     "clock_crash_during_negotiation": ("glocal", 1, "help_request", "clock", KILL),
     "clock_crash_during_replan": ("planner", 1, "replan_pending", "clock", KILL),
+    # The environment respawns and replays its journal (every input it took, in order).
+    "environment_crash_mid_route": ("glocal", 1, ("tick", 30), "environment", KILL),
+    "environment_crash_during_negotiation": ("glocal", 1, "help_request", "environment", KILL),
+    "environment_crash_during_replan": ("planner", 1, "replan_pending", "environment", KILL),
     # Endings that cannot complete: the result keeps what was finished and names the cause; the
     # agents roslaunch then stops are not recorded as crashes.
     "launch_interrupted_ends_truthfully": ("planner", 1, ("tick", 30), "roslaunch", signal.SIGINT),
@@ -292,6 +296,9 @@ class Fault(unittest.TestCase):
                          "the %s was not respawned exactly once\n%s" % (node, out[-3000:]))
         if node == "clock":
             self.assertIn("clock: respawned; resuming at tick", out)
+        if node == "environment":
+            self.assertIn("environment: respawned; ", out)
+            self.assertIn("environment: resumed after tick ", out)
         sim = self.glocal_sim(approach, failures, os.path.join(d, "sim.yaml"))
         res.pop("wall_time_s")
         self.assertEqual(res, sim, "the run with the %s killed differs from the undisturbed one" % node)

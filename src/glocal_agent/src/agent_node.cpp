@@ -44,7 +44,8 @@ AgentNode::AgentNode(ros::NodeHandle& nh, ros::NodeHandle& nh_private) : nh_(nh)
 
 void AgentNode::advertise() {
   const std::size_t n = mission_.agents.size();
-  state_pub_ = nh_.advertise<glocal_msgs::AgentState>("agent_state", n * 2);
+  // Latched: a respawned environment gets every agent's latest state when it subscribes anew.
+  state_pub_ = nh_.advertise<glocal_msgs::AgentState>("agent_state", n * 2, /*latch=*/true);
   report_pub_ = nh_.advertise<glocal_msgs::TickReport>("tick_report", 8, /*latch=*/true);
   // Requests and replies go through the relay (glocal_environment/relay_node.h): four links per
   // agent instead of 2 n, and only the replies to its own requests reach an agent.

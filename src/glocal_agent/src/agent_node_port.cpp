@@ -21,10 +21,16 @@
 namespace glocal_agent {
 
 namespace {
-// A lock asked of the environment (a persistent client): Error when the call itself failed.
+// How long a lock call waits for a respawned environment [wall s]: it is back within about a
+// second (docs/faults.md); one that is not back in this time is not coming back.
+constexpr double kEnvironmentRespawnWaitS = 30.0;
+
+// A lock asked of the environment (a persistent client, made again through a respawn of the
+// environment): Error when the call itself failed.
 template <class Call>
-LockAnswer lockAnswer(ros::ServiceClient& client, Call& call, const std::string& what) {
-  if (!client.call(call)) {
+LockAnswer lockAnswer(ros::NodeHandle& nh, ros::ServiceClient& client, const char* service, Call& call,
+                      const std::string& what, double wait_s) {
+  if (!glocal_ros::callReconnecting(nh, client, service, call, wait_s)) {
     ROS_ERROR("%s call failed", what.c_str());
     return LockAnswer::Error;
   }
@@ -34,12 +40,14 @@ LockAnswer lockAnswer(ros::ServiceClient& client, Call& call, const std::string&
 
 LockAnswer AgentNode::lockTask(int task) {
   glocal_msgs::LockTask call = lockTaskCall(mission_, params_.agent, task);
-  return lockAnswer(lock_task_, call, params_.agent + ": lock_task of " + call.request.task);
+  return lockAnswer(nh_, lock_task_, "lock_task", call, params_.agent + ": lock_task of " + call.request.task,
+                    kEnvironmentRespawnWaitS);
 }
 
 LockAnswer AgentNode::lockPlanner() {
   glocal_msgs::LockPlanner call = lockPlannerCall(params_.agent, true);
-  return lockAnswer(lock_planner_, call, params_.agent + ": lock_planner");
+  return lockAnswer(nh_, lock_planner_, "lock_planner", call, params_.agent + ": lock_planner",
+                    kEnvironmentRespawnWaitS);
 }
 
 void AgentNode::publishHelpRequest(int task, std::uint64_t request_id, std::uint32_t tick) {

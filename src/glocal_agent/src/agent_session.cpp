@@ -103,6 +103,8 @@ bool AgentSession::world(WorldView world) {
 }
 
 bool AgentSession::notice(const Notice& n) {
+  // One notice per tick: a respawned environment tells the last closed tick's again (docs/faults.md).
+  if (static_cast<long long>(n.tick) <= notified_tick_) return true;
   notified_tick_ = n.tick;  // whatever follows, the clock now awaits this agent's report of the tick
   const bool allocation = n.failed_agent < 0;
   const bool partial = n.lost_capability >= 0;

@@ -1,9 +1,9 @@
 #include "glocal_environment/environment_node.h"
 
-#include <glocal_msgs/FailureNotice.h>
+#include <algorithm>
+
 #include <glocal_msgs/Heartbeat.h>
 #include <glocal_msgs/MissionResult.h>
-#include <glocal_msgs/NotifyFailure.h>
 #include <glocal_msgs/TickReport.h>
 
 #include "glocal_environment/environment_messages.h"
@@ -27,6 +27,8 @@ EnvironmentNode::EnvironmentNode(ros::NodeHandle& nh, ros::NodeHandle& nh_privat
   (void)nh_private;  // the environment's keys are environment/<key> of the run namespace
   params_ = loadEnvironmentNodeParams(nh, mission_);
   session_ = std::make_unique<EnvironmentSession>(mission_, params_.run, params_.seed, now_s());
+  if (params_.respawn) journal_ = openJournal(nh, *session_, now_s());
+  holding_ = journal_ && session_->ticking();
   liveness_ = std::make_unique<LivenessMonitor>(mission_.agents.size(), params_.run.agent_timeout_s, now_s());
   loss_ = std::make_unique<glocal::MessageLoss>(params_.run.message_loss, params_.seed, 0);
   advertise();
@@ -37,6 +39,7 @@ EnvironmentNode::EnvironmentNode(ros::NodeHandle& nh, ros::NodeHandle& nh_privat
       *session_, [this](std::uint32_t t) { return requestOrphanedReplan(t); }, [this] { tryProcess(); });
   notifier_ = std::make_unique<glocal::WorkQueue<TickOutcome>>([this](TickOutcome& out) { announce(out); });
   ROS_INFO("environment: %s", startLine(mission_, params_).c_str());
+  if (journal_ && journal_->resumed.result) record(*journal_->resumed.result);  // it had ended: the result again
 }
 
 void EnvironmentNode::advertise() {
@@ -48,7 +51,7 @@ void EnvironmentNode::advertise() {
   tick_state_pub_ = nh_.advertise<glocal_msgs::TickReport>("tick_state", 1, /*latch=*/true);
   departures_pub_ = nh_.advertise<glocal_msgs::Departures>("departures", 1, /*latch=*/true);
   departures_pub_.publish(departuresMsg({}));  // nobody gone yet: the agents may count on it
-  failure_pub_ = nh_.advertise<glocal_msgs::FailureNotice>("failure", 8, /*latch=*/true);
+  notices_ = std::make_unique<NoticeSender>(nh_, mission_, *session_, params_.run.agent_timeout_s);
   result_pub_ = nh_.advertise<glocal_msgs::MissionResult>("mission_result", 1, /*latch=*/true);
   link_watch_ = std::make_unique<glocal_ros::LinkWatch>(nh_, params_.run.relink_check_s, kEnvironment);
   link_watch_->subscribe(state_sub_, nh_, "agent_state", n * 4, &EnvironmentNode::onAgentState, this);
@@ -83,7 +86,9 @@ EnvironmentNode::~EnvironmentNode() {
 
 void EnvironmentNode::checkReady(const ros::WallTimerEvent&) {
   if (session_->ready()) return;
-  const std::size_t n = mission_.agents.size();
+  // Every live agent (after a respawn, the dead ones are out of the mission already).
+  const std::vector<bool> out = session_->brokenAgents();
+  const std::size_t n = std::count(out.begin(), out.end(), false);
   readiness_.begin();
   readiness_.need(state_sub_.getNumPublishers() >= n, "agent_state publishers");
   readiness_.need(heartbeat_sub_.getNumPublishers() >= n, "heartbeat publishers");
@@ -91,12 +96,14 @@ void EnvironmentNode::checkReady(const ros::WallTimerEvent&) {
   readiness_.need(report_pub_.getNumSubscribers() > 0, "tick_report subscriber");
   // A crash is told from a hang by a liveness link that dropped: an agent whose link the
   // watchdog has not yet seen up would, killed now, only be found silent 5 s later.
-  const std::vector<int> unlinked = liveness_->neverLinked();
+  const std::vector<int> unlinked = liveness_->neverLinked(out);
   readiness_.need(unlinked.empty(), "liveness links (" + mission_.agentList(unlinked, " ") + ")");
   const bool others_missing = readiness_.anyMissing();
   readiness_.need(plan_sub_.getNumPublishers() > 0, "plan publisher");
   std::vector<std::string> services;
-  for (const auto& a : mission_.agents) services.push_back(a.name + "/notify_failure");
+  for (std::size_t a = 0; a < out.size(); ++a) {
+    if (!out[a]) services.push_back(mission_.agents[a].name + "/notify_failure");
+  }
   readiness_.needServices(nh_, services);
   // A planner that is slow to come up delays the start, it never ends the run (watchdog).
   waiting_for_planner_only_ = !others_missing && readiness_.anyMissing();
@@ -106,6 +113,7 @@ void EnvironmentNode::checkReady(const ros::WallTimerEvent&) {
   ready_timer_.stop();
   link_watch_->stop();  // every link is up; a subscription made anew now could miss a message
   ROS_INFO("environment: every node connected; liveness watched from now on");
+  if (session_->ticking()) return resume();
   publishReport(kEnvironment, 0, glocal_msgs::TickReport::READY);
 }
 
@@ -138,7 +146,7 @@ void EnvironmentNode::watchdog(const ros::WallTimerEvent&) {
   exit_code_ = 3;
   // What was finished is kept: the result so far, with the cause.
   if (const auto result = session_->finishEarly(elapsed_s(), stall->why(mission_))) record(*result);
-  ros::shutdown();
+  if (!params_.respawn) ros::shutdown();  // else mission_end ends the launch
 }
 
 std::string EnvironmentNode::shutdownCause() {
@@ -177,24 +185,27 @@ void EnvironmentNode::onPlan(const ros::MessageEvent<const glocal_msgs::Plan>& e
 }
 
 void EnvironmentNode::tryProcess() {
-  std::optional<TickOutcome> out = session_->closeTick(now_s());
-  if (!out) return;
-  for (const auto& [a, task] : out->violations) {
+  if (holding_) return;
+  if (std::optional<TickOutcome> out = session_->closeTick(now_s())) handleClosed(std::move(*out));
+}
+
+void EnvironmentNode::handleClosed(TickOutcome out) {
+  for (const auto& [a, task] : out.violations) {
     ROS_ERROR("environment: %s completed %s without capability '%s'", mission_.agents[a].name.c_str(),
               mission_.tasks[task].name.c_str(), mission_.capabilities[mission_.tasks[task].capability].c_str());
   }
-  if (out->scheduled_failure) ROS_INFO("environment: next failure at tick %u", *out->scheduled_failure);
-  if (out->finished) {
-    if (!out->aborted.empty()) {
-      ROS_FATAL("environment: mission %s cannot be completed: %s", mission_.name.c_str(), out->aborted.c_str());
+  if (out.scheduled_failure) ROS_INFO("environment: next failure at tick %u", *out.scheduled_failure);
+  if (out.finished) {
+    if (!out.aborted.empty()) {
+      ROS_FATAL("environment: mission %s cannot be completed: %s", mission_.name.c_str(), out.aborted.c_str());
       exit_code_ = kAbortedExit;
     }
     // The last tick's world state too: its completions end the timeline of a bag and the viz.
-    publishWorld(out->tick);
+    publishWorld(out.tick);
     finish();
     return;
   }
-  notifier_->push(std::move(*out));
+  notifier_->push(std::move(out));
 }
 
 void EnvironmentNode::publishWorld(std::uint32_t t) { world_pub_.publish(worldToMsg(mission_, session_->snapshot(t))); }
@@ -232,6 +243,7 @@ void EnvironmentNode::finish() {
   if (!result) return;
   record(*result);
   if (loss_->enabled()) ROS_INFO("environment: %s", loss_->summary("agent states").c_str());
+  if (params_.respawn) return;  // it stays up, its result latched: mission_end ends the launch
   // Give latched subscribers a moment to receive the result, then end the launch (required node).
   // A connected subscriber has it once publish() returns (written to its socket at once); the
   // moment is for one still connecting.

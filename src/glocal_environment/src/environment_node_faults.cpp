@@ -13,6 +13,8 @@
 #include "glocal_ros/node_main.h"
 #include "glocal_ros/service_call.h"
 
+#include <utility>
+
 namespace glocal_environment {
 
 void EnvironmentNode::onHeartbeat(const ros::MessageEvent<const glocal_msgs::Heartbeat>& event) {
@@ -64,44 +66,34 @@ bool EnvironmentNode::requestOrphanedReplan(std::uint32_t tick) {
          call.response.accepted;
 }
 
+void EnvironmentNode::resume() {
+  // The clock hears again who left; the last closed tick is announced again — from its notices
+  // when they may not all have gone out. A notice, world state or report an agent, the planner or
+  // the clock already has is a no-op to it.
+  const std::vector<bool> out = session_->brokenAgents();
+  for (std::size_t a = 0; a < out.size(); ++a) {
+    if (out[a]) publishReport(mission_.agents[a].name, 0, glocal_msgs::TickReport::LEAVING);
+  }
+  const std::optional<BarrierState> b = session_->barrierState();
+  ROS_INFO("environment: resumed after tick %u", b ? b->tick : 0);
+  if (std::optional<TickOutcome> last = std::exchange(journal_->resumed.unannounced, std::nullopt)) {
+    handleClosed(std::move(*last));  // on the notifier, before any later tick
+  } else if (b) {
+    publishWorld(b->tick);
+    publishReport(kEnvironment, b->tick, glocal_msgs::TickReport::UPDATE, b->awaited);
+  }
+  holding_ = false;
+  tryProcess();
+}
+
 // The report closes the tick for the clock; it names the agents told of this tick's notice, which
 // negotiate once the world state is in and hold the clock until they report (TickBarrier).
 void EnvironmentNode::announce(const TickOutcome& out) {
   std::vector<std::string> told;
-  if (out.failed_agent || out.allocation_round) told = notifyFailure(out);  // may wait on a hung agent: no lock held
+  if (out.failed_agent || out.allocation_round) told = notices_->tell(out);  // may wait on a hung agent: no lock held
   if (session_->finished()) return;
   publishWorld(out.tick);
   publishReport(kEnvironment, out.tick, glocal_msgs::TickReport::UPDATE, told);
-}
-
-std::vector<std::string> EnvironmentNode::notifyFailure(const TickOutcome& out) {
-  const std::string line = session_->noticeLine(out);
-  if (out.allocation_round) {
-    ROS_INFO("environment: %s", line.c_str());
-  } else {
-    ROS_WARN("environment: %s", line.c_str());
-    failure_pub_.publish(failureNotice(mission_, out));
-  }
-  return notifyEach(out);
-}
-
-std::vector<std::string> EnvironmentNode::notifyEach(const TickOutcome& out) {
-  glocal_msgs::NotifyFailure notice;  // the same request for everybody
-  notice.request = noticeRequest(mission_, out);
-  const std::vector<int> told = session_->tellInOrder(out, [&](int a) {
-    glocal_msgs::NotifyFailure call = notice;
-    // Bounded: an agent that hangs meanwhile is found by the liveness check, not waited for.
-    const auto r = glocal_ros::callWithTimeout(nh_, mission_.agents[a].name + "/notify_failure", call,
-                                               params_.run.agent_timeout_s);
-    if (r == glocal_ros::CallResult::Ok) return EnvironmentSession::Delivery::Answered;
-    ROS_ERROR("environment: could not notify %s of the failure (%s)", mission_.agents[a].name.c_str(),
-              r == glocal_ros::CallResult::TimedOut ? "no answer" : "call failed");
-    return r == glocal_ros::CallResult::TimedOut ? EnvironmentSession::Delivery::Unanswered
-                                                 : EnvironmentSession::Delivery::Failed;
-  });
-  std::vector<std::string> names;
-  for (int a : told) names.push_back(mission_.agents[a].name);
-  return names;
 }
 
 }  // namespace glocal_environment

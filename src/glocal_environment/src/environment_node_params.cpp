@@ -12,6 +12,7 @@ EnvironmentParams loadEnvironmentNodeParams(const ros::NodeHandle& nh, const glo
   glocal::RunConfig agent = params.run;
   glocal_ros::loadAgentParams(nh, agent, mission.agentNames());
   params.replan_retry = glocal::ReplanRetryPolicy::of(agent);
+  nh.getParam("environment/respawn", params.respawn);
   return params;
 }
 

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <stdexcept>
 
 namespace glocal_environment {
 
@@ -33,7 +34,11 @@ bool EnvironmentSession::validReport(const AgentReport& r) const {
 bool EnvironmentSession::acceptReport(AgentReport report) {
   if (!validReport(report)) return false;
   std::lock_guard<std::mutex> lock(mutex_);
-  return !finished_ && referee_.acceptReport(std::move(report));
+  JournalEntry entry{JournalEntry::Kind::Report};
+  if (journal_) entry.report = report;
+  if (finished_ || !referee_.acceptReport(std::move(report))) return false;
+  journal(entry);
+  return true;
 }
 
 bool EnvironmentSession::planArrived(std::uint64_t plan_id, std::uint32_t requested_tick,
@@ -44,6 +49,13 @@ bool EnvironmentSession::planArrived(std::uint64_t plan_id, std::uint32_t reques
     if (finished_) return false;
     arrived = referee_.planArrived(plan_id, requested_tick, effective_tick);
     if (plan_id == 0) ++planner_starts_;
+    if (arrived || plan_id == 0) {
+      JournalEntry entry{JournalEntry::Kind::Plan};
+      entry.plan_id = plan_id;
+      entry.tick = requested_tick;
+      entry.effective_tick = effective_tick;
+      journal(entry);
+    }
   }
   plan_cv_.notify_all();
   return arrived;
@@ -57,7 +69,15 @@ bool EnvironmentSession::mayLock(const std::string& agent) const {
 LockResult EnvironmentSession::lockTask(const std::string& agent, const std::string& task, bool acquire) {
   std::lock_guard<std::mutex> lock(mutex_);
   if (finished_ || !mayLock(agent) || mission_.taskIndex(task) < 0) return LockResult{false, ""};  // refused
-  return referee_.lockTask(agent, task, acquire);
+  const LockResult r = referee_.lockTask(agent, task, acquire);
+  if (r.granted) {
+    JournalEntry entry{JournalEntry::Kind::TaskLock};
+    entry.agent = mission_.agentIndex(agent);
+    entry.task = mission_.taskIndex(task);
+    entry.acquire = acquire;
+    journal(entry);
+  }
+  return r;
 }
 
 EnvironmentSession::PlannerLock EnvironmentSession::lockPlanner(const std::string& agent, bool acquire) {
@@ -66,6 +86,12 @@ EnvironmentSession::PlannerLock EnvironmentSession::lockPlanner(const std::strin
   if (finished_ || !mayLock(agent)) return out;  // refused: not granted, nothing changes
   const bool was_pending = referee_.replanPending();
   out.result = referee_.lockPlanner(agent, acquire);
+  if (out.result.granted) {
+    JournalEntry entry{JournalEntry::Kind::PlannerLock};
+    entry.agent = mission_.agentIndex(agent);
+    entry.acquire = acquire;
+    journal(entry);
+  }
   out.started_replan = acquire && !was_pending && referee_.replanPending();
   out.tick = referee_.replanRequestedTick();
   return out;
@@ -74,6 +100,10 @@ EnvironmentSession::PlannerLock EnvironmentSession::lockPlanner(const std::strin
 std::optional<Departure> EnvironmentSession::agentLeft(int agent, FailureCause cause) {
   std::lock_guard<std::mutex> lock(mutex_);
   if (finished_ || !referee_.agentLeft(agent, cause)) return std::nullopt;
+  JournalEntry entry{JournalEntry::Kind::Left};
+  entry.agent = agent;
+  entry.cause = cause;
+  journal(entry);
   Departure d;
   d.tick = referee_.collectingTick();
   d.before_start = !ticking_;
@@ -90,11 +120,17 @@ std::optional<Departure> EnvironmentSession::agentLeft(int agent, FailureCause c
 void EnvironmentSession::announced(std::uint32_t tick, const std::vector<std::string>& told) {
   std::lock_guard<std::mutex> lock(mutex_);
   barrier_ = BarrierState{tick, {}};
+  JournalEntry entry{JournalEntry::Kind::Announced};
+  entry.tick = tick;
   // One told and then declared failed before this (a hung agent) is awaited no more.
   for (const std::string& name : told) {
     const int a = mission_.agentIndex(name);
-    if (a >= 0 && !referee_.world().broken(a)) barrier_->awaited.push_back(name);
+    if (a >= 0 && !referee_.world().broken(a)) {
+      barrier_->awaited.push_back(name);
+      entry.told.push_back(a);
+    }
   }
+  journal(entry);
 }
 
 std::optional<BarrierState> EnvironmentSession::barrierState() const {
@@ -106,6 +142,9 @@ bool EnvironmentSession::abortUnservedReplan(std::uint32_t tick) {
   std::lock_guard<std::mutex> lock(mutex_);
   if (finished_ || !awaitingPlan()) return false;
   referee_.abort("the re-plan of tick " + std::to_string(tick) + " was never served (planner unreachable)");
+  JournalEntry entry{JournalEntry::Kind::AbortReplan};
+  entry.tick = tick;
+  journal(entry);
   return true;
 }
 
@@ -115,7 +154,81 @@ std::optional<TickOutcome> EnvironmentSession::closeTick(double now_s) {
   last_progress_s_ = now_s;
   TickOutcome out = referee_.closeTick();
   ticking_ = true;
+  journal(JournalEntry{JournalEntry::Kind::Close});
   return out;
+}
+
+void EnvironmentSession::journal(const JournalEntry& entry) {
+  if (journal_) journal_(journalLine(entry));
+}
+
+void EnvironmentSession::journalTo(std::function<void(const std::string&)> sink) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  journal_ = std::move(sink);
+}
+
+Resumption EnvironmentSession::replay(const std::vector<std::string>& entries, double now_s) {
+  Resumption out;
+  for (const std::string& line : entries) {
+    ++out.entries;
+    try {
+      replayOne(parseJournalLine(line), now_s, out);
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument("entry " + std::to_string(out.entries) + ": " + e.what());
+    }
+  }
+  return out;
+}
+
+// Each entry through the call that took it; one its predecessor took and this session does not
+// means the journal is another run's.
+void EnvironmentSession::replayOne(const JournalEntry& e, double now_s, Resumption& out) {
+  const auto agent = [&](int a) -> const std::string& {
+    if (a < 0 || a >= static_cast<int>(mission_.agents.size()))
+      throw std::invalid_argument("no agent " + std::to_string(a));
+    return mission_.agents[a].name;
+  };
+  bool taken = true;
+  switch (e.kind) {
+    case JournalEntry::Kind::Report:
+      taken = acceptReport(e.report);
+      break;
+    case JournalEntry::Kind::Plan:
+      planArrived(e.plan_id, e.tick, e.effective_tick);  // an initial plan counts even when not taken
+      break;
+    case JournalEntry::Kind::TaskLock: {
+      if (e.task < 0 || e.task >= static_cast<int>(mission_.tasks.size())) throw std::invalid_argument("no task");
+      taken = lockTask(agent(e.agent), mission_.tasks[e.task].name, e.acquire).granted;
+      break;
+    }
+    case JournalEntry::Kind::PlannerLock:
+      taken = lockPlanner(agent(e.agent), e.acquire).result.granted;
+      break;
+    case JournalEntry::Kind::Left:
+      agent(e.agent);  // in range
+      taken = agentLeft(e.agent, e.cause).has_value();
+      break;
+    case JournalEntry::Kind::AbortReplan:
+      taken = abortUnservedReplan(e.tick);
+      break;
+    case JournalEntry::Kind::Close:
+      out.unannounced = closeTick(now_s);
+      taken = out.unannounced.has_value();
+      break;
+    case JournalEntry::Kind::Announced: {
+      std::vector<std::string> told;
+      for (int a : e.told) told.push_back(agent(a));
+      announced(e.tick, told);
+      if (out.unannounced && out.unannounced->tick == e.tick) out.unannounced.reset();
+      break;
+    }
+    case JournalEntry::Kind::End:
+      out.result = e.why ? finishEarly(e.wall_time_s, *e.why) : finish(e.wall_time_s);
+      taken = out.result.has_value();
+      if (taken) out.unannounced.reset();
+      break;
+  }
+  if (!taken) throw std::invalid_argument("not taken as it was before (another mission, seed or parameters?)");
 }
 
 void EnvironmentSession::markReady() {
@@ -247,6 +360,12 @@ std::optional<MissionResult> EnvironmentSession::end(double wall_time_s, const s
                            " was being collected";
       }
       result->makespan_ticks = referee_.world().makespanTicks();
+    }
+    if (!shut_down) {  // a shutdown ends the launch: nobody resumes from it
+      JournalEntry entry{JournalEntry::Kind::End};
+      entry.wall_time_s = wall_time_s;
+      if (why) entry.why = *why;
+      journal(entry);
     }
   }
   plan_cv_.notify_all();

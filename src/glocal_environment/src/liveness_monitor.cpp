@@ -39,11 +39,11 @@ std::vector<LivenessMonitor::Verdict> LivenessMonitor::check(const std::vector<b
   return failed;
 }
 
-std::vector<int> LivenessMonitor::neverLinked() const {
+std::vector<int> LivenessMonitor::neverLinked(const std::vector<bool>& out) const {
   std::lock_guard<std::mutex> lock(mutex_);
   std::vector<int> never;
   for (std::size_t a = 0; a < was_linked_.size(); ++a) {
-    if (!was_linked_[a]) never.push_back(static_cast<int>(a));
+    if (!was_linked_[a] && !(a < out.size() && out[a])) never.push_back(static_cast<int>(a));
   }
   return never;
 }

@@ -64,4 +64,10 @@ std::string LockTable::plannerHolder() const {
   return planner_;
 }
 
+std::string LockTable::taskHolder(const std::string& task) const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  const auto it = tasks_.find(task);
+  return it == tasks_.end() ? "" : it->second;
+}
+
 }  // namespace glocal_environment

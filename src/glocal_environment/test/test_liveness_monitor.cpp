@@ -15,6 +15,9 @@ TEST(LivenessMonitor, NobodyIsJudgedBeforeTheStartButTheLinksAreRecorded) {
   EXPECT_EQ(m.neverLinked(), std::vector<int>{2});
   EXPECT_TRUE(m.check({false, true, true}, {false, false, false}, false, 102.0).empty());  // a0 dropped: not judged
   EXPECT_TRUE(m.neverLinked().empty());
+  LivenessMonitor respawned(3, 5.0, 0.0);  // a respawned environment: agent 1 is out (its process is dead)
+  respawned.check({true, false, false}, {false, true, false}, false, 0.1);
+  EXPECT_EQ(respawned.neverLinked({false, true, false}), std::vector<int>{2});
 }
 
 TEST(LivenessMonitor, ADroppedLinkIsACrashAndSilenceIsAHang) {

@@ -32,9 +32,11 @@
 #include "glocal_core/replan_retry.h"
 #include "glocal_core/run_config.h"
 #include "glocal_core/work_queue.h"
+#include "glocal_environment/environment_journal.h"
 #include "glocal_environment/environment_node_params.h"
 #include "glocal_environment/environment_session.h"
 #include "glocal_environment/liveness_monitor.h"
+#include "glocal_environment/notice_sender.h"
 #include "glocal_environment/orphaned_replan.h"
 #include "glocal_ros/link_watch.h"
 #include "glocal_ros/own_queue.h"
@@ -87,11 +89,11 @@ class EnvironmentNode {
   void declareFailed(int agent, FailureCause cause, const std::string& why);
   bool requestOrphanedReplan(std::uint32_t tick);
   void tryProcess();
+  void handleClosed(TickOutcome out);  // a closed tick: to announce, or the end
+  // A respawn after tick 0, once every live node is linked again: the last closed tick is
+  // announced again (docs/faults.md, "The environment respawns"), then ticks close again.
+  void resume();
   void announce(const TickOutcome& out);
-  // Both return the agents the notice may have reached (their reports are awaited).
-  std::vector<std::string> notifyFailure(const TickOutcome& out);
-  // Calls notify_failure of each agent in the notice order (bounded by agent_timeout_s).
-  std::vector<std::string> notifyEach(const TickOutcome& out);
   void publishWorld(std::uint32_t tick);
   void finish();
   double elapsed_s() const;  // wall time since the node started
@@ -106,9 +108,12 @@ class EnvironmentNode {
   EnvironmentParams params_;
   glocal::Mission mission_;
   std::unique_ptr<EnvironmentSession> session_;  // the rules and their state (thread-safe)
+  std::unique_ptr<EnvironmentJournal> journal_;  // with params_.respawn: the run's journal
+  std::atomic<bool> holding_{false};             // a respawn: no tick closes before resume()
   std::unique_ptr<LivenessMonitor> liveness_;    // crashes and hangs (thread-safe)
 
-  ros::Publisher report_pub_, failure_pub_, result_pub_;
+  ros::Publisher report_pub_, result_pub_;
+  std::unique_ptr<NoticeSender> notices_;  // a closed tick's failure notices (notifier thread)
   ros::Publisher tick_state_pub_;  // latched: the clock's barrier as this node left it
   std::mutex report_mutex_;
   glocal_ros::RepeatingPublisher<glocal_msgs::WorldState> world_pub_;

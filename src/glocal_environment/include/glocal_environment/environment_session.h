@@ -18,6 +18,7 @@
 #include "glocal_core/mission.h"
 #include "glocal_core/run_config.h"
 #include "glocal_environment/referee.h"
+#include "glocal_environment/session_journal.h"
 
 namespace glocal_environment {
 
@@ -48,6 +49,13 @@ struct Departure {
 struct BarrierState {
   std::uint32_t tick = 0;
   std::vector<std::string> awaited;
+};
+
+// What a respawned environment continues from (EnvironmentSession::replay).
+struct Resumption {
+  std::size_t entries = 0;                 // journal entries replayed
+  std::optional<TickOutcome> unannounced;  // the last closed tick, if its announcement never went out
+  std::optional<MissionResult> result;     // the mission had ended: its result
 };
 
 // The stall watchdog's finding: nothing progressed for stall_timeout_s.
@@ -89,6 +97,15 @@ class EnvironmentSession {
   // Closes the tick under way when it can (every live agent in, a due re-plan arrived): the
   // outcome to announce, else nothing. A close is progress for the stall clock.
   std::optional<TickOutcome> closeTick(double now_s);
+
+  // The journal (glocal_environment/session_journal.h): from now on every input taken, tick
+  // closed and announced and the end go to `sink`, one line each, in the order taken (called
+  // with the session's lock held).
+  void journalTo(std::function<void(const std::string&)> sink);
+  // A respawn: the previous life's journal entries, in order, into this fresh session (before
+  // journalTo and any input). Throws std::invalid_argument naming the entry that is malformed
+  // or that this session does not take as its predecessor did (another mission or parameters).
+  Resumption replay(const std::vector<std::string>& entries, double now_s);
 
   // Every node connected: the start may come.
   void markReady();
@@ -151,6 +168,8 @@ class EnvironmentSession {
   bool awaitingPlan() const;  // with mutex_ held
   bool mayLock(const std::string& agent) const;  // with mutex_ held: a live mission agent
   bool validReport(const AgentReport& report) const;
+  void journal(const JournalEntry& entry);  // with mutex_ held
+  void replayOne(const JournalEntry& entry, double now_s, Resumption& out);
   static constexpr std::uint8_t kMaxMode = 4;  // glocal_msgs::AgentState::BROKEN
 
   const glocal::Mission& mission_;
@@ -163,6 +182,7 @@ class EnvironmentSession {
   int planner_starts_ = 0;                      // guarded by mutex_
   std::vector<std::string> gone_before_start_;  // guarded by mutex_
   std::optional<BarrierState> barrier_;         // guarded by mutex_
+  std::function<void(const std::string&)> journal_;  // guarded by mutex_; empty: none
   std::atomic<bool> ticking_{false};
   std::atomic<bool> finished_{false};
 };

@@ -32,8 +32,9 @@ class LivenessMonitor {
   // launch every process gets its signal at about the same time, and the environment's own
   // shutdown must win that race (an agent stopped by roslaunch is not a crash).
   std::vector<Verdict> check(const std::vector<bool>& linked, const std::vector<bool>& out, bool judging, double now_s);
-  // Agents whose link has never been seen up (a crash of one could only be found as a hang).
-  std::vector<int> neverLinked() const;
+  // Agents whose link has never been seen up (a crash of one could only be found as a hang),
+  // less those out of the mission (`out[a]`; none when empty: a dead process never links).
+  std::vector<int> neverLinked(const std::vector<bool>& out = {}) const;
 
  private:
   mutable std::mutex mutex_;

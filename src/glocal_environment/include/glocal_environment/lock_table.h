@@ -34,6 +34,7 @@ class LockTable {
   void plannerDone();
   bool plannerLocked() const;
   std::string plannerHolder() const;
+  std::string taskHolder(const std::string& task) const;  // empty when free
 
  private:
   mutable std::mutex mutex_;

@@ -11,6 +11,8 @@
 #include <atomic>
 #include <csignal>
 #include <exception>
+#include <memory>
+#include <string>
 #include <type_traits>
 
 #include "glocal_ros/params.h"
@@ -41,8 +43,10 @@ struct HasOnShutdown : std::false_type {};
 template <class Node>
 struct HasOnShutdown<Node, std::void_t<decltype(std::declval<Node&>().onShutdown())>> : std::true_type {};
 
+// `on_start_failure`, when given, is told the error of a node that could not be made (after the
+// FATAL line, before the exit).
 template <class Node>
-int runNode(int argc, char** argv, const char* default_name) {
+int runNode(int argc, char** argv, const char* default_name, void (*on_start_failure)(const std::string&) = nullptr) {
   // A node with onSignal() is told of SIGINT/SIGTERM while ROS still runs (it may still ask the
   // master who else is gone, and must call ros::shutdown itself); the others get roscpp's handler.
   if constexpr (HasOnSignal<Node>::value) {
@@ -54,8 +58,16 @@ int runNode(int argc, char** argv, const char* default_name) {
   }
   ros::NodeHandle nh, nh_private("~");
   widenXmlRpcBacklog();  // before any peer knows this node: no 1 s retries at start-up
+  std::unique_ptr<Node> made;
   try {
-    Node node(nh, nh_private);
+    made = std::make_unique<Node>(nh, nh_private);
+  } catch (const std::exception& e) {
+    ROS_FATAL("%s: %s", ros::this_node::getName().c_str(), e.what());
+    if (on_start_failure) on_start_failure(e.what());
+    return kBadInputExit;
+  }
+  try {
+    Node& node = *made;
     ros::WallTimer signal_watch;  // a signal handler may only set a flag: polled on the spinner
     if constexpr (HasOnSignal<Node>::value) {
       signal_watch = nh.createWallTimer(ros::WallDuration(0.02), [&node, &signal_watch](const ros::WallTimerEvent&) {

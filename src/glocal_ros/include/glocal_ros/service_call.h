@@ -6,6 +6,7 @@
 // thread, touching nothing but the copies it holds.
 #include <ros/ros.h>
 
+#include <algorithm>
 #include <chrono>
 #include <condition_variable>
 #include <memory>
@@ -49,6 +50,23 @@ CallResult callWithTimeout(ros::NodeHandle nh, const std::string& name, Service&
   if (!shared->ok) return CallResult::Failed;
   srv = shared->srv;
   return CallResult::Ok;
+}
+
+// A call on a persistent client to a server that may respawn (the environment's locks): a call
+// that failed because the server went away is made again, on a new connection once the service
+// is back, for up to `wait_s` wall seconds. The server must take a repeated call as the first
+// (a lock granted again to its holder).
+template <class Service>
+bool callReconnecting(ros::NodeHandle nh, ros::ServiceClient& client, const std::string& name, Service& srv,
+                      double wait_s) {
+  const ros::WallTime until = ros::WallTime::now() + ros::WallDuration(wait_s);
+  while (!(client.isValid() && client.call(srv))) {
+    const double left_s = (until - ros::WallTime::now()).toSec();
+    if (left_s <= 0.0 || !ros::ok()) return false;
+    const int wait_ms = static_cast<int>(std::min(left_s, 1.0) * 1000.0) + 1;
+    if (ros::service::waitForService(nh.resolveName(name), wait_ms)) client = nh.serviceClient<Service>(name, true);
+  }
+  return true;
 }
 
 }  // namespace glocal_ros

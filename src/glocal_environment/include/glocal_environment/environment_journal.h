@@ -1,0 +1,31 @@
+#pragma once
+// The environment node's journal (docs/faults.md, "The environment respawns"): where it lives
+// and what a respawned environment reads back from it. Only where roslaunch respawns the node
+// (benchmark.launch sets environment/respawn): there the file is
+// <ROS log directory>/environment_journal_<run id>.log, beside the nodes' logs, and its header
+// names the launch's /run_id too, so another launch's journal is never replayed.
+#include <ros/node_handle.h>
+
+#include <memory>
+
+#include "glocal_environment/environment_session.h"
+#include "glocal_environment/session_journal.h"
+
+namespace glocal_environment {
+
+struct EnvironmentJournal {
+  std::unique_ptr<JournalFile> file;
+  Resumption resumed;  // what a previous life of this run left (nothing on a first start)
+};
+
+// Opens the run's journal, replays a previous life's entries into the fresh `session` and
+// journals to the file from now on; a write that fails is logged once (a respawn would then
+// lose what follows). Throws naming the file on an unreadable or mismatched journal.
+std::unique_ptr<EnvironmentJournal> openJournal(const ros::NodeHandle& nh, EnvironmentSession& session, double now_s);
+
+// The result message of an environment that could not start where roslaunch respawns it: the
+// mission ends with `aborted` naming the error (mission_end ends the launch), instead of a
+// respawn loop on the same bad input.
+void announceStartFailure(const std::string& error);
+
+}  // namespace glocal_environment
