@@ -116,6 +116,30 @@ TEST(AgentSession, ANoticeBecomesANegotiationOnceItsWorldStateIsIn) {
   EXPECT_TRUE(port.reports.empty());                          // the negotiation's end reports the tick
 }
 
+TEST(AgentSession, ANoticeToldAgainIsTakenOnce) {
+  // A respawned environment tells the last closed tick's notice again (docs/faults.md): an agent
+  // that had it negotiates once, whether the repeat comes before or after the world state.
+  const auto m = mission();
+  Recorder port;
+  AgentSession s(m, 0, run(), port);
+  WorldView w = worldAt(m, 4);
+  w.allocated[1] = {2, 1};
+  s.world(w);
+  Notice n;
+  n.tick = 5;
+  n.failed_agent = 1;
+  EXPECT_TRUE(s.notice(n));
+  EXPECT_TRUE(s.notice(n));  // acknowledged, nothing more
+  WorldView w5 = worldAt(m, 5);
+  w5.broken[1] = true;
+  s.world(w5);
+  EXPECT_TRUE(s.notice(n));
+  s.world(worldAt(m, 6));  // no negotiation left behind for the next world state either
+  ASSERT_EQ(port.jobs.size(), 1u);
+  EXPECT_EQ(port.jobs[0].tick, 5u);
+  EXPECT_EQ(port.jobs[0].pending, (std::vector<int>{2, 1}));
+}
+
 TEST(AgentSession, ARealFaultsTasksAreTakenAsNamed) {
   const auto m = mission();
   Recorder port;
