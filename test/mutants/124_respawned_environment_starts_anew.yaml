@@ -5,4 +5,5 @@ edits:
 - file: src/glocal_environment/src/environment_journal.cpp
   anchor: |2
         journal->resumed = session.replay(journal->file->previous(), now_s);
-  replacement: ""
+  replacement: |2
+        (void)now_s;

@@ -9,6 +9,6 @@ edits:
       ros::NodeHandle watch(nh_);
 - file: src/glocal_environment/src/environment_node.cpp
   anchor: |2
-      notifier_->push(std::move(*out));
+      notifier_->push(std::move(out));
   replacement: |2
-      announce(*out);
+      announce(out);

@@ -4,6 +4,6 @@ tests:
 edits:
 - file: src/glocal_environment/src/environment_node.cpp
   anchor: |2
-      notifier_->push(std::move(*out));
+      notifier_->push(std::move(out));
   replacement: |2
-      announce(*out);
+      announce(out);
