@@ -91,11 +91,11 @@
        could mistake an agent stopped by roslaunch for a crash (docs/faults.md). It respawns when
        it dies and resumes from its journal (docs/faults.md, "The environment respawns"); with
        environment/respawn it stays up after the end, and mission_end, the required node, ends
-       the launch once the result is out. -->
-  <param name="environment/respawn" type="bool" value="true"/>
-  <node pkg="glocal_environment" type="environment_node" name="environment" respawn="true" output="screen"/>
+       the launch once the result is out (started before the environment, so stopped after it). -->
   <node if="$(arg required)" pkg="glocal_environment" type="mission_end_node" name="mission_end" required="true"
         output="$(arg output)"/>
+  <param name="environment/respawn" type="bool" value="true"/>
+  <node pkg="glocal_environment" type="environment_node" name="environment" respawn="true" output="screen"/>
 
   <!-- Watching (docs/running.md, &quot;Watching a mission&quot;: markers from the system's own topics, and RViz. -->
   <node if="$(arg viz)" pkg="glocal_viz" type="viz_node" name="viz" output="$(arg output)"/>

@@ -9,7 +9,7 @@ speed.
       expected kills per wall second), at most 3 - failures per run so the mission stays
       feasible (the generated missions survive any three failures). Counts runs lost (no result, a non-zero exit, a
       timeout), tasks lost (not completed), kills and the crashes the results record.
-      --infra-crash-rate R kills the relay, the clock or the planner the same way (R expected
+      --infra-crash-rate R kills the relay, the clock, the planner or the environment the same way (R expected
       kills per wall second, at most 3 per run); they respawn. With --crash-rate 0 every run's
       result must then also equal glocal_sim's for its mission (deterministic model): the runs
       that differ are counted.
@@ -100,11 +100,11 @@ def killer(launch, rate, cap, rng, kills, stop, result):
             pass
 
 
-INFRASTRUCTURE = ("relay", "clock", "planner")
+INFRASTRUCTURE = ("relay", "clock", "planner", "environment")
 
 
 def infra_killer(launch, rate, rng, kills, stop, result):
-    """SIGKILLs the run's relay, clock or planner (they respawn) like killer() kills agents, at
+    """SIGKILLs the run's relay, clock, planner or environment (they respawn) like killer() kills agents, at
     most 3 times a run; each kill is listed as "infra:<node>"."""
     while not stop.is_set() and not started(launch):
         stop.wait(0.2)
@@ -288,7 +288,7 @@ def main():
     s.add_argument("--runs", type=int, default=200)
     s.add_argument("--crash-rate", type=float, default=0.3, help="expected agent kills per wall second of a run")
     s.add_argument("--infra-crash-rate", type=float, default=0.0,
-                   help="expected kills of the relay, clock or planner per wall second of a run (default 0)")
+                   help="expected kills of the relay, clock, planner or environment per wall second of a run (default 0)")
     s.add_argument("--seed", type=int, default=1)
     l_ = sub.add_parser("loss", help="makespan and local-repair share under message loss")
     l_.add_argument("--seeds", type=int, default=5)

@@ -41,7 +41,7 @@ TIMEOUT_S = 240
 PARAMS = "clock: {max_rate_hz: 50.0}\nenvironment: {stall_timeout_s: 20.0}\n"
 
 KILL, STOP = signal.SIGKILL, signal.SIGSTOP
-ENDINGS = ("roslaunch",)  # whom: cases whose mission cannot complete
+ENDINGS = ("roslaunch", "mission_end")  # whom: cases whose mission cannot complete
 INFRASTRUCTURE = ("relay", "clock", "environment")  # whom: respawned nodes; the result must be the undisturbed run's
 # name: approach, injected failures, trigger, whom, signal.
 #   trigger: ("tick", N) | "help_request" | "allocation" | "replan_pending" | "environment_ready"
@@ -77,6 +77,8 @@ CASES = {
     # Endings that cannot complete: the result keeps what was finished and names the cause; the
     # agents roslaunch then stops are not recorded as crashes.
     "launch_interrupted_ends_truthfully": ("planner", 1, ("tick", 30), "roslaunch", signal.SIGINT),
+    # The required node dies: the launch ends, and the result says so.
+    "mission_end_crash_ends_truthfully": ("glocal", 1, ("tick", 30), "mission_end", KILL),
     "message_loss_5_percent_glocal": ("glocal", 2, None, 0.05, None),
     "message_loss_10_percent_planner": ("planner", 2, None, 0.10, None),
 }
@@ -101,6 +103,7 @@ class Saboteur:
         self.open_at_death = None  # requester case: its watched request had no outcome yet
         self.sigkill_wall = None   # requester case: the SIGKILL after the SIGSTOP
         self.agent_pids = {}       # node -> pid, read at the first tick (finding one scans /proc)
+        self.regressions = []      # (latest world tick seen, older tick published after it)
 
     def start(self):
         os.environ.update({k: self.launch.env[k] for k in ("ROS_MASTER_URI", "ROS_IP")})
@@ -157,7 +160,7 @@ class Saboteur:
                     if pid is not None:
                         self.agent_pids[a.agent + "_node"] = pid
             if self.trigger[0] == "tick" and msg.tick >= self.trigger[1] and self.world is not None:
-                if self.whom in ("planner",) + INFRASTRUCTURE:
+                if self.whom in ("planner", "mission_end") + INFRASTRUCTURE:
                     self.fire([self.whom], "tick %d" % msg.tick)
                 elif self.whom == "roslaunch":  # Ctrl-C: the signal to the whole process group
                     if not self.done:
@@ -169,6 +172,11 @@ class Saboteur:
 
     def on_world(self, msg):
         with self.lock:
+            # World states never go back in time (a respawned node republishing an older one would
+            # hand the planner, rosbag and the viz a stale world).
+            if self.world is not None and msg.tick < self.world.tick:
+                self.regressions.append((self.world.tick, msg.tick))
+                return
             self.world = msg
             self.failed.update(msg.broken_agents)
             if self.trigger == "replan_pending" and msg.replan_pending:
@@ -299,6 +307,7 @@ class Fault(unittest.TestCase):
         if node == "environment":
             self.assertIn("environment: respawned; ", out)
             self.assertIn("environment: resumed after tick ", out)
+        self.assertEqual(saboteur.regressions, [], "world states went back in time after the %s's respawn" % node)
         sim = self.glocal_sim(approach, failures, os.path.join(d, "sim.yaml"))
         res.pop("wall_time_s")
         self.assertEqual(res, sim, "the run with the %s killed differs from the undisturbed one" % node)
@@ -319,6 +328,10 @@ class Fault(unittest.TestCase):
 
     def ended_truthfully(self, res, saboteur, tail):
         self.assertIn("shut down before the end", res.get("aborted", ""), tail)
+        # The cause when a node died (roslaunch then ends the launch), none for a Ctrl-C.
+        died = "the mission_end died; " if saboteur.victims == ["mission_end"] else ""
+        self.assertEqual(res["aborted"].startswith("the "), bool(died), res["aborted"])
+        self.assertTrue(res["aborted"].startswith(died), res["aborted"])
         self.assertLess(res["tasks"]["completed"], res["tasks"]["total"])
         real = [f for f in res["failures"] if f["cause"] != "injected"]
         self.assertEqual(real, [], "agents stopped by the shutdown recorded as failed\n" + tail)

@@ -150,7 +150,7 @@ void EnvironmentNode::watchdog(const ros::WallTimerEvent&) {
 }
 
 std::string EnvironmentNode::shutdownCause() {
-  const std::string gone = glocal_ros::silentNodes(nh_, {"relay", "clock"}, " and the ");
+  const std::string gone = glocal_ros::silentNodes(nh_, {"relay", "clock", "mission_end"}, " and the ");
   return gone.empty() ? "" : "the " + gone + " died; ";
 }
 

@@ -15,15 +15,24 @@ const char* kVersion = "1";
 
 char kindLetter(JournalEntry::Kind k) {
   switch (k) {
-    case JournalEntry::Kind::Report: return 'R';
-    case JournalEntry::Kind::Plan: return 'P';
-    case JournalEntry::Kind::TaskLock: return 'T';
-    case JournalEntry::Kind::PlannerLock: return 'K';
-    case JournalEntry::Kind::Left: return 'L';
-    case JournalEntry::Kind::AbortReplan: return 'X';
-    case JournalEntry::Kind::Close: return 'C';
-    case JournalEntry::Kind::Announced: return 'N';
-    case JournalEntry::Kind::End: return 'E';
+    case JournalEntry::Kind::Report:
+      return 'R';
+    case JournalEntry::Kind::Plan:
+      return 'P';
+    case JournalEntry::Kind::TaskLock:
+      return 'T';
+    case JournalEntry::Kind::PlannerLock:
+      return 'K';
+    case JournalEntry::Kind::Left:
+      return 'L';
+    case JournalEntry::Kind::AbortReplan:
+      return 'X';
+    case JournalEntry::Kind::Close:
+      return 'C';
+    case JournalEntry::Kind::Announced:
+      return 'N';
+    case JournalEntry::Kind::End:
+      return 'E';
   }
   return '?';
 }
@@ -57,7 +66,8 @@ class Fields {
     } catch (const std::exception&) {
       fail("'" + w + "' is not an integer");
     }
-    if (used != w.size() || v < lo || v > hi) fail("'" + w + "' is not an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+    if (used != w.size() || v < lo || v > hi)
+      fail("'" + w + "' is not an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
     return v;
   }
   double number() {
@@ -115,12 +125,23 @@ std::string journalLine(const JournalEntry& e) {
       putList(out, r.completed_now);
       break;
     }
-    case JournalEntry::Kind::Plan: out << ' ' << e.plan_id << ' ' << e.tick << ' ' << e.effective_tick; break;
-    case JournalEntry::Kind::TaskLock: out << ' ' << e.agent << ' ' << e.task << ' ' << (e.acquire ? 1 : 0); break;
-    case JournalEntry::Kind::PlannerLock: out << ' ' << e.agent << ' ' << (e.acquire ? 1 : 0); break;
-    case JournalEntry::Kind::Left: out << ' ' << e.agent << ' ' << name(e.cause); break;
-    case JournalEntry::Kind::AbortReplan: out << ' ' << e.tick; break;
-    case JournalEntry::Kind::Close: break;
+    case JournalEntry::Kind::Plan:
+      out << ' ' << e.plan_id << ' ' << e.tick << ' ' << e.effective_tick;
+      break;
+    case JournalEntry::Kind::TaskLock:
+      out << ' ' << e.agent << ' ' << e.task << ' ' << (e.acquire ? 1 : 0);
+      break;
+    case JournalEntry::Kind::PlannerLock:
+      out << ' ' << e.agent << ' ' << (e.acquire ? 1 : 0);
+      break;
+    case JournalEntry::Kind::Left:
+      out << ' ' << e.agent << ' ' << name(e.cause);
+      break;
+    case JournalEntry::Kind::AbortReplan:
+      out << ' ' << e.tick;
+      break;
+    case JournalEntry::Kind::Close:
+      break;
     case JournalEntry::Kind::Announced:
       out << ' ' << e.tick;
       putList(out, e.told);
@@ -177,7 +198,9 @@ JournalEntry parseJournalLine(const std::string& line) {
       e.kind = JournalEntry::Kind::AbortReplan;
       e.tick = static_cast<std::uint32_t>(f.integer(0, kTickMax));
       break;
-    case 'C': e.kind = JournalEntry::Kind::Close; break;
+    case 'C':
+      e.kind = JournalEntry::Kind::Close;
+      break;
     case 'N':
       e.kind = JournalEntry::Kind::Announced;
       e.tick = static_cast<std::uint32_t>(f.integer(0, kTickMax));
@@ -190,7 +213,8 @@ JournalEntry parseJournalLine(const std::string& line) {
       if (!why.empty()) e.why = why;
       return e;
     }
-    default: f.fail("unknown entry '" + kind + "'");
+    default:
+      f.fail("unknown entry '" + kind + "'");
   }
   f.end();
   return e;

@@ -58,10 +58,10 @@ std::string state(const glocal::Mission& m, const EnvironmentSession& s) {
   const Referee& r = s.referee();
   std::string out = resultToYaml(m, r.world(), r.result());
   const WorldSnapshot w = s.snapshot(r.lastClosedTick());
-  out += "collecting " + std::to_string(r.collectingTick()) + " pending " + std::to_string(w.replan_pending) +
-         " at " + std::to_string(w.replan_requested_tick) + " plan in " + std::to_string(r.planIn()) + " planner " +
-         r.locks().plannerHolder() + " next failure " + std::to_string(r.nextFailureTick().value_or(0)) +
-         " finished " + std::to_string(s.finished()) + " ticking " + std::to_string(s.ticking());
+  out += "collecting " + std::to_string(r.collectingTick()) + " pending " + std::to_string(w.replan_pending) + " at " +
+         std::to_string(w.replan_requested_tick) + " plan in " + std::to_string(r.planIn()) + " planner " +
+         r.locks().plannerHolder() + " next failure " + std::to_string(r.nextFailureTick().value_or(0)) + " finished " +
+         std::to_string(s.finished()) + " ticking " + std::to_string(s.ticking());
   for (const auto& a : w.agents) {
     out += a.latest ? " at " + std::to_string(a.latest->position.x) + "," + std::to_string(a.latest->position.y) : " -";
   }
@@ -91,21 +91,21 @@ TEST(SessionJournal, EveryKindOfEntryReadsBackExactly) {
   EXPECT_EQ(back.report.tick, 41u);
   EXPECT_EQ(back.report.mode, 2);
   for (const char* line : {"P 7 15 20", "T 1 3 1", "T 0 2 0", "K 2 1", "L 1 crash", "L 0 hang", "X 9", "C",
-                                  "N 15 3 0 1 2", "N 4 0", "E 0x1.4p+1", "E 0x1.4p+1 stalled at tick 22 waiting for a1"}) {
+                           "N 15 3 0 1 2", "N 4 0", "E 0x1.4p+1", "E 0x1.4p+1 stalled at tick 22 waiting for a1"}) {
     EXPECT_EQ(journalLine(parseJournalLine(line)), std::string(line));
   }
   EXPECT_EQ(*parseJournalLine("E 0x1p+0 stalled at tick 3").why, "stalled at tick 3");
 }
 
 TEST(SessionJournal, AMalformedEntryIsRefusedNamingTheLineAndWhatIsWrong) {
-  for (const auto& [line, why] : std::vector<std::pair<std::string, std::string>>{
-           {"R 0 x", "'x' is not an integer"},
-           {"Q 1", "unknown entry 'Q'"},
-           {"L 1 exploded", "unknown cause 'exploded'"},
-           {"T 1 2", "too few fields"},
-           {"C 3", "unexpected '3'"},
-           {"P 1 -2 3", "'-2' is not an integer in"},
-           {"R 0 1 0x1p+0 nan? 0 -1 0 0 0", "'nan?' is not a number"}}) {
+  for (const auto& [line, why] :
+       std::vector<std::pair<std::string, std::string>>{{"R 0 x", "'x' is not an integer"},
+                                                        {"Q 1", "unknown entry 'Q'"},
+                                                        {"L 1 exploded", "unknown cause 'exploded'"},
+                                                        {"T 1 2", "too few fields"},
+                                                        {"C 3", "unexpected '3'"},
+                                                        {"P 1 -2 3", "'-2' is not an integer in"},
+                                                        {"R 0 1 0x1p+0 nan? 0 -1 0 0 0", "'nan?' is not a number"}}) {
     try {
       parseJournalLine(line);
       ADD_FAILURE() << line << " was taken";

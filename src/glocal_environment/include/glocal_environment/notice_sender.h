@@ -16,8 +16,7 @@ namespace glocal_environment {
 
 class NoticeSender {
  public:
-  NoticeSender(ros::NodeHandle nh, const glocal::Mission& mission, const EnvironmentSession& session,
-               double timeout_s);
+  NoticeSender(ros::NodeHandle nh, const glocal::Mission& mission, const EnvironmentSession& session, double timeout_s);
   // The agents the notice may have reached: only their reports are awaited.
   std::vector<std::string> tell(const TickOutcome& out);
 

@@ -32,17 +32,17 @@ struct JournalEntry {
   enum class Kind { Report, Plan, TaskLock, PlannerLock, Left, AbortReplan, Close, Announced, End };
   explicit JournalEntry(Kind k = Kind::Close) : kind(k) {}
   Kind kind;
-  AgentReport report;                // Report
-  std::uint64_t plan_id = 0;         // Plan
-  std::uint32_t tick = 0;            // Plan (requested), AbortReplan, Announced
-  std::uint32_t effective_tick = 0;  // Plan
-  int agent = -1;                    // TaskLock, PlannerLock, Left
-  int task = -1;                     // TaskLock
-  bool acquire = false;              // TaskLock, PlannerLock
+  AgentReport report;                           // Report
+  std::uint64_t plan_id = 0;                    // Plan
+  std::uint32_t tick = 0;                       // Plan (requested), AbortReplan, Announced
+  std::uint32_t effective_tick = 0;             // Plan
+  int agent = -1;                               // TaskLock, PlannerLock, Left
+  int task = -1;                                // TaskLock
+  bool acquire = false;                         // TaskLock, PlannerLock
   FailureCause cause = FailureCause::Injected;  // Left
-  std::vector<int> told;             // Announced
-  double wall_time_s = 0.0;          // End
-  std::optional<std::string> why;    // End: ended early
+  std::vector<int> told;                        // Announced
+  double wall_time_s = 0.0;                     // End
+  std::optional<std::string> why;               // End: ended early
 };
 
 std::string journalLine(const JournalEntry& entry);
