@@ -95,6 +95,8 @@
   <node if="$(arg required)" pkg="glocal_environment" type="mission_end_node" name="mission_end" required="true"
         output="$(arg output)"/>
   <param name="environment/respawn" type="bool" value="true"/>
+  <!-- Names this launch's journal: launches on one roscore share its /run_id. -->
+  <param name="environment/launch_id" value="$(anon glocal_launch)"/>
   <node pkg="glocal_environment" type="environment_node" name="environment" respawn="true" output="screen"/>
 
   <!-- Watching (docs/running.md, &quot;Watching a mission&quot;: markers from the system's own topics, and RViz. -->

@@ -33,8 +33,14 @@ add_library(${PROJECT_NAME}
 target_link_libraries(${PROJECT_NAME} glocal_core ${YAML_CPP_LIBRARIES} Threads::Threads)
 glocal_ros_free(${PROJECT_NAME})
 
-add_executable(environment_node src/environment_main.cpp src/environment_journal.cpp src/environment_messages.cpp
-  src/environment_node.cpp src/environment_node_faults.cpp src/environment_node_params.cpp src/notice_sender.cpp)
+add_executable(environment_node
+  src/environment_main.cpp
+  src/environment_messages.cpp
+  src/environment_node.cpp
+  src/environment_node_faults.cpp
+  src/environment_node_journal.cpp
+  src/environment_node_notices.cpp
+  src/environment_node_params.cpp)
 target_link_libraries(environment_node ${PROJECT_NAME} ${catkin_LIBRARIES} Threads::Threads)
 add_dependencies(environment_node ${catkin_EXPORTED_TARGETS})
 
@@ -46,7 +52,7 @@ add_executable(relay_node src/relay_main.cpp src/relay_node.cpp)
 target_link_libraries(relay_node ${catkin_LIBRARIES})
 add_dependencies(relay_node ${catkin_EXPORTED_TARGETS})
 
-install(TARGETS environment_node mission_end_node ${PROJECT_NAME} relay_node
+install(TARGETS environment_node ${PROJECT_NAME} mission_end_node relay_node
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})

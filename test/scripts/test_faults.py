@@ -45,6 +45,8 @@ ENDINGS = ("roslaunch", "mission_end")  # whom: cases whose mission cannot compl
 INFRASTRUCTURE = ("relay", "clock", "environment")  # whom: respawned nodes; the result must be the undisturbed run's
 # name: approach, injected failures, trigger, whom, signal.
 #   trigger: ("tick", N) | "help_request" | "allocation" | "replan_pending" | "environment_ready"
+#            | "failure_notice" (the environment's `failure` message, sent just before it calls each
+#            agent's notify_failure: a kill then lands in the middle of the notice round)
 #            (the environment's READY: every node connected, tick 0 not yet there)
 #   whom: "busiest" (the live agent with most tasks) | "two_busiest" | "requester" | "other_helper"
 #         | "winner" | "planner" | "relay" | "clock" | an agent's name
@@ -74,6 +76,7 @@ CASES = {
     "environment_crash_mid_route": ("glocal", 1, ("tick", 30), "environment", KILL),
     "environment_crash_during_negotiation": ("glocal", 1, "help_request", "environment", KILL),
     "environment_crash_during_replan": ("planner", 1, "replan_pending", "environment", KILL),
+    "environment_crash_during_notices": ("glocal", 1, "failure_notice", "environment", KILL),
     # Endings that cannot complete: the result keeps what was finished and names the cause; the
     # agents roslaunch then stops are not recorded as crashes.
     "launch_interrupted_ends_truthfully": ("planner", 1, ("tick", 30), "roslaunch", signal.SIGINT),
@@ -108,7 +111,7 @@ class Saboteur:
     def start(self):
         os.environ.update({k: self.launch.env[k] for k in ("ROS_MASTER_URI", "ROS_IP")})
         import rospy
-        from glocal_msgs.msg import HelpRequest, MissionResult, TaskAllocation, Tick, TickReport, WorldState
+        from glocal_msgs.msg import FailureNotice, HelpRequest, MissionResult, TaskAllocation, Tick, TickReport, WorldState
         rospy.init_node("fault_saboteur", anonymous=True, disable_signals=True)
         rospy.Subscriber("tick", Tick, self.on_tick, queue_size=10, tcp_nodelay=True)
         rospy.Subscriber("world_state", WorldState, self.on_world, queue_size=10, tcp_nodelay=True)
@@ -118,6 +121,7 @@ class Saboteur:
         rospy.Subscriber("task_allocation", TaskAllocation, self.on_allocation, queue_size=100, tcp_nodelay=True)
         rospy.Subscriber("mission_result", MissionResult, self.on_result, queue_size=1)
         rospy.Subscriber("tick_report", TickReport, self.on_report, queue_size=100, tcp_nodelay=True)
+        rospy.Subscriber("failure", FailureNotice, self.on_failure, queue_size=10, tcp_nodelay=True)
 
     def on_report(self, msg):
         with self.lock:
@@ -209,6 +213,21 @@ class Saboteur:
             self.open_at_death = request_id not in self.allocations
             self.sigkill_wall = time.time()
         os.kill(pid, signal.SIGKILL)
+
+    def on_failure(self, msg):
+        with self.lock:
+            if self.trigger != "failure_notice" or self.done or self.world is None:
+                return
+            # The agent told last (the live ones by index, the victim first) is frozen, so the
+            # round cannot be over when the kill lands; it resumes right after, well within
+            # agent_timeout_s, so nobody is found hung.
+            live = [a.agent for a in self.world.agents if a.agent != msg.agent and a.agent not in self.failed]
+            last = max(live, key=lambda name: int(name.rsplit("_", 1)[1]))
+            frozen = self.launch.node_pid(last + "_node")
+            os.kill(frozen, signal.SIGSTOP)
+            time.sleep(0.3)
+            self.fire([self.whom], "the failure notice of %s, %s frozen" % (msg.agent, last))
+            os.kill(frozen, signal.SIGCONT)
 
     def on_allocation(self, msg):
         with self.lock:
@@ -307,12 +326,16 @@ class Fault(unittest.TestCase):
         if node == "environment":
             self.assertIn("environment: respawned; ", out)
             self.assertIn("environment: resumed after tick ", out)
+            if saboteur.trigger == "failure_notice":  # the round it died in was told again
+                self.assertIn(", its notices told again", out)
         self.assertEqual(saboteur.regressions, [], "world states went back in time after the %s's respawn" % node)
         sim = self.glocal_sim(approach, failures, os.path.join(d, "sim.yaml"))
         res.pop("wall_time_s")
         self.assertEqual(res, sim, "the run with the %s killed differs from the undisturbed one" % node)
-        print("\n%s: killed the %s at %s (tick %d); respawned; result equal to glocal_sim's (makespan %d ticks, "
-              "replans planner %d, agents %d)" % (self.CASE, node, saboteur.note, saboteur.kill_tick, res["makespan_ticks"],
+        resumed = re.search(r"environment: resumed after tick \d+(, its notices told again)?", out)
+        print("\n%s: killed the %s at %s (tick %d); respawned%s; result equal to glocal_sim's (makespan %d ticks, "
+              "replans planner %d, agents %d)" % (self.CASE, node, saboteur.note, saboteur.kill_tick,
+                                                  (": " + resumed.group(0)) if resumed else "", res["makespan_ticks"],
                                                   res["replans"]["planner"], res["replans"]["agents"]))
 
     def glocal_sim(self, approach, failures, sim_path):

@@ -1,5 +1,5 @@
-#include "glocal_environment/environment_journal.h"
 #include "glocal_environment/environment_node.h"
+#include "glocal_environment/environment_node_journal.h"
 #include "glocal_ros/node_main.h"
 
 int main(int argc, char** argv) {

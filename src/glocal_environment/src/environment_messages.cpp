@@ -126,4 +126,12 @@ glocal_msgs::NotifyFailure::Request noticeRequest(const glocal::Mission& mission
   return r;
 }
 
+std::vector<std::string> notifyServices(const glocal::Mission& mission, const std::vector<bool>& out) {
+  std::vector<std::string> services;
+  for (std::size_t a = 0; a < mission.agents.size(); ++a) {
+    if (a >= out.size() || !out[a]) services.push_back(mission.agents[a].name + "/notify_failure");
+  }
+  return services;
+}
+
 }  // namespace glocal_environment

@@ -19,16 +19,16 @@ namespace {
 double now_s() { return ros::WallTime::now().toSec(); }
 }  // namespace
 
-double EnvironmentNode::elapsed_s() const { return (ros::WallTime::now() - started_).toSec(); }
+double EnvironmentNode::elapsed_s() const { return now_s() - started_s_; }
 
-EnvironmentNode::EnvironmentNode(ros::NodeHandle& nh, ros::NodeHandle& nh_private) : nh_(nh) {
-  started_ = ros::WallTime::now();
+// The environment's keys are environment/<key> of the run namespace: no private ones.
+EnvironmentNode::EnvironmentNode(ros::NodeHandle& nh, ros::NodeHandle& /*nh_private*/) : nh_(nh) {
   mission_ = glocal_ros::loadMissionParam(nh);
-  (void)nh_private;  // the environment's keys are environment/<key> of the run namespace
   params_ = loadEnvironmentNodeParams(nh, mission_);
   session_ = std::make_unique<EnvironmentSession>(mission_, params_.run, params_.seed, now_s());
   if (params_.respawn) journal_ = openJournal(nh, *session_, now_s());
-  holding_ = journal_ && session_->ticking();
+  started_s_ = journal_ ? journal_->file->startedS() : now_s();  // a respawn: the result's wall time is the launch's
+  holding_ = journal_ && journal_->resumed.entries > 0;
   liveness_ = std::make_unique<LivenessMonitor>(mission_.agents.size(), params_.run.agent_timeout_s, now_s());
   loss_ = std::make_unique<glocal::MessageLoss>(params_.run.message_loss, params_.seed, 0);
   advertise();
@@ -50,7 +50,7 @@ void EnvironmentNode::advertise() {
   report_pub_ = nh_.advertise<glocal_msgs::TickReport>("tick_report", 8, /*latch=*/true);
   tick_state_pub_ = nh_.advertise<glocal_msgs::TickReport>("tick_state", 1, /*latch=*/true);
   departures_pub_ = nh_.advertise<glocal_msgs::Departures>("departures", 1, /*latch=*/true);
-  departures_pub_.publish(departuresMsg({}));  // nobody gone yet: the agents may count on it
+  departures_pub_.publish(departuresMsg(session_->goneBeforeStart()));  // the agents count on it
   notices_ = std::make_unique<NoticeSender>(nh_, mission_, *session_, params_.run.agent_timeout_s);
   result_pub_ = nh_.advertise<glocal_msgs::MissionResult>("mission_result", 1, /*latch=*/true);
   link_watch_ = std::make_unique<glocal_ros::LinkWatch>(nh_, params_.run.relink_check_s, kEnvironment);
@@ -100,11 +100,7 @@ void EnvironmentNode::checkReady(const ros::WallTimerEvent&) {
   readiness_.need(unlinked.empty(), "liveness links (" + mission_.agentList(unlinked, " ") + ")");
   const bool others_missing = readiness_.anyMissing();
   readiness_.need(plan_sub_.getNumPublishers() > 0, "plan publisher");
-  std::vector<std::string> services;
-  for (std::size_t a = 0; a < out.size(); ++a) {
-    if (!out[a]) services.push_back(mission_.agents[a].name + "/notify_failure");
-  }
-  readiness_.needServices(nh_, services);
+  readiness_.needServices(nh_, notifyServices(mission_, out));
   // A planner that is slow to come up delays the start, it never ends the run (watchdog).
   waiting_for_planner_only_ = !others_missing && readiness_.anyMissing();
   if (!readiness_.done()) return;
@@ -113,8 +109,10 @@ void EnvironmentNode::checkReady(const ros::WallTimerEvent&) {
   ready_timer_.stop();
   link_watch_->stop();  // every link is up; a subscription made anew now could miss a message
   ROS_INFO("environment: every node connected; liveness watched from now on");
-  if (session_->ticking()) return resume();
+  if (journal_ && session_->ticking()) return resume();
   publishReport(kEnvironment, 0, glocal_msgs::TickReport::READY);
+  holding_ = false;  // a respawn before tick 0 closes it only now
+  tryProcess();
 }
 
 void EnvironmentNode::repeatPrestartReports(const ros::WallTimerEvent&) {
@@ -150,11 +148,12 @@ void EnvironmentNode::watchdog(const ros::WallTimerEvent&) {
 }
 
 std::string EnvironmentNode::shutdownCause() {
-  const std::string gone = glocal_ros::silentNodes(nh_, {"relay", "clock", "mission_end"}, " and the ");
+  const std::string gone = glocal_ros::silentNodes(nh_, {"mission_end"}, " and the ");
   return gone.empty() ? "" : "the " + gone + " died; ";
 }
 
 void EnvironmentNode::onShutdown() {
+  if (journal_) journal_->discard();  // an orderly end: nobody resumes this launch
   // Shut down (roslaunch, a signal) before the mission ended: the result so far, with the cause.
   if (session_->finished()) return;
   const auto result = session_->finishShutDown(elapsed_s(), ros::ok() ? shutdownCause() : "");

@@ -37,7 +37,10 @@ void EnvironmentNode::checkLiveness(const ros::WallTimerEvent&) {
     liveness_pub_[a].publish(ping);
     linked[a] = liveness_pub_[a].getNumSubscribers() > 0;
   }
-  const auto failed = liveness_->check(linked, out, session_->ready(), ros::WallTime::now().toSec());
+  // A respawn after tick 0 judges at once: an agent that died while it was down never links
+  // again, and is found by its silence (a hang: nothing tells its death from a freeze).
+  const bool judging = session_->ready() || (journal_ && session_->ticking());
+  const auto failed = liveness_->check(linked, out, judging, ros::WallTime::now().toSec());
   for (const LivenessMonitor::Verdict& f : failed) {
     if (ros::ok() && !glocal_ros::signalled()) declareFailed(f.agent, f.cause, f.why);
   }
@@ -75,13 +78,16 @@ void EnvironmentNode::resume() {
     if (out[a]) publishReport(mission_.agents[a].name, 0, glocal_msgs::TickReport::LEAVING);
   }
   const std::optional<BarrierState> b = session_->barrierState();
-  ROS_INFO("environment: resumed after tick %u", b ? b->tick : 0);
-  if (std::optional<TickOutcome> last = std::exchange(journal_->resumed.unannounced, std::nullopt)) {
+  std::optional<TickOutcome> last = std::exchange(journal_->resumed.unannounced, std::nullopt);
+  const std::uint32_t tick = last ? last->tick : (b ? b->tick : 0);
+  ROS_INFO("environment: resumed after tick %u%s", tick, last ? ", its notices told again" : "");
+  if (last) {
     handleClosed(std::move(*last));  // on the notifier, before any later tick
   } else if (b) {
     publishWorld(b->tick);
     publishReport(kEnvironment, b->tick, glocal_msgs::TickReport::UPDATE, b->awaited);
   }
+  if (const auto t = journal_->resumed.orphaned_replan) replan_follower_->follow(*t, params_.replan_retry);
   holding_ = false;
   tryProcess();
 }

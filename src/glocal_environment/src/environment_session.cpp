@@ -194,7 +194,8 @@ void EnvironmentSession::replayOne(const JournalEntry& e, double now_s, Resumpti
       taken = acceptReport(e.report);
       break;
     case JournalEntry::Kind::Plan:
-      planArrived(e.plan_id, e.tick, e.effective_tick);  // an initial plan counts even when not taken
+      // An initial plan counts even when not taken; one that serves an orphaned re-plan ends it.
+      if (planArrived(e.plan_id, e.tick, e.effective_tick)) out.orphaned_replan.reset();
       break;
     case JournalEntry::Kind::TaskLock: {
       if (e.task < 0 || e.task >= static_cast<int>(mission_.tasks.size())) throw std::invalid_argument("no task");
@@ -204,12 +205,16 @@ void EnvironmentSession::replayOne(const JournalEntry& e, double now_s, Resumpti
     case JournalEntry::Kind::PlannerLock:
       taken = lockPlanner(agent(e.agent), e.acquire).result.granted;
       break;
-    case JournalEntry::Kind::Left:
+    case JournalEntry::Kind::Left: {
       agent(e.agent);  // in range
-      taken = agentLeft(e.agent, e.cause).has_value();
+      const std::optional<Departure> left = agentLeft(e.agent, e.cause);
+      taken = left.has_value();
+      if (left && left->orphaned_replan) out.orphaned_replan = left->orphaned_replan;
       break;
+    }
     case JournalEntry::Kind::AbortReplan:
       taken = abortUnservedReplan(e.tick);
+      out.orphaned_replan.reset();
       break;
     case JournalEntry::Kind::Close:
       out.unannounced = closeTick(now_s);

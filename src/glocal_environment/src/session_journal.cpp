@@ -111,11 +111,24 @@ FailureCause causeNamed(Fields& f) {
   }
   f.fail("unknown cause '" + w + "'");
 }
+AgentReport reportFields(Fields& f) {
+  AgentReport r;
+  r.agent = static_cast<int>(f.integer(0, kIndexMax));
+  r.tick = static_cast<std::uint32_t>(f.integer(0, kTickMax));
+  r.position.x = f.number();
+  r.position.y = f.number();
+  r.mode = static_cast<std::uint8_t>(f.integer(0, 255));
+  r.current_task = static_cast<int>(f.integer(-1, kIndexMax));
+  r.work_done_s = f.number();
+  r.allocated = f.list();
+  r.completed_now = f.list();
+  return r;
+}
 }  // namespace
 
 std::string journalLine(const JournalEntry& e) {
   std::ostringstream out;
-  out << kindLetter(e.kind);
+  out << (e.kind == JournalEntry::Kind::End && e.why ? 'A' : kindLetter(e.kind));
   switch (e.kind) {
     case JournalEntry::Kind::Report: {
       const AgentReport& r = e.report;
@@ -148,7 +161,7 @@ std::string journalLine(const JournalEntry& e) {
       break;
     case JournalEntry::Kind::End:
       out << ' ' << real(e.wall_time_s);
-      if (e.why) out << ' ' << *e.why;
+      if (e.why) out << ' ' << *e.why;  // A: the rest of the line, possibly empty
       break;
   }
   return out.str();
@@ -162,15 +175,7 @@ JournalEntry parseJournalLine(const std::string& line) {
   switch (kind[0]) {
     case 'R':
       e.kind = JournalEntry::Kind::Report;
-      e.report.agent = static_cast<int>(f.integer(0, kIndexMax));
-      e.report.tick = static_cast<std::uint32_t>(f.integer(0, kTickMax));
-      e.report.position.x = f.number();
-      e.report.position.y = f.number();
-      e.report.mode = static_cast<std::uint8_t>(f.integer(0, 255));
-      e.report.current_task = static_cast<int>(f.integer(-1, kIndexMax));
-      e.report.work_done_s = f.number();
-      e.report.allocated = f.list();
-      e.report.completed_now = f.list();
+      e.report = reportFields(f);
       break;
     case 'P':
       e.kind = JournalEntry::Kind::Plan;
@@ -206,13 +211,15 @@ JournalEntry parseJournalLine(const std::string& line) {
       e.tick = static_cast<std::uint32_t>(f.integer(0, kTickMax));
       e.told = f.list();
       break;
-    case 'E': {
+    case 'E':
       e.kind = JournalEntry::Kind::End;
       e.wall_time_s = f.number();
-      const std::string why = f.rest();
-      if (!why.empty()) e.why = why;
+      break;
+    case 'A':
+      e.kind = JournalEntry::Kind::End;
+      e.wall_time_s = f.number();
+      e.why = f.rest();
       return e;
-    }
     default:
       f.fail("unknown entry '" + kind + "'");
   }
@@ -220,8 +227,9 @@ JournalEntry parseJournalLine(const std::string& line) {
   return e;
 }
 
-JournalFile::JournalFile(const std::string& path, const std::string& run_id) : path_(path) {
-  const std::string header = std::string(kMagic) + " " + kVersion + " " + run_id;
+JournalFile::JournalFile(const std::string& path, const std::string& launch_id, double now_s)
+    : path_(path), started_s_(now_s) {
+  const std::string prefix = std::string(kMagic) + " " + kVersion + " " + launch_id + " ";
   std::string text;
   {
     std::ifstream in(path, std::ios::binary);
@@ -233,8 +241,12 @@ JournalFile::JournalFile(const std::string& path, const std::string& run_id) : p
   for (std::size_t nl; (nl = text.find('\n', start)) != std::string::npos; start = nl + 1) {
     lines.push_back(text.substr(start, nl - start));
   }
-  const bool ours = !lines.empty() && lines.front() == header;
-  if (ours) previous_.assign(lines.begin() + 1, lines.end());
+  const bool ours = !lines.empty() && lines.front().compare(0, prefix.size(), prefix) == 0;
+  if (ours) {
+    previous_.assign(lines.begin() + 1, lines.end());
+    started_s_ = std::strtod(lines.front().c_str() + prefix.size(), nullptr);
+  }
+  const std::string header = prefix + real(started_s_);
   // Rewritten whole (the header and the complete lines) to PATH.tmp and renamed, so a kill now
   // loses nothing; what follows is appended to it.
   const std::string tmp = path + ".tmp";

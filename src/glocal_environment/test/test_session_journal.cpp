@@ -31,10 +31,13 @@ void closeTick(EnvironmentSession& s, std::vector<AgentReport> reports, std::vec
 // planner (re-plan of tick 15, due at 20), the plan comes at 17, a2 crashes at 21, the end.
 std::vector<Step> script() {
   std::vector<Step> steps;
+  steps.push_back([](EnvironmentSession& s) { s.planArrived(0, 0, 0); });  // the initial plan: a planner start
   for (std::uint32_t t = 0; t <= 14; ++t) steps.push_back([t](EnvironmentSession& s) { closeTick(s, before(t)); });
   steps.push_back([](EnvironmentSession& s) { closeTick(s, before(15), {"a0", "a1", "a2"}); });
   steps.push_back([](EnvironmentSession& s) { EXPECT_TRUE(s.lockTask("a1", "t0", true).granted); });
   steps.push_back([](EnvironmentSession& s) { EXPECT_FALSE(s.lockTask("a2", "t0", true).granted); });
+  steps.push_back([](EnvironmentSession& s) { EXPECT_TRUE(s.lockTask("a2", "t1", true).granted); });
+  // The same call again (an agent whose call failed as the environment died makes it again).
   steps.push_back([](EnvironmentSession& s) { EXPECT_TRUE(s.lockTask("a2", "t1", true).granted); });
   steps.push_back([](EnvironmentSession& s) { EXPECT_TRUE(s.lockTask("a1", "t0", false).granted); });
   steps.push_back([](EnvironmentSession& s) { EXPECT_TRUE(s.lockPlanner("a2", true).started_replan); });
@@ -61,7 +64,8 @@ std::string state(const glocal::Mission& m, const EnvironmentSession& s) {
   out += "collecting " + std::to_string(r.collectingTick()) + " pending " + std::to_string(w.replan_pending) + " at " +
          std::to_string(w.replan_requested_tick) + " plan in " + std::to_string(r.planIn()) + " planner " +
          r.locks().plannerHolder() + " next failure " + std::to_string(r.nextFailureTick().value_or(0)) + " finished " +
-         std::to_string(s.finished()) + " ticking " + std::to_string(s.ticking());
+         std::to_string(s.finished()) + " ticking " + std::to_string(s.ticking()) + " planner starts " +
+         std::to_string(s.plannerStarts());
   for (const auto& a : w.agents) {
     out += a.latest ? " at " + std::to_string(a.latest->position.x) + "," + std::to_string(a.latest->position.y) : " -";
   }
@@ -91,10 +95,14 @@ TEST(SessionJournal, EveryKindOfEntryReadsBackExactly) {
   EXPECT_EQ(back.report.tick, 41u);
   EXPECT_EQ(back.report.mode, 2);
   for (const char* line : {"P 7 15 20", "T 1 3 1", "T 0 2 0", "K 2 1", "L 1 crash", "L 0 hang", "X 9", "C",
-                           "N 15 3 0 1 2", "N 4 0", "E 0x1.4p+1", "E 0x1.4p+1 stalled at tick 22 waiting for a1"}) {
+                           "N 15 3 0 1 2", "N 4 0", "E 0x1.4p+1", "A 0x1.4p+1 stalled at tick 22 waiting for a1"}) {
     EXPECT_EQ(journalLine(parseJournalLine(line)), std::string(line));
   }
-  EXPECT_EQ(*parseJournalLine("E 0x1p+0 stalled at tick 3").why, "stalled at tick 3");
+  EXPECT_EQ(*parseJournalLine("A 0x1p+0 stalled at tick 3").why, "stalled at tick 3");
+  EXPECT_FALSE(parseJournalLine("E 0x1p+0").why);  // complete
+  JournalEntry early{JournalEntry::Kind::End};
+  early.why = "";  // ended early, with no words: still early
+  EXPECT_EQ(*parseJournalLine(journalLine(early)).why, "");
 }
 
 TEST(SessionJournal, AMalformedEntryIsRefusedNamingTheLineAndWhatIsWrong) {
@@ -104,6 +112,7 @@ TEST(SessionJournal, AMalformedEntryIsRefusedNamingTheLineAndWhatIsWrong) {
                                                         {"L 1 exploded", "unknown cause 'exploded'"},
                                                         {"T 1 2", "too few fields"},
                                                         {"C 3", "unexpected '3'"},
+                                                        {"E 0x1p+0 why", "unexpected 'why'"},
                                                         {"P 1 -2 3", "'-2' is not an integer in"},
                                                         {"R 0 1 0x1p+0 nan? 0 -1 0 0 0", "'nan?' is not a number"}}) {
     try {
@@ -178,6 +187,47 @@ TEST(SessionJournal, AReplayTellsWhatWasLeftUndoneAndTheEnd) {
   EXPECT_EQ(r.barrierState()->awaited, (std::vector<std::string>{"a1", "a2"}));
 }
 
+TEST(SessionJournal, AnUnservedReplanAndAPlannerLockGivenUpReplayToTheSameEnd) {
+  const auto m = mission();
+  for (const bool given_up : {false, true}) {
+    SCOPED_TRACE(given_up ? "holder gives the lock up" : "the re-plan is never served");
+    std::vector<std::string> journal;
+    EnvironmentSession s(m, config(0), 1, 0.0);
+    s.journalTo([&](const std::string& line) { journal.push_back(line); });
+    for (std::uint32_t t = 0; t <= 2; ++t) closeTick(s, before(t));
+    ASSERT_TRUE(s.lockPlanner("a1", true).started_replan);
+    if (given_up) {
+      EXPECT_TRUE(s.lockPlanner("a1", false).result.granted);  // K 1 0: aborts the mission
+    } else {
+      EXPECT_TRUE(s.abortUnservedReplan(2));  // X 2
+    }
+    for (auto& r : before(3)) s.acceptReport(r);
+    const auto out = s.closeTick(0.0);
+    ASSERT_TRUE(out && out->finished);
+    EnvironmentSession r(m, config(0), 1, 0.0);
+    r.replay(journal, 0.0);
+    EXPECT_EQ(state(m, r), state(m, s));
+    EXPECT_NE(state(m, r).find("aborted: the re-plan"), std::string::npos) << state(m, r);
+  }
+}
+
+TEST(SessionJournal, AReplanWhoseRequesterDiedIsStillToFollowUpAfterTheReplay) {
+  const auto m = mission();
+  std::vector<std::string> journal;
+  EnvironmentSession s(m, config(0), 1, 0.0);
+  s.journalTo([&](const std::string& line) { journal.push_back(line); });
+  for (std::uint32_t t = 0; t <= 2; ++t) closeTick(s, before(t));
+  ASSERT_TRUE(s.lockPlanner("a2", true).started_replan);  // the re-plan of tick 2
+  ASSERT_TRUE(s.agentLeft(2, FailureCause::Crash));       // its requester dies before the plan
+  {
+    EnvironmentSession r(m, config(0), 1, 0.0);
+    EXPECT_EQ(r.replay(journal, 0.0).orphaned_replan, 2u);
+  }
+  ASSERT_TRUE(s.planArrived(3, 2, 7));  // served meanwhile: nothing to follow up
+  EnvironmentSession r(m, config(0), 1, 0.0);
+  EXPECT_FALSE(r.replay(journal, 0.0).orphaned_replan);
+}
+
 TEST(SessionJournal, AJournalThisSessionDoesNotTakeAsItsPredecessorDidIsRefused) {
   const auto m = mission();
   std::vector<std::string> journal;
@@ -199,7 +249,7 @@ TEST(JournalFile, AFileIsThisRunsOrStartedAnewAndAnUnfinishedLastLineIsDropped) 
   const std::string path = tempPath("file");
   std::remove(path.c_str());
   {
-    JournalFile first(path, "run_a");
+    JournalFile first(path, "run_a", 100.5);
     EXPECT_TRUE(first.previous().empty());  // a first start
     EXPECT_TRUE(first.append("C"));
     EXPECT_TRUE(first.append("N 0 0"));
@@ -209,22 +259,24 @@ TEST(JournalFile, AFileIsThisRunsOrStartedAnewAndAnUnfinishedLastLineIsDropped) 
     torn << "R 0 1 0x1p+0";  // killed in the middle of a write
   }
   {
-    JournalFile respawned(path, "run_a");
+    JournalFile respawned(path, "run_a", 200.0);
     EXPECT_EQ(respawned.previous(), (std::vector<std::string>{"C", "N 0 0"}));
+    EXPECT_EQ(respawned.startedS(), 100.5);  // the first start's, not its own
     EXPECT_TRUE(respawned.append("C"));
   }
   {
-    JournalFile again(path, "run_a");
+    JournalFile again(path, "run_a", 300.0);
     EXPECT_EQ(again.previous(), (std::vector<std::string>{"C", "N 0 0", "C"}));  // the torn line is gone
   }
-  JournalFile other(path, "run_b");  // another launch's file: not replayed
+  JournalFile other(path, "run_b", 400.0);  // another launch's file: not replayed
   EXPECT_TRUE(other.previous().empty());
+  EXPECT_EQ(other.startedS(), 400.0);
   std::remove(path.c_str());
 }
 
 TEST(JournalFile, AnUnwritablePathIsAnErrorNamingIt) {
   try {
-    JournalFile f("/nonexistent_dir/journal", "run");
+    JournalFile f("/nonexistent_dir/journal", "run", 0.0);
     FAIL() << "opened";
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("/nonexistent_dir/journal"), std::string::npos) << e.what();

@@ -15,6 +15,8 @@ namespace glocal_environment {
 
 // The agents gone before tick 0 (latched: the others do not wait for them).
 glocal_msgs::Departures departuresMsg(const std::vector<std::string>& agents);
+// The notify_failure services of the agents not out of the mission (`out`, by mission index).
+std::vector<std::string> notifyServices(const glocal::Mission& mission, const std::vector<bool>& out);
 
 // An agent's state as the Referee takes it; throws on an unknown agent or task name.
 AgentReport reportFromMsg(const glocal::Mission& mission, const glocal_msgs::AgentState& msg);

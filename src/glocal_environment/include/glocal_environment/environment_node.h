@@ -32,11 +32,11 @@
 #include "glocal_core/replan_retry.h"
 #include "glocal_core/run_config.h"
 #include "glocal_core/work_queue.h"
-#include "glocal_environment/environment_journal.h"
+#include "glocal_environment/environment_node_journal.h"
+#include "glocal_environment/environment_node_notices.h"
 #include "glocal_environment/environment_node_params.h"
 #include "glocal_environment/environment_session.h"
 #include "glocal_environment/liveness_monitor.h"
-#include "glocal_environment/notice_sender.h"
 #include "glocal_environment/orphaned_replan.h"
 #include "glocal_ros/link_watch.h"
 #include "glocal_ros/own_queue.h"
@@ -132,7 +132,7 @@ class EnvironmentNode {
   // anew (glocal_ros/link_watch.h) must get them all.
   ros::WallTimer prestart_timer_;
   std::atomic<bool> waiting_for_planner_only_{false};
-  ros::WallTime started_;
+  double started_s_ = 0.0;  // the launch's first environment's start [wall s since the epoch]
   // Closed ticks announced in order (failure notices, world state, tick report) on its thread.
   std::unique_ptr<glocal::WorkQueue<TickOutcome>> notifier_;
   std::atomic<int> exit_code_{0};

@@ -18,7 +18,7 @@ struct EnvironmentParams {
   // agent/replan_*: the environment follows up a re-plan whose requester died, as it would have.
   glocal::ReplanRetryPolicy replan_retry;
   // environment/respawn, set by benchmark.launch where roslaunch respawns this node: it journals
-  // (environment_journal.h), stays up after the end, and mission_end ends the launch. Not a
+  // (environment_node_journal.h), stays up after the end, and mission_end ends the launch. Not a
   // tuning parameter: false when unset (a node run on its own ends with the mission).
   bool respawn = false;
 };

@@ -56,6 +56,8 @@ struct Resumption {
   std::size_t entries = 0;                 // journal entries replayed
   std::optional<TickOutcome> unannounced;  // the last closed tick, if its announcement never went out
   std::optional<MissionResult> result;     // the mission had ended: its result
+  // A re-plan whose requester died before its plan came, still unserved: to follow up again.
+  std::optional<std::uint32_t> orphaned_replan;
 };
 
 // The stall watchdog's finding: nothing progressed for stall_timeout_s.

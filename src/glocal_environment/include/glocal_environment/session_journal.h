@@ -6,8 +6,8 @@
 // same world book, locks, re-plan state and failure draws), it gives back the state a respawned
 // environment continues from.
 //
-// Format: a header `glocal-journal 1 <run id>`, then one entry per line, fields separated by
-// spaces, agents and tasks by mission index, reals as C99 hex floats (exact round trip):
+// Format: a header `glocal-journal 1 <launch id> <start, wall s since the epoch>`, then one entry per line, fields
+// separated by spaces, agents and tasks by mission index, reals as C99 hex floats (exact round trip):
 //   R agent tick x y mode current_task work_done_s n_allocated t... n_completed t...
 //   P plan_id requested_tick effective_tick        (a plan taken)
 //   T agent task 1|0                               (a task lock granted: acquire | release)
@@ -16,7 +16,8 @@
 //   X tick                                         (its unserved re-plan aborted the mission)
 //   C                                              (the tick under way closed)
 //   N tick n agent...                              (that tick announced: its report awaits them)
-//   E wall_time_s [why]                            (the end: complete, or early with why)
+//   E wall_time_s                                  (the end: the mission complete)
+//   A wall_time_s why...                           (the end: early, with why)
 #include <cstdint>
 #include <cstdio>
 #include <optional>
@@ -29,7 +30,7 @@
 namespace glocal_environment {
 
 struct JournalEntry {
-  enum class Kind { Report, Plan, TaskLock, PlannerLock, Left, AbortReplan, Close, Announced, End };
+  enum class Kind { Report, Plan, TaskLock, PlannerLock, Left, AbortReplan, Close, Announced, End };  // End: E or A
   explicit JournalEntry(Kind k = Kind::Close) : kind(k) {}
   Kind kind;
   AgentReport report;                           // Report
@@ -49,12 +50,13 @@ std::string journalLine(const JournalEntry& entry);
 // Throws std::invalid_argument naming what is wrong with the line.
 JournalEntry parseJournalLine(const std::string& line);
 
-// The journal file of one run. Opening it reads the entries already there when it is this run's
-// journal (the environment respawned); a missing file, or another run's, is started anew.
+// The journal file of one launch. Opening it reads the entries already there when it is this
+// launch's journal (the environment respawned); a missing file, or another launch's, is started
+// anew with `now_s` as the start.
 class JournalFile {
  public:
   // Throws std::runtime_error naming `path` when it cannot be read or written.
-  JournalFile(const std::string& path, const std::string& run_id);
+  JournalFile(const std::string& path, const std::string& launch_id, double now_s);
   ~JournalFile();
   JournalFile(const JournalFile&) = delete;
   JournalFile& operator=(const JournalFile&) = delete;
@@ -62,6 +64,9 @@ class JournalFile {
   const std::string& path() const { return path_; }
   // The entries of the previous life of this run, in order (empty on a first start).
   const std::vector<std::string>& previous() const { return previous_; }
+  // When the launch's first environment started [wall s since the epoch]: a respawned one counts
+  // the result's wall time from it.
+  double startedS() const { return started_s_; }
   // Appends one entry and hands it to the kernel at once: a process killed after append()
   // returned loses nothing (a machine that loses power may lose the last lines). False when the
   // write failed (a full disk), now or before: the journal is broken for good (error()).
@@ -71,6 +76,7 @@ class JournalFile {
  private:
   std::string path_;
   std::vector<std::string> previous_;
+  double started_s_ = 0.0;
   std::FILE* file_ = nullptr;
   std::string error_;
 };

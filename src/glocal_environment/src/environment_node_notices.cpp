@@ -1,4 +1,4 @@
-#include "glocal_environment/notice_sender.h"
+#include "glocal_environment/environment_node_notices.h"
 
 #include <glocal_msgs/FailureNotice.h>
 #include <glocal_msgs/NotifyFailure.h>

@@ -1,27 +1,32 @@
-#include "glocal_environment/environment_journal.h"
+#include "glocal_environment/environment_node_journal.h"
 
 #include <glocal_msgs/MissionResult.h>
 #include <ros/file_log.h>
 #include <ros/ros.h>
 
 #include <atomic>
+#include <cstdio>
 
 namespace glocal_environment {
 
 namespace {
-std::string journalPath(const ros::NodeHandle& nh, std::string& run_id) {
-  if (!nh.getParam("/run_id", run_id) || run_id.empty()) run_id = "unknown";
+// The launch's own id (benchmark.launch: environment/launch_id, a fresh $(anon) name per
+// launch), else the master's /run_id, which launches on one roscore share.
+std::string journalPath(const ros::NodeHandle& nh, std::string& launch_id) {
+  if (!nh.getParam("environment/launch_id", launch_id) || launch_id.empty()) {
+    if (!nh.getParam("/run_id", launch_id) || launch_id.empty()) launch_id = "unknown";
+  }
   std::string dir = ros::file_log::getLogDirectory();
   if (dir.empty()) dir = "/tmp";
-  return dir + "/environment_journal_" + run_id + ".log";
+  return dir + "/environment_journal_" + launch_id + ".log";
 }
 }  // namespace
 
 std::unique_ptr<EnvironmentJournal> openJournal(const ros::NodeHandle& nh, EnvironmentSession& session, double now_s) {
-  std::string run_id;
-  const std::string path = journalPath(nh, run_id);
+  std::string launch_id;
+  const std::string path = journalPath(nh, launch_id);
   auto journal = std::make_unique<EnvironmentJournal>();
-  journal->file = std::make_unique<JournalFile>(path, run_id);
+  journal->file = std::make_shared<JournalFile>(path, launch_id, ros::WallTime::now().toSec());
   try {
     journal->resumed = session.replay(journal->file->previous(), now_s);
   } catch (const std::invalid_argument& e) {
@@ -30,13 +35,15 @@ std::unique_ptr<EnvironmentJournal> openJournal(const ros::NodeHandle& nh, Envir
   if (journal->resumed.entries > 0) {
     ROS_WARN("environment: respawned; %zu journal entries replayed from %s", journal->resumed.entries, path.c_str());
   }
-  JournalFile* file = journal->file.get();
+  std::shared_ptr<JournalFile> file = journal->file;
   session.journalTo([file, warned = std::make_shared<std::atomic<bool>>(false)](const std::string& line) {
     if (!file->append(line) && !warned->exchange(true))
       ROS_ERROR("environment: %s; a respawned environment could not resume this run", file->error().c_str());
   });
   return journal;
 }
+
+void EnvironmentJournal::discard() { std::remove(file->path().c_str()); }
 
 void announceStartFailure(const std::string& error) {
   ros::NodeHandle nh;

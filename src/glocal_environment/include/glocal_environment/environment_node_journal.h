@@ -2,8 +2,9 @@
 // The environment node's journal (docs/faults.md, "The environment respawns"): where it lives
 // and what a respawned environment reads back from it. Only where roslaunch respawns the node
 // (benchmark.launch sets environment/respawn): there the file is
-// <ROS log directory>/environment_journal_<run id>.log, beside the nodes' logs, and its header
-// names the launch's /run_id too, so another launch's journal is never replayed.
+// <ROS log directory>/environment_journal_<launch id>.log, beside the nodes' logs, and its header
+// names the launch (environment/launch_id, else /run_id), so another launch's journal is never
+// replayed.
 #include <ros/node_handle.h>
 
 #include <memory>
@@ -14,8 +15,12 @@
 namespace glocal_environment {
 
 struct EnvironmentJournal {
-  std::unique_ptr<JournalFile> file;
-  Resumption resumed;  // what a previous life of this run left (nothing on a first start)
+  std::shared_ptr<JournalFile> file;  // shared with the session's sink
+  Resumption resumed;                 // what a previous life of this run left (nothing on a first start)
+  // An orderly end (the mission over, or roslaunch stopping the launch): the file is removed, so
+  // a grid of runs leaves no journals behind (a late entry goes to the unlinked file). A crash
+  // leaves it for the respawn.
+  void discard();
 };
 
 // Opens the run's journal, replays a previous life's entries into the fresh `session` and
