@@ -6,7 +6,10 @@
 
 Statistics as in the paper (section VII): medians and means per setting, the Wilcoxon rank-sum
 test between the planner-only and the GLocal makespans (Table I), and the share of failures
-repaired locally by the agents vs by the planner (Fig. 6).
+repaired locally by the agents vs by the planner (Fig. 6). Beside the paper's test, what the
+pairing of runs by seed allows (scripts/paired_stats.py): Wilcoxon's signed-rank test, Holm's
+correction across the table, Cliff's delta and the median paired difference with a bootstrap 95 %
+interval.
 """
 import csv
 import os
@@ -19,6 +22,9 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 from scipy.stats import ranksums  # noqa: E402
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import paired_stats  # noqa: E402
 
 # The paper's Table I (Wilcoxon rank-sum p-values, planner vs hybrid) and Fig. 6 range.
 PAPER_P = {(1, 1): 1.3e-6, (1, 2): 1.2e-8, (1, 3): 6.1e-10, (2, 1): 2.3e-8, (2, 2): 1.4e-8, (2, 3): 2.1e-10,
@@ -42,7 +48,7 @@ def ok_rows(rows):
         if r["status"] != "ok":
             continue
         out.append(dict(instance=int(r["instance"]), failures=int(r["failures"]), approach=r["approach"],
-                        run=int(r["run"]), makespan=int(r["makespan_ticks"]), planner=int(r["replans_planner"]),
+                        run=int(r["run"]), seed=int(r["seed"]), makespan=int(r["makespan_ticks"]), planner=int(r["replans_planner"]),
                         agents=int(r["replans_agents"]), executions=int(r["executions"]),
                         wall=float(r["wall_time_s"])))
     return out
@@ -64,6 +70,45 @@ def p_values(g, instances, failures):
             b = [r["makespan"] for r in g.get((i, f, "glocal"), [])]
             out[(i, f)] = ranksums(a, b).pvalue if a and b else None
     return out
+
+
+def paired_comparisons(g, instances, failures):
+    """(instance, failures) -> paired_stats.compare(planner, glocal) over the seeds both have,
+    with `holm`: the signed-rank p adjusted across every setting of the table."""
+    out = {}
+    for i in instances:
+        for f in failures:
+            x, y = paired_stats.pair_by_seed(g.get((i, f, "planner"), []), g.get((i, f, "glocal"), []))
+            if x:
+                out[(i, f)] = paired_stats.compare(x, y)
+    keys = sorted(out)
+    for k, adjusted in zip(keys, paired_stats.holm([out[k]["signed_rank_p"] for k in keys])):
+        out[k]["holm"] = adjusted
+    return out
+
+
+def paired_lines(paired, instances, fs):
+    lines = ["", "## Paired over seeds: signed-rank test, Holm, effect sizes (planner vs GLocal)", "",
+             "Runs with the same seed are paired. p: Wilcoxon signed-rank on the paired makespans; Holm: "
+             "adjusted across the %d settings of this table; δ: Cliff's delta, planner against GLocal "
+             "(> 0: the planner's makespans are the larger); Δ: the median paired difference planner − "
+             "GLocal [ticks] with its bootstrap 95 %% interval (%d resamples, seed %d)." % (
+                 len(paired), paired_stats.BOOTSTRAP_RESAMPLES, paired_stats.BOOTSTRAP_SEED), "",
+             "| instance | failures | pairs | p (signed-rank) | Holm | p (rank-sum) | δ | Δ | 95 % interval |",
+             "|---|---|---|---|---|---|---|---|---|"]
+    significant = 0
+    for i in instances:
+        for f in fs:
+            c = paired.get((i, f))
+            if c is None:
+                continue
+            significant += c["holm"] is not None and c["holm"] < 0.05
+            lo, hi = c["median_difference_ci"]
+            lines.append("| %d | %d | %d | %s | %s | %s | %+.2f | %+.0f | [%+.0f, %+.0f] |" % (
+                i, f, c["n"], fmt_p(c["signed_rank_p"]), fmt_p(c["holm"]), fmt_p(c["rank_sum_p"]),
+                c["cliffs_delta"], c["median_difference"], lo, hi))
+    lines += ["", "Significant after Holm (p < 0.05): %d of %d settings." % (significant, len(paired))]
+    return lines
 
 
 def repair_shares(g, instances, failures):
@@ -182,6 +227,7 @@ def report(out_dir, rows, okr, g, instances, failures, pv, shares):
         "%+.0f" % (statistics.median([r["makespan"] for r in g[(i, f, "planner")]]) -
                    statistics.median([r["makespan"] for r in g[(i, f, "glocal")]]))
         if g.get((i, f, "planner")) and g.get((i, f, "glocal")) else "–" for i in instances for f in fs) + " |")
+    lines += paired_lines(paired_comparisons(g, instances, fs), instances, fs)
     lines += ["", "## Failures repaired locally (GLocal runs; cf. paper Fig. 6: %s locally)" % PAPER_LOCAL_SHARE, "",
               "| instance | failures | by agents | by planner | local share |", "|---|---|---|---|---|"]
     for i in instances:

@@ -106,6 +106,7 @@ if(CATKIN_ENABLE_TESTING)
   add_test(NAME glocal_mutation_tools COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_mutation_tools.py)
   # The paper-grid tools: analysis on a fixed CSV, and the runner end to end on a tiny grid.
   add_test(NAME glocal_analysis COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_analysis.py)
+  add_test(NAME glocal_paired_stats COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_paired_stats.py)
   add_test(NAME glocal_benchmark_runner COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_runner.py)
   # The timeline figure from a committed result and from the bag of the same run (test/runs/).
   add_test(NAME glocal_plot_run COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_plot_run.py)

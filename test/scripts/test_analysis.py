@@ -67,6 +67,10 @@ class Analysis(unittest.TestCase):
         self.assertIn("%.1e" % ranksum_by_hand(PLANNER, GLOCAL), report)
         self.assertIn("failed:timeout after 300s", report)
         self.assertIn("| 1 | 1 | planner | 5 | 430 |", report)
+        # Paired by seed: differences 10, 15, 15, 15, 20 (median +15); Cliff's delta by hand:
+        # 410 beats 2 of GLocal's 5 and loses to 3 (-1), 420: +1, 430: +3, 440: +5, 455: +5 -> 13/25.
+        self.assertIn("| 1 | 1 | 5 | ", report)
+        self.assertIn("| +0.52 | +15 | [", report)
 
 
 

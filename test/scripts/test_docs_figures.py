@@ -14,7 +14,7 @@ import tempfile
 import unittest
 from collections import defaultdict
 
-from scipy.stats import ranksums
+from scipy.stats import ranksums, wilcoxon
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.realpath(os.path.join(HERE, "..", ".."))
@@ -32,6 +32,29 @@ def significant(folder):
         by[(r["instance"], r["failures"], r["approach"])].append(int(r["makespan_ticks"]))
     settings = {(i, f) for i, f, _ in by if f != "0"}
     return sum(ranksums(by[(i, f, "planner")], by[(i, f, "glocal")]).pvalue < 0.05 for i, f in settings), len(settings)
+
+
+def significant_paired(folder):
+    """Failure settings where the paired difference (runs paired by seed) is significant by
+    Wilcoxon's signed-rank test after Holm's correction across the settings: computed here from
+    the CSV, apart from scripts/paired_stats.py."""
+    by = defaultdict(dict)
+    for r in runs(folder):
+        by[(r["instance"], r["failures"], r["approach"])][r["seed"]] = int(r["makespan_ticks"])
+    ps = []
+    for i, f in sorted({(i, f) for i, f, _ in by if f != "0"}):
+        x, y = by[(i, f, "planner")], by[(i, f, "glocal")]
+        seeds = sorted(set(x) & set(y))
+        d = [x[s] - y[s] for s in seeds]
+        ps.append(wilcoxon(d, method="approx" if 0 in d else "auto").pvalue)
+    m = len(ps)
+    # Holm: the k-th smallest (from 0) is significant while every smaller one was and p < 0.05 / (m - k).
+    count = 0
+    for k, p in enumerate(sorted(ps)):
+        if p >= 0.05 / (m - k):
+            break
+        count += 1
+    return count, m
 
 
 def local_share_range(folder, instances=None):
@@ -108,6 +131,13 @@ class DocsFigures(unittest.TestCase):
             ("docs/research.md", r"\(Wilcoxon rank-sum p < 0\.05\) in (\d) of 9", "regime_sweep/paper_regime_60"),
         ]:
             count, settings = significant(folder)
+            self.assertEqual(settings, 9, folder)
+            self.assertEqual(int(quoted(path, pattern)), count, "%s quotes a figure of %s" % (path, folder))
+        for path, pattern, folder in [
+            ("results/paper_grid/README.md", r"Holm's correction across the 9 settings leaves \*\*(\d) of\s+9\*\*", "paper_grid"),
+            ("docs/research.md", r"signed-rank test with Holm's correction in (\d) of 9", "regime_sweep/paper_regime_60"),
+        ]:
+            count, settings = significant_paired(folder)
             self.assertEqual(settings, 9, folder)
             self.assertEqual(int(quoted(path, pattern)), count, "%s quotes a figure of %s" % (path, folder))
 
