@@ -4,20 +4,23 @@
   scripts/regime_analysis.py DIR      DIR/deterministic/runs.csv (re-plan cost swept in ticks) and,
                                       if present, DIR/realtime_*/runs.csv (the real-time model,
                                       one folder per clock rate); or DIR/runs.csv of one sweep
-  ->  DIR/report.md, DIR/fig_break_even.png, DIR/fig_adaptive.png
+  ->  DIR/report.md, DIR/fig_break_even.png, DIR/fig_break_even_size.png, DIR/fig_adaptive.png
 
 What it computes (docs/research.md:
 - per (problem, failure kind, re-plan cost): the median makespan of every approach over failures
   1-3 pooled, and median(planner-only) - median(approach) with a 95 % bootstrap interval (runs
   resampled jointly: every approach of one run index met the same seed);
 - the break-even re-plan cost per problem and failure kind: where median(planner) -
-  median(glocal) turns from negative to >= 0 (linear between the swept costs);
+  median(glocal) turns from negative to >= 0 (linear between the swept costs), with a 95 %
+  bootstrap interval (the runs resampled jointly across the costs, the break-even recomputed
+  from each resample), and as a function of mission size (DIR/fig_break_even_size.png);
 - the adaptive approach's goal: in how many (problem, failures, kind, cost) cells its median is
   no worse than the better of planner-only and GLocal, with Wilcoxon rank-sum p-values against
   each;
 - for the real-time folders: medians per approach and cell, and the re-plan cost it amounted to.
 """
 import csv
+import math
 import os
 import random
 import statistics
@@ -46,7 +49,8 @@ def load(path):
             rows.append(dict(instance=int(r["instance"]), failures=int(r["failures"]), approach=r["approach"],
                              run=int(r["run"]), makespan=int(r["makespan_ticks"]), planner=int(r["replans_planner"]),
                              agents=int(r["replans_agents"]), cost=int(r.get("replan_ticks") or 0),
-                             kind=r.get("failure_kind") or "full", wall=float(r["wall_time_s"] or 0)))
+                             kind=r.get("failure_kind") or "full", wall=float(r["wall_time_s"] or 0),
+                             tasks=int(r["executions"])))
     return rows, bad
 
 
@@ -87,6 +91,86 @@ def break_even(costs, diffs):
             return "%.1f" % (c0 + (c - c0) * (-d0) / (d - d0))
         prev = (c, d)
     return None
+
+
+def break_even_number(costs, diffs):
+    """break_even as a number: the first swept cost when GLocal is no worse already there, inf
+    when it never is within the sweep."""
+    b = break_even(costs, diffs)
+    if b is None:
+        return math.inf
+    return float(b[3:]) if b.startswith("<= ") else float(b)
+
+
+def break_even_ci(g, i, k, costs, rng):
+    """The break-even cost's 95 % bootstrap interval: the runs (failures, run index: the same seeds
+    at every cost) resampled jointly, the medians and the break-even recomputed from each resample."""
+    p = {c: g.get((i, k, c, "planner"), {}) for c in costs}
+    q = {c: g.get((i, k, c, "glocal"), {}) for c in costs}
+    keys = sorted(set.intersection(*[set(p[c]) & set(q[c]) for c in costs]))
+    if not keys:
+        return None
+    values = []
+    for _ in range(BOOTSTRAP):
+        sample = [keys[rng.randrange(len(keys))] for _ in keys]
+        d = {c: statistics.median(p[c][x] for x in sample) - statistics.median(q[c][x] for x in sample) for c in costs}
+        values.append(break_even_number(costs, d))
+    values.sort()
+    return values[int(0.025 * BOOTSTRAP)], values[int(0.975 * BOOTSTRAP) - 1]
+
+
+def fmt_cost(v, costs):
+    return "> %d" % costs[-1] if v == math.inf else "%.1f" % v
+
+
+def break_even_size_section(rows, g, instances, kinds, costs, breaks, out_dir, lines):
+    """The break-even costs with their intervals, per mission size (tasks), and the figure."""
+    rng = random.Random(2)  # its own stream: the intervals above stay as they were
+    tasks = {i: int(statistics.median(r["tasks"] for r in rows if r["instance"] == i)) for i in instances}
+    lines += ["", "### Break-even re-plan cost with its 95 % bootstrap interval [ticks], by mission size", "",
+              "One mission per size: size and instance are the same thing here (docs/research.md).", "",
+              "| problem | tasks | " + " | ".join(kinds) + " |", "|---|---|" + "---|" * len(kinds)]
+    cis = {}
+    for i in instances:
+        row = []
+        for k in kinds:
+            cis[(i, k)] = break_even_ci(g, i, k, costs, rng)
+            point = breaks[(i, k)]
+            row.append("–" if cis[(i, k)] is None else "%s [%s, %s]" % (
+                point or "> %d" % costs[-1], fmt_cost(cis[(i, k)][0], costs), fmt_cost(cis[(i, k)][1], costs)))
+        lines.append("| %d | %d | %s |" % (i, tasks[i], " | ".join(row)))
+    fig_break_even_size(breaks, cis, tasks, instances, kinds, costs, os.path.join(out_dir, "fig_break_even_size.png"))
+    return cis
+
+
+def cost_number(text, costs):
+    """A break-even cell (break_even's text, or None: never within the sweep) as a number, capped
+    at the largest swept cost for the figure."""
+    if text is None:
+        return costs[-1]
+    return float(text[3:]) if text.startswith("<= ") else float(text)
+
+
+def fig_break_even_size(breaks, cis, tasks, instances, kinds, costs, path):
+    fig, ax = plt.subplots(figsize=(5.5, 3.8))
+    for k, color in zip(kinds, ("tab:blue", "tab:orange", "tab:green")):
+        shown = [i for i in instances if cis.get((i, k))]
+        if not shown:
+            continue
+        xs = [tasks[i] for i in shown]
+        ax.plot(xs, [cost_number(breaks[(i, k)], costs) for i in shown], marker="o", color=color,
+                label="%s failures" % k)
+        ax.fill_between(xs, [min(cis[(i, k)][0], costs[-1]) for i in shown],
+                        [min(cis[(i, k)][1], costs[-1]) for i in shown], color=color, alpha=0.2)
+    ax.set_xlabel("mission size [tasks] (one mission each)")
+    ax.set_ylabel("break-even re-plan cost [ticks]")
+    ax.set_xticks([tasks[i] for i in instances])
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
+    ax.set_title("Break-even re-plan cost, 95 %% bootstrap bands (capped at %d)" % costs[-1], fontsize=10)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
 
 
 def deterministic_section(rows, bad, out_dir, lines):
@@ -131,6 +215,7 @@ def deterministic_section(rows, bad, out_dir, lines):
             breaks[(i, k)] = break_even(costs, d)
             row.append(breaks[(i, k)] or "> %d (never within the sweep)" % costs[-1])
         lines.append("| %d | %s |" % (i, " | ".join(row)))
+    break_even_size_section(rows, g, instances, kinds, costs, breaks, out_dir, lines)
     # The adaptive approach's goal, per (problem, failures, kind, cost) cell.
     lines += ["", "### Adaptive vs the better of planner-only and GLocal, per cell",
               "", "A cell is achieved when adaptive's median is no worse than min(median planner, median glocal). "

@@ -81,7 +81,11 @@ class RegimeAnalysis(unittest.TestCase):
     adaptive cost 2: 100 110 120 (median 110)   cost 10: 126 126 126 (median 126)
     agents   both:   200 200 200
     planner - glocal: -15 at cost 2, +15 at cost 10 -> break-even 2 + 8 x 15 / 30 = 6.0.
-    Adaptive reaches min(planner, glocal) at cost 2 (110 <= 110) but not at 10 (126 > 125): 1 of 2."""
+    Adaptive reaches min(planner, glocal) at cost 2 (110 <= 110) but not at 10 (126 > 125): 1 of 2.
+    Break-even interval: a resample of the three runs has the median run m of both approaches at
+    both costs (every series rises with the run), so planner - glocal is -20 + 5 (m - 1) at cost 2
+    and 10 + 5 (m - 1) at 10: break-even 7.33, 6.0, 4.67 for m = 1, 2, 3. m = 1 (two or three of
+    the three draws are run 1) has probability 7/27, like m = 3: the 95 % interval is [4.7, 7.3]."""
 
     def test_break_even_and_adaptive_cells(self):
         data = {("planner", 2): [100, 110, 120], ("planner", 10): [130, 140, 150],
@@ -108,8 +112,9 @@ class RegimeAnalysis(unittest.TestCase):
             self.assertIn("| 1 | full | 2 | 110 | 125 | 200 | 110 | -15 ", report)
             self.assertIn("| 1 | full | 10 | 140 | 125 | 200 | 126 | +15 ", report)
             self.assertIn("| 1 | 6.0 |", report)
+            self.assertIn("| 1 | 50 | 6.0 [4.7, 7.3] |", report)
             self.assertIn("**Adaptive achieves 1 of 2 cells.**", report)
-            for name in ("fig_break_even.png", "fig_adaptive.png"):
+            for name in ("fig_break_even.png", "fig_break_even_size.png", "fig_adaptive.png"):
                 self.assertGreater(os.path.getsize(os.path.join(d, name)), 10000, name)
 
     def test_break_even_rule(self):

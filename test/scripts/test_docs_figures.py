@@ -237,6 +237,14 @@ class RegimeReport(unittest.TestCase):
         for mine, theirs in zip(docs, report):
             self.assertEqual([c.split(" ")[0] for c in mine[1:]], theirs[1:], mine)
 
+    def test_the_break_even_intervals(self):
+        report = table_rows(self.report, "| problem | tasks | full | partial |")
+        docs = table_rows(self.research, "| problem | full failures | partial failures |")
+        self.assertEqual(len(docs), len(report))
+        for mine, theirs in zip(docs, report):
+            self.assertEqual(mine[0], "%s (%s tasks)" % (theirs[0], theirs[1]))
+            self.assertEqual([c.replace(" ticks", "") for c in mine[1:]], theirs[2:], mine)
+
     def test_the_excluded_runs(self):
         ok, bad = re.search(r"^(\d+) runs ok, (\d+) not ok", self.report, re.M).groups()
         self.assertEqual(quoted("docs/research.md", r"so the comparisons are paired\. (\d+) of the"), bad)
