@@ -5,6 +5,7 @@ statement like "p < 0.05 in 6 of 9" cannot drift from its data again. Each entry
 file, a pattern whose first group is the quoted figure, and how to compute it from which CSV.
 """
 import csv
+import glob
 import os
 import re
 import shutil
@@ -152,6 +153,19 @@ class DocsFigures(unittest.TestCase):
         self.assertEqual(quoted("docs/research.md", r"on problems 1–2 and (\d+–\d+) % on problem 3"),
                          local_share_range(folder, {"3"}).replace("-", "–"))
 
+
+    def test_no_task_done_twice(self):
+        sizes = {"1": 50, "2": 100, "3": 150}  # the paper missions' tasks
+        ok = repeated = 0
+        for path in glob.glob(os.path.join(ROOT, "results", "**", "runs.csv"), recursive=True):
+            with open(path) as f:
+                for r in csv.DictReader(f):
+                    if r.get("status") != "ok" or "executions" not in r:
+                        continue
+                    ok += 1
+                    repeated += int(r["executions"]) != sizes[r["instance"]]
+        self.assertEqual(repeated, 0)
+        self.assertEqual(quoted("docs/research.md", r"None of the ([\d,]+)\s+successful runs").replace(",", ""), str(ok))
 
     def test_reproducing_the_paper_summary(self):
         ahead, _, _ = glocal_ahead("replan_cost_60")

@@ -1,0 +1,179 @@
+#!/usr/bin/python3
+"""What a global re-plan costs in mission time, measured (a benchmark: prints figures, judges
+nothing; docs/research.md, "The re-plan cost, measured").
+
+For every mission size (tasks) and team size (agents), --seeds generated missions of the paper's
+kind (glocal_generate, seed s), each planned by glocal_plan in each --modes (the planner.yaml
+defaults: what a run's planner node does); its wall time is what a re-plan of that whole mission
+costs. With --ros, one roslaunch run of problem_3 (planner-only, 3 failures) adds what the ROS
+path adds on top: from the environment granting the planner lock to the planner publishing the
+plan, less the GA's own time (the request, the world state, the publication).
+
+The cost in ticks when a tick is a real second of robot motion (tick_s = 1 s, the wall clock):
+ceil(GA wall + ROS overhead). Compared with the break-even costs of results/regime_sweep/report.md
+(problems 1-3 = 50, 100, 150 tasks, 10 agents): a cost below the break-even is the regime where
+planner-only wins.
+
+usage: scripts/benchmark_replan_cost.py [--sizes 50,100,150,300,1000] [--agents 10,30,100]
+                                        [--seeds 3] [--modes paper,enhanced] [--ros]
+                                        [--out results/replan_cost_measured]
+  -> OUT/runs.csv (one row per plan), OUT/report.md; the table is printed too.
+"""
+import argparse
+import csv
+import math
+import os
+import re
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+LIB = os.path.join(ROOT, "devel", "lib")
+PLAN = os.path.join(LIB, "glocal_planner", "glocal_plan")
+GENERATE = os.path.join(LIB, "glocal_core", "glocal_generate")
+SUMMARY = re.compile(r"makespan ([0-9.]+) s.* wall ([0-9.]+) s")
+TICK_S = 1.0  # a tick of the wall clock: one real second of robot motion
+
+
+def ints(text):
+    return [int(v) for v in text.split(",") if v.strip()]
+
+
+def plan_wall(mission, mode):
+    r = subprocess.run([PLAN, mission, "--mode", mode], capture_output=True, text=True)
+    if r.returncode != 0:
+        sys.exit("glocal_plan failed on %s: %s" % (mission, r.stderr.strip()))
+    m = SUMMARY.search(r.stdout)
+    if not m:
+        sys.exit("unexpected glocal_plan output: " + r.stdout)
+    return float(m.group(2)), float(m.group(1))
+
+
+def measure(sizes, agents, seeds, modes, out_dir):
+    rows = []
+    with tempfile.TemporaryDirectory() as d:
+        for tasks in sizes:
+            for a in agents:
+                for seed in range(1, seeds + 1):
+                    mission = os.path.join(d, "m_%d_%d_%d.yaml" % (tasks, a, seed))
+                    g = subprocess.run([GENERATE, "--name", "size_%d_%d" % (tasks, a), "--tasks", str(tasks), "--agents",
+                                        str(a), "--seed", str(seed), "-o", mission], capture_output=True, text=True)
+                    if g.returncode != 0:
+                        sys.exit("glocal_generate: " + g.stderr.strip())
+                    for mode in modes:
+                        wall, makespan = plan_wall(mission, mode)
+                        rows.append(dict(tasks=tasks, agents=a, seed=seed, mode=mode, wall_s=wall, makespan_s=makespan))
+                        print("  %5d tasks %4d agents seed %d %-8s %7.3f s" % (tasks, a, seed, mode, wall), flush=True)
+    with open(os.path.join(out_dir, "runs.csv"), "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=["tasks", "agents", "seed", "mode", "wall_s", "makespan_s"])
+        w.writeheader()
+        w.writerows(rows)
+    return rows
+
+
+def ros_overhead():
+    """Seconds the ROS path adds to each re-plan of one problem_3 planner-only run (3 failures):
+    environment's lock grant to the planner's publication, less the GA's own time."""
+    sys.path.insert(0, os.path.join(ROOT, "scripts"))
+    from launch_util import Launch
+    launch_file = os.path.join(ROOT, "launch", "benchmark.launch")
+    with tempfile.TemporaryDirectory() as d:
+        launch = Launch(launch_file, ["mission:=problem_3", "approach:=planner", "failures:=3", "seed:=1",
+                                      "output:=screen", "result:=" + os.path.join(d, "r.yaml")])
+        out = launch.wait(600).stdout
+    stamp = r"\[ INFO\] \[(\d+\.\d+)(?:, [\d.]+)?\]: "
+    locks = {int(t): float(s) for s, t in re.findall(stamp + r"environment: \S+ locked the planner at tick (\d+)", out)}
+    served = re.findall(stamp + r"planner: re-plan \d+ \(from tick (\d+)\): makespan [0-9.]+ s in ([0-9.]+) s", out)
+    overhead = [float(s) - locks[int(t)] - float(ga) for s, t, ga in served if int(t) in locks]
+    if not overhead:
+        sys.exit("benchmark_replan_cost: no re-plan found in the ROS run's log")
+    return overhead
+
+
+def break_evens():
+    """(problem, kind) -> (point, low, high) from the regime study's committed report."""
+    path = os.path.join(ROOT, "results", "regime_sweep", "report.md")
+    out = {}
+    with open(path) as f:
+        text = f.read()
+    section = text[text.index("| problem | tasks | full | partial |"):]
+    for line in section.splitlines()[2:]:
+        if not line.startswith("|"):
+            break
+        cells = [c.strip() for c in line.strip("|").split("|")]
+        for kind, cell in zip(("full", "partial"), cells[2:]):
+            m = re.match(r"(\S+) \[(\S+), (\S+)\]", cell)
+            out[(int(cells[1]), kind)] = tuple(float(v) if v[0].isdigit() else math.inf for v in m.groups())
+    return out
+
+
+def fmt_break_even(b):
+    if b is None:
+        return "–"
+    return "%.1f [%.1f, %s]" % (b[0], b[1], "> 100" if b[2] == math.inf else "%.1f" % b[2])
+
+
+def report(rows, overhead, modes, out_dir):
+    be = break_evens()
+    lat = statistics.median(overhead) if overhead else 0.0
+    lines = ["# The re-plan cost, measured", "",
+             "Produced by `scripts/benchmark_replan_cost.py` on this machine (2 cores); `runs.csv` holds every plan. "
+             "GA wall time of a plan of the whole mission (a re-plan plans the unfinished part: this is its upper "
+             "bound), median over the seeds; in ticks at tick_s = %.0f s of wall clock: ceil(GA + ROS overhead)." % TICK_S,
+             ""]
+    if overhead:
+        lines += ["ROS overhead (problem_3, planner-only, 3 failures, through roslaunch; lock granted to plan "
+                  "published, less the GA): median %.3f s over %d re-plans (%s)." % (
+                      lat, len(overhead), ", ".join("%.3f" % v for v in overhead)), ""]
+    lines += ["| tasks | agents | " + " | ".join("%s GA [s] | %s [ticks]" % (m, m) for m in modes) +
+              " | break-even full [ticks] | break-even partial [ticks] |",
+              "|---|---|" + "---|---|" * len(modes) + "---|---|"]
+    cells = sorted({(r["tasks"], r["agents"]) for r in rows})
+    below = total = 0
+    for tasks, a in cells:
+        row = []
+        for m in modes:
+            walls = [r["wall_s"] for r in rows if (r["tasks"], r["agents"], r["mode"]) == (tasks, a, m)]
+            wall = statistics.median(walls)
+            ticks = math.ceil((wall + lat) / TICK_S)
+            row += ["%.3f" % wall, "%d" % ticks]
+            known = be.get((tasks, "full")) if a == 10 else None
+            if known:
+                total += 1
+                below += ticks < known[1]
+        bf = be.get((tasks, "full")) if a == 10 else None
+        bp = be.get((tasks, "partial")) if a == 10 else None
+        lines.append("| %d | %d | %s | %s | %s |" % (tasks, a, " | ".join(row), fmt_break_even(bf), fmt_break_even(bp)))
+    lines += ["", "Where a break-even was measured (10 agents, 50-150 tasks), %d of %d measured costs lie below the "
+              "lower end of the full-failure interval: the regime where planner-only wins. Larger missions and "
+              "teams have no measured break-even yet (one mission per size in the regime study)." % (below, total), ""]
+    with open(os.path.join(out_dir, "report.md"), "w") as f:
+        f.write("\n".join(lines))
+    print("\n".join(lines))
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--sizes", type=ints, default=[50, 100, 150, 300, 1000])
+    ap.add_argument("--agents", type=ints, default=[10, 30, 100])
+    ap.add_argument("--seeds", type=int, default=3)
+    ap.add_argument("--modes", default="paper,enhanced")
+    ap.add_argument("--ros", action="store_true", help="measure the ROS overhead in one roslaunch run")
+    ap.add_argument("--out", default=os.path.join(ROOT, "results", "replan_cost_measured"))
+    a = ap.parse_args()
+    modes = [m for m in a.modes.split(",") if m]
+    if a.seeds < 1 or not modes or any(m not in ("paper", "enhanced") for m in modes):
+        ap.error("--seeds must be >= 1 and --modes a list of paper, enhanced")
+    os.makedirs(a.out, exist_ok=True)
+    started = time.time()
+    rows = measure(a.sizes, a.agents, a.seeds, modes, a.out)
+    overhead = ros_overhead() if a.ros else []
+    report(rows, overhead, modes, a.out)
+    print("benchmark_replan_cost: %d plans in %.0f s; %s/report.md" % (len(rows), time.time() - started, a.out))
+
+
+if __name__ == "__main__":
+    main()
