@@ -35,7 +35,7 @@ cmake -S "$ROOT" -B "$BUILD" -DPYTHON_EXECUTABLE=/usr/bin/python3 -DCATKIN_DEVEL
 # The default selection runs the test binaries and the nodes and the pre-launch check that its
 # rostests and fault cases start (glocal_sim: the fault cases' loss-free reference); the other
 # command-line tools and the viz node are built only when extra arguments choose the tests.
-TARGETS=(tests agent_node clock_node environment_node relay_node planner_node glocal_check glocal_sim)
+TARGETS=(tests agent_node clock_node environment_node mission_end_node relay_node planner_node glocal_check glocal_sim)
 (( $# )) && TARGETS=(all tests)
 cmake --build "$BUILD" --target "${TARGETS[@]}" -- -j"$JOBS"
 
