@@ -15,7 +15,7 @@ ceil(GA wall + ROS overhead). Compared with the break-even costs of results/regi
 planner-only wins.
 
 usage: scripts/benchmark_replan_cost.py [--sizes 50,100,150,300,1000] [--agents 10,30,100]
-                                        [--seeds 3] [--modes paper,enhanced] [--ros]
+                                        [--seeds 3] [--modes paper,enhanced] [--ros] [--from-csv]
                                         [--out results/replan_cost_measured]
   -> OUT/runs.csv (one row per plan), OUT/report.md; the table is printed too.
 """
@@ -74,6 +74,12 @@ def measure(sizes, agents, seeds, modes, out_dir):
     return rows
 
 
+def load(path):
+    with open(path) as f:
+        return [dict(tasks=int(r["tasks"]), agents=int(r["agents"]), seed=int(r["seed"]), mode=r["mode"],
+                     wall_s=float(r["wall_s"]), makespan_s=float(r["makespan_s"])) for r in csv.DictReader(f)]
+
+
 def ros_overhead():
     """Seconds the ROS path adds to each re-plan of one problem_3 planner-only run (3 failures):
     environment's lock grant to the planner's publication, less the GA's own time."""
@@ -85,11 +91,12 @@ def ros_overhead():
                                       "output:=screen", "result:=" + os.path.join(d, "r.yaml")])
         out = launch.wait(600).stdout
     stamp = r"\[ INFO\] \[(\d+\.\d+)(?:, [\d.]+)?\]: "
-    locks = {int(t): float(s) for s, t in re.findall(stamp + r"environment: \S+ locked the planner at tick (\d+)", out)}
-    served = re.findall(stamp + r"planner: re-plan \d+ \(from tick (\d+)\): makespan [0-9.]+ s in ([0-9.]+) s", out)
-    overhead = [float(s) - locks[int(t)] - float(ga) for s, t, ga in served if int(t) in locks]
-    if not overhead:
-        sys.exit("benchmark_replan_cost: no re-plan found in the ROS run's log")
+    # The n-th lock granted is served by the n-th re-plan (one at a time: the planner lock).
+    locks = [float(t) for t in re.findall(stamp + r"environment: \S+ locked the planner at tick \d+", out)]
+    served = re.findall(stamp + r"planner: re-plan \d+ \(from tick \d+\): makespan [0-9.]+ s in ([0-9.]+) s", out)
+    overhead = [float(t) - lock - float(ga) for lock, (t, ga) in zip(locks, served)]
+    if not overhead or len(locks) != len(served):
+        sys.exit("benchmark_replan_cost: %d planner locks and %d re-plans in the ROS run's log" % (len(locks), len(served)))
     return overhead
 
 
@@ -140,16 +147,16 @@ def report(rows, overhead, modes, out_dir):
             wall = statistics.median(walls)
             ticks = math.ceil((wall + lat) / TICK_S)
             row += ["%.3f" % wall, "%d" % ticks]
-            known = be.get((tasks, "full")) if a == 10 else None
-            if known:
+            if a == 10 and (tasks, "full") in be:
                 total += 1
-                below += ticks < known[1]
+                below += ticks < min(be[(tasks, "full")][1], be[(tasks, "partial")][1])
         bf = be.get((tasks, "full")) if a == 10 else None
         bp = be.get((tasks, "partial")) if a == 10 else None
         lines.append("| %d | %d | %s | %s | %s |" % (tasks, a, " | ".join(row), fmt_break_even(bf), fmt_break_even(bp)))
     lines += ["", "Where a break-even was measured (10 agents, 50-150 tasks), %d of %d measured costs lie below the "
-              "lower end of the full-failure interval: the regime where planner-only wins. Larger missions and "
-              "teams have no measured break-even yet (one mission per size in the regime study)." % (below, total), ""]
+              "lower end of both intervals (full and partial failures): the regime where planner-only wins. Larger "
+              "missions and teams have no measured break-even yet (one mission per size in the regime study)." % (
+                  below, total), ""]
     with open(os.path.join(out_dir, "report.md"), "w") as f:
         f.write("\n".join(lines))
     print("\n".join(lines))
@@ -162,6 +169,7 @@ def main():
     ap.add_argument("--seeds", type=int, default=3)
     ap.add_argument("--modes", default="paper,enhanced")
     ap.add_argument("--ros", action="store_true", help="measure the ROS overhead in one roslaunch run")
+    ap.add_argument("--from-csv", action="store_true", help="report from OUT/runs.csv instead of planning again")
     ap.add_argument("--out", default=os.path.join(ROOT, "results", "replan_cost_measured"))
     a = ap.parse_args()
     modes = [m for m in a.modes.split(",") if m]
@@ -169,7 +177,7 @@ def main():
         ap.error("--seeds must be >= 1 and --modes a list of paper, enhanced")
     os.makedirs(a.out, exist_ok=True)
     started = time.time()
-    rows = measure(a.sizes, a.agents, a.seeds, modes, a.out)
+    rows = load(os.path.join(a.out, "runs.csv")) if a.from_csv else measure(a.sizes, a.agents, a.seeds, modes, a.out)
     overhead = ros_overhead() if a.ros else []
     report(rows, overhead, modes, a.out)
     print("benchmark_replan_cost: %d plans in %.0f s; %s/report.md" % (len(rows), time.time() - started, a.out))

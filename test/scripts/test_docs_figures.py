@@ -154,6 +154,18 @@ class DocsFigures(unittest.TestCase):
                          local_share_range(folder, {"3"}).replace("-", "–"))
 
 
+    def test_the_measured_re_plan_cost(self):
+        with open(os.path.join(ROOT, "results", "replan_cost_measured", "report.md")) as f:
+            rows = table_rows(f.read(), "| tasks | agents |")
+        paper = [float(r[2]) for r in rows]
+        enhanced = [float(r[4]) for r in rows]
+        self.assertEqual(quoted("docs/research.md", r"The paper GA takes (\S+–\S+) s on missions"),
+                         "%.3f–%.3f" % (min(paper), max(paper)))
+        self.assertEqual({r[3] for r in rows}, {"1"})  # "1 tick in every measured setting"
+        self.assertEqual(quoted("docs/research.md", r"takes up to (\S+) s \(\d+ ticks\)"), "%.3f" % max(enhanced))
+        self.assertEqual(int(quoted("docs/research.md", r"takes up to \S+ s \((\d+) ticks\)")),
+                         max(int(r[5]) for r in rows))
+
     def test_no_task_done_twice(self):
         sizes = {"1": 50, "2": 100, "3": 150}  # the paper missions' tasks
         ok = repeated = 0
