@@ -103,7 +103,7 @@ def killer(launch, rate, cap, rng, kills, stop, result):
 INFRASTRUCTURE = ("relay", "clock", "planner", "environment")
 
 
-def infra_killer(launch, rate, rng, kills, stop, result):
+def infra_killer(launch, rate, rng, kills, stop, result, nodes=INFRASTRUCTURE):
     """SIGKILLs the run's relay, clock, planner or environment (they respawn) like killer() kills agents, at
     most 3 times a run; each kill is listed as "infra:<node>"."""
     while not stop.is_set() and not started(launch):
@@ -112,7 +112,7 @@ def infra_killer(launch, rate, rng, kills, stop, result):
         stop.wait(0.5)
         if stop.is_set() or rng.random() >= rate * 0.5 or os.path.exists(result):
             continue
-        node = rng.choice(INFRASTRUCTURE)
+        node = rng.choice(nodes)
         pid = launch.node_pid(node)
         if pid is None:
             continue
@@ -165,7 +165,8 @@ def one_run(job, out_dir, params_text=""):
     infra_kills, infra_thread = [], None
     if job.get("infra_rate", 0) > 0:
         infra_thread = threading.Thread(target=infra_killer, args=(launch, job["infra_rate"], random.Random(seed * 104729 + 3),
-                                                                   infra_kills, stop, result), daemon=True)
+                                                                   infra_kills, stop, result, job["infra_nodes"]),
+                                        daemon=True)
         infra_thread.start()
     try:
         r = launch.wait(TIMEOUT_S)
@@ -231,7 +232,8 @@ def soak(a):
         approach = ("glocal", "planner")[i % 2]
         failures = (i // 2) % 3
         jobs.append(dict(name="soak_%03d_%s_f%d" % (i, approach, failures), approach=approach, failures=failures,
-                         seed=a.seed + i, rate=a.crash_rate, infra_rate=a.infra_crash_rate, params=SOAK_PARAMS))
+                         seed=a.seed + i, rate=a.crash_rate, infra_rate=a.infra_crash_rate, params=SOAK_PARAMS,
+                         infra_nodes=a.infra_nodes))
     rows = run_all(jobs, a.out, a.jobs)
     lost = [r for r in rows if r["status"].startswith("lost")]
     tasks_lost = sum(int(r["tasks_lost"] or 0) for r in rows)
@@ -289,6 +291,8 @@ def main():
     s.add_argument("--crash-rate", type=float, default=0.3, help="expected agent kills per wall second of a run")
     s.add_argument("--infra-crash-rate", type=float, default=0.0,
                    help="expected kills of the relay, clock, planner or environment per wall second of a run (default 0)")
+    s.add_argument("--infra-nodes", type=lambda t: tuple(n for n in t.split(",") if n), default=INFRASTRUCTURE,
+                   help="the nodes --infra-crash-rate kills, comma-separated (default: %s)" % ",".join(INFRASTRUCTURE))
     s.add_argument("--seed", type=int, default=1)
     l_ = sub.add_parser("loss", help="makespan and local-repair share under message loss")
     l_.add_argument("--seeds", type=int, default=5)
@@ -299,6 +303,8 @@ def main():
     a = ap.parse_args()
     if a.what == "soak" and not (a.runs > 0 and a.crash_rate >= 0 and a.infra_crash_rate >= 0):
         ap.error("--runs must be > 0, --crash-rate and --infra-crash-rate >= 0")
+    if a.what == "soak" and (not a.infra_nodes or any(n not in INFRASTRUCTURE for n in a.infra_nodes)):
+        ap.error("--infra-nodes: a comma-separated list of %s, got %r" % (", ".join(INFRASTRUCTURE), ",".join(a.infra_nodes)))
     sys.exit(soak(a) if a.what == "soak" else loss(a))
 
 
