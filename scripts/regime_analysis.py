@@ -16,7 +16,7 @@ What it computes (docs/research.md:
   from each resample), and as a function of mission size (DIR/fig_break_even_size.png);
 - the adaptive approach's goal: in how many (problem, failures, kind, cost) cells its median is
   no worse than the better of planner-only and GLocal, with Wilcoxon rank-sum p-values against
-  each;
+  each, and against the oracle (per run the better of the two: a bound, not a strategy);
 - for the real-time folders: medians per approach and cell, and the re-plan cost it amounted to.
 """
 import csv
@@ -220,11 +220,12 @@ def deterministic_section(rows, bad, out_dir, lines):
     lines += ["", "### Adaptive vs the better of planner-only and GLocal, per cell",
               "", "A cell is achieved when adaptive's median is no worse than min(median planner, median glocal). "
               "p: Wilcoxon rank-sum, two-sided.", "",
-              "| problem | failures | kind | cost | adaptive | planner | glocal | achieved | p vs planner | p vs glocal |",
-              "|---|---|---|---|---|---|---|---|---|---|"]
+              "| problem | failures | kind | cost | adaptive | planner | glocal | oracle | achieved | p vs planner | p vs glocal |",
+              "|---|---|---|---|---|---|---|---|---|---|---|"]
     achieved = total = 0
     misses = []
     worse_sig = better_both = 0  # misses significantly worse than the better one; cells beating both
+    at_oracle = decided = decided_ok = 0  # cells at the oracle; cells where planner and GLocal differ (p < 0.05)
     for i in instances:
         for f in fails:
             for k in kinds:
@@ -234,6 +235,13 @@ def deterministic_section(rows, bad, out_dir, lines):
                         continue
                     med = {a: statistics.median(v[a]) for a in ("adaptive", "planner", "glocal")}
                     ok = med["adaptive"] <= min(med["planner"], med["glocal"])
+                    # The oracle: per run, the better of planner-only and GLocal (same seed).
+                    gp, gg = g[(i, k, c, "planner")], g[(i, k, c, "glocal")]
+                    oracle = statistics.median(min(gp[key], gg[key]) for key in gp if key in gg and key[0] == f)
+                    at_oracle += med["adaptive"] <= oracle
+                    if ranksums(v["planner"], v["glocal"]).pvalue < 0.05:
+                        decided += 1
+                        decided_ok += ok
                     achieved += ok
                     total += 1
                     p_planner = ranksums(v["adaptive"], v["planner"]).pvalue
@@ -244,8 +252,8 @@ def deterministic_section(rows, bad, out_dir, lines):
                         worse_sig += (p_planner if better == "planner" else p_glocal) < 0.05
                     better_both += (med["adaptive"] < min(med["planner"], med["glocal"]) and p_planner < 0.05 and
                                     p_glocal < 0.05)
-                    lines.append("| %d | %d | %s | %d | %.0f | %.0f | %.0f | %s | %.2g | %.2g |" % (
-                        i, f, k, c, med["adaptive"], med["planner"], med["glocal"], "yes" if ok else "**no**",
+                    lines.append("| %d | %d | %s | %d | %.0f | %.0f | %.0f | %.0f | %s | %.2g | %.2g |" % (
+                        i, f, k, c, med["adaptive"], med["planner"], med["glocal"], oracle, "yes" if ok else "**no**",
                         p_planner, p_glocal))
     lines += ["", "**Adaptive achieves %d of %d cells.**" % (achieved, total),
               "Of the %d missed, %d are significantly worse (p < 0.05) than the better of the two; in %d cell(s) "
@@ -255,6 +263,11 @@ def deterministic_section(rows, bad, out_dir, lines):
         lines.append("Missed by %s ticks (median; worst: problem %d, %d failures, %s, cost %d: +%.0f)." % (
             ", ".join("%+.0f" % m[4] for m in sorted(misses, key=lambda m: -m[4])[:12]) +
             (" …" if len(misses) > 12 else ""), worst[0], worst[1], worst[2], worst[3], worst[4]))
+    lines.append("The oracle column: per run, the better of planner-only and GLocal (the same seed), a bound no "
+                 "strategy that chooses at the failure tick can always reach; adaptive's median reaches the oracle's "
+                 "in %d of %d cells. In the %d cells where planner-only and GLocal differ significantly (rank-sum "
+                 "p < 0.05), adaptive is no worse than the better of the two in %d." % (
+                     at_oracle, total, decided, decided_ok))
     lines.append("")
     fig_break_even(diffs, instances, kinds, costs, os.path.join(out_dir, "fig_break_even.png"))
     fig_adaptive(g, instances, kinds, costs, os.path.join(out_dir, "fig_adaptive.png"))

@@ -81,7 +81,8 @@ class RegimeAnalysis(unittest.TestCase):
     adaptive cost 2: 100 110 120 (median 110)   cost 10: 126 126 126 (median 126)
     agents   both:   200 200 200
     planner - glocal: -15 at cost 2, +15 at cost 10 -> break-even 2 + 8 x 15 / 30 = 6.0.
-    Adaptive reaches min(planner, glocal) at cost 2 (110 <= 110) but not at 10 (126 > 125): 1 of 2.
+    Adaptive reaches min(planner, glocal) at cost 2 (110 <= 110) but not at 10 (126 > 125): 1 of 2;
+    the same against the per-run oracle (below).
     Break-even interval: a resample of the three runs has the median run m of both approaches at
     both costs (every series rises with the run), so planner - glocal is -20 + 5 (m - 1) at cost 2
     and 10 + 5 (m - 1) at 10: break-even 7.33, 6.0, 4.67 for m = 1, 2, 3. m = 1 (two or three of
@@ -114,6 +115,12 @@ class RegimeAnalysis(unittest.TestCase):
             self.assertIn("| 1 | 6.0 |", report)
             self.assertIn("| 1 | 50 | 6.0 [4.7, 7.3] |", report)
             self.assertIn("**Adaptive achieves 1 of 2 cells.**", report)
+            # The oracle, per run min(planner, glocal): 100 110 120 at cost 2 (median 110, adaptive 110
+            # reaches it), 120 125 130 at cost 10 (125; adaptive 126 does not). planner vs glocal by
+            # rank sum: a tie at 120 (cost 2) and at 130 (cost 10) leaves |z| = 1.75 < 1.96 in both:
+            # no cell where they differ significantly.
+            self.assertIn("| 1 | 1 | full | 2 | 110 | 110 | 125 | 110 | yes |", report)
+            self.assertIn("reaches the oracle's in 1 of 2 cells. In the 0 cells where", report)
             for name in ("fig_break_even.png", "fig_break_even_size.png", "fig_adaptive.png"):
                 self.assertGreater(os.path.getsize(os.path.join(d, name)), 10000, name)
 

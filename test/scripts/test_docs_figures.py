@@ -285,6 +285,12 @@ class RegimeReport(unittest.TestCase):
         self.assertEqual(quoted("docs/research.md", r"Of the (\d+ it misses, \d+) are\nsignificantly worse"),
                          "%s it misses, %s" % (missed, worse))
         self.assertEqual(quoted("docs/research.md", r"the largest is (\+\d+) ticks"), worst)
+        oracle = re.search(r"reaches the oracle's in (\d+ of \d+) cells\. In the (\d+) cells where planner-only and "
+                           r"GLocal differ significantly \(rank-sum p < 0\.05\), adaptive is no worse than the better of "
+                           r"the two in (\d+)\.", self.report).groups()
+        self.assertEqual(quoted("docs/research.md", r"its median reaches the oracle's in (\d+ of \d+) cells"), oracle[0])
+        self.assertEqual(quoted("docs/research.md", r"in the (\d+) cells\nwhere planner-only and GLocal differ"), oracle[1])
+        self.assertEqual(quoted("docs/research.md", r"it is no worse than the\nbetter of the two in (\d+)\."), oracle[2])
 
     def test_agents_only_against_planner_only_at_the_cheapest_re_plan(self):
         rows = table_rows(self.report, "### Median makespan")
