@@ -31,25 +31,15 @@ import tempfile
 import time
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-LIB = os.path.join(ROOT, "devel", "lib")
-PLAN = os.path.join(LIB, "glocal_planner", "glocal_plan")
-GENERATE = os.path.join(LIB, "glocal_core", "glocal_generate")
-SUMMARY = re.compile(r"makespan ([0-9.]+) s.* wall ([0-9.]+) s")
+sys.path.insert(0, os.path.join(ROOT, "scripts"))
+from benchmark_planner import plan  # noqa: E402  (glocal_plan and its summary line)
+
+GENERATE = os.path.join(ROOT, "devel", "lib", "glocal_core", "glocal_generate")
 TICK_S = 1.0  # a tick of the wall clock: one real second of robot motion
 
 
 def ints(text):
     return [int(v) for v in text.split(",") if v.strip()]
-
-
-def plan_wall(mission, mode):
-    r = subprocess.run([PLAN, mission, "--mode", mode], capture_output=True, text=True)
-    if r.returncode != 0:
-        sys.exit("glocal_plan failed on %s: %s" % (mission, r.stderr.strip()))
-    m = SUMMARY.search(r.stdout)
-    if not m:
-        sys.exit("unexpected glocal_plan output: " + r.stdout)
-    return float(m.group(2)), float(m.group(1))
 
 
 def measure(sizes, agents, seeds, modes, out_dir):
@@ -64,7 +54,7 @@ def measure(sizes, agents, seeds, modes, out_dir):
                     if g.returncode != 0:
                         sys.exit("glocal_generate: " + g.stderr.strip())
                     for mode in modes:
-                        wall, makespan = plan_wall(mission, mode)
+                        makespan, _, wall = plan(mission, "--mode", mode)
                         rows.append(dict(tasks=tasks, agents=a, seed=seed, mode=mode, wall_s=wall, makespan_s=makespan))
                         print("  %5d tasks %4d agents seed %d %-8s %7.3f s" % (tasks, a, seed, mode, wall), flush=True)
     with open(os.path.join(out_dir, "runs.csv"), "w", newline="") as f:
@@ -83,7 +73,6 @@ def load(path):
 def ros_overhead():
     """Seconds the ROS path adds to each re-plan of one problem_3 planner-only run (3 failures):
     environment's lock grant to the planner's publication, less the GA's own time."""
-    sys.path.insert(0, os.path.join(ROOT, "scripts"))
     from launch_util import Launch
     launch_file = os.path.join(ROOT, "launch", "benchmark.launch")
     with tempfile.TemporaryDirectory() as d:

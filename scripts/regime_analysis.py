@@ -93,13 +93,12 @@ def break_even(costs, diffs):
     return None
 
 
-def break_even_number(costs, diffs):
-    """break_even as a number: the first swept cost when GLocal is no worse already there, inf
-    when it never is within the sweep."""
-    b = break_even(costs, diffs)
-    if b is None:
+def cost_value(text):
+    """A break_even result as a number: "<= c" (no worse already at the first swept cost) is c,
+    None (never within the sweep) is inf."""
+    if text is None:
         return math.inf
-    return float(b[3:]) if b.startswith("<= ") else float(b)
+    return float(text[3:]) if text.startswith("<= ") else float(text)
 
 
 def break_even_ci(g, i, k, costs, rng):
@@ -114,7 +113,7 @@ def break_even_ci(g, i, k, costs, rng):
     for _ in range(BOOTSTRAP):
         sample = [keys[rng.randrange(len(keys))] for _ in keys]
         d = {c: statistics.median(p[c][x] for x in sample) - statistics.median(q[c][x] for x in sample) for c in costs}
-        values.append(break_even_number(costs, d))
+        values.append(cost_value(break_even(costs, d)))
     values.sort()
     return values[int(0.025 * BOOTSTRAP)], values[int(0.975 * BOOTSTRAP) - 1]
 
@@ -143,14 +142,6 @@ def break_even_size_section(rows, g, instances, kinds, costs, breaks, out_dir, l
     return cis
 
 
-def cost_number(text, costs):
-    """A break-even cell (break_even's text, or None: never within the sweep) as a number, capped
-    at the largest swept cost for the figure."""
-    if text is None:
-        return costs[-1]
-    return float(text[3:]) if text.startswith("<= ") else float(text)
-
-
 def fig_break_even_size(breaks, cis, tasks, instances, kinds, costs, path):
     fig, ax = plt.subplots(figsize=(5.5, 3.8))
     for k, color in zip(kinds, ("tab:blue", "tab:orange", "tab:green")):
@@ -158,7 +149,7 @@ def fig_break_even_size(breaks, cis, tasks, instances, kinds, costs, path):
         if not shown:
             continue
         xs = [tasks[i] for i in shown]
-        ax.plot(xs, [cost_number(breaks[(i, k)], costs) for i in shown], marker="o", color=color,
+        ax.plot(xs, [min(cost_value(breaks[(i, k)]), costs[-1]) for i in shown], marker="o", color=color,
                 label="%s failures" % k)
         ax.fill_between(xs, [min(cis[(i, k)][0], costs[-1]) for i in shown],
                         [min(cis[(i, k)][1], costs[-1]) for i in shown], color=color, alpha=0.2)

@@ -21,6 +21,7 @@ include_directories(include ${catkin_INCLUDE_DIRS} ${YAML_CPP_INCLUDE_DIRS})
 # ROS-free core.
 add_library(${PROJECT_NAME}
   src/environment_session.cpp
+  src/environment_session_replay.cpp
   src/failure_injector.cpp
   src/liveness_monitor.cpp
   src/lock_table.cpp

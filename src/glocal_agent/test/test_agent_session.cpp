@@ -39,6 +39,25 @@ WorldView worldAt(const glocal::Mission& m, std::uint32_t tick) {
   w.tick = tick;
   return w;
 }
+
+// The notice tests' failure: world state 4 has a1 holding t2 then t1, a1 fails at tick 5, and
+// world state 5 shows it broken.
+WorldView a1Holding(const glocal::Mission& m) {
+  WorldView w = worldAt(m, 4);
+  w.allocated[1] = {2, 1};
+  return w;
+}
+Notice a1FailsAt5() {
+  Notice n;
+  n.tick = 5;
+  n.failed_agent = 1;
+  return n;
+}
+WorldView a1Broken(const glocal::Mission& m) {
+  WorldView w = worldAt(m, 5);
+  w.broken[1] = true;
+  return w;
+}
 }  // namespace
 
 TEST(AgentSession, ATickWaitsForThePlanThenRunsAndReportsItsState) {
@@ -97,18 +116,11 @@ TEST(AgentSession, ANoticeBecomesANegotiationOnceItsWorldStateIsIn) {
   const auto m = mission();
   Recorder port;
   AgentSession s(m, 0, run(), port);
-  WorldView w = worldAt(m, 4);
-  w.allocated[1] = {2, 1};
   s.world(worldAt(m, 3));
-  s.world(w);  // the view a1's pending tasks come from
-  Notice n;
-  n.tick = 5;
-  n.failed_agent = 1;
-  EXPECT_TRUE(s.notice(n));
+  s.world(a1Holding(m));  // the view a1's pending tasks come from
+  EXPECT_TRUE(s.notice(a1FailsAt5()));
   EXPECT_TRUE(port.jobs.empty());  // not before world state 5
-  WorldView w5 = worldAt(m, 5);
-  w5.broken[1] = true;
-  s.world(w5);
+  s.world(a1Broken(m));
   ASSERT_EQ(port.jobs.size(), 1u);
   EXPECT_EQ(port.jobs[0].tick, 5u);
   EXPECT_EQ(port.jobs[0].failed_agent, 1);
@@ -122,17 +134,11 @@ TEST(AgentSession, ANoticeToldAgainIsTakenOnce) {
   const auto m = mission();
   Recorder port;
   AgentSession s(m, 0, run(), port);
-  WorldView w = worldAt(m, 4);
-  w.allocated[1] = {2, 1};
-  s.world(w);
-  Notice n;
-  n.tick = 5;
-  n.failed_agent = 1;
+  s.world(a1Holding(m));
+  const Notice n = a1FailsAt5();
   EXPECT_TRUE(s.notice(n));
   EXPECT_TRUE(s.notice(n));  // acknowledged, nothing more
-  WorldView w5 = worldAt(m, 5);
-  w5.broken[1] = true;
-  s.world(w5);
+  s.world(a1Broken(m));
   EXPECT_TRUE(s.notice(n));
   s.world(worldAt(m, 6));  // no negotiation left behind for the next world state either
   ASSERT_EQ(port.jobs.size(), 1u);
