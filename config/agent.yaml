@@ -66,3 +66,17 @@ expected_replan_ticks: 5
 # the GA's mid-mission re-plans come out about that much worse than the
 # even spread).
 strategy_planner_factor: 1.25
+# Where a task won in a negotiation joins the winner's route. Default: cheapest.
+#   cheapest: where it lengthens the route least (never before a task whose work has begun).
+#   append:   at the end of the route (an ablation of the insertion rule, docs/research.md).
+won_task_insertion: cheapest
+# What a willingness reply's utility 1/d is computed from during a negotiation round. Default:
+# snapshot.
+#   snapshot: the responder's position and route at the failure notice: every reply of the round
+#             comes from the failure tick's world state (approach adaptive predicts the round
+#             from it, and requires this).
+#   live:     the same plus the tasks the responder has won earlier in the round (an ablation,
+#             docs/research.md): the outcome then depends on the order in which the round's
+#             negotiations end, which through ROS varies from run to run (glocal_sim runs them
+#             one after another, in the order of the failed agent's pending tasks).
+reply_state: snapshot

@@ -72,6 +72,7 @@ def save_log(out_dir, result_path, text):
 # a long sweep is not disturbed by a rebuild or an edit of config/).
 SIM = os.environ.get("GLOCAL_SIM") or os.path.join(ROOT, "devel", "lib", "glocal_sim", "glocal_sim")
 SIM_CONFIG = os.environ.get("GLOCAL_SIM_CONFIG", "")
+MISSIONS = os.path.join(ROOT, "config", "missions")  # problem_<instance>.yaml; --missions names another folder
 
 
 def simulate(mission, approach, failures, seed, result_path, params, timeout, replan_ticks="", failure_kind="full"):
@@ -87,8 +88,9 @@ def simulate(mission, approach, failures, seed, result_path, params, timeout, re
     return subprocess.run(cmd, capture_output=True, text=True, timeout=timeout, stdin=subprocess.DEVNULL)
 
 
-def run_one(job, out_dir, timeout, params, backend="ros"):
+def run_one(job, out_dir, timeout, params, backend="ros", missions=MISSIONS):
     instance, failures, approach, run, replan_ticks, failure_kind, seed = job
+    mission = os.path.join(missions, "problem_%d.yaml" % instance)
     name = "p%d_f%d_%s_r%02d" % (instance, failures, approach, run)
     if replan_ticks:
         name += "_rt%s" % replan_ticks
@@ -97,7 +99,7 @@ def run_one(job, out_dir, timeout, params, backend="ros"):
     result_path = os.path.join(out_dir, "results", name + ".yaml")
     if os.path.exists(result_path):
         os.remove(result_path)
-    args = ["mission:=problem_%d" % instance, "approach:=" + approach, "failures:=%d" % failures,
+    args = ["mission:=" + mission, "approach:=" + approach, "failures:=%d" % failures,
             "seed:=%d" % seed, "result:=" + result_path, "failure_kind:=" + failure_kind]
     if replan_ticks:
         args.append("replan_ticks:=%s" % replan_ticks)
@@ -109,7 +111,6 @@ def run_one(job, out_dir, timeout, params, backend="ros"):
     started = time.time()
     try:
         if backend == "sim":
-            mission = os.path.join(ROOT, "config", "missions", "problem_%d.yaml" % instance)
             r = simulate(mission, approach, failures, seed, result_path, params, timeout, replan_ticks, failure_kind)
         else:
             r = roslaunch(os.path.join(ROOT, "launch", "benchmark.launch"), args, timeout)
@@ -167,7 +168,11 @@ def hms(s):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--instances", type=int_list, default=[1, 2, 3], help="problem numbers (default 1,2,3)")
+    ap.add_argument("--instances", type=int_list, default=[1, 2, 3],
+                    help="problem numbers: DIR/problem_<n>.yaml of --missions (default 1,2,3)")
+    ap.add_argument("--missions", default=MISSIONS,
+                    help="folder of the missions, problem_<n>.yaml (default config/missions; "
+                         "benchmarks/missions holds the study's 10 per size)")
     ap.add_argument("--failures", type=int_list, default=[0, 1, 2, 3], help="failure counts (default 0,1,2,3)")
     ap.add_argument("--approaches", default="planner,glocal", help="of planner, glocal, agents, adaptive (default planner,glocal)")
     ap.add_argument("--replan-ticks", default="", help="re-plan costs [ticks] to sweep, e.g. 2,5,10 (default: the config's)")
@@ -201,9 +206,10 @@ def main():
     for x in costs:
         if x and int(x) < 2:
             ap.error("--replan-ticks: %s must be >= 2 (the request tick and the tick the agents stop)" % x)
+    a.missions = os.path.abspath(a.missions)
     for i in a.instances:
-        if not os.path.exists(os.path.join(ROOT, "config", "missions", "problem_%d.yaml" % i)):
-            ap.error("--instances: no config/missions/problem_%d.yaml" % i)
+        if not os.path.exists(os.path.join(a.missions, "problem_%d.yaml" % i)):
+            ap.error("--instances: no problem_%d.yaml in %s" % (i, a.missions))
     if a.runs < 1 or a.jobs < 1:
         ap.error("--runs and --jobs must be >= 1")
     if a.params and not os.path.exists(a.params):
@@ -252,7 +258,7 @@ def main():
             writer.writeheader()
             f.flush()
         with concurrent.futures.ThreadPoolExecutor(max_workers=a.jobs) as pool:
-            futures = [pool.submit(run_one, j, a.out, a.timeout, a.params, a.backend) for j in todo]
+            futures = [pool.submit(run_one, j, a.out, a.timeout, a.params, a.backend, a.missions) for j in todo]
             try:
                 for fut in concurrent.futures.as_completed(futures):
                     row = fut.result()

@@ -3,7 +3,8 @@
 
   scripts/compare_runs.py results/paper_grid/runs.csv /tmp/sim_grid/runs.csv
 
-A run is matched by (instance, failures, approach, run) and counts as identical when its seed,
+A run is matched by (instance, failures, approach, run, re-plan cost, failure kind; an empty cost
+is the config's, and matches only an empty one) and counts as identical when its seed,
 status, makespan, re-plan counts and executions agree (wall time aside). Prints one line per
 differing run and a summary; exit 1 if any run present in both differs.
 """
@@ -16,7 +17,8 @@ FIELDS = ["seed", "status", "makespan_ticks", "replans_planner", "replans_agents
 
 def load(path):
     with open(path) as f:
-        return {(r["instance"], r["failures"], r["approach"], r["run"]): r for r in csv.DictReader(f)}
+        return {(r["instance"], r["failures"], r["approach"], r["run"], r.get("replan_ticks") or "",
+                 r.get("failure_kind") or "full"): r for r in csv.DictReader(f)}
 
 
 def main():
@@ -31,8 +33,9 @@ def main():
         diffs = [(f, ref[k][f], other[k][f]) for f in FIELDS if ref[k][f] != other[k][f]]
         if diffs:
             differ += 1
-            print("differs: problem_%s, %s failures, %s, run %s: %s" % (
-                k[0], k[1], k[2], k[3], ", ".join("%s %s vs %s" % d for d in diffs)))
+            print("differs: problem_%s, %s failures, %s, run %s%s%s: %s" % (
+                k[0], k[1], k[2], k[3], ", re-plan %s ticks" % k[4] if k[4] else "",
+                ", %s failures" % k[5] if k[5] != "full" else "", ", ".join("%s %s vs %s" % d for d in diffs)))
     print("compare_runs: %d runs in both, %d identical, %d differ (%d only in %s, %d only in %s)" % (
         len(common), len(common) - differ, differ, len(set(ref) - set(other)), a.reference,
         len(set(other) - set(ref)), a.other))

@@ -107,6 +107,11 @@ if(CATKIN_ENABLE_TESTING)
   # The paper-grid tools: analysis on a fixed CSV, and the runner end to end on a tiny grid.
   add_test(NAME glocal_analysis COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_analysis.py)
   add_test(NAME glocal_paired_stats COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_paired_stats.py)
+  # The size study's analysis and the calibrations' reports on synthetic runs worked out by hand.
+  add_test(NAME glocal_size_study COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_size_study.py)
+  # benchmarks/missions: regenerated from its generator seeds, it is the committed set.
+  add_test(NAME glocal_mission_set COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_mission_set.py
+           ${CATKIN_DEVEL_PREFIX}/lib)
   add_test(NAME glocal_benchmark_runner COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_runner.py)
   # The timeline figure from a committed result and from the bag of the same run (test/runs/).
   add_test(NAME glocal_plot_run COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_plot_run.py)

@@ -47,6 +47,7 @@ install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_
 
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(${PROJECT_NAME}_test
+    test/test_ablations.cpp
     test/test_agent_core.cpp
     test/test_agent_session.cpp
     test/test_negotiation_log.cpp

@@ -4,6 +4,6 @@ tests:
 edits:
 - file: src/glocal_agent/src/agent_core.cpp
   anchor: |2
-        if (unit.size() == 1) executor_.insertCheapest(unit.front());
+        else if (unit.size() == 1) executor_.insertCheapest(unit.front());
   replacement: |2
-        if (true) continue;
+        else if (true) continue;

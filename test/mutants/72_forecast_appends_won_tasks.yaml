@@ -4,7 +4,6 @@ tests:
 edits:
 - file: src/glocal_agent/src/repair_forecast.cpp
   anchor: |2
-        for (int task : (*won)[a]) route.insertCheapest(task);
+          else route.insertCheapest(task);
   replacement: |2
-        for (int task : (*won)[a]) routes[a].push_back(task);
-        route.setRoute(routes[a]);
+          else route.append({task});

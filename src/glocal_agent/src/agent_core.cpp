@@ -4,13 +4,15 @@
 
 namespace glocal_agent {
 
-AgentCore::AgentCore(const glocal::Mission& mission, int self, double tick_s, ReplanTiming timing, double disposition)
+AgentCore::AgentCore(const glocal::Mission& mission, int self, double tick_s, ReplanTiming timing, double disposition,
+                     NegotiationRules rules)
     : mission_(mission),
       groups_(glocal::missionGroups(mission)),
       self_(self),
       tick_s_(tick_s),
       timing_(timing),
       disposition_(disposition),
+      rules_(rules),
       capabilities_(mission.agents.at(self).capabilities),
       executor_(mission, mission.agents.at(self).position, mission.speedOf(self)) {
   world_.completed.assign(mission.tasks.size(), false);
@@ -79,7 +81,10 @@ AgentCore::TickStatus AgentCore::tick(std::uint32_t t) {
   std::sort(won_.begin(), won_.end());
   for (int task : won_) {
     const std::vector<int> unit = unitOf(task);  // what is left of it, even if its head got done
-    if (unit.size() == 1) executor_.insertCheapest(unit.front());
+    if (rules_.insertion == glocal::WonTaskInsertion::Append)
+      executor_.append(unit);
+    else if (unit.size() == 1)
+      executor_.insertCheapest(unit.front());
     else if (!unit.empty()) executor_.insertInOrder(unit);
   }
   won_.clear();
@@ -121,7 +126,14 @@ Reply AgentCore::replyTo(int task) const {
     if (!glocal::canDo(capabilities_, mission_.tasks[member].capability)) needed = mission_.tasks[member].capability;
   }
   reply.willingness = willingness(capabilities_, needed, disposition_);
-  if (snapshot_active_) {
+  if (snapshot_active_ && rules_.replies == glocal::ReplyState::Live) {
+    // The snapshot plus what this agent has won so far in the round (joining its route next tick).
+    std::vector<glocal::Vec2> allocated = snapshot_allocated_;
+    for (int won : won_) {
+      for (int member : unitOf(won)) allocated.push_back(mission_.tasks[member].position);
+    }
+    reply.utility = utility(snapshot_position_, allocated, t.position);
+  } else if (snapshot_active_) {
     reply.utility = utility(snapshot_position_, snapshot_allocated_, t.position);
   } else {
     std::vector<glocal::Vec2> allocated;

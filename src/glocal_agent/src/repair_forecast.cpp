@@ -50,7 +50,8 @@ std::optional<std::vector<std::vector<int>>> roundWinners(const glocal::Mission&
 }  // namespace
 
 RepairForecast forecastRepair(const glocal::Mission& mission, const WorldView& world, const std::vector<int>& tasks,
-                              int failed_agent, int lost_capability, const std::vector<double>& dispositions) {
+                              int failed_agent, int lost_capability, const std::vector<double>& dispositions,
+                              glocal::WonTaskInsertion insertion) {
   const std::size_t n = mission.agents.size();
   RepairForecast f;
   f.tasks = tasks.size();
@@ -86,13 +87,19 @@ RepairForecast forecastRepair(const glocal::Mission& mission, const WorldView& w
     f.local_s = std::numeric_limits<double>::infinity();
     return f;
   }
-  // Won tasks join the route as AgentCore::tick inserts them: cheapest place, in task order.
+  // Won tasks join the route as AgentCore::tick inserts them: cheapest place (or appended), in
+  // task order.
   for (std::size_t a = 0; a < n; ++a) {
     if (!team.live[a]) continue;
     RouteExecutor route(mission, world.positions[a]);
     route.setRoute(routes[a]);
     std::sort((*won)[a].begin(), (*won)[a].end());
-    for (int task : (*won)[a]) route.insertCheapest(task);
+    for (int task : (*won)[a]) {
+      if (insertion == glocal::WonTaskInsertion::Append)
+        route.append({task});
+      else
+        route.insertCheapest(task);
+    }
     f.local_s = std::max(f.local_s, routeTime_s(mission, world.positions[a],
                                                 std::vector<int>(route.route().begin(), route.route().end())));
   }

@@ -32,9 +32,10 @@ std::unique_ptr<RepairStrategy> makeRepairStrategy(const glocal::RunConfig& c) {
 
 RepairDecision decideRepair(const RepairStrategy* strategy, const glocal::Mission& mission, const WorldView& world,
                             const std::vector<int>& tasks, int failed_agent, int lost_capability,
-                            const std::vector<double>& dispositions) {
+                            const std::vector<double>& dispositions, glocal::WonTaskInsertion insertion) {
   if (!strategy || failed_agent < 0) return RepairDecision::Local;
-  return strategy->decide(forecastRepair(mission, world, tasks, failed_agent, lost_capability, dispositions));
+  return strategy->decide(
+      forecastRepair(mission, world, tasks, failed_agent, lost_capability, dispositions, insertion));
 }
 
 }  // namespace glocal_agent

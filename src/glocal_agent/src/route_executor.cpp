@@ -57,6 +57,14 @@ void RouteExecutor::insertCheapest(int task) {
   route_.insert(route_.begin() + static_cast<long>(cheapestPosition(first, task, route_.size())), task);
 }
 
+void RouteExecutor::append(const std::vector<int>& tasks) {
+  const bool any_present = std::any_of(tasks.begin(), tasks.end(), [&](int task) {
+    return std::find(route_.begin(), route_.end(), task) != route_.end();
+  });
+  if (any_present) return insertInOrder(tasks);
+  route_.insert(route_.end(), tasks.begin(), tasks.end());
+}
+
 void RouteExecutor::insertInOrder(const std::vector<int>& tasks) {
   // Each task goes after the one before it and before the next one already in the route, so the
   // route ends up with all of them in this order.

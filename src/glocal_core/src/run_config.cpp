@@ -38,6 +38,9 @@ constexpr Names<ReplanStrategy> kReplanStrategies = {{"paper", ReplanStrategy::P
                                                      {"task_count", ReplanStrategy::TaskCount},
                                                      {"makespan", ReplanStrategy::Makespan},
                                                      {"latency", ReplanStrategy::Latency}};
+constexpr Names<WonTaskInsertion> kInsertions = {{"cheapest", WonTaskInsertion::Cheapest},
+                                                 {"append", WonTaskInsertion::Append}};
+constexpr Names<ReplyState> kReplyStates = {{"snapshot", ReplyState::Snapshot}, {"live", ReplyState::Live}};
 
 template <typename E>
 E parseOne(const std::string& key, const std::string& text, Names<E> names) {
@@ -70,11 +73,19 @@ FailureKind parseFailureKind(const std::string& key, const std::string& text) {
 ReplanStrategy parseReplanStrategy(const std::string& key, const std::string& text) {
   return parseOne(key, text, kReplanStrategies);
 }
+WonTaskInsertion parseWonTaskInsertion(const std::string& key, const std::string& text) {
+  return parseOne(key, text, kInsertions);
+}
+ReplyState parseReplyState(const std::string& key, const std::string& text) {
+  return parseOne(key, text, kReplyStates);
+}
 const char* name(Approach a) { return nameOf(a, kApproaches); }
 const char* name(ReplanModel m) { return nameOf(m, kReplanModels); }
 const char* name(ReplyPolicy p) { return nameOf(p, kReplyPolicies); }
 const char* name(FailureKind k) { return nameOf(k, kFailureKinds); }
 const char* name(ReplanStrategy s) { return nameOf(s, kReplanStrategies); }
+const char* name(WonTaskInsertion i) { return nameOf(i, kInsertions); }
+const char* name(ReplyState s) { return nameOf(s, kReplyStates); }
 
 void validateSystem(const RunConfig& c) {
   if (!std::isfinite(c.tick_s) || c.tick_s <= 0) bad("tick_s", num(c.tick_s), "must be > 0 seconds");
@@ -122,6 +133,10 @@ void validateAgent(const RunConfig& c, const std::vector<std::string>& agent_nam
     bad("agent/expected_replan_ticks", std::to_string(c.expected_replan_ticks), "must be >= 0 ticks");
   }
   if (!(c.willingness >= -1 && c.willingness <= 1)) bad("agent/willingness", num(c.willingness), "must be in [-1, 1]");
+  if (c.approach == Approach::Adaptive && c.reply_state == ReplyState::Live) {
+    bad("agent/reply_state", name(c.reply_state),
+        "approach adaptive predicts the round from the failure tick's world state: needs snapshot");
+  }
   const std::set<std::string> names(agent_names.begin(), agent_names.end());
   for (const auto& [agent, w] : c.willingness_by_agent) {
     const std::string key = "agent/willingness_by_agent/" + agent;
@@ -280,6 +295,12 @@ class Reader {
   }
   static ReplanStrategy parseEnum(const std::string& key, const std::string& text, ReplanStrategy) {
     return parseReplanStrategy(key, text);
+  }
+  static WonTaskInsertion parseEnum(const std::string& key, const std::string& text, WonTaskInsertion) {
+    return parseWonTaskInsertion(key, text);
+  }
+  static ReplyState parseEnum(const std::string& key, const std::string& text, ReplyState) {
+    return parseReplyState(key, text);
   }
 
   static std::string show(const YAML::Node& v) { return v.IsScalar() ? v.Scalar() : ""; }

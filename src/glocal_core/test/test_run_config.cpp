@@ -124,6 +124,15 @@ TEST(RunConfig, WillingnessAndClockRulesNameKeyAndValue) {
   EXPECT_NE(expectInvalid([&] { validateClock(c); }).find("clock/max_rate_hz"), std::string::npos);
 }
 
+TEST(RunConfig, AdaptiveNeedsRepliesFromTheSnapshot) {
+  RunConfig c;
+  c.reply_state = ReplyState::Live;
+  EXPECT_NO_THROW(validateAgent(c, {"agent_0"}));  // glocal: an ablation
+  c.approach = Approach::Adaptive;
+  EXPECT_NE(expectInvalid([&] { validateAgent(c, {"agent_0"}); }).find("agent/reply_state = 'live'"),
+            std::string::npos);
+}
+
 TEST(RunConfig, OverlayOverridesAndUnknownKeysFail) {
   const std::string dir = std::string(GLOCAL_MISSIONS_DIR) + "/..";
   const std::string overlay = ::testing::TempDir() + "glocal_overlay.yaml";
@@ -143,6 +152,18 @@ TEST(RunConfig, OverlayOverridesAndUnknownKeysFail) {
   std::ofstream(overlay) << "agent: {reply_policy: sometimes}\n";
   EXPECT_EQ(expectInvalid([&] { loadRunConfig(dir, overlay); }),
             overlay + ": agent/reply_policy = 'sometimes': must be all | first | first_seeded");
+  std::ofstream(overlay) << "agent: {won_task_insertion: append, reply_state: live}\n";
+  const RunConfig ablated = loadRunConfig(dir, overlay);
+  EXPECT_EQ(ablated.won_task_insertion, WonTaskInsertion::Append);
+  EXPECT_EQ(ablated.reply_state, ReplyState::Live);
+  EXPECT_EQ(c.won_task_insertion, WonTaskInsertion::Cheapest);  // the defaults
+  EXPECT_EQ(c.reply_state, ReplyState::Snapshot);
+  std::ofstream(overlay) << "agent: {won_task_insertion: middle}\n";
+  EXPECT_EQ(expectInvalid([&] { loadRunConfig(dir, overlay); }),
+            overlay + ": agent/won_task_insertion = 'middle': must be cheapest | append");
+  std::ofstream(overlay) << "agent: {reply_state: stale}\n";
+  EXPECT_EQ(expectInvalid([&] { loadRunConfig(dir, overlay); }),
+            overlay + ": agent/reply_state = 'stale': must be snapshot | live");
   std::ofstream(overlay) << "replan_model: psychic\n";
   EXPECT_EQ(expectInvalid([&] { loadRunConfig(dir, overlay); }),
             overlay + ": replan_model = 'psychic': must be deterministic | realtime");
@@ -183,7 +204,7 @@ TEST(RunConfig, EveryKeyOfEveryDefaultsFileIsRequired) {
       ++checked_keys;
     }
   }
-  // 6 run-wide + 16 agent + 8 environment + 2 clock keys.
-  EXPECT_EQ(checked_keys, 32);
+  // 6 run-wide + 18 agent + 8 environment + 2 clock keys.
+  EXPECT_EQ(checked_keys, 34);
   std::system(("rm -rf " + copy).c_str());
 }

@@ -90,6 +90,14 @@ void readParam(const ros::NodeHandle& nh, const std::string& key, glocal::Replan
   const std::string text = requireString(nh, key);
   checked(nh, [&] { into = glocal::parseReplanStrategy(key, text); });
 }
+void readParam(const ros::NodeHandle& nh, const std::string& key, glocal::WonTaskInsertion& into) {
+  const std::string text = requireString(nh, key);
+  checked(nh, [&] { into = glocal::parseWonTaskInsertion(key, text); });
+}
+void readParam(const ros::NodeHandle& nh, const std::string& key, glocal::ReplyState& into) {
+  const std::string text = requireString(nh, key);
+  checked(nh, [&] { into = glocal::parseReplyState(key, text); });
+}
 
 glocal::RunConfig loadSystemParams(const ros::NodeHandle& nh) {
   glocal::RunConfig c;

@@ -107,6 +107,8 @@ TEST(RequireParams, TablesReadEverySectionKeyByType) {
   nh.setParam("agent/strategy_max_degradation", 0.2);
   nh.setParam("agent/strategy_planner_factor", 1.5);
   nh.setParam("agent/expected_replan_ticks", 12);
+  nh.setParam("agent/won_task_insertion", std::string("append"));
+  nh.setParam("agent/reply_state", std::string("live"));
   glocal::RunConfig c;
   loadAgentParams(nh, c, {"a0", "a1"});
   EXPECT_EQ(c.seeded_reply_delay_s, 0.02);
@@ -116,6 +118,8 @@ TEST(RequireParams, TablesReadEverySectionKeyByType) {
   EXPECT_EQ(c.strategy_max_degradation, 0.2);
   EXPECT_EQ(c.strategy_planner_factor, 1.5);
   EXPECT_EQ(c.expected_replan_ticks, 12);
+  EXPECT_EQ(c.won_task_insertion, glocal::WonTaskInsertion::Append);
+  EXPECT_EQ(c.reply_state, glocal::ReplyState::Live);
   EXPECT_EQ(c.reply_policy, glocal::ReplyPolicy::First);
   EXPECT_EQ(c.reply_timeout_s, 2.0);
   EXPECT_EQ(c.willingness, -0.25);
@@ -129,6 +133,12 @@ TEST(RequireParams, TablesReadEverySectionKeyByType) {
   EXPECT_EQ(errorOf([&] { loadAgentParams(nh, c, {"a0", "a1"}); }),
             "param /run/agent/reply_policy = 'sometimes': must be all | first | first_seeded");
   nh.setParam("agent/reply_policy", std::string("all"));
+  nh.setParam("agent/reply_state", std::string("stale"));
+  EXPECT_EQ(errorOf([&] {
+              loadAgentParams(nh, c, {"a0", "a1"});
+            }),
+            "param /run/agent/reply_state = 'stale': must be snapshot | live");
+  nh.setParam("agent/reply_state", std::string("live"));
   EXPECT_EQ(errorOf([&] { loadAgentParams(nh, c, {"a0"}); }).rfind("param /run/agent/willingness_by_agent/a1", 0), 0u);
   nh.deleteParam("agent/willingness");
   EXPECT_EQ(errorOf([&] { loadAgentParams(nh, c, {"a0", "a1"}); }), "param /run/agent/willingness: required parameter is missing");

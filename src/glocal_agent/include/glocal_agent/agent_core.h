@@ -44,10 +44,19 @@ inline bool tickRunnable(std::uint32_t tick, long long last_world_tick) {
   return static_cast<long long>(tick) <= last_world_tick + 1;
 }
 
+// How a won task joins the route and what replies are computed from (agent/won_task_insertion,
+// agent/reply_state): the defaults are the system's rules, the others its ablations.
+struct NegotiationRules {
+  glocal::WonTaskInsertion insertion = glocal::WonTaskInsertion::Cheapest;
+  glocal::ReplyState replies = glocal::ReplyState::Snapshot;
+  static NegotiationRules of(const glocal::RunConfig& run) { return {run.won_task_insertion, run.reply_state}; }
+};
+
 class AgentCore {
  public:
   // `disposition` is w_i(t), the agent's general willingness in [-1, 1] (0 in the paper).
-  AgentCore(const glocal::Mission& mission, int self, double tick_s, ReplanTiming timing, double disposition = 0.0);
+  AgentCore(const glocal::Mission& mission, int self, double tick_s, ReplanTiming timing, double disposition = 0.0,
+            NegotiationRules rules = {});
 
   void observeWorld(WorldView world);
   void offerPlan(PlanView plan);
@@ -60,7 +69,8 @@ class AgentCore {
 
   // A failure notice: returns the failed agent's pending tasks (its allocation minus those known
   // complete) and freezes the snapshot replies are computed from until the next tick, so every
-  // reply of this negotiation round is independent of the order in which tasks get awarded.
+  // reply of this negotiation round is independent of the order in which tasks get awarded
+  // (with reply_state live, the ablation, replies add the tasks won so far in the round).
   // `tasks`, when given (a real fault: the environment names them), replaces the failed agent's
   // allocation as this agent's world view has it.
   // `lost_capability` >= 0: a partial failure — the failed agent lost that capability and stays in
@@ -101,6 +111,7 @@ class AgentCore {
   double tick_s_;
   ReplanTiming timing_;
   double disposition_;
+  NegotiationRules rules_;
   glocal::CapabilityMask capabilities_;          // the mission's, minus those lost in partial failures
   RouteExecutor executor_;
   AgentStateMachine machine_;

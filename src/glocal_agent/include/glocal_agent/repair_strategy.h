@@ -65,6 +65,7 @@ std::unique_ptr<RepairStrategy> makeRepairStrategy(const glocal::RunConfig& conf
 // strategy or for an allocation round (failed_agent < 0), else the strategy on the forecast.
 RepairDecision decideRepair(const RepairStrategy* strategy, const glocal::Mission& mission, const WorldView& world,
                             const std::vector<int>& tasks, int failed_agent, int lost_capability,
-                            const std::vector<double>& dispositions);
+                            const std::vector<double>& dispositions,
+                            glocal::WonTaskInsertion insertion = glocal::WonTaskInsertion::Cheapest);
 
 }  // namespace glocal_agent

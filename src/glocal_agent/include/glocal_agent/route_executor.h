@@ -23,6 +23,9 @@ class RouteExecutor {
   // least after the one before it and before the next one already in the route, so the route
   // holds them in this order.
   void insertInOrder(const std::vector<int>& tasks);
+  // Append tasks at the end of the route, in this order (the ablation of cheapest insertion);
+  // linked tasks of which one is in the route already go by insertInOrder, to keep their order.
+  void append(const std::vector<int>& tasks);
   // Drop tasks that are known to be complete (by anyone).
   void dropCompleted(const std::vector<bool>& completed);
   void clear();

@@ -29,6 +29,14 @@ enum class ReplyPolicy {
 enum class FailureKind { Full, Partial, Mixed };
 // The adaptive approach's rule "repair locally or call the planner" (glocal_agent/replan_strategy.h).
 enum class ReplanStrategy { Paper, TaskCount, Makespan, Latency };
+// Where a task won in a negotiation joins the winner's route (agent/won_task_insertion): where it
+// lengthens the route least (the default), or at its end (an ablation: docs/research.md).
+enum class WonTaskInsertion { Cheapest, Append };
+// What a reply's utility is computed from during a negotiation round (agent/reply_state): the
+// responder's route as the failure tick's world state shows it (the default: every survivor can
+// predict the round), or that route plus the tasks it has won earlier in the round (an ablation;
+// the outcome then depends on the order in which the round's negotiations end).
+enum class ReplyState { Snapshot, Live };
 
 // Each throws std::invalid_argument "KEY = 'TEXT': must be a | b" (KEY as given).
 Approach parseApproach(const std::string& key, const std::string& text);
@@ -36,11 +44,15 @@ ReplanModel parseReplanModel(const std::string& key, const std::string& text);
 ReplyPolicy parseReplyPolicy(const std::string& key, const std::string& text);
 FailureKind parseFailureKind(const std::string& key, const std::string& text);
 ReplanStrategy parseReplanStrategy(const std::string& key, const std::string& text);
+WonTaskInsertion parseWonTaskInsertion(const std::string& key, const std::string& text);
+ReplyState parseReplyState(const std::string& key, const std::string& text);
 const char* name(Approach approach);
 const char* name(ReplanModel model);
 const char* name(ReplyPolicy policy);
 const char* name(FailureKind kind);
 const char* name(ReplanStrategy strategy);
+const char* name(WonTaskInsertion insertion);
+const char* name(ReplyState state);
 
 struct RunConfig {
   // system.yaml (run namespace)
@@ -68,6 +80,8 @@ struct RunConfig {
   double strategy_max_degradation = 0.1;    // makespan: local repair while <= (1 + this) x current plan's
   int expected_replan_ticks = 5;            // latency, realtime model: a re-plan's expected cost [ticks]
   double strategy_planner_factor = 1.25;    // latency: the planner's result estimated as this x the even spread
+  WonTaskInsertion won_task_insertion = WonTaskInsertion::Cheapest;
+  ReplyState reply_state = ReplyState::Snapshot;
   // environment.yaml (environment/)
   int failures = 0;
   FailureKind failure_kind = FailureKind::Full;  // launch arg `failure_kind`
@@ -118,6 +132,8 @@ void visitAgentParams(RunConfig& c, Visit&& visit) {
   visit("strategy_max_degradation", c.strategy_max_degradation);
   visit("expected_replan_ticks", c.expected_replan_ticks);
   visit("strategy_planner_factor", c.strategy_planner_factor);
+  visit("won_task_insertion", c.won_task_insertion);
+  visit("reply_state", c.reply_state);
 }
 template <typename Visit>
 void visitEnvironmentParams(RunConfig& c, Visit&& visit) {

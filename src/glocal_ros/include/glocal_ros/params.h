@@ -59,6 +59,8 @@ void readParam(const ros::NodeHandle& nh, const std::string& key, glocal::Replan
 void readParam(const ros::NodeHandle& nh, const std::string& key, glocal::ReplyPolicy& into);
 void readParam(const ros::NodeHandle& nh, const std::string& key, glocal::FailureKind& into);
 void readParam(const ros::NodeHandle& nh, const std::string& key, glocal::ReplanStrategy& into);
+void readParam(const ros::NodeHandle& nh, const std::string& key, glocal::WonTaskInsertion& into);
+void readParam(const ros::NodeHandle& nh, const std::string& key, glocal::ReplyState& into);
 
 // Reads every key of a parameter table under `prefix` (e.g. "environment/") of `nh`.
 template <typename Table>

@@ -1,0 +1,1 @@
+../../config/missions/problem_1.yaml

@@ -1,0 +1,337 @@
+mission:
+  name: problem_401
+  v_max: 10.0
+  return_to_start: false
+capabilities: [camera, gripper, sonar, lidar]
+agents:
+  - name: agent_0
+    position: [377.19, 328.93]
+    capabilities: [lidar]
+  - name: agent_1
+    position: [994.39, 316.34]
+    capabilities: [gripper, sonar, lidar]
+  - name: agent_2
+    position: [872.02, 877.19]
+    capabilities: [camera, sonar]
+  - name: agent_3
+    position: [678.04, 929.48]
+    capabilities: [camera, sonar]
+  - name: agent_4
+    position: [97.08, 30.87]
+    capabilities: [camera, gripper, sonar]
+  - name: agent_5
+    position: [473.16, 431.31]
+    capabilities: [lidar]
+  - name: agent_6
+    position: [993.5, 798.73]
+    capabilities: [camera]
+  - name: agent_7
+    position: [3.17, 21.89]
+    capabilities: [camera, gripper]
+  - name: agent_8
+    position: [215.73, 893.05]
+    capabilities: [camera]
+  - name: agent_9
+    position: [435.12, 184.41]
+    capabilities: [gripper, lidar]
+tasks:
+  - {name: task_0, position: [124.6, 91.29], capability: camera, duration: 31.0}
+  - {name: task_1, position: [133.28, 189.92], capability: lidar, duration: 51.0}
+  - {name: task_2, position: [974.29, 194.47], capability: camera, duration: 57.0}
+  - {name: task_3, position: [501.64, 482.21], capability: sonar, duration: 59.0}
+  - {name: task_4, position: [986.92, 586.16], capability: camera, duration: 32.0}
+  - {name: task_5, position: [484.55, 968.49], capability: camera, duration: 24.0}
+  - {name: task_6, position: [958.29, 521.66], capability: lidar, duration: 50.0}
+  - {name: task_7, position: [606.06, 331.78], capability: lidar, duration: 31.0}
+  - {name: task_8, position: [78.87, 929.77], capability: camera, duration: 12.0}
+  - {name: task_9, position: [369.93, 561.81], capability: lidar, duration: 8.0}
+  - {name: task_10, position: [822.24, 574.06], capability: sonar, duration: 9.0}
+  - {name: task_11, position: [876.47, 390.5], capability: sonar, duration: 6.0}
+  - {name: task_12, position: [418.87, 980.15], capability: lidar, duration: 32.0}
+  - {name: task_13, position: [686.34, 848.51], capability: camera, duration: 9.0}
+  - {name: task_14, position: [437.54, 111.9], capability: camera, duration: 14.0}
+  - {name: task_15, position: [161.89, 101.09], capability: sonar, duration: 23.0}
+  - {name: task_16, position: [786.94, 713.65], capability: gripper, duration: 11.0}
+  - {name: task_17, position: [20.27, 579.72], capability: camera, duration: 31.0}
+  - {name: task_18, position: [683.59, 715.82], capability: gripper, duration: 16.0}
+  - {name: task_19, position: [110.37, 822.94], capability: sonar, duration: 29.0}
+  - {name: task_20, position: [138.78, 752.94], capability: lidar, duration: 55.0}
+  - {name: task_21, position: [103.36, 292.42], capability: camera, duration: 28.0}
+  - {name: task_22, position: [289.48, 218.12], capability: lidar, duration: 29.0}
+  - {name: task_23, position: [353.04, 316.14], capability: gripper, duration: 60.0}
+  - {name: task_24, position: [56.57, 158.43], capability: lidar, duration: 12.0}
+  - {name: task_25, position: [975.66, 743.91], capability: lidar, duration: 30.0}
+  - {name: task_26, position: [612.56, 48.95], capability: lidar, duration: 59.0}
+  - {name: task_27, position: [640.65, 305.66], capability: lidar, duration: 5.0}
+  - {name: task_28, position: [832.66, 663.48], capability: sonar, duration: 43.0}
+  - {name: task_29, position: [899.75, 234.46], capability: lidar, duration: 57.0}
+  - {name: task_30, position: [459.28, 334.46], capability: gripper, duration: 5.0}
+  - {name: task_31, position: [543.03, 472.02], capability: lidar, duration: 17.0}
+  - {name: task_32, position: [631.33, 852.22], capability: gripper, duration: 10.0}
+  - {name: task_33, position: [372.45, 859.36], capability: sonar, duration: 27.0}
+  - {name: task_34, position: [614.2, 987.96], capability: lidar, duration: 20.0}
+  - {name: task_35, position: [353.1, 122.8], capability: sonar, duration: 43.0}
+  - {name: task_36, position: [933.96, 817.05], capability: camera, duration: 26.0}
+  - {name: task_37, position: [45.99, 240.46], capability: lidar, duration: 13.0}
+  - {name: task_38, position: [183.93, 577.03], capability: gripper, duration: 20.0}
+  - {name: task_39, position: [639.42, 49.03], capability: gripper, duration: 10.0}
+  - {name: task_40, position: [838.8, 100.59], capability: lidar, duration: 31.0}
+  - {name: task_41, position: [195.99, 642.25], capability: gripper, duration: 30.0}
+  - {name: task_42, position: [429.34, 620.71], capability: sonar, duration: 39.0}
+  - {name: task_43, position: [645.31, 758.3], capability: sonar, duration: 47.0}
+  - {name: task_44, position: [604.15, 456.1], capability: lidar, duration: 7.0}
+  - {name: task_45, position: [172.62, 617.48], capability: camera, duration: 48.0}
+  - {name: task_46, position: [18.6, 146.8], capability: gripper, duration: 18.0}
+  - {name: task_47, position: [197.83, 773.33], capability: gripper, duration: 47.0}
+  - {name: task_48, position: [947.04, 361.58], capability: gripper, duration: 37.0}
+  - {name: task_49, position: [457.44, 268.8], capability: gripper, duration: 42.0}
+  - {name: task_50, position: [984.97, 751.74], capability: lidar, duration: 20.0}
+  - {name: task_51, position: [762.33, 70.31], capability: lidar, duration: 38.0}
+  - {name: task_52, position: [793.38, 836.66], capability: sonar, duration: 10.0}
+  - {name: task_53, position: [154.67, 472.46], capability: sonar, duration: 54.0}
+  - {name: task_54, position: [367.24, 311.29], capability: lidar, duration: 46.0}
+  - {name: task_55, position: [469.31, 211.03], capability: lidar, duration: 41.0}
+  - {name: task_56, position: [179.83, 492.13], capability: camera, duration: 54.0}
+  - {name: task_57, position: [612.59, 633.08], capability: camera, duration: 59.0}
+  - {name: task_58, position: [720.92, 143.57], capability: camera, duration: 30.0}
+  - {name: task_59, position: [671.99, 76.25], capability: sonar, duration: 26.0}
+  - {name: task_60, position: [577.56, 767.95], capability: lidar, duration: 16.0}
+  - {name: task_61, position: [764.16, 729.96], capability: gripper, duration: 35.0}
+  - {name: task_62, position: [550.76, 174.52], capability: sonar, duration: 31.0}
+  - {name: task_63, position: [609.93, 891.53], capability: lidar, duration: 37.0}
+  - {name: task_64, position: [146.56, 163.96], capability: lidar, duration: 17.0}
+  - {name: task_65, position: [415.92, 950.85], capability: sonar, duration: 23.0}
+  - {name: task_66, position: [206.09, 904.09], capability: camera, duration: 27.0}
+  - {name: task_67, position: [695.74, 908.42], capability: lidar, duration: 39.0}
+  - {name: task_68, position: [711.13, 457.29], capability: camera, duration: 8.0}
+  - {name: task_69, position: [652.98, 386.16], capability: gripper, duration: 60.0}
+  - {name: task_70, position: [611.15, 789.07], capability: camera, duration: 18.0}
+  - {name: task_71, position: [517.4, 727.14], capability: camera, duration: 39.0}
+  - {name: task_72, position: [140.71, 397.38], capability: gripper, duration: 34.0}
+  - {name: task_73, position: [765.56, 80.58], capability: gripper, duration: 40.0}
+  - {name: task_74, position: [218.92, 327.14], capability: sonar, duration: 34.0}
+  - {name: task_75, position: [306.51, 54.85], capability: lidar, duration: 43.0}
+  - {name: task_76, position: [95.58, 111.93], capability: sonar, duration: 50.0}
+  - {name: task_77, position: [204.17, 395.7], capability: camera, duration: 11.0}
+  - {name: task_78, position: [552.53, 53.82], capability: camera, duration: 12.0}
+  - {name: task_79, position: [589.69, 342.12], capability: lidar, duration: 35.0}
+  - {name: task_80, position: [916.03, 617.73], capability: camera, duration: 55.0}
+  - {name: task_81, position: [455.77, 958.64], capability: sonar, duration: 15.0}
+  - {name: task_82, position: [580.18, 929.25], capability: gripper, duration: 26.0}
+  - {name: task_83, position: [322.71, 248.9], capability: lidar, duration: 49.0}
+  - {name: task_84, position: [949.32, 882.42], capability: gripper, duration: 54.0}
+  - {name: task_85, position: [238.86, 99.24], capability: sonar, duration: 38.0}
+  - {name: task_86, position: [412.29, 445.11], capability: gripper, duration: 60.0}
+  - {name: task_87, position: [920.58, 469.72], capability: lidar, duration: 57.0}
+  - {name: task_88, position: [765.08, 340.38], capability: gripper, duration: 14.0}
+  - {name: task_89, position: [235.98, 163.45], capability: gripper, duration: 35.0}
+  - {name: task_90, position: [545.58, 195.97], capability: lidar, duration: 20.0}
+  - {name: task_91, position: [392.69, 73.97], capability: lidar, duration: 58.0}
+  - {name: task_92, position: [381.25, 625.21], capability: camera, duration: 44.0}
+  - {name: task_93, position: [341.34, 169.17], capability: gripper, duration: 36.0}
+  - {name: task_94, position: [438.75, 538.03], capability: gripper, duration: 8.0}
+  - {name: task_95, position: [380.08, 342.04], capability: lidar, duration: 40.0}
+  - {name: task_96, position: [788.66, 292.22], capability: sonar, duration: 56.0}
+  - {name: task_97, position: [37.16, 808.6], capability: camera, duration: 40.0}
+  - {name: task_98, position: [240.16, 291.51], capability: camera, duration: 31.0}
+  - {name: task_99, position: [234.91, 346.19], capability: gripper, duration: 22.0}
+  - {name: task_100, position: [185.78, 125.35], capability: lidar, duration: 33.0}
+  - {name: task_101, position: [774.01, 728.5], capability: sonar, duration: 34.0}
+  - {name: task_102, position: [20.43, 275.57], capability: camera, duration: 40.0}
+  - {name: task_103, position: [437.03, 111.8], capability: sonar, duration: 14.0}
+  - {name: task_104, position: [53.52, 419.17], capability: camera, duration: 20.0}
+  - {name: task_105, position: [92.83, 144.48], capability: camera, duration: 55.0}
+  - {name: task_106, position: [185.67, 876.37], capability: sonar, duration: 54.0}
+  - {name: task_107, position: [760.19, 614.33], capability: sonar, duration: 25.0}
+  - {name: task_108, position: [619.68, 442.99], capability: camera, duration: 17.0}
+  - {name: task_109, position: [511.23, 331.5], capability: sonar, duration: 53.0}
+  - {name: task_110, position: [534.93, 675.06], capability: gripper, duration: 7.0}
+  - {name: task_111, position: [709.07, 902.24], capability: gripper, duration: 42.0}
+  - {name: task_112, position: [769.65, 850.89], capability: sonar, duration: 57.0}
+  - {name: task_113, position: [682.91, 642.3], capability: sonar, duration: 20.0}
+  - {name: task_114, position: [54.8, 237.31], capability: camera, duration: 24.0}
+  - {name: task_115, position: [874.33, 908.88], capability: lidar, duration: 37.0}
+  - {name: task_116, position: [415.56, 167.08], capability: gripper, duration: 27.0}
+  - {name: task_117, position: [572.54, 477.8], capability: sonar, duration: 41.0}
+  - {name: task_118, position: [269.91, 909.56], capability: lidar, duration: 52.0}
+  - {name: task_119, position: [535.41, 382.65], capability: sonar, duration: 55.0}
+  - {name: task_120, position: [468.13, 278.99], capability: gripper, duration: 15.0}
+  - {name: task_121, position: [229.8, 600.43], capability: sonar, duration: 12.0}
+  - {name: task_122, position: [459.8, 638.98], capability: camera, duration: 51.0}
+  - {name: task_123, position: [366.99, 380.15], capability: lidar, duration: 60.0}
+  - {name: task_124, position: [759.52, 710.2], capability: camera, duration: 54.0}
+  - {name: task_125, position: [516.18, 413.36], capability: sonar, duration: 9.0}
+  - {name: task_126, position: [21.4, 716.12], capability: lidar, duration: 47.0}
+  - {name: task_127, position: [645.44, 247.73], capability: lidar, duration: 47.0}
+  - {name: task_128, position: [327.85, 440.02], capability: camera, duration: 57.0}
+  - {name: task_129, position: [323.18, 708.63], capability: camera, duration: 56.0}
+  - {name: task_130, position: [343.98, 432.59], capability: sonar, duration: 33.0}
+  - {name: task_131, position: [564.84, 394.47], capability: sonar, duration: 21.0}
+  - {name: task_132, position: [945.33, 199.43], capability: sonar, duration: 17.0}
+  - {name: task_133, position: [22.19, 880.48], capability: gripper, duration: 10.0}
+  - {name: task_134, position: [871.35, 834.18], capability: sonar, duration: 29.0}
+  - {name: task_135, position: [362.69, 126.73], capability: sonar, duration: 33.0}
+  - {name: task_136, position: [347.28, 288.96], capability: gripper, duration: 10.0}
+  - {name: task_137, position: [45.19, 152.41], capability: camera, duration: 11.0}
+  - {name: task_138, position: [557.31, 456.45], capability: lidar, duration: 16.0}
+  - {name: task_139, position: [646.31, 256.53], capability: lidar, duration: 20.0}
+  - {name: task_140, position: [6.44, 330.07], capability: gripper, duration: 54.0}
+  - {name: task_141, position: [657.33, 676.12], capability: gripper, duration: 32.0}
+  - {name: task_142, position: [346.16, 265.9], capability: camera, duration: 6.0}
+  - {name: task_143, position: [83.34, 402.43], capability: gripper, duration: 57.0}
+  - {name: task_144, position: [738.25, 198.82], capability: gripper, duration: 10.0}
+  - {name: task_145, position: [275.68, 193.28], capability: gripper, duration: 52.0}
+  - {name: task_146, position: [83.24, 742.93], capability: lidar, duration: 55.0}
+  - {name: task_147, position: [20.54, 910.7], capability: camera, duration: 36.0}
+  - {name: task_148, position: [176.22, 55.97], capability: gripper, duration: 24.0}
+  - {name: task_149, position: [29.48, 468.0], capability: camera, duration: 19.0}
+  - {name: task_150, position: [154.73, 261.36], capability: camera, duration: 38.0}
+  - {name: task_151, position: [183.2, 150.28], capability: sonar, duration: 17.0}
+  - {name: task_152, position: [582.1, 496.35], capability: lidar, duration: 58.0}
+  - {name: task_153, position: [298.02, 947.07], capability: camera, duration: 42.0}
+  - {name: task_154, position: [815.48, 296.45], capability: sonar, duration: 35.0}
+  - {name: task_155, position: [870.39, 774.46], capability: camera, duration: 5.0}
+  - {name: task_156, position: [489.92, 460.71], capability: camera, duration: 47.0}
+  - {name: task_157, position: [318.56, 949.35], capability: sonar, duration: 32.0}
+  - {name: task_158, position: [980.75, 989.9], capability: lidar, duration: 34.0}
+  - {name: task_159, position: [251.89, 489.29], capability: camera, duration: 35.0}
+  - {name: task_160, position: [485.37, 879.44], capability: lidar, duration: 48.0}
+  - {name: task_161, position: [920.22, 98.8], capability: lidar, duration: 12.0}
+  - {name: task_162, position: [809.81, 742.7], capability: sonar, duration: 59.0}
+  - {name: task_163, position: [344.59, 150.12], capability: sonar, duration: 30.0}
+  - {name: task_164, position: [829.03, 488.26], capability: gripper, duration: 44.0}
+  - {name: task_165, position: [354.63, 944.7], capability: camera, duration: 52.0}
+  - {name: task_166, position: [384.61, 74.18], capability: gripper, duration: 35.0}
+  - {name: task_167, position: [189.52, 796.98], capability: camera, duration: 55.0}
+  - {name: task_168, position: [845.24, 918.66], capability: camera, duration: 17.0}
+  - {name: task_169, position: [33.75, 266.89], capability: camera, duration: 12.0}
+  - {name: task_170, position: [619.76, 287.28], capability: camera, duration: 27.0}
+  - {name: task_171, position: [109.76, 941.79], capability: camera, duration: 55.0}
+  - {name: task_172, position: [453.5, 607.34], capability: lidar, duration: 43.0}
+  - {name: task_173, position: [41.3, 331.75], capability: lidar, duration: 20.0}
+  - {name: task_174, position: [630.29, 883.96], capability: camera, duration: 20.0}
+  - {name: task_175, position: [44.39, 269.01], capability: sonar, duration: 13.0}
+  - {name: task_176, position: [85.65, 899.74], capability: camera, duration: 12.0}
+  - {name: task_177, position: [340.95, 398.44], capability: sonar, duration: 48.0}
+  - {name: task_178, position: [188.98, 51.78], capability: gripper, duration: 35.0}
+  - {name: task_179, position: [385.04, 934.5], capability: camera, duration: 26.0}
+  - {name: task_180, position: [536.72, 36.85], capability: lidar, duration: 28.0}
+  - {name: task_181, position: [856.32, 811.59], capability: camera, duration: 56.0}
+  - {name: task_182, position: [977.74, 529.49], capability: gripper, duration: 6.0}
+  - {name: task_183, position: [992.07, 45.61], capability: lidar, duration: 35.0}
+  - {name: task_184, position: [883.04, 789.88], capability: sonar, duration: 58.0}
+  - {name: task_185, position: [784.6, 719.47], capability: camera, duration: 29.0}
+  - {name: task_186, position: [517.52, 891.42], capability: camera, duration: 29.0}
+  - {name: task_187, position: [525.06, 962.03], capability: lidar, duration: 38.0}
+  - {name: task_188, position: [688.76, 298.87], capability: camera, duration: 20.0}
+  - {name: task_189, position: [621.55, 943.81], capability: camera, duration: 32.0}
+  - {name: task_190, position: [360.2, 348.62], capability: sonar, duration: 30.0}
+  - {name: task_191, position: [222.77, 226.73], capability: camera, duration: 21.0}
+  - {name: task_192, position: [662.22, 665.74], capability: camera, duration: 19.0}
+  - {name: task_193, position: [655.18, 348.26], capability: gripper, duration: 28.0}
+  - {name: task_194, position: [377.78, 485.76], capability: sonar, duration: 9.0}
+  - {name: task_195, position: [962.77, 362.16], capability: lidar, duration: 55.0}
+  - {name: task_196, position: [648.43, 450.28], capability: lidar, duration: 29.0}
+  - {name: task_197, position: [617.14, 328.7], capability: gripper, duration: 39.0}
+  - {name: task_198, position: [694.45, 897.84], capability: sonar, duration: 51.0}
+  - {name: task_199, position: [432.27, 670.56], capability: gripper, duration: 57.0}
+  - {name: task_200, position: [608.19, 27.19], capability: sonar, duration: 39.0}
+  - {name: task_201, position: [423.58, 662.82], capability: camera, duration: 10.0}
+  - {name: task_202, position: [506.94, 760.43], capability: gripper, duration: 44.0}
+  - {name: task_203, position: [146.36, 467.12], capability: camera, duration: 35.0}
+  - {name: task_204, position: [233.16, 615.89], capability: camera, duration: 50.0}
+  - {name: task_205, position: [992.62, 780.8], capability: gripper, duration: 8.0}
+  - {name: task_206, position: [211.3, 678.17], capability: lidar, duration: 29.0}
+  - {name: task_207, position: [702.58, 867.54], capability: gripper, duration: 31.0}
+  - {name: task_208, position: [986.94, 584.25], capability: camera, duration: 27.0}
+  - {name: task_209, position: [215.59, 51.39], capability: camera, duration: 30.0}
+  - {name: task_210, position: [918.82, 997.9], capability: gripper, duration: 39.0}
+  - {name: task_211, position: [520.75, 444.71], capability: lidar, duration: 10.0}
+  - {name: task_212, position: [937.65, 913.88], capability: camera, duration: 36.0}
+  - {name: task_213, position: [589.21, 831.5], capability: camera, duration: 15.0}
+  - {name: task_214, position: [929.98, 513.32], capability: camera, duration: 14.0}
+  - {name: task_215, position: [429.86, 834.0], capability: gripper, duration: 48.0}
+  - {name: task_216, position: [485.49, 984.13], capability: sonar, duration: 23.0}
+  - {name: task_217, position: [972.75, 893.14], capability: sonar, duration: 57.0}
+  - {name: task_218, position: [186.6, 129.52], capability: gripper, duration: 53.0}
+  - {name: task_219, position: [818.79, 372.79], capability: gripper, duration: 51.0}
+  - {name: task_220, position: [617.46, 336.53], capability: camera, duration: 59.0}
+  - {name: task_221, position: [144.01, 981.22], capability: gripper, duration: 23.0}
+  - {name: task_222, position: [473.9, 308.91], capability: sonar, duration: 42.0}
+  - {name: task_223, position: [653.97, 790.51], capability: gripper, duration: 59.0}
+  - {name: task_224, position: [182.46, 788.05], capability: sonar, duration: 11.0}
+  - {name: task_225, position: [888.6, 72.31], capability: sonar, duration: 40.0}
+  - {name: task_226, position: [266.54, 716.47], capability: sonar, duration: 47.0}
+  - {name: task_227, position: [835.25, 636.35], capability: lidar, duration: 18.0}
+  - {name: task_228, position: [779.66, 595.54], capability: gripper, duration: 16.0}
+  - {name: task_229, position: [203.25, 160.91], capability: sonar, duration: 9.0}
+  - {name: task_230, position: [91.17, 960.15], capability: lidar, duration: 6.0}
+  - {name: task_231, position: [807.63, 333.05], capability: lidar, duration: 18.0}
+  - {name: task_232, position: [462.12, 688.73], capability: lidar, duration: 21.0}
+  - {name: task_233, position: [966.09, 916.68], capability: camera, duration: 30.0}
+  - {name: task_234, position: [690.68, 737.43], capability: camera, duration: 42.0}
+  - {name: task_235, position: [204.44, 496.62], capability: camera, duration: 26.0}
+  - {name: task_236, position: [503.91, 17.45], capability: gripper, duration: 31.0}
+  - {name: task_237, position: [202.37, 296.73], capability: gripper, duration: 26.0}
+  - {name: task_238, position: [930.03, 105.22], capability: lidar, duration: 20.0}
+  - {name: task_239, position: [622.06, 242.8], capability: lidar, duration: 39.0}
+  - {name: task_240, position: [698.43, 758.56], capability: gripper, duration: 26.0}
+  - {name: task_241, position: [298.15, 697.24], capability: gripper, duration: 57.0}
+  - {name: task_242, position: [744.29, 833.51], capability: camera, duration: 21.0}
+  - {name: task_243, position: [877.83, 764.63], capability: lidar, duration: 35.0}
+  - {name: task_244, position: [972.66, 829.75], capability: camera, duration: 54.0}
+  - {name: task_245, position: [968.55, 75.68], capability: gripper, duration: 59.0}
+  - {name: task_246, position: [783.35, 864.08], capability: lidar, duration: 58.0}
+  - {name: task_247, position: [725.19, 809.6], capability: camera, duration: 18.0}
+  - {name: task_248, position: [908.6, 647.76], capability: sonar, duration: 53.0}
+  - {name: task_249, position: [176.81, 684.3], capability: lidar, duration: 15.0}
+  - {name: task_250, position: [157.88, 988.44], capability: sonar, duration: 22.0}
+  - {name: task_251, position: [780.46, 927.41], capability: gripper, duration: 13.0}
+  - {name: task_252, position: [795.1, 587.24], capability: sonar, duration: 29.0}
+  - {name: task_253, position: [575.05, 130.33], capability: lidar, duration: 19.0}
+  - {name: task_254, position: [436.33, 651.71], capability: lidar, duration: 37.0}
+  - {name: task_255, position: [649.05, 137.91], capability: gripper, duration: 20.0}
+  - {name: task_256, position: [53.95, 84.13], capability: gripper, duration: 36.0}
+  - {name: task_257, position: [359.27, 43.05], capability: lidar, duration: 45.0}
+  - {name: task_258, position: [513.31, 714.26], capability: gripper, duration: 52.0}
+  - {name: task_259, position: [433.7, 599.22], capability: lidar, duration: 26.0}
+  - {name: task_260, position: [108.63, 284.22], capability: sonar, duration: 9.0}
+  - {name: task_261, position: [902.59, 632.72], capability: lidar, duration: 43.0}
+  - {name: task_262, position: [764.11, 84.28], capability: gripper, duration: 16.0}
+  - {name: task_263, position: [584.89, 148.88], capability: sonar, duration: 41.0}
+  - {name: task_264, position: [269.39, 719.45], capability: sonar, duration: 9.0}
+  - {name: task_265, position: [506.35, 585.69], capability: lidar, duration: 30.0}
+  - {name: task_266, position: [17.82, 688.78], capability: gripper, duration: 49.0}
+  - {name: task_267, position: [431.62, 700.54], capability: camera, duration: 48.0}
+  - {name: task_268, position: [14.65, 768.91], capability: sonar, duration: 57.0}
+  - {name: task_269, position: [415.95, 717.78], capability: gripper, duration: 47.0}
+  - {name: task_270, position: [68.74, 244.62], capability: gripper, duration: 10.0}
+  - {name: task_271, position: [401.09, 748.28], capability: lidar, duration: 50.0}
+  - {name: task_272, position: [767.81, 636.82], capability: camera, duration: 47.0}
+  - {name: task_273, position: [979.85, 595.09], capability: lidar, duration: 43.0}
+  - {name: task_274, position: [25.85, 281.78], capability: camera, duration: 43.0}
+  - {name: task_275, position: [704.21, 376.34], capability: gripper, duration: 22.0}
+  - {name: task_276, position: [939.61, 836.52], capability: lidar, duration: 55.0}
+  - {name: task_277, position: [993.27, 281.73], capability: lidar, duration: 44.0}
+  - {name: task_278, position: [754.48, 561.71], capability: sonar, duration: 60.0}
+  - {name: task_279, position: [503.29, 837.24], capability: gripper, duration: 52.0}
+  - {name: task_280, position: [496.44, 110.36], capability: sonar, duration: 40.0}
+  - {name: task_281, position: [740.22, 874.18], capability: sonar, duration: 40.0}
+  - {name: task_282, position: [621.5, 793.34], capability: lidar, duration: 11.0}
+  - {name: task_283, position: [966.19, 489.94], capability: camera, duration: 42.0}
+  - {name: task_284, position: [253.88, 911.45], capability: sonar, duration: 18.0}
+  - {name: task_285, position: [777.26, 165.36], capability: camera, duration: 53.0}
+  - {name: task_286, position: [498.18, 200.3], capability: lidar, duration: 43.0}
+  - {name: task_287, position: [757.16, 495.92], capability: sonar, duration: 40.0}
+  - {name: task_288, position: [624.37, 859.2], capability: gripper, duration: 47.0}
+  - {name: task_289, position: [95.73, 526.12], capability: camera, duration: 19.0}
+  - {name: task_290, position: [622.63, 864.86], capability: camera, duration: 5.0}
+  - {name: task_291, position: [531.69, 772.77], capability: lidar, duration: 55.0}
+  - {name: task_292, position: [806.81, 976.75], capability: gripper, duration: 21.0}
+  - {name: task_293, position: [4.68, 760.74], capability: lidar, duration: 40.0}
+  - {name: task_294, position: [916.41, 742.33], capability: lidar, duration: 47.0}
+  - {name: task_295, position: [62.49, 736.11], capability: sonar, duration: 46.0}
+  - {name: task_296, position: [752.01, 858.2], capability: lidar, duration: 47.0}
+  - {name: task_297, position: [512.54, 554.6], capability: sonar, duration: 27.0}
+  - {name: task_298, position: [141.73, 55.73], capability: camera, duration: 14.0}
+  - {name: task_299, position: [921.33, 987.79], capability: sonar, duration: 49.0}

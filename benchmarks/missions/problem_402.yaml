@@ -1,0 +1,337 @@
+mission:
+  name: problem_402
+  v_max: 10.0
+  return_to_start: false
+capabilities: [camera, gripper, sonar, lidar]
+agents:
+  - name: agent_0
+    position: [88.44, 652.28]
+    capabilities: [lidar]
+  - name: agent_1
+    position: [165.66, 904.07]
+    capabilities: [sonar]
+  - name: agent_2
+    position: [672.39, 60.18]
+    capabilities: [camera, lidar]
+  - name: agent_3
+    position: [150.32, 620.79]
+    capabilities: [camera, gripper, sonar, lidar]
+  - name: agent_4
+    position: [501.74, 82.91]
+    capabilities: [camera, sonar]
+  - name: agent_5
+    position: [942.48, 956.11]
+    capabilities: [camera, gripper, lidar]
+  - name: agent_6
+    position: [799.82, 556.04]
+    capabilities: [gripper, sonar]
+  - name: agent_7
+    position: [385.37, 718.04]
+    capabilities: [lidar]
+  - name: agent_8
+    position: [774.84, 941.95]
+    capabilities: [gripper]
+  - name: agent_9
+    position: [297.76, 567.84]
+    capabilities: [camera, lidar]
+tasks:
+  - {name: task_0, position: [540.63, 416.15], capability: sonar, duration: 46.0}
+  - {name: task_1, position: [36.24, 39.62], capability: lidar, duration: 32.0}
+  - {name: task_2, position: [736.97, 106.28], capability: lidar, duration: 13.0}
+  - {name: task_3, position: [289.77, 641.55], capability: gripper, duration: 15.0}
+  - {name: task_4, position: [504.41, 28.59], capability: lidar, duration: 24.0}
+  - {name: task_5, position: [37.54, 286.95], capability: sonar, duration: 24.0}
+  - {name: task_6, position: [344.46, 383.81], capability: lidar, duration: 8.0}
+  - {name: task_7, position: [214.75, 523.91], capability: camera, duration: 20.0}
+  - {name: task_8, position: [292.13, 480.41], capability: sonar, duration: 30.0}
+  - {name: task_9, position: [642.99, 157.01], capability: camera, duration: 40.0}
+  - {name: task_10, position: [409.84, 176.49], capability: lidar, duration: 37.0}
+  - {name: task_11, position: [922.38, 245.56], capability: gripper, duration: 51.0}
+  - {name: task_12, position: [741.4, 872.19], capability: gripper, duration: 27.0}
+  - {name: task_13, position: [348.81, 454.72], capability: camera, duration: 30.0}
+  - {name: task_14, position: [764.22, 44.66], capability: camera, duration: 53.0}
+  - {name: task_15, position: [633.59, 168.66], capability: camera, duration: 51.0}
+  - {name: task_16, position: [195.5, 182.8], capability: sonar, duration: 40.0}
+  - {name: task_17, position: [173.23, 246.04], capability: camera, duration: 41.0}
+  - {name: task_18, position: [567.48, 16.7], capability: camera, duration: 48.0}
+  - {name: task_19, position: [920.56, 326.5], capability: lidar, duration: 13.0}
+  - {name: task_20, position: [43.99, 454.0], capability: sonar, duration: 42.0}
+  - {name: task_21, position: [932.12, 32.41], capability: sonar, duration: 46.0}
+  - {name: task_22, position: [934.52, 889.07], capability: gripper, duration: 54.0}
+  - {name: task_23, position: [688.33, 605.0], capability: camera, duration: 23.0}
+  - {name: task_24, position: [254.11, 88.25], capability: gripper, duration: 39.0}
+  - {name: task_25, position: [119.0, 218.03], capability: gripper, duration: 30.0}
+  - {name: task_26, position: [448.62, 970.92], capability: lidar, duration: 58.0}
+  - {name: task_27, position: [12.06, 145.2], capability: lidar, duration: 9.0}
+  - {name: task_28, position: [379.65, 841.46], capability: sonar, duration: 39.0}
+  - {name: task_29, position: [186.22, 285.3], capability: sonar, duration: 44.0}
+  - {name: task_30, position: [872.75, 944.93], capability: sonar, duration: 15.0}
+  - {name: task_31, position: [489.54, 736.97], capability: lidar, duration: 31.0}
+  - {name: task_32, position: [160.63, 118.39], capability: camera, duration: 45.0}
+  - {name: task_33, position: [607.34, 976.63], capability: gripper, duration: 39.0}
+  - {name: task_34, position: [895.39, 560.22], capability: lidar, duration: 45.0}
+  - {name: task_35, position: [696.16, 604.14], capability: gripper, duration: 8.0}
+  - {name: task_36, position: [450.44, 361.43], capability: gripper, duration: 27.0}
+  - {name: task_37, position: [518.21, 980.27], capability: camera, duration: 32.0}
+  - {name: task_38, position: [650.28, 285.27], capability: gripper, duration: 7.0}
+  - {name: task_39, position: [742.5, 195.59], capability: lidar, duration: 58.0}
+  - {name: task_40, position: [967.49, 945.3], capability: camera, duration: 30.0}
+  - {name: task_41, position: [601.19, 714.86], capability: lidar, duration: 19.0}
+  - {name: task_42, position: [101.21, 486.26], capability: gripper, duration: 50.0}
+  - {name: task_43, position: [536.67, 371.2], capability: gripper, duration: 53.0}
+  - {name: task_44, position: [956.54, 129.05], capability: sonar, duration: 21.0}
+  - {name: task_45, position: [392.78, 276.68], capability: camera, duration: 46.0}
+  - {name: task_46, position: [56.38, 473.74], capability: lidar, duration: 31.0}
+  - {name: task_47, position: [141.8, 16.38], capability: camera, duration: 11.0}
+  - {name: task_48, position: [272.05, 45.7], capability: camera, duration: 14.0}
+  - {name: task_49, position: [564.48, 194.72], capability: sonar, duration: 58.0}
+  - {name: task_50, position: [758.05, 393.19], capability: camera, duration: 48.0}
+  - {name: task_51, position: [923.67, 573.46], capability: gripper, duration: 37.0}
+  - {name: task_52, position: [198.71, 6.76], capability: sonar, duration: 55.0}
+  - {name: task_53, position: [585.18, 465.97], capability: sonar, duration: 54.0}
+  - {name: task_54, position: [835.9, 812.2], capability: gripper, duration: 22.0}
+  - {name: task_55, position: [821.2, 753.52], capability: sonar, duration: 28.0}
+  - {name: task_56, position: [251.79, 436.12], capability: sonar, duration: 35.0}
+  - {name: task_57, position: [760.39, 28.92], capability: gripper, duration: 8.0}
+  - {name: task_58, position: [436.64, 721.59], capability: lidar, duration: 11.0}
+  - {name: task_59, position: [27.49, 53.8], capability: lidar, duration: 37.0}
+  - {name: task_60, position: [655.53, 432.01], capability: gripper, duration: 19.0}
+  - {name: task_61, position: [852.46, 151.76], capability: camera, duration: 26.0}
+  - {name: task_62, position: [903.33, 126.48], capability: lidar, duration: 29.0}
+  - {name: task_63, position: [643.37, 107.23], capability: lidar, duration: 56.0}
+  - {name: task_64, position: [373.89, 530.16], capability: gripper, duration: 41.0}
+  - {name: task_65, position: [448.59, 776.8], capability: gripper, duration: 52.0}
+  - {name: task_66, position: [95.36, 993.15], capability: lidar, duration: 44.0}
+  - {name: task_67, position: [654.6, 626.58], capability: camera, duration: 31.0}
+  - {name: task_68, position: [69.63, 810.64], capability: camera, duration: 49.0}
+  - {name: task_69, position: [548.22, 282.03], capability: lidar, duration: 32.0}
+  - {name: task_70, position: [488.16, 497.05], capability: sonar, duration: 57.0}
+  - {name: task_71, position: [146.28, 871.18], capability: sonar, duration: 24.0}
+  - {name: task_72, position: [703.1, 623.21], capability: gripper, duration: 19.0}
+  - {name: task_73, position: [370.17, 949.86], capability: camera, duration: 21.0}
+  - {name: task_74, position: [401.79, 903.76], capability: camera, duration: 40.0}
+  - {name: task_75, position: [759.25, 981.92], capability: lidar, duration: 56.0}
+  - {name: task_76, position: [848.34, 236.05], capability: camera, duration: 55.0}
+  - {name: task_77, position: [577.78, 959.05], capability: lidar, duration: 37.0}
+  - {name: task_78, position: [671.27, 204.03], capability: sonar, duration: 29.0}
+  - {name: task_79, position: [555.8, 871.25], capability: lidar, duration: 24.0}
+  - {name: task_80, position: [333.21, 653.47], capability: camera, duration: 18.0}
+  - {name: task_81, position: [611.82, 850.59], capability: camera, duration: 24.0}
+  - {name: task_82, position: [438.11, 372.55], capability: camera, duration: 48.0}
+  - {name: task_83, position: [998.87, 576.65], capability: gripper, duration: 45.0}
+  - {name: task_84, position: [94.32, 998.19], capability: camera, duration: 24.0}
+  - {name: task_85, position: [884.42, 78.6], capability: camera, duration: 39.0}
+  - {name: task_86, position: [209.59, 88.65], capability: camera, duration: 9.0}
+  - {name: task_87, position: [350.42, 618.13], capability: sonar, duration: 31.0}
+  - {name: task_88, position: [327.63, 63.69], capability: lidar, duration: 12.0}
+  - {name: task_89, position: [12.7, 500.64], capability: camera, duration: 10.0}
+  - {name: task_90, position: [348.64, 707.54], capability: sonar, duration: 38.0}
+  - {name: task_91, position: [524.23, 492.93], capability: gripper, duration: 28.0}
+  - {name: task_92, position: [1.98, 765.24], capability: lidar, duration: 22.0}
+  - {name: task_93, position: [433.35, 82.1], capability: sonar, duration: 13.0}
+  - {name: task_94, position: [863.51, 102.81], capability: lidar, duration: 42.0}
+  - {name: task_95, position: [706.89, 89.34], capability: sonar, duration: 23.0}
+  - {name: task_96, position: [9.0, 704.97], capability: sonar, duration: 19.0}
+  - {name: task_97, position: [835.12, 973.38], capability: camera, duration: 44.0}
+  - {name: task_98, position: [137.96, 804.51], capability: gripper, duration: 54.0}
+  - {name: task_99, position: [467.08, 988.11], capability: camera, duration: 13.0}
+  - {name: task_100, position: [259.63, 856.71], capability: camera, duration: 31.0}
+  - {name: task_101, position: [37.01, 134.13], capability: gripper, duration: 47.0}
+  - {name: task_102, position: [322.76, 45.26], capability: gripper, duration: 25.0}
+  - {name: task_103, position: [680.49, 579.34], capability: camera, duration: 57.0}
+  - {name: task_104, position: [378.29, 938.67], capability: sonar, duration: 15.0}
+  - {name: task_105, position: [285.14, 569.82], capability: lidar, duration: 15.0}
+  - {name: task_106, position: [520.49, 359.66], capability: gripper, duration: 41.0}
+  - {name: task_107, position: [504.26, 782.36], capability: camera, duration: 27.0}
+  - {name: task_108, position: [981.1, 151.2], capability: gripper, duration: 28.0}
+  - {name: task_109, position: [144.7, 44.89], capability: lidar, duration: 54.0}
+  - {name: task_110, position: [507.91, 767.86], capability: lidar, duration: 29.0}
+  - {name: task_111, position: [331.67, 308.42], capability: gripper, duration: 19.0}
+  - {name: task_112, position: [748.19, 38.71], capability: sonar, duration: 40.0}
+  - {name: task_113, position: [936.29, 599.85], capability: lidar, duration: 55.0}
+  - {name: task_114, position: [38.33, 250.12], capability: sonar, duration: 59.0}
+  - {name: task_115, position: [43.6, 624.55], capability: gripper, duration: 9.0}
+  - {name: task_116, position: [827.77, 656.05], capability: camera, duration: 23.0}
+  - {name: task_117, position: [148.75, 597.92], capability: gripper, duration: 58.0}
+  - {name: task_118, position: [901.78, 107.52], capability: lidar, duration: 41.0}
+  - {name: task_119, position: [423.64, 154.34], capability: gripper, duration: 9.0}
+  - {name: task_120, position: [22.18, 614.19], capability: sonar, duration: 59.0}
+  - {name: task_121, position: [402.13, 979.22], capability: camera, duration: 23.0}
+  - {name: task_122, position: [845.5, 870.88], capability: camera, duration: 12.0}
+  - {name: task_123, position: [761.3, 923.99], capability: sonar, duration: 14.0}
+  - {name: task_124, position: [820.67, 141.98], capability: gripper, duration: 34.0}
+  - {name: task_125, position: [766.16, 865.18], capability: sonar, duration: 12.0}
+  - {name: task_126, position: [695.69, 552.0], capability: camera, duration: 12.0}
+  - {name: task_127, position: [614.2, 644.99], capability: gripper, duration: 33.0}
+  - {name: task_128, position: [78.38, 747.78], capability: lidar, duration: 58.0}
+  - {name: task_129, position: [150.01, 521.71], capability: camera, duration: 10.0}
+  - {name: task_130, position: [5.81, 798.57], capability: sonar, duration: 34.0}
+  - {name: task_131, position: [632.11, 505.06], capability: sonar, duration: 52.0}
+  - {name: task_132, position: [545.74, 189.49], capability: lidar, duration: 16.0}
+  - {name: task_133, position: [373.94, 848.25], capability: lidar, duration: 14.0}
+  - {name: task_134, position: [241.46, 498.26], capability: sonar, duration: 31.0}
+  - {name: task_135, position: [660.9, 412.73], capability: lidar, duration: 31.0}
+  - {name: task_136, position: [130.32, 655.12], capability: camera, duration: 32.0}
+  - {name: task_137, position: [849.29, 721.42], capability: gripper, duration: 53.0}
+  - {name: task_138, position: [860.32, 727.03], capability: lidar, duration: 32.0}
+  - {name: task_139, position: [739.74, 549.61], capability: lidar, duration: 14.0}
+  - {name: task_140, position: [352.09, 97.51], capability: lidar, duration: 21.0}
+  - {name: task_141, position: [307.48, 915.28], capability: camera, duration: 10.0}
+  - {name: task_142, position: [726.75, 413.29], capability: sonar, duration: 13.0}
+  - {name: task_143, position: [768.88, 896.75], capability: camera, duration: 32.0}
+  - {name: task_144, position: [836.62, 91.65], capability: lidar, duration: 15.0}
+  - {name: task_145, position: [355.33, 771.16], capability: sonar, duration: 54.0}
+  - {name: task_146, position: [971.9, 114.11], capability: gripper, duration: 58.0}
+  - {name: task_147, position: [19.48, 832.68], capability: sonar, duration: 19.0}
+  - {name: task_148, position: [677.74, 491.66], capability: lidar, duration: 10.0}
+  - {name: task_149, position: [640.78, 800.33], capability: camera, duration: 14.0}
+  - {name: task_150, position: [173.83, 233.97], capability: camera, duration: 6.0}
+  - {name: task_151, position: [938.36, 869.01], capability: camera, duration: 54.0}
+  - {name: task_152, position: [237.74, 430.5], capability: camera, duration: 49.0}
+  - {name: task_153, position: [542.77, 391.82], capability: camera, duration: 59.0}
+  - {name: task_154, position: [362.29, 84.4], capability: gripper, duration: 48.0}
+  - {name: task_155, position: [659.7, 437.98], capability: camera, duration: 56.0}
+  - {name: task_156, position: [391.47, 268.83], capability: camera, duration: 35.0}
+  - {name: task_157, position: [4.96, 226.0], capability: sonar, duration: 34.0}
+  - {name: task_158, position: [437.02, 272.43], capability: camera, duration: 10.0}
+  - {name: task_159, position: [969.86, 369.24], capability: gripper, duration: 40.0}
+  - {name: task_160, position: [889.78, 856.72], capability: lidar, duration: 40.0}
+  - {name: task_161, position: [195.87, 596.44], capability: camera, duration: 18.0}
+  - {name: task_162, position: [221.13, 749.46], capability: camera, duration: 41.0}
+  - {name: task_163, position: [973.8, 512.16], capability: gripper, duration: 25.0}
+  - {name: task_164, position: [38.31, 986.77], capability: lidar, duration: 52.0}
+  - {name: task_165, position: [861.22, 646.45], capability: camera, duration: 7.0}
+  - {name: task_166, position: [423.02, 243.17], capability: sonar, duration: 41.0}
+  - {name: task_167, position: [203.86, 69.22], capability: sonar, duration: 17.0}
+  - {name: task_168, position: [230.23, 87.35], capability: sonar, duration: 27.0}
+  - {name: task_169, position: [764.67, 877.03], capability: gripper, duration: 24.0}
+  - {name: task_170, position: [961.79, 890.72], capability: gripper, duration: 53.0}
+  - {name: task_171, position: [41.38, 667.82], capability: camera, duration: 43.0}
+  - {name: task_172, position: [576.23, 436.55], capability: gripper, duration: 47.0}
+  - {name: task_173, position: [632.51, 902.49], capability: lidar, duration: 56.0}
+  - {name: task_174, position: [750.37, 432.54], capability: sonar, duration: 35.0}
+  - {name: task_175, position: [810.44, 210.5], capability: sonar, duration: 31.0}
+  - {name: task_176, position: [662.0, 101.7], capability: gripper, duration: 29.0}
+  - {name: task_177, position: [925.71, 962.67], capability: lidar, duration: 59.0}
+  - {name: task_178, position: [462.41, 158.35], capability: camera, duration: 28.0}
+  - {name: task_179, position: [712.86, 604.85], capability: lidar, duration: 15.0}
+  - {name: task_180, position: [79.03, 467.32], capability: sonar, duration: 39.0}
+  - {name: task_181, position: [619.47, 696.95], capability: lidar, duration: 26.0}
+  - {name: task_182, position: [545.54, 778.05], capability: lidar, duration: 9.0}
+  - {name: task_183, position: [239.13, 918.32], capability: lidar, duration: 26.0}
+  - {name: task_184, position: [123.39, 47.43], capability: sonar, duration: 37.0}
+  - {name: task_185, position: [869.91, 686.96], capability: sonar, duration: 46.0}
+  - {name: task_186, position: [137.54, 645.94], capability: lidar, duration: 55.0}
+  - {name: task_187, position: [911.12, 729.89], capability: camera, duration: 13.0}
+  - {name: task_188, position: [869.3, 27.99], capability: lidar, duration: 23.0}
+  - {name: task_189, position: [146.49, 52.06], capability: sonar, duration: 30.0}
+  - {name: task_190, position: [827.25, 926.23], capability: camera, duration: 59.0}
+  - {name: task_191, position: [618.56, 909.73], capability: camera, duration: 54.0}
+  - {name: task_192, position: [476.39, 452.77], capability: camera, duration: 39.0}
+  - {name: task_193, position: [119.65, 294.03], capability: gripper, duration: 40.0}
+  - {name: task_194, position: [987.23, 462.37], capability: sonar, duration: 46.0}
+  - {name: task_195, position: [671.06, 650.22], capability: camera, duration: 41.0}
+  - {name: task_196, position: [237.34, 691.64], capability: lidar, duration: 5.0}
+  - {name: task_197, position: [409.78, 169.79], capability: camera, duration: 12.0}
+  - {name: task_198, position: [455.8, 441.56], capability: camera, duration: 24.0}
+  - {name: task_199, position: [752.16, 206.64], capability: gripper, duration: 12.0}
+  - {name: task_200, position: [627.24, 381.53], capability: gripper, duration: 36.0}
+  - {name: task_201, position: [926.26, 826.0], capability: camera, duration: 48.0}
+  - {name: task_202, position: [529.56, 936.71], capability: camera, duration: 7.0}
+  - {name: task_203, position: [63.22, 375.31], capability: gripper, duration: 13.0}
+  - {name: task_204, position: [870.28, 913.67], capability: camera, duration: 9.0}
+  - {name: task_205, position: [648.88, 503.15], capability: lidar, duration: 17.0}
+  - {name: task_206, position: [973.84, 962.51], capability: gripper, duration: 40.0}
+  - {name: task_207, position: [290.26, 955.56], capability: camera, duration: 13.0}
+  - {name: task_208, position: [420.42, 817.52], capability: gripper, duration: 54.0}
+  - {name: task_209, position: [758.52, 232.74], capability: lidar, duration: 15.0}
+  - {name: task_210, position: [107.46, 961.62], capability: lidar, duration: 53.0}
+  - {name: task_211, position: [320.05, 991.54], capability: camera, duration: 41.0}
+  - {name: task_212, position: [359.47, 894.91], capability: camera, duration: 55.0}
+  - {name: task_213, position: [820.15, 878.93], capability: camera, duration: 52.0}
+  - {name: task_214, position: [241.59, 205.91], capability: gripper, duration: 48.0}
+  - {name: task_215, position: [469.28, 639.37], capability: sonar, duration: 15.0}
+  - {name: task_216, position: [807.1, 272.32], capability: camera, duration: 24.0}
+  - {name: task_217, position: [580.57, 829.28], capability: sonar, duration: 8.0}
+  - {name: task_218, position: [707.96, 711.62], capability: gripper, duration: 7.0}
+  - {name: task_219, position: [175.05, 785.01], capability: sonar, duration: 39.0}
+  - {name: task_220, position: [918.63, 749.51], capability: sonar, duration: 12.0}
+  - {name: task_221, position: [172.63, 650.43], capability: lidar, duration: 46.0}
+  - {name: task_222, position: [227.21, 758.04], capability: lidar, duration: 44.0}
+  - {name: task_223, position: [902.9, 404.69], capability: gripper, duration: 16.0}
+  - {name: task_224, position: [504.43, 542.03], capability: lidar, duration: 36.0}
+  - {name: task_225, position: [482.95, 849.76], capability: camera, duration: 35.0}
+  - {name: task_226, position: [971.51, 672.93], capability: sonar, duration: 36.0}
+  - {name: task_227, position: [609.7, 600.21], capability: sonar, duration: 52.0}
+  - {name: task_228, position: [74.68, 887.1], capability: camera, duration: 42.0}
+  - {name: task_229, position: [571.93, 545.4], capability: camera, duration: 32.0}
+  - {name: task_230, position: [701.08, 894.59], capability: lidar, duration: 5.0}
+  - {name: task_231, position: [965.68, 469.72], capability: camera, duration: 20.0}
+  - {name: task_232, position: [698.73, 91.72], capability: sonar, duration: 18.0}
+  - {name: task_233, position: [530.7, 930.51], capability: sonar, duration: 6.0}
+  - {name: task_234, position: [945.77, 205.2], capability: gripper, duration: 34.0}
+  - {name: task_235, position: [221.34, 532.44], capability: camera, duration: 29.0}
+  - {name: task_236, position: [466.13, 918.08], capability: gripper, duration: 35.0}
+  - {name: task_237, position: [346.21, 663.84], capability: gripper, duration: 49.0}
+  - {name: task_238, position: [499.25, 900.93], capability: gripper, duration: 6.0}
+  - {name: task_239, position: [833.21, 875.47], capability: sonar, duration: 58.0}
+  - {name: task_240, position: [254.76, 703.87], capability: sonar, duration: 58.0}
+  - {name: task_241, position: [32.61, 200.9], capability: camera, duration: 18.0}
+  - {name: task_242, position: [292.6, 570.66], capability: camera, duration: 55.0}
+  - {name: task_243, position: [107.1, 883.08], capability: gripper, duration: 58.0}
+  - {name: task_244, position: [439.57, 699.99], capability: gripper, duration: 36.0}
+  - {name: task_245, position: [537.11, 994.78], capability: lidar, duration: 35.0}
+  - {name: task_246, position: [167.63, 238.83], capability: sonar, duration: 48.0}
+  - {name: task_247, position: [541.1, 592.13], capability: camera, duration: 42.0}
+  - {name: task_248, position: [745.2, 90.33], capability: lidar, duration: 32.0}
+  - {name: task_249, position: [5.43, 947.77], capability: sonar, duration: 19.0}
+  - {name: task_250, position: [769.51, 200.65], capability: sonar, duration: 17.0}
+  - {name: task_251, position: [660.29, 468.89], capability: camera, duration: 24.0}
+  - {name: task_252, position: [433.7, 137.4], capability: gripper, duration: 7.0}
+  - {name: task_253, position: [542.64, 775.91], capability: gripper, duration: 43.0}
+  - {name: task_254, position: [450.72, 560.8], capability: sonar, duration: 7.0}
+  - {name: task_255, position: [233.86, 95.23], capability: gripper, duration: 14.0}
+  - {name: task_256, position: [615.02, 660.61], capability: lidar, duration: 34.0}
+  - {name: task_257, position: [738.98, 802.87], capability: sonar, duration: 41.0}
+  - {name: task_258, position: [233.23, 189.06], capability: gripper, duration: 30.0}
+  - {name: task_259, position: [989.77, 194.38], capability: sonar, duration: 26.0}
+  - {name: task_260, position: [344.28, 231.63], capability: lidar, duration: 25.0}
+  - {name: task_261, position: [248.89, 105.77], capability: sonar, duration: 9.0}
+  - {name: task_262, position: [874.87, 562.84], capability: camera, duration: 45.0}
+  - {name: task_263, position: [460.72, 45.59], capability: camera, duration: 12.0}
+  - {name: task_264, position: [390.13, 0.14], capability: lidar, duration: 5.0}
+  - {name: task_265, position: [635.49, 652.09], capability: gripper, duration: 32.0}
+  - {name: task_266, position: [915.47, 178.39], capability: sonar, duration: 53.0}
+  - {name: task_267, position: [56.33, 960.02], capability: camera, duration: 22.0}
+  - {name: task_268, position: [240.93, 852.13], capability: camera, duration: 12.0}
+  - {name: task_269, position: [516.42, 718.01], capability: lidar, duration: 17.0}
+  - {name: task_270, position: [8.13, 914.45], capability: lidar, duration: 13.0}
+  - {name: task_271, position: [49.35, 265.59], capability: gripper, duration: 48.0}
+  - {name: task_272, position: [606.0, 695.14], capability: sonar, duration: 45.0}
+  - {name: task_273, position: [501.26, 938.07], capability: lidar, duration: 21.0}
+  - {name: task_274, position: [946.76, 884.77], capability: gripper, duration: 53.0}
+  - {name: task_275, position: [132.21, 381.17], capability: gripper, duration: 33.0}
+  - {name: task_276, position: [407.69, 555.29], capability: gripper, duration: 21.0}
+  - {name: task_277, position: [325.25, 212.42], capability: gripper, duration: 34.0}
+  - {name: task_278, position: [499.68, 859.0], capability: camera, duration: 53.0}
+  - {name: task_279, position: [329.36, 344.29], capability: sonar, duration: 32.0}
+  - {name: task_280, position: [953.06, 240.62], capability: gripper, duration: 15.0}
+  - {name: task_281, position: [171.58, 183.41], capability: lidar, duration: 28.0}
+  - {name: task_282, position: [327.58, 58.26], capability: sonar, duration: 38.0}
+  - {name: task_283, position: [211.76, 471.92], capability: sonar, duration: 28.0}
+  - {name: task_284, position: [635.15, 93.5], capability: sonar, duration: 30.0}
+  - {name: task_285, position: [147.69, 257.75], capability: camera, duration: 46.0}
+  - {name: task_286, position: [848.99, 132.09], capability: lidar, duration: 16.0}
+  - {name: task_287, position: [222.83, 230.27], capability: camera, duration: 38.0}
+  - {name: task_288, position: [620.9, 830.54], capability: camera, duration: 11.0}
+  - {name: task_289, position: [870.81, 298.73], capability: sonar, duration: 43.0}
+  - {name: task_290, position: [401.07, 306.91], capability: camera, duration: 28.0}
+  - {name: task_291, position: [645.98, 915.27], capability: lidar, duration: 18.0}
+  - {name: task_292, position: [285.06, 984.84], capability: gripper, duration: 54.0}
+  - {name: task_293, position: [699.38, 651.21], capability: lidar, duration: 12.0}
+  - {name: task_294, position: [684.47, 455.98], capability: sonar, duration: 46.0}
+  - {name: task_295, position: [681.05, 684.04], capability: gripper, duration: 23.0}
+  - {name: task_296, position: [281.44, 56.44], capability: gripper, duration: 23.0}
+  - {name: task_297, position: [415.39, 265.58], capability: camera, duration: 47.0}
+  - {name: task_298, position: [155.57, 56.55], capability: sonar, duration: 48.0}
+  - {name: task_299, position: [127.06, 161.75], capability: lidar, duration: 34.0}

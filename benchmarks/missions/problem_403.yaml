@@ -1,0 +1,337 @@
+mission:
+  name: problem_403
+  v_max: 10.0
+  return_to_start: false
+capabilities: [camera, gripper, sonar, lidar]
+agents:
+  - name: agent_0
+    position: [154.4, 600.88]
+    capabilities: [camera, sonar, lidar]
+  - name: agent_1
+    position: [301.94, 297.02]
+    capabilities: [camera]
+  - name: agent_2
+    position: [825.07, 146.67]
+    capabilities: [camera, gripper, sonar, lidar]
+  - name: agent_3
+    position: [264.56, 318.05]
+    capabilities: [gripper, sonar, lidar]
+  - name: agent_4
+    position: [798.59, 918.37]
+    capabilities: [camera, gripper, sonar]
+  - name: agent_5
+    position: [447.75, 162.54]
+    capabilities: [camera, gripper]
+  - name: agent_6
+    position: [403.29, 511.32]
+    capabilities: [gripper, lidar]
+  - name: agent_7
+    position: [199.21, 791.15]
+    capabilities: [sonar]
+  - name: agent_8
+    position: [832.7, 817.81]
+    capabilities: [gripper, sonar, lidar]
+  - name: agent_9
+    position: [204.74, 320.32]
+    capabilities: [camera, gripper, sonar, lidar]
+tasks:
+  - {name: task_0, position: [359.69, 631.77], capability: sonar, duration: 47.0}
+  - {name: task_1, position: [243.56, 215.3], capability: lidar, duration: 10.0}
+  - {name: task_2, position: [613.01, 94.65], capability: camera, duration: 24.0}
+  - {name: task_3, position: [25.38, 474.14], capability: lidar, duration: 21.0}
+  - {name: task_4, position: [817.75, 390.05], capability: gripper, duration: 34.0}
+  - {name: task_5, position: [851.05, 836.25], capability: gripper, duration: 55.0}
+  - {name: task_6, position: [158.79, 67.2], capability: sonar, duration: 16.0}
+  - {name: task_7, position: [976.93, 475.91], capability: sonar, duration: 14.0}
+  - {name: task_8, position: [773.06, 326.36], capability: sonar, duration: 26.0}
+  - {name: task_9, position: [772.79, 513.33], capability: lidar, duration: 26.0}
+  - {name: task_10, position: [486.52, 259.65], capability: lidar, duration: 29.0}
+  - {name: task_11, position: [27.02, 113.42], capability: sonar, duration: 40.0}
+  - {name: task_12, position: [942.45, 679.63], capability: sonar, duration: 60.0}
+  - {name: task_13, position: [486.59, 643.11], capability: camera, duration: 57.0}
+  - {name: task_14, position: [402.51, 567.37], capability: lidar, duration: 19.0}
+  - {name: task_15, position: [108.29, 737.59], capability: lidar, duration: 39.0}
+  - {name: task_16, position: [310.92, 121.49], capability: sonar, duration: 40.0}
+  - {name: task_17, position: [110.83, 742.17], capability: sonar, duration: 60.0}
+  - {name: task_18, position: [906.13, 398.96], capability: camera, duration: 40.0}
+  - {name: task_19, position: [860.62, 562.97], capability: camera, duration: 37.0}
+  - {name: task_20, position: [736.14, 820.3], capability: sonar, duration: 22.0}
+  - {name: task_21, position: [266.99, 164.66], capability: lidar, duration: 57.0}
+  - {name: task_22, position: [113.77, 232.93], capability: gripper, duration: 33.0}
+  - {name: task_23, position: [22.16, 213.84], capability: gripper, duration: 57.0}
+  - {name: task_24, position: [945.68, 538.02], capability: gripper, duration: 51.0}
+  - {name: task_25, position: [632.35, 177.89], capability: lidar, duration: 29.0}
+  - {name: task_26, position: [21.31, 885.59], capability: gripper, duration: 40.0}
+  - {name: task_27, position: [168.29, 601.49], capability: lidar, duration: 45.0}
+  - {name: task_28, position: [693.36, 744.14], capability: camera, duration: 59.0}
+  - {name: task_29, position: [962.15, 124.18], capability: camera, duration: 48.0}
+  - {name: task_30, position: [770.14, 439.9], capability: lidar, duration: 27.0}
+  - {name: task_31, position: [805.57, 470.69], capability: sonar, duration: 29.0}
+  - {name: task_32, position: [899.78, 84.89], capability: camera, duration: 49.0}
+  - {name: task_33, position: [983.29, 180.5], capability: lidar, duration: 8.0}
+  - {name: task_34, position: [596.99, 416.46], capability: lidar, duration: 53.0}
+  - {name: task_35, position: [243.79, 173.81], capability: camera, duration: 37.0}
+  - {name: task_36, position: [344.64, 482.21], capability: gripper, duration: 21.0}
+  - {name: task_37, position: [190.62, 253.45], capability: camera, duration: 34.0}
+  - {name: task_38, position: [950.54, 301.21], capability: camera, duration: 33.0}
+  - {name: task_39, position: [416.22, 571.95], capability: gripper, duration: 42.0}
+  - {name: task_40, position: [71.82, 206.1], capability: gripper, duration: 53.0}
+  - {name: task_41, position: [207.51, 445.59], capability: camera, duration: 42.0}
+  - {name: task_42, position: [340.99, 599.41], capability: lidar, duration: 22.0}
+  - {name: task_43, position: [571.29, 993.38], capability: sonar, duration: 58.0}
+  - {name: task_44, position: [36.05, 456.59], capability: lidar, duration: 14.0}
+  - {name: task_45, position: [972.83, 790.62], capability: sonar, duration: 15.0}
+  - {name: task_46, position: [483.88, 865.21], capability: lidar, duration: 42.0}
+  - {name: task_47, position: [741.0, 776.9], capability: camera, duration: 10.0}
+  - {name: task_48, position: [762.55, 996.68], capability: lidar, duration: 22.0}
+  - {name: task_49, position: [520.35, 255.47], capability: lidar, duration: 32.0}
+  - {name: task_50, position: [141.93, 432.22], capability: camera, duration: 27.0}
+  - {name: task_51, position: [347.18, 819.84], capability: sonar, duration: 28.0}
+  - {name: task_52, position: [212.14, 639.19], capability: camera, duration: 32.0}
+  - {name: task_53, position: [891.43, 256.18], capability: camera, duration: 28.0}
+  - {name: task_54, position: [583.26, 326.18], capability: camera, duration: 22.0}
+  - {name: task_55, position: [78.05, 174.58], capability: gripper, duration: 53.0}
+  - {name: task_56, position: [54.16, 653.14], capability: camera, duration: 55.0}
+  - {name: task_57, position: [97.87, 262.6], capability: camera, duration: 52.0}
+  - {name: task_58, position: [74.84, 359.91], capability: camera, duration: 7.0}
+  - {name: task_59, position: [180.25, 757.31], capability: camera, duration: 33.0}
+  - {name: task_60, position: [773.84, 94.12], capability: lidar, duration: 7.0}
+  - {name: task_61, position: [866.0, 369.89], capability: gripper, duration: 41.0}
+  - {name: task_62, position: [892.31, 172.29], capability: camera, duration: 49.0}
+  - {name: task_63, position: [906.13, 603.37], capability: gripper, duration: 27.0}
+  - {name: task_64, position: [879.56, 101.44], capability: gripper, duration: 17.0}
+  - {name: task_65, position: [344.28, 377.75], capability: camera, duration: 6.0}
+  - {name: task_66, position: [834.64, 430.81], capability: camera, duration: 19.0}
+  - {name: task_67, position: [476.4, 634.4], capability: sonar, duration: 10.0}
+  - {name: task_68, position: [432.41, 67.27], capability: sonar, duration: 31.0}
+  - {name: task_69, position: [258.57, 747.42], capability: camera, duration: 23.0}
+  - {name: task_70, position: [574.46, 267.97], capability: lidar, duration: 47.0}
+  - {name: task_71, position: [875.11, 451.15], capability: camera, duration: 41.0}
+  - {name: task_72, position: [652.84, 347.41], capability: camera, duration: 47.0}
+  - {name: task_73, position: [589.93, 971.55], capability: gripper, duration: 14.0}
+  - {name: task_74, position: [409.72, 38.47], capability: sonar, duration: 8.0}
+  - {name: task_75, position: [986.51, 414.97], capability: gripper, duration: 41.0}
+  - {name: task_76, position: [887.86, 434.17], capability: gripper, duration: 13.0}
+  - {name: task_77, position: [188.82, 20.94], capability: sonar, duration: 39.0}
+  - {name: task_78, position: [656.16, 108.74], capability: lidar, duration: 57.0}
+  - {name: task_79, position: [392.92, 173.06], capability: lidar, duration: 39.0}
+  - {name: task_80, position: [165.02, 31.31], capability: lidar, duration: 30.0}
+  - {name: task_81, position: [411.27, 612.22], capability: camera, duration: 16.0}
+  - {name: task_82, position: [128.37, 995.68], capability: sonar, duration: 9.0}
+  - {name: task_83, position: [362.67, 841.69], capability: sonar, duration: 27.0}
+  - {name: task_84, position: [841.22, 359.63], capability: gripper, duration: 16.0}
+  - {name: task_85, position: [291.38, 191.49], capability: sonar, duration: 22.0}
+  - {name: task_86, position: [263.04, 323.97], capability: sonar, duration: 60.0}
+  - {name: task_87, position: [835.13, 576.82], capability: sonar, duration: 39.0}
+  - {name: task_88, position: [248.94, 995.03], capability: gripper, duration: 12.0}
+  - {name: task_89, position: [400.93, 966.47], capability: sonar, duration: 18.0}
+  - {name: task_90, position: [51.22, 646.33], capability: sonar, duration: 36.0}
+  - {name: task_91, position: [641.69, 862.25], capability: gripper, duration: 48.0}
+  - {name: task_92, position: [759.27, 563.31], capability: sonar, duration: 31.0}
+  - {name: task_93, position: [948.83, 733.77], capability: sonar, duration: 25.0}
+  - {name: task_94, position: [679.8, 252.32], capability: camera, duration: 24.0}
+  - {name: task_95, position: [830.04, 728.95], capability: lidar, duration: 51.0}
+  - {name: task_96, position: [212.89, 831.63], capability: gripper, duration: 29.0}
+  - {name: task_97, position: [25.52, 823.28], capability: lidar, duration: 25.0}
+  - {name: task_98, position: [664.03, 925.0], capability: lidar, duration: 41.0}
+  - {name: task_99, position: [38.83, 42.42], capability: lidar, duration: 51.0}
+  - {name: task_100, position: [963.02, 571.12], capability: camera, duration: 23.0}
+  - {name: task_101, position: [506.36, 18.91], capability: gripper, duration: 56.0}
+  - {name: task_102, position: [290.46, 852.78], capability: camera, duration: 42.0}
+  - {name: task_103, position: [339.39, 782.43], capability: sonar, duration: 53.0}
+  - {name: task_104, position: [540.7, 307.67], capability: camera, duration: 21.0}
+  - {name: task_105, position: [738.26, 290.65], capability: camera, duration: 24.0}
+  - {name: task_106, position: [399.74, 307.9], capability: lidar, duration: 45.0}
+  - {name: task_107, position: [172.37, 196.47], capability: gripper, duration: 17.0}
+  - {name: task_108, position: [211.05, 370.79], capability: sonar, duration: 56.0}
+  - {name: task_109, position: [230.91, 326.05], capability: gripper, duration: 40.0}
+  - {name: task_110, position: [758.76, 982.57], capability: lidar, duration: 30.0}
+  - {name: task_111, position: [152.75, 297.45], capability: lidar, duration: 51.0}
+  - {name: task_112, position: [411.59, 32.13], capability: sonar, duration: 59.0}
+  - {name: task_113, position: [833.52, 114.89], capability: camera, duration: 20.0}
+  - {name: task_114, position: [471.34, 57.32], capability: gripper, duration: 17.0}
+  - {name: task_115, position: [775.31, 795.54], capability: sonar, duration: 55.0}
+  - {name: task_116, position: [814.82, 435.17], capability: camera, duration: 40.0}
+  - {name: task_117, position: [701.43, 718.25], capability: gripper, duration: 28.0}
+  - {name: task_118, position: [751.29, 361.43], capability: sonar, duration: 26.0}
+  - {name: task_119, position: [720.94, 781.64], capability: sonar, duration: 57.0}
+  - {name: task_120, position: [358.14, 547.68], capability: lidar, duration: 21.0}
+  - {name: task_121, position: [986.09, 33.29], capability: sonar, duration: 20.0}
+  - {name: task_122, position: [957.32, 830.32], capability: lidar, duration: 29.0}
+  - {name: task_123, position: [654.41, 375.64], capability: camera, duration: 33.0}
+  - {name: task_124, position: [184.62, 532.73], capability: lidar, duration: 25.0}
+  - {name: task_125, position: [581.88, 20.71], capability: sonar, duration: 27.0}
+  - {name: task_126, position: [449.3, 685.06], capability: camera, duration: 12.0}
+  - {name: task_127, position: [505.0, 621.71], capability: lidar, duration: 46.0}
+  - {name: task_128, position: [756.76, 703.57], capability: lidar, duration: 25.0}
+  - {name: task_129, position: [840.8, 919.13], capability: gripper, duration: 14.0}
+  - {name: task_130, position: [877.41, 208.34], capability: camera, duration: 51.0}
+  - {name: task_131, position: [448.67, 668.14], capability: lidar, duration: 34.0}
+  - {name: task_132, position: [110.08, 741.45], capability: gripper, duration: 10.0}
+  - {name: task_133, position: [959.88, 920.0], capability: gripper, duration: 34.0}
+  - {name: task_134, position: [773.56, 687.97], capability: lidar, duration: 18.0}
+  - {name: task_135, position: [56.08, 353.8], capability: gripper, duration: 19.0}
+  - {name: task_136, position: [479.32, 922.0], capability: sonar, duration: 46.0}
+  - {name: task_137, position: [723.27, 949.14], capability: lidar, duration: 48.0}
+  - {name: task_138, position: [834.06, 633.21], capability: camera, duration: 41.0}
+  - {name: task_139, position: [717.07, 260.92], capability: gripper, duration: 16.0}
+  - {name: task_140, position: [720.51, 513.52], capability: camera, duration: 27.0}
+  - {name: task_141, position: [147.01, 184.33], capability: sonar, duration: 43.0}
+  - {name: task_142, position: [858.61, 223.91], capability: gripper, duration: 58.0}
+  - {name: task_143, position: [645.32, 763.88], capability: sonar, duration: 19.0}
+  - {name: task_144, position: [937.29, 214.65], capability: camera, duration: 31.0}
+  - {name: task_145, position: [219.83, 116.35], capability: sonar, duration: 26.0}
+  - {name: task_146, position: [355.35, 410.96], capability: lidar, duration: 58.0}
+  - {name: task_147, position: [281.17, 790.71], capability: camera, duration: 59.0}
+  - {name: task_148, position: [600.48, 417.51], capability: sonar, duration: 21.0}
+  - {name: task_149, position: [751.68, 900.43], capability: gripper, duration: 38.0}
+  - {name: task_150, position: [791.43, 704.18], capability: sonar, duration: 55.0}
+  - {name: task_151, position: [909.13, 392.65], capability: lidar, duration: 31.0}
+  - {name: task_152, position: [723.68, 990.32], capability: lidar, duration: 60.0}
+  - {name: task_153, position: [217.46, 409.96], capability: gripper, duration: 60.0}
+  - {name: task_154, position: [154.28, 55.27], capability: gripper, duration: 15.0}
+  - {name: task_155, position: [820.36, 575.75], capability: gripper, duration: 17.0}
+  - {name: task_156, position: [290.22, 778.22], capability: gripper, duration: 7.0}
+  - {name: task_157, position: [942.13, 56.58], capability: lidar, duration: 34.0}
+  - {name: task_158, position: [530.39, 152.92], capability: camera, duration: 19.0}
+  - {name: task_159, position: [151.37, 377.54], capability: gripper, duration: 21.0}
+  - {name: task_160, position: [517.8, 353.01], capability: gripper, duration: 52.0}
+  - {name: task_161, position: [208.6, 910.47], capability: sonar, duration: 32.0}
+  - {name: task_162, position: [264.29, 742.61], capability: sonar, duration: 57.0}
+  - {name: task_163, position: [376.01, 263.72], capability: sonar, duration: 40.0}
+  - {name: task_164, position: [203.7, 627.52], capability: lidar, duration: 16.0}
+  - {name: task_165, position: [18.03, 147.25], capability: sonar, duration: 22.0}
+  - {name: task_166, position: [15.38, 597.76], capability: sonar, duration: 42.0}
+  - {name: task_167, position: [770.21, 177.36], capability: camera, duration: 44.0}
+  - {name: task_168, position: [984.87, 96.16], capability: sonar, duration: 59.0}
+  - {name: task_169, position: [507.62, 570.62], capability: camera, duration: 58.0}
+  - {name: task_170, position: [445.5, 989.31], capability: lidar, duration: 45.0}
+  - {name: task_171, position: [730.97, 97.65], capability: gripper, duration: 6.0}
+  - {name: task_172, position: [714.63, 461.66], capability: lidar, duration: 27.0}
+  - {name: task_173, position: [918.89, 279.32], capability: camera, duration: 50.0}
+  - {name: task_174, position: [356.53, 251.22], capability: camera, duration: 33.0}
+  - {name: task_175, position: [60.97, 929.96], capability: lidar, duration: 47.0}
+  - {name: task_176, position: [514.41, 503.61], capability: lidar, duration: 12.0}
+  - {name: task_177, position: [713.39, 568.83], capability: sonar, duration: 7.0}
+  - {name: task_178, position: [867.64, 55.47], capability: camera, duration: 29.0}
+  - {name: task_179, position: [818.42, 673.51], capability: lidar, duration: 22.0}
+  - {name: task_180, position: [873.05, 763.05], capability: sonar, duration: 35.0}
+  - {name: task_181, position: [514.38, 115.58], capability: lidar, duration: 44.0}
+  - {name: task_182, position: [861.35, 510.49], capability: camera, duration: 54.0}
+  - {name: task_183, position: [13.05, 933.29], capability: gripper, duration: 37.0}
+  - {name: task_184, position: [2.12, 829.97], capability: lidar, duration: 23.0}
+  - {name: task_185, position: [566.04, 885.94], capability: sonar, duration: 34.0}
+  - {name: task_186, position: [677.72, 805.06], capability: lidar, duration: 46.0}
+  - {name: task_187, position: [399.68, 403.48], capability: gripper, duration: 52.0}
+  - {name: task_188, position: [121.33, 473.73], capability: sonar, duration: 34.0}
+  - {name: task_189, position: [163.2, 404.86], capability: sonar, duration: 27.0}
+  - {name: task_190, position: [944.87, 937.98], capability: lidar, duration: 29.0}
+  - {name: task_191, position: [857.78, 416.57], capability: sonar, duration: 9.0}
+  - {name: task_192, position: [954.06, 502.07], capability: gripper, duration: 12.0}
+  - {name: task_193, position: [150.22, 492.02], capability: camera, duration: 6.0}
+  - {name: task_194, position: [372.07, 984.42], capability: camera, duration: 38.0}
+  - {name: task_195, position: [366.91, 304.47], capability: lidar, duration: 18.0}
+  - {name: task_196, position: [564.62, 255.75], capability: camera, duration: 49.0}
+  - {name: task_197, position: [380.61, 220.01], capability: gripper, duration: 15.0}
+  - {name: task_198, position: [229.0, 205.1], capability: lidar, duration: 26.0}
+  - {name: task_199, position: [265.25, 766.38], capability: sonar, duration: 18.0}
+  - {name: task_200, position: [171.95, 724.73], capability: sonar, duration: 33.0}
+  - {name: task_201, position: [494.2, 959.81], capability: gripper, duration: 34.0}
+  - {name: task_202, position: [787.72, 817.11], capability: sonar, duration: 55.0}
+  - {name: task_203, position: [289.57, 5.37], capability: lidar, duration: 9.0}
+  - {name: task_204, position: [66.3, 817.99], capability: lidar, duration: 28.0}
+  - {name: task_205, position: [764.59, 108.41], capability: camera, duration: 34.0}
+  - {name: task_206, position: [203.01, 892.35], capability: camera, duration: 48.0}
+  - {name: task_207, position: [844.29, 313.54], capability: gripper, duration: 36.0}
+  - {name: task_208, position: [35.26, 741.28], capability: lidar, duration: 19.0}
+  - {name: task_209, position: [114.65, 913.57], capability: sonar, duration: 14.0}
+  - {name: task_210, position: [196.82, 164.33], capability: gripper, duration: 6.0}
+  - {name: task_211, position: [867.16, 973.99], capability: lidar, duration: 49.0}
+  - {name: task_212, position: [251.31, 488.35], capability: lidar, duration: 27.0}
+  - {name: task_213, position: [951.43, 537.24], capability: gripper, duration: 50.0}
+  - {name: task_214, position: [895.24, 402.94], capability: sonar, duration: 46.0}
+  - {name: task_215, position: [942.67, 388.93], capability: camera, duration: 39.0}
+  - {name: task_216, position: [937.98, 654.52], capability: gripper, duration: 42.0}
+  - {name: task_217, position: [942.25, 359.52], capability: sonar, duration: 46.0}
+  - {name: task_218, position: [898.82, 844.42], capability: lidar, duration: 17.0}
+  - {name: task_219, position: [426.93, 507.4], capability: camera, duration: 29.0}
+  - {name: task_220, position: [635.32, 119.14], capability: gripper, duration: 17.0}
+  - {name: task_221, position: [155.16, 385.95], capability: gripper, duration: 7.0}
+  - {name: task_222, position: [3.44, 972.53], capability: sonar, duration: 23.0}
+  - {name: task_223, position: [932.14, 769.95], capability: sonar, duration: 19.0}
+  - {name: task_224, position: [990.9, 857.41], capability: gripper, duration: 27.0}
+  - {name: task_225, position: [345.47, 98.03], capability: sonar, duration: 13.0}
+  - {name: task_226, position: [126.78, 660.41], capability: camera, duration: 19.0}
+  - {name: task_227, position: [514.4, 524.61], capability: camera, duration: 42.0}
+  - {name: task_228, position: [549.94, 787.0], capability: lidar, duration: 47.0}
+  - {name: task_229, position: [55.69, 534.32], capability: lidar, duration: 26.0}
+  - {name: task_230, position: [285.08, 650.55], capability: camera, duration: 47.0}
+  - {name: task_231, position: [41.21, 447.45], capability: sonar, duration: 10.0}
+  - {name: task_232, position: [241.63, 7.97], capability: sonar, duration: 30.0}
+  - {name: task_233, position: [390.27, 294.25], capability: sonar, duration: 34.0}
+  - {name: task_234, position: [592.24, 56.91], capability: sonar, duration: 40.0}
+  - {name: task_235, position: [168.09, 311.17], capability: camera, duration: 19.0}
+  - {name: task_236, position: [977.5, 343.75], capability: sonar, duration: 14.0}
+  - {name: task_237, position: [475.88, 199.77], capability: gripper, duration: 23.0}
+  - {name: task_238, position: [879.83, 805.64], capability: gripper, duration: 48.0}
+  - {name: task_239, position: [297.48, 797.95], capability: gripper, duration: 22.0}
+  - {name: task_240, position: [834.43, 544.39], capability: lidar, duration: 55.0}
+  - {name: task_241, position: [197.79, 165.05], capability: camera, duration: 37.0}
+  - {name: task_242, position: [115.8, 268.85], capability: camera, duration: 36.0}
+  - {name: task_243, position: [496.86, 366.37], capability: sonar, duration: 55.0}
+  - {name: task_244, position: [690.99, 675.33], capability: camera, duration: 35.0}
+  - {name: task_245, position: [59.13, 685.55], capability: gripper, duration: 43.0}
+  - {name: task_246, position: [81.2, 303.44], capability: gripper, duration: 47.0}
+  - {name: task_247, position: [763.84, 693.88], capability: camera, duration: 21.0}
+  - {name: task_248, position: [528.9, 383.41], capability: lidar, duration: 49.0}
+  - {name: task_249, position: [600.31, 880.73], capability: sonar, duration: 36.0}
+  - {name: task_250, position: [616.54, 824.93], capability: sonar, duration: 21.0}
+  - {name: task_251, position: [892.97, 494.35], capability: camera, duration: 42.0}
+  - {name: task_252, position: [432.66, 926.86], capability: gripper, duration: 14.0}
+  - {name: task_253, position: [660.03, 253.38], capability: gripper, duration: 8.0}
+  - {name: task_254, position: [591.55, 657.89], capability: sonar, duration: 21.0}
+  - {name: task_255, position: [719.98, 45.75], capability: camera, duration: 30.0}
+  - {name: task_256, position: [333.93, 371.76], capability: camera, duration: 31.0}
+  - {name: task_257, position: [778.71, 823.14], capability: sonar, duration: 53.0}
+  - {name: task_258, position: [142.83, 26.26], capability: lidar, duration: 30.0}
+  - {name: task_259, position: [992.22, 694.58], capability: gripper, duration: 14.0}
+  - {name: task_260, position: [663.16, 51.31], capability: gripper, duration: 48.0}
+  - {name: task_261, position: [873.53, 551.7], capability: gripper, duration: 29.0}
+  - {name: task_262, position: [10.96, 751.78], capability: lidar, duration: 48.0}
+  - {name: task_263, position: [220.41, 670.32], capability: camera, duration: 51.0}
+  - {name: task_264, position: [768.5, 723.57], capability: camera, duration: 8.0}
+  - {name: task_265, position: [343.13, 191.58], capability: gripper, duration: 53.0}
+  - {name: task_266, position: [227.44, 829.39], capability: lidar, duration: 7.0}
+  - {name: task_267, position: [207.07, 569.1], capability: lidar, duration: 55.0}
+  - {name: task_268, position: [12.9, 801.75], capability: sonar, duration: 36.0}
+  - {name: task_269, position: [359.3, 919.42], capability: sonar, duration: 55.0}
+  - {name: task_270, position: [269.29, 417.03], capability: camera, duration: 11.0}
+  - {name: task_271, position: [750.22, 440.65], capability: lidar, duration: 52.0}
+  - {name: task_272, position: [650.22, 566.24], capability: gripper, duration: 25.0}
+  - {name: task_273, position: [541.2, 468.04], capability: camera, duration: 54.0}
+  - {name: task_274, position: [915.56, 298.57], capability: lidar, duration: 54.0}
+  - {name: task_275, position: [681.33, 535.76], capability: sonar, duration: 51.0}
+  - {name: task_276, position: [325.19, 918.37], capability: sonar, duration: 49.0}
+  - {name: task_277, position: [553.54, 286.97], capability: sonar, duration: 48.0}
+  - {name: task_278, position: [475.9, 968.76], capability: camera, duration: 57.0}
+  - {name: task_279, position: [98.41, 51.77], capability: camera, duration: 50.0}
+  - {name: task_280, position: [269.0, 91.57], capability: camera, duration: 39.0}
+  - {name: task_281, position: [159.27, 295.53], capability: camera, duration: 10.0}
+  - {name: task_282, position: [299.79, 837.02], capability: gripper, duration: 28.0}
+  - {name: task_283, position: [723.61, 385.67], capability: lidar, duration: 19.0}
+  - {name: task_284, position: [560.05, 372.03], capability: lidar, duration: 23.0}
+  - {name: task_285, position: [55.27, 457.07], capability: sonar, duration: 8.0}
+  - {name: task_286, position: [22.22, 955.01], capability: lidar, duration: 52.0}
+  - {name: task_287, position: [983.31, 428.9], capability: lidar, duration: 11.0}
+  - {name: task_288, position: [169.33, 936.95], capability: gripper, duration: 14.0}
+  - {name: task_289, position: [623.36, 982.3], capability: sonar, duration: 7.0}
+  - {name: task_290, position: [273.3, 488.4], capability: lidar, duration: 30.0}
+  - {name: task_291, position: [485.39, 986.44], capability: lidar, duration: 47.0}
+  - {name: task_292, position: [275.32, 229.37], capability: camera, duration: 37.0}
+  - {name: task_293, position: [375.93, 215.63], capability: gripper, duration: 53.0}
+  - {name: task_294, position: [828.44, 633.97], capability: sonar, duration: 15.0}
+  - {name: task_295, position: [195.49, 919.77], capability: gripper, duration: 54.0}
+  - {name: task_296, position: [186.25, 808.73], capability: lidar, duration: 8.0}
+  - {name: task_297, position: [16.89, 912.36], capability: lidar, duration: 28.0}
+  - {name: task_298, position: [789.05, 143.58], capability: sonar, duration: 8.0}
+  - {name: task_299, position: [261.32, 485.42], capability: lidar, duration: 23.0}

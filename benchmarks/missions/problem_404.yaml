@@ -1,0 +1,337 @@
+mission:
+  name: problem_404
+  v_max: 10.0
+  return_to_start: false
+capabilities: [camera, gripper, sonar, lidar]
+agents:
+  - name: agent_0
+    position: [772.42, 673.36]
+    capabilities: [lidar]
+  - name: agent_1
+    position: [192.13, 39.72]
+    capabilities: [gripper, sonar, lidar]
+  - name: agent_2
+    position: [960.39, 39.38]
+    capabilities: [gripper, sonar]
+  - name: agent_3
+    position: [111.46, 356.13]
+    capabilities: [camera, gripper, sonar, lidar]
+  - name: agent_4
+    position: [862.92, 459.83]
+    capabilities: [sonar, lidar]
+  - name: agent_5
+    position: [803.01, 933.98]
+    capabilities: [gripper, sonar]
+  - name: agent_6
+    position: [751.86, 76.88]
+    capabilities: [gripper]
+  - name: agent_7
+    position: [163.19, 288.99]
+    capabilities: [camera, gripper, lidar]
+  - name: agent_8
+    position: [497.72, 827.72]
+    capabilities: [camera, sonar]
+  - name: agent_9
+    position: [226.0, 142.6]
+    capabilities: [camera, gripper]
+tasks:
+  - {name: task_0, position: [675.01, 415.55], capability: camera, duration: 8.0}
+  - {name: task_1, position: [687.3, 619.96], capability: camera, duration: 11.0}
+  - {name: task_2, position: [283.11, 894.63], capability: sonar, duration: 35.0}
+  - {name: task_3, position: [173.2, 587.02], capability: lidar, duration: 27.0}
+  - {name: task_4, position: [216.34, 449.58], capability: sonar, duration: 16.0}
+  - {name: task_5, position: [672.12, 376.39], capability: gripper, duration: 38.0}
+  - {name: task_6, position: [741.92, 266.09], capability: gripper, duration: 15.0}
+  - {name: task_7, position: [715.5, 318.97], capability: gripper, duration: 26.0}
+  - {name: task_8, position: [645.12, 978.99], capability: camera, duration: 41.0}
+  - {name: task_9, position: [392.71, 267.05], capability: gripper, duration: 47.0}
+  - {name: task_10, position: [347.32, 227.56], capability: sonar, duration: 57.0}
+  - {name: task_11, position: [62.5, 292.35], capability: sonar, duration: 7.0}
+  - {name: task_12, position: [572.6, 237.21], capability: sonar, duration: 58.0}
+  - {name: task_13, position: [252.95, 762.52], capability: sonar, duration: 30.0}
+  - {name: task_14, position: [24.89, 227.6], capability: sonar, duration: 19.0}
+  - {name: task_15, position: [311.52, 96.2], capability: lidar, duration: 36.0}
+  - {name: task_16, position: [865.07, 3.61], capability: lidar, duration: 48.0}
+  - {name: task_17, position: [936.48, 984.03], capability: camera, duration: 38.0}
+  - {name: task_18, position: [5.94, 380.02], capability: lidar, duration: 34.0}
+  - {name: task_19, position: [344.17, 461.93], capability: camera, duration: 11.0}
+  - {name: task_20, position: [615.74, 902.15], capability: gripper, duration: 26.0}
+  - {name: task_21, position: [593.1, 759.8], capability: sonar, duration: 44.0}
+  - {name: task_22, position: [821.56, 763.14], capability: camera, duration: 54.0}
+  - {name: task_23, position: [77.04, 87.04], capability: lidar, duration: 13.0}
+  - {name: task_24, position: [208.66, 992.14], capability: lidar, duration: 47.0}
+  - {name: task_25, position: [739.84, 570.83], capability: lidar, duration: 32.0}
+  - {name: task_26, position: [609.45, 870.59], capability: camera, duration: 48.0}
+  - {name: task_27, position: [802.91, 665.14], capability: camera, duration: 25.0}
+  - {name: task_28, position: [95.69, 225.33], capability: camera, duration: 20.0}
+  - {name: task_29, position: [715.8, 430.08], capability: lidar, duration: 53.0}
+  - {name: task_30, position: [984.37, 143.53], capability: lidar, duration: 16.0}
+  - {name: task_31, position: [0.03, 612.86], capability: lidar, duration: 31.0}
+  - {name: task_32, position: [719.17, 183.86], capability: sonar, duration: 46.0}
+  - {name: task_33, position: [157.45, 109.27], capability: camera, duration: 54.0}
+  - {name: task_34, position: [562.23, 449.37], capability: sonar, duration: 28.0}
+  - {name: task_35, position: [501.45, 535.06], capability: camera, duration: 47.0}
+  - {name: task_36, position: [656.07, 232.06], capability: gripper, duration: 34.0}
+  - {name: task_37, position: [81.87, 810.61], capability: gripper, duration: 23.0}
+  - {name: task_38, position: [860.16, 283.73], capability: sonar, duration: 41.0}
+  - {name: task_39, position: [897.84, 888.47], capability: lidar, duration: 27.0}
+  - {name: task_40, position: [726.48, 841.49], capability: gripper, duration: 11.0}
+  - {name: task_41, position: [112.79, 889.6], capability: camera, duration: 43.0}
+  - {name: task_42, position: [376.53, 188.54], capability: camera, duration: 38.0}
+  - {name: task_43, position: [173.54, 904.01], capability: sonar, duration: 55.0}
+  - {name: task_44, position: [826.19, 967.27], capability: camera, duration: 24.0}
+  - {name: task_45, position: [37.43, 599.52], capability: sonar, duration: 19.0}
+  - {name: task_46, position: [868.51, 978.33], capability: sonar, duration: 57.0}
+  - {name: task_47, position: [15.42, 586.29], capability: gripper, duration: 17.0}
+  - {name: task_48, position: [287.05, 722.5], capability: lidar, duration: 17.0}
+  - {name: task_49, position: [602.37, 257.5], capability: camera, duration: 58.0}
+  - {name: task_50, position: [89.37, 589.31], capability: camera, duration: 55.0}
+  - {name: task_51, position: [955.63, 528.3], capability: lidar, duration: 40.0}
+  - {name: task_52, position: [0.41, 405.92], capability: gripper, duration: 23.0}
+  - {name: task_53, position: [276.75, 338.37], capability: camera, duration: 52.0}
+  - {name: task_54, position: [861.3, 195.31], capability: gripper, duration: 23.0}
+  - {name: task_55, position: [662.86, 765.42], capability: sonar, duration: 18.0}
+  - {name: task_56, position: [508.29, 3.72], capability: lidar, duration: 58.0}
+  - {name: task_57, position: [113.99, 844.83], capability: camera, duration: 5.0}
+  - {name: task_58, position: [457.56, 939.55], capability: lidar, duration: 19.0}
+  - {name: task_59, position: [493.88, 562.13], capability: lidar, duration: 47.0}
+  - {name: task_60, position: [438.15, 614.82], capability: lidar, duration: 41.0}
+  - {name: task_61, position: [482.65, 32.15], capability: lidar, duration: 43.0}
+  - {name: task_62, position: [30.74, 251.81], capability: lidar, duration: 49.0}
+  - {name: task_63, position: [764.3, 689.65], capability: camera, duration: 33.0}
+  - {name: task_64, position: [86.06, 101.24], capability: sonar, duration: 25.0}
+  - {name: task_65, position: [636.08, 914.68], capability: sonar, duration: 47.0}
+  - {name: task_66, position: [704.98, 287.61], capability: sonar, duration: 40.0}
+  - {name: task_67, position: [733.05, 358.32], capability: gripper, duration: 34.0}
+  - {name: task_68, position: [920.69, 880.08], capability: camera, duration: 13.0}
+  - {name: task_69, position: [428.35, 287.62], capability: camera, duration: 57.0}
+  - {name: task_70, position: [645.91, 71.06], capability: sonar, duration: 8.0}
+  - {name: task_71, position: [723.65, 610.67], capability: gripper, duration: 44.0}
+  - {name: task_72, position: [568.47, 446.91], capability: sonar, duration: 53.0}
+  - {name: task_73, position: [650.88, 87.68], capability: camera, duration: 36.0}
+  - {name: task_74, position: [16.01, 413.15], capability: lidar, duration: 37.0}
+  - {name: task_75, position: [206.55, 103.39], capability: camera, duration: 13.0}
+  - {name: task_76, position: [703.57, 988.02], capability: lidar, duration: 50.0}
+  - {name: task_77, position: [482.09, 7.58], capability: camera, duration: 37.0}
+  - {name: task_78, position: [876.43, 958.2], capability: sonar, duration: 32.0}
+  - {name: task_79, position: [87.72, 183.04], capability: lidar, duration: 23.0}
+  - {name: task_80, position: [719.83, 657.01], capability: lidar, duration: 45.0}
+  - {name: task_81, position: [156.13, 800.09], capability: lidar, duration: 57.0}
+  - {name: task_82, position: [947.61, 417.4], capability: camera, duration: 31.0}
+  - {name: task_83, position: [400.61, 976.41], capability: gripper, duration: 56.0}
+  - {name: task_84, position: [882.57, 139.4], capability: lidar, duration: 6.0}
+  - {name: task_85, position: [195.89, 780.82], capability: gripper, duration: 43.0}
+  - {name: task_86, position: [399.54, 377.79], capability: lidar, duration: 31.0}
+  - {name: task_87, position: [88.41, 238.65], capability: sonar, duration: 22.0}
+  - {name: task_88, position: [457.14, 155.19], capability: camera, duration: 41.0}
+  - {name: task_89, position: [552.24, 675.26], capability: sonar, duration: 55.0}
+  - {name: task_90, position: [200.56, 704.72], capability: lidar, duration: 41.0}
+  - {name: task_91, position: [925.32, 253.57], capability: lidar, duration: 34.0}
+  - {name: task_92, position: [374.02, 466.29], capability: lidar, duration: 21.0}
+  - {name: task_93, position: [617.94, 932.16], capability: lidar, duration: 46.0}
+  - {name: task_94, position: [270.92, 604.76], capability: camera, duration: 46.0}
+  - {name: task_95, position: [332.43, 288.59], capability: lidar, duration: 10.0}
+  - {name: task_96, position: [227.17, 865.33], capability: camera, duration: 60.0}
+  - {name: task_97, position: [422.63, 430.92], capability: camera, duration: 17.0}
+  - {name: task_98, position: [403.24, 589.57], capability: sonar, duration: 26.0}
+  - {name: task_99, position: [935.18, 245.29], capability: lidar, duration: 18.0}
+  - {name: task_100, position: [489.85, 656.24], capability: camera, duration: 28.0}
+  - {name: task_101, position: [887.57, 866.49], capability: sonar, duration: 54.0}
+  - {name: task_102, position: [64.8, 370.61], capability: lidar, duration: 23.0}
+  - {name: task_103, position: [907.07, 594.6], capability: lidar, duration: 27.0}
+  - {name: task_104, position: [271.57, 911.87], capability: lidar, duration: 57.0}
+  - {name: task_105, position: [974.73, 259.92], capability: lidar, duration: 46.0}
+  - {name: task_106, position: [152.27, 708.8], capability: sonar, duration: 18.0}
+  - {name: task_107, position: [442.4, 456.38], capability: lidar, duration: 16.0}
+  - {name: task_108, position: [641.06, 225.46], capability: lidar, duration: 28.0}
+  - {name: task_109, position: [445.13, 180.43], capability: gripper, duration: 44.0}
+  - {name: task_110, position: [772.95, 672.78], capability: gripper, duration: 50.0}
+  - {name: task_111, position: [699.94, 222.06], capability: sonar, duration: 24.0}
+  - {name: task_112, position: [407.07, 362.04], capability: gripper, duration: 26.0}
+  - {name: task_113, position: [171.58, 868.83], capability: lidar, duration: 31.0}
+  - {name: task_114, position: [834.4, 370.2], capability: lidar, duration: 40.0}
+  - {name: task_115, position: [352.26, 184.31], capability: gripper, duration: 28.0}
+  - {name: task_116, position: [544.18, 151.05], capability: camera, duration: 47.0}
+  - {name: task_117, position: [862.84, 305.5], capability: lidar, duration: 53.0}
+  - {name: task_118, position: [690.16, 699.25], capability: camera, duration: 54.0}
+  - {name: task_119, position: [502.57, 696.39], capability: sonar, duration: 12.0}
+  - {name: task_120, position: [322.36, 930.33], capability: gripper, duration: 38.0}
+  - {name: task_121, position: [967.56, 544.7], capability: camera, duration: 27.0}
+  - {name: task_122, position: [415.91, 423.15], capability: sonar, duration: 15.0}
+  - {name: task_123, position: [483.24, 283.47], capability: sonar, duration: 13.0}
+  - {name: task_124, position: [258.77, 421.82], capability: lidar, duration: 52.0}
+  - {name: task_125, position: [205.43, 557.29], capability: camera, duration: 17.0}
+  - {name: task_126, position: [105.0, 194.43], capability: camera, duration: 44.0}
+  - {name: task_127, position: [946.38, 47.13], capability: lidar, duration: 31.0}
+  - {name: task_128, position: [389.33, 370.94], capability: gripper, duration: 6.0}
+  - {name: task_129, position: [228.15, 823.03], capability: sonar, duration: 21.0}
+  - {name: task_130, position: [893.56, 311.97], capability: sonar, duration: 23.0}
+  - {name: task_131, position: [16.07, 32.4], capability: camera, duration: 7.0}
+  - {name: task_132, position: [627.26, 595.92], capability: gripper, duration: 19.0}
+  - {name: task_133, position: [79.87, 333.76], capability: gripper, duration: 29.0}
+  - {name: task_134, position: [921.61, 790.29], capability: gripper, duration: 6.0}
+  - {name: task_135, position: [398.55, 69.68], capability: sonar, duration: 21.0}
+  - {name: task_136, position: [53.19, 116.64], capability: gripper, duration: 8.0}
+  - {name: task_137, position: [318.59, 635.75], capability: sonar, duration: 8.0}
+  - {name: task_138, position: [299.66, 621.72], capability: camera, duration: 5.0}
+  - {name: task_139, position: [246.2, 225.57], capability: sonar, duration: 48.0}
+  - {name: task_140, position: [419.97, 976.72], capability: gripper, duration: 13.0}
+  - {name: task_141, position: [644.32, 399.81], capability: gripper, duration: 42.0}
+  - {name: task_142, position: [152.17, 327.58], capability: sonar, duration: 57.0}
+  - {name: task_143, position: [449.19, 86.23], capability: gripper, duration: 9.0}
+  - {name: task_144, position: [861.29, 410.36], capability: lidar, duration: 59.0}
+  - {name: task_145, position: [973.35, 966.18], capability: gripper, duration: 41.0}
+  - {name: task_146, position: [242.97, 626.09], capability: lidar, duration: 18.0}
+  - {name: task_147, position: [817.95, 143.39], capability: camera, duration: 17.0}
+  - {name: task_148, position: [616.97, 589.14], capability: camera, duration: 27.0}
+  - {name: task_149, position: [766.72, 422.49], capability: sonar, duration: 56.0}
+  - {name: task_150, position: [674.81, 713.05], capability: lidar, duration: 29.0}
+  - {name: task_151, position: [358.14, 541.45], capability: gripper, duration: 59.0}
+  - {name: task_152, position: [892.48, 129.57], capability: gripper, duration: 41.0}
+  - {name: task_153, position: [575.49, 452.75], capability: lidar, duration: 37.0}
+  - {name: task_154, position: [534.57, 719.39], capability: camera, duration: 57.0}
+  - {name: task_155, position: [538.85, 404.14], capability: camera, duration: 41.0}
+  - {name: task_156, position: [612.2, 467.47], capability: lidar, duration: 51.0}
+  - {name: task_157, position: [312.72, 172.08], capability: gripper, duration: 25.0}
+  - {name: task_158, position: [493.91, 491.64], capability: gripper, duration: 19.0}
+  - {name: task_159, position: [391.36, 931.66], capability: camera, duration: 17.0}
+  - {name: task_160, position: [295.87, 173.09], capability: lidar, duration: 10.0}
+  - {name: task_161, position: [175.22, 738.14], capability: camera, duration: 42.0}
+  - {name: task_162, position: [995.71, 499.94], capability: sonar, duration: 32.0}
+  - {name: task_163, position: [871.23, 437.37], capability: lidar, duration: 40.0}
+  - {name: task_164, position: [825.78, 784.38], capability: lidar, duration: 41.0}
+  - {name: task_165, position: [957.94, 402.85], capability: camera, duration: 10.0}
+  - {name: task_166, position: [998.08, 272.95], capability: camera, duration: 10.0}
+  - {name: task_167, position: [801.81, 200.56], capability: camera, duration: 17.0}
+  - {name: task_168, position: [832.7, 497.85], capability: camera, duration: 30.0}
+  - {name: task_169, position: [734.66, 154.52], capability: lidar, duration: 55.0}
+  - {name: task_170, position: [748.5, 11.59], capability: sonar, duration: 7.0}
+  - {name: task_171, position: [954.31, 271.69], capability: sonar, duration: 60.0}
+  - {name: task_172, position: [858.93, 977.73], capability: gripper, duration: 56.0}
+  - {name: task_173, position: [843.72, 846.06], capability: gripper, duration: 52.0}
+  - {name: task_174, position: [729.92, 756.03], capability: camera, duration: 41.0}
+  - {name: task_175, position: [936.5, 903.61], capability: sonar, duration: 29.0}
+  - {name: task_176, position: [576.25, 123.41], capability: gripper, duration: 43.0}
+  - {name: task_177, position: [430.81, 879.71], capability: gripper, duration: 34.0}
+  - {name: task_178, position: [769.53, 24.12], capability: gripper, duration: 30.0}
+  - {name: task_179, position: [252.39, 764.59], capability: camera, duration: 17.0}
+  - {name: task_180, position: [597.16, 411.82], capability: gripper, duration: 57.0}
+  - {name: task_181, position: [548.31, 900.97], capability: lidar, duration: 18.0}
+  - {name: task_182, position: [372.77, 225.24], capability: gripper, duration: 59.0}
+  - {name: task_183, position: [957.99, 441.91], capability: sonar, duration: 6.0}
+  - {name: task_184, position: [549.58, 359.82], capability: gripper, duration: 13.0}
+  - {name: task_185, position: [193.62, 518.7], capability: camera, duration: 44.0}
+  - {name: task_186, position: [701.72, 503.45], capability: lidar, duration: 55.0}
+  - {name: task_187, position: [614.19, 903.66], capability: sonar, duration: 26.0}
+  - {name: task_188, position: [662.3, 884.65], capability: lidar, duration: 15.0}
+  - {name: task_189, position: [201.6, 914.13], capability: sonar, duration: 31.0}
+  - {name: task_190, position: [648.74, 399.85], capability: lidar, duration: 19.0}
+  - {name: task_191, position: [580.26, 859.34], capability: camera, duration: 13.0}
+  - {name: task_192, position: [208.62, 406.16], capability: lidar, duration: 22.0}
+  - {name: task_193, position: [393.34, 863.98], capability: lidar, duration: 15.0}
+  - {name: task_194, position: [535.3, 705.77], capability: gripper, duration: 39.0}
+  - {name: task_195, position: [295.63, 71.2], capability: camera, duration: 43.0}
+  - {name: task_196, position: [940.59, 668.42], capability: camera, duration: 35.0}
+  - {name: task_197, position: [388.03, 568.2], capability: sonar, duration: 27.0}
+  - {name: task_198, position: [82.86, 773.82], capability: sonar, duration: 57.0}
+  - {name: task_199, position: [576.54, 564.73], capability: gripper, duration: 12.0}
+  - {name: task_200, position: [792.13, 914.89], capability: gripper, duration: 23.0}
+  - {name: task_201, position: [525.11, 652.83], capability: camera, duration: 34.0}
+  - {name: task_202, position: [249.3, 460.9], capability: lidar, duration: 41.0}
+  - {name: task_203, position: [167.21, 407.38], capability: sonar, duration: 50.0}
+  - {name: task_204, position: [921.54, 906.57], capability: gripper, duration: 7.0}
+  - {name: task_205, position: [385.47, 681.28], capability: sonar, duration: 26.0}
+  - {name: task_206, position: [259.54, 179.79], capability: sonar, duration: 59.0}
+  - {name: task_207, position: [790.34, 647.25], capability: sonar, duration: 31.0}
+  - {name: task_208, position: [65.45, 665.97], capability: gripper, duration: 44.0}
+  - {name: task_209, position: [821.23, 163.08], capability: lidar, duration: 29.0}
+  - {name: task_210, position: [993.91, 889.72], capability: gripper, duration: 44.0}
+  - {name: task_211, position: [992.36, 287.36], capability: sonar, duration: 33.0}
+  - {name: task_212, position: [878.8, 274.41], capability: gripper, duration: 56.0}
+  - {name: task_213, position: [976.3, 526.05], capability: sonar, duration: 36.0}
+  - {name: task_214, position: [280.1, 268.06], capability: sonar, duration: 46.0}
+  - {name: task_215, position: [929.48, 330.01], capability: sonar, duration: 14.0}
+  - {name: task_216, position: [438.49, 759.16], capability: sonar, duration: 47.0}
+  - {name: task_217, position: [435.74, 586.42], capability: camera, duration: 25.0}
+  - {name: task_218, position: [709.26, 522.04], capability: gripper, duration: 16.0}
+  - {name: task_219, position: [394.64, 150.21], capability: camera, duration: 31.0}
+  - {name: task_220, position: [993.43, 182.95], capability: lidar, duration: 28.0}
+  - {name: task_221, position: [946.2, 930.74], capability: lidar, duration: 29.0}
+  - {name: task_222, position: [742.64, 871.69], capability: gripper, duration: 58.0}
+  - {name: task_223, position: [464.7, 271.93], capability: gripper, duration: 14.0}
+  - {name: task_224, position: [934.71, 598.92], capability: lidar, duration: 24.0}
+  - {name: task_225, position: [324.63, 924.13], capability: gripper, duration: 10.0}
+  - {name: task_226, position: [957.74, 647.2], capability: gripper, duration: 6.0}
+  - {name: task_227, position: [587.7, 377.37], capability: camera, duration: 54.0}
+  - {name: task_228, position: [627.93, 724.58], capability: sonar, duration: 45.0}
+  - {name: task_229, position: [281.23, 287.51], capability: camera, duration: 34.0}
+  - {name: task_230, position: [263.14, 940.81], capability: camera, duration: 18.0}
+  - {name: task_231, position: [734.43, 30.74], capability: camera, duration: 46.0}
+  - {name: task_232, position: [985.42, 136.05], capability: camera, duration: 49.0}
+  - {name: task_233, position: [755.2, 481.55], capability: lidar, duration: 7.0}
+  - {name: task_234, position: [649.72, 190.85], capability: camera, duration: 34.0}
+  - {name: task_235, position: [840.09, 413.87], capability: camera, duration: 26.0}
+  - {name: task_236, position: [167.96, 68.32], capability: camera, duration: 38.0}
+  - {name: task_237, position: [176.91, 604.13], capability: sonar, duration: 32.0}
+  - {name: task_238, position: [45.6, 532.12], capability: camera, duration: 26.0}
+  - {name: task_239, position: [421.6, 987.24], capability: camera, duration: 7.0}
+  - {name: task_240, position: [373.72, 600.18], capability: camera, duration: 12.0}
+  - {name: task_241, position: [145.88, 222.46], capability: lidar, duration: 21.0}
+  - {name: task_242, position: [828.78, 837.22], capability: gripper, duration: 33.0}
+  - {name: task_243, position: [556.13, 745.78], capability: sonar, duration: 31.0}
+  - {name: task_244, position: [78.48, 358.07], capability: lidar, duration: 10.0}
+  - {name: task_245, position: [830.51, 339.02], capability: camera, duration: 29.0}
+  - {name: task_246, position: [651.51, 503.06], capability: gripper, duration: 14.0}
+  - {name: task_247, position: [420.46, 178.73], capability: gripper, duration: 43.0}
+  - {name: task_248, position: [189.08, 355.26], capability: lidar, duration: 48.0}
+  - {name: task_249, position: [621.16, 610.18], capability: lidar, duration: 32.0}
+  - {name: task_250, position: [658.84, 880.64], capability: camera, duration: 46.0}
+  - {name: task_251, position: [956.4, 890.86], capability: gripper, duration: 24.0}
+  - {name: task_252, position: [374.32, 93.98], capability: gripper, duration: 23.0}
+  - {name: task_253, position: [862.48, 390.12], capability: sonar, duration: 20.0}
+  - {name: task_254, position: [808.98, 647.06], capability: gripper, duration: 49.0}
+  - {name: task_255, position: [477.31, 57.66], capability: sonar, duration: 31.0}
+  - {name: task_256, position: [40.42, 130.13], capability: lidar, duration: 58.0}
+  - {name: task_257, position: [9.33, 624.15], capability: camera, duration: 45.0}
+  - {name: task_258, position: [431.84, 154.37], capability: lidar, duration: 36.0}
+  - {name: task_259, position: [222.15, 269.42], capability: lidar, duration: 32.0}
+  - {name: task_260, position: [971.99, 411.02], capability: sonar, duration: 22.0}
+  - {name: task_261, position: [632.86, 991.49], capability: sonar, duration: 37.0}
+  - {name: task_262, position: [601.01, 989.38], capability: lidar, duration: 45.0}
+  - {name: task_263, position: [765.83, 45.38], capability: lidar, duration: 35.0}
+  - {name: task_264, position: [840.62, 850.42], capability: gripper, duration: 45.0}
+  - {name: task_265, position: [105.5, 365.8], capability: camera, duration: 51.0}
+  - {name: task_266, position: [914.3, 499.3], capability: sonar, duration: 36.0}
+  - {name: task_267, position: [389.08, 846.91], capability: gripper, duration: 39.0}
+  - {name: task_268, position: [22.04, 445.08], capability: camera, duration: 44.0}
+  - {name: task_269, position: [962.9, 986.72], capability: lidar, duration: 16.0}
+  - {name: task_270, position: [781.01, 292.6], capability: sonar, duration: 37.0}
+  - {name: task_271, position: [134.81, 394.59], capability: gripper, duration: 57.0}
+  - {name: task_272, position: [969.61, 633.21], capability: camera, duration: 32.0}
+  - {name: task_273, position: [567.83, 796.71], capability: lidar, duration: 39.0}
+  - {name: task_274, position: [796.23, 188.17], capability: lidar, duration: 12.0}
+  - {name: task_275, position: [713.41, 201.75], capability: sonar, duration: 44.0}
+  - {name: task_276, position: [572.82, 935.84], capability: camera, duration: 48.0}
+  - {name: task_277, position: [670.51, 331.92], capability: lidar, duration: 48.0}
+  - {name: task_278, position: [216.21, 44.14], capability: camera, duration: 22.0}
+  - {name: task_279, position: [397.11, 286.3], capability: camera, duration: 9.0}
+  - {name: task_280, position: [391.04, 320.54], capability: camera, duration: 7.0}
+  - {name: task_281, position: [758.26, 554.68], capability: lidar, duration: 18.0}
+  - {name: task_282, position: [600.24, 414.24], capability: sonar, duration: 57.0}
+  - {name: task_283, position: [294.3, 556.75], capability: sonar, duration: 59.0}
+  - {name: task_284, position: [436.06, 909.45], capability: sonar, duration: 16.0}
+  - {name: task_285, position: [22.23, 955.98], capability: sonar, duration: 25.0}
+  - {name: task_286, position: [678.88, 739.47], capability: camera, duration: 51.0}
+  - {name: task_287, position: [378.92, 541.6], capability: sonar, duration: 53.0}
+  - {name: task_288, position: [122.78, 308.5], capability: gripper, duration: 19.0}
+  - {name: task_289, position: [131.73, 363.77], capability: gripper, duration: 42.0}
+  - {name: task_290, position: [531.73, 802.43], capability: gripper, duration: 6.0}
+  - {name: task_291, position: [809.2, 754.54], capability: camera, duration: 37.0}
+  - {name: task_292, position: [960.93, 277.97], capability: lidar, duration: 36.0}
+  - {name: task_293, position: [405.5, 866.11], capability: camera, duration: 49.0}
+  - {name: task_294, position: [40.97, 286.2], capability: sonar, duration: 13.0}
+  - {name: task_295, position: [360.74, 521.75], capability: sonar, duration: 53.0}
+  - {name: task_296, position: [342.17, 425.49], capability: gripper, duration: 23.0}
+  - {name: task_297, position: [117.0, 646.55], capability: camera, duration: 16.0}
+  - {name: task_298, position: [175.78, 185.38], capability: camera, duration: 42.0}
+  - {name: task_299, position: [586.1, 583.72], capability: gripper, duration: 26.0}

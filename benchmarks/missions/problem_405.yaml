@@ -1,0 +1,337 @@
+mission:
+  name: problem_405
+  v_max: 10.0
+  return_to_start: false
+capabilities: [camera, gripper, sonar, lidar]
+agents:
+  - name: agent_0
+    position: [114.14, 234.97]
+    capabilities: [camera, gripper]
+  - name: agent_1
+    position: [571.11, 418.85]
+    capabilities: [camera, sonar, lidar]
+  - name: agent_2
+    position: [736.73, 712.73]
+    capabilities: [gripper, sonar, lidar]
+  - name: agent_3
+    position: [0.58, 41.21]
+    capabilities: [lidar]
+  - name: agent_4
+    position: [578.92, 15.48]
+    capabilities: [gripper, lidar]
+  - name: agent_5
+    position: [353.37, 687.86]
+    capabilities: [camera]
+  - name: agent_6
+    position: [397.0, 121.64]
+    capabilities: [camera, gripper, sonar]
+  - name: agent_7
+    position: [860.58, 398.54]
+    capabilities: [camera, sonar, lidar]
+  - name: agent_8
+    position: [650.1, 611.3]
+    capabilities: [camera, lidar]
+  - name: agent_9
+    position: [817.4, 984.78]
+    capabilities: [camera]
+tasks:
+  - {name: task_0, position: [303.03, 275.25], capability: lidar, duration: 30.0}
+  - {name: task_1, position: [574.47, 389.31], capability: camera, duration: 50.0}
+  - {name: task_2, position: [840.1, 292.8], capability: camera, duration: 53.0}
+  - {name: task_3, position: [632.12, 489.08], capability: sonar, duration: 6.0}
+  - {name: task_4, position: [884.09, 790.03], capability: sonar, duration: 58.0}
+  - {name: task_5, position: [859.62, 363.86], capability: lidar, duration: 5.0}
+  - {name: task_6, position: [724.55, 219.02], capability: sonar, duration: 53.0}
+  - {name: task_7, position: [548.93, 868.15], capability: lidar, duration: 40.0}
+  - {name: task_8, position: [483.38, 950.05], capability: gripper, duration: 60.0}
+  - {name: task_9, position: [258.73, 0.74], capability: lidar, duration: 56.0}
+  - {name: task_10, position: [462.83, 176.65], capability: camera, duration: 29.0}
+  - {name: task_11, position: [552.98, 649.81], capability: gripper, duration: 59.0}
+  - {name: task_12, position: [259.64, 859.78], capability: sonar, duration: 26.0}
+  - {name: task_13, position: [932.66, 408.18], capability: lidar, duration: 13.0}
+  - {name: task_14, position: [996.1, 484.09], capability: sonar, duration: 29.0}
+  - {name: task_15, position: [212.47, 896.88], capability: lidar, duration: 15.0}
+  - {name: task_16, position: [257.98, 568.74], capability: sonar, duration: 41.0}
+  - {name: task_17, position: [578.11, 456.02], capability: camera, duration: 60.0}
+  - {name: task_18, position: [9.6, 904.89], capability: camera, duration: 18.0}
+  - {name: task_19, position: [497.41, 548.63], capability: gripper, duration: 59.0}
+  - {name: task_20, position: [242.59, 694.2], capability: camera, duration: 45.0}
+  - {name: task_21, position: [619.49, 495.71], capability: gripper, duration: 8.0}
+  - {name: task_22, position: [962.77, 162.05], capability: gripper, duration: 51.0}
+  - {name: task_23, position: [212.69, 370.53], capability: sonar, duration: 58.0}
+  - {name: task_24, position: [0.19, 880.6], capability: lidar, duration: 43.0}
+  - {name: task_25, position: [601.92, 503.32], capability: gripper, duration: 6.0}
+  - {name: task_26, position: [765.09, 280.52], capability: camera, duration: 7.0}
+  - {name: task_27, position: [354.46, 564.22], capability: sonar, duration: 10.0}
+  - {name: task_28, position: [280.93, 979.14], capability: gripper, duration: 46.0}
+  - {name: task_29, position: [345.1, 58.73], capability: sonar, duration: 41.0}
+  - {name: task_30, position: [607.0, 923.26], capability: lidar, duration: 23.0}
+  - {name: task_31, position: [644.87, 145.38], capability: lidar, duration: 32.0}
+  - {name: task_32, position: [222.37, 735.56], capability: camera, duration: 42.0}
+  - {name: task_33, position: [474.86, 519.82], capability: lidar, duration: 52.0}
+  - {name: task_34, position: [323.51, 788.37], capability: camera, duration: 31.0}
+  - {name: task_35, position: [745.56, 41.87], capability: camera, duration: 12.0}
+  - {name: task_36, position: [934.44, 813.09], capability: lidar, duration: 17.0}
+  - {name: task_37, position: [453.9, 513.64], capability: lidar, duration: 28.0}
+  - {name: task_38, position: [952.78, 770.54], capability: camera, duration: 13.0}
+  - {name: task_39, position: [602.67, 461.58], capability: gripper, duration: 44.0}
+  - {name: task_40, position: [137.53, 962.93], capability: camera, duration: 6.0}
+  - {name: task_41, position: [609.12, 539.43], capability: sonar, duration: 7.0}
+  - {name: task_42, position: [901.3, 897.83], capability: gripper, duration: 17.0}
+  - {name: task_43, position: [506.66, 968.08], capability: gripper, duration: 8.0}
+  - {name: task_44, position: [846.64, 122.7], capability: camera, duration: 55.0}
+  - {name: task_45, position: [543.73, 693.86], capability: sonar, duration: 35.0}
+  - {name: task_46, position: [347.11, 592.36], capability: sonar, duration: 35.0}
+  - {name: task_47, position: [481.77, 446.4], capability: lidar, duration: 11.0}
+  - {name: task_48, position: [589.04, 48.9], capability: gripper, duration: 35.0}
+  - {name: task_49, position: [288.64, 759.94], capability: gripper, duration: 14.0}
+  - {name: task_50, position: [919.05, 219.75], capability: sonar, duration: 23.0}
+  - {name: task_51, position: [578.22, 806.25], capability: gripper, duration: 47.0}
+  - {name: task_52, position: [717.35, 648.73], capability: lidar, duration: 22.0}
+  - {name: task_53, position: [19.54, 595.55], capability: lidar, duration: 40.0}
+  - {name: task_54, position: [587.16, 801.85], capability: gripper, duration: 48.0}
+  - {name: task_55, position: [815.01, 149.95], capability: camera, duration: 24.0}
+  - {name: task_56, position: [803.56, 278.86], capability: sonar, duration: 57.0}
+  - {name: task_57, position: [663.14, 910.24], capability: sonar, duration: 17.0}
+  - {name: task_58, position: [209.5, 632.53], capability: sonar, duration: 46.0}
+  - {name: task_59, position: [111.88, 798.63], capability: lidar, duration: 51.0}
+  - {name: task_60, position: [200.1, 639.27], capability: camera, duration: 54.0}
+  - {name: task_61, position: [69.51, 719.08], capability: sonar, duration: 38.0}
+  - {name: task_62, position: [18.93, 752.76], capability: sonar, duration: 8.0}
+  - {name: task_63, position: [477.93, 124.71], capability: sonar, duration: 57.0}
+  - {name: task_64, position: [680.25, 112.44], capability: gripper, duration: 38.0}
+  - {name: task_65, position: [44.62, 96.94], capability: sonar, duration: 57.0}
+  - {name: task_66, position: [645.27, 460.26], capability: camera, duration: 15.0}
+  - {name: task_67, position: [869.79, 394.56], capability: gripper, duration: 13.0}
+  - {name: task_68, position: [772.99, 64.38], capability: sonar, duration: 19.0}
+  - {name: task_69, position: [639.26, 791.1], capability: camera, duration: 20.0}
+  - {name: task_70, position: [233.15, 946.92], capability: gripper, duration: 27.0}
+  - {name: task_71, position: [132.05, 155.0], capability: camera, duration: 37.0}
+  - {name: task_72, position: [670.24, 30.77], capability: gripper, duration: 55.0}
+  - {name: task_73, position: [50.53, 430.0], capability: lidar, duration: 13.0}
+  - {name: task_74, position: [699.31, 780.72], capability: gripper, duration: 7.0}
+  - {name: task_75, position: [414.75, 650.03], capability: camera, duration: 30.0}
+  - {name: task_76, position: [724.94, 234.75], capability: sonar, duration: 33.0}
+  - {name: task_77, position: [941.57, 791.37], capability: gripper, duration: 48.0}
+  - {name: task_78, position: [498.38, 477.42], capability: camera, duration: 41.0}
+  - {name: task_79, position: [605.42, 10.98], capability: camera, duration: 48.0}
+  - {name: task_80, position: [112.22, 625.22], capability: lidar, duration: 21.0}
+  - {name: task_81, position: [17.31, 777.26], capability: camera, duration: 47.0}
+  - {name: task_82, position: [32.43, 784.36], capability: camera, duration: 25.0}
+  - {name: task_83, position: [710.32, 786.8], capability: sonar, duration: 20.0}
+  - {name: task_84, position: [295.06, 226.28], capability: lidar, duration: 27.0}
+  - {name: task_85, position: [289.8, 36.4], capability: gripper, duration: 38.0}
+  - {name: task_86, position: [755.52, 186.1], capability: lidar, duration: 24.0}
+  - {name: task_87, position: [969.68, 81.08], capability: camera, duration: 22.0}
+  - {name: task_88, position: [157.94, 679.94], capability: gripper, duration: 37.0}
+  - {name: task_89, position: [829.0, 380.73], capability: camera, duration: 58.0}
+  - {name: task_90, position: [896.52, 563.37], capability: sonar, duration: 18.0}
+  - {name: task_91, position: [877.4, 187.45], capability: lidar, duration: 45.0}
+  - {name: task_92, position: [605.07, 751.23], capability: lidar, duration: 8.0}
+  - {name: task_93, position: [502.79, 348.12], capability: camera, duration: 24.0}
+  - {name: task_94, position: [886.53, 183.99], capability: sonar, duration: 28.0}
+  - {name: task_95, position: [629.71, 804.8], capability: sonar, duration: 6.0}
+  - {name: task_96, position: [783.1, 468.79], capability: sonar, duration: 20.0}
+  - {name: task_97, position: [8.95, 499.1], capability: sonar, duration: 15.0}
+  - {name: task_98, position: [460.12, 152.68], capability: gripper, duration: 24.0}
+  - {name: task_99, position: [5.45, 750.41], capability: camera, duration: 60.0}
+  - {name: task_100, position: [692.49, 392.03], capability: lidar, duration: 37.0}
+  - {name: task_101, position: [365.77, 830.39], capability: sonar, duration: 57.0}
+  - {name: task_102, position: [611.39, 23.87], capability: camera, duration: 32.0}
+  - {name: task_103, position: [392.14, 850.28], capability: gripper, duration: 59.0}
+  - {name: task_104, position: [58.87, 894.07], capability: camera, duration: 45.0}
+  - {name: task_105, position: [202.26, 955.65], capability: sonar, duration: 53.0}
+  - {name: task_106, position: [228.0, 45.97], capability: camera, duration: 15.0}
+  - {name: task_107, position: [429.13, 705.61], capability: gripper, duration: 54.0}
+  - {name: task_108, position: [124.1, 857.2], capability: sonar, duration: 7.0}
+  - {name: task_109, position: [521.06, 209.95], capability: camera, duration: 51.0}
+  - {name: task_110, position: [335.08, 54.54], capability: lidar, duration: 15.0}
+  - {name: task_111, position: [627.91, 657.33], capability: camera, duration: 26.0}
+  - {name: task_112, position: [237.12, 989.9], capability: sonar, duration: 43.0}
+  - {name: task_113, position: [427.23, 129.03], capability: sonar, duration: 58.0}
+  - {name: task_114, position: [400.52, 394.49], capability: gripper, duration: 26.0}
+  - {name: task_115, position: [897.19, 18.54], capability: lidar, duration: 50.0}
+  - {name: task_116, position: [416.33, 514.88], capability: gripper, duration: 30.0}
+  - {name: task_117, position: [839.85, 137.24], capability: sonar, duration: 39.0}
+  - {name: task_118, position: [69.93, 471.59], capability: gripper, duration: 36.0}
+  - {name: task_119, position: [81.61, 242.22], capability: lidar, duration: 36.0}
+  - {name: task_120, position: [641.52, 954.03], capability: gripper, duration: 29.0}
+  - {name: task_121, position: [479.82, 895.87], capability: lidar, duration: 17.0}
+  - {name: task_122, position: [231.79, 498.04], capability: lidar, duration: 11.0}
+  - {name: task_123, position: [84.79, 235.58], capability: gripper, duration: 50.0}
+  - {name: task_124, position: [203.71, 740.1], capability: lidar, duration: 30.0}
+  - {name: task_125, position: [3.49, 78.64], capability: camera, duration: 31.0}
+  - {name: task_126, position: [411.39, 695.82], capability: camera, duration: 26.0}
+  - {name: task_127, position: [956.52, 734.27], capability: lidar, duration: 35.0}
+  - {name: task_128, position: [381.41, 104.99], capability: lidar, duration: 36.0}
+  - {name: task_129, position: [281.48, 287.69], capability: sonar, duration: 17.0}
+  - {name: task_130, position: [487.02, 115.89], capability: lidar, duration: 6.0}
+  - {name: task_131, position: [789.64, 742.64], capability: lidar, duration: 47.0}
+  - {name: task_132, position: [709.41, 813.08], capability: lidar, duration: 11.0}
+  - {name: task_133, position: [384.12, 380.15], capability: gripper, duration: 58.0}
+  - {name: task_134, position: [588.43, 293.2], capability: sonar, duration: 56.0}
+  - {name: task_135, position: [337.24, 570.93], capability: sonar, duration: 36.0}
+  - {name: task_136, position: [783.29, 347.32], capability: sonar, duration: 53.0}
+  - {name: task_137, position: [741.72, 847.65], capability: camera, duration: 19.0}
+  - {name: task_138, position: [562.2, 76.88], capability: sonar, duration: 13.0}
+  - {name: task_139, position: [343.64, 533.91], capability: camera, duration: 52.0}
+  - {name: task_140, position: [83.44, 987.86], capability: lidar, duration: 23.0}
+  - {name: task_141, position: [13.22, 199.15], capability: lidar, duration: 27.0}
+  - {name: task_142, position: [798.08, 246.03], capability: camera, duration: 29.0}
+  - {name: task_143, position: [524.31, 710.35], capability: gripper, duration: 38.0}
+  - {name: task_144, position: [752.05, 392.96], capability: sonar, duration: 27.0}
+  - {name: task_145, position: [122.04, 799.11], capability: gripper, duration: 59.0}
+  - {name: task_146, position: [536.86, 199.13], capability: camera, duration: 39.0}
+  - {name: task_147, position: [875.47, 966.08], capability: lidar, duration: 46.0}
+  - {name: task_148, position: [168.98, 107.83], capability: lidar, duration: 45.0}
+  - {name: task_149, position: [884.35, 758.76], capability: lidar, duration: 12.0}
+  - {name: task_150, position: [696.72, 976.93], capability: camera, duration: 23.0}
+  - {name: task_151, position: [228.69, 397.14], capability: sonar, duration: 27.0}
+  - {name: task_152, position: [229.99, 999.61], capability: gripper, duration: 7.0}
+  - {name: task_153, position: [9.75, 344.77], capability: sonar, duration: 47.0}
+  - {name: task_154, position: [239.97, 617.38], capability: sonar, duration: 54.0}
+  - {name: task_155, position: [929.26, 824.22], capability: sonar, duration: 43.0}
+  - {name: task_156, position: [60.25, 597.48], capability: sonar, duration: 55.0}
+  - {name: task_157, position: [921.18, 786.54], capability: gripper, duration: 25.0}
+  - {name: task_158, position: [392.92, 414.39], capability: gripper, duration: 49.0}
+  - {name: task_159, position: [746.07, 918.53], capability: gripper, duration: 27.0}
+  - {name: task_160, position: [261.0, 5.27], capability: camera, duration: 32.0}
+  - {name: task_161, position: [204.29, 817.36], capability: camera, duration: 22.0}
+  - {name: task_162, position: [602.87, 345.56], capability: camera, duration: 34.0}
+  - {name: task_163, position: [450.06, 496.02], capability: sonar, duration: 30.0}
+  - {name: task_164, position: [494.24, 16.5], capability: camera, duration: 39.0}
+  - {name: task_165, position: [719.13, 398.23], capability: gripper, duration: 47.0}
+  - {name: task_166, position: [395.81, 111.92], capability: lidar, duration: 16.0}
+  - {name: task_167, position: [116.9, 974.61], capability: camera, duration: 34.0}
+  - {name: task_168, position: [949.62, 566.73], capability: camera, duration: 52.0}
+  - {name: task_169, position: [278.76, 208.29], capability: lidar, duration: 57.0}
+  - {name: task_170, position: [785.68, 526.02], capability: sonar, duration: 52.0}
+  - {name: task_171, position: [514.61, 380.92], capability: lidar, duration: 11.0}
+  - {name: task_172, position: [382.74, 955.32], capability: camera, duration: 35.0}
+  - {name: task_173, position: [640.31, 170.18], capability: sonar, duration: 38.0}
+  - {name: task_174, position: [387.99, 315.32], capability: camera, duration: 12.0}
+  - {name: task_175, position: [530.2, 51.74], capability: gripper, duration: 27.0}
+  - {name: task_176, position: [113.17, 429.51], capability: gripper, duration: 36.0}
+  - {name: task_177, position: [208.55, 460.02], capability: lidar, duration: 16.0}
+  - {name: task_178, position: [348.66, 399.83], capability: camera, duration: 56.0}
+  - {name: task_179, position: [309.37, 296.11], capability: sonar, duration: 44.0}
+  - {name: task_180, position: [173.54, 366.47], capability: gripper, duration: 40.0}
+  - {name: task_181, position: [573.16, 918.42], capability: sonar, duration: 14.0}
+  - {name: task_182, position: [229.29, 694.91], capability: lidar, duration: 40.0}
+  - {name: task_183, position: [339.26, 282.81], capability: sonar, duration: 43.0}
+  - {name: task_184, position: [607.48, 54.38], capability: gripper, duration: 31.0}
+  - {name: task_185, position: [719.5, 380.69], capability: gripper, duration: 5.0}
+  - {name: task_186, position: [839.39, 705.75], capability: gripper, duration: 36.0}
+  - {name: task_187, position: [611.88, 94.29], capability: lidar, duration: 33.0}
+  - {name: task_188, position: [254.98, 642.29], capability: gripper, duration: 15.0}
+  - {name: task_189, position: [695.92, 716.32], capability: sonar, duration: 42.0}
+  - {name: task_190, position: [488.37, 700.8], capability: sonar, duration: 38.0}
+  - {name: task_191, position: [664.68, 216.88], capability: lidar, duration: 54.0}
+  - {name: task_192, position: [39.12, 296.8], capability: sonar, duration: 46.0}
+  - {name: task_193, position: [392.75, 139.05], capability: gripper, duration: 11.0}
+  - {name: task_194, position: [270.01, 385.79], capability: lidar, duration: 13.0}
+  - {name: task_195, position: [513.88, 910.65], capability: gripper, duration: 24.0}
+  - {name: task_196, position: [501.52, 836.82], capability: sonar, duration: 10.0}
+  - {name: task_197, position: [806.16, 531.69], capability: gripper, duration: 58.0}
+  - {name: task_198, position: [508.36, 236.09], capability: sonar, duration: 6.0}
+  - {name: task_199, position: [580.37, 876.82], capability: camera, duration: 42.0}
+  - {name: task_200, position: [952.9, 622.2], capability: gripper, duration: 13.0}
+  - {name: task_201, position: [268.34, 381.47], capability: lidar, duration: 11.0}
+  - {name: task_202, position: [724.94, 922.67], capability: sonar, duration: 31.0}
+  - {name: task_203, position: [868.05, 589.54], capability: camera, duration: 36.0}
+  - {name: task_204, position: [274.21, 632.24], capability: lidar, duration: 51.0}
+  - {name: task_205, position: [956.68, 644.64], capability: camera, duration: 44.0}
+  - {name: task_206, position: [179.14, 375.38], capability: gripper, duration: 5.0}
+  - {name: task_207, position: [151.49, 285.6], capability: camera, duration: 14.0}
+  - {name: task_208, position: [57.84, 645.54], capability: gripper, duration: 42.0}
+  - {name: task_209, position: [312.18, 222.75], capability: camera, duration: 59.0}
+  - {name: task_210, position: [120.72, 691.8], capability: lidar, duration: 13.0}
+  - {name: task_211, position: [383.81, 151.69], capability: camera, duration: 33.0}
+  - {name: task_212, position: [207.2, 189.61], capability: sonar, duration: 51.0}
+  - {name: task_213, position: [248.35, 425.27], capability: lidar, duration: 46.0}
+  - {name: task_214, position: [551.17, 182.36], capability: gripper, duration: 58.0}
+  - {name: task_215, position: [132.42, 79.71], capability: sonar, duration: 6.0}
+  - {name: task_216, position: [945.94, 792.91], capability: camera, duration: 22.0}
+  - {name: task_217, position: [24.95, 446.59], capability: sonar, duration: 54.0}
+  - {name: task_218, position: [994.58, 935.91], capability: sonar, duration: 6.0}
+  - {name: task_219, position: [460.21, 323.2], capability: lidar, duration: 21.0}
+  - {name: task_220, position: [64.06, 525.79], capability: gripper, duration: 52.0}
+  - {name: task_221, position: [600.14, 708.73], capability: lidar, duration: 12.0}
+  - {name: task_222, position: [629.28, 299.17], capability: gripper, duration: 10.0}
+  - {name: task_223, position: [967.32, 306.63], capability: lidar, duration: 31.0}
+  - {name: task_224, position: [703.15, 28.05], capability: gripper, duration: 30.0}
+  - {name: task_225, position: [83.66, 90.5], capability: sonar, duration: 46.0}
+  - {name: task_226, position: [831.79, 83.37], capability: lidar, duration: 23.0}
+  - {name: task_227, position: [367.04, 619.01], capability: gripper, duration: 57.0}
+  - {name: task_228, position: [506.41, 33.24], capability: camera, duration: 35.0}
+  - {name: task_229, position: [2.8, 304.93], capability: camera, duration: 15.0}
+  - {name: task_230, position: [924.37, 420.09], capability: gripper, duration: 48.0}
+  - {name: task_231, position: [424.62, 270.76], capability: sonar, duration: 56.0}
+  - {name: task_232, position: [639.83, 959.35], capability: gripper, duration: 15.0}
+  - {name: task_233, position: [515.13, 153.15], capability: lidar, duration: 11.0}
+  - {name: task_234, position: [36.94, 648.62], capability: lidar, duration: 54.0}
+  - {name: task_235, position: [820.41, 646.53], capability: sonar, duration: 55.0}
+  - {name: task_236, position: [747.55, 607.26], capability: lidar, duration: 5.0}
+  - {name: task_237, position: [479.89, 631.22], capability: sonar, duration: 54.0}
+  - {name: task_238, position: [146.7, 749.27], capability: camera, duration: 37.0}
+  - {name: task_239, position: [486.76, 209.11], capability: camera, duration: 54.0}
+  - {name: task_240, position: [694.64, 524.21], capability: gripper, duration: 26.0}
+  - {name: task_241, position: [262.17, 30.5], capability: gripper, duration: 60.0}
+  - {name: task_242, position: [312.86, 142.16], capability: camera, duration: 5.0}
+  - {name: task_243, position: [964.47, 397.61], capability: sonar, duration: 18.0}
+  - {name: task_244, position: [373.17, 941.63], capability: camera, duration: 46.0}
+  - {name: task_245, position: [865.09, 816.1], capability: camera, duration: 24.0}
+  - {name: task_246, position: [630.48, 683.2], capability: sonar, duration: 14.0}
+  - {name: task_247, position: [899.68, 435.27], capability: sonar, duration: 16.0}
+  - {name: task_248, position: [941.06, 254.65], capability: lidar, duration: 43.0}
+  - {name: task_249, position: [590.59, 717.39], capability: sonar, duration: 23.0}
+  - {name: task_250, position: [261.74, 727.32], capability: lidar, duration: 45.0}
+  - {name: task_251, position: [715.12, 831.67], capability: gripper, duration: 7.0}
+  - {name: task_252, position: [567.1, 586.48], capability: gripper, duration: 41.0}
+  - {name: task_253, position: [563.52, 636.41], capability: gripper, duration: 46.0}
+  - {name: task_254, position: [719.92, 423.39], capability: camera, duration: 36.0}
+  - {name: task_255, position: [176.49, 861.93], capability: sonar, duration: 14.0}
+  - {name: task_256, position: [264.98, 944.93], capability: sonar, duration: 8.0}
+  - {name: task_257, position: [944.61, 187.7], capability: gripper, duration: 30.0}
+  - {name: task_258, position: [498.89, 969.99], capability: gripper, duration: 52.0}
+  - {name: task_259, position: [664.63, 814.19], capability: lidar, duration: 29.0}
+  - {name: task_260, position: [670.0, 710.93], capability: lidar, duration: 41.0}
+  - {name: task_261, position: [527.4, 862.88], capability: gripper, duration: 57.0}
+  - {name: task_262, position: [978.9, 257.32], capability: camera, duration: 13.0}
+  - {name: task_263, position: [83.7, 517.51], capability: lidar, duration: 29.0}
+  - {name: task_264, position: [996.1, 596.75], capability: camera, duration: 54.0}
+  - {name: task_265, position: [801.76, 137.95], capability: gripper, duration: 12.0}
+  - {name: task_266, position: [361.1, 694.31], capability: camera, duration: 29.0}
+  - {name: task_267, position: [327.28, 259.13], capability: sonar, duration: 24.0}
+  - {name: task_268, position: [385.14, 582.57], capability: sonar, duration: 38.0}
+  - {name: task_269, position: [740.86, 17.46], capability: gripper, duration: 19.0}
+  - {name: task_270, position: [791.89, 510.48], capability: gripper, duration: 42.0}
+  - {name: task_271, position: [373.24, 657.33], capability: camera, duration: 32.0}
+  - {name: task_272, position: [463.74, 376.23], capability: lidar, duration: 7.0}
+  - {name: task_273, position: [118.89, 713.36], capability: sonar, duration: 27.0}
+  - {name: task_274, position: [809.87, 308.08], capability: lidar, duration: 13.0}
+  - {name: task_275, position: [561.26, 346.87], capability: camera, duration: 55.0}
+  - {name: task_276, position: [467.99, 379.95], capability: sonar, duration: 21.0}
+  - {name: task_277, position: [436.32, 732.21], capability: sonar, duration: 19.0}
+  - {name: task_278, position: [117.43, 66.4], capability: gripper, duration: 18.0}
+  - {name: task_279, position: [157.39, 9.01], capability: gripper, duration: 23.0}
+  - {name: task_280, position: [979.2, 712.54], capability: gripper, duration: 39.0}
+  - {name: task_281, position: [324.61, 850.49], capability: camera, duration: 50.0}
+  - {name: task_282, position: [841.44, 46.28], capability: lidar, duration: 42.0}
+  - {name: task_283, position: [992.31, 880.5], capability: gripper, duration: 49.0}
+  - {name: task_284, position: [928.71, 539.62], capability: camera, duration: 31.0}
+  - {name: task_285, position: [392.85, 577.46], capability: gripper, duration: 41.0}
+  - {name: task_286, position: [8.09, 520.1], capability: sonar, duration: 24.0}
+  - {name: task_287, position: [50.82, 221.48], capability: lidar, duration: 57.0}
+  - {name: task_288, position: [803.53, 457.12], capability: camera, duration: 26.0}
+  - {name: task_289, position: [333.22, 757.98], capability: sonar, duration: 36.0}
+  - {name: task_290, position: [84.5, 243.47], capability: camera, duration: 48.0}
+  - {name: task_291, position: [357.84, 460.54], capability: lidar, duration: 43.0}
+  - {name: task_292, position: [327.88, 307.38], capability: sonar, duration: 59.0}
+  - {name: task_293, position: [358.35, 617.97], capability: sonar, duration: 16.0}
+  - {name: task_294, position: [931.96, 655.73], capability: sonar, duration: 29.0}
+  - {name: task_295, position: [881.89, 884.94], capability: camera, duration: 27.0}
+  - {name: task_296, position: [359.98, 105.43], capability: camera, duration: 21.0}
+  - {name: task_297, position: [80.69, 637.41], capability: lidar, duration: 9.0}
+  - {name: task_298, position: [325.88, 0.03], capability: camera, duration: 6.0}
+  - {name: task_299, position: [360.86, 433.91], capability: sonar, duration: 14.0}

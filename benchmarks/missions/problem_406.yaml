@@ -1,0 +1,337 @@
+mission:
+  name: problem_406
+  v_max: 10.0
+  return_to_start: false
+capabilities: [camera, gripper, sonar, lidar]
+agents:
+  - name: agent_0
+    position: [528.0, 174.89]
+    capabilities: [sonar, lidar]
+  - name: agent_1
+    position: [738.04, 686.78]
+    capabilities: [gripper, sonar]
+  - name: agent_2
+    position: [934.11, 892.55]
+    capabilities: [camera, gripper, lidar]
+  - name: agent_3
+    position: [216.62, 359.29]
+    capabilities: [lidar]
+  - name: agent_4
+    position: [114.92, 778.9]
+    capabilities: [camera]
+  - name: agent_5
+    position: [788.13, 929.05]
+    capabilities: [gripper, sonar, lidar]
+  - name: agent_6
+    position: [457.55, 370.82]
+    capabilities: [camera, gripper, sonar]
+  - name: agent_7
+    position: [717.4, 963.47]
+    capabilities: [lidar]
+  - name: agent_8
+    position: [176.25, 413.27]
+    capabilities: [camera, gripper, lidar]
+  - name: agent_9
+    position: [934.4, 632.82]
+    capabilities: [camera, gripper, lidar]
+tasks:
+  - {name: task_0, position: [39.58, 297.64], capability: lidar, duration: 38.0}
+  - {name: task_1, position: [60.14, 8.89], capability: lidar, duration: 21.0}
+  - {name: task_2, position: [558.77, 123.28], capability: camera, duration: 23.0}
+  - {name: task_3, position: [821.78, 143.15], capability: camera, duration: 11.0}
+  - {name: task_4, position: [746.18, 132.22], capability: lidar, duration: 56.0}
+  - {name: task_5, position: [155.72, 548.16], capability: lidar, duration: 43.0}
+  - {name: task_6, position: [167.87, 405.98], capability: sonar, duration: 24.0}
+  - {name: task_7, position: [70.2, 842.7], capability: lidar, duration: 31.0}
+  - {name: task_8, position: [12.07, 904.82], capability: gripper, duration: 37.0}
+  - {name: task_9, position: [22.82, 736.79], capability: lidar, duration: 51.0}
+  - {name: task_10, position: [537.59, 876.0], capability: lidar, duration: 55.0}
+  - {name: task_11, position: [492.34, 60.33], capability: camera, duration: 56.0}
+  - {name: task_12, position: [868.34, 649.61], capability: gripper, duration: 16.0}
+  - {name: task_13, position: [593.18, 681.69], capability: lidar, duration: 32.0}
+  - {name: task_14, position: [593.16, 78.5], capability: camera, duration: 57.0}
+  - {name: task_15, position: [127.1, 212.66], capability: camera, duration: 21.0}
+  - {name: task_16, position: [662.57, 488.98], capability: lidar, duration: 50.0}
+  - {name: task_17, position: [778.98, 703.97], capability: sonar, duration: 38.0}
+  - {name: task_18, position: [464.78, 925.92], capability: camera, duration: 40.0}
+  - {name: task_19, position: [617.71, 964.03], capability: lidar, duration: 38.0}
+  - {name: task_20, position: [589.9, 211.05], capability: sonar, duration: 7.0}
+  - {name: task_21, position: [119.53, 729.98], capability: camera, duration: 54.0}
+  - {name: task_22, position: [880.13, 630.87], capability: camera, duration: 26.0}
+  - {name: task_23, position: [164.28, 514.05], capability: camera, duration: 7.0}
+  - {name: task_24, position: [530.68, 34.85], capability: sonar, duration: 22.0}
+  - {name: task_25, position: [672.93, 191.88], capability: sonar, duration: 17.0}
+  - {name: task_26, position: [346.77, 53.59], capability: sonar, duration: 29.0}
+  - {name: task_27, position: [357.63, 403.35], capability: camera, duration: 20.0}
+  - {name: task_28, position: [602.67, 239.14], capability: sonar, duration: 18.0}
+  - {name: task_29, position: [461.42, 249.72], capability: lidar, duration: 23.0}
+  - {name: task_30, position: [519.14, 446.85], capability: lidar, duration: 54.0}
+  - {name: task_31, position: [586.53, 968.73], capability: camera, duration: 6.0}
+  - {name: task_32, position: [211.91, 409.25], capability: sonar, duration: 47.0}
+  - {name: task_33, position: [749.11, 546.76], capability: lidar, duration: 36.0}
+  - {name: task_34, position: [954.86, 349.37], capability: sonar, duration: 55.0}
+  - {name: task_35, position: [863.92, 766.39], capability: gripper, duration: 35.0}
+  - {name: task_36, position: [789.35, 400.3], capability: camera, duration: 14.0}
+  - {name: task_37, position: [435.25, 255.06], capability: camera, duration: 22.0}
+  - {name: task_38, position: [245.21, 526.0], capability: gripper, duration: 12.0}
+  - {name: task_39, position: [439.07, 478.69], capability: gripper, duration: 60.0}
+  - {name: task_40, position: [518.91, 544.28], capability: camera, duration: 11.0}
+  - {name: task_41, position: [465.74, 755.55], capability: lidar, duration: 50.0}
+  - {name: task_42, position: [248.44, 109.48], capability: camera, duration: 50.0}
+  - {name: task_43, position: [592.22, 267.29], capability: camera, duration: 54.0}
+  - {name: task_44, position: [636.99, 893.89], capability: lidar, duration: 30.0}
+  - {name: task_45, position: [458.52, 347.98], capability: camera, duration: 21.0}
+  - {name: task_46, position: [752.47, 604.81], capability: gripper, duration: 52.0}
+  - {name: task_47, position: [645.67, 598.48], capability: gripper, duration: 37.0}
+  - {name: task_48, position: [45.19, 847.43], capability: sonar, duration: 28.0}
+  - {name: task_49, position: [634.14, 709.08], capability: lidar, duration: 41.0}
+  - {name: task_50, position: [415.63, 502.24], capability: camera, duration: 9.0}
+  - {name: task_51, position: [510.42, 143.94], capability: sonar, duration: 10.0}
+  - {name: task_52, position: [677.29, 346.15], capability: camera, duration: 23.0}
+  - {name: task_53, position: [931.19, 175.8], capability: camera, duration: 44.0}
+  - {name: task_54, position: [181.96, 593.65], capability: lidar, duration: 40.0}
+  - {name: task_55, position: [875.19, 758.59], capability: sonar, duration: 60.0}
+  - {name: task_56, position: [531.16, 795.15], capability: gripper, duration: 44.0}
+  - {name: task_57, position: [595.41, 746.38], capability: gripper, duration: 10.0}
+  - {name: task_58, position: [848.31, 22.32], capability: sonar, duration: 38.0}
+  - {name: task_59, position: [581.96, 114.12], capability: camera, duration: 11.0}
+  - {name: task_60, position: [994.18, 425.82], capability: lidar, duration: 49.0}
+  - {name: task_61, position: [659.07, 190.17], capability: lidar, duration: 8.0}
+  - {name: task_62, position: [469.51, 487.67], capability: camera, duration: 16.0}
+  - {name: task_63, position: [67.03, 450.82], capability: sonar, duration: 14.0}
+  - {name: task_64, position: [770.59, 465.95], capability: gripper, duration: 48.0}
+  - {name: task_65, position: [452.6, 473.07], capability: lidar, duration: 23.0}
+  - {name: task_66, position: [141.18, 53.61], capability: gripper, duration: 41.0}
+  - {name: task_67, position: [755.54, 978.09], capability: camera, duration: 6.0}
+  - {name: task_68, position: [444.47, 491.93], capability: gripper, duration: 29.0}
+  - {name: task_69, position: [844.09, 174.55], capability: gripper, duration: 58.0}
+  - {name: task_70, position: [889.28, 799.1], capability: lidar, duration: 58.0}
+  - {name: task_71, position: [918.19, 753.92], capability: gripper, duration: 43.0}
+  - {name: task_72, position: [641.62, 379.58], capability: sonar, duration: 11.0}
+  - {name: task_73, position: [269.93, 53.95], capability: gripper, duration: 10.0}
+  - {name: task_74, position: [280.73, 455.57], capability: camera, duration: 15.0}
+  - {name: task_75, position: [484.98, 343.95], capability: camera, duration: 51.0}
+  - {name: task_76, position: [379.75, 749.03], capability: camera, duration: 40.0}
+  - {name: task_77, position: [399.16, 618.25], capability: lidar, duration: 57.0}
+  - {name: task_78, position: [624.5, 409.36], capability: lidar, duration: 11.0}
+  - {name: task_79, position: [219.28, 450.13], capability: camera, duration: 32.0}
+  - {name: task_80, position: [386.33, 515.32], capability: sonar, duration: 36.0}
+  - {name: task_81, position: [651.33, 674.72], capability: gripper, duration: 7.0}
+  - {name: task_82, position: [195.54, 810.26], capability: sonar, duration: 17.0}
+  - {name: task_83, position: [453.27, 560.22], capability: sonar, duration: 22.0}
+  - {name: task_84, position: [34.62, 565.65], capability: sonar, duration: 22.0}
+  - {name: task_85, position: [608.03, 767.62], capability: lidar, duration: 10.0}
+  - {name: task_86, position: [577.56, 998.07], capability: camera, duration: 10.0}
+  - {name: task_87, position: [171.34, 757.22], capability: camera, duration: 29.0}
+  - {name: task_88, position: [369.52, 109.46], capability: sonar, duration: 53.0}
+  - {name: task_89, position: [567.33, 6.37], capability: sonar, duration: 25.0}
+  - {name: task_90, position: [263.27, 253.38], capability: gripper, duration: 44.0}
+  - {name: task_91, position: [572.1, 205.02], capability: sonar, duration: 17.0}
+  - {name: task_92, position: [790.42, 446.45], capability: camera, duration: 16.0}
+  - {name: task_93, position: [998.07, 391.24], capability: gripper, duration: 22.0}
+  - {name: task_94, position: [428.44, 480.58], capability: camera, duration: 25.0}
+  - {name: task_95, position: [312.13, 718.78], capability: sonar, duration: 9.0}
+  - {name: task_96, position: [747.74, 369.38], capability: sonar, duration: 24.0}
+  - {name: task_97, position: [72.35, 767.48], capability: camera, duration: 59.0}
+  - {name: task_98, position: [328.33, 500.82], capability: sonar, duration: 26.0}
+  - {name: task_99, position: [216.76, 558.91], capability: gripper, duration: 58.0}
+  - {name: task_100, position: [874.19, 264.85], capability: lidar, duration: 36.0}
+  - {name: task_101, position: [541.92, 335.25], capability: sonar, duration: 33.0}
+  - {name: task_102, position: [373.63, 791.29], capability: gripper, duration: 44.0}
+  - {name: task_103, position: [112.08, 931.15], capability: gripper, duration: 28.0}
+  - {name: task_104, position: [572.04, 102.83], capability: camera, duration: 17.0}
+  - {name: task_105, position: [874.33, 962.02], capability: gripper, duration: 21.0}
+  - {name: task_106, position: [130.69, 568.97], capability: sonar, duration: 11.0}
+  - {name: task_107, position: [475.86, 351.23], capability: gripper, duration: 58.0}
+  - {name: task_108, position: [516.19, 586.14], capability: camera, duration: 18.0}
+  - {name: task_109, position: [658.2, 710.62], capability: sonar, duration: 8.0}
+  - {name: task_110, position: [544.86, 252.22], capability: camera, duration: 11.0}
+  - {name: task_111, position: [658.1, 134.06], capability: gripper, duration: 31.0}
+  - {name: task_112, position: [565.64, 627.9], capability: gripper, duration: 32.0}
+  - {name: task_113, position: [850.65, 753.54], capability: camera, duration: 51.0}
+  - {name: task_114, position: [429.35, 363.91], capability: lidar, duration: 12.0}
+  - {name: task_115, position: [730.34, 135.3], capability: lidar, duration: 30.0}
+  - {name: task_116, position: [867.84, 424.35], capability: lidar, duration: 54.0}
+  - {name: task_117, position: [286.94, 650.59], capability: sonar, duration: 32.0}
+  - {name: task_118, position: [692.23, 954.54], capability: camera, duration: 57.0}
+  - {name: task_119, position: [896.81, 554.34], capability: lidar, duration: 39.0}
+  - {name: task_120, position: [72.55, 840.57], capability: gripper, duration: 38.0}
+  - {name: task_121, position: [573.23, 135.4], capability: gripper, duration: 26.0}
+  - {name: task_122, position: [707.97, 972.43], capability: gripper, duration: 38.0}
+  - {name: task_123, position: [140.42, 185.09], capability: gripper, duration: 24.0}
+  - {name: task_124, position: [420.78, 374.38], capability: lidar, duration: 51.0}
+  - {name: task_125, position: [833.86, 441.1], capability: lidar, duration: 13.0}
+  - {name: task_126, position: [559.92, 543.27], capability: lidar, duration: 29.0}
+  - {name: task_127, position: [560.48, 906.55], capability: gripper, duration: 23.0}
+  - {name: task_128, position: [791.67, 473.76], capability: sonar, duration: 56.0}
+  - {name: task_129, position: [672.7, 111.29], capability: camera, duration: 55.0}
+  - {name: task_130, position: [277.21, 990.32], capability: camera, duration: 59.0}
+  - {name: task_131, position: [975.71, 524.05], capability: lidar, duration: 26.0}
+  - {name: task_132, position: [307.86, 158.01], capability: camera, duration: 21.0}
+  - {name: task_133, position: [622.89, 675.27], capability: camera, duration: 44.0}
+  - {name: task_134, position: [794.71, 455.32], capability: camera, duration: 31.0}
+  - {name: task_135, position: [763.45, 254.37], capability: lidar, duration: 43.0}
+  - {name: task_136, position: [584.2, 374.7], capability: lidar, duration: 47.0}
+  - {name: task_137, position: [494.17, 759.19], capability: gripper, duration: 51.0}
+  - {name: task_138, position: [287.84, 649.4], capability: camera, duration: 17.0}
+  - {name: task_139, position: [750.25, 406.64], capability: camera, duration: 54.0}
+  - {name: task_140, position: [826.94, 243.1], capability: gripper, duration: 58.0}
+  - {name: task_141, position: [950.16, 346.61], capability: sonar, duration: 6.0}
+  - {name: task_142, position: [309.06, 976.19], capability: camera, duration: 42.0}
+  - {name: task_143, position: [386.52, 738.26], capability: sonar, duration: 32.0}
+  - {name: task_144, position: [837.58, 707.1], capability: gripper, duration: 27.0}
+  - {name: task_145, position: [892.67, 843.59], capability: gripper, duration: 51.0}
+  - {name: task_146, position: [663.2, 438.48], capability: camera, duration: 14.0}
+  - {name: task_147, position: [20.63, 72.91], capability: lidar, duration: 50.0}
+  - {name: task_148, position: [723.71, 603.92], capability: lidar, duration: 45.0}
+  - {name: task_149, position: [179.24, 64.47], capability: gripper, duration: 22.0}
+  - {name: task_150, position: [48.63, 555.19], capability: gripper, duration: 20.0}
+  - {name: task_151, position: [901.75, 564.51], capability: camera, duration: 10.0}
+  - {name: task_152, position: [728.42, 512.81], capability: sonar, duration: 58.0}
+  - {name: task_153, position: [111.08, 733.59], capability: gripper, duration: 60.0}
+  - {name: task_154, position: [647.81, 882.57], capability: camera, duration: 36.0}
+  - {name: task_155, position: [159.5, 31.52], capability: gripper, duration: 16.0}
+  - {name: task_156, position: [624.64, 843.17], capability: sonar, duration: 31.0}
+  - {name: task_157, position: [872.3, 721.83], capability: sonar, duration: 32.0}
+  - {name: task_158, position: [532.07, 630.38], capability: gripper, duration: 40.0}
+  - {name: task_159, position: [297.04, 618.98], capability: camera, duration: 27.0}
+  - {name: task_160, position: [101.78, 36.29], capability: gripper, duration: 30.0}
+  - {name: task_161, position: [917.54, 139.56], capability: sonar, duration: 23.0}
+  - {name: task_162, position: [560.79, 523.58], capability: gripper, duration: 53.0}
+  - {name: task_163, position: [946.24, 910.98], capability: lidar, duration: 11.0}
+  - {name: task_164, position: [145.1, 351.83], capability: sonar, duration: 37.0}
+  - {name: task_165, position: [844.68, 256.89], capability: gripper, duration: 21.0}
+  - {name: task_166, position: [779.64, 731.96], capability: sonar, duration: 49.0}
+  - {name: task_167, position: [291.76, 808.66], capability: lidar, duration: 54.0}
+  - {name: task_168, position: [535.62, 272.59], capability: gripper, duration: 14.0}
+  - {name: task_169, position: [117.46, 844.67], capability: camera, duration: 38.0}
+  - {name: task_170, position: [437.75, 168.11], capability: gripper, duration: 23.0}
+  - {name: task_171, position: [509.75, 582.33], capability: camera, duration: 58.0}
+  - {name: task_172, position: [286.67, 975.58], capability: lidar, duration: 50.0}
+  - {name: task_173, position: [466.75, 553.45], capability: lidar, duration: 43.0}
+  - {name: task_174, position: [870.75, 320.57], capability: camera, duration: 52.0}
+  - {name: task_175, position: [813.65, 17.47], capability: sonar, duration: 43.0}
+  - {name: task_176, position: [774.83, 367.07], capability: camera, duration: 56.0}
+  - {name: task_177, position: [273.83, 901.57], capability: sonar, duration: 21.0}
+  - {name: task_178, position: [353.44, 158.99], capability: gripper, duration: 15.0}
+  - {name: task_179, position: [422.38, 505.7], capability: camera, duration: 51.0}
+  - {name: task_180, position: [5.14, 105.68], capability: sonar, duration: 37.0}
+  - {name: task_181, position: [12.99, 23.09], capability: camera, duration: 15.0}
+  - {name: task_182, position: [495.97, 800.94], capability: sonar, duration: 11.0}
+  - {name: task_183, position: [65.9, 588.08], capability: sonar, duration: 35.0}
+  - {name: task_184, position: [413.8, 291.17], capability: camera, duration: 40.0}
+  - {name: task_185, position: [598.29, 235.14], capability: lidar, duration: 51.0}
+  - {name: task_186, position: [106.77, 267.12], capability: sonar, duration: 27.0}
+  - {name: task_187, position: [57.52, 164.5], capability: gripper, duration: 38.0}
+  - {name: task_188, position: [841.8, 841.25], capability: gripper, duration: 26.0}
+  - {name: task_189, position: [82.91, 431.88], capability: sonar, duration: 9.0}
+  - {name: task_190, position: [680.7, 725.43], capability: lidar, duration: 28.0}
+  - {name: task_191, position: [906.78, 514.13], capability: lidar, duration: 45.0}
+  - {name: task_192, position: [908.97, 853.27], capability: sonar, duration: 8.0}
+  - {name: task_193, position: [181.18, 399.6], capability: lidar, duration: 10.0}
+  - {name: task_194, position: [631.95, 382.36], capability: sonar, duration: 7.0}
+  - {name: task_195, position: [123.52, 886.74], capability: camera, duration: 51.0}
+  - {name: task_196, position: [675.94, 706.97], capability: lidar, duration: 42.0}
+  - {name: task_197, position: [978.02, 898.22], capability: camera, duration: 58.0}
+  - {name: task_198, position: [938.97, 339.1], capability: camera, duration: 16.0}
+  - {name: task_199, position: [882.18, 981.61], capability: lidar, duration: 44.0}
+  - {name: task_200, position: [46.7, 658.2], capability: lidar, duration: 21.0}
+  - {name: task_201, position: [479.69, 485.23], capability: sonar, duration: 45.0}
+  - {name: task_202, position: [782.97, 822.54], capability: camera, duration: 54.0}
+  - {name: task_203, position: [499.99, 489.88], capability: sonar, duration: 26.0}
+  - {name: task_204, position: [149.75, 609.39], capability: gripper, duration: 18.0}
+  - {name: task_205, position: [903.61, 989.45], capability: camera, duration: 13.0}
+  - {name: task_206, position: [268.53, 997.87], capability: gripper, duration: 54.0}
+  - {name: task_207, position: [716.38, 24.03], capability: gripper, duration: 22.0}
+  - {name: task_208, position: [318.89, 713.02], capability: lidar, duration: 27.0}
+  - {name: task_209, position: [221.24, 462.17], capability: sonar, duration: 52.0}
+  - {name: task_210, position: [208.82, 376.25], capability: lidar, duration: 38.0}
+  - {name: task_211, position: [622.69, 812.15], capability: lidar, duration: 56.0}
+  - {name: task_212, position: [868.04, 195.02], capability: camera, duration: 35.0}
+  - {name: task_213, position: [451.5, 375.34], capability: gripper, duration: 24.0}
+  - {name: task_214, position: [40.83, 840.15], capability: sonar, duration: 8.0}
+  - {name: task_215, position: [459.12, 117.98], capability: sonar, duration: 53.0}
+  - {name: task_216, position: [64.18, 882.49], capability: camera, duration: 58.0}
+  - {name: task_217, position: [740.24, 926.21], capability: lidar, duration: 6.0}
+  - {name: task_218, position: [388.12, 313.1], capability: camera, duration: 30.0}
+  - {name: task_219, position: [680.93, 638.72], capability: gripper, duration: 41.0}
+  - {name: task_220, position: [867.33, 671.88], capability: lidar, duration: 43.0}
+  - {name: task_221, position: [840.73, 828.28], capability: sonar, duration: 18.0}
+  - {name: task_222, position: [310.25, 289.27], capability: sonar, duration: 55.0}
+  - {name: task_223, position: [800.4, 769.65], capability: lidar, duration: 17.0}
+  - {name: task_224, position: [438.14, 708.41], capability: sonar, duration: 6.0}
+  - {name: task_225, position: [44.5, 627.53], capability: gripper, duration: 39.0}
+  - {name: task_226, position: [368.55, 8.44], capability: sonar, duration: 53.0}
+  - {name: task_227, position: [325.44, 108.06], capability: sonar, duration: 51.0}
+  - {name: task_228, position: [687.01, 277.55], capability: gripper, duration: 47.0}
+  - {name: task_229, position: [882.77, 537.73], capability: lidar, duration: 50.0}
+  - {name: task_230, position: [833.92, 777.25], capability: sonar, duration: 51.0}
+  - {name: task_231, position: [168.58, 762.64], capability: camera, duration: 24.0}
+  - {name: task_232, position: [101.01, 637.59], capability: sonar, duration: 27.0}
+  - {name: task_233, position: [409.24, 500.97], capability: lidar, duration: 30.0}
+  - {name: task_234, position: [427.55, 116.68], capability: camera, duration: 59.0}
+  - {name: task_235, position: [341.61, 761.64], capability: sonar, duration: 23.0}
+  - {name: task_236, position: [578.91, 131.15], capability: lidar, duration: 24.0}
+  - {name: task_237, position: [338.54, 334.95], capability: camera, duration: 52.0}
+  - {name: task_238, position: [138.9, 760.15], capability: sonar, duration: 26.0}
+  - {name: task_239, position: [164.47, 378.81], capability: gripper, duration: 36.0}
+  - {name: task_240, position: [424.0, 441.67], capability: lidar, duration: 50.0}
+  - {name: task_241, position: [140.78, 862.21], capability: sonar, duration: 43.0}
+  - {name: task_242, position: [265.96, 585.5], capability: lidar, duration: 49.0}
+  - {name: task_243, position: [334.92, 974.01], capability: gripper, duration: 40.0}
+  - {name: task_244, position: [427.02, 717.16], capability: lidar, duration: 54.0}
+  - {name: task_245, position: [181.08, 898.49], capability: sonar, duration: 54.0}
+  - {name: task_246, position: [289.5, 589.2], capability: camera, duration: 42.0}
+  - {name: task_247, position: [182.9, 437.37], capability: lidar, duration: 34.0}
+  - {name: task_248, position: [697.7, 69.91], capability: lidar, duration: 36.0}
+  - {name: task_249, position: [351.5, 817.44], capability: lidar, duration: 28.0}
+  - {name: task_250, position: [726.75, 431.04], capability: lidar, duration: 39.0}
+  - {name: task_251, position: [950.01, 417.25], capability: gripper, duration: 12.0}
+  - {name: task_252, position: [455.94, 172.73], capability: gripper, duration: 36.0}
+  - {name: task_253, position: [433.47, 445.69], capability: sonar, duration: 28.0}
+  - {name: task_254, position: [576.57, 718.97], capability: lidar, duration: 54.0}
+  - {name: task_255, position: [882.6, 393.95], capability: gripper, duration: 35.0}
+  - {name: task_256, position: [384.86, 226.0], capability: lidar, duration: 39.0}
+  - {name: task_257, position: [57.77, 129.12], capability: camera, duration: 21.0}
+  - {name: task_258, position: [624.2, 931.15], capability: gripper, duration: 32.0}
+  - {name: task_259, position: [68.2, 660.59], capability: gripper, duration: 45.0}
+  - {name: task_260, position: [645.08, 651.94], capability: sonar, duration: 58.0}
+  - {name: task_261, position: [726.71, 738.88], capability: gripper, duration: 36.0}
+  - {name: task_262, position: [491.63, 98.02], capability: gripper, duration: 38.0}
+  - {name: task_263, position: [151.67, 228.76], capability: gripper, duration: 25.0}
+  - {name: task_264, position: [861.63, 692.94], capability: gripper, duration: 7.0}
+  - {name: task_265, position: [955.25, 272.54], capability: gripper, duration: 31.0}
+  - {name: task_266, position: [820.91, 298.93], capability: lidar, duration: 52.0}
+  - {name: task_267, position: [347.81, 465.53], capability: lidar, duration: 31.0}
+  - {name: task_268, position: [654.73, 649.39], capability: camera, duration: 22.0}
+  - {name: task_269, position: [581.65, 853.34], capability: sonar, duration: 34.0}
+  - {name: task_270, position: [252.95, 415.37], capability: sonar, duration: 37.0}
+  - {name: task_271, position: [857.2, 956.79], capability: sonar, duration: 21.0}
+  - {name: task_272, position: [571.99, 260.53], capability: sonar, duration: 45.0}
+  - {name: task_273, position: [290.02, 913.95], capability: lidar, duration: 7.0}
+  - {name: task_274, position: [114.28, 618.9], capability: sonar, duration: 58.0}
+  - {name: task_275, position: [275.75, 256.31], capability: lidar, duration: 52.0}
+  - {name: task_276, position: [200.19, 222.69], capability: camera, duration: 37.0}
+  - {name: task_277, position: [710.77, 581.33], capability: camera, duration: 25.0}
+  - {name: task_278, position: [892.25, 815.96], capability: sonar, duration: 49.0}
+  - {name: task_279, position: [639.5, 156.22], capability: sonar, duration: 44.0}
+  - {name: task_280, position: [652.38, 511.55], capability: gripper, duration: 32.0}
+  - {name: task_281, position: [18.11, 130.13], capability: sonar, duration: 27.0}
+  - {name: task_282, position: [991.74, 273.63], capability: sonar, duration: 54.0}
+  - {name: task_283, position: [576.84, 927.09], capability: sonar, duration: 41.0}
+  - {name: task_284, position: [212.28, 906.1], capability: lidar, duration: 27.0}
+  - {name: task_285, position: [609.6, 981.63], capability: sonar, duration: 15.0}
+  - {name: task_286, position: [109.61, 169.38], capability: sonar, duration: 20.0}
+  - {name: task_287, position: [92.84, 35.44], capability: sonar, duration: 55.0}
+  - {name: task_288, position: [199.47, 130.2], capability: sonar, duration: 36.0}
+  - {name: task_289, position: [15.7, 64.97], capability: lidar, duration: 55.0}
+  - {name: task_290, position: [587.68, 372.46], capability: gripper, duration: 48.0}
+  - {name: task_291, position: [313.21, 867.99], capability: gripper, duration: 14.0}
+  - {name: task_292, position: [145.93, 786.31], capability: gripper, duration: 19.0}
+  - {name: task_293, position: [575.48, 32.82], capability: camera, duration: 34.0}
+  - {name: task_294, position: [543.01, 533.07], capability: camera, duration: 11.0}
+  - {name: task_295, position: [220.48, 457.07], capability: gripper, duration: 6.0}
+  - {name: task_296, position: [228.7, 388.77], capability: gripper, duration: 58.0}
+  - {name: task_297, position: [838.55, 230.75], capability: camera, duration: 5.0}
+  - {name: task_298, position: [912.56, 205.58], capability: sonar, duration: 46.0}
+  - {name: task_299, position: [839.49, 20.33], capability: lidar, duration: 38.0}

@@ -1,0 +1,337 @@
+mission:
+  name: problem_407
+  v_max: 10.0
+  return_to_start: false
+capabilities: [camera, gripper, sonar, lidar]
+agents:
+  - name: agent_0
+    position: [218.75, 313.07]
+    capabilities: [camera, gripper]
+  - name: agent_1
+    position: [609.19, 962.63]
+    capabilities: [gripper, sonar]
+  - name: agent_2
+    position: [384.99, 268.04]
+    capabilities: [lidar]
+  - name: agent_3
+    position: [183.82, 229.81]
+    capabilities: [gripper, lidar]
+  - name: agent_4
+    position: [275.45, 84.59]
+    capabilities: [camera, gripper, lidar]
+  - name: agent_5
+    position: [563.7, 77.05]
+    capabilities: [sonar]
+  - name: agent_6
+    position: [430.33, 244.79]
+    capabilities: [sonar]
+  - name: agent_7
+    position: [575.38, 942.97]
+    capabilities: [gripper]
+  - name: agent_8
+    position: [24.56, 67.73]
+    capabilities: [camera, sonar]
+  - name: agent_9
+    position: [494.79, 579.07]
+    capabilities: [camera, lidar]
+tasks:
+  - {name: task_0, position: [345.62, 325.1], capability: camera, duration: 53.0}
+  - {name: task_1, position: [840.9, 868.36], capability: sonar, duration: 43.0}
+  - {name: task_2, position: [506.05, 205.72], capability: sonar, duration: 24.0}
+  - {name: task_3, position: [871.33, 537.02], capability: sonar, duration: 47.0}
+  - {name: task_4, position: [986.21, 748.81], capability: camera, duration: 55.0}
+  - {name: task_5, position: [772.54, 593.28], capability: gripper, duration: 51.0}
+  - {name: task_6, position: [632.2, 798.21], capability: camera, duration: 14.0}
+  - {name: task_7, position: [729.67, 909.88], capability: gripper, duration: 59.0}
+  - {name: task_8, position: [519.32, 867.83], capability: camera, duration: 39.0}
+  - {name: task_9, position: [243.04, 355.92], capability: gripper, duration: 40.0}
+  - {name: task_10, position: [88.83, 259.91], capability: camera, duration: 38.0}
+  - {name: task_11, position: [61.92, 349.61], capability: gripper, duration: 40.0}
+  - {name: task_12, position: [30.6, 74.87], capability: lidar, duration: 43.0}
+  - {name: task_13, position: [507.83, 182.2], capability: sonar, duration: 42.0}
+  - {name: task_14, position: [641.89, 240.19], capability: camera, duration: 42.0}
+  - {name: task_15, position: [578.74, 953.65], capability: camera, duration: 30.0}
+  - {name: task_16, position: [307.89, 138.89], capability: lidar, duration: 50.0}
+  - {name: task_17, position: [95.09, 372.18], capability: sonar, duration: 43.0}
+  - {name: task_18, position: [820.5, 882.97], capability: lidar, duration: 55.0}
+  - {name: task_19, position: [53.65, 64.25], capability: gripper, duration: 10.0}
+  - {name: task_20, position: [830.11, 307.44], capability: camera, duration: 22.0}
+  - {name: task_21, position: [784.46, 108.16], capability: sonar, duration: 33.0}
+  - {name: task_22, position: [191.31, 617.5], capability: lidar, duration: 11.0}
+  - {name: task_23, position: [707.54, 147.5], capability: sonar, duration: 17.0}
+  - {name: task_24, position: [747.57, 861.42], capability: sonar, duration: 48.0}
+  - {name: task_25, position: [21.84, 705.09], capability: camera, duration: 41.0}
+  - {name: task_26, position: [957.56, 365.76], capability: gripper, duration: 6.0}
+  - {name: task_27, position: [271.81, 164.8], capability: gripper, duration: 19.0}
+  - {name: task_28, position: [233.71, 234.74], capability: lidar, duration: 60.0}
+  - {name: task_29, position: [77.36, 145.19], capability: camera, duration: 29.0}
+  - {name: task_30, position: [653.9, 920.49], capability: lidar, duration: 20.0}
+  - {name: task_31, position: [345.11, 485.16], capability: sonar, duration: 24.0}
+  - {name: task_32, position: [962.22, 222.88], capability: lidar, duration: 37.0}
+  - {name: task_33, position: [510.94, 914.21], capability: camera, duration: 21.0}
+  - {name: task_34, position: [351.12, 729.95], capability: sonar, duration: 48.0}
+  - {name: task_35, position: [905.33, 173.67], capability: gripper, duration: 36.0}
+  - {name: task_36, position: [759.65, 518.52], capability: gripper, duration: 42.0}
+  - {name: task_37, position: [766.48, 298.79], capability: lidar, duration: 57.0}
+  - {name: task_38, position: [328.29, 513.15], capability: camera, duration: 31.0}
+  - {name: task_39, position: [838.57, 986.74], capability: sonar, duration: 47.0}
+  - {name: task_40, position: [511.78, 387.69], capability: camera, duration: 31.0}
+  - {name: task_41, position: [136.41, 254.74], capability: camera, duration: 49.0}
+  - {name: task_42, position: [464.16, 204.66], capability: sonar, duration: 10.0}
+  - {name: task_43, position: [637.97, 649.22], capability: camera, duration: 31.0}
+  - {name: task_44, position: [591.32, 973.95], capability: camera, duration: 19.0}
+  - {name: task_45, position: [52.67, 534.41], capability: gripper, duration: 45.0}
+  - {name: task_46, position: [773.41, 92.81], capability: lidar, duration: 34.0}
+  - {name: task_47, position: [391.94, 696.66], capability: lidar, duration: 9.0}
+  - {name: task_48, position: [840.81, 398.8], capability: lidar, duration: 10.0}
+  - {name: task_49, position: [38.46, 92.87], capability: gripper, duration: 27.0}
+  - {name: task_50, position: [434.17, 699.73], capability: gripper, duration: 52.0}
+  - {name: task_51, position: [388.47, 366.41], capability: gripper, duration: 41.0}
+  - {name: task_52, position: [870.82, 190.41], capability: camera, duration: 31.0}
+  - {name: task_53, position: [777.5, 143.98], capability: lidar, duration: 20.0}
+  - {name: task_54, position: [709.63, 160.27], capability: gripper, duration: 34.0}
+  - {name: task_55, position: [257.96, 590.22], capability: camera, duration: 32.0}
+  - {name: task_56, position: [881.93, 319.45], capability: lidar, duration: 6.0}
+  - {name: task_57, position: [820.99, 556.39], capability: lidar, duration: 29.0}
+  - {name: task_58, position: [913.87, 428.01], capability: lidar, duration: 60.0}
+  - {name: task_59, position: [706.37, 125.4], capability: gripper, duration: 8.0}
+  - {name: task_60, position: [166.6, 433.22], capability: camera, duration: 55.0}
+  - {name: task_61, position: [837.06, 943.49], capability: camera, duration: 6.0}
+  - {name: task_62, position: [831.42, 505.37], capability: sonar, duration: 20.0}
+  - {name: task_63, position: [907.78, 585.63], capability: camera, duration: 50.0}
+  - {name: task_64, position: [970.13, 78.82], capability: gripper, duration: 43.0}
+  - {name: task_65, position: [847.2, 128.88], capability: camera, duration: 32.0}
+  - {name: task_66, position: [753.08, 425.06], capability: camera, duration: 55.0}
+  - {name: task_67, position: [760.58, 345.5], capability: gripper, duration: 29.0}
+  - {name: task_68, position: [502.85, 42.58], capability: lidar, duration: 29.0}
+  - {name: task_69, position: [470.39, 326.36], capability: lidar, duration: 37.0}
+  - {name: task_70, position: [341.7, 77.32], capability: sonar, duration: 28.0}
+  - {name: task_71, position: [503.52, 420.76], capability: gripper, duration: 53.0}
+  - {name: task_72, position: [514.16, 672.51], capability: sonar, duration: 60.0}
+  - {name: task_73, position: [744.2, 638.01], capability: gripper, duration: 56.0}
+  - {name: task_74, position: [963.1, 445.52], capability: sonar, duration: 55.0}
+  - {name: task_75, position: [227.67, 977.9], capability: camera, duration: 18.0}
+  - {name: task_76, position: [342.86, 170.99], capability: sonar, duration: 41.0}
+  - {name: task_77, position: [406.36, 938.19], capability: lidar, duration: 25.0}
+  - {name: task_78, position: [136.8, 754.07], capability: camera, duration: 40.0}
+  - {name: task_79, position: [122.55, 920.92], capability: lidar, duration: 23.0}
+  - {name: task_80, position: [957.21, 903.88], capability: camera, duration: 9.0}
+  - {name: task_81, position: [790.8, 233.17], capability: gripper, duration: 29.0}
+  - {name: task_82, position: [698.68, 137.46], capability: camera, duration: 56.0}
+  - {name: task_83, position: [303.94, 133.45], capability: lidar, duration: 38.0}
+  - {name: task_84, position: [666.4, 95.76], capability: camera, duration: 29.0}
+  - {name: task_85, position: [718.57, 425.29], capability: gripper, duration: 20.0}
+  - {name: task_86, position: [702.16, 120.61], capability: camera, duration: 57.0}
+  - {name: task_87, position: [353.53, 725.28], capability: lidar, duration: 45.0}
+  - {name: task_88, position: [975.44, 38.88], capability: sonar, duration: 52.0}
+  - {name: task_89, position: [230.27, 477.97], capability: lidar, duration: 35.0}
+  - {name: task_90, position: [741.36, 961.44], capability: sonar, duration: 39.0}
+  - {name: task_91, position: [427.05, 280.54], capability: camera, duration: 15.0}
+  - {name: task_92, position: [51.69, 116.15], capability: lidar, duration: 55.0}
+  - {name: task_93, position: [252.02, 179.46], capability: lidar, duration: 14.0}
+  - {name: task_94, position: [742.5, 817.55], capability: lidar, duration: 43.0}
+  - {name: task_95, position: [68.76, 131.98], capability: gripper, duration: 47.0}
+  - {name: task_96, position: [18.65, 908.35], capability: camera, duration: 52.0}
+  - {name: task_97, position: [372.22, 214.19], capability: lidar, duration: 41.0}
+  - {name: task_98, position: [559.8, 32.6], capability: camera, duration: 32.0}
+  - {name: task_99, position: [239.04, 454.59], capability: sonar, duration: 33.0}
+  - {name: task_100, position: [983.62, 464.0], capability: lidar, duration: 48.0}
+  - {name: task_101, position: [498.86, 222.07], capability: lidar, duration: 13.0}
+  - {name: task_102, position: [615.56, 218.7], capability: camera, duration: 51.0}
+  - {name: task_103, position: [198.24, 994.72], capability: sonar, duration: 11.0}
+  - {name: task_104, position: [660.1, 821.99], capability: sonar, duration: 46.0}
+  - {name: task_105, position: [804.94, 128.37], capability: lidar, duration: 50.0}
+  - {name: task_106, position: [690.67, 785.66], capability: lidar, duration: 51.0}
+  - {name: task_107, position: [305.99, 248.4], capability: sonar, duration: 13.0}
+  - {name: task_108, position: [661.52, 114.39], capability: camera, duration: 18.0}
+  - {name: task_109, position: [352.98, 417.77], capability: lidar, duration: 47.0}
+  - {name: task_110, position: [134.94, 510.99], capability: gripper, duration: 32.0}
+  - {name: task_111, position: [875.02, 151.52], capability: lidar, duration: 50.0}
+  - {name: task_112, position: [476.45, 978.89], capability: camera, duration: 12.0}
+  - {name: task_113, position: [196.52, 912.34], capability: lidar, duration: 25.0}
+  - {name: task_114, position: [432.99, 493.49], capability: lidar, duration: 20.0}
+  - {name: task_115, position: [132.37, 138.63], capability: gripper, duration: 55.0}
+  - {name: task_116, position: [294.5, 689.69], capability: sonar, duration: 34.0}
+  - {name: task_117, position: [907.82, 893.29], capability: camera, duration: 37.0}
+  - {name: task_118, position: [565.2, 287.73], capability: camera, duration: 32.0}
+  - {name: task_119, position: [48.11, 81.51], capability: camera, duration: 22.0}
+  - {name: task_120, position: [158.59, 878.85], capability: gripper, duration: 24.0}
+  - {name: task_121, position: [766.67, 165.17], capability: sonar, duration: 53.0}
+  - {name: task_122, position: [937.76, 983.12], capability: gripper, duration: 27.0}
+  - {name: task_123, position: [902.35, 998.63], capability: gripper, duration: 30.0}
+  - {name: task_124, position: [991.69, 554.25], capability: lidar, duration: 47.0}
+  - {name: task_125, position: [46.95, 283.63], capability: camera, duration: 9.0}
+  - {name: task_126, position: [432.32, 57.46], capability: camera, duration: 51.0}
+  - {name: task_127, position: [143.72, 969.44], capability: camera, duration: 57.0}
+  - {name: task_128, position: [163.97, 199.18], capability: lidar, duration: 30.0}
+  - {name: task_129, position: [398.56, 773.77], capability: gripper, duration: 43.0}
+  - {name: task_130, position: [15.06, 800.26], capability: lidar, duration: 56.0}
+  - {name: task_131, position: [146.35, 432.65], capability: camera, duration: 20.0}
+  - {name: task_132, position: [677.24, 532.22], capability: gripper, duration: 28.0}
+  - {name: task_133, position: [634.35, 160.09], capability: lidar, duration: 19.0}
+  - {name: task_134, position: [768.37, 269.87], capability: lidar, duration: 20.0}
+  - {name: task_135, position: [98.59, 287.36], capability: camera, duration: 55.0}
+  - {name: task_136, position: [442.96, 116.36], capability: lidar, duration: 29.0}
+  - {name: task_137, position: [763.6, 143.91], capability: sonar, duration: 26.0}
+  - {name: task_138, position: [234.17, 755.62], capability: camera, duration: 54.0}
+  - {name: task_139, position: [131.29, 933.87], capability: camera, duration: 56.0}
+  - {name: task_140, position: [136.24, 144.86], capability: lidar, duration: 25.0}
+  - {name: task_141, position: [364.73, 972.95], capability: lidar, duration: 57.0}
+  - {name: task_142, position: [89.48, 812.64], capability: gripper, duration: 56.0}
+  - {name: task_143, position: [613.77, 900.37], capability: lidar, duration: 49.0}
+  - {name: task_144, position: [117.61, 68.82], capability: gripper, duration: 15.0}
+  - {name: task_145, position: [283.96, 379.85], capability: lidar, duration: 30.0}
+  - {name: task_146, position: [22.87, 117.57], capability: lidar, duration: 48.0}
+  - {name: task_147, position: [807.21, 31.69], capability: lidar, duration: 26.0}
+  - {name: task_148, position: [168.56, 169.24], capability: camera, duration: 43.0}
+  - {name: task_149, position: [624.66, 286.44], capability: gripper, duration: 60.0}
+  - {name: task_150, position: [472.62, 368.25], capability: lidar, duration: 46.0}
+  - {name: task_151, position: [103.91, 233.92], capability: camera, duration: 15.0}
+  - {name: task_152, position: [988.66, 556.4], capability: gripper, duration: 32.0}
+  - {name: task_153, position: [62.52, 263.32], capability: lidar, duration: 38.0}
+  - {name: task_154, position: [183.03, 974.29], capability: lidar, duration: 60.0}
+  - {name: task_155, position: [26.33, 594.91], capability: gripper, duration: 10.0}
+  - {name: task_156, position: [492.97, 109.39], capability: lidar, duration: 43.0}
+  - {name: task_157, position: [149.77, 606.69], capability: sonar, duration: 46.0}
+  - {name: task_158, position: [358.81, 121.38], capability: lidar, duration: 21.0}
+  - {name: task_159, position: [546.98, 552.35], capability: gripper, duration: 40.0}
+  - {name: task_160, position: [517.51, 449.83], capability: gripper, duration: 11.0}
+  - {name: task_161, position: [412.52, 479.23], capability: sonar, duration: 52.0}
+  - {name: task_162, position: [336.43, 887.85], capability: lidar, duration: 22.0}
+  - {name: task_163, position: [198.17, 728.25], capability: camera, duration: 41.0}
+  - {name: task_164, position: [609.45, 996.86], capability: gripper, duration: 10.0}
+  - {name: task_165, position: [328.41, 99.07], capability: camera, duration: 7.0}
+  - {name: task_166, position: [446.33, 270.8], capability: gripper, duration: 13.0}
+  - {name: task_167, position: [512.57, 371.21], capability: lidar, duration: 15.0}
+  - {name: task_168, position: [771.86, 671.42], capability: gripper, duration: 17.0}
+  - {name: task_169, position: [844.47, 446.59], capability: sonar, duration: 31.0}
+  - {name: task_170, position: [755.47, 288.18], capability: lidar, duration: 26.0}
+  - {name: task_171, position: [702.53, 353.09], capability: camera, duration: 60.0}
+  - {name: task_172, position: [809.98, 36.53], capability: sonar, duration: 35.0}
+  - {name: task_173, position: [568.37, 920.22], capability: lidar, duration: 36.0}
+  - {name: task_174, position: [405.16, 944.5], capability: sonar, duration: 51.0}
+  - {name: task_175, position: [683.11, 353.55], capability: gripper, duration: 28.0}
+  - {name: task_176, position: [238.87, 210.78], capability: gripper, duration: 15.0}
+  - {name: task_177, position: [820.08, 289.82], capability: camera, duration: 57.0}
+  - {name: task_178, position: [547.08, 832.3], capability: gripper, duration: 57.0}
+  - {name: task_179, position: [234.79, 681.48], capability: gripper, duration: 58.0}
+  - {name: task_180, position: [201.64, 401.63], capability: camera, duration: 17.0}
+  - {name: task_181, position: [658.07, 699.28], capability: camera, duration: 45.0}
+  - {name: task_182, position: [411.58, 346.05], capability: sonar, duration: 27.0}
+  - {name: task_183, position: [709.26, 27.91], capability: sonar, duration: 23.0}
+  - {name: task_184, position: [284.68, 781.32], capability: lidar, duration: 7.0}
+  - {name: task_185, position: [531.88, 857.27], capability: camera, duration: 19.0}
+  - {name: task_186, position: [902.0, 102.25], capability: lidar, duration: 53.0}
+  - {name: task_187, position: [243.52, 571.5], capability: sonar, duration: 41.0}
+  - {name: task_188, position: [175.69, 958.63], capability: gripper, duration: 34.0}
+  - {name: task_189, position: [31.21, 313.49], capability: camera, duration: 48.0}
+  - {name: task_190, position: [580.07, 134.05], capability: gripper, duration: 54.0}
+  - {name: task_191, position: [758.77, 331.71], capability: camera, duration: 18.0}
+  - {name: task_192, position: [903.03, 994.25], capability: sonar, duration: 13.0}
+  - {name: task_193, position: [610.11, 513.97], capability: camera, duration: 7.0}
+  - {name: task_194, position: [384.06, 813.68], capability: sonar, duration: 30.0}
+  - {name: task_195, position: [356.27, 318.44], capability: gripper, duration: 12.0}
+  - {name: task_196, position: [395.49, 133.56], capability: gripper, duration: 28.0}
+  - {name: task_197, position: [679.49, 175.82], capability: lidar, duration: 38.0}
+  - {name: task_198, position: [757.64, 461.35], capability: lidar, duration: 45.0}
+  - {name: task_199, position: [689.24, 640.07], capability: sonar, duration: 22.0}
+  - {name: task_200, position: [928.83, 634.66], capability: gripper, duration: 53.0}
+  - {name: task_201, position: [640.28, 773.02], capability: camera, duration: 13.0}
+  - {name: task_202, position: [954.26, 246.53], capability: gripper, duration: 43.0}
+  - {name: task_203, position: [876.37, 934.09], capability: gripper, duration: 40.0}
+  - {name: task_204, position: [788.41, 541.89], capability: lidar, duration: 36.0}
+  - {name: task_205, position: [520.91, 104.6], capability: gripper, duration: 20.0}
+  - {name: task_206, position: [615.1, 485.77], capability: gripper, duration: 51.0}
+  - {name: task_207, position: [454.71, 401.75], capability: camera, duration: 16.0}
+  - {name: task_208, position: [929.52, 139.5], capability: camera, duration: 6.0}
+  - {name: task_209, position: [714.96, 220.45], capability: gripper, duration: 22.0}
+  - {name: task_210, position: [607.78, 958.3], capability: gripper, duration: 24.0}
+  - {name: task_211, position: [682.45, 731.82], capability: camera, duration: 12.0}
+  - {name: task_212, position: [428.84, 50.78], capability: gripper, duration: 52.0}
+  - {name: task_213, position: [968.97, 480.13], capability: lidar, duration: 25.0}
+  - {name: task_214, position: [965.02, 282.44], capability: lidar, duration: 37.0}
+  - {name: task_215, position: [968.69, 197.58], capability: sonar, duration: 18.0}
+  - {name: task_216, position: [556.09, 134.57], capability: lidar, duration: 60.0}
+  - {name: task_217, position: [206.24, 280.39], capability: camera, duration: 12.0}
+  - {name: task_218, position: [560.61, 400.56], capability: camera, duration: 16.0}
+  - {name: task_219, position: [583.04, 133.71], capability: gripper, duration: 25.0}
+  - {name: task_220, position: [554.15, 285.21], capability: gripper, duration: 48.0}
+  - {name: task_221, position: [144.19, 105.66], capability: lidar, duration: 29.0}
+  - {name: task_222, position: [932.1, 989.83], capability: camera, duration: 7.0}
+  - {name: task_223, position: [507.44, 615.58], capability: sonar, duration: 11.0}
+  - {name: task_224, position: [397.41, 205.42], capability: camera, duration: 27.0}
+  - {name: task_225, position: [978.24, 788.95], capability: gripper, duration: 5.0}
+  - {name: task_226, position: [898.2, 447.59], capability: camera, duration: 29.0}
+  - {name: task_227, position: [305.31, 501.65], capability: camera, duration: 42.0}
+  - {name: task_228, position: [325.68, 133.12], capability: lidar, duration: 15.0}
+  - {name: task_229, position: [930.32, 262.54], capability: camera, duration: 48.0}
+  - {name: task_230, position: [183.67, 768.83], capability: gripper, duration: 10.0}
+  - {name: task_231, position: [937.64, 826.72], capability: sonar, duration: 60.0}
+  - {name: task_232, position: [126.66, 509.69], capability: lidar, duration: 24.0}
+  - {name: task_233, position: [248.91, 461.0], capability: camera, duration: 26.0}
+  - {name: task_234, position: [802.63, 538.56], capability: gripper, duration: 14.0}
+  - {name: task_235, position: [253.02, 663.97], capability: gripper, duration: 54.0}
+  - {name: task_236, position: [652.7, 509.11], capability: gripper, duration: 27.0}
+  - {name: task_237, position: [708.98, 955.12], capability: sonar, duration: 55.0}
+  - {name: task_238, position: [807.95, 772.16], capability: sonar, duration: 10.0}
+  - {name: task_239, position: [123.51, 476.97], capability: gripper, duration: 59.0}
+  - {name: task_240, position: [383.78, 146.04], capability: sonar, duration: 44.0}
+  - {name: task_241, position: [911.27, 286.67], capability: camera, duration: 33.0}
+  - {name: task_242, position: [406.7, 494.53], capability: sonar, duration: 56.0}
+  - {name: task_243, position: [290.55, 809.76], capability: sonar, duration: 25.0}
+  - {name: task_244, position: [99.01, 957.93], capability: camera, duration: 11.0}
+  - {name: task_245, position: [910.1, 534.75], capability: gripper, duration: 32.0}
+  - {name: task_246, position: [787.12, 550.63], capability: gripper, duration: 20.0}
+  - {name: task_247, position: [391.0, 502.7], capability: sonar, duration: 11.0}
+  - {name: task_248, position: [391.31, 464.43], capability: gripper, duration: 12.0}
+  - {name: task_249, position: [945.95, 412.05], capability: gripper, duration: 58.0}
+  - {name: task_250, position: [267.04, 444.75], capability: lidar, duration: 26.0}
+  - {name: task_251, position: [364.64, 900.37], capability: gripper, duration: 25.0}
+  - {name: task_252, position: [146.07, 337.32], capability: gripper, duration: 22.0}
+  - {name: task_253, position: [763.32, 443.99], capability: camera, duration: 14.0}
+  - {name: task_254, position: [264.29, 586.9], capability: sonar, duration: 16.0}
+  - {name: task_255, position: [342.22, 252.77], capability: sonar, duration: 41.0}
+  - {name: task_256, position: [406.63, 135.55], capability: gripper, duration: 45.0}
+  - {name: task_257, position: [94.13, 286.66], capability: lidar, duration: 48.0}
+  - {name: task_258, position: [836.47, 642.87], capability: sonar, duration: 20.0}
+  - {name: task_259, position: [38.34, 319.54], capability: camera, duration: 26.0}
+  - {name: task_260, position: [555.65, 822.27], capability: camera, duration: 37.0}
+  - {name: task_261, position: [703.77, 939.11], capability: sonar, duration: 33.0}
+  - {name: task_262, position: [112.43, 751.95], capability: camera, duration: 17.0}
+  - {name: task_263, position: [194.12, 715.92], capability: gripper, duration: 25.0}
+  - {name: task_264, position: [131.83, 409.52], capability: sonar, duration: 29.0}
+  - {name: task_265, position: [264.35, 514.56], capability: camera, duration: 15.0}
+  - {name: task_266, position: [715.98, 440.93], capability: gripper, duration: 51.0}
+  - {name: task_267, position: [685.27, 918.48], capability: sonar, duration: 41.0}
+  - {name: task_268, position: [17.85, 299.75], capability: lidar, duration: 31.0}
+  - {name: task_269, position: [168.93, 667.43], capability: camera, duration: 30.0}
+  - {name: task_270, position: [240.85, 958.01], capability: gripper, duration: 35.0}
+  - {name: task_271, position: [965.81, 798.9], capability: gripper, duration: 41.0}
+  - {name: task_272, position: [530.78, 999.57], capability: sonar, duration: 14.0}
+  - {name: task_273, position: [913.11, 853.54], capability: lidar, duration: 47.0}
+  - {name: task_274, position: [464.71, 537.18], capability: gripper, duration: 21.0}
+  - {name: task_275, position: [828.84, 13.55], capability: lidar, duration: 14.0}
+  - {name: task_276, position: [867.12, 862.03], capability: sonar, duration: 9.0}
+  - {name: task_277, position: [173.07, 437.96], capability: camera, duration: 56.0}
+  - {name: task_278, position: [676.85, 512.07], capability: sonar, duration: 33.0}
+  - {name: task_279, position: [765.96, 888.95], capability: sonar, duration: 35.0}
+  - {name: task_280, position: [855.55, 560.54], capability: gripper, duration: 44.0}
+  - {name: task_281, position: [584.95, 725.75], capability: gripper, duration: 54.0}
+  - {name: task_282, position: [508.71, 124.82], capability: lidar, duration: 40.0}
+  - {name: task_283, position: [928.84, 403.52], capability: sonar, duration: 21.0}
+  - {name: task_284, position: [261.01, 459.25], capability: sonar, duration: 16.0}
+  - {name: task_285, position: [580.73, 780.64], capability: gripper, duration: 40.0}
+  - {name: task_286, position: [538.77, 742.53], capability: camera, duration: 25.0}
+  - {name: task_287, position: [911.83, 158.81], capability: lidar, duration: 55.0}
+  - {name: task_288, position: [434.12, 459.22], capability: gripper, duration: 21.0}
+  - {name: task_289, position: [856.88, 624.06], capability: sonar, duration: 30.0}
+  - {name: task_290, position: [527.12, 566.06], capability: lidar, duration: 38.0}
+  - {name: task_291, position: [68.98, 544.24], capability: sonar, duration: 10.0}
+  - {name: task_292, position: [764.23, 756.79], capability: lidar, duration: 30.0}
+  - {name: task_293, position: [298.16, 79.61], capability: sonar, duration: 25.0}
+  - {name: task_294, position: [833.94, 386.82], capability: lidar, duration: 38.0}
+  - {name: task_295, position: [146.94, 543.01], capability: gripper, duration: 60.0}
+  - {name: task_296, position: [408.81, 514.45], capability: sonar, duration: 45.0}
+  - {name: task_297, position: [308.75, 735.35], capability: lidar, duration: 30.0}
+  - {name: task_298, position: [776.7, 660.4], capability: lidar, duration: 55.0}
+  - {name: task_299, position: [480.16, 58.94], capability: camera, duration: 17.0}

@@ -1,0 +1,337 @@
+mission:
+  name: problem_408
+  v_max: 10.0
+  return_to_start: false
+capabilities: [camera, gripper, sonar, lidar]
+agents:
+  - name: agent_0
+    position: [543.72, 339.21]
+    capabilities: [gripper, sonar, lidar]
+  - name: agent_1
+    position: [950.42, 350.91]
+    capabilities: [camera]
+  - name: agent_2
+    position: [113.27, 913.48]
+    capabilities: [gripper, sonar]
+  - name: agent_3
+    position: [869.99, 579.27]
+    capabilities: [sonar]
+  - name: agent_4
+    position: [222.82, 281.96]
+    capabilities: [sonar]
+  - name: agent_5
+    position: [634.03, 368.79]
+    capabilities: [gripper]
+  - name: agent_6
+    position: [47.71, 424.73]
+    capabilities: [lidar]
+  - name: agent_7
+    position: [851.05, 470.61]
+    capabilities: [camera, sonar]
+  - name: agent_8
+    position: [768.91, 841.7]
+    capabilities: [camera, gripper, sonar, lidar]
+  - name: agent_9
+    position: [638.72, 637.51]
+    capabilities: [camera, gripper, sonar, lidar]
+tasks:
+  - {name: task_0, position: [384.85, 860.68], capability: lidar, duration: 15.0}
+  - {name: task_1, position: [554.66, 912.79], capability: camera, duration: 26.0}
+  - {name: task_2, position: [955.35, 200.45], capability: gripper, duration: 15.0}
+  - {name: task_3, position: [236.73, 121.86], capability: gripper, duration: 57.0}
+  - {name: task_4, position: [970.35, 12.14], capability: lidar, duration: 44.0}
+  - {name: task_5, position: [402.52, 413.18], capability: gripper, duration: 14.0}
+  - {name: task_6, position: [290.3, 766.28], capability: sonar, duration: 49.0}
+  - {name: task_7, position: [228.22, 546.47], capability: lidar, duration: 22.0}
+  - {name: task_8, position: [910.25, 142.96], capability: camera, duration: 21.0}
+  - {name: task_9, position: [761.89, 735.8], capability: gripper, duration: 10.0}
+  - {name: task_10, position: [258.84, 557.13], capability: gripper, duration: 33.0}
+  - {name: task_11, position: [590.79, 824.49], capability: lidar, duration: 53.0}
+  - {name: task_12, position: [466.31, 358.61], capability: lidar, duration: 43.0}
+  - {name: task_13, position: [154.67, 314.46], capability: sonar, duration: 57.0}
+  - {name: task_14, position: [252.03, 232.25], capability: camera, duration: 34.0}
+  - {name: task_15, position: [561.43, 898.89], capability: camera, duration: 16.0}
+  - {name: task_16, position: [989.51, 188.6], capability: sonar, duration: 58.0}
+  - {name: task_17, position: [790.78, 569.78], capability: sonar, duration: 18.0}
+  - {name: task_18, position: [600.42, 923.97], capability: sonar, duration: 41.0}
+  - {name: task_19, position: [246.45, 361.16], capability: camera, duration: 35.0}
+  - {name: task_20, position: [988.02, 992.91], capability: camera, duration: 22.0}
+  - {name: task_21, position: [359.96, 453.23], capability: sonar, duration: 22.0}
+  - {name: task_22, position: [695.71, 945.34], capability: gripper, duration: 37.0}
+  - {name: task_23, position: [122.47, 496.93], capability: camera, duration: 24.0}
+  - {name: task_24, position: [186.3, 157.93], capability: lidar, duration: 26.0}
+  - {name: task_25, position: [717.5, 572.97], capability: sonar, duration: 9.0}
+  - {name: task_26, position: [565.56, 134.15], capability: camera, duration: 32.0}
+  - {name: task_27, position: [945.02, 543.38], capability: camera, duration: 22.0}
+  - {name: task_28, position: [667.72, 805.12], capability: gripper, duration: 22.0}
+  - {name: task_29, position: [86.67, 625.07], capability: gripper, duration: 10.0}
+  - {name: task_30, position: [723.95, 532.97], capability: camera, duration: 14.0}
+  - {name: task_31, position: [917.58, 629.21], capability: camera, duration: 39.0}
+  - {name: task_32, position: [46.27, 140.07], capability: sonar, duration: 10.0}
+  - {name: task_33, position: [350.56, 81.63], capability: camera, duration: 20.0}
+  - {name: task_34, position: [787.79, 860.63], capability: sonar, duration: 45.0}
+  - {name: task_35, position: [389.02, 473.26], capability: lidar, duration: 30.0}
+  - {name: task_36, position: [438.45, 476.92], capability: lidar, duration: 51.0}
+  - {name: task_37, position: [292.41, 488.41], capability: sonar, duration: 26.0}
+  - {name: task_38, position: [640.98, 763.22], capability: sonar, duration: 8.0}
+  - {name: task_39, position: [701.34, 433.3], capability: lidar, duration: 29.0}
+  - {name: task_40, position: [591.52, 36.35], capability: camera, duration: 45.0}
+  - {name: task_41, position: [201.4, 650.72], capability: camera, duration: 56.0}
+  - {name: task_42, position: [728.13, 762.28], capability: sonar, duration: 28.0}
+  - {name: task_43, position: [970.92, 823.2], capability: lidar, duration: 46.0}
+  - {name: task_44, position: [405.13, 268.03], capability: sonar, duration: 54.0}
+  - {name: task_45, position: [533.71, 471.35], capability: camera, duration: 29.0}
+  - {name: task_46, position: [646.77, 706.56], capability: lidar, duration: 7.0}
+  - {name: task_47, position: [159.82, 472.17], capability: camera, duration: 42.0}
+  - {name: task_48, position: [408.88, 657.31], capability: sonar, duration: 39.0}
+  - {name: task_49, position: [236.18, 132.83], capability: gripper, duration: 57.0}
+  - {name: task_50, position: [43.38, 397.68], capability: camera, duration: 32.0}
+  - {name: task_51, position: [880.57, 326.81], capability: lidar, duration: 45.0}
+  - {name: task_52, position: [169.94, 198.8], capability: gripper, duration: 49.0}
+  - {name: task_53, position: [455.04, 496.72], capability: lidar, duration: 40.0}
+  - {name: task_54, position: [659.17, 412.92], capability: gripper, duration: 43.0}
+  - {name: task_55, position: [16.3, 31.22], capability: gripper, duration: 23.0}
+  - {name: task_56, position: [945.6, 223.21], capability: sonar, duration: 44.0}
+  - {name: task_57, position: [242.67, 271.92], capability: lidar, duration: 27.0}
+  - {name: task_58, position: [166.49, 277.9], capability: lidar, duration: 28.0}
+  - {name: task_59, position: [439.09, 619.6], capability: camera, duration: 55.0}
+  - {name: task_60, position: [489.19, 564.06], capability: gripper, duration: 53.0}
+  - {name: task_61, position: [481.11, 194.46], capability: sonar, duration: 33.0}
+  - {name: task_62, position: [709.8, 249.38], capability: sonar, duration: 48.0}
+  - {name: task_63, position: [815.61, 19.15], capability: sonar, duration: 17.0}
+  - {name: task_64, position: [947.28, 311.8], capability: camera, duration: 38.0}
+  - {name: task_65, position: [633.47, 324.51], capability: lidar, duration: 41.0}
+  - {name: task_66, position: [651.7, 883.13], capability: camera, duration: 50.0}
+  - {name: task_67, position: [814.68, 864.72], capability: camera, duration: 26.0}
+  - {name: task_68, position: [883.77, 504.43], capability: camera, duration: 24.0}
+  - {name: task_69, position: [821.66, 41.93], capability: sonar, duration: 26.0}
+  - {name: task_70, position: [867.61, 95.21], capability: lidar, duration: 14.0}
+  - {name: task_71, position: [674.12, 278.07], capability: lidar, duration: 53.0}
+  - {name: task_72, position: [619.49, 902.62], capability: gripper, duration: 33.0}
+  - {name: task_73, position: [948.44, 771.93], capability: gripper, duration: 39.0}
+  - {name: task_74, position: [583.27, 182.11], capability: camera, duration: 17.0}
+  - {name: task_75, position: [644.39, 203.7], capability: sonar, duration: 15.0}
+  - {name: task_76, position: [526.19, 363.28], capability: sonar, duration: 34.0}
+  - {name: task_77, position: [672.64, 18.05], capability: gripper, duration: 45.0}
+  - {name: task_78, position: [536.04, 778.3], capability: gripper, duration: 55.0}
+  - {name: task_79, position: [700.34, 773.89], capability: sonar, duration: 25.0}
+  - {name: task_80, position: [280.65, 198.67], capability: lidar, duration: 22.0}
+  - {name: task_81, position: [21.45, 571.62], capability: gripper, duration: 58.0}
+  - {name: task_82, position: [247.14, 199.56], capability: lidar, duration: 56.0}
+  - {name: task_83, position: [95.22, 535.79], capability: camera, duration: 16.0}
+  - {name: task_84, position: [761.86, 859.86], capability: camera, duration: 25.0}
+  - {name: task_85, position: [959.17, 86.46], capability: camera, duration: 11.0}
+  - {name: task_86, position: [547.84, 885.25], capability: lidar, duration: 25.0}
+  - {name: task_87, position: [416.38, 570.04], capability: gripper, duration: 21.0}
+  - {name: task_88, position: [613.35, 679.08], capability: lidar, duration: 48.0}
+  - {name: task_89, position: [876.18, 979.01], capability: lidar, duration: 32.0}
+  - {name: task_90, position: [132.41, 875.21], capability: camera, duration: 23.0}
+  - {name: task_91, position: [304.36, 68.52], capability: gripper, duration: 13.0}
+  - {name: task_92, position: [987.26, 397.46], capability: gripper, duration: 38.0}
+  - {name: task_93, position: [943.62, 665.9], capability: lidar, duration: 29.0}
+  - {name: task_94, position: [273.02, 747.53], capability: lidar, duration: 36.0}
+  - {name: task_95, position: [697.95, 831.53], capability: sonar, duration: 20.0}
+  - {name: task_96, position: [717.14, 88.74], capability: gripper, duration: 48.0}
+  - {name: task_97, position: [716.57, 84.07], capability: lidar, duration: 7.0}
+  - {name: task_98, position: [795.69, 571.55], capability: gripper, duration: 55.0}
+  - {name: task_99, position: [110.24, 814.7], capability: lidar, duration: 41.0}
+  - {name: task_100, position: [373.7, 814.37], capability: camera, duration: 54.0}
+  - {name: task_101, position: [49.49, 195.5], capability: camera, duration: 49.0}
+  - {name: task_102, position: [172.1, 802.95], capability: sonar, duration: 49.0}
+  - {name: task_103, position: [96.42, 709.97], capability: lidar, duration: 53.0}
+  - {name: task_104, position: [719.17, 561.08], capability: lidar, duration: 54.0}
+  - {name: task_105, position: [655.13, 102.6], capability: gripper, duration: 48.0}
+  - {name: task_106, position: [120.54, 602.7], capability: lidar, duration: 11.0}
+  - {name: task_107, position: [816.89, 124.41], capability: lidar, duration: 58.0}
+  - {name: task_108, position: [297.05, 512.55], capability: lidar, duration: 39.0}
+  - {name: task_109, position: [956.54, 36.49], capability: camera, duration: 9.0}
+  - {name: task_110, position: [973.43, 371.34], capability: gripper, duration: 26.0}
+  - {name: task_111, position: [747.26, 527.46], capability: gripper, duration: 54.0}
+  - {name: task_112, position: [471.6, 96.41], capability: lidar, duration: 29.0}
+  - {name: task_113, position: [411.38, 872.03], capability: gripper, duration: 34.0}
+  - {name: task_114, position: [287.53, 328.32], capability: gripper, duration: 36.0}
+  - {name: task_115, position: [81.96, 439.13], capability: camera, duration: 36.0}
+  - {name: task_116, position: [41.62, 64.32], capability: sonar, duration: 38.0}
+  - {name: task_117, position: [597.74, 388.06], capability: gripper, duration: 46.0}
+  - {name: task_118, position: [156.44, 51.5], capability: sonar, duration: 35.0}
+  - {name: task_119, position: [649.72, 191.42], capability: gripper, duration: 25.0}
+  - {name: task_120, position: [368.05, 662.21], capability: sonar, duration: 37.0}
+  - {name: task_121, position: [36.82, 462.24], capability: sonar, duration: 51.0}
+  - {name: task_122, position: [593.01, 315.9], capability: sonar, duration: 58.0}
+  - {name: task_123, position: [713.72, 102.15], capability: sonar, duration: 7.0}
+  - {name: task_124, position: [322.03, 519.6], capability: gripper, duration: 51.0}
+  - {name: task_125, position: [321.48, 426.63], capability: lidar, duration: 32.0}
+  - {name: task_126, position: [823.83, 540.63], capability: sonar, duration: 22.0}
+  - {name: task_127, position: [844.63, 244.04], capability: camera, duration: 49.0}
+  - {name: task_128, position: [843.07, 788.3], capability: camera, duration: 52.0}
+  - {name: task_129, position: [976.23, 936.16], capability: camera, duration: 36.0}
+  - {name: task_130, position: [98.94, 553.67], capability: camera, duration: 13.0}
+  - {name: task_131, position: [367.85, 229.5], capability: gripper, duration: 32.0}
+  - {name: task_132, position: [909.82, 797.09], capability: camera, duration: 53.0}
+  - {name: task_133, position: [915.54, 316.98], capability: camera, duration: 24.0}
+  - {name: task_134, position: [263.8, 506.52], capability: sonar, duration: 10.0}
+  - {name: task_135, position: [519.34, 406.35], capability: gripper, duration: 44.0}
+  - {name: task_136, position: [908.46, 519.25], capability: gripper, duration: 46.0}
+  - {name: task_137, position: [665.36, 907.06], capability: sonar, duration: 31.0}
+  - {name: task_138, position: [44.08, 231.11], capability: gripper, duration: 15.0}
+  - {name: task_139, position: [973.74, 374.38], capability: camera, duration: 34.0}
+  - {name: task_140, position: [160.87, 645.22], capability: camera, duration: 22.0}
+  - {name: task_141, position: [852.01, 693.75], capability: camera, duration: 25.0}
+  - {name: task_142, position: [116.21, 883.13], capability: gripper, duration: 38.0}
+  - {name: task_143, position: [154.72, 131.86], capability: gripper, duration: 40.0}
+  - {name: task_144, position: [192.31, 300.98], capability: lidar, duration: 13.0}
+  - {name: task_145, position: [716.3, 32.03], capability: camera, duration: 24.0}
+  - {name: task_146, position: [202.72, 316.86], capability: lidar, duration: 16.0}
+  - {name: task_147, position: [530.51, 383.38], capability: camera, duration: 15.0}
+  - {name: task_148, position: [504.59, 674.82], capability: camera, duration: 32.0}
+  - {name: task_149, position: [586.5, 618.33], capability: lidar, duration: 10.0}
+  - {name: task_150, position: [433.74, 58.04], capability: sonar, duration: 23.0}
+  - {name: task_151, position: [596.58, 883.33], capability: sonar, duration: 22.0}
+  - {name: task_152, position: [900.73, 850.29], capability: lidar, duration: 41.0}
+  - {name: task_153, position: [140.41, 878.23], capability: sonar, duration: 49.0}
+  - {name: task_154, position: [877.23, 560.09], capability: camera, duration: 59.0}
+  - {name: task_155, position: [487.82, 755.47], capability: lidar, duration: 51.0}
+  - {name: task_156, position: [487.03, 458.86], capability: gripper, duration: 57.0}
+  - {name: task_157, position: [953.98, 990.3], capability: gripper, duration: 21.0}
+  - {name: task_158, position: [363.9, 525.17], capability: gripper, duration: 48.0}
+  - {name: task_159, position: [340.42, 833.36], capability: gripper, duration: 56.0}
+  - {name: task_160, position: [945.95, 528.71], capability: gripper, duration: 53.0}
+  - {name: task_161, position: [197.79, 442.14], capability: sonar, duration: 33.0}
+  - {name: task_162, position: [400.51, 232.08], capability: sonar, duration: 8.0}
+  - {name: task_163, position: [357.34, 500.58], capability: lidar, duration: 44.0}
+  - {name: task_164, position: [309.51, 107.26], capability: lidar, duration: 32.0}
+  - {name: task_165, position: [847.6, 604.39], capability: sonar, duration: 54.0}
+  - {name: task_166, position: [193.32, 362.13], capability: gripper, duration: 21.0}
+  - {name: task_167, position: [220.86, 488.61], capability: camera, duration: 48.0}
+  - {name: task_168, position: [328.68, 155.52], capability: gripper, duration: 55.0}
+  - {name: task_169, position: [487.83, 675.66], capability: lidar, duration: 48.0}
+  - {name: task_170, position: [0.25, 316.14], capability: gripper, duration: 40.0}
+  - {name: task_171, position: [773.41, 878.8], capability: camera, duration: 16.0}
+  - {name: task_172, position: [260.11, 864.65], capability: lidar, duration: 18.0}
+  - {name: task_173, position: [8.59, 603.98], capability: sonar, duration: 38.0}
+  - {name: task_174, position: [632.57, 678.63], capability: gripper, duration: 52.0}
+  - {name: task_175, position: [52.74, 175.81], capability: sonar, duration: 29.0}
+  - {name: task_176, position: [376.78, 781.46], capability: gripper, duration: 42.0}
+  - {name: task_177, position: [88.86, 150.97], capability: gripper, duration: 14.0}
+  - {name: task_178, position: [376.48, 144.26], capability: gripper, duration: 24.0}
+  - {name: task_179, position: [107.79, 37.55], capability: gripper, duration: 59.0}
+  - {name: task_180, position: [397.73, 585.37], capability: camera, duration: 30.0}
+  - {name: task_181, position: [456.73, 444.54], capability: lidar, duration: 26.0}
+  - {name: task_182, position: [974.98, 119.29], capability: lidar, duration: 55.0}
+  - {name: task_183, position: [236.4, 671.27], capability: camera, duration: 21.0}
+  - {name: task_184, position: [628.58, 173.9], capability: lidar, duration: 11.0}
+  - {name: task_185, position: [157.52, 157.36], capability: camera, duration: 7.0}
+  - {name: task_186, position: [465.22, 570.49], capability: gripper, duration: 48.0}
+  - {name: task_187, position: [297.16, 405.41], capability: gripper, duration: 24.0}
+  - {name: task_188, position: [182.53, 586.28], capability: gripper, duration: 57.0}
+  - {name: task_189, position: [963.0, 467.92], capability: camera, duration: 37.0}
+  - {name: task_190, position: [268.93, 794.43], capability: gripper, duration: 10.0}
+  - {name: task_191, position: [185.01, 730.07], capability: camera, duration: 9.0}
+  - {name: task_192, position: [889.41, 714.2], capability: lidar, duration: 53.0}
+  - {name: task_193, position: [589.27, 269.5], capability: gripper, duration: 39.0}
+  - {name: task_194, position: [130.83, 386.01], capability: lidar, duration: 20.0}
+  - {name: task_195, position: [201.09, 766.3], capability: lidar, duration: 49.0}
+  - {name: task_196, position: [838.14, 747.51], capability: camera, duration: 38.0}
+  - {name: task_197, position: [886.09, 28.33], capability: lidar, duration: 46.0}
+  - {name: task_198, position: [213.82, 354.02], capability: gripper, duration: 5.0}
+  - {name: task_199, position: [636.11, 411.79], capability: camera, duration: 27.0}
+  - {name: task_200, position: [594.79, 787.39], capability: camera, duration: 40.0}
+  - {name: task_201, position: [822.09, 874.28], capability: camera, duration: 8.0}
+  - {name: task_202, position: [750.97, 674.84], capability: lidar, duration: 45.0}
+  - {name: task_203, position: [705.69, 802.96], capability: lidar, duration: 30.0}
+  - {name: task_204, position: [311.35, 590.96], capability: camera, duration: 49.0}
+  - {name: task_205, position: [18.89, 431.34], capability: sonar, duration: 7.0}
+  - {name: task_206, position: [539.81, 223.28], capability: lidar, duration: 29.0}
+  - {name: task_207, position: [279.08, 297.03], capability: lidar, duration: 41.0}
+  - {name: task_208, position: [19.46, 697.59], capability: sonar, duration: 22.0}
+  - {name: task_209, position: [979.27, 257.66], capability: lidar, duration: 38.0}
+  - {name: task_210, position: [958.23, 76.79], capability: gripper, duration: 45.0}
+  - {name: task_211, position: [671.9, 748.84], capability: gripper, duration: 17.0}
+  - {name: task_212, position: [115.77, 518.62], capability: gripper, duration: 13.0}
+  - {name: task_213, position: [253.91, 51.26], capability: lidar, duration: 36.0}
+  - {name: task_214, position: [793.03, 665.24], capability: gripper, duration: 26.0}
+  - {name: task_215, position: [29.11, 790.23], capability: lidar, duration: 17.0}
+  - {name: task_216, position: [313.76, 409.97], capability: sonar, duration: 57.0}
+  - {name: task_217, position: [989.48, 596.78], capability: lidar, duration: 55.0}
+  - {name: task_218, position: [80.08, 170.32], capability: lidar, duration: 15.0}
+  - {name: task_219, position: [165.06, 61.59], capability: lidar, duration: 43.0}
+  - {name: task_220, position: [762.43, 262.78], capability: gripper, duration: 11.0}
+  - {name: task_221, position: [821.83, 728.03], capability: sonar, duration: 18.0}
+  - {name: task_222, position: [834.97, 473.2], capability: sonar, duration: 57.0}
+  - {name: task_223, position: [438.23, 768.05], capability: gripper, duration: 26.0}
+  - {name: task_224, position: [766.15, 653.68], capability: camera, duration: 28.0}
+  - {name: task_225, position: [535.82, 992.06], capability: sonar, duration: 29.0}
+  - {name: task_226, position: [31.68, 889.5], capability: lidar, duration: 21.0}
+  - {name: task_227, position: [284.86, 201.43], capability: gripper, duration: 21.0}
+  - {name: task_228, position: [728.44, 818.78], capability: camera, duration: 38.0}
+  - {name: task_229, position: [219.43, 608.47], capability: sonar, duration: 28.0}
+  - {name: task_230, position: [672.66, 455.25], capability: camera, duration: 19.0}
+  - {name: task_231, position: [694.44, 928.32], capability: gripper, duration: 28.0}
+  - {name: task_232, position: [765.25, 313.64], capability: sonar, duration: 29.0}
+  - {name: task_233, position: [69.52, 736.52], capability: gripper, duration: 16.0}
+  - {name: task_234, position: [314.63, 104.28], capability: camera, duration: 7.0}
+  - {name: task_235, position: [30.6, 726.6], capability: lidar, duration: 34.0}
+  - {name: task_236, position: [398.15, 392.26], capability: gripper, duration: 13.0}
+  - {name: task_237, position: [690.15, 556.06], capability: gripper, duration: 39.0}
+  - {name: task_238, position: [353.14, 836.56], capability: gripper, duration: 46.0}
+  - {name: task_239, position: [797.48, 790.38], capability: gripper, duration: 23.0}
+  - {name: task_240, position: [804.98, 862.34], capability: sonar, duration: 38.0}
+  - {name: task_241, position: [886.06, 476.3], capability: sonar, duration: 36.0}
+  - {name: task_242, position: [727.45, 327.97], capability: sonar, duration: 50.0}
+  - {name: task_243, position: [273.57, 308.24], capability: sonar, duration: 42.0}
+  - {name: task_244, position: [632.21, 396.46], capability: gripper, duration: 12.0}
+  - {name: task_245, position: [142.29, 597.81], capability: sonar, duration: 24.0}
+  - {name: task_246, position: [871.41, 836.27], capability: gripper, duration: 37.0}
+  - {name: task_247, position: [927.97, 63.71], capability: lidar, duration: 50.0}
+  - {name: task_248, position: [51.61, 115.19], capability: gripper, duration: 46.0}
+  - {name: task_249, position: [329.34, 688.76], capability: gripper, duration: 18.0}
+  - {name: task_250, position: [908.49, 136.5], capability: gripper, duration: 14.0}
+  - {name: task_251, position: [125.64, 661.65], capability: sonar, duration: 59.0}
+  - {name: task_252, position: [458.27, 24.0], capability: lidar, duration: 22.0}
+  - {name: task_253, position: [131.85, 581.43], capability: gripper, duration: 40.0}
+  - {name: task_254, position: [194.07, 682.64], capability: lidar, duration: 12.0}
+  - {name: task_255, position: [243.89, 119.61], capability: lidar, duration: 47.0}
+  - {name: task_256, position: [150.32, 983.13], capability: sonar, duration: 25.0}
+  - {name: task_257, position: [197.21, 68.71], capability: gripper, duration: 27.0}
+  - {name: task_258, position: [40.46, 768.8], capability: camera, duration: 9.0}
+  - {name: task_259, position: [827.71, 976.94], capability: sonar, duration: 10.0}
+  - {name: task_260, position: [288.62, 39.18], capability: camera, duration: 24.0}
+  - {name: task_261, position: [205.47, 35.98], capability: sonar, duration: 30.0}
+  - {name: task_262, position: [782.1, 555.44], capability: gripper, duration: 32.0}
+  - {name: task_263, position: [781.84, 251.82], capability: gripper, duration: 19.0}
+  - {name: task_264, position: [408.12, 400.18], capability: camera, duration: 51.0}
+  - {name: task_265, position: [709.6, 609.83], capability: camera, duration: 42.0}
+  - {name: task_266, position: [44.26, 642.44], capability: gripper, duration: 45.0}
+  - {name: task_267, position: [804.73, 896.23], capability: camera, duration: 60.0}
+  - {name: task_268, position: [53.63, 696.13], capability: lidar, duration: 20.0}
+  - {name: task_269, position: [926.59, 782.57], capability: gripper, duration: 50.0}
+  - {name: task_270, position: [512.6, 318.88], capability: gripper, duration: 28.0}
+  - {name: task_271, position: [456.88, 309.02], capability: camera, duration: 59.0}
+  - {name: task_272, position: [829.37, 260.31], capability: gripper, duration: 42.0}
+  - {name: task_273, position: [60.43, 994.66], capability: lidar, duration: 12.0}
+  - {name: task_274, position: [961.51, 353.85], capability: gripper, duration: 33.0}
+  - {name: task_275, position: [586.82, 109.64], capability: gripper, duration: 45.0}
+  - {name: task_276, position: [627.01, 493.02], capability: camera, duration: 23.0}
+  - {name: task_277, position: [971.13, 959.97], capability: lidar, duration: 49.0}
+  - {name: task_278, position: [172.2, 432.38], capability: camera, duration: 12.0}
+  - {name: task_279, position: [737.93, 947.2], capability: sonar, duration: 9.0}
+  - {name: task_280, position: [408.62, 486.97], capability: lidar, duration: 35.0}
+  - {name: task_281, position: [686.13, 355.68], capability: lidar, duration: 47.0}
+  - {name: task_282, position: [634.38, 524.77], capability: sonar, duration: 35.0}
+  - {name: task_283, position: [912.18, 246.1], capability: camera, duration: 25.0}
+  - {name: task_284, position: [317.43, 13.24], capability: lidar, duration: 27.0}
+  - {name: task_285, position: [574.25, 846.6], capability: sonar, duration: 59.0}
+  - {name: task_286, position: [347.36, 97.67], capability: sonar, duration: 55.0}
+  - {name: task_287, position: [939.38, 498.28], capability: sonar, duration: 18.0}
+  - {name: task_288, position: [313.87, 159.01], capability: lidar, duration: 48.0}
+  - {name: task_289, position: [799.03, 368.71], capability: lidar, duration: 33.0}
+  - {name: task_290, position: [90.88, 862.42], capability: lidar, duration: 26.0}
+  - {name: task_291, position: [265.74, 988.04], capability: gripper, duration: 38.0}
+  - {name: task_292, position: [573.88, 562.78], capability: lidar, duration: 27.0}
+  - {name: task_293, position: [798.84, 285.18], capability: lidar, duration: 24.0}
+  - {name: task_294, position: [29.71, 903.85], capability: sonar, duration: 33.0}
+  - {name: task_295, position: [305.11, 493.1], capability: sonar, duration: 56.0}
+  - {name: task_296, position: [20.9, 627.44], capability: camera, duration: 32.0}
+  - {name: task_297, position: [140.76, 151.23], capability: camera, duration: 21.0}
+  - {name: task_298, position: [574.13, 376.14], capability: camera, duration: 40.0}
+  - {name: task_299, position: [942.56, 42.58], capability: sonar, duration: 31.0}

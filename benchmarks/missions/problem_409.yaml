@@ -1,0 +1,337 @@
+mission:
+  name: problem_409
+  v_max: 10.0
+  return_to_start: false
+capabilities: [camera, gripper, sonar, lidar]
+agents:
+  - name: agent_0
+    position: [579.47, 743.43]
+    capabilities: [camera, gripper]
+  - name: agent_1
+    position: [603.54, 801.26]
+    capabilities: [sonar, lidar]
+  - name: agent_2
+    position: [281.79, 842.39]
+    capabilities: [gripper]
+  - name: agent_3
+    position: [222.06, 433.4]
+    capabilities: [camera, gripper, sonar]
+  - name: agent_4
+    position: [907.03, 591.69]
+    capabilities: [lidar]
+  - name: agent_5
+    position: [628.24, 126.37]
+    capabilities: [camera, sonar]
+  - name: agent_6
+    position: [738.59, 828.56]
+    capabilities: [camera, gripper]
+  - name: agent_7
+    position: [950.21, 266.27]
+    capabilities: [gripper, sonar, lidar]
+  - name: agent_8
+    position: [801.62, 475.7]
+    capabilities: [camera, gripper]
+  - name: agent_9
+    position: [472.63, 616.39]
+    capabilities: [lidar]
+tasks:
+  - {name: task_0, position: [907.59, 724.04], capability: sonar, duration: 34.0}
+  - {name: task_1, position: [708.33, 961.66], capability: sonar, duration: 60.0}
+  - {name: task_2, position: [206.51, 322.6], capability: gripper, duration: 35.0}
+  - {name: task_3, position: [218.05, 275.64], capability: lidar, duration: 17.0}
+  - {name: task_4, position: [714.02, 912.67], capability: gripper, duration: 21.0}
+  - {name: task_5, position: [376.41, 797.75], capability: camera, duration: 31.0}
+  - {name: task_6, position: [20.09, 601.71], capability: camera, duration: 31.0}
+  - {name: task_7, position: [767.35, 333.24], capability: gripper, duration: 58.0}
+  - {name: task_8, position: [97.46, 104.96], capability: sonar, duration: 49.0}
+  - {name: task_9, position: [406.35, 921.91], capability: sonar, duration: 40.0}
+  - {name: task_10, position: [455.35, 883.08], capability: sonar, duration: 24.0}
+  - {name: task_11, position: [654.45, 423.44], capability: camera, duration: 17.0}
+  - {name: task_12, position: [7.55, 937.37], capability: sonar, duration: 14.0}
+  - {name: task_13, position: [637.3, 498.42], capability: lidar, duration: 37.0}
+  - {name: task_14, position: [286.09, 624.98], capability: gripper, duration: 23.0}
+  - {name: task_15, position: [200.94, 834.87], capability: lidar, duration: 58.0}
+  - {name: task_16, position: [801.42, 608.96], capability: camera, duration: 35.0}
+  - {name: task_17, position: [676.07, 699.74], capability: sonar, duration: 59.0}
+  - {name: task_18, position: [511.39, 959.87], capability: camera, duration: 12.0}
+  - {name: task_19, position: [387.34, 44.25], capability: sonar, duration: 19.0}
+  - {name: task_20, position: [245.21, 794.17], capability: lidar, duration: 44.0}
+  - {name: task_21, position: [785.81, 871.82], capability: camera, duration: 44.0}
+  - {name: task_22, position: [244.23, 253.25], capability: sonar, duration: 16.0}
+  - {name: task_23, position: [749.87, 613.28], capability: sonar, duration: 22.0}
+  - {name: task_24, position: [515.76, 707.15], capability: sonar, duration: 22.0}
+  - {name: task_25, position: [740.77, 524.62], capability: camera, duration: 47.0}
+  - {name: task_26, position: [516.56, 174.09], capability: camera, duration: 60.0}
+  - {name: task_27, position: [5.08, 812.06], capability: camera, duration: 49.0}
+  - {name: task_28, position: [83.1, 448.29], capability: camera, duration: 17.0}
+  - {name: task_29, position: [570.91, 41.78], capability: sonar, duration: 16.0}
+  - {name: task_30, position: [633.03, 310.67], capability: gripper, duration: 29.0}
+  - {name: task_31, position: [24.5, 318.7], capability: lidar, duration: 29.0}
+  - {name: task_32, position: [145.11, 124.2], capability: camera, duration: 43.0}
+  - {name: task_33, position: [114.85, 426.15], capability: gripper, duration: 51.0}
+  - {name: task_34, position: [159.93, 959.9], capability: sonar, duration: 20.0}
+  - {name: task_35, position: [32.38, 435.83], capability: lidar, duration: 12.0}
+  - {name: task_36, position: [284.83, 827.59], capability: sonar, duration: 39.0}
+  - {name: task_37, position: [793.03, 428.42], capability: camera, duration: 18.0}
+  - {name: task_38, position: [731.95, 949.1], capability: camera, duration: 35.0}
+  - {name: task_39, position: [554.46, 721.21], capability: lidar, duration: 24.0}
+  - {name: task_40, position: [899.48, 787.96], capability: camera, duration: 32.0}
+  - {name: task_41, position: [973.72, 63.05], capability: sonar, duration: 55.0}
+  - {name: task_42, position: [941.74, 5.45], capability: lidar, duration: 25.0}
+  - {name: task_43, position: [845.26, 281.41], capability: camera, duration: 48.0}
+  - {name: task_44, position: [285.86, 667.93], capability: lidar, duration: 39.0}
+  - {name: task_45, position: [88.23, 132.35], capability: camera, duration: 23.0}
+  - {name: task_46, position: [122.28, 763.43], capability: sonar, duration: 25.0}
+  - {name: task_47, position: [771.07, 88.34], capability: gripper, duration: 30.0}
+  - {name: task_48, position: [373.92, 810.76], capability: camera, duration: 36.0}
+  - {name: task_49, position: [656.04, 307.53], capability: lidar, duration: 8.0}
+  - {name: task_50, position: [81.2, 983.78], capability: sonar, duration: 22.0}
+  - {name: task_51, position: [92.08, 553.48], capability: gripper, duration: 6.0}
+  - {name: task_52, position: [409.06, 723.74], capability: sonar, duration: 60.0}
+  - {name: task_53, position: [761.86, 929.6], capability: sonar, duration: 54.0}
+  - {name: task_54, position: [199.56, 396.47], capability: gripper, duration: 21.0}
+  - {name: task_55, position: [958.32, 409.29], capability: camera, duration: 23.0}
+  - {name: task_56, position: [560.93, 372.21], capability: gripper, duration: 22.0}
+  - {name: task_57, position: [325.62, 702.94], capability: gripper, duration: 53.0}
+  - {name: task_58, position: [99.59, 190.38], capability: camera, duration: 21.0}
+  - {name: task_59, position: [736.69, 330.43], capability: sonar, duration: 15.0}
+  - {name: task_60, position: [743.28, 877.06], capability: lidar, duration: 16.0}
+  - {name: task_61, position: [169.0, 961.14], capability: lidar, duration: 25.0}
+  - {name: task_62, position: [970.97, 861.22], capability: sonar, duration: 22.0}
+  - {name: task_63, position: [342.48, 490.77], capability: camera, duration: 54.0}
+  - {name: task_64, position: [750.23, 845.22], capability: gripper, duration: 19.0}
+  - {name: task_65, position: [210.86, 115.17], capability: sonar, duration: 19.0}
+  - {name: task_66, position: [823.75, 152.5], capability: sonar, duration: 7.0}
+  - {name: task_67, position: [315.37, 599.09], capability: camera, duration: 32.0}
+  - {name: task_68, position: [712.21, 453.63], capability: gripper, duration: 51.0}
+  - {name: task_69, position: [719.4, 317.83], capability: camera, duration: 5.0}
+  - {name: task_70, position: [824.67, 903.14], capability: camera, duration: 59.0}
+  - {name: task_71, position: [245.34, 23.54], capability: gripper, duration: 33.0}
+  - {name: task_72, position: [417.38, 42.77], capability: gripper, duration: 41.0}
+  - {name: task_73, position: [352.75, 918.3], capability: sonar, duration: 10.0}
+  - {name: task_74, position: [935.26, 999.58], capability: lidar, duration: 50.0}
+  - {name: task_75, position: [926.87, 405.18], capability: sonar, duration: 13.0}
+  - {name: task_76, position: [361.82, 201.66], capability: sonar, duration: 13.0}
+  - {name: task_77, position: [609.3, 422.96], capability: gripper, duration: 7.0}
+  - {name: task_78, position: [263.07, 86.18], capability: lidar, duration: 33.0}
+  - {name: task_79, position: [70.41, 605.38], capability: sonar, duration: 9.0}
+  - {name: task_80, position: [530.63, 525.1], capability: gripper, duration: 14.0}
+  - {name: task_81, position: [808.21, 968.93], capability: sonar, duration: 20.0}
+  - {name: task_82, position: [811.21, 826.32], capability: camera, duration: 54.0}
+  - {name: task_83, position: [758.94, 666.16], capability: gripper, duration: 35.0}
+  - {name: task_84, position: [160.05, 598.94], capability: camera, duration: 31.0}
+  - {name: task_85, position: [779.78, 91.43], capability: lidar, duration: 6.0}
+  - {name: task_86, position: [247.58, 248.51], capability: sonar, duration: 25.0}
+  - {name: task_87, position: [11.62, 221.3], capability: gripper, duration: 35.0}
+  - {name: task_88, position: [775.02, 477.7], capability: lidar, duration: 10.0}
+  - {name: task_89, position: [619.22, 598.64], capability: sonar, duration: 29.0}
+  - {name: task_90, position: [505.77, 991.99], capability: sonar, duration: 44.0}
+  - {name: task_91, position: [916.94, 673.15], capability: gripper, duration: 8.0}
+  - {name: task_92, position: [540.38, 951.86], capability: gripper, duration: 48.0}
+  - {name: task_93, position: [335.87, 304.75], capability: gripper, duration: 45.0}
+  - {name: task_94, position: [611.8, 476.12], capability: camera, duration: 15.0}
+  - {name: task_95, position: [712.92, 949.59], capability: lidar, duration: 28.0}
+  - {name: task_96, position: [759.95, 562.97], capability: camera, duration: 35.0}
+  - {name: task_97, position: [503.16, 486.45], capability: camera, duration: 23.0}
+  - {name: task_98, position: [6.92, 880.03], capability: camera, duration: 24.0}
+  - {name: task_99, position: [732.3, 955.21], capability: sonar, duration: 17.0}
+  - {name: task_100, position: [779.69, 804.28], capability: lidar, duration: 30.0}
+  - {name: task_101, position: [944.86, 629.81], capability: camera, duration: 55.0}
+  - {name: task_102, position: [313.41, 142.31], capability: camera, duration: 50.0}
+  - {name: task_103, position: [107.88, 509.01], capability: camera, duration: 40.0}
+  - {name: task_104, position: [227.76, 742.93], capability: lidar, duration: 22.0}
+  - {name: task_105, position: [80.87, 617.39], capability: camera, duration: 37.0}
+  - {name: task_106, position: [945.1, 632.09], capability: lidar, duration: 27.0}
+  - {name: task_107, position: [385.52, 680.82], capability: sonar, duration: 17.0}
+  - {name: task_108, position: [353.35, 207.25], capability: sonar, duration: 25.0}
+  - {name: task_109, position: [232.53, 186.17], capability: camera, duration: 46.0}
+  - {name: task_110, position: [591.97, 963.34], capability: lidar, duration: 53.0}
+  - {name: task_111, position: [690.61, 899.57], capability: sonar, duration: 6.0}
+  - {name: task_112, position: [186.78, 593.89], capability: camera, duration: 29.0}
+  - {name: task_113, position: [76.75, 121.78], capability: camera, duration: 29.0}
+  - {name: task_114, position: [853.39, 751.85], capability: gripper, duration: 53.0}
+  - {name: task_115, position: [48.03, 705.44], capability: sonar, duration: 51.0}
+  - {name: task_116, position: [720.5, 246.43], capability: gripper, duration: 37.0}
+  - {name: task_117, position: [903.74, 79.09], capability: gripper, duration: 57.0}
+  - {name: task_118, position: [232.82, 881.53], capability: camera, duration: 34.0}
+  - {name: task_119, position: [323.55, 503.91], capability: gripper, duration: 46.0}
+  - {name: task_120, position: [146.81, 507.99], capability: gripper, duration: 40.0}
+  - {name: task_121, position: [394.37, 419.57], capability: lidar, duration: 38.0}
+  - {name: task_122, position: [54.93, 412.43], capability: sonar, duration: 35.0}
+  - {name: task_123, position: [567.45, 879.68], capability: lidar, duration: 36.0}
+  - {name: task_124, position: [22.91, 3.77], capability: gripper, duration: 57.0}
+  - {name: task_125, position: [672.2, 57.02], capability: gripper, duration: 52.0}
+  - {name: task_126, position: [706.55, 299.85], capability: sonar, duration: 22.0}
+  - {name: task_127, position: [865.33, 447.01], capability: camera, duration: 6.0}
+  - {name: task_128, position: [543.96, 261.68], capability: lidar, duration: 11.0}
+  - {name: task_129, position: [867.62, 934.45], capability: lidar, duration: 24.0}
+  - {name: task_130, position: [463.7, 893.43], capability: lidar, duration: 54.0}
+  - {name: task_131, position: [606.68, 941.52], capability: lidar, duration: 49.0}
+  - {name: task_132, position: [953.31, 988.89], capability: sonar, duration: 36.0}
+  - {name: task_133, position: [133.13, 573.01], capability: gripper, duration: 12.0}
+  - {name: task_134, position: [355.47, 641.78], capability: camera, duration: 25.0}
+  - {name: task_135, position: [814.35, 427.73], capability: camera, duration: 25.0}
+  - {name: task_136, position: [444.03, 623.06], capability: sonar, duration: 44.0}
+  - {name: task_137, position: [787.31, 650.63], capability: lidar, duration: 36.0}
+  - {name: task_138, position: [341.71, 913.01], capability: gripper, duration: 29.0}
+  - {name: task_139, position: [378.79, 880.6], capability: sonar, duration: 10.0}
+  - {name: task_140, position: [584.62, 180.53], capability: camera, duration: 56.0}
+  - {name: task_141, position: [953.06, 578.98], capability: sonar, duration: 40.0}
+  - {name: task_142, position: [213.59, 607.34], capability: gripper, duration: 50.0}
+  - {name: task_143, position: [412.27, 760.47], capability: lidar, duration: 9.0}
+  - {name: task_144, position: [721.87, 800.32], capability: sonar, duration: 6.0}
+  - {name: task_145, position: [345.5, 516.71], capability: sonar, duration: 9.0}
+  - {name: task_146, position: [144.86, 576.29], capability: sonar, duration: 8.0}
+  - {name: task_147, position: [854.78, 866.47], capability: lidar, duration: 17.0}
+  - {name: task_148, position: [88.16, 151.08], capability: lidar, duration: 36.0}
+  - {name: task_149, position: [187.48, 733.99], capability: sonar, duration: 22.0}
+  - {name: task_150, position: [109.44, 333.8], capability: gripper, duration: 13.0}
+  - {name: task_151, position: [424.19, 366.76], capability: lidar, duration: 12.0}
+  - {name: task_152, position: [603.88, 883.77], capability: gripper, duration: 28.0}
+  - {name: task_153, position: [565.26, 802.95], capability: sonar, duration: 28.0}
+  - {name: task_154, position: [688.25, 805.43], capability: gripper, duration: 9.0}
+  - {name: task_155, position: [872.62, 131.32], capability: camera, duration: 9.0}
+  - {name: task_156, position: [280.63, 723.46], capability: sonar, duration: 38.0}
+  - {name: task_157, position: [541.21, 400.1], capability: camera, duration: 35.0}
+  - {name: task_158, position: [631.89, 537.36], capability: sonar, duration: 52.0}
+  - {name: task_159, position: [714.03, 411.37], capability: camera, duration: 26.0}
+  - {name: task_160, position: [851.32, 38.86], capability: gripper, duration: 33.0}
+  - {name: task_161, position: [85.71, 905.38], capability: camera, duration: 26.0}
+  - {name: task_162, position: [583.39, 90.21], capability: lidar, duration: 8.0}
+  - {name: task_163, position: [774.04, 626.16], capability: sonar, duration: 59.0}
+  - {name: task_164, position: [827.53, 330.48], capability: camera, duration: 39.0}
+  - {name: task_165, position: [745.69, 166.87], capability: sonar, duration: 13.0}
+  - {name: task_166, position: [476.92, 354.9], capability: gripper, duration: 37.0}
+  - {name: task_167, position: [940.35, 942.07], capability: lidar, duration: 43.0}
+  - {name: task_168, position: [831.94, 488.7], capability: lidar, duration: 26.0}
+  - {name: task_169, position: [476.17, 201.06], capability: gripper, duration: 21.0}
+  - {name: task_170, position: [307.19, 867.49], capability: sonar, duration: 58.0}
+  - {name: task_171, position: [741.03, 626.22], capability: lidar, duration: 6.0}
+  - {name: task_172, position: [110.03, 312.17], capability: camera, duration: 36.0}
+  - {name: task_173, position: [351.7, 298.22], capability: gripper, duration: 17.0}
+  - {name: task_174, position: [586.99, 494.88], capability: gripper, duration: 41.0}
+  - {name: task_175, position: [491.69, 703.36], capability: sonar, duration: 8.0}
+  - {name: task_176, position: [432.16, 16.11], capability: sonar, duration: 48.0}
+  - {name: task_177, position: [849.33, 214.16], capability: sonar, duration: 26.0}
+  - {name: task_178, position: [359.49, 863.35], capability: sonar, duration: 30.0}
+  - {name: task_179, position: [804.34, 602.56], capability: lidar, duration: 20.0}
+  - {name: task_180, position: [102.93, 519.97], capability: lidar, duration: 43.0}
+  - {name: task_181, position: [824.74, 91.51], capability: sonar, duration: 35.0}
+  - {name: task_182, position: [933.47, 90.9], capability: lidar, duration: 36.0}
+  - {name: task_183, position: [243.48, 279.14], capability: gripper, duration: 42.0}
+  - {name: task_184, position: [886.14, 658.63], capability: lidar, duration: 30.0}
+  - {name: task_185, position: [839.88, 434.92], capability: gripper, duration: 47.0}
+  - {name: task_186, position: [103.75, 367.75], capability: sonar, duration: 48.0}
+  - {name: task_187, position: [59.48, 460.5], capability: camera, duration: 28.0}
+  - {name: task_188, position: [455.23, 233.25], capability: sonar, duration: 40.0}
+  - {name: task_189, position: [499.82, 890.29], capability: gripper, duration: 13.0}
+  - {name: task_190, position: [91.74, 276.16], capability: lidar, duration: 32.0}
+  - {name: task_191, position: [468.91, 772.24], capability: camera, duration: 32.0}
+  - {name: task_192, position: [30.52, 994.38], capability: sonar, duration: 31.0}
+  - {name: task_193, position: [977.34, 57.04], capability: sonar, duration: 5.0}
+  - {name: task_194, position: [535.77, 433.87], capability: sonar, duration: 39.0}
+  - {name: task_195, position: [152.36, 12.7], capability: lidar, duration: 23.0}
+  - {name: task_196, position: [658.79, 290.67], capability: sonar, duration: 18.0}
+  - {name: task_197, position: [689.92, 334.71], capability: lidar, duration: 7.0}
+  - {name: task_198, position: [690.73, 967.95], capability: camera, duration: 56.0}
+  - {name: task_199, position: [304.34, 405.73], capability: camera, duration: 43.0}
+  - {name: task_200, position: [788.64, 665.75], capability: sonar, duration: 17.0}
+  - {name: task_201, position: [964.2, 123.64], capability: camera, duration: 47.0}
+  - {name: task_202, position: [16.6, 31.23], capability: camera, duration: 51.0}
+  - {name: task_203, position: [489.56, 956.62], capability: lidar, duration: 43.0}
+  - {name: task_204, position: [261.44, 252.63], capability: camera, duration: 32.0}
+  - {name: task_205, position: [843.87, 209.92], capability: lidar, duration: 25.0}
+  - {name: task_206, position: [872.16, 590.59], capability: camera, duration: 8.0}
+  - {name: task_207, position: [403.43, 571.68], capability: lidar, duration: 22.0}
+  - {name: task_208, position: [206.38, 451.64], capability: gripper, duration: 45.0}
+  - {name: task_209, position: [445.06, 200.08], capability: gripper, duration: 18.0}
+  - {name: task_210, position: [499.61, 336.27], capability: camera, duration: 42.0}
+  - {name: task_211, position: [519.63, 422.11], capability: gripper, duration: 18.0}
+  - {name: task_212, position: [395.3, 664.64], capability: gripper, duration: 53.0}
+  - {name: task_213, position: [460.36, 892.67], capability: gripper, duration: 25.0}
+  - {name: task_214, position: [293.15, 997.82], capability: sonar, duration: 50.0}
+  - {name: task_215, position: [604.99, 578.56], capability: gripper, duration: 42.0}
+  - {name: task_216, position: [844.65, 944.33], capability: gripper, duration: 54.0}
+  - {name: task_217, position: [361.39, 589.59], capability: gripper, duration: 19.0}
+  - {name: task_218, position: [446.32, 351.01], capability: lidar, duration: 56.0}
+  - {name: task_219, position: [887.56, 133.22], capability: sonar, duration: 9.0}
+  - {name: task_220, position: [116.66, 489.45], capability: sonar, duration: 18.0}
+  - {name: task_221, position: [289.73, 382.49], capability: gripper, duration: 37.0}
+  - {name: task_222, position: [93.76, 280.78], capability: camera, duration: 53.0}
+  - {name: task_223, position: [640.04, 688.04], capability: sonar, duration: 17.0}
+  - {name: task_224, position: [769.66, 968.32], capability: sonar, duration: 31.0}
+  - {name: task_225, position: [536.02, 272.91], capability: gripper, duration: 38.0}
+  - {name: task_226, position: [280.08, 810.97], capability: sonar, duration: 59.0}
+  - {name: task_227, position: [768.06, 291.25], capability: lidar, duration: 31.0}
+  - {name: task_228, position: [966.91, 379.06], capability: gripper, duration: 35.0}
+  - {name: task_229, position: [650.21, 875.21], capability: gripper, duration: 35.0}
+  - {name: task_230, position: [673.62, 843.97], capability: gripper, duration: 32.0}
+  - {name: task_231, position: [645.46, 530.46], capability: sonar, duration: 46.0}
+  - {name: task_232, position: [482.52, 867.43], capability: gripper, duration: 19.0}
+  - {name: task_233, position: [562.44, 799.07], capability: gripper, duration: 57.0}
+  - {name: task_234, position: [653.94, 593.08], capability: camera, duration: 30.0}
+  - {name: task_235, position: [242.2, 888.66], capability: camera, duration: 21.0}
+  - {name: task_236, position: [987.03, 10.7], capability: camera, duration: 28.0}
+  - {name: task_237, position: [473.9, 289.23], capability: lidar, duration: 38.0}
+  - {name: task_238, position: [537.47, 41.1], capability: camera, duration: 29.0}
+  - {name: task_239, position: [377.77, 423.13], capability: camera, duration: 37.0}
+  - {name: task_240, position: [25.64, 865.46], capability: gripper, duration: 46.0}
+  - {name: task_241, position: [906.22, 917.55], capability: sonar, duration: 23.0}
+  - {name: task_242, position: [997.19, 966.63], capability: lidar, duration: 20.0}
+  - {name: task_243, position: [785.88, 513.98], capability: gripper, duration: 41.0}
+  - {name: task_244, position: [788.04, 292.41], capability: sonar, duration: 48.0}
+  - {name: task_245, position: [149.04, 510.65], capability: camera, duration: 14.0}
+  - {name: task_246, position: [830.04, 886.96], capability: sonar, duration: 24.0}
+  - {name: task_247, position: [695.16, 510.42], capability: sonar, duration: 41.0}
+  - {name: task_248, position: [724.14, 150.12], capability: lidar, duration: 51.0}
+  - {name: task_249, position: [946.29, 848.01], capability: lidar, duration: 42.0}
+  - {name: task_250, position: [442.72, 252.29], capability: lidar, duration: 37.0}
+  - {name: task_251, position: [573.63, 394.79], capability: gripper, duration: 10.0}
+  - {name: task_252, position: [207.8, 749.56], capability: lidar, duration: 15.0}
+  - {name: task_253, position: [662.73, 856.94], capability: gripper, duration: 5.0}
+  - {name: task_254, position: [655.69, 486.56], capability: camera, duration: 55.0}
+  - {name: task_255, position: [232.03, 867.1], capability: camera, duration: 13.0}
+  - {name: task_256, position: [960.96, 49.63], capability: sonar, duration: 26.0}
+  - {name: task_257, position: [993.54, 887.35], capability: sonar, duration: 17.0}
+  - {name: task_258, position: [114.02, 873.02], capability: gripper, duration: 26.0}
+  - {name: task_259, position: [438.86, 166.1], capability: camera, duration: 39.0}
+  - {name: task_260, position: [880.27, 607.51], capability: sonar, duration: 50.0}
+  - {name: task_261, position: [45.73, 765.07], capability: gripper, duration: 41.0}
+  - {name: task_262, position: [818.15, 633.92], capability: lidar, duration: 21.0}
+  - {name: task_263, position: [249.76, 171.29], capability: lidar, duration: 21.0}
+  - {name: task_264, position: [76.15, 70.09], capability: lidar, duration: 45.0}
+  - {name: task_265, position: [565.36, 61.71], capability: sonar, duration: 8.0}
+  - {name: task_266, position: [623.07, 861.43], capability: sonar, duration: 12.0}
+  - {name: task_267, position: [257.79, 4.9], capability: sonar, duration: 60.0}
+  - {name: task_268, position: [550.01, 983.55], capability: camera, duration: 37.0}
+  - {name: task_269, position: [20.87, 955.94], capability: sonar, duration: 17.0}
+  - {name: task_270, position: [122.06, 48.03], capability: lidar, duration: 56.0}
+  - {name: task_271, position: [698.43, 862.59], capability: sonar, duration: 42.0}
+  - {name: task_272, position: [966.38, 922.17], capability: sonar, duration: 42.0}
+  - {name: task_273, position: [896.38, 374.49], capability: sonar, duration: 42.0}
+  - {name: task_274, position: [761.69, 375.78], capability: lidar, duration: 24.0}
+  - {name: task_275, position: [172.32, 123.6], capability: lidar, duration: 38.0}
+  - {name: task_276, position: [289.85, 678.62], capability: sonar, duration: 24.0}
+  - {name: task_277, position: [354.8, 723.62], capability: gripper, duration: 30.0}
+  - {name: task_278, position: [647.42, 530.72], capability: camera, duration: 42.0}
+  - {name: task_279, position: [628.16, 860.72], capability: sonar, duration: 22.0}
+  - {name: task_280, position: [279.31, 359.34], capability: camera, duration: 49.0}
+  - {name: task_281, position: [155.38, 839.3], capability: camera, duration: 19.0}
+  - {name: task_282, position: [638.41, 796.24], capability: lidar, duration: 13.0}
+  - {name: task_283, position: [884.15, 55.78], capability: camera, duration: 42.0}
+  - {name: task_284, position: [169.79, 737.74], capability: gripper, duration: 30.0}
+  - {name: task_285, position: [544.55, 369.13], capability: camera, duration: 21.0}
+  - {name: task_286, position: [860.42, 649.24], capability: gripper, duration: 36.0}
+  - {name: task_287, position: [83.23, 516.71], capability: gripper, duration: 58.0}
+  - {name: task_288, position: [476.16, 728.31], capability: lidar, duration: 16.0}
+  - {name: task_289, position: [2.98, 576.79], capability: lidar, duration: 29.0}
+  - {name: task_290, position: [380.02, 667.67], capability: sonar, duration: 57.0}
+  - {name: task_291, position: [849.79, 634.79], capability: sonar, duration: 31.0}
+  - {name: task_292, position: [83.71, 610.19], capability: camera, duration: 32.0}
+  - {name: task_293, position: [931.84, 690.07], capability: gripper, duration: 20.0}
+  - {name: task_294, position: [72.45, 449.63], capability: lidar, duration: 18.0}
+  - {name: task_295, position: [752.86, 940.35], capability: camera, duration: 44.0}
+  - {name: task_296, position: [356.34, 781.88], capability: camera, duration: 48.0}
+  - {name: task_297, position: [480.39, 698.78], capability: gripper, duration: 20.0}
+  - {name: task_298, position: [709.68, 750.55], capability: camera, duration: 60.0}
+  - {name: task_299, position: [3.26, 520.68], capability: gripper, duration: 40.0}

@@ -1,0 +1,337 @@
+mission:
+  name: problem_410
+  v_max: 10.0
+  return_to_start: false
+capabilities: [camera, gripper, sonar, lidar]
+agents:
+  - name: agent_0
+    position: [722.61, 998.41]
+    capabilities: [camera, gripper, lidar]
+  - name: agent_1
+    position: [992.43, 140.72]
+    capabilities: [sonar]
+  - name: agent_2
+    position: [120.46, 979.24]
+    capabilities: [sonar, lidar]
+  - name: agent_3
+    position: [319.77, 125.76]
+    capabilities: [sonar, lidar]
+  - name: agent_4
+    position: [977.72, 774.69]
+    capabilities: [gripper, sonar, lidar]
+  - name: agent_5
+    position: [570.24, 639.65]
+    capabilities: [camera, sonar]
+  - name: agent_6
+    position: [539.77, 964.71]
+    capabilities: [camera]
+  - name: agent_7
+    position: [887.94, 740.48]
+    capabilities: [gripper]
+  - name: agent_8
+    position: [806.79, 329.86]
+    capabilities: [camera, gripper, sonar]
+  - name: agent_9
+    position: [952.18, 785.05]
+    capabilities: [camera, gripper, lidar]
+tasks:
+  - {name: task_0, position: [711.96, 154.94], capability: sonar, duration: 19.0}
+  - {name: task_1, position: [507.16, 625.13], capability: lidar, duration: 9.0}
+  - {name: task_2, position: [122.67, 305.05], capability: gripper, duration: 52.0}
+  - {name: task_3, position: [105.05, 447.95], capability: gripper, duration: 52.0}
+  - {name: task_4, position: [374.14, 226.26], capability: camera, duration: 6.0}
+  - {name: task_5, position: [359.04, 731.82], capability: gripper, duration: 54.0}
+  - {name: task_6, position: [146.64, 939.03], capability: gripper, duration: 58.0}
+  - {name: task_7, position: [523.14, 915.43], capability: camera, duration: 41.0}
+  - {name: task_8, position: [50.44, 749.69], capability: camera, duration: 6.0}
+  - {name: task_9, position: [216.93, 87.39], capability: gripper, duration: 30.0}
+  - {name: task_10, position: [970.54, 142.37], capability: sonar, duration: 22.0}
+  - {name: task_11, position: [522.84, 881.76], capability: gripper, duration: 32.0}
+  - {name: task_12, position: [292.84, 827.53], capability: gripper, duration: 56.0}
+  - {name: task_13, position: [330.41, 51.51], capability: lidar, duration: 17.0}
+  - {name: task_14, position: [95.36, 758.92], capability: sonar, duration: 37.0}
+  - {name: task_15, position: [645.59, 15.58], capability: lidar, duration: 24.0}
+  - {name: task_16, position: [737.05, 654.48], capability: camera, duration: 25.0}
+  - {name: task_17, position: [790.94, 976.24], capability: camera, duration: 47.0}
+  - {name: task_18, position: [532.61, 199.91], capability: lidar, duration: 39.0}
+  - {name: task_19, position: [595.56, 501.78], capability: lidar, duration: 5.0}
+  - {name: task_20, position: [722.24, 541.08], capability: camera, duration: 55.0}
+  - {name: task_21, position: [258.8, 555.93], capability: gripper, duration: 11.0}
+  - {name: task_22, position: [919.19, 921.75], capability: sonar, duration: 36.0}
+  - {name: task_23, position: [308.17, 512.71], capability: sonar, duration: 42.0}
+  - {name: task_24, position: [18.01, 126.9], capability: lidar, duration: 17.0}
+  - {name: task_25, position: [676.36, 650.0], capability: lidar, duration: 40.0}
+  - {name: task_26, position: [221.15, 506.63], capability: gripper, duration: 30.0}
+  - {name: task_27, position: [530.95, 202.18], capability: sonar, duration: 52.0}
+  - {name: task_28, position: [209.77, 724.81], capability: camera, duration: 19.0}
+  - {name: task_29, position: [110.39, 313.2], capability: sonar, duration: 52.0}
+  - {name: task_30, position: [164.92, 242.43], capability: lidar, duration: 54.0}
+  - {name: task_31, position: [312.42, 890.04], capability: lidar, duration: 46.0}
+  - {name: task_32, position: [960.46, 214.84], capability: gripper, duration: 29.0}
+  - {name: task_33, position: [423.63, 865.87], capability: lidar, duration: 5.0}
+  - {name: task_34, position: [343.9, 758.76], capability: lidar, duration: 31.0}
+  - {name: task_35, position: [419.82, 136.3], capability: sonar, duration: 7.0}
+  - {name: task_36, position: [456.19, 853.1], capability: camera, duration: 23.0}
+  - {name: task_37, position: [557.02, 971.22], capability: camera, duration: 29.0}
+  - {name: task_38, position: [292.04, 668.34], capability: lidar, duration: 52.0}
+  - {name: task_39, position: [831.87, 277.32], capability: gripper, duration: 56.0}
+  - {name: task_40, position: [893.52, 132.56], capability: gripper, duration: 17.0}
+  - {name: task_41, position: [674.98, 474.29], capability: gripper, duration: 15.0}
+  - {name: task_42, position: [625.73, 750.36], capability: sonar, duration: 35.0}
+  - {name: task_43, position: [770.64, 102.62], capability: gripper, duration: 54.0}
+  - {name: task_44, position: [666.2, 93.74], capability: sonar, duration: 16.0}
+  - {name: task_45, position: [828.25, 589.8], capability: gripper, duration: 43.0}
+  - {name: task_46, position: [549.81, 577.42], capability: camera, duration: 39.0}
+  - {name: task_47, position: [453.73, 646.52], capability: camera, duration: 10.0}
+  - {name: task_48, position: [794.49, 239.74], capability: gripper, duration: 58.0}
+  - {name: task_49, position: [534.47, 589.32], capability: camera, duration: 42.0}
+  - {name: task_50, position: [420.2, 34.89], capability: gripper, duration: 20.0}
+  - {name: task_51, position: [71.9, 869.38], capability: lidar, duration: 59.0}
+  - {name: task_52, position: [507.1, 493.19], capability: lidar, duration: 27.0}
+  - {name: task_53, position: [172.64, 221.93], capability: camera, duration: 6.0}
+  - {name: task_54, position: [664.55, 909.43], capability: sonar, duration: 30.0}
+  - {name: task_55, position: [819.14, 454.17], capability: lidar, duration: 39.0}
+  - {name: task_56, position: [424.07, 79.22], capability: sonar, duration: 51.0}
+  - {name: task_57, position: [807.24, 264.19], capability: camera, duration: 36.0}
+  - {name: task_58, position: [395.42, 478.98], capability: gripper, duration: 15.0}
+  - {name: task_59, position: [974.43, 887.49], capability: sonar, duration: 43.0}
+  - {name: task_60, position: [358.34, 691.47], capability: gripper, duration: 52.0}
+  - {name: task_61, position: [600.42, 446.44], capability: lidar, duration: 59.0}
+  - {name: task_62, position: [619.42, 554.97], capability: sonar, duration: 12.0}
+  - {name: task_63, position: [115.71, 531.07], capability: camera, duration: 8.0}
+  - {name: task_64, position: [785.52, 243.58], capability: gripper, duration: 38.0}
+  - {name: task_65, position: [224.47, 840.54], capability: gripper, duration: 20.0}
+  - {name: task_66, position: [305.65, 189.09], capability: camera, duration: 19.0}
+  - {name: task_67, position: [768.71, 125.3], capability: camera, duration: 48.0}
+  - {name: task_68, position: [54.35, 656.05], capability: sonar, duration: 47.0}
+  - {name: task_69, position: [437.04, 21.82], capability: gripper, duration: 24.0}
+  - {name: task_70, position: [272.31, 228.69], capability: lidar, duration: 57.0}
+  - {name: task_71, position: [689.24, 309.57], capability: sonar, duration: 44.0}
+  - {name: task_72, position: [714.21, 450.87], capability: camera, duration: 47.0}
+  - {name: task_73, position: [751.33, 344.57], capability: sonar, duration: 51.0}
+  - {name: task_74, position: [590.79, 675.88], capability: lidar, duration: 49.0}
+  - {name: task_75, position: [285.08, 322.05], capability: gripper, duration: 37.0}
+  - {name: task_76, position: [486.97, 38.86], capability: lidar, duration: 45.0}
+  - {name: task_77, position: [249.59, 306.44], capability: camera, duration: 33.0}
+  - {name: task_78, position: [189.49, 229.45], capability: lidar, duration: 37.0}
+  - {name: task_79, position: [349.46, 723.05], capability: gripper, duration: 27.0}
+  - {name: task_80, position: [128.94, 283.35], capability: camera, duration: 33.0}
+  - {name: task_81, position: [384.68, 998.38], capability: gripper, duration: 19.0}
+  - {name: task_82, position: [963.16, 370.7], capability: sonar, duration: 27.0}
+  - {name: task_83, position: [784.39, 936.25], capability: sonar, duration: 31.0}
+  - {name: task_84, position: [447.37, 206.71], capability: gripper, duration: 36.0}
+  - {name: task_85, position: [207.92, 436.98], capability: lidar, duration: 38.0}
+  - {name: task_86, position: [903.33, 435.49], capability: sonar, duration: 24.0}
+  - {name: task_87, position: [440.16, 982.21], capability: sonar, duration: 49.0}
+  - {name: task_88, position: [683.07, 485.58], capability: gripper, duration: 25.0}
+  - {name: task_89, position: [253.6, 938.19], capability: lidar, duration: 53.0}
+  - {name: task_90, position: [996.32, 659.05], capability: gripper, duration: 27.0}
+  - {name: task_91, position: [563.02, 386.65], capability: sonar, duration: 7.0}
+  - {name: task_92, position: [184.27, 471.49], capability: camera, duration: 14.0}
+  - {name: task_93, position: [817.07, 549.25], capability: camera, duration: 34.0}
+  - {name: task_94, position: [915.2, 789.98], capability: lidar, duration: 39.0}
+  - {name: task_95, position: [787.04, 522.36], capability: lidar, duration: 7.0}
+  - {name: task_96, position: [841.98, 597.67], capability: gripper, duration: 50.0}
+  - {name: task_97, position: [978.14, 454.54], capability: sonar, duration: 52.0}
+  - {name: task_98, position: [845.0, 490.24], capability: gripper, duration: 12.0}
+  - {name: task_99, position: [78.43, 777.96], capability: lidar, duration: 25.0}
+  - {name: task_100, position: [725.46, 415.85], capability: gripper, duration: 7.0}
+  - {name: task_101, position: [322.82, 422.99], capability: camera, duration: 42.0}
+  - {name: task_102, position: [692.36, 676.18], capability: sonar, duration: 49.0}
+  - {name: task_103, position: [711.69, 703.7], capability: camera, duration: 25.0}
+  - {name: task_104, position: [579.35, 976.62], capability: gripper, duration: 34.0}
+  - {name: task_105, position: [773.81, 426.28], capability: gripper, duration: 45.0}
+  - {name: task_106, position: [491.16, 276.42], capability: gripper, duration: 19.0}
+  - {name: task_107, position: [261.85, 976.38], capability: lidar, duration: 8.0}
+  - {name: task_108, position: [595.86, 971.15], capability: lidar, duration: 23.0}
+  - {name: task_109, position: [78.66, 47.44], capability: gripper, duration: 60.0}
+  - {name: task_110, position: [76.06, 656.11], capability: sonar, duration: 46.0}
+  - {name: task_111, position: [171.26, 683.27], capability: camera, duration: 10.0}
+  - {name: task_112, position: [443.12, 845.81], capability: lidar, duration: 46.0}
+  - {name: task_113, position: [208.97, 411.99], capability: gripper, duration: 25.0}
+  - {name: task_114, position: [558.64, 313.99], capability: sonar, duration: 32.0}
+  - {name: task_115, position: [350.92, 19.37], capability: camera, duration: 54.0}
+  - {name: task_116, position: [282.18, 123.09], capability: sonar, duration: 48.0}
+  - {name: task_117, position: [984.14, 818.51], capability: lidar, duration: 58.0}
+  - {name: task_118, position: [861.77, 952.65], capability: gripper, duration: 5.0}
+  - {name: task_119, position: [30.09, 283.75], capability: gripper, duration: 16.0}
+  - {name: task_120, position: [673.98, 308.21], capability: lidar, duration: 19.0}
+  - {name: task_121, position: [92.7, 650.36], capability: sonar, duration: 23.0}
+  - {name: task_122, position: [116.61, 781.17], capability: lidar, duration: 11.0}
+  - {name: task_123, position: [50.19, 313.96], capability: camera, duration: 37.0}
+  - {name: task_124, position: [115.74, 777.61], capability: lidar, duration: 49.0}
+  - {name: task_125, position: [644.71, 458.52], capability: camera, duration: 43.0}
+  - {name: task_126, position: [843.78, 387.85], capability: camera, duration: 21.0}
+  - {name: task_127, position: [651.17, 182.5], capability: sonar, duration: 5.0}
+  - {name: task_128, position: [890.24, 989.64], capability: camera, duration: 18.0}
+  - {name: task_129, position: [189.89, 824.3], capability: lidar, duration: 58.0}
+  - {name: task_130, position: [39.61, 761.31], capability: gripper, duration: 27.0}
+  - {name: task_131, position: [263.86, 632.19], capability: camera, duration: 36.0}
+  - {name: task_132, position: [886.25, 864.92], capability: camera, duration: 12.0}
+  - {name: task_133, position: [783.8, 161.13], capability: gripper, duration: 48.0}
+  - {name: task_134, position: [409.5, 628.81], capability: gripper, duration: 44.0}
+  - {name: task_135, position: [280.96, 475.97], capability: gripper, duration: 23.0}
+  - {name: task_136, position: [599.02, 174.52], capability: sonar, duration: 6.0}
+  - {name: task_137, position: [792.59, 610.93], capability: sonar, duration: 13.0}
+  - {name: task_138, position: [916.07, 812.76], capability: gripper, duration: 32.0}
+  - {name: task_139, position: [599.21, 364.34], capability: camera, duration: 49.0}
+  - {name: task_140, position: [296.51, 459.01], capability: lidar, duration: 13.0}
+  - {name: task_141, position: [142.38, 489.09], capability: gripper, duration: 53.0}
+  - {name: task_142, position: [807.06, 884.4], capability: gripper, duration: 42.0}
+  - {name: task_143, position: [785.99, 867.86], capability: camera, duration: 52.0}
+  - {name: task_144, position: [982.01, 982.13], capability: gripper, duration: 25.0}
+  - {name: task_145, position: [945.04, 956.44], capability: gripper, duration: 16.0}
+  - {name: task_146, position: [498.09, 168.86], capability: camera, duration: 56.0}
+  - {name: task_147, position: [357.54, 578.81], capability: sonar, duration: 25.0}
+  - {name: task_148, position: [831.21, 403.32], capability: camera, duration: 15.0}
+  - {name: task_149, position: [203.43, 385.21], capability: lidar, duration: 50.0}
+  - {name: task_150, position: [491.81, 919.0], capability: camera, duration: 46.0}
+  - {name: task_151, position: [687.11, 767.87], capability: lidar, duration: 46.0}
+  - {name: task_152, position: [126.82, 53.76], capability: lidar, duration: 60.0}
+  - {name: task_153, position: [337.96, 790.19], capability: lidar, duration: 34.0}
+  - {name: task_154, position: [981.85, 459.27], capability: camera, duration: 37.0}
+  - {name: task_155, position: [24.76, 747.38], capability: camera, duration: 38.0}
+  - {name: task_156, position: [175.52, 861.57], capability: camera, duration: 5.0}
+  - {name: task_157, position: [703.97, 398.94], capability: camera, duration: 58.0}
+  - {name: task_158, position: [306.62, 385.47], capability: lidar, duration: 45.0}
+  - {name: task_159, position: [589.94, 98.5], capability: sonar, duration: 40.0}
+  - {name: task_160, position: [236.58, 756.88], capability: sonar, duration: 8.0}
+  - {name: task_161, position: [636.17, 204.63], capability: sonar, duration: 40.0}
+  - {name: task_162, position: [584.17, 309.46], capability: gripper, duration: 42.0}
+  - {name: task_163, position: [843.23, 916.07], capability: gripper, duration: 21.0}
+  - {name: task_164, position: [61.16, 49.71], capability: camera, duration: 12.0}
+  - {name: task_165, position: [799.85, 712.73], capability: gripper, duration: 18.0}
+  - {name: task_166, position: [633.7, 739.15], capability: camera, duration: 10.0}
+  - {name: task_167, position: [177.1, 519.17], capability: sonar, duration: 11.0}
+  - {name: task_168, position: [11.75, 462.25], capability: sonar, duration: 16.0}
+  - {name: task_169, position: [169.18, 675.02], capability: gripper, duration: 11.0}
+  - {name: task_170, position: [868.81, 226.74], capability: lidar, duration: 24.0}
+  - {name: task_171, position: [905.41, 461.87], capability: camera, duration: 7.0}
+  - {name: task_172, position: [518.21, 341.52], capability: sonar, duration: 23.0}
+  - {name: task_173, position: [75.47, 544.52], capability: sonar, duration: 34.0}
+  - {name: task_174, position: [555.21, 901.2], capability: camera, duration: 49.0}
+  - {name: task_175, position: [348.97, 215.24], capability: lidar, duration: 10.0}
+  - {name: task_176, position: [610.97, 258.74], capability: camera, duration: 13.0}
+  - {name: task_177, position: [207.65, 354.75], capability: lidar, duration: 41.0}
+  - {name: task_178, position: [969.66, 466.25], capability: lidar, duration: 44.0}
+  - {name: task_179, position: [703.89, 189.07], capability: sonar, duration: 44.0}
+  - {name: task_180, position: [266.9, 0.94], capability: sonar, duration: 22.0}
+  - {name: task_181, position: [106.42, 9.22], capability: lidar, duration: 15.0}
+  - {name: task_182, position: [290.09, 987.93], capability: sonar, duration: 14.0}
+  - {name: task_183, position: [380.29, 924.97], capability: gripper, duration: 26.0}
+  - {name: task_184, position: [385.26, 774.94], capability: sonar, duration: 53.0}
+  - {name: task_185, position: [64.4, 848.35], capability: gripper, duration: 59.0}
+  - {name: task_186, position: [668.25, 391.78], capability: sonar, duration: 39.0}
+  - {name: task_187, position: [921.59, 942.37], capability: gripper, duration: 25.0}
+  - {name: task_188, position: [74.98, 614.32], capability: lidar, duration: 23.0}
+  - {name: task_189, position: [37.6, 421.35], capability: camera, duration: 11.0}
+  - {name: task_190, position: [147.57, 432.79], capability: gripper, duration: 32.0}
+  - {name: task_191, position: [669.63, 423.85], capability: gripper, duration: 54.0}
+  - {name: task_192, position: [291.26, 184.46], capability: sonar, duration: 40.0}
+  - {name: task_193, position: [627.38, 425.09], capability: lidar, duration: 27.0}
+  - {name: task_194, position: [994.63, 316.59], capability: lidar, duration: 53.0}
+  - {name: task_195, position: [719.11, 842.05], capability: camera, duration: 36.0}
+  - {name: task_196, position: [60.94, 426.02], capability: camera, duration: 58.0}
+  - {name: task_197, position: [852.46, 46.78], capability: gripper, duration: 11.0}
+  - {name: task_198, position: [334.07, 281.71], capability: gripper, duration: 36.0}
+  - {name: task_199, position: [210.88, 317.06], capability: camera, duration: 18.0}
+  - {name: task_200, position: [303.69, 543.71], capability: lidar, duration: 41.0}
+  - {name: task_201, position: [778.36, 550.39], capability: sonar, duration: 57.0}
+  - {name: task_202, position: [922.76, 782.41], capability: camera, duration: 11.0}
+  - {name: task_203, position: [579.52, 77.87], capability: camera, duration: 5.0}
+  - {name: task_204, position: [19.42, 639.99], capability: sonar, duration: 19.0}
+  - {name: task_205, position: [680.84, 627.03], capability: sonar, duration: 30.0}
+  - {name: task_206, position: [638.25, 117.53], capability: gripper, duration: 49.0}
+  - {name: task_207, position: [11.76, 253.14], capability: lidar, duration: 51.0}
+  - {name: task_208, position: [700.46, 234.45], capability: gripper, duration: 58.0}
+  - {name: task_209, position: [180.25, 850.95], capability: gripper, duration: 49.0}
+  - {name: task_210, position: [86.63, 52.0], capability: sonar, duration: 55.0}
+  - {name: task_211, position: [613.36, 803.15], capability: gripper, duration: 12.0}
+  - {name: task_212, position: [208.69, 353.39], capability: sonar, duration: 17.0}
+  - {name: task_213, position: [120.63, 992.85], capability: camera, duration: 40.0}
+  - {name: task_214, position: [19.56, 65.42], capability: lidar, duration: 38.0}
+  - {name: task_215, position: [341.14, 861.25], capability: camera, duration: 32.0}
+  - {name: task_216, position: [619.44, 238.53], capability: sonar, duration: 33.0}
+  - {name: task_217, position: [721.33, 342.15], capability: camera, duration: 41.0}
+  - {name: task_218, position: [389.93, 362.46], capability: lidar, duration: 16.0}
+  - {name: task_219, position: [251.31, 749.59], capability: sonar, duration: 43.0}
+  - {name: task_220, position: [782.89, 415.38], capability: sonar, duration: 9.0}
+  - {name: task_221, position: [140.2, 241.84], capability: sonar, duration: 54.0}
+  - {name: task_222, position: [176.51, 2.79], capability: lidar, duration: 23.0}
+  - {name: task_223, position: [614.77, 209.14], capability: camera, duration: 42.0}
+  - {name: task_224, position: [254.22, 700.2], capability: sonar, duration: 27.0}
+  - {name: task_225, position: [710.72, 138.78], capability: gripper, duration: 32.0}
+  - {name: task_226, position: [758.76, 575.88], capability: lidar, duration: 21.0}
+  - {name: task_227, position: [681.62, 877.79], capability: camera, duration: 25.0}
+  - {name: task_228, position: [2.99, 359.81], capability: lidar, duration: 8.0}
+  - {name: task_229, position: [121.87, 917.38], capability: sonar, duration: 8.0}
+  - {name: task_230, position: [521.99, 821.5], capability: sonar, duration: 56.0}
+  - {name: task_231, position: [384.12, 233.14], capability: sonar, duration: 15.0}
+  - {name: task_232, position: [317.34, 183.03], capability: gripper, duration: 25.0}
+  - {name: task_233, position: [947.38, 200.5], capability: sonar, duration: 25.0}
+  - {name: task_234, position: [483.86, 934.54], capability: camera, duration: 20.0}
+  - {name: task_235, position: [267.86, 232.52], capability: gripper, duration: 41.0}
+  - {name: task_236, position: [165.1, 422.4], capability: sonar, duration: 53.0}
+  - {name: task_237, position: [219.02, 199.29], capability: lidar, duration: 19.0}
+  - {name: task_238, position: [579.9, 348.22], capability: gripper, duration: 15.0}
+  - {name: task_239, position: [503.53, 440.28], capability: camera, duration: 38.0}
+  - {name: task_240, position: [889.41, 557.39], capability: lidar, duration: 30.0}
+  - {name: task_241, position: [466.1, 886.51], capability: lidar, duration: 28.0}
+  - {name: task_242, position: [852.96, 377.55], capability: camera, duration: 16.0}
+  - {name: task_243, position: [887.27, 30.82], capability: lidar, duration: 59.0}
+  - {name: task_244, position: [236.06, 763.18], capability: sonar, duration: 22.0}
+  - {name: task_245, position: [915.16, 486.91], capability: lidar, duration: 43.0}
+  - {name: task_246, position: [410.27, 15.27], capability: gripper, duration: 35.0}
+  - {name: task_247, position: [802.28, 169.33], capability: lidar, duration: 40.0}
+  - {name: task_248, position: [485.82, 481.44], capability: gripper, duration: 36.0}
+  - {name: task_249, position: [718.08, 37.18], capability: camera, duration: 57.0}
+  - {name: task_250, position: [910.94, 447.48], capability: gripper, duration: 29.0}
+  - {name: task_251, position: [962.68, 723.52], capability: gripper, duration: 27.0}
+  - {name: task_252, position: [941.5, 313.28], capability: gripper, duration: 57.0}
+  - {name: task_253, position: [521.1, 129.08], capability: gripper, duration: 57.0}
+  - {name: task_254, position: [267.8, 419.29], capability: sonar, duration: 25.0}
+  - {name: task_255, position: [432.18, 562.95], capability: camera, duration: 58.0}
+  - {name: task_256, position: [872.38, 253.33], capability: gripper, duration: 52.0}
+  - {name: task_257, position: [613.13, 305.78], capability: camera, duration: 20.0}
+  - {name: task_258, position: [720.17, 60.77], capability: lidar, duration: 55.0}
+  - {name: task_259, position: [720.29, 748.92], capability: gripper, duration: 24.0}
+  - {name: task_260, position: [343.88, 663.39], capability: lidar, duration: 16.0}
+  - {name: task_261, position: [460.03, 882.51], capability: camera, duration: 55.0}
+  - {name: task_262, position: [174.56, 51.41], capability: lidar, duration: 11.0}
+  - {name: task_263, position: [709.12, 286.44], capability: gripper, duration: 20.0}
+  - {name: task_264, position: [144.49, 427.64], capability: sonar, duration: 27.0}
+  - {name: task_265, position: [415.67, 670.07], capability: lidar, duration: 45.0}
+  - {name: task_266, position: [314.65, 412.93], capability: gripper, duration: 55.0}
+  - {name: task_267, position: [752.76, 346.61], capability: camera, duration: 37.0}
+  - {name: task_268, position: [598.07, 447.68], capability: gripper, duration: 45.0}
+  - {name: task_269, position: [452.47, 84.3], capability: lidar, duration: 19.0}
+  - {name: task_270, position: [458.04, 648.53], capability: gripper, duration: 44.0}
+  - {name: task_271, position: [956.2, 36.97], capability: gripper, duration: 44.0}
+  - {name: task_272, position: [360.24, 236.62], capability: gripper, duration: 9.0}
+  - {name: task_273, position: [46.78, 976.65], capability: lidar, duration: 34.0}
+  - {name: task_274, position: [176.99, 786.14], capability: sonar, duration: 51.0}
+  - {name: task_275, position: [324.21, 86.77], capability: sonar, duration: 12.0}
+  - {name: task_276, position: [168.9, 521.79], capability: camera, duration: 8.0}
+  - {name: task_277, position: [126.98, 449.47], capability: gripper, duration: 39.0}
+  - {name: task_278, position: [721.57, 662.36], capability: lidar, duration: 47.0}
+  - {name: task_279, position: [682.25, 533.17], capability: sonar, duration: 17.0}
+  - {name: task_280, position: [301.22, 664.78], capability: camera, duration: 12.0}
+  - {name: task_281, position: [595.36, 41.97], capability: gripper, duration: 45.0}
+  - {name: task_282, position: [114.45, 35.96], capability: camera, duration: 46.0}
+  - {name: task_283, position: [222.91, 370.5], capability: lidar, duration: 37.0}
+  - {name: task_284, position: [608.39, 511.42], capability: sonar, duration: 11.0}
+  - {name: task_285, position: [497.63, 109.94], capability: sonar, duration: 39.0}
+  - {name: task_286, position: [262.55, 683.67], capability: gripper, duration: 21.0}
+  - {name: task_287, position: [301.87, 322.58], capability: sonar, duration: 53.0}
+  - {name: task_288, position: [294.86, 90.33], capability: gripper, duration: 45.0}
+  - {name: task_289, position: [782.26, 731.14], capability: lidar, duration: 12.0}
+  - {name: task_290, position: [887.32, 715.03], capability: gripper, duration: 52.0}
+  - {name: task_291, position: [684.76, 408.55], capability: gripper, duration: 58.0}
+  - {name: task_292, position: [64.6, 834.6], capability: camera, duration: 42.0}
+  - {name: task_293, position: [838.66, 27.17], capability: lidar, duration: 17.0}
+  - {name: task_294, position: [551.11, 743.71], capability: sonar, duration: 40.0}
+  - {name: task_295, position: [146.73, 61.3], capability: camera, duration: 29.0}
+  - {name: task_296, position: [310.09, 496.37], capability: gripper, duration: 52.0}
+  - {name: task_297, position: [199.64, 458.61], capability: sonar, duration: 31.0}
+  - {name: task_298, position: [784.18, 344.05], capability: sonar, duration: 12.0}
+  - {name: task_299, position: [4.91, 887.04], capability: gripper, duration: 57.0}

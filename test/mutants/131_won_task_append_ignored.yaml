@@ -1,0 +1,10 @@
+rule: with agent/won_task_insertion append, a won task joins the end of the winner's route (the ablation is what it says)
+tests:
+- _ctest_glocal_agent_gtest_glocal_agent_test
+edits:
+- file: src/glocal_agent/src/agent_core.cpp
+  anchor: |2
+        if (rules_.insertion == glocal::WonTaskInsertion::Append) executor_.append(unit);
+        else if (unit.size() == 1) executor_.insertCheapest(unit.front());
+  replacement: |2
+        if (unit.size() == 1) executor_.insertCheapest(unit.front());

@@ -1,0 +1,8 @@
+rule: with agent/reply_state live, a reply sees the tasks its agent won earlier in the round
+tests:
+- _ctest_glocal_agent_gtest_glocal_agent_test
+edits:
+- file: src/glocal_agent/src/agent_core.cpp
+  anchor: |2
+          for (int member : unitOf(won)) allocated.push_back(mission_.tasks[member].position);
+  replacement: ""

@@ -1,0 +1,10 @@
+rule: the adaptive forecast inserts the winners' tasks as the agents will (appended under the append ablation)
+tests:
+- _ctest_glocal_agent_gtest_glocal_agent_test
+edits:
+- file: src/glocal_agent/src/repair_forecast.cpp
+  anchor: |2
+          if (insertion == glocal::WonTaskInsertion::Append) route.append({task});
+          else route.insertCheapest(task);
+  replacement: |2
+          route.insertCheapest(task);
