@@ -4,7 +4,6 @@ tests:
 edits:
 - file: src/glocal_agent/src/agent_core.cpp
   anchor: |2
-        if (rules_.insertion == glocal::WonTaskInsertion::Append) executor_.append(unit);
-        else if (unit.size() == 1) executor_.insertCheapest(unit.front());
+          executor_.append(unit);
   replacement: |2
-        if (unit.size() == 1) executor_.insertCheapest(unit.front());
+          executor_.insertInOrder(unit);

@@ -4,5 +4,6 @@ tests:
 edits:
 - file: src/glocal_agent/src/agent_core.cpp
   anchor: |2
-          for (int member : unitOf(won)) allocated.push_back(mission_.tasks[member].position);
-  replacement: ""
+        for (int won : won_) {
+  replacement: |2
+        for (int won : std::vector<int>{}) {

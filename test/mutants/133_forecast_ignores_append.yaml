@@ -4,7 +4,6 @@ tests:
 edits:
 - file: src/glocal_agent/src/repair_forecast.cpp
   anchor: |2
-          if (insertion == glocal::WonTaskInsertion::Append) route.append({task});
-          else route.insertCheapest(task);
+            route.append({task});
   replacement: |2
-          route.insertCheapest(task);
+            route.insertCheapest(task);

@@ -4,6 +4,6 @@ tests:
 edits:
 - file: src/glocal_agent/src/agent_core.cpp
   anchor: |2
-        else if (unit.size() == 1) executor_.insertCheapest(unit.front());
+          executor_.insertCheapest(unit.front());
   replacement: |2
-        else if (true) continue;
+          continue;

@@ -4,6 +4,6 @@ tests:
 edits:
 - file: src/glocal_agent/src/repair_forecast.cpp
   anchor: |2
-          else route.insertCheapest(task);
+            route.insertCheapest(task);
   replacement: |2
-          else route.append({task});
+            route.append({task});

@@ -4,6 +4,6 @@ tests:
 edits:
 - file: src/glocal_agent/src/agent_core.cpp
   anchor: |2
-        else if (!unit.empty()) executor_.insertInOrder(unit);
+          executor_.insertInOrder(unit);
   replacement: |2
-        else for (int u : unit) executor_.insertCheapest(u);
+          for (int u : unit) executor_.insertCheapest(u);

@@ -95,10 +95,11 @@ RepairForecast forecastRepair(const glocal::Mission& mission, const WorldView& w
     route.setRoute(routes[a]);
     std::sort((*won)[a].begin(), (*won)[a].end());
     for (int task : (*won)[a]) {
-      if (insertion == glocal::WonTaskInsertion::Append)
+      if (insertion == glocal::WonTaskInsertion::Append) {
         route.append({task});
-      else
+      } else {
         route.insertCheapest(task);
+      }
     }
     f.local_s = std::max(f.local_s, routeTime_s(mission, world.positions[a],
                                                 std::vector<int>(route.route().begin(), route.route().end())));
