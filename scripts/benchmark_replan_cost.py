@@ -10,8 +10,8 @@ path adds on top: from the environment granting the planner lock to the planner 
 plan, less the GA's own time (the request, the world state, the publication).
 
 The cost in ticks when a tick is a real second of robot motion (tick_s = 1 s, the wall clock):
-ceil(GA wall + ROS overhead). Compared with the break-even costs of results/regime_sweep/report.md
-(problems 1-3 = 50, 100, 150 tasks, 10 agents): a cost below the break-even is the regime where
+ceil(GA wall + ROS overhead). Compared with the break-even costs of results/size_study/report.md
+(10 missions per size, 50-1000 tasks, 10 agents): a cost below the break-even is the regime where
 planner-only wins.
 
 usage: scripts/benchmark_replan_cost.py [--sizes 50,100,150,300,1000] [--agents 10,30,100]
@@ -90,26 +90,25 @@ def ros_overhead():
 
 
 def break_evens():
-    """(problem, kind) -> (point, low, high) from the regime study's committed report."""
-    path = os.path.join(ROOT, "results", "regime_sweep", "report.md")
+    """(tasks, kind) -> (point, low, high, as printed) from the size study's committed report (10
+    missions per size, 10 agents; a value beyond the sweep, "> c", is infinite)."""
+    path = os.path.join(ROOT, "results", "size_study", "report.md")
     out = {}
     with open(path) as f:
         text = f.read()
-    section = text[text.index("| problem | tasks | full | partial |"):]
+    section = text[text.index("| tasks | missions | kind | runs per cost |"):]
+    value = lambda v: math.inf if v.startswith(">") else float(v)  # noqa: E731
     for line in section.splitlines()[2:]:
         if not line.startswith("|"):
             break
         cells = [c.strip() for c in line.strip("|").split("|")]
-        for kind, cell in zip(("full", "partial"), cells[2:]):
-            m = re.match(r"(\S+) \[(\S+), (\S+)\]", cell)
-            out[(int(cells[1]), kind)] = tuple(float(v) if v[0].isdigit() else math.inf for v in m.groups())
+        low, high = cells[5].strip("[]").split(", ")
+        out[(int(cells[0]), cells[2])] = (value(cells[4]), value(low), value(high), "%s %s" % (cells[4], cells[5]))
     return out
 
 
 def fmt_break_even(b):
-    if b is None:
-        return "–"
-    return "%.1f [%.1f, %s]" % (b[0], b[1], "> 100" if b[2] == math.inf else "%.1f" % b[2])
+    return "–" if b is None else b[3]
 
 
 def report(rows, overhead, modes, out_dir):
@@ -142,10 +141,10 @@ def report(rows, overhead, modes, out_dir):
         bf = be.get((tasks, "full")) if a == 10 else None
         bp = be.get((tasks, "partial")) if a == 10 else None
         lines.append("| %d | %d | %s | %s | %s |" % (tasks, a, " | ".join(row), fmt_break_even(bf), fmt_break_even(bp)))
-    lines += ["", "Where a break-even was measured (10 agents, 50-150 tasks), %d of %d measured costs lie below the "
-              "lower end of both intervals (full and partial failures): the regime where planner-only wins. Larger "
-              "missions and teams have no measured break-even yet (one mission per size in the regime study)." % (
-                  below, total), ""]
+    lines += ["", "Break-evens: results/size_study/report.md (10 missions per size, 10 agents). Where one was "
+              "measured, %d of %d measured costs lie below the lower end of both intervals (full and partial "
+              "failures): the regime where planner-only wins. Teams of 30 and 100 agents have no measured "
+              "break-even." % (below, total), ""]
     with open(os.path.join(out_dir, "report.md"), "w") as f:
         f.write("\n".join(lines))
     print("\n".join(lines))

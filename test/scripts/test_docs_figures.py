@@ -165,9 +165,20 @@ class DocsFigures(unittest.TestCase):
         self.assertEqual(quoted("docs/research.md", r"takes up to (\S+) s \(\d+ ticks\)"), "%.3f" % max(enhanced))
         self.assertEqual(int(quoted("docs/research.md", r"takes up to \S+ s \((\d+) ticks\)")),
                          max(int(r[5]) for r in rows))
+        with open(os.path.join(ROOT, "results", "replan_cost_measured", "report.md")) as f:
+            report = f.read()
+        overhead = re.search(r"median (\S+) s over \d+ re-plans", report).group(1)
+        below = re.search(r"(\d+ of \d+) measured costs lie below", report).group(1)
+        self.assertEqual(quoted("docs/research.md", r"The ROS path adds about (\S+) s"), overhead)
+        self.assertEqual(quoted("docs/research.md", r"the enhanced planner's, (\d+ of \d+) — lies below"), below)
 
     def test_no_task_done_twice(self):
-        sizes = {"1": 50, "2": 100, "3": 150}  # the paper missions' tasks
+        import yaml
+        sizes = {}  # instance -> its mission's tasks (benchmarks/missions holds every mission a study ran)
+        for path in glob.glob(os.path.join(ROOT, "benchmarks", "missions", "problem_*.yaml")):
+            with open(path) as f:
+                mission = yaml.load(f, Loader=getattr(yaml, "CSafeLoader", yaml.SafeLoader))
+            sizes[os.path.basename(path)[len("problem_"):-len(".yaml")]] = len(mission["tasks"])
         ok = repeated = 0
         for path in glob.glob(os.path.join(ROOT, "results", "**", "runs.csv"), recursive=True):
             with open(path) as f:
@@ -314,6 +325,130 @@ class RegimeReport(unittest.TestCase):
             found = re.findall(r"at %s \(≈\d+ ticks(?:\s+per\s+re-plan)?\) planner (\d+), GLocal (\d+),\s+adaptive (\d+)"
                                % re.escape(label), self.research)
             self.assertEqual(found, [(p, g, a)], label)
+
+
+class SizeStudyAndCalibrations(unittest.TestCase):
+    """results/size_study/report.md and results/calibration/*/report.md are their scripts' output
+    from the committed runs, and docs/research.md quotes them."""
+
+    @classmethod
+    def setUpClass(cls):
+        cls.tmp = tempfile.mkdtemp(prefix="glocal_size_")
+        study = os.path.join(ROOT, "results", "size_study")
+        for sub in ("deterministic", "append", "live"):
+            if os.path.isfile(os.path.join(study, sub, "runs.csv")):
+                os.makedirs(os.path.join(cls.tmp, "size_study", sub))
+                shutil.copy(os.path.join(study, sub, "runs.csv"), os.path.join(cls.tmp, "size_study", sub, "runs.csv"))
+        env = dict(os.environ, MPLBACKEND="Agg")
+        subprocess.run(["/usr/bin/python3", os.path.join(ROOT, "scripts", "size_study.py"),
+                        os.path.join(cls.tmp, "size_study")], check=True, stdout=subprocess.DEVNULL, env=env)
+        with open(os.path.join(cls.tmp, "size_study", "report.md")) as f:
+            cls.report = f.read()
+        with open(os.path.join(ROOT, "docs", "research.md")) as f:
+            cls.research = f.read()
+
+    @classmethod
+    def tearDownClass(cls):
+        shutil.rmtree(cls.tmp)
+
+    def test_the_committed_size_report_is_what_the_runs_give(self):
+        with open(os.path.join(ROOT, "results", "size_study", "report.md")) as f:
+            committed = f.read()
+        # The first line names the folder it was run on.
+        self.assertEqual(committed.split("\n")[3:], self.report.split("\n")[3:])
+
+    def test_the_break_even_by_size_table(self):
+        report = {(r[0], r[2]): (r[4], r[5]) for r in table_rows(self.report, "| tasks | missions | kind | runs per cost |")}
+        docs = table_rows(self.research, "| tasks | full failures | partial failures |")
+        self.assertEqual(len(docs), len({t for t, _ in report}))
+        for row in docs:
+            for kind, cell in zip(("full", "partial"), row[1:3]):
+                point, ci = report[(row[0], kind)]
+                self.assertEqual(cell, "%s %s" % (point, ci), row)
+
+    def test_the_trend(self):
+        for kind in ("full", "partial"):
+            rho = re.search(r"%s failures: Spearman's ρ = (\S+) over (\d+) missions \(p = (\S+)\)" % kind, self.report)
+            self.assertIsNotNone(rho, kind)
+            self.assertIn("ρ = %s over %s missions (p = %s)" % rho.groups(), self.research.replace("\n", " "), kind)
+
+    def test_the_paired_counts_and_the_largest_missions(self):
+        counts = re.findall(r"#### Re-plan cost (\d+) ticks, (\w+) failures[\s\S]*?GLocal ahead in (\d+) of (\d+) settings, "
+                            r"planner-only in (\d+)\.", self.report)
+        by = {(c, k): (g, n, p) for c, k, g, n, p in counts}
+        text = re.sub(r"\s+", " ", self.research)
+        self.assertEqual(by[("5", "full")][2], by[("5", "partial")][2])
+        self.assertIn("planner-only is significantly ahead in %s of %s (size, failures) settings for each kind and GLocal "
+                      "in %s" % (by[("5", "full")][2], by[("5", "full")][1], {"0": "none"}.get(by[("5", "full")][0])), text)
+        self.assertIn("GLocal is ahead in %s (full) and %s (partial) of %s, planner-only in %s each" % (
+            by[("60", "full")][0], by[("60", "partial")][0], by[("60", "full")][1], by[("60", "full")][2]), text)
+        section = self.report[self.report.index("#### Re-plan cost 60 ticks, full"):self.report.index("## Ablations")]
+        gaps = [-int(r[6]) for r in re.findall(r"^\| 1000 \|(.*)$", section, re.M) for r in [r.split("|")]]
+        self.assertIn("every 1000-task setting (by %d–%d ticks)" % (min(gaps), max(gaps)), text)
+
+    def test_the_ablations(self):
+        text = re.sub(r"\s+", " ", self.research)
+        ablations = self.report[self.report.index("## Ablations"):]
+
+        def break_even(variant, tasks, kind="full"):
+            table = self.report if variant is None else ablations[ablations.index("\n**%s**\n" % variant):]
+            rows = table_rows(table, "| tasks | missions | kind | runs per cost |")
+            return next(r[4] for r in rows if r[0] == str(tasks) and r[2] == kind)
+
+        for variant, quoted_text in (("append", "the break-even rises from %s to %s ticks at 50 tasks, from %s to %s "
+                                                "at 100 and from %s to %s at 150 (full failures)"),
+                                     ("live", "(full failures: %s to %s ticks at 50 tasks, %s to %s at 100, %s to %s "
+                                              "at 150)")):
+            values = [v for t in (50, 100, 150) for v in (break_even(None, t), break_even(variant, t))]
+            self.assertIn(quoted_text % tuple(values), text, variant)
+        deltas = {(r[0], r[1], r[2]): r[7] for r in table_rows(ablations, "| variant | tasks | kind |")}
+        self.assertIn("+22 ticks at 50 tasks, +57 at 100, +90 at 150, +211 at 300, +838 at 1000", text)
+        self.assertEqual([deltas[("append", str(t), "full")] for t in (50, 100, 150, 300, 1000)],
+                         ["+22", "+57", "+90", "+211", "+838"])
+        self.assertEqual({deltas[("live", str(t), k)] for t in (50, 100, 150, 300, 1000) for k in ("full", "partial")}, {"+0"})
+
+    def test_the_first_replies_calibration(self):
+        with open(os.path.join(ROOT, "results", "calibration", "first_replies", "report.md")) as f:
+            report = f.read()
+        rows = table_rows(report, "| seeded_check_s |")
+        best = min(rows, key=lambda r: float(r[3]))
+        inside = max(int(r[2].split(" ")[0]) for r in rows)
+        text = re.sub(r"\s+", " ", self.research)
+        self.assertIn("The smallest objective is at %s s (%s; %s settings inside), the default" % (best[0], best[3], best[2]),
+                      text)
+        self.assertIn("No swept value puts more than %d of the 9 settings inside" % inside, text)
+        with open(os.path.join(ROOT, "config", "agent.yaml")) as f:
+            self.assertIn("seeded_check_s: %s\n" % best[0], f.read())
+
+    def test_the_adaptive_factor_calibration(self):
+        with open(os.path.join(ROOT, "results", "calibration", "adaptive_factor", "report.md")) as f:
+            report = f.read()
+        rows = table_rows(report, "| strategy_planner_factor | cells meeting the goal | total shortfall [ticks] | largest")
+        text = re.sub(r"\s+", " ", self.research)
+        self.assertIn("Factors %s meet the goal in %s of the %s cells, with total shortfalls of %s ticks" % (
+            " / ".join(r[0] for r in rows), " / ".join(r[1].split(" ")[0] for r in rows), rows[0][1].split(" ")[-1],
+            " / ".join(r[2] for r in rows)), text)
+        by = {r[0]: r for r in rows}
+        self.assertEqual(min(rows, key=lambda r: float(r[2]))[0], "1.25")
+        self.assertIn("(its largest miss %s ticks against %s)" % (by["1.5"][3], by["1.25"][3]), text)
+        held = table_rows(report[report.index("Held out"):], "| strategy_planner_factor |")
+        held = {r[0].split(" ")[0]: r for r in held}
+        self.assertIn("1.25 meets the goal in %s cells (shortfall %s ticks) and 1.5 in %s (%s)" % (
+            held["1.25"][1], held["1.25"][2], held["1.5"][1], held["1.5"][2]), text)
+        with open(os.path.join(ROOT, "config", "agent.yaml")) as f:
+            self.assertIn("strategy_planner_factor: 1.25\n", f.read())
+
+    def test_the_calibration_reports_are_what_the_runs_give(self):
+        for name in ("first_replies", "adaptive_factor"):
+            folder = os.path.join(ROOT, "results", "calibration", name)
+            if not os.path.isdir(folder):
+                self.fail("no results/calibration/%s" % name)
+            copy = os.path.join(self.tmp, name)
+            shutil.copytree(folder, copy, ignore=shutil.ignore_patterns("results", "logs", "report.md"))
+            subprocess.run(["/usr/bin/python3", os.path.join(ROOT, "scripts", "calibrate.py"), "report", copy],
+                           check=True, stdout=subprocess.DEVNULL)
+            with open(os.path.join(copy, "report.md")) as a, open(os.path.join(folder, "report.md")) as b:
+                self.assertEqual(a.read(), b.read(), name)
 
 
 if __name__ == "__main__":

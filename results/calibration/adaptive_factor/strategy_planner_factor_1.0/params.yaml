@@ -1,0 +1,2 @@
+# Calibration candidate (scripts/calibrate.py).
+agent: {strategy_planner_factor: 1.0}
