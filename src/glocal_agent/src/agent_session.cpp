@@ -12,7 +12,6 @@ AgentSession::AgentSession(const glocal::Mission& mission, int self, const gloca
       keep_last_state_(keep_last_state),
       strategy_(makeRepairStrategy(run)),
       dispositions_(teamDispositions(mission, run)),
-      insertion_(run.won_task_insertion),
       core_(std::make_unique<AgentCore>(mission, self, run.tick_s, glocal::ReplanTiming::of(run),
                                         dispositions_.at(self), NegotiationRules::of(run))) {}
 
@@ -163,7 +162,7 @@ void AgentSession::negotiationEnded() {
 RepairDecision AgentSession::decideRepair(const NegotiationJob& job) {
   std::lock_guard<std::mutex> lock(core_mutex_);
   return glocal_agent::decideRepair(strategy_.get(), mission_, core_->world(), job.pending, job.failed_agent,
-                                    job.lost_capability, dispositions_, insertion_);
+                                    job.lost_capability, dispositions_, core_->rules().insertion);
 }
 
 }  // namespace glocal_agent

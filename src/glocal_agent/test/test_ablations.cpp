@@ -14,17 +14,7 @@
 using namespace glocal_agent;
 
 namespace {
-// On the x axis, v_max 10 m/s, durations 0: a0 (c) at 0, a1 (c) at 100, a2 (d) at 200;
-// t0 (c) at 10, t1 (c) at 90, t2 (c) at 150, t3 (d) at 210.
-glocal::Mission line() {
-  glocal::Mission m;
-  m.name = "ablations";
-  m.v_max = 10.0;
-  m.capabilities = {"c", "d"};
-  m.agents = {{"a0", {0, 0}, 0b01}, {"a1", {100, 0}, 0b01}, {"a2", {200, 0}, 0b10}};
-  m.tasks = {{"t0", {10, 0}, 0, 0.0}, {"t1", {90, 0}, 0, 0.0}, {"t2", {150, 0}, 0, 0.0}, {"t3", {210, 0}, 1, 0.0}};
-  return m;
-}
+glocal::Mission line() { return glocal_test::lineMission("ablations"); }  // test_worlds.h
 
 std::vector<int> routeOf(const AgentCore& core) {
   return {core.executor().route().begin(), core.executor().route().end()};

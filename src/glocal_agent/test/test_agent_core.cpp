@@ -6,16 +6,8 @@
 using namespace glocal_agent;
 
 namespace {
-// Three agents on a line; a0 and a1 can do "c", a2 only "d".
-glocal::Mission mission() {
-  glocal::Mission m;
-  m.name = "core";
-  m.v_max = 10.0;
-  m.capabilities = {"c", "d"};
-  m.agents = {{"a0", {0, 0}, 0b01}, {"a1", {100, 0}, 0b01}, {"a2", {200, 0}, 0b10}};
-  m.tasks = {{"t0", {10, 0}, 0, 0.0}, {"t1", {90, 0}, 0, 0.0}, {"t2", {150, 0}, 0, 0.0}, {"t3", {210, 0}, 1, 0.0}};
-  return m;
-}
+// Three agents on a line; a0 and a1 can do "c", a2 only "d" (test_worlds.h).
+glocal::Mission mission() { return glocal_test::lineMission("core"); }
 
 WorldView world(const glocal::Mission& m) { return glocal_test::startWorld(m); }
 

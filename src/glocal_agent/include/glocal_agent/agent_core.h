@@ -97,6 +97,7 @@ class AgentCore {
   const WorldView& world() const { return world_; }
   bool broken() const { return machine_.mode() == Mode::Broken; }
   glocal::CapabilityMask capabilities() const { return capabilities_; }
+  const NegotiationRules& rules() const { return rules_; }
   int self() const { return self_; }
 
  private:

@@ -99,7 +99,6 @@ class AgentSession {
   bool keep_last_state_;
   std::unique_ptr<RepairStrategy> strategy_;  // glocal, adaptive: repair locally or call the planner
   std::vector<double> dispositions_;          // every agent's w_i(t), for the strategy's forecast
-  glocal::WonTaskInsertion insertion_;        // agent/won_task_insertion, for the forecast too
   std::mutex core_mutex_;
   std::unique_ptr<AgentCore> core_;  // guarded by core_mutex_
   // The inputs' thread only:
