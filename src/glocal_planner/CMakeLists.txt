@@ -30,6 +30,7 @@ add_library(${PROJECT_NAME}
   src/enhanced_planner.cpp
   src/enhanced_search.cpp
   src/evaluator.cpp
+  src/evaluator_bound.cpp
   src/ga_params.cpp
   src/genetic_planner.cpp
   src/mission_planner.cpp
@@ -76,6 +77,7 @@ if(CATKIN_ENABLE_TESTING)
     test/test_genetic_planner.cpp
     test/test_ga_params.cpp
     test/test_incremental.cpp
+    test/test_sketches.cpp
     test/test_precedence.cpp
     test/reference_mutations.cpp
     test/test_helpers.cpp)

@@ -4,5 +4,5 @@ tests:
 edits:
 - file: src/glocal_planner/src/mutations.cpp
   anchor: |2
-        if (!capable(owner, genes[from])) continue;
+        if (!capable(codec_.agentOf(genes[starts[destination]]), genes[from])) continue;
   replacement: ""

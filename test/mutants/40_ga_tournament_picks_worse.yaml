@@ -4,6 +4,6 @@ tests:
 edits:
 - file: src/glocal_planner/src/genetic_planner.cpp
   anchor: |2
-            const int take = -static_cast<int>((r < w) | ((r == w) & (rival < winner)));  // all ones or 0
+          const int take = -static_cast<int>((r < w) | ((r == w) & (rival < winner)));  // all ones or 0
   replacement: |2
-            const int take = -static_cast<int>((r > w) | ((r == w) & (rival < winner)));  // all ones or 0
+          const int take = -static_cast<int>((r > w) | ((r == w) & (rival < winner)));  // all ones or 0

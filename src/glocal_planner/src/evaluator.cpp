@@ -31,6 +31,8 @@ Evaluator::Evaluator(const glocal::PlanningProblem& problem)
     empty_time_.push_back(glocal::routeTime(problem, table_, static_cast<int>(a), nullptr, 0));
     idle_floor_ = std::max(idle_floor_, empty_time_.back());
   }
+  for (const auto& t : problem.tasks) duration_.push_back(t.duration_s);
+  segment_bound_.resize(m + 1);
 }
 
 double Evaluator::objective(const Genes& genes) const {
@@ -178,12 +180,8 @@ double Evaluator::timeRoutes(const Genes& genes, const Starts& starts_vector, do
 double Evaluator::retime(const Genes& genes, const Starts& starts, double* times, const Change& change) const {
   if (change.all) return timeRoutes(genes, starts, times);
   for (int k = 0; k < change.count; ++k) {
-    const int gene = codec_.geneOf(change.agents[k]);
-    for (std::size_t s = 0; s < starts.size(); ++s) {
-      if (genes[starts[s]] != gene) continue;
-      times[change.agents[k]] = routeTime(genes, starts[s], segmentEnd(genes, starts, s));
-      break;
-    }
+    const auto s = static_cast<std::size_t>(change.segments[k]);
+    times[change.agents[k]] = routeTime(genes, starts[s], segmentEnd(genes, starts, s));
   }
   return combine(times);
 }

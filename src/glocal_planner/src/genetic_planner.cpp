@@ -4,6 +4,7 @@
 #include <chrono>
 #include <stdexcept>
 
+#include "gene_pool.h"
 #include "glocal_core/rng.h"
 #include "glocal_planner/enhanced_planner.h"
 #include "glocal_planner/evaluator.h"
@@ -13,77 +14,82 @@
 namespace glocal_planner {
 
 namespace {
-// Chromosomes live in a pool and individuals share them until mutated: selection copies a slot
-// number, only a mutation writes genes (into a recycled slot, reusing its memory). At most two
-// populations of chromosomes are alive, so memory is bounded by 2 x population x chromosome.
-// Each slot also keeps its agent gene positions and route times (one per agent), so a mutation
-// neither scans for agent genes nor re-times routes it did not touch.
-class GenePool {
- public:
-  GenePool(std::size_t capacity, std::size_t agents) : agents_(agents) {
-    genes_.reserve(capacity);
-    starts_.reserve(capacity);
-    times_.reserve(capacity);
-  }
-  int add(Genes genes) {
-    const int slot = freshSlot();
-    genes_[slot] = std::move(genes);
-    return slot;  // starts and times: the caller fills them
-  }
-  // A slot for a new chromosome (its old contents are overwritten; the vectors keep their capacity).
-  int fresh() { return freshSlot(); }
-  void copyTimes(int from, int to) { times_[to] = times_[from]; }
-  void ref(int slot) { ++refs_[slot]; }
-  void unref(int slot) {
-    if (--refs_[slot] == 0) free_.push_back(slot);
-  }
-  Genes& at(int slot) { return genes_[slot]; }
-  Starts& starts(int slot) { return starts_[slot]; }
-  double* times(int slot) { return times_[slot].data(); }
-
- private:
-  int freshSlot() {
-    int slot;
-    if (free_.empty()) {
-      slot = static_cast<int>(genes_.size());
-      genes_.emplace_back();
-      starts_.emplace_back();
-      times_.emplace_back(agents_, 0.0);
-      refs_.push_back(0);
-    } else {
-      slot = free_.back();
-      free_.pop_back();
-    }
-    refs_[slot] = 1;
-    return slot;
-  }
-  std::size_t agents_;
-  std::vector<Genes> genes_;
-  std::vector<Starts> starts_;
-  std::vector<std::vector<double>> times_;
-  std::vector<int> refs_;
-  std::vector<int> free_;
+struct Individual {
+  int slot = -1;
+  bool sketched = false;  // an agent shrink's child not yet written (gene_pool.h)
+  double fitness = 0.0;   // the objective, lower is better; of a sketched child, a lower bound
 };
 
-// order[0, elites) = the `elites` best of [0, population) by `better`, best first: the list
-// std::partial_sort gives (`better` is a total order), found by one pass that keeps the best so far
+// Comparisons between individuals, some of which may be sketched children: a bound decides every
+// comparison it can, and a sketch it cannot is written and timed first, so each outcome is the
+// one the exact objectives give. A sketch is also written before it is shared (a parent, an
+// elite), so a sketched slot always belongs to exactly one individual.
+class Children {
+ public:
+  Children(const Evaluator& evaluator, Mutator& mutator, GenePool& pool)
+      : evaluator_(evaluator), mutator_(mutator), pool_(pool) {}
+
+  // a before b: the smaller objective, ties broken by index (deterministic everywhere).
+  bool better(std::vector<Individual>& v, int a, int b) {
+    for (;;) {
+      const bool by_value = v[a].fitness < v[b].fitness || (v[a].fitness == v[b].fitness && a < b);
+      if (!v[a].sketched && !v[b].sketched) return by_value;
+      // A bound is at most the objective: a sketch not ahead on its bound is not ahead, and an
+      // individual ahead of a sketch's bound is ahead of the sketch.
+      if (!v[b].sketched) {
+        if (!by_value) return false;
+        settle(v[a]);
+      } else if (!v[a].sketched) {
+        if (by_value) return true;
+        settle(v[b]);
+      } else {
+        settle(v[a]);
+      }
+    }
+  }
+  // Writes a sketched child's genes and times it: from here on its fitness is its objective.
+  void settle(Individual& child) {
+    if (!child.sketched) return;
+    const int slot = child.slot;
+    mutator_.build(pool_.sketch(slot), pool_.at(slot), pool_.starts(slot));
+    child.fitness = evaluator_.timeRoutes(pool_.at(slot), pool_.starts(slot), pool_.times(slot));
+    child.sketched = false;
+    pool_.written(slot);
+  }
+
+ private:
+  const Evaluator& evaluator_;
+  Mutator& mutator_;
+  GenePool& pool_;
+};
+
+// order[0, elites) = the `elites` best of current by Children::better, best first: the list
+// std::partial_sort gives (better is a total order), found by one pass that keeps the best so far
 // sorted. Nearly every individual fails the first comparison, so the pass is cheap and predictable.
-template <typename Better>
-void selectElites(std::vector<int>& order, int elites, int population, Better better) {
+// Every elite is written: the list starts with current[0, elites), the last generation's elites
+// (or the initial population), and a sketch enters it only by a comparison better() decides by
+// writing it.
+void selectElites(std::vector<int>& order, int elites, std::vector<Individual>& current, Children& children) {
   if (elites <= 0) return;
   int count = 0;
+  const int population = static_cast<int>(current.size());
   for (int i = 0; i < population; ++i) {
-    if (count == elites && !better(i, order[count - 1])) continue;
+    if (count == elites && !children.better(current, i, order[count - 1])) continue;
     int c = count < elites ? count++ : elites - 1;  // when full, the last one drops out
-    for (; c > 0 && better(i, order[c - 1]); --c) order[c] = order[c - 1];
+    for (; c > 0 && children.better(current, i, order[c - 1]); --c) order[c] = order[c - 1];
     order[c] = i;
   }
 }
 
-struct Individual {
-  int slot = -1;
-  double fitness = 0.0;  // the objective: lower is better
-};
+// The best individual, settled (its genes are the plan).
+const Individual& bestOf(std::vector<Individual>& current, Children& children) {
+  int best = 0;
+  for (int i = 1; i < static_cast<int>(current.size()); ++i) {
+    if (children.better(current, i, best)) best = i;
+  }
+  children.settle(current[best]);
+  return current[best];
+}
 
 void requireFeasible(const glocal::PlanningProblem& problem) {
   if (problem.agents.empty()) throw std::invalid_argument("planning problem has no agents");
@@ -100,10 +106,9 @@ double secondsSince(Clock::time_point started) { return std::chrono::duration<do
 
 // Nothing to plan: every agent stays where it is.
 PlanResult emptyPlan(const glocal::PlanningProblem& problem, const Evaluator& evaluator, Clock::time_point started) {
-  const glocal::TravelTable table(problem);
   PlanResult result;
   result.routes.assign(problem.agents.size(), {});
-  const glocal::RouteScore score = glocal::score(problem, table, result.routes);
+  const glocal::RouteScore score = glocal::score(problem, evaluator.table(), result.routes);
   result.makespan_s = score.makespan_s;
   result.objective = result.best_initial_objective = evaluator.objective(Genes{});
   result.wall_time_s = secondsSince(started);
@@ -111,44 +116,65 @@ PlanResult emptyPlan(const glocal::PlanningProblem& problem, const Evaluator& ev
 }
 
 // One generation's offspring after its elites, next[elites, population): each the winner of a
-// tournament, mutated with mutation_probability.
+// tournament, mutated with mutation_probability. With `sketch`, an agent shrink's child is kept
+// as a sketch with its bound (gene_pool.h); the random draws are the same either way.
 struct Breeder {
   const GaParams& params;
   const Evaluator& evaluator;
   Mutator& mutator;
   PrecedenceRepair& repair;
   GenePool& pool;
+  Children& children;
+  bool sketch;
 
-  void breed(const std::vector<Individual>& current, std::vector<Individual>& next, int elites,
-             glocal::Rng& rng) const {
+  // The winner of one tournament: its first entrant against each rival in turn.
+  int tournament(std::vector<Individual>& current, glocal::Rng& draw) const {
     const int population = static_cast<int>(current.size());
-    const int tournament = params.tournament_size;
-    const double mutation = params.mutation_probability;
+    int winner = static_cast<int>(draw.below(population));
+    for (int round = 1; round < params.tournament_size; ++round) {
+      const int rival = static_cast<int>(draw.below(population));
+      if (current[rival].sketched | current[winner].sketched) {
+        if (children.better(current, rival, winner)) winner = rival;
+        continue;
+      }
+      // Same rule as Children::better, without a branch: the outcome is a coin flip the
+      // predictor cannot learn, so a conditional move is cheaper than a jump.
+      const double r = current[rival].fitness, w = current[winner].fitness;
+      const int take = -static_cast<int>((r < w) | ((r == w) & (rival < winner)));  // all ones or 0
+      winner ^= (winner ^ rival) & take;
+    }
+    children.settle(current[winner]);  // a parent, or shared with the next generation
+    return winner;
+  }
+
+  void breed(std::vector<Individual>& current, std::vector<Individual>& next, int elites, glocal::Rng& rng) const {
+    const int population = static_cast<int>(current.size());
+    const std::uint64_t mutation = glocal::Rng::threshold53(params.mutation_probability);
     // Selection draws from a copy of the generator that never leaves this function, so the
     // compiler keeps its state in registers; the mutation gets the shared one, synchronised.
     glocal::Rng draw = rng;
     for (int k = elites; k < population; ++k) {
-      int winner = static_cast<int>(draw.below(population));
-      for (int round = 1; round < tournament; ++round) {
-        const int rival = static_cast<int>(draw.below(population));
-        // Same rule as better(), without a branch: the outcome is a coin flip the predictor
-        // cannot learn, so a conditional move is cheaper than a jump.
-        const double r = current[rival].fitness, w = current[winner].fitness;
-        const int take = -static_cast<int>((r < w) | ((r == w) & (rival < winner)));  // all ones or 0
-        winner ^= (winner ^ rival) & take;
-      }
-      if (draw.chance(mutation)) {
+      const int winner = tournament(current, draw);
+      if (draw.below53(mutation)) {  // draw.chance(mutation_probability)
         const int slot = pool.fresh();
         const int parent = current[winner].slot;
         rng = draw;
         const bool mutated =
-            mutator.mutate(pool.at(parent), pool.starts(parent), pool.at(slot), pool.starts(slot), rng);
+            mutator.mutate(pool.at(parent), pool.starts(parent), pool.at(slot), pool.starts(slot), rng, sketch);
         draw = rng;
+        if (mutated && mutator.sketched()) {
+          next[k].slot = slot;
+          next[k].sketched = true;
+          next[k].fitness = evaluator.shrinkBound(mutator.sketch(), pool.times(parent));
+          pool.holdSketch(slot, parent, mutator.sketch());
+          continue;
+        }
         if (mutated) {
           const Change& change = repair.repair(pool.at(slot), pool.starts(slot)) ? Change{} : mutator.lastChange();
           if (!change.all) pool.copyTimes(parent, slot);  // the routes it did not touch keep theirs
-          next[k].fitness = evaluator.retime(pool.at(slot), pool.starts(slot), pool.times(slot), change);
           next[k].slot = slot;
+          next[k].sketched = false;
+          next[k].fitness = evaluator.retime(pool.at(slot), pool.starts(slot), pool.times(slot), change);
           continue;
         }
         pool.unref(slot);
@@ -161,7 +187,10 @@ struct Breeder {
 };
 }  // namespace
 
-GeneticPlanner::GeneticPlanner(GaParams params) : params_(std::move(params)) { validate(params_, "GeneticPlanner"); }
+GeneticPlanner::GeneticPlanner(GaParams params, bool sketch_children)
+    : params_(std::move(params)), sketch_children_(sketch_children) {
+  validate(params_, "GeneticPlanner");
+}
 
 PlanResult GeneticPlanner::plan(const glocal::PlanningProblem& problem) const {
   const auto started = Clock::now();
@@ -169,7 +198,6 @@ PlanResult GeneticPlanner::plan(const glocal::PlanningProblem& problem) const {
   const Evaluator evaluator(problem);
   if (params_.mode == "enhanced" && !problem.tasks.empty()) return planEnhanced(problem, params_);
   if (problem.tasks.empty()) return emptyPlan(problem, evaluator, started);
-  const glocal::TravelTable table(problem);
   PlanResult result;
 
   glocal::Rng rng(params_.seed);
@@ -179,6 +207,7 @@ PlanResult GeneticPlanner::plan(const glocal::PlanningProblem& problem) const {
   const int elites = std::min(params_.eliteCount(), population);
 
   GenePool pool(2 * static_cast<std::size_t>(population) + 1, problem.agents.size());
+  Children children(evaluator, mutator, pool);
   std::vector<Individual> current(population), next(population);
   for (auto& individual : current) {
     individual.slot = pool.add(randomChromosome(problem, rng));
@@ -187,26 +216,18 @@ PlanResult GeneticPlanner::plan(const glocal::PlanningProblem& problem) const {
     repair.repair(pool.at(slot), pool.starts(slot));
     individual.fitness = evaluator.timeRoutes(pool.at(slot), pool.starts(slot), pool.times(slot));
   }
-  auto better = [&](int a, int b) {  // ties broken by index: deterministic everywhere
-    return current[a].fitness < current[b].fitness || (current[a].fitness == current[b].fitness && a < b);
-  };
   std::vector<int> order(population);
-  auto best_index = [&]() {
-    int best = 0;
-    for (int i = 1; i < population; ++i) {
-      if (better(i, best)) best = i;
-    }
-    return best;
-  };
-  result.best_initial_objective = current[best_index()].fitness;
+  result.best_initial_objective = bestOf(current, children).fitness;
 
-  const Breeder breeder{params_, evaluator, mutator, repair, pool};
+  // A shrink's bound needs the paper's objective (the largest route time) and no precedence repair.
+  const bool sketch = sketch_children_ && evaluator.canBound() && !problem.hasPrecedence();
+  const Breeder breeder{params_, evaluator, mutator, repair, pool, children, sketch};
   const bool limited = params_.time_limit_s > 0.0;
   const auto deadline = started + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(params_.time_limit_s));
   int generation = 0;
   for (; generation < params_.generations; ++generation) {
     if (limited && Clock::now() >= deadline) break;
-    selectElites(order, elites, population, better);
+    selectElites(order, elites, current, children);
     for (int e = 0; e < elites; ++e) {
       next[e] = current[order[e]];
       pool.ref(next[e].slot);
@@ -215,10 +236,10 @@ PlanResult GeneticPlanner::plan(const glocal::PlanningProblem& problem) const {
     for (const Individual& individual : current) pool.unref(individual.slot);
     current.swap(next);
   }
-  const Individual& best = current[best_index()];
+  const Individual& best = bestOf(current, children);
   result.routes = decode(problem, pool.at(best.slot));
   result.objective = best.fitness;
-  result.makespan_s = glocal::score(problem, table, result.routes).makespan_s;
+  result.makespan_s = glocal::score(problem, evaluator.table(), result.routes).makespan_s;
   result.generations = generation;
   result.wall_time_s = secondsSince(started);
   return result;

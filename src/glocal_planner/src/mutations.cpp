@@ -33,8 +33,8 @@ Mutator::Mutator(const glocal::PlanningProblem& problem) : codec_(static_cast<in
   by_capability_.resize(static_cast<std::size_t>(capabilities) * (agents + 1));
   capable_count_.resize(capabilities);
   unused_.reserve(agents);
-  layout_.reserve(agents + 1);
-  insertions_.reserve(problem.tasks.size());
+  sketch_.segments.reserve(agents + 1);
+  sketch_.insertions.reserve(problem.tasks.size());
   for (auto* v : {&kept_, &displaced_, &candidates_}) v->reserve(genes);
   slot_.resize(genes);
   placed_index_.reserve(problem.tasks.size());
@@ -43,11 +43,13 @@ Mutator::Mutator(const glocal::PlanningProblem& problem) : codec_(static_cast<in
   out_starts_.reserve(agents);
 }
 
-void Mutator::touched(int a, int b) {
+void Mutator::touched(const Genes& genes, const Starts& starts, int segment_a, int segment_b) {
   change_.all = false;
-  change_.agents[0] = a;
-  change_.agents[1] = b;
-  change_.count = a == b ? 1 : 2;
+  change_.agents[0] = codec_.agentOf(genes[starts[segment_a]]);
+  change_.agents[1] = codec_.agentOf(genes[starts[segment_b]]);
+  change_.segments[0] = segment_a;
+  change_.segments[1] = segment_b;
+  change_.count = segment_a == segment_b ? 1 : 2;
 }
 
 bool Mutator::taskSwap(Genes& genes, Starts& starts, glocal::Rng& rng) {
@@ -55,11 +57,12 @@ bool Mutator::taskSwap(Genes& genes, Starts& starts, glocal::Rng& rng) {
     const int i = randomTaskPosition(genes, codec_, rng);
     const int j = randomTaskPosition(genes, codec_, rng);
     if (i < 0 || j < 0 || i == j) continue;
-    const int owner_i = agentAt(genes, starts, i);
-    const int owner_j = agentAt(genes, starts, j);
+    const int segment_i = segmentAt(starts, i), segment_j = segmentAt(starts, j);
+    const int owner_i = codec_.agentOf(genes[starts[segment_i]]);
+    const int owner_j = codec_.agentOf(genes[starts[segment_j]]);
     if (owner_i == owner_j || (capable(owner_i, genes[j]) && capable(owner_j, genes[i]))) {
       std::swap(genes[i], genes[j]);  // agent genes stay where they are
-      touched(owner_i, owner_j);
+      touched(genes, starts, segment_i, segment_j);
       return true;
     }
   }
@@ -77,9 +80,10 @@ bool Mutator::taskInsert(Genes& genes, Starts& starts, glocal::Rng& rng) {
     // Owner at the destination: the last agent gene before it once the task has moved. Moving
     // right, the genes up to `to` shift left over the hole (genes[from] is a task, so that is the
     // last agent gene at or before `to` now); moving left, those from `to` shift right.
-    const int owner = agentAt(genes, starts, to > from ? to : to - 1);
-    if (!capable(owner, genes[from])) continue;
-    touched(agentAt(genes, starts, from), owner);
+    // Segments keep their order, so their indices are the same after the move.
+    const int destination = segmentAt(starts, to > from ? to : to - 1);
+    if (!capable(codec_.agentOf(genes[starts[destination]]), genes[from])) continue;
+    touched(genes, starts, segmentAt(starts, from), destination);
     if (to > from) {
       std::rotate(genes.begin() + from, genes.begin() + from + 1, genes.begin() + to + 1);
       for (int& s : starts) s -= (s > from) & (s <= to);  // agent genes in (from, to] moved left
@@ -94,11 +98,11 @@ bool Mutator::taskInsert(Genes& genes, Starts& starts, glocal::Rng& rng) {
 
 void Mutator::assemble(Genes& to, Starts& starts) {
   // Lay the segments out, and bucket the insertions by segment (draw order kept within each).
-  const std::size_t segments = layout_.size();
-  starts.resize(segments);
+  auto& layout = sketch_.segments;
+  starts.resize(layout.size());
   int total = 0, bucketed = 0;
-  for (std::size_t s = 0; s < segments; ++s) {
-    Layout& l = layout_[s];
+  for (std::size_t s = 0; s < layout.size(); ++s) {
+    Sketch::Segment& l = layout[s];
     starts[s] = total;
     l.start = total + 1;
     l.bucket = l.next = bucketed;
@@ -107,15 +111,15 @@ void Mutator::assemble(Genes& to, Starts& starts) {
   }
   // Indices and tasks in separate arrays: the index pass below rewrites indices in place, and a
   // wide read of a just-written narrower field stalls the pipeline (store forwarding).
-  placed_index_.resize(insertions_.size());
-  placed_task_.resize(insertions_.size());
-  for (const Insertion& ins : insertions_) {
-    const int at = layout_[ins.segment].next++;
+  placed_index_.resize(sketch_.insertions.size());
+  placed_task_.resize(sketch_.insertions.size());
+  for (const Sketch::Insertion& ins : sketch_.insertions) {
+    const int at = layout[ins.segment].next++;
     placed_index_[at] = ins.position;
     placed_task_[at] = ins.task;
   }
   to.resize(static_cast<std::size_t>(total));
-  for (const Layout& l : layout_) {
+  for (const Sketch::Segment& l : layout) {
     int* out = to.data() + l.start;
     out[-1] = codec_.geneOf(l.agent);
     int* index = placed_index_.data() + l.bucket;
@@ -177,8 +181,7 @@ bool Mutator::growInto(const Genes& genes, const Starts& starts, Genes& to, Star
   for (int k = 0; k < segmentLength(genes, starts, donor) - offset; ++k) {
     (capable(agent, tail[k]) ? kept_ : displaced_).push_back(tail[k]);
   }
-  layout_.clear();
-  insertions_.clear();
+  clearSketch();
   for (std::size_t s = 0; s < starts.size(); ++s) {
     const int owner = codec_.agentOf(genes[starts[s]]);
     const int* tasks = genes.data() + starts[s] + 1;
@@ -191,8 +194,9 @@ bool Mutator::growInto(const Genes& genes, const Starts& starts, Genes& to, Star
   }
   for (int task : displaced_) {
     candidates_.clear();
-    for (std::size_t s = 0; s < layout_.size(); ++s) {
-      if (layout_[s].agent != agent && capable(layout_[s].agent, task)) candidates_.push_back(static_cast<int>(s));
+    for (std::size_t s = 0; s < sketch_.segments.size(); ++s) {
+      const int owner = sketch_.segments[s].agent;
+      if (owner != agent && capable(owner, task)) candidates_.push_back(static_cast<int>(s));
     }
     drawInsertion(candidates_[rng.below(static_cast<std::uint32_t>(candidates_.size()))], task, rng);
   }
@@ -215,28 +219,30 @@ bool Mutator::shrinkInto(const Genes& genes, const Starts& starts, Genes& to, St
     bool possible = true;
     for (int k = 0; k < victim_length && possible; ++k) possible = glocal::canDo(others, task_capability_[victim_tasks[k]]);
     if (!possible) continue;
-    layout_.clear();
-    insertions_.clear();
+    clearSketch();
     for (std::size_t s = 0; s < segments; ++s) {
       if (s != victim) addLayout(codec_.agentOf(genes[starts[s]]), genes.data() + starts[s] + 1, segmentLength(genes, starts, s));
     }
     // Capable remaining agents per capability, in chromosome order (the segment set no longer
-    // changes below, so one pass serves every task). Branch-free: always store, count if capable.
-    const std::size_t stride = layout_.size();
-    std::fill(capable_count_.begin(), capable_count_.end(), 0);
-    for (std::size_t s = 0; s < stride; ++s) {
-      const glocal::CapabilityMask caps = agent_capabilities_[layout_[s].agent];
-      for (std::size_t c = 0; c < capable_count_.size(); ++c) {
-        by_capability_[c * stride + capable_count_[c]] = static_cast<int>(s);
-        capable_count_[c] += glocal::canDo(caps, static_cast<int>(c));
+    // changes below, so one pass serves every task). Branch-free: always store, count if capable;
+    // capability by capability, so the count stays in a register instead of a chain through memory.
+    const std::size_t stride = sketch_.segments.size();
+    for (std::size_t c = 0; c < capable_count_.size(); ++c) {
+      int* capable = by_capability_.data() + c * stride;
+      int count = 0;
+      for (std::size_t s = 0; s < stride; ++s) {
+        capable[count] = static_cast<int>(s);
+        count += glocal::canDo(agent_capabilities_[sketch_.segments[s].agent], static_cast<int>(c));
       }
+      capable_count_[c] = count;
     }
     for (int k = 0; k < victim_length; ++k) {
       const int task = victim_tasks[k];
       const auto c = static_cast<std::size_t>(task_capability_[task]);
       drawInsertion(by_capability_[c * stride + rng.below(static_cast<std::uint32_t>(capable_count_[c]))], task, rng);
     }
-    assemble(to, to_starts);
+    sketched_ = sketch_shrink_;  // the child is its sketch, written only when asked (build)
+    if (!sketched_) assemble(to, to_starts);
     return true;
   }
   return false;
@@ -254,6 +260,21 @@ bool Mutator::agentShrink(Genes& genes, Starts& starts, glocal::Rng& rng) {
   genes.swap(out_);
   starts.swap(out_starts_);
   return true;
+}
+
+bool Mutator::mutate(const Genes& from, const Starts& from_starts, Genes& to, Starts& to_starts, glocal::Rng& rng,
+                     bool sketch_shrink) {
+  sketch_shrink_ = sketch_shrink;
+  sketched_ = false;
+  const bool done = mutate(from, from_starts, to, to_starts, rng);
+  sketch_shrink_ = false;
+  return done;
+}
+
+void Mutator::build(const Sketch& sketch, Genes& to, Starts& starts) {
+  sketch_.segments = sketch.segments;  // assignment keeps the scratch's capacity
+  sketch_.insertions = sketch.insertions;
+  assemble(to, starts);
 }
 
 bool Mutator::mutate(const Genes& from, const Starts& from_starts, Genes& to, Starts& to_starts, glocal::Rng& rng) {

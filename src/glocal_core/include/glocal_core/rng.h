@@ -1,6 +1,7 @@
 #pragma once
 // A small, fast, seeded RNG (xoshiro256**) with its own integer and real mappings, so the same
 // seed gives the same plan on every compiler and standard library (std distributions do not).
+#include <cmath>
 #include <cstdint>
 
 namespace glocal {
@@ -45,6 +46,11 @@ class Rng {
   double uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
   double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
   bool chance(double p) { return uniform() < p; }
+  // chance(p) as an integer comparison, for hot loops: chance(p) == below53(threshold53(p)) on
+  // every draw. uniform() is u * 2^-53 for the integer u = next() >> 11, so uniform() < p exactly
+  // when u < p * 2^53, i.e. when u < ceil(p * 2^53) (both sides exact; p in [0, 1]).
+  static std::uint64_t threshold53(double p) { return static_cast<std::uint64_t>(std::ceil(std::ldexp(p, 53))); }
+  bool below53(std::uint64_t threshold) { return (next() >> 11) < threshold; }
 
  private:
   static std::uint64_t rotl(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }

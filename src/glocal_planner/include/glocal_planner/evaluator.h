@@ -6,6 +6,7 @@
 #include "glocal_core/planning_problem.h"
 #include "glocal_core/travel_table.h"
 #include "glocal_planner/chromosome.h"
+#include "glocal_planner/mutations.h"
 
 namespace glocal_planner {
 
@@ -14,6 +15,7 @@ class Evaluator {
   explicit Evaluator(const glocal::PlanningProblem& problem);
 
   double objective(const Genes& genes) const;
+  const glocal::TravelTable& table() const { return table_; }
 
   // Incremental evaluation, given the agent gene positions. times has one entry per planning
   // agent: its route time, its empty-route time for an agent without a gene. timeRoutes fills it
@@ -22,6 +24,12 @@ class Evaluator {
   // summed in the same order, and the maximum does not depend on the order.
   double timeRoutes(const Genes& genes, const Starts& starts, double* times) const;
   double retime(const Genes& genes, const Starts& starts, double* times, const Change& change) const;
+
+  // A lower bound on the objective of an agent shrink's child, from its sketch and the parent's
+  // route times, in time linear in the segments and tasks moved (evaluator_bound.cpp). Only where
+  // canBound(): the paper's problem at one speed, whose objective is the largest route time.
+  bool canBound() const { return fast_ && paper_; }
+  double shrinkBound(const Mutator::Sketch& sketch, const double* parent_times) const;
 
  private:
   // Time of the route whose agent gene is genes[begin], its tasks up to genes[end).
@@ -50,6 +58,9 @@ class Evaluator {
   // timeRoutes' scratch: the running route time after each gene. The one mutable member: an
   // Evaluator serves one planning thread (each plan() builds its own).
   mutable std::vector<double> prefix_;
+  // shrinkBound: each task's duration, and its scratch (one route time per segment).
+  std::vector<double> duration_;
+  mutable std::vector<double> segment_bound_;
   // Largest route time of any agent with no free tasks (task in progress, or the way home).
   // An agent's route time never drops below its empty-route time (triangle inequality), so agents
   // missing from the chromosome are covered by this floor.

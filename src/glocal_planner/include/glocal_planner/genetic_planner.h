@@ -23,13 +23,16 @@ struct PlanResult {
 
 class GeneticPlanner {
  public:
-  explicit GeneticPlanner(GaParams params);
+  // sketch_children false writes and times every child at once: the plain GA, which the default
+  // (agent shrink children kept as sketches until a comparison needs them) must equal plan for plan.
+  explicit GeneticPlanner(GaParams params, bool sketch_children = true);
   // Throws std::invalid_argument for a problem with no agents.
   PlanResult plan(const glocal::PlanningProblem& problem) const;
   const GaParams& params() const { return params_; }
 
  private:
   GaParams params_;
+  bool sketch_children_;
 };
 
 }  // namespace glocal_planner

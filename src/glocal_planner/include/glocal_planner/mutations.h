@@ -33,6 +33,33 @@ class Mutator {
   // The routes the last mutation that returned true changed.
   const Change& lastChange() const { return change_; }
 
+  // A grown or shrunk child described rather than written: the segments it keeps (agent, source
+  // tasks in the parent, in order) and the tasks inserted into them, in draw order. The source
+  // pointers point into the parent's genes, so a sketch is valid while they are.
+  struct Sketch {
+    struct Segment {
+      int agent;
+      const int* tasks;
+      int length;        // source tasks
+      int final_length;  // after the insertions
+      int start;         // assemble(): where its tasks begin in the child
+      int bucket, next;  // assemble(): its insertions in placed_*, and the next free entry there
+    };
+    struct Insertion {
+      int segment, position, task;  // position: among the segment's tasks after the earlier ones
+    };
+    std::vector<Segment> segments;
+    std::vector<Insertion> insertions;
+  };
+  // mutate() with sketch_shrink: an agent shrink stops at its sketch (sketched() is then true and
+  // `to` is untouched); every other mutation is written as usual. build() writes a sketch out.
+  bool mutate(const Genes& from, const Starts& from_starts, Genes& to, Starts& to_starts, glocal::Rng& rng,
+              bool sketch_shrink);
+  bool sketched() const { return sketched_; }
+  // The last sketch. The caller may swap it out (the mutator refills whatever it is given back).
+  Sketch& sketch() { return sketch_; }
+  void build(const Sketch& sketch, Genes& to, Starts& starts);
+
  private:
   // Index of the segment holding gene `position`: the last agent gene at or before it.
   static int segmentAt(const Starts& starts, int position) {
@@ -40,24 +67,21 @@ class Mutator {
     for (int s : starts) count += s <= position;  // branch-free: at most one per agent
     return count - 1;
   }
-  int agentAt(const Genes& genes, const Starts& starts, int position) const {
-    return codec_.agentOf(genes[starts[segmentAt(starts, position)]]);
-  }
   static int segmentLength(const Genes& genes, const Starts& starts, std::size_t s) {
     return segmentEnd(genes, starts, s) - starts[s] - 1;
   }
   bool capable(int agent, int task) const {
     return glocal::canDo(agent_capabilities_[agent], task_capability_[task]);
   }
-  void touched(int a, int b);
-  // A grown or shrunk chromosome is described as a list of segments (agent, source tasks) plus
-  // random insertions drawn in the paper's order; assemble() then works out where each inserted
-  // task ends up and writes the child in one branch-free pass straight from the parent, so grow
-  // and shrink work on flat arrays and allocate nothing once warm.
+  void touched(const Genes& genes, const Starts& starts, int segment_a, int segment_b);
+  // A grown or shrunk chromosome is described as a sketch (its segments plus random insertions
+  // drawn in the paper's order); assemble() then works out where each inserted task ends up and
+  // writes the child in one branch-free pass straight from the parent, so grow and shrink work on
+  // flat arrays and allocate nothing once warm.
   // Fields written in place: a braced temporary is built with narrow stores and copied with wide
   // loads, which stalls on store forwarding in this hot path.
   void addLayout(int agent, const int* tasks, int length) {
-    Layout& l = layout_.emplace_back();
+    Sketch::Segment& l = sketch_.segments.emplace_back();
     l.agent = agent;
     l.tasks = tasks;
     l.length = l.final_length = length;
@@ -65,15 +89,19 @@ class Mutator {
   void drawInsertion(int segment, int task, glocal::Rng& rng) {
     // Position among the segment's tasks as they stand after the earlier insertions, exactly as
     // inserting into that segment's list one task at a time would draw it.
-    Layout& l = layout_[segment];
+    Sketch::Segment& l = sketch_.segments[segment];
     const int position = static_cast<int>(rng.below(static_cast<std::uint32_t>(l.final_length + 1)));
     ++l.final_length;
-    Insertion& ins = insertions_.emplace_back();
+    Sketch::Insertion& ins = sketch_.insertions.emplace_back();
     ins.segment = segment;
     ins.position = position;
     ins.task = task;
   }
-  void assemble(Genes& to, Starts& starts);
+  void clearSketch() {
+    sketch_.segments.clear();
+    sketch_.insertions.clear();
+  }
+  void assemble(Genes& to, Starts& starts);  // writes the child of sketch_
   bool growInto(const Genes& genes, const Starts& starts, Genes& to, Starts& to_starts, glocal::Rng& rng);
   bool shrinkInto(const Genes& genes, const Starts& starts, Genes& to, Starts& to_starts, glocal::Rng& rng);
 
@@ -81,20 +109,9 @@ class Mutator {
   std::vector<glocal::CapabilityMask> agent_capabilities_;
   std::vector<int> task_capability_;
   Change change_;
+  bool sketch_shrink_ = false, sketched_ = false;
   // Scratch space reused between calls (no allocation in the steady state).
-  struct Layout {
-    int agent;
-    const int* tasks;
-    int length;        // source tasks
-    int final_length;  // after the insertions drawn so far
-    int start;         // assemble(): where its tasks begin in out_
-    int bucket, next;  // assemble(): its insertions in placed_*, and the next free entry there
-  };
-  std::vector<Layout> layout_;
-  struct Insertion {
-    int segment, position, task;
-  };
-  std::vector<Insertion> insertions_;
+  Sketch sketch_;
   // assemble(): the insertions bucketed by segment: drawn position, then final index; and task.
   std::vector<int> placed_index_, placed_task_;
   std::vector<int> kept_, displaced_, unused_, candidates_;
