@@ -36,8 +36,14 @@ add_library(${PROJECT_NAME}
   src/mission_planner.cpp
   src/mutations.cpp
   src/precedence_repair.cpp
+  src/random_chromosomes.cpp
 )
 target_link_libraries(${PROJECT_NAME} glocal_core ${YAML_CPP_LIBRARIES})
+# Calls between the library's own files bind inside it (no PLT hop): the GA's inner loop calls
+# mutate, retime and shrinkBound for every mutated child.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  set_property(TARGET ${PROJECT_NAME} APPEND_STRING PROPERTY LINK_FLAGS " -Wl,-Bsymbolic-functions")
+endif()
 glocal_ros_free(${PROJECT_NAME})
 
 # glocal_plan reads planner.yaml from glocal_bringup's config/ at run time (glocal_core/bringup_config.h).

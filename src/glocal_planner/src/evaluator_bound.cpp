@@ -23,7 +23,8 @@ double Evaluator::shrinkBound(const Mutator::Sketch& sketch, const double* paren
   const std::size_t segments = sketch.segments.size();
   double* bound = segment_bound_.data();
   for (std::size_t s = 0; s < segments; ++s) bound[s] = parent_times[sketch.segments[s].agent];
-  for (const Mutator::Sketch::Insertion& ins : sketch.insertions) bound[ins.segment] += duration_[static_cast<std::size_t>(ins.task)];
+  for (const Mutator::Sketch::Insertion& ins : sketch.insertions)
+    bound[ins.segment] += duration_[static_cast<std::size_t>(ins.task)];
   double best = idle_floor_;
   for (std::size_t s = 0; s < segments; ++s) best = std::max(best, bound[s]);
   return best - kMargin * best;

@@ -10,16 +10,11 @@
 #include "glocal_planner/evaluator.h"
 #include "glocal_planner/mutations.h"
 #include "glocal_planner/precedence_repair.h"
+#include "glocal_planner/random_chromosomes.h"
 
 namespace glocal_planner {
 
 namespace {
-struct Individual {
-  int slot = -1;
-  bool sketched = false;  // an agent shrink's child not yet written (gene_pool.h)
-  double fitness = 0.0;   // the objective, lower is better; of a sketched child, a lower bound
-};
-
 // Comparisons between individuals, some of which may be sketched children: a bound decides every
 // comparison it can, and a sketch it cannot is written and timed first, so each outcome is the
 // one the exact objectives give. A sketch is also written before it is shared (a parent, an
@@ -32,8 +27,10 @@ class Children {
   // a before b: the smaller objective, ties broken by index (deterministic everywhere).
   bool better(std::vector<Individual>& v, int a, int b) {
     for (;;) {
-      const bool by_value = v[a].fitness < v[b].fitness || (v[a].fitness == v[b].fitness && a < b);
-      if (!v[a].sketched && !v[b].sketched) return by_value;
+      // Bitwise, not short-circuit: copies of one plan tie often, so the tie test is a coin flip.
+      const double fa = v[a].fitness, fb = v[b].fitness;
+      const bool by_value = (fa < fb) | ((fa == fb) & (a < b));
+      if (!(v[a].sketched | v[b].sketched)) return by_value;
       // A bound is at most the objective: a sketch not ahead on its bound is not ahead, and an
       // individual ahead of a sketch's bound is ahead of the sketch.
       if (!v[b].sketched) {
@@ -43,7 +40,9 @@ class Children {
         if (by_value) return true;
         settle(v[b]);
       } else {
-        settle(v[a]);
+        // Both sketched: write the one with the lower bound, the likelier winner (a winner is
+        // written anyway); the other's bound may then decide.
+        settle(v[fb < fa ? b : a]);
       }
     }
   }
@@ -126,12 +125,14 @@ struct Breeder {
   GenePool& pool;
   Children& children;
   bool sketch;
+  int tournament_size;  // params.tournament_size, held by value so the loop keeps it in a register
 
   // The winner of one tournament: its first entrant against each rival in turn.
   int tournament(std::vector<Individual>& current, glocal::Rng& draw) const {
     const int population = static_cast<int>(current.size());
+    const int rounds = tournament_size;
     int winner = static_cast<int>(draw.below(population));
-    for (int round = 1; round < params.tournament_size; ++round) {
+    for (int round = 1; round < rounds; ++round) {
       const int rival = static_cast<int>(draw.below(population));
       if (current[rival].sketched | current[winner].sketched) {
         if (children.better(current, rival, winner)) winner = rival;
@@ -170,17 +171,17 @@ struct Breeder {
           continue;
         }
         if (mutated) {
-          const Change& change = repair.repair(pool.at(slot), pool.starts(slot)) ? Change{} : mutator.lastChange();
+          const bool repaired = repair.active() && repair.repair(pool.at(slot), pool.starts(slot));
+          const Change& change = repaired ? Change{} : mutator.lastChange();
           if (!change.all) pool.copyTimes(parent, slot);  // the routes it did not touch keep theirs
           next[k].slot = slot;
           next[k].sketched = false;
           next[k].fitness = evaluator.retime(pool.at(slot), pool.starts(slot), pool.times(slot), change);
           continue;
         }
-        pool.unref(slot);
+        pool.release(slot);
       }
       next[k] = current[winner];
-      pool.ref(next[k].slot);
     }
     rng = draw;
   }
@@ -209,8 +210,9 @@ PlanResult GeneticPlanner::plan(const glocal::PlanningProblem& problem) const {
   GenePool pool(2 * static_cast<std::size_t>(population) + 1, problem.agents.size());
   Children children(evaluator, mutator, pool);
   std::vector<Individual> current(population), next(population);
+  RandomChromosomes initial(problem);
   for (auto& individual : current) {
-    individual.slot = pool.add(randomChromosome(problem, rng));
+    individual.slot = pool.add(initial.draw(rng));
     const int slot = individual.slot;
     pool.starts(slot) = agentGenePositions(problem, pool.at(slot));
     repair.repair(pool.at(slot), pool.starts(slot));
@@ -221,19 +223,16 @@ PlanResult GeneticPlanner::plan(const glocal::PlanningProblem& problem) const {
 
   // A shrink's bound needs the paper's objective (the largest route time) and no precedence repair.
   const bool sketch = sketch_children_ && evaluator.canBound() && !problem.hasPrecedence();
-  const Breeder breeder{params_, evaluator, mutator, repair, pool, children, sketch};
+  const Breeder breeder{params_, evaluator, mutator, repair, pool, children, sketch, params_.tournament_size};
   const bool limited = params_.time_limit_s > 0.0;
   const auto deadline = started + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(params_.time_limit_s));
   int generation = 0;
   for (; generation < params_.generations; ++generation) {
     if (limited && Clock::now() >= deadline) break;
     selectElites(order, elites, current, children);
-    for (int e = 0; e < elites; ++e) {
-      next[e] = current[order[e]];
-      pool.ref(next[e].slot);
-    }
+    for (int e = 0; e < elites; ++e) next[e] = current[order[e]];
     breeder.breed(current, next, elites, rng);
-    for (const Individual& individual : current) pool.unref(individual.slot);
+    pool.sweep(current, next);
     current.swap(next);
   }
   const Individual& best = bestOf(current, children);

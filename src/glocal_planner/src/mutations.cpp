@@ -1,6 +1,7 @@
 #include "glocal_planner/mutations.h"
 
 #include <algorithm>
+#include <utility>
 
 namespace glocal_planner {
 
@@ -31,6 +32,7 @@ Mutator::Mutator(const glocal::PlanningProblem& problem) : codec_(static_cast<in
   const std::size_t agents = problem.agents.size();
   const std::size_t genes = problem.tasks.size() + agents;
   by_capability_.resize(static_cast<std::size_t>(capabilities) * (agents + 1));
+  masks_.resize(agents + 1);
   capable_count_.resize(capabilities);
   unused_.reserve(agents);
   sketch_.segments.reserve(agents + 1);
@@ -96,7 +98,17 @@ bool Mutator::taskInsert(Genes& genes, Starts& starts, glocal::Rng& rng) {
   return false;
 }
 
+void Mutator::placeDraws() {
+  for (Sketch::Segment& l : sketch_.segments) l.final_length = l.length;
+  for (Sketch::Insertion& ins : sketch_.insertions) {
+    Sketch::Segment& l = sketch_.segments[ins.segment];
+    ins.position = static_cast<int>(glocal::Rng::scale(ins.draw, static_cast<std::uint32_t>(l.final_length + 1)));
+    ++l.final_length;
+  }
+}
+
 void Mutator::assemble(Genes& to, Starts& starts) {
+  placeDraws();
   // Lay the segments out, and bucket the insertions by segment (draw order kept within each).
   auto& layout = sketch_.segments;
   starts.resize(layout.size());
@@ -207,18 +219,20 @@ bool Mutator::growInto(const Genes& genes, const Starts& starts, Genes& to, Star
 bool Mutator::shrinkInto(const Genes& genes, const Starts& starts, Genes& to, Starts& to_starts, glocal::Rng& rng) {
   const std::size_t segments = starts.size();
   if (segments < 2) return false;
+  // Each segment's capabilities, looked up once for every attempt and pass below.
+  glocal::CapabilityMask* mask = masks_.data();
+  glocal::CapabilityMask all = 0;
+  for (std::size_t s = 0; s < segments; ++s) all |= mask[s] = agent_capabilities_[codec_.agentOf(genes[starts[s]])];
   for (int attempt = 0; attempt < kAttempts; ++attempt) {
     const std::size_t victim = rng.below(static_cast<std::uint32_t>(segments));
-    // Every task of the victim needs another capable agent in the chromosome: one mask test each.
-    glocal::CapabilityMask others = 0;
-    for (std::size_t s = 0; s < segments; ++s) {
-      if (s != victim) others |= agent_capabilities_[codec_.agentOf(genes[starts[s]])];
-    }
+    // Every task of the victim needs another capable agent in the chromosome: the capabilities it
+    // needs against the others' (no early exit: nearly every victim passes).
+    glocal::CapabilityMask others = 0, needed = 0;
+    for (std::size_t s = 0; s < segments; ++s) others |= s != victim ? mask[s] : 0;
     const int* victim_tasks = genes.data() + starts[victim] + 1;
     const int victim_length = segmentLength(genes, starts, victim);
-    bool possible = true;
-    for (int k = 0; k < victim_length && possible; ++k) possible = glocal::canDo(others, task_capability_[victim_tasks[k]]);
-    if (!possible) continue;
+    for (int k = 0; k < victim_length; ++k) needed |= glocal::CapabilityMask{1} << task_capability_[victim_tasks[k]];
+    if ((needed & ~others) != 0) continue;
     clearSketch();
     for (std::size_t s = 0; s < segments; ++s) {
       if (s != victim) addLayout(codec_.agentOf(genes[starts[s]]), genes.data() + starts[s] + 1, segmentLength(genes, starts, s));
@@ -226,13 +240,15 @@ bool Mutator::shrinkInto(const Genes& genes, const Starts& starts, Genes& to, St
     // Capable remaining agents per capability, in chromosome order (the segment set no longer
     // changes below, so one pass serves every task). Branch-free: always store, count if capable;
     // capability by capability, so the count stays in a register instead of a chain through memory.
-    const std::size_t stride = sketch_.segments.size();
+    // Child segment k is parent segment k, or k + 1 from the victim on.
+    const std::size_t stride = segments - 1;
+    std::copy(mask + victim + 1, mask + segments, mask + victim);
     for (std::size_t c = 0; c < capable_count_.size(); ++c) {
       int* capable = by_capability_.data() + c * stride;
       int count = 0;
-      for (std::size_t s = 0; s < stride; ++s) {
-        capable[count] = static_cast<int>(s);
-        count += glocal::canDo(agent_capabilities_[sketch_.segments[s].agent], static_cast<int>(c));
+      for (std::size_t k = 0; k < stride; ++k) {
+        capable[count] = static_cast<int>(k);
+        count += static_cast<int>((mask[k] >> c) & 1u);
       }
       capable_count_[c] = count;
     }
@@ -271,10 +287,11 @@ bool Mutator::mutate(const Genes& from, const Starts& from_starts, Genes& to, St
   return done;
 }
 
-void Mutator::build(const Sketch& sketch, Genes& to, Starts& starts) {
-  sketch_.segments = sketch.segments;  // assignment keeps the scratch's capacity
-  sketch_.insertions = sketch.insertions;
+void Mutator::build(Sketch& sketch, Genes& to, Starts& starts) {
+  // Swapped in and back out rather than copied; assemble() only writes the segments' scratch.
+  if (&sketch != &sketch_) std::swap(sketch, sketch_);
   assemble(to, starts);
+  if (&sketch != &sketch_) std::swap(sketch, sketch_);
 }
 
 bool Mutator::mutate(const Genes& from, const Starts& from_starts, Genes& to, Starts& to_starts, glocal::Rng& rng) {
@@ -305,36 +322,6 @@ bool Mutator::mutate(Genes& genes, Starts& starts, glocal::Rng& rng) {
   const Genes from = genes;
   const Starts from_starts = starts;
   return mutate(from, from_starts, genes, starts, rng);
-}
-
-Genes randomChromosome(const glocal::PlanningProblem& problem, glocal::Rng& rng) {
-  const int n = static_cast<int>(problem.tasks.size());
-  const int m = static_cast<int>(problem.agents.size());
-  std::vector<glocal::Route> routes(m);
-  std::vector<int> order(n), capable;
-  for (int t = 0; t < n; ++t) order[t] = t;
-  for (int i = n - 1; i > 0; --i) std::swap(order[i], order[rng.below(static_cast<std::uint32_t>(i + 1))]);
-  for (int t : order) {
-    capable.clear();
-    for (int a = 0; a < m; ++a) {
-      if (glocal::canDo(problem.agents[a].capabilities, problem.tasks[t].capability)) capable.push_back(a);
-    }
-    routes[capable[rng.below(static_cast<std::uint32_t>(capable.size()))]].push_back(t);
-  }
-  // Agent genes in random order (their order has no cost, but keeps the population diverse).
-  std::vector<int> agents(m);
-  for (int a = 0; a < m; ++a) agents[a] = a;
-  for (int i = m - 1; i > 0; --i) std::swap(agents[i], agents[rng.below(static_cast<std::uint32_t>(i + 1))]);
-  const GeneCodec codec(n);
-  Genes genes;
-  genes.reserve(n + m);
-  for (int a : agents) {
-    if (routes[a].empty()) continue;
-    genes.push_back(codec.geneOf(a));
-    genes.insert(genes.end(), routes[a].begin(), routes[a].end());
-  }
-  if (genes.empty()) genes.push_back(codec.geneOf(agents[0]));  // no tasks: one idle agent
-  return genes;
 }
 
 }  // namespace glocal_planner

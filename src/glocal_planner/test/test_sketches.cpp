@@ -89,8 +89,8 @@ TEST(ShrinkBound, NeverAboveTheChildAndTheSketchIsThePlainShrinksChild) {
     glocal::Rng shape(seed);
     const int agents = 2 + static_cast<int>(shape.below(10));
     const int tasks = 1 + static_cast<int>(shape.below(60));
-    const auto p = glocal_test::randomProblem(seed, agents, tasks, 1 + static_cast<int>(shape.below(4)), shape.chance(0.5),
-                                              shape.chance(0.5));
+    const auto p = glocal_test::randomProblem(seed, agents, tasks, 1 + static_cast<int>(shape.below(4)),
+                                              shape.chance(0.5), shape.chance(0.5));
     const Evaluator evaluator(p);
     ASSERT_TRUE(evaluator.canBound()) << seed;
     Mutator sketching(p), plain(p);
@@ -175,14 +175,15 @@ TEST(GeneticPlanner, SketchedChildrenGiveThePlainGAsPlans) {
   int compared = 0;
   for (std::uint64_t seed = 1; seed <= 40; ++seed) {
     glocal::Rng shape(seed);
-    auto p = glocal_test::randomProblem(seed + 500, 2 + static_cast<int>(shape.below(9)), 5 + static_cast<int>(shape.below(50)),
-                                        1 + static_cast<int>(shape.below(4)), seed % 2 == 0, seed % 3 == 0);
+    auto p = glocal_test::randomProblem(seed + 500, 2 + static_cast<int>(shape.below(9)),
+                                        5 + static_cast<int>(shape.below(50)), 1 + static_cast<int>(shape.below(4)),
+                                        seed % 2 == 0, seed % 3 == 0);
     if (seed % 10 == 7) glocal_test::addRandomPrecedence(p, seed, true);
     if (seed % 10 == 9) glocal_test::addRandomExtensions(p, seed, true);
     GaParams params;
     params.population = 60;
     params.generations = 150;
-    params.mutation_probability = 0.5;  // many shrinks, some of whose children win
+    params.mutation_probability = 0.5;                        // many shrinks, some of whose children win
     params.tournament_size = 1 + static_cast<int>(seed % 3);  // with 1, a winner may be a sketch
     params.seed = seed;
     const PlanResult sketched = GeneticPlanner(params, true).plan(p);

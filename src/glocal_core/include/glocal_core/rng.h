@@ -34,8 +34,12 @@ class Rng {
   }
 
   // Uniform integer in [0, n), n > 0 (Lemire's multiply-shift; bias < 2^-32 for our n).
-  std::uint32_t below(std::uint32_t n) {
-    return static_cast<std::uint32_t>(((next() >> 32) * static_cast<std::uint64_t>(n)) >> 32);
+  std::uint32_t below(std::uint32_t n) { return scale(high32(), n); }
+  // below(n) in two steps, for a caller that learns n only after drawing: below(n) is
+  // scale(high32(), n).
+  std::uint32_t high32() { return static_cast<std::uint32_t>(next() >> 32); }
+  static std::uint32_t scale(std::uint32_t bits, std::uint32_t n) {
+    return static_cast<std::uint32_t>((static_cast<std::uint64_t>(bits) * n) >> 32);
   }
   // Uniform integer in [lo, hi], lo <= hi.
   long long between(long long lo, long long hi) {

@@ -8,6 +8,7 @@
 #include "glocal_core/planning_problem.h"
 #include "glocal_core/rng.h"
 #include "glocal_planner/chromosome.h"
+#include "glocal_planner/random_chromosomes.h"  // randomChromosome, with the mutations before it
 
 namespace glocal_planner {
 
@@ -41,12 +42,17 @@ class Mutator {
       int agent;
       const int* tasks;
       int length;        // source tasks
-      int final_length;  // after the insertions
+      int final_length;  // after the insertions (set by assemble())
       int start;         // assemble(): where its tasks begin in the child
       int bucket, next;  // assemble(): its insertions in placed_*, and the next free entry there
     };
     struct Insertion {
-      int segment, position, task;  // position: among the segment's tasks after the earlier ones
+      int segment, task;
+      // The position among the segment's tasks as they stand after the earlier insertions, drawn
+      // as Rng::below(their count + 1); kept as the raw draw (Rng::high32) and scaled when the
+      // child is written (assemble: into `position`), since only then are the counts needed.
+      std::uint32_t draw;
+      int position;
     };
     std::vector<Segment> segments;
     std::vector<Insertion> insertions;
@@ -58,7 +64,7 @@ class Mutator {
   bool sketched() const { return sketched_; }
   // The last sketch. The caller may swap it out (the mutator refills whatever it is given back).
   Sketch& sketch() { return sketch_; }
-  void build(const Sketch& sketch, Genes& to, Starts& starts);
+  void build(Sketch& sketch, Genes& to, Starts& starts);  // leaves `sketch` as it was but scratch fields
 
  private:
   // Index of the segment holding gene `position`: the last agent gene at or before it.
@@ -87,16 +93,14 @@ class Mutator {
     l.length = l.final_length = length;
   }
   void drawInsertion(int segment, int task, glocal::Rng& rng) {
-    // Position among the segment's tasks as they stand after the earlier insertions, exactly as
-    // inserting into that segment's list one task at a time would draw it.
-    Sketch::Segment& l = sketch_.segments[segment];
-    const int position = static_cast<int>(rng.below(static_cast<std::uint32_t>(l.final_length + 1)));
-    ++l.final_length;
+    // The draw of its position, exactly where inserting into that segment's list one task at a
+    // time would draw it (see Sketch::Insertion).
     Sketch::Insertion& ins = sketch_.insertions.emplace_back();
     ins.segment = segment;
-    ins.position = position;
     ins.task = task;
+    ins.draw = rng.high32();
   }
+  void placeDraws();  // assemble(): each insertion's position, each segment's final length
   void clearSketch() {
     sketch_.segments.clear();
     sketch_.insertions.clear();
@@ -119,11 +123,9 @@ class Mutator {
   // Agent shrink: capable segments per capability, by_capability_[c * segments + k] for
   // k < capable_count_[c].
   std::vector<int> by_capability_, capable_count_;
+  std::vector<glocal::CapabilityMask> masks_;  // agent shrink: each segment's capabilities
   Genes out_;  // agentGrow/agentShrink in place: the child, then swapped in
   Starts out_starts_;
 };
-
-// A random feasible chromosome: every task to a uniformly chosen capable agent, in random order.
-Genes randomChromosome(const glocal::PlanningProblem& problem, glocal::Rng& rng);
 
 }  // namespace glocal_planner
