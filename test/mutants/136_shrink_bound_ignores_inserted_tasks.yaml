@@ -4,6 +4,6 @@ tests:
 edits:
 - file: src/glocal_planner/src/evaluator_bound.cpp
   anchor: |2
-      for (const Mutator::Sketch::Insertion& ins : sketch.insertions) bound[ins.segment] += duration_[static_cast<std::size_t>(ins.task)];
+        bound[ins.segment] += duration_[static_cast<std::size_t>(ins.task)];
   replacement: |2
-      for (const Mutator::Sketch::Insertion& ins : sketch.insertions) (void)ins;
+        (void)ins;

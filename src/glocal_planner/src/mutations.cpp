@@ -98,31 +98,33 @@ bool Mutator::taskInsert(Genes& genes, Starts& starts, glocal::Rng& rng) {
   return false;
 }
 
-void Mutator::placeDraws() {
+int Mutator::layOut(Starts& starts) {
   for (Sketch::Segment& l : sketch_.segments) l.final_length = l.length;
   for (Sketch::Insertion& ins : sketch_.insertions) {
     Sketch::Segment& l = sketch_.segments[ins.segment];
     ins.position = static_cast<int>(glocal::Rng::scale(ins.draw, static_cast<std::uint32_t>(l.final_length + 1)));
     ++l.final_length;
   }
-}
-
-void Mutator::assemble(Genes& to, Starts& starts) {
-  placeDraws();
-  // Lay the segments out, and bucket the insertions by segment (draw order kept within each).
-  auto& layout = sketch_.segments;
-  starts.resize(layout.size());
+  // Lay the segments out, and give each a bucket for its insertions.
+  starts.resize(sketch_.segments.size());
   int total = 0, bucketed = 0;
-  for (std::size_t s = 0; s < layout.size(); ++s) {
-    Sketch::Segment& l = layout[s];
+  for (std::size_t s = 0; s < sketch_.segments.size(); ++s) {
+    Sketch::Segment& l = sketch_.segments[s];
     starts[s] = total;
     l.start = total + 1;
     l.bucket = l.next = bucketed;
     bucketed += l.final_length - l.length;
     total += 1 + l.final_length;
   }
-  // Indices and tasks in separate arrays: the index pass below rewrites indices in place, and a
-  // wide read of a just-written narrower field stalls the pipeline (store forwarding).
+  return total;
+}
+
+void Mutator::assemble(Genes& to, Starts& starts) {
+  const int total = layOut(starts);
+  auto& layout = sketch_.segments;
+  // The insertions by segment, draw order kept within each. Indices and tasks in separate arrays:
+  // the index pass below rewrites indices in place, and a wide read of a just-written narrower
+  // field stalls the pipeline (store forwarding).
   placed_index_.resize(sketch_.insertions.size());
   placed_task_.resize(sketch_.insertions.size());
   for (const Sketch::Insertion& ins : sketch_.insertions) {

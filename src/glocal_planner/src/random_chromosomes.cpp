@@ -51,6 +51,8 @@ Genes RandomChromosomes::draw(glocal::Rng& rng) {
   return genes;
 }
 
-Genes randomChromosome(const glocal::PlanningProblem& problem, glocal::Rng& rng) { return RandomChromosomes(problem).draw(rng); }
+Genes randomChromosome(const glocal::PlanningProblem& problem, glocal::Rng& rng) {
+  return RandomChromosomes(problem).draw(rng);
+}
 
 }  // namespace glocal_planner

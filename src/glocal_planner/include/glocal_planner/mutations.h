@@ -100,7 +100,9 @@ class Mutator {
     ins.task = task;
     ins.draw = rng.high32();
   }
-  void placeDraws();  // assemble(): each insertion's position, each segment's final length
+  // assemble()'s first step: each insertion's position, each segment's final length and place
+  // in the child; returns the child's length.
+  int layOut(Starts& starts);
   void clearSketch() {
     sketch_.segments.clear();
     sketch_.insertions.clear();
