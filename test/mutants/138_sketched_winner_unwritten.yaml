@@ -4,6 +4,6 @@ tests:
 edits:
 - file: src/glocal_planner/src/genetic_planner.cpp
   anchor: |2
-        children.settle(current[winner]);  // a parent, or shared with the next generation
+        if (current[winner].sketched) children.settle(current[winner]);  // a parent, or shared
   replacement: |2
         (void)0;

@@ -31,8 +31,6 @@ Evaluator::Evaluator(const glocal::PlanningProblem& problem)
     empty_time_.push_back(glocal::routeTime(problem, table_, static_cast<int>(a), nullptr, 0));
     idle_floor_ = std::max(idle_floor_, empty_time_.back());
   }
-  for (const auto& t : problem.tasks) duration_.push_back(t.duration_s);
-  segment_bound_.resize(m + 1);
 }
 
 double Evaluator::objective(const Genes& genes) const {

@@ -18,15 +18,10 @@ double Evaluator::shrinkBound(const Mutator::Sketch& sketch, const double* paren
   // run of tasks between p and q replaces leg(p, q) by the legs through the run; travel times are
   // straight-line distances / v_max (TravelTable), a metric, so the drive never shrinks and the
   // route grows by at least the run's durations (also at a route's end, with or without the drive
-  // home). A segment receiving nothing keeps its exact time. Two flat passes, no branch on where
-  // the insertions fell.
-  const std::size_t segments = sketch.segments.size();
-  double* bound = segment_bound_.data();
-  for (std::size_t s = 0; s < segments; ++s) bound[s] = parent_times[sketch.segments[s].agent];
-  for (const Mutator::Sketch::Insertion& ins : sketch.insertions)
-    bound[ins.segment] += duration_[static_cast<std::size_t>(ins.task)];
+  // home). A segment receiving nothing keeps its exact time. The mutator sums each segment's
+  // inserted durations as it draws, so this is one pass over the segments.
   double best = idle_floor_;
-  for (std::size_t s = 0; s < segments; ++s) best = std::max(best, bound[s]);
+  for (const Mutator::Sketch::Segment& l : sketch.segments) best = std::max(best, parent_times[l.agent] + l.inserted_s);
   return best - kMargin * best;
 }
 

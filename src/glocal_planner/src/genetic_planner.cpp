@@ -47,7 +47,8 @@ class Children {
     }
   }
   // Writes a sketched child's genes and times it: from here on its fitness is its objective.
-  void settle(Individual& child) {
+  // Out of line: rare, and kept out of the selection loops' registers.
+  [[gnu::noinline]] void settle(Individual& child) {
     if (!child.sketched) return;
     const int slot = child.slot;
     mutator_.build(pool_.sketch(slot), pool_.at(slot), pool_.starts(slot));
@@ -128,8 +129,7 @@ struct Breeder {
   int tournament_size;  // params.tournament_size, held by value so the loop keeps it in a register
 
   // The winner of one tournament: its first entrant against each rival in turn.
-  int tournament(std::vector<Individual>& current, glocal::Rng& draw) const {
-    const int population = static_cast<int>(current.size());
+  int tournament(std::vector<Individual>& current, int population, glocal::Rng& draw) const {
     const int rounds = tournament_size;
     int winner = static_cast<int>(draw.below(population));
     for (int round = 1; round < rounds; ++round) {
@@ -144,44 +144,54 @@ struct Breeder {
       const int take = -static_cast<int>((r < w) | ((r == w) & (rival < winner)));  // all ones or 0
       winner ^= (winner ^ rival) & take;
     }
-    children.settle(current[winner]);  // a parent, or shared with the next generation
+    if (current[winner].sketched) children.settle(current[winner]);  // a parent, or shared
     return winner;
   }
 
-  void breed(std::vector<Individual>& current, std::vector<Individual>& next, int elites, glocal::Rng& rng) const {
+  // child = a mutant of `parent`, drawing from `draw` (returned advanced); false when the mutation
+  // found no move. Out of line: one child in ten takes this path, and the selection loop keeps
+  // its generator in registers only if nothing takes its address.
+  [[gnu::noinline]] bool mutant(int parent, Individual& child, glocal::Rng& rng) const {
+    const int slot = pool.fresh();
+    const bool mutated =
+        mutator.mutate(pool.at(parent), pool.starts(parent), pool.at(slot), pool.starts(slot), rng, sketch);
+    if (!mutated) {
+      pool.release(slot);
+      return false;
+    }
+    child.slot = slot;
+    if (mutator.sketched()) {
+      child.sketched = true;
+      child.fitness = evaluator.shrinkBound(mutator.sketch(), pool.times(parent));
+      pool.holdSketch(slot, parent, mutator.sketch());
+      return true;
+    }
+    const bool repaired = repair.active() && repair.repair(pool.at(slot), pool.starts(slot));
+    const Change& change = repaired ? Change{} : mutator.lastChange();
+    if (!change.all) pool.copyTimes(parent, slot);  // the routes it did not touch keep theirs
+    child.sketched = false;
+    child.fitness = evaluator.retime(pool.at(slot), pool.starts(slot), pool.times(slot), change);
+    return true;
+  }
+
+  // Not inlined into plan(): on its own the loop keeps its counters in registers.
+  [[gnu::noinline]] void breed(std::vector<Individual>& current, std::vector<Individual>& next, int elites,
+                               glocal::Rng& rng) const {
     const int population = static_cast<int>(current.size());
     const std::uint64_t mutation = glocal::Rng::threshold53(params.mutation_probability);
     // Selection draws from a copy of the generator that never leaves this function, so the
     // compiler keeps its state in registers; the mutation gets the shared one, synchronised.
     glocal::Rng draw = rng;
     for (int k = elites; k < population; ++k) {
-      const int winner = tournament(current, draw);
+      const int winner = tournament(current, population, draw);
       if (draw.below53(mutation)) {  // draw.chance(mutation_probability)
-        const int slot = pool.fresh();
-        const int parent = current[winner].slot;
         rng = draw;
-        const bool mutated =
-            mutator.mutate(pool.at(parent), pool.starts(parent), pool.at(slot), pool.starts(slot), rng, sketch);
+        const bool mutated = mutant(current[winner].slot, next[k], rng);
         draw = rng;
-        if (mutated && mutator.sketched()) {
-          next[k].slot = slot;
-          next[k].sketched = true;
-          next[k].fitness = evaluator.shrinkBound(mutator.sketch(), pool.times(parent));
-          pool.holdSketch(slot, parent, mutator.sketch());
-          continue;
-        }
-        if (mutated) {
-          const bool repaired = repair.active() && repair.repair(pool.at(slot), pool.starts(slot));
-          const Change& change = repaired ? Change{} : mutator.lastChange();
-          if (!change.all) pool.copyTimes(parent, slot);  // the routes it did not touch keep theirs
-          next[k].slot = slot;
-          next[k].sketched = false;
-          next[k].fitness = evaluator.retime(pool.at(slot), pool.starts(slot), pool.times(slot), change);
-          continue;
-        }
-        pool.release(slot);
+        if (mutated) continue;
       }
       next[k] = current[winner];
+      pool.keep(next[k].slot);
     }
     rng = draw;
   }
@@ -230,9 +240,12 @@ PlanResult GeneticPlanner::plan(const glocal::PlanningProblem& problem) const {
   for (; generation < params_.generations; ++generation) {
     if (limited && Clock::now() >= deadline) break;
     selectElites(order, elites, current, children);
-    for (int e = 0; e < elites; ++e) next[e] = current[order[e]];
+    pool.beginGeneration();
+    for (int e = 0; e < elites; ++e) {
+      next[e] = current[order[e]];
+      pool.keep(next[e].slot);
+    }
     breeder.breed(current, next, elites, rng);
-    pool.sweep(current, next);
     current.swap(next);
   }
   const Individual& best = bestOf(current, children);

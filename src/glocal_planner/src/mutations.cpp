@@ -26,6 +26,7 @@ Mutator::Mutator(const glocal::PlanningProblem& problem) : codec_(static_cast<in
   int capabilities = 0;
   for (const auto& t : problem.tasks) {
     task_capability_.push_back(t.capability);
+    task_duration_.push_back(t.duration_s);
     capabilities = std::max(capabilities, t.capability + 1);
   }
   // Capacity for the largest chromosome up front: the steady state never allocates.

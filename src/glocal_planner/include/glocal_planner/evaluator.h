@@ -26,7 +26,7 @@ class Evaluator {
   double retime(const Genes& genes, const Starts& starts, double* times, const Change& change) const;
 
   // A lower bound on the objective of an agent shrink's child, from its sketch and the parent's
-  // route times, in time linear in the segments and tasks moved (evaluator_bound.cpp). Only where
+  // route times, in time linear in the segments (evaluator_bound.cpp). Only where
   // canBound(): the paper's problem at one speed, whose objective is the largest route time.
   bool canBound() const { return fast_ && paper_; }
   double shrinkBound(const Mutator::Sketch& sketch, const double* parent_times) const;
@@ -58,9 +58,6 @@ class Evaluator {
   // timeRoutes' scratch: the running route time after each gene. The one mutable member: an
   // Evaluator serves one planning thread (each plan() builds its own).
   mutable std::vector<double> prefix_;
-  // shrinkBound: each task's duration, and its scratch (one route time per segment).
-  std::vector<double> duration_;
-  mutable std::vector<double> segment_bound_;
   // Largest route time of any agent with no free tasks (task in progress, or the way home).
   // An agent's route time never drops below its empty-route time (triangle inequality), so agents
   // missing from the chromosome are covered by this floor.

@@ -41,10 +41,11 @@ class Mutator {
     struct Segment {
       int agent;
       const int* tasks;
-      int length;        // source tasks
-      int final_length;  // after the insertions (set by assemble())
-      int start;         // assemble(): where its tasks begin in the child
-      int bucket, next;  // assemble(): its insertions in placed_*, and the next free entry there
+      int length;         // source tasks
+      int final_length;   // after the insertions (set by assemble())
+      int start;          // assemble(): where its tasks begin in the child
+      int bucket, next;   // assemble(): its insertions in placed_*, and the next free entry there
+      double inserted_s;  // the durations of the tasks inserted into it [s] (Evaluator::shrinkBound)
     };
     struct Insertion {
       int segment, task;
@@ -91,6 +92,7 @@ class Mutator {
     l.agent = agent;
     l.tasks = tasks;
     l.length = l.final_length = length;
+    l.inserted_s = 0.0;
   }
   void drawInsertion(int segment, int task, glocal::Rng& rng) {
     // The draw of its position, exactly where inserting into that segment's list one task at a
@@ -99,6 +101,7 @@ class Mutator {
     ins.segment = segment;
     ins.task = task;
     ins.draw = rng.high32();
+    sketch_.segments[segment].inserted_s += task_duration_[task];
   }
   // assemble()'s first step: each insertion's position, each segment's final length and place
   // in the child; returns the child's length.
@@ -114,6 +117,7 @@ class Mutator {
   GeneCodec codec_;
   std::vector<glocal::CapabilityMask> agent_capabilities_;
   std::vector<int> task_capability_;
+  std::vector<double> task_duration_;  // [s]
   Change change_;
   bool sketch_shrink_ = false, sketched_ = false;
   // Scratch space reused between calls (no allocation in the steady state).
