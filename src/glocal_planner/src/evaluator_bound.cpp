@@ -13,15 +13,18 @@ namespace {
 constexpr double kMargin = 1e-9;
 }  // namespace
 
-double Evaluator::shrinkBound(const Mutator::Sketch& sketch, const double* parent_times) const {
+double Evaluator::shrinkBound(const Mutator::Sketch& sketch, const Genes& parent, const Starts& parent_starts,
+                              const double* parent_times) const {
   // Each kept segment is its parent's route with some of the victim's tasks inserted. Inserting a
   // run of tasks between p and q replaces leg(p, q) by the legs through the run; travel times are
   // straight-line distances / v_max (TravelTable), a metric, so the drive never shrinks and the
   // route grows by at least the run's durations (also at a route's end, with or without the drive
-  // home). A segment receiving nothing keeps its exact time. The mutator sums each segment's
-  // inserted durations as it draws, so this is one pass over the segments.
+  // home). A segment receiving nothing keeps its exact time; the victim's route is gone (its
+  // inserted_s is -infinity). The mutator sums the durations as it draws: one pass here.
   double best = idle_floor_;
-  for (const Mutator::Sketch::Segment& l : sketch.segments) best = std::max(best, parent_times[l.agent] + l.inserted_s);
+  for (std::size_t s = 0; s < parent_starts.size(); ++s) {
+    best = std::max(best, parent_times[codec_.agentOf(parent[parent_starts[s]])] + sketch.inserted_s[s]);
+  }
   return best - kMargin * best;
 }
 

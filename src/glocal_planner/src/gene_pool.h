@@ -39,6 +39,7 @@ class GenePool {
     starts_.reserve(capacity);
     times_.reserve(capacity);
     sketches_.reserve(capacity);
+    tables_.reserve(capacity);
     parent_.reserve(capacity);
     generation_.reserve(capacity);
   }
@@ -61,6 +62,7 @@ class GenePool {
     starts_.emplace_back();
     times_.emplace_back(agents_, 0.0);
     sketches_.emplace_back();
+    tables_.emplace_back();
     parent_.push_back(-1);
     generation_.push_back(0);
     return claim(static_cast<int>(size));
@@ -83,6 +85,9 @@ class GenePool {
     std::swap(sketches_[slot], sketch);
   }
   Mutator::Sketch& sketch(int slot) { return sketches_[slot]; }
+  int parent(int slot) const { return parent_[slot]; }
+  // The slot's shrink table (Mutator::mutate fills it on first use; a claimed slot's is stale).
+  ShrinkTable& shrinkTable(int slot) { return tables_[slot]; }
   // Once the sketch is written into at(slot): the parent's genes are no longer needed.
   void written(int slot) { parent_[slot] = -1; }
 
@@ -90,6 +95,7 @@ class GenePool {
   int claim(int slot) {
     generation_[slot] = now_;
     parent_[slot] = -1;
+    tables_[slot].valid = false;
     return slot;
   }
   std::size_t agents_;
@@ -97,6 +103,7 @@ class GenePool {
   std::vector<Starts> starts_;
   std::vector<std::vector<double>> times_;
   std::vector<Mutator::Sketch> sketches_;
+  std::vector<ShrinkTable> tables_;
   std::vector<int> parent_;      // per slot: the parent of its sketch, or -1 (genes written)
   std::vector<int> generation_;  // per slot: the last generation that holds it (0: none)
   std::size_t cursor_ = 0;

@@ -51,7 +51,8 @@ class Children {
   [[gnu::noinline]] void settle(Individual& child) {
     if (!child.sketched) return;
     const int slot = child.slot;
-    mutator_.build(pool_.sketch(slot), pool_.at(slot), pool_.starts(slot));
+    const int parent = pool_.parent(slot);
+    mutator_.build(pool_.sketch(slot), pool_.at(parent), pool_.starts(parent), pool_.at(slot), pool_.starts(slot));
     child.fitness = evaluator_.timeRoutes(pool_.at(slot), pool_.starts(slot), pool_.times(slot));
     child.sketched = false;
     pool_.written(slot);
@@ -153,8 +154,8 @@ struct Breeder {
   // its generator in registers only if nothing takes its address.
   [[gnu::noinline]] bool mutant(int parent, Individual& child, glocal::Rng& rng) const {
     const int slot = pool.fresh();
-    const bool mutated =
-        mutator.mutate(pool.at(parent), pool.starts(parent), pool.at(slot), pool.starts(slot), rng, sketch);
+    const bool mutated = mutator.mutate(pool.at(parent), pool.starts(parent), pool.at(slot), pool.starts(slot), rng,
+                                        sketch, sketch ? &pool.shrinkTable(parent) : nullptr);
     if (!mutated) {
       pool.release(slot);
       return false;
@@ -162,7 +163,7 @@ struct Breeder {
     child.slot = slot;
     if (mutator.sketched()) {
       child.sketched = true;
-      child.fitness = evaluator.shrinkBound(mutator.sketch(), pool.times(parent));
+      child.fitness = evaluator.shrinkBound(mutator.sketch(), pool.at(parent), pool.starts(parent), pool.times(parent));
       pool.holdSketch(slot, parent, mutator.sketch());
       return true;
     }

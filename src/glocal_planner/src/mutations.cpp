@@ -1,6 +1,7 @@
 #include "glocal_planner/mutations.h"
 
 #include <algorithm>
+#include <limits>
 #include <utility>
 
 namespace glocal_planner {
@@ -32,9 +33,10 @@ Mutator::Mutator(const glocal::PlanningProblem& problem) : codec_(static_cast<in
   // Capacity for the largest chromosome up front: the steady state never allocates.
   const std::size_t agents = problem.agents.size();
   const std::size_t genes = problem.tasks.size() + agents;
-  by_capability_.resize(static_cast<std::size_t>(capabilities) * (agents + 1));
+  capabilities_ = capabilities;
+  needed_.resize(agents + 1);
   masks_.resize(agents + 1);
-  capable_count_.resize(capabilities);
+  sketch_.inserted_s.reserve(agents);
   unused_.reserve(agents);
   sketch_.segments.reserve(agents + 1);
   sketch_.insertions.reserve(problem.tasks.size());
@@ -219,52 +221,94 @@ bool Mutator::growInto(const Genes& genes, const Starts& starts, Genes& to, Star
   return true;
 }
 
+void Mutator::fillShrinkTable(const Genes& genes, const Starts& starts, ShrinkTable& table) {
+  const std::size_t segments = starts.size();
+  const auto stride = segments;
+  // Per segment: the capabilities it has and those its tasks need; the others' is all but its own.
+  glocal::CapabilityMask* mask = masks_.data();
+  glocal::CapabilityMask* needed = needed_.data();
+  for (std::size_t s = 0; s < segments; ++s) {
+    mask[s] = agent_capabilities_[codec_.agentOf(genes[starts[s]])];
+    needed[s] = 0;
+    for (int i = starts[s] + 1; i < segmentEnd(genes, starts, s); ++i)
+      needed[s] |= glocal::CapabilityMask{1} << task_capability_[genes[i]];
+  }
+  table.segments = static_cast<int>(segments);
+  table.possible.resize(segments);
+  for (std::size_t s = 0; s < segments; ++s) {
+    glocal::CapabilityMask others = 0;
+    for (std::size_t o = 0; o < segments; ++o) others |= o != s ? mask[o] : 0;
+    table.possible[s] = (needed[s] & ~others) == 0;
+  }
+  table.count.resize(static_cast<std::size_t>(capabilities_));
+  table.list.resize(static_cast<std::size_t>(capabilities_) * stride);
+  table.position.resize(static_cast<std::size_t>(capabilities_) * stride);
+  for (int c = 0; c < capabilities_; ++c) {
+    int* list = table.list.data() + static_cast<std::size_t>(c) * stride;
+    int* position = table.position.data() + static_cast<std::size_t>(c) * stride;
+    int count = 0;
+    for (std::size_t s = 0; s < segments; ++s) {
+      const bool capable = glocal::canDo(mask[s], c);
+      position[s] = capable ? count : -1;
+      list[count] = static_cast<int>(s);
+      count += capable;
+    }
+    table.count[c] = count;
+  }
+  table.valid = true;
+}
+
 bool Mutator::shrinkInto(const Genes& genes, const Starts& starts, Genes& to, Starts& to_starts, glocal::Rng& rng) {
   const std::size_t segments = starts.size();
   if (segments < 2) return false;
-  // Each segment's capabilities, looked up once for every attempt and pass below.
-  glocal::CapabilityMask* mask = masks_.data();
-  glocal::CapabilityMask all = 0;
-  for (std::size_t s = 0; s < segments; ++s) all |= mask[s] = agent_capabilities_[codec_.agentOf(genes[starts[s]])];
+  ShrinkTable& table = table_ != nullptr ? *table_ : scratch_table_;
+  if (table_ == nullptr || !table.valid) fillShrinkTable(genes, starts, table);
   for (int attempt = 0; attempt < kAttempts; ++attempt) {
-    const std::size_t victim = rng.below(static_cast<std::uint32_t>(segments));
-    // Every task of the victim needs another capable agent in the chromosome: the capabilities it
-    // needs against the others' (no early exit: nearly every victim passes).
-    glocal::CapabilityMask others = 0, needed = 0;
-    for (std::size_t s = 0; s < segments; ++s) others |= s != victim ? mask[s] : 0;
+    const auto victim = static_cast<int>(rng.below(static_cast<std::uint32_t>(segments)));
+    // Every task of the victim needs another capable agent in the chromosome.
+    if (!table.possible[victim]) continue;
+    sketch_.victim = victim;
+    sketch_.inserted_s.assign(segments, 0.0);
+    sketch_.inserted_s[victim] = -std::numeric_limits<double>::infinity();
+    // Each task to a capable remaining segment, uniformly: the r-th of them in chromosome order is
+    // the r-th of the capability's list once the victim is skipped (branch-free).
     const int* victim_tasks = genes.data() + starts[victim] + 1;
-    const int victim_length = segmentLength(genes, starts, victim);
-    for (int k = 0; k < victim_length; ++k) needed |= glocal::CapabilityMask{1} << task_capability_[victim_tasks[k]];
-    if ((needed & ~others) != 0) continue;
-    clearSketch();
-    for (std::size_t s = 0; s < segments; ++s) {
-      if (s != victim) addLayout(codec_.agentOf(genes[starts[s]]), genes.data() + starts[s] + 1, segmentLength(genes, starts, s));
-    }
-    // Capable remaining agents per capability, in chromosome order (the segment set no longer
-    // changes below, so one pass serves every task). Branch-free: always store, count if capable;
-    // capability by capability, so the count stays in a register instead of a chain through memory.
-    // Child segment k is parent segment k, or k + 1 from the victim on.
-    const std::size_t stride = segments - 1;
-    std::copy(mask + victim + 1, mask + segments, mask + victim);
-    for (std::size_t c = 0; c < capable_count_.size(); ++c) {
-      int* capable = by_capability_.data() + c * stride;
-      int count = 0;
-      for (std::size_t k = 0; k < stride; ++k) {
-        capable[count] = static_cast<int>(k);
-        count += static_cast<int>((mask[k] >> c) & 1u);
-      }
-      capable_count_[c] = count;
-    }
+    const int victim_length = segmentLength(genes, starts, static_cast<std::size_t>(victim));
+    sketch_.insertions.resize(static_cast<std::size_t>(victim_length));
+    Sketch::Insertion* insertion = sketch_.insertions.data();
     for (int k = 0; k < victim_length; ++k) {
       const int task = victim_tasks[k];
-      const auto c = static_cast<std::size_t>(task_capability_[task]);
-      drawInsertion(by_capability_[c * stride + rng.below(static_cast<std::uint32_t>(capable_count_[c]))], task, rng);
+      const std::size_t row = static_cast<std::size_t>(task_capability_[task]) * segments;
+      const int skipped = table.position[row + static_cast<std::size_t>(victim)];
+      const int count = table.count[task_capability_[task]] - (skipped >= 0);
+      const int r = static_cast<int>(rng.below(static_cast<std::uint32_t>(count)));
+      const int segment = table.list[row + static_cast<std::size_t>(r + ((skipped >= 0) & (r >= skipped)))];
+      Sketch::Insertion& ins = insertion[k];
+      ins.segment = segment;  // the parent's; build() renumbers
+      ins.task = task;
+      ins.draw = rng.high32();
+      sketch_.inserted_s[segment] += task_duration_[task];
     }
     sketched_ = sketch_shrink_;  // the child is its sketch, written only when asked (build)
-    if (!sketched_) assemble(to, to_starts);
+    if (!sketched_) build(sketch_, genes, starts, to, to_starts);
     return true;
   }
   return false;
+}
+
+void Mutator::build(const Sketch& sketch, const Genes& parent, const Starts& parent_starts, Genes& to,
+                    Starts& to_starts) {
+  // The parent's segments but the victim, and the insertions renumbered to the child's segments.
+  const int victim = sketch.victim;
+  sketch_.segments.clear();
+  for (std::size_t s = 0; s < parent_starts.size(); ++s) {
+    if (static_cast<int>(s) == victim) continue;
+    addLayout(codec_.agentOf(parent[parent_starts[s]]), parent.data() + parent_starts[s] + 1,
+              segmentLength(parent, parent_starts, s));
+  }
+  if (&sketch != &sketch_) sketch_.insertions = sketch.insertions;
+  for (Sketch::Insertion& ins : sketch_.insertions) ins.segment -= ins.segment > victim;
+  assemble(to, to_starts);
 }
 
 bool Mutator::agentGrow(Genes& genes, Starts& starts, glocal::Rng& rng) {
@@ -282,19 +326,14 @@ bool Mutator::agentShrink(Genes& genes, Starts& starts, glocal::Rng& rng) {
 }
 
 bool Mutator::mutate(const Genes& from, const Starts& from_starts, Genes& to, Starts& to_starts, glocal::Rng& rng,
-                     bool sketch_shrink) {
+                     bool sketch_shrink, ShrinkTable* table) {
   sketch_shrink_ = sketch_shrink;
   sketched_ = false;
+  table_ = table;
   const bool done = mutate(from, from_starts, to, to_starts, rng);
   sketch_shrink_ = false;
+  table_ = nullptr;
   return done;
-}
-
-void Mutator::build(Sketch& sketch, Genes& to, Starts& starts) {
-  // Swapped in and back out rather than copied; assemble() only writes the segments' scratch.
-  if (&sketch != &sketch_) std::swap(sketch, sketch_);
-  assemble(to, starts);
-  if (&sketch != &sketch_) std::swap(sketch, sketch_);
 }
 
 bool Mutator::mutate(const Genes& from, const Starts& from_starts, Genes& to, Starts& to_starts, glocal::Rng& rng) {

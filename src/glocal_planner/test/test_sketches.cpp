@@ -63,8 +63,8 @@ TEST(ShrinkBound, HandComputedTwoAgentsOnALine) {
     Genes child;
     Starts child_starts;
     if (!mutator.mutate(parent, starts, child, child_starts, rng, true) || !mutator.sketched()) continue;
-    const double bound = evaluator.shrinkBound(mutator.sketch(), times.data());
-    mutator.build(mutator.sketch(), child, child_starts);
+    const double bound = evaluator.shrinkBound(mutator.sketch(), parent, starts, times.data());
+    mutator.build(mutator.sketch(), parent, starts, child, child_starts);
     const double objective = evaluator.objective(child);
     ASSERT_LE(bound, objective) << seed;
     if (child[0] == codec.geneOf(0)) {
@@ -108,8 +108,8 @@ TEST(ShrinkBound, NeverAboveTheChildAndTheSketchIsThePlainShrinksChild) {
       ASSERT_EQ(a.next(), b.next()) << "the same draws, sketch or not; seed " << seed;
       if (!done || !sketching.sketched()) continue;
       ++sketches;
-      const double bound = evaluator.shrinkBound(sketching.sketch(), times.data());
-      sketching.build(sketching.sketch(), sketched_child, sketched_starts);
+      const double bound = evaluator.shrinkBound(sketching.sketch(), parent, starts, times.data());
+      sketching.build(sketching.sketch(), parent, starts, sketched_child, sketched_starts);
       ASSERT_EQ(sketched_child, plain_child) << seed;
       ASSERT_EQ(sketched_starts, plain_starts) << seed;
       const double objective = evaluator.objective(plain_child);
@@ -161,8 +161,8 @@ TEST(ShrinkBound, HoldsWhereDetoursVanish) {
       Starts child_starts;
       if (!mutator.mutate(parent, starts, child, child_starts, rng, true) || !mutator.sketched()) continue;
       ++sketches;
-      const double bound = evaluator.shrinkBound(mutator.sketch(), times.data());
-      mutator.build(mutator.sketch(), child, child_starts);
+      const double bound = evaluator.shrinkBound(mutator.sketch(), parent, starts, times.data());
+      mutator.build(mutator.sketch(), parent, starts, child, child_starts);
       ASSERT_LE(bound, evaluator.objective(child)) << "seed " << seed << " step " << k;
     }
   }

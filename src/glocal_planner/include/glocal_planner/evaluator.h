@@ -29,7 +29,8 @@ class Evaluator {
   // route times, in time linear in the segments (evaluator_bound.cpp). Only where
   // canBound(): the paper's problem at one speed, whose objective is the largest route time.
   bool canBound() const { return fast_ && paper_; }
-  double shrinkBound(const Mutator::Sketch& sketch, const double* parent_times) const;
+  double shrinkBound(const Mutator::Sketch& sketch, const Genes& parent, const Starts& parent_starts,
+                     const double* parent_times) const;
 
  private:
   // Time of the route whose agent gene is genes[begin], its tasks up to genes[end).

@@ -23,8 +23,9 @@ struct PlanResult {
 
 class GeneticPlanner {
  public:
-  // sketch_children false writes and times every child at once: the plain GA, which the default
-  // (agent shrink children kept as sketches until a comparison needs them) must equal plan for plan.
+  // sketch_children false writes and times every child at once and works out each shrink's
+  // parent afresh: the plain GA, which the default (agent shrink children kept as sketches until a
+  // comparison needs them, each parent's shrink table kept with it) must equal plan for plan.
   explicit GeneticPlanner(GaParams params, bool sketch_children = true);
   // Throws std::invalid_argument for a problem with no agents.
   PlanResult plan(const glocal::PlanningProblem& problem) const;

@@ -9,6 +9,7 @@
 #include "glocal_core/rng.h"
 #include "glocal_planner/chromosome.h"
 #include "glocal_planner/random_chromosomes.h"  // randomChromosome, with the mutations before it
+#include "glocal_planner/shrink_table.h"
 
 namespace glocal_planner {
 
@@ -34,18 +35,18 @@ class Mutator {
   // The routes the last mutation that returned true changed.
   const Change& lastChange() const { return change_; }
 
-  // A grown or shrunk child described rather than written: the segments it keeps (agent, source
-  // tasks in the parent, in order) and the tasks inserted into them, in draw order. The source
-  // pointers point into the parent's genes, so a sketch is valid while they are.
+  // A grown or shrunk child described rather than written. For assemble(): the segments it keeps
+  // (agent, source tasks in the parent, in order) and the tasks inserted into them, in draw order.
+  // An agent shrink's sketch, as the GA keeps it, is only the victim (a segment of the parent)
+  // and the insertions, whose segments are the parent's; build() lays it out from the parent.
   struct Sketch {
     struct Segment {
       int agent;
       const int* tasks;
-      int length;         // source tasks
-      int final_length;   // after the insertions (set by assemble())
-      int start;          // assemble(): where its tasks begin in the child
-      int bucket, next;   // assemble(): its insertions in placed_*, and the next free entry there
-      double inserted_s;  // the durations of the tasks inserted into it [s] (Evaluator::shrinkBound)
+      int length;        // source tasks
+      int final_length;  // after the insertions (set by assemble())
+      int start;         // assemble(): where its tasks begin in the child
+      int bucket, next;  // assemble(): its insertions in placed_*, and the next free entry there
     };
     struct Insertion {
       int segment, task;
@@ -57,15 +58,24 @@ class Mutator {
     };
     std::vector<Segment> segments;
     std::vector<Insertion> insertions;
+    int victim = -1;  // an agent shrink's: the parent segment removed
+    // An agent shrink's: per parent segment, the durations of the tasks it receives [s]
+    // (-infinity for the victim), for Evaluator::shrinkBound.
+    std::vector<double> inserted_s;
   };
   // mutate() with sketch_shrink: an agent shrink stops at its sketch (sketched() is then true and
   // `to` is untouched); every other mutation is written as usual. build() writes a sketch out.
+  // With `table` (the parent's, kept by the caller: filled here on first use), a shrink reads the
+  // parent's capabilities from it instead of working them out.
   bool mutate(const Genes& from, const Starts& from_starts, Genes& to, Starts& to_starts, glocal::Rng& rng,
-              bool sketch_shrink);
+              bool sketch_shrink, ShrinkTable* table = nullptr);
   bool sketched() const { return sketched_; }
   // The last sketch. The caller may swap it out (the mutator refills whatever it is given back).
   Sketch& sketch() { return sketch_; }
-  void build(Sketch& sketch, Genes& to, Starts& starts);  // leaves `sketch` as it was but scratch fields
+  // Writes an agent shrink's sketch of a child of `parent` into `to` (`sketch` keeps its victim and
+  // insertions).
+  void build(const Sketch& sketch, const Genes& parent, const Starts& parent_starts, Genes& to, Starts& to_starts);
+  void fillShrinkTable(const Genes& genes, const Starts& starts, ShrinkTable& table);
 
  private:
   // Index of the segment holding gene `position`: the last agent gene at or before it.
@@ -92,7 +102,6 @@ class Mutator {
     l.agent = agent;
     l.tasks = tasks;
     l.length = l.final_length = length;
-    l.inserted_s = 0.0;
   }
   void drawInsertion(int segment, int task, glocal::Rng& rng) {
     // The draw of its position, exactly where inserting into that segment's list one task at a
@@ -101,7 +110,6 @@ class Mutator {
     ins.segment = segment;
     ins.task = task;
     ins.draw = rng.high32();
-    sketch_.segments[segment].inserted_s += task_duration_[task];
   }
   // assemble()'s first step: each insertion's position, each segment's final length and place
   // in the child; returns the child's length.
@@ -126,10 +134,10 @@ class Mutator {
   std::vector<int> placed_index_, placed_task_;
   std::vector<int> kept_, displaced_, unused_, candidates_;
   std::vector<int> slot_;  // assemble(): per slot of a segment, the task inserted there or -1
-  // Agent shrink: capable segments per capability, by_capability_[c * segments + k] for
-  // k < capable_count_[c].
-  std::vector<int> by_capability_, capable_count_;
-  std::vector<glocal::CapabilityMask> masks_;  // agent shrink: each segment's capabilities
+  int capabilities_ = 0;
+  ShrinkTable* table_ = nullptr;  // mutate()'s: the parent's, or null (then scratch_table_)
+  ShrinkTable scratch_table_;
+  std::vector<glocal::CapabilityMask> needed_, masks_;  // fillShrinkTable's scratch, per segment
   Genes out_;  // agentGrow/agentShrink in place: the child, then swapped in
   Starts out_starts_;
 };
