@@ -10,6 +10,8 @@ namespace {
 // Random tries before a mutation gives up: enough to find a legal move in all but degenerate
 // capability layouts, small enough to keep a failed mutation cheap.
 constexpr int kAttempts = 8;
+// The largest shrink table (capabilities x segments) kept with a chromosome: 2 x 4 KiB.
+constexpr std::size_t kKeptTableEntries = 1024;
 
 // A random position holding a task gene, or -1 (the chromosome has at least one agent gene, and
 // tasks are the large majority of genes, so a few tries nearly always hit).
@@ -261,8 +263,12 @@ void Mutator::fillShrinkTable(const Genes& genes, const Starts& starts, ShrinkTa
 bool Mutator::shrinkInto(const Genes& genes, const Starts& starts, Genes& to, Starts& to_starts, glocal::Rng& rng) {
   const std::size_t segments = starts.size();
   if (segments < 2) return false;
-  ShrinkTable& table = table_ != nullptr ? *table_ : scratch_table_;
-  if (table_ == nullptr || !table.valid) fillShrinkTable(genes, starts, table);
+  // A caller's table is kept only while small (two entries per capability and segment): with many
+  // agents and capabilities, one table per chromosome of a population would cost more memory
+  // than it saves time.
+  const bool keep = table_ != nullptr && static_cast<std::size_t>(capabilities_) * segments <= kKeptTableEntries;
+  ShrinkTable& table = keep ? *table_ : scratch_table_;
+  if (!keep || !table.valid) fillShrinkTable(genes, starts, table);
   for (int attempt = 0; attempt < kAttempts; ++attempt) {
     const auto victim = static_cast<int>(rng.below(static_cast<std::uint32_t>(segments)));
     // Every task of the victim needs another capable agent in the chromosome.
