@@ -10,7 +10,10 @@ load, and the table adds its median wall time, the median of the per-seed time r
 whether both binaries gave the same makespan on every seed (bit-identical search).
 
 usage: scripts/benchmark_planner.py [--seeds N] [--mtsp-dir DIR] [--mode paper] [--time-limit S]
-                                    [--reference PLAN] [--no-mtsp]
+                                    [--reference PLAN] [--no-mtsp] [--missions FILE ...]
+
+--missions benchmarks other mission files in place of problems 1-3 (e.g. the 300- and 1000-task
+missions of benchmarks/missions/).
 """
 import argparse
 import os
@@ -19,6 +22,8 @@ import statistics
 import subprocess
 import sys
 import tempfile
+
+import yaml
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 PLAN = os.environ.get("GLOCAL_PLAN", os.path.join(ROOT, "devel", "lib", "glocal_planner", "glocal_plan"))
@@ -42,6 +47,12 @@ def plan_body(path):
         return [line for line in f if not line.startswith("planner:")]
 
 
+def tasks_of(mission):
+    """The number of tasks of a mission file (its tasks: list)."""
+    with open(mission) as f:
+        return len(yaml.safe_load(f).get("tasks") or [])
+
+
 def best_knowns(mtsp_dir):
     """(instance, m, best-known, LB) rows from the README table of the mtsp folder."""
     rows = []
@@ -61,12 +72,17 @@ def main():
     ap.add_argument("--time-limit", type=float, default=0.0, help="seconds per plan, 0 = paper's 5000 generations")
     ap.add_argument("--reference", help="a second glocal_plan binary to compare with, run interleaved")
     ap.add_argument("--no-mtsp", action="store_true", help="skip the mtsp instances")
+    ap.add_argument("--missions", nargs="+", metavar="FILE", help="mission files in place of problems 1-3")
     a = ap.parse_args()
+    missions = a.missions or [os.path.join(ROOT, "config", "missions", "problem_%d.yaml" % i) for i in (1, 2, 3)]
+    for mission in missions:
+        if not os.path.isfile(mission):
+            sys.exit("--missions %s: no such file" % mission)
     if a.reference and not os.access(a.reference, os.X_OK):
         sys.exit("--reference %s: not an executable" % a.reference)
     extra = ["--mode", a.mode] + (["--time-limit", str(a.time_limit)] if a.time_limit > 0 else [])
 
-    print("## Benchmark problems (10 agents, population 500, 5000 generations, mode %s)" % a.mode)
+    print("## Benchmark problems (population and generations of planner.yaml, mode %s)" % a.mode)
     rate = "iterations/s" if a.mode == "enhanced" else "generations/s"
     header = "| problem | tasks | seeds | median wall [s] | %s | median makespan [s] | best makespan [s] |" % rate
     rule = "|---|---|---|---|---|---|---|"
@@ -75,8 +91,7 @@ def main():
         rule += "---|---|---|"
     print(header)
     print(rule)
-    for i, tasks in ((1, 50), (2, 100), (3, 150)):
-        mission = os.path.join(ROOT, "config", "missions", "problem_%d.yaml" % i)
+    for mission in missions:
         runs, refs, same = [], [], True
         for s in range(1, a.seeds + 1):
             if not a.reference:
@@ -90,8 +105,9 @@ def main():
         walls = [w for _, _, w in runs]
         spans = [ms for ms, _, _ in runs]
         speed = statistics.median([g / w for _, g, w in runs if w > 0])
-        row = "| problem_%d | %d | %d | %.3f | %.0f | %.1f | %.1f |" % (
-            i, tasks, a.seeds, statistics.median(walls), speed, statistics.median(spans), min(spans))
+        row = "| %s | %d | %d | %.3f | %.0f | %.1f | %.1f |" % (
+            os.path.splitext(os.path.basename(mission))[0], tasks_of(mission), a.seeds, statistics.median(walls), speed,
+            statistics.median(spans), min(spans))
         if a.reference:
             ratio = statistics.median([w / rw for (_, _, w), (_, _, rw) in zip(runs, refs) if rw > 0])
             row += " %.3f | %.2f | %s |" % (statistics.median([w for _, _, w in refs]), ratio, "yes" if same else "NO")

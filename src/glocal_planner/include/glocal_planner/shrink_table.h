@@ -1,7 +1,7 @@
 #pragma once
 // What an agent shrink needs to know about its parent chromosome, worked out once per parent
 // (Mutator::fillShrinkTable) and reused for every shrink of it: a good chromosome is the parent of
-// many children (a paper run shrinks ~3,400 distinct chromosomes 118,000 times). Per segment,
+// many children (on problem_3, each distinct chromosome shrunk is shrunk about 30 times). Per segment,
 // whether its tasks could all go elsewhere; per capability, the segments that have it, in order,
 // and where each segment stands in that list.
 #include <vector>
