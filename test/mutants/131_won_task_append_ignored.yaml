@@ -4,6 +4,6 @@ tests:
 edits:
 - file: src/glocal_agent/src/agent_core.cpp
   anchor: |2
-          executor_.append(unit);
+      for (int task : won_) executor_.take(unitOf(task), rules_.insertion);
   replacement: |2
-          executor_.insertInOrder(unit);
+      for (int task : won_) executor_.take(unitOf(task), glocal::WonTaskInsertion::Cheapest);

@@ -4,6 +4,6 @@ tests:
 edits:
 - file: src/glocal_agent/src/repair_forecast.cpp
   anchor: |2
-            route.append({task});
+        for (int task : (*won)[a]) route.take({task}, insertion);
   replacement: |2
-            route.insertCheapest(task);
+        for (int task : (*won)[a]) route.take({task}, insertion == glocal::WonTaskInsertion::Append ? glocal::WonTaskInsertion::Cheapest : insertion);

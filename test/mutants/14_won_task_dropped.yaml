@@ -2,8 +2,8 @@ rule: a won task joins the winner's route at the next tick
 tests:
 - _ctest_glocal_agent_gtest_glocal_agent_test
 edits:
-- file: src/glocal_agent/src/agent_core.cpp
+- file: src/glocal_agent/src/route_executor.cpp
   anchor: |2
-          executor_.insertCheapest(unit.front());
+      if (unit.size() == 1) return insertCheapest(unit.front());
   replacement: |2
-          continue;
+      if (unit.size() == 1) return;

@@ -10,6 +10,7 @@ Prints one line: how many messages and calls it sent, how many calls were answer
 """
 import argparse
 import random
+import socket
 import sys
 import time
 
@@ -36,6 +37,9 @@ def main():
     tasks = [t["name"] for t in mission["tasks"]]
     names = agents + ["intruder", "", "environment", "agent_999", "x" * 5000]
     rospy.init_node("rogue")
+    # A call to a node that is going away with the mission may be accepted and never answered:
+    # no socket of the rogue's waits longer than this, so it always ends and reports.
+    socket.setdefaulttimeout(5.0)
     pick = rng.choice
     # Listed as a clock observer (observers:=[rogue]): tick 0 waits for this READY, so the rogue is
     # there from the start. Its only true report.
@@ -143,7 +147,7 @@ def main():
             try:
                 granted += bool(call())
                 calls += 1
-            except (rospy.ServiceException, rospy.ROSException, ValueError, TypeError, OverflowError):
+            except (rospy.ServiceException, rospy.ROSException, ValueError, TypeError, OverflowError, OSError):
                 calls += 1  # the service went away with the mission, or refused to take the request
         time.sleep(1.0 / args.rate)
     print("rogue: %d messages, %d calls, %d granted" % (sent, calls, granted))

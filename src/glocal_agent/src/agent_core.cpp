@@ -79,16 +79,8 @@ AgentCore::TickStatus AgentCore::tick(std::uint32_t t) {
   }
 
   std::sort(won_.begin(), won_.end());
-  for (int task : won_) {
-    const std::vector<int> unit = unitOf(task);  // what is left of it, even if its head got done
-    if (rules_.insertion == glocal::WonTaskInsertion::Append) {
-      executor_.append(unit);
-    } else if (unit.size() == 1) {
-      executor_.insertCheapest(unit.front());
-    } else if (!unit.empty()) {
-      executor_.insertInOrder(unit);
-    }
-  }
+  // Each won unit: what is left of it, even if its head got done.
+  for (int task : won_) executor_.take(unitOf(task), rules_.insertion);
   won_.clear();
   executor_.dropCompleted(world_.completed);
   // After its last task a robot drives to its depot, unless a re-plan is pending (it idles then).

@@ -94,13 +94,7 @@ RepairForecast forecastRepair(const glocal::Mission& mission, const WorldView& w
     RouteExecutor route(mission, world.positions[a]);
     route.setRoute(routes[a]);
     std::sort((*won)[a].begin(), (*won)[a].end());
-    for (int task : (*won)[a]) {
-      if (insertion == glocal::WonTaskInsertion::Append) {
-        route.append({task});
-      } else {
-        route.insertCheapest(task);
-      }
-    }
+    for (int task : (*won)[a]) route.take({task}, insertion);
     f.local_s = std::max(f.local_s, routeTime_s(mission, world.positions[a],
                                                 std::vector<int>(route.route().begin(), route.route().end())));
   }

@@ -65,6 +65,12 @@ void RouteExecutor::append(const std::vector<int>& tasks) {
   route_.insert(route_.end(), tasks.begin(), tasks.end());
 }
 
+void RouteExecutor::take(const std::vector<int>& unit, glocal::WonTaskInsertion rule) {
+  if (rule == glocal::WonTaskInsertion::Append) return append(unit);
+  if (unit.size() == 1) return insertCheapest(unit.front());
+  if (!unit.empty()) insertInOrder(unit);
+}
+
 void RouteExecutor::insertInOrder(const std::vector<int>& tasks) {
   // Each task goes after the one before it and before the next one already in the route, so the
   // route ends up with all of them in this order.

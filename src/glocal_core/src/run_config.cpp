@@ -79,6 +79,24 @@ WonTaskInsertion parseWonTaskInsertion(const std::string& key, const std::string
 ReplyState parseReplyState(const std::string& key, const std::string& text) {
   return parseOne(key, text, kReplyStates);
 }
+void parseInto(const std::string& key, const std::string& text, Approach& into) { into = parseApproach(key, text); }
+void parseInto(const std::string& key, const std::string& text, ReplanModel& into) {
+  into = parseReplanModel(key, text);
+}
+void parseInto(const std::string& key, const std::string& text, ReplyPolicy& into) {
+  into = parseReplyPolicy(key, text);
+}
+void parseInto(const std::string& key, const std::string& text, FailureKind& into) {
+  into = parseFailureKind(key, text);
+}
+void parseInto(const std::string& key, const std::string& text, ReplanStrategy& into) {
+  into = parseReplanStrategy(key, text);
+}
+void parseInto(const std::string& key, const std::string& text, WonTaskInsertion& into) {
+  into = parseWonTaskInsertion(key, text);
+}
+void parseInto(const std::string& key, const std::string& text, ReplyState& into) { into = parseReplyState(key, text); }
+
 const char* name(Approach a) { return nameOf(a, kApproaches); }
 const char* name(ReplanModel m) { return nameOf(m, kReplanModels); }
 const char* name(ReplyPolicy p) { return nameOf(p, kReplyPolicies); }
@@ -278,29 +296,10 @@ class Reader {
   void read(const std::string& key, const YAML::Node& v, E& into) const {
     const std::string text = as<std::string>(key, v, "a string");
     try {
-      into = parseEnum(key, text, into);
+      parseInto(key, text, into);
     } catch (const std::invalid_argument& e) {
       throw std::invalid_argument(file_ + ": " + e.what());
     }
-  }
-  static Approach parseEnum(const std::string& key, const std::string& text, Approach) { return parseApproach(key, text); }
-  static ReplanModel parseEnum(const std::string& key, const std::string& text, ReplanModel) {
-    return parseReplanModel(key, text);
-  }
-  static ReplyPolicy parseEnum(const std::string& key, const std::string& text, ReplyPolicy) {
-    return parseReplyPolicy(key, text);
-  }
-  static FailureKind parseEnum(const std::string& key, const std::string& text, FailureKind) {
-    return parseFailureKind(key, text);
-  }
-  static ReplanStrategy parseEnum(const std::string& key, const std::string& text, ReplanStrategy) {
-    return parseReplanStrategy(key, text);
-  }
-  static WonTaskInsertion parseEnum(const std::string& key, const std::string& text, WonTaskInsertion) {
-    return parseWonTaskInsertion(key, text);
-  }
-  static ReplyState parseEnum(const std::string& key, const std::string& text, ReplyState) {
-    return parseReplyState(key, text);
   }
 
   static std::string show(const YAML::Node& v) { return v.IsScalar() ? v.Scalar() : ""; }

@@ -69,36 +69,6 @@ void readParam(const ros::NodeHandle& nh, const std::string& key, std::map<std::
   }
   for (auto it = value.begin(); it != value.end(); ++it) into[it->first] = requireDouble(nh, key + "/" + it->first);
 }
-void readParam(const ros::NodeHandle& nh, const std::string& key, glocal::Approach& into) {
-  const std::string text = requireString(nh, key);
-  checked(nh, [&] { into = glocal::parseApproach(key, text); });
-}
-void readParam(const ros::NodeHandle& nh, const std::string& key, glocal::ReplanModel& into) {
-  const std::string text = requireString(nh, key);
-  checked(nh, [&] { into = glocal::parseReplanModel(key, text); });
-}
-void readParam(const ros::NodeHandle& nh, const std::string& key, glocal::ReplyPolicy& into) {
-  const std::string text = requireString(nh, key);
-  checked(nh, [&] { into = glocal::parseReplyPolicy(key, text); });
-}
-
-void readParam(const ros::NodeHandle& nh, const std::string& key, glocal::FailureKind& into) {
-  const std::string text = requireString(nh, key);
-  checked(nh, [&] { into = glocal::parseFailureKind(key, text); });
-}
-void readParam(const ros::NodeHandle& nh, const std::string& key, glocal::ReplanStrategy& into) {
-  const std::string text = requireString(nh, key);
-  checked(nh, [&] { into = glocal::parseReplanStrategy(key, text); });
-}
-void readParam(const ros::NodeHandle& nh, const std::string& key, glocal::WonTaskInsertion& into) {
-  const std::string text = requireString(nh, key);
-  checked(nh, [&] { into = glocal::parseWonTaskInsertion(key, text); });
-}
-void readParam(const ros::NodeHandle& nh, const std::string& key, glocal::ReplyState& into) {
-  const std::string text = requireString(nh, key);
-  checked(nh, [&] { into = glocal::parseReplyState(key, text); });
-}
-
 glocal::RunConfig loadSystemParams(const ros::NodeHandle& nh) {
   glocal::RunConfig c;
   readParam(nh, "approach", c.approach);

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "glocal_core/mission.h"
+#include "glocal_core/run_config.h"
 
 namespace glocal_agent {
 
@@ -26,6 +27,10 @@ class RouteExecutor {
   // Append tasks at the end of the route, in this order (the ablation of cheapest insertion);
   // linked tasks of which one is in the route already go by insertInOrder, to keep their order.
   void append(const std::vector<int>& tasks);
+  // A won unit (one task, or linked tasks in their order) joins the route by the rule of
+  // agent/won_task_insertion: appended, or where it lengthens the route least (in its order).
+  // AgentCore's winners and the adaptive forecast both take their tasks through this.
+  void take(const std::vector<int>& unit, glocal::WonTaskInsertion rule);
   // Drop tasks that are known to be complete (by anyone).
   void dropCompleted(const std::vector<bool>& completed);
   void clear();

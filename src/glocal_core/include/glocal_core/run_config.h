@@ -46,6 +46,15 @@ FailureKind parseFailureKind(const std::string& key, const std::string& text);
 ReplanStrategy parseReplanStrategy(const std::string& key, const std::string& text);
 WonTaskInsertion parseWonTaskInsertion(const std::string& key, const std::string& text);
 ReplyState parseReplyState(const std::string& key, const std::string& text);
+// The same, chosen by the type of `into`: what the parameter readers of every format call, so
+// that one template there serves every enum.
+void parseInto(const std::string& key, const std::string& text, Approach& into);
+void parseInto(const std::string& key, const std::string& text, ReplanModel& into);
+void parseInto(const std::string& key, const std::string& text, ReplyPolicy& into);
+void parseInto(const std::string& key, const std::string& text, FailureKind& into);
+void parseInto(const std::string& key, const std::string& text, ReplanStrategy& into);
+void parseInto(const std::string& key, const std::string& text, WonTaskInsertion& into);
+void parseInto(const std::string& key, const std::string& text, ReplyState& into);
 const char* name(Approach approach);
 const char* name(ReplanModel model);
 const char* name(ReplyPolicy policy);

@@ -3,9 +3,10 @@
 // resolved parameter, so every node fails loudly at start-up instead of running on defaults.
 #include <ros/node_handle.h>
 
-#include <stdexcept>
 #include <map>
+#include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "glocal_core/mission.h"
@@ -54,13 +55,12 @@ void readParam(const ros::NodeHandle& nh, const std::string& key, std::string& i
 void readParam(const ros::NodeHandle& nh, const std::string& key, std::vector<std::string>& into);
 // A mapping name: number; absent = empty (an empty YAML mapping leaves no parameter behind).
 void readParam(const ros::NodeHandle& nh, const std::string& key, std::map<std::string, double>& into);
-void readParam(const ros::NodeHandle& nh, const std::string& key, glocal::Approach& into);
-void readParam(const ros::NodeHandle& nh, const std::string& key, glocal::ReplanModel& into);
-void readParam(const ros::NodeHandle& nh, const std::string& key, glocal::ReplyPolicy& into);
-void readParam(const ros::NodeHandle& nh, const std::string& key, glocal::FailureKind& into);
-void readParam(const ros::NodeHandle& nh, const std::string& key, glocal::ReplanStrategy& into);
-void readParam(const ros::NodeHandle& nh, const std::string& key, glocal::WonTaskInsertion& into);
-void readParam(const ros::NodeHandle& nh, const std::string& key, glocal::ReplyState& into);
+// Every enum of run_config.h, by its names (glocal::parseInto).
+template <typename E, typename = std::enable_if_t<std::is_enum_v<E>>>
+void readParam(const ros::NodeHandle& nh, const std::string& key, E& into) {
+  const std::string text = requireString(nh, key);
+  checked(nh, [&] { glocal::parseInto(key, text, into); });
+}
 
 // Reads every key of a parameter table under `prefix` (e.g. "environment/") of `nh`.
 template <typename Table>
