@@ -95,4 +95,8 @@ if(CATKIN_ENABLE_TESTING)
   add_test(NAME ${PROJECT_NAME}_cli
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test/test_glocal_plan_cli.py
             $<TARGET_FILE:glocal_plan> ${GLOCAL_CONFIG_DIR} $<TARGET_FILE:glocal_check>)
+  # Enhanced mode's quality at a fixed, deterministic budget against recorded makespans.
+  add_test(NAME ${PROJECT_NAME}_enhanced_quality
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/test/test_enhanced_quality.py
+            $<TARGET_FILE:glocal_plan> ${CMAKE_CURRENT_SOURCE_DIR}/../../benchmarks/mtsp ${GLOCAL_CONFIG_DIR})
 endif()

@@ -1,0 +1,9 @@
+rule: enhanced mode re-optimises every route a ruin-and-recreate step changed (its quality is recorded)
+tests:
+- glocal_planner_enhanced_quality
+edits:
+- file: src/glocal_planner/src/enhanced_search.cpp
+  anchor: |2
+        if (touched_[a] || s.times[a] != was) twoOpt(a, s.routes[a]);
+  replacement: |2
+        if (touched_[a] && s.times[a] != was) twoOpt(a, s.routes[a]);
