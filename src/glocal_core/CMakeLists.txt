@@ -25,6 +25,9 @@ add_library(${PROJECT_NAME}
   src/cli_args.cpp
   src/command_line.cpp
   src/ectsp.cpp
+  src/grid_map.cpp
+  src/grid_map_server.cpp
+  src/grid_paths.cpp
   src/instance_generator.cpp
   src/mission.cpp
   src/mission_io.cpp
@@ -49,6 +52,11 @@ target_link_libraries(glocal_generate ${PROJECT_NAME})
 glocal_ros_free(glocal_generate)
 glocal_tool(glocal_generate)
 
+# A benchmark of grid-map path tables (not installed): glocal_path_table MAP --movingai 1.
+add_executable(glocal_path_table src/path_table_main.cpp)
+target_link_libraries(glocal_path_table ${PROJECT_NAME})
+glocal_ros_free(glocal_path_table)
+
 install(TARGETS ${PROJECT_NAME} glocal_generate
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
@@ -58,6 +66,7 @@ install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(${PROJECT_NAME}_test
     test/test_mission_io.cpp
+    test/test_grid_map.cpp
     test/test_mission_errors.cpp
     test/test_routes.cpp
     test/test_planning_problem.cpp

@@ -1,0 +1,28 @@
+#pragma once
+// Shortest free paths on a grid map (grid_map.h): 8-connected, a diagonal step only where both
+// cells beside it are free too (no corner cutting), steps of one cell size straight and sqrt(2)
+// of it diagonally. Distances are between cell centres: a graph metric (zero on the same cell,
+// symmetric, the triangle inequality), so the planner's travel table stays a metric.
+#include <limits>
+#include <vector>
+
+#include "glocal_core/grid_map.h"
+
+namespace glocal {
+
+constexpr double kUnreachable = std::numeric_limits<double>::infinity();
+
+// Path length [m] from `from` to every cell (kUnreachable where no path leads, and from a blocked
+// cell). Dijkstra with a binary heap: O(cells log cells).
+std::vector<double> pathLengthsFrom(const GridMap& map, const GridCell& from);
+
+// Path lengths between every pair of points (cells of the map), one search per point: row i
+// holds the lengths from points[i] to every point, kUnreachable where there is no path.
+struct PathTable {
+  std::size_t size = 0;
+  std::vector<double> length;  // size * size [m]
+  double at(std::size_t from, std::size_t to) const { return length[from * size + to]; }
+};
+PathTable pathTable(const GridMap& map, const std::vector<GridCell>& points);
+
+}  // namespace glocal
