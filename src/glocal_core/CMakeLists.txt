@@ -52,12 +52,12 @@ target_link_libraries(glocal_generate ${PROJECT_NAME})
 glocal_ros_free(glocal_generate)
 glocal_tool(glocal_generate)
 
-# A benchmark of grid-map path tables (not installed): glocal_path_table MAP --movingai 1.
+# A benchmark of grid-map path tables: rosrun glocal_core glocal_path_table MAP --movingai 1.
 add_executable(glocal_path_table src/path_table_main.cpp)
 target_link_libraries(glocal_path_table ${PROJECT_NAME})
 glocal_ros_free(glocal_path_table)
 
-install(TARGETS ${PROJECT_NAME} glocal_generate
+install(TARGETS ${PROJECT_NAME} glocal_generate glocal_path_table
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
