@@ -1,159 +1,162 @@
 # Written by the full mutation check (scripts/mutation_check.py with no budget) when every
 # mutant was killed on a committed tree: the bounded check counts changes from `commit`
 # and fills its budget with `seconds`.
-commit: 2e74ee6dd1833dd33848325a01293bc56244d031
+commit: 1e66e73f1ec999df49f991ca438ae84ae84c77f5
 date: '2026-12-18'
-mutants: 145
-killed: 145
-minutes: 28.4
+mutants: 148
+killed: 148
+minutes: 22.8
 build_s: 7
-baseline_s: 401
+baseline_s: 411
 seconds:
   01_willingness_sign: 4.3
-  02_utility_ignores_allocated_tasks: 4.2
-  03_utility_is_distance: 4.2
-  04_tie_break_larger_name: 4.3
-  05_negative_willingness_kept: 4.2
-  06_first_waits_for_all: 4.3
-  07_first_waits_with_nobody_to_ask: 9.2
-  08_refused_assignment_counts_as_success: 4.5
-  09_own_reply_ignored: 4.4
-  100_unit_willingness_ignores_members: 4.7
-  101_partial_failure_keeps_linked: 4.7
-  102_pending_needing_ignores_links: 3.1
-  103_failure_candidate_by_capability_union: 3.0
-  104_remaining_time_without_depot: 5.4
-  105_executor_ignores_speed: 6.7
-  106_unit_through_completed_tasks: 5.2
-  107_unit_inserted_after_a_later_member: 6.2
-  108_empty_plan_objective_unreported: 5.0
-  109_unrouted_task_placed_on_agent_0: 4.8
-  10_planner_called_after_success: 5.8
-  110_overlay_planner_section_ignored: 4.0
-  111_lone_bound_task_unchecked: 4.9
-  112_live_mask_claims_capability_0: 4.9
-  113_replan_retry_refused: 12.3
+  02_utility_ignores_allocated_tasks: 4.1
+  03_utility_is_distance: 4.1
+  04_tie_break_larger_name: 4.1
+  05_negative_willingness_kept: 4.1
+  06_first_waits_for_all: 3.9
+  07_first_waits_with_nobody_to_ask: 8.9
+  08_refused_assignment_counts_as_success: 4.0
+  09_own_reply_ignored: 3.9
+  100_unit_willingness_ignores_members: 3.9
+  101_partial_failure_keeps_linked: 3.9
+  102_pending_needing_ignores_links: 2.8
+  103_failure_candidate_by_capability_union: 2.5
+  104_remaining_time_without_depot: 4.6
+  105_executor_ignores_speed: 5.4
+  106_unit_through_completed_tasks: 4.5
+  107_unit_inserted_after_a_later_member: 5.1
+  108_empty_plan_objective_unreported: 3.9
+  109_unrouted_task_placed_on_agent_0: 5.0
+  10_planner_called_after_success: 5.3
+  110_overlay_planner_section_ignored: 3.8
+  111_lone_bound_task_unchecked: 5.0
+  112_live_mask_claims_capability_0: 4.7
+  113_replan_retry_refused: 7.0
   114_viz_ignores_help_requests: 34.9
-  115_gone_planner_waited_out: 9.3
-  116_finished_mission_takes_input: 4.8
-  117_intruder_holds_a_lock: 4.5
-  118_report_with_nan_taken: 4.5
-  119_help_request_never_resent: 4.8
-  11_interact_state_left_open: 5.0
-  120_tick_taken_twice: 4.9
-  121_respawned_clock_restarts_at_zero: 32.2
-  122_resumed_barrier_awaits_nobody: 2.6
-  123_departed_agent_still_awaited: 4.6
-  124_respawned_environment_starts_anew: 30.5
-  125_journal_skips_task_locks: 4.5
-  126_agent_state_not_latched: 36.1
-  127_unannounced_tick_forgotten: 3.6
+  115_gone_planner_waited_out: 9.2
+  116_finished_mission_takes_input: 2.9
+  117_intruder_holds_a_lock: 2.7
+  118_report_with_nan_taken: 2.6
+  119_help_request_never_resent: 4.1
+  11_interact_state_left_open: 4.0
+  120_tick_taken_twice: 3.9
+  121_respawned_clock_restarts_at_zero: 26.6
+  122_resumed_barrier_awaits_nobody: 2.4
+  123_departed_agent_still_awaited: 2.7
+  124_respawned_environment_starts_anew: 26.9
+  125_journal_skips_task_locks: 2.6
+  126_agent_state_not_latched: 26.8
+  127_unannounced_tick_forgotten: 2.8
   128_torn_journal_line_replayed: 2.8
-  129_unannounced_tick_not_told_again: 32.9
-  12_no_idle_during_replan: 5.6
-  130_orphaned_replan_forgotten_by_the_replay: 4.4
-  131_won_task_append_ignored: 4.8
-  132_live_replies_from_snapshot: 5.2
-  133_forecast_ignores_append: 4.2
-  134_shrink_bound_without_margin: 4.1
+  129_unannounced_tick_not_told_again: 29.2
+  12_no_idle_during_replan: 4.0
+  130_orphaned_replan_forgotten_by_the_replay: 3.0
+  131_won_task_append_ignored: 4.1
+  132_live_replies_from_snapshot: 4.0
+  133_forecast_ignores_append: 4.3
+  134_shrink_bound_without_margin: 4.0
   135_sketch_ahead_on_its_bound_taken_as_ahead: 3.1
-  136_shrink_bound_ignores_inserted_tasks: 5.3
-  137_mutation_threshold_truncated: 45.6
-  138_sketched_winner_unwritten: 5.1
-  139_copied_winner_not_kept: 3.4
-  13_replies_from_start_position: 5.0
-  140_slot_freed_a_generation_early: 3.4
+  136_shrink_bound_ignores_inserted_tasks: 3.9
+  137_mutation_threshold_truncated: 6.5
+  138_sketched_winner_unwritten: 5.9
+  139_copied_winner_not_kept: 3.3
+  13_replies_from_start_position: 4.4
+  140_slot_freed_a_generation_early: 3.3
   141_sketch_parent_not_kept: 3.1
   142_elite_not_kept: 3.2
-  143_shrink_table_kept_for_a_new_chromosome: 3.0
-  144_shrink_skips_the_wrong_segment: 3.1
-  145_enhanced_routes_not_reoptimised: 4.7
-  14_won_task_dropped: 4.2
-  15_helpers_never_accept: 10.6
-  16_eq5_draw_pinned_low: 3.3
+  143_shrink_table_kept_for_a_new_chromosome: 3.3
+  144_shrink_skips_the_wrong_segment: 3.8
+  145_enhanced_routes_not_reoptimised: 5.2
+  146_grid_paths_cut_corners: 5.8
+  147_movingai_rows_from_the_bottom: 6.1
+  148_map_server_unknown_cells_free: 7.1
+  14_won_task_dropped: 5.7
+  15_helpers_never_accept: 8.4
+  16_eq5_draw_pinned_low: 3.2
   17_eq5_upper_bound_rounded_out: 3.0
-  18_t_rp_local_repair_without_3: 4.7
-  19_t_rp_replan_is_request_tick: 4.3
-  20_m_d_in_seconds: 4.0
-  21_victim_always_first_candidate: 2.9
-  22_idle_agent_can_fail: 2.7
-  23_failure_during_pending_replan: 4.4
-  24_deterministic_tick_not_held: 4.8
-  25_task_locks_never_released: 4.5
-  26_planner_lock_kept_after_plan: 4.7
-  27_planner_repair_credited_to_agents: 4.4
-  28_task_lock_not_exclusive: 3.2
-  29_lock_table_unsynchronised: 3.0
-  30_makespan_without_last_tick: 3.5
-  31_executions_count_first_completions: 3.1
-  32_barrier_one_short: 3.0
-  33_barrier_waits_for_departed: 3.0
-  34_clock_rate_cap_ignored: 11.9
-  35_ga_swap_ignores_capability: 4.9
-  36_ga_insert_ignores_capability: 4.6
-  37_ga_initial_ignores_capability: 2.8
-  38_ga_swap_no_op: 4.7
-  39_ga_no_elitism: 4.8
-  40_ga_tournament_picks_worse: 5.0
-  41_defaults_key_optional: 5.1
-  42_route_time_ignores_duration: 5.5
-  43_hung_agent_blocks_everything: 17.2
-  44_integer_param_truncates_reals: 5.2
-  45_sim_broken_helper_replies: 5.9
-  46_failed_agent_releases_every_lock: 3.4
-  47_notices_on_the_main_spinner: 15.1
-  48_crash_not_detected: 2.7
-  49_hang_not_detected: 2.9
-  50_dead_agent_still_awaited: 4.4
-  51_orphans_only_from_the_dead_agent: 4.1
-  52_dead_agent_keeps_task_locks: 4.2
-  53_clock_keeps_waiting_for_the_dead: 33.6
-  54_leaving_only_in_its_tick: 2.6
-  55_restarted_planner_not_noticed: 9.2
-  56_respawned_planner_waits_for_a_newer_world: 34.1
-  57_replan_never_retried: 5.0
-  58_replies_not_deduplicated: 5.3
-  59_help_request_not_resent: 34.4
-  60_state_not_resent: 4.5
-  61_world_state_not_resent: 34.8
-  62_non_scalar_key_escapes: 49.2
-  63_real_fault_during_pending_replan: 5.0
-  64_task_nobody_can_do_not_aborted: 4.3
-  65_partial_victim_keeps_lost_tasks: 5.1
+  18_t_rp_local_repair_without_3: 3.0
+  19_t_rp_replan_is_request_tick: 3.2
+  20_m_d_in_seconds: 3.2
+  21_victim_always_first_candidate: 3.4
+  22_idle_agent_can_fail: 3.3
+  23_failure_during_pending_replan: 3.3
+  24_deterministic_tick_not_held: 3.5
+  25_task_locks_never_released: 3.2
+  26_planner_lock_kept_after_plan: 2.9
+  27_planner_repair_credited_to_agents: 2.8
+  28_task_lock_not_exclusive: 2.8
+  29_lock_table_unsynchronised: 2.7
+  30_makespan_without_last_tick: 2.8
+  31_executions_count_first_completions: 2.7
+  32_barrier_one_short: 2.8
+  33_barrier_waits_for_departed: 2.4
+  34_clock_rate_cap_ignored: 6.6
+  35_ga_swap_ignores_capability: 3.4
+  36_ga_insert_ignores_capability: 3.2
+  37_ga_initial_ignores_capability: 2.7
+  38_ga_swap_no_op: 3.4
+  39_ga_no_elitism: 3.4
+  40_ga_tournament_picks_worse: 3.3
+  41_defaults_key_optional: 4.7
+  42_route_time_ignores_duration: 4.9
+  43_hung_agent_blocks_everything: 9.5
+  44_integer_param_truncates_reals: 4.9
+  45_sim_broken_helper_replies: 4.9
+  46_failed_agent_releases_every_lock: 3.2
+  47_notices_on_the_main_spinner: 7.7
+  48_crash_not_detected: 2.8
+  49_hang_not_detected: 2.8
+  50_dead_agent_still_awaited: 2.8
+  51_orphans_only_from_the_dead_agent: 2.9
+  52_dead_agent_keeps_task_locks: 3.0
+  53_clock_keeps_waiting_for_the_dead: 29.7
+  54_leaving_only_in_its_tick: 2.4
+  55_restarted_planner_not_noticed: 9.1
+  56_respawned_planner_waits_for_a_newer_world: 29.1
+  57_replan_never_retried: 4.9
+  58_replies_not_deduplicated: 5.2
+  59_help_request_not_resent: 34.8
+  60_state_not_resent: 5.0
+  61_world_state_not_resent: 27.7
+  62_non_scalar_key_escapes: 50.4
+  63_real_fault_during_pending_replan: 4.4
+  64_task_nobody_can_do_not_aborted: 2.8
+  65_partial_victim_keeps_lost_tasks: 4.2
   66_partial_takes_an_unshared_capability: 3.1
-  67_partial_victim_breaks: 4.2
-  68_agents_fall_back_to_the_planner: 4.8
-  69_strategy_ignored: 14.7
-  70_allocation_round_misses_a_task: 4.5
-  71_first_failure_drawn_before_allocation: 4.2
-  72_forecast_appends_won_tasks: 4.4
-  73_latency_ignores_replan_cost: 4.9
-  74_seeded_model_lets_every_reply_through: 5.2
-  75_seeded_own_reply_always_seen: 4.7
-  76_failure_kind_not_recorded: 2.9
-  77_failed_link_never_remade: 22.0
-  78_relink_on_first_shortfall: 33.0
-  79_failed_agent_not_marked: 3.8
-  80_work_starts_with_travel: 3.2
-  81_reply_routed_to_responder: 22.3
-  82_name_index_trusts_stale_hit: 98.4
-  83_machines_file_ignored: 9.4
-  84_tick_before_its_world_state: 29.7
-  85_negotiators_not_awaited: 11.6
-  86_precede_read_backwards: 5.1
-  87_depot_not_nearest: 5.1
-  88_precedence_cycle_accepted: 4.8
-  89_repair_keeps_order: 4.9
-  90_group_pin_ignored: 58.9
-  91_enhanced_slot_ignores_predecessors: 5.8
-  92_two_opt_reverses_linked: 4.5
-  93_evaluator_ignores_depots: 4.1
-  94_objective_ignores_sum: 4.7
-  95_replan_forgets_fixed_predecessor: 4.9
-  96_depot_drive_skipped: 6.0
-  97_chain_negotiated_task_by_task: 4.8
-  98_unit_inserted_out_of_order: 4.0
-  99_makespan_ignores_arrival: 2.8
+  67_partial_victim_breaks: 2.8
+  68_agents_fall_back_to_the_planner: 4.2
+  69_strategy_ignored: 14.0
+  70_allocation_round_misses_a_task: 3.1
+  71_first_failure_drawn_before_allocation: 2.7
+  72_forecast_appends_won_tasks: 4.2
+  73_latency_ignores_replan_cost: 4.1
+  74_seeded_model_lets_every_reply_through: 3.8
+  75_seeded_own_reply_always_seen: 3.7
+  76_failure_kind_not_recorded: 2.7
+  77_failed_link_never_remade: 22.1
+  78_relink_on_first_shortfall: 4.8
+  79_failed_agent_not_marked: 4.5
+  80_work_starts_with_travel: 3.9
+  81_reply_routed_to_responder: 18.4
+  82_name_index_trusts_stale_hit: 10.6
+  83_machines_file_ignored: 10.8
+  84_tick_before_its_world_state: 4.4
+  85_negotiators_not_awaited: 7.5
+  86_precede_read_backwards: 4.9
+  87_depot_not_nearest: 4.8
+  88_precedence_cycle_accepted: 4.7
+  89_repair_keeps_order: 4.8
+  90_group_pin_ignored: 5.8
+  91_enhanced_slot_ignores_predecessors: 5.4
+  92_two_opt_reverses_linked: 3.5
+  93_evaluator_ignores_depots: 3.6
+  94_objective_ignores_sum: 5.2
+  95_replan_forgets_fixed_predecessor: 5.7
+  96_depot_drive_skipped: 6.1
+  97_chain_negotiated_task_by_task: 4.3
+  98_unit_inserted_out_of_order: 4.5
+  99_makespan_ignores_arrival: 3.2
 results:
   01_willingness_sign: 'killed: _ctest_glocal_agent_gtest_glocal_agent_test [AgentCore.RepliesComeFromTheSnapshotOfTheRound, AgentCore.UnwillingWithoutEveryCapabilityOfTheUnit, PartialFailure.TheAgentDropsTheTasksItCanNoLongerDoAndKeepsTheRest,
     ...]'
@@ -220,6 +223,9 @@ results:
   144_shrink_skips_the_wrong_segment: 'killed: _ctest_glocal_planner_gtest_glocal_planner_test [Mutations.AgentGrowKeepsFeasibility, Mutations.AgentShrinkKeepsFeasibility, Mutations.MixedKeepsFeasibility,
     ...]'
   145_enhanced_routes_not_reoptimised: 'killed: glocal_planner_enhanced_quality'
+  146_grid_paths_cut_corners: 'killed: _ctest_glocal_core_gtest_glocal_core_test [GridPaths.HandComputedLengthsAroundAWallWithoutCuttingCorners]'
+  147_movingai_rows_from_the_bottom: 'killed: _ctest_glocal_core_gtest_glocal_core_test [GridMap.MovingAiRowsFromTheTopAndCellCentres, GridPaths.HandComputedLengthsAroundAWallWithoutCuttingCorners]'
+  148_map_server_unknown_cells_free: 'killed: _ctest_glocal_core_gtest_glocal_core_test [GridMap.MapServerThresholdsNegateAndOrigin]'
   14_won_task_dropped: 'killed: _ctest_glocal_agent_gtest_glocal_agent_test [WonTaskInsertion.CheapestGoesWhereTheRouteGrowsLeast, WonTaskInsertion.TheForecastAppendsAsTheAgentsDo, ReplyState.SnapshotRepliesIgnoreWhatTheRoundHasAwardedLive,
     ...]'
   15_helpers_never_accept: 'killed: _ctest_glocal_system_tests_rostest_mission_failures__approach_glocal__failures_1.test'
