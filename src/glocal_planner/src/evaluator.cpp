@@ -179,7 +179,7 @@ double Evaluator::retime(const Genes& genes, const Starts& starts, double* times
   if (change.all) return timeRoutes(genes, starts, times);
   for (int k = 0; k < change.count; ++k) {
     const auto s = static_cast<std::size_t>(change.segments[k]);
-    times[change.agents[k]] = routeTime(genes, starts[s], segmentEnd(genes, starts, s));
+    times[codec_.agentOf(genes[starts[s]])] = routeTime(genes, starts[s], segmentEnd(genes, starts, s));
   }
   return combine(times);
 }

@@ -50,10 +50,8 @@ Mutator::Mutator(const glocal::PlanningProblem& problem) : codec_(static_cast<in
   out_starts_.reserve(agents);
 }
 
-void Mutator::touched(const Genes& genes, const Starts& starts, int segment_a, int segment_b) {
+void Mutator::touched(int segment_a, int segment_b) {
   change_.all = false;
-  change_.agents[0] = codec_.agentOf(genes[starts[segment_a]]);
-  change_.agents[1] = codec_.agentOf(genes[starts[segment_b]]);
   change_.segments[0] = segment_a;
   change_.segments[1] = segment_b;
   change_.count = segment_a == segment_b ? 1 : 2;
@@ -69,7 +67,7 @@ bool Mutator::taskSwap(Genes& genes, Starts& starts, glocal::Rng& rng) {
     const int owner_j = codec_.agentOf(genes[starts[segment_j]]);
     if (owner_i == owner_j || (capable(owner_i, genes[j]) && capable(owner_j, genes[i]))) {
       std::swap(genes[i], genes[j]);  // agent genes stay where they are
-      touched(genes, starts, segment_i, segment_j);
+      touched(segment_i, segment_j);
       return true;
     }
   }
@@ -90,7 +88,7 @@ bool Mutator::taskInsert(Genes& genes, Starts& starts, glocal::Rng& rng) {
     // Segments keep their order, so their indices are the same after the move.
     const int destination = segmentAt(starts, to > from ? to : to - 1);
     if (!capable(codec_.agentOf(genes[starts[destination]]), genes[from])) continue;
-    touched(genes, starts, segmentAt(starts, from), destination);
+    touched(segmentAt(starts, from), destination);
     if (to > from) {
       std::rotate(genes.begin() + from, genes.begin() + from + 1, genes.begin() + to + 1);
       for (int& s : starts) s -= (s > from) & (s <= to);  // agent genes in (from, to] moved left
@@ -225,7 +223,6 @@ bool Mutator::growInto(const Genes& genes, const Starts& starts, Genes& to, Star
 
 void Mutator::fillShrinkTable(const Genes& genes, const Starts& starts, ShrinkTable& table) {
   const std::size_t segments = starts.size();
-  const auto stride = segments;
   // Per segment: the capabilities it has and those its tasks need; the others' is all but its own.
   glocal::CapabilityMask* mask = masks_.data();
   glocal::CapabilityMask* needed = needed_.data();
@@ -235,7 +232,6 @@ void Mutator::fillShrinkTable(const Genes& genes, const Starts& starts, ShrinkTa
     for (int i = starts[s] + 1; i < segmentEnd(genes, starts, s); ++i)
       needed[s] |= glocal::CapabilityMask{1} << task_capability_[genes[i]];
   }
-  table.segments = static_cast<int>(segments);
   table.possible.resize(segments);
   for (std::size_t s = 0; s < segments; ++s) {
     glocal::CapabilityMask others = 0;
@@ -243,11 +239,11 @@ void Mutator::fillShrinkTable(const Genes& genes, const Starts& starts, ShrinkTa
     table.possible[s] = (needed[s] & ~others) == 0;
   }
   table.count.resize(static_cast<std::size_t>(capabilities_));
-  table.list.resize(static_cast<std::size_t>(capabilities_) * stride);
-  table.position.resize(static_cast<std::size_t>(capabilities_) * stride);
+  table.list.resize(static_cast<std::size_t>(capabilities_) * segments);
+  table.position.resize(static_cast<std::size_t>(capabilities_) * segments);
   for (int c = 0; c < capabilities_; ++c) {
-    int* list = table.list.data() + static_cast<std::size_t>(c) * stride;
-    int* position = table.position.data() + static_cast<std::size_t>(c) * stride;
+    int* list = table.list.data() + static_cast<std::size_t>(c) * segments;
+    int* position = table.position.data() + static_cast<std::size_t>(c) * segments;
     int count = 0;
     for (std::size_t s = 0; s < segments; ++s) {
       const bool capable = glocal::canDo(mask[s], c);

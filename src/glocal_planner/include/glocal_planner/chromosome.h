@@ -39,8 +39,8 @@ inline int segmentEnd(const Genes& genes, const Starts& starts, std::size_t s) {
 // Which routes a mutation changed, so the evaluator can re-time only those.
 struct Change {
   bool all = true;           // agent set or many routes changed (grow, shrink): re-time everything
-  int agents[2] = {-1, -1};  // otherwise the one or two agents whose routes changed,
-  int segments[2] = {-1, -1};  // their segments (same index before and after the change)
+  int segments[2] = {-1, -1};  // otherwise the one or two segments whose routes changed (same
+                               // index before and after the change; the agent is its first gene)
   int count = 0;
 };
 

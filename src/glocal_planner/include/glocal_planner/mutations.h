@@ -90,7 +90,7 @@ class Mutator {
   bool capable(int agent, int task) const {
     return glocal::canDo(agent_capabilities_[agent], task_capability_[task]);
   }
-  void touched(const Genes& genes, const Starts& starts, int segment_a, int segment_b);
+  void touched(int segment_a, int segment_b);
   // A grown or shrunk chromosome is described as a sketch (its segments plus random insertions
   // drawn in the paper's order); assemble() then works out where each inserted task ends up and
   // writes the child in one branch-free pass straight from the parent, so grow and shrink work on

@@ -9,8 +9,7 @@
 namespace glocal_planner {
 
 struct ShrinkTable {
-  bool valid = false;  // filled for the chromosome it belongs to
-  int segments = 0;
+  bool valid = false;          // filled for the chromosome it belongs to
   std::vector<char> possible;  // per segment: every task of it has another capable segment
   std::vector<int> count;      // per capability: the segments capable of it
   std::vector<int> list;       // list[c * segments + i]: the i-th segment capable of c
