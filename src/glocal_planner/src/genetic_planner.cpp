@@ -127,11 +127,10 @@ struct Breeder {
   GenePool& pool;
   Children& children;
   bool sketch;
-  int tournament_size;  // params.tournament_size, held by value so the loop keeps it in a register
 
   // The winner of one tournament: its first entrant against each rival in turn.
   int tournament(std::vector<Individual>& current, int population, glocal::Rng& draw) const {
-    const int rounds = tournament_size;
+    const int rounds = params.tournament_size;
     int winner = static_cast<int>(draw.below(population));
     for (int round = 1; round < rounds; ++round) {
       const int rival = static_cast<int>(draw.below(population));
@@ -234,7 +233,7 @@ PlanResult GeneticPlanner::plan(const glocal::PlanningProblem& problem) const {
 
   // A shrink's bound needs the paper's objective (the largest route time) and no precedence repair.
   const bool sketch = sketch_children_ && evaluator.canBound() && !problem.hasPrecedence();
-  const Breeder breeder{params_, evaluator, mutator, repair, pool, children, sketch, params_.tournament_size};
+  const Breeder breeder{params_, evaluator, mutator, repair, pool, children, sketch};
   const bool limited = params_.time_limit_s > 0.0;
   const auto deadline = started + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(params_.time_limit_s));
   int generation = 0;
