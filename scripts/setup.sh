@@ -23,6 +23,8 @@ PACKAGES=(
   python3-yaml python3-scipy python3-matplotlib python3-numpy python3-tqdm python3-sphinx python3-myst-parser
   libvisualization-msgs-dev ros-visualization-msgs python3-visualization-msgs libgeometry-msgs-dev python3-geometry-msgs
   rviz xvfb libgl1-mesa-dri python3-pil
+  libnav-msgs-dev ros-nav-msgs python3-nav-msgs libtf2-ros-dev python3-tf2-ros libtf2-geometry-msgs-dev
+  libactionlib-dev python3-actionlib libmove-base-msgs-dev python3-move-base-msgs
   openssh-server openssh-client python3-paramiko iproute2
 )
 

@@ -28,9 +28,11 @@ add_library(${PROJECT_NAME}
   src/grid_map.cpp
   src/grid_map_server.cpp
   src/grid_paths.cpp
+  src/grid_travel.cpp
   src/instance_generator.cpp
   src/mission.cpp
   src/mission_io.cpp
+  src/mission_map.cpp
   src/mission_validation.cpp
   src/number_format.cpp
   src/plan.cpp
@@ -41,6 +43,7 @@ add_library(${PROJECT_NAME}
   src/route_time.cpp
   src/routes.cpp
   src/run_config.cpp
+  src/travel.cpp
   src/travel_table.cpp
   src/tsplib.cpp
 )
@@ -67,6 +70,8 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(${PROJECT_NAME}_test
     test/test_mission_io.cpp
     test/test_grid_map.cpp
+    test/test_grid_travel.cpp
+    test/test_mission_map.cpp
     test/test_mission_errors.cpp
     test/test_routes.cpp
     test/test_planning_problem.cpp
@@ -87,7 +92,8 @@ if(CATKIN_ENABLE_TESTING)
   # The committed benchmark missions live at the workspace top (config/missions).
   target_compile_definitions(${PROJECT_NAME}_test PRIVATE
     GLOCAL_MISSIONS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../config/missions"
-    GLOCAL_ECTSP_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../benchmarks/ectsp")
+    GLOCAL_ECTSP_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../benchmarks/ectsp"
+    GLOCAL_MAPS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../benchmarks/maps")
   target_link_libraries(${PROJECT_NAME}_test ${PROJECT_NAME} ${GTEST_MAIN_LIBRARIES})
 endif()
 

@@ -126,13 +126,13 @@ Reply AgentCore::replyTo(int task) const {
     for (int won : won_) {
       for (int member : unitOf(won)) allocated.push_back(mission_.tasks[member].position);
     }
-    reply.utility = utility(snapshot_position_, allocated, t.position);
+    reply.utility = utility(snapshot_position_, allocated, t.position, mission_.travel());
   } else if (snapshot_active_) {
-    reply.utility = utility(snapshot_position_, snapshot_allocated_, t.position);
+    reply.utility = utility(snapshot_position_, snapshot_allocated_, t.position, mission_.travel());
   } else {
     std::vector<glocal::Vec2> allocated;
     for (int k : executor_.route()) allocated.push_back(mission_.tasks[k].position);
-    reply.utility = utility(executor_.position(), allocated, t.position);
+    reply.utility = utility(executor_.position(), allocated, t.position, mission_.travel());
   }
   return reply;
 }

@@ -39,7 +39,7 @@ std::optional<std::vector<std::vector<int>>> roundWinners(const glocal::Mission&
       if (!team.live[a]) continue;
       const glocal::Task& t = mission.tasks[task];
       replies.push_back(Reply{mission.agents[a].name, willingness(team.can[a], t.capability, dispositions[a]),
-                              utility(world.positions[a], allocated[a], t.position)});
+                              utility(world.positions[a], allocated[a], t.position, mission.travel())});
     }
     const auto winner = chooseWinner(replies);
     if (!winner) return std::nullopt;

@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "glocal_core/route_time.h"
+#include "glocal_core/travel.h"
 
 namespace glocal_agent {
 
@@ -23,14 +24,16 @@ void RouteExecutor::clear() {
 
 double RouteExecutor::insertionCost(std::size_t k, const glocal::Vec2& p) const {
   const glocal::Vec2& before = k == 0 ? position_ : mission_.tasks[route_[k - 1]].position;
-  double cost = glocal::distance(before, p);
+  double cost = glocal::travelDistance(mission_.travel(), before, p);
   if (k < route_.size()) {
     const glocal::Vec2& after = mission_.tasks[route_[k]].position;
-    cost += glocal::distance(p, after) - glocal::distance(before, after);
+    cost +=
+        glocal::travelDistance(mission_.travel(), p, after) - glocal::travelDistance(mission_.travel(), before, after);
   } else if (!mission_.depots.empty()) {
     cost += glocal::depotDistance_m(mission_, p) - glocal::depotDistance_m(mission_, before);  // the drive to the depot moves
   } else if (mission_.return_to_start) {
-    cost += glocal::distance(p, home_) - glocal::distance(before, home_);  // the closing leg moves
+    cost += glocal::travelDistance(mission_.travel(), p, home_) -
+            glocal::travelDistance(mission_.travel(), before, home_);  // the closing leg moves
   }
   return cost;
 }
@@ -109,13 +112,11 @@ std::vector<int> RouteExecutor::advance(double dt_s, bool to_depot) {
   constexpr double kEps = 1e-9;
   while (!route_.empty() && budget > kEps) {
     const glocal::Task& task = mission_.tasks[route_.front()];
-    const double to_go = glocal::distance(position_, task.position);
+    const double to_go = glocal::travelDistance(mission_.travel(), position_, task.position);
     if (to_go > kEps) {
       const double travel = to_go / speed_;
       if (travel > budget) {
-        const double f = budget * speed_ / to_go;
-        position_.x += (task.position.x - position_.x) * f;
-        position_.y += (task.position.y - position_.y) * f;
+        position_ = glocal::travelToward(mission_.travel(), position_, task.position, budget * speed_, to_go);
         budget = 0.0;
         break;
       }
@@ -140,16 +141,16 @@ std::vector<int> RouteExecutor::advance(double dt_s, bool to_depot) {
 void RouteExecutor::driveToDepot(double budget_s) {
   const glocal::Vec2* nearest = nullptr;
   for (const glocal::Vec2& d : mission_.depots) {
-    if (!nearest || glocal::distance(position_, d) < glocal::distance(position_, *nearest)) nearest = &d;
+    if (!nearest || glocal::travelDistance(mission_.travel(), position_, d) <
+                        glocal::travelDistance(mission_.travel(), position_, *nearest))
+      nearest = &d;
   }
-  const double to_go = glocal::distance(position_, *nearest);
+  const double to_go = glocal::travelDistance(mission_.travel(), position_, *nearest);
   if (to_go <= budget_s * speed_) {
     position_ = *nearest;
     return;
   }
-  const double f = budget_s * speed_ / to_go;
-  position_.x += (nearest->x - position_.x) * f;
-  position_.y += (nearest->y - position_.y) * f;
+  position_ = glocal::travelToward(mission_.travel(), position_, *nearest, budget_s * speed_, to_go);
 }
 
 }  // namespace glocal_agent

@@ -3,15 +3,18 @@
 #include <algorithm>
 #include <limits>
 
+#include "glocal_core/travel.h"
+
 namespace glocal_agent {
 
 double willingness(glocal::CapabilityMask capabilities, int task_capability, double disposition) {
   return glocal::canDo(capabilities, task_capability) ? std::clamp(disposition, -1.0, 1.0) : -1.0;
 }
 
-double utility(const glocal::Vec2& agent, const std::vector<glocal::Vec2>& allocated, const glocal::Vec2& task) {
-  double d = glocal::distance(agent, task);
-  for (const auto& p : allocated) d = std::min(d, glocal::distance(p, task));
+double utility(const glocal::Vec2& agent, const std::vector<glocal::Vec2>& allocated, const glocal::Vec2& task,
+               const glocal::GridTravel* map) {
+  double d = glocal::travelDistance(map, agent, task);
+  for (const auto& p : allocated) d = std::min(d, glocal::travelDistance(map, p, task));
   return 1.0 / std::max(d, kMinUtilityDistance_m);
 }
 

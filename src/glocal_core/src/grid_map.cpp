@@ -33,8 +33,12 @@ bool movingAiBlocked(char c) { return c == '@' || c == 'O' || c == 'T' || c == '
 }  // namespace
 
 GridCell GridMap::cellOf(const Vec2& p) const {
-  return {static_cast<int>(std::floor((p.x - origin.x) / resolution)),
-          static_cast<int>(std::floor((p.y - origin.y) / resolution))};
+  // Far outside (or not a number) stays outside, without overflowing an int.
+  const auto index = [](double v, int size) {
+    const double f = std::floor(v);
+    return f >= 0.0 && f < size ? static_cast<int>(f) : (f >= size ? size : -1);
+  };
+  return {index((p.x - origin.x) / resolution, width), index((p.y - origin.y) / resolution, height)};
 }
 
 Vec2 GridMap::centreOf(const GridCell& c) const {

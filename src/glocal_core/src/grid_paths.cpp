@@ -8,13 +8,19 @@
 namespace glocal {
 
 std::vector<double> pathLengthsFrom(const GridMap& map, const GridCell& from) {
+  return pathLengthsFrom(map, std::vector<std::pair<GridCell, double>>{{from, 0.0}});
+}
+
+std::vector<double> pathLengthsFrom(const GridMap& map, const std::vector<std::pair<GridCell, double>>& sources) {
   std::vector<double> length(map.blocked.size(), kUnreachable);
-  if (!map.free(from)) return length;
   const double straight = map.resolution, diagonal = map.resolution * std::sqrt(2.0);
   using Entry = std::pair<double, std::size_t>;  // (length, cell index)
   std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> open;
-  length[map.index(from)] = 0.0;
-  open.push({0.0, map.index(from)});
+  for (const auto& [cell, start] : sources) {
+    if (!map.free(cell) || !(start < length[map.index(cell)])) continue;
+    length[map.index(cell)] = start;
+    open.push({start, map.index(cell)});
+  }
   while (!open.empty()) {
     const auto [d, i] = open.top();
     open.pop();

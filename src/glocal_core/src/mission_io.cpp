@@ -5,12 +5,14 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
 
 #include "glocal_core/ectsp.h"
 #include "glocal_core/mission_error.h"
+#include "glocal_core/mission_map.h"
 #include "glocal_core/mission_validation.h"
 #include "glocal_core/number_format.h"
 #include "glocal_core/tsplib.h"
@@ -186,9 +188,49 @@ void parsePrecedence(const YAML::Node& tasks, const FieldReader& r, Mission& m) 
   }
 }
 
+// map: file, format, cell_size, origin, robot_radius (docs/file-formats.md, "Mission").
+MapSource parseMap(const YAML::Node& node, const FieldReader& r) {
+  r.requireMap(node, "map");
+  r.onlyKeys(node, "map", {"file", "format", "cell_size", "origin", "robot_radius"});
+  MapSource map;
+  map.file = r.text(r.child(node, "file", "map.file", true), "map.file");
+  const std::filesystem::path file(map.file);
+  map.path = file.is_absolute() ? map.file
+                                : (std::filesystem::path(r.source()).parent_path() / file).lexically_normal().string();
+  const std::string extension = file.extension().string();
+  map.format = extension == ".map" ? "movingai" : (extension == ".yaml" || extension == ".yml") ? "map_server" : "";
+  if (node["format"].IsDefined()) map.format = r.text(node["format"], "map.format");
+  if (map.format != "movingai" && map.format != "map_server") {
+    r.fail(node["format"].IsDefined() ? "map.format" : "map.file",
+           node["format"].IsDefined() ? node["format"] : node["file"],
+           "the map format must be movingai (.map) or map_server (.yaml)");
+  }
+  const bool movingai = map.format == "movingai";
+  for (const char* key : {"cell_size", "origin"}) {
+    if (!movingai && node[key].IsDefined())
+      r.fail(std::string("map.") + key, node[key], "a map_server map gives it in its own YAML");
+  }
+  if (movingai) {
+    const YAML::Node size = r.child(node, "cell_size", "map.cell_size", true);
+    map.cell_size_m = r.number(size, "map.cell_size");
+    if (!(map.cell_size_m > 0.0) || !std::isfinite(map.cell_size_m))
+      r.fail("map.cell_size", size, "must be a cell size > 0 m");
+    if (node["origin"].IsDefined()) map.origin = r.position(node["origin"], "map.origin");
+    if (!std::isfinite(map.origin.x) || !std::isfinite(map.origin.y))
+      r.fail("map.origin", node["origin"], "must be finite");
+  }
+  if (node["robot_radius"].IsDefined()) {
+    map.robot_radius_m = r.number(node["robot_radius"], "map.robot_radius");
+    if (!(map.robot_radius_m >= 0.0) || !std::isfinite(map.robot_radius_m)) {
+      r.fail("map.robot_radius", node["robot_radius"], "must be a radius >= 0 m");
+    }
+  }
+  return map;
+}
+
 Mission parseRoot(const YAML::Node& root, const FieldReader& r) {
   r.requireMap(root, "(document)");
-  r.onlyKeys(root, "", {"mission", "capabilities", "agents", "tasks", "depots"});
+  r.onlyKeys(root, "", {"mission", "capabilities", "agents", "tasks", "depots", "map"});
   Mission m;
   parseHeader(root, r, m);
   m.capabilities = r.texts(r.child(root, "capabilities", "capabilities", true), "capabilities");
@@ -208,7 +250,9 @@ Mission parseRoot(const YAML::Node& root, const FieldReader& r) {
       m.depots.push_back(r.position(depots[d], "depots[" + std::to_string(d) + "]"));
     }
   }
+  if (root["map"].IsDefined()) m.map = loadMissionMap(parseMap(root["map"], r), r.source());
   validateMission(m, r.source());
+  if (m.map) snapToMap(m);
   return m;
 }
 
@@ -238,7 +282,30 @@ Mission loadMission(const std::string& path) {
   return parseMission(buffer.str(), path);
 }
 
-std::string missionToYaml(const Mission& m) {
+namespace {
+// The mission's map entry, its file relative to `folder` when one is given (where the mission is
+// written), else as the mission named it.
+void emitMap(YAML::Emitter& out, const MapSource& map, const std::string& folder) {
+  std::string file = map.file;
+  if (!folder.empty()) {
+    file = std::filesystem::relative(std::filesystem::absolute(map.path), std::filesystem::absolute(folder)).string();
+  }
+  out << YAML::Key << "map" << YAML::Value << YAML::BeginMap;
+  out << YAML::Key << "file" << YAML::Value << file;
+  out << YAML::Key << "format" << YAML::Value << map.format;
+  if (map.format == "movingai") {
+    out << YAML::Key << "cell_size" << YAML::Value << shortestDouble(map.cell_size_m);
+    out << YAML::Key << "origin" << YAML::Value << YAML::Flow << YAML::BeginSeq << shortestDouble(map.origin.x)
+        << shortestDouble(map.origin.y) << YAML::EndSeq;
+  }
+  out << YAML::Key << "robot_radius" << YAML::Value << shortestDouble(map.robot_radius_m);
+  out << YAML::EndMap;
+}
+}  // namespace
+
+std::string missionToYaml(const Mission& m) { return missionToYaml(m, ""); }
+
+std::string missionToYaml(const Mission& m, const std::string& folder) {
   YAML::Emitter out;
   out << YAML::BeginMap;
   out << YAML::Key << "mission" << YAML::Value << YAML::BeginMap;
@@ -287,13 +354,15 @@ std::string missionToYaml(const Mission& m) {
     }
     out << YAML::EndSeq;
   }
+  if (m.map) emitMap(out, m.map->source(), folder);
   out << YAML::EndMap;
   return std::string(out.c_str()) + "\n";
 }
 
 void saveMission(const Mission& mission, const std::string& path) {
   try {
-    writeFileAtomically(path, missionToYaml(mission));
+    const std::string folder = std::filesystem::path(path).parent_path().string();
+    writeFileAtomically(path, missionToYaml(mission, folder.empty() ? "." : folder));
   } catch (const std::runtime_error& e) {
     throw MissionError(path, "(file)", path, std::string("cannot write mission file: ") + e.what());
   }

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "glocal_core/mission_error.h"
+#include "glocal_core/mission_map.h"
 
 namespace glocal {
 
@@ -187,6 +188,7 @@ void validateMission(const Mission& m, const std::string& source) {
     }
   }
   validateExtensions(m, source);
+  validateOnMap(m, source);
 }
 
 }  // namespace glocal

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "glocal_core/route_time.h"
+#include "glocal_core/travel.h"
 
 namespace glocal {
 
@@ -12,13 +13,13 @@ double routeCost_s(const Mission& mission, int agent, const std::vector<int>& ro
   Vec2 at = start;
   double time = 0.0;
   for (int t : route) {
-    time += distance(at, mission.tasks[t].position) / speed + mission.tasks[t].duration_s;
+    time += travelDistance(mission.travel(), at, mission.tasks[t].position) / speed + mission.tasks[t].duration_s;
     at = mission.tasks[t].position;
   }
   if (!mission.depots.empty()) {
     time += depotDistance_m(mission, at) / speed;
   } else if (mission.return_to_start) {
-    time += distance(at, start) / speed;
+    time += travelDistance(mission.travel(), at, start) / speed;
   }
   return time;
 }

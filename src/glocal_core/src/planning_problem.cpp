@@ -97,6 +97,7 @@ PlanningProblem replanningProblem(const Mission& mission, const MissionProgress&
   problem.v_max = mission.v_max;
   problem.return_to_start = mission.return_to_start;
   problem.depots = mission.depots;
+  problem.map = mission.map;
   problem.makespan_weight = mission.objective.makespan;
   problem.sum_weight = mission.objective.sum;
 
@@ -123,7 +124,7 @@ PlanningProblem replanningProblem(const Mission& mission, const MissionProgress&
       // The task stays with its owner: the free route starts at the task once it is finished.
       pa.fixed_task = t;
       pa.start = task.position;
-      pa.ready_time_s = travelTime_s(p.position, task.position, pa.speed) +
+      pa.ready_time_s = travelTime_s(mission.travel(), p.position, task.position, pa.speed) +
                         std::max(0.0, task.duration_s - p.work_done_s);
       fixed[t] = true;
       fixed_on[t] = static_cast<int>(problem.agents.size());

@@ -3,9 +3,13 @@
 #include <algorithm>
 #include <limits>
 
+#include "glocal_core/travel.h"
+
 namespace glocal {
 
-double travelTime_s(const Vec2& from, const Vec2& to, double v_max) { return distance(from, to) / v_max; }
+double travelTime_s(const GridTravel* map, const Vec2& from, const Vec2& to, double v_max) {
+  return travelDistance(map, from, to) / v_max;
+}
 
 double remainingRouteTime_s(const Mission& mission, const Vec2& from, const std::vector<int>& route, int current_task,
                             double work_done_s, WayHome way_home, const Vec2& home) {
@@ -14,19 +18,19 @@ double remainingRouteTime_s(const Mission& mission, const Vec2& from, const std:
   bool first = true;
   for (int task : route) {
     const Task& t = mission.tasks[task];
-    time += travelTime_s(at, t.position, mission.v_max) + t.duration_s;
+    time += travelTime_s(mission.travel(), at, t.position, mission.v_max) + t.duration_s;
     if (first && task == current_task) time -= std::min(work_done_s, t.duration_s);
     first = false;
     at = t.position;
   }
-  if (way_home == WayHome::Included) time += travelTime_s(at, home, mission.v_max);
+  if (way_home == WayHome::Included) time += travelTime_s(mission.travel(), at, home, mission.v_max);
   return time;
 }
 
 double depotDistance_m(const Mission& mission, const Vec2& from) {
   if (mission.depots.empty()) return 0.0;
   double nearest = std::numeric_limits<double>::infinity();
-  for (const Vec2& d : mission.depots) nearest = std::min(nearest, distance(from, d));
+  for (const Vec2& d : mission.depots) nearest = std::min(nearest, travelDistance(mission.travel(), from, d));
   return nearest;
 }
 
@@ -38,7 +42,7 @@ double remainingAgentTime_s(const Mission& mission, int agent, const Vec2& from,
   bool first = true;
   for (int task : route) {
     const Task& t = mission.tasks[task];
-    time += travelTime_s(at, t.position, speed) + t.duration_s;
+    time += travelTime_s(mission.travel(), at, t.position, speed) + t.duration_s;
     if (first && task == current_task) time -= std::min(work_done_s, t.duration_s);
     first = false;
     at = t.position;

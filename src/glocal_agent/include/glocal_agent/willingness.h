@@ -19,8 +19,9 @@ constexpr double kMinUtilityDistance_m = 1e-3;
 double willingness(glocal::CapabilityMask capabilities, int task_capability, double disposition = 0.0);
 
 // u = 1/d, d = min distance from the task to the agent's location and to each of its allocated
-// tasks (eqs. 2, 3).
-double utility(const glocal::Vec2& agent, const std::vector<glocal::Vec2>& allocated, const glocal::Vec2& task);
+// tasks (eqs. 2, 3); on a mission map (`map` not null) distances along its free paths (travel.h).
+double utility(const glocal::Vec2& agent, const std::vector<glocal::Vec2>& allocated, const glocal::Vec2& task,
+               const glocal::GridTravel* map = nullptr);
 
 struct Reply {
   std::string agent;

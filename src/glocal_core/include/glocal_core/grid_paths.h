@@ -4,6 +4,7 @@
 // of it diagonally. Distances are between cell centres: a graph metric (zero on the same cell,
 // symmetric, the triangle inequality), so the planner's travel table stays a metric.
 #include <limits>
+#include <utility>
 #include <vector>
 
 #include "glocal_core/grid_map.h"
@@ -15,6 +16,9 @@ constexpr double kUnreachable = std::numeric_limits<double>::infinity();
 // Path length [m] from `from` to every cell (kUnreachable where no path leads, and from a blocked
 // cell). Dijkstra with a binary heap: O(cells log cells).
 std::vector<double> pathLengthsFrom(const GridMap& map, const GridCell& from);
+// The same from several sources at once, each with the length it starts with [m]: per cell the
+// least (start + path length) over the sources. Blocked sources are skipped.
+std::vector<double> pathLengthsFrom(const GridMap& map, const std::vector<std::pair<GridCell, double>>& sources);
 
 // Path lengths between every pair of points (cells of the map), one search per point: row i
 // holds the lengths from points[i] to every point, kUnreachable where there is no path.

@@ -4,6 +4,7 @@
 // The full ECTSP's extensions (docs/design.md §14) are optional and off by default: per-task
 // precedence, per-agent speed, destination depots and the objective's weights.
 #include <cstdint>
+#include <memory>
 #include <mutex>
 #include <string>
 #include <unordered_map>
@@ -16,7 +17,9 @@ struct Vec2 {
   double y = 0.0;  // [m]
 };
 
-double distance(const Vec2& a, const Vec2& b);
+double distance(const Vec2& a, const Vec2& b);  // the straight line; travel.h for the way a robot drives
+
+class GridTravel;  // grid_travel.h
 
 // Bit c set = the agent has mission.capabilities[c]. 64 capabilities are far more than any
 // mission of the paper needs and keep the capability test a single AND.
@@ -110,7 +113,11 @@ struct Mission {
   // agent's start for an empty route), and return_to_start does not apply.
   std::vector<Vec2> depots;
   Objective objective;
+  // The grid map robots drive on (the file's `map:`), shared by copies; null: open plane, straight
+  // lines. With a map every point above stands at its cell's centre (mission_io snaps them).
+  std::shared_ptr<const GridTravel> map{};
 
+  const GridTravel* travel() const { return map.get(); }
   double speedOf(int agent) const { return agents[agent].speed > 0.0 ? agents[agent].speed : v_max; }
   int capabilityIndex(const std::string& capability) const;  // -1 when unknown
   int agentIndex(const std::string& agent) const;            // -1 when unknown

@@ -12,6 +12,8 @@ Mission loadMission(const std::string& path);
 Mission parseMission(const std::string& yaml_text, const std::string& source);
 
 std::string missionToYaml(const Mission& mission);
+// The same, with the map's file written relative to `folder` (where the text will be saved).
+std::string missionToYaml(const Mission& mission, const std::string& folder);
 void saveMission(const Mission& mission, const std::string& path);
 
 // Loads a mission YAML, a TSPLIB .tsp file (by extension) with `tsp_agents` agents, or an ECTSP

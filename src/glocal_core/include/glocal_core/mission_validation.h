@@ -12,7 +12,7 @@ namespace glocal {
 // or non-finite durations, and a task that no agent can do; and, for the ECTSP extensions
 // (docs/design.md §14): objective weights < 0 or both 0, a speed <= 0, a non-finite depot, and in
 // the precedence pairs an unknown or repeated task, a task before itself, a cycle, or a group of
-// linked tasks that no single agent can do.
+// linked tasks that no single agent can do; on a map, what validateOnMap() refuses (mission_map.h).
 void validateMission(const Mission& mission, const std::string& source);
 
 // The groups of tasks linked by precedence (directly or through others), which one agent must

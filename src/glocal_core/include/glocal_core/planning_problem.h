@@ -2,6 +2,7 @@
 // What the planner optimises: live agents at their current positions (with the time until they
 // are free) and the tasks still to do. Built for the start of a mission or from a mid-mission
 // state (re-planning), so the GA never needs to know which of the two it is solving.
+#include <memory>
 #include <vector>
 
 #include "glocal_core/mission.h"
@@ -42,6 +43,8 @@ struct PlanningProblem {
   // Objective = makespan_weight * max route time + sum_weight * sum of the route times.
   double makespan_weight = 1.0;
   double sum_weight = 0.0;
+  // The mission's grid map (travel.h): travel times follow its free paths. Null: straight lines.
+  std::shared_ptr<const GridTravel> map{};
 
   double speedOf(int agent) const { return agents[agent].speed > 0.0 ? agents[agent].speed : v_max; }
   bool hasPrecedence() const;

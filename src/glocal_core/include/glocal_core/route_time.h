@@ -1,17 +1,21 @@
 #pragma once
-// The one rule of route time (docs/design.md §3, docs/file-formats.md, "Mission": an agent drives straight to
-// each task in turn at v_max and works the task's duration there; a closed tour adds the drive
-// back home. Every place that needs a route's time uses these two functions — the travel table
-// the planner's routes and the GA are timed with, the environment's m_D, the re-planning
-// problem's ready times — so they cannot disagree.
+// The one rule of route time (docs/design.md §3, docs/file-formats.md, "Mission": an agent drives (straight, or
+// along the map's shortest free path) to each task in turn at v_max and works the task's duration there; a closed tour
+// adds the drive back home. Every place that needs a route's time uses these two functions — the travel table the
+// planner's routes and the GA are timed with, the environment's m_D, the re-planning problem's ready times — so they
+// cannot disagree.
 #include <vector>
 
 #include "glocal_core/mission.h"
 
 namespace glocal {
 
-// Driving time from `from` to `to` [s] at `v_max` [m/s].
-double travelTime_s(const Vec2& from, const Vec2& to, double v_max);
+// Driving time from `from` to `to` [s] at `v_max` [m/s]: along the shortest free path of `map`
+// (travel.h), in a straight line without one.
+double travelTime_s(const GridTravel* map, const Vec2& from, const Vec2& to, double v_max);
+inline double travelTime_s(const Vec2& from, const Vec2& to, double v_max) {
+  return travelTime_s(nullptr, from, to, v_max);
+}
 
 // Whether a route's time includes the drive home after its last task.
 enum class WayHome { Excluded, Included };

@@ -27,6 +27,7 @@ class TravelTable {
   bool uniformSpeed() const { return uniform_speed_; }
 
  private:
+  void fillFromMap(const GridTravel& map, const std::vector<Vec2>& where, const PlanningProblem& problem);
   int task_count_;
   int agent_count_;
   std::size_t nodes_;

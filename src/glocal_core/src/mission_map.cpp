@@ -1,0 +1,91 @@
+#include "glocal_core/mission_map.h"
+
+#include <sstream>
+
+#include "glocal_core/mission_error.h"
+
+namespace glocal {
+
+namespace {
+
+std::string showPoint(const Vec2& p) {
+  std::ostringstream out;
+  out << "[" << p.x << ", " << p.y << "]";
+  return out.str();
+}
+
+std::string showCell(const GridCell& c) {
+  return "cell (" + std::to_string(c.col) + ", " + std::to_string(c.row) + ")";
+}
+
+struct NamedPoint {
+  std::string field;  // e.g. tasks[3].position
+  std::string name;   // e.g. task t3
+  Vec2 at;
+};
+
+std::vector<NamedPoint> pointsOf(const Mission& m) {
+  std::vector<NamedPoint> points;
+  for (std::size_t i = 0; i < m.agents.size(); ++i)
+    points.push_back({"agents[" + std::to_string(i) + "].position", "agent " + m.agents[i].name, m.agents[i].position});
+  for (std::size_t i = 0; i < m.tasks.size(); ++i)
+    points.push_back({"tasks[" + std::to_string(i) + "].position", "task " + m.tasks[i].name, m.tasks[i].position});
+  for (std::size_t i = 0; i < m.depots.size(); ++i)
+    points.push_back({"depots[" + std::to_string(i) + "]", "depot " + std::to_string(i), m.depots[i]});
+  return points;
+}
+
+}  // namespace
+
+std::shared_ptr<const GridTravel> loadMissionMap(const MapSource& source, const std::string& mission_file) {
+  try {
+    GridMap map = source.format == "movingai" ? readMovingAiMap(source.path, source.cell_size_m, source.origin)
+                                              : readMapServerMap(source.path);
+    MapSource read = source;
+    if (source.format == "map_server") {
+      read.cell_size_m = map.resolution;
+      read.origin = map.origin;
+    }
+    return std::make_shared<const GridTravel>(read, std::move(map));
+  } catch (const MapError& e) {
+    throw MissionError(mission_file, "map.file", source.file, std::string("cannot use the map: ") + e.what());
+  }
+}
+
+void snapToMap(Mission& m) {
+  const GridTravel& map = *m.map;
+  for (Agent& a : m.agents) a.position = map.snap(a.position);
+  for (Task& t : m.tasks) t.position = map.snap(t.position);
+  for (Vec2& d : m.depots) d = map.snap(d);
+}
+
+void validateOnMap(const Mission& m, const std::string& source) {
+  if (!m.map) return;
+  const GridTravel& map = *m.map;
+  const std::vector<NamedPoint> points = pointsOf(m);
+  for (const NamedPoint& p : points) {
+    const GridCell cell = map.map().cellOf(p.at);
+    if (!map.map().inside(cell)) {
+      throw MissionError(source, p.field, showPoint(p.at),
+                         showCell(cell) + " lies outside the map " + map.source().file);
+    }
+    if (!map.map().free(cell)) {
+      const bool inflated = map.asRead().free(cell);
+      throw MissionError(source, p.field, showPoint(p.at),
+                         p.name + " stands on " + showCell(cell) +
+                             (inflated ? ", within the robot radius of an obstacle" : ", an obstacle") +
+                             " of the map " + map.source().file + " (it must lie on a free cell)");
+    }
+  }
+  // One region: a task no robot can drive to makes the mission infeasible before it starts.
+  const NamedPoint& first = points.front();
+  for (const NamedPoint& p : points) {
+    if (map.region(p.at) == map.region(first.at)) continue;
+    throw MissionError(source, p.field, showPoint(p.at),
+                       p.name + " at " + showCell(map.map().cellOf(p.at)) + " cannot be reached from " + first.name +
+                           " at " + showCell(map.map().cellOf(first.at)) + ": no free path joins them on the map " +
+                           map.source().file + " (an unreachable point makes the mission infeasible)");
+  }
+}
+
+}  // namespace glocal
