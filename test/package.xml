@@ -17,6 +17,7 @@
   <test_depend>glocal_viz</test_depend>
   <test_depend>rospy</test_depend>
   <test_depend>rostest</test_depend>
+  <test_depend>nav_msgs</test_depend>
   <test_depend>rosgraph_msgs</test_depend>
   <test_depend>visualization_msgs</test_depend>
 </package>

@@ -93,7 +93,7 @@ if(CATKIN_ENABLE_TESTING)
   target_compile_definitions(${PROJECT_NAME}_test PRIVATE
     GLOCAL_MISSIONS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../config/missions"
     GLOCAL_ECTSP_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../benchmarks/ectsp"
-    GLOCAL_MAPS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../benchmarks/maps")
+    GLOCAL_MAPS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../config/maps")
   target_link_libraries(${PROJECT_NAME}_test ${PROJECT_NAME} ${GTEST_MAIN_LIBRARIES})
 endif()
 

@@ -5,7 +5,7 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra -Werror)
 
-find_package(catkin REQUIRED COMPONENTS glocal_core glocal_msgs glocal_ros roscpp)
+find_package(catkin REQUIRED COMPONENTS glocal_core glocal_msgs glocal_ros nav_msgs roscpp)
 find_package(PkgConfig REQUIRED)
 find_package(Threads REQUIRED)
 pkg_check_modules(YAML_CPP REQUIRED yaml-cpp)
@@ -13,7 +13,7 @@ pkg_check_modules(YAML_CPP REQUIRED yaml-cpp)
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}
-  CATKIN_DEPENDS glocal_core glocal_msgs glocal_ros roscpp
+  CATKIN_DEPENDS glocal_core glocal_msgs glocal_ros nav_msgs roscpp
 )
 
 include_directories(include ${catkin_INCLUDE_DIRS} ${YAML_CPP_INCLUDE_DIRS})

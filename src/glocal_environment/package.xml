@@ -10,6 +10,7 @@
   <depend>glocal_core</depend>
   <depend>glocal_msgs</depend>
   <depend>glocal_ros</depend>
+  <depend>nav_msgs</depend>
   <depend>roscpp</depend>
   <depend>yaml-cpp</depend>
   <test_depend>gtest</test_depend>

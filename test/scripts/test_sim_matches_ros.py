@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """glocal_sim reproduces the ROS system: for a sample of settings (all three benchmark problems,
 0-3 failures, all four approaches, full, partial and mixed failures, the seeded first-replies
-model, a mission with precedence, depots and own speeds, a different seed each) the result file of glocal_sim is identical, line for line except
+model, a mission with precedence, depots and own speeds, a mission on a grid map, a different seed
+each) the result file of glocal_sim is identical, line for line except
 wall_time_s, to the one the environment node writes at the end of the roslaunch run with the same
 mission, parameters and seed.
 
@@ -36,6 +37,9 @@ RESEARCH = [(1, 2, "agents", 15, "full", ""), (2, 2, "agents", 25, "partial", ""
 # setting with a failure that hits a chain.
 PRECEDENCE = [("precedence_1", 2, "glocal", 3, "full"), ("precedence_1", 2, "planner", 3, "full"),
               ("precedence_1", 2, "agents", 22, "full"), ("precedence_1", 3, "adaptive", 3, "partial")]
+# A mission on a grid map (config/missions/warehouse.yaml): travel along the map's free paths.
+MAP = [("warehouse", 2, "glocal", 3, "full"), ("warehouse", 2, "planner", 3, "full"),
+       ("warehouse", 2, "agents", 7, "partial")]
 
 
 def without_wall_time(path):
@@ -83,6 +87,12 @@ class SimMatchesRos(unittest.TestCase):
     def test_precedence_mission_identical(self):
         with tempfile.TemporaryDirectory() as d:
             for mission, failures, approach, seed, kind in PRECEDENCE:
+                with self.subTest(mission=mission, failures=failures, approach=approach, seed=seed, kind=kind):
+                    self.compare(d, mission, failures, approach, seed, kind)
+
+    def test_map_mission_identical(self):
+        with tempfile.TemporaryDirectory() as d:
+            for mission, failures, approach, seed, kind in MAP:
                 with self.subTest(mission=mission, failures=failures, approach=approach, seed=seed, kind=kind):
                     self.compare(d, mission, failures, approach, seed, kind)
 

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "glocal_core/grid_travel.h"
 #include "glocal_core/mission_validation.h"
 #include "glocal_core/rng.h"
 
@@ -17,6 +18,28 @@ void require(bool ok, const std::string& field, const std::string& why) {
 }
 
 double round2(double v) { return std::round(v * 100.0) / 100.0; }
+
+// The free cells of the map's largest region (the first such region on a tie), in index order.
+std::vector<GridCell> largestRegion(const GridTravel& travel) {
+  const GridMap& map = travel.map();
+  std::vector<int> size;
+  std::vector<GridCell> free;
+  for (int row = 0; row < map.height; ++row) {
+    for (int col = 0; col < map.width; ++col) {
+      const int r = travel.region(map.centreOf({col, row}));
+      if (r < 0) continue;
+      if (static_cast<std::size_t>(r) >= size.size()) size.resize(static_cast<std::size_t>(r) + 1, 0);
+      ++size[static_cast<std::size_t>(r)];
+      free.push_back({col, row});
+    }
+  }
+  require(!free.empty(), "map", "has no free cell");
+  const int largest = static_cast<int>(std::max_element(size.begin(), size.end()) - size.begin());
+  free.erase(std::remove_if(free.begin(), free.end(),
+                            [&](const GridCell& c) { return travel.region(map.centreOf(c)) != largest; }),
+             free.end());
+  return free;
+}
 }  // namespace
 
 Mission generateInstance(const InstanceSpec& spec) {
@@ -32,7 +55,13 @@ Mission generateInstance(const InstanceSpec& spec) {
   // Each capability needs failure_margin + 1 holders; an agent can hold several, so this only
   // asks that the team is at least that large.
   Rng rng(spec.seed);
+  const std::vector<GridCell> cells = spec.map ? largestRegion(*spec.map) : std::vector<GridCell>{};
+  const auto where = [&](Rng& r) {
+    if (!spec.map) return Vec2{round2(r.uniform(0, spec.area_m)), round2(r.uniform(0, spec.area_m))};
+    return spec.map->map().centreOf(cells[r.below(static_cast<std::uint32_t>(cells.size()))]);
+  };
   Mission m;
+  m.map = spec.map;
   m.name = spec.name;
   m.v_max = spec.v_max;
   m.return_to_start = spec.return_to_start;
@@ -44,7 +73,7 @@ Mission generateInstance(const InstanceSpec& spec) {
   for (int a = 0; a < spec.agents; ++a) {
     Agent agent;
     agent.name = "agent_" + std::to_string(a);
-    agent.position = Vec2{round2(rng.uniform(0, spec.area_m)), round2(rng.uniform(0, spec.area_m))};
+    agent.position = where(rng);
     // Heterogeneous team: each agent gets each capability with probability 1/2 (at least one).
     for (int c = 0; c < spec.capabilities; ++c) {
       if (rng.chance(0.5)) agent.capabilities |= CapabilityMask{1} << c;
@@ -70,7 +99,7 @@ Mission generateInstance(const InstanceSpec& spec) {
   for (int t = 0; t < spec.tasks; ++t) {
     Task task;
     task.name = "task_" + std::to_string(t);
-    task.position = Vec2{round2(rng.uniform(0, spec.area_m)), round2(rng.uniform(0, spec.area_m))};
+    task.position = where(rng);
     task.capability = static_cast<int>(rng.below(spec.capabilities));
     task.duration_s = std::round(rng.uniform(spec.min_duration_s, spec.max_duration_s));
     m.tasks.push_back(task);

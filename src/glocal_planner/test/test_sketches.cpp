@@ -6,6 +6,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "glocal_core/grid_travel.h"
+#include "glocal_core/mission_io.h"
+#include "glocal_core/planning_problem.h"
 #include "glocal_core/rng.h"
 #include "glocal_planner/chromosome.h"
 #include "glocal_planner/evaluator.h"
@@ -194,6 +197,35 @@ TEST(GeneticPlanner, SketchedChildrenGiveThePlainGAsPlans) {
     ++compared;
   }
   EXPECT_EQ(compared, 40);
+}
+
+// On a grid map the travel table is the map's path lengths, a graph metric between cell centres,
+// and an agent stopped part-way along a move starts a route only: the bound still holds, so the
+// sketched GA plans exactly what the plain one does (the warehouse mission, at the start and with
+// every agent half-way to its right-hand neighbour).
+TEST(GeneticPlanner, OnAMapSketchedChildrenGiveThePlainGAsPlans) {
+  const glocal::Mission mission = glocal::loadMission(std::string(GLOCAL_CONFIG_DIR) + "/missions/warehouse.yaml");
+  ASSERT_TRUE(mission.map);
+  glocal::MissionProgress progress = glocal::startProgress(mission);
+  for (auto& agent : progress.agents) {
+    const glocal::Vec2 right{agent.position.x + mission.map->map().resolution, agent.position.y};
+    if (mission.map->onFreeCell(right)) agent.position.x = (agent.position.x + right.x) / 2.0;
+  }
+  for (const glocal::PlanningProblem& p :
+       {glocal::initialProblem(mission), glocal::replanningProblem(mission, progress)}) {
+    ASSERT_TRUE(Evaluator(p).canBound());
+    for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+      GaParams params;
+      params.population = 60;
+      params.generations = 200;
+      params.mutation_probability = 0.5;
+      params.seed = seed;
+      const PlanResult sketched = GeneticPlanner(params, true).plan(p);
+      const PlanResult plain = GeneticPlanner(params, false).plan(p);
+      ASSERT_EQ(sketched.routes, plain.routes) << seed;
+      ASSERT_EQ(sketched.objective, plain.objective) << seed;
+    }
+  }
 }
 
 TEST(Rng, Below53IsChance) {

@@ -118,6 +118,7 @@ class EnvironmentNode {
   std::mutex report_mutex_;
   glocal_ros::RepeatingPublisher<glocal_msgs::WorldState> world_pub_;
   glocal_ros::Readiness readiness_{kEnvironment};  // before tick 0: what it waits for
+  ros::Publisher map_pub_;                         // latched: the mission's grid map (only with one)
   ros::Publisher departures_pub_;  // latched: agents gone before tick 0 (the others do not wait for them)
   ros::Subscriber state_sub_, plan_sub_;
   ros::ServiceServer lock_task_srv_, lock_planner_srv_;
