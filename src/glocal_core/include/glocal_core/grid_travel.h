@@ -1,5 +1,5 @@
 #pragma once
-// Travel on a mission's grid map (docs/design.md §16, docs/file-formats.md, "Grid maps"): how far
+// Travel on a mission's grid map (docs/design.md §15, docs/file-formats.md, "Grid maps"): how far
 // apart two points are for a robot that keeps to free cells, and where a robot is after driving
 // part of the way. Every part of GLocal that needs a distance — the planner's travel table, an
 // agent's utility d and cheapest insertion, m_D, the simulated motion — asks this one model, so

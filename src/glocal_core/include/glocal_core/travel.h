@@ -1,5 +1,5 @@
 #pragma once
-// One distance for the whole suite (docs/design.md §16): the straight line (std::hypot) when the
+// One distance for the whole suite (docs/design.md §15): the straight line (std::hypot) when the
 // mission has no map — bit for bit what every earlier version computed — and the shortest free
 // path of grid_travel.h when it has one.
 #include "glocal_core/mission.h"
