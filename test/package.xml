@@ -18,6 +18,7 @@
   <test_depend>rospy</test_depend>
   <test_depend>rostest</test_depend>
   <test_depend>nav_msgs</test_depend>
+  <test_depend>tf2_msgs</test_depend>
   <test_depend>rosgraph_msgs</test_depend>
   <test_depend>visualization_msgs</test_depend>
 </package>

@@ -40,6 +40,7 @@ add_executable(environment_node
   src/environment_node.cpp
   src/environment_node_faults.cpp
   src/environment_node_journal.cpp
+  src/environment_node_map.cpp
   src/environment_node_notices.cpp
   src/environment_node_params.cpp)
 target_link_libraries(environment_node ${PROJECT_NAME} ${catkin_LIBRARIES} Threads::Threads)

@@ -4,6 +4,6 @@ tests:
 edits:
 - file: src/glocal_agent/src/willingness.cpp
   anchor: |2
-      for (const auto& p : allocated) d = std::min(d, glocal::distance(p, task));
+      for (const auto& p : allocated) d = std::min(d, glocal::travelDistance(map, p, task));
   replacement: |2
       (void)allocated;

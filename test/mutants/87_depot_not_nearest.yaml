@@ -4,6 +4,6 @@ tests:
 edits:
 - file: src/glocal_core/src/route_time.cpp
   anchor: |2
-      for (const Vec2& d : mission.depots) nearest = std::min(nearest, distance(from, d));
+      for (const Vec2& d : mission.depots) nearest = std::min(nearest, travelDistance(mission.travel(), from, d));
   replacement: |2
-      nearest = distance(from, mission.depots.front());
+      nearest = travelDistance(mission.travel(), from, mission.depots.front());

@@ -7,6 +7,10 @@ mission file and its MovingAI map:
 - every agent position in every world state lies on a free cell and on the lattice of 8-connected
   moves between free cell centres without corner cutting: on a centre, or part-way along a
   straight move between two free side-by-side cells, or along a diagonal of a free 2 x 2 block;
+- every robot's pose on tf (`map` -> `<robot>/base_footprint`) lies on that lattice too, and each
+  robot's remaining route (`<robot>/route`, nav_msgs/Path in `map`) runs from a lattice point
+  along straight runs of free moves (each leg axis-aligned or diagonal, over free cells, a
+  diagonal only through free 2 x 2 blocks) and ends at one of the mission's tasks;
 - the mission ends with every task done.
 
 An observer (benchmark.launch observers:=[map_checker]): READY once its subscriptions are
@@ -71,12 +75,25 @@ class Grid:
             return None if self.block_free(cu, cv) else "on a diagonal of the block at (%d, %d), which is not free" % (cu, cv)
         return "off the lattice of moves (%.6f, %.6f cells)" % (u, v)
 
+    def on_moves(self, a, b):
+        """Why the straight leg a -> b is not a run of free moves, or None."""
+        du, dv = (b[0] - a[0]) / self.cell, (b[1] - a[1]) / self.cell
+        if not (abs(du) < 1e-7 or abs(dv) < 1e-7 or abs(abs(du) - abs(dv)) < 1e-7):
+            return "leg (%.3f, %.3f) -> (%.3f, %.3f) is neither straight nor diagonal" % (a + b)
+        steps = max(1, int(round(max(abs(du), abs(dv)) * 20)))
+        for k in range(steps + 1):
+            why = self.on_lattice(a[0] + (b[0] - a[0]) * k / steps, a[1] + (b[1] - a[1]) * k / steps)
+            if why:
+                return "leg (%.3f, %.3f) -> (%.3f, %.3f): %s" % (a + b + (why,))
+        return None
+
 
 class MapChecker(unittest.TestCase):
     def test_map_topic_and_motion(self):
         import rospy
         from glocal_msgs.msg import MissionResult, TickReport, WorldState
-        from nav_msgs.msg import OccupancyGrid
+        from nav_msgs.msg import OccupancyGrid, Path
+        from tf2_msgs.msg import TFMessage
         rospy.init_node("map_checker")
         grid = Grid(rospy.get_param("mission_file"))
         lock = threading.Lock()
@@ -90,6 +107,37 @@ class MapChecker(unittest.TestCase):
                     if why and len(bad) < 10:
                         bad.append("tick %d, %s at (%.9f, %.9f): %s" % (msg.tick, a.agent, a.x, a.y, why))
         world_sub = rospy.Subscriber("world_state", WorldState, on_world, queue_size=None)
+        names = [a["name"] for a in grid.mission["agents"]]
+        task_at = {(t["position"][0], t["position"][1]) for t in grid.mission["tasks"]}
+        posed, routes = set(), [0]
+
+        def on_tf(msg):
+            with lock:
+                for t in msg.transforms:
+                    robot = t.child_frame_id.split("/")[0]
+                    if t.child_frame_id != robot + "/base_footprint" or robot not in names:
+                        continue
+                    posed.add(robot)
+                    why = "parent frame %s" % t.header.frame_id if t.header.frame_id != "map" else \
+                        grid.on_lattice(t.transform.translation.x, t.transform.translation.y)
+                    if why and len(bad) < 10:
+                        bad.append("tf of %s: %s" % (robot, why))
+
+        def on_route(msg, robot):
+            with lock:
+                routes[0] += 1
+                points = [(p.pose.position.x, p.pose.position.y) for p in msg.poses]
+                why = None if msg.header.frame_id == "map" and points else "frame %r, %d poses" % (msg.header.frame_id, len(points))
+                why = why or grid.on_lattice(*points[0])
+                for a, b in zip(points, points[1:]):
+                    why = why or grid.on_moves(a, b)
+                if not why and len(points) > 1 and points[-1] not in task_at:
+                    why = "ends at (%.3f, %.3f), not a task" % points[-1]
+                if why and len(bad) < 10:
+                    bad.append("route of %s: %s" % (robot, why))
+        rospy.Subscriber("/tf", TFMessage, on_tf, queue_size=None)
+        for robot in names:
+            rospy.Subscriber(robot + "/route", Path, on_route, callback_args=robot, queue_size=None)
         deadline = time.time() + 60
         while world_sub.get_num_connections() < 1 and time.time() < deadline:
             time.sleep(0.05)  # waiting for the environment to come up (test set-up only)
@@ -119,6 +167,8 @@ class MapChecker(unittest.TestCase):
         self.assertEqual(result.aborted, "", "the mission was aborted")
         with lock:
             self.assertGreater(seen[0], 100 * len(grid.mission["agents"]), "too few positions seen")
+            self.assertEqual(posed, set(names), "robots without a tf pose")
+            self.assertGreater(routes[0], 10 * len(names), "too few routes seen")
         self.assertEqual(result.tasks_completed, len(grid.mission["tasks"]))
 
 

@@ -31,8 +31,7 @@ AgentNode::AgentNode(ros::NodeHandle& nh, ros::NodeHandle& nh_private) : nh_(nh)
     // Lossy links (docs/faults.md): this agent's state goes again until the world state of its
     // tick shows the environment has it (help requests: NegotiatorConfig::of).
     resend_timer_ = nh_.createWallTimer(ros::WallDuration(params_.run.resend_s), [this](const ros::WallTimerEvent&) {
-      if (const auto unconfirmed = session_->unconfirmedState())
-        state_pub_.publish(stateToMsg(mission_, params_.agent, *unconfirmed));
+      if (const auto unconfirmed = session_->unconfirmedState()) publishState(*unconfirmed);
     });
   }
   negotiator_ = std::make_unique<Negotiator>(NegotiatorConfig::of(params_.run, params_.agent, self_, params_.seed),
@@ -43,9 +42,7 @@ AgentNode::AgentNode(ros::NodeHandle& nh, ros::NodeHandle& nh_private) : nh_(nh)
 }
 
 void AgentNode::advertise() {
-  const std::size_t n = mission_.agents.size();
-  // Latched: a respawned environment gets every agent's latest state when it subscribes anew.
-  state_pub_ = nh_.advertise<glocal_msgs::AgentState>("agent_state", n * 2, /*latch=*/true);
+  outputs_ = std::make_unique<RobotOutputs>(nh_, mission_, params_.agent);  // agent_state, tf, route
   report_pub_ = nh_.advertise<glocal_msgs::TickReport>("tick_report", 8, /*latch=*/true);
   // Requests and replies go through the relay (glocal_environment/relay_node.h): four links per
   // agent instead of 2 n, and only the replies to its own requests reach an agent.
@@ -97,7 +94,7 @@ void AgentNode::checkReady(const ros::WallTimerEvent&) {
   r.need(plan_seen_, "initial plan");
   r.need(tick_sub_.getNumPublishers() > 0, "tick publisher");
   r.need(world_sub_.getNumPublishers() > 0, "world_state publisher");
-  r.need(state_pub_.getNumSubscribers() > 0, "agent_state subscriber");
+  r.need(outputs_->stateSubscribers() > 0, "agent_state subscriber");
   r.need(report_pub_.getNumSubscribers() > 0, "tick_report subscriber");
   // The relay's four links: it hears this agent's requests and replies, and sends it every
   // request and the replies to its own.
@@ -132,9 +129,7 @@ void AgentNode::report(std::uint32_t tick, bool leaving) {
   if (leaving) ROS_WARN("%s: broken at tick %u, leaving the mission", params_.agent.c_str(), tick);
 }
 
-void AgentNode::publishState(const StateReport& state) {
-  state_pub_.publish(stateToMsg(mission_, params_.agent, state));
-}
+void AgentNode::publishState(const StateReport& state) { outputs_->publish(state); }
 
 void AgentNode::negotiate(NegotiationJob job) { worker_->push(std::move(job)); }
 

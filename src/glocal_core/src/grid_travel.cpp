@@ -207,4 +207,34 @@ Vec2 GridTravel::toward(const Vec2& from, const Vec2& to, double step_m) const {
   return at;
 }
 
+std::vector<Vec2> GridTravel::waypoints(const Vec2& from, const Vec2& to) const {
+  std::vector<Vec2> corners;
+  if (from.x == to.x && from.y == to.y) return corners;
+  const FieldPtr field = fieldTo(to);
+  const double d = distanceVia(*field, from);
+  if (d == kUnreachable) return corners;
+  Vec2 at = from;
+  // A leg from a centre is at least a cell long: the way has at most d / cell + 2 legs.
+  const int bound = 8 + static_cast<int>(std::min(2.0 * d / map_.resolution, 1e7));
+  for (int i = 0; i < bound; ++i) {
+    const Leg leg = firstLeg(*field, at);
+    if (leg.rest_m == Leg::kNoLeg) break;
+    at = leg.end;
+    // Straight runs (the same move repeated) are one leg of the path: only turns are corners.
+    if (!corners.empty()) {
+      const Vec2 a = corners.size() >= 2 ? corners[corners.size() - 2] : from;
+      const Vec2 b = corners.back();
+      const double cross = (b.x - a.x) * (at.y - b.y) - (b.y - a.y) * (at.x - b.x);
+      const double dot = (b.x - a.x) * (at.x - b.x) + (b.y - a.y) * (at.y - b.y);
+      if (std::abs(cross) <= 1e-12 * map_.resolution * map_.resolution && dot > 0.0) corners.pop_back();
+    }
+    corners.push_back(at);
+    if (leg.ends_at_goal || (at.x == to.x && at.y == to.y)) {
+      corners.back() = to;
+      break;
+    }
+  }
+  return corners;
+}
+
 }  // namespace glocal

@@ -40,6 +40,25 @@ std::vector<GridCell> largestRegion(const GridTravel& travel) {
              free.end());
   return free;
 }
+// Every capability on at least `holders_needed` agents: random agents without it get it.
+void addHolders(Mission& m, int holders_needed, Rng& rng) {
+  for (int c = 0; c < static_cast<int>(m.capabilities.size()); ++c) {
+    std::vector<int> without;
+    int holders = 0;
+    for (int a = 0; a < static_cast<int>(m.agents.size()); ++a) {
+      if (canDo(m.agents[a].capabilities, c))
+        ++holders;
+      else
+        without.push_back(a);
+    }
+    while (holders < holders_needed) {
+      const auto pick = rng.below(static_cast<std::uint32_t>(without.size()));
+      m.agents[without[pick]].capabilities |= CapabilityMask{1} << c;
+      without.erase(without.begin() + pick);
+      ++holders;
+    }
+  }
+}
 }  // namespace
 
 Mission generateInstance(const InstanceSpec& spec) {
@@ -81,21 +100,7 @@ Mission generateInstance(const InstanceSpec& spec) {
     if (!agent.capabilities) agent.capabilities = CapabilityMask{1} << rng.below(spec.capabilities);
     m.agents.push_back(agent);
   }
-  const int holders_needed = spec.failure_margin + 1;
-  for (int c = 0; c < spec.capabilities; ++c) {
-    std::vector<int> without;
-    int holders = 0;
-    for (int a = 0; a < spec.agents; ++a) {
-      if (canDo(m.agents[a].capabilities, c)) ++holders;
-      else without.push_back(a);
-    }
-    while (holders < holders_needed) {
-      const auto pick = rng.below(static_cast<std::uint32_t>(without.size()));
-      m.agents[without[pick]].capabilities |= CapabilityMask{1} << c;
-      without.erase(without.begin() + pick);
-      ++holders;
-    }
-  }
+  addHolders(m, spec.failure_margin + 1, rng);
   for (int t = 0; t < spec.tasks; ++t) {
     Task task;
     task.name = "task_" + std::to_string(t);

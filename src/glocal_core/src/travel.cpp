@@ -14,4 +14,28 @@ Vec2 travelToward(const GridTravel* map, const Vec2& from, const Vec2& to, doubl
   return {from.x + (to.x - from.x) * f, from.y + (to.y - from.y) * f};
 }
 
+std::vector<Vec2> travelWaypoints(const GridTravel* map, const Vec2& from, const Vec2& to) {
+  if (map) return map->waypoints(from, to);
+  if (from.x == to.x && from.y == to.y) return {};
+  return {to};
+}
+
+std::vector<Vec2> routeWaypoints(const Mission& mission, const Vec2& from, const std::vector<int>& route) {
+  std::vector<Vec2> way{from};
+  const auto driveTo = [&](const Vec2& to) {
+    for (const Vec2& corner : travelWaypoints(mission.travel(), way.back(), to)) way.push_back(corner);
+  };
+  for (int task : route) driveTo(mission.tasks[task].position);
+  if (!mission.depots.empty()) {
+    const Vec2 last = way.back();
+    const Vec2* nearest = nullptr;
+    for (const Vec2& d : mission.depots) {
+      if (!nearest || travelDistance(mission.travel(), last, d) < travelDistance(mission.travel(), last, *nearest))
+        nearest = &d;
+    }
+    driveTo(*nearest);
+  }
+  return way;
+}
+
 }  // namespace glocal

@@ -164,3 +164,53 @@ TEST(GridTravel, FieldsAreCachedAndBounded) {
   EXPECT_NE(tiny.fieldTo({0.5, 0.5}), a);
   EXPECT_EQ(tiny.fieldTo({0.5, 0.5})->length, a->length);  // recomputed, the same values
 }
+
+TEST(GridTravel, WaypointsAreTheTurnsOfTheWayDriven) {
+  const GridTravel u = travelOn(kU);
+  // Up the left column, along the top row: one turn at (0.5, 2.5).
+  const std::vector<Vec2> way = u.waypoints({0.5, 0.5}, {2.5, 2.5});
+  ASSERT_EQ(way.size(), 2u);
+  EXPECT_EQ(way[0].x, 0.5);
+  EXPECT_EQ(way[0].y, 2.5);
+  EXPECT_EQ(way[1].x, 2.5);
+  EXPECT_EQ(way[1].y, 2.5);
+  // Part-way along a move: on to its end, then the rest.
+  const std::vector<Vec2> rest = u.waypoints({0.5, 1.2}, {2.5, 2.5});
+  ASSERT_EQ(rest.size(), 2u);
+  EXPECT_EQ(rest[0].y, 2.5);
+  EXPECT_TRUE(u.waypoints({0.5, 0.5}, {0.5, 0.5}).empty());
+  const GridTravel split = travelOn({"..@..", "..@..", "..@.."});
+  EXPECT_TRUE(split.waypoints({0.5, 0.5}, {4.5, 0.5}).empty());
+  const std::vector<Vec2> open = travelWaypoints(nullptr, {0, 0}, {3, 4});
+  ASSERT_EQ(open.size(), 1u);
+  EXPECT_EQ(open[0].x, 3.0);
+  // The way's length is d: summed over the corners.
+  const GridTravel random = travelOn({"....@...", ".@@.@.@.", "...@..@.", ".@...@..", "...@...."});
+  const Vec2 from{0.5, 0.5}, to{7.5, 4.5};
+  double length = 0.0;
+  Vec2 at = from;
+  for (const Vec2& corner : random.waypoints(from, to)) {
+    length += std::hypot(corner.x - at.x, corner.y - at.y);
+    at = corner;
+  }
+  EXPECT_DOUBLE_EQ(length, random.distance(from, to));
+}
+
+TEST(GridTravel, ARouteIsDrivenThroughEveryTaskThenToTheNearestDepot) {
+  Mission m;
+  m.capabilities = {"c"};
+  m.tasks.push_back(Task{"t0", {3, 4}, 0, 1.0});
+  m.tasks.push_back(Task{"t1", {3, 0}, 0, 1.0});
+  EXPECT_EQ(routeWaypoints(m, {0, 0}, {0, 1}).size(), 3u);  // from, t0, t1
+  m.depots = {{10, 0}, {3, -1}};
+  const std::vector<Vec2> way = routeWaypoints(m, {0, 0}, {0, 1});
+  ASSERT_EQ(way.size(), 4u);
+  EXPECT_EQ(way[3].y, -1.0);  // the nearer depot
+  MapSource source;
+  m.map = std::make_shared<const GridTravel>(source, gridOf(kU));
+  m.depots.clear();
+  m.tasks = {Task{"t0", {2.5, 2.5}, 0, 1.0}};
+  const std::vector<Vec2> on_map = routeWaypoints(m, {0.5, 0.5}, {0});
+  ASSERT_EQ(on_map.size(), 3u);  // from, the corner at (0.5, 2.5), t0
+  EXPECT_EQ(on_map[1].y, 2.5);
+}

@@ -6,7 +6,6 @@
 #include <glocal_msgs/MissionResult.h>
 #include <glocal_msgs/TickReport.h>
 
-#include "glocal_core/grid_travel.h"
 #include "glocal_environment/environment_messages.h"
 #include "glocal_ros/conversions.h"
 #include "glocal_ros/master_state.h"
@@ -50,12 +49,9 @@ void EnvironmentNode::advertise() {
                        [this] { return !session_->finished(); });
   report_pub_ = nh_.advertise<glocal_msgs::TickReport>("tick_report", 8, /*latch=*/true);
   tick_state_pub_ = nh_.advertise<glocal_msgs::TickReport>("tick_state", 1, /*latch=*/true);
-  departures_pub_ = nh_.advertise<glocal_msgs::Departures>("departures", 1, /*latch=*/true);
-  departures_pub_.publish(departuresMsg(session_->goneBeforeStart()));  // the agents count on it
-  if (mission_.map) {
-    map_pub_ = nh_.advertise<nav_msgs::OccupancyGrid>("map", 1, /*latch=*/true);
-    map_pub_.publish(occupancyGridMsg(mission_.map->asRead()));
-  }
+  // The agents count on departures; the map is for RViz and the navigation stack.
+  departures_pub_ = advertiseLatched(nh_, "departures", departuresMsg(session_->goneBeforeStart()));
+  map_pub_ = advertiseMap(nh_, mission_);
   notices_ = std::make_unique<NoticeSender>(nh_, mission_, *session_, params_.run.agent_timeout_s);
   result_pub_ = nh_.advertise<glocal_msgs::MissionResult>("mission_result", 1, /*latch=*/true);
   link_watch_ = std::make_unique<glocal_ros::LinkWatch>(nh_, params_.run.relink_check_s, kEnvironment);

@@ -21,6 +21,7 @@
 #include <set>
 
 #include "glocal_agent/agent_core.h"
+#include "glocal_agent/agent_node_outputs.h"
 #include "glocal_agent/agent_node_params.h"
 #include "glocal_agent/agent_session.h"
 #include "glocal_agent/negotiation_log.h"
@@ -94,7 +95,7 @@ class AgentNode : private NegotiationPort, private glocal::ReplanPort, private A
   int self_ = -1;
   std::unique_ptr<AgentSession> session_;  // the rules' sequencing and the core
 
-  ros::Publisher state_pub_, report_pub_, help_pub_, reply_pub_, allocation_pub_;
+  ros::Publisher report_pub_, help_pub_, reply_pub_, allocation_pub_;
   ros::Subscriber tick_sub_, world_sub_, plan_sub_, help_sub_, reply_sub_;
   ros::ServiceServer notify_srv_, assign_srv_;
   ros::ServiceClient lock_task_, lock_planner_;  // the environment's: it outlives the agents
@@ -102,6 +103,7 @@ class AgentNode : private NegotiationPort, private glocal::ReplanPort, private A
   std::unique_ptr<glocal::MessageLoss> loss_;
   ros::Publisher heartbeat_pub_;
   ros::Subscriber liveness_sub_;  // the environment sees this link drop when the process dies
+  std::unique_ptr<RobotOutputs> outputs_;             // tf and nav_msgs/Path (agent_node_outputs.h)
   std::unique_ptr<glocal_ros::Readiness> readiness_;  // before tick 0: what it waits for
   ros::Subscriber gone_sub_;      // departures: peers the environment reported gone before tick 0
   ros::Subscriber result_sub_;    // mission_result: the mission is over, this node ends

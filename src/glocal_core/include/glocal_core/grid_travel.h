@@ -71,6 +71,9 @@ class GridTravel {
   // Where a robot at `from` driving to `to` is after `step_m` metres along the way (the goal
   // itself when the step reaches it).
   Vec2 toward(const Vec2& from, const Vec2& to, double step_m) const;
+  // The corners of the way toward() drives from `from` to `to`: the end of each straight leg, the
+  // goal last (empty when there is no way or from == to).
+  std::vector<Vec2> waypoints(const Vec2& from, const Vec2& to) const;
 
  private:
   struct Leg {  // the first straight stretch of the way to a goal

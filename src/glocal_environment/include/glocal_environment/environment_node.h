@@ -46,6 +46,15 @@
 
 namespace glocal_environment {
 
+// A latched publisher on `topic` that has published `first` (departures, the map).
+template <typename Message>
+ros::Publisher advertiseLatched(ros::NodeHandle& nh, const std::string& topic, const Message& first) {
+  ros::Publisher pub = nh.advertise<Message>(topic, 1, /*latch=*/true);
+  pub.publish(first);
+  return pub;
+}
+// The mission's grid map latched on `map` (environment_node_map.cpp); none without a map.
+ros::Publisher advertiseMap(ros::NodeHandle& nh, const glocal::Mission& mission);
 
 // Its name as a reporter in tick_report and as a re-plan requester.
 constexpr const char* kEnvironment = "environment";

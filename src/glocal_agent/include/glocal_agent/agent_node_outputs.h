@@ -1,0 +1,42 @@
+#pragma once
+// What an agent node tells about its robot after every tick: its glocal_msgs/AgentState on
+// agent_state (latched: a respawned environment gets it when it subscribes anew), and the
+// standard ROS outputs (docs/ros-api.md, "Standard outputs"), so stock RViz displays show a run:
+// its pose as the tf2 frame map -> <robot>/base_footprint (REP 105 names),
+// heading where it last moved, and its remaining route as nav_msgs/Path on <robot>/route (frame
+// map): where it stands, then every corner of the way through its tasks (glocal::routeWaypoints).
+// The route is built only while somebody subscribes.
+#include <nav_msgs/Path.h>
+#include <ros/ros.h>
+#include <tf2_ros/transform_broadcaster.h>
+
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include "glocal_agent/agent_session.h"
+#include "glocal_core/mission.h"
+
+namespace glocal_agent {
+
+class RobotOutputs {
+ public:
+  RobotOutputs(ros::NodeHandle& nh, const glocal::Mission& mission, const std::string& robot);
+
+  // After every tick (and again under message loss): the state, where the robot stands and
+  // what it still has to do (current task first).
+  void publish(const StateReport& state);
+  std::uint32_t stateSubscribers() const { return state_pub_.getNumSubscribers(); }
+
+ private:
+  std::mutex mutex_;  // states go out from the tick callback and the negotiation worker
+  const glocal::Mission& mission_;
+  std::string robot_;
+  tf2_ros::TransformBroadcaster tf_;
+  ros::Publisher state_pub_, route_pub_;
+  glocal::Vec2 last_{};
+  bool moved_once_ = false;
+  double yaw_ = 0.0;  // [rad], the direction of the last move
+};
+
+}  // namespace glocal_agent

@@ -1,0 +1,9 @@
+rule: 'the map topic holds the map as its file has it, row 0 at the bottom (the origin)'
+tests:
+- _ctest_glocal_system_tests_rostest_map.test
+edits:
+- file: src/glocal_environment/src/environment_messages.cpp
+  anchor: |2
+      for (std::size_t i = 0; i < map.blocked.size(); ++i) msg.data[i] = map.blocked[i] ? 100 : 0;
+  replacement: |2
+      for (std::size_t i = 0; i < map.blocked.size(); ++i) msg.data[map.blocked.size() - 1 - i] = map.blocked[i] ? 100 : 0;
