@@ -5,17 +5,17 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra -Werror)
 
-find_package(catkin REQUIRED COMPONENTS glocal_core glocal_msgs roscpp)
+find_package(catkin REQUIRED COMPONENTS glocal_core glocal_msgs nav_msgs roscpp)
 
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}
-  CATKIN_DEPENDS glocal_core glocal_msgs roscpp
+  CATKIN_DEPENDS glocal_core glocal_msgs nav_msgs roscpp
 )
 
 include_directories(include ${catkin_INCLUDE_DIRS})
 
-add_library(${PROJECT_NAME} src/conversions.cpp src/link_watch.cpp src/master_state.cpp src/params.cpp
+add_library(${PROJECT_NAME} src/conversions.cpp src/link_watch.cpp src/map_messages.cpp src/master_state.cpp src/params.cpp
             src/xmlrpc_backlog.cpp)
 target_link_libraries(${PROJECT_NAME} ${catkin_LIBRARIES})
 add_dependencies(${PROJECT_NAME} ${catkin_EXPORTED_TARGETS})

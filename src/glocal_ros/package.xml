@@ -9,6 +9,7 @@
   <buildtool_depend>catkin</buildtool_depend>
   <depend>glocal_core</depend>
   <depend>glocal_msgs</depend>
+  <depend>nav_msgs</depend>
   <depend>roscpp</depend>
   <test_depend>rostest</test_depend>
 </package>

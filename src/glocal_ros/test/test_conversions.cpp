@@ -4,6 +4,7 @@
 
 #include "glocal_core/mission_error.h"
 #include "glocal_ros/conversions.h"
+#include "glocal_ros/map_messages.h"
 
 using namespace glocal_ros;
 
@@ -115,4 +116,26 @@ TEST(TaskNames, UnknownTaskNamesTheContext) {
     EXPECT_NE(std::string(e.what()).find("agent_state a0"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("nope"), std::string::npos) << e.what();
   }
+}
+
+// A map with no symmetry: 3 x 2 cells, only (2, 1) — right column, top row — blocked. The message
+// is row-major from the bottom row, as map_server's: index row * width + col.
+TEST(MapMessages, AnOccupancyGridIsRowMajorFromTheBottomRow) {
+  glocal::GridMap map;
+  map.width = 3;
+  map.height = 2;
+  map.resolution = 0.05;
+  map.origin = {-1.5, 2.0};
+  map.blocked = {0, 0, 0, 0, 0, 1};
+  const nav_msgs::OccupancyGrid msg = occupancyGridMsg(map, ros::Time(7, 0));
+  EXPECT_EQ(msg.header.frame_id, "map");
+  EXPECT_EQ(msg.header.stamp, ros::Time(7, 0));
+  EXPECT_EQ(msg.info.width, 3u);
+  EXPECT_EQ(msg.info.height, 2u);
+  EXPECT_FLOAT_EQ(msg.info.resolution, 0.05f);
+  EXPECT_EQ(msg.info.origin.position.x, -1.5);
+  EXPECT_EQ(msg.info.origin.position.y, 2.0);
+  EXPECT_EQ(msg.info.origin.orientation.w, 1.0);
+  const std::vector<std::int8_t> expected = {0, 0, 0, 0, 0, 100};
+  EXPECT_EQ(msg.data, expected);
 }

@@ -7,9 +7,7 @@
 #include <glocal_msgs/MissionResult.h>
 #include <glocal_msgs/NotifyFailure.h>
 #include <glocal_msgs/WorldState.h>
-#include <nav_msgs/OccupancyGrid.h>
 
-#include "glocal_core/grid_map.h"
 #include "glocal_core/mission.h"
 #include "glocal_environment/environment_session.h"
 
@@ -32,9 +30,5 @@ glocal_msgs::MissionResult resultToMsg(const glocal::Mission& mission, const Wor
 // notify_failure request every agent gets.
 glocal_msgs::FailureNotice failureNotice(const glocal::Mission& mission, const TickOutcome& out);
 glocal_msgs::NotifyFailure::Request noticeRequest(const glocal::Mission& mission, const TickOutcome& out);
-
-// The mission's map as map_server publishes one, in frame `map`: 0 free, 100 not free (the file
-// as read, before the robot radius; the model's unknown cells are not free, so 100 too).
-nav_msgs::OccupancyGrid occupancyGridMsg(const glocal::GridMap& map);
 
 }  // namespace glocal_environment
