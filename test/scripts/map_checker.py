@@ -135,12 +135,18 @@ class MapChecker(unittest.TestCase):
                     why = "ends at (%.3f, %.3f), not a task" % points[-1]
                 if why and len(bad) < 10:
                     bad.append("route of %s: %s" % (robot, why))
-        rospy.Subscriber("/tf", TFMessage, on_tf, queue_size=None)
-        for robot in names:
-            rospy.Subscriber(robot + "/route", Path, on_route, callback_args=robot, queue_size=None)
+        tf_sub = rospy.Subscriber("/tf", TFMessage, on_tf, queue_size=None)
+        route_subs = [rospy.Subscriber(robot + "/route", Path, on_route, callback_args=robot, queue_size=None)
+                      for robot in names]
         deadline = time.time() + 60
-        while world_sub.get_num_connections() < 1 and time.time() < deadline:
-            time.sleep(0.05)  # waiting for the environment to come up (test set-up only)
+
+        def linked():  # the environment's world states, every agent's tf and route
+            return world_sub.get_num_connections() >= 1 and tf_sub.get_num_connections() >= len(names) and \
+                all(r.get_num_connections() >= 1 for r in route_subs)
+        while not linked() and time.time() < deadline:
+            time.sleep(0.05)  # waiting for the run's nodes to come up (test set-up only)
+        self.assertTrue(linked(), "the run's publishers never all connected")
+
         ready = rospy.Publisher("tick_report", TickReport, queue_size=1, latch=True)
         ready.publish(TickReport(reporter="map_checker", tick=0, kind=TickReport.READY))
 
@@ -166,7 +172,9 @@ class MapChecker(unittest.TestCase):
         result = results[0]
         self.assertEqual(result.aborted, "", "the mission was aborted")
         with lock:
-            self.assertGreater(seen[0], 100 * len(grid.mission["agents"]), "too few positions seen")
+            # A subscriber that lags behind loses world states from the publisher's queue (4):
+            # every position seen is checked, and there must be many.
+            self.assertGreater(seen[0], 20 * len(grid.mission["agents"]), "too few positions seen")
             self.assertEqual(posed, set(names), "robots without a tf pose")
             self.assertGreater(routes[0], 10 * len(names), "too few routes seen")
         self.assertEqual(result.tasks_completed, len(grid.mission["tasks"]))
