@@ -167,12 +167,14 @@ GridTravel::Leg GridTravel::firstLeg(const Field& field, const Vec2& from) const
   return best;
 }
 
-double GridTravel::distanceVia(const Field& field, const Vec2& from) const {
-  if (from.x == field.goal.x && from.y == field.goal.y) return 0.0;
+double GridTravel::distanceVia(const Field& field, const Vec2& from) const { return distanceVia(field, place(from)); }
+
+double GridTravel::distanceVia(const Field& field, const Place& from) const {
+  if (from.at.x == field.goal.x && from.at.y == field.goal.y) return 0.0;
   // In the goal's cell the rest is straight (for a goal on a centre, what the anchors give too).
-  if (map_.cellOf(from) == map_.cellOf(field.goal) && map_.free(map_.cellOf(from))) return between(from, field.goal);
+  if (from.free && from.cell == map_.cellOf(field.goal)) return between(from.at, field.goal);
   double best = kUnreachable;
-  for (const auto& [cell, length] : anchorsOf(from)) best = std::min(best, length + field.length[map_.index(cell)]);
+  for (const auto& [cell, length] : from.anchors) best = std::min(best, length + field.length[map_.index(cell)]);
   return best;
 }
 

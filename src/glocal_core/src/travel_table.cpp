@@ -49,9 +49,12 @@ namespace glocal {
 // Column by column: one field per distinct goal (GridTravel caches them across re-plans), read at
 // every node; the same d as travelDistance(), without asking the cache n^2 times.
 void TravelTable::fillFromMap(const GridTravel& map, const std::vector<Vec2>& where, const PlanningProblem& problem) {
+  std::vector<GridTravel::Place> places;
+  for (const Vec2& p : where) places.push_back(map.place(p));
   for (std::size_t j = 0; j < nodes_; ++j) {
     const GridTravel::FieldPtr field = map.fieldTo(where[j]);
-    for (std::size_t i = 0; i < nodes_; ++i) times_[i * nodes_ + j] = map.distanceVia(*field, where[i]) / problem.v_max;
+    for (std::size_t i = 0; i < nodes_; ++i)
+      times_[i * nodes_ + j] = map.distanceVia(*field, places[i]) / problem.v_max;
   }
   if (!has_depots_) return;
   std::fill(depot_times_.begin(), depot_times_.end(), std::numeric_limits<double>::infinity());

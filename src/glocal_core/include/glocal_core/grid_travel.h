@@ -53,7 +53,7 @@ class GridTravel {
   using FieldPtr = std::shared_ptr<const Field>;
 
   // `as_read`: the map as its file gives it; the model runs on it inflated by the robot radius.
-  GridTravel(MapSource source, GridMap as_read, std::size_t cache_bytes = std::size_t{64} << 20);
+  GridTravel(MapSource source, GridMap as_read, std::size_t cache_bytes = std::size_t{256} << 20);
 
   const MapSource& source() const { return source_; }
   const GridMap& asRead() const { return as_read_; }
@@ -68,6 +68,15 @@ class GridTravel {
   FieldPtr fieldTo(const Vec2& goal) const;                        // cached
   double distance(const Vec2& from, const Vec2& to) const;         // [m], kUnreachable without a path
   double distanceVia(const Field& field, const Vec2& from) const;  // d(from, field.goal)
+  // A point with its anchors found once, for many distances from it (the travel table).
+  struct Place {
+    Vec2 at;
+    GridCell cell;
+    bool free = false;
+    std::vector<std::pair<GridCell, double>> anchors;
+  };
+  Place place(const Vec2& p) const { return {p, map_.cellOf(p), map_.free(map_.cellOf(p)), anchorsOf(p)}; }
+  double distanceVia(const Field& field, const Place& from) const;
   // Where a robot at `from` driving to `to` is after `step_m` metres along the way (the goal
   // itself when the step reaches it).
   Vec2 toward(const Vec2& from, const Vec2& to, double step_m) const;
