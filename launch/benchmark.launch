@@ -104,7 +104,9 @@
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(arg config)/glocal.rviz" required="false"/>
 
   <arg name="record_topics" value="tick tick_report agent_state world_state help_request willingness_reply task_allocation plan failure mission_result /clock"/>
-  <node if="$(arg record)" pkg="rosbag" type="record" name="record" output="log" args="-O $(arg bag_file) $(arg record_topics)"/>
+  <!-- Also recorded, not waited for: the map (only a mission with one has it), the robots' tf poses and routes. -->
+  <arg name="record_outputs" value="$(eval 'map /tf ' + ' '.join('agent_%d/route' % i for i in range(int(arg('agents')))))"/>
+  <node if="$(arg record)" pkg="rosbag" type="record" name="record" output="log" args="-O $(arg bag_file) $(arg record_topics) $(arg record_outputs)"/>
   <node if="$(arg record)" pkg="glocal_viz" type="record_ready.py" name="record_ready" output="log"
         args="record $(arg record_topics)"/>
 </launch>

@@ -25,7 +25,8 @@ import time
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from launch_util import ROOT, Launch  # noqa: E402
 
-TOPICS = ["/world_state", "/help_request", "/willingness_reply", "/task_allocation", "/failure", "/plan", "/tick"]
+TOPICS = ["/world_state", "/help_request", "/willingness_reply", "/task_allocation", "/failure", "/plan", "/tick",
+          "/map", "/tf"] + ["/agent_%d/route" % i for i in range(10)]
 SCREEN = (1280, 960)
 
 
@@ -62,13 +63,42 @@ def cut_bag(src, dst):
     world = [(t, m, s) for t, m, s in msgs if t == "/world_state" and s >= stamp and m.tick == failure.tick]
     world += [(t, m, s) for t, m, s in msgs if t == "/failure" and s >= stamp and m.tick == failure.tick]  # its cause
     replies = [(t, m, s) for t, m, s in msgs if t == "/willingness_reply" and m.tick == failure.tick]
+    # A grid map is published once, at the start, before RViz is up: it goes again at the end.
+    maps = [(t, m, s) for t, m, s in msgs if t == "/map"][-1:]
     with rosbag.Bag(dst, "w") as out:
         for t, m, s in before:
             out.write(t, m, s)
-        for k, (t, m, _) in enumerate(world + asks + replies):
+        for k, (t, m, _) in enumerate(world + asks + replies + maps):
             out.write(t, m, stamp + rospy.Duration(0, 1000 * (k + 1)))
     print("screenshot: bag cut in the negotiations of %s's failure at tick %d: %d help requests, %d replies" % (
         failure.agent, failure.tick, len(asks), len(replies)), flush=True)
+
+
+def view_for(mission_arg, d):
+    """A copy of config/glocal.rviz looking at the whole grid map of a mission that has one (the
+    stored view frames the 1000 m square of the paper's missions), or None."""
+    import yaml
+    path = mission_arg if mission_arg.endswith(".yaml") else os.path.join(ROOT, "config", "missions", mission_arg + ".yaml")
+    with open(path) as f:
+        mission = yaml.safe_load(f)
+    entry = mission.get("map")
+    if not entry or entry.get("format", "movingai") != "movingai":
+        return None
+    with open(os.path.join(os.path.dirname(path), entry["file"])) as f:
+        lines = f.read().splitlines()
+    rows, cols = int(lines[1].split()[1]), int(lines[2].split()[1])
+    cell = float(entry["cell_size"])
+    x0, y0 = [float(v) for v in entry.get("origin", [0, 0])]
+    w, h = cols * cell, rows * cell
+    scale = 0.74 * 1000.0 / max(w, h * 4.0 / 3.0)  # the stored view: 740 px for 1000 m
+    with open(os.path.join(ROOT, "config", "glocal.rviz")) as f:
+        text = f.read()
+    text = text.replace("      Scale: 0.74\n", "      Scale: %g\n" % scale)
+    text = text.replace("      X: 500\n      Y: 570\n", "      X: %g\n      Y: %g\n" % (x0 + w / 2, y0 + h / 2))
+    out = os.path.join(d, "view.rviz")
+    with open(out, "w") as f:
+        f.write(text)
+    return out
 
 
 def free_display():
@@ -109,9 +139,10 @@ def main(argv):
                 print("screenshot: Xvfb did not start on %s" % display, file=sys.stderr)
                 return 1
             os.environ.update(DISPLAY=display, LIBGL_ALWAYS_SOFTWARE="1")
+            view = view_for(a.mission, d)
             launch = Launch(os.path.join(ROOT, "launch", "replay.launch"),
                             ["bag:=" + cut, "mission:=" + a.mission, "rviz:=true",
-                             "playback_rate:=%g" % a.playback_rate])
+                             "playback_rate:=%g" % a.playback_rate] + (["rviz_config:=" + view] if view else []))
             deadline = time.time() + 120
             while "Done." not in launch.output_so_far() and time.time() < deadline:
                 time.sleep(0.2)  # rosbag play prints "Done." at the end of the bag
