@@ -155,3 +155,34 @@ TEST(MissionMap, TheWarehouseMapReadsAndItsPathsAreDijkstras) {
   EXPECT_NEAR(travelDistance(m.travel(), m.agents[0].position, m.tasks[1].position), oracle, 1e-9);
   EXPECT_GT(oracle, std::hypot(149.0, 60.0) + 1.0);  // the shelves are in the way
 }
+
+// A map_server map (YAML + PGM): resolution and origin from its YAML. 4 x 2 cells of 0.5 m from
+// (-1, 2); the image's top row (row 1) "free free occupied free", bottom row all free.
+TEST(MissionMap, AMapServerMapGivesItsResolutionAndOrigin) {
+  const auto dir = scratch();
+  std::ofstream(dir / "lab.pgm") << "P2\n4 2\n255\n254 254 0 254\n254 254 254 254\n";
+  write(dir / "lab.yaml",
+        "image: lab.pgm\nresolution: 0.5\norigin: [-1.0, 2.0, 0.0]\nnegate: 0\n"
+        "occupied_thresh: 0.65\nfree_thresh: 0.196\n");
+  const std::string text =
+      "mission: {name: lab, v_max: 1}\ncapabilities: [c]\n"
+      "agents:\n  - {name: a0, position: [-0.9, 2.1], capabilities: [c]}\n"
+      "tasks:\n  - {name: t0, position: [0.9, 2.9], capability: c, duration: 1}\n"
+      "map: {file: lab.yaml}\n";
+  const Mission m = parseMission(text, (dir / "m.yaml").string());
+  EXPECT_EQ(m.map->source().format, "map_server");
+  EXPECT_EQ(m.map->source().cell_size_m, 0.5);
+  EXPECT_EQ(m.agents[0].position.x, -0.75);  // cell (0, 0)'s centre
+  EXPECT_EQ(m.agents[0].position.y, 2.25);
+  EXPECT_EQ(m.tasks[0].position.x, 0.75);  // cell (3, 1)
+  EXPECT_EQ(m.tasks[0].position.y, 2.75);
+  // (0,0) -> (1,0) -> (2,0) -> (3,0) -> (3,1): four steps of 0.5 m; the diagonal (2,0) -> (3,1)
+  // would cut the corner of the occupied (2,1).
+  EXPECT_DOUBLE_EQ(travelDistance(m.travel(), m.agents[0].position, m.tasks[0].position), 2.0);
+  const std::string on_wall = errorOf(
+      "mission: {name: lab}\ncapabilities: [c]\nagents:\n  - {name: a0, position: [-0.9, 2.1], capabilities: [c]}\n"
+      "tasks:\n  - {name: t0, position: [0.2, 2.8], capability: c, duration: 1}\nmap: {file: lab.yaml}\n",
+      (dir / "m.yaml").string());
+  EXPECT_NE(on_wall.find("task t0 stands on cell (2, 1), an obstacle of the map lab.yaml"), std::string::npos)
+      << on_wall;
+}
