@@ -94,7 +94,8 @@ if(CATKIN_ENABLE_TESTING)
     GLOCAL_MISSIONS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../config/missions"
     GLOCAL_ECTSP_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../benchmarks/ectsp"
     GLOCAL_MAPS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../../config/maps")
-  target_link_libraries(${PROJECT_NAME}_test ${PROJECT_NAME} ${GTEST_MAIN_LIBRARIES})
+  find_package(Threads REQUIRED)
+  target_link_libraries(${PROJECT_NAME}_test ${PROJECT_NAME} ${GTEST_MAIN_LIBRARIES} Threads::Threads)
 endif()
 
 if(CATKIN_ENABLE_TESTING)

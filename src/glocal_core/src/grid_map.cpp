@@ -58,6 +58,10 @@ GridMap readMovingAiMap(const std::string& path, double cell_size_m, const Vec2&
   map.width = header(in, path, line, "width");
   ++line;
   if (!std::getline(in, text) || text != "map") fail(at(path, line), "expected 'map', got '" + text + "'");
+  if (static_cast<long long>(map.width) * map.height > kMaxMapCells) {
+    fail(at(path, 3), std::to_string(map.width) + " x " + std::to_string(map.height) + " cells: more than " +
+                          std::to_string(kMaxMapCells) + " cells");
+  }
   map.resolution = cell_size_m;
   map.origin = origin;
   map.blocked.assign(static_cast<std::size_t>(map.width) * static_cast<std::size_t>(map.height), 0);

@@ -76,6 +76,10 @@ std::vector<int> readPgm(const std::string& file, int& width, int& height) {
   if (magic != "P5" && magic != "P2") bad(file, "magic", magic, "must be P5 or P2 (an 8-bit grey PGM)");
   width = pgmNumber(in, file, "width", 100000);
   height = pgmNumber(in, file, "height", 100000);
+  if (static_cast<long long>(width) * height > kMaxMapCells) {
+    bad(file, "width x height", std::to_string(width) + " x " + std::to_string(height),
+        "more than " + std::to_string(kMaxMapCells) + " cells");
+  }
   const int maxval = pgmNumber(in, file, "maxval", 255);
   std::vector<int> values(static_cast<std::size_t>(width) * static_cast<std::size_t>(height));
   for (std::size_t i = 0; i < values.size(); ++i) {
@@ -149,6 +153,10 @@ GridMap inflate(const GridMap& map, double radius_m) {
   if (!(radius_m >= 0) || !std::isfinite(radius_m))
     throw MapError("robot radius " + std::to_string(radius_m) + " m: must be >= 0");
   GridMap out = map;
+  if (radius_m / map.resolution > kMaxInflationCells) {
+    throw MapError("robot radius " + std::to_string(radius_m) + " m: more than " + std::to_string(kMaxInflationCells) +
+                   " cells of " + std::to_string(map.resolution) + " m");
+  }
   const int reach = static_cast<int>(std::floor(radius_m / map.resolution));
   if (reach == 0) return out;
   const double limit = radius_m / map.resolution;

@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <deque>
+#include <limits>
 
 namespace glocal {
 
@@ -76,7 +77,10 @@ std::vector<std::pair<GridCell, double>> GridTravel::anchorsOf(const Vec2& p) co
   std::vector<std::pair<GridCell, double>> anchors;
   const GridCell own = map_.cellOf(p);
   if (!map_.free(own)) return anchors;
-  const double tolerance = 1e-9 * map_.resolution;
+  // Rounding grows with the coordinates (a map_server origin may be a UTM position): a few ulps
+  // of them on top of 1e-9 cell.
+  const double tolerance =
+      1e-9 * map_.resolution + 16.0 * std::numeric_limits<double>::epsilon() * std::max(std::abs(p.x), std::abs(p.y));
   const Vec2 centre = map_.centreOf(own);
   const double to_centre = between(p, centre);
   if (to_centre <= tolerance) return {{own, to_centre}};
@@ -154,7 +158,16 @@ GridTravel::Leg GridTravel::firstLeg(const Field& field, const Vec2& from) const
   };
   const auto anchors = anchorsOf(from);
   if (anchors.size() == 1 && anchors.front().first == own && anchors.front().second <= 1e-9 * map_.resolution) {
-    // On a centre: the way goes on to the best neighbour.
+    // On a centre: the way goes on to the best neighbour, or straight to a goal part-way along
+    // one of this centre's moves (a goal off the centres: no mission point, but a robot's).
+    const auto goal_anchors = anchorsOf(field.goal);
+    for (const auto& anchor : goal_anchors) {
+      const double total = between(from, field.goal);
+      if (goal_anchors.size() > 1 && anchor.first == own && total < best_total) {
+        best = Leg{field.goal, true, 0.0};
+        best_total = total;
+      }
+    }
     for (int dr = -1; dr <= 1; ++dr) {
       for (int dc = -1; dc <= 1; ++dc) {
         const GridCell n{own.col + dc, own.row + dr};

@@ -1,5 +1,7 @@
 #include "glocal_core/mission_map.h"
 
+#include <cmath>
+#include <new>
 #include <sstream>
 
 #include "glocal_core/mission_error.h"
@@ -48,7 +50,13 @@ std::shared_ptr<const GridTravel> loadMissionMap(const MapSource& source, const 
     }
     return std::make_shared<const GridTravel>(read, std::move(map));
   } catch (const MapError& e) {
-    throw MissionError(mission_file, "map.file", source.file, std::string("cannot use the map: ") + e.what());
+    const bool radius = std::string(e.what()).rfind("robot radius", 0) == 0;
+    std::ostringstream value;
+    value << source.robot_radius_m;
+    throw MissionError(mission_file, radius ? "map.robot_radius" : "map.file", radius ? value.str() : source.file,
+                       std::string("cannot use the map: ") + e.what());
+  } catch (const std::bad_alloc&) {
+    throw MissionError(mission_file, "map.file", source.file, "cannot use the map: not enough memory to hold it");
   }
 }
 
@@ -66,8 +74,13 @@ void validateOnMap(const Mission& m, const std::string& source) {
   for (const NamedPoint& p : points) {
     const GridCell cell = map.map().cellOf(p.at);
     if (!map.map().inside(cell)) {
-      throw MissionError(source, p.field, showPoint(p.at),
-                         showCell(cell) + " lies outside the map " + map.source().file);
+      // The cell as it would be (cellOf stops at the map's edge).
+      const GridMap& g = map.map();
+      std::ostringstream where;
+      where << "cell (" << std::floor((p.at.x - g.origin.x) / g.resolution) << ", "
+            << std::floor((p.at.y - g.origin.y) / g.resolution) << ") lies outside the map " << map.source().file
+            << " (" << g.width << " x " << g.height << " cells)";
+      throw MissionError(source, p.field, showPoint(p.at), where.str());
     }
     if (!map.map().free(cell)) {
       const bool inflated = map.asRead().free(cell);

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <random>
+#include <thread>
 
 #include "glocal_core/grid_paths.h"
 #include "glocal_core/grid_travel.h"
@@ -101,17 +102,46 @@ TEST(GridTravel, ARobotFollowsThePathAroundTheWall) {
   EXPECT_EQ(at.y, 2.5);
 }
 
-// Random free cells of a 20 % random map: the model's d between cell centres is Dijkstra's path
-// length, and a robot driving in random steps stays on free cells (sampled every 1 cm), loses
-// what it drives, and arrives after exactly that length.
+// All-pairs path lengths by Floyd-Warshall over the 8-connected moves (a diagonal only between
+// free sides): an oracle independent of the Dijkstra searches the model runs.
+std::vector<double> floydWarshall(const GridMap& map) {
+  const std::size_t n = map.blocked.size();
+  std::vector<double> d(n * n, kUnreachable);
+  for (int row = 0; row < map.height; ++row) {
+    for (int col = 0; col < map.width; ++col) {
+      const GridCell c{col, row};
+      if (!map.free(c)) continue;
+      d[map.index(c) * n + map.index(c)] = 0.0;
+      for (int dr = -1; dr <= 1; ++dr) {
+        for (int dc = -1; dc <= 1; ++dc) {
+          const GridCell m{col + dc, row + dr};
+          const bool diagonal = dr != 0 && dc != 0;
+          if ((dr == 0 && dc == 0) || !map.free(m)) continue;
+          if (diagonal && (!map.free({col + dc, row}) || !map.free({col, row + dr}))) continue;
+          d[map.index(c) * n + map.index(m)] = (diagonal ? std::sqrt(2.0) : 1.0) * map.resolution;
+        }
+      }
+    }
+  }
+  for (std::size_t k = 0; k < n; ++k)
+    for (std::size_t i = 0; i < n; ++i)
+      for (std::size_t j = 0; j < n; ++j) d[i * n + j] = std::min(d[i * n + j], d[i * n + k] + d[k * n + j]);
+  return d;
+}
+
+// Random free cells of a 20 % random map: the model's d between cell centres is the oracle's
+// path length, the corners of the way sum to it, every leg between corners keeps to free cells
+// (sampled every 1 cm), and a robot driving random steps loses exactly what it drives and arrives
+// on the goal itself.
 TEST(GridTravel, RandomDrivesOnARandomMap) {
   std::mt19937 rng(7);
-  std::vector<std::string> rows(24, std::string(24, '.'));
+  std::vector<std::string> rows(14, std::string(14, '.'));
   for (auto& row : rows) {
     for (char& c : row) c = std::uniform_real_distribution<double>(0, 1)(rng) < 0.2 ? '@' : '.';
   }
   const GridTravel travel = travelOn(rows, 0.5, {-3.0, 2.0});
   const GridMap& map = travel.map();
+  const std::vector<double> oracle_table = floydWarshall(map);
   std::vector<GridCell> free;
   for (int r = 0; r < map.height; ++r)
     for (int c = 0; c < map.width; ++c)
@@ -120,38 +150,75 @@ TEST(GridTravel, RandomDrivesOnARandomMap) {
   for (int trial = 0; trial < 200 && drives < 60; ++trial) {
     const GridCell a = free[rng() % free.size()], b = free[rng() % free.size()];
     const Vec2 from = map.centreOf(a), to = map.centreOf(b);
-    const double oracle = pathLengthsFrom(map, a)[map.index(b)];
+    const double oracle = oracle_table[map.index(a) * map.blocked.size() + map.index(b)];
     EXPECT_NEAR(travel.distance(from, to), oracle, 1e-9);
     if (oracle == kUnreachable || oracle == 0.0) continue;
     ++drives;
+    double corners_length = 0.0;
     Vec2 at = from;
-    double driven = 0.0;
-    for (int step = 0; step < 10000; ++step) {
+    for (const Vec2& corner : travel.waypoints(from, to)) {
+      const double length = std::hypot(corner.x - at.x, corner.y - at.y);
+      for (double f = 0.0; f <= 1.0; f += 0.01 / length) {
+        ASSERT_TRUE(map.free(map.cellOf({at.x + (corner.x - at.x) * f, at.y + (corner.y - at.y) * f})));
+      }
+      corners_length += length;
+      at = corner;
+    }
+    EXPECT_NEAR(corners_length, oracle, 1e-9);
+    at = from;
+    int steps = 0;
+    for (; steps < 10000; ++steps) {
       const double before = travel.distance(at, to);
-      // Short steps (under half a cell: a step turns at most once, near a centre, so the chord from
-      // one position to the next stays in that centre's cell) on every other drive, long ones else.
-      const bool short_steps = drives % 2 == 0;
-      const double s = std::uniform_real_distribution<double>(0.01, short_steps ? 0.2 : 1.5)(rng);
+      const double s = std::uniform_real_distribution<double>(0.01, 1.5)(rng);
       if (s >= before) {
-        driven += before;
-        at = to;
+        at = travel.toward(at, to, before);  // the last step lands on the goal itself
         break;
       }
       const Vec2 next = travel.toward(at, to, s);
-      const double length = std::hypot(next.x - at.x, next.y - at.y);
-      for (double f = 0.0; short_steps && f <= 1.0; f += 0.01 / std::max(length, 0.01)) {
-        ASSERT_TRUE(map.free(map.cellOf({at.x + (next.x - at.x) * f, at.y + (next.y - at.y) * f})))
-            << "from (" << at.x << ", " << at.y << ") to (" << next.x << ", " << next.y << ") at " << f << ", goal ("
-            << to.x << ", " << to.y << ")";
-      }
-      EXPECT_NEAR(travel.distance(next, to), before - s, 1e-9);
-      driven += s;
+      ASSERT_TRUE(map.free(map.cellOf(next)));
+      ASSERT_NEAR(travel.distance(next, to), before - s, 1e-9);
       at = next;
     }
     EXPECT_EQ(at.x, to.x);
-    EXPECT_NEAR(driven, oracle, 1e-9);
+    EXPECT_EQ(at.y, to.y);
+    EXPECT_LE(steps, static_cast<int>(oracle / 0.01) + 1);
   }
   EXPECT_GE(drives, 40);
+}
+
+// Far from the origin (a map_server map placed at UTM coordinates) rounding is larger than a
+// billionth of a cell: a robot taking short diagonal steps still stays on its moves and arrives.
+TEST(GridTravel, FarFromTheOriginARobotStillArrives) {
+  const GridTravel open = travelOn({"......", "......", "......", "......"}, 0.05, {500000.0, 6000000.0});
+  const Vec2 from = open.snap({500000.01, 6000000.01}), to = open.snap({500000.29, 6000000.19});
+  const double d = open.distance(from, to);
+  EXPECT_NEAR(d, 0.05 * (3.0 * std::sqrt(2.0) + 2.0), 1e-6);
+  Vec2 at = from;
+  int steps = 0;
+  while (open.distance(at, to) > 0.013 && steps < 1000) {
+    at = open.toward(at, to, 0.013);
+    ++steps;
+  }
+  EXPECT_LE(steps, static_cast<int>(d / 0.013) + 1);  // each step takes 0.013 m off the way
+  at = open.toward(at, to, open.distance(at, to));
+  EXPECT_EQ(at.x, to.x);
+  EXPECT_EQ(at.y, to.y);
+}
+
+// Threads asking for fields at once get what one thread computes alone.
+TEST(GridTravel, FieldsAreSharedAcrossThreads) {
+  const GridTravel u = travelOn(kU);
+  std::vector<double> alone;
+  for (int i = 0; i < 5; ++i) alone.push_back(travelOn(kU).distance({0.5 + i, 0.5}, {2.5, 2.5}));
+  std::vector<std::thread> threads;
+  std::vector<std::vector<double>> seen(4);
+  for (int k = 0; k < 4; ++k) {
+    threads.emplace_back([&, k] {
+      for (int i = 0; i < 5; ++i) seen[k].push_back(u.distance({0.5 + i, 0.5}, {2.5, 2.5}));
+    });
+  }
+  for (auto& t : threads) t.join();
+  for (const auto& s : seen) EXPECT_EQ(s, alone);
 }
 
 TEST(GridTravel, FieldsAreCachedAndBounded) {

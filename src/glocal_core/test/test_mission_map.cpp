@@ -86,7 +86,9 @@ TEST(MissionMap, APointOnAnObstacleOrOffTheMapIsRefusedWithItsCell) {
   EXPECT_NE(on_wall.find("tasks[1].position = '[3.5, 1.5]'"), std::string::npos) << on_wall;
   EXPECT_NE(on_wall.find("task t1 stands on cell (3, 1), an obstacle"), std::string::npos) << on_wall;
   const std::string outside = errorOf(mission("map: {file: gap.map, cell_size: 1}\n", "[6.5, 1.5]"), source);
-  EXPECT_NE(outside.find("cell (6, 1) lies outside the map"), std::string::npos) << outside;
+  EXPECT_NE(outside.find("cell (6, 1) lies outside the map gap.map (6 x 3 cells)"), std::string::npos) << outside;
+  const std::string far = errorOf(mission("map: {file: gap.map, cell_size: 1}\n", "[1000.5, 1.5]"), source);
+  EXPECT_NE(far.find("cell (1000, 1) lies outside"), std::string::npos) << far;
   // A robot of radius 1 m cannot stand next to the wall: (2,1) is within 1 m of (3,1).
   const std::string inflated =
       errorOf(mission("map: {file: gap.map, cell_size: 1, robot_radius: 1}\n", "[2.5, 1.5]"), source);
@@ -122,6 +124,12 @@ TEST(MissionMap, BadMapEntriesNameTheirField) {
   fails("map: {file: office.yaml, cell_size: 1}\n", "map.cell_size = '1': a map_server map gives it in its own YAML");
   write(dir / "broken.map", "type octile\nheight 3\nwidth 6\nmap\n...@..\n");
   fails("map: {file: broken.map, cell_size: 1}\n", "broken.map:6");
+  // A header that would take 10^10 cells is refused before anything is allocated.
+  write(dir / "huge.map", "type octile\nheight 100000\nwidth 100000\nmap\n");
+  fails("map: {file: huge.map, cell_size: 1}\n", "100000 x 100000 cells: more than 64000000 cells");
+  // A radius in the wrong unit (cm for m) is refused, not inflated for minutes.
+  fails("map: {file: gap.map, cell_size: 0.01, robot_radius: 35}\n",
+        "map.robot_radius = '35': cannot use the map: robot radius");
 }
 
 TEST(MissionMap, AMissionWrittenElsewhereStillFindsItsMap) {

@@ -19,6 +19,10 @@ class MapError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// The largest map read (a malformed header must not allocate gigabytes): 64 million cells, e.g.
+// 8000 x 8000 at 5 cm, a 400 m square.
+constexpr long long kMaxMapCells = 64LL * 1000 * 1000;
+
 struct GridCell {
   int col = 0, row = 0;
   bool operator==(const GridCell& o) const { return col == o.col && row == o.row; }
@@ -50,6 +54,10 @@ GridMap readMovingAiMap(const std::string& path, double cell_size_m, const Vec2&
 // as not free: a robot must not plan through what its map does not know. A yaw other than 0 is
 // refused.
 GridMap readMapServerMap(const std::string& yaml_path);
+
+// The largest robot radius, in cells, inflation takes (a radius in the wrong unit must not hang
+// the loader: the work grows with its square).
+constexpr double kMaxInflationCells = 200.0;
 
 // The map with every cell within `radius_m` of a blocked cell (centre to centre) blocked too:
 // the cells a robot of that radius can stand on (costmap_2d's inscribed radius, without costs).
