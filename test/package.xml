@@ -12,12 +12,16 @@
   <test_depend>glocal_bringup</test_depend>
   <test_depend>glocal_clock</test_depend>
   <test_depend>glocal_environment</test_depend>
+  <test_depend>glocal_fleet</test_depend>
   <test_depend>glocal_msgs</test_depend>
   <test_depend>glocal_planner</test_depend>
   <test_depend>glocal_viz</test_depend>
   <test_depend>rospy</test_depend>
   <test_depend>rostest</test_depend>
+  <test_depend>move_base_msgs</test_depend>
   <test_depend>nav_msgs</test_depend>
+  <test_depend>actionlib</test_depend>
+  <test_depend>tf2_ros</test_depend>
   <test_depend>tf2_msgs</test_depend>
   <test_depend>rosgraph_msgs</test_depend>
   <test_depend>visualization_msgs</test_depend>

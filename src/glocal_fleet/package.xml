@@ -1,0 +1,20 @@
+<?xml version="1.0"?>
+<package format="3">
+  <name>glocal_fleet</name>
+  <version>0.1.0</version>
+  <description>GLocal fleet stand-in: robots on a grid map behind the ROS navigation interface
+    (move_base actions, tf, odometry) with injectable faults, for testing; not a simulator of
+    physics.</description>
+  <maintainer email="glocal@example.org">GLocal developers</maintainer>
+  <license>BSD-3-Clause</license>
+  <buildtool_depend>catkin</buildtool_depend>
+  <depend>actionlib</depend>
+  <depend>geometry_msgs</depend>
+  <depend>glocal_core</depend>
+  <depend>glocal_ros</depend>
+  <depend>move_base_msgs</depend>
+  <depend>nav_msgs</depend>
+  <depend>roscpp</depend>
+  <depend>tf2_ros</depend>
+  <test_depend>gtest</test_depend>
+</package>
