@@ -5,12 +5,12 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra -Werror)
 
-find_package(catkin REQUIRED COMPONENTS glocal_core glocal_msgs nav_msgs roscpp)
+find_package(catkin REQUIRED COMPONENTS geometry_msgs glocal_core glocal_msgs nav_msgs roscpp)
 
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}
-  CATKIN_DEPENDS glocal_core glocal_msgs nav_msgs roscpp
+  CATKIN_DEPENDS geometry_msgs glocal_core glocal_msgs nav_msgs roscpp
 )
 
 include_directories(include ${catkin_INCLUDE_DIRS})

@@ -7,6 +7,7 @@
   <maintainer email="glocal@example.org">GLocal developers</maintainer>
   <license>BSD-3-Clause</license>
   <buildtool_depend>catkin</buildtool_depend>
+  <depend>geometry_msgs</depend>
   <depend>glocal_core</depend>
   <depend>glocal_msgs</depend>
   <depend>nav_msgs</depend>

@@ -1,22 +1,12 @@
 #include "glocal_agent/agent_node_outputs.h"
 
-#include <geometry_msgs/TransformStamped.h>
-
 #include <cmath>
 
 #include "glocal_agent/agent_messages.h"
 #include "glocal_core/travel.h"
+#include "glocal_ros/map_messages.h"
 
 namespace glocal_agent {
-
-namespace {
-geometry_msgs::Quaternion yawQuaternion(double yaw) {
-  geometry_msgs::Quaternion q;
-  q.z = std::sin(yaw / 2.0);
-  q.w = std::cos(yaw / 2.0);
-  return q;
-}
-}  // namespace
 
 RobotOutputs::RobotOutputs(ros::NodeHandle& nh, const glocal::Mission& mission, const std::string& robot)
     : mission_(mission),
@@ -39,14 +29,7 @@ void RobotOutputs::publish(const StateReport& state) {
   moved_once_ = true;
   last_ = position;
   const ros::Time now = ros::Time::now();
-  geometry_msgs::TransformStamped pose;
-  pose.header.stamp = now;
-  pose.header.frame_id = "map";
-  pose.child_frame_id = robot_ + "/base_footprint";
-  pose.transform.translation.x = position.x;
-  pose.transform.translation.y = position.y;
-  pose.transform.rotation = yawQuaternion(yaw_);
-  tf_.sendTransform(pose);
+  tf_.sendTransform(glocal_ros::robotPoseMsg(robot_, position, yaw_, now));
   if (route_pub_.getNumSubscribers() == 0) return;
   nav_msgs::Path path;
   path.header.stamp = now;

@@ -5,18 +5,10 @@
 
 #include <cmath>
 
+#include "glocal_ros/map_messages.h"
 #include "glocal_ros/params.h"
 
 namespace glocal_fleet {
-
-namespace {
-geometry_msgs::Quaternion yawQuaternion(double yaw) {
-  geometry_msgs::Quaternion q;
-  q.z = std::sin(yaw / 2.0);
-  q.w = std::cos(yaw / 2.0);
-  return q;
-}
-}  // namespace
 
 FleetSimNode::FleetSimNode(ros::NodeHandle& nh, ros::NodeHandle& /*nh_private*/) : nh_(nh) {
   mission_ = glocal_ros::loadMissionParam(nh);
@@ -99,13 +91,8 @@ void FleetSimNode::publishPoses() {
     const int i = static_cast<int>(r);
     if (sim_->poseFrozen(i)) continue;
     const glocal::Vec2 p = sim_->reportedPose(i);
-    geometry_msgs::TransformStamped pose;
-    pose.header.stamp = stamp;
-    pose.header.frame_id = "map";
-    pose.child_frame_id = mission_.agents[r].name + "/base_footprint";
-    pose.transform.translation.x = p.x;
-    pose.transform.translation.y = p.y;
-    pose.transform.rotation = yawQuaternion(sim_->reportedYaw(i));
+    const geometry_msgs::TransformStamped pose =
+        glocal_ros::robotPoseMsg(mission_.agents[r].name, p, sim_->reportedYaw(i), stamp);
     tf_.sendTransform(pose);
     nav_msgs::Odometry odom;
     odom.header = pose.header;

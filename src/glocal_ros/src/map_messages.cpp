@@ -1,6 +1,21 @@
 #include "glocal_ros/map_messages.h"
 
+#include <cmath>
+
 namespace glocal_ros {
+
+geometry_msgs::TransformStamped robotPoseMsg(const std::string& robot, const glocal::Vec2& position, double yaw,
+                                             const ros::Time& stamp) {
+  geometry_msgs::TransformStamped pose;
+  pose.header.stamp = stamp;
+  pose.header.frame_id = "map";
+  pose.child_frame_id = robot + "/base_footprint";
+  pose.transform.translation.x = position.x;
+  pose.transform.translation.y = position.y;
+  pose.transform.rotation.z = std::sin(yaw / 2.0);
+  pose.transform.rotation.w = std::cos(yaw / 2.0);
+  return pose;
+}
 
 nav_msgs::OccupancyGrid occupancyGridMsg(const glocal::GridMap& map, const ros::Time& stamp) {
   nav_msgs::OccupancyGrid msg;

@@ -2,6 +2,8 @@
 // reads from a world state is checked against a hand-built mission state.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "glocal_core/mission_error.h"
 #include "glocal_ros/conversions.h"
 #include "glocal_ros/map_messages.h"
@@ -138,4 +140,15 @@ TEST(MapMessages, AnOccupancyGridIsRowMajorFromTheBottomRow) {
   EXPECT_EQ(msg.info.origin.orientation.w, 1.0);
   const std::vector<std::int8_t> expected = {0, 0, 0, 0, 0, 100};
   EXPECT_EQ(msg.data, expected);
+}
+
+TEST(MapMessages, ARobotPoseIsTheFrameMapToItsBaseFootprint) {
+  const geometry_msgs::TransformStamped pose = robotPoseMsg("agent_3", {2.5, -1.0}, M_PI / 2.0, ros::Time(3, 0));
+  EXPECT_EQ(pose.header.frame_id, "map");
+  EXPECT_EQ(pose.child_frame_id, "agent_3/base_footprint");
+  EXPECT_EQ(pose.header.stamp, ros::Time(3, 0));
+  EXPECT_EQ(pose.transform.translation.x, 2.5);
+  EXPECT_EQ(pose.transform.translation.y, -1.0);
+  EXPECT_DOUBLE_EQ(pose.transform.rotation.z, std::sqrt(0.5));  // 90 degrees about z
+  EXPECT_DOUBLE_EQ(pose.transform.rotation.w, std::sqrt(0.5));
 }
