@@ -1,9 +1,9 @@
-rule: 'on a map a diagonal move needs both cells beside it free (no corner cutting), for the travel model too'
+rule: 'free regions on a map are joined only by free moves: two cells touching at a blocked corner are apart'
 tests:
 - _ctest_glocal_core_gtest_glocal_core_test
 edits:
 - file: src/glocal_core/src/grid_travel.cpp
   anchor: |2
-      return map_.free(a) && map_.free(b) && map_.free({a.col, b.row}) && map_.free({b.col, a.row});
+                if (!freeStep(map, c, dc, dr) || region[map.index(n)] >= 0) continue;
   replacement: |2
-      return map_.free(a) && map_.free(b);
+                if (!map.free(n) || region[map.index(n)] >= 0) continue;

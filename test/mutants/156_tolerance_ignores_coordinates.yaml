@@ -4,6 +4,8 @@ tests:
 edits:
 - file: src/glocal_core/src/grid_travel.cpp
   anchor: |2
-          1e-9 * map_.resolution + 16.0 * std::numeric_limits<double>::epsilon() * std::max(std::abs(p.x), std::abs(p.y));
+      return 1e-9 * map_.resolution +
+             16.0 * std::numeric_limits<double>::epsilon() * std::max(std::abs(p.x), std::abs(p.y));
   replacement: |2
-          1e-9 * map_.resolution;
+      (void)p;
+      return 1e-9 * map_.resolution;

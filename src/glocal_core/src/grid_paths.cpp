@@ -31,10 +31,8 @@ std::vector<double> pathLengthsFrom(const GridMap& map, const std::vector<std::p
       for (int dc = -1; dc <= 1; ++dc) {
         if (dr == 0 && dc == 0) continue;
         const GridCell n{c.col + dc, c.row + dr};
-        if (!map.free(n)) continue;
+        if (!freeStep(map, c, dc, dr)) continue;
         const bool diag = dr != 0 && dc != 0;
-        // No corner cutting: a diagonal step needs both cells it passes between free.
-        if (diag && (!map.free({c.col + dc, c.row}) || !map.free({c.col, c.row + dr}))) continue;
         const double next = d + (diag ? diagonal : straight);
         const std::size_t j = map.index(n);
         if (next < length[j]) {

@@ -1,5 +1,6 @@
 #include "glocal_core/grid_travel.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
@@ -18,7 +19,7 @@ std::uint64_t bits(double v) {
   return out;
 }
 
-// Connected free regions under the moves of grid_paths.h (a diagonal only between free sides).
+// Connected free regions under the moves of grid_paths.h (freeStep).
 std::vector<int> labelRegions(const GridMap& map) {
   std::vector<int> region(map.blocked.size(), -1);
   int next = 0;
@@ -34,8 +35,7 @@ std::vector<int> labelRegions(const GridMap& map) {
         for (int dr = -1; dr <= 1; ++dr) {
           for (int dc = -1; dc <= 1; ++dc) {
             const GridCell n{c.col + dc, c.row + dr};
-            if (!map.free(n) || region[map.index(n)] >= 0) continue;
-            if (dr != 0 && dc != 0 && (!map.free({n.col, c.row}) || !map.free({c.col, n.row}))) continue;
+            if (!freeStep(map, c, dc, dr) || region[map.index(n)] >= 0) continue;
             region[map.index(n)] = next;
             open.push_back(n);
           }
@@ -61,9 +61,11 @@ int GridTravel::region(const Vec2& p) const {
   return map_.free(c) ? region_[map_.index(c)] : -1;
 }
 
-bool GridTravel::straight(const GridCell& a, const GridCell& b) const {
-  if (std::abs(a.col - b.col) > 1 || std::abs(a.row - b.row) > 1) return false;
-  return map_.free(a) && map_.free(b) && map_.free({a.col, b.row}) && map_.free({b.col, a.row});
+// Rounding grows with the coordinates (a map_server origin may be a UTM position): a few ulps of
+// them on top of 1e-9 cell.
+double GridTravel::tolerance(const Vec2& p) const {
+  return 1e-9 * map_.resolution +
+         16.0 * std::numeric_limits<double>::epsilon() * std::max(std::abs(p.x), std::abs(p.y));
 }
 
 // A point stands on the lattice of moves between cell centres (a robot that started on a centre
@@ -77,10 +79,7 @@ std::vector<std::pair<GridCell, double>> GridTravel::anchorsOf(const Vec2& p) co
   std::vector<std::pair<GridCell, double>> anchors;
   const GridCell own = map_.cellOf(p);
   if (!map_.free(own)) return anchors;
-  // Rounding grows with the coordinates (a map_server origin may be a UTM position): a few ulps
-  // of them on top of 1e-9 cell.
-  const double tolerance =
-      1e-9 * map_.resolution + 16.0 * std::numeric_limits<double>::epsilon() * std::max(std::abs(p.x), std::abs(p.y));
+  const double tolerance = this->tolerance(p);
   const Vec2 centre = map_.centreOf(own);
   const double to_centre = between(p, centre);
   if (to_centre <= tolerance) return {{own, to_centre}};
@@ -88,7 +87,7 @@ std::vector<std::pair<GridCell, double>> GridTravel::anchorsOf(const Vec2& p) co
   // diagonal of a free 2 x 2 block that does not touch its centre. A corner lies on both diagonals
   // of its block: the ends of both are anchors (turning there is never shorter than the lattice).
   const auto onMove = [&](const GridCell& a, const GridCell& b) {
-    if (!straight(a, b)) return;
+    if (!freeMove(map_, a, b)) return;
     const Vec2 ca = map_.centreOf(a), cb = map_.centreOf(b);
     const double vx = cb.x - ca.x, vy = cb.y - ca.y;
     const double t = ((p.x - ca.x) * vx + (p.y - ca.y) * vy) / (vx * vx + vy * vy);
@@ -157,21 +156,20 @@ GridTravel::Leg GridTravel::firstLeg(const Field& field, const Vec2& from) const
     }
   };
   const auto anchors = anchorsOf(from);
-  if (anchors.size() == 1 && anchors.front().first == own && anchors.front().second <= 1e-9 * map_.resolution) {
+  if (anchors.size() == 1 && anchors.front().first == own && anchors.front().second <= tolerance(from)) {
     // On a centre: the way goes on to the best neighbour, or straight to a goal part-way along
     // one of this centre's moves (a goal off the centres: no mission point, but a robot's).
     const auto goal_anchors = anchorsOf(field.goal);
-    for (const auto& anchor : goal_anchors) {
-      const double total = between(from, field.goal);
-      if (goal_anchors.size() > 1 && anchor.first == own && total < best_total) {
-        best = Leg{field.goal, true, 0.0};
-        best_total = total;
-      }
+    const bool goal_on_own_move = goal_anchors.size() > 1 && std::any_of(goal_anchors.begin(), goal_anchors.end(),
+                                                                         [&](const auto& a) { return a.first == own; });
+    if (goal_on_own_move && between(from, field.goal) < best_total) {
+      best = Leg{field.goal, true, 0.0};
+      best_total = between(from, field.goal);
     }
     for (int dr = -1; dr <= 1; ++dr) {
       for (int dc = -1; dc <= 1; ++dc) {
         const GridCell n{own.col + dc, own.row + dr};
-        if ((dr != 0 || dc != 0) && straight(own, n)) consider(n, map_.centreOf(n));
+        if ((dr != 0 || dc != 0) && freeMove(map_, own, n)) consider(n, map_.centreOf(n));
       }
     }
     return best;

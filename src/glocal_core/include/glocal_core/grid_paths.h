@@ -13,6 +13,18 @@ namespace glocal {
 
 constexpr double kUnreachable = std::numeric_limits<double>::infinity();
 
+// The one move rule: from a free cell one step (dc, dr), each in {-1, 0, 1}, to a free cell, and
+// for a diagonal both cells beside it free too (no corner cutting). Dijkstra and the free regions
+// step from cells known free; the travel model asks freeMove of any two cells.
+inline bool freeStep(const GridMap& map, const GridCell& from, int dc, int dr) {
+  if (!map.free({from.col + dc, from.row + dr})) return false;
+  return dc == 0 || dr == 0 || (map.free({from.col + dc, from.row}) && map.free({from.col, from.row + dr}));
+}
+inline bool freeMove(const GridMap& map, const GridCell& from, const GridCell& to) {
+  const int dc = to.col - from.col, dr = to.row - from.row;
+  return dc >= -1 && dc <= 1 && dr >= -1 && dr <= 1 && map.free(from) && freeStep(map, from, dc, dr);
+}
+
 // Path length [m] from `from` to every cell (kUnreachable where no path leads, and from a blocked
 // cell). Dijkstra with a binary heap: O(cells log cells).
 std::vector<double> pathLengthsFrom(const GridMap& map, const GridCell& from);

@@ -92,7 +92,7 @@ class GridTravel {
     static constexpr double kNoLeg = 1e300;
   };
   std::vector<std::pair<GridCell, double>> anchorsOf(const Vec2& p) const;  // (cell, |p - centre|)
-  bool straight(const GridCell& a, const GridCell& b) const;                // a move from a to b is free
+  double tolerance(const Vec2& p) const;  // how near a move or centre p counts as on it [m]
   Leg firstLeg(const Field& field, const Vec2& from) const;
   FieldPtr computeField(const Vec2& goal) const;
 
