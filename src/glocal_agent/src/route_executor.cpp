@@ -139,12 +139,7 @@ std::vector<int> RouteExecutor::advance(double dt_s, bool to_depot) {
 }
 
 void RouteExecutor::driveToDepot(double budget_s) {
-  const glocal::Vec2* nearest = nullptr;
-  for (const glocal::Vec2& d : mission_.depots) {
-    if (!nearest || glocal::travelDistance(mission_.travel(), position_, d) <
-                        glocal::travelDistance(mission_.travel(), position_, *nearest))
-      nearest = &d;
-  }
+  const glocal::Vec2* nearest = glocal::nearestDepot(mission_, position_);
   const double to_go = glocal::travelDistance(mission_.travel(), position_, *nearest);
   if (to_go <= budget_s * speed_) {
     position_ = *nearest;

@@ -24,8 +24,7 @@ int bad(const std::string& problem) {
 // The map of --map: its format by extension, its path as given (saveMission writes it relative
 // to the mission file).
 std::shared_ptr<const glocal::GridTravel> loadMap(glocal::MapSource map, const std::string& origin, bool cell_size) {
-  const std::string extension = std::filesystem::path(map.file).extension().string();
-  map.format = extension == ".map" ? "movingai" : (extension == ".yaml" || extension == ".yml") ? "map_server" : "";
+  map.format = glocal::mapFormatOf(map.file);
   if (map.format.empty())
     throw std::invalid_argument("--map " + map.file + ": the map must be a MovingAI .map or a map_server .yaml");
   if (map.format == "movingai" && !(map.cell_size_m > 0.0))

@@ -197,8 +197,7 @@ MapSource parseMap(const YAML::Node& node, const FieldReader& r) {
   const std::filesystem::path file(map.file);
   map.path = file.is_absolute() ? map.file
                                 : (std::filesystem::path(r.source()).parent_path() / file).lexically_normal().string();
-  const std::string extension = file.extension().string();
-  map.format = extension == ".map" ? "movingai" : (extension == ".yaml" || extension == ".yml") ? "map_server" : "";
+  map.format = mapFormatOf(map.file);
   if (node["format"].IsDefined()) map.format = r.text(node["format"], "map.format");
   if (map.format != "movingai" && map.format != "map_server") {
     r.fail(node["format"].IsDefined() ? "map.format" : "map.file",

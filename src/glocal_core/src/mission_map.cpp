@@ -1,6 +1,7 @@
 #include "glocal_core/mission_map.h"
 
 #include <cmath>
+#include <filesystem>
 #include <new>
 #include <sstream>
 
@@ -38,6 +39,11 @@ std::vector<NamedPoint> pointsOf(const Mission& m) {
 }
 
 }  // namespace
+
+std::string mapFormatOf(const std::string& file) {
+  const std::string extension = std::filesystem::path(file).extension().string();
+  return extension == ".map" ? "movingai" : (extension == ".yaml" || extension == ".yml") ? "map_server" : "";
+}
 
 std::shared_ptr<const GridTravel> loadMissionMap(const MapSource& source, const std::string& mission_file) {
   try {

@@ -27,6 +27,19 @@ double remainingRouteTime_s(const Mission& mission, const Vec2& from, const std:
   return time;
 }
 
+const Vec2* nearestDepot(const Mission& mission, const Vec2& from) {
+  const Vec2* nearest = nullptr;
+  double nearest_m = 0.0;
+  for (const Vec2& d : mission.depots) {
+    const double m = travelDistance(mission.travel(), from, d);
+    if (!nearest || m < nearest_m) {
+      nearest = &d;
+      nearest_m = m;
+    }
+  }
+  return nearest;
+}
+
 double depotDistance_m(const Mission& mission, const Vec2& from) {
   if (mission.depots.empty()) return 0.0;
   double nearest = std::numeric_limits<double>::infinity();

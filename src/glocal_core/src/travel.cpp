@@ -1,6 +1,7 @@
 #include "glocal_core/travel.h"
 
 #include "glocal_core/grid_travel.h"
+#include "glocal_core/route_time.h"
 
 namespace glocal {
 
@@ -26,15 +27,7 @@ std::vector<Vec2> routeWaypoints(const Mission& mission, const Vec2& from, const
     for (const Vec2& corner : travelWaypoints(mission.travel(), way.back(), to)) way.push_back(corner);
   };
   for (int task : route) driveTo(mission.tasks[task].position);
-  if (!mission.depots.empty()) {
-    const Vec2 last = way.back();
-    const Vec2* nearest = nullptr;
-    for (const Vec2& d : mission.depots) {
-      if (!nearest || travelDistance(mission.travel(), last, d) < travelDistance(mission.travel(), last, *nearest))
-        nearest = &d;
-    }
-    driveTo(*nearest);
-  }
+  if (const Vec2* depot = nearestDepot(mission, way.back())) driveTo(*depot);
   return way;
 }
 

@@ -42,10 +42,6 @@ TravelTable::TravelTable(const PlanningProblem& problem)
   }
 }
 
-}  // namespace glocal
-
-namespace glocal {
-
 // Column by column: one field per distinct goal (GridTravel caches them across re-plans), read at
 // every node; the same d as travelDistance(), without asking the cache n^2 times.
 void TravelTable::fillFromMap(const GridTravel& map, const std::vector<Vec2>& where, const PlanningProblem& problem) {
@@ -61,7 +57,7 @@ void TravelTable::fillFromMap(const GridTravel& map, const std::vector<Vec2>& wh
   for (const Vec2& d : problem.depots) {
     const GridTravel::FieldPtr field = map.fieldTo(d);
     for (std::size_t i = 0; i < nodes_; ++i)
-      depot_times_[i] = std::min(depot_times_[i], map.distanceVia(*field, where[i]) / problem.v_max);
+      depot_times_[i] = std::min(depot_times_[i], map.distanceVia(*field, places[i]) / problem.v_max);
   }
 }
 

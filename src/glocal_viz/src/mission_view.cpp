@@ -221,21 +221,18 @@ void MissionView::addRoute(std::vector<MarkerSpec>& out, const AgentView& agent,
   route.scale = {0.35 * u, 0, 0};
   route.color = agentColor(index);
   route.color.a = 0.8f;
+  std::vector<int> tasks;
+  for (const auto& name : agent.route) {
+    const int t = mission_.taskIndex(name);
+    if (t >= 0) tasks.push_back(t);
+  }
   if (mission_.map) {
     // On a map the line follows the free path the robot drives, not straight through the shelves.
-    std::vector<int> tasks;
-    for (const auto& name : agent.route) {
-      const int t = mission_.taskIndex(name);
-      if (t >= 0) tasks.push_back(t);
-    }
     for (const glocal::Vec2& corner : glocal::routeWaypoints(mission_, p, tasks))
       route.points.push_back({corner.x, corner.y, 0.3 * u});
   } else {
     route.points.push_back({p.x, p.y, 0.3 * u});
-    for (const auto& name : agent.route) {
-      const int t = mission_.taskIndex(name);
-      if (t >= 0) route.points.push_back({mission_.tasks[t].position.x, mission_.tasks[t].position.y, 0.3 * u});
-    }
+    for (int t : tasks) route.points.push_back({mission_.tasks[t].position.x, mission_.tasks[t].position.y, 0.3 * u});
   }
   if (route.points.size() >= 2) out.push_back(route);
 }

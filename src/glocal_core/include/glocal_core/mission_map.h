@@ -11,6 +11,9 @@
 
 namespace glocal {
 
+// The format a map file's extension names: "movingai" (.map), "map_server" (.yaml, .yml), else "".
+std::string mapFormatOf(const std::string& file);
+
 // Reads `source.path` in `source.format`; a MapError becomes a MissionError on field `map.file`
 // of mission file `mission_file`.
 std::shared_ptr<const GridTravel> loadMissionMap(const MapSource& source, const std::string& mission_file);

@@ -26,6 +26,9 @@ enum class WayHome { Excluded, Included };
 double remainingRouteTime_s(const Mission& mission, const Vec2& from, const std::vector<int>& route, int current_task,
                             double work_done_s, WayHome way_home, const Vec2& home);
 
+// The mission's destination depot nearest `from` by travel (the first on a tie); null without depots.
+const Vec2* nearestDepot(const Mission& mission, const Vec2& from);
+
 // Distance [m] from `from` to the mission's nearest destination depot; 0 when it has none.
 double depotDistance_m(const Mission& mission, const Vec2& from);
 
