@@ -24,3 +24,14 @@ resend_s: 0.05
 # under load at start-up); a subscription short of links in two checks in a row is made anew.
 # Agents, environment and clock check until they start, the planner for good. Default: 2.0.
 relink_check_s: 2.0
+# How the clock runs (docs/design.md §16). Default: lockstep.
+#   lockstep: tick t + 1 starts when tick t is closed and every negotiation of it is over (the
+#             paper's barrier): deterministic, negotiations take no simulated time.
+#   wall:     a tick comes every tick_s / time_scale wall seconds whatever is under way: robots
+#             keep moving while their team negotiates, a re-plan costs the time the GA takes.
+#             Needs replan_model: realtime and clock/max_rate_hz: 0 (the launch arg time:=wall
+#             sets replan_model).
+time: lockstep
+# With time: wall, simulated seconds per wall second, > 0: 1 on real robots; more runs a
+# simulated mission (and the fleet stand-in) that much faster. Default: 1.0.
+time_scale: 1.0

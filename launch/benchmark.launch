@@ -21,6 +21,8 @@
   <arg name="rviz" default="false" doc="open RViz (config/glocal.rviz) on the viz node's markers (docs/running.md, &quot;Watching a mission&quot;"/>
   <arg name="viz" default="$(arg rviz)" doc="run the viz node (topic markers) even without RViz"/>
   <arg name="rate" default="" doc="at most this many ticks per wall second (clock/max_rate_hz), e.g. 10 to watch a run in RViz; empty = clock/max_rate_hz of the config (no limit)"/>
+  <arg name="time" default="" doc="lockstep (ticks wait for every negotiation and re-plan: the paper, deterministic) | wall (a tick every tick_s / time_scale wall seconds; sets replan_model realtime and ROS wall time); empty = time of config/system.yaml (lockstep)"/>
+  <arg name="time_scale" default="" doc="with time:=wall, simulated seconds per wall second (1 on real robots); empty = time_scale of the config (1)"/>
   <arg name="observers" default="" doc="listening nodes the clock waits for (READY) before tick 0, e.g. [mission_checker]; empty = clock/observers"/>
   <arg name="machines" default="" doc="machines YAML (docs/scale.md, &quot;Several machines&quot;: which agents run on which other machine, started there by ssh; empty = every node here"/>
 
@@ -42,9 +44,11 @@
        (scripts/glocal_check.bash is rosrun glocal_planner glocal_check without its 0.3 s). Each
        check that fails stops roslaunch itself (launch_stop.py), so its line naming the file, field
        and value is the last one, not buried under roslaunch's RLException. -->
-  <param name="mission_name" command="/usr/bin/python3 $(find glocal_bringup)/scripts/launch_stop.py bash $(find glocal_planner)/scripts/glocal_check.bash $(arg mission_file) --agents $(arg agents) --failures $(arg failures) --approach $(arg approach) --failure-kind '$(arg failure_kind)' --replan-ticks '$(arg replan_ticks)' --config-dir $(arg config) $(arg overlay_flag)"/>
+  <param name="mission_name" command="/usr/bin/python3 $(find glocal_bringup)/scripts/launch_stop.py bash $(find glocal_planner)/scripts/glocal_check.bash $(arg mission_file) --agents $(arg agents) --failures $(arg failures) --approach $(arg approach) --failure-kind '$(arg failure_kind)' --replan-ticks '$(arg replan_ticks)' --time '$(arg time)' --time-scale '$(arg time_scale)' --config-dir $(arg config) $(arg overlay_flag)"/>
 
-  <param name="/use_sim_time" value="true"/>
+  <!-- Lockstep: ROS time is the clock's simulated time. Wall time: ROS time is wall time (tf,
+       actionlib and the navigation stack stamp and time out by it). -->
+  <param name="/use_sim_time" value="$(eval arg('time') != 'wall')"/>
 
   <!-- Defaults, then the overlay, then the launch args (which win). -->
   <rosparam command="load" file="$(arg config)/system.yaml"/>
@@ -62,6 +66,9 @@
   <param if="$(eval arg('replan_ticks') != '')" name="replan_ticks" type="int" value="$(arg replan_ticks)"/>
   <param name="environment/result_file" value="$(arg result_file)"/>
   <param if="$(eval arg('rate') != '')" name="clock/max_rate_hz" type="double" value="$(arg rate)"/>
+  <param if="$(eval arg('time') != '')" name="time" value="$(arg time)"/>
+  <param if="$(eval arg('time') == 'wall')" name="replan_model" value="realtime"/>
+  <param if="$(eval arg('time_scale') != '')" name="time_scale" type="double" value="$(arg time_scale)"/>
   <!-- With record:=true the recorder is a clock observer too (record_ready stands in for it), so
        a bag starts at tick 0. -->
   <arg name="observer_list" value="$(eval '[' + ', '.join([o.strip() for o in arg('observers').strip('[]').split(',') if o.strip()] + (['record_ready'] if str(arg('record')).lower() in ('true', '1') else [])) + ']')"/>

@@ -42,7 +42,8 @@ add_executable(environment_node
   src/environment_node_journal.cpp
   src/environment_node_map.cpp
   src/environment_node_notices.cpp
-  src/environment_node_params.cpp)
+  src/environment_node_params.cpp
+  src/round_listener.cpp)
 target_link_libraries(environment_node ${PROJECT_NAME} ${catkin_LIBRARIES} Threads::Threads)
 add_dependencies(environment_node ${catkin_EXPORTED_TARGETS})
 
@@ -69,6 +70,7 @@ if(CATKIN_ENABLE_TESTING)
     test/test_referee.cpp
     test/test_referee_faults.cpp
     test/test_referee_research.cpp
+    test/test_referee_wall.cpp
     test/test_session_journal.cpp
     test/test_world_book.cpp)
   target_link_libraries(${PROJECT_NAME}_test ${PROJECT_NAME} ${GTEST_MAIN_LIBRARIES})

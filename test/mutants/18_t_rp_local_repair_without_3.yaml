@@ -5,6 +5,6 @@ tests:
 edits:
 - file: src/glocal_environment/src/referee.cpp
   anchor: |2
-          reschedule_at_ = f.tick + static_cast<std::uint32_t>(config_.local_repair_ticks);
+          reschedule_at_ = wall_ ? t : f.tick + static_cast<std::uint32_t>(config_.local_repair_ticks);
   replacement: |2
-          reschedule_at_ = f.tick;
+          reschedule_at_ = wall_ ? t : f.tick;

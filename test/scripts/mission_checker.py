@@ -27,6 +27,13 @@ file with that:
 - approach adaptive: a failure the planner repaired without any negotiation was sent there by
   the strategy (the node logs it); one with negotiations follows the paper's fallback rule.
 
+Wall time (`time: wall`, docs/design.md §16): the clock paced its ticks at tick_s / time_scale
+wall seconds (the ticks' arrival here spans at least that times their number); a local repair's
+t_rp is the tick at which its round was found over (the result file's `repaired_tick`, after the
+failure tick), and the file gives the makespan and each failure in seconds. How many rounds
+outlasted their tick (an agent's report that its negotiation is over arriving after a later tick)
+is printed: it depends on timing.
+
 Private params: expect_failures (int), planner_replans (int, -1 = any), agent_replans (int,
 -1 = any), min_planner_replans (int), single_execution (bool), result_file (str, "" = none),
 check_failure_window (bool, default true), expect_reply_policy (str, "" = any), timeout_s (float).
@@ -41,7 +48,7 @@ import unittest
 import rospy
 import rostest
 import yaml
-from glocal_msgs.msg import AgentState, FailureNotice, MissionResult, Plan, TaskAllocation, TickReport, WorldState
+from glocal_msgs.msg import AgentState, FailureNotice, MissionResult, Plan, TaskAllocation, Tick, TickReport, WorldState
 
 
 def remaining_makespan_s(world, tasks, v_max):
@@ -83,6 +90,8 @@ class MissionChecker(unittest.TestCase):
         cls.allocations = []    # TaskAllocation
         cls.plans = []          # Plan with plan_id > 0
         cls.duplicates = []     # (agent, tick) published twice
+        cls.tick_wall = {}      # tick -> wall time it arrived here [s]
+        cls.round_ends = {}     # (agent, tick of the round) -> latest tick seen when it reported the round over
         subscribers = {
             "failure": rospy.Subscriber("failure", FailureNotice, cls.on_failure, queue_size=None),
             "agent_state": rospy.Subscriber("agent_state", AgentState, cls.on_state, queue_size=None),
@@ -91,6 +100,8 @@ class MissionChecker(unittest.TestCase):
             "plan": rospy.Subscriber("plan", Plan, cls.on_plan, queue_size=None),
         }
         rospy.Subscriber("mission_result", MissionResult, cls.on_result, queue_size=1)
+        rospy.Subscriber("tick", Tick, cls.on_tick, queue_size=None)
+        rospy.Subscriber("tick_report", TickReport, cls.on_report, queue_size=None)
         cls.announce_ready(subscribers)
 
     @classmethod
@@ -125,6 +136,17 @@ class MissionChecker(unittest.TestCase):
             if (msg.agent, msg.tick) in cls.states:
                 cls.duplicates.append((msg.agent, msg.tick))
             cls.states[(msg.agent, msg.tick)] = msg
+
+    @classmethod
+    def on_tick(cls, msg):
+        with cls.lock:
+            cls.tick_wall.setdefault(msg.tick, time.time())
+
+    @classmethod
+    def on_report(cls, msg):
+        with cls.lock:
+            if msg.kind == TickReport.UPDATE and msg.reporter in cls.caps:
+                cls.round_ends[(msg.reporter, msg.tick)] = max(cls.tick_wall, default=0)
 
     @classmethod
     def on_world(cls, msg):
@@ -243,6 +265,8 @@ class MissionChecker(unittest.TestCase):
         if rospy.get_param("~check_failure_window", True):
             self.check_failure_ticks(r)
         self.check_result_file(r)
+        if rospy.get_param("time") == "wall":
+            self.check_wall_time(r)
 
     def check_allocation_round(self, first):
         """Approach agents: the round of tick 0, recomputed from the mission alone."""
@@ -336,10 +360,45 @@ class MissionChecker(unittest.TestCase):
             self.assertTrue(lo <= f.tick <= hi, "failure of %s at %d outside eq. 5's window [%d, %d] (t_rp %d, m_D %.2f)"
                             % (f.agent, f.tick, lo, hi, t_rp, m_d))
             if f.repaired_by == "agents":
-                t_rp = f.tick + repair
+                t_rp = self.repaired_tick(f) if rospy.get_param("time") == "wall" else f.tick + repair
             else:
                 self.assertIn(f.tick, plans)
-                t_rp = plans[f.tick].effective_tick
+                t_rp = plans[f.tick].effective_tick or self.delivered_tick(f.tick)
+
+    def result_file(self):
+        path = rospy.get_param("~result_file", "")
+        self.assertTrue(path and os.path.exists(path), "wall time is checked from the result file: none at '%s'" % path)
+        return yaml.safe_load(open(path))
+
+    def repaired_tick(self, f):
+        """Wall time: the tick at which the round of local repair `f` was found over (its t_rp)."""
+        record = next(x for x in self.result_file()["failures"] if (x["agent"], x["tick"]) == (f.agent, f.tick))
+        self.assertGreater(record["repaired_tick"], f.tick, "a round is found over at a later tick than its own")
+        return record["repaired_tick"]
+
+    def delivered_tick(self, requested):
+        """Real-time model (a plan effective on arrival, effective_tick 0): the tick the re-plan of
+        `requested` took effect, its t_rp, from the result file's replan_intervals."""
+        interval = next(i for i in self.result_file()["replan_intervals"] if i["requested_tick"] == requested)
+        self.assertGreater(interval["effective_tick"], requested)
+        return interval["effective_tick"]
+
+    def check_wall_time(self, r):
+        data = self.result_file()
+        tick_s, scale = rospy.get_param("tick_s"), rospy.get_param("time_scale")
+        self.assertEqual((data["time"], data["time_scale"]), ("wall", scale))
+        self.assertAlmostEqual(data["makespan_s"], r.makespan_ticks * tick_s)
+        for f in data["failures"] or []:
+            self.assertAlmostEqual(f["time_s"], f["tick"] * tick_s)
+        # Nothing waits for a barrier, nor goes faster than the pace: n ticks take n - 1 periods.
+        ticks = sorted(self.tick_wall)
+        period = tick_s / scale
+        span = self.tick_wall[ticks[-1]] - self.tick_wall[ticks[0]]
+        self.assertGreaterEqual(span, 0.95 * period * (ticks[-1] - ticks[0]),
+                                "%d ticks in %.2f s: faster than one per %.3f s" % (len(ticks), span, period))
+        spanning = sum(1 for (agent, t), seen in self.round_ends.items() if seen > t)
+        print("mission_checker: wall time: %d ticks in %.1f s (period %.3f s); %d of %d negotiation ends came "
+              "after a later tick had started" % (len(ticks), span, period, spanning, len(self.round_ends)))
 
     def check_result_file(self, r):
         path = rospy.get_param("~result_file", "")

@@ -19,12 +19,15 @@ ClockNode::ClockNode(ros::NodeHandle& nh, ros::NodeHandle& nh_private) : nh_(nh)
   glocal::RunConfig c = glocal_ros::loadSystemParams(nh);
   glocal_ros::loadClockParams(nh, c);
   params_.tick_s = c.tick_s;
-  params_.max_rate_hz = c.max_rate_hz;
+  params_.wall = c.time == glocal::TimeMode::Wall;
+  params_.max_rate_hz = params_.wall ? c.time_scale / c.tick_s : c.max_rate_hz;
   const glocal::Mission mission = glocal_ros::loadMissionParam(nh);
   std::vector<std::string> agents;
   for (const auto& a : mission.agents) agents.push_back(a.name);
   agents_.insert(agents.begin(), agents.end());
-  barrier_ = std::make_unique<TickBarrier>(kEnvironment, agents, c.clock_observers);
+  barrier_ =
+      std::make_unique<TickBarrier>(kEnvironment, agents, c.clock_observers,
+                                    params_.wall ? TickBarrier::Holds::LeaderOnly : TickBarrier::Holds::Negotiations);
 
   tick_pub_ = nh_.advertise<glocal_msgs::Tick>("tick", 1, /*latch=*/true);
   clock_pub_ = nh_.advertise<rosgraph_msgs::Clock>("/clock", 1, /*latch=*/true);
@@ -59,8 +62,10 @@ ClockNode::ClockNode(ros::NodeHandle& nh, ros::NodeHandle& nh_private) : nh_(nh)
   });
   rosgraph_msgs::Clock zero;
   if (!resuming_) clock_pub_.publish(zero);
-  ROS_INFO("clock: waiting for the initial plan, %zu participants and %zu observers (tick_s %.3f s, max rate %.1f Hz)",
-           agents.size() + 1, c.clock_observers.size(), params_.tick_s, params_.max_rate_hz);
+  ROS_INFO(
+      "clock: waiting for the initial plan, %zu participants and %zu observers (time %s, tick_s %.3f s, max rate %.1f "
+      "Hz)",
+      agents.size() + 1, c.clock_observers.size(), glocal::name(c.time), params_.tick_s, params_.max_rate_hz);
 }
 
 void ClockNode::onPlan(const ros::MessageEvent<const glocal_msgs::Plan>& event) {
@@ -160,8 +165,9 @@ void ClockNode::scheduleTick() {
     publishTick();
     return;
   }
-  // Real-time model: ticks come no faster than max_rate_hz, so wall time spent planning
-  // turns into ticks. A one-shot wall timer, never a sleep in the callback.
+  // Real-time model and wall time: ticks come no faster than max_rate_hz, so wall time spent
+  // planning (and, in wall time, negotiating) turns into ticks. A one-shot wall timer, never a
+  // sleep in the callback.
   const ros::WallDuration period(1.0 / params_.max_rate_hz);
   const ros::WallDuration elapsed = ros::WallTime::now() - last_tick_wall_;
   if (elapsed >= period) {

@@ -6,8 +6,11 @@
 namespace glocal_clock {
 
 TickBarrier::TickBarrier(const std::string& leader, const std::vector<std::string>& agents,
-                         const std::vector<std::string>& observers)
-    : leader_(leader), participants_(agents.begin(), agents.end()), observers_(observers.begin(), observers.end()) {
+                         const std::vector<std::string>& observers, Holds holds)
+    : leader_(leader),
+      holds_(holds),
+      participants_(agents.begin(), agents.end()),
+      observers_(observers.begin(), observers.end()) {
   if (leader_.empty()) throw std::invalid_argument("tick barrier needs a leader");
   if (participants_.size() != agents.size() || participants_.count(leader_)) {
     throw std::invalid_argument("duplicate barrier participant");
@@ -68,6 +71,7 @@ TickBarrier::Result TickBarrier::report(const std::string& participant, std::uin
   } else if (participant == leader_) {
     if (leader_done_) return Result::Ignored;
     leader_done_ = true;
+    if (holds_ == Holds::LeaderOnly) return closeIfDone();
     for (const auto& a : awaited) {
       if (participants_.count(a) && a != leader_) awaited_.insert(a);
     }

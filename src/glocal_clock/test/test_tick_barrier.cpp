@@ -152,3 +152,23 @@ TEST(TickBarrier, ARespawnedClockWithNobodyAwaitedMovesOnAtOnce) {
   EXPECT_EQ(b.currentTick(), 4u);
   EXPECT_EQ(b.report("a", 3, false), R::Ignored);  // its latched report of the closed tick
 }
+
+// Wall time: the world does not stop for a negotiation. The leader's close alone moves the
+// barrier, whomever it names; agents' reports (of a round that outlasts its tick) change nothing.
+TEST(TickBarrier, InWallTimeOnlyTheLeadersCloseHoldsATick) {
+  TickBarrier b("environment", {"a", "b"}, {}, TickBarrier::Holds::LeaderOnly);
+  EXPECT_EQ(b.ready("environment"), R::Waiting);
+  EXPECT_EQ(b.ready("a"), R::Waiting);
+  EXPECT_EQ(b.ready("b"), R::Complete);  // READY is awaited as in lockstep
+  b.start();
+  EXPECT_EQ(b.outstanding(), Names{"environment"});
+  EXPECT_EQ(b.report("environment", 0, false, {"a", "b"}), R::Complete);  // a and b still negotiating
+  EXPECT_EQ(b.currentTick(), 1u);
+  EXPECT_EQ(b.report("a", 0, false), R::Ignored);  // their round's end comes ticks later
+  EXPECT_EQ(b.outstanding(), Names{"environment"});
+  EXPECT_EQ(b.report("environment", 1, false), R::Complete);
+  // A respawned clock resumes without waiting for whom the environment's tick_state names.
+  TickBarrier resumed("environment", {"a", "b"}, {}, TickBarrier::Holds::LeaderOnly);
+  EXPECT_EQ(resumed.resume(7, {"a"}), R::Complete);
+  EXPECT_EQ(resumed.currentTick(), 8u);
+}

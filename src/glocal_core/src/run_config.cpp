@@ -30,6 +30,7 @@ constexpr Names<Approach> kApproaches = {{"glocal", Approach::Glocal}, {"planner
                                          {"agents", Approach::Agents}, {"adaptive", Approach::Adaptive}};
 constexpr Names<ReplanModel> kReplanModels = {{"deterministic", ReplanModel::Deterministic},
                                               {"realtime", ReplanModel::Realtime}};
+constexpr Names<TimeMode> kTimeModes = {{"lockstep", TimeMode::Lockstep}, {"wall", TimeMode::Wall}};
 constexpr Names<ReplyPolicy> kReplyPolicies = {{"all", ReplyPolicy::All}, {"first", ReplyPolicy::First},
                                                {"first_seeded", ReplyPolicy::FirstSeeded}};
 constexpr Names<FailureKind> kFailureKinds = {{"full", FailureKind::Full}, {"partial", FailureKind::Partial},
@@ -64,6 +65,7 @@ Approach parseApproach(const std::string& key, const std::string& text) { return
 ReplanModel parseReplanModel(const std::string& key, const std::string& text) {
   return parseOne(key, text, kReplanModels);
 }
+TimeMode parseTimeMode(const std::string& key, const std::string& text) { return parseOne(key, text, kTimeModes); }
 ReplyPolicy parseReplyPolicy(const std::string& key, const std::string& text) {
   return parseOne(key, text, kReplyPolicies);
 }
@@ -83,6 +85,7 @@ void parseInto(const std::string& key, const std::string& text, Approach& into) 
 void parseInto(const std::string& key, const std::string& text, ReplanModel& into) {
   into = parseReplanModel(key, text);
 }
+void parseInto(const std::string& key, const std::string& text, TimeMode& into) { into = parseTimeMode(key, text); }
 void parseInto(const std::string& key, const std::string& text, ReplyPolicy& into) {
   into = parseReplyPolicy(key, text);
 }
@@ -99,6 +102,7 @@ void parseInto(const std::string& key, const std::string& text, ReplyState& into
 
 const char* name(Approach a) { return nameOf(a, kApproaches); }
 const char* name(ReplanModel m) { return nameOf(m, kReplanModels); }
+const char* name(TimeMode m) { return nameOf(m, kTimeModes); }
 const char* name(ReplyPolicy p) { return nameOf(p, kReplyPolicies); }
 const char* name(FailureKind k) { return nameOf(k, kFailureKinds); }
 const char* name(ReplanStrategy s) { return nameOf(s, kReplanStrategies); }
@@ -114,6 +118,13 @@ void validateSystem(const RunConfig& c) {
   if (!(c.resend_s > 0 && std::isfinite(c.resend_s))) bad("resend_s", num(c.resend_s), "must be > 0 seconds");
   if (!(c.relink_check_s > 0 && std::isfinite(c.relink_check_s))) {
     bad("relink_check_s", num(c.relink_check_s), "must be > 0 seconds");
+  }
+  if (!(c.time_scale > 0 && std::isfinite(c.time_scale))) {
+    bad("time_scale", num(c.time_scale), "must be > 0 (simulated seconds per wall second)");
+  }
+  // In wall time a re-plan costs the time it takes: there is no tick to hold for it.
+  if (c.time == TimeMode::Wall && c.replan_model != ReplanModel::Realtime) {
+    bad("replan_model", name(c.replan_model), "must be realtime with time: wall (nothing waits for a plan)");
   }
 }
 
@@ -190,6 +201,9 @@ void validateEnvironment(const RunConfig& c, std::size_t agent_count) {
 void validateClock(const RunConfig& c) {
   if (!(c.max_rate_hz >= 0 && std::isfinite(c.max_rate_hz))) {
     bad("clock/max_rate_hz", num(c.max_rate_hz), "must be >= 0 (0 = no limit)");
+  }
+  if (c.time == TimeMode::Wall && c.max_rate_hz > 0) {
+    bad("clock/max_rate_hz", num(c.max_rate_hz), "must be 0 with time: wall (ticks come every tick_s / time_scale)");
   }
   std::set<std::string> seen;
   for (const auto& o : c.clock_observers) {

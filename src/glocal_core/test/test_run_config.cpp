@@ -37,6 +37,8 @@ TEST(RunConfig, CommittedDefaultsAreValid) {
   EXPECT_EQ(c.heartbeat_period_s, 0.5);
   EXPECT_EQ(c.help_resend_s, 1.0);
   EXPECT_EQ(c.replan_retries, 5);
+  EXPECT_EQ(c.time, TimeMode::Lockstep);
+  EXPECT_EQ(c.time_scale, 1.0);
   EXPECT_NO_THROW(validateSystem(c));
   EXPECT_NO_THROW(validateAgent(c, {"agent_0"}));
   EXPECT_NO_THROW(validateEnvironment(c, 10));
@@ -67,6 +69,28 @@ TEST(RunConfig, RulesNameKeyAndValue) {
   c = RunConfig{};
   c.failures = 10;
   EXPECT_NE(expectInvalid([&] { validateEnvironment(c, 10); }).find("environment/failures = '10'"), std::string::npos);
+}
+
+TEST(RunConfig, WallTimeNeedsTheRealtimeReplanModelAnUnpacedClockAndAPositiveScale) {
+  EXPECT_EQ(expectInvalid([&] { parseTimeMode("time", "sidereal"); }), "time = 'sidereal': must be lockstep | wall");
+  EXPECT_EQ(parseTimeMode("time", "wall"), TimeMode::Wall);
+  EXPECT_STREQ(name(TimeMode::Lockstep), "lockstep");
+  RunConfig c;
+  c.time = TimeMode::Wall;  // with the default deterministic model
+  EXPECT_EQ(expectInvalid([&] { validateSystem(c); }),
+            "replan_model = 'deterministic': must be realtime with time: wall (nothing waits for a plan)");
+  c.replan_model = ReplanModel::Realtime;
+  EXPECT_NO_THROW(validateSystem(c));
+  for (double bad : {0.0, -2.0, std::numeric_limits<double>::infinity()}) {
+    c.time_scale = bad;
+    EXPECT_EQ(expectInvalid([&] { validateSystem(c); }).rfind("time_scale = '", 0), 0u) << bad;
+  }
+  c.time_scale = 4.0;
+  c.max_rate_hz = 10.0;
+  EXPECT_EQ(expectInvalid([&] { validateClock(c); }),
+            "clock/max_rate_hz = '10.0': must be 0 with time: wall (ticks come every tick_s / time_scale)");
+  c.time = TimeMode::Lockstep;
+  EXPECT_NO_THROW(validateClock(c));  // the real-time model's pacing, as before
 }
 
 TEST(RunConfig, FaultAndTimingRulesNameKeyAndValue) {
@@ -204,7 +228,7 @@ TEST(RunConfig, EveryKeyOfEveryDefaultsFileIsRequired) {
       ++checked_keys;
     }
   }
-  // 6 run-wide + 18 agent + 8 environment + 2 clock keys.
-  EXPECT_EQ(checked_keys, 34);
+  // 8 run-wide + 18 agent + 8 environment + 2 clock keys.
+  EXPECT_EQ(checked_keys, 36);
   std::system(("rm -rf " + copy).c_str());
 }

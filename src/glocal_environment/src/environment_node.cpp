@@ -43,7 +43,6 @@ EnvironmentNode::EnvironmentNode(ros::NodeHandle& nh, ros::NodeHandle& /*nh_priv
 }
 
 void EnvironmentNode::advertise() {
-  const std::size_t n = mission_.agents.size();
   // Lossy links: the latest world state goes again until the mission ends.
   world_pub_.advertise(nh_, "world_state", 4, loss_->enabled() ? params_.run.resend_s : 0.0,
                        [this] { return !session_->finished(); });
@@ -55,7 +54,9 @@ void EnvironmentNode::advertise() {
   notices_ = std::make_unique<NoticeSender>(nh_, mission_, *session_, params_.run.agent_timeout_s);
   result_pub_ = nh_.advertise<glocal_msgs::MissionResult>("mission_result", 1, /*latch=*/true);
   link_watch_ = std::make_unique<glocal_ros::LinkWatch>(nh_, params_.run.relink_check_s, kEnvironment);
-  link_watch_->subscribe(state_sub_, nh_, "agent_state", n * 4, &EnvironmentNode::onAgentState, this);
+  link_watch_->subscribe(state_sub_, nh_, "agent_state", mission_.agents.size() * 4, &EnvironmentNode::onAgentState,
+                         this);
+  if (params_.run.time == glocal::TimeMode::Wall) rounds_ = std::make_unique<RoundListener>(nh_, mission_, *session_);
   link_watch_->subscribe(plan_sub_, nh_, "plan", 4, &EnvironmentNode::onPlan, this);
   lock_task_srv_ = nh_.advertiseService("lock_task", &EnvironmentNode::onLockTask, this);
   lock_planner_srv_ = nh_.advertiseService("lock_planner", &EnvironmentNode::onLockPlanner, this);
@@ -95,6 +96,7 @@ void EnvironmentNode::checkReady(const ros::WallTimerEvent&) {
   readiness_.need(heartbeat_sub_.getNumPublishers() >= n, "heartbeat publishers");
   readiness_.need(world_pub_.subscribers() >= n, "world_state subscribers");
   readiness_.need(report_pub_.getNumSubscribers() > 0, "tick_report subscriber");
+  readiness_.need(!rounds_ || rounds_->publishers() >= n, "tick_report publishers");
   // A crash is told from a hang by a liveness link that dropped: an agent whose link the
   // watchdog has not yet seen up would, killed now, only be found silent 5 s later.
   const std::vector<int> unlinked = liveness_->neverLinked(out);
@@ -247,9 +249,8 @@ void EnvironmentNode::finish() {
   // Give latched subscribers a moment to receive the result, then end the launch (required node).
   // A connected subscriber has it once publish() returns (written to its socket at once); the
   // moment is for one still connecting.
-  shutdown_timer_ = nh_.createWallTimer(
-      ros::WallDuration(0.1), [](const ros::WallTimerEvent&) { ros::shutdown(); },
-      /*oneshot=*/true);
+  auto end_launch = [](const ros::WallTimerEvent&) { ros::shutdown(); };
+  shutdown_timer_ = nh_.createWallTimer(ros::WallDuration(0.1), end_launch, /*oneshot=*/true);
 }
 
 // The result file (atomically: glocal_environment/mission_result.h), the latched result message

@@ -129,7 +129,19 @@ void EnvironmentSession::announced(std::uint32_t tick, const std::vector<std::st
       entry.told.push_back(a);
     }
   }
+  referee_.roundTold(tick, entry.told);
   journal(entry);
+}
+
+bool EnvironmentSession::roundReported(int agent, std::uint32_t tick) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (finished_ || agent < 0 || agent >= static_cast<int>(mission_.agents.size())) return false;
+  if (!referee_.roundReported(agent, tick)) return false;
+  JournalEntry entry{JournalEntry::Kind::RoundReported};
+  entry.agent = agent;
+  entry.tick = tick;
+  journal(entry);
+  return true;
 }
 
 std::optional<BarrierState> EnvironmentSession::barrierState() const {

@@ -66,6 +66,9 @@ void EnvironmentSession::replayOne(const JournalEntry& e, double now_s, Resumpti
       if (out.unannounced && out.unannounced->tick == e.tick) out.unannounced.reset();
       break;
     }
+    case JournalEntry::Kind::RoundReported:
+      taken = roundReported(e.agent, e.tick);
+      break;
     case JournalEntry::Kind::End:
       out.result = e.why ? finishEarly(e.wall_time_s, *e.why) : finish(e.wall_time_s);
       taken = out.result.has_value();

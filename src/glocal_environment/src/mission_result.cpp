@@ -33,6 +33,11 @@ std::string resultToYaml(const glocal::Mission& mission, const WorldBook& world,
   out << YAML::Key << "seed" << YAML::Value << r.seed;
   out << YAML::Key << "makespan_ticks" << YAML::Value << r.makespan_ticks;
   out << YAML::Key << "tick_s" << YAML::Value << glocal::shortestDouble(r.tick_s);
+  if (r.wall) {  // new keys, only in wall time: a lockstep file stays as it was
+    out << YAML::Key << "time" << YAML::Value << "wall";
+    out << YAML::Key << "time_scale" << YAML::Value << glocal::shortestDouble(r.time_scale);
+    out << YAML::Key << "makespan_s" << YAML::Value << glocal::shortestDouble(r.makespan_ticks * r.tick_s);
+  }
   out << YAML::Key << "failures" << YAML::Value << YAML::BeginSeq;
   for (const auto& f : r.failures) {
     out << YAML::Flow << YAML::BeginMap << YAML::Key << "agent" << YAML::Value << mission.agents[f.agent].name
@@ -40,6 +45,8 @@ std::string resultToYaml(const glocal::Mission& mission, const WorldBook& world,
         << (f.repaired_by.empty() ? "none" : f.repaired_by) << YAML::Key << "cause" << YAML::Value << name(f.cause);
     if (f.cause != FailureCause::Injected) out << YAML::Key << "detected_tick" << YAML::Value << f.detected_tick;
     out << YAML::Key << "kind" << YAML::Value << name(f.kind);
+    if (r.wall) out << YAML::Key << "time_s" << YAML::Value << glocal::shortestDouble(f.tick * r.tick_s);
+    if (f.repaired_tick) out << YAML::Key << "repaired_tick" << YAML::Value << *f.repaired_tick;
     if (f.kind == FailureExtent::Partial) {
       out << YAML::Key << "capability" << YAML::Value << mission.capabilities[f.capability];
     }

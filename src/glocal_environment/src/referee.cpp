@@ -7,10 +7,13 @@ Referee::Referee(const glocal::Mission& mission, const glocal::RunConfig& config
       config_(config),
       world_(mission),
       injector_(config.failures, seed, config.failure_window_low, config.failure_window_high),
-      timing_(glocal::ReplanTiming::of(config)) {
+      timing_(glocal::ReplanTiming::of(config)),
+      wall_(config.time == glocal::TimeMode::Wall) {
   result_.approach = glocal::name(config.approach);
   result_.seed = seed;
   result_.tick_s = config.tick_s;
+  result_.wall = wall_;
+  result_.time_scale = config.time_scale;
   // Agents allocate the mission themselves in the round of tick 0: eq. 5's first failure is
   // drawn once that allocation is in place (t_rp = the tick after the round).
   if (config.approach == glocal::Approach::Agents) {
@@ -60,13 +63,18 @@ TickOutcome Referee::closeTick() {
     for (int task : world_.apply(report)) out.violations.emplace_back(a, task);
   }
   reports_.clear();
-  locks_.clearTaskLocks();  // a task lock lasts for the negotiation round of one tick
+  // Lockstep: the clock held this tick until the last round was over. Wall time: it may not be.
+  const bool round_over = !roundOpen();
+  if (round_over) {
+    locks_.clearTaskLocks();  // a task lock lasts for the negotiation round
+    round_tick_.reset();
+  }
   last_closed_tick_ = t;
 
-  classifyLastRound();
+  if (round_over) classifyLastRound(t);
   // Approach agents: did the last round place every task? (Before eq. 5 is drawn: the initial
   // allocation's t_rp is this tick.)
-  if (round_check_at_ && t >= *round_check_at_) {
+  if (round_over && round_check_at_ && t >= *round_check_at_) {
     allocationRound(t, out);
     if (out.finished) return out;
   }
@@ -80,7 +88,8 @@ TickOutcome Referee::closeTick() {
   // A failure due while a re-plan is pending waits until the plan is in. A real fault goes
   // first, and waits one tick more after a re-plan, so that every live agent's state shows the
   // new plan when its orphaned tasks are counted.
-  const bool round = out.allocation_round;  // one announcement per tick
+  // One announcement per tick, and (wall time) one round at a time.
+  const bool round = out.allocation_round || !round_over;
   if (!round && !faults_.empty() && !replan_pending_ && !out.replan_delivered)
     announceFault(t, out);
   else if (!round && injector_.due(t) && !replan_pending_)
@@ -88,22 +97,53 @@ TickOutcome Referee::closeTick() {
   // Approach agents: whatever a failure round leaves unplaced goes to an allocation round next tick.
   if (config_.approach == glocal::Approach::Agents && out.failed_agent) round_check_at_ = t + 1;
   if (out.finished) return out;
+  if (out.failed_agent || out.allocation_round) openRound(t);
   current_tick_ = t + 1;
   return out;
 }
 
 // The negotiation round of the last failure is over: nobody called the planner, so the
 // survivors repaired it; the next failure is drawn local_repair_ticks later (t_rp = t_f + 3).
-void Referee::classifyLastRound() {
+// In wall time the repair cost what it took: t_rp is the tick `t` that found the round over.
+void Referee::classifyLastRound(std::uint32_t t) {
   if (open_failure_) {
     FailureRecord& f = result_.failures[*open_failure_];
     if (f.repaired_by.empty()) {
       f.repaired_by = "agents";
       ++result_.replans_agents;
-      reschedule_at_ = f.tick + static_cast<std::uint32_t>(config_.local_repair_ticks);
+      reschedule_at_ = wall_ ? t : f.tick + static_cast<std::uint32_t>(config_.local_repair_ticks);
+      if (wall_) f.repaired_tick = t;
     }
     open_failure_.reset();
   }
+}
+
+void Referee::openRound(std::uint32_t t) {
+  if (!wall_) return;
+  round_tick_ = t;
+  const std::vector<int> live = world_.liveAgents();
+  round_told_.clear();
+  round_told_.insert(live.begin(), live.end());
+  round_reported_.clear();
+}
+
+void Referee::roundTold(std::uint32_t tick, const std::vector<int>& told) {
+  if (!round_tick_ || *round_tick_ != tick) return;
+  round_told_.clear();
+  round_told_.insert(told.begin(), told.end());
+}
+
+bool Referee::roundReported(int agent, std::uint32_t tick) {
+  if (!round_tick_ || *round_tick_ != tick) return false;
+  return round_reported_.insert(agent).second;
+}
+
+bool Referee::roundOpen() const {
+  if (!round_tick_) return false;
+  for (int a : round_told_) {
+    if (!world_.broken(a) && !round_reported_.count(a)) return true;
+  }
+  return false;
 }
 
 void Referee::deliverReplan(std::uint32_t t, TickOutcome& out) {

@@ -31,6 +31,8 @@ char kindLetter(JournalEntry::Kind k) {
       return 'C';
     case JournalEntry::Kind::Announced:
       return 'N';
+    case JournalEntry::Kind::RoundReported:
+      return 'D';
     case JournalEntry::Kind::End:
       return 'E';
   }
@@ -159,6 +161,9 @@ std::string journalLine(const JournalEntry& e) {
       out << ' ' << e.tick;
       putList(out, e.told);
       break;
+    case JournalEntry::Kind::RoundReported:
+      out << ' ' << e.agent << ' ' << e.tick;
+      break;
     case JournalEntry::Kind::End:
       out << ' ' << real(e.wall_time_s);
       if (e.why) out << ' ' << *e.why;  // A: the rest of the line, possibly empty
@@ -210,6 +215,11 @@ JournalEntry parseJournalLine(const std::string& line) {
       e.kind = JournalEntry::Kind::Announced;
       e.tick = static_cast<std::uint32_t>(f.integer(0, kTickMax));
       e.told = f.list();
+      break;
+    case 'D':
+      e.kind = JournalEntry::Kind::RoundReported;
+      e.agent = static_cast<int>(f.integer(0, kIndexMax));
+      e.tick = static_cast<std::uint32_t>(f.integer(0, kTickMax));
       break;
     case 'E':
       e.kind = JournalEntry::Kind::End;

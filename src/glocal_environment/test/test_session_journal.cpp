@@ -94,8 +94,9 @@ TEST(SessionJournal, EveryKindOfEntryReadsBackExactly) {
   EXPECT_EQ(back.report.current_task, 3);
   EXPECT_EQ(back.report.tick, 41u);
   EXPECT_EQ(back.report.mode, 2);
-  for (const char* line : {"P 7 15 20", "T 1 3 1", "T 0 2 0", "K 2 1", "L 1 crash", "L 0 hang", "X 9", "C",
-                           "N 15 3 0 1 2", "N 4 0", "E 0x1.4p+1", "A 0x1.4p+1 stalled at tick 22 waiting for a1"}) {
+  for (const char* line :
+       {"P 7 15 20", "T 1 3 1", "T 0 2 0", "K 2 1", "L 1 crash", "L 0 hang", "X 9", "C", "N 15 3 0 1 2", "N 4 0",
+        "D 2 15", "E 0x1.4p+1", "A 0x1.4p+1 stalled at tick 22 waiting for a1"}) {
     EXPECT_EQ(journalLine(parseJournalLine(line)), std::string(line));
   }
   EXPECT_EQ(*parseJournalLine("A 0x1p+0 stalled at tick 3").why, "stalled at tick 3");
@@ -112,6 +113,7 @@ TEST(SessionJournal, AMalformedEntryIsRefusedNamingTheLineAndWhatIsWrong) {
                                                         {"L 1 exploded", "unknown cause 'exploded'"},
                                                         {"T 1 2", "too few fields"},
                                                         {"C 3", "unexpected '3'"},
+                                                        {"D 1", "too few fields"},
                                                         {"E 0x1p+0 why", "unexpected 'why'"},
                                                         {"P 1 -2 3", "'-2' is not an integer in"},
                                                         {"R 0 1 0x1p+0 nan? 0 -1 0 0 0", "'nan?' is not a number"}}) {
@@ -226,6 +228,37 @@ TEST(SessionJournal, AReplanWhoseRequesterDiedIsStillToFollowUpAfterTheReplay) {
   ASSERT_TRUE(s.planArrived(3, 2, 7));  // served meanwhile: nothing to follow up
   EnvironmentSession r(m, config(0), 1, 0.0);
   EXPECT_FALSE(r.replay(journal, 0.0).orphaned_replan);
+}
+
+// Wall time: a respawn in the middle of a round that outlasts its tick still knows who has
+// reported it over (D entries), so the round ends, and is classified, at the same tick.
+TEST(SessionJournal, AWallTimeRoundUnderWaySurvivesARespawn) {
+  const auto m = mission();
+  glocal::RunConfig c = config(1);
+  c.time = glocal::TimeMode::Wall;
+  c.replan_model = glocal::ReplanModel::Realtime;
+  std::vector<std::string> journal;
+  EnvironmentSession s(m, c, 1, 0.0);
+  s.journalTo([&](const std::string& line) { journal.push_back(line); });
+  for (std::uint32_t t = 0; t <= 14; ++t) closeTick(s, before(t));
+  closeTick(s, before(15), {"a1", "a2"});  // a0 fails: a1 and a2 are told
+  EXPECT_TRUE(s.roundReported(1, 15));
+  EXPECT_FALSE(s.roundReported(1, 15));  // once: no second entry
+  EXPECT_FALSE(s.roundReported(7, 15));  // no such agent
+  closeTick(s, after(16));
+  EXPECT_EQ(journal.back(), "N 16 0");
+  EXPECT_EQ(journal[journal.size() - 5], "D 1 15");  // then R, R, C and N of tick 16
+  EnvironmentSession r(m, c, 1, 0.0);
+  r.replay(journal, 0.0);
+  EXPECT_TRUE(r.referee().roundOpen());  // a2 has not reported
+  for (EnvironmentSession* x : {&s, &r}) {
+    EXPECT_TRUE(x->roundReported(2, 15));
+    closeTick(*x, after(17));
+  }
+  EXPECT_EQ(state(m, r), state(m, s));
+  EXPECT_NE(state(m, s).find("repaired_by: agents, cause: injected, kind: full, time_s: 15.0, repaired_tick: 17"),
+            std::string::npos)
+      << state(m, s);
 }
 
 TEST(SessionJournal, AJournalThisSessionDoesNotTakeAsItsPredecessorDidIsRefused) {

@@ -145,6 +145,23 @@ TEST(MissionResult, YamlHasTheDesignFields) {
                              "t1: {agent: a1, tick: 4, travel_start_tick: 4, work_start_tick: 4}"}) {
     EXPECT_NE(yaml.find(needle), std::string::npos) << needle << "\n" << yaml;
   }
+  for (const char* wall_key : {"\ntime:", "time_scale", "makespan_s", ", time_s:", "repaired_tick"}) {
+    EXPECT_EQ(yaml.find(wall_key), std::string::npos) << "lockstep adds no wall-time key: " << wall_key;
+  }
+  // Wall time: the makespan (5 ticks of 2 s) and each failure in seconds, a local repair's t_rp.
+  r.wall = true;
+  r.time_scale = 4.0;
+  r.tick_s = 2.0;
+  r.failures[0].repaired_tick = 6;
+  const std::string wall = resultToYaml(m, w, r);
+  for (const char* needle : {"tick_s: 2.0\ntime: wall\ntime_scale: 4.0\nmakespan_s: 10.0\n",
+                             "{agent: a2, tick: 1, repaired_by: agents, cause: injected, kind: full, time_s: 2.0, "
+                             "repaired_tick: 6, tasks: [t1, t0]}",
+                             "{agent: a1, tick: 4, repaired_by: none, cause: hang, detected_tick: 2, kind: full, "
+                             "time_s: 8.0, tasks: []}"}) {
+    EXPECT_NE(wall.find(needle), std::string::npos) << needle << "\n" << wall;
+  }
+  r.wall = false;
   r.aborted = "no live agent has capability 'c' for t1";
   EXPECT_NE(resultToYaml(m, w, r).find("\naborted: no live agent has capability 'c' for t1\n"), std::string::npos)
       << resultToYaml(m, w, r);

@@ -8,6 +8,7 @@
 // Prints the mission name on success (the value of the launch parameter), exit 2 otherwise.
 #include <yaml-cpp/yaml.h>
 
+#include <cmath>
 #include <iostream>
 #include <limits>
 #include <stdexcept>
@@ -63,6 +64,23 @@ int parseReplanTicks(const std::string& text) {
   return ticks;
 }
 
+// The launch args time and time_scale (empty: the config's), as benchmark.launch sets them: wall
+// time brings the real-time re-plan model with it.
+void applyTimeArgs(glocal::RunConfig& c, const std::string& time, const std::string& time_scale) {
+  if (!time.empty()) c.time = glocal::parseTimeMode("launch arg time", time);
+  if (c.time == glocal::TimeMode::Wall && !time.empty()) c.replan_model = glocal::ReplanModel::Realtime;
+  if (time_scale.empty()) return;
+  std::size_t used = 0;
+  try {
+    c.time_scale = std::stod(time_scale, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != time_scale.size() || !(c.time_scale > 0) || !std::isfinite(c.time_scale)) {
+    throw std::invalid_argument("launch arg time_scale = '" + time_scale + "': must be a number > 0");
+  }
+}
+
 // Every parameter file by the nodes' own rules.
 void checkConfig(const glocal::RunConfig& c, const glocal::Mission& mission, const std::string& config_dir,
                  const std::string& overlay) {
@@ -76,7 +94,7 @@ void checkConfig(const glocal::RunConfig& c, const glocal::Mission& mission, con
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string mission_path, config_dir, overlay, approach = "glocal", failure_kind, replan_ticks;
+  std::string mission_path, config_dir, overlay, approach = "glocal", failure_kind, replan_ticks, time, time_scale;
   long long agents = -1, failures = 0;
   try {
     glocal::CommandLine cli(
@@ -93,6 +111,8 @@ int main(int argc, char** argv) {
         .text("approach", &approach, "glocal | planner | agents | adaptive (default: glocal)")
         .text("failure-kind", &failure_kind, "full | partial | mixed; empty = the config's")
         .text("replan-ticks", &replan_ticks, "ticks a re-plan costs (>= 2); empty = the config's")
+        .text("time", &time, "lockstep | wall; empty = the config's")
+        .text("time-scale", &time_scale, "wall time: simulated seconds per wall second; empty = the config's")
         .text("config-dir", &config_dir, "check every parameter file of this folder too")
         .text("overlay", &overlay, "an overlay parameter file on top of them")
         .epilog("Prints the mission name and exits 0; exit 2 with a message naming file, field and value otherwise.");
@@ -112,6 +132,7 @@ int main(int argc, char** argv) {
       c.failures = static_cast<int>(failures);
       if (!failure_kind.empty()) c.failure_kind = glocal::parseFailureKind("launch arg failure_kind", failure_kind);
       if (ticks >= 0) c.replan_ticks = ticks;
+      applyTimeArgs(c, time, time_scale);
       checkConfig(c, mission, config_dir, overlay);
     }
     std::cout << mission.name;

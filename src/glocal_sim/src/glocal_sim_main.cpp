@@ -80,6 +80,12 @@ glocal::RunConfig loadRun(Arguments& a, const glocal::Mission& mission) {
   if (!unwritable.empty()) throw std::invalid_argument("-o = '" + a.output + "': cannot be written: " + unwritable);
   config.result_file = a.output;
   glocal::validateSystem(config);
+  // The simulator is the lockstep model itself: negotiations and plans take no time in it.
+  if (config.time != glocal::TimeMode::Lockstep) {
+    throw std::invalid_argument(
+        "time = '" + std::string(glocal::name(config.time)) +
+        "': glocal_sim runs in lockstep only (wall time needs the ROS nodes: launch time:=wall)");
+  }
   glocal::validateAgent(config, mission.agentNames());
   glocal::validateEnvironment(config, mission.agents.size());
   return config;

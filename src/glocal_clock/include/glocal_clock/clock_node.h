@@ -19,7 +19,10 @@ namespace glocal_clock {
 
 struct ClockParams {
   double tick_s = 1.0;          // simulated seconds per tick [s], > 0
-  double max_rate_hz = 0.0;     // real-time re-plan model: at most this many ticks per wall second; 0 = no limit
+  // At most this many ticks per wall second; 0 = no limit. Lockstep: clock/max_rate_hz (for the
+  // real-time re-plan model); wall time: time_scale / tick_s, a tick every tick_s of scaled wall time.
+  double max_rate_hz = 0.0;
+  bool wall = false;  // time: wall — negotiations do not hold a tick
 };
 
 class ClockNode {

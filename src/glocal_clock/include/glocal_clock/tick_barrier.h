@@ -7,6 +7,10 @@
 // (docs/design.md §2). Before tick 0, every participant must report READY, and so must every
 // observer: a node that only listens (a test checker, a recorder) and must not miss tick 0, but
 // never holds a tick.
+//
+// In wall time (system `time: wall`, docs/design.md §16) the world does not stop for a
+// negotiation: the barrier is then built with `Holds::LeaderOnly` and a tick waits for the
+// leader's close alone; the agents it names in `awaited` (and the agents' reports) hold nothing.
 #include <cstdint>
 #include <set>
 #include <string>
@@ -16,9 +20,12 @@ namespace glocal_clock {
 
 class TickBarrier {
  public:
+  // What holds a started tick: the leader's close and the negotiations it awaits (lockstep), or
+  // the leader's close only (wall time).
+  enum class Holds { Negotiations, LeaderOnly };
   // `leader` and `agents` are the participants (all distinct); observers are neither.
   TickBarrier(const std::string& leader, const std::vector<std::string>& agents,
-              const std::vector<std::string>& observers = {});
+              const std::vector<std::string>& observers = {}, Holds holds = Holds::Negotiations);
 
   enum class Result { Ignored, Waiting, Complete };
 
@@ -55,6 +62,7 @@ class TickBarrier {
   Result closeIfDone();
 
   std::string leader_;
+  Holds holds_;
   std::set<std::string> participants_;  // the leader and the agents still in the mission
   std::set<std::string> observers_;
   std::set<std::string> observers_ready_;

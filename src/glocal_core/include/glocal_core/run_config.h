@@ -16,6 +16,10 @@ namespace glocal {
 // to repair locally or call the planner (agent/replan_strategy). docs/design.md §11.
 enum class Approach { Glocal, Planner, Agents, Adaptive };
 enum class ReplanModel { Deterministic, Realtime };  // docs/design.md §3
+// How the clock runs (`time`, docs/design.md §16): lockstep — a tick waits for every negotiation
+// and re-plan (the paper; deterministic) | wall — ticks come every tick_s / time_scale wall
+// seconds whatever is under way, so negotiations and re-plans cost real time.
+enum class TimeMode { Lockstep, Wall };
 enum class ReplyPolicy {
   First,  // the paper: stop at the first check that finds any reply (racy: depends on timing)
   All,    // wait for every live agent's reply (deterministic); t_w still bounds the wait
@@ -41,6 +45,7 @@ enum class ReplyState { Snapshot, Live };
 // Each throws std::invalid_argument "KEY = 'TEXT': must be a | b" (KEY as given).
 Approach parseApproach(const std::string& key, const std::string& text);
 ReplanModel parseReplanModel(const std::string& key, const std::string& text);
+TimeMode parseTimeMode(const std::string& key, const std::string& text);
 ReplyPolicy parseReplyPolicy(const std::string& key, const std::string& text);
 FailureKind parseFailureKind(const std::string& key, const std::string& text);
 ReplanStrategy parseReplanStrategy(const std::string& key, const std::string& text);
@@ -50,6 +55,7 @@ ReplyState parseReplyState(const std::string& key, const std::string& text);
 // that one template there serves every enum.
 void parseInto(const std::string& key, const std::string& text, Approach& into);
 void parseInto(const std::string& key, const std::string& text, ReplanModel& into);
+void parseInto(const std::string& key, const std::string& text, TimeMode& into);
 void parseInto(const std::string& key, const std::string& text, ReplyPolicy& into);
 void parseInto(const std::string& key, const std::string& text, FailureKind& into);
 void parseInto(const std::string& key, const std::string& text, ReplanStrategy& into);
@@ -57,6 +63,7 @@ void parseInto(const std::string& key, const std::string& text, WonTaskInsertion
 void parseInto(const std::string& key, const std::string& text, ReplyState& into);
 const char* name(Approach approach);
 const char* name(ReplanModel model);
+const char* name(TimeMode mode);
 const char* name(ReplyPolicy policy);
 const char* name(FailureKind kind);
 const char* name(ReplanStrategy strategy);
@@ -72,6 +79,8 @@ struct RunConfig {
   double message_loss = 0.0;                // fraction of lossy-topic messages each node drops, [0, 1)
   double resend_s = 0.05;                   // [s, wall] before an unanswered message goes again
   double relink_check_s = 2.0;              // [s, wall] between two checks of a node's links (glocal_ros/link_watch.h)
+  TimeMode time = TimeMode::Lockstep;       // launch arg `time`
+  double time_scale = 1.0;                  // wall: simulated seconds per wall second, > 0
   // agent.yaml (agent/)
   ReplyPolicy reply_policy = ReplyPolicy::All;
   double reply_timeout_s = 5.0;             // t_w [s, wall]
@@ -122,6 +131,8 @@ void visitSystemParams(RunConfig& c, Visit&& visit) {
   visit("message_loss", c.message_loss);
   visit("resend_s", c.resend_s);
   visit("relink_check_s", c.relink_check_s);
+  visit("time", c.time);
+  visit("time_scale", c.time_scale);
 }
 template <typename Visit>
 void visitAgentParams(RunConfig& c, Visit&& visit) {

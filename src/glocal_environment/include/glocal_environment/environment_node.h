@@ -38,6 +38,7 @@
 #include "glocal_environment/environment_session.h"
 #include "glocal_environment/liveness_monitor.h"
 #include "glocal_environment/orphaned_replan.h"
+#include "glocal_environment/round_listener.h"
 #include "glocal_ros/link_watch.h"
 #include "glocal_ros/own_queue.h"
 #include "glocal_ros/readiness.h"
@@ -130,6 +131,7 @@ class EnvironmentNode {
   ros::Publisher map_pub_;                         // latched: the mission's grid map (only with one)
   ros::Publisher departures_pub_;  // latched: agents gone before tick 0 (the others do not wait for them)
   ros::Subscriber state_sub_, plan_sub_;
+  std::unique_ptr<RoundListener> rounds_;  // wall time: the agents' ends of a round's negotiation
   ros::ServiceServer lock_task_srv_, lock_planner_srv_;
   ros::WallTimer ready_timer_, watchdog_timer_, shutdown_timer_, liveness_timer_;
   ros::Subscriber heartbeat_sub_;              // on the watchdog queue

@@ -90,6 +90,8 @@ class EnvironmentSession {
     std::uint32_t tick = 0;       // the re-plan's request tick
   };
   PlannerLock lockPlanner(const std::string& agent, bool acquire);
+  // Wall time: `agent` reported its negotiation of the round of `tick` over (Referee::roundReported).
+  bool roundReported(int agent, std::uint32_t tick);
   // A real fault; nothing when the agent was already out (or the mission is over).
   std::optional<Departure> agentLeft(int agent, FailureCause cause);
   // The re-plan of `tick` was never served: the mission is aborted (true) unless it has been

@@ -1,6 +1,7 @@
 #pragma once
 // The result of a finished run (docs/design.md §4–6, docs/file-formats.md, "Result" and its YAML file.
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -27,6 +28,8 @@ struct FailureRecord {
   FailureExtent kind = FailureExtent::Full;
   int capability = -1;              // partial: the capability lost (mission index)
   std::vector<int> tasks = {};      // the tasks it left to repair (mission indices), in order
+  // Wall time, repaired by the agents: the tick at which their round was found over (its t_rp).
+  std::optional<std::uint32_t> repaired_tick = std::nullopt;
 };
 
 // A planner re-plan on the timeline: requested at the end of one tick, in effect from another.
@@ -40,6 +43,10 @@ struct MissionResult {
   std::uint64_t seed = 0;
   std::uint32_t makespan_ticks = 0;
   double tick_s = 1.0;
+  // Wall time (time: wall): ticks came every tick_s / time_scale wall seconds; the file then also
+  // gives the makespan and each failure in seconds.
+  bool wall = false;
+  double time_scale = 1.0;
   std::vector<FailureRecord> failures;
   int replans_planner = 0;
   int replans_agents = 0;

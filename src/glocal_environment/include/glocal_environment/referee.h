@@ -11,6 +11,7 @@
 #include <cstdint>
 #include <map>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -80,6 +81,19 @@ class Referee {
   // The mission cannot go on (a re-plan never served); the next closeTick finishes it.
   void abort(const std::string& why);
 
+  // Wall time (system `time: wall`, docs/design.md §16): a negotiation round may outlast its
+  // tick, since the clock does not wait for it. The round announced at a tick is open until every
+  // agent told of it has reported its negotiation over or left; meanwhile the rules that end a
+  // round wait — its task locks stay, its repair is not classified, no allocation round is
+  // checked and no failure is announced — while ticks close and re-plans take effect as usual.
+  // Lockstep needs none of this: the clock held the next tick until the round was over.
+  // The agents the notice of `tick` reached (until this call: every live agent).
+  void roundTold(std::uint32_t tick, const std::vector<int>& told);
+  // `agent` reported its negotiation of the round of `tick` over; false when that is not the
+  // open round (or not wall time).
+  bool roundReported(int agent, std::uint32_t tick);
+  bool roundOpen() const;
+
   // The planner published a re-plan; false (ignored) unless it answers the pending request.
   bool planArrived(std::uint64_t plan_id, std::uint32_t requested_tick, std::uint32_t effective_tick);
 
@@ -106,7 +120,8 @@ class Referee {
 
  private:
   // The steps of closeTick, in order.
-  void classifyLastRound();
+  void classifyLastRound(std::uint32_t t);
+  void openRound(std::uint32_t t);  // wall time: a round was announced at t
   void deliverReplan(std::uint32_t t, TickOutcome& out);
   void scheduleFailure(std::uint32_t t, TickOutcome& out);
   void injectFailure(std::uint32_t t, TickOutcome& out);
@@ -146,6 +161,11 @@ class Referee {
   int fruitless_rounds_ = 0;                       // rounds in a row that placed none of their tasks
   bool allocated_ = false;                         // the initial allocation round succeeded
   std::string abort_;
+  // Wall time: the round under way (roundOpen), whom it awaits and who has reported it over.
+  bool wall_ = false;
+  std::optional<std::uint32_t> round_tick_;
+  std::set<int> round_told_;
+  std::set<int> round_reported_;
 };
 
 }  // namespace glocal_environment

@@ -16,6 +16,7 @@
 //   X tick                                         (its unserved re-plan aborted the mission)
 //   C                                              (the tick under way closed)
 //   N tick n agent...                              (that tick announced: its report awaits them)
+//   D agent tick                                   (wall time: the agent's round of tick over)
 //   E wall_time_s                                  (the end: the mission complete)
 //   A wall_time_s why...                           (the end: early, with why)
 #include <cstdint>
@@ -30,14 +31,25 @@
 namespace glocal_environment {
 
 struct JournalEntry {
-  enum class Kind { Report, Plan, TaskLock, PlannerLock, Left, AbortReplan, Close, Announced, End };  // End: E or A
+  enum class Kind {
+    Report,
+    Plan,
+    TaskLock,
+    PlannerLock,
+    Left,
+    AbortReplan,
+    Close,
+    Announced,
+    RoundReported,
+    End
+  };  // End: E or A
   explicit JournalEntry(Kind k = Kind::Close) : kind(k) {}
   Kind kind;
   AgentReport report;                           // Report
   std::uint64_t plan_id = 0;                    // Plan
-  std::uint32_t tick = 0;                       // Plan (requested), AbortReplan, Announced
+  std::uint32_t tick = 0;                       // Plan (requested), AbortReplan, Announced, RoundReported
   std::uint32_t effective_tick = 0;             // Plan
-  int agent = -1;                               // TaskLock, PlannerLock, Left
+  int agent = -1;                               // TaskLock, PlannerLock, Left, RoundReported
   int task = -1;                                // TaskLock
   bool acquire = false;                         // TaskLock, PlannerLock
   FailureCause cause = FailureCause::Injected;  // Left
