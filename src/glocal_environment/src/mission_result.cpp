@@ -25,6 +25,25 @@ const char* name(FailureCause cause) {
 
 const char* name(FailureExtent extent) { return extent == FailureExtent::Partial ? "partial" : "full"; }
 
+namespace {
+// One entry of `failures:` (flow style).
+void emitFailure(YAML::Emitter& out, const glocal::Mission& mission, const MissionResult& r, const FailureRecord& f) {
+  out << YAML::Flow << YAML::BeginMap << YAML::Key << "agent" << YAML::Value << mission.agents[f.agent].name
+      << YAML::Key << "tick" << YAML::Value << f.tick << YAML::Key << "repaired_by" << YAML::Value
+      << (f.repaired_by.empty() ? "none" : f.repaired_by) << YAML::Key << "cause" << YAML::Value << name(f.cause);
+  if (f.cause != FailureCause::Injected) out << YAML::Key << "detected_tick" << YAML::Value << f.detected_tick;
+  out << YAML::Key << "kind" << YAML::Value << name(f.kind);
+  if (r.wall) out << YAML::Key << "time_s" << YAML::Value << glocal::shortestDouble(f.tick * r.tick_s);
+  if (f.repaired_tick) out << YAML::Key << "repaired_tick" << YAML::Value << *f.repaired_tick;
+  if (f.kind == FailureExtent::Partial) {
+    out << YAML::Key << "capability" << YAML::Value << mission.capabilities[f.capability];
+  }
+  out << YAML::Key << "tasks" << YAML::Value << YAML::Flow << YAML::BeginSeq;
+  for (int task : f.tasks) out << mission.tasks[task].name;
+  out << YAML::EndSeq << YAML::EndMap;
+}
+}  // namespace
+
 std::string resultToYaml(const glocal::Mission& mission, const WorldBook& world, const MissionResult& r) {
   YAML::Emitter out;
   out << YAML::BeginMap;
@@ -39,21 +58,7 @@ std::string resultToYaml(const glocal::Mission& mission, const WorldBook& world,
     out << YAML::Key << "makespan_s" << YAML::Value << glocal::shortestDouble(r.makespan_ticks * r.tick_s);
   }
   out << YAML::Key << "failures" << YAML::Value << YAML::BeginSeq;
-  for (const auto& f : r.failures) {
-    out << YAML::Flow << YAML::BeginMap << YAML::Key << "agent" << YAML::Value << mission.agents[f.agent].name
-        << YAML::Key << "tick" << YAML::Value << f.tick << YAML::Key << "repaired_by" << YAML::Value
-        << (f.repaired_by.empty() ? "none" : f.repaired_by) << YAML::Key << "cause" << YAML::Value << name(f.cause);
-    if (f.cause != FailureCause::Injected) out << YAML::Key << "detected_tick" << YAML::Value << f.detected_tick;
-    out << YAML::Key << "kind" << YAML::Value << name(f.kind);
-    if (r.wall) out << YAML::Key << "time_s" << YAML::Value << glocal::shortestDouble(f.tick * r.tick_s);
-    if (f.repaired_tick) out << YAML::Key << "repaired_tick" << YAML::Value << *f.repaired_tick;
-    if (f.kind == FailureExtent::Partial) {
-      out << YAML::Key << "capability" << YAML::Value << mission.capabilities[f.capability];
-    }
-    out << YAML::Key << "tasks" << YAML::Value << YAML::Flow << YAML::BeginSeq;
-    for (int task : f.tasks) out << mission.tasks[task].name;
-    out << YAML::EndSeq << YAML::EndMap;
-  }
+  for (const auto& f : r.failures) emitFailure(out, mission, r, f);
   out << YAML::EndSeq;
   out << YAML::Key << "replans" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "planner"
       << YAML::Value << r.replans_planner << YAML::Key << "agents" << YAML::Value << r.replans_agents

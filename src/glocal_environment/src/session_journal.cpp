@@ -126,6 +126,19 @@ AgentReport reportFields(Fields& f) {
   r.completed_now = f.list();
   return r;
 }
+JournalEntry taskLockFields(Fields& f) {
+  JournalEntry e{JournalEntry::Kind::TaskLock};
+  e.agent = static_cast<int>(f.integer(0, kIndexMax));
+  e.task = static_cast<int>(f.integer(0, kIndexMax));
+  e.acquire = f.integer(0, 1) == 1;
+  return e;
+}
+JournalEntry roundReportedFields(Fields& f) {
+  JournalEntry e{JournalEntry::Kind::RoundReported};
+  e.agent = static_cast<int>(f.integer(0, kIndexMax));
+  e.tick = static_cast<std::uint32_t>(f.integer(0, kTickMax));
+  return e;
+}
 }  // namespace
 
 std::string journalLine(const JournalEntry& e) {
@@ -189,10 +202,7 @@ JournalEntry parseJournalLine(const std::string& line) {
       e.effective_tick = static_cast<std::uint32_t>(f.integer(0, kTickMax));
       break;
     case 'T':
-      e.kind = JournalEntry::Kind::TaskLock;
-      e.agent = static_cast<int>(f.integer(0, kIndexMax));
-      e.task = static_cast<int>(f.integer(0, kIndexMax));
-      e.acquire = f.integer(0, 1) == 1;
+      e = taskLockFields(f);
       break;
     case 'K':
       e.kind = JournalEntry::Kind::PlannerLock;
@@ -217,9 +227,7 @@ JournalEntry parseJournalLine(const std::string& line) {
       e.told = f.list();
       break;
     case 'D':
-      e.kind = JournalEntry::Kind::RoundReported;
-      e.agent = static_cast<int>(f.integer(0, kIndexMax));
-      e.tick = static_cast<std::uint32_t>(f.integer(0, kTickMax));
+      e = roundReportedFields(f);
       break;
     case 'E':
       e.kind = JournalEntry::Kind::End;
