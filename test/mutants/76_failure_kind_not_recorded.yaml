@@ -4,5 +4,5 @@ tests:
 edits:
 - file: src/glocal_environment/src/mission_result.cpp
   anchor: |2
-        out << YAML::Key << "kind" << YAML::Value << name(f.kind);
+      out << YAML::Key << "kind" << YAML::Value << name(f.kind);
   replacement: ""
