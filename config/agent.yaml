@@ -80,3 +80,10 @@ won_task_insertion: cheapest
 #             negotiations end, which through ROS varies from run to run (glocal_sim runs them
 #             one after another, in the order of the failed agent's pending tasks).
 reply_state: snapshot
+# motion: navigation (docs/robots.md). Goals of the robot's navigation aborted or rejected in a
+# row (each makes its task unreachable for the robot) after which the robot counts as failed,
+# >= 1. Default: 3.
+goal_failures: 3
+# motion: navigation: wall seconds without a new tf pose of the robot while it has a goal, after
+# which the robot counts as failed, > 0. Default: 5.0.
+pose_timeout_s: 5.0

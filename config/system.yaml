@@ -35,3 +35,12 @@ time: lockstep
 # With time: wall, simulated seconds per wall second, > 0: 1 on real robots; more runs a
 # simulated mission (and the fleet stand-in) that much faster. Default: 1.0.
 time_scale: 1.0
+# How robots move (docs/robots.md). Default: simulated.
+#   simulated:  each agent moves its robot along the travel model (straight lines, or the map's
+#               free paths) at its speed.
+#   navigation: each agent sends its robot move_base_msgs/MoveBaseAction goals through actionlib
+#               (<robot>/move_base, frame map) and takes its pose from tf (map ->
+#               <robot>/base_footprint); a goal aborted or rejected makes that task unreachable
+#               for it (the others negotiate it). Needs time: wall. The launch arg
+#               motion:=navigation also starts the fleet stand-in unless fleet:=false.
+motion: simulated

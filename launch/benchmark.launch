@@ -23,6 +23,9 @@
   <arg name="rate" default="" doc="at most this many ticks per wall second (clock/max_rate_hz), e.g. 10 to watch a run in RViz; empty = clock/max_rate_hz of the config (no limit)"/>
   <arg name="time" default="" doc="lockstep (ticks wait for every negotiation and re-plan: the paper, deterministic) | wall (a tick every tick_s / time_scale wall seconds; sets replan_model realtime and ROS wall time); empty = time of config/system.yaml (lockstep)"/>
   <arg name="time_scale" default="" doc="with time:=wall, simulated seconds per wall second (1 on real robots); empty = time_scale of the config (1)"/>
+  <arg name="motion" default="" doc="simulated (each agent moves its robot) | navigation (each agent drives its robot through actionlib move_base and takes its pose from tf; needs time:=wall); empty = motion of config/system.yaml (simulated)"/>
+  <arg name="fleet" default="$(eval arg('motion') == 'navigation')" doc="start the fleet stand-in (glocal_fleet, docs/robots.md) serving move_base for every robot; false for real robots"/>
+  <arg name="fleet_faults" default="[]" doc="with fleet: faults to inject, a YAML list of &quot;ROBOT:stop|abort|freeze@SECONDS&quot; (config/fleet.yaml)"/>
   <arg name="observers" default="" doc="listening nodes the clock waits for (READY) before tick 0, e.g. [mission_checker]; empty = clock/observers"/>
   <arg name="machines" default="" doc="machines YAML (docs/scale.md, &quot;Several machines&quot;: which agents run on which other machine, started there by ssh; empty = every node here"/>
 
@@ -44,7 +47,7 @@
        (scripts/glocal_check.bash is rosrun glocal_planner glocal_check without its 0.3 s). Each
        check that fails stops roslaunch itself (launch_stop.py), so its line naming the file, field
        and value is the last one, not buried under roslaunch's RLException. -->
-  <param name="mission_name" command="/usr/bin/python3 $(find glocal_bringup)/scripts/launch_stop.py bash $(find glocal_planner)/scripts/glocal_check.bash $(arg mission_file) --agents $(arg agents) --failures $(arg failures) --approach $(arg approach) --failure-kind '$(arg failure_kind)' --replan-ticks '$(arg replan_ticks)' --time '$(arg time)' --time-scale '$(arg time_scale)' --config-dir $(arg config) $(arg overlay_flag)"/>
+  <param name="mission_name" command="/usr/bin/python3 $(find glocal_bringup)/scripts/launch_stop.py bash $(find glocal_planner)/scripts/glocal_check.bash $(arg mission_file) --agents $(arg agents) --failures $(arg failures) --approach $(arg approach) --failure-kind '$(arg failure_kind)' --replan-ticks '$(arg replan_ticks)' --time '$(arg time)' --time-scale '$(arg time_scale)' --motion '$(arg motion)' --config-dir $(arg config) $(arg overlay_flag)"/>
 
   <!-- Lockstep: ROS time is the clock's simulated time. Wall time: ROS time is wall time (tf,
        actionlib and the navigation stack stamp and time out by it). -->
@@ -69,6 +72,7 @@
   <param if="$(eval arg('time') != '')" name="time" value="$(arg time)"/>
   <param if="$(eval arg('time') == 'wall')" name="replan_model" value="realtime"/>
   <param if="$(eval arg('time_scale') != '')" name="time_scale" type="double" value="$(arg time_scale)"/>
+  <param if="$(eval arg('motion') != '')" name="motion" value="$(arg motion)"/>
   <!-- With record:=true the recorder is a clock observer too (record_ready stands in for it), so
        a bag starts at tick 0. -->
   <arg name="observer_list" value="$(eval '[' + ', '.join([o.strip() for o in arg('observers').strip('[]').split(',') if o.strip()] + (['record_ready'] if str(arg('record')).lower() in ('true', '1') else [])) + ']')"/>
@@ -105,6 +109,13 @@
   <!-- Names this launch's journal: launches on one roscore share its /run_id. -->
   <param name="environment/launch_id" value="$(anon glocal_launch)"/>
   <node pkg="glocal_environment" type="environment_node" name="environment" respawn="true" output="screen"/>
+
+  <!-- The fleet stand-in behind move_base (docs/robots.md): it publishes the robots' tf. -->
+  <group if="$(arg fleet)">
+    <rosparam command="load" file="$(arg config)/fleet.yaml" ns="fleet"/>
+    <rosparam param="fleet/faults" subst_value="true">$(arg fleet_faults)</rosparam>
+    <node pkg="glocal_fleet" type="fleet_sim_node" name="fleet_sim" output="$(arg output)"/>
+  </group>
 
   <!-- Watching (docs/running.md, &quot;Watching a mission&quot;: markers from the system's own topics, and RViz. -->
   <node if="$(arg viz)" pkg="glocal_viz" type="viz_node" name="viz" output="$(arg output)"/>

@@ -5,13 +5,13 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra -Werror)
 
-find_package(catkin REQUIRED COMPONENTS geometry_msgs glocal_core glocal_msgs glocal_ros nav_msgs roscpp tf2_ros)
+find_package(catkin REQUIRED COMPONENTS actionlib geometry_msgs glocal_core glocal_msgs glocal_ros move_base_msgs nav_msgs roscpp tf2_ros)
 find_package(Threads REQUIRED)
 
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}
-  CATKIN_DEPENDS geometry_msgs glocal_core glocal_msgs glocal_ros nav_msgs roscpp tf2_ros
+  CATKIN_DEPENDS actionlib geometry_msgs glocal_core glocal_msgs glocal_ros move_base_msgs nav_msgs roscpp tf2_ros
 )
 
 include_directories(include ${catkin_INCLUDE_DIRS})
@@ -34,7 +34,7 @@ add_library(${PROJECT_NAME}
 target_link_libraries(${PROJECT_NAME} glocal_core Threads::Threads)
 glocal_ros_free(${PROJECT_NAME})
 
-add_executable(agent_node src/agent_main.cpp src/agent_messages.cpp src/agent_node.cpp src/agent_node_outputs.cpp
+add_executable(agent_node src/agent_main.cpp src/agent_messages.cpp src/agent_node.cpp src/agent_node_outputs.cpp src/navigation_client.cpp
   src/agent_node_params.cpp src/agent_node_port.cpp)
 target_link_libraries(agent_node ${PROJECT_NAME} ${catkin_LIBRARIES} Threads::Threads)
 add_dependencies(agent_node ${catkin_EXPORTED_TARGETS})
@@ -50,6 +50,7 @@ if(CATKIN_ENABLE_TESTING)
     test/test_ablations.cpp
     test/test_agent_core.cpp
     test/test_agent_session.cpp
+    test/test_navigated_route.cpp
     test/test_negotiation_log.cpp
     test/test_negotiator.cpp
     test/test_plan_watch.cpp

@@ -7,10 +7,12 @@
   <maintainer email="glocal@example.org">GLocal developers</maintainer>
   <license>BSD-3-Clause</license>
   <buildtool_depend>catkin</buildtool_depend>
+  <depend>actionlib</depend>
   <depend>geometry_msgs</depend>
   <depend>glocal_core</depend>
   <depend>glocal_msgs</depend>
   <depend>glocal_ros</depend>
+  <depend>move_base_msgs</depend>
   <depend>nav_msgs</depend>
   <depend>roscpp</depend>
   <depend>tf2_ros</depend>

@@ -12,6 +12,7 @@
   <exec_depend>glocal_agent</exec_depend>
   <exec_depend>glocal_clock</exec_depend>
   <exec_depend>glocal_environment</exec_depend>
+  <exec_depend>glocal_fleet</exec_depend>
   <exec_depend>glocal_planner</exec_depend>
   <exec_depend>glocal_viz</exec_depend>
   <exec_depend>python3-yaml</exec_depend>

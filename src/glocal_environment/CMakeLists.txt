@@ -43,7 +43,7 @@ add_executable(environment_node
   src/environment_node_map.cpp
   src/environment_node_notices.cpp
   src/environment_node_params.cpp
-  src/round_listener.cpp)
+  src/agent_event_listener.cpp)
 target_link_libraries(environment_node ${PROJECT_NAME} ${catkin_LIBRARIES} Threads::Threads)
 add_dependencies(environment_node ${catkin_EXPORTED_TARGETS})
 

@@ -8,6 +8,7 @@ add_message_files(FILES
   Assignment.msg
   Departures.msg
   FailureNotice.msg
+  NavigationEvent.msg
   FailureRecord.msg
   Heartbeat.msg
   HelpRequest.msg

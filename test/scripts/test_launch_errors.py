@@ -55,6 +55,11 @@ class LaunchRejectsBadInput(TempFilesCase):
         self.assertIn("unknown argument 'approch' (did you mean 'approach'?)", r.stderr)
         self.assertNotIn("setup:", r.stdout + r.stderr)  # refused before the set-up check
 
+    def test_a_bad_time_mode_or_scale(self):
+        self.assertRejected(["mission:=problem_1", "time:=sidereal"], "launch arg time = 'sidereal': must be lockstep | wall")
+        self.assertRejected(["mission:=problem_1", "time:=wall", "time_scale:=-2"],
+                            "launch arg time_scale = '-2': must be a number > 0")
+
     def test_unknown_capability(self):
         path = self.write("bad.yaml", BAD_MISSION)
         self.assertRejected(["mission:=" + path, "agents:=1"], path, "tasks[0].capability", "laser")

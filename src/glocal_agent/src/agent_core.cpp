@@ -20,6 +20,7 @@ AgentCore::AgentCore(const glocal::Mission& mission, int self, double tick_s, Re
   world_.broken.assign(mission.agents.size(), false);
   world_.positions.assign(mission.agents.size(), glocal::Vec2{});
   world_.lost.assign(mission.agents.size(), 0);
+  blocked_.assign(mission.tasks.size(), false);
 }
 
 void AgentCore::observeWorld(WorldView world) {
@@ -57,8 +58,9 @@ bool AgentCore::replanPendingForMe() const {
 
 void AgentCore::refreshMode() { machine_.tasksChanged(!executor_.empty()); }
 
-AgentCore::TickStatus AgentCore::tick(std::uint32_t t) {
+AgentCore::TickStatus AgentCore::tick(std::uint32_t t, const std::optional<NavigationSample>& nav) {
   completed_now_.clear();
+  blocked_now_.clear();
   if (broken()) return TickStatus::Done;
   snapshot_active_ = false;  // a new tick ends the negotiation round
 
@@ -84,13 +86,22 @@ AgentCore::TickStatus AgentCore::tick(std::uint32_t t) {
   won_.clear();
   executor_.dropCompleted(world_.completed);
   // After its last task a robot drives to its depot, unless a re-plan is pending (it idles then).
-  completed_now_ = executor_.advance(tick_s_, !replanPendingForMe());
+  if (nav) {
+    NavigatedStep step = executor_.advanceNavigated(tick_s_, *nav, !replanPendingForMe());
+    completed_now_ = std::move(step.done);
+    blocked_now_ = std::move(step.blocked);
+    for (int task : blocked_now_) blocked_[task] = true;
+    goal_ = step.goal;
+  } else {
+    completed_now_ = executor_.advance(tick_s_, !replanPendingForMe());
+  }
   refreshMode();
   return TickStatus::Done;
 }
 
-std::vector<int> AgentCore::onFailure(int failed_agent, const std::vector<int>* tasks, int lost_capability) {
-  if (failed_agent == self_ && lost_capability < 0) {
+std::vector<int> AgentCore::onFailure(int failed_agent, const std::vector<int>* tasks, int lost_capability,
+                                      bool blocked) {
+  if (failed_agent == self_ && lost_capability < 0 && !blocked) {
     machine_.broke();
     executor_.clear();
     won_.clear();
@@ -120,6 +131,9 @@ Reply AgentCore::replyTo(int task) const {
     if (!glocal::canDo(capabilities_, mission_.tasks[member].capability)) needed = mission_.tasks[member].capability;
   }
   reply.willingness = willingness(capabilities_, needed, disposition_);
+  for (int member : unitOf(task)) {
+    if (blocked_[member]) reply.willingness = -1.0;  // its navigation could not get there
+  }
   if (snapshot_active_ && rules_.replies == glocal::ReplyState::Live) {
     // The snapshot plus what this agent has won so far in the round (joining its route next tick).
     std::vector<glocal::Vec2> allocated = snapshot_allocated_;

@@ -65,7 +65,8 @@ std::optional<Notice> noticeFromRequest(const glocal::Mission& mission, const gl
   n.tick = req.tick;
   n.failed_agent = allocation ? -1 : mission.agentIndex(req.failed_agent);
   n.lost_capability = partial ? mission.capabilityIndex(req.capability) : -1;
-  n.real = req.cause == "crash" || req.cause == "hang";
+  n.real = req.cause == "crash" || req.cause == "hang" || req.cause == "navigation";
+  n.blocked = req.kind == "blocked";
   if ((!allocation && n.failed_agent < 0) || (partial && n.lost_capability < 0)) {
     error = "notify_failure: unknown agent '" + req.failed_agent + "' or capability '" + req.capability + "'";
     return std::nullopt;

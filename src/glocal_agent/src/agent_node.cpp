@@ -42,7 +42,7 @@ AgentNode::AgentNode(ros::NodeHandle& nh, ros::NodeHandle& nh_private) : nh_(nh)
 }
 
 void AgentNode::advertise() {
-  outputs_ = std::make_unique<RobotOutputs>(nh_, mission_, params_.agent);  // agent_state, tf, route
+  outputs_ = std::make_unique<RobotOutputs>(nh_, mission_, params_.agent, params_.run);  // agent_state, tf, route
   report_pub_ = nh_.advertise<glocal_msgs::TickReport>("tick_report", 8, /*latch=*/true);
   // Requests and replies go through the relay (glocal_environment/relay_node.h): four links per
   // agent instead of 2 n, and only the replies to its own requests reach an agent.
@@ -95,6 +95,7 @@ void AgentNode::checkReady(const ros::WallTimerEvent&) {
   r.need(tick_sub_.getNumPublishers() > 0, "tick publisher");
   r.need(world_sub_.getNumPublishers() > 0, "world_state publisher");
   r.need(outputs_->stateSubscribers() > 0, "agent_state subscriber");
+  r.need(outputs_->navigationReady(), "move_base action server and navigation_events subscriber");
   r.need(report_pub_.getNumSubscribers() > 0, "tick_report subscriber");
   // The relay's four links: it hears this agent's requests and replies, and sends it every
   // request and the replies to its own.

@@ -41,10 +41,11 @@ void AgentSession::tick(std::uint32_t t) {
 
 void AgentSession::runTick(std::uint32_t t) {
   StateReport s;
+  const std::optional<NavigationSample> nav = port_.navigation();
   {
     std::lock_guard<std::mutex> lock(core_mutex_);
     if (core_->broken()) return;
-    if (core_->tick(t) == AgentCore::TickStatus::WaitForPlan) {
+    if (core_->tick(t, nav) == AgentCore::TickStatus::WaitForPlan) {
       waiting_tick_ = t;  // resumed by plan()
       return;
     }
@@ -56,6 +57,8 @@ void AgentSession::runTick(std::uint32_t t) {
     s.work_done_s = ex.workDone();
     s.allocated.assign(ex.route().begin(), ex.route().end());
     s.completed_now = core_->completedNow();
+    s.blocked_now = core_->blockedNow();
+    s.goal = core_->goal();
   }
   if (keep_last_state_) last_state_ = s;
   port_.publishState(s);
@@ -83,6 +86,7 @@ bool AgentSession::world(WorldView world) {
   }
   if (broken) {
     left_ = true;
+    port_.halt();
     port_.report(t, /*leaving=*/true);
     return true;
   }
@@ -108,14 +112,15 @@ bool AgentSession::notice(const Notice& n) {
   notified_tick_ = n.tick;  // whatever follows, the clock now awaits this agent's report of the tick
   const bool allocation = n.failed_agent < 0;
   const bool partial = n.lost_capability >= 0;
-  const bool named = n.real || partial || allocation;
+  const bool named = n.real || partial || allocation || n.blocked;
   std::vector<int> pending;
   {
     std::lock_guard<std::mutex> lock(core_mutex_);
     if (core_->broken()) return true;
-    pending = core_->onFailure(n.failed_agent, named ? &n.tasks : nullptr, n.lost_capability);
+    pending = core_->onFailure(n.failed_agent, named ? &n.tasks : nullptr, n.lost_capability, n.blocked);
+    if (core_->broken()) port_.halt();  // it is the victim
   }
-  if (n.failed_agent == self_ && !partial) return true;
+  if (n.failed_agent == self_ && !partial && !n.blocked) return true;
   // Only handled once the world state of this tick is in (world()): no calls from here.
   job_ = NegotiationJob{n.tick, n.failed_agent, std::move(pending), n.lost_capability};
   return true;

@@ -1,5 +1,7 @@
 #include "glocal_agent/route_executor.h"
 
+#include <cmath>
+
 #include <algorithm>
 #include <limits>
 
@@ -146,6 +148,46 @@ void RouteExecutor::driveToDepot(double budget_s) {
     return;
   }
   position_ = glocal::travelToward(mission_.travel(), position_, *nearest, budget_s * speed_, to_go);
+}
+
+namespace {
+bool samePlace(const std::optional<glocal::Vec2>& a, const glocal::Vec2& b) {
+  constexpr double kSame = 1e-6;  // [m]: a goal is sent to a task's own coordinates
+  return a && std::hypot(a->x - b.x, a->y - b.y) <= kSame;
+}
+}  // namespace
+
+NavigatedStep RouteExecutor::advanceNavigated(double dt_s, const NavigationSample& nav, bool to_depot) {
+  NavigatedStep step;
+  position_ = nav.pose;
+  double budget = dt_s;
+  constexpr double kEps = 1e-9;
+  while (!route_.empty()) {
+    const glocal::Task& task = mission_.tasks[route_.front()];
+    if (samePlace(nav.failed, task.position)) {
+      step.blocked.push_back(route_.front());
+      route_.pop_front();
+      work_done_s_ = 0.0;
+      continue;
+    }
+    step.goal = task.position;
+    if (!samePlace(nav.reached, task.position)) return step;  // still driving there
+    const double work_left = task.duration_s - work_done_s_;
+    if (work_left > budget + kEps) {
+      work_done_s_ += budget;
+      return step;
+    }
+    budget = std::max(0.0, budget - std::max(0.0, work_left));
+    step.done.push_back(route_.front());
+    route_.pop_front();
+    work_done_s_ = 0.0;
+    step.goal.reset();
+  }
+  if (to_depot && !mission_.depots.empty()) {
+    const glocal::Vec2* nearest = glocal::nearestDepot(mission_, position_);
+    if (!samePlace(nav.reached, *nearest)) step.goal = *nearest;
+  }
+  return step;
 }
 
 }  // namespace glocal_agent

@@ -31,6 +31,7 @@ constexpr Names<Approach> kApproaches = {{"glocal", Approach::Glocal}, {"planner
 constexpr Names<ReplanModel> kReplanModels = {{"deterministic", ReplanModel::Deterministic},
                                               {"realtime", ReplanModel::Realtime}};
 constexpr Names<TimeMode> kTimeModes = {{"lockstep", TimeMode::Lockstep}, {"wall", TimeMode::Wall}};
+constexpr Names<Motion> kMotions = {{"simulated", Motion::Simulated}, {"navigation", Motion::Navigation}};
 constexpr Names<ReplyPolicy> kReplyPolicies = {{"all", ReplyPolicy::All}, {"first", ReplyPolicy::First},
                                                {"first_seeded", ReplyPolicy::FirstSeeded}};
 constexpr Names<FailureKind> kFailureKinds = {{"full", FailureKind::Full}, {"partial", FailureKind::Partial},
@@ -66,6 +67,7 @@ ReplanModel parseReplanModel(const std::string& key, const std::string& text) {
   return parseOne(key, text, kReplanModels);
 }
 TimeMode parseTimeMode(const std::string& key, const std::string& text) { return parseOne(key, text, kTimeModes); }
+Motion parseMotion(const std::string& key, const std::string& text) { return parseOne(key, text, kMotions); }
 ReplyPolicy parseReplyPolicy(const std::string& key, const std::string& text) {
   return parseOne(key, text, kReplyPolicies);
 }
@@ -86,6 +88,7 @@ void parseInto(const std::string& key, const std::string& text, ReplanModel& int
   into = parseReplanModel(key, text);
 }
 void parseInto(const std::string& key, const std::string& text, TimeMode& into) { into = parseTimeMode(key, text); }
+void parseInto(const std::string& key, const std::string& text, Motion& into) { into = parseMotion(key, text); }
 void parseInto(const std::string& key, const std::string& text, ReplyPolicy& into) {
   into = parseReplyPolicy(key, text);
 }
@@ -103,6 +106,7 @@ void parseInto(const std::string& key, const std::string& text, ReplyState& into
 const char* name(Approach a) { return nameOf(a, kApproaches); }
 const char* name(ReplanModel m) { return nameOf(m, kReplanModels); }
 const char* name(TimeMode m) { return nameOf(m, kTimeModes); }
+const char* name(Motion m) { return nameOf(m, kMotions); }
 const char* name(ReplyPolicy p) { return nameOf(p, kReplyPolicies); }
 const char* name(FailureKind k) { return nameOf(k, kFailureKinds); }
 const char* name(ReplanStrategy s) { return nameOf(s, kReplanStrategies); }
@@ -126,6 +130,10 @@ void validateSystem(const RunConfig& c) {
   if (c.time == TimeMode::Wall && c.replan_model != ReplanModel::Realtime) {
     bad("replan_model", name(c.replan_model), "must be realtime with time: wall (nothing waits for a plan)");
   }
+  // Robots do not stop while their team negotiates.
+  if (c.motion == Motion::Navigation && c.time != TimeMode::Wall) {
+    bad("motion", name(c.motion), "needs time: wall (robots keep driving while their team negotiates)");
+  }
 }
 
 void validateAgent(const RunConfig& c, const std::vector<std::string>& agent_names) {
@@ -137,6 +145,10 @@ void validateAgent(const RunConfig& c, const std::vector<std::string>& agent_nam
   }
   if (!(c.heartbeat_period_s > 0 && std::isfinite(c.heartbeat_period_s))) {
     bad("agent/heartbeat_period_s", num(c.heartbeat_period_s), "must be > 0 seconds");
+  }
+  if (c.goal_failures < 1) bad("agent/goal_failures", std::to_string(c.goal_failures), "must be >= 1");
+  if (!(c.pose_timeout_s > 0 && std::isfinite(c.pose_timeout_s))) {
+    bad("agent/pose_timeout_s", num(c.pose_timeout_s), "must be > 0 seconds");
   }
   if (c.replan_retries < 0) bad("agent/replan_retries", std::to_string(c.replan_retries), "must be >= 0");
   if (!(c.replan_retry_s > 0 && std::isfinite(c.replan_retry_s))) {

@@ -56,7 +56,11 @@ void EnvironmentNode::advertise() {
   link_watch_ = std::make_unique<glocal_ros::LinkWatch>(nh_, params_.run.relink_check_s, kEnvironment);
   link_watch_->subscribe(state_sub_, nh_, "agent_state", mission_.agents.size() * 4, &EnvironmentNode::onAgentState,
                          this);
-  if (params_.run.time == glocal::TimeMode::Wall) rounds_ = std::make_unique<RoundListener>(nh_, mission_, *session_);
+  if (params_.run.time == glocal::TimeMode::Wall) {
+    agent_events_ = std::make_unique<AgentEventListener>(
+        nh_, mission_, *session_, params_.run.motion == glocal::Motion::Navigation,
+        [this](int agent, const std::string& why) { declareFailed(agent, FailureCause::Navigation, why); });
+  }
   link_watch_->subscribe(plan_sub_, nh_, "plan", 4, &EnvironmentNode::onPlan, this);
   lock_task_srv_ = nh_.advertiseService("lock_task", &EnvironmentNode::onLockTask, this);
   lock_planner_srv_ = nh_.advertiseService("lock_planner", &EnvironmentNode::onLockPlanner, this);
@@ -96,7 +100,7 @@ void EnvironmentNode::checkReady(const ros::WallTimerEvent&) {
   readiness_.need(heartbeat_sub_.getNumPublishers() >= n, "heartbeat publishers");
   readiness_.need(world_pub_.subscribers() >= n, "world_state subscribers");
   readiness_.need(report_pub_.getNumSubscribers() > 0, "tick_report subscriber");
-  readiness_.need(!rounds_ || rounds_->publishers() >= n, "tick_report publishers");
+  readiness_.need(!agent_events_ || agent_events_->linked(n), "tick_report and navigation_events publishers");
   // A crash is told from a hang by a liveness link that dropped: an agent whose link the
   // watchdog has not yet seen up would, killed now, only be found silent 5 s later.
   const std::vector<int> unlinked = liveness_->neverLinked(out);
@@ -257,14 +261,7 @@ void EnvironmentNode::finish() {
 // while ROS still runs, and the summary line.
 void EnvironmentNode::record(const MissionResult& result) {
   const WorldBook& world = session_->referee().world();
-  if (!params_.run.result_file.empty()) {
-    try {
-      writeResult(params_.run.result_file, resultToYaml(mission_, world, result));
-    } catch (const std::exception& e) {
-      ROS_FATAL("environment: %s", e.what());
-      exit_code_ = 1;
-    }
-  }
+  if (!writeResultFile(params_.run.result_file, resultToYaml(mission_, world, result))) exit_code_ = 1;
   if (ros::ok()) result_pub_.publish(resultToMsg(mission_, world, result));
   ROS_INFO("environment: %s", summaryLine(mission_, world, result, params_.run.result_file).c_str());
 }

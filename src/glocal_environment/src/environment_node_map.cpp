@@ -9,4 +9,15 @@ ros::Publisher advertiseMap(ros::NodeHandle& nh, const glocal::Mission& mission)
   return advertiseLatched(nh, "map", glocal_ros::occupancyGridMsg(mission.map->asRead(), ros::Time::now()));
 }
 
+bool writeResultFile(const std::string& path, const std::string& yaml) {
+  if (path.empty()) return true;
+  try {
+    writeResult(path, yaml);
+    return true;
+  } catch (const std::exception& e) {
+    ROS_FATAL("environment: %s", e.what());
+    return false;
+  }
+}
+
 }  // namespace glocal_environment

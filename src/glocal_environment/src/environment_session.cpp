@@ -133,6 +133,16 @@ void EnvironmentSession::announced(std::uint32_t tick, const std::vector<std::st
   journal(entry);
 }
 
+bool EnvironmentSession::taskBlocked(int agent, int task) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  if (finished_ || !referee_.taskBlocked(agent, task)) return false;
+  JournalEntry entry{JournalEntry::Kind::Blocked};
+  entry.agent = agent;
+  entry.task = task;
+  journal(entry);
+  return true;
+}
+
 bool EnvironmentSession::roundReported(int agent, std::uint32_t tick) {
   std::lock_guard<std::mutex> lock(mutex_);
   if (finished_ || agent < 0 || agent >= static_cast<int>(mission_.agents.size())) return false;
@@ -257,7 +267,11 @@ std::string EnvironmentSession::noticeLine(const TickOutcome& out) const {
     return line;
   }
   const std::string& name = mission_.agents[*out.failed_agent].name;
-  if (out.kind == FailureExtent::Partial) {
+  if (out.kind == FailureExtent::Blocked) {
+    std::snprintf(line, sizeof line,
+                  "%s's navigation could not reach %s; announced at tick %u, the others negotiate it", name.c_str(),
+                  mission_.tasks[out.repair_tasks.front()].name.c_str(), out.tick);
+  } else if (out.kind == FailureExtent::Partial) {
     std::snprintf(line, sizeof line, "%s loses capability '%s' at tick %u (%d of %d), %zu task(s) to repair",
                   name.c_str(), mission_.capabilities[out.capability].c_str(), out.tick, referee_.failuresInjected(),
                   referee_.failuresPlanned(), out.repair_tasks.size());

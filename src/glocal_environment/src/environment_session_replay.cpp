@@ -69,6 +69,9 @@ void EnvironmentSession::replayOne(const JournalEntry& e, double now_s, Resumpti
     case JournalEntry::Kind::RoundReported:
       taken = roundReported(e.agent, e.tick);
       break;
+    case JournalEntry::Kind::Blocked:
+      taken = taskBlocked(e.agent, e.task);
+      break;
     case JournalEntry::Kind::End:
       out.result = e.why ? finishEarly(e.wall_time_s, *e.why) : finish(e.wall_time_s);
       taken = out.result.has_value();

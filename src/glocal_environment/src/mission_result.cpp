@@ -18,12 +18,24 @@ const char* name(FailureCause cause) {
   switch (cause) {
     case FailureCause::Crash: return "crash";
     case FailureCause::Hang: return "hang";
+    case FailureCause::Navigation:
+      return "navigation";
     case FailureCause::Injected: break;
   }
   return "injected";
 }
 
-const char* name(FailureExtent extent) { return extent == FailureExtent::Partial ? "partial" : "full"; }
+const char* name(FailureExtent extent) {
+  switch (extent) {
+    case FailureExtent::Partial:
+      return "partial";
+    case FailureExtent::Blocked:
+      return "blocked";
+    case FailureExtent::Full:
+      break;
+  }
+  return "full";
+}
 
 namespace {
 // One entry of `failures:` (flow style).

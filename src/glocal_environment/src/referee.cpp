@@ -1,5 +1,7 @@
 #include "glocal_environment/referee.h"
 
+#include <algorithm>
+
 namespace glocal_environment {
 
 Referee::Referee(const glocal::Mission& mission, const glocal::RunConfig& config, std::uint64_t seed)
@@ -92,6 +94,8 @@ TickOutcome Referee::closeTick() {
   const bool round = out.allocation_round || !round_over;
   if (!round && !faults_.empty() && !replan_pending_ && !out.replan_delivered)
     announceFault(t, out);
+  else if (!round && !blocked_.empty() && !replan_pending_ && !out.replan_delivered)
+    announceBlocked(t, out);
   else if (!round && injector_.due(t) && !replan_pending_)
     injectFailure(t, out);
   // Approach agents: whatever a failure round leaves unplaced goes to an allocation round next tick.
@@ -336,6 +340,38 @@ void Referee::announceFault(std::uint32_t t, TickOutcome& out) {
   }
   // Nothing to repair (it had finished its tasks): no negotiation round to classify.
   if (!out.repair_tasks.empty()) open_failure_ = result_.failures.size() - 1;
+}
+
+bool Referee::taskBlocked(int agent, int task) {
+  const int agents = static_cast<int>(mission_.agents.size());
+  if (agent < 0 || agent >= agents || task < 0 || task >= static_cast<int>(mission_.tasks.size())) return false;
+  if (world_.broken(agent) || world_.complete(task) || !blocked_pairs_.insert({agent, task}).second) return false;
+  blocked_.push_back(Blocked{agent, task, current_tick_});
+  return true;
+}
+
+void Referee::announceBlocked(std::uint32_t t, TickOutcome& out) {
+  const Blocked b = blocked_.front();
+  blocked_.erase(blocked_.begin());
+  if (world_.broken(b.agent) || world_.complete(b.task)) return;  // its failure or a completion repaired it
+  for (int a : world_.liveAgents()) {
+    const auto& r = world_.latest(a);
+    if (a != b.agent && r && std::find(r->allocated.begin(), r->allocated.end(), b.task) != r->allocated.end()) return;
+  }
+  out.failed_agent = b.agent;
+  out.cause = FailureCause::Navigation;
+  out.kind = FailureExtent::Blocked;
+  out.repair_tasks = {b.task};
+  FailureRecord record{b.agent, t, "", FailureCause::Navigation, b.detected_tick, FailureExtent::Blocked};
+  record.tasks = out.repair_tasks;
+  result_.failures.push_back(record);
+  if (!world_.othersCanTake(b.agent, {b.task})) {
+    abort_ = "no live agent other than " + mission_.agents[b.agent].name + " can take " + mission_.tasks[b.task].name +
+             ", which its navigation could not reach";
+    finishAborted(out);
+    return;
+  }
+  open_failure_ = result_.failures.size() - 1;
 }
 
 bool Referee::planArrived(std::uint64_t plan_id, std::uint32_t requested_tick, std::uint32_t effective_tick) {

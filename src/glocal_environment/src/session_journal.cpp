@@ -33,6 +33,8 @@ char kindLetter(JournalEntry::Kind k) {
       return 'N';
     case JournalEntry::Kind::RoundReported:
       return 'D';
+    case JournalEntry::Kind::Blocked:
+      return 'B';
     case JournalEntry::Kind::End:
       return 'E';
   }
@@ -108,7 +110,7 @@ constexpr long long kIndexMax = 1 << 30;
 
 FailureCause causeNamed(Fields& f) {
   const std::string w = f.word();
-  for (FailureCause c : {FailureCause::Injected, FailureCause::Crash, FailureCause::Hang}) {
+  for (FailureCause c : {FailureCause::Injected, FailureCause::Crash, FailureCause::Hang, FailureCause::Navigation}) {
     if (w == name(c)) return c;
   }
   f.fail("unknown cause '" + w + "'");
@@ -126,11 +128,12 @@ AgentReport reportFields(Fields& f) {
   r.completed_now = f.list();
   return r;
 }
-JournalEntry taskLockFields(Fields& f) {
-  JournalEntry e{JournalEntry::Kind::TaskLock};
+// T agent task 1|0, or B agent task.
+JournalEntry taskLockFields(Fields& f, JournalEntry::Kind kind) {
+  JournalEntry e{kind};
   e.agent = static_cast<int>(f.integer(0, kIndexMax));
   e.task = static_cast<int>(f.integer(0, kIndexMax));
-  e.acquire = f.integer(0, 1) == 1;
+  if (kind == JournalEntry::Kind::TaskLock) e.acquire = f.integer(0, 1) == 1;
   return e;
 }
 JournalEntry roundReportedFields(Fields& f) {
@@ -177,6 +180,9 @@ std::string journalLine(const JournalEntry& e) {
     case JournalEntry::Kind::RoundReported:
       out << ' ' << e.agent << ' ' << e.tick;
       break;
+    case JournalEntry::Kind::Blocked:
+      out << ' ' << e.agent << ' ' << e.task;
+      break;
     case JournalEntry::Kind::End:
       out << ' ' << real(e.wall_time_s);
       if (e.why) out << ' ' << *e.why;  // A: the rest of the line, possibly empty
@@ -202,7 +208,7 @@ JournalEntry parseJournalLine(const std::string& line) {
       e.effective_tick = static_cast<std::uint32_t>(f.integer(0, kTickMax));
       break;
     case 'T':
-      e = taskLockFields(f);
+      e = taskLockFields(f, JournalEntry::Kind::TaskLock);
       break;
     case 'K':
       e.kind = JournalEntry::Kind::PlannerLock;
@@ -228,6 +234,9 @@ JournalEntry parseJournalLine(const std::string& line) {
       break;
     case 'D':
       e = roundReportedFields(f);
+      break;
+    case 'B':
+      e = taskLockFields(f, JournalEntry::Kind::Blocked);
       break;
     case 'E':
       e.kind = JournalEntry::Kind::End;

@@ -73,14 +73,17 @@ TEST(RefereeWall, ARealFaultDuringARoundIsAnnouncedOnceTheRoundIsOverAndADeadAge
 
 TEST(RefereeWall, OnlyTheAgentsTheNoticeReachedAreAwaited) {
   const auto m = mission();
-  Referee r(m, wall(1), 1);
+  Referee r(m, wall(2), 1);
   run(r, 0, 15, before);
   r.roundTold(15, {1});  // a2's notice failed: it does not know of the round
   EXPECT_TRUE(r.roundReported(1, 15));
   EXPECT_FALSE(r.roundOpen());
-  close(r, after(16));
+  // The round was over before tick 16 closed: t_rp = 16, sooner than lockstep's 15 + 3 = 18, and
+  // the next failure is drawn at once: 16 + 0.5 * 20.
+  const TickOutcome t16 = close(r, after(16));
   EXPECT_EQ(r.result().failures[0].repaired_by, "agents");
   EXPECT_EQ(r.result().failures[0].repaired_tick, std::optional<std::uint32_t>(16));
+  EXPECT_EQ(t16.scheduled_failure, std::optional<std::uint32_t>(26));
 }
 
 TEST(RefereeWall, APlannerCallDuringARoundIsCreditedAndTheRoundStillEndsByTheReports) {
@@ -110,4 +113,58 @@ TEST(RefereeWall, InLockstepNoRoundIsKeptOpen) {
   close(r, after(16));
   EXPECT_EQ(r.result().failures[0].repaired_by, "agents");
   EXPECT_FALSE(r.result().failures[0].repaired_tick);
+}
+
+// motion: navigation: a task a robot could not reach is announced like a partial failure (kind
+// blocked, cause navigation) at the next tick with no round open, to everybody, the robot staying.
+TEST(RefereeNavigation, ATaskARobotCouldNotReachIsAnnouncedOnceTheRoundIsOverAndRepairedByTheOthers) {
+  const auto m = mission();
+  Referee r(m, wall(1), 1);
+  run(r, 0, 15, before);  // a0 fails at 15; its round is open
+  r.roundTold(15, {1, 2});
+  close(r, after(16));                // a2 holds t1 at 16
+  EXPECT_TRUE(r.taskBlocked(2, 1));   // a2's goal at t1 was aborted
+  EXPECT_FALSE(r.taskBlocked(2, 1));  // once per robot and task
+  EXPECT_FALSE(r.taskBlocked(0, 3));  // a0 is out of the mission
+  EXPECT_FALSE(r.taskBlocked(1, 9));  // no such task
+  const std::vector<AgentReport> dropped = {report(1, 17, {0, 0}, {2}), report(2, 17, {100, 0}, {})};
+  EXPECT_FALSE(close(r, dropped).failed_agent);  // the round of tick 15 goes on
+  r.roundReported(1, 15);
+  r.roundReported(2, 15);
+  const TickOutcome t18 = close(r, {report(1, 18, {0, 0}, {2}), report(2, 18, {100, 0}, {})});
+  ASSERT_TRUE(t18.failed_agent);
+  EXPECT_EQ(*t18.failed_agent, 2);
+  EXPECT_EQ(t18.kind, FailureExtent::Blocked);
+  EXPECT_EQ(t18.cause, FailureCause::Navigation);
+  EXPECT_EQ(t18.repair_tasks, std::vector<int>{1});
+  EXPECT_TRUE(t18.namesTasks());
+  EXPECT_FALSE(r.world().broken(2));  // the robot stays
+  ASSERT_EQ(r.result().failures.size(), 2u);
+  EXPECT_EQ(r.result().failures[1].kind, FailureExtent::Blocked);
+  EXPECT_EQ(r.result().failures[1].detected_tick, 17u);  // found while tick 17 was being collected
+  // a1 wins t1 in the round; nobody called the planner: repaired by the agents.
+  r.roundReported(1, 18);
+  r.roundReported(2, 18);
+  close(r, {report(1, 19, {0, 0}, {2, 1}), report(2, 19, {100, 0}, {})});
+  EXPECT_EQ(r.result().failures[1].repaired_by, "agents");
+}
+
+TEST(RefereeNavigation, ABlockedTaskAnotherRobotHoldsByThenIsNotAnnounced) {
+  const auto m = mission();
+  Referee r(m, wall(0), 1);
+  close(r, before(0));
+  EXPECT_TRUE(r.taskBlocked(0, 0));  // a0 cannot reach t0; a re-plan gives it to a2 meanwhile
+  EXPECT_FALSE(
+      close(r, {report(0, 1, {0, 0}, {1}), report(1, 1, {0, 0}, {2}), report(2, 1, {0, 0}, {0})}).failed_agent);
+  EXPECT_TRUE(r.result().failures.empty());
+}
+
+TEST(RefereeNavigation, ABlockedTaskNoOtherLiveRobotCanDoEndsTheMissionSayingWhy) {
+  const auto m = mission();
+  Referee r(m, wall(0), 1);
+  close(r, before(0));
+  EXPECT_TRUE(r.taskBlocked(1, 2));  // t2 needs d: only a1 has it
+  const TickOutcome t1 = close(r, {report(0, 1, {0, 0}, {0, 1}), report(1, 1, {0, 0}, {}), report(2, 1, {0, 0}, {})});
+  EXPECT_TRUE(t1.finished);
+  EXPECT_EQ(t1.aborted, "no live agent other than a1 can take t2, which its navigation could not reach");
 }

@@ -16,6 +16,11 @@ FleetSimNode::FleetSimNode(ros::NodeHandle& nh, ros::NodeHandle& /*nh_private*/)
   if (!(rate_hz > 0.0) || !std::isfinite(rate_hz)) {
     throw std::invalid_argument("fleet/rate_hz = " + std::to_string(rate_hz) + ": must be a rate > 0 Hz");
   }
+  // The run's time_scale (config/system.yaml): with time: wall the whole world runs that much faster.
+  time_scale_ = glocal_ros::requireDouble(nh, "time_scale");
+  if (!(time_scale_ > 0.0) || !std::isfinite(time_scale_)) {
+    throw std::invalid_argument("time_scale = " + std::to_string(time_scale_) + ": must be > 0");
+  }
   std::vector<Fault> faults;
   for (const std::string& text : glocal_ros::requireStringList(nh, "fleet/faults")) {
     try {
@@ -37,8 +42,8 @@ FleetSimNode::FleetSimNode(ros::NodeHandle& nh, ros::NodeHandle& /*nh_private*/)
   last_step_ = ros::WallTime::now();
   step_timer_ = nh_.createWallTimer(ros::WallDuration(1.0 / rate_hz), &FleetSimNode::onStep, this);
   publishPoses();
-  ROS_INFO("fleet_sim: %zu robots serving move_base, %zu faults to inject, stepped at %.1f Hz", mission_.agents.size(),
-           faults.size(), rate_hz);
+  ROS_INFO("fleet_sim: %zu robots serving move_base, %zu faults to inject, stepped at %.1f Hz, time scale %.1f",
+           mission_.agents.size(), faults.size(), rate_hz, time_scale_);
 }
 
 void FleetSimNode::onGoal(int robot, Goal goal) {
@@ -69,7 +74,7 @@ void FleetSimNode::onCancel(int robot, Goal goal) {
 
 void FleetSimNode::onStep(const ros::WallTimerEvent&) {
   const ros::WallTime now = ros::WallTime::now();
-  const double dt = (now - last_step_).toSec();
+  const double dt = (now - last_step_).toSec() * time_scale_;  // simulated seconds
   last_step_ = now;
   for (const GoalEvent& e : sim_->step(dt)) {
     if (!active_[e.robot]) continue;
@@ -100,7 +105,7 @@ void FleetSimNode::publishPoses() {
     odom.pose.pose.position.x = p.x;
     odom.pose.pose.position.y = p.y;
     odom.pose.pose.orientation = pose.transform.rotation;
-    odom.twist.twist.linear.x = sim_->speedNow(i);
+    odom.twist.twist.linear.x = sim_->speedNow(i) * time_scale_;  // per wall second
     odom_pub_[r].publish(odom);
   }
 }

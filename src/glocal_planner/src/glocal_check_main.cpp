@@ -64,9 +64,11 @@ int parseReplanTicks(const std::string& text) {
   return ticks;
 }
 
-// The launch args time and time_scale (empty: the config's), as benchmark.launch sets them: wall
+// The launch args time, time_scale and motion (empty: the config's), as benchmark.launch sets them: wall
 // time brings the real-time re-plan model with it.
-void applyTimeArgs(glocal::RunConfig& c, const std::string& time, const std::string& time_scale) {
+void applyTimeArgs(glocal::RunConfig& c, const std::string& time, const std::string& time_scale,
+                   const std::string& motion) {
+  if (!motion.empty()) c.motion = glocal::parseMotion("launch arg motion", motion);
   if (!time.empty()) c.time = glocal::parseTimeMode("launch arg time", time);
   if (c.time == glocal::TimeMode::Wall && !time.empty()) c.replan_model = glocal::ReplanModel::Realtime;
   if (time_scale.empty()) return;
@@ -94,7 +96,8 @@ void checkConfig(const glocal::RunConfig& c, const glocal::Mission& mission, con
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string mission_path, config_dir, overlay, approach = "glocal", failure_kind, replan_ticks, time, time_scale;
+  std::string mission_path, config_dir, overlay, approach = "glocal", failure_kind, replan_ticks, time, time_scale,
+                                                 motion;
   long long agents = -1, failures = 0;
   try {
     glocal::CommandLine cli(
@@ -113,6 +116,7 @@ int main(int argc, char** argv) {
         .text("replan-ticks", &replan_ticks, "ticks a re-plan costs (>= 2); empty = the config's")
         .text("time", &time, "lockstep | wall; empty = the config's")
         .text("time-scale", &time_scale, "wall time: simulated seconds per wall second; empty = the config's")
+        .text("motion", &motion, "simulated | navigation; empty = the config's")
         .text("config-dir", &config_dir, "check every parameter file of this folder too")
         .text("overlay", &overlay, "an overlay parameter file on top of them")
         .epilog("Prints the mission name and exits 0; exit 2 with a message naming file, field and value otherwise.");
@@ -132,7 +136,7 @@ int main(int argc, char** argv) {
       c.failures = static_cast<int>(failures);
       if (!failure_kind.empty()) c.failure_kind = glocal::parseFailureKind("launch arg failure_kind", failure_kind);
       if (ticks >= 0) c.replan_ticks = ticks;
-      applyTimeArgs(c, time, time_scale);
+      applyTimeArgs(c, time, time_scale, motion);
       checkConfig(c, mission, config_dir, overlay);
     }
     std::cout << mission.name;

@@ -64,8 +64,14 @@ class AgentCore {
   enum class TickStatus { Done, WaitForPlan };
   // Runs tick `t`: may return WaitForPlan (deterministic model, the re-plan is due but has not
   // arrived); call again when it has.
-  TickStatus tick(std::uint32_t t);
+  // `nav` (motion: navigation): the robot's navigation moves it, not this model
+  // (RouteExecutor::advanceNavigated); a task whose goal failed is blocked for this agent from
+  // then on.
+  TickStatus tick(std::uint32_t t, const std::optional<NavigationSample>& nav = std::nullopt);
   const std::vector<int>& completedNow() const { return completed_now_; }
+  // motion: navigation: the tasks blocked in the last tick, and where the robot must drive now.
+  const std::vector<int>& blockedNow() const { return blocked_now_; }
+  const std::optional<glocal::Vec2>& goal() const { return goal_; }
 
   // A failure notice: returns the failed agent's pending tasks (its allocation minus those known
   // complete) and freezes the snapshot replies are computed from until the next tick, so every
@@ -79,9 +85,13 @@ class AgentCore {
   // `failed_agent` < 0 (approach agents): an allocation round over `tasks`, nobody failed.
   // Tasks linked by precedence are negotiated as one unit (docs/design.md §14): what this returns
   // is one task per unit, its head (glocal::unitHeads); a task alone is its own unit.
-  std::vector<int> onFailure(int failed_agent, const std::vector<int>* tasks = nullptr, int lost_capability = -1);
+  // `blocked` (motion: navigation): `failed_agent` could not reach `tasks` and stays in the
+  // mission; everybody (it too) negotiates them.
+  std::vector<int> onFailure(int failed_agent, const std::vector<int>* tasks = nullptr, int lost_capability = -1,
+                             bool blocked = false);
   // The reply to a help request for `task`'s unit: unwilling without every capability the unit
-  // needs; the utility is the head's.
+  // needs, or when this robot's navigation could not reach one of its tasks; the utility is the
+  // head's.
   Reply replyTo(int task) const;
   // The unit a help request for `task` moves: its group's tasks not known to be complete.
   std::vector<int> unitOf(int task) const { return glocal::pendingUnit(groups_, task, world_.completed); }
@@ -122,6 +132,9 @@ class AgentCore {
   bool initial_adopted_ = false;
   std::vector<int> won_;
   std::vector<int> completed_now_;
+  std::vector<int> blocked_now_;
+  std::vector<bool> blocked_;         // by task: this robot's navigation could not reach it
+  std::optional<glocal::Vec2> goal_;  // motion: navigation, after the last tick
   // Reply snapshot of the current negotiation round.
   bool snapshot_active_ = false;
   glocal::Vec2 snapshot_position_;

@@ -69,6 +69,8 @@ class AgentNode : private NegotiationPort, private glocal::ReplanPort, private A
   void publishState(const StateReport& state) override;
   void report(std::uint32_t tick, bool leaving) override;
   void negotiate(NegotiationJob job) override;
+  std::optional<NavigationSample> navigation() override { return outputs_->navigation(); }
+  void halt() override { outputs_->halt(); }
   // NegotiationPort (called on the worker thread).
   LockAnswer lockTask(int task) override;
   LockAnswer lockPlanner() override;

@@ -32,6 +32,9 @@ struct StateReport {
   double work_done_s = 0.0;    // [s]
   std::vector<int> allocated;  // tasks still to do, current first
   std::vector<int> completed_now;
+  // motion: navigation: tasks whose goal failed in this tick, and where the robot must drive now.
+  std::vector<int> blocked_now;
+  std::optional<glocal::Vec2> goal;
 };
 
 // A failure notice (notify_failure) as the agent takes it.
@@ -40,6 +43,7 @@ struct Notice {
   int failed_agent = -1;     // -1: an allocation round (approach agents)
   bool real = false;         // a crash or hang, not an injected failure
   int lost_capability = -1;  // >= 0: a partial failure
+  bool blocked = false;      // failed_agent's navigation could not reach `tasks`: it stays
   std::vector<int> tasks;    // the tasks the environment names (see AgentSession::notice)
 };
 
@@ -51,6 +55,10 @@ class AgentSessionPort {
   virtual void report(std::uint32_t tick, bool leaving) = 0;
   // A negotiation to run (off the inputs' thread); its end reports the tick.
   virtual void negotiate(NegotiationJob job) = 0;
+  // motion: navigation — what the robot's navigation says now; none: the agent moves itself.
+  virtual std::optional<NavigationSample> navigation() { return std::nullopt; }
+  // This agent is out of the mission (it failed, or was declared failed): its robot stops.
+  virtual void halt() {}
 };
 
 class AgentSession {

@@ -4,12 +4,29 @@
 // until the tick's time is used up. With destination depots, an agent whose route is done drives
 // on to the depot nearest to it (docs/design.md §14).
 #include <deque>
+#include <optional>
 #include <vector>
 
 #include "glocal_core/mission.h"
 #include "glocal_core/run_config.h"
 
 namespace glocal_agent {
+
+// What a robot's navigation says at a tick (motion: navigation, docs/robots.md): where tf puts
+// it, and the outcome of its last goal that ended — reached (the action SUCCEEDED) or failed
+// (ABORTED or REJECTED) — by the goal's position, or none while the goal is under way.
+struct NavigationSample {
+  glocal::Vec2 pose;
+  std::optional<glocal::Vec2> reached;
+  std::optional<glocal::Vec2> failed;
+};
+
+// One tick driven by a robot's navigation (RouteExecutor::advanceNavigated).
+struct NavigatedStep {
+  std::vector<int> done;             // tasks completed, in order
+  std::vector<int> blocked;          // tasks whose goal failed: dropped from the route
+  std::optional<glocal::Vec2> goal;  // where the robot must drive now; none: stand still
+};
 
 class RouteExecutor {
  public:
@@ -38,6 +55,12 @@ class RouteExecutor {
   // Advance by dt seconds; returns the tasks completed during it, in order. With `to_depot` and a
   // mission with depots, time left after the last task drives the agent to its nearest depot.
   std::vector<int> advance(double dt_s, bool to_depot = false);
+  // The same tick with the robot driven by its navigation instead of this model: it stands where
+  // the sample's pose says; it works on its current task once it has reached the task's place
+  // (the goal there succeeded), and completes it after the task's duration on site; a goal there
+  // that failed drops the task as blocked and the next one is pursued. With `to_depot`, a robot
+  // done with its route drives to its nearest depot.
+  NavigatedStep advanceNavigated(double dt_s, const NavigationSample& nav, bool to_depot = false);
   // At a destination depot with nothing left to do (always true for a mission without depots
   // once the route is done).
   bool arrived() const;

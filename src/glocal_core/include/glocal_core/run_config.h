@@ -20,6 +20,10 @@ enum class ReplanModel { Deterministic, Realtime };  // docs/design.md §3
 // and re-plan (the paper; deterministic) | wall — ticks come every tick_s / time_scale wall
 // seconds whatever is under way, so negotiations and re-plans cost real time.
 enum class TimeMode { Lockstep, Wall };
+// How robots move (`motion`, docs/robots.md): simulated — each agent moves its robot by the
+// travel model | navigation — each agent sends its robot move_base goals through actionlib and
+// takes its pose from tf (needs time: wall).
+enum class Motion { Simulated, Navigation };
 enum class ReplyPolicy {
   First,  // the paper: stop at the first check that finds any reply (racy: depends on timing)
   All,    // wait for every live agent's reply (deterministic); t_w still bounds the wait
@@ -46,6 +50,7 @@ enum class ReplyState { Snapshot, Live };
 Approach parseApproach(const std::string& key, const std::string& text);
 ReplanModel parseReplanModel(const std::string& key, const std::string& text);
 TimeMode parseTimeMode(const std::string& key, const std::string& text);
+Motion parseMotion(const std::string& key, const std::string& text);
 ReplyPolicy parseReplyPolicy(const std::string& key, const std::string& text);
 FailureKind parseFailureKind(const std::string& key, const std::string& text);
 ReplanStrategy parseReplanStrategy(const std::string& key, const std::string& text);
@@ -56,6 +61,7 @@ ReplyState parseReplyState(const std::string& key, const std::string& text);
 void parseInto(const std::string& key, const std::string& text, Approach& into);
 void parseInto(const std::string& key, const std::string& text, ReplanModel& into);
 void parseInto(const std::string& key, const std::string& text, TimeMode& into);
+void parseInto(const std::string& key, const std::string& text, Motion& into);
 void parseInto(const std::string& key, const std::string& text, ReplyPolicy& into);
 void parseInto(const std::string& key, const std::string& text, FailureKind& into);
 void parseInto(const std::string& key, const std::string& text, ReplanStrategy& into);
@@ -64,6 +70,7 @@ void parseInto(const std::string& key, const std::string& text, ReplyState& into
 const char* name(Approach approach);
 const char* name(ReplanModel model);
 const char* name(TimeMode mode);
+const char* name(Motion motion);
 const char* name(ReplyPolicy policy);
 const char* name(FailureKind kind);
 const char* name(ReplanStrategy strategy);
@@ -81,6 +88,7 @@ struct RunConfig {
   double relink_check_s = 2.0;              // [s, wall] between two checks of a node's links (glocal_ros/link_watch.h)
   TimeMode time = TimeMode::Lockstep;       // launch arg `time`
   double time_scale = 1.0;                  // wall: simulated seconds per wall second, > 0
+  Motion motion = Motion::Simulated;        // launch arg `motion`
   // agent.yaml (agent/)
   ReplyPolicy reply_policy = ReplyPolicy::All;
   double reply_timeout_s = 5.0;             // t_w [s, wall]
@@ -100,6 +108,8 @@ struct RunConfig {
   double strategy_planner_factor = 1.25;    // latency: the planner's result estimated as this x the even spread
   WonTaskInsertion won_task_insertion = WonTaskInsertion::Cheapest;
   ReplyState reply_state = ReplyState::Snapshot;
+  int goal_failures = 3;        // navigation: goals failing in a row that fail the robot, >= 1
+  double pose_timeout_s = 5.0;  // navigation: [s, wall] without a new tf pose while driving
   // environment.yaml (environment/)
   int failures = 0;
   FailureKind failure_kind = FailureKind::Full;  // launch arg `failure_kind`
@@ -133,6 +143,7 @@ void visitSystemParams(RunConfig& c, Visit&& visit) {
   visit("relink_check_s", c.relink_check_s);
   visit("time", c.time);
   visit("time_scale", c.time_scale);
+  visit("motion", c.motion);
 }
 template <typename Visit>
 void visitAgentParams(RunConfig& c, Visit&& visit) {
@@ -154,6 +165,8 @@ void visitAgentParams(RunConfig& c, Visit&& visit) {
   visit("strategy_planner_factor", c.strategy_planner_factor);
   visit("won_task_insertion", c.won_task_insertion);
   visit("reply_state", c.reply_state);
+  visit("goal_failures", c.goal_failures);
+  visit("pose_timeout_s", c.pose_timeout_s);
 }
 template <typename Visit>
 void visitEnvironmentParams(RunConfig& c, Visit&& visit) {

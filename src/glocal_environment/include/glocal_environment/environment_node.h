@@ -32,13 +32,13 @@
 #include "glocal_core/replan_retry.h"
 #include "glocal_core/run_config.h"
 #include "glocal_core/work_queue.h"
+#include "glocal_environment/agent_event_listener.h"
 #include "glocal_environment/environment_node_journal.h"
 #include "glocal_environment/environment_node_notices.h"
 #include "glocal_environment/environment_node_params.h"
 #include "glocal_environment/environment_session.h"
 #include "glocal_environment/liveness_monitor.h"
 #include "glocal_environment/orphaned_replan.h"
-#include "glocal_environment/round_listener.h"
 #include "glocal_ros/link_watch.h"
 #include "glocal_ros/own_queue.h"
 #include "glocal_ros/readiness.h"
@@ -56,6 +56,8 @@ ros::Publisher advertiseLatched(ros::NodeHandle& nh, const std::string& topic, c
 }
 // The mission's grid map latched on `map` (environment_node_map.cpp); none without a map.
 ros::Publisher advertiseMap(ros::NodeHandle& nh, const glocal::Mission& mission);
+// The result file at `path` (none when empty); false, logged FATAL, when it cannot be written.
+bool writeResultFile(const std::string& path, const std::string& yaml);
 
 // Its name as a reporter in tick_report and as a re-plan requester.
 constexpr const char* kEnvironment = "environment";
@@ -131,7 +133,7 @@ class EnvironmentNode {
   ros::Publisher map_pub_;                         // latched: the mission's grid map (only with one)
   ros::Publisher departures_pub_;  // latched: agents gone before tick 0 (the others do not wait for them)
   ros::Subscriber state_sub_, plan_sub_;
-  std::unique_ptr<RoundListener> rounds_;  // wall time: the agents' ends of a round's negotiation
+  std::unique_ptr<AgentEventListener> agent_events_;  // wall time: rounds' ends, navigation events
   ros::ServiceServer lock_task_srv_, lock_planner_srv_;
   ros::WallTimer ready_timer_, watchdog_timer_, shutdown_timer_, liveness_timer_;
   ros::Subscriber heartbeat_sub_;              // on the watchdog queue

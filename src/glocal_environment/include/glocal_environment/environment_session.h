@@ -90,6 +90,8 @@ class EnvironmentSession {
     std::uint32_t tick = 0;       // the re-plan's request tick
   };
   PlannerLock lockPlanner(const std::string& agent, bool acquire);
+  // motion: navigation: `agent`'s navigation could not reach `task` (Referee::taskBlocked).
+  bool taskBlocked(int agent, int task);
   // Wall time: `agent` reported its negotiation of the round of `tick` over (Referee::roundReported).
   bool roundReported(int agent, std::uint32_t tick);
   // A real fault; nothing when the agent was already out (or the mission is over).

@@ -11,12 +11,16 @@
 namespace glocal_environment {
 
 // Why an agent failed: the paper's injected failure, or a real fault the environment detected
-// (docs/faults.md: its process died (crash) or it went silent for agent_timeout_s (hang).
-enum class FailureCause { Injected, Crash, Hang };
+// (docs/faults.md: its process died (crash) or it went silent for agent_timeout_s (hang), or
+// (motion: navigation, docs/robots.md) what the robot's navigation reported (navigation): goals
+// that failed too often in a row or a pose that stopped updating, or one goal it could not reach.
+enum class FailureCause { Injected, Crash, Hang, Navigation };
 const char* name(FailureCause cause);
 // What a failure took: the agent (full, the paper's and every real fault's) or one capability of
-// it (partial, environment/failure_kind; the agent keeps working on the tasks it still can).
-enum class FailureExtent { Full, Partial };
+// it (partial, environment/failure_kind; the agent keeps working on the tasks it still can), or
+// one task its navigation could not reach (blocked, motion: navigation: the robot stays, the
+// others negotiate the task, which it no longer takes).
+enum class FailureExtent { Full, Partial, Blocked };
 const char* name(FailureExtent extent);
 
 struct FailureRecord {

@@ -74,6 +74,14 @@ class Referee {
   // every unfinished task no live agent holds as the tasks to repair. False when the agent was
   // already broken.
   bool agentLeft(int agent, FailureCause cause);
+  // motion: navigation (docs/robots.md) — `agent`'s navigation could not reach `task` (its goal
+  // was aborted or rejected): the robot dropped it and stays in the mission. Announced like a
+  // partial failure (kind blocked, cause navigation) at the next closed tick with no round open
+  // and no re-plan pending, after any real fault: every live agent is told, and the others
+  // negotiate the task, which `agent` no longer takes. Not announced when another live agent
+  // holds the task by then (a re-plan placed it). False when the agent is out, the task out of
+  // range or complete, or already blocked for this agent.
+  bool taskBlocked(int agent, int task);
   // The agent that held the planner lock died before its plan arrived: the re-plan it requested
   // (at the returned tick) may never have reached the planner, so the environment asks for it.
   // Returns the request tick once, then nothing.
@@ -126,6 +134,7 @@ class Referee {
   void scheduleFailure(std::uint32_t t, TickOutcome& out);
   void injectFailure(std::uint32_t t, TickOutcome& out);
   void announceFault(std::uint32_t t, TickOutcome& out);
+  void announceBlocked(std::uint32_t t, TickOutcome& out);
   void finishAborted(TickOutcome& out);  // the mission ends here, with abort_ as the reason
   std::vector<int> orphanTasks(int dead) const;
   bool partialFailure(std::uint32_t t, TickOutcome& out);
@@ -153,6 +162,13 @@ class Referee {
     std::uint32_t detected_tick;
   };
   std::vector<Fault> faults_;                      // real faults not yet announced, in order
+  struct Blocked {
+    int agent;
+    int task;
+    std::uint32_t detected_tick;
+  };
+  std::vector<Blocked> blocked_;                   // tasks a robot could not reach, not yet announced
+  std::set<std::pair<int, int>> blocked_pairs_;    // (agent, task) ever blocked
   bool replan_orphaned_ = false;                   // its requester died before the plan came
   // Approach agents: the tick whose closing checks that the last round placed every task, and
   // the tasks of that round (a round that places none of them cannot be retried usefully).

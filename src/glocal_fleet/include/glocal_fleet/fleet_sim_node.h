@@ -40,6 +40,7 @@ class FleetSimNode {
   tf2_ros::TransformBroadcaster tf_;
   ros::WallTimer step_timer_;
   ros::WallTime last_step_;
+  double time_scale_ = 1.0;  // simulated seconds per wall second (the run's time_scale)
 };
 
 }  // namespace glocal_fleet

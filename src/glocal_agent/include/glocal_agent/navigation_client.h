@@ -1,0 +1,66 @@
+#pragma once
+// motion: navigation (docs/robots.md): an agent's link to its robot's navigation — goals to the
+// robot's move_base action (move_base_msgs/MoveBaseAction on <robot>/move_base, frame map) through
+// actionlib, its pose from tf2 (map -> <robot>/base_footprint). The agent's tick reads sample():
+// the pose and the outcome of the last goal that ended (RouteExecutor::advanceNavigated turns a
+// success into work on site and a failure into a blocked task); after the tick, pursue() sends the
+// goal the route wants — a new goal preempts the robot's current one, no goal cancels it. The
+// action's outcome is the truth about the robot: agent/goal_failures goals in a row aborted or
+// rejected, or a pose that does not change for agent/pose_timeout_s wall seconds while a goal is
+// under way, make the robot failed (robotFailed(): once).
+#include <actionlib/client/simple_action_client.h>
+#include <move_base_msgs/MoveBaseAction.h>
+#include <ros/ros.h>
+#include <tf2_ros/buffer.h>
+#include <tf2_ros/transform_listener.h>
+
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+
+#include "glocal_agent/route_executor.h"
+#include "glocal_core/mission.h"
+
+namespace glocal_agent {
+
+class NavigationClient {
+ public:
+  NavigationClient(ros::NodeHandle& nh, const std::string& robot, glocal::Vec2 start, int goal_failures,
+                   double pose_timeout_s);
+
+  bool connected() const { return action_->isServerConnected(); }
+  // The pose (the start position until tf has one) and the last goal's outcome.
+  NavigationSample sample();
+  // Drive to `goal` (a new goal when it differs from the one sent last), or stand still (none).
+  void pursue(const std::optional<glocal::Vec2>& goal);
+  // Why the robot failed, the first time this is asked after it did; then never again.
+  std::optional<std::string> robotFailed();
+  // The text of the last goal that failed (for the log and the environment).
+  std::string lastFailure();
+
+ private:
+  using Client = actionlib::SimpleActionClient<move_base_msgs::MoveBaseAction>;
+  void onDone(const glocal::Vec2& goal, const actionlib::SimpleClientGoalState& state);
+  // With mutex_ held: the robot failed; true when a goal was under way (to cancel, unlocked).
+  bool fail(const std::string& why);
+
+  std::string robot_;
+  int goal_failures_;
+  double pose_timeout_s_;
+  std::unique_ptr<Client> action_;  // its own spinner thread: results come while a tick waits
+  tf2_ros::Buffer tf_buffer_;
+  tf2_ros::TransformListener tf_listener_{tf_buffer_};
+  std::mutex mutex_;  // the tick, the negotiation worker (states go out from both) and the action's thread
+  glocal::Vec2 pose_;
+  ros::Time pose_stamp_;
+  double pose_seen_wall_ = 0.0;  // [wall s] when the pose last changed its stamp
+  std::optional<glocal::Vec2> goal_;  // the goal sent last and not ended
+  std::optional<glocal::Vec2> reached_, failed_;
+  std::string last_failure_;
+  int failures_in_a_row_ = 0;
+  std::optional<std::string> robot_failed_;
+  bool failure_told_ = false;
+};
+
+}  // namespace glocal_agent

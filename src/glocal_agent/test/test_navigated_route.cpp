@@ -1,0 +1,91 @@
+// motion: navigation (docs/robots.md): the route driven by the robot's navigation instead of the
+// travel model (RouteExecutor::advanceNavigated) and what the agent makes of a goal that failed
+// (AgentCore). Every figure is worked out by hand from the mission below.
+#include <gtest/gtest.h>
+
+#include "glocal_agent/agent_core.h"
+#include "glocal_agent/route_executor.h"
+#include "test_worlds.h"
+
+using namespace glocal_agent;
+
+namespace {
+// One robot; t0 at (25, 0) takes 3 s on site, t1 at (35, 0) none, t2 at (0, 40) 1 s.
+glocal::Mission lineMission() {
+  glocal::Mission m;
+  m.name = "navigated";
+  m.v_max = 10.0;
+  m.capabilities = {"c"};
+  m.agents = {{"a", {0, 0}, 1}};
+  m.tasks = {{"t0", {25, 0}, 0, 3.0}, {"t1", {35, 0}, 0, 0.0}, {"t2", {0, 40}, 0, 1.0}};
+  return m;
+}
+NavigationSample at(glocal::Vec2 pose, std::optional<glocal::Vec2> reached = {}, std::optional<glocal::Vec2> failed = {}) {
+  return NavigationSample{pose, reached, failed};
+}
+}  // namespace
+
+TEST(NavigatedRoute, TheRobotStandsWhereTfSaysAndWorksOnlyOnceItsGoalThereSucceeded) {
+  const auto m = lineMission();
+  RouteExecutor ex(m, {0, 0});
+  ex.setRoute({0, 1});
+  // Driving: the pose is the robot's (not the model's 10 m per second), the goal is t0.
+  NavigatedStep s = ex.advanceNavigated(1.0, at({4, 1}));
+  EXPECT_EQ(ex.position().x, 4.0);
+  EXPECT_EQ(ex.position().y, 1.0);
+  ASSERT_TRUE(s.goal);
+  EXPECT_EQ(s.goal->x, 25.0);
+  EXPECT_TRUE(s.done.empty());
+  // Standing on t0's cell without the goal's success is no arrival: no work yet.
+  ex.advanceNavigated(1.0, at({25, 0}));
+  EXPECT_EQ(ex.workDone(), 0.0);
+  // Reached: 1 s of its 3 s per tick, done in the third tick, and the goal moves on to t1.
+  ex.advanceNavigated(1.0, at({25, 0}, glocal::Vec2{25, 0}));
+  EXPECT_EQ(ex.workDone(), 1.0);
+  ex.advanceNavigated(1.0, at({25, 0}, glocal::Vec2{25, 0}));
+  s = ex.advanceNavigated(1.0, at({25, 0}, glocal::Vec2{25, 0}));
+  EXPECT_EQ(s.done, std::vector<int>{0});
+  ASSERT_TRUE(s.goal);
+  EXPECT_EQ(s.goal->x, 35.0);
+  // t1 takes no time: done the tick its goal succeeds; then nothing to drive to.
+  s = ex.advanceNavigated(1.0, at({35, 0}, glocal::Vec2{35, 0}));
+  EXPECT_EQ(s.done, std::vector<int>{1});
+  EXPECT_FALSE(s.goal);
+  EXPECT_TRUE(ex.empty());
+}
+
+TEST(NavigatedRoute, AGoalThatFailedDropsItsTaskAsBlockedAndTheNextOneIsPursued) {
+  const auto m = lineMission();
+  RouteExecutor ex(m, {0, 0});
+  ex.setRoute({0, 2});
+  const NavigatedStep s = ex.advanceNavigated(1.0, at({5, 0}, std::nullopt, glocal::Vec2{25, 0}));
+  EXPECT_EQ(s.blocked, std::vector<int>{0});
+  EXPECT_TRUE(s.done.empty());
+  ASSERT_TRUE(s.goal);
+  EXPECT_EQ(s.goal->y, 40.0);  // t2
+  EXPECT_EQ(std::vector<int>(ex.route().begin(), ex.route().end()), std::vector<int>{2});
+  // A failure at another place (an old goal's) drops nothing.
+  EXPECT_TRUE(ex.advanceNavigated(1.0, at({5, 0}, std::nullopt, glocal::Vec2{35, 0})).blocked.empty());
+}
+
+TEST(NavigatedRoute, ARobotWhoseGoalFailedIsUnwillingForThatTaskOnlyAndStaysInTheMission) {
+  const auto m = glocal_test::lineMission("core");  // a0 and a1 can do c; t0 and t1 need c
+  AgentCore core(m, 0, 1.0, {});
+  core.observeWorld(glocal_test::startWorld(m));
+  core.offerPlan(PlanView{0, 0, 0, {0, 1}});
+  ASSERT_EQ(core.tick(0, at({0, 0})), AgentCore::TickStatus::Done);
+  EXPECT_GE(core.replyTo(0).willingness, 0.0);
+  core.tick(1, at({2, 0}, std::nullopt, glocal::Vec2{10, 0}));  // t0's goal aborted
+  EXPECT_EQ(core.blockedNow(), std::vector<int>{0});
+  ASSERT_TRUE(core.goal());
+  EXPECT_EQ(core.goal()->x, 90.0);  // on to t1
+  EXPECT_LT(core.replyTo(0).willingness, 0.0);   // its replies for t0 are unwilling from now on
+  EXPECT_GE(core.replyTo(1).willingness, 0.0);   // not for the others
+  core.tick(2, at({3, 0}));
+  EXPECT_TRUE(core.blockedNow().empty());        // told once
+  EXPECT_LT(core.replyTo(0).willingness, 0.0);
+  // The environment's notice of its own blocked task: it stays, and negotiates t0 with the others.
+  const std::vector<int> tasks{0};
+  EXPECT_EQ(core.onFailure(0, &tasks, -1, /*blocked=*/true), std::vector<int>{0});
+  EXPECT_FALSE(core.broken());
+}
