@@ -8,8 +8,8 @@ namespace {
 double wallNow() { return ros::WallTime::now().toSec(); }
 }  // namespace
 
-NavigationClient::NavigationClient(ros::NodeHandle& nh, const std::string& robot, glocal::Vec2 start,
-                                   int goal_failures, double pose_timeout_s)
+NavigationClient::NavigationClient(ros::NodeHandle& nh, const std::string& robot, glocal::Vec2 start, int goal_failures,
+                                   double pose_timeout_s)
     : robot_(robot),
       goal_failures_(goal_failures),
       pose_timeout_s_(pose_timeout_s),
@@ -83,7 +83,8 @@ void NavigationClient::onDone(const glocal::Vec2& goal, const actionlib::SimpleC
   if (state == actionlib::SimpleClientGoalState::SUCCEEDED) {
     reached_ = goal;
     failures_in_a_row_ = 0;
-  } else if (state == actionlib::SimpleClientGoalState::ABORTED || state == actionlib::SimpleClientGoalState::REJECTED) {
+  } else if (state == actionlib::SimpleClientGoalState::ABORTED ||
+             state == actionlib::SimpleClientGoalState::REJECTED) {
     failed_ = goal;
     last_failure_ = state.toString() + (state.getText().empty() ? "" : ": " + state.getText());
     goal_.reset();  // ended: nothing to cancel

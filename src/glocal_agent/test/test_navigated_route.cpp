@@ -20,7 +20,8 @@ glocal::Mission lineMission() {
   m.tasks = {{"t0", {25, 0}, 0, 3.0}, {"t1", {35, 0}, 0, 0.0}, {"t2", {0, 40}, 0, 1.0}};
   return m;
 }
-NavigationSample at(glocal::Vec2 pose, std::optional<glocal::Vec2> reached = {}, std::optional<glocal::Vec2> failed = {}) {
+NavigationSample at(glocal::Vec2 pose, std::optional<glocal::Vec2> reached = {},
+                    std::optional<glocal::Vec2> failed = {}) {
   return NavigationSample{pose, reached, failed};
 }
 }  // namespace
@@ -78,11 +79,11 @@ TEST(NavigatedRoute, ARobotWhoseGoalFailedIsUnwillingForThatTaskOnlyAndStaysInTh
   core.tick(1, at({2, 0}, std::nullopt, glocal::Vec2{10, 0}));  // t0's goal aborted
   EXPECT_EQ(core.blockedNow(), std::vector<int>{0});
   ASSERT_TRUE(core.goal());
-  EXPECT_EQ(core.goal()->x, 90.0);  // on to t1
-  EXPECT_LT(core.replyTo(0).willingness, 0.0);   // its replies for t0 are unwilling from now on
-  EXPECT_GE(core.replyTo(1).willingness, 0.0);   // not for the others
+  EXPECT_EQ(core.goal()->x, 90.0);              // on to t1
+  EXPECT_LT(core.replyTo(0).willingness, 0.0);  // its replies for t0 are unwilling from now on
+  EXPECT_GE(core.replyTo(1).willingness, 0.0);  // not for the others
   core.tick(2, at({3, 0}));
-  EXPECT_TRUE(core.blockedNow().empty());        // told once
+  EXPECT_TRUE(core.blockedNow().empty());  // told once
   EXPECT_LT(core.replyTo(0).willingness, 0.0);
   // The environment's notice of its own blocked task: it stays, and negotiates t0 with the others.
   const std::vector<int> tasks{0};

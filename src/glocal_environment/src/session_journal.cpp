@@ -128,6 +128,13 @@ AgentReport reportFields(Fields& f) {
   r.completed_now = f.list();
   return r;
 }
+// E wall_time_s, or A wall_time_s why...
+JournalEntry endFields(Fields& f, bool early) {
+  JournalEntry e{JournalEntry::Kind::End};
+  e.wall_time_s = f.number();
+  if (early) e.why = f.rest();
+  return e;
+}
 // T agent task 1|0, or B agent task.
 JournalEntry taskLockFields(Fields& f, JournalEntry::Kind kind) {
   JournalEntry e{kind};
@@ -239,14 +246,10 @@ JournalEntry parseJournalLine(const std::string& line) {
       e = taskLockFields(f, JournalEntry::Kind::Blocked);
       break;
     case 'E':
-      e.kind = JournalEntry::Kind::End;
-      e.wall_time_s = f.number();
+      e = endFields(f, /*early=*/false);
       break;
     case 'A':
-      e.kind = JournalEntry::Kind::End;
-      e.wall_time_s = f.number();
-      e.why = f.rest();
-      return e;
+      return endFields(f, /*early=*/true);  // why: the rest of the line
     default:
       f.fail("unknown entry '" + kind + "'");
   }

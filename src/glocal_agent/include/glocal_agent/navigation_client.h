@@ -54,7 +54,7 @@ class NavigationClient {
   std::mutex mutex_;  // the tick, the negotiation worker (states go out from both) and the action's thread
   glocal::Vec2 pose_;
   ros::Time pose_stamp_;
-  double pose_seen_wall_ = 0.0;  // [wall s] when the pose last changed its stamp
+  double pose_seen_wall_ = 0.0;       // [wall s] when the pose last changed its stamp
   std::optional<glocal::Vec2> goal_;  // the goal sent last and not ended
   std::optional<glocal::Vec2> reached_, failed_;
   std::string last_failure_;
