@@ -4,6 +4,6 @@ tests:
 edits:
 - file: src/glocal_agent/src/agent_core.cpp
   anchor: |2
-      completed_now_ = executor_.advance(tick_s_, !replanPendingForMe());
+        completed_now_ = executor_.advance(tick_s_, !replanPendingForMe());
   replacement: |2
-      completed_now_ = executor_.advance(tick_s_, false);
+        completed_now_ = executor_.advance(tick_s_, false);

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "glocal_core/number_format.h"
+
 namespace glocal_agent {
 
 namespace {
@@ -15,6 +17,7 @@ NavigationClient::NavigationClient(ros::NodeHandle& nh, const std::string& robot
       pose_timeout_s_(pose_timeout_s),
       action_(std::make_unique<Client>(nh, robot + "/move_base", /*spin_thread=*/true)),
       pose_(start),
+      moved_to_(start),
       pose_seen_wall_(wallNow()) {}
 
 NavigationSample NavigationClient::sample() {
@@ -25,16 +28,27 @@ NavigationSample NavigationClient::sample() {
     try {
       const geometry_msgs::TransformStamped t =
           tf_buffer_.lookupTransform("map", robot_ + "/base_footprint", ros::Time(0));
-      if (t.header.stamp != pose_stamp_) {
-        pose_stamp_ = t.header.stamp;
+      if (!posed_ || t.header.stamp != stamp_) {
+        posed_ = true;
+        stamp_ = t.header.stamp;
+        stamp_seen_wall_ = wallNow();
+      }
+      const glocal::Vec2 now{t.transform.translation.x, t.transform.translation.y};
+      // A pose that moves is a robot that drives: one whose tf froze, or that stopped, does not.
+      constexpr double kMoved = 0.01;  // [m]
+      if (std::hypot(now.x - moved_to_.x, now.y - moved_to_.y) > kMoved) {
+        moved_to_ = now;
         pose_seen_wall_ = wallNow();
       }
-      pose_ = {t.transform.translation.x, t.transform.translation.y};
+      pose_ = now;
     } catch (const tf2::TransformException&) {
       // No pose yet (or none any more): the last one stands, and its age tells.
     }
-    if (goal_ && wallNow() - pose_seen_wall_ > pose_timeout_s_) {
-      cancel = fail("its tf pose has not changed for " + std::to_string(pose_timeout_s_) + " s while driving");
+    const std::string timeout = glocal::shortestDouble(pose_timeout_s_) + " s";
+    if (posed_ && wallNow() - stamp_seen_wall_ > pose_timeout_s_) {
+      cancel = fail("its tf pose has not been updated for " + timeout);
+    } else if (goal_ && wallNow() - pose_seen_wall_ > pose_timeout_s_) {
+      cancel = fail("it has not moved for " + timeout + " while it had a goal");
     }
     out = NavigationSample{pose_, reached_, failed_};
   }

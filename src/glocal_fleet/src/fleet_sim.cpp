@@ -94,7 +94,7 @@ void FleetSim::applyFaults(std::vector<GoalEvent>& events) {
           r.moving = false;
           events.push_back({f.robot, GoalEnd::Aborted, "blocked (injected fault)"});
         } else {
-          r.abort_next = true;
+          ++r.aborts_due;  // the next goal; several such faults: as many goals in a row
         }
         break;
       case FaultKind::Freeze:
@@ -112,8 +112,8 @@ std::vector<GoalEvent> FleetSim::step(double dt_s) {
   for (std::size_t i = 0; i < robots_.size(); ++i) {
     Robot& r = robots_[i];
     r.moving = false;
-    if (r.goal && r.abort_next) {  // an Abort fault that came while it had no goal
-      r.abort_next = false;
+    if (r.goal && r.aborts_due > 0) {  // an Abort fault that came while it had no goal
+      --r.aborts_due;
       r.goal.reset();
       events.push_back({static_cast<int>(i), GoalEnd::Aborted, "blocked (injected fault)"});
       continue;

@@ -132,6 +132,23 @@ TEST(FleetSim, AnAbortWithoutAGoalHitsTheNextGoal) {
   EXPECT_EQ(sim.reportedPose(0).y, 0.5);  // not moved
 }
 
+TEST(FleetSim, SeveralAbortsAtOnceHitAsManyGoalsInARowThenGoalsSucceedAgain) {
+  const glocal::Mission m = uMission();
+  FleetSim sim(m, {{0, FaultKind::Abort, 0.0}, {0, FaultKind::Abort, 0.0}, {0, FaultKind::Abort, 0.0}});
+  std::string why;
+  ASSERT_TRUE(sim.setGoal(0, {2.5, 2.5}, why));
+  ASSERT_EQ(sim.step(0.125).size(), 1u);  // the goal under way, then two more to come
+  for (int k = 0; k < 2; ++k) {
+    ASSERT_TRUE(sim.setGoal(0, {2.5, 2.5}, why));
+    const auto events = sim.step(0.125);
+    ASSERT_EQ(events.size(), 1u) << "goal " << k + 2;
+    EXPECT_EQ(events[0].end, GoalEnd::Aborted);
+  }
+  // The fourth drives, from where it stood: up 2 m around the wall, then 2 m across, at 1 m/s.
+  ASSERT_TRUE(sim.setGoal(0, {2.5, 2.5}, why));
+  EXPECT_EQ(driveUntilDone(sim, 0, 0.125), 4.0);
+}
+
 TEST(FleetSim, FaultsAreReadFromTheirTextOrRefusedNamingIt) {
   const glocal::Mission m = uMission();
   const Fault f = parseFault(m, "r1:freeze@2.5");

@@ -6,8 +6,9 @@
 // success into work on site and a failure into a blocked task); after the tick, pursue() sends the
 // goal the route wants — a new goal preempts the robot's current one, no goal cancels it. The
 // action's outcome is the truth about the robot: agent/goal_failures goals in a row aborted or
-// rejected, or a pose that does not change for agent/pose_timeout_s wall seconds while a goal is
-// under way, make the robot failed (robotFailed(): once).
+// rejected, a tf pose that is not updated for agent/pose_timeout_s wall seconds (its tf froze),
+// or one that does not move for as long while a goal is under way (the robot stopped), make the
+// robot failed (robotFailed(): once).
 #include <actionlib/client/simple_action_client.h>
 #include <move_base_msgs/MoveBaseAction.h>
 #include <ros/ros.h>
@@ -29,7 +30,10 @@ class NavigationClient {
   NavigationClient(ros::NodeHandle& nh, const std::string& robot, glocal::Vec2 start, int goal_failures,
                    double pose_timeout_s);
 
-  bool connected() const { return action_->isServerConnected(); }
+  // The robot's move_base is up and tf has its pose.
+  bool connected() const {
+    return action_->isServerConnected() && tf_buffer_.canTransform("map", robot_ + "/base_footprint", ros::Time(0));
+  }
   // The pose (the start position until tf has one) and the last goal's outcome.
   NavigationSample sample();
   // Drive to `goal` (a new goal when it differs from the one sent last), or stand still (none).
@@ -53,8 +57,11 @@ class NavigationClient {
   tf2_ros::TransformListener tf_listener_{tf_buffer_};
   std::mutex mutex_;  // the tick, the negotiation worker (states go out from both) and the action's thread
   glocal::Vec2 pose_;
-  ros::Time pose_stamp_;
-  double pose_seen_wall_ = 0.0;       // [wall s] when the pose last changed its stamp
+  glocal::Vec2 moved_to_;             // where the pose was when it last moved (a 1 cm jitter is no move)
+  double pose_seen_wall_ = 0.0;       // [wall s] when the pose last moved, or a goal was sent
+  bool posed_ = false;                // tf has had a pose of the robot
+  ros::Time stamp_;                   // of the latest pose
+  double stamp_seen_wall_ = 0.0;      // [wall s] when a pose with a new stamp came
   std::optional<glocal::Vec2> goal_;  // the goal sent last and not ended
   std::optional<glocal::Vec2> reached_, failed_;
   std::string last_failure_;

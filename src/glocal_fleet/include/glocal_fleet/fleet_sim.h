@@ -18,7 +18,9 @@ enum class FaultKind { Stop, Abort, Freeze };
 struct Fault {
   int robot = -1;
   FaultKind kind = FaultKind::Stop;
-  double at_s = 0.0;  // seconds after the start; Abort: the goal active then (or the next one)
+  // Seconds after the start. Abort: the goal active then, or the next one; several Abort faults of
+  // one robot at once abort that many goals in a row.
+  double at_s = 0.0;
 };
 
 // "ROBOT:KIND@SECONDS" (fleet/faults in config/fleet.yaml), KIND stop | abort | freeze, e.g.
@@ -63,7 +65,7 @@ class FleetSim {
     std::optional<glocal::Vec2> goal;
     bool moving = false;
     bool stopped = false;                // Stop fault
-    bool abort_next = false;             // Abort fault due, no goal to abort yet
+    int aborts_due = 0;                  // Abort faults due with no goal to abort yet: the next goals'
     std::optional<glocal::Vec2> frozen;  // Freeze fault: the pose reported from then on
     double frozen_yaw = 0.0;
   };
