@@ -4,6 +4,6 @@ tests:
 edits:
 - file: src/glocal_fleet/src/fleet_sim.cpp
   anchor: |2
-        --r.aborts_due;
+          --r.aborts_due;
   replacement: |2
-        r.aborts_due = 0;
+          r.aborts_due = 0;
