@@ -35,6 +35,7 @@ target_link_libraries(${PROJECT_NAME} glocal_core ${YAML_CPP_LIBRARIES} Threads:
 glocal_ros_free(${PROJECT_NAME})
 
 add_executable(environment_node
+  src/agent_event_listener.cpp
   src/environment_main.cpp
   src/environment_messages.cpp
   src/environment_node.cpp
@@ -42,8 +43,7 @@ add_executable(environment_node
   src/environment_node_journal.cpp
   src/environment_node_map.cpp
   src/environment_node_notices.cpp
-  src/environment_node_params.cpp
-  src/agent_event_listener.cpp)
+  src/environment_node_params.cpp)
 target_link_libraries(environment_node ${PROJECT_NAME} ${catkin_LIBRARIES} Threads::Threads)
 add_dependencies(environment_node ${catkin_EXPORTED_TARGETS})
 

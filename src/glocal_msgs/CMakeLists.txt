@@ -8,11 +8,11 @@ add_message_files(FILES
   Assignment.msg
   Departures.msg
   FailureNotice.msg
-  NavigationEvent.msg
   FailureRecord.msg
   Heartbeat.msg
   HelpRequest.msg
   MissionResult.msg
+  NavigationEvent.msg
   Plan.msg
   TaskAllocation.msg
   TaskCompletion.msg

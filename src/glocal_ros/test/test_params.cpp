@@ -71,7 +71,13 @@ TEST(RequireParams, SystemParamsAreValidatedWithTheirResolvedNames) {
   nh.setParam("message_loss", 0.05);
   nh.setParam("resend_s", 0.2);
   nh.setParam("relink_check_s", 3.5);
+  nh.setParam("time", std::string("wall"));
+  nh.setParam("time_scale", 4);  // an integer where a real is asked for
+  nh.setParam("motion", std::string("navigation"));
   const glocal::RunConfig c = loadSystemParams(nh);
+  EXPECT_EQ(c.time, glocal::TimeMode::Wall);
+  EXPECT_EQ(c.time_scale, 4.0);
+  EXPECT_EQ(c.motion, glocal::Motion::Navigation);
   EXPECT_EQ(c.message_loss, 0.05);
   EXPECT_EQ(c.resend_s, 0.2);
   EXPECT_EQ(c.relink_check_s, 3.5);
@@ -109,6 +115,8 @@ TEST(RequireParams, TablesReadEverySectionKeyByType) {
   nh.setParam("agent/expected_replan_ticks", 12);
   nh.setParam("agent/won_task_insertion", std::string("append"));
   nh.setParam("agent/reply_state", std::string("live"));
+  nh.setParam("agent/goal_failures", 2);
+  nh.setParam("agent/pose_timeout_s", 1.5);
   glocal::RunConfig c;
   loadAgentParams(nh, c, {"a0", "a1"});
   EXPECT_EQ(c.seeded_reply_delay_s, 0.02);
@@ -120,6 +128,8 @@ TEST(RequireParams, TablesReadEverySectionKeyByType) {
   EXPECT_EQ(c.expected_replan_ticks, 12);
   EXPECT_EQ(c.won_task_insertion, glocal::WonTaskInsertion::Append);
   EXPECT_EQ(c.reply_state, glocal::ReplyState::Live);
+  EXPECT_EQ(c.goal_failures, 2);
+  EXPECT_EQ(c.pose_timeout_s, 1.5);
   EXPECT_EQ(c.reply_policy, glocal::ReplyPolicy::First);
   EXPECT_EQ(c.reply_timeout_s, 2.0);
   EXPECT_EQ(c.willingness, -0.25);

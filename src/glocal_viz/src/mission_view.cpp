@@ -105,7 +105,8 @@ void MissionView::onAllocation(const std::string& negotiator, std::uint64_t requ
 }
 
 void MissionView::onFailure(const std::string& agent, const std::string& cause, const std::string& kind) {
-  failure_text_[agent] = kind == "partial" ? "partial, " + cause : cause;
+  // A partial failure or a blocked task (motion: navigation) leaves the robot in the mission: say which.
+  failure_text_[agent] = kind == "partial" || kind == "blocked" ? kind + ", " + cause : cause;
 }
 
 Rgba MissionView::agentColor(int agent) const { return cycle(kAgentPalette, agent); }
