@@ -27,6 +27,7 @@ add_library(${PROJECT_NAME}
   src/repair_forecast.cpp
   src/repair_strategy.cpp
   src/reply_collector.cpp
+  src/robot_watch.cpp
   src/route_executor.cpp
   src/seeded_replies.cpp
   src/willingness.cpp

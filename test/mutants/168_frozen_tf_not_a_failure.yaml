@@ -1,9 +1,9 @@
-rule: 'motion navigation: a robot whose tf pose is not updated for agent/pose_timeout_s has failed'
+rule: 'motion navigation: a robot whose tf pose is not updated for agent/pose_timeout_s has failed, goal or not'
 tests:
-- _ctest_glocal_system_tests_rostest_navigation__setting_faults.test
+- _ctest_glocal_agent_gtest_glocal_agent_test
 edits:
-- file: src/glocal_agent/src/navigation_client.cpp
+- file: src/glocal_agent/src/robot_watch.cpp
   anchor: |2
-        if (posed_ && wallNow() - stamp_seen_wall_ > pose_timeout_s_) {
+      if (stamp_s_ && now_s - stamp_seen_s_ > pose_timeout_s_) {
   replacement: |2
-        if (false) {
+      if (false) {

@@ -2,53 +2,40 @@
 
 #include <cmath>
 
-#include "glocal_core/number_format.h"
-
 namespace glocal_agent {
 
 namespace {
 double wallNow() { return ros::WallTime::now().toSec(); }
+bool near(const std::optional<glocal::Vec2>& a, const glocal::Vec2& b) {
+  return a && std::hypot(a->x - b.x, a->y - b.y) <= 1e-6;  // [m]: a goal is sent to a task's own coordinates
+}
 }  // namespace
 
 NavigationClient::NavigationClient(ros::NodeHandle& nh, const std::string& robot, glocal::Vec2 start, int goal_failures,
                                    double pose_timeout_s)
     : robot_(robot),
-      goal_failures_(goal_failures),
-      pose_timeout_s_(pose_timeout_s),
       action_(std::make_unique<Client>(nh, robot + "/move_base", /*spin_thread=*/true)),
       pose_(start),
-      moved_to_(start),
-      pose_seen_wall_(wallNow()) {}
+      watch_(goal_failures, pose_timeout_s) {}
 
 NavigationSample NavigationClient::sample() {
   bool cancel = false;
   NavigationSample out;
   {
     std::lock_guard<std::mutex> lock(mutex_);
+    const double now = wallNow();
     try {
       const geometry_msgs::TransformStamped t =
           tf_buffer_.lookupTransform("map", robot_ + "/base_footprint", ros::Time(0));
-      if (!posed_ || t.header.stamp != stamp_) {
-        posed_ = true;
-        stamp_ = t.header.stamp;
-        stamp_seen_wall_ = wallNow();
-      }
-      const glocal::Vec2 now{t.transform.translation.x, t.transform.translation.y};
-      // A pose that moves is a robot that drives: one whose tf froze, or that stopped, does not.
-      constexpr double kMoved = 0.01;  // [m]
-      if (std::hypot(now.x - moved_to_.x, now.y - moved_to_.y) > kMoved) {
-        moved_to_ = now;
-        pose_seen_wall_ = wallNow();
-      }
-      pose_ = now;
+      pose_ = {t.transform.translation.x, t.transform.translation.y};
+      watch_.pose(pose_, t.header.stamp.toSec(), now);
     } catch (const tf2::TransformException&) {
       // No pose yet (or none any more): the last one stands, and its age tells.
     }
-    const std::string timeout = glocal::shortestDouble(pose_timeout_s_) + " s";
-    if (posed_ && wallNow() - stamp_seen_wall_ > pose_timeout_s_) {
-      cancel = fail("its tf pose has not been updated for " + timeout);
-    } else if (goal_ && wallNow() - pose_seen_wall_ > pose_timeout_s_) {
-      cancel = fail("it has not moved for " + timeout + " while it had a goal");
+    const bool was_failed = watch_.failed().has_value();
+    if (watch_.check(goal_.has_value(), now) && !was_failed && goal_) {
+      goal_.reset();
+      cancel = true;  // a failed robot is driven no more
     }
     out = NavigationSample{pose_, reached_, failed_};
   }
@@ -57,13 +44,10 @@ NavigationSample NavigationClient::sample() {
 }
 
 void NavigationClient::pursue(const std::optional<glocal::Vec2>& goal) {
-  auto near = [](const std::optional<glocal::Vec2>& a, const glocal::Vec2& b) {
-    return a && std::hypot(a->x - b.x, a->y - b.y) <= 1e-6;
-  };
   move_base_msgs::MoveBaseGoal g;
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    if (robot_failed_) return;  // a failed robot is driven no more
+    if (watch_.failed()) return;  // a failed robot is driven no more
     // Under way there, or standing there already (working on site).
     if (goal && (near(goal_, *goal) || (!goal_ && near(reached_, *goal)))) return;
     const bool had_goal = goal_.has_value();
@@ -73,7 +57,7 @@ void NavigationClient::pursue(const std::optional<glocal::Vec2>& goal) {
     } else {
       reached_.reset();
       failed_.reset();
-      pose_seen_wall_ = wallNow();  // the pose's age counts from the goal on
+      watch_.goalSent(wallNow());
       g.target_pose.header.frame_id = "map";
       g.target_pose.header.stamp = ros::Time::now();
       g.target_pose.pose.position.x = goal->x;
@@ -93,38 +77,27 @@ void NavigationClient::pursue(const std::optional<glocal::Vec2>& goal) {
 void NavigationClient::onDone(const glocal::Vec2& goal, const actionlib::SimpleClientGoalState& state) {
   std::lock_guard<std::mutex> lock(mutex_);
   // A goal preempted or recalled was replaced or cancelled by this agent: nothing to tell.
-  if (!goal_ || std::hypot(goal.x - goal_->x, goal.y - goal_->y) > 1e-6) return;
-  if (state == actionlib::SimpleClientGoalState::SUCCEEDED) {
-    reached_ = goal;
-    failures_in_a_row_ = 0;
-  } else if (state == actionlib::SimpleClientGoalState::ABORTED ||
-             state == actionlib::SimpleClientGoalState::REJECTED) {
-    failed_ = goal;
-    last_failure_ = state.toString() + (state.getText().empty() ? "" : ": " + state.getText());
-    goal_.reset();  // ended: nothing to cancel
-    if (++failures_in_a_row_ >= goal_failures_) {
-      fail(std::to_string(failures_in_a_row_) + " goals in a row failed (the last " + last_failure_ + ")");
-    }
-    return;
-  } else {
+  if (!near(goal_, goal)) return;
+  const bool reached = state == actionlib::SimpleClientGoalState::SUCCEEDED;
+  if (!reached && state != actionlib::SimpleClientGoalState::ABORTED &&
+      state != actionlib::SimpleClientGoalState::REJECTED) {
     return;
   }
-  goal_.reset();
-}
-
-bool NavigationClient::fail(const std::string& why) {
-  if (robot_failed_) return false;
-  robot_failed_ = why;
-  const bool driving = goal_.has_value();
-  goal_.reset();
-  return driving;
+  goal_.reset();  // ended: nothing to cancel
+  if (reached) {
+    reached_ = goal;
+  } else {
+    failed_ = goal;
+    last_failure_ = state.toString() + (state.getText().empty() ? "" : ": " + state.getText());
+  }
+  watch_.goalEnded(reached, last_failure_);
 }
 
 std::optional<std::string> NavigationClient::robotFailed() {
   std::lock_guard<std::mutex> lock(mutex_);
-  if (!robot_failed_ || failure_told_) return std::nullopt;
+  if (!watch_.failed() || failure_told_) return std::nullopt;
   failure_told_ = true;
-  return robot_failed_;
+  return watch_.failed();
 }
 
 std::string NavigationClient::lastFailure() {

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "glocal_agent/agent_core.h"
+#include "glocal_agent/robot_watch.h"
 #include "glocal_agent/route_executor.h"
 #include "test_worlds.h"
 
@@ -89,4 +90,49 @@ TEST(NavigatedRoute, ARobotWhoseGoalFailedIsUnwillingForThatTaskOnlyAndStaysInTh
   const std::vector<int> tasks{0};
   EXPECT_EQ(core.onFailure(0, &tasks, -1, /*blocked=*/true), std::vector<int>{0});
   EXPECT_FALSE(core.broken());
+}
+
+// RobotWatch: when a robot driven by its navigation has failed; figures by hand, timeout 2 s.
+TEST(RobotWatch, GoalFailuresInARowFailTheRobotAndASuccessResetsTheCount) {
+  RobotWatch w(3, 2.0);
+  w.goalEnded(false, "ABORTED");
+  w.goalEnded(false, "ABORTED");
+  w.goalEnded(true, "");
+  w.goalEnded(false, "ABORTED");
+  w.goalEnded(false, "REJECTED");
+  EXPECT_FALSE(w.failed());  // two in a row since the success
+  w.goalEnded(false, "ABORTED: blocked");
+  ASSERT_TRUE(w.failed());
+  EXPECT_EQ(*w.failed(), "3 goals in a row failed (the last ABORTED: blocked)");
+}
+
+TEST(RobotWatch, ATfPoseNotUpdatedFailsTheRobotGoalOrNot) {
+  RobotWatch w(3, 2.0);
+  EXPECT_FALSE(w.check(false, 100.0));  // no pose yet: nothing to judge
+  w.pose({1, 1}, 10.0, 100.0);
+  w.pose({1, 1}, 10.5, 101.0);  // at rest, still updated
+  EXPECT_FALSE(w.check(false, 102.9));
+  w.pose({1, 1}, 10.5, 102.9);  // the same stamp again: frozen since 101.0
+  EXPECT_FALSE(w.check(false, 103.0));
+  ASSERT_TRUE(w.check(false, 103.1));  // 2.1 s without a new stamp, no goal under way
+  EXPECT_EQ(*w.failed(), "its tf pose has not been updated for 2.0 s");
+  w.pose({5, 5}, 11.0, 104.0);
+  EXPECT_TRUE(w.check(false, 104.0));  // the verdict stands
+}
+
+TEST(RobotWatch, ARobotThatDoesNotMoveWhileItHasAGoalHasFailed) {
+  RobotWatch w(3, 2.0);
+  w.pose({0, 0}, 1.0, 10.0);
+  w.goalSent(11.0);
+  for (int k = 1; k <= 20; ++k) w.pose({0.005, 0}, 1.0 + 0.1 * k, 11.0 + 0.1 * k);  // updated, 5 mm off
+  EXPECT_FALSE(w.check(true, 12.9));
+  EXPECT_FALSE(w.check(false, 13.1));  // standing without a goal (working on site) is fine
+  w.pose({0.005, 0}, 3.2, 13.2);
+  ASSERT_TRUE(w.check(true, 13.2));  // 2.2 s since the goal, never 1 cm away
+  EXPECT_EQ(*w.failed(), "it has not moved for 2.0 s while it had a goal");
+  RobotWatch driving(3, 2.0);
+  driving.pose({0, 0}, 1.0, 10.0);
+  driving.goalSent(10.0);
+  for (int k = 1; k <= 40; ++k) driving.pose({0.1 * k, 0}, 1.0 + 0.1 * k, 10.0 + 0.1 * k);
+  EXPECT_FALSE(driving.check(true, 14.0));
 }

@@ -5,10 +5,8 @@
 // the pose and the outcome of the last goal that ended (RouteExecutor::advanceNavigated turns a
 // success into work on site and a failure into a blocked task); after the tick, pursue() sends the
 // goal the route wants — a new goal preempts the robot's current one, no goal cancels it. The
-// action's outcome is the truth about the robot: agent/goal_failures goals in a row aborted or
-// rejected, a tf pose that is not updated for agent/pose_timeout_s wall seconds (its tf froze),
-// or one that does not move for as long while a goal is under way (the robot stopped), make the
-// robot failed (robotFailed(): once).
+// action's outcome is the truth about the robot: RobotWatch judges whether it failed
+// (robotFailed(): once).
 #include <actionlib/client/simple_action_client.h>
 #include <move_base_msgs/MoveBaseAction.h>
 #include <ros/ros.h>
@@ -20,6 +18,7 @@
 #include <optional>
 #include <string>
 
+#include "glocal_agent/robot_watch.h"
 #include "glocal_agent/route_executor.h"
 #include "glocal_core/mission.h"
 
@@ -46,27 +45,17 @@ class NavigationClient {
  private:
   using Client = actionlib::SimpleActionClient<move_base_msgs::MoveBaseAction>;
   void onDone(const glocal::Vec2& goal, const actionlib::SimpleClientGoalState& state);
-  // With mutex_ held: the robot failed; true when a goal was under way (to cancel, unlocked).
-  bool fail(const std::string& why);
 
   std::string robot_;
-  int goal_failures_;
-  double pose_timeout_s_;
   std::unique_ptr<Client> action_;  // its own spinner thread: results come while a tick waits
   tf2_ros::Buffer tf_buffer_;
   tf2_ros::TransformListener tf_listener_{tf_buffer_};
   std::mutex mutex_;  // the tick, the negotiation worker (states go out from both) and the action's thread
   glocal::Vec2 pose_;
-  glocal::Vec2 moved_to_;             // where the pose was when it last moved (a 1 cm jitter is no move)
-  double pose_seen_wall_ = 0.0;       // [wall s] when the pose last moved, or a goal was sent
-  bool posed_ = false;                // tf has had a pose of the robot
-  ros::Time stamp_;                   // of the latest pose
-  double stamp_seen_wall_ = 0.0;      // [wall s] when a pose with a new stamp came
+  RobotWatch watch_;
   std::optional<glocal::Vec2> goal_;  // the goal sent last and not ended
   std::optional<glocal::Vec2> reached_, failed_;
   std::string last_failure_;
-  int failures_in_a_row_ = 0;
-  std::optional<std::string> robot_failed_;
   bool failure_told_ = false;
 };
 
