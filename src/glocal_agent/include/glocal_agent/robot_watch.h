@@ -32,10 +32,10 @@ class RobotWatch {
 
   int goal_failures_;
   double pose_timeout_s_;
-  std::optional<double> stamp_s_;  // the latest pose's stamp; none before the first pose
-  double stamp_seen_s_ = 0.0;      // [wall s] when a new stamp came
+  std::optional<double> stamp_s_;         // the latest pose's stamp; none before the first pose
+  double stamp_seen_s_ = 0.0;             // [wall s] when a new stamp came
   std::optional<glocal::Vec2> moved_to_;  // where the pose was when it last moved
-  double moved_s_ = 0.0;           // [wall s] when it last moved, or a goal was sent
+  double moved_s_ = 0.0;                  // [wall s] when it last moved, or a goal was sent
   int failures_in_a_row_ = 0;
   std::optional<std::string> failed_;
 };
