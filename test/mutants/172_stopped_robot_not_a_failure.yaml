@@ -6,4 +6,4 @@ edits:
   anchor: |2
       } else if (driving && now_s - moved_s_ > pose_timeout_s_) {
   replacement: |2
-      } else if (false) {
+      } else if (driving && false) {
