@@ -108,7 +108,7 @@ std::vector<int> AgentCore::onFailure(int failed_agent, const std::vector<int>* 
     return {};
   }
   // A partial failure of this agent: its route's tasks needing the capability are `tasks`.
-  if (failed_agent == self_) loseCapabilities(glocal::CapabilityMask{1} << lost_capability);
+  if (failed_agent == self_ && lost_capability >= 0) loseCapabilities(glocal::CapabilityMask{1} << lost_capability);
   std::vector<int> pending;
   for (int task : tasks ? *tasks : world_.allocated.at(failed_agent)) {
     if (!world_.completed[task]) pending.push_back(task);

@@ -47,6 +47,7 @@ void RobotOutputs::publish(const StateReport& state) {
 }
 
 void RobotOutputs::drive(const StateReport& state) {
+  if (halted_) return;
   navigation_->pursue(state.goal);
   glocal_msgs::NavigationEvent event;
   event.agent = robot_;

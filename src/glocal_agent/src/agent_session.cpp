@@ -122,7 +122,7 @@ bool AgentSession::notice(const Notice& n) {
   }
   if (n.failed_agent == self_ && !partial && !n.blocked) return true;
   // Only handled once the world state of this tick is in (world()): no calls from here.
-  job_ = NegotiationJob{n.tick, n.failed_agent, std::move(pending), n.lost_capability};
+  job_ = NegotiationJob{n.tick, n.failed_agent, std::move(pending), n.lost_capability, n.blocked};
   return true;
 }
 
@@ -167,7 +167,7 @@ void AgentSession::negotiationEnded() {
 RepairDecision AgentSession::decideRepair(const NegotiationJob& job) {
   std::lock_guard<std::mutex> lock(core_mutex_);
   return glocal_agent::decideRepair(strategy_.get(), mission_, core_->world(), job.pending, job.failed_agent,
-                                    job.lost_capability, dispositions_, core_->rules().insertion);
+                                    job.lost_capability, dispositions_, core_->rules().insertion, job.blocked);
 }
 
 }  // namespace glocal_agent

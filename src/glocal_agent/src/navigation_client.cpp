@@ -38,6 +38,7 @@ NavigationSample NavigationClient::sample() {
       cancel = true;  // a failed robot is driven no more
     }
     out = NavigationSample{pose_, reached_, failed_};
+    failed_.reset();  // told once: a task given back to the robot later is tried again
   }
   if (cancel) action_->cancelGoal();  // actionlib is called with no lock of ours held
   return out;
@@ -48,8 +49,9 @@ void NavigationClient::pursue(const std::optional<glocal::Vec2>& goal) {
   {
     std::lock_guard<std::mutex> lock(mutex_);
     if (watch_.failed()) return;  // a failed robot is driven no more
-    // Under way there, or standing there already (working on site).
-    if (goal && (near(goal_, *goal) || (!goal_ && near(reached_, *goal)))) return;
+    // Under way there, standing there already (working on site), or just failed there (the next
+    // sample tells the route, which drops the task).
+    if (goal && (near(goal_, *goal) || (!goal_ && (near(reached_, *goal) || near(failed_, *goal))))) return;
     const bool had_goal = goal_.has_value();
     goal_ = goal;
     if (!goal) {
@@ -79,11 +81,11 @@ void NavigationClient::onDone(const glocal::Vec2& goal, const actionlib::SimpleC
   // A goal preempted or recalled was replaced or cancelled by this agent: nothing to tell.
   if (!near(goal_, goal)) return;
   const bool reached = state == actionlib::SimpleClientGoalState::SUCCEEDED;
+  goal_.reset();  // ended: nothing to cancel
   if (!reached && state != actionlib::SimpleClientGoalState::ABORTED &&
       state != actionlib::SimpleClientGoalState::REJECTED) {
-    return;
+    return;  // preempted, recalled or lost by someone else: the next tick sends it again
   }
-  goal_.reset();  // ended: nothing to cancel
   if (reached) {
     reached_ = goal;
   } else {

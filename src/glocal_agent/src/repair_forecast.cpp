@@ -51,7 +51,7 @@ std::optional<std::vector<std::vector<int>>> roundWinners(const glocal::Mission&
 
 RepairForecast forecastRepair(const glocal::Mission& mission, const WorldView& world, const std::vector<int>& tasks,
                               int failed_agent, int lost_capability, const std::vector<double>& dispositions,
-                              glocal::WonTaskInsertion insertion) {
+                              glocal::WonTaskInsertion insertion, bool victim_stays) {
   const std::size_t n = mission.agents.size();
   RepairForecast f;
   f.tasks = tasks.size();
@@ -60,13 +60,14 @@ RepairForecast forecastRepair(const glocal::Mission& mission, const WorldView& w
   std::size_t live_before = 0;
   for (std::size_t a = 0; a < n; ++a) {
     team.can[a] = mission.agents[a].capabilities & ~world.lost[a];
-    team.live[a] = !world.broken[a] && (partial || static_cast<int>(a) != failed_agent);
+    team.live[a] = !world.broken[a] && (partial || victim_stays || static_cast<int>(a) != failed_agent);
     live_before += !world.broken[a] || static_cast<int>(a) == failed_agent;
     if (!world.broken[a] || static_cast<int>(a) == failed_agent) {
       f.current_s = std::max(f.current_s, routeTime_s(mission, world.positions[a], world.allocated[a]));
     }
   }
   if (partial) team.can[failed_agent] &= ~(glocal::CapabilityMask{1} << lost_capability);
+  if (victim_stays) team.can[failed_agent] = 0;  // it replies unwilling for the tasks it could not reach
   const std::size_t live_after = static_cast<std::size_t>(std::count(team.live.begin(), team.live.end(), true));
   f.planner_s = live_after == 0 ? std::numeric_limits<double>::infinity()
                                 : f.current_s * static_cast<double>(live_before) / static_cast<double>(live_after);

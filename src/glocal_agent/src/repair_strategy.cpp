@@ -32,10 +32,11 @@ std::unique_ptr<RepairStrategy> makeRepairStrategy(const glocal::RunConfig& c) {
 
 RepairDecision decideRepair(const RepairStrategy* strategy, const glocal::Mission& mission, const WorldView& world,
                             const std::vector<int>& tasks, int failed_agent, int lost_capability,
-                            const std::vector<double>& dispositions, glocal::WonTaskInsertion insertion) {
+                            const std::vector<double>& dispositions, glocal::WonTaskInsertion insertion,
+                            bool victim_stays) {
   if (!strategy || failed_agent < 0) return RepairDecision::Local;
   return strategy->decide(
-      forecastRepair(mission, world, tasks, failed_agent, lost_capability, dispositions, insertion));
+      forecastRepair(mission, world, tasks, failed_agent, lost_capability, dispositions, insertion, victim_stays));
 }
 
 }  // namespace glocal_agent

@@ -185,7 +185,11 @@ NavigatedStep RouteExecutor::advanceNavigated(double dt_s, const NavigationSampl
   }
   if (to_depot && !mission_.depots.empty()) {
     const glocal::Vec2* nearest = glocal::nearestDepot(mission_, position_);
-    if (!samePlace(nav.reached, *nearest)) step.goal = *nearest;
+    // Its goal there succeeded: it is at the depot, within the navigation's goal tolerance.
+    if (samePlace(nav.reached, *nearest))
+      position_ = *nearest;
+    else
+      step.goal = *nearest;
   }
   return step;
 }

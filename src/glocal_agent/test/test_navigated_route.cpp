@@ -136,3 +136,21 @@ TEST(RobotWatch, ARobotThatDoesNotMoveWhileItHasAGoalHasFailed) {
   for (int k = 1; k <= 40; ++k) driving.pose({0.1 * k, 0}, 1.0 + 0.1 * k, 10.0 + 0.1 * k);
   EXPECT_FALSE(driving.check(true, 14.0));
 }
+
+// With destination depots: a robot done with its route drives to its nearest depot, and is there
+// once that goal succeeded — where real navigation stops, within its goal tolerance.
+TEST(NavigatedRoute, ARobotDoneWithItsRouteDrivesToItsDepotAndArrivesWhenThatGoalSucceeds) {
+  glocal::Mission m = lineMission();
+  m.depots = {glocal::Vec2{50, 0}, glocal::Vec2{0, 90}};
+  RouteExecutor ex(m, {0, 0});
+  ex.setRoute({1});
+  NavigatedStep s = ex.advanceNavigated(1.0, at({35, 0}, glocal::Vec2{35, 0}), /*to_depot=*/true);
+  EXPECT_EQ(s.done, std::vector<int>{1});
+  ASSERT_TRUE(s.goal);
+  EXPECT_EQ(s.goal->x, 50.0);  // the nearer depot
+  EXPECT_FALSE(ex.arrived());
+  s = ex.advanceNavigated(1.0, at({49.93, 0.04}, glocal::Vec2{50, 0}), true);
+  EXPECT_FALSE(s.goal);
+  EXPECT_TRUE(ex.arrived());
+  EXPECT_EQ(ex.position().x, 50.0);
+}

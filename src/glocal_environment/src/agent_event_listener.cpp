@@ -48,7 +48,7 @@ void AgentEventListener::onNavigation(const ros::MessageEvent<const glocal_msgs:
                    e.task.c_str());
     return;
   }
-  if (session_.taskBlocked(agent, task)) {
+  if (session_.taskBlocked(agent, task, e.tick)) {
     ROS_WARN("environment: %s could not reach %s (%s)", e.agent.c_str(), e.task.c_str(), e.why.c_str());
   }
 }

@@ -133,12 +133,13 @@ void EnvironmentSession::announced(std::uint32_t tick, const std::vector<std::st
   journal(entry);
 }
 
-bool EnvironmentSession::taskBlocked(int agent, int task) {
+bool EnvironmentSession::taskBlocked(int agent, int task, std::uint32_t tick) {
   std::lock_guard<std::mutex> lock(mutex_);
-  if (finished_ || !referee_.taskBlocked(agent, task)) return false;
+  if (finished_ || !referee_.taskBlocked(agent, task, tick)) return false;
   JournalEntry entry{JournalEntry::Kind::Blocked};
   entry.agent = agent;
   entry.task = task;
+  entry.tick = tick;
   journal(entry);
   return true;
 }

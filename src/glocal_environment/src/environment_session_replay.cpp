@@ -70,7 +70,7 @@ void EnvironmentSession::replayOne(const JournalEntry& e, double now_s, Resumpti
       taken = roundReported(e.agent, e.tick);
       break;
     case JournalEntry::Kind::Blocked:
-      taken = taskBlocked(e.agent, e.task);
+      taken = taskBlocked(e.agent, e.task, e.tick);
       break;
     case JournalEntry::Kind::End:
       out.result = e.why ? finishEarly(e.wall_time_s, *e.why) : finish(e.wall_time_s);

@@ -342,10 +342,12 @@ void Referee::announceFault(std::uint32_t t, TickOutcome& out) {
   if (!out.repair_tasks.empty()) open_failure_ = result_.failures.size() - 1;
 }
 
-bool Referee::taskBlocked(int agent, int task) {
+bool Referee::taskBlocked(int agent, int task, std::uint32_t tick) {
   const int agents = static_cast<int>(mission_.agents.size());
   if (agent < 0 || agent >= agents || task < 0 || task >= static_cast<int>(mission_.tasks.size())) return false;
-  if (world_.broken(agent) || world_.complete(task) || !blocked_pairs_.insert({agent, task}).second) return false;
+  if (world_.broken(agent) || world_.complete(task) || !blocked_reports_.insert({agent, task, tick}).second)
+    return false;
+  blocked_pairs_.insert({agent, task});
   blocked_.push_back(Blocked{agent, task, current_tick_});
   return true;
 }
@@ -368,6 +370,17 @@ void Referee::announceBlocked(std::uint32_t t, TickOutcome& out) {
   if (!world_.othersCanTake(b.agent, {b.task})) {
     abort_ = "no live agent other than " + mission_.agents[b.agent].name + " can take " + mission_.tasks[b.task].name +
              ", which its navigation could not reach";
+    finishAborted(out);
+    return;
+  }
+  // Every live agent able to take it has found it blocked: no negotiation or re-plan can place it.
+  bool someone = false;
+  for (int a : world_.liveAgents()) {
+    someone = someone || (!blocked_pairs_.count({a, b.task}) &&
+                          glocal::canDo(world_.capabilities(a), mission_.tasks[b.task].capability));
+  }
+  if (!someone) {
+    abort_ = "every live agent that can take " + mission_.tasks[b.task].name + " found it unreachable";
     finishAborted(out);
     return;
   }

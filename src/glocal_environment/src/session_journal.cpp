@@ -135,12 +135,13 @@ JournalEntry endFields(Fields& f, bool early) {
   if (early) e.why = f.rest();
   return e;
 }
-// T agent task 1|0, or B agent task.
+// T agent task 1|0, or B agent task tick.
 JournalEntry taskLockFields(Fields& f, JournalEntry::Kind kind) {
   JournalEntry e{kind};
   e.agent = static_cast<int>(f.integer(0, kIndexMax));
   e.task = static_cast<int>(f.integer(0, kIndexMax));
   if (kind == JournalEntry::Kind::TaskLock) e.acquire = f.integer(0, 1) == 1;
+  if (kind == JournalEntry::Kind::Blocked) e.tick = static_cast<std::uint32_t>(f.integer(0, kTickMax));
   return e;
 }
 JournalEntry roundReportedFields(Fields& f) {
@@ -188,7 +189,7 @@ std::string journalLine(const JournalEntry& e) {
       out << ' ' << e.agent << ' ' << e.tick;
       break;
     case JournalEntry::Kind::Blocked:
-      out << ' ' << e.agent << ' ' << e.task;
+      out << ' ' << e.agent << ' ' << e.task << ' ' << e.tick;
       break;
     case JournalEntry::Kind::End:
       out << ' ' << real(e.wall_time_s);

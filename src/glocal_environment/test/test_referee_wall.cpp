@@ -122,11 +122,11 @@ TEST(RefereeNavigation, ATaskARobotCouldNotReachIsAnnouncedOnceTheRoundIsOverAnd
   Referee r(m, wall(1), 1);
   run(r, 0, 15, before);  // a0 fails at 15; its round is open
   r.roundTold(15, {1, 2});
-  close(r, after(16));                // a2 holds t1 at 16
-  EXPECT_TRUE(r.taskBlocked(2, 1));   // a2's goal at t1 was aborted
-  EXPECT_FALSE(r.taskBlocked(2, 1));  // once per robot and task
-  EXPECT_FALSE(r.taskBlocked(0, 3));  // a0 is out of the mission
-  EXPECT_FALSE(r.taskBlocked(1, 9));  // no such task
+  close(r, after(16));                    // a2 holds t1 at 16
+  EXPECT_TRUE(r.taskBlocked(2, 1, 17));   // a2's goal at t1 was aborted
+  EXPECT_FALSE(r.taskBlocked(2, 1, 17));  // the same report again (message loss): taken once
+  EXPECT_FALSE(r.taskBlocked(0, 3, 17));  // a0 is out of the mission
+  EXPECT_FALSE(r.taskBlocked(1, 9, 17));  // no such task
   const std::vector<AgentReport> dropped = {report(1, 17, {0, 0}, {2}), report(2, 17, {100, 0}, {})};
   EXPECT_FALSE(close(r, dropped).failed_agent);  // the round of tick 15 goes on
   r.roundReported(1, 15);
@@ -153,7 +153,7 @@ TEST(RefereeNavigation, ABlockedTaskAnotherRobotHoldsByThenIsNotAnnounced) {
   const auto m = mission();
   Referee r(m, wall(0), 1);
   close(r, before(0));
-  EXPECT_TRUE(r.taskBlocked(0, 0));  // a0 cannot reach t0; a re-plan gives it to a2 meanwhile
+  EXPECT_TRUE(r.taskBlocked(0, 0, 1));  // a0 cannot reach t0; a re-plan gives it to a2 meanwhile
   EXPECT_FALSE(
       close(r, {report(0, 1, {0, 0}, {1}), report(1, 1, {0, 0}, {2}), report(2, 1, {0, 0}, {0})}).failed_agent);
   EXPECT_TRUE(r.result().failures.empty());
@@ -163,8 +163,36 @@ TEST(RefereeNavigation, ABlockedTaskNoOtherLiveRobotCanDoEndsTheMissionSayingWhy
   const auto m = mission();
   Referee r(m, wall(0), 1);
   close(r, before(0));
-  EXPECT_TRUE(r.taskBlocked(1, 2));  // t2 needs d: only a1 has it
+  EXPECT_TRUE(r.taskBlocked(1, 2, 1));  // t2 needs d: only a1 has it
   const TickOutcome t1 = close(r, {report(0, 1, {0, 0}, {0, 1}), report(1, 1, {0, 0}, {}), report(2, 1, {0, 0}, {})});
   EXPECT_TRUE(t1.finished);
   EXPECT_EQ(t1.aborted, "no live agent other than a1 can take t2, which its navigation could not reach");
+}
+
+// A task every able robot found unreachable cannot be placed by anyone: the mission ends saying so
+// (rather than ticking on with the task held by nobody). A robot that finds the same task blocked
+// again later (a re-plan gave it back) is taken again.
+TEST(RefereeNavigation, ATaskEveryAbleRobotFoundBlockedEndsTheMissionAndARepeatedBlockCountsAgain) {
+  const auto m = mission();
+  Referee r(m, wall(0), 1);
+  close(r, before(0));
+  EXPECT_TRUE(r.taskBlocked(0, 3, 1));  // t3 needs c: a0, a1 and a2 have it
+  const TickOutcome t1 = close(r, {report(0, 1, {0, 0}, {0, 1}), report(1, 1, {0, 0}, {2}), report(2, 1, {0, 0}, {})});
+  ASSERT_TRUE(t1.failed_agent);  // announced: the others negotiate t3
+  r.roundReported(1, 1);
+  r.roundReported(2, 1);
+  r.roundReported(0, 1);
+  EXPECT_TRUE(r.taskBlocked(1, 3, 2));
+  EXPECT_TRUE(r.taskBlocked(0, 3, 2));  // a re-plan gave it back to a0, blocked again: a new report
+  close(r, {report(0, 2, {0, 0}, {0, 1}), report(1, 2, {0, 0}, {2}), report(2, 2, {0, 0}, {})});
+  // Two announcements to come (a1's, a0's second); a2 has not blocked t3: not yet the end.
+  EXPECT_FALSE(r.result().failures.empty());
+  EXPECT_TRUE(r.taskBlocked(2, 3, 3));
+  TickOutcome out;
+  for (std::uint32_t t = 3; t < 12 && !out.finished; ++t) {
+    for (int a = 0; a < 3; ++a) r.roundReported(a, t - 1);
+    out = close(r, {report(0, t, {0, 0}, {0, 1}), report(1, t, {0, 0}, {2}), report(2, t, {0, 0}, {})});
+  }
+  ASSERT_TRUE(out.finished);
+  EXPECT_EQ(out.aborted, "every live agent that can take t3 found it unreachable");
 }

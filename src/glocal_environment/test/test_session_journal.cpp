@@ -96,7 +96,7 @@ TEST(SessionJournal, EveryKindOfEntryReadsBackExactly) {
   EXPECT_EQ(back.report.mode, 2);
   for (const char* line :
        {"P 7 15 20", "T 1 3 1", "T 0 2 0", "K 2 1", "L 1 crash", "L 0 hang", "X 9", "C", "N 15 3 0 1 2", "N 4 0",
-        "D 2 15", "E 0x1.4p+1", "A 0x1.4p+1 stalled at tick 22 waiting for a1"}) {
+        "D 2 15", "B 1 3 17", "L 2 navigation", "E 0x1.4p+1", "A 0x1.4p+1 stalled at tick 22 waiting for a1"}) {
     EXPECT_EQ(journalLine(parseJournalLine(line)), std::string(line));
   }
   EXPECT_EQ(*parseJournalLine("A 0x1p+0 stalled at tick 3").why, "stalled at tick 3");

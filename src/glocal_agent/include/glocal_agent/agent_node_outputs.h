@@ -43,6 +43,8 @@ class RobotOutputs {
   }
   // motion: navigation: the robot stops (its goal is cancelled) and is driven no more.
   void halt() {
+    std::lock_guard<std::mutex> lock(mutex_);
+    halted_ = true;  // a state sent again later must not drive it again
     if (navigation_) navigation_->pursue(std::nullopt);
   }
   // What the robot's navigation says now; none with motion: simulated.
@@ -63,6 +65,7 @@ class RobotOutputs {
   bool moved_once_ = false;
   double yaw_ = 0.0;                              // [rad], the direction of the last move
   std::unique_ptr<NavigationClient> navigation_;  // motion: navigation only
+  bool halted_ = false;                           // the agent is out of the mission
   ros::Publisher event_pub_;                      // navigation_events
 };
 

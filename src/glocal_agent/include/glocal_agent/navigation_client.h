@@ -28,6 +28,10 @@ class NavigationClient {
  public:
   NavigationClient(ros::NodeHandle& nh, const std::string& robot, glocal::Vec2 start, int goal_failures,
                    double pose_timeout_s);
+  // The action client (and its spinner thread, which calls onDone) goes first.
+  ~NavigationClient() { action_.reset(); }
+  NavigationClient(const NavigationClient&) = delete;
+  NavigationClient& operator=(const NavigationClient&) = delete;
 
   // The robot's move_base is up and tf has its pose.
   bool connected() const {

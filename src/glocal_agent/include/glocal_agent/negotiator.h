@@ -26,6 +26,7 @@ struct NegotiationJob {
   int failed_agent = -1;         // -1: an allocation round (approach agents), nobody failed
   std::vector<int> pending;
   int lost_capability = -1;      // a partial failure: the capability failed_agent lost
+  bool blocked = false;          // failed_agent's navigation could not reach `pending`: it stays
 };
 
 enum class LockAnswer {

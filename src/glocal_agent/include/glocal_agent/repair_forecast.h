@@ -28,9 +28,12 @@ struct RepairForecast {
 // `dispositions`: w_i(t) of every mission agent. `partial`: the failed agent lost a capability
 // and stays (world.lost already shows it, or `lost_capability` >= 0 adds it). `insertion`: how the
 // winners' routes take their tasks (agent/won_task_insertion, as AgentCore::tick does).
+// `victim_stays` (a blocked task, motion: navigation): the failed agent stays with every
+// capability, and is not forecast to win the tasks (it could not reach them).
 RepairForecast forecastRepair(const glocal::Mission& mission, const WorldView& world, const std::vector<int>& tasks,
                               int failed_agent, int lost_capability, const std::vector<double>& dispositions,
-                              glocal::WonTaskInsertion insertion = glocal::WonTaskInsertion::Cheapest);
+                              glocal::WonTaskInsertion insertion = glocal::WonTaskInsertion::Cheapest,
+                              bool victim_stays = false);
 
 }  // namespace glocal_agent
 

@@ -66,6 +66,7 @@ std::unique_ptr<RepairStrategy> makeRepairStrategy(const glocal::RunConfig& conf
 RepairDecision decideRepair(const RepairStrategy* strategy, const glocal::Mission& mission, const WorldView& world,
                             const std::vector<int>& tasks, int failed_agent, int lost_capability,
                             const std::vector<double>& dispositions,
-                            glocal::WonTaskInsertion insertion = glocal::WonTaskInsertion::Cheapest);
+                            glocal::WonTaskInsertion insertion = glocal::WonTaskInsertion::Cheapest,
+                            bool victim_stays = false);
 
 }  // namespace glocal_agent

@@ -91,7 +91,7 @@ class EnvironmentSession {
   };
   PlannerLock lockPlanner(const std::string& agent, bool acquire);
   // motion: navigation: `agent`'s navigation could not reach `task` (Referee::taskBlocked).
-  bool taskBlocked(int agent, int task);
+  bool taskBlocked(int agent, int task, std::uint32_t tick);
   // Wall time: `agent` reported its negotiation of the round of `tick` over (Referee::roundReported).
   bool roundReported(int agent, std::uint32_t tick);
   // A real fault; nothing when the agent was already out (or the mission is over).

@@ -13,6 +13,7 @@
 #include <optional>
 #include <set>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "glocal_core/mission.h"
@@ -79,9 +80,11 @@ class Referee {
   // partial failure (kind blocked, cause navigation) at the next closed tick with no round open
   // and no re-plan pending, after any real fault: every live agent is told, and the others
   // negotiate the task, which `agent` no longer takes. Not announced when another live agent
-  // holds the task by then (a re-plan placed it). False when the agent is out, the task out of
-  // range or complete, or already blocked for this agent.
-  bool taskBlocked(int agent, int task);
+  // holds the task by then (a re-plan placed it). The mission is aborted when every live agent
+  // that could take the task has found it blocked. `tick`: the agent's tick that found it (a
+  // report sent again is taken once). False when the agent is out, the task out of range or
+  // complete, or this report was taken already.
+  bool taskBlocked(int agent, int task, std::uint32_t tick);
   // The agent that held the planner lock died before its plan arrived: the re-plan it requested
   // (at the returned tick) may never have reached the planner, so the environment asks for it.
   // Returns the request tick once, then nothing.
@@ -167,8 +170,9 @@ class Referee {
     int task;
     std::uint32_t detected_tick;
   };
-  std::vector<Blocked> blocked_;                   // tasks a robot could not reach, not yet announced
-  std::set<std::pair<int, int>> blocked_pairs_;    // (agent, task) ever blocked
+  std::vector<Blocked> blocked_;                                   // tasks a robot could not reach, not yet announced
+  std::set<std::tuple<int, int, std::uint32_t>> blocked_reports_;  // (agent, task, tick) taken
+  std::set<std::pair<int, int>> blocked_pairs_;                    // (agent, task) ever blocked
   bool replan_orphaned_ = false;                   // its requester died before the plan came
   // Approach agents: the tick whose closing checks that the last round placed every task, and
   // the tasks of that round (a round that places none of them cannot be retried usefully).

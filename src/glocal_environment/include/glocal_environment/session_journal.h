@@ -17,7 +17,7 @@
 //   C                                              (the tick under way closed)
 //   N tick n agent...                              (that tick announced: its report awaits them)
 //   D agent tick                                   (wall time: the agent's round of tick over)
-//   B agent task                                   (navigation: the robot could not reach the task)
+//   B agent task tick                              (navigation: the robot could not reach the task)
 //   E wall_time_s                                  (the end: the mission complete)
 //   A wall_time_s why...                           (the end: early, with why)
 #include <cstdint>
@@ -49,7 +49,7 @@ struct JournalEntry {
   Kind kind;
   AgentReport report;                           // Report
   std::uint64_t plan_id = 0;                    // Plan
-  std::uint32_t tick = 0;                       // Plan (requested), AbortReplan, Announced, RoundReported
+  std::uint32_t tick = 0;                       // Plan (requested), AbortReplan, Announced, RoundReported, Blocked
   std::uint32_t effective_tick = 0;             // Plan
   int agent = -1;                               // TaskLock, PlannerLock, Left, RoundReported, Blocked
   int task = -1;                                // TaskLock, Blocked
