@@ -11,16 +11,7 @@
 using namespace glocal_agent;
 
 namespace {
-// One robot; t0 at (25, 0) takes 3 s on site, t1 at (35, 0) none, t2 at (0, 40) 1 s.
-glocal::Mission lineMission() {
-  glocal::Mission m;
-  m.name = "navigated";
-  m.v_max = 10.0;
-  m.capabilities = {"c"};
-  m.agents = {{"a", {0, 0}, 1}};
-  m.tasks = {{"t0", {25, 0}, 0, 3.0}, {"t1", {35, 0}, 0, 0.0}, {"t2", {0, 40}, 0, 1.0}};
-  return m;
-}
+glocal::Mission lineMission() { return glocal_test::oneRobotLine("navigated"); }
 NavigationSample at(glocal::Vec2 pose, std::optional<glocal::Vec2> reached = {},
                     std::optional<glocal::Vec2> failed = {}) {
   return NavigationSample{pose, reached, failed};

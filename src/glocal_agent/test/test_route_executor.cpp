@@ -1,19 +1,12 @@
 #include <gtest/gtest.h>
 
 #include "glocal_agent/route_executor.h"
+#include "test_worlds.h"
 
 using namespace glocal_agent;
 
 namespace {
-glocal::Mission lineMission() {
-  glocal::Mission m;
-  m.name = "line";
-  m.v_max = 10.0;
-  m.capabilities = {"c"};
-  m.agents = {{"a", {0, 0}, 1}};
-  m.tasks = {{"t0", {25, 0}, 0, 3.0}, {"t1", {35, 0}, 0, 0.0}, {"t2", {0, 40}, 0, 1.0}};
-  return m;
-}
+glocal::Mission lineMission() { return glocal_test::oneRobotLine("line"); }
 }  // namespace
 
 TEST(RouteExecutor, TravelsThenWorksTickByTick) {

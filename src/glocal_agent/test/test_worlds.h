@@ -7,6 +7,18 @@
 
 namespace glocal_test {
 
+// One robot "a" (capability c) at the origin, v_max 10 m/s; t0 at (25, 0) takes 3 s on site, t1 at
+// (35, 0) none, t2 at (0, 40) 1 s.
+inline glocal::Mission oneRobotLine(const std::string& name) {
+  glocal::Mission m;
+  m.name = name;
+  m.v_max = 10.0;
+  m.capabilities = {"c"};
+  m.agents = {{"a", {0, 0}, 1}};
+  m.tasks = {{"t0", {25, 0}, 0, 3.0}, {"t1", {35, 0}, 0, 0.0}, {"t2", {0, 40}, 0, 1.0}};
+  return m;
+}
+
 // Three agents on the x axis, v_max 10 m/s, durations 0: a0 (c) at 0, a1 (c) at 100, a2 (d) at
 // 200; t0 (c) at 10, t1 (c) at 90, t2 (c) at 150, t3 (d) at 210.
 inline glocal::Mission lineMission(const std::string& name) {
