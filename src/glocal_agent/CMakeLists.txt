@@ -35,8 +35,8 @@ add_library(${PROJECT_NAME}
 target_link_libraries(${PROJECT_NAME} glocal_core Threads::Threads)
 glocal_ros_free(${PROJECT_NAME})
 
-add_executable(agent_node src/agent_main.cpp src/agent_messages.cpp src/agent_node.cpp src/agent_node_outputs.cpp
-  src/agent_node_params.cpp src/agent_node_port.cpp src/navigation_client.cpp)
+add_executable(agent_node src/agent_main.cpp src/agent_messages.cpp src/agent_node.cpp src/agent_node_navigation.cpp
+  src/agent_node_outputs.cpp src/agent_node_params.cpp src/agent_node_port.cpp)
 target_link_libraries(agent_node ${PROJECT_NAME} ${catkin_LIBRARIES} Threads::Threads)
 add_dependencies(agent_node ${catkin_EXPORTED_TARGETS})
 

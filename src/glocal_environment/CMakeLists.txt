@@ -35,10 +35,10 @@ target_link_libraries(${PROJECT_NAME} glocal_core ${YAML_CPP_LIBRARIES} Threads:
 glocal_ros_free(${PROJECT_NAME})
 
 add_executable(environment_node
-  src/agent_event_listener.cpp
   src/environment_main.cpp
   src/environment_messages.cpp
   src/environment_node.cpp
+  src/environment_node_events.cpp
   src/environment_node_faults.cpp
   src/environment_node_journal.cpp
   src/environment_node_map.cpp

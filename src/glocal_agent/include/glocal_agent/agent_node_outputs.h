@@ -21,8 +21,8 @@
 #include <string>
 #include <vector>
 
+#include "glocal_agent/agent_node_navigation.h"
 #include "glocal_agent/agent_session.h"
-#include "glocal_agent/navigation_client.h"
 #include "glocal_core/mission.h"
 #include "glocal_core/run_config.h"
 

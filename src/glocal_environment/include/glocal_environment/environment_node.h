@@ -32,7 +32,7 @@
 #include "glocal_core/replan_retry.h"
 #include "glocal_core/run_config.h"
 #include "glocal_core/work_queue.h"
-#include "glocal_environment/agent_event_listener.h"
+#include "glocal_environment/environment_node_events.h"
 #include "glocal_environment/environment_node_journal.h"
 #include "glocal_environment/environment_node_notices.h"
 #include "glocal_environment/environment_node_params.h"

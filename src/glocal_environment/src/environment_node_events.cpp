@@ -1,4 +1,4 @@
-#include "glocal_environment/agent_event_listener.h"
+#include "glocal_environment/environment_node_events.h"
 
 namespace glocal_environment {
 

@@ -1,4 +1,4 @@
-#include "glocal_agent/navigation_client.h"
+#include "glocal_agent/agent_node_navigation.h"
 
 #include <cmath>
 
