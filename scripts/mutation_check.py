@@ -14,9 +14,10 @@ incrementally, run its tests, restore the file. Exit 1 unless every mutant run w
   scripts/mutation_check.py                  # the full check: every mutant; when all are killed on
                                              # a committed tree, records the commit and timings in
                                              # test/mutants/full_check.yaml
-  scripts/mutation_check.py --budget-s 600   # the bounded check CI runs: every mutant whose files
-                                             # changed since that commit, plus a sample of the rest
-                                             # drawn from HEAD's hash that fills the budget
+  scripts/mutation_check.py --budget-s 600   # the bounded check CI runs: the mutants whose files
+                                             # changed since that commit (newest first), then a
+                                             # sample of the rest drawn from HEAD's hash, until the
+                                             # budget is spent
   scripts/mutation_check.py --budget-s 600 --select   # what the bounded check would run, nothing run
   scripts/mutation_check.py --only 01,eq5    # mutants whose name contains one of these
   scripts/mutation_check.py --stale          # only check that every anchor occurs exactly once
@@ -146,6 +147,9 @@ def bounded_selection(mutants, args, record):
           "estimated %.0f s)" % (len(changed), origin, len(picked), len(sample), commit[:12], args.budget_s, overhead +
                                  selection.estimate(picked + sample, seconds)),
           flush=True)
+    # Newest first (mutants are numbered in the order they were written): when the budget cannot
+    # hold every mutant of the changed files, the work of the latest changes is checked.
+    picked.sort(key=lambda m: -int(m["name"].split("_", 1)[0]) if m["name"].split("_", 1)[0].isdigit() else 0)
     return picked, sample
 
 
@@ -311,7 +315,9 @@ def main(argv=None):
 
     rows = []
     for k, m in enumerate(mutants, 1):
-        if m in sampled and time.time() - started > args.budget_s:
+        # The budget bounds every mutant run, those of changed files too (newest first: see
+        # bounded()); what it leaves out, the full check runs.
+        if args.budget_s is not None and time.time() - started > args.budget_s:
             print("[%2d/%d] %-8s %s: the budget of %.0f s is spent" % (k, len(mutants), "not run", m["name"], args.budget_s))
             continue
         t0 = time.time()
