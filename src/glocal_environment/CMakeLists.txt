@@ -28,6 +28,7 @@ add_library(${PROJECT_NAME}
   src/mission_result.cpp
   src/orphaned_replan.cpp
   src/referee.cpp
+  src/referee_rounds.cpp
   src/session_journal.cpp
   src/world_book.cpp
 )

@@ -1,14 +1,9 @@
 #include "glocal_agent/agent_node_navigation.h"
 
-#include <cmath>
-
 namespace glocal_agent {
 
 namespace {
 double wallNow() { return ros::WallTime::now().toSec(); }
-bool near(const std::optional<glocal::Vec2>& a, const glocal::Vec2& b) {
-  return a && std::hypot(a->x - b.x, a->y - b.y) <= 1e-6;  // [m]: a goal is sent to a task's own coordinates
-}
 }  // namespace
 
 NavigationClient::NavigationClient(ros::NodeHandle& nh, const std::string& robot, glocal::Vec2 start, int goal_failures,
@@ -51,7 +46,8 @@ void NavigationClient::pursue(const std::optional<glocal::Vec2>& goal) {
     if (watch_.failed()) return;  // a failed robot is driven no more
     // Under way there, standing there already (working on site), or just failed there (the next
     // sample tells the route, which drops the task).
-    if (goal && (near(goal_, *goal) || (!goal_ && (near(reached_, *goal) || near(failed_, *goal))))) return;
+    if (goal && (samePlace(goal_, *goal) || (!goal_ && (samePlace(reached_, *goal) || samePlace(failed_, *goal)))))
+      return;
     const bool had_goal = goal_.has_value();
     goal_ = goal;
     if (!goal) {
@@ -79,7 +75,7 @@ void NavigationClient::pursue(const std::optional<glocal::Vec2>& goal) {
 void NavigationClient::onDone(const glocal::Vec2& goal, const actionlib::SimpleClientGoalState& state) {
   std::lock_guard<std::mutex> lock(mutex_);
   // A goal preempted or recalled was replaced or cancelled by this agent: nothing to tell.
-  if (!near(goal_, goal)) return;
+  if (!samePlace(goal_, goal)) return;
   const bool reached = state == actionlib::SimpleClientGoalState::SUCCEEDED;
   goal_.reset();  // ended: nothing to cancel
   if (!reached && state != actionlib::SimpleClientGoalState::ABORTED &&

@@ -150,12 +150,10 @@ void RouteExecutor::driveToDepot(double budget_s) {
   position_ = glocal::travelToward(mission_.travel(), position_, *nearest, budget_s * speed_, to_go);
 }
 
-namespace {
 bool samePlace(const std::optional<glocal::Vec2>& a, const glocal::Vec2& b) {
-  constexpr double kSame = 1e-6;  // [m]: a goal is sent to a task's own coordinates
+  constexpr double kSame = 1e-6;  // [m]
   return a && std::hypot(a->x - b.x, a->y - b.y) <= kSame;
 }
-}  // namespace
 
 NavigatedStep RouteExecutor::advanceNavigated(double dt_s, const NavigationSample& nav, bool to_depot) {
   NavigatedStep step;

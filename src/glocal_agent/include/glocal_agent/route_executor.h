@@ -21,6 +21,10 @@ struct NavigationSample {
   std::optional<glocal::Vec2> failed;
 };
 
+// Whether a navigation outcome is about the point `b`: goals are sent to a task's (or depot's)
+// own coordinates, so a micrometre tells them apart.
+bool samePlace(const std::optional<glocal::Vec2>& a, const glocal::Vec2& b);
+
 // One tick driven by a robot's navigation (RouteExecutor::advanceNavigated).
 struct NavigatedStep {
   std::vector<int> done;             // tasks completed, in order
