@@ -14,7 +14,11 @@ from the topics and the result file, by this script's own reading of the mission
 - ~check_replan_cancels: for every planner re-plan (result file replan_intervals), every live
   robot whose goal was under way at the request had it ended (cancelled or preempted) before the
   plan took effect, and no goal went to any robot between request + 2 and the plan's tick - 1
-  (the robots idle while the planner works). Ticks of topics other than world_state are the
+  (the robots idle while the planner works). The goal under way is the last one sent up to
+  request + 2 (and before the plan's tick - 1): an agent that has not heard of the lock yet may
+  replace its goal by its next one. The re-plan must take more than 5 ticks (the test's planner
+  takes 10), or a goal the new plan replaced at once could not be told from one cancelled.
+  Ticks of topics other than world_state are the
   latest world state's when they arrived here.
 
 An observer (benchmark.launch observers:=[navigation_checker]): READY once its subscriptions are
@@ -168,23 +172,39 @@ class NavigationChecker(unittest.TestCase):
         broken_at = {f["agent"]: f["tick"] for f in data["failures"] or [] if f["kind"] == "full"}
         for i in intervals:
             req, eff = i["requested_tick"], i["effective_tick"]
+            # Only a plan that takes a while tells a cancelled goal from one the plan replaced.
+            self.assertGreater(eff - req, 5, "the re-plan of tick %d took effect at %d: too fast to judge" % (req, eff))
             for robot in self.robots:
                 if broken_at.get(robot, 1 << 30) <= req:
                     continue
-                sent = [g for g in self.goals if g[0] == robot and g[1] <= req]
+                # The last goal sent up to req + 2: an agent that has not yet heard of the lock
+                # may still replace its goal by the next one (which preempts it on the server);
+                # that one is then the goal its agent must cancel.
+                sent = [g for g in self.goals if g[0] == robot and g[1] <= min(req + 2, eff - 2)]
                 if not sent:
                     continue
                 last = sent[-1][2]
                 ended = [e for e in self.ends if e[2] == last and e[1] <= req]
                 if ended:
                     continue  # reached or failed before the request: nothing under way
+                story = self.story(robot, req, eff)
                 stopped = [e for e in self.ends if e[2] == last and e[3] in (GoalStatus.PREEMPTED, GoalStatus.RECALLED)]
-                self.assertTrue(stopped, "%s's goal under way at the re-plan of tick %d was never cancelled" % (robot, req))
-                self.assertLess(stopped[0][1], eff, "%s's goal was cancelled only after the plan of tick %d" % (robot, req))
+                self.assertTrue(stopped, "%s's goal under way at the re-plan of tick %d was never cancelled: %s" %
+                                (robot, req, story))
+                self.assertLess(stopped[0][1], eff, "%s's goal was cancelled only after the plan of tick %d: %s" %
+                                (robot, req, story))
                 self.assertTrue(any(c[0] == robot and c[2] in (last, "") for c in self.cancels),
-                                "%s's goal ended without a cancel from its agent" % robot)
+                                "%s's goal ended without a cancel from its agent: %s" % (robot, story))
             idle = [g for g in self.goals if req + 2 < g[1] < eff - 1]
             self.assertEqual(idle, [], "goals sent while the planner worked (ticks %d-%d)" % (req, eff))
+
+    def story(self, robot, req, eff):
+        """The robot's goals, ends and cancels from a little before the request to the plan."""
+        events = [("goal", g[1], g[2]) for g in self.goals if g[0] == robot] + \
+            [("end %d" % e[3], e[1], e[2]) for e in self.ends if e[0] == robot] + \
+            [("cancel", c[1], c[2]) for c in self.cancels if c[0] == robot]
+        return ", ".join("%s@%d %s" % (what, tick, gid[-12:]) for what, tick, gid in
+                         sorted(events, key=lambda e: e[1]) if req - 20 <= tick <= eff)
 
 
 if __name__ == "__main__":
