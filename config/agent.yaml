@@ -52,6 +52,11 @@ replan_timeout_s: 60.0
 #   latency:    repair locally unless an estimate of the planner's result plus the re-plan's
 #               cost (replan_ticks in the deterministic model, expected_replan_ticks in the
 #               real-time one) beats the predicted local makespan.
+#   lookahead:  the same rule with the planner's result predicted by running the planner's own GA
+#               (planner/ parameters, strategy_lookahead_share of its generations, a seed of the
+#               failure tick's) on the state the failure leaves. Costs every survivor that GA run
+#               at each failure; needs planner/time_limit_s 0 (a time-limited search would differ
+#               from agent to agent).
 replan_strategy: latency
 # task_count's threshold [tasks], >= 0. Default: 3.
 strategy_max_tasks: 3
@@ -66,6 +71,16 @@ expected_replan_ticks: 5
 # the GA's mid-mission re-plans come out about that much worse than the
 # even spread).
 strategy_planner_factor: 1.25
+# lookahead: the share of planner/generations the survivors' GA runs (population and the other
+# planner keys unchanged), in (0, 1]. Default: 1.0 (the planner's full budget: what a strategy
+# that predicts the planner from the failure tick's state can reach; docs/research.md).
+strategy_lookahead_share: 1.0
+# lookahead: the seed of the survivors' GA. Default: own.
+#   own:     from the run's planner seed and the failure tick: an independent draw of the
+#            planner's search (what a team could deploy).
+#   planner: the id the planner's next plan will have: the prediction is the very plan the planner
+#            would make from the failure tick's state (a bound for the study, docs/research.md).
+strategy_lookahead_seed: own
 # Where a task won in a negotiation joins the winner's route. Default: cheapest.
 #   cheapest: where it lengthens the route least (never before a task whose work has begun).
 #   append:   at the end of the route (an ablation of the insertion rule, docs/research.md).

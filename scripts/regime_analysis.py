@@ -16,7 +16,9 @@ What it computes (docs/research.md:
   from each resample), and as a function of mission size (DIR/fig_break_even_size.png);
 - the adaptive approach's goal: in how many (problem, failures, kind, cost) cells its median is
   no worse than the better of planner-only and GLocal, with Wilcoxon rank-sum p-values against
-  each, and against the oracle (per run the better of the two: a bound, not a strategy);
+  each, and against the oracle (per run the better of the two: a bound, not a strategy); the same
+  for each DIR/lookahead*/runs.csv (adaptive under that folder's params.yaml, e.g. the lookahead
+  strategy) against the planner-only and GLocal runs of DIR/deterministic/;
 - for the real-time folders: medians per approach and cell, and the re-plan cost it amounted to.
 """
 import csv
@@ -31,7 +33,9 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
-from scipy.stats import ranksums  # noqa: E402
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from adaptive_cells import goal_cells  # noqa: E402
 
 APPROACHES = ("planner", "glocal", "agents", "adaptive")
 COLORS = {"planner": "tab:red", "glocal": "tab:blue", "agents": "tab:green", "adaptive": "tab:purple"}
@@ -164,7 +168,7 @@ def fig_break_even_size(breaks, cis, tasks, instances, kinds, costs, path):
     plt.close(fig)
 
 
-def deterministic_section(rows, bad, out_dir, lines):
+def deterministic_section(rows, bad, out_dir, lines, variants=()):
     g = index(rows)
     rng = random.Random(1)
     instances = sorted({r["instance"] for r in rows})
@@ -208,61 +212,21 @@ def deterministic_section(rows, bad, out_dir, lines):
         lines.append("| %d | %s |" % (i, " | ".join(row)))
     break_even_size_section(rows, g, instances, kinds, costs, breaks, out_dir, lines)
     # The adaptive approach's goal, per (problem, failures, kind, cost) cell.
-    lines += ["", "### Adaptive vs the better of planner-only and GLocal, per cell",
-              "", "A cell is achieved when adaptive's median is no worse than min(median planner, median glocal). "
-              "p: Wilcoxon rank-sum, two-sided.", "",
-              "| problem | failures | kind | cost | adaptive | planner | glocal | oracle | achieved | p vs planner | p vs glocal |",
-              "|---|---|---|---|---|---|---|---|---|---|---|"]
-    achieved = total = 0
-    misses = []
-    worse_sig = better_both = 0  # misses significantly worse than the better one; cells beating both
-    at_oracle = decided = decided_ok = 0  # cells at the oracle; cells where planner and GLocal differ (p < 0.05)
-    for i in instances:
-        for f in fails:
-            for k in kinds:
-                for c in costs:
-                    v = {a: [m for (ff, _), m in g.get((i, k, c, a), {}).items() if ff == f] for a in APPROACHES}
-                    if not (v["adaptive"] and v["planner"] and v["glocal"]):
-                        continue
-                    med = {a: statistics.median(v[a]) for a in ("adaptive", "planner", "glocal")}
-                    ok = med["adaptive"] <= min(med["planner"], med["glocal"])
-                    # The oracle: per run, the better of planner-only and GLocal (same seed).
-                    gp, gg = g[(i, k, c, "planner")], g[(i, k, c, "glocal")]
-                    oracle = statistics.median(min(gp[key], gg[key]) for key in gp if key in gg and key[0] == f)
-                    at_oracle += med["adaptive"] <= oracle
-                    if ranksums(v["planner"], v["glocal"]).pvalue < 0.05:
-                        decided += 1
-                        decided_ok += ok
-                    achieved += ok
-                    total += 1
-                    p_planner = ranksums(v["adaptive"], v["planner"]).pvalue
-                    p_glocal = ranksums(v["adaptive"], v["glocal"]).pvalue
-                    if not ok:
-                        misses.append((i, f, k, c, med["adaptive"] - min(med["planner"], med["glocal"])))
-                        better = "planner" if med["planner"] <= med["glocal"] else "glocal"
-                        worse_sig += (p_planner if better == "planner" else p_glocal) < 0.05
-                    better_both += (med["adaptive"] < min(med["planner"], med["glocal"]) and p_planner < 0.05 and
-                                    p_glocal < 0.05)
-                    lines.append("| %d | %d | %s | %d | %.0f | %.0f | %.0f | %.0f | %s | %.2g | %.2g |" % (
-                        i, f, k, c, med["adaptive"], med["planner"], med["glocal"], oracle, "yes" if ok else "**no**",
-                        p_planner, p_glocal))
-    lines += ["", "**Adaptive achieves %d of %d cells.**" % (achieved, total),
-              "Of the %d missed, %d are significantly worse (p < 0.05) than the better of the two; in %d cell(s) "
-              "adaptive is significantly better than both." % (total - achieved, worse_sig, better_both)]
-    if misses:
-        worst = max(misses, key=lambda m: m[4])
-        lines.append("Missed by %s ticks (median; worst: problem %d, %d failures, %s, cost %d: +%.0f)." % (
-            ", ".join("%+.0f" % m[4] for m in sorted(misses, key=lambda m: -m[4])[:12]) +
-            (" …" if len(misses) > 12 else ""), worst[0], worst[1], worst[2], worst[3], worst[4]))
-    lines.append("The oracle column: per run, the better of planner-only and GLocal (the same seed), a bound no "
-                 "strategy that chooses at the failure tick can always reach; adaptive's median reaches the oracle's "
-                 "in %d of %d cells. In the %d cells where planner-only and GLocal differ significantly (rank-sum "
-                 "p < 0.05), adaptive is no worse than the better of the two in %d." % (
-                     at_oracle, total, decided, decided_ok))
+    lines += ["", "### Adaptive vs the better of planner-only and GLocal, per cell", ""]
+    achieved, total = goal_cells(g, g, instances, fails, kinds, costs, "adaptive", lines)
+    for name, variant_rows, variant_bad in variants:
+        params = os.path.join(out_dir, name, "params.yaml")
+        lines += ["", "### Adaptive with the parameters of `%s/params.yaml` vs the better of planner-only and GLocal, "
+                  "per cell" % name, "", "%d runs (%d not ok, left out); planner-only and GLocal from `deterministic/`."
+                  % (len(variant_rows) + variant_bad, variant_bad), ""]
+        if os.path.exists(params):
+            lines += ["```yaml"] + [l for l in open(params).read().splitlines() if not l.startswith("#")] + ["```", ""]
+        goal_cells(g, index(variant_rows), instances, fails, kinds, costs, name, lines)
     lines.append("")
     fig_break_even(diffs, instances, kinds, costs, os.path.join(out_dir, "fig_break_even.png"))
     fig_adaptive(g, instances, kinds, costs, os.path.join(out_dir, "fig_adaptive.png"))
     return breaks, (achieved, total)
+
 
 
 def style(ax, i, k, costs, ylabel, legend):
@@ -371,7 +335,10 @@ def main():
         sys.exit("regime_analysis: no %s/deterministic/runs.csv or %s/runs.csv" % (out_dir, out_dir))
     lines = ["# Regime study", ""]
     rows, bad = load(det)
-    breaks, (achieved, total) = deterministic_section(rows, bad, out_dir, lines)
+    # Adaptive under other strategy parameters (lookahead*/: the same grid, approach adaptive only).
+    variants = [(sub,) + load(os.path.join(out_dir, sub, "runs.csv")) for sub in sorted(os.listdir(out_dir))
+                if sub.startswith("lookahead") and os.path.exists(os.path.join(out_dir, sub, "runs.csv"))]
+    breaks, (achieved, total) = deterministic_section(rows, bad, out_dir, lines, variants)
     for sub in sorted(os.listdir(out_dir)):
         path = os.path.join(out_dir, sub, "runs.csv")
         if sub.startswith("realtime") and os.path.exists(path):

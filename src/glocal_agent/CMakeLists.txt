@@ -5,13 +5,13 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra -Werror)
 
-find_package(catkin REQUIRED COMPONENTS actionlib geometry_msgs glocal_core glocal_msgs glocal_ros move_base_msgs nav_msgs roscpp tf2_ros)
+find_package(catkin REQUIRED COMPONENTS actionlib geometry_msgs glocal_core glocal_msgs glocal_planner glocal_ros move_base_msgs nav_msgs roscpp tf2_ros)
 find_package(Threads REQUIRED)
 
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}
-  CATKIN_DEPENDS actionlib geometry_msgs glocal_core glocal_msgs glocal_ros move_base_msgs nav_msgs roscpp tf2_ros
+  CATKIN_DEPENDS actionlib geometry_msgs glocal_core glocal_msgs glocal_planner glocal_ros move_base_msgs nav_msgs roscpp tf2_ros
 )
 
 include_directories(include ${catkin_INCLUDE_DIRS})
@@ -24,6 +24,7 @@ add_library(${PROJECT_NAME}
   src/negotiation_log.cpp
   src/negotiator.cpp
   src/plan_watch.cpp
+  src/planner_lookahead.cpp
   src/repair_forecast.cpp
   src/repair_strategy.cpp
   src/reply_collector.cpp
@@ -32,7 +33,7 @@ add_library(${PROJECT_NAME}
   src/seeded_replies.cpp
   src/willingness.cpp
 )
-target_link_libraries(${PROJECT_NAME} glocal_core Threads::Threads)
+target_link_libraries(${PROJECT_NAME} glocal_core glocal_planner Threads::Threads)
 glocal_ros_free(${PROJECT_NAME})
 
 add_executable(agent_node src/agent_main.cpp src/agent_messages.cpp src/agent_node.cpp src/agent_node_navigation.cpp
@@ -51,6 +52,7 @@ if(CATKIN_ENABLE_TESTING)
     test/test_ablations.cpp
     test/test_agent_core.cpp
     test/test_agent_session.cpp
+    test/test_lookahead.cpp
     test/test_navigated_route.cpp
     test/test_negotiation_log.cpp
     test/test_negotiator.cpp

@@ -11,6 +11,7 @@
   <depend>geometry_msgs</depend>
   <depend>glocal_core</depend>
   <depend>glocal_msgs</depend>
+  <depend>glocal_planner</depend>
   <depend>glocal_ros</depend>
   <depend>move_base_msgs</depend>
   <depend>nav_msgs</depend>

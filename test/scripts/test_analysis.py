@@ -106,6 +106,22 @@ class RegimeAnalysis(unittest.TestCase):
                 w.writerow(dict(instance=1, failures=1, approach="glocal", run=9, seed=9, status="failed:x",
                                 makespan_ticks="", replans_planner="", replans_agents="", executions="",
                                 wall_time_s=0.1, replan_ticks=2, failure_kind="full"))
+            # Adaptive under other parameters (lookahead/): 100 105 110 at cost 2 (median 105 <= 110),
+            # 124 x 3 at cost 10 (124 <= 125): both cells; one run not ok is counted and left out.
+            os.makedirs(os.path.join(d, "lookahead"))
+            with open(os.path.join(d, "lookahead", "params.yaml"), "w") as f:
+                f.write("# a comment left out\nagent:\n  replan_strategy: lookahead\n")
+            with open(os.path.join(d, "lookahead", "runs.csv"), "w", newline="") as f:
+                w = csv.DictWriter(f, fieldnames=COLUMNS + ["replan_ticks", "failure_kind"])
+                w.writeheader()
+                for cost, spans in ((2, [100, 105, 110]), (10, [124, 124, 124])):
+                    for run, m in enumerate(spans, 1):
+                        w.writerow(dict(instance=1, failures=1, approach="adaptive", run=run, seed=run, status="ok",
+                                        makespan_ticks=m, replans_planner=1, replans_agents=0, executions=50,
+                                        wall_time_s=0.1, replan_ticks=cost, failure_kind="full"))
+                w.writerow(dict(instance=1, failures=1, approach="adaptive", run=4, seed=4, status="failed:x",
+                                makespan_ticks="", replans_planner="", replans_agents="", executions="",
+                                wall_time_s=0.1, replan_ticks=2, failure_kind="full"))
             sys.argv = ["regime_analysis.py", d]
             regime_analysis.main()
             report = open(os.path.join(d, "report.md")).read()
@@ -121,6 +137,18 @@ class RegimeAnalysis(unittest.TestCase):
             # no cell where they differ significantly.
             self.assertIn("| 1 | 1 | full | 2 | 110 | 110 | 125 | 110 | yes |", report)
             self.assertIn("reaches the oracle's in 1 of 2 cells. In the 0 cells where", report)
+            self.assertIn("7 runs (1 not ok, left out)", report)
+            self.assertIn("agent:\n  replan_strategy: lookahead\n```", report)
+            self.assertNotIn("a comment left out", report)
+            self.assertIn("| 1 | 1 | full | 2 | 105 | 110 | 125 | 110 | yes |", report)
+            self.assertIn("| 1 | 1 | full | 10 | 124 | 140 | 125 | 125 | yes |", report)
+            self.assertIn("**Lookahead achieves 2 of 2 cells.**", report)
+            # Run by run: cost 2 100/105/110 against min(100, 120) 110 (min(110, 125)) 120 -> all 3;
+            # cost 10 124 x 3 against 120, 125, 130 -> runs 2 and 3; default adaptive: 3 + 1 (126 <= 130).
+            self.assertIn("no worse than the better of the planner-only and GLocal runs in 5 of 6 runs with 1 failure.",
+                          report)
+            self.assertIn("GLocal runs in 4 of 6 runs with 1 failure.", report)
+            self.assertIn("lookahead's median reaches the oracle's in 2 of 2 cells", report)
             for name in ("fig_break_even.png", "fig_break_even_size.png", "fig_adaptive.png"):
                 self.assertGreater(os.path.getsize(os.path.join(d, name)), 10000, name)
 

@@ -248,9 +248,11 @@ class RegimeReport(unittest.TestCase):
         cls.tmp = tempfile.mkdtemp(prefix="glocal_regime_")
         for sub in os.listdir(sweep):
             csv_path = os.path.join(sweep, sub, "runs.csv")
-            if os.path.isfile(csv_path) and (sub == "deterministic" or sub.startswith("realtime")):
+            if os.path.isfile(csv_path) and (sub == "deterministic" or sub.startswith(("realtime", "lookahead"))):
                 os.makedirs(os.path.join(cls.tmp, sub))
                 shutil.copy(csv_path, os.path.join(cls.tmp, sub, "runs.csv"))
+                if os.path.isfile(os.path.join(sweep, sub, "params.yaml")):
+                    shutil.copy(os.path.join(sweep, sub, "params.yaml"), os.path.join(cls.tmp, sub))
         env = dict(os.environ, MPLBACKEND="Agg")
         subprocess.run(["/usr/bin/python3", os.path.join(ROOT, "scripts", "regime_analysis.py"), cls.tmp], check=True,
                        stdout=subprocess.DEVNULL, env=env)
@@ -302,6 +304,20 @@ class RegimeReport(unittest.TestCase):
         self.assertEqual(quoted("docs/research.md", r"its median reaches the oracle's in (\d+ of \d+) cells"), oracle[0])
         self.assertEqual(quoted("docs/research.md", r"in the (\d+) cells\nwhere planner-only and GLocal differ"), oracle[1])
         self.assertEqual(quoted("docs/research.md", r"it is no worse than the\nbetter of the two in (\d+)\."), oracle[2])
+
+    def test_the_lookahead_table(self):
+        docs = {r[0]: r[1:] for r in table_rows(self.research, "| rule | significant cells reached |")}
+        for label, row in (("adaptive", "`latency` (default)"), ("lookahead", "`lookahead`"),
+                           ("lookahead_bound", "`lookahead`, planner's seed")):
+            reached = re.search(r"In the (\d+) cells where planner-only and GLocal differ significantly \(rank-sum "
+                                r"p < 0\.05\), %s is no worse than the better of the two in (\d+)\." % label, self.report)
+            misses = re.search(r"%s is no worse than the better of the two in \d+\.\nThose it misses, by failures: "
+                               r"(\d+) with 1, (\d+) with 2, (\d+) with 3\.\nRun by run [^\n]* runs in (\d+ of \d+) runs "
+                               r"with 1 failure, (\d+ of \d+) runs with 2 failures, (\d+ of \d+) runs with 3 failures\."
+                               % label, self.report)
+            self.assertIsNotNone(misses, label)
+            self.assertEqual(docs[row], ["%s of %s" % (reached.group(2), reached.group(1)), " / ".join(misses.groups()[:3])]
+                             + list(misses.groups()[3:]), label)
 
     def test_agents_only_against_planner_only_at_the_cheapest_re_plan(self):
         rows = table_rows(self.report, "### Median makespan")

@@ -92,6 +92,12 @@ class LaunchRejectsBadInput(TempFilesCase):
         overlay = self.write("window.yaml", "environment: {failure_window_high: 0.1}\n")
         self.assertRejected(["mission:=problem_1", "params:=" + overlay], "environment/failure_window_high = '0.1'")
 
+    def test_lookahead_with_a_time_limited_planner(self):
+        # The agents would run the planner's GA to predict it: a time-limited search differs per agent.
+        overlay = self.write("lookahead.yaml", "agent: {replan_strategy: lookahead}\nplanner: {time_limit_s: 0.5}\n")
+        self.assertRejected(["mission:=problem_1", "approach:=adaptive", "params:=" + overlay],
+                            "planner/time_limit_s = '0.5'", "agent/replan_strategy lookahead")
+
     def test_unknown_parameter_in_overlay(self):
         overlay = self.write("typo.yaml", "environment: {stall_timeout: 5}\n")
         self.assertRejected(["mission:=problem_1", "params:=" + overlay], overlay, "environment/stall_timeout")

@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """glocal_sim reproduces the ROS system: for a sample of settings (all three benchmark problems,
 0-3 failures, all four approaches, full, partial and mixed failures, the seeded first-replies
-model, a mission with precedence, depots and own speeds, a mission on a grid map, a different seed
+model, the lookahead strategy, a mission with precedence, depots and own speeds, a mission on a grid map, a different seed
 each) the result file of glocal_sim is identical, line for line except
 wall_time_s, to the one the environment node writes at the end of the roslaunch run with the same
 mission, parameters and seed.
@@ -32,7 +32,10 @@ RESEARCH = [(1, 2, "agents", 15, "full", ""), (2, 2, "agents", 25, "partial", ""
             (1, 3, "adaptive", 16, "mixed", ""), (2, 2, "glocal", 26, "partial", ""),
             (3, 2, "planner", 35, "partial", ""),
             (3, 3, "adaptive", 36, "full", "agent: {replan_strategy: makespan, strategy_max_degradation: 0.05}\n"),
-            (1, 3, "glocal", 17, "full", "agent: {reply_policy: first_seeded}\n")]
+            (1, 3, "glocal", 17, "full", "agent: {reply_policy: first_seeded}\n"),
+            # The agent nodes run the planner's GA from planner/ to predict it (one failure
+            # repaired locally, one by the planner).
+            (2, 2, "adaptive", 27, "full", "agent: {replan_strategy: lookahead, strategy_lookahead_share: 0.2}\n")]
 # The ECTSP extensions (docs/design.md §14): precedence_1 (chains, depots, own speeds), each
 # setting with a failure that hits a chain.
 PRECEDENCE = [("precedence_1", 2, "glocal", 3, "full"), ("precedence_1", 2, "planner", 3, "full"),

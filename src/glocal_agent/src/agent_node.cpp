@@ -24,7 +24,7 @@ AgentNode::AgentNode(ros::NodeHandle& nh, ros::NodeHandle& nh_private) : nh_(nh)
   loss_ = std::make_unique<glocal::MessageLoss>(params_.run.message_loss, params_.seed,
                                                 static_cast<std::uint64_t>(self_ + 1));
   session_ = std::make_unique<AgentSession>(mission_, self_, params_.run, static_cast<AgentSessionPort&>(*this),
-                                            loss_->enabled());
+                                            loss_->enabled(), params_.lookahead);
   advertise();
   watchLiveness();
   if (loss_->enabled()) {

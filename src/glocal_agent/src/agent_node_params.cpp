@@ -1,5 +1,7 @@
 #include "glocal_agent/agent_node_params.h"
 
+#include "glocal_planner/ga_params_node.h"
+#include "glocal_planner/mission_planner.h"
 #include "glocal_ros/params.h"
 
 namespace glocal_agent {
@@ -17,6 +19,17 @@ AgentParams loadAgentNodeParams(const ros::NodeHandle& nh, const ros::NodeHandle
   loadAgentParams(nh, params.run, mission.agentNames());
   params.disposition = params.run.dispositionOf(params.agent);
   params.seed = requireSeed(nh);
+  if (params.run.approach == glocal::Approach::Adaptive &&
+      params.run.replan_strategy == glocal::ReplanStrategy::Lookahead) {
+    const glocal_planner::GaParams ga = glocal_planner::runGaParams(
+        glocal_planner::loadGaParamsFromServer(ros::NodeHandle(nh, "planner")), params.seed);
+    try {
+      params.lookahead = std::make_shared<const PlannerLookahead>(ga, params.run.strategy_lookahead_share,
+                                                                  params.run.strategy_lookahead_seed);
+    } catch (const std::invalid_argument& e) {
+      throw ParamError(e.what());
+    }
+  }
   return params;
 }
 

@@ -1,23 +1,33 @@
 #include "glocal_agent/agent_session.h"
 
+#include <algorithm>
+#include <stdexcept>
+
 #include "glocal_agent/repair_forecast.h"
 
 namespace glocal_agent {
 
 AgentSession::AgentSession(const glocal::Mission& mission, int self, const glocal::RunConfig& run,
-                           AgentSessionPort& port, bool keep_last_state)
+                           AgentSessionPort& port, bool keep_last_state,
+                           std::shared_ptr<const PlannerLookahead> lookahead)
     : mission_(mission),
       self_(self),
       port_(port),
       keep_last_state_(keep_last_state),
       strategy_(makeRepairStrategy(run)),
+      lookahead_(std::move(lookahead)),
       dispositions_(teamDispositions(mission, run)),
       core_(std::make_unique<AgentCore>(mission, self, run.tick_s, glocal::ReplanTiming::of(run),
-                                        dispositions_.at(self), NegotiationRules::of(run))) {}
+                                        dispositions_.at(self), NegotiationRules::of(run))) {
+  if (strategy_ && strategy_->needsLookahead() && !lookahead_) {
+    throw std::invalid_argument("agent/replan_strategy lookahead: this agent was given no planner parameters");
+  }
+}
 
 void AgentSession::plan(PlanView plan) {
   {
     std::lock_guard<std::mutex> lock(core_mutex_);
+    latest_plan_id_ = std::max(latest_plan_id_, plan.plan_id);
     core_->offerPlan(std::move(plan));
   }
   if (waiting_tick_) {
@@ -165,9 +175,19 @@ void AgentSession::negotiationEnded() {
 }
 
 RepairDecision AgentSession::decideRepair(const NegotiationJob& job) {
-  std::lock_guard<std::mutex> lock(core_mutex_);
-  return glocal_agent::decideRepair(strategy_.get(), mission_, core_->world(), job.pending, job.failed_agent,
-                                    job.lost_capability, dispositions_, core_->rules().insertion, job.blocked);
+  WorldView world;
+  glocal::WonTaskInsertion insertion;
+  std::uint64_t next_plan_id = 0;
+  {
+    std::lock_guard<std::mutex> lock(core_mutex_);
+    world = core_->world();
+    insertion = core_->rules().insertion;
+    next_plan_id = latest_plan_id_ + 1;
+  }
+  // Without the core's lock: a lookahead runs a GA, and the inputs' thread must not wait for it.
+  return glocal_agent::decideRepair(strategy_.get(), mission_, world, job.pending, job.failed_agent,
+                                    job.lost_capability, dispositions_, insertion, job.blocked, lookahead_.get(),
+                                    next_plan_id);
 }
 
 }  // namespace glocal_agent

@@ -39,7 +39,9 @@ constexpr Names<FailureKind> kFailureKinds = {{"full", FailureKind::Full}, {"par
 constexpr Names<ReplanStrategy> kReplanStrategies = {{"paper", ReplanStrategy::Paper},
                                                      {"task_count", ReplanStrategy::TaskCount},
                                                      {"makespan", ReplanStrategy::Makespan},
-                                                     {"latency", ReplanStrategy::Latency}};
+                                                     {"latency", ReplanStrategy::Latency},
+                                                     {"lookahead", ReplanStrategy::Lookahead}};
+constexpr Names<LookaheadSeed> kLookaheadSeeds = {{"own", LookaheadSeed::Own}, {"planner", LookaheadSeed::Planner}};
 constexpr Names<WonTaskInsertion> kInsertions = {{"cheapest", WonTaskInsertion::Cheapest},
                                                  {"append", WonTaskInsertion::Append}};
 constexpr Names<ReplyState> kReplyStates = {{"snapshot", ReplyState::Snapshot}, {"live", ReplyState::Live}};
@@ -102,6 +104,9 @@ void parseInto(const std::string& key, const std::string& text, WonTaskInsertion
   into = parseWonTaskInsertion(key, text);
 }
 void parseInto(const std::string& key, const std::string& text, ReplyState& into) { into = parseReplyState(key, text); }
+void parseInto(const std::string& key, const std::string& text, LookaheadSeed& into) {
+  into = parseOne(key, text, kLookaheadSeeds);
+}
 
 const char* name(Approach a) { return nameOf(a, kApproaches); }
 const char* name(ReplanModel m) { return nameOf(m, kReplanModels); }
@@ -112,6 +117,7 @@ const char* name(FailureKind k) { return nameOf(k, kFailureKinds); }
 const char* name(ReplanStrategy s) { return nameOf(s, kReplanStrategies); }
 const char* name(WonTaskInsertion i) { return nameOf(i, kInsertions); }
 const char* name(ReplyState s) { return nameOf(s, kReplyStates); }
+const char* name(LookaheadSeed s) { return nameOf(s, kLookaheadSeeds); }
 
 void validateSystem(const RunConfig& c) {
   if (!std::isfinite(c.tick_s) || c.tick_s <= 0) bad("tick_s", num(c.tick_s), "must be > 0 seconds");
@@ -169,6 +175,9 @@ void validateAgent(const RunConfig& c, const std::vector<std::string>& agent_nam
   }
   if (!(c.strategy_planner_factor > 0 && std::isfinite(c.strategy_planner_factor))) {
     bad("agent/strategy_planner_factor", num(c.strategy_planner_factor), "must be > 0");
+  }
+  if (!(c.strategy_lookahead_share > 0 && c.strategy_lookahead_share <= 1)) {
+    bad("agent/strategy_lookahead_share", num(c.strategy_lookahead_share), "must be in (0, 1]");
   }
   if (c.expected_replan_ticks < 0) {
     bad("agent/expected_replan_ticks", std::to_string(c.expected_replan_ticks), "must be >= 0 ticks");

@@ -228,7 +228,7 @@ TEST(RunConfig, EveryKeyOfEveryDefaultsFileIsRequired) {
       ++checked_keys;
     }
   }
-  // 9 run-wide + 20 agent + 8 environment + 2 clock keys.
-  EXPECT_EQ(checked_keys, 39);
+  // 9 run-wide + 22 agent + 8 environment + 2 clock keys.
+  EXPECT_EQ(checked_keys, 41);
   std::system(("rm -rf " + copy).c_str());
 }

@@ -43,6 +43,17 @@ void validate(const GaParams& p, const std::string& source) {
   }
 }
 
+void validateForRun(const GaParams& p, const glocal::RunConfig& run) {
+  if (run.approach == glocal::Approach::Adaptive && run.replan_strategy == glocal::ReplanStrategy::Lookahead &&
+      p.time_limit_s > 0) {
+    std::ostringstream v;
+    v << p.time_limit_s;
+    throw std::invalid_argument("planner/time_limit_s = '" + v.str() +
+                                "': must be 0 with agent/replan_strategy lookahead (the agents run the planner's GA "
+                                "to predict it; a time-limited search stops elsewhere on each)");
+  }
+}
+
 namespace {
 YAML::Node loadFile(const std::string& path) {
   try {

@@ -90,7 +90,7 @@ void checkConfig(const glocal::RunConfig& c, const glocal::Mission& mission, con
   glocal::validateAgent(c, mission.agentNames());
   glocal::validateEnvironment(c, mission.agents.size());
   glocal::validateClock(c);
-  glocal_planner::loadGaParams(config_dir + "/planner.yaml", overlay);
+  glocal_planner::validateForRun(glocal_planner::loadGaParams(config_dir + "/planner.yaml", overlay), c);
 }
 
 }  // namespace

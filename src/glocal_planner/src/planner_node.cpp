@@ -2,11 +2,10 @@
 
 #include <glocal_msgs/Plan.h>
 
-#include <type_traits>
-
 #include "glocal_core/mission_error.h"
 #include "glocal_core/plan.h"
 #include "glocal_core/planning_problem.h"
+#include "glocal_planner/ga_params_node.h"
 #include "glocal_planner/mission_planner.h"
 #include "glocal_ros/conversions.h"
 #include "glocal_ros/params.h"
@@ -22,28 +21,9 @@ glocal_msgs::Plan makePlan(const glocal::Mission& mission, const glocal::Plannin
 }
 }  // namespace
 
-GaParams PlannerNode::loadGaParams(ros::NodeHandle& p) {
-  using namespace glocal_ros;
-  GaParams ga;
-  visitGaParams(ga, [&](const char* key, auto& member) {
-    if constexpr (std::is_same_v<std::decay_t<decltype(member)>, std::uint64_t>) {
-      (void)key;
-      member = requireSeed(p);  // "seed", >= 0
-    } else {
-      readParam(p, key, member);
-    }
-  });
-  try {
-    validate(ga, "planner parameters");
-  } catch (const std::invalid_argument& e) {
-    throw ParamError(p.getNamespace() + ": " + e.what());
-  }
-  return ga;
-}
-
 PlannerNode::PlannerNode(ros::NodeHandle& nh, ros::NodeHandle& nh_private) : nh_(nh) {
   mission_ = glocal_ros::loadMissionParam(nh);
-  ga_ = loadGaParams(nh_private);
+  ga_ = loadGaParamsFromServer(nh_private);
   // The run seed (launch arg `seed`) drives the planner too, so one seed fixes a whole run.
   ga_ = runGaParams(ga_, glocal_ros::requireSeed(nh));
   const glocal::RunConfig system = glocal_ros::loadSystemParams(nh);

@@ -67,3 +67,26 @@ TEST(GaParams, AnOverlayChangesWhatItsPlannerSectionNames) {
   }
   std::remove(overlay.c_str());
 }
+
+TEST(GaParams, AgentsThatPredictThePlannerNeedAnUntimedOne) {
+  GaParams p;
+  glocal::RunConfig run;
+  run.approach = glocal::Approach::Adaptive;
+  run.replan_strategy = glocal::ReplanStrategy::Lookahead;
+  EXPECT_NO_THROW(validateForRun(p, run));
+  p.time_limit_s = 0.5;
+  try {
+    validateForRun(p, run);
+    FAIL() << "a time-limited planner was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_EQ(
+        std::string(e.what()).rfind("planner/time_limit_s = '0.5': must be 0 with agent/replan_strategy lookahead", 0),
+        0u)
+        << e.what();
+  }
+  run.replan_strategy = glocal::ReplanStrategy::Latency;  // the agents do not run it
+  EXPECT_NO_THROW(validateForRun(p, run));
+  run.replan_strategy = glocal::ReplanStrategy::Lookahead;
+  run.approach = glocal::Approach::Glocal;  // no strategy at all
+  EXPECT_NO_THROW(validateForRun(p, run));
+}

@@ -20,6 +20,11 @@ std::string errorOf(const std::function<void()>& f) {
 
 // The run namespace of this test (the launch file puts it under /run).
 ros::NodeHandle run() { return ros::NodeHandle(); }
+
+void setLookaheadKeys(ros::NodeHandle& nh, double share, const std::string& seed) {
+  nh.setParam("agent/strategy_lookahead_share", share);
+  nh.setParam("agent/strategy_lookahead_seed", seed);
+}
 }  // namespace
 
 TEST(RequireParams, ReadsEachType) {
@@ -112,6 +117,7 @@ TEST(RequireParams, TablesReadEverySectionKeyByType) {
   nh.setParam("agent/strategy_max_tasks", 7);
   nh.setParam("agent/strategy_max_degradation", 0.2);
   nh.setParam("agent/strategy_planner_factor", 1.5);
+  setLookaheadKeys(nh, 1.0, "own");  // read in TheLookaheadKeys
   nh.setParam("agent/expected_replan_ticks", 12);
   nh.setParam("agent/won_task_insertion", std::string("append"));
   nh.setParam("agent/reply_state", std::string("live"));
@@ -152,6 +158,29 @@ TEST(RequireParams, TablesReadEverySectionKeyByType) {
   EXPECT_EQ(errorOf([&] { loadAgentParams(nh, c, {"a0"}); }).rfind("param /run/agent/willingness_by_agent/a1", 0), 0u);
   nh.deleteParam("agent/willingness");
   EXPECT_EQ(errorOf([&] { loadAgentParams(nh, c, {"a0", "a1"}); }), "param /run/agent/willingness: required parameter is missing");
+}
+
+TEST(RequireParams, TheLookaheadKeys) {
+  ros::NodeHandle nh = run();  // the other agent/ keys as the test above left them, w_i restored
+  nh.setParam("agent/willingness", 0.0);
+  nh.setParam("agent/replan_strategy", std::string("lookahead"));
+  setLookaheadKeys(nh, 0.25, "planner");
+  glocal::RunConfig c;
+  loadAgentParams(nh, c, {"a0", "a1"});
+  EXPECT_EQ(c.replan_strategy, glocal::ReplanStrategy::Lookahead);
+  EXPECT_EQ(c.strategy_lookahead_share, 0.25);
+  EXPECT_EQ(c.strategy_lookahead_seed, glocal::LookaheadSeed::Planner);
+  nh.setParam("agent/strategy_lookahead_share", 0.0);
+  EXPECT_NE(errorOf([&] {
+              loadAgentParams(nh, c, {"a0", "a1"});
+            }).find("agent/strategy_lookahead_share"),
+            std::string::npos);
+  nh.setParam("agent/strategy_lookahead_share", 1.0);
+  nh.setParam("agent/strategy_lookahead_seed", std::string("mine"));
+  EXPECT_EQ(errorOf([&] {
+              loadAgentParams(nh, c, {"a0", "a1"});
+            }),
+            "param /run/agent/strategy_lookahead_seed = 'mine': must be own | planner");
 }
 
 TEST(RequireParams, BadParamNamesKeyValueAndReason) {

@@ -143,6 +143,7 @@ int main(int argc, char** argv) {
     mission = glocal::loadMission(args.mission_path);
     config = loadRun(args, mission);
     ga = glocal_planner::loadGaParams(args.config_dir + "/planner.yaml", args.overlay);
+    glocal_planner::validateForRun(ga, config);
   } catch (const glocal::MissionError& e) {
     return bad(std::string("bad mission: ") + e.what());
   } catch (const std::exception& e) {

@@ -82,11 +82,18 @@ Simulator::Simulator(const glocal::Mission& mission, const glocal::RunConfig& co
       timing_(glocal::ReplanTiming::of(config)),
       session_(std::make_unique<glocal_environment::EnvironmentSession>(mission, config, seed, 0.0)),
       jobs_(mission.agents.size()) {
+  // replan_strategy lookahead: one prediction shared by every agent of the process (each asks the
+  // same question from the same world state; the agent nodes each compute their own).
+  std::shared_ptr<const glocal_agent::PlannerLookahead> lookahead;
+  if (config.approach == glocal::Approach::Adaptive && config.replan_strategy == glocal::ReplanStrategy::Lookahead) {
+    lookahead = std::make_shared<const glocal_agent::PlannerLookahead>(ga_, config.strategy_lookahead_share,
+                                                                       config.strategy_lookahead_seed);
+  }
   for (std::size_t a = 0; a < mission.agents.size(); ++a) {
     const std::string& name = mission.agents[a].name;
     ports_.push_back(std::make_unique<Port>(*this, static_cast<int>(a)));
-    agents_.push_back(
-        std::make_unique<glocal_agent::AgentSession>(mission, static_cast<int>(a), config, *ports_.back()));
+    agents_.push_back(std::make_unique<glocal_agent::AgentSession>(mission, static_cast<int>(a), config, *ports_.back(),
+                                                                   false, lookahead));
     glocal_agent::NegotiatorConfig negotiation =
         glocal_agent::NegotiatorConfig::of(config, name, static_cast<int>(a), seed);
     negotiation.resend_s = 0.0;  // in one process no message is lost: nothing to send again

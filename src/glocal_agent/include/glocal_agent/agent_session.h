@@ -64,9 +64,10 @@ class AgentSessionPort {
 class AgentSession {
  public:
   // `run`: every run and agent/ parameter, validated; `keep_last_state`: remember the last state
-  // sent, to send again (message loss).
+  // sent, to send again (message loss); `lookahead`: the planner prediction of replan_strategy
+  // lookahead (required by it, may be shared by the sessions of one process).
   AgentSession(const glocal::Mission& mission, int self, const glocal::RunConfig& run, AgentSessionPort& port,
-               bool keep_last_state = false);
+               bool keep_last_state = false, std::shared_ptr<const PlannerLookahead> lookahead = nullptr);
 
   void plan(PlanView plan);
   void tick(std::uint32_t t);
@@ -106,6 +107,8 @@ class AgentSession {
   AgentSessionPort& port_;
   bool keep_last_state_;
   std::unique_ptr<RepairStrategy> strategy_;  // glocal, adaptive: repair locally or call the planner
+  std::shared_ptr<const PlannerLookahead> lookahead_;  // replan_strategy lookahead only
+  std::uint64_t latest_plan_id_ = 0;                   // of the plans offered: the planner's next is this + 1
   std::vector<double> dispositions_;          // every agent's w_i(t), for the strategy's forecast
   std::mutex core_mutex_;
   std::unique_ptr<AgentCore> core_;  // guarded by core_mutex_

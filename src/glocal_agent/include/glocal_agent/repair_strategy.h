@@ -4,6 +4,7 @@
 // the paper's fallback) or call the planner at once. ROS-free; each rule is one small class.
 #include <memory>
 
+#include "glocal_agent/planner_lookahead.h"
 #include "glocal_agent/repair_forecast.h"
 #include "glocal_core/run_config.h"
 
@@ -15,6 +16,8 @@ class RepairStrategy {
  public:
   virtual ~RepairStrategy() = default;
   virtual RepairDecision decide(const RepairForecast& forecast) const = 0;
+  // True when the forecast's planner_s must be the PlannerLookahead's prediction.
+  virtual bool needsLookahead() const { return false; }
 };
 
 // The paper: always try locally first.
@@ -56,17 +59,28 @@ class LatencyStrategy : public RepairStrategy {
   double planner_factor_;
 };
 
+// The latency rule on the planner's result predicted by a PlannerLookahead (planner_s replaced
+// by its plan's longest route, factor 1): the planner when prediction + re-plan cost < local.
+class LookaheadStrategy : public LatencyStrategy {
+ public:
+  explicit LookaheadStrategy(double replan_cost_s) : LatencyStrategy(replan_cost_s, 1.0) {}
+  bool needsLookahead() const override { return true; }
+};
+
 // The strategy of a run: adaptive → agent/replan_strategy with its parameters (the re-plan cost
-// of `latency` is replan_ticks in the deterministic model, agent/expected_replan_ticks in the
+// of `latency` and `lookahead` is replan_ticks in the deterministic model, agent/expected_replan_ticks in the
 // real-time one, times tick_s); glocal → paper; planner and agents take no such decision (null).
 std::unique_ptr<RepairStrategy> makeRepairStrategy(const glocal::RunConfig& config);
 
 // The decision of a NegotiationPort for one job, from this agent's world view: Local without a
-// strategy or for an allocation round (failed_agent < 0), else the strategy on the forecast.
+// strategy or for an allocation round (failed_agent < 0), else the strategy on the forecast
+// (with `lookahead`'s prediction as planner_s when the strategy needs it, `next_plan_id` the id of
+// the planner's next plan; std::logic_error when it needs one and `lookahead` is null).
 RepairDecision decideRepair(const RepairStrategy* strategy, const glocal::Mission& mission, const WorldView& world,
                             const std::vector<int>& tasks, int failed_agent, int lost_capability,
                             const std::vector<double>& dispositions,
                             glocal::WonTaskInsertion insertion = glocal::WonTaskInsertion::Cheapest,
-                            bool victim_stays = false);
+                            bool victim_stays = false, const PlannerLookahead* lookahead = nullptr,
+                            std::uint64_t next_plan_id = 0);
 
 }  // namespace glocal_agent

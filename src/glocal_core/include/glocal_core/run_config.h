@@ -36,7 +36,8 @@ enum class ReplyPolicy {
 // paper), one capability (the victim keeps doing the tasks it still can), or either, drawn.
 enum class FailureKind { Full, Partial, Mixed };
 // The adaptive approach's rule "repair locally or call the planner" (glocal_agent/replan_strategy.h).
-enum class ReplanStrategy { Paper, TaskCount, Makespan, Latency };
+enum class ReplanStrategy { Paper, TaskCount, Makespan, Latency, Lookahead };
+enum class LookaheadSeed { Own, Planner };
 // Where a task won in a negotiation joins the winner's route (agent/won_task_insertion): where it
 // lengthens the route least (the default), or at its end (an ablation: docs/research.md).
 enum class WonTaskInsertion { Cheapest, Append };
@@ -66,6 +67,7 @@ void parseInto(const std::string& key, const std::string& text, ReplyPolicy& int
 void parseInto(const std::string& key, const std::string& text, FailureKind& into);
 void parseInto(const std::string& key, const std::string& text, ReplanStrategy& into);
 void parseInto(const std::string& key, const std::string& text, WonTaskInsertion& into);
+void parseInto(const std::string& key, const std::string& text, LookaheadSeed& into);
 void parseInto(const std::string& key, const std::string& text, ReplyState& into);
 const char* name(Approach approach);
 const char* name(ReplanModel model);
@@ -75,6 +77,7 @@ const char* name(ReplyPolicy policy);
 const char* name(FailureKind kind);
 const char* name(ReplanStrategy strategy);
 const char* name(WonTaskInsertion insertion);
+const char* name(LookaheadSeed seed);
 const char* name(ReplyState state);
 
 struct RunConfig {
@@ -106,6 +109,8 @@ struct RunConfig {
   double strategy_max_degradation = 0.1;    // makespan: local repair while <= (1 + this) x current plan's
   int expected_replan_ticks = 5;            // latency, realtime model: a re-plan's expected cost [ticks]
   double strategy_planner_factor = 1.25;    // latency: the planner's result estimated as this x the even spread
+  double strategy_lookahead_share = 1.0;    // lookahead: the survivors' GA runs this share of the planner's generations
+  LookaheadSeed strategy_lookahead_seed = LookaheadSeed::Own;  // lookahead: its GA's seed
   WonTaskInsertion won_task_insertion = WonTaskInsertion::Cheapest;
   ReplyState reply_state = ReplyState::Snapshot;
   int goal_failures = 3;        // navigation: goals failing in a row that fail the robot, >= 1
@@ -163,6 +168,8 @@ void visitAgentParams(RunConfig& c, Visit&& visit) {
   visit("strategy_max_degradation", c.strategy_max_degradation);
   visit("expected_replan_ticks", c.expected_replan_ticks);
   visit("strategy_planner_factor", c.strategy_planner_factor);
+  visit("strategy_lookahead_share", c.strategy_lookahead_share);
+  visit("strategy_lookahead_seed", c.strategy_lookahead_seed);
   visit("won_task_insertion", c.won_task_insertion);
   visit("reply_state", c.reply_state);
   visit("goal_failures", c.goal_failures);

@@ -4,6 +4,8 @@
 #include <cstdint>
 #include <string>
 
+#include "glocal_core/run_config.h"
+
 namespace glocal_planner {
 
 struct GaParams {
@@ -35,6 +37,11 @@ void visitGaParams(GaParams& p, Visit&& visit) {
 
 // Throws std::invalid_argument naming `source`, the parameter and its value.
 void validate(const GaParams& params, const std::string& source);
+
+// The planner's parameters against the run's: agents that predict the planner (approach adaptive,
+// agent/replan_strategy lookahead) run its GA themselves, so it must not be time-limited (each
+// agent's search would stop elsewhere). Throws std::invalid_argument naming both keys.
+void validateForRun(const GaParams& params, const glocal::RunConfig& run);
 
 // Loads every key of a planner YAML file (all keys required, unknown keys rejected) and validates.
 // Throws std::invalid_argument naming the file, key and value.

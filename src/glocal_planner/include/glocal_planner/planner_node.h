@@ -36,7 +36,6 @@ class PlannerNode {
     std::optional<glocal_msgs::WorldState> world;  // set when the state to plan from is in
   };
 
-  static GaParams loadGaParams(ros::NodeHandle& nh_private);
   // Taken only from a mission agent or the environment in its own name (glocal_ros/senders.h).
   bool onRequest(ros::ServiceEvent<glocal_msgs::RequestReplan::Request, glocal_msgs::RequestReplan::Response>& event);
   void onWorld(const ros::MessageEvent<const glocal_msgs::WorldState>& event);  // from the environment only
