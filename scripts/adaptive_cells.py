@@ -1,7 +1,7 @@
 #!/usr/bin/python3
-"""The adaptive approach's goal, cell by cell (used by scripts/regime_analysis.py): in a
-(problem, failures, kind, re-plan cost) cell adaptive's median must be no worse than the better
-of planner-only's and GLocal's; the oracle (per run the better of the two, same seed) is the
+"""adaptive_cells.py: the adaptive approach's goal, cell by cell (a module: scripts/regime_analysis.py
+uses it). In a (problem, failures, kind, re-plan cost) cell adaptive's median must be no worse than
+the better of planner-only's and GLocal's; the oracle (per run the better of the two, same seed) is the
 bound beside it. The runs are indexed as regime_analysis.index builds them:
 (instance, kind, cost, approach) -> {(failures, run): makespan}.
 """
@@ -85,3 +85,12 @@ def goal_cells(g, strategy_g, instances, fails, kinds, costs, label, lines):
                      "%d of %d runs with %d failure%s" % (per_run[f][0], per_run[f][1], f, "" if f == 1 else "s")
                      for f in sorted(per_run)))
     return achieved, total
+
+
+if __name__ == "__main__":
+    import sys
+
+    if sys.argv[1:] in (["-h"], ["--help"]):
+        print(__doc__.strip())
+        sys.exit(0)
+    sys.exit("usage: adaptive_cells.py is a module (scripts/regime_analysis.py uses it); --help says what it computes")
