@@ -15,23 +15,12 @@
 using namespace glocal_agent;
 
 namespace {
-// On the x axis, v_max 10 m/s, durations 0. c = bit 0, d = bit 1.
-// a0 (c) at 0 holds t0 (100); a1 (c) at 1000 holds nothing; a2 (c, d) at 500 holds t1 (600),
-// t2 (900); t3 (d) lies at (500, 100).
-glocal::Mission mission() {
-  glocal::Mission m;
-  m.name = "research";
-  m.v_max = 10.0;
-  m.capabilities = {"c", "d"};
-  m.agents = {{"a0", {0, 0}, 0b01}, {"a1", {1000, 0}, 0b01}, {"a2", {500, 0}, 0b11}};
-  m.tasks = {{"t0", {100, 0}, 0, 0.0}, {"t1", {600, 0}, 0, 0.0}, {"t2", {900, 0}, 0, 0.0}, {"t3", {500, 100}, 1, 0.0}};
-  return m;
-}
+// The research line (test_worlds.h): a0 (c) at 0, a1 (c) at 1000, a2 (c, d) at 500; t0-t2 (c) at
+// 100, 600, 900, t3 (d) at (500, 100); 10 m/s, no work on site.
+glocal::Mission mission() { return glocal_test::researchLine("research"); }
 
 WorldView world(const glocal::Mission& m, std::vector<std::vector<int>> allocated) {
-  WorldView w = glocal_test::startWorld(m);
-  w.allocated = std::move(allocated);
-  return w;
+  return glocal_test::allocatedWorld(m, std::move(allocated));
 }
 }  // namespace
 
