@@ -56,7 +56,8 @@ replan_timeout_s: 60.0
 #               (planner/ parameters, strategy_lookahead_share of its generations, a seed of the
 #               failure tick's) on the state the failure leaves. Costs every survivor that GA run
 #               at each failure; needs planner/time_limit_s 0 (a time-limited search would differ
-#               from agent to agent).
+#               from agent to agent) and time: lockstep (in wall time agents could predict from
+#               different world states).
 replan_strategy: latency
 # task_count's threshold [tasks], >= 0. Default: 3.
 strategy_max_tasks: 3

@@ -33,7 +33,7 @@ PlannerLookahead::PlannerLookahead(const glocal_planner::GaParams& run_ga, doubl
 
 double PlannerLookahead::makespanAfter(const glocal::Mission& mission, const WorldView& world, int failed_agent,
                                        int lost_capability, std::uint64_t next_plan_id) const {
-  const auto key = std::make_tuple(world.tick, failed_agent, lost_capability);
+  const auto key = std::make_tuple(world.tick, failed_agent, lost_capability, next_plan_id);
   {
     std::lock_guard<std::mutex> lock(mutex_);
     if (const auto it = memo_.find(key); it != memo_.end()) return it->second;
@@ -65,6 +65,8 @@ double PlannerLookahead::makespanAfter(const glocal::Mission& mission, const Wor
     }
   } catch (const glocal::MissionError&) {
     longest = std::numeric_limits<double>::infinity();  // a pending task no live agent can do
+  } catch (const std::invalid_argument&) {
+    longest = std::numeric_limits<double>::infinity();  // the same, as the GA finds it (no live agent at all)
   }
   std::lock_guard<std::mutex> lock(mutex_);
   memo_.emplace(key, longest);

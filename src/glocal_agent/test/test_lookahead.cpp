@@ -90,8 +90,9 @@ TEST(PlannerLookahead, WithThePlannersSeedItPredictsThePlannersPlan) {
     longest = std::max(longest, t);
   }
   EXPECT_NEAR(PlannerLookahead(p, 1.0, glocal::LookaheadSeed::Planner).makespanAfter(m, w, 3, -1, 7), longest, 1e-9);
-  EXPECT_NE(PlannerLookahead(p, 1.0, glocal::LookaheadSeed::Planner).makespanAfter(m, w, 3, -1, 8), longest)
-      << "another plan id, another draw";
+  const PlannerLookahead lookahead(p, 1.0, glocal::LookaheadSeed::Planner);
+  EXPECT_NEAR(lookahead.makespanAfter(m, w, 3, -1, 7), longest, 1e-9);
+  EXPECT_NE(lookahead.makespanAfter(m, w, 3, -1, 8), longest) << "another plan id, another draw (not the memo's)";
 }
 
 TEST(PlannerLookahead, ItsBudgetAndWhatItRefuses) {

@@ -187,6 +187,13 @@ void validateAgent(const RunConfig& c, const std::vector<std::string>& agent_nam
     bad("agent/reply_state", name(c.reply_state),
         "approach adaptive predicts the round from the failure tick's world state: needs snapshot");
   }
+  if (c.approach == Approach::Adaptive && c.replan_strategy == ReplanStrategy::Lookahead && c.time == TimeMode::Wall) {
+    // In wall time a negotiation may start ticks after its failure, each agent's from another
+    // world state: their GA runs would differ and the survivors could disagree.
+    bad("agent/replan_strategy", name(c.replan_strategy),
+        "needs time: lockstep (in wall time the survivors would "
+        "predict from different world states)");
+  }
   const std::set<std::string> names(agent_names.begin(), agent_names.end());
   for (const auto& [agent, w] : c.willingness_by_agent) {
     const std::string key = "agent/willingness_by_agent/" + agent;

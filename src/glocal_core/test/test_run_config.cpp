@@ -157,6 +157,21 @@ TEST(RunConfig, AdaptiveNeedsRepliesFromTheSnapshot) {
             std::string::npos);
 }
 
+TEST(RunConfig, TheLookaheadNeedsLockstep) {
+  RunConfig c;
+  c.replan_strategy = ReplanStrategy::Lookahead;
+  c.time = TimeMode::Wall;
+  EXPECT_NO_THROW(validateAgent(c, {"agent_0"}));  // glocal: the rule is not used
+  c.approach = Approach::Adaptive;
+  EXPECT_NE(expectInvalid([&] { validateAgent(c, {"agent_0"}); }).find("agent/replan_strategy = 'lookahead'"),
+            std::string::npos);
+  c.time = TimeMode::Lockstep;
+  EXPECT_NO_THROW(validateAgent(c, {"agent_0"}));
+  c.time = TimeMode::Wall;
+  c.replan_strategy = ReplanStrategy::Latency;
+  EXPECT_NO_THROW(validateAgent(c, {"agent_0"}));
+}
+
 TEST(RunConfig, OverlayOverridesAndUnknownKeysFail) {
   const std::string dir = std::string(GLOCAL_MISSIONS_DIR) + "/..";
   const std::string overlay = ::testing::TempDir() + "glocal_overlay.yaml";

@@ -33,8 +33,8 @@ class PlannerLookahead {
   // robot, which the planner is not told of), measured as the local forecast measures its
   // routes (from the agents' positions, no work counted done, no way home); infinity when some
   // pending task is left with no live capable agent. `next_plan_id`: the id the planner's next plan
-  // will have (its seed under LookaheadSeed::Planner). Memoised per (tick, agent, capability): the
-  // sessions of one process (glocal_sim) share one lookahead and ask the same question.
+  // will have (its seed under LookaheadSeed::Planner). Memoised per (tick, agent, capability, plan
+  // id): the sessions of one process (glocal_sim) share one lookahead and ask the same question.
   double makespanAfter(const glocal::Mission& mission, const WorldView& world, int failed_agent, int lost_capability,
                        std::uint64_t next_plan_id = 0) const;
 
@@ -44,7 +44,7 @@ class PlannerLookahead {
   glocal_planner::GaParams ga_;
   glocal::LookaheadSeed seed_;
   mutable std::mutex mutex_;
-  mutable std::map<std::tuple<std::uint32_t, int, int>, double> memo_;
+  mutable std::map<std::tuple<std::uint32_t, int, int, std::uint64_t>, double> memo_;
 };
 
 }  // namespace glocal_agent
