@@ -58,6 +58,8 @@ replan_timeout_s: 60.0
 #               at each failure; needs planner/time_limit_s 0 (a time-limited search would differ
 #               from agent to agent) and time: lockstep (in wall time agents could predict from
 #               different world states).
+#   lookahead_last: a bound for the study, told environment/failures (which no team observes):
+#               latency while more failures are to come, lookahead at the last one.
 replan_strategy: latency
 # task_count's threshold [tasks], >= 0. Default: 3.
 strategy_max_tasks: 3

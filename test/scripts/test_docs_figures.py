@@ -308,7 +308,8 @@ class RegimeReport(unittest.TestCase):
     def test_the_lookahead_table(self):
         docs = {r[0]: r[1:] for r in table_rows(self.research, "| rule | significant cells reached |")}
         for label, row in (("adaptive", "`latency` (default)"), ("lookahead", "`lookahead`"),
-                           ("lookahead_bound", "`lookahead`, planner's seed")):
+                           ("lookahead_bound", "`lookahead`, planner's seed"),
+                           ("lookahead_last", "`lookahead_last` (told the failures)")):
             reached = re.search(r"In the (\d+) cells where planner-only and GLocal differ significantly \(rank-sum "
                                 r"p < 0\.05\), %s is no worse than the better of the two in (\d+)\." % label, self.report)
             misses = re.search(r"%s is no worse than the better of the two in \d+\.\nThose it misses, by failures: "

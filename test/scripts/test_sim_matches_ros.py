@@ -35,7 +35,9 @@ RESEARCH = [(1, 2, "agents", 15, "full", ""), (2, 2, "agents", 25, "partial", ""
             (1, 3, "glocal", 17, "full", "agent: {reply_policy: first_seeded}\n"),
             # The agent nodes run the planner's GA from planner/ to predict it (one failure
             # repaired locally, one by the planner).
-            (2, 2, "adaptive", 27, "full", "agent: {replan_strategy: lookahead, strategy_lookahead_share: 0.2}\n")]
+            (2, 2, "adaptive", 27, "full", "agent: {replan_strategy: lookahead, strategy_lookahead_share: 0.2}\n"),
+            # Told environment/failures: the latency rule before the last failure, the lookahead at it.
+            (1, 3, "adaptive", 19, "full", "agent: {replan_strategy: lookahead_last, strategy_lookahead_share: 0.2}\n")]
 # The ECTSP extensions (docs/design.md §14): precedence_1 (chains, depots, own speeds), each
 # setting with a failure that hits a chain.
 PRECEDENCE = [("precedence_1", 2, "glocal", 3, "full"), ("precedence_1", 2, "planner", 3, "full"),

@@ -20,7 +20,10 @@ AgentParams loadAgentNodeParams(const ros::NodeHandle& nh, const ros::NodeHandle
   params.disposition = params.run.dispositionOf(params.agent);
   params.seed = requireSeed(nh);
   if (params.run.approach == glocal::Approach::Adaptive &&
-      params.run.replan_strategy == glocal::ReplanStrategy::Lookahead) {
+      params.run.replan_strategy == glocal::ReplanStrategy::LookaheadLast) {
+    readParam(nh, "environment/failures", params.run.failures);  // it is told how many will come
+  }
+  if (params.run.predictsThePlanner()) {
     const glocal_planner::GaParams ga = glocal_planner::runGaParams(
         glocal_planner::loadGaParamsFromServer(ros::NodeHandle(nh, "planner")), params.seed);
     try {

@@ -62,6 +62,7 @@ RepairForecast forecastRepair(const glocal::Mission& mission, const WorldView& w
     team.can[a] = mission.agents[a].capabilities & ~world.lost[a];
     team.live[a] = !world.broken[a] && (partial || victim_stays || static_cast<int>(a) != failed_agent);
     live_before += !world.broken[a] || static_cast<int>(a) == failed_agent;
+    f.failures_so_far += world.broken[a] || world.lost[a] != 0 || static_cast<int>(a) == failed_agent;
     if (!world.broken[a] || static_cast<int>(a) == failed_agent) {
       f.current_s = std::max(f.current_s, routeTime_s(mission, world.positions[a], world.allocated[a]));
     }

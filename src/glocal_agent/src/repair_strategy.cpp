@@ -36,6 +36,8 @@ std::unique_ptr<RepairStrategy> makeRepairStrategy(const glocal::RunConfig& c) {
       return std::make_unique<LatencyStrategy>(replanCost_s(c), c.strategy_planner_factor);
     case glocal::ReplanStrategy::Lookahead:
       return std::make_unique<LookaheadStrategy>(replanCost_s(c));
+    case glocal::ReplanStrategy::LookaheadLast:
+      return std::make_unique<LookaheadLastStrategy>(replanCost_s(c), c.strategy_planner_factor, c.failures);
   }
   return nullptr;
 }
@@ -47,7 +49,7 @@ RepairDecision decideRepair(const RepairStrategy* strategy, const glocal::Missio
   if (!strategy || failed_agent < 0) return RepairDecision::Local;
   RepairForecast f =
       forecastRepair(mission, world, tasks, failed_agent, lost_capability, dispositions, insertion, victim_stays);
-  if (strategy->needsLookahead()) {
+  if (strategy->wantsLookahead(f)) {
     if (!lookahead) throw std::logic_error("replan_strategy lookahead without a PlannerLookahead");
     f.planner_s =
         lookahead->makespanAfter(mission, world, victim_stays ? -1 : failed_agent, lost_capability, next_plan_id);

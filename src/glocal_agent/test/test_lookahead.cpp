@@ -7,6 +7,7 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "glocal_agent/planner_lookahead.h"
 #include "glocal_agent/repair_strategy.h"
@@ -134,4 +135,35 @@ TEST(LookaheadStrategy, DecidesOnThePredictedPlanWhereTheEvenSpreadMisleads) {
   EXPECT_EQ(decideRepair(makeRepairStrategy(c).get(), m, w, {1, 2}, 2, -1, dispositions,
                          glocal::WonTaskInsertion::Cheapest, false, &lookahead),
             RepairDecision::Local);
+}
+
+TEST(LookaheadLastStrategy, TheLatencyRuleWhileFailuresAreToComeTheLookaheadAtTheLast) {
+  const auto m = mission();
+  auto w = world(m, {{0}, {}, {1, 2}});
+  w.completed[3] = true;
+  // The world of the test above: latency says local (60 + 40 is not < 90), lookahead planner
+  // (40 + 40 < 90). Told of 2 failures: a2's is the first (failures so far 1) -> latency.
+  const std::vector<double> dispositions{0, -1, 0};
+  const PlannerLookahead lookahead(ga(), 1.0);
+  glocal::RunConfig c;
+  c.approach = glocal::Approach::Adaptive;
+  c.tick_s = 2.0;
+  c.replan_ticks = 20;
+  c.strategy_planner_factor = 1.0;
+  c.replan_strategy = glocal::ReplanStrategy::LookaheadLast;
+  c.failures = 2;
+  const auto strategy = makeRepairStrategy(c);
+  const auto decide = [&](const WorldView& at) {
+    return decideRepair(strategy.get(), m, at, {1, 2}, 2, -1, dispositions, glocal::WonTaskInsertion::Cheapest, false,
+                        &lookahead);
+  };
+  EXPECT_EQ(forecastRepair(m, w, {1, 2}, 2, -1, dispositions).failures_so_far, 1);
+  EXPECT_EQ(decide(w), RepairDecision::Local);
+  // a0 lost d (which it never had: nothing else changes) in an earlier partial failure: a2's is
+  // the second and last -> the lookahead's rule.
+  w.lost[0] = 0b10;
+  EXPECT_EQ(forecastRepair(m, w, {1, 2}, 2, -1, dispositions).failures_so_far, 2);
+  EXPECT_EQ(decide(w), RepairDecision::Planner);
+  w.broken[1] = true;  // and a1 broke before: 3 so far, still at or past the last
+  EXPECT_EQ(forecastRepair(m, w, {1, 2}, 2, -1, dispositions).failures_so_far, 3);
 }

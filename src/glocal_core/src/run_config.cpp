@@ -36,11 +36,10 @@ constexpr Names<ReplyPolicy> kReplyPolicies = {{"all", ReplyPolicy::All}, {"firs
                                                {"first_seeded", ReplyPolicy::FirstSeeded}};
 constexpr Names<FailureKind> kFailureKinds = {{"full", FailureKind::Full}, {"partial", FailureKind::Partial},
                                               {"mixed", FailureKind::Mixed}};
-constexpr Names<ReplanStrategy> kReplanStrategies = {{"paper", ReplanStrategy::Paper},
-                                                     {"task_count", ReplanStrategy::TaskCount},
-                                                     {"makespan", ReplanStrategy::Makespan},
-                                                     {"latency", ReplanStrategy::Latency},
-                                                     {"lookahead", ReplanStrategy::Lookahead}};
+constexpr Names<ReplanStrategy> kReplanStrategies = {
+    {"paper", ReplanStrategy::Paper},         {"task_count", ReplanStrategy::TaskCount},
+    {"makespan", ReplanStrategy::Makespan},   {"latency", ReplanStrategy::Latency},
+    {"lookahead", ReplanStrategy::Lookahead}, {"lookahead_last", ReplanStrategy::LookaheadLast}};
 constexpr Names<LookaheadSeed> kLookaheadSeeds = {{"own", LookaheadSeed::Own}, {"planner", LookaheadSeed::Planner}};
 constexpr Names<WonTaskInsertion> kInsertions = {{"cheapest", WonTaskInsertion::Cheapest},
                                                  {"append", WonTaskInsertion::Append}};
@@ -187,7 +186,7 @@ void validateAgent(const RunConfig& c, const std::vector<std::string>& agent_nam
     bad("agent/reply_state", name(c.reply_state),
         "approach adaptive predicts the round from the failure tick's world state: needs snapshot");
   }
-  if (c.approach == Approach::Adaptive && c.replan_strategy == ReplanStrategy::Lookahead && c.time == TimeMode::Wall) {
+  if (c.predictsThePlanner() && c.time == TimeMode::Wall) {
     // In wall time a negotiation may start ticks after its failure, each agent's from another
     // world state: their GA runs would differ and the survivors could disagree.
     bad("agent/replan_strategy", name(c.replan_strategy),

@@ -44,8 +44,7 @@ void validate(const GaParams& p, const std::string& source) {
 }
 
 void validateForRun(const GaParams& p, const glocal::RunConfig& run) {
-  if (run.approach == glocal::Approach::Adaptive && run.replan_strategy == glocal::ReplanStrategy::Lookahead &&
-      p.time_limit_s > 0) {
+  if (run.predictsThePlanner() && p.time_limit_s > 0) {
     std::ostringstream v;
     v << p.time_limit_s;
     throw std::invalid_argument("planner/time_limit_s = '" + v.str() +

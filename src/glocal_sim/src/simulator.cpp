@@ -85,7 +85,7 @@ Simulator::Simulator(const glocal::Mission& mission, const glocal::RunConfig& co
   // replan_strategy lookahead: one prediction shared by every agent of the process (each asks the
   // same question from the same world state; the agent nodes each compute their own).
   std::shared_ptr<const glocal_agent::PlannerLookahead> lookahead;
-  if (config.approach == glocal::Approach::Adaptive && config.replan_strategy == glocal::ReplanStrategy::Lookahead) {
+  if (config.predictsThePlanner()) {
     lookahead = std::make_shared<const glocal_agent::PlannerLookahead>(ga_, config.strategy_lookahead_share,
                                                                        config.strategy_lookahead_seed);
   }

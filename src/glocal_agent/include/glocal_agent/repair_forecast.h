@@ -23,6 +23,9 @@ struct RepairForecast {
   // after; a partial failure loses no agent: current).
   double planner_s = 0.0;
   std::size_t tasks = 0;          // tasks the round is about
+  // Agents that have failed so far, fully or partly, this failure's victim included (an agent
+  // failing twice counts once).
+  int failures_so_far = 0;
 };
 
 // `dispositions`: w_i(t) of every mission agent. `partial`: the failed agent lost a capability

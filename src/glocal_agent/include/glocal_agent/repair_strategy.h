@@ -16,8 +16,10 @@ class RepairStrategy {
  public:
   virtual ~RepairStrategy() = default;
   virtual RepairDecision decide(const RepairForecast& forecast) const = 0;
-  // True when the forecast's planner_s must be the PlannerLookahead's prediction.
+  // True when the rule may need the PlannerLookahead's prediction as the forecast's planner_s;
+  // wantsLookahead says whether this forecast does.
   virtual bool needsLookahead() const { return false; }
+  virtual bool wantsLookahead(const RepairForecast&) const { return needsLookahead(); }
 };
 
 // The paper: always try locally first.
@@ -65,6 +67,25 @@ class LookaheadStrategy : public LatencyStrategy {
  public:
   explicit LookaheadStrategy(double replan_cost_s) : LatencyStrategy(replan_cost_s, 1.0) {}
   bool needsLookahead() const override { return true; }
+};
+
+// A bound for the study, told the failures of the run (environment/failures, a run parameter no
+// team observes): the latency rule (its factor on the even spread) while more failures are to
+// come, the lookahead's rule at the last one.
+class LookaheadLastStrategy : public RepairStrategy {
+ public:
+  LookaheadLastStrategy(double replan_cost_s, double planner_factor, int failures)
+      : before_last_(replan_cost_s, planner_factor), last_(replan_cost_s), failures_(failures) {}
+  RepairDecision decide(const RepairForecast& f) const override {
+    return wantsLookahead(f) ? last_.decide(f) : before_last_.decide(f);
+  }
+  bool needsLookahead() const override { return true; }
+  bool wantsLookahead(const RepairForecast& f) const override { return f.failures_so_far >= failures_; }
+
+ private:
+  LatencyStrategy before_last_;
+  LookaheadStrategy last_;
+  int failures_;
 };
 
 // The strategy of a run: adaptive → agent/replan_strategy with its parameters (the re-plan cost

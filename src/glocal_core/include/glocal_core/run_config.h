@@ -36,7 +36,7 @@ enum class ReplyPolicy {
 // paper), one capability (the victim keeps doing the tasks it still can), or either, drawn.
 enum class FailureKind { Full, Partial, Mixed };
 // The adaptive approach's rule "repair locally or call the planner" (glocal_agent/replan_strategy.h).
-enum class ReplanStrategy { Paper, TaskCount, Makespan, Latency, Lookahead };
+enum class ReplanStrategy { Paper, TaskCount, Makespan, Latency, Lookahead, LookaheadLast };
 enum class LookaheadSeed { Own, Planner };
 // Where a task won in a negotiation joins the winner's route (agent/won_task_insertion): where it
 // lengthens the route least (the default), or at its end (an ablation: docs/research.md).
@@ -129,6 +129,12 @@ struct RunConfig {
   std::vector<std::string> clock_observers; // clock/observers: READY awaited before tick 0
 
   // w_i(t) of `agent`: its willingness_by_agent entry, else willingness.
+  // Approach adaptive with a rule whose agents run the planner's GA to predict it (lookahead,
+  // lookahead_last).
+  bool predictsThePlanner() const {
+    return approach == Approach::Adaptive &&
+           (replan_strategy == ReplanStrategy::Lookahead || replan_strategy == ReplanStrategy::LookaheadLast);
+  }
   double dispositionOf(const std::string& agent) const {
     const auto own = willingness_by_agent.find(agent);
     return own != willingness_by_agent.end() ? own->second : willingness;
