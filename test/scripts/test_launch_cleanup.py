@@ -16,8 +16,9 @@ sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."
 from launch_util import SHUTDOWN_GRACE_S, roslaunch, run_processes  # noqa: E402
 
 LAUNCH = sys.argv[1] if len(sys.argv) > 1 else "launch/benchmark.launch"
-# A long mission (150 tasks, 3 failures), so it is still running when the test cuts it short.
-ARGS = ["mission:=problem_3", "approach:=planner", "failures:=3", "seed:=5"]
+# A long mission (150 tasks, 3 failures, paced at 50 ticks/s: about 20 s), so it is still running
+# when the test cuts it short (unpaced, an idle machine finished it within the 4 s timeout).
+ARGS = ["mission:=problem_3", "approach:=planner", "failures:=3", "seed:=5", "rate:=50"]
 
 
 def command_line(pid):
