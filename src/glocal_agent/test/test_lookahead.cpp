@@ -31,6 +31,33 @@ glocal_planner::GaParams ga() {
 WorldView world(const glocal::Mission& m, std::vector<std::vector<int>> allocated) {
   return glocal_test::allocatedWorld(m, std::move(allocated));
 }
+
+// The strategy tests' failure: a2 breaks holding t1, t2 (t3 done); a1 (w = -1) is unwilling, so
+// a0 wins both: [t0, t1, t2] = 900 m = 90 s locally. Current: a2's 100 + 300 m = 40 s; the even
+// spread: 40 x 3 / 2 = 60 s. The lookahead's plan: 40 s (a0 t0; a1 t2, t1).
+WorldView unwillingWorld(const glocal::Mission& m) {
+  auto w = world(m, {{0}, {}, {1, 2}});
+  w.completed[3] = true;
+  return w;
+}
+const std::vector<double> kUnwillingA1{0, -1, 0};
+
+// Approach adaptive under `strategy`, a re-plan of 20 ticks x 2 s = 40 s, planner factor 1.
+glocal::RunConfig adaptive(glocal::ReplanStrategy strategy) {
+  glocal::RunConfig c;
+  c.approach = glocal::Approach::Adaptive;
+  c.tick_s = 2.0;
+  c.replan_ticks = 20;
+  c.strategy_planner_factor = 1.0;
+  c.replan_strategy = strategy;
+  return c;
+}
+
+RepairDecision decideFailureOfA2(const RepairStrategy& strategy, const glocal::Mission& m, const WorldView& w,
+                                 const PlannerLookahead* lookahead) {
+  return decideRepair(&strategy, m, w, {1, 2}, 2, -1, kUnwillingA1, glocal::WonTaskInsertion::Cheapest, false,
+                      lookahead);
+}
 }  // namespace
 
 TEST(PlannerLookahead, TheGasPlanOfTheStateAFullFailureLeaves) {
@@ -109,61 +136,35 @@ TEST(PlannerLookahead, ItsBudgetAndWhatItRefuses) {
 
 TEST(LookaheadStrategy, DecidesOnThePredictedPlanWhereTheEvenSpreadMisleads) {
   const auto m = mission();
-  auto w = world(m, {{0}, {}, {1, 2}});
-  w.completed[3] = true;
-  // a2 breaks with t1, t2; a1 (w = -1) is unwilling, so a0 wins both: [t0, t1, t2] = 900 m = 90 s
-  // locally. Current: a2's 100 + 300 m = 40 s; the even spread: 40 x 3 / 2 = 60 s. The lookahead's
-  // plan: 40 s (above). A re-plan of 20 ticks x 2 s = 40 s: lookahead 40 + 40 < 90 -> planner;
-  // latency 60 + 40 is not < 90 -> local. At 25 ticks (50 s): 40 + 50 is not < 90 -> local.
-  const std::vector<double> dispositions{0, -1, 0};
+  const auto w = unwillingWorld(m);
+  // Lookahead 40 + 40 < 90 -> planner; latency 60 + 40 is not < 90 -> local. At 25 ticks (50 s):
+  // 40 + 50 is not < 90 -> local.
   const PlannerLookahead lookahead(ga(), 1.0);
-  glocal::RunConfig c;
-  c.approach = glocal::Approach::Adaptive;
-  c.tick_s = 2.0;
-  c.replan_ticks = 20;
-  c.strategy_planner_factor = 1.0;
-  c.replan_strategy = glocal::ReplanStrategy::Lookahead;
-  const auto strategy = makeRepairStrategy(c);
-  EXPECT_EQ(decideRepair(strategy.get(), m, w, {1, 2}, 2, -1, dispositions, glocal::WonTaskInsertion::Cheapest, false,
-                         &lookahead),
-            RepairDecision::Planner);
-  EXPECT_THROW(decideRepair(strategy.get(), m, w, {1, 2}, 2, -1, dispositions), std::logic_error);
-  c.replan_strategy = glocal::ReplanStrategy::Latency;
-  EXPECT_EQ(decideRepair(makeRepairStrategy(c).get(), m, w, {1, 2}, 2, -1, dispositions), RepairDecision::Local);
-  c.replan_strategy = glocal::ReplanStrategy::Lookahead;
-  c.replan_ticks = 25;
-  EXPECT_EQ(decideRepair(makeRepairStrategy(c).get(), m, w, {1, 2}, 2, -1, dispositions,
-                         glocal::WonTaskInsertion::Cheapest, false, &lookahead),
+  glocal::RunConfig c = adaptive(glocal::ReplanStrategy::Lookahead);
+  EXPECT_EQ(decideFailureOfA2(*makeRepairStrategy(c), m, w, &lookahead), RepairDecision::Planner);
+  EXPECT_THROW(decideFailureOfA2(*makeRepairStrategy(c), m, w, nullptr), std::logic_error);
+  EXPECT_EQ(decideFailureOfA2(*makeRepairStrategy(adaptive(glocal::ReplanStrategy::Latency)), m, w, nullptr),
             RepairDecision::Local);
+  c.replan_ticks = 25;
+  EXPECT_EQ(decideFailureOfA2(*makeRepairStrategy(c), m, w, &lookahead), RepairDecision::Local);
 }
 
 TEST(LookaheadLastStrategy, TheLatencyRuleWhileFailuresAreToComeTheLookaheadAtTheLast) {
   const auto m = mission();
-  auto w = world(m, {{0}, {}, {1, 2}});
-  w.completed[3] = true;
-  // The world of the test above: latency says local (60 + 40 is not < 90), lookahead planner
-  // (40 + 40 < 90). Told of 2 failures: a2's is the first (failures so far 1) -> latency.
-  const std::vector<double> dispositions{0, -1, 0};
+  auto w = unwillingWorld(m);
+  // Latency says local, lookahead planner (above). Told of 2 failures: a2's is the first
+  // (failures so far 1) -> latency.
   const PlannerLookahead lookahead(ga(), 1.0);
-  glocal::RunConfig c;
-  c.approach = glocal::Approach::Adaptive;
-  c.tick_s = 2.0;
-  c.replan_ticks = 20;
-  c.strategy_planner_factor = 1.0;
-  c.replan_strategy = glocal::ReplanStrategy::LookaheadLast;
+  glocal::RunConfig c = adaptive(glocal::ReplanStrategy::LookaheadLast);
   c.failures = 2;
   const auto strategy = makeRepairStrategy(c);
-  const auto decide = [&](const WorldView& at) {
-    return decideRepair(strategy.get(), m, at, {1, 2}, 2, -1, dispositions, glocal::WonTaskInsertion::Cheapest, false,
-                        &lookahead);
-  };
-  EXPECT_EQ(forecastRepair(m, w, {1, 2}, 2, -1, dispositions).failures_so_far, 1);
-  EXPECT_EQ(decide(w), RepairDecision::Local);
+  EXPECT_EQ(forecastRepair(m, w, {1, 2}, 2, -1, kUnwillingA1).failures_so_far, 1);
+  EXPECT_EQ(decideFailureOfA2(*strategy, m, w, &lookahead), RepairDecision::Local);
   // a0 lost d (which it never had: nothing else changes) in an earlier partial failure: a2's is
   // the second and last -> the lookahead's rule.
   w.lost[0] = 0b10;
-  EXPECT_EQ(forecastRepair(m, w, {1, 2}, 2, -1, dispositions).failures_so_far, 2);
-  EXPECT_EQ(decide(w), RepairDecision::Planner);
+  EXPECT_EQ(forecastRepair(m, w, {1, 2}, 2, -1, kUnwillingA1).failures_so_far, 2);
+  EXPECT_EQ(decideFailureOfA2(*strategy, m, w, &lookahead), RepairDecision::Planner);
   w.broken[1] = true;  // and a1 broke before: 3 so far, still at or past the last
-  EXPECT_EQ(forecastRepair(m, w, {1, 2}, 2, -1, dispositions).failures_so_far, 3);
+  EXPECT_EQ(forecastRepair(m, w, {1, 2}, 2, -1, kUnwillingA1).failures_so_far, 3);
 }
