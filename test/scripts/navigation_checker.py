@@ -16,7 +16,8 @@ from the topics and the result file, by this script's own reading of the mission
   plan took effect, and no goal went to any robot between request + 2 and the plan's tick - 1
   (the robots idle while the planner works). The goal under way is the last one sent up to
   request + 2 (and before the plan's tick - 1): an agent that has not heard of the lock yet may
-  replace its goal by its next one. The re-plan must take more than 5 ticks (the test's planner
+  replace its goal by its next one, and a goal its robot reached (or failed) by request + 2 needs
+  no cancel. The re-plan must take more than 5 ticks (the test's planner
   takes 10), or a goal the new plan replaced at once could not be told from one cancelled.
   Ticks of topics other than world_state are the
   latest world state's when they arrived here.
@@ -184,9 +185,12 @@ class NavigationChecker(unittest.TestCase):
                 if not sent:
                     continue
                 last = sent[-1][2]
-                ended = [e for e in self.ends if e[2] == last and e[1] <= req]
+                # Ended before the request, or reached (or failed) on its own within the 2 ticks
+                # its agent may take to hear of the lock: nothing left to cancel.
+                ended = [e for e in self.ends if e[2] == last and (e[1] <= req or (
+                    e[1] <= req + 2 and e[3] not in (GoalStatus.PREEMPTED, GoalStatus.RECALLED)))]
                 if ended:
-                    continue  # reached or failed before the request: nothing under way
+                    continue
                 story = self.story(robot, req, eff)
                 stopped = [e for e in self.ends if e[2] == last and e[3] in (GoalStatus.PREEMPTED, GoalStatus.RECALLED)]
                 self.assertTrue(stopped, "%s's goal under way at the re-plan of tick %d was never cancelled: %s" %
