@@ -82,8 +82,8 @@ Simulator::Simulator(const glocal::Mission& mission, const glocal::RunConfig& co
       timing_(glocal::ReplanTiming::of(config)),
       session_(std::make_unique<glocal_environment::EnvironmentSession>(mission, config, seed, 0.0)),
       jobs_(mission.agents.size()) {
-  // replan_strategy lookahead: one prediction shared by every agent of the process (each asks the
-  // same question from the same world state; the agent nodes each compute their own).
+  // replan_strategy lookahead(_last): one prediction shared by every agent of the process (each
+  // asks the same question from the same world state; the agent nodes each compute their own).
   std::shared_ptr<const glocal_agent::PlannerLookahead> lookahead;
   if (config.predictsThePlanner()) {
     lookahead = std::make_shared<const glocal_agent::PlannerLookahead>(ga_, config.strategy_lookahead_share,

@@ -89,8 +89,9 @@ class LookaheadLastStrategy : public RepairStrategy {
 };
 
 // The strategy of a run: adaptive → agent/replan_strategy with its parameters (the re-plan cost
-// of `latency` and `lookahead` is replan_ticks in the deterministic model, agent/expected_replan_ticks in the
-// real-time one, times tick_s); glocal → paper; planner and agents take no such decision (null).
+// of `latency`, `lookahead` and `lookahead_last` is replan_ticks in the deterministic model,
+// agent/expected_replan_ticks in the real-time one, times tick_s); glocal → paper; planner and
+// agents take no such decision (null).
 std::unique_ptr<RepairStrategy> makeRepairStrategy(const glocal::RunConfig& config);
 
 // The decision of a NegotiationPort for one job, from this agent's world view: Local without a
