@@ -107,6 +107,8 @@ class Saboteur:
         self.sigkill_wall = None   # requester case: the SIGKILL after the SIGSTOP
         self.agent_pids = {}       # node -> pid, read at the first tick (finding one scans /proc)
         self.regressions = []      # (latest world tick seen, older tick published after it)
+        self.latched_heard = set()  # environment case: agents whose latched state a late joiner got
+        self.latched_expected = None  # the live agents then
 
     def start(self):
         os.environ.update({k: self.launch.env[k] for k in ("ROS_MASTER_URI", "ROS_IP")})
@@ -164,7 +166,9 @@ class Saboteur:
                     if pid is not None:
                         self.agent_pids[a.agent + "_node"] = pid
             if self.trigger[0] == "tick" and msg.tick >= self.trigger[1] and self.world is not None:
-                if self.whom in ("planner", "mission_end") + INFRASTRUCTURE:
+                if self.whom == "environment":
+                    self.freeze_probe_then_kill("environment", "tick %d" % msg.tick)
+                elif self.whom in ("planner", "mission_end") + INFRASTRUCTURE:
                     self.fire([self.whom], "tick %d" % msg.tick)
                 elif self.whom == "roslaunch":  # Ctrl-C: the signal to the whole process group
                     if not self.done:
@@ -207,6 +211,40 @@ class Saboteur:
                 failed_now = set(self.world.broken_agents)
                 names = [n for n in names if n not in failed_now]
                 self.fire([names[0] + "_node"], "help request of %s" % msg.requester)
+
+    def freeze_probe_then_kill(self, node, why):
+        """Frozen first (SIGSTOP), so the world stands still: the clock cannot close a tick without
+        the environment, and no agent publishes a state without a tick. A subscriber that joins
+        then hears only what the agents' publishers latched, which is all a respawned environment
+        gets of the states sent while it was down; then the SIGKILL."""
+        if self.done:
+            return
+        pid = self.launch.node_pid(node)
+        if pid is None:
+            return
+        os.kill(pid, signal.SIGSTOP)
+        self.fire([node], why, signal_now=False)
+        live = {a.agent for a in self.world.agents if a.agent not in self.failed and a.state != a.BROKEN}
+        threading.Timer(0.5, self.probe_latched_then_kill, (pid, live)).start()
+
+    def probe_latched_then_kill(self, pid, live):
+        import rospy
+        from glocal_msgs.msg import AgentState
+        cv = threading.Condition()
+
+        def on_state(msg):
+            with cv:
+                # A latched publisher says so in its connection header; what it sends on
+                # connecting is its last message.
+                if msg._connection_header.get("latching") == "1":
+                    self.latched_heard.add(msg.agent)
+                cv.notify_all()
+        sub = rospy.Subscriber("agent_state", AgentState, on_state, queue_size=100)
+        with cv:
+            cv.wait_for(lambda: live <= self.latched_heard, 5.0)
+        sub.unregister()
+        self.latched_expected = live
+        os.kill(pid, signal.SIGKILL)
 
     def kill_frozen(self, pid, request_id):
         with self.lock:
@@ -326,6 +364,10 @@ class Fault(unittest.TestCase):
         if node == "environment":
             self.assertIn("environment: respawned; ", out)
             self.assertIn("environment: resumed after tick ", out)
+            if saboteur.latched_expected is not None:  # frozen before the kill: what a late joiner hears
+                self.assertEqual(saboteur.latched_heard, saboteur.latched_expected,
+                                 "a subscriber joining while the environment was down did not get every live "
+                                 "agent's latched state (a respawned environment would lose them)")
             if saboteur.trigger == "failure_notice":  # the round it died in was told again
                 self.assertIn(", its notices told again", out)
         self.assertEqual(saboteur.regressions, [], "world states went back in time after the %s's respawn" % node)
