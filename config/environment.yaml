@@ -22,3 +22,7 @@ stall_timeout_s: 60.0
 # Wall seconds without a heartbeat after which a live agent is declared failed with cause `hang`
 # (a crashed agent is declared failed as soon as its connection drops), > 0. Default: 5.0.
 agent_timeout_s: 5.0
+# Ticks between two keyframes (the whole world) on `world_update`, which the agents read: the
+# ticks between carry only what changed (docs/design.md, "World state updates"). `world_state`
+# still carries the whole world every tick. 1 = every update a keyframe [ticks], >= 1. Default: 100.
+world_keyframe_period_ticks: 100

@@ -37,7 +37,7 @@ target_link_libraries(${PROJECT_NAME} glocal_core glocal_planner Threads::Thread
 glocal_ros_free(${PROJECT_NAME})
 
 add_executable(agent_node src/agent_main.cpp src/agent_messages.cpp src/agent_node.cpp src/agent_node_navigation.cpp
-  src/agent_node_outputs.cpp src/agent_node_params.cpp src/agent_node_port.cpp)
+  src/agent_node_outputs.cpp src/agent_node_params.cpp src/agent_node_port.cpp src/agent_node_world.cpp)
 target_link_libraries(agent_node ${PROJECT_NAME} ${catkin_LIBRARIES} Threads::Threads)
 add_dependencies(agent_node ${catkin_EXPORTED_TARGETS})
 
@@ -64,4 +64,8 @@ if(CATKIN_ENABLE_TESTING)
     test/test_state_machine.cpp
     test/test_willingness.cpp)
   target_link_libraries(${PROJECT_NAME}_test ${PROJECT_NAME} ${GTEST_MAIN_LIBRARIES})
+  # Message conversions of the node (no master needed).
+  catkin_add_gtest(${PROJECT_NAME}_messages_test test/test_agent_messages.cpp src/agent_messages.cpp)
+  target_link_libraries(${PROJECT_NAME}_messages_test ${PROJECT_NAME} ${catkin_LIBRARIES} ${GTEST_MAIN_LIBRARIES})
+  add_dependencies(${PROJECT_NAME}_messages_test ${catkin_EXPORTED_TARGETS})
 endif()

@@ -44,7 +44,8 @@ add_executable(environment_node
   src/environment_node_journal.cpp
   src/environment_node_map.cpp
   src/environment_node_notices.cpp
-  src/environment_node_params.cpp)
+  src/environment_node_params.cpp
+  src/environment_node_world.cpp)
 target_link_libraries(environment_node ${PROJECT_NAME} ${catkin_LIBRARIES} Threads::Threads)
 add_dependencies(environment_node ${catkin_EXPORTED_TARGETS})
 

@@ -19,11 +19,14 @@ add_message_files(FILES
   Tick.msg
   TickReport.msg
   WillingnessReply.msg
+  WorldResync.msg
   WorldState.msg
+  WorldUpdate.msg
 )
 
 add_service_files(FILES
   AssignTask.srv
+  GetWorldState.srv
   LockPlanner.srv
   LockTask.srv
   NotifyFailure.srv

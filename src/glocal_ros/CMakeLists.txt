@@ -15,7 +15,7 @@ catkin_package(
 
 include_directories(include ${catkin_INCLUDE_DIRS})
 
-add_library(${PROJECT_NAME} src/conversions.cpp src/link_watch.cpp src/map_messages.cpp src/master_state.cpp src/params.cpp
+add_library(${PROJECT_NAME} src/conversions.cpp src/link_watch.cpp src/map_messages.cpp src/master_state.cpp src/params.cpp src/world_update_messages.cpp
             src/xmlrpc_backlog.cpp)
 target_link_libraries(${PROJECT_NAME} ${catkin_LIBRARIES})
 add_dependencies(${PROJECT_NAME} ${catkin_EXPORTED_TARGETS})
@@ -28,7 +28,7 @@ install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_
 
 if(CATKIN_ENABLE_TESTING)
   # Message conversions: no master needed.
-  catkin_add_gtest(${PROJECT_NAME}_test test/test_conversions.cpp)
+  catkin_add_gtest(${PROJECT_NAME}_test test/test_conversions.cpp test/test_world_updates.cpp)
   target_link_libraries(${PROJECT_NAME}_test ${PROJECT_NAME} ${catkin_LIBRARIES} ${GTEST_MAIN_LIBRARIES})
   # Parameter helpers read the parameter server: a gtest inside a rostest (own master).
   find_package(rostest REQUIRED)

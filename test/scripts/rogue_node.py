@@ -17,7 +17,7 @@ import time
 import rospy
 import yaml
 from glocal_msgs.msg import (AgentState, Departures, Heartbeat, HelpRequest, MissionResult, Plan, Tick, TickReport,
-                             WillingnessReply, WorldState)
+                             WillingnessReply, WorldResync, WorldState, WorldUpdate)
 from glocal_msgs.srv import AssignTask, LockPlanner, LockTask, NotifyFailure, RequestReplan
 
 NUMBERS = [float("nan"), float("inf"), -float("inf"), -1e308, 1e308, -5.0, 0.0, 3.0]
@@ -63,6 +63,8 @@ def main():
         "agent_state": rospy.Publisher("agent_state", AgentState, queue_size=10),
         "heartbeat": rospy.Publisher("heartbeat", Heartbeat, queue_size=10),
         "world_state": rospy.Publisher("world_state", WorldState, queue_size=10),
+        "world_update": rospy.Publisher("world_update", WorldUpdate, queue_size=10),
+        "world_resync": rospy.Publisher("world_resync", WorldResync, queue_size=10),
         "plan": rospy.Publisher("plan", Plan, queue_size=10),
         "tick": rospy.Publisher("tick", Tick, queue_size=10),
         "tick_report": ready,
@@ -89,6 +91,16 @@ def main():
             return WorldState(tick=pick(TICKS), agents=[state() for _ in range(rng.randrange(3))],
                               completed_tasks=task_list(), broken_agents=[pick(names)], replan_pending=rng.random() < .5,
                               replan_requested_tick=pick(TICKS))
+        if kind == "world_update":
+            moved = [rng.randrange(len(names) + 3) for _ in range(rng.randrange(3))]
+            return WorldUpdate(tick=pick(TICKS), base_tick=pick(TICKS), keyframe=rng.random() < .5, progressed=moved,
+                               progressed_x=[number() for _ in moved], progressed_y=[number() for _ in moved],
+                               progressed_work_done_s=[number() for _ in moved],
+                               changed=[state() for _ in range(rng.randrange(3))], completed_tasks=task_list(),
+                               broken_agents=[pick(names)], replan_pending=rng.random() < .5,
+                               replan_requested_tick=pick(TICKS))
+        if kind == "world_resync":  # in a real agent's name: a keyframe costs every agent the whole world
+            return WorldResync(requester=pick(names), held_tick=pick([-1] + TICKS))
         if kind == "plan":
             return Plan(mission=pick(["x", mission["mission"]["name"]]), plan_id=pick([0, 1, 2, 2 ** 63]),
                         requested_tick=pick(TICKS), effective_tick=pick(TICKS), makespan_s=number())

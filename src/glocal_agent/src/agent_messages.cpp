@@ -8,30 +8,70 @@
 
 namespace glocal_agent {
 
-WorldView worldFromMsg(const glocal::Mission& mission, const glocal_msgs::WorldState& msg) {
+namespace {
+
+WorldView emptyWorld(const glocal::Mission& mission) {
   WorldView world;
-  world.tick = msg.tick;
   world.completed.assign(mission.tasks.size(), false);
   world.allocated.assign(mission.agents.size(), {});
   world.broken.assign(mission.agents.size(), false);
   world.positions.assign(mission.agents.size(), glocal::Vec2{});
   world.lost.assign(mission.agents.size(), 0);
+  return world;
+}
+
+// Agent `a`'s part of the world from its entry in a world state (or a world update).
+void takeEntry(const glocal::Mission& mission, WorldView& world, int a, const glocal_msgs::AgentState& s,
+               const char* context) {
+  world.allocated[a] = glocal_ros::taskIndices(mission, s.allocated_tasks, context);
+  world.broken[a] = s.state == glocal_msgs::AgentState::BROKEN;
+  world.positions[a] = glocal::Vec2{s.x, s.y};
+  world.lost[a] = 0;
+  for (const auto& c : s.lost_capabilities) {
+    const int k = mission.capabilityIndex(c);
+    if (k < 0) throw std::invalid_argument(std::string(context) + ": unknown capability '" + c + "' of " + s.agent);
+    world.lost[a] |= glocal::CapabilityMask{1} << k;
+  }
+}
+
+}  // namespace
+
+WorldView worldFromMsg(const glocal::Mission& mission, const glocal_msgs::WorldState& msg) {
+  WorldView world = emptyWorld(mission);
+  world.tick = msg.tick;
   world.replan_pending = msg.replan_pending;
   world.replan_requested_tick = msg.replan_requested_tick;
   for (int t : glocal_ros::taskIndices(mission, msg.completed_tasks, "world_state")) world.completed[t] = true;
   for (const auto& s : msg.agents) {
     const int a = mission.agentIndex(s.agent);
     if (a < 0) continue;
-    world.allocated[a] = glocal_ros::taskIndices(mission, s.allocated_tasks, "world_state");
-    world.broken[a] = s.state == glocal_msgs::AgentState::BROKEN;
-    world.positions[a] = glocal::Vec2{s.x, s.y};
-    for (const auto& c : s.lost_capabilities) {
-      const int k = mission.capabilityIndex(c);
-      if (k < 0) throw std::invalid_argument("world_state: unknown capability '" + c + "' of " + s.agent);
-      world.lost[a] |= glocal::CapabilityMask{1} << k;
-    }
+    takeEntry(mission, world, a, s, "world_state");
   }
   return world;
+}
+
+void applyWorldUpdate(const glocal::Mission& mission, WorldView& world, const glocal_msgs::WorldUpdate& u) {
+  if (u.keyframe) world = emptyWorld(mission);
+  const std::size_t n = mission.agents.size();
+  if (world.positions.size() != n || world.completed.size() != mission.tasks.size()) {
+    throw std::invalid_argument("world_update: a delta on a world of another mission");
+  }
+  if (u.progressed_x.size() != u.progressed.size() || u.progressed_y.size() != u.progressed.size()) {
+    throw std::invalid_argument("world_update: progressed lists of different lengths");
+  }
+  world.tick = u.tick;
+  world.replan_pending = u.replan_pending;
+  world.replan_requested_tick = u.replan_requested_tick;
+  for (std::size_t i = 0; i < u.progressed.size(); ++i) {
+    if (u.progressed[i] >= n) throw std::invalid_argument("world_update: agent index " + std::to_string(u.progressed[i]));
+    world.positions[u.progressed[i]] = glocal::Vec2{u.progressed_x[i], u.progressed_y[i]};
+  }
+  for (const auto& s : u.changed) {
+    const int a = mission.agentIndex(s.agent);
+    if (a < 0) continue;  // as in a world state: agents not in the mission are skipped
+    takeEntry(mission, world, a, s, "world_update");
+  }
+  for (int t : glocal_ros::taskIndices(mission, u.completed_tasks, "world_update")) world.completed[t] = true;
 }
 
 PlanView planFromMsg(const glocal::Mission& mission, int self, const glocal_msgs::Plan& msg) {

@@ -51,7 +51,9 @@ void AgentNode::advertise() {
   allocation_pub_ = nh_.advertise<glocal_msgs::TaskAllocation>("task_allocation", 64);
   link_watch_ = std::make_unique<glocal_ros::LinkWatch>(nh_, params_.run.relink_check_s, params_.agent);
   link_watch_->subscribe(tick_sub_, nh_, "tick", 4, &AgentNode::onTick, this);
-  link_watch_->subscribe(world_sub_, nh_, "world_state", 4, &AgentNode::onWorld, this);
+  // Only what changed, every tick; the whole world state costs every agent every name in it.
+  world_ = std::make_unique<WorldFollower>(nh_, mission_, params_.agent);
+  link_watch_->subscribe(world_sub_, nh_, "world_update", 16, &AgentNode::onWorld, this);
   link_watch_->subscribe(plan_sub_, nh_, "plan", 4, &AgentNode::onPlan, this, [this] { return plan_seen_; });
   link_watch_->subscribe(help_sub_, nh_, "help_request", 256, &AgentNode::onHelpRequest, this);
   link_watch_->subscribe(reply_sub_, nh_, params_.agent + "/willingness_reply", 1024, &AgentNode::onReply, this);
@@ -93,7 +95,8 @@ void AgentNode::checkReady(const ros::WallTimerEvent&) {
   r.begin();
   r.need(plan_seen_, "initial plan");
   r.need(tick_sub_.getNumPublishers() > 0, "tick publisher");
-  r.need(world_sub_.getNumPublishers() > 0, "world_state publisher");
+  r.need(world_sub_.getNumPublishers() > 0, "world_update publisher");
+  r.need(world_->resyncSubscribers() > 0, "world_resync subscriber");
   r.need(outputs_->stateSubscribers() > 0, "agent_state subscriber");
   r.need(outputs_->navigationReady(), "move_base action server and navigation_events subscriber");
   r.need(report_pub_.getNumSubscribers() > 0, "tick_report subscriber");
@@ -158,15 +161,15 @@ void AgentNode::onPlan(const ros::MessageEvent<const glocal_msgs::Plan>& event) 
   plan_seen_ = true;
 }
 
-void AgentNode::onWorld(const ros::MessageEvent<const glocal_msgs::WorldState>& event) {
-  if (!from(event.getPublisherName(), "environment", "a world state")) return;
-  const glocal_msgs::WorldState& msg = *event.getMessage();
+void AgentNode::onWorld(const ros::MessageEvent<const glocal_msgs::WorldUpdate>& event) {
+  if (!from(event.getPublisherName(), "environment", "a world update")) return;
+  const glocal_msgs::WorldUpdate& msg = *event.getMessage();
   if (session_->left() || loss_->drop()) return;
   if (static_cast<long long>(msg.tick) <= session_->lastWorldTick()) return;  // sent again (message loss)
   try {
-    session_->world(worldFromMsg(mission_, msg));
+    if (const WorldView* world = world_->take(msg)) session_->world(*world);
   } catch (const std::exception& e) {
-    GLOCAL_REFUSED("%s: ignoring world state %u: %s", params_.agent.c_str(), msg.tick, e.what());
+    GLOCAL_REFUSED("%s: ignoring world update %u: %s", params_.agent.c_str(), msg.tick, e.what());
   }
 }
 

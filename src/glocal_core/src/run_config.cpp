@@ -218,6 +218,9 @@ void validateEnvironment(const RunConfig& c, std::size_t agent_count) {
   if (!(c.agent_timeout_s > 0 && std::isfinite(c.agent_timeout_s))) {
     bad("environment/agent_timeout_s", num(c.agent_timeout_s), "must be > 0 seconds");
   }
+  if (c.world_keyframe_period_ticks < 1) {
+    bad("environment/world_keyframe_period_ticks", std::to_string(c.world_keyframe_period_ticks), "must be >= 1 tick");
+  }
   // Found before the mission starts, not when its result is due.
   if (!c.result_file.empty()) {
     const std::string why = unwritableReason(c.result_file);

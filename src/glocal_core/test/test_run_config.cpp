@@ -129,6 +129,13 @@ TEST(RunConfig, FaultAndTimingRulesNameKeyAndValue) {
     c.agent_timeout_s = zero_or_less;
     EXPECT_NE(expectInvalid([&] { validateEnvironment(c, 10); }).find("environment/agent_timeout_s = '"), std::string::npos);
   }
+  c = RunConfig{};
+  c.world_keyframe_period_ticks = 0;  // a keyframe every 0 ticks means nothing
+  EXPECT_NE(expectInvalid([&] { validateEnvironment(c, 10); })
+                .find("environment/world_keyframe_period_ticks = '0': must be >= 1 tick"),
+            std::string::npos);
+  c.world_keyframe_period_ticks = 1;
+  EXPECT_NO_THROW(validateEnvironment(c, 10));
 }
 
 TEST(RunConfig, WillingnessAndClockRulesNameKeyAndValue) {
@@ -243,7 +250,7 @@ TEST(RunConfig, EveryKeyOfEveryDefaultsFileIsRequired) {
       ++checked_keys;
     }
   }
-  // 9 run-wide + 22 agent + 8 environment + 2 clock keys.
-  EXPECT_EQ(checked_keys, 41);
+  // 9 run-wide + 22 agent + 9 environment + 2 clock keys.
+  EXPECT_EQ(checked_keys, 42);
   std::system(("rm -rf " + copy).c_str());
 }

@@ -43,9 +43,11 @@ EnvironmentNode::EnvironmentNode(ros::NodeHandle& nh, ros::NodeHandle& /*nh_priv
 }
 
 void EnvironmentNode::advertise() {
-  // Lossy links: the latest world state goes again until the mission ends.
-  world_pub_.advertise(nh_, "world_state", 4, loss_->enabled() ? params_.run.resend_s : 0.0,
-                       [this] { return !session_->finished(); });
+  // Lossy links: the latest world state and update go again until the mission ends.
+  world_ = std::make_unique<WorldBroadcast>(
+      nh_, static_cast<std::uint32_t>(params_.run.world_keyframe_period_ticks),
+      loss_->enabled() ? params_.run.resend_s : 0.0, [this] { return !session_->finished(); },
+      [this](const std::string& caller, const std::string& agent) { return senders_.isAgent(caller, agent); });
   report_pub_ = nh_.advertise<glocal_msgs::TickReport>("tick_report", 8, /*latch=*/true);
   tick_state_pub_ = nh_.advertise<glocal_msgs::TickReport>("tick_state", 1, /*latch=*/true);
   // The agents count on departures; the map is for RViz and the navigation stack.
@@ -98,7 +100,7 @@ void EnvironmentNode::checkReady(const ros::WallTimerEvent&) {
   readiness_.begin();
   readiness_.need(state_sub_.getNumPublishers() >= n, "agent_state publishers");
   readiness_.need(heartbeat_sub_.getNumPublishers() >= n, "heartbeat publishers");
-  readiness_.need(world_pub_.subscribers() >= n, "world_state subscribers");
+  readiness_.need(world_->updateSubscribers() >= n, "world_update subscribers");
   readiness_.need(report_pub_.getNumSubscribers() > 0, "tick_report subscriber");
   readiness_.need(!agent_events_ || agent_events_->linked(n), "tick_report and navigation_events publishers");
   // A crash is told from a hang by a liveness link that dropped: an agent whose link the
@@ -214,7 +216,7 @@ void EnvironmentNode::handleClosed(TickOutcome out) {
   notifier_->push(std::move(out));
 }
 
-void EnvironmentNode::publishWorld(std::uint32_t t) { world_pub_.publish(worldToMsg(mission_, session_->snapshot(t))); }
+void EnvironmentNode::publishWorld(std::uint32_t t) { world_->publish(worldToMsg(mission_, session_->snapshot(t))); }
 
 bool EnvironmentNode::fromAgent(const std::string& caller, const std::string& agent, const char* what) {
   if (senders_.isAgent(caller, agent)) return true;

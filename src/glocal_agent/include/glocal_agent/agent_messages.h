@@ -11,6 +11,7 @@
 #include <glocal_msgs/TaskAllocation.h>
 #include <glocal_msgs/WillingnessReply.h>
 #include <glocal_msgs/WorldState.h>
+#include <glocal_msgs/WorldUpdate.h>
 
 #include <optional>
 #include <string>
@@ -22,6 +23,10 @@ namespace glocal_agent {
 
 // Throws on an unknown task or capability name (agents not in the mission are skipped).
 WorldView worldFromMsg(const glocal::Mission& mission, const glocal_msgs::WorldState& msg);
+// The world an update brings (docs/design.md, "World state updates"), in place: `world` holds the
+// update's base (anything for a keyframe). Equal to worldFromMsg of the world state the update
+// brings. Throws like worldFromMsg; `world` is then unusable until the next keyframe.
+void applyWorldUpdate(const glocal::Mission& mission, WorldView& world, const glocal_msgs::WorldUpdate& update);
 // Agent `self`'s part of a plan; throws on unknown names.
 PlanView planFromMsg(const glocal::Mission& mission, int self, const glocal_msgs::Plan& msg);
 glocal_msgs::AgentState stateToMsg(const glocal::Mission& mission, const std::string& agent, const StateReport& s);

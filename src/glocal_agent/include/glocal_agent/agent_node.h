@@ -12,7 +12,7 @@
 #include <glocal_msgs/Plan.h>
 #include <glocal_msgs/Tick.h>
 #include <glocal_msgs/WillingnessReply.h>
-#include <glocal_msgs/WorldState.h>
+#include <glocal_msgs/WorldUpdate.h>
 #include <ros/ros.h>
 
 #include <memory>
@@ -23,6 +23,7 @@
 #include "glocal_agent/agent_core.h"
 #include "glocal_agent/agent_node_outputs.h"
 #include "glocal_agent/agent_node_params.h"
+#include "glocal_agent/agent_node_world.h"
 #include "glocal_agent/agent_session.h"
 #include "glocal_agent/negotiation_log.h"
 #include "glocal_agent/negotiator.h"
@@ -51,7 +52,7 @@ class AgentNode : private NegotiationPort, private glocal::ReplanPort, private A
   // from the negotiating agent.
   bool from(const std::string& caller, const std::string& node, const char* what);
   void onTick(const ros::MessageEvent<const glocal_msgs::Tick>& event);
-  void onWorld(const ros::MessageEvent<const glocal_msgs::WorldState>& event);
+  void onWorld(const ros::MessageEvent<const glocal_msgs::WorldUpdate>& event);
   void onPlan(const ros::MessageEvent<const glocal_msgs::Plan>& event);
   void onDepartures(const ros::MessageEvent<const glocal_msgs::Departures>& event);
   void onResult(const ros::MessageEvent<const glocal_msgs::MissionResult>& event);
@@ -105,6 +106,7 @@ class AgentNode : private NegotiationPort, private glocal::ReplanPort, private A
   std::unique_ptr<glocal::MessageLoss> loss_;
   ros::Publisher heartbeat_pub_;
   ros::Subscriber liveness_sub_;  // the environment sees this link drop when the process dies
+  std::unique_ptr<WorldFollower> world_;              // world_update applied (agent_node_world.h)
   std::unique_ptr<RobotOutputs> outputs_;             // tf and nav_msgs/Path (agent_node_outputs.h)
   std::unique_ptr<glocal_ros::Readiness> readiness_;  // before tick 0: what it waits for
   ros::Subscriber gone_sub_;      // departures: peers the environment reported gone before tick 0

@@ -124,6 +124,7 @@ struct RunConfig {
   std::string result_file;
   double stall_timeout_s = 60.0;            // [s, wall]
   double agent_timeout_s = 5.0;             // [s, wall] of silence that makes an agent hung
+  int world_keyframe_period_ticks = 100;    // [ticks] between two keyframes on world_update, >= 1
   // clock.yaml (clock/)
   double max_rate_hz = 0.0;                 // [ticks per wall second], 0 = no limit
   std::vector<std::string> clock_observers; // clock/observers: READY awaited before tick 0
@@ -191,6 +192,7 @@ void visitEnvironmentParams(RunConfig& c, Visit&& visit) {
   visit("result_file", c.result_file);
   visit("stall_timeout_s", c.stall_timeout_s);
   visit("agent_timeout_s", c.agent_timeout_s);
+  visit("world_keyframe_period_ticks", c.world_keyframe_period_ticks);
 }
 template <typename Visit>
 void visitClockParams(RunConfig& c, Visit&& visit) {

@@ -36,6 +36,7 @@
 #include "glocal_environment/environment_node_journal.h"
 #include "glocal_environment/environment_node_notices.h"
 #include "glocal_environment/environment_node_params.h"
+#include "glocal_environment/environment_node_world.h"
 #include "glocal_environment/environment_session.h"
 #include "glocal_environment/liveness_monitor.h"
 #include "glocal_environment/orphaned_replan.h"
@@ -128,7 +129,7 @@ class EnvironmentNode {
   std::unique_ptr<NoticeSender> notices_;  // a closed tick's failure notices (notifier thread)
   ros::Publisher tick_state_pub_;  // latched: the clock's barrier as this node left it
   std::mutex report_mutex_;
-  glocal_ros::RepeatingPublisher<glocal_msgs::WorldState> world_pub_;
+  std::unique_ptr<WorldBroadcast> world_;  // world_state, world_update (environment_node_world.h)
   glocal_ros::Readiness readiness_{kEnvironment};  // before tick 0: what it waits for
   ros::Publisher map_pub_;                         // latched: the mission's grid map (only with one)
   ros::Publisher departures_pub_;  // latched: agents gone before tick 0 (the others do not wait for them)

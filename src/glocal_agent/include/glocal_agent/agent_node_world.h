@@ -1,0 +1,33 @@
+#pragma once
+// The world as an agent follows it (docs/design.md, "World state updates"): the environment's
+// `world_update`s applied one on top of the other, from a keyframe. An update whose base this
+// agent does not hold (one went missing: a lossy link, a full queue) is not taken; the agent asks
+// for a keyframe on `world_resync` instead, and goes on from it.
+#include <glocal_msgs/WorldUpdate.h>
+#include <ros/ros.h>
+
+#include <string>
+
+#include "glocal_agent/agent_core.h"
+#include "glocal_core/mission.h"
+
+namespace glocal_agent {
+
+class WorldFollower {
+ public:
+  WorldFollower(ros::NodeHandle& nh, const glocal::Mission& mission, std::string agent);
+  // The world `update` brings, when this agent can take it (the next one, or a keyframe);
+  // nothing for a repeat or an update it missed the base of (then a keyframe is asked for).
+  // Throws like applyWorldUpdate; the agent then asks for a keyframe at the next update.
+  const WorldView* take(const glocal_msgs::WorldUpdate& update);
+  std::uint32_t resyncSubscribers() const { return resync_pub_.getNumSubscribers(); }
+
+ private:
+  const glocal::Mission& mission_;
+  const std::string agent_;
+  ros::Publisher resync_pub_;
+  WorldView held_;
+  long long held_tick_ = -1;  // the tick of held_; -1: none yet (or lost to a bad update)
+};
+
+}  // namespace glocal_agent

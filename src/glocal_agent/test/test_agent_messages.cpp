@@ -1,0 +1,94 @@
+// The agent's world from world updates (agent_messages.h, applyWorldUpdate) equals the world it
+// read from the whole world state (worldFromMsg) at every step: keyframe, progress, a changed
+// route and lost capability, a completion, a failure.
+#include <gtest/gtest.h>
+
+#include "glocal_agent/agent_messages.h"
+#include "glocal_ros/world_update_messages.h"
+
+using namespace glocal_agent;
+using glocal_msgs::AgentState;
+
+namespace {
+glocal::Mission mission() {
+  glocal::Mission m;
+  m.name = "agent_updates";
+  m.v_max = 10.0;
+  m.capabilities = {"c", "d"};
+  m.agents = {{"a0", {0, 0}, 0b11}, {"a1", {10, 0}, 0b11}};
+  m.tasks = {{"t0", {1, 1}, 0, 4.0}, {"t1", {2, 2}, 1, 4.0}, {"t2", {3, 3}, 0, 4.0}};
+  return m;
+}
+
+AgentState entry(const std::string& agent, double x, std::vector<std::string> allocated) {
+  AgentState s;
+  s.agent = agent;
+  s.x = x;
+  s.y = 2.0;
+  s.state = AgentState::EXECUTE;
+  s.allocated_tasks = std::move(allocated);
+  return s;
+}
+
+void expectSame(const WorldView& a, const WorldView& b, const std::string& when) {
+  EXPECT_EQ(a.tick, b.tick) << when;
+  EXPECT_EQ(a.completed, b.completed) << when;
+  EXPECT_EQ(a.allocated, b.allocated) << when;
+  EXPECT_EQ(a.broken, b.broken) << when;
+  ASSERT_EQ(a.positions.size(), b.positions.size()) << when;
+  for (std::size_t i = 0; i < a.positions.size(); ++i) {
+    EXPECT_EQ(a.positions[i].x, b.positions[i].x) << when;
+    EXPECT_EQ(a.positions[i].y, b.positions[i].y) << when;
+  }
+  EXPECT_EQ(a.lost, b.lost) << when;
+  EXPECT_EQ(a.replan_pending, b.replan_pending) << when;
+  EXPECT_EQ(a.replan_requested_tick, b.replan_requested_tick) << when;
+}
+}  // namespace
+
+TEST(AgentWorldUpdates, TheWorldFromUpdatesIsTheWorldFromTheWholeState) {
+  const glocal::Mission m = mission();
+  std::vector<glocal_msgs::WorldState> worlds(4);
+  worlds[0].tick = 0;
+  worlds[0].agents = {entry("a0", 0.0, {"t0", "t2"}), entry("a1", 10.0, {"t1"})};
+  worlds[1] = worlds[0];  // a0 drives; a1 loses capability d and t1 goes to a0
+  worlds[1].tick = 1;
+  worlds[1].agents[0].x = 0.5;
+  worlds[1].agents[0].allocated_tasks = {"t0", "t1", "t2"};
+  worlds[1].agents[1].allocated_tasks = {};
+  worlds[1].agents[1].lost_capabilities = {"d"};
+  worlds[1].replan_pending = true;
+  worlds[1].replan_requested_tick = 1;
+  worlds[2] = worlds[1];  // a0 completes t0
+  worlds[2].tick = 2;
+  worlds[2].agents[0].x = 1.0;
+  worlds[2].agents[0].allocated_tasks = {"t1", "t2"};
+  worlds[2].completed_tasks = {"t0"};
+  worlds[2].replan_pending = false;
+  worlds[3] = worlds[2];  // a1 fails
+  worlds[3].tick = 3;
+  worlds[3].agents[1].state = AgentState::BROKEN;
+  worlds[3].broken_agents = {"a1"};
+  WorldView view;
+  for (std::size_t t = 0; t < worlds.size(); ++t) {
+    const auto u = glocal_ros::worldUpdate(t == 0 ? nullptr : &worlds[t - 1], worlds[t]);
+    EXPECT_EQ(u.keyframe, t == 0);
+    applyWorldUpdate(m, view, u);
+    expectSame(view, worldFromMsg(m, worlds[t]), "tick " + std::to_string(t));
+  }
+  EXPECT_EQ(view.lost[1], glocal::CapabilityMask{0b10});
+  EXPECT_TRUE(view.broken[1]);
+  EXPECT_TRUE(view.completed[0]);
+  // A keyframe starts over: the capability a1 lost at tick 1 is not kept from before it.
+  glocal_msgs::WorldState again = worlds[0];
+  again.tick = 4;
+  applyWorldUpdate(m, view, glocal_ros::worldUpdate(nullptr, again));
+  expectSame(view, worldFromMsg(m, again), "keyframe at tick 4");
+}
+
+TEST(AgentWorldUpdates, ADeltaOnAWorldOfAnotherMissionIsRefused) {
+  WorldView nothing;  // no keyframe yet
+  glocal_msgs::WorldUpdate u;
+  u.tick = 1;
+  EXPECT_THROW(applyWorldUpdate(mission(), nothing, u), std::invalid_argument);
+}
