@@ -27,6 +27,7 @@
   <arg name="fleet" default="$(eval arg('motion') == 'navigation')" doc="start the fleet stand-in (glocal_fleet, docs/robots.md) serving move_base for every robot; false for real robots"/>
   <arg name="fleet_faults" default="[]" doc="with fleet: faults to inject, a YAML list of &quot;ROBOT:stop|abort|freeze@SECONDS&quot; (config/fleet.yaml)"/>
   <arg name="observers" default="" doc="listening nodes the clock waits for (READY) before tick 0, e.g. [mission_checker]; empty = clock/observers"/>
+  <arg name="nodelets" default="false" doc="true: every agent a nodelet in one process (agents_node: no serialization between agents, one start-up; a crash of it takes every agent down, each then a crash the mission repairs: docs/scale.md, &quot;Agents as nodelets&quot;); false: one agent_node process each (fault isolation)"/>
   <arg name="machines" default="" doc="machines YAML (docs/scale.md, &quot;Several machines&quot;: which agents run on which other machine, started there by ssh; empty = every node here"/>
 
   <arg name="config" value="$(find glocal_bringup)/config"/>
@@ -87,7 +88,15 @@
   <!-- The medium of help requests and willingness replies (docs/scale.md. Stateless: it respawns
        when it dies, and a help request it lost goes again (agent/help_resend_s). -->
   <node pkg="glocal_environment" type="relay_node" name="relay" respawn="true" output="$(arg output)"/>
-  <include unless="$(eval arg('machines') != '')" file="$(dirname)/agents.launch">
+  <!-- Agents as nodelets: one process, named agents; the others take the agents' messages from it
+       (glocal_ros/senders.h, agents_manager). -->
+  <param if="$(eval arg('nodelets') and arg('machines') != '')" name="nodelets_refused"
+         command="/usr/bin/python3 -c 'import sys; sys.exit(&quot;benchmark.launch: nodelets:=true runs every agent in one process here; it cannot go with machines:=&quot;)'"/>
+  <param if="$(arg nodelets)" name="agents_manager" value="agents"/>
+  <node if="$(arg nodelets)" pkg="glocal_agent" type="agents_node" name="agents" required="false" output="$(arg output)">
+    <param name="count" value="$(arg agents)"/>
+  </node>
+  <include unless="$(eval arg('machines') != '' or arg('nodelets'))" file="$(dirname)/agents.launch">
     <arg name="index" value="0"/>
     <arg name="count" value="$(arg agents)"/>
     <arg name="output" value="$(arg output)"/>

@@ -25,6 +25,7 @@ PACKAGES=(
   rviz xvfb libgl1-mesa-dri python3-pil
   libnav-msgs-dev ros-nav-msgs python3-nav-msgs libtf2-ros-dev python3-tf2-ros libtf2-geometry-msgs-dev
   libactionlib-dev python3-actionlib libmove-base-msgs-dev python3-move-base-msgs
+  libnodeletlib-dev libnodeletlib-tools
   openssh-server openssh-client python3-paramiko iproute2
 )
 

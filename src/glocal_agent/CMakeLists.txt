@@ -5,13 +5,13 @@ set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 add_compile_options(-Wall -Wextra -Werror)
 
-find_package(catkin REQUIRED COMPONENTS actionlib geometry_msgs glocal_core glocal_msgs glocal_planner glocal_ros move_base_msgs nav_msgs roscpp tf2_ros)
+find_package(catkin REQUIRED COMPONENTS actionlib geometry_msgs glocal_core glocal_msgs glocal_planner glocal_ros move_base_msgs nav_msgs nodelet pluginlib roscpp tf2_ros)
 find_package(Threads REQUIRED)
 
 catkin_package(
   INCLUDE_DIRS include
   LIBRARIES ${PROJECT_NAME}
-  CATKIN_DEPENDS actionlib geometry_msgs glocal_core glocal_msgs glocal_planner glocal_ros move_base_msgs nav_msgs roscpp tf2_ros
+  CATKIN_DEPENDS actionlib geometry_msgs glocal_core glocal_msgs glocal_planner glocal_ros move_base_msgs nav_msgs nodelet pluginlib roscpp tf2_ros
 )
 
 include_directories(include ${catkin_INCLUDE_DIRS})
@@ -36,16 +36,24 @@ add_library(${PROJECT_NAME}
 target_link_libraries(${PROJECT_NAME} glocal_core glocal_planner Threads::Threads)
 glocal_ros_free(${PROJECT_NAME})
 
-add_executable(agent_node src/agent_main.cpp src/agent_messages.cpp src/agent_node.cpp src/agent_node_navigation.cpp
-  src/agent_node_outputs.cpp src/agent_node_params.cpp src/agent_node_port.cpp src/agent_node_world.cpp)
-target_link_libraries(agent_node ${PROJECT_NAME} ${catkin_LIBRARIES} Threads::Threads)
-add_dependencies(agent_node ${catkin_EXPORTED_TARGETS})
+# The agent's ROS side, built once: the agent_node executable (one process per agent) and the
+# nodelet (many agents in one process: agents_node, or any nodelet manager).
+add_library(${PROJECT_NAME}_nodelet src/agent_messages.cpp src/agent_node.cpp src/agent_node_navigation.cpp
+  src/agent_node_nodelet.cpp src/agent_node_outputs.cpp src/agent_node_params.cpp src/agent_node_port.cpp
+  src/agent_node_world.cpp)
+target_link_libraries(${PROJECT_NAME}_nodelet ${PROJECT_NAME} ${catkin_LIBRARIES} Threads::Threads)
+add_dependencies(${PROJECT_NAME}_nodelet ${catkin_EXPORTED_TARGETS})
+add_executable(agent_node src/agent_main.cpp)
+target_link_libraries(agent_node ${PROJECT_NAME}_nodelet ${catkin_LIBRARIES})
+add_executable(agents_node src/agents_main.cpp)
+target_link_libraries(agents_node ${PROJECT_NAME}_nodelet ${catkin_LIBRARIES})
 
-install(TARGETS agent_node ${PROJECT_NAME}
+install(TARGETS agent_node agents_node ${PROJECT_NAME} ${PROJECT_NAME}_nodelet
   ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
   RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 install(DIRECTORY include/${PROJECT_NAME}/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+install(FILES nodelet_plugins.xml DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 
 if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(${PROJECT_NAME}_test
@@ -65,7 +73,7 @@ if(CATKIN_ENABLE_TESTING)
     test/test_willingness.cpp)
   target_link_libraries(${PROJECT_NAME}_test ${PROJECT_NAME} ${GTEST_MAIN_LIBRARIES})
   # Message conversions of the node (no master needed).
-  catkin_add_gtest(${PROJECT_NAME}_messages_test test/test_agent_messages.cpp src/agent_messages.cpp)
-  target_link_libraries(${PROJECT_NAME}_messages_test ${PROJECT_NAME} ${catkin_LIBRARIES} ${GTEST_MAIN_LIBRARIES})
+  catkin_add_gtest(${PROJECT_NAME}_messages_test test/test_agent_messages.cpp)
+  target_link_libraries(${PROJECT_NAME}_messages_test ${PROJECT_NAME}_nodelet ${catkin_LIBRARIES} ${GTEST_MAIN_LIBRARIES})
   add_dependencies(${PROJECT_NAME}_messages_test ${catkin_EXPORTED_TARGETS})
 endif()

@@ -15,7 +15,12 @@
   <depend>glocal_ros</depend>
   <depend>move_base_msgs</depend>
   <depend>nav_msgs</depend>
+  <depend>nodelet</depend>
+  <depend>pluginlib</depend>
   <depend>roscpp</depend>
   <depend>tf2_ros</depend>
   <test_depend>gtest</test_depend>
+  <export>
+    <nodelet plugin="${prefix}/nodelet_plugins.xml"/>
+  </export>
 </package>

@@ -203,9 +203,12 @@ bool AgentNode::onAssignTask(
   const auto& req = event.getRequest();
   auto& res = event.getResponse();
   res.accepted = false;
-  if (mission_.agentIndex(req.negotiator) < 0 ||
-      !from(event.getCallerName(), req.negotiator + glocal_ros::Senders::kAgentNodeSuffix, "assign_task"))
+  if (mission_.agentIndex(req.negotiator) < 0) return true;
+  if (!senders_.isAgent(event.getCallerName(), req.negotiator)) {
+    GLOCAL_REFUSED("%s: refused assign_task of %s from %s", params_.agent.c_str(), req.negotiator.c_str(),
+                   event.getCallerName().c_str());
     return true;
+  }
   res.accepted = session_->award(mission_.taskIndex(req.task));
   return true;
 }

@@ -96,7 +96,7 @@ void EnvironmentNode::checkReady(const ros::WallTimerEvent&) {
   if (session_->ready()) return;
   // Every live agent (after a respawn, the dead ones are out of the mission already).
   const std::vector<bool> out = session_->brokenAgents();
-  const std::size_t n = std::count(out.begin(), out.end(), false);
+  const std::size_t n = senders_.agentNodes(std::count(out.begin(), out.end(), false));
   readiness_.begin();
   readiness_.need(state_sub_.getNumPublishers() >= n, "agent_state publishers");
   readiness_.need(heartbeat_sub_.getNumPublishers() >= n, "heartbeat publishers");

@@ -27,8 +27,9 @@ RelayNode::RelayNode(ros::NodeHandle& nh, ros::NodeHandle& nh_private) : nh_(nh)
   link_watch_->watch(reply_in_, [this, queue, fast] {
     return nh_.subscribe("to_relay/willingness_reply", queue, &RelayNode::onReply, this, fast);
   });
-  linked_timer_ = nh_.createWallTimer(ros::WallDuration(0.1), [this, n](const ros::WallTimerEvent&) {
-    if (help_in_.getNumPublishers() < n || reply_in_.getNumPublishers() < n) return;
+  const std::size_t links = senders_.agentNodes(n);
+  linked_timer_ = nh_.createWallTimer(ros::WallDuration(0.1), [this, links](const ros::WallTimerEvent&) {
+    if (help_in_.getNumPublishers() < links || reply_in_.getNumPublishers() < links) return;
     link_watch_->stop();
     linked_timer_.stop();
   });

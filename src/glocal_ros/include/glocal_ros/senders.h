@@ -16,20 +16,34 @@ namespace glocal_ros {
 
 class Senders {
  public:
-  explicit Senders(const ros::NodeHandle& nh) : nh_(nh) {}
+  // Agents run as nodelets (docs/scale.md, "Agents as nodelets") share one process, and ROS 1
+  // names the sender of their messages after it: the run-wide parameter `agents_manager` names
+  // that node ("" or unset: every agent has a node of its own).
+  explicit Senders(const ros::NodeHandle& nh) : nh_(nh) {
+    std::string manager;
+    if (nh_.getParam("agents_manager", manager) && !manager.empty() && manager.find('/') == std::string::npos) {
+      manager_ = nh_.resolveName(manager);
+    }
+  }
   // `caller` is this run's node named `node` ("environment", "clock", "relay", "planner", an
   // observer): the name resolved in the namespace the run's nodes share.
   bool is(const std::string& caller, const std::string& node) const {
     return !node.empty() && node.find('/') == std::string::npos && caller == nh_.resolveName(node);
   }
-  // `caller` is the node of mission agent `agent`: <agent>_node (launch/agent.launch).
+  // `caller` is the node of mission agent `agent`: <agent>_node (launch/agent.launch), or the
+  // agents' nodelet manager. Inside that process the agents cannot be told apart by sender: a
+  // nodelet speaks for its own agent by the code it runs, as a node does.
   bool isAgent(const std::string& caller, const std::string& agent) const {
-    return !agent.empty() && is(caller, agent + kAgentNodeSuffix);
+    return !agent.empty() && (is(caller, agent + kAgentNodeSuffix) || (!manager_.empty() && caller == manager_));
   }
+  // The nodes `live` agents run in, for counting links before tick 0: one per agent, or their
+  // one nodelet process (it links each topic once, for every agent in it).
+  std::size_t agentNodes(std::size_t live) const { return manager_.empty() ? live : (live > 0 ? 1 : 0); }
   static constexpr const char* kAgentNodeSuffix = "_node";
 
  private:
   ros::NodeHandle nh_;
+  std::string manager_;  // resolved name of the agents' nodelet manager, "" for none
 };
 
 // A number a message may carry: finite and within [lo, hi].

@@ -1,0 +1,35 @@
+// The agent as a nodelet (docs/scale.md, "Agents as nodelets"): the same AgentNode, on the
+// nodelet's node handles. Its callbacks run on its own single-threaded queue, as a node's do on
+// its spinner, so the node's threading rules hold unchanged; many agents then share one process
+// and their messages to each other travel as pointers, not bytes.
+#include <nodelet/nodelet.h>
+#include <pluginlib/class_list_macros.hpp>
+
+#include <boost/make_shared.hpp>
+#include <exception>
+#include <memory>
+
+#include "glocal_agent/agent_node.h"
+
+namespace glocal_agent {
+
+class AgentNodelet : public nodelet::Nodelet {
+ private:
+  void onInit() override {
+    try {
+      node_ = std::make_unique<AgentNode>(getNodeHandle(), getPrivateNodeHandle());
+    } catch (const std::exception& e) {
+      // A bad parameter or mission, as a node's main reports it; the process ends with it, so the
+      // run does not wait for an agent that will never be ready.
+      NODELET_FATAL("%s: %s", getName().c_str(), e.what());
+      ros::shutdown();
+    }
+  }
+  std::unique_ptr<AgentNode> node_;
+};
+
+boost::shared_ptr<nodelet::Nodelet> makeAgentNodelet() { return boost::make_shared<AgentNodelet>(); }
+
+}  // namespace glocal_agent
+
+PLUGINLIB_EXPORT_CLASS(glocal_agent::AgentNodelet, nodelet::Nodelet)
