@@ -43,12 +43,16 @@ AgentNode::AgentNode(ros::NodeHandle& nh, ros::NodeHandle& nh_private) : nh_(nh)
 
 void AgentNode::advertise() {
   outputs_ = std::make_unique<RobotOutputs>(nh_, mission_, params_.agent, params_.run);  // agent_state, tf, route
-  report_pub_ = nh_.advertise<glocal_msgs::TickReport>("tick_report", 8, /*latch=*/true);
+  // Agents as nodelets share one publication per topic, and roscpp keeps the first advertiser's
+  // queue for all of them: a queue sized for one agent dropped reports when every agent of the
+  // process reported at once. Sized for the whole team (memory is taken only by a backlog).
+  const auto team = static_cast<std::uint32_t>(mission_.agents.size());
+  report_pub_ = nh_.advertise<glocal_msgs::TickReport>("tick_report", 8 * team, /*latch=*/true);
   // Requests and replies go through the relay (glocal_environment/relay_node.h): four links per
   // agent instead of 2 n, and only the replies to its own requests reach an agent.
-  help_pub_ = nh_.advertise<glocal_msgs::HelpRequest>("to_relay/help_request", 64);
-  reply_pub_ = nh_.advertise<glocal_msgs::WillingnessReply>("to_relay/willingness_reply", 64);
-  allocation_pub_ = nh_.advertise<glocal_msgs::TaskAllocation>("task_allocation", 64);
+  help_pub_ = nh_.advertise<glocal_msgs::HelpRequest>("to_relay/help_request", 64 * team);
+  reply_pub_ = nh_.advertise<glocal_msgs::WillingnessReply>("to_relay/willingness_reply", 64 * team);
+  allocation_pub_ = nh_.advertise<glocal_msgs::TaskAllocation>("task_allocation", 64 * team);
   link_watch_ = std::make_unique<glocal_ros::LinkWatch>(nh_, params_.run.relink_check_s, params_.agent);
   link_watch_->subscribe(tick_sub_, nh_, "tick", 4, &AgentNode::onTick, this);
   // Only what changed, every tick; the whole world state costs every agent every name in it.
