@@ -1,8 +1,8 @@
 #!/usr/bin/python3
 """glocal_sim reproduces the ROS system: for a sample of settings (all three benchmark problems,
 0-3 failures, all four approaches, full, partial and mixed failures, the seeded first-replies
-model, the lookahead strategy, a mission with precedence, depots and own speeds, a mission on a grid map, a different seed
-each) the result file of glocal_sim is identical, line for line except
+model, the lookahead strategy, a mission with precedence, depots and own speeds, a mission on a grid map, agents as
+nodelets in one process, world updates that are all keyframes, a different seed each) the result file of glocal_sim is identical, line for line except
 wall_time_s, to the one the environment node writes at the end of the roslaunch run with the same
 mission, parameters and seed.
 
@@ -45,6 +45,11 @@ PRECEDENCE = [("precedence_1", 2, "glocal", 3, "full"), ("precedence_1", 2, "pla
 # A mission on a grid map (config/missions/warehouse.yaml): travel along the map's free paths.
 MAP = [("warehouse", 2, "glocal", 3, "full"), ("warehouse", 2, "planner", 3, "full"),
        ("warehouse", 2, "agents", 7, "partial")]
+# The agents in one process (nodelets:=true), and world updates that are each a keyframe: the
+# transport changes, the result does not.
+TRANSPORT = [(2, 3, "glocal", 41, "", ["nodelets:=true"]), (3, 2, "planner", 42, "", ["nodelets:=true"]),
+             (1, 3, "adaptive", 43, "", ["nodelets:=true"]),
+             (2, 2, "glocal", 44, "environment: {world_keyframe_period_ticks: 1}\n", [])]
 
 
 def without_wall_time(path):
@@ -53,13 +58,13 @@ def without_wall_time(path):
 
 
 class SimMatchesRos(unittest.TestCase):
-    def compare(self, d, problem, failures, approach, seed, kind="full", overlay=""):
+    def compare(self, d, problem, failures, approach, seed, kind="full", overlay="", launch_args=()):
         name = problem if isinstance(problem, str) else "problem_%d" % problem
         mission = os.path.abspath(os.path.join(MISSIONS, name + ".yaml"))
         ros = os.path.join(d, "ros.yaml")
         sim = os.path.join(d, "sim.yaml")
         args = ["mission:=" + mission, "approach:=" + approach, "failures:=%d" % failures, "seed:=%d" % seed,
-                "result:=" + ros, "failure_kind:=" + kind]
+                "result:=" + ros, "failure_kind:=" + kind] + list(launch_args)
         cmd = [SIM, mission, "--approach", approach, "--failures", str(failures), "--seed", str(seed), "-o", sim,
                "--failure-kind", kind]
         if overlay:
@@ -94,6 +99,13 @@ class SimMatchesRos(unittest.TestCase):
             for mission, failures, approach, seed, kind in PRECEDENCE:
                 with self.subTest(mission=mission, failures=failures, approach=approach, seed=seed, kind=kind):
                     self.compare(d, mission, failures, approach, seed, kind)
+
+    def test_transport_settings_identical(self):
+        with tempfile.TemporaryDirectory() as d:
+            for problem, failures, approach, seed, overlay, launch_args in TRANSPORT:
+                with self.subTest(problem=problem, failures=failures, approach=approach, seed=seed,
+                                  overlay=overlay.strip(), launch_args=launch_args):
+                    self.compare(d, problem, failures, approach, seed, "full", overlay, launch_args)
 
     def test_map_mission_identical(self):
         with tempfile.TemporaryDirectory() as d:

@@ -1,0 +1,10 @@
+rule: an agent that follows world updates takes the positions of the agents that only moved (utility 1/d reads them)
+tests:
+- _ctest_glocal_agent_gtest_glocal_agent_messages_test
+- glocal_sim_matches_ros
+edits:
+- file: src/glocal_agent/src/agent_messages.cpp
+  anchor: |2
+        world.positions[u.progressed[i]] = glocal::Vec2{u.progressed_x[i], u.progressed_y[i]};
+  replacement: |2
+        (void)i;
