@@ -76,4 +76,8 @@ if(CATKIN_ENABLE_TESTING)
   catkin_add_gtest(${PROJECT_NAME}_messages_test test/test_agent_messages.cpp)
   target_link_libraries(${PROJECT_NAME}_messages_test ${PROJECT_NAME}_nodelet ${catkin_LIBRARIES} ${GTEST_MAIN_LIBRARIES})
   add_dependencies(${PROJECT_NAME}_messages_test ${catkin_EXPORTED_TARGETS})
+  # The world an agent follows and the keyframe it asks for: a gtest inside a rostest (own master).
+  find_package(rostest REQUIRED)
+  add_rostest_gtest(${PROJECT_NAME}_world_follower_test test/world_follower.test test/test_world_follower.cpp)
+  target_link_libraries(${PROJECT_NAME}_world_follower_test ${PROJECT_NAME}_nodelet ${catkin_LIBRARIES} ${GTEST_LIBRARIES})
 endif()

@@ -20,6 +20,7 @@
   <depend>roscpp</depend>
   <depend>tf2_ros</depend>
   <test_depend>gtest</test_depend>
+  <test_depend>rostest</test_depend>
   <export>
     <nodelet plugin="${prefix}/nodelet_plugins.xml"/>
   </export>

@@ -1,6 +1,6 @@
-rule: an agent that missed a world update asks for a keyframe (world_resync), or a lossy link stalls it for good
+rule: an agent that missed a world update asks for a keyframe (world_resync); it cannot go on without one
 tests:
-- glocal_fault_message_loss_5_percent_glocal
+- _ctest_glocal_agent_rostest_test_world_follower.test
 edits:
 - file: src/glocal_agent/src/agent_node_world.cpp
   anchor: |2

@@ -63,7 +63,8 @@ void applyWorldUpdate(const glocal::Mission& mission, WorldView& world, const gl
   world.replan_pending = u.replan_pending;
   world.replan_requested_tick = u.replan_requested_tick;
   for (std::size_t i = 0; i < u.progressed.size(); ++i) {
-    if (u.progressed[i] >= n) throw std::invalid_argument("world_update: agent index " + std::to_string(u.progressed[i]));
+    if (u.progressed[i] >= n)
+      throw std::invalid_argument("world_update: agent index " + std::to_string(u.progressed[i]));
     world.positions[u.progressed[i]] = glocal::Vec2{u.progressed_x[i], u.progressed_y[i]};
   }
   for (const auto& s : u.changed) {

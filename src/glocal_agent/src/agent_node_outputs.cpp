@@ -19,7 +19,8 @@ RobotOutputs::RobotOutputs(ros::NodeHandle& nh, const glocal::Mission& mission, 
   if (run.motion != glocal::Motion::Navigation) return;
   const glocal::Vec2 start = mission.agents.at(mission.agentIndex(robot)).position;
   navigation_ = std::make_unique<NavigationClient>(nh, robot, start, run.goal_failures, run.pose_timeout_s);
-  event_pub_ = nh.advertise<glocal_msgs::NavigationEvent>("navigation_events", 8 * mission.agents.size());  // shared: agent_node.cpp
+  event_pub_ = nh.advertise<glocal_msgs::NavigationEvent>("navigation_events",
+                                                          8 * mission.agents.size());  // shared: agent_node.cpp
 }
 
 void RobotOutputs::publish(const StateReport& state) {

@@ -11,7 +11,8 @@ namespace glocal_agent {
 
 WorldFollower::WorldFollower(ros::NodeHandle& nh, const glocal::Mission& mission, std::string agent)
     : mission_(mission), agent_(std::move(agent)) {
-  resync_pub_ = nh.advertise<glocal_msgs::WorldResync>("world_resync", 2 * mission.agents.size());  // shared: agent_node.cpp
+  resync_pub_ =
+      nh.advertise<glocal_msgs::WorldResync>("world_resync", 2 * mission.agents.size());  // shared: agent_node.cpp
 }
 
 const WorldView* WorldFollower::take(const glocal_msgs::WorldUpdate& update) {

@@ -30,8 +30,9 @@ int main(int argc, char** argv) {
               ros::this_node::getName().c_str(), count, first);
     return glocal_ros::kBadInputExit;
   }
-  const boost::function<boost::shared_ptr<nodelet::Nodelet>(const std::string&)> make =
-      [](const std::string&) { return glocal_agent::makeAgentNodelet(); };
+  const boost::function<boost::shared_ptr<nodelet::Nodelet>(const std::string&)> make = [](const std::string&) {
+    return glocal_agent::makeAgentNodelet();
+  };
   nodelet::Loader loader(make);
   for (int i = first; i < first + count; ++i) {
     const std::string agent = "agent_" + std::to_string(i);

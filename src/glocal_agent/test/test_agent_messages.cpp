@@ -65,10 +65,13 @@ TEST(AgentWorldUpdates, TheWorldFromUpdatesIsTheWorldFromTheWholeState) {
   worlds[2].agents[0].allocated_tasks = {"t1", "t2"};
   worlds[2].completed_tasks = {"t0"};
   worlds[2].replan_pending = false;
-  worlds[3] = worlds[2];  // a1 fails
+  worlds[3] = worlds[2];  // a1 fails; a0 only drives on (a progressed entry, no name)
   worlds[3].tick = 3;
+  worlds[3].agents[0].x = 1.25;
+  worlds[3].agents[0].y = 2.5;
   worlds[3].agents[1].state = AgentState::BROKEN;
   worlds[3].broken_agents = {"a1"};
+  ASSERT_EQ(glocal_ros::worldUpdate(&worlds[2], worlds[3]).progressed, std::vector<std::uint32_t>{0});
   WorldView view;
   for (std::size_t t = 0; t < worlds.size(); ++t) {
     const auto u = glocal_ros::worldUpdate(t == 0 ? nullptr : &worlds[t - 1], worlds[t]);
@@ -79,6 +82,8 @@ TEST(AgentWorldUpdates, TheWorldFromUpdatesIsTheWorldFromTheWholeState) {
   EXPECT_EQ(view.lost[1], glocal::CapabilityMask{0b10});
   EXPECT_TRUE(view.broken[1]);
   EXPECT_TRUE(view.completed[0]);
+  EXPECT_EQ(view.positions[0].x, 1.25);
+  EXPECT_EQ(view.positions[0].y, 2.5);
   // A keyframe starts over: the capability a1 lost at tick 1 is not kept from before it.
   glocal_msgs::WorldState again = worlds[0];
   again.tick = 4;

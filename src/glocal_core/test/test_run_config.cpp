@@ -131,8 +131,9 @@ TEST(RunConfig, FaultAndTimingRulesNameKeyAndValue) {
   }
   c = RunConfig{};
   c.world_keyframe_period_ticks = 0;  // a keyframe every 0 ticks means nothing
-  EXPECT_NE(expectInvalid([&] { validateEnvironment(c, 10); })
-                .find("environment/world_keyframe_period_ticks = '0': must be >= 1 tick"),
+  EXPECT_NE(expectInvalid([&] {
+              validateEnvironment(c, 10);
+            }).find("environment/world_keyframe_period_ticks = '0': must be >= 1 tick"),
             std::string::npos);
   c.world_keyframe_period_ticks = 1;
   EXPECT_NO_THROW(validateEnvironment(c, 10));

@@ -111,7 +111,8 @@ void applyWorldUpdate(const glocal::Mission& mission, glocal_msgs::WorldState& h
     throw std::invalid_argument("world update: progressed lists of different lengths");
   }
   for (std::size_t i = 0; i < u.progressed.size(); ++i) {
-    if (u.progressed[i] >= n) throw std::invalid_argument("world update: agent index " + std::to_string(u.progressed[i]));
+    if (u.progressed[i] >= n)
+      throw std::invalid_argument("world update: agent index " + std::to_string(u.progressed[i]));
     glocal_msgs::AgentState& s = held.agents[u.progressed[i]];
     s.x = u.progressed_x[i];
     s.y = u.progressed_y[i];
@@ -123,10 +124,10 @@ void applyWorldUpdate(const glocal::Mission& mission, glocal_msgs::WorldState& h
     held.agents[a] = entry;
   }
   for (auto& s : held.agents) s.tick = u.tick;
-  mergeInOrder(held.completed_tasks, u.completed_tasks, [&](const std::string& t) { return mission.taskIndex(t); },
-               "task");
-  mergeInOrder(held.broken_agents, u.broken_agents, [&](const std::string& a) { return mission.agentIndex(a); },
-               "agent");
+  mergeInOrder(
+      held.completed_tasks, u.completed_tasks, [&](const std::string& t) { return mission.taskIndex(t); }, "task");
+  mergeInOrder(
+      held.broken_agents, u.broken_agents, [&](const std::string& a) { return mission.agentIndex(a); }, "agent");
   held.replan_pending = u.replan_pending;
   held.replan_requested_tick = u.replan_requested_tick;
 }

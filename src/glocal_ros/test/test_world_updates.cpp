@@ -50,8 +50,8 @@ TEST(WorldUpdate, ADeltaCarriesProgressChangedEntriesAndNewNamesOnly) {
   glocal_msgs::WorldState after = before;
   after.tick = 5;
   for (auto& s : after.agents) s.tick = 5;
-  after.agents[0].x = 1.5;             // a0 drove on: progress only
-  after.agents[1].work_done_s = 2.0;   // a1 worked on: progress only
+  after.agents[0].x = 1.5;                     // a0 drove on: progress only
+  after.agents[1].work_done_s = 2.0;           // a1 worked on: progress only
   after.agents[2].state = AgentState::BROKEN;  // a2 failed: a changed entry
   after.broken_agents = {"a2"};
   after.completed_tasks = {"t3"};
@@ -119,11 +119,11 @@ TEST(WorldUpdate, WhoTakesWhich) {
   d.tick = 6;
   d.base_tick = 5;
   EXPECT_TRUE(takesUpdate(5, d));
-  EXPECT_FALSE(takesUpdate(6, d));   // a repeat
+  EXPECT_FALSE(takesUpdate(6, d));  // a repeat
   EXPECT_FALSE(missedBase(6, d));
-  EXPECT_FALSE(takesUpdate(4, d));   // one went missing
+  EXPECT_FALSE(takesUpdate(4, d));  // one went missing
   EXPECT_TRUE(missedBase(4, d));
-  EXPECT_TRUE(missedBase(-1, d));    // nothing held yet
+  EXPECT_TRUE(missedBase(-1, d));  // nothing held yet
   d.keyframe = true;
   EXPECT_TRUE(takesUpdate(-1, d));
   EXPECT_TRUE(takesUpdate(2, d));

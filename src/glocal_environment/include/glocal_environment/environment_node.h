@@ -129,7 +129,7 @@ class EnvironmentNode {
   std::unique_ptr<NoticeSender> notices_;  // a closed tick's failure notices (notifier thread)
   ros::Publisher tick_state_pub_;  // latched: the clock's barrier as this node left it
   std::mutex report_mutex_;
-  std::unique_ptr<WorldBroadcast> world_;  // world_state, world_update (environment_node_world.h)
+  std::unique_ptr<WorldBroadcast> world_;          // world_state, world_update (environment_node_world.h)
   glocal_ros::Readiness readiness_{kEnvironment};  // before tick 0: what it waits for
   ros::Publisher map_pub_;                         // latched: the mission's grid map (only with one)
   ros::Publisher departures_pub_;  // latched: agents gone before tick 0 (the others do not wait for them)
