@@ -29,7 +29,7 @@ def fake_agent(name, mission_path, marker_dir):
     """A participant that reports tick 0 and then hangs in notify_failure."""
     import rospy
     import yaml
-    from glocal_msgs.msg import AgentState, Heartbeat, Plan, TickReport, WorldState
+    from glocal_msgs.msg import AgentState, Heartbeat, Plan, TickReport, WorldUpdate
     from glocal_msgs.srv import NotifyFailure
 
     rospy.init_node(name + "_node")  # agent `name`'s node: the environment takes its state only from it
@@ -43,7 +43,7 @@ def fake_agent(name, mission_path, marker_dir):
     rospy.Service(name + "/notify_failure", NotifyFailure, hang)
     states = rospy.Publisher("agent_state", AgentState, queue_size=10)
     rospy.Publisher("plan", Plan, queue_size=1, latch=True)  # the environment waits for a plan publisher
-    rospy.Subscriber("world_state", WorldState, lambda msg: None)
+    rospy.Subscriber("world_update", WorldUpdate, lambda msg: None)  # what a real agent reads
     rospy.Subscriber("tick_report", TickReport, lambda msg: None)
     # Heartbeats and the liveness link, as a real agent has them: the environment is ready (every
     # node connected) only with both.

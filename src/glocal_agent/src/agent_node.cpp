@@ -43,9 +43,7 @@ AgentNode::AgentNode(ros::NodeHandle& nh, ros::NodeHandle& nh_private) : nh_(nh)
 
 void AgentNode::advertise() {
   outputs_ = std::make_unique<RobotOutputs>(nh_, mission_, params_.agent, params_.run);  // agent_state, tf, route
-  // Agents as nodelets share one publication per topic, and roscpp keeps the first advertiser's
-  // queue for all of them: a queue sized for one agent dropped reports when every agent of the
-  // process reported at once. Sized for the whole team (memory is taken only by a backlog).
+  // Sized for the team: nodelets share one publication per topic, with the first advertiser's queue.
   const auto team = static_cast<std::uint32_t>(mission_.agents.size());
   report_pub_ = nh_.advertise<glocal_msgs::TickReport>("tick_report", 8 * team, /*latch=*/true);
   // Requests and replies go through the relay (glocal_environment/relay_node.h): four links per
@@ -55,8 +53,7 @@ void AgentNode::advertise() {
   allocation_pub_ = nh_.advertise<glocal_msgs::TaskAllocation>("task_allocation", 64 * team);
   link_watch_ = std::make_unique<glocal_ros::LinkWatch>(nh_, params_.run.relink_check_s, params_.agent);
   link_watch_->subscribe(tick_sub_, nh_, "tick", 4, &AgentNode::onTick, this);
-  // Only what changed, every tick; the whole world state costs every agent every name in it.
-  world_ = std::make_unique<WorldFollower>(nh_, mission_, params_.agent);
+  world_ = std::make_unique<WorldFollower>(nh_, mission_, params_.agent);  // world_update, not world_state
   link_watch_->subscribe(world_sub_, nh_, "world_update", 16, &AgentNode::onWorld, this);
   link_watch_->subscribe(plan_sub_, nh_, "plan", 4, &AgentNode::onPlan, this, [this] { return plan_seen_; });
   link_watch_->subscribe(help_sub_, nh_, "help_request", 256, &AgentNode::onHelpRequest, this);
@@ -141,8 +138,8 @@ void AgentNode::publishState(const StateReport& state) { outputs_->publish(state
 
 void AgentNode::negotiate(NegotiationJob job) { worker_->push(std::move(job)); }
 
-bool AgentNode::from(const std::string& caller, const std::string& node, const char* what) {
-  if (senders_.is(caller, node)) return true;
+bool AgentNode::from(const std::string& caller, const std::string& node, const char* what, const std::string& agent) {
+  if (senders_.is(caller, node) || (!agent.empty() && senders_.isAgent(caller, agent))) return true;
   GLOCAL_REFUSED("%s: refused %s from %s (only %s sends it)", params_.agent.c_str(), what, caller.c_str(),
                  node.c_str());
   return false;
@@ -207,12 +204,9 @@ bool AgentNode::onAssignTask(
   const auto& req = event.getRequest();
   auto& res = event.getResponse();
   res.accepted = false;
-  if (mission_.agentIndex(req.negotiator) < 0) return true;
-  if (!senders_.isAgent(event.getCallerName(), req.negotiator)) {
-    GLOCAL_REFUSED("%s: refused assign_task of %s from %s", params_.agent.c_str(), req.negotiator.c_str(),
-                   event.getCallerName().c_str());
+  if (mission_.agentIndex(req.negotiator) < 0 ||
+      !from(event.getCallerName(), req.negotiator + glocal_ros::Senders::kAgentNodeSuffix, "assign_task", req.negotiator))
     return true;
-  }
   res.accepted = session_->award(mission_.taskIndex(req.task));
   return true;
 }
