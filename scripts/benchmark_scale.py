@@ -23,7 +23,7 @@ It prints a Markdown table and, with --csv, writes the same rows:
 One process per agent is not run above --max-processes agents (1000 processes do not fit here).
 The planner rows give the largest team below 200 agents (both modes, glocal_plan, plan 0).
 --plot PNG draws per-tick cost and start-up against the team size, one line per transport;
---plot-from CSV draws it from a CSV this wrote, without running anything.
+--plot-from CSV draws it from a CSV this wrote, --table-from CSV prints its table, without running anything.
 
 usage: scripts/benchmark_scale.py [--agents 10,30,100,200] [--transports LIST] [--out DIR]
                                   [--csv CSV] [--plot PNG] [--plot-from CSV] [--max-processes N]
@@ -141,6 +141,15 @@ def plan(mission, *extra):
     return float(m.group(1)), float(m.group(2))
 
 
+HEADER = ("| transport | agents | tasks | launch-to-exit [s] | start-up [s] | ticks | per tick [ms] | peak memory [MiB] "
+          "| result |\n|---|---|---|---|---|---|---|---|---|")
+
+
+def table_row(row):
+    return "| %s | %d | %d | %.1f | %.1f | %d | %.1f | %d | %s |" % tuple(
+        conv(row[c]) for conv, c in zip((str, int, int, float, float, int, float, int, str), COLUMNS))
+
+
 def plot(rows, path):
     import matplotlib
     matplotlib.use("Agg")
@@ -171,12 +180,19 @@ def main(argv):
     p.add_argument("--csv", help="write the rows here too")
     p.add_argument("--plot", help="write a PNG of per-tick cost and start-up against the team size")
     p.add_argument("--plot-from", help="draw --plot from this CSV (written by --csv) and run nothing")
+    p.add_argument("--table-from", help="print the table of this CSV (written by --csv) and run nothing")
     p.add_argument("--max-processes", type=int, default=300, help="largest team run one process per agent")
     p.add_argument("--stall-timeout", type=float, help="environment/stall_timeout_s for every run [s] (a 1000-agent "
                    "start-up takes longer than the default 60 s)")
     p.add_argument("--no-planner", action="store_true", help="skip the planner rows")
     p.add_argument("--enhanced-limit", type=float, default=5.0, help="time limit of the enhanced planner row [s]")
     args = p.parse_args(argv)
+    if args.table_from:
+        with open(args.table_from) as f:
+            print(HEADER)
+            for row in csv.DictReader(f):
+                print(table_row(row))
+        return 0
     if args.plot_from:
         if not args.plot:
             p.error("--plot-from needs --plot")
@@ -190,15 +206,14 @@ def main(argv):
         p.error("--transports: unknown %s (known: %s)" % (", ".join(unknown), ", ".join(TRANSPORTS)))
     os.makedirs(args.out, exist_ok=True)
     rows = []
-    print("| transport | agents | tasks | launch-to-exit [s] | start-up [s] | ticks | per tick [ms] | peak memory [MiB] | result |")
-    print("|---|---|---|---|---|---|---|---|---|")
+    print(HEADER)
     for n in sizes:
         for transport in transports:
             if transport.startswith("processes") and n > args.max_processes:
                 continue
             row = run_system(n, generate(n, args.out), args.out, transport, args.stall_timeout)
             rows.append(row)
-            print("| %s | %d | %d | %.1f | %.1f | %d | %.1f | %d | %s |" % tuple(row[c] for c in COLUMNS), flush=True)
+            print(table_row(row), flush=True)
             if args.csv:  # after each run: an interrupted benchmark keeps the rows it has
                 with open(args.csv, "w", newline="") as f:
                     w = csv.DictWriter(f, COLUMNS)

@@ -208,6 +208,15 @@ class DocsFigures(unittest.TestCase):
                          "%d of 9, significantly so in %d" % (ahead, sig_glocal))
         self.assertEqual(quoted("docs/research.md", r"planner-only significantly in (\w+)"), {1: "one", 2: "two"}.get(sig_planner))
 
+    def test_the_scale_table(self):
+        """docs/scale.md's transport table is the one benchmark_scale.py prints from the committed CSV."""
+        table = subprocess.run(["/usr/bin/python3", os.path.join(ROOT, "scripts", "benchmark_scale.py"), "--table-from",
+                                os.path.join(ROOT, "results", "scale", "scale.csv")],
+                               capture_output=True, text=True, check=True).stdout.strip()
+        self.assertGreater(table.count("\n"), 5)
+        with open(os.path.join(ROOT, "docs", "scale.md")) as f:
+            self.assertIn(table, f.read())
+
     def test_the_results_readmes(self):
         def diff_range(folder):
             d = [planner - glocal for planner, glocal in medians(folder).values()]

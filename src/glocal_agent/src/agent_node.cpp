@@ -109,9 +109,11 @@ void AgentNode::checkReady(const ros::WallTimerEvent&) {
   r.need(reply_sub_.getNumPublishers() > 0, "willingness_reply from the relay");
   r.need(gone_sub_.getNumPublishers() > 0, "departures publisher");
   r.need(liveness_sub_.getNumPublishers() > 0, "liveness link");
-  // A peer the environment reported gone (it died before tick 0) is not waited for.
+  // A peer the environment reported gone (it died before tick 0) is not waited for, nor one in
+  // this process: it advertised before the process took its first tick (at 1000 agents the
+  // census of n^2 services kept the master busy for minutes).
   std::vector<std::string> services = {"lock_task", "lock_planner", "request_replan"};
-  for (const auto& a : mission_.agents) {
+  for (const auto& a : senders_.agentsShareAProcess() ? std::vector<glocal::Agent>{} : mission_.agents) {
     if (a.name != params_.agent && !gone_.count(a.name)) services.push_back(a.name + "/assign_task");
   }
   r.needServices(nh_, services);

@@ -39,6 +39,8 @@ class Senders {
   // The nodes `live` agents run in, for counting links before tick 0: one per agent, or their
   // one nodelet process (it links each topic once, for every agent in it).
   std::size_t agentNodes(std::size_t live) const { return manager_.empty() ? live : (live > 0 ? 1 : 0); }
+  // The agents run in one process (all of them: benchmark.launch nodelets:=true).
+  bool agentsShareAProcess() const { return !manager_.empty(); }
   static constexpr const char* kAgentNodeSuffix = "_node";
 
  private:
