@@ -17,8 +17,8 @@
 
 namespace glocal_agent {
 
-AgentNode::AgentNode(ros::NodeHandle& nh, ros::NodeHandle& nh_private) : nh_(nh) {
-  mission_ = glocal_ros::loadMissionParam(nh);
+AgentNode::AgentNode(ros::NodeHandle& nh, ros::NodeHandle& nh_private, const glocal::Mission* loaded) : nh_(nh) {
+  mission_ = loaded ? *loaded : glocal_ros::loadMissionParam(nh);
   params_ = loadAgentNodeParams(nh, nh_private, mission_);
   self_ = mission_.agentIndex(params_.agent);
   loss_ = std::make_unique<glocal::MessageLoss>(params_.run.message_loss, params_.seed,
@@ -207,7 +207,8 @@ bool AgentNode::onAssignTask(
   auto& res = event.getResponse();
   res.accepted = false;
   if (mission_.agentIndex(req.negotiator) < 0 ||
-      !from(event.getCallerName(), req.negotiator + glocal_ros::Senders::kAgentNodeSuffix, "assign_task", req.negotiator))
+      !from(event.getCallerName(), req.negotiator + glocal_ros::Senders::kAgentNodeSuffix, "assign_task",
+            req.negotiator))
     return true;
   res.accepted = session_->award(mission_.taskIndex(req.task));
   return true;

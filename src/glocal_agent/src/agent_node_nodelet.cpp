@@ -8,16 +8,21 @@
 #include <boost/make_shared.hpp>
 #include <exception>
 #include <memory>
+#include <utility>
 
 #include "glocal_agent/agent_node.h"
 
 namespace glocal_agent {
 
 class AgentNodelet : public nodelet::Nodelet {
+ public:
+  AgentNodelet() = default;  // pluginlib's: it reads the mission itself
+  explicit AgentNodelet(std::shared_ptr<const glocal::Mission> mission) : mission_(std::move(mission)) {}
+
  private:
   void onInit() override {
     try {
-      node_ = std::make_unique<AgentNode>(getNodeHandle(), getPrivateNodeHandle());
+      node_ = std::make_unique<AgentNode>(getNodeHandle(), getPrivateNodeHandle(), mission_.get());
     } catch (const std::exception& e) {
       // A bad parameter or mission, as a node's main reports it; the process ends with it, so the
       // run does not wait for an agent that will never be ready.
@@ -25,10 +30,13 @@ class AgentNodelet : public nodelet::Nodelet {
       ros::shutdown();
     }
   }
+  std::shared_ptr<const glocal::Mission> mission_;  // shared by agents_node's nodelets; null: read it
   std::unique_ptr<AgentNode> node_;
 };
 
-boost::shared_ptr<nodelet::Nodelet> makeAgentNodelet() { return boost::make_shared<AgentNodelet>(); }
+boost::shared_ptr<nodelet::Nodelet> makeAgentNodelet(std::shared_ptr<const glocal::Mission> mission) {
+  return boost::make_shared<AgentNodelet>(std::move(mission));
+}
 
 }  // namespace glocal_agent
 

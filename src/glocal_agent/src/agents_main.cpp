@@ -10,13 +10,17 @@
 #include <ros/ros.h>
 
 #include <boost/function.hpp>
+#include <exception>
+#include <memory>
 #include <string>
+
+#include "glocal_core/mission.h"
 
 #include "glocal_ros/params.h"
 #include "glocal_ros/xmlrpc_backlog.h"
 
 namespace glocal_agent {
-boost::shared_ptr<nodelet::Nodelet> makeAgentNodelet();
+boost::shared_ptr<nodelet::Nodelet> makeAgentNodelet(std::shared_ptr<const glocal::Mission> mission);
 }
 
 int main(int argc, char** argv) {
@@ -30,8 +34,16 @@ int main(int argc, char** argv) {
               ros::this_node::getName().c_str(), count, first);
     return glocal_ros::kBadInputExit;
   }
-  const boost::function<boost::shared_ptr<nodelet::Nodelet>(const std::string&)> make = [](const std::string&) {
-    return glocal_agent::makeAgentNodelet();
+  // The mission is read once, for every agent (each would parse the whole file again).
+  std::shared_ptr<const glocal::Mission> mission;
+  try {
+    mission = std::make_shared<const glocal::Mission>(glocal_ros::loadMissionParam(nh));
+  } catch (const std::exception& e) {
+    ROS_FATAL("%s: %s", ros::this_node::getName().c_str(), e.what());
+    return glocal_ros::kBadInputExit;
+  }
+  const boost::function<boost::shared_ptr<nodelet::Nodelet>(const std::string&)> make = [mission](const std::string&) {
+    return glocal_agent::makeAgentNodelet(mission);
   };
   nodelet::Loader loader(make);
   for (int i = first; i < first + count; ++i) {

@@ -40,7 +40,9 @@ namespace glocal_agent {
 
 class AgentNode : private NegotiationPort, private glocal::ReplanPort, private AgentSessionPort {
  public:
-  AgentNode(ros::NodeHandle& nh, ros::NodeHandle& nh_private);
+  // `loaded`: the run's mission, read already (agents_node reads it once for all its agents:
+  // parsing 10,000 tasks a thousand times took most of a 1000-agent start-up); null: read here.
+  AgentNode(ros::NodeHandle& nh, ros::NodeHandle& nh_private, const glocal::Mission* loaded = nullptr);
   ~AgentNode();
 
  private:
