@@ -27,7 +27,8 @@ The planner rows give the largest team below 200 agents (both modes, glocal_plan
 
 usage: scripts/benchmark_scale.py [--agents 10,30,100,200] [--transports LIST] [--out DIR]
                                   [--csv CSV] [--plot PNG] [--plot-from CSV] [--max-processes N]
-                                  [--stall-timeout S] [--no-planner] [--enhanced-limit S]
+                                  [--stall-timeout S] [--agent-timeout S] [--no-planner]
+                                  [--enhanced-limit S]
 """
 import argparse
 import csv
@@ -100,7 +101,7 @@ def digest(path):
         return hashlib.sha1("".join(line for line in f if not line.startswith("wall_time_s:")).encode()).hexdigest()[:12]
 
 
-def run_system(n, mission, out_dir, transport="processes-delta", stall_timeout_s=None):
+def run_system(n, mission, out_dir, transport="processes-delta", stall_timeout_s=None, agent_timeout_s=None):
     nodelets, period = TRANSPORTS[transport]
     result = os.path.join(out_dir, "scale_%d_%s_result.yaml" % (n, transport))
     args = ["mission:=" + mission, "agents:=%d" % n, "failures:=3", "seed:=1", "output:=screen", "result:=" + result,
@@ -110,6 +111,8 @@ def run_system(n, mission, out_dir, transport="processes-delta", stall_timeout_s
         environment["world_keyframe_period_ticks"] = period
     if stall_timeout_s is not None:
         environment["stall_timeout_s"] = stall_timeout_s
+    if agent_timeout_s is not None:
+        environment["agent_timeout_s"] = agent_timeout_s
     if environment:
         overlay = os.path.join(out_dir, "overlay_%d_%s.yaml" % (n, transport))
         with open(overlay, "w") as f:
@@ -184,6 +187,8 @@ def main(argv):
     p.add_argument("--max-processes", type=int, default=300, help="largest team run one process per agent")
     p.add_argument("--stall-timeout", type=float, help="environment/stall_timeout_s for every run [s] (a 1000-agent "
                    "start-up takes longer than the default 60 s)")
+    p.add_argument("--agent-timeout", type=float, help="environment/agent_timeout_s for every run [s] (1000 agents on "
+                   "2 cores delay their heartbeats past the default 5 s during start-up)")
     p.add_argument("--no-planner", action="store_true", help="skip the planner rows")
     p.add_argument("--enhanced-limit", type=float, default=5.0, help="time limit of the enhanced planner row [s]")
     args = p.parse_args(argv)
@@ -211,7 +216,7 @@ def main(argv):
         for transport in transports:
             if transport.startswith("processes") and n > args.max_processes:
                 continue
-            row = run_system(n, generate(n, args.out), args.out, transport, args.stall_timeout)
+            row = run_system(n, generate(n, args.out), args.out, transport, args.stall_timeout, args.agent_timeout)
             rows.append(row)
             print(table_row(row), flush=True)
             if args.csv:  # after each run: an interrupted benchmark keeps the rows it has
