@@ -113,9 +113,8 @@ void AgentNode::checkReady(const ros::WallTimerEvent&) {
   // this process: it advertised before the process took its first tick (at 1000 agents the
   // census of n^2 services kept the master busy for minutes).
   std::vector<std::string> services = {"lock_task", "lock_planner", "request_replan"};
-  for (const auto& a : senders_.agentsShareAProcess() ? std::vector<glocal::Agent>{} : mission_.agents) {
+  for (const auto& a : senders_.agentsShareAProcess() ? std::vector<glocal::Agent>{} : mission_.agents)
     if (a.name != params_.agent && !gone_.count(a.name)) services.push_back(a.name + "/assign_task");
-  }
   r.needServices(nh_, services);
   if (!r.done()) return;
   // Persistent clients only now: one made before its server exists stays invalid for good.
