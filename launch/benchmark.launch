@@ -92,7 +92,8 @@
        (glocal_ros/senders.h, agents_manager). -->
   <param if="$(eval arg('nodelets') and arg('machines') != '')" name="nodelets_refused"
          command="/usr/bin/python3 -c 'import sys; sys.exit(&quot;benchmark.launch: nodelets:=true runs every agent in one process here; it cannot go with machines:=&quot;)'"/>
-  <param if="$(arg nodelets)" name="agents_manager" value="agents"/>
+  <!-- Always set: a parameter left from an earlier launch on the same master would otherwise stay. -->
+  <param name="agents_manager" value="$(eval 'agents' if arg('nodelets') else '')"/>
   <node if="$(arg nodelets)" pkg="glocal_agent" type="agents_node" name="agents" required="false" output="$(arg output)">
     <param name="count" value="$(arg agents)"/>
   </node>

@@ -44,13 +44,12 @@ AgentNode::AgentNode(ros::NodeHandle& nh, ros::NodeHandle& nh_private, const glo
 void AgentNode::advertise() {
   outputs_ = std::make_unique<RobotOutputs>(nh_, mission_, params_.agent, params_.run);  // agent_state, tf, route
   // Sized for the team: nodelets share one publication per topic, with the first advertiser's queue.
-  const auto team = static_cast<std::uint32_t>(mission_.agents.size());
-  report_pub_ = nh_.advertise<glocal_msgs::TickReport>("tick_report", 8 * team, /*latch=*/true);
+  report_pub_ = nh_.advertise<glocal_msgs::TickReport>("tick_report", 8 * mission_.agents.size(), /*latch=*/true);
   // Requests and replies go through the relay (glocal_environment/relay_node.h): four links per
   // agent instead of 2 n, and only the replies to its own requests reach an agent.
-  help_pub_ = nh_.advertise<glocal_msgs::HelpRequest>("to_relay/help_request", 64 * team);
-  reply_pub_ = nh_.advertise<glocal_msgs::WillingnessReply>("to_relay/willingness_reply", 64 * team);
-  allocation_pub_ = nh_.advertise<glocal_msgs::TaskAllocation>("task_allocation", 64 * team);
+  help_pub_ = nh_.advertise<glocal_msgs::HelpRequest>("to_relay/help_request", 64 * mission_.agents.size());
+  reply_pub_ = nh_.advertise<glocal_msgs::WillingnessReply>("to_relay/willingness_reply", 64 * mission_.agents.size());
+  allocation_pub_ = nh_.advertise<glocal_msgs::TaskAllocation>("task_allocation", 64 * mission_.agents.size());
   link_watch_ = std::make_unique<glocal_ros::LinkWatch>(nh_, params_.run.relink_check_s, params_.agent);
   link_watch_->subscribe(tick_sub_, nh_, "tick", 4, &AgentNode::onTick, this);
   world_ = std::make_unique<WorldFollower>(nh_, mission_, params_.agent);  // world_update, not world_state
@@ -147,7 +146,9 @@ bool AgentNode::from(const std::string& caller, const std::string& node, const c
 }
 
 void AgentNode::onTick(const ros::MessageEvent<const glocal_msgs::Tick>& event) {
-  if (from(event.getPublisherName(), "clock", "a tick")) session_->tick(event.getMessage()->tick);
+  if (!from(event.getPublisherName(), "clock", "a tick")) return;
+  world_->awaiting(event.getMessage()->tick);  // world state tick - 1 is asked for again if it does not come
+  session_->tick(event.getMessage()->tick);
 }
 
 void AgentNode::onPlan(const ros::MessageEvent<const glocal_msgs::Plan>& event) {
@@ -167,8 +168,7 @@ void AgentNode::onWorld(const ros::MessageEvent<const glocal_msgs::WorldUpdate>&
   if (!from(event.getPublisherName(), "environment", "a world update")) return;
   const glocal_msgs::WorldUpdate& msg = *event.getMessage();
   if (session_->left() || loss_->drop()) return;
-  if (static_cast<long long>(msg.tick) <= session_->lastWorldTick()) return;  // sent again (message loss)
-  try {
+  try {  // one sent again (message loss) or older than the world held is not taken
     if (const WorldView* world = world_->take(msg)) session_->world(*world);
   } catch (const std::exception& e) {
     GLOCAL_REFUSED("%s: ignoring world update %u: %s", params_.agent.c_str(), msg.tick, e.what());

@@ -2,6 +2,7 @@
 
 #include <glocal_msgs/WorldResync.h>
 
+#include <algorithm>
 #include <utility>
 
 #include "glocal_agent/agent_messages.h"
@@ -10,23 +11,38 @@
 namespace glocal_agent {
 
 WorldFollower::WorldFollower(ros::NodeHandle& nh, const glocal::Mission& mission, std::string agent)
-    : mission_(mission), agent_(std::move(agent)) {
-  resync_pub_ =
-      nh.advertise<glocal_msgs::WorldResync>("world_resync", 2 * mission.agents.size());  // shared: agent_node.cpp
+    : mission_(mission), agent_(std::move(agent)), nh_(nh) {
+  // Sized for the team: agents as nodelets share one publication (agent_node.cpp).
+  resync_pub_ = nh_.advertise<glocal_msgs::WorldResync>("world_resync", 2 * mission.agents.size());
+  retry_ = nh_.createWallTimer(ros::WallDuration(1.0), [this](const ros::WallTimerEvent&) {
+    if (held_tick_ < awaited_world_) askForKeyframe();
+  });
+  retry_.stop();
+}
+
+void WorldFollower::askForKeyframe() {
+  glocal_msgs::WorldResync ask;
+  ask.requester = agent_;
+  ask.held_tick = held_tick_;
+  resync_pub_.publish(ask);
+}
+
+void WorldFollower::awaiting(std::uint32_t tick) {
+  awaited_world_ = std::max(awaited_world_, static_cast<long long>(tick) - 1);
+  // A tick ahead of its world state is normal (two links); one still waiting a second later is not.
+  if (held_tick_ < awaited_world_) retry_.start();
 }
 
 const WorldView* WorldFollower::take(const glocal_msgs::WorldUpdate& update) {
   if (glocal_ros::missedBase(held_tick_, update)) {
-    glocal_msgs::WorldResync ask;
-    ask.requester = agent_;
-    ask.held_tick = held_tick_;
-    resync_pub_.publish(ask);
+    askForKeyframe();
     return nullptr;
   }
   if (!glocal_ros::takesUpdate(held_tick_, update)) return nullptr;
   held_tick_ = -1;  // until the update is in whole
   applyWorldUpdate(mission_, held_, update);
   held_tick_ = update.tick;
+  if (held_tick_ >= awaited_world_) retry_.stop();
   return &held_;
 }
 

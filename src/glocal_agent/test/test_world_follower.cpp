@@ -91,6 +91,19 @@ TEST(WorldFollower, TakesUpdatesInOrderAndAsksForAKeyframeAfterAGap) {
   EXPECT_EQ(taken->tick, 6u);
   EXPECT_EQ(taken->positions[1].x, 2.5);
   EXPECT_EQ(listener.count(), 2u);  // nothing asked for when nothing was missed
+
+  // Tick 8 came and runs from world state 7, which does not come (its update was lost, and in
+  // lockstep nothing later can come before this agent's state of tick 8): asked for again.
+  follower.awaiting(8);
+  ASSERT_TRUE(waitFor([&] { return listener.count() == 3; })) << "no keyframe asked for while tick 8 waited";
+  {
+    std::lock_guard<std::mutex> lock(listener.mutex);
+    EXPECT_EQ(listener.heard[2].held_tick, 6);
+  }
+  const auto w7 = world(7, 3.0);
+  ASSERT_NE(follower.take(glocal_ros::worldUpdate(&w6, w7)), nullptr);  // it came: no more asking
+  ros::WallDuration(1.5).sleep();
+  EXPECT_EQ(listener.count(), 3u);
 }
 
 int main(int argc, char** argv) {

@@ -43,11 +43,6 @@ EnvironmentNode::EnvironmentNode(ros::NodeHandle& nh, ros::NodeHandle& /*nh_priv
 }
 
 void EnvironmentNode::advertise() {
-  // Lossy links: the latest world state and update go again until the mission ends.
-  world_ = std::make_unique<WorldBroadcast>(
-      nh_, static_cast<std::uint32_t>(params_.run.world_keyframe_period_ticks),
-      loss_->enabled() ? params_.run.resend_s : 0.0, [this] { return !session_->finished(); },
-      [this](const std::string& caller, const std::string& agent) { return senders_.isAgent(caller, agent); });
   report_pub_ = nh_.advertise<glocal_msgs::TickReport>("tick_report", 8, /*latch=*/true);
   tick_state_pub_ = nh_.advertise<glocal_msgs::TickReport>("tick_state", 1, /*latch=*/true);
   // The agents count on departures; the map is for RViz and the navigation stack.
@@ -56,6 +51,10 @@ void EnvironmentNode::advertise() {
   notices_ = std::make_unique<NoticeSender>(nh_, mission_, *session_, params_.run.agent_timeout_s);
   result_pub_ = nh_.advertise<glocal_msgs::MissionResult>("mission_result", 1, /*latch=*/true);
   link_watch_ = std::make_unique<glocal_ros::LinkWatch>(nh_, params_.run.relink_check_s, kEnvironment);
+  // Lossy links: the latest world state and update go again until the mission ends.
+  world_ = std::make_unique<WorldBroadcast>(
+      nh_, *link_watch_, mission_, senders_, params_.run.world_keyframe_period_ticks,
+      loss_->enabled() ? params_.run.resend_s : 0.0, [this] { return !session_->finished(); });
   link_watch_->subscribe(state_sub_, nh_, "agent_state", mission_.agents.size() * 4, &EnvironmentNode::onAgentState,
                          this);
   if (params_.run.time == glocal::TimeMode::Wall) {

@@ -6,12 +6,13 @@
 
 namespace glocal_environment {
 
-WorldBroadcast::WorldBroadcast(ros::NodeHandle& nh, std::uint32_t keyframe_period, double resend_s,
-                               std::function<bool()> again, AgentCheck agent_node)
-    : keyframe_period_(keyframe_period), agent_node_(std::move(agent_node)) {
+WorldBroadcast::WorldBroadcast(ros::NodeHandle& nh, glocal_ros::LinkWatch& links, const glocal::Mission& mission,
+                               const glocal_ros::Senders& senders, int keyframe_period, double resend_s,
+                               std::function<bool()> again)
+    : keyframe_period_(static_cast<std::uint32_t>(keyframe_period)), mission_(mission), senders_(senders) {
   state_pub_.advertise(nh, "world_state", 4, resend_s, again);
   update_pub_.advertise(nh, "world_update", 4, resend_s, again);
-  resync_sub_ = nh.subscribe("world_resync", 64, &WorldBroadcast::onResync, this);
+  links.subscribe(resync_sub_, nh, "world_resync", 64, &WorldBroadcast::onResync, this);
   get_srv_ = nh.advertiseService("get_world_state", &WorldBroadcast::onGet, this);
 }
 
@@ -26,7 +27,7 @@ void WorldBroadcast::publish(glocal_msgs::WorldState world) {
 
 void WorldBroadcast::onResync(const ros::MessageEvent<const glocal_msgs::WorldResync>& event) {
   const glocal_msgs::WorldResync& msg = *event.getMessage();
-  if (!agent_node_(event.getPublisherName(), msg.requester)) {
+  if (mission_.agentIndex(msg.requester) < 0 || !senders_.isAgent(event.getPublisherName(), msg.requester)) {
     GLOCAL_REFUSED("environment: refused a world_resync in the name of '%s' from %s", msg.requester.c_str(),
                    event.getPublisherName().c_str());
     return;

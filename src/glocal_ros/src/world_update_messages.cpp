@@ -1,6 +1,7 @@
 #include "glocal_ros/world_update_messages.h"
 
 #include <algorithm>
+#include <cstring>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -17,8 +18,11 @@ bool sameButProgress(const glocal_msgs::AgentState& a, const glocal_msgs::AgentS
          a.lost_capabilities == b.lost_capabilities;
 }
 
+// Bit for bit (-0.0 is not 0.0): the rebuilt world must be the whole state's, byte for byte.
+bool sameBits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
 bool sameProgress(const glocal_msgs::AgentState& a, const glocal_msgs::AgentState& b) {
-  return a.x == b.x && a.y == b.y && a.work_done_s == b.work_done_s;  // exact: copies, not results
+  return sameBits(a.x, b.x) && sameBits(a.y, b.y) && sameBits(a.work_done_s, b.work_done_s);
 }
 
 // The names of `after` not in `before`, both in the mission's order; nothing when a name of

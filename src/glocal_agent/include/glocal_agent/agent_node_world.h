@@ -20,12 +20,22 @@ class WorldFollower {
   // nothing for a repeat or an update it missed the base of (then a keyframe is asked for).
   // Throws like applyWorldUpdate; the agent then asks for a keyframe at the next update.
   const WorldView* take(const glocal_msgs::WorldUpdate& update);
+  // Tick `tick` came: it runs from world state tick - 1. While that is missing (its update, or
+  // the keyframe asked for, was lost, or it could not be applied), a keyframe is asked for
+  // every second: in lockstep nothing else would bring it, since the next update needs this
+  // agent's state first.
+  void awaiting(std::uint32_t tick);
   std::uint32_t resyncSubscribers() const { return resync_pub_.getNumSubscribers(); }
 
  private:
+  void askForKeyframe();
+
   const glocal::Mission& mission_;
   const std::string agent_;
+  ros::NodeHandle nh_;
   ros::Publisher resync_pub_;
+  ros::WallTimer retry_;          // while a tick waits for its world state
+  long long awaited_world_ = -1;  // the world state the latest tick runs from
   WorldView held_;
   long long held_tick_ = -1;  // the tick of held_; -1: none yet (or lost to a bad update)
 };

@@ -20,6 +20,7 @@
 #include <string>
 
 #include "glocal_core/mission.h"
+#include "glocal_ros/link_watch.h"
 #include "glocal_ros/repeating_publisher.h"
 #include "glocal_ros/senders.h"
 
@@ -28,10 +29,11 @@ namespace glocal_environment {
 class WorldBroadcast {
  public:
   // `resend_s` > 0 (lossy links): the latest of each goes again every resend_s while `again()`.
-  // `agent_node(caller, requester)`: whether caller is the node of the mission agent requester.
-  using AgentCheck = std::function<bool(const std::string& caller, const std::string& requester)>;
-  WorldBroadcast(ros::NodeHandle& nh, std::uint32_t keyframe_period, double resend_s, std::function<bool()> again,
-                 AgentCheck agent_node);
+  // The resync subscription is made through `links` (made again if its negotiation failed:
+  // every agent waits for it before tick 0).
+  // A resync is taken only from the node of a mission agent (`senders`, which outlives this).
+  WorldBroadcast(ros::NodeHandle& nh, glocal_ros::LinkWatch& links, const glocal::Mission& mission,
+                 const glocal_ros::Senders& senders, int keyframe_period, double resend_s, std::function<bool()> again);
   void publish(glocal_msgs::WorldState world);
   std::uint32_t stateSubscribers() const { return state_pub_.subscribers(); }
   std::uint32_t updateSubscribers() const { return update_pub_.subscribers(); }
@@ -47,7 +49,8 @@ class WorldBroadcast {
   ros::ServiceServer get_srv_;
   std::mutex mutex_;
   std::optional<glocal_msgs::WorldState> last_;  // guarded by mutex_: the world last published
-  const AgentCheck agent_node_;
+  const glocal::Mission& mission_;
+  const glocal_ros::Senders& senders_;
 };
 
 }  // namespace glocal_environment

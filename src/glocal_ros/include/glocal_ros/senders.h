@@ -30,11 +30,13 @@ class Senders {
   bool is(const std::string& caller, const std::string& node) const {
     return !node.empty() && node.find('/') == std::string::npos && caller == nh_.resolveName(node);
   }
-  // `caller` is the node of mission agent `agent`: <agent>_node (launch/agent.launch), or the
-  // agents' nodelet manager. Inside that process the agents cannot be told apart by sender: a
-  // nodelet speaks for its own agent by the code it runs, as a node does.
+  // `caller` is the node of mission agent `agent`: <agent>_node (launch/agent.launch), or, when
+  // the agents run as nodelets, their process and nothing else (no node registers <agent>_node
+  // then, so a stray one of that name would otherwise pass). Inside that process the agents
+  // cannot be told apart by sender: a nodelet speaks for its own agent by the code it runs.
   bool isAgent(const std::string& caller, const std::string& agent) const {
-    return !agent.empty() && (is(caller, agent + kAgentNodeSuffix) || (!manager_.empty() && caller == manager_));
+    if (agent.empty()) return false;
+    return manager_.empty() ? is(caller, agent + kAgentNodeSuffix) : caller == manager_;
   }
   // The nodes `live` agents run in, for counting links before tick 0: one per agent, or their
   // one nodelet process (it links each topic once, for every agent in it).
