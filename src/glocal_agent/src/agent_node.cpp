@@ -138,8 +138,8 @@ void AgentNode::publishState(const StateReport& state) { outputs_->publish(state
 
 void AgentNode::negotiate(NegotiationJob job) { worker_->push(std::move(job)); }
 
-bool AgentNode::from(const std::string& caller, const std::string& node, const char* what, const std::string& agent) {
-  if (senders_.is(caller, node) || (!agent.empty() && senders_.isAgent(caller, agent))) return true;
+bool AgentNode::from(const std::string& caller, const std::string& node, const char* what, bool agent) {
+  if (agent ? senders_.isAgent(caller, node) : senders_.is(caller, node)) return true;
   GLOCAL_REFUSED("%s: refused %s from %s (only %s sends it)", params_.agent.c_str(), what, caller.c_str(),
                  node.c_str());
   return false;
@@ -206,8 +206,7 @@ bool AgentNode::onAssignTask(
   auto& res = event.getResponse();
   res.accepted = false;
   if (mission_.agentIndex(req.negotiator) < 0 ||
-      !from(event.getCallerName(), req.negotiator + glocal_ros::Senders::kAgentNodeSuffix, "assign_task",
-            req.negotiator))
+      !from(event.getCallerName(), req.negotiator, "assign_task", /*agent=*/true))
     return true;
   res.accepted = session_->award(mission_.taskIndex(req.task));
   return true;

@@ -52,8 +52,9 @@ class AgentNode : private NegotiationPort, private glocal::ReplanPort, private A
   // clock; world states, departures, the result and notices from the environment; plans from the
   // planner; help requests and replies from the relay (which checks who wrote them); awards
   // from the negotiating agent.
-  // `agent` (optional): the node is that agent's, which may be the agents' nodelet process.
-  bool from(const std::string& caller, const std::string& node, const char* what, const std::string& agent = "");
+  // `agent`: `node` is a mission agent's name, whose node Senders::isAgent knows (its own, or
+  // the agents' nodelet process and nothing else).
+  bool from(const std::string& caller, const std::string& node, const char* what, bool agent = false);
   void onTick(const ros::MessageEvent<const glocal_msgs::Tick>& event);
   void onWorld(const ros::MessageEvent<const glocal_msgs::WorldUpdate>& event);
   void onPlan(const ros::MessageEvent<const glocal_msgs::Plan>& event);
