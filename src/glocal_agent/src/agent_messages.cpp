@@ -5,6 +5,7 @@
 
 #include "glocal_ros/conversions.h"
 #include "glocal_ros/senders.h"
+#include "glocal_ros/world_update_messages.h"
 
 namespace glocal_agent {
 
@@ -51,20 +52,16 @@ WorldView worldFromMsg(const glocal::Mission& mission, const glocal_msgs::WorldS
 }
 
 void applyWorldUpdate(const glocal::Mission& mission, WorldView& world, const glocal_msgs::WorldUpdate& u) {
-  if (u.keyframe) world = emptyWorld(mission);
   const std::size_t n = mission.agents.size();
+  glocal_ros::checkProgressed(u, n);
+  if (u.keyframe) world = emptyWorld(mission);
   if (world.positions.size() != n || world.completed.size() != mission.tasks.size()) {
     throw std::invalid_argument("world_update: a delta on a world of another mission");
-  }
-  if (u.progressed_x.size() != u.progressed.size() || u.progressed_y.size() != u.progressed.size()) {
-    throw std::invalid_argument("world_update: progressed lists of different lengths");
   }
   world.tick = u.tick;
   world.replan_pending = u.replan_pending;
   world.replan_requested_tick = u.replan_requested_tick;
   for (std::size_t i = 0; i < u.progressed.size(); ++i) {
-    if (u.progressed[i] >= n)
-      throw std::invalid_argument("world_update: agent index " + std::to_string(u.progressed[i]));
     world.positions[u.progressed[i]] = glocal::Vec2{u.progressed_x[i], u.progressed_y[i]};
   }
   for (const auto& s : u.changed) {

@@ -98,9 +98,20 @@ glocal_msgs::WorldUpdate worldUpdate(const glocal_msgs::WorldState* before, cons
   return u;
 }
 
+void checkProgressed(const glocal_msgs::WorldUpdate& u, std::size_t agents) {
+  if (u.progressed_x.size() != u.progressed.size() || u.progressed_y.size() != u.progressed.size() ||
+      u.progressed_work_done_s.size() != u.progressed.size()) {
+    throw std::invalid_argument("world update: progressed lists of different lengths");
+  }
+  for (std::uint32_t a : u.progressed) {
+    if (a >= agents) throw std::invalid_argument("world update: agent index " + std::to_string(a));
+  }
+}
+
 void applyWorldUpdate(const glocal::Mission& mission, glocal_msgs::WorldState& held,
                       const glocal_msgs::WorldUpdate& u) {
   const std::size_t n = mission.agents.size();
+  checkProgressed(u, n);
   if (u.keyframe) {
     held = glocal_msgs::WorldState();
     held.agents.resize(n);
@@ -110,13 +121,7 @@ void applyWorldUpdate(const glocal::Mission& mission, glocal_msgs::WorldState& h
                                 " agents, the mission has " + std::to_string(n));
   }
   held.tick = u.tick;
-  if (u.progressed_x.size() != u.progressed.size() || u.progressed_y.size() != u.progressed.size() ||
-      u.progressed_work_done_s.size() != u.progressed.size()) {
-    throw std::invalid_argument("world update: progressed lists of different lengths");
-  }
   for (std::size_t i = 0; i < u.progressed.size(); ++i) {
-    if (u.progressed[i] >= n)
-      throw std::invalid_argument("world update: agent index " + std::to_string(u.progressed[i]));
     glocal_msgs::AgentState& s = held.agents[u.progressed[i]];
     s.x = u.progressed_x[i];
     s.y = u.progressed_y[i];

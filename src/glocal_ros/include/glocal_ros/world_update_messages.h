@@ -24,6 +24,10 @@ inline bool missedBase(long long held, const glocal_msgs::WorldUpdate& update) {
   return static_cast<long long>(update.tick) > held && !takesUpdate(held, update);
 }
 
+// Throws std::invalid_argument when `update`'s progressed lists differ in length or name an
+// agent index the mission (of `agents` agents) does not have: every consumer checks this first.
+void checkProgressed(const glocal_msgs::WorldUpdate& update, std::size_t agents);
+
 // World state `update.tick` from `held` (world state update.base_tick, or anything for a
 // keyframe), in place. Throws std::invalid_argument naming what does not fit the mission (an
 // index or a name it does not have, a delta on a world of another size); `held` is then unusable.
