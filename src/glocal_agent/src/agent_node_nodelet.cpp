@@ -11,6 +11,7 @@
 #include <utility>
 
 #include "glocal_agent/agent_node.h"
+#include "glocal_agent/agent_node_nodelet.h"
 
 namespace glocal_agent {
 

@@ -14,14 +14,11 @@
 #include <memory>
 #include <string>
 
+#include "glocal_agent/agent_node_nodelet.h"
 #include "glocal_core/mission.h"
 
 #include "glocal_ros/params.h"
 #include "glocal_ros/xmlrpc_backlog.h"
-
-namespace glocal_agent {
-boost::shared_ptr<nodelet::Nodelet> makeAgentNodelet(std::shared_ptr<const glocal::Mission> mission);
-}
 
 int main(int argc, char** argv) {
   ros::init(argc, argv, "agents");
