@@ -36,7 +36,8 @@ if(GLOCAL_SANITIZE)
   if(GLOCAL_SANITIZE MATCHES "thread" AND GLOCAL_SANITIZE MATCHES "address")
     message(FATAL_ERROR "GLOCAL_SANITIZE = '${GLOCAL_SANITIZE}': thread and address cannot be combined")
   endif()
-  add_compile_options(-fsanitize=${GLOCAL_SANITIZE} -fno-omit-frame-pointer -g)
+  # -g1: line tables only, enough for a report's file:line stack, and a fraction of -g's compile time.
+  add_compile_options(-fsanitize=${GLOCAL_SANITIZE} -fno-omit-frame-pointer -g1)
   add_link_options(-fsanitize=${GLOCAL_SANITIZE})
   if(GLOCAL_SANITIZE MATCHES "undefined")
     add_compile_options(-fno-sanitize-recover=undefined)  # a finding fails the test, not a log line

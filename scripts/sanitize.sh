@@ -29,8 +29,10 @@ export PATH="/usr/bin:$PATH"
 JOBS="${JOBS:-$(nproc)}"
 
 "$ROOT/scripts/setup.sh" > /dev/null  # the Debian packages (and the main build, used by tools)
+# -O1 (and -g1, CMakeLists.txt): the sanitizer trees compile from an empty cache on every clone, and
+# at -O2 -g one agent node file alone took 63 s under ASan (27 s at -O1 -g1); reports keep file:line.
 cmake -S "$ROOT" -B "$BUILD" -DPYTHON_EXECUTABLE=/usr/bin/python3 -DCATKIN_DEVEL_PREFIX="$DEVEL" \
-  -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCATKIN_ENABLE_TESTING=ON -DGLOCAL_SANITIZE="$KIND" > "$BUILD.cmake.log" 2>&1 ||
+  -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -DNDEBUG" -DCATKIN_ENABLE_TESTING=ON -DGLOCAL_SANITIZE="$KIND" > "$BUILD.cmake.log" 2>&1 ||
   { cat "$BUILD.cmake.log"; exit 1; }
 # The default selection runs the test binaries and the nodes and the pre-launch check that its
 # rostests and fault cases start (glocal_sim: the fault cases' loss-free reference); the other

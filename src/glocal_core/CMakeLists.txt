@@ -43,6 +43,7 @@ add_library(${PROJECT_NAME}
   src/route_time.cpp
   src/routes.cpp
   src/run_config.cpp
+  src/shared_schedule.cpp
   src/travel.cpp
   src/travel_table.cpp
   src/tsplib.cpp
@@ -88,6 +89,7 @@ if(CATKIN_ENABLE_TESTING)
     test/test_command_line.cpp
     test/test_work_queue.cpp
     test/test_atomic_file.cpp
+    test/test_shared_schedule.cpp
     WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/test)
   # The committed benchmark missions live at the workspace top (config/missions).
   target_compile_definitions(${PROJECT_NAME}_test PRIVATE

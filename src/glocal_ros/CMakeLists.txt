@@ -15,8 +15,8 @@ catkin_package(
 
 include_directories(include ${catkin_INCLUDE_DIRS})
 
-add_library(${PROJECT_NAME} src/conversions.cpp src/link_watch.cpp src/map_messages.cpp src/master_state.cpp src/params.cpp src/world_update_messages.cpp
-            src/xmlrpc_backlog.cpp)
+add_library(${PROJECT_NAME} src/conversions.cpp src/link_watch.cpp src/map_messages.cpp src/master_state.cpp src/params.cpp src/shared_timers.cpp
+            src/world_update_messages.cpp src/xmlrpc_backlog.cpp)
 target_link_libraries(${PROJECT_NAME} ${catkin_LIBRARIES})
 add_dependencies(${PROJECT_NAME} ${catkin_EXPORTED_TARGETS})
 
@@ -34,4 +34,7 @@ if(CATKIN_ENABLE_TESTING)
   find_package(rostest REQUIRED)
   add_rostest_gtest(${PROJECT_NAME}_params_test test/params.test test/test_params.cpp)
   target_link_libraries(${PROJECT_NAME}_params_test ${PROJECT_NAME} ${catkin_LIBRARIES} ${GTEST_LIBRARIES})
+  # Shared timers run on roscpp's timers and callback queues: a gtest inside a rostest too.
+  add_rostest_gtest(${PROJECT_NAME}_shared_timers_test test/shared_timers.test test/test_shared_timers.cpp)
+  target_link_libraries(${PROJECT_NAME}_shared_timers_test ${PROJECT_NAME} ${catkin_LIBRARIES} ${GTEST_LIBRARIES})
 endif()

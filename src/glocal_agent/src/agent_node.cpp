@@ -17,7 +17,9 @@
 
 namespace glocal_agent {
 
-AgentNode::AgentNode(ros::NodeHandle& nh, ros::NodeHandle& nh_private, const glocal::Mission* loaded) : nh_(nh) {
+AgentNode::AgentNode(ros::NodeHandle& nh, ros::NodeHandle& nh_private, const glocal::Mission* loaded,
+                     std::shared_ptr<glocal_ros::SharedTimers> timers)
+    : nh_(nh), timers_(timers ? std::move(timers) : std::make_shared<glocal_ros::SharedTimers>(nh)) {
   mission_ = loaded ? *loaded : glocal_ros::loadMissionParam(nh);
   params_ = loadAgentNodeParams(nh, nh_private, mission_);
   self_ = mission_.agentIndex(params_.agent);
@@ -30,7 +32,7 @@ AgentNode::AgentNode(ros::NodeHandle& nh, ros::NodeHandle& nh_private, const glo
   if (loss_->enabled()) {
     // Lossy links (docs/faults.md): this agent's state goes again until the world state of its
     // tick shows the environment has it (help requests: NegotiatorConfig::of).
-    resend_timer_ = nh_.createWallTimer(ros::WallDuration(params_.run.resend_s), [this](const ros::WallTimerEvent&) {
+    resend_timer_ = timers_->every(params_.run.resend_s, nh_.getCallbackQueue(), [this] {
       if (const auto unconfirmed = session_->unconfirmedState()) publishState(*unconfirmed);
     });
   }
@@ -38,7 +40,7 @@ AgentNode::AgentNode(ros::NodeHandle& nh, ros::NodeHandle& nh_private, const glo
                                              static_cast<NegotiationPort&>(*this));
   worker_ = std::make_unique<glocal::WorkQueue<NegotiationJob>>([this](NegotiationJob& job) { runNegotiation(job); });
   readiness_ = std::make_unique<glocal_ros::Readiness>(params_.agent);
-  ready_timer_ = nh_.createWallTimer(ros::WallDuration(0.05), &AgentNode::checkReady, this);
+  ready_timer_ = timers_->every(0.05, nh_.getCallbackQueue(), [this] { checkReady(); });
 }
 
 void AgentNode::advertise() {
@@ -52,7 +54,7 @@ void AgentNode::advertise() {
   allocation_pub_ = nh_.advertise<glocal_msgs::TaskAllocation>("task_allocation", 64 * mission_.agents.size());
   link_watch_ = std::make_unique<glocal_ros::LinkWatch>(nh_, params_.run.relink_check_s, params_.agent);
   link_watch_->subscribe(tick_sub_, nh_, "tick", 4, &AgentNode::onTick, this);
-  world_ = std::make_unique<WorldFollower>(nh_, mission_, params_.agent);  // world_update, not world_state
+  world_ = std::make_unique<WorldFollower>(nh_, mission_, params_.agent, *timers_);  // world_update, not world_state
   link_watch_->subscribe(world_sub_, nh_, "world_update", 16, &AgentNode::onWorld, this);
   link_watch_->subscribe(plan_sub_, nh_, "plan", 4, &AgentNode::onPlan, this, [this] { return plan_seen_; });
   link_watch_->subscribe(help_sub_, nh_, "help_request", 256, &AgentNode::onHelpRequest, this);
@@ -74,10 +76,9 @@ void AgentNode::watchLiveness() {
   link_watch_->watch(liveness_sub_, [this] {
     return nh_.subscribe(params_.agent + "/liveness", 1, +[](const glocal_msgs::Heartbeat&) {});
   });
-  heartbeat_timer_ =
-      nh_.createWallTimer(ros::WallDuration(params_.run.heartbeat_period_s), [this](const ros::WallTimerEvent&) {
-        heartbeat_pub_.publish(glocal_ros::heartbeat(params_.agent, heartbeat_seq_++));
-      });
+  heartbeat_timer_ = timers_->every(params_.run.heartbeat_period_s, nh_.getCallbackQueue(), [this] {
+    heartbeat_pub_.publish(glocal_ros::heartbeat(params_.agent, heartbeat_seq_++));
+  });
 }
 
 AgentNode::~AgentNode() {
@@ -89,7 +90,7 @@ AgentNode::~AgentNode() {
 
 // Every link of the protocol must be connected before the clock may start, or the first
 // messages would be lost. Counts include this node's own (intra-process) links.
-void AgentNode::checkReady(const ros::WallTimerEvent&) {
+void AgentNode::checkReady() {
   if (ready_) return;
   glocal_ros::Readiness& r = *readiness_;
   r.begin();

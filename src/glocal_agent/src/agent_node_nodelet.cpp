@@ -18,12 +18,13 @@ namespace glocal_agent {
 class AgentNodelet : public nodelet::Nodelet {
  public:
   AgentNodelet() = default;  // pluginlib's: it reads the mission itself
-  explicit AgentNodelet(std::shared_ptr<const glocal::Mission> mission) : mission_(std::move(mission)) {}
+  AgentNodelet(std::shared_ptr<const glocal::Mission> mission, std::shared_ptr<glocal_ros::SharedTimers> timers)
+      : mission_(std::move(mission)), timers_(std::move(timers)) {}
 
  private:
   void onInit() override {
     try {
-      node_ = std::make_unique<AgentNode>(getNodeHandle(), getPrivateNodeHandle(), mission_.get());
+      node_ = std::make_unique<AgentNode>(getNodeHandle(), getPrivateNodeHandle(), mission_.get(), timers_);
     } catch (const std::exception& e) {
       // A bad parameter or mission, as a node's main reports it; the process ends with it, so the
       // run does not wait for an agent that will never be ready.
@@ -31,12 +32,14 @@ class AgentNodelet : public nodelet::Nodelet {
       ros::shutdown();
     }
   }
-  std::shared_ptr<const glocal::Mission> mission_;  // shared by agents_node's nodelets; null: read it
+  std::shared_ptr<const glocal::Mission> mission_;    // shared by agents_node's nodelets; null: read it
+  std::shared_ptr<glocal_ros::SharedTimers> timers_;  // the process's (agents_node); null: its own
   std::unique_ptr<AgentNode> node_;
 };
 
-boost::shared_ptr<nodelet::Nodelet> makeAgentNodelet(std::shared_ptr<const glocal::Mission> mission) {
-  return boost::make_shared<AgentNodelet>(std::move(mission));
+boost::shared_ptr<nodelet::Nodelet> makeAgentNodelet(std::shared_ptr<const glocal::Mission> mission,
+                                                     std::shared_ptr<glocal_ros::SharedTimers> timers) {
+  return boost::make_shared<AgentNodelet>(std::move(mission), std::move(timers));
 }
 
 }  // namespace glocal_agent

@@ -10,14 +10,17 @@
 
 namespace glocal_agent {
 
-WorldFollower::WorldFollower(ros::NodeHandle& nh, const glocal::Mission& mission, std::string agent)
+WorldFollower::WorldFollower(ros::NodeHandle& nh, const glocal::Mission& mission, std::string agent,
+                             glocal_ros::SharedTimers& timers)
     : mission_(mission), agent_(std::move(agent)), nh_(nh) {
   // Sized for the team: agents as nodelets share one publication (agent_node.cpp).
   resync_pub_ = nh_.advertise<glocal_msgs::WorldResync>("world_resync", 2 * mission.agents.size());
-  retry_ = nh_.createWallTimer(ros::WallDuration(1.0), [this](const ros::WallTimerEvent&) {
-    if (held_tick_ < awaited_world_) askForKeyframe();
-  });
-  retry_.stop();
+  retry_ = timers.every(
+      1.0, nh_.getCallbackQueue(),
+      [this] {
+        if (held_tick_ < awaited_world_) askForKeyframe();
+      },
+      /*started=*/false);
 }
 
 void WorldFollower::askForKeyframe() {

@@ -18,6 +18,7 @@
 #include "glocal_core/mission.h"
 
 #include "glocal_ros/params.h"
+#include "glocal_ros/shared_timers.h"
 #include "glocal_ros/xmlrpc_backlog.h"
 
 int main(int argc, char** argv) {
@@ -39,9 +40,10 @@ int main(int argc, char** argv) {
     ROS_FATAL("%s: %s", ros::this_node::getName().c_str(), e.what());
     return glocal_ros::kBadInputExit;
   }
-  const boost::function<boost::shared_ptr<nodelet::Nodelet>(const std::string&)> make = [mission](const std::string&) {
-    return glocal_agent::makeAgentNodelet(mission);
-  };
+  // One roscpp timer per period for all the agents (glocal_ros/shared_timers.h), on this thread.
+  auto timers = std::make_shared<glocal_ros::SharedTimers>(nh);
+  const boost::function<boost::shared_ptr<nodelet::Nodelet>(const std::string&)> make =
+      [mission, timers](const std::string&) { return glocal_agent::makeAgentNodelet(mission, timers); };
   nodelet::Loader loader(make);
   for (int i = first; i < first + count; ++i) {
     const std::string agent = "agent_" + std::to_string(i);

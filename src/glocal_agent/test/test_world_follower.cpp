@@ -63,7 +63,8 @@ bool waitFor(Done done) {
 TEST(WorldFollower, TakesUpdatesInOrderAndAsksForAKeyframeAfterAGap) {
   ros::NodeHandle nh;
   const glocal::Mission m = mission();
-  WorldFollower follower(nh, m, "a1");
+  glocal_ros::SharedTimers timers(nh);
+  WorldFollower follower(nh, m, "a1", timers);
   ResyncListener listener;
   ros::Subscriber sub = nh.subscribe("world_resync", 10, &ResyncListener::on, &listener);
   ASSERT_TRUE(waitFor([&] { return follower.resyncSubscribers() > 0; }));

@@ -35,6 +35,7 @@
 #include "glocal_ros/link_watch.h"
 #include "glocal_ros/readiness.h"
 #include "glocal_ros/senders.h"
+#include "glocal_ros/shared_timers.h"
 
 namespace glocal_agent {
 
@@ -42,7 +43,9 @@ class AgentNode : private NegotiationPort, private glocal::ReplanPort, private A
  public:
   // `loaded`: the run's mission, read already (agents_node reads it once for all its agents:
   // parsing 10,000 tasks a thousand times took most of a 1000-agent start-up); null: read here.
-  AgentNode(ros::NodeHandle& nh, ros::NodeHandle& nh_private, const glocal::Mission* loaded = nullptr);
+  // `timers`: the process's shared timers (agents_node's, for all its agents); null: its own.
+  AgentNode(ros::NodeHandle& nh, ros::NodeHandle& nh_private, const glocal::Mission* loaded = nullptr,
+            std::shared_ptr<glocal_ros::SharedTimers> timers = nullptr);
   ~AgentNode();
 
  private:
@@ -65,7 +68,7 @@ class AgentNode : private NegotiationPort, private glocal::ReplanPort, private A
   bool onNotifyFailure(
       ros::ServiceEvent<glocal_msgs::NotifyFailure::Request, glocal_msgs::NotifyFailure::Response>& event);
   bool onAssignTask(ros::ServiceEvent<glocal_msgs::AssignTask::Request, glocal_msgs::AssignTask::Response>& event);
-  void checkReady(const ros::WallTimerEvent&);
+  void checkReady();
 
   void runNegotiation(const NegotiationJob& job);
   void log(const std::vector<LogLine>& lines);
@@ -106,7 +109,8 @@ class AgentNode : private NegotiationPort, private glocal::ReplanPort, private A
   ros::Subscriber tick_sub_, world_sub_, plan_sub_, help_sub_, reply_sub_;
   ros::ServiceServer notify_srv_, assign_srv_;
   ros::ServiceClient lock_task_, lock_planner_;  // the environment's: it outlives the agents
-  ros::WallTimer ready_timer_, heartbeat_timer_, resend_timer_;
+  std::shared_ptr<glocal_ros::SharedTimers> timers_;  // one timer per period for the process
+  glocal_ros::SharedTimers::Timer ready_timer_, heartbeat_timer_, resend_timer_;
   std::unique_ptr<glocal::MessageLoss> loss_;
   ros::Publisher heartbeat_pub_;
   ros::Subscriber liveness_sub_;  // the environment sees this link drop when the process dies

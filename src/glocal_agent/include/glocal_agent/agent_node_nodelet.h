@@ -6,10 +6,13 @@
 #include <memory>
 
 #include "glocal_core/mission.h"
+#include "glocal_ros/shared_timers.h"
 
 namespace glocal_agent {
 
-// An AgentNodelet on `mission`, read once for every agent of the process.
-boost::shared_ptr<nodelet::Nodelet> makeAgentNodelet(std::shared_ptr<const glocal::Mission> mission);
+// An AgentNodelet on `mission`, read once for every agent of the process, and on the process's
+// shared timers (one roscpp timer per period for all its agents).
+boost::shared_ptr<nodelet::Nodelet> makeAgentNodelet(std::shared_ptr<const glocal::Mission> mission,
+                                                     std::shared_ptr<glocal_ros::SharedTimers> timers);
 
 }  // namespace glocal_agent

@@ -10,12 +10,15 @@
 
 #include "glocal_agent/agent_core.h"
 #include "glocal_core/mission.h"
+#include "glocal_ros/shared_timers.h"
 
 namespace glocal_agent {
 
 class WorldFollower {
  public:
-  WorldFollower(ros::NodeHandle& nh, const glocal::Mission& mission, std::string agent);
+  // `timers`: the node's shared timers (the retry below).
+  WorldFollower(ros::NodeHandle& nh, const glocal::Mission& mission, std::string agent,
+                glocal_ros::SharedTimers& timers);
   // The world `update` brings, when this agent can take it (the next one, or a keyframe);
   // nothing for a repeat or an update it missed the base of (then a keyframe is asked for).
   // Throws like applyWorldUpdate; the agent then asks for a keyframe at the next update.
@@ -34,8 +37,8 @@ class WorldFollower {
   const std::string agent_;
   ros::NodeHandle nh_;
   ros::Publisher resync_pub_;
-  ros::WallTimer retry_;          // while a tick waits for its world state
-  long long awaited_world_ = -1;  // the world state the latest tick runs from
+  glocal_ros::SharedTimers::Timer retry_;  // while a tick waits for its world state
+  long long awaited_world_ = -1;           // the world state the latest tick runs from
   WorldView held_;
   long long held_tick_ = -1;  // the tick of held_; -1: none yet (or lost to a bad update)
 };

@@ -1,0 +1,45 @@
+#include "glocal_core/shared_schedule.h"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace glocal {
+
+void SharedSchedule::add(Id id, double period_s, double now_s, bool started) {
+  if (!(period_s > 0.0) || !std::isfinite(period_s))
+    throw std::invalid_argument("shared timer: period " + std::to_string(period_s) + " s must be > 0");
+  members_[id] = Member{period_s, now_s + period_s, started};
+}
+
+void SharedSchedule::start(Id id, double now_s) {
+  auto it = members_.find(id);
+  if (it == members_.end() || it->second.started) return;
+  it->second.started = true;
+  it->second.due_s = now_s + it->second.period_s;
+}
+
+void SharedSchedule::stop(Id id) {
+  auto it = members_.find(id);
+  if (it != members_.end()) it->second.started = false;
+}
+
+void SharedSchedule::remove(Id id) { members_.erase(id); }
+
+bool SharedSchedule::started(Id id) const {
+  auto it = members_.find(id);
+  return it != members_.end() && it->second.started;
+}
+
+std::vector<SharedSchedule::Id> SharedSchedule::due(double now_s) {
+  std::vector<Id> fired;
+  for (auto& [id, m] : members_) {
+    if (!m.started || m.due_s > now_s) continue;
+    fired.push_back(id);
+    // Whole periods past now: the next due time stays on the member's own phase.
+    m.due_s += m.period_s * (std::floor((now_s - m.due_s) / m.period_s) + 1.0);
+  }
+  return fired;
+}
+
+}  // namespace glocal
