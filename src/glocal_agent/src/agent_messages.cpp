@@ -201,4 +201,13 @@ glocal_msgs::TaskAllocation allocationMsg(const glocal::Mission& mission, const 
   return allocation;
 }
 
+std::vector<std::string> readinessServices(const glocal::Mission& mission, const std::string& agent,
+                                           const std::set<std::string>& gone, bool share_process) {
+  std::vector<std::string> services = {"lock_task", "lock_planner", "request_replan"};
+  if (share_process) return services;
+  for (const auto& a : mission.agents)
+    if (a.name != agent && !gone.count(a.name)) services.push_back(a.name + "/assign_task");
+  return services;
+}
+
 }  // namespace glocal_agent

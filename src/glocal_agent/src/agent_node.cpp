@@ -17,10 +17,12 @@
 
 namespace glocal_agent {
 
-AgentNode::AgentNode(ros::NodeHandle& nh, ros::NodeHandle& nh_private, const glocal::Mission* loaded,
+AgentNode::AgentNode(ros::NodeHandle& nh, ros::NodeHandle& nh_private, std::shared_ptr<const glocal::Mission> loaded,
                      std::shared_ptr<glocal_ros::SharedTimers> timers)
-    : nh_(nh), timers_(timers ? std::move(timers) : std::make_shared<glocal_ros::SharedTimers>(nh)) {
-  mission_ = loaded ? *loaded : glocal_ros::loadMissionParam(nh);
+    : nh_(nh),
+      mission_owner_(loaded ? std::move(loaded) : std::make_shared<glocal::Mission>(glocal_ros::loadMissionParam(nh))),
+      mission_(*mission_owner_),
+      timers_(timers ? std::move(timers) : std::make_shared<glocal_ros::SharedTimers>(nh)) {
   params_ = loadAgentNodeParams(nh, nh_private, mission_);
   self_ = mission_.agentIndex(params_.agent);
   loss_ = std::make_unique<glocal::MessageLoss>(params_.run.message_loss, params_.seed,
@@ -109,13 +111,8 @@ void AgentNode::checkReady() {
   r.need(reply_sub_.getNumPublishers() > 0, "willingness_reply from the relay");
   r.need(gone_sub_.getNumPublishers() > 0, "departures publisher");
   r.need(liveness_sub_.getNumPublishers() > 0, "liveness link");
-  // A peer the environment reported gone (it died before tick 0) is not waited for, nor one in
-  // this process: it advertised before the process took its first tick (at 1000 agents the
-  // census of n^2 services kept the master busy for minutes).
-  std::vector<std::string> services = {"lock_task", "lock_planner", "request_replan"};
-  for (const auto& a : senders_.agentsShareAProcess() ? std::vector<glocal::Agent>{} : mission_.agents)
-    if (a.name != params_.agent && !gone_.count(a.name)) services.push_back(a.name + "/assign_task");
-  r.needServices(nh_, services);
+  // Not the peers reported gone, nor those in this process (agent_messages.h).
+  r.needServices(nh_, readinessServices(mission_, params_.agent, gone_, senders_.agentsShareAProcess()));
   if (!r.done()) return;
   // Persistent clients only now: one made before its server exists stays invalid for good.
   lock_task_ = nh_.serviceClient<glocal_msgs::LockTask>("lock_task", /*persistent=*/true);

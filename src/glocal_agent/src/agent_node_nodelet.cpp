@@ -24,7 +24,7 @@ class AgentNodelet : public nodelet::Nodelet {
  private:
   void onInit() override {
     try {
-      node_ = std::make_unique<AgentNode>(getNodeHandle(), getPrivateNodeHandle(), mission_.get(), timers_);
+      node_ = std::make_unique<AgentNode>(getNodeHandle(), getPrivateNodeHandle(), mission_, timers_);
     } catch (const std::exception& e) {
       // A bad parameter or mission, as a node's main reports it; the process ends with it, so the
       // run does not wait for an agent that will never be ready.

@@ -97,3 +97,14 @@ TEST(AgentWorldUpdates, ADeltaOnAWorldOfAnotherMissionIsRefused) {
   u.tick = 1;
   EXPECT_THROW(applyWorldUpdate(mission(), nothing, u), std::invalid_argument);
 }
+
+TEST(AgentReadiness, AnAgentWaitsForThePeersAssignTaskButItsOwnAndTheGoneOnesUnlessTheyShareItsProcess) {
+  glocal::Mission m = mission();
+  m.agents.push_back({"a2", {20, 0}, 0b01});
+  m.agents.push_back({"a3", {30, 0}, 0b01});
+  const std::vector<std::string> base = {"lock_task", "lock_planner", "request_replan"};
+  std::vector<std::string> expected = base;
+  expected.insert(expected.end(), {"a0/assign_task", "a3/assign_task"});  // not a1 (itself), not a2 (gone)
+  EXPECT_EQ(readinessServices(m, "a1", {"a2"}, false), expected);
+  EXPECT_EQ(readinessServices(m, "a1", {"a2"}, true), base);
+}

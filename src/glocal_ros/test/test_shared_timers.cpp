@@ -56,7 +56,7 @@ TEST(SharedTimers, EachMemberRunsOnItsOwnQueueAndAStuckQueueMissesItsFirings) {
   auto b = hub.timers.every(0.1, &stuck, [&] { ++on_stuck; });
   ros::WallDuration(1.05).sleep();
   const int served_count = on_served;
-  EXPECT_GE(served_count, 5);   // about 9: the first a period after the start
+  EXPECT_GE(served_count, 5);  // about 9: the first a period after the start
   EXPECT_LE(served_count, 11);
   EXPECT_EQ(where, served.thread.get_id());
   EXPECT_EQ(on_stuck, 0);  // not run by the timers' thread nor the other queue's

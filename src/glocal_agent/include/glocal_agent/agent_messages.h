@@ -14,12 +14,21 @@
 #include <glocal_msgs/WorldUpdate.h>
 
 #include <optional>
+#include <set>
 #include <string>
+#include <vector>
 
 #include "glocal_agent/agent_session.h"
 #include "glocal_core/mission.h"
 
 namespace glocal_agent {
+
+// The services `agent` waits for before READY: the environment's and planner's, and every peer's
+// assign_task but its own and those of the peers in `gone` (died before tick 0). Peers in the
+// same process (`share_process`) advertised before it took its first tick: none is looked up
+// (at 1000 agents the census of n^2 services kept the master busy for minutes).
+std::vector<std::string> readinessServices(const glocal::Mission& mission, const std::string& agent,
+                                           const std::set<std::string>& gone, bool share_process);
 
 // Throws on an unknown task or capability name (agents not in the mission are skipped).
 WorldView worldFromMsg(const glocal::Mission& mission, const glocal_msgs::WorldState& msg);

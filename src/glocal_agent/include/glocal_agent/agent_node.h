@@ -44,7 +44,7 @@ class AgentNode : private NegotiationPort, private glocal::ReplanPort, private A
   // `loaded`: the run's mission, read already (agents_node reads it once for all its agents:
   // parsing 10,000 tasks a thousand times took most of a 1000-agent start-up); null: read here.
   // `timers`: the process's shared timers (agents_node's, for all its agents); null: its own.
-  AgentNode(ros::NodeHandle& nh, ros::NodeHandle& nh_private, const glocal::Mission* loaded = nullptr,
+  AgentNode(ros::NodeHandle& nh, ros::NodeHandle& nh_private, std::shared_ptr<const glocal::Mission> loaded = nullptr,
             std::shared_ptr<glocal_ros::SharedTimers> timers = nullptr);
   ~AgentNode();
 
@@ -101,7 +101,8 @@ class AgentNode : private NegotiationPort, private glocal::ReplanPort, private A
   ros::NodeHandle nh_;
   glocal_ros::Senders senders_{nh_};
   AgentParams params_;
-  glocal::Mission mission_;
+  std::shared_ptr<const glocal::Mission> mission_owner_;  // agents_node's one copy, or this node's
+  const glocal::Mission& mission_;
   int self_ = -1;
   std::unique_ptr<AgentSession> session_;  // the rules' sequencing and the core
 
