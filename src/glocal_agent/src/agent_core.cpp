@@ -23,8 +23,10 @@ AgentCore::AgentCore(const glocal::Mission& mission, int self, double tick_s, Re
   blocked_.assign(mission.tasks.size(), false);
 }
 
-void AgentCore::observeWorld(WorldView world) {
-  world_ = std::move(world);
+void AgentCore::observeWorld(const WorldView& world) {
+  // Assigned into the held world, whose vectors keep their memory: a copy constructed per tick
+  // made one allocation per agent's task list, a million per tick at 1000 agents in one process.
+  world_ = world;
   // A capability the world state says this agent lost that it was never told of (its notice
   // failed): lose it now, as onFailure would have.
   if (self_ < static_cast<int>(world_.lost.size()) && (capabilities_ & world_.lost[self_])) {

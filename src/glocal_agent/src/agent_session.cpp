@@ -79,7 +79,7 @@ std::optional<StateReport> AgentSession::unconfirmedState() const {
   return std::nullopt;
 }
 
-bool AgentSession::world(WorldView world) {
+bool AgentSession::world(const WorldView& world) {
   // Under message loss the environment sends each world state again until the next tick.
   if (left_ || static_cast<long long>(world.tick) <= last_world_tick_) return false;
   const std::uint32_t t = world.tick;
@@ -90,7 +90,7 @@ bool AgentSession::world(WorldView world) {
     // The environment declared this agent failed (it was hung and has resumed, or its link
     // dropped): it is out of the mission, whatever it thinks of itself.
     const bool declared = world.broken[self_];
-    core_->observeWorld(std::move(world));
+    core_->observeWorld(world);
     if (declared && !core_->broken()) core_->onFailure(self_);
     broken = core_->broken();
   }

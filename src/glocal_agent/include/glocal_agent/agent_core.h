@@ -58,7 +58,7 @@ class AgentCore {
   AgentCore(const glocal::Mission& mission, int self, double tick_s, ReplanTiming timing, double disposition = 0.0,
             NegotiationRules rules = {});
 
-  void observeWorld(WorldView world);
+  void observeWorld(const WorldView& world);
   void offerPlan(PlanView plan);
 
   enum class TickStatus { Done, WaitForPlan };

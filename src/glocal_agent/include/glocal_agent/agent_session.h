@@ -72,7 +72,7 @@ class AgentSession {
   void plan(PlanView plan);
   void tick(std::uint32_t t);
   // False when not taken: already seen (a re-sent world state), or this agent has left.
-  bool world(WorldView world);
+  bool world(const WorldView& world);
   // A failure notice or allocation round; false when it names what this mission does not have.
   // The tasks are taken as named for a real fault (the failed agent's allocation may have changed
   // after its last report), a partial failure and an allocation round; for an injected full
