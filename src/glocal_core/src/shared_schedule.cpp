@@ -1,5 +1,6 @@
 #include "glocal_core/shared_schedule.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -31,13 +32,17 @@ bool SharedSchedule::started(Id id) const {
   return it != members_.end() && it->second.started;
 }
 
+bool SharedSchedule::anyStarted() const {
+  return std::any_of(members_.begin(), members_.end(), [](const auto& m) { return m.second.started; });
+}
+
 std::vector<SharedSchedule::Id> SharedSchedule::due(double now_s) {
   std::vector<Id> fired;
   for (auto& [id, m] : members_) {
-    if (!m.started || m.due_s > now_s) continue;
+    if (!m.started || m.due_s > now_s + kEarly * m.period_s) continue;
     fired.push_back(id);
-    // Whole periods past now: the next due time stays on the member's own phase.
-    m.due_s += m.period_s * (std::floor((now_s - m.due_s) / m.period_s) + 1.0);
+    // Whole periods past now (at least one): the next due time stays on the member's own phase.
+    m.due_s += m.period_s * std::max(1.0, std::floor((now_s - m.due_s) / m.period_s) + 1.0);
   }
   return fired;
 }

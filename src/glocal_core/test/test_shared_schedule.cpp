@@ -33,19 +33,31 @@ TEST(SharedSchedule, ALateTickFiresOnceAndMakesUpNoMissedFiring) {
   glocal::SharedSchedule s;
   s.add(1, 1.0, 0.0, true);  // due 1.0; the tick comes at 3.5: once, then due 4.0 (own phase)
   EXPECT_EQ(s.due(3.5), Ids{1});
-  EXPECT_EQ(s.due(3.9), Ids{});
+  EXPECT_EQ(s.due(3.8), Ids{});
   EXPECT_EQ(s.due(4.0), Ids{1});
+}
+
+TEST(SharedSchedule, ATickATenthOfAPeriodEarlyFiresAMemberAndItsNextDueIsAWholePeriodOn) {
+  glocal::SharedSchedule s;
+  s.add(1, 1.0, 0.0, true);  // due 1.0: a tick at 0.95 takes it (within 0.1), not one at 0.85
+  EXPECT_EQ(s.due(0.85), Ids{});
+  EXPECT_EQ(s.due(0.95), Ids{1});
+  EXPECT_EQ(s.due(1.0), Ids{});  // next due 2.0, not 1.0 again
+  EXPECT_EQ(s.due(1.85), Ids{});
+  EXPECT_EQ(s.due(1.95), Ids{1});
 }
 
 TEST(SharedSchedule, AStoppedMemberDoesNotFireAndRestartsAPeriodAfterItsStart) {
   glocal::SharedSchedule s;
   s.add(1, 1.0, 0.0, false);
   EXPECT_FALSE(s.started(1));
+  EXPECT_FALSE(s.anyStarted());
   EXPECT_EQ(s.due(5.0), Ids{});
   s.start(1, 5.0);  // due 6.0
   s.start(1, 5.5);  // already started: still due 6.0
   EXPECT_TRUE(s.started(1));
-  EXPECT_EQ(s.due(5.9), Ids{});
+  EXPECT_TRUE(s.anyStarted());
+  EXPECT_EQ(s.due(5.8), Ids{});
   EXPECT_EQ(s.due(6.0), Ids{1});
   s.stop(1);
   EXPECT_EQ(s.due(7.0), Ids{});

@@ -21,9 +21,14 @@ struct SharedTimers::Member {
   double period_s;
   ros::CallbackQueueInterface* queue;
   std::function<void()> fn;
-  std::atomic<bool> started;
+  // Every stop() begins a new generation: a firing posted before it does not run, even when the
+  // member was started again before the firing came up (roscpp's stop() removes it likewise).
+  std::atomic<std::uint64_t> generation{0};
+  // At most one firing waits on the queue, as with a roscpp timer (it schedules its next expiry
+  // once a callback has run): a queue that fell behind gets one firing, not one per period missed.
+  std::atomic<bool> posted{false};
   // Held while its callback runs: release() takes it to wait for a running firing (roscpp's
-  // removeByID does not), unless it is called from inside that firing (`calling`).
+  // removeByID returned while one ran, in a test here), unless called from inside that firing.
   std::mutex running;
   std::atomic<std::thread::id> calling{};
   // The owner id of its posted firings on `queue`: its address, unique while it lives (roscpp
@@ -36,39 +41,70 @@ double steadyNow() { return ros::SteadyTime::now().toSec(); }
 }  // namespace
 
 struct SharedTimers::Shared {
-  // One posted firing: the member's callback, unless the member was stopped since.
+  // One posted firing: the member's callback, unless the member was stopped (or destroyed) since.
   class Firing : public ros::CallbackInterface {
    public:
-    explicit Firing(std::shared_ptr<Member> member) : member_(std::move(member)) {}
+    Firing(std::shared_ptr<Member> member, std::uint64_t generation)
+        : member_(std::move(member)), generation_(generation) {}
     CallResult call() override {
-      std::lock_guard<std::mutex> lock(member_->running);
-      if (!member_->started.load()) return Success;
-      member_->calling = std::this_thread::get_id();
+      member_->posted = false;
+      // try_lock: on a queue served by several threads a second firing never waits on the first.
+      std::unique_lock<std::mutex> lock(member_->running, std::try_to_lock);
+      if (!lock.owns_lock() || member_->generation.load() != generation_) return Success;  // stopped since
+      struct Calling {
+        Member& m;
+        explicit Calling(Member& member) : m(member) { m.calling = std::this_thread::get_id(); }
+        ~Calling() { m.calling = std::thread::id(); }
+      } calling(*member_);
       member_->fn();
-      member_->calling = std::thread::id();
       return Success;
     }
 
    private:
     std::shared_ptr<Member> member_;
+    std::uint64_t generation_;
   };
 
   ros::NodeHandle nh;
   std::mutex mutex;
+  // A group's roscpp timer ticks only while one of its members is started: an idle one (the
+  // readiness check, once ready) would wake the process every period for nothing. Its own tick
+  // stops it; start() and every() start it again. Both take `control` first, then `mutex`, and
+  // neither holds `mutex` while it waits for `control`.
+  std::mutex control;
   struct Group {
-    ros::WallTimer timer;
+    ros::SteadyTimer timer;  // made under `mutex`, started under `control`
+    bool ticking = false;    // under `mutex`
     glocal::SharedSchedule schedule;
     std::map<std::uint64_t, std::shared_ptr<Member>> members;
   };
   std::map<double, Group> groups;  // by period
 
-  void tick(double period_s) {
-    std::lock_guard<std::mutex> lock(mutex);
-    Group& g = groups.at(period_s);
-    for (std::uint64_t id : g.schedule.due(steadyNow())) {
-      const std::shared_ptr<Member>& m = g.members.at(id);
-      m->queue->addCallback(boost::make_shared<Firing>(m), id);
+  // After a member of `g` started, outside `mutex`: `wake` says the timer may be stopped.
+  void wakeUp(Group& g, bool wake) {
+    if (!wake) return;
+    std::lock_guard<std::mutex> c(control);
+    g.timer.start();  // nothing when it ticks
+  }
+
+  // `expected`: the tick's scheduled time, on the steady clock of the members' start times. Due
+  // times are compared with it, not with the tick's late-by-some-ms run time, so a member fires
+  // at every tick of its period, never skipping one for the latency of another.
+  void tick(double period_s, double expected) {
+    Group* g = nullptr;
+    {
+      std::lock_guard<std::mutex> lock(mutex);
+      g = &groups.at(period_s);
+      for (std::uint64_t id : g->schedule.due(expected)) {
+        const std::shared_ptr<Member>& m = g->members.at(id);
+        if (!m->posted.exchange(true)) m->queue->addCallback(boost::make_shared<Firing>(m, m->generation.load()), id);
+      }
+      if (g->schedule.anyStarted()) return;
+      g->ticking = false;
     }
+    std::lock_guard<std::mutex> c(control);
+    std::lock_guard<std::mutex> lock(mutex);
+    if (!g->ticking) g->timer.stop();  // no member started it again meanwhile
   }
 };
 
@@ -82,19 +118,27 @@ SharedTimers::Timer SharedTimers::every(double period_s, ros::CallbackQueueInter
   member->period_s = period_s;
   member->queue = queue;
   member->fn = std::move(fn);
-  member->started = started;
+  Shared::Group* g = nullptr;
+  bool wake = false;
   {
     std::lock_guard<std::mutex> lock(shared_->mutex);
     auto [it, made] = shared_->groups.try_emplace(period_s);
+    g = &it->second;
     if (made) {
       std::weak_ptr<Shared> weak = shared_;
-      it->second.timer = shared_->nh.createWallTimer(ros::WallDuration(period_s), [weak, period_s](const auto&) {
-        if (auto s = weak.lock()) s->tick(period_s);
-      });
+      g->timer = shared_->nh.createSteadyTimer(
+          ros::WallDuration(period_s),
+          [weak, period_s](const ros::SteadyTimerEvent& e) {
+            if (auto s = weak.lock()) s->tick(period_s, e.current_expected.toSec());
+          },
+          /*oneshot=*/false, /*autostart=*/false);
     }
-    it->second.schedule.add(member->id(), period_s, steadyNow(), started);
-    it->second.members[member->id()] = member;
+    g->schedule.add(member->id(), period_s, steadyNow(), started);
+    g->members[member->id()] = member;
+    wake = started && !g->ticking;
+    g->ticking = g->ticking || started;
   }
+  shared_->wakeUp(*g, wake);
   Timer t;
   t.shared_ = shared_;
   t.member_ = std::move(member);
@@ -103,16 +147,23 @@ SharedTimers::Timer SharedTimers::every(double period_s, ros::CallbackQueueInter
 
 void SharedTimers::Timer::start() {
   if (!member_) return;
-  std::lock_guard<std::mutex> lock(shared_->mutex);
-  shared_->groups.at(member_->period_s).schedule.start(member_->id(), steadyNow());
-  member_->started = true;
+  Shared::Group* g = nullptr;
+  bool wake = false;
+  {
+    std::lock_guard<std::mutex> lock(shared_->mutex);
+    g = &shared_->groups.at(member_->period_s);
+    g->schedule.start(member_->id(), steadyNow());
+    wake = !g->ticking;
+    g->ticking = true;
+  }
+  shared_->wakeUp(*g, wake);
 }
 
 void SharedTimers::Timer::stop() {
   if (!member_) return;
   std::lock_guard<std::mutex> lock(shared_->mutex);
   shared_->groups.at(member_->period_s).schedule.stop(member_->id());
-  member_->started = false;  // a firing already posted checks it
+  ++member_->generation;  // a firing already posted checks it
 }
 
 void SharedTimers::Timer::release() {
@@ -122,7 +173,7 @@ void SharedTimers::Timer::release() {
     auto& g = shared_->groups.at(member_->period_s);
     g.schedule.remove(member_->id());
     g.members.erase(member_->id());
-    member_->started = false;
+    ++member_->generation;
   }
   // Outside the lock: a firing that is running may itself start or stop timers.
   member_->queue->removeByID(member_->id());  // the firings not yet run

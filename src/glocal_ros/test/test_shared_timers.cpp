@@ -60,8 +60,11 @@ TEST(SharedTimers, EachMemberRunsOnItsOwnQueueAndAStuckQueueMissesItsFirings) {
   EXPECT_LE(served_count, 11);
   EXPECT_EQ(where, served.thread.get_id());
   EXPECT_EQ(on_stuck, 0);  // not run by the timers' thread nor the other queue's
-  stuck.callAvailable();   // the firings were posted where they belong
-  EXPECT_GE(on_stuck, 5);
+  stuck.callAvailable();   // posted where it belongs: one firing waits, as with a roscpp timer
+  EXPECT_EQ(on_stuck, 1);
+  ros::WallDuration(0.25).sleep();
+  stuck.callAvailable();
+  EXPECT_EQ(on_stuck, 2);
 }
 
 TEST(SharedTimers, AStoppedMemberRunsNoFiringPostedBeforeTheStopAndAStartedOneRunsAgain) {
@@ -69,14 +72,26 @@ TEST(SharedTimers, AStoppedMemberRunsNoFiringPostedBeforeTheStopAndAStartedOneRu
   ros::CallbackQueue queue;
   int count = 0;
   auto t = hub.timers.every(0.05, &queue, [&] { ++count; });
-  ros::WallDuration(0.3).sleep();  // several firings posted, none run
+  ros::WallDuration(0.3).sleep();  // a firing posted, not run
   t.stop();
   queue.callAvailable();
   EXPECT_EQ(count, 0);
   t.start();
   ros::WallDuration(0.3).sleep();
   queue.callAvailable();
-  EXPECT_GE(count, 2);
+  EXPECT_EQ(count, 1);
+}
+
+TEST(SharedTimers, AFiringPostedBeforeAStopDoesNotRunAfterARestart) {
+  Hub hub;
+  ros::CallbackQueue queue;
+  int count = 0;
+  auto t = hub.timers.every(0.05, &queue, [&] { ++count; });
+  ros::WallDuration(0.2).sleep();  // a firing posted
+  t.stop();
+  t.start();  // due a period from now: the old firing is not its firing
+  queue.callAvailable();
+  EXPECT_EQ(count, 0);
 }
 
 TEST(SharedTimers, AMemberStartedOffTheTicksPhaseFiresNoSoonerThanAPeriodAfterItsStart) {

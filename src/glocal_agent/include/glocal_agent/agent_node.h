@@ -110,8 +110,6 @@ class AgentNode : private NegotiationPort, private glocal::ReplanPort, private A
   ros::Subscriber tick_sub_, world_sub_, plan_sub_, help_sub_, reply_sub_;
   ros::ServiceServer notify_srv_, assign_srv_;
   ros::ServiceClient lock_task_, lock_planner_;  // the environment's: it outlives the agents
-  std::shared_ptr<glocal_ros::SharedTimers> timers_;  // one timer per period for the process
-  glocal_ros::SharedTimers::Timer ready_timer_, heartbeat_timer_, resend_timer_;
   std::unique_ptr<glocal::MessageLoss> loss_;
   ros::Publisher heartbeat_pub_;
   ros::Subscriber liveness_sub_;  // the environment sees this link drop when the process dies
@@ -126,6 +124,9 @@ class AgentNode : private NegotiationPort, private glocal::ReplanPort, private A
   std::uint64_t heartbeat_seq_ = 0;
   bool ready_ = false;
   bool plan_seen_ = false;  // set by onPlan, read by checkReady and the link watch (all on the main spinner)
+  std::shared_ptr<glocal_ros::SharedTimers> timers_;  // one timer per period for the process
+  // After what their callbacks use: members go in reverse order, so these stop first.
+  glocal_ros::SharedTimers::Timer ready_timer_, heartbeat_timer_, resend_timer_;
 
   PlanWatch plan_watch_;  // plans seen, for the re-plan follow-up (spinner and worker)
   std::unique_ptr<Negotiator> negotiator_;

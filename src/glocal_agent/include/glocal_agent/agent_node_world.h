@@ -37,10 +37,10 @@ class WorldFollower {
   const std::string agent_;
   ros::NodeHandle nh_;
   ros::Publisher resync_pub_;
-  glocal_ros::SharedTimers::Timer retry_;  // while a tick waits for its world state
-  long long awaited_world_ = -1;           // the world state the latest tick runs from
+  long long awaited_world_ = -1;  // the world state the latest tick runs from
   WorldView held_;
-  long long held_tick_ = -1;  // the tick of held_; -1: none yet (or lost to a bad update)
+  long long held_tick_ = -1;               // the tick of held_; -1: none yet (or lost to a bad update)
+  glocal_ros::SharedTimers::Timer retry_;  // while a tick waits for its world state (last: stops first)
 };
 
 }  // namespace glocal_agent

@@ -1,5 +1,5 @@
 #pragma once
-// One wall timer per period for every node of a process (docs/scale.md, "Agents as nodelets").
+// One steady timer per period for every node of a process (docs/scale.md, "Agents as nodelets").
 // roscpp's TimerManager sorts its list of timers on every expiry, finding each one by a linear
 // search: with the heartbeat timers of 1000 agents in one process, 58 % of it went there. A
 // SharedTimers ticks once per period and posts each due member's callback onto the member's own
@@ -22,9 +22,11 @@ class SharedTimers {
   // Its ticks run on `nh`'s callback queue (a node's spinner, or agents_node's main thread).
   explicit SharedTimers(ros::NodeHandle nh);
 
-  // A member: its callback runs every period while it is started. Stopping it drops a firing
-  // that was posted but has not run; destroying it also waits for one that is running (unless
-  // it is destroyed from inside that callback). Move-only.
+  // A member: its callback runs every period while it is started, and at most one firing of it
+  // waits on its queue (one that fell behind gets one, as from a roscpp timer). Stopping it drops
+  // a firing that was posted but has not run, also when it is started again before that came up;
+  // destroying it also waits for one that is running (unless destroyed from inside it). On a
+  // queue served by several threads, firings of one member never run at once. Move-only.
   class Timer {
    public:
     Timer() = default;
