@@ -4,6 +4,6 @@ tests:
 edits:
 - file: src/glocal_ros/src/shared_timers.cpp
   anchor: |2
-          if (!m->posted.exchange(true)) m->queue->addCallback(boost::make_shared<Firing>(m, m->generation.load()), id);
+            if (!m->posted.exchange(true)) m->queue->addCallback(boost::make_shared<Firing>(m, m->generation.load()), id);
   replacement: |2
-          m->queue->addCallback(boost::make_shared<Firing>(m, m->generation.load()), id);
+            m->queue->addCallback(boost::make_shared<Firing>(m, m->generation.load()), id);
