@@ -5,7 +5,7 @@
 // SharedTimers ticks once per period and posts each due member's callback onto the member's own
 // callback queue, so that the member's threading is a timer's (its callbacks run where its other
 // callbacks run) and a member whose queue is stuck (a hung agent) still misses its heartbeats.
-// Firing times: glocal::SharedSchedule (a period after the start, then once per tick).
+// Firing times: glocal::SharedSchedule (about a period after the start, then once per tick).
 #include <ros/callback_queue_interface.h>
 #include <ros/ros.h>
 
