@@ -53,12 +53,13 @@ set +u
 source "$DEVEL/setup.bash"
 set -u
 
-# The default selection: every gtest; rostests whose nodes run the protocol end to end (both
+# The default selection: every gtest (and the rostest gtests of the threaded shared timers and
+# the world follower); rostests whose nodes run the protocol end to end (both
 # approaches, a local repair, a mission with precedence and depots, approach agents with partial
 # failures, adaptive with mixed ones,
 # locks, the barrier); real faults (crash, hang, negotiator and
 # planner killed). Extra arguments replace it (ctest's -R/-E/-I).
-SELECTION=(-R "gtest|rostest_test_params|mission_failures__approach_glocal__failures_2|mission_failures__approach_planner__failures_1|local_repair|precedence__approach_glocal__failures_2|research__approach_(agents__failure_kind_partial|adaptive)|rostest_locks|clock_barrier|glocal_fault_(agent_crash_mid_route_glocal|agent_hang_planner|negotiator_crash_mid_negotiation|planner_crash_during_replan)")
+SELECTION=(-R "gtest|rostest_test_shared_timers|rostest_test_world_follower|rostest_test_params|mission_failures__approach_glocal__failures_2|mission_failures__approach_planner__failures_1|local_repair|precedence__approach_glocal__failures_2|research__approach_(agents__failure_kind_partial|adaptive)|rostest_locks|clock_barrier|glocal_fault_(agent_crash_mid_route_glocal|agent_hang_planner|negotiator_crash_mid_negotiation|planner_crash_during_replan)")
 (( $# )) && SELECTION=("$@")
 status=0
 (cd "$BUILD" && ctest --output-on-failure "${SELECTION[@]}") || status=$?
