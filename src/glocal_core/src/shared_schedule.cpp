@@ -7,9 +7,13 @@
 
 namespace glocal {
 
-void SharedSchedule::add(Id id, double period_s, double now_s, bool started) {
+void SharedSchedule::checkPeriod(double period_s) {
   if (!(period_s > 0.0) || !std::isfinite(period_s))
     throw std::invalid_argument("shared timer: period " + std::to_string(period_s) + " s must be > 0");
+}
+
+void SharedSchedule::add(Id id, double period_s, double now_s, bool started) {
+  checkPeriod(period_s);
   members_[id] = Member{period_s, now_s + period_s, started};
 }
 

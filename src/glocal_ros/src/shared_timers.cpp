@@ -7,8 +7,6 @@
 #include <cstdint>
 #include <map>
 #include <mutex>
-#include <stdexcept>
-#include <string>
 #include <thread>
 #include <utility>
 #include <vector>
@@ -77,12 +75,13 @@ struct SharedTimers::Shared {
     bool ticking = false;    // under `mutex`
     glocal::SharedSchedule schedule;
     std::map<std::uint64_t, std::shared_ptr<Member>> members;
+    // A member started (under `mutex`): whether the timer may be idle and must be woken up.
+    bool markTicking() { return !std::exchange(ticking, true); }
   };
   std::map<double, Group> groups;  // by period
 
-  // After a member of `g` started, outside `mutex`: `wake` says the timer may be stopped.
-  void wakeUp(Group& g, bool wake) {
-    if (!wake) return;
+  // After markTicking() said so, outside `mutex`.
+  void wakeUp(Group& g) {
     std::lock_guard<std::mutex> c(control);
     g.timer.start();  // nothing when it ticks
   }
@@ -112,8 +111,7 @@ SharedTimers::SharedTimers(ros::NodeHandle nh) : shared_(std::make_shared<Shared
 
 SharedTimers::Timer SharedTimers::every(double period_s, ros::CallbackQueueInterface* queue, std::function<void()> fn,
                                         bool started) {
-  if (!(period_s > 0.0))
-    throw std::invalid_argument("shared timer: period " + std::to_string(period_s) + " s must be > 0");
+  glocal::SharedSchedule::checkPeriod(period_s);  // before a roscpp timer is made with it
   auto member = std::make_shared<Member>();
   member->period_s = period_s;
   member->queue = queue;
@@ -135,10 +133,9 @@ SharedTimers::Timer SharedTimers::every(double period_s, ros::CallbackQueueInter
     }
     g->schedule.add(member->id(), period_s, steadyNow(), started);
     g->members[member->id()] = member;
-    wake = started && !g->ticking;
-    g->ticking = g->ticking || started;
+    wake = started && g->markTicking();
   }
-  shared_->wakeUp(*g, wake);
+  if (wake) shared_->wakeUp(*g);
   Timer t;
   t.shared_ = shared_;
   t.member_ = std::move(member);
@@ -153,10 +150,9 @@ void SharedTimers::Timer::start() {
     std::lock_guard<std::mutex> lock(shared_->mutex);
     g = &shared_->groups.at(member_->period_s);
     g->schedule.start(member_->id(), steadyNow());
-    wake = !g->ticking;
-    g->ticking = true;
+    wake = g->markTicking();
   }
-  shared_->wakeUp(*g, wake);
+  if (wake) shared_->wakeUp(*g);
 }
 
 void SharedTimers::Timer::stop() {

@@ -16,7 +16,9 @@ class SharedSchedule {
  public:
   using Id = std::uint64_t;
   static constexpr double kEarly = 0.1;  // of a period
-  // Times in seconds of one monotonic clock; `period_s` > 0 (else std::invalid_argument).
+  // A period must be finite and > 0: std::invalid_argument otherwise.
+  static void checkPeriod(double period_s);
+  // Times in seconds of one monotonic clock; `period_s` as checkPeriod wants it.
   void add(Id id, double period_s, double now_s, bool started);
   void start(Id id, double now_s);  // due one period from now; a started member is left as it is
   void stop(Id id);

@@ -45,7 +45,7 @@ class SharedTimers {
     std::shared_ptr<Member> member_;
   };
 
-  // `fn` runs on `queue` every `period_s` (> 0, else std::invalid_argument) while started.
+  // `fn` runs on `queue` every `period_s` (finite and > 0, else std::invalid_argument) while started.
   Timer every(double period_s, ros::CallbackQueueInterface* queue, std::function<void()> fn, bool started = true);
 
  private:
