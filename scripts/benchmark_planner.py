@@ -10,7 +10,13 @@ load, and the table adds its median wall time, the median of the per-seed time r
 whether both binaries gave the same makespan on every seed (bit-identical search).
 
 usage: scripts/benchmark_planner.py [--seeds N] [--mtsp-dir DIR] [--mode paper] [--time-limit S]
-                                    [--reference PLAN] [--no-mtsp] [--missions FILE ...]
+                                    [--reference PLAN] [--no-mtsp] [--no-problems]
+                                    [--mtsp-seeds K] [--missions FILE ...]
+
+--mtsp-seeds K plans every mTSP instance with seeds 1..K (default 1) and prints each row's mean,
+best and worst gap, and per seed the mean gap over all rows and over the rows whose best-known
+lies above the lower bound (a time-limited search varies with the machine's load: report the
+spread, not one run).
 
 --missions benchmarks other mission files in place of problems 1-3 (e.g. the 300- and 1000-task
 missions of benchmarks/missions/).
@@ -72,9 +78,13 @@ def main():
     ap.add_argument("--time-limit", type=float, default=0.0, help="seconds per plan, 0 = paper's 5000 generations")
     ap.add_argument("--reference", help="a second glocal_plan binary to compare with, run interleaved")
     ap.add_argument("--no-mtsp", action="store_true", help="skip the mtsp instances")
+    ap.add_argument("--no-problems", action="store_true", help="skip the benchmark problems (mtsp only)")
+    ap.add_argument("--mtsp-seeds", type=int, default=1, help="seeds 1..K per mtsp instance (default 1)")
     ap.add_argument("--missions", nargs="+", metavar="FILE", help="mission files in place of problems 1-3")
     a = ap.parse_args()
     missions = a.missions or [os.path.join(ROOT, "config", "missions", "problem_%d.yaml" % i) for i in (1, 2, 3)]
+    if a.mtsp_seeds < 1:
+        sys.exit("--mtsp-seeds %d: must be at least 1" % a.mtsp_seeds)
     for mission in missions:
         if not os.path.isfile(mission):
             sys.exit("--missions %s: no such file" % mission)
@@ -82,6 +92,14 @@ def main():
         sys.exit("--reference %s: not an executable" % a.reference)
     extra = ["--mode", a.mode] + (["--time-limit", str(a.time_limit)] if a.time_limit > 0 else [])
 
+    if not a.no_problems:
+        benchmark_problems(a, missions, extra)
+    if not a.no_mtsp:
+        benchmark_mtsp(a, extra)
+
+
+def benchmark_problems(a, missions, extra):
+    """One row per mission: median wall time and makespan over seeds 1..--seeds."""
     print("## Benchmark problems (population and generations of planner.yaml, mode %s)" % a.mode)
     rate = "iterations/s" if a.mode == "enhanced" else "generations/s"
     header = "| problem | tasks | seeds | median wall [s] | %s | median makespan [s] | best makespan [s] |" % rate
@@ -113,22 +131,39 @@ def main():
             row += " %.3f | %.2f | %s |" % (statistics.median([w for _, _, w in refs]), ratio, "yes" if same else "NO")
         print(row, flush=True)
 
-    if a.no_mtsp:
-        return
+
+def benchmark_mtsp(a, extra):
+    """One row per min-max mTSP instance: makespan and gap to the best-known over seeds 1..K."""
     if not os.path.isdir(a.mtsp_dir):
         print("\n(no mtsp instances at %s)" % a.mtsp_dir)
         return
-    print("\n## Min-max mTSP (closed tours from the depot, seed 1)")
-    print("| instance | m | wall [s] | %s | makespan | best-known | gap %% | LB |" % rate)
-    print("|---|---|---|---|---|---|---|---|")
-    gaps = []
+    seeds = list(range(1, a.mtsp_seeds + 1))
+    print("\n## Min-max mTSP (closed tours from the depot, seeds %s)" % ", ".join(map(str, seeds)))
+    print("| instance | m | wall [s] | %s | best makespan | best-known | mean gap %% | best gap %% | worst gap %% | LB |"
+          % ("iterations/s" if a.mode == "enhanced" else "generations/s"))
+    print("|---|---|---|---|---|---|---|---|---|---|")
+    per_seed = {s: [] for s in seeds}      # gap of every row, per seed
+    above_lb = {s: [] for s in seeds}      # gap of the rows whose best-known is above LB
     for name, m, best, lb in best_knowns(a.mtsp_dir):
-        ms, gens, wall = plan(os.path.join(a.mtsp_dir, name + ".tsp"), "--agents", str(m), "--seed", "1", *extra)
-        gap = 100.0 * (ms - best) / best
-        gaps.append(gap)
-        print("| %s | %d | %.3f | %.0f | %.2f | %.2f | %.1f | %.2f |" % (
-            name, m, wall, gens / wall if wall > 0 else 0, ms, best, gap, lb), flush=True)
-    print("\nmean gap to best-known: %.1f %%" % statistics.mean(gaps))
+        runs = [plan(os.path.join(a.mtsp_dir, name + ".tsp"), "--agents", str(m), "--seed", str(s), *extra)
+                for s in seeds]
+        gaps = [100.0 * (ms - best) / best for ms, _, _ in runs]
+        for s, gap in zip(seeds, gaps):
+            per_seed[s].append(gap)
+            if best > lb * (1 + 1e-9):
+                above_lb[s].append(gap)
+        wall = statistics.median([w for _, _, w in runs])
+        rate = statistics.median([g / w for _, g, w in runs if w > 0])
+        print("| %s | %d | %.3f | %.0f | %.2f | %.2f | %.2f | %.2f | %.2f | %.2f |" % (
+            name, m, wall, rate, min(ms for ms, _, _ in runs), best, statistics.mean(gaps), min(gaps), max(gaps), lb),
+            flush=True)
+    means = [statistics.mean(per_seed[s]) for s in seeds]
+    print("\nmean gap to best-known: %.2f %% (per seed: %s)" % (
+        statistics.mean(means), ", ".join("%.2f" % g for g in means)))
+    if above_lb[seeds[0]]:
+        means = [statistics.mean(above_lb[s]) for s in seeds]
+        print("mean gap on the %d rows above LB: %.2f %% (per seed: %s)" % (
+            len(above_lb[seeds[0]]), statistics.mean(means), ", ".join("%.2f" % g for g in means)))
 
 
 if __name__ == "__main__":

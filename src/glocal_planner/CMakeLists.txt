@@ -29,6 +29,7 @@ add_library(${PROJECT_NAME}
   src/chromosome.cpp
   src/enhanced_planner.cpp
   src/enhanced_search.cpp
+  src/enhanced_two_opt.cpp
   src/evaluator.cpp
   src/evaluator_bound.cpp
   src/ga_params.cpp
@@ -85,6 +86,7 @@ if(CATKIN_ENABLE_TESTING)
     test/test_incremental.cpp
     test/test_sketches.cpp
     test/test_precedence.cpp
+    test/test_enhanced_search.cpp
     test/reference_mutations.cpp
     test/test_helpers.cpp)
   target_compile_definitions(${PROJECT_NAME}_test PRIVATE

@@ -4,6 +4,6 @@ tests:
 edits:
 - file: src/glocal_planner/src/enhanced_search.cpp
   anchor: |2
-        if (touched_[a] || s.times[a] != was) twoOpt(a, s.routes[a]);
+        if (touched_[a]) twoOpt(a, s.routes[a]);
   replacement: |2
-        if (touched_[a] && s.times[a] != was) twoOpt(a, s.routes[a]);
+        if (touched_[a] && a < 0) twoOpt(a, s.routes[a]);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <limits>
+#include <utility>
 
 #include "glocal_core/rng.h"
 #include "glocal_core/routes.h"
@@ -10,6 +11,17 @@
 #include "glocal_planner/enhanced_search.h"
 
 namespace glocal_planner {
+
+namespace {
+// Acceptance: a worse candidate is kept when within this fraction of the current objective
+// (times a uniform draw), shrinking linearly to zero over the budget.
+constexpr double kTolerance = 0.04;
+// Iterations without a new best after which the search goes back to the best state, and how
+// many such returns in a row before it starts afresh from a new greedy insertion (a basin the
+// returns cannot leave; the best is kept).
+constexpr long kReturnAfter = 20000;
+constexpr int kReturnsBeforeFreshStart = 3;
+}  // namespace
 
 PlanResult planEnhanced(const glocal::PlanningProblem& problem, const GaParams& params) {
   using Clock = std::chrono::steady_clock;
@@ -23,19 +35,31 @@ PlanResult planEnhanced(const glocal::PlanningProblem& problem, const GaParams& 
   const long iterations = 10L * params.generations;
   const bool limited = params.time_limit_s > 0;
   const auto deadline = started + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(params.time_limit_s));
-  long done = 0;
+  EnhancedSearch::State candidate;
+  long done = 0, since_best = 0;
+  int returns = 0;
   for (; done < iterations || limited; ++done) {
     if (limited && (done & 15) == 0 && Clock::now() >= deadline) break;
     if (!limited && done >= iterations) break;
-    EnhancedSearch::State candidate = current;
+    candidate = current;  // assignment reuses candidate's buffers: no allocation per iteration
     search.move(candidate);
     // Accept equal-or-better, and slightly worse ones with a tolerance that shrinks to zero.
     const double progress = limited ? std::chrono::duration<double>(Clock::now() - started).count() / params.time_limit_s
                                     : static_cast<double>(done) / static_cast<double>(iterations);
-    const double tolerance = 0.02 * std::max(0.0, 1.0 - progress);
+    const double tolerance = kTolerance * std::max(0.0, 1.0 - progress);
+    ++since_best;
     if (EnhancedSearch::better(candidate, current) || candidate.objective <= current.objective * (1.0 + tolerance * rng.uniform())) {
-      current = std::move(candidate);
-      if (EnhancedSearch::better(current, best)) best = current;
+      std::swap(current, candidate);
+      if (EnhancedSearch::better(current, best)) {
+        best = current;
+        since_best = 0;
+        returns = 0;
+      }
+    }
+    if (since_best > kReturnAfter) {
+      since_best = 0;
+      current = ++returns < kReturnsBeforeFreshStart ? best : search.initial();
+      if (returns >= kReturnsBeforeFreshStart) returns = 0;
     }
   }
   result.routes = best.routes;

@@ -9,6 +9,9 @@ namespace glocal_planner {
 
 namespace {
 constexpr double kEps = 1e-9;
+// Insertion looks next to this many of a task's nearest tasks (granular neighbourhood), and
+// scans whole routes no longer than twice that.
+constexpr int kNearSlots = 16;
 }  // namespace
 
 using glocal::Route;
@@ -37,6 +40,11 @@ EnhancedSearch::EnhancedSearch(const glocal::PlanningProblem& p, glocal::Rng& rn
   }
   in_segment_.assign(n_, 0);
   removed_mark_.assign(n_, 0);
+  marked_.assign(n_, 0);
+  pos_.assign(n_, 0);
+  route_of_.assign(n_, -1);
+  slot_add_.assign(m_, 0);
+  slot_at_.assign(m_, 0);
 }
 
 void EnhancedSearch::refresh(State& s) const {
@@ -44,6 +52,17 @@ void EnhancedSearch::refresh(State& s) const {
   s.total = 0;
   for (int a = 0; a < m_; ++a) {
     s.times[a] = routeTime(a, s.routes[a]);
+    s.makespan = std::max(s.makespan, s.times[a]);
+    s.total += s.times[a];
+  }
+  s.objective = glocal::objectiveOf(p_, s.makespan, s.total);
+}
+
+void EnhancedSearch::retimeTouched(State& s) const {
+  s.makespan = 0;
+  s.total = 0;
+  for (int a = 0; a < m_; ++a) {
+    if (touched_[a]) s.times[a] = routeTime(a, s.routes[a]);
     s.makespan = std::max(s.makespan, s.times[a]);
     s.total += s.times[a];
   }
@@ -88,17 +107,67 @@ std::pair<double, std::size_t> EnhancedSearch::cheapestSlot(int a, const Route& 
   return {best, where};
 }
 
+// For a task without pairs: per allowed agent, the cheapest of the slots at both ends of its
+// route and next to the task's nearest tasks on it (every slot of a short route).
+void EnhancedSearch::nearSlots(const State& s, int t, const std::vector<int>& allowed) {
+  for (int a : allowed) {
+    const Route& r = s.routes[a];
+    const bool whole = r.size() <= 2 * static_cast<std::size_t>(kNearSlots);
+    slot_add_[a] = std::numeric_limits<double>::infinity();
+    for (std::size_t k = 0; k <= r.size(); k += (whole || r.empty()) ? 1 : r.size()) {
+      const double add = addedTime(a, r, k, t);
+      if (add < slot_add_[a]) {
+        slot_add_[a] = add;
+        slot_at_[a] = k;
+      }
+    }
+  }
+  int seen = 0;
+  const int g = groups_.group_of[t];
+  for (int y : near_[t]) {
+    if (seen >= kNearSlots) break;
+    const int a = route_of_[y];
+    if (a < 0 || y == t || !groups_.canTake(p_, a, g)) continue;
+    ++seen;
+    const Route& r = s.routes[a];
+    if (r.size() <= 2 * static_cast<std::size_t>(kNearSlots)) continue;  // scanned whole above
+    for (std::size_t k = pos_[y]; k <= static_cast<std::size_t>(pos_[y]) + 1; ++k) {
+      const double add = addedTime(a, r, k, t);
+      if (add < slot_add_[a]) {
+        slot_add_[a] = add;
+        slot_at_[a] = k;
+      }
+    }
+  }
+}
+
 // Inserts group g where the objective grows least (then the added time is least) among the
 // agents that can take it: its tasks in order, each at its cheapest slot on that agent.
 void EnhancedSearch::insertBest(State& s, int g) {
   const auto& members = groups_.members[g];
+  const bool single = members.size() == 1 && relatives_[members.front()].empty();
+  if (single) nearSlots(s, members.front(), capable_[g]);
+  int longest = -1;  // the two longest routes: the makespan of the others, for any agent
+  double first = 0, second = 0;
+  for (int b = 0; b < m_; ++b) {
+    if (s.times[b] > first) {
+      second = first;
+      first = s.times[b];
+      longest = b;
+    } else if (s.times[b] > second) {
+      second = s.times[b];
+    }
+  }
   double best_objective = std::numeric_limits<double>::infinity(), best_add = best_objective;
   int best_a = -1;
   std::size_t best_k = 0;
   for (int a : capable_[g]) {
     double add = 0;
     std::size_t k = 0;
-    if (members.size() == 1) {
+    if (single) {
+      add = slot_add_[a];
+      k = slot_at_[a];
+    } else if (members.size() == 1) {
       std::tie(add, k) = cheapestSlot(a, s.routes[a], members.front());
     } else {
       scratch_ = s.routes[a];
@@ -108,10 +177,7 @@ void EnhancedSearch::insertBest(State& s, int g) {
       }
       add = routeTime(a, scratch_) - s.times[a];
     }
-    double others = 0;  // makespan of the other routes
-    for (int b = 0; b < m_; ++b) {
-      if (b != a) others = std::max(others, s.times[b]);
-    }
+    const double others = a == longest ? second : first;
     const double objective = glocal::objectiveOf(p_, std::max(others, s.times[a] + add), s.total + add);
     if (objective < best_objective - kEps || (objective <= best_objective + kEps && add < best_add)) {
       best_objective = objective;
@@ -121,53 +187,21 @@ void EnhancedSearch::insertBest(State& s, int g) {
     }
   }
   Route& r = s.routes[best_a];
+  std::size_t from = best_k;
   if (members.size() == 1) {
     r.insert(r.begin() + static_cast<long>(best_k), members.front());
   } else {
     for (int t : members) {
       const auto slot = cheapestSlot(best_a, r, t);
       r.insert(r.begin() + static_cast<long>(slot.second), t);
+      from = std::min(from, slot.second);
     }
   }
+  place(best_a, r, from);
+  for (int t : members) markAround(r, static_cast<std::size_t>(pos_[t]));
+  touched_[best_a] = 1;
   s.times[best_a] += best_add;
   s.total += best_add;
-}
-
-// 2-opt on one route (durations do not depend on the order, only travel does). A stretch that
-// holds two linked tasks is never reversed: that would swap their order.
-void EnhancedSearch::twoOpt(int a, Route& r) {
-  bool improved = true;
-  const int len = static_cast<int>(r.size());
-  auto node = [&](int i) { return i < 0 ? table_.startNode(a) : r[i]; };
-  while (improved) {
-    improved = false;
-    for (int i = -1; i < len - 1; ++i) {
-      // r[i+1 .. j-1] is the stretch; grow it one task at a time, marking what it holds.
-      for (int j = i + 2; j <= len; ++j) {
-        const int added = r[j - 1];
-        bool linked = false;
-        for (int x : relatives_[added]) linked = linked || in_segment_[x];
-        if (linked) break;  // every longer stretch holds the pair too
-        in_segment_[added] = 1;
-        const int x1 = node(i), x2 = r[i + 1], y1 = r[j - 1];
-        double before = table_.time(a, x1, x2), after = table_.time(a, x1, y1);
-        if (j < len) {
-          before += table_.time(a, y1, r[j]);
-          after += table_.time(a, x2, r[j]);
-        } else {
-          before += table_.endTime(a, y1);
-          after += table_.endTime(a, x2);
-        }
-        if (after < before - kEps) {
-          std::reverse(r.begin() + i + 1, r.begin() + j);
-          improved = true;
-          for (int k = i + 1; k < j; ++k) in_segment_[r[k]] = 0;
-          break;
-        }
-      }
-      for (int k = i + 1; k < len; ++k) in_segment_[r[k]] = 0;
-    }
-  }
 }
 
 EnhancedSearch::State EnhancedSearch::initial() {
@@ -178,14 +212,23 @@ EnhancedSearch::State EnhancedSearch::initial() {
   std::vector<int> order(groups_.size());
   std::iota(order.begin(), order.end(), 0);
   for (int i = static_cast<int>(order.size()) - 1; i > 0; --i) std::swap(order[i], order[rng_.below(static_cast<std::uint32_t>(i + 1))]);
+  std::fill(route_of_.begin(), route_of_.end(), -1);
+  touched_.assign(m_, 0);
   for (int g : order) insertBest(s, g);
-  for (int a = 0; a < m_; ++a) twoOpt(a, s.routes[a]);
+  // Until a pass from every task finds nothing: a reversal can open a move to a task whose own
+  // edges it left alone, which the marks alone would not look at again.
+  for (int a = 0; a < m_; ++a) {
+    do {
+      for (int t : s.routes[a]) marked_[t] = 1;
+    } while (twoOpt(a, s.routes[a]) > 0);
+  }
   refresh(s);
   return s;
 }
 
 // Ruin (random or related tasks, biased to the longest route; whole groups) and recreate.
 void EnhancedSearch::move(State& s) {
+  for (int a = 0; a < m_; ++a) place(a, s.routes[a]);  // s need not be the last state seen
   const int q = std::min(n_, 2 + static_cast<int>(rng_.below(static_cast<std::uint32_t>(std::max(2, n_ / 8)))));
   removed_groups_.clear();
   int removed_tasks = 0;
@@ -214,11 +257,19 @@ void EnhancedSearch::move(State& s) {
   touched_.assign(m_, 0);
   for (int a = 0; a < m_; ++a) {
     Route& r = s.routes[a];
-    const std::size_t before = r.size();
+    // The tasks next to a removed one get a new edge: mark them for the 2-opt.
+    for (std::size_t k = 0; k < r.size(); ++k) {
+      if (!removed_mark_[r[k]]) continue;
+      touched_[a] = 1;
+      route_of_[r[k]] = -1;
+      if (k > 0 && !removed_mark_[r[k - 1]]) marked_[r[k - 1]] = 1;
+      if (k + 1 < r.size() && !removed_mark_[r[k + 1]]) marked_[r[k + 1]] = 1;
+    }
+    if (!touched_[a]) continue;
     r.erase(std::remove_if(r.begin(), r.end(), [&](int t) { return removed_mark_[t] != 0; }), r.end());
-    touched_[a] = r.size() != before;
+    place(a, r);
   }
-  refresh(s);
+  retimeTouched(s);
   for (int i = static_cast<int>(removed_groups_.size()) - 1; i > 0; --i) {
     std::swap(removed_groups_[i], removed_groups_[rng_.below(static_cast<std::uint32_t>(i + 1))]);
   }
@@ -226,13 +277,11 @@ void EnhancedSearch::move(State& s) {
     insertBest(s, g);
     for (int u : groups_.members[g]) removed_mark_[u] = 0;
   }
+  // Re-optimise the routes that lost or gained tasks, from the tasks whose edges changed.
   for (int a = 0; a < m_; ++a) {
-    // Re-optimise the routes that changed: lost tasks, or gained some (their time changed).
-    const double was = s.times[a];
-    s.times[a] = routeTime(a, s.routes[a]);
-    if (touched_[a] || s.times[a] != was) twoOpt(a, s.routes[a]);
+    if (touched_[a]) twoOpt(a, s.routes[a]);
   }
-  refresh(s);
+  retimeTouched(s);
 }
 
 }  // namespace glocal_planner

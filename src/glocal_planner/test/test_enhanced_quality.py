@@ -4,7 +4,7 @@ min-max mTSP instances of benchmarks/mtsp/ planned with a fixed budget of iterat
 limit, so each run is deterministic and its makespan can be compared with the one recorded in
 enhanced_quality.yaml. A makespan above its record (beyond float noise) fails: the search got
 worse. One below it passes and says so: after an intended improvement, rewrite the record with
---record. Takes about 2 s; not a timed test (the budget is iterations, not seconds).
+--record. Takes about 4 s; not a timed test (the budget is iterations, not seconds).
 
 usage: test_enhanced_quality.py PATH/TO/glocal_plan MTSP_DIR CONFIG_DIR [--record]
 """

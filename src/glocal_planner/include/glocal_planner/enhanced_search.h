@@ -4,6 +4,11 @@
 // removes whole groups, the recreate step inserts a group's tasks onto one agent (one that can do
 // all of them, and its pin) in an order that keeps every pair, and 2-opt never reverses a stretch
 // holding two linked tasks. Every state therefore keeps every pair, pin and capability.
+// A move costs what it changes, not the square of a route's length: a task without pairs is
+// inserted looking next to its nearest tasks only (and at the routes' ends), and 2-opt looks
+// only from the tasks whose edges changed, along neighbour lists (enhanced_two_opt.cpp).
+#include <cstddef>
+#include <cstdint>
 #include <utility>
 #include <vector>
 
@@ -27,7 +32,8 @@ class EnhancedSearch {
     double objective = 0;
   };
 
-  // Greedy insertion of every group (random order) where the objective grows least, then 2-opt.
+  // Greedy insertion of every group (random order) where the objective grows least, then 2-opt
+  // until no improving move is left between edges of four tasks.
   State initial();
   // One ruin-and-recreate step on `s` (random or related tasks, biased to the longest route).
   void move(State& s);
@@ -43,8 +49,27 @@ class EnhancedSearch {
   // The cheapest place for t in r that keeps its pairs with the tasks already in r: after every
   // predecessor, before every successor. Returns (added time, position).
   std::pair<double, std::size_t> cheapestSlot(int a, const glocal::Route& r, int t) const;
+  // The cheapest slot for a task without pairs, looked for next to its nearest tasks (the
+  // granular neighbourhood) and at both ends of every route: best added time per agent, in
+  // slot_add_ / slot_at_ for the agents of `allowed`.
+  void nearSlots(const State& s, int t, const std::vector<int>& allowed);
   void insertBest(State& s, int g);
-  void twoOpt(int a, glocal::Route& r);
+  // Positions of the tasks r[from .. to) of agent a's route r (pos_, route_of_).
+  void place(int a, const glocal::Route& r, std::size_t from = 0, std::size_t to = SIZE_MAX);
+  // Marks t and its route neighbours for the next 2-opt (their edges changed).
+  void markAround(const glocal::Route& r, std::size_t k);
+  // 2-opt on route a from its marked tasks (don't-look bits): for a marked task x, the moves
+  // that give x an edge to one of its nearest tasks shorter than the edge it loses; the four
+  // tasks of a move applied are marked again. Returns the number of moves applied. A pass from
+  // every task that applies none leaves no improving move between edges of four tasks. A
+  // stretch that holds two linked tasks is never reversed: that would swap their order.
+  int twoOpt(int a, glocal::Route& r);
+  bool tryTwoOpt(int a, glocal::Route& r, int x, bool forward);
+  bool reversible(const glocal::Route& r, int lo, int hi);
+  // Edge cost on agent a: u is a task or kStart, v a task or kEnd.
+  double edge(int a, int u, int v) const;
+  // refresh() for the routes marked in touched_ (the others' times are kept).
+  void retimeTouched(State& s) const;
 
   const glocal::PlanningProblem& p_;
   glocal::TravelTable table_;
@@ -55,7 +80,12 @@ class EnhancedSearch {
   std::vector<std::vector<int>> relatives_;  // per task: its linked tasks (before or after it)
   std::vector<std::vector<int>> near_;       // per task: every task, nearest first
   std::vector<int> removed_groups_;
-  std::vector<char> removed_mark_, in_segment_, touched_;
+  std::vector<char> removed_mark_, in_segment_, touched_, marked_;
+  bool linked_route_ = false;        // the route being 2-opted holds a linked task
+  std::vector<int> pos_, route_of_;  // per task: its index in its route, its agent (-1: none)
+  std::vector<int> queue_;
+  std::vector<double> slot_add_;
+  std::vector<std::size_t> slot_at_;
   glocal::Route scratch_;
 };
 

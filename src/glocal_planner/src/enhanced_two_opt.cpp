@@ -1,0 +1,103 @@
+// Route improvement of mode enhanced: 2-opt with neighbour lists and don't-look bits
+// (enhanced_search.h). Only the tasks whose edges changed are looked at, and from a task only
+// the moves that give it an edge to a nearer task than the one it loses (the classic gain
+// criterion: every improving 2-opt move has such an endpoint), so a move costs what it changed,
+// not the square of the route's length.
+#include <algorithm>
+
+#include "glocal_planner/enhanced_search.h"
+
+namespace glocal_planner {
+
+namespace {
+constexpr double kEps = 1e-9;
+constexpr int kStart = -1;  // the agent's start, before its first task
+constexpr int kEnd = -2;    // the route's end (home, the nearest depot, or nothing)
+}  // namespace
+
+using glocal::Route;
+
+// Travel is symmetric (the table's times are), so an edge may be given either way round.
+double EnhancedSearch::edge(int a, int u, int v) const {
+  if (u == kEnd || v == kStart) std::swap(u, v);
+  const int from = u == kStart ? table_.startNode(a) : u;
+  return v == kEnd ? table_.endTime(a, from) : table_.time(a, from, v);
+}
+
+void EnhancedSearch::place(int a, const Route& r, std::size_t from, std::size_t to) {
+  to = std::min(to, r.size());
+  for (std::size_t k = from; k < to; ++k) {
+    pos_[r[k]] = static_cast<int>(k);
+    route_of_[r[k]] = a;
+  }
+}
+
+void EnhancedSearch::markAround(const Route& r, std::size_t k) {
+  if (k > 0) marked_[r[k - 1]] = 1;
+  if (k < r.size()) marked_[r[k]] = 1;
+  if (k + 1 < r.size()) marked_[r[k + 1]] = 1;
+}
+
+int EnhancedSearch::twoOpt(int a, Route& r) {
+  int moves = 0;
+  queue_.clear();
+  linked_route_ = false;
+  for (int t : r) {
+    if (marked_[t]) queue_.push_back(t);
+    linked_route_ = linked_route_ || !relatives_[t].empty();
+  }
+  while (!queue_.empty()) {
+    const int x = queue_.back();
+    queue_.pop_back();
+    marked_[x] = 0;
+    moves += tryTwoOpt(a, r, x, true) || tryTwoOpt(a, r, x, false);
+  }
+  return moves;
+}
+
+// One improving move that replaces x's edge to its successor (forward) or predecessor with an
+// edge to a nearer task y, and y's edge on the same side with one between the two old
+// neighbours; applies the first one found and marks its four endpoints.
+bool EnhancedSearch::tryTwoOpt(int a, Route& r, int x, bool forward) {
+  const int len = static_cast<int>(r.size());
+  const auto at = [&](int k) { return k < 0 ? kStart : (k >= len ? kEnd : r[k]); };
+  const int i = pos_[x];
+  const int x_next = at(forward ? i + 1 : i - 1);
+  const double lost = edge(a, x, x_next);
+  for (int y : near_[x]) {
+    if (y == x || route_of_[y] != a) continue;
+    const double gain = lost - edge(a, x, y);
+    if (gain <= kEps) break;  // every farther y gains less
+    const int j = pos_[y];
+    const int y_next = at(forward ? j + 1 : j - 1);
+    if (y == x_next || y_next == x) continue;
+    if (edge(a, x_next, y_next) - edge(a, y, y_next) - gain >= -kEps) continue;
+    const int lo = forward ? std::min(i, j) + 1 : std::min(i, j);
+    const int hi = forward ? std::max(i, j) : std::max(i, j) - 1;
+    if (!reversible(r, lo, hi)) continue;
+    std::reverse(r.begin() + lo, r.begin() + hi + 1);
+    place(a, r, lo, hi + 1);
+    for (int t : {x, x_next, y, y_next}) {
+      if (t >= 0 && !marked_[t]) {
+        marked_[t] = 1;
+        queue_.push_back(t);
+      }
+    }
+    return true;
+  }
+  return false;
+}
+
+// Whether r[lo .. hi] holds no two linked tasks (reversing it would swap their order).
+bool EnhancedSearch::reversible(const Route& r, int lo, int hi) {
+  if (!linked_route_) return true;
+  bool ok = true;
+  for (int k = lo; k <= hi && ok; ++k) {
+    for (int x : relatives_[r[k]]) ok = ok && !in_segment_[x];
+    in_segment_[r[k]] = 1;
+  }
+  for (int k = lo; k <= hi; ++k) in_segment_[r[k]] = 0;
+  return ok;
+}
+
+}  // namespace glocal_planner

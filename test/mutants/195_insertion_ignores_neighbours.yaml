@@ -1,0 +1,9 @@
+rule: enhanced insertion of a task looks next to its nearest tasks on long routes, not only at the routes' ends (its quality is recorded)
+tests:
+- glocal_planner_enhanced_quality
+edits:
+- file: src/glocal_planner/src/enhanced_search.cpp
+  anchor: |2
+        if (r.size() <= 2 * static_cast<std::size_t>(kNearSlots)) continue;  // scanned whole above
+  replacement: |2
+        continue;

@@ -1,0 +1,9 @@
+rule: enhanced mode goes back to its best state after 20000 iterations without a new best (its quality is recorded)
+tests:
+- glocal_planner_enhanced_quality
+edits:
+- file: src/glocal_planner/src/enhanced_planner.cpp
+  anchor: |2
+          current = ++returns < kReturnsBeforeFreshStart ? best : search.initial();
+  replacement: |2
+          current = ++returns < kReturnsBeforeFreshStart ? current : search.initial();

@@ -1,0 +1,9 @@
+rule: enhanced mode starts afresh from a new greedy insertion after three returns to its best in a row (berlin52 with 3 salesmen leaves its basin only so; its quality is recorded)
+tests:
+- glocal_planner_enhanced_quality
+edits:
+- file: src/glocal_planner/src/enhanced_planner.cpp
+  anchor: |2
+          current = ++returns < kReturnsBeforeFreshStart ? best : search.initial();
+  replacement: |2
+          current = ++returns < kReturnsBeforeFreshStart ? best : best;
