@@ -4,6 +4,6 @@ tests:
 edits:
 - file: src/glocal_planner/src/enhanced_two_opt.cpp
   anchor: |2
-        moves += tryTwoOpt(a, r, x, true) || tryTwoOpt(a, r, x, false);
+        moves += tryTwoOpt(a, r, x, true) || tryTwoOpt(a, r, x, false) || tryEndReversal(a, r, x);
   replacement: |2
-        moves += tryTwoOpt(a, r, x, true);
+        moves += tryTwoOpt(a, r, x, true) || tryEndReversal(a, r, x);

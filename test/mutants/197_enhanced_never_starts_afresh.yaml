@@ -1,4 +1,4 @@
-rule: enhanced mode starts afresh from a new greedy insertion after three returns to its best in a row (berlin52 with 3 salesmen leaves its basin only so; its quality is recorded)
+rule: enhanced mode starts afresh from a new greedy insertion the third time in a row it would go back to its best (berlin52 with 3 salesmen leaves its basin only so; its quality is recorded)
 tests:
 - glocal_planner_enhanced_quality
 edits:

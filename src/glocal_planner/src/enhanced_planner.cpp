@@ -16,9 +16,9 @@ namespace {
 // Acceptance: a worse candidate is kept when within this fraction of the current objective
 // (times a uniform draw), shrinking linearly to zero over the budget.
 constexpr double kTolerance = 0.04;
-// Iterations without a new best after which the search goes back to the best state, and how
-// many such returns in a row before it starts afresh from a new greedy insertion (a basin the
-// returns cannot leave; the best is kept).
+// Iterations without a new best after which the search goes back to the best state; the
+// kReturnsBeforeFreshStart-th time in a row it starts afresh from a new greedy insertion
+// instead (a basin the returns cannot leave; the best is kept).
 constexpr long kReturnAfter = 20000;
 constexpr int kReturnsBeforeFreshStart = 3;
 }  // namespace

@@ -50,7 +50,7 @@ int EnhancedSearch::twoOpt(int a, Route& r) {
     const int x = queue_.back();
     queue_.pop_back();
     marked_[x] = 0;
-    moves += tryTwoOpt(a, r, x, true) || tryTwoOpt(a, r, x, false);
+    moves += tryTwoOpt(a, r, x, true) || tryTwoOpt(a, r, x, false) || tryEndReversal(a, r, x);
   }
   return moves;
 }
@@ -77,15 +77,45 @@ bool EnhancedSearch::tryTwoOpt(int a, Route& r, int x, bool forward) {
     if (!reversible(r, lo, hi)) continue;
     std::reverse(r.begin() + lo, r.begin() + hi + 1);
     place(a, r, lo, hi + 1);
-    for (int t : {x, x_next, y, y_next}) {
-      if (t >= 0 && !marked_[t]) {
-        marked_[t] = 1;
-        queue_.push_back(t);
-      }
-    }
+    for (int t : {x, x_next, y, y_next}) requeue(t);
     return true;
   }
   return false;
+}
+
+// The two moves that join x to the route's start or end, which no neighbour list holds:
+// reversing r[i ..] (x then goes last, before the end) or r[.. i] (x goes first, after the start).
+bool EnhancedSearch::tryEndReversal(int a, Route& r, int x) {
+  const int len = static_cast<int>(r.size());
+  const int i = pos_[x];
+  if (i + 1 < len) {
+    const int before = i > 0 ? r[i - 1] : kStart, last = r[len - 1];
+    const double saving = edge(a, before, x) + edge(a, last, kEnd) - edge(a, before, last) - edge(a, x, kEnd);
+    if (saving > kEps && reversible(r, i, len - 1)) {
+      std::reverse(r.begin() + i, r.end());
+      place(a, r, i);
+      for (int t : {before, x, last}) requeue(t);
+      return true;
+    }
+  }
+  if (i > 0) {
+    const int first = r[0], after = i + 1 < len ? r[i + 1] : kEnd;
+    const double saving = edge(a, kStart, first) + edge(a, x, after) - edge(a, kStart, x) - edge(a, first, after);
+    if (saving > kEps && reversible(r, 0, i)) {
+      std::reverse(r.begin(), r.begin() + i + 1);
+      place(a, r, 0, i + 1);
+      for (int t : {first, x, after}) requeue(t);
+      return true;
+    }
+  }
+  return false;
+}
+
+void EnhancedSearch::requeue(int t) {
+  if (t >= 0 && !marked_[t]) {
+    marked_[t] = 1;
+    queue_.push_back(t);
+  }
 }
 
 // Whether r[lo .. hi] holds no two linked tasks (reversing it would swap their order).

@@ -1,8 +1,8 @@
 // Enhanced mode's route improvement (enhanced_two_opt.cpp) against a brute-force oracle: after
-// the start, every route admits no improving 2-opt move between two edges whose four ends are
-// tasks (moves reversing a stretch that holds a linked pair are not allowed). The neighbour-list
-// search with don't-look bits must find every such move: each has an end whose new edge is
-// shorter than the edge it loses there, and the start looks from every task.
+// the start, no route admits an improving 2-opt move, the route's start and end included (a
+// move reversing a stretch that holds a linked pair is not allowed). The neighbour-list search
+// with don't-look bits must find every such move: one between four tasks has an end whose new
+// edge is shorter than the edge it loses there, one at the start or end is tried from every task.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -30,17 +30,27 @@ bool holdsPair(const glocal::PrecedenceGroups& g, const glocal::Route& r, std::s
   return false;
 }
 
-// The largest saving of a 2-opt move on route r of agent a that replaces edges (r[i], r[i+1])
-// and (r[j], r[j+1]) by (r[i], r[j]) and (r[i+1], r[j+1]), i < j, reversing r[i+1 .. j].
-double bestTaskOnlyTwoOpt(const glocal::PlanningProblem& p, const glocal::TravelTable& table, int a, const glocal::Route& r) {
+// The largest saving of a 2-opt move on route r of agent a: edges (node(i), r[i+1]) and
+// (r[j], node(j+1)) replaced by (node(i), r[j]) and (r[i+1], node(j+1)), reversing r[i+1 .. j],
+// for -1 <= i < j < |r|, where node(-1) is the agent's start and node(|r|) the route's end
+// (TravelTable::endTime: home, the nearest depot, or nothing).
+double bestTwoOpt(const glocal::PlanningProblem& p, const glocal::TravelTable& table, int a, const glocal::Route& r) {
   const auto groups = glocal::precedenceGroups(p, "(test)");
+  const int len = static_cast<int>(r.size());
+  // Travel from node u (a task, or -1: the start) to v (a task, or len: the end).
+  const auto leg = [&](int u_index, int v_index) {
+    const int u = u_index < 0 ? table.startNode(a) : r[u_index];
+    return v_index >= len ? table.endTime(a, u) : table.time(a, u, r[v_index]);
+  };
+  // The same legs once r[i+1 .. j] is reversed: node(i) -> r[j] and r[i+1] -> node(j+1).
   double best = 0;
-  for (std::size_t i = 0; i + 1 < r.size(); ++i) {
-    for (std::size_t j = i + 1; j + 1 < r.size(); ++j) {
+  for (int i = -1; i < len; ++i) {
+    for (int j = i + 2; j < len; ++j) {
       if (holdsPair(groups, r, i + 1, j)) continue;
-      const double saving = table.time(a, r[i], r[i + 1]) + table.time(a, r[j], r[j + 1]) - table.time(a, r[i], r[j]) -
-                            table.time(a, r[i + 1], r[j + 1]);
-      best = std::max(best, saving);
+      const int u = i < 0 ? table.startNode(a) : r[i];
+      const double after =
+          table.time(a, u, r[j]) + (j + 1 >= len ? table.endTime(a, r[i + 1]) : table.time(a, r[i + 1], r[j + 1]));
+      best = std::max(best, leg(i, i + 1) + leg(j, j + 1) - after);
     }
   }
   return best;
@@ -63,7 +73,7 @@ TEST(EnhancedSearch, StartRoutesAreTwoOptOptimal) {
     const EnhancedSearch::State s = search.initial();
     for (int a = 0; a < agents; ++a) {
       const glocal::Route& r = s.routes[a];
-      EXPECT_LE(bestTaskOnlyTwoOpt(p, table, a, r), 1e-9 * (1 + s.times[a])) << "seed " << seed << " agent " << a;
+      EXPECT_LE(bestTwoOpt(p, table, a, r), 1e-9 * (1 + s.times[a])) << "seed " << seed << " agent " << a;
       routes_checked += r.size() >= 4;
     }
   }

@@ -6,8 +6,8 @@
 // least among the agents that can take it, 2-opts the touched routes from the tasks whose edges
 // changed, without reversing a linked pair, and keeps the result when it is no worse than the
 // current one by a shrinking tolerance. After 20000 iterations without a new best it goes back
-// to the best state, and after three such returns in a row it starts afresh from a new greedy
-// insertion (keeping the best). Capabilities, pins and precedence hold at every step.
+// to the best state; the third time in a row it starts afresh from a new greedy insertion
+// instead (keeping the best). Capabilities, pins and precedence hold at every step.
 // Runs 10 x `generations` iterations, or until `time_limit_s` when that is set.
 #include "glocal_core/planning_problem.h"
 #include "glocal_planner/ga_params.h"

@@ -33,7 +33,7 @@ class EnhancedSearch {
   };
 
   // Greedy insertion of every group (random order) where the objective grows least, then 2-opt
-  // until no improving move is left between edges of four tasks.
+  // until no improving move is left.
   State initial();
   // One ruin-and-recreate step on `s` (random or related tasks, biased to the longest route).
   void move(State& s);
@@ -59,12 +59,15 @@ class EnhancedSearch {
   // Marks t and its route neighbours for the next 2-opt (their edges changed).
   void markAround(const glocal::Route& r, std::size_t k);
   // 2-opt on route a from its marked tasks (don't-look bits): for a marked task x, the moves
-  // that give x an edge to one of its nearest tasks shorter than the edge it loses; the four
-  // tasks of a move applied are marked again. Returns the number of moves applied. A pass from
-  // every task that applies none leaves no improving move between edges of four tasks. A
-  // stretch that holds two linked tasks is never reversed: that would swap their order.
+  // that give x an edge to one of its nearest tasks shorter than the edge it loses, and the two
+  // that give it an edge to the route's start or end; the tasks of a move applied are marked
+  // again. Returns the number of moves applied. A pass from every task that applies none leaves
+  // no improving 2-opt move. A stretch that holds two linked tasks is never reversed: that would
+  // swap their order.
   int twoOpt(int a, glocal::Route& r);
   bool tryTwoOpt(int a, glocal::Route& r, int x, bool forward);
+  bool tryEndReversal(int a, glocal::Route& r, int x);
+  void requeue(int t);  // marks task t (not a sentinel) and queues it for the running 2-opt
   bool reversible(const glocal::Route& r, int lo, int hi);
   // Edge cost on agent a: u is a task or kStart, v a task or kEnd.
   double edge(int a, int u, int v) const;
