@@ -4,6 +4,6 @@ tests:
 edits:
 - file: src/glocal_planner/src/enhanced_search.cpp
   anchor: |2
-        if (r.size() <= 2 * static_cast<std::size_t>(kNearSlots)) continue;  // scanned whole above
+        if (s.routes[a].size() <= kWholeRoute) continue;  // scanned whole above
   replacement: |2
         continue;

@@ -4,6 +4,6 @@ tests:
 edits:
 - file: src/glocal_planner/src/enhanced_planner.cpp
   anchor: |2
-          current = ++returns < kReturnsBeforeFreshStart ? best : search.initial();
+            current = best;
   replacement: |2
-          current = ++returns < kReturnsBeforeFreshStart ? current : search.initial();
+            (void)best;

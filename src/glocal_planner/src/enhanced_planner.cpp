@@ -58,8 +58,12 @@ PlanResult planEnhanced(const glocal::PlanningProblem& problem, const GaParams& 
     }
     if (since_best > kReturnAfter) {
       since_best = 0;
-      current = ++returns < kReturnsBeforeFreshStart ? best : search.initial();
-      if (returns >= kReturnsBeforeFreshStart) returns = 0;
+      if (++returns < kReturnsBeforeFreshStart) {
+        current = best;
+      } else {
+        current = search.initial();
+        returns = 0;
+      }
     }
   }
   result.routes = best.routes;

@@ -12,6 +12,7 @@ constexpr double kEps = 1e-9;
 // Insertion looks next to this many of a task's nearest tasks (granular neighbourhood), and
 // scans whole routes no longer than twice that.
 constexpr int kNearSlots = 16;
+constexpr std::size_t kWholeRoute = 2 * kNearSlots;
 }  // namespace
 
 using glocal::Route;
@@ -41,28 +42,20 @@ EnhancedSearch::EnhancedSearch(const glocal::PlanningProblem& p, glocal::Rng& rn
   in_segment_.assign(n_, 0);
   removed_mark_.assign(n_, 0);
   marked_.assign(n_, 0);
+  touched_.assign(m_, 0);
   pos_.assign(n_, 0);
   route_of_.assign(n_, -1);
   slot_add_.assign(m_, 0);
   slot_at_.assign(m_, 0);
 }
 
-void EnhancedSearch::refresh(State& s) const {
-  s.makespan = 0;
-  s.total = 0;
-  for (int a = 0; a < m_; ++a) {
-    s.times[a] = routeTime(a, s.routes[a]);
-    s.makespan = std::max(s.makespan, s.times[a]);
-    s.total += s.times[a];
-  }
-  s.objective = glocal::objectiveOf(p_, s.makespan, s.total);
-}
+void EnhancedSearch::refresh(State& s) const { retime(s, nullptr); }
 
-void EnhancedSearch::retimeTouched(State& s) const {
+void EnhancedSearch::retime(State& s, const std::vector<char>* only) const {
   s.makespan = 0;
   s.total = 0;
   for (int a = 0; a < m_; ++a) {
-    if (touched_[a]) s.times[a] = routeTime(a, s.routes[a]);
+    if (!only || (*only)[a]) s.times[a] = routeTime(a, s.routes[a]);
     s.makespan = std::max(s.makespan, s.times[a]);
     s.total += s.times[a];
   }
@@ -110,17 +103,22 @@ std::pair<double, std::size_t> EnhancedSearch::cheapestSlot(int a, const Route& 
 // For a task without pairs: per allowed agent, the cheapest of the slots at both ends of its
 // route and next to the task's nearest tasks on it (every slot of a short route).
 void EnhancedSearch::nearSlots(const State& s, int t, const std::vector<int>& allowed) {
+  const auto consider = [&](int a, std::size_t k) {
+    const double add = addedTime(a, s.routes[a], k, t);
+    if (add < slot_add_[a]) {
+      slot_add_[a] = add;
+      slot_at_[a] = k;
+    }
+  };
   for (int a : allowed) {
     const Route& r = s.routes[a];
-    const bool whole = r.size() <= 2 * static_cast<std::size_t>(kNearSlots);
-    slot_add_[a] = std::numeric_limits<double>::infinity();
-    for (std::size_t k = 0; k <= r.size(); k += (whole || r.empty()) ? 1 : r.size()) {
-      const double add = addedTime(a, r, k, t);
-      if (add < slot_add_[a]) {
-        slot_add_[a] = add;
-        slot_at_[a] = k;
-      }
+    if (r.size() <= kWholeRoute) {
+      std::tie(slot_add_[a], slot_at_[a]) = cheapestSlot(a, r, t);  // every slot (t has no pairs)
+      continue;
     }
+    slot_add_[a] = std::numeric_limits<double>::infinity();
+    consider(a, 0);
+    consider(a, r.size());
   }
   int seen = 0;
   const int g = groups_.group_of[t];
@@ -129,15 +127,9 @@ void EnhancedSearch::nearSlots(const State& s, int t, const std::vector<int>& al
     const int a = route_of_[y];
     if (a < 0 || y == t || !groups_.canTake(p_, a, g)) continue;
     ++seen;
-    const Route& r = s.routes[a];
-    if (r.size() <= 2 * static_cast<std::size_t>(kNearSlots)) continue;  // scanned whole above
-    for (std::size_t k = pos_[y]; k <= static_cast<std::size_t>(pos_[y]) + 1; ++k) {
-      const double add = addedTime(a, r, k, t);
-      if (add < slot_add_[a]) {
-        slot_add_[a] = add;
-        slot_at_[a] = k;
-      }
-    }
+    if (s.routes[a].size() <= kWholeRoute) continue;  // scanned whole above
+    consider(a, static_cast<std::size_t>(pos_[y]));
+    consider(a, static_cast<std::size_t>(pos_[y]) + 1);
   }
 }
 
@@ -213,7 +205,6 @@ EnhancedSearch::State EnhancedSearch::initial() {
   std::iota(order.begin(), order.end(), 0);
   for (int i = static_cast<int>(order.size()) - 1; i > 0; --i) std::swap(order[i], order[rng_.below(static_cast<std::uint32_t>(i + 1))]);
   std::fill(route_of_.begin(), route_of_.end(), -1);
-  touched_.assign(m_, 0);
   for (int g : order) insertBest(s, g);
   // Until a pass from every task finds nothing: a reversal can open a move to a task whose own
   // edges it left alone, which the marks alone would not look at again.
@@ -269,7 +260,7 @@ void EnhancedSearch::move(State& s) {
     r.erase(std::remove_if(r.begin(), r.end(), [&](int t) { return removed_mark_[t] != 0; }), r.end());
     place(a, r);
   }
-  retimeTouched(s);
+  retime(s, &touched_);
   for (int i = static_cast<int>(removed_groups_.size()) - 1; i > 0; --i) {
     std::swap(removed_groups_[i], removed_groups_[rng_.below(static_cast<std::uint32_t>(i + 1))]);
   }
@@ -281,7 +272,7 @@ void EnhancedSearch::move(State& s) {
   for (int a = 0; a < m_; ++a) {
     if (touched_[a]) twoOpt(a, s.routes[a]);
   }
-  retimeTouched(s);
+  retime(s, &touched_);
 }
 
 }  // namespace glocal_planner

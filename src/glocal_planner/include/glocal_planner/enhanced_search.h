@@ -71,8 +71,8 @@ class EnhancedSearch {
   bool reversible(const glocal::Route& r, int lo, int hi);
   // Edge cost on agent a: u is a task or kStart, v a task or kEnd.
   double edge(int a, int u, int v) const;
-  // refresh() for the routes marked in touched_ (the others' times are kept).
-  void retimeTouched(State& s) const;
+  // refresh() for the routes marked in `only` (the others' times are kept), or all when null.
+  void retime(State& s, const std::vector<char>* only) const;
 
   const glocal::PlanningProblem& p_;
   glocal::TravelTable table_;
