@@ -1,4 +1,4 @@
-# Enhanced mode's makespans on five min-max mTSP instances (benchmarks/mtsp/) at a fixed budget:
+# Enhanced mode's makespans on six min-max mTSP cases (benchmarks/mtsp/) at a fixed budget:
 # 10 x generations iterations, no time limit, the seed given. Written by
 # test_enhanced_quality.py --record; the test fails when a run ends above its makespan here.
 cases:
@@ -7,3 +7,4 @@ cases:
 - {instance: eil76, m: 2, generations: 20000, seed: 1, best_known: 280.85, makespan: 282.2108949939968}
 - {instance: ch150, m: 5, generations: 10000, seed: 1, best_known: 1741.13, makespan: 1741.1301154995213}
 - {instance: kroA200, m: 5, generations: 10000, seed: 1, best_known: 7412.12, makespan: 7412.123132975214}
+- {instance: mtsp100, m: 5, generations: 10000, seed: 1, best_known: 6765.73, makespan: 6767.81795538613}

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Regression check of enhanced mode's quality (docs/planner.md, "Planner benchmark"): five
+"""Regression check of enhanced mode's quality (docs/planner.md, "Planner benchmark"): six
 min-max mTSP instances of benchmarks/mtsp/ planned with a fixed budget of iterations and no time
 limit, so each run is deterministic and its makespan can be compared with the one recorded in
 enhanced_quality.yaml. A makespan above its record (beyond float noise) fails: the search got
