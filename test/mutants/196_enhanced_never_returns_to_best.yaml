@@ -1,4 +1,4 @@
-rule: enhanced mode goes back to its best state after 20000 iterations without a new best (its quality is recorded)
+rule: enhanced mode goes back to its best state after 10000 iterations without a new best (its quality is recorded)
 tests:
 - glocal_planner_enhanced_quality
 edits:

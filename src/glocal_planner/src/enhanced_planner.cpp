@@ -19,7 +19,10 @@ constexpr double kTolerance = 0.04;
 // Iterations without a new best after which the search goes back to the best state; the
 // kReturnsBeforeFreshStart-th time in a row it starts afresh from a new greedy insertion
 // instead (a basin the returns cannot leave; the best is kept).
-constexpr long kReturnAfter = 20000;
+// 10,000 since the tail exchanges (enhanced_tail_exchange.cpp) reach a basin's bottom sooner:
+// at 20,000, berlin52 with 3 salesmen ended 1.4 % above its best-known on 7 of 16 seeds of
+// 300,000 iterations, at 10,000 on none.
+constexpr long kReturnAfter = 10000;
 constexpr int kReturnsBeforeFreshStart = 3;
 }  // namespace
 

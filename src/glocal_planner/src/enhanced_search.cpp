@@ -13,6 +13,10 @@ constexpr double kEps = 1e-9;
 // scans whole routes no longer than twice that.
 constexpr int kNearSlots = 16;
 constexpr std::size_t kWholeRoute = 2 * kNearSlots;
+// Chance that a move ends with the tail exchanges of exchangeTails(). At 2 s on the 11 mTSP rows
+// above their lower bound (seeds 1-3), the mean gap was 0.01 % at 0.02, 0.02 % at 0.05 and
+// 0.09 % at 0.1 (a call looks from every task of the longest route: it costs iterations).
+constexpr double kExchangeChance = 0.02;
 }  // namespace
 
 using glocal::Route;
@@ -46,6 +50,8 @@ EnhancedSearch::EnhancedSearch(const glocal::PlanningProblem& p, glocal::Rng& rn
   pos_.assign(n_, 0);
   route_of_.assign(n_, -1);
   slot_add_.assign(m_, 0);
+  along_.assign(n_, 0);
+  work_.assign(n_, 0);
   slot_at_.assign(m_, 0);
 }
 
@@ -273,6 +279,10 @@ void EnhancedSearch::move(State& s) {
     if (touched_[a]) twoOpt(a, s.routes[a]);
   }
   retime(s, &touched_);
+  // Now and then, move whole stretches between the longest route and another (2-opt*): the
+  // partition a few reinserted tasks cannot change. Rarely, because a call looks from every task
+  // of the longest route.
+  if (rng_.chance(kExchangeChance)) exchangeTails(s);
 }
 
 }  // namespace glocal_planner

@@ -11,8 +11,6 @@ namespace glocal_planner {
 
 namespace {
 constexpr double kEps = 1e-9;
-constexpr int kStart = -1;  // the agent's start, before its first task
-constexpr int kEnd = -2;    // the route's end (home, the nearest depot, or nothing)
 }  // namespace
 
 using glocal::Route;

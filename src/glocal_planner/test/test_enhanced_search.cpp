@@ -3,13 +3,17 @@
 // move reversing a stretch that holds a linked pair is not allowed). The neighbour-list search
 // with don't-look bits must find every such move: one between four tasks has an end whose new
 // edge is shorter than the edge it loses there, one at the start or end is tried from every task.
+// And the inter-route exchanges (enhanced_tail_exchange.cpp): a hand-worked pair of crossed routes,
+// and a brute-force oracle that builds and scores every exchange of the neighbourhood.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <vector>
 
+#include "glocal_core/mission.h"
 #include "glocal_core/precedence.h"
 #include "glocal_core/rng.h"
+#include "glocal_core/routes.h"
 #include "glocal_core/travel_table.h"
 #include "glocal_planner/enhanced_search.h"
 #include "test_helpers.h"
@@ -78,4 +82,149 @@ TEST(EnhancedSearch, StartRoutesAreTwoOptOptimal) {
     }
   }
   EXPECT_GT(routes_checked, 150);
+}
+
+namespace {
+
+// Whether agent c may take task t in a tail exchange: no pairs, its capability, no other pin.
+bool mayTake(const glocal::PlanningProblem& p, int c, int t) {
+  if (!p.tasks[t].before.empty() || (p.tasks[t].pinned_agent >= 0 && p.tasks[t].pinned_agent != c)) return false;
+  for (const auto& task : p.tasks) {
+    if (std::find(task.before.begin(), task.before.end(), t) != task.before.end()) return false;
+  }
+  return glocal::canDo(p.agents[c].capabilities, p.tasks[t].capability);
+}
+
+// The best (objective, then total) of every tail exchange from the longest route (the first of
+// the longest) a, priced from scratch by building the two routes and scoring the plan: with every
+// other route b, a = a[0 .. ia] + b[ib+1 ..] and b = b[0 .. ib] + a[ia+1 ..], or
+// a = a[0 .. ia] + reversed b[0 .. ib] and b = reversed a[ia+1 ..] + b[ib+1 ..], for
+// -1 <= ia < |a| and -1 <= ib < |b|, moving only tasks their new agent may take.
+glocal::RouteScore bestExchange(const glocal::PlanningProblem& p, const glocal::TravelTable& table,
+                                const std::vector<glocal::Route>& routes) {
+  const glocal::RouteScore now = glocal::score(p, table, routes);
+  glocal::RouteScore best = now;
+  int a = 0;
+  for (int k = 0; k < static_cast<int>(routes.size()); ++k) {
+    if (glocal::routeTime(p, table, k, routes[k]) > glocal::routeTime(p, table, a, routes[a])) a = k;
+  }
+  const glocal::Route& ra = routes[a];
+  for (int b = 0; b < static_cast<int>(routes.size()); ++b) {
+    const glocal::Route& rb = routes[b];
+    if (b == a) continue;
+    for (int ia = -1; ia < static_cast<int>(ra.size()); ++ia) {
+      for (int ib = -1; ib < static_cast<int>(rb.size()); ++ib) {
+        for (bool reversed : {false, true}) {
+          glocal::Route head_a(ra.begin(), ra.begin() + ia + 1), tail_a(ra.begin() + ia + 1, ra.end());
+          glocal::Route head_b(rb.begin(), rb.begin() + ib + 1), tail_b(rb.begin() + ib + 1, rb.end());
+          std::vector<glocal::Route> next = routes;
+          glocal::Route& na = next[a];
+          glocal::Route& nb = next[b];
+          if (reversed) {
+            std::reverse(head_b.begin(), head_b.end());
+            std::reverse(tail_a.begin(), tail_a.end());
+            na = head_a;
+            na.insert(na.end(), head_b.begin(), head_b.end());
+            nb = tail_a;
+            nb.insert(nb.end(), tail_b.begin(), tail_b.end());
+          } else {
+            na = head_a;
+            na.insert(na.end(), tail_b.begin(), tail_b.end());
+            nb = head_b;
+            nb.insert(nb.end(), tail_a.begin(), tail_a.end());
+          }
+          bool allowed = true;
+          for (int t : reversed ? head_b : tail_b) allowed = allowed && mayTake(p, a, t);
+          for (int t : tail_a) allowed = allowed && mayTake(p, b, t);
+          if (!allowed) continue;
+          const glocal::RouteScore s = glocal::score(p, table, next);
+          if (s.objective < best.objective - 1e-9 ||
+              (s.objective <= best.objective + 1e-9 && s.sum_s < best.sum_s - 1e-9)) {
+            best = s;
+          }
+        }
+      }
+    }
+  }
+  return best;
+}
+
+}  // namespace
+
+// Two agents at the origin on closed tours (v_max 1: times are distances), tasks at x = 10, -10
+// (agent 0) and x = -11, 11 (agent 1): 40 and 44. Exchanging the tails joins 10 to 11 and -11
+// to -10: both routes 22, the optimum (twice the farthest task).
+TEST(EnhancedSearch, ExchangingTailsSeparatesTwoCrossedRoutes) {
+  glocal::PlanningProblem p;
+  p.v_max = 1.0;
+  p.return_to_start = true;
+  for (int a = 0; a < 2; ++a) {
+    glocal::PlanningAgent agent;
+    agent.capabilities = 1;
+    p.agents.push_back(agent);
+  }
+  for (double x : {10.0, -10.0, -11.0, 11.0}) {
+    glocal::PlanningTask task;
+    task.capability = 0;
+    task.position = {x, 0.0};
+    p.tasks.push_back(task);
+  }
+  glocal::Rng rng(1);
+  EnhancedSearch search(p, rng);
+  EnhancedSearch::State s;
+  s.routes = {{0, 1}, {2, 3}};
+  s.times.assign(2, 0.0);
+  search.refresh(s);
+  ASSERT_NEAR(s.makespan, 44.0, 1e-9);
+  EXPECT_GE(search.exchangeTails(s), 1);
+  EXPECT_NEAR(s.makespan, 22.0, 1e-9);
+  EXPECT_NEAR(s.total, 44.0, 1e-9);
+  for (auto& r : s.routes) std::sort(r.begin(), r.end());
+  EXPECT_EQ(s.routes, (std::vector<glocal::Route>{{0, 3}, {1, 2}}));
+  // Task 3 (x = 11) now needs a capability agent 0 lacks: it stays on agent 1.
+  p.tasks[3].capability = 1;
+  p.agents[1].capabilities = 3;
+  EnhancedSearch capable(p, rng);
+  s.routes = {{0, 1}, {2, 3}};
+  capable.refresh(s);
+  capable.exchangeTails(s);
+  EXPECT_TRUE(glocal::isFeasible(p, s.routes));
+  EXPECT_LE(s.objective, 44.0 + 1e-9);
+  EXPECT_NE(std::find(s.routes[1].begin(), s.routes[1].end(), 3), s.routes[1].end());
+}
+
+// After exchangeTails no tail exchange improves the plan. With at most 17 tasks each task's 16
+// nearest are all the others, so the neighbour lists reach every exchange that gives a task of the
+// longest route a new neighbour on another route; the whole-route swaps and the hand-overs to an
+// idle agent are tried apart. bestExchange prices them all from scratch.
+TEST(EnhancedSearch, NoTailExchangeImprovesAfterExchangeTails) {
+  int applied = 0;
+  for (std::uint64_t seed = 1; seed <= 200; ++seed) {
+    glocal::Rng draw(seed);
+    const int agents = 2 + static_cast<int>(draw.below(3));
+    const int tasks = 6 + static_cast<int>(draw.below(12));
+    auto p = glocal_test::randomProblem(seed, agents, tasks, 1 + static_cast<int>(draw.below(2)), draw.chance(0.5),
+                                        seed % 5 == 0);
+    if (seed % 3 == 0) glocal_test::addRandomPrecedence(p, seed, seed % 2 == 0);
+    if (seed % 4 == 0) glocal_test::addRandomExtensions(p, seed, true);
+    glocal::Rng rng(seed);
+    EnhancedSearch search(p, rng);
+    const glocal::TravelTable table(p);
+    EnhancedSearch::State s = search.initial();
+    for (int step = 0; step < 3; ++step) search.move(s);  // not only the greedy start's shape
+    const EnhancedSearch::State before = s;
+    applied += search.exchangeTails(s);
+    ASSERT_TRUE(glocal::isFeasible(p, s.routes)) << "seed " << seed;
+    ASSERT_TRUE(glocal::brokenPrecedence(p, s.routes).empty()) << "seed " << seed;
+    const glocal::RouteScore now = glocal::score(p, table, s.routes);
+    ASSERT_NEAR(s.objective, now.objective, 1e-9 * (1 + now.objective)) << "seed " << seed;
+    ASSERT_NEAR(s.total, now.sum_s, 1e-9 * (1 + now.sum_s)) << "seed " << seed;
+    EXPECT_FALSE(EnhancedSearch::better(before, s)) << "seed " << seed;
+    const glocal::RouteScore best = bestExchange(p, table, s.routes);
+    EXPECT_GE(best.objective, now.objective - 1e-9) << "seed " << seed;
+    if (best.objective <= now.objective + 1e-9) {
+      EXPECT_GE(best.sum_s, now.sum_s - 1e-9) << "seed " << seed;
+    }
+  }
+  EXPECT_GT(applied, 50);
 }

@@ -230,11 +230,12 @@ TEST(GeneticPlanner, BothModesKeepPrecedenceAndReportTheObjective) {
 }
 
 // Every state of the enhanced search, not only the plan it returns: the start and each of 40
-// ruin-and-recreate moves (all taken, so the walk goes where acceptance would not) keep every
+// ruin-and-recreate moves (all taken, so the walk goes where acceptance would not), every fifth
+// followed by the tail exchanges of exchangeTails, keep every
 // task once, capabilities, pins and pairs, over 300 seeds; the state's times, makespan, sum and
 // objective are its routes'.
 TEST(EnhancedSearch, EveryMoveKeepsPrecedencePinsAndCapabilities) {
-  int linked_moves = 0;
+  int linked_moves = 0, exchanges = 0;
   for (std::uint64_t seed = 1; seed <= 300; ++seed) {
     const auto p = precedenceProblem(seed, seed % 2 == 0);
     const bool linked = p.hasPrecedence();
@@ -244,6 +245,7 @@ TEST(EnhancedSearch, EveryMoveKeepsPrecedencePinsAndCapabilities) {
     EnhancedSearch::State state = search.initial();
     for (int step = 0; step <= 40; ++step) {
       if (step > 0) search.move(state);
+      if (step % 5 == 4) exchanges += search.exchangeTails(state);
       ASSERT_TRUE(glocal::isFeasible(p, state.routes)) << "seed " << seed << " step " << step;
       const auto broken = glocal::brokenPrecedence(p, state.routes);
       ASSERT_TRUE(broken.empty()) << "seed " << seed << " step " << step << ": task " << broken.front().first << " before "
@@ -262,4 +264,5 @@ TEST(EnhancedSearch, EveryMoveKeepsPrecedencePinsAndCapabilities) {
     }
   }
   EXPECT_GT(linked_moves, 5000);
+  EXPECT_GT(exchanges, 100);
 }

@@ -25,6 +25,8 @@ class TravelTable {
     return return_to_start_ ? time(node, homeNode(agent)) * slowness_[agent] : 0.0;
   }
   bool uniformSpeed() const { return uniform_speed_; }
+  // v_max / agent a's speed: time(a, from, to) == time(from, to) * slowness(a).
+  double slowness(int agent) const { return slowness_[agent]; }
 
  private:
   void fillFromMap(const GridTravel& map, const std::vector<Vec2>& where, const PlanningProblem& problem);

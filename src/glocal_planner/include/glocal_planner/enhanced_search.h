@@ -37,6 +37,13 @@ class EnhancedSearch {
   State initial();
   // One ruin-and-recreate step on `s` (random or related tasks, biased to the longest route).
   void move(State& s);
+  // Inter-route 2-opt* from the longest route (enhanced_tail_exchange.cpp): a task x of it is
+  // joined to one of its nearest tasks y on another route, by exchanging the two routes' tails
+  // (or their heads, reversed); or the longest route is swapped whole with another (plain or
+  // reversed), or its tail handed to an idle agent. Improving moves (objective, then total) are
+  // applied, each followed by 2-opt on both routes, until none is left. The moved tasks have no
+  // pairs and suit their new agent. Returns the number of exchanges applied.
+  int exchangeTails(State& s);
   // Better objective, ties to the smaller total.
   static bool better(const State& a, const State& b);
   // Route times, makespan, total and objective from the routes.
@@ -69,8 +76,23 @@ class EnhancedSearch {
   bool tryEndReversal(int a, glocal::Route& r, int x);
   void requeue(int t);  // marks task t (not a sentinel) and queues it for the running 2-opt
   bool reversible(const glocal::Route& r, int lo, int hi);
-  // Edge cost on agent a: u is a task or kStart, v a task or kEnd.
+  static constexpr int kStart = -1;  // the agent's start, before its first task
+  static constexpr int kEnd = -2;    // the route's end (home, the nearest depot, or nothing)
+  // Edge cost on agent a: u is a task or kStart, v a task or kEnd (either way round).
   double edge(int a, int u, int v) const;
+  // A stretch r(agent)[lo .. hi] of a route (empty when lo > hi), possibly reversed.
+  struct Piece {
+    int agent, lo, hi;
+    bool reversed;
+  };
+  bool exchangeOnce(State& s);
+  bool exchangeNear(State& s, int a);
+  bool exchangeWhole(State& s, int a);
+  bool tryExchange(State& s, int a, int ia, int b, int ib, bool reversed);
+  // Route time of agent c driving the pieces one after the other, from along_ and work_.
+  double piecesTime(const State& s, int c, const Piece& first, const Piece& second) const;
+  bool movable(const State& s, const Piece& piece, int c) const;
+  void measure(const glocal::Route& r);  // along_, work_ for r's tasks
   // refresh() for the routes marked in `only` (the others' times are kept), or all when null.
   void retime(State& s, const std::vector<char>* only) const;
 
@@ -88,6 +110,8 @@ class EnhancedSearch {
   std::vector<int> pos_, route_of_;  // per task: its index in its route, its agent (-1: none)
   std::vector<int> queue_;
   std::vector<double> slot_add_;
+  std::vector<double> along_, work_;  // per task: travel at v_max from its route's first task, work up to it
+  int top_[3] = {-1, -1, -1};         // the three longest routes, for exchangeOnce
   std::vector<std::size_t> slot_at_;
   glocal::Route scratch_;
 };
