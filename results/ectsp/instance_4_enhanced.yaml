@@ -1,7 +1,7 @@
 mission: instance_4
 makespan: 68526.37105149218
 objective: 102233.18163807405
-planner: {population: 500, generations: 1450928, seed: 1, wall_time_s: 10.000512515, mode: enhanced}
+planner: {population: 500, generations: 1424848, seed: 1, wall_time_s: 10.000394748, mode: enhanced}
 assignments:
   salesperson_0: [city_96, city_58, city_90, city_36, city_39, city_92, city_75, city_66, city_9, city_33, city_25, city_88, city_60, city_67, city_4, city_35, city_34, city_38, city_43, city_85, city_6, city_71]
   salesperson_1: [city_47, city_78, city_73, city_70, city_87, city_84, city_31, city_19, city_29, city_93, city_1, city_11, city_52, city_50, city_64, city_24, city_80, city_40, city_51]

@@ -29,8 +29,8 @@ add_library(${PROJECT_NAME}
   src/chromosome.cpp
   src/enhanced_planner.cpp
   src/enhanced_search.cpp
-  src/enhanced_two_opt.cpp
   src/enhanced_tail_exchange.cpp
+  src/enhanced_two_opt.cpp
   src/evaluator.cpp
   src/evaluator_bound.cpp
   src/ga_params.cpp

@@ -21,7 +21,7 @@ constexpr double kTolerance = 0.04;
 // instead (a basin the returns cannot leave; the best is kept).
 // 10,000 since the tail exchanges (enhanced_tail_exchange.cpp) reach a basin's bottom sooner:
 // at 20,000, berlin52 with 3 salesmen ended 1.4 % above its best-known on 7 of 16 seeds of
-// 300,000 iterations, at 10,000 on none.
+// 300,000 iterations, at 10,000 on 2.
 constexpr long kReturnAfter = 10000;
 constexpr int kReturnsBeforeFreshStart = 3;
 }  // namespace

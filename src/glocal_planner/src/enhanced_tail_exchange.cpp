@@ -62,7 +62,9 @@ int EnhancedSearch::exchangeTails(State& s) {
     measure(s.routes[a]);
   }
   int applied = 0;
-  while (applied < n_ && exchangeOnce(s)) ++applied;  // each one lowers (objective, total)
+  // Each one lowers the objective by more than kEps, or the total at an objective no higher; the
+  // cap bounds what float rounding between the price and the exact re-timing could add.
+  while (applied < n_ && exchangeOnce(s)) ++applied;
   return applied;
 }
 
@@ -104,19 +106,25 @@ bool EnhancedSearch::exchangeNear(State& s, int a) {
 }
 
 // The exchanges no neighbour list reaches: route a and another one swapped between their agents
-// (as they are, or both reversed), and a's tail (or a's tail reversed) handed to an agent without
-// tasks. They matter when agents differ (start, speed, capabilities, depots).
+// (as they are, or both reversed), a's tail (or a's tail reversed) handed to an agent without
+// tasks, and, when a has none (the longest only by its ready time and end leg), another route's
+// tail or head (reversed) handed to a. They matter when agents differ (start, speed, capabilities,
+// depots, ready times).
 bool EnhancedSearch::exchangeWhole(State& s, int a) {
   const int len = static_cast<int>(s.routes[a].size());
   for (int b = 0; b < m_; ++b) {
     if (b == a) continue;
     const int lb = static_cast<int>(s.routes[b].size());
-    if (lb > 0) {
-      if (tryExchange(s, a, -1, b, -1, false) || tryExchange(s, a, -1, b, lb - 1, true)) return true;
-      continue;
-    }
-    for (int ia = -1; ia + 1 < len; ++ia) {
-      if (tryExchange(s, a, ia, b, -1, false) || tryExchange(s, a, ia, b, -1, true)) return true;
+    if (len == 0) {
+      for (int ib = -1; ib < lb; ++ib) {
+        if (tryExchange(s, a, -1, b, ib, false) || tryExchange(s, a, -1, b, ib, true)) return true;
+      }
+    } else if (lb == 0) {
+      for (int ia = -1; ia + 1 < len; ++ia) {
+        if (tryExchange(s, a, ia, b, -1, false) || tryExchange(s, a, ia, b, -1, true)) return true;
+      }
+    } else if (tryExchange(s, a, -1, b, -1, false) || tryExchange(s, a, -1, b, lb - 1, true)) {
+      return true;
     }
   }
   return false;
@@ -140,7 +148,9 @@ bool EnhancedSearch::tryExchange(State& s, int a, int ia, int b, int ib, bool re
   }
   const double total = s.total - s.times[a] - s.times[b] + ta + tb;
   const double objective = glocal::objectiveOf(p_, std::max({others, ta, tb}), total);
-  if (!(objective < s.objective - kEps || (objective <= s.objective + kEps && total < s.total - kEps))) return false;
+  // A tie must not raise the objective at all: with a tolerance both ways, three exchanges could
+  // form a cycle (each within it, the totals going round).
+  if (!(objective < s.objective - kEps || (objective <= s.objective && total < s.total - kEps))) return false;
   if (!movable(s, to_a, a) || !movable(s, tail_a, b)) return false;
   const Route& ra = s.routes[a];
   const Route& rb = s.routes[b];

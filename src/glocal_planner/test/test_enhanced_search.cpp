@@ -149,6 +149,16 @@ glocal::RouteScore bestExchange(const glocal::PlanningProblem& p, const glocal::
   return best;
 }
 
+// Pins two tasks without pairs to an agent that can do them, as a re-plan pins the successor of
+// a task in progress: a tail exchange must leave them there.
+void pinLoneTasks(glocal::PlanningProblem& p, glocal::Rng& draw) {
+  for (int k = 0; k < 2; ++k) {
+    const int t = static_cast<int>(draw.below(static_cast<std::uint32_t>(p.tasks.size())));
+    const int a = static_cast<int>(draw.below(static_cast<std::uint32_t>(p.agents.size())));
+    if (mayTake(p, a, t)) p.tasks[t].pinned_agent = a;
+  }
+}
+
 }  // namespace
 
 // Two agents at the origin on closed tours (v_max 1: times are distances), tasks at x = 10, -10
@@ -207,6 +217,7 @@ TEST(EnhancedSearch, NoTailExchangeImprovesAfterExchangeTails) {
                                         seed % 5 == 0);
     if (seed % 3 == 0) glocal_test::addRandomPrecedence(p, seed, seed % 2 == 0);
     if (seed % 4 == 0) glocal_test::addRandomExtensions(p, seed, true);
+    if (seed % 2 == 1) pinLoneTasks(p, draw);
     glocal::Rng rng(seed);
     EnhancedSearch search(p, rng);
     const glocal::TravelTable table(p);
@@ -215,7 +226,7 @@ TEST(EnhancedSearch, NoTailExchangeImprovesAfterExchangeTails) {
     const EnhancedSearch::State before = s;
     applied += search.exchangeTails(s);
     ASSERT_TRUE(glocal::isFeasible(p, s.routes)) << "seed " << seed;
-    ASSERT_TRUE(glocal::brokenPrecedence(p, s.routes).empty()) << "seed " << seed;
+    ASSERT_TRUE(glocal::brokenPrecedence(p, s.routes).empty()) << "seed " << seed;  // pins too
     const glocal::RouteScore now = glocal::score(p, table, s.routes);
     ASSERT_NEAR(s.objective, now.objective, 1e-9 * (1 + now.objective)) << "seed " << seed;
     ASSERT_NEAR(s.total, now.sum_s, 1e-9 * (1 + now.sum_s)) << "seed " << seed;

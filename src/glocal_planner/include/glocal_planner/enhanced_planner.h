@@ -4,8 +4,9 @@
 // minimizing the objective. Each iteration removes a few tasks (random or mutually close ones,
 // whole precedence groups), re-inserts each group where the objective (then the added time) grows
 // least among the agents that can take it, 2-opts the touched routes from the tasks whose edges
-// changed, without reversing a linked pair, and keeps the result when it is no worse than the
-// current one by a shrinking tolerance. After 20000 iterations without a new best it goes back
+// changed, without reversing a linked pair (one move in 50 then exchanges stretches between the
+// longest route and another: tail exchanges), and keeps the result when it is no worse than the
+// current one by a shrinking tolerance. After 10000 iterations without a new best it goes back
 // to the best state; the third time in a row it starts afresh from a new greedy insertion
 // instead (keeping the best). Capabilities, pins and precedence hold at every step.
 // Runs 10 x `generations` iterations, or until `time_limit_s` when that is set.

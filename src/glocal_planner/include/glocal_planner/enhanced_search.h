@@ -42,7 +42,8 @@ class EnhancedSearch {
   // (or their heads, reversed); or the longest route is swapped whole with another (plain or
   // reversed), or its tail handed to an idle agent. Improving moves (objective, then total) are
   // applied, each followed by 2-opt on both routes, until none is left. The moved tasks have no
-  // pairs and suit their new agent. Returns the number of exchanges applied.
+  // pairs and suit their new agent. `s` must hold every task, its times those of its routes (as
+  // every State of initial(), move() and refresh() does). Returns the number of exchanges applied.
   int exchangeTails(State& s);
   // Better objective, ties to the smaller total.
   static bool better(const State& a, const State& b);
