@@ -154,15 +154,15 @@ bool EnhancedSearch::tryExchange(State& s, int a, int ia, int b, int ib, bool re
   if (!movable(s, to_a, a) || !movable(s, tail_a, b)) return false;
   const Route& ra = s.routes[a];
   const Route& rb = s.routes[b];
-  Route new_a(ra.begin(), ra.begin() + ia + 1), new_b;
+  Route new_a(ra.begin(), ra.begin() + (ia + 1)), new_b;
   if (reversed) {
     new_a.insert(new_a.end(), rb.rend() - (ib + 1), rb.rend());
     new_b.assign(ra.rbegin(), ra.rend() - (ia + 1));
   } else {
-    new_a.insert(new_a.end(), rb.begin() + ib + 1, rb.end());
-    new_b.assign(rb.begin(), rb.begin() + ib + 1);
+    new_a.insert(new_a.end(), rb.begin() + (ib + 1), rb.end());
+    new_b.assign(rb.begin(), rb.begin() + (ib + 1));
   }
-  new_b.insert(new_b.end(), reversed ? rb.begin() + ib + 1 : ra.begin() + ia + 1, reversed ? rb.end() : ra.end());
+  new_b.insert(new_b.end(), reversed ? rb.begin() + (ib + 1) : ra.begin() + (ia + 1), reversed ? rb.end() : ra.end());
   s.routes[a] = std::move(new_a);
   s.routes[b] = std::move(new_b);
   std::fill(touched_.begin(), touched_.end(), 0);

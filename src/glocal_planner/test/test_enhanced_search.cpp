@@ -22,6 +22,24 @@ using namespace glocal_planner;
 
 namespace {
 
+// Agents in [agents, agents + agent_span), tasks in [tasks, tasks + task_span).
+struct Sizes {
+  int agents, agent_span, tasks, task_span;
+};
+
+// A random problem drawn with `draw`: 1-2 capabilities, closed tours or not, agents mid-mission
+// when `mid_mission`; precedence every third seed (pinned groups when `pins`), depots, weights and
+// speeds every fourth.
+glocal::PlanningProblem drawProblem(std::uint64_t seed, glocal::Rng& draw, Sizes sizes, bool mid_mission, bool pins) {
+  const int agents = sizes.agents + static_cast<int>(draw.below(static_cast<std::uint32_t>(sizes.agent_span)));
+  const int tasks = sizes.tasks + static_cast<int>(draw.below(static_cast<std::uint32_t>(sizes.task_span)));
+  const int capabilities = 1 + static_cast<int>(draw.below(2));
+  auto p = glocal_test::randomProblem(seed, agents, tasks, capabilities, draw.chance(0.5), mid_mission);
+  if (seed % 3 == 0) glocal_test::addRandomPrecedence(p, seed, pins);
+  if (seed % 4 == 0) glocal_test::addRandomExtensions(p, seed, true);
+  return p;
+}
+
 // Whether r[lo .. hi] holds a task and one of its linked tasks.
 bool holdsPair(const glocal::PrecedenceGroups& g, const glocal::Route& r, std::size_t lo, std::size_t hi) {
   for (std::size_t u = lo; u <= hi; ++u) {
@@ -66,11 +84,8 @@ TEST(EnhancedSearch, StartRoutesAreTwoOptOptimal) {
   int routes_checked = 0;
   for (std::uint64_t seed = 1; seed <= 120; ++seed) {
     glocal::Rng draw(seed);
-    const int agents = 1 + static_cast<int>(draw.below(4));
-    const int tasks = 20 + static_cast<int>(draw.below(60));
-    auto p = glocal_test::randomProblem(seed, agents, tasks, 1 + static_cast<int>(draw.below(2)), draw.chance(0.5));
-    if (seed % 3 == 0) glocal_test::addRandomPrecedence(p, seed, false);
-    if (seed % 4 == 0) glocal_test::addRandomExtensions(p, seed, true);
+    const auto p = drawProblem(seed, draw, {1, 4, 20, 60}, false, false);
+    const int agents = static_cast<int>(p.agents.size());
     glocal::Rng rng(seed);
     EnhancedSearch search(p, rng);
     const glocal::TravelTable table(p);
@@ -115,8 +130,8 @@ glocal::RouteScore bestExchange(const glocal::PlanningProblem& p, const glocal::
     for (int ia = -1; ia < static_cast<int>(ra.size()); ++ia) {
       for (int ib = -1; ib < static_cast<int>(rb.size()); ++ib) {
         for (bool reversed : {false, true}) {
-          glocal::Route head_a(ra.begin(), ra.begin() + ia + 1), tail_a(ra.begin() + ia + 1, ra.end());
-          glocal::Route head_b(rb.begin(), rb.begin() + ib + 1), tail_b(rb.begin() + ib + 1, rb.end());
+          glocal::Route head_a(ra.begin(), ra.begin() + (ia + 1)), tail_a(ra.begin() + (ia + 1), ra.end());
+          glocal::Route head_b(rb.begin(), rb.begin() + (ib + 1)), tail_b(rb.begin() + (ib + 1), rb.end());
           std::vector<glocal::Route> next = routes;
           glocal::Route& na = next[a];
           glocal::Route& nb = next[b];
@@ -211,12 +226,7 @@ TEST(EnhancedSearch, NoTailExchangeImprovesAfterExchangeTails) {
   int applied = 0;
   for (std::uint64_t seed = 1; seed <= 200; ++seed) {
     glocal::Rng draw(seed);
-    const int agents = 2 + static_cast<int>(draw.below(3));
-    const int tasks = 6 + static_cast<int>(draw.below(12));
-    auto p = glocal_test::randomProblem(seed, agents, tasks, 1 + static_cast<int>(draw.below(2)), draw.chance(0.5),
-                                        seed % 5 == 0);
-    if (seed % 3 == 0) glocal_test::addRandomPrecedence(p, seed, seed % 2 == 0);
-    if (seed % 4 == 0) glocal_test::addRandomExtensions(p, seed, true);
+    auto p = drawProblem(seed, draw, {2, 3, 6, 12}, seed % 5 == 0, seed % 2 == 0);
     if (seed % 2 == 1) pinLoneTasks(p, draw);
     glocal::Rng rng(seed);
     EnhancedSearch search(p, rng);
