@@ -62,8 +62,9 @@ set -u
 SELECTION=(-R "gtest|rostest_test_shared_timers|rostest_test_world_follower|rostest_test_params|mission_failures__approach_glocal__failures_2|mission_failures__approach_planner__failures_1|local_repair|precedence__approach_glocal__failures_2|research__approach_(agents__failure_kind_partial|adaptive)|rostest_locks|clock_barrier|glocal_fault_(agent_crash_mid_route_glocal|agent_hang_planner|negotiator_crash_mid_negotiation|planner_crash_during_replan)")
 (( $# )) && SELECTION=("$@")
 status=0
-# JOBS entries at a time, as scripts/test.sh: each runs its own master on a free port.
-(cd "$BUILD" && ctest --output-on-failure -j"$JOBS" "${SELECTION[@]}") || status=$?
+# One entry at a time: under a sanitizer's slowdown two at a time starved nodes (an agent never
+# got its latched plan within the fault case's 20 s; a negotiation failed in a research run).
+(cd "$BUILD" && ctest --output-on-failure "${SELECTION[@]}") || status=$?
 if compgen -G "$REPORTS/report*" > /dev/null; then
   echo "sanitize.sh ($KIND): findings:"
   for f in "$REPORTS"/report*; do echo "== $f"; head -60 "$f"; done
