@@ -249,3 +249,36 @@ TEST(EnhancedSearch, NoTailExchangeImprovesAfterExchangeTails) {
   }
   EXPECT_GT(applied, 50);
 }
+
+// Open tours (v_max 1): agent 0 at x = 0 drives 10, 60, 80 (80 s), agent 1 at x = 100 takes 50
+// (50 s). Agent 0's tail 60, 80 reversed in front of agent 1's first task gives agent 1 80, 60, 50
+// (20 + 20 + 10 = 50 s) and agent 0 10 (10 s): makespan 50, no route can be shorter (both
+// agents are 50 from x = 50), total 60, the least at that makespan.
+TEST(EnhancedSearch, ExchangingTailsHandsAReversedTailToTheFrontOfAnotherRoute) {
+  glocal::PlanningProblem p;
+  p.v_max = 1.0;
+  for (double x : {0.0, 100.0}) {
+    glocal::PlanningAgent agent;
+    agent.capabilities = 1;
+    agent.start = {x, 0.0};
+    agent.home = agent.start;
+    p.agents.push_back(agent);
+  }
+  for (double x : {10.0, 60.0, 80.0, 50.0}) {
+    glocal::PlanningTask task;
+    task.capability = 0;
+    task.position = {x, 0.0};
+    p.tasks.push_back(task);
+  }
+  glocal::Rng rng(1);
+  EnhancedSearch search(p, rng);
+  EnhancedSearch::State s;
+  s.routes = {{0, 1, 2}, {3}};
+  s.times.assign(2, 0.0);
+  search.refresh(s);
+  ASSERT_NEAR(s.makespan, 80.0, 1e-9);
+  search.exchangeTails(s);
+  EXPECT_NEAR(s.makespan, 50.0, 1e-9);
+  EXPECT_NEAR(s.total, 60.0, 1e-9);
+  EXPECT_EQ(s.routes, (std::vector<glocal::Route>{{0}, {2, 1, 3}}));
+}
