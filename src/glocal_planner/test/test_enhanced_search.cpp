@@ -3,11 +3,12 @@
 // move reversing a stretch that holds a linked pair is not allowed). The neighbour-list search
 // with don't-look bits must find every such move: one between four tasks has an end whose new
 // edge is shorter than the edge it loses there, one at the start or end is tried from every task.
-// And the inter-route exchanges (enhanced_tail_exchange.cpp): a hand-worked pair of crossed routes,
+// And the inter-route exchanges (enhanced_tail_exchange.cpp): two hand-worked cases on a line,
 // and a brute-force oracle that builds and scores every exchange of the neighbourhood.
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <utility>
 #include <vector>
 
 #include "glocal_core/mission.h"
@@ -174,32 +175,48 @@ void pinLoneTasks(glocal::PlanningProblem& p, glocal::Rng& draw) {
   }
 }
 
+// Agents starting (and, on closed tours, ending) at x = agent_xs and capability-0 tasks at
+// x = task_xs, all on the x axis, at v_max 1: times are distances.
+glocal::PlanningProblem onALine(const std::vector<double>& agent_xs, const std::vector<double>& task_xs,
+                                bool closed_tours) {
+  glocal::PlanningProblem p;
+  p.v_max = 1.0;
+  p.return_to_start = closed_tours;
+  for (double x : agent_xs) {
+    glocal::PlanningAgent agent;
+    agent.capabilities = 1;
+    agent.start = {x, 0.0};
+    agent.home = agent.start;
+    p.agents.push_back(agent);
+  }
+  for (double x : task_xs) {
+    glocal::PlanningTask task;
+    task.capability = 0;
+    task.position = {x, 0.0};
+    p.tasks.push_back(task);
+  }
+  return p;
+}
+
+// A state holding `routes`, its times computed by `search`.
+EnhancedSearch::State stateOf(const EnhancedSearch& search, std::vector<glocal::Route> routes) {
+  EnhancedSearch::State s;
+  s.times.assign(routes.size(), 0.0);
+  s.routes = std::move(routes);
+  search.refresh(s);
+  return s;
+}
+
 }  // namespace
 
 // Two agents at the origin on closed tours (v_max 1: times are distances), tasks at x = 10, -10
 // (agent 0) and x = -11, 11 (agent 1): 40 and 44. Exchanging the tails joins 10 to 11 and -11
 // to -10: both routes 22, the optimum (twice the farthest task).
 TEST(EnhancedSearch, ExchangingTailsSeparatesTwoCrossedRoutes) {
-  glocal::PlanningProblem p;
-  p.v_max = 1.0;
-  p.return_to_start = true;
-  for (int a = 0; a < 2; ++a) {
-    glocal::PlanningAgent agent;
-    agent.capabilities = 1;
-    p.agents.push_back(agent);
-  }
-  for (double x : {10.0, -10.0, -11.0, 11.0}) {
-    glocal::PlanningTask task;
-    task.capability = 0;
-    task.position = {x, 0.0};
-    p.tasks.push_back(task);
-  }
+  glocal::PlanningProblem p = onALine({0.0, 0.0}, {10.0, -10.0, -11.0, 11.0}, true);
   glocal::Rng rng(1);
   EnhancedSearch search(p, rng);
-  EnhancedSearch::State s;
-  s.routes = {{0, 1}, {2, 3}};
-  s.times.assign(2, 0.0);
-  search.refresh(s);
+  EnhancedSearch::State s = stateOf(search, {{0, 1}, {2, 3}});
   ASSERT_NEAR(s.makespan, 44.0, 1e-9);
   EXPECT_GE(search.exchangeTails(s), 1);
   EXPECT_NEAR(s.makespan, 22.0, 1e-9);
@@ -210,8 +227,7 @@ TEST(EnhancedSearch, ExchangingTailsSeparatesTwoCrossedRoutes) {
   p.tasks[3].capability = 1;
   p.agents[1].capabilities = 3;
   EnhancedSearch capable(p, rng);
-  s.routes = {{0, 1}, {2, 3}};
-  capable.refresh(s);
+  s = stateOf(capable, {{0, 1}, {2, 3}});
   capable.exchangeTails(s);
   EXPECT_TRUE(glocal::isFeasible(p, s.routes));
   EXPECT_LE(s.objective, 44.0 + 1e-9);
@@ -255,27 +271,10 @@ TEST(EnhancedSearch, NoTailExchangeImprovesAfterExchangeTails) {
 // (20 + 20 + 10 = 50 s) and agent 0 10 (10 s): makespan 50, no route can be shorter (both
 // agents are 50 from x = 50), total 60, the least at that makespan.
 TEST(EnhancedSearch, ExchangingTailsHandsAReversedTailToTheFrontOfAnotherRoute) {
-  glocal::PlanningProblem p;
-  p.v_max = 1.0;
-  for (double x : {0.0, 100.0}) {
-    glocal::PlanningAgent agent;
-    agent.capabilities = 1;
-    agent.start = {x, 0.0};
-    agent.home = agent.start;
-    p.agents.push_back(agent);
-  }
-  for (double x : {10.0, 60.0, 80.0, 50.0}) {
-    glocal::PlanningTask task;
-    task.capability = 0;
-    task.position = {x, 0.0};
-    p.tasks.push_back(task);
-  }
+  const glocal::PlanningProblem p = onALine({0.0, 100.0}, {10.0, 60.0, 80.0, 50.0}, false);
   glocal::Rng rng(1);
   EnhancedSearch search(p, rng);
-  EnhancedSearch::State s;
-  s.routes = {{0, 1, 2}, {3}};
-  s.times.assign(2, 0.0);
-  search.refresh(s);
+  EnhancedSearch::State s = stateOf(search, {{0, 1, 2}, {3}});
   ASSERT_NEAR(s.makespan, 80.0, 1e-9);
   search.exchangeTails(s);
   EXPECT_NEAR(s.makespan, 50.0, 1e-9);
