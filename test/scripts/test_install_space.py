@@ -1,11 +1,16 @@
 #!/usr/bin/python3
-"""The install space works on its own: the workspace is configured anew in a temporary folder
-(from a clean environment: no devel space on any path), installed into a prefix there, and only
+"""The install space works on its own: a copy of the files git knows is configured anew (from a
+clean environment: no devel space on any path), installed into a temporary prefix, and only
 that prefix's setup.bash is sourced to run `roslaunch glocal_bringup benchmark.launch` (a whole
 mission, with a failure), `rosrun glocal_planner glocal_plan` and `glocal_sim`. No installed text
 file may name the source tree, and the run's environment names no folder of it.
 
-usage: test_install_space.py   (JOBS=N for the build; ccache makes the rebuild cheap)
+usage: test_install_space.py   (JOBS=N for the build)
+
+The copy, its build and devel folders lie in build-install/ of the clone, laid out as the clone
+is: ccache (CMakeLists.txt) hashes paths relative to the clone, so the copy compiles from the main
+build's objects (the messages' generated headers are the copy's own, and a temporary folder
+outside the clone would miss the cache for every file that includes one).
 """
 import os
 import shutil
@@ -20,6 +25,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.realpath(os.path.join(HERE, "..", ".."))
 sys.path.insert(0, os.path.join(ROOT, "scripts"))
 from launch_util import Launch  # noqa: E402
+from mutation import workspace  # noqa: E402  (the copy of the files git knows)
 
 # A clean environment: what a user has before sourcing anything.
 CLEAN_ENV = {"PATH": "/usr/bin:/bin", "HOME": os.environ.get("HOME", "/root"), "LANG": "C.UTF-8"}
@@ -35,19 +41,25 @@ class InstallSpace(unittest.TestCase):
     def setUpClass(cls):
         cls.tmp = tempfile.mkdtemp(prefix="glocal_install_")
         cls.prefix = os.path.join(cls.tmp, "install")
-        build = os.path.join(cls.tmp, "build")
-        configure = run(["cmake", "-S", ROOT, "-B", build, "-DCMAKE_INSTALL_PREFIX=" + cls.prefix,
-                         "-DCATKIN_DEVEL_PREFIX=" + os.path.join(cls.tmp, "devel"), "-DCATKIN_ENABLE_TESTING=OFF",
-                         "-DPYTHON_EXECUTABLE=/usr/bin/python3"], CLEAN_ENV)
+        os.makedirs(os.path.join(ROOT, "build-install"), exist_ok=True)
+        cls.scratch = tempfile.mkdtemp(prefix="run_", dir=os.path.join(ROOT, "build-install"))
+        ws = os.path.join(cls.scratch, "ws")
+        workspace.copy(ROOT, ws)
+        configure = run(["cmake", "-S", ws, "-B", os.path.join(ws, "build"), "-DCMAKE_INSTALL_PREFIX=" + cls.prefix,
+                         "-DCATKIN_DEVEL_PREFIX=" + os.path.join(ws, "devel"), "-DCATKIN_ENABLE_TESTING=OFF",
+                         "-DPYTHON_EXECUTABLE=/usr/bin/python3", "-DGLOCAL_CCACHE_DIR=" + os.path.join(ROOT, ".ccache"),
+                         "-DGLOCAL_CCACHE_BASEDIR=" + ROOT], CLEAN_ENV)
         assert configure.returncode == 0, configure.stdout[-3000:]
         jobs = os.environ.get("JOBS", str(os.cpu_count() or 2))
-        install = run(["cmake", "--build", build, "--target", "install", "--", "-j" + jobs], CLEAN_ENV)
+        install = run(["cmake", "--build", os.path.join(ws, "build"), "--target", "install", "--", "-j" + jobs],
+                      CLEAN_ENV)
         assert install.returncode == 0, install.stdout[-3000:]
         cls.setup = os.path.join(cls.prefix, "setup.bash")
 
     @classmethod
     def tearDownClass(cls):
         shutil.rmtree(cls.tmp, ignore_errors=True)
+        shutil.rmtree(cls.scratch, ignore_errors=True)
 
     def sourced(self, command):
         """bash -c 'source <install>/setup.bash; COMMAND' from the clean environment."""
