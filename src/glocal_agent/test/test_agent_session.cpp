@@ -9,7 +9,7 @@
 using namespace glocal_agent;
 
 namespace {
-glocal::Mission mission() {
+glocal::Mission sessionMission() {
   glocal::Mission m;
   m.name = "session";
   m.v_max = 10.0;
@@ -61,7 +61,7 @@ WorldView a1Broken(const glocal::Mission& m) {
 }  // namespace
 
 TEST(AgentSession, ATickWaitsForThePlanThenRunsAndReportsItsState) {
-  const auto m = mission();
+  const auto m = sessionMission();
   Recorder port;
   AgentSession s(m, 0, run(), port);
   s.tick(0);
@@ -76,7 +76,7 @@ TEST(AgentSession, ATickWaitsForThePlanThenRunsAndReportsItsState) {
 }
 
 TEST(AgentSession, ATickAheadOfItsWorldStateRunsWhenThatWorldStateComes) {
-  const auto m = mission();
+  const auto m = sessionMission();
   Recorder port;
   AgentSession s(m, 0, run(), port);
   s.plan(PlanView{0, 0, 0, {0, 1}});
@@ -91,7 +91,7 @@ TEST(AgentSession, ATickAheadOfItsWorldStateRunsWhenThatWorldStateComes) {
 }
 
 TEST(AgentSession, ATickSentAgainIsTakenOnce) {
-  const auto m = mission();
+  const auto m = sessionMission();
   Recorder port;
   AgentSession s(m, 0, run(), port);
   s.plan(PlanView{0, 0, 0, {0, 1}});
@@ -113,7 +113,7 @@ TEST(AgentSession, ATickSentAgainIsTakenOnce) {
 }
 
 TEST(AgentSession, ANoticeBecomesANegotiationOnceItsWorldStateIsIn) {
-  const auto m = mission();
+  const auto m = sessionMission();
   Recorder port;
   AgentSession s(m, 0, run(), port);
   s.world(worldAt(m, 3));
@@ -131,7 +131,7 @@ TEST(AgentSession, ANoticeBecomesANegotiationOnceItsWorldStateIsIn) {
 TEST(AgentSession, ANoticeToldAgainIsTakenOnce) {
   // A respawned environment tells the last closed tick's notice again (docs/faults.md): an agent
   // that had it negotiates once, whether the repeat comes before or after the world state.
-  const auto m = mission();
+  const auto m = sessionMission();
   Recorder port;
   AgentSession s(m, 0, run(), port);
   s.world(a1Holding(m));
@@ -147,7 +147,7 @@ TEST(AgentSession, ANoticeToldAgainIsTakenOnce) {
 }
 
 TEST(AgentSession, ARealFaultsTasksAreTakenAsNamed) {
-  const auto m = mission();
+  const auto m = sessionMission();
   Recorder port;
   AgentSession s(m, 0, run(), port);
   WorldView w = worldAt(m, 0);
@@ -165,7 +165,7 @@ TEST(AgentSession, ARealFaultsTasksAreTakenAsNamed) {
 }
 
 TEST(AgentSession, TheVictimNegotiatesNothingAndLeavesWithItsWorldState) {
-  const auto m = mission();
+  const auto m = sessionMission();
   Recorder port;
   AgentSession s(m, 0, run(), port);
   Notice n;
@@ -183,7 +183,7 @@ TEST(AgentSession, TheVictimNegotiatesNothingAndLeavesWithItsWorldState) {
 }
 
 TEST(AgentSession, AnAgentDeclaredFailedLeavesWhateverItThinksOfItself) {
-  const auto m = mission();
+  const auto m = sessionMission();
   Recorder port;
   AgentSession s(m, 0, run(), port);
   WorldView w = worldAt(m, 7);
@@ -195,7 +195,7 @@ TEST(AgentSession, AnAgentDeclaredFailedLeavesWhateverItThinksOfItself) {
 }
 
 TEST(AgentSession, AFailureWithNothingPendingStillGoesToTheNegotiator) {
-  const auto m = mission();
+  const auto m = sessionMission();
   Recorder port;
   AgentSession s(m, 0, run(), port);
   Notice n;
@@ -210,7 +210,7 @@ TEST(AgentSession, AFailureWithNothingPendingStillGoesToTheNegotiator) {
 }
 
 TEST(AgentSession, AStateGoesAgainUntilItsWorldStateComes) {
-  const auto m = mission();
+  const auto m = sessionMission();
   Recorder port;
   AgentSession s(m, 0, run(), port, /*keep_last_state=*/true);
   EXPECT_FALSE(s.unconfirmedState());

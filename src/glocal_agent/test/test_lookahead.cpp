@@ -20,7 +20,7 @@ using namespace glocal_agent;
 namespace {
 // The research line (test_worlds.h): a0 (c) at 0, a1 (c) at 1000, a2 (c, d) at 500; t0-t2 (c) at
 // 100, 600, 900, t3 (d) at (500, 100); 10 m/s, no work on site.
-glocal::Mission mission() { return glocal_test::researchLine("lookahead"); }
+glocal::Mission lookaheadMission() { return glocal_test::researchLine("lookahead"); }
 
 glocal_planner::GaParams ga() {
   glocal_planner::GaParams p;  // the paper's: population 500, 5000 generations
@@ -61,7 +61,7 @@ RepairDecision decideFailureOfA2(const RepairStrategy& strategy, const glocal::M
 }  // namespace
 
 TEST(PlannerLookahead, TheGasPlanOfTheStateAFullFailureLeaves) {
-  const auto m = mission();
+  const auto m = lookaheadMission();
   auto w = world(m, {{0}, {}, {1, 2}});
   w.completed[3] = true;
   // a2 breaks; t0, t1, t2 left for a0 (at 0) and a1 (at 1000). a0: t0 (100 m), a1: t2, t1
@@ -73,7 +73,7 @@ TEST(PlannerLookahead, TheGasPlanOfTheStateAFullFailureLeaves) {
 }
 
 TEST(PlannerLookahead, APartialFailureKeepsTheVictimForWhatItCanStillDo) {
-  const auto m = mission();
+  const auto m = lookaheadMission();
   const auto w = world(m, {{0}, {}, {1, 3}});
   // a2 loses c and keeps d: t3 is its (100 m), t0 a0's (100 m), t2 then t1 a1's (400 m) -> 40 s.
   EXPECT_NEAR(PlannerLookahead(ga(), 1.0).makespanAfter(m, w, 2, 0), 40.0, 1e-9);
@@ -83,7 +83,7 @@ TEST(PlannerLookahead, APartialFailureKeepsTheVictimForWhatItCanStillDo) {
 }
 
 TEST(PlannerLookahead, ATaskNobodyLiveCanDoIsInfinite) {
-  const auto m = mission();
+  const auto m = lookaheadMission();
   const auto w = world(m, {{0}, {}, {1, 3}});
   EXPECT_TRUE(std::isinf(PlannerLookahead(ga(), 1.0).makespanAfter(m, w, 2, -1))) << "a2, the only d, broke";
   EXPECT_TRUE(std::isinf(PlannerLookahead(ga(), 1.0).makespanAfter(m, w, 2, 1))) << "a2 lost d";
@@ -135,7 +135,7 @@ TEST(PlannerLookahead, ItsBudgetAndWhatItRefuses) {
 }
 
 TEST(LookaheadStrategy, DecidesOnThePredictedPlanWhereTheEvenSpreadMisleads) {
-  const auto m = mission();
+  const auto m = lookaheadMission();
   const auto w = unwillingWorld(m);
   // Lookahead 40 + 40 < 90 -> planner; latency 60 + 40 is not < 90 -> local. At 25 ticks (50 s):
   // 40 + 50 is not < 90 -> local.
@@ -150,7 +150,7 @@ TEST(LookaheadStrategy, DecidesOnThePredictedPlanWhereTheEvenSpreadMisleads) {
 }
 
 TEST(LookaheadLastStrategy, TheLatencyRuleWhileFailuresAreToComeTheLookaheadAtTheLast) {
-  const auto m = mission();
+  const auto m = lookaheadMission();
   auto w = unwillingWorld(m);
   // Latency says local, lookahead planner (above). Told of 2 failures: a2's is the first
   // (failures so far 1) -> latency.

@@ -17,7 +17,7 @@ using namespace glocal_agent;
 namespace {
 // The research line (test_worlds.h): a0 (c) at 0, a1 (c) at 1000, a2 (c, d) at 500; t0-t2 (c) at
 // 100, 600, 900, t3 (d) at (500, 100); 10 m/s, no work on site.
-glocal::Mission mission() { return glocal_test::researchLine("research"); }
+glocal::Mission researchMission() { return glocal_test::researchLine("research"); }
 
 WorldView world(const glocal::Mission& m, std::vector<std::vector<int>> allocated) {
   return glocal_test::allocatedWorld(m, std::move(allocated));
@@ -25,7 +25,7 @@ WorldView world(const glocal::Mission& m, std::vector<std::vector<int>> allocate
 }  // namespace
 
 TEST(PartialFailure, TheAgentDropsTheTasksItCanNoLongerDoAndKeepsTheRest) {
-  const auto m = mission();
+  const auto m = researchMission();
   AgentCore core(m, 2, 1.0, {});
   core.offerPlan(PlanView{0, 0, 0, {1, 3}});
   ASSERT_EQ(core.tick(0), AgentCore::TickStatus::Done);  // 10 m/tick: still on the way to t1
@@ -40,7 +40,7 @@ TEST(PartialFailure, TheAgentDropsTheTasksItCanNoLongerDoAndKeepsTheRest) {
 }
 
 TEST(PartialFailure, AnAgentNeverToldOfItsLossLearnsItFromTheWorldState) {
-  const auto m = mission();
+  const auto m = researchMission();
   AgentCore core(m, 2, 1.0, {});
   core.offerPlan(PlanView{0, 0, 0, {1, 3}});
   ASSERT_EQ(core.tick(0), AgentCore::TickStatus::Done);
@@ -53,7 +53,7 @@ TEST(PartialFailure, AnAgentNeverToldOfItsLossLearnsItFromTheWorldState) {
 }
 
 TEST(PartialFailure, AnAllocationRoundNegotiatesTheNamedTasksNotDoneYet) {
-  const auto m = mission();
+  const auto m = researchMission();
   AgentCore core(m, 0, 1.0, {});
   auto w = world(m, {{}, {}, {}});
   w.completed[2] = true;
@@ -64,7 +64,7 @@ TEST(PartialFailure, AnAllocationRoundNegotiatesTheNamedTasksNotDoneYet) {
 }
 
 TEST(RepairForecast, FullFailureRoundWinnersRoutesAndEstimates) {
-  const auto m = mission();
+  const auto m = researchMission();
   // a2 fails with t1, t2 pending. t1 (600): a0 u = 1/min(600, 500 to t0) = 1/500, a1 u = 1/400
   // -> a1. t2 (900): a0 1/800, a1 1/100 -> a1. a1 inserts t1 (route [t1], 400 m), then t2:
   // before t1 costs 100 + 300 - 400 = 0, after it 300 -> [t2, t1] = 400 m = 40 s. a0: 10 s.
@@ -77,7 +77,7 @@ TEST(RepairForecast, FullFailureRoundWinnersRoutesAndEstimates) {
 }
 
 TEST(RepairForecast, PartialFailureTheVictimStaysWithWhatItCanStillDo) {
-  const auto m = mission();
+  const auto m = researchMission();
   // a2 (c, d) holds t1, t3 and loses c: t1 to repair. t1: a0 1/500, a1 1/400, a2 unwilling -> a1,
   // 400 m = 40 s. a2 keeps t3: 100 m = 10 s. Current: a2's 100 + sqrt(100^2 + 100^2) m = 24.142 s.
   // A partial failure loses no agent: planner estimate = current.
@@ -89,7 +89,7 @@ TEST(RepairForecast, PartialFailureTheVictimStaysWithWhatItCanStillDo) {
 }
 
 TEST(RepairForecast, ATaskNobodyWouldTakeMakesTheLocalRoundHopeless) {
-  const auto m = mission();
+  const auto m = researchMission();
   // a2 (the only d agent) fails with t3 pending: nobody left is willing.
   const RepairForecast f = forecastRepair(m, world(m, {{0}, {}, {3}}), {3}, 2, -1, {0, 0, 0});
   EXPECT_TRUE(std::isinf(f.local_s));

@@ -6,7 +6,7 @@
 using namespace glocal_environment;
 
 namespace {
-glocal::Mission mission() {
+glocal::Mission bookMission() {
   glocal::Mission m;
   m.name = "book";
   m.v_max = 10;
@@ -16,7 +16,7 @@ glocal::Mission mission() {
   return m;
 }
 
-AgentReport report(int agent, std::uint32_t tick, std::vector<int> allocated, std::vector<int> done = {}) {
+AgentReport bookReport(int agent, std::uint32_t tick, std::vector<int> allocated, std::vector<int> done = {}) {
   AgentReport r;
   r.agent = agent;
   r.tick = tick;
@@ -28,16 +28,16 @@ AgentReport report(int agent, std::uint32_t tick, std::vector<int> allocated, st
 }  // namespace
 
 TEST(WorldBook, FirstCompletionAndRepeatedExecutions) {
-  const auto m = mission();
+  const auto m = bookMission();
   WorldBook w(m);
-  w.apply(report(0, 3, {}, {0}));
-  w.apply(report(1, 5, {}, {0, 1}));  // t0 repeated
+  w.apply(bookReport(0, 3, {}, {0}));
+  w.apply(bookReport(1, 5, {}, {0, 1}));  // t0 repeated
   EXPECT_EQ(w.executions(), 3u);
   EXPECT_EQ(w.completedCount(), 2u);
   EXPECT_EQ(w.completions()[0]->agent, 0);
   EXPECT_EQ(w.completions()[0]->tick, 3u);
   EXPECT_FALSE(w.allComplete());
-  w.apply(report(0, 9, {}, {2}));
+  w.apply(bookReport(0, 9, {}, {2}));
   EXPECT_TRUE(w.allComplete());
   EXPECT_EQ(w.makespanTicks(), 10u);
 }
@@ -45,25 +45,25 @@ TEST(WorldBook, FirstCompletionAndRepeatedExecutions) {
 // Nothing done yet (a mission aborted before its first completion): the makespan is 0 ticks, and
 // the first completion at tick 0 makes it 1 (ticks count from 0).
 TEST(WorldBook, MakespanBeforeAndAtTheFirstCompletion) {
-  const auto m = mission();
+  const auto m = bookMission();
   WorldBook w(m);
   EXPECT_EQ(w.makespanTicks(), 0u);
-  w.apply(report(1, 0, {}, {1}));
+  w.apply(bookReport(1, 0, {}, {1}));
   EXPECT_EQ(w.makespanTicks(), 1u);
 }
 
 TEST(WorldBook, FlagsCompletionsWithoutCapability) {
-  const auto m = mission();
+  const auto m = bookMission();
   WorldBook w(m);
-  EXPECT_EQ(w.apply(report(0, 1, {}, {1})), std::vector<int>{1});  // a0 has no "d"
+  EXPECT_EQ(w.apply(bookReport(0, 1, {}, {1})), std::vector<int>{1});  // a0 has no "d"
 }
 
 TEST(WorldBook, FailureCandidatesKeepTheMissionFeasible) {
-  const auto m = mission();
+  const auto m = bookMission();
   WorldBook w(m);
-  w.apply(report(0, 0, {0}));
-  w.apply(report(1, 0, {1}));
-  w.apply(report(2, 0, {}));  // idle: not executing
+  w.apply(bookReport(0, 0, {0}));
+  w.apply(bookReport(1, 0, {1}));
+  w.apply(bookReport(2, 0, {}));  // idle: not executing
   // a1 is the only executing "d" holder besides a2; losing a1 leaves a2 for t1 -> allowed.
   EXPECT_EQ(w.failureCandidates(), (std::vector<int>{0, 1}));
   w.markBroken(2);
@@ -73,12 +73,12 @@ TEST(WorldBook, FailureCandidatesKeepTheMissionFeasible) {
 }
 
 TEST(WorldBook, RemainingMakespanFromCurrentPositions) {
-  const auto m = mission();
+  const auto m = bookMission();
   WorldBook w(m);
-  AgentReport r = report(0, 0, {0, 2});
+  AgentReport r = bookReport(0, 0, {0, 2});
   r.work_done_s = 2.0;  // 2 s of t0's 5 s done
   w.apply(r);
-  w.apply(report(1, 0, {1}));
+  w.apply(bookReport(1, 0, {1}));
   // a0: 1 s to t0 + 3 s work + 2 s to t2 = 6 s; a1: 2 s.
   EXPECT_DOUBLE_EQ(w.remainingMakespan_s(), 6.0);
 }
@@ -89,10 +89,10 @@ TEST(WorldBook, RemainingMakespanFromCurrentPositions) {
 // before. a1 takes t1 at tick 1, is pulled off it at tick 2 (current: none) and back at tick 3:
 // only the unbroken stretch from 3 counts.
 TEST(WorldBook, EachCompletionKnowsWhenItsTravelAndItsWorkStarted) {
-  const auto m = mission();
+  const auto m = bookMission();
   WorldBook w(m);
   auto at = [&](int agent, std::uint32_t tick, int current, double work, std::vector<int> done = {}) {
-    AgentReport r = report(agent, tick, current >= 0 ? std::vector<int>{current} : std::vector<int>{}, std::move(done));
+    AgentReport r = bookReport(agent, tick, current >= 0 ? std::vector<int>{current} : std::vector<int>{}, std::move(done));
     r.work_done_s = work;
     w.apply(r);
   };
@@ -120,10 +120,10 @@ TEST(WorldBook, EachCompletionKnowsWhenItsTravelAndItsWorkStarted) {
 }
 
 TEST(MissionResult, YamlHasTheDesignFields) {
-  const auto m = mission();
+  const auto m = bookMission();
   WorldBook w(m);
-  w.apply(report(0, 3, {}, {0, 2}));
-  w.apply(report(1, 4, {}, {1}));
+  w.apply(bookReport(0, 3, {}, {0, 2}));
+  w.apply(bookReport(1, 4, {}, {1}));
   MissionResult r;
   r.approach = "glocal";
   r.seed = 7;
@@ -168,9 +168,9 @@ TEST(MissionResult, YamlHasTheDesignFields) {
 }
 
 namespace {
-// mission() with t0 -> t1 (linked: one agent needs "c" and "d", only a1 has both) and a depot at (0, 0).
+// bookMission() with t0 -> t1 (linked: one agent needs "c" and "d", only a1 has both) and a depot at (0, 0).
 glocal::Mission linkedMission() {
-  glocal::Mission m = mission();
+  glocal::Mission m = bookMission();
   m.tasks[0].before = {1};
   m.depots = {{50, 50}};
   return m;
@@ -180,11 +180,11 @@ glocal::Mission linkedMission() {
 TEST(WorldBook, WithDepotsTheMissionEndsWhenEveryLiveAgentIsThere) {
   const auto m = linkedMission();
   WorldBook w(m);
-  w.apply(report(0, 4, {}, {0, 2}));
-  w.apply(report(1, 6, {}, {1}));
+  w.apply(bookReport(0, 4, {}, {0, 2}));
+  w.apply(bookReport(1, 6, {}, {1}));
   EXPECT_TRUE(w.allComplete());
   EXPECT_FALSE(w.missionDone());  // nobody at the depot
-  AgentReport there = report(0, 9, {});
+  AgentReport there = bookReport(0, 9, {});
   there.position = {50, 50};
   w.apply(there);
   there.agent = 1;
@@ -198,7 +198,7 @@ TEST(WorldBook, WithDepotsTheMissionEndsWhenEveryLiveAgentIsThere) {
   EXPECT_EQ(*w.arrivals()[0], 9u);
   // A broken agent is not waited for.
   WorldBook v(m);
-  v.apply(report(1, 6, {}, {0, 1, 2}));
+  v.apply(bookReport(1, 6, {}, {0, 1, 2}));
   v.markBroken(0);
   v.markBroken(2);
   EXPECT_FALSE(v.missionDone());
@@ -212,16 +212,16 @@ TEST(WorldBook, WithDepotsTheMissionEndsWhenEveryLiveAgentIsThere) {
 TEST(WorldBook, LinkedTasksNeedOneAgentForTheWholeUnit) {
   const auto m = linkedMission();
   WorldBook w(m);
-  w.apply(report(0, 1, {2}));
-  w.apply(report(1, 1, {0, 1}));
-  w.apply(report(2, 1, {}));
+  w.apply(bookReport(0, 1, {2}));
+  w.apply(bookReport(1, 1, {0, 1}));
+  w.apply(bookReport(2, 1, {}));
   // Losing a1 would leave t0 -> t1 with a0 ("c") and a2 ("d") but nobody with both.
   EXPECT_EQ(w.failureCandidates(), std::vector<int>{0});
   // a1 losing "d" cannot be repaired either (nobody else has c and d); losing "c" neither.
   EXPECT_TRUE(w.partialFailureCandidates().empty());
   // t0 needs "c" only, but is linked to t1, which needs "d": both are what losing "d" leaves.
   EXPECT_EQ(w.pendingNeeding(1, 1), (std::vector<int>{0, 1}));
-  w.apply(report(1, 2, {1}, {0}));  // t0 done: the unit is t1 alone
+  w.apply(bookReport(1, 2, {1}, {0}));  // t0 done: the unit is t1 alone
   EXPECT_EQ(w.pendingNeeding(1, 0), std::vector<int>{});
   EXPECT_EQ(w.failureCandidates(), (std::vector<int>{0, 1}));
 }

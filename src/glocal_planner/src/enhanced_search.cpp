@@ -8,7 +8,6 @@
 namespace glocal_planner {
 
 namespace {
-constexpr double kEps = 1e-9;
 // Insertion looks next to this many of a task's nearest tasks (granular neighbourhood), and
 // scans whole routes no longer than twice that.
 constexpr int kNearSlots = 16;

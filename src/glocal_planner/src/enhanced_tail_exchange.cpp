@@ -13,7 +13,6 @@
 namespace glocal_planner {
 
 namespace {
-constexpr double kEps = 1e-9;
 constexpr int kNearTasks = 16;  // the nearest tasks of x tried as its new neighbour
 }  // namespace
 

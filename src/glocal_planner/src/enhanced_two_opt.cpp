@@ -9,10 +9,6 @@
 
 namespace glocal_planner {
 
-namespace {
-constexpr double kEps = 1e-9;
-}  // namespace
-
 using glocal::Route;
 
 // Travel is symmetric (the table's times are), so an edge may be given either way round.

@@ -11,7 +11,7 @@ using namespace glocal_ros;
 using glocal_msgs::AgentState;
 
 namespace {
-glocal::Mission mission() {
+glocal::Mission updatesMission() {
   glocal::Mission m;
   m.name = "updates";
   m.v_max = 10.0;
@@ -70,7 +70,7 @@ TEST(WorldUpdate, ADeltaCarriesProgressChangedEntriesAndNewNamesOnly) {
   EXPECT_EQ(u.broken_agents, (std::vector<std::string>{"a2"}));
   EXPECT_TRUE(u.replan_pending);
   glocal_msgs::WorldState held = before;
-  applyWorldUpdate(mission(), held, u);
+  applyWorldUpdate(updatesMission(), held, u);
   EXPECT_EQ(held, after);
 }
 
@@ -83,7 +83,7 @@ TEST(WorldUpdate, AnAgentThatDidNotChangeIsNotInTheDelta) {
   EXPECT_TRUE(u.progressed.empty());
   EXPECT_TRUE(u.changed.empty());
   glocal_msgs::WorldState held = before;
-  applyWorldUpdate(mission(), held, u);
+  applyWorldUpdate(updatesMission(), held, u);
   EXPECT_EQ(held, after);  // the ticks of the entries follow the world's
 }
 
@@ -94,11 +94,11 @@ TEST(WorldUpdate, AKeyframeHoldsTheWholeWorldAndAppliesToAnything) {
   EXPECT_EQ(k.base_tick, 4u);
   EXPECT_EQ(k.changed.size(), 3u);
   glocal_msgs::WorldState held;  // nothing held
-  applyWorldUpdate(mission(), held, k);
+  applyWorldUpdate(updatesMission(), held, k);
   EXPECT_EQ(held, w);
   glocal_msgs::WorldState other = tick4();
   other.completed_tasks = {"t0", "t1"};  // another world entirely
-  applyWorldUpdate(mission(), other, k);
+  applyWorldUpdate(updatesMission(), other, k);
   EXPECT_EQ(other, w);
 }
 
@@ -110,7 +110,7 @@ TEST(WorldUpdate, ANameLeavingAListThatOnlyGrowsMakesAKeyframe) {
   for (auto& s : after.agents) s.tick = 5;
   const glocal_msgs::WorldUpdate u = worldUpdate(&before, after);
   EXPECT_TRUE(u.keyframe);
-  applyWorldUpdate(mission(), before, u);
+  applyWorldUpdate(updatesMission(), before, u);
   EXPECT_EQ(before, after);
 }
 
@@ -131,7 +131,7 @@ TEST(WorldUpdate, WhoTakesWhich) {
 }
 
 TEST(WorldUpdate, WhatDoesNotFitTheMissionIsRefused) {
-  const glocal::Mission m = mission();
+  const glocal::Mission m = updatesMission();
   glocal_msgs::WorldState held = tick4();
   glocal_msgs::WorldUpdate u;
   u.tick = 5;
@@ -157,7 +157,7 @@ TEST(WorldUpdate, WhatDoesNotFitTheMissionIsRefused) {
 // change task, state or capabilities, tasks complete and agents fail (only ever added). The chain
 // of updates, with a keyframe every 7 ticks, holds each tick's world exactly.
 TEST(WorldUpdate, AChainOfUpdatesRebuildsEveryWorldOfARandomRun) {
-  const glocal::Mission m = mission();
+  const glocal::Mission m = updatesMission();
   std::mt19937 rng(11);
   auto chance = [&](double p) { return std::uniform_real_distribution<double>(0, 1)(rng) < p; };
   glocal_msgs::WorldState world = tick4();

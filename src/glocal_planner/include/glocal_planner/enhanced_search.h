@@ -77,6 +77,7 @@ class EnhancedSearch {
   bool tryEndReversal(int a, glocal::Route& r, int x);
   void requeue(int t);  // marks task t (not a sentinel) and queues it for the running 2-opt
   bool reversible(const glocal::Route& r, int lo, int hi);
+  static constexpr double kEps = 1e-9;  // tolerance of every comparison of times and objectives
   static constexpr int kStart = -1;  // the agent's start, before its first task
   static constexpr int kEnd = -2;    // the route's end (home, the nearest depot, or nothing)
   // Edge cost on agent a: u is a task or kStart, v a task or kEnd (either way round).
