@@ -92,7 +92,8 @@ TEST(WorldBook, EachCompletionKnowsWhenItsTravelAndItsWorkStarted) {
   const auto m = bookMission();
   WorldBook w(m);
   auto at = [&](int agent, std::uint32_t tick, int current, double work, std::vector<int> done = {}) {
-    AgentReport r = bookReport(agent, tick, current >= 0 ? std::vector<int>{current} : std::vector<int>{}, std::move(done));
+    AgentReport r =
+        bookReport(agent, tick, current >= 0 ? std::vector<int>{current} : std::vector<int>{}, std::move(done));
     r.work_done_s = work;
     w.apply(r);
   };

@@ -78,8 +78,8 @@ class EnhancedSearch {
   void requeue(int t);  // marks task t (not a sentinel) and queues it for the running 2-opt
   bool reversible(const glocal::Route& r, int lo, int hi);
   static constexpr double kEps = 1e-9;  // tolerance of every comparison of times and objectives
-  static constexpr int kStart = -1;  // the agent's start, before its first task
-  static constexpr int kEnd = -2;    // the route's end (home, the nearest depot, or nothing)
+  static constexpr int kStart = -1;     // the agent's start, before its first task
+  static constexpr int kEnd = -2;       // the route's end (home, the nearest depot, or nothing)
   // Edge cost on agent a: u is a task or kStart, v a task or kEnd (either way round).
   double edge(int a, int u, int v) const;
   // A stretch r(agent)[lo .. hi] of a route (empty when lo > hi), possibly reversed.
