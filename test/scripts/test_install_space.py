@@ -42,6 +42,9 @@ class InstallSpace(unittest.TestCase):
         cls.tmp = tempfile.mkdtemp(prefix="glocal_install_")
         cls.prefix = os.path.join(cls.tmp, "install")
         os.makedirs(os.path.join(ROOT, "build-install"), exist_ok=True)
+        # Before the copy: the package crawl of the tests running meanwhile (rospack, roslaunch's
+        # $(find)) searches the clone and would find every package twice.
+        open(os.path.join(ROOT, "build-install", "CATKIN_IGNORE"), "w").close()
         cls.scratch = tempfile.mkdtemp(prefix="run_", dir=os.path.join(ROOT, "build-install"))
         ws = os.path.join(cls.scratch, "ws")
         workspace.copy(ROOT, ws)
