@@ -32,8 +32,9 @@ JOBS="${JOBS:-$(nproc)}"
 # -O1 (and -g1, CMakeLists.txt): the sanitizer trees compile from an empty cache on every clone, and
 # at -O2 -g one agent node file alone took 63 s under ASan (27 s at -O1 -g1); reports keep file:line.
 # Unity builds (8 files of a target per compilation) parse the ROS and gtest headers once per batch:
-# the ASan+UBSan tree built in 288 s instead of 357 s here. Names local to a file must therefore
-# differ from those of the other files of its target (docs/testing.md, "Sanitizers").
+# the ASan+UBSan targets below built in 288 s instead of 357 s here (both without ccache). Names
+# local to a file should therefore differ from those of the other files of its target
+# (docs/testing.md, "Sanitizers").
 cmake -S "$ROOT" -B "$BUILD" -DPYTHON_EXECUTABLE=/usr/bin/python3 -DCATKIN_DEVEL_PREFIX="$DEVEL" \
   -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -DNDEBUG" -DCATKIN_ENABLE_TESTING=ON \
   -DCMAKE_UNITY_BUILD=ON -DCMAKE_UNITY_BUILD_BATCH_SIZE=8 -DGLOCAL_SANITIZE="$KIND" > "$BUILD.cmake.log" 2>&1 ||
@@ -47,7 +48,9 @@ TARGETS=(tests "${NODES[@]}")
 # search run in the calling thread), so the TSan tree neither builds nor runs it.
 NO_THREADS=glocal_planner_test
 if [[ $TAG == tsan ]]; then
-  mapfile -t TARGETS < <(cmake --build "$BUILD" --target help | sed -n 's/^\.\.\. \(glocal_[a-z_]*_test\)$/\1/p' | grep -vx "$NO_THREADS")
+  help=$(cmake --build "$BUILD" --target help)  # outside the process substitution: set -e sees it fail
+  mapfile -t TARGETS < <(sed -n 's/^\.\.\. \(glocal_[a-z_]*_test\)$/\1/p' <<<"$help" | grep -vx "$NO_THREADS")
+  (( ${#TARGETS[@]} )) || { echo "sanitize.sh: no glocal_*_test target in $BUILD's target list" >&2; exit 1; }
   TARGETS+=("${NODES[@]}")
 fi
 (( $# )) && TARGETS=(all tests)
@@ -72,7 +75,7 @@ set -u
 # locks, the barrier); real faults (crash, hang, negotiator and
 # planner killed). Extra arguments replace it (ctest's -R/-E/-I).
 SELECTION=(-R "gtest|rostest_test_shared_timers|rostest_test_world_follower|rostest_test_params|mission_failures__approach_glocal__failures_2|mission_failures__approach_planner__failures_1|local_repair|precedence__approach_glocal__failures_2|research__approach_(agents__failure_kind_partial|adaptive)|rostest_locks|clock_barrier|glocal_fault_(agent_crash_mid_route_glocal|agent_hang_planner|negotiator_crash_mid_negotiation|planner_crash_during_replan)")
-[[ $TAG == tsan ]] && SELECTION+=(-E "gtest_$NO_THREADS")
+[[ $TAG == tsan ]] && SELECTION+=(-E "gtest_${NO_THREADS}\$")
 (( $# )) && SELECTION=("$@")
 status=0
 # One entry at a time: under a sanitizer's slowdown two at a time starved nodes (an agent never

@@ -8,9 +8,10 @@ file may name the source tree, and the run's environment names no folder of it.
 usage: test_install_space.py   (JOBS=N for the build)
 
 The copy, its build and devel folders lie in build-install/ of the clone, laid out as the clone
-is: ccache (CMakeLists.txt) hashes paths relative to the clone, so the copy compiles from the main
-build's objects (the messages' generated headers are the copy's own, and a temporary folder
-outside the clone would miss the cache for every file that includes one).
+is: ccache (CMakeLists.txt, base_dir the clone) hashes the paths below the clone relative to the
+compiler's working folder, and ws/build/src/<pkg> stands to ws/ as build/src/<pkg> to the clone,
+so the copy compiles from the main build's objects (from a temporary folder outside the clone,
+every file that includes a generated message header missed the cache).
 """
 import os
 import shutil
@@ -40,12 +41,14 @@ class InstallSpace(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
         cls.tmp = tempfile.mkdtemp(prefix="glocal_install_")
+        cls.addClassCleanup(shutil.rmtree, cls.tmp, True)  # also when set-up fails (no tearDownClass then)
         cls.prefix = os.path.join(cls.tmp, "install")
         os.makedirs(os.path.join(ROOT, "build-install"), exist_ok=True)
         # Before the copy: the package crawl of the tests running meanwhile (rospack, roslaunch's
         # $(find)) searches the clone and would find every package twice.
         open(os.path.join(ROOT, "build-install", "CATKIN_IGNORE"), "w").close()
         cls.scratch = tempfile.mkdtemp(prefix="run_", dir=os.path.join(ROOT, "build-install"))
+        cls.addClassCleanup(shutil.rmtree, cls.scratch, True)
         ws = os.path.join(cls.scratch, "ws")
         workspace.copy(ROOT, ws)
         configure = run(["cmake", "-S", ws, "-B", os.path.join(ws, "build"), "-DCMAKE_INSTALL_PREFIX=" + cls.prefix,
@@ -58,11 +61,6 @@ class InstallSpace(unittest.TestCase):
                       CLEAN_ENV)
         assert install.returncode == 0, install.stdout[-3000:]
         cls.setup = os.path.join(cls.prefix, "setup.bash")
-
-    @classmethod
-    def tearDownClass(cls):
-        shutil.rmtree(cls.tmp, ignore_errors=True)
-        shutil.rmtree(cls.scratch, ignore_errors=True)
 
     def sourced(self, command):
         """bash -c 'source <install>/setup.bash; COMMAND' from the clean environment."""
