@@ -127,6 +127,15 @@ if(CATKIN_ENABLE_TESTING)
   # setup.bash sourced to run a mission (roslaunch glocal_bringup benchmark.launch), glocal_plan, glocal_sim.
   add_test(NAME glocal_install_space COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_install_space.py)
   set_tests_properties(glocal_install_space PROPERTIES TIMEOUT 900)
+  # The longest entries first when ctest has no timings of its own yet (a fresh clone, as on CI):
+  # in declaration order glocal_sim_matches_ros started 81st of 101 and ran on alone at the end.
+  # COST is about the seconds each took here, two entries at a time.
+  set_tests_properties(glocal_sim_matches_ros PROPERTIES COST 100)
+  set_tests_properties(glocal_intruder PROPERTIES COST 65)
+  set_tests_properties(glocal_install_space PROPERTIES COST 40)
+  foreach(approach glocal planner)
+    set_tests_properties(_ctest_glocal_system_tests_rostest_wall_time__approach_${approach}.test PROPERTIES COST 30)
+  endforeach()
   # The ROS-free cores: glocal_sim and the other tools and the core libraries load no ROS library.
   add_test(NAME glocal_ros_free COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/scripts/test_ros_free.py
            ${CATKIN_DEVEL_PREFIX}/lib)
