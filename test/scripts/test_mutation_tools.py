@@ -185,7 +185,9 @@ class FilesOfTests(unittest.TestCase):
 
     def test_a_rostest_is_its_test_file_its_scripts_and_what_it_includes(self):
         files = self.files["_ctest_glocal_system_tests_rostest_mission_failures__approach_glocal__failures_2.test"]
-        self.assertEqual(files, {"test/mission_failures.test", "test/scripts/mission_checker.py", "launch/benchmark.launch"})
+        # $(dirname)/params/... : the overlay it passes to the launch
+        self.assertEqual(files, {"test/mission_failures.test", "test/scripts/mission_checker.py", "launch/benchmark.launch",
+                                 "test/params/patient_replies.yaml"})
         self.assertIn("test/scripts/lock_tester.py", self.files["_ctest_glocal_system_tests_rostest_locks.test"])
         # $(find glocal_bringup)/config/... through the package's link to the top-level config/
         self.assertIn("config/system.yaml", self.files["_ctest_glocal_system_tests_rostest_locks.test"])
