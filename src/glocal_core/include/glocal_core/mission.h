@@ -56,11 +56,11 @@ struct Objective {
 // world state (1000 tasks x 100 agents per tick at scale; a linear scan there took 60 % of the
 // agents' CPU). Mission stays plain data: a hit is checked against the item it points to, and a
 // stale hit, or a miss on a vector that moved, resized or was renamed in place, rebuilds the
-// cache, so editing the vectors directly is always safe. Copies
-// start empty; thread-safe for concurrent look-ups. A hit needs only a shared lock: the agents
-// of one nodelet manager share one Mission, and an exclusive lock per look-up had their threads
-// queue on it (at 200 agents x 2000 tasks with a keyframe every tick, 35 % of the manager's CPU
-// went to futex waits and wakes behind this mutex).
+// cache, so editing the vectors directly is always safe. Copies start empty; thread-safe for
+// concurrent look-ups. A hit needs only a shared lock: the agents of one nodelet manager share
+// one Mission, and an exclusive lock per look-up had their threads queue on it (at 200 agents x
+// 2000 tasks with a keyframe every tick, 74 % of the manager's CPU was under Mission::taskIndex,
+// two thirds of it futex waits and wakes behind this mutex; docs/scale.md).
 class NameIndex {
  public:
   NameIndex() = default;
