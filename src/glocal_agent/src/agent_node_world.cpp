@@ -11,8 +11,8 @@
 namespace glocal_agent {
 
 WorldFollower::WorldFollower(ros::NodeHandle& nh, const glocal::Mission& mission, std::string agent,
-                             glocal_ros::SharedTimers& timers)
-    : mission_(mission), agent_(std::move(agent)), nh_(nh) {
+                             glocal_ros::SharedTimers& timers, std::shared_ptr<KeyframeCache> keyframes)
+    : mission_(mission), agent_(std::move(agent)), nh_(nh), held_(std::move(keyframes)) {
   // Sized for the team: agents as nodelets share one publication (agent_node.cpp).
   resync_pub_ = nh_.advertise<glocal_msgs::WorldResync>("world_resync", 2 * mission.agents.size());
   retry_ = timers.every(
@@ -36,17 +36,17 @@ void WorldFollower::awaiting(std::uint32_t tick) {
   if (held_tick_ < awaited_world_) retry_.start();
 }
 
-const WorldView* WorldFollower::take(const glocal_msgs::WorldUpdate& update) {
-  if (glocal_ros::missedBase(held_tick_, update)) {
+const WorldView* WorldFollower::take(const glocal_msgs::WorldUpdate::ConstPtr& update) {
+  if (glocal_ros::missedBase(held_tick_, *update)) {
     askForKeyframe();
     return nullptr;
   }
-  if (!glocal_ros::takesUpdate(held_tick_, update)) return nullptr;
+  if (!glocal_ros::takesUpdate(held_tick_, *update)) return nullptr;
   held_tick_ = -1;  // until the update is in whole
-  applyWorldUpdate(mission_, held_, update);
-  held_tick_ = update.tick;
+  const WorldView& world = held_.apply(mission_, update);
+  held_tick_ = update->tick;
   if (held_tick_ >= awaited_world_) retry_.stop();
-  return &held_;
+  return &world;
 }
 
 }  // namespace glocal_agent

@@ -42,8 +42,12 @@ int main(int argc, char** argv) {
   }
   // One roscpp timer per period for all the agents (glocal_ros/shared_timers.h), on this thread.
   auto timers = std::make_shared<glocal_ros::SharedTimers>(nh);
+  // One decoding of each keyframe for all the agents (glocal_agent/world_keyframes.h).
+  auto keyframes = std::make_shared<glocal_agent::KeyframeCache>();
   const boost::function<boost::shared_ptr<nodelet::Nodelet>(const std::string&)> make =
-      [mission, timers](const std::string&) { return glocal_agent::makeAgentNodelet(mission, timers); };
+      [mission, timers, keyframes](const std::string&) {
+        return glocal_agent::makeAgentNodelet(mission, timers, keyframes);
+      };
   nodelet::Loader loader(make);
   for (int i = first; i < first + count; ++i) {
     const std::string agent = "agent_" + std::to_string(i);

@@ -1,9 +1,15 @@
 // The agent's world from world updates (agent_messages.h, applyWorldUpdate) equals the world it
 // read from the whole world state (worldFromMsg) at every step: keyframe, progress, a changed
-// route and lost capability, a completion, a failure.
+// route and lost capability, a completion, a failure. A keyframe decoded once for the agents of
+// a process (world_keyframes.h) is that same world, and a delta changes only the taker's copy.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <boost/make_shared.hpp>
+#include <thread>
+
 #include "glocal_agent/agent_messages.h"
+#include "glocal_agent/world_keyframes.h"
 #include "glocal_ros/world_update_messages.h"
 
 using namespace glocal_agent;
@@ -43,6 +49,22 @@ void expectSame(const WorldView& a, const WorldView& b, const std::string& when)
   EXPECT_EQ(a.lost, b.lost) << when;
   EXPECT_EQ(a.replan_pending, b.replan_pending) << when;
   EXPECT_EQ(a.replan_requested_tick, b.replan_requested_tick) << when;
+}
+
+// Tick `tick` of a small run: a0 on {t0, t2} then, from tick 1, on t2 alone with t0 done.
+glocal_msgs::WorldState stateAt(std::uint32_t tick) {
+  glocal_msgs::WorldState w;
+  w.tick = tick;
+  w.agents = {
+      entry("a0", 0.5 * tick, tick == 0 ? std::vector<std::string>{"t0", "t2"} : std::vector<std::string>{"t2"}),
+      entry("a1", 10.0, {"t1"})};
+  if (tick > 0) w.completed_tasks = {"t0"};
+  return w;
+}
+
+// An update as the subscribers of one process get it: one message behind one pointer.
+glocal_msgs::WorldUpdate::ConstPtr sent(const glocal_msgs::WorldState* before, const glocal_msgs::WorldState& after) {
+  return boost::make_shared<const glocal_msgs::WorldUpdate>(glocal_ros::worldUpdate(before, after));
 }
 }  // namespace
 
@@ -107,4 +129,86 @@ TEST(AgentReadiness, AnAgentWaitsForThePeersAssignTaskButItsOwnAndTheGoneOnesUnl
   expected.insert(expected.end(), {"a0/assign_task", "a3/assign_task"});  // not a1 (itself), not a2 (gone)
   EXPECT_EQ(readinessServices(m, "a1", {"a2"}, false), expected);
   EXPECT_EQ(readinessServices(m, "a1", {"a2"}, true), base);
+}
+
+TEST(WorldKeyframes, AKeyframeIsDecodedOnceAndIsTheWorldOfItsWholeState) {
+  const glocal::Mission m = mission();
+  KeyframeCache cache;
+  const auto keyframe = sent(nullptr, stateAt(0));
+  const auto first = cache.decode(m, keyframe);
+  expectSame(*first, worldFromMsg(m, stateAt(0)), "decoded");
+  EXPECT_EQ(cache.decode(m, keyframe), first);  // the same message: the same world, not decoded again
+  // An equal message behind another pointer is decoded anew, to an equal world.
+  const auto copy = boost::make_shared<const glocal_msgs::WorldUpdate>(*keyframe);
+  const auto again = cache.decode(m, copy);
+  EXPECT_NE(again, first);
+  expectSame(*again, *first, "an equal message");
+  const glocal_msgs::WorldState w0 = stateAt(0);
+  EXPECT_THROW(cache.decode(m, sent(&w0, stateAt(1))), std::invalid_argument);  // a delta
+}
+
+TEST(WorldKeyframes, TheSameMessageOnAnotherMissionIsDecodedOnThatMission) {
+  const glocal::Mission m = mission();
+  glocal::Mission reordered = m;  // the same tasks, listed the other way round
+  std::reverse(reordered.tasks.begin(), reordered.tasks.end());
+  KeyframeCache cache;
+  const auto keyframe = sent(nullptr, stateAt(1));
+  cache.decode(m, keyframe);
+  const auto world = cache.decode(reordered, keyframe);
+  expectSame(*world, worldFromMsg(reordered, stateAt(1)), "other mission");
+  EXPECT_EQ(world->completed, (std::vector<bool>{false, false, true}));  // t0 is the last there
+}
+
+TEST(WorldKeyframes, AKeyframeThatCannotBeDecodedIsNotKept) {
+  const glocal::Mission m = mission();
+  KeyframeCache cache;
+  glocal_msgs::WorldState bad = stateAt(1);
+  bad.completed_tasks = {"t9"};
+  const auto keyframe = sent(nullptr, bad);
+  EXPECT_ANY_THROW(cache.decode(m, keyframe));
+  EXPECT_ANY_THROW(cache.decode(m, keyframe));  // decoded (and refused) again, not taken as a world
+}
+
+TEST(WorldKeyframes, ADeltaChangesOnlyTheWorldOfTheAgentThatTakesIt) {
+  const glocal::Mission m = mission();
+  auto cache = std::make_shared<KeyframeCache>();
+  HeldWorld taker(cache), other(cache);
+  const glocal_msgs::WorldState w0 = stateAt(0), w1 = stateAt(1), w2 = stateAt(2);
+  const auto keyframe = sent(nullptr, w0);
+  const WorldView& shared = other.apply(m, keyframe);
+  EXPECT_EQ(&taker.apply(m, keyframe), &shared);  // one world for both
+  expectSame(taker.apply(m, sent(&w0, w1)), worldFromMsg(m, w1), "taker after a delta");
+  expectSame(other.apply(m, keyframe), worldFromMsg(m, w0), "the other agent's world");
+  expectSame(*cache->decode(m, keyframe), worldFromMsg(m, w0), "the cached world");
+  expectSame(taker.apply(m, sent(&w1, w2)), worldFromMsg(m, w2), "taker after two deltas");
+  // A new keyframe replaces the taker's own copy.
+  const auto next = sent(nullptr, w2);
+  EXPECT_EQ(&taker.apply(m, next), &other.apply(m, next));
+}
+
+TEST(WorldKeyframes, ThreadsTakingTheSameKeyframesAllGetTheirWorlds) {
+  const glocal::Mission m = mission();
+  auto cache = std::make_shared<KeyframeCache>();
+  constexpr int kTicks = 200;
+  std::vector<glocal_msgs::WorldState> states;
+  std::vector<glocal_msgs::WorldUpdate::ConstPtr> keyframes;
+  for (int t = 0; t < kTicks; ++t) {
+    states.push_back(stateAt(t));
+    keyframes.push_back(sent(nullptr, states.back()));
+  }
+  std::vector<int> wrong(4, 0);
+  std::vector<std::thread> agents;
+  for (int i = 0; i < 4; ++i) {
+    agents.emplace_back([&, i] {
+      HeldWorld held(cache);
+      for (int t = 0; t < kTicks; ++t) {
+        const WorldView& w = held.apply(m, keyframes[t]);
+        if (w.tick != static_cast<std::uint32_t>(t) || w.positions[0].x != 0.5 * t || w.completed[0] != (t > 0)) {
+          ++wrong[i];
+        }
+      }
+    });
+  }
+  for (auto& a : agents) a.join();
+  EXPECT_EQ(wrong, std::vector<int>(4, 0));
 }

@@ -5,7 +5,10 @@
 #include <gtest/gtest.h>
 #include <ros/ros.h>
 
+#include <boost/make_shared.hpp>
+#include <memory>
 #include <mutex>
+#include <utility>
 #include <vector>
 
 #include "glocal_agent/agent_node_world.h"
@@ -38,6 +41,11 @@ glocal_msgs::WorldState world(std::uint32_t tick, double a1_x) {
   return w;
 }
 
+// An update as a subscriber gets it.
+glocal_msgs::WorldUpdate::ConstPtr sent(glocal_msgs::WorldUpdate u) {
+  return boost::make_shared<const glocal_msgs::WorldUpdate>(std::move(u));
+}
+
 struct ResyncListener {
   std::mutex mutex;
   std::vector<glocal_msgs::WorldResync> heard;
@@ -64,22 +72,22 @@ TEST(WorldFollower, TakesUpdatesInOrderAndAsksForAKeyframeAfterAGap) {
   ros::NodeHandle nh;
   const glocal::Mission m = mission();
   glocal_ros::SharedTimers timers(nh);
-  WorldFollower follower(nh, m, "a1", timers);
+  WorldFollower follower(nh, m, "a1", timers, std::make_shared<glocal_agent::KeyframeCache>());
   ResyncListener listener;
   ros::Subscriber sub = nh.subscribe("world_resync", 10, &ResyncListener::on, &listener);
   ASSERT_TRUE(waitFor([&] { return follower.resyncSubscribers() > 0; }));
 
   const auto w3 = world(3, 1.0), w4 = world(4, 1.5), w5 = world(5, 2.0), w6 = world(6, 2.5);
-  EXPECT_EQ(follower.take(glocal_ros::worldUpdate(&w3, w4)), nullptr);  // nothing held: not taken
+  EXPECT_EQ(follower.take(sent(glocal_ros::worldUpdate(&w3, w4))), nullptr);  // nothing held: not taken
   ASSERT_TRUE(waitFor([&] { return listener.count() == 1; }));
-  const WorldView* taken = follower.take(glocal_ros::worldUpdate(nullptr, w3));  // the keyframe
+  const WorldView* taken = follower.take(sent(glocal_ros::worldUpdate(nullptr, w3)));  // the keyframe
   ASSERT_NE(taken, nullptr);
   EXPECT_EQ(taken->tick, 3u);
-  taken = follower.take(glocal_ros::worldUpdate(&w3, w4));
+  taken = follower.take(sent(glocal_ros::worldUpdate(&w3, w4)));
   ASSERT_NE(taken, nullptr);
-  EXPECT_EQ(taken->positions[1].x, 1.5);                                // a1 only moved: a progressed entry
-  EXPECT_EQ(follower.take(glocal_ros::worldUpdate(&w3, w4)), nullptr);  // a repeat
-  EXPECT_EQ(follower.take(glocal_ros::worldUpdate(&w5, w6)), nullptr);  // update 5 went missing
+  EXPECT_EQ(taken->positions[1].x, 1.5);                                      // a1 only moved: a progressed entry
+  EXPECT_EQ(follower.take(sent(glocal_ros::worldUpdate(&w3, w4))), nullptr);  // a repeat
+  EXPECT_EQ(follower.take(sent(glocal_ros::worldUpdate(&w5, w6))), nullptr);  // update 5 went missing
   ASSERT_TRUE(waitFor([&] { return listener.count() == 2; }));
   {
     std::lock_guard<std::mutex> lock(listener.mutex);
@@ -87,7 +95,7 @@ TEST(WorldFollower, TakesUpdatesInOrderAndAsksForAKeyframeAfterAGap) {
     EXPECT_EQ(listener.heard[1].requester, "a1");
     EXPECT_EQ(listener.heard[1].held_tick, 4);
   }
-  taken = follower.take(glocal_ros::worldUpdate(nullptr, w6));  // the environment's answer
+  taken = follower.take(sent(glocal_ros::worldUpdate(nullptr, w6)));  // the environment's answer
   ASSERT_NE(taken, nullptr);
   EXPECT_EQ(taken->tick, 6u);
   EXPECT_EQ(taken->positions[1].x, 2.5);
@@ -102,7 +110,7 @@ TEST(WorldFollower, TakesUpdatesInOrderAndAsksForAKeyframeAfterAGap) {
     EXPECT_EQ(listener.heard[2].held_tick, 6);
   }
   const auto w7 = world(7, 3.0);
-  ASSERT_NE(follower.take(glocal_ros::worldUpdate(&w6, w7)), nullptr);  // it came: no more asking
+  ASSERT_NE(follower.take(sent(glocal_ros::worldUpdate(&w6, w7))), nullptr);  // it came: no more asking
   ros::WallDuration(1.5).sleep();
   EXPECT_EQ(listener.count(), 3u);
 }

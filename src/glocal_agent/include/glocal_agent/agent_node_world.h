@@ -6,9 +6,11 @@
 #include <glocal_msgs/WorldUpdate.h>
 #include <ros/ros.h>
 
+#include <memory>
 #include <string>
 
 #include "glocal_agent/agent_core.h"
+#include "glocal_agent/world_keyframes.h"
 #include "glocal_core/mission.h"
 #include "glocal_ros/shared_timers.h"
 
@@ -16,13 +18,13 @@ namespace glocal_agent {
 
 class WorldFollower {
  public:
-  // `timers`: the node's shared timers (the retry below).
+  // `timers`: the node's shared timers (the retry below); `keyframes`: its process's decoder.
   WorldFollower(ros::NodeHandle& nh, const glocal::Mission& mission, std::string agent,
-                glocal_ros::SharedTimers& timers);
+                glocal_ros::SharedTimers& timers, std::shared_ptr<KeyframeCache> keyframes);
   // The world `update` brings, when this agent can take it (the next one, or a keyframe);
   // nothing for a repeat or an update it missed the base of (then a keyframe is asked for).
   // Throws like applyWorldUpdate; the agent then asks for a keyframe at the next update.
-  const WorldView* take(const glocal_msgs::WorldUpdate& update);
+  const WorldView* take(const glocal_msgs::WorldUpdate::ConstPtr& update);
   // Tick `tick` came: it runs from world state tick - 1. While that is missing (its update, or
   // the keyframe asked for, was lost, or it could not be applied), a keyframe is asked for
   // every second: in lockstep nothing else would bring it, since the next update needs this
@@ -38,7 +40,7 @@ class WorldFollower {
   ros::NodeHandle nh_;
   ros::Publisher resync_pub_;
   long long awaited_world_ = -1;  // the world state the latest tick runs from
-  WorldView held_;
+  HeldWorld held_;
   long long held_tick_ = -1;               // the tick of held_; -1: none yet (or lost to a bad update)
   glocal_ros::SharedTimers::Timer retry_;  // while a tick waits for its world state (last: stops first)
 };
