@@ -147,6 +147,15 @@ TEST(WorldKeyframes, AKeyframeIsDecodedOnceAndIsTheWorldOfItsWholeState) {
   EXPECT_THROW(cache.decode(m, sent(&w0, stateAt(1))), std::invalid_argument);  // a delta
 }
 
+TEST(WorldKeyframes, AnOlderKeyframeDecodedLateDoesNotEvictTheNewerOne) {
+  const glocal::Mission m = mission();
+  KeyframeCache cache;
+  const auto newer = sent(nullptr, stateAt(2)), older = sent(nullptr, stateAt(1));
+  const auto kept = cache.decode(m, newer);
+  expectSame(*cache.decode(m, older), worldFromMsg(m, stateAt(1)), "the older one, decoded");
+  EXPECT_EQ(cache.decode(m, newer), kept);  // still held: not decoded again
+}
+
 TEST(WorldKeyframes, TheSameMessageOnAnotherMissionIsDecodedOnThatMission) {
   const glocal::Mission m = mission();
   glocal::Mission reordered = m;  // the same tasks, listed the other way round

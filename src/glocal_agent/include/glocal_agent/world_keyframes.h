@@ -2,8 +2,8 @@
 // One decoding of a keyframe for every agent of a process (docs/scale.md, "Agents as nodelets").
 // Agents in one process get the same world update as one pointer; a keyframe names every task and
 // every agent's route, and each agent looking every name up again was most of a nodelet
-// manager's time at scale. The first agent to take a keyframe decodes it; the others share that
-// world, read-only, until an update changes theirs (HeldWorld copies it then).
+// manager's time at scale. An agent that takes a keyframe the cache does not hold decodes it; the
+// others share that world, read-only, until an update changes theirs (HeldWorld copies it then).
 #include <glocal_msgs/WorldUpdate.h>
 
 #include <memory>
@@ -16,10 +16,11 @@ namespace glocal_agent {
 
 class KeyframeCache {
  public:
-  // The world `keyframe` brings on `mission` (applyWorldUpdate on an empty world), decoded once
-  // for the latest message: a call with that message (the same pointer) and mission gets the same
-  // world. Thread-safe. Throws like applyWorldUpdate (nothing is kept then), and
-  // std::invalid_argument when `keyframe` is not one.
+  // The world `keyframe` brings on `mission` (applyWorldUpdate on an empty world). The cache keeps
+  // the latest keyframe decoded (by tick; a keyframe of another mission replaces it): a call with
+  // that message (the same pointer) and the same mission object gets the same world. Thread-safe.
+  // Throws like applyWorldUpdate (nothing is kept then), and std::invalid_argument when
+  // `keyframe` is not one.
   std::shared_ptr<const WorldView> decode(const glocal::Mission& mission,
                                           const glocal_msgs::WorldUpdate::ConstPtr& keyframe);
 
