@@ -21,18 +21,27 @@ WorldView emptyWorld(const glocal::Mission& mission) {
   return world;
 }
 
-// Agent `a`'s part of the world from its entry in a world state (or a world update).
-void takeEntry(const glocal::Mission& mission, WorldView& world, int a, const glocal_msgs::AgentState& s,
-               const char* context) {
-  world.allocated[a] = glocal_ros::taskIndices(mission, s.allocated_tasks, context);
-  world.broken[a] = s.state == glocal_msgs::AgentState::BROKEN;
-  world.positions[a] = glocal::Vec2{s.x, s.y};
-  world.lost[a] = 0;
+// Agent `a`'s entry in a world state (or a world update), its names as indices.
+DecodedUpdate::Entry decodeEntry(const glocal::Mission& mission, int a, const glocal_msgs::AgentState& s,
+                                 const char* context) {
+  DecodedUpdate::Entry e;
+  e.agent = a;
+  e.allocated = glocal_ros::taskIndices(mission, s.allocated_tasks, context);
+  e.broken = s.state == glocal_msgs::AgentState::BROKEN;
+  e.position = glocal::Vec2{s.x, s.y};
   for (const auto& c : s.lost_capabilities) {
     const int k = mission.capabilityIndex(c);
     if (k < 0) throw std::invalid_argument(std::string(context) + ": unknown capability '" + c + "' of " + s.agent);
-    world.lost[a] |= glocal::CapabilityMask{1} << k;
+    e.lost |= glocal::CapabilityMask{1} << k;
   }
+  return e;
+}
+
+void takeEntry(WorldView& world, const DecodedUpdate::Entry& e) {
+  world.allocated[e.agent] = e.allocated;
+  world.broken[e.agent] = e.broken;
+  world.positions[e.agent] = e.position;
+  world.lost[e.agent] = e.lost;
 }
 
 }  // namespace
@@ -46,30 +55,46 @@ WorldView worldFromMsg(const glocal::Mission& mission, const glocal_msgs::WorldS
   for (const auto& s : msg.agents) {
     const int a = mission.agentIndex(s.agent);
     if (a < 0) continue;
-    takeEntry(mission, world, a, s, "world_state");
+    takeEntry(world, decodeEntry(mission, a, s, "world_state"));
   }
   return world;
 }
 
-void applyWorldUpdate(const glocal::Mission& mission, WorldView& world, const glocal_msgs::WorldUpdate& u) {
-  const std::size_t n = mission.agents.size();
-  glocal_ros::checkProgressed(u, n);
-  if (u.keyframe) world = emptyWorld(mission);
-  if (world.positions.size() != n || world.completed.size() != mission.tasks.size()) {
-    throw std::invalid_argument("world_update: a delta on a world of another mission");
-  }
-  world.tick = u.tick;
-  world.replan_pending = u.replan_pending;
-  world.replan_requested_tick = u.replan_requested_tick;
+DecodedUpdate decodeWorldUpdate(const glocal::Mission& mission, const glocal_msgs::WorldUpdate& u) {
+  glocal_ros::checkProgressed(u, mission.agents.size());
+  DecodedUpdate d;
+  d.tick = u.tick;
+  d.keyframe = u.keyframe;
+  d.replan_pending = u.replan_pending;
+  d.replan_requested_tick = u.replan_requested_tick;
+  d.progressed.reserve(u.progressed.size());
   for (std::size_t i = 0; i < u.progressed.size(); ++i) {
-    world.positions[u.progressed[i]] = glocal::Vec2{u.progressed_x[i], u.progressed_y[i]};
+    d.progressed.emplace_back(u.progressed[i], glocal::Vec2{u.progressed_x[i], u.progressed_y[i]});
   }
   for (const auto& s : u.changed) {
     const int a = mission.agentIndex(s.agent);
     if (a < 0) continue;  // as in a world state: agents not in the mission are skipped
-    takeEntry(mission, world, a, s, "world_update");
+    d.changed.push_back(decodeEntry(mission, a, s, "world_update"));
   }
-  for (int t : glocal_ros::taskIndices(mission, u.completed_tasks, "world_update")) world.completed[t] = true;
+  d.completed = glocal_ros::taskIndices(mission, u.completed_tasks, "world_update");
+  return d;
+}
+
+void applyDecodedUpdate(const glocal::Mission& mission, WorldView& world, const DecodedUpdate& d) {
+  if (d.keyframe) world = emptyWorld(mission);
+  if (world.positions.size() != mission.agents.size() || world.completed.size() != mission.tasks.size()) {
+    throw std::invalid_argument("world_update: a delta on a world of another mission");
+  }
+  world.tick = d.tick;
+  world.replan_pending = d.replan_pending;
+  world.replan_requested_tick = d.replan_requested_tick;
+  for (const auto& [a, position] : d.progressed) world.positions[a] = position;
+  for (const auto& e : d.changed) takeEntry(world, e);
+  for (int t : d.completed) world.completed[t] = true;
+}
+
+void applyWorldUpdate(const glocal::Mission& mission, WorldView& world, const glocal_msgs::WorldUpdate& u) {
+  applyDecodedUpdate(mission, world, decodeWorldUpdate(mission, u));
 }
 
 PlanView planFromMsg(const glocal::Mission& mission, int self, const glocal_msgs::Plan& msg) {

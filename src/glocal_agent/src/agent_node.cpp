@@ -18,12 +18,12 @@
 namespace glocal_agent {
 
 AgentNode::AgentNode(ros::NodeHandle& nh, ros::NodeHandle& nh_private, std::shared_ptr<const glocal::Mission> loaded,
-                     std::shared_ptr<glocal_ros::SharedTimers> timers, std::shared_ptr<KeyframeCache> keyframes)
+                     std::shared_ptr<glocal_ros::SharedTimers> timers, std::shared_ptr<WorldUpdateCache> updates)
     : nh_(nh),
       mission_owner_(loaded ? std::move(loaded) : std::make_shared<glocal::Mission>(glocal_ros::loadMissionParam(nh))),
       mission_(*mission_owner_),
       timers_(timers ? std::move(timers) : std::make_shared<glocal_ros::SharedTimers>(nh)),
-      keyframes_(keyframes ? std::move(keyframes) : std::make_shared<KeyframeCache>()) {
+      updates_(updates ? std::move(updates) : std::make_shared<WorldUpdateCache>()) {
   params_ = loadAgentNodeParams(nh, nh_private, mission_);
   self_ = mission_.agentIndex(params_.agent);
   loss_ = std::make_unique<glocal::MessageLoss>(params_.run.message_loss, params_.seed,
@@ -58,7 +58,7 @@ void AgentNode::advertise() {
   link_watch_ = std::make_unique<glocal_ros::LinkWatch>(nh_, params_.run.relink_check_s, params_.agent);
   link_watch_->subscribe(tick_sub_, nh_, "tick", 4, &AgentNode::onTick, this);
   world_ = std::make_unique<WorldFollower>(nh_, mission_, params_.agent, *timers_,
-                                           keyframes_);  // world_update, not world_state
+                                           updates_);  // world_update, not world_state
   link_watch_->subscribe(world_sub_, nh_, "world_update", 16, &AgentNode::onWorld, this);
   link_watch_->subscribe(plan_sub_, nh_, "plan", 4, &AgentNode::onPlan, this, [this] { return plan_seen_; });
   link_watch_->subscribe(help_sub_, nh_, "help_request", 256, &AgentNode::onHelpRequest, this);

@@ -19,13 +19,13 @@ class AgentNodelet : public nodelet::Nodelet {
  public:
   AgentNodelet() = default;  // pluginlib's: it reads the mission itself
   AgentNodelet(std::shared_ptr<const glocal::Mission> mission, std::shared_ptr<glocal_ros::SharedTimers> timers,
-               std::shared_ptr<KeyframeCache> keyframes)
-      : mission_(std::move(mission)), timers_(std::move(timers)), keyframes_(std::move(keyframes)) {}
+               std::shared_ptr<WorldUpdateCache> updates)
+      : mission_(std::move(mission)), timers_(std::move(timers)), updates_(std::move(updates)) {}
 
  private:
   void onInit() override {
     try {
-      node_ = std::make_unique<AgentNode>(getNodeHandle(), getPrivateNodeHandle(), mission_, timers_, keyframes_);
+      node_ = std::make_unique<AgentNode>(getNodeHandle(), getPrivateNodeHandle(), mission_, timers_, updates_);
     } catch (const std::exception& e) {
       // A bad parameter or mission, as a node's main reports it; the process ends with it, so the
       // run does not wait for an agent that will never be ready.
@@ -35,14 +35,14 @@ class AgentNodelet : public nodelet::Nodelet {
   }
   std::shared_ptr<const glocal::Mission> mission_;    // shared by agents_node's nodelets; null: read it
   std::shared_ptr<glocal_ros::SharedTimers> timers_;  // the process's (agents_node); null: its own
-  std::shared_ptr<KeyframeCache> keyframes_;          // the process's (agents_node); null: its own
+  std::shared_ptr<WorldUpdateCache> updates_;         // the process's (agents_node); null: its own
   std::unique_ptr<AgentNode> node_;
 };
 
 boost::shared_ptr<nodelet::Nodelet> makeAgentNodelet(std::shared_ptr<const glocal::Mission> mission,
                                                      std::shared_ptr<glocal_ros::SharedTimers> timers,
-                                                     std::shared_ptr<KeyframeCache> keyframes) {
-  return boost::make_shared<AgentNodelet>(std::move(mission), std::move(timers), std::move(keyframes));
+                                                     std::shared_ptr<WorldUpdateCache> updates) {
+  return boost::make_shared<AgentNodelet>(std::move(mission), std::move(timers), std::move(updates));
 }
 
 }  // namespace glocal_agent

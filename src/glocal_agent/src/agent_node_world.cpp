@@ -11,8 +11,8 @@
 namespace glocal_agent {
 
 WorldFollower::WorldFollower(ros::NodeHandle& nh, const glocal::Mission& mission, std::string agent,
-                             glocal_ros::SharedTimers& timers, std::shared_ptr<KeyframeCache> keyframes)
-    : mission_(mission), agent_(std::move(agent)), nh_(nh), held_(std::move(keyframes)) {
+                             glocal_ros::SharedTimers& timers, std::shared_ptr<WorldUpdateCache> updates)
+    : mission_(mission), agent_(std::move(agent)), nh_(nh), held_(std::move(updates)) {
   // Sized for the team: agents as nodelets share one publication (agent_node.cpp).
   resync_pub_ = nh_.advertise<glocal_msgs::WorldResync>("world_resync", 2 * mission.agents.size());
   retry_ = timers.every(

@@ -42,12 +42,12 @@ int main(int argc, char** argv) {
   }
   // One roscpp timer per period for all the agents (glocal_ros/shared_timers.h), on this thread.
   auto timers = std::make_shared<glocal_ros::SharedTimers>(nh);
-  // One decoding of each keyframe for all the agents (glocal_agent/world_keyframes.h).
-  auto keyframes = std::make_shared<glocal_agent::KeyframeCache>();
-  const boost::function<boost::shared_ptr<nodelet::Nodelet>(const std::string&)> make =
-      [mission, timers, keyframes](const std::string&) {
-        return glocal_agent::makeAgentNodelet(mission, timers, keyframes);
-      };
+  // One decoding of each world update for all the agents (glocal_agent/world_update_cache.h).
+  auto updates = std::make_shared<glocal_agent::WorldUpdateCache>();
+  const boost::function<boost::shared_ptr<nodelet::Nodelet>(const std::string&)> make = [mission, timers,
+                                                                                         updates](const std::string&) {
+    return glocal_agent::makeAgentNodelet(mission, timers, updates);
+  };
   nodelet::Loader loader(make);
   for (int i = first; i < first + count; ++i) {
     const std::string agent = "agent_" + std::to_string(i);

@@ -1,7 +1,8 @@
 // The agent's world from world updates (agent_messages.h, applyWorldUpdate) equals the world it
 // read from the whole world state (worldFromMsg) at every step: keyframe, progress, a changed
 // route and lost capability, a completion, a failure. A keyframe decoded once for the agents of
-// a process (world_keyframes.h) is that same world, and a delta changes only the taker's copy.
+// a process (world_update_cache.h) is that same world, a delta decoded once is applied by each
+// agent to its own copy, and changes no other agent's.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -9,7 +10,7 @@
 #include <thread>
 
 #include "glocal_agent/agent_messages.h"
-#include "glocal_agent/world_keyframes.h"
+#include "glocal_agent/world_update_cache.h"
 #include "glocal_ros/world_update_messages.h"
 
 using namespace glocal_agent;
@@ -51,13 +52,14 @@ void expectSame(const WorldView& a, const WorldView& b, const std::string& when)
   EXPECT_EQ(a.replan_requested_tick, b.replan_requested_tick) << when;
 }
 
-// Tick `tick` of a small run: a0 on {t0, t2} then, from tick 1, on t2 alone with t0 done.
+// Tick `tick` of a small run: a0 on {t0, t2} then, from tick 1, on t2 alone with t0 done; a1
+// holds t1 at even ticks and nothing at odd ones (a changed entry in every delta).
 glocal_msgs::WorldState stateAt(std::uint32_t tick) {
   glocal_msgs::WorldState w;
   w.tick = tick;
   w.agents = {
       entry("a0", 0.5 * tick, tick == 0 ? std::vector<std::string>{"t0", "t2"} : std::vector<std::string>{"t2"}),
-      entry("a1", 10.0, {"t1"})};
+      entry("a1", 10.0, tick % 2 == 0 ? std::vector<std::string>{"t1"} : std::vector<std::string>{})};
   if (tick > 0) w.completed_tasks = {"t0"};
   return w;
 }
@@ -133,54 +135,54 @@ TEST(AgentReadiness, AnAgentWaitsForThePeersAssignTaskButItsOwnAndTheGoneOnesUnl
 
 TEST(WorldKeyframes, AKeyframeIsDecodedOnceAndIsTheWorldOfItsWholeState) {
   const glocal::Mission m = mission();
-  KeyframeCache cache;
+  WorldUpdateCache cache;
   const auto keyframe = sent(nullptr, stateAt(0));
-  const auto first = cache.decode(m, keyframe);
+  const auto first = cache.keyframe(m, keyframe);
   expectSame(*first, worldFromMsg(m, stateAt(0)), "decoded");
-  EXPECT_EQ(cache.decode(m, keyframe), first);  // the same message: the same world, not decoded again
+  EXPECT_EQ(cache.keyframe(m, keyframe), first);  // the same message: the same world, not decoded again
   // An equal message behind another pointer is decoded anew, to an equal world.
   const auto copy = boost::make_shared<const glocal_msgs::WorldUpdate>(*keyframe);
-  const auto again = cache.decode(m, copy);
+  const auto again = cache.keyframe(m, copy);
   EXPECT_NE(again, first);
   expectSame(*again, *first, "an equal message");
   const glocal_msgs::WorldState w0 = stateAt(0);
-  EXPECT_THROW(cache.decode(m, sent(&w0, stateAt(1))), std::invalid_argument);  // a delta
+  EXPECT_THROW(cache.keyframe(m, sent(&w0, stateAt(1))), std::invalid_argument);  // a delta
 }
 
 TEST(WorldKeyframes, AnOlderKeyframeDecodedLateDoesNotEvictTheNewerOne) {
   const glocal::Mission m = mission();
-  KeyframeCache cache;
+  WorldUpdateCache cache;
   const auto newer = sent(nullptr, stateAt(2)), older = sent(nullptr, stateAt(1));
-  const auto kept = cache.decode(m, newer);
-  expectSame(*cache.decode(m, older), worldFromMsg(m, stateAt(1)), "the older one, decoded");
-  EXPECT_EQ(cache.decode(m, newer), kept);  // still held: not decoded again
+  const auto kept = cache.keyframe(m, newer);
+  expectSame(*cache.keyframe(m, older), worldFromMsg(m, stateAt(1)), "the older one, decoded");
+  EXPECT_EQ(cache.keyframe(m, newer), kept);  // still held: not decoded again
 }
 
 TEST(WorldKeyframes, TheSameMessageOnAnotherMissionIsDecodedOnThatMission) {
   const glocal::Mission m = mission();
   glocal::Mission reordered = m;  // the same tasks, listed the other way round
   std::reverse(reordered.tasks.begin(), reordered.tasks.end());
-  KeyframeCache cache;
+  WorldUpdateCache cache;
   const auto keyframe = sent(nullptr, stateAt(1));
-  cache.decode(m, keyframe);
-  const auto world = cache.decode(reordered, keyframe);
+  cache.keyframe(m, keyframe);
+  const auto world = cache.keyframe(reordered, keyframe);
   expectSame(*world, worldFromMsg(reordered, stateAt(1)), "other mission");
   EXPECT_EQ(world->completed, (std::vector<bool>{false, false, true}));  // t0 is the last there
 }
 
 TEST(WorldKeyframes, AKeyframeThatCannotBeDecodedIsNotKept) {
   const glocal::Mission m = mission();
-  KeyframeCache cache;
+  WorldUpdateCache cache;
   glocal_msgs::WorldState bad = stateAt(1);
   bad.completed_tasks = {"t9"};
   const auto keyframe = sent(nullptr, bad);
-  EXPECT_ANY_THROW(cache.decode(m, keyframe));
-  EXPECT_ANY_THROW(cache.decode(m, keyframe));  // decoded (and refused) again, not taken as a world
+  EXPECT_ANY_THROW(cache.keyframe(m, keyframe));
+  EXPECT_ANY_THROW(cache.keyframe(m, keyframe));  // decoded (and refused) again, not taken as a world
 }
 
 TEST(WorldKeyframes, ADeltaChangesOnlyTheWorldOfTheAgentThatTakesIt) {
   const glocal::Mission m = mission();
-  auto cache = std::make_shared<KeyframeCache>();
+  auto cache = std::make_shared<WorldUpdateCache>();
   HeldWorld taker(cache), other(cache);
   const glocal_msgs::WorldState w0 = stateAt(0), w1 = stateAt(1), w2 = stateAt(2);
   const auto keyframe = sent(nullptr, w0);
@@ -188,22 +190,45 @@ TEST(WorldKeyframes, ADeltaChangesOnlyTheWorldOfTheAgentThatTakesIt) {
   EXPECT_EQ(&taker.apply(m, keyframe), &shared);  // one world for both
   expectSame(taker.apply(m, sent(&w0, w1)), worldFromMsg(m, w1), "taker after a delta");
   expectSame(other.apply(m, keyframe), worldFromMsg(m, w0), "the other agent's world");
-  expectSame(*cache->decode(m, keyframe), worldFromMsg(m, w0), "the cached world");
+  expectSame(*cache->keyframe(m, keyframe), worldFromMsg(m, w0), "the cached world");
   expectSame(taker.apply(m, sent(&w1, w2)), worldFromMsg(m, w2), "taker after two deltas");
   // A new keyframe replaces the taker's own copy.
   const auto next = sent(nullptr, w2);
   EXPECT_EQ(&taker.apply(m, next), &other.apply(m, next));
 }
 
-TEST(WorldKeyframes, ThreadsTakingTheSameKeyframesAllGetTheirWorlds) {
+TEST(WorldDeltas, ADeltaIsDecodedOnceAndEachAgentAppliesItToItsOwnWorld) {
   const glocal::Mission m = mission();
-  auto cache = std::make_shared<KeyframeCache>();
+  auto cache = std::make_shared<WorldUpdateCache>();
+  HeldWorld first(cache), second(cache);
+  const glocal_msgs::WorldState w0 = stateAt(0), w1 = stateAt(1);
+  const auto keyframe = sent(nullptr, w0), delta = sent(&w0, w1);
+  first.apply(m, keyframe);
+  second.apply(m, keyframe);
+  const WorldView& a = first.apply(m, delta);
+  const WorldView& b = second.apply(m, delta);
+  EXPECT_NE(&a, &b);  // each its own world
+  expectSame(a, worldFromMsg(m, w1), "first agent");
+  expectSame(b, worldFromMsg(m, w1), "second agent");
+  const auto decoded = cache->delta(m, delta);
+  EXPECT_EQ(cache->delta(m, delta), decoded);  // the same message: decoded once
+  EXPECT_EQ(decoded->completed, std::vector<int>{0});
+  ASSERT_EQ(decoded->changed.size(), 2u);  // a0's route lost t0, a1's lost t1
+  EXPECT_EQ(decoded->changed[1].agent, 1);
+  EXPECT_TRUE(decoded->changed[1].allocated.empty());
+  EXPECT_THROW(cache->delta(m, keyframe), std::invalid_argument);  // not a delta
+}
+
+TEST(WorldUpdates, ThreadsTakingTheSameUpdatesAllGetTheirWorlds) {
+  const glocal::Mission m = mission();
+  auto cache = std::make_shared<WorldUpdateCache>();
   constexpr int kTicks = 200;
   std::vector<glocal_msgs::WorldState> states;
-  std::vector<glocal_msgs::WorldUpdate::ConstPtr> keyframes;
+  states.reserve(kTicks);
+  std::vector<glocal_msgs::WorldUpdate::ConstPtr> updates;  // a keyframe every 10 ticks, deltas between
   for (int t = 0; t < kTicks; ++t) {
     states.push_back(stateAt(t));
-    keyframes.push_back(sent(nullptr, states.back()));
+    updates.push_back(sent(t % 10 == 0 ? nullptr : &states[t - 1], states.back()));
   }
   std::vector<int> wrong(4, 0);
   std::vector<std::thread> agents;
@@ -211,8 +236,9 @@ TEST(WorldKeyframes, ThreadsTakingTheSameKeyframesAllGetTheirWorlds) {
     agents.emplace_back([&, i] {
       HeldWorld held(cache);
       for (int t = 0; t < kTicks; ++t) {
-        const WorldView& w = held.apply(m, keyframes[t]);
-        if (w.tick != static_cast<std::uint32_t>(t) || w.positions[0].x != 0.5 * t || w.completed[0] != (t > 0)) {
+        const WorldView& w = held.apply(m, updates[t]);
+        if (w.tick != static_cast<std::uint32_t>(t) || w.positions[0].x != 0.5 * t || w.completed[0] != (t > 0) ||
+            w.allocated[1].size() != (t % 2 == 0 ? 1u : 0u)) {
           ++wrong[i];
         }
       }

@@ -72,7 +72,7 @@ TEST(WorldFollower, TakesUpdatesInOrderAndAsksForAKeyframeAfterAGap) {
   ros::NodeHandle nh;
   const glocal::Mission m = mission();
   glocal_ros::SharedTimers timers(nh);
-  WorldFollower follower(nh, m, "a1", timers, std::make_shared<glocal_agent::KeyframeCache>());
+  WorldFollower follower(nh, m, "a1", timers, std::make_shared<glocal_agent::WorldUpdateCache>());
   ResyncListener listener;
   ros::Subscriber sub = nh.subscribe("world_resync", 10, &ResyncListener::on, &listener);
   ASSERT_TRUE(waitFor([&] { return follower.resyncSubscribers() > 0; }));

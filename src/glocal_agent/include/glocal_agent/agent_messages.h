@@ -16,6 +16,7 @@
 #include <optional>
 #include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "glocal_agent/agent_session.h"
@@ -32,6 +33,28 @@ std::vector<std::string> readinessServices(const glocal::Mission& mission, const
 
 // Throws on an unknown task or capability name (agents not in the mission are skipped).
 WorldView worldFromMsg(const glocal::Mission& mission, const glocal_msgs::WorldState& msg);
+// A world update with its names turned into indices: what applying it needs of the message.
+struct DecodedUpdate {
+  struct Entry {  // a changed agent's entry
+    int agent = -1;
+    std::vector<int> allocated;
+    bool broken = false;
+    glocal::Vec2 position;
+    glocal::CapabilityMask lost = 0;
+  };
+  std::uint32_t tick = 0;
+  bool keyframe = false;
+  bool replan_pending = false;
+  std::uint32_t replan_requested_tick = 0;
+  std::vector<std::pair<std::uint32_t, glocal::Vec2>> progressed;  // agents that only moved, and where to
+  std::vector<Entry> changed;                                      // agents not in the mission left out
+  std::vector<int> completed;                                      // tasks completed since the base
+};
+// Throws like applyWorldUpdate on what is wrong in the message itself.
+DecodedUpdate decodeWorldUpdate(const glocal::Mission& mission, const glocal_msgs::WorldUpdate& update);
+// applyWorldUpdate of a decoded update; throws on a delta whose base `world` cannot be (another
+// mission's, or none).
+void applyDecodedUpdate(const glocal::Mission& mission, WorldView& world, const DecodedUpdate& update);
 // The world an update brings (docs/design.md, "World state updates"), in place: `world` holds the
 // update's base (anything for a keyframe). Equal to worldFromMsg of the world state the update
 // brings. Throws like worldFromMsg; `world` is then unusable until the next keyframe.

@@ -44,10 +44,10 @@ class AgentNode : private NegotiationPort, private glocal::ReplanPort, private A
   // `loaded`: the run's mission, read already (agents_node reads it once for all its agents:
   // parsing 10,000 tasks a thousand times took most of a 1000-agent start-up); null: read here.
   // `timers`: the process's shared timers (agents_node's, for all its agents); null: its own.
-  // `keyframes`: the process's keyframe decoder (world_keyframes.h), on `loaded`; null: its own.
+  // `updates`: the process's world update decoder (world_update_cache.h), on `loaded`; null: its own.
   AgentNode(ros::NodeHandle& nh, ros::NodeHandle& nh_private, std::shared_ptr<const glocal::Mission> loaded = nullptr,
             std::shared_ptr<glocal_ros::SharedTimers> timers = nullptr,
-            std::shared_ptr<KeyframeCache> keyframes = nullptr);
+            std::shared_ptr<WorldUpdateCache> updates = nullptr);
   ~AgentNode();
 
  private:
@@ -127,7 +127,7 @@ class AgentNode : private NegotiationPort, private glocal::ReplanPort, private A
   bool ready_ = false;
   bool plan_seen_ = false;  // set by onPlan, read by checkReady and the link watch (all on the main spinner)
   std::shared_ptr<glocal_ros::SharedTimers> timers_;  // one timer per period for the process
-  std::shared_ptr<KeyframeCache> keyframes_;          // one decoding per keyframe for the process
+  std::shared_ptr<WorldUpdateCache> updates_;         // one decoding per world update for the process
   // After what their callbacks use: members go in reverse order, so these stop first.
   glocal_ros::SharedTimers::Timer ready_timer_, heartbeat_timer_, resend_timer_;
 

@@ -10,7 +10,7 @@
 #include <string>
 
 #include "glocal_agent/agent_core.h"
-#include "glocal_agent/world_keyframes.h"
+#include "glocal_agent/world_update_cache.h"
 #include "glocal_core/mission.h"
 #include "glocal_ros/shared_timers.h"
 
@@ -18,9 +18,9 @@ namespace glocal_agent {
 
 class WorldFollower {
  public:
-  // `timers`: the node's shared timers (the retry below); `keyframes`: its process's decoder.
+  // `timers`: the node's shared timers (the retry below); `updates`: its process's decoder.
   WorldFollower(ros::NodeHandle& nh, const glocal::Mission& mission, std::string agent,
-                glocal_ros::SharedTimers& timers, std::shared_ptr<KeyframeCache> keyframes);
+                glocal_ros::SharedTimers& timers, std::shared_ptr<WorldUpdateCache> updates);
   // The world `update` brings, when this agent can take it (the next one, or a keyframe);
   // nothing for a repeat or an update it missed the base of (then a keyframe is asked for).
   // Throws like applyWorldUpdate; the agent then asks for a keyframe at the next update.
