@@ -217,6 +217,19 @@ TEST(WorldDeltas, ADeltaIsDecodedOnceAndEachAgentAppliesItToItsOwnWorld) {
   EXPECT_EQ(decoded->changed[1].agent, 1);
   EXPECT_TRUE(decoded->changed[1].allocated.empty());
   EXPECT_THROW(cache->delta(m, keyframe), std::invalid_argument);  // not a delta
+  glocal::Mission reordered = m;  // the same delta on another mission: decoded on that one
+  std::reverse(reordered.tasks.begin(), reordered.tasks.end());
+  EXPECT_EQ(cache->delta(reordered, delta)->completed, std::vector<int>{2});
+}
+
+TEST(WorldDeltas, AChangedEntryReplacesTheAgentsWholeEntry) {
+  const glocal::Mission m = mission();
+  glocal_msgs::WorldState w0 = stateAt(0);
+  w0.agents[1].lost_capabilities = {"d"};
+  const glocal_msgs::WorldState w1 = stateAt(1);  // a1's entry changed, with no capability lost
+  HeldWorld held(std::make_shared<WorldUpdateCache>());
+  EXPECT_EQ(held.apply(m, sent(nullptr, w0)).lost[1], glocal::CapabilityMask{0b10});
+  expectSame(held.apply(m, sent(&w0, w1)), worldFromMsg(m, w1), "after the delta");
 }
 
 TEST(WorldUpdates, ThreadsTakingTheSameUpdatesAllGetTheirWorlds) {

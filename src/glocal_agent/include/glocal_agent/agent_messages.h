@@ -57,7 +57,8 @@ DecodedUpdate decodeWorldUpdate(const glocal::Mission& mission, const glocal_msg
 void applyDecodedUpdate(const glocal::Mission& mission, WorldView& world, const DecodedUpdate& update);
 // The world an update brings (docs/design.md, "World state updates"), in place: `world` holds the
 // update's base (anything for a keyframe). Equal to worldFromMsg of the world state the update
-// brings. Throws like worldFromMsg; `world` is then unusable until the next keyframe.
+// brings. Throws like worldFromMsg, and on a delta whose base `world` cannot be; the update is
+// decoded before anything is applied, so `world` is then unchanged.
 void applyWorldUpdate(const glocal::Mission& mission, WorldView& world, const glocal_msgs::WorldUpdate& update);
 // Agent `self`'s part of a plan; throws on unknown names.
 PlanView planFromMsg(const glocal::Mission& mission, int self, const glocal_msgs::Plan& msg);
