@@ -40,7 +40,7 @@ glocal_ros_free(${PROJECT_NAME})
 # nodelet (many agents in one process: agents_node, or any nodelet manager).
 add_library(${PROJECT_NAME}_nodelet src/agent_messages.cpp src/agent_node.cpp src/agent_node_navigation.cpp
   src/agent_node_nodelet.cpp src/agent_node_outputs.cpp src/agent_node_params.cpp src/agent_node_port.cpp
-  src/agent_node_world.cpp src/world_update_cache.cpp)
+  src/agent_node_update_cache.cpp src/agent_node_world.cpp)
 target_link_libraries(${PROJECT_NAME}_nodelet ${PROJECT_NAME} ${catkin_LIBRARIES} Threads::Threads)
 add_dependencies(${PROJECT_NAME}_nodelet ${catkin_EXPORTED_TARGETS})
 add_executable(agent_node src/agent_main.cpp)

@@ -5,6 +5,6 @@ tests:
 edits:
 - file: src/glocal_agent/src/agent_messages.cpp
   anchor: |2
-        world.positions[u.progressed[i]] = glocal::Vec2{u.progressed_x[i], u.progressed_y[i]};
+      for (const auto& [a, position] : d.progressed) world.positions[a] = position;
   replacement: |2
-        (void)i;
+      for (const auto& [a, position] : d.progressed) (void)a, (void)position;

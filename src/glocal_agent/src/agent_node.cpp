@@ -57,8 +57,8 @@ void AgentNode::advertise() {
   allocation_pub_ = nh_.advertise<glocal_msgs::TaskAllocation>("task_allocation", 64 * mission_.agents.size());
   link_watch_ = std::make_unique<glocal_ros::LinkWatch>(nh_, params_.run.relink_check_s, params_.agent);
   link_watch_->subscribe(tick_sub_, nh_, "tick", 4, &AgentNode::onTick, this);
-  world_ = std::make_unique<WorldFollower>(nh_, mission_, params_.agent, *timers_,
-                                           updates_);  // world_update, not world_state
+  // world_update, not world_state
+  world_ = std::make_unique<WorldFollower>(nh_, mission_, params_.agent, *timers_, updates_);
   link_watch_->subscribe(world_sub_, nh_, "world_update", 16, &AgentNode::onWorld, this);
   link_watch_->subscribe(plan_sub_, nh_, "plan", 4, &AgentNode::onPlan, this, [this] { return plan_seen_; });
   link_watch_->subscribe(help_sub_, nh_, "help_request", 256, &AgentNode::onHelpRequest, this);

@@ -42,7 +42,7 @@ int main(int argc, char** argv) {
   }
   // One roscpp timer per period for all the agents (glocal_ros/shared_timers.h), on this thread.
   auto timers = std::make_shared<glocal_ros::SharedTimers>(nh);
-  // One decoding of each world update for all the agents (glocal_agent/world_update_cache.h).
+  // One decoding of each world update for all the agents (glocal_agent/agent_node_update_cache.h).
   auto updates = std::make_shared<glocal_agent::WorldUpdateCache>();
   const boost::function<boost::shared_ptr<nodelet::Nodelet>(const std::string&)> make = [mission, timers,
                                                                                          updates](const std::string&) {

@@ -1,7 +1,7 @@
 // The agent's world from world updates (agent_messages.h, applyWorldUpdate) equals the world it
 // read from the whole world state (worldFromMsg) at every step: keyframe, progress, a changed
 // route and lost capability, a completion, a failure. A keyframe decoded once for the agents of
-// a process (world_update_cache.h) is that same world, a delta decoded once is applied by each
+// a process (agent_node_update_cache.h) is that same world, a delta decoded once is applied by each
 // agent to its own copy, and changes no other agent's.
 #include <gtest/gtest.h>
 
@@ -10,7 +10,7 @@
 #include <thread>
 
 #include "glocal_agent/agent_messages.h"
-#include "glocal_agent/world_update_cache.h"
+#include "glocal_agent/agent_node_update_cache.h"
 #include "glocal_ros/world_update_messages.h"
 
 using namespace glocal_agent;

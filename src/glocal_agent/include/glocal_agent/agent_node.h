@@ -44,7 +44,7 @@ class AgentNode : private NegotiationPort, private glocal::ReplanPort, private A
   // `loaded`: the run's mission, read already (agents_node reads it once for all its agents:
   // parsing 10,000 tasks a thousand times took most of a 1000-agent start-up); null: read here.
   // `timers`: the process's shared timers (agents_node's, for all its agents); null: its own.
-  // `updates`: the process's world update decoder (world_update_cache.h), on `loaded`; null: its own.
+  // `updates`: the process's world update decoder (agent_node_update_cache.h), on `loaded`; null: its own.
   AgentNode(ros::NodeHandle& nh, ros::NodeHandle& nh_private, std::shared_ptr<const glocal::Mission> loaded = nullptr,
             std::shared_ptr<glocal_ros::SharedTimers> timers = nullptr,
             std::shared_ptr<WorldUpdateCache> updates = nullptr);

@@ -5,7 +5,7 @@
 #include <boost/shared_ptr.hpp>
 #include <memory>
 
-#include "glocal_agent/world_update_cache.h"
+#include "glocal_agent/agent_node_update_cache.h"
 #include "glocal_core/mission.h"
 #include "glocal_ros/shared_timers.h"
 

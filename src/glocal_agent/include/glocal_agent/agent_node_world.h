@@ -10,7 +10,7 @@
 #include <string>
 
 #include "glocal_agent/agent_core.h"
-#include "glocal_agent/world_update_cache.h"
+#include "glocal_agent/agent_node_update_cache.h"
 #include "glocal_core/mission.h"
 #include "glocal_ros/shared_timers.h"
 

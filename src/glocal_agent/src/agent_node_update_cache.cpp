@@ -1,4 +1,4 @@
-#include "glocal_agent/world_update_cache.h"
+#include "glocal_agent/agent_node_update_cache.h"
 
 #include <stdexcept>
 
