@@ -4,6 +4,6 @@ tests:
 edits:
 - file: src/glocal_planner/src/enhanced_tail_exchange.cpp
   anchor: |2
-        if (!relatives_[t].empty() || !groups_.canTake(p_, c, groups_.group_of[t])) return false;
+        if (!relatives_[t].empty() || !canTake(c, groups_.group_of[t])) return false;
   replacement: |2
         if (!relatives_[t].empty()) return false;

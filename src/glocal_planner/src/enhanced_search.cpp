@@ -25,15 +25,19 @@ EnhancedSearch::EnhancedSearch(const glocal::PlanningProblem& p, glocal::Rng& rn
   n_ = static_cast<int>(p.tasks.size());
   m_ = static_cast<int>(p.agents.size());
   capable_.resize(groups_.size());
+  can_take_.assign(groups_.size() * m_, 0);
   for (std::size_t g = 0; g < groups_.size(); ++g) {
     for (int a = 0; a < m_; ++a) {
-      if (groups_.canTake(p, a, static_cast<int>(g))) capable_[g].push_back(a);
+      if (!groups_.canTake(p, a, static_cast<int>(g))) continue;
+      capable_[g].push_back(a);
+      can_take_[g * m_ + a] = 1;
     }
   }
   relatives_.resize(n_);
   for (int t = 0; t < n_; ++t) {
     relatives_[t] = groups_.ancestors[t];
     relatives_[t].insert(relatives_[t].end(), groups_.descendants[t].begin(), groups_.descendants[t].end());
+    has_links_ = has_links_ || !relatives_[t].empty();
   }
   // Nearest tasks of every task, for "related" removals.
   near_.resize(n_);
@@ -52,6 +56,7 @@ EnhancedSearch::EnhancedSearch(const glocal::PlanningProblem& p, glocal::Rng& rn
   along_.assign(n_, 0);
   work_.assign(n_, 0);
   slot_at_.assign(m_, 0);
+  slot_seen_.assign(n_ + m_, 0);
 }
 
 void EnhancedSearch::refresh(State& s) const { retime(s, nullptr); }
@@ -69,14 +74,6 @@ void EnhancedSearch::retime(State& s, const std::vector<char>* only) const {
 
 bool EnhancedSearch::better(const State& a, const State& b) {
   return a.objective < b.objective - kEps || (a.objective <= b.objective + kEps && a.total < b.total - kEps);
-}
-
-// Time added by putting task t before position k of agent a's route r.
-double EnhancedSearch::addedTime(int a, const Route& r, std::size_t k, int t) const {
-  const int before = k == 0 ? table_.startNode(a) : r[k - 1];
-  double add = table_.time(a, before, t) + p_.tasks[t].duration_s;
-  if (k < r.size()) return add + table_.time(a, t, r[k]) - table_.time(a, before, r[k]);
-  return add + table_.endTime(a, t) - table_.endTime(a, before);
 }
 
 // The cheapest place for t in r that keeps its pairs with the tasks already in r: after every
@@ -108,8 +105,18 @@ std::pair<double, std::size_t> EnhancedSearch::cheapestSlot(int a, const Route& 
 // For a task without pairs: per allowed agent, the cheapest of the slots at both ends of its
 // route and next to the task's nearest tasks on it (every slot of a short route).
 void EnhancedSearch::nearSlots(const State& s, int t, const std::vector<int>& allowed) {
+  if (++slot_stamp_ == 0) {  // wrapped: no slot may look priced already
+    std::fill(slot_seen_.begin(), slot_seen_.end(), 0u);
+    slot_stamp_ = 1;
+  }
   const auto consider = [&](int a, std::size_t k) {
-    const double add = addedTime(a, s.routes[a], k, t);
+    // A slot is named by the task after it (or the route's end): two neighbours next to each
+    // other name the same slot, which is then priced once.
+    const Route& r = s.routes[a];
+    const int slot = k < r.size() ? r[k] : n_ + a;
+    if (slot_seen_[slot] == slot_stamp_) return;
+    slot_seen_[slot] = slot_stamp_;
+    const double add = addedTime(a, r, k, t);
     if (add < slot_add_[a]) {
       slot_add_[a] = add;
       slot_at_[a] = k;
@@ -130,7 +137,7 @@ void EnhancedSearch::nearSlots(const State& s, int t, const std::vector<int>& al
   for (int y : near_[t]) {
     if (seen >= kNearSlots) break;
     const int a = route_of_[y];
-    if (a < 0 || y == t || !groups_.canTake(p_, a, g)) continue;
+    if (a < 0 || y == t || !canTake(a, g)) continue;
     ++seen;
     if (s.routes[a].size() <= kWholeRoute) continue;  // scanned whole above
     consider(a, static_cast<std::size_t>(pos_[y]));

@@ -50,7 +50,7 @@ bool EnhancedSearch::movable(const State& s, const Piece& piece, int c) const {
   const Route& r = s.routes[piece.agent];
   for (int k = piece.lo; k <= piece.hi; ++k) {
     const int t = r[k];
-    if (!relatives_[t].empty() || !groups_.canTake(p_, c, groups_.group_of[t])) return false;
+    if (!relatives_[t].empty() || !canTake(c, groups_.group_of[t])) return false;
   }
   return true;
 }

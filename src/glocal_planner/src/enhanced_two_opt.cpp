@@ -11,13 +11,6 @@ namespace glocal_planner {
 
 using glocal::Route;
 
-// Travel is symmetric (the table's times are), so an edge may be given either way round.
-double EnhancedSearch::edge(int a, int u, int v) const {
-  if (u == kEnd || v == kStart) std::swap(u, v);
-  const int from = u == kStart ? table_.startNode(a) : u;
-  return v == kEnd ? table_.endTime(a, from) : table_.time(a, from, v);
-}
-
 void EnhancedSearch::place(int a, const Route& r, std::size_t from, std::size_t to) {
   to = std::min(to, r.size());
   for (std::size_t k = from; k < to; ++k) {
@@ -38,7 +31,9 @@ int EnhancedSearch::twoOpt(int a, Route& r) {
   linked_route_ = false;
   for (int t : r) {
     if (marked_[t]) queue_.push_back(t);
-    linked_route_ = linked_route_ || !relatives_[t].empty();
+  }
+  if (has_links_) {
+    for (int t : r) linked_route_ = linked_route_ || !relatives_[t].empty();
   }
   while (!queue_.empty()) {
     const int x = queue_.back();

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 #include "glocal_core/plan.h"
 #include "glocal_core/rng.h"
 #include "glocal_core/routes.h"
@@ -152,5 +154,36 @@ TEST(GeneticPlanner, ElitismNeverLosesTheBestPlan) {
       ASSERT_LE(makespan, previous) << "seed " << seed << ", generation " << g;
       previous = makespan;
     }
+  }
+}
+
+TEST(EnhancedMode, FixedIterationPlansMatchTheSearchRecordedBefore) {
+  // The search's decisions at a fixed number of iterations, recorded with commit 6a67ae33 (before
+  // the insertion priced each slot once and the hot look-ups were inlined): a speed-up must leave
+  // every plan as it was. Routes of 50-75 tasks, so that insertion looks next to the nearest
+  // tasks rather than along whole routes; with precedence, depots, weights and speeds too.
+  struct Case {
+    std::uint64_t seed;
+    int agents, tasks, capabilities;
+    bool closed, mid_mission, precedence, extensions;
+    double objective;  // recorded, %.17g
+  };
+  const Case cases[] = {
+      {11, 3, 150, 1, true, false, false, false, 380.41460861025598},
+      {12, 2, 150, 2, false, true, false, false, 579.49364619746132},
+      {13, 3, 160, 2, true, false, true, false, 576.82059677036466},
+      {14, 3, 150, 2, false, false, false, true, 468.1930303412239},
+  };
+  for (const Case& c : cases) {
+    auto p = glocal_test::randomProblem(c.seed, c.agents, c.tasks, c.capabilities, c.closed, c.mid_mission);
+    if (c.precedence) glocal_test::addRandomPrecedence(p, c.seed, true);
+    if (c.extensions) glocal_test::addRandomExtensions(p, c.seed, true);
+    GaParams params = smallParams(c.seed);
+    params.mode = "enhanced";
+    params.generations = 300;  // 3000 iterations
+    const PlanResult r = GeneticPlanner(params).plan(p);
+    char got[64];
+    std::snprintf(got, sizeof got, "%.17g", r.objective);
+    EXPECT_EQ(r.objective, c.objective) << "seed " << c.seed << ": objective " << got;
   }
 }

@@ -52,8 +52,14 @@ class EnhancedSearch {
 
  private:
   double routeTime(int a, const glocal::Route& r) const { return glocal::routeTime(p_, table_, a, r); }
-  // Time added by putting task t before position k of agent a's route r.
-  double addedTime(int a, const glocal::Route& r, std::size_t k, int t) const;
+  // Time added by putting task t before position k of agent a's route r. Defined here, with
+  // edge(), so that the insertion and 2-opt loops inline them (a third of the search's time).
+  double addedTime(int a, const glocal::Route& r, std::size_t k, int t) const {
+    const int before = k == 0 ? table_.startNode(a) : r[k - 1];
+    const double add = table_.time(a, before, t) + p_.tasks[t].duration_s;
+    if (k < r.size()) return add + table_.time(a, t, r[k]) - table_.time(a, before, r[k]);
+    return add + table_.endTime(a, t) - table_.endTime(a, before);
+  }
   // The cheapest place for t in r that keeps its pairs with the tasks already in r: after every
   // predecessor, before every successor. Returns (added time, position).
   std::pair<double, std::size_t> cheapestSlot(int a, const glocal::Route& r, int t) const;
@@ -80,8 +86,16 @@ class EnhancedSearch {
   static constexpr double kEps = 1e-9;  // tolerance of every comparison of times and objectives
   static constexpr int kStart = -1;     // the agent's start, before its first task
   static constexpr int kEnd = -2;       // the route's end (home, the nearest depot, or nothing)
-  // Edge cost on agent a: u is a task or kStart, v a task or kEnd (either way round).
-  double edge(int a, int u, int v) const;
+  // Edge cost on agent a: u is a task or kStart, v a task or kEnd (either way round). Travel is
+  // symmetric (the table's times are), so an edge may be given either way round.
+  double edge(int a, int u, int v) const {
+    if (u == kEnd || v == kStart) std::swap(u, v);
+    const int from = u == kStart ? table_.startNode(a) : u;
+    return v == kEnd ? table_.endTime(a, from) : table_.time(a, from, v);
+  }
+  // Whether agent a may take group g (PrecedenceGroups::canTake, looked up: the insertion asks it
+  // for every neighbour it looks at).
+  bool canTake(int a, int g) const { return can_take_[static_cast<std::size_t>(g) * m_ + a] != 0; }
   // A stretch r(agent)[lo .. hi] of a route (empty when lo > hi), possibly reversed.
   struct Piece {
     int agent, lo, hi;
@@ -104,17 +118,22 @@ class EnhancedSearch {
   glocal::Rng& rng_;
   int n_ = 0, m_ = 0;
   std::vector<std::vector<int>> capable_;    // per group: agents that can take it
+  std::vector<char> can_take_;               // per group and agent: groups_.canTake
   std::vector<std::vector<int>> relatives_;  // per task: its linked tasks (before or after it)
   std::vector<std::vector<int>> near_;       // per task: every task, nearest first
   std::vector<int> removed_groups_;
   std::vector<char> removed_mark_, in_segment_, touched_, marked_;
   bool linked_route_ = false;        // the route being 2-opted holds a linked task
+  bool has_links_ = false;           // some task of the problem has a pair
   std::vector<int> pos_, route_of_;  // per task: its index in its route, its agent (-1: none)
   std::vector<int> queue_;
   std::vector<double> slot_add_;
   std::vector<double> along_, work_;  // per task: travel at v_max from its route's first task, work up to it
   int top_[3] = {-1, -1, -1};         // the three longest routes, for exchangeOnce
   std::vector<std::size_t> slot_at_;
+  std::vector<unsigned>
+      slot_seen_;  // per slot (the task after it, n_ + agent for an end): last nearSlots call that priced it
+  unsigned slot_stamp_ = 0;
   glocal::Route scratch_;
 };
 
