@@ -161,18 +161,22 @@ TEST(EnhancedMode, FixedIterationPlansMatchTheSearchRecordedBefore) {
   // The search's decisions at a fixed number of iterations, recorded with commit 6a67ae33 (before
   // the insertion priced each slot once and the hot look-ups were inlined): a speed-up must leave
   // every plan as it was. Routes of 50-75 tasks, so that insertion looks next to the nearest
-  // tasks rather than along whole routes; with precedence, depots, weights and speeds too.
+  // tasks rather than along whole routes; with precedence, depots, weights and speeds too. The
+  // objective is the longest route's time; the sum of every route's time and the tasks' order
+  // (a polynomial hash of the routes) catch a change in the other routes. Recorded on x86-64
+  // (SSE2, no FMA contraction): a target that fuses multiply-adds computes other times.
   struct Case {
     std::uint64_t seed;
     int agents, tasks, capabilities;
     bool closed, mid_mission, precedence, extensions;
-    double objective;  // recorded, %.17g
+    double objective, total;  // recorded, %.17g
+    std::uint64_t order;      // recorded
   };
   const Case cases[] = {
-      {11, 3, 150, 1, true, false, false, false, 380.41460861025598},
-      {12, 2, 150, 2, false, true, false, false, 579.49364619746132},
-      {13, 3, 160, 2, true, false, true, false, 576.82059677036466},
-      {14, 3, 150, 2, false, false, false, true, 468.1930303412239},
+      {11, 3, 150, 1, true, false, false, false, 380.41460861025598, 1138.557899155099, 12540163576242021509u},
+      {12, 2, 150, 2, false, true, false, false, 579.49364619746132, 1106.8294128548396, 15916062260303146929u},
+      {13, 3, 160, 2, true, false, true, false, 576.82059677036466, 1302.5754726718028, 5286554780275515908u},
+      {14, 3, 150, 2, false, false, false, true, 468.1930303412239, 1080.0588751281955, 16954275813600195707u},
   };
   for (const Case& c : cases) {
     auto p = glocal_test::randomProblem(c.seed, c.agents, c.tasks, c.capabilities, c.closed, c.mid_mission);
@@ -182,8 +186,16 @@ TEST(EnhancedMode, FixedIterationPlansMatchTheSearchRecordedBefore) {
     params.mode = "enhanced";
     params.generations = 300;  // 3000 iterations
     const PlanResult r = GeneticPlanner(params).plan(p);
-    char got[64];
-    std::snprintf(got, sizeof got, "%.17g", r.objective);
-    EXPECT_EQ(r.objective, c.objective) << "seed " << c.seed << ": objective " << got;
+    const double total = glocal::score(p, glocal::TravelTable(p), r.routes).sum_s;
+    std::uint64_t order = 0;
+    for (const auto& route : r.routes) {
+      for (int t : route) order = order * 1000003u + static_cast<std::uint64_t>(t + 1);
+      order = order * 1000003u;  // the end of a route
+    }
+    char got[128];
+    std::snprintf(got, sizeof got, "%.17g, %.17g, %llu", r.objective, total, static_cast<unsigned long long>(order));
+    EXPECT_EQ(r.objective, c.objective) << "seed " << c.seed << ": got " << got;
+    EXPECT_EQ(total, c.total) << "seed " << c.seed << ": got " << got;
+    EXPECT_EQ(order, c.order) << "seed " << c.seed << ": got " << got;
   }
 }

@@ -52,8 +52,9 @@ class EnhancedSearch {
 
  private:
   double routeTime(int a, const glocal::Route& r) const { return glocal::routeTime(p_, table_, a, r); }
-  // Time added by putting task t before position k of agent a's route r. Defined here, with
-  // edge(), so that the insertion and 2-opt loops inline them (a third of the search's time).
+  // Time added by putting task t before position k of agent a's route r. Defined in the class
+  // (implicitly inline), as edge() is: as out-of-line members GCC kept both as calls in the
+  // insertion and 2-opt loops (perf showed them as separate functions).
   double addedTime(int a, const glocal::Route& r, std::size_t k, int t) const {
     const int before = k == 0 ? table_.startNode(a) : r[k - 1];
     const double add = table_.time(a, before, t) + p_.tasks[t].duration_s;
@@ -65,7 +66,8 @@ class EnhancedSearch {
   std::pair<double, std::size_t> cheapestSlot(int a, const glocal::Route& r, int t) const;
   // The cheapest slot for a task without pairs, looked for next to its nearest tasks (the
   // granular neighbourhood) and at both ends of every route: best added time per agent, in
-  // slot_add_ / slot_at_ for the agents of `allowed`.
+  // slot_add_ / slot_at_ for the agents of `allowed` (no agent twice: a slot is priced once per
+  // call).
   void nearSlots(const State& s, int t, const std::vector<int>& allowed);
   void insertBest(State& s, int g);
   // Positions of the tasks r[from .. to) of agent a's route r (pos_, route_of_).
