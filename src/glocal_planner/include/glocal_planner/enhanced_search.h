@@ -88,8 +88,8 @@ class EnhancedSearch {
   static constexpr double kEps = 1e-9;  // tolerance of every comparison of times and objectives
   static constexpr int kStart = -1;     // the agent's start, before its first task
   static constexpr int kEnd = -2;       // the route's end (home, the nearest depot, or nothing)
-  // Edge cost on agent a: u is a task or kStart, v a task or kEnd (either way round). Travel is
-  // symmetric (the table's times are), so an edge may be given either way round.
+  // Edge cost on agent a: u is a task or kStart, v a task or kEnd, either way round (travel is
+  // symmetric: the table's times are).
   double edge(int a, int u, int v) const {
     if (u == kEnd || v == kStart) std::swap(u, v);
     const int from = u == kStart ? table_.startNode(a) : u;
@@ -133,8 +133,9 @@ class EnhancedSearch {
   std::vector<double> along_, work_;  // per task: travel at v_max from its route's first task, work up to it
   int top_[3] = {-1, -1, -1};         // the three longest routes, for exchangeOnce
   std::vector<std::size_t> slot_at_;
-  std::vector<unsigned>
-      slot_seen_;  // per slot (the task after it, n_ + agent for an end): last nearSlots call that priced it
+  // Per slot (named by the task after it, n_ + agent for a route's end): the nearSlots call that
+  // last priced it, by its stamp.
+  std::vector<unsigned> slot_seen_;
   unsigned slot_stamp_ = 0;
   glocal::Route scratch_;
 };
